@@ -1,0 +1,6 @@
+# Core libraries (no Qt, no VTK), in dependency order.
+foreach(lib base expr model dae solver)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
+    add_subdirectory(${lib})
+  endif()
+endforeach()

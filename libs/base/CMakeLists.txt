@@ -1,0 +1,1 @@
+ergon_add_library(base SOURCES src/file_io.cpp)

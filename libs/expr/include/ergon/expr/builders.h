@@ -1,0 +1,30 @@
+#pragma once
+// Building expressions. The arithmetic builders fold constants and drop neutral
+// operands (x+0, x*1, x*0, x^1, --x) so that generated equations stay small.
+
+#include "ergon/expr/node.h"
+
+namespace ergon::expr {
+
+ExprPtr constant(double value);
+ExprPtr symbol(const std::string& name, int symbolIndex = 0);
+ExprPtr variable(int index);
+ExprPtr derivative(int index);
+ExprPtr timeNode();
+
+ExprPtr neg(const ExprPtr& a);
+ExprPtr add(const ExprPtr& a, const ExprPtr& b);
+ExprPtr sub(const ExprPtr& a, const ExprPtr& b);
+ExprPtr mul(const ExprPtr& a, const ExprPtr& b);
+ExprPtr div(const ExprPtr& a, const ExprPtr& b);
+ExprPtr pow(const ExprPtr& a, const ExprPtr& b);
+/// Any operator or function node: folds to a constant when every argument is constant.
+ExprPtr make(Op op, std::vector<ExprPtr> args, int index = -1);
+
+/// Sum of terms (empty sum is 0).
+ExprPtr sum(const std::vector<ExprPtr>& terms);
+
+bool isConstant(const ExprPtr& e);
+bool isConstant(const ExprPtr& e, double value);
+
+}  // namespace ergon::expr

@@ -1,0 +1,22 @@
+#pragma once
+// Symbolic differentiation.
+
+#include <functional>
+
+#include "ergon/expr/node.h"
+
+namespace ergon::expr {
+
+/// Total derivative by the chain rule: d e = sum over leaves L of (de/dL) * leafDerivative(L).
+/// `leafDerivative` gives the derivative of each leaf (Variable, Derivative, Time, Symbol;
+/// nullptr means zero). Examples:
+///  - partial derivative by y[j]: Variable j -> 1, everything else -> nullptr;
+///  - time derivative: Time -> 1, Variable i -> Derivative i, ...
+/// Non-smooth functions: abs' = sign, sign' = 0, comparisons' = 0, min/max/if differentiate
+/// branch-wise (if(c, a', b')), Table -> TableSlope * arg'.
+ExprPtr differentiate(const ExprPtr& e, const std::function<ExprPtr(const Node& leaf)>& leafDerivative);
+
+/// Partial derivative by the unknown y[index] (isDerivative false) or y'[index] (true).
+ExprPtr partial(const ExprPtr& e, int index, bool isDerivative);
+
+}  // namespace ergon::expr

@@ -1,0 +1,76 @@
+#pragma once
+// Integration of a DaeSystem with SUNDIALS IDA (variable-order, variable-step BDF).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ergon/solver/dae_system.h"
+
+namespace ergon::solver {
+
+enum class LinearSolverKind {
+  Automatic,  ///< dense LU below denseLimit unknowns, KLU from there on
+  Dense,
+  Klu,
+};
+
+struct SolverOptions {
+  double tStart = 0.0;          ///< [s]
+  double tEnd = 1.0;            ///< [s]
+  double outputStep = 0.01;     ///< [s] spacing of the samples; tEnd is always sampled
+  double rtol = 1e-6;           ///< relative tolerance
+  double atol = 1e-8;           ///< absolute tolerance, used when atolPerVariable is empty
+  std::vector<double> atolPerVariable;  ///< size n when given
+  double maxStep = 0.0;         ///< [s], 0: no limit
+  double initialStep = 0.0;     ///< [s], 0: IDA's choice
+  int maxSteps = 100000;        ///< internal steps allowed between two samples
+  /// Keep algebraic unknowns out of the local error test (needed for index-2 systems).
+  bool suppressAlgebraic = false;
+  /// Let IDACalcIC correct the algebraic y and the differential y' at tStart (index 1 only).
+  /// When false, (y0, y'0) must already be consistent.
+  bool computeConsistentStart = true;
+  LinearSolverKind linearSolver = LinearSolverKind::Automatic;
+  int denseLimit = 40;
+};
+
+/// Counters from IDA, reported after a run.
+struct SolverStatistics {
+  long steps = 0;
+  long residualEvaluations = 0;   ///< including those for the Jacobian
+  long jacobianEvaluations = 0;
+  long errorTestFailures = 0;
+  long nonlinearIterations = 0;
+  long convergenceFailures = 0;   ///< nonlinear solver convergence failures
+  int lastOrder = 0;
+  double lastStep = 0.0;
+  std::string linearSolver;       ///< "dense" or "klu"
+};
+
+enum class RunStatus { Finished, Failed, Cancelled };
+
+struct RunResult {
+  RunStatus status = RunStatus::Finished;
+  /// Failure message: names the time, the worst unknown and its element.
+  std::string message;
+  double failureTime = 0.0;
+  int worstVariable = -1;
+  SolverStatistics statistics;
+  /// Warnings IDA reported (never printed to stderr by the solver).
+  std::vector<std::string> warnings;
+};
+
+/// Called at each sample time with the solution there. Samples already delivered stay
+/// delivered when the run fails later.
+using SampleSink = std::function<void(double t, const double* y, const double* yp)>;
+/// Called now and then with the current time; returning false cancels the run.
+using ProgressCallback = std::function<bool(double t, double tEnd)>;
+
+/// Integrates from (tStart, y0, yp0) to tEnd, delivering samples at tStart, tStart+h, ...
+/// and tEnd. Never throws for numerical trouble: it returns Failed with a message.
+/// Throws ergon::InputError for invalid options (non-positive step, tEnd < tStart, ...).
+RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
+                    const std::vector<double>& yp0, const SolverOptions& options,
+                    const SampleSink& sink, const ProgressCallback& progress = {});
+
+}  // namespace ergon::solver
