@@ -1,0 +1,58 @@
+// ergon equations: the generated equations, readably.
+
+#include <iostream>
+#include <sstream>
+
+#include "command_line.h"
+#include "ergon/expr/resolve.h"
+
+namespace ergon::cli {
+
+namespace {
+
+// Names Variable and Derivative leaves after the unknowns of `system`.
+std::string show(const expr::ExprPtr& e, const dae::EquationSystem& system) {
+  return expr::toString(e, [&](const expr::Node& leaf) {
+    const std::string& name = system.unknowns[static_cast<size_t>(leaf.index)].name;
+    return leaf.op == expr::Op::Derivative ? "der(" + name + ")" : name;
+  });
+}
+
+}  // namespace
+
+int equationsCommand(const CommandLine& cl) {
+  dae::BuiltModel model = buildFromCommandLine(cl);
+  const dae::EquationSystem& sys = model.reduced.system;
+  const auto& ids = model.dae->differentialIds();
+  std::ostringstream out;
+
+  out << "Model " << cl.model << "\n\nParameters (" << model.flat.parameters.size() << "):\n";
+  for (const auto& [name, value] : model.flat.parameters) out << "  " << name << " = " << value << "\n";
+
+  out << "\nUnknowns (" << sys.unknowns.size() << "):\n";
+  for (size_t i = 0; i < sys.unknowns.size(); ++i) {
+    const auto& u = sys.unknowns[i];
+    out << "  y[" << i << "] " << u.name << "  " << (ids[i] != 0.0 ? "differential" : "algebraic")
+        << ", start " << u.start << (u.fixedStart ? "" : " (guess)") << ", element " << u.element << "\n";
+  }
+
+  out << "\nEquations (" << sys.equations.size() << "), F(t, y, y') = 0:\n";
+  for (size_t i = 0; i < sys.equations.size(); ++i) {
+    const auto& eq = sys.equations[i];
+    out << "  [" << i << "] " << eq.element << " (" << eq.what << "):  " << show(eq.residual, sys) << " = 0\n";
+  }
+
+  out << "\nEliminated by reduction (" << (model.flat.system.unknowns.size() - sys.unknowns.size()) << "):\n";
+  for (size_t i = 0; i < model.flat.system.unknowns.size(); ++i) {
+    if (model.reduced.reducedIndex[i] >= 0) continue;
+    out << "  " << model.flat.system.unknowns[i].name << " = " << show(model.reduced.valueOf[i], sys) << "\n";
+  }
+
+  out << "\nOutputs (" << model.outputNames.size() << "):\n";
+  for (size_t i = 0; i < model.outputNames.size(); ++i)
+    out << "  " << model.outputNames[i] << " = " << show(model.outputExpressions[i], sys) << "\n";
+  std::cout << out.str();
+  return 0;
+}
+
+}  // namespace ergon::cli

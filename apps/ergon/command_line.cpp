@@ -1,0 +1,117 @@
+#include "command_line.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+#include "ergon/base/error.h"
+
+namespace ergon::cli {
+
+namespace {
+
+double parseNumber(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+    throw InputError(option + ": \"" + text + "\" is not a number");
+  return v;
+}
+
+}  // namespace
+
+std::string helpText(const std::string& command) {
+  if (command == "run")
+    return "usage: ergon run MODEL.bgm [--t-end T] [--step H] [--rtol R] [--atol A] [--max-step H]\n"
+           "                 [--set NAME=VALUE ...] [--out FILE.csv] [--all] [--quiet]\n"
+           "Simulates the model with SUNDIALS IDA and writes CSV (header t,<names>): the model's\n"
+           "declared outputs, or every variable with --all. Defaults come from the model's run\n"
+           "settings. Without --out the CSV goes to standard output. A progress line is shown\n"
+           "on stderr when it is a terminal. When the solver fails, the samples computed so\n"
+           "far are written and the exit status is 1.\n";
+  if (command == "equations")
+    return "usage: ergon equations MODEL.bgm [--set NAME=VALUE ...]\n"
+           "Prints the generated equations: parameters, every unknown with its hierarchical name,\n"
+           "element, kind (differential or algebraic) and start value, the equations F(t,y,y')=0\n"
+           "with the element each comes from, the eliminated variables and the outputs.\n";
+  if (command == "check")
+    return "usage: ergon check MODEL.bgm [--set NAME=VALUE ...]\n"
+           "Validates the model and prints its structure: counts of elements, equations and\n"
+           "unknowns before and after reduction, the structural index, and the causality\n"
+           "diagnostics (storage in derivative causality, algebraic loops).\n";
+  return "usage: ergon COMMAND [ARGS]\n"
+         "Ergon: bond-graph models to DAEs, solved with SUNDIALS IDA.\n\n"
+         "Commands:\n"
+         "  run MODEL.bgm        simulate and write CSV\n"
+         "  equations MODEL.bgm  print the generated equations\n"
+         "  check MODEL.bgm      validate and print the structure\n"
+         "  help [COMMAND]       this text, or a command's\n\n"
+         "'ergon COMMAND --help' describes each command.\n";
+}
+
+CommandLine parseCommandLine(int argc, char** argv) {
+  CommandLine cl;
+  if (argc < 2) {
+    cl.command = "help";
+    return cl;
+  }
+  cl.command = argv[1];
+  if (cl.command == "--help" || cl.command == "-h") {
+    cl.command = "help";
+    return cl;
+  }
+  if (cl.command != "run" && cl.command != "equations" && cl.command != "check" && cl.command != "help")
+    throw InputError("unknown command \"" + cl.command + "\" (try: ergon --help)");
+
+  for (int i = 2; i < argc; ++i) {
+    std::string a = argv[i];
+    auto value = [&](const std::string& option) -> std::string {
+      if (i + 1 >= argc) throw InputError(option + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      cl.help = true;
+    } else if (a == "--t-end") {
+      cl.tEnd = parseNumber(a, value(a));
+    } else if (a == "--step") {
+      cl.step = parseNumber(a, value(a));
+    } else if (a == "--rtol") {
+      cl.rtol = parseNumber(a, value(a));
+    } else if (a == "--atol") {
+      cl.atol = parseNumber(a, value(a));
+    } else if (a == "--max-step") {
+      cl.maxStep = parseNumber(a, value(a));
+    } else if (a == "--out" || a == "-o") {
+      cl.out = value(a);
+    } else if (a == "--all") {
+      cl.all = true;
+    } else if (a == "--quiet" || a == "-q") {
+      cl.quiet = true;
+    } else if (a == "--set") {
+      std::string s = value(a);
+      size_t eq = s.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw InputError("--set \"" + s + "\": write NAME=VALUE");
+      cl.overrides[s.substr(0, eq)] = parseNumber("--set " + s.substr(0, eq), s.substr(eq + 1));
+    } else if (!a.empty() && a[0] == '-') {
+      throw InputError("unknown option \"" + a + "\" for ergon " + cl.command);
+    } else if (cl.command == "help" || cl.model.empty()) {
+      if (cl.command == "help") cl.help = true, cl.command = a;
+      else cl.model = a;
+    } else {
+      throw InputError("unexpected argument \"" + a + "\" (one model at a time)");
+    }
+  }
+  if (!cl.help && cl.command != "help" && cl.model.empty())
+    throw InputError("ergon " + cl.command + " needs a model file (ergon " + cl.command + " --help)");
+  return cl;
+}
+
+dae::BuiltModel buildFromCommandLine(const CommandLine& cl) {
+  dae::BuildOptions options;
+  options.overrides = cl.overrides;
+  return dae::buildModel(cl.model, options);
+}
+
+}  // namespace ergon::cli

@@ -1,0 +1,39 @@
+#pragma once
+// Parsing of the ergon command line shared by the subcommands.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ergon/dae/model_build.h"
+#include "ergon/sim/simulation.h"
+
+namespace ergon::cli {
+
+/// Options common to the subcommands; each takes what it needs.
+struct CommandLine {
+  std::string command;                 ///< run, equations, check, help
+  std::string model;                   ///< MODEL.bgm
+  std::optional<double> tEnd, step, rtol, atol, maxStep;
+  std::map<std::string, double> overrides;
+  std::string out;                     ///< --out FILE.csv
+  bool all = false;                    ///< --all
+  bool help = false;
+  bool quiet = false;
+};
+
+/// Parses argv; throws InputError naming the offending argument.
+CommandLine parseCommandLine(int argc, char** argv);
+
+/// The help text of one command (or the overview for "").
+std::string helpText(const std::string& command);
+
+/// Builds the model named on the command line with its --set overrides.
+dae::BuiltModel buildFromCommandLine(const CommandLine& cl);
+
+int runCommand(const CommandLine& cl);
+int equationsCommand(const CommandLine& cl);
+int checkCommand(const CommandLine& cl);
+
+}  // namespace ergon::cli

@@ -1,0 +1,67 @@
+// ergon run: simulate a model and write its CSV.
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include "command_line.h"
+#include "ergon/base/error.h"
+
+namespace ergon::cli {
+
+int runCommand(const CommandLine& cl) {
+  dae::BuiltModel model = buildFromCommandLine(cl);
+
+  // Solver settings: the model's defaults, then the command line.
+  sim::RunRequest request = sim::defaultRequest(model);
+  if (cl.tEnd) request.solver.tEnd = *cl.tEnd;
+  if (cl.step) request.solver.outputStep = *cl.step;
+  if (cl.rtol) request.solver.rtol = *cl.rtol;
+  if (cl.atol) request.solver.atol = *cl.atol;
+  if (cl.maxStep) request.solver.maxStep = *cl.maxStep;
+  request.allVariables = cl.all;
+  if (!cl.all && model.outputNames.empty())
+    throw InputError(cl.model + ": the model declares no outputs; use --all to write every variable");
+
+  // A progress line on stderr when it is a terminal.
+  bool showProgress = !cl.quiet && isatty(STDERR_FILENO);
+  int lastPercent = -1;
+  auto progress = [&](double t, double tEnd) {
+    if (showProgress && tEnd > request.solver.tStart) {
+      int percent = static_cast<int>(100.0 * (t - request.solver.tStart) / (tEnd - request.solver.tStart));
+      if (percent != lastPercent) {
+        std::fprintf(stderr, "\rergon: t = %-10.4g %3d%%", t, percent);
+        lastPercent = percent;
+      }
+    }
+    return true;
+  };
+
+  sim::SimulationResult result = sim::simulate(model, request, progress);
+  if (showProgress) std::fprintf(stderr, "\r%40s\r", "");
+
+  // Write what was computed, also after a failure.
+  if (cl.out.empty()) {
+    std::cout << sim::toCsv(result.table);
+  } else {
+    sim::writeCsv(result.table, cl.out);
+  }
+  for (const auto& w : result.run.warnings) std::cerr << "ergon: solver warning: " << w << "\n";
+  if (result.run.status == solver::RunStatus::Failed) {
+    std::cerr << "ergon: " << cl.model << ": simulation failed: " << result.run.message << " ("
+              << result.table.rows.size() << " samples written)\n";
+    return 1;
+  }
+  if (!cl.quiet) {
+    const auto& s = result.run.statistics;
+    std::cerr << "ergon: " << result.table.rows.size() << " samples" << (cl.out.empty() ? "" : " written to " + cl.out)
+              << "; " << s.steps << " steps, " << s.residualEvaluations << " residual and "
+              << s.jacobianEvaluations << " Jacobian evaluations, " << s.errorTestFailures
+              << " error-test and " << s.convergenceFailures << " convergence failures ("
+              << s.linearSolver << ")\n";
+  }
+  return 0;
+}
+
+}  // namespace ergon::cli

@@ -1,0 +1,32 @@
+// ergon: the command-line front end (run, equations, check). Links neither Qt nor VTK.
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "command_line.h"
+#include "ergon/base/error.h"
+
+int main(int argc, char** argv) {
+  using namespace ergon::cli;
+  try {
+    CommandLine cl = parseCommandLine(argc, argv);
+    if (cl.command == "help" || cl.help) {
+      std::cout << helpText(cl.command == "help" ? "" : cl.command);
+      return 0;
+    }
+    if (cl.command == "run") return runCommand(cl);
+    if (cl.command == "equations") return equationsCommand(cl);
+    if (cl.command == "check") return checkCommand(cl);
+    return 2;
+  } catch (const ergon::InternalError& e) {
+    std::cerr << "ergon: " << e.what() << " (this is a bug in Ergon)\n";
+    return 3;
+  } catch (const ergon::Error& e) {
+    std::cerr << "ergon: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "ergon: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -1,0 +1,9 @@
+ergon_add_library(dae
+  SOURCES
+    src/flatten.cpp
+    src/reduction.cpp
+    src/structure.cpp
+    src/compiled_dae.cpp
+    src/causality.cpp
+    src/model_build.cpp
+  DEPS Ergon::model Ergon::expr Ergon::solver)

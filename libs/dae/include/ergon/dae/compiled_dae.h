@@ -1,0 +1,67 @@
+#pragma once
+// The compiled DAE: residual and sparse Jacobian as flat tapes, ready for the solver.
+// Immutable once built; all mutable data lives in a workspace per evaluating thread.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ergon/dae/equation_system.h"
+#include "ergon/expr/tape.h"
+#include "ergon/solver/dae_system.h"
+
+namespace ergon::dae {
+
+class CompiledDae : public solver::DaeSystem {
+ public:
+  /// Compiles `system` (square, Variable/Derivative leaves in 0..n-1).
+  explicit CompiledDae(const EquationSystem& system);
+
+  int size() const override { return n_; }
+  std::unique_ptr<solver::DaeWorkspace> makeWorkspace() const override;
+  void residual(solver::DaeWorkspace& ws, double t, const double* y, const double* yp,
+                double* r) const override;
+  const solver::SparsePattern& jacobianPattern() const override { return pattern_; }
+  void jacobian(solver::DaeWorkspace& ws, double t, const double* y, const double* yp, double cj,
+                double* values) const override;
+  const std::vector<double>& differentialIds() const override { return ids_; }
+  std::string variableName(int i) const override;
+  std::string variableElement(int i) const override;
+  std::string equationElement(int i) const override;
+
+  /// Start values: states from the model, guesses (0) for the rest; y'0 = 0.
+  const std::vector<double>& startValues() const { return y0_; }
+  int residualInstructions() const { return residualTape_->instructionCount(); }
+  int jacobianInstructions() const { return jacobianTape_->instructionCount(); }
+
+ private:
+  int n_ = 0;
+  std::vector<Unknown> unknowns_;
+  std::vector<std::string> equationElements_;
+  expr::Tables tables_;
+  std::unique_ptr<expr::Tape> residualTape_;
+  /// Outputs 2k and 2k+1: dF/dy and dF/dy' of the k-th pattern entry.
+  std::unique_ptr<expr::Tape> jacobianTape_;
+  solver::SparsePattern pattern_;
+  std::vector<double> ids_;
+  std::vector<double> y0_;
+};
+
+/// Evaluates a list of expressions over the unknowns (outputs, eliminated variables)
+/// from a solution point, with its own compiled tape.
+class OutputEvaluator {
+ public:
+  OutputEvaluator(const std::vector<expr::ExprPtr>& expressions, const expr::Tables& tables);
+  OutputEvaluator(const OutputEvaluator&) = delete;
+  OutputEvaluator& operator=(const OutputEvaluator&) = delete;
+  int size() const { return tape_->outputCount(); }
+  /// out has size(); scratch is internal, so one evaluator per thread.
+  void evaluate(double t, const double* y, const double* yp, double* out);
+
+ private:
+  expr::Tables tables_;
+  std::unique_ptr<expr::Tape> tape_;
+  std::vector<double> scratch_;
+};
+
+}  // namespace ergon::dae

@@ -1,0 +1,50 @@
+#pragma once
+// The acausal equation system of a flattened model: every port variable and every storage
+// state is an unknown; equations are residuals F(t, y, y') = 0 in implicit form.
+
+#include <string>
+#include <vector>
+
+#include "ergon/expr/node.h"
+#include "ergon/expr/table.h"
+
+namespace ergon::dae {
+
+/// What an unknown stands for.
+enum class UnknownRole {
+  Effort,   ///< e of a bond
+  Flow,     ///< f of a bond
+  State,    ///< q of a C, p of an I, output of an integrator
+  Signal,   ///< output of a signal block
+};
+
+struct Unknown {
+  std::string name;       ///< hierarchical, e.g. "cell1.spring.q" or "link2.body.Irot.p[1]"
+  std::string element;    ///< hierarchical path of the element it belongs to
+  UnknownRole role = UnknownRole::Signal;
+  double start = 0.0;     ///< start value (a guess for algebraic unknowns)
+  bool fixedStart = false;///< start value given by the model (states), not a guess
+};
+
+struct Equation {
+  expr::ExprPtr residual; ///< F_i(t, y, y'): Variable/Derivative leaves index `unknowns`
+  std::string element;    ///< element whose relation this is
+  std::string what;       ///< short description, e.g. "storage: q' = f"
+};
+
+/// Unknowns with the equations that define them.
+struct EquationSystem {
+  std::vector<Unknown> unknowns;
+  std::vector<Equation> equations;
+  expr::Tables tables;    ///< data of Table nodes (indexed by node index)
+};
+
+/// An unknown eliminated by reduction, computed from the remaining ones after each step:
+/// unknowns[index] = definition (which refers to remaining unknowns only, by their index in
+/// the reduced system's numbering).
+struct EliminatedUnknown {
+  Unknown unknown;
+  expr::ExprPtr definition;
+};
+
+}  // namespace ergon::dae

@@ -1,0 +1,60 @@
+#pragma once
+// Flattening a component hierarchy into an equation system and a flat bond graph.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ergon/dae/equation_system.h"
+#include "ergon/model/component_library.h"
+#include "ergon/model/document.h"
+
+namespace ergon::dae {
+
+/// One power element of the flat bond graph (for causality analysis and diagnostics).
+struct FlatElement {
+  std::string path;            ///< "cell1.spring"
+  model::ElementKind kind;
+  std::vector<int> bonds;      ///< attached bonds, in port order (p1, p2 for two-ports)
+};
+
+/// One scalar-or-vector bond of the flat bond graph.
+struct FlatBond {
+  int from = -1, to = -1;      ///< FlatElement indices; power positive from -> to
+  int dim = 1;
+  int effort = -1;             ///< index of the unknown e[1] (e[k] = effort + 2*(k-1))
+  int flow = -1;               ///< index of the unknown f[1] (f[k] = flow + 2*(k-1))
+};
+
+struct FlatGraph {
+  std::vector<FlatElement> elements;
+  std::vector<FlatBond> bonds;
+};
+
+/// A named run output: its expression over the unknowns of the equation system.
+struct OutputDefinition {
+  std::string name;
+  expr::ExprPtr expr;
+};
+
+struct FlatModel {
+  EquationSystem system;
+  FlatGraph graph;
+  std::vector<OutputDefinition> outputs;  ///< the top component's declared outputs
+  int elementCount = 0;                   ///< all elements, every level, blocks included
+  std::map<std::string, double> parameters;  ///< every scalar parameter by hierarchical name
+};
+
+struct FlattenOptions {
+  /// Parameter overrides by hierarchical name ("k", "cell1.k"), numeric.
+  std::map<std::string, double> overrides;
+};
+
+/// Flattens `top` (loaded from `file`), resolving component references through `library`.
+/// Throws InputError naming the file, component path and element for every modelling error:
+/// dangling or doubly connected ports, mismatched vector sizes, undefined names, bad
+/// expressions (with their position), recursive components.
+FlatModel flatten(const model::Component& top, const std::string& file,
+                  model::ComponentLibrary& library, const FlattenOptions& options = {});
+
+}  // namespace ergon::dae

@@ -1,0 +1,49 @@
+#pragma once
+// The pipeline from a model file to a compiled DAE: load, flatten, reduce, analyse, compile.
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ergon/dae/causality.h"
+#include "ergon/dae/compiled_dae.h"
+#include "ergon/dae/flatten.h"
+#include "ergon/dae/reduction.h"
+#include "ergon/dae/structure.h"
+#include "ergon/model/document.h"
+
+namespace ergon::dae {
+
+struct BuildOptions {
+  std::map<std::string, double> overrides;   ///< --set NAME=VALUE
+  std::vector<std::string> libraryDirs;      ///< empty: the default search (see ComponentLibrary)
+};
+
+/// Everything the front ends show or run. Immutable after buildModel returns; several runs
+/// may share one.
+struct BuiltModel {
+  std::string file;
+  model::Component document;
+  FlatModel flat;
+  ReducedSystem reduced;
+  StructureReport structure;                 ///< of the reduced system
+  CausalityReport causality;                 ///< SCAP on the flat bond graph (diagnostic)
+  std::shared_ptr<const CompiledDae> dae;
+  /// Every original unknown's name, and output names, in the order of `valueExpressions`.
+  std::vector<std::string> allNames;
+  std::vector<expr::ExprPtr> allExpressions; ///< over reduced unknowns
+  std::vector<std::string> outputNames;
+  std::vector<expr::ExprPtr> outputExpressions;  ///< over reduced unknowns
+  double buildSeconds = 0.0;                 ///< load to compiled DAE [s]
+};
+
+/// Builds from a file. Throws InputError (file, component, element, position) for bad
+/// models, including structurally singular ones.
+BuiltModel buildModel(const std::string& file, const BuildOptions& options = {});
+
+/// Builds from a document already in memory (the editor); `file` locates references.
+BuiltModel buildModel(const model::Component& document, const std::string& file,
+                      const BuildOptions& options = {});
+
+}  // namespace ergon::dae

@@ -1,0 +1,36 @@
+#pragma once
+// Reduction before solving: alias elimination (junction equalities), constant folding and
+// substitution of trivially solvable equations.
+
+#include <string>
+#include <vector>
+
+#include "ergon/dae/equation_system.h"
+
+namespace ergon::dae {
+
+struct ReductionOptions {
+  /// Largest definition (in expression nodes) that is substituted into other equations.
+  int maxDefinitionSize = 24;
+  /// Largest equation (in nodes) that substitution may grow to.
+  int maxEquationSize = 400;
+};
+
+struct ReducedSystem {
+  /// The remaining unknowns and equations (indices renumbered 0..n-1).
+  EquationSystem system;
+  /// For every original unknown: its index in `system`, or -1 when eliminated.
+  std::vector<int> reducedIndex;
+  /// For every original unknown: its value as an expression of the remaining unknowns
+  /// (Variable/Derivative leaves in reduced numbering). Kept unknowns map to themselves.
+  std::vector<expr::ExprPtr> valueOf;
+  int aliasCount = 0;          ///< unknowns eliminated as +-another unknown or a constant
+  int substitutedCount = 0;    ///< unknowns eliminated by substituting their definition
+  int removedEquations = 0;
+};
+
+/// Reduces `full`. Throws InputError when an equation reduces to a contradiction (0 = c,
+/// c != 0), naming its element.
+ReducedSystem reduce(const EquationSystem& full, const ReductionOptions& options = {});
+
+}  // namespace ergon::dae

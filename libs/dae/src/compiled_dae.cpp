@@ -1,0 +1,113 @@
+#include "ergon/dae/compiled_dae.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "ergon/base/error.h"
+#include "ergon/expr/differentiate.h"
+#include "ergon/expr/resolve.h"
+
+namespace ergon::dae {
+
+namespace ex = ergon::expr;
+
+namespace {
+
+/// Scratch for one thread: tape registers and the Jacobian's two halves.
+class Workspace : public solver::DaeWorkspace {
+ public:
+  std::vector<double> residualScratch;
+  std::vector<double> jacobianScratch;
+  std::vector<double> jacobianParts;  ///< 2 * nnz
+};
+
+}  // namespace
+
+CompiledDae::CompiledDae(const EquationSystem& system)
+    : n_(static_cast<int>(system.unknowns.size())), unknowns_(system.unknowns), tables_(system.tables) {
+  if (static_cast<int>(system.equations.size()) != n_)
+    throw InternalError("CompiledDae needs a square system");
+
+  // Residual tape and the incidence of each equation.
+  std::vector<ex::ExprPtr> residuals;
+  std::vector<std::set<int>> columnsOf(static_cast<size_t>(n_));  // equation -> unknowns
+  ids_.assign(static_cast<size_t>(n_), 0.0);
+  for (int i = 0; i < n_; ++i) {
+    const Equation& eq = system.equations[static_cast<size_t>(i)];
+    residuals.push_back(eq.residual);
+    equationElements_.push_back(eq.element);
+    ex::forEachNode(eq.residual, [&](const ex::Node& node) {
+      if (node.op == ex::Op::Variable || node.op == ex::Op::Derivative)
+        columnsOf[static_cast<size_t>(i)].insert(node.index);
+      if (node.op == ex::Op::Derivative) ids_[static_cast<size_t>(node.index)] = 1.0;
+    });
+  }
+  residualTape_ = std::make_unique<ex::Tape>(residuals, &tables_);
+
+  // CSC pattern of dF/dy + cj dF/dy', and the symbolic entries in pattern order.
+  std::vector<std::vector<int>> rowsOf(static_cast<size_t>(n_));  // column -> rows
+  for (int i = 0; i < n_; ++i)
+    for (int j : columnsOf[static_cast<size_t>(i)]) rowsOf[static_cast<size_t>(j)].push_back(i);
+  pattern_.n = n_;
+  pattern_.columnStart.assign(1, 0);
+  std::vector<ex::ExprPtr> entries;
+  for (int j = 0; j < n_; ++j) {
+    for (int i : rowsOf[static_cast<size_t>(j)]) {
+      pattern_.rowIndex.push_back(i);
+      entries.push_back(ex::partial(residuals[static_cast<size_t>(i)], j, false));
+      entries.push_back(ex::partial(residuals[static_cast<size_t>(i)], j, true));
+    }
+    pattern_.columnStart.push_back(static_cast<int>(pattern_.rowIndex.size()));
+  }
+  jacobianTape_ = std::make_unique<ex::Tape>(entries, &tables_);
+
+  y0_.resize(static_cast<size_t>(n_));
+  for (int i = 0; i < n_; ++i) y0_[static_cast<size_t>(i)] = unknowns_[static_cast<size_t>(i)].start;
+}
+
+std::unique_ptr<solver::DaeWorkspace> CompiledDae::makeWorkspace() const {
+  auto ws = std::make_unique<Workspace>();
+  ws->residualScratch.resize(static_cast<size_t>(residualTape_->registerCount()));
+  ws->jacobianScratch.resize(static_cast<size_t>(jacobianTape_->registerCount()));
+  ws->jacobianParts.resize(static_cast<size_t>(2 * pattern_.nonZeros()));
+  return ws;
+}
+
+void CompiledDae::residual(solver::DaeWorkspace& base, double t, const double* y, const double* yp,
+                           double* r) const {
+  auto& ws = static_cast<Workspace&>(base);
+  residualTape_->evaluate(t, y, yp, ws.residualScratch.data(), r);
+}
+
+void CompiledDae::jacobian(solver::DaeWorkspace& base, double t, const double* y, const double* yp,
+                           double cj, double* values) const {
+  auto& ws = static_cast<Workspace&>(base);
+  jacobianTape_->evaluate(t, y, yp, ws.jacobianScratch.data(), ws.jacobianParts.data());
+  const int nnz = pattern_.nonZeros();
+  const double* parts = ws.jacobianParts.data();
+  for (int k = 0; k < nnz; ++k) values[k] = parts[2 * k] + cj * parts[2 * k + 1];
+}
+
+std::string CompiledDae::variableName(int i) const {
+  return i >= 0 && i < n_ ? unknowns_[static_cast<size_t>(i)].name : "?";
+}
+
+std::string CompiledDae::variableElement(int i) const {
+  return i >= 0 && i < n_ ? unknowns_[static_cast<size_t>(i)].element : "?";
+}
+
+std::string CompiledDae::equationElement(int i) const {
+  return i >= 0 && i < n_ ? equationElements_[static_cast<size_t>(i)] : "?";
+}
+
+OutputEvaluator::OutputEvaluator(const std::vector<ex::ExprPtr>& expressions, const ex::Tables& tables)
+    : tables_(tables), tape_(std::make_unique<ex::Tape>(expressions, &tables_)) {
+  scratch_.resize(static_cast<size_t>(tape_->registerCount()));
+}
+
+void OutputEvaluator::evaluate(double t, const double* y, const double* yp, double* out) {
+  tape_->evaluate(t, y, yp, scratch_.data(), out);
+}
+
+}  // namespace ergon::dae

@@ -1,0 +1,994 @@
+#include "ergon/dae/flatten.h"
+
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include "ergon/base/error.h"
+#include "ergon/base/file_io.h"
+#include "ergon/expr/builders.h"
+#include "ergon/expr/evaluate.h"
+#include "ergon/expr/parser.h"
+#include "ergon/expr/resolve.h"
+
+namespace ergon::dae {
+
+using model::Component;
+using model::Element;
+using model::ElementKind;
+using model::Endpoint;
+using model::Value;
+namespace ex = ergon::expr;
+
+namespace {
+
+/// A matrix of expressions (rows x cols); scalars are 1 x 1, vectors n x 1.
+struct ExprMatrix {
+  int rows = 0, cols = 0;
+  std::vector<ex::ExprPtr> data;  ///< row-major
+  const ex::ExprPtr& at(int r, int c) const { return data[static_cast<size_t>(r * cols + c)]; }
+  bool isScalar() const { return rows == 1 && cols == 1; }
+};
+
+/// An evaluated parameter: scalar, vector (n x 1) or matrix.
+struct ParamValue {
+  int rows = 1, cols = 1;
+  std::vector<double> data;
+  bool isScalar() const { return rows == 1 && cols == 1; }
+};
+
+/// Where a bond attaches to a flat node.
+struct Attachment {
+  int bond;
+  std::string port;   ///< "p", "p1", "p2", "" (junction), "inner"/"outer" (component port)
+  int sign;           ///< +1 when the bond's power points into the node
+};
+
+/// One instance of a component during flattening.
+struct Instance {
+  std::string path;                 ///< "" for the top, "cell1", "cell1.sub"
+  const Component* component = nullptr;
+  std::string file;
+  Instance* parent = nullptr;
+  const Element* element = nullptr; ///< the instance element in the parent
+  std::map<std::string, std::unique_ptr<Instance>> children;  ///< by element id
+  // Parameters: 0 not evaluated, 1 being evaluated, 2 done.
+  std::map<std::string, ParamValue> params;
+  std::map<std::string, int> paramState;
+  std::map<std::string, int> nodeOf;            ///< element id -> flat node
+  std::map<std::string, int> outputOf;          ///< block id -> unknown of its output
+
+  std::string prefix() const { return path.empty() ? "" : path + "."; }
+};
+
+/// The flattening pass.
+class Flattener {
+ public:
+  Flattener(const std::string& file, model::ComponentLibrary& library, const FlattenOptions& options)
+      : topFile_(file), library_(library), options_(options) {}
+
+  FlatModel run(const Component& top) {
+    root_ = std::make_unique<Instance>();
+    root_->component = &top;
+    root_->file = topFile_;
+    std::vector<const Component*> stack;
+    buildInstances(*root_, stack);
+    evaluateAllParameters(*root_);
+    for (const auto& [name, value] : options_.overrides)
+      if (!usedOverrides_.count(name))
+        throw InputError("--set " + name + ": the model has no parameter of that name");
+    createNodes(*root_);
+    connectBonds(*root_);
+    checkAttachments();
+    createBondUnknowns();
+    createBlockUnknowns(*root_);
+    generateEquations(*root_);
+    declareOutputs(*root_);
+    return std::move(result_);
+  }
+
+ private:
+  // -------------------------------------------------------------------------------------
+  // Errors
+  // -------------------------------------------------------------------------------------
+  [[noreturn]] void fail(const Instance& inst, const std::string& element, const std::string& msg) {
+    std::string where = inst.file + ": ";
+    if (!inst.path.empty()) where += "component '" + inst.path + "': ";
+    if (!element.empty()) where += "element '" + element + "': ";
+    throw InputError(where + msg);
+  }
+
+  // -------------------------------------------------------------------------------------
+  // Instances: resolve references recursively, refusing recursion.
+  // -------------------------------------------------------------------------------------
+  void buildInstances(Instance& inst, std::vector<const Component*>& stack) {
+    if (stack.size() > 64) fail(inst, "", "components nested more than 64 deep");
+    stack.push_back(inst.component);
+    for (const auto& e : inst.component->elements) {
+      result_.elementCount++;
+      if (e.kind != ElementKind::Component) continue;
+      model::ComponentLibrary::Resolved resolved;
+      try {
+        resolved = library_.resolve(e.properties.at("ref").get<std::string>(), *inst.component, inst.file);
+      } catch (const InputError& err) {
+        fail(inst, e.id, err.what());
+      }
+      for (const Component* c : stack)
+        if (c == resolved.component.get())
+          fail(inst, e.id, "component \"" + e.properties.at("ref").get<std::string>() +
+                               "\" contains itself");
+      auto child = std::make_unique<Instance>();
+      child->path = inst.prefix() + e.id;
+      child->component = resolved.component.get();
+      child->file = resolved.file;
+      child->parent = &inst;
+      child->element = &e;
+      keepAlive_.push_back(resolved.component);
+      buildInstances(*child, stack);
+      inst.children[e.id] = std::move(child);
+    }
+    stack.pop_back();
+  }
+
+  // -------------------------------------------------------------------------------------
+  // Parameters: defaults in their own scope, "set" overrides in the parent's scope,
+  // --set overrides by hierarchical name on top.
+  // -------------------------------------------------------------------------------------
+  void evaluateAllParameters(Instance& inst) {
+    if (inst.element) {
+      for (const auto& [name, value] : inst.element->overrides)
+        if (!inst.component->findParameter(name))
+          fail(*inst.parent, inst.element->id, "sets \"" + name + "\", which component \"" +
+                                                   inst.element->properties.at("ref").get<std::string>() +
+                                                   "\" does not have");
+    }
+    for (const auto& p : inst.component->parameters) {
+      const ParamValue& v = param(inst, p.name, "");
+      if (v.isScalar()) result_.parameters[inst.prefix() + p.name] = v.data[0];
+    }
+    for (auto& [id, child] : inst.children) evaluateAllParameters(*child);
+  }
+
+  const ParamValue& param(Instance& inst, const std::string& name, const std::string& user) {
+    int& state = inst.paramState[name];
+    if (state == 2) return inst.params[name];
+    if (state == 1) fail(inst, user, "parameter \"" + name + "\" is defined in terms of itself");
+    state = 1;
+    const model::Parameter* p = inst.component->findParameter(name);
+    ERGON_ASSERT(p != nullptr);
+    ParamValue value;
+    std::string full = inst.prefix() + name;
+    auto cli = options_.overrides.find(full);
+    if (cli != options_.overrides.end()) {
+      value.data = {cli->second};
+      usedOverrides_.insert(full);
+    } else if (inst.element && inst.element->overrides.count(name)) {
+      value = evaluateValue(*inst.parent, inst.element->overrides.at(name), inst.element->id,
+                            "set \"" + name + "\"");
+    } else {
+      value = evaluateValue(inst, p->value, "", "parameter \"" + name + "\"");
+    }
+    inst.params[name] = value;
+    state = 2;
+    return inst.params[name];
+  }
+
+  // Evaluates a parameter-only value (number, expression, vector or matrix) in `inst`.
+  ParamValue evaluateValue(Instance& inst, const Value& v, const std::string& element,
+                           const std::string& what) {
+    ExprMatrix m = valueToMatrix(inst, v, element, what, [&](const ex::Node&) { return ex::ExprPtr(); });
+    ParamValue out;
+    out.rows = m.rows;
+    out.cols = m.cols;
+    for (const auto& e : m.data) {
+      if (!ex::isConstant(e)) fail(inst, element, what + " must not depend on time or variables");
+      out.data.push_back(e->value);
+    }
+    return out;
+  }
+
+  // -------------------------------------------------------------------------------------
+  // Expressions
+  // -------------------------------------------------------------------------------------
+  using LocalLookup = std::function<ex::ExprPtr(const ex::Node& symbol)>;
+
+  // Parses and resolves one expression text: locals first, then parameters, then built-ins.
+  ex::ExprPtr compileText(Instance& inst, const std::string& text, const std::string& element,
+                          const std::string& what, const LocalLookup& local) {
+    try {
+      ex::ExprPtr parsed = ex::parse(text);
+      return ex::resolveSymbols(parsed, [&](const ex::Node& s) -> ex::ExprPtr {
+        if (local) {
+          if (ex::ExprPtr r = local(s)) return r;
+        }
+        if (s.name.find('.') == std::string::npos && inst.component->findParameter(s.name)) {
+          const ParamValue& p = param(inst, s.name, element);
+          if (p.isScalar()) {
+            if (s.symbolIndex != 0)
+              throw ex::ParseError(s.position, "parameter '" + s.name + "' is a scalar, not indexed");
+            return ex::constant(p.data[0]);
+          }
+          int n = p.rows * p.cols;
+          if (s.symbolIndex < 1 || s.symbolIndex > n)
+            throw ex::ParseError(s.position, "parameter '" + s.name + "' has " + std::to_string(n) +
+                                                 " entries: write " + s.name + "[1] to " + s.name +
+                                                 "[" + std::to_string(n) + "]");
+          return ex::constant(p.data[static_cast<size_t>(s.symbolIndex - 1)]);
+        }
+        return nullptr;
+      });
+    } catch (const ex::ParseError& e) {
+      fail(inst, element, what + " \"" + text + "\": " + e.what());
+    }
+  }
+
+  // Turns a property value into a matrix of expressions. A string naming a vector or matrix
+  // parameter gives that parameter; a string expression gives 1 x 1; arrays give n x 1 or r x c.
+  ExprMatrix valueToMatrix(Instance& inst, const Value& v, const std::string& element,
+                           const std::string& what, const LocalLookup& local) {
+    ExprMatrix m;
+    auto scalar = [&](const Value& x) -> ex::ExprPtr {
+      if (x.is_number()) return ex::constant(x.get<double>());
+      if (x.is_string()) return compileText(inst, x.get<std::string>(), element, what, local);
+      fail(inst, element, what + ": expected a number or an expression");
+    };
+    if (v.is_string()) {
+      std::string s = v.get<std::string>();
+      const model::Parameter* p = inst.component->findParameter(s);
+      if (p) {
+        const ParamValue& pv = param(inst, s, element);
+        m.rows = pv.rows;
+        m.cols = pv.cols;
+        for (double d : pv.data) m.data.push_back(ex::constant(d));
+        return m;
+      }
+    }
+    if (!v.is_array()) {
+      m.rows = m.cols = 1;
+      m.data.push_back(scalar(v));
+      return m;
+    }
+    if (v.empty()) fail(inst, element, what + ": empty array");
+    if (v[0].is_array()) {
+      m.rows = static_cast<int>(v.size());
+      m.cols = static_cast<int>(v[0].size());
+      for (const auto& row : v) {
+        if (!row.is_array() || static_cast<int>(row.size()) != m.cols)
+          fail(inst, element, what + ": every row of a matrix needs " + std::to_string(m.cols) + " entries");
+        for (const auto& x : row) m.data.push_back(scalar(x));
+      }
+    } else {
+      m.rows = static_cast<int>(v.size());
+      m.cols = 1;
+      for (const auto& x : v) m.data.push_back(scalar(x));
+    }
+    return m;
+  }
+
+  // -------------------------------------------------------------------------------------
+  // Flat nodes: every power element (ports of instances included), in hierarchy order.
+  // -------------------------------------------------------------------------------------
+  void createNodes(Instance& inst) {
+    for (const auto& e : inst.component->elements) {
+      if (!model::isPowerElement(e.kind)) continue;
+      inst.nodeOf[e.id] = static_cast<int>(result_.graph.elements.size());
+      result_.graph.elements.push_back({inst.prefix() + e.id, e.kind, {}});
+      nodeInfo_.push_back({&inst, &e});
+      attachments_.emplace_back();
+    }
+    for (auto& [id, child] : inst.children) createNodes(*child);
+  }
+
+  // The vector size of a node's port.
+  int portDim(Instance& inst, const Element& e, const std::string& port) {
+    if (e.kind == ElementKind::TF || e.kind == ElementKind::MTF || e.kind == ElementKind::GY ||
+        e.kind == ElementKind::MGY) {
+      const char* key = (e.kind == ElementKind::TF || e.kind == ElementKind::MTF) ? "m" : "r";
+      auto it = e.properties.find(key);
+      if (it != e.properties.end()) {
+        ExprMatrix m = modulus(inst, e);
+        if (!m.isScalar()) return port == "p1" ? m.cols : m.rows;
+      }
+    }
+    return e.dim;
+  }
+
+  // Resolves one bond end to (node, port); `intoNode` says whether power points into it.
+  std::pair<int, std::string> bondEnd(Instance& inst, const Endpoint& ep, const std::string& what) {
+    const Element* e = inst.component->findElement(ep.element);
+    if (!e) fail(inst, "", what + ": no element \"" + ep.element + "\"");
+    if (e->kind == ElementKind::Component) {
+      Instance& child = *inst.children.at(e->id);
+      const Element* port = child.component->findElement(ep.port);
+      if (ep.port.empty() || !port || port->kind != ElementKind::PowerPort)
+        fail(inst, e->id, what + ": component has no power port \"" + ep.port + "\"");
+      return {child.nodeOf.at(port->id), "outer"};
+    }
+    if (!model::isPowerElement(e->kind))
+      fail(inst, e->id, what + ": a " + model::kindName(e->kind) + " block has no power port");
+    int node = inst.nodeOf.at(e->id);
+    if (model::isJunction(e->kind)) {
+      if (!ep.port.empty()) fail(inst, e->id, what + ": junction ports have no names");
+      return {node, ""};
+    }
+    if (e->kind == ElementKind::PowerPort) {
+      if (!ep.port.empty()) fail(inst, e->id, what + ": a port has no named ports");
+      return {node, "inner"};
+    }
+    auto names = model::powerPortNames(e->kind);
+    std::string port = ep.port;
+    if (port.empty() && names.size() == 1) port = names[0];
+    if (std::find(names.begin(), names.end(), port) == names.end()) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      fail(inst, e->id, what + ": " + model::kindName(e->kind) + " has ports " + list +
+                            (ep.port.empty() ? "; name one" : ", not \"" + ep.port + "\""));
+    }
+    return {node, port};
+  }
+
+  void connectBonds(Instance& inst) {
+    int n = 0;
+    for (const auto& b : inst.component->bonds) {
+      std::string what = "bond #" + std::to_string(++n) + " (" + b.from.text() + " -> " + b.to.text() + ")";
+      auto [fromNode, fromPort] = bondEnd(inst, b.from, what);
+      auto [toNode, toPort] = bondEnd(inst, b.to, what);
+      if (fromNode == toNode) fail(inst, b.from.element, what + " connects an element to itself");
+      int dFrom = portDim(*nodeInfo_[fromNode].instance, *nodeInfo_[fromNode].element, fromPort);
+      int dTo = portDim(*nodeInfo_[toNode].instance, *nodeInfo_[toNode].element, toPort);
+      if (dFrom != dTo)
+        fail(inst, "", what + ": vector sizes differ (" + result_.graph.elements[fromNode].path +
+                           " has " + std::to_string(dFrom) + ", " + result_.graph.elements[toNode].path +
+                           " has " + std::to_string(dTo) + ")");
+      int bond = static_cast<int>(result_.graph.bonds.size());
+      FlatBond fb;
+      fb.from = fromNode;
+      fb.to = toNode;
+      fb.dim = dFrom;
+      result_.graph.bonds.push_back(fb);
+      attachments_[fromNode].push_back({bond, fromPort, -1});
+      attachments_[toNode].push_back({bond, toPort, +1});
+    }
+    for (auto& [id, child] : inst.children) connectBonds(*child);
+  }
+
+  // Each port carries exactly one bond; junctions at least one.
+  void checkAttachments() {
+    for (size_t i = 0; i < attachments_.size(); ++i) {
+      Instance& inst = *nodeInfo_[i].instance;
+      const Element& e = *nodeInfo_[i].element;
+      auto& att = attachments_[i];
+      auto count = [&](const std::string& port) {
+        int c = 0;
+        for (const auto& a : att) c += a.port == port;
+        return c;
+      };
+      std::vector<std::string> ports;
+      if (model::isJunction(e.kind)) {
+        if (att.empty()) fail(inst, e.id, "the junction has no bonds");
+        for (const auto& a : att) result_.graph.elements[i].bonds.push_back(a.bond);
+        continue;
+      }
+      if (e.kind == ElementKind::PowerPort) {
+        ports = {"inner"};
+        if (inst.parent) ports.push_back("outer");
+        if (!inst.parent && count("outer") == 0 && count("inner") == 1) {
+          fail(inst, e.id, "the model's own power port is not connected to anything outside; "
+                           "open a model that uses this component instead");
+        }
+      } else {
+        ports = model::powerPortNames(e.kind);
+      }
+      for (const auto& p : ports) {
+        int c = count(p);
+        std::string label = e.kind == ElementKind::PowerPort
+                                ? (p == "inner" ? "inside the component" : "outside, on '" + inst.path + "." + e.id + "'")
+                                : "port " + p;
+        if (c == 0) fail(inst, e.id, label + " is not connected (dangling port)");
+        if (c > 1) fail(inst, e.id, label + " has " + std::to_string(c) + " bonds; a port takes one");
+      }
+      for (const auto& p : ports)
+        for (const auto& a : att)
+          if (a.port == p) result_.graph.elements[i].bonds.push_back(a.bond);
+    }
+  }
+
+  // -------------------------------------------------------------------------------------
+  // Unknowns
+  // -------------------------------------------------------------------------------------
+  static std::string indexed(const std::string& name, int k, int dim) {
+    return dim == 1 ? name : name + "[" + std::to_string(k + 1) + "]";
+  }
+
+  int addUnknown(const std::string& name, const std::string& element, UnknownRole role,
+                 double start = 0.0, bool fixed = false) {
+    result_.system.unknowns.push_back({name, element, role, start, fixed});
+    return static_cast<int>(result_.system.unknowns.size()) - 1;
+  }
+
+  // Bond variables are named after the most telling end: an element, then a port,
+  // then a junction pair.
+  void createBondUnknowns() {
+    auto rank = [&](int node) {
+      ElementKind k = result_.graph.elements[node].kind;
+      if (model::isJunction(k)) return 2;
+      if (k == ElementKind::PowerPort) return 1;
+      return 0;
+    };
+    for (size_t b = 0; b < result_.graph.bonds.size(); ++b) {
+      FlatBond& fb = result_.graph.bonds[b];
+      int node = rank(fb.from) <= rank(fb.to) ? fb.from : fb.to;
+      std::string base = result_.graph.elements[node].path;
+      std::string suffix;
+      ElementKind k = result_.graph.elements[node].kind;
+      if (k == ElementKind::TF || k == ElementKind::MTF || k == ElementKind::GY || k == ElementKind::MGY) {
+        suffix = result_.graph.elements[node].bonds.at(0) == static_cast<int>(b) ? "1" : "2";
+      }
+      if (rank(node) == 2) {
+        const std::string& a = result_.graph.elements[fb.from].path;
+        const std::string& c = result_.graph.elements[fb.to].path;
+        size_t dot = c.rfind('.');
+        base = a + "-" + (dot == std::string::npos ? c : c.substr(dot + 1));
+      }
+      for (int kk = 0; kk < fb.dim; ++kk) {
+        int e = addUnknown(indexed(base + ".e" + suffix, kk, fb.dim), base, UnknownRole::Effort);
+        int f = addUnknown(indexed(base + ".f" + suffix, kk, fb.dim), base, UnknownRole::Flow);
+        if (kk == 0) {
+          fb.effort = e;
+          fb.flow = f;
+        }
+      }
+    }
+  }
+
+  ex::ExprPtr effortOf(int bond, int k) const {
+    return ex::variable(result_.graph.bonds[static_cast<size_t>(bond)].effort + 2 * k);
+  }
+  ex::ExprPtr flowOf(int bond, int k) const {
+    return ex::variable(result_.graph.bonds[static_cast<size_t>(bond)].flow + 2 * k);
+  }
+
+  // Block outputs and storage states.
+  void createBlockUnknowns(Instance& inst) {
+    for (const auto& e : inst.component->elements) {
+      std::string path = inst.prefix() + e.id;
+      switch (e.kind) {
+        case ElementKind::Expression: case ElementKind::Gain: case ElementKind::Sum:
+        case ElementKind::Table:
+          inst.outputOf[e.id] = addUnknown(path + ".out", path, UnknownRole::Signal);
+          break;
+        case ElementKind::Integrator: {
+          double x0 = scalarParameterValue(inst, e, "x0", 0.0);
+          inst.outputOf[e.id] = addUnknown(path + ".out", path, UnknownRole::State, x0, true);
+          break;
+        }
+        case ElementKind::C: case ElementKind::I: {
+          const char* state = e.kind == ElementKind::C ? "q" : "p";
+          const char* key0 = e.kind == ElementKind::C ? "q0" : "p0";
+          std::vector<double> start(static_cast<size_t>(e.dim), 0.0);
+          if (e.has(key0)) {
+            ParamValue v = evaluateValue(inst, e.properties.at(key0), e.id, key0);
+            if (v.isScalar()) {
+              std::fill(start.begin(), start.end(), v.data[0]);
+            } else if (static_cast<int>(v.data.size()) == e.dim && v.cols == 1) {
+              start = v.data;
+            } else {
+              fail(inst, e.id, std::string(key0) + " needs " + std::to_string(e.dim) + " values");
+            }
+          }
+          int first = -1;
+          for (int k = 0; k < e.dim; ++k) {
+            int u = addUnknown(indexed(path + "." + state, k, e.dim), path, UnknownRole::State,
+                               start[static_cast<size_t>(k)], true);
+            if (k == 0) first = u;
+          }
+          inst.outputOf[e.id] = first;
+          break;
+        }
+        default:
+          break;
+      }
+    }
+    for (auto& [id, child] : inst.children) createBlockUnknowns(*child);
+  }
+
+  double scalarParameterValue(Instance& inst, const Element& e, const char* key, double fallback) {
+    if (!e.has(key)) return fallback;
+    ParamValue v = evaluateValue(inst, e.properties.at(key), e.id, key);
+    if (!v.isScalar()) fail(inst, e.id, std::string(key) + " must be a scalar");
+    return v.data[0];
+  }
+
+  // -------------------------------------------------------------------------------------
+  // Names: signal sources, sensed variables, output references.
+  // -------------------------------------------------------------------------------------
+
+  // Splits "p[2]" into ("p", 2).
+  static std::pair<std::string, int> splitIndex(const std::string& s) {
+    size_t open = s.find('[');
+    if (open == std::string::npos || s.back() != ']') return {s, 0};
+    try {
+      return {s.substr(0, open), std::stoi(s.substr(open + 1, s.size() - open - 2))};
+    } catch (...) {
+      return {s, -1};
+    }
+  }
+
+  // The expression for `name[index]` (index 0: none) seen from `inst`; `name` may be
+  // dotted ("cell1.spring.q"). Returns nullptr when nothing of that name exists; throws
+  // (through `error`) when it exists but is used wrongly.
+  ex::ExprPtr reference(Instance& inst, const std::string& name, int index,
+                        const std::function<void(const std::string&)>& error, int depth = 0) {
+    if (depth > 256) error("signal connections form a loop through component ports");
+    size_t dot = name.find('.');
+    std::string head = name.substr(0, dot);
+    std::string rest = dot == std::string::npos ? "" : name.substr(dot + 1);
+    const Element* e = inst.component->findElement(head);
+    if (!e) return nullptr;
+    std::string path = inst.prefix() + e->id;
+
+    auto pick = [&](int first, int dim, int stride, const std::string& what) -> ex::ExprPtr {
+      if (dim == 1 && index <= 1) return ex::variable(first);
+      if (index < 1 || index > dim)
+        error(what + " is a vector of " + std::to_string(dim) + ": write " + what + "[1] to " +
+              what + "[" + std::to_string(dim) + "]");
+      return ex::variable(first + stride * (index - 1));
+    };
+
+    // Component instance: an output port or anything inside.
+    if (e->kind == ElementKind::Component) {
+      Instance& child = *inst.children.at(e->id);
+      if (rest.empty()) error("\"" + path + "\" is a component; name something inside it");
+      const Element* port = child.component->findElement(rest);
+      if (port && port->kind == ElementKind::SignalOutput) {
+        return signalInto(child, port->id, "", depth + 1);
+      }
+      return reference(child, rest, index, error, depth + 1);
+    }
+
+    // Signal blocks: their output.
+    if (model::isSignalBlock(e->kind)) {
+      if (!rest.empty() && rest != "out") error("block \"" + path + "\" has only the output \"out\"");
+      if (e->kind == ElementKind::SignalInput) {
+        if (!inst.parent) error("input \"" + path + "\" of the model has no source outside it");
+        return signalInto(*inst.parent, inst.element->id, e->id, depth + 1);
+      }
+      if (e->kind == ElementKind::SignalOutput) return signalInto(inst, e->id, "", depth + 1);
+      return ex::variable(inst.outputOf.at(e->id));
+    }
+
+    // Power elements: states and port variables.
+    int node = inst.nodeOf.at(e->id);
+    const FlatElement& fe = result_.graph.elements[static_cast<size_t>(node)];
+    if ((e->kind == ElementKind::C && rest == "q") || (e->kind == ElementKind::I && rest == "p"))
+      return pick(inst.outputOf.at(e->id), e->dim, 1, path + "." + rest);
+    int bond = -1;
+    std::string var = rest;
+    if (model::isJunction(e->kind) || e->kind == ElementKind::PowerPort) {
+      bond = fe.bonds.at(0);
+    } else if (rest.size() == 2 && (rest[1] == '1' || rest[1] == '2') &&
+               model::powerPortNames(e->kind).size() == 2) {
+      bond = fe.bonds.at(rest[1] == '1' ? 0 : 1);
+      var = rest.substr(0, 1);
+    } else if (model::powerPortNames(e->kind).size() == 1) {
+      bond = fe.bonds.at(0);
+    }
+    if (bond < 0 || (var != "e" && var != "f")) {
+      std::string options = e->kind == ElementKind::C ? "q, e, f" : e->kind == ElementKind::I ? "p, e, f"
+                            : model::powerPortNames(e->kind).size() == 2 ? "e1, f1, e2, f2" : "e, f";
+      error("\"" + path + "\" has no variable \"" + rest + "\" (it has " + options + ")");
+    }
+    const FlatBond& fb = result_.graph.bonds[static_cast<size_t>(bond)];
+    return pick(var == "e" ? fb.effort : fb.flow, fb.dim, 2, path + "." + rest);
+  }
+
+  // The source connected to input `port` of element `element` in `inst` (port empty: the
+  // element's only input).
+  ex::ExprPtr signalInto(Instance& inst, const std::string& element, const std::string& port,
+                         int depth) {
+    const model::SignalLink* found = nullptr;
+    for (const auto& link : inst.component->signals) {
+      bool match = link.to.element == element &&
+                   (link.to.port == port || (port.empty() && link.to.port == "in") ||
+                    (port == "in" && link.to.port.empty()));
+      if (!match) continue;
+      if (found)
+        fail(inst, element, "input \"" + (port.empty() ? std::string("in") : port) +
+                                "\" has more than one signal connected");
+      found = &link;
+    }
+    if (!found) {
+      std::string what = port.empty() ? "the input" : "input \"" + port + "\"";
+      fail(inst, element, what + " is not connected");
+    }
+    auto [name, idx] = splitIndex(found->from.port);
+    std::string full = found->from.port.empty() ? found->from.element : found->from.element + "." + name;
+    ex::ExprPtr r = reference(inst, full, idx, [&](const std::string& m) {
+      fail(inst, element, "signal from \"" + found->from.text() + "\": " + m);
+    }, depth);
+    if (!r) fail(inst, element, "signal from \"" + found->from.text() + "\": no such element");
+    return r;
+  }
+
+  // A lookup for an element's expressions: its named signal inputs and its own variables.
+  LocalLookup elementLookup(Instance& inst, const Element& e,
+                            const std::map<std::string, std::vector<ex::ExprPtr>>& locals) {
+    return [this, &inst, &e, locals](const ex::Node& s) -> ex::ExprPtr {
+      auto it = locals.find(s.name);
+      if (it != locals.end()) {
+        int n = static_cast<int>(it->second.size());
+        if (n == 1 && s.symbolIndex <= 1) return it->second[0];
+        if (s.symbolIndex < 1 || s.symbolIndex > n)
+          throw ex::ParseError(s.position, "'" + s.name + "' is a vector of " + std::to_string(n) +
+                                               ": write " + s.name + "[1] to " + s.name + "[" +
+                                               std::to_string(n) + "]");
+        return it->second[static_cast<size_t>(s.symbolIndex - 1)];
+      }
+      if (std::find(e.inputs.begin(), e.inputs.end(), s.name) != e.inputs.end())
+        return signalInto(inst, e.id, s.name, 0);
+      return nullptr;
+    };
+  }
+
+  // -------------------------------------------------------------------------------------
+  // Equations
+  // -------------------------------------------------------------------------------------
+  void addEquation(ex::ExprPtr residual, const std::string& element, const std::string& what) {
+    result_.system.equations.push_back({std::move(residual), element, what});
+  }
+
+  ExprMatrix modulus(Instance& inst, const Element& e) {
+    const char* key = (e.kind == ElementKind::TF || e.kind == ElementKind::MTF) ? "m" : "r";
+    auto it = e.properties.find(key);
+    if (it == e.properties.end()) fail(inst, e.id, std::string("needs its modulus \"") + key + "\"");
+    bool modulated = e.kind == ElementKind::MTF || e.kind == ElementKind::MGY;
+    LocalLookup lookup = modulated ? elementLookup(inst, e, {}) : LocalLookup();
+    ExprMatrix m = valueToMatrix(inst, it->second, e.id, key, lookup);
+    if (!modulated)
+      for (const auto& x : m.data)
+        if (!ex::isConstant(x))
+          fail(inst, e.id, std::string("the modulus of a ") + model::kindName(e.kind) +
+                               " is constant; use M" + model::kindName(e.kind) + " to modulate it");
+    return m;
+  }
+
+  // The values of property `key` for a vector of `dim`: one expression each (a scalar is
+  // repeated for every component).
+  std::vector<ex::ExprPtr> vectorProperty(Instance& inst, const Element& e, const std::string& key,
+                                          const LocalLookup& lookup, int dim) {
+    ExprMatrix m = valueToMatrix(inst, e.properties.at(key), e.id, key, lookup);
+    if (m.isScalar()) return std::vector<ex::ExprPtr>(static_cast<size_t>(dim), m.data[0]);
+    if (m.cols != 1 || m.rows != dim)
+      fail(inst, e.id, "\"" + key + "\" needs " + std::to_string(dim) + " values, one per component");
+    return m.data;
+  }
+
+  // Linear relation lhs_k = sum_j K_kj x_j with K a scalar (isotropic) or dim x dim matrix.
+  std::vector<ex::ExprPtr> linearMap(Instance& inst, const Element& e, const std::string& key,
+                                     const std::vector<ex::ExprPtr>& x) {
+    int dim = static_cast<int>(x.size());
+    bool modulated = !e.inputs.empty();
+    LocalLookup lookup = modulated ? elementLookup(inst, e, {}) : LocalLookup();
+    ExprMatrix K = valueToMatrix(inst, e.properties.at(key), e.id, key, lookup);
+    std::vector<ex::ExprPtr> out;
+    if (K.isScalar()) {
+      for (const auto& xi : x) out.push_back(ex::mul(K.data[0], xi));
+      return out;
+    }
+    if (K.rows != dim || K.cols != dim)
+      fail(inst, e.id, "\"" + key + "\" must be a scalar or a " + std::to_string(dim) + "x" +
+                           std::to_string(dim) + " matrix");
+    for (int r = 0; r < dim; ++r) {
+      std::vector<ex::ExprPtr> terms;
+      for (int c = 0; c < dim; ++c) terms.push_back(ex::mul(K.at(r, c), x[static_cast<size_t>(c)]));
+      out.push_back(ex::sum(terms));
+    }
+    return out;
+  }
+
+  void generateEquations(Instance& inst) {
+    for (const auto& e : inst.component->elements) {
+      std::string path = inst.prefix() + e.id;
+      if (model::isPowerElement(e.kind)) {
+        powerEquations(inst, e, path);
+      } else if (e.kind != ElementKind::Component) {
+        blockEquations(inst, e, path);
+      }
+    }
+    for (auto& [id, child] : inst.children) generateEquations(*child);
+  }
+
+  void powerEquations(Instance& inst, const Element& e, const std::string& path) {
+    int node = inst.nodeOf.at(e.id);
+    const FlatElement& fe = result_.graph.elements[static_cast<size_t>(node)];
+    auto signOf = [&](int bond) {
+      const FlatBond& fb = result_.graph.bonds[static_cast<size_t>(bond)];
+      return fb.to == node ? 1.0 : -1.0;  // +1: power into this element
+    };
+    auto signedFlow = [&](int bond, int k) { return ex::mul(ex::constant(signOf(bond)), flowOf(bond, k)); };
+
+    switch (e.kind) {
+      // Junctions and component ports: common effort / common flow with a signed sum.
+      case ElementKind::ZeroJunction: case ElementKind::PowerPort: case ElementKind::OneJunction: {
+        bool zero = e.kind != ElementKind::OneJunction;
+        int dim = result_.graph.bonds[static_cast<size_t>(fe.bonds[0])].dim;
+        for (size_t i = 0; i < fe.bonds.size(); ++i)
+          if (result_.graph.bonds[static_cast<size_t>(fe.bonds[i])].dim != dim)
+            fail(inst, e.id, "bonds of different vector sizes meet at this junction");
+        for (int k = 0; k < dim; ++k) {
+          std::vector<ex::ExprPtr> terms;
+          for (size_t i = 0; i < fe.bonds.size(); ++i) {
+            int b = fe.bonds[i];
+            ex::ExprPtr common = zero ? effortOf(b, k) : flowOf(b, k);
+            ex::ExprPtr other = zero ? flowOf(b, k) : effortOf(b, k);
+            if (i > 0)
+              addEquation(ex::sub(common, zero ? effortOf(fe.bonds[0], k) : flowOf(fe.bonds[0], k)), path,
+                          zero ? "0-junction: equal efforts" : "1-junction: equal flows");
+            terms.push_back(ex::mul(ex::constant(signOf(b)), other));
+          }
+          addEquation(ex::sum(terms), path, zero ? "0-junction: flows sum to zero" : "1-junction: efforts sum to zero");
+        }
+        break;
+      }
+      case ElementKind::Se: case ElementKind::Sf: {
+        int b = fe.bonds[0];
+        int dim = result_.graph.bonds[static_cast<size_t>(b)].dim;
+        const char* key = e.kind == ElementKind::Se ? "e" : "f";
+        if (!e.has(key)) fail(inst, e.id, std::string("needs its value \"") + key + "\"");
+        auto value = vectorProperty(inst, e, key, elementLookup(inst, e, {}), dim);
+        for (int k = 0; k < dim; ++k) {
+          if (e.kind == ElementKind::Se)
+            addEquation(ex::sub(effortOf(b, k), value[static_cast<size_t>(k)]), path, "source: e = value");
+          else  // the flow leaving the source is the value
+            addEquation(ex::add(signedFlow(b, k), value[static_cast<size_t>(k)]), path, "source: f = value");
+        }
+        break;
+      }
+      case ElementKind::C: case ElementKind::I: {
+        int b = fe.bonds[0];
+        int dim = e.dim;
+        int state = inst.outputOf.at(e.id);
+        bool isC = e.kind == ElementKind::C;
+        std::vector<ex::ExprPtr> x, across, through;
+        for (int k = 0; k < dim; ++k) {
+          x.push_back(ex::variable(state + k));
+          // C: q' = f_in, e = phi(q); I: p' = e, f_in = phi(p).
+          ex::ExprPtr rate = isC ? signedFlow(b, k) : effortOf(b, k);
+          addEquation(ex::sub(ex::derivative(state + k), rate), path, isC ? "storage: q' = f" : "storage: p' = e");
+          across.push_back(isC ? effortOf(b, k) : signedFlow(b, k));
+        }
+        const char* relationKey = isC ? "e" : "f";
+        const char* linearKey = isC ? "C" : "I";
+        if (e.has(relationKey)) {
+          auto value = vectorProperty(inst, e, relationKey,
+                                      elementLookup(inst, e, {{isC ? "q" : "p", x}}), dim);
+          for (int k = 0; k < dim; ++k)
+            addEquation(ex::sub(across[static_cast<size_t>(k)], value[static_cast<size_t>(k)]), path,
+                        isC ? "constitutive: e = e(q)" : "constitutive: f = f(p)");
+        } else if (e.has(linearKey)) {
+          // Linear: q = C e and p = I f, written implicitly (no matrix inverse needed).
+          auto value = linearMap(inst, e, linearKey, across);
+          for (int k = 0; k < dim; ++k) {
+            if (dim == 1) {
+              ExprMatrix K = valueToMatrix(inst, e.properties.at(linearKey), e.id, linearKey,
+                                           e.inputs.empty() ? LocalLookup() : elementLookup(inst, e, {}));
+              // Scalar: e = q / C, f = p / I (solved form, so that reduction can substitute).
+              addEquation(ex::sub(across[0], ex::div(x[0], K.data[0])), path,
+                          isC ? "constitutive: e = q/C" : "constitutive: f = p/I");
+            } else {
+              addEquation(ex::sub(value[static_cast<size_t>(k)], x[static_cast<size_t>(k)]), path,
+                          isC ? "constitutive: C e = q" : "constitutive: I f = p");
+            }
+          }
+        } else {
+          fail(inst, e.id, std::string("needs \"") + linearKey + "\" or a relation \"" + relationKey + "\"");
+        }
+        break;
+      }
+      case ElementKind::R: {
+        int b = fe.bonds[0];
+        int dim = result_.graph.bonds[static_cast<size_t>(b)].dim;
+        std::vector<ex::ExprPtr> ev, fv;
+        for (int k = 0; k < dim; ++k) {
+          ev.push_back(effortOf(b, k));
+          fv.push_back(signedFlow(b, k));
+        }
+        if (e.has("e")) {
+          auto value = vectorProperty(inst, e, "e", elementLookup(inst, e, {{"f", fv}}), dim);
+          for (int k = 0; k < dim; ++k)
+            addEquation(ex::sub(ev[static_cast<size_t>(k)], value[static_cast<size_t>(k)]), path, "resistance: e = e(f)");
+        } else if (e.has("f")) {
+          auto value = vectorProperty(inst, e, "f", elementLookup(inst, e, {{"e", ev}}), dim);
+          for (int k = 0; k < dim; ++k)
+            addEquation(ex::sub(fv[static_cast<size_t>(k)], value[static_cast<size_t>(k)]), path, "conductance: f = f(e)");
+        } else if (e.has("R")) {
+          auto value = linearMap(inst, e, "R", fv);
+          for (int k = 0; k < dim; ++k)
+            addEquation(ex::sub(ev[static_cast<size_t>(k)], value[static_cast<size_t>(k)]), path, "resistance: e = R f");
+        } else {
+          fail(inst, e.id, "needs \"R\" or a relation \"e\" or \"f\"");
+        }
+        break;
+      }
+      case ElementKind::TF: case ElementKind::MTF: case ElementKind::GY: case ElementKind::MGY: {
+        bool tf = e.kind == ElementKind::TF || e.kind == ElementKind::MTF;
+        int b1 = fe.bonds[0], b2 = fe.bonds[1];
+        ExprMatrix M = modulus(inst, e);
+        int n1 = result_.graph.bonds[static_cast<size_t>(b1)].dim;
+        int n2 = result_.graph.bonds[static_cast<size_t>(b2)].dim;
+        // Port 1 flow into the element, port 2 flow out of it.
+        auto f1 = [&](int j) { return signedFlow(b1, j); };
+        auto f2 = [&](int i) { return ex::neg(signedFlow(b2, i)); };
+        auto entry = [&](int i, int j) -> ex::ExprPtr {
+          if (M.isScalar()) return i == j ? M.data[0] : ex::constant(0.0);
+          return M.at(i, j);
+        };
+        for (int i = 0; i < n2; ++i) {
+          std::vector<ex::ExprPtr> terms;
+          for (int j = 0; j < n1; ++j) terms.push_back(ex::mul(entry(i, j), f1(j)));
+          // TF: f2 = M f1;  GY: e2 = G f1.
+          addEquation(ex::sub(tf ? f2(i) : effortOf(b2, i), ex::sum(terms)), path,
+                      tf ? "transformer: f2 = m f1" : "gyrator: e2 = r f1");
+        }
+        for (int j = 0; j < n1; ++j) {
+          std::vector<ex::ExprPtr> terms;
+          for (int i = 0; i < n2; ++i) terms.push_back(ex::mul(entry(i, j), tf ? effortOf(b2, i) : f2(i)));
+          // TF: e1 = M^T e2;  GY: e1 = G^T f2.
+          addEquation(ex::sub(effortOf(b1, j), ex::sum(terms)), path,
+                      tf ? "transformer: e1 = m e2" : "gyrator: e1 = r f2");
+        }
+        break;
+      }
+      default:
+        break;
+    }
+  }
+
+  void blockEquations(Instance& inst, const Element& e, const std::string& path) {
+    auto input = [&](const std::string& name) { return signalInto(inst, e.id, name, 0); };
+    switch (e.kind) {
+      case ElementKind::Expression: {
+        if (!e.has("expr")) fail(inst, e.id, "needs \"expr\"");
+        auto value = vectorProperty(inst, e, "expr", elementLookup(inst, e, {}), 1);
+        addEquation(ex::sub(ex::variable(inst.outputOf.at(e.id)), value[0]), path, "block: out = expr");
+        break;
+      }
+      case ElementKind::Gain: {
+        if (!e.has("k")) fail(inst, e.id, "needs its gain \"k\"");
+        auto k = vectorProperty(inst, e, "k", elementLookup(inst, e, {}), 1);
+        addEquation(ex::sub(ex::variable(inst.outputOf.at(e.id)), ex::mul(k[0], input(""))), path,
+                    "block: out = k in");
+        break;
+      }
+      case ElementKind::Sum: {
+        std::string signs = e.has("signs") && e.properties.at("signs").is_string()
+                                ? e.properties.at("signs").get<std::string>() : "";
+        std::vector<std::string> names = e.inputs;
+        if (names.empty())
+          for (size_t i = 0; i < signs.size(); ++i) names.push_back("in" + std::to_string(i + 1));
+        if (signs.empty()) signs = std::string(names.size(), '+');
+        if (signs.size() != names.size() || signs.find_first_not_of("+-") != std::string::npos)
+          fail(inst, e.id, "\"signs\" needs one + or - per input");
+        std::vector<ex::ExprPtr> terms;
+        for (size_t i = 0; i < names.size(); ++i) {
+          ex::ExprPtr in = input(names[i]);
+          terms.push_back(signs[i] == '-' ? ex::neg(in) : in);
+        }
+        addEquation(ex::sub(ex::variable(inst.outputOf.at(e.id)), ex::sum(terms)), path, "block: out = sum");
+        break;
+      }
+      case ElementKind::Integrator:
+        addEquation(ex::sub(ex::derivative(inst.outputOf.at(e.id)), input("")), path, "block: out' = in");
+        break;
+      case ElementKind::Table: {
+        int id = loadTable(inst, e);
+        bool connected = false;
+        for (const auto& link : inst.component->signals) connected |= link.to.element == e.id;
+        ex::ExprPtr x = connected ? input("") : ex::timeNode();
+        addEquation(ex::sub(ex::variable(inst.outputOf.at(e.id)), ex::make(ex::Op::Table, {x}, id)), path,
+                    "block: out = table(in)");
+        break;
+      }
+      default:
+        break;
+    }
+  }
+
+  // Table data, inline ("data": [[x, y], ...]) or from a two-column CSV file.
+  int loadTable(Instance& inst, const Element& e) {
+    ex::Table table;
+    if (e.has("data")) {
+      const Value& d = e.properties.at("data");
+      for (const auto& row : d) {
+        if (!row.is_array() || row.size() != 2 || !row[0].is_number() || !row[1].is_number())
+          fail(inst, e.id, "\"data\" must be rows [x, y] of numbers");
+        table.x.push_back(row[0].get<double>());
+        table.y.push_back(row[1].get<double>());
+      }
+    } else if (e.has("file") && e.properties.at("file").is_string()) {
+      std::string rel = e.properties.at("file").get<std::string>();
+      std::string path = (std::filesystem::path(inst.file).parent_path() / rel).string();
+      std::string text;
+      try {
+        text = readFile(path);
+      } catch (const InputError& err) {
+        fail(inst, e.id, err.what());
+      }
+      std::istringstream in(text);
+      std::string line;
+      int lineNo = 0;
+      while (std::getline(in, line)) {
+        ++lineNo;
+        if (line.empty() || line[0] == '#') continue;
+        for (char& c : line)
+          if (c == ';' || c == '\t') c = ',';
+        size_t comma = line.find(',');
+        char* end1 = nullptr;
+        char* end2 = nullptr;
+        double x = std::strtod(line.c_str(), &end1);
+        double y = comma == std::string::npos ? 0.0 : std::strtod(line.c_str() + comma + 1, &end2);
+        bool ok = comma != std::string::npos && end1 != line.c_str() && end2 != line.c_str() + comma + 1;
+        if (!ok) {
+          if (table.x.empty() && lineNo == 1) continue;  // a header line
+          fail(inst, e.id, path + ":" + std::to_string(lineNo) + ": expected two numbers \"x,y\"");
+        }
+        table.x.push_back(x);
+        table.y.push_back(y);
+      }
+    } else {
+      fail(inst, e.id, "needs \"data\" or \"file\"");
+    }
+    if (table.x.empty()) fail(inst, e.id, "the table is empty");
+    for (size_t i = 1; i < table.x.size(); ++i)
+      if (!(table.x[i] > table.x[i - 1]))
+        fail(inst, e.id, "table abscissae must increase strictly (row " + std::to_string(i + 1) + ")");
+    for (size_t i = 0; i < table.x.size(); ++i)
+      if (!std::isfinite(table.x[i]) || !std::isfinite(table.y[i]))
+        fail(inst, e.id, "table value is not finite (row " + std::to_string(i + 1) + ")");
+    result_.system.tables.push_back(std::move(table));
+    return static_cast<int>(result_.system.tables.size()) - 1;
+  }
+
+  // -------------------------------------------------------------------------------------
+  // Outputs of the top component: expressions over hierarchical variable names.
+  // -------------------------------------------------------------------------------------
+  void declareOutputs(Instance& inst) {
+    for (const auto& o : inst.component->outputs) {
+      LocalLookup lookup = [&](const ex::Node& s) -> ex::ExprPtr {
+        if (inst.component->findParameter(s.name)) return nullptr;
+        return reference(inst, s.name, s.symbolIndex, [&](const std::string& m) {
+          throw ex::ParseError(s.position, m);
+        });
+      };
+      ex::ExprPtr e = compileText(inst, o.expr, "", "output \"" + o.name + "\"", lookup);
+      result_.outputs.push_back({o.name, e});
+    }
+  }
+
+  struct NodeInfo {
+    Instance* instance;
+    const Element* element;
+  };
+
+  std::string topFile_;
+  model::ComponentLibrary& library_;
+  FlattenOptions options_;
+  std::unique_ptr<Instance> root_;
+  std::vector<std::shared_ptr<const Component>> keepAlive_;
+  std::vector<NodeInfo> nodeInfo_;
+  std::vector<std::vector<Attachment>> attachments_;
+  std::set<std::string> usedOverrides_;
+  FlatModel result_;
+};
+
+}  // namespace
+
+FlatModel flatten(const Component& top, const std::string& file, model::ComponentLibrary& library,
+                  const FlattenOptions& options) {
+  return Flattener(file, library, options).run(top);
+}
+
+}  // namespace ergon::dae

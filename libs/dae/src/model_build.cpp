@@ -1,0 +1,68 @@
+#include "ergon/dae/model_build.h"
+
+#include <chrono>
+
+#include "ergon/base/error.h"
+#include "ergon/expr/builders.h"
+#include "ergon/expr/resolve.h"
+#include "ergon/model/bgm_file.h"
+
+namespace ergon::dae {
+
+namespace ex = ergon::expr;
+
+BuiltModel buildModel(const std::string& file, const BuildOptions& options) {
+  auto start = std::chrono::steady_clock::now();
+  model::Component document = model::loadComponentFile(file);
+  BuiltModel built = buildModel(document, file, options);
+  built.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return built;
+}
+
+BuiltModel buildModel(const model::Component& document, const std::string& file,
+                      const BuildOptions& options) {
+  auto start = std::chrono::steady_clock::now();
+  BuiltModel b;
+  b.file = file;
+  b.document = document;
+
+  // Flatten and reduce.
+  model::ComponentLibrary library(options.libraryDirs);
+  FlattenOptions flattenOptions;
+  flattenOptions.overrides = options.overrides;
+  b.flat = flatten(b.document, file, library, flattenOptions);
+  b.reduced = reduce(b.flat.system);
+  b.causality = assignCausality(b.flat.graph);
+
+  // Structure: refuse singular models with a message naming the elements.
+  b.structure = analyseStructure(b.reduced.system);
+  if (!b.structure.wellDetermined)
+    throw InputError(file + ": the model is structurally singular: " + b.structure.problem);
+
+  // Outputs and every variable, as expressions of the reduced unknowns.
+  auto toReduced = [&](const ex::ExprPtr& e) {
+    return ex::substitute(e, [&](const ex::Node& leaf) -> ex::ExprPtr {
+      if (leaf.op == ex::Op::Variable) return b.reduced.valueOf[static_cast<size_t>(leaf.index)];
+      if (leaf.op == ex::Op::Derivative) {
+        int r = b.reduced.reducedIndex[static_cast<size_t>(leaf.index)];
+        if (r < 0) throw InternalError("derivative of an eliminated unknown");
+        return ex::derivative(r);
+      }
+      return nullptr;
+    });
+  };
+  for (const auto& o : b.flat.outputs) {
+    b.outputNames.push_back(o.name);
+    b.outputExpressions.push_back(toReduced(o.expr));
+  }
+  for (size_t i = 0; i < b.flat.system.unknowns.size(); ++i) {
+    b.allNames.push_back(b.flat.system.unknowns[i].name);
+    b.allExpressions.push_back(b.reduced.valueOf[i]);
+  }
+
+  b.dae = std::make_shared<const CompiledDae>(b.reduced.system);
+  b.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return b;
+}
+
+}  // namespace ergon::dae

@@ -1,0 +1,204 @@
+#include "ergon/dae/reduction.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "ergon/base/error.h"
+#include "ergon/expr/builders.h"
+#include "ergon/expr/differentiate.h"
+#include "ergon/expr/resolve.h"
+
+namespace ergon::dae {
+
+namespace ex = ergon::expr;
+
+namespace {
+
+// Unknowns referenced by an expression, split by Variable and Derivative.
+void collectLeaves(const ex::ExprPtr& e, std::vector<int>& vars, std::vector<int>& ders) {
+  ex::forEachNode(e, [&](const ex::Node& n) {
+    if (n.op == ex::Op::Variable) vars.push_back(n.index);
+    if (n.op == ex::Op::Derivative) ders.push_back(n.index);
+  });
+}
+
+// How strongly we want to keep an unknown's name: states and element variables are kept in
+// preference to junction and port variables, which are eliminated first.
+int eliminationPreference(const Unknown& u) {
+  if (u.role == UnknownRole::State) return 0;
+  if (u.element.find('-') != std::string::npos) return 3;  // junction-to-junction bond
+  return 1;
+}
+
+class Reducer {
+ public:
+  Reducer(const EquationSystem& full, const ReductionOptions& options)
+      : full_(full), options_(options), n_(static_cast<int>(full.unknowns.size())) {}
+
+  ReducedSystem run() {
+    equations_ = full_.equations;
+    alive_.assign(equations_.size(), true);
+    definition_.assign(static_cast<size_t>(n_), nullptr);
+    differential_.assign(static_cast<size_t>(n_), false);
+    occurrences_.assign(static_cast<size_t>(n_), {});
+    for (size_t i = 0; i < equations_.size(); ++i) index(static_cast<int>(i));
+
+    // First aliases and constants (tiny definitions), then general substitution.
+    pass(3);
+    pass(options_.maxDefinitionSize);
+    return finish();
+  }
+
+ private:
+  // Records which unknowns equation i uses.
+  void index(int i) {
+    std::vector<int> vars, ders;
+    collectLeaves(equations_[static_cast<size_t>(i)].residual, vars, ders);
+    for (int v : vars) occurrences_[static_cast<size_t>(v)].insert(i);
+    for (int v : ders) {
+      occurrences_[static_cast<size_t>(v)].insert(i);
+      differential_[static_cast<size_t>(v)] = true;
+    }
+  }
+
+  // Tries to eliminate one unknown with each live equation, defining it by the equation.
+  void pass(int maxSize) {
+    bool changed = true;
+    while (changed) {
+      changed = false;
+      for (size_t i = 0; i < equations_.size(); ++i) {
+        if (!alive_[i]) continue;
+        if (eliminateWith(static_cast<int>(i), maxSize)) changed = true;
+      }
+    }
+  }
+
+  bool eliminateWith(int i, int maxSize) {
+    const ex::ExprPtr& r = equations_[static_cast<size_t>(i)].residual;
+    if (ex::nodeCount(r) > options_.maxEquationSize) return false;
+    std::vector<int> vars, ders;
+    collectLeaves(r, vars, ders);
+    std::sort(vars.begin(), vars.end());
+    vars.erase(std::unique(vars.begin(), vars.end()), vars.end());
+
+    // Candidates: algebraic unknowns in which the residual is linear with a constant
+    // coefficient; the least telling name goes first.
+    std::sort(vars.begin(), vars.end(), [&](int a, int b) {
+      int pa = eliminationPreference(full_.unknowns[static_cast<size_t>(a)]);
+      int pb = eliminationPreference(full_.unknowns[static_cast<size_t>(b)]);
+      return pa != pb ? pa > pb : a > b;
+    });
+    for (int v : vars) {
+      if (differential_[static_cast<size_t>(v)]) continue;
+      ex::ExprPtr slope = ex::partial(r, v, false);
+      if (!ex::isConstant(slope) || slope->value == 0.0 || !std::isfinite(slope->value)) continue;
+      ex::ExprPtr rest = ex::substitute(r, [&](const ex::Node& leaf) -> ex::ExprPtr {
+        return leaf.op == ex::Op::Variable && leaf.index == v ? ex::constant(0.0) : nullptr;
+      });
+      ex::ExprPtr def = ex::div(ex::neg(rest), slope);
+      if (ex::nodeCount(def) > maxSize) continue;
+      eliminate(v, def, i);
+      return true;
+    }
+    return false;
+  }
+
+  void eliminate(int v, const ex::ExprPtr& def, int definingEquation) {
+    definition_[static_cast<size_t>(v)] = def;
+    order_.push_back(v);
+    bool alias = ex::nodeCount(def) <= 3;
+    (alias ? aliasCount_ : substitutedCount_)++;
+    alive_[static_cast<size_t>(definingEquation)] = false;
+    removed_++;
+
+    // Substitute into every other equation that uses v.
+    std::set<int> users = occurrences_[static_cast<size_t>(v)];
+    occurrences_[static_cast<size_t>(v)].clear();
+    for (int j : users) {
+      if (!alive_[static_cast<size_t>(j)]) continue;
+      Equation& eq = equations_[static_cast<size_t>(j)];
+      eq.residual = ex::substitute(eq.residual, [&](const ex::Node& leaf) -> ex::ExprPtr {
+        return leaf.op == ex::Op::Variable && leaf.index == v ? def : nullptr;
+      });
+      if (ex::isConstant(eq.residual)) {
+        double c = eq.residual->value;
+        if (c != 0.0 && !(std::fabs(c) < 1e-300))
+          throw InputError("equations of element '" + eq.element + "' contradict the rest of the model (" +
+                           eq.what + " reduces to 0 = " + std::to_string(c) + ")");
+        alive_[static_cast<size_t>(j)] = false;
+        removed_++;
+        continue;
+      }
+      index(j);
+    }
+  }
+
+  ReducedSystem finish() {
+    ReducedSystem out;
+    out.aliasCount = aliasCount_;
+    out.substitutedCount = substitutedCount_;
+    out.removedEquations = removed_;
+    out.system.tables = full_.tables;
+
+    // Renumber the kept unknowns.
+    out.reducedIndex.assign(static_cast<size_t>(n_), -1);
+    for (int v = 0; v < n_; ++v) {
+      if (definition_[static_cast<size_t>(v)]) continue;
+      out.reducedIndex[static_cast<size_t>(v)] = static_cast<int>(out.system.unknowns.size());
+      out.system.unknowns.push_back(full_.unknowns[static_cast<size_t>(v)]);
+    }
+    auto renumber = [&](const ex::ExprPtr& e) {
+      return ex::substitute(e, [&](const ex::Node& leaf) -> ex::ExprPtr {
+        if (leaf.op == ex::Op::Variable) return ex::variable(out.reducedIndex[static_cast<size_t>(leaf.index)]);
+        if (leaf.op == ex::Op::Derivative)
+          return ex::derivative(out.reducedIndex[static_cast<size_t>(leaf.index)]);
+        return nullptr;
+      });
+    };
+
+    // Definitions in terms of kept unknowns only: resolve in reverse elimination order.
+    std::vector<ex::ExprPtr> finalDef(static_cast<size_t>(n_));
+    for (auto it = order_.rbegin(); it != order_.rend(); ++it) {
+      int v = *it;
+      finalDef[static_cast<size_t>(v)] = ex::substitute(definition_[static_cast<size_t>(v)],
+                                                         [&](const ex::Node& leaf) -> ex::ExprPtr {
+        if (leaf.op == ex::Op::Variable && finalDef[static_cast<size_t>(leaf.index)])
+          return finalDef[static_cast<size_t>(leaf.index)];
+        return nullptr;
+      });
+    }
+    out.valueOf.resize(static_cast<size_t>(n_));
+    for (int v = 0; v < n_; ++v) {
+      out.valueOf[static_cast<size_t>(v)] =
+          finalDef[static_cast<size_t>(v)] ? renumber(finalDef[static_cast<size_t>(v)])
+                                           : ex::variable(out.reducedIndex[static_cast<size_t>(v)]);
+    }
+    for (size_t i = 0; i < equations_.size(); ++i) {
+      if (!alive_[i]) continue;
+      Equation eq = equations_[i];
+      eq.residual = renumber(eq.residual);
+      out.system.equations.push_back(std::move(eq));
+    }
+    return out;
+  }
+
+  const EquationSystem& full_;
+  ReductionOptions options_;
+  int n_;
+  std::vector<Equation> equations_;
+  std::vector<bool> alive_;
+  std::vector<ex::ExprPtr> definition_;
+  std::vector<bool> differential_;
+  std::vector<std::set<int>> occurrences_;
+  std::vector<int> order_;
+  int aliasCount_ = 0, substitutedCount_ = 0, removed_ = 0;
+};
+
+}  // namespace
+
+ReducedSystem reduce(const EquationSystem& full, const ReductionOptions& options) {
+  return Reducer(full, options).run();
+}
+
+}  // namespace ergon::dae

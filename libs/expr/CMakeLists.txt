@@ -1,0 +1,11 @@
+# Expressions: trees, parser, symbolic differentiation, direct evaluation and tapes.
+ergon_add_library(expr
+  SOURCES
+    src/builders.cpp
+    src/parser.cpp
+    src/resolve.cpp
+    src/differentiate.cpp
+    src/table.cpp
+    src/evaluate.cpp
+    src/tape.cpp
+  DEPS Ergon::base)

@@ -1,0 +1,124 @@
+// Symbolic differentiation by the chain rule.
+
+#include "ergon/expr/differentiate.h"
+
+#include <unordered_map>
+
+#include "ergon/base/error.h"
+#include "ergon/expr/builders.h"
+
+namespace ergon::expr {
+
+namespace {
+
+// Differentiates node by node; `memo` keeps the result of shared subtrees shared.
+class Differentiator {
+ public:
+  explicit Differentiator(const std::function<ExprPtr(const Node&)>& leafDerivative)
+      : leafDerivative_(leafDerivative) {}
+
+  ExprPtr run(const ExprPtr& e) {
+    if (auto it = memo_.find(e.get()); it != memo_.end()) return it->second;
+    ExprPtr d = rule(e);
+    memo_.emplace(e.get(), d);
+    return d;
+  }
+
+ private:
+  static ExprPtr zero() { return constant(0.0); }
+  static ExprPtr one() { return constant(1.0); }
+  static ExprPtr fn(Op op, const ExprPtr& a) { return make(op, {a}); }
+
+  // The derivative of one node in terms of its operands and their derivatives.
+  ExprPtr rule(const ExprPtr& e) {
+    switch (e->op) {
+      case Op::Constant:
+        return zero();
+      case Op::Symbol:
+      case Op::Variable:
+      case Op::Derivative:
+      case Op::Time: {
+        ExprPtr d = leafDerivative_ ? leafDerivative_(*e) : nullptr;
+        return d ? d : zero();
+      }
+      case Op::Not: case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq:
+      case Op::Ne: case Op::And: case Op::Or: case Op::Sign: case Op::TableSlope:
+        return zero();
+      default:
+        break;
+    }
+    const ExprPtr& a = e->args.at(0);
+    const ExprPtr da = run(a);
+    switch (e->op) {
+      case Op::Neg: return neg(da);
+      case Op::Add: return add(da, run(e->args.at(1)));
+      case Op::Sub: return sub(da, run(e->args.at(1)));
+      case Op::Mul: {
+        const ExprPtr& b = e->args.at(1);
+        return add(mul(da, b), mul(a, run(b)));
+      }
+      case Op::Div: {
+        // (a/b)' = a'/b - a*b'/b^2
+        const ExprPtr& b = e->args.at(1);
+        return sub(div(da, b), div(mul(a, run(b)), mul(b, b)));
+      }
+      case Op::Pow: {
+        // (a^b)' = b*a^(b-1)*a' + a^b*log(a)*b'; the second term only for non-constant b
+        const ExprPtr& b = e->args.at(1);
+        ExprPtr result = mul(mul(b, pow(a, sub(b, one()))), da);
+        if (isConstant(b)) return result;
+        return add(result, mul(mul(e, fn(Op::Log, a)), run(b)));
+      }
+      case Op::If:
+        return make(Op::If, {a, run(e->args.at(1)), run(e->args.at(2))});
+      case Op::Min:
+        return make(Op::If, {make(Op::Lt, {a, e->args.at(1)}), da, run(e->args.at(1))});
+      case Op::Max:
+        return make(Op::If, {make(Op::Gt, {a, e->args.at(1)}), da, run(e->args.at(1))});
+      case Op::Atan2: {
+        // atan2(a, b)' = (b*a' - a*b') / (a^2 + b^2)
+        const ExprPtr& b = e->args.at(1);
+        return div(sub(mul(b, da), mul(a, run(b))), add(mul(a, a), mul(b, b)));
+      }
+      case Op::Sin: return mul(fn(Op::Cos, a), da);
+      case Op::Cos: return mul(neg(fn(Op::Sin, a)), da);
+      case Op::Tan: {
+        const ExprPtr c = fn(Op::Cos, a);
+        return div(da, mul(c, c));
+      }
+      case Op::Asin: return div(da, fn(Op::Sqrt, sub(one(), mul(a, a))));
+      case Op::Acos: return neg(div(da, fn(Op::Sqrt, sub(one(), mul(a, a)))));
+      case Op::Atan: return div(da, add(one(), mul(a, a)));
+      case Op::Exp: return mul(e, da);
+      case Op::Log: return div(da, a);
+      case Op::Sqrt: return div(da, mul(constant(2.0), e));
+      case Op::Abs: return mul(fn(Op::Sign, a), da);
+      case Op::Table: return mul(make(Op::TableSlope, {a}, e->index), da);
+      default:
+        throw InternalError("internal error: cannot differentiate operator " +
+                            std::to_string(static_cast<int>(e->op)));
+    }
+  }
+
+  const std::function<ExprPtr(const Node&)>& leafDerivative_;
+  std::unordered_map<const Node*, ExprPtr> memo_;
+};
+
+}  // namespace
+
+ExprPtr differentiate(const ExprPtr& e,
+                      const std::function<ExprPtr(const Node& leaf)>& leafDerivative) {
+  ERGON_ASSERT(e != nullptr);
+  Differentiator differentiator(leafDerivative);
+  return differentiator.run(e);
+}
+
+ExprPtr partial(const ExprPtr& e, int index, bool isDerivative) {
+  return differentiate(e, [&](const Node& leaf) -> ExprPtr {
+    const Op wanted = isDerivative ? Op::Derivative : Op::Variable;
+    if (leaf.op == wanted && leaf.index == index) return constant(1.0);
+    return nullptr;
+  });
+}
+
+}  // namespace ergon::expr

@@ -1,0 +1,425 @@
+// Recursive-descent parser for expression text (grammar in parser.h).
+
+#include "ergon/expr/parser.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cstdio>
+#include <utility>
+
+namespace ergon::expr {
+
+namespace {
+
+/// Deepest nesting of parentheses, function calls and unary operators accepted.
+constexpr int kMaxNesting = 200;
+/// Deepest tree accepted (long operator chains nest without parentheses); keeps every
+/// recursive tree walk downstream, including destruction, within the stack.
+constexpr int kMaxTreeDepth = 2000;
+
+// The known functions and how many arguments each takes.
+struct FunctionInfo {
+  const char* name;
+  Op op;
+  int arity;
+};
+
+constexpr FunctionInfo kFunctions[] = {
+    {"sin", Op::Sin, 1},     {"cos", Op::Cos, 1},   {"tan", Op::Tan, 1},
+    {"asin", Op::Asin, 1},   {"acos", Op::Acos, 1}, {"atan", Op::Atan, 1},
+    {"exp", Op::Exp, 1},     {"log", Op::Log, 1},   {"sqrt", Op::Sqrt, 1},
+    {"abs", Op::Abs, 1},     {"sign", Op::Sign, 1}, {"atan2", Op::Atan2, 2},
+    {"min", Op::Min, 2},     {"max", Op::Max, 2},   {"if", Op::If, 3},
+};
+
+bool isNameStart(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
+bool isNameChar(char c) { return isNameStart(c) || (c >= '0' && c <= '9'); }
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+// A character as it should appear in a message: printable ASCII as is, others as \xNN.
+std::string describeChar(char c) {
+  const auto u = static_cast<unsigned char>(c);
+  if (u >= 0x20 && u < 0x7f) return std::string(1, c);
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "\\x%02X", static_cast<unsigned>(u));
+  return buf;
+}
+
+// For a well-formed number that does not fit a double: true when it is too small (rather
+// than too large), judged by the decimal exponent of its leading digit.
+bool underflows(std::string_view number) {
+  long long magnitude = 0;  // decimal exponent of the leading nonzero digit, plus one
+  size_t i = 0;
+  bool seenNonzero = false;
+  for (; i < number.size() && isDigit(number[i]); ++i) {
+    if (number[i] != '0') seenNonzero = true;
+    if (seenNonzero) ++magnitude;
+  }
+  if (i < number.size() && number[i] == '.') {
+    for (++i; i < number.size() && isDigit(number[i]); ++i) {
+      if (seenNonzero) break;
+      if (number[i] != '0') seenNonzero = true;
+      else --magnitude;
+    }
+    while (i < number.size() && isDigit(number[i])) ++i;
+  }
+  if (i < number.size() && (number[i] == 'e' || number[i] == 'E')) {
+    ++i;
+    const bool negative = i < number.size() && number[i] == '-';
+    if (i < number.size() && (number[i] == '-' || number[i] == '+')) ++i;
+    long long exponent = 0;
+    for (; i < number.size(); ++i) exponent = std::min(exponent * 10 + (number[i] - '0'), 1LL << 40);
+    magnitude += negative ? -exponent : exponent;
+  }
+  return magnitude < 0;
+}
+
+// A parsed subtree with its depth.
+struct Parsed {
+  ExprPtr node;
+  int depth = 1;
+};
+
+class Parser {
+ public:
+  explicit Parser(std::string_view text) : text_(text) {}
+
+  // Whole text: one expression and nothing after it.
+  ExprPtr parseAll() {
+    skipSpace();
+    if (atEnd()) throw ParseError(0, "empty expression");
+    Parsed result = parseExpr();
+    skipSpace();
+    if (!atEnd()) {
+      if (isComparison())
+        throw ParseError(pos_, "comparisons cannot be chained; use '&&'");
+      if (peek() == ')') throw ParseError(pos_, "unmatched ')'");
+      throw unexpected();
+    }
+    return result.node;
+  }
+
+ private:
+  // Nesting guard: counts recursion into parentheses, call arguments, prefix operators and
+  // exponents, each of which is one level.
+  struct DepthGuard {
+    explicit DepthGuard(Parser& p) : p_(p) {
+      if (++p_.nesting_ > kMaxNesting)
+        throw ParseError(p_.pos_, "expression nested too deeply (more than " +
+                                      std::to_string(kMaxNesting) + " levels)");
+    }
+    ~DepthGuard() { --p_.nesting_; }
+    DepthGuard(const DepthGuard&) = delete;
+    DepthGuard& operator=(const DepthGuard&) = delete;
+    Parser& p_;
+  };
+
+  // Low-level scanning.
+  bool atEnd() const { return pos_ >= text_.size(); }
+  char peek(size_t ahead = 0) const {
+    return pos_ + ahead < text_.size() ? text_[pos_ + ahead] : '\0';
+  }
+  int here() const { return static_cast<int>(pos_); }
+  void skipSpace() {
+    while (!atEnd() && (peek() == ' ' || peek() == '\t' || peek() == '\n' || peek() == '\r' ||
+                        peek() == '\f' || peek() == '\v'))
+      ++pos_;
+  }
+  bool accept(std::string_view token) {
+    skipSpace();
+    if (text_.substr(pos_, token.size()) != token) return false;
+    pos_ += token.size();
+    return true;
+  }
+  bool isComparison() const {
+    const char c = peek();
+    return c == '<' || c == '>' || (c == '=' && peek(1) == '=') || (c == '!' && peek(1) == '=');
+  }
+  ParseError unexpected() const {
+    if (atEnd()) return ParseError(here(), "unexpected end of expression");
+    return ParseError(here(), "unexpected character '" + describeChar(peek()) + "'");
+  }
+
+  // Node construction with position and depth bookkeeping.
+  Parsed makeNode(Op op, int position, std::vector<Parsed> operands) {
+    auto n = std::make_shared<Node>();
+    n->op = op;
+    n->position = position;
+    int depth = 0;
+    for (auto& operand : operands) {
+      depth = std::max(depth, operand.depth);
+      n->args.push_back(std::move(operand.node));
+    }
+    if (depth + 1 > kMaxTreeDepth)
+      throw ParseError(position, "expression too long: more than " +
+                                     std::to_string(kMaxTreeDepth) + " nested operators");
+    return {n, depth + 1};
+  }
+
+  // expr := or
+  Parsed parseExpr() {
+    DepthGuard guard(*this);
+    return parseOr();
+  }
+
+  // or := and ('||' and)*
+  Parsed parseOr() {
+    Parsed left = parseAnd();
+    for (;;) {
+      skipSpace();
+      const int at = here();
+      if (!accept("||")) return left;
+      Parsed right = parseAnd();
+      left = makeNode(Op::Or, at, {std::move(left), std::move(right)});
+    }
+  }
+
+  // and := cmp ('&&' cmp)*
+  Parsed parseAnd() {
+    Parsed left = parseCmp();
+    for (;;) {
+      skipSpace();
+      const int at = here();
+      if (!accept("&&")) return left;
+      Parsed right = parseCmp();
+      left = makeNode(Op::And, at, {std::move(left), std::move(right)});
+    }
+  }
+
+  // cmp := sum (op sum)?
+  Parsed parseCmp() {
+    Parsed left = parseSum();
+    skipSpace();
+    const int at = here();
+    Op op;
+    if (accept("<=")) op = Op::Le;
+    else if (accept(">=")) op = Op::Ge;
+    else if (accept("==")) op = Op::Eq;
+    else if (accept("!=")) op = Op::Ne;
+    else if (accept("<")) op = Op::Lt;
+    else if (accept(">")) op = Op::Gt;
+    else return left;
+    Parsed right = parseSum();
+    return makeNode(op, at, {std::move(left), std::move(right)});
+  }
+
+  // sum := prod (('+'|'-') prod)*
+  Parsed parseSum() {
+    Parsed left = parseProd();
+    for (;;) {
+      skipSpace();
+      const int at = here();
+      Op op;
+      if (accept("+")) op = Op::Add;
+      else if (accept("-")) op = Op::Sub;
+      else return left;
+      Parsed right = parseProd();
+      left = makeNode(op, at, {std::move(left), std::move(right)});
+    }
+  }
+
+  // prod := unary (('*'|'/') unary)*
+  Parsed parseProd() {
+    Parsed left = parseUnary();
+    for (;;) {
+      skipSpace();
+      const int at = here();
+      Op op;
+      if (accept("*")) op = Op::Mul;
+      else if (accept("/")) op = Op::Div;
+      else return left;
+      Parsed right = parseUnary();
+      left = makeNode(op, at, {std::move(left), std::move(right)});
+    }
+  }
+
+  // unary := ('-'|'+'|'!') unary | power
+  Parsed parseUnary() {
+    skipSpace();
+    const int at = here();
+    if (peek() == '!' && peek(1) != '=') {
+      ++pos_;
+      DepthGuard guard(*this);
+      return makeNode(Op::Not, at, {parseUnary()});
+    }
+    if (accept("-")) {
+      DepthGuard guard(*this);
+      return makeNode(Op::Neg, at, {parseUnary()});
+    }
+    if (accept("+")) {
+      DepthGuard guard(*this);
+      return parseUnary();
+    }
+    return parsePower();
+  }
+
+  // power := atom ('^' unary)?
+  Parsed parsePower() {
+    Parsed base = parseAtom();
+    skipSpace();
+    const int at = here();
+    if (!accept("^")) return base;
+    DepthGuard guard(*this);
+    Parsed exponent = parseUnary();
+    return makeNode(Op::Pow, at, {std::move(base), std::move(exponent)});
+  }
+
+  // atom := number | name ('[' integer ']')? | name '(' args ')' | '(' expr ')'
+  Parsed parseAtom() {
+    skipSpace();
+    if (atEnd()) throw unexpected();
+    const char c = peek();
+    if (isDigit(c) || (c == '.' && isDigit(peek(1)))) return parseNumber();
+    if (isNameStart(c)) return parseNameOrCall();
+    if (c == '(') {
+      const int open = here();
+      ++pos_;
+      Parsed inner = parseExpr();
+      expectClose(open);
+      return inner;
+    }
+    throw unexpected();
+  }
+
+  // The ')' closing a group or call opened at `open`.
+  void expectClose(int open) {
+    skipSpace();
+    if (accept(")")) return;
+    if (atEnd())
+      throw ParseError(here(), "expected ')' (to match '(' at character " +
+                                   std::to_string(open + 1) + ")");
+    throw ParseError(here(), "expected ')' but found '" + describeChar(peek()) + "'");
+  }
+
+  // number := digits ('.' digits?)? | '.' digits, then optionally [eE][+-]?digits
+  Parsed parseNumber() {
+    const size_t start = pos_;
+    while (isDigit(peek())) ++pos_;
+    if (peek() == '.') {
+      ++pos_;
+      while (isDigit(peek())) ++pos_;
+    }
+    if (peek() == 'e' || peek() == 'E') {
+      size_t look = pos_ + 1;
+      if (look < text_.size() && (text_[look] == '+' || text_[look] == '-')) ++look;
+      if (look >= text_.size() || !isDigit(text_[look])) {
+        pos_ = look;
+        throw ParseError(here(), "expected digits in the exponent of a number");
+      }
+      pos_ = look;
+      while (isDigit(peek())) ++pos_;
+    }
+    double value = 0.0;
+    const char* first = text_.data() + start;
+    const char* last = text_.data() + pos_;
+    const auto result = std::from_chars(first, last, value);
+    if (result.ec == std::errc::result_out_of_range) {
+      // Too small numbers become zero; too large ones are an error.
+      if (!underflows(text_.substr(start, pos_ - start)))
+        throw ParseError(static_cast<int>(start), "number out of range");
+      value = 0.0;
+    } else
+    if (result.ec != std::errc() || result.ptr != last)
+      throw ParseError(static_cast<int>(start), "malformed number");
+    auto n = std::make_shared<Node>();
+    n->op = Op::Constant;
+    n->value = value;
+    n->position = static_cast<int>(start);
+    return {n, 1};
+  }
+
+  // A dotted name, then an index, a call or nothing.
+  Parsed parseNameOrCall() {
+    const int start = here();
+    std::string name = scanIdentifier();
+    while (peek() == '.') {
+      ++pos_;
+      if (!isNameStart(peek())) {
+        if (atEnd()) throw ParseError(here(), "expected a name after '.' but reached the end");
+        throw ParseError(here(), "expected a name after '.' but found '" +
+                                     describeChar(peek()) + "'");
+      }
+      name += '.';
+      name += scanIdentifier();
+    }
+    skipSpace();
+    if (peek() == '(') return parseCall(name, start);
+    auto n = std::make_shared<Node>();
+    n->op = Op::Symbol;
+    n->name = name;
+    n->position = start;
+    if (peek() == '[') n->symbolIndex = parseIndex();
+    return {n, 1};
+  }
+
+  std::string scanIdentifier() {
+    const size_t start = pos_;
+    while (isNameChar(peek())) ++pos_;
+    return std::string(text_.substr(start, pos_ - start));
+  }
+
+  // '[' positive integer ']'
+  int parseIndex() {
+    ++pos_;  // '['
+    skipSpace();
+    const int at = here();
+    if (!isDigit(peek())) {
+      if (atEnd()) throw unexpected();
+      throw ParseError(at, "expected a positive integer index but found '" +
+                               describeChar(peek()) + "'");
+    }
+    long long value = 0;
+    while (isDigit(peek())) {
+      value = value * 10 + (peek() - '0');
+      if (value > 1000000000) throw ParseError(at, "index too large");
+      ++pos_;
+    }
+    if (peek() == '.' || peek() == 'e' || peek() == 'E' || isNameStart(peek()))
+      throw ParseError(at, "index must be a positive integer");
+    if (value == 0) throw ParseError(at, "index must be a positive integer (indices start at 1)");
+    skipSpace();
+    if (!accept("]")) {
+      if (atEnd()) throw ParseError(here(), "expected ']' but reached the end");
+      throw ParseError(here(), "expected ']' but found '" + describeChar(peek()) + "'");
+    }
+    return static_cast<int>(value);
+  }
+
+  // name '(' expr (',' expr)* ')'
+  Parsed parseCall(const std::string& name, int start) {
+    const FunctionInfo* info = nullptr;
+    for (const auto& f : kFunctions)
+      if (name == f.name) info = &f;
+    if (!info) throw ParseError(start, "unknown function '" + name + "'");
+    const int open = here();
+    ++pos_;  // '('
+    std::vector<Parsed> args;
+    skipSpace();
+    if (peek() != ')') {
+      args.push_back(parseExpr());
+      while (accept(",")) args.push_back(parseExpr());
+    }
+    expectClose(open);
+    const int got = static_cast<int>(args.size());
+    if (got != info->arity)
+      throw ParseError(start, "function '" + name + "' takes " + std::to_string(info->arity) +
+                                  (info->arity == 1 ? " argument" : " arguments") + ", got " +
+                                  std::to_string(got));
+    return makeNode(info->op, start, std::move(args));
+  }
+
+  std::string_view text_;
+  size_t pos_ = 0;
+  int nesting_ = 0;
+};
+
+}  // namespace
+
+ExprPtr parse(std::string_view text) {
+  if (text.size() > 100000000) throw ParseError(0, "expression too long");
+  return Parser(text).parseAll();
+}
+
+}  // namespace ergon::expr

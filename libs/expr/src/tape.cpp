@@ -1,0 +1,167 @@
+// Compilation of expressions into a register program, and its evaluation.
+
+#include "ergon/expr/tape.h"
+
+#include <cstdint>
+#include <cstring>
+#include <initializer_list>
+#include <unordered_map>
+
+#include "ergon/base/error.h"
+#include "op_math.h"
+
+namespace ergon::expr {
+
+namespace {
+
+// Structural identity of an instruction: equal keys compute equal values.
+struct InstructionKey {
+  Op op;
+  int a, b, c;
+  std::uint64_t valueBits;
+  bool operator==(const InstructionKey& o) const {
+    return op == o.op && a == o.a && b == o.b && c == o.c && valueBits == o.valueBits;
+  }
+};
+
+struct InstructionKeyHash {
+  size_t operator()(const InstructionKey& k) const {
+    std::uint64_t h = static_cast<std::uint64_t>(k.op) * 0x9E3779B97F4A7C15ull;
+    for (std::uint64_t part : {static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.a)),
+                               static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.b)),
+                               static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.c)),
+                               k.valueBits}) {
+      h ^= part + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+    }
+    return static_cast<size_t>(h);
+  }
+};
+
+// Emits one instruction per distinct subtree; each instruction writes its own register.
+class Compiler {
+ public:
+  explicit Compiler(std::vector<Tape::Instruction>& code) : code_(code) {}
+
+  // Register holding the value of `e`. Iterative post-order walk (an explicit stack instead
+  // of recursion) so that very deep generated expressions cannot exhaust the call stack.
+  int compile(const ExprPtr& root) {
+    ERGON_ASSERT(root != nullptr);
+    std::vector<const Node*> pending{root.get()};
+    while (!pending.empty()) {
+      const Node* n = pending.back();
+      if (byNode_.count(n)) {
+        pending.pop_back();
+        continue;
+      }
+      bool ready = true;
+      for (const auto& a : n->args) {
+        ERGON_ASSERT(a != nullptr);
+        if (!byNode_.count(a.get())) {
+          pending.push_back(a.get());
+          ready = false;
+        }
+      }
+      if (!ready) continue;
+      pending.pop_back();
+      byNode_.emplace(n, emit(instructionFor(*n)));
+    }
+    return byNode_.at(root.get());
+  }
+
+ private:
+  // The instruction computing `n` once its operands have registers.
+  Tape::Instruction instructionFor(const Node& n) const {
+    Tape::Instruction ins{n.op, -1};
+    switch (n.op) {
+      case Op::Constant: ins.value = n.value; break;
+      case Op::Time: break;
+      case Op::Variable:
+      case Op::Derivative:
+        ERGON_ASSERT(n.index >= 0);
+        ins.a = n.index;
+        break;
+      case Op::Symbol:
+        throw InternalError("internal error: compiling the unresolved name '" + n.name + "'");
+      case Op::Table:
+      case Op::TableSlope:
+        ERGON_ASSERT(n.args.size() == 1 && n.index >= 0);
+        ins.a = byNode_.at(n.args[0].get());
+        ins.b = n.index;
+        break;
+      default: {
+        ERGON_ASSERT(static_cast<int>(n.args.size()) == detail::arityOf(n.op));
+        ins.a = byNode_.at(n.args[0].get());
+        if (n.args.size() > 1) ins.b = byNode_.at(n.args[1].get());
+        if (n.args.size() > 2) ins.c = byNode_.at(n.args[2].get());
+      }
+    }
+    return ins;
+  }
+
+  // Reuses the register of an identical instruction, or appends a new one.
+  int emit(Tape::Instruction ins) {
+    InstructionKey key{ins.op, ins.a, ins.b, ins.c, 0};
+    std::memcpy(&key.valueBits, &ins.value, sizeof(double));
+    if (auto it = byKey_.find(key); it != byKey_.end()) return it->second;
+    ins.dst = static_cast<int>(code_.size());
+    code_.push_back(ins);
+    byKey_.emplace(key, ins.dst);
+    return ins.dst;
+  }
+
+  std::vector<Tape::Instruction>& code_;
+  std::unordered_map<const Node*, int> byNode_;
+  std::unordered_map<InstructionKey, int, InstructionKeyHash> byKey_;
+};
+
+}  // namespace
+
+Tape::Tape(const std::vector<ExprPtr>& outputs, const Tables* tables) : tables_(tables) {
+  Compiler compiler(code_);
+  outputRegisters_.reserve(outputs.size());
+  for (const auto& e : outputs) outputRegisters_.push_back(compiler.compile(e));
+  registerCount_ = static_cast<int>(code_.size());
+}
+
+// One pass over the instructions; If selects between both computed branches.
+void Tape::evaluate(double t, const double* y, const double* yp, double* scratch,
+                    double* out) const {
+  double* r = scratch;
+  for (const Instruction& ins : code_) {
+    double v;
+    switch (ins.op) {
+      case Op::Constant: v = ins.value; break;
+      case Op::Time: v = t; break;
+      case Op::Variable:
+        if (!y) throw InternalError("internal error: tape evaluated without unknowns");
+        v = y[ins.a];
+        break;
+      case Op::Derivative:
+        if (!yp) throw InternalError("internal error: tape evaluated without derivatives");
+        v = yp[ins.a];
+        break;
+      case Op::If: v = detail::truthOf(r[ins.a]) ? r[ins.b] : r[ins.c]; break;
+      case Op::Table:
+      case Op::TableSlope: {
+        if (!tables_ || ins.b >= static_cast<int>(tables_->size()))
+          throw InternalError("internal error: table " + std::to_string(ins.b) +
+                              " is not available for evaluation");
+        const Table& table = (*tables_)[static_cast<size_t>(ins.b)];
+        v = ins.op == Op::Table ? table.value(r[ins.a]) : table.slope(r[ins.a]);
+        break;
+      }
+      case Op::Neg: case Op::Not: case Op::Sin: case Op::Cos: case Op::Tan: case Op::Asin:
+      case Op::Acos: case Op::Atan: case Op::Exp: case Op::Log: case Op::Sqrt: case Op::Abs:
+      case Op::Sign:
+        v = detail::applyUnary(ins.op, r[ins.a]);
+        break;
+      default:
+        v = detail::applyBinary(ins.op, r[ins.a], r[ins.b]);
+        break;
+    }
+    r[ins.dst] = v;
+  }
+  for (size_t k = 0; k < outputRegisters_.size(); ++k) out[k] = r[outputRegisters_[k]];
+}
+
+}  // namespace ergon::expr

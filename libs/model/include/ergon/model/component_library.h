@@ -1,0 +1,42 @@
+#pragma once
+// Resolving component references ("ref") to loaded documents.
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ergon/model/document.h"
+
+namespace ergon::model {
+
+/// Loads and caches the component files a model refers to.
+/// A reference is one of:
+///  - "#Name": a definition in the same file;
+///  - "library:path/file.bgm": a file under a library directory (models/library);
+///  - any other text: a path relative to the referring file's directory.
+class ComponentLibrary {
+ public:
+  /// `libraryDirs` are searched in order for "library:" references; when empty, the
+  /// environment variable ERGON_LIBRARY_PATH (colon-separated) and then the models/library
+  /// directories found above the referring file are used.
+  explicit ComponentLibrary(std::vector<std::string> libraryDirs = {});
+
+  /// Resolves `ref` as seen from a component loaded from `referringFile` (whose own
+  /// definitions are `referring`). Throws InputError naming the reference when it fails.
+  struct Resolved {
+    std::shared_ptr<const Component> component;
+    std::string file;   ///< the file the component lives in
+  };
+  Resolved resolve(const std::string& ref, const Component& referring,
+                   const std::string& referringFile);
+
+  /// Library directories used for "library:" references from `referringFile`.
+  std::vector<std::string> libraryDirsFor(const std::string& referringFile) const;
+
+ private:
+  std::vector<std::string> libraryDirs_;
+  std::map<std::string, std::shared_ptr<const Component>> cache_;  ///< by canonical path
+};
+
+}  // namespace ergon::model

@@ -1,0 +1,116 @@
+#pragma once
+// The model document: a hierarchy of components holding elements, bonds, signal links,
+// parameters and outputs, with the diagram's geometry beside the semantics.
+// Pure data: no Qt, no solver. The editor and the CLI both work on it.
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ergon/model/element_kind.h"
+
+namespace ergon::model {
+
+/// A property value as written in the file: a number, an expression string, or an array
+/// (vector or matrix, rows of numbers/expressions). Kept as JSON so that files round-trip.
+using Value = nlohmann::ordered_json;
+
+/// Diagram coordinates [scene units, y down as in Qt scenes].
+struct Point {
+  double x = 0.0;
+  double y = 0.0;
+  bool operator==(const Point& o) const { return x == o.x && y == o.y; }
+};
+
+/// A named parameter of a component; value is an expression of the component's other
+/// parameters (or an array of them for vectors and matrices).
+struct Parameter {
+  std::string name;
+  Value value;
+  std::string unit;         ///< informative, e.g. "kg*m^2"
+  std::string description;
+};
+
+/// One element of a component: a bond-graph element, a signal block, a port or an instance.
+struct Element {
+  std::string id;           ///< unique within its component, [A-Za-z_][A-Za-z0-9_]*
+  ElementKind kind = ElementKind::OneJunction;
+  int dim = 1;              ///< vector size of its power ports (1: scalar bonds)
+  /// Kind-specific properties (see propertyKeys): "e", "f", "C", "I", "R", "m", "r", "q0",
+  /// "p0", "k", "x0", "signs", "expr", "data", "file", "ref".
+  std::map<std::string, Value> properties;
+  std::vector<std::string> inputs;            ///< names of its signal inputs
+  std::map<std::string, Value> overrides;     ///< Component: parameter overrides ("set")
+  Point position;
+  double rotation = 0.0;    ///< [deg], clockwise in the diagram
+  std::string label;        ///< optional display text
+
+  bool has(const std::string& key) const { return properties.count(key) != 0; }
+};
+
+/// One end of a bond or signal link: "elem", "elem.port" or "instance.port".
+struct Endpoint {
+  std::string element;
+  std::string port;         ///< empty: the element's only port (or a new junction port)
+  std::string text() const { return port.empty() ? element : element + "." + port; }
+};
+
+/// A power bond; power is positive from `from` to `to` (the half-arrow points at `to`).
+struct Bond {
+  Endpoint from;
+  Endpoint to;
+  std::vector<Point> points;  ///< bend points between the two ends
+};
+
+/// A signal connection from a source (block output, sensed variable, instance output) to an input.
+struct SignalLink {
+  Endpoint from;
+  Endpoint to;
+  std::vector<Point> points;
+};
+
+/// A named result of a run: an expression of the component's variables (dotted names such
+/// as "spring.q" or "link2.body.Irot.p[1]") and parameters.
+struct Output {
+  std::string name;
+  std::string expr;
+  std::string unit;
+};
+
+/// Default run settings of a model.
+struct RunSettings {
+  double tEnd = 10.0;        ///< [s]
+  double step = 0.01;        ///< [s] output interval
+  double rtol = 1e-6;
+  double atol = 1e-8;
+  std::optional<double> maxStep;  ///< [s]
+  bool present = false;      ///< written to the file only when given there
+};
+
+/// A component document: the top-level model or a library component.
+struct Component {
+  std::string name;
+  std::string description;
+  std::vector<Parameter> parameters;
+  std::vector<Element> elements;
+  std::vector<Bond> bonds;
+  std::vector<SignalLink> signals;
+  std::vector<Output> outputs;
+  RunSettings run;
+  /// Components defined inside this file, instantiated with "ref": "#Name".
+  std::map<std::string, std::shared_ptr<Component>> definitions;
+
+  const Element* findElement(const std::string& id) const;
+  Element* findElement(const std::string& id);
+  const Parameter* findParameter(const std::string& parameterName) const;
+};
+
+/// Format identification written at the top of every .bgm file.
+inline constexpr const char* kFormatName = "ergon-bgm";
+inline constexpr int kFormatVersion = 1;
+
+}  // namespace ergon::model

@@ -1,0 +1,473 @@
+#include "ergon/model/bgm_file.h"
+
+#include <algorithm>
+#include <cmath>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "ergon/base/error.h"
+#include "ergon/base/file_io.h"
+
+namespace ergon::model {
+
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+// ---------------------------------------------------------------------------------------
+// Reading
+// ---------------------------------------------------------------------------------------
+
+/// Parsing state: the file name, its text (to find line numbers) and the component path.
+class Reader {
+ public:
+  Reader(const std::string& text, std::string fileName) : text_(text), file_(std::move(fileName)) {}
+
+  Component readTop(const Json& j) {
+    requireObject(j, "the document");
+    checkKeys(j, {"format", "version", "name", "description", "parameters", "elements", "bonds",
+                  "signals", "outputs", "run", "definitions"},
+              "the document", "");
+    if (!j.contains("format") || !j["format"].is_string() || j["format"] != kFormatName)
+      fail("", "", "not an Ergon model: \"format\" must be \"" + std::string(kFormatName) + "\"");
+    if (!j.contains("version") || !j["version"].is_number_integer())
+      fail("", "", "\"version\" must be an integer");
+    int version = j["version"].get<int>();
+    if (version > kFormatVersion || version < 1)
+      fail("", "", "format version " + std::to_string(version) +
+                       " is not supported (this Ergon reads version " +
+                       std::to_string(kFormatVersion) + ")");
+    return readComponent(j, "");
+  }
+
+ private:
+  // Reports an error naming the file, the component path, the element and the line.
+  [[noreturn]] void fail(const std::string& path, const std::string& element,
+                         const std::string& message) {
+    std::string where = file_;
+    int line = element.empty() ? 0 : lineOfElement(element);
+    if (line > 0) where += ":" + std::to_string(line);
+    where += ": ";
+    if (!path.empty()) where += "component '" + path + "': ";
+    if (!element.empty()) where += "element '" + element + "': ";
+    throw InputError(where + message);
+  }
+
+  // Line of the first `"id": "<element>"` in the text, 0 when not found.
+  int lineOfElement(const std::string& element) const {
+    std::string needle = "\"id\": \"" + element + "\"";
+    size_t at = text_.find(needle);
+    if (at == std::string::npos) return 0;
+    return 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + static_cast<long>(at), '\n'));
+  }
+
+  void requireObject(const Json& j, const std::string& what, const std::string& path = "",
+                     const std::string& element = "") {
+    if (!j.is_object()) fail(path, element, what + " must be a JSON object");
+  }
+
+  // Rejects keys the format does not define (catches typos such as "paramters").
+  void checkKeys(const Json& j, const std::set<std::string>& allowed, const std::string& what,
+                 const std::string& path, const std::string& element = "") {
+    for (auto it = j.begin(); it != j.end(); ++it)
+      if (!allowed.count(it.key()))
+        fail(path, element, "unknown field \"" + it.key() + "\" in " + what);
+  }
+
+  std::string getString(const Json& j, const char* key, const std::string& path,
+                        const std::string& element, bool required) {
+    if (!j.contains(key)) {
+      if (required) fail(path, element, std::string("missing field \"") + key + "\"");
+      return {};
+    }
+    if (!j[key].is_string()) fail(path, element, std::string("\"") + key + "\" must be a string");
+    return j[key].get<std::string>();
+  }
+
+  double getNumber(const Json& j, const char* key, const std::string& path, double fallback) {
+    if (!j.contains(key)) return fallback;
+    if (!j[key].is_number()) fail(path, "", std::string("\"") + key + "\" must be a number");
+    return j[key].get<double>();
+  }
+
+  Point readPoint(const Json& j, const std::string& path, const std::string& element) {
+    if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number())
+      fail(path, element, "a point must be [x, y]");
+    return {j[0].get<double>(), j[1].get<double>()};
+  }
+
+  std::vector<Point> readPoints(const Json& j, const char* key, const std::string& path,
+                                const std::string& element) {
+    std::vector<Point> points;
+    if (!j.contains(key)) return points;
+    if (!j[key].is_array()) fail(path, element, std::string("\"") + key + "\" must be an array");
+    for (const auto& p : j[key]) points.push_back(readPoint(p, path, element));
+    return points;
+  }
+
+  // A property value: number, expression string, or array (nested at most two levels).
+  void checkValue(const Json& v, const std::string& key, const std::string& path,
+                  const std::string& element, int depth = 0) {
+    if (v.is_number() || v.is_string()) return;
+    if (v.is_array() && depth < 2) {
+      for (const auto& x : v) checkValue(x, key, path, element, depth + 1);
+      return;
+    }
+    fail(path, element, "\"" + key + "\" must be a number, an expression or an array of them");
+  }
+
+  static bool isIdentifier(const std::string& s) {
+    static const std::regex re("[A-Za-z_][A-Za-z0-9_]*");
+    return std::regex_match(s, re);
+  }
+
+  Endpoint readEndpoint(const Json& j, const char* key, const std::string& path,
+                        const std::string& what) {
+    std::string text = getString(j, key, path, "", true);
+    Endpoint ep;
+    size_t dot = text.find('.');
+    ep.element = text.substr(0, dot);
+    if (dot != std::string::npos) ep.port = text.substr(dot + 1);
+    if (!isIdentifier(ep.element))
+      fail(path, "", what + ": \"" + text + "\" is not an endpoint (element or element.port)");
+    return ep;
+  }
+
+  Component readComponent(const Json& j, const std::string& path) {
+    Component c;
+    c.name = getString(j, "name", path, "", false);
+    c.description = getString(j, "description", path, "", false);
+
+    // Parameters, in file order.
+    if (j.contains("parameters")) {
+      if (!j["parameters"].is_array()) fail(path, "", "\"parameters\" must be an array");
+      std::set<std::string> seen;
+      for (const auto& pj : j["parameters"]) {
+        requireObject(pj, "a parameter", path);
+        checkKeys(pj, {"name", "value", "unit", "description"}, "a parameter", path);
+        Parameter p;
+        p.name = getString(pj, "name", path, "", true);
+        if (!isIdentifier(p.name)) fail(path, "", "parameter name \"" + p.name + "\" is not an identifier");
+        if (!seen.insert(p.name).second) fail(path, "", "parameter \"" + p.name + "\" is defined twice");
+        if (!pj.contains("value")) fail(path, "", "parameter \"" + p.name + "\" has no \"value\"");
+        p.value = pj["value"];
+        checkValue(p.value, p.name, path, "");
+        p.unit = getString(pj, "unit", path, "", false);
+        p.description = getString(pj, "description", path, "", false);
+        c.parameters.push_back(std::move(p));
+      }
+    }
+
+    // Local definitions first, so that "#Name" instances can be checked against them.
+    if (j.contains("definitions")) {
+      if (!j["definitions"].is_object()) fail(path, "", "\"definitions\" must be an object");
+      for (auto it = j["definitions"].begin(); it != j["definitions"].end(); ++it) {
+        std::string sub = path.empty() ? "#" + it.key() : path + "#" + it.key();
+        requireObject(it.value(), "definition \"" + it.key() + "\"", path);
+        checkKeys(it.value(), {"name", "description", "parameters", "elements", "bonds", "signals",
+                               "outputs", "run", "definitions"},
+                  "definition \"" + it.key() + "\"", sub);
+        c.definitions[it.key()] = std::make_shared<Component>(readComponent(it.value(), sub));
+      }
+    }
+
+    // Elements.
+    if (j.contains("elements")) {
+      if (!j["elements"].is_array()) fail(path, "", "\"elements\" must be an array");
+      std::set<std::string> ids;
+      for (const auto& ej : j["elements"]) {
+        Element e = readElement(ej, path);
+        if (!ids.insert(e.id).second) fail(path, e.id, "the id is used twice");
+        c.elements.push_back(std::move(e));
+      }
+    }
+
+    // Bonds and signal links.
+    auto readLinks = [&](const char* key, auto& out) {
+      if (!j.contains(key)) return;
+      if (!j[key].is_array()) fail(path, "", std::string("\"") + key + "\" must be an array");
+      int n = 0;
+      for (const auto& bj : j[key]) {
+        ++n;
+        std::string what = std::string(key) + " #" + std::to_string(n);
+        requireObject(bj, what, path);
+        checkKeys(bj, {"from", "to", "points"}, what, path);
+        typename std::decay_t<decltype(out)>::value_type link;
+        link.from = readEndpoint(bj, "from", path, what);
+        link.to = readEndpoint(bj, "to", path, what);
+        link.points = readPoints(bj, "points", path, "");
+        out.push_back(std::move(link));
+      }
+    };
+    readLinks("bonds", c.bonds);
+    readLinks("signals", c.signals);
+
+    // Outputs.
+    if (j.contains("outputs")) {
+      if (!j["outputs"].is_array()) fail(path, "", "\"outputs\" must be an array");
+      std::set<std::string> names;
+      for (const auto& oj : j["outputs"]) {
+        requireObject(oj, "an output", path);
+        checkKeys(oj, {"name", "expr", "unit"}, "an output", path);
+        Output o;
+        o.name = getString(oj, "name", path, "", true);
+        o.expr = getString(oj, "expr", path, "", true);
+        o.unit = getString(oj, "unit", path, "", false);
+        if (!isIdentifier(o.name)) fail(path, "", "output name \"" + o.name + "\" is not an identifier");
+        if (!names.insert(o.name).second) fail(path, "", "output \"" + o.name + "\" is declared twice");
+        c.outputs.push_back(std::move(o));
+      }
+    }
+
+    // Run settings.
+    if (j.contains("run")) {
+      const Json& r = j["run"];
+      requireObject(r, "\"run\"", path);
+      checkKeys(r, {"t_end", "step", "rtol", "atol", "max_step"}, "\"run\"", path);
+      c.run.present = true;
+      c.run.tEnd = getNumber(r, "t_end", path, c.run.tEnd);
+      c.run.step = getNumber(r, "step", path, c.run.step);
+      c.run.rtol = getNumber(r, "rtol", path, c.run.rtol);
+      c.run.atol = getNumber(r, "atol", path, c.run.atol);
+      if (r.contains("max_step")) c.run.maxStep = getNumber(r, "max_step", path, 0.0);
+    }
+    return c;
+  }
+
+  Element readElement(const Json& ej, const std::string& path) {
+    requireObject(ej, "an element", path);
+    Element e;
+    e.id = getString(ej, "id", path, "", true);
+    if (!isIdentifier(e.id)) fail(path, "", "element id \"" + e.id + "\" is not an identifier");
+    std::string kind = getString(ej, "kind", path, e.id, true);
+    auto k = kindFromName(kind);
+    if (!k) {
+      std::string all;
+      for (const auto& n : allKindNames()) all += (all.empty() ? "" : ", ") + n;
+      fail(path, e.id, "unknown element kind \"" + kind + "\" (known kinds: " + all + ")");
+    }
+    e.kind = *k;
+
+    // Allowed keys: the common ones plus the kind's properties.
+    std::set<std::string> allowed = {"id", "kind", "dim", "inputs", "position", "rotation", "label"};
+    for (const auto& key : propertyKeys(e.kind)) allowed.insert(key);
+    if (e.kind == ElementKind::Component) allowed.insert("set");
+    checkKeys(ej, allowed, "element '" + e.id + "' (kind " + kind + ")", path, e.id);
+
+    if (ej.contains("dim")) {
+      if (!ej["dim"].is_number_integer() || ej["dim"].get<int>() < 1 || ej["dim"].get<int>() > 1000)
+        fail(path, e.id, "\"dim\" must be an integer from 1 to 1000");
+      e.dim = ej["dim"].get<int>();
+    }
+    for (const auto& key : propertyKeys(e.kind)) {
+      if (!ej.contains(key)) continue;
+      checkValue(ej[key], key, path, e.id);
+      e.properties[key] = ej[key];
+    }
+    if (ej.contains("inputs")) {
+      if (!ej["inputs"].is_array()) fail(path, e.id, "\"inputs\" must be an array of names");
+      for (const auto& in : ej["inputs"]) {
+        if (!in.is_string() || !isIdentifier(in.get<std::string>()))
+          fail(path, e.id, "\"inputs\" must be an array of names");
+        e.inputs.push_back(in.get<std::string>());
+      }
+    }
+    if (ej.contains("set")) {
+      if (!ej["set"].is_object()) fail(path, e.id, "\"set\" must be an object of parameter values");
+      for (auto it = ej["set"].begin(); it != ej["set"].end(); ++it) {
+        checkValue(it.value(), it.key(), path, e.id);
+        e.overrides[it.key()] = it.value();
+      }
+    }
+    if (e.kind == ElementKind::Component && !e.has("ref"))
+      fail(path, e.id, "a component instance needs \"ref\"");
+    if (e.has("ref") && !e.properties["ref"].is_string())
+      fail(path, e.id, "\"ref\" must be a string");
+    if (ej.contains("position")) e.position = readPoint(ej["position"], path, e.id);
+    if (ej.contains("rotation")) {
+      if (!ej["rotation"].is_number()) fail(path, e.id, "\"rotation\" must be a number");
+      e.rotation = ej["rotation"].get<double>();
+    }
+    e.label = getString(ej, "label", path, e.id, false);
+    return e;
+  }
+
+  const std::string& text_;
+  std::string file_;
+};
+
+// ---------------------------------------------------------------------------------------
+// Writing: canonical JSON, 2-space indent, arrays of scalars on one line.
+// ---------------------------------------------------------------------------------------
+
+bool isFlatArray(const Json& j) {
+  if (!j.is_array()) return false;
+  for (const auto& x : j)
+    if (x.is_structured()) return false;
+  return true;
+}
+
+void writeJson(std::ostringstream& out, const Json& j, int indent) {
+  std::string pad(static_cast<size_t>(indent), ' ');
+  std::string padIn(static_cast<size_t>(indent + 2), ' ');
+  if (j.is_object()) {
+    if (j.empty()) { out << "{}"; return; }
+    out << "{\n";
+    bool first = true;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (!first) out << ",\n";
+      first = false;
+      out << padIn << Json(it.key()).dump() << ": ";
+      writeJson(out, it.value(), indent + 2);
+    }
+    out << "\n" << pad << "}";
+  } else if (j.is_array()) {
+    if (j.empty()) { out << "[]"; return; }
+    if (isFlatArray(j)) {
+      out << "[";
+      for (size_t i = 0; i < j.size(); ++i) out << (i ? ", " : "") << j[i].dump();
+      out << "]";
+      return;
+    }
+    // Arrays of flat arrays (matrices, bend points) stay compact: one row a line.
+    out << "[\n";
+    for (size_t i = 0; i < j.size(); ++i) {
+      if (i) out << ",\n";
+      out << padIn;
+      writeJson(out, j[i], indent + 2);
+    }
+    out << "\n" << pad << "]";
+  } else {
+    out << j.dump();
+  }
+}
+
+Json pointJson(const Point& p) { return Json::array({p.x, p.y}); }
+
+Json componentJson(const Component& c, bool top) {
+  Json j = Json::object();
+  if (top) {
+    j["format"] = kFormatName;
+    j["version"] = kFormatVersion;
+  }
+  if (!c.name.empty()) j["name"] = c.name;
+  if (!c.description.empty()) j["description"] = c.description;
+  if (!c.parameters.empty()) {
+    Json ps = Json::array();
+    for (const auto& p : c.parameters) {
+      Json pj = Json::object();
+      pj["name"] = p.name;
+      pj["value"] = p.value;
+      if (!p.unit.empty()) pj["unit"] = p.unit;
+      if (!p.description.empty()) pj["description"] = p.description;
+      ps.push_back(pj);
+    }
+    j["parameters"] = ps;
+  }
+  if (!c.elements.empty()) {
+    Json es = Json::array();
+    for (const auto& e : c.elements) {
+      Json ej = Json::object();
+      ej["id"] = e.id;
+      ej["kind"] = kindName(e.kind);
+      if (e.dim != 1) ej["dim"] = e.dim;
+      for (const auto& key : propertyKeys(e.kind)) {
+        auto it = e.properties.find(key);
+        if (it != e.properties.end()) ej[key] = it->second;
+      }
+      if (!e.overrides.empty()) {
+        Json set = Json::object();
+        for (const auto& [name, value] : e.overrides) set[name] = value;
+        ej["set"] = set;
+      }
+      if (!e.inputs.empty()) ej["inputs"] = e.inputs;
+      if (!e.label.empty()) ej["label"] = e.label;
+      ej["position"] = pointJson(e.position);
+      if (e.rotation != 0.0) ej["rotation"] = e.rotation;
+      es.push_back(ej);
+    }
+    j["elements"] = es;
+  }
+  auto writeLinks = [&](const char* key, const auto& links) {
+    if (links.empty()) return;
+    Json ls = Json::array();
+    for (const auto& l : links) {
+      Json lj = Json::object();
+      lj["from"] = l.from.text();
+      lj["to"] = l.to.text();
+      if (!l.points.empty()) {
+        Json pts = Json::array();
+        for (const auto& p : l.points) pts.push_back(pointJson(p));
+        lj["points"] = pts;
+      }
+      ls.push_back(lj);
+    }
+    j[key] = ls;
+  };
+  writeLinks("bonds", c.bonds);
+  writeLinks("signals", c.signals);
+  if (!c.outputs.empty()) {
+    Json os = Json::array();
+    for (const auto& o : c.outputs) {
+      Json oj = Json::object();
+      oj["name"] = o.name;
+      oj["expr"] = o.expr;
+      if (!o.unit.empty()) oj["unit"] = o.unit;
+      os.push_back(oj);
+    }
+    j["outputs"] = os;
+  }
+  if (c.run.present) {
+    Json r = Json::object();
+    r["t_end"] = c.run.tEnd;
+    r["step"] = c.run.step;
+    r["rtol"] = c.run.rtol;
+    r["atol"] = c.run.atol;
+    if (c.run.maxStep) r["max_step"] = *c.run.maxStep;
+    j["run"] = r;
+  }
+  if (!c.definitions.empty()) {
+    Json ds = Json::object();
+    for (const auto& [name, def] : c.definitions) ds[name] = componentJson(*def, false);
+    j["definitions"] = ds;
+  }
+  return j;
+}
+
+}  // namespace
+
+Component parseComponent(const std::string& text, const std::string& fileName) {
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // Translate the byte offset into line and column.
+    size_t offset = std::min<size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
+    int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n'));
+    size_t lineStart = text.rfind('\n', offset == 0 ? 0 : offset - 1);
+    size_t column = lineStart == std::string::npos ? offset + 1 : offset - lineStart;
+    std::string what = e.what();
+    size_t cut = what.find("syntax error");
+    throw InputError(fileName + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                     ": malformed JSON: " + (cut == std::string::npos ? what : what.substr(cut)));
+  }
+  return Reader(text, fileName).readTop(j);
+}
+
+std::string serializeComponent(const Component& component) {
+  std::ostringstream out;
+  writeJson(out, componentJson(component, true), 0);
+  out << "\n";
+  return out.str();
+}
+
+Component loadComponentFile(const std::string& path) {
+  return parseComponent(readFile(path), path);
+}
+
+void saveComponentFile(const Component& component, const std::string& path) {
+  writeFileAtomically(path, serializeComponent(component));
+}
+
+}  // namespace ergon::model

@@ -1,0 +1,44 @@
+#pragma once
+// Running a built model: solver settings from the model and the caller, samples collected
+// into a table of named columns, kept even when the run fails.
+
+#include <string>
+#include <vector>
+
+#include "ergon/dae/model_build.h"
+#include "ergon/solver/ida_solver.h"
+
+namespace ergon::sim {
+
+/// Results of a run: one row per sample, first column t.
+struct ResultTable {
+  std::vector<std::string> columns;     ///< "t", then the chosen names
+  std::vector<std::vector<double>> rows;
+};
+
+struct RunRequest {
+  solver::SolverOptions solver;         ///< filled from the model by defaultRequest()
+  bool allVariables = false;            ///< every variable, not only the declared outputs
+};
+
+struct SimulationResult {
+  ResultTable table;
+  solver::RunResult run;
+  double solveSeconds = 0.0;            ///< wall time of the integration [s]
+};
+
+/// Solver options from the model's run settings and structure (index 2 and up keep the
+/// algebraic unknowns out of the error test).
+RunRequest defaultRequest(const dae::BuiltModel& model);
+
+/// Integrates and samples. Numerical failure is reported in result.run, never thrown.
+SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& request,
+                          const solver::ProgressCallback& progress = {});
+
+/// CSV text: header "t,<names>", one row per sample, values with 17 significant digits.
+std::string toCsv(const ResultTable& table);
+
+/// Writes the CSV atomically.
+void writeCsv(const ResultTable& table, const std::string& path);
+
+}  // namespace ergon::sim

@@ -1,0 +1,79 @@
+#include "ergon/sim/simulation.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "ergon/base/file_io.h"
+
+namespace ergon::sim {
+
+RunRequest defaultRequest(const dae::BuiltModel& model) {
+  RunRequest r;
+  const model::RunSettings& run = model.document.run;
+  r.solver.tStart = 0.0;
+  r.solver.tEnd = run.tEnd;
+  r.solver.outputStep = run.step;
+  r.solver.rtol = run.rtol;
+  r.solver.atol = run.atol;
+  if (run.maxStep) r.solver.maxStep = *run.maxStep;
+  r.solver.suppressAlgebraic = model.structure.index >= 2;
+  return r;
+}
+
+SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& request,
+                          const solver::ProgressCallback& progress) {
+  SimulationResult result;
+  const auto& names = request.allVariables ? model.allNames : model.outputNames;
+  const auto& exprs = request.allVariables ? model.allExpressions : model.outputExpressions;
+  result.table.columns.push_back("t");
+  result.table.columns.insert(result.table.columns.end(), names.begin(), names.end());
+
+  // Each sample: evaluate the chosen expressions at the solution point.
+  dae::OutputEvaluator evaluator(exprs, model.reduced.system.tables);
+  std::vector<double> values(static_cast<size_t>(evaluator.size()));
+  auto sink = [&](double t, const double* y, const double* yp) {
+    evaluator.evaluate(t, y, yp, values.data());
+    std::vector<double> row;
+    row.reserve(values.size() + 1);
+    row.push_back(t);
+    row.insert(row.end(), values.begin(), values.end());
+    result.table.rows.push_back(std::move(row));
+  };
+
+  const auto& y0 = model.dae->startValues();
+  std::vector<double> yp0(y0.size(), 0.0);
+  auto start = std::chrono::steady_clock::now();
+  result.run = solver::integrate(*model.dae, y0, yp0, request.solver, sink, progress);
+  result.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+std::string toCsv(const ResultTable& table) {
+  std::string out;
+  for (size_t i = 0; i < table.columns.size(); ++i) out += (i ? "," : "") + table.columns[i];
+  out += "\n";
+  char buffer[40];
+  for (const auto& row : table.rows) {
+    for (size_t i = 0; i < row.size(); ++i) {
+      if (i) out += ",";
+      if (std::isfinite(row[i])) {
+        // Shortest of 15 or 17 significant digits that reads back exactly.
+        std::snprintf(buffer, sizeof buffer, "%.15g", row[i]);
+        if (std::strtod(buffer, nullptr) != row[i]) std::snprintf(buffer, sizeof buffer, "%.17g", row[i]);
+        out += buffer;
+      } else {
+        out += std::isnan(row[i]) ? "nan" : (row[i] > 0 ? "inf" : "-inf");
+      }
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+void writeCsv(const ResultTable& table, const std::string& path) {
+  writeFileAtomically(path, toCsv(table));
+}
+
+}  // namespace ergon::sim

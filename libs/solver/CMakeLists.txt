@@ -1,0 +1,18 @@
+# Boundary to SUNDIALS IDA: integrates a DaeSystem. SUNDIALS stays private to this library.
+ergon_add_library(solver
+  SOURCES
+    src/ida_solver.cpp
+    src/ida_callbacks.cpp
+    src/linear_solver_setup.cpp
+    src/sundials_check.cpp
+    src/options_check.cpp
+    src/sample_times.cpp
+    src/failure_report.cpp
+  DEPS Ergon::base
+  PRIVATE_DEPS
+    SUNDIALS::ida_shared
+    SUNDIALS::nvecserial_shared
+    SUNDIALS::sunmatrixdense_shared
+    SUNDIALS::sunlinsoldense_shared
+    SUNDIALS::sunmatrixsparse_shared
+    SUNDIALS::sunlinsolklu_shared)

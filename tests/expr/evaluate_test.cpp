@@ -1,0 +1,118 @@
+// Tests of tree-walking evaluation.
+
+#include "ergon/expr/evaluate.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ergon/base/error.h"
+#include "expr_test_util.h"
+
+namespace ergon::expr {
+namespace {
+
+using testing::parseXyz;
+
+// Leaves read the context.
+TEST(Evaluate, Leaves) {
+  const double y[2] = {1.5, -2.0};
+  const double yp[2] = {0.25, 4.0};
+  EvalContext context;
+  context.t = 7.0;
+  context.y = y;
+  context.yp = yp;
+  EXPECT_EQ(evaluate(constant(3.0), context), 3.0);
+  EXPECT_EQ(evaluate(variable(1), context), -2.0);
+  EXPECT_EQ(evaluate(derivative(1), context), 4.0);
+  EXPECT_EQ(evaluate(timeNode(), context), 7.0);
+  EXPECT_EQ(evaluate(parseXyz("x*t + xd"), context), 1.5 * 7.0 + 0.25);
+}
+
+// Each operator and function.
+TEST(Evaluate, Operators) {
+  const double y[2] = {0.6, -1.5};
+  EvalContext c;
+  c.y = y;
+  auto v = [&](const char* text) { return evaluate(parseXyz(text), c); };
+  EXPECT_EQ(v("-x"), -0.6);
+  EXPECT_EQ(v("x + y"), 0.6 + -1.5);
+  EXPECT_EQ(v("x - y"), 0.6 - -1.5);
+  EXPECT_EQ(v("x * y"), 0.6 * -1.5);
+  EXPECT_EQ(v("x / y"), 0.6 / -1.5);
+  EXPECT_EQ(v("x ^ y"), std::pow(0.6, -1.5));
+  EXPECT_EQ(v("x < y"), 0.0);
+  EXPECT_EQ(v("x <= x"), 1.0);
+  EXPECT_EQ(v("x > y"), 1.0);
+  EXPECT_EQ(v("y >= x"), 0.0);
+  EXPECT_EQ(v("x == x"), 1.0);
+  EXPECT_EQ(v("x != x"), 0.0);
+  EXPECT_EQ(v("x && y"), 1.0);
+  EXPECT_EQ(v("x && 0"), 0.0);
+  EXPECT_EQ(v("0 || y"), 1.0);
+  EXPECT_EQ(v("0 || 0*x"), 0.0);
+  EXPECT_EQ(v("!x"), 0.0);
+  EXPECT_EQ(v("sin(x)"), std::sin(0.6));
+  EXPECT_EQ(v("cos(x)"), std::cos(0.6));
+  EXPECT_EQ(v("tan(x)"), std::tan(0.6));
+  EXPECT_EQ(v("asin(x)"), std::asin(0.6));
+  EXPECT_EQ(v("acos(x)"), std::acos(0.6));
+  EXPECT_EQ(v("atan(y)"), std::atan(-1.5));
+  EXPECT_EQ(v("exp(y)"), std::exp(-1.5));
+  EXPECT_EQ(v("log(x)"), std::log(0.6));
+  EXPECT_EQ(v("sqrt(x)"), std::sqrt(0.6));
+  EXPECT_EQ(v("abs(y)"), 1.5);
+  EXPECT_EQ(v("sign(y)"), -1.0);
+  EXPECT_EQ(v("atan2(y, x)"), std::atan2(-1.5, 0.6));
+  EXPECT_EQ(v("min(x, y)"), -1.5);
+  EXPECT_EQ(v("max(x, y)"), 0.6);
+  EXPECT_EQ(v("if(x > y, 1, 2)"), 1.0);
+  EXPECT_EQ(v("if(x < y, 1, 2)"), 2.0);
+  EXPECT_TRUE(std::isnan(v("sqrt(y)")));
+}
+
+// If evaluates only the chosen branch; And/Or short-circuit (an unresolved name in the
+// skipped operand would throw).
+TEST(Evaluate, LazyBranches) {
+  const double y[1] = {2.0};
+  EvalContext c;
+  c.y = y;
+  const ExprPtr bad = symbol("unresolved");
+  EXPECT_EQ(evaluate(make(Op::If, {make(Op::Gt, {variable(0), constant(0)}), variable(0), bad}),
+                     c),
+            2.0);
+  EXPECT_EQ(evaluate(make(Op::If, {make(Op::Lt, {variable(0), constant(0)}), bad, variable(0)}),
+                     c),
+            2.0);
+  EXPECT_EQ(evaluate(make(Op::And, {make(Op::Lt, {variable(0), constant(0)}), bad}), c), 0.0);
+  EXPECT_EQ(evaluate(make(Op::Or, {make(Op::Gt, {variable(0), constant(0)}), bad}), c), 1.0);
+  EXPECT_THROW(evaluate(make(Op::And, {variable(0), bad}), c), InternalError);
+}
+
+// Tables come from the context.
+TEST(Evaluate, Tables) {
+  const Tables tables{{{0.0, 1.0}, {0.0, 2.0}}, {{0.0}, {5.0}}};
+  const double y[1] = {0.25};
+  EvalContext c;
+  c.y = y;
+  c.tables = &tables;
+  EXPECT_EQ(evaluate(make(Op::Table, {variable(0)}, 0), c), 0.5);
+  EXPECT_EQ(evaluate(make(Op::TableSlope, {variable(0)}, 0), c), 2.0);
+  EXPECT_EQ(evaluate(make(Op::Table, {variable(0)}, 1), c), 5.0);
+  EXPECT_THROW(evaluate(make(Op::Table, {variable(0)}, 2), c), InternalError);
+  c.tables = nullptr;
+  EXPECT_THROW(evaluate(make(Op::Table, {variable(0)}, 0), c), InternalError);
+}
+
+// Missing inputs are defects, reported as InternalError.
+TEST(Evaluate, MissingInputs) {
+  EvalContext c;
+  EXPECT_THROW(evaluate(symbol("k"), c), InternalError);
+  EXPECT_THROW(evaluate(variable(0), c), InternalError);
+  EXPECT_THROW(evaluate(derivative(0), c), InternalError);
+  EXPECT_THROW(evaluate(nullptr, c), InternalError);
+  EXPECT_EQ(evaluate(timeNode(), c), 0.0);
+}
+
+}  // namespace
+}  // namespace ergon::expr

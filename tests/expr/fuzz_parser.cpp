@@ -1,0 +1,121 @@
+// libFuzzer entry point for the expression library: parse arbitrary bytes and, when they
+// parse, push the tree through resolution, evaluation, differentiation, a tape and a
+// print/parse round trip. Only InputError (ParseError included) is an acceptable failure;
+// any other exception, a crash or a mismatch aborts.
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ergon/base/error.h"
+#include "ergon/expr/builders.h"
+#include "ergon/expr/differentiate.h"
+#include "ergon/expr/evaluate.h"
+#include "ergon/expr/parser.h"
+#include "ergon/expr/resolve.h"
+#include "ergon/expr/tape.h"
+
+namespace {
+
+using namespace ergon::expr;
+
+// Aborts with a message: libFuzzer records the input.
+[[noreturn]] void fail(const std::string& what, const std::string& text) {
+  std::fprintf(stderr, "fuzz_parser: %s\ninput: %s\n", what.c_str(), text.c_str());
+  std::abort();
+}
+
+// Equal values, NaN equal to NaN.
+bool sameValue(double a, double b) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+  return std::memcmp(&a, &b, sizeof(double)) == 0;
+}
+
+// Structural equality ignoring positions.
+bool sameTree(const ExprPtr& a, const ExprPtr& b) {
+  if (a->op != b->op || a->index != b->index || a->name != b->name ||
+      a->symbolIndex != b->symbolIndex || a->args.size() != b->args.size())
+    return false;
+  if (a->op == Op::Constant && !sameValue(a->value, b->value)) return false;
+  for (size_t i = 0; i < a->args.size(); ++i)
+    if (!sameTree(a->args[i], b->args[i])) return false;
+  return true;
+}
+
+// Every name becomes the constant 1, or (in the second variant) one of three unknowns.
+ExprPtr toConstants(const ExprPtr& e) {
+  return resolveSymbols(e, [](const Node&) { return constant(1.0); });
+}
+ExprPtr toVariables(const ExprPtr& e) {
+  return resolveSymbols(e, [](const Node& s) {
+    return variable(static_cast<int>((s.name.size() + static_cast<size_t>(s.symbolIndex)) % 3));
+  });
+}
+
+void exercise(const std::string& text) {
+  const ExprPtr parsed = parse(text);
+
+  // Printing and parsing again gives the same tree.
+  const std::string printed = toString(parsed);
+  ExprPtr reparsed;
+  try {
+    reparsed = parse(printed);
+  } catch (const ParseError& error) {
+    fail(std::string("printed text does not parse: ") + error.what() + "\nprinted: " + printed,
+         text);
+  }
+  if (!sameTree(parsed, reparsed)) fail("round trip changed the tree: " + printed, text);
+
+  // Constant version: evaluation, tape and folded round trip agree.
+  const ExprPtr folded = toConstants(parsed);
+  const EvalContext none;
+  const double direct = evaluate(folded, none);
+  const Tape constantTape({folded});
+  std::vector<double> scratch(static_cast<size_t>(constantTape.registerCount()));
+  double taped = 0.0;
+  constantTape.evaluate(0.0, nullptr, nullptr, scratch.data(), &taped);
+  if (!sameValue(direct, taped)) fail("tape differs from evaluate on constants", text);
+  const double reread = evaluate(toConstants(parse(toString(folded))), none);
+  if (!sameValue(direct, reread)) fail("folded round trip changed the value", text);
+
+  // Variable version: value, derivatives and a tape of both.
+  const ExprPtr e = toVariables(parsed);
+  const double y[3] = {0.7, -1.3, 2.1};
+  EvalContext context;
+  context.y = y;
+  const double value = evaluate(e, context);
+  const ExprPtr d0 = partial(e, 0, false);
+  const ExprPtr d1 = differentiate(e, [](const Node& leaf) -> ExprPtr {
+    if (leaf.op == Op::Variable) return derivative(leaf.index);
+    return nullptr;
+  });
+  const double yp[3] = {1.0, 0.5, -2.0};
+  context.yp = yp;
+  const double v0 = evaluate(d0, context);
+  const double v1 = evaluate(d1, context);
+  const Tape tape({e, d0, d1});
+  scratch.assign(static_cast<size_t>(tape.registerCount()), 0.0);
+  double out[3];
+  tape.evaluate(0.0, y, yp, scratch.data(), out);
+  if (!sameValue(out[0], value) || !sameValue(out[1], v0) || !sameValue(out[2], v1))
+    fail("tape differs from evaluate", text);
+  (void)toString(d1);
+  (void)nodeCount(d0);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    exercise(text);
+  } catch (const ergon::InputError&) {
+    // Rejected input (ParseError is an InputError): fine.
+  }
+  return 0;
+}

@@ -1,0 +1,130 @@
+// Tests of compiled tapes: agreement with evaluate(), sharing, selection.
+
+#include "ergon/expr/tape.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "ergon/base/error.h"
+#include "ergon/expr/differentiate.h"
+#include "expr_test_util.h"
+
+namespace ergon::expr {
+namespace {
+
+using testing::parseXyz;
+
+// Tape values of single outputs.
+double runTape(const Tape& tape, double t, const double* y, const double* yp) {
+  std::vector<double> scratch(static_cast<size_t>(tape.registerCount()));
+  double out = 0.0;
+  tape.evaluate(t, y, yp, scratch.data(), &out);
+  return out;
+}
+
+// Several outputs, each equal to its tree value.
+TEST(Tape, Outputs) {
+  const std::vector<ExprPtr> outputs = {parseXyz("x + y*z"), parseXyz("sin(x) - t"),
+                                        constant(4.0), parseXyz("xd^2")};
+  const Tape tape(outputs);
+  EXPECT_EQ(tape.outputCount(), 4);
+  const double y[3] = {0.5, 2.0, -3.0};
+  const double yp[1] = {1.5};
+  std::vector<double> scratch(static_cast<size_t>(tape.registerCount()));
+  double out[4];
+  tape.evaluate(2.0, y, yp, scratch.data(), out);
+  EXPECT_EQ(out[0], 0.5 + 2.0 * -3.0);
+  EXPECT_EQ(out[1], std::sin(0.5) - 2.0);
+  EXPECT_EQ(out[2], 4.0);
+  EXPECT_EQ(out[3], 1.5 * 1.5);
+  const Tape empty({});
+  EXPECT_EQ(empty.outputCount(), 0);
+  empty.evaluate(0.0, nullptr, nullptr, nullptr, nullptr);
+}
+
+// Identical subtrees are computed once, even when built separately.
+TEST(Tape, CommonSubexpressions) {
+  const ExprPtr e = parseXyz("x*y + sin(x*y)");
+  EXPECT_EQ(nodeCount(e), 8);
+  const Tape tape({e});
+  EXPECT_EQ(tape.instructionCount(), 5);  // x, y, x*y, sin, +
+  EXPECT_LT(tape.instructionCount(), nodeCount(e));
+  const double y[2] = {0.3, 0.7};
+  EXPECT_EQ(runTape(tape, 0.0, y, nullptr), 0.3 * 0.7 + std::sin(0.3 * 0.7));
+  // Across outputs too.
+  const Tape two({parseXyz("exp(x*y)"), parseXyz("cos(x*y) + 1")});
+  EXPECT_EQ(two.instructionCount(), 7);  // x, y, x*y, exp, cos, 1, +
+  // A function and its derivative share most of their work.
+  const ExprPtr f = parseXyz("sin(x*y)*exp(x)");
+  const Tape both({f, partial(f, 0, false)});
+  EXPECT_LT(both.instructionCount(), nodeCount(f) + nodeCount(partial(f, 0, false)));
+}
+
+// If selects its branch: NaN or infinity in the branch not taken does not leak.
+TEST(Tape, IfSelects) {
+  const Tape tape({parseXyz("if(x > 0, sqrt(x), 0)"), parseXyz("if(x != 0, 1/x, 5)"),
+                   parseXyz("if(x < 0, 0, log(x))")});
+  const double y[1] = {-1.0};
+  std::vector<double> scratch(static_cast<size_t>(tape.registerCount()));
+  double out[3];
+  tape.evaluate(0.0, y, nullptr, scratch.data(), out);
+  EXPECT_EQ(out[0], 0.0);
+  EXPECT_EQ(out[2], 0.0);
+  const double zero[1] = {0.0};
+  tape.evaluate(0.0, zero, nullptr, scratch.data(), out);
+  EXPECT_EQ(out[1], 5.0);
+}
+
+// Tables are read through the referenced list.
+TEST(Tape, Tables) {
+  const Tables tables{{{0.0, 1.0}, {0.0, 2.0}}};
+  const ExprPtr e = add(make(Op::Table, {variable(0)}, 0), make(Op::TableSlope, {variable(0)}, 0));
+  const double y[1] = {0.25};
+  EXPECT_EQ(runTape(Tape({e}, &tables), 0.0, y, nullptr), 0.5 + 2.0);
+  const Tape noTables({e});
+  EXPECT_THROW(runTape(noTables, 0.0, y, nullptr), InternalError);
+}
+
+// Unresolved names cannot be compiled.
+TEST(Tape, RejectsSymbols) {
+  EXPECT_THROW(Tape({parse("k*2")}), InternalError);
+  EXPECT_THROW(Tape({nullptr}), InternalError);
+}
+
+// Same values as evaluate() on many random expressions: bit for bit (NaN matches NaN).
+TEST(Tape, MatchesEvaluate) {
+  const Tables tables{{{-1.0, 0.0, 0.5, 2.0}, {3.0, -1.0, 0.0, 4.0}}};
+  testing::RandomExpr random(12345u, true);
+  int compared = 0;
+  for (int n = 0; n < 1000; ++n) {
+    std::vector<ExprPtr> outputs;
+    const int count = random.uniformInt(1, 3);
+    for (int k = 0; k < count; ++k) outputs.push_back(random(random.uniformInt(1, 6)));
+    const Tape tape(outputs, &tables);
+    std::vector<double> scratch(static_cast<size_t>(tape.registerCount()));
+    std::vector<double> out(outputs.size());
+    for (int sample = 0; sample < 3; ++sample) {
+      const double y[3] = {random.uniform(-2, 2), random.uniform(-2, 2), random.uniform(-2, 2)};
+      const double yp[1] = {random.uniform(-2, 2)};
+      const double t = random.uniform(0, 3);
+      tape.evaluate(t, y, yp, scratch.data(), out.data());
+      EvalContext context{t, y, yp, &tables};
+      for (size_t k = 0; k < outputs.size(); ++k) {
+        const double expected = evaluate(outputs[k], context);
+        if (std::isnan(expected)) {
+          EXPECT_TRUE(std::isnan(out[k])) << toString(outputs[k]);
+        } else {
+          EXPECT_EQ(std::memcmp(&expected, &out[k], sizeof(double)), 0)
+              << toString(outputs[k]) << ": " << expected << " vs " << out[k];
+        }
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 3000);
+}
+
+}  // namespace
+}  // namespace ergon::expr
