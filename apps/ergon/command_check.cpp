@@ -21,14 +21,15 @@ int checkCommand(const CommandLine& cl) {
   out << "  before reduction: " << full.equations.size() << " equations, " << full.unknowns.size()
       << " unknowns\n";
   out << "  after reduction:  " << reduced.equations.size() << " equations, " << reduced.unknowns.size()
-      << " unknowns (" << st.differentialCount << " differential, "
-      << reduced.unknowns.size() - static_cast<size_t>(st.differentialCount) << " algebraic)\n";
+      << " unknowns (" << model.reducedStructure.differentialCount << " differential, "
+      << reduced.unknowns.size() - static_cast<size_t>(model.reducedStructure.differentialCount)
+      << " algebraic)\n";
   out << "  eliminated: " << model.reduced.aliasCount << " aliases and constants, "
       << model.reduced.substitutedCount << " substituted\n";
   out << "  structural index: " << st.index << "\n";
-  if (!st.differentiatedEquations.empty()) {
+  if (!model.reducedStructure.differentiatedEquations.empty()) {
     std::set<std::string> elements;
-    for (const auto& [eq, times] : st.differentiatedEquations)
+    for (const auto& [eq, times] : model.reducedStructure.differentiatedEquations)
       elements.insert(reduced.equations[static_cast<size_t>(eq)].element);
     out << "  constraints differentiated by index analysis:";
     for (const auto& e : elements) out << " " << e;
@@ -37,6 +38,16 @@ int checkCommand(const CommandLine& cl) {
   out << "Causality (SCAP):\n";
   std::istringstream lines(model.causality.summary());
   for (std::string line; std::getline(lines, line);) out << "  " << line << "\n";
+  if (model.indexReduced) {
+    out << "  index reduction: " << model.solvedSystem.equations.size() << " equations after differentiation; dummy derivatives:";
+    for (const auto& d : model.indexReduction.dummyDerivatives) out << " " << d;
+    out << "\n";
+    if (!model.indexReduction.statesMadeAlgebraic.empty()) {
+      out << "  start values computed from the constraints for:";
+      for (const auto& s : model.indexReduction.statesMadeAlgebraic) out << " " << s;
+      out << "\n";
+    }
+  }
   out << "  outputs: " << model.outputNames.size() << "\n";
   out << "  build time: " << model.buildSeconds * 1e3 << " ms\n";
   std::cout << out.str();

@@ -22,7 +22,7 @@ std::string show(const expr::ExprPtr& e, const dae::EquationSystem& system) {
 
 int equationsCommand(const CommandLine& cl) {
   dae::BuiltModel model = buildFromCommandLine(cl);
-  const dae::EquationSystem& sys = model.reduced.system;
+  const dae::EquationSystem& sys = model.solvedSystem;
   const auto& ids = model.dae->differentialIds();
   std::ostringstream out;
 
@@ -42,10 +42,17 @@ int equationsCommand(const CommandLine& cl) {
     out << "  [" << i << "] " << eq.element << " (" << eq.what << "):  " << show(eq.residual, sys) << " = 0\n";
   }
 
-  out << "\nEliminated by reduction (" << (model.flat.system.unknowns.size() - sys.unknowns.size()) << "):\n";
+  if (model.indexReduced) {
+    out << "\nIndex reduction (structural index " << model.structure.index << " -> 1): dummy derivatives";
+    for (const auto& d : model.indexReduction.dummyDerivatives) out << " " << d;
+    out << "\n";
+  }
+
+  out << "\nEliminated by reduction (" << (model.flat.system.unknowns.size() - model.reduced.system.unknowns.size())
+      << "):\n";
   for (size_t i = 0; i < model.flat.system.unknowns.size(); ++i) {
     if (model.reduced.reducedIndex[i] >= 0) continue;
-    out << "  " << model.flat.system.unknowns[i].name << " = " << show(model.reduced.valueOf[i], sys) << "\n";
+    out << "  " << model.allNames[i] << " = " << show(model.allExpressions[i], sys) << "\n";
   }
 
   out << "\nOutputs (" << model.outputNames.size() << "):\n";

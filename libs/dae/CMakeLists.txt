@@ -5,5 +5,6 @@ ergon_add_library(dae
     src/structure.cpp
     src/compiled_dae.cpp
     src/causality.cpp
+    src/index_reduction.cpp
     src/model_build.cpp
-  DEPS Ergon::model Ergon::expr Ergon::solver)
+  DEPS Ergon::model Ergon::expr Ergon::solver Eigen3::Eigen)

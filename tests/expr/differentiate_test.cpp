@@ -108,7 +108,8 @@ TEST(Differentiate, Table) {
   const ExprPtr e = make(Op::Table, {mul(constant(2.0), x)}, 0);
   const ExprPtr d = partial(e, 0, false);
   ASSERT_EQ(d->op, Op::Mul);
-  EXPECT_TRUE(containsNode(d, [](const Node& n) { return n.op == Op::TableSlope && n.index == 0; }));
+  EXPECT_TRUE(
+      containsNode(d, [](const Node& n) { return n.op == Op::TableSlope && n.index == 0; }));
   for (double v : {-0.7, -0.2, 0.3, 0.9})
     EXPECT_DOUBLE_EQ(at(d, v, 0.0), 2.0 * kTables[0].slope(2.0 * v)) << v;
   EXPECT_DOUBLE_EQ(at(d, 0.5, 0.0), -4.0);

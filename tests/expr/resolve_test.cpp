@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <climits>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -72,6 +73,12 @@ TEST(Resolve, Traversal) {
   EXPECT_EQ(nodeCount(e), 4);
   EXPECT_TRUE(containsNode(e, [](const Node& n) { return n.name == "b"; }));
   EXPECT_FALSE(containsNode(e, [](const Node& n) { return n.op == Op::Cos; }));
+  // Shared subtrees count at each use; huge DAGs saturate instead of overflowing.
+  ExprPtr doubling = variable(0);
+  for (int i = 0; i < 3; ++i) doubling = add(doubling, doubling);
+  EXPECT_EQ(nodeCount(doubling), 15);
+  for (int i = 0; i < 60; ++i) doubling = add(doubling, doubling);
+  EXPECT_EQ(nodeCount(doubling), INT_MAX);
 }
 
 // Printing with the minimum of parentheses.

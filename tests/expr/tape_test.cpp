@@ -87,6 +87,17 @@ TEST(Tape, Tables) {
   EXPECT_THROW(runTape(noTables, 0.0, y, nullptr), InternalError);
 }
 
+// Long generated sums compile without recursion and share their repeated terms.
+TEST(Tape, LongSums) {
+  std::vector<ExprPtr> terms;
+  for (int i = 0; i < 10000; ++i) terms.push_back(mul(variable(i % 10), variable((i + 1) % 10)));
+  const ExprPtr total = sum(terms);
+  const Tape tape({total});
+  EXPECT_EQ(tape.instructionCount(), 10 + 10 + 9999);  // leaves, distinct products, additions
+  std::vector<double> y(10, 1.5);
+  EXPECT_EQ(runTape(tape, 0.0, y.data(), nullptr), 10000 * 2.25);
+}
+
 // Unresolved names cannot be compiled.
 TEST(Tape, RejectsSymbols) {
   EXPECT_THROW(Tape({parse("k*2")}), InternalError);

@@ -35,13 +35,28 @@ BuiltModel buildModel(const model::Component& document, const std::string& file,
   b.causality = assignCausality(b.flat.graph);
 
   // Structure: refuse singular models with a message naming the elements.
-  b.structure = analyseStructure(b.reduced.system);
+  b.structure = analyseStructure(b.flat.system);
   if (!b.structure.wellDetermined)
     throw InputError(file + ": the model is structurally singular: " + b.structure.problem);
+  b.reducedStructure = analyseStructure(b.reduced.system);
+  if (!b.reducedStructure.wellDetermined)
+    throw InputError(file + ": the reduced model is structurally singular: " + b.reducedStructure.problem);
 
-  // Outputs and every variable, as expressions of the reduced unknowns.
-  auto toReduced = [&](const ex::ExprPtr& e) {
-    return ex::substitute(e, [&](const ex::Node& leaf) -> ex::ExprPtr {
+  // Index 2 and higher: differentiate the constraints and select dummy derivatives.
+  b.solvedSystem = b.reduced.system;
+  if (!b.reducedStructure.differentiatedEquations.empty()) {
+    b.indexReduction = reduceIndex(b.reduced.system, b.reducedStructure);
+    b.indexReduced = true;
+    b.solvedSystem = b.indexReduction.system;
+    StructureReport check = analyseStructure(b.solvedSystem);
+    if (!check.wellDetermined || check.index > 1)
+      throw InputError(file + ": index reduction left a system of index " + std::to_string(check.index) +
+                       (check.problem.empty() ? "" : ": " + check.problem));
+  }
+
+  // Outputs and every variable, as expressions of the solved system's unknowns.
+  auto toSolved = [&](const ex::ExprPtr& e) {
+    ex::ExprPtr reduced = ex::substitute(e, [&](const ex::Node& leaf) -> ex::ExprPtr {
       if (leaf.op == ex::Op::Variable) return b.reduced.valueOf[static_cast<size_t>(leaf.index)];
       if (leaf.op == ex::Op::Derivative) {
         int r = b.reduced.reducedIndex[static_cast<size_t>(leaf.index)];
@@ -50,17 +65,23 @@ BuiltModel buildModel(const model::Component& document, const std::string& file,
       }
       return nullptr;
     });
+    if (!b.indexReduced) return reduced;
+    return ex::substitute(reduced, [&](const ex::Node& leaf) -> ex::ExprPtr {
+      if (leaf.op == ex::Op::Variable) return b.indexReduction.valueOf[static_cast<size_t>(leaf.index)];
+      if (leaf.op == ex::Op::Derivative) return b.indexReduction.derivativeOf[static_cast<size_t>(leaf.index)];
+      return nullptr;
+    });
   };
   for (const auto& o : b.flat.outputs) {
     b.outputNames.push_back(o.name);
-    b.outputExpressions.push_back(toReduced(o.expr));
+    b.outputExpressions.push_back(toSolved(o.expr));
   }
   for (size_t i = 0; i < b.flat.system.unknowns.size(); ++i) {
     b.allNames.push_back(b.flat.system.unknowns[i].name);
-    b.allExpressions.push_back(b.reduced.valueOf[i]);
+    b.allExpressions.push_back(toSolved(ex::variable(static_cast<int>(i))));
   }
 
-  b.dae = std::make_shared<const CompiledDae>(b.reduced.system);
+  b.dae = std::make_shared<const CompiledDae>(b.solvedSystem);
   b.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return b;
 }

@@ -98,6 +98,10 @@ class Reducer {
       });
       ex::ExprPtr def = ex::div(ex::neg(rest), slope);
       if (ex::nodeCount(def) > maxSize) continue;
+      // A definition holding derivatives would carry them out of the equations, hiding
+      // from the solver which unknowns are differential: such equations stay.
+      if (ex::containsNode(def, [](const ex::Node& node) { return node.op == ex::Op::Derivative; }))
+        continue;
       eliminate(v, def, i);
       return true;
     }

@@ -70,7 +70,8 @@ bool underflows(std::string_view number) {
     const bool negative = i < number.size() && number[i] == '-';
     if (i < number.size() && (number[i] == '-' || number[i] == '+')) ++i;
     long long exponent = 0;
-    for (; i < number.size(); ++i) exponent = std::min(exponent * 10 + (number[i] - '0'), 1LL << 40);
+    for (; i < number.size(); ++i)
+      exponent = std::min(exponent * 10 + (number[i] - '0'), 1LL << 40);
     magnitude += negative ? -exponent : exponent;
   }
   return magnitude < 0;

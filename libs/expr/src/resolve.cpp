@@ -2,6 +2,8 @@
 
 #include "ergon/expr/resolve.h"
 
+#include <algorithm>
+#include <climits>
 #include <cmath>
 #include <charconv>
 #include <unordered_map>
@@ -107,84 +109,112 @@ bool infixOp(Op op, const char** text, int* level) {
   }
 }
 
-// Printer producing text that the parser reads back as the same tree.
+// Printer producing text that the parser reads back as the same tree. Writes into one
+// buffer, so the cost is linear in the length of the text.
 class Printer {
  public:
-  explicit Printer(const std::function<std::string(const Node&)>& leafName)
-      : leafName_(leafName) {}
+  Printer(const std::function<std::string(const Node&)>& leafName, std::string& out)
+      : leafName_(leafName), out_(out) {}
 
-  // Text of `e` and its level.
-  std::string print(const Node& e, int* level) {
-    *level = kAtom;
+  // Appends the text of `e`.
+  void write(const Node& e) {
     const char* op = nullptr;
     int opLevel = 0;
     switch (e.op) {
-      case Op::Constant: return constantText(e.value, level);
-      case Op::Symbol: return symbolText(e);
-      case Op::Time: return "t";
+      case Op::Constant: out_ += constantText(e.value); return;
+      case Op::Symbol: out_ += symbolText(e); return;
+      case Op::Time: out_ += 't'; return;
       case Op::Variable:
-        if (leafName_) return leafName_(e);
-        return "y[" + std::to_string(e.index) + "]";
+        out_ += leafName_ ? leafName_(e) : "y[" + std::to_string(e.index) + "]";
+        return;
       case Op::Derivative:
-        if (leafName_) return leafName_(e);
-        return "der(y[" + std::to_string(e.index) + "])";
+        out_ += leafName_ ? leafName_(e) : "der(y[" + std::to_string(e.index) + "])";
+        return;
       case Op::Neg:
       case Op::Not:
-        *level = kUnary;
-        return std::string(e.op == Op::Neg ? "-" : "!") + operand(*e.args[0], kUnary);
+        out_ += e.op == Op::Neg ? '-' : '!';
+        operand(*e.args[0], kUnary);
+        return;
       case Op::Pow:
-        *level = kPower;
-        return operand(*e.args[0], kAtom) + "^" + operand(*e.args[1], kUnary);
+        operand(*e.args[0], kAtom);
+        out_ += '^';
+        operand(*e.args[1], kUnary);
+        return;
       case Op::Table:
       case Op::TableSlope:
-        return std::string(e.op == Op::Table ? "table" : "tableSlope") + "(" +
-               std::to_string(e.index) + ", " + operand(*e.args[0], 0) + ")";
+        out_ += e.op == Op::Table ? "table(" : "tableSlope(";
+        out_ += std::to_string(e.index) + ", ";
+        operand(*e.args[0], 0);
+        out_ += ')';
+        return;
       default:
         break;
     }
     if (infixOp(e.op, &op, &opLevel)) {
-      *level = opLevel;
       // Left-associative chains need parentheses only on the right; comparisons on both.
-      const int leftMin = opLevel == kCmp ? opLevel + 1 : opLevel;
-      return operand(*e.args[0], leftMin) + op + operand(*e.args[1], opLevel + 1);
+      operand(*e.args[0], opLevel == kCmp ? opLevel + 1 : opLevel);
+      out_ += op;
+      operand(*e.args[1], opLevel + 1);
+      return;
     }
-    std::string text = functionName(e.op) ? functionName(e.op) : "?";
-    text += "(";
+    out_ += functionName(e.op) ? functionName(e.op) : "?";
+    out_ += '(';
     for (size_t i = 0; i < e.args.size(); ++i) {
-      if (i > 0) text += ", ";
-      text += operand(*e.args[i], 0);
+      if (i > 0) out_ += ", ";
+      operand(*e.args[i], 0);
     }
-    return text + ")";
+    out_ += ')';
   }
 
  private:
+  // How tightly the printed form of `e` binds.
+  static int levelOf(const Node& e) {
+    const char* op = nullptr;
+    int opLevel = 0;
+    if (infixOp(e.op, &op, &opLevel)) return opLevel;
+    switch (e.op) {
+      case Op::Constant:
+        if (std::isnan(e.value) || std::isinf(e.value)) return kProd;
+        return std::signbit(e.value) ? kUnary : kAtom;
+      case Op::Neg:
+      case Op::Not:
+        return kUnary;
+      case Op::Pow:
+        return kPower;
+      default:
+        return kAtom;
+    }
+  }
+
   // Operand text, parenthesised when it binds less tightly than `minLevel`.
-  std::string operand(const Node& e, int minLevel) {
-    int level = 0;
-    std::string text = print(e, &level);
-    if (level < minLevel) return "(" + text + ")";
-    return text;
+  void operand(const Node& e, int minLevel) {
+    const bool parens = levelOf(e) < minLevel;
+    if (parens) out_ += '(';
+    write(e);
+    if (parens) out_ += ')';
   }
 
   // Numbers; NaN and infinities are written as divisions that fold back to them.
-  static std::string constantText(double v, int* level) {
-    if (std::isnan(v)) {
-      *level = kProd;
-      return "0/0";
-    }
-    if (std::isinf(v)) {
-      *level = kProd;
-      return v > 0 ? "1/0" : "-1/0";
-    }
-    if (std::signbit(v)) {
-      *level = kUnary;
-      return "-" + numberText(-v);
-    }
+  static std::string constantText(double v) {
+    if (std::isnan(v)) return "0/0";
+    if (std::isinf(v)) return v > 0 ? "1/0" : "-1/0";
+    if (std::signbit(v)) return "-" + numberText(-v);
     return numberText(v);
   }
 
   const std::function<std::string(const Node&)>& leafName_;
+  std::string& out_;
 };
+
+// Tree size of `n` (shared subtrees counted at each use), saturating at INT_MAX; memoised
+// per node so that it stays linear on DAGs.
+int countNodes(const Node& n, std::unordered_map<const Node*, int>& memo) {
+  if (auto it = memo.find(&n); it != memo.end()) return it->second;
+  long long count = 1;
+  for (const auto& a : n.args) count = std::min<long long>(count + countNodes(*a, memo), INT_MAX);
+  memo.emplace(&n, static_cast<int>(count));
+  return static_cast<int>(count);
+}
 
 }  // namespace
 
@@ -221,16 +251,16 @@ bool containsNode(const ExprPtr& e, const std::function<bool(const Node&)>& pred
 }
 
 int nodeCount(const ExprPtr& e) {
-  int count = 1;
-  for (const auto& a : e->args) count += nodeCount(a);
-  return count;
+  std::unordered_map<const Node*, int> memo;
+  return countNodes(*e, memo);
 }
 
 std::string toString(const ExprPtr& e,
                      const std::function<std::string(const Node& leaf)>& leafName) {
-  Printer printer(leafName);
-  int level = 0;
-  return printer.print(*e, &level);
+  std::string out;
+  Printer printer(leafName, out);
+  printer.write(*e);
+  return out;
 }
 
 }  // namespace ergon::expr

@@ -18,7 +18,6 @@ RunRequest defaultRequest(const dae::BuiltModel& model) {
   r.solver.rtol = run.rtol;
   r.solver.atol = run.atol;
   if (run.maxStep) r.solver.maxStep = *run.maxStep;
-  r.solver.suppressAlgebraic = model.structure.index >= 2;
   return r;
 }
 
@@ -31,7 +30,7 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   result.table.columns.insert(result.table.columns.end(), names.begin(), names.end());
 
   // Each sample: evaluate the chosen expressions at the solution point.
-  dae::OutputEvaluator evaluator(exprs, model.reduced.system.tables);
+  dae::OutputEvaluator evaluator(exprs, model.solvedSystem.tables);
   std::vector<double> values(static_cast<size_t>(evaluator.size()));
   auto sink = [&](double t, const double* y, const double* yp) {
     evaluator.evaluate(t, y, yp, values.data());

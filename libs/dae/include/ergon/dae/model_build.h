@@ -9,6 +9,7 @@
 #include "ergon/dae/causality.h"
 #include "ergon/dae/compiled_dae.h"
 #include "ergon/dae/flatten.h"
+#include "ergon/dae/index_reduction.h"
 #include "ergon/dae/reduction.h"
 #include "ergon/dae/structure.h"
 #include "ergon/model/document.h"
@@ -27,14 +28,22 @@ struct BuiltModel {
   model::Component document;
   FlatModel flat;
   ReducedSystem reduced;
-  StructureReport structure;                 ///< of the reduced system
+  /// Structure of the model's full acausal system (its structural index is the model's).
+  StructureReport structure;
+  /// Structure of the reduced system; its differentiations drive the index reduction.
+  StructureReport reducedStructure;
   CausalityReport causality;                 ///< SCAP on the flat bond graph (diagnostic)
+  /// Index reduction, done when the reduced system has constraints to differentiate.
+  bool indexReduced = false;
+  IndexReduction indexReduction;
+  /// The index-1 system the solver integrates: `reduced.system`, or the index-reduced one.
+  EquationSystem solvedSystem;
   std::shared_ptr<const CompiledDae> dae;
   /// Every original unknown's name, and output names, in the order of `valueExpressions`.
   std::vector<std::string> allNames;
-  std::vector<expr::ExprPtr> allExpressions; ///< over reduced unknowns
+  std::vector<expr::ExprPtr> allExpressions; ///< over the unknowns of solvedSystem
   std::vector<std::string> outputNames;
-  std::vector<expr::ExprPtr> outputExpressions;  ///< over reduced unknowns
+  std::vector<expr::ExprPtr> outputExpressions;  ///< over the unknowns of solvedSystem
   double buildSeconds = 0.0;                 ///< load to compiled DAE [s]
 };
 

@@ -27,8 +27,7 @@ struct SimulationResult {
   double solveSeconds = 0.0;            ///< wall time of the integration [s]
 };
 
-/// Solver options from the model's run settings and structure (index 2 and up keep the
-/// algebraic unknowns out of the error test).
+/// Solver options from the model's run settings.
 RunRequest defaultRequest(const dae::BuiltModel& model);
 
 /// Integrates and samples. Numerical failure is reported in result.run, never thrown.

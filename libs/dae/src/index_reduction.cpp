@@ -1,0 +1,237 @@
+#include "ergon/dae/index_reduction.h"
+
+#include <algorithm>
+#include <map>
+#include <random>
+#include <set>
+
+#include <Eigen/Dense>
+
+#include "ergon/base/error.h"
+#include "ergon/expr/builders.h"
+#include "ergon/expr/differentiate.h"
+#include "ergon/expr/evaluate.h"
+#include "ergon/expr/resolve.h"
+
+namespace ergon::dae {
+
+namespace ex = ergon::expr;
+
+namespace {
+
+/// During reduction, x_j^(m) (m-th time derivative of unknown j) is the leaf
+/// Variable(j * kOrders + m).
+constexpr int kOrders = 16;
+
+int encode(int unknown, int order) { return unknown * kOrders + order; }
+int unknownOf(int code) { return code / kOrders; }
+int orderOf(int code) { return code % kOrders; }
+
+// Rewrites Variable j / Derivative j of the input into encoded order-0 / order-1 leaves.
+ex::ExprPtr toEncoded(const ex::ExprPtr& e) {
+  return ex::substitute(e, [](const ex::Node& leaf) -> ex::ExprPtr {
+    if (leaf.op == ex::Op::Variable) return ex::variable(encode(leaf.index, 0));
+    if (leaf.op == ex::Op::Derivative) return ex::variable(encode(leaf.index, 1));
+    return nullptr;
+  });
+}
+
+// d/dt of an encoded expression: x^(m) -> x^(m+1), t -> 1.
+ex::ExprPtr timeDerivative(const ex::ExprPtr& e) {
+  return ex::differentiate(e, [](const ex::Node& leaf) -> ex::ExprPtr {
+    if (leaf.op == ex::Op::Variable) {
+      if (orderOf(leaf.index) + 1 >= kOrders) throw InputError("index reduction needs derivatives of order 16 or more");
+      return ex::variable(leaf.index + 1);
+    }
+    if (leaf.op == ex::Op::Time) return ex::constant(1.0);
+    return nullptr;
+  });
+}
+
+std::string derivativeName(const std::string& name, int order) {
+  if (order == 0) return name;
+  if (order == 1) return "der(" + name + ")";
+  return "der" + std::to_string(order) + "(" + name + ")";
+}
+
+}  // namespace
+
+IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& structure) {
+  const int n = static_cast<int>(sys.unknowns.size());
+  const int m = static_cast<int>(sys.equations.size());
+
+  // 1. The equations and their time derivatives F_i^(k), k = 0..nu_i.
+  std::vector<int> nu(static_cast<size_t>(m), 0);
+  for (const auto& [eq, times] : structure.differentiatedEquations) nu[static_cast<size_t>(eq)] = times;
+  std::vector<std::vector<ex::ExprPtr>> derivatives(static_cast<size_t>(m));
+  for (int i = 0; i < m; ++i) {
+    derivatives[static_cast<size_t>(i)].push_back(toEncoded(sys.equations[static_cast<size_t>(i)].residual));
+    for (int k = 1; k <= nu[static_cast<size_t>(i)]; ++k)
+      derivatives[static_cast<size_t>(i)].push_back(timeDerivative(derivatives[static_cast<size_t>(i)].back()));
+  }
+
+  // 2. Highest order of each unknown in the differentiated system.
+  std::vector<int> highest(static_cast<size_t>(n), 0);
+  for (const auto& list : derivatives)
+    for (const auto& e : list)
+      ex::forEachNode(e, [&](const ex::Node& node) {
+        if (node.op == ex::Op::Variable)
+          highest[static_cast<size_t>(unknownOf(node.index))] =
+              std::max(highest[static_cast<size_t>(unknownOf(node.index))], orderOf(node.index));
+      });
+
+  // Numeric point for the selection: start values, derivatives 0; a seeded random point
+  // when the start point happens to be degenerate.
+  std::vector<double> point(static_cast<size_t>(n * kOrders), 0.0);
+  for (int j = 0; j < n; ++j) point[static_cast<size_t>(encode(j, 0))] = sys.unknowns[static_cast<size_t>(j)].start;
+  std::mt19937 random(12345);
+
+  // 3. Dummy derivatives, level by level (Mattsson-Soederlind).
+  std::set<int> dummies;  // encoded
+  int maxNu = 0;
+  for (int v : nu) maxNu = std::max(maxNu, v);
+  std::set<int> candidates;  // encoded x_j^(m)
+  for (int j = 0; j < n; ++j)
+    if (highest[static_cast<size_t>(j)] >= 1) candidates.insert(encode(j, highest[static_cast<size_t>(j)]));
+  for (int s = 0; s < maxNu; ++s) {
+    std::vector<ex::ExprPtr> level;
+    std::vector<int> levelSource;
+    for (int i = 0; i < m; ++i)
+      if (nu[static_cast<size_t>(i)] - s >= 1) {
+        level.push_back(derivatives[static_cast<size_t>(i)][static_cast<size_t>(nu[static_cast<size_t>(i)] - s)]);
+        levelSource.push_back(i);
+      }
+    if (level.empty()) break;
+
+    // Candidates in order of preference: derivatives of unknowns without a given start
+    // value first (so that the states the user initialised stay states), later ones first.
+    std::vector<int> order(candidates.begin(), candidates.end());
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      bool fa = sys.unknowns[static_cast<size_t>(unknownOf(a))].fixedStart;
+      bool fb = sys.unknowns[static_cast<size_t>(unknownOf(b))].fixedStart;
+      if (fa != fb) return !fa;
+      return a > b;
+    });
+    std::vector<std::vector<ex::ExprPtr>> partials(order.size());
+    for (size_t c = 0; c < order.size(); ++c)
+      for (const auto& e : level) partials[c].push_back(ex::partial(e, order[c], false));
+
+    // Greedy selection of columns that raise the numeric rank, at two points if needed.
+    std::vector<int> selected;
+    for (int attempt = 0; attempt < 2 && static_cast<int>(selected.size()) < static_cast<int>(level.size()); ++attempt) {
+      selected.clear();
+      if (attempt == 1)
+        for (auto& v : point) v = std::uniform_real_distribution<double>(0.3, 1.7)(random);
+      ex::EvalContext ctx;
+      ctx.t = 0.0;
+      ctx.y = point.data();
+      ctx.tables = &sys.tables;
+      Eigen::MatrixXd chosen(static_cast<Eigen::Index>(level.size()), 0);
+      for (size_t c = 0; c < order.size() && selected.size() < level.size(); ++c) {
+        Eigen::VectorXd col(static_cast<Eigen::Index>(level.size()));
+        for (size_t r = 0; r < level.size(); ++r) col[static_cast<Eigen::Index>(r)] = ex::evaluate(partials[c][r], ctx);
+        if (col.norm() == 0.0) continue;
+        Eigen::MatrixXd trial(chosen.rows(), chosen.cols() + 1);
+        trial << chosen, col;
+        Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(trial);
+        qr.setThreshold(1e-10);
+        if (qr.rank() == trial.cols()) {
+          chosen = trial;
+          selected.push_back(order[c]);
+        }
+      }
+    }
+    if (selected.size() < level.size()) {
+      std::set<std::string> elements;
+      for (int i : levelSource) elements.insert(sys.equations[static_cast<size_t>(i)].element);
+      std::string list;
+      for (const auto& e : elements) list += (list.empty() ? "" : ", ") + e;
+      throw InputError("index reduction failed: the differentiated constraints of " + list +
+                       " are dependent (the model is singular or over-constrained)");
+    }
+    candidates.clear();
+    for (int code : selected) {
+      dummies.insert(code);
+      if (orderOf(code) >= 1) candidates.insert(code - 1);
+    }
+  }
+
+  // 4. New unknowns: for unknown j with top non-dummy order r, orders 0..r-1 are states,
+  // order r is the derivative of state r-1 (or algebraic when r = 0), orders above r
+  // are algebraic dummy derivatives.
+  IndexReduction out;
+  out.system.tables = sys.tables;
+  std::vector<ex::ExprPtr> leafOf(static_cast<size_t>(n * kOrders));
+  auto addUnknown = [&](const Unknown& base, int order, UnknownRole role) {
+    Unknown u = base;
+    u.name = derivativeName(base.name, order);
+    if (order > 0) {
+      u.role = role;
+      u.start = 0.0;
+      u.fixedStart = false;
+    }
+    out.system.unknowns.push_back(u);
+    return static_cast<int>(out.system.unknowns.size()) - 1;
+  };
+  std::vector<std::pair<int, int>> chains;  // der(a) = b
+  for (int j = 0; j < n; ++j) {
+    const Unknown& u = sys.unknowns[static_cast<size_t>(j)];
+    int c = highest[static_cast<size_t>(j)];
+    int dummyCount = 0;
+    for (int k = 0; k <= c; ++k) dummyCount += dummies.count(encode(j, k)) ? 1 : 0;
+    int r = c - dummyCount;
+    int previousState = -1;
+    for (int k = 0; k <= c; ++k) {
+      int code = encode(j, k);
+      if (k < r) {
+        int id = addUnknown(u, k, u.role);
+        if (previousState >= 0) chains.push_back({previousState, id});
+        leafOf[static_cast<size_t>(code)] = ex::variable(id);
+        previousState = id;
+      } else if (k == r && r >= 1) {
+        leafOf[static_cast<size_t>(code)] = ex::derivative(previousState);
+      } else {
+        int id = addUnknown(u, k, u.role);
+        leafOf[static_cast<size_t>(code)] = ex::variable(id);
+        if (k > r && k >= 1) out.dummyDerivatives.push_back(derivativeName(u.name, k));
+        if (k == 0 && u.fixedStart && c >= 1) out.statesMadeAlgebraic.push_back(u.name);
+      }
+    }
+    if (c >= 1 && r == 0 && u.fixedStart) out.statesMadeAlgebraic.push_back(u.name);
+  }
+  std::sort(out.statesMadeAlgebraic.begin(), out.statesMadeAlgebraic.end());
+  out.statesMadeAlgebraic.erase(std::unique(out.statesMadeAlgebraic.begin(), out.statesMadeAlgebraic.end()),
+                                out.statesMadeAlgebraic.end());
+
+  // 5. Equations over the new unknowns.
+  auto decode = [&](const ex::ExprPtr& e) {
+    return ex::substitute(e, [&](const ex::Node& leaf) -> ex::ExprPtr {
+      if (leaf.op != ex::Op::Variable) return nullptr;
+      const ex::ExprPtr& mapped = leafOf[static_cast<size_t>(leaf.index)];
+      if (!mapped) throw InternalError("index reduction: unmapped derivative");
+      return mapped;
+    });
+  };
+  for (int i = 0; i < m; ++i) {
+    const Equation& eq = sys.equations[static_cast<size_t>(i)];
+    for (size_t k = 0; k < derivatives[static_cast<size_t>(i)].size(); ++k) {
+      Equation d = eq;
+      d.residual = decode(derivatives[static_cast<size_t>(i)][k]);
+      if (k > 0) d.what = eq.what + (k == 1 ? ", differentiated" : ", differentiated " + std::to_string(k) + " times");
+      out.system.equations.push_back(std::move(d));
+    }
+  }
+  for (const auto& [a, b] : chains)
+    out.system.equations.push_back({ex::sub(ex::derivative(a), ex::variable(b)),
+                                    out.system.unknowns[static_cast<size_t>(a)].element, "state chain"});
+
+  // 6. Values of the input's unknowns and derivatives.
+  for (int j = 0; j < n; ++j) {
+    out.valueOf.push_back(leafOf[static_cast<size_t>(encode(j, 0))]);
+    ex::ExprPtr d = highest[static_cast<size_t>(j)] >= 1 ? leafOf[static_cast<size_t>(encode(j, 1))] : nullptr;
+    out.derivativeOf.push_back(d ? d : ex::constant(0.0));
+  }
+  return out;
+}
+
+}  // namespace ergon::dae
