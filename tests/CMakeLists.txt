@@ -1,6 +1,9 @@
 include(GoogleTest)
 # Tests mirror the source tree: tests/<lib>/ for libs/<lib>/, tests/apps/ for the programs.
-foreach(dir base expr model dae solver apps examples fuzz bench)
+foreach(dir base expr model dae solver sim apps examples fuzz bench)
+  if(dir STREQUAL "bench" AND NOT ERGON_BUILD_BENCHMARKS)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

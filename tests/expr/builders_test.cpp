@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "ergon/base/error.h"
+#include "ergon/expr/resolve.h"
 
 namespace ergon::expr {
 namespace {
@@ -136,6 +137,14 @@ TEST(Builders, Sum) {
   EXPECT_EQ(s->op, Op::Add);
   EXPECT_EQ(s->args[0], x);
   expectConstant(sum({constant(1), constant(2), constant(3)}), 6.0);
+  // Long sums are balanced: shallow trees with every term.
+  std::vector<ExprPtr> many;
+  for (int i = 0; i < 1000; ++i) many.push_back(variable(i));
+  const ExprPtr total = sum(many);
+  EXPECT_EQ(nodeCount(total), 1999);
+  int depth = 0;
+  for (ExprPtr n = total; n->op == Op::Add; n = n->args[0]) ++depth;
+  EXPECT_LT(depth, 30);
 }
 
 // Constant tests.

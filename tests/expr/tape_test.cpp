@@ -93,9 +93,20 @@ TEST(Tape, LongSums) {
   for (int i = 0; i < 10000; ++i) terms.push_back(mul(variable(i % 10), variable((i + 1) % 10)));
   const ExprPtr total = sum(terms);
   const Tape tape({total});
-  EXPECT_EQ(tape.instructionCount(), 10 + 10 + 9999);  // leaves, distinct products, additions
+  // At most: leaves, distinct products, additions (balanced halves may repeat and share).
+  EXPECT_LE(tape.instructionCount(), 10 + 10 + 9999);
   std::vector<double> y(10, 1.5);
   EXPECT_EQ(runTape(tape, 0.0, y.data(), nullptr), 10000 * 2.25);
+}
+
+// A left-folded chain 100000 deep (built without sum()) compiles and is released safely.
+TEST(Tape, DeepChain) {
+  ExprPtr chain = variable(0);
+  for (int i = 0; i < 100000; ++i) chain = add(chain, constant(1.0));
+  const Tape tape({chain});
+  const double y[1] = {0.0};
+  EXPECT_EQ(runTape(tape, 0.0, y, nullptr), 100000.0);
+  chain.reset();
 }
 
 // Unresolved names cannot be compiled.

@@ -60,8 +60,19 @@ struct Instance {
   std::map<std::string, int> paramState;
   std::map<std::string, int> nodeOf;            ///< element id -> flat node
   std::map<std::string, int> outputOf;          ///< block id -> unknown of its output
+  std::map<std::string, const Element*> byId;   ///< element id -> element
+  /// Signal links by destination element id.
+  std::map<std::string, std::vector<const model::SignalLink*>> linksInto;
 
   std::string prefix() const { return path.empty() ? "" : path + "."; }
+  const Element* find(const std::string& id) const {
+    auto it = byId.find(id);
+    return it == byId.end() ? nullptr : it->second;
+  }
+  void index() {
+    for (const auto& e : component->elements) byId[e.id] = &e;
+    for (const auto& l : component->signals) linksInto[l.to.element].push_back(&l);
+  }
 };
 
 /// The flattening pass.
@@ -85,6 +96,7 @@ class Flattener {
     checkAttachments();
     createBondUnknowns();
     createBlockUnknowns(*root_);
+    checkSignalLinks(*root_);
     generateEquations(*root_);
     declareOutputs(*root_);
     return std::move(result_);
@@ -107,6 +119,7 @@ class Flattener {
   void buildInstances(Instance& inst, std::vector<const Component*>& stack) {
     if (stack.size() > 64) fail(inst, "", "components nested more than 64 deep");
     stack.push_back(inst.component);
+    inst.index();
     for (const auto& e : inst.component->elements) {
       result_.elementCount++;
       if (e.kind != ElementKind::Component) continue;
@@ -298,11 +311,11 @@ class Flattener {
 
   // Resolves one bond end to (node, port); `intoNode` says whether power points into it.
   std::pair<int, std::string> bondEnd(Instance& inst, const Endpoint& ep, const std::string& what) {
-    const Element* e = inst.component->findElement(ep.element);
+    const Element* e = inst.find(ep.element);
     if (!e) fail(inst, "", what + ": no element \"" + ep.element + "\"");
     if (e->kind == ElementKind::Component) {
       Instance& child = *inst.children.at(e->id);
-      const Element* port = child.component->findElement(ep.port);
+      const Element* port = child.find(ep.port);
       if (ep.port.empty() || !port || port->kind != ElementKind::PowerPort)
         fail(inst, e->id, what + ": component has no power port \"" + ep.port + "\"");
       return {child.nodeOf.at(port->id), "outer"};
@@ -526,7 +539,7 @@ class Flattener {
     size_t dot = name.find('.');
     std::string head = name.substr(0, dot);
     std::string rest = dot == std::string::npos ? "" : name.substr(dot + 1);
-    const Element* e = inst.component->findElement(head);
+    const Element* e = inst.find(head);
     if (!e) return nullptr;
     std::string path = inst.prefix() + e->id;
 
@@ -542,7 +555,7 @@ class Flattener {
     if (e->kind == ElementKind::Component) {
       Instance& child = *inst.children.at(e->id);
       if (rest.empty()) error("\"" + path + "\" is a component; name something inside it");
-      const Element* port = child.component->findElement(rest);
+      const Element* port = child.find(rest);
       if (port && port->kind == ElementKind::SignalOutput) {
         return signalInto(child, port->id, "", depth + 1);
       }
@@ -590,7 +603,10 @@ class Flattener {
   ex::ExprPtr signalInto(Instance& inst, const std::string& element, const std::string& port,
                          int depth) {
     const model::SignalLink* found = nullptr;
-    for (const auto& link : inst.component->signals) {
+    static const std::vector<const model::SignalLink*> none;
+    auto links = inst.linksInto.find(element);
+    for (const model::SignalLink* linkPtr : links == inst.linksInto.end() ? none : links->second) {
+      const model::SignalLink& link = *linkPtr;
       bool match = link.to.element == element &&
                    (link.to.port == port || (port.empty() && link.to.port == "in") ||
                     (port == "in" && link.to.port.empty()));
@@ -611,6 +627,44 @@ class Flattener {
     }, depth);
     if (!r) fail(inst, element, "signal from \"" + found->from.text() + "\": no such element");
     return r;
+  }
+
+  // Every signal link ends at a real input and starts at a real source.
+  void checkSignalLinks(Instance& inst) {
+    for (const auto& link : inst.component->signals) {
+      std::string what = "signal " + link.from.text() + " -> " + link.to.text();
+      const Element* to = inst.find(link.to.element);
+      if (!to) fail(inst, "", what + ": no element \"" + link.to.element + "\"");
+      bool ok = false;
+      const std::string& port = link.to.port;
+      switch (to->kind) {
+        case ElementKind::Component: {
+          const Element* in = inst.children.at(to->id)->find(port);
+          ok = in && in->kind == ElementKind::SignalInput;
+          break;
+        }
+        case ElementKind::Gain: case ElementKind::Integrator: case ElementKind::Table:
+        case ElementKind::SignalOutput:
+          ok = port.empty() || port == "in";
+          break;
+        case ElementKind::Sum: {
+          std::string signs = to->has("signs") && to->properties.at("signs").is_string()
+                                  ? to->properties.at("signs").get<std::string>() : "";
+          ok = std::find(to->inputs.begin(), to->inputs.end(), port) != to->inputs.end();
+          for (size_t i = 0; i < signs.size() && to->inputs.empty(); ++i) ok |= port == "in" + std::to_string(i + 1);
+          break;
+        }
+        default:
+          ok = std::find(to->inputs.begin(), to->inputs.end(), port) != to->inputs.end();
+      }
+      if (!ok) fail(inst, to->id, what + ": \"" + (port.empty() ? to->id : port) + "\" is not an input of " +
+                                      model::kindName(to->kind) + " '" + to->id + "'");
+      auto [name, idx] = splitIndex(link.from.port);
+      std::string full = link.from.port.empty() ? link.from.element : link.from.element + "." + name;
+      ex::ExprPtr r = reference(inst, full, idx, [&](const std::string& m) { fail(inst, to->id, what + ": " + m); });
+      if (!r) fail(inst, to->id, what + ": no element \"" + link.from.element + "\"");
+    }
+    for (auto& [id, child] : inst.children) checkSignalLinks(*child);
   }
 
   // A lookup for an element's expressions: its named signal inputs and its own variables.
@@ -885,8 +939,7 @@ class Flattener {
         break;
       case ElementKind::Table: {
         int id = loadTable(inst, e);
-        bool connected = false;
-        for (const auto& link : inst.component->signals) connected |= link.to.element == e.id;
+        bool connected = inst.linksInto.count(e.id) != 0;
         ex::ExprPtr x = connected ? input("") : ex::timeNode();
         addEquation(ex::sub(ex::variable(inst.outputOf.at(e.id)), ex::make(ex::Op::Table, {x}, id)), path,
                     "block: out = table(in)");

@@ -62,15 +62,25 @@ class Reducer {
     }
   }
 
-  // Tries to eliminate one unknown with each live equation, defining it by the equation.
+  // Tries to eliminate one unknown with each live equation, defining it by the equation;
+  // equations changed by a substitution are tried again.
   void pass(int maxSize) {
-    bool changed = true;
-    while (changed) {
-      changed = false;
-      for (size_t i = 0; i < equations_.size(); ++i) {
-        if (!alive_[i]) continue;
-        if (eliminateWith(static_cast<int>(i), maxSize)) changed = true;
-      }
+    std::vector<int> work;
+    for (size_t i = equations_.size(); i-- > 0;)
+      if (alive_[i]) work.push_back(static_cast<int>(i));
+    queued_.assign(equations_.size(), true);
+    while (!work.empty()) {
+      int i = work.back();
+      work.pop_back();
+      queued_[static_cast<size_t>(i)] = false;
+      if (!alive_[static_cast<size_t>(i)]) continue;
+      touched_.clear();
+      if (!eliminateWith(i, maxSize)) continue;
+      for (int j : touched_)
+        if (alive_[static_cast<size_t>(j)] && !queued_[static_cast<size_t>(j)]) {
+          queued_[static_cast<size_t>(j)] = true;
+          work.push_back(j);
+        }
     }
   }
 
@@ -135,6 +145,7 @@ class Reducer {
         continue;
       }
       index(j);
+      touched_.push_back(j);
     }
   }
 
@@ -196,6 +207,8 @@ class Reducer {
   std::vector<bool> differential_;
   std::vector<std::set<int>> occurrences_;
   std::vector<int> order_;
+  std::vector<bool> queued_;
+  std::vector<int> touched_;
   int aliasCount_ = 0, substitutedCount_ = 0, removed_ = 0;
 };
 

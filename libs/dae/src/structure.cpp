@@ -164,16 +164,19 @@ StructureReport analyseStructure(const EquationSystem& system) {
   std::vector<int> assign(base.size(), -1);       // variable -> equation
 
   // One augmenting-path search from equation `root` (iterative depth-first).
+  // Marks hold the number of the search that set them, so no clearing is needed.
   std::vector<int> eqMark, varMark;
   std::vector<int> visitedEqs, visitedVars;
+  int search = 0;
   auto augment = [&](int root) {
-    eqMark.assign(eqVars.size(), 0);
-    varMark.assign(base.size(), 0);
+    ++search;
+    eqMark.resize(eqVars.size(), 0);
+    varMark.resize(base.size(), 0);
     visitedEqs.clear();
     visitedVars.clear();
     struct Frame { int eq; size_t pos; int via; };
     std::vector<Frame> stack{{root, 0, -1}};
-    eqMark[static_cast<size_t>(root)] = 1;
+    eqMark[static_cast<size_t>(root)] = search;
     visitedEqs.push_back(root);
     // First pass at each level: a free active variable ends the path.
     while (!stack.empty()) {
@@ -183,7 +186,7 @@ StructureReport analyseStructure(const EquationSystem& system) {
       for (int v : vs)
         if (derivOf[static_cast<size_t>(v)] < 0 && assign[static_cast<size_t>(v)] < 0) { freeVar = v; break; }
       if (freeVar >= 0) {
-        varMark[static_cast<size_t>(freeVar)] = 1;
+        varMark[static_cast<size_t>(freeVar)] = search;
         visitedVars.push_back(freeVar);
         // Flip the path back to the root.
         int v = freeVar;
@@ -197,12 +200,12 @@ StructureReport analyseStructure(const EquationSystem& system) {
       bool descended = false;
       while (f.pos < vs.size()) {
         int v = vs[f.pos++];
-        if (derivOf[static_cast<size_t>(v)] >= 0 || varMark[static_cast<size_t>(v)]) continue;
-        varMark[static_cast<size_t>(v)] = 1;
+        if (derivOf[static_cast<size_t>(v)] >= 0 || varMark[static_cast<size_t>(v)] == search) continue;
+        varMark[static_cast<size_t>(v)] = search;
         visitedVars.push_back(v);
         int next = assign[static_cast<size_t>(v)];
-        if (next < 0 || eqMark[static_cast<size_t>(next)]) continue;
-        eqMark[static_cast<size_t>(next)] = 1;
+        if (next < 0 || eqMark[static_cast<size_t>(next)] == search) continue;
+        eqMark[static_cast<size_t>(next)] = search;
         visitedEqs.push_back(next);
         stack.push_back({next, 0, v});
         descended = true;

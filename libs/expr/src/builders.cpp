@@ -3,18 +3,45 @@
 #include "ergon/expr/builders.h"
 
 #include <cstring>
+#include <vector>
 #include <utility>
 
 #include "ergon/base/error.h"
+#include "node_alloc.h"
 #include "op_math.h"
 
 namespace ergon::expr {
+
+// Iterative teardown: while the outermost destroyNode() call drains its queue, nested calls
+// (from releasing queued operands) only append their operands to it.
+namespace detail {
+
+void destroyNode(Node* node) noexcept {
+  // The queue of the outermost call; a plain pointer, so usable even during thread exit.
+  thread_local std::vector<ExprPtr>* active = nullptr;
+  std::vector<ExprPtr> operands = std::move(node->args);
+  node->~Node();
+  if (active) {
+    for (auto& a : operands) active->push_back(std::move(a));
+    return;
+  }
+  std::vector<ExprPtr> queue = std::move(operands);
+  active = &queue;
+  while (!queue.empty()) {
+    ExprPtr last = std::move(queue.back());
+    queue.pop_back();
+    last.reset();  // may re-enter destroyNode(), which appends to `queue`
+  }
+  active = nullptr;
+}
+
+}  // namespace detail
 
 namespace {
 
 // A fresh operator node with the given operands.
 ExprPtr node(Op op, std::vector<ExprPtr> args, int index = -1) {
-  auto n = std::make_shared<Node>();
+  auto n = detail::newNode();
   n->op = op;
   n->index = index;
   n->args = std::move(args);
@@ -30,14 +57,14 @@ bool sameConstant(const ExprPtr& a, const ExprPtr& b) {
 
 // Leaves.
 ExprPtr constant(double value) {
-  auto n = std::make_shared<Node>();
+  auto n = detail::newNode();
   n->op = Op::Constant;
   n->value = value;
   return n;
 }
 
 ExprPtr symbol(const std::string& name, int symbolIndex) {
-  auto n = std::make_shared<Node>();
+  auto n = detail::newNode();
   n->op = Op::Symbol;
   n->name = name;
   n->symbolIndex = symbolIndex;
@@ -45,21 +72,21 @@ ExprPtr symbol(const std::string& name, int symbolIndex) {
 }
 
 ExprPtr variable(int index) {
-  auto n = std::make_shared<Node>();
+  auto n = detail::newNode();
   n->op = Op::Variable;
   n->index = index;
   return n;
 }
 
 ExprPtr derivative(int index) {
-  auto n = std::make_shared<Node>();
+  auto n = detail::newNode();
   n->op = Op::Derivative;
   n->index = index;
   return n;
 }
 
 ExprPtr timeNode() {
-  auto n = std::make_shared<Node>();
+  auto n = detail::newNode();
   n->op = Op::Time;
   return n;
 }
@@ -70,9 +97,11 @@ bool isConstant(const ExprPtr& e) { return e && e->op == Op::Constant; }
 bool isConstant(const ExprPtr& e, double value) { return isConstant(e) && e->value == value; }
 
 // Arithmetic with folding of constants and neutral operands.
+// Negations are pulled outward (exact in IEEE arithmetic): x*-1 = -x, a + -b = a - b, ...
 ExprPtr neg(const ExprPtr& a) {
   if (isConstant(a)) return constant(-a->value);
   if (a->op == Op::Neg) return a->args[0];
+  if (a->op == Op::Sub) return sub(a->args[1], a->args[0]);
   return node(Op::Neg, {a});
 }
 
@@ -80,6 +109,9 @@ ExprPtr add(const ExprPtr& a, const ExprPtr& b) {
   if (isConstant(a) && isConstant(b)) return constant(a->value + b->value);
   if (isConstant(b, 0.0)) return a;
   if (isConstant(a, 0.0)) return b;
+  if (b->op == Op::Neg) return sub(a, b->args[0]);
+  if (isConstant(b) && b->value < 0) return node(Op::Sub, {a, constant(-b->value)});
+  if (a->op == Op::Neg) return sub(b, a->args[0]);
   return node(Op::Add, {a, b});
 }
 
@@ -87,6 +119,9 @@ ExprPtr sub(const ExprPtr& a, const ExprPtr& b) {
   if (isConstant(a) && isConstant(b)) return constant(a->value - b->value);
   if (isConstant(b, 0.0)) return a;
   if (isConstant(a, 0.0)) return neg(b);
+  if (b->op == Op::Neg) return add(a, b->args[0]);
+  if (isConstant(b) && b->value < 0) return node(Op::Add, {a, constant(-b->value)});
+  if (a->op == Op::Neg) return neg(add(a->args[0], b));
   return node(Op::Sub, {a, b});
 }
 
@@ -95,13 +130,22 @@ ExprPtr mul(const ExprPtr& a, const ExprPtr& b) {
   if (isConstant(a, 0.0) || isConstant(b, 0.0)) return constant(0.0);
   if (isConstant(a, 1.0)) return b;
   if (isConstant(b, 1.0)) return a;
+  if (isConstant(a, -1.0)) return neg(b);
+  if (isConstant(b, -1.0)) return neg(a);
+  if (a->op == Op::Neg && b->op == Op::Neg) return mul(a->args[0], b->args[0]);
+  if (a->op == Op::Neg) return neg(mul(a->args[0], b));
+  if (b->op == Op::Neg) return neg(mul(a, b->args[0]));
   return node(Op::Mul, {a, b});
 }
 
 ExprPtr div(const ExprPtr& a, const ExprPtr& b) {
   if (isConstant(a) && isConstant(b)) return constant(a->value / b->value);
   if (isConstant(b, 1.0)) return a;
+  if (isConstant(b, -1.0)) return neg(a);
   if (isConstant(a, 0.0)) return constant(0.0);
+  if (a->op == Op::Neg && b->op == Op::Neg) return div(a->args[0], b->args[0]);
+  if (a->op == Op::Neg) return neg(div(a->args[0], b));
+  if (b->op == Op::Neg) return neg(div(a, b->args[0]));
   return node(Op::Div, {a, b});
 }
 
@@ -142,11 +186,26 @@ ExprPtr make(Op op, std::vector<ExprPtr> args, int index) {
   return node(op, std::move(args), index);
 }
 
-// Left-to-right sum.
+// Sum of terms[first, last): left to right for short runs (readable, conventional order),
+// halved recursively beyond, so that long generated sums stay shallow trees.
+namespace {
+
+ExprPtr sumRange(const std::vector<ExprPtr>& terms, size_t first, size_t last) {
+  constexpr size_t kChain = 16;
+  if (last - first <= kChain) {
+    ExprPtr total = terms[first];
+    for (size_t i = first + 1; i < last; ++i) total = add(total, terms[i]);
+    return total;
+  }
+  const size_t middle = first + (last - first + 1) / 2;
+  return add(sumRange(terms, first, middle), sumRange(terms, middle, last));
+}
+
+}  // namespace
+
 ExprPtr sum(const std::vector<ExprPtr>& terms) {
-  ExprPtr total = constant(0.0);
-  for (const auto& term : terms) total = add(total, term);
-  return total;
+  if (terms.empty()) return constant(0.0);
+  return sumRange(terms, 0, terms.size());
 }
 
 }  // namespace ergon::expr

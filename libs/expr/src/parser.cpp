@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <utility>
 
+#include "node_alloc.h"
+
 namespace ergon::expr {
 
 namespace {
@@ -145,7 +147,7 @@ class Parser {
 
   // Node construction with position and depth bookkeeping.
   Parsed makeNode(Op op, int position, std::vector<Parsed> operands) {
-    auto n = std::make_shared<Node>();
+    auto n = detail::newNode();
     n->op = op;
     n->position = position;
     int depth = 0;
@@ -324,7 +326,7 @@ class Parser {
     } else
     if (result.ec != std::errc() || result.ptr != last)
       throw ParseError(static_cast<int>(start), "malformed number");
-    auto n = std::make_shared<Node>();
+    auto n = detail::newNode();
     n->op = Op::Constant;
     n->value = value;
     n->position = static_cast<int>(start);
@@ -347,7 +349,7 @@ class Parser {
     }
     skipSpace();
     if (peek() == '(') return parseCall(name, start);
-    auto n = std::make_shared<Node>();
+    auto n = detail::newNode();
     n->op = Op::Symbol;
     n->name = name;
     n->position = start;

@@ -23,7 +23,11 @@ constexpr double kE = 2.71828182845904523536;
 // subtrees shared (and the work linear on DAGs).
 class Rebuilder {
  public:
-  explicit Rebuilder(const std::function<ExprPtr(const Node&)>& replace) : replace_(replace) {}
+  /// keepUnchanged: a subtree in which nothing was replaced is returned as it is (for trees
+  /// already built by the folding builders); otherwise every operator is rebuilt (folding
+  /// parsed text).
+  Rebuilder(const std::function<ExprPtr(const Node&)>& replace, bool keepUnchanged)
+      : replace_(replace), keepUnchanged_(keepUnchanged) {}
 
   ExprPtr run(const ExprPtr& e) {
     if (auto it = memo_.find(e.get()); it != memo_.end()) return it->second;
@@ -34,7 +38,15 @@ class Rebuilder {
     } else {
       std::vector<ExprPtr> args;
       args.reserve(e->args.size());
-      for (const auto& a : e->args) args.push_back(run(a));
+      bool changed = false;
+      for (const auto& a : e->args) {
+        args.push_back(run(a));
+        changed = changed || args.back() != a;
+      }
+      if (keepUnchanged_ && !changed) {
+        memo_.emplace(e.get(), e);
+        return e;
+      }
       const std::vector<ExprPtr> operands = args;
       result = make(e->op, std::move(args), e->index);
       // A freshly built node inherits the source position of the node it replaces.
@@ -48,6 +60,7 @@ class Rebuilder {
 
  private:
   const std::function<ExprPtr(const Node&)>& replace_;
+  bool keepUnchanged_;
   std::unordered_map<const Node*, ExprPtr> memo_;
 };
 
@@ -219,13 +232,13 @@ int countNodes(const Node& n, std::unordered_map<const Node*, int>& memo) {
 }  // namespace
 
 ExprPtr substitute(const ExprPtr& e, const std::function<ExprPtr(const Node& leaf)>& replace) {
-  Rebuilder rebuilder(replace);
+  Rebuilder rebuilder(replace, true);
   return rebuilder.run(e);
 }
 
 ExprPtr resolveSymbols(const ExprPtr& e,
                        const std::function<ExprPtr(const Node& symbol)>& lookup) {
-  return substitute(e, [&](const Node& leaf) -> ExprPtr {
+  std::function<ExprPtr(const Node&)> replace = [&](const Node& leaf) -> ExprPtr {
     if (leaf.op != Op::Symbol) return nullptr;
     if (ExprPtr found = lookup ? lookup(leaf) : nullptr) return found;
     if (leaf.symbolIndex == 0) {
@@ -235,7 +248,9 @@ ExprPtr resolveSymbols(const ExprPtr& e,
     }
     throw ParseError(leaf.position < 0 ? 0 : leaf.position,
                      "unknown name '" + symbolText(leaf) + "'");
-  });
+  };
+  Rebuilder rebuilder(replace, false);
+  return rebuilder.run(e);
 }
 
 void forEachNode(const ExprPtr& e, const std::function<void(const Node&)>& visit) {

@@ -1,0 +1,40 @@
+#pragma once
+// Private: allocation of expression nodes. Nodes made here are destroyed iteratively, so
+// releasing a very deep tree (a long generated sum, say) cannot overflow the stack.
+
+#include <memory>
+#include <type_traits>
+
+#include "ergon/expr/node.h"
+
+namespace ergon::expr::detail {
+
+/// Destroys `node` in place; its operands are released by a loop, not by recursion.
+void destroyNode(Node* node) noexcept;
+
+/// Allocator for std::allocate_shared whose destroy() hands Nodes to destroyNode().
+template <class T>
+struct NodeAllocator {
+  using value_type = T;
+  NodeAllocator() = default;
+  template <class U>
+  NodeAllocator(const NodeAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) { return std::allocator<T>().allocate(n); }
+  void deallocate(T* p, std::size_t n) noexcept { std::allocator<T>().deallocate(p, n); }
+  template <class U>
+  void destroy(U* p) noexcept {
+    if constexpr (std::is_same_v<U, Node>) destroyNode(p);
+    else p->~U();
+  }
+  template <class U>
+  bool operator==(const NodeAllocator<U>&) const noexcept { return true; }
+  template <class U>
+  bool operator!=(const NodeAllocator<U>&) const noexcept { return false; }
+};
+
+/// A fresh default node; every node of the library is made by this.
+inline std::shared_ptr<Node> newNode() {
+  return std::allocate_shared<Node>(NodeAllocator<Node>());
+}
+
+}  // namespace ergon::expr::detail

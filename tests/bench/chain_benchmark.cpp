@@ -1,0 +1,68 @@
+// Benchmark: build time (text to compiled DAE) and 10 s simulation time of a chain of N
+// mass-spring-damper cells, N = 10, 100, 1000, 10000. Prints a Markdown table.
+// Usage: chain_benchmark [N ...] [--repeat R]
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "chain_model.h"
+#include "ergon/dae/model_build.h"
+#include "ergon/model/bgm_file.h"
+#include "ergon/sim/simulation.h"
+
+using Clock = std::chrono::steady_clock;
+
+static double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+int main(int argc, char** argv) {
+  std::vector<int> sizes;
+  int repeat = 3;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--repeat" && i + 1 < argc) repeat = std::atoi(argv[++i]);
+    else sizes.push_back(std::atoi(a.c_str()));
+  }
+  if (sizes.empty()) sizes = {10, 100, 1000, 10000};
+
+  std::printf("| N | unknowns (full) | unknowns (reduced) | build [s] | simulate 10 s [s] | steps | "
+              "Jacobian evals | linear solver |\n|---|---|---|---|---|---|---|---|\n");
+  for (int n : sizes) {
+    // The document as text, as if read from a file.
+    std::string text = ergon::model::serializeComponent(ergon::bench::makeChainModel(n));
+    double bestBuild = 1e30, bestSolve = 1e30;
+    ergon::sim::SimulationResult last;
+    size_t full = 0, reduced = 0;
+    for (int r = 0; r < repeat; ++r) {
+      // Build: parse, flatten, reduce, analyse, compile.
+      auto t0 = Clock::now();
+      ergon::model::Component doc = ergon::model::parseComponent(text, "chain.bgm");
+      ergon::dae::BuiltModel model = ergon::dae::buildModel(doc, "chain.bgm");
+      auto t1 = Clock::now();
+      bestBuild = std::min(bestBuild, seconds(t0, t1));
+      full = model.flat.system.unknowns.size();
+      reduced = model.solvedSystem.unknowns.size();
+
+      // Simulate 10 s with the model's settings.
+      ergon::sim::RunRequest request = ergon::sim::defaultRequest(model);
+      auto t2 = Clock::now();
+      last = ergon::sim::simulate(model, request);
+      auto t3 = Clock::now();
+      bestSolve = std::min(bestSolve, seconds(t2, t3));
+      if (last.run.status != ergon::solver::RunStatus::Finished) {
+        std::fprintf(stderr, "N = %d: run failed: %s\n", n, last.run.message.c_str());
+        return 1;
+      }
+    }
+    const auto& s = last.run.statistics;
+    std::printf("| %d | %zu | %zu | %.4f | %.4f | %ld | %ld | %s |\n", n, full, reduced, bestBuild,
+                bestSolve, s.steps, s.jacobianEvaluations, s.linearSolver.c_str());
+    std::fflush(stdout);
+  }
+  return 0;
+}
