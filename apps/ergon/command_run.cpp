@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -9,6 +10,14 @@
 #include "ergon/base/error.h"
 
 namespace ergon::cli {
+
+namespace {
+
+// Ctrl-C cancels the run; the samples computed so far are still written.
+volatile std::sig_atomic_t interrupted = 0;
+extern "C" void onInterrupt(int) { interrupted = 1; }
+
+}  // namespace
 
 int runCommand(const CommandLine& cl) {
   dae::BuiltModel model = buildFromCommandLine(cl);
@@ -27,7 +36,9 @@ int runCommand(const CommandLine& cl) {
   // A progress line on stderr when it is a terminal.
   bool showProgress = !cl.quiet && isatty(STDERR_FILENO);
   int lastPercent = -1;
+  std::signal(SIGINT, onInterrupt);
   auto progress = [&](double t, double tEnd) {
+    if (interrupted) return false;
     if (showProgress && tEnd > request.solver.tStart) {
       int percent = static_cast<int>(100.0 * (t - request.solver.tStart) / (tEnd - request.solver.tStart));
       if (percent != lastPercent) {
@@ -48,6 +59,12 @@ int runCommand(const CommandLine& cl) {
     sim::writeCsv(result.table, cl.out);
   }
   for (const auto& w : result.run.warnings) std::cerr << "ergon: solver warning: " << w << "\n";
+  if (result.run.status == solver::RunStatus::Cancelled) {
+    double reached = result.table.rows.empty() ? request.solver.tStart : result.table.rows.back()[0];
+    std::cerr << "ergon: " << cl.model << ": run interrupted at t = " << reached << " ("
+              << result.table.rows.size() << " samples written)\n";
+    return 130;
+  }
   if (result.run.status == solver::RunStatus::Failed) {
     std::cerr << "ergon: " << cl.model << ": simulation failed: " << result.run.message << " ("
               << result.table.rows.size() << " samples written)\n";

@@ -23,6 +23,64 @@ void collectLeaves(const ex::ExprPtr& e, std::vector<int>& vars, std::vector<int
   });
 }
 
+// Number of nodes of `e`, counting shared subtrees at each use, stopping past `limit`.
+int countUpTo(const ex::ExprPtr& e, int limit) {
+  int count = 1;
+  for (const auto& a : e->args) {
+    if (count > limit) break;
+    count += countUpTo(a, limit - count);
+  }
+  return count;
+}
+
+// The constant coefficient c when `e` = c * y[v] + (terms without y[v]); nullopt when
+// y[v] enters otherwise (or not at all). Walks +, -, unary minus, products and quotients
+// by constants; anything else that holds y[v] makes it non-linear.
+struct Linear {
+  bool contains = false;
+  bool linear = true;
+  double coefficient = 0.0;
+};
+Linear linearIn(const ex::ExprPtr& e, int v) {
+  switch (e->op) {
+    case ex::Op::Variable:
+      return e->index == v ? Linear{true, true, 1.0} : Linear{};
+    case ex::Op::Constant: case ex::Op::Derivative: case ex::Op::Time: case ex::Op::Symbol:
+      return {};
+    case ex::Op::Neg: {
+      Linear a = linearIn(e->args[0], v);
+      a.coefficient = -a.coefficient;
+      return a;
+    }
+    case ex::Op::Add: case ex::Op::Sub: {
+      Linear a = linearIn(e->args[0], v), b = linearIn(e->args[1], v);
+      double sign = e->op == ex::Op::Add ? 1.0 : -1.0;
+      return {a.contains || b.contains, a.linear && b.linear, a.coefficient + sign * b.coefficient};
+    }
+    case ex::Op::Mul: {
+      Linear a = linearIn(e->args[0], v), b = linearIn(e->args[1], v);
+      if (!a.contains && !b.contains) return {};
+      if (a.contains && !b.contains && ex::isConstant(e->args[1]))
+        return {true, a.linear, a.coefficient * e->args[1]->value};
+      if (b.contains && !a.contains && ex::isConstant(e->args[0]))
+        return {true, b.linear, b.coefficient * e->args[0]->value};
+      return {true, false, 0.0};
+    }
+    case ex::Op::Div: {
+      Linear a = linearIn(e->args[0], v), b = linearIn(e->args[1], v);
+      if (!a.contains && !b.contains) return {};
+      if (a.contains && !b.contains && ex::isConstant(e->args[1]))
+        return {true, a.linear, a.coefficient / e->args[1]->value};
+      return {true, false, 0.0};
+    }
+    default: {
+      for (const auto& arg : e->args)
+        if (linearIn(arg, v).contains) return {true, false, 0.0};
+      return {};
+    }
+  }
+}
+
 // How strongly we want to keep an unknown's name: states and element variables are kept in
 // preference to junction and port variables, which are eliminated first.
 int eliminationPreference(const Unknown& u) {
@@ -86,7 +144,7 @@ class Reducer {
 
   bool eliminateWith(int i, int maxSize) {
     const ex::ExprPtr& r = equations_[static_cast<size_t>(i)].residual;
-    if (ex::nodeCount(r) > options_.maxEquationSize) return false;
+    if (countUpTo(r, options_.maxEquationSize) > options_.maxEquationSize) return false;
     std::vector<int> vars, ders;
     collectLeaves(r, vars, ders);
     std::sort(vars.begin(), vars.end());
@@ -101,13 +159,14 @@ class Reducer {
     });
     for (int v : vars) {
       if (differential_[static_cast<size_t>(v)]) continue;
-      ex::ExprPtr slope = ex::partial(r, v, false);
-      if (!ex::isConstant(slope) || slope->value == 0.0 || !std::isfinite(slope->value)) continue;
+      Linear lin = linearIn(r, v);
+      if (!lin.contains || !lin.linear || lin.coefficient == 0.0 || !std::isfinite(lin.coefficient)) continue;
+      ex::ExprPtr slope = ex::constant(lin.coefficient);
       ex::ExprPtr rest = ex::substitute(r, [&](const ex::Node& leaf) -> ex::ExprPtr {
         return leaf.op == ex::Op::Variable && leaf.index == v ? ex::constant(0.0) : nullptr;
       });
       ex::ExprPtr def = ex::div(ex::neg(rest), slope);
-      if (ex::nodeCount(def) > maxSize) continue;
+      if (countUpTo(def, maxSize) > maxSize) continue;
       // A definition holding derivatives would carry them out of the equations, hiding
       // from the solver which unknowns are differential: such equations stay.
       if (ex::containsNode(def, [](const ex::Node& node) { return node.op == ex::Op::Derivative; }))
@@ -121,7 +180,7 @@ class Reducer {
   void eliminate(int v, const ex::ExprPtr& def, int definingEquation) {
     definition_[static_cast<size_t>(v)] = def;
     order_.push_back(v);
-    bool alias = ex::nodeCount(def) <= 3;
+    bool alias = countUpTo(def, 3) <= 3;
     (alias ? aliasCount_ : substitutedCount_)++;
     alive_[static_cast<size_t>(definingEquation)] = false;
     removed_++;
@@ -163,11 +222,17 @@ class Reducer {
       out.reducedIndex[static_cast<size_t>(v)] = static_cast<int>(out.system.unknowns.size());
       out.system.unknowns.push_back(full_.unknowns[static_cast<size_t>(v)]);
     }
+    // One shared leaf per renumbered unknown and derivative.
+    std::vector<ex::ExprPtr> varLeaf(out.system.unknowns.size()), derLeaf(out.system.unknowns.size());
+    for (size_t k = 0; k < varLeaf.size(); ++k) {
+      varLeaf[k] = ex::variable(static_cast<int>(k));
+      derLeaf[k] = ex::derivative(static_cast<int>(k));
+    }
     auto renumber = [&](const ex::ExprPtr& e) {
       return ex::substitute(e, [&](const ex::Node& leaf) -> ex::ExprPtr {
-        if (leaf.op == ex::Op::Variable) return ex::variable(out.reducedIndex[static_cast<size_t>(leaf.index)]);
+        if (leaf.op == ex::Op::Variable) return varLeaf[static_cast<size_t>(out.reducedIndex[static_cast<size_t>(leaf.index)])];
         if (leaf.op == ex::Op::Derivative)
-          return ex::derivative(out.reducedIndex[static_cast<size_t>(leaf.index)]);
+          return derLeaf[static_cast<size_t>(out.reducedIndex[static_cast<size_t>(leaf.index)])];
         return nullptr;
       });
     };
@@ -187,7 +252,7 @@ class Reducer {
     for (int v = 0; v < n_; ++v) {
       out.valueOf[static_cast<size_t>(v)] =
           finalDef[static_cast<size_t>(v)] ? renumber(finalDef[static_cast<size_t>(v)])
-                                           : ex::variable(out.reducedIndex[static_cast<size_t>(v)]);
+                                           : varLeaf[static_cast<size_t>(out.reducedIndex[static_cast<size_t>(v)])];
     }
     for (size_t i = 0; i < equations_.size(); ++i) {
       if (!alive_[i]) continue;

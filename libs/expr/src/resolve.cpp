@@ -30,7 +30,7 @@ class Rebuilder {
       : replace_(replace), keepUnchanged_(keepUnchanged) {}
 
   ExprPtr run(const ExprPtr& e) {
-    if (auto it = memo_.find(e.get()); it != memo_.end()) return it->second;
+    if (const ExprPtr* known = find(e.get())) return *known;
     ExprPtr result;
     if (e->args.empty()) {
       result = replace_(*e);
@@ -44,7 +44,7 @@ class Rebuilder {
         changed = changed || args.back() != a;
       }
       if (keepUnchanged_ && !changed) {
-        memo_.emplace(e.get(), e);
+        remember(e.get(), e);
         return e;
       }
       const std::vector<ExprPtr> operands = args;
@@ -54,13 +54,34 @@ class Rebuilder {
       for (const auto& a : operands) fresh = fresh && result != a;
       if (fresh && result->position < 0) const_cast<Node&>(*result).position = e->position;
     }
-    memo_.emplace(e.get(), result);
+    remember(e.get(), result);
     return result;
   }
 
  private:
+  // Memo of rebuilt subtrees: a short list for the usual small trees, a hash map beyond.
+  const ExprPtr* find(const Node* n) const {
+    if (memo_.empty()) {
+      for (const auto& [key, value] : small_)
+        if (key == n) return &value;
+      return nullptr;
+    }
+    auto it = memo_.find(n);
+    return it == memo_.end() ? nullptr : &it->second;
+  }
+  void remember(const Node* n, const ExprPtr& value) {
+    if (memo_.empty() && small_.size() < 24) {
+      small_.emplace_back(n, value);
+      return;
+    }
+    if (memo_.empty())
+      for (const auto& [key, v] : small_) memo_.emplace(key, v);
+    memo_.emplace(n, value);
+  }
+
   const std::function<ExprPtr(const Node&)>& replace_;
   bool keepUnchanged_;
+  std::vector<std::pair<const Node*, ExprPtr>> small_;
   std::unordered_map<const Node*, ExprPtr> memo_;
 };
 
