@@ -295,15 +295,28 @@ class Flattener {
     for (auto& [id, child] : inst.children) createNodes(*child);
   }
 
-  // The vector size of a node's port.
+  // The vector size of a node's port. A TF/GY family modulus given as a matrix (an array of
+  // rows, or the name of a matrix parameter) sets its ports' sizes; its expressions are not
+  // compiled here, since signal inputs cannot be resolved before every node exists.
   int portDim(Instance& inst, const Element& e, const std::string& port) {
     if (e.kind == ElementKind::TF || e.kind == ElementKind::MTF || e.kind == ElementKind::GY ||
         e.kind == ElementKind::MGY) {
       const char* key = (e.kind == ElementKind::TF || e.kind == ElementKind::MTF) ? "m" : "r";
       auto it = e.properties.find(key);
       if (it != e.properties.end()) {
-        ExprMatrix m = modulus(inst, e);
-        if (!m.isScalar()) return port == "p1" ? m.cols : m.rows;
+        int rows = 1, cols = 1;
+        const Value& v = it->second;
+        if (v.is_array() && !v.empty() && v[0].is_array()) {
+          rows = static_cast<int>(v.size());
+          cols = static_cast<int>(v[0].size());
+        } else if (v.is_array()) {
+          rows = static_cast<int>(v.size());
+        } else if (v.is_string() && inst.component->findParameter(v.get<std::string>())) {
+          const ParamValue& p = param(inst, v.get<std::string>(), e.id);
+          rows = p.rows;
+          cols = p.cols;
+        }
+        if (rows != 1 || cols != 1) return port == "p1" ? cols : rows;
       }
     }
     return e.dim;

@@ -31,7 +31,11 @@ BuiltModel buildModel(const model::Component& document, const std::string& file,
   FlattenOptions flattenOptions;
   flattenOptions.overrides = options.overrides;
   b.flat = flatten(b.document, file, library, flattenOptions);
-  b.reduced = reduce(b.flat.system);
+  try {
+    b.reduced = reduce(b.flat.system);
+  } catch (const InputError& e) {
+    throw InputError(file + ": " + e.what());
+  }
   b.causality = assignCausality(b.flat.graph);
 
   // Structure: refuse singular models with a message naming the elements.

@@ -115,8 +115,17 @@ ExprPtr add(const ExprPtr& a, const ExprPtr& b) {
   return node(Op::Add, {a, b});
 }
 
+// The same unknown, derivative or time leaf (or the very same node).
+static bool sameLeaf(const ExprPtr& a, const ExprPtr& b) {
+  if (a == b) return a->op != Op::Constant;
+  if (a->op != b->op) return false;
+  if (a->op == Op::Variable || a->op == Op::Derivative) return a->index == b->index;
+  return a->op == Op::Time;
+}
+
 ExprPtr sub(const ExprPtr& a, const ExprPtr& b) {
   if (isConstant(a) && isConstant(b)) return constant(a->value - b->value);
+  if (sameLeaf(a, b)) return constant(0.0);
   if (isConstant(b, 0.0)) return a;
   if (isConstant(a, 0.0)) return neg(b);
   if (b->op == Op::Neg) return add(a, b->args[0]);

@@ -33,9 +33,8 @@ class Reader {
       fail("", "", "not an Ergon model: \"format\" must be \"" + std::string(kFormatName) + "\"");
     if (!j.contains("version") || !j["version"].is_number_integer())
       fail("", "", "\"version\" must be an integer");
-    int version = j["version"].get<int>();
-    if (version > kFormatVersion || version < 1)
-      fail("", "", "format version " + std::to_string(version) +
+    if (!integerIn(j["version"], 1, kFormatVersion))
+      fail("", "", "format version " + j["version"].dump() +
                        " is not supported (this Ergon reads version " +
                        std::to_string(kFormatVersion) + ")");
     return readComponent(j, "");
@@ -115,6 +114,17 @@ class Reader {
       return;
     }
     fail(path, element, "\"" + key + "\" must be a number, an expression or an array of them");
+  }
+
+  // An integer JSON value within [lo, hi], read without truncation.
+  static bool integerIn(const Json& v, long long lo, long long hi) {
+    if (!v.is_number_integer()) return false;
+    if (v.is_number_unsigned()) {
+      unsigned long long u = v.get<unsigned long long>();
+      return u <= static_cast<unsigned long long>(hi) && static_cast<long long>(u) >= lo;
+    }
+    long long x = v.get<long long>();
+    return x >= lo && x <= hi;
   }
 
   static bool isIdentifier(const std::string& s) {
@@ -256,9 +266,9 @@ class Reader {
     checkKeys(ej, allowed, "element '" + e.id + "' (kind " + kind + ")", path, e.id);
 
     if (ej.contains("dim")) {
-      if (!ej["dim"].is_number_integer() || ej["dim"].get<int>() < 1 || ej["dim"].get<int>() > 1000)
-        fail(path, e.id, "\"dim\" must be an integer from 1 to 1000");
-      e.dim = ej["dim"].get<int>();
+      // Read as 64-bit so that huge values are refused, not truncated.
+      if (!integerIn(ej["dim"], 1, 1000)) fail(path, e.id, "\"dim\" must be an integer from 1 to 1000");
+      e.dim = static_cast<int>(ej["dim"].get<long long>());
     }
     for (const auto& key : propertyKeys(e.kind)) {
       if (!ej.contains(key)) continue;
@@ -451,6 +461,21 @@ Component parseComponent(const std::string& text, const std::string& fileName) {
     size_t cut = what.find("syntax error");
     throw InputError(fileName + ":" + std::to_string(line) + ":" + std::to_string(column) +
                      ": malformed JSON: " + (cut == std::string::npos ? what : what.substr(cut)));
+  } catch (const nlohmann::json::exception& e) {
+    // Other JSON errors (a number too large for a double): name the file and the number.
+    std::string what = e.what();
+    size_t cut = what.find("] ");
+    std::string detail = cut == std::string::npos ? what : what.substr(cut + 2);
+    size_t quote = detail.find('\'');
+    int line = 0;
+    if (quote != std::string::npos) {
+      size_t end = detail.find('\'', quote + 1);
+      size_t at = text.find(detail.substr(quote + 1, end - quote - 1));
+      if (at != std::string::npos)
+        line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+    }
+    throw InputError(fileName + (line > 0 ? ":" + std::to_string(line) : std::string()) +
+                     ": malformed JSON: " + detail);
   }
   return Reader(text, fileName).readTop(j);
 }

@@ -1,0 +1,280 @@
+// The ergon command-line program: help, check, equations and run on the example model,
+// option handling, and one-line error messages with a nonzero exit status.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "ergon/base/file_io.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kErgon = ERGON_BIN_DIR "/ergon";
+const std::string kMsd = ERGON_MODELS_DIR "/examples/mass-spring-damper.bgm";
+
+// A scratch directory for the test's files, removed at the end.
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "ergon-cli-XXXXXX").string();
+    std::vector<char> buffer(pattern.begin(), pattern.end());
+    buffer.push_back('\0');
+    path_ = mkdtemp(buffer.data());
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  std::string file(const std::string& name) const { return (fs::path(path_) / name).string(); }
+
+ private:
+  std::string path_;
+};
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// Runs ergon with `args`, capturing stdout, stderr and the exit status.
+Result ergon(const std::vector<std::string>& args) {
+  static int counter = 0;
+  TempDir dir;
+  std::string out = dir.file("stdout" + std::to_string(++counter)), err = dir.file("stderr");
+  std::string command = quote(kErgon);
+  for (const auto& a : args) command += " " + quote(a);
+  command += " </dev/null >" + quote(out) + " 2>" + quote(err);
+  int raw = std::system(command.c_str());
+  Result r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = ergon::readFile(out);
+  r.err = ergon::readFile(err);
+  return r;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+std::vector<double> numbers(const std::string& line) {
+  std::vector<double> out;
+  std::istringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) out.push_back(std::strtod(cell.c_str(), nullptr));
+  return out;
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// Analytic step response of m x'' + b x' + k x = F0 from rest (underdamped).
+double msdPosition(double t, double m, double k, double b, double F0) {
+  double wn = std::sqrt(k / m), zeta = b / (2.0 * std::sqrt(k * m));
+  double wd = wn * std::sqrt(1.0 - zeta * zeta);
+  return F0 / k * (1.0 - std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta * wn / wd * std::sin(wd * t)));
+}
+
+// An error: nonzero status, nothing on stdout, exactly one line on stderr containing `what`.
+void expectOneLineError(const Result& r, const std::string& what) {
+  EXPECT_NE(r.status, 0);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+  EXPECT_TRUE(contains(r.err, what)) << "expected \"" << what << "\" in: " << r.err;
+  EXPECT_EQ(r.err.rfind("ergon: ", 0), 0u) << r.err;
+}
+
+// Help texts: the overview lists the commands, run --help the run options.
+TEST(ErgonCli, HelpTexts) {
+  Result r = ergon({"--help"});
+  EXPECT_EQ(r.status, 0);
+  EXPECT_TRUE(contains(r.out, "usage: ergon COMMAND")) << r.out;
+  for (const char* command : {"run MODEL.bgm", "equations MODEL.bgm", "check MODEL.bgm"})
+    EXPECT_TRUE(contains(r.out, command)) << command;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+
+  Result run = ergon({"run", "--help"});
+  EXPECT_EQ(run.status, 0);
+  EXPECT_TRUE(contains(run.out, "usage: ergon run MODEL.bgm")) << run.out;
+  for (const char* option : {"--t-end", "--step", "--rtol", "--set", "--out", "--all"})
+    EXPECT_TRUE(contains(run.out, option)) << option;
+
+  Result none = ergon({});
+  EXPECT_EQ(none.status, 0);
+  EXPECT_EQ(none.out, r.out);
+}
+
+// check: counts before and after reduction (10 -> 2 for the mass-spring-damper) and the index.
+TEST(ErgonCli, CheckPrintsCountsAndIndex) {
+  Result r = ergon({"check", kMsd});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, ": OK")) << r.out;
+  EXPECT_TRUE(contains(r.out, "elements: 5 (5 bond-graph nodes, 4 bonds)")) << r.out;
+  EXPECT_TRUE(contains(r.out, "before reduction: 10 equations, 10 unknowns")) << r.out;
+  EXPECT_TRUE(contains(r.out, "after reduction:  2 equations, 2 unknowns (2 differential, 0 algebraic)")) << r.out;
+  EXPECT_TRUE(contains(r.out, "structural index: 1")) << r.out;
+  EXPECT_TRUE(contains(r.out, "all storage elements in integral causality")) << r.out;
+}
+
+// equations: the unknowns by hierarchical name with their kind, and the eliminated ones.
+TEST(ErgonCli, EquationsListsNamedUnknowns) {
+  Result r = ergon({"equations", kMsd});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "Unknowns (2):")) << r.out;
+  EXPECT_TRUE(contains(r.out, "mass.p  differential")) << r.out;
+  EXPECT_TRUE(contains(r.out, "spring.q  differential")) << r.out;
+  EXPECT_TRUE(contains(r.out, "Equations (2)")) << r.out;
+  EXPECT_TRUE(contains(r.out, "Eliminated by reduction (8):")) << r.out;
+  EXPECT_TRUE(contains(r.out, "  damper.e = ")) << r.out;
+  EXPECT_TRUE(contains(r.out, "  k = 4")) << r.out;
+}
+
+// run --out: the declared outputs every 0.01 s from 0 to 20 s, the position as analytic.
+TEST(ErgonCli, RunWritesTheCsvFile) {
+  TempDir dir;
+  std::string out = dir.file("msd.csv");
+  Result r = ergon({"run", kMsd, "--out", out});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  auto rows = lines(ergon::readFile(out));
+  ASSERT_EQ(rows.size(), 2002u);
+  EXPECT_EQ(rows[0], "t,x,velocity,energy");
+  double worst = 0.0;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    auto v = numbers(rows[i]);
+    ASSERT_EQ(v.size(), 4u);
+    worst = std::max(worst, std::fabs(v[1] - msdPosition(v[0], 1.0, 4.0, 0.4, 2.0)));
+  }
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_EQ(numbers(rows.back())[0], 20.0);
+}
+
+// --set k=9 changes the result to the step response with k = 9.
+TEST(ErgonCli, SetChangesTheResult) {
+  Result base = ergon({"run", kMsd, "--quiet"});
+  Result r = ergon({"run", kMsd, "--set", "k=9", "--quiet"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_NE(r.out, base.out);
+  auto rows = lines(r.out);
+  ASSERT_EQ(rows.size(), 2002u);
+  for (size_t i = 1; i < rows.size(); i += 100) {
+    auto v = numbers(rows[i]);
+    EXPECT_NEAR(v[1], msdPosition(v[0], 1.0, 9.0, 0.4, 2.0), 1e-6) << v[0];
+  }
+}
+
+// --t-end 1 --step 0.1: 11 samples, t = 0, 0.1, ..., 1.
+TEST(ErgonCli, TimeSpanAndStepOptions) {
+  Result r = ergon({"run", kMsd, "--t-end", "1", "--step", "0.1"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  auto rows = lines(r.out);
+  ASSERT_EQ(rows.size(), 12u);
+  for (size_t i = 1; i < rows.size(); ++i) EXPECT_NEAR(numbers(rows[i])[0], 0.1 * static_cast<double>(i - 1), 1e-12);
+  EXPECT_EQ(numbers(rows.back())[0], 1.0);
+  // Without --quiet a summary line goes to stderr.
+  EXPECT_TRUE(contains(r.err, "11 samples")) << r.err;
+}
+
+// --all: every variable of the full system, by name.
+TEST(ErgonCli, AllWritesEveryVariable) {
+  Result r = ergon({"run", kMsd, "--all", "--t-end", "1", "--quiet"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  auto rows = lines(r.out);
+  ASSERT_FALSE(rows.empty());
+  std::vector<std::string> header;
+  std::istringstream in(rows[0]);
+  for (std::string cell; std::getline(in, cell, ',');) header.push_back(cell);
+  std::sort(header.begin() + 1, header.end());
+  EXPECT_EQ(header, (std::vector<std::string>{"t", "damper.e", "damper.f", "force.e", "force.f", "mass.e", "mass.f",
+                                              "mass.p", "spring.e", "spring.f", "spring.q"}));
+  EXPECT_EQ(rows.size(), 102u);
+}
+
+// Errors: one line naming the problem, nonzero status.
+TEST(ErgonCli, MissingFile) {
+  expectOneLineError(ergon({"run", "/nonexistent/model.bgm"}), "/nonexistent/model.bgm");
+}
+
+TEST(ErgonCli, UnknownCommand) { expectOneLineError(ergon({"frobnicate", kMsd}), "unknown command \"frobnicate\""); }
+
+TEST(ErgonCli, UnknownOption) { expectOneLineError(ergon({"run", kMsd, "--bogus"}), "\"--bogus\""); }
+
+TEST(ErgonCli, BadNumberForRtol) {
+  Result r = ergon({"run", kMsd, "--rtol", "abc"});
+  expectOneLineError(r, "--rtol");
+  EXPECT_TRUE(contains(r.err, "\"abc\" is not a number")) << r.err;
+}
+
+TEST(ErgonCli, OptionWithoutValue) { expectOneLineError(ergon({"run", kMsd, "--t-end"}), "--t-end needs a value"); }
+
+TEST(ErgonCli, SetOfUnknownParameter) { expectOneLineError(ergon({"run", kMsd, "--set", "zz=1"}), "zz"); }
+
+TEST(ErgonCli, CommandWithoutModel) { expectOneLineError(ergon({"check"}), "needs a model file"); }
+
+TEST(ErgonCli, InvalidSolverOption) {
+  expectOneLineError(ergon({"run", kMsd, "--step", "0"}), "outputStep = 0: must be positive");
+}
+
+TEST(ErgonCli, UnwritableOutputFile) {
+  expectOneLineError(ergon({"run", kMsd, "--out", "/nonexistent/dir/x.csv"}), "/nonexistent/dir/x.csv");
+}
+
+TEST(ErgonCli, MalformedModelFile) {
+  TempDir dir;
+  std::string bad = dir.file("bad.bgm");
+  std::ofstream(bad) << "{\"format\": \"ergon-bgm\", \"version\": 1, \"elements\": [ {\"id\": \"x\"\n";
+  expectOneLineError(ergon({"check", bad}), bad);
+  std::string typo = dir.file("typo.bgm");
+  std::ofstream(typo) << "{\"format\": \"ergon-bgm\", \"version\": 1,\n \"elements\": [\n"
+                         "  {\"id\": \"spring\", \"kind\": \"C\", \"K\": 1.0}]}\n";
+  Result r = ergon({"check", typo});
+  expectOneLineError(r, typo + ":3");
+  EXPECT_TRUE(contains(r.err, "unknown field \"K\"")) << r.err;
+}
+
+// A run that fails at t = 1 (sqrt of a negative number) writes the samples before the
+// failure and exits with 1, saying so on stderr.
+TEST(ErgonCli, FailingRunWritesSamplesAndExitsOne) {
+  TempDir dir;
+  std::string model = dir.file("fails.bgm");
+  std::ofstream(model) << R"J({"format": "ergon-bgm", "version": 1,
+    "elements": [{"id": "push", "kind": "Se", "e": "sqrt(1 - t)"}, {"id": "v", "kind": "1"},
+                 {"id": "mass", "kind": "I", "I": 1.0}],
+    "bonds": [{"from": "push", "to": "v"}, {"from": "v", "to": "mass"}],
+    "outputs": [{"name": "p", "expr": "mass.p"}],
+    "run": {"t_end": 2.0, "step": 0.01}})J";
+  std::string out = dir.file("fails.csv");
+  Result r = ergon({"run", model, "--out", out});
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "simulation failed")) << r.err;
+  auto rows = lines(ergon::readFile(out));
+  ASSERT_GE(rows.size(), 96u);
+  ASSERT_LE(rows.size(), 102u);
+  EXPECT_EQ(rows[0], "t,p");
+  EXPECT_TRUE(contains(r.err, "(" + std::to_string(rows.size() - 1) + " samples written)")) << r.err;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    auto v = numbers(rows[i]);
+    EXPECT_LE(v[0], 1.0 + 1e-12);
+    EXPECT_NEAR(v[1], 2.0 / 3.0 * (1.0 - std::pow(1.0 - v[0], 1.5)), 1e-5) << v[0];
+  }
+}
+
+}  // namespace

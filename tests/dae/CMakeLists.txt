@@ -1,0 +1,11 @@
+# Tests of libs/dae (and of libs/sim, in simulation_test.cpp), one file per source file.
+ergon_add_test(dae_tests
+  SOURCES
+    flatten_test.cpp
+    reduction_test.cpp
+    structure_test.cpp
+    causality_test.cpp
+    index_reduction_test.cpp
+    compiled_dae_test.cpp
+    simulation_test.cpp
+  DEPS Ergon::sim Eigen3::Eigen)

@@ -1,0 +1,172 @@
+#pragma once
+// Shared helpers of the example-model tests: load and run a model through the C++ API,
+// pick result columns by name, integrate sampled data, and a reference RK4 integrator.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ergon/dae/model_build.h"
+#include "ergon/sim/simulation.h"
+
+namespace ergon::examples_test {
+
+/// Absolute path of a file under models/ ("examples/series-rlc.bgm").
+inline std::string modelPath(const std::string& relative) {
+  return std::string(ERGON_MODELS_DIR) + "/" + relative;
+}
+
+/// A built model and the result of running it with its own run settings.
+struct ExampleRun {
+  dae::BuiltModel model;
+  sim::RunRequest request;
+  sim::SimulationResult result;
+
+  /// The samples of one column, by name ("t", an output name, or any variable with --all).
+  std::vector<double> column(const std::string& name) const {
+    const auto& cols = result.table.columns;
+    auto it = std::find(cols.begin(), cols.end(), name);
+    if (it == cols.end()) {
+      ADD_FAILURE() << "no column \"" << name << "\" in the results";
+      return {};
+    }
+    const auto c = static_cast<size_t>(it - cols.begin());
+    std::vector<double> values;
+    values.reserve(result.table.rows.size());
+    for (const auto& row : result.table.rows) values.push_back(row[c]);
+    return values;
+  }
+  /// The value of a column in the last sample.
+  double final(const std::string& name) const { return column(name).back(); }
+
+  double rtol() const { return request.solver.rtol; }
+  double atol() const { return request.solver.atol; }
+};
+
+/// Builds `relative` (under models/) and runs it with the model's run settings, optionally
+/// with parameter overrides and changes to the request (a longer t_end, every variable).
+inline ExampleRun runExample(const std::string& relative,
+                             const std::map<std::string, double>& overrides = {},
+                             const std::function<void(sim::RunRequest&)>& adjust = {}) {
+  ExampleRun run;
+  dae::BuildOptions options;
+  options.overrides = overrides;
+  run.model = dae::buildModel(modelPath(relative), options);
+  run.request = sim::defaultRequest(run.model);
+  if (adjust) adjust(run.request);
+  run.result = sim::simulate(run.model, run.request);
+  return run;
+}
+
+/// Every run must reach t_end without solver warnings.
+inline void expectCleanRun(const ExampleRun& run) {
+  EXPECT_EQ(run.result.run.status, solver::RunStatus::Finished) << run.result.run.message;
+  EXPECT_TRUE(run.result.run.warnings.empty())
+      << run.result.run.warnings.size() << " warnings, first: "
+      << (run.result.run.warnings.empty() ? "" : run.result.run.warnings.front());
+  ASSERT_FALSE(run.result.table.rows.empty());
+  EXPECT_NEAR(run.result.table.rows.back()[0], run.request.solver.tEnd, 1e-9);
+}
+
+/// Equation/unknown counts before (flat) and after (reduced) reduction.
+struct Counts {
+  size_t flatUnknowns, flatEquations, reducedUnknowns, reducedEquations;
+};
+
+inline void expectCounts(const dae::BuiltModel& model, const Counts& expected) {
+  EXPECT_EQ(model.flat.system.unknowns.size(), expected.flatUnknowns);
+  EXPECT_EQ(model.flat.system.equations.size(), expected.flatEquations);
+  EXPECT_EQ(model.reduced.system.unknowns.size(), expected.reducedUnknowns);
+  EXPECT_EQ(model.reduced.system.equations.size(), expected.reducedEquations);
+}
+
+/// Structural indices: `model.structure` is that of the full acausal system (the model's
+/// index: 1 as soon as it has algebraic port variables), `model.reducedStructure` that of
+/// the reduced system (0 when reduction leaves an ODE in disguise).
+inline void expectIndex(const dae::BuiltModel& model, int full, int reduced) {
+  EXPECT_EQ(model.structure.index, full);
+  EXPECT_EQ(model.reducedStructure.index, reduced);
+}
+
+/// Largest |computed - exact(t)| over the samples.
+inline double maxAbsError(const std::vector<double>& t, const std::vector<double>& computed,
+                          const std::function<double(double)>& exact) {
+  double worst = 0.0;
+  for (size_t i = 0; i < t.size(); ++i) worst = std::max(worst, std::abs(computed[i] - exact(t[i])));
+  return worst;
+}
+
+/// Largest |x| of a sampled signal (the scale of error bounds).
+inline double maxAbs(const std::vector<double>& x) {
+  double m = 0.0;
+  for (double v : x) m = std::max(m, std::abs(v));
+  return m;
+}
+
+/// Running trapezoidal integral of samples g(t_i): result[i] = int_{t_0}^{t_i} g dt.
+inline std::vector<double> cumulativeTrapezoid(const std::vector<double>& t, const std::vector<double>& g) {
+  std::vector<double> out(t.size(), 0.0);
+  for (size_t i = 1; i < t.size(); ++i) out[i] = out[i - 1] + 0.5 * (t[i] - t[i - 1]) * (g[i] + g[i - 1]);
+  return out;
+}
+
+/// Bound of the composite trapezoidal rule's error over the samples: the sum over the
+/// intervals of the local error bound h^3/12 |g''|, with |g''| on each interval estimated
+/// by the larger of the second differences at its two ends (uniform spacing h). Kept
+/// separate from the solver error in the tests' bounds.
+inline double trapezoidErrorBound(const std::vector<double>& t, const std::vector<double>& g) {
+  const size_t n = t.size();
+  if (n < 3) return 0.0;
+  const double h = t[1] - t[0];
+  std::vector<double> d2(n, 0.0);
+  for (size_t i = 1; i + 1 < n; ++i) d2[i] = std::abs(g[i + 1] - 2.0 * g[i] + g[i - 1]) / (h * h);
+  d2[0] = d2[1];
+  d2[n - 1] = d2[n - 2];
+  double sum = 0.0;
+  for (size_t i = 0; i + 1 < n; ++i) sum += h * h * h / 12.0 * std::max(d2[i], d2[i + 1]);
+  return sum;
+}
+
+/// Prints and records a measured error beside its bound.
+inline void reportError(const std::string& what, double error, double bound) {
+  std::cout << "[measured] " << what << ": " << error << " (bound " << bound << ")\n";
+  ::testing::Test::RecordProperty(what, std::to_string(error));
+}
+
+/// Classical fixed-step RK4 for x' = f(t, x), sampled at every `sampleStep` (with `substeps`
+/// RK4 steps between samples) from 0 to tEnd; an independent reference for linear ODEs
+/// written by hand in a test.
+template <size_t N>
+std::vector<std::array<double, N>> rk4(
+    const std::function<std::array<double, N>(double, const std::array<double, N>&)>& f,
+    std::array<double, N> x, double tEnd, double sampleStep, int substeps) {
+  std::vector<std::array<double, N>> samples{x};
+  const auto n = static_cast<long>(std::llround(tEnd / sampleStep));
+  const double h = sampleStep / substeps;
+  auto axpy = [](const std::array<double, N>& a, double s, const std::array<double, N>& b) {
+    std::array<double, N> r{};
+    for (size_t i = 0; i < N; ++i) r[i] = a[i] + s * b[i];
+    return r;
+  };
+  for (long k = 0; k < n; ++k) {
+    for (int j = 0; j < substeps; ++j) {
+      const double t = k * sampleStep + j * h;
+      const auto k1 = f(t, x);
+      const auto k2 = f(t + h / 2, axpy(x, h / 2, k1));
+      const auto k3 = f(t + h / 2, axpy(x, h / 2, k2));
+      const auto k4 = f(t + h, axpy(x, h, k3));
+      for (size_t i = 0; i < N; ++i) x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    }
+    samples.push_back(x);
+  }
+  return samples;
+}
+
+}  // namespace ergon::examples_test

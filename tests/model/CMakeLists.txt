@@ -1,0 +1,19 @@
+# Tests of libs/model (and of libs/base's file_io, which saving goes through).
+ergon_add_test(model_tests
+  SOURCES
+    bgm_file_test.cpp
+    element_kind_test.cpp
+    component_library_test.cpp
+    file_io_test.cpp
+  DEPS Ergon::model)
+
+# Build-time (semantic) errors of models: flattening, references, structure. Needs libs/dae.
+ergon_add_test(model_errors_tests
+  SOURCES model_errors_test.cpp
+  DEPS Ergon::dae)
+
+# Whole-executable entries too, so that `ctest -R model` selects these suites (the
+# per-case entries are named after the GoogleTest suites).
+add_test(NAME model_tests_all COMMAND model_tests)
+add_test(NAME model_errors_tests_all COMMAND model_errors_tests)
+set_tests_properties(model_tests_all model_errors_tests_all PROPERTIES TIMEOUT 300)
