@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "command_line.h"
+#include "ergon/expr/builders.h"
 #include "ergon/expr/resolve.h"
 
 namespace ergon::cli {
@@ -52,7 +53,8 @@ int equationsCommand(const CommandLine& cl) {
       << "):\n";
   for (size_t i = 0; i < model.flat.system.unknowns.size(); ++i) {
     if (model.reduced.reducedIndex[i] >= 0) continue;
-    out << "  " << model.allNames[i] << " = " << show(model.allExpressions[i], sys) << "\n";
+    out << "  " << model.allNames[i] << " = "
+        << show(dae::solvedExpression(model, expr::variable(static_cast<int>(i))), sys) << "\n";
   }
 
   out << "\nOutputs (" << model.outputNames.size() << "):\n";

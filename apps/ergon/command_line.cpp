@@ -103,6 +103,13 @@ CommandLine parseCommandLine(int argc, char** argv) {
       throw InputError("unexpected argument \"" + a + "\" (one model at a time)");
     }
   }
+  if (cl.help && cl.command != "help" && cl.command != "run" && cl.command != "equations" &&
+      cl.command != "check")
+    throw InputError("no help for \"" + cl.command + "\": commands are run, equations, check");
+  bool runOptions = cl.tEnd || cl.step || cl.rtol || cl.atol || cl.maxStep || !cl.out.empty() || cl.all;
+  if (runOptions && (cl.command == "check" || cl.command == "equations"))
+    throw InputError("ergon " + cl.command + " takes only --set; --t-end, --step, --rtol, --atol, "
+                     "--max-step, --out and --all are options of ergon run");
   if (!cl.help && cl.command != "help" && cl.model.empty())
     throw InputError("ergon " + cl.command + " needs a model file (ergon " + cl.command + " --help)");
   return cl;

@@ -138,15 +138,15 @@ TEST(CompiledDae, InlineModelsHaveExactJacobians) {
                  {"id": "w", "kind": "1", "dim": 3}, {"id": "body", "kind": "I", "dim": 3, "I": "J"},
                  {"id": "fr", "kind": "R", "dim": 3, "e": ["f[1]^3", "0.5*f[2]", "f[3]*abs(f[3])"]}],
     "bonds": [{"from": "torque", "to": "w"}, {"from": "w", "to": "body"}, {"from": "w", "to": "fr"}])J";
-  // A constant TF into a nonlinear C and a nonlinear conductance (index 2: the C's effort
-  // is imposed). A modulated MTF would belong here too, but flattening one whose modulus
-  // uses a signal input throws (see Flatten.DISABLED_ModulatedTransformerWithSignalInput).
+  // An MTF modulated by a signal into a nonlinear C and a nonlinear conductance (index 2:
+  // the C's effort is imposed).
   const char* nonlinear = R"J(
-    "elements": [{"id": "src", "kind": "Se", "e": "cos(t)"}, {"id": "tf", "kind": "TF", "m": 2.0},
-                 {"id": "c", "kind": "C", "e": "q + q^3"}, {"id": "j", "kind": "0"},
-                 {"id": "leak", "kind": "R", "f": "exp(e) - 1"}],
+    "elements": [{"id": "src", "kind": "Se", "e": "cos(t)"}, {"id": "ratio", "kind": "expr", "expr": "2 + sin(t)"},
+                 {"id": "tf", "kind": "MTF", "m": "r", "inputs": ["r"]}, {"id": "c", "kind": "C", "e": "q + q^3"},
+                 {"id": "j", "kind": "0"}, {"id": "leak", "kind": "R", "f": "exp(e) - 1"}],
     "bonds": [{"from": "src", "to": "tf.p1"}, {"from": "tf.p2", "to": "j"}, {"from": "j", "to": "c"},
-              {"from": "j", "to": "leak"}])J";
+              {"from": "j", "to": "leak"}],
+    "signals": [{"from": "ratio", "to": "tf.r"}])J";
   unsigned seed = 100;
   for (const char* body : {matrixModel, nonlinear}) {
     BuiltModel model = buildInline(body);

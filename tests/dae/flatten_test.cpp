@@ -332,13 +332,8 @@ TEST(Flatten, MtfWithThreeByTwoMatrixHasPortsOfDimTwoAndThree) {
 
 // A flow source f = 1 through an MTF modulated by a signal m(t) = 2 + sin t into a C:
 // q' = m(t), so q = 2t + 1 - cos t, and the source's effort is m(t) q.
-// DISABLED: library bug. Flattener::connectBonds (libs/dae/src/flatten.cpp, portDim at
-// line 305) evaluates the modulus of MTF/MGY to learn the port sizes before the block
-// outputs, states and bond attachments exist, so resolving the signal input fails:
-// std::out_of_range "map::at" from reference() (outputOf.at for a block output or a C/I
-// state) or "vector::_M_range_check" (fe.bonds.at(0) for a sensed bond variable). Every
-// MTF/MGY whose modulus uses an input is refused, and not as an InputError
-// (`ergon check` exits 3 with "ergon: map::at").
+// (Found failing with std::out_of_range "map::at": portDim compiled the modulus before
+// the block outputs existed; fixed in flatten.cpp during this work.)
 TEST(Flatten, ModulatedTransformerWithSignalInput) {
   const char* body = R"J(
     "elements": [{"id": "src", "kind": "Sf", "f": 1.0}, {"id": "ratio", "kind": "expr", "expr": "2 + sin(t)"},
@@ -404,7 +399,7 @@ TEST(Flatten, SignalBlocksGiveTheAnalyticIntegral) {
 
 // An Sf feeding a C and an R in parallel (0-junction): C e' = f0 - e/R, so the common effort
 // is e = R f0 (1 - exp(-t/(R C))) and q = C e, whatever the directions of the C, R and Sf
-// bonds: all 8 combinations give that answer.
+// bonds: all 8 combinations give that answer (the Sf's value is the flow leaving it).
 std::string rcModel(bool reverseC, bool reverseR, bool reverseSf) {
   auto bond = [](bool reverse, const char* element) {
     return reverse ? std::string("{\"from\": \"") + element + "\", \"to\": \"j\"}"

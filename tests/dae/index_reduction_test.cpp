@@ -174,8 +174,9 @@ TEST(IndexReduction, CartesianPendulumKeepsItsLengthAndPeriod) {
   double period = periodFromCrossings(zeroCrossings(ts, xs, us));
   double reference = rk4PendulumPeriod(L, g, theta0, 5.0, 1e-4);
   double exact = exactPendulumPeriod(L, g, theta0);
-  std::cout << "pendulum: length error " << worstLength << ", period " << period << " (RK4 " << reference
-            << ", exact " << exact << ")\n";
+  std::cout << "pendulum: length error " << worstLength << ", period " << period << ", relative difference to RK4 "
+            << std::fabs(period - reference) / reference << ", RK4 to exact " << std::fabs(reference - exact) / exact
+            << "\n";
   EXPECT_NEAR(reference, exact, 1e-6 * exact);  // the reference itself
   EXPECT_NEAR(period, reference, 1e-4 * reference);
 }

@@ -60,10 +60,10 @@ TEST(Reduction, ChainOfTwoPortJunctionsCollapsesToOneState) {
     SCOPED_TRACE(u.name);
     if (u.role == UnknownRole::Effort) {
       EXPECT_EQ(red.reducedIndex[i], -1);
-      EXPECT_TRUE(ex::isConstant(red.valueOf[i], 7.0)) << ex::toString(red.valueOf[i]);
+      EXPECT_TRUE(ex::isConstant(red.valueOf(i), 7.0)) << ex::toString(red.valueOf(i));
     } else if (u.role == UnknownRole::Flow) {
       EXPECT_EQ(red.reducedIndex[i], -1);
-      EXPECT_NEAR(eval(red.valueOf[i], red.system, 0.0, {0.3}, {7.0}), 0.15, 1e-15);
+      EXPECT_NEAR(eval(red.valueOf(i), red.system, 0.0, {0.3}, {7.0}), 0.15, 1e-15);
     } else {
       EXPECT_EQ(red.reducedIndex[i], 0);
     }
@@ -96,7 +96,7 @@ TEST(Reduction, ConsistentDuplicateIsDropped) {
                  {ex::sub(ex::mul(ex::constant(2.0), ex::variable(0)), ex::constant(2.0)), "second", "2x = 2"}};
   ReducedSystem red = reduce(s);
   EXPECT_TRUE(red.system.equations.empty());
-  EXPECT_TRUE(ex::isConstant(red.valueOf[0], 1.0));
+  EXPECT_TRUE(ex::isConstant(red.valueOf(0), 1.0));
 }
 
 // Two effort sources with different constants on one 0-junction: the model reduces to a
@@ -196,7 +196,7 @@ TEST(Reduction, ValueOfEliminatedUnknownsMatchesSolvingTheFullSystem) {
       ypr[static_cast<size_t>(r)] = yp[static_cast<size_t>(k)];
     }
     for (int k = 0; k < n; ++k) {
-      double value = eval(red.valueOf[static_cast<size_t>(k)], red.system, t, yr, ypr);
+      double value = eval(red.valueOf(static_cast<size_t>(k)), red.system, t, yr, ypr);
       EXPECT_NEAR(value, y[static_cast<size_t>(k)], 1e-9 * (1.0 + std::fabs(y[static_cast<size_t>(k)])))
           << full.unknowns[static_cast<size_t>(k)].name;
     }

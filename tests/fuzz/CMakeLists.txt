@@ -37,6 +37,8 @@ if(CMAKE_CXX_COMPILER_ID MATCHES Clang AND ERGON_BUILD_FUZZERS)
 
   # ctest: copy the seed corpus into the build dir (libFuzzer adds inputs to it), then fuzz
   # for 20 s; crashing inputs land in tests/fuzz/crashes/ of the build dir.
+  set(dict_fuzz_bgm_loader -dict=${CMAKE_CURRENT_SOURCE_DIR}/bgm.dict)
+  set(dict_fuzz_expr_parser)
   foreach(pair "fuzz_bgm_loader;${ERGON_FUZZ_BGM_CORPUS}" "fuzz_expr_parser;${ERGON_FUZZ_EXPR_CORPUS}")
     list(GET pair 0 t)
     list(GET pair 1 corpus)
@@ -47,7 +49,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES Clang AND ERGON_BUILD_FUZZERS)
     set_tests_properties(${t}_corpus PROPERTIES FIXTURES_SETUP ${t}_corpus LABELS fuzz)
     add_test(NAME ${t}
       COMMAND $<TARGET_FILE:${t}> -max_total_time=20 -max_len=4096 -timeout=10 -rss_limit_mb=2048
-              -artifact_prefix=${crashes}/${t}- ${work}
+              ${dict_${t}} -artifact_prefix=${crashes}/${t}- ${work}
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(${t} PROPERTIES FIXTURES_REQUIRED ${t}_corpus TIMEOUT 120 LABELS fuzz)
   endforeach()

@@ -80,7 +80,7 @@ bool runOne(const std::string& input, const std::string& what) {
 
 // Byte strings that make mutations likelier to stay near valid JSON and expressions.
 const std::vector<std::string> kTokens = {
-    "{", "}", "[", "]", ",", ":", "\"", "0", "1", "-1", "1e30", "0.5", "null", "true", "[]", "{}",
+    "{", "}", "[", "]", ",", ":", "\"", "0", "1", "-1", "1e308", "0.5", "null", "true", "[]", "{}",
     "\"id\": ", "\"kind\": ", "\"dim\": 2", "\"e\": ", "\"ref\": \"#A\"", "\"inputs\": [\"u\"]", ".",
     "(", ")", "+", "*", "^", "/", "if(", "t", "x[2]", "sin(", " ", "\n", "\\u0000"};
 

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <map>
+#include <set>
 #include <string>
 
 #include "ergon/base/error.h"
@@ -288,6 +291,18 @@ TEST(BgmRoundTrip, CanonicalExampleFileIsReproducedByteForByte) {
   EXPECT_EQ(serializeComponent(c), text);
 }
 
+// Every model shipped under models/ (examples and library) is in canonical form.
+TEST(BgmRoundTrip, EveryShippedModelFileIsCanonical) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(ERGON_MODELS_DIR)) {
+    if (entry.path().extension() != ".bgm") continue;
+    ++files;
+    const std::string text = readText(entry.path().string());
+    EXPECT_EQ(serializeComponent(parseComponent(text, entry.path().string())), text) << entry.path();
+  }
+  EXPECT_GE(files, 2);
+}
+
 // loadComponentFile and saveComponentFile go through the same text.
 TEST(BgmRoundTrip, SaveThenLoadGivesTheSameDocument) {
   TempDir dir;
@@ -416,6 +431,21 @@ TEST(BgmLoaderErrors, DuplicateElementIdIsRejected) {
   expectInputError([&] { parseIt(text); }, {"/models/bad.bgm:6:", "element 'v'", "used twice"});
 }
 
+// BUG (libs/model/src/bgm_file.cpp, Reader::lineOfElement): the line is that of the first
+// `"id": "<id>"` anywhere in the text, so an error in a definition's element that shares its
+// id with a top-level element (canonical files write "definitions" last) reports the
+// top-level element's line. Here the bad element is on line 16, the message says line 6.
+// (The same search gives the first, not the duplicate, line for "the id is used twice",
+// and no line at all for files written without a space after the colon.)
+TEST(BgmLoaderErrors, DISABLED_ErrorInADefinitionGivesTheLineOfThatElement) {
+  const std::string text =
+      "{\n  \"format\": \"ergon-bgm\",\n  \"version\": 1,\n  \"elements\": [\n    {\n"
+      "      \"id\": \"spring\",\n      \"kind\": \"C\",\n      \"C\": 1\n    }\n  ],\n"
+      "  \"definitions\": {\n    \"Cell\": {\n      \"elements\": [\n        {\n"
+      "          \"kind\": \"Q\",\n          \"id\": \"spring\"\n        }\n      ]\n    }\n  }\n}\n";
+  expectInputError([&] { parseIt(text); }, {"/models/bad.bgm:16:", "component '#Cell'", "element 'spring'"});
+}
+
 // A parameter defined twice is named.
 TEST(BgmLoaderErrors, DuplicateParameterIsRejected) {
   const std::string text = R"({"format": "ergon-bgm", "version": 1, "parameters": [
@@ -459,10 +489,9 @@ TEST(BgmReader, DimBoundsOneAndThousandAreAccepted) {
   }
 }
 
-// BUG (libs/model/src/bgm_file.cpp, readElement, the "dim" check): the value is read with
-// get<int>(), which truncates 64-bit integers, so "dim": 4294967297 passes the 1..1000
-// check and is read as 1 (and 4294967298 as 2). The same truncation affects "version":
-// 4294967297 in readTop, read as version 1.
+// Regression: "dim" and "version" were read with get<int>(), which truncated 64-bit
+// integers, so "dim": 4294967297 passed the 1..1000 check as 1 and "version": 4294967297
+// read as 1 (fixed in bgm_file.cpp, integerIn).
 TEST(BgmLoaderErrors, HugeIntegerDimIsRejectedNotTruncated) {
   const std::string text = withElements("{\"id\": \"j\", \"kind\": \"0\", \"dim\": 4294967297}");
   expectInputError([&] { parseIt(text); }, {"element 'j'", "\"dim\" must be an integer from 1 to 1000"});
@@ -587,11 +616,9 @@ TEST(BgmLoaderErrors, MissingFileIsNamed) {
   expectInputError([&] { loadComponentFile(dir.file("nope.bgm")); }, {dir.file("nope.bgm"), "cannot open"});
 }
 
-// BUG (libs/model/src/bgm_file.cpp, parseComponent, the try/catch around Json::parse):
-// only nlohmann::json::parse_error is caught and turned into an InputError. A number too
-// large for a double, such as 1e400 anywhere in the file, makes nlohmann::json throw
-// json::out_of_range (406, "number overflow parsing '1e400'"), which escapes the loader as
-// a non-ergon exception: no file name, no line, and callers catching ergon::Error miss it.
+// Regression: a number too large for a double (1e400) made nlohmann::json throw
+// json::out_of_range (406), which escaped parseComponent as a non-ergon exception; the
+// loader now gives an InputError with the file and line (found by the loader fuzzer).
 TEST(BgmLoaderErrors, OutOfRangeNumberIsAnInputErrorWithFileAndLine) {
   const std::string text = "{\n  \"format\": \"ergon-bgm\",\n  \"version\": 1,\n"
                            "  \"parameters\": [{\"name\": \"k\", \"value\": 1e400}]\n}\n";

@@ -322,12 +322,9 @@ TEST(ModelErrors, TopLevelSignalInputHasNoSource) {
   expectInputError([&] { build(text); }, {kFakePath, "element 's'", "input \"cmd\" of the model has no source outside it"});
 }
 
-// BUG (libs/dae/src/flatten.cpp, portDim -> modulus, called from connectBonds): the port
-// sizes of an MTF/MGY are found by compiling its modulus, and a modulus that uses a signal
-// input is resolved through signalInto -> reference, which looks up the source's output
-// unknown in inst.outputOf (or the source's bonds in FlatElement::bonds) with .at() before
-// createBlockUnknowns / checkAttachments have filled them. So every MTF or MGY whose
-// modulus uses its input throws std::out_of_range ("map::at") instead of building.
+// Regression: the port sizes of an MTF/MGY were found by compiling its modulus in
+// connectBonds, before the block outputs existed, so a modulus using a signal input threw
+// std::out_of_range ("map::at") instead of building (fixed in flatten.cpp, portDim).
 TEST(ModelBuild, ModulatedTransformerWithSignalInputBuilds) {
   const std::string text = doc(R"~("elements": [{"id": "u", "kind": "expr", "expr": "2 + sin(t)"},
       {"id": "s", "kind": "Se", "e": 1}, {"id": "t", "kind": "MTF", "m": "x", "inputs": ["x"]},
@@ -509,12 +506,8 @@ TEST(ModelErrors, ContradictoryConstantSourcesNameTheJunction) {
   expectInputError([&] { build(text); }, {"element 'j'", "contradict"});
 }
 
-// BUG (libs/dae/src/reduction.cpp:200, the "contradict the rest of the model" InputError,
-// and libs/dae/src/model_build.cpp, which calls reduce() without adding the file): the
-// message of a contradiction found by reduction names neither the file nor the component
-// path, unlike every other build error ("equations of element 'j' contradict the rest of
-// the model (0-junction: equal efforts reduces to 0 = 1.000000)"). In a hierarchical model
-// the bare element id 'j' is also ambiguous.
+// Regression: a contradiction found by reduction ("... reduces to 0 = 1") named neither the
+// file nor the component path (fixed in model_build.cpp, which now adds the file).
 TEST(ModelErrors, ContradictionMessageNamesTheFile) {
   const std::string text = doc(R"("elements": [{"id": "s1", "kind": "Se", "e": 1}, {"id": "s2", "kind": "Se", "e": 2},
       {"id": "j", "kind": "0"}], "bonds": [{"from": "s1", "to": "j"}, {"from": "s2", "to": "j"}])");

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "ergon/base/error.h"
+#include "ergon/expr/builders.h"
 #include "ergon/expr/differentiate.h"
 #include "ergon/expr/resolve.h"
 
@@ -55,8 +56,13 @@ CompiledDae::CompiledDae(const EquationSystem& system)
   for (int j = 0; j < n_; ++j) {
     for (int i : rowsOf[static_cast<size_t>(j)]) {
       pattern_.rowIndex.push_back(i);
-      entries.push_back(ex::partial(residuals[static_cast<size_t>(i)], j, false));
-      entries.push_back(ex::partial(residuals[static_cast<size_t>(i)], j, true));
+      const ex::ExprPtr& r = residuals[static_cast<size_t>(i)];
+      for (bool isDerivative : {false, true}) {
+        ex::LinearDependence lin = ex::linearDependence(r, j, isDerivative);
+        entries.push_back(!lin.contains ? ex::constant(0.0)
+                          : lin.linear  ? ex::constant(lin.coefficient)
+                                        : ex::partial(r, j, isDerivative));
+      }
     }
     pattern_.columnStart.push_back(static_cast<int>(pattern_.rowIndex.size()));
   }

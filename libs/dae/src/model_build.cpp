@@ -11,6 +11,34 @@ namespace ergon::dae {
 
 namespace ex = ergon::expr;
 
+ex::ExprPtr solvedExpression(const BuiltModel& b, const ex::ExprPtr& e) {
+  // Original unknowns to reduced ones (eliminated ones through their definitions) ...
+  ex::ExprPtr reduced = ex::substitute(e, [&](const ex::Node& leaf) -> ex::ExprPtr {
+    if (leaf.op == ex::Op::Variable) return b.reduced.valueOf(leaf.index);
+    if (leaf.op == ex::Op::Derivative) {
+      int r = b.reduced.reducedIndex[static_cast<size_t>(leaf.index)];
+      if (r < 0) throw InternalError("derivative of an eliminated unknown");
+      return ex::derivative(r);
+    }
+    return nullptr;
+  });
+  if (!b.indexReduced) return reduced;
+  // ... and reduced ones to those of the index-reduced system.
+  return ex::substitute(reduced, [&](const ex::Node& leaf) -> ex::ExprPtr {
+    if (leaf.op == ex::Op::Variable) return b.indexReduction.valueOf[static_cast<size_t>(leaf.index)];
+    if (leaf.op == ex::Op::Derivative) return b.indexReduction.derivativeOf[static_cast<size_t>(leaf.index)];
+    return nullptr;
+  });
+}
+
+std::vector<ex::ExprPtr> allVariableExpressions(const BuiltModel& b) {
+  std::vector<ex::ExprPtr> out;
+  out.reserve(b.flat.system.unknowns.size());
+  for (size_t i = 0; i < b.flat.system.unknowns.size(); ++i)
+    out.push_back(solvedExpression(b, ex::variable(static_cast<int>(i))));
+  return out;
+}
+
 BuiltModel buildModel(const std::string& file, const BuildOptions& options) {
   auto start = std::chrono::steady_clock::now();
   model::Component document = model::loadComponentFile(file);
@@ -46,7 +74,8 @@ BuiltModel buildModel(const model::Component& document, const std::string& file,
   if (!b.reducedStructure.wellDetermined)
     throw InputError(file + ": the reduced model is structurally singular: " + b.reducedStructure.problem);
 
-  // Index 2 and higher: differentiate the constraints and select dummy derivatives.
+  // Constraints left between states (index 2 and up): differentiate them and select
+  // dummy derivatives.
   b.solvedSystem = b.reduced.system;
   if (!b.reducedStructure.differentiatedEquations.empty()) {
     b.indexReduction = reduceIndex(b.reduced.system, b.reducedStructure);
@@ -58,32 +87,12 @@ BuiltModel buildModel(const model::Component& document, const std::string& file,
                        (check.problem.empty() ? "" : ": " + check.problem));
   }
 
-  // Outputs and every variable, as expressions of the solved system's unknowns.
-  auto toSolved = [&](const ex::ExprPtr& e) {
-    ex::ExprPtr reduced = ex::substitute(e, [&](const ex::Node& leaf) -> ex::ExprPtr {
-      if (leaf.op == ex::Op::Variable) return b.reduced.valueOf[static_cast<size_t>(leaf.index)];
-      if (leaf.op == ex::Op::Derivative) {
-        int r = b.reduced.reducedIndex[static_cast<size_t>(leaf.index)];
-        if (r < 0) throw InternalError("derivative of an eliminated unknown");
-        return ex::derivative(r);
-      }
-      return nullptr;
-    });
-    if (!b.indexReduced) return reduced;
-    return ex::substitute(reduced, [&](const ex::Node& leaf) -> ex::ExprPtr {
-      if (leaf.op == ex::Op::Variable) return b.indexReduction.valueOf[static_cast<size_t>(leaf.index)];
-      if (leaf.op == ex::Op::Derivative) return b.indexReduction.derivativeOf[static_cast<size_t>(leaf.index)];
-      return nullptr;
-    });
-  };
+  // Outputs as expressions of the solved system's unknowns.
   for (const auto& o : b.flat.outputs) {
     b.outputNames.push_back(o.name);
-    b.outputExpressions.push_back(toSolved(o.expr));
+    b.outputExpressions.push_back(solvedExpression(b, o.expr));
   }
-  for (size_t i = 0; i < b.flat.system.unknowns.size(); ++i) {
-    b.allNames.push_back(b.flat.system.unknowns[i].name);
-    b.allExpressions.push_back(toSolved(ex::variable(static_cast<int>(i))));
-  }
+  for (size_t i = 0; i < b.flat.system.unknowns.size(); ++i) b.allNames.push_back(b.flat.system.unknowns[i].name);
 
   b.dae = std::make_shared<const CompiledDae>(b.solvedSystem);
   b.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -33,54 +33,6 @@ int countUpTo(const ex::ExprPtr& e, int limit) {
   return count;
 }
 
-// The constant coefficient c when `e` = c * y[v] + (terms without y[v]); nullopt when
-// y[v] enters otherwise (or not at all). Walks +, -, unary minus, products and quotients
-// by constants; anything else that holds y[v] makes it non-linear.
-struct Linear {
-  bool contains = false;
-  bool linear = true;
-  double coefficient = 0.0;
-};
-Linear linearIn(const ex::ExprPtr& e, int v) {
-  switch (e->op) {
-    case ex::Op::Variable:
-      return e->index == v ? Linear{true, true, 1.0} : Linear{};
-    case ex::Op::Constant: case ex::Op::Derivative: case ex::Op::Time: case ex::Op::Symbol:
-      return {};
-    case ex::Op::Neg: {
-      Linear a = linearIn(e->args[0], v);
-      a.coefficient = -a.coefficient;
-      return a;
-    }
-    case ex::Op::Add: case ex::Op::Sub: {
-      Linear a = linearIn(e->args[0], v), b = linearIn(e->args[1], v);
-      double sign = e->op == ex::Op::Add ? 1.0 : -1.0;
-      return {a.contains || b.contains, a.linear && b.linear, a.coefficient + sign * b.coefficient};
-    }
-    case ex::Op::Mul: {
-      Linear a = linearIn(e->args[0], v), b = linearIn(e->args[1], v);
-      if (!a.contains && !b.contains) return {};
-      if (a.contains && !b.contains && ex::isConstant(e->args[1]))
-        return {true, a.linear, a.coefficient * e->args[1]->value};
-      if (b.contains && !a.contains && ex::isConstant(e->args[0]))
-        return {true, b.linear, b.coefficient * e->args[0]->value};
-      return {true, false, 0.0};
-    }
-    case ex::Op::Div: {
-      Linear a = linearIn(e->args[0], v), b = linearIn(e->args[1], v);
-      if (!a.contains && !b.contains) return {};
-      if (a.contains && !b.contains && ex::isConstant(e->args[1]))
-        return {true, a.linear, a.coefficient / e->args[1]->value};
-      return {true, false, 0.0};
-    }
-    default: {
-      for (const auto& arg : e->args)
-        if (linearIn(arg, v).contains) return {true, false, 0.0};
-      return {};
-    }
-  }
-}
-
 // How strongly we want to keep an unknown's name: states and element variables are kept in
 // preference to junction and port variables, which are eliminated first.
 int eliminationPreference(const Unknown& u) {
@@ -100,12 +52,164 @@ class Reducer {
     definition_.assign(static_cast<size_t>(n_), nullptr);
     differential_.assign(static_cast<size_t>(n_), false);
     occurrences_.assign(static_cast<size_t>(n_), {});
-    for (size_t i = 0; i < equations_.size(); ++i) index(static_cast<int>(i));
+    // Which unknowns are differential, before anything is eliminated.
+    for (const auto& eq : equations_)
+      ex::forEachNode(eq.residual, [&](const ex::Node& node) {
+        if (node.op == ex::Op::Derivative) differential_[static_cast<size_t>(node.index)] = true;
+      });
 
-    // First aliases and constants (tiny definitions), then general substitution.
+    // First aliases and constants in one sweep (union-find, each equation rewritten once),
+    // then the remaining tiny definitions, then general substitution.
+    eliminateAliases();
+    for (size_t i = 0; i < equations_.size(); ++i)
+      if (alive_[i]) index(static_cast<int>(i));
     pass(3);
     pass(options_.maxDefinitionSize);
     return finish();
+  }
+
+  // x = sign * y + offset as found in one equation of the form +-x +-y + c = 0 or +-x + c = 0.
+  struct AliasTerm {
+    int var;
+    double coefficient;
+  };
+  static bool aliasForm(const ex::ExprPtr& e, double scale, std::vector<AliasTerm>& terms, double& constantPart) {
+    switch (e->op) {
+      case ex::Op::Variable:
+        if (terms.size() >= 2) return false;
+        terms.push_back({e->index, scale});
+        return true;
+      case ex::Op::Constant:
+        constantPart += scale * e->value;
+        return true;
+      case ex::Op::Neg:
+        return aliasForm(e->args[0], -scale, terms, constantPart);
+      case ex::Op::Add: case ex::Op::Sub:
+        return aliasForm(e->args[0], scale, terms, constantPart) &&
+               aliasForm(e->args[1], e->op == ex::Op::Add ? scale : -scale, terms, constantPart);
+      default:
+        return false;
+    }
+  }
+
+  // Weighted union-find: value(x) = sign[x] * value(parent[x]) + offset[x]; a root that
+  // is a constant has the value offset[root]. Returns the root of x with x = s * root + o,
+  // compressing the path on the way.
+  int relation(int x, double& s, double& o) {
+    path_.clear();
+    int r = x;
+    while (parent_[static_cast<size_t>(r)] != r) {
+      path_.push_back(r);
+      r = parent_[static_cast<size_t>(r)];
+    }
+    s = 1.0;
+    o = 0.0;
+    for (size_t k = path_.size(); k-- > 0;) {
+      int node = path_[k];
+      // node = sign * (S * root + O) + offset
+      s = sign_[static_cast<size_t>(node)] * s;
+      o = sign_[static_cast<size_t>(node)] * o + offset_[static_cast<size_t>(node)];
+      parent_[static_cast<size_t>(node)] = r;
+      sign_[static_cast<size_t>(node)] = s;
+      offset_[static_cast<size_t>(node)] = o;
+    }
+    return r;
+  }
+
+  void eliminateAliases() {
+    parent_.resize(static_cast<size_t>(n_));
+    sign_.assign(static_cast<size_t>(n_), 1.0);
+    offset_.assign(static_cast<size_t>(n_), 0.0);
+    isConstant_.assign(static_cast<size_t>(n_), false);
+    for (int v = 0; v < n_; ++v) parent_[static_cast<size_t>(v)] = v;
+
+    std::vector<AliasTerm> terms;
+    for (size_t i = 0; i < equations_.size(); ++i) {
+      terms.clear();
+      double c = 0.0;
+      if (!aliasForm(equations_[i].residual, 1.0, terms, c)) continue;
+      if (terms.empty()) continue;
+      if (terms.size() == 2 && terms[0].var == terms[1].var) continue;
+      bool unit = true;
+      for (const auto& t : terms) unit = unit && std::fabs(t.coefficient) == 1.0;
+      if (!unit) continue;
+
+      if (terms.size() == 1) {
+        // a x + c = 0: x is the constant -c / a, through its root.
+        double s, o;
+        int r = relation(terms[0].var, s, o);
+        if (isConstant_[static_cast<size_t>(r)] || differential_[static_cast<size_t>(r)]) continue;
+        double value = -c / terms[0].coefficient;          // x = value = s * r + o
+        parent_[static_cast<size_t>(r)] = r;
+        isConstant_[static_cast<size_t>(r)] = true;
+        offset_[static_cast<size_t>(r)] = (value - o) / s;  // r = (value - o) / s
+        alive_[i] = false;
+        removed_++;
+        aliasCount_++;
+        continue;
+      }
+
+      // a x + b y + c = 0 with |a| = |b| = 1: x = -(b/a) y - c/a. Join the two classes.
+      double sx, ox, sy, oy;
+      int rx = relation(terms[0].var, sx, ox);
+      int ry = relation(terms[1].var, sy, oy);
+      if (rx == ry) continue;  // already related: the equation stays (checked by reduction)
+      if (isConstant_[static_cast<size_t>(rx)] || isConstant_[static_cast<size_t>(ry)]) continue;
+      bool dx = differential_[static_cast<size_t>(rx)], dy = differential_[static_cast<size_t>(ry)];
+      if (dx && dy) continue;
+      // Keep the better root: differential first, then the more telling name.
+      bool keepX = dx || (!dy && eliminationPreference(full_.unknowns[static_cast<size_t>(rx)]) <
+                                     eliminationPreference(full_.unknowns[static_cast<size_t>(ry)]));
+      double a = terms[0].coefficient, b = terms[1].coefficient;
+      // x = sx rx + ox, y = sy ry + oy, a x + b y + c = 0.
+      if (keepX) {
+        // ry = (-(a (sx rx + ox) + c)/b - oy) / sy
+        parent_[static_cast<size_t>(ry)] = rx;
+        sign_[static_cast<size_t>(ry)] = -a * sx / (b * sy);
+        offset_[static_cast<size_t>(ry)] = (-(a * ox + c) / b - oy) / sy;
+      } else {
+        parent_[static_cast<size_t>(rx)] = ry;
+        sign_[static_cast<size_t>(rx)] = -b * sy / (a * sx);
+        offset_[static_cast<size_t>(rx)] = (-(b * oy + c) / a - ox) / sx;
+      }
+      alive_[i] = false;
+      removed_++;
+      aliasCount_++;
+    }
+
+    // Definitions of the eliminated unknowns, and one rewrite of every remaining equation.
+    std::vector<ex::ExprPtr> replacement(static_cast<size_t>(n_));
+    for (int v = 0; v < n_; ++v) {
+      double s, o;
+      int r = relation(v, s, o);
+      if (r == v && !isConstant_[static_cast<size_t>(v)]) continue;
+      ex::ExprPtr def = isConstant_[static_cast<size_t>(r)]
+                            ? ex::constant(s * offset_[static_cast<size_t>(r)] + o)
+                            : ex::add(ex::mul(ex::constant(s), ex::variable(r)), ex::constant(o));
+      definition_[static_cast<size_t>(v)] = def;
+      order_.push_back(v);
+      replacement[static_cast<size_t>(v)] = def;
+    }
+    for (size_t i = 0; i < equations_.size(); ++i) {
+      if (!alive_[i]) continue;
+      Equation& eq = equations_[i];
+      eq.residual = ex::substitute(eq.residual, [&](const ex::Node& leaf) -> ex::ExprPtr {
+        return leaf.op == ex::Op::Variable ? replacement[static_cast<size_t>(leaf.index)] : nullptr;
+      });
+      checkContradiction(static_cast<int>(i));
+    }
+  }
+
+  // An equation that became constant: 0 = 0 is dropped, 0 = c is a contradiction.
+  void checkContradiction(int j) {
+    Equation& eq = equations_[static_cast<size_t>(j)];
+    if (!ex::isConstant(eq.residual)) return;
+    double c = eq.residual->value;
+    if (c != 0.0 && !(std::fabs(c) < 1e-300))
+      throw InputError("equations of element '" + eq.element + "' contradict the rest of the model (" +
+                       eq.what + " reduces to 0 = " + std::to_string(c) + ")");
+    alive_[static_cast<size_t>(j)] = false;
+    removed_++;
   }
 
  private:
@@ -113,9 +217,9 @@ class Reducer {
   void index(int i) {
     std::vector<int> vars, ders;
     collectLeaves(equations_[static_cast<size_t>(i)].residual, vars, ders);
-    for (int v : vars) occurrences_[static_cast<size_t>(v)].insert(i);
+    for (int v : vars) occurrences_[static_cast<size_t>(v)].push_back(i);
     for (int v : ders) {
-      occurrences_[static_cast<size_t>(v)].insert(i);
+      occurrences_[static_cast<size_t>(v)].push_back(i);
       differential_[static_cast<size_t>(v)] = true;
     }
   }
@@ -159,7 +263,7 @@ class Reducer {
     });
     for (int v : vars) {
       if (differential_[static_cast<size_t>(v)]) continue;
-      Linear lin = linearIn(r, v);
+      ex::LinearDependence lin = ex::linearDependence(r, v, false);
       if (!lin.contains || !lin.linear || lin.coefficient == 0.0 || !std::isfinite(lin.coefficient)) continue;
       ex::ExprPtr slope = ex::constant(lin.coefficient);
       ex::ExprPtr rest = ex::substitute(r, [&](const ex::Node& leaf) -> ex::ExprPtr {
@@ -186,8 +290,10 @@ class Reducer {
     removed_++;
 
     // Substitute into every other equation that uses v.
-    std::set<int> users = occurrences_[static_cast<size_t>(v)];
+    std::vector<int> users = std::move(occurrences_[static_cast<size_t>(v)]);
     occurrences_[static_cast<size_t>(v)].clear();
+    std::sort(users.begin(), users.end());
+    users.erase(std::unique(users.begin(), users.end()), users.end());
     for (int j : users) {
       if (!alive_[static_cast<size_t>(j)]) continue;
       Equation& eq = equations_[static_cast<size_t>(j)];
@@ -237,23 +343,7 @@ class Reducer {
       });
     };
 
-    // Definitions in terms of kept unknowns only: resolve in reverse elimination order.
-    std::vector<ex::ExprPtr> finalDef(static_cast<size_t>(n_));
-    for (auto it = order_.rbegin(); it != order_.rend(); ++it) {
-      int v = *it;
-      finalDef[static_cast<size_t>(v)] = ex::substitute(definition_[static_cast<size_t>(v)],
-                                                         [&](const ex::Node& leaf) -> ex::ExprPtr {
-        if (leaf.op == ex::Op::Variable && finalDef[static_cast<size_t>(leaf.index)])
-          return finalDef[static_cast<size_t>(leaf.index)];
-        return nullptr;
-      });
-    }
-    out.valueOf.resize(static_cast<size_t>(n_));
-    for (int v = 0; v < n_; ++v) {
-      out.valueOf[static_cast<size_t>(v)] =
-          finalDef[static_cast<size_t>(v)] ? renumber(finalDef[static_cast<size_t>(v)])
-                                           : varLeaf[static_cast<size_t>(out.reducedIndex[static_cast<size_t>(v)])];
-    }
+    out.definition = definition_;
     for (size_t i = 0; i < equations_.size(); ++i) {
       if (!alive_[i]) continue;
       Equation eq = equations_[i];
@@ -270,8 +360,12 @@ class Reducer {
   std::vector<bool> alive_;
   std::vector<ex::ExprPtr> definition_;
   std::vector<bool> differential_;
-  std::vector<std::set<int>> occurrences_;
+  std::vector<std::vector<int>> occurrences_;  ///< may hold duplicates and stale entries
   std::vector<int> order_;
+  std::vector<int> parent_;
+  std::vector<double> sign_, offset_;
+  std::vector<bool> isConstant_;
+  std::vector<int> path_;
   std::vector<bool> queued_;
   std::vector<int> touched_;
   int aliasCount_ = 0, substitutedCount_ = 0, removed_ = 0;
@@ -281,6 +375,30 @@ class Reducer {
 
 ReducedSystem reduce(const EquationSystem& full, const ReductionOptions& options) {
   return Reducer(full, options).run();
+}
+
+ex::ExprPtr ReducedSystem::valueOf(int v) const {
+  if (resolved_.empty()) {
+    resolved_.resize(reducedIndex.size());
+    leaves_.resize(system.unknowns.size());
+  }
+  return resolve(v);
+}
+
+// Original-numbered definition, resolved through other eliminated unknowns, renumbered.
+ex::ExprPtr ReducedSystem::resolve(int v) const {
+  ex::ExprPtr& cached = resolved_[static_cast<size_t>(v)];
+  if (cached) return cached;
+  int r = reducedIndex[static_cast<size_t>(v)];
+  if (r >= 0) {
+    if (!leaves_[static_cast<size_t>(r)]) leaves_[static_cast<size_t>(r)] = ex::variable(r);
+    return cached = leaves_[static_cast<size_t>(r)];
+  }
+  return cached = ex::substitute(definition[static_cast<size_t>(v)], [&](const ex::Node& leaf) -> ex::ExprPtr {
+    if (leaf.op == ex::Op::Variable) return resolve(leaf.index);
+    if (leaf.op == ex::Op::Derivative) return ex::derivative(reducedIndex[static_cast<size_t>(leaf.index)]);
+    return nullptr;
+  });
 }
 
 }  // namespace ergon::dae

@@ -121,4 +121,48 @@ ExprPtr partial(const ExprPtr& e, int index, bool isDerivative) {
   });
 }
 
+// Structural linearity test: see the header.
+LinearDependence linearDependence(const ExprPtr& e, int index, bool isDerivative) {
+  const Op leafOp = isDerivative ? Op::Derivative : Op::Variable;
+  switch (e->op) {
+    case Op::Variable: case Op::Derivative:
+      return e->op == leafOp && e->index == index ? LinearDependence{true, true, 1.0} : LinearDependence{};
+    case Op::Constant: case Op::Time: case Op::Symbol:
+      return {};
+    case Op::Neg: {
+      LinearDependence a = linearDependence(e->args[0], index, isDerivative);
+      a.coefficient = -a.coefficient;
+      return a;
+    }
+    case Op::Add: case Op::Sub: {
+      LinearDependence a = linearDependence(e->args[0], index, isDerivative);
+      LinearDependence b = linearDependence(e->args[1], index, isDerivative);
+      double sign = e->op == Op::Add ? 1.0 : -1.0;
+      return {a.contains || b.contains, a.linear && b.linear, a.coefficient + sign * b.coefficient};
+    }
+    case Op::Mul: {
+      LinearDependence a = linearDependence(e->args[0], index, isDerivative);
+      LinearDependence b = linearDependence(e->args[1], index, isDerivative);
+      if (!a.contains && !b.contains) return {};
+      if (a.contains && !b.contains && isConstant(e->args[1]))
+        return {true, a.linear, a.coefficient * e->args[1]->value};
+      if (b.contains && !a.contains && isConstant(e->args[0]))
+        return {true, b.linear, b.coefficient * e->args[0]->value};
+      return {true, false, 0.0};
+    }
+    case Op::Div: {
+      LinearDependence a = linearDependence(e->args[0], index, isDerivative);
+      LinearDependence b = linearDependence(e->args[1], index, isDerivative);
+      if (!a.contains && !b.contains) return {};
+      if (a.contains && !b.contains && isConstant(e->args[1]))
+        return {true, a.linear, a.coefficient / e->args[1]->value};
+      return {true, false, 0.0};
+    }
+    default:
+      for (const auto& arg : e->args)
+        if (linearDependence(arg, index, isDerivative).contains) return {true, false, 0.0};
+      return {};
+  }
+}
+
 }  // namespace ergon::expr

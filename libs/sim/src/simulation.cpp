@@ -25,7 +25,8 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
                           const solver::ProgressCallback& progress) {
   SimulationResult result;
   const auto& names = request.allVariables ? model.allNames : model.outputNames;
-  const auto& exprs = request.allVariables ? model.allExpressions : model.outputExpressions;
+  const std::vector<expr::ExprPtr> exprs =
+      request.allVariables ? dae::allVariableExpressions(model) : model.outputExpressions;
   result.table.columns.push_back("t");
   result.table.columns.insert(result.table.columns.end(), names.begin(), names.end());
 

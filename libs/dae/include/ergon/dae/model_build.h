@@ -39,13 +39,20 @@ struct BuiltModel {
   /// The index-1 system the solver integrates: `reduced.system`, or the index-reduced one.
   EquationSystem solvedSystem;
   std::shared_ptr<const CompiledDae> dae;
-  /// Every original unknown's name, and output names, in the order of `valueExpressions`.
+  /// Every original unknown's name (see allVariableExpressions for their values).
   std::vector<std::string> allNames;
-  std::vector<expr::ExprPtr> allExpressions; ///< over the unknowns of solvedSystem
   std::vector<std::string> outputNames;
   std::vector<expr::ExprPtr> outputExpressions;  ///< over the unknowns of solvedSystem
   double buildSeconds = 0.0;                 ///< load to compiled DAE [s]
 };
+
+/// An expression over the flat system's unknowns (as outputs are written), rewritten over
+/// the unknowns of `model.solvedSystem`.
+expr::ExprPtr solvedExpression(const BuiltModel& model, const expr::ExprPtr& e);
+
+/// Every original unknown's value over the solved system's unknowns, in `allNames` order
+/// (computed on request: large models have many).
+std::vector<expr::ExprPtr> allVariableExpressions(const BuiltModel& model);
 
 /// Builds from a file. Throws InputError (file, component, element, position) for bad
 /// models, including structurally singular ones.

@@ -21,12 +21,23 @@ struct ReducedSystem {
   EquationSystem system;
   /// For every original unknown: its index in `system`, or -1 when eliminated.
   std::vector<int> reducedIndex;
-  /// For every original unknown: its value as an expression of the remaining unknowns
-  /// (Variable/Derivative leaves in reduced numbering). Kept unknowns map to themselves.
-  std::vector<expr::ExprPtr> valueOf;
+  /// For every eliminated original unknown: its definition over original unknowns (which may
+  /// be eliminated too); nullptr for kept unknowns.
+  std::vector<expr::ExprPtr> definition;
+
+  /// The value of original unknown `v` as an expression of the remaining unknowns
+  /// (Variable/Derivative leaves in reduced numbering); kept unknowns map to themselves.
+  /// Resolved on first use and cached, so building a model costs nothing for the thousands
+  /// of eliminated unknowns nobody asks about.
+  expr::ExprPtr valueOf(int v) const;
   int aliasCount = 0;          ///< unknowns eliminated as +-another unknown or a constant
   int substitutedCount = 0;    ///< unknowns eliminated by substituting their definition
   int removedEquations = 0;
+
+ private:
+  expr::ExprPtr resolve(int v) const;
+  mutable std::vector<expr::ExprPtr> resolved_;  ///< cache, over original numbering
+  mutable std::vector<expr::ExprPtr> leaves_;    ///< shared Variable leaves, reduced numbering
 };
 
 /// Reduces `full`. Throws InputError when an equation reduces to a contradiction (0 = c,

@@ -19,4 +19,15 @@ ExprPtr differentiate(const ExprPtr& e, const std::function<ExprPtr(const Node& 
 /// Partial derivative by the unknown y[index] (isDerivative false) or y'[index] (true).
 ExprPtr partial(const ExprPtr& e, int index, bool isDerivative);
 
+/// How `e` depends on the leaf y[index] (or y'[index]): through +, -, unary minus and
+/// products or quotients by constants only (`linear`, with the constant `coefficient`),
+/// otherwise (`linear` false), or not at all (`contains` false). A cheap structural test,
+/// no derivative is built.
+struct LinearDependence {
+  bool contains = false;
+  bool linear = true;
+  double coefficient = 0.0;
+};
+LinearDependence linearDependence(const ExprPtr& e, int index, bool isDerivative);
+
 }  // namespace ergon::expr
