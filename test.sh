@@ -6,3 +6,17 @@ top="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$top"
 export QT_QPA_PLATFORM=offscreen
 ctest --test-dir build --output-on-failure -j "$(nproc 2>/dev/null || echo 2)" --timeout 600
+
+# The fuzz targets under libFuzzer (clang, ASan, UBSan), each run briefly: a second build
+# directory with only those targets.
+if command -v clang++ >/dev/null 2>&1; then
+  fuzz_args=(-S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DERGON_BUILD_FUZZERS=ON
+             -DERGON_BUILD_BENCHMARKS=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++)
+  if command -v ccache >/dev/null 2>&1; then
+    fuzz_args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+  fi
+  cmake "${fuzz_args[@]}" > build-fuzz-configure.log 2>&1 || { cat build-fuzz-configure.log; exit 1; }
+  rm -f build-fuzz-configure.log
+  cmake --build build-fuzz -j "$(nproc 2>/dev/null || echo 2)" --target fuzz_bgm_loader fuzz_expr_parser
+  ctest --test-dir build-fuzz --output-on-failure -L fuzz
+fi

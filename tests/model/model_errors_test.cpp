@@ -529,5 +529,12 @@ TEST(ModelBuild, LoneStorageOnAJunctionIsNotSingular) {
   EXPECT_FALSE(bc.indexReduced);
 }
 
+// A small file whose definitions double at every level would expand to about a million
+// instances (found by libFuzzer): refused at once with a message, not built for minutes.
+TEST(ModelErrors, InstanceExplosionIsRefused) {
+  const std::string path = std::string(ERGON_TEST_DATA_DIR) + "/../fuzz/crashes/flatten-instance-blowup.bgm";
+  expectInputError([&] { dae::buildModel(path); }, {"flatten-instance-blowup.bgm", "more than 100000 component instances"});
+}
+
 }  // namespace
 }  // namespace ergon

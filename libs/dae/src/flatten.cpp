@@ -6,6 +6,7 @@
 #include <memory>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "ergon/base/error.h"
 #include "ergon/base/file_io.h"
@@ -56,13 +57,13 @@ struct Instance {
   const Element* element = nullptr; ///< the instance element in the parent
   std::map<std::string, std::unique_ptr<Instance>> children;  ///< by element id
   // Parameters: 0 not evaluated, 1 being evaluated, 2 done.
-  std::map<std::string, ParamValue> params;
-  std::map<std::string, int> paramState;
-  std::map<std::string, int> nodeOf;            ///< element id -> flat node
-  std::map<std::string, int> outputOf;          ///< block id -> unknown of its output
-  std::map<std::string, const Element*> byId;   ///< element id -> element
+  std::unordered_map<std::string, ParamValue> params;
+  std::unordered_map<std::string, int> paramState;
+  std::unordered_map<std::string, int> nodeOf;            ///< element id -> flat node
+  std::unordered_map<std::string, int> outputOf;          ///< block id -> unknown of its output
+  std::unordered_map<std::string, const Element*> byId;   ///< element id -> element
   /// Signal links by destination element id.
-  std::map<std::string, std::vector<const model::SignalLink*>> linksInto;
+  std::unordered_map<std::string, std::vector<const model::SignalLink*>> linksInto;
 
   std::string prefix() const { return path.empty() ? "" : path + "."; }
   const Element* find(const std::string& id) const {
@@ -94,6 +95,11 @@ class Flattener {
     createNodes(*root_);
     connectBonds(*root_);
     checkAttachments();
+    // Two unknowns per bond component, and about as many equations.
+    size_t bondUnknowns = 0;
+    for (const auto& b : result_.graph.bonds) bondUnknowns += 2 * static_cast<size_t>(b.dim);
+    result_.system.unknowns.reserve(bondUnknowns + bondUnknowns / 4);
+    result_.system.equations.reserve(bondUnknowns + bondUnknowns / 4);
     createBondUnknowns();
     createBlockUnknowns(*root_);
     checkSignalLinks(*root_);
@@ -118,6 +124,10 @@ class Flattener {
   // -------------------------------------------------------------------------------------
   void buildInstances(Instance& inst, std::vector<const Component*>& stack) {
     if (stack.size() > 64) fail(inst, "", "components nested more than 64 deep");
+    // A bound on the whole hierarchy, so that a small file cannot expand to millions.
+    if (++instanceCount_ > kMaxInstances)
+      fail(inst, "", "the model expands to more than " + std::to_string(kMaxInstances) +
+                         " component instances");
     stack.push_back(inst.component);
     inst.index();
     for (const auto& e : inst.component->elements) {
@@ -322,8 +332,18 @@ class Flattener {
     return e.dim;
   }
 
-  // Resolves one bond end to (node, port); `intoNode` says whether power points into it.
-  std::pair<int, std::string> bondEnd(Instance& inst, const Endpoint& ep, const std::string& what) {
+  // Text naming bond number n of a component, for messages (built only on failure).
+  static std::string bondText(int n, const model::Bond& b) {
+    return "bond #" + std::to_string(n) + " (" + b.from.text() + " -> " + b.to.text() + ")";
+  }
+
+  // Resolves one end of bond number `n` to (node, port).
+  std::pair<int, std::string> bondEnd(Instance& inst, const Endpoint& ep, int n, const model::Bond& b) {
+    struct LazyText {
+      int n;
+      const model::Bond& b;
+      std::string operator+(const std::string& rest) const { return bondText(n, b) + rest; }
+    } what{n, b};
     const Element* e = inst.find(ep.element);
     if (!e) fail(inst, "", what + ": no element \"" + ep.element + "\"");
     if (e->kind == ElementKind::Component) {
@@ -359,14 +379,14 @@ class Flattener {
   void connectBonds(Instance& inst) {
     int n = 0;
     for (const auto& b : inst.component->bonds) {
-      std::string what = "bond #" + std::to_string(++n) + " (" + b.from.text() + " -> " + b.to.text() + ")";
-      auto [fromNode, fromPort] = bondEnd(inst, b.from, what);
-      auto [toNode, toPort] = bondEnd(inst, b.to, what);
-      if (fromNode == toNode) fail(inst, b.from.element, what + " connects an element to itself");
+      ++n;
+      auto [fromNode, fromPort] = bondEnd(inst, b.from, n, b);
+      auto [toNode, toPort] = bondEnd(inst, b.to, n, b);
+      if (fromNode == toNode) fail(inst, b.from.element, bondText(n, b) + " connects an element to itself");
       int dFrom = portDim(*nodeInfo_[fromNode].instance, *nodeInfo_[fromNode].element, fromPort);
       int dTo = portDim(*nodeInfo_[toNode].instance, *nodeInfo_[toNode].element, toPort);
       if (dFrom != dTo)
-        fail(inst, "", what + ": vector sizes differ (" + result_.graph.elements[fromNode].path +
+        fail(inst, "", bondText(n, b) + ": vector sizes differ (" + result_.graph.elements[fromNode].path +
                            " has " + std::to_string(dFrom) + ", " + result_.graph.elements[toNode].path +
                            " has " + std::to_string(dTo) + ")");
       int bond = static_cast<int>(result_.graph.bonds.size());
@@ -429,6 +449,21 @@ class Flattener {
     return dim == 1 ? name : name + "[" + std::to_string(k + 1) + "]";
   }
 
+  // One shared leaf per unknown and per derivative: equations share them, which halves
+  // the nodes a large model allocates.
+  ex::ExprPtr var(int i) {
+    if (static_cast<size_t>(i) >= varLeaves_.size()) varLeaves_.resize(static_cast<size_t>(i) + 1);
+    auto& leaf = varLeaves_[static_cast<size_t>(i)];
+    if (!leaf) leaf = ex::variable(i);
+    return leaf;
+  }
+  ex::ExprPtr der(int i) {
+    if (static_cast<size_t>(i) >= derLeaves_.size()) derLeaves_.resize(static_cast<size_t>(i) + 1);
+    auto& leaf = derLeaves_[static_cast<size_t>(i)];
+    if (!leaf) leaf = ex::derivative(i);
+    return leaf;
+  }
+
   int addUnknown(const std::string& name, const std::string& element, UnknownRole role,
                  double start = 0.0, bool fixed = false) {
     result_.system.unknowns.push_back({name, element, role, start, fixed});
@@ -470,11 +505,11 @@ class Flattener {
     }
   }
 
-  ex::ExprPtr effortOf(int bond, int k) const {
-    return ex::variable(result_.graph.bonds[static_cast<size_t>(bond)].effort + 2 * k);
+  ex::ExprPtr effortOf(int bond, int k) {
+    return var(result_.graph.bonds[static_cast<size_t>(bond)].effort + 2 * k);
   }
-  ex::ExprPtr flowOf(int bond, int k) const {
-    return ex::variable(result_.graph.bonds[static_cast<size_t>(bond)].flow + 2 * k);
+  ex::ExprPtr flowOf(int bond, int k) {
+    return var(result_.graph.bonds[static_cast<size_t>(bond)].flow + 2 * k);
   }
 
   // Block outputs and storage states.
@@ -557,11 +592,11 @@ class Flattener {
     std::string path = inst.prefix() + e->id;
 
     auto pick = [&](int first, int dim, int stride, const std::string& what) -> ex::ExprPtr {
-      if (dim == 1 && index <= 1) return ex::variable(first);
+      if (dim == 1 && index <= 1) return var(first);
       if (index < 1 || index > dim)
         error(what + " is a vector of " + std::to_string(dim) + ": write " + what + "[1] to " +
               what + "[" + std::to_string(dim) + "]");
-      return ex::variable(first + stride * (index - 1));
+      return var(first + stride * (index - 1));
     };
 
     // Component instance: an output port or anything inside.
@@ -583,7 +618,7 @@ class Flattener {
         return signalInto(*inst.parent, inst.element->id, e->id, depth + 1);
       }
       if (e->kind == ElementKind::SignalOutput) return signalInto(inst, e->id, "", depth + 1);
-      return ex::variable(inst.outputOf.at(e->id));
+      return var(inst.outputOf.at(e->id));
     }
 
     // Power elements: states and port variables.
@@ -821,10 +856,10 @@ class Flattener {
         bool isC = e.kind == ElementKind::C;
         std::vector<ex::ExprPtr> x, across, through;
         for (int k = 0; k < dim; ++k) {
-          x.push_back(ex::variable(state + k));
+          x.push_back(var(state + k));
           // C: q' = f_in, e = phi(q); I: p' = e, f_in = phi(p).
           ex::ExprPtr rate = isC ? signedFlow(b, k) : effortOf(b, k);
-          addEquation(ex::sub(ex::derivative(state + k), rate), path, isC ? "storage: q' = f" : "storage: p' = e");
+          addEquation(ex::sub(der(state + k), rate), path, isC ? "storage: q' = f" : "storage: p' = e");
           across.push_back(isC ? effortOf(b, k) : signedFlow(b, k));
         }
         const char* relationKey = isC ? "e" : "f";
@@ -920,13 +955,13 @@ class Flattener {
       case ElementKind::Expression: {
         if (!e.has("expr")) fail(inst, e.id, "needs \"expr\"");
         auto value = vectorProperty(inst, e, "expr", elementLookup(inst, e, {}), 1);
-        addEquation(ex::sub(ex::variable(inst.outputOf.at(e.id)), value[0]), path, "block: out = expr");
+        addEquation(ex::sub(var(inst.outputOf.at(e.id)), value[0]), path, "block: out = expr");
         break;
       }
       case ElementKind::Gain: {
         if (!e.has("k")) fail(inst, e.id, "needs its gain \"k\"");
         auto k = vectorProperty(inst, e, "k", elementLookup(inst, e, {}), 1);
-        addEquation(ex::sub(ex::variable(inst.outputOf.at(e.id)), ex::mul(k[0], input(""))), path,
+        addEquation(ex::sub(var(inst.outputOf.at(e.id)), ex::mul(k[0], input(""))), path,
                     "block: out = k in");
         break;
       }
@@ -944,17 +979,17 @@ class Flattener {
           ex::ExprPtr in = input(names[i]);
           terms.push_back(signs[i] == '-' ? ex::neg(in) : in);
         }
-        addEquation(ex::sub(ex::variable(inst.outputOf.at(e.id)), ex::sum(terms)), path, "block: out = sum");
+        addEquation(ex::sub(var(inst.outputOf.at(e.id)), ex::sum(terms)), path, "block: out = sum");
         break;
       }
       case ElementKind::Integrator:
-        addEquation(ex::sub(ex::derivative(inst.outputOf.at(e.id)), input("")), path, "block: out' = in");
+        addEquation(ex::sub(der(inst.outputOf.at(e.id)), input("")), path, "block: out' = in");
         break;
       case ElementKind::Table: {
         int id = loadTable(inst, e);
         bool connected = inst.linksInto.count(e.id) != 0;
         ex::ExprPtr x = connected ? input("") : ex::timeNode();
-        addEquation(ex::sub(ex::variable(inst.outputOf.at(e.id)), ex::make(ex::Op::Table, {x}, id)), path,
+        addEquation(ex::sub(var(inst.outputOf.at(e.id)), ex::make(ex::Op::Table, {x}, id)), path,
                     "block: out = table(in)");
         break;
       }
@@ -1047,7 +1082,10 @@ class Flattener {
   std::vector<NodeInfo> nodeInfo_;
   std::vector<std::vector<Attachment>> attachments_;
   std::set<std::string> usedOverrides_;
+  static constexpr int kMaxInstances = 100000;
+  int instanceCount_ = 0;
   FlatModel result_;
+  std::vector<ex::ExprPtr> varLeaves_, derLeaves_;
 };
 
 }  // namespace

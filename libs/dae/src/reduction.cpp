@@ -47,21 +47,22 @@ class Reducer {
       : full_(full), options_(options), n_(static_cast<int>(full.unknowns.size())) {}
 
   ReducedSystem run() {
-    equations_ = full_.equations;
-    alive_.assign(equations_.size(), true);
+    residual_.reserve(full_.equations.size());
+    for (const auto& eq : full_.equations) residual_.push_back(eq.residual);
+    alive_.assign(residual_.size(), true);
     definition_.assign(static_cast<size_t>(n_), nullptr);
     differential_.assign(static_cast<size_t>(n_), false);
     occurrences_.assign(static_cast<size_t>(n_), {});
     // Which unknowns are differential, before anything is eliminated.
-    for (const auto& eq : equations_)
-      ex::forEachNode(eq.residual, [&](const ex::Node& node) {
+    for (const auto& r : residual_)
+      ex::forEachNode(r, [&](const ex::Node& node) {
         if (node.op == ex::Op::Derivative) differential_[static_cast<size_t>(node.index)] = true;
       });
 
     // First aliases and constants in one sweep (union-find, each equation rewritten once),
     // then the remaining tiny definitions, then general substitution.
     eliminateAliases();
-    for (size_t i = 0; i < equations_.size(); ++i)
+    for (size_t i = 0; i < residual_.size(); ++i)
       if (alive_[i]) index(static_cast<int>(i));
     pass(3);
     pass(options_.maxDefinitionSize);
@@ -124,10 +125,10 @@ class Reducer {
     for (int v = 0; v < n_; ++v) parent_[static_cast<size_t>(v)] = v;
 
     std::vector<AliasTerm> terms;
-    for (size_t i = 0; i < equations_.size(); ++i) {
+    for (size_t i = 0; i < residual_.size(); ++i) {
       terms.clear();
       double c = 0.0;
-      if (!aliasForm(equations_[i].residual, 1.0, terms, c)) continue;
+      if (!aliasForm(residual_[i], 1.0, terms, c)) continue;
       if (terms.empty()) continue;
       if (terms.size() == 2 && terms[0].var == terms[1].var) continue;
       bool unit = true;
@@ -190,10 +191,9 @@ class Reducer {
       order_.push_back(v);
       replacement[static_cast<size_t>(v)] = def;
     }
-    for (size_t i = 0; i < equations_.size(); ++i) {
+    for (size_t i = 0; i < residual_.size(); ++i) {
       if (!alive_[i]) continue;
-      Equation& eq = equations_[i];
-      eq.residual = ex::substitute(eq.residual, [&](const ex::Node& leaf) -> ex::ExprPtr {
+      residual_[i] = ex::substitute(residual_[i], [&](const ex::Node& leaf) -> ex::ExprPtr {
         return leaf.op == ex::Op::Variable ? replacement[static_cast<size_t>(leaf.index)] : nullptr;
       });
       checkContradiction(static_cast<int>(i));
@@ -202,9 +202,10 @@ class Reducer {
 
   // An equation that became constant: 0 = 0 is dropped, 0 = c is a contradiction.
   void checkContradiction(int j) {
-    Equation& eq = equations_[static_cast<size_t>(j)];
-    if (!ex::isConstant(eq.residual)) return;
-    double c = eq.residual->value;
+    const Equation& eq = full_.equations[static_cast<size_t>(j)];
+    const ex::ExprPtr& r = residual_[static_cast<size_t>(j)];
+    if (!ex::isConstant(r)) return;
+    double c = r->value;
     if (c != 0.0 && !(std::fabs(c) < 1e-300))
       throw InputError("equations of element '" + eq.element + "' contradict the rest of the model (" +
                        eq.what + " reduces to 0 = " + std::to_string(c) + ")");
@@ -216,7 +217,7 @@ class Reducer {
   // Records which unknowns equation i uses.
   void index(int i) {
     std::vector<int> vars, ders;
-    collectLeaves(equations_[static_cast<size_t>(i)].residual, vars, ders);
+    collectLeaves(residual_[static_cast<size_t>(i)], vars, ders);
     for (int v : vars) occurrences_[static_cast<size_t>(v)].push_back(i);
     for (int v : ders) {
       occurrences_[static_cast<size_t>(v)].push_back(i);
@@ -228,9 +229,9 @@ class Reducer {
   // equations changed by a substitution are tried again.
   void pass(int maxSize) {
     std::vector<int> work;
-    for (size_t i = equations_.size(); i-- > 0;)
+    for (size_t i = residual_.size(); i-- > 0;)
       if (alive_[i]) work.push_back(static_cast<int>(i));
-    queued_.assign(equations_.size(), true);
+    queued_.assign(residual_.size(), true);
     while (!work.empty()) {
       int i = work.back();
       work.pop_back();
@@ -247,7 +248,7 @@ class Reducer {
   }
 
   bool eliminateWith(int i, int maxSize) {
-    const ex::ExprPtr& r = equations_[static_cast<size_t>(i)].residual;
+    const ex::ExprPtr& r = residual_[static_cast<size_t>(i)];
     if (countUpTo(r, options_.maxEquationSize) > options_.maxEquationSize) return false;
     std::vector<int> vars, ders;
     collectLeaves(r, vars, ders);
@@ -296,19 +297,12 @@ class Reducer {
     users.erase(std::unique(users.begin(), users.end()), users.end());
     for (int j : users) {
       if (!alive_[static_cast<size_t>(j)]) continue;
-      Equation& eq = equations_[static_cast<size_t>(j)];
-      eq.residual = ex::substitute(eq.residual, [&](const ex::Node& leaf) -> ex::ExprPtr {
+      ex::ExprPtr& r = residual_[static_cast<size_t>(j)];
+      r = ex::substitute(r, [&](const ex::Node& leaf) -> ex::ExprPtr {
         return leaf.op == ex::Op::Variable && leaf.index == v ? def : nullptr;
       });
-      if (ex::isConstant(eq.residual)) {
-        double c = eq.residual->value;
-        if (c != 0.0 && !(std::fabs(c) < 1e-300))
-          throw InputError("equations of element '" + eq.element + "' contradict the rest of the model (" +
-                           eq.what + " reduces to 0 = " + std::to_string(c) + ")");
-        alive_[static_cast<size_t>(j)] = false;
-        removed_++;
-        continue;
-      }
+      checkContradiction(j);
+      if (!alive_[static_cast<size_t>(j)]) continue;
       index(j);
       touched_.push_back(j);
     }
@@ -344,10 +338,10 @@ class Reducer {
     };
 
     out.definition = definition_;
-    for (size_t i = 0; i < equations_.size(); ++i) {
+    for (size_t i = 0; i < residual_.size(); ++i) {
       if (!alive_[i]) continue;
-      Equation eq = equations_[i];
-      eq.residual = renumber(eq.residual);
+      Equation eq = full_.equations[i];
+      eq.residual = renumber(residual_[i]);
       out.system.equations.push_back(std::move(eq));
     }
     return out;
@@ -356,7 +350,7 @@ class Reducer {
   const EquationSystem& full_;
   ReductionOptions options_;
   int n_;
-  std::vector<Equation> equations_;
+  std::vector<ex::ExprPtr> residual_;  ///< current residual of each full-system equation
   std::vector<bool> alive_;
   std::vector<ex::ExprPtr> definition_;
   std::vector<bool> differential_;

@@ -40,7 +40,10 @@ struct InstructionKeyHash {
 // Emits one instruction per distinct subtree; each instruction writes its own register.
 class Compiler {
  public:
-  explicit Compiler(std::vector<Tape::Instruction>& code) : code_(code) {}
+  Compiler(std::vector<Tape::Instruction>& code, size_t expectedNodes) : code_(code) {
+    byNode_.reserve(expectedNodes);
+    byKey_.reserve(expectedNodes);
+  }
 
   // Register holding the value of `e`. Iterative post-order walk (an explicit stack instead
   // of recursion) so that very deep generated expressions cannot exhaust the call stack.
@@ -117,7 +120,8 @@ class Compiler {
 }  // namespace
 
 Tape::Tape(const std::vector<ExprPtr>& outputs, const Tables* tables) : tables_(tables) {
-  Compiler compiler(code_);
+  // About four distinct nodes per output is typical of generated equations.
+  Compiler compiler(code_, 4 * outputs.size() + 16);
   outputRegisters_.reserve(outputs.size());
   for (const auto& e : outputs) outputRegisters_.push_back(compiler.compile(e));
   registerCount_ = static_cast<int>(code_.size());
