@@ -369,7 +369,7 @@ class Flattener {
     if (port.empty() && names.size() == 1) port = names[0];
     if (std::find(names.begin(), names.end(), port) == names.end()) {
       std::string list;
-      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
       fail(inst, e->id, what + ": " + model::kindName(e->kind) + " has ports " + list +
                             (ep.port.empty() ? "; name one" : ", not \"" + ep.port + "\""));
     }
