@@ -3,5 +3,6 @@ add_executable(ergon
   command_line.cpp
   command_run.cpp
   command_equations.cpp
-  command_check.cpp)
+  command_check.cpp
+  command_format.cpp)
 target_link_libraries(ergon PRIVATE Ergon::sim Ergon::warnings)

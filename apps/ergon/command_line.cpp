@@ -35,6 +35,11 @@ std::string helpText(const std::string& command) {
            "Prints the generated equations: parameters, every unknown with its hierarchical name,\n"
            "element, kind (differential or algebraic) and start value, the equations F(t,y,y')=0\n"
            "with the element each comes from, the eliminated variables and the outputs.\n";
+  if (command == "format")
+    return "usage: ergon format MODEL.bgm [--check]\n"
+           "Rewrites the model file in the canonical form (the form Ergon saves: fixed key order,\n"
+           "2-space indentation), atomically. With --check it only reports whether the file is\n"
+           "canonical (exit status 1 when it is not).\n";
   if (command == "check")
     return "usage: ergon check MODEL.bgm [--set NAME=VALUE ...]\n"
            "Validates the model and prints its structure: counts of elements, equations and\n"
@@ -46,6 +51,7 @@ std::string helpText(const std::string& command) {
          "  run MODEL.bgm        simulate and write CSV\n"
          "  equations MODEL.bgm  print the generated equations\n"
          "  check MODEL.bgm      validate and print the structure\n"
+         "  format MODEL.bgm     rewrite a model file in canonical form\n"
          "  help [COMMAND]       this text, or a command's\n\n"
          "'ergon COMMAND --help' describes each command.\n";
 }
@@ -61,7 +67,8 @@ CommandLine parseCommandLine(int argc, char** argv) {
     cl.command = "help";
     return cl;
   }
-  if (cl.command != "run" && cl.command != "equations" && cl.command != "check" && cl.command != "help")
+  if (cl.command != "run" && cl.command != "equations" && cl.command != "check" &&
+      cl.command != "format" && cl.command != "help")
     throw InputError("unknown command \"" + cl.command + "\" (try: ergon --help)");
 
   for (int i = 2; i < argc; ++i) {
@@ -86,6 +93,8 @@ CommandLine parseCommandLine(int argc, char** argv) {
       cl.out = value(a);
     } else if (a == "--all") {
       cl.all = true;
+    } else if (a == "--check" && cl.command == "format") {
+      cl.checkOnly = true;
     } else if (a == "--quiet" || a == "-q") {
       cl.quiet = true;
     } else if (a == "--set") {
@@ -104,10 +113,10 @@ CommandLine parseCommandLine(int argc, char** argv) {
     }
   }
   if (cl.help && cl.command != "help" && cl.command != "run" && cl.command != "equations" &&
-      cl.command != "check")
+      cl.command != "check" && cl.command != "format")
     throw InputError("no help for \"" + cl.command + "\": commands are run, equations, check");
   bool runOptions = cl.tEnd || cl.step || cl.rtol || cl.atol || cl.maxStep || !cl.out.empty() || cl.all;
-  if (runOptions && (cl.command == "check" || cl.command == "equations"))
+  if (runOptions && (cl.command == "check" || cl.command == "equations" || cl.command == "format"))
     throw InputError("ergon " + cl.command + " takes only --set; --t-end, --step, --rtol, --atol, "
                      "--max-step, --out and --all are options of ergon run");
   if (!cl.help && cl.command != "help" && cl.model.empty())

@@ -21,6 +21,7 @@ struct CommandLine {
   bool all = false;                    ///< --all
   bool help = false;
   bool quiet = false;
+  bool checkOnly = false;              ///< format --check
 };
 
 /// Parses argv; throws InputError naming the offending argument.
@@ -35,5 +36,6 @@ dae::BuiltModel buildFromCommandLine(const CommandLine& cl);
 int runCommand(const CommandLine& cl);
 int equationsCommand(const CommandLine& cl);
 int checkCommand(const CommandLine& cl);
+int formatCommand(const CommandLine& cl);
 
 }  // namespace ergon::cli

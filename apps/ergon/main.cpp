@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     if (cl.command == "run") return runCommand(cl);
     if (cl.command == "equations") return equationsCommand(cl);
     if (cl.command == "check") return checkCommand(cl);
+    if (cl.command == "format") return formatCommand(cl);
     return 2;
   } catch (const ergon::InternalError& e) {
     std::cerr << "ergon: " << e.what() << " (this is a bug in Ergon)\n";

@@ -544,6 +544,7 @@ class Flattener {
           for (int k = 0; k < e.dim; ++k) {
             int u = addUnknown(indexed(path + "." + state, k, e.dim), path, UnknownRole::State,
                                start[static_cast<size_t>(k)], true);
+            result_.system.unknowns[static_cast<size_t>(u)].storage = true;
             if (k == 0) first = u;
           }
           inst.outputOf[e.id] = first;

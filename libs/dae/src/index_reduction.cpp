@@ -104,12 +104,15 @@ IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& str
     if (level.empty()) break;
 
     // Candidates in order of preference: derivatives of unknowns without a given start
-    // value first (so that the states the user initialised stay states), later ones first.
+    // value first, then of storage states (momenta of inertias in derivative causality),
+    // integrator states (positions, orientations) last, so that those stay integrated.
     std::vector<int> order(candidates.begin(), candidates.end());
+    auto rank = [&](int code) {
+      const Unknown& u = sys.unknowns[static_cast<size_t>(unknownOf(code))];
+      return !u.fixedStart ? 0 : u.storage ? 1 : 2;
+    };
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-      bool fa = sys.unknowns[static_cast<size_t>(unknownOf(a))].fixedStart;
-      bool fb = sys.unknowns[static_cast<size_t>(unknownOf(b))].fixedStart;
-      if (fa != fb) return !fa;
+      if (rank(a) != rank(b)) return rank(a) < rank(b);
       return a > b;
     });
     std::vector<std::vector<ex::ExprPtr>> partials(order.size());

@@ -24,6 +24,9 @@ struct Unknown {
   UnknownRole role = UnknownRole::Signal;
   double start = 0.0;     ///< start value (a guess for algebraic unknowns)
   bool fixedStart = false;///< start value given by the model (states), not a guess
+  /// q of a C or p of an I (as opposed to an integrator's output): index reduction prefers
+  /// to let these follow from the constraints rather than positions and orientations.
+  bool storage = false;
 };
 
 struct Equation {
