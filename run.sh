@@ -5,7 +5,7 @@ top="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 "$top/scripts/setup.sh"
 cd "$top"
 mkdir -p build/out
-model=models/examples/mass-spring-damper.bgm
-out=build/out/mass-spring-damper.csv
+model=models/robot-rrp/robot.bgm
+out=build/out/robot-rrp.csv
 build/bin/ergon run "$model" --out "$out"
 echo "run.sh: ran $model; results written to $out"

@@ -64,11 +64,11 @@ def rigid_body():
     elements += [el("a", "port", 0, 0, dim=3), el("b", "port", 0, 200, dim=3),
                  el("ra", "port", 600, 0, dim=3), el("rb", "port", 600, 200, dim=3)]
     # Translation: COM velocity in the base frame, mass, gravity.
-    elements += [el("v", "1", 200, 100, dim=3), el("mass", "I", 200, 20, dim=3, I="m"),
+    elements += [el("v", "1", 200, 100, dim=3), el("mass", "I", 200, 20, dim=3, I="m", p0="p_init"),
                  el("gravity", "Se", 120, 20, dim=3, e=["m*g[1]", "m*g[2]", "m*g[3]"])]
     bonds += [bond("gravity", "v"), bond("v", "mass")]
     # Rotation: body-frame angular velocity, inertia about the COM, gyroscopic torque w x (J w).
-    elements += [el("w", "1", 400, 100, dim=3), el("Irot", "I", 400, 20, dim=3, I="J"),
+    elements += [el("w", "1", 400, 100, dim=3), el("Irot", "I", 400, 20, dim=3, I="J", p0="h_init"),
                  el("gyro", "R", 480, 20, dim=3, inputs=["p1", "p2", "p3"],
                     e=["f[2]*p3 - f[3]*p2", "f[3]*p1 - f[1]*p3", "f[1]*p2 - f[2]*p1"])]
     bonds += [bond("w", "Irot"), bond("w", "gyro")]
@@ -133,6 +133,8 @@ def rigid_body():
               par("rb", [0.0, 0.0, 0.0], "m", "point b relative to the centre of mass, body axes"),
               par("r_init", [0.0, 0.0, 0.0], "m", "initial centre of mass, base frame"),
               par("q_init", [1.0, 0.0, 0.0, 0.0], "", "initial orientation, unit quaternion (w, x, y, z), body to base"),
+              par("p_init", [0.0, 0.0, 0.0], "kg*m/s", "initial momentum m v, base frame"),
+              par("h_init", [0.0, 0.0, 0.0], "kg*m^2/s", "initial angular momentum about the centre of mass J w, body axes"),
               par("kq", 1.0, "1/s", "rate at which the quaternion is pulled back to unit length")]
     return {"name": "rigid-body", "description": "Rigid body in 3D: Newton-Euler dynamics with vector bonds, "
             "point ports a and b (base-frame velocity, force), rotational ports ra and rb (base-frame angular "

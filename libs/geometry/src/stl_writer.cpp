@@ -1,5 +1,6 @@
 #include "ergon/geometry/stl_writer.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
