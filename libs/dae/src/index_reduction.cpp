@@ -1,6 +1,7 @@
 #include "ergon/dae/index_reduction.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <random>
 #include <set>
@@ -115,12 +116,22 @@ IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& str
       if (rank(a) != rank(b)) return rank(a) < rank(b);
       return a > b;
     });
+    // Which candidates each level equation holds: partial derivatives only where they can
+    // be non-zero.
+    std::vector<std::set<int>> holds(level.size());
+    for (size_t r = 0; r < level.size(); ++r)
+      ex::forEachNode(level[r], [&](const ex::Node& node) {
+        if (node.op == ex::Op::Variable) holds[r].insert(node.index);
+      });
     std::vector<std::vector<ex::ExprPtr>> partials(order.size());
     for (size_t c = 0; c < order.size(); ++c)
-      for (const auto& e : level) partials[c].push_back(ex::partial(e, order[c], false));
+      for (size_t r = 0; r < level.size(); ++r)
+        partials[c].push_back(holds[r].count(order[c]) ? ex::partial(level[r], order[c], false) : nullptr);
 
-    // Greedy selection of columns that raise the numeric rank, at two points if needed.
+    // Greedy selection of columns that raise the numeric rank (Gram-Schmidt against the
+    // columns chosen so far), at a second point if the first is degenerate.
     std::vector<int> selected;
+    const Eigen::Index rows = static_cast<Eigen::Index>(level.size());
     for (int attempt = 0; attempt < 2 && static_cast<int>(selected.size()) < static_cast<int>(level.size()); ++attempt) {
       selected.clear();
       if (attempt == 1)
@@ -129,19 +140,21 @@ IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& str
       ctx.t = 0.0;
       ctx.y = point.data();
       ctx.tables = &sys.tables;
-      Eigen::MatrixXd chosen(static_cast<Eigen::Index>(level.size()), 0);
+      std::vector<Eigen::VectorXd> basis;  // orthonormal
       for (size_t c = 0; c < order.size() && selected.size() < level.size(); ++c) {
-        Eigen::VectorXd col(static_cast<Eigen::Index>(level.size()));
-        for (size_t r = 0; r < level.size(); ++r) col[static_cast<Eigen::Index>(r)] = ex::evaluate(partials[c][r], ctx);
-        if (col.norm() == 0.0) continue;
-        Eigen::MatrixXd trial(chosen.rows(), chosen.cols() + 1);
-        trial << chosen, col;
-        Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(trial);
-        qr.setThreshold(1e-10);
-        if (qr.rank() == trial.cols()) {
-          chosen = trial;
-          selected.push_back(order[c]);
-        }
+        Eigen::VectorXd col = Eigen::VectorXd::Zero(rows);
+        for (size_t r = 0; r < level.size(); ++r)
+          if (partials[c][r]) col[static_cast<Eigen::Index>(r)] = ex::evaluate(partials[c][r], ctx);
+        double norm = col.norm();
+        if (!(norm > 0.0) || !std::isfinite(norm)) continue;
+        // Twice-applied Gram-Schmidt for stability; accept when enough remains.
+        Eigen::VectorXd rest = col;
+        for (int pass = 0; pass < 2; ++pass)
+          for (const auto& b : basis) rest -= b.dot(rest) * b;
+        double left = rest.norm();
+        if (left <= 1e-10 * norm) continue;
+        basis.push_back(rest / left);
+        selected.push_back(order[c]);
       }
     }
     if (selected.size() < level.size()) {

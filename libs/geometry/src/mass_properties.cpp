@@ -1,6 +1,7 @@
 #include "ergon/geometry/mass_properties.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 

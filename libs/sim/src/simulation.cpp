@@ -1,5 +1,6 @@
 #include "ergon/sim/simulation.h"
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -59,10 +60,9 @@ std::string toCsv(const ResultTable& table) {
     for (size_t i = 0; i < row.size(); ++i) {
       if (i) out += ",";
       if (std::isfinite(row[i])) {
-        // Shortest of 15 or 17 significant digits that reads back exactly.
-        std::snprintf(buffer, sizeof buffer, "%.15g", row[i]);
-        if (std::strtod(buffer, nullptr) != row[i]) std::snprintf(buffer, sizeof buffer, "%.17g", row[i]);
-        out += buffer;
+        // Shortest text that reads back exactly.
+        auto result = std::to_chars(buffer, buffer + sizeof buffer, row[i]);
+        out.append(buffer, result.ptr);
       } else {
         out += std::isnan(row[i]) ? "nan" : (row[i] > 0 ? "inf" : "-inf");
       }

@@ -1,0 +1,64 @@
+#pragma once
+// Helpers shared by the geometry tests: scratch files, error messages, relative errors.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <system_error>
+
+#include "ergon/base/error.h"
+
+namespace ergon::geometry::test {
+
+/// A file in the temporary directory, unique to this process (ctest runs each test case in
+/// its own process, possibly in parallel), removed when the object goes.
+class ScratchFile {
+ public:
+  explicit ScratchFile(const std::string& name)
+      : path_((std::filesystem::temp_directory_path() /
+               ("ergon-geometry-" + std::to_string(::getpid()) + "-" + name))
+                  .string()) {}
+  ~ScratchFile() {
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+  }
+  ScratchFile(const ScratchFile&) = delete;
+  ScratchFile& operator=(const ScratchFile&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+/// Writes `bytes` to `path` as they are.
+inline void writeBytes(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+/// The message of the ergon::InputError that `f` throws; fails the test when it throws none.
+template <typename F>
+std::string inputErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const ergon::InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an ergon::InputError";
+  return "";
+}
+
+/// Succeeds when `text` contains `part`.
+inline ::testing::AssertionResult contains(const std::string& text, const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "\"" << text << "\" does not contain \"" << part << "\"";
+}
+
+/// |got - want| / |want|.
+inline double relativeError(double got, double want) { return std::abs(got - want) / std::abs(want); }
+
+}  // namespace ergon::geometry::test
