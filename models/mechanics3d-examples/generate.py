@@ -62,8 +62,8 @@ def double_pendulum():
         par("Jt", "m*(3*rad^2 + L^2)/12", "kg*m^2", "transverse inertia of a rod about its centre"),
         par("Ja", "m*rad^2/2", "kg*m^2", "axial inertia of a rod"),
         par("g", 9.81, "m/s^2", "gravity, along -z"),
-        par("theta1_0", 1.0, "rad", "initial angle of joint 1 (rod 1 from -z towards +y, about x)"),
-        par("theta2_0", 0.5, "rad", "initial angle of joint 2 (rod 2 relative to rod 1, about x)"),
+        par("theta1_0", 0.5, "rad", "initial angle of joint 1 (rod 1 from -z towards +y, about x)"),
+        par("theta2_0", 0.3, "rad", "initial angle of joint 2 (rod 2 relative to rod 1, about x)"),
     ]
     # Initial poses: rod 1 turned by theta1_0 about x, rod 2 by theta1_0 + theta2_0 (both joint
     # axes are x, and rod 1's x axis stays the base x axis). R_x(a) (0, 0, -l) = (0, l sin a,
