@@ -25,23 +25,20 @@ class Scap {
     }
     propagate();
 
-    // 2. Storage in preferred integral causality: C gives effort, I receives it.
+    // 2. Storage in preferred integral causality, then the ones that did not get it.
     for (size_t i = 0; i < g_.elements.size(); ++i) {
-      const auto& e = g_.elements[i];
-      if (e.kind != ElementKind::C && e.kind != ElementKind::I) continue;
-      int b = e.bonds[0];
-      int wanted = e.kind == ElementKind::C ? other(b, static_cast<int>(i)) : static_cast<int>(i);
+      int b = -1, wanted = -1;
+      if (!integralCausality(static_cast<int>(i), b, wanted)) continue;
       if (report_.bonds[static_cast<size_t>(b)].origin == CausalOrigin::Unassigned) {
         assign(b, wanted, CausalOrigin::Storage);
         propagate();
       }
     }
     for (size_t i = 0; i < g_.elements.size(); ++i) {
-      const auto& e = g_.elements[i];
-      if (e.kind != ElementKind::C && e.kind != ElementKind::I) continue;
-      int b = e.bonds[0];
-      int wanted = e.kind == ElementKind::C ? other(b, static_cast<int>(i)) : static_cast<int>(i);
-      if (report_.bonds[static_cast<size_t>(b)].effortInto != wanted) report_.derivativeStorage.push_back(e.path);
+      int b = -1, wanted = -1;
+      if (!integralCausality(static_cast<int>(i), b, wanted)) continue;
+      if (report_.bonds[static_cast<size_t>(b)].effortInto != wanted)
+        report_.derivativeStorage.push_back(g_.elements[i].path);
     }
 
     // 3. Resistors and leftover bonds: arbitrary choices mark algebraic loops.
@@ -66,6 +63,16 @@ class Scap {
   }
 
  private:
+  // For a C or I: its bond and the end that should receive the effort in integral causality
+  // (a C gives effort, an I receives it). False for other elements.
+  bool integralCausality(int element, int& bond, int& effortInto) const {
+    const auto& e = g_.elements[static_cast<size_t>(element)];
+    if (e.kind != ElementKind::C && e.kind != ElementKind::I) return false;
+    bond = e.bonds[0];
+    effortInto = e.kind == ElementKind::C ? other(bond, element) : element;
+    return true;
+  }
+
   int other(int bond, int element) const {
     const FlatBond& b = g_.bonds[static_cast<size_t>(bond)];
     return b.from == element ? b.to : b.from;
