@@ -56,19 +56,26 @@ int residualCallback(double t, N_Vector y, N_Vector yp, N_Vector r, void* userDa
   return kSuccess;
 }
 
+// The system's Jacobian values in pattern order; an exception is kept for after IDA returns.
+static bool evaluateJacobian(RunContext& context, double t, N_Vector y, N_Vector yp, double cj,
+                             double* values) {
+  try {
+    context.system->jacobian(*context.workspace, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp),
+                             cj, values);
+    return true;
+  } catch (...) {
+    context.pendingException = std::current_exception();
+    return false;
+  }
+}
+
 // Dense Jacobian: values in pattern order scattered into the zeroed column-major matrix.
 int denseJacobianCallback(double t, double cj, N_Vector y, N_Vector yp, N_Vector /*r*/,
                           SUNMatrix jac, void* userData, N_Vector /*tmp1*/, N_Vector /*tmp2*/,
                           N_Vector /*tmp3*/) {
   RunContext& context = contextOf(userData);
   double* values = context.jacobianValues.data();
-  try {
-    context.system->jacobian(*context.workspace, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp),
-                             cj, values);
-  } catch (...) {
-    context.pendingException = std::current_exception();
-    return kUnrecoverable;
-  }
+  if (!evaluateJacobian(context, t, y, yp, cj, values)) return kUnrecoverable;
   const SparsePattern& pattern = context.system->jacobianPattern();
   SUNMatZero(jac);
   bool finite = true;
@@ -96,13 +103,7 @@ int sparseJacobianCallback(double t, double cj, N_Vector y, N_Vector yp, N_Vecto
   const int nnz = pattern.nonZeros();
   for (int k = 0; k < nnz; ++k)
     rowIndex[k] = pattern.rowIndex[k];
-  try {
-    context.system->jacobian(*context.workspace, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp),
-                             cj, values);
-  } catch (...) {
-    context.pendingException = std::current_exception();
-    return kUnrecoverable;
-  }
+  if (!evaluateJacobian(context, t, y, yp, cj, values)) return kUnrecoverable;
   for (int k = 0; k < nnz; ++k)
     if (!std::isfinite(values[k])) return kRecoverable;
   return kSuccess;
