@@ -42,4 +42,4 @@ if(ERGON_BUILD_TESTS)
 endif()
 
 # Standing check: the core libraries include neither Qt nor VTK.
-ergon_check_core_headers(base expr model dae solver)
+ergon_check_core_headers(base expr model geometry dae solver sim)

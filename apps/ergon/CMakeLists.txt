@@ -4,5 +4,7 @@ add_executable(ergon
   command_run.cpp
   command_equations.cpp
   command_check.cpp
-  command_format.cpp)
-target_link_libraries(ergon PRIVATE Ergon::sim Ergon::warnings)
+  command_format.cpp
+  ${PROJECT_SOURCE_DIR}/libs/geometry/cli/command_massprops.cpp)
+target_include_directories(ergon PRIVATE ${PROJECT_SOURCE_DIR}/libs/geometry/cli)
+target_link_libraries(ergon PRIVATE Ergon::sim Ergon::geometry Ergon::warnings)

@@ -52,6 +52,7 @@ std::string helpText(const std::string& command) {
          "  equations MODEL.bgm  print the generated equations\n"
          "  check MODEL.bgm      validate and print the structure\n"
          "  format MODEL.bgm     rewrite a model file in canonical form\n"
+         "  massprops FILE.stl   mass, centre of mass and inertia of a closed mesh\n"
          "  help [COMMAND]       this text, or a command's\n\n"
          "'ergon COMMAND --help' describes each command.\n";
 }

@@ -4,11 +4,16 @@
 #include <exception>
 #include <iostream>
 
+#include <string>
+
 #include "command_line.h"
+#include "command_massprops.h"
 #include "ergon/base/error.h"
 
 int main(int argc, char** argv) {
   using namespace ergon::cli;
+  // massprops has its own argument parsing (libs/geometry/cli).
+  if (argc >= 2 && std::string(argv[1]) == "massprops") return massPropsCommand(argc - 1, argv + 1);
   try {
     CommandLine cl = parseCommandLine(argc, argv);
     if (cl.command == "help" || cl.help) {

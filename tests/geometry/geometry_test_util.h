@@ -59,6 +59,8 @@ inline ::testing::AssertionResult contains(const std::string& text, const std::s
 }
 
 /// |got - want| / |want|.
-inline double relativeError(double got, double want) { return std::abs(got - want) / std::abs(want); }
+inline double relativeError(double got, double want) {
+  return std::abs(got - want) / std::abs(want);
+}
 
 }  // namespace ergon::geometry::test

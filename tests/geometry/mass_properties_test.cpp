@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -75,19 +75,19 @@ TEST(MassProperties, RotatedOffsetBox) {
   // Principal moments are the box's, its principal axes the rotated box axes.
   std::vector<double> want{I0(0, 0), I0(1, 1), I0(2, 2)};
   std::sort(want.begin(), want.end());
-  for (int i = 0; i < 3; ++i) EXPECT_LT(relativeError(p.principalMoments[i], want[i]), 1e-12);
-  const Eigen::Matrix3d back = p.principalAxes * p.principalMoments.asDiagonal() *
-                               p.principalAxes.transpose();
+  for (int i = 0; i < 3; ++i)
+    EXPECT_LT(relativeError(p.principalMoments[i], want[i]), 1e-12);
+  const Eigen::Matrix3d back =
+      p.principalAxes * p.principalMoments.asDiagonal() * p.principalAxes.transpose();
   EXPECT_LT(matrixError(back, p.inertia), 1e-12);
   EXPECT_NEAR(p.principalAxes.determinant(), 1.0, 1e-12);
 }
 
 // Sign convention: a small box at (1, 2, 0) has I_xy = -m·x·y about the origin.
 TEST(MassProperties, ProductOfInertiaSign) {
-  const MassProperties p =
-      computeMassProperties(transform(makeBox(0.1, 0.1, 0.1), Eigen::Matrix3d::Identity(),
-                                      Eigen::Vector3d(1, 2, 0)),
-                            1000.0);
+  const MassProperties p = computeMassProperties(
+      transform(makeBox(0.1, 0.1, 0.1), Eigen::Matrix3d::Identity(), Eigen::Vector3d(1, 2, 0)),
+      1000.0);
   const Eigen::Matrix3d I = inertiaAbout(p, Eigen::Vector3d::Zero());
   EXPECT_NEAR(I(0, 1), -p.mass * 1 * 2, 1e-12);
   EXPECT_NEAR(I(1, 0), I(0, 1), 0);
@@ -147,10 +147,10 @@ TEST(MassProperties, SphereAgainstAnalytic) {
   const double want = 0.4 * m * r * r;
   std::printf("sphere 128x64: mass %.2e, Ixx %.2e, Izz %.2e, area %.2e (relative errors)\n",
               relativeError(p.mass, m), relativeError(p.inertia(0, 0), want),
-              relativeError(p.inertia(2, 2), want),
-              relativeError(p.surfaceArea, 4 * kPi * r * r));
+              relativeError(p.inertia(2, 2), want), relativeError(p.surfaceArea, 4 * kPi * r * r));
   EXPECT_LT(relativeError(p.mass, m), 1e-12);
-  for (int i = 0; i < 3; ++i) EXPECT_LT(relativeError(p.inertia(i, i), want), 1e-3);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_LT(relativeError(p.inertia(i, i), want), 1e-3);
   EXPECT_LT(p.centreOfMass.norm(), 1e-15);
 }
 
@@ -158,10 +158,10 @@ TEST(MassProperties, SphereAgainstAnalytic) {
 struct ReferenceLink {
   std::string name;
   TriangleMesh mesh;
-  double mass;                // [kg] from the table
-  Eigen::Vector3d com;        // [m]
-  Eigen::Vector3d inertia;    // [kg·m²] Ixx, Iyy, Izz about the COM, from the table
-  double exactMass;           // [kg] from the formulas
+  double mass;              // [kg] from the table
+  Eigen::Vector3d com;      // [m]
+  Eigen::Vector3d inertia;  // [kg·m²] Ixx, Iyy, Izz about the COM, from the table
+  double exactMass;         // [kg] from the formulas
   Eigen::Vector3d exactInertia;
 };
 
@@ -174,22 +174,36 @@ std::vector<ReferenceLink> referenceLinks() {
   {
     const double r = 0.020, h = L1, m = rho * kPi * r * r * h;
     const double ax = m * r * r / 2, tr = m * (3 * r * r + h * h) / 12;
-    links.push_back({"link 1", transform(makeCylinder(r, h, 128, 1), I, {0, -L1 / 2, 0}),
-                     0.31671, {0, -L1 / 2, 0}, {2.5994e-4, 6.3342e-5, 2.5994e-4}, m, {tr, ax, tr}});
+    links.push_back({"link 1",
+                     transform(makeCylinder(r, h, 128, 1), I, {0, -L1 / 2, 0}),
+                     0.31671,
+                     {0, -L1 / 2, 0},
+                     {2.5994e-4, 6.3342e-5, 2.5994e-4},
+                     m,
+                     {tr, ax, tr}});
   }
   // Link 2: box 0.075 x 0.030 x 0.030, x2 in [-L2 - 0.015, 0.015].
   {
     const double a = 0.075, b = 0.030, m = rho * a * b * b;
     const Eigen::Matrix3d box = boxInertia(m, a, b, b);
-    links.push_back({"link 2", transform(makeBox(a, b, b), I, {-L2 / 2, 0, 0}), 0.182925,
-                     {-L2 / 2, 0, 0}, {2.74387e-5, 9.94655e-5, 9.94655e-5}, m, box.diagonal()});
+    links.push_back({"link 2",
+                     transform(makeBox(a, b, b), I, {-L2 / 2, 0, 0}),
+                     0.182925,
+                     {-L2 / 2, 0, 0},
+                     {2.74387e-5, 9.94655e-5, 9.94655e-5},
+                     m,
+                     box.diagonal()});
   }
   // Link 3: cylinder r = 0.008, h = 0.300 along z3, z3 in [-0.300, 0].
   {
     const double r = 0.008, h = 0.300, m = rho * kPi * r * r * h;
     const double ax = m * r * r / 2, tr = m * (3 * r * r + h * h) / 12;
-    links.push_back({"link 3", transform(makeCylinder(r, h, 128, 2), I, {0, 0, -h / 2}),
-                     0.163463, {0, 0, -0.150}, {1.22859e-3, 1.22859e-3, 5.23083e-6}, m,
+    links.push_back({"link 3",
+                     transform(makeCylinder(r, h, 128, 2), I, {0, 0, -h / 2}),
+                     0.163463,
+                     {0, 0, -0.150},
+                     {1.22859e-3, 1.22859e-3, 5.23083e-6},
+                     m,
                      {tr, tr, ax}});
   }
   return links;
@@ -204,10 +218,11 @@ void checkLink(const ReferenceLink& link, const MassProperties& p, const std::st
     tableError = std::max(tableError, relativeError(p.inertia(i, i), link.inertia[i]));
     exactError = std::max(exactError, relativeError(p.inertia(i, i), link.exactInertia[i]));
   }
-  std::printf("%s (%s): mass %.2e vs table, %.2e vs formula; COM %.2e; inertia %.2e vs table, "
-              "%.2e vs formula (max relative errors)\n",
-              link.name.c_str(), how.c_str(), relativeError(p.mass, link.mass),
-              relativeError(p.mass, link.exactMass), comError, tableError, exactError);
+  std::printf(
+      "%s (%s): mass %.2e vs table, %.2e vs formula; COM %.2e; inertia %.2e vs table, "
+      "%.2e vs formula (max relative errors)\n",
+      link.name.c_str(), how.c_str(), relativeError(p.mass, link.mass),
+      relativeError(p.mass, link.exactMass), comError, tableError, exactError);
   EXPECT_LT(relativeError(p.mass, link.mass), 0.005) << link.name;
   EXPECT_LT(comError, 0.005) << link.name;
   EXPECT_LT(tableError, 0.005) << link.name;
@@ -217,8 +232,8 @@ void checkLink(const ReferenceLink& link, const MassProperties& p, const std::st
   std::sort(want.begin(), want.end());
   for (int i = 0; i < 3; ++i)
     EXPECT_LT(relativeError(p.principalMoments[i], want[i]), 0.005) << link.name;
-  const double offDiagonal = std::max({std::abs(p.inertia(0, 1)), std::abs(p.inertia(0, 2)),
-                                       std::abs(p.inertia(1, 2))});
+  const double offDiagonal =
+      std::max({std::abs(p.inertia(0, 1)), std::abs(p.inertia(0, 2)), std::abs(p.inertia(1, 2))});
   EXPECT_LT(offDiagonal, 1e-6 * p.principalMoments[2]) << link.name;
 }
 
@@ -229,8 +244,7 @@ TEST(MassProperties, ReferenceRobotLinks) {
     checkLink(link, computeMassProperties(link.mesh, 2710.0), "mesh");
     test::ScratchFile file("link.stl");
     writeBinaryStl(link.mesh, file.path(), link.name);
-    checkLink(link, computeMassProperties(readStl(file.path()), 2710.0, file.path()),
-              "binary STL");
+    checkLink(link, computeMassProperties(readStl(file.path()), 2710.0, file.path()), "binary STL");
   }
 }
 
@@ -240,7 +254,8 @@ TriangleMesh makeLPrism(double unit, double height) {
   const double outline[6][2] = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
   TriangleMesh mesh;
   for (double z : {0.0, height}) {
-    for (const auto& p : outline) mesh.vertices.emplace_back(unit * p[0], unit * p[1], z);
+    for (const auto& p : outline)
+      mesh.vertices.emplace_back(unit * p[0], unit * p[1], z);
   }
   // Caps: fans from corner 0, which sees the whole outline; sides: two triangles per edge.
   for (int k = 1; k < 5; ++k) {
@@ -286,11 +301,12 @@ TEST(MassProperties, LShapedPrismMonteCarloAndComposite) {
     Eigen::Vector3d c;
     Eigen::Matrix3d I;
   };
-  const Part parts[2] = {
-      {rho * 2 * unit * unit * height, {unit, unit / 2, height / 2},
-       boxInertia(rho * 2 * unit * unit * height, 2 * unit, unit, height)},
-      {rho * 2 * unit * unit * height, {unit / 2, 2 * unit, height / 2},
-       boxInertia(rho * 2 * unit * unit * height, unit, 2 * unit, height)}};
+  const Part parts[2] = {{rho * 2 * unit * unit * height,
+                          {unit, unit / 2, height / 2},
+                          boxInertia(rho * 2 * unit * unit * height, 2 * unit, unit, height)},
+                         {rho * 2 * unit * unit * height,
+                          {unit / 2, 2 * unit, height / 2},
+                          boxInertia(rho * 2 * unit * unit * height, unit, 2 * unit, height)}};
   const double m = parts[0].m + parts[1].m;
   const Eigen::Vector3d c = (parts[0].m * parts[0].c + parts[1].m * parts[1].c) / m;
   Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
@@ -321,19 +337,22 @@ TEST(MassProperties, LShapedPrismMonteCarloAndComposite) {
   }
   const double volume = sampleVolume * static_cast<double>(inside.size()) / n;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& x : inside) mean += x;
+  for (const auto& x : inside)
+    mean += x;
   mean /= static_cast<double>(inside.size());
   Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
-  for (const auto& x : inside) S += (x - mean) * (x - mean).transpose();
+  for (const auto& x : inside)
+    S += (x - mean) * (x - mean).transpose();
   S *= volume / static_cast<double>(inside.size());
   const Eigen::Matrix3d Imc = rho * (S.trace() * Eigen::Matrix3d::Identity() - S);
 
   // Statistical errors are about 0.1 % here; allow 1 %.
   const double size = mesh.boundingBox().diagonal();
-  std::printf("Monte Carlo (%d points): volume %.2e, COM %.2e of the size, inertia %.2e "
-              "(relative errors)\n",
-              n, relativeError(volume, p.volume), (mean - p.centreOfMass).norm() / size,
-              matrixError(Imc, p.inertia));
+  std::printf(
+      "Monte Carlo (%d points): volume %.2e, COM %.2e of the size, inertia %.2e "
+      "(relative errors)\n",
+      n, relativeError(volume, p.volume), (mean - p.centreOfMass).norm() / size,
+      matrixError(Imc, p.inertia));
   EXPECT_LT(relativeError(volume, p.volume), 0.01);
   EXPECT_LT((mean - p.centreOfMass).norm() / size, 0.01);
   EXPECT_LT(matrixError(Imc, p.inertia), 0.01);

@@ -66,14 +66,16 @@ TEST(MeshCheck, FlippedTriangleRejected) {
   EXPECT_EQ(c.inconsistentEdges, 3u);
   const std::string message = massError(mesh);
   EXPECT_TRUE(contains(message, "part.stl: "));
-  EXPECT_TRUE(contains(message, "not consistently oriented: 3 edges are traversed in the same "
-                                "direction"));
+  EXPECT_TRUE(contains(message,
+                       "not consistently oriented: 3 edges are traversed in the same "
+                       "direction"));
 }
 
 // All triangles reversed: consistent, but the volume is negative (normals inward).
 TEST(MeshCheck, InwardNormalsRejected) {
   TriangleMesh mesh = makeBox(1, 1, 2);
-  for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
+  for (auto& t : mesh.triangles)
+    std::swap(t[1], t[2]);
   const MeshCheck c = checkClosedOriented(mesh);
   EXPECT_TRUE(c.closed());
   EXPECT_TRUE(c.consistentlyOriented());

@@ -28,10 +28,17 @@ double parsePositive(const std::string& option, const std::string& text) {
   return v;
 }
 
-// A number with 7 significant digits, optionally right-aligned in `width` characters.
-std::string num(double x, int width = 0) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%*.7g", width, x);
+// A number with 7 significant digits.
+std::string num(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.7g", x);
+  return buffer;
+}
+
+// A tensor entry in exponent notation, 7 significant digits, in aligned columns.
+std::string entry(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%15.6e", x);
   return buffer;
 }
 
@@ -102,7 +109,8 @@ int massPropsCommand(int argc, char** argv, std::ostream& out, std::ostream& err
     const geometry::TriangleMesh mesh = geometry::readStl(o.file, o.scale, &info);
     const geometry::MeshCheck check = geometry::checkClosedOriented(mesh, o.file);
     const geometry::MassProperties p = geometry::computeMassProperties(mesh, o.density, o.file);
-    for (const std::string& w : info.warnings) err << "ergon massprops: warning: " << w << "\n";
+    for (const std::string& w : info.warnings)
+      err << "ergon massprops: warning: " << w << "\n";
     if (check.degenerateTriangles > 0)
       err << "ergon massprops: warning: " << o.file << ": " << check.degenerateTriangles
           << " degenerate (zero-area) triangles\n";
@@ -121,8 +129,8 @@ int massPropsCommand(int argc, char** argv, std::ostream& out, std::ostream& err
         << " " << num(p.centreOfMass.z()) << "\n";
     out << "inertia about the centre of mass [kg*m^2] (file axes):\n";
     for (int r = 0; r < 3; ++r)
-      out << "  " << num(p.inertia(r, 0), 15) << " " << num(p.inertia(r, 1), 15) << " "
-          << num(p.inertia(r, 2), 15) << "\n";
+      out << " " << entry(p.inertia(r, 0)) << entry(p.inertia(r, 1)) << entry(p.inertia(r, 2))
+          << "\n";
     out << "principal moments [kg*m^2]: " << num(p.principalMoments[0]) << " "
         << num(p.principalMoments[1]) << " " << num(p.principalMoments[2]) << "\n";
     return 0;

@@ -1,5 +1,6 @@
 #include "ergon/geometry/mass_properties.h"
 
+#include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -14,10 +15,10 @@ namespace {
 
 // Running sums of the integrals, relative to a reference point.
 struct Sums {
-  double det = 0.0;                                     // Σ 6 V_t (signed tetrahedra)
-  Eigen::Vector3d first{Eigen::Vector3d::Zero()};       // Σ 6 V_t (a + b + c)
-  Eigen::Matrix3d second{Eigen::Matrix3d::Zero()};      // Σ 6 V_t (a aᵀ + b bᵀ + c cᵀ + s sᵀ)
-  double area2 = 0.0;                                   // Σ 2 A_t
+  double det = 0.0;                                 // Σ 6 V_t (signed tetrahedra)
+  Eigen::Vector3d first{Eigen::Vector3d::Zero()};   // Σ 6 V_t (a + b + c)
+  Eigen::Matrix3d second{Eigen::Matrix3d::Zero()};  // Σ 6 V_t (a aᵀ + b bᵀ + c cᵀ + s sᵀ)
+  double area2 = 0.0;                               // Σ 2 A_t
 
   void add(const Sums& o) {
     det += o.det;
@@ -59,8 +60,8 @@ MassProperties computeMassProperties(const TriangleMesh& mesh, double density,
       const double det = a.dot(b.cross(c));
       block.det += det;
       block.first += det * s;
-      block.second += det * (a * a.transpose() + b * b.transpose() + c * c.transpose() +
-                             s * s.transpose());
+      block.second +=
+          det * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
       block.area2 += (b - a).cross(c - a).norm();
     }
     total.add(block);

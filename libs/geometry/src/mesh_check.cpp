@@ -1,5 +1,6 @@
 #include "ergon/geometry/mesh_check.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -49,7 +50,8 @@ MeshCheck checkClosedOriented(const TriangleMesh& mesh, const std::string& nameF
 
   // Bucket the edges by lower vertex (counting sort); each entry holds the higher vertex
   // and the direction bit (1 when the triangle runs from the higher to the lower vertex).
-  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  for (std::size_t v = 0; v < nv; ++v)
+    start[v + 1] += start[v];
   std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
   std::vector<std::uint32_t> entries(start[nv]);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -93,8 +95,7 @@ void requireClosedOriented(const MeshCheck& check, const std::string& nameForMes
   std::string problems;
   auto add = [&](const std::string& p) { problems += (problems.empty() ? "" : "; ") + p; };
   if (check.boundaryEdges > 0)
-    add("the surface is open: " +
-        count(check.boundaryEdges, "boundary edge", "boundary edges") +
+    add("the surface is open: " + count(check.boundaryEdges, "boundary edge", "boundary edges") +
         " (used by only one triangle)");
   if (check.nonManifoldEdges > 0)
     add(count(check.nonManifoldEdges, "non-manifold edge", "non-manifold edges") +
@@ -115,8 +116,8 @@ void requireClosedOriented(const MeshCheck& check, const std::string& nameForMes
   if (!problems.empty())
     throw InputError(nameForMessages +
                      ": not a closed, consistently oriented surface, so it has no mass "
-                     "properties: " + problems + " (" +
-                     count(check.triangles, "triangle", "triangles") + ")");
+                     "properties: " +
+                     problems + " (" + count(check.triangles, "triangle", "triangles") + ")");
 }
 
 }  // namespace ergon::geometry

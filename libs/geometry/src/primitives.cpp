@@ -1,5 +1,6 @@
 #include "ergon/geometry/primitives.h"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -142,7 +143,8 @@ TriangleMesh makeSphere(double radius, int segments, int rings, RoundFit fit) {
   if (fit == RoundFit::kEqualVolume) {
     const double factor =
         std::cbrt(4.0 / 3.0 * kPi * radius * radius * radius / enclosedVolume(mesh));
-    for (Eigen::Vector3d& v : mesh.vertices) v *= factor;
+    for (Eigen::Vector3d& v : mesh.vertices)
+      v *= factor;
   }
   return mesh;
 }
@@ -152,10 +154,12 @@ TriangleMesh transform(const TriangleMesh& mesh, const Eigen::Matrix3d& rotation
   // Move the vertices; a reflection reverses the triangles to keep them outward.
   TriangleMesh out;
   out.vertices.reserve(mesh.vertices.size());
-  for (const Eigen::Vector3d& v : mesh.vertices) out.vertices.push_back(rotation * v + translation);
+  for (const Eigen::Vector3d& v : mesh.vertices)
+    out.vertices.push_back(rotation * v + translation);
   out.triangles = mesh.triangles;
   if (rotation.determinant() < 0) {
-    for (auto& t : out.triangles) std::swap(t[1], t[2]);
+    for (auto& t : out.triangles)
+      std::swap(t[1], t[2]);
   }
   return out;
 }

@@ -1,15 +1,18 @@
 #include "ergon/geometry/stl_reader.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
-#include <cerrno>
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <memory>
 #include <system_error>
+#include <utility>
 
 #include "ergon/base/error.h"
 
@@ -61,8 +64,10 @@ bool is(std::string_view token, std::string_view keyword) {
 // Text with surrounding white space removed and non-printable bytes replaced by '?'.
 std::string cleanText(std::string_view text) {
   std::size_t b = 0, e = text.size();
-  while (b < e && isSpace(text[b])) ++b;
-  while (e > b && isSpace(text[e - 1])) --e;
+  while (b < e && isSpace(text[b]))
+    ++b;
+  while (e > b && isSpace(text[e - 1]))
+    --e;
   std::string out(text.substr(b, e - b));
   for (char& c : out) {
     auto u = static_cast<unsigned char>(c);
@@ -94,15 +99,17 @@ std::uint64_t mix(std::uint64_t h) {
 }
 
 // Welds vertices whose stored coordinates are exactly equal (as Scalar values, so -0 == +0),
-// with an open-addressing hash table (linear probing, load factor at most 1/2).
+// with an open-addressing hash table (linear probing, load factor at most 1/2). The vertices
+// are kept as doubles (exact for floats, so equality is the same).
 template <typename Scalar>
 class VertexWelder {
  public:
   explicit VertexWelder(std::size_t expectedVertices) {
     std::size_t capacity = 1024;
-    while (capacity < 2 * expectedVertices) capacity *= 2;
+    while (capacity < 2 * expectedVertices)
+      capacity *= 2;
     slots_.assign(capacity, -1);
-    keys_.reserve(expectedVertices);
+    vertices_.reserve(expectedVertices);
   }
 
   // Index of the vertex (x, y, z), added when new.
@@ -111,53 +118,57 @@ class VertexWelder {
     if (x == 0) x = 0;
     if (y == 0) y = 0;
     if (z == 0) z = 0;
-    const std::array<Scalar, 3> key{x, y, z};
+    const Eigen::Vector3d key(static_cast<double>(x), static_cast<double>(y),
+                              static_cast<double>(z));
     const std::size_t mask = slots_.size() - 1;
-    for (std::size_t s = hash(key) & mask;; s = (s + 1) & mask) {
+    for (std::size_t s = hash(x, y, z) & mask;; s = (s + 1) & mask) {
       const int v = slots_[s];
       if (v < 0) {
         // A free slot: the vertex is new.
-        const int added = static_cast<int>(keys_.size());
-        keys_.push_back(key);
+        const int added = static_cast<int>(vertices_.size());
+        vertices_.push_back(key);
         slots_[s] = added;
-        if (2 * keys_.size() > slots_.size()) grow();
+        if (2 * vertices_.size() > slots_.size()) grow();
         return added;
       }
-      if (keys_[static_cast<std::size_t>(v)] == key) return v;
+      if (vertices_[static_cast<std::size_t>(v)] == key) return v;
     }
   }
 
   // The welded vertices in order of first appearance, multiplied by `scale`.
-  std::vector<Eigen::Vector3d> vertices(double scale) const {
-    std::vector<Eigen::Vector3d> out;
-    out.reserve(keys_.size());
-    for (const auto& k : keys_)
-      out.emplace_back(scale * static_cast<double>(k[0]), scale * static_cast<double>(k[1]),
-                       scale * static_cast<double>(k[2]));
-    return out;
+  std::vector<Eigen::Vector3d> take(double scale) {
+    if (scale != 1.0) {
+      for (Eigen::Vector3d& v : vertices_)
+        v *= scale;
+    }
+    return std::move(vertices_);
   }
 
  private:
-  static std::size_t hash(const std::array<Scalar, 3>& k) {
-    return static_cast<std::size_t>(mix(bitsOf(k[0]) * 0x9E3779B97F4A7C15ULL ^
-                                        bitsOf(k[1]) * 0xC2B2AE3D27D4EB4FULL ^
-                                        bitsOf(k[2]) * 0x165667B19E3779F9ULL));
+  static std::size_t hash(Scalar x, Scalar y, Scalar z) {
+    return static_cast<std::size_t>(mix(bitsOf(x) * 0x9E3779B97F4A7C15ULL ^
+                                        bitsOf(y) * 0xC2B2AE3D27D4EB4FULL ^
+                                        bitsOf(z) * 0x165667B19E3779F9ULL));
   }
 
-  // Doubles the table and re-inserts every key.
+  // Doubles the table and re-inserts every vertex.
   void grow() {
     std::vector<int> bigger(2 * slots_.size(), -1);
     const std::size_t mask = bigger.size() - 1;
-    for (std::size_t v = 0; v < keys_.size(); ++v) {
-      std::size_t s = hash(keys_[v]) & mask;
-      while (bigger[s] >= 0) s = (s + 1) & mask;
+    for (std::size_t v = 0; v < vertices_.size(); ++v) {
+      const Eigen::Vector3d& p = vertices_[v];
+      std::size_t s =
+          hash(static_cast<Scalar>(p.x()), static_cast<Scalar>(p.y()), static_cast<Scalar>(p.z())) &
+          mask;
+      while (bigger[s] >= 0)
+        s = (s + 1) & mask;
       bigger[s] = static_cast<int>(v);
     }
     slots_.swap(bigger);
   }
 
-  std::vector<int> slots_;                   // vertex index or -1 (free)
-  std::vector<std::array<Scalar, 3>> keys_;  // coordinates of each welded vertex
+  std::vector<int> slots_;                 // vertex index or -1 (free)
+  std::vector<Eigen::Vector3d> vertices_;  // coordinates of each welded vertex
 };
 
 // The triangle count stored in a binary header (bytes 80..83, little-endian).
@@ -170,7 +181,8 @@ std::uint32_t binaryTriangleCount(std::string_view bytes) {
 // True when the content begins (after white space) with the keyword "solid".
 bool startsWithSolid(std::string_view bytes) {
   std::size_t i = 0;
-  while (i < bytes.size() && isSpace(bytes[i])) ++i;
+  while (i < bytes.size() && isSpace(bytes[i]))
+    ++i;
   if (bytes.size() - i < 5 || !is(bytes.substr(i, 5), "solid")) return false;
   return bytes.size() - i == 5 || isSpace(bytes[i + 5]);
 }
@@ -190,7 +202,8 @@ std::string binarySizeProblem(std::string_view bytes) {
   const std::string have = std::to_string(bytes.size());
   if (bytes.size() < kPreambleBytes)
     return "not a binary STL either: a binary STL has at least 84 bytes (80-byte header and "
-           "triangle count) but the file has " + have + " bytes";
+           "triangle count) but the file has " +
+           have + " bytes";
   const std::uint64_t n = binaryTriangleCount(bytes);
   const std::uint64_t expected = kPreambleBytes + kTriangleBytes * n;
   const std::string announced = "the header announces " + std::to_string(n) + " triangles (" +
@@ -223,14 +236,14 @@ TriangleMesh parseBinary(std::string_view bytes, const std::string& name, double
     for (int k = 0; k < 3; ++k) {
       const float x = c[3 * k], y = c[3 * k + 1], z = c[3 * k + 2];
       if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-        throw InputError(name + ": triangle " + std::to_string(t + 1) + " of " +
-                         std::to_string(n) + ": vertex " + std::to_string(k + 1) +
+        throw InputError(name + ": triangle " + std::to_string(t + 1) + " of " + std::to_string(n) +
+                         ": vertex " + std::to_string(k + 1) +
                          " has a NaN or infinite coordinate (" + number(x) + ", " + number(y) +
                          ", " + number(z) + ")");
       mesh.triangles[t][static_cast<std::size_t>(k)] = welder.index(x, y, z);
     }
   }
-  mesh.vertices = welder.vertices(scale);
+  mesh.vertices = welder.take(scale);
   return mesh;
 }
 
@@ -245,8 +258,11 @@ class AsciiLexer {
       if (text_[pos_] == '\n') ++line_;
       ++pos_;
     }
+    // At the end of the text, line() stays at the last token's line.
     const std::size_t start = pos_;
-    while (pos_ < text_.size() && !isSpace(text_[pos_])) ++pos_;
+    if (start == text_.size()) return {};
+    while (pos_ < text_.size() && !isSpace(text_[pos_]))
+      ++pos_;
     tokenLine_ = line_;
     return text_.substr(start, pos_ - start);
   }
@@ -260,7 +276,7 @@ class AsciiLexer {
     return text_.substr(start, end - start);
   }
 
-  // Line (1-based) of the last token returned by next().
+  // Line (1-based) of the last token returned by next() (of the last non-empty one at the end).
   int line() const { return tokenLine_; }
 
  private:
@@ -308,7 +324,7 @@ class AsciiParser {
       info.warnings.push_back(name_ + ": no 'endsolid' at the end of the file (truncated?)");
 
     TriangleMesh mesh;
-    mesh.vertices = welder_.vertices(scale);
+    mesh.vertices = welder_.take(scale);
     mesh.triangles = std::move(triangles_);
     return mesh;
   }
@@ -347,7 +363,8 @@ class AsciiParser {
   void parseFacet() {
     const std::string facet = "facet of line " + std::to_string(lex_.line());
     expect("normal", "facet");
-    for (int i = 0; i < 3; ++i) readNumber("a normal component");
+    for (int i = 0; i < 3; ++i)
+      readNumber("a normal component");
     expect("outer", "facet normal");
     expect("loop", "outer");
 
@@ -393,39 +410,83 @@ class AsciiParser {
   std::vector<std::array<int, 3>> triangles_;
 };
 
-// Reads a whole file, refusing files over kMaxStlBytes before reading them.
-std::string readStlBytes(const std::string& path) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0)
-    throw InputError(path + ": cannot open file: " + std::strerror(errno));
-  if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, not a file");
-  const auto tooLarge = [&](std::uint64_t size) {
-    return InputError(path + ": file is " + std::to_string(size) + " bytes, over the limit of " +
-                      std::to_string(kMaxStlBytes) + " bytes (2 GiB) for an STL file");
-  };
-  if (S_ISREG(st.st_mode) && static_cast<std::uint64_t>(st.st_size) > kMaxStlBytes)
-    throw tooLarge(static_cast<std::uint64_t>(st.st_size));
-
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                       &std::fclose);
-  if (!file) throw InputError(path + ": cannot open file: " + std::strerror(errno));
-
-  // The size known from stat in one read, then whatever follows (a pipe, a growing file).
-  std::string bytes(S_ISREG(st.st_mode) ? static_cast<std::size_t>(st.st_size) : 0, '\0');
-  bytes.resize(std::fread(bytes.data(), 1, bytes.size(), file.get()));
-  char chunk[65536];
-  for (std::size_t n; (n = std::fread(chunk, 1, sizeof chunk, file.get())) > 0;) {
-    if (bytes.size() + n > kMaxStlBytes) throw tooLarge(bytes.size() + n);
-    bytes.append(chunk, n);
+// The bytes of a file: a read-only memory map of a regular file (no copy: page-cache pages
+// are used directly, much faster than reading 50 MB into fresh memory), else read into a
+// string (pipes, devices). Files over kMaxStlBytes are refused before reading.
+class FileBytes {
+ public:
+  explicit FileBytes(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw InputError(path + ": cannot open file: " + std::strerror(errno));
+    try {
+      load(path, fd);
+    } catch (...) {
+      ::close(fd);
+      throw;
+    }
+    ::close(fd);
   }
-  if (std::ferror(file.get())) throw InputError(path + ": read error: " + std::strerror(errno));
-  return bytes;
-}
+  ~FileBytes() {
+    if (map_) ::munmap(map_, size_);
+  }
+  FileBytes(const FileBytes&) = delete;
+  FileBytes& operator=(const FileBytes&) = delete;
+
+  std::string_view bytes() const {
+    return map_ ? std::string_view(static_cast<const char*>(map_), size_) : std::string_view(copy_);
+  }
+
+ private:
+  void load(const std::string& path, int fd) {
+    struct stat st {};
+    if (::fstat(fd, &st) != 0)
+      throw InputError(path + ": cannot stat file: " + std::strerror(errno));
+    if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, not a file");
+    const auto tooLarge = [&](std::uint64_t size) {
+      return InputError(path + ": file is " + std::to_string(size) + " bytes, over the limit of " +
+                        std::to_string(kMaxStlBytes) + " bytes (2 GiB) for an STL file");
+    };
+
+    // A regular, non-empty file is mapped.
+    if (S_ISREG(st.st_mode)) {
+      const auto size = static_cast<std::uint64_t>(st.st_size);
+      if (size > kMaxStlBytes) throw tooLarge(size);
+      if (size == 0) return;
+      int flags = MAP_PRIVATE;
+#ifdef MAP_POPULATE
+      flags |= MAP_POPULATE;
+#endif
+      void* p = ::mmap(nullptr, static_cast<std::size_t>(size), PROT_READ, flags, fd, 0);
+      if (p != MAP_FAILED) {
+        map_ = p;
+        size_ = static_cast<std::size_t>(size);
+        return;
+      }
+    }
+
+    // Otherwise the content is read in chunks up to the limit.
+    char chunk[65536];
+    for (;;) {
+      const ssize_t n = ::read(fd, chunk, sizeof chunk);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) throw InputError(path + ": read error: " + std::strerror(errno));
+      if (n == 0) break;
+      if (copy_.size() + static_cast<std::size_t>(n) > kMaxStlBytes)
+        throw tooLarge(copy_.size() + static_cast<std::size_t>(n));
+      copy_.append(chunk, static_cast<std::size_t>(n));
+    }
+  }
+
+  void* map_ = nullptr;
+  std::size_t size_ = 0;
+  std::string copy_;
+};
 
 }  // namespace
 
 TriangleMesh readStl(const std::string& path, double scale, StlInfo* info) {
-  return parseStl(readStlBytes(path), path, scale, info);
+  const FileBytes file(path);
+  return parseStl(file.bytes(), path, scale, info);
 }
 
 TriangleMesh parseStl(std::string_view bytes, const std::string& nameForMessages, double scale,
@@ -454,9 +515,15 @@ TriangleMesh parseStl(std::string_view bytes, const std::string& nameForMessages
   if (sizeMatches && !solid) {
     mesh = parseBinary(bytes, name, scale, out);
   } else if (sizeMatches) {
+    // ASCII only when the text parses and holds facets (a binary header without a newline
+    // would otherwise pass as an empty solid).
+    bool ascii = false;
     try {
       mesh = AsciiParser(bytes, name).parse(scale, out);
+      ascii = !mesh.triangles.empty();
     } catch (const InputError&) {
+    }
+    if (!ascii) {
       out = StlInfo{};
       mesh = parseBinary(bytes, name, scale, out);
     }
@@ -485,10 +552,10 @@ TriangleMesh parseStl(std::string_view bytes, const std::string& nameForMessages
   if (box.diagonal() > kLargeMeshDiagonal) {
     const Eigen::Vector3d s = box.size();
     out.warnings.push_back(name + ": the bounding-box diagonal is " + number(box.diagonal()) +
-                           " m (" + number(s.x()) + " x " + number(s.y()) + " x " +
-                           number(s.z()) +
+                           " m (" + number(s.x()) + " x " + number(s.y()) + " x " + number(s.z()) +
                            "): the mesh is probably in millimetres where metres are expected; "
-                           "use a scale of " + number(0.001 * scale));
+                           "use a scale of " +
+                           number(0.001 * scale));
   }
   return mesh;
 }

@@ -1,5 +1,6 @@
 #include "ergon/geometry/stl_writer.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <charconv>
 #include <cmath>

@@ -10,9 +10,9 @@ namespace ergon::geometry {
 
 /// Mass properties of a homogeneous solid, in the axes of the mesh.
 struct MassProperties {
-  double volume = 0.0;       ///< [m^3]
-  double mass = 0.0;         ///< [kg]
-  double surfaceArea = 0.0;  ///< [m^2]
+  double volume = 0.0;                                    ///< [m^3]
+  double mass = 0.0;                                      ///< [kg]
+  double surfaceArea = 0.0;                               ///< [m^2]
   Eigen::Vector3d centreOfMass{Eigen::Vector3d::Zero()};  ///< [m]
   /// Inertia tensor about the centre of mass, mesh axes [kg·m²]: I_xx = ∫ρ(y² + z²)dV on the
   /// diagonal, products of inertia I_xy = -∫ρ x y dV (coordinates from the centre of mass)

@@ -17,7 +17,9 @@ struct BoundingBox {
   /// True when the box holds no point (no vertices).
   bool empty() const { return (min.array() > max.array()).any(); }
   /// Extent along x, y, z [m]; zero for an empty box.
-  Eigen::Vector3d size() const { return empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(max - min); }
+  Eigen::Vector3d size() const {
+    return empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(max - min);
+  }
   /// Length of the diagonal [m]; zero for an empty box.
   double diagonal() const { return size().norm(); }
   /// Centre of the box [m]; the origin for an empty box.

@@ -23,7 +23,7 @@ TriangleMesh makeBox(double ax, double ay, double az);
 /// 4·segments triangles. With RoundFit::kEqualVolume the circumradius is
 /// radius·sqrt(2π / (N sin(2π/N))), so that the N-gon's area (and the volume) is exact; its
 /// polar second moment of area is then πr⁴/2 · (2π/(N sin θ))(2 + cos θ)/3 with θ = 2π/N,
-/// relatively 1 - O(θ⁴) (N = 128: -1.4e-7).
+/// relatively 1 + O(θ⁴) (N = 128: +3.2e-8; N = 64: +5.2e-7).
 TriangleMesh makeCylinder(double radius, double height, int segments, int axis = 2,
                           RoundFit fit = RoundFit::kEqualVolume);
 
