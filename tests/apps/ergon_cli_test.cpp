@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "ergon/base/file_io.h"
+#include "ergon/geometry/primitives.h"
+#include "ergon/geometry/stl_writer.h"
 
 namespace {
 
@@ -275,6 +277,26 @@ TEST(ErgonCli, FailingRunWritesSamplesAndExitsOne) {
     EXPECT_LE(v[0], 1.0 + 1e-12);
     EXPECT_NEAR(v[1], 2.0 / 3.0 * (1.0 - std::pow(1.0 - v[0], 1.5)), 1e-5) << v[0];
   }
+}
+
+}  // namespace
+
+namespace {
+
+// massprops through the real binary: a box of 0.1 x 0.2 x 0.3 m at 1000 kg/m^3 written as
+// binary STL; mass 6 kg, Izz = m (a^2 + b^2) / 12 = 0.025 kg m^2.
+TEST(ErgonCli, MassPropsOfABox) {
+  TempDir dir;
+  std::string path = dir.file("box.stl");
+  ergon::geometry::writeBinaryStl(ergon::geometry::makeBox(0.1, 0.2, 0.3), path);
+  Result r = ergon({"massprops", path, "--density", "1000"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "6")) << r.out;
+  EXPECT_TRUE(contains(r.out, "0.025")) << r.out;
+  Result bad = ergon({"massprops", dir.file("missing.stl")});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(lines(bad.err).size(), 1u) << bad.err;
+  EXPECT_TRUE(contains(bad.err, "missing.stl")) << bad.err;
 }
 
 }  // namespace
