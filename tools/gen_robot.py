@@ -135,4 +135,4 @@ def robot():
             "joints and one prismatic joint driven along Eq. 3 by flow sources; joint efforts and the tip "
             "position from the model's own kinematics.",
             "parameters": parameters, "elements": elements, "bonds": bonds, "signals": signals,
-            "outputs": outputs, "run": {"t_end": 20.0, "step": 0.01, "rtol": 1e-08, "atol": 1e-10}}
+            "outputs": outputs, "run": {"t_end": 20.0, "step": 0.01, "rtol": 1e-10, "atol": 1e-11}}

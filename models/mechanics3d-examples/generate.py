@@ -109,6 +109,10 @@ def double_pendulum():
         out("phi2", "atan2(link2.R32, link2.R22)", "rad"),
         out("tip_y", "link2.xb2", "m"),
         out("tip_z", "link2.xb3", "m"),
+        # Joint points: rod 1's point a stays at the base's origin, rod 2's point a on rod 1's b
+        # (the joints constrain velocities; these show how well positions follow).
+        out("gap1", "sqrt(link1.xa1^2 + link1.xa2^2 + link1.xa3^2)", "m"),
+        out("gap2", "sqrt((link2.xa1 - link1.xb1)^2 + (link2.xa2 - link1.xb2)^2 + (link2.xa3 - link1.xb3)^2)", "m"),
     ]
     return {"name": "double-pendulum", "description": "A free double pendulum in 3D from the mechanics3d "
             "library: two rods on revolute joints about x, gravity along -z, undriven joints, released at "
@@ -152,7 +156,9 @@ def tumbling_body():
             "spinning near its intermediate axis: it flips periodically (the Dzhanibekov effect) while its "
             "kinetic energy and base-frame angular momentum stay constant.",
             "parameters": params, "elements": elements, "bonds": bonds, "outputs": outputs,
-            "run": {"t_end": 20.0, "step": 0.01, "rtol": 1e-08, "atol": 1e-10}}
+            # Tolerances 1e-10: the quaternion's norm collects the local errors of the
+            # integration (about 10 rtol) until kq pulls it back; |q| - 1 stays within 1e-9.
+            "run": {"t_end": 20.0, "step": 0.01, "rtol": 1e-10, "atol": 1e-10}}
 
 
 def write(doc, path, bin_dir):

@@ -1,15 +1,72 @@
 #include "ergon/dae/model_build.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "ergon/base/error.h"
 #include "ergon/expr/builders.h"
+#include "ergon/expr/differentiate.h"
+#include "ergon/expr/evaluate.h"
 #include "ergon/expr/resolve.h"
 #include "ergon/model/bgm_file.h"
 
 namespace ergon::dae {
 
 namespace ex = ergon::expr;
+
+namespace {
+
+// Better start guesses for signal-block outputs than 0: every equation that is linear with a
+// constant coefficient in an algebraic unknown without a given start value defines it from
+// the others; a few sweeps of these definitions (derivatives taken as 0) give, for example,
+// rotation matrices computed from their quaternions, so the solver's first iteration matrix
+// is not singular for want of a sensible point. IDACalcIC still makes the start consistent.
+void guessStartValues(EquationSystem& system) {
+  const int n = static_cast<int>(system.unknowns.size());
+  std::vector<double> y(static_cast<size_t>(n)), yp(static_cast<size_t>(n), 0.0);
+  for (int i = 0; i < n; ++i) y[static_cast<size_t>(i)] = system.unknowns[static_cast<size_t>(i)].start;
+
+  // One defined unknown per equation, each unknown defined once.
+  struct Definition { int equation; int unknown; double coefficient; };
+  std::vector<Definition> definitions;
+  std::vector<bool> taken(static_cast<size_t>(n), false);
+  for (size_t e = 0; e < system.equations.size(); ++e) {
+    std::vector<int> vars;
+    ex::forEachNode(system.equations[e].residual, [&](const ex::Node& node) {
+      if (node.op == ex::Op::Variable) vars.push_back(node.index);
+    });
+    for (int v : vars) {
+      const Unknown& u = system.unknowns[static_cast<size_t>(v)];
+      if (taken[static_cast<size_t>(v)] || u.fixedStart || u.role != UnknownRole::Signal) continue;
+      ex::LinearDependence lin = ex::linearDependence(system.equations[e].residual, v, false);
+      if (!lin.contains || !lin.linear || lin.coefficient == 0.0) continue;
+      taken[static_cast<size_t>(v)] = true;
+      definitions.push_back({static_cast<int>(e), v, lin.coefficient});
+      break;
+    }
+  }
+
+  // Sweeps: v <- v - F(y) / coefficient (exact for an equation linear in v).
+  ex::EvalContext ctx;
+  ctx.y = y.data();
+  ctx.yp = yp.data();
+  ctx.tables = &system.tables;
+  for (int sweep = 0; sweep < 8; ++sweep) {
+    bool changed = false;
+    for (const auto& d : definitions) {
+      double r = ex::evaluate(system.equations[static_cast<size_t>(d.equation)].residual, ctx);
+      double next = y[static_cast<size_t>(d.unknown)] - r / d.coefficient;
+      if (!std::isfinite(next)) continue;
+      if (next != y[static_cast<size_t>(d.unknown)]) changed = true;
+      y[static_cast<size_t>(d.unknown)] = next;
+    }
+    if (!changed) break;
+  }
+  for (const auto& d : definitions)
+    system.unknowns[static_cast<size_t>(d.unknown)].start = y[static_cast<size_t>(d.unknown)];
+}
+
+}  // namespace
 
 ex::ExprPtr solvedExpression(const BuiltModel& b, const ex::ExprPtr& e) {
   // Original unknowns to reduced ones (eliminated ones through their definitions) ...
@@ -94,6 +151,7 @@ BuiltModel buildModel(const model::Component& document, const std::string& file,
   }
   for (size_t i = 0; i < b.flat.system.unknowns.size(); ++i) b.allNames.push_back(b.flat.system.unknowns[i].name);
 
+  guessStartValues(b.solvedSystem);
   b.dae = std::make_shared<const CompiledDae>(b.solvedSystem);
   b.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return b;

@@ -127,6 +127,10 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
     const double span = options.tEnd - options.tStart;  // [s]
     const double firstOutput =
         span > 0.0 ? std::min(options.outputStep, span) : options.outputStep;  // [s]
+    // Converge the start well below the integration's own error level (IDA's default
+    // 0.033 of it leaves visible start-up errors in algebraic outputs such as efforts).
+    checkIda(IDASetNonlinConvCoefIC(ida, 1e-4), "IDASetNonlinConvCoefIC");
+    checkIda(IDASetMaxNumItersIC(ida, 50), "IDASetMaxNumItersIC");
     const int flag = IDACalcIC(ida, IDA_YA_YDP_INIT, options.tStart + firstOutput);
     rethrowPending(context);
     if (flag < 0) {

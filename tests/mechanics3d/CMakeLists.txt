@@ -1,0 +1,10 @@
+# Tests of the mechanics3d example models (models/mechanics3d-examples) built from the 3D
+# mechanics library: conservation laws, independent integrations, canonical files.
+ergon_add_test(mechanics3d_tests
+  SOURCES
+    double_pendulum_test.cpp
+    tumbling_body_test.cpp
+    model_files_test.cpp
+  DEPS Ergon::sim Eigen3::Eigen
+  LABELS mechanics3d
+  TIMEOUT 600)

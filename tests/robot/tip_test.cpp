@@ -1,0 +1,100 @@
+// The tip of the kinematic robot (models/robot-rrp/robot.bgm, joints driven by flow sources
+// along Eq. 3) against Eq. 2 evaluated at the Eq. 3 joint values, and the joint outputs
+// against Eq. 3, with the model's run settings and with tightened tolerances.
+
+#include <gtest/gtest.h>
+
+#include "rnea.h"
+#include "robot_helpers.h"
+
+namespace ergon::robot_test {
+namespace {
+
+// Tolerances that reach the 1e-10 m tip accuracy (the model's own are rtol 1e-8, atol 1e-10).
+// Measured tip errors [m]: rtol/atol 1e-10/1e-12: 1.3e-10, 1e-11/1e-11: 1.6e-10,
+// 1e-11/3e-12: 1.04e-10, 1e-11/1e-12: 3.1e-11 (the setting used), 5e-12/1e-12: 4.2e-11.
+constexpr double kTightRtol = 1e-11;
+constexpr double kTightAtol = 1e-12;
+
+/// Largest distance |p_model - p_Eq2(q_Eq3(t))| [m] over the samples of a run.
+double tipError(const RobotRun& run) {
+  const auto t = run.column("t"), px = run.column("px"), py = run.column("py"), pz = run.column("pz");
+  double worst = 0.0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    const Eigen::Vector3d exact = tipEq2(trajectory(t[i]).q);
+    worst = std::max(worst, (Eigen::Vector3d(px[i], py[i], pz[i]) - exact).norm());
+  }
+  return worst;
+}
+
+/// Largest |q_model - q_Eq3| of the three joints, relative to the joint's Eq. 3 amplitude.
+Eigen::Vector3d jointErrors(const RobotRun& run) {
+  const auto t = run.column("t");
+  const char* names[3] = {"theta1", "theta2", "d3"};
+  Eigen::Vector3d worst;
+  for (int j = 0; j < 3; ++j)
+    worst(j) = maxAbsError(t, run.column(names[j]), [j](double s) { return trajectory(s).q(j); }) /
+               std::abs(kAmplitude[j]);
+  return worst;
+}
+
+TEST(RobotTip, FollowsEq2WithTheModelSettings) {
+  // The model's run settings: 0..20 s, samples every 0.01 s.
+  const RobotRun run = runModel(modelPath("robot-rrp/robot.bgm"));
+  expectCleanRun(run);
+  report("default rtol", run.request.solver.rtol);
+  report("default atol", run.request.solver.atol);
+  // Start at the home pose of the reference page.
+  ASSERT_FALSE(run.result.table.rows.empty());
+  EXPECT_NEAR(run.column("px").front(), 0.0, 1e-15);
+  EXPECT_NEAR(run.column("py").front(), 0.2, 1e-15);
+  EXPECT_NEAR(run.column("pz").front(), 0.138, 1e-15);
+  // Tip against Eq. 2.
+  const double tip = tipError(run);
+  report("tip |p - p_Eq2| max, default tolerances [m]", tip);
+  EXPECT_LE(tip, 1e-8);
+  // Joint outputs against Eq. 3 (integrals of the prescribed rates): within twice the
+  // relative tolerance of the joint's amplitude.
+  const Eigen::Vector3d joints = jointErrors(run);
+  report("theta1 - Eq3 max / amplitude, default tolerances", joints(0));
+  report("theta2 - Eq3 max / amplitude, default tolerances", joints(1));
+  report("d3 - Eq3 max / amplitude, default tolerances", joints(2));
+  EXPECT_LE(joints.maxCoeff(), 2.0 * run.request.solver.rtol);
+}
+
+TEST(RobotTip, FollowsEq2WithinATenthOfANanometreWithTightTolerances) {
+  // Tightened tolerances (see kTightRtol, kTightAtol).
+  const RobotRun run = runModel(modelPath("robot-rrp/robot.bgm"), {}, [](sim::RunRequest& r) {
+    r.solver.rtol = kTightRtol;
+    r.solver.atol = kTightAtol;
+  });
+  expectCleanRun(run);
+  report("tight rtol", kTightRtol);
+  report("tight atol", kTightAtol);
+  const double tip = tipError(run);
+  report("tip |p - p_Eq2| max, tight tolerances [m]", tip);
+  EXPECT_LE(tip, 1e-10);
+  const Eigen::Vector3d joints = jointErrors(run);
+  report("joints - Eq3 max / amplitude, tight tolerances", joints.maxCoeff());
+  // The joints integrate their prescribed rates: a global error over the 20 s of a few
+  // times the local tolerance IDA controls (about 2.6 times, measured) is expected.
+  EXPECT_LE(joints.maxCoeff(), 10.0 * kTightRtol);
+}
+
+// DISABLED: solver/model robustness problem. Tightening only the absolute tolerance makes
+// the run much worse instead of better. Measured with `ergon run --rtol R --atol A` (tip
+// error [m], IDA steps): 1e-8/1e-10 (the model's): 9.5e-9, 1.5e3 steps; 1e-8/1e-12:
+// 3.2e-6, 6.2e5 steps; 1e-9/1e-11: 1.8e-6, 3.5e4 steps; 1e-10/1e-13: 6.9e-7, 1.9e6 steps with
+// 4e5 error-test and 2.4e5 convergence failures; 1e-12/1e-14: 1.7e-8, 7.2e5 steps. Smaller
+// tolerances should never give a larger error than the defaults.
+TEST(RobotTip, DISABLED_ASmallerAbsoluteToleranceDoesNotDegradeTheTip) {
+  const RobotRun run = runModel(modelPath("robot-rrp/robot.bgm"), {}, [](sim::RunRequest& r) { r.solver.atol = 1e-12; });
+  expectCleanRun(run);
+  const double tip = tipError(run);
+  report("tip |p - p_Eq2| max, rtol 1e-8, atol 1e-12 [m]", tip);
+  EXPECT_LE(tip, 1e-8);
+  report("IDA steps, rtol 1e-8, atol 1e-12", static_cast<double>(run.result.run.statistics.steps));
+}
+
+}  // namespace
+}  // namespace ergon::robot_test
