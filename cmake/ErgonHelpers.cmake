@@ -30,6 +30,7 @@ function(ergon_add_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main Ergon::warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE
     ERGON_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
     ERGON_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"

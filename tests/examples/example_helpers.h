@@ -13,66 +13,23 @@
 #include <string>
 #include <vector>
 
-#include "ergon/dae/model_build.h"
-#include "ergon/sim/simulation.h"
+#include "model_run.h"
 
 namespace ergon::examples_test {
 
-/// Absolute path of a file under models/ ("examples/series-rlc.bgm").
-inline std::string modelPath(const std::string& relative) {
-  return std::string(ERGON_MODELS_DIR) + "/" + relative;
-}
+using test::expectCleanRun;
+using test::modelPath;
+using ExampleRun = test::ModelRun;
 
-/// A built model and the result of running it with its own run settings.
-struct ExampleRun {
-  dae::BuiltModel model;
-  sim::RunRequest request;
-  sim::SimulationResult result;
-
-  /// The samples of one column, by name ("t", an output name, or any variable with --all).
-  std::vector<double> column(const std::string& name) const {
-    const auto& cols = result.table.columns;
-    auto it = std::find(cols.begin(), cols.end(), name);
-    if (it == cols.end()) {
-      ADD_FAILURE() << "no column \"" << name << "\" in the results";
-      return {};
-    }
-    const auto c = static_cast<size_t>(it - cols.begin());
-    std::vector<double> values;
-    values.reserve(result.table.rows.size());
-    for (const auto& row : result.table.rows) values.push_back(row[c]);
-    return values;
-  }
-  /// The value of a column in the last sample.
-  double final(const std::string& name) const { return column(name).back(); }
-
-  double rtol() const { return request.solver.rtol; }
-  double atol() const { return request.solver.atol; }
-};
 
 /// Builds `relative` (under models/) and runs it with the model's run settings, optionally
 /// with parameter overrides and changes to the request (a longer t_end, every variable).
 inline ExampleRun runExample(const std::string& relative,
                              const std::map<std::string, double>& overrides = {},
                              const std::function<void(sim::RunRequest&)>& adjust = {}) {
-  ExampleRun run;
   dae::BuildOptions options;
   options.overrides = overrides;
-  run.model = dae::buildModel(modelPath(relative), options);
-  run.request = sim::defaultRequest(run.model);
-  if (adjust) adjust(run.request);
-  run.result = sim::simulate(run.model, run.request);
-  return run;
-}
-
-/// Every run must reach t_end without solver warnings.
-inline void expectCleanRun(const ExampleRun& run) {
-  EXPECT_EQ(run.result.run.status, solver::RunStatus::Finished) << run.result.run.message;
-  EXPECT_TRUE(run.result.run.warnings.empty())
-      << run.result.run.warnings.size() << " warnings, first: "
-      << (run.result.run.warnings.empty() ? "" : run.result.run.warnings.front());
-  ASSERT_FALSE(run.result.table.rows.empty());
-  EXPECT_NEAR(run.result.table.rows.back()[0], run.request.solver.tEnd, 1e-9);
+  return test::runModelFile(modelPath(relative), options, adjust);
 }
 
 /// Equation/unknown counts before (flat) and after (reduced) reduction.

@@ -15,8 +15,7 @@
 #include <vector>
 
 #include "ergon/dae/compiled_dae.h"
-#include "ergon/dae/model_build.h"
-#include "ergon/sim/simulation.h"
+#include "model_run.h"
 #include "ergon/solver/ida_solver.h"
 
 namespace ergon::mechanics3d_test {
@@ -26,28 +25,7 @@ inline std::string examplePath(const std::string& file) {
   return std::string(ERGON_MODELS_DIR) + "/mechanics3d-examples/" + file;
 }
 
-/// A built model and the result of one run.
-struct ModelRun {
-  dae::BuiltModel model;
-  sim::RunRequest request;
-  sim::SimulationResult result;
-
-  /// The samples of one column, by name ("t" or an output name).
-  std::vector<double> column(const std::string& name) const {
-    const auto& cols = result.table.columns;
-    auto it = std::find(cols.begin(), cols.end(), name);
-    if (it == cols.end()) {
-      ADD_FAILURE() << "no column \"" << name << "\" in the results";
-      return std::vector<double>(result.table.rows.size(), std::nan(""));
-    }
-    const auto c = static_cast<size_t>(it - cols.begin());
-    std::vector<double> values;
-    values.reserve(result.table.rows.size());
-    for (const auto& row : result.table.rows) values.push_back(row[c]);
-    return values;
-  }
-  double rtol() const { return request.solver.rtol; }
-};
+using test::ModelRun;
 
 /// Builds a model of models/mechanics3d-examples/ with parameter overrides and its own run
 /// settings (changed by `adjust` when given).
@@ -70,15 +48,7 @@ inline ModelRun runModel(const std::string& file, const std::map<std::string, do
   return run;
 }
 
-/// Every run must reach t_end without solver warnings.
-inline void expectCleanRun(const ModelRun& run) {
-  EXPECT_EQ(run.result.run.status, solver::RunStatus::Finished) << run.result.run.message;
-  EXPECT_TRUE(run.result.run.warnings.empty())
-      << run.result.run.warnings.size() << " warnings, first: "
-      << (run.result.run.warnings.empty() ? "" : run.result.run.warnings.front());
-  ASSERT_FALSE(run.result.table.rows.empty());
-  EXPECT_NEAR(run.result.table.rows.back()[0], run.request.solver.tEnd, 1e-9);
-}
+using test::expectCleanRun;
 
 /// Prints and records a measured quantity beside its bound.
 inline void reportError(const std::string& what, double error, double bound) {

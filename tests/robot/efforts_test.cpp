@@ -15,7 +15,7 @@ const char* const kEfforts[3] = {"tau1", "tau2", "F3"};
 TEST(RobotEfforts, MatchTheNewtonEulerReferenceWithTheModelSettings) {
   // The model's own run settings.
   const RobotRun run = runModel(modelPath("robot-rrp/robot.bgm"));
-  expectCleanRun(run);
+  expectFullRobotRun(run);
   const auto t = run.column("t");
   for (int j = 0; j < 3; ++j) {
     SCOPED_TRACE(kEfforts[j]);
@@ -31,7 +31,7 @@ TEST(RobotEfforts, MatchTheNewtonEulerReferenceWithTheModelSettings) {
 TEST(RobotEfforts, HaveTheOrdersOfMagnitudeOfTheReferencePage) {
   // |tau1| <~ 1.4e-3 N m, tau2 from about -0.083 to +0.22 N m, |F3| <~ 0.8 N, tau2(0) ~ +0.0806 N m.
   const RobotRun run = runModel(modelPath("robot-rrp/robot.bgm"));
-  expectCleanRun(run);
+  expectFullRobotRun(run);
   const auto tau1 = run.column("tau1"), tau2 = run.column("tau2"), F3 = run.column("F3");
   const double tau2Min = *std::min_element(tau2.begin(), tau2.end());
   const double tau2Max = *std::max_element(tau2.begin(), tau2.end());

@@ -180,7 +180,7 @@ TEST(RobotForward, ModelMatchesTheKinematicRobotAtTheStart) {
   ForwardModelCopy copy;
   const dae::BuiltModel forward = dae::buildModel(copy.file(), ForwardModelCopy::options());
   const RobotRun kinematic = kinematicRunAll();
-  expectCleanRun(kinematic);
+  expectFullRobotRun(kinematic);
   for (const char* p : {"link1.m", "link2.m", "link3.m", "joint1.q_init", "joint2.q_init", "joint3.q_init"}) {
     SCOPED_TRACE(p);
     ASSERT_TRUE(forward.flat.parameters.count(p));
@@ -222,7 +222,7 @@ TEST(RobotForward, ModelMatchesTheKinematicRobotAtTheStart) {
 TEST(RobotForward, DISABLED_FollowsEq3WithTheModelSettings) {
   ForwardModelCopy copy;
   const RobotRun run = runModel(copy.file(), ForwardModelCopy::options());
-  expectCleanRun(run);
+  expectFullRobotRun(run);
   const auto t = run.column("t");
   const std::array<std::vector<double>, 3> q{run.column("theta1"), run.column("theta2"), run.column("d3")};
   report("forward model, standard start: joint error over 0..1.5 s", jointErrorUpTo(t, q, kHorizon));
@@ -238,7 +238,7 @@ TEST(RobotForward, FollowsEq3FromAConsistentStart) {
   ForwardModelCopy copy;
   const dae::BuiltModel forward = dae::buildModel(copy.file(), ForwardModelCopy::options());
   const RobotRun kinematic = kinematicRunAll();
-  expectCleanRun(kinematic);
+  expectFullRobotRun(kinematic);
   std::vector<double> y0 = forward.dae->startValues();
   int taken = 0;
   const auto& columns = kinematic.result.table.columns;

@@ -13,55 +13,22 @@
 #include <string>
 #include <vector>
 
-#include "ergon/dae/model_build.h"
-#include "ergon/sim/simulation.h"
+#include "model_run.h"
 
 namespace ergon::robot_test {
 
-/// Absolute path of a file under models/ ("robot-rrp/robot.bgm").
-inline std::string modelPath(const std::string& relative) {
-  return std::string(ERGON_MODELS_DIR) + "/" + relative;
-}
-
-/// A built model and the result of one run.
-struct RobotRun {
-  dae::BuiltModel model;
-  sim::RunRequest request;
-  sim::SimulationResult result;
-
-  /// The samples of one column, by name ("t", an output name, or any variable with --all).
-  std::vector<double> column(const std::string& name) const {
-    const auto& cols = result.table.columns;
-    auto it = std::find(cols.begin(), cols.end(), name);
-    if (it == cols.end()) {
-      ADD_FAILURE() << "no column \"" << name << "\" in the results";
-      return std::vector<double>(result.table.rows.size(), 0.0);
-    }
-    const auto c = static_cast<size_t>(it - cols.begin());
-    std::vector<double> values;
-    values.reserve(result.table.rows.size());
-    for (const auto& row : result.table.rows) values.push_back(row[c]);
-    return values;
-  }
-};
+using test::modelPath;
+using RobotRun = test::ModelRun;
 
 /// Builds `file` (an absolute path) and runs it with its own run settings, changed by `adjust`.
 inline RobotRun runModel(const std::string& file, const dae::BuildOptions& options = {},
                          const std::function<void(sim::RunRequest&)>& adjust = {}) {
-  RobotRun run;
-  run.model = dae::buildModel(file, options);
-  run.request = sim::defaultRequest(run.model);
-  if (adjust) adjust(run.request);
-  run.result = sim::simulate(run.model, run.request);
-  return run;
+  return test::runModelFile(file, options, adjust);
 }
 
 /// Every run must reach t_end without solver warnings, with the 2001 samples of 0..20 s.
-inline void expectCleanRun(const RobotRun& run) {
-  EXPECT_EQ(run.result.run.status, solver::RunStatus::Finished) << run.result.run.message;
-  EXPECT_TRUE(run.result.run.warnings.empty())
-      << run.result.run.warnings.size() << " warnings, first: "
-      << (run.result.run.warnings.empty() ? "" : run.result.run.warnings.front());
+inline void expectFullRobotRun(const RobotRun& run) {
+  test::expectCleanRun(run);
   ASSERT_EQ(run.result.table.rows.size(), 2001u);
   EXPECT_NEAR(run.result.table.rows.back()[0], 20.0, 1e-12);
 }

@@ -41,7 +41,7 @@ Eigen::Vector3d jointErrors(const RobotRun& run) {
 TEST(RobotTip, FollowsEq2WithTheModelSettings) {
   // The model's run settings: 0..20 s, samples every 0.01 s.
   const RobotRun run = runModel(modelPath("robot-rrp/robot.bgm"));
-  expectCleanRun(run);
+  expectFullRobotRun(run);
   report("default rtol", run.request.solver.rtol);
   report("default atol", run.request.solver.atol);
   // Start at the home pose of the reference page.
@@ -68,7 +68,7 @@ TEST(RobotTip, FollowsEq2WithinATenthOfANanometreWithTightTolerances) {
     r.solver.rtol = kTightRtol;
     r.solver.atol = kTightAtol;
   });
-  expectCleanRun(run);
+  expectFullRobotRun(run);
   report("tight rtol", kTightRtol);
   report("tight atol", kTightAtol);
   const double tip = tipError(run);
@@ -89,7 +89,7 @@ TEST(RobotTip, FollowsEq2WithinATenthOfANanometreWithTightTolerances) {
 // tolerances should never give a larger error than the defaults.
 TEST(RobotTip, DISABLED_ASmallerAbsoluteToleranceDoesNotDegradeTheTip) {
   const RobotRun run = runModel(modelPath("robot-rrp/robot.bgm"), {}, [](sim::RunRequest& r) { r.solver.atol = 1e-12; });
-  expectCleanRun(run);
+  expectFullRobotRun(run);
   const double tip = tipError(run);
   report("tip |p - p_Eq2| max, rtol 1e-8, atol 1e-12 [m]", tip);
   EXPECT_LE(tip, 1e-8);
