@@ -59,6 +59,8 @@ int runCommand(const CommandLine& cl) {
     sim::writeCsv(result.table, cl.out);
   }
   for (const auto& w : result.run.warnings) std::cerr << "ergon: solver warning: " << w << "\n";
+  if (!cl.quiet)
+    for (const auto& n : result.notes) std::cerr << "ergon: note: " << n << "\n";
   if (result.run.status == solver::RunStatus::Cancelled) {
     double reached = result.table.rows.empty() ? request.solver.tStart : result.table.rows.back()[0];
     std::cerr << "ergon: " << cl.model << ": run interrupted at t = " << reached << " ("

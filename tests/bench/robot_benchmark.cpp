@@ -9,6 +9,7 @@
 #include <string>
 
 #include "ergon/dae/model_build.h"
+#include "rnea.h"
 #include "ergon/sim/simulation.h"
 
 using Clock = std::chrono::steady_clock;
@@ -46,6 +47,15 @@ int main(int argc, char** argv) {
     bestBuild = std::min(bestBuild, seconds(t0, t1));
     bestSolve = std::min(bestSolve, seconds(t1, t2));
   }
+  // The same 2001 effort samples by recursive Newton-Euler (tests/robot/rnea.h), best of 20.
+  double bestRnea = 1e30;
+  double checksum = 0.0;
+  for (int r = 0; r < 20; ++r) {
+    auto t0 = Clock::now();
+    for (int k = 0; k <= 2000; ++k) checksum += ergon::robot_test::referenceEfforts(0.01 * k).sum();
+    bestRnea = std::min(bestRnea, seconds(t0, Clock::now()));
+  }
+
   const auto& s = last.run.statistics;
   std::printf("| whole run [ms] | build [ms] | solve [ms] | samples | unknowns | steps | residual evals | "
               "Jacobian evals | error-test fails | convergence fails | linear solver |\n"
@@ -54,5 +64,7 @@ int main(int argc, char** argv) {
               bestBuild * 1e3, bestSolve * 1e3, last.table.rows.size(), unknowns, s.steps,
               s.residualEvaluations, s.jacobianEvaluations, s.errorTestFailures, s.convergenceFailures,
               s.linearSolver.c_str());
+  std::printf("\nRNEA loop, 2001 samples: %.3f ms (checksum %.6g); solve / RNEA = %.0f\n", bestRnea * 1e3,
+              checksum, bestSolve / bestRnea);
   return 0;
 }

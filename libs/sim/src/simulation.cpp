@@ -1,10 +1,13 @@
 #include "ergon/sim/simulation.h"
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+
+#include "ergon/expr/builders.h"
 
 #include "ergon/base/file_io.h"
 
@@ -43,10 +46,44 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
     result.table.rows.push_back(std::move(row));
   };
 
+  // States whose start the constraints fix (index reduction): compare with what was given.
+  std::vector<int> fixedByConstraints;
+  std::vector<expr::ExprPtr> fixedExprs;
+  for (const auto& name : model.indexReduction.statesMadeAlgebraic) {
+    auto it = std::find(model.allNames.begin(), model.allNames.end(), name);
+    if (it == model.allNames.end()) continue;
+    int i = static_cast<int>(it - model.allNames.begin());
+    fixedByConstraints.push_back(i);
+    fixedExprs.push_back(dae::solvedExpression(model, expr::variable(i)));
+  }
+  dae::OutputEvaluator startCheck(fixedExprs, model.solvedSystem.tables);
+  std::vector<double> startValues(fixedExprs.size());
+  bool firstSample = true;
+  auto checkedSink = [&](double t, const double* y, const double* yp) {
+    if (firstSample && !fixedExprs.empty()) {
+      startCheck.evaluate(t, y, yp, startValues.data());
+      std::string list;
+      int count = 0;
+      for (size_t k = 0; k < fixedExprs.size(); ++k) {
+        double given = model.flat.system.unknowns[static_cast<size_t>(fixedByConstraints[k])].start;
+        if (std::fabs(startValues[k] - given) > 1e-9 * std::max(1.0, std::fabs(given))) {
+          char text[64];
+          std::snprintf(text, sizeof text, " (given %.6g, consistent %.6g)", given, startValues[k]);
+          list += (count++ ? ", " : "") + model.allNames[static_cast<size_t>(fixedByConstraints[k])] + text;
+        }
+      }
+      if (count > 0)
+        result.notes.push_back("the constraints fix the start of " + std::to_string(count) +
+                               (count == 1 ? " state" : " states") + " differently from the model: " + list);
+    }
+    firstSample = false;
+    sink(t, y, yp);
+  };
+
   const auto& y0 = model.dae->startValues();
   std::vector<double> yp0(y0.size(), 0.0);
   auto start = std::chrono::steady_clock::now();
-  result.run = solver::integrate(*model.dae, y0, yp0, request.solver, sink, progress);
+  result.run = solver::integrate(*model.dae, y0, yp0, request.solver, checkedSink, progress);
   result.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -25,6 +25,9 @@ struct SimulationResult {
   ResultTable table;
   solver::RunResult run;
   double solveSeconds = 0.0;            ///< wall time of the integration [s]
+  /// Things the user should know that are not solver trouble: start values the model gave
+  /// for states that its constraints determine, where the consistent value differs.
+  std::vector<std::string> notes;
 };
 
 /// Solver options from the model's run settings.
