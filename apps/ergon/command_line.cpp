@@ -35,6 +35,11 @@ std::string helpText(const std::string& command) {
            "Prints the generated equations: parameters, every unknown with its hierarchical name,\n"
            "element, kind (differential or algebraic) and start value, the equations F(t,y,y')=0\n"
            "with the element each comes from, the eliminated variables and the outputs.\n";
+  if (command == "parts")
+    return "usage: ergon parts [DIR]\n"
+           "Writes the STL parts of the RRP robot's visual model (base, link1..link3, tip) into DIR\n"
+           "(default stl/robot-rrp): the solids of the reference page, each in its link's DH frame,\n"
+           "in metres; the links as binary STL, base and tip as ASCII.\n";
   if (command == "format")
     return "usage: ergon format MODEL.bgm [--check]\n"
            "Rewrites the model file in the canonical form (the form Ergon saves: fixed key order,\n"
@@ -53,6 +58,7 @@ std::string helpText(const std::string& command) {
          "  check MODEL.bgm      validate and print the structure\n"
          "  format MODEL.bgm     rewrite a model file in canonical form\n"
          "  massprops FILE.stl   mass, centre of mass and inertia of a closed mesh\n"
+         "  parts [DIR]          write the RRP robot's STL parts\n"
          "  help [COMMAND]       this text, or a command's\n\n"
          "'ergon COMMAND --help' describes each command.\n";
 }
@@ -69,7 +75,7 @@ CommandLine parseCommandLine(int argc, char** argv) {
     return cl;
   }
   if (cl.command != "run" && cl.command != "equations" && cl.command != "check" &&
-      cl.command != "format" && cl.command != "help")
+      cl.command != "format" && cl.command != "parts" && cl.command != "help")
     throw InputError("unknown command \"" + cl.command + "\" (try: ergon --help)");
 
   for (int i = 2; i < argc; ++i) {
@@ -114,13 +120,14 @@ CommandLine parseCommandLine(int argc, char** argv) {
     }
   }
   if (cl.help && cl.command != "help" && cl.command != "run" && cl.command != "equations" &&
-      cl.command != "check" && cl.command != "format")
+      cl.command != "check" && cl.command != "format" && cl.command != "parts")
     throw InputError("no help for \"" + cl.command + "\": commands are run, equations, check");
   bool runOptions = cl.tEnd || cl.step || cl.rtol || cl.atol || cl.maxStep || !cl.out.empty() || cl.all;
-  if (runOptions && (cl.command == "check" || cl.command == "equations" || cl.command == "format"))
+  if (runOptions && (cl.command == "check" || cl.command == "equations" || cl.command == "format" ||
+                     cl.command == "parts"))
     throw InputError("ergon " + cl.command + " takes only --set; --t-end, --step, --rtol, --atol, "
                      "--max-step, --out and --all are options of ergon run");
-  if (!cl.help && cl.command != "help" && cl.model.empty())
+  if (!cl.help && cl.command != "help" && cl.command != "parts" && cl.model.empty())
     throw InputError("ergon " + cl.command + " needs a model file (ergon " + cl.command + " --help)");
   return cl;
 }

@@ -14,7 +14,7 @@ namespace ergon::cli {
 /// Options common to the subcommands; each takes what it needs.
 struct CommandLine {
   std::string command;                 ///< run, equations, check, help
-  std::string model;                   ///< MODEL.bgm
+  std::string model;                   ///< MODEL.bgm (parts: the output directory)
   std::optional<double> tEnd, step, rtol, atol, maxStep;
   std::map<std::string, double> overrides;
   std::string out;                     ///< --out FILE.csv
@@ -37,5 +37,6 @@ int runCommand(const CommandLine& cl);
 int equationsCommand(const CommandLine& cl);
 int checkCommand(const CommandLine& cl);
 int formatCommand(const CommandLine& cl);
+int partsCommand(const CommandLine& cl);
 
 }  // namespace ergon::cli

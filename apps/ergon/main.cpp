@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     if (cl.command == "equations") return equationsCommand(cl);
     if (cl.command == "check") return checkCommand(cl);
     if (cl.command == "format") return formatCommand(cl);
+    if (cl.command == "parts") return partsCommand(cl);
     return 2;
   } catch (const ergon::InternalError& e) {
     std::cerr << "ergon: " << e.what() << " (this is a bug in Ergon)\n";

@@ -15,7 +15,9 @@
 #include <vector>
 
 #include "ergon/base/file_io.h"
+#include "ergon/geometry/mass_properties.h"
 #include "ergon/geometry/primitives.h"
+#include "ergon/geometry/stl_reader.h"
 #include "ergon/geometry/stl_writer.h"
 
 namespace {
@@ -297,6 +299,44 @@ TEST(ErgonCli, MassPropsOfABox) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_EQ(lines(bad.err).size(), 1u) << bad.err;
   EXPECT_TRUE(contains(bad.err, "missing.stl")) << bad.err;
+}
+
+}  // namespace
+
+namespace {
+
+// ergon parts writes the robot's STL parts; their mass properties at rho = 2710 kg/m^3 match
+// the reference page within 0.5 %, and the committed files in stl/robot-rrp are what the
+// command writes (the parts are reproducible).
+TEST(ErgonCli, PartsMatchTheReferenceSolids) {
+  TempDir dir;
+  Result r = ergon({"parts", dir.file("parts")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  struct Reference {
+    const char* file;
+    double mass;                 // [kg]
+    double com[3];               // [m], DH frame of the link
+    double inertia[3];           // [kg m^2] Ixx, Iyy, Izz about the COM
+  };
+  const double l1 = 0.093, l2 = 0.045;
+  const Reference refs[] = {
+      {"link1.stl", 0.31671, {0, -l1 / 2, 0}, {2.5994e-4, 6.3342e-5, 2.5994e-4}},
+      {"link2.stl", 0.182925, {-l2 / 2, 0, 0}, {2.74387e-5, 9.94655e-5, 9.94655e-5}},
+      {"link3.stl", 0.163463, {0, 0, -0.150}, {1.22859e-3, 1.22859e-3, 5.23083e-6}},
+  };
+  for (const auto& ref : refs) {
+    auto mesh = ergon::geometry::readStl(dir.file(std::string("parts/") + ref.file));
+    auto props = ergon::geometry::computeMassProperties(mesh, 2710.0, ref.file);
+    EXPECT_NEAR(props.mass, ref.mass, 5e-3 * ref.mass) << ref.file;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(props.centreOfMass[k], ref.com[k], 5e-3 * 0.3) << ref.file << " com " << k;
+      EXPECT_NEAR(props.inertia(k, k), ref.inertia[k], 5e-3 * ref.inertia[k]) << ref.file << " I" << k;
+    }
+  }
+  for (const char* file : {"base.stl", "link1.stl", "link2.stl", "link3.stl", "tip.stl"})
+    EXPECT_EQ(ergon::readFile(dir.file(std::string("parts/") + file)),
+              ergon::readFile(std::string(ERGON_MODELS_DIR) + "/../stl/robot-rrp/" + file))
+        << file << " differs from the committed part: run `ergon parts` and commit";
 }
 
 }  // namespace
