@@ -7,4 +7,5 @@ ergon_add_library(dae
     src/causality.cpp
     src/index_reduction.cpp
     src/model_build.cpp
+    src/start_values.cpp
   DEPS Ergon::model Ergon::expr Ergon::solver Eigen3::Eigen)

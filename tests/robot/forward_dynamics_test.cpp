@@ -9,8 +9,10 @@
 //    an inverted pendulum): an independent RK4 of the reference dynamics with the exact
 //    efforts departs from Eq. 3 by 1e-5 after about 2.5 s and by O(1) after 4 s, from
 //    round-off alone. No open-loop simulation can follow Eq. 3 for 20 s.
-//  * Through the standard pipeline (buildModel + simulate) the bodies' p_init/h_init do not
-//    reach the solver: the robot starts at rest (DISABLED_FollowsEq3WithTheModelSettings).
+//  * After index reduction the bodies' momenta are algebraic and the joint rates are the
+//    states: p_init/h_init reach them through dae::transferStartValues (checked by
+//    FollowsEq3WithTheModelSettings; FollowsEq3FromAConsistentStart starts the solver
+//    directly from the kinematic robot's values instead).
 
 #include <gtest/gtest.h>
 
@@ -207,19 +209,11 @@ TEST(RobotForward, ModelMatchesTheKinematicRobotAtTheStart) {
   EXPECT_EQ(compared, 18);
 }
 
-// DISABLED: library bug. The bodies' initial momenta (p_init, h_init) never reach the solver:
-// the index reduction (`ergon check`: "start values computed from the constraints for" all
-// 18 linkN.mass.p / linkN.Irot.p) makes the momenta algebraic and the joint rates
-// jointN.ax.f1 differential states with start 0 "(guess)" (`ergon equations`); IDACalcIC
-// keeps differential states fixed, so the robot starts at rest whatever p_init/h_init say
-// (`ergon run --all`: jointN.ax.f1 = 0 and linkN.mass.p = 0 at t = 0), and the joints leave
-// Eq. 3 at once (4.8 rad over 0..1.5 s). At HEAD 1ea99a3 the run does not even start:
-// "IDACalcIC returned IDA_LSETUP_FAIL (singular iteration matrix); equation 1 (element
-// 'joint2.ax') depends on no unknown" (every algebraic unknown, the rotation matrices
-// included, started at 0); the uncommitted guessStartValues() in libs/dae/src/model_build.cpp
-// removes that failure but not the start at rest. The bound is 1e-5 over the first 1.5 s,
-// not 20 s: Eq. 3 is unstable (Eq3IsAnUnstableSolutionOfTheEffortDrivenRobot).
-TEST(RobotForward, DISABLED_FollowsEq3WithTheModelSettings) {
+// The ordinary path, as `ergon run`: the index reduction makes the 18 body momenta algebraic
+// and the joint rates jointN.ax.f1 states without a given start; the model's p_init/h_init
+// reach those states through dae::transferStartValues. The bound is 1e-5 over the first
+// 1.5 s, not 20 s: Eq. 3 is unstable (Eq3IsAnUnstableSolutionOfTheEffortDrivenRobot).
+TEST(RobotForward, FollowsEq3WithTheModelSettings) {
   ForwardModelCopy copy;
   const RobotRun run = runModel(copy.file(), ForwardModelCopy::options());
   expectFullRobotRun(run);

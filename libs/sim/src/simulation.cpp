@@ -10,6 +10,7 @@
 #include "ergon/expr/builders.h"
 
 #include "ergon/base/file_io.h"
+#include "ergon/dae/start_values.h"
 
 namespace ergon::sim {
 
@@ -80,8 +81,11 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
     sink(t, y, yp);
   };
 
-  const auto& y0 = model.dae->startValues();
+  // Start values: the model's, carried over to states that index reduction introduced.
+  std::vector<double> y0 = model.dae->startValues();
   std::vector<double> yp0(y0.size(), 0.0);
+  std::string transferNote = dae::transferStartValues(model, request.solver.tStart, y0, yp0);
+  if (!transferNote.empty()) result.notes.push_back(transferNote);
   auto start = std::chrono::steady_clock::now();
   result.run = solver::integrate(*model.dae, y0, yp0, request.solver, checkedSink, progress);
   result.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,0 +1,99 @@
+#include "ergon/dae/start_values.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <Eigen/Dense>
+
+namespace ergon::dae {
+
+std::string transferStartValues(const BuiltModel& model, double t0, std::vector<double>& y0,
+                                std::vector<double>& yp0) {
+  const CompiledDae& dae = *model.dae;
+  const int n = dae.size();
+  const auto& ids = dae.differentialIds();
+  const auto& unknowns = model.solvedSystem.unknowns;
+
+  // The states made algebraic (with their given values) and the new states.
+  std::vector<int> given, fresh;
+  for (const auto& name : model.indexReduction.statesMadeAlgebraic)
+    for (int i = 0; i < n; ++i)
+      if (unknowns[static_cast<size_t>(i)].name == name) given.push_back(i);
+  for (int i = 0; i < n; ++i)
+    if (ids[static_cast<size_t>(i)] != 0.0 && !unknowns[static_cast<size_t>(i)].fixedStart) fresh.push_back(i);
+  if (given.empty() || fresh.empty()) return {};
+
+  // Free: every algebraic y, the new states' y, every differential y'. Fixed: the given
+  // states' y and the algebraic y' (which appear nowhere).
+  std::vector<int> freeY, freeYp;
+  for (int i = 0; i < n; ++i) {
+    bool differential = ids[static_cast<size_t>(i)] != 0.0;
+    if (!differential || !unknowns[static_cast<size_t>(i)].fixedStart) freeY.push_back(i);
+    if (differential) freeYp.push_back(i);
+  }
+  const int m = static_cast<int>(freeY.size() + freeYp.size());
+  const int rows = n + static_cast<int>(given.size());
+  const double equationWeight = 1e6;  // constraints far above the soft start values
+
+  auto ws = dae.makeWorkspace();
+  const auto& pattern = dae.jacobianPattern();
+  std::vector<double> r(static_cast<size_t>(n)), j0(static_cast<size_t>(pattern.nonZeros())),
+      j1(static_cast<size_t>(pattern.nonZeros()));
+  std::vector<int> columnY(static_cast<size_t>(n), -1), columnYp(static_cast<size_t>(n), -1);
+  for (size_t k = 0; k < freeY.size(); ++k) columnY[static_cast<size_t>(freeY[k])] = static_cast<int>(k);
+  for (size_t k = 0; k < freeYp.size(); ++k)
+    columnYp[static_cast<size_t>(freeYp[k])] = static_cast<int>(freeY.size() + k);
+
+  // Gauss-Newton: minimise |w F|^2 + |y_given - start|^2.
+  double lastNorm = 0.0;
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    dae.residual(*ws, t0, y0.data(), yp0.data(), r.data());
+    dae.jacobian(*ws, t0, y0.data(), yp0.data(), 0.0, j0.data());  // dF/dy
+    dae.jacobian(*ws, t0, y0.data(), yp0.data(), 1.0, j1.data());  // dF/dy + dF/dy'
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(rows, m);
+    Eigen::VectorXd b(rows);
+    for (int i = 0; i < n; ++i) b[i] = -equationWeight * r[static_cast<size_t>(i)];
+    for (int c = 0; c < n; ++c)
+      for (int k = pattern.columnStart[static_cast<size_t>(c)]; k < pattern.columnStart[static_cast<size_t>(c) + 1]; ++k) {
+        int row = pattern.rowIndex[static_cast<size_t>(k)];
+        if (columnY[static_cast<size_t>(c)] >= 0)
+          A(row, columnY[static_cast<size_t>(c)]) = equationWeight * j0[static_cast<size_t>(k)];
+        if (columnYp[static_cast<size_t>(c)] >= 0)
+          A(row, columnYp[static_cast<size_t>(c)]) =
+              equationWeight * (j1[static_cast<size_t>(k)] - j0[static_cast<size_t>(k)]);
+      }
+    for (size_t g = 0; g < given.size(); ++g) {
+      int i = given[g];
+      A(n + static_cast<int>(g), columnY[static_cast<size_t>(i)]) = 1.0;
+      b[n + static_cast<int>(g)] = unknowns[static_cast<size_t>(i)].start - y0[static_cast<size_t>(i)];
+    }
+    Eigen::VectorXd step = A.colPivHouseholderQr().solve(b);
+    if (!step.allFinite()) return "the start values could not be carried over to the new states";
+    for (size_t k = 0; k < freeY.size(); ++k) y0[static_cast<size_t>(freeY[k])] += step[static_cast<Eigen::Index>(k)];
+    for (size_t k = 0; k < freeYp.size(); ++k)
+      yp0[static_cast<size_t>(freeYp[k])] += step[static_cast<Eigen::Index>(freeY.size() + k)];
+    lastNorm = step.norm();
+    if (lastNorm <= 1e-13 * (1.0 + Eigen::Map<Eigen::VectorXd>(y0.data(), n).norm())) break;
+  }
+
+  // How far the given values could be met.
+  double worst = 0.0;
+  std::string worstName;
+  for (int i : given) {
+    double gap = std::fabs(y0[static_cast<size_t>(i)] - unknowns[static_cast<size_t>(i)].start);
+    if (gap > worst) {
+      worst = gap;
+      worstName = unknowns[static_cast<size_t>(i)].name;
+    }
+  }
+  if (worst > 1e-9) {
+    char text[160];
+    std::snprintf(text, sizeof text, "the constraints do not allow the given start values: %s is %.6g off",
+                  worstName.c_str(), worst);
+    return text;
+  }
+  return {};
+}
+
+}  // namespace ergon::dae
