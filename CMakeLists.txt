@@ -28,6 +28,7 @@ include(ErgonHelpers)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED)
+find_package(Threads REQUIRED)
 
 # Where the model library lives, compiled in as the fallback search path.
 set(ERGON_SOURCE_MODELS_DIR ${PROJECT_SOURCE_DIR}/models)

@@ -8,4 +8,4 @@ ergon_add_library(dae
     src/index_reduction.cpp
     src/model_build.cpp
     src/start_values.cpp
-  DEPS Ergon::model Ergon::expr Ergon::solver Eigen3::Eigen)
+  DEPS Ergon::model Ergon::expr Ergon::solver Eigen3::Eigen Threads::Threads)

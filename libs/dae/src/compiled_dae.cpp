@@ -1,6 +1,7 @@
 #include "ergon/dae/compiled_dae.h"
 
 #include <algorithm>
+#include <future>
 #include <map>
 #include <set>
 
@@ -44,7 +45,9 @@ CompiledDae::CompiledDae(const EquationSystem& system)
       if (node.op == ex::Op::Derivative) ids_[static_cast<size_t>(node.index)] = 1.0;
     });
   }
-  residualTape_ = std::make_unique<ex::Tape>(residuals, &tables_);
+  // The residual tape compiles on a second thread while the Jacobian is formed here.
+  auto residualTape = std::async(std::launch::async,
+                                 [&] { return std::make_unique<ex::Tape>(residuals, &tables_); });
 
   // CSC pattern of dF/dy + cj dF/dy', and the symbolic entries in pattern order.
   std::vector<std::vector<int>> rowsOf(static_cast<size_t>(n_));  // column -> rows
@@ -67,6 +70,7 @@ CompiledDae::CompiledDae(const EquationSystem& system)
     pattern_.columnStart.push_back(static_cast<int>(pattern_.rowIndex.size()));
   }
   jacobianTape_ = std::make_unique<ex::Tape>(entries, &tables_);
+  residualTape_ = residualTape.get();
 
   y0_.resize(static_cast<size_t>(n_));
   for (int i = 0; i < n_; ++i) y0_[static_cast<size_t>(i)] = unknowns_[static_cast<size_t>(i)].start;

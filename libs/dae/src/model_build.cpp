@@ -1,6 +1,8 @@
 #include "ergon/dae/model_build.h"
 
 #include <chrono>
+#include <future>
+#include <tuple>
 #include <cmath>
 
 #include "ergon/base/error.h"
@@ -116,15 +118,21 @@ BuiltModel buildModel(const model::Component& document, const std::string& file,
   FlattenOptions flattenOptions;
   flattenOptions.overrides = options.overrides;
   b.flat = flatten(b.document, file, library, flattenOptions);
+
+  // The full system's structure and causality (read-only) on a second thread while the
+  // reduction runs here.
+  auto analysis = std::async(std::launch::async, [&b] {
+    return std::make_pair(analyseStructure(b.flat.system), assignCausality(b.flat.graph));
+  });
   try {
     b.reduced = reduce(b.flat.system);
   } catch (const InputError& e) {
+    analysis.wait();
     throw InputError(file + ": " + e.what());
   }
-  b.causality = assignCausality(b.flat.graph);
+  std::tie(b.structure, b.causality) = analysis.get();
 
   // Structure: refuse singular models with a message naming the elements.
-  b.structure = analyseStructure(b.flat.system);
   if (!b.structure.wellDetermined)
     throw InputError(file + ": the model is structurally singular: " + b.structure.problem);
   b.reducedStructure = analyseStructure(b.reduced.system);
