@@ -431,13 +431,9 @@ TEST(BgmLoaderErrors, DuplicateElementIdIsRejected) {
   expectInputError([&] { parseIt(text); }, {"/models/bad.bgm:6:", "element 'v'", "used twice"});
 }
 
-// BUG (libs/model/src/bgm_file.cpp, Reader::lineOfElement): the line is that of the first
-// `"id": "<id>"` anywhere in the text, so an error in a definition's element that shares its
-// id with a top-level element (canonical files write "definitions" last) reports the
-// top-level element's line. Here the bad element is on line 16, the message says line 6.
-// (The same search gives the first, not the duplicate, line for "the id is used twice",
-// and no line at all for files written without a space after the colon.)
-TEST(BgmLoaderErrors, DISABLED_ErrorInADefinitionGivesTheLineOfThatElement) {
+// Regression: an error in a definition's element that shares its id with a top-level
+// element gives the definition's line (16), not the top-level one (6).
+TEST(BgmLoaderErrors, ErrorInADefinitionGivesTheLineOfThatElement) {
   const std::string text =
       "{\n  \"format\": \"ergon-bgm\",\n  \"version\": 1,\n  \"elements\": [\n    {\n"
       "      \"id\": \"spring\",\n      \"kind\": \"C\",\n      \"C\": 1\n    }\n  ],\n"

@@ -53,12 +53,21 @@ class Reader {
     throw InputError(where + message);
   }
 
-  // Line of the first `"id": "<element>"` in the text, 0 when not found.
+  // Line of the first `"id": "<element>"` (any spacing) at or after the start of the
+  // component being read, 0 when not found.
   int lineOfElement(const std::string& element) const {
-    std::string needle = "\"id\": \"" + element + "\"";
-    size_t at = text_.find(needle);
-    if (at == std::string::npos) return 0;
-    return 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + static_cast<long>(at), '\n'));
+    const std::string quoted = "\"" + element + "\"";
+    for (size_t at = text_.find("\"id\"", searchFrom_); at != std::string::npos;
+         at = text_.find("\"id\"", at + 4)) {
+      size_t p = at + 4;
+      while (p < text_.size() && (text_[p] == ' ' || text_[p] == '\t' || text_[p] == '\n' || text_[p] == '\r')) ++p;
+      if (p >= text_.size() || text_[p] != ':') continue;
+      ++p;
+      while (p < text_.size() && (text_[p] == ' ' || text_[p] == '\t' || text_[p] == '\n' || text_[p] == '\r')) ++p;
+      if (text_.compare(p, quoted.size(), quoted) == 0)
+        return 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + static_cast<long>(at), '\n'));
+    }
+    return 0;
   }
 
   void requireObject(const Json& j, const std::string& what, const std::string& path = "",
@@ -174,11 +183,18 @@ class Reader {
       if (!j["definitions"].is_object()) fail(path, "", "\"definitions\" must be an object");
       for (auto it = j["definitions"].begin(); it != j["definitions"].end(); ++it) {
         std::string sub = path.empty() ? "#" + it.key() : path + "#" + it.key();
+        // Element lines of this definition are searched from its key on.
+        size_t saved = searchFrom_;
+        size_t definitions = text_.find("\"definitions\"", searchFrom_);
+        size_t key = definitions == std::string::npos ? std::string::npos
+                                                      : text_.find("\"" + it.key() + "\"", definitions);
+        if (key != std::string::npos) searchFrom_ = key;
         requireObject(it.value(), "definition \"" + it.key() + "\"", path);
         checkKeys(it.value(), {"name", "description", "parameters", "elements", "bonds", "signals",
                                "outputs", "run", "definitions"},
                   "definition \"" + it.key() + "\"", sub);
         c.definitions[it.key()] = std::make_shared<Component>(readComponent(it.value(), sub));
+        searchFrom_ = saved;
       }
     }
 
@@ -305,6 +321,7 @@ class Reader {
 
   const std::string& text_;
   std::string file_;
+  size_t searchFrom_ = 0;  ///< where the component being read starts in text_ (for lines)
 };
 
 // ---------------------------------------------------------------------------------------
