@@ -70,12 +70,14 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
         if (std::fabs(startValues[k] - given) > 1e-9 * std::max(1.0, std::fabs(given))) {
           char text[64];
           std::snprintf(text, sizeof text, " (given %.6g, consistent %.6g)", given, startValues[k]);
-          list += (count++ ? ", " : "") + model.allNames[static_cast<size_t>(fixedByConstraints[k])] + text;
+          if (count < 3) list += (count ? ", " : "") + model.allNames[static_cast<size_t>(fixedByConstraints[k])] + text;
+          ++count;
         }
       }
       if (count > 0)
         result.notes.push_back("the constraints fix the start of " + std::to_string(count) +
-                               (count == 1 ? " state" : " states") + " differently from the model: " + list);
+                               (count == 1 ? " state" : " states") + " differently from the model: " + list +
+                               (count > 3 ? ", and " + std::to_string(count - 3) + " more (ergon check lists them)" : ""));
     }
     firstSample = false;
     sink(t, y, yp);
