@@ -1,5 +1,5 @@
 #pragma once
-// An independent model of the reference RRP robot (/work/shared/design/reference-robot.md),
+// An independent model of the reference RRP robot (../shared/design/reference-robot.md beside the checkout),
 // written from the reference page only: the DH table, the link solids, Eq. 2 (tip) and
 // Eq. 3 (trajectory), and a recursive Newton-Euler inverse dynamics in the base frame.
 // Nothing here reads the .bgm files; the tests compare the bond-graph model against it.
