@@ -1,0 +1,52 @@
+#pragma once
+// Scene kinematics: link, part and tip placements for given joint values, by the product of
+// exponentials over the joint axes at the home pose, and the joints outside their limits.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "ergon/scene/scene.h"
+
+namespace ergon::scene {
+
+/// A joint whose value lies outside its limits (for the viewer's red flag).
+struct LimitViolation {
+  int joint = 0;       ///< 1-based joint index
+  std::string name;    ///< the joint's name
+  double value = 0.0;  ///< [rad] or [m] the offending value
+  double lower = 0.0;  ///< [rad] or [m] its lower limit
+  double upper = 0.0;  ///< [rad] or [m] its upper limit
+};
+
+/// The scene at given joint values. Link transforms are displacements from the home pose:
+/// a point fixed to link i at x_home (base frame, home pose) is at linkInBase[i] · x_home.
+struct Pose {
+  /// (dim n + 1) T_i = T_{i-1} · exp([axis_i, point_i] q_i), T_0 = identity; base frame [m].
+  std::vector<Eigen::Isometry3d> linkInBase;
+  /// (dim n + 1) baseInScene · T_i: base-frame home coordinates to scene coordinates [m].
+  std::vector<Eigen::Isometry3d> linkInScene;
+  /// (dim parts) T_link · placement: a part's own coordinates to the base frame [m]. The
+  /// part's scale is not included (it applies to the mesh, see partMesh).
+  std::vector<Eigen::Isometry3d> partInBase;
+  /// (dim parts) baseInScene · partInBase: a part's own coordinates to the scene [m] (VTK's
+  /// actor user matrix, after scaling the mesh).
+  std::vector<Eigen::Isometry3d> partInScene;
+  Eigen::Vector3d tipInBase{Eigen::Vector3d::Zero()};   ///< [m] tip point, base frame
+  Eigen::Vector3d tipInScene{Eigen::Vector3d::Zero()};  ///< [m] tip point, scene frame
+  std::vector<LimitViolation> outsideLimits;            ///< joints with value < lower or > upper
+};
+
+/// exp([axis, point] q): the rigid motion of joint `joint` by `q` in the base frame — for a
+/// revolute joint the rotation by q [rad] about the axis through the point (right-hand rule),
+/// for a prismatic one the translation by q [m] along the axis.
+Eigen::Isometry3d jointMotion(const Joint& joint, double q);
+
+/// The scene at `jointValues` (dim n, [rad] for revolute and [m] for prismatic joints, in
+/// joint order). Throws InputError when the count differs from the scene's joints or a value
+/// is NaN or infinite. Values outside the limits are used as given and listed in
+/// outsideLimits.
+Pose poseAt(const Scene& scene, const std::vector<double>& jointValues);
+
+}  // namespace ergon::scene

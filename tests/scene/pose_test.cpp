@@ -1,0 +1,151 @@
+// Scene kinematics: joint motions (rotation about an offset axis, translation), the product of
+// exponentials along a chain against closed-form results, part and tip placements in the base
+// and scene frames, joint limit flags and bad joint values.
+
+#include "ergon/scene/pose.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "ergon/scene/script_parser.h"
+#include "scene_test_util.h"
+
+namespace ergon::scene {
+namespace {
+
+using test::contains;
+using test::inputErrorOf;
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A joint of the given type, axis and point, without limits.
+Joint makeJoint(int index, JointType type, const Eigen::Vector3d& axis,
+                const Eigen::Vector3d& point) {
+  Joint j;
+  j.index = index;
+  j.name = "j" + std::to_string(index);
+  j.type = type;
+  j.axis = axis.normalized();
+  j.point = point;
+  return j;
+}
+
+// Revolute: points on the axis stay, others turn by the right-hand rule about it.
+TEST(JointMotion, RevoluteAboutOffsetAxis) {
+  const Joint j = makeJoint(1, JointType::kRevolute, Eigen::Vector3d::UnitZ(), {1, 0, 0});
+  const Eigen::Isometry3d m = jointMotion(j, kPi / 2);
+  EXPECT_TRUE((m * Eigen::Vector3d(1, 0, 5)).isApprox(Eigen::Vector3d(1, 0, 5), 1e-15));
+  EXPECT_TRUE((m * Eigen::Vector3d(2, 0, 0)).isApprox(Eigen::Vector3d(1, 1, 0), 1e-15));
+  EXPECT_TRUE((m * Eigen::Vector3d(0, 0, 0)).isApprox(Eigen::Vector3d(1, -1, 0), 1e-15));
+  EXPECT_TRUE(jointMotion(j, 0.0).isApprox(Eigen::Isometry3d::Identity()));
+}
+
+// Prismatic: translation by q along the axis, wherever the point is.
+TEST(JointMotion, PrismaticTranslates) {
+  const Joint j = makeJoint(1, JointType::kPrismatic, {0, 3, 4}, {7, 8, 9});
+  const Eigen::Isometry3d m = jointMotion(j, 0.5);
+  EXPECT_TRUE(m.linear().isIdentity(0));
+  EXPECT_TRUE(m.translation().isApprox(Eigen::Vector3d(0, 0.3, 0.4), 1e-15));
+}
+
+// A planar RP arm: joint 1 about z through the origin, joint 2 sliding along x; the tip at
+// (1, 0, 0) goes to ((1 + d) cos q, (1 + d) sin q, 0); parts follow their links.
+TEST(PoseAt, ChainTipAndParts) {
+  Scene s;
+  s.joints.push_back(makeJoint(1, JointType::kRevolute, Eigen::Vector3d::UnitZ(), {0, 0, 0}));
+  s.joints.push_back(makeJoint(2, JointType::kPrismatic, Eigen::Vector3d::UnitX(), {0, 0, 0}));
+  s.tip = {1, 0, 0};
+  s.tipLink = 2;
+  s.baseInScene =
+      Eigen::Translation3d(0, -1, 0) * Eigen::AngleAxisd(-kPi / 2, Eigen::Vector3d::UnitX());
+  for (int link = 0; link <= 2; ++link) {
+    Part p;
+    p.name = "p" + std::to_string(link);
+    p.link = link;
+    p.placement =
+        Eigen::Translation3d(0.5, 0, 0) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY());
+    s.parts.push_back(p);
+  }
+  const double q = 0.7, d = 0.25;
+  const Pose pose = poseAt(s, {q, d});
+
+  // Tip: closed form, in the base and the scene frames.
+  const Eigen::Vector3d want((1 + d) * std::cos(q), (1 + d) * std::sin(q), 0);
+  EXPECT_LT((pose.tipInBase - want).norm(), 1e-15);
+  EXPECT_LT((pose.tipInScene - Eigen::Vector3d(want.x(), -1 + want.z(), -want.y())).norm(), 1e-15);
+
+  // Links: T_0 = 1, T_1 = rotation, T_2 = rotation · translation; scene = base pose · T_i.
+  ASSERT_EQ(pose.linkInBase.size(), 3u);
+  EXPECT_TRUE(pose.linkInBase[0].isApprox(Eigen::Isometry3d::Identity()));
+  const Eigen::Isometry3d r(Eigen::AngleAxisd(q, Eigen::Vector3d::UnitZ()));
+  EXPECT_TRUE(pose.linkInBase[1].isApprox(r, 1e-15));
+  EXPECT_TRUE(pose.linkInBase[2].isApprox(r * Eigen::Translation3d(d, 0, 0), 1e-15));
+  for (int i = 0; i < 3; ++i)
+    EXPECT_TRUE(pose.linkInScene[static_cast<std::size_t>(i)].isApprox(
+        s.baseInScene * pose.linkInBase[static_cast<std::size_t>(i)], 1e-15));
+
+  // Parts: their link's transform times their placement.
+  ASSERT_EQ(pose.partInBase.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_TRUE(pose.partInBase[i].isApprox(pose.linkInBase[i] * s.parts[i].placement, 1e-15));
+    EXPECT_TRUE(pose.partInScene[i].isApprox(s.baseInScene * pose.partInBase[i], 1e-15));
+  }
+  EXPECT_TRUE(pose.outsideLimits.empty());
+}
+
+// Limits: at a limit is inside, beyond it is flagged with the joint's number, name and value;
+// joints without limits are never flagged.
+TEST(PoseAt, LimitFlags) {
+  const Scene s = parseScriptText(
+      "robot r\n"
+      "joint 1 revolute name theta1 axis 0 0 1 point 0 0 0 limits -90 90\n"
+      "joint 2 prismatic name d2 axis 1 0 0 point 0 0 0 limits 0 0.1\n"
+      "joint 3 revolute axis 0 1 0 point 0 0 0\n"
+      "tip 0 0 0",
+      "limits.visual", ".");
+  EXPECT_TRUE(poseAt(s, {0, 0.05, 0}).outsideLimits.empty());
+  EXPECT_TRUE(poseAt(s, {-kPi / 2, 0, 1e6}).outsideLimits.empty());
+  EXPECT_TRUE(poseAt(s, {kPi / 2, 0.1, -1e6}).outsideLimits.empty());
+
+  const Pose one = poseAt(s, {0, 0.1 + 1e-9, 0});
+  ASSERT_EQ(one.outsideLimits.size(), 1u);
+  EXPECT_EQ(one.outsideLimits[0].joint, 2);
+  EXPECT_EQ(one.outsideLimits[0].name, "d2");
+  EXPECT_EQ(one.outsideLimits[0].value, 0.1 + 1e-9);
+  EXPECT_EQ(one.outsideLimits[0].lower, 0.0);
+  EXPECT_EQ(one.outsideLimits[0].upper, 0.1);
+
+  const Pose two = poseAt(s, {-kPi / 2 - 1e-9, -0.01, 0});
+  ASSERT_EQ(two.outsideLimits.size(), 2u);
+  EXPECT_EQ(two.outsideLimits[0].name, "theta1");
+  EXPECT_NEAR(two.outsideLimits[0].lower, -kPi / 2, 1e-15);
+  EXPECT_EQ(two.outsideLimits[1].name, "d2");
+  EXPECT_EQ(two.outsideLimits[1].value, -0.01);
+  // The pose is still computed for values outside the limits.
+  EXPECT_TRUE(two.linkInBase[1].linear().isApprox(
+      Eigen::AngleAxisd(-kPi / 2 - 1e-9, Eigen::Vector3d::UnitZ()).toRotationMatrix()));
+}
+
+// The wrong number of values, NaN and infinity are refused, naming the joint.
+TEST(PoseAt, BadJointValues) {
+  const Scene s = parseScriptText(
+      "robot r\njoint 1 revolute name a axis 0 0 1 point 0 0 0\n"
+      "joint 2 revolute name b axis 0 0 1 point 0 0 0\ntip 0 0 0",
+      "bad.visual", ".");
+  EXPECT_TRUE(contains(inputErrorOf([&] { poseAt(s, {0.0}); }),
+                       "bad.visual: 1 joint values given for a robot with 2 joints"));
+  EXPECT_TRUE(contains(inputErrorOf([&] {
+                         poseAt(s, {0.0, std::nan("")});
+                       }),
+                       "joint 2 (b) is not a finite number"));
+  EXPECT_TRUE(contains(inputErrorOf([&] {
+                         poseAt(s, {std::numeric_limits<double>::infinity(), 0.0});
+                       }),
+                       "joint 1 (a)"));
+}
+
+}  // namespace
+}  // namespace ergon::scene
