@@ -14,10 +14,13 @@
 #include <vector>
 
 #include "model_run.h"
+#include "signal_checks.h"
 
 namespace ergon::examples_test {
 
 using test::expectCleanRun;
+using test::maxAbs;
+using test::maxAbsError;
 using test::modelPath;
 using ExampleRun = test::ModelRun;
 
@@ -52,20 +55,7 @@ inline void expectIndex(const dae::BuiltModel& model, int full, int reduced) {
   EXPECT_EQ(model.reducedStructure.index, reduced);
 }
 
-/// Largest |computed - exact(t)| over the samples.
-inline double maxAbsError(const std::vector<double>& t, const std::vector<double>& computed,
-                          const std::function<double(double)>& exact) {
-  double worst = 0.0;
-  for (size_t i = 0; i < t.size(); ++i) worst = std::max(worst, std::abs(computed[i] - exact(t[i])));
-  return worst;
-}
 
-/// Largest |x| of a sampled signal (the scale of error bounds).
-inline double maxAbs(const std::vector<double>& x) {
-  double m = 0.0;
-  for (double v : x) m = std::max(m, std::abs(v));
-  return m;
-}
 
 /// Running trapezoidal integral of samples g(t_i): result[i] = int_{t_0}^{t_i} g dt.
 inline std::vector<double> cumulativeTrapezoid(const std::vector<double>& t, const std::vector<double>& g) {

@@ -10,9 +10,13 @@
 #include <string>
 #include <system_error>
 
+#include "error_checks.h"
 #include "ergon/base/error.h"
 
 namespace ergon::geometry::test {
+
+using ::ergon::test::contains;
+using ::ergon::test::inputErrorOf;
 
 /// A file in the temporary directory, unique to this process (ctest runs each test case in
 /// its own process, possibly in parallel), removed when the object goes.
@@ -40,23 +44,7 @@ inline void writeBytes(const std::string& path, const std::string& bytes) {
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
-/// The message of the ergon::InputError that `f` throws; fails the test when it throws none.
-template <typename F>
-std::string inputErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const ergon::InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an ergon::InputError";
-  return "";
-}
 
-/// Succeeds when `text` contains `part`.
-inline ::testing::AssertionResult contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "\"" << text << "\" does not contain \"" << part << "\"";
-}
 
 /// |got - want| / |want|.
 inline double relativeError(double got, double want) {

@@ -14,9 +14,12 @@
 #include <vector>
 
 #include "model_run.h"
+#include "signal_checks.h"
 
 namespace ergon::robot_test {
 
+using test::maxAbs;
+using test::maxAbsError;
 using test::modelPath;
 using RobotRun = test::ModelRun;
 
@@ -33,20 +36,7 @@ inline void expectFullRobotRun(const RobotRun& run) {
   EXPECT_NEAR(run.result.table.rows.back()[0], 20.0, 1e-12);
 }
 
-/// Largest |computed_i - exact(t_i)| over the samples.
-inline double maxAbsError(const std::vector<double>& t, const std::vector<double>& computed,
-                          const std::function<double(double)>& exact) {
-  double worst = 0.0;
-  for (size_t i = 0; i < t.size(); ++i) worst = std::max(worst, std::abs(computed[i] - exact(t[i])));
-  return worst;
-}
 
-/// Largest |x| of a sampled signal.
-inline double maxAbs(const std::vector<double>& x) {
-  double m = 0.0;
-  for (double v : x) m = std::max(m, std::abs(v));
-  return m;
-}
 
 /// Prints and records a measured quantity (so that it appears in the test log and the XML).
 inline void report(const std::string& what, double value) {

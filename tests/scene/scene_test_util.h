@@ -9,11 +9,15 @@
 #include <string>
 #include <system_error>
 
+#include "error_checks.h"
 #include "ergon/base/error.h"
 #include "ergon/geometry/primitives.h"
 #include "ergon/geometry/stl_writer.h"
 
 namespace ergon::scene::test {
+
+using ::ergon::test::contains;
+using ::ergon::test::inputErrorOf;
 
 /// A directory in the temporary directory, unique to this process and `name` (ctest runs test
 /// cases in parallel processes), removed with its content when the object goes.
@@ -52,22 +56,6 @@ inline void writeBoxStl(const std::filesystem::path& path, double ax = 0.01, dou
   geometry::writeBinaryStl(geometry::makeBox(ax, ay, az), path.string(), "test box");
 }
 
-/// The message of the ergon::InputError that `f` throws; fails the test when it throws none.
-template <typename F>
-std::string inputErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const ergon::InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an ergon::InputError";
-  return "";
-}
 
-/// Succeeds when `text` contains `part`.
-inline ::testing::AssertionResult contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "\"" << text << "\" does not contain \"" << part << "\"";
-}
 
 }  // namespace ergon::scene::test
