@@ -1,4 +1,4 @@
-foreach(app ergon)
+foreach(app ergon ergon-visual)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/CMakeLists.txt)
     add_subdirectory(${app})
   endif()

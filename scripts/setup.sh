@@ -12,6 +12,7 @@ packages=(
   libsundials-dev libsuitesparse-dev libeigen3-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   clang libclang-rt-14-dev
+  libvtk9-dev xvfb xauth
 )
 
 # Install only what is missing.

@@ -1,0 +1,143 @@
+#include "command_line.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "ergon/base/error.h"
+
+namespace ergon::visual {
+namespace {
+
+// A finite number written in full in `text`, else InputError naming `what`.
+double parseNumber(const std::string& text, const std::string& what) {
+  errno = 0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
+    throw InputError("ergon-visual: " + what + ": '" + text + "' is not a finite number");
+  return value;
+}
+
+// Comma-separated numbers ("0.1,-0.2,0.05").
+std::vector<double> parseList(const std::string& text, const std::string& what) {
+  std::vector<double> values;
+  std::string item;
+  std::istringstream in(text);
+  while (std::getline(in, item, ','))
+    values.push_back(parseNumber(item, what));
+  if (values.empty() || text.back() == ',')
+    throw InputError("ergon-visual: " + what + ": expected numbers separated by commas, got '" +
+                     text + "'");
+  return values;
+}
+
+// "WxH" with both in 16 .. 8192.
+void parseSize(const std::string& text, Options& options) {
+  const std::size_t x = text.find('x');
+  const auto bad = [&] {
+    return InputError("ergon-visual: --size: expected WIDTHxHEIGHT (16..8192), got '" + text + "'");
+  };
+  if (x == std::string::npos) throw bad();
+  const double w = parseNumber(text.substr(0, x), "--size");
+  const double h = parseNumber(text.substr(x + 1), "--size");
+  if (w != std::floor(w) || h != std::floor(h) || w < 16 || h < 16 || w > 8192 || h > 8192)
+    throw bad();
+  options.width = static_cast<int>(w);
+  options.height = static_cast<int>(h);
+}
+
+}  // namespace
+
+Options parseCommandLine(const std::vector<std::string>& args) {
+  Options options;
+  // Each option with its value; the one positional argument is the script.
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw InputError("ergon-visual: " + a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      options.help = true;
+    } else if (a == "--mesh-root") {
+      options.meshRoot = value();
+    } else if (a == "--offscreen") {
+      options.offscreen = true;
+    } else if (a == "--snapshot") {
+      options.snapshot = value();
+    } else if (a == "--joints") {
+      options.joints = parseList(value(), "--joints");
+    } else if (a == "--pipe") {
+      options.pipe = value();
+    } else if (a == "--snapshot-at") {
+      for (double t : parseList(value(), "--snapshot-at"))
+        options.snapshotTimes.push_back(t);
+    } else if (a == "--size") {
+      parseSize(value(), options);
+    } else if (a == "--connect-timeout") {
+      options.connectTimeout = parseNumber(value(), "--connect-timeout");
+      if (options.connectTimeout <= 0 || options.connectTimeout > 3600)
+        throw InputError("ergon-visual: --connect-timeout must lie in (0, 3600] s");
+    } else if (!a.empty() && a[0] == '-') {
+      throw InputError("ergon-visual: unknown option '" + a + "'");
+    } else if (options.script.empty()) {
+      options.script = a;
+    } else {
+      throw InputError("ergon-visual: more than one script given ('" + options.script + "', '" + a +
+                       "')");
+    }
+  }
+  if (options.help) return options;
+
+  // Combinations that make sense.
+  if (options.script.empty()) throw InputError("ergon-visual: no script given");
+  if (!options.snapshotTimes.empty() && (options.pipe.empty() || options.snapshot.empty()))
+    throw InputError("ergon-visual: --snapshot-at needs --pipe DIR and --snapshot FILE");
+  if (options.offscreen && options.snapshot.empty() && options.pipe.empty())
+    throw InputError("ergon-visual: --offscreen needs --snapshot FILE or --pipe DIR");
+  std::sort(options.snapshotTimes.begin(), options.snapshotTimes.end());
+  return options;
+}
+
+std::string usage() {
+  return "usage: ergon-visual SCRIPT.visual [options]\n"
+         "  --mesh-root DIR      directory every mesh must lie in (default: the current one)\n"
+         "  --joints q1,q2,...   joint values [rad, m] to show (default: home)\n"
+         "  --offscreen          render without a window (needs --snapshot or --pipe)\n"
+         "  --snapshot FILE.png  write the rendered image ({i}, {t}: index, time)\n"
+         "  --pipe DIR           couple to the simulation whose session directory is DIR\n"
+         "  --snapshot-at T,...  with --pipe: snapshots at the first steps with t >= T\n"
+         "  --size WxH           window size in pixels (default 800x600)\n"
+         "  --connect-timeout S  wait for the simulation [s] (default 10)\n"
+         "keys (interactive): 1..9 select a joint, arrows change it, 0 home, r reset view,\n"
+         "  q quit\n";
+}
+
+std::string snapshotFileName(const std::string& pattern, std::size_t index, std::size_t count,
+                             double t) {
+  std::string name = pattern;
+  bool placeholder = false;
+  const auto replace = [&](const std::string& key, const std::string& with) {
+    for (std::size_t at = name.find(key); at != std::string::npos; at = name.find(key, at)) {
+      name.replace(at, key.size(), with);
+      at += with.size();
+      placeholder = true;
+    }
+  };
+  std::ostringstream time;
+  time << t;
+  replace("{i}", std::to_string(index + 1));
+  replace("{t}", time.str());
+  if (!placeholder && count > 1) {
+    const std::size_t slash = name.find_last_of('/');
+    std::size_t dot = name.find_last_of('.');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) dot = name.size();
+    name.insert(dot, "-" + std::to_string(index + 1));
+  }
+  return name;
+}
+
+}  // namespace ergon::visual

@@ -1,0 +1,133 @@
+#include "coupling.h"
+
+#include <algorithm>
+#include <ostream>
+
+#include "ergon/base/error.h"
+
+namespace ergon::visual {
+
+Coupling::Coupling(const scene::Scene& scene, std::ostream& out, std::ostream& err)
+    : scene_(scene),
+      out_(out),
+      err_(err),
+      joints_(scene.joints.size(), 0.0),
+      outside_(scene.joints.size(), false),
+      pose_(scene::poseAt(scene, joints_)) {}
+
+ipc::Status Coupling::connect(const std::string& directory, std::chrono::milliseconds timeout) {
+  return endpoint_.connect(directory, timeout);
+}
+
+Coupling::Event Coupling::poll(std::chrono::milliseconds timeout) {
+  if (!endpoint_.connected()) return Event::Ended;
+  const ipc::VisualEvent e = endpoint_.receive(timeout);
+  switch (e.kind) {
+    case ipc::VisualEventKind::Handshake:
+      return handshake(e) ? Event::Ready : Event::Nothing;
+    case ipc::VisualEventKind::Step:
+      step(e);
+      return Event::Step;
+    case ipc::VisualEventKind::Goodbye:
+      out_ << "disconnected: the simulation said goodbye after " << steps_ << " steps" << std::endl;
+      return Event::Ended;
+    case ipc::VisualEventKind::Disconnected:
+      out_ << "disconnected: " << (e.message.empty() ? "simulation gone" : e.message) << " after "
+           << steps_ << " steps" << std::endl;
+      return Event::Ended;
+    case ipc::VisualEventKind::ProtocolError:
+    case ipc::VisualEventKind::PeerError:
+      err_ << "ergon-visual: " << e.message << std::endl;
+      return Event::Nothing;
+    case ipc::VisualEventKind::Timeout:
+      break;
+  }
+  return Event::Nothing;
+}
+
+bool Coupling::handshake(const ipc::VisualEvent& e) {
+  // The simulation must send one value per joint of the script.
+  returnAxes_.clear();
+  if (static_cast<int>(e.jointNames.size()) != scene_.jointCount()) {
+    const std::string text = "the script '" + scene_.source + "' has " +
+                             std::to_string(scene_.jointCount()) +
+                             " joints, the simulation sends " + std::to_string(e.jointNames.size());
+    err_ << "ergon-visual: refused the handshake: " << text << std::endl;
+    endpoint_.replyError(0, ipc::ErrorCode::Unsupported, text);
+    return false;
+  }
+  // Only the tip coordinates in the base frame can be returned.
+  std::vector<int> axes;
+  for (const std::string& name : e.returnNames) {
+    if (name == "px")
+      axes.push_back(0);
+    else if (name == "py")
+      axes.push_back(1);
+    else if (name == "pz")
+      axes.push_back(2);
+    else {
+      const std::string text = "cannot compute returned value '" + name + "' (only px, py, pz)";
+      err_ << "ergon-visual: refused the handshake: " << text << std::endl;
+      endpoint_.replyError(0, ipc::ErrorCode::Unsupported, text);
+      return false;
+    }
+  }
+  const ipc::Status s = endpoint_.accept();
+  if (!s.ok()) {
+    err_ << "ergon-visual: " << s.message() << std::endl;
+    return false;
+  }
+  // A joint name that differs from the script's is worth a note, not a refusal.
+  for (std::size_t i = 0; i < e.jointNames.size(); ++i)
+    if (e.jointNames[i] != scene_.joints[i].name)
+      err_ << "ergon-visual: note: joint " << i + 1 << " is '" << e.jointNames[i]
+           << "' in the simulation and '" << scene_.joints[i].name << "' in the script"
+           << std::endl;
+  returnAxes_ = axes;
+  reply_.assign(axes.size(), 0.0);
+  std::fill(outside_.begin(), outside_.end(), false);
+  return true;
+}
+
+void Coupling::step(const ipc::VisualEvent& e) {
+  // The kinematics; a failure (not expected: the endpoint checked count and finiteness) is
+  // reported to the simulation for this step only.
+  try {
+    pose_ = scene::poseAt(scene_, e.values);
+  } catch (const Error& error) {
+    endpoint_.replyError(e.seq, ipc::ErrorCode::Internal, error.what());
+    return;
+  }
+  for (std::size_t i = 0; i < returnAxes_.size(); ++i)
+    reply_[i] = pose_.tipInBase[returnAxes_[i]];
+  const ipc::Status s = endpoint_.reply(e.seq, e.t, reply_);
+  if (!s.ok()) err_ << "ergon-visual: " << s.message() << std::endl;
+  joints_ = e.values;
+  t_ = e.t;
+  ++steps_;
+  reportLimits(e.t);
+}
+
+void Coupling::reportLimits(double t) {
+  std::vector<bool> now(outside_.size(), false);
+  for (const scene::LimitViolation& v : pose_.outsideLimits) {
+    const std::size_t i = static_cast<std::size_t>(v.joint - 1);
+    now[i] = true;
+    if (outside_[i]) continue;
+    const bool revolute = scene_.joints[i].type == scene::JointType::kRevolute;
+    err_ << "ergon-visual: t = " << t << " s: joint " << v.joint << " '" << v.name
+         << "' = " << v.value << (revolute ? " rad" : " m") << " is outside its limits [" << v.lower
+         << ", " << v.upper << "]" << std::endl;
+  }
+  for (std::size_t i = 0; i < now.size(); ++i)
+    if (outside_[i] && !now[i])
+      err_ << "ergon-visual: t = " << t << " s: joint " << i + 1 << " '" << scene_.joints[i].name
+           << "' is back within its limits" << std::endl;
+  outside_ = now;
+}
+
+void Coupling::goodbye() {
+  if (endpoint_.connected()) endpoint_.goodbye(std::chrono::milliseconds(1000));
+}
+
+}  // namespace ergon::visual

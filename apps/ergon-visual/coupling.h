@@ -1,0 +1,74 @@
+#pragma once
+// Coupling: the visualizer's side of a session with a simulation (docs/protocol.md). Answers
+// the handshake and every STEP with the tip in the base frame from scene::poseAt, at once
+// (never waiting for rendering), and reports joints outside their limits.
+
+#include <chrono>
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "ergon/ipc/status.h"
+#include "ergon/ipc/visual_endpoint.h"
+#include "ergon/scene/pose.h"
+#include "ergon/scene/scene.h"
+
+namespace ergon::visual {
+
+/// One session with a simulation, for one scene.
+class Coupling {
+ public:
+  /// What one poll() did.
+  enum class Event {
+    Nothing,  ///< no message within the timeout, or one that needed no action of the view
+    Ready,    ///< a handshake was accepted
+    Step,     ///< a STEP was answered; pose(), time() and joints() are its values
+    Ended,    ///< the session is over (goodbye or disconnection); "disconnected" was printed
+  };
+
+  /// A coupling for `scene` (kept by reference), writing its messages to `out` (the
+  /// "disconnected" line) and `err` (limit warnings, refusals).
+  Coupling(const scene::Scene& scene, std::ostream& out, std::ostream& err);
+
+  /// Connects to the session directory `directory`, waiting up to `timeout`.
+  ipc::Status connect(const std::string& directory, std::chrono::milliseconds timeout);
+  /// Waits up to `timeout` for one message and acts on it: accepts (or refuses) the
+  /// handshake, answers a STEP.
+  Event poll(std::chrono::milliseconds timeout);
+  /// Ends the session from this side (BYE), e.g. when the window is closed.
+  void goodbye();
+
+  /// True while the session lasts.
+  bool connected() const { return endpoint_.connected(); }
+  /// The pose of the last answered STEP.
+  const scene::Pose& pose() const { return pose_; }
+  /// [s] the time of the last answered STEP.
+  double time() const { return t_; }
+  /// (dim n) the joint values of the last answered STEP.
+  const std::vector<double>& joints() const { return joints_; }
+  /// The number of STEPs answered.
+  std::uint64_t steps() const { return steps_; }
+
+ private:
+  // The handshake: joint count and returned names must be ones we can serve. True: accepted.
+  bool handshake(const ipc::VisualEvent& e);
+  // One STEP: pose, reply, limit warnings.
+  void step(const ipc::VisualEvent& e);
+  // Prints a warning for every joint that has just gone outside its limits.
+  void reportLimits(double t);
+
+  const scene::Scene& scene_;
+  std::ostream& out_;
+  std::ostream& err_;
+  ipc::VisualEndpoint endpoint_;
+  std::vector<int> returnAxes_;  // (dim m) 0, 1, 2 for px, py, pz
+  std::vector<double> reply_;    // (dim m) reused
+  std::vector<double> joints_;
+  std::vector<bool> outside_;  // (dim n) joint i outside its limits at the last step
+  scene::Pose pose_;
+  double t_ = 0.0;
+  std::uint64_t steps_ = 0;
+};
+
+}  // namespace ergon::visual

@@ -1,0 +1,211 @@
+#include "interactive_session.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkObjectFactory.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkSmartPointer.h>
+
+#include <chrono>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "coupling.h"
+#include "ergon/scene/pose.h"
+#include "robot_view.h"
+
+namespace ergon::visual {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// [ms] the frame period: render at most this often, answer steps in between.
+constexpr int kFrameMs = 16;
+// [ms] the part of a frame spent answering steps.
+constexpr int kAnswerMs = 12;
+// Manual steps: [rad] for revolute joints, [m] for prismatic ones.
+constexpr double kRevoluteStep = 2.0 * 3.14159265358979323846 / 180.0;
+constexpr double kPrismaticStep = 0.005;
+
+// The trackball camera with the viewer's keys in front of VTK's defaults.
+class KeyStyle : public vtkInteractorStyleTrackballCamera {
+ public:
+  static KeyStyle* New();
+  vtkTypeMacro(KeyStyle, vtkInteractorStyleTrackballCamera)
+
+      /// Called with the key symbol ("1", "r", "Up", ...); true when it was handled.
+      std::function<bool(const std::string&)> onKey;
+
+  void OnChar() override {
+    const char* sym = GetInteractor()->GetKeySym();
+    const std::string key = sym != nullptr ? sym : std::string(1, GetInteractor()->GetKeyCode());
+    const char code = GetInteractor()->GetKeyCode();
+    // Digits and 'r' are ours (VTK's '3' would toggle stereo, its 'r' frame the bounds).
+    if ((code >= '0' && code <= '9') || code == 'r' || code == 'R') {
+      if (onKey) onKey(std::string(1, code));
+      return;
+    }
+    vtkInteractorStyleTrackballCamera::OnChar();
+  }
+  void OnKeyPress() override {
+    const char* sym = GetInteractor()->GetKeySym();
+    if (sym != nullptr && onKey && onKey(sym)) return;
+    vtkInteractorStyleTrackballCamera::OnKeyPress();
+  }
+};
+vtkStandardNewMacro(KeyStyle);
+
+// Everything the timer and the keys work on.
+struct Session {
+  const scene::Scene* scene = nullptr;
+  RobotView* view = nullptr;
+  Coupling* coupling = nullptr;  // null: not coupled
+  std::vector<double> joints;    // manual pose (dim n)
+  int selected = 0;              // 0-based selected joint
+  bool dirty = true;             // the view needs a render
+  bool coupledOnce = false;      // a session was ready at some time
+  bool limitFlagged = false;     // manual pose outside limits, reported
+  std::string state;             // headline
+
+  // Shows the manual pose.
+  void showManual() {
+    const scene::Pose pose = scene::poseAt(*scene, joints);
+    const bool outside = !pose.outsideLimits.empty();
+    if (outside && !limitFlagged)
+      for (const scene::LimitViolation& v : pose.outsideLimits)
+        std::cerr << "ergon-visual: joint " << v.joint << " '" << v.name << "' = " << v.value
+                  << " is outside its limits [" << v.lower << ", " << v.upper << "]" << std::endl;
+    limitFlagged = outside;
+    view->setPose(pose);
+    std::string headline = state + "  [joint " + std::to_string(selected + 1) + " selected]";
+    view->setText(poseText(*scene, joints, pose, headline));
+    dirty = true;
+  }
+
+  // A key; true when handled.
+  bool key(const std::string& k) {
+    if (k == "r" || k == "R") {
+      view->resetCamera();
+      dirty = true;
+      return true;
+    }
+    const bool manual = coupling == nullptr || !coupling->connected();
+    if (k.size() == 1 && k[0] >= '1' && k[0] <= '9') {
+      const int j = k[0] - '1';
+      if (j < scene->jointCount()) selected = j;
+      if (manual) showManual();
+      return true;
+    }
+    if (k == "0" && manual) {
+      std::fill(joints.begin(), joints.end(), 0.0);
+      showManual();
+      return true;
+    }
+    if ((k == "Up" || k == "Right" || k == "Down" || k == "Left") && manual &&
+        scene->jointCount() > 0) {
+      const double sign = (k == "Up" || k == "Right") ? 1.0 : -1.0;
+      const bool revolute = scene->joints[selected].type == scene::JointType::kRevolute;
+      joints[selected] += sign * (revolute ? kRevoluteStep : kPrismaticStep);
+      showManual();
+      return true;
+    }
+    return false;
+  }
+
+  // One frame: answer steps for up to kAnswerMs, then render when something changed.
+  void frame() {
+    if (coupling != nullptr && coupling->connected()) {
+      const Clock::time_point end = Clock::now() + std::chrono::milliseconds(kAnswerMs);
+      bool stepped = false;
+      for (Clock::time_point now = Clock::now(); now < end; now = Clock::now()) {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(end - now);
+        const Coupling::Event e = coupling->poll(left);
+        if (e == Coupling::Event::Step) stepped = true;
+        if (e == Coupling::Event::Ready) {
+          coupledOnce = true;
+          state = "coupled";
+          view->setText(state);
+          dirty = true;
+        }
+        if (e == Coupling::Event::Ended) {
+          state = "disconnected (keys pose the robot)";
+          joints = coupling->joints();
+          showManual();
+          break;
+        }
+        if (e == Coupling::Event::Nothing) break;  // timeout: nothing more this frame
+      }
+      if (stepped && coupling->connected()) {
+        view->setPose(coupling->pose());
+        view->setText(poseText(*scene, coupling->joints(), coupling->pose(),
+                               "coupled, t = " + std::to_string(coupling->time()) + " s, " +
+                                   std::to_string(coupling->steps()) + " steps"));
+        dirty = true;
+      }
+    }
+    if (dirty) {
+      view->render();
+      dirty = false;
+    }
+  }
+};
+
+// The timer's callback: one frame.
+void onTimer(vtkObject*, unsigned long, void* clientData, void*) {
+  static_cast<Session*>(clientData)->frame();
+}
+
+}  // namespace
+
+int runInteractive(const Options& options, const scene::Scene& scene, std::vector<double> joints) {
+  RobotView view(scene, options.width, options.height, false);
+  Session session;
+  session.scene = &scene;
+  session.view = &view;
+  session.joints = std::move(joints);
+  session.state = options.pipe.empty() ? "not coupled (keys pose the robot)" : "connecting";
+  session.showManual();
+
+  // The window, the trackball camera with our keys, the frame timer.
+  auto interactor = vtkSmartPointer<vtkRenderWindowInteractor>::New();
+  interactor->SetRenderWindow(view.window());
+  auto style = vtkSmartPointer<KeyStyle>::New();
+  style->onKey = [&session](const std::string& k) { return session.key(k); };
+  interactor->SetInteractorStyle(style);
+  interactor->Initialize();
+  view.render();
+
+  // Connect (the window shows the home pose meanwhile).
+  std::unique_ptr<Coupling> coupling;
+  if (!options.pipe.empty()) {
+    coupling = std::make_unique<Coupling>(scene, std::cout, std::cerr);
+    const ipc::Status s = coupling->connect(
+        options.pipe, std::chrono::milliseconds(static_cast<long>(options.connectTimeout * 1000)));
+    if (!s.ok()) {
+      std::cerr << "ergon-visual: cannot connect to '" << options.pipe << "': " << s.message()
+                << std::endl;
+      session.state = "not connected (keys pose the robot)";
+    } else {
+      session.state = "connected, waiting for the handshake";
+    }
+    session.coupling = coupling.get();
+    session.showManual();
+  }
+
+  auto timer = vtkSmartPointer<vtkCallbackCommand>::New();
+  timer->SetCallback(onTimer);
+  timer->SetClientData(&session);
+  interactor->AddObserver(vtkCommand::TimerEvent, timer);
+  interactor->CreateRepeatingTimer(kFrameMs);
+  interactor->Start();
+
+  // The window was closed: say goodbye to a simulation still connected.
+  if (coupling) coupling->goodbye();
+  return 0;
+}
+
+}  // namespace ergon::visual

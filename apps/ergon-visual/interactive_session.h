@@ -1,0 +1,17 @@
+#pragma once
+// The interactive mode: a window with a trackball camera, the base frame's axes and a text of
+// the joint values; coupled to a simulation (--pipe) or posed by hand with the keys.
+
+#include <vector>
+
+#include "command_line.h"
+#include "ergon/scene/scene.h"
+
+namespace ergon::visual {
+
+/// Opens the window showing `scene` at `joints` (dim n), connects to options.pipe when given,
+/// and runs until the window is closed. Keys: 1..9 select a joint, arrows change it (when no
+/// simulation is connected), 0 home, r resets the view, q quits. Returns the exit status.
+int runInteractive(const Options& options, const scene::Scene& scene, std::vector<double> joints);
+
+}  // namespace ergon::visual

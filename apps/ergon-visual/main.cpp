@@ -1,0 +1,79 @@
+// ergon-visual: shows the robot of a visual script (docs/visual-script.md) from its STL parts,
+// on screen or off screen, posed by hand or coupled to a simulation over the ergon-ipc pipes
+// (docs/protocol.md). Exit status: 0 done, 1 failure at run time, 2 bad command line, script
+// or mesh.
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "command_line.h"
+#include "ergon/base/error.h"
+#include "ergon/scene/pose.h"
+#include "ergon/scene/script_parser.h"
+#include "interactive_session.h"
+#include "offscreen_session.h"
+#include "robot_view.h"
+
+namespace {
+
+constexpr int kExitFailure = 1;
+constexpr int kExitInput = 2;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace ergon;
+  // The command line.
+  visual::Options options;
+  try {
+    options = visual::parseCommandLine(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n" << visual::usage();
+    return kExitInput;
+  }
+  if (options.help) {
+    std::cout << visual::usage();
+    return 0;
+  }
+
+  // The script and the initial joint values.
+  scene::Scene scene;
+  std::vector<double> joints;
+  try {
+    scene::ScriptOptions scriptOptions;
+    scriptOptions.meshRoot = options.meshRoot;
+    scene = scene::parseScript(options.script, scriptOptions);
+    joints =
+        options.joints.empty() ? std::vector<double>(scene.joints.size(), 0.0) : options.joints;
+    if (static_cast<int>(joints.size()) != scene.jointCount())
+      throw InputError("ergon-visual: --joints: the script '" + options.script + "' has " +
+                       std::to_string(scene.jointCount()) + " joints, " +
+                       std::to_string(joints.size()) + " values given");
+  } catch (const InputError& e) {
+    std::cerr << e.what() << std::endl;
+    return kExitInput;
+  }
+
+  // Rendering needs an X display on this VTK build, also off screen.
+  const bool renders = !options.offscreen || !options.snapshot.empty();
+  if (renders && !visual::displayAvailable()) {
+    std::cerr << "ergon-visual: no X display (DISPLAY is not set); this VTK build renders "
+                 "only through X, also off screen: run under 'xvfb-run -a'"
+              << std::endl;
+    return kExitFailure;
+  }
+
+  // The mode. Meshes are read when the view is made: their errors are input errors too.
+  try {
+    if (!options.offscreen) return visual::runInteractive(options, scene, joints);
+    if (options.pipe.empty()) return visual::runSnapshot(options, scene, joints);
+    return visual::runCoupledOffscreen(options, scene, joints);
+  } catch (const InputError& e) {
+    std::cerr << e.what() << std::endl;
+    return kExitInput;
+  } catch (const Error& e) {
+    std::cerr << e.what() << std::endl;
+    return kExitFailure;
+  }
+}

@@ -1,0 +1,88 @@
+#include "offscreen_session.h"
+
+#include <iostream>
+
+#include "coupling.h"
+#include "ergon/base/error.h"
+#include "ergon/scene/pose.h"
+#include "robot_view.h"
+
+namespace ergon::visual {
+namespace {
+
+// Writes one snapshot and says so on stdout; false (message on stderr) when it failed.
+bool snapshot(RobotView& view, const std::string& file, double t, bool timed) {
+  try {
+    const double ms = view.writeSnapshot(file);
+    std::cout << "snapshot " << file;
+    if (timed) std::cout << " at t = " << t << " s";
+    std::cout << " (" << ms << " ms)" << std::endl;
+    return true;
+  } catch (const Error& e) {
+    std::cerr << e.what() << std::endl;
+    return false;
+  }
+}
+
+}  // namespace
+
+int runSnapshot(const Options& options, const scene::Scene& scene,
+                const std::vector<double>& joints) {
+  RobotView view(scene, options.width, options.height, true);
+  const scene::Pose pose = scene::poseAt(scene, joints);
+  for (const scene::LimitViolation& v : pose.outsideLimits)
+    std::cerr << "ergon-visual: joint " << v.joint << " '" << v.name << "' = " << v.value
+              << " is outside its limits [" << v.lower << ", " << v.upper << "]" << std::endl;
+  view.setPose(pose);
+  view.setText(poseText(scene, joints, pose, scene.robotName));
+  return snapshot(view, options.snapshot, 0.0, false) ? 0 : 1;
+}
+
+int runCoupledOffscreen(const Options& options, const scene::Scene& scene,
+                        const std::vector<double>& joints) {
+  // The view (meshes read now, so that a bad mesh stops us before connecting).
+  RobotView view(scene, options.width, options.height, true);
+  view.setPose(scene::poseAt(scene, joints));
+
+  // Connect.
+  Coupling coupling(scene, std::cout, std::cerr);
+  const ipc::Status s = coupling.connect(
+      options.pipe, std::chrono::milliseconds(static_cast<long>(options.connectTimeout * 1000)));
+  if (!s.ok()) {
+    std::cerr << "ergon-visual: cannot connect to '" << options.pipe << "': " << s.message()
+              << std::endl;
+    return 1;
+  }
+
+  // Answer steps until the session ends; snapshots after the reply, never before it.
+  const std::vector<double>& times = options.snapshotTimes;
+  std::size_t next = 0;
+  int status = 0;
+  for (;;) {
+    const Coupling::Event e = coupling.poll(std::chrono::milliseconds(250));
+    if (e == Coupling::Event::Ended) break;
+    if (e != Coupling::Event::Step || next >= times.size() || coupling.time() < times[next])
+      continue;
+    view.setPose(coupling.pose());
+    view.setText(poseText(scene, coupling.joints(), coupling.pose(),
+                          "t = " + std::to_string(coupling.time()) + " s"));
+    for (; next < times.size() && coupling.time() >= times[next]; ++next)
+      if (!snapshot(view, snapshotFileName(options.snapshot, next, times.size(), coupling.time()),
+                    coupling.time(), true))
+        status = 1;
+  }
+
+  // The last state, when a snapshot was asked for without times; times never reached.
+  if (!options.snapshot.empty() && times.empty()) {
+    view.setPose(coupling.pose());
+    view.setText(poseText(scene, coupling.joints(), coupling.pose(),
+                          "t = " + std::to_string(coupling.time()) + " s (last step)"));
+    if (!snapshot(view, options.snapshot, coupling.time(), true)) status = 1;
+  }
+  for (; next < times.size(); ++next)
+    std::cerr << "ergon-visual: no step reached t = " << times[next]
+              << " s; that snapshot was not written" << std::endl;
+  return status;
+}
+
+}  // namespace ergon::visual

@@ -1,0 +1,266 @@
+#include "robot_view.h"
+
+#include <vtkActor.h>
+#include <vtkAxesActor.h>
+#include <vtkCamera.h>
+#include <vtkCaptionActor2D.h>
+#include <vtkCellArray.h>
+#include <vtkLight.h>
+#include <vtkMatrix4x4.h>
+#include <vtkPNGWriter.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkTransform.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <set>
+#include <sstream>
+
+#include "ergon/base/error.h"
+#include "ergon/geometry/mesh.h"
+#include "ergon/scene/part_mesh.h"
+
+namespace ergon::visual {
+namespace {
+
+// Copies `t` into the VTK matrix `m`.
+void setMatrix(vtkMatrix4x4* m, const Eigen::Isometry3d& t) {
+  const Eigen::Matrix4d& a = t.matrix();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      m->SetElement(r, c, a(r, c));
+  m->Modified();
+}
+
+// The default background when the script gives none (RGB).
+constexpr double kDefaultBackground[3] = {0.12, 0.13, 0.16};
+
+constexpr double kPi = 3.14159265358979323846;
+
+}  // namespace
+
+std::string poseText(const scene::Scene& scene, const std::vector<double>& joints,
+                     const scene::Pose& pose, const std::string& headline) {
+  std::set<int> flagged;
+  for (const scene::LimitViolation& v : pose.outsideLimits)
+    flagged.insert(v.joint);
+  std::ostringstream text;
+  text << std::fixed;
+  if (!headline.empty()) text << headline << "\n";
+  for (std::size_t i = 0; i < scene.joints.size() && i < joints.size(); ++i) {
+    const scene::Joint& j = scene.joints[i];
+    text << j.index << " " << j.name << " = ";
+    if (j.type == scene::JointType::kRevolute)
+      text << std::setprecision(2) << joints[i] * 180.0 / kPi << " deg";
+    else
+      text << std::setprecision(4) << joints[i] << " m";
+    if (flagged.count(j.index) != 0) text << "  OUTSIDE LIMITS";
+    text << "\n";
+  }
+  text << std::setprecision(4) << "tip (base frame) = (" << pose.tipInBase.x() << ", "
+       << pose.tipInBase.y() << ", " << pose.tipInBase.z() << ") m";
+  return text.str();
+}
+
+bool displayAvailable() {
+  const char* display = std::getenv("DISPLAY");
+  return display != nullptr && display[0] != '\0';
+}
+
+vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh) {
+  // Points and triangles as they are.
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.vertices.size()));
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+    points->SetPoint(static_cast<vtkIdType>(i), mesh.vertices[i].data());
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->AllocateExact(static_cast<vtkIdType>(mesh.triangles.size()),
+                       static_cast<vtkIdType>(3 * mesh.triangles.size()));
+  for (const std::array<int, 3>& tri : mesh.triangles) {
+    const vtkIdType ids[3] = {tri[0], tri[1], tri[2]};
+    cells->InsertNextCell(3, ids);
+  }
+  auto raw = vtkSmartPointer<vtkPolyData>::New();
+  raw->SetPoints(points);
+  raw->SetPolys(cells);
+
+  // Normals: smooth across shallow edges, split at sharp ones; orientation as in the mesh.
+  auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
+  normals->SetInputData(raw);
+  normals->SetFeatureAngle(30.0);
+  normals->SplittingOn();
+  normals->ConsistencyOff();
+  normals->AutoOrientNormalsOff();
+  normals->Update();
+  vtkSmartPointer<vtkPolyData> out = normals->GetOutput();
+  return out;
+}
+
+RobotView::RobotView(const scene::Scene& scene, int width, int height, bool offscreen)
+    : scene_(scene) {
+  renderer_ = vtkSmartPointer<vtkRenderer>::New();
+  window_ = vtkSmartPointer<vtkRenderWindow>::New();
+  window_->SetSize(width, height);
+  window_->SetWindowName(("ergon-visual: " + scene.robotName).c_str());
+  if (offscreen) window_->SetOffScreenRendering(1);
+  window_->AddRenderer(renderer_);
+  const Eigen::Vector3d bg = scene.background.value_or(
+      Eigen::Vector3d(kDefaultBackground[0], kDefaultBackground[1], kDefaultBackground[2]));
+  renderer_->SetBackground(bg.x(), bg.y(), bg.z());
+
+  // One actor per part: its mesh, colour and opacity; placed through a user matrix.
+  for (const scene::Part& part : scene.parts) {
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(toPolyData(scene::partMesh(part)));
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(part.colour.x(), part.colour.y(), part.colour.z());
+    actor->GetProperty()->SetOpacity(part.opacity);
+    actor->GetProperty()->SetSpecular(0.3);
+    actor->GetProperty()->SetSpecularPower(30.0);
+    auto matrix = vtkSmartPointer<vtkMatrix4x4>::New();
+    actor->SetUserMatrix(matrix);
+    renderer_->AddActor(actor);
+    actors_.push_back(actor);
+    matrices_.push_back(matrix);
+  }
+
+  // The base frame's axes, sized after the parts at home.
+  axes_ = vtkSmartPointer<vtkAxesActor>::New();
+  auto baseMatrix = vtkSmartPointer<vtkMatrix4x4>::New();
+  setMatrix(baseMatrix, scene.baseInScene);
+  auto baseTransform = vtkSmartPointer<vtkTransform>::New();
+  baseTransform->SetMatrix(baseMatrix);
+  axes_->SetUserTransform(baseTransform);
+  axes_->SetTotalLength(0.1, 0.1, 0.1);
+  axes_->SetShaftTypeToCylinder();
+  axes_->SetCylinderRadius(0.02);
+  axes_->SetConeRadius(0.3);
+  axes_->SetXAxisLabelText("x0");
+  axes_->SetYAxisLabelText("y0");
+  axes_->SetZAxisLabelText("z0");
+  for (vtkCaptionActor2D* c : {axes_->GetXAxisCaptionActor2D(), axes_->GetYAxisCaptionActor2D(),
+                               axes_->GetZAxisCaptionActor2D()}) {
+    c->GetTextActor()->SetTextScaleModeToNone();
+    c->GetCaptionTextProperty()->SetFontSize(14);
+  }
+  renderer_->AddActor(axes_);
+
+  // The text line (joint values, time, messages).
+  text_ = vtkSmartPointer<vtkTextActor>::New();
+  text_->GetTextProperty()->SetFontSize(16);
+  text_->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
+  text_->SetDisplayPosition(10, 10);
+  renderer_->AddActor2D(text_);
+
+  // The script's lights (none: VTK's automatic headlight).
+  if (!scene.lights.empty()) {
+    renderer_->AutomaticLightCreationOff();
+    for (const scene::Light& l : scene.lights) {
+      auto light = vtkSmartPointer<vtkLight>::New();
+      if (l.type == scene::LightType::kScene) light->SetLightTypeToSceneLight();
+      if (l.type == scene::LightType::kCamera) light->SetLightTypeToCameraLight();
+      if (l.type == scene::LightType::kHead) light->SetLightTypeToHeadlight();
+      light->SetPosition(l.position.data());
+      light->SetFocalPoint(l.focalPoint.data());
+      light->SetColor(l.colour.data());
+      light->SetIntensity(l.intensity);
+      light->PositionalOff();
+      renderer_->AddLight(light);
+    }
+  }
+
+  setPose(scene::poseAt(scene, std::vector<double>(scene.joints.size(), 0.0)));
+  resetCamera();
+}
+
+RobotView::~RobotView() = default;
+
+vtkRenderWindow* RobotView::window() const {
+  return window_;
+}
+
+vtkRenderer* RobotView::renderer() const {
+  return renderer_;
+}
+
+void RobotView::setPose(const scene::Pose& pose) {
+  // Links whose joint is outside its limits.
+  std::set<int> flagged;
+  for (const scene::LimitViolation& v : pose.outsideLimits)
+    flagged.insert(v.joint);
+  for (std::size_t i = 0; i < actors_.size(); ++i) {
+    const scene::Part& part = scene_.parts[i];
+    setMatrix(matrices_[i], pose.partInScene[i]);
+    if (flagged.count(part.link) != 0)
+      actors_[i]->GetProperty()->SetColor(kLimitRed[0], kLimitRed[1], kLimitRed[2]);
+    else
+      actors_[i]->GetProperty()->SetColor(part.colour.x(), part.colour.y(), part.colour.z());
+  }
+}
+
+void RobotView::setText(const std::string& text) {
+  text_->SetInput(text.c_str());
+}
+
+void RobotView::resetCamera() {
+  vtkCamera* camera = renderer_->GetActiveCamera();
+  if (scene_.camera) {
+    const scene::Camera& c = *scene_.camera;
+    camera->SetPosition(c.position.data());
+    camera->SetFocalPoint(c.focalPoint.data());
+    camera->SetViewUp(c.viewUp.data());
+    camera->SetViewAngle(c.viewAngle);
+    renderer_->ResetCameraClippingRange();
+  } else {
+    renderer_->ResetCamera();
+  }
+}
+
+void RobotView::render() {
+  renderer_->ResetCameraClippingRange();
+  window_->Render();
+}
+
+double RobotView::writeSnapshot(const std::string& file) {
+  const auto start = std::chrono::steady_clock::now();
+  render();
+  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+  grab->SetInput(window_);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  // Write to a temporary name, then rename: a reader never sees a half-written file.
+  const std::string partial = file + ".part";
+  auto writer = vtkSmartPointer<vtkPNGWriter>::New();
+  writer->SetFileName(partial.c_str());
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->Write();
+  std::error_code ec;
+  if (writer->GetErrorCode() != 0 || !std::filesystem::is_regular_file(partial, ec) ||
+      std::filesystem::file_size(partial, ec) == 0) {
+    std::filesystem::remove(partial, ec);
+    throw Error("ergon-visual: cannot write the snapshot '" + file + "'");
+  }
+  std::filesystem::rename(partial, file, ec);
+  if (ec) {
+    std::filesystem::remove(partial, ec);
+    throw Error("ergon-visual: cannot write the snapshot '" + file + "': " + ec.message());
+  }
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+}  // namespace ergon::visual

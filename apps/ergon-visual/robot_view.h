@@ -1,0 +1,84 @@
+#pragma once
+// RobotView: the VTK scene of a visual script — one actor per part (its mesh as vtkPolyData,
+// colour, opacity, a user matrix from scene::poseAt), the base frame's axes, a text line, the
+// script's camera, lights and background — and snapshots of it as PNG files.
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+#include "ergon/scene/pose.h"
+#include "ergon/scene/scene.h"
+
+class vtkActor;
+class vtkAxesActor;
+class vtkMatrix4x4;
+class vtkPolyData;
+class vtkRenderWindow;
+class vtkRenderer;
+class vtkTextActor;
+
+namespace ergon::geometry {
+struct TriangleMesh;
+}
+
+namespace ergon::visual {
+
+/// The colour [RGB in 0..1] of a part whose joint is outside its limits.
+inline constexpr double kLimitRed[3] = {1.0, 0.0, 0.0};
+
+/// A vtkPolyData (points and triangles) holding `mesh`, with point normals for smooth shading
+/// of round parts and sharp edges kept (feature angle 30°).
+vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh);
+
+/// The text shown under the robot: `headline`, then one line per joint (revolute in degrees,
+/// prismatic in metres, "outside limits" when flagged in `pose`), then the tip in the base frame.
+std::string poseText(const scene::Scene& scene, const std::vector<double>& joints,
+                     const scene::Pose& pose, const std::string& headline);
+
+/// True when an X display is named ($DISPLAY set and not empty). This VTK build (Debian 12,
+/// no EGL or OSMesa) needs one even for off-screen rendering.
+bool displayAvailable();
+
+/// The VTK scene of one robot. Reads every part's mesh when made (InputError naming the
+/// script line when one cannot be read). The render window is made but not opened: nothing
+/// touches the display until render() or writeSnapshot().
+class RobotView {
+ public:
+  /// Builds the actors of `scene` (kept by reference; it must outlive the view) in a window of
+  /// `width` x `height` pixels, off screen when `offscreen`.
+  RobotView(const scene::Scene& scene, int width, int height, bool offscreen);
+  ~RobotView();
+  RobotView(const RobotView&) = delete;
+  RobotView& operator=(const RobotView&) = delete;
+
+  /// Places every part by `pose` (partInScene) and colours red the parts of links whose
+  /// joint is in pose.outsideLimits (the others get their script colour back).
+  void setPose(const scene::Pose& pose);
+  /// The text shown in the lower left corner (several lines allowed).
+  void setText(const std::string& text);
+  /// The script's camera (or, without one, a view framing every part).
+  void resetCamera();
+  /// Renders one frame.
+  void render();
+  /// Renders and writes the window's image to `file` (PNG). Returns the time taken [ms].
+  /// Throws Error when the file cannot be written.
+  double writeSnapshot(const std::string& file);
+
+  /// The render window (for the interactor).
+  vtkRenderWindow* window() const;
+  /// The renderer.
+  vtkRenderer* renderer() const;
+
+ private:
+  const scene::Scene& scene_;
+  vtkSmartPointer<vtkRenderWindow> window_;
+  vtkSmartPointer<vtkRenderer> renderer_;
+  std::vector<vtkSmartPointer<vtkActor>> actors_;        // (dim parts)
+  std::vector<vtkSmartPointer<vtkMatrix4x4>> matrices_;  // (dim parts) actor user matrices
+  vtkSmartPointer<vtkAxesActor> axes_;
+  vtkSmartPointer<vtkTextActor> text_;
+};
+
+}  // namespace ergon::visual

@@ -1,0 +1,38 @@
+# Tests of ergon-visual, run as a program: off-screen snapshots read back as PNG, a coupled run
+# against ipc::SimulationEndpoint along the paper's trajectory, faults, input errors. Built only
+# with VTK (like the program). Rendering needs an X display on Debian's VTK (no EGL/OSMesa):
+# without $DISPLAY at configure time the test runs under xvfb-run; the snapshot cases skip
+# themselves when no display is there at run time.
+find_package(MPI QUIET)
+find_package(VTK 9.1 QUIET COMPONENTS CommonCore CommonDataModel IOImage)
+if(NOT VTK_FOUND OR NOT TARGET ergon-visual)
+  message(STATUS "VTK not found: tests/visual are not built")
+  return()
+endif()
+
+add_executable(visual_tests
+  command_line_test.cpp
+  robot_view_test.cpp
+  coupling_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/command_line.cpp)
+target_include_directories(visual_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual)
+target_link_libraries(visual_tests PRIVATE Ergon::scene Ergon::ipc ${VTK_LIBRARIES}
+  GTest::gtest GTest::gtest_main Ergon::warnings)
+target_compile_definitions(visual_tests PRIVATE
+  ERGON_VISUAL_EXE="$<TARGET_FILE:ergon-visual>"
+  ERGON_VISUAL_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
+set_target_properties(visual_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+add_dependencies(visual_tests ergon-visual)
+
+# One ctest entry (one X server for all cases), under xvfb-run when no display is set.
+find_program(ERGON_XVFB_RUN xvfb-run)
+set(launcher "")
+if("$ENV{DISPLAY}" STREQUAL "")
+  if(ERGON_XVFB_RUN)
+    set(launcher ${ERGON_XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+  else()
+    message(STATUS "Neither DISPLAY nor xvfb-run: the ergon-visual snapshot tests will skip")
+  endif()
+endif()
+add_test(NAME visual_tests COMMAND ${launcher} $<TARGET_FILE:visual_tests>)
+set_tests_properties(visual_tests PROPERTIES TIMEOUT 180 LABELS "visual")

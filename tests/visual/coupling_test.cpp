@@ -1,0 +1,196 @@
+// ergon-visual coupled to an ipc::SimulationEndpoint (the test is the simulation): the tip
+// along the paper's trajectory (Eq. 3, 2001 exchanges) against Eq. 2, a killed visualizer,
+// a refused handshake, the limit warning, snapshots at requested times.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "ergon/ipc/simulation_endpoint.h"
+#include "visual_test_util.h"
+
+namespace ergon::visual::test {
+namespace {
+
+using namespace std::chrono_literals;
+using ipc::SimulationEndpoint;
+using ipc::StatusCode;
+
+// The visualizer's arguments for a coupled run with `dir`, plus `more`.
+std::vector<std::string> coupledArgs(const std::string& dir, std::vector<std::string> more = {}) {
+  std::vector<std::string> args{robotScript(), "--mesh-root", repositoryDir(),
+                                "--offscreen", "--pipe",      dir};
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+// Opens the session and shakes hands for the RRP robot.
+void startSession(SimulationEndpoint& sim) {
+  ipc::Status s = sim.open(10s);
+  ASSERT_TRUE(s.ok()) << s.message();
+  s = sim.handshake({"theta1", "theta2", "d3"}, {"px", "py", "pz"}, 5s);
+  ASSERT_TRUE(s.ok()) << s.message();
+}
+
+TEST(Coupling, TipAlongTheTrajectoryMatchesEq2) {
+  ScratchDir dir("traj");
+  SimulationEndpoint sim;
+  Visualizer vis(coupledArgs(sim.directory()), dir.file("out.txt"));
+  startSession(sim);
+
+  // 2001 exchanges, t = 0 .. 10 s; every tip against Eq. 2.
+  constexpr int kSteps = 2001;
+  std::vector<double> tip;
+  double worst = 0.0;
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < kSteps; ++k) {
+    const double t = 10.0 * k / (kSteps - 1);
+    const std::vector<double> q = trajectoryEq3(t);
+    const ipc::Status s = sim.exchange(t, q, tip, 2000ms);
+    ASSERT_TRUE(s.ok()) << "k = " << k << ": " << s.message() << "\n" << vis.output();
+    ASSERT_EQ(tip.size(), 3u);
+    const Eigen::Vector3d expected = tipEq2(q[0], q[1], q[2]);
+    const double error = (Eigen::Vector3d(tip[0], tip[1], tip[2]) - expected).norm();
+    worst = std::max(worst, error);
+    ASSERT_LT(error, 1e-9) << "t = " << t;
+  }
+  const double us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() /
+      kSteps;
+  std::cout << "[ info ] " << kSteps << " exchanges, " << us << " us each, worst tip error "
+            << worst << " m\n";
+
+  // Goodbye: the visualizer says "disconnected" and exits 0; no limit warning on the way.
+  EXPECT_TRUE(sim.goodbye(1s).ok());
+  EXPECT_EQ(vis.wait(10000), 0) << vis.output();
+  EXPECT_NE(vis.output().find("disconnected"), std::string::npos) << vis.output();
+  EXPECT_EQ(vis.output().find("outside its limits"), std::string::npos) << vis.output();
+}
+
+TEST(Coupling, InteractiveWindowAnswersBetweenFramesAndStaysAfterGoodbye) {
+  if (!haveDisplay()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  ScratchDir dir("interactive");
+  SimulationEndpoint sim;
+  Visualizer vis({robotScript(), "--mesh-root", repositoryDir(), "--pipe", sim.directory()},
+                 dir.file("out.txt"));
+  startSession(sim);
+  constexpr int kSteps = 2001;
+  std::vector<double> tip;
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < kSteps; ++k) {
+    const double t = 10.0 * k / (kSteps - 1);
+    const std::vector<double> q = trajectoryEq3(t);
+    ASSERT_TRUE(sim.exchange(t, q, tip, 2000ms).ok()) << "k = " << k << "\n" << vis.output();
+    ASSERT_LT((Eigen::Vector3d(tip[0], tip[1], tip[2]) - tipEq2(q[0], q[1], q[2])).norm(), 1e-9);
+  }
+  const double us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() /
+      kSteps;
+  std::cout << "[ info ] interactive: " << kSteps << " exchanges, " << us << " us each\n";
+  EXPECT_TRUE(sim.goodbye(1s).ok());
+  // The window stays open after the goodbye.
+  EXPECT_EQ(vis.wait(500), -1) << vis.output();
+  EXPECT_NE(vis.output().find("disconnected"), std::string::npos) << vis.output();
+}
+
+TEST(Coupling, KilledVisualizerIsPeerGoneWithoutHanging) {
+  ScratchDir dir("kill");
+  SimulationEndpoint sim;
+  Visualizer vis(coupledArgs(sim.directory()), dir.file("out.txt"));
+  startSession(sim);
+  std::vector<double> tip;
+  for (int k = 0; k < 100; ++k)
+    ASSERT_TRUE(sim.exchange(0.005 * k, trajectoryEq3(0.005 * k), tip, 2000ms).ok());
+
+  // Killed mid-run: the next exchange fails at once with PeerGone, later ones NotConnected.
+  vis.kill();
+  const auto start = std::chrono::steady_clock::now();
+  const ipc::Status s = sim.exchange(0.5, trajectoryEq3(0.5), tip, 2000ms);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(s.code(), StatusCode::PeerGone) << ipc::toString(s.code()) << ": " << s.message();
+  EXPECT_NE(s.message().find("t = 0.5"), std::string::npos) << s.message();
+  EXPECT_LT(ms, 1000.0);
+  std::cout << "[ info ] after the kill: '" << s.message() << "' in " << ms << " ms\n";
+  EXPECT_EQ(sim.exchange(0.505, trajectoryEq3(0.505), tip, 2000ms).code(),
+            StatusCode::NotConnected);
+}
+
+TEST(Coupling, SimulationGoneMakesTheVisualizerExit0) {
+  ScratchDir dir("simgone");
+  auto sim = std::make_unique<SimulationEndpoint>();
+  Visualizer vis(coupledArgs(sim->directory()), dir.file("out.txt"));
+  startSession(*sim);
+  std::vector<double> tip;
+  ASSERT_TRUE(sim->exchange(0.0, {0, 0, 0}, tip, 2000ms).ok());
+  sim.reset();  // closes the pipes without BYE
+  EXPECT_EQ(vis.wait(10000), 0) << vis.output();
+  EXPECT_NE(vis.output().find("disconnected"), std::string::npos) << vis.output();
+}
+
+TEST(Coupling, WrongJointCountIsRefused) {
+  ScratchDir dir("refuse");
+  SimulationEndpoint sim;
+  Visualizer vis(coupledArgs(sim.directory()), dir.file("out.txt"));
+  ASSERT_TRUE(sim.open(10s).ok());
+  const ipc::Status s = sim.handshake({"q1", "q2"}, {"px", "py", "pz"}, 5s);
+  EXPECT_EQ(s.code(), StatusCode::PeerError) << s.message();
+  EXPECT_NE(s.message().find("3 joints"), std::string::npos) << s.message();
+}
+
+TEST(Coupling, UnknownReturnedValueIsRefused) {
+  ScratchDir dir("refuse2");
+  SimulationEndpoint sim;
+  Visualizer vis(coupledArgs(sim.directory()), dir.file("out.txt"));
+  ASSERT_TRUE(sim.open(10s).ok());
+  const ipc::Status s = sim.handshake({"theta1", "theta2", "d3"}, {"px", "roll"}, 5s);
+  EXPECT_EQ(s.code(), StatusCode::PeerError) << s.message();
+  EXPECT_NE(s.message().find("roll"), std::string::npos) << s.message();
+}
+
+TEST(Coupling, JointOutsideItsLimitsIsNamedOnce) {
+  ScratchDir dir("limits");
+  SimulationEndpoint sim;
+  Visualizer vis(coupledArgs(sim.directory()), dir.file("out.txt"));
+  startSession(sim);
+  std::vector<double> tip;
+  // d3 beyond its 0.2 m limit for 10 steps; the tip is still computed.
+  for (int k = 0; k < 10; ++k) {
+    ASSERT_TRUE(sim.exchange(0.01 * k, {0, 0, 0.3}, tip, 2000ms).ok());
+    EXPECT_NEAR(tip[1], 0.5, 1e-12);
+  }
+  ASSERT_TRUE(sim.exchange(0.1, {0, 0, 0}, tip, 2000ms).ok());
+  EXPECT_TRUE(sim.goodbye(1s).ok());
+  ASSERT_EQ(vis.wait(10000), 0) << vis.output();
+  const std::string out = vis.output();
+  const std::string warning = "joint 3 'd3' = 0.3 m is outside its limits [-0.2, 0.2]";
+  const std::size_t first = out.find(warning);
+  EXPECT_NE(first, std::string::npos) << out;
+  EXPECT_EQ(out.find("outside its limits", first + warning.size()), std::string::npos) << out;
+  EXPECT_NE(out.find("'d3' is back within its limits"), std::string::npos) << out;
+}
+
+TEST(Coupling, SnapshotsAtRequestedTimes) {
+  if (!haveDisplay()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  ScratchDir dir("snapat");
+  SimulationEndpoint sim;
+  const std::string pattern = dir.file("at-{t}.png");
+  Visualizer vis(coupledArgs(sim.directory(), {"--snapshot", pattern, "--snapshot-at", "0.5,2"}),
+                 dir.file("out.txt"));
+  startSession(sim);
+  std::vector<double> tip;
+  for (int k = 0; k <= 400; ++k) {
+    const double t = 0.005 * k;
+    ASSERT_TRUE(sim.exchange(t, trajectoryEq3(t), tip, 2000ms).ok()) << vis.output();
+  }
+  EXPECT_TRUE(sim.goodbye(1s).ok());
+  ASSERT_EQ(vis.wait(20000), 0) << vis.output();
+  std::cout << "[ info ] " << vis.output();
+  EXPECT_TRUE(std::filesystem::exists(dir.file("at-0.5.png"))) << vis.output();
+  EXPECT_TRUE(std::filesystem::exists(dir.file("at-2.png"))) << vis.output();
+}
+
+}  // namespace
+}  // namespace ergon::visual::test

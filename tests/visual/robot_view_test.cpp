@@ -1,0 +1,146 @@
+// Off-screen snapshots of the RRP robot read back as PNG: the robot covers a substantial part
+// of the image, a second pose gives a different image, a joint outside its limits turns red.
+
+#include <gtest/gtest.h>
+#include <vtkImageData.h>
+#include <vtkPNGReader.h>
+#include <vtkSmartPointer.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "visual_test_util.h"
+
+namespace ergon::visual::test {
+namespace {
+
+// The script's background (0.12 0.13 0.16) in 8-bit RGB.
+constexpr double kBackground[3] = {0.12 * 255, 0.13 * 255, 0.16 * 255};
+// Rows [pixel] from the bottom that hold the text, left out of the comparisons.
+constexpr int kTextRows = 160;
+
+// An RGB image read back.
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;  // (dim 3 * width * height), bottom row first
+  const unsigned char* at(int x, int y) const { return &rgb[3 * (y * width + x)]; }
+};
+
+Image readPng(const std::string& file) {
+  auto reader = vtkSmartPointer<vtkPNGReader>::New();
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  vtkImageData* data = reader->GetOutput();
+  Image image;
+  int dims[3];
+  data->GetDimensions(dims);
+  image.width = dims[0];
+  image.height = dims[1];
+  const int components = data->GetNumberOfScalarComponents();
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const auto* p = static_cast<unsigned char*>(data->GetScalarPointer(x, y, 0));
+      for (int c = 0; c < 3; ++c)
+        image.rgb.push_back(p[std::min(c, components - 1)]);
+    }
+  return image;
+}
+
+// Pixels above the text rows that are not the background.
+int robotPixels(const Image& image) {
+  int n = 0;
+  for (int y = kTextRows; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const unsigned char* p = image.at(x, y);
+      for (int c = 0; c < 3; ++c)
+        if (std::abs(p[c] - kBackground[c]) > 12) {
+          ++n;
+          break;
+        }
+    }
+  return n;
+}
+
+// Pixels above the text rows that differ between two images of the same size.
+int differentPixels(const Image& a, const Image& b) {
+  int n = 0;
+  for (int y = kTextRows; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      for (int c = 0; c < 3; ++c)
+        if (std::abs(a.at(x, y)[c] - b.at(x, y)[c]) > 12) {
+          ++n;
+          break;
+        }
+  return n;
+}
+
+// Pure red pixels (a part flagged outside its limits).
+int redPixels(const Image& image) {
+  int n = 0;
+  for (int y = kTextRows; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const unsigned char* p = image.at(x, y);
+      if (p[0] > 60 && p[1] < 10 && p[2] < 10) ++n;
+    }
+  return n;
+}
+
+// Renders the robot at `joints` ("" = home) into `file`; the exit status and output.
+std::pair<int, std::string> snapshot(const ScratchDir& dir, const std::string& file,
+                                     const std::string& joints) {
+  std::vector<std::string> args{robotScript(), "--mesh-root", repositoryDir(),
+                                "--offscreen", "--snapshot",  file};
+  if (!joints.empty()) {
+    args.push_back("--joints");
+    args.push_back(joints);
+  }
+  return runVisualizer(args, dir.file("out.txt"));
+}
+
+TEST(RobotView, SnapshotsShowTheRobotAndFollowThePose) {
+  if (!haveDisplay()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  ScratchDir dir("snap");
+  const auto start = std::chrono::steady_clock::now();
+  const auto [status, output] = snapshot(dir, dir.file("home.png"), "");
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(status, 0) << output;
+  std::cout << "[ info ] home snapshot: whole program run " << ms << " ms; " << output;
+  const auto [status2, output2] = snapshot(dir, dir.file("pose.png"), "1.2,-0.4,0.12");
+  ASSERT_EQ(status2, 0) << output2;
+
+  const Image home = readPng(dir.file("home.png"));
+  const Image pose = readPng(dir.file("pose.png"));
+  ASSERT_EQ(home.width, 800);
+  ASSERT_EQ(home.height, 600);
+  ASSERT_EQ(pose.width, 800);
+  const int total = home.width * (home.height - kTextRows);
+  const int homeRobot = robotPixels(home), poseRobot = robotPixels(pose);
+  const int changed = differentPixels(home, pose);
+  std::cout << "[ info ] robot pixels: home " << homeRobot << ", pose " << poseRobot << " of "
+            << total << "; changed " << changed << "\n";
+  EXPECT_GT(homeRobot, total / 100);  // the robot covers more than 1 % of the image
+  EXPECT_GT(poseRobot, total / 100);
+  EXPECT_GT(changed, total / 400);  // the second pose moved it visibly
+}
+
+TEST(RobotView, JointOutsideItsLimitsIsRedAndNamed) {
+  if (!haveDisplay()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  ScratchDir dir("limits");
+  // θ2 = 2 rad > 90°: the part of link 2 turns red (the x axis is red already: compare with
+  // the same pose within the limits, θ2 = 1.5 rad).
+  const auto [status, output] = snapshot(dir, dir.file("limit.png"), "0,2,0");
+  ASSERT_EQ(status, 0) << output;
+  EXPECT_NE(output.find("joint 2 'theta2' = 2 is outside its limits"), std::string::npos) << output;
+  const auto [status2, output2] = snapshot(dir, dir.file("within.png"), "0,1.5,0");
+  ASSERT_EQ(status2, 0) << output2;
+  EXPECT_EQ(output2.find("outside"), std::string::npos) << output2;
+  const int red = redPixels(readPng(dir.file("limit.png")));
+  const int redWithin = redPixels(readPng(dir.file("within.png")));
+  std::cout << "[ info ] pure red pixels: outside the limits " << red << ", within " << redWithin
+            << "\n";
+  EXPECT_GT(red, redWithin + 300);
+}
+
+}  // namespace
+}  // namespace ergon::visual::test

@@ -1,0 +1,148 @@
+#pragma once
+// Helpers shared by the ergon-visual tests: the program as a child process, scratch
+// directories, the paper's equations, PNG images read back.
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <Eigen/Core>
+
+extern char** environ;
+
+namespace ergon::visual::test {
+
+/// The repository's top directory (the mesh root of the robot script).
+inline std::string repositoryDir() {
+  return std::filesystem::canonical(ERGON_VISUAL_REPO_DIR).string();
+}
+/// The RRP robot's visual script.
+inline std::string robotScript() {
+  return repositoryDir() + "/models/robot-rrp/robot.visual";
+}
+
+/// True when an X display is named.
+inline bool haveDisplay() {
+  const char* d = std::getenv("DISPLAY");
+  return d != nullptr && d[0] != '\0';
+}
+
+/// A directory in the temporary directory unique to this process and `name`, removed at the end.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& name)
+      : path_(std::filesystem::temp_directory_path() /
+              ("ergon-visual-" + std::to_string(::getpid()) + "-" + name)) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// ergon-visual running with `args`, its stdout and stderr going to `outputFile`; killed
+/// (SIGKILL) and reaped at the end unless it exited.
+class Visualizer {
+ public:
+  Visualizer(const std::vector<std::string>& args, const std::string& outputFile)
+      : outputFile_(outputFile) {
+    std::vector<std::string> all{ERGON_VISUAL_EXE};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : all)
+      argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, outputFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0600);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+  }
+  ~Visualizer() { kill(); }
+  Visualizer(const Visualizer&) = delete;
+  Visualizer& operator=(const Visualizer&) = delete;
+
+  /// Kills the program (SIGKILL) and reaps it.
+  void kill() {
+    if (pid_ > 0) {
+      ::kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+      pid_ = -1;
+    }
+  }
+  /// Waits up to `timeoutMs` for the program to exit: its exit status, 128 + signal, or -1.
+  int wait(int timeoutMs = 30000) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
+    while (pid_ > 0 && std::chrono::steady_clock::now() < deadline) {
+      int status = 0;
+      if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        pid_ = -1;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return -1;
+  }
+  /// What it wrote so far (stdout and stderr).
+  std::string output() const {
+    std::ifstream in(outputFile_);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+
+ private:
+  std::string outputFile_;
+  pid_t pid_ = -1;
+};
+
+/// Runs ergon-visual to its end: {exit status, output}.
+inline std::pair<int, std::string> runVisualizer(const std::vector<std::string>& args,
+                                                 const std::string& outputFile,
+                                                 int timeoutMs = 60000) {
+  Visualizer v(args, outputFile);
+  const int status = v.wait(timeoutMs);
+  return {status, v.output()};
+}
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kL1 = 0.093;  // [m]
+constexpr double kL2 = 0.045;  // [m]
+constexpr double kL3 = 0.2;    // [m]
+
+/// Paper Eq. 2: the tip in the base frame [m] for θ1, θ2 [rad] and d3 [m].
+inline Eigen::Vector3d tipEq2(double t1, double t2, double d3) {
+  const double d = kL3 + d3;
+  return {(kL2 * std::sin(t2) - d * std::cos(t2)) * std::sin(t1),
+          (-kL2 * std::sin(t2) + d * std::cos(t2)) * std::cos(t1),
+          kL1 + kL2 * std::cos(t2) + d * std::sin(t2)};
+}
+
+/// Paper Eq. 3: the joint values (θ1, θ2 [rad], d3 [m]) at time t [s].
+inline std::vector<double> trajectoryEq3(double t) {
+  const double s = std::sin(kPi * t / 10.0);
+  return {-160.0 * kPi / 180.0 * s, -30.0 * kPi / 180.0 * s, -0.150 * s};
+}
+
+}  // namespace ergon::visual::test
