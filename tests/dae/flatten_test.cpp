@@ -28,13 +28,8 @@ std::set<std::string> unknownNames(const EquationSystem& s) {
 // Residuals of every equation at (t, y, yp).
 std::vector<double> residuals(const EquationSystem& s, double t, const std::vector<double>& y,
                               const std::vector<double>& yp) {
-  ex::EvalContext ctx;
-  ctx.t = t;
-  ctx.y = y.data();
-  ctx.yp = yp.data();
-  ctx.tables = &s.tables;
   std::vector<double> r;
-  for (const auto& eq : s.equations) r.push_back(ex::evaluate(eq.residual, ctx));
+  for (const auto& eq : s.equations) r.push_back(evaluateAt(eq.residual, s, t, y, yp));
   return r;
 }
 

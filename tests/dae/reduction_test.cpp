@@ -22,12 +22,7 @@ namespace ex = ergon::expr;
 
 double eval(const ex::ExprPtr& e, const EquationSystem& s, double t, const std::vector<double>& y,
             const std::vector<double>& yp) {
-  ex::EvalContext ctx;
-  ctx.t = t;
-  ctx.y = y.data();
-  ctx.yp = yp.data();
-  ctx.tables = &s.tables;
-  return ex::evaluate(e, ctx);
+  return evaluateAt(e, s, t, y, yp);
 }
 
 // Se (e = 2*3 + k = 7) -> 1 -> 0 -> 1 -> I (m = 2): every junction has two bonds, so every

@@ -11,6 +11,7 @@
 #include "ergon/dae/flatten.h"
 #include "ergon/dae/model_build.h"
 #include "ergon/expr/builders.h"
+#include "ergon/expr/evaluate.h"
 #include "ergon/model/bgm_file.h"
 #include "ergon/model/component_library.h"
 #include "ergon/sim/simulation.h"
@@ -35,6 +36,17 @@ inline BuiltModel buildInline(const std::string& body, const BuildOptions& optio
 }
 
 /// Index of the unknown called `name`, -1 when there is none.
+/// The value of `e` (over the unknowns of `system`) at (t, y, yp).
+inline double evaluateAt(const expr::ExprPtr& e, const EquationSystem& system, double t,
+                         const std::vector<double>& y, const std::vector<double>& yp) {
+  expr::EvalContext ctx;
+  ctx.t = t;
+  ctx.y = y.data();
+  ctx.yp = yp.data();
+  ctx.tables = &system.tables;
+  return expr::evaluate(e, ctx);
+}
+
 inline int unknownIndex(const EquationSystem& system, const std::string& name) {
   for (size_t i = 0; i < system.unknowns.size(); ++i)
     if (system.unknowns[i].name == name) return static_cast<int>(i);
