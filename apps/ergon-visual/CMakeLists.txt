@@ -17,6 +17,8 @@ add_executable(ergon-visual
   robot_view.cpp
   coupling.cpp
   offscreen_session.cpp
-  interactive_session.cpp)
+  interactive_session.cpp
+  results_file.cpp
+  replay_session.cpp)
 target_link_libraries(ergon-visual PRIVATE Ergon::scene Ergon::ipc ${VTK_LIBRARIES} Ergon::warnings)
 vtk_module_autoinit(TARGETS ergon-visual MODULES ${VTK_LIBRARIES})

@@ -72,6 +72,8 @@ Options parseCommandLine(const std::vector<std::string>& args) {
       options.joints = parseList(value(), "--joints");
     } else if (a == "--pipe") {
       options.pipe = value();
+    } else if (a == "--replay") {
+      options.replay = value();
     } else if (a == "--snapshot-at") {
       for (double t : parseList(value(), "--snapshot-at"))
         options.snapshotTimes.push_back(t);
@@ -94,26 +96,45 @@ Options parseCommandLine(const std::vector<std::string>& args) {
 
   // Combinations that make sense.
   if (options.script.empty()) throw InputError("ergon-visual: no script given");
-  if (!options.snapshotTimes.empty() && (options.pipe.empty() || options.snapshot.empty()))
-    throw InputError("ergon-visual: --snapshot-at needs --pipe DIR and --snapshot FILE");
+  if (!options.replay.empty() && !options.pipe.empty())
+    throw InputError("ergon-visual: --replay and --pipe exclude each other");
+  if (!options.replay.empty() && !options.joints.empty())
+    throw InputError("ergon-visual: --replay and --joints exclude each other");
+  if (!options.snapshotTimes.empty() &&
+      ((options.pipe.empty() && options.replay.empty()) || options.snapshot.empty()))
+    throw InputError(
+        "ergon-visual: --snapshot-at needs --pipe DIR or --replay FILE, and --snapshot FILE");
+  if (!options.snapshotTimes.empty() && !options.replay.empty() && !options.offscreen)
+    throw InputError("ergon-visual: --replay with --snapshot-at needs --offscreen");
   if (options.offscreen && options.snapshot.empty() && options.pipe.empty())
-    throw InputError("ergon-visual: --offscreen needs --snapshot FILE or --pipe DIR");
+    throw InputError(options.replay.empty()
+                         ? "ergon-visual: --offscreen needs --snapshot FILE or --pipe DIR"
+                         : "ergon-visual: --replay with --offscreen needs --snapshot FILE");
   std::sort(options.snapshotTimes.begin(), options.snapshotTimes.end());
   return options;
 }
 
 std::string usage() {
   return "usage: ergon-visual SCRIPT.visual [options]\n"
+         "       ergon-visual SCRIPT.visual --replay RESULTS.csv [--offscreen --snapshot FILE\n"
+         "                    [--snapshot-at T,...]]\n"
          "  --mesh-root DIR      directory every mesh must lie in (default: the current one)\n"
          "  --joints q1,q2,...   joint values [rad, m] to show (default: home)\n"
          "  --offscreen          render without a window (needs --snapshot or --pipe)\n"
          "  --snapshot FILE.png  write the rendered image ({i}, {t}: index, time)\n"
          "  --pipe DIR           couple to the simulation whose session directory is DIR\n"
-         "  --snapshot-at T,...  with --pipe: snapshots at the first steps with t >= T\n"
+         "  --replay FILE.csv    replay what 'ergon run' wrote (header t,<names>): each joint\n"
+         "                       from the column of its name (else the first n after t)\n"
+         "  --snapshot-at T,...  with --pipe: snapshots at the first steps with t >= T;\n"
+         "                       with --replay: at t = T (interpolated, clamped to the file)\n"
          "  --size WxH           window size in pixels (default 800x600)\n"
          "  --connect-timeout S  wait for the simulation [s] (default 10)\n"
          "keys (interactive): 1..9 select a joint, arrows change it, 0 home, r reset view,\n"
-         "  q quit\n";
+         "  q quit\n"
+         "replay: --offscreen --snapshot FILE writes the last row, with --snapshot-at the\n"
+         "  given times (file names as with --pipe); in a window the replay plays at real\n"
+         "  time: space play/pause, the slider at the bottom picks the time, left/right\n"
+         "  step one row while paused, r reset view, q quit\n";
 }
 
 std::string snapshotFileName(const std::string& pattern, std::size_t index, std::size_t count,

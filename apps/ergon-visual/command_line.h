@@ -15,6 +15,7 @@ struct Options {
   std::string snapshot;               ///< PNG file or pattern (--snapshot); empty: none
   std::vector<double> joints;         ///< (dim n) [rad]/[m] initial joints (--joints); empty: home
   std::string pipe;                   ///< session directory (--pipe); empty: not coupled
+  std::string replay;                 ///< results CSV to replay (--replay); empty: none
   std::vector<double> snapshotTimes;  ///< [s] ascending (--snapshot-at, repeatable)
   int width = 800;                    ///< [pixel] window width (--size WxH)
   int height = 600;                   ///< [pixel] window height

@@ -13,6 +13,8 @@
 #include "ergon/scene/script_parser.h"
 #include "interactive_session.h"
 #include "offscreen_session.h"
+#include "replay_session.h"
+#include "results_file.h"
 #include "robot_view.h"
 
 namespace {
@@ -40,6 +42,7 @@ int main(int argc, char** argv) {
   // The script and the initial joint values.
   scene::Scene scene;
   std::vector<double> joints;
+  visual::Results results;
   try {
     scene::ScriptOptions scriptOptions;
     scriptOptions.meshRoot = options.meshRoot;
@@ -50,6 +53,16 @@ int main(int argc, char** argv) {
       throw InputError("ergon-visual: --joints: the script '" + options.script + "' has " +
                        std::to_string(scene.jointCount()) + " joints, " +
                        std::to_string(joints.size()) + " values given");
+    if (!options.replay.empty()) {
+      std::vector<std::string> names;
+      for (const scene::Joint& j : scene.joints)
+        names.push_back(j.name);
+      results = visual::readResults(options.replay, names);
+      if (results.byPosition)
+        std::cerr << "ergon-visual: " << options.replay
+                  << ": no column is named after a joint; replaying the first " << names.size()
+                  << " columns after t" << std::endl;
+    }
   } catch (const InputError& e) {
     std::cerr << e.what() << std::endl;
     return kExitInput;
@@ -66,6 +79,9 @@ int main(int argc, char** argv) {
 
   // The mode. Meshes are read when the view is made: their errors are input errors too.
   try {
+    if (!options.replay.empty())
+      return options.offscreen ? visual::runReplayOffscreen(options, scene, results)
+                               : visual::runReplayInteractive(options, scene, results);
     if (!options.offscreen) return visual::runInteractive(options, scene, joints);
     if (options.pipe.empty()) return visual::runSnapshot(options, scene, joints);
     return visual::runCoupledOffscreen(options, scene, joints);

@@ -14,7 +14,9 @@ add_executable(visual_tests
   command_line_test.cpp
   robot_view_test.cpp
   coupling_test.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/command_line.cpp)
+  replay_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/command_line.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/results_file.cpp)
 target_include_directories(visual_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual)
 target_link_libraries(visual_tests PRIVATE Ergon::scene Ergon::ipc ${VTK_LIBRARIES}
   GTest::gtest GTest::gtest_main Ergon::warnings)

@@ -1,0 +1,21 @@
+#pragma once
+// The replay mode: the robot posed along a results file of `ergon run` (results_file.h), off
+// screen as snapshots at given times, or in a window played at real time with a time slider.
+
+#include "command_line.h"
+#include "ergon/scene/scene.h"
+#include "results_file.h"
+
+namespace ergon::visual {
+
+/// Writes options.snapshot at each options.snapshotTimes (pose interpolated, times clamped to
+/// the file; file names by snapshotFileName), or at the last row without times. Returns the
+/// exit status (0 done, 1 a snapshot could not be written).
+int runReplayOffscreen(const Options& options, const scene::Scene& scene, const Results& results);
+
+/// Opens a window playing `results` at real time: space play/pause, a time slider along the
+/// bottom, left/right arrows one row back/forward while paused, r reset view, q quit. Returns
+/// the exit status (0) when the window is closed.
+int runReplayInteractive(const Options& options, const scene::Scene& scene, const Results& results);
+
+}  // namespace ergon::visual
