@@ -52,12 +52,9 @@ TEST(AlgebraicLoop, CapacitorChargesAsFirstOrderLag) {
   const double bC = 100.0 * (run.rtol() * maxAbs(vc) + run.atol());
   const double bN = 100.0 * (run.rtol() * maxAbs(vn) + run.atol());
   const double bI = 100.0 * (run.rtol() * maxAbs(is) + run.atol());
-  reportError("algebraic-loop v_C max abs error [V]", errC, bC);
-  reportError("algebraic-loop v_node max abs error [V]", errN, bN);
-  reportError("algebraic-loop i_source max abs error [A]", errI, bI);
-  EXPECT_LT(errC, bC);
-  EXPECT_LT(errN, bN);
-  EXPECT_LT(errI, bI);
+  expectErrorBelow("algebraic-loop v_C max abs error [V]", errC, bC);
+  expectErrorBelow("algebraic-loop v_node max abs error [V]", errN, bN);
+  expectErrorBelow("algebraic-loop i_source max abs error [A]", errI, bI);
 }
 
 }  // namespace

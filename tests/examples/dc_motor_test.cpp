@@ -61,12 +61,9 @@ TEST(DcMotor, MatchesRk4) {
   const double bWm = 100.0 * (run.rtol() * maxAbs(wm) + run.atol());
   const double bWl = 100.0 * (run.rtol() * maxAbs(wl) + run.atol());
   const double bI = 100.0 * (run.rtol() * maxAbs(cur) + run.atol());
-  reportError("dc-motor motor speed vs RK4 [rad/s]", errWm, bWm);
-  reportError("dc-motor load speed vs RK4 [rad/s]", errWl, bWl);
-  reportError("dc-motor current vs RK4 [A]", errI, bI);
-  EXPECT_LT(errWm, bWm);
-  EXPECT_LT(errWl, bWl);
-  EXPECT_LT(errI, bI);
+  expectErrorBelow("dc-motor motor speed vs RK4 [rad/s]", errWm, bWm);
+  expectErrorBelow("dc-motor load speed vs RK4 [rad/s]", errWl, bWl);
+  expectErrorBelow("dc-motor current vs RK4 [A]", errI, bI);
 
 }
 
@@ -87,13 +84,10 @@ TEST(DcMotor, SteadyState) {
   const double errTau = std::abs(run.final("shaft_torque") - kBL * kN * wSteady) / (kBL * kN * wSteady);
   // Bound: relative 100*rtol (solver error at a settled state) on each quantity.
   const double bound = 100.0 * run.rtol();
-  reportError("dc-motor steady motor speed rel error", errW, bound);
-  reportError("dc-motor steady load speed rel error", errWl, bound);
-  reportError("dc-motor steady current rel error", errI, bound);
+  expectErrorBelow("dc-motor steady motor speed rel error", errW, bound);
+  expectErrorBelow("dc-motor steady load speed rel error", errWl, bound);
+  expectErrorBelow("dc-motor steady current rel error", errI, bound);
   reportError("dc-motor steady shaft torque rel error", errTau, bound);
-  EXPECT_LT(errW, bound);
-  EXPECT_LT(errWl, bound);
-  EXPECT_LT(errI, bound);
   EXPECT_LT(errTau, bound);
 }
 

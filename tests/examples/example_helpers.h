@@ -81,11 +81,8 @@ inline double trapezoidErrorBound(const std::vector<double>& t, const std::vecto
   return sum;
 }
 
-/// Prints and records a measured error beside its bound.
-inline void reportError(const std::string& what, double error, double bound) {
-  std::cout << "[measured] " << what << ": " << error << " (bound " << bound << ")\n";
-  ::testing::Test::RecordProperty(what, std::to_string(error));
-}
+using test::expectErrorBelow;
+using test::reportError;
 
 /// Classical fixed-step RK4 for x' = f(t, x), sampled at every `sampleStep` (with `substeps`
 /// RK4 steps between samples) from 0 to tEnd; an independent reference for linear ODEs

@@ -77,10 +77,8 @@ TEST(HierarchicalChain, MatchesRk4AndStaticDeflection) {
   // Bound: 100*(rtol*scale + atol), scale the largest displacement (velocity).
   const double bX = 100.0 * (run.rtol() * scaleX + run.atol());
   const double bV = 100.0 * (run.rtol() * scaleV + run.atol());
-  reportError("hierarchical-chain positions vs RK4 [m]", errX, bX);
-  reportError("hierarchical-chain velocities vs RK4 [m/s]", errV, bV);
-  EXPECT_LT(errX, bX);
-  EXPECT_LT(errV, bV);
+  expectErrorBelow("hierarchical-chain positions vs RK4 [m]", errX, bX);
+  expectErrorBelow("hierarchical-chain velocities vs RK4 [m/s]", errV, bV);
 
   // Static equilibrium at the end of the damped run: every spring carries F, so spring i
   // is compressed by F/k_i; x3 = F/k3, x2 = x3 + F/k2, x1 = x2 + F/k1; the wall takes F.

@@ -50,10 +50,8 @@ TEST(MassSpringDamper, StepResponseMatchesClosedForm) {
   // atol), scale = largest |x| (|v|), leaves headroom without hiding an O(1e-4) defect.
   const double boundX = 100.0 * (run.rtol() * maxAbs(x) + run.atol());
   const double boundV = 100.0 * (run.rtol() * maxAbs(v) + run.atol());
-  reportError("mass-spring-damper x max abs error [m]", errX, boundX);
-  reportError("mass-spring-damper v max abs error [m/s]", errV, boundV);
-  EXPECT_LT(errX, boundX);
-  EXPECT_LT(errV, boundV);
+  expectErrorBelow("mass-spring-damper x max abs error [m]", errX, boundX);
+  expectErrorBelow("mass-spring-damper v max abs error [m/s]", errV, boundV);
 }
 
 TEST(MassSpringDamper, EnergyBalance) {

@@ -52,8 +52,7 @@ TEST(Pendulum, UndampedEnergyAndPeriod) {
   // Bound: relative 100*rtol. BDF does not conserve energy exactly; its drift is the
   // accumulated local error, controlled to rtol per step.
   const double boundE = 100.0 * run.rtol();
-  reportError("pendulum relative energy drift", drift, boundE);
-  EXPECT_LT(drift, boundE);
+  expectErrorBelow("pendulum relative energy drift", drift, boundE);
 
   // Period from the downward zero crossings of the angle, located by cubic Hermite
   // interpolation of (theta, omega) between samples (interpolation error O(h^4), ~1e-10 s).
@@ -81,9 +80,8 @@ TEST(Pendulum, UndampedEnergyAndPeriod) {
   const double periodError = std::abs(period - exact) / exact;
   // Bound: relative 100*rtol, as for the energy (the phase error accumulates like it).
   const double boundT = 100.0 * run.rtol();
-  reportError("pendulum relative period error", periodError, boundT);
+  expectErrorBelow("pendulum relative period error", periodError, boundT);
   reportError("pendulum relative quarter-period error", quarterError, boundT);
-  EXPECT_LT(periodError, boundT);
   EXPECT_LT(quarterError, boundT);
 }
 

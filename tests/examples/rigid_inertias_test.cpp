@@ -56,10 +56,8 @@ TEST(RigidInertias, SpeedAndCouplingTorque) {
   // within the same bound.
   const double bW = 100.0 * (run.rtol() * maxAbs(w) + run.atol());
   const double bTau = 100.0 * (run.rtol() * maxAbs(tau) + run.atol());
-  reportError("rigid-inertias speed max abs error [rad/s]", errW, bW);
-  reportError("rigid-inertias coupling torque max abs error [N*m]", errTau, bTau);
-  EXPECT_LT(errW, bW);
-  EXPECT_LT(errTau, bTau);
+  expectErrorBelow("rigid-inertias speed max abs error [rad/s]", errW, bW);
+  expectErrorBelow("rigid-inertias coupling torque max abs error [N*m]", errTau, bTau);
 }
 
 }  // namespace

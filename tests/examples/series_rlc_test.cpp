@@ -46,10 +46,8 @@ TEST(SeriesRlc, StepResponseMatchesClosedForm) {
   // within a hundred local error tolerances (scale: largest |v_C|, |i|).
   const double boundV = 100.0 * (run.rtol() * maxAbs(vc) + run.atol());
   const double boundI = 100.0 * (run.rtol() * maxAbs(i) + run.atol());
-  reportError("series-rlc v_C max abs error [V]", errV, boundV);
-  reportError("series-rlc current max abs error [A]", errI, boundI);
-  EXPECT_LT(errV, boundV);
-  EXPECT_LT(errI, boundI);
+  expectErrorBelow("series-rlc v_C max abs error [V]", errV, boundV);
+  expectErrorBelow("series-rlc current max abs error [A]", errI, boundI);
   // Settles at V0 with no current (e^{-zeta w0 t_end} = e^{-5}: within 1 % of V0).
   EXPECT_NEAR(vc.back(), kV0, 0.01 * kV0);
 }

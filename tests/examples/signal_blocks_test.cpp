@@ -81,14 +81,10 @@ TEST(SignalBlocks, MatchesClosedForm) {
   const double bV = 100.0 * (run.rtol() * maxAbs(v) + run.atol());
   const double bX = 100.0 * (run.rtol() * maxAbs(x) + run.atol());
   const double bNet = kB * bV + 1e-12;
-  reportError("signal-blocks velocity max abs error [m/s]", errV, bV);
-  reportError("signal-blocks position (integrator) max abs error [m]", errX, bX);
-  reportError("signal-blocks drive (table + expr) max abs error [N]", errU, 1e-12);
-  reportError("signal-blocks net force (sum) max abs error [N]", errNet, bNet);
-  EXPECT_LT(errV, bV);
-  EXPECT_LT(errX, bX);
-  EXPECT_LT(errU, 1e-12);
-  EXPECT_LT(errNet, bNet);
+  expectErrorBelow("signal-blocks velocity max abs error [m/s]", errV, bV);
+  expectErrorBelow("signal-blocks position (integrator) max abs error [m]", errX, bX);
+  expectErrorBelow("signal-blocks drive (table + expr) max abs error [N]", errU, 1e-12);
+  expectErrorBelow("signal-blocks net force (sum) max abs error [N]", errNet, bNet);
   EXPECT_LT(errDrag, 1e-12);    // gain block: b * mass.f
   EXPECT_LT(errEffort, 1e-9);   // sum block = effort into the mass (m v'), same quantity
 }

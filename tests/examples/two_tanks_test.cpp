@@ -53,10 +53,8 @@ TEST(TwoTanks, SteadyLevelsAndMassBalance) {
   // the solver's error.
   const double b1 = 100.0 * (run.rtol() * h1Steady + run.atol());
   const double b2 = 100.0 * (run.rtol() * h2Steady + run.atol());
-  reportError("two-tanks final h1 error [m]", err1, b1);
-  reportError("two-tanks final h2 error [m]", err2, b2);
-  EXPECT_LT(err1, b1);
-  EXPECT_LT(err2, b2);
+  expectErrorBelow("two-tanks final h1 error [m]", err1, b1);
+  expectErrorBelow("two-tanks final h2 error [m]", err2, b2);
 
   // Mass balance: V(t) - V(0) = integral of (Qin - q_out) dt, by the trapezoidal rule
   // over the samples.

@@ -78,10 +78,9 @@ TEST(DoublePendulum, EnergyIsConserved) {
   EXPECT_GT(*std::max_element(kinetic.begin(), kinetic.end()), 0.5 * scale);
   // Bound: 1e-6 relative over 10 s (100*rtol: BDF's drift is the accumulated local error).
   const double bound = 1e-6;
-  reportError("double pendulum relative energy drift over 10 s (scale E0 - E_rest)", drift, bound);
+  expectErrorBelow("double pendulum relative energy drift over 10 s (scale E0 - E_rest)", drift, bound);
   std::cout << "[measured] double pendulum energy drift relative to |E0|: "
             << drift * scale / std::abs(e0) << "\n";
-  EXPECT_LT(drift, bound);
 }
 
 TEST(DoublePendulum, JointAnglesFollowThePlanarLagrangeEquations) {
@@ -103,9 +102,8 @@ TEST(DoublePendulum, JointAnglesFollowThePlanarLagrangeEquations) {
   // Bound: 100*rtol of the angles' amplitude, as for the energy (the phase error accumulates
   // like it; this motion is regular, its sensitivity to the start is of order 1 over 10 s).
   const double bound = 100.0 * run.rtol() * amplitude;
-  reportError("double pendulum theta1 max abs error vs planar RK4 [rad]", err1, bound);
+  expectErrorBelow("double pendulum theta1 max abs error vs planar RK4 [rad]", err1, bound);
   reportError("double pendulum theta2 max abs error vs planar RK4 [rad]", err2, bound);
-  EXPECT_LT(err1, bound);
   EXPECT_LT(err2, bound);
 }
 
@@ -129,9 +127,8 @@ TEST(DoublePendulum, JointAnglesAgreeWithTheRodsAndTheJointsHold) {
   }
   // Bounds: 100*rtol of 1 rad, and of the rod length.
   const double boundAngle = 100.0 * run.rtol(), boundGap = 100.0 * run.rtol() * kL;
-  reportError("double pendulum joint angle vs rod orientation max abs difference [rad]", angleErr, boundAngle);
+  expectErrorBelow("double pendulum joint angle vs rod orientation max abs difference [rad]", angleErr, boundAngle);
   reportError("double pendulum joint point separation max [m]", gap, boundGap);
-  EXPECT_LT(angleErr, boundAngle);
   EXPECT_LT(gap, boundGap);
 }
 

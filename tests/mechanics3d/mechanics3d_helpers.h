@@ -16,6 +16,7 @@
 
 #include "ergon/dae/compiled_dae.h"
 #include "model_run.h"
+#include "signal_checks.h"
 #include "ergon/solver/ida_solver.h"
 
 namespace ergon::mechanics3d_test {
@@ -50,11 +51,8 @@ inline ModelRun runModel(const std::string& file, const std::map<std::string, do
 
 using test::expectCleanRun;
 
-/// Prints and records a measured quantity beside its bound.
-inline void reportError(const std::string& what, double error, double bound) {
-  std::cout << "[measured] " << what << ": " << error << " (bound " << bound << ")\n";
-  ::testing::Test::RecordProperty(what, std::to_string(error));
-}
+using test::expectErrorBelow;
+using test::reportError;
 
 /// Classical fixed-step RK4 for x' = f(x), sampled every `sampleStep` (with `substeps` steps
 /// between samples) from 0 to tEnd.

@@ -72,14 +72,10 @@ TEST(TumblingBody, ConservesEnergyAndAngularMomentumWhileItFlips) {
   // |q| - 1 (the model's rtol 1e-10 keeps the norm's accumulated local error below it; at
   // rtol 1e-8 the first steps leave |q| - 1 = -1.5e-7, which kq = 1/s pulls back in ~1 s).
   const double bound = 1e-6, boundQ = 1e-8;
-  reportError("tumbling body relative kinetic energy drift", driftE, bound);
-  reportError("tumbling body relative |H| drift (base frame)", driftH, bound);
-  reportError("tumbling body direction of H max angle [rad]", angleH, bound);
-  reportError("tumbling body max ||q| - 1|", normQ, boundQ);
-  EXPECT_LT(driftE, bound);
-  EXPECT_LT(driftH, bound);
-  EXPECT_LT(angleH, bound);
-  EXPECT_LT(normQ, boundQ);
+  expectErrorBelow("tumbling body relative kinetic energy drift", driftE, bound);
+  expectErrorBelow("tumbling body relative |H| drift (base frame)", driftH, bound);
+  expectErrorBelow("tumbling body direction of H max angle [rad]", angleH, bound);
+  expectErrorBelow("tumbling body max ||q| - 1|", normQ, boundQ);
 }
 
 TEST(TumblingBody, AngularVelocityFollowsEulersEquations) {

@@ -2,9 +2,13 @@
 // Error measures on sampled signals, shared by the tests that compare runs with exact
 // solutions.
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iostream>
+#include <string>
 #include <vector>
 
 namespace ergon::test {
@@ -22,6 +26,18 @@ inline double maxAbs(const std::vector<double>& x) {
   double m = 0.0;
   for (double v : x) m = std::max(m, std::abs(v));
   return m;
+}
+
+/// Prints and records a measured error beside its bound.
+inline void reportError(const std::string& what, double error, double bound) {
+  std::cout << "[measured] " << what << ": " << error << " (bound " << bound << ")\n";
+  ::testing::Test::RecordProperty(what, std::to_string(error));
+}
+
+/// Reports a measured error (see reportError) and expects it below its bound.
+inline void expectErrorBelow(const std::string& what, double error, double bound) {
+  reportError(what, error, bound);
+  EXPECT_LT(error, bound) << what;
 }
 
 }  // namespace ergon::test
