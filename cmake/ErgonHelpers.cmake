@@ -56,3 +56,24 @@ function(ergon_check_core_headers)
     endforeach()
   endforeach()
 endfunction()
+
+# ergon_add_qt_test(NAME SOURCES ... DEPS ... [TIMEOUT s]): a QtTest executable (QTEST_MAIN)
+# registered with ctest as one entry, run with the offscreen Qt platform.
+function(ergon_add_qt_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} Qt5::Test Ergon::warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_compile_definitions(${name} PRIVATE
+    ERGON_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+    ERGON_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+    ERGON_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT}
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ERGON_LIBRARY_PATH=${PROJECT_SOURCE_DIR}/models/library")
+endfunction()

@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   clang libclang-rt-14-dev
   libvtk9-dev xvfb xauth
+  qtbase5-dev libqt5svg5-dev libqcustomplot-dev
 )
 
 # Install only what is missing.

@@ -394,6 +394,8 @@ class Flattener {
       fb.from = fromNode;
       fb.to = toNode;
       fb.dim = dFrom;
+      fb.owner = inst.path;
+      fb.documentBond = n - 1;
       result_.graph.bonds.push_back(fb);
       attachments_[fromNode].push_back({bond, fromPort, -1});
       attachments_[toNode].push_back({bond, toPort, +1});

@@ -27,7 +27,7 @@ class Reader {
   Component readTop(const Json& j) {
     requireObject(j, "the document");
     checkKeys(j, {"format", "version", "name", "description", "parameters", "elements", "bonds",
-                  "signals", "outputs", "run", "definitions"},
+                  "signals", "outputs", "plots", "run", "definitions"},
               "the document", "");
     if (!j.contains("format") || !j["format"].is_string() || j["format"] != kFormatName)
       fail("", "", "not an Ergon model: \"format\" must be \"" + std::string(kFormatName) + "\"");
@@ -191,7 +191,7 @@ class Reader {
         if (key != std::string::npos) searchFrom_ = key;
         requireObject(it.value(), "definition \"" + it.key() + "\"", path);
         checkKeys(it.value(), {"name", "description", "parameters", "elements", "bonds", "signals",
-                               "outputs", "run", "definitions"},
+                               "outputs", "plots", "run", "definitions"},
                   "definition \"" + it.key() + "\"", sub);
         c.definitions[it.key()] = std::make_shared<Component>(readComponent(it.value(), sub));
         searchFrom_ = saved;
@@ -243,6 +243,36 @@ class Reader {
         if (!isIdentifier(o.name)) fail(path, "", "output name \"" + o.name + "\" is not an identifier");
         if (!names.insert(o.name).second) fail(path, "", "output \"" + o.name + "\" is declared twice");
         c.outputs.push_back(std::move(o));
+      }
+    }
+
+    // Plots.
+    if (j.contains("plots")) {
+      if (!j["plots"].is_array()) fail(path, "", "\"plots\" must be an array");
+      std::set<std::string> names;
+      for (const auto& pj : j["plots"]) {
+        requireObject(pj, "a plot", path);
+        checkKeys(pj, {"name", "title", "x_label", "y_label", "series"}, "a plot", path);
+        PlotSpec plot;
+        plot.name = getString(pj, "name", path, "", true);
+        if (!isIdentifier(plot.name)) fail(path, "", "plot name \"" + plot.name + "\" is not an identifier");
+        if (!names.insert(plot.name).second) fail(path, "", "plot \"" + plot.name + "\" is declared twice");
+        plot.title = getString(pj, "title", path, "", false);
+        plot.xLabel = getString(pj, "x_label", path, "", false);
+        plot.yLabel = getString(pj, "y_label", path, "", false);
+        std::string what = "plot \"" + plot.name + "\"";
+        if (!pj.contains("series") || !pj["series"].is_array() || pj["series"].empty())
+          fail(path, "", what + ": \"series\" must be a non-empty array");
+        for (const auto& sj : pj["series"]) {
+          requireObject(sj, what + ": a series", path);
+          checkKeys(sj, {"y", "x", "label"}, what + ": a series", path);
+          PlotSeries series;
+          series.y = getString(sj, "y", path, "", true);
+          series.x = sj.contains("x") ? getString(sj, "x", path, "", true) : std::string("t");
+          series.label = getString(sj, "label", path, "", false);
+          plot.series.push_back(std::move(series));
+        }
+        c.plots.push_back(std::move(plot));
       }
     }
 
@@ -444,6 +474,27 @@ Json componentJson(const Component& c, bool top) {
       os.push_back(oj);
     }
     j["outputs"] = os;
+  }
+  if (!c.plots.empty()) {
+    Json ps = Json::array();
+    for (const auto& plot : c.plots) {
+      Json pj = Json::object();
+      pj["name"] = plot.name;
+      if (!plot.title.empty()) pj["title"] = plot.title;
+      if (!plot.xLabel.empty()) pj["x_label"] = plot.xLabel;
+      if (!plot.yLabel.empty()) pj["y_label"] = plot.yLabel;
+      Json ss = Json::array();
+      for (const auto& series : plot.series) {
+        Json sj = Json::object();
+        sj["y"] = series.y;
+        if (series.x != "t") sj["x"] = series.x;
+        if (!series.label.empty()) sj["label"] = series.label;
+        ss.push_back(sj);
+      }
+      pj["series"] = ss;
+      ps.push_back(pj);
+    }
+    j["plots"] = ps;
   }
   if (c.run.present) {
     Json r = Json::object();

@@ -24,6 +24,10 @@ struct FlatBond {
   int dim = 1;
   int effort = -1;             ///< index of the unknown e[1] (e[k] = effort + 2*(k-1))
   int flow = -1;               ///< index of the unknown f[1] (f[k] = flow + 2*(k-1))
+  /// Where the bond is drawn: the instance path of the component holding it ("" for the
+  /// top) and its index in that component's `bonds` (the editor maps causality back).
+  std::string owner;
+  int documentBond = -1;
 };
 
 struct FlatGraph {

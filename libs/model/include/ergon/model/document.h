@@ -81,6 +81,23 @@ struct Output {
   std::string unit;
 };
 
+/// One curve of a plot: column `y` of a run against column `x` ("t" for time). Columns are
+/// the model's outputs (or variables by hierarchical name when a run keeps them all).
+struct PlotSeries {
+  std::string y;
+  std::string x = "t";
+  std::string label;         ///< legend text; empty: the column name
+};
+
+/// A plot the model opens with, drawn by the editor and exported by `ergon-editor --figures`.
+struct PlotSpec {
+  std::string name;          ///< identifier, also the exported file's base name
+  std::string title;
+  std::string xLabel;        ///< axis titles with units, e.g. "t [s]"
+  std::string yLabel;
+  std::vector<PlotSeries> series;
+};
+
 /// Default run settings of a model.
 struct RunSettings {
   double tEnd = 10.0;        ///< [s]
@@ -100,6 +117,7 @@ struct Component {
   std::vector<Bond> bonds;
   std::vector<SignalLink> signals;
   std::vector<Output> outputs;
+  std::vector<PlotSpec> plots;
   RunSettings run;
   /// Components defined inside this file, instantiated with "ref": "#Name".
   std::map<std::string, std::shared_ptr<Component>> definitions;

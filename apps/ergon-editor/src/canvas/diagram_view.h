@@ -1,0 +1,74 @@
+#pragma once
+// The bond-graph canvas of one component of a document: a QGraphicsView over a scene whose
+// items are views of the document's elements, bonds and signal links (they own no model
+// state and redraw on the session's changes). User actions go through edit:: commands.
+//
+// Interface agreed between the canvas and the main window; the canvas owns the
+// implementation (apps/ergon-editor/src/canvas/).
+
+#include <QGraphicsView>
+#include <QString>
+
+#include "ergon/edit/commands.h"
+#include "ergon/edit/session.h"
+#include "ergon/model/document.h"
+
+namespace ergon::editor {
+
+class DiagramView : public QGraphicsView {
+  Q_OBJECT
+ public:
+  /// `session` outlives the view; `component` is the component this tab edits.
+  DiagramView(edit::Session& session, edit::ComponentPath component, QWidget* parent = nullptr);
+  ~DiagramView() override;
+
+  edit::Session& session() const;
+  const edit::ComponentPath& component() const;
+
+  /// Editing tools (small state classes inside the canvas).
+  enum class Tool { Select, PlaceElement, DrawBond, DrawSignal, Pan };
+  void setTool(Tool tool);
+  Tool tool() const;
+  /// Element placed by the PlaceElement tool at each click (its id is chosen on placement).
+  void setPlacementPrototype(const model::Element& prototype);
+  /// Places `prototype` at `scenePos` at once (library drops and tests).
+  std::string placeElement(const model::Element& prototype, QPointF scenePos);
+
+  edit::Selection selection() const;
+  void setSelection(const edit::Selection& selection);
+  /// Selects and centres on an element (from a message naming it).
+  void selectElement(const QString& id);
+
+  // Edit actions on the selection (each one command).
+  void deleteSelection();
+  void copySelection();
+  void cutSelection();
+  void paste();
+  void duplicateSelection();
+  void rotateSelection(double degrees = 90.0);
+  void reverseSelectedBonds();
+
+  // View.
+  void zoomIn();
+  void zoomOut();
+  void zoomToFit();
+  void setGridVisible(bool visible);
+  void setSnapToGrid(bool snap);
+
+  /// Exports the whole diagram; returns false and sets `error` when the file cannot be written.
+  bool exportSvg(const QString& file, QString* error = nullptr);
+  bool exportPng(const QString& file, QString* error = nullptr);
+
+ signals:
+  void selectionChanged();
+  /// Double-click on a component instance: its reference ("#Name", "library:...", path).
+  void openComponentRequested(const QString& elementId, const QString& ref);
+  /// A command failed (an InputError) or a tool has something to say.
+  void message(const QString& text);
+
+ private:
+  struct Impl;
+  Impl* impl_;
+};
+
+}  // namespace ergon::editor

@@ -1,0 +1,56 @@
+#pragma once
+// A plot of run results (QCustomPlot): the series of a model::PlotSpec for each of several
+// named runs overlaid, zoom and pan with the mouse, a cursor readout, export as PNG, SVG and
+// CSV. The same code draws the editor's plots and the offscreen figures.
+//
+// Interface agreed between the plot part and the main window; the plot part owns the
+// implementation (apps/ergon-editor/src/plot/).
+
+#include <memory>
+#include <QString>
+#include <QWidget>
+
+#include "ergon/model/document.h"
+#include "ergon/sim/simulation.h"
+
+namespace ergon::editor {
+
+/// A finished (or failed, partial) run shown in plots.
+struct NamedRun {
+  QString name;                                   ///< "run 1", "run 2 (rtol 1e-9)", ...
+  std::shared_ptr<const sim::ResultTable> table;
+};
+
+class PlotWidget : public QWidget {
+  Q_OBJECT
+ public:
+  explicit PlotWidget(QWidget* parent = nullptr);
+  ~PlotWidget() override;
+
+  void setSpec(const model::PlotSpec& spec);
+  const model::PlotSpec& spec() const;
+  /// Adds a run's curves (one per series; a column missing from the run is skipped with a
+  /// note in notes()). Runs stay overlaid until clearRuns().
+  void addRun(const NamedRun& run);
+  void clearRuns();
+  int graphCount() const;
+  /// The (x, y) data of graph `index`, in drawing order (tests check the plotted series).
+  std::vector<std::pair<double, double>> graphData(int index) const;
+  QStringList notes() const;
+
+  bool exportPng(const QString& file, int width, int height, QString* error = nullptr);
+  bool exportSvg(const QString& file, int width, int height, QString* error = nullptr);
+  /// The plotted series as CSV: one block of columns per graph.
+  bool exportCsv(const QString& file, QString* error = nullptr);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Draws every plot of `document` over `runs` offscreen and writes DIR/<plot name>.png;
+/// returns the files written. Throws nothing: failures go to `error` and return false.
+bool exportFigures(const model::Component& document, const std::vector<NamedRun>& runs,
+                   const QString& dir, QStringList* written, QString* error);
+
+}  // namespace ergon::editor

@@ -1,0 +1,60 @@
+#pragma once
+// Runs on a worker thread: build the document, then simulate, with progress and Cancel;
+// the window stays responsive. Optionally coupled to ergon-visual (the 3D view).
+//
+// Interface agreed between the run part and the main window; the run part owns the
+// implementation (apps/ergon-editor/src/run/).
+
+#include <memory>
+#include <QObject>
+#include <QString>
+
+#include "ergon/dae/model_build.h"
+#include "ergon/model/document.h"
+#include "ergon/sim/simulation.h"
+
+namespace ergon::editor {
+
+/// What the run dialog asks (defaults from the model's run settings).
+struct RunParameters {
+  double tEnd = 10.0;       ///< [s]
+  double step = 0.01;       ///< [s]
+  double rtol = 1e-6;
+  double atol = 1e-8;
+  bool visual = false;      ///< couple ergon-visual with the model's visual script
+};
+
+/// Run settings of a document as dialog defaults.
+RunParameters defaultRunParameters(const model::Component& document);
+
+class RunController : public QObject {
+  Q_OBJECT
+ public:
+  explicit RunController(QObject* parent = nullptr);
+  ~RunController() override;
+
+  /// Builds `document` (located at `file` for its references) and runs it on a worker
+  /// thread. Returns false (with `error`) when a run is already going.
+  bool start(const model::Component& document, const QString& file, const RunParameters& params,
+             QString* error = nullptr);
+  bool running() const;
+  void cancel();
+  /// Blocks until the worker ends (tests; shutdown).
+  void wait();
+
+ signals:
+  /// Build finished: counts and diagnostics, one line each.
+  void built(const QStringList& lines);
+  void progress(double t, double tEnd);
+  /// A message for the messages dock (notes, warnings, failures naming the element).
+  void message(const QString& text);
+  /// The run ended (finished, failed or cancelled); the table keeps what was computed.
+  void finished(std::shared_ptr<const ergon::sim::SimulationResult> result, const QString& runName);
+  void failed(const QString& error);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ergon::editor

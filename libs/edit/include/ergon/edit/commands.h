@@ -1,0 +1,101 @@
+#pragma once
+// The editor's commands, one per user action. Each returns a Command for Session::execute;
+// ids and indices refer to the component at `path`. Checks that the result is a valid
+// document (unique ids, existing elements and ports, one bond per port) happen in apply()
+// and fail with InputError naming the element.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ergon/edit/session.h"
+
+namespace ergon::edit {
+
+/// Items of one component picked together (the canvas selection).
+struct Selection {
+  std::vector<std::string> elements;   ///< element ids
+  std::vector<int> bonds;              ///< indices into Component::bonds
+  std::vector<int> signals;            ///< indices into Component::signals
+  bool empty() const { return elements.empty() && bonds.empty() && signals.empty(); }
+};
+
+// Elements -------------------------------------------------------------------------------
+
+/// Adds `element`; an empty or taken id is replaced by a fresh one from the kind's name
+/// ("C1", "C2", ...). The id used is available from addedElementId() after execute.
+std::unique_ptr<Command> addElement(const ComponentPath& path, model::Element element);
+/// The id the last apply() of an addElement command gave the element.
+std::string addedElementId(const Command& addElementCommand);
+
+/// Removes the selection; bonds and signal links attached to removed elements go too.
+/// Undo restores everything at the same indices (a serialized memento).
+std::unique_ptr<Command> removeItems(const ComponentPath& path, const Selection& selection);
+
+/// Moves elements (and the bend points of bonds between two moved elements) by `delta`
+/// [scene units]. Moves with the same non-zero `dragId` merge into one command: a drag is
+/// one undo step.
+std::unique_ptr<Command> moveElements(const ComponentPath& path, std::vector<std::string> ids,
+                                      model::Point delta, long dragId = 0);
+
+/// Rotates elements by `degrees` (clockwise) about their own positions.
+std::unique_ptr<Command> rotateElements(const ComponentPath& path, std::vector<std::string> ids,
+                                        double degrees);
+
+/// Sets (or, with a null value, removes) one property ("C", "expr", "ref", ...).
+std::unique_ptr<Command> setElementProperty(const ComponentPath& path, const std::string& id,
+                                            const std::string& key, model::Value value);
+/// Sets the label, vector size, signal inputs or overrides: the whole element except its id
+/// and kind is replaced by `element`'s.
+std::unique_ptr<Command> editElement(const ComponentPath& path, const std::string& id,
+                                     model::Element element);
+/// Renames an element; bonds, signal links and outputs that name it follow.
+std::unique_ptr<Command> renameElement(const ComponentPath& path, const std::string& id,
+                                       const std::string& newId);
+
+// Bonds and signal links ----------------------------------------------------------------
+
+std::unique_ptr<Command> addBond(const ComponentPath& path, model::Bond bond);
+/// Swaps from and to (the half-arrow's direction) and reverses the bend points.
+std::unique_ptr<Command> reverseBond(const ComponentPath& path, int bondIndex);
+std::unique_ptr<Command> setBondPoints(const ComponentPath& path, int bondIndex,
+                                       std::vector<model::Point> points);
+std::unique_ptr<Command> addSignal(const ComponentPath& path, model::SignalLink link);
+std::unique_ptr<Command> setSignalPoints(const ComponentPath& path, int signalIndex,
+                                         std::vector<model::Point> points);
+
+// Component-level data ------------------------------------------------------------------
+
+/// Replaces the parameter list (the parameter dialog edits them together).
+std::unique_ptr<Command> setParameters(const ComponentPath& path,
+                                       std::vector<model::Parameter> parameters);
+std::unique_ptr<Command> setOutputs(const ComponentPath& path, std::vector<model::Output> outputs);
+std::unique_ptr<Command> setPlots(const ComponentPath& path, std::vector<model::PlotSpec> plots);
+std::unique_ptr<Command> setRunSettings(const ComponentPath& path, model::RunSettings run);
+std::unique_ptr<Command> setNameAndDescription(const ComponentPath& path, std::string name,
+                                               std::string description);
+
+// Clipboard -----------------------------------------------------------------------------
+
+/// The selection as text (a .bgm document holding the selected elements and the bonds and
+/// links between them), for the clipboard; works between documents.
+std::string copyToText(const model::Component& component, const Selection& selection);
+/// Pastes clipboard text, moving the pasted elements by `offset`; clashing ids are renamed.
+/// Throws InputError when the text is not a copied fragment.
+std::unique_ptr<Command> paste(const ComponentPath& path, const std::string& text,
+                               model::Point offset);
+/// Ids the last apply() of a paste command created (to select them).
+std::vector<std::string> pastedElementIds(const Command& pasteCommand);
+
+// Hierarchy -----------------------------------------------------------------------------
+
+/// Makes a component from the selected elements: a new definition `name` (in the top
+/// document's definitions) holds them and the bonds and links among them; each bond or
+/// link to an unselected element becomes an external port of the definition (PowerPort,
+/// SignalInput or SignalOutput) and a connection to the new instance `instanceId` placed at
+/// the selection's centre. Parameters the moved elements use are copied into the definition
+/// and set from the outer values through the instance's overrides.
+std::unique_ptr<Command> makeComponent(const ComponentPath& path, const Selection& selection,
+                                       const std::string& name, const std::string& instanceId);
+
+}  // namespace ergon::edit

@@ -1,0 +1,7 @@
+# QtTest suites of the editor (offscreen Qt), one folder per part of apps/ergon-editor/src;
+# a part's tests are built when its library is.
+foreach(part canvas plot run window)
+  if(TARGET ergon_editor_${part} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
