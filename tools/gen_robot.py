@@ -120,6 +120,23 @@ def robot():
     elements += [{"id": "tip_force", "kind": "component", "ref": "library:mechanics3d/free-end.bgm", "position": [1000.0, 0.0]},
                  {"id": "tip_torque", "kind": "component", "ref": "library:mechanics3d/free-end.bgm", "position": [1000.0, 100.0]}]
     bonds += [{"from": "tip_force.p", "to": "link3.b"}, {"from": "tip_torque.p", "to": "link3.rb"}]
+    # Eq. 2 of the paper (the tip from the joint values) as expression blocks, for Fig. 3b.
+    eq2 = {
+        "x": "(L2*sin(t2) - (L3 + d3)*cos(t2))*sin(t1)",
+        "y": "(-L2*sin(t2) + (L3 + d3)*cos(t2))*cos(t1)",
+        "z": "L1 + L2*cos(t2) + (L3 + d3)*sin(t2)",
+    }
+    for k, (axis, formula) in enumerate(eq2.items()):
+        elements.append({"id": f"eq2_{axis}", "kind": "expr", "expr": formula, "inputs": ["t1", "t2", "d3"],
+                         "position": [1200.0, 100.0 * k]})
+        for i, name in ((1, "t1"), (2, "t2"), (3, "d3")):
+            signals.append({"from": f"joint{i}.value", "to": f"eq2_{axis}.{name}"})
+    # The visual model (ergon-visual, coupled by `ergon run --visual`): the joint values go
+    # out at each output time, the tip computed by its scene comes back.
+    elements.append({"id": "visual", "kind": "ipc", "inputs": ["theta1", "theta2", "d3"],
+                     "returns": ["px", "py", "pz"], "script": "robot.visual", "position": [1200.0, 400.0]})
+    for i, name in ((1, "theta1"), (2, "theta2"), (3, "d3")):
+        signals.append({"from": f"joint{i}.value", "to": f"visual.{name}"})
     outputs = [
         {"name": "theta1", "expr": "joint1.value", "unit": "rad"},
         {"name": "theta2", "expr": "joint2.value", "unit": "rad"},
@@ -130,9 +147,30 @@ def robot():
         {"name": "px", "expr": "link3.xb1", "unit": "m"},
         {"name": "py", "expr": "link3.xb2", "unit": "m"},
         {"name": "pz", "expr": "link3.xb3", "unit": "m"},
+        {"name": "ex", "expr": "link3.xb1 - eq2_x", "unit": "m"},
+        {"name": "ey", "expr": "link3.xb2 - eq2_y", "unit": "m"},
+        {"name": "ez", "expr": "link3.xb3 - eq2_z", "unit": "m"},
+        {"name": "pxv", "expr": "visual.px", "unit": "m"},
+        {"name": "pyv", "expr": "visual.py", "unit": "m"},
+        {"name": "pzv", "expr": "visual.pz", "unit": "m"},
+    ]
+    # The paper's Fig. 3a-c.
+    plots = [
+        {"name": "fig3a", "title": "Joint torques and force (Fig. 3a)", "x_label": "t [s]",
+         "y_label": "tau1, tau2 [N m]; F3 [N]",
+         "series": [{"y": "tau1"}, {"y": "tau2"}, {"y": "F3"}]},
+        {"name": "fig3b", "title": "Tip from the model minus Eq. 2 (Fig. 3b)", "x_label": "t [s]",
+         "y_label": "error [m]",
+         "series": [{"y": "ex", "label": "px - Eq. 2"}, {"y": "ey", "label": "py - Eq. 2"},
+                    {"y": "ez", "label": "pz - Eq. 2"}]},
+        {"name": "fig3c", "title": "Tip: dynamic model against the visual model (Fig. 3c)", "x_label": "t [s]",
+         "y_label": "tip [m]",
+         "series": [{"y": "px"}, {"y": "py"}, {"y": "pz"},
+                    {"y": "pxv", "label": "px (visual)"}, {"y": "pyv", "label": "py (visual)"},
+                    {"y": "pzv", "label": "pz (visual)"}]},
     ]
     return {"name": "robot-rrp", "description": "The RRP manipulator of Damic and Cohodar Husic: two revolute "
             "joints and one prismatic joint driven along Eq. 3 by flow sources; joint efforts and the tip "
             "position from the model's own kinematics.",
             "parameters": parameters, "elements": elements, "bonds": bonds, "signals": signals,
-            "outputs": outputs, "run": {"t_end": 20.0, "step": 0.01, "rtol": 1e-10, "atol": 1e-11}}
+            "outputs": outputs, "plots": plots, "run": {"t_end": 20.0, "step": 0.01, "rtol": 1e-10, "atol": 1e-11}}

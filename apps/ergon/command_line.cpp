@@ -25,11 +25,18 @@ std::string helpText(const std::string& command) {
   if (command == "run")
     return "usage: ergon run MODEL.bgm [--t-end T] [--step H] [--rtol R] [--atol A] [--max-step H]\n"
            "                 [--set NAME=VALUE ...] [--out FILE.csv] [--all] [--quiet]\n"
+           "                 [--visual [--offscreen] [--snapshot FILE.png --snapshot-at T,...]]\n"
            "Simulates the model with SUNDIALS IDA and writes CSV (header t,<names>): the model's\n"
            "declared outputs, or every variable with --all. Defaults come from the model's run\n"
            "settings. Without --out the CSV goes to standard output. A progress line is shown\n"
            "on stderr when it is a terminal. When the solver fails, the samples computed so\n"
-           "far are written and the exit status is 1.\n";
+           "far are written and the exit status is 1.\n"
+           "--visual starts ergon-visual with the script of the model's ipc block and couples it\n"
+           "over named pipes: the block's inputs go out at each output time and what comes back\n"
+           "(the visual model's tip: pxv, pyv, pzv for the robot) is written beside the model's\n"
+           "columns. Without a display (or with --offscreen) it renders offscreen under xvfb-run;\n"
+           "--snapshot and --snapshot-at make it write images at those times. If the visualizer\n"
+           "dies or stops answering, the run goes on and those columns are empty from then on.\n";
   if (command == "equations")
     return "usage: ergon equations MODEL.bgm [--set NAME=VALUE ...]\n"
            "Prints the generated equations: parameters, every unknown with its hierarchical name,\n"
@@ -100,6 +107,14 @@ CommandLine parseCommandLine(int argc, char** argv) {
       cl.out = value(a);
     } else if (a == "--all") {
       cl.all = true;
+    } else if (a == "--visual" && cl.command == "run") {
+      cl.visual = true;
+    } else if (a == "--offscreen" && cl.command == "run") {
+      cl.offscreen = true;
+    } else if (a == "--snapshot" && cl.command == "run") {
+      cl.snapshot = value(a);
+    } else if (a == "--snapshot-at" && cl.command == "run") {
+      cl.snapshotAt = value(a);
     } else if (a == "--check" && cl.command == "format") {
       cl.checkOnly = true;
     } else if (a == "--quiet" || a == "-q") {
@@ -127,6 +142,10 @@ CommandLine parseCommandLine(int argc, char** argv) {
                      cl.command == "parts"))
     throw InputError("ergon " + cl.command + " takes only --set; --t-end, --step, --rtol, --atol, "
                      "--max-step, --out and --all are options of ergon run");
+  if ((cl.offscreen || !cl.snapshot.empty() || !cl.snapshotAt.empty()) && !cl.visual)
+    throw InputError("ergon run: --offscreen, --snapshot and --snapshot-at go with --visual");
+  if (cl.snapshot.empty() != cl.snapshotAt.empty())
+    throw InputError("ergon run: --snapshot FILE.png and --snapshot-at T,... go together");
   if (!cl.help && cl.command != "help" && cl.command != "parts" && cl.model.empty())
     throw InputError("ergon " + cl.command + " needs a model file (ergon " + cl.command + " --help)");
   return cl;

@@ -22,6 +22,10 @@ struct CommandLine {
   bool help = false;
   bool quiet = false;
   bool checkOnly = false;              ///< format --check
+  bool visual = false;                 ///< run --visual: couple ergon-visual to the ipc block
+  bool offscreen = false;              ///< run --offscreen (with --visual)
+  std::string snapshot;                ///< run --snapshot FILE.png (with --visual)
+  std::string snapshotAt;              ///< run --snapshot-at T,... (with --visual)
 };
 
 /// Parses argv; throws InputError naming the offending argument.
@@ -33,7 +37,8 @@ std::string helpText(const std::string& command);
 /// Builds the model named on the command line with its --set overrides.
 dae::BuiltModel buildFromCommandLine(const CommandLine& cl);
 
-int runCommand(const CommandLine& cl);
+/// `argv0` locates ergon-visual beside the program for --visual.
+int runCommand(const CommandLine& cl, const char* argv0);
 int equationsCommand(const CommandLine& cl);
 int checkCommand(const CommandLine& cl);
 int formatCommand(const CommandLine& cl);

@@ -8,6 +8,7 @@
 
 #include "command_line.h"
 #include "ergon/base/error.h"
+#include "ergon/sim/visual_link.h"
 
 namespace ergon::cli {
 
@@ -19,7 +20,7 @@ extern "C" void onInterrupt(int) { interrupted = 1; }
 
 }  // namespace
 
-int runCommand(const CommandLine& cl) {
+int runCommand(const CommandLine& cl, const char* argv0) {
   dae::BuiltModel model = buildFromCommandLine(cl);
 
   // Solver settings: the model's defaults, then the command line.
@@ -32,6 +33,22 @@ int runCommand(const CommandLine& cl) {
   request.allVariables = cl.all;
   if (!cl.all && model.outputNames.empty())
     throw InputError(cl.model + ": the model declares no outputs; use --all to write every variable");
+
+  // --visual: ergon-visual is the peer of every ipc block that names a script.
+  if (cl.visual) {
+    sim::VisualLaunch launch;
+    launch.program = sim::visualProgramBeside(argv0);
+    launch.offscreen = cl.offscreen;
+    if (!cl.snapshot.empty()) launch.arguments = {"--snapshot", cl.snapshot, "--snapshot-at", cl.snapshotAt};
+    int coupled = 0;
+    for (const auto& block : model.ipcBlocks) {
+      if (block.script.empty()) continue;
+      request.exchanges[block.path] = sim::makeVisualExchange(launch);
+      ++coupled;
+    }
+    if (coupled == 0)
+      throw InputError(cl.model + ": --visual needs an ipc block with a \"script\" in the model");
+  }
 
   // A progress line on stderr when it is a terminal.
   bool showProgress = !cl.quiet && isatty(STDERR_FILENO);

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
       std::cout << helpText(cl.command == "help" ? "" : cl.command);
       return 0;
     }
-    if (cl.command == "run") return runCommand(cl);
+    if (cl.command == "run") return runCommand(cl, argv[0]);
     if (cl.command == "equations") return equationsCommand(cl);
     if (cl.command == "check") return checkCommand(cl);
     if (cl.command == "format") return formatCommand(cl);

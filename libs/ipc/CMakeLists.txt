@@ -11,4 +11,5 @@ ergon_add_library(ipc
     src/simulation_endpoint.cpp
     src/visual_event.cpp
     src/visual_endpoint.cpp
+    src/child_process.cpp
   DEPS Ergon::base)

@@ -1,3 +1,5 @@
 ergon_add_library(sim
-  SOURCES src/simulation.cpp
-  DEPS Ergon::dae Ergon::solver)
+  SOURCES
+    src/simulation.cpp
+    src/visual_link.cpp
+  DEPS Ergon::dae Ergon::solver Ergon::ipc)

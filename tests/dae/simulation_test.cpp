@@ -124,7 +124,7 @@ TEST(Simulation, CsvNumbersRoundTripExactly) {
   odd.columns = {"t", "v"};
   odd.rows = {{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()},
               {0.0, -std::numeric_limits<double>::infinity()}};
-  EXPECT_EQ(sim::toCsv(odd), "t,v\nnan,inf\n0,-inf\n");
+  EXPECT_EQ(sim::toCsv(odd), "t,v\n,inf\n0,-inf\n");
 }
 
 // writeCsv writes exactly toCsv's text.

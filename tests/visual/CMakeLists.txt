@@ -15,16 +15,18 @@ add_executable(visual_tests
   robot_view_test.cpp
   coupling_test.cpp
   replay_test.cpp
+  coupled_run_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/command_line.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/results_file.cpp)
 target_include_directories(visual_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual)
-target_link_libraries(visual_tests PRIVATE Ergon::scene Ergon::ipc ${VTK_LIBRARIES}
+target_link_libraries(visual_tests PRIVATE Ergon::scene Ergon::ipc Ergon::sim ${VTK_LIBRARIES}
   GTest::gtest GTest::gtest_main Ergon::warnings)
 target_compile_definitions(visual_tests PRIVATE
   ERGON_VISUAL_EXE="$<TARGET_FILE:ergon-visual>"
-  ERGON_VISUAL_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
+  ERGON_VISUAL_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../.."
+  ERGON_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
 set_target_properties(visual_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-add_dependencies(visual_tests ergon-visual)
+add_dependencies(visual_tests ergon-visual ergon)
 
 # One ctest entry (one X server for all cases), under xvfb-run when no display is set.
 find_program(ERGON_XVFB_RUN xvfb-run)

@@ -120,4 +120,9 @@ void OutputEvaluator::evaluate(double t, const double* y, const double* yp, doub
   tape_->evaluate(t, y, yp, scratch_.data(), out);
 }
 
+void OutputEvaluator::evaluate(double t, const double* y, const double* yp, const double* externals,
+                               double* out) {
+  tape_->evaluate(t, y, yp, externals, scratch_.data(), out);
+}
+
 }  // namespace ergon::dae

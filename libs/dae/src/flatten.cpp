@@ -1,5 +1,7 @@
 #include "ergon/dae/flatten.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -61,6 +63,7 @@ struct Instance {
   std::unordered_map<std::string, int> paramState;
   std::unordered_map<std::string, int> nodeOf;            ///< element id -> flat node
   std::unordered_map<std::string, int> outputOf;          ///< block id -> unknown of its output
+  std::unordered_map<std::string, int> ipcOf;             ///< ipc block id -> FlatModel::ipcBlocks index
   std::unordered_map<std::string, const Element*> byId;   ///< element id -> element
   /// Signal links by destination element id.
   std::unordered_map<std::string, std::vector<const model::SignalLink*>> linksInto;
@@ -523,6 +526,9 @@ class Flattener {
         case ElementKind::Table:
           inst.outputOf[e.id] = addUnknown(path + ".out", path, UnknownRole::Signal);
           break;
+        case ElementKind::Ipc:
+          inst.ipcOf[e.id] = createIpcBlock(inst, e, path);
+          break;
         case ElementKind::Integrator: {
           double x0 = scalarParameterValue(inst, e, "x0", 0.0);
           inst.outputOf[e.id] = addUnknown(path + ".out", path, UnknownRole::State, x0, true);
@@ -557,6 +563,39 @@ class Flattener {
       }
     }
     for (auto& [id, child] : inst.children) createBlockUnknowns(*child);
+  }
+
+  // An IPC block's names and script; its inputs are filled in with the block equations.
+  int createIpcBlock(Instance& inst, const Element& e, const std::string& path) {
+    IpcBlock block;
+    block.path = path;
+    block.inputNames = e.inputs;
+    if (block.inputNames.empty()) fail(inst, e.id, "an ipc block needs \"inputs\" (the values it sends)");
+    const Value* returns = e.has("returns") ? &e.properties.at("returns") : nullptr;
+    if (!returns || !returns->is_array() || returns->empty())
+      fail(inst, e.id, "an ipc block needs \"returns\": the names of the values that come back");
+    for (const auto& r : *returns) {
+      std::string name = r.is_string() ? r.get<std::string>() : "";
+      bool identifier = !name.empty() && (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_') &&
+                        std::all_of(name.begin(), name.end(), [](char c) {
+                          return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+                        });
+      if (!identifier) fail(inst, e.id, "\"returns\" must be an array of names");
+      if (std::find(block.returnNames.begin(), block.returnNames.end(), name) != block.returnNames.end())
+        fail(inst, e.id, "\"returns\" names \"" + name + "\" twice");
+      block.returnNames.push_back(name);
+    }
+    if (e.has("script")) {
+      const Value& s = e.properties.at("script");
+      if (!s.is_string() || s.get<std::string>().empty())
+        fail(inst, e.id, "\"script\" must be the path of the peer's script");
+      block.script = std::filesystem::absolute(std::filesystem::path(inst.file).parent_path() /
+                                               s.get<std::string>()).lexically_normal().string();
+    }
+    block.firstSlot = result_.externalCount;
+    result_.externalCount += static_cast<int>(block.returnNames.size());
+    result_.ipcBlocks.push_back(std::move(block));
+    return static_cast<int>(result_.ipcBlocks.size()) - 1;
   }
 
   double scalarParameterValue(Instance& inst, const Element& e, const char* key, double fallback) {
@@ -611,6 +650,19 @@ class Flattener {
         return signalInto(child, port->id, "", depth + 1);
       }
       return reference(child, rest, index, error, depth + 1);
+    }
+
+    // IPC blocks: the values that come back.
+    if (e->kind == ElementKind::Ipc) {
+      const IpcBlock& block = result_.ipcBlocks[static_cast<size_t>(inst.ipcOf.at(e->id))];
+      auto it = std::find(block.returnNames.begin(), block.returnNames.end(), rest);
+      if (it == block.returnNames.end()) {
+        std::string list;
+        for (const auto& r : block.returnNames) list += (list.empty() ? "" : ", ") + r;
+        error("ipc block \"" + path + "\" returns " + list + (rest.empty() ? "; name one" : ", not \"" + rest + "\""));
+      }
+      int slot = block.firstSlot + static_cast<int>(it - block.returnNames.begin());
+      return ex::external(slot, path + "." + rest);
     }
 
     // Signal blocks: their output.
@@ -988,6 +1040,11 @@ class Flattener {
       case ElementKind::Integrator:
         addEquation(ex::sub(der(inst.outputOf.at(e.id)), input("")), path, "block: out' = in");
         break;
+      case ElementKind::Ipc: {
+        IpcBlock& block = result_.ipcBlocks[static_cast<size_t>(inst.ipcOf.at(e.id))];
+        for (const auto& name : block.inputNames) block.inputs.push_back(input(name));
+        break;
+      }
       case ElementKind::Table: {
         int id = loadTable(inst, e);
         bool connected = inst.linksInto.count(e.id) != 0;

@@ -159,6 +159,19 @@ BuiltModel buildModel(const model::Component& document, const std::string& file,
   }
   for (size_t i = 0; i < b.flat.system.unknowns.size(); ++i) b.allNames.push_back(b.flat.system.unknowns[i].name);
 
+  // IPC blocks: what they send, over the solved unknowns. What they receive is held between
+  // output times, so it may reach outputs but not the equations the solver integrates.
+  for (IpcBlock block : b.flat.ipcBlocks) {
+    for (auto& in : block.inputs) in = solvedExpression(b, in);
+    b.ipcBlocks.push_back(std::move(block));
+  }
+  for (const auto& eq : b.solvedSystem.equations) {
+    if (!expr::usesExternal(eq.residual)) continue;
+    throw InputError(file + ": element " + eq.element + " (" + eq.what +
+                     ") uses values returned by an ipc block; they are held between output times, "
+                     "so only outputs (and blocks that feed only outputs) may use them");
+  }
+
   guessStartValues(b.solvedSystem);
   b.dae = std::make_shared<const CompiledDae>(b.solvedSystem);
   b.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

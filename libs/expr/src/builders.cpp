@@ -3,8 +3,9 @@
 #include "ergon/expr/builders.h"
 
 #include <cstring>
-#include <vector>
+#include <unordered_set>
 #include <utility>
+#include <vector>
 
 #include "ergon/base/error.h"
 #include "node_alloc.h"
@@ -91,6 +92,30 @@ ExprPtr timeNode() {
   return n;
 }
 
+ExprPtr external(int index, const std::string& name) {
+  auto n = detail::newNode();
+  n->op = Op::External;
+  n->index = index;
+  n->name = name;
+  return n;
+}
+
+// Walks the DAG once (shared subtrees are visited a single time).
+bool usesExternal(const ExprPtr& e, int first, int count) {
+  std::vector<const Node*> pending;
+  std::unordered_set<const Node*> seen;
+  if (e) pending.push_back(e.get());
+  while (!pending.empty()) {
+    const Node* n = pending.back();
+    pending.pop_back();
+    if (!seen.insert(n).second) continue;
+    if (n->op == Op::External && (count <= 0 || (n->index >= first && n->index < first + count)))
+      return true;
+    for (const auto& a : n->args) pending.push_back(a.get());
+  }
+  return false;
+}
+
 // Predicates.
 bool isConstant(const ExprPtr& e) { return e && e->op == Op::Constant; }
 
@@ -119,7 +144,8 @@ ExprPtr add(const ExprPtr& a, const ExprPtr& b) {
 static bool sameLeaf(const ExprPtr& a, const ExprPtr& b) {
   if (a == b) return a->op != Op::Constant;
   if (a->op != b->op) return false;
-  if (a->op == Op::Variable || a->op == Op::Derivative) return a->index == b->index;
+  if (a->op == Op::Variable || a->op == Op::Derivative || a->op == Op::External)
+    return a->index == b->index;
   return a->op == Op::Time;
 }
 

@@ -33,6 +33,7 @@ class Differentiator {
   ExprPtr rule(const ExprPtr& e) {
     switch (e->op) {
       case Op::Constant:
+      case Op::External:  // held constant between exchanges
         return zero();
       case Op::Symbol:
       case Op::Variable:
@@ -127,7 +128,7 @@ LinearDependence linearDependence(const ExprPtr& e, int index, bool isDerivative
   switch (e->op) {
     case Op::Variable: case Op::Derivative:
       return e->op == leafOp && e->index == index ? LinearDependence{true, true, 1.0} : LinearDependence{};
-    case Op::Constant: case Op::Time: case Op::Symbol:
+    case Op::Constant: case Op::Time: case Op::Symbol: case Op::External:
       return {};
     case Op::Neg: {
       LinearDependence a = linearDependence(e->args[0], index, isDerivative);

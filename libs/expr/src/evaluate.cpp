@@ -33,6 +33,10 @@ double eval(const Node& n, const EvalContext& context) {
         throw InternalError("internal error: no value for derivative y'[" +
                             std::to_string(n.index) + "]");
       return context.yp[n.index];
+    case Op::External:
+      if (!context.externals || n.index < 0)
+        throw InternalError("internal error: no value for the external '" + n.name + "'");
+      return context.externals[n.index];
     case Op::If:
       return detail::truthOf(eval(*n.args[0], context)) ? eval(*n.args[1], context)
                                                          : eval(*n.args[2], context);

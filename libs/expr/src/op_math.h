@@ -66,6 +66,7 @@ inline double applyBinary(Op op, double a, double b) {
 inline int arityOf(Op op) {
   switch (op) {
     case Op::Constant: case Op::Symbol: case Op::Variable: case Op::Derivative: case Op::Time:
+    case Op::External:
       return 0;
     case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow:
     case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:

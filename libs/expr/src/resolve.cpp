@@ -158,6 +158,7 @@ class Printer {
       case Op::Constant: out_ += constantText(e.value); return;
       case Op::Symbol: out_ += symbolText(e); return;
       case Op::Time: out_ += 't'; return;
+      case Op::External: out_ += "external(" + e.name + ")"; return;
       case Op::Variable:
         out_ += leafName_ ? leafName_(e) : "y[" + std::to_string(e.index) + "]";
         return;

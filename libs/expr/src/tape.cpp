@@ -80,6 +80,7 @@ class Compiler {
       case Op::Time: break;
       case Op::Variable:
       case Op::Derivative:
+      case Op::External:
         ERGON_ASSERT(n.index >= 0);
         ins.a = n.index;
         break;
@@ -130,6 +131,11 @@ Tape::Tape(const std::vector<ExprPtr>& outputs, const Tables* tables) : tables_(
 // One pass over the instructions; If selects between both computed branches.
 void Tape::evaluate(double t, const double* y, const double* yp, double* scratch,
                     double* out) const {
+  evaluate(t, y, yp, nullptr, scratch, out);
+}
+
+void Tape::evaluate(double t, const double* y, const double* yp, const double* externals,
+                    double* scratch, double* out) const {
   double* r = scratch;
   for (const Instruction& ins : code_) {
     double v;
@@ -143,6 +149,10 @@ void Tape::evaluate(double t, const double* y, const double* yp, double* scratch
       case Op::Derivative:
         if (!yp) throw InternalError("internal error: tape evaluated without derivatives");
         v = yp[ins.a];
+        break;
+      case Op::External:
+        if (!externals) throw InternalError("internal error: tape evaluated without external values");
+        v = externals[ins.a];
         break;
       case Op::If: v = detail::truthOf(r[ins.a]) ? r[ins.b] : r[ins.c]; break;
       case Op::Table:
@@ -166,6 +176,12 @@ void Tape::evaluate(double t, const double* y, const double* yp, double* scratch
     r[ins.dst] = v;
   }
   for (size_t k = 0; k < outputRegisters_.size(); ++k) out[k] = r[outputRegisters_[k]];
+}
+
+bool Tape::usesExternals() const {
+  for (const Instruction& ins : code_)
+    if (ins.op == Op::External) return true;
+  return false;
 }
 
 }  // namespace ergon::expr

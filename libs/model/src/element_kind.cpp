@@ -8,7 +8,7 @@ namespace ergon::model {
 namespace {
 
 // File names of the kinds, in declaration order.
-const std::array<std::pair<ElementKind, const char*>, 20> kKindNames = {{
+const std::array<std::pair<ElementKind, const char*>, 21> kKindNames = {{
     {ElementKind::Se, "Se"},
     {ElementKind::Sf, "Sf"},
     {ElementKind::C, "C"},
@@ -28,6 +28,7 @@ const std::array<std::pair<ElementKind, const char*>, 20> kKindNames = {{
     {ElementKind::Sum, "sum"},
     {ElementKind::Integrator, "integrator"},
     {ElementKind::Table, "table"},
+    {ElementKind::Ipc, "ipc"},
     {ElementKind::Component, "component"},
 }};
 
@@ -71,7 +72,7 @@ bool isSignalBlock(ElementKind kind) {
   switch (kind) {
     case ElementKind::SignalInput: case ElementKind::SignalOutput: case ElementKind::Expression:
     case ElementKind::Gain: case ElementKind::Sum: case ElementKind::Integrator:
-    case ElementKind::Table:
+    case ElementKind::Table: case ElementKind::Ipc:
       return true;
     default:
       return false;
@@ -99,6 +100,7 @@ const std::vector<std::string>& propertyKeys(ElementKind kind) {
   static const std::vector<std::string> expr = {"expr"}, gain = {"k"}, sum = {"signs"};
   static const std::vector<std::string> integrator = {"x0"}, table = {"data", "file"};
   static const std::vector<std::string> component = {"ref"};
+  static const std::vector<std::string> ipc = {"returns", "script"};
   switch (kind) {
     case ElementKind::Se: return se;
     case ElementKind::Sf: return sf;
@@ -113,6 +115,7 @@ const std::vector<std::string>& propertyKeys(ElementKind kind) {
     case ElementKind::Integrator: return integrator;
     case ElementKind::Table: return table;
     case ElementKind::Component: return component;
+    case ElementKind::Ipc: return ipc;
     default: return none;
   }
 }

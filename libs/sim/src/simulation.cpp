@@ -26,20 +26,130 @@ RunRequest defaultRequest(const dae::BuiltModel& model) {
   return r;
 }
 
+namespace {
+
+// The IPC blocks of a run and their peers: exchanges at each sample, faults kept as notes.
+class IpcExchanges {
+ public:
+  IpcExchanges(const dae::BuiltModel& model, const RunRequest& request, std::vector<std::string>& notes)
+      : externals_(static_cast<size_t>(model.flat.externalCount), std::nan("")), notes_(notes) {
+    for (const auto& block : model.ipcBlocks) {
+      auto it = request.exchanges.find(block.path);
+      if (it == request.exchanges.end() || !it->second) continue;
+      Peer peer{&block, it->second, std::make_unique<dae::OutputEvaluator>(block.inputs, model.solvedSystem.tables),
+                std::vector<double>(block.inputs.size()), std::vector<double>(block.returnNames.size()), true};
+      std::string error;
+      if (!peer.exchange->begin(block, error)) {
+        notes_.push_back("ipc block '" + block.path + "': " + error + "; the run goes on without it");
+        peer.exchange->end();
+        continue;
+      }
+      peers_.push_back(std::move(peer));
+    }
+  }
+  ~IpcExchanges() {
+    for (auto& peer : peers_)
+      if (peer.alive) peer.exchange->end();
+  }
+  IpcExchanges(const IpcExchanges&) = delete;
+  IpcExchanges& operator=(const IpcExchanges&) = delete;
+
+  /// Whether a block has a live peer at the start of the run.
+  bool connected(const std::string& path) const {
+    for (const auto& peer : peers_)
+      if (peer.block->path == path) return true;
+    return false;
+  }
+
+  /// Sends every block's inputs at (t, y, y') and holds what comes back; a peer that fails
+  /// is dropped, its returns NaN from then on.
+  void exchange(double t, const double* y, const double* yp) {
+    for (auto& peer : peers_) {
+      if (!peer.alive) continue;
+      peer.inputs->evaluate(t, y, yp, peer.sent.data());
+      std::string error;
+      bool ok = true;
+      for (size_t k = 0; k < peer.sent.size() && ok; ++k) {
+        if (std::isfinite(peer.sent[k])) continue;
+        error = "input '" + peer.block->inputNames[k] + "' is not finite";
+        ok = false;
+      }
+      ok = ok && peer.exchange->exchange(t, peer.sent, peer.received, error) &&
+           peer.received.size() == peer.block->returnNames.size();
+      for (size_t k = 0; k < peer.block->returnNames.size(); ++k)
+        externals_[static_cast<size_t>(peer.block->firstSlot) + k] = ok ? peer.received[k] : std::nan("");
+      if (ok) continue;
+      char at[48];
+      std::snprintf(at, sizeof at, "at t = %.6g s", t);
+      notes_.push_back("ipc block '" + peer.block->path + "' " + at + ": " +
+                       (error.empty() ? std::string("the peer sent the wrong number of values") : error) +
+                       "; the run goes on and its outputs are empty from then on");
+      peer.alive = false;
+      peer.exchange->end();
+    }
+  }
+
+  const double* externals() const { return externals_.data(); }
+
+ private:
+  struct Peer {
+    const dae::IpcBlock* block;
+    std::shared_ptr<Exchange> exchange;
+    std::unique_ptr<dae::OutputEvaluator> inputs;
+    std::vector<double> sent, received;
+    bool alive;
+  };
+  std::vector<Peer> peers_;
+  std::vector<double> externals_;     ///< by External slot; NaN while nothing came back
+  std::vector<std::string>& notes_;
+};
+
+}  // namespace
+
 SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& request,
                           const solver::ProgressCallback& progress) {
   SimulationResult result;
-  const auto& names = request.allVariables ? model.allNames : model.outputNames;
-  const std::vector<expr::ExprPtr> exprs =
-      request.allVariables ? dae::allVariableExpressions(model) : model.outputExpressions;
+  IpcExchanges ipc(model, request, result.notes);
+
+  // Columns: the outputs (or all variables); outputs that need an unconnected IPC block's
+  // returns are left out.
+  std::vector<std::string> names;
+  std::vector<expr::ExprPtr> exprs;
+  if (request.allVariables) {
+    names = model.allNames;
+    exprs = dae::allVariableExpressions(model);
+  } else {
+    for (const auto& block : model.ipcBlocks) {
+      if (ipc.connected(block.path)) continue;
+      std::string left;
+      for (size_t i = 0; i < model.outputNames.size(); ++i)
+        if (expr::usesExternal(model.outputExpressions[i], block.firstSlot, static_cast<int>(block.returnNames.size())))
+          left += (left.empty() ? "" : ", ") + model.outputNames[i];
+      if (!left.empty())
+        result.notes.push_back("outputs " + left + " need ipc block '" + block.path +
+                               "' connected (ergon run --visual); they are left out");
+    }
+    for (size_t i = 0; i < model.outputNames.size(); ++i) {
+      bool unconnected = false;
+      for (const auto& block : model.ipcBlocks)
+        unconnected |= !ipc.connected(block.path) &&
+                       expr::usesExternal(model.outputExpressions[i], block.firstSlot,
+                                          static_cast<int>(block.returnNames.size()));
+      if (unconnected) continue;
+      names.push_back(model.outputNames[i]);
+      exprs.push_back(model.outputExpressions[i]);
+    }
+  }
   result.table.columns.push_back("t");
   result.table.columns.insert(result.table.columns.end(), names.begin(), names.end());
 
-  // Each sample: evaluate the chosen expressions at the solution point.
+  // Each sample: exchange with the IPC peers, then evaluate the chosen expressions at the
+  // solution point.
   dae::OutputEvaluator evaluator(exprs, model.solvedSystem.tables);
   std::vector<double> values(static_cast<size_t>(evaluator.size()));
   auto sink = [&](double t, const double* y, const double* yp) {
-    evaluator.evaluate(t, y, yp, values.data());
+    ipc.exchange(t, y, yp);
+    evaluator.evaluate(t, y, yp, ipc.externals(), values.data());
     std::vector<double> row;
     row.reserve(values.size() + 1);
     row.push_back(t);
@@ -106,8 +216,8 @@ std::string toCsv(const ResultTable& table) {
         // Shortest text that reads back exactly.
         auto result = std::to_chars(buffer, buffer + sizeof buffer, row[i]);
         out.append(buffer, result.ptr);
-      } else {
-        out += std::isnan(row[i]) ? "nan" : (row[i] > 0 ? "inf" : "-inf");
+      } else if (!std::isnan(row[i])) {
+        out += row[i] > 0 ? "inf" : "-inf";
       }
     }
     out += "\n";

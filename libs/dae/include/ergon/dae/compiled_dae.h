@@ -57,6 +57,8 @@ class OutputEvaluator {
   int size() const { return tape_->outputCount(); }
   /// out has size(); scratch is internal, so one evaluator per thread.
   void evaluate(double t, const double* y, const double* yp, double* out);
+  /// The same with the values of External leaves (IPC returns), indexed by slot.
+  void evaluate(double t, const double* y, const double* yp, const double* externals, double* out);
 
  private:
   expr::Tables tables_;

@@ -41,12 +41,25 @@ struct OutputDefinition {
   expr::ExprPtr expr;
 };
 
+/// An IPC block (kind "ipc"): at each output time the run sends its inputs to another
+/// program and holds what comes back as its outputs (External leaves) until the next time.
+struct IpcBlock {
+  std::string path;                     ///< "visual"
+  std::string script;                   ///< the peer's script, absolute ("" when not given)
+  std::vector<std::string> inputNames;  ///< sent, in this order
+  std::vector<expr::ExprPtr> inputs;    ///< their values over the flat system's unknowns
+  std::vector<std::string> returnNames; ///< received, in this order
+  int firstSlot = 0;                    ///< External slots firstSlot .. + returnNames.size()
+};
+
 struct FlatModel {
   EquationSystem system;
   FlatGraph graph;
   std::vector<OutputDefinition> outputs;  ///< the top component's declared outputs
   int elementCount = 0;                   ///< all elements, every level, blocks included
   std::map<std::string, double> parameters;  ///< every scalar parameter by hierarchical name
+  std::vector<IpcBlock> ipcBlocks;        ///< in the order of their External slots
+  int externalCount = 0;                  ///< External slots in use
 };
 
 struct FlattenOptions {

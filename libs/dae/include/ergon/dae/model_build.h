@@ -43,6 +43,9 @@ struct BuiltModel {
   std::vector<std::string> allNames;
   std::vector<std::string> outputNames;
   std::vector<expr::ExprPtr> outputExpressions;  ///< over the unknowns of solvedSystem
+  /// IPC blocks, their inputs over the unknowns of solvedSystem (flat.ipcBlocks has them
+  /// over the flat unknowns); outputs read their returns as External slots.
+  std::vector<IpcBlock> ipcBlocks;
   double buildSeconds = 0.0;                 ///< load to compiled DAE [s]
 };
 

@@ -11,6 +11,10 @@ ExprPtr symbol(const std::string& name, int symbolIndex = 0);
 ExprPtr variable(int index);
 ExprPtr derivative(int index);
 ExprPtr timeNode();
+/// An External leaf: slot `index` of the values set from outside, named `name` in listings.
+ExprPtr external(int index, const std::string& name);
+/// True when `e` contains an External leaf (with slot in [first, first + count) when count > 0).
+bool usesExternal(const ExprPtr& e, int first = 0, int count = 0);
 
 ExprPtr neg(const ExprPtr& a);
 ExprPtr add(const ExprPtr& a, const ExprPtr& b);

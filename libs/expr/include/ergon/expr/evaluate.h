@@ -13,6 +13,7 @@ struct EvalContext {
   const double* y = nullptr;   ///< unknowns, indexed by Variable
   const double* yp = nullptr;  ///< derivatives, indexed by Derivative
   const Tables* tables = nullptr;
+  const double* externals = nullptr;  ///< values of External leaves, indexed by slot
 };
 
 /// Evaluates `e`; throws InternalError on an unresolved Symbol or a missing input array.

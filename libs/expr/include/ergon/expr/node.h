@@ -15,6 +15,8 @@ enum class Op {
   Variable,  ///< index: unknown y[index] of a DAE
   Derivative,///< index: its time derivative y'[index]
   Time,      ///< the independent variable t
+  External,  ///< index: a value set from outside between samples (IPC returns), held
+             ///< constant between two exchanges; name: what it is ("vis.px")
   // Unary
   Neg, Not,
   // Binary
@@ -41,7 +43,7 @@ struct Node {
   double value = 0.0;        ///< Constant
   std::string name;          ///< Symbol: identifier as written, e.g. "k", "m.p", "J[2]" -> name "J", symbolIndex 2
   int symbolIndex = 0;       ///< Symbol: 1-based index written as name[i], 0 when absent
-  int index = -1;            ///< Variable/Derivative: unknown index; Table/TableSlope: table id
+  int index = -1;            ///< Variable/Derivative: unknown index; Table/TableSlope: table id; External: slot
   int position = -1;         ///< 0-based character offset in the source text (-1 when synthesised)
   std::vector<ExprPtr> args; ///< operands
 };

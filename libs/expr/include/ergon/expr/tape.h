@@ -23,6 +23,11 @@ class Tape {
   /// Evaluates all outputs into out[0..outputCount). `scratch` holds registerCount() doubles
   /// owned by the caller (one per thread), so the tape itself stays immutable.
   void evaluate(double t, const double* y, const double* yp, double* scratch, double* out) const;
+  /// The same with values for External leaves, indexed by slot.
+  void evaluate(double t, const double* y, const double* yp, const double* externals,
+                double* scratch, double* out) const;
+  /// True when some output depends on an External leaf.
+  bool usesExternals() const;
 
   struct Instruction {
     Op op;

@@ -24,6 +24,8 @@ enum class ElementKind {
   Sum,               ///< out = sum of signed inputs ("signs": "+-+")
   Integrator,        ///< out' = in, out(0) = x0
   Table,             ///< out = piecewise-linear table of in (or of t when "in" is unconnected)
+  Ipc,               ///< exchange with another program at each output time: its inputs are
+                     ///< sent, the values that come back ("returns") are its outputs
   // Hierarchy
   Component,         ///< instance of a component document
 };

@@ -2,10 +2,13 @@
 // Running a built model: solver settings from the model and the caller, samples collected
 // into a table of named columns, kept even when the run fails.
 
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "ergon/dae/model_build.h"
+#include "ergon/sim/exchange.h"
 #include "ergon/solver/ida_solver.h"
 
 namespace ergon::sim {
@@ -19,6 +22,9 @@ struct ResultTable {
 struct RunRequest {
   solver::SolverOptions solver;         ///< filled from the model by defaultRequest()
   bool allVariables = false;            ///< every variable, not only the declared outputs
+  /// Peers of the model's IPC blocks, by block path ("visual"). Outputs that use the returns
+  /// of a block without a peer are left out of the table (with a note).
+  std::map<std::string, std::shared_ptr<Exchange>> exchanges;
 };
 
 struct SimulationResult {
@@ -37,7 +43,8 @@ RunRequest defaultRequest(const dae::BuiltModel& model);
 SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& request,
                           const solver::ProgressCallback& progress = {});
 
-/// CSV text: header "t,<names>", one row per sample, values with 17 significant digits.
+/// CSV text: header "t,<names>", one row per sample, each value in the shortest text that
+/// reads back exactly; a value that could not be computed (NaN) is left empty.
 std::string toCsv(const ResultTable& table);
 
 /// Writes the CSV atomically.

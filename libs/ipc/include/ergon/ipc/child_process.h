@@ -1,0 +1,40 @@
+#pragma once
+// A program started by the simulation side (the visualizer): spawned without a shell, its
+// output sent to a file or to our stderr, waited for with a timeout, killed if need be.
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include <sys/types.h>
+
+namespace ergon::ipc {
+
+class ChildProcess {
+ public:
+  /// Starts `argv[0]` (a path, or a name looked up in PATH) with `argv`. Its stdout and
+  /// stderr go to `outputFile` (created 0600) or, when empty, to this process's stderr.
+  /// Throws InputError naming the program when it cannot be started.
+  ChildProcess(const std::vector<std::string>& argv, const std::string& outputFile = "");
+  /// Kills (SIGKILL) and reaps the program unless it exited or was released.
+  ~ChildProcess();
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  pid_t pid() const { return pid_; }
+  /// True while the program runs (reaps it when it has exited).
+  bool running();
+  /// Waits up to `timeout` for the program to exit: its exit status, 128 + signal, or -1
+  /// when it is still running.
+  int wait(std::chrono::milliseconds timeout);
+  /// SIGTERM, then SIGKILL after `grace`; reaps it.
+  void stop(std::chrono::milliseconds grace = std::chrono::milliseconds(500));
+  /// Lets the program run on after this object is gone (a window the user keeps).
+  void release() { pid_ = -1; }
+
+ private:
+  pid_t pid_ = -1;
+  int exitStatus_ = -1;
+};
+
+}  // namespace ergon::ipc

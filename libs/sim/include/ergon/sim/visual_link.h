@@ -1,0 +1,44 @@
+#pragma once
+// The peer of an IPC block that is the 3D visualizer: starts ergon-visual with the block's
+// script, couples it over the named pipes (libs/ipc, docs/protocol.md) and exchanges the
+// joint values for the tip at each output time.
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ergon/sim/exchange.h"
+
+namespace ergon::sim {
+
+struct VisualLaunch {
+  /// The ergon-visual program: a path, or a name looked up in PATH.
+  std::string program = "ergon-visual";
+  /// Render offscreen (no window). Without a display the visualizer is started offscreen
+  /// under `xvfb-run -a` when that is installed (VTK needs an X server even offscreen).
+  bool offscreen = false;
+  /// Extra arguments for ergon-visual (--snapshot FILE --snapshot-at T, --size WxH, ...).
+  std::vector<std::string> arguments;
+  /// The directory every mesh must lie in (ergon-visual --mesh-root). Empty: the project
+  /// holding the script (the parent of the "models" directory above it), else the current
+  /// directory.
+  std::string meshRoot;
+  /// Where its stdout and stderr go ("": this process's stderr).
+  std::string logFile;
+  std::chrono::milliseconds connectTimeout{20000};  ///< start-up and handshake
+  std::chrono::milliseconds replyTimeout{2000};     ///< each exchange
+};
+
+/// ergon-visual next to `executable` (the running program's path, argv[0] or
+/// /proc/self/exe) when it is there, else "ergon-visual" for a PATH search.
+std::string visualProgramBeside(const std::string& executable);
+
+/// True when an X display is set ($DISPLAY).
+bool displayAvailable();
+
+/// A peer that starts ergon-visual in begin() and stops it in end() (an interactive window
+/// is left open for the user after an orderly goodbye).
+std::shared_ptr<Exchange> makeVisualExchange(const VisualLaunch& launch);
+
+}  // namespace ergon::sim

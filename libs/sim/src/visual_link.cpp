@@ -1,0 +1,126 @@
+#include "ergon/sim/visual_link.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "ergon/base/error.h"
+#include "ergon/ipc/child_process.h"
+#include "ergon/ipc/simulation_endpoint.h"
+
+namespace ergon::sim {
+
+namespace {
+
+// ergon-visual started for one IPC block and coupled over a private pipe directory.
+class VisualExchange : public Exchange {
+ public:
+  explicit VisualExchange(VisualLaunch launch) : launch_(std::move(launch)) {}
+
+  bool begin(const dae::IpcBlock& block, std::string& error) override {
+    if (block.script.empty()) {
+      error = "no \"script\" for the visualizer";
+      return false;
+    }
+    try {
+      endpoint_ = std::make_unique<ipc::SimulationEndpoint>();
+      process_ = std::make_unique<ipc::ChildProcess>(commandLine(block.script), launch_.logFile);
+    } catch (const Error& e) {
+      error = e.what();
+      return false;
+    }
+    ipc::Status s = endpoint_->open(launch_.connectTimeout);
+    if (s.ok()) s = endpoint_->handshake(block.inputNames, block.returnNames, launch_.connectTimeout);
+    if (!s.ok()) {
+      error = "ergon-visual did not connect: " + s.message();
+      return false;
+    }
+    return true;
+  }
+
+  bool exchange(double t, const std::vector<double>& sent, std::vector<double>& received,
+                std::string& error) override {
+    const ipc::Status s = endpoint_->exchange(t, sent, received, launch_.replyTimeout);
+    if (s.ok()) return true;
+    error = s.message();
+    return false;
+  }
+
+  // An offscreen visualizer ends with the session; a window stays open for the user.
+  void end() override {
+    if (endpoint_) endpoint_->goodbye(std::chrono::milliseconds(1000));
+    endpoint_.reset();
+    if (!process_) return;
+    if (interactive_) {
+      process_->release();
+    } else if (process_->wait(std::chrono::milliseconds(5000)) < 0) {
+      process_->stop();
+    }
+    process_.reset();
+  }
+
+ private:
+  // ergon-visual SCRIPT --pipe DIR [--offscreen] [arguments], under xvfb-run without a display.
+  std::vector<std::string> commandLine(const std::string& script) {
+    std::vector<std::string> argv;
+    const bool display = displayAvailable();
+    interactive_ = display && !launch_.offscreen;
+    if (!display) {
+      const char* path = std::getenv("PATH");
+      bool xvfb = false;
+      std::string dirs = path ? path : "/usr/bin:/bin";
+      for (size_t at = 0; at <= dirs.size() && !xvfb;) {
+        size_t colon = dirs.find(':', at);
+        std::string dir = dirs.substr(at, colon == std::string::npos ? std::string::npos : colon - at);
+        xvfb = !dir.empty() && access((dir + "/xvfb-run").c_str(), X_OK) == 0;
+        at = colon == std::string::npos ? dirs.size() + 1 : colon + 1;
+      }
+      if (!xvfb)
+        throw InputError("there is no display ($DISPLAY is not set) and no xvfb-run to render offscreen "
+                         "(install the xvfb package)");
+      argv = {"xvfb-run", "-a", "-s", "-screen 0 1280x1024x24"};
+    }
+    argv.insert(argv.end(), {launch_.program, script, "--pipe", endpoint_->directory()});
+    const std::string root = launch_.meshRoot.empty() ? projectOf(script) : launch_.meshRoot;
+    if (!root.empty()) argv.insert(argv.end(), {"--mesh-root", root});
+    if (!interactive_) argv.push_back("--offscreen");
+    argv.insert(argv.end(), launch_.arguments.begin(), launch_.arguments.end());
+    return argv;
+  }
+
+  // The parent of the nearest "models" directory above the script ("" when there is none).
+  static std::string projectOf(const std::string& script) {
+    std::filesystem::path dir = std::filesystem::path(script).parent_path();
+    for (; !dir.empty() && dir != dir.root_path(); dir = dir.parent_path())
+      if (dir.filename() == "models") return dir.parent_path().string();
+    return "";
+  }
+
+  VisualLaunch launch_;
+  std::unique_ptr<ipc::SimulationEndpoint> endpoint_;
+  std::unique_ptr<ipc::ChildProcess> process_;
+  bool interactive_ = false;
+};
+
+}  // namespace
+
+std::string visualProgramBeside(const std::string& executable) {
+  std::error_code ec;
+  std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) self = std::filesystem::absolute(executable, ec);
+  const std::filesystem::path beside = self.parent_path() / "ergon-visual";
+  if (!ec && access(beside.c_str(), X_OK) == 0) return beside.string();
+  return "ergon-visual";
+}
+
+bool displayAvailable() {
+  const char* display = std::getenv("DISPLAY");
+  return display && *display;
+}
+
+std::shared_ptr<Exchange> makeVisualExchange(const VisualLaunch& launch) {
+  return std::make_shared<VisualExchange>(launch);
+}
+
+}  // namespace ergon::sim

@@ -1,0 +1,6 @@
+# Tests of libs/sim beyond simulation_test.cpp (in tests/dae): IPC blocks and their peers.
+ergon_add_test(sim_tests
+  SOURCES
+    ipc_exchange_test.cpp
+  DEPS Ergon::sim)
+target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/dae)
