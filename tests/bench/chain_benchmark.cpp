@@ -1,6 +1,7 @@
 // Benchmark: build time (text to compiled DAE) and 10 s simulation time of a chain of N
 // mass-spring-damper cells, N = 10, 100, 1000, 10000. Prints a Markdown table.
-// Usage: chain_benchmark [N ...] [--repeat R]
+// Usage: chain_benchmark [N ...] [--repeat R] [--phases]
+// --phases also prints the parse time and each build step's time of the last repeat.
 
 #include <algorithm>
 #include <chrono>
@@ -23,9 +24,11 @@ static double seconds(Clock::time_point a, Clock::time_point b) {
 int main(int argc, char** argv) {
   std::vector<int> sizes;
   int repeat = 3;
+  bool phases = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--repeat" && i + 1 < argc) repeat = std::atoi(argv[++i]);
+    if (a == "--phases") phases = true;
+    else if (a == "--repeat" && i + 1 < argc) repeat = std::atoi(argv[++i]);
     else sizes.push_back(std::atoi(a.c_str()));
   }
   if (sizes.empty()) sizes = {10, 100, 1000, 10000};
@@ -42,8 +45,14 @@ int main(int argc, char** argv) {
       // Build: parse, flatten, reduce, analyse, compile.
       auto t0 = Clock::now();
       ergon::model::Component doc = ergon::model::parseComponent(text, "chain.bgm");
+      auto parsed = Clock::now();
       ergon::dae::BuiltModel model = ergon::dae::buildModel(doc, "chain.bgm");
       auto t1 = Clock::now();
+      if (phases && r == repeat - 1) {
+        std::fprintf(stderr, "N = %d: parse %.3f s", n, seconds(t0, parsed));
+        for (const auto& [name, s] : model.phaseSeconds) std::fprintf(stderr, ", %s %.3f s", name.c_str(), s);
+        std::fprintf(stderr, "\n");
+      }
       bestBuild = std::min(bestBuild, seconds(t0, t1));
       full = model.flat.system.unknowns.size();
       reduced = model.solvedSystem.unknowns.size();

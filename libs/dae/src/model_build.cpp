@@ -110,14 +110,22 @@ BuiltModel buildModel(const model::Component& document, const std::string& file,
                       const BuildOptions& options) {
   auto start = std::chrono::steady_clock::now();
   BuiltModel b;
+  auto phaseStart = start;
+  auto phase = [&](const char* name) {
+    auto now = std::chrono::steady_clock::now();
+    b.phaseSeconds.emplace_back(name, std::chrono::duration<double>(now - phaseStart).count());
+    phaseStart = now;
+  };
   b.file = file;
   b.document = document;
+  phase("copy document");
 
   // Flatten and reduce.
   model::ComponentLibrary library(options.libraryDirs);
   FlattenOptions flattenOptions;
   flattenOptions.overrides = options.overrides;
   b.flat = flatten(b.document, file, library, flattenOptions);
+  phase("flatten");
 
   // The full system's structure and causality (read-only) on a second thread while the
   // reduction runs here.
@@ -130,7 +138,9 @@ BuiltModel buildModel(const model::Component& document, const std::string& file,
     analysis.wait();
     throw InputError(file + ": " + e.what());
   }
+  phase("reduce");
   std::tie(b.structure, b.causality) = analysis.get();
+  phase("structure and causality (waited for)");
 
   // Structure: refuse singular models with a message naming the elements.
   if (!b.structure.wellDetermined)
@@ -138,6 +148,7 @@ BuiltModel buildModel(const model::Component& document, const std::string& file,
   b.reducedStructure = analyseStructure(b.reduced.system);
   if (!b.reducedStructure.wellDetermined)
     throw InputError(file + ": the reduced model is structurally singular: " + b.reducedStructure.problem);
+  phase("reduced structure");
 
   // Constraints left between states (index 2 and up): differentiate them and select
   // dummy derivatives.
@@ -152,6 +163,7 @@ BuiltModel buildModel(const model::Component& document, const std::string& file,
                        (check.problem.empty() ? "" : ": " + check.problem));
   }
 
+  phase("index reduction");
   // Outputs as expressions of the solved system's unknowns.
   for (const auto& o : b.flat.outputs) {
     b.outputNames.push_back(o.name);
@@ -172,8 +184,11 @@ BuiltModel buildModel(const model::Component& document, const std::string& file,
                      "so only outputs (and blocks that feed only outputs) may use them");
   }
 
+  phase("outputs and ipc blocks");
   guessStartValues(b.solvedSystem);
+  phase("start guesses");
   b.dae = std::make_shared<const CompiledDae>(b.solvedSystem);
+  phase("compile");
   b.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return b;
 }

@@ -47,11 +47,12 @@ class Rebuilder {
         remember(e.get(), e);
         return e;
       }
-      const std::vector<ExprPtr> operands = args;
+      // The operands by address (at most three), to tell a fresh node from a folded one.
+      const Node* operands[3] = {nullptr, nullptr, nullptr};
+      for (size_t k = 0; k < args.size() && k < 3; ++k) operands[k] = args[k].get();
       result = make(e->op, std::move(args), e->index);
       // A freshly built node inherits the source position of the node it replaces.
-      bool fresh = true;
-      for (const auto& a : operands) fresh = fresh && result != a;
+      const bool fresh = result.get() != operands[0] && result.get() != operands[1] && result.get() != operands[2];
       if (fresh && result->position < 0) const_cast<Node&>(*result).position = e->position;
     }
     remember(e.get(), result);

@@ -47,6 +47,8 @@ struct BuiltModel {
   /// over the flat unknowns); outputs read their returns as External slots.
   std::vector<IpcBlock> ipcBlocks;
   double buildSeconds = 0.0;                 ///< load to compiled DAE [s]
+  /// Wall time of each step of the build [s], in order ("flatten", "reduce", ...).
+  std::vector<std::pair<std::string, double>> phaseSeconds;
 };
 
 /// An expression over the flat system's unknowns (as outputs are written), rewritten over
