@@ -4,7 +4,11 @@
 # without $DISPLAY at configure time the test runs under xvfb-run; the snapshot cases skip
 # themselves when no display is there at run time.
 find_package(MPI QUIET)
-find_package(VTK 9.1 QUIET COMPONENTS CommonCore CommonDataModel IOImage)
+# The program's modules: the frame benchmark renders RobotView itself.
+find_package(VTK 9.1 QUIET COMPONENTS
+  CommonCore CommonDataModel CommonTransforms FiltersCore FiltersSources
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
+  IOGeometry IOImage InteractionStyle InteractionWidgets)
 if(NOT VTK_FOUND OR NOT TARGET ergon-visual)
   message(STATUS "VTK not found: tests/visual are not built")
   return()
@@ -19,7 +23,7 @@ add_executable(visual_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/command_line.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/results_file.cpp)
 target_include_directories(visual_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual)
-target_link_libraries(visual_tests PRIVATE Ergon::scene Ergon::ipc Ergon::sim ${VTK_LIBRARIES}
+target_link_libraries(visual_tests PRIVATE Ergon::scene Ergon::ipc Ergon::sim VTK::CommonCore VTK::CommonDataModel VTK::IOImage
   GTest::gtest GTest::gtest_main Ergon::warnings)
 target_compile_definitions(visual_tests PRIVATE
   ERGON_VISUAL_EXE="$<TARGET_FILE:ergon-visual>"
@@ -40,3 +44,11 @@ if("$ENV{DISPLAY}" STREQUAL "")
 endif()
 add_test(NAME visual_tests COMMAND ${launcher} $<TARGET_FILE:visual_tests>)
 set_tests_properties(visual_tests PROPERTIES TIMEOUT 180 LABELS "visual")
+
+# Benchmark (by hand, under xvfb-run): frame times of the robot scene and of a 1M-triangle part.
+add_executable(frame_benchmark frame_benchmark.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/robot_view.cpp)
+target_include_directories(frame_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual)
+target_link_libraries(frame_benchmark PRIVATE Ergon::scene Ergon::geometry ${VTK_LIBRARIES} Ergon::warnings)
+target_compile_definitions(frame_benchmark PRIVATE ERGON_VISUAL_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
+vtk_module_autoinit(TARGETS frame_benchmark MODULES ${VTK_LIBRARIES})
