@@ -79,6 +79,22 @@ void expectSameComponent(const Component& a, const Component& b, const std::stri
     EXPECT_EQ(a.outputs[i].unit, b.outputs[i].unit) << where;
   }
 
+  ASSERT_EQ(a.plots.size(), b.plots.size()) << where;
+  for (size_t i = 0; i < a.plots.size(); ++i) {
+    const PlotSpec& p = a.plots[i];
+    const PlotSpec& q = b.plots[i];
+    EXPECT_EQ(p.name, q.name) << where;
+    EXPECT_EQ(p.title, q.title) << where << " plot " << p.name;
+    EXPECT_EQ(p.xLabel, q.xLabel) << where << " plot " << p.name;
+    EXPECT_EQ(p.yLabel, q.yLabel) << where << " plot " << p.name;
+    ASSERT_EQ(p.series.size(), q.series.size()) << where << " plot " << p.name;
+    for (size_t k = 0; k < p.series.size(); ++k) {
+      EXPECT_EQ(p.series[k].y, q.series[k].y) << where << " plot " << p.name;
+      EXPECT_EQ(p.series[k].x, q.series[k].x) << where << " plot " << p.name;
+      EXPECT_EQ(p.series[k].label, q.series[k].label) << where << " plot " << p.name;
+    }
+  }
+
   EXPECT_EQ(a.run.present, b.run.present) << where;
   EXPECT_EQ(a.run.tEnd, b.run.tEnd) << where;
   EXPECT_EQ(a.run.step, b.run.step) << where;
@@ -162,6 +178,10 @@ Component fullComponent() {
   c.elements.push_back(element("curve", ElementKind::Table, {29, 30},
                                {{"data", Value::array({Value::array({0.0, 0.0}), Value::array({1.0, 2.0})})}}));
   c.elements.push_back(element("measured", ElementKind::Table, {31, 32}, {{"file", "data/curve.csv"}}));
+  Element peer = element("peer", ElementKind::Ipc, {37, 38},
+                         {{"returns", Value::array({"px", "py"})}, {"script", "robot.visual"}});
+  peer.inputs = {"a", "b"};
+  c.elements.push_back(peer);
   Element inst = element("cell1", ElementKind::Component, {33, 34}, {{"ref", "#Cell"}});
   inst.overrides = {{"k", 10.0}, {"b", "2*m"}};
   c.elements.push_back(inst);
@@ -178,6 +198,10 @@ Component fullComponent() {
   // Outputs with and without a unit.
   c.outputs.push_back({"x", "spring.q[1]", "m"});
   c.outputs.push_back({"power", "force.e*force.f", ""});
+
+  // Plots: a time plot with labels and one output against another.
+  c.plots.push_back({"motion", "Motion", "t [s]", "x [m]", {{"x", "t", ""}, {"power", "t", "P [W]"}}});
+  c.plots.push_back({"phase", "", "", "", {{"power", "x", ""}}});
 
   // Run settings with max_step.
   c.run.present = true;
@@ -554,6 +578,22 @@ TEST(BgmLoaderErrors, BadOutputsAreRejected) {
   expectInputError([&] { parseIt(doc(R"({"name": "x", "expr": "1"}, {"name": "x", "expr": "2"})")); },
                    {"/models/bad.bgm", "output \"x\" is declared twice"});
   expectInputError([&] { parseIt(doc(R"({"name": "x"})")); }, {"/models/bad.bgm", "missing field \"expr\""});
+}
+
+TEST(BgmLoaderErrors, BadPlotsAreRejected) {
+  auto doc = [](const std::string& p) {
+    return R"({"format": "ergon-bgm", "version": 1, "plots": [)" + p + "]}";
+  };
+  expectInputError([&] { parseIt(doc(R"({"name": "fig 1", "series": [{"y": "x"}]})")); },
+                   {"/models/bad.bgm", "plot name \"fig 1\" is not an identifier"});
+  expectInputError([&] { parseIt(doc(R"({"name": "a", "series": [{"y": "x"}]}, {"name": "a", "series": [{"y": "x"}]})")); },
+                   {"/models/bad.bgm", "plot \"a\" is declared twice"});
+  expectInputError([&] { parseIt(doc(R"({"name": "a", "series": []})")); },
+                   {"/models/bad.bgm", "plot \"a\": \"series\" must be a non-empty array"});
+  expectInputError([&] { parseIt(doc(R"({"name": "a", "series": [{"x": "t"}]})")); },
+                   {"/models/bad.bgm", "missing field \"y\""});
+  expectInputError([&] { parseIt(doc(R"({"name": "a", "series": [{"y": "x", "colour": "red"}]})")); },
+                   {"/models/bad.bgm", "colour"});
 }
 
 // "set" belongs to component instances only.

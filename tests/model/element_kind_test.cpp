@@ -19,7 +19,7 @@ const std::vector<ElementKind> kAllKinds = {
     ElementKind::ZeroJunction, ElementKind::OneJunction, ElementKind::PowerPort,
     ElementKind::SignalInput, ElementKind::SignalOutput, ElementKind::Expression,
     ElementKind::Gain, ElementKind::Sum, ElementKind::Integrator, ElementKind::Table,
-    ElementKind::Component};
+    ElementKind::Ipc, ElementKind::Component};
 
 // The file names of the kinds are the documented ones.
 TEST(ElementKind, NamesAreTheFileFormatNames) {

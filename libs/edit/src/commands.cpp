@@ -1,0 +1,158 @@
+// The factory functions of commands.h: each makes the command class that does the work.
+
+#include "ergon/edit/commands.h"
+
+#include "component_data_commands.h"
+#include "element_commands.h"
+#include "ergon/base/error.h"
+#include "link_commands.h"
+#include "make_component.h"
+#include "paste_command.h"
+#include "remove_items.h"
+#include "rename_element.h"
+
+namespace ergon::edit {
+
+// Elements --------------------------------------------------------------------------------
+
+std::unique_ptr<Command> addElement(const ComponentPath& path, model::Element element) {
+  return std::make_unique<AddElementCommand>(path, std::move(element));
+}
+
+std::string addedElementId(const Command& addElementCommand) {
+  const auto* add = dynamic_cast<const AddElementCommand*>(&addElementCommand);
+  if (!add) throw InternalError("addedElementId: not an addElement command");
+  return add->id();
+}
+
+std::unique_ptr<Command> removeItems(const ComponentPath& path, const Selection& selection) {
+  return std::make_unique<RemoveItemsCommand>(path, selection);
+}
+
+std::unique_ptr<Command> moveElements(const ComponentPath& path, std::vector<std::string> ids,
+                                      model::Point delta, long dragId) {
+  return std::make_unique<MoveElementsCommand>(path, std::move(ids), delta, dragId);
+}
+
+std::unique_ptr<Command> rotateElements(const ComponentPath& path, std::vector<std::string> ids,
+                                        double degrees) {
+  return std::make_unique<RotateElementsCommand>(path, std::move(ids), degrees);
+}
+
+std::unique_ptr<Command> setElementProperty(const ComponentPath& path, const std::string& id,
+                                            const std::string& key, model::Value value) {
+  // A null value removes the property.
+  return std::make_unique<ReplaceElementCommand>(
+      path, id, "Set " + key + " of '" + id + "'",
+      [key, value = std::move(value)](const model::Element& element) {
+        model::Element changed = element;
+        if (value.is_null())
+          changed.properties.erase(key);
+        else
+          changed.properties[key] = value;
+        return changed;
+      });
+}
+
+std::unique_ptr<Command> editElement(const ComponentPath& path, const std::string& id,
+                                     model::Element element) {
+  return std::make_unique<ReplaceElementCommand>(
+      path, id, "Edit '" + id + "'",
+      [element = std::move(element)](const model::Element&) { return element; });
+}
+
+std::unique_ptr<Command> renameElement(const ComponentPath& path, const std::string& id,
+                                       const std::string& newId) {
+  return std::make_unique<RenameElementCommand>(path, id, newId);
+}
+
+// Bonds and signal links ------------------------------------------------------------------
+
+std::unique_ptr<Command> addBond(const ComponentPath& path, model::Bond bond) {
+  return std::make_unique<AddBondCommand>(path, std::move(bond));
+}
+
+std::unique_ptr<Command> reverseBond(const ComponentPath& path, int bondIndex) {
+  return std::make_unique<ReverseBondCommand>(path, bondIndex);
+}
+
+std::unique_ptr<Command> setBondPoints(const ComponentPath& path, int bondIndex,
+                                       std::vector<model::Point> points) {
+  return std::make_unique<SetPointsCommand<model::Bond>>(path, bondIndex, std::move(points));
+}
+
+std::unique_ptr<Command> addSignal(const ComponentPath& path, model::SignalLink link) {
+  return std::make_unique<AddSignalCommand>(path, std::move(link));
+}
+
+std::unique_ptr<Command> setSignalPoints(const ComponentPath& path, int signalIndex,
+                                         std::vector<model::Point> points) {
+  return std::make_unique<SetPointsCommand<model::SignalLink>>(path, signalIndex,
+                                                               std::move(points));
+}
+
+// Component-level data --------------------------------------------------------------------
+
+std::unique_ptr<Command> setParameters(const ComponentPath& path,
+                                       std::vector<model::Parameter> parameters) {
+  return std::make_unique<SetComponentDataCommand<std::vector<model::Parameter>>>(
+      path, "Edit parameters", std::move(parameters),
+      [](const model::Component& c) { return c.parameters; },
+      [](model::Component& c, const std::vector<model::Parameter>& v) { c.parameters = v; },
+      checkParameters);
+}
+
+std::unique_ptr<Command> setOutputs(const ComponentPath& path, std::vector<model::Output> outputs) {
+  return std::make_unique<SetComponentDataCommand<std::vector<model::Output>>>(
+      path, "Edit outputs", std::move(outputs), [](const model::Component& c) { return c.outputs; },
+      [](model::Component& c, const std::vector<model::Output>& v) { c.outputs = v; },
+      checkOutputs);
+}
+
+std::unique_ptr<Command> setPlots(const ComponentPath& path, std::vector<model::PlotSpec> plots) {
+  return std::make_unique<SetComponentDataCommand<std::vector<model::PlotSpec>>>(
+      path, "Edit plots", std::move(plots), [](const model::Component& c) { return c.plots; },
+      [](model::Component& c, const std::vector<model::PlotSpec>& v) { c.plots = v; }, checkPlots);
+}
+
+std::unique_ptr<Command> setRunSettings(const ComponentPath& path, model::RunSettings run) {
+  return std::make_unique<SetComponentDataCommand<model::RunSettings>>(
+      path, "Edit run settings", std::move(run), [](const model::Component& c) { return c.run; },
+      [](model::Component& c, const model::RunSettings& v) { c.run = v; }, checkRunSettings);
+}
+
+std::unique_ptr<Command> setNameAndDescription(const ComponentPath& path, std::string name,
+                                               std::string description) {
+  return std::make_unique<SetComponentDataCommand<Title>>(
+      path, "Edit name and description", Title{std::move(name), std::move(description)},
+      [](const model::Component& c) {
+        return Title{c.name, c.description};
+      },
+      [](model::Component& c, const Title& v) {
+        c.name = v.name;
+        c.description = v.description;
+      },
+      nullptr);
+}
+
+// Clipboard -------------------------------------------------------------------------------
+
+std::unique_ptr<Command> paste(const ComponentPath& path, const std::string& text,
+                               model::Point offset) {
+  return std::make_unique<PasteCommand>(path, parseFragment(text), offset);
+}
+
+std::vector<std::string> pastedElementIds(const Command& pasteCommand) {
+  const auto* paste = dynamic_cast<const PasteCommand*>(&pasteCommand);
+  if (!paste) throw InternalError("pastedElementIds: not a paste command");
+  return paste->ids();
+}
+
+// Hierarchy -------------------------------------------------------------------------------
+
+std::unique_ptr<Command> makeComponent(const ComponentPath& path, const Selection& selection,
+                                       const std::string& name, const std::string& instanceId) {
+  return std::make_unique<MakeComponentCommand>(path, selection, name, instanceId);
+}
+
+}  // namespace ergon::edit

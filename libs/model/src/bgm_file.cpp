@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -134,11 +133,6 @@ class Reader {
     }
     long long x = v.get<long long>();
     return x >= lo && x <= hi;
-  }
-
-  static bool isIdentifier(const std::string& s) {
-    static const std::regex re("[A-Za-z_][A-Za-z0-9_]*");
-    return std::regex_match(s, re);
   }
 
   Endpoint readEndpoint(const Json& j, const char* key, const std::string& path,

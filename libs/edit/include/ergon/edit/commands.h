@@ -89,12 +89,15 @@ std::vector<std::string> pastedElementIds(const Command& pasteCommand);
 
 // Hierarchy -----------------------------------------------------------------------------
 
-/// Makes a component from the selected elements: a new definition `name` (in the top
-/// document's definitions) holds them and the bonds and links among them; each bond or
-/// link to an unselected element becomes an external port of the definition (PowerPort,
-/// SignalInput or SignalOutput) and a connection to the new instance `instanceId` placed at
-/// the selection's centre. Parameters the moved elements use are copied into the definition
-/// and set from the outer values through the instance's overrides.
+/// Makes a component from the selected elements: a new definition `name` (in the
+/// definitions of the component at `path`, where the instance's "#name" is looked up; the
+/// top document's for the top component) holds them and the bonds and links among them; each
+/// bond or link to an unselected element becomes an external port of the definition
+/// (PowerPort, SignalInput or SignalOutput, named after the element outside) and a
+/// connection to the new instance `instanceId` placed at the selection's centre, with the
+/// same power direction. Parameters the moved elements use are copied into the definition
+/// and set from the outer values through the instance's overrides; outputs that name moved
+/// elements ("spring.q") name them through the instance ("cell.spring.q").
 std::unique_ptr<Command> makeComponent(const ComponentPath& path, const Selection& selection,
                                        const std::string& name, const std::string& instanceId);
 

@@ -79,7 +79,8 @@ class Session {
   /// Saves atomically to `file` (or to file() when empty) and marks the state clean.
   /// Throws InputError (naming the file) when the file cannot be written.
   void save(const std::string& file = {});
-  /// Replaces the document (no undo), e.g. after recovery; modified() becomes true.
+  /// Replaces the document (no undo), e.g. after recovery; the history is cleared (its
+  /// commands describe the old document) and modified() becomes true.
   void replaceDocument(model::Component document);
 
   /// Listeners are called after each change; the returned id unsubscribes.
@@ -100,7 +101,9 @@ class Session {
 };
 
 /// Mutable access to the component at `path` inside `top` (for command implementations);
-/// throws InputError when the path names no definition.
+/// throws InputError when the path names no definition. A definition on the way that is
+/// shared with another document (a copy someone kept) is copied first, so that editing it
+/// changes `top` only.
 model::Component& componentAt(model::Component& top, const ComponentPath& path);
 
 }  // namespace ergon::edit

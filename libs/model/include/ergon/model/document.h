@@ -127,6 +127,10 @@ struct Component {
   const Parameter* findParameter(const std::string& parameterName) const;
 };
 
+/// True when `text` is an identifier, [A-Za-z_][A-Za-z0-9_]*: the form of element ids and of
+/// parameter, output and plot names.
+bool isIdentifier(const std::string& text);
+
 /// Format identification written at the top of every .bgm file.
 inline constexpr const char* kFormatName = "ergon-bgm";
 inline constexpr int kFormatVersion = 1;

@@ -1,0 +1,77 @@
+// A component's own data: parameters, outputs, plots, run settings, name and description.
+
+#include <gtest/gtest.h>
+
+#include "edit_test_util.h"
+#include "error_checks.h"
+
+namespace ergon::edit_test {
+namespace {
+
+using edit::Session;
+
+TEST(ComponentData, ParametersAreReplacedTogether) {
+  Session session(massSpringDamper());
+  auto parameters = session.document().parameters;
+  parameters[1].value = "2*m";
+  parameters.push_back({"c", model::Value::array({1.0, "k"}), "", "a vector"});
+  std::string text = expectUndoRedo(session, edit::setParameters({}, parameters));
+  EXPECT_NE(text.find("\"value\": [1.0, \"k\"]"), std::string::npos);
+  EXPECT_EQ(session.undoText(), "Edit parameters");
+
+  auto twice = parameters;
+  twice.push_back(twice[0]);
+  EXPECT_TRUE(
+      test::contains(test::inputErrorOf([&] { session.execute(edit::setParameters({}, twice)); }),
+                     "parameter \"m\" is declared twice"));
+  auto bad = parameters;
+  bad[0].name = "m 2";
+  EXPECT_TRUE(
+      test::contains(test::inputErrorOf([&] { session.execute(edit::setParameters({}, bad)); }),
+                     "parameter name \"m 2\" is not an identifier"));
+  bad = parameters;
+  bad[0].value = nullptr;
+  EXPECT_TRUE(
+      test::contains(test::inputErrorOf([&] { session.execute(edit::setParameters({}, bad)); }),
+                     "parameter \"m\" needs a value"));
+}
+
+TEST(ComponentData, OutputsPlotsRunAndTitle) {
+  Session session(massSpringDamper());
+  auto outputs = session.document().outputs;
+  outputs.push_back({"force", "force.e", "N"});
+  expectUndoRedo(session, edit::setOutputs({}, outputs));
+  EXPECT_EQ(session.document().outputs.back().expr, "force.e");
+
+  model::PlotSpec plot{"motion", "Motion", "t [s]", "x [m]", {{"x", "t", "position"}}};
+  std::string text = expectUndoRedo(session, edit::setPlots({}, {plot}));
+  EXPECT_NE(text.find("\"x_label\": \"t [s]\""), std::string::npos);
+
+  model::RunSettings run = session.document().run;
+  run.tEnd = 5.0;
+  run.maxStep = 0.05;
+  text = expectUndoRedo(session, edit::setRunSettings({}, run));
+  EXPECT_NE(text.find("\"max_step\": 0.05"), std::string::npos);
+
+  text = expectUndoRedo(session, edit::setNameAndDescription({}, "msd", "A new text."));
+  EXPECT_NE(text.find("\"name\": \"msd\""), std::string::npos);
+  EXPECT_NE(text.find("\"description\": \"A new text.\""), std::string::npos);
+
+  // Refused: a nameless output, a plot without series, a negative step.
+  outputs.push_back({"", "1", ""});
+  EXPECT_TRUE(
+      test::contains(test::inputErrorOf([&] { session.execute(edit::setOutputs({}, outputs)); }),
+                     "output name \"\" is not an identifier"));
+  plot.series.clear();
+  EXPECT_TRUE(
+      test::contains(test::inputErrorOf([&] { session.execute(edit::setPlots({}, {plot})); }),
+                     "plot \"motion\" needs a series"));
+  run.step = -1;
+  EXPECT_TRUE(
+      test::contains(test::inputErrorOf([&] { session.execute(edit::setRunSettings({}, run)); }),
+                     "must be positive"));
+  EXPECT_EQ(session.historySize(), 4u);
+}
+
+}  // namespace
+}  // namespace ergon::edit_test
