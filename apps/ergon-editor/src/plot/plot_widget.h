@@ -7,11 +7,19 @@
 // implementation (apps/ergon-editor/src/plot/).
 
 #include <memory>
+#include <QPointF>
 #include <QString>
 #include <QWidget>
 
+// Qt's keyword macro `signals` would rewrite model::Component::signals: it is lifted while
+// the core headers are read, whatever Qt header came first.
+#pragma push_macro("signals")
+#undef signals
 #include "ergon/model/document.h"
 #include "ergon/sim/simulation.h"
+#pragma pop_macro("signals")
+
+class QCustomPlot;
 
 namespace ergon::editor {
 
@@ -43,6 +51,14 @@ class PlotWidget : public QWidget {
   /// The plotted series as CSV: one block of columns per graph.
   bool exportCsv(const QString& file, QString* error = nullptr);
 
+  /// The cursor readout for the mouse at `pixel` (coordinates in customPlot()): x, then each
+  /// graph's y nearest there; the readout label shows it as the mouse moves.
+  QString readoutAt(QPointF pixel) const;
+  /// The text the readout label shows now.
+  QString readout() const;
+  /// The QCustomPlot drawing (for actions the window adds, and tests).
+  QCustomPlot* customPlot() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
@@ -50,6 +66,7 @@ class PlotWidget : public QWidget {
 
 /// Draws every plot of `document` over `runs` offscreen and writes DIR/<plot name>.png;
 /// returns the files written. Throws nothing: failures go to `error` and return false.
+/// Needs a QApplication (without a display: QT_QPA_PLATFORM=offscreen); GUI thread only.
 bool exportFigures(const model::Component& document, const std::vector<NamedRun>& runs,
                    const QString& dir, QStringList* written, QString* error);
 

@@ -6,12 +6,18 @@
 // implementation (apps/ergon-editor/src/run/).
 
 #include <memory>
+#include <QMetaType>
 #include <QObject>
 #include <QString>
 
+// Qt's keyword macro `signals` would rewrite model::Component::signals: it is lifted while
+// the core headers are read, whatever Qt header came first.
+#pragma push_macro("signals")
+#undef signals
 #include "ergon/dae/model_build.h"
 #include "ergon/model/document.h"
 #include "ergon/sim/simulation.h"
+#pragma pop_macro("signals")
 
 namespace ergon::editor {
 
@@ -22,6 +28,7 @@ struct RunParameters {
   double rtol = 1e-6;
   double atol = 1e-8;
   bool visual = false;      ///< couple ergon-visual with the model's visual script
+                            ///< (peer of its ipc blocks, see run/visual_coupling.h)
 };
 
 /// Run settings of a document as dialog defaults.
@@ -38,9 +45,13 @@ class RunController : public QObject {
   bool start(const model::Component& document, const QString& file, const RunParameters& params,
              QString* error = nullptr);
   bool running() const;
+  /// Stops the run at its next output sample (finished() then reports it Cancelled, with
+  /// the rows computed so far).
   void cancel();
-  /// Blocks until the worker ends (tests; shutdown).
+  /// Blocks until the worker ends (tests; shutdown); its last signals are still queued.
   void wait();
+  /// Name the next run will get ("run 1", "run 2", ...).
+  QString nextRunName() const;
 
  signals:
   /// Build finished: counts and diagnostics, one line each.
@@ -58,3 +69,6 @@ class RunController : public QObject {
 };
 
 }  // namespace ergon::editor
+
+// The result travels in queued connections and QSignalSpy.
+Q_DECLARE_METATYPE(std::shared_ptr<const ergon::sim::SimulationResult>)

@@ -1,0 +1,235 @@
+#include "plot/plot_widget.h"
+
+#include <algorithm>
+
+#include <qcustomplot.h>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QVBoxLayout>
+
+#include "plot/cursor_readout.h"
+#include "plot/plot_data.h"
+#include "plot/plot_export.h"
+#include "plot/plot_style.h"
+
+namespace ergon::editor {
+
+namespace {
+
+// Result columns of one drawn graph (for the CSV header).
+struct GraphColumns {
+  QString xColumn;
+  QString yColumn;
+};
+
+// Legend text of a series: its label, or its column name.
+QString seriesLabel(const model::PlotSeries& series) {
+  return QString::fromStdString(series.label.empty() ? series.y : series.label);
+}
+
+}  // namespace
+
+struct PlotWidget::Impl {
+  QCustomPlot* plot = nullptr;
+  QLabel* readout = nullptr;
+  QCPTextElement* title = nullptr;
+  model::PlotSpec spec;
+  std::vector<NamedRun> runs;
+  QStringList notes;
+  std::vector<GraphColumns> columns;  ///< one per plottable, in drawing order
+
+  void rebuild();
+  void fitView();
+  void addCurves(const NamedRun& run, int runIndex);
+  void updateLabels();
+};
+
+// Redraws every run's curves from scratch (after a new spec).
+void PlotWidget::Impl::rebuild() {
+  plot->clearPlottables();
+  columns.clear();
+  notes.clear();
+  for (size_t r = 0; r < runs.size(); ++r)
+    addCurves(runs[r], static_cast<int>(r));
+  updateLabels();
+  fitView();
+}
+
+// Shows every curve, with a little room above and below.
+void PlotWidget::Impl::fitView() {
+  plot->rescaleAxes();
+  if (plot->plottableCount() > 0) plot->yAxis->scaleRange(1.05, plot->yAxis->range().center());
+  plot->replot();
+}
+
+// One curve per series of the spec for `run`: a graph when x increases (time), a curve in
+// row order otherwise (one output against another).
+void PlotWidget::Impl::addCurves(const NamedRun& run, int runIndex) {
+  for (size_t s = 0; s < spec.series.size(); ++s) {
+    const model::PlotSeries& series = spec.series[s];
+    std::string missing;
+    const auto points = run.table ? seriesPoints(*run.table, series, &missing) : std::nullopt;
+    if (!points) {
+      notes << QStringLiteral("%1: no column \"%2\"; series \"%3\" skipped")
+                   .arg(run.name, QString::fromStdString(run.table ? missing : series.y),
+                        seriesLabel(series));
+      continue;
+    }
+
+    // Split the points into keys and values.
+    QVector<double> keys, values;
+    keys.reserve(static_cast<int>(points->size()));
+    values.reserve(static_cast<int>(points->size()));
+    for (const auto& [x, y] : *points) {
+      keys << x;
+      values << y;
+    }
+    const bool increasing = std::is_sorted(keys.begin(), keys.end());
+
+    // The plottable, its pen and legend text.
+    QCPAbstractPlottable* plottable = nullptr;
+    if (increasing) {
+      QCPGraph* graph = plot->addGraph(plot->xAxis, plot->yAxis);
+      graph->setData(keys, values, true);
+      plottable = graph;
+    } else {
+      auto* curve = new QCPCurve(plot->xAxis, plot->yAxis);
+      curve->setData(keys, values);
+      plottable = curve;
+    }
+    plottable->setPen(seriesPen(static_cast<int>(s), runIndex));
+    plottable->setName(seriesLabel(series) + QStringLiteral(" \u2014 ") + run.name);
+    columns.push_back({QString::fromStdString(series.x), QString::fromStdString(series.y)});
+  }
+}
+
+// Title, axis titles (the spec's, or the column names) and the legend.
+void PlotWidget::Impl::updateLabels() {
+  const QString titleText = QString::fromStdString(spec.title);
+  if (!titleText.isEmpty() && !title) {
+    plot->plotLayout()->insertRow(0);
+    title = new QCPTextElement(plot, titleText, QFont(plot->font().family(), 11, QFont::Bold));
+    plot->plotLayout()->addElement(0, 0, title);
+  } else if (titleText.isEmpty() && title) {
+    plot->plotLayout()->remove(title);
+    plot->plotLayout()->simplify();
+    title = nullptr;
+  }
+  if (title) title->setText(titleText);
+
+  QString xLabel = QString::fromStdString(spec.xLabel);
+  if (xLabel.isEmpty() && !spec.series.empty()) xLabel = QString::fromStdString(spec.series[0].x);
+  QString yLabel = QString::fromStdString(spec.yLabel);
+  if (yLabel.isEmpty() && spec.series.size() == 1) yLabel = seriesLabel(spec.series[0]);
+  plot->xAxis->setLabel(xLabel);
+  plot->yAxis->setLabel(yLabel);
+  // Legend below the plot: a row per run, a column per series (at most four).
+  plot->legend->setWrap(std::clamp(static_cast<int>(spec.series.size()), 1, 4));
+  plot->legend->setFillOrder(QCPLegend::foColumnsFirst, true);
+  plot->legend->setVisible(plot->plottableCount() > 0);
+}
+
+PlotWidget::PlotWidget(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
+  // The drawing above the readout line.
+  impl_->plot = new QCustomPlot(this);
+  impl_->plot->setMinimumSize(200, 150);
+  impl_->readout = new QLabel(this);
+  impl_->readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(impl_->plot, 1);
+  layout->addWidget(impl_->readout);
+
+  // Zoom with the wheel, pan by dragging, double-click to see everything again.
+  QCustomPlot* plot = impl_->plot;
+  plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+  plot->axisRect()->setRangeDrag(Qt::Horizontal | Qt::Vertical);
+  plot->axisRect()->setRangeZoom(Qt::Horizontal | Qt::Vertical);
+  plot->legend->setVisible(false);
+
+  // The legend goes below the axes (never over the curves), as small as its entries.
+  plot->axisRect()->insetLayout()->take(plot->legend);
+  plot->plotLayout()->addElement(1, 0, plot->legend);
+  plot->plotLayout()->setRowStretchFactor(1, 0.001);
+  plot->legend->setBorderPen(Qt::NoPen);
+  connect(plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) { impl_->fitView(); });
+
+  // The readout follows the mouse.
+  connect(plot, &QCustomPlot::mouseMove, this, [this](QMouseEvent* event) {
+    impl_->readout->setText(readoutText(*impl_->plot, event->localPos()));
+  });
+}
+
+PlotWidget::~PlotWidget() = default;
+
+void PlotWidget::setSpec(const model::PlotSpec& spec) {
+  impl_->spec = spec;
+  impl_->rebuild();
+}
+
+const model::PlotSpec& PlotWidget::spec() const {
+  return impl_->spec;
+}
+
+void PlotWidget::addRun(const NamedRun& run) {
+  // The new run's curves go on top of the others; the view shows them all.
+  impl_->runs.push_back(run);
+  impl_->addCurves(run, static_cast<int>(impl_->runs.size()) - 1);
+  impl_->updateLabels();
+  impl_->fitView();
+}
+
+void PlotWidget::clearRuns() {
+  impl_->runs.clear();
+  impl_->rebuild();
+  impl_->readout->clear();
+}
+
+int PlotWidget::graphCount() const {
+  return impl_->plot->plottableCount();
+}
+
+std::vector<std::pair<double, double>> PlotWidget::graphData(int index) const {
+  if (index < 0 || index >= impl_->plot->plottableCount()) return {};
+  return plottablePoints(impl_->plot->plottable(index));
+}
+
+QStringList PlotWidget::notes() const {
+  return impl_->notes;
+}
+
+bool PlotWidget::exportPng(const QString& file, int width, int height, QString* error) {
+  return writePlotPng(*impl_->plot, file, width, height, error);
+}
+
+bool PlotWidget::exportSvg(const QString& file, int width, int height, QString* error) {
+  return writePlotSvg(*impl_->plot, file, width, height, error);
+}
+
+bool PlotWidget::exportCsv(const QString& file, QString* error) {
+  // Each plottable's name, columns and points (plottables added from outside through
+  // customPlot() have no result columns: "x", "y").
+  std::vector<CsvGraph> graphs;
+  for (int i = 0; i < impl_->plot->plottableCount(); ++i) {
+    const auto k = static_cast<size_t>(i);
+    const GraphColumns cols = k < impl_->columns.size()
+                                  ? impl_->columns[k]
+                                  : GraphColumns{QStringLiteral("x"), QStringLiteral("y")};
+    graphs.push_back({impl_->plot->plottable(i)->name(), cols.xColumn, cols.yColumn, graphData(i)});
+  }
+  return writeTextFile(file, csvText(graphs), error);
+}
+
+QString PlotWidget::readoutAt(QPointF pixel) const {
+  return readoutText(*impl_->plot, pixel);
+}
+
+QString PlotWidget::readout() const {
+  return impl_->readout->text();
+}
+
+QCustomPlot* PlotWidget::customPlot() const {
+  return impl_->plot;
+}
+
+}  // namespace ergon::editor

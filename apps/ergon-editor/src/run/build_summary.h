@@ -1,0 +1,17 @@
+#pragma once
+// What the editor says after a build: counts, structural index, index reduction, causality
+// findings and build time, one line each.
+
+#include <QStringList>
+
+#pragma push_macro("signals")
+#undef signals
+#include "ergon/dae/model_build.h"
+#pragma pop_macro("signals")
+
+namespace ergon::editor {
+
+/// Lines for the messages dock after `model` was built.
+QStringList buildSummary(const dae::BuiltModel& model);
+
+}  // namespace ergon::editor

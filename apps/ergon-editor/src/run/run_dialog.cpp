@@ -1,0 +1,129 @@
+#include "run/run_dialog.h"
+
+#include <QCheckBox>
+#include <QDialogButtonBox>
+#include <QFormLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include "run/run_parameters.h"
+
+namespace ergon::editor {
+
+namespace {
+
+// A number field named `name` (tests find the fields by name).
+QLineEdit* numberField(const QString& name, QWidget* parent) {
+  auto* field = new QLineEdit(parent);
+  field->setObjectName(name);
+  return field;
+}
+
+// A value as the field shows it: shortest text that reads back exactly.
+QString numberText(double v) {
+  return QString::number(v, 'g', 17);
+}
+
+// Parses `field` into `value`; false when it holds no number.
+bool readNumber(const QLineEdit* field, double* value) {
+  bool ok = false;
+  *value = field->text().trimmed().toDouble(&ok);
+  return ok;
+}
+
+}  // namespace
+
+RunDialog::RunDialog(const RunParameters& defaults, QWidget* parent) : QDialog(parent) {
+  setWindowTitle(tr("Run"));
+
+  // The fields.
+  tEnd_ = numberField(QStringLiteral("tEnd"), this);
+  step_ = numberField(QStringLiteral("step"), this);
+  rtol_ = numberField(QStringLiteral("rtol"), this);
+  atol_ = numberField(QStringLiteral("atol"), this);
+  visual_ = new QCheckBox(tr("Show in the 3D view (ergon-visual)"), this);
+  visual_->setObjectName(QStringLiteral("visual"));
+  auto* form = new QFormLayout;
+  form->addRow(tr("End time [s]:"), tEnd_);
+  form->addRow(tr("Output step [s]:"), step_);
+  form->addRow(tr("Relative tolerance:"), rtol_);
+  form->addRow(tr("Absolute tolerance:"), atol_);
+  form->addRow(visual_);
+
+  // The error line, hidden while there is nothing to say.
+  error_ = new QLabel(this);
+  error_->setObjectName(QStringLiteral("error"));
+  error_->setStyleSheet(QStringLiteral("color: #b00020"));
+  error_->setWordWrap(true);
+  error_->hide();
+
+  // OK / Cancel.
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+  buttons->button(QDialogButtonBox::Ok)->setText(tr("Run"));
+  connect(buttons, &QDialogButtonBox::accepted, this, &RunDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, this, &RunDialog::reject);
+
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(form);
+  layout->addWidget(error_);
+  layout->addWidget(buttons);
+  setParameters(defaults);
+}
+
+RunDialog::~RunDialog() = default;
+
+RunParameters RunDialog::parameters() const {
+  RunParameters params = accepted_;
+  readFields(&params);
+  return params;
+}
+
+void RunDialog::setParameters(const RunParameters& params) {
+  accepted_ = params;
+  tEnd_->setText(numberText(params.tEnd));
+  step_->setText(numberText(params.step));
+  rtol_->setText(numberText(params.rtol));
+  atol_->setText(numberText(params.atol));
+  visual_->setChecked(params.visual);
+  error_->clear();
+  error_->hide();
+}
+
+QString RunDialog::errorText() const {
+  return error_->text();
+}
+
+QString RunDialog::readFields(RunParameters* params) const {
+  // Each field must hold a number ...
+  const std::pair<const QLineEdit*, double*> fields[] = {{tEnd_, &params->tEnd},
+                                                         {step_, &params->step},
+                                                         {rtol_, &params->rtol},
+                                                         {atol_, &params->atol}};
+  const QString names[] = {tr("end time"), tr("output step"), tr("relative tolerance"),
+                           tr("absolute tolerance")};
+  for (size_t i = 0; i < 4; ++i)
+    if (!readNumber(fields[i].first, fields[i].second))
+      return tr("The %1 is not a number: \"%2\".").arg(names[i], fields[i].first->text());
+  params->visual = visual_->isChecked();
+  // ... within its range.
+  return checkRunParameters(*params);
+}
+
+void RunDialog::accept() {
+  // Invalid values: say why and stay open.
+  RunParameters params = accepted_;
+  const QString problem = readFields(&params);
+  if (!problem.isEmpty()) {
+    error_->setText(problem);
+    error_->show();
+    return;
+  }
+  accepted_ = params;
+  error_->clear();
+  error_->hide();
+  QDialog::accept();
+}
+
+}  // namespace ergon::editor

@@ -1,0 +1,44 @@
+#pragma once
+// The Run dialog: end time, output step, tolerances and the 3D view, with defaults from the
+// model's run settings; wrong values are reported in the dialog, which then stays open.
+
+#include <QDialog>
+
+#include "run/run_controller.h"
+
+class QCheckBox;
+class QLabel;
+class QLineEdit;
+
+namespace ergon::editor {
+
+class RunDialog : public QDialog {
+  Q_OBJECT
+ public:
+  /// Fields filled from `defaults` (see defaultRunParameters).
+  explicit RunDialog(const RunParameters& defaults, QWidget* parent = nullptr);
+  ~RunDialog() override;
+
+  /// The values as entered; meaningful once exec() returned Accepted.
+  RunParameters parameters() const;
+  void setParameters(const RunParameters& params);
+  /// The error shown in the dialog (empty while the values are fine).
+  QString errorText() const;
+
+  /// Closes with Accepted only when every field holds a valid value.
+  void accept() override;
+
+ private:
+  /// Reads the fields into `params`; returns what is wrong, or an empty string.
+  QString readFields(RunParameters* params) const;
+
+  QLineEdit* tEnd_ = nullptr;
+  QLineEdit* step_ = nullptr;
+  QLineEdit* rtol_ = nullptr;
+  QLineEdit* atol_ = nullptr;
+  QCheckBox* visual_ = nullptr;
+  QLabel* error_ = nullptr;
+  RunParameters accepted_;
+};
+
+}  // namespace ergon::editor

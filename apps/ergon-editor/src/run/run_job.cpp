@@ -1,0 +1,108 @@
+#include "run/run_job.h"
+
+#include <chrono>
+#include <exception>
+
+#include "ergon/base/error.h"
+#include "run/build_summary.h"
+#include "run/run_parameters.h"
+
+namespace ergon::editor {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// "run 1 finished: ..." and the like: how the run ended, in one line.
+QString endLine(const QString& runName, const sim::SimulationResult& result) {
+  const auto samples = result.table.rows.size();
+  const double reached = samples ? result.table.rows.back().front() : 0.0;
+  switch (result.run.status) {
+    case solver::RunStatus::Finished:
+      return QStringLiteral("%1 finished: %2 samples, solved in %3 s")
+          .arg(runName)
+          .arg(samples)
+          .arg(result.solveSeconds, 0, 'g', 3);
+    case solver::RunStatus::Cancelled:
+      return QStringLiteral("%1 cancelled at t = %2 s (%3 samples kept)")
+          .arg(runName)
+          .arg(reached, 0, 'g', 6)
+          .arg(samples);
+    case solver::RunStatus::Failed:
+      break;
+  }
+  return QStringLiteral("%1 failed: %2 (%3 samples kept)")
+      .arg(runName, QString::fromStdString(result.run.message))
+      .arg(samples);
+}
+
+// Notes and warnings of a run, then how it ended.
+void reportRun(const QString& runName, const sim::SimulationResult& result,
+               const RunJobEvents& events) {
+  for (const auto& note : result.notes)
+    events.message(QStringLiteral("%1: note: %2").arg(runName, QString::fromStdString(note)));
+  for (const auto& warning : result.run.warnings)
+    events.message(
+        QStringLiteral("%1: solver warning: %2").arg(runName, QString::fromStdString(warning)));
+  events.message(endLine(runName, result));
+}
+
+}  // namespace
+
+void runJob(const model::Component& document, const std::string& file, const RunParameters& params,
+            const QString& runName, const sim::VisualLaunch& visual,
+            const std::atomic<bool>& cancel, const RunJobEvents& events) {
+  try {
+    // Build; the counts go out at once.
+    dae::BuiltModel model = dae::buildModel(document, file);
+    events.built(buildSummary(model));
+
+    // The 3D view: ergon-visual as the peer of the model's IPC blocks (the run says when
+    // it cannot connect, in its notes).
+    sim::RunRequest request = runRequest(model, params);
+    if (params.visual) {
+      const int coupled = coupleVisual(model, visual, request);
+      events.message(coupled > 0
+                         ? QStringLiteral("%1: 3D view: %2 started for %3 ipc block(s)")
+                               .arg(runName, QString::fromStdString(visual.program))
+                               .arg(coupled)
+                         : QStringLiteral("%1: 3D view: the model has no ipc block with a visual "
+                                          "script; running without it")
+                               .arg(runName));
+    }
+
+    // Cancelled during the build: an empty, cancelled result.
+    auto result = std::make_shared<sim::SimulationResult>();
+    if (cancel.load()) {
+      result->table.columns.push_back("t");
+      result->table.columns.insert(result->table.columns.end(), model.outputNames.begin(),
+                                   model.outputNames.end());
+      result->run.status = solver::RunStatus::Cancelled;
+      reportRun(runName, *result, events);
+      events.finished(std::move(result));
+      return;
+    }
+
+    // Simulate; progress is reported now and then, and polls the cancel flag.
+    Clock::time_point lastReport{};
+    auto progress = [&](double t, double tEnd) {
+      const auto now = Clock::now();
+      if (std::chrono::duration<double>(now - lastReport).count() >= kProgressInterval ||
+          t >= tEnd) {
+        lastReport = now;
+        events.progress(t, tEnd);
+      }
+      return !cancel.load();
+    };
+    *result = sim::simulate(model, request, progress);
+    reportRun(runName, *result, events);
+    events.finished(std::move(result));
+  } catch (const std::exception& e) {
+    // Build errors (InputError naming file and element) and solver setup errors.
+    events.failed(QString::fromStdString(e.what()));
+  } catch (...) {
+    events.failed(QStringLiteral("%1: unexpected error").arg(runName));
+  }
+}
+
+}  // namespace ergon::editor

@@ -1,0 +1,220 @@
+// PlotWidget: the plotted series are the run's columns, overlaid runs, curves of one column
+// against another, notes on missing columns, labels, the cursor readout and the exports.
+
+#include <qcustomplot.h>
+#include <QFile>
+#include <QImage>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "plot/plot_style.h"
+#include "plot/plot_widget.h"
+#include "plot_test_data.h"
+
+namespace ergon::editor {
+
+using test::circleRun;
+using test::nonBackgroundPixels;
+using test::timeSpec;
+
+class PlotWidgetTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  // Each series' graph holds exactly the table's (t, column) pairs, in row order.
+  void seriesAreTheTableColumns() {
+    PlotWidget plot;
+    plot.setSpec(timeSpec());
+    const NamedRun run = circleRun("run 1");
+    plot.addRun(run);
+    QCOMPARE(plot.graphCount(), 2);
+    for (int g = 0; g < 2; ++g) {
+      const auto data = plot.graphData(g);
+      QCOMPARE(data.size(), run.table->rows.size());
+      for (size_t i = 0; i < data.size(); ++i) {
+        QCOMPARE(data[i].first, run.table->rows[i][0]);
+        QCOMPARE(data[i].second, run.table->rows[i][static_cast<size_t>(g) + 1]);
+      }
+    }
+    QVERIFY(plot.notes().isEmpty());
+  }
+
+  // Two runs: twice the graphs, legend "label — run", colour per series, style per run.
+  void twoRunsOverlaid() {
+    PlotWidget plot;
+    plot.setSpec(timeSpec());
+    plot.addRun(circleRun("run 1"));
+    plot.addRun(circleRun("run 2", 51, 2.0));
+    QCOMPARE(plot.graphCount(), 4);
+    QCustomPlot* qcp = plot.customPlot();
+    QCOMPARE(qcp->plottable(0)->name(), QStringLiteral("position \u2014 run 1"));
+    QCOMPARE(qcp->plottable(1)->name(), QStringLiteral("v \u2014 run 1"));
+    QCOMPARE(qcp->plottable(2)->name(), QStringLiteral("position \u2014 run 2"));
+    QCOMPARE(qcp->plottable(3)->name(), QStringLiteral("v \u2014 run 2"));
+    QVERIFY(qcp->plottable(0)->pen().color() != qcp->plottable(1)->pen().color());
+    QCOMPARE(qcp->plottable(0)->pen().color(), qcp->plottable(2)->pen().color());
+    QVERIFY(qcp->plottable(0)->pen().style() != qcp->plottable(2)->pen().style());
+    QCOMPARE(plot.graphData(2).size(), size_t{51});
+    QVERIFY(qcp->legend->visible());
+
+    // clearRuns empties the plot; the spec stays.
+    plot.clearRuns();
+    QCOMPARE(plot.graphCount(), 0);
+    QCOMPARE(plot.spec().name, std::string("motion"));
+  }
+
+  // Pens stay distinct for more runs than there are dash patterns.
+  void manyRunsStayDistinct() {
+    QSet<QString> seen;
+    for (int run = 0; run < 8; ++run) {
+      const QPen pen = seriesPen(0, run);
+      seen.insert(pen.color().name() + QString::number(static_cast<int>(pen.style())));
+    }
+    QCOMPARE(seen.size(), 8);
+  }
+
+  // v against x: a curve in row order although x goes back and forth.
+  void columnAgainstColumn() {
+    model::PlotSpec spec;
+    spec.name = "phase";
+    spec.series = {{"v", "x", "phase"}};
+    PlotWidget plot;
+    plot.setSpec(spec);
+    const NamedRun run = circleRun("run 1");
+    plot.addRun(run);
+    QCOMPARE(plot.graphCount(), 1);
+    const auto data = plot.graphData(0);
+    QCOMPARE(data.size(), run.table->rows.size());
+    for (size_t i = 0; i < data.size(); ++i) {
+      QCOMPARE(data[i].first, run.table->rows[i][1]);
+      QCOMPARE(data[i].second, run.table->rows[i][2]);
+    }
+    // Axis titles default to the column names.
+    QCOMPARE(plot.customPlot()->xAxis->label(), QStringLiteral("x"));
+    QCOMPARE(plot.customPlot()->yAxis->label(), QStringLiteral("phase"));
+  }
+
+  // A series whose column the run lacks is skipped with a note naming the column.
+  void missingColumnIsNoted() {
+    model::PlotSpec spec = timeSpec();
+    spec.series.push_back({"nosuch", "t", ""});
+    PlotWidget plot;
+    plot.setSpec(spec);
+    plot.addRun(circleRun("run 1"));
+    QCOMPARE(plot.graphCount(), 2);
+    QCOMPARE(plot.notes().size(), 1);
+    QVERIFY(plot.notes().front().contains(QStringLiteral("nosuch")));
+    QVERIFY(plot.notes().front().contains(QStringLiteral("run 1")));
+  }
+
+  // Axis titles from the spec; zoom and pan are on.
+  void labelsAndInteractions() {
+    PlotWidget plot;
+    plot.setSpec(timeSpec());
+    QCustomPlot* qcp = plot.customPlot();
+    QCOMPARE(qcp->xAxis->label(), QStringLiteral("t [s]"));
+    QCOMPARE(qcp->yAxis->label(), QStringLiteral("x [m], v [m/s]"));
+    QVERIFY(qcp->interactions().testFlag(QCP::iRangeZoom));
+    QVERIFY(qcp->interactions().testFlag(QCP::iRangeDrag));
+  }
+
+  // The readout at a pixel names x and the nearest sample of each graph.
+  void cursorReadout() {
+    PlotWidget plot;
+    plot.resize(800, 600);
+    plot.setSpec(timeSpec());
+    plot.addRun(circleRun("run 1", 5));  // t = 0, pi/2, pi, 3pi/2, 2pi
+    QCustomPlot* qcp = plot.customPlot();
+    qcp->replot();
+    // Near t = pi: x = -1, v = sin(pi) ~ 0.
+    const double pi = std::acos(-1.0);
+    const QPointF pixel(qcp->xAxis->coordToPixel(pi + 0.1), qcp->yAxis->coordToPixel(0.0));
+    const QString text = plot.readoutAt(pixel);
+    QVERIFY2(text.contains(QStringLiteral("position \u2014 run 1: -1")), qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("x = 3.24")), qPrintable(text));
+
+    // Moving the mouse updates the readout label.
+    QMouseEvent move(QEvent::MouseMove, pixel, Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(qcp, &move);
+    QVERIFY2(plot.readout().contains(QStringLiteral("position \u2014 run 1: -1")),
+             qPrintable(plot.readout()));
+  }
+
+  // PNG: the requested size, with drawn (non-background) pixels.
+  void exportPng() {
+    QTemporaryDir dir;
+    PlotWidget plot;
+    plot.setSpec(timeSpec());
+    plot.addRun(circleRun("run 1"));
+    const QString file = dir.filePath(QStringLiteral("plot.png"));
+    QString error;
+    QVERIFY2(plot.exportPng(file, 640, 480, &error), qPrintable(error));
+    QImage image(file);
+    QCOMPARE(image.size(), QSize(640, 480));
+    QVERIFY(nonBackgroundPixels(image) > 1000);
+  }
+
+  // SVG: an SVG document with the curves' names in it.
+  void exportSvg() {
+    QTemporaryDir dir;
+    PlotWidget plot;
+    plot.setSpec(timeSpec());
+    plot.addRun(circleRun("run 1"));
+    const QString file = dir.filePath(QStringLiteral("plot.svg"));
+    QString error;
+    QVERIFY2(plot.exportSvg(file, 640, 480, &error), qPrintable(error));
+    QFile svg(file);
+    QVERIFY(svg.open(QIODevice::ReadOnly));
+    const QByteArray text = svg.readAll();
+    QVERIFY(text.contains("<svg"));
+    QVERIFY(text.contains("<path") || text.contains("<polyline"));
+  }
+
+  // CSV: a header with two cells per graph, then one row per sample that reads back.
+  void exportCsv() {
+    QTemporaryDir dir;
+    PlotWidget plot;
+    plot.setSpec(timeSpec());
+    const NamedRun run1 = circleRun("run 1", 11), run2 = circleRun("run 2", 7);
+    plot.addRun(run1);
+    plot.addRun(run2);
+    const QString file = dir.filePath(QStringLiteral("plot.csv"));
+    QString error;
+    QVERIFY2(plot.exportCsv(file, &error), qPrintable(error));
+    QFile csv(file);
+    QVERIFY(csv.open(QIODevice::ReadOnly | QIODevice::Text));
+    const QStringList lines = QString::fromUtf8(csv.readAll()).split('\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 1 + 11);
+    QCOMPARE(lines[0].split(',').size(), 8);
+    QVERIFY(
+        lines[0].startsWith(QStringLiteral("position \u2014 run 1: t,position \u2014 run 1: x,")));
+    // Row 3: run 1's values exact, run 2's (7 samples) present.
+    const QStringList cells = lines[3].split(',');
+    QCOMPARE(cells.size(), 8);
+    QCOMPARE(cells[0].toDouble(), run1.table->rows[2][0]);
+    QCOMPARE(cells[1].toDouble(), run1.table->rows[2][1]);
+    QCOMPARE(cells[7].toDouble(), run2.table->rows[2][2]);
+    // Past run 2's end its cells are empty.
+    QVERIFY(lines[10].split(',')[7].isEmpty());
+  }
+
+  // A file that cannot be written: false and a message naming it.
+  void exportErrors() {
+    PlotWidget plot;
+    plot.setSpec(timeSpec());
+    plot.addRun(circleRun("run 1"));
+    const QString bad = QStringLiteral("/nonexistent-dir/plot");
+    QString error;
+    QVERIFY(!plot.exportPng(bad + ".png", 100, 100, &error));
+    QVERIFY(error.contains(bad));
+    QVERIFY(!plot.exportSvg(bad + ".svg", 100, 100, &error));
+    QVERIFY(error.contains(bad));
+    QVERIFY(!plot.exportCsv(bad + ".csv", &error));
+    QVERIFY(error.contains(bad));
+  }
+};
+
+}  // namespace ergon::editor
+
+QTEST_MAIN(ergon::editor::PlotWidgetTest)
+#include "plot_widget_test.moc"

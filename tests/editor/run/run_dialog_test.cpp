@@ -1,0 +1,107 @@
+// RunDialog: defaults from the model, invalid values keep it open with the error shown,
+// valid ones close it with the values entered.
+
+// The core headers come before Qt's (whose `signals` macro would clash with theirs).
+#include "run/run_dialog.h"
+
+#include <QCheckBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QtTest>
+
+namespace ergon::editor {
+
+namespace {
+
+// The dialog's field named `name`.
+QLineEdit* field(RunDialog& dialog, const char* name) {
+  return dialog.findChild<QLineEdit*>(QString::fromLatin1(name));
+}
+
+}  // namespace
+
+class RunDialogTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  // The fields show the model's run settings.
+  void defaultsFromTheModel() {
+    model::Component document;
+    document.run.tEnd = 2.5;
+    document.run.step = 0.001;
+    document.run.rtol = 1e-9;
+    document.run.atol = 1e-12;
+    RunDialog dialog(defaultRunParameters(document));
+    QCOMPARE(field(dialog, "tEnd")->text().toDouble(), 2.5);
+    QCOMPARE(field(dialog, "step")->text().toDouble(), 0.001);
+    QCOMPARE(field(dialog, "rtol")->text().toDouble(), 1e-9);
+    QCOMPARE(field(dialog, "atol")->text().toDouble(), 1e-12);
+    QVERIFY(!dialog.findChild<QCheckBox*>("visual")->isChecked());
+    const RunParameters p = dialog.parameters();
+    QCOMPARE(p.tEnd, 2.5);
+    QCOMPARE(p.atol, 1e-12);
+  }
+
+  // Each invalid value: not accepted, the error names the field.
+  void invalidValuesStayOpen_data() {
+    QTest::addColumn<QString>("name");
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<QString>("errorPart");
+    QTest::newRow("zero step") << "step"
+                               << "0"
+                               << "step";
+    QTest::newRow("negative step") << "step"
+                                   << "-0.1"
+                                   << "step";
+    QTest::newRow("zero end time") << "tEnd"
+                                   << "0"
+                                   << "end time";
+    QTest::newRow("not a number") << "tEnd"
+                                  << "ten"
+                                  << "end time";
+    QTest::newRow("zero rtol") << "rtol"
+                               << "0"
+                               << "relative tolerance";
+    QTest::newRow("negative atol") << "atol"
+                                   << "-1e-8"
+                                   << "absolute tolerance";
+  }
+  void invalidValuesStayOpen() {
+    QFETCH(QString, name);
+    QFETCH(QString, text);
+    QFETCH(QString, errorPart);
+    RunDialog dialog(RunParameters{});
+    dialog.show();
+    field(dialog, name.toLatin1().constData())->setText(text);
+    dialog.accept();
+    QVERIFY(dialog.isVisible());
+    QVERIFY(dialog.result() != QDialog::Accepted);
+    QVERIFY2(dialog.errorText().contains(errorPart), qPrintable(dialog.errorText()));
+    QVERIFY(dialog.findChild<QLabel*>("error")->isVisible());
+  }
+
+  // Valid values: accepted, with what was typed and the 3D view choice.
+  void validValuesAccepted() {
+    RunDialog dialog(RunParameters{});
+    dialog.show();
+    field(dialog, "tEnd")->setText("3");
+    field(dialog, "step")->setText("0.5");
+    field(dialog, "rtol")->setText("1e-7");
+    field(dialog, "atol")->setText("1e-9");
+    dialog.findChild<QCheckBox*>("visual")->setChecked(true);
+    dialog.accept();
+    QCOMPARE(dialog.result(), int(QDialog::Accepted));
+    QVERIFY(dialog.errorText().isEmpty());
+    const RunParameters p = dialog.parameters();
+    QCOMPARE(p.tEnd, 3.0);
+    QCOMPARE(p.step, 0.5);
+    QCOMPARE(p.rtol, 1e-7);
+    QCOMPARE(p.atol, 1e-9);
+    QVERIFY(p.visual);
+  }
+};
+
+}  // namespace ergon::editor
+
+QTEST_MAIN(ergon::editor::RunDialogTest)
+#include "run_dialog_test.moc"
