@@ -9,11 +9,17 @@
 #include <QGraphicsView>
 #include <QString>
 
+// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
+#pragma push_macro("signals")
+#undef signals
 #include "ergon/edit/commands.h"
 #include "ergon/edit/session.h"
 #include "ergon/model/document.h"
+#pragma pop_macro("signals")
 
 namespace ergon::editor {
+
+class DiagramScene;
 
 class DiagramView : public QGraphicsView {
   Q_OBJECT
@@ -59,12 +65,23 @@ class DiagramView : public QGraphicsView {
   bool exportSvg(const QString& file, QString* error = nullptr);
   bool exportPng(const QString& file, QString* error = nullptr);
 
+  /// The scene behind the view (its items, for tests and the benchmark).
+  DiagramScene& diagramScene() const;
+  /// Runs a pending causality analysis at once instead of after its debounce delay.
+  void updateCausalityNow();
+  /// True while a causality analysis waits for its debounce delay.
+  bool causalityPending() const;
+
  signals:
   void selectionChanged();
   /// Double-click on a component instance: its reference ("#Name", "library:...", path).
   void openComponentRequested(const QString& elementId, const QString& ref);
   /// A command failed (an InputError) or a tool has something to say.
   void message(const QString& text);
+
+ protected:
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
 
  private:
   struct Impl;

@@ -1,0 +1,32 @@
+#pragma once
+// Several commands as one user action (one undo step), e.g. reversing every selected bond.
+// Applies them in order and reverts them in reverse order; when one fails, the ones already
+// applied are reverted so that the document is unchanged.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
+#pragma push_macro("signals")
+#undef signals
+#include "ergon/edit/session.h"
+#pragma pop_macro("signals")
+
+namespace ergon::editor {
+
+class CommandGroup : public edit::Command {
+ public:
+  CommandGroup(std::string text, std::vector<std::unique_ptr<edit::Command>> commands);
+
+  std::string text() const override { return text_; }
+  void apply(model::Component& top) override;
+  void revert(model::Component& top) override;
+  std::vector<edit::Change> changes() const override;
+
+ private:
+  std::string text_;
+  std::vector<std::unique_ptr<edit::Command>> commands_;
+};
+
+}  // namespace ergon::editor

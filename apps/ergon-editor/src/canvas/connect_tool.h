@@ -1,0 +1,46 @@
+#pragma once
+// Common part of the DrawBond and DrawSignal tools: press on one element, drag (a dashed
+// preview line follows the mouse), release on another; the subclass makes the one command.
+
+#include <QGraphicsLineItem>
+
+#include "canvas/tool.h"
+// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
+#pragma push_macro("signals")
+#undef signals
+#include "ergon/model/document.h"
+#pragma pop_macro("signals")
+
+namespace ergon::editor {
+
+class ElementItem;
+
+class ConnectTool : public Tool {
+ public:
+  using Tool::Tool;
+  ~ConnectTool() override;
+
+  void press(QGraphicsSceneMouseEvent& event) override;
+  void move(QGraphicsSceneMouseEvent& event) override;
+  void release(QGraphicsSceneMouseEvent& event) override;
+  void cancel() override;
+  Qt::CursorShape cursor() const override { return Qt::CrossCursor; }
+
+ protected:
+  /// The start end at `item` (false with `why` when nothing can start there).
+  virtual bool startAt(const model::Component& component, const ElementItem& item, QPointF pos,
+                       model::Endpoint* end, QString* why) = 0;
+  /// The finish end at `item`.
+  virtual bool finishAt(const model::Component& component, const ElementItem& item,
+                        QPointF pos, model::Endpoint* end, QString* why) = 0;
+  /// The command connecting the two ends.
+  virtual std::unique_ptr<edit::Command> connect(model::Endpoint from, model::Endpoint to) = 0;
+  virtual QColor previewColor() const = 0;
+
+ private:
+  model::Endpoint start_;
+  bool active_ = false;
+  QGraphicsLineItem* preview_ = nullptr;
+};
+
+}  // namespace ergon::editor

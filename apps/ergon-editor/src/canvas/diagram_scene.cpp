@@ -1,0 +1,524 @@
+#include "canvas/diagram_scene.h"
+
+#include <QGraphicsSceneHelpEvent>
+#include <QGraphicsSceneMouseEvent>
+#include <QPainter>
+#include <QToolTip>
+#include <algorithm>
+#include <cmath>
+
+#include "canvas/bond_item.h"
+#include "canvas/bond_variable_names.h"
+#include "canvas/canvas_style.h"
+#include "canvas/connection_signature.h"
+#include "canvas/element_item.h"
+#include "canvas/line_geometry.h"
+#include "canvas/signal_item.h"
+#include "canvas/tool.h"
+// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
+#pragma push_macro("signals")
+#undef signals
+#include "ergon/base/error.h"
+#pragma pop_macro("signals")
+
+// No Qt signals are declared here; the keyword macro would rewrite Component::signals.
+#undef signals
+
+namespace ergon::editor {
+
+using model::ElementKind;
+
+DiagramScene::DiagramScene(edit::Session& session, edit::ComponentPath path, QObject* parent)
+    : QGraphicsScene(parent), session_(session), path_(std::move(path)) {
+  setBackgroundBrush(Qt::white);
+  rebuild();
+}
+
+DiagramScene::~DiagramScene() = default;
+
+const model::Component* DiagramScene::component() const {
+  try {
+    return &session_.component(path_);
+  } catch (const Error&) {
+    return nullptr;
+  }
+}
+
+// Items -----------------------------------------------------------------------------------
+
+void DiagramScene::rebuild() {
+  // Drop everything (the tools' temporary items first), then one item per element, bond and
+  // signal link.
+  if (tool_) tool_->cancel();
+  clear();
+  elements_.clear();
+  bonds_.clear();
+  signals_.clear();
+  bondsOf_.clear();
+  signalsOf_.clear();
+  const model::Component* c = component();
+  if (c == nullptr) return;
+  elements_.reserve(c->elements.size());
+  for (const auto& e : c->elements) addElementItem(e);
+  rebuildConnections();
+}
+
+ElementItem* DiagramScene::addElementItem(const model::Element& element) {
+  auto* item = new ElementItem(element.id);
+  refreshElement(*item, element);
+  addItem(item);
+  elements_[element.id] = item;
+  return item;
+}
+
+void DiagramScene::refreshElement(ElementItem& item, const model::Element& element) {
+  // Instances show the ports of the component they refer to plus those their connections name.
+  std::vector<PortSlot> ports;
+  if (element.kind == ElementKind::Component) {
+    auto ref = element.properties.find("ref");
+    if (ref != element.properties.end() && ref->second.is_string())
+      ports = instancePorts_.portsOf(session_, path_, ref->second.get<std::string>());
+    if (const model::Component* c = component()) addConnectedPorts(*c, element.id, ports);
+  }
+  item.refresh(element, ports);
+}
+
+void DiagramScene::removeElementItem(const std::string& id) {
+  auto it = elements_.find(id);
+  if (it == elements_.end()) return;
+  delete it->second;
+  elements_.erase(it);
+}
+
+void DiagramScene::rebuildConnections() {
+  const model::Component* c = component();
+  size_t bondCount = c ? c->bonds.size() : 0;
+  size_t signalCount = c ? c->signals.size() : 0;
+
+  // The same number of bonds and links: the items stay and re-read their document objects
+  // (cheap, and what a drag with bend points needs per mouse move).
+  if (c && bondCount == bonds_.size() && signalCount == signals_.size()) {
+    std::string signature = connectionSignature(*c);
+    if (signature != signature_) causalityStale_ = true;
+    signature_ = std::move(signature);
+    indexConnections(*c);
+    for (size_t i = 0; i < bondCount; ++i) updateBondLine(static_cast<int>(i));
+    for (size_t i = 0; i < signalCount; ++i) updateSignalLine(static_cast<int>(i));
+    applyDecorations();
+    return;
+  }
+
+  // Otherwise new items, keeping the selection by index where it still exists.
+  causalityStale_ = true;
+  edit::Selection keep = selection();
+  for (BondItem* b : bonds_) delete b;
+  for (SignalItem* s : signals_) delete s;
+  bonds_.clear();
+  signals_.clear();
+  bondsOf_.clear();
+  signalsOf_.clear();
+  signature_.clear();
+  if (c == nullptr) return;
+  signature_ = connectionSignature(*c);
+  bonds_.reserve(bondCount);
+  for (size_t i = 0; i < bondCount; ++i) {
+    auto* item = new BondItem(static_cast<int>(i));
+    bonds_.push_back(item);
+    addItem(item);
+  }
+  signals_.reserve(signalCount);
+  for (size_t i = 0; i < signalCount; ++i) {
+    auto* item = new SignalItem(static_cast<int>(i));
+    signals_.push_back(item);
+    addItem(item);
+  }
+  indexConnections(*c);
+  for (size_t i = 0; i < bondCount; ++i) updateBondLine(static_cast<int>(i));
+  for (size_t i = 0; i < signalCount; ++i) updateSignalLine(static_cast<int>(i));
+  for (int b : keep.bonds)
+    if (BondItem* item = bondItem(b)) item->setSelected(true);
+  for (int s : keep.signals)
+    if (SignalItem* item = signalItem(s)) item->setSelected(true);
+  applyDecorations();
+}
+
+void DiagramScene::indexConnections(const model::Component& c) {
+  bondsOf_.clear();
+  signalsOf_.clear();
+  for (size_t i = 0; i < c.bonds.size(); ++i) {
+    bondsOf_[c.bonds[i].from.element].push_back(static_cast<int>(i));
+    bondsOf_[c.bonds[i].to.element].push_back(static_cast<int>(i));
+  }
+  for (size_t i = 0; i < c.signals.size(); ++i) {
+    signalsOf_[c.signals[i].from.element].push_back(static_cast<int>(i));
+    signalsOf_[c.signals[i].to.element].push_back(static_cast<int>(i));
+  }
+}
+
+std::vector<QPointF> DiagramScene::connectionLine(const model::Endpoint& from,
+                                                  const model::Endpoint& to,
+                                                  const std::vector<model::Point>& bends) const {
+  // Each end leaves its symbol toward the first bend point or the other end's anchor.
+  ElementItem* a = elementItem(from.element);
+  ElementItem* b = elementItem(to.element);
+  if (a == nullptr || b == nullptr) return {};
+  auto anchor = [](const ElementItem& item, const std::string& port) {
+    QPointF slot;
+    return item.slotPosition(port, &slot) ? slot : item.scenePos();
+  };
+  QPointF anchorA = anchor(*a, from.port);
+  QPointF anchorB = anchor(*b, to.port);
+  QPointF towardA = bends.empty() ? anchorB : QPointF(bends.front().x, bends.front().y);
+  QPointF towardB = bends.empty() ? anchorA : QPointF(bends.back().x, bends.back().y);
+  std::vector<QPointF> line;
+  line.reserve(bends.size() + 2);
+  line.push_back(a->attachPoint(from.port, towardA));
+  for (const auto& p : bends) line.emplace_back(p.x, p.y);
+  line.push_back(b->attachPoint(to.port, towardB));
+
+  // At a port marker the line stops at the marker's rim, so that a causal stroke there stays
+  // clear of the instance's outline.
+  QPointF slot;
+  if (a->slotPosition(from.port, &slot))
+    line.front() += unitVector(line.front(), line[1]) * kPortRadius;
+  if (b->slotPosition(to.port, &slot))
+    line.back() += unitVector(line.back(), line[line.size() - 2]) * kPortRadius;
+  return line;
+}
+
+void DiagramScene::updateBondLine(int index) {
+  const model::Component* c = component();
+  BondItem* item = bondItem(index);
+  if (c == nullptr || item == nullptr || static_cast<size_t>(index) >= c->bonds.size()) return;
+  const model::Bond& b = c->bonds[static_cast<size_t>(index)];
+  item->setLine(connectionLine(b.from, b.to, b.points));
+}
+
+void DiagramScene::updateSignalLine(int index) {
+  const model::Component* c = component();
+  SignalItem* item = signalItem(index);
+  if (c == nullptr || item == nullptr || static_cast<size_t>(index) >= c->signals.size()) return;
+  const model::SignalLink& s = c->signals[static_cast<size_t>(index)];
+  item->setLine(connectionLine(s.from, s.to, s.points));
+}
+
+// Changes ---------------------------------------------------------------------------------
+
+void DiagramScene::applyChange(const edit::Change& change) {
+  using Kind = edit::Change::Kind;
+
+  // Anything may have changed, or the definitions instances refer to: start over.
+  if (change.kind == Kind::Document || change.kind == Kind::Definitions) {
+    instancePorts_.clear();
+    causalityStale_ = true;
+    rebuild();
+    return;
+  }
+  if (change.kind == Kind::Component) return;
+
+  // Another component changed: when it is a definition our instances refer to ("#Name"),
+  // their ports may have changed.
+  const model::Component* c = component();
+  if (change.component != path_) {
+    if (change.kind != Kind::Elements || c == nullptr || change.component.empty()) return;
+    refreshInstancesOf("#" + change.component.back());
+    return;
+  }
+  if (c == nullptr) {
+    rebuild();
+    return;
+  }
+
+  // Bonds or links changed: indices may have shifted, so their items are made anew.
+  if (change.kind == Kind::Bonds) {
+    for (const auto& e : c->elements)
+      if (e.kind == ElementKind::Component)
+        if (ElementItem* item = elementItem(e.id)) refreshElement(*item, e);
+    rebuildConnections();
+    return;
+  }
+
+  // Elements changed: refresh, add or remove their items, then redraw what attaches to them.
+  bool addedOrRemoved = false;
+  for (const auto& id : change.ids) {
+    const model::Element* e = c->findElement(id);
+    ElementItem* item = elementItem(id);
+    if (e && item) {
+      refreshElement(*item, *e);
+    } else if (e) {
+      addElementItem(*e);
+      addedOrRemoved = true;
+    } else if (item) {
+      removeElementItem(id);
+      addedOrRemoved = true;
+    }
+  }
+  if (addedOrRemoved || c->bonds.size() != bonds_.size() || c->signals.size() != signals_.size()) {
+    rebuildConnections();
+    return;
+  }
+  for (const auto& id : change.ids) {
+    auto b = bondsOf_.find(id);
+    if (b != bondsOf_.end())
+      for (int index : b->second) updateBondLine(index);
+    auto s = signalsOf_.find(id);
+    if (s != signalsOf_.end())
+      for (int index : s->second) updateSignalLine(index);
+  }
+}
+
+void DiagramScene::refreshInstancesOf(const std::string& ref) {
+  // Only instances whose port list really changed are redrawn (a move inside the definition
+  // changes none).
+  instancePorts_.forget(ref);
+  const model::Component* c = component();
+  for (const auto& e : c->elements) {
+    auto r = e.properties.find("ref");
+    if (e.kind != ElementKind::Component || r == e.properties.end() || r->second != ref) continue;
+    ElementItem* item = elementItem(e.id);
+    if (item == nullptr) continue;
+    std::vector<std::string> before;
+    for (const auto& p : item->symbol().ports) before.push_back(p.name);
+    refreshElement(*item, e);
+    std::vector<std::string> after;
+    for (const auto& p : item->symbol().ports) after.push_back(p.name);
+    if (before == after) continue;
+    auto b = bondsOf_.find(e.id);
+    if (b != bondsOf_.end())
+      for (int index : b->second) updateBondLine(index);
+    auto s = signalsOf_.find(e.id);
+    if (s != signalsOf_.end())
+      for (int index : s->second) updateSignalLine(index);
+  }
+}
+
+void DiagramScene::setCausality(const CausalityTracker* tracker) {
+  causality_ = tracker;
+  causalityUpdated();
+}
+
+void DiagramScene::causalityUpdated() {
+  causalityStale_ = false;
+  applyDecorations();
+}
+
+void DiagramScene::applyDecorations() {
+  // Strokes and finding colours from the last analysis; none while it is out of date.
+  const CausalityResult* result =
+      causality_ && !causalityStale_ ? &causality_->result() : nullptr;
+  for (size_t i = 0; i < bonds_.size(); ++i) {
+    bool known = result && result->valid && i < result->bonds.size() &&
+                 result->bonds.size() == bonds_.size();
+    bonds_[i]->setDecoration(known ? result->bonds[i] : BondDecoration());
+  }
+}
+
+// Lookup ----------------------------------------------------------------------------------
+
+ElementItem* DiagramScene::elementItem(const std::string& id) const {
+  auto it = elements_.find(id);
+  return it == elements_.end() ? nullptr : it->second;
+}
+
+BondItem* DiagramScene::bondItem(int index) const {
+  if (index < 0 || static_cast<size_t>(index) >= bonds_.size()) return nullptr;
+  return bonds_[static_cast<size_t>(index)];
+}
+
+SignalItem* DiagramScene::signalItem(int index) const {
+  if (index < 0 || static_cast<size_t>(index) >= signals_.size()) return nullptr;
+  return signals_[static_cast<size_t>(index)];
+}
+
+QGraphicsItem* DiagramScene::pickAt(QPointF scenePos) const {
+  for (QGraphicsItem* item : items(scenePos, Qt::IntersectsItemShape, Qt::DescendingOrder)) {
+    int t = item->type();
+    if (t == ElementItem::Type || t == BondItem::Type || t == SignalItem::Type) return item;
+  }
+  return nullptr;
+}
+
+ElementItem* DiagramScene::elementAt(QPointF scenePos) const {
+  for (QGraphicsItem* item : items(scenePos, Qt::IntersectsItemShape, Qt::DescendingOrder))
+    if (item->type() == ElementItem::Type) return static_cast<ElementItem*>(item);
+  return nullptr;
+}
+
+// Tooltips --------------------------------------------------------------------------------
+
+QString DiagramScene::bondVariables(int index) const {
+  // From the flat model when the analysis is current, else named from the component.
+  const model::Component* c = component();
+  if (c == nullptr) return {};
+  std::pair<QString, QString> names;
+  if (causality_ && !causalityStale_ && causality_->result().valid &&
+      static_cast<size_t>(index) < causality_->result().variables.size())
+    names = causality_->result().variables[static_cast<size_t>(index)];
+  if (names.first.isEmpty()) names = localBondVariables(*c, index);
+  QString text = names.first + ", " + names.second;
+  if (!path_.empty()) {
+    QString where;
+    for (const auto& p : path_) where += (where.isEmpty() ? "" : "/") + QString::fromStdString(p);
+    text += " (inside each instance of " + where + ")";
+  }
+  return text;
+}
+
+QString DiagramScene::portVariables(const std::string& id, const std::string& port) const {
+  const model::Component* c = component();
+  if (c == nullptr) return {};
+  const model::Element* e = c->findElement(id);
+  auto names = e ? model::powerPortNames(e->kind) : std::vector<std::string>();
+  auto matches = [&](const model::Endpoint& end) {
+    if (end.element != id) return false;
+    if (end.port == port) return true;
+    return names.size() == 1 && (end.port.empty() || port.empty()) &&
+           (end.port == names[0] || port == names[0] || end.port == port);
+  };
+  auto found = bondsOf_.find(id);
+  if (found == bondsOf_.end()) return {};
+  for (int index : found->second) {
+    const model::Bond& b = c->bonds[static_cast<size_t>(index)];
+    if (matches(b.from) || matches(b.to)) return bondVariables(index);
+  }
+  return {};
+}
+
+QString DiagramScene::toolTipAt(QPointF scenePos) const {
+  const model::Component* c = component();
+  QGraphicsItem* item = pickAt(scenePos);
+  if (c == nullptr || item == nullptr) return {};
+
+  // A bond: its ends, its variables and what causality found.
+  if (item->type() == BondItem::Type) {
+    auto* bond = static_cast<BondItem*>(item);
+    const model::Bond& b = c->bonds[static_cast<size_t>(bond->index())];
+    QString text = QString::fromStdString(b.from.text()) + QString(" \u2192 ") +
+                   QString::fromStdString(b.to.text()) + ": " + bondVariables(bond->index());
+    if (!bond->decoration().note.isEmpty()) text += "\n" + bond->decoration().note;
+    return text;
+  }
+  if (item->type() == SignalItem::Type) {
+    const model::SignalLink& s = c->signals[static_cast<size_t>(static_cast<SignalItem*>(item)->index())];
+    return QString::fromStdString(s.from.text()) + QString(" \u2192 ") +
+           QString::fromStdString(s.to.text());
+  }
+
+  // An element: the port under the mouse, or each of its bonds.
+  auto* element = static_cast<ElementItem*>(item);
+  const std::string& id = element->id();
+  std::string port = element->portAt(scenePos);
+  auto names = model::powerPortNames(element->kind());
+  if (port.empty() && names.size() == 1) port = names[0];
+  if (!port.empty()) {
+    QString vars = portVariables(id, port);
+    return QString::fromStdString(id + "." + port) + ": " + (vars.isEmpty() ? "not connected" : vars);
+  }
+  QString text = QString::fromStdString(id + " (" + model::kindName(element->kind()) + ")");
+  auto found = bondsOf_.find(id);
+  if (found != bondsOf_.end()) {
+    for (int index : found->second) {
+      const model::Bond& b = c->bonds[static_cast<size_t>(index)];
+      const model::Endpoint& other = b.from.element == id ? b.to : b.from;
+      text += "\n" + QString::fromStdString((b.from.element == id ? "to " : "from ") + other.text()) +
+              ": " + bondVariables(index);
+    }
+  }
+  return text;
+}
+
+void DiagramScene::helpEvent(QGraphicsSceneHelpEvent* event) {
+  QString text = toolTipAt(event->scenePos());
+  if (text.isEmpty()) {
+    QToolTip::hideText();
+    event->ignore();
+    return;
+  }
+  QToolTip::showText(event->screenPos(), text, event->widget());
+  event->accept();
+}
+
+// Selection -------------------------------------------------------------------------------
+
+edit::Selection DiagramScene::selection() const {
+  edit::Selection s;
+  for (QGraphicsItem* item : selectedItems()) {
+    if (item->type() == ElementItem::Type) s.elements.push_back(static_cast<ElementItem*>(item)->id());
+    if (item->type() == BondItem::Type) s.bonds.push_back(static_cast<BondItem*>(item)->index());
+    if (item->type() == SignalItem::Type) s.signals.push_back(static_cast<SignalItem*>(item)->index());
+  }
+  std::sort(s.elements.begin(), s.elements.end());
+  std::sort(s.bonds.begin(), s.bonds.end());
+  std::sort(s.signals.begin(), s.signals.end());
+  return s;
+}
+
+void DiagramScene::setSelection(const edit::Selection& s) {
+  clearSelection();
+  for (const auto& id : s.elements)
+    if (ElementItem* item = elementItem(id)) item->setSelected(true);
+  for (int b : s.bonds)
+    if (BondItem* item = bondItem(b)) item->setSelected(true);
+  for (int i : s.signals)
+    if (SignalItem* item = signalItem(i)) item->setSelected(true);
+}
+
+// Events to tools --------------------------------------------------------------------------
+
+void DiagramScene::setTools(Tool* tool, Tool* pan) {
+  if (grabbing_ && grabbing_ != tool && grabbing_ != pan) grabbing_ = nullptr;
+  tool_ = tool;
+  pan_ = pan;
+}
+
+void DiagramScene::mousePressEvent(QGraphicsSceneMouseEvent* event) {
+  grabbing_ = event->button() == Qt::MiddleButton ? pan_ : tool_;
+  if (grabbing_) grabbing_->press(*event);
+  event->accept();
+}
+
+void DiagramScene::mouseMoveEvent(QGraphicsSceneMouseEvent* event) {
+  Tool* t = grabbing_ ? grabbing_ : tool_;
+  if (t) t->move(*event);
+  event->accept();
+}
+
+void DiagramScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* event) {
+  Tool* t = grabbing_;
+  grabbing_ = nullptr;
+  if (t) t->release(*event);
+  event->accept();
+}
+
+void DiagramScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent* event) {
+  grabbing_ = event->button() == Qt::MiddleButton ? pan_ : tool_;
+  if (grabbing_) grabbing_->doubleClick(*event);
+  event->accept();
+}
+
+// Grid ------------------------------------------------------------------------------------
+
+void DiagramScene::setGridVisible(bool visible) {
+  gridVisible_ = visible;
+  update();
+}
+
+void DiagramScene::drawBackground(QPainter* painter, const QRectF& rect) {
+  painter->fillRect(rect, Qt::white);
+  if (!gridVisible_ || exporting_) return;
+
+  // Thin lines every grid step; coarser when zoomed out so that they stay a few pixels apart.
+  double scale = std::abs(painter->worldTransform().m11());
+  double step = kGridStep;
+  while (step * scale < 6.0) step *= 5.0;
+  QPen pen(kGridColor, 0.0);
+  painter->setPen(pen);
+  double x0 = std::floor(rect.left() / step) * step;
+  double y0 = std::floor(rect.top() / step) * step;
+  QVector<QLineF> lines;
+  for (double x = x0; x <= rect.right(); x += step) lines.append(QLineF(x, rect.top(), x, rect.bottom()));
+  for (double y = y0; y <= rect.bottom(); y += step) lines.append(QLineF(rect.left(), y, rect.right(), y));
+  painter->drawLines(lines);
+}
+
+}  // namespace ergon::editor

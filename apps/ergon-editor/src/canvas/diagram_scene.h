@@ -1,0 +1,115 @@
+#pragma once
+// The scene of one component: a view over the document. It keeps one graphics item per
+// element (by id), bond and signal link (by index), updates them from the session's change
+// notifications, draws the grid, and hands mouse events to the active tool.
+
+#include <QGraphicsScene>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "canvas/causality_tracker.h"
+#include "canvas/instance_ports.h"
+// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
+#pragma push_macro("signals")
+#undef signals
+#include "ergon/edit/commands.h"
+#pragma pop_macro("signals")
+
+namespace ergon::editor {
+
+class BondItem;
+class ElementItem;
+class SignalItem;
+class Tool;
+
+class DiagramScene : public QGraphicsScene {
+  Q_OBJECT
+ public:
+  DiagramScene(edit::Session& session, edit::ComponentPath path, QObject* parent = nullptr);
+  ~DiagramScene() override;
+
+  edit::Session& session() const { return session_; }
+  const edit::ComponentPath& path() const { return path_; }
+  /// The edited component; nullptr when its path names no definition any more.
+  const model::Component* component() const;
+
+  /// Re-creates every item from the document.
+  void rebuild();
+  /// Updates the items a change concerns (called for every session change).
+  void applyChange(const edit::Change& change);
+  /// Causality to draw (owned by the caller; nullptr: none). Re-read on causalityUpdated().
+  void setCausality(const CausalityTracker* tracker);
+  void causalityUpdated();
+
+  // Items by document object.
+  ElementItem* elementItem(const std::string& id) const;
+  BondItem* bondItem(int index) const;
+  SignalItem* signalItem(int index) const;
+  int bondItemCount() const { return static_cast<int>(bonds_.size()); }
+  int signalItemCount() const { return static_cast<int>(signals_.size()); }
+  /// The topmost element under `scenePos` (nullptr when none).
+  ElementItem* elementAt(QPointF scenePos) const;
+  /// The topmost element, bond or signal item under `scenePos`.
+  QGraphicsItem* pickAt(QPointF scenePos) const;
+
+  /// Text shown when hovering `scenePos`: a port's or bond's variables, a finding's reason.
+  QString toolTipAt(QPointF scenePos) const;
+  /// Hierarchical names of the variables at element `id`'s port `port` ("" for its only one).
+  QString portVariables(const std::string& id, const std::string& port) const;
+
+  edit::Selection selection() const;
+  void setSelection(const edit::Selection& selection);
+
+  /// Tools that receive the mouse events: `tool` for the left and right buttons, `pan`
+  /// for the middle button.
+  void setTools(Tool* tool, Tool* pan);
+  void setGridVisible(bool visible);
+  bool gridVisible() const { return gridVisible_; }
+  /// While exporting the grid is not drawn.
+  void setExporting(bool exporting) { exporting_ = exporting; }
+
+ protected:
+  void mousePressEvent(QGraphicsSceneMouseEvent* event) override;
+  void mouseMoveEvent(QGraphicsSceneMouseEvent* event) override;
+  void mouseReleaseEvent(QGraphicsSceneMouseEvent* event) override;
+  void mouseDoubleClickEvent(QGraphicsSceneMouseEvent* event) override;
+  void helpEvent(QGraphicsSceneHelpEvent* event) override;
+  void drawBackground(QPainter* painter, const QRectF& rect) override;
+
+ private:
+  ElementItem* addElementItem(const model::Element& element);
+  void refreshElement(ElementItem& item, const model::Element& element);
+  void removeElementItem(const std::string& id);
+  /// Re-creates the bond and signal items (indices may have shifted) and the index of
+  /// the connections by element.
+  void rebuildConnections();
+  void indexConnections(const model::Component& component);
+  /// Redraws the instances referring to `ref` whose ports changed.
+  void refreshInstancesOf(const std::string& ref);
+  void updateBondLine(int index);
+  void updateSignalLine(int index);
+  void applyDecorations();
+  std::vector<QPointF> connectionLine(const model::Endpoint& from, const model::Endpoint& to,
+                                      const std::vector<model::Point>& bends) const;
+  QString bondVariables(int index) const;
+
+  edit::Session& session_;
+  edit::ComponentPath path_;
+  std::unordered_map<std::string, ElementItem*> elements_;
+  std::vector<BondItem*> bonds_;
+  std::vector<SignalItem*> signals_;
+  /// Bonds and signal links attached to each element id (indices).
+  std::unordered_map<std::string, std::vector<int>> bondsOf_, signalsOf_;
+  InstancePorts instancePorts_;
+  const CausalityTracker* causality_ = nullptr;
+  bool causalityStale_ = true;   ///< bonds changed since the last analysis
+  std::string signature_;        ///< connectionSignature() the items were made for
+  Tool* tool_ = nullptr;
+  Tool* pan_ = nullptr;
+  Tool* grabbing_ = nullptr;     ///< the tool that got the last press, until release
+  bool gridVisible_ = true;
+  bool exporting_ = false;
+};
+
+}  // namespace ergon::editor

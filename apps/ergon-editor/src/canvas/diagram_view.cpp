@@ -1,0 +1,323 @@
+#include "canvas/diagram_view.h"
+
+#include <QApplication>
+#include <QClipboard>
+#include <QKeyEvent>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+
+#include "canvas/canvas_style.h"
+#include "canvas/causality_tracker.h"
+#include "canvas/command_group.h"
+#include "canvas/diagram_export.h"
+#include "canvas/diagram_scene.h"
+#include "canvas/draw_bond_tool.h"
+#include "canvas/draw_signal_tool.h"
+#include "canvas/element_item.h"
+#include "canvas/line_geometry.h"
+#include "canvas/pan_tool.h"
+#include "canvas/place_element_tool.h"
+#include "canvas/select_tool.h"
+// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
+#pragma push_macro("signals")
+#undef signals
+#include "ergon/base/error.h"
+#pragma pop_macro("signals")
+
+namespace ergon::editor {
+
+namespace {
+
+// Zoom limits and steps.
+constexpr double kMinScale = 0.05;
+constexpr double kMaxScale = 20.0;
+constexpr double kZoomStep = 1.25;
+// Offset of pasted and duplicated elements from the originals [scene units].
+constexpr double kPasteOffset = 2 * kGridStep;
+
+}  // namespace
+
+// The view's state and the services its tools use.
+struct DiagramView::Impl : ToolContext {
+  Impl(DiagramView& v, edit::Session& s, edit::ComponentPath p)
+      : view(v), session(s), componentPath(std::move(p)),
+        diagram(new DiagramScene(s, componentPath, &v)),
+        causality(new CausalityTracker(s, componentPath, &v)),
+        select(*this), place(*this), drawBond(*this), drawSignal(*this), pan(*this) {}
+
+  DiagramScene& scene() override { return *diagram; }
+  QGraphicsView& graphicsView() override { return view; }
+  const edit::ComponentPath& path() const override { return componentPath; }
+
+  bool run(std::unique_ptr<edit::Command> command) override {
+    try {
+      session.execute(std::move(command));
+      return true;
+    } catch (const Error& error) {
+      emit view.message(QString::fromStdString(error.what()));
+      return false;
+    }
+  }
+
+  QPointF snapped(QPointF p) const override { return snap ? snapToGrid(p, kGridStep) : p; }
+  long newDragId() override { return nextDragId++; }
+  void placePrototype(QPointF scenePos) override { view.placeElement(prototype, scenePos); }
+  void openInstance(const std::string& id) override {
+    const model::Component* c = diagram->component();
+    const model::Element* e = c ? c->findElement(id) : nullptr;
+    if (e == nullptr) return;
+    auto ref = e->properties.find("ref");
+    QString refText = ref != e->properties.end() && ref->second.is_string()
+                          ? QString::fromStdString(ref->second.get<std::string>()) : QString();
+    emit view.openComponentRequested(QString::fromStdString(id), refText);
+  }
+  void showMessage(const QString& text) override { emit view.message(text); }
+  void resetCursor() override { view.viewport()->setCursor(activeTool()->cursor()); }
+
+  editor::Tool* activeTool() {
+    switch (toolKind) {
+      case Tool::Select: return &select;
+      case Tool::PlaceElement: return &place;
+      case Tool::DrawBond: return &drawBond;
+      case Tool::DrawSignal: return &drawSignal;
+      case Tool::Pan: return &pan;
+    }
+    return &select;
+  }
+  DiagramView& view;
+  edit::Session& session;
+  edit::ComponentPath componentPath;
+  DiagramScene* diagram;
+  CausalityTracker* causality;
+  SelectTool select;
+  PlaceElementTool place;
+  DrawBondTool drawBond;
+  DrawSignalTool drawSignal;
+  PanTool pan;
+  Tool toolKind = Tool::Select;
+  model::Element prototype;
+  int listener = 0;
+  long nextDragId = 1;
+  bool snap = true;
+};
+
+DiagramView::DiagramView(edit::Session& session, edit::ComponentPath component, QWidget* parent)
+    : QGraphicsView(parent), impl_(new Impl(*this, session, std::move(component))) {
+  // The scene, drawn smoothly, zooming about the mouse.
+  setScene(impl_->diagram);
+  setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
+  setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
+  setResizeAnchor(QGraphicsView::AnchorViewCenter);
+  setDragMode(QGraphicsView::NoDrag);
+  setViewportUpdateMode(QGraphicsView::MinimalViewportUpdate);
+  setFocusPolicy(Qt::StrongFocus);
+  impl_->prototype.kind = model::ElementKind::OneJunction;
+  impl_->diagram->setTools(&impl_->select, &impl_->pan);
+  impl_->diagram->setCausality(impl_->causality);
+
+  // Redraw on the session's changes; causal strokes after the (debounced) analysis.
+  impl_->listener = session.subscribe([this](const edit::Change& change) {
+    impl_->diagram->applyChange(change);
+    impl_->causality->onChange(change);
+  });
+  connect(impl_->causality, &CausalityTracker::updated, this,
+          [this] { impl_->diagram->causalityUpdated(); });
+  connect(impl_->causality, &CausalityTracker::message, this, &DiagramView::message);
+  connect(impl_->diagram, &QGraphicsScene::selectionChanged, this, &DiagramView::selectionChanged);
+}
+
+DiagramView::~DiagramView() {
+  impl_->session.unsubscribe(impl_->listener);
+  impl_->diagram->setTools(nullptr, nullptr);
+  impl_->select.cancel();
+  impl_->drawBond.cancel();
+  impl_->drawSignal.cancel();
+  setScene(nullptr);
+  delete impl_;
+}
+
+edit::Session& DiagramView::session() const { return impl_->session; }
+const edit::ComponentPath& DiagramView::component() const { return impl_->componentPath; }
+
+// Tools -------------------------------------------------------------------------------------
+
+void DiagramView::setTool(Tool tool) {
+  impl_->activeTool()->cancel();
+  impl_->toolKind = tool;
+  impl_->diagram->setTools(impl_->activeTool(), &impl_->pan);
+  impl_->resetCursor();
+}
+
+DiagramView::Tool DiagramView::tool() const { return impl_->toolKind; }
+
+void DiagramView::setPlacementPrototype(const model::Element& prototype) {
+  impl_->prototype = prototype;
+}
+
+std::string DiagramView::placeElement(const model::Element& prototype, QPointF scenePos) {
+  // One addElement command at the (snapped) place; the new element becomes the selection.
+  model::Element element = prototype;
+  QPointF p = impl_->snapped(scenePos);
+  element.position = {p.x(), p.y()};
+  auto command = edit::addElement(impl_->componentPath, std::move(element));
+  const edit::Command* added = command.get();
+  if (!impl_->run(std::move(command))) return {};
+  std::string id = edit::addedElementId(*added);
+  edit::Selection s;
+  s.elements.push_back(id);
+  setSelection(s);
+  return id;
+}
+
+// Selection ---------------------------------------------------------------------------------
+
+edit::Selection DiagramView::selection() const { return impl_->diagram->selection(); }
+
+void DiagramView::setSelection(const edit::Selection& selection) {
+  impl_->diagram->setSelection(selection);
+}
+
+void DiagramView::selectElement(const QString& id) {
+  edit::Selection s;
+  s.elements.push_back(id.toStdString());
+  setSelection(s);
+  if (ElementItem* item = impl_->diagram->elementItem(id.toStdString())) centerOn(item);
+}
+
+// Edit actions ------------------------------------------------------------------------------
+
+void DiagramView::deleteSelection() {
+  edit::Selection s = selection();
+  if (s.empty()) return;
+  impl_->run(edit::removeItems(impl_->componentPath, s));
+}
+
+void DiagramView::copySelection() {
+  const model::Component* c = impl_->diagram->component();
+  edit::Selection s = selection();
+  if (c == nullptr || s.empty()) return;
+  QApplication::clipboard()->setText(QString::fromStdString(edit::copyToText(*c, s)));
+}
+
+void DiagramView::cutSelection() {
+  if (selection().empty()) return;
+  copySelection();
+  deleteSelection();
+}
+
+void DiagramView::paste() {
+  // The clipboard's fragment, offset from where it was copied; the pasted elements selected.
+  std::string text = QApplication::clipboard()->text().toStdString();
+  if (text.empty()) return;
+  auto command = edit::paste(impl_->componentPath, text, {kPasteOffset, kPasteOffset});
+  const edit::Command* pasted = command.get();
+  if (!impl_->run(std::move(command))) return;
+  edit::Selection s;
+  s.elements = edit::pastedElementIds(*pasted);
+  setSelection(s);
+}
+
+void DiagramView::duplicateSelection() {
+  // Copy and paste in one command, without touching the clipboard.
+  const model::Component* c = impl_->diagram->component();
+  edit::Selection s = selection();
+  if (c == nullptr || s.elements.empty()) return;
+  auto command = edit::paste(impl_->componentPath, edit::copyToText(*c, s), {kPasteOffset, kPasteOffset});
+  const edit::Command* pasted = command.get();
+  if (!impl_->run(std::move(command))) return;
+  edit::Selection copy;
+  copy.elements = edit::pastedElementIds(*pasted);
+  setSelection(copy);
+}
+
+void DiagramView::rotateSelection(double degrees) {
+  edit::Selection s = selection();
+  if (s.elements.empty()) return;
+  impl_->run(edit::rotateElements(impl_->componentPath, s.elements, degrees));
+}
+
+void DiagramView::reverseSelectedBonds() {
+  // One command: a single reverse, or a group of them.
+  edit::Selection s = selection();
+  if (s.bonds.empty()) return;
+  if (s.bonds.size() == 1) {
+    impl_->run(edit::reverseBond(impl_->componentPath, s.bonds.front()));
+    return;
+  }
+  std::vector<std::unique_ptr<edit::Command>> reverses;
+  for (int b : s.bonds) reverses.push_back(edit::reverseBond(impl_->componentPath, b));
+  impl_->run(std::make_unique<CommandGroup>(
+      "Reverse " + std::to_string(s.bonds.size()) + " bonds", std::move(reverses)));
+}
+
+// View --------------------------------------------------------------------------------------
+
+namespace {
+
+// Scales `view` by `factor`, keeping the scale within the limits.
+void zoomBy(QGraphicsView& view, double factor) {
+  double current = view.transform().m11();
+  double target = std::clamp(current * factor, kMinScale, kMaxScale);
+  view.scale(target / current, target / current);
+}
+
+}  // namespace
+
+void DiagramView::zoomIn() { zoomBy(*this, kZoomStep); }
+void DiagramView::zoomOut() { zoomBy(*this, 1.0 / kZoomStep); }
+
+void DiagramView::zoomToFit() {
+  QRectF area = exportArea(*impl_->diagram);
+  fitInView(area, Qt::KeepAspectRatio);
+  double s = transform().m11();
+  if (s > kMaxScale || s < kMinScale) zoomBy(*this, 1.0);
+}
+
+void DiagramView::setGridVisible(bool visible) { impl_->diagram->setGridVisible(visible); }
+void DiagramView::setSnapToGrid(bool snap) { impl_->snap = snap; }
+
+bool DiagramView::exportSvg(const QString& file, QString* error) {
+  impl_->causality->flush();
+  QString title = impl_->componentPath.empty() ? QString::fromStdString(impl_->session.document().name)
+                                      : QString::fromStdString(impl_->componentPath.back());
+  return writeSvg(*impl_->diagram, file, title, error);
+}
+
+bool DiagramView::exportPng(const QString& file, QString* error) {
+  impl_->causality->flush();
+  return writePng(*impl_->diagram, file, 2.0, error);
+}
+
+DiagramScene& DiagramView::diagramScene() const { return *impl_->diagram; }
+
+void DiagramView::updateCausalityNow() { impl_->causality->flush(); }
+
+bool DiagramView::causalityPending() const { return impl_->causality->pending(); }
+
+// Events ------------------------------------------------------------------------------------
+
+void DiagramView::wheelEvent(QWheelEvent* event) {
+  // The wheel zooms about the mouse (120 units per notch: one zoom step).
+  double notches = event->angleDelta().y() / 120.0;
+  if (notches == 0.0) return QGraphicsView::wheelEvent(event);
+  zoomBy(*this, std::pow(kZoomStep, notches));
+  event->accept();
+}
+
+void DiagramView::keyPressEvent(QKeyEvent* event) {
+  // Escape abandons the tool's operation; Delete removes the selection.
+  if (event->key() == Qt::Key_Escape) {
+    impl_->activeTool()->cancel();
+    event->accept();
+    return;
+  }
+  if (event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) {
+    deleteSelection();
+    event->accept();
+    return;
+  }
+  QGraphicsView::keyPressEvent(event);
+}
+
+}  // namespace ergon::editor

@@ -1,0 +1,194 @@
+#include "canvas/element_item.h"
+
+#include <QFontMetricsF>
+#include <QPainter>
+#include <QStyleOptionGraphicsItem>
+#include <cmath>
+#include <limits>
+
+#include "canvas/canvas_style.h"
+#include "canvas/symbol_fonts.h"
+
+namespace ergon::editor {
+
+ElementItem::ElementItem(std::string id) : id_(std::move(id)) {
+  setFlag(ItemIsSelectable);
+  setZValue(1.0);
+}
+
+void ElementItem::refresh(const model::Element& element,
+                          const std::vector<PortSlot>& instancePorts) {
+  // Rebuild the cached symbol and the bounds it needs (body, caption, port markers and names).
+  prepareGeometryChange();
+  kind_ = element.kind;
+  symbol_ = makeElementSymbol(element, instancePorts);
+  QRectF r = symbol_.body.adjusted(-kPortRadius - 1, -kPortRadius - 1, kPortRadius + 1,
+                                   kPortRadius + 1);
+  QFontMetricsF m(captionFont());
+  if (!symbol_.caption.isEmpty()) r = r.united(captionRect());
+  if (symbol_.shape == ElementSymbol::Shape::Instance)
+    for (const auto& p : symbol_.ports) r = r.united(portNameRect(p, m));
+  bounds_ = r;
+
+  // Place and turn it as the document says.
+  setPos(element.position.x, element.position.y);
+  setRotation(element.rotation);
+  update();
+}
+
+QPointF ElementItem::attachPoint(const std::string& port, QPointF toward) const {
+  // A port with a fixed place attaches there.
+  QPointF slot;
+  if (slotPosition(port, &slot)) return slot;
+
+  // Otherwise the line from the centre toward the other end leaves the outline here.
+  QPointF d = mapFromScene(toward);
+  QRectF body = symbol_.body.adjusted(-1, -1, 1, 1);
+  double ax = std::abs(d.x()), ay = std::abs(d.y());
+  if (ax < 1e-9 && ay < 1e-9) return scenePos();
+  double tx = ax > 1e-9 ? body.width() / 2 / ax : std::numeric_limits<double>::infinity();
+  double ty = ay > 1e-9 ? body.height() / 2 / ay : std::numeric_limits<double>::infinity();
+  double t = std::min({tx, ty, 1.0});
+  return mapToScene(d * t);
+}
+
+bool ElementItem::slotPosition(const std::string& port, QPointF* scenePos) const {
+  if (port.empty()) return false;
+  for (const auto& p : symbol_.ports) {
+    if (p.name != port) continue;
+    *scenePos = mapToScene(p.pos);
+    return true;
+  }
+  return false;
+}
+
+std::string ElementItem::portNear(QPointF scenePos, bool power, bool signalIn,
+                                  bool signalOut) const {
+  // The nearest port among the wanted roles.
+  QPointF local = mapFromScene(scenePos);
+  std::string best;
+  double bestDistance = std::numeric_limits<double>::infinity();
+  for (const auto& p : symbol_.ports) {
+    bool wanted = (p.role == PortSlot::Role::Power && power) ||
+                  (p.role == PortSlot::Role::SignalIn && signalIn) ||
+                  (p.role == PortSlot::Role::SignalOut && signalOut);
+    if (!wanted) continue;
+    QPointF d = p.pos - local;
+    double distance = d.x() * d.x() + d.y() * d.y();
+    if (distance < bestDistance) {
+      bestDistance = distance;
+      best = p.name;
+    }
+  }
+  return best;
+}
+
+std::string ElementItem::portAt(QPointF scenePos) const {
+  QPointF local = mapFromScene(scenePos);
+  for (const auto& p : symbol_.ports) {
+    QPointF d = p.pos - local;
+    if (d.x() * d.x() + d.y() * d.y() <= 6.0 * 6.0) return p.name;
+  }
+  return {};
+}
+
+QRectF ElementItem::boundingRect() const { return bounds_; }
+
+QPainterPath ElementItem::shape() const {
+  QPainterPath path;
+  path.addRect(symbol_.body.adjusted(-2, -2, 2, 2));
+  return path;
+}
+
+void ElementItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget*) {
+  const bool selected = option->state & QStyle::State_Selected;
+  const QColor ink = selected ? kSelectionColor : kInkColor;
+  painter->setPen(QPen(ink, selected ? 1.6 : 1.0));
+  const QRectF& body = symbol_.body;
+
+  // Outline by shape: none for bond-graph symbols, a box, a rounded box or a tag.
+  switch (symbol_.shape) {
+    case ElementSymbol::Shape::Text:
+      if (selected) {
+        painter->setPen(QPen(kSelectionColor, 1.0, Qt::DashLine));
+        painter->drawRect(body);
+        painter->setPen(QPen(ink));
+      }
+      break;
+    case ElementSymbol::Shape::Block:
+      painter->setBrush(kBlockFill);
+      painter->drawRect(body);
+      break;
+    case ElementSymbol::Shape::Instance:
+      painter->setBrush(kInstanceFill);
+      painter->drawRoundedRect(body, 6, 6);
+      break;
+    case ElementSymbol::Shape::Port:
+      painter->setBrush(Qt::white);
+      painter->drawRoundedRect(body, body.height() / 2, body.height() / 2);
+      break;
+  }
+  painter->setBrush(Qt::NoBrush);
+
+  // Text: the symbol alone, or a title line above a detail line.
+  if (symbol_.shape == ElementSymbol::Shape::Text || symbol_.shape == ElementSymbol::Shape::Port) {
+    painter->setFont(symbolFont());
+    painter->drawText(body, Qt::AlignCenter, symbol_.title);
+  } else {
+    QFontMetricsF big(symbolFont()), small(captionFont());
+    bool blockKindSmall = symbol_.shape == ElementSymbol::Shape::Block;
+    const QFont& titleFont = blockKindSmall ? captionFont() : symbolFont();
+    const QFont& detailFont = blockKindSmall ? symbolFont() : captionFont();
+    double titleH = blockKindSmall ? small.height() : big.height();
+    QRectF titleRect(body.left(), body.top() + kSymbolMargin, body.width(), titleH);
+    QRectF detailRect(body.left(), titleRect.bottom(), body.width(),
+                      body.bottom() - titleRect.bottom() - kSymbolMargin);
+    if (symbol_.detail.isEmpty()) titleRect = body;
+    painter->setFont(titleFont);
+    painter->drawText(titleRect, Qt::AlignCenter, symbol_.title);
+    if (!symbol_.detail.isEmpty()) {
+      painter->setFont(detailFont);
+      if (!blockKindSmall) painter->setPen(kCaptionColor);
+      painter->drawText(detailRect, Qt::AlignCenter, symbol_.detail);
+    }
+  }
+
+  // Ports with a fixed place: a small circle, the port's name outside above the bond.
+  painter->setFont(captionFont());
+  QFontMetricsF m(captionFont());
+  for (const auto& p : symbol_.ports) {
+    if (symbol_.shape != ElementSymbol::Shape::Instance) continue;
+    painter->setPen(QPen(ink, 1.0));
+    painter->setBrush(p.role == PortSlot::Role::Power ? QBrush(Qt::white) : QBrush(kSignalColor));
+    painter->drawEllipse(p.pos, kPortRadius, kPortRadius);
+    painter->setPen(kCaptionColor);
+    QRectF r = portNameRect(p, m);
+    painter->drawText(r, Qt::AlignBottom | (p.pos.x() < 0 ? Qt::AlignRight : Qt::AlignLeft),
+                      QString::fromStdString(p.name));
+  }
+  painter->setBrush(Qt::NoBrush);
+
+  // Caption: under the symbol, or small at its lower right (junction ids).
+  if (!symbol_.caption.isEmpty()) {
+    painter->setFont(captionFont());
+    painter->setPen(selected ? kSelectionColor : kCaptionColor);
+    painter->drawText(captionRect(), Qt::AlignHCenter | Qt::AlignTop, symbol_.caption);
+  }
+}
+
+QRectF ElementItem::captionRect() const {
+  QFontMetricsF m(captionFont());
+  double w = m.horizontalAdvance(symbol_.caption) + 2;
+  if (symbol_.captionAtCorner)
+    return QRectF(symbol_.body.right() - 2, symbol_.body.bottom() - m.height() / 2, w, m.height());
+  return QRectF(-w / 2, symbol_.body.bottom() + 1, w, m.height() + 1);
+}
+
+QRectF ElementItem::portNameRect(const PortSlot& port, const QFontMetricsF& m) const {
+  // Outside the box, just above the port's bond.
+  double w = m.horizontalAdvance(QString::fromStdString(port.name)) + 2;
+  double x = port.pos.x() < 0 ? port.pos.x() - kPortRadius - w : port.pos.x() + kPortRadius;
+  return QRectF(x, port.pos.y() - 1 - m.height(), w, m.height());
+}
+
+}  // namespace ergon::editor

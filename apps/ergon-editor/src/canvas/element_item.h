@@ -1,0 +1,50 @@
+#pragma once
+// The graphics item of one element: refers to it by id and draws the symbol the scene last
+// made from the document (no model state of its own).
+
+#include <QFontMetricsF>
+#include <QGraphicsItem>
+#include <string>
+
+#include "canvas/element_symbol.h"
+
+namespace ergon::editor {
+
+class ElementItem : public QGraphicsItem {
+ public:
+  enum { Type = UserType + 1 };
+  explicit ElementItem(std::string id);
+
+  const std::string& id() const { return id_; }
+  model::ElementKind kind() const { return kind_; }
+  const ElementSymbol& symbol() const { return symbol_; }
+  /// Takes the element's appearance, position and rotation from the document.
+  void refresh(const model::Element& element, const std::vector<PortSlot>& instancePorts);
+
+  /// Scene point where a line toward `toward` (scene) leaves the symbol; a named port with a
+  /// fixed slot (two-ports, instances) attaches at its slot.
+  QPointF attachPoint(const std::string& port, QPointF toward) const;
+  /// True when `port` has a fixed slot; `scenePos` receives its place.
+  bool slotPosition(const std::string& port, QPointF* scenePos) const;
+  /// The slot port nearest to `scenePos` among those with one of the wanted roles; "" when
+  /// the element has no slot ports.
+  std::string portNear(QPointF scenePos, bool power, bool signalIn, bool signalOut) const;
+  /// The slot port within a few units of `scenePos` ("" when none).
+  std::string portAt(QPointF scenePos) const;
+
+  int type() const override { return Type; }
+  QRectF boundingRect() const override;
+  QPainterPath shape() const override;
+  void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
+
+ private:
+  QRectF captionRect() const;
+  QRectF portNameRect(const PortSlot& port, const QFontMetricsF& metrics) const;
+
+  std::string id_;
+  model::ElementKind kind_ = model::ElementKind::OneJunction;
+  ElementSymbol symbol_;
+  QRectF bounds_;
+};
+
+}  // namespace ergon::editor

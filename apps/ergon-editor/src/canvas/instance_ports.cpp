@@ -1,0 +1,80 @@
+#include "canvas/instance_ports.h"
+
+#include <algorithm>
+
+// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
+#pragma push_macro("signals")
+#undef signals
+#include "ergon/base/error.h"
+#pragma pop_macro("signals")
+
+// No Qt signals are declared here; the keyword macro would rewrite Component::signals.
+#undef signals
+
+namespace ergon::editor {
+
+using model::ElementKind;
+
+std::vector<std::string> canvasLibraryDirs(const std::string& file) {
+  std::vector<std::string> dirs = model::ComponentLibrary().libraryDirsFor(file.empty() ? "." : file);
+#ifdef ERGON_SOURCE_MODELS_DIR
+  if (dirs.empty()) dirs.push_back(std::string(ERGON_SOURCE_MODELS_DIR) + "/library");
+#endif
+  return dirs;
+}
+
+const std::vector<PortSlot>& InstancePorts::portsOf(const edit::Session& session,
+                                                    const edit::ComponentPath& path,
+                                                    const std::string& ref) {
+  auto found = cache_.find(ref);
+  if (found != cache_.end()) return found->second;
+  std::vector<PortSlot>& ports = cache_[ref];
+
+  // Resolve from the edited component's definitions, then from the top document's.
+  std::shared_ptr<const model::Component> target;
+  model::ComponentLibrary library(canvasLibraryDirs(session.file()));
+  std::vector<const model::Component*> scopes;
+  try {
+    scopes.push_back(&session.component(path));
+  } catch (const Error&) {
+  }
+  scopes.push_back(&session.document());
+  for (const model::Component* scope : scopes) {
+    try {
+      target = library.resolve(ref, *scope, session.file().empty() ? "./unsaved.bgm" : session.file()).component;
+      break;
+    } catch (const Error&) {
+    }
+  }
+  if (!target) return ports;
+
+  // Its port elements, in document order.
+  for (const auto& e : target->elements) {
+    if (e.kind == ElementKind::PowerPort) ports.push_back({e.id, PortSlot::Role::Power, {}});
+    if (e.kind == ElementKind::SignalInput) ports.push_back({e.id, PortSlot::Role::SignalIn, {}});
+    if (e.kind == ElementKind::SignalOutput) ports.push_back({e.id, PortSlot::Role::SignalOut, {}});
+  }
+  return ports;
+}
+
+void InstancePorts::clear() { cache_.clear(); }
+
+void addConnectedPorts(const model::Component& component, const std::string& id,
+                       std::vector<PortSlot>& ports) {
+  auto add = [&](const model::Endpoint& end, PortSlot::Role role) {
+    if (end.element != id || end.port.empty()) return;
+    bool known = std::any_of(ports.begin(), ports.end(),
+                             [&](const PortSlot& p) { return p.name == end.port; });
+    if (!known) ports.push_back({end.port, role, {}});
+  };
+  for (const auto& b : component.bonds) {
+    add(b.from, PortSlot::Role::Power);
+    add(b.to, PortSlot::Role::Power);
+  }
+  for (const auto& s : component.signals) {
+    add(s.from, PortSlot::Role::SignalOut);
+    add(s.to, PortSlot::Role::SignalIn);
+  }
+}
+
+}  // namespace ergon::editor

@@ -1,0 +1,115 @@
+#include "canvas/select_tool.h"
+
+#include <QApplication>
+#include <QPen>
+
+#include "canvas/canvas_style.h"
+#include "canvas/diagram_scene.h"
+#include "canvas/element_item.h"
+// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
+#pragma push_macro("signals")
+#undef signals
+#include "ergon/edit/commands.h"
+#pragma pop_macro("signals")
+
+namespace ergon::editor {
+
+SelectTool::~SelectTool() { cancel(); }
+
+void SelectTool::press(QGraphicsSceneMouseEvent& event) {
+  if (event.button() != Qt::LeftButton) return;
+  DiagramScene& scene = context_.scene();
+  const bool toggle = event.modifiers() & (Qt::ControlModifier | Qt::ShiftModifier);
+  pressPos_ = event.scenePos();
+  pressScreenPos_ = event.screenPos();
+  QGraphicsItem* hit = scene.pickAt(pressPos_);
+
+  // On empty space: a rubber band (adding to the selection with Ctrl/Shift).
+  if (hit == nullptr) {
+    if (!toggle) scene.clearSelection();
+    state_ = State::Banding;
+    band_ = new QGraphicsRectItem(QRectF(pressPos_, pressPos_));
+    band_->setPen(QPen(kSelectionColor, 0.0, Qt::DashLine));
+    band_->setBrush(QColor(kSelectionColor.red(), kSelectionColor.green(), kSelectionColor.blue(), 30));
+    band_->setZValue(10.0);
+    scene.addItem(band_);
+    return;
+  }
+
+  // On an item: toggle it, or select it (keeping a selection it belongs to).
+  if (toggle) {
+    hit->setSelected(!hit->isSelected());
+    state_ = State::Idle;
+    return;
+  }
+  if (!hit->isSelected()) {
+    scene.clearSelection();
+    hit->setSelected(true);
+  }
+
+  // Pressing an element may start a drag of every selected element.
+  state_ = State::Idle;
+  if (hit->type() != ElementItem::Type) return;
+  state_ = State::Pressed;
+  anchorId_ = static_cast<ElementItem*>(hit)->id();
+  anchorStart_ = hit->pos();
+  dragIds_ = scene.selection().elements;
+  moved_ = QPointF();
+}
+
+void SelectTool::move(QGraphicsSceneMouseEvent& event) {
+  // A drag starts once the mouse has left the press point by the platform's distance.
+  if (state_ == State::Pressed &&
+      (event.screenPos() - pressScreenPos_).manhattanLength() >= QApplication::startDragDistance()) {
+    state_ = State::Dragging;
+    dragId_ = context_.newDragId();
+  }
+  if (state_ == State::Dragging) dragTo(event.scenePos());
+
+  // The band selects what it touches.
+  if (state_ == State::Banding && band_) {
+    QRectF r = QRectF(pressPos_, event.scenePos()).normalized();
+    band_->setRect(r);
+    QPainterPath area;
+    area.addRect(r);
+    const bool add = event.modifiers() & (Qt::ControlModifier | Qt::ShiftModifier);
+    context_.scene().setSelectionArea(area, add ? Qt::AddToSelection : Qt::ReplaceSelection,
+                                      Qt::IntersectsItemShape);
+  }
+}
+
+void SelectTool::dragTo(QPointF scenePos) {
+  // The element under the mouse lands on the grid; the others keep their offsets. Each
+  // mouse move adds the step since the last one to the same drag command.
+  QPointF target = context_.snapped(anchorStart_ + (scenePos - pressPos_));
+  QPointF delta = target - anchorStart_;
+  QPointF step = delta - moved_;
+  if (step.isNull() || dragIds_.empty()) return;
+  if (context_.run(edit::moveElements(context_.path(), dragIds_, {step.x(), step.y()}, dragId_)))
+    moved_ = delta;
+}
+
+void SelectTool::release(QGraphicsSceneMouseEvent& event) {
+  if (state_ == State::Dragging) dragTo(event.scenePos());
+  cancel();
+}
+
+void SelectTool::doubleClick(QGraphicsSceneMouseEvent& event) {
+  // Opening an instance's component.
+  if (event.button() != Qt::LeftButton) return;
+  ElementItem* hit = context_.scene().elementAt(event.scenePos());
+  if (hit && hit->kind() == model::ElementKind::Component) context_.openInstance(hit->id());
+  state_ = State::Idle;
+}
+
+void SelectTool::cancel() {
+  if (band_) {
+    if (band_->scene()) band_->scene()->removeItem(band_);
+    delete band_;
+    band_ = nullptr;
+  }
+  state_ = State::Idle;
+  dragIds_.clear();
+}
+
+}  // namespace ergon::editor

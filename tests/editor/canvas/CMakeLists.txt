@@ -1,0 +1,12 @@
+# QtTest suites of the bond-graph canvas (offscreen Qt), driven through the tools with
+# simulated mouse events; and the canvas benchmark (an executable, not a ctest entry).
+
+ergon_add_qt_test(canvas_tools_test SOURCES canvas_tools_test.cpp DEPS Ergon::editor_canvas)
+ergon_add_qt_test(canvas_edit_test SOURCES canvas_edit_test.cpp DEPS Ergon::editor_canvas)
+ergon_add_qt_test(canvas_causality_test SOURCES canvas_causality_test.cpp DEPS Ergon::editor_canvas)
+ergon_add_qt_test(canvas_export_test SOURCES canvas_export_test.cpp DEPS Ergon::editor_canvas)
+
+add_executable(canvas_benchmark canvas_benchmark.cpp)
+target_link_libraries(canvas_benchmark PRIVATE Ergon::editor_canvas Qt5::Test Ergon::warnings)
+target_include_directories(canvas_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(canvas_benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
