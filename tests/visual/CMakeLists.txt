@@ -52,3 +52,10 @@ target_include_directories(frame_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/.
 target_link_libraries(frame_benchmark PRIVATE Ergon::scene Ergon::geometry ${VTK_LIBRARIES} Ergon::warnings)
 target_compile_definitions(frame_benchmark PRIVATE ERGON_VISUAL_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
 vtk_module_autoinit(TARGETS frame_benchmark MODULES ${VTK_LIBRARIES})
+
+# Benchmark (by hand, under xvfb-run): the robot run coupled to ergon-visual against the uncoupled one.
+add_executable(coupled_run_benchmark coupled_run_benchmark.cpp)
+target_link_libraries(coupled_run_benchmark PRIVATE Ergon::sim Ergon::warnings)
+target_compile_definitions(coupled_run_benchmark PRIVATE ERGON_VISUAL_EXE="$<TARGET_FILE:ergon-visual>"
+  ERGON_VISUAL_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
+add_dependencies(coupled_run_benchmark ergon-visual)
