@@ -1,0 +1,113 @@
+#include "window/library_panel.h"
+
+#include <QMimeData>
+
+// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
+#pragma push_macro("signals")
+#undef signals
+#include "ergon/model/element_kind.h"
+#pragma pop_macro("signals")
+#include "window/element_mime.h"
+#include "window/element_prototypes.h"
+
+namespace ergon::editor {
+
+namespace {
+constexpr int kElementRole = Qt::UserRole + 1;
+}  // namespace
+
+LibraryPanel::LibraryPanel(QWidget* parent) : QTreeWidget(parent) {
+  // A one-column tree whose leaves drag out as elements.
+  setHeaderHidden(true);
+  setDragEnabled(true);
+  setDragDropMode(QAbstractItemView::DragOnly);
+  setSelectionMode(QAbstractItemView::SingleSelection);
+  connect(this, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* item) {
+    if (auto element = elementOf(item)) emit placeRequested(*element);
+  });
+  reload();
+}
+
+void LibraryPanel::reload() {
+  clear();
+  // A group of leaves, each carrying its element's JSON.
+  auto group = [this](const QString& title) {
+    auto* item = new QTreeWidgetItem(this, {title});
+    item->setFlags(Qt::ItemIsEnabled);
+    item->setExpanded(true);
+    return item;
+  };
+  auto leaf = [](QTreeWidgetItem* parent, const QString& text, const model::Element& element,
+                 const QString& tip) {
+    auto* item = new QTreeWidgetItem(parent, {text});
+    item->setData(0, kElementRole, elementToJson(element));
+    item->setToolTip(0, tip);
+    item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsDragEnabled);
+    return item;
+  };
+
+  // Bond-graph elements and signal blocks, by kind.
+  auto* power = group(tr("Bond-graph elements"));
+  for (auto kind : powerKinds()) {
+    const QString name = QString::fromStdString(model::kindName(kind));
+    leaf(power, name, elementPrototype(kind), tr("element %1").arg(name));
+  }
+  auto* blocks = group(tr("Signal blocks"));
+  for (auto kind : signalKinds()) {
+    const QString name = QString::fromStdString(model::kindName(kind));
+    leaf(blocks, name, elementPrototype(kind), tr("block %1").arg(name));
+  }
+
+  // Components of the library directories, grouped by sub-directory.
+  auto* components = group(tr("Components"));
+  std::map<QString, QTreeWidgetItem*> groups;
+  for (const auto& found : libraryComponents(libraryDirectories())) {
+    QTreeWidgetItem* parentItem = components;
+    if (!found.group.isEmpty()) {
+      auto& g = groups[found.group];
+      if (!g) {
+        g = new QTreeWidgetItem(components, {found.group});
+        g->setFlags(Qt::ItemIsEnabled);
+        g->setExpanded(true);
+      }
+      parentItem = g;
+    }
+    model::Element instance = elementPrototype(model::ElementKind::Component);
+    instance.properties["ref"] = found.ref.toStdString();
+    leaf(parentItem, found.ref.section('/', -1), instance, found.ref + "\n" + found.file);
+  }
+  expandAll();
+}
+
+std::optional<model::Element> LibraryPanel::elementOf(const QTreeWidgetItem* item) const {
+  if (!item) return std::nullopt;
+  const QByteArray json = item->data(0, kElementRole).toByteArray();
+  if (json.isEmpty()) return std::nullopt;
+  return elementFromJson(json);
+}
+
+QTreeWidgetItem* LibraryPanel::findItem(const QString& text) const {
+  const auto found = findItems(text, Qt::MatchExactly | Qt::MatchRecursive);
+  for (auto* item : found)
+    if (!item->data(0, kElementRole).toByteArray().isEmpty()) return item;
+  return nullptr;
+}
+
+QStringList LibraryPanel::mimeTypes() const {
+  return {kElementMimeType};
+}
+
+QMimeData* LibraryPanel::mimeData(const QList<QTreeWidgetItem*> items) const {
+  // The first dragged leaf's element.
+  for (auto* item : items) {
+    const QByteArray json = item->data(0, kElementRole).toByteArray();
+    if (json.isEmpty()) continue;
+    auto* mime = new QMimeData;
+    mime->setData(kElementMimeType, json);
+    mime->setText(item->text(0));
+    return mime;
+  }
+  return nullptr;
+}
+
+}  // namespace ergon::editor

@@ -1,0 +1,37 @@
+#pragma once
+// The library dock: element kinds, signal blocks and the components found under the library
+// directories. Items drag onto the canvas as elements (kElementMimeType); activating one
+// asks for it as the placement tool's prototype.
+
+#include <QTreeWidget>
+
+// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
+#pragma push_macro("signals")
+#undef signals
+#include "ergon/model/document.h"
+#pragma pop_macro("signals")
+
+namespace ergon::editor {
+
+class LibraryPanel : public QTreeWidget {
+  Q_OBJECT
+ public:
+  explicit LibraryPanel(QWidget* parent = nullptr);
+
+  /// Refills the list (element kinds and the library directories' components).
+  void reload();
+  /// The element an item stands for (the item's drag data); nullopt for group items.
+  std::optional<model::Element> elementOf(const QTreeWidgetItem* item) const;
+  /// The item whose text is `text` (tests).
+  QTreeWidgetItem* findItem(const QString& text) const;
+
+ signals:
+  /// Double-click or Enter on an item: place this element with the placement tool.
+  void placeRequested(const ergon::model::Element& prototype);
+
+ protected:
+  QMimeData* mimeData(const QList<QTreeWidgetItem*> items) const override;
+  QStringList mimeTypes() const override;
+};
+
+}  // namespace ergon::editor

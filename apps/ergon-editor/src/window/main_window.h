@@ -1,0 +1,197 @@
+#pragma once
+// The editor's main window: model documents in tabs (a DiagramView per component shown),
+// docks for the model tree, the library, the selection's properties, messages and plots;
+// the File, Edit, View and Model menus; autosave and crash recovery; builds and runs on
+// worker threads with progress and Cancel in the status bar.
+
+#include <QMainWindow>
+#include <memory>
+#include <vector>
+
+// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
+#pragma push_macro("signals")
+#undef signals
+#include "ergon/edit/commands.h"
+#pragma pop_macro("signals")
+#include "canvas/diagram_view.h"
+#include "run/run_controller.h"
+#include "window/open_document.h"
+#include "window/recovery_store.h"
+#include "window/window_options.h"
+
+class QAction;
+class QActionGroup;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QPushButton;
+class QStackedWidget;
+class QTabWidget;
+class QTimer;
+
+namespace ergon::editor {
+
+class EquationsWindow;
+class LibraryPanel;
+class MessagesPanel;
+class ModelBuilder;
+class ModelTree;
+class PlotArea;
+class PropertiesPanel;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(WindowOptions options = {}, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Documents ------------------------------------------------------------------------
+
+  /// Opens a .bgm file in a new tab (or shows it when open). A file that fails to load
+  /// shows the loader's message (box and messages dock); returns false then.
+  bool openFile(const QString& file);
+  void newDocument();
+  /// Saves the current document (asks for a name when it has none).
+  bool save();
+  /// Saves the current document as `file` (empty: asks with a file dialog).
+  bool saveAs(const QString& file = {});
+  /// Closes a tab; the document's last tab asks to save its changes. False: cancelled.
+  bool closeTab(int index);
+
+  int tabCount() const;
+  DiagramView* view(int index) const;
+  DiagramView* currentView() const;
+  edit::Session* currentSession() const;
+  /// The tab showing `path` of `session` (opened when needed), made current.
+  DiagramView* showComponent(edit::Session& session, const edit::ComponentPath& path);
+  /// Opens the component an instance refers to: a definition in a tab on the same session,
+  /// another file as a document of its own.
+  bool openComponent(DiagramView* from, const QString& elementId, const QString& ref);
+  /// Selects the element a message names ("comp.path.elem"); false when none is found.
+  bool selectNamedElement(const QString& message);
+
+  // Docks ----------------------------------------------------------------------------
+
+  MessagesPanel* messages() const { return messages_; }
+  PropertiesPanel* properties() const { return properties_; }
+  LibraryPanel* library() const { return library_; }
+  ModelTree* modelTree() const { return modelTree_; }
+  /// The current document's results.
+  PlotArea* plotArea() const;
+
+  // Model ----------------------------------------------------------------------------
+
+  /// Replaces the current component's parameters (one command); false when refused.
+  bool applyParameters(std::vector<model::Parameter> parameters);
+  /// The Parameters… dialog on the current component.
+  void editParameters();
+  /// Builds the current document on a worker thread; the result goes to the messages.
+  bool buildModel();
+  /// Builds, then shows the equations window.
+  void showEquations();
+  /// Runs the current document; its results are added to its plots when it finishes.
+  bool startRun(const RunParameters& parameters);
+  /// The run dialog, then the run (`visual`: with the 3D view).
+  void runWithDialog(bool visual = false);
+  void cancelRun();
+  RunController* runController() const { return run_; }
+  ModelBuilder* builder() const { return builder_; }
+  EquationsWindow* equationsWindow() const { return equations_; }
+  /// The last successful build (null before).
+  std::shared_ptr<const dae::BuiltModel> lastBuild() const { return lastBuild_; }
+  /// The last run's result (null before).
+  std::shared_ptr<const sim::SimulationResult> lastRun() const { return lastRun_; }
+
+  // Autosave and recovery -------------------------------------------------------------
+
+  void setAutosaveInterval(int seconds);
+  /// Writes every modified document's recovery file now.
+  void autosaveNow();
+  /// Offers the recovery files left by a crash; opens those accepted. Returns how many.
+  int recoverCrashedDocuments();
+  RecoveryStore& recoveryStore() { return recovery_; }
+  /// The recovery file of the current document ("" when not autosaved).
+  QString currentRecoveryFile() const;
+  /// The last error shown (load or save).
+  QString lastError() const { return lastError_; }
+
+ signals:
+  void buildFinished(bool ok);
+  void runFinished(const QString& runName);
+  void runFailed(const QString& error);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  // Construction (main_window.cpp).
+  void createDocks();
+  void createActions();
+  void createMenus();
+  void createStatusBar();
+
+  // Documents and tabs (main_window_documents.cpp).
+  OpenDocument* addDocument(std::unique_ptr<edit::Session> session, const QString& untitled = {});
+  OpenDocument* documentOf(const edit::Session* session) const;
+  OpenDocument* currentDocument() const;
+  DiagramView* addTab(OpenDocument* document, const edit::ComponentPath& path);
+  void removeDocument(OpenDocument* document);
+  bool saveDocument(OpenDocument* document, const QString& file);
+  bool confirmClose(OpenDocument* document);
+  void onDocumentChanged(OpenDocument* document, const edit::Change& change);
+  void onCurrentTabChanged();
+  void updateTitles();
+  void updateEditActions();
+  void showError(const QString& text);
+  void fillRecentMenu();
+
+  // Model, runs and messages (main_window_model.cpp).
+  void onBuilt(std::shared_ptr<const dae::BuiltModel> model);
+  void onRunFinished(std::shared_ptr<const sim::SimulationResult> result, const QString& runName);
+  void setRunning(bool running);
+  void forCurrentView(const std::function<void(DiagramView&)>& action);
+  bool selectPath(const QStringList& segments);
+  void exportDiagram(bool svg);
+
+  WindowOptions options_;
+  RecoveryStore recovery_;
+  std::vector<std::unique_ptr<OpenDocument>> documents_;
+  int untitledCount_ = 0;
+  QString lastError_;
+
+  QTabWidget* tabs_ = nullptr;
+  MessagesPanel* messages_ = nullptr;
+  PropertiesPanel* properties_ = nullptr;
+  LibraryPanel* library_ = nullptr;
+  ModelTree* modelTree_ = nullptr;
+  QStackedWidget* plotStack_ = nullptr;
+  EquationsWindow* equations_ = nullptr;
+
+  QTimer* autosave_ = nullptr;
+  ModelBuilder* builder_ = nullptr;
+  RunController* run_ = nullptr;
+  OpenDocument* runDocument_ = nullptr;
+  OpenDocument* buildDocument_ = nullptr;
+  bool equationsAfterBuild_ = false;
+  std::shared_ptr<const dae::BuiltModel> lastBuild_;
+  std::shared_ptr<const sim::SimulationResult> lastRun_;
+
+  QMenu* recentMenu_ = nullptr;
+  QAction* undo_ = nullptr;
+  QAction* redo_ = nullptr;
+  QAction* grid_ = nullptr;
+  QAction* snap_ = nullptr;
+  QActionGroup* tools_ = nullptr;
+  QAction* selectTool_ = nullptr;
+  QAction* bondTool_ = nullptr;
+  QAction* signalTool_ = nullptr;
+  QAction* panTool_ = nullptr;
+  QAction* runAction_ = nullptr;
+  QAction* run3dAction_ = nullptr;
+  QAction* cancelAction_ = nullptr;
+  QLabel* status_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QPushButton* cancelButton_ = nullptr;
+};
+
+}  // namespace ergon::editor

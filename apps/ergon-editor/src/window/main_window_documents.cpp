@@ -1,0 +1,498 @@
+// MainWindow: documents, tabs, files, autosave and recovery.
+
+#include <QAction>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenu>
+#include <QMessageBox>
+#include <QStackedWidget>
+#include <QTabWidget>
+#include <QTimer>
+
+// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
+#pragma push_macro("signals")
+#undef signals
+#include "ergon/base/error.h"
+#include "ergon/model/bgm_file.h"
+#pragma pop_macro("signals")
+#include "window/component_target.h"
+#include "window/element_drop_filter.h"
+#include "window/main_window.h"
+#include "window/messages_panel.h"
+#include "window/model_tree.h"
+#include "window/plot_area.h"
+#include "window/properties_panel.h"
+#include "window/recent_files.h"
+
+namespace ergon::editor {
+
+namespace {
+
+// A key that changes when the document's plot specifications do.
+std::string plotsKeyOf(const model::Component& c) {
+  std::string key;
+  for (const auto& p : c.plots) {
+    key += p.name + "\x1f" + p.title + "\x1f" + p.xLabel + "\x1f" + p.yLabel;
+    for (const auto& s : p.series)
+      key += "\x1e" + s.x + "\x1f" + s.y + "\x1f" + s.label;
+    key += "\x1d";
+  }
+  return key;
+}
+
+QString pathText(const edit::ComponentPath& path) {
+  QStringList parts;
+  for (const auto& p : path)
+    parts << QString::fromStdString(p);
+  return parts.join('/');
+}
+
+}  // namespace
+
+// Documents ---------------------------------------------------------------------------
+
+OpenDocument* MainWindow::addDocument(std::unique_ptr<edit::Session> session,
+                                      const QString& untitled) {
+  // The document, its plots, and the window's subscription to its changes.
+  auto document = std::make_unique<OpenDocument>();
+  OpenDocument* d = document.get();
+  d->session = std::move(session);
+  d->untitledName = untitled;
+  d->plots = new PlotArea(plotStack_);
+  plotStack_->addWidget(d->plots);
+  d->plotsKey = plotsKeyOf(d->session->document());
+  d->plots->setModelPlots(d->session->document().plots);
+  d->listener = d->session->subscribe(
+      [this, d](const edit::Change& change) { onDocumentChanged(d, change); });
+  documents_.push_back(std::move(document));
+  addTab(d, {});
+  return d;
+}
+
+OpenDocument* MainWindow::documentOf(const edit::Session* session) const {
+  for (const auto& d : documents_)
+    if (d->session.get() == session) return d.get();
+  return nullptr;
+}
+
+OpenDocument* MainWindow::currentDocument() const {
+  DiagramView* v = currentView();
+  return v ? documentOf(&v->session()) : nullptr;
+}
+
+int MainWindow::tabCount() const {
+  return tabs_->count();
+}
+
+DiagramView* MainWindow::view(int index) const {
+  return qobject_cast<DiagramView*>(tabs_->widget(index));
+}
+
+DiagramView* MainWindow::currentView() const {
+  return qobject_cast<DiagramView*>(tabs_->currentWidget());
+}
+
+edit::Session* MainWindow::currentSession() const {
+  DiagramView* v = currentView();
+  return v ? &v->session() : nullptr;
+}
+
+PlotArea* MainWindow::plotArea() const {
+  OpenDocument* d = currentDocument();
+  return d ? d->plots : nullptr;
+}
+
+DiagramView* MainWindow::addTab(OpenDocument* document, const edit::ComponentPath& path) {
+  // A view over the component, with the window's view settings and drops from the library.
+  auto* v = new DiagramView(*document->session, path, tabs_);
+  v->setGridVisible(grid_->isChecked());
+  v->setSnapToGrid(snap_->isChecked());
+  auto* drops = new ElementDropFilter(v);
+  connect(drops, &ElementDropFilter::message, this, [this](const QString& text) {
+    messages_->addMessage(text, MessagesPanel::Severity::Error);
+  });
+  connect(v, &DiagramView::message, this,
+          [this](const QString& text) { messages_->addMessage(text); });
+  connect(v, &DiagramView::selectionChanged, this, [this, v] {
+    if (v == currentView())
+      properties_->showSelection(&v->session(), v->component(), v->selection());
+  });
+  connect(v, &DiagramView::openComponentRequested, this,
+          [this, v](const QString& id, const QString& ref) { openComponent(v, id, ref); });
+  const int index = tabs_->addTab(v, document->displayName());
+  tabs_->setCurrentIndex(index);
+  updateTitles();
+  return v;
+}
+
+DiagramView* MainWindow::showComponent(edit::Session& session, const edit::ComponentPath& path) {
+  // An open tab of that component, or a new one.
+  for (int i = 0; i < tabCount(); ++i) {
+    DiagramView* v = view(i);
+    if (&v->session() == &session && v->component() == path) {
+      tabs_->setCurrentIndex(i);
+      return v;
+    }
+  }
+  OpenDocument* d = documentOf(&session);
+  if (!d || !componentAtPath(session.document(), path)) return nullptr;
+  return addTab(d, path);
+}
+
+bool MainWindow::openComponent(DiagramView* from, const QString& elementId, const QString& ref) {
+  if (!from) return false;
+  // Resolve the reference as seen from the component the instance sits in.
+  model::ComponentLibrary library;
+  std::string error;
+  auto target = resolveComponentTarget(from->session().document(), from->component(),
+                                       ref.toStdString(), from->session().file(), library, &error);
+  if (!target) {
+    messages_->addMessage(tr("%1: %2").arg(elementId, QString::fromStdString(error)),
+                          MessagesPanel::Severity::Error);
+    return false;
+  }
+  if (target->local) return showComponent(from->session(), target->path) != nullptr;
+  return openFile(QString::fromStdString(target->file));
+}
+
+void MainWindow::newDocument() {
+  // An empty model named untitled, untitled-2, ...
+  ++untitledCount_;
+  const QString name = untitledCount_ == 1 ? QStringLiteral("untitled")
+                                           : QStringLiteral("untitled-%1").arg(untitledCount_);
+  model::Component document;
+  document.name = name.toStdString();
+  addDocument(std::make_unique<edit::Session>(std::move(document)), name);
+}
+
+bool MainWindow::openFile(const QString& file) {
+  // An open document of that file: show it.
+  const QString path = QFileInfo(file).absoluteFilePath();
+  for (const auto& d : documents_) {
+    if (!d->session->file().empty() &&
+        QFileInfo(QString::fromStdString(d->session->file())).absoluteFilePath() == path) {
+      showComponent(*d->session, {});
+      return true;
+    }
+  }
+
+  // Load; a failure shows the loader's message and leaves the window as it was.
+  model::Component document;
+  try {
+    document = model::loadComponentFile(path.toStdString());
+  } catch (const std::exception& e) {
+    showError(QString::fromStdString(e.what()));
+    return false;
+  }
+
+  // An untouched empty new document gives its place to the opened one.
+  OpenDocument* replaced = nullptr;
+  if (documents_.size() == 1 && documents_.front()->session->file().empty() &&
+      !documents_.front()->session->modified() && documents_.front()->session->historySize() == 0)
+    replaced = documents_.front().get();
+  addDocument(std::make_unique<edit::Session>(std::move(document), path.toStdString()));
+  if (replaced) removeDocument(replaced);
+  RecentFiles::add(path);
+  messages_->addMessage(tr("Opened %1").arg(path));
+  return true;
+}
+
+bool MainWindow::save() {
+  OpenDocument* d = currentDocument();
+  if (!d) return false;
+  if (d->session->file().empty()) return saveAs();
+  return saveDocument(d, QString::fromStdString(d->session->file()));
+}
+
+bool MainWindow::saveAs(const QString& file) {
+  OpenDocument* d = currentDocument();
+  if (!d) return false;
+  QString target = file;
+  if (target.isEmpty()) {
+    target = QFileDialog::getSaveFileName(this, tr("Save model as"), d->displayName(),
+                                          tr("Ergon models (*.bgm)"));
+    if (target.isEmpty()) return false;
+    if (QFileInfo(target).suffix().isEmpty()) target += ".bgm";
+  }
+  return saveDocument(d, QFileInfo(target).absoluteFilePath());
+}
+
+bool MainWindow::saveDocument(OpenDocument* document, const QString& file) {
+  // Atomic save by the session; the recovery file is no longer needed.
+  try {
+    document->session->save(file.toStdString());
+  } catch (const std::exception& e) {
+    showError(QString::fromStdString(e.what()));
+    return false;
+  }
+  recovery_.remove(document->recoverySlot);
+  document->recoverySlot.clear();
+  document->autosavedChanges = document->changes;
+  RecentFiles::add(file);
+  messages_->addMessage(tr("Saved %1").arg(file));
+  updateTitles();
+  return true;
+}
+
+bool MainWindow::confirmClose(OpenDocument* document) {
+  // Ask about unsaved changes: save, discard or keep the document open.
+  if (!document->session->modified()) return true;
+  SaveChoice choice = SaveChoice::Cancel;
+  if (options_.askSave) {
+    choice = options_.askSave(document->displayName());
+  } else {
+    const auto answer = QMessageBox::question(
+        this, tr("Unsaved changes"),
+        tr("%1 has unsaved changes. Save them?").arg(document->displayName()),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    choice = answer == QMessageBox::Save      ? SaveChoice::Save
+             : answer == QMessageBox::Discard ? SaveChoice::Discard
+                                              : SaveChoice::Cancel;
+  }
+  if (choice == SaveChoice::Cancel) return false;
+  if (choice == SaveChoice::Discard) return true;
+  if (!document->session->file().empty())
+    return saveDocument(document, QString::fromStdString(document->session->file()));
+  const QString target = QFileDialog::getSaveFileName(
+      this, tr("Save model as"), document->displayName(), tr("Ergon models (*.bgm)"));
+  return !target.isEmpty() && saveDocument(document, QFileInfo(target).absoluteFilePath());
+}
+
+bool MainWindow::closeTab(int index) {
+  DiagramView* v = view(index);
+  if (!v) return false;
+  OpenDocument* d = documentOf(&v->session());
+  // Other tabs of the same document: only this view goes.
+  int tabsOfDocument = 0;
+  for (int i = 0; i < tabCount(); ++i)
+    tabsOfDocument += &view(i)->session() == &v->session();
+  if (tabsOfDocument > 1) {
+    tabs_->removeTab(index);
+    delete v;
+    return true;
+  }
+  // The document's last tab: ask, then close the document; keep one tab open.
+  if (!confirmClose(d)) return false;
+  recovery_.remove(d->recoverySlot);
+  d->recoverySlot.clear();
+  removeDocument(d);
+  if (tabCount() == 0) newDocument();
+  return true;
+}
+
+void MainWindow::removeDocument(OpenDocument* document) {
+  // Its views first (they refer to the session), then its plots and the session.
+  if (runDocument_ == document) runDocument_ = nullptr;
+  if (buildDocument_ == document) buildDocument_ = nullptr;
+  for (int i = tabCount(); i-- > 0;) {
+    DiagramView* v = view(i);
+    if (&v->session() != document->session.get()) continue;
+    tabs_->removeTab(i);
+    delete v;
+  }
+  document->session->unsubscribe(document->listener);
+  recovery_.release(document->recoverySlot);
+  plotStack_->removeWidget(document->plots);
+  document->plots->deleteLater();
+  for (auto it = documents_.begin(); it != documents_.end(); ++it) {
+    if (it->get() == document) {
+      documents_.erase(it);
+      break;
+    }
+  }
+  onCurrentTabChanged();
+}
+
+// Changes and titles ------------------------------------------------------------------
+
+void MainWindow::onDocumentChanged(OpenDocument* document, const edit::Change& change) {
+  ++document->changes;
+  updateTitles();
+
+  // Tabs of definitions that are gone (an undone "make component") close, once the
+  // command that removed them has returned.
+  using Kind = edit::Change::Kind;
+  if (change.kind == Kind::Definitions || change.kind == Kind::Document) {
+    QTimer::singleShot(0, this, [this, session = document->session.get()] {
+      for (int i = tabCount(); i-- > 0;) {
+        DiagramView* v = view(i);
+        if (&v->session() == session && !componentAtPath(session->document(), v->component())) {
+          tabs_->removeTab(i);
+          v->deleteLater();
+        }
+      }
+    });
+  }
+  if (document != currentDocument()) return;
+  updateEditActions();
+
+  // The hierarchy and the properties shown follow the document.
+  if (change.kind == Kind::Elements || change.kind == Kind::Definitions ||
+      change.kind == Kind::Document)
+    modelTree_->refresh();
+  properties_->refresh();
+
+  // The document's plots: rebuilt when their specifications changed.
+  const std::string key = plotsKeyOf(document->session->document());
+  if (key != document->plotsKey) {
+    document->plotsKey = key;
+    document->plots->setModelPlots(document->session->document().plots);
+  }
+}
+
+void MainWindow::onCurrentTabChanged() {
+  // Title, history actions, docks and plots follow the current tab.
+  updateTitles();
+  updateEditActions();
+  OpenDocument* d = currentDocument();
+  DiagramView* v = currentView();
+  modelTree_->showDocument(d ? d->session.get() : nullptr, d ? d->displayName() : QString());
+  if (v) {
+    properties_->showSelection(&v->session(), v->component(), v->selection());
+    if (QAction* checked = tools_->checkedAction())
+      v->setTool(static_cast<DiagramView::Tool>(checked->data().toInt()));
+  } else {
+    properties_->showSelection(nullptr, {}, {});
+  }
+  if (d) plotStack_->setCurrentWidget(d->plots);
+}
+
+void MainWindow::updateTitles() {
+  // Tabs: "name.bgm", "name.bgm #Cell", with "*" while modified; the window: the current.
+  for (int i = 0; i < tabCount(); ++i) {
+    DiagramView* v = view(i);
+    OpenDocument* d = documentOf(&v->session());
+    if (!d) continue;
+    QString text = d->displayName();
+    if (!v->component().empty()) text += " #" + pathText(v->component());
+    if (d->session->modified()) text += "*";
+    tabs_->setTabText(i, text);
+    tabs_->setTabToolTip(i, QString::fromStdString(d->session->file()));
+  }
+  OpenDocument* d = currentDocument();
+  if (!d) {
+    setWindowTitle(tr("Ergon"));
+    return;
+  }
+  setWindowTitle(
+      QStringLiteral("%1%2 — Ergon").arg(d->displayName(), d->session->modified() ? "*" : ""));
+}
+
+void MainWindow::updateEditActions() {
+  edit::Session* s = currentSession();
+  undo_->setEnabled(s && s->canUndo());
+  redo_->setEnabled(s && s->canRedo());
+  undo_->setText(s && s->canUndo() ? tr("&Undo %1").arg(QString::fromStdString(s->undoText()))
+                                   : tr("&Undo"));
+  redo_->setText(s && s->canRedo() ? tr("&Redo %1").arg(QString::fromStdString(s->redoText()))
+                                   : tr("&Redo"));
+}
+
+void MainWindow::showError(const QString& text) {
+  // In the messages dock always; in a box (not blocking) unless the options say no.
+  lastError_ = text;
+  messages_->addMessage(text, MessagesPanel::Severity::Error);
+  status_->setText(text.left(160));
+  if (!options_.errorDialogs) return;
+  auto* box = new QMessageBox(QMessageBox::Warning, tr("Ergon"), text, QMessageBox::Ok, this);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
+void MainWindow::fillRecentMenu() {
+  recentMenu_->clear();
+  const QStringList files = RecentFiles::list();
+  for (const QString& f : files)
+    recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] { openFile(f); })
+        ->setToolTip(f);
+  if (files.isEmpty()) recentMenu_->addAction(tr("(none)"))->setEnabled(false);
+  recentMenu_->addSeparator();
+  recentMenu_->addAction(tr("Clear list"), this, [] { RecentFiles::clear(); });
+}
+
+// Autosave and recovery ---------------------------------------------------------------
+
+void MainWindow::setAutosaveInterval(int seconds) {
+  options_.autosaveSeconds = seconds;
+  autosave_->stop();
+  if (seconds > 0) autosave_->start(seconds * 1000);
+}
+
+QString MainWindow::currentRecoveryFile() const {
+  OpenDocument* d = currentDocument();
+  return d ? d->recoverySlot : QString();
+}
+
+void MainWindow::autosaveNow() {
+  // Modified documents changed since their last autosave; saved ones need none.
+  for (auto& d : documents_) {
+    if (!d->session->modified()) {
+      recovery_.remove(d->recoverySlot);
+      d->recoverySlot.clear();
+      continue;
+    }
+    if (!d->recoverySlot.isEmpty() && d->changes == d->autosavedChanges) continue;
+    if (d->recoverySlot.isEmpty()) d->recoverySlot = recovery_.newSlot();
+    try {
+      recovery_.write(d->recoverySlot, d->session->document(),
+                      QString::fromStdString(d->session->file()));
+      d->autosavedChanges = d->changes;
+    } catch (const std::exception& e) {
+      messages_->addMessage(tr("autosave failed: %1").arg(e.what()),
+                            MessagesPanel::Severity::Warning);
+    }
+  }
+}
+
+int MainWindow::recoverCrashedDocuments() {
+  int recovered = 0;
+  for (const RecoveryEntry& entry : recovery_.orphans()) {
+    // Ask (or let the test's decision answer).
+    const QString what = entry.originalFile.isEmpty() ? entry.name : entry.originalFile;
+    bool accept = false;
+    if (options_.acceptRecovery) {
+      accept = options_.acceptRecovery(entry);
+    } else {
+      accept = QMessageBox::question(
+                   this, tr("Recover unsaved changes"),
+                   tr("Ergon did not exit cleanly. Recover the unsaved changes of %1, "
+                      "autosaved %2?")
+                       .arg(what, entry.saved.toLocalTime().toString()),
+                   QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
+    }
+
+    // Accepted: open it as a modified document of its original file, autosaved anew.
+    if (accept) {
+      try {
+        model::Component document = model::loadComponentFile(entry.recoveryFile.toStdString());
+        auto session =
+            std::make_unique<edit::Session>(model::Component{}, entry.originalFile.toStdString());
+        session->replaceDocument(std::move(document));
+        OpenDocument* d =
+            addDocument(std::move(session), entry.name.isEmpty() ? tr("recovered") : entry.name);
+        d->changes = 1;
+        messages_->addMessage(tr("Recovered %1 from %2").arg(what, entry.recoveryFile));
+        ++recovered;
+      } catch (const std::exception& e) {
+        showError(tr("cannot recover %1: %2").arg(entry.recoveryFile, e.what()));
+        continue;
+      }
+    }
+    recovery_.discard(entry);
+  }
+  if (recovered > 0) {
+    // Keep the recovered state safe at once, and drop an untouched empty first document.
+    autosaveNow();
+    for (auto& d : documents_) {
+      if (d->session->file().empty() && !d->session->modified() && d->session->historySize() == 0 &&
+          documents_.size() > 1) {
+        removeDocument(d.get());
+        break;
+      }
+    }
+  }
+  return recovered;
+}
+
+}  // namespace ergon::editor

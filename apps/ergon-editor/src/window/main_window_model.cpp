@@ -1,0 +1,275 @@
+// MainWindow: parameters, builds, equations, runs, plots, and the messages' elements.
+
+#include <QAction>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+
+// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
+#pragma push_macro("signals")
+#undef signals
+#include "ergon/dae/equation_listing.h"
+#include "ergon/edit/commands.h"
+#pragma pop_macro("signals")
+#include "run/build_summary.h"
+#include "run/run_dialog.h"
+#include "window/component_target.h"
+#include "window/equations_window.h"
+#include "window/main_window.h"
+#include "window/message_targets.h"
+#include "window/messages_panel.h"
+#include "window/model_builder.h"
+#include "window/parameters_dialog.h"
+#include "window/plot_area.h"
+
+namespace ergon::editor {
+
+void MainWindow::forCurrentView(const std::function<void(DiagramView&)>& action) {
+  // Edit actions go to the current diagram; a refused command becomes a message.
+  DiagramView* v = currentView();
+  if (!v) return;
+  try {
+    action(*v);
+  } catch (const std::exception& e) {
+    messages_->addMessage(QString::fromStdString(e.what()), MessagesPanel::Severity::Error);
+  }
+}
+
+// Parameters ------------------------------------------------------------------------------
+
+bool MainWindow::applyParameters(std::vector<model::Parameter> parameters) {
+  DiagramView* v = currentView();
+  if (!v) return false;
+  try {
+    v->session().execute(edit::setParameters(v->component(), std::move(parameters)));
+    return true;
+  } catch (const std::exception& e) {
+    messages_->addMessage(QString::fromStdString(e.what()), MessagesPanel::Severity::Error);
+    return false;
+  }
+}
+
+void MainWindow::editParameters() {
+  // The current component's parameters; OK applies them as one command.
+  DiagramView* v = currentView();
+  if (!v) return;
+  const model::Component* c = componentAtPath(v->session().document(), v->component());
+  if (!c) return;
+  ParametersDialog dialog(c->parameters, this);
+  if (dialog.exec() == QDialog::Accepted) applyParameters(dialog.parameters());
+}
+
+// Build and equations ------------------------------------------------------------------------
+
+bool MainWindow::buildModel() {
+  OpenDocument* d = currentDocument();
+  if (!d) return false;
+  if (builder_->running()) {
+    messages_->addMessage(tr("A build is already running"));
+    return false;
+  }
+  // The whole document is built, whichever of its components the tab shows.
+  buildDocument_ = d;
+  messages_->addMessage(tr("Building %1…").arg(d->displayName()));
+  status_->setText(tr("Building %1…").arg(d->displayName()));
+  return builder_->start(d->session->document(), QString::fromStdString(d->session->file()));
+}
+
+void MainWindow::showEquations() {
+  equationsAfterBuild_ = true;
+  if (!buildModel()) equationsAfterBuild_ = builder_->running();
+}
+
+void MainWindow::onBuilt(std::shared_ptr<const dae::BuiltModel> model) {
+  // Counts and diagnostics to the messages; the equations window when asked for.
+  lastBuild_ = model;
+  const QString title =
+      buildDocument_ ? buildDocument_->displayName() : QString::fromStdString(model->document.name);
+  for (const QString& line : buildSummary(*model))
+    messages_->addMessage(line);
+  status_->setText(tr("Built %1").arg(title));
+  if (equationsAfterBuild_) {
+    equationsAfterBuild_ = false;
+    if (equations_) equations_->close();
+    equations_ = new EquationsWindow(
+        title, QString::fromStdString(dae::equationListing(*model, title.toStdString())), this);
+    connect(equations_, &QObject::destroyed, this, [this](QObject* o) {
+      if (o == equations_) equations_ = nullptr;
+    });
+    equations_->show();
+  }
+  buildDocument_ = nullptr;
+  emit buildFinished(true);
+}
+
+// Runs -----------------------------------------------------------------------------------
+
+bool MainWindow::startRun(const RunParameters& parameters) {
+  OpenDocument* d = currentDocument();
+  if (!d) return false;
+  // The run builds and integrates on its worker; the window shows progress meanwhile.
+  QString error;
+  if (!run_->start(d->session->document(), QString::fromStdString(d->session->file()), parameters,
+                   &error)) {
+    messages_->addMessage(error, MessagesPanel::Severity::Error);
+    return false;
+  }
+  runDocument_ = d;
+  messages_->addMessage(tr("Running %1 to t = %2 s%3…")
+                            .arg(d->displayName())
+                            .arg(parameters.tEnd)
+                            .arg(parameters.visual ? tr(" with the 3D view") : QString()));
+  setRunning(true);
+  return true;
+}
+
+void MainWindow::runWithDialog(bool visual) {
+  // The run dialog, defaulting to the model's run settings.
+  OpenDocument* d = currentDocument();
+  if (!d) return;
+  RunParameters defaults = defaultRunParameters(d->session->document());
+  defaults.visual = visual;
+  RunDialog dialog(defaults, this);
+  if (dialog.exec() == QDialog::Accepted) startRun(dialog.parameters());
+}
+
+void MainWindow::cancelRun() {
+  if (run_->running()) {
+    run_->cancel();
+    status_->setText(tr("Cancelling…"));
+  }
+}
+
+void MainWindow::onRunFinished(std::shared_ptr<const sim::SimulationResult> result,
+                               const QString& runName) {
+  // The table goes to the plots of the document that ran.
+  setRunning(run_->running());
+  lastRun_ = result;
+  if (!result) {
+    emit runFinished(runName);
+    return;
+  }
+  const auto& table = result->table;
+  const double tLast = table.rows.empty() || table.rows.back().empty() ? 0.0 : table.rows.back()[0];
+  const bool ok = result->run.status == solver::RunStatus::Finished;
+  messages_->addMessage(tr("%1: %2 samples to t = %3 s in %4 s")
+                            .arg(runName)
+                            .arg(table.rows.size())
+                            .arg(tLast, 0, 'g', 6)
+                            .arg(result->solveSeconds, 0, 'g', 3),
+                        ok ? MessagesPanel::Severity::Info : MessagesPanel::Severity::Warning);
+  if (!result->run.message.empty())
+    messages_->addMessage(QString::fromStdString(result->run.message),
+                          ok ? MessagesPanel::Severity::Info : MessagesPanel::Severity::Error);
+  for (const auto& note : result->notes)
+    messages_->addMessage(QString::fromStdString(note));
+  if (runDocument_ && runDocument_->plots)
+    runDocument_->plots->addRun(
+        {runName, std::shared_ptr<const sim::ResultTable>(result, &result->table)});
+  status_->setText(ok ? tr("%1 finished").arg(runName) : tr("%1 ended early").arg(runName));
+  emit runFinished(runName);
+}
+
+void MainWindow::setRunning(bool running) {
+  progress_->setVisible(running);
+  cancelButton_->setVisible(running);
+  cancelAction_->setEnabled(running);
+  runAction_->setEnabled(!running);
+  run3dAction_->setEnabled(!running);
+  if (running) progress_->setValue(0);
+}
+
+// Diagram export -----------------------------------------------------------------------
+
+void MainWindow::exportDiagram(bool svg) {
+  DiagramView* v = currentView();
+  OpenDocument* d = currentDocument();
+  if (!v || !d) return;
+  const QString suggested =
+      QFileInfo(d->displayName()).completeBaseName() + (svg ? ".svg" : ".png");
+  const QString file = QFileDialog::getSaveFileName(this, tr("Export diagram"), suggested,
+                                                    svg ? tr("SVG (*.svg)") : tr("PNG (*.png)"));
+  if (file.isEmpty()) return;
+  QString error;
+  const bool ok = svg ? v->exportSvg(file, &error) : v->exportPng(file, &error);
+  if (ok)
+    messages_->addMessage(tr("Exported %1").arg(file));
+  else
+    showError(error.isEmpty() ? tr("cannot write %1").arg(file) : error);
+}
+
+// Elements named by messages ---------------------------------------------------------------
+
+bool MainWindow::selectNamedElement(const QString& message) {
+  for (const QString& target : messageTargets(message))
+    if (selectPath(target.split('.'))) return true;
+  return false;
+}
+
+bool MainWindow::selectPath(const QStringList& segments) {
+  OpenDocument* d = currentDocument();
+  if (!d || segments.isEmpty()) return false;
+
+  // Walk the instances from the top: into definitions of this document, or into other
+  // files; the first segment that is not an instance with more to follow is the element.
+  const model::Component* top = &d->session->document();
+  std::shared_ptr<const model::Component> held;  // a referenced file's component
+  std::string file = d->session->file();
+  bool inDocument = true;
+  edit::ComponentPath path;
+  const model::Component* component = top;
+  model::ComponentLibrary library;
+  for (int i = 0; i < segments.size(); ++i) {
+    const model::Element* element = component->findElement(segments[i].toStdString());
+    if (!element) return false;
+    const bool more = i + 1 < segments.size();
+    if (element->kind == model::ElementKind::Component && more) {
+      auto ref = element->properties.find("ref");
+      if (ref != element->properties.end() && ref->second.is_string()) {
+        auto target =
+            resolveComponentTarget(*top, path, ref->second.get<std::string>(), file, library);
+        const model::Component* next = nullptr;
+        std::shared_ptr<const model::Component> nextHeld;
+        if (target && target->local) {
+          next = componentAtPath(*top, target->path);
+        } else if (target) {
+          try {
+            nextHeld = library.resolve(ref->second.get<std::string>(), *component, file).component;
+            next = nextHeld.get();
+          } catch (const std::exception&) {
+            next = nullptr;
+          }
+        }
+        if (next && next->findElement(segments[i + 1].toStdString())) {
+          if (target->local) {
+            path = target->path;
+          } else {
+            held = nextHeld;
+            top = held.get();
+            file = target->file;
+            path.clear();
+            inDocument = false;
+          }
+          component = next;
+          continue;
+        }
+      }
+    }
+
+    // The element: its component's tab (the referenced file opened when needed).
+    edit::Session* session = d->session.get();
+    if (!inDocument) {
+      if (!openFile(QString::fromStdString(file))) return false;
+      session = currentSession();
+    }
+    DiagramView* v = session ? showComponent(*session, path) : nullptr;
+    if (!v) return false;
+    v->selectElement(segments[i]);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace ergon::editor

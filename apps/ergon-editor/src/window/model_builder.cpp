@@ -1,0 +1,59 @@
+#include "window/model_builder.h"
+
+#include <QThread>
+
+#include "run/document_copy.h"
+
+namespace ergon::editor {
+
+/// What the worker leaves for the GUI thread.
+struct ModelBuilder::Outcome {
+  std::shared_ptr<const dae::BuiltModel> model;
+  QString error;
+};
+
+ModelBuilder::ModelBuilder(QObject* parent) : QObject(parent) {}
+
+ModelBuilder::~ModelBuilder() {
+  if (thread_) {
+    thread_->wait();
+    delete thread_;
+  }
+}
+
+bool ModelBuilder::start(const model::Component& document, const QString& file) {
+  if (thread_) return false;
+
+  // The worker builds its own deep copy of the document (the editor goes on changing the
+  // original); errors become the outcome's message.
+  auto outcome = std::make_shared<Outcome>();
+  outcome_ = outcome;
+  const std::string path = file.toStdString();
+  thread_ = QThread::create([outcome, copy = deepCopy(document), path] {
+    try {
+      outcome->model = std::make_shared<const dae::BuiltModel>(dae::buildModel(copy, path));
+    } catch (const std::exception& e) {
+      outcome->error = QString::fromStdString(e.what());
+    }
+  });
+
+  // Back on the GUI thread (the thread object lives here): report and clean up.
+  connect(thread_, &QThread::finished, this, [this, outcome] {
+    if (thread_) {
+      thread_->deleteLater();
+      thread_ = nullptr;
+    }
+    if (outcome->model)
+      emit built(outcome->model);
+    else
+      emit failed(outcome->error.isEmpty() ? tr("the build failed") : outcome->error);
+  });
+  thread_->start();
+  return true;
+}
+
+void ModelBuilder::wait() {
+  if (thread_) thread_->wait();
+}
+
+}  // namespace ergon::editor

@@ -1,0 +1,32 @@
+#pragma once
+// One document open in a window: its editing session (shared by the tabs of its
+// definitions), autosave state and results.
+
+#include <QString>
+#include <memory>
+
+// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
+#pragma push_macro("signals")
+#undef signals
+#include "ergon/edit/session.h"
+#pragma pop_macro("signals")
+
+namespace ergon::editor {
+
+class PlotArea;
+
+struct OpenDocument {
+  std::unique_ptr<edit::Session> session;
+  int listener = 0;           ///< the window's subscription to the session
+  QString untitledName;       ///< the name shown while the document has no file
+  QString recoverySlot;       ///< its autosave file ("" until first autosaved)
+  long changes = 0;           ///< changes announced so far
+  long autosavedChanges = 0;  ///< `changes` at the last autosave
+  PlotArea* plots = nullptr;  ///< its results (owned by the plot dock's stack)
+  std::string plotsKey;       ///< the document plots shown, to see when they change
+
+  /// The file name shown in tabs and the title ("robot.bgm", "untitled").
+  QString displayName() const;
+};
+
+}  // namespace ergon::editor

@@ -1,0 +1,104 @@
+#include "window/plot_area.h"
+
+#include <QPushButton>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+#include "window/default_plot.h"
+#include "window/new_plot_dialog.h"
+
+namespace ergon::editor {
+
+PlotArea::PlotArea(QWidget* parent) : QWidget(parent) {
+  // Tabs of plots, "New plot" in the corner.
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  tabs_ = new QTabWidget(this);
+  tabs_->setDocumentMode(true);
+  auto* newPlot = new QPushButton(tr("New plot…"), tabs_);
+  newPlot->setObjectName("newPlotButton");
+  tabs_->setCornerWidget(newPlot, Qt::TopRightCorner);
+  connect(newPlot, &QPushButton::clicked, this, &PlotArea::newPlotDialog);
+  layout->addWidget(tabs_);
+}
+
+void PlotArea::insert(const model::PlotSpec& spec, bool fromModel) {
+  // A plot widget over every run so far; model plots before the user's.
+  auto* widget = new PlotWidget(tabs_);
+  widget->setSpec(spec);
+  for (const auto& run : runs_)
+    widget->addRun(run);
+  const QString title = QString::fromStdString(spec.title.empty() ? spec.name : spec.title);
+  int at = tabs_->count();
+  if (fromModel) {
+    at = 0;
+    for (const auto& e : entries_)
+      at += e.fromModel ? 1 : 0;
+  }
+  tabs_->insertTab(at, widget, title);
+  tabs_->setTabToolTip(at, QString::fromStdString(spec.name));
+  entries_.insert(entries_.begin() + at, {widget, fromModel});
+}
+
+void PlotArea::setModelPlots(const std::vector<model::PlotSpec>& plots) {
+  // Drop the model's old plots, then add the new ones in their order.
+  for (size_t i = entries_.size(); i-- > 0;) {
+    if (!entries_[i].fromModel) continue;
+    tabs_->removeTab(static_cast<int>(i));
+    entries_[i].widget->deleteLater();
+    entries_.erase(entries_.begin() + static_cast<long>(i));
+  }
+  for (const auto& spec : plots)
+    insert(spec, true);
+  if (!entries_.empty()) tabs_->setCurrentIndex(0);
+}
+
+PlotWidget* PlotArea::addPlot(const model::PlotSpec& spec) {
+  ++userPlots_;
+  insert(spec, false);
+  tabs_->setCurrentIndex(tabs_->count() - 1);
+  return entries_.back().widget;
+}
+
+void PlotArea::addRun(const NamedRun& run) {
+  // A first run of a model without plots: every column against t.
+  if (entries_.empty() && run.table && run.table->columns.size() > 1)
+    insert(outputsPlot(run.table->columns), false);
+  runs_.push_back(run);
+  for (const auto& e : entries_)
+    e.widget->addRun(run);
+}
+
+void PlotArea::clearRuns() {
+  runs_.clear();
+  for (const auto& e : entries_)
+    e.widget->clearRuns();
+}
+
+std::vector<PlotWidget*> PlotArea::plots() const {
+  std::vector<PlotWidget*> list;
+  for (const auto& e : entries_)
+    list.push_back(e.widget);
+  return list;
+}
+
+PlotWidget* PlotArea::plot(const QString& name) const {
+  for (const auto& e : entries_)
+    if (QString::fromStdString(e.widget->spec().name) == name) return e.widget;
+  return nullptr;
+}
+
+QStringList PlotArea::columns() const {
+  QStringList list;
+  if (runs_.empty() || !runs_.back().table) return {"t"};
+  for (const auto& c : runs_.back().table->columns)
+    list << QString::fromStdString(c);
+  return list;
+}
+
+void PlotArea::newPlotDialog() {
+  NewPlotDialog dialog(columns(), QString("plot%1").arg(userPlots_ + 1), this);
+  if (dialog.exec() == QDialog::Accepted && !dialog.spec().series.empty()) addPlot(dialog.spec());
+}
+
+}  // namespace ergon::editor

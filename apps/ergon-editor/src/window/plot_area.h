@@ -1,0 +1,55 @@
+#pragma once
+// The results of one document: a tab per plot (one PlotWidget per PlotSpec of the document,
+// then the plots made with "New plot"), every finished run overlaid by name.
+
+#include <QWidget>
+#include <vector>
+
+// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
+#pragma push_macro("signals")
+#undef signals
+#include "ergon/model/document.h"
+#pragma pop_macro("signals")
+#include "plot/plot_widget.h"
+
+class QTabWidget;
+
+namespace ergon::editor {
+
+class PlotArea : public QWidget {
+  Q_OBJECT
+ public:
+  explicit PlotArea(QWidget* parent = nullptr);
+
+  /// The document's plots (replacing the previous ones; user plots stay). Runs are redrawn.
+  void setModelPlots(const std::vector<model::PlotSpec>& plots);
+  /// Adds a plot of the user's ("New plot"); runs so far are drawn on it.
+  PlotWidget* addPlot(const model::PlotSpec& spec);
+  /// Overlays a finished run on every plot. When there is no plot at all, a plot of every
+  /// column against t is made first.
+  void addRun(const NamedRun& run);
+  void clearRuns();
+
+  const std::vector<NamedRun>& runs() const { return runs_; }
+  std::vector<PlotWidget*> plots() const;
+  /// The plot named `name` (PlotSpec::name), or null.
+  PlotWidget* plot(const QString& name) const;
+  /// Columns of the last run ("t" first), for "New plot".
+  QStringList columns() const;
+  /// Shows the "New plot" dialog and adds its plot.
+  void newPlotDialog();
+
+ private:
+  struct Entry {
+    PlotWidget* widget;
+    bool fromModel;
+  };
+  void insert(const model::PlotSpec& spec, bool fromModel);
+
+  QTabWidget* tabs_ = nullptr;
+  std::vector<Entry> entries_;
+  std::vector<NamedRun> runs_;
+  int userPlots_ = 0;
+};
+
+}  // namespace ergon::editor

@@ -1,0 +1,194 @@
+#include "window/properties_panel.h"
+
+#include <QFormLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QVBoxLayout>
+
+// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
+#pragma push_macro("signals")
+#undef signals
+#include "ergon/base/error.h"
+#pragma pop_macro("signals")
+#include "window/component_target.h"
+#include "window/value_text.h"
+
+namespace ergon::editor {
+
+namespace {
+
+// Field keys that are not properties: they edit the element through editElement.
+const QStringList kElementFields{"label", "dim", "inputs", "set"};
+
+QString joined(const std::vector<std::string>& names) {
+  QStringList list;
+  for (const auto& n : names)
+    list << QString::fromStdString(n);
+  return list.join(", ");
+}
+
+}  // namespace
+
+PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  summary_ = new QLabel(tr("Nothing selected"), this);
+  summary_->setWordWrap(true);
+  layout->addWidget(summary_);
+  auto* formHolder = new QWidget(this);
+  form_ = new QFormLayout(formHolder);
+  form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  layout->addWidget(formHolder);
+  layout->addStretch(1);
+}
+
+void PropertiesPanel::showSelection(edit::Session* session, const edit::ComponentPath& path,
+                                    const edit::Selection& selection) {
+  // One element selected: its fields; otherwise a count.
+  session_ = session;
+  path_ = path;
+#pragma push_macro("signals")
+#undef signals
+  const size_t links = selection.signals.size();  // Qt's macro of that name set aside
+#pragma pop_macro("signals")
+  selectedCount_ = static_cast<int>(selection.elements.size() + selection.bonds.size() + links);
+  elementId_ = selection.elements.size() == 1 && selectedCount_ == 1 ? selection.elements.front()
+                                                                     : std::string();
+  rebuild();
+}
+
+const model::Element* PropertiesPanel::element() const {
+  if (!session_ || elementId_.empty()) return nullptr;
+  const model::Component* c = componentAtPath(session_->document(), path_);
+  return c ? c->findElement(elementId_) : nullptr;
+}
+
+QLineEdit* PropertiesPanel::field(const QString& key) const {
+  auto it = fields_.find(key);
+  return it == fields_.end() ? nullptr : it->second;
+}
+
+QString PropertiesPanel::currentText(const model::Element& e, const QString& key) const {
+  // The document's value of a field, as text.
+  if (key == "id") return QString::fromStdString(e.id);
+  if (key == "label") return QString::fromStdString(e.label);
+  if (key == "dim") return QString::number(e.dim);
+  if (key == "inputs") return joined(e.inputs);
+  if (key == "set") {
+    if (e.overrides.empty()) return {};
+    model::Value object = model::Value::object();
+    for (const auto& [name, value] : e.overrides)
+      object[name] = value;
+    return QString::fromStdString(object.dump());
+  }
+  auto it = e.properties.find(key.toStdString());
+  return it == e.properties.end() ? QString() : valueToText(it->second);
+}
+
+void PropertiesPanel::rebuild() {
+  // Drop the old fields (later: one of them may be sending the signal that got us here).
+  while (form_->rowCount() > 0) {
+    auto row = form_->takeRow(0);
+    for (auto* item : {row.labelItem, row.fieldItem}) {
+      if (!item) continue;
+      if (item->widget()) item->widget()->deleteLater();
+      delete item;
+    }
+  }
+  fields_.clear();
+
+  const model::Element* e = element();
+  if (!e) {
+    summary_->setText(selectedCount_ == 0 ? tr("Nothing selected")
+                                          : tr("%n items selected", nullptr, selectedCount_));
+    return;
+  }
+  kind_ = e->kind;
+  summary_->setText(
+      tr("Element %1 (%2)")
+          .arg(QString::fromStdString(e->id), QString::fromStdString(model::kindName(e->kind))));
+
+  // Id, kind, the kind's properties, then the fields every element has.
+  auto addField = [this, e](const QString& key, const QString& label) {
+    auto* edit = new QLineEdit(currentText(*e, key));
+    edit->setObjectName("property_" + key);
+    fields_[key] = edit;
+    form_->addRow(label, edit);
+    connect(edit, &QLineEdit::editingFinished, this, [this, key] { commit(key); });
+  };
+  addField("id", tr("Id"));
+  form_->addRow(tr("Kind"), new QLabel(QString::fromStdString(model::kindName(e->kind))));
+  for (const auto& key : model::propertyKeys(e->kind))
+    addField(QString::fromStdString(key), QString::fromStdString(key));
+  addField("label", tr("Label"));
+  if (model::isPowerElement(e->kind)) addField("dim", tr("Vector size"));
+  if (model::isSignalBlock(e->kind) || model::isPowerElement(e->kind))
+    addField("inputs", tr("Inputs"));
+  if (e->kind == model::ElementKind::Component) addField("set", tr("Overrides"));
+}
+
+void PropertiesPanel::refresh() {
+  // The element gone or changed kind: rebuild; otherwise update the fields not in use.
+  const model::Element* e = element();
+  if (!e || e->kind != kind_) {
+    rebuild();
+    return;
+  }
+  for (auto& [key, edit] : fields_)
+    if (!edit->hasFocus()) edit->setText(currentText(*e, key));
+}
+
+void PropertiesPanel::commit(const QString& key) {
+  const model::Element* e = element();
+  QLineEdit* edit = field(key);
+  if (!e || !edit) return;
+  const QString text = edit->text().trimmed();
+  if (text == currentText(*e, key)) return;
+
+  // One command for the field: rename, a property, or the element's other data.
+  try {
+    if (key == "id") {
+      // The panel follows the new id while the command announces the change.
+      const std::string oldId = elementId_;
+      elementId_ = text.toStdString();
+      try {
+        session_->execute(edit::renameElement(path_, oldId, elementId_));
+      } catch (...) {
+        elementId_ = oldId;
+        throw;
+      }
+      emit elementRenamed(text);
+    } else if (kElementFields.contains(key)) {
+      model::Element changed = *e;
+      if (key == "label") {
+        changed.label = text.toStdString();
+      } else if (key == "dim") {
+        bool ok = false;
+        const int dim = text.toInt(&ok);
+        if (!ok || dim < 1) throw InputError("vector size must be a positive integer");
+        changed.dim = dim;
+      } else if (key == "inputs") {
+        changed.inputs.clear();
+        for (const QString& name : text.split(',', Qt::SkipEmptyParts))
+          changed.inputs.push_back(name.trimmed().toStdString());
+      } else if (key == "set") {
+        changed.overrides.clear();
+        if (!text.isEmpty()) {
+          const auto object = model::Value::parse(text.toStdString(), nullptr, false);
+          if (!object.is_object()) throw InputError("overrides: expected {\"name\": value, ...}");
+          for (const auto& [name, value] : object.items())
+            changed.overrides[name] = value;
+        }
+      }
+      session_->execute(edit::editElement(path_, elementId_, changed));
+    } else {
+      session_->execute(
+          edit::setElementProperty(path_, elementId_, key.toStdString(), valueFromText(text)));
+    }
+  } catch (const std::exception& error) {
+    // Refused: say why and show the document's value again.
+    emit message(QString::fromStdString(error.what()));
+    if (const model::Element* now = element()) edit->setText(currentText(*now, key));
+  }
+}
+
+}  // namespace ergon::editor

@@ -1,0 +1,57 @@
+#pragma once
+// The properties dock: the selected element's id, kind and properties as text fields.
+// Each finished edit is one command: renameElement for the id, setElementProperty for a
+// property, editElement for the label, vector size, inputs and overrides.
+
+#include <QWidget>
+#include <map>
+
+// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
+#pragma push_macro("signals")
+#undef signals
+#include "ergon/edit/commands.h"
+#pragma pop_macro("signals")
+
+class QFormLayout;
+class QLabel;
+class QLineEdit;
+
+namespace ergon::editor {
+
+class PropertiesPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit PropertiesPanel(QWidget* parent = nullptr);
+
+  /// Shows the selection of `path` in `session` (null session: nothing).
+  void showSelection(edit::Session* session, const edit::ComponentPath& path,
+                     const edit::Selection& selection);
+  /// Re-reads the shown element after a change (keeps the fields being edited).
+  void refresh();
+  /// The element shown ("" when none).
+  const std::string& elementId() const { return elementId_; }
+  /// The field of "id", "label", "dim", "inputs", "set" or a property key (null if absent).
+  QLineEdit* field(const QString& key) const;
+
+ signals:
+  void message(const QString& text);
+  /// The element was renamed by the id field.
+  void elementRenamed(const QString& newId);
+
+ private:
+  void rebuild();
+  void commit(const QString& key);
+  QString currentText(const model::Element& element, const QString& key) const;
+  const model::Element* element() const;
+
+  edit::Session* session_ = nullptr;
+  edit::ComponentPath path_;
+  std::string elementId_;
+  model::ElementKind kind_ = model::ElementKind::OneJunction;
+  int selectedCount_ = 0;
+  QFormLayout* form_ = nullptr;
+  QLabel* summary_ = nullptr;
+  std::map<QString, QLineEdit*> fields_;
+};
+
+}  // namespace ergon::editor

@@ -1,0 +1,21 @@
+#pragma once
+// Property and parameter values as the text fields show them: expressions as written,
+// numbers and arrays as JSON.
+
+#include <QString>
+
+// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
+#pragma push_macro("signals")
+#undef signals
+#include "ergon/model/document.h"
+#pragma pop_macro("signals")
+
+namespace ergon::editor {
+
+/// "1/k" for an expression, "4.0" for a number, "[1.0, 2.0]" for an array; "" for null.
+QString valueToText(const model::Value& value);
+/// Inverse: a number or an array when the text is one in JSON, null when empty, else the
+/// text as an expression string.
+model::Value valueFromText(const QString& text);
+
+}  // namespace ergon::editor

@@ -1,0 +1,9 @@
+# QtTest suites of the editor's main window (offscreen): editing a model through the window
+# and saving it, runs and plots, files that fail to load, autosave and recovery, dialogs.
+
+ergon_add_qt_test(editor_window_editing_test SOURCES window_editing_test.cpp window_test_support.h
+  DEPS Ergon::editor_window)
+ergon_add_qt_test(editor_window_files_test SOURCES window_files_test.cpp window_test_support.h
+  DEPS Ergon::editor_window)
+ergon_add_qt_test(editor_window_dialogs_test SOURCES window_dialogs_test.cpp
+  DEPS Ergon::editor_window)

@@ -1,0 +1,141 @@
+#pragma once
+// Shared by the main-window tests: windows that ask nothing (decisions injected, autosave
+// into a temporary directory), and the mass-spring-damper built through the window.
+
+#include <QCoreApplication>
+#include <QLineEdit>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
+#pragma push_macro("signals")
+#undef signals
+#include "ergon/edit/commands.h"
+#include "ergon/model/bgm_file.h"
+#pragma pop_macro("signals")
+#include "window/library_panel.h"
+#include "window/main_window.h"
+#include "window/properties_panel.h"
+
+namespace ergon::editor::test {
+
+/// Settings kept out of the user's files (QSettings and AppDataLocation in test mode).
+inline void useTestSettings() {
+  QStandardPaths::setTestModeEnabled(true);
+  QCoreApplication::setOrganizationName("ErgonTests");
+  QCoreApplication::setApplicationName("ergon-editor-window-test");
+}
+
+/// Options of a window that asks nothing: autosave off, errors not in boxes, discard on
+/// close, recovery files in `recoveryDir`.
+inline WindowOptions quietOptions(const QString& recoveryDir) {
+  WindowOptions options;
+  options.recoveryDirectory = recoveryDir;
+  options.autosaveSeconds = 0;
+  options.errorDialogs = false;
+  options.askSave = [](const QString&) { return SaveChoice::Discard; };
+  options.acceptRecovery = [](const RecoveryEntry&) { return false; };
+  return options;
+}
+
+/// The library's element of a kind ("Se", "1", ...), as dragged from the library dock.
+inline model::Element libraryElement(MainWindow& window, const QString& kind) {
+  QTreeWidgetItem* item = window.library()->findItem(kind);
+  if (!item) throw std::runtime_error("no library item " + kind.toStdString());
+  return *window.library()->elementOf(item);
+}
+
+/// Sets a property of an element through the properties dock: select it on the canvas,
+/// type into its field, finish the edit (one command).
+inline bool setPropertyInDock(MainWindow& window, const std::string& id, const QString& key,
+                              const QString& text) {
+  DiagramView* view = window.currentView();
+  view->selectElement(QString::fromStdString(id));
+  if (window.properties()->elementId() != id) return false;
+  QLineEdit* field = window.properties()->field(key);
+  if (!field) return false;
+  field->setText(text);
+  emit field->editingFinished();
+  return true;
+}
+
+/// Builds models/examples/mass-spring-damper.bgm in the current tab: elements from the
+/// library placed on the canvas, bonds by commands, parameters through the window, ids,
+/// labels and properties through the properties dock, outputs and run settings by commands.
+inline void buildMassSpringDamper(MainWindow& window) {
+  DiagramView* view = window.currentView();
+  edit::Session& session = view->session();
+  const edit::ComponentPath path = view->component();
+
+  // Name, description and parameters (one command each).
+  session.execute(edit::setNameAndDescription(
+      path, "mass-spring-damper",
+      "A mass on a spring and a damper, pushed by a force step F0 from t = t0."));
+  window.applyParameters({{"m", 1.0, "kg", "mass"},
+                          {"k", 4.0, "N/m", "spring stiffness"},
+                          {"b", 0.4, "N*s/m", "damping coefficient"},
+                          {"F0", 2.0, "N", "force after the step"},
+                          {"t0", 0.0, "s", "time of the step"}});
+
+  // Elements, placed as a drop from the library places them.
+  const std::string force = view->placeElement(libraryElement(window, "Se"), QPointF(0, 100));
+  const std::string junction = view->placeElement(libraryElement(window, "1"), QPointF(120, 100));
+  const std::string mass = view->placeElement(libraryElement(window, "I"), QPointF(120, 0));
+  const std::string spring = view->placeElement(libraryElement(window, "C"), QPointF(240, 100));
+  const std::string damper = view->placeElement(libraryElement(window, "R"), QPointF(120, 200));
+
+  // Bonds: the force into the junction, the junction out to the storages and the damper.
+  auto bond = [&](const std::string& from, const std::string& to) {
+    model::Bond b;
+    b.from.element = from;
+    b.to.element = to;
+    session.execute(edit::addBond(path, b));
+  };
+  bond(force, junction);
+  bond(junction, mass);
+  bond(junction, spring);
+  bond(junction, damper);
+
+  // Properties, label and ids through the dock.
+  auto set = [&](const std::string& id, const QString& key, const QString& text) {
+    if (!setPropertyInDock(window, id, key, text))
+      throw std::runtime_error("the properties dock did not take " + key.toStdString());
+  };
+  set(force, "e", "if(t >= t0, F0, 0)");
+  set(force, "label", "Se: F");
+  set(mass, "I", "m");
+  set(spring, "C", "1/k");
+  set(damper, "R", "b");
+  set(force, "id", "force");
+  set(junction, "id", "v");
+  set(mass, "id", "mass");
+  set(spring, "id", "spring");
+  set(damper, "id", "damper");
+
+  // Outputs and run settings.
+  session.execute(edit::setOutputs(path, {{"x", "spring.q", "m"},
+                                          {"velocity", "mass.f", "m/s"},
+                                          {"energy", "mass.p^2/(2*m) + spring.q^2*k/2", "J"}}));
+  model::RunSettings run;
+  run.tEnd = 20.0;
+  run.step = 0.01;
+  run.rtol = 1e-8;
+  run.atol = 1e-10;
+  run.present = true;
+  session.execute(edit::setRunSettings(path, run));
+}
+
+/// The example file the editor's construction reproduces.
+inline QString massSpringDamperExample() {
+  return QString(ERGON_MODELS_DIR) + "/examples/mass-spring-damper.bgm";
+}
+
+/// The text of a file.
+inline QByteArray fileText(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) return {};
+  return f.readAll();
+}
+
+}  // namespace ergon::editor::test
