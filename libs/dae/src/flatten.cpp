@@ -1,7 +1,6 @@
 #include "ergon/dae/flatten.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -576,11 +575,7 @@ class Flattener {
       fail(inst, e.id, "an ipc block needs \"returns\": the names of the values that come back");
     for (const auto& r : *returns) {
       std::string name = r.is_string() ? r.get<std::string>() : "";
-      bool identifier = !name.empty() && (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_') &&
-                        std::all_of(name.begin(), name.end(), [](char c) {
-                          return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-                        });
-      if (!identifier) fail(inst, e.id, "\"returns\" must be an array of names");
+      if (!model::isIdentifier(name)) fail(inst, e.id, "\"returns\" must be an array of names");
       if (std::find(block.returnNames.begin(), block.returnNames.end(), name) != block.returnNames.end())
         fail(inst, e.id, "\"returns\" names \"" + name + "\" twice");
       block.returnNames.push_back(name);
