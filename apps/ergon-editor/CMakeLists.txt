@@ -24,6 +24,9 @@ function(ergon_editor_part part)
   set_target_properties(ergon_editor_${part} PROPERTIES AUTOMOC ON AUTORCC ON)
   target_include_directories(ergon_editor_${part} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(ergon_editor_${part} PUBLIC ${ARG_DEPS} PRIVATE Ergon::warnings)
+  # Q_SIGNALS, Q_SLOTS and Q_EMIT instead of Qt's keyword macros: `signals` would rewrite the
+  # document's Component::signals (and edit::Selection::signals).
+  target_compile_definitions(ergon_editor_${part} PUBLIC QT_NO_KEYWORDS)
   target_compile_definitions(ergon_editor_${part} PRIVATE
     ERGON_SOURCE_MODELS_DIR="${ERGON_SOURCE_MODELS_DIR}"
     ERGON_BUILD_BIN_DIR="${PROJECT_BINARY_DIR}/bin")

@@ -22,9 +22,6 @@
 #include "canvas/element_item.h"
 #include "canvas_mouse.h"
 
-// No Qt signals are declared here; the keyword macro would rewrite Component::signals.
-#undef signals
-
 using namespace ergon;
 using namespace ergon::editor;
 using model::ElementKind;

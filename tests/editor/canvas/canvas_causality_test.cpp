@@ -11,16 +11,9 @@
 #include "canvas/diagram_scene.h"
 #include "canvas/diagram_view.h"
 
-// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/dae/causality.h"
 #include "ergon/dae/flatten.h"
 #include "ergon/model/bgm_file.h"
-#pragma pop_macro("signals")
-
-// No Qt signals are declared here; the keyword macro would rewrite Component::signals.
-#undef signals
 
 using namespace ergon;
 using namespace ergon::editor;
@@ -67,7 +60,7 @@ bool noStrokes(DiagramView& view) {
 
 class CanvasCausalityTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   void massSpringDamperStrokes();
   void strokesFollowEdits();
   void algebraicLoopIsMarked();

@@ -12,14 +12,7 @@
 #include "canvas/element_item.h"
 #include "canvas_mouse.h"
 
-// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/model/bgm_file.h"
-#pragma pop_macro("signals")
-
-// No Qt signals are declared here; the keyword macro would rewrite Component::signals.
-#undef signals
 
 using namespace ergon;
 using namespace ergon::editor;
@@ -39,7 +32,7 @@ edit::Selection elements(std::vector<std::string> ids) {
 
 class CanvasEditTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   void deleteAndUndo();
   void deleteKey();
   void copyPasteBetweenSessions();

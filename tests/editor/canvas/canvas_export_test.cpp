@@ -11,11 +11,7 @@
 #include "canvas/element_item.h"
 #include "canvas/diagram_view.h"
 
-// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/model/bgm_file.h"
-#pragma pop_macro("signals")
 
 using namespace ergon;
 using namespace ergon::editor;
@@ -28,7 +24,7 @@ const std::string kExample = ERGON_MODELS_DIR "/examples/mass-spring-damper.bgm"
 
 class CanvasExportTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   void svg();
   void png();
   void unwritableFile();

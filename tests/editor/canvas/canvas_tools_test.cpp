@@ -14,9 +14,6 @@
 #include "canvas/element_item.h"
 #include "canvas_mouse.h"
 
-// No Qt signals are declared here; the keyword macro would rewrite Component::signals.
-#undef signals
-
 using namespace ergon;
 using namespace ergon::editor;
 using namespace ergon::editor::testing;
@@ -46,7 +43,7 @@ void prepare(DiagramView& view) {
 
 class CanvasToolsTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   void placeAndDrawBonds();
   void dragIsOneUndoStep();
   void snapAndGridCanBeTurnedOff();

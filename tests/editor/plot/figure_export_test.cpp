@@ -1,6 +1,5 @@
 // exportFigures: one PNG per plot spec of a document, drawn offscreen over every run.
 
-// The core headers come before Qt's (whose `signals` macro would clash with theirs).
 #include "ergon/dae/model_build.h"
 #include "ergon/model/bgm_file.h"
 #include "plot/plot_widget.h"
@@ -20,7 +19,7 @@ using test::timeSpec;
 class FigureExportTest : public QObject {
   Q_OBJECT
 
- private slots:
+ private Q_SLOTS:
   // Two specs, two runs: two PNGs named after the specs, each with curves drawn.
   void onePngPerPlotSpec() {
     model::Component document;

@@ -1,7 +1,7 @@
 // PlotWidget: the plotted series are the run's columns, overlaid runs, curves of one column
 // against another, notes on missing columns, labels, the cursor readout and the exports.
 
-#include <qcustomplot.h>
+#include "plot/qcustomplot_header.h"
 #include <QFile>
 #include <QImage>
 #include <QTemporaryDir>
@@ -20,7 +20,7 @@ using test::timeSpec;
 class PlotWidgetTest : public QObject {
   Q_OBJECT
 
- private slots:
+ private Q_SLOTS:
   // Each series' graph holds exactly the table's (t, column) pairs, in row order.
   void seriesAreTheTableColumns() {
     PlotWidget plot;

@@ -2,7 +2,6 @@
 // (and plotted), run names, refusal while busy, prompt cancel keeping the rows, build
 // errors naming the file, and the private copy of the document.
 
-// The core headers come before Qt's (whose `signals` macro would clash with theirs).
 #include "run/run_controller.h"
 #include "ergon/model/bgm_file.h"
 #include "model_run.h"
@@ -68,7 +67,7 @@ QStringList texts(const QSignalSpy& spy) {
 class RunControllerTest : public QObject {
   Q_OBJECT
 
- private slots:
+ private Q_SLOTS:
   // The mass-spring-damper through the controller: counts, a clean run, the plotted
   // series equal to the table, and x(t), v(t) against the closed-form step response.
   void massSpringDamperMatchesClosedForm() {

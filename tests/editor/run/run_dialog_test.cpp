@@ -1,7 +1,6 @@
 // RunDialog: defaults from the model, invalid values keep it open with the error shown,
 // valid ones close it with the values entered.
 
-// The core headers come before Qt's (whose `signals` macro would clash with theirs).
 #include "run/run_dialog.h"
 
 #include <QCheckBox>
@@ -23,7 +22,7 @@ QLineEdit* field(RunDialog& dialog, const char* name) {
 class RunDialogTest : public QObject {
   Q_OBJECT
 
- private slots:
+ private Q_SLOTS:
   // The fields show the model's run settings.
   void defaultsFromTheModel() {
     model::Component document;

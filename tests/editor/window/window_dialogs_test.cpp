@@ -18,7 +18,7 @@ using namespace ergon::editor;
 
 class WindowDialogsTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   // Typing a broken expression: the message, its position, a caret under it; OK refused.
   void parameterDialogFlagsErrors() {
     ParametersDialog dialog({{"k", 4.0, "N/m", "stiffness"}, {"m", 1.0, "kg", "mass"}});

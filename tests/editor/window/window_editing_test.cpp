@@ -14,11 +14,7 @@
 #include <algorithm>
 #include <cmath>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/edit/commands.h"
-#pragma pop_macro("signals")
 #include "run/run_dialog.h"
 #include "window/element_mime.h"
 #include "window/equations_window.h"
@@ -32,7 +28,7 @@ using namespace ergon::editor;
 
 class WindowEditingTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   void initTestCase() { test::useTestSettings(); }
 
   // Built through the window, saved, reopened: the same document, the title follows.
@@ -245,7 +241,7 @@ class WindowEditingTest : public QObject {
     view->setSelection({});
     window.messages()->addMessage(QString("model.bgm: element '%1': something to see").arg(id));
     QListWidgetItem* item = window.messages()->item(window.messages()->count() - 1);
-    emit window.messages()->itemClicked(item);
+    Q_EMIT window.messages()->itemClicked(item);
     QCOMPARE(view->selection().elements, std::vector<std::string>{id.toStdString()});
   }
 
@@ -274,7 +270,7 @@ class WindowEditingTest : public QObject {
 
     // Double-click in the model tree opens the definition (the canvas asks the same).
     DiagramView* top = window.currentView();
-    emit window.modelTree()->itemActivated(window.modelTree()->findItem("cell"), 0);
+    Q_EMIT window.modelTree()->itemActivated(window.modelTree()->findItem("cell"), 0);
     QCOMPARE(window.tabCount(), 2);
     QCOMPARE(window.currentView()->component(), edit::ComponentPath{"Cell"});
     QVERIFY(window.openComponent(top, "cell", "#Cell"));

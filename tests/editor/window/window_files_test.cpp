@@ -34,7 +34,7 @@ QStringList recoveryFiles(const QString& dir) {
 
 class WindowFilesTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   void initTestCase() { test::useTestSettings(); }
 
   // Malformed JSON and an unknown kind: the loader's message (file, element) in a box and

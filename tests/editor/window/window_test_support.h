@@ -8,12 +8,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/edit/commands.h"
 #include "ergon/model/bgm_file.h"
-#pragma pop_macro("signals")
 #include "window/library_panel.h"
 #include "window/main_window.h"
 #include "window/properties_panel.h"
@@ -56,7 +52,7 @@ inline bool setPropertyInDock(MainWindow& window, const std::string& id, const Q
   QLineEdit* field = window.properties()->field(key);
   if (!field) return false;
   field->setText(text);
-  emit field->editingFinished();
+  Q_EMIT field->editingFinished();
   return true;
 }
 

@@ -5,12 +5,8 @@
 
 #include "canvas/connection_signature.h"
 #include "canvas/instance_ports.h"
-// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/dae/causality.h"
 #include "ergon/dae/flatten.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 
@@ -183,11 +179,11 @@ void CausalityTracker::recompute() {
         result.variables.resize(component->bonds.size());
       }
       if (reportedErrors_.insert(error.what()).second)
-        emit message(QString::fromStdString(error.what()));
+        Q_EMIT message(QString::fromStdString(error.what()));
     }
   }
   result_ = std::move(result);
-  emit updated();
+  Q_EMIT updated();
 }
 
 }  // namespace ergon::editor

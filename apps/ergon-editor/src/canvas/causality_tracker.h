@@ -12,11 +12,7 @@
 #include <vector>
 
 #include "canvas/bond_decoration.h"
-// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/edit/session.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 
@@ -44,7 +40,7 @@ class CausalityTracker : public QObject {
   bool pending() const { return timer_.isActive(); }
   const CausalityResult& result() const { return result_; }
 
- signals:
+ Q_SIGNALS:
   /// A new result is available.
   void updated();
   /// Flattening failed with a message not reported before.

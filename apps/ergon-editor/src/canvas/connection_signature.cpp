@@ -1,8 +1,5 @@
 #include "canvas/connection_signature.h"
 
-// No Qt signals are declared here; the keyword macro would rewrite Component::signals.
-#undef signals
-
 namespace ergon::editor {
 
 std::string connectionSignature(const model::Component& component) {

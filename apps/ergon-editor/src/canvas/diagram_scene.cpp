@@ -15,14 +15,7 @@
 #include "canvas/line_geometry.h"
 #include "canvas/signal_item.h"
 #include "canvas/tool.h"
-// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/base/error.h"
-#pragma pop_macro("signals")
-
-// No Qt signals are declared here; the keyword macro would rewrite Component::signals.
-#undef signals
 
 namespace ergon::editor {
 

@@ -10,11 +10,7 @@
 
 #include "canvas/causality_tracker.h"
 #include "canvas/instance_ports.h"
-// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/edit/commands.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 

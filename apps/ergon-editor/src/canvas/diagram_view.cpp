@@ -19,11 +19,7 @@
 #include "canvas/pan_tool.h"
 #include "canvas/place_element_tool.h"
 #include "canvas/select_tool.h"
-// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/base/error.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 
@@ -55,7 +51,7 @@ struct DiagramView::Impl : ToolContext {
       session.execute(std::move(command));
       return true;
     } catch (const Error& error) {
-      emit view.message(QString::fromStdString(error.what()));
+      Q_EMIT view.message(QString::fromStdString(error.what()));
       return false;
     }
   }
@@ -70,9 +66,9 @@ struct DiagramView::Impl : ToolContext {
     auto ref = e->properties.find("ref");
     QString refText = ref != e->properties.end() && ref->second.is_string()
                           ? QString::fromStdString(ref->second.get<std::string>()) : QString();
-    emit view.openComponentRequested(QString::fromStdString(id), refText);
+    Q_EMIT view.openComponentRequested(QString::fromStdString(id), refText);
   }
-  void showMessage(const QString& text) override { emit view.message(text); }
+  void showMessage(const QString& text) override { Q_EMIT view.message(text); }
   void resetCursor() override { view.viewport()->setCursor(activeTool()->cursor()); }
 
   editor::Tool* activeTool() {

@@ -9,13 +9,9 @@
 #include <QGraphicsView>
 #include <QString>
 
-// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/edit/commands.h"
 #include "ergon/edit/session.h"
 #include "ergon/model/document.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 
@@ -72,7 +68,7 @@ class DiagramView : public QGraphicsView {
   /// True while a causality analysis waits for its debounce delay.
   bool causalityPending() const;
 
- signals:
+ Q_SIGNALS:
   void selectionChanged();
   /// Double-click on a component instance: its reference ("#Name", "library:...", path).
   void openComponentRequested(const QString& elementId, const QString& ref);

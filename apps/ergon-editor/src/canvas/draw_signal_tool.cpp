@@ -2,11 +2,7 @@
 
 #include "canvas/canvas_style.h"
 #include "canvas/endpoint_choice.h"
-// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/edit/commands.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 

@@ -5,9 +5,6 @@
 
 #include "canvas/element_item.h"
 
-// No Qt signals are declared here; the keyword macro would rewrite Component::signals.
-#undef signals
-
 namespace ergon::editor {
 
 using model::ElementKind;

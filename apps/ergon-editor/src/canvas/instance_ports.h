@@ -8,12 +8,8 @@
 #include <vector>
 
 #include "canvas/element_symbol.h"
-// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/edit/session.h"
 #include "ergon/model/component_library.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 

@@ -6,11 +6,7 @@
 #include "canvas/canvas_style.h"
 #include "canvas/diagram_scene.h"
 #include "canvas/element_item.h"
-// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/edit/commands.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 

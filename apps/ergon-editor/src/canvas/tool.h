@@ -8,11 +8,7 @@
 #include <memory>
 #include <string>
 
-// Core headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/edit/session.h"
-#pragma pop_macro("signals")
 
 class QGraphicsView;
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include <qcustomplot.h>
+#include "plot/qcustomplot_header.h"
 #include <QStringList>
 
 namespace ergon::editor {

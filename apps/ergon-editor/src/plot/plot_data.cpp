@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include <qcustomplot.h>
+#include "plot/qcustomplot_header.h"
 
 namespace ergon::editor {
 

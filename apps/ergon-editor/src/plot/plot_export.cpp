@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include <qcustomplot.h>
+#include "plot/qcustomplot_header.h"
 #include <QFileInfo>
 #include <QSvgGenerator>
 

@@ -11,13 +11,8 @@
 #include <QString>
 #include <QWidget>
 
-// Qt's keyword macro `signals` would rewrite model::Component::signals: it is lifted while
-// the core headers are read, whatever Qt header came first.
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/model/document.h"
 #include "ergon/sim/simulation.h"
-#pragma pop_macro("signals")
 
 class QCustomPlot;
 

@@ -4,10 +4,7 @@
 
 #include <QStringList>
 
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/dae/model_build.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 

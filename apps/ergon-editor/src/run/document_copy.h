@@ -2,10 +2,7 @@
 // A copy of a document that shares nothing with the original, so that a worker thread can
 // build it while the editor goes on changing the original.
 
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/model/document.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 

@@ -59,25 +59,25 @@ bool RunController::start(const model::Component& document, const QString& file,
   RunJobEvents events;
   events.built = [=](const QStringList& lines) {
     post([=] {
-      if (current()) emit built(lines);
+      if (current()) Q_EMIT built(lines);
     });
   };
   events.progress = [=](double t, double tEnd) {
     post([=] {
-      if (current()) emit progress(t, tEnd);
+      if (current()) Q_EMIT progress(t, tEnd);
     });
   };
-  events.message = [=](const QString& text) { post([=] { emit message(text); }); };
+  events.message = [=](const QString& text) { post([=] { Q_EMIT message(text); }); };
   events.finished = [=](std::shared_ptr<const sim::SimulationResult> result) {
     post([=] {
       if (current()) impl_->active = false;
-      emit finished(result, runName);
+      Q_EMIT finished(result, runName);
     });
   };
   events.failed = [=](const QString& text) {
     post([=] {
       if (current()) impl_->active = false;
-      emit failed(text);
+      Q_EMIT failed(text);
     });
   };
 

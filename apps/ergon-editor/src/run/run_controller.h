@@ -10,14 +10,9 @@
 #include <QObject>
 #include <QString>
 
-// Qt's keyword macro `signals` would rewrite model::Component::signals: it is lifted while
-// the core headers are read, whatever Qt header came first.
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/dae/model_build.h"
 #include "ergon/model/document.h"
 #include "ergon/sim/simulation.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 
@@ -53,7 +48,7 @@ class RunController : public QObject {
   /// Name the next run will get ("run 1", "run 2", ...).
   QString nextRunName() const;
 
- signals:
+ Q_SIGNALS:
   /// Build finished: counts and diagnostics, one line each.
   void built(const QStringList& lines);
   void progress(double t, double tEnd);

@@ -2,12 +2,9 @@
 // The 3D view of a run: ergon-visual started as the peer of the model's IPC blocks
 // (sim::makeVisualExchange), the way `ergon run --visual` couples it.
 
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/dae/model_build.h"
 #include "ergon/sim/simulation.h"
 #include "ergon/sim/visual_link.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 

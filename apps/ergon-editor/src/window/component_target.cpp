@@ -1,10 +1,6 @@
 #include "window/component_target.h"
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/base/error.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 

@@ -5,12 +5,8 @@
 #include <optional>
 #include <string>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/edit/session.h"
 #include "ergon/model/component_library.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 

@@ -5,11 +5,7 @@
 #include <QDropEvent>
 #include <QMimeData>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/edit/commands.h"
-#pragma pop_macro("signals")
 #include "canvas/diagram_view.h"
 #include "window/element_mime.h"
 
@@ -41,7 +37,7 @@ bool ElementDropFilter::eventFilter(QObject* watched, QEvent* event) {
   QString error;
   auto element = elementFromJson(drop->mimeData()->data(kElementMimeType), &error);
   if (!element) {
-    emit message(tr("cannot place the dropped element: %1").arg(error));
+    Q_EMIT message(tr("cannot place the dropped element: %1").arg(error));
     drop->ignore();
     return true;
   }
@@ -50,7 +46,7 @@ bool ElementDropFilter::eventFilter(QObject* watched, QEvent* event) {
     drop->setDropAction(Qt::CopyAction);
     drop->accept();
   } catch (const std::exception& e) {
-    emit message(QString::fromStdString(e.what()));
+    Q_EMIT message(QString::fromStdString(e.what()));
     drop->ignore();
   }
   return true;

@@ -14,7 +14,7 @@ class ElementDropFilter : public QObject {
   /// Installs itself on `view`'s viewport (and enables drops there); owned by the view.
   explicit ElementDropFilter(DiagramView* view);
 
- signals:
+ Q_SIGNALS:
   /// A drop that could not be placed (bad data or a refused command).
   void message(const QString& text);
 

@@ -1,11 +1,7 @@
 #include "window/element_mime.h"
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/base/error.h"
 #include "ergon/model/bgm_file.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 

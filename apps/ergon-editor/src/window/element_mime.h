@@ -6,11 +6,7 @@
 #include <QString>
 #include <optional>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/model/document.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 

@@ -2,12 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/expr/parser.h"
 #include "ergon/expr/resolve.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 

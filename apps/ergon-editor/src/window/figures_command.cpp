@@ -5,11 +5,7 @@
 #include <QEventLoop>
 #include <QTextStream>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/model/bgm_file.h"
-#pragma pop_macro("signals")
 #include "plot/plot_widget.h"
 #include "run/run_controller.h"
 #include "window/default_plot.h"

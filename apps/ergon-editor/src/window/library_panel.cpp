@@ -2,11 +2,7 @@
 
 #include <QMimeData>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/model/element_kind.h"
-#pragma pop_macro("signals")
 #include "window/element_mime.h"
 #include "window/element_prototypes.h"
 
@@ -23,7 +19,7 @@ LibraryPanel::LibraryPanel(QWidget* parent) : QTreeWidget(parent) {
   setDragDropMode(QAbstractItemView::DragOnly);
   setSelectionMode(QAbstractItemView::SingleSelection);
   connect(this, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* item) {
-    if (auto element = elementOf(item)) emit placeRequested(*element);
+    if (auto element = elementOf(item)) Q_EMIT placeRequested(*element);
   });
   reload();
 }

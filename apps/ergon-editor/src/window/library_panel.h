@@ -5,11 +5,7 @@
 
 #include <QTreeWidget>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/model/document.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 
@@ -25,7 +21,7 @@ class LibraryPanel : public QTreeWidget {
   /// The item whose text is `text` (tests).
   QTreeWidgetItem* findItem(const QString& text) const;
 
- signals:
+ Q_SIGNALS:
   /// Double-click or Enter on an item: place this element with the placement tool.
   void placeRequested(const ergon::model::Element& prototype);
 

@@ -54,7 +54,7 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
     status_->setText(tr("Build failed"));
     buildDocument_ = nullptr;
     equationsAfterBuild_ = false;
-    emit buildFinished(false);
+    Q_EMIT buildFinished(false);
   });
   run_ = new RunController(this);
   connect(run_, &RunController::built, this, [this](const QStringList& lines) {
@@ -73,7 +73,7 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
     messages_->addMessage(error, MessagesPanel::Severity::Error);
     status_->setText(tr("Run failed"));
     setRunning(run_->running());
-    emit runFailed(error);
+    Q_EMIT runFailed(error);
   });
 
   // Docks, actions, menus, status bar.

@@ -8,11 +8,7 @@
 #include <memory>
 #include <vector>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/edit/commands.h"
-#pragma pop_macro("signals")
 #include "canvas/diagram_view.h"
 #include "run/run_controller.h"
 #include "window/open_document.h"
@@ -115,7 +111,7 @@ class MainWindow : public QMainWindow {
   /// The last error shown (load or save).
   QString lastError() const { return lastError_; }
 
- signals:
+ Q_SIGNALS:
   void buildFinished(bool ok);
   void runFinished(const QString& runName);
   void runFailed(const QString& error);

@@ -10,12 +10,8 @@
 #include <QTabWidget>
 #include <QTimer>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/base/error.h"
 #include "ergon/model/bgm_file.h"
-#pragma pop_macro("signals")
 #include "window/component_target.h"
 #include "window/element_drop_filter.h"
 #include "window/main_window.h"

@@ -7,12 +7,8 @@
 #include <QProgressBar>
 #include <QPushButton>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/dae/equation_listing.h"
 #include "ergon/edit/commands.h"
-#pragma pop_macro("signals")
 #include "run/build_summary.h"
 #include "run/run_dialog.h"
 #include "window/component_target.h"
@@ -101,7 +97,7 @@ void MainWindow::onBuilt(std::shared_ptr<const dae::BuiltModel> model) {
     equations_->show();
   }
   buildDocument_ = nullptr;
-  emit buildFinished(true);
+  Q_EMIT buildFinished(true);
 }
 
 // Runs -----------------------------------------------------------------------------------
@@ -148,7 +144,7 @@ void MainWindow::onRunFinished(std::shared_ptr<const sim::SimulationResult> resu
   setRunning(run_->running());
   lastRun_ = result;
   if (!result) {
-    emit runFinished(runName);
+    Q_EMIT runFinished(runName);
     return;
   }
   const auto& table = result->table;
@@ -169,7 +165,7 @@ void MainWindow::onRunFinished(std::shared_ptr<const sim::SimulationResult> resu
     runDocument_->plots->addRun(
         {runName, std::shared_ptr<const sim::ResultTable>(result, &result->table)});
   status_->setText(ok ? tr("%1 finished").arg(runName) : tr("%1 ended early").arg(runName));
-  emit runFinished(runName);
+  Q_EMIT runFinished(runName);
 }
 
 void MainWindow::setRunning(bool running) {

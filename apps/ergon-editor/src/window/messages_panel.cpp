@@ -8,9 +8,9 @@ MessagesPanel::MessagesPanel(QWidget* parent) : QListWidget(parent) {
   setWordWrap(true);
   setAlternatingRowColors(true);
   connect(this, &QListWidget::itemClicked, this,
-          [this](QListWidgetItem* item) { emit messageActivated(item->text()); });
+          [this](QListWidgetItem* item) { Q_EMIT messageActivated(item->text()); });
   connect(this, &QListWidget::itemActivated, this,
-          [this](QListWidgetItem* item) { emit messageActivated(item->text()); });
+          [this](QListWidgetItem* item) { Q_EMIT messageActivated(item->text()); });
 }
 
 void MessagesPanel::addMessage(const QString& text, Severity severity) {

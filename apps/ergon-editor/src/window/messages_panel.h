@@ -17,7 +17,7 @@ class MessagesPanel : public QListWidget {
   /// Every message's text, oldest first (tests).
   QStringList messages() const;
 
- signals:
+ Q_SIGNALS:
   /// A message was clicked (or activated): select what it names.
   void messageActivated(const QString& text);
 };

@@ -44,9 +44,9 @@ bool ModelBuilder::start(const model::Component& document, const QString& file) 
       thread_ = nullptr;
     }
     if (outcome->model)
-      emit built(outcome->model);
+      Q_EMIT built(outcome->model);
     else
-      emit failed(outcome->error.isEmpty() ? tr("the build failed") : outcome->error);
+      Q_EMIT failed(outcome->error.isEmpty() ? tr("the build failed") : outcome->error);
   });
   thread_->start();
   return true;

@@ -6,11 +6,7 @@
 #include <QString>
 #include <memory>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/dae/model_build.h"
-#pragma pop_macro("signals")
 
 class QThread;
 
@@ -29,7 +25,7 @@ class ModelBuilder : public QObject {
   /// Blocks until the worker ends (its result is still delivered through the signals).
   void wait();
 
- signals:
+ Q_SIGNALS:
   /// Emitted on the GUI thread when the build succeeded.
   void built(std::shared_ptr<const ergon::dae::BuiltModel> model);
   /// Emitted on the GUI thread with the error's message (file, component, element).

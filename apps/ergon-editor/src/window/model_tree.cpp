@@ -2,12 +2,8 @@
 
 #include <QFileInfo>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/model/bgm_file.h"
 #include "ergon/model/component_library.h"
-#pragma pop_macro("signals")
 #include "window/component_target.h"
 
 namespace ergon::editor {
@@ -93,9 +89,9 @@ ModelTree::ModelTree(QWidget* parent) : QTreeWidget(parent) {
   connect(this, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* item) {
     if (!item) return;
     if (item->data(0, kLocalRole).toBool())
-      emit openDefinitionRequested(item->data(0, kPathRole).toStringList());
+      Q_EMIT openDefinitionRequested(item->data(0, kPathRole).toStringList());
     else if (!item->data(0, kFileRole).toString().isEmpty())
-      emit openFileRequested(item->data(0, kFileRole).toString());
+      Q_EMIT openFileRequested(item->data(0, kFileRole).toString());
   });
 }
 

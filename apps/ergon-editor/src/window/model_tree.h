@@ -4,11 +4,7 @@
 
 #include <QTreeWidget>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/edit/session.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 
@@ -24,7 +20,7 @@ class ModelTree : public QTreeWidget {
   /// The item whose first column reads `text` (tests).
   QTreeWidgetItem* findItem(const QString& text) const;
 
- signals:
+ Q_SIGNALS:
   /// A definition of the shown document (`path` as edit::ComponentPath).
   void openDefinitionRequested(const QStringList& path);
   /// Another file's component (library and relative references).

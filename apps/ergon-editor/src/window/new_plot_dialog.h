@@ -3,11 +3,7 @@
 
 #include <QDialog>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/model/document.h"
-#pragma pop_macro("signals")
 
 class QComboBox;
 class QLineEdit;

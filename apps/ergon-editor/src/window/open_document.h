@@ -5,11 +5,7 @@
 #include <QString>
 #include <memory>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/edit/session.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 

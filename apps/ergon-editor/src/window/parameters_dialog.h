@@ -9,11 +9,7 @@
 #include <optional>
 #include <vector>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/model/document.h"
-#pragma pop_macro("signals")
 #include "window/expression_check.h"
 
 class QGridLayout;

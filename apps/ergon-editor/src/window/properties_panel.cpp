@@ -5,11 +5,7 @@
 #include <QLineEdit>
 #include <QVBoxLayout>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/base/error.h"
-#pragma pop_macro("signals")
 #include "window/component_target.h"
 #include "window/value_text.h"
 
@@ -46,10 +42,7 @@ void PropertiesPanel::showSelection(edit::Session* session, const edit::Componen
   // One element selected: its fields; otherwise a count.
   session_ = session;
   path_ = path;
-#pragma push_macro("signals")
-#undef signals
   const size_t links = selection.signals.size();  // Qt's macro of that name set aside
-#pragma pop_macro("signals")
   selectedCount_ = static_cast<int>(selection.elements.size() + selection.bonds.size() + links);
   elementId_ = selection.elements.size() == 1 && selectedCount_ == 1 ? selection.elements.front()
                                                                      : std::string();
@@ -156,7 +149,7 @@ void PropertiesPanel::commit(const QString& key) {
         elementId_ = oldId;
         throw;
       }
-      emit elementRenamed(text);
+      Q_EMIT elementRenamed(text);
     } else if (kElementFields.contains(key)) {
       model::Element changed = *e;
       if (key == "label") {
@@ -186,7 +179,7 @@ void PropertiesPanel::commit(const QString& key) {
     }
   } catch (const std::exception& error) {
     // Refused: say why and show the document's value again.
-    emit message(QString::fromStdString(error.what()));
+    Q_EMIT message(QString::fromStdString(error.what()));
     if (const model::Element* now = element()) edit->setText(currentText(*now, key));
   }
 }

@@ -6,11 +6,7 @@
 #include <QWidget>
 #include <map>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/edit/commands.h"
-#pragma pop_macro("signals")
 
 class QFormLayout;
 class QLabel;
@@ -33,7 +29,7 @@ class PropertiesPanel : public QWidget {
   /// The field of "id", "label", "dim", "inputs", "set" or a property key (null if absent).
   QLineEdit* field(const QString& key) const;
 
- signals:
+ Q_SIGNALS:
   void message(const QString& text);
   /// The element was renamed by the id field.
   void elementRenamed(const QString& newId);

@@ -4,11 +4,7 @@
 
 #include <QString>
 
-// Ergon headers with Qt's `signals` macro set aside (Component has a member of that name).
-#pragma push_macro("signals")
-#undef signals
 #include "ergon/model/document.h"
-#pragma pop_macro("signals")
 
 namespace ergon::editor {
 
