@@ -82,19 +82,11 @@ class VisualExchange : public Exchange {
       argv = {"xvfb-run", "-a", "-s", "-screen 0 1280x1024x24"};
     }
     argv.insert(argv.end(), {launch_.program, script, "--pipe", endpoint_->directory()});
-    const std::string root = launch_.meshRoot.empty() ? projectOf(script) : launch_.meshRoot;
+    const std::string root = launch_.meshRoot.empty() ? visualMeshRoot(script) : launch_.meshRoot;
     if (!root.empty()) argv.insert(argv.end(), {"--mesh-root", root});
     if (!interactive_) argv.push_back("--offscreen");
     argv.insert(argv.end(), launch_.arguments.begin(), launch_.arguments.end());
     return argv;
-  }
-
-  // The parent of the nearest "models" directory above the script ("" when there is none).
-  static std::string projectOf(const std::string& script) {
-    std::filesystem::path dir = std::filesystem::path(script).parent_path();
-    for (; !dir.empty() && dir != dir.root_path(); dir = dir.parent_path())
-      if (dir.filename() == "models") return dir.parent_path().string();
-    return "";
   }
 
   VisualLaunch launch_;
@@ -112,6 +104,13 @@ std::string visualProgramBeside(const std::string& executable) {
   const std::filesystem::path beside = self.parent_path() / "ergon-visual";
   if (!ec && access(beside.c_str(), X_OK) == 0) return beside.string();
   return "ergon-visual";
+}
+
+std::string visualMeshRoot(const std::string& script) {
+  std::filesystem::path dir = std::filesystem::path(script).parent_path();
+  for (; !dir.empty() && dir != dir.root_path(); dir = dir.parent_path())
+    if (dir.filename() == "models") return dir.parent_path().string();
+  return "";
 }
 
 bool displayAvailable() {

@@ -324,6 +324,9 @@ void MainWindow::createMenus() {
   modelMenu->addAction(runAction_);
   modelMenu->addAction(run3dAction_);
   modelMenu->addAction(cancelAction_);
+  replayAction_ = modelMenu->addAction(tr("Re&play last run in 3D view"), this, &MainWindow::replayLastRun);
+  replayAction_->setObjectName("replayAction");
+  replayAction_->setEnabled(false);
   modelMenu->addSeparator();
   modelMenu->addAction(tr("&New plot…"), this, [this] {
     if (PlotArea* p = plotArea()) p->newPlotDialog();

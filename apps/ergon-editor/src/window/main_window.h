@@ -119,6 +119,10 @@ class MainWindow : public QMainWindow {
  protected:
   void closeEvent(QCloseEvent* event) override;
 
+ public Q_SLOTS:
+  /// Opens ergon-visual on the last run's table (play, pause, time slider).
+  void replayLastRun();
+
  private:
   // Construction (main_window.cpp).
   void createDocks();
@@ -167,6 +171,7 @@ class MainWindow : public QMainWindow {
   ModelBuilder* builder_ = nullptr;
   RunController* run_ = nullptr;
   OpenDocument* runDocument_ = nullptr;
+  OpenDocument* replayDocument_ = nullptr;  ///< the document whose run lastRun_ is
   OpenDocument* buildDocument_ = nullptr;
   bool equationsAfterBuild_ = false;
   std::shared_ptr<const dae::BuiltModel> lastBuild_;
@@ -184,6 +189,7 @@ class MainWindow : public QMainWindow {
   QAction* panTool_ = nullptr;
   QAction* runAction_ = nullptr;
   QAction* run3dAction_ = nullptr;
+  QAction* replayAction_ = nullptr;      ///< the last run in ergon-visual's replay window
   QAction* cancelAction_ = nullptr;
   QLabel* status_ = nullptr;
   QProgressBar* progress_ = nullptr;

@@ -1,5 +1,8 @@
 // MainWindow: documents, tabs, files, autosave and recovery.
 
+#include <algorithm>
+#include <string>
+
 #include <QAction>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -11,6 +14,7 @@
 #include <QTimer>
 
 #include "ergon/base/error.h"
+#include "ergon/edit/commands.h"
 #include "ergon/model/bgm_file.h"
 #include "window/component_target.h"
 #include "window/element_drop_filter.h"
@@ -59,6 +63,21 @@ OpenDocument* MainWindow::addDocument(std::unique_ptr<edit::Session> session,
   plotStack_->addWidget(d->plots);
   d->plotsKey = plotsKeyOf(d->session->document());
   d->plots->setModelPlots(d->session->document().plots);
+  // A plot made with "New plot" is kept in the document's plots (saved with it).
+  connect(d->plots, &PlotArea::plotMade, this, [this, d](const model::PlotSpec& spec) {
+    std::vector<model::PlotSpec> plots = d->session->document().plots;
+    model::PlotSpec kept = spec;
+    auto taken = [&plots](const std::string& name) {
+      return std::any_of(plots.begin(), plots.end(), [&](const model::PlotSpec& p) { return p.name == name; });
+    };
+    for (int n = 2; taken(kept.name); ++n) kept.name = spec.name + "_" + std::to_string(n);
+    plots.push_back(kept);
+    try {
+      d->session->execute(edit::setPlots({}, plots));
+    } catch (const Error& e) {
+      messages_->addMessage(QString::fromStdString(e.what()), MessagesPanel::Severity::Error);
+    }
+  });
   d->listener = d->session->subscribe(
       [this, d](const edit::Change& change) { onDocumentChanged(d, change); });
   documents_.push_back(std::move(document));
@@ -280,6 +299,10 @@ bool MainWindow::closeTab(int index) {
 void MainWindow::removeDocument(OpenDocument* document) {
   // Its views first (they refer to the session), then its plots and the session.
   if (runDocument_ == document) runDocument_ = nullptr;
+  if (replayDocument_ == document) {
+    replayDocument_ = nullptr;
+    replayAction_->setEnabled(false);
+  }
   if (buildDocument_ == document) buildDocument_ = nullptr;
   for (int i = tabCount(); i-- > 0;) {
     DiagramView* v = view(i);

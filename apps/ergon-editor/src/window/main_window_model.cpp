@@ -1,6 +1,8 @@
 // MainWindow: parameters, builds, equations, runs, plots, and the messages' elements.
 
 #include <QAction>
+#include <QCoreApplication>
+#include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
@@ -19,6 +21,7 @@
 #include "window/model_builder.h"
 #include "window/parameters_dialog.h"
 #include "window/plot_area.h"
+#include "window/replay_command.h"
 
 namespace ergon::editor {
 
@@ -165,7 +168,26 @@ void MainWindow::onRunFinished(std::shared_ptr<const sim::SimulationResult> resu
     runDocument_->plots->addRun(
         {runName, std::shared_ptr<const sim::ResultTable>(result, &result->table)});
   status_->setText(ok ? tr("%1 finished").arg(runName) : tr("%1 ended early").arg(runName));
+  replayDocument_ = runDocument_;
+  replayAction_->setEnabled(!table.rows.empty() && runDocument_ &&
+                            !visualScriptOf(runDocument_->session->document(),
+                                            QString::fromStdString(runDocument_->session->file()))
+                                 .isEmpty());
   Q_EMIT runFinished(runName);
+}
+
+void MainWindow::replayLastRun() {
+  // The run's table goes to a file of this window's (replaced by the next replay).
+  if (!lastRun_ || !replayDocument_) return;
+  const QString csv = QDir(QDir::tempPath()).filePath(
+      QString("ergon-replay-%1.csv").arg(QCoreApplication::applicationPid()));
+  QString error;
+  if (replayInVisualizer(replayDocument_->session->document(),
+                         QString::fromStdString(replayDocument_->session->file()), lastRun_->table, csv,
+                         &error))
+    messages_->addMessage(tr("3D view: replaying the last run (%1)").arg(csv));
+  else
+    messages_->addMessage(tr("3D view: %1").arg(error), MessagesPanel::Severity::Warning);
 }
 
 void MainWindow::setRunning(bool running) {

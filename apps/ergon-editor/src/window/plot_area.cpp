@@ -1,5 +1,6 @@
 #include "window/plot_area.h"
 
+#include <QMetaMethod>
 #include <QPushButton>
 #include <QTabWidget>
 #include <QVBoxLayout>
@@ -98,7 +99,11 @@ QStringList PlotArea::columns() const {
 
 void PlotArea::newPlotDialog() {
   NewPlotDialog dialog(columns(), QString("plot%1").arg(userPlots_ + 1), this);
-  if (dialog.exec() == QDialog::Accepted && !dialog.spec().series.empty()) addPlot(dialog.spec());
+  if (dialog.exec() != QDialog::Accepted || dialog.spec().series.empty()) return;
+  if (isSignalConnected(QMetaMethod::fromSignal(&PlotArea::plotMade)))
+    Q_EMIT plotMade(dialog.spec());
+  else
+    addPlot(dialog.spec());
 }
 
 }  // namespace ergon::editor

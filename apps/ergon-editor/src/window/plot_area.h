@@ -32,8 +32,12 @@ class PlotArea : public QWidget {
   PlotWidget* plot(const QString& name) const;
   /// Columns of the last run ("t" first), for "New plot".
   QStringList columns() const;
-  /// Shows the "New plot" dialog and adds its plot.
+  /// Shows the "New plot" dialog; its plot goes to plotMade (the window keeps it in the
+  /// document, one undo step), or, with nobody listening, is added here.
   void newPlotDialog();
+
+ Q_SIGNALS:
+  void plotMade(const ergon::model::PlotSpec& spec);
 
  private:
   struct Entry {

@@ -34,6 +34,10 @@ struct VisualLaunch {
 /// /proc/self/exe) when it is there, else "ergon-visual" for a PATH search.
 std::string visualProgramBeside(const std::string& executable);
 
+/// The mesh root ergon-visual gets for `script` when VisualLaunch::meshRoot is empty: the
+/// parent of the nearest "models" directory above the script ("" when there is none).
+std::string visualMeshRoot(const std::string& script);
+
 /// True when an X display is set ($DISPLAY).
 bool displayAvailable();
 
