@@ -9,3 +9,5 @@ ergon_add_qt_test(editor_window_dialogs_test SOURCES window_dialogs_test.cpp
   DEPS Ergon::editor_window)
 ergon_add_qt_test(editor_window_replay_test SOURCES window_replay_test.cpp window_test_support.h
   DEPS Ergon::editor_window)
+ergon_add_qt_test(editor_window_component_plot_test SOURCES window_component_plot_test.cpp
+  window_test_support.h DEPS Ergon::editor_window)

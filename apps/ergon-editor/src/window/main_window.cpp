@@ -7,6 +7,7 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QInputDialog>
+#include <QLineEdit>
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
@@ -291,6 +292,12 @@ void MainWindow::createMenus() {
   forward(tr("&Rotate"), QKeySequence("R"), [](DiagramView& v) { v.rotateSelection(90.0); });
   forward(tr("Re&verse bond"), QKeySequence("Ctrl+R"),
           [](DiagramView& v) { v.reverseSelectedBonds(); });
+  edit->addAction(tr("&Make component from selection…"), this, [this] {
+    bool ok = false;
+    const QString name = QInputDialog::getText(this, tr("Make component"), tr("Component name:"),
+                                               QLineEdit::Normal, tr("Component1"), &ok);
+    if (ok && !name.isEmpty()) makeComponentFromSelection(name);
+  });
   edit->addSeparator();
   QMenu* toolsMenu = edit->addMenu(tr("&Tools"));
   toolsMenu->addActions(tools_->actions());

@@ -65,6 +65,10 @@ class MainWindow : public QMainWindow {
   bool openComponent(DiagramView* from, const QString& elementId, const QString& ref);
   /// Selects the element a message names ("comp.path.elem"); false when none is found.
   bool selectNamedElement(const QString& message);
+  /// Makes a component `name` (a definition of this document) from the current view's
+  /// selection, replaced by an instance of it; one command. False (message in the dock) when
+  /// refused. The menu entry asks for the name.
+  bool makeComponentFromSelection(const QString& name);
 
   // Docks ----------------------------------------------------------------------------
 

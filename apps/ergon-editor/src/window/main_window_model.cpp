@@ -1,5 +1,7 @@
 // MainWindow: parameters, builds, equations, runs, plots, and the messages' elements.
 
+#include <cctype>
+
 #include <QAction>
 #include <QCoreApplication>
 #include <QDir>
@@ -9,6 +11,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 
+#include "ergon/base/error.h"
 #include "ergon/dae/equation_listing.h"
 #include "ergon/edit/commands.h"
 #include "run/build_summary.h"
@@ -219,6 +222,32 @@ void MainWindow::exportDiagram(bool svg) {
 }
 
 // Elements named by messages ---------------------------------------------------------------
+
+bool MainWindow::makeComponentFromSelection(const QString& name) {
+  DiagramView* v = currentView();
+  if (!v) return false;
+  const edit::Selection selection = v->selection();
+  if (selection.elements.empty()) {
+    messages_->addMessage(tr("Make component: select the elements it should hold first"),
+                          MessagesPanel::Severity::Warning);
+    return false;
+  }
+  // The instance: the name with a lower-case first letter and the first free number.
+  const model::Component& here = v->session().component(v->component());
+  std::string base = name.toStdString();
+  if (!base.empty()) base[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(base[0])));
+  std::string instance;
+  for (int n = 1; instance.empty() || here.findElement(instance); ++n) instance = base + std::to_string(n);
+  try {
+    v->session().execute(edit::makeComponent(v->component(), selection, name.toStdString(), instance));
+  } catch (const Error& e) {
+    messages_->addMessage(tr("Make component: %1").arg(QString::fromStdString(e.what())),
+                          MessagesPanel::Severity::Error);
+    return false;
+  }
+  messages_->addMessage(tr("Made component %1 (instance %2)").arg(name, QString::fromStdString(instance)));
+  return true;
+}
 
 bool MainWindow::selectNamedElement(const QString& message) {
   for (const QString& target : messageTargets(message))

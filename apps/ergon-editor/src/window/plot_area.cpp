@@ -1,5 +1,9 @@
 #include "window/plot_area.h"
 
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QMessageBox>
 #include <QMetaMethod>
 #include <QPushButton>
 #include <QTabWidget>
@@ -16,10 +20,19 @@ PlotArea::PlotArea(QWidget* parent) : QWidget(parent) {
   layout->setContentsMargins(0, 0, 0, 0);
   tabs_ = new QTabWidget(this);
   tabs_->setDocumentMode(true);
-  auto* newPlot = new QPushButton(tr("New plot…"), tabs_);
+  auto* corner = new QWidget(tabs_);
+  auto* buttons = new QHBoxLayout(corner);
+  buttons->setContentsMargins(0, 0, 0, 0);
+  auto* exportPlot = new QPushButton(tr("Export…"), corner);
+  exportPlot->setObjectName("exportPlotButton");
+  exportPlot->setToolTip(tr("Export the plot shown as PNG, SVG or CSV"));
+  connect(exportPlot, &QPushButton::clicked, this, &PlotArea::exportDialog);
+  auto* newPlot = new QPushButton(tr("New plot…"), corner);
   newPlot->setObjectName("newPlotButton");
-  tabs_->setCornerWidget(newPlot, Qt::TopRightCorner);
   connect(newPlot, &QPushButton::clicked, this, &PlotArea::newPlotDialog);
+  buttons->addWidget(exportPlot);
+  buttons->addWidget(newPlot);
+  tabs_->setCornerWidget(corner, Qt::TopRightCorner);
   layout->addWidget(tabs_);
 }
 
@@ -95,6 +108,38 @@ QStringList PlotArea::columns() const {
   for (const auto& c : runs_.back().table->columns)
     list << QString::fromStdString(c);
   return list;
+}
+
+PlotWidget* PlotArea::currentPlot() const {
+  return qobject_cast<PlotWidget*>(tabs_->currentWidget());
+}
+
+bool PlotArea::exportCurrent(const QString& file, QString* error) {
+  PlotWidget* plot = currentPlot();
+  if (!plot) {
+    if (error) *error = tr("there is no plot to export");
+    return false;
+  }
+  // The format from the suffix; images at the plot's size on screen (or 900 x 600 offscreen).
+  const QString suffix = QFileInfo(file).suffix().toLower();
+  const int width = plot->width() > 100 ? plot->width() : 900;
+  const int height = plot->height() > 100 ? plot->height() : 600;
+  if (suffix == "png") return plot->exportPng(file, width, height, error);
+  if (suffix == "svg") return plot->exportSvg(file, width, height, error);
+  if (suffix == "csv") return plot->exportCsv(file, error);
+  if (error) *error = tr("%1: export as .png, .svg or .csv").arg(file);
+  return false;
+}
+
+void PlotArea::exportDialog() {
+  PlotWidget* plot = currentPlot();
+  if (!plot) return;
+  const QString file = QFileDialog::getSaveFileName(
+      this, tr("Export plot"), QString::fromStdString(plot->spec().name) + ".png",
+      tr("PNG image (*.png);;SVG drawing (*.svg);;CSV data (*.csv)"));
+  if (file.isEmpty()) return;
+  QString error;
+  if (!exportCurrent(file, &error)) QMessageBox::warning(this, tr("Export plot"), error);
 }
 
 void PlotArea::newPlotDialog() {

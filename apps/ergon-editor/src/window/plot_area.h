@@ -32,6 +32,14 @@ class PlotArea : public QWidget {
   PlotWidget* plot(const QString& name) const;
   /// Columns of the last run ("t" first), for "New plot".
   QStringList columns() const;
+  /// The plot of the current tab, or null.
+  PlotWidget* currentPlot() const;
+  /// Exports the current plot: PNG, SVG or CSV by the file's suffix. False with `error`
+  /// when there is no plot, the suffix is none of those, or the file cannot be written.
+  bool exportCurrent(const QString& file, QString* error);
+  /// Asks for a file, then exportCurrent.
+  void exportDialog();
+
   /// Shows the "New plot" dialog; its plot goes to plotMade (the window keeps it in the
   /// document, one undo step), or, with nobody listening, is added here.
   void newPlotDialog();
