@@ -82,6 +82,30 @@ TEST(Simulation, AllVariablesGivesEveryUnknown) {
   }
 }
 
+// Outputs and then every variable: the outputs as without, the variables equal to an
+// allVariables run's.
+TEST(Simulation, OutputsAndVariablesGivesBoth) {
+  BuiltModel model = buildInline(kMassSpringDamper);
+  sim::RunRequest request = sim::defaultRequest(model);
+  request.solver.tEnd = 1.0;
+  sim::SimulationResult outputs = sim::simulate(model, request);
+  request.allVariables = true;
+  sim::SimulationResult variables = sim::simulate(model, request);
+  request.allVariables = false;
+  request.outputsAndVariables = true;
+  sim::SimulationResult both = sim::simulate(model, request);
+  expectCleanRun(both);
+  ASSERT_EQ(both.table.columns.size(), outputs.table.columns.size() + variables.table.columns.size() - 1);
+  ASSERT_EQ(both.table.rows.size(), outputs.table.rows.size());
+  for (const auto& table : {outputs.table, variables.table})
+    for (size_t c = 1; c < table.columns.size(); ++c) {
+      const int at = columnIndex(both.table, table.columns[c]);
+      ASSERT_GE(at, 0) << table.columns[c];
+      for (size_t i = 0; i < table.rows.size(); ++i)
+        EXPECT_EQ(both.table.rows[i][static_cast<size_t>(at)], table.rows[i][c]) << table.columns[c];
+    }
+}
+
 // toCsv writes numbers that read back exactly: random bit patterns, awkward decimals,
 // extremes and subnormals, through strtod cell by cell; non-finite values become nan/inf.
 TEST(Simulation, CsvNumbersRoundTripExactly) {

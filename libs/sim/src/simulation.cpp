@@ -139,6 +139,11 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
       names.push_back(model.outputNames[i]);
       exprs.push_back(model.outputExpressions[i]);
     }
+    if (request.outputsAndVariables) {
+      std::vector<expr::ExprPtr> variables = dae::allVariableExpressions(model);
+      names.insert(names.end(), model.allNames.begin(), model.allNames.end());
+      exprs.insert(exprs.end(), variables.begin(), variables.end());
+    }
   }
   result.table.columns.push_back("t");
   result.table.columns.insert(result.table.columns.end(), names.begin(), names.end());

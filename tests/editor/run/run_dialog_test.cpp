@@ -36,6 +36,7 @@ class RunDialogTest : public QObject {
     QCOMPARE(field(dialog, "rtol")->text().toDouble(), 1e-9);
     QCOMPARE(field(dialog, "atol")->text().toDouble(), 1e-12);
     QVERIFY(!dialog.findChild<QCheckBox*>("visual")->isChecked());
+    QVERIFY(!dialog.findChild<QCheckBox*>("variables")->isChecked());
     const RunParameters p = dialog.parameters();
     QCOMPARE(p.tEnd, 2.5);
     QCOMPARE(p.atol, 1e-12);
@@ -88,6 +89,7 @@ class RunDialogTest : public QObject {
     field(dialog, "rtol")->setText("1e-7");
     field(dialog, "atol")->setText("1e-9");
     dialog.findChild<QCheckBox*>("visual")->setChecked(true);
+    dialog.findChild<QCheckBox*>("variables")->setChecked(true);
     dialog.accept();
     QCOMPARE(dialog.result(), int(QDialog::Accepted));
     QVERIFY(dialog.errorText().isEmpty());
@@ -97,6 +99,7 @@ class RunDialogTest : public QObject {
     QCOMPARE(p.rtol, 1e-7);
     QCOMPARE(p.atol, 1e-9);
     QVERIFY(p.visual);
+    QVERIFY(p.variables);
   }
 };
 

@@ -4,6 +4,7 @@
 #include <QPainterPathStroker>
 #include <QStyleOptionGraphicsItem>
 
+#include "canvas/bend_handles.h"
 #include "canvas/line_geometry.h"
 
 namespace ergon::editor {
@@ -84,6 +85,9 @@ void BondItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
   painter->setBrush(Qt::NoBrush);
   painter->drawPath(line_);
   painter->drawPath(marks_);
+
+  // A selected bond shows its bend points as handles.
+  if (selected) paintBendHandles(*painter, points_);
 }
 
 }  // namespace ergon::editor

@@ -1,7 +1,8 @@
 #pragma once
 // The graphics item of one power bond, by index into the component's bonds: a polyline
 // through the bend points with a half-arrow at the `to` end (power positive from `from` to
-// `to`) and, when causality is known, a causal stroke across the end receiving the effort.
+// `to`) and, when causality is known, a causal stroke across the end receiving the effort;
+// when selected, square handles at its bend points.
 
 #include <QGraphicsItem>
 #include <QPainterPath>

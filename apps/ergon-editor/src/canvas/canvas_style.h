@@ -13,6 +13,7 @@ inline constexpr double kHalfArrowLength = 10.0;  ///< length of the bond's half
 inline constexpr double kSignalArrowLength = 9.0; ///< length of a signal link's arrowhead
 inline constexpr double kCausalStrokeLength = 14.0;  ///< causal stroke, across the bond
 inline constexpr double kPickWidth = 8.0;         ///< width of a line's hit area
+inline constexpr double kBendHandleSize = 6.0;    ///< side of a selected line's bend handles
 inline constexpr int kSymbolFontSize = 13;        ///< [pt] bond-graph symbol text
 inline constexpr int kCaptionFontSize = 8;        ///< [pt] ids and labels
 

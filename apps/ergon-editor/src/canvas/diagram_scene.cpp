@@ -195,6 +195,26 @@ void DiagramScene::updateSignalLine(int index) {
   item->setLine(connectionLine(s.from, s.to, s.points));
 }
 
+void DiagramScene::previewLinkPoints(LinkRef link, const std::vector<model::Point>& bends) {
+  // The link's ends from the document, its bend points from the caller.
+  const model::Component* c = component();
+  if (c == nullptr || linkPoints(*c, link) == nullptr) return;
+  auto i = static_cast<size_t>(link.index);
+  if (link.kind == LinkRef::Kind::Bond) {
+    if (BondItem* item = bondItem(link.index))
+      item->setLine(connectionLine(c->bonds[i].from, c->bonds[i].to, bends));
+  } else if (SignalItem* item = signalItem(link.index)) {
+    item->setLine(connectionLine(c->signals[i].from, c->signals[i].to, bends));
+  }
+}
+
+void DiagramScene::redrawLink(LinkRef link) {
+  if (link.kind == LinkRef::Kind::Bond)
+    updateBondLine(link.index);
+  else
+    updateSignalLine(link.index);
+}
+
 // Changes ---------------------------------------------------------------------------------
 
 void DiagramScene::applyChange(const edit::Change& change) {
@@ -321,6 +341,11 @@ BondItem* DiagramScene::bondItem(int index) const {
 SignalItem* DiagramScene::signalItem(int index) const {
   if (index < 0 || static_cast<size_t>(index) >= signals_.size()) return nullptr;
   return signals_[static_cast<size_t>(index)];
+}
+
+QGraphicsItem* DiagramScene::linkItem(LinkRef link) const {
+  if (link.kind == LinkRef::Kind::Bond) return bondItem(link.index);
+  return signalItem(link.index);
 }
 
 QGraphicsItem* DiagramScene::pickAt(QPointF scenePos) const {

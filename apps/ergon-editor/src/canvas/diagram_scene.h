@@ -10,6 +10,7 @@
 
 #include "canvas/causality_tracker.h"
 #include "canvas/instance_ports.h"
+#include "canvas/link_points.h"
 #include "ergon/edit/commands.h"
 
 namespace ergon::editor {
@@ -44,6 +45,12 @@ class DiagramScene : public QGraphicsScene {
   SignalItem* signalItem(int index) const;
   int bondItemCount() const { return static_cast<int>(bonds_.size()); }
   int signalItemCount() const { return static_cast<int>(signals_.size()); }
+  /// The bond or signal item of `link` (nullptr when none).
+  QGraphicsItem* linkItem(LinkRef link) const;
+  /// Draws `link` through the bend points `bends` instead of the document's (a drag's
+  /// preview); redrawLink() draws it from the document again.
+  void previewLinkPoints(LinkRef link, const std::vector<model::Point>& bends);
+  void redrawLink(LinkRef link);
   /// The topmost element under `scenePos` (nullptr when none).
   ElementItem* elementAt(QPointF scenePos) const;
   /// The topmost element, bond or signal item under `scenePos`.

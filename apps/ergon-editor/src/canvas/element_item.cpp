@@ -26,7 +26,7 @@ void ElementItem::refresh(const model::Element& element,
                                    kPortRadius + 1);
   QFontMetricsF m(captionFont());
   if (!symbol_.caption.isEmpty()) r = r.united(captionRect());
-  if (symbol_.shape == ElementSymbol::Shape::Instance)
+  if (symbol_.portMarkers)
     for (const auto& p : symbol_.ports) r = r.united(portNameRect(p, m));
   bounds_ = r;
 
@@ -157,7 +157,7 @@ void ElementItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
   painter->setFont(captionFont());
   QFontMetricsF m(captionFont());
   for (const auto& p : symbol_.ports) {
-    if (symbol_.shape != ElementSymbol::Shape::Instance) continue;
+    if (!symbol_.portMarkers) continue;
     painter->setPen(QPen(ink, 1.0));
     painter->setBrush(p.role == PortSlot::Role::Power ? QBrush(Qt::white) : QBrush(kSignalColor));
     painter->drawEllipse(p.pos, kPortRadius, kPortRadius);

@@ -53,8 +53,8 @@ QString shortRef(const QString& ref) {
   return r;
 }
 
-// Lays out an instance's ports: power ports split between the left and right sides, signal
-// inputs on the left, outputs on the right, spaced evenly.
+// Lays out an instance's (or an ipc block's) ports: power ports split between the left and
+// right sides, signal inputs on the left, outputs on the right, spaced evenly.
 void layoutInstancePorts(ElementSymbol& s, const std::vector<PortSlot>& ports) {
   std::vector<PortSlot> left, right;
   std::vector<PortSlot> power;
@@ -80,6 +80,18 @@ void layoutInstancePorts(ElementSymbol& s, const std::vector<PortSlot>& ports) {
   place(right, s.body.right());
 }
 
+// An ipc block's ports: its signal inputs, then the names of its returns.
+std::vector<PortSlot> ipcPorts(const model::Element& e) {
+  std::vector<PortSlot> ports;
+  for (const auto& name : e.inputs) ports.push_back({name, PortSlot::Role::SignalIn, QPointF()});
+  auto returns = e.properties.find("returns");
+  if (returns != e.properties.end() && returns->second.is_array())
+    for (const auto& name : returns->second)
+      if (name.is_string())
+        ports.push_back({name.get<std::string>(), PortSlot::Role::SignalOut, QPointF()});
+  return ports;
+}
+
 }  // namespace
 
 ElementSymbol makeElementSymbol(const model::Element& element,
@@ -103,6 +115,20 @@ ElementSymbol makeElementSymbol(const model::Element& element,
     double h = symbolMetrics.height() + 2 * kSymbolMargin;
     s.body = QRectF(-w / 2, -h / 2, w, h);
     layoutInstancePorts(s, instancePorts);
+    s.portMarkers = true;
+    return s;
+  }
+
+  // IPC blocks: a box labelled "IPC", its inputs as ports on the left, its returns (its
+  // outputs "block.name") on the right.
+  if (kind == ElementKind::Ipc) {
+    s.shape = ElementSymbol::Shape::Block;
+    s.title = "IPC";
+    double w = std::max(detailMetrics.horizontalAdvance(s.title) + 3 * kSymbolMargin, 40.0);
+    double h = detailMetrics.height() + 2 * kSymbolMargin;
+    s.body = QRectF(-w / 2, -h / 2, w, h);
+    layoutInstancePorts(s, ipcPorts(element));
+    s.portMarkers = true;
     return s;
   }
 

@@ -24,7 +24,7 @@ struct PortSlot {
 struct ElementSymbol {
   enum class Shape {
     Text,      ///< a bond-graph element: "Se:force", "C:spring", "TF:tf", "0", "1", ...
-    Block,     ///< a signal block: box with its kind and expression
+    Block,     ///< a signal block: box with its kind and expression (ipc: its ports)
     Instance,  ///< a component instance: rounded box with id and ref, ports on its sides
     Port,      ///< an external port of the component (inside view)
   };
@@ -34,7 +34,8 @@ struct ElementSymbol {
   QString caption;            ///< id, label or ref written under the symbol (or beside it)
   bool captionAtCorner = false;  ///< written small at the lower right (junction ids)
   QRectF body;                ///< outline, centred on the element's position
-  std::vector<PortSlot> ports;  ///< ports drawn at fixed places (two-ports, instances)
+  std::vector<PortSlot> ports;  ///< ports drawn at fixed places (two-ports, instances, ipc)
+  bool portMarkers = false;   ///< the ports are drawn, with their names (instances, ipc)
 };
 
 /// The symbol of `element`. For an instance, `instancePorts` are the ports of the referenced

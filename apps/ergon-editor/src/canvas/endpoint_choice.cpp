@@ -101,6 +101,12 @@ bool chooseSignalSource(const model::Component& component, const ElementItem& it
       end->port = item.portNear(scenePos, false, false, true);
       if (end->port.empty()) *why = QString::fromStdString(e->id) + " has no signal outputs";
       return !end->port.empty();
+    // IPC blocks: the return nearest the mouse.
+    case ElementKind::Ipc:
+      end->port = item.portNear(scenePos, false, false, true);
+      if (end->port.empty())
+        *why = QString::fromStdString(e->id) + " returns nothing; name its returns";
+      return !end->port.empty();
     // Power elements: the variable that tells most about them.
     case ElementKind::C: end->port = "q"; return true;
     case ElementKind::I: end->port = "p"; return true;
@@ -154,6 +160,12 @@ bool chooseSignalTarget(const model::Component& component, const ElementItem& it
       end->port = item.portNear(scenePos, false, true, false);
       if (end->port.empty()) *why = QString::fromStdString(e->id) + " has no signal inputs";
       return !end->port.empty();
+    // IPC blocks: the input nearest the mouse, or the first free one when it is taken.
+    case ElementKind::Ipc:
+      end->port = item.portNear(scenePos, false, true, false);
+      if (end->port.empty()) break;
+      if (used.count(end->port)) end->port = firstFree(e->inputs, used);
+      return true;
     case ElementKind::SignalInput:
       *why = "an input port gives a signal; it takes none";
       return false;

@@ -2,7 +2,8 @@
 // Which port a bond or signal link drawn with the mouse attaches to: the free port nearest
 // the mouse for two-ports and instances, the element itself for one-ports and junctions,
 // a sensed variable for a signal taken from a power element, the first unconnected input
-// for a signal ending at a block or a controlled element.
+// for a signal ending at a block or a controlled element, the port of an ipc block (a
+// return or an input) nearest the mouse.
 
 #include <QPointF>
 #include <QString>

@@ -18,7 +18,15 @@ void SelectTool::press(QGraphicsSceneMouseEvent& event) {
   const bool toggle = event.modifiers() & (Qt::ControlModifier | Qt::ShiftModifier);
   pressPos_ = event.scenePos();
   pressScreenPos_ = event.screenPos();
+
+  // On a selected link's bend handle: that point may be dragged.
+  if (!toggle && bends_.grab(pressPos_)) {
+    state_ = State::HandlePressed;
+    hitWasSelected_ = true;
+    return;
+  }
   QGraphicsItem* hit = scene.pickAt(pressPos_);
+  hitWasSelected_ = hit && hit->isSelected();
 
   // On empty space: a rubber band (adding to the selection with Ctrl/Shift).
   if (hit == nullptr) {
@@ -55,12 +63,17 @@ void SelectTool::press(QGraphicsSceneMouseEvent& event) {
 
 void SelectTool::move(QGraphicsSceneMouseEvent& event) {
   // A drag starts once the mouse has left the press point by the platform's distance.
-  if (state_ == State::Pressed &&
-      (event.screenPos() - pressScreenPos_).manhattanLength() >= QApplication::startDragDistance()) {
+  const bool far =
+      (event.screenPos() - pressScreenPos_).manhattanLength() >= QApplication::startDragDistance();
+  if (state_ == State::Pressed && far) {
     state_ = State::Dragging;
     dragId_ = context_.newDragId();
   }
   if (state_ == State::Dragging) dragTo(event.scenePos());
+
+  // A bend handle's drag is previewed until the release.
+  if (state_ == State::HandlePressed && far) state_ = State::HandleDragging;
+  if (state_ == State::HandleDragging) bends_.dragTo(event.scenePos());
 
   // The band selects what it touches.
   if (state_ == State::Banding && band_) {
@@ -87,12 +100,17 @@ void SelectTool::dragTo(QPointF scenePos) {
 
 void SelectTool::release(QGraphicsSceneMouseEvent& event) {
   if (state_ == State::Dragging) dragTo(event.scenePos());
+  if (state_ == State::HandleDragging) bends_.drop(event.scenePos());
   cancel();
 }
 
 void SelectTool::doubleClick(QGraphicsSceneMouseEvent& event) {
-  // Opening an instance's component.
+  // Bend points of the selected links first, then opening an instance's component.
   if (event.button() != Qt::LeftButton) return;
+  if (bends_.doubleClick(event.scenePos(), hitWasSelected_)) {
+    state_ = State::Idle;
+    return;
+  }
   ElementItem* hit = context_.scene().elementAt(event.scenePos());
   if (hit && hit->kind() == model::ElementKind::Component) context_.openInstance(hit->id());
   state_ = State::Idle;
@@ -104,6 +122,7 @@ void SelectTool::cancel() {
     delete band_;
     band_ = nullptr;
   }
+  bends_.cancel();
   state_ = State::Idle;
   dragIds_.clear();
 }

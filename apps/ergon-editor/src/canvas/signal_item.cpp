@@ -4,6 +4,7 @@
 #include <QPainterPathStroker>
 #include <QStyleOptionGraphicsItem>
 
+#include "canvas/bend_handles.h"
 #include "canvas/canvas_style.h"
 #include "canvas/line_geometry.h"
 
@@ -53,6 +54,9 @@ void SignalItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option
   painter->drawPath(line_);
   painter->setBrush(color);
   painter->drawPolygon(head_);
+
+  // A selected link shows its bend points as handles.
+  if (selected) paintBendHandles(*painter, points_);
 }
 
 }  // namespace ergon::editor

@@ -1,6 +1,7 @@
 #pragma once
 // The graphics item of one signal link, by index into the component's signals: a thin
-// polyline through its bend points with a full arrowhead at the destination.
+// polyline through its bend points with a full arrowhead at the destination; when selected,
+// square handles at its bend points.
 
 #include <QGraphicsItem>
 #include <QPainterPath>

@@ -23,6 +23,7 @@ struct RunParameters {
   double rtol = 1e-6;
   double atol = 1e-8;
   bool visual = false;      ///< couple ergon-visual with the model's visual script
+  bool variables = false;   ///< record every variable beside the outputs (to plot them)
                             ///< (peer of its ipc blocks, see run/visual_coupling.h)
 };
 

@@ -45,12 +45,15 @@ RunDialog::RunDialog(const RunParameters& defaults, QWidget* parent) : QDialog(p
   atol_ = numberField(QStringLiteral("atol"), this);
   visual_ = new QCheckBox(tr("Show in the 3D view (ergon-visual)"), this);
   visual_->setObjectName(QStringLiteral("visual"));
+  variables_ = new QCheckBox(tr("Record every variable (to plot any of them)"), this);
+  variables_->setObjectName(QStringLiteral("variables"));
   auto* form = new QFormLayout;
   form->addRow(tr("End time [s]:"), tEnd_);
   form->addRow(tr("Output step [s]:"), step_);
   form->addRow(tr("Relative tolerance:"), rtol_);
   form->addRow(tr("Absolute tolerance:"), atol_);
   form->addRow(visual_);
+  form->addRow(variables_);
 
   // The error line, hidden while there is nothing to say.
   error_ = new QLabel(this);
@@ -87,6 +90,7 @@ void RunDialog::setParameters(const RunParameters& params) {
   rtol_->setText(numberText(params.rtol));
   atol_->setText(numberText(params.atol));
   visual_->setChecked(params.visual);
+  variables_->setChecked(params.variables);
   error_->clear();
   error_->hide();
 }
@@ -107,6 +111,7 @@ QString RunDialog::readFields(RunParameters* params) const {
     if (!readNumber(fields[i].first, fields[i].second))
       return tr("The %1 is not a number: \"%2\".").arg(names[i], fields[i].first->text());
   params->visual = visual_->isChecked();
+  params->variables = variables_->isChecked();
   // ... within its range.
   return checkRunParameters(*params);
 }

@@ -37,6 +37,7 @@ class RunDialog : public QDialog {
   QLineEdit* rtol_ = nullptr;
   QLineEdit* atol_ = nullptr;
   QCheckBox* visual_ = nullptr;
+  QCheckBox* variables_ = nullptr;
   QLabel* error_ = nullptr;
   RunParameters accepted_;
 };

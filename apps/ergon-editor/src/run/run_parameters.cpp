@@ -20,6 +20,7 @@ sim::RunRequest runRequest(const dae::BuiltModel& model, const RunParameters& pa
   request.solver.outputStep = params.step;
   request.solver.rtol = params.rtol;
   request.solver.atol = params.atol;
+  request.outputsAndVariables = params.variables;
   return request;
 }
 

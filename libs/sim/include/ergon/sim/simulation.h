@@ -22,6 +22,9 @@ struct ResultTable {
 struct RunRequest {
   solver::SolverOptions solver;         ///< filled from the model by defaultRequest()
   bool allVariables = false;            ///< every variable, not only the declared outputs
+  /// The declared outputs and then every variable (by hierarchical name): what the editor's
+  /// plots choose from. Ignored with allVariables.
+  bool outputsAndVariables = false;
   /// Peers of the model's IPC blocks, by block path ("visual"). Outputs that use the returns
   /// of a block without a peer are left out of the table (with a note).
   std::map<std::string, std::shared_ptr<Exchange>> exchanges;

@@ -1,0 +1,44 @@
+#pragma once
+// Bend points of bonds and signal links: which link a canvas item shows, its points in the
+// document, the one command that sets them, and where on its drawn line the mouse is (a bend
+// handle, a segment).
+
+#include <QPointF>
+#include <memory>
+#include <vector>
+
+#include "ergon/edit/commands.h"
+#include "ergon/model/document.h"
+
+class QGraphicsItem;
+
+namespace ergon::editor {
+
+/// A bond or a signal link of the edited component, by index.
+struct LinkRef {
+  enum class Kind { Bond, Signal };
+  Kind kind = Kind::Bond;
+  int index = -1;
+  bool valid() const { return index >= 0; }
+};
+
+/// The link `item` draws (invalid when it is no BondItem or SignalItem).
+LinkRef linkOf(const QGraphicsItem* item);
+/// The line `item` draws (nullptr when it is no link item).
+const std::vector<QPointF>* drawnLine(const QGraphicsItem* item);
+/// The document's bend points of `link` (nullptr when it does not exist).
+const std::vector<model::Point>* linkPoints(const model::Component& component, LinkRef link);
+/// The command giving `link` the bend points `points`.
+std::unique_ptr<edit::Command> setLinkPoints(const edit::ComponentPath& path, LinkRef link,
+                                             std::vector<model::Point> points);
+
+/// Index of the bend point whose handle is at `scenePos` on a drawn line (its ends, then the
+/// bend points, then its other end); -1 when none.
+int bendHandleAt(const std::vector<QPointF>& line, QPointF scenePos);
+/// The segment of a drawn line nearest to `scenePos` (a bend point inserted there gets this
+/// index); `onSegment` receives the nearest point on it. -1 for a line without segments.
+int segmentNear(const std::vector<QPointF>& line, QPointF scenePos, QPointF* onSegment);
+
+inline model::Point toPoint(QPointF p) { return {p.x(), p.y()}; }
+
+}  // namespace ergon::editor
