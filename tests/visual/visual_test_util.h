@@ -2,10 +2,6 @@
 // Helpers shared by the ergon-visual tests: the program as a child process, scratch
 // directories, the paper's equations, PNG images read back.
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -21,7 +17,7 @@
 
 #include <Eigen/Core>
 
-extern char** environ;
+#include "ergon/ipc/child_process.h"
 
 namespace ergon::visual::test {
 
@@ -62,50 +58,16 @@ class ScratchDir {
 };
 
 /// ergon-visual running with `args`, its stdout and stderr going to `outputFile`; killed
-/// (SIGKILL) and reaped at the end unless it exited.
+/// (SIGKILL) and reaped at the end unless it exited (an ipc::ChildProcess).
 class Visualizer {
  public:
   Visualizer(const std::vector<std::string>& args, const std::string& outputFile)
-      : outputFile_(outputFile) {
-    std::vector<std::string> all{ERGON_VISUAL_EXE};
-    all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& a : all)
-      argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, outputFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                     0600);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&actions);
-  }
-  ~Visualizer() { kill(); }
-  Visualizer(const Visualizer&) = delete;
-  Visualizer& operator=(const Visualizer&) = delete;
+      : outputFile_(outputFile), process_(withProgram(args), outputFile) {}
 
   /// Kills the program (SIGKILL) and reaps it.
-  void kill() {
-    if (pid_ > 0) {
-      ::kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-      pid_ = -1;
-    }
-  }
+  void kill() { process_.kill(); }
   /// Waits up to `timeoutMs` for the program to exit: its exit status, 128 + signal, or -1.
-  int wait(int timeoutMs = 30000) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
-    while (pid_ > 0 && std::chrono::steady_clock::now() < deadline) {
-      int status = 0;
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-    return -1;
-  }
+  int wait(int timeoutMs = 30000) { return process_.wait(std::chrono::milliseconds(timeoutMs)); }
   /// What it wrote so far (stdout and stderr).
   std::string output() const {
     std::ifstream in(outputFile_);
@@ -113,8 +75,13 @@ class Visualizer {
   }
 
  private:
+  static std::vector<std::string> withProgram(const std::vector<std::string>& args) {
+    std::vector<std::string> all{ERGON_VISUAL_EXE};
+    all.insert(all.end(), args.begin(), args.end());
+    return all;
+  }
   std::string outputFile_;
-  pid_t pid_ = -1;
+  ipc::ChildProcess process_;
 };
 
 /// Runs ergon-visual to its end: {exit status, output}.

@@ -63,6 +63,12 @@ int ChildProcess::wait(std::chrono::milliseconds timeout) {
   return exitStatus_;
 }
 
+void ChildProcess::kill() {
+  if (pid_ <= 0) return;
+  ::kill(pid_, SIGKILL);
+  wait(std::chrono::milliseconds(5000));
+}
+
 void ChildProcess::stop(std::chrono::milliseconds grace) {
   if (pid_ <= 0) return;
   ::kill(pid_, SIGTERM);

@@ -27,6 +27,8 @@ class ChildProcess {
   /// Waits up to `timeout` for the program to exit: its exit status, 128 + signal, or -1
   /// when it is still running.
   int wait(std::chrono::milliseconds timeout);
+  /// SIGKILL at once (a crash, for tests of faults); reaps it.
+  void kill();
   /// SIGTERM, then SIGKILL after `grace`; reaps it.
   void stop(std::chrono::milliseconds grace = std::chrono::milliseconds(500));
   /// Lets the program run on after this object is gone (a window the user keeps).
