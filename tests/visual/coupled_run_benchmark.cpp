@@ -20,7 +20,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// A peer that times its inner peer's start-up.
+// A peer that times its inner peer's start-up and the time the run spends sending to it and
+// waiting for its answers.
 class TimedStart : public ergon::sim::Exchange {
  public:
   explicit TimedStart(std::shared_ptr<ergon::sim::Exchange> inner) : inner_(std::move(inner)) {}
@@ -34,8 +35,22 @@ class TimedStart : public ergon::sim::Exchange {
                 std::string& error) override {
     return inner_->exchange(t, sent, received, error);
   }
+  bool post(double t, const std::vector<double>& sent, std::string& error) override {
+    const auto t0 = Clock::now();
+    const bool ok = inner_->post(t, sent, error);
+    postSeconds += since(t0);
+    return ok;
+  }
+  bool collect(std::vector<double>& received, std::string& error) override {
+    const auto t0 = Clock::now();
+    const bool ok = inner_->collect(received, error);
+    collectSeconds += since(t0);
+    return ok;
+  }
   void end() override { inner_->end(); }
   double startSeconds = 0.0;
+  double postSeconds = 0.0;     ///< in post(): writing the STEPs
+  double collectSeconds = 0.0;  ///< in collect(): waiting for and reading the REPLYs
 
  private:
   std::shared_ptr<ergon::sim::Exchange> inner_;
@@ -47,7 +62,7 @@ int main(int argc, char** argv) {
   const int repeat = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
   const ergon::dae::BuiltModel model =
       ergon::dae::buildModel(std::string(ERGON_VISUAL_REPO_DIR) + "/models/robot-rrp/robot.bgm");
-  double plain = 1e30, coupled = 1e30, start = 1e30, exchanges = 1e30;
+  double plain = 1e30, coupled = 1e30, start = 1e30, exchanges = 1e30, posting = 1e30, waiting = 1e30;
   for (int r = 0; r < repeat; ++r) {
     // Uncoupled.
     auto t0 = Clock::now();
@@ -70,11 +85,15 @@ int main(int argc, char** argv) {
     coupled = std::min(coupled, total);
     start = std::min(start, peer->startSeconds);
     exchanges = std::min(exchanges, total - peer->startSeconds);
+    posting = std::min(posting, peer->postSeconds);
+    waiting = std::min(waiting, peer->collectSeconds);
   }
   std::printf("| run | time [s] | ratio to uncoupled |\n|---|---|---|\n");
   std::printf("| uncoupled | %.4f | 1 |\n", plain);
   std::printf("| coupled, whole (start-up + run) | %.4f | %.2f |\n", coupled, coupled / plain);
   std::printf("| coupled, visualizer start-up | %.4f | |\n", start);
   std::printf("| coupled, run with 2001 exchanges | %.4f | %.2f |\n", exchanges, exchanges / plain);
+  std::printf("| of which sending the STEPs | %.4f | |\n", posting);
+  std::printf("| of which waiting for the REPLYs | %.4f | |\n", waiting);
   return 0;
 }

@@ -5,7 +5,9 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <set>
 
 #include "ergon/base/error.h"
@@ -79,6 +81,7 @@ void SimulationEndpoint::sendError(std::uint64_t seq, ErrorCode code, const std:
 
 void SimulationEndpoint::end() {
   // Close both pipes and remove the directory.
+  pending_ = false;
   channel_->close();
   directory_.remove();
   state_ = State::Ended;
@@ -177,14 +180,25 @@ Status SimulationEndpoint::handshake(const std::vector<std::string>& jointNames,
 
 Status SimulationEndpoint::exchange(double t, const std::vector<double>& values,
                                     std::vector<double>& reply, std::chrono::milliseconds timeout) {
+  const auto start = std::chrono::steady_clock::now();
+  Status s = send(t, values, timeout);
+  if (!s.ok()) return s;
+  const auto left = timeout - std::chrono::duration_cast<std::chrono::milliseconds>(
+                                  std::chrono::steady_clock::now() - start);
+  return receive(reply, std::max(left, std::chrono::milliseconds(0)));
+}
+
+Status SimulationEndpoint::send(double t, const std::vector<double>& values,
+                                std::chrono::milliseconds timeout) {
   if (state_ != State::Ready)
     return Status(StatusCode::NotConnected,
                   "no visualizer session" + (endReason_.empty() ? "" : ": " + endReason_));
+  ERGON_ASSERT(!pending_);
   ERGON_ASSERT(values.size() == jointCount_);
   auto deadline = deadlineAfter(timeout);
   const std::string at = " at t = " + formatTime(t) + " s";
 
-  // Send the STEP.
+  // Send the STEP; its REPLY is awaited by receive().
   std::uint64_t seq = ++seq_;
   out_.clear();
   Message::appendValues(out_, MessageKind::Step, seq, t, values);
@@ -196,8 +210,23 @@ Status SimulationEndpoint::exchange(double t, const std::vector<double>& values,
   if (w != IoStatus::Ok)
     return fail(StatusCode::SystemError,
                 "ipc exchange" + at + ": write failed: " + errnoText(channel_->lastErrno()));
+  pending_ = true;
+  pendingTime_ = t;
+  return Status();
+}
 
-  // Wait for its REPLY; stale answers to earlier steps are skipped.
+Status SimulationEndpoint::receive(std::vector<double>& reply, std::chrono::milliseconds timeout) {
+  if (state_ != State::Ready)
+    return Status(StatusCode::NotConnected,
+                  "no visualizer session" + (endReason_.empty() ? "" : ": " + endReason_));
+  ERGON_ASSERT(pending_);
+  pending_ = false;
+  auto deadline = deadlineAfter(timeout);
+  const std::uint64_t seq = seq_;
+  const double t = pendingTime_;
+  const std::string at = " at t = " + formatTime(t) + " s";
+
+  // Wait for the REPLY to the last STEP; stale answers to earlier steps are skipped.
   for (;;) {
     IoStatus r = channel_->readLine(line_, deadline);
     if (r == IoStatus::Timeout)

@@ -61,9 +61,10 @@ class IpcExchanges {
     return false;
   }
 
-  /// Sends every block's inputs at (t, y, y') and holds what comes back; a peer that fails
-  /// is dropped, its returns NaN from then on.
-  void exchange(double t, const double* y, const double* yp) {
+  /// Sends every live block's inputs at (t, y, y'); true when some peer now owes an answer
+  /// (collect() reads it). A peer that fails is dropped, its returns NaN from then on.
+  bool post(double t, const double* y, const double* yp) {
+    bool waiting = false;
     for (auto& peer : peers_) {
       if (!peer.alive) continue;
       peer.inputs->evaluate(t, y, yp, peer.sent.data());
@@ -74,18 +75,31 @@ class IpcExchanges {
         error = "input '" + peer.block->inputNames[k] + "' is not finite";
         ok = false;
       }
-      ok = ok && peer.exchange->exchange(t, peer.sent, peer.received, error) &&
-           peer.received.size() == peer.block->returnNames.size();
+      peer.postedTime = t;
+      peer.posted = ok && peer.exchange->post(t, peer.sent, error);
+      if (peer.posted) {
+        waiting = true;
+      } else {
+        drop(peer, t, error);
+      }
+    }
+    return waiting;
+  }
+
+  /// Reads the answers to post() and holds them as the blocks' returns.
+  void collect() {
+    for (auto& peer : peers_) {
+      if (!peer.alive || !peer.posted) continue;
+      peer.posted = false;
+      std::string error;
+      const bool ok = peer.exchange->collect(peer.received, error) &&
+                      peer.received.size() == peer.block->returnNames.size();
+      if (!ok) {
+        drop(peer, peer.postedTime, error);
+        continue;
+      }
       for (size_t k = 0; k < peer.block->returnNames.size(); ++k)
-        externals_[static_cast<size_t>(peer.block->firstSlot) + k] = ok ? peer.received[k] : std::nan("");
-      if (ok) continue;
-      char at[48];
-      std::snprintf(at, sizeof at, "at t = %.6g s", t);
-      notes_.push_back("ipc block '" + peer.block->path + "' " + at + ": " +
-                       (error.empty() ? std::string("the peer sent the wrong number of values") : error) +
-                       "; the run goes on and its outputs are empty from then on");
-      peer.alive = false;
-      peer.exchange->end();
+        externals_[static_cast<size_t>(peer.block->firstSlot) + k] = peer.received[k];
     }
   }
 
@@ -98,7 +112,23 @@ class IpcExchanges {
     std::unique_ptr<dae::OutputEvaluator> inputs;
     std::vector<double> sent, received;
     bool alive;
+    bool posted = false;        ///< owes the answer to the inputs of postedTime
+    double postedTime = 0.0;    ///< [s]
   };
+
+  // A failed peer: a note, its returns NaN from now on, no more exchanges.
+  void drop(Peer& peer, double t, const std::string& error) {
+    for (size_t k = 0; k < peer.block->returnNames.size(); ++k)
+      externals_[static_cast<size_t>(peer.block->firstSlot) + k] = std::nan("");
+    char at[48];
+    std::snprintf(at, sizeof at, "at t = %.6g s", t);
+    notes_.push_back("ipc block '" + peer.block->path + "' " + at + ": " +
+                     (error.empty() ? std::string("the peer sent the wrong number of values") : error) +
+                     "; the run goes on and its outputs are empty from then on");
+    peer.alive = false;
+    peer.posted = false;
+    peer.exchange->end();
+  }
   std::vector<Peer> peers_;
   std::vector<double> externals_;     ///< by External slot; NaN while nothing came back
   std::vector<std::string>& notes_;
@@ -148,18 +178,43 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   result.table.columns.push_back("t");
   result.table.columns.insert(result.table.columns.end(), names.begin(), names.end());
 
-  // Each sample: exchange with the IPC peers, then evaluate the chosen expressions at the
-  // solution point.
+  // Each sample: evaluate the chosen expressions at the solution point into a row.
   dae::OutputEvaluator evaluator(exprs, model.solvedSystem.tables);
   std::vector<double> values(static_cast<size_t>(evaluator.size()));
-  auto sink = [&](double t, const double* y, const double* yp) {
-    ipc.exchange(t, y, yp);
+  auto addRow = [&](double t, const double* y, const double* yp) {
     evaluator.evaluate(t, y, yp, ipc.externals(), values.data());
     std::vector<double> row;
     row.reserve(values.size() + 1);
     row.push_back(t);
     row.insert(row.end(), values.begin(), values.end());
     result.table.rows.push_back(std::move(row));
+  };
+
+  // With IPC peers a sample's row waits for their answers: the inputs go out at once, the
+  // integration goes on to the next output time meanwhile, and the row is made when the
+  // answers have been read (before the next inputs go out: still one exchange at a time).
+  const size_t n = model.solvedSystem.unknowns.size();
+  struct PendingSample {
+    bool waiting = false;
+    double t = 0.0;
+    std::vector<double> y, yp;
+  } pending;
+  auto finishPending = [&] {
+    if (!pending.waiting) return;
+    pending.waiting = false;
+    ipc.collect();
+    addRow(pending.t, pending.y.data(), pending.yp.data());
+  };
+  auto sink = [&](double t, const double* y, const double* yp) {
+    finishPending();
+    if (!ipc.post(t, y, yp)) {
+      addRow(t, y, yp);
+      return;
+    }
+    pending.waiting = true;
+    pending.t = t;
+    pending.y.assign(y, y + n);
+    pending.yp.assign(yp, yp + n);
   };
 
   // States whose start the constraints fix (index reduction): compare with what was given.
@@ -205,6 +260,7 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   if (!transferNote.empty()) result.notes.push_back(transferNote);
   auto start = std::chrono::steady_clock::now();
   result.run = solver::integrate(*model.dae, y0, yp0, request.solver, checkedSink, progress);
+  finishPending();
   result.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

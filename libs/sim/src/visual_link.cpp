@@ -47,6 +47,20 @@ class VisualExchange : public Exchange {
     return false;
   }
 
+  bool post(double t, const std::vector<double>& sent, std::string& error) override {
+    const ipc::Status s = endpoint_->send(t, sent, launch_.replyTimeout);
+    if (s.ok()) return true;
+    error = s.message();
+    return false;
+  }
+
+  bool collect(std::vector<double>& received, std::string& error) override {
+    const ipc::Status s = endpoint_->receive(received, launch_.replyTimeout);
+    if (s.ok()) return true;
+    error = s.message();
+    return false;
+  }
+
   // An offscreen visualizer ends with the session; a window stays open for the user.
   void end() override {
     if (endpoint_) endpoint_->goodbye(std::chrono::milliseconds(1000));

@@ -64,6 +64,12 @@ class SimulationEndpoint {
   Status exchange(double t, const std::vector<double>& values, std::vector<double>& reply,
                   std::chrono::milliseconds timeout);
 
+  /// The two halves of exchange(), for a simulation that works on between them (still one
+  /// STEP at a time: every send() is followed by its receive() before the next send()).
+  /// send() writes the STEP (waiting at most `timeout` for room in the pipe); receive() waits
+  /// up to `timeout` for its REPLY, with exchange()'s checks and messages.
+  Status send(double t, const std::vector<double>& values, std::chrono::milliseconds timeout);
+  Status receive(std::vector<double>& reply, std::chrono::milliseconds timeout);
   /// Sends BYE, waits up to `timeout` for the visualizer's BYE (or its closing), then closes
   /// the pipes and removes the directory.
   Status goodbye(std::chrono::milliseconds timeout);
@@ -86,6 +92,8 @@ class SimulationEndpoint {
   std::string endReason_;  // why the session ended, for NotConnected statuses
   std::size_t jointCount_ = 0, returnCount_ = 0;
   std::uint64_t seq_ = 0;
+  bool pending_ = false;     // a STEP sent whose REPLY receive() has not read yet
+  double pendingTime_ = 0.0; // its time [s]
   std::string out_, line_;  // reused line buffers
   Message received_;        // reused parse target
 };

@@ -23,6 +23,24 @@ class Exchange {
                         std::string& error) = 0;
   /// After the run (finished, failed or cancelled): an orderly goodbye. Never throws.
   virtual void end() = 0;
+
+  /// exchange() in two halves, so that the run integrates on to the next output time while
+  /// the peer answers: post() sends, collect() receives what came back for the last post.
+  /// Every post() is followed by one collect() before the next post(). By default post()
+  /// keeps the values and collect() does the whole exchange.
+  virtual bool post(double t, const std::vector<double>& sent, std::string& error) {
+    (void)error;
+    postedTime_ = t;
+    posted_ = sent;
+    return true;
+  }
+  virtual bool collect(std::vector<double>& received, std::string& error) {
+    return exchange(postedTime_, posted_, received, error);
+  }
+
+ private:
+  double postedTime_ = 0.0;
+  std::vector<double> posted_;
 };
 
 }  // namespace ergon::sim
