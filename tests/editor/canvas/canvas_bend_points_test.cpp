@@ -20,22 +20,6 @@ using model::ElementKind;
 
 namespace {
 
-model::Element element(const std::string& id, ElementKind kind, double x, double y) {
-  model::Element e;
-  e.id = id;
-  e.kind = kind;
-  e.position = {x, y};
-  return e;
-}
-
-// A view of a fixed size over a fixed scene area: one pixel is one scene unit.
-void prepare(DiagramView& view) {
-  view.resize(800, 600);
-  view.setSceneRect(-400, -300, 800, 600);
-  view.show();
-  QVERIFY(QTest::qWaitForWindowExposed(&view));
-}
-
 // The document's bend points of `link`.
 std::vector<model::Point> pointsOf(const edit::Session& session, LinkRef link) {
   const std::vector<model::Point>* points = linkPoints(session.document(), link);

@@ -20,16 +20,6 @@ using model::ElementKind;
 
 namespace {
 
-double distance(QPointF a, QPointF b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
-
-model::Element element(const std::string& id, ElementKind kind, double x, double y) {
-  model::Element e;
-  e.id = id;
-  e.kind = kind;
-  e.position = {x, y};
-  return e;
-}
-
 model::Element gain(const std::string& id, double x, double y) {
   model::Element g = element(id, ElementKind::Gain, x, y);
   g.properties["k"] = 1.0;
@@ -47,14 +37,6 @@ model::Component ipcDocument() {
   doc.elements = {ipc, gain("a", -160, -40), gain("b", -160, 60), gain("x", 160, -40),
                   gain("y", 160, 60)};
   return doc;
-}
-
-// A view of a fixed size over a fixed scene area: one pixel is one scene unit.
-void prepare(DiagramView& view) {
-  view.resize(800, 600);
-  view.setSceneRect(-400, -300, 800, 600);
-  view.show();
-  QVERIFY(QTest::qWaitForWindowExposed(&view));
 }
 
 // Where `port` of `item` is drawn.

@@ -1,11 +1,17 @@
 #pragma once
-// Simulated mouse input for the canvas tests: events sent straight to the view's viewport
-// at scene positions (QTest::mouseMove moves the cursor instead, which the offscreen
-// platform does not turn into events with buttons held).
+// Shared by the canvas tests: simulated mouse input, events sent straight to the view's
+// viewport at scene positions (QTest::mouseMove moves the cursor instead, which the offscreen
+// platform does not turn into events with buttons held); elements to place; a view prepared
+// so that one pixel is one scene unit.
 
 #include <QApplication>
 #include <QGraphicsView>
 #include <QMouseEvent>
+#include <QtTest>
+#include <cmath>
+#include <string>
+
+#include "ergon/model/document.h"
 
 namespace ergon::editor::testing {
 
@@ -50,6 +56,26 @@ inline void drag(QGraphicsView& view, QPointF from, QPointF to, int steps = 10,
   press(view, from, b);
   for (int i = 1; i <= steps; ++i) moveTo(view, from + (to - from) * (static_cast<double>(i) / steps), b);
   release(view, to, b);
+}
+
+/// Distance between two scene points.
+inline double distance(QPointF a, QPointF b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
+
+/// An element of `kind` at (x, y) [scene units].
+inline model::Element element(const std::string& id, model::ElementKind kind, double x, double y) {
+  model::Element e;
+  e.id = id;
+  e.kind = kind;
+  e.position = {x, y};
+  return e;
+}
+
+/// A view of a fixed size over a fixed scene area: one pixel is one scene unit.
+inline void prepare(QGraphicsView& view) {
+  view.resize(800, 600);
+  view.setSceneRect(-400, -300, 800, 600);
+  view.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&view));
 }
 
 }  // namespace ergon::editor::testing

@@ -19,28 +19,6 @@ using namespace ergon::editor;
 using namespace ergon::editor::testing;
 using model::ElementKind;
 
-namespace {
-
-double distance(QPointF a, QPointF b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
-
-model::Element element(const std::string& id, ElementKind kind, double x, double y) {
-  model::Element e;
-  e.id = id;
-  e.kind = kind;
-  e.position = {x, y};
-  return e;
-}
-
-// A view of a fixed size over a fixed scene area, so that scene points map steadily.
-void prepare(DiagramView& view) {
-  view.resize(800, 600);
-  view.setSceneRect(-400, -300, 800, 600);
-  view.show();
-  QVERIFY(QTest::qWaitForWindowExposed(&view));
-}
-
-}  // namespace
-
 class CanvasToolsTest : public QObject {
   Q_OBJECT
  private Q_SLOTS:
