@@ -233,6 +233,15 @@ TEST(ErgonCli, SetOfUnknownParameter) { expectOneLineError(ergon({"run", kMsd, "
 
 TEST(ErgonCli, CommandWithoutModel) { expectOneLineError(ergon({"check"}), "needs a model file"); }
 
+// The visualizer options: only with --visual, snapshot file and times together, and a model
+// without an ipc block (with a script) refuses --visual.
+TEST(ErgonCli, VisualOptionsAreChecked) {
+  expectOneLineError(ergon({"run", kMsd, "--offscreen"}), "go with --visual");
+  expectOneLineError(ergon({"run", kMsd, "--visual", "--snapshot", "a.png"}), "go together");
+  expectOneLineError(ergon({"check", kMsd, "--visual"}), "\"--visual\"");
+  expectOneLineError(ergon({"run", kMsd, "--visual"}), "--visual needs an ipc block with a \"script\"");
+}
+
 TEST(ErgonCli, InvalidSolverOption) {
   expectOneLineError(ergon({"run", kMsd, "--step", "0"}), "outputStep = 0: must be positive");
 }
