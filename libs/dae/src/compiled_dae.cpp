@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <future>
 #include <map>
-#include <set>
 
 #include "ergon/base/error.h"
 #include "ergon/expr/builders.h"
@@ -33,7 +32,7 @@ CompiledDae::CompiledDae(const EquationSystem& system)
 
   // Residual tape and the incidence of each equation.
   std::vector<ex::ExprPtr> residuals;
-  std::vector<std::set<int>> columnsOf(static_cast<size_t>(n_));  // equation -> unknowns
+  std::vector<std::vector<int>> columnsOf(static_cast<size_t>(n_));  // equation -> unknowns, sorted
   ids_.assign(static_cast<size_t>(n_), 0.0);
   for (int i = 0; i < n_; ++i) {
     const Equation& eq = system.equations[static_cast<size_t>(i)];
@@ -41,9 +40,12 @@ CompiledDae::CompiledDae(const EquationSystem& system)
     equationElements_.push_back(eq.element);
     ex::forEachNode(eq.residual, [&](const ex::Node& node) {
       if (node.op == ex::Op::Variable || node.op == ex::Op::Derivative)
-        columnsOf[static_cast<size_t>(i)].insert(node.index);
+        columnsOf[static_cast<size_t>(i)].push_back(node.index);
       if (node.op == ex::Op::Derivative) ids_[static_cast<size_t>(node.index)] = 1.0;
     });
+    auto& columns = columnsOf[static_cast<size_t>(i)];
+    std::sort(columns.begin(), columns.end());
+    columns.erase(std::unique(columns.begin(), columns.end()), columns.end());
   }
   // The residual tape compiles on a second thread while the Jacobian is formed here.
   auto residualTape = std::async(std::launch::async,

@@ -53,6 +53,8 @@ class Reducer {
     definition_.assign(static_cast<size_t>(n_), nullptr);
     differential_.assign(static_cast<size_t>(n_), false);
     occurrences_.assign(static_cast<size_t>(n_), {});
+    preference_.reserve(static_cast<size_t>(n_));
+    for (const auto& u : full_.unknowns) preference_.push_back(eliminationPreference(u));
     // Which unknowns are differential, before anything is eliminated.
     for (const auto& r : residual_)
       ex::forEachNode(r, [&](const ex::Node& node) {
@@ -258,8 +260,8 @@ class Reducer {
     // Candidates: algebraic unknowns in which the residual is linear with a constant
     // coefficient; the least telling name goes first.
     std::sort(vars.begin(), vars.end(), [&](int a, int b) {
-      int pa = eliminationPreference(full_.unknowns[static_cast<size_t>(a)]);
-      int pb = eliminationPreference(full_.unknowns[static_cast<size_t>(b)]);
+      int pa = preference_[static_cast<size_t>(a)];
+      int pb = preference_[static_cast<size_t>(b)];
       return pa != pb ? pa > pb : a > b;
     });
     for (int v : vars) {
@@ -274,7 +276,8 @@ class Reducer {
       if (countUpTo(def, maxSize) > maxSize) continue;
       // A definition holding derivatives would carry them out of the equations, hiding
       // from the solver which unknowns are differential: such equations stay.
-      if (ex::containsNode(def, [](const ex::Node& node) { return node.op == ex::Op::Derivative; }))
+      if (!ders.empty() &&
+          ex::containsNode(def, [](const ex::Node& node) { return node.op == ex::Op::Derivative; }))
         continue;
       eliminate(v, def, i);
       return true;
@@ -363,6 +366,7 @@ class Reducer {
   std::vector<bool> queued_;
   std::vector<int> touched_;
   int aliasCount_ = 0, substitutedCount_ = 0, removed_ = 0;
+  std::vector<int> preference_;  ///< eliminationPreference of each unknown, computed once
 };
 
 }  // namespace
