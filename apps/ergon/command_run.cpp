@@ -40,13 +40,7 @@ int runCommand(const CommandLine& cl, const char* argv0) {
     launch.program = sim::visualProgramBeside(argv0);
     launch.offscreen = cl.offscreen;
     if (!cl.snapshot.empty()) launch.arguments = {"--snapshot", cl.snapshot, "--snapshot-at", cl.snapshotAt};
-    int coupled = 0;
-    for (const auto& block : model.ipcBlocks) {
-      if (block.script.empty()) continue;
-      request.exchanges[block.path] = sim::makeVisualExchange(launch);
-      ++coupled;
-    }
-    if (coupled == 0)
+    if (sim::coupleVisualizer(model, launch, request) == 0)
       throw InputError(cl.model + ": --visual needs an ipc block with a \"script\" in the model");
   }
 

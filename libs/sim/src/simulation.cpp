@@ -149,26 +149,27 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
     names = model.allNames;
     exprs = dae::allVariableExpressions(model);
   } else {
-    for (const auto& block : model.ipcBlocks) {
-      if (ipc.connected(block.path)) continue;
-      std::string left;
-      for (size_t i = 0; i < model.outputNames.size(); ++i)
-        if (expr::usesExternal(model.outputExpressions[i], block.firstSlot, static_cast<int>(block.returnNames.size())))
-          left += (left.empty() ? "" : ", ") + model.outputNames[i];
-      if (!left.empty())
-        result.notes.push_back("outputs " + left + " need ipc block '" + block.path +
-                               "' connected (ergon run --visual); they are left out");
-    }
+    // One pass over the outputs: each kept, or listed under the first unconnected block it needs.
+    std::vector<std::string> leftOut(model.ipcBlocks.size());
     for (size_t i = 0; i < model.outputNames.size(); ++i) {
-      bool unconnected = false;
-      for (const auto& block : model.ipcBlocks)
-        unconnected |= !ipc.connected(block.path) &&
-                       expr::usesExternal(model.outputExpressions[i], block.firstSlot,
-                                          static_cast<int>(block.returnNames.size()));
-      if (unconnected) continue;
+      size_t needs = model.ipcBlocks.size();
+      for (size_t b = 0; b < model.ipcBlocks.size() && needs == model.ipcBlocks.size(); ++b) {
+        const auto& block = model.ipcBlocks[b];
+        if (!ipc.connected(block.path) &&
+            expr::usesExternal(model.outputExpressions[i], block.firstSlot, static_cast<int>(block.returnNames.size())))
+          needs = b;
+      }
+      if (needs < model.ipcBlocks.size()) {
+        leftOut[needs] += (leftOut[needs].empty() ? "" : ", ") + model.outputNames[i];
+        continue;
+      }
       names.push_back(model.outputNames[i]);
       exprs.push_back(model.outputExpressions[i]);
     }
+    for (size_t b = 0; b < model.ipcBlocks.size(); ++b)
+      if (!leftOut[b].empty())
+        result.notes.push_back("outputs " + leftOut[b] + " need ipc block '" + model.ipcBlocks[b].path +
+                               "' connected (ergon run --visual); they are left out");
     if (request.outputsAndVariables) {
       std::vector<expr::ExprPtr> variables = dae::allVariableExpressions(model);
       names.insert(names.end(), model.allNames.begin(), model.allNames.end());

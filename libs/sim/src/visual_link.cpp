@@ -136,4 +136,14 @@ std::shared_ptr<Exchange> makeVisualExchange(const VisualLaunch& launch) {
   return std::make_shared<VisualExchange>(launch);
 }
 
+int coupleVisualizer(const dae::BuiltModel& model, const VisualLaunch& launch, RunRequest& request) {
+  int coupled = 0;
+  for (const auto& block : model.ipcBlocks) {
+    if (block.script.empty()) continue;
+    request.exchanges[block.path] = makeVisualExchange(launch);
+    ++coupled;
+  }
+  return coupled;
+}
+
 }  // namespace ergon::sim

@@ -61,7 +61,7 @@ void runJob(const model::Component& document, const std::string& file, const Run
     // it cannot connect, in its notes).
     sim::RunRequest request = runRequest(model, params);
     if (params.visual) {
-      const int coupled = coupleVisual(model, visual, request);
+      const int coupled = sim::coupleVisualizer(model, visual, request);
       events.message(coupled > 0
                          ? QStringLiteral("%1: 3D view: %2 started for %3 ipc block(s)")
                                .arg(runName, QString::fromStdString(visual.program))

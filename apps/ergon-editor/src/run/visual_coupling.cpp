@@ -20,15 +20,4 @@ sim::VisualLaunch editorVisualLaunch() {
   return launch;
 }
 
-int coupleVisual(const dae::BuiltModel& model, const sim::VisualLaunch& launch,
-                 sim::RunRequest& request) {
-  int coupled = 0;
-  for (const auto& block : model.ipcBlocks) {
-    if (block.script.empty()) continue;
-    request.exchanges[block.path] = sim::makeVisualExchange(launch);
-    ++coupled;
-  }
-  return coupled;
-}
-
 }  // namespace ergon::editor

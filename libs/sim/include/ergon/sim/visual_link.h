@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "ergon/dae/model_build.h"
 #include "ergon/sim/exchange.h"
+#include "ergon/sim/simulation.h"
 
 namespace ergon::sim {
 
@@ -29,6 +31,10 @@ struct VisualLaunch {
   std::chrono::milliseconds connectTimeout{20000};  ///< start-up and handshake
   std::chrono::milliseconds replyTimeout{2000};     ///< each exchange
 };
+
+/// Makes ergon-visual (started as `launch` says) the peer of every IPC block of `model` that
+/// names a script; returns how many blocks were coupled.
+int coupleVisualizer(const dae::BuiltModel& model, const VisualLaunch& launch, RunRequest& request);
 
 /// ergon-visual next to `executable` (the running program's path, argv[0] or
 /// /proc/self/exe) when it is there, else "ergon-visual" for a PATH search.
