@@ -16,11 +16,11 @@ snapshot=build/out/robot-t5.png
 
 # The coupled run: joint values to ergon-visual, its tip back as pxv, pyv, pzv.
 if [[ -n "${DISPLAY:-}" ]]; then
-  build/bin/ergon run "$model" --visual --out "$out"
+  build/bin/ergon run "$model" --visual --trail --out "$out"
   echo "run.sh: ran $model coupled to ergon-visual (its window stays open); results in $out"
 else
-  build/bin/ergon run "$model" --visual --offscreen --snapshot "$snapshot" --snapshot-at 5 --out "$out"
-  echo "run.sh: ran $model coupled to ergon-visual offscreen; results in $out, the robot at t = 5 s in $snapshot"
+  build/bin/ergon run "$model" --visual --offscreen --trail --snapshot "$snapshot" --snapshot-at 5 --out "$out"
+  echo "run.sh: ran $model coupled to ergon-visual offscreen; results in $out, the robot at t = 5 s (with the path of its tip) in $snapshot"
 fi
 
 # Fig. 3a-c, drawn by the editor's plotting code.

@@ -11,14 +11,29 @@ if(NOT VTK_FOUND)
   return()
 endif()
 
+# What the program and its rendering module share (no VTK).
+add_library(ergon_visual_common OBJECT command_line.cpp coupling.cpp pose_text.cpp results_file.cpp)
+target_link_libraries(ergon_visual_common PUBLIC Ergon::scene Ergon::ipc PRIVATE Ergon::warnings)
+set_target_properties(ergon_visual_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The libraries linked into the module must be position independent too.
+set_property(TARGET ergon_base ergon_geometry ergon_scene ergon_ipc PROPERTY POSITION_INDEPENDENT_CODE ON)
+
+# The rendering half (render_module.h): everything that needs VTK, loaded on first use.
+add_library(ergon-visual-render MODULE
+  render_module_entry.cpp
+  robot_view.cpp
+  interactive_session.cpp
+  replay_session.cpp)
+target_link_libraries(ergon-visual-render PRIVATE ergon_visual_common ${VTK_LIBRARIES} Ergon::warnings)
+target_link_options(ergon-visual-render PRIVATE -Wl,--no-undefined)
+set_target_properties(ergon-visual-render PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+vtk_module_autoinit(TARGETS ergon-visual-render MODULES ${VTK_LIBRARIES})
+
+# The program: script, meshes, the pipes and the kinematics; no VTK.
 add_executable(ergon-visual
   main.cpp
-  command_line.cpp
-  robot_view.cpp
-  coupling.cpp
   offscreen_session.cpp
-  interactive_session.cpp
-  results_file.cpp
-  replay_session.cpp)
-target_link_libraries(ergon-visual PRIVATE Ergon::scene Ergon::ipc ${VTK_LIBRARIES} Ergon::warnings)
-vtk_module_autoinit(TARGETS ergon-visual MODULES ${VTK_LIBRARIES})
+  render_module_loader.cpp)
+target_link_libraries(ergon-visual PRIVATE ergon_visual_common ${CMAKE_DL_LIBS} Ergon::warnings)
+add_dependencies(ergon-visual ergon-visual-render)

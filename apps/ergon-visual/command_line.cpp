@@ -66,6 +66,8 @@ Options parseCommandLine(const std::vector<std::string>& args) {
       options.meshRoot = value();
     } else if (a == "--offscreen") {
       options.offscreen = true;
+    } else if (a == "--trail") {
+      options.trail = true;
     } else if (a == "--snapshot") {
       options.snapshot = value();
     } else if (a == "--joints") {
@@ -128,6 +130,8 @@ std::string usage() {
          "  --snapshot-at T,...  with --pipe: snapshots at the first steps with t >= T;\n"
          "                       with --replay: at t = T (interpolated, clamped to the file)\n"
          "  --size WxH           window size in pixels (default 800x600)\n"
+         "  --trail              show the tip trail (the path the tip has drawn) from the\n"
+         "                       start; in the window the key t shows or hides it, c clears it\n"
          "  --connect-timeout S  wait for the simulation [s] (default 10)\n"
          "keys (interactive): 1..9 select a joint, arrows change it, 0 home, r reset view,\n"
          "  q quit\n"

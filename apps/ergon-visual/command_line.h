@@ -20,6 +20,7 @@ struct Options {
   int width = 800;                    ///< [pixel] window width (--size WxH)
   int height = 600;                   ///< [pixel] window height
   double connectTimeout = 10.0;       ///< [s] wait for the simulation (--connect-timeout)
+  bool trail = false;                 ///< show the tip trail from the start (--trail)
   bool help = false;                  ///< --help
 };
 

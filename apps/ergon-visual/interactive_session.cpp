@@ -16,6 +16,8 @@
 
 #include "coupling.h"
 #include "ergon/scene/pose.h"
+#include "pose_text.h"
+#include "results_file.h"
 #include "robot_view.h"
 
 namespace ergon::visual {
@@ -27,6 +29,8 @@ using Clock = std::chrono::steady_clock;
 constexpr int kFrameMs = 16;
 // [ms] the part of a frame spent answering steps.
 constexpr int kAnswerMs = 12;
+// The most steps of a session kept for its replay.
+constexpr std::size_t kRecordedSteps = 1000000;
 // Manual steps: [rad] for revolute joints, [m] for prismatic ones.
 constexpr double kRevoluteStep = 2.0 * 3.14159265358979323846 / 180.0;
 constexpr double kPrismaticStep = 0.005;
@@ -44,8 +48,10 @@ class KeyStyle : public vtkInteractorStyleTrackballCamera {
     const char* sym = GetInteractor()->GetKeySym();
     const std::string key = sym != nullptr ? sym : std::string(1, GetInteractor()->GetKeyCode());
     const char code = GetInteractor()->GetKeyCode();
-    // Digits and 'r' are ours (VTK's '3' would toggle stereo, its 'r' frame the bounds).
-    if ((code >= '0' && code <= '9') || code == 'r' || code == 'R') {
+    // Digits, 'r', 't', 'c' and 'p' are ours (VTK's '3' would toggle stereo, its 'r' frame
+    // the bounds, its 't' and 'c' switch interaction modes, its 'p' pick).
+    if ((code >= '0' && code <= '9') || code == 'r' || code == 'R' || code == 't' || code == 'T' ||
+        code == 'c' || code == 'C' || code == 'p' || code == 'P') {
       if (onKey) onKey(std::string(1, code));
       return;
     }
@@ -70,6 +76,36 @@ struct Session {
   bool coupledOnce = false;      // a session was ready at some time
   bool limitFlagged = false;     // manual pose outside limits, reported
   std::string state;             // headline
+  Results recording;             // the steps of the session, for its replay
+  bool replaying = false;        // the recording plays (after the session)
+  double replayT = 0.0;          // [s] the recording's time shown
+  Clock::time_point lastFrame;   // wall time of the last replayed frame
+
+  // Keeps a coupled step for the replay (times increase; at most kRecordedSteps).
+  void record(double t, const std::vector<double>& q) {
+    if (recording.rows() >= kRecordedSteps || (!recording.times.empty() && !(t > recording.end()))) return;
+    recording.times.push_back(t);
+    recording.joints.push_back(q);
+  }
+
+  // One frame of the replay of the recorded session, at wall-clock speed.
+  void replayFrame() {
+    const Clock::time_point now = Clock::now();
+    replayT += std::chrono::duration<double>(now - lastFrame).count();
+    lastFrame = now;
+    if (replayT >= recording.end()) {
+      replayT = recording.end();
+      replaying = false;
+    }
+    joints = recording.jointsAt(replayT);
+    const scene::Pose pose = scene::poseAt(*scene, joints);
+    view->setPose(pose);
+    view->addTrailPoint(pose.tipInScene);
+    view->setText(poseText(*scene, joints, pose,
+                           "replay of the session, t = " + std::to_string(replayT) + " s of " +
+                               std::to_string(recording.end()) + " s" + (replaying ? "" : " (end)")));
+    dirty = true;
+  }
 
   // Shows the manual pose.
   void showManual() {
@@ -81,6 +117,7 @@ struct Session {
                   << " is outside its limits [" << v.lower << ", " << v.upper << "]" << std::endl;
     limitFlagged = outside;
     view->setPose(pose);
+    view->addTrailPoint(pose.tipInScene);
     std::string headline = state + "  [joint " + std::to_string(selected + 1) + " selected]";
     view->setText(poseText(*scene, joints, pose, headline));
     dirty = true;
@@ -93,7 +130,26 @@ struct Session {
       dirty = true;
       return true;
     }
+    if (k == "t" || k == "T") {
+      view->setTrailVisible(!view->trailVisible());
+      dirty = true;
+      return true;
+    }
+    if (k == "c" || k == "C") {
+      view->setTrail({});
+      dirty = true;
+      return true;
+    }
     const bool manual = coupling == nullptr || !coupling->connected();
+    if ((k == "p" || k == "P") && manual && !recording.times.empty()) {
+      replaying = true;
+      replayT = recording.start();
+      lastFrame = Clock::now();
+      view->setTrail({});
+      replayFrame();
+      return true;
+    }
+    if (manual) replaying = false;  // a key that poses the robot ends the replay
     if (k.size() == 1 && k[0] >= '1' && k[0] <= '9') {
       const int j = k[0] - '1';
       if (j < scene->jointCount()) selected = j;
@@ -124,7 +180,11 @@ struct Session {
       for (Clock::time_point now = Clock::now(); now < end; now = Clock::now()) {
         const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(end - now);
         const Coupling::Event e = coupling->poll(left);
-        if (e == Coupling::Event::Step) stepped = true;
+        if (e == Coupling::Event::Step) {
+          stepped = true;
+          view->addTrailPoint(coupling->pose().tipInScene);
+          record(coupling->time(), coupling->joints());
+        }
         if (e == Coupling::Event::Ready) {
           coupledOnce = true;
           state = "coupled";
@@ -132,7 +192,8 @@ struct Session {
           dirty = true;
         }
         if (e == Coupling::Event::Ended) {
-          state = "disconnected (keys pose the robot)";
+          state = recording.times.empty() ? "disconnected (keys pose the robot)"
+                                          : "disconnected (keys pose the robot, p replays the session)";
           joints = coupling->joints();
           showManual();
           break;
@@ -147,6 +208,7 @@ struct Session {
         dirty = true;
       }
     }
+    if (replaying) replayFrame();
     if (dirty) {
       view->render();
       dirty = false;
@@ -166,6 +228,7 @@ int runInteractive(const Options& options, const scene::Scene& scene, std::vecto
   Session session;
   session.scene = &scene;
   session.view = &view;
+  view.setTrailVisible(options.trail);
   session.joints = std::move(joints);
   session.state = options.pipe.empty() ? "not coupled (keys pose the robot)" : "connecting";
   session.showManual();

@@ -11,7 +11,9 @@ namespace ergon::visual {
 
 /// Opens the window showing `scene` at `joints` (dim n), connects to options.pipe when given,
 /// and runs until the window is closed. Keys: 1..9 select a joint, arrows change it (when no
-/// simulation is connected), 0 home, r resets the view, q quits. Returns the exit status.
+/// simulation is connected), 0 home, r resets the view, t shows or hides the tip trail (on
+/// from the start with options.trail), c clears it, p replays the steps of a session that has
+/// ended (at wall-clock speed), q quits. Returns the exit status.
 int runInteractive(const Options& options, const scene::Scene& scene, std::vector<double> joints);
 
 }  // namespace ergon::visual

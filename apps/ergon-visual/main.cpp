@@ -11,11 +11,10 @@
 #include "ergon/base/error.h"
 #include "ergon/scene/pose.h"
 #include "ergon/scene/script_parser.h"
-#include "interactive_session.h"
+#include "ergon/base/display.h"
 #include "offscreen_session.h"
-#include "replay_session.h"
+#include "render_module.h"
 #include "results_file.h"
-#include "robot_view.h"
 
 namespace {
 
@@ -70,7 +69,7 @@ int main(int argc, char** argv) {
 
   // Rendering needs an X display on this VTK build, also off screen.
   const bool renders = !options.offscreen || !options.snapshot.empty();
-  if (renders && !visual::displayAvailable()) {
+  if (renders && !displayAvailable()) {
     std::cerr << "ergon-visual: no X display (DISPLAY is not set); this VTK build renders "
                  "only through X, also off screen: run under 'xvfb-run -a'"
               << std::endl;
@@ -80,11 +79,11 @@ int main(int argc, char** argv) {
   // The mode. Meshes are read when the view is made: their errors are input errors too.
   try {
     if (!options.replay.empty())
-      return options.offscreen ? visual::runReplayOffscreen(options, scene, results)
-                               : visual::runReplayInteractive(options, scene, results);
-    if (!options.offscreen) return visual::runInteractive(options, scene, joints);
+      return options.offscreen ? visual::renderModule().runReplayOffscreen(options, scene, results)
+                               : visual::renderModule().runReplayInteractive(options, scene, results);
+    if (!options.offscreen) return visual::renderModule().runInteractive(options, scene, joints);
     if (options.pipe.empty()) return visual::runSnapshot(options, scene, joints);
-    return visual::runCoupledOffscreen(options, scene, joints);
+    return visual::runCoupledOffscreen(options, scene);
   } catch (const InputError& e) {
     std::cerr << e.what() << std::endl;
     return kExitInput;

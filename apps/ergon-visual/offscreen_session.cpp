@@ -4,16 +4,18 @@
 
 #include "coupling.h"
 #include "ergon/base/error.h"
+#include "ergon/scene/part_mesh.h"
 #include "ergon/scene/pose.h"
-#include "robot_view.h"
+#include "pose_text.h"
+#include "render_module.h"
 
 namespace ergon::visual {
 namespace {
 
 // Writes one snapshot and says so on stdout; false (message on stderr) when it failed.
-bool snapshot(RobotView& view, const std::string& file, double t, bool timed) {
+bool snapshot(SnapshotView& view, const std::string& file, double t, bool timed) {
   try {
-    const double ms = view.writeSnapshot(file);
+    const double ms = view.write(file);
     std::cout << "snapshot " << file;
     if (timed) std::cout << " at t = " << t << " s";
     std::cout << " (" << ms << " ms)" << std::endl;
@@ -28,21 +30,25 @@ bool snapshot(RobotView& view, const std::string& file, double t, bool timed) {
 
 int runSnapshot(const Options& options, const scene::Scene& scene,
                 const std::vector<double>& joints) {
-  RobotView view(scene, options.width, options.height, true);
+  const std::unique_ptr<SnapshotView> view = renderModule().makeSnapshotView(scene, options.width, options.height);
   const scene::Pose pose = scene::poseAt(scene, joints);
   for (const scene::LimitViolation& v : pose.outsideLimits)
     std::cerr << "ergon-visual: joint " << v.joint << " '" << v.name << "' = " << v.value
               << " is outside its limits [" << v.lower << ", " << v.upper << "]" << std::endl;
-  view.setPose(pose);
-  view.setText(poseText(scene, joints, pose, scene.robotName));
-  return snapshot(view, options.snapshot, 0.0, false) ? 0 : 1;
+  view->show(pose, poseText(scene, joints, pose, scene.robotName));
+  return snapshot(*view, options.snapshot, 0.0, false) ? 0 : 1;
 }
 
-int runCoupledOffscreen(const Options& options, const scene::Scene& scene,
-                        const std::vector<double>& joints) {
-  // The view (meshes read now, so that a bad mesh stops us before connecting).
-  RobotView view(scene, options.width, options.height, true);
-  view.setPose(scene::poseAt(scene, joints));
+int runCoupledOffscreen(const Options& options, const scene::Scene& scene) {
+  // The meshes are read now, so that a bad mesh stops us before connecting: by the view
+  // when snapshots are asked for, else only to check them (the answers need no renderer).
+  std::unique_ptr<SnapshotView> view;
+  if (!options.snapshot.empty()) {
+    view = renderModule().makeSnapshotView(scene, options.width, options.height);
+    view->setTrailVisible(options.trail);
+  } else {
+    for (const scene::Part& part : scene.parts) scene::partMesh(part);
+  }
 
   // Connect.
   Coupling coupling(scene, std::cout, std::cerr);
@@ -61,23 +67,22 @@ int runCoupledOffscreen(const Options& options, const scene::Scene& scene,
   for (;;) {
     const Coupling::Event e = coupling.poll(std::chrono::milliseconds(250));
     if (e == Coupling::Event::Ended) break;
+    if (e == Coupling::Event::Step && view && options.trail) view->addTrailPoint(coupling.pose().tipInScene);
     if (e != Coupling::Event::Step || next >= times.size() || coupling.time() < times[next])
       continue;
-    view.setPose(coupling.pose());
-    view.setText(poseText(scene, coupling.joints(), coupling.pose(),
-                          "t = " + std::to_string(coupling.time()) + " s"));
+    view->show(coupling.pose(), poseText(scene, coupling.joints(), coupling.pose(),
+                                         "t = " + std::to_string(coupling.time()) + " s"));
     for (; next < times.size() && coupling.time() >= times[next]; ++next)
-      if (!snapshot(view, snapshotFileName(options.snapshot, next, times.size(), coupling.time()),
+      if (!snapshot(*view, snapshotFileName(options.snapshot, next, times.size(), coupling.time()),
                     coupling.time(), true))
         status = 1;
   }
 
   // The last state, when a snapshot was asked for without times; times never reached.
-  if (!options.snapshot.empty() && times.empty()) {
-    view.setPose(coupling.pose());
-    view.setText(poseText(scene, coupling.joints(), coupling.pose(),
-                          "t = " + std::to_string(coupling.time()) + " s (last step)"));
-    if (!snapshot(view, options.snapshot, coupling.time(), true)) status = 1;
+  if (view && times.empty()) {
+    view->show(coupling.pose(), poseText(scene, coupling.joints(), coupling.pose(),
+                                         "t = " + std::to_string(coupling.time()) + " s (last step)"));
+    if (!snapshot(*view, options.snapshot, coupling.time(), true)) status = 1;
   }
   for (; next < times.size(); ++next)
     std::cerr << "ergon-visual: no step reached t = " << times[next]

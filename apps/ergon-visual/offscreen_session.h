@@ -1,6 +1,7 @@
 #pragma once
 // The off-screen modes: one snapshot at given joints, or a coupled run answering a simulation
-// with snapshots at requested times.
+// with snapshots at requested times. The renderer (render_module.h) is loaded only for
+// snapshots.
 
 #include <vector>
 
@@ -18,7 +19,6 @@ int runSnapshot(const Options& options, const scene::Scene& scene,
 /// first step with t >= each options.snapshotTimes (or, with --snapshot alone, of the last
 /// state at the end). Returns the exit status: 0 when the session ended (goodbye or
 /// disconnection), 1 when it could not start.
-int runCoupledOffscreen(const Options& options, const scene::Scene& scene,
-                        const std::vector<double>& joints);
+int runCoupledOffscreen(const Options& options, const scene::Scene& scene);
 
 }  // namespace ergon::visual

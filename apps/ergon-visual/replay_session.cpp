@@ -21,6 +21,7 @@
 
 #include "ergon/base/error.h"
 #include "ergon/scene/pose.h"
+#include "pose_text.h"
 #include "robot_view.h"
 
 namespace ergon::visual {
@@ -39,13 +40,27 @@ std::string timeText(const Results& results, double t) {
   return buffer;
 }
 
-// Poses `view` at time `t` of `results`, with `headline` (after the time) above the joints.
+// [m] the tip in scene coordinates at every row of `results`.
+std::vector<Eigen::Vector3d> rowTips(const scene::Scene& scene, const Results& results) {
+  std::vector<Eigen::Vector3d> tips;
+  tips.reserve(results.rows());
+  for (const std::vector<double>& joints : results.joints)
+    tips.push_back(scene::poseAt(scene, joints).tipInScene);
+  return tips;
+}
+
+// Poses `view` at time `t` of `results`, with `headline` (after the time) above the joints;
+// the tip trail runs through the rows before t (`tips`, from rowTips) to the tip at t.
 // Returns the pose shown.
-scene::Pose show(RobotView& view, const scene::Scene& scene, const Results& results, double t,
-                 const std::string& headline) {
+scene::Pose show(RobotView& view, const scene::Scene& scene, const Results& results,
+                 const std::vector<Eigen::Vector3d>& tips, double t, const std::string& headline) {
   const std::vector<double> joints = results.jointsAt(t);
   scene::Pose pose = scene::poseAt(scene, joints);
   view.setPose(pose);
+  std::vector<Eigen::Vector3d> trail(tips.begin(),
+                                     tips.begin() + static_cast<std::ptrdiff_t>(results.rowAt(t) + 1));
+  trail.push_back(pose.tipInScene);
+  view.setTrail(trail);
   view.setText(poseText(scene, joints, pose, timeText(results, t) + headline));
   return pose;
 }
@@ -77,8 +92,9 @@ class ReplayStyle : public vtkInteractorStyleTrackballCamera {
 
   void OnChar() override {
     const char code = GetInteractor()->GetKeyCode();
-    // Space and 'r' are ours (VTK's 'r' frames the bounds); digits would toggle stereo.
-    if (code == ' ' || code == 'r' || code == 'R' || (code >= '0' && code <= '9')) {
+    // Space, 'r' and 't' are ours (VTK's 'r' frames the bounds, its 't' switches the
+    // interaction mode); digits would toggle stereo.
+    if (code == ' ' || code == 'r' || code == 'R' || code == 't' || code == 'T' || (code >= '0' && code <= '9')) {
       if (onKey) onKey(code == ' ' ? std::string("space") : std::string(1, code));
       return;
     }
@@ -96,6 +112,7 @@ vtkStandardNewMacro(ReplayStyle);
 struct Player {
   const scene::Scene* scene = nullptr;
   const Results* results = nullptr;
+  std::vector<Eigen::Vector3d> tips;  // [m] the tip at every row, scene coordinates
   RobotView* view = nullptr;
   vtkSliderRepresentation2D* slider = nullptr;
   double t = 0.0;             // [s] the time shown
@@ -108,7 +125,7 @@ struct Player {
     const std::size_t row = results->rowAt(t);
     const std::string headline = std::string(playing ? ", playing" : ", paused") + ", row " +
                                  std::to_string(row + 1) + " of " + std::to_string(results->rows());
-    reportLimits(show(*view, *scene, *results, t, headline), t, outside);
+    reportLimits(show(*view, *scene, *results, tips, t, headline), t, outside);
     slider->SetValue(t);
     dirty = true;
   }
@@ -116,6 +133,11 @@ struct Player {
   bool key(const std::string& k) {
     if (k == "r" || k == "R") {
       view->resetCamera();
+      dirty = true;
+      return true;
+    }
+    if (k == "t" || k == "T") {
+      view->setTrailVisible(!view->trailVisible());
       dirty = true;
       return true;
     }
@@ -192,6 +214,8 @@ bool snapshot(RobotView& view, const std::string& file, double t) {
 
 int runReplayOffscreen(const Options& options, const scene::Scene& scene, const Results& results) {
   RobotView view(scene, options.width, options.height, true);
+  view.setTrailVisible(options.trail);
+  const std::vector<Eigen::Vector3d> tips = rowTips(scene, results);
   std::vector<bool> outside(static_cast<std::size_t>(scene.jointCount()), false);
   std::vector<double> times = options.snapshotTimes;
   if (times.empty()) times.push_back(results.end());
@@ -200,7 +224,7 @@ int runReplayOffscreen(const Options& options, const scene::Scene& scene, const 
     const double t = std::clamp(times[i], results.start(), results.end());
     const std::string note =
         t != times[i] ? " (clamped from " + std::to_string(times[i]) + ")" : std::string();
-    reportLimits(show(view, scene, results, t, note), t, outside);
+    reportLimits(show(view, scene, results, tips, t, note), t, outside);
     const std::string file = options.snapshotTimes.empty()
                                  ? options.snapshot
                                  : snapshotFileName(options.snapshot, i, times.size(), times[i]);
@@ -244,6 +268,8 @@ int runReplayInteractive(const Options& options, const scene::Scene& scene,
   player.scene = &scene;
   player.results = &results;
   player.view = &view;
+  player.tips = rowTips(scene, results);
+  view.setTrailVisible(options.trail);
   player.slider = slider;
   player.t = results.start();
   player.outside.assign(static_cast<std::size_t>(scene.jointCount()), false);

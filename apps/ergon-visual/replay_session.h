@@ -9,13 +9,15 @@
 namespace ergon::visual {
 
 /// Writes options.snapshot at each options.snapshotTimes (pose interpolated, times clamped to
-/// the file; file names by snapshotFileName), or at the last row without times. Returns the
+/// the file; file names by snapshotFileName), or at the last row without times; with
+/// options.trail the tip's path up to each time is drawn. Returns the
 /// exit status (0 done, 1 a snapshot could not be written).
 int runReplayOffscreen(const Options& options, const scene::Scene& scene, const Results& results);
 
 /// Opens a window playing `results` at real time: space play/pause, a time slider along the
-/// bottom, left/right arrows one row back/forward while paused, r reset view, q quit. Returns
-/// the exit status (0) when the window is closed.
+/// bottom, left/right arrows one row back/forward while paused, r reset view, t show or hide
+/// the tip trail (the tip's path up to the time shown; on from the start with options.trail),
+/// q quit. Returns the exit status (0) when the window is closed.
 int runReplayInteractive(const Options& options, const scene::Scene& scene, const Results& results);
 
 }  // namespace ergon::visual

@@ -21,11 +21,8 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
-#include <iomanip>
 #include <set>
-#include <sstream>
 
 #include "ergon/base/error.h"
 #include "ergon/geometry/mesh.h"
@@ -46,37 +43,8 @@ void setMatrix(vtkMatrix4x4* m, const Eigen::Isometry3d& t) {
 // The default background when the script gives none (RGB).
 constexpr double kDefaultBackground[3] = {0.12, 0.13, 0.16};
 
-constexpr double kPi = 3.14159265358979323846;
-
 }  // namespace
 
-std::string poseText(const scene::Scene& scene, const std::vector<double>& joints,
-                     const scene::Pose& pose, const std::string& headline) {
-  std::set<int> flagged;
-  for (const scene::LimitViolation& v : pose.outsideLimits)
-    flagged.insert(v.joint);
-  std::ostringstream text;
-  text << std::fixed;
-  if (!headline.empty()) text << headline << "\n";
-  for (std::size_t i = 0; i < scene.joints.size() && i < joints.size(); ++i) {
-    const scene::Joint& j = scene.joints[i];
-    text << j.index << " " << j.name << " = ";
-    if (j.type == scene::JointType::kRevolute)
-      text << std::setprecision(2) << joints[i] * 180.0 / kPi << " deg";
-    else
-      text << std::setprecision(4) << joints[i] << " m";
-    if (flagged.count(j.index) != 0) text << "  OUTSIDE LIMITS";
-    text << "\n";
-  }
-  text << std::setprecision(4) << "tip (base frame) = (" << pose.tipInBase.x() << ", "
-       << pose.tipInBase.y() << ", " << pose.tipInBase.z() << ") m";
-  return text.str();
-}
-
-bool displayAvailable() {
-  const char* display = std::getenv("DISPLAY");
-  return display != nullptr && display[0] != '\0';
-}
 
 vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh) {
   // Points and triangles as they are.
@@ -158,6 +126,22 @@ RobotView::RobotView(const scene::Scene& scene, int width, int height, bool offs
   }
   renderer_->AddActor(axes_);
 
+  // The tip trail: line segments through the tip positions, hidden until asked for.
+  trailPoints_ = vtkSmartPointer<vtkPoints>::New();
+  trailLines_ = vtkSmartPointer<vtkCellArray>::New();
+  trail_ = vtkSmartPointer<vtkPolyData>::New();
+  trail_->SetPoints(trailPoints_);
+  trail_->SetLines(trailLines_);
+  auto trailMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  trailMapper->SetInputData(trail_);
+  trailActor_ = vtkSmartPointer<vtkActor>::New();
+  trailActor_->SetMapper(trailMapper);
+  trailActor_->GetProperty()->SetColor(kTrailColour[0], kTrailColour[1], kTrailColour[2]);
+  trailActor_->GetProperty()->SetLineWidth(3.0);
+  trailActor_->GetProperty()->LightingOff();
+  trailActor_->SetVisibility(0);
+  renderer_->AddActor(trailActor_);
+
   // The text line (joint values, time, messages).
   text_ = vtkSmartPointer<vtkTextActor>::New();
   text_->GetTextProperty()->SetFontSize(16);
@@ -209,6 +193,61 @@ void RobotView::setPose(const scene::Pose& pose) {
     else
       actors_[i]->GetProperty()->SetColor(part.colour.x(), part.colour.y(), part.colour.z());
   }
+}
+
+void RobotView::setTrailVisible(bool visible) {
+  trailActor_->SetVisibility(visible ? 1 : 0);
+}
+
+bool RobotView::trailVisible() const {
+  return trailActor_->GetVisibility() != 0;
+}
+
+void RobotView::addTrailPoint(const Eigen::Vector3d& tipInScene) {
+  const vtkIdType n = trailPoints_->GetNumberOfPoints();
+  if (n > 0) {
+    double last[3];
+    trailPoints_->GetPoint(n - 1, last);
+    if (last[0] == tipInScene.x() && last[1] == tipInScene.y() && last[2] == tipInScene.z()) return;
+  }
+  // Past the cap the older half goes.
+  if (n >= static_cast<vtkIdType>(kTrailPoints)) {
+    std::vector<Eigen::Vector3d> kept;
+    for (vtkIdType i = n / 2; i < n; ++i) {
+      double p[3];
+      trailPoints_->GetPoint(i, p);
+      kept.emplace_back(p[0], p[1], p[2]);
+    }
+    kept.push_back(tipInScene);
+    setTrail(kept);
+    return;
+  }
+  const vtkIdType id = trailPoints_->InsertNextPoint(tipInScene.data());
+  if (id > 0) {
+    const vtkIdType segment[2] = {id - 1, id};
+    trailLines_->InsertNextCell(2, segment);
+  }
+  trailPoints_->Modified();
+  trailLines_->Modified();
+  trail_->Modified();
+}
+
+void RobotView::setTrail(const std::vector<Eigen::Vector3d>& tipsInScene) {
+  trailPoints_->Reset();
+  trailLines_->Reset();
+  for (const Eigen::Vector3d& p : tipsInScene) {
+    const vtkIdType id = trailPoints_->InsertNextPoint(p.data());
+    if (id == 0) continue;
+    const vtkIdType segment[2] = {id - 1, id};
+    trailLines_->InsertNextCell(2, segment);
+  }
+  trailPoints_->Modified();
+  trailLines_->Modified();
+  trail_->Modified();
+}
+
+std::size_t RobotView::trailSize() const {
+  return static_cast<std::size_t>(trailPoints_->GetNumberOfPoints());
 }
 
 void RobotView::setText(const std::string& text) {

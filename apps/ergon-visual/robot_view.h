@@ -5,6 +5,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,8 @@
 #include "ergon/scene/scene.h"
 
 class vtkActor;
+class vtkCellArray;
+class vtkPoints;
 class vtkAxesActor;
 class vtkMatrix4x4;
 class vtkPolyData;
@@ -27,19 +30,14 @@ namespace ergon::visual {
 
 /// The colour [RGB in 0..1] of a part whose joint is outside its limits.
 inline constexpr double kLimitRed[3] = {1.0, 0.0, 0.0};
+/// The colour [RGB in 0..1] of the tip trail.
+inline constexpr double kTrailColour[3] = {1.0, 0.85, 0.1};
+/// The most points the tip trail keeps (past it the older half is dropped).
+inline constexpr std::size_t kTrailPoints = 200000;
 
 /// A vtkPolyData (points and triangles) holding `mesh`, with point normals for smooth shading
 /// of round parts and sharp edges kept (feature angle 30°).
 vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh);
-
-/// The text shown under the robot: `headline`, then one line per joint (revolute in degrees,
-/// prismatic in metres, "outside limits" when flagged in `pose`), then the tip in the base frame.
-std::string poseText(const scene::Scene& scene, const std::vector<double>& joints,
-                     const scene::Pose& pose, const std::string& headline);
-
-/// True when an X display is named ($DISPLAY set and not empty). This VTK build (Debian 12,
-/// no EGL or OSMesa) needs one even for off-screen rendering.
-bool displayAvailable();
 
 /// The VTK scene of one robot. Reads every part's mesh when made (InputError naming the
 /// script line when one cannot be read). The render window is made but not opened: nothing
@@ -56,6 +54,16 @@ class RobotView {
   /// Places every part by `pose` (partInScene) and colours red the parts of links whose
   /// joint is in pose.outsideLimits (the others get their script colour back).
   void setPose(const scene::Pose& pose);
+  /// The tip trail, the path the tip has drawn: a line through tip positions in scene
+  /// coordinates [m], hidden until setTrailVisible(true) (its points are kept either way).
+  void setTrailVisible(bool visible);
+  bool trailVisible() const;
+  /// Appends a tip position (a repeat of the last one is skipped).
+  void addTrailPoint(const Eigen::Vector3d& tipInScene);
+  /// Replaces the trail by these tip positions (empty: no trail).
+  void setTrail(const std::vector<Eigen::Vector3d>& tipsInScene);
+  /// The number of points on the trail.
+  std::size_t trailSize() const;
   /// The text shown in the lower left corner (several lines allowed).
   void setText(const std::string& text);
   /// The script's camera (or, without one, a view framing every part).
@@ -78,6 +86,10 @@ class RobotView {
   std::vector<vtkSmartPointer<vtkActor>> actors_;        // (dim parts)
   std::vector<vtkSmartPointer<vtkMatrix4x4>> matrices_;  // (dim parts) actor user matrices
   vtkSmartPointer<vtkAxesActor> axes_;
+  vtkSmartPointer<vtkPoints> trailPoints_;
+  vtkSmartPointer<vtkCellArray> trailLines_;
+  vtkSmartPointer<vtkPolyData> trail_;
+  vtkSmartPointer<vtkActor> trailActor_;
   vtkSmartPointer<vtkTextActor> text_;
 };
 

@@ -25,7 +25,7 @@ std::string helpText(const std::string& command) {
   if (command == "run")
     return "usage: ergon run MODEL.bgm [--t-end T] [--step H] [--rtol R] [--atol A] [--max-step H]\n"
            "                 [--set NAME=VALUE ...] [--out FILE.csv] [--all] [--quiet]\n"
-           "                 [--visual [--offscreen] [--snapshot FILE.png --snapshot-at T,...]]\n"
+           "                 [--visual [--offscreen] [--trail] [--snapshot FILE.png --snapshot-at T,...]]\n"
            "Simulates the model with SUNDIALS IDA and writes CSV (header t,<names>): the model's\n"
            "declared outputs, or every variable with --all. Defaults come from the model's run\n"
            "settings. Without --out the CSV goes to standard output. A progress line is shown\n"
@@ -34,8 +34,9 @@ std::string helpText(const std::string& command) {
            "--visual starts ergon-visual with the script of the model's ipc block and couples it\n"
            "over named pipes: the block's inputs go out at each output time and what comes back\n"
            "(the visual model's tip: pxv, pyv, pzv for the robot) is written beside the model's\n"
-           "columns. Without a display (or with --offscreen) it renders offscreen under xvfb-run;\n"
-           "--snapshot and --snapshot-at make it write images at those times. If the visualizer\n"
+           "columns. Without a display (or with --offscreen) it runs without a window;\n"
+           "--snapshot and --snapshot-at make it write images at those times (without a display\n"
+           "under xvfb-run), --trail draws the path of the tip. If the visualizer\n"
            "dies or stops answering, the run goes on and those columns are empty from then on.\n";
   if (command == "equations")
     return "usage: ergon equations MODEL.bgm [--set NAME=VALUE ...]\n"
@@ -111,6 +112,8 @@ CommandLine parseCommandLine(int argc, char** argv) {
       cl.visual = true;
     } else if (a == "--offscreen" && cl.command == "run") {
       cl.offscreen = true;
+    } else if (a == "--trail" && cl.command == "run") {
+      cl.trail = true;
     } else if (a == "--snapshot" && cl.command == "run") {
       cl.snapshot = value(a);
     } else if (a == "--snapshot-at" && cl.command == "run") {
@@ -142,8 +145,8 @@ CommandLine parseCommandLine(int argc, char** argv) {
                      cl.command == "parts"))
     throw InputError("ergon " + cl.command + " takes only --set; --t-end, --step, --rtol, --atol, "
                      "--max-step, --out and --all are options of ergon run");
-  if ((cl.offscreen || !cl.snapshot.empty() || !cl.snapshotAt.empty()) && !cl.visual)
-    throw InputError("ergon run: --offscreen, --snapshot and --snapshot-at go with --visual");
+  if ((cl.offscreen || cl.trail || !cl.snapshot.empty() || !cl.snapshotAt.empty()) && !cl.visual)
+    throw InputError("ergon run: --offscreen, --trail, --snapshot and --snapshot-at go with --visual");
   if (cl.snapshot.empty() != cl.snapshotAt.empty())
     throw InputError("ergon run: --snapshot FILE.png and --snapshot-at T,... go together");
   if (!cl.help && cl.command != "help" && cl.command != "parts" && cl.model.empty())

@@ -24,6 +24,7 @@ struct CommandLine {
   bool checkOnly = false;              ///< format --check
   bool visual = false;                 ///< run --visual: couple ergon-visual to the ipc block
   bool offscreen = false;              ///< run --offscreen (with --visual)
+  bool trail = false;                  ///< run --trail: the visualizer draws the tip's path (with --visual)
   std::string snapshot;                ///< run --snapshot FILE.png (with --visual)
   std::string snapshotAt;              ///< run --snapshot-at T,... (with --visual)
 };

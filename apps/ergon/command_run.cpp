@@ -40,6 +40,7 @@ int runCommand(const CommandLine& cl, const char* argv0) {
     launch.program = sim::visualProgramBeside(argv0);
     launch.offscreen = cl.offscreen;
     if (!cl.snapshot.empty()) launch.arguments = {"--snapshot", cl.snapshot, "--snapshot-at", cl.snapshotAt};
+    if (cl.trail) launch.arguments.push_back("--trail");
     if (sim::coupleVisualizer(model, launch, request) == 0)
       throw InputError(cl.model + ": --visual needs an ipc block with a \"script\" in the model");
   }

@@ -1,1 +1,1 @@
-ergon_add_library(base SOURCES src/file_io.cpp)
+ergon_add_library(base SOURCES src/display.cpp src/file_io.cpp)

@@ -2,4 +2,5 @@ ergon_add_library(sim
   SOURCES
     src/simulation.cpp
     src/visual_link.cpp
-  DEPS Ergon::dae Ergon::solver Ergon::ipc)
+    src/peer_thread.cpp
+  DEPS Ergon::dae Ergon::solver Ergon::ipc Threads::Threads)

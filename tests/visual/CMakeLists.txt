@@ -57,5 +57,6 @@ vtk_module_autoinit(TARGETS frame_benchmark MODULES ${VTK_LIBRARIES})
 add_executable(coupled_run_benchmark coupled_run_benchmark.cpp)
 target_link_libraries(coupled_run_benchmark PRIVATE Ergon::sim Ergon::warnings)
 target_compile_definitions(coupled_run_benchmark PRIVATE ERGON_VISUAL_EXE="$<TARGET_FILE:ergon-visual>"
+  ERGON_EXE="$<TARGET_FILE:ergon>"
   ERGON_VISUAL_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
-add_dependencies(coupled_run_benchmark ergon-visual)
+add_dependencies(coupled_run_benchmark ergon-visual ergon)

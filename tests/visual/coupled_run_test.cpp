@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "ergon/dae/model_build.h"
 #include "ergon/sim/simulation.h"
 #include "ergon/sim/visual_link.h"
+#include "visual_image_util.h"
 #include "visual_test_util.h"
 
 namespace ergon::visual {
@@ -25,7 +27,7 @@ namespace {
 
 const std::string kRobot = std::string(ERGON_VISUAL_REPO_DIR) + "/models/robot-rrp/robot.bgm";
 
-// The column `name` of a table (fails the test when it is missing).
+// The column `name` of a table (fails the test when it is missing: then NaN in every row).
 std::vector<double> column(const sim::ResultTable& table, const std::string& name) {
   std::vector<double> values;
   for (size_t c = 0; c < table.columns.size(); ++c) {
@@ -34,7 +36,7 @@ std::vector<double> column(const sim::ResultTable& table, const std::string& nam
     return values;
   }
   ADD_FAILURE() << "no column " << name;
-  return values;
+  return std::vector<double>(table.rows.size(), std::nan(""));
 }
 
 // Children of this process (Linux /proc), e.g. the visualizer a run started.
@@ -48,6 +50,28 @@ std::vector<pid_t> childProcesses() {
   return pids;
 }
 
+// The visualizer peer, which SIGKILLs its process (and any other child of this one) just
+// before the exchange at the first output time >= killAt [s].
+class KillingPeer : public sim::Exchange {
+ public:
+  KillingPeer(std::shared_ptr<sim::Exchange> inner, double killAt) : inner_(std::move(inner)), killAt_(killAt) {}
+  bool begin(const dae::IpcBlock& block, std::string& error) override { return inner_->begin(block, error); }
+  bool exchange(double t, const std::vector<double>& sent, std::vector<double>& received,
+                std::string& error) override {
+    if (!killed && t >= killAt_) {
+      for (pid_t pid : childProcesses()) kill(pid, SIGKILL);
+      killed = true;
+    }
+    return inner_->exchange(t, sent, received, error);
+  }
+  void end() override { inner_->end(); }
+  bool killed = false;
+
+ private:
+  std::shared_ptr<sim::Exchange> inner_;
+  double killAt_;
+};
+
 sim::VisualLaunch offscreenLaunch() {
   sim::VisualLaunch launch;
   launch.program = ERGON_VISUAL_EXE;
@@ -56,7 +80,7 @@ sim::VisualLaunch offscreenLaunch() {
 }
 
 TEST(CoupledRun, TheVisualTipFollowsEq2AlongTheWholeRun) {
-  if (!test::haveDisplay()) GTEST_SKIP() << "no X display (the suite runs under xvfb-run)";
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (the suite runs under xvfb-run)";
   dae::BuiltModel model = dae::buildModel(kRobot);
   sim::RunRequest request = sim::defaultRequest(model);
   request.exchanges["visual"] = sim::makeVisualExchange(offscreenLaunch());
@@ -80,21 +104,14 @@ TEST(CoupledRun, TheVisualTipFollowsEq2AlongTheWholeRun) {
 }
 
 TEST(CoupledRun, AVisualizerKilledMidRunLeavesItsColumnsEmptyAndTheRunGoesOn) {
-  if (!test::haveDisplay()) GTEST_SKIP() << "no X display (the suite runs under xvfb-run)";
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (the suite runs under xvfb-run)";
   dae::BuiltModel model = dae::buildModel(kRobot);
   sim::RunRequest request = sim::defaultRequest(model);
-  request.exchanges["visual"] = sim::makeVisualExchange(offscreenLaunch());
-  // At t = 5 s the visualizer is killed (SIGKILL) from the progress callback.
-  bool killed = false;
-  auto progress = [&](double t, double) {
-    if (!killed && t >= 5.0) {
-      for (pid_t pid : childProcesses()) kill(pid, SIGKILL);
-      killed = true;
-    }
-    return true;
-  };
-  sim::SimulationResult r = sim::simulate(model, request, progress);
-  ASSERT_TRUE(killed);
+  // At t = 5 s the visualizer is killed (SIGKILL), before the exchange of that sample.
+  auto peer = std::make_shared<KillingPeer>(sim::makeVisualExchange(offscreenLaunch()), 5.0);
+  request.exchanges["visual"] = peer;
+  sim::SimulationResult r = sim::simulate(model, request);
+  ASSERT_TRUE(peer->killed);
   ASSERT_EQ(r.run.status, solver::RunStatus::Finished) << r.run.message;
   ASSERT_EQ(r.table.rows.size(), 2001u);
   const auto t = column(r.table, "t"), pxv = column(r.table, "pxv"), px = column(r.table, "px");
@@ -114,12 +131,12 @@ TEST(CoupledRun, AVisualizerKilledMidRunLeavesItsColumnsEmptyAndTheRunGoesOn) {
 }
 
 TEST(CoupledRun, ErgonRunVisualWritesTheVisualColumns) {
-  if (!test::haveDisplay()) GTEST_SKIP() << "no X display (the suite runs under xvfb-run)";
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (the suite runs under xvfb-run)";
   test::ScratchDir dir("coupled-run");
   const std::string csv = dir.file("robot.csv");
   const std::string snapshot = dir.file("at-10.png");
   const std::string command = std::string(ERGON_BIN_DIR) + "/ergon run " + kRobot +
-                              " --visual --offscreen --snapshot " + snapshot + " --snapshot-at 10 -q -o " +
+                              " --visual --offscreen --trail --snapshot " + snapshot + " --snapshot-at 10 -q -o " +
                               csv + " 2> " + dir.file("stderr.txt");
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   std::ifstream in(csv);
@@ -133,7 +150,11 @@ TEST(CoupledRun, ErgonRunVisualWritesTheVisualColumns) {
   }
   EXPECT_EQ(rows, 2001);
   EXPECT_EQ(complete, 2001);
-  EXPECT_TRUE(std::filesystem::exists(snapshot)) << "no snapshot at t = 10 s";
+  ASSERT_TRUE(std::filesystem::exists(snapshot)) << "no snapshot at t = 10 s";
+  // --trail: the tip's path over the first half of the run is drawn.
+  const int trail = test::trailPixels(test::readPng(snapshot));
+  std::cout << "[ info ] trail-coloured pixels in the snapshot at t = 10 s: " << trail << "\n";
+  EXPECT_GT(trail, 200);
 }
 
 TEST(CoupledRun, WithoutVisualTheVisualColumnsAreLeftOutWithANote) {

@@ -70,7 +70,7 @@ TEST(Coupling, TipAlongTheTrajectoryMatchesEq2) {
 }
 
 TEST(Coupling, InteractiveWindowAnswersBetweenFramesAndStaysAfterGoodbye) {
-  if (!haveDisplay()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
   ScratchDir dir("interactive");
   SimulationEndpoint sim;
   Visualizer vis({robotScript(), "--mesh-root", repositoryDir(), "--pipe", sim.directory()},
@@ -173,7 +173,7 @@ TEST(Coupling, JointOutsideItsLimitsIsNamedOnce) {
 }
 
 TEST(Coupling, SnapshotsAtRequestedTimes) {
-  if (!haveDisplay()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
   ScratchDir dir("snapat");
   SimulationEndpoint sim;
   const std::string pattern = dir.file("at-{t}.png");

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "ergon/base/display.h"
 #include "ergon/geometry/primitives.h"
 #include "ergon/geometry/stl_writer.h"
 #include "ergon/scene/pose.h"
@@ -52,7 +53,7 @@ void timeFrames(const char* what, const ergon::scene::Scene& scene, int frames) 
 
 int main(int argc, char** argv) {
   const int frames = argc > 1 ? std::max(10, std::atoi(argv[1])) : 300;
-  if (!ergon::visual::displayAvailable()) {
+  if (!ergon::displayAvailable()) {
     std::fprintf(stderr, "frame_benchmark: needs an X display (run it under xvfb-run -a)\n");
     return 1;
   }

@@ -76,7 +76,7 @@ TEST(ResultsFile, InterpolatesClampsAndFindsTheJointColumns) {
 }
 
 TEST(Replay, SnapshotsAtTwoTimesDifferAndShowTheRobot) {
-  if (!haveDisplay()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
   ScratchDir dir("replay");
   writeEq3(dir.file("eq3.csv"));
   std::vector<std::string> args = replayArgs(dir.file("eq3.csv"));
@@ -106,8 +106,37 @@ TEST(Replay, SnapshotsAtTwoTimesDifferAndShowTheRobot) {
   EXPECT_GT(changed, total / 400);
 }
 
+TEST(Replay, TheTipTrailShowsThePathUpToTheTimeShown) {
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  ScratchDir dir("replay-trail");
+  writeEq3(dir.file("eq3.csv"));
+  // The same times with and without --trail: at t = 0 the trail is one point (nothing drawn),
+  // at 5 s the arc the tip swept over the first quarter of the motion.
+  auto snapshots = [&](const std::string& pattern, bool trail) {
+    std::vector<std::string> args = replayArgs(dir.file("eq3.csv"));
+    for (const char* a : {"--offscreen", "--snapshot", "", "--snapshot-at", "0,5"}) args.emplace_back(a);
+    args[7] = dir.file(pattern);
+    if (trail) args.emplace_back("--trail");
+    const auto [status, output] = runVisualizer(args, dir.file("out.txt"));
+    EXPECT_EQ(status, 0) << output;
+  };
+  snapshots("plain{i}.png", false);
+  snapshots("trail{i}.png", true);
+  const int plainStart = trailPixels(readPng(dir.file("plain1.png")));
+  const int plainAt5 = trailPixels(readPng(dir.file("plain2.png")));
+  const int trailStart = trailPixels(readPng(dir.file("trail1.png")));
+  const int trailAt5 = trailPixels(readPng(dir.file("trail2.png")));
+  std::cout << "[ info ] trail-coloured pixels: without --trail " << plainStart << ", " << plainAt5
+            << "; with --trail at t = 0 s " << trailStart << ", at t = 5 s " << trailAt5 << "\n";
+  EXPECT_EQ(plainStart, 0);
+  EXPECT_EQ(plainAt5, 0);
+  EXPECT_EQ(trailStart, 0);
+  // The tip moves about 0.2 m · 160° ≈ 0.56 m in the first 5 s: a line of a few hundred pixels.
+  EXPECT_GT(trailAt5, 200);
+}
+
 TEST(Replay, TimesOutsideTheFileClampToItsEnds) {
-  if (!haveDisplay()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
   ScratchDir dir("replay-clamp");
   writeEq3(dir.file("eq3.csv"));
   std::vector<std::string> args = replayArgs(dir.file("eq3.csv"));
@@ -177,7 +206,7 @@ TEST(Replay, CommandLineCombinations) {
 }
 
 TEST(Replay, WindowPlaysAndStaysOpen) {
-  if (!haveDisplay()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
   ScratchDir dir("replay-window");
   writeEq3(dir.file("eq3.csv"));
   Visualizer vis(replayArgs(dir.file("eq3.csv")), dir.file("out.txt"));

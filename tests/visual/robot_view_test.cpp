@@ -36,7 +36,7 @@ std::pair<int, std::string> snapshot(const ScratchDir& dir, const std::string& f
 }
 
 TEST(RobotView, SnapshotsShowTheRobotAndFollowThePose) {
-  if (!haveDisplay()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
   ScratchDir dir("snap");
   const auto start = std::chrono::steady_clock::now();
   const auto [status, output] = snapshot(dir, dir.file("home.png"), "");
@@ -63,7 +63,7 @@ TEST(RobotView, SnapshotsShowTheRobotAndFollowThePose) {
 }
 
 TEST(RobotView, JointOutsideItsLimitsIsRedAndNamed) {
-  if (!haveDisplay()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
   ScratchDir dir("limits");
   // θ2 = 2 rad > 90°: the part of link 2 turns red (the x axis is red already: compare with
   // the same pose within the limits, θ2 = 1.5 rad).

@@ -59,6 +59,17 @@ inline int robotPixels(const Image& image) {
   return n;
 }
 
+// Pixels of the tip trail's colour (RobotView's kTrailColour: 255, 217, 26, drawn unlit).
+inline int trailPixels(const Image& image) {
+  int n = 0;
+  for (int y = kTextRows; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const unsigned char* p = image.at(x, y);
+      n += std::abs(p[0] - 255) <= 8 && std::abs(p[1] - 217) <= 8 && std::abs(p[2] - 26) <= 8;
+    }
+  return n;
+}
+
 // Pixels above the text rows that differ between two images of the same size.
 inline int differentPixels(const Image& a, const Image& b) {
   int n = 0;

@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 
+#include "ergon/base/display.h"
 #include "ergon/ipc/child_process.h"
 
 namespace ergon::visual::test {
@@ -28,12 +29,6 @@ inline std::string repositoryDir() {
 /// The RRP robot's visual script.
 inline std::string robotScript() {
   return repositoryDir() + "/models/robot-rrp/robot.visual";
-}
-
-/// True when an X display is named.
-inline bool haveDisplay() {
-  const char* d = std::getenv("DISPLAY");
-  return d != nullptr && d[0] != '\0';
 }
 
 /// A directory in the temporary directory unique to this process and `name`, removed at the end.

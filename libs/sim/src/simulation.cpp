@@ -6,11 +6,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
+#include <memory>
 
 #include "ergon/expr/builders.h"
 
 #include "ergon/base/file_io.h"
 #include "ergon/dae/start_values.h"
+#include "peer_thread.h"
 
 namespace ergon::sim {
 
@@ -28,110 +31,71 @@ RunRequest defaultRequest(const dae::BuiltModel& model) {
 
 namespace {
 
-// The IPC blocks of a run and their peers: exchanges at each sample, faults kept as notes.
-class IpcExchanges {
+// The IPC blocks of a run that have peers, each on its thread (PeerThread): the inputs of
+// every sample are posted, a sample's returns are asked for when its row is made.
+class IpcPeers {
  public:
-  IpcExchanges(const dae::BuiltModel& model, const RunRequest& request, std::vector<std::string>& notes)
-      : externals_(static_cast<size_t>(model.flat.externalCount), std::nan("")), notes_(notes) {
+  IpcPeers(const dae::BuiltModel& model, const RunRequest& request)
+      : externals_(static_cast<size_t>(model.flat.externalCount), std::nan("")) {
     for (const auto& block : model.ipcBlocks) {
       auto it = request.exchanges.find(block.path);
       if (it == request.exchanges.end() || !it->second) continue;
-      Peer peer{&block, it->second, std::make_unique<dae::OutputEvaluator>(block.inputs, model.solvedSystem.tables),
-                std::vector<double>(block.inputs.size()), std::vector<double>(block.returnNames.size()), true};
-      std::string error;
-      if (!peer.exchange->begin(block, error)) {
-        notes_.push_back("ipc block '" + block.path + "': " + error + "; the run goes on without it");
-        peer.exchange->end();
-        continue;
-      }
-      peers_.push_back(std::move(peer));
+      peers_.push_back(Peer{std::make_unique<PeerThread>(block, it->second),
+                            std::make_unique<dae::OutputEvaluator>(block.inputs, model.solvedSystem.tables)});
     }
   }
-  ~IpcExchanges() {
-    for (auto& peer : peers_)
-      if (peer.alive) peer.exchange->end();
-  }
-  IpcExchanges(const IpcExchanges&) = delete;
-  IpcExchanges& operator=(const IpcExchanges&) = delete;
 
-  /// Whether a block has a live peer at the start of the run.
-  bool connected(const std::string& path) const {
-    for (const auto& peer : peers_)
-      if (peer.block->path == path) return true;
+  bool empty() const { return peers_.empty(); }
+
+  /// Whether every peer has connected or refused; with `wait`, waits until they have.
+  bool started(bool wait) {
+    for (auto& peer : peers_)
+      if (!peer.thread->started(wait)) return false;
+    return true;
+  }
+
+  /// After started(): whether the block at `path` has a connected peer.
+  bool connected(const std::string& path) {
+    for (auto& peer : peers_)
+      if (peer.thread->block().path == path) return peer.thread->connected();
     return false;
   }
 
-  /// Sends every live block's inputs at (t, y, y'); true when some peer now owes an answer
-  /// (collect() reads it). A peer that fails is dropped, its returns NaN from then on.
-  bool post(double t, const double* y, const double* yp) {
-    bool waiting = false;
+  /// Posts every peer's inputs at (t, y, y') as the next sample.
+  void post(double t, const double* y, const double* yp) {
     for (auto& peer : peers_) {
-      if (!peer.alive) continue;
-      peer.inputs->evaluate(t, y, yp, peer.sent.data());
-      std::string error;
-      bool ok = true;
-      for (size_t k = 0; k < peer.sent.size() && ok; ++k) {
-        if (std::isfinite(peer.sent[k])) continue;
-        error = "input '" + peer.block->inputNames[k] + "' is not finite";
-        ok = false;
-      }
-      peer.postedTime = t;
-      peer.posted = ok && peer.exchange->post(t, peer.sent, error);
-      if (peer.posted) {
-        waiting = true;
-      } else {
-        drop(peer, t, error);
-      }
-    }
-    return waiting;
-  }
-
-  /// Reads the answers to post() and holds them as the blocks' returns.
-  void collect() {
-    for (auto& peer : peers_) {
-      if (!peer.alive || !peer.posted) continue;
-      peer.posted = false;
-      std::string error;
-      const bool ok = peer.exchange->collect(peer.received, error) &&
-                      peer.received.size() == peer.block->returnNames.size();
-      if (!ok) {
-        drop(peer, peer.postedTime, error);
-        continue;
-      }
-      for (size_t k = 0; k < peer.block->returnNames.size(); ++k)
-        externals_[static_cast<size_t>(peer.block->firstSlot) + k] = peer.received[k];
+      std::vector<double> sent(peer.thread->block().inputNames.size());
+      peer.inputs->evaluate(t, y, yp, sent.data());
+      std::string fault;
+      for (size_t k = 0; k < sent.size() && fault.empty(); ++k)
+        if (!std::isfinite(sent[k])) fault = "input '" + peer.thread->block().inputNames[k] + "' is not finite";
+      peer.thread->post(t, std::move(sent), fault);
     }
   }
 
-  const double* externals() const { return externals_.data(); }
+  /// The externals (the returns by External slot) of sample `k`, or nullptr when some peer has
+  /// not answered it yet and `wait` is false.
+  const double* returns(size_t k, bool wait) {
+    for (auto& peer : peers_)
+      if (!peer.thread->returns(k, wait, externals_.data() + peer.thread->block().firstSlot)) return nullptr;
+    return externals_.data();
+  }
+
+  /// Ends every session (the queued exchanges are made first) and appends the peers' notes.
+  void finish(std::vector<std::string>& notes) {
+    for (auto& peer : peers_) {
+      peer.thread->finish();
+      for (auto& note : peer.thread->takeNotes()) notes.push_back(std::move(note));
+    }
+  }
 
  private:
   struct Peer {
-    const dae::IpcBlock* block;
-    std::shared_ptr<Exchange> exchange;
+    std::unique_ptr<PeerThread> thread;
     std::unique_ptr<dae::OutputEvaluator> inputs;
-    std::vector<double> sent, received;
-    bool alive;
-    bool posted = false;        ///< owes the answer to the inputs of postedTime
-    double postedTime = 0.0;    ///< [s]
   };
-
-  // A failed peer: a note, its returns NaN from now on, no more exchanges.
-  void drop(Peer& peer, double t, const std::string& error) {
-    for (size_t k = 0; k < peer.block->returnNames.size(); ++k)
-      externals_[static_cast<size_t>(peer.block->firstSlot) + k] = std::nan("");
-    char at[48];
-    std::snprintf(at, sizeof at, "at t = %.6g s", t);
-    notes_.push_back("ipc block '" + peer.block->path + "' " + at + ": " +
-                     (error.empty() ? std::string("the peer sent the wrong number of values") : error) +
-                     "; the run goes on and its outputs are empty from then on");
-    peer.alive = false;
-    peer.posted = false;
-    peer.exchange->end();
-  }
   std::vector<Peer> peers_;
-  std::vector<double> externals_;     ///< by External slot; NaN while nothing came back
-  std::vector<std::string>& notes_;
+  std::vector<double> externals_;  ///< by External slot; NaN where no peer answers
 };
 
 }  // namespace
@@ -139,51 +103,56 @@ class IpcExchanges {
 SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& request,
                           const solver::ProgressCallback& progress) {
   SimulationResult result;
-  IpcExchanges ipc(model, request, result.notes);
+  IpcPeers ipc(model, request);  // the peers start connecting now, while the run goes on
 
-  // Columns: the outputs (or all variables); outputs that need an unconnected IPC block's
-  // returns are left out.
+  // The columns: the outputs (or all variables); outputs that need the returns of an IPC
+  // block without a connected peer are left out. Chosen once every peer has connected or
+  // refused: until then samples wait (see below).
   std::vector<std::string> names;
   std::vector<expr::ExprPtr> exprs;
-  if (request.allVariables) {
-    names = model.allNames;
-    exprs = dae::allVariableExpressions(model);
-  } else {
-    // One pass over the outputs: each kept, or listed under the first unconnected block it needs.
-    std::vector<std::string> leftOut(model.ipcBlocks.size());
-    for (size_t i = 0; i < model.outputNames.size(); ++i) {
-      size_t needs = model.ipcBlocks.size();
-      for (size_t b = 0; b < model.ipcBlocks.size() && needs == model.ipcBlocks.size(); ++b) {
-        const auto& block = model.ipcBlocks[b];
-        if (!ipc.connected(block.path) &&
-            expr::usesExternal(model.outputExpressions[i], block.firstSlot, static_cast<int>(block.returnNames.size())))
-          needs = b;
+  std::unique_ptr<dae::OutputEvaluator> evaluator;
+  std::vector<double> values;
+  auto chooseColumns = [&] {
+    if (request.allVariables) {
+      names = model.allNames;
+      exprs = dae::allVariableExpressions(model);
+    } else {
+      // One pass over the outputs: each kept, or listed under the first unconnected block it needs.
+      std::vector<std::string> leftOut(model.ipcBlocks.size());
+      for (size_t i = 0; i < model.outputNames.size(); ++i) {
+        size_t needs = model.ipcBlocks.size();
+        for (size_t b = 0; b < model.ipcBlocks.size() && needs == model.ipcBlocks.size(); ++b) {
+          const auto& block = model.ipcBlocks[b];
+          if (!ipc.connected(block.path) &&
+              expr::usesExternal(model.outputExpressions[i], block.firstSlot, static_cast<int>(block.returnNames.size())))
+            needs = b;
+        }
+        if (needs < model.ipcBlocks.size()) {
+          leftOut[needs] += (leftOut[needs].empty() ? "" : ", ") + model.outputNames[i];
+          continue;
+        }
+        names.push_back(model.outputNames[i]);
+        exprs.push_back(model.outputExpressions[i]);
       }
-      if (needs < model.ipcBlocks.size()) {
-        leftOut[needs] += (leftOut[needs].empty() ? "" : ", ") + model.outputNames[i];
-        continue;
+      for (size_t b = 0; b < model.ipcBlocks.size(); ++b)
+        if (!leftOut[b].empty())
+          result.notes.push_back("outputs " + leftOut[b] + " need ipc block '" + model.ipcBlocks[b].path +
+                                 "' connected (ergon run --visual); they are left out");
+      if (request.outputsAndVariables) {
+        std::vector<expr::ExprPtr> variables = dae::allVariableExpressions(model);
+        names.insert(names.end(), model.allNames.begin(), model.allNames.end());
+        exprs.insert(exprs.end(), variables.begin(), variables.end());
       }
-      names.push_back(model.outputNames[i]);
-      exprs.push_back(model.outputExpressions[i]);
     }
-    for (size_t b = 0; b < model.ipcBlocks.size(); ++b)
-      if (!leftOut[b].empty())
-        result.notes.push_back("outputs " + leftOut[b] + " need ipc block '" + model.ipcBlocks[b].path +
-                               "' connected (ergon run --visual); they are left out");
-    if (request.outputsAndVariables) {
-      std::vector<expr::ExprPtr> variables = dae::allVariableExpressions(model);
-      names.insert(names.end(), model.allNames.begin(), model.allNames.end());
-      exprs.insert(exprs.end(), variables.begin(), variables.end());
-    }
-  }
-  result.table.columns.push_back("t");
-  result.table.columns.insert(result.table.columns.end(), names.begin(), names.end());
+    result.table.columns.push_back("t");
+    result.table.columns.insert(result.table.columns.end(), names.begin(), names.end());
+    evaluator = std::make_unique<dae::OutputEvaluator>(exprs, model.solvedSystem.tables);
+    values.resize(static_cast<size_t>(evaluator->size()));
+  };
 
-  // Each sample: evaluate the chosen expressions at the solution point into a row.
-  dae::OutputEvaluator evaluator(exprs, model.solvedSystem.tables);
-  std::vector<double> values(static_cast<size_t>(evaluator.size()));
-  auto addRow = [&](double t, const double* y, const double* yp) {
-    evaluator.evaluate(t, y, yp, ipc.externals(), values.data());
+  // A row: the chosen expressions at the solution point, with the returns of its sample.
+  auto addRow = [&](double t, const double* y, const double* yp, const double* externals) {
+    evaluator->evaluate(t, y, yp, externals, values.data());
     std::vector<double> row;
     row.reserve(values.size() + 1);
     row.push_back(t);
@@ -191,31 +160,37 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
     result.table.rows.push_back(std::move(row));
   };
 
-  // With IPC peers a sample's row waits for their answers: the inputs go out at once, the
-  // integration goes on to the next output time meanwhile, and the row is made when the
-  // answers have been read (before the next inputs go out: still one exchange at a time).
+  // Without peers each sample is a row at once. With peers a sample's inputs are posted and
+  // the sample is kept (t, y, y') until its returns have come: the integration goes on
+  // meanwhile, and the rows are made in order as the answers arrive (at the end, waiting).
   const size_t n = model.solvedSystem.unknowns.size();
-  struct PendingSample {
-    bool waiting = false;
-    double t = 0.0;
+  struct Sample {
+    double t;
     std::vector<double> y, yp;
-  } pending;
-  auto finishPending = [&] {
-    if (!pending.waiting) return;
-    pending.waiting = false;
-    ipc.collect();
-    addRow(pending.t, pending.y.data(), pending.yp.data());
+  };
+  std::deque<Sample> waiting;
+  size_t rowsMade = 0;
+  const std::vector<double> noReturns(static_cast<size_t>(model.flat.externalCount), std::nan(""));
+  if (ipc.empty()) chooseColumns();
+  auto makeRows = [&](bool wait) {
+    if (!evaluator) {
+      if (!ipc.started(wait)) return;
+      chooseColumns();
+    }
+    for (; !waiting.empty(); waiting.pop_front(), ++rowsMade) {
+      const double* externals = ipc.returns(rowsMade, wait);
+      if (!externals) return;
+      addRow(waiting.front().t, waiting.front().y.data(), waiting.front().yp.data(), externals);
+    }
   };
   auto sink = [&](double t, const double* y, const double* yp) {
-    finishPending();
-    if (!ipc.post(t, y, yp)) {
-      addRow(t, y, yp);
+    if (ipc.empty()) {
+      addRow(t, y, yp, noReturns.data());
       return;
     }
-    pending.waiting = true;
-    pending.t = t;
-    pending.y.assign(y, y + n);
-    pending.yp.assign(yp, yp + n);
+    ipc.post(t, y, yp);
+    waiting.push_back(Sample{t, std::vector<double>(y, y + n), std::vector<double>(yp, yp + n)});
+    makeRows(false);
   };
 
   // States whose start the constraints fix (index reduction): compare with what was given.
@@ -261,7 +236,8 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   if (!transferNote.empty()) result.notes.push_back(transferNote);
   auto start = std::chrono::steady_clock::now();
   result.run = solver::integrate(*model.dae, y0, yp0, request.solver, checkedSink, progress);
-  finishPending();
+  makeRows(true);
+  ipc.finish(result.notes);
   result.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -2,9 +2,11 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
+#include "ergon/base/display.h"
 #include "ergon/base/error.h"
 #include "ergon/ipc/child_process.h"
 #include "ergon/ipc/simulation_endpoint.h"
@@ -47,20 +49,6 @@ class VisualExchange : public Exchange {
     return false;
   }
 
-  bool post(double t, const std::vector<double>& sent, std::string& error) override {
-    const ipc::Status s = endpoint_->send(t, sent, launch_.replyTimeout);
-    if (s.ok()) return true;
-    error = s.message();
-    return false;
-  }
-
-  bool collect(std::vector<double>& received, std::string& error) override {
-    const ipc::Status s = endpoint_->receive(received, launch_.replyTimeout);
-    if (s.ok()) return true;
-    error = s.message();
-    return false;
-  }
-
   // An offscreen visualizer ends with the session; a window stays open for the user.
   void end() override {
     if (endpoint_) endpoint_->goodbye(std::chrono::milliseconds(1000));
@@ -75,12 +63,15 @@ class VisualExchange : public Exchange {
   }
 
  private:
-  // ergon-visual SCRIPT --pipe DIR [--offscreen] [arguments], under xvfb-run without a display.
+  // ergon-visual SCRIPT --pipe DIR [--offscreen] [arguments], under xvfb-run when it renders
+  // without a display (a window, or snapshots: VTK renders through X also off screen).
   std::vector<std::string> commandLine(const std::string& script) {
     std::vector<std::string> argv;
     const bool display = displayAvailable();
     interactive_ = display && !launch_.offscreen;
-    if (!display) {
+    const bool snapshots = std::find(launch_.arguments.begin(), launch_.arguments.end(), "--snapshot") !=
+                           launch_.arguments.end();
+    if (!display && snapshots) {
       const char* path = std::getenv("PATH");
       bool xvfb = false;
       std::string dirs = path ? path : "/usr/bin:/bin";
@@ -125,11 +116,6 @@ std::string visualMeshRoot(const std::string& script) {
   for (; !dir.empty() && dir != dir.root_path(); dir = dir.parent_path())
     if (dir.filename() == "models") return dir.parent_path().string();
   return "";
-}
-
-bool displayAvailable() {
-  const char* display = std::getenv("DISPLAY");
-  return display && *display;
 }
 
 std::shared_ptr<Exchange> makeVisualExchange(const VisualLaunch& launch) {

@@ -3,6 +3,7 @@
 // errors naming the file, and the private copy of the document.
 
 #include "run/run_controller.h"
+#include "ergon/base/display.h"
 #include "ergon/model/bgm_file.h"
 #include "model_run.h"
 #include "plot/plot_widget.h"
@@ -315,7 +316,7 @@ class RunControllerTest : public QObject {
     const sim::VisualLaunch launch = editorVisualLaunch();
     if (!QFileInfo(QString::fromStdString(launch.program)).isExecutable())
       QSKIP("ergon-visual is not built");
-    if (!sim::displayAvailable() && QStandardPaths::findExecutable("xvfb-run").isEmpty())
+    if (!ergon::displayAvailable() && QStandardPaths::findExecutable("xvfb-run").isEmpty())
       QSKIP("no display and no xvfb-run");
     QVERIFY(launch.offscreen);  // the tests run on the offscreen platform
 

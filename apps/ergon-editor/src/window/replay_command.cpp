@@ -5,6 +5,7 @@
 #include <QProcess>
 #include <QStringList>
 
+#include "ergon/base/display.h"
 #include "ergon/base/error.h"
 #include "ergon/sim/visual_link.h"
 #include "run/visual_coupling.h"
@@ -29,7 +30,7 @@ bool replayInVisualizer(const model::Component& document, const QString& file,
   };
   const QString script = visualScriptOf(document, file);
   if (script.isEmpty()) return fail(QObject::tr("the model has no ipc block with a visual script"));
-  if (!sim::displayAvailable()) return fail(QObject::tr("replay in the 3D view needs a display"));
+  if (!ergon::displayAvailable()) return fail(QObject::tr("replay in the 3D view needs a display"));
   if (table.rows.empty()) return fail(QObject::tr("the run has no samples to replay"));
 
   // The table as the CSV ergon-visual replays (joint columns by the script's joint names).

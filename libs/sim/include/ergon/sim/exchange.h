@@ -1,7 +1,11 @@
 #pragma once
 // The far side of an IPC block: another program the run exchanges values with at each
 // output time (docs/file-format.md, kind "ipc"). The run sends the block's inputs and holds
-// the values that come back as the block's outputs until the next output time.
+// the values that come back as the block's outputs for that output time.
+//
+// A run calls a peer from a thread of its own (begin, then the exchanges in time order, then
+// end), so that the integration goes on while the peer starts and answers; a peer is used by
+// one run at a time and needs no locking of its own.
 
 #include <string>
 #include <vector>
@@ -23,24 +27,6 @@ class Exchange {
                         std::string& error) = 0;
   /// After the run (finished, failed or cancelled): an orderly goodbye. Never throws.
   virtual void end() = 0;
-
-  /// exchange() in two halves, so that the run integrates on to the next output time while
-  /// the peer answers: post() sends, collect() receives what came back for the last post.
-  /// Every post() is followed by one collect() before the next post(). By default post()
-  /// keeps the values and collect() does the whole exchange.
-  virtual bool post(double t, const std::vector<double>& sent, std::string& error) {
-    (void)error;
-    postedTime_ = t;
-    posted_ = sent;
-    return true;
-  }
-  virtual bool collect(std::vector<double>& received, std::string& error) {
-    return exchange(postedTime_, posted_, received, error);
-  }
-
- private:
-  double postedTime_ = 0.0;
-  std::vector<double> posted_;
 };
 
 }  // namespace ergon::sim

@@ -17,8 +17,9 @@ namespace ergon::sim {
 struct VisualLaunch {
   /// The ergon-visual program: a path, or a name looked up in PATH.
   std::string program = "ergon-visual";
-  /// Render offscreen (no window). Without a display the visualizer is started offscreen
-  /// under `xvfb-run -a` when that is installed (VTK needs an X server even offscreen).
+  /// Render offscreen (no window). Without a display the visualizer runs offscreen; when it
+  /// is to write snapshots it is started under `xvfb-run -a` (VTK needs an X server even
+  /// offscreen), which must then be installed.
   bool offscreen = false;
   /// Extra arguments for ergon-visual (--snapshot FILE --snapshot-at T, --size WxH, ...).
   std::vector<std::string> arguments;
@@ -43,9 +44,6 @@ std::string visualProgramBeside(const std::string& executable);
 /// The mesh root ergon-visual gets for `script` when VisualLaunch::meshRoot is empty: the
 /// parent of the nearest "models" directory above the script ("" when there is none).
 std::string visualMeshRoot(const std::string& script);
-
-/// True when an X display is set ($DISPLAY).
-bool displayAvailable();
 
 /// A peer that starts ergon-visual in begin() and stops it in end() (an interactive window
 /// is left open for the user after an orderly goodbye).
