@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "ergon/base/error.h"
@@ -43,6 +45,7 @@ const char* kModel = R"(
 class FakePeer : public Exchange {
  public:
   int failAt = -1;              ///< exchange number (0-based) that fails; -1: none
+  int delayMicroseconds = 0;    ///< how long each exchange takes
   bool refuse = false;
   int calls = 0;
   int ended = 0;
@@ -61,6 +64,7 @@ class FakePeer : public Exchange {
       error = "the peer went away";
       return false;
     }
+    if (delayMicroseconds > 0) std::this_thread::sleep_for(std::chrono::microseconds(delayMicroseconds));
     seen.emplace_back(t, sent);
     received = {sent[0] + sent[1], sent[0] * sent[1]};
     return true;
@@ -100,6 +104,30 @@ TEST(IpcExchange, SendsTheInputsAtEachOutputTimeAndHoldsTheReturns) {
     // Received at the same sample: the peer's answer to this sample's values.
     EXPECT_DOUBLE_EQ(row[static_cast<size_t>(s)], row[static_cast<size_t>(x)] + t);
     EXPECT_DOUBLE_EQ(row[static_cast<size_t>(twice)], 2 * row[static_cast<size_t>(x)] * t);
+  }
+}
+
+TEST(IpcExchange, APeerSlowerThanTheRunHoldsItButEverySampleGetsItsOwnAnswer) {
+  // 5001 samples and a peer that takes 20 us or more per exchange: the integration runs ahead until
+  // thousands of samples wait for answers, then waits for the peer; no answer may land on
+  // another sample's row.
+  std::string text = kModel;
+  text.replace(text.find(R"("step": 0.1)"), 11, R"("step": 2e-4)");
+  dae::BuiltModel model = buildInline(text);
+  auto peer = std::make_shared<FakePeer>();
+  peer->delayMicroseconds = 20;
+  RunRequest request = defaultRequest(model);
+  request.exchanges["peer"] = peer;
+  SimulationResult r = simulate(model, request);
+  ASSERT_EQ(r.run.status, solver::RunStatus::Finished) << r.run.message;
+  ASSERT_EQ(r.table.rows.size(), 5001u);
+  ASSERT_EQ(peer->seen.size(), 5001u);
+  const size_t x = static_cast<size_t>(columnIndex(r.table, "x"));
+  const size_t s = static_cast<size_t>(columnIndex(r.table, "s"));
+  for (size_t k = 0; k < r.table.rows.size(); ++k) {
+    const auto& row = r.table.rows[k];
+    ASSERT_DOUBLE_EQ(peer->seen[k].first, row[0]) << "sample " << k;
+    ASSERT_DOUBLE_EQ(row[s], row[x] + row[0]) << "sample " << k;
   }
 }
 

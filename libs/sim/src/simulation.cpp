@@ -98,6 +98,10 @@ class IpcPeers {
   std::vector<double> externals_;  ///< by External slot; NaN where no peer answers
 };
 
+// The most samples a run keeps waiting for their peers' answers before it waits for them (the
+// memory of a sample is its y and y': 2n doubles).
+constexpr size_t kMaxWaitingSamples = 4096;
+
 }  // namespace
 
 SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& request,
@@ -172,13 +176,15 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   size_t rowsMade = 0;
   const std::vector<double> noReturns(static_cast<size_t>(model.flat.externalCount), std::nan(""));
   if (ipc.empty()) chooseColumns();
-  auto makeRows = [&](bool wait) {
+  // Makes the rows of the waiting samples whose answers are in, oldest first; with `wait`,
+  // waits for answers until at most `keep` samples are left waiting.
+  auto makeRows = [&](bool wait, size_t keep) {
     if (!evaluator) {
       if (!ipc.started(wait)) return;
       chooseColumns();
     }
     for (; !waiting.empty(); waiting.pop_front(), ++rowsMade) {
-      const double* externals = ipc.returns(rowsMade, wait);
+      const double* externals = ipc.returns(rowsMade, wait && waiting.size() > keep);
       if (!externals) return;
       addRow(waiting.front().t, waiting.front().y.data(), waiting.front().yp.data(), externals);
     }
@@ -190,7 +196,8 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
     }
     ipc.post(t, y, yp);
     waiting.push_back(Sample{t, std::vector<double>(y, y + n), std::vector<double>(yp, yp + n)});
-    makeRows(false);
+    // A peer slower than the integration holds the run at most kMaxWaitingSamples ahead.
+    makeRows(waiting.size() > kMaxWaitingSamples, kMaxWaitingSamples);
   };
 
   // States whose start the constraints fix (index reduction): compare with what was given.
@@ -236,7 +243,7 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   if (!transferNote.empty()) result.notes.push_back(transferNote);
   auto start = std::chrono::steady_clock::now();
   result.run = solver::integrate(*model.dae, y0, yp0, request.solver, checkedSink, progress);
-  makeRows(true);
+  makeRows(true, 0);
   ipc.finish(result.notes);
   result.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
