@@ -1,7 +1,8 @@
 // Benchmark: build time (text to compiled DAE) and 10 s simulation time of a chain of N
 // mass-spring-damper cells, N = 10, 100, 1000, 10000. Prints a Markdown table.
-// Usage: chain_benchmark [N ...] [--repeat R] [--phases]
-// --phases also prints the parse time and each build step's time of the last repeat.
+// Usage: chain_benchmark [N ...] [--repeat R] [--phases] [--build-only]
+// --phases also prints the parse time and each build step's time of the last repeat;
+// --build-only skips the simulation (for profiling the build).
 
 #include <algorithm>
 #include <chrono>
@@ -25,9 +26,11 @@ int main(int argc, char** argv) {
   std::vector<int> sizes;
   int repeat = 3;
   bool phases = false;
+  bool buildOnly = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--phases") phases = true;
+    else if (a == "--build-only") buildOnly = true;
     else if (a == "--repeat" && i + 1 < argc) repeat = std::atoi(argv[++i]);
     else sizes.push_back(std::atoi(a.c_str()));
   }
@@ -56,6 +59,7 @@ int main(int argc, char** argv) {
       bestBuild = std::min(bestBuild, seconds(t0, t1));
       full = model.flat.system.unknowns.size();
       reduced = model.solvedSystem.unknowns.size();
+      if (buildOnly) continue;
 
       // Simulate 10 s with the model's settings.
       ergon::sim::RunRequest request = ergon::sim::defaultRequest(model);
@@ -69,6 +73,7 @@ int main(int argc, char** argv) {
       }
     }
     const auto& s = last.run.statistics;
+    if (buildOnly) bestSolve = 0.0;
     std::printf("| %d | %zu | %zu | %.4f | %.4f | %ld | %ld | %s |\n", n, full, reduced, bestBuild,
                 bestSolve, s.steps, s.jacobianEvaluations, s.linearSolver.c_str());
     std::fflush(stdout);

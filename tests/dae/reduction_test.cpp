@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <functional>
 #include <random>
 #include <set>
 
@@ -217,6 +218,48 @@ TEST(Reduction, SmallDefinitionLimitKeepsMoreUnknowns) {
       EXPECT_GE(unknownIndex(few.system, u.name), 0) << u.name;
       EXPECT_GE(unknownIndex(many.system, u.name), 0) << u.name;
     }
+}
+
+// A system of four states y1..y4 (y' = -y) and one algebraic unknown v whose equation
+// `vEquation` makes from the leaves v, y1, ..., y4 (in that order).
+EquationSystem fourStatesAndV(const std::function<ex::ExprPtr(const std::vector<ex::ExprPtr>&)>& vEquation) {
+  EquationSystem s;
+  s.unknowns.push_back({"v", "v", UnknownRole::Signal, 0.0, false});
+  std::vector<ex::ExprPtr> leaves = {ex::variable(0)};
+  for (int k = 1; k <= 4; ++k) {
+    s.unknowns.push_back({"y" + std::to_string(k), "y", UnknownRole::State, 1.0, true});
+    leaves.push_back(ex::variable(k));
+    s.equations.push_back({ex::add(ex::derivative(k), leaves.back()), "y", "y' = -y"});
+  }
+  s.equations.push_back({vEquation(leaves), "v", "defines v"});
+  return s;
+}
+
+// v = y1 + y2 + y3 + y4 is too large a definition for the first pass (four other leaves) and
+// is substituted in the second.
+TEST(Reduction, DefinitionWithManyLeavesIsSubstitutedInTheSecondPass) {
+  EquationSystem s = fourStatesAndV([](const std::vector<ex::ExprPtr>& y) {
+    return ex::sub(y[0], ex::add(ex::add(y[1], y[2]), ex::add(y[3], y[4])));
+  });
+  ReducedSystem red = reduce(s);
+  EXPECT_EQ(red.reducedIndex[0], -1);
+  EXPECT_EQ(red.substitutedCount, 1);
+  EXPECT_EQ(red.aliasCount, 0);
+  EXPECT_NEAR(eval(red.valueOf(0), red.system, 0.0, {1.0, 2.0, 3.0, 4.0}, {0, 0, 0, 0}), 10.0, 1e-15);
+}
+
+// v + S - S = 0 with the same sum S twice: its leaves cancel when 0 is put for v, so v is the
+// constant 0, an alias found in the first pass even though the equation has many leaves.
+TEST(Reduction, CancellingLeavesStillGiveATinyDefinition) {
+  EquationSystem s = fourStatesAndV([](const std::vector<ex::ExprPtr>& y) {
+    ex::ExprPtr sum = ex::add(ex::add(y[1], y[2]), ex::add(y[3], y[4]));
+    return ex::sub(ex::add(y[0], sum), sum);
+  });
+  ReducedSystem red = reduce(s);
+  EXPECT_EQ(red.reducedIndex[0], -1);
+  EXPECT_EQ(red.aliasCount, 1);
+  EXPECT_EQ(red.substitutedCount, 0);
+  EXPECT_TRUE(ex::isConstant(red.valueOf(0), 0.0)) << ex::toString(red.valueOf(0));
 }
 
 }  // namespace

@@ -8,4 +8,8 @@ ergon_add_test(expr_tests
     tape_test.cpp
     resolve_test.cpp
     table_test.cpp
+    node_test.cpp
+    open_hash_map_test.cpp
   DEPS Ergon::expr)
+# The private open-addressing map is tested directly.
+target_include_directories(expr_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/expr/src)

@@ -5,7 +5,10 @@ ergon_add_test(model_tests
     element_kind_test.cpp
     component_library_test.cpp
     file_io_test.cpp
+    json_tree_builder_test.cpp
   DEPS Ergon::model)
+# The private JSON tree builder is tested directly.
+target_include_directories(model_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/model/src)
 
 # Build-time (semantic) errors of models: flattening, references, structure. Needs libs/dae.
 ergon_add_test(model_errors_tests

@@ -1,6 +1,8 @@
 #include "ergon/dae/compiled_dae.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <future>
 #include <map>
 
@@ -57,15 +59,24 @@ CompiledDae::CompiledDae(const EquationSystem& system)
     for (int j : columnsOf[static_cast<size_t>(i)]) rowsOf[static_cast<size_t>(j)].push_back(i);
   pattern_.n = n_;
   pattern_.columnStart.assign(1, 0);
+  // Constant entries share one node per value (the tape would merge them anyway).
   std::vector<ex::ExprPtr> entries;
+  std::map<std::uint64_t, ex::ExprPtr> constants;
+  auto constantNode = [&](double value) -> const ex::ExprPtr& {
+    std::uint64_t bits;
+    std::memcpy(&bits, &value, sizeof bits);
+    ex::ExprPtr& node = constants[bits];
+    if (!node) node = ex::constant(value);
+    return node;
+  };
   for (int j = 0; j < n_; ++j) {
     for (int i : rowsOf[static_cast<size_t>(j)]) {
       pattern_.rowIndex.push_back(i);
       const ex::ExprPtr& r = residuals[static_cast<size_t>(i)];
       for (bool isDerivative : {false, true}) {
         ex::LinearDependence lin = ex::linearDependence(r, j, isDerivative);
-        entries.push_back(!lin.contains ? ex::constant(0.0)
-                          : lin.linear  ? ex::constant(lin.coefficient)
+        entries.push_back(!lin.contains ? constantNode(0.0)
+                          : lin.linear  ? constantNode(lin.coefficient)
                                         : ex::partial(r, j, isDerivative));
       }
     }

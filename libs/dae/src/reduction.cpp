@@ -15,13 +15,64 @@ namespace ex = ergon::expr;
 
 namespace {
 
-// Unknowns referenced by an expression, split by Variable and Derivative.
-void collectLeaves(const ex::ExprPtr& e, std::vector<int>& vars, std::vector<int>& ders) {
-  ex::forEachNode(e, [&](const ex::Node& n) {
-    if (n.op == ex::Op::Variable) vars.push_back(n.index);
-    if (n.op == ex::Op::Derivative) ders.push_back(n.index);
-  });
-}
+// The leaves of a residual, counted at each use in the tree (as countUpTo counts nodes), to
+// bound the size of a definition solved from it without building one.
+struct LeafCensus {
+  std::vector<int> vars;        ///< Variable indices, one per use
+  std::vector<int> ders;        ///< Derivative indices, one per use
+  int others = 0;               ///< Time and External leaves
+  bool othersDistinct = true;   ///< no Time or External leaf used twice, no Symbol
+
+  /// Empties the census (keeping its buffers) for another residual.
+  void clear() {
+    vars.clear();
+    ders.clear();
+    others = 0;
+    othersDistinct = true;
+    otherLeaves_.clear();
+  }
+
+  void collect(const ex::Node& n) {
+    switch (n.op) {
+      case ex::Op::Variable: vars.push_back(n.index); return;
+      case ex::Op::Derivative: ders.push_back(n.index); return;
+      case ex::Op::Constant: return;
+      case ex::Op::Time: case ex::Op::External:
+        for (const ex::Node* seen : otherLeaves_)
+          if (seen->op == n.op && (n.op == ex::Op::Time || seen->index == n.index)) othersDistinct = false;
+        otherLeaves_.push_back(&n);
+        ++others;
+        return;
+      case ex::Op::Symbol: othersDistinct = false; return;
+      default:
+        for (const auto& a : n.args) collect(*a);
+    }
+  }
+
+  /// A lower bound on the size of every definition of `v` solved from the residual by
+  /// substituting 0 for v and folding, valid when v is linear in the residual (then v lies
+  /// only under +, -, unary minus and products or quotients by constants, where a zero drops
+  /// nothing but constants, so only a difference of two equal leaves could remove a leaf).
+  /// When no other leaf is used twice, the definition keeps all k other leaf uses, and a tree
+  /// with k leaves and operators of at most three operands has at least k/2 operators more;
+  /// else 0 (no bound). `sortedVars` is `vars` sorted, `sortedDers` is `ders` sorted.
+  int definitionSizeBound(int v, const std::vector<int>& sortedVars, const std::vector<int>& sortedDers) const {
+    if (!othersDistinct) return 0;
+    for (size_t k = 1; k < sortedDers.size(); ++k)
+      if (sortedDers[k] == sortedDers[k - 1]) return 0;
+    int uses = 0;
+    for (size_t k = 0; k < sortedVars.size(); ++k) {
+      if (sortedVars[k] == v) continue;
+      if (k > 0 && sortedVars[k] == sortedVars[k - 1]) return 0;
+      ++uses;
+    }
+    const int leaves = uses + static_cast<int>(sortedDers.size()) + others;
+    return leaves + leaves / 2;
+  }
+
+ private:
+  std::vector<const ex::Node*> otherLeaves_;
+};
 
 // Number of nodes of `e`, counting shared subtrees at each use, stopping past `limit`.
 int countUpTo(const ex::ExprPtr& e, int limit) {
@@ -218,10 +269,10 @@ class Reducer {
  private:
   // Records which unknowns equation i uses.
   void index(int i) {
-    std::vector<int> vars, ders;
-    collectLeaves(residual_[static_cast<size_t>(i)], vars, ders);
-    for (int v : vars) occurrences_[static_cast<size_t>(v)].push_back(i);
-    for (int v : ders) {
+    census_.clear();
+    census_.collect(*residual_[static_cast<size_t>(i)]);
+    for (int v : census_.vars) occurrences_[static_cast<size_t>(v)].push_back(i);
+    for (int v : census_.ders) {
       occurrences_[static_cast<size_t>(v)].push_back(i);
       differential_[static_cast<size_t>(v)] = true;
     }
@@ -252,9 +303,15 @@ class Reducer {
   bool eliminateWith(int i, int maxSize) {
     const ex::ExprPtr& r = residual_[static_cast<size_t>(i)];
     if (countUpTo(r, options_.maxEquationSize) > options_.maxEquationSize) return false;
-    std::vector<int> vars, ders;
-    collectLeaves(r, vars, ders);
-    std::sort(vars.begin(), vars.end());
+    LeafCensus& census = census_;
+    census.clear();
+    census.collect(*r);
+    std::vector<int>& sortedVars = census.vars;
+    std::sort(sortedVars.begin(), sortedVars.end());
+    std::sort(census.ders.begin(), census.ders.end());
+    const std::vector<int>& ders = census.ders;
+    std::vector<int>& vars = candidates_;
+    vars.assign(sortedVars.begin(), sortedVars.end());
     vars.erase(std::unique(vars.begin(), vars.end()), vars.end());
 
     // Candidates: algebraic unknowns in which the residual is linear with a constant
@@ -266,6 +323,8 @@ class Reducer {
     });
     for (int v : vars) {
       if (differential_[static_cast<size_t>(v)]) continue;
+      // Definitions that could not fit are not built.
+      if (census.definitionSizeBound(v, sortedVars, ders) > maxSize) continue;
       ex::LinearDependence lin = ex::linearDependence(r, v, false);
       if (!lin.contains || !lin.linear || lin.coefficient == 0.0 || !std::isfinite(lin.coefficient)) continue;
       ex::ExprPtr slope = ex::constant(lin.coefficient);
@@ -367,6 +426,8 @@ class Reducer {
   std::vector<int> touched_;
   int aliasCount_ = 0, substitutedCount_ = 0, removed_ = 0;
   std::vector<int> preference_;  ///< eliminationPreference of each unknown, computed once
+  LeafCensus census_;            ///< scratch of index() and eliminateWith()
+  std::vector<int> candidates_;  ///< scratch of eliminateWith()
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include "ergon/expr/builders.h"
 
 #include <cstring>
+#include <initializer_list>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -20,13 +21,20 @@ namespace detail {
 void destroyNode(Node* node) noexcept {
   // The queue of the outermost call; a plain pointer, so usable even during thread exit.
   thread_local std::vector<ExprPtr>* active = nullptr;
-  std::vector<ExprPtr> operands = std::move(node->args);
+  Operands operands = std::move(node->args);
   node->~Node();
   if (active) {
     for (auto& a : operands) active->push_back(std::move(a));
     return;
   }
-  std::vector<ExprPtr> queue = std::move(operands);
+  // Operands that others still hold are released directly (their nodes live on; should one
+  // die after all, its destroyNode() is an outermost call of its own); only operands this
+  // node held last go through the queue.
+  bool dying = false;
+  for (const auto& a : operands) dying = dying || a.use_count() == 1;
+  if (!dying) return;
+  std::vector<ExprPtr> queue;
+  for (auto& a : operands) queue.push_back(std::move(a));
   active = &queue;
   while (!queue.empty()) {
     ExprPtr last = std::move(queue.back());
@@ -41,12 +49,15 @@ void destroyNode(Node* node) noexcept {
 namespace {
 
 // A fresh operator node with the given operands.
-ExprPtr node(Op op, std::vector<ExprPtr> args, int index = -1) {
+ExprPtr node(Op op, const ExprPtr* args, size_t count, int index) {
   auto n = detail::newNode();
   n->op = op;
   n->index = index;
-  n->args = std::move(args);
+  for (size_t k = 0; k < count; ++k) n->args.push_back(args[k]);
   return n;
+}
+ExprPtr node(Op op, std::initializer_list<ExprPtr> args) {
+  return node(op, args.begin(), args.size(), -1);
 }
 
 // Bit-identical constants (distinguishes -0 from 0, keeps NaN payloads apart).
@@ -100,18 +111,19 @@ ExprPtr external(int index, const std::string& name) {
   return n;
 }
 
-// Walks the DAG once (shared subtrees are visited a single time).
+// Walks the DAG once: shared operator nodes are expanded a single time (leaves and nodes
+// with one owner, which a walk meets once, need no record).
 bool usesExternal(const ExprPtr& e, int first, int count) {
-  std::vector<const Node*> pending;
+  std::vector<const ExprPtr*> pending;
   std::unordered_set<const Node*> seen;
-  if (e) pending.push_back(e.get());
+  if (e) pending.push_back(&e);
   while (!pending.empty()) {
-    const Node* n = pending.back();
+    const ExprPtr& n = *pending.back();
     pending.pop_back();
-    if (!seen.insert(n).second) continue;
     if (n->op == Op::External && (count <= 0 || (n->index >= first && n->index < first + count)))
       return true;
-    for (const auto& a : n->args) pending.push_back(a.get());
+    if (n->args.empty() || (n.use_count() > 1 && !seen.insert(n.get()).second)) continue;
+    for (const auto& a : n->args) pending.push_back(&a);
   }
   return false;
 }
@@ -194,10 +206,16 @@ ExprPtr pow(const ExprPtr& a, const ExprPtr& b) {
 // Generic construction: checks the operand count, routes arithmetic through the builders
 // above and evaluates operators whose operands are all constant.
 ExprPtr make(Op op, std::vector<ExprPtr> args, int index) {
-  const int arity = detail::arityOf(op);
+  return detail::make(op, args.data(), args.size(), index);
+}
+
+namespace detail {
+
+ExprPtr make(Op op, const ExprPtr* args, size_t count, int index) {
+  const int arity = arityOf(op);
   ERGON_ASSERT(arity > 0);
-  ERGON_ASSERT(static_cast<int>(args.size()) == arity);
-  for (const auto& a : args) ERGON_ASSERT(a != nullptr);
+  ERGON_ASSERT(static_cast<int>(count) == arity);
+  for (size_t k = 0; k < count; ++k) ERGON_ASSERT(args[k] != nullptr);
   switch (op) {
     case Op::Neg: return neg(args[0]);
     case Op::Add: return add(args[0], args[1]);
@@ -206,20 +224,22 @@ ExprPtr make(Op op, std::vector<ExprPtr> args, int index) {
     case Op::Div: return div(args[0], args[1]);
     case Op::Pow: return pow(args[0], args[1]);
     case Op::If:
-      if (isConstant(args[0])) return detail::truthOf(args[0]->value) ? args[1] : args[2];
+      if (isConstant(args[0])) return truthOf(args[0]->value) ? args[1] : args[2];
       if (args[1] == args[2] || sameConstant(args[1], args[2])) return args[1];
-      return node(op, std::move(args), index);
+      return node(op, args, count, index);
     case Op::Table:
     case Op::TableSlope:
-      return node(op, std::move(args), index);
+      return node(op, args, count, index);
     default:
       break;
   }
-  if (arity == 1 && isConstant(args[0])) return constant(detail::applyUnary(op, args[0]->value));
+  if (arity == 1 && isConstant(args[0])) return constant(applyUnary(op, args[0]->value));
   if (arity == 2 && isConstant(args[0]) && isConstant(args[1]))
-    return constant(detail::applyBinary(op, args[0]->value, args[1]->value));
-  return node(op, std::move(args), index);
+    return constant(applyBinary(op, args[0]->value, args[1]->value));
+  return node(op, args, count, index);
 }
+
+}  // namespace detail
 
 // Sum of terms[first, last): left to right for short runs (readable, conventional order),
 // halved recursively beyond, so that long generated sums stay shallow trees.

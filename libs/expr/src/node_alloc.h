@@ -1,6 +1,7 @@
 #pragma once
-// Private: allocation of expression nodes. Nodes made here are destroyed iteratively, so
-// releasing a very deep tree (a long generated sum, say) cannot overflow the stack.
+// Private: allocation and construction of expression nodes. Nodes made here are destroyed
+// iteratively, so releasing a very deep tree (a long generated sum, say) cannot overflow the
+// stack.
 
 #include <memory>
 #include <type_traits>
@@ -32,9 +33,16 @@ struct NodeAllocator {
   bool operator!=(const NodeAllocator<U>&) const noexcept { return false; }
 };
 
+// A node and its shared_ptr control block fit one 128-byte block (malloc's fast bins).
+static_assert(sizeof(void*) != 8 || sizeof(Node) <= 104, "expression nodes grew");
+
 /// A fresh default node; every node of the library is made by this.
 inline std::shared_ptr<Node> newNode() {
   return std::allocate_shared<Node>(NodeAllocator<Node>());
 }
+
+/// make() over `count` operands at `args` (no vector to allocate): the library's rebuilders
+/// call this.
+ExprPtr make(Op op, const ExprPtr* args, size_t count, int index);
 
 }  // namespace ergon::expr::detail

@@ -10,6 +10,7 @@
 
 #include "ergon/expr/builders.h"
 #include "ergon/expr/parser.h"
+#include "node_alloc.h"
 #include "op_math.h"
 
 namespace ergon::expr {
@@ -30,59 +31,69 @@ class Rebuilder {
       : replace_(replace), keepUnchanged_(keepUnchanged) {}
 
   ExprPtr run(const ExprPtr& e) {
-    if (const ExprPtr* known = find(e.get())) return *known;
-    ExprPtr result;
-    if (e->args.empty()) {
-      result = replace_(*e);
-      if (!result) result = e;
-    } else {
-      std::vector<ExprPtr> args;
-      args.reserve(e->args.size());
-      bool changed = false;
-      for (const auto& a : e->args) {
-        args.push_back(run(a));
-        changed = changed || args.back() != a;
-      }
-      if (keepUnchanged_ && !changed) {
-        remember(e.get(), e);
-        return e;
-      }
-      // The operands by address (at most three), to tell a fresh node from a folded one.
-      const Node* operands[3] = {nullptr, nullptr, nullptr};
-      for (size_t k = 0; k < args.size() && k < 3; ++k) operands[k] = args[k].get();
-      result = make(e->op, std::move(args), e->index);
-      // A freshly built node inherits the source position of the node it replaces.
-      const bool fresh = result.get() != operands[0] && result.get() != operands[1] && result.get() != operands[2];
-      if (fresh && result->position < 0) const_cast<Node&>(*result).position = e->position;
-    }
-    remember(e.get(), result);
-    return result;
+    ExprPtr rebuilt = visit(e);
+    return rebuilt ? rebuilt : e;
   }
 
  private:
+  // The rebuilt `e`, or nullptr when it stays as it is (an unchanged subtree with
+  // keepUnchanged, or a leaf not replaced), so that unchanged parts cost no reference counts.
+  ExprPtr visit(const ExprPtr& e) {
+    // A node with a single owner is reached only through its one parent, so it needs no memo.
+    const bool shared = e.use_count() > 1;
+    if (shared) {
+      if (const ExprPtr* known = find(e.get())) return *known;
+    }
+    ExprPtr result;
+    if (e->args.empty()) {
+      result = replace_(*e);
+      if (result == e) result = nullptr;
+    } else {
+      ExprPtr args[Operands::kCapacity];
+      const size_t count = e->args.size();
+      bool changed = false;
+      for (size_t k = 0; k < count; ++k) {
+        args[k] = visit(e->args[k]);
+        changed = changed || args[k] != nullptr;
+      }
+      if (changed || !keepUnchanged_) {
+        for (size_t k = 0; k < count; ++k)
+          if (!args[k]) args[k] = e->args[k];
+        result = detail::make(e->op, args, count, e->index);
+        // A freshly built node inherits the source position of the node it replaces.
+        const bool fresh = result != args[0] && result != args[1] && result != args[2];
+        if (fresh && result->position < 0) const_cast<Node&>(*result).position = e->position;
+      }
+    }
+    if (shared) remember(e.get(), result);
+    return result;
+  }
+
   // Memo of rebuilt subtrees: a short list for the usual small trees, a hash map beyond.
+  static constexpr size_t kSmall = 24;
   const ExprPtr* find(const Node* n) const {
     if (memo_.empty()) {
-      for (const auto& [key, value] : small_)
-        if (key == n) return &value;
+      for (size_t k = 0; k < smallCount_; ++k)
+        if (small_[k].first == n) return &small_[k].second;
       return nullptr;
     }
     auto it = memo_.find(n);
     return it == memo_.end() ? nullptr : &it->second;
   }
   void remember(const Node* n, const ExprPtr& value) {
-    if (memo_.empty() && small_.size() < 24) {
-      small_.emplace_back(n, value);
+    if (memo_.empty() && smallCount_ < kSmall) {
+      small_[smallCount_++] = {n, value};
       return;
     }
     if (memo_.empty())
-      for (const auto& [key, v] : small_) memo_.emplace(key, v);
+      for (size_t k = 0; k < smallCount_; ++k) memo_.emplace(small_[k].first, small_[k].second);
     memo_.emplace(n, value);
   }
 
   const std::function<ExprPtr(const Node&)>& replace_;
   bool keepUnchanged_;
-  std::vector<std::pair<const Node*, ExprPtr>> small_;
+  std::pair<const Node*, ExprPtr> small_[kSmall];
+  size_t smallCount_ = 0;
   std::unordered_map<const Node*, ExprPtr> memo_;
 };
 

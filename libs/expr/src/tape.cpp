@@ -5,10 +5,10 @@
 #include <cstdint>
 #include <cstring>
 #include <initializer_list>
-#include <unordered_map>
 
 #include "ergon/base/error.h"
 #include "op_math.h"
+#include "open_hash_map.h"
 
 namespace ergon::expr {
 
@@ -33,45 +33,52 @@ struct InstructionKeyHash {
                                k.valueBits}) {
       h ^= part + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
     }
-    return static_cast<size_t>(h);
+    return detail::mixBits(h);
   }
+};
+
+struct NodeAddressHash {
+  size_t operator()(const Node* n) const { return detail::mixBits(reinterpret_cast<std::uintptr_t>(n)); }
 };
 
 // Emits one instruction per distinct subtree; each instruction writes its own register.
 class Compiler {
  public:
-  Compiler(std::vector<Tape::Instruction>& code, size_t expectedNodes) : code_(code) {
-    byNode_.reserve(expectedNodes);
-    byKey_.reserve(expectedNodes);
-  }
+  explicit Compiler(std::vector<Tape::Instruction>& code) : code_(code) {}
 
   // Register holding the value of `e`. Iterative post-order walk (an explicit stack instead
   // of recursion) so that very deep generated expressions cannot exhaust the call stack.
   int compile(const ExprPtr& root) {
     ERGON_ASSERT(root != nullptr);
-    std::vector<const Node*> pending{root.get()};
-    while (!pending.empty()) {
-      const Node* n = pending.back();
-      if (byNode_.count(n)) {
-        pending.pop_back();
+    pending_.assign(1, root.get());
+    while (!pending_.empty()) {
+      const Node* n = pending_.back();
+      if (byNode_.find(n)) {
+        pending_.pop_back();
         continue;
       }
       bool ready = true;
       for (const auto& a : n->args) {
         ERGON_ASSERT(a != nullptr);
-        if (!byNode_.count(a.get())) {
-          pending.push_back(a.get());
+        if (!byNode_.find(a.get())) {
+          pending_.push_back(a.get());
           ready = false;
         }
       }
       if (!ready) continue;
-      pending.pop_back();
-      byNode_.emplace(n, emit(instructionFor(*n)));
+      pending_.pop_back();
+      byNode_.insert(n, emit(instructionFor(*n)));
     }
-    return byNode_.at(root.get());
+    return registerOf(root.get());
   }
 
  private:
+  int registerOf(const Node* n) const {
+    const int* r = byNode_.find(n);
+    ERGON_ASSERT(r != nullptr);
+    return *r;
+  }
+
   // The instruction computing `n` once its operands have registers.
   Tape::Instruction instructionFor(const Node& n) const {
     Tape::Instruction ins{n.op, -1};
@@ -89,14 +96,14 @@ class Compiler {
       case Op::Table:
       case Op::TableSlope:
         ERGON_ASSERT(n.args.size() == 1 && n.index >= 0);
-        ins.a = byNode_.at(n.args[0].get());
+        ins.a = registerOf(n.args[0].get());
         ins.b = n.index;
         break;
       default: {
         ERGON_ASSERT(static_cast<int>(n.args.size()) == detail::arityOf(n.op));
-        ins.a = byNode_.at(n.args[0].get());
-        if (n.args.size() > 1) ins.b = byNode_.at(n.args[1].get());
-        if (n.args.size() > 2) ins.c = byNode_.at(n.args[2].get());
+        ins.a = registerOf(n.args[0].get());
+        if (n.args.size() > 1) ins.b = registerOf(n.args[1].get());
+        if (n.args.size() > 2) ins.c = registerOf(n.args[2].get());
       }
     }
     return ins;
@@ -106,23 +113,23 @@ class Compiler {
   int emit(Tape::Instruction ins) {
     InstructionKey key{ins.op, ins.a, ins.b, ins.c, 0};
     std::memcpy(&key.valueBits, &ins.value, sizeof(double));
-    if (auto it = byKey_.find(key); it != byKey_.end()) return it->second;
+    if (const int* known = byKey_.find(key)) return *known;
     ins.dst = static_cast<int>(code_.size());
     code_.push_back(ins);
-    byKey_.emplace(key, ins.dst);
+    byKey_.insert(key, ins.dst);
     return ins.dst;
   }
 
   std::vector<Tape::Instruction>& code_;
-  std::unordered_map<const Node*, int> byNode_;
-  std::unordered_map<InstructionKey, int, InstructionKeyHash> byKey_;
+  detail::OpenHashMap<const Node*, int, NodeAddressHash> byNode_;
+  detail::OpenHashMap<InstructionKey, int, InstructionKeyHash> byKey_;
+  std::vector<const Node*> pending_;  ///< the walk's stack, reused between outputs
 };
 
 }  // namespace
 
 Tape::Tape(const std::vector<ExprPtr>& outputs, const Tables* tables) : tables_(tables) {
-  // About four distinct nodes per output is typical of generated equations.
-  Compiler compiler(code_, 4 * outputs.size() + 16);
+  Compiler compiler(code_);
   outputRegisters_.reserve(outputs.size());
   for (const auto& e : outputs) outputRegisters_.push_back(compiler.compile(e));
   registerCount_ = static_cast<int>(code_.size());

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "ergon/base/error.h"
 #include "ergon/base/file_io.h"
+#include "json_tree_builder.h"
 
 namespace ergon::model {
 
@@ -23,7 +26,8 @@ class Reader {
  public:
   Reader(const std::string& text, std::string fileName) : text_(text), file_(std::move(fileName)) {}
 
-  Component readTop(const Json& j) {
+  // Reads the document; property values are moved out of `j`, not copied.
+  Component readTop(Json& j) {
     requireObject(j, "the document");
     checkKeys(j, {"format", "version", "name", "description", "parameters", "elements", "bonds",
                   "signals", "outputs", "plots", "run", "definitions"},
@@ -69,27 +73,46 @@ class Reader {
     return 0;
   }
 
-  void requireObject(const Json& j, const std::string& what, const std::string& path = "",
+  // What a message names: given as text, or made by a function only when a message needs it
+  // (so that reading many elements and bonds builds no text).
+  static std::string describe(const std::string& what) { return what; }
+  static std::string describe(const char* what) { return what; }
+  template <class MakeText>
+  static std::string describe(const MakeText& what) { return what(); }
+
+  template <class What>
+  void requireObject(const Json& j, const What& what, const std::string& path = "",
                      const std::string& element = "") {
-    if (!j.is_object()) fail(path, element, what + " must be a JSON object");
+    if (!j.is_object()) fail(path, element, describe(what) + " must be a JSON object");
   }
 
-  // Rejects keys the format does not define (catches typos such as "paramters").
-  void checkKeys(const Json& j, const std::set<std::string>& allowed, const std::string& what,
-                 const std::string& path, const std::string& element = "") {
+  // Rejects keys the format does not define (catches typos such as "paramters"); `allowed`
+  // tells a key the format defines.
+  template <class Allowed, class What>
+  void checkKeysWith(const Json& j, const Allowed& allowed, const What& what, const std::string& path,
+                     const std::string& element = "") {
     for (auto it = j.begin(); it != j.end(); ++it)
-      if (!allowed.count(it.key()))
-        fail(path, element, "unknown field \"" + it.key() + "\" in " + what);
+      if (!allowed(it.key()))
+        fail(path, element, "unknown field \"" + it.key() + "\" in " + describe(what));
+  }
+  template <class What>
+  void checkKeys(const Json& j, std::initializer_list<std::string_view> allowed, const What& what,
+                 const std::string& path, const std::string& element = "") {
+    checkKeysWith(j, [&](const std::string& key) { return isOneOf(key, allowed); }, what, path, element);
+  }
+  static bool isOneOf(const std::string& key, std::initializer_list<std::string_view> names) {
+    return std::find(names.begin(), names.end(), key) != names.end();
   }
 
   std::string getString(const Json& j, const char* key, const std::string& path,
                         const std::string& element, bool required) {
-    if (!j.contains(key)) {
+    auto it = j.find(key);
+    if (it == j.end()) {
       if (required) fail(path, element, std::string("missing field \"") + key + "\"");
       return {};
     }
-    if (!j[key].is_string()) fail(path, element, std::string("\"") + key + "\" must be a string");
-    return j[key].get<std::string>();
+    if (!it->is_string()) fail(path, element, std::string("\"") + key + "\" must be a string");
+    return it->get<std::string>();
   }
 
   double getNumber(const Json& j, const char* key, const std::string& path, double fallback) {
@@ -135,19 +158,19 @@ class Reader {
     return x >= lo && x <= hi;
   }
 
-  Endpoint readEndpoint(const Json& j, const char* key, const std::string& path,
-                        const std::string& what) {
+  template <class What>
+  Endpoint readEndpoint(const Json& j, const char* key, const std::string& path, const What& what) {
     std::string text = getString(j, key, path, "", true);
     Endpoint ep;
     size_t dot = text.find('.');
     ep.element = text.substr(0, dot);
     if (dot != std::string::npos) ep.port = text.substr(dot + 1);
     if (!isIdentifier(ep.element))
-      fail(path, "", what + ": \"" + text + "\" is not an endpoint (element or element.port)");
+      fail(path, "", describe(what) + ": \"" + text + "\" is not an endpoint (element or element.port)");
     return ep;
   }
 
-  Component readComponent(const Json& j, const std::string& path) {
+  Component readComponent(Json& j, const std::string& path) {
     Component c;
     c.name = getString(j, "name", path, "", false);
     c.description = getString(j, "description", path, "", false);
@@ -156,7 +179,7 @@ class Reader {
     if (j.contains("parameters")) {
       if (!j["parameters"].is_array()) fail(path, "", "\"parameters\" must be an array");
       std::set<std::string> seen;
-      for (const auto& pj : j["parameters"]) {
+      for (auto& pj : j["parameters"]) {
         requireObject(pj, "a parameter", path);
         checkKeys(pj, {"name", "value", "unit", "description"}, "a parameter", path);
         Parameter p;
@@ -164,7 +187,7 @@ class Reader {
         if (!isIdentifier(p.name)) fail(path, "", "parameter name \"" + p.name + "\" is not an identifier");
         if (!seen.insert(p.name).second) fail(path, "", "parameter \"" + p.name + "\" is defined twice");
         if (!pj.contains("value")) fail(path, "", "parameter \"" + p.name + "\" has no \"value\"");
-        p.value = pj["value"];
+        p.value = std::move(pj["value"]);
         checkValue(p.value, p.name, path, "");
         p.unit = getString(pj, "unit", path, "", false);
         p.description = getString(pj, "description", path, "", false);
@@ -196,7 +219,7 @@ class Reader {
     if (j.contains("elements")) {
       if (!j["elements"].is_array()) fail(path, "", "\"elements\" must be an array");
       std::set<std::string> ids;
-      for (const auto& ej : j["elements"]) {
+      for (auto& ej : j["elements"]) {
         Element e = readElement(ej, path);
         if (!ids.insert(e.id).second) fail(path, e.id, "the id is used twice");
         c.elements.push_back(std::move(e));
@@ -210,7 +233,7 @@ class Reader {
       int n = 0;
       for (const auto& bj : j[key]) {
         ++n;
-        std::string what = std::string(key) + " #" + std::to_string(n);
+        auto what = [&] { return std::string(key) + " #" + std::to_string(n); };
         requireObject(bj, what, path);
         checkKeys(bj, {"from", "to", "points"}, what, path);
         typename std::decay_t<decltype(out)>::value_type link;
@@ -285,7 +308,7 @@ class Reader {
     return c;
   }
 
-  Element readElement(const Json& ej, const std::string& path) {
+  Element readElement(Json& ej, const std::string& path) {
     requireObject(ej, "an element", path);
     Element e;
     e.id = getString(ej, "id", path, "", true);
@@ -300,10 +323,13 @@ class Reader {
     e.kind = *k;
 
     // Allowed keys: the common ones plus the kind's properties.
-    std::set<std::string> allowed = {"id", "kind", "dim", "inputs", "position", "rotation", "label"};
-    for (const auto& key : propertyKeys(e.kind)) allowed.insert(key);
-    if (e.kind == ElementKind::Component) allowed.insert("set");
-    checkKeys(ej, allowed, "element '" + e.id + "' (kind " + kind + ")", path, e.id);
+    const std::vector<std::string>& properties = propertyKeys(e.kind);
+    auto allowed = [&](const std::string& key) {
+      return isOneOf(key, {"id", "kind", "dim", "inputs", "position", "rotation", "label"}) ||
+             std::find(properties.begin(), properties.end(), key) != properties.end() ||
+             (e.kind == ElementKind::Component && key == "set");
+    };
+    checkKeysWith(ej, allowed, [&] { return "element '" + e.id + "' (kind " + kind + ")"; }, path, e.id);
 
     if (ej.contains("dim")) {
       // Read as 64-bit so that huge values are refused, not truncated.
@@ -313,7 +339,7 @@ class Reader {
     for (const auto& key : propertyKeys(e.kind)) {
       if (!ej.contains(key)) continue;
       checkValue(ej[key], key, path, e.id);
-      e.properties[key] = ej[key];
+      e.properties[key] = std::move(ej[key]);
     }
     if (ej.contains("inputs")) {
       if (!ej["inputs"].is_array()) fail(path, e.id, "\"inputs\" must be an array of names");
@@ -327,7 +353,7 @@ class Reader {
       if (!ej["set"].is_object()) fail(path, e.id, "\"set\" must be an object of parameter values");
       for (auto it = ej["set"].begin(); it != ej["set"].end(); ++it) {
         checkValue(it.value(), it.key(), path, e.id);
-        e.overrides[it.key()] = it.value();
+        e.overrides[it.key()] = std::move(it.value());
       }
     }
     if (e.kind == ElementKind::Component && !e.has("ref"))
@@ -512,7 +538,7 @@ Json componentJson(const Component& c, bool top) {
 Component parseComponent(const std::string& text, const std::string& fileName) {
   Json j;
   try {
-    j = Json::parse(text);
+    j = detail::parseJsonTree(text);
   } catch (const nlohmann::json::parse_error& e) {
     // Translate the byte offset into line and column.
     size_t offset = std::min<size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());

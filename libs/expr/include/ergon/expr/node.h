@@ -1,7 +1,9 @@
 #pragma once
 // Expression trees: immutable nodes shared by pointer.
 
+#include <cstddef>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -37,15 +39,47 @@ enum class Op {
 struct Node;
 using ExprPtr = std::shared_ptr<const Node>;
 
-/// One node. Leaves use `value`, `name` or `index`; operators use `args`.
+/// The operands of a node, stored in the node itself (no operator takes more than three), so
+/// that a node is one allocation. Reads like a small vector; operands are never null.
+class Operands {
+ public:
+  static constexpr size_t kCapacity = 3;
+
+  size_t size() const { return items_[2] ? 3 : items_[1] ? 2 : items_[0] ? 1 : 0; }
+  bool empty() const { return !items_[0]; }
+  const ExprPtr& operator[](size_t i) const { return items_[i]; }
+  ExprPtr& operator[](size_t i) { return items_[i]; }
+  const ExprPtr& at(size_t i) const {
+    if (i >= size()) throw std::out_of_range("expression operand index out of range");
+    return items_[i];
+  }
+  const ExprPtr& back() const { return items_[size() - 1]; }
+  const ExprPtr* begin() const { return items_; }
+  const ExprPtr* end() const { return items_ + size(); }
+  ExprPtr* begin() { return items_; }
+  ExprPtr* end() { return items_ + size(); }
+  /// Appends a (non-null) operand.
+  void push_back(ExprPtr operand) {
+    const size_t n = size();
+    if (n == kCapacity) throw std::length_error("an expression node takes at most three operands");
+    if (!operand) throw std::invalid_argument("null expression operand");
+    items_[n] = std::move(operand);
+  }
+
+ private:
+  ExprPtr items_[kCapacity];
+};
+
+/// One node. Leaves use `value`, `name` or `index`; operators use `args`. (The members are
+/// ordered so that a node with its shared_ptr control block fits a 128-byte block.)
 struct Node {
   Op op = Op::Constant;
-  double value = 0.0;        ///< Constant
-  std::string name;          ///< Symbol: identifier as written, e.g. "k", "m.p", "J[2]" -> name "J", symbolIndex 2
   int symbolIndex = 0;       ///< Symbol: 1-based index written as name[i], 0 when absent
   int index = -1;            ///< Variable/Derivative: unknown index; Table/TableSlope: table id; External: slot
   int position = -1;         ///< 0-based character offset in the source text (-1 when synthesised)
-  std::vector<ExprPtr> args; ///< operands
+  double value = 0.0;        ///< Constant
+  std::string name;          ///< Symbol: identifier as written, e.g. "k", "m.p", "J[2]" -> name "J", symbolIndex 2
+  Operands args;             ///< operands
 };
 
 }  // namespace ergon::expr
