@@ -81,19 +81,25 @@ TEST(RobotTip, FollowsEq2WithinATenthOfANanometreWithTightTolerances) {
   EXPECT_LE(joints.maxCoeff(), 10.0 * kTightRtol);
 }
 
-// DISABLED: solver/model robustness problem. Tightening only the absolute tolerance makes
-// the run much worse instead of better. Measured with `ergon run --rtol R --atol A` (tip
-// error [m], IDA steps): 1e-8/1e-10 (the model's): 9.5e-9, 1.5e3 steps; 1e-8/1e-12:
-// 3.2e-6, 6.2e5 steps; 1e-9/1e-11: 1.8e-6, 3.5e4 steps; 1e-10/1e-13: 6.9e-7, 1.9e6 steps with
-// 4e5 error-test and 2.4e5 convergence failures; 1e-12/1e-14: 1.7e-8, 7.2e5 steps. Smaller
-// tolerances should never give a larger error than the defaults.
-TEST(RobotTip, DISABLED_ASmallerAbsoluteToleranceDoesNotDegradeTheTip) {
+// Tightening only the absolute tolerance must not make the tip worse. It once did (with
+// der(x) of the states left in the differentiated constraints, the dummy derivatives followed
+// IDA's difference quotient and the run fell into tiny steps: rtol 1e-10 / atol 1e-12 gave a
+// worse tip than the defaults); index reduction now writes the states' right-hand sides there
+// (docs/architecture.md, "Index reduction"). Measured by these tests (tip
+// error [m], rtol/atol): 1e-10/1e-11 (the model's) 5.2e-10; 1e-10/1e-12 1.0e-10; 1e-11/1e-12 5.3e-11. Still
+// weak: at rtol 1e-8 with atol 1e-12 the unknowns that stay at zero along Eq. 3 (link 2's and
+// link 3's rot_R31) hold the error test to 1/atol and IDA falls back to order 1 (4e-7 m, 8 s),
+// and IDACalcIC fails at atol 1e-13 and below (a clear error, no samples).
+TEST(RobotTip, ASmallerAbsoluteToleranceDoesNotDegradeTheTip) {
+  const RobotRun defaults = runModel(modelPath("robot-rrp/robot.bgm"));
   const RobotRun run = runModel(modelPath("robot-rrp/robot.bgm"), {}, [](sim::RunRequest& r) { r.solver.atol = 1e-12; });
+  expectFullRobotRun(defaults);
   expectFullRobotRun(run);
-  const double tip = tipError(run);
-  report("tip |p - p_Eq2| max, rtol 1e-8, atol 1e-12 [m]", tip);
+  const double tip = tipError(run), tipDefaults = tipError(defaults);
+  report("tip |p - p_Eq2| max, default rtol, atol 1e-12 [m]", tip);
+  report("IDA steps, default rtol, atol 1e-12", static_cast<double>(run.result.run.statistics.steps));
+  EXPECT_LE(tip, tipDefaults);
   EXPECT_LE(tip, 1e-8);
-  report("IDA steps, rtol 1e-8, atol 1e-12", static_cast<double>(run.result.run.statistics.steps));
 }
 
 }  // namespace

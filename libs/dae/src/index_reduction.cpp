@@ -55,6 +55,26 @@ std::string derivativeName(const std::string& name, int order) {
   return "der" + std::to_string(order) + "(" + name + ")";
 }
 
+// The right-hand side f of an equation c*x' + g(t, y) = 0 that defines the derivative of one
+// state x explicitly (c a non-zero constant, no other derivative in it): f = -g/c, with
+// `state` set to x. nullptr when the equation is not of that form.
+ex::ExprPtr explicitDerivative(const Equation& eq, int& state) {
+  std::vector<int> derivatives;
+  ex::forEachNode(eq.residual, [&](const ex::Node& node) {
+    if (node.op == ex::Op::Derivative) derivatives.push_back(node.index);
+  });
+  std::sort(derivatives.begin(), derivatives.end());
+  derivatives.erase(std::unique(derivatives.begin(), derivatives.end()), derivatives.end());
+  if (derivatives.size() != 1) return nullptr;
+  const ex::LinearDependence lin = ex::linearDependence(eq.residual, derivatives.front(), true);
+  if (!lin.contains || !lin.linear || lin.coefficient == 0.0) return nullptr;
+  state = derivatives.front();
+  const ex::ExprPtr rest = ex::substitute(eq.residual, [&](const ex::Node& leaf) -> ex::ExprPtr {
+    return leaf.op == ex::Op::Derivative ? ex::constant(0.0) : nullptr;
+  });
+  return ex::neg(ex::div(rest, ex::constant(lin.coefficient)));
+}
+
 }  // namespace
 
 IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& structure) {
@@ -240,6 +260,34 @@ IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& str
   for (const auto& [a, b] : chains)
     out.system.equations.push_back({ex::sub(ex::derivative(a), ex::variable(b)),
                                     out.system.unknowns[static_cast<size_t>(a)].element, "state chain"});
+
+  // The differentiated equations in terms of the states' own right-hand sides: a derivative
+  // x' of a state that an undifferentiated equation or a chain defines explicitly (x' = f(t, y))
+  // is replaced by f there. The dummy derivatives and everything computed from them (the
+  // efforts of a kinematically driven mechanism) are then functions of t and y alone, as in
+  // a semi-explicit index-1 DAE. Left as x', they would follow the solver's BDF derivative
+  // x'_n = (alpha/h)(x_n - x_pred) + ..., which multiplies the Newton and rounding error of
+  // the states by alpha/h: that error grows as the step shrinks, so an error test on these
+  // algebraic unknowns with a small absolute tolerance would fail at any step size.
+  std::map<int, ex::ExprPtr> rateOf;  // state (new numbering) -> f
+  std::vector<bool> differentiated;   // per equation of out.system
+  for (int i = 0; i < m; ++i)
+    for (size_t k = 0; k < derivatives[static_cast<size_t>(i)].size(); ++k) differentiated.push_back(k > 0);
+  differentiated.resize(out.system.equations.size(), false);  // the chains
+  for (size_t e = 0; e < out.system.equations.size(); ++e) {
+    if (differentiated[e]) continue;
+    int state = -1;
+    if (ex::ExprPtr f = explicitDerivative(out.system.equations[e], state)) rateOf.emplace(state, f);
+  }
+  for (size_t e = 0; e < out.system.equations.size(); ++e) {
+    if (!differentiated[e]) continue;
+    Equation& eq = out.system.equations[e];
+    eq.residual = ex::substitute(eq.residual, [&](const ex::Node& leaf) -> ex::ExprPtr {
+      if (leaf.op != ex::Op::Derivative) return nullptr;
+      auto rate = rateOf.find(leaf.index);
+      return rate == rateOf.end() ? nullptr : rate->second;
+    });
+  }
 
   // 6. Values of the input's unknowns and derivatives.
   for (int j = 0; j < n; ++j) {

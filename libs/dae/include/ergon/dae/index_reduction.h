@@ -13,7 +13,10 @@ namespace ergon::dae {
 
 struct IndexReduction {
   /// The index-1 system: the original equations, their time derivatives, and chain
-  /// equations der(x^(k)) = x^(k+1) for states of higher order.
+  /// equations der(x^(k)) = x^(k+1) for states of higher order. In the time derivatives, the
+  /// derivative x' of a state that an undifferentiated equation or a chain gives explicitly
+  /// (c x' + g(t, y) = 0) is replaced by -g/c, so that the dummy derivatives are functions of
+  /// t and y, not of the solver's difference quotient x'.
   EquationSystem system;
   /// For each unknown of the input system: its value (order 0) and its time derivative
   /// (order 1), as expressions of the new system's unknowns.
