@@ -72,6 +72,13 @@ class FakePeer : public Exchange {
   void end() override { ++ended; }
 };
 
+// Runs `model` with `peer` as the peer of its ipc block "peer".
+SimulationResult runWith(const dae::BuiltModel& model, const std::shared_ptr<FakePeer>& peer) {
+  RunRequest request = defaultRequest(model);
+  request.exchanges["peer"] = peer;
+  return simulate(model, request);
+}
+
 // Joins a run's notes for matching.
 std::string notesOf(const SimulationResult& r) {
   std::string all;
@@ -83,9 +90,7 @@ TEST(IpcExchange, SendsTheInputsAtEachOutputTimeAndHoldsTheReturns) {
   dae::BuiltModel model = buildInline(kModel);
   ASSERT_EQ(model.ipcBlocks.size(), 1u);
   auto peer = std::make_shared<FakePeer>();
-  RunRequest request = defaultRequest(model);
-  request.exchanges["peer"] = peer;
-  SimulationResult r = simulate(model, request);
+  SimulationResult r = runWith(model, peer);
   ASSERT_EQ(r.run.status, solver::RunStatus::Finished) << r.run.message;
   EXPECT_EQ(peer->inputNames, (std::vector<std::string>{"a", "b"}));
   EXPECT_EQ(peer->returnNames, (std::vector<std::string>{"s", "prod"}));
@@ -116,9 +121,7 @@ TEST(IpcExchange, APeerSlowerThanTheRunHoldsItButEverySampleGetsItsOwnAnswer) {
   dae::BuiltModel model = buildInline(text);
   auto peer = std::make_shared<FakePeer>();
   peer->delayMicroseconds = 20;
-  RunRequest request = defaultRequest(model);
-  request.exchanges["peer"] = peer;
-  SimulationResult r = simulate(model, request);
+  SimulationResult r = runWith(model, peer);
   ASSERT_EQ(r.run.status, solver::RunStatus::Finished) << r.run.message;
   ASSERT_EQ(r.table.rows.size(), 5001u);
   ASSERT_EQ(peer->seen.size(), 5001u);
@@ -135,9 +138,7 @@ TEST(IpcExchange, APeerThatFailsMidRunLeavesItsColumnsEmptyAndTheRunGoesOn) {
   dae::BuiltModel model = buildInline(kModel);
   auto peer = std::make_shared<FakePeer>();
   peer->failAt = 4;
-  RunRequest request = defaultRequest(model);
-  request.exchanges["peer"] = peer;
-  SimulationResult r = simulate(model, request);
+  SimulationResult r = runWith(model, peer);
   ASSERT_EQ(r.run.status, solver::RunStatus::Finished) << r.run.message;
   ASSERT_EQ(r.table.rows.size(), 11u);
   EXPECT_EQ(peer->calls, 5);  // no exchange after the failure
@@ -160,9 +161,7 @@ TEST(IpcExchange, APeerThatRefusesToStartIsNotUsed) {
   dae::BuiltModel model = buildInline(kModel);
   auto peer = std::make_shared<FakePeer>();
   peer->refuse = true;
-  RunRequest request = defaultRequest(model);
-  request.exchanges["peer"] = peer;
-  SimulationResult r = simulate(model, request);
+  SimulationResult r = runWith(model, peer);
   ASSERT_EQ(r.run.status, solver::RunStatus::Finished) << r.run.message;
   EXPECT_EQ(peer->calls, 0);
   EXPECT_EQ(r.table.columns, (std::vector<std::string>{"t", "x"}));
