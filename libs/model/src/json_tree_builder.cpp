@@ -40,10 +40,11 @@ bool JsonTreeBuilder::end_object() {
   Json object(Json::value_t::object);
   auto& members = *object.get_ptr<Json::object_t*>();
   members.reserve(f.members.size());
-  for (auto& [key, v] : f.members) {
+  for (auto& member : f.members) {
+    const std::string& key = member.first;
     auto same = std::find_if(members.begin(), members.end(), [&](const auto& m) { return m.first == key; });
-    if (same != members.end()) same->second = std::move(v);
-    else members.emplace_back(std::move(key), std::move(v));
+    if (same != members.end()) same->second = std::move(member.second);
+    else members.emplace_back(std::move(member.first), std::move(member.second));
   }
   f.members.clear();
   return value(std::move(object));
