@@ -88,8 +88,7 @@ TEST(RobotTip, FollowsEq2WithinATenthOfANanometreWithTightTolerances) {
 // (docs/architecture.md, "Index reduction"). Measured by these tests (tip
 // error [m], rtol/atol): 1e-10/1e-11 (the model's) 5.2e-10; 1e-10/1e-12 1.0e-10; 1e-11/1e-12 5.3e-11. Still
 // weak: at rtol 1e-8 with atol 1e-12 the unknowns that stay at zero along Eq. 3 (link 2's and
-// link 3's rot_R31) hold the error test to 1/atol and IDA falls back to order 1 (4e-7 m, 8 s),
-// and IDACalcIC fails at atol 1e-13 and below (a clear error, no samples).
+// link 3's rot_R31) hold the error test to 1/atol and IDA falls back to order 1 (4e-7 m, 8 s).
 TEST(RobotTip, ASmallerAbsoluteToleranceDoesNotDegradeTheTip) {
   const RobotRun defaults = runModel(modelPath("robot-rrp/robot.bgm"));
   const RobotRun run = runModel(modelPath("robot-rrp/robot.bgm"), {}, [](sim::RunRequest& r) { r.solver.atol = 1e-12; });
@@ -100,6 +99,24 @@ TEST(RobotTip, ASmallerAbsoluteToleranceDoesNotDegradeTheTip) {
   report("IDA steps, default rtol, atol 1e-12", static_cast<double>(run.result.run.statistics.steps));
   EXPECT_LE(tip, tipDefaults);
   EXPECT_LE(tip, 1e-8);
+}
+
+// Far tighter tolerances still start and give a smaller error. IDACalcIC once failed at atol
+// 1e-13 and below (its line search found no decrease below rounding); it now retries with full
+// Newton steps and IDA's own convergence coefficient.
+TEST(RobotTip, VeryTightTolerancesStartAndGiveASmallerError) {
+  const RobotRun tight = runModel(modelPath("robot-rrp/robot.bgm"), {}, [](sim::RunRequest& r) {
+    r.solver.rtol = kTightRtol;
+    r.solver.atol = kTightAtol;
+  });
+  const RobotRun tighter = runModel(modelPath("robot-rrp/robot.bgm"), {}, [](sim::RunRequest& r) {
+    r.solver.rtol = 1e-12;
+    r.solver.atol = 1e-14;
+  });
+  expectFullRobotRun(tight);
+  expectFullRobotRun(tighter);
+  report("tip |p - p_Eq2| max, rtol 1e-12, atol 1e-14 [m]", tipError(tighter));
+  EXPECT_LT(tipError(tighter), tipError(tight));
 }
 
 }  // namespace

@@ -131,8 +131,19 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
     // 0.033 of it leaves visible start-up errors in algebraic outputs such as efforts).
     checkIda(IDASetNonlinConvCoefIC(ida, 1e-4), "IDASetNonlinConvCoefIC");
     checkIda(IDASetMaxNumItersIC(ida, 50), "IDASetMaxNumItersIC");
-    const int flag = IDACalcIC(ida, IDA_YA_YDP_INIT, options.tStart + firstOutput);
+    int flag = IDACalcIC(ida, IDA_YA_YDP_INIT, options.tStart + firstOutput);
     rethrowPending(context);
+    // Tight absolute tolerances can ask for corrections below rounding: the line search then
+    // finds no decrease, or Newton no convergence. Once more from the same start, with full
+    // Newton steps and IDA's own convergence coefficient (which at such tolerances is still
+    // far below the integration's error level).
+    if (flag == IDA_LINESEARCH_FAIL || flag == IDA_CONV_FAIL) {
+      checkIda(IDAReInit(ida, options.tStart, y.get(), yp.get()), "IDAReInit");
+      checkIda(IDASetLineSearchOffIC(ida, SUNTRUE), "IDASetLineSearchOffIC");
+      checkIda(IDASetNonlinConvCoefIC(ida, 0.0033), "IDASetNonlinConvCoefIC");
+      flag = IDACalcIC(ida, IDA_YA_YDP_INIT, options.tStart + firstOutput);
+      rethrowPending(context);
+    }
     if (flag < 0) {
       markFailed(result, ida, "IDACalcIC", flag, y.get(), yp.get(), context, sunContext.get());
       return finish();
