@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include "ergon/base/error.h"
@@ -40,27 +41,36 @@ std::string timeText(const Results& results, double t) {
   return buffer;
 }
 
-// [m] the tip in scene coordinates at every row of `results`.
-std::vector<Eigen::Vector3d> rowTips(const scene::Scene& scene, const Results& results) {
-  std::vector<Eigen::Vector3d> tips;
-  tips.reserve(results.rows());
-  for (const std::vector<double>& joints : results.joints)
-    tips.push_back(scene::poseAt(scene, joints).tipInScene);
-  return tips;
-}
+// The tip trail of a replay: the path through the tips of the rows up to the one shown,
+// extended as the replay moves on and redrawn only when it goes back.
+struct RowTrail {
+  std::vector<Eigen::Vector3d> tips;  ///< [m] the tip at every row, scene coordinates
+  std::size_t drawn = 0;              ///< rows on the view's trail
+
+  RowTrail(const scene::Scene& scene, const Results& results) {
+    tips.reserve(results.rows());
+    for (const std::vector<double>& joints : results.joints)
+      tips.push_back(scene::poseAt(scene, joints).tipInScene);
+  }
+  // Makes the view's trail run through rows 0..row.
+  void showUpTo(RobotView& view, std::size_t row) {
+    if (row + 1 < drawn) {
+      drawn = row + 1;
+      view.setTrail(std::vector<Eigen::Vector3d>(tips.begin(), tips.begin() + static_cast<std::ptrdiff_t>(drawn)));
+      return;
+    }
+    for (; drawn <= row; ++drawn) view.addTrailPoint(tips[drawn]);
+  }
+};
 
 // Poses `view` at time `t` of `results`, with `headline` (after the time) above the joints;
-// the tip trail runs through the rows before t (`tips`, from rowTips) to the tip at t.
-// Returns the pose shown.
-scene::Pose show(RobotView& view, const scene::Scene& scene, const Results& results,
-                 const std::vector<Eigen::Vector3d>& tips, double t, const std::string& headline) {
+// the tip trail runs through the rows up to t. Returns the pose shown.
+scene::Pose show(RobotView& view, const scene::Scene& scene, const Results& results, RowTrail& trail,
+                 double t, const std::string& headline) {
   const std::vector<double> joints = results.jointsAt(t);
   scene::Pose pose = scene::poseAt(scene, joints);
   view.setPose(pose);
-  std::vector<Eigen::Vector3d> trail(tips.begin(),
-                                     tips.begin() + static_cast<std::ptrdiff_t>(results.rowAt(t) + 1));
-  trail.push_back(pose.tipInScene);
-  view.setTrail(trail);
+  trail.showUpTo(view, results.rowAt(t));
   view.setText(poseText(scene, joints, pose, timeText(results, t) + headline));
   return pose;
 }
@@ -112,7 +122,7 @@ vtkStandardNewMacro(ReplayStyle);
 struct Player {
   const scene::Scene* scene = nullptr;
   const Results* results = nullptr;
-  std::vector<Eigen::Vector3d> tips;  // [m] the tip at every row, scene coordinates
+  std::unique_ptr<RowTrail> trail;
   RobotView* view = nullptr;
   vtkSliderRepresentation2D* slider = nullptr;
   double t = 0.0;             // [s] the time shown
@@ -125,7 +135,7 @@ struct Player {
     const std::size_t row = results->rowAt(t);
     const std::string headline = std::string(playing ? ", playing" : ", paused") + ", row " +
                                  std::to_string(row + 1) + " of " + std::to_string(results->rows());
-    reportLimits(show(*view, *scene, *results, tips, t, headline), t, outside);
+    reportLimits(show(*view, *scene, *results, *trail, t, headline), t, outside);
     slider->SetValue(t);
     dirty = true;
   }
@@ -215,7 +225,7 @@ bool snapshot(RobotView& view, const std::string& file, double t) {
 int runReplayOffscreen(const Options& options, const scene::Scene& scene, const Results& results) {
   RobotView view(scene, options.width, options.height, true);
   view.setTrailVisible(options.trail);
-  const std::vector<Eigen::Vector3d> tips = rowTips(scene, results);
+  RowTrail trail(scene, results);
   std::vector<bool> outside(static_cast<std::size_t>(scene.jointCount()), false);
   std::vector<double> times = options.snapshotTimes;
   if (times.empty()) times.push_back(results.end());
@@ -224,7 +234,7 @@ int runReplayOffscreen(const Options& options, const scene::Scene& scene, const 
     const double t = std::clamp(times[i], results.start(), results.end());
     const std::string note =
         t != times[i] ? " (clamped from " + std::to_string(times[i]) + ")" : std::string();
-    reportLimits(show(view, scene, results, tips, t, note), t, outside);
+    reportLimits(show(view, scene, results, trail, t, note), t, outside);
     const std::string file = options.snapshotTimes.empty()
                                  ? options.snapshot
                                  : snapshotFileName(options.snapshot, i, times.size(), times[i]);
@@ -268,7 +278,7 @@ int runReplayInteractive(const Options& options, const scene::Scene& scene,
   player.scene = &scene;
   player.results = &results;
   player.view = &view;
-  player.tips = rowTips(scene, results);
+  player.trail = std::make_unique<RowTrail>(scene, results);
   view.setTrailVisible(options.trail);
   player.slider = slider;
   player.t = results.start();

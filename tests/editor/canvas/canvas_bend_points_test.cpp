@@ -118,6 +118,14 @@ void editBendPoints(edit::Session& session, DiagramView& view, LinkRef link) {
   QVERIFY(pointsOf(session, link).empty());
 }
 
+// An effort source at (0, 0) bonded to a 0-junction at (200, 0) through `bends`.
+model::Component bondDocument(const std::vector<model::Point>& bends) {
+  model::Component doc;
+  doc.elements = {element("se", ElementKind::Se, 0, 0), element("j", ElementKind::ZeroJunction, 200, 0)};
+  doc.bonds.push_back({{"se", ""}, {"j", ""}, bends});
+  return doc;
+}
+
 }  // namespace
 
 class CanvasBendPointsTest : public QObject {
@@ -130,10 +138,7 @@ class CanvasBendPointsTest : public QObject {
 };
 
 void CanvasBendPointsTest::bondBendPoints() {
-  model::Component doc;
-  doc.elements = {element("se", ElementKind::Se, 0, 0),
-                  element("j", ElementKind::ZeroJunction, 200, 0)};
-  doc.bonds.push_back({{"se", ""}, {"j", ""}, {}});
+  const model::Component doc = bondDocument({});
   edit::Session session(doc);
   DiagramView view(session, {});
   prepare(view);
@@ -155,10 +160,7 @@ void CanvasBendPointsTest::signalBendPoints() {
 }
 
 void CanvasBendPointsTest::handlesOnlyOnSelectedLinks() {
-  model::Component doc;
-  doc.elements = {element("se", ElementKind::Se, 0, 0),
-                  element("j", ElementKind::ZeroJunction, 200, 0)};
-  doc.bonds.push_back({{"se", ""}, {"j", ""}, {{100, 40}}});
+  const model::Component doc = bondDocument({{100, 40}});
   edit::Session session(doc);
   DiagramView view(session, {});
   prepare(view);
@@ -186,10 +188,7 @@ void CanvasBendPointsTest::handlesOnlyOnSelectedLinks() {
 }
 
 void CanvasBendPointsTest::handleDrawnAndEscapeAbandonsDrag() {
-  model::Component doc;
-  doc.elements = {element("se", ElementKind::Se, 0, 0),
-                  element("j", ElementKind::ZeroJunction, 200, 0)};
-  doc.bonds.push_back({{"se", ""}, {"j", ""}, {{100, 40}}});
+  const model::Component doc = bondDocument({{100, 40}});
   edit::Session session(doc);
   DiagramView view(session, {});
   prepare(view);
