@@ -3,7 +3,7 @@ add_library(ergon_bench_models STATIC chain_model.cpp)
 target_link_libraries(ergon_bench_models PUBLIC Ergon::model PRIVATE Ergon::warnings)
 
 add_executable(chain_benchmark chain_benchmark.cpp)
-target_link_libraries(chain_benchmark PRIVATE ergon_bench_models Ergon::sim Ergon::warnings)
+target_link_libraries(chain_benchmark PRIVATE ergon_bench_models Ergon::sim Ergon::base Ergon::warnings)
 
 # A quick run of the benchmark program as a test, so that it keeps working (no timing asserted).
 add_test(NAME bench_chain_smoke COMMAND chain_benchmark 10 100 --repeat 1)

@@ -1,17 +1,22 @@
 // Benchmark: build time (text to compiled DAE) and 10 s simulation time of a chain of N
 // mass-spring-damper cells, N = 10, 100, 1000, 10000. Prints a Markdown table.
-// Usage: chain_benchmark [N ...] [--repeat R] [--phases] [--build-only]
+// Usage: chain_benchmark [N ...] [--repeat R] [--phases] [--build-only] [--small-pages]
 // --phases also prints the parse time and each build step's time of the last repeat;
-// --build-only skips the simulation (for profiling the build).
+// --build-only skips the simulation (for profiling the build); --small-pages leaves the heap
+// as glibc sets it up (ergon and ergon-editor reserve a huge-page heap, see large_page_heap.h).
+// The first repeat of each N is the build a fresh `ergon run` makes; later repeats reuse
+// the memory the first one touched.
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "chain_model.h"
+#include "ergon/base/large_page_heap.h"
 #include "ergon/dae/model_build.h"
 #include "ergon/model/bgm_file.h"
 #include "ergon/sim/simulation.h"
@@ -27,14 +32,27 @@ int main(int argc, char** argv) {
   int repeat = 3;
   bool phases = false;
   bool buildOnly = false;
+  bool smallPages = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--phases") phases = true;
     else if (a == "--build-only") buildOnly = true;
+    else if (a == "--small-pages") smallPages = true;
     else if (a == "--repeat" && i + 1 < argc) repeat = std::atoi(argv[++i]);
-    else sizes.push_back(std::atoi(a.c_str()));
+    else if (!a.empty() && a.find_first_not_of("0123456789") == std::string::npos) sizes.push_back(std::atoi(a.c_str()));
+    else {
+      std::fprintf(stderr, "usage: chain_benchmark [N ...] [--repeat R] [--phases] [--build-only] [--small-pages]\n");
+      return a == "--help" ? 0 : 2;
+    }
   }
   if (sizes.empty()) sizes = {10, 100, 1000, 10000};
+  if (repeat < 1) repeat = 1;
+  for (int n : sizes)
+    if (n < 1) {
+      std::fprintf(stderr, "chain_benchmark: N must be at least 1\n");
+      return 2;
+    }
+  if (!smallPages) ergon::reserveLargePageHeap();
 
   std::printf("| N | unknowns (full) | unknowns (reduced) | build [s] | simulate 10 s [s] | steps | "
               "Jacobian evals | linear solver |\n|---|---|---|---|---|---|---|---|\n");
@@ -49,7 +67,7 @@ int main(int argc, char** argv) {
       auto t0 = Clock::now();
       ergon::model::Component doc = ergon::model::parseComponent(text, "chain.bgm");
       auto parsed = Clock::now();
-      ergon::dae::BuiltModel model = ergon::dae::buildModel(doc, "chain.bgm");
+      ergon::dae::BuiltModel model = ergon::dae::buildModel(std::move(doc), "chain.bgm");
       auto t1 = Clock::now();
       if (phases && r == repeat - 1) {
         std::fprintf(stderr, "N = %d: parse %.3f s", n, seconds(t0, parsed));

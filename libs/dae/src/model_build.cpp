@@ -3,6 +3,7 @@
 #include <chrono>
 #include <future>
 #include <tuple>
+#include <utility>
 #include <cmath>
 
 #include "ergon/base/error.h"
@@ -100,13 +101,12 @@ std::vector<ex::ExprPtr> allVariableExpressions(const BuiltModel& b) {
 
 BuiltModel buildModel(const std::string& file, const BuildOptions& options) {
   auto start = std::chrono::steady_clock::now();
-  model::Component document = model::loadComponentFile(file);
-  BuiltModel built = buildModel(document, file, options);
+  BuiltModel built = buildModel(model::loadComponentFile(file), file, options);
   built.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return built;
 }
 
-BuiltModel buildModel(const model::Component& document, const std::string& file,
+BuiltModel buildModel(model::Component document, const std::string& file,
                       const BuildOptions& options) {
   auto start = std::chrono::steady_clock::now();
   BuiltModel b;
@@ -117,8 +117,8 @@ BuiltModel buildModel(const model::Component& document, const std::string& file,
     phaseStart = now;
   };
   b.file = file;
-  b.document = document;
-  phase("copy document");
+  b.document = std::move(document);
+  phase("keep document");
 
   // Flatten and reduce.
   model::ComponentLibrary library(options.libraryDirs);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <utility>
 
 #include "ergon/base/error.h"
 #include "ergon/expr/builders.h"
@@ -239,7 +240,7 @@ class Reducer {
       if (r == v && !isConstant_[static_cast<size_t>(v)]) continue;
       ex::ExprPtr def = isConstant_[static_cast<size_t>(r)]
                             ? ex::constant(s * offset_[static_cast<size_t>(r)] + o)
-                            : ex::add(ex::mul(ex::constant(s), ex::variable(r)), ex::constant(o));
+                            : ex::add(ex::mul(ex::constant(s), leafOf(r)), ex::constant(o));
       definition_[static_cast<size_t>(v)] = def;
       order_.push_back(v);
       replacement[static_cast<size_t>(v)] = def;
@@ -251,6 +252,14 @@ class Reducer {
       });
       checkContradiction(static_cast<int>(i));
     }
+  }
+
+  // One shared Variable leaf per unknown (definitions of its many aliases use it).
+  const ex::ExprPtr& leafOf(int v) {
+    if (leaves_.empty()) leaves_.resize(static_cast<size_t>(n_));
+    ex::ExprPtr& leaf = leaves_[static_cast<size_t>(v)];
+    if (!leaf) leaf = ex::variable(v);
+    return leaf;
   }
 
   // An equation that became constant: 0 = 0 is dropped, 0 = c is a contradiction.
@@ -399,7 +408,7 @@ class Reducer {
       });
     };
 
-    out.definition = definition_;
+    out.definition = std::move(definition_);
     for (size_t i = 0; i < residual_.size(); ++i) {
       if (!alive_[i]) continue;
       Equation eq = full_.equations[i];
@@ -415,6 +424,7 @@ class Reducer {
   std::vector<ex::ExprPtr> residual_;  ///< current residual of each full-system equation
   std::vector<bool> alive_;
   std::vector<ex::ExprPtr> definition_;
+  std::vector<ex::ExprPtr> leaves_;    ///< see leafOf()
   std::vector<bool> differential_;
   std::vector<std::vector<int>> occurrences_;  ///< may hold duplicates and stale entries
   std::vector<int> order_;

@@ -1,7 +1,7 @@
 #include "ergon/dae/structure.h"
 
 #include <algorithm>
-#include <functional>
+#include <iterator>
 #include <map>
 #include <set>
 
@@ -11,38 +11,56 @@ namespace ergon::dae {
 
 namespace ex = ergon::expr;
 
-std::vector<int> maximumMatching(const std::vector<std::vector<int>>& adjacency, int columns) {
-  int rows = static_cast<int>(adjacency.size());
+namespace {
+
+// Lists of integers, one per row, stored end to end (one allocation for all rows); rows are
+// appended in order. Hold positions, not pointers, across appends.
+struct RowLists {
+  std::vector<int> start{0};
+  std::vector<int> items;
+
+  int rows() const { return static_cast<int>(start.size()) - 1; }
+  int first(int r) const { return start[static_cast<size_t>(r)]; }
+  int last(int r) const { return start[static_cast<size_t>(r) + 1]; }
+  int item(int k) const { return items[static_cast<size_t>(k)]; }
+  /// Ends the row made of the items pushed since the previous one.
+  void closeRow() { start.push_back(static_cast<int>(items.size())); }
+};
+
+// Maximum bipartite matching of the rows of `adjacency` to `columns` columns.
+std::vector<int> matchRows(const RowLists& adjacency, int columns) {
+  int rows = adjacency.rows();
   std::vector<int> rowMatch(static_cast<size_t>(rows), -1), colMatch(static_cast<size_t>(columns), -1);
 
   // Cheap greedy start.
   for (int r = 0; r < rows; ++r)
-    for (int c : adjacency[static_cast<size_t>(r)])
+    for (int k = adjacency.first(r); k < adjacency.last(r); ++k) {
+      int c = adjacency.item(k);
       if (colMatch[static_cast<size_t>(c)] < 0) {
         rowMatch[static_cast<size_t>(r)] = c;
         colMatch[static_cast<size_t>(c)] = r;
         break;
       }
+    }
 
   // Augmenting paths by iterative depth-first search from each free row.
   std::vector<int> visitedStamp(static_cast<size_t>(columns), -1);
-  std::vector<std::pair<int, size_t>> stack;  // (row, next adjacency position)
+  std::vector<std::pair<int, int>> stack;  // (row, next adjacency position)
   std::vector<int> pathColumn;
   for (int start = 0; start < rows; ++start) {
     if (rowMatch[static_cast<size_t>(start)] >= 0) continue;
     stack.clear();
     pathColumn.clear();
-    stack.push_back({start, 0});
+    stack.push_back({start, adjacency.first(start)});
     bool found = false;
     while (!stack.empty() && !found) {
       auto& [r, pos] = stack.back();
-      const auto& adj = adjacency[static_cast<size_t>(r)];
-      if (pos >= adj.size()) {
+      if (pos >= adjacency.last(r)) {
         stack.pop_back();
         if (!pathColumn.empty()) pathColumn.pop_back();
         continue;
       }
-      int c = adj[pos++];
+      int c = adjacency.item(pos++);
       if (visitedStamp[static_cast<size_t>(c)] == start) continue;
       visitedStamp[static_cast<size_t>(c)] = start;
       pathColumn.push_back(c);
@@ -50,7 +68,8 @@ std::vector<int> maximumMatching(const std::vector<std::vector<int>>& adjacency,
         found = true;
         break;
       }
-      stack.push_back({colMatch[static_cast<size_t>(c)], 0});
+      int next = colMatch[static_cast<size_t>(c)];
+      stack.push_back({next, adjacency.first(next)});
     }
     if (!found) continue;
     // Flip the path: stack[k].row takes pathColumn[k].
@@ -64,15 +83,54 @@ std::vector<int> maximumMatching(const std::vector<std::vector<int>>& adjacency,
   return rowMatch;
 }
 
-namespace {
+// Sorts `v` and drops repeated entries.
+void sortUnique(std::vector<int>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
 
-// Incidence of one equation: unknowns appearing as themselves and as derivatives.
-struct Incidence {
-  std::set<int> vars;
-  std::set<int> ders;
+// The variables of Pantelides' algorithm: (unknown, derivative order) pairs numbered in the
+// order they are first asked for; asking for a derivative also makes the lower orders.
+struct PantelidesVariables {
+  std::vector<int> base, order, derivOf;  ///< per variable id: unknown, order, next derivative (-1: none)
+  std::vector<int> undifferentiated;      ///< per unknown: id of order 0 (-1: none yet)
+
+  explicit PantelidesVariables(int unknowns) : undifferentiated(static_cast<size_t>(unknowns), -1) {}
+
+  int id(int b, int o) {
+    if (int found = find(b, o); found >= 0) return found;
+    int made = static_cast<int>(base.size());
+    base.push_back(b);
+    order.push_back(o);
+    derivOf.push_back(-1);
+    if (o == 0) {
+      undifferentiated[static_cast<size_t>(b)] = made;
+    } else {
+      const int lower = id(b, o - 1);  // made after this one when new, as it always was
+      derivOf[static_cast<size_t>(lower)] = made;
+    }
+    return made;
+  }
+
+ private:
+  // The id of (b, o), or -1.
+  int find(int b, int o) const {
+    int v = undifferentiated[static_cast<size_t>(b)];
+    for (int k = 0; k < o && v >= 0; ++k) v = derivOf[static_cast<size_t>(v)];
+    return v;
+  }
 };
 
 }  // namespace
+
+std::vector<int> maximumMatching(const std::vector<std::vector<int>>& adjacency, int columns) {
+  RowLists rows;
+  for (const auto& row : adjacency) {
+    rows.items.insert(rows.items.end(), row.begin(), row.end());
+    rows.closeRow();
+  }
+  return matchRows(rows, columns);
+}
 
 StructureReport analyseStructure(const EquationSystem& system) {
   StructureReport rep;
@@ -81,27 +139,33 @@ StructureReport analyseStructure(const EquationSystem& system) {
   rep.equationCount = m;
   rep.unknownCount = n;
 
-  std::vector<Incidence> inc(static_cast<size_t>(m));
+  // Incidence of each equation: the unknowns it uses as themselves (vars) and as
+  // derivatives (ders), each sorted without repeats; `any` is their union.
+  RowLists vars, ders, any;
   std::vector<bool> differential(static_cast<size_t>(n), false);
+  std::vector<int> usedVars, usedDers;
   for (int i = 0; i < m; ++i) {
+    usedVars.clear();
+    usedDers.clear();
     ex::forEachNode(system.equations[static_cast<size_t>(i)].residual, [&](const ex::Node& node) {
-      if (node.op == ex::Op::Variable) inc[static_cast<size_t>(i)].vars.insert(node.index);
-      if (node.op == ex::Op::Derivative) {
-        inc[static_cast<size_t>(i)].ders.insert(node.index);
-        differential[static_cast<size_t>(node.index)] = true;
-      }
+      if (node.op == ex::Op::Variable) usedVars.push_back(node.index);
+      if (node.op == ex::Op::Derivative) usedDers.push_back(node.index);
     });
+    sortUnique(usedVars);
+    sortUnique(usedDers);
+    for (int u : usedDers) differential[static_cast<size_t>(u)] = true;
+    vars.items.insert(vars.items.end(), usedVars.begin(), usedVars.end());
+    vars.closeRow();
+    ders.items.insert(ders.items.end(), usedDers.begin(), usedDers.end());
+    ders.closeRow();
+    std::set_union(usedVars.begin(), usedVars.end(), usedDers.begin(), usedDers.end(),
+                   std::back_inserter(any.items));
+    any.closeRow();
   }
   rep.differentialCount = static_cast<int>(std::count(differential.begin(), differential.end(), true));
 
   // Structural regularity: match equations to unknowns, any occurrence counting.
-  std::vector<std::vector<int>> any(static_cast<size_t>(m));
-  for (int i = 0; i < m; ++i) {
-    std::set<int> all = inc[static_cast<size_t>(i)].vars;
-    all.insert(inc[static_cast<size_t>(i)].ders.begin(), inc[static_cast<size_t>(i)].ders.end());
-    any[static_cast<size_t>(i)].assign(all.begin(), all.end());
-  }
-  std::vector<int> match = maximumMatching(any, n);
+  std::vector<int> match = matchRows(any, n);
   std::vector<bool> colUsed(static_cast<size_t>(n), false);
   for (int i = 0; i < m; ++i) {
     if (match[static_cast<size_t>(i)] >= 0) colUsed[static_cast<size_t>(match[static_cast<size_t>(i)])] = true;
@@ -136,27 +200,17 @@ StructureReport analyseStructure(const EquationSystem& system) {
   // Pantelides' algorithm. Variables are (unknown, derivative order); an equation's
   // derivative uses each of its variables and their next derivatives. Only variables whose
   // derivative does not exist yet take part in the matching.
-  std::vector<int> base, order, derivOf;          // per variable id
-  std::map<std::pair<int, int>, int> varId;
-  std::function<int(int, int)> variableId = [&](int b, int o) {
-    auto key = std::make_pair(b, o);
-    auto it = varId.find(key);
-    if (it != varId.end()) return it->second;
-    int id = static_cast<int>(base.size());
-    base.push_back(b);
-    order.push_back(o);
-    derivOf.push_back(-1);
-    varId[key] = id;
-    if (o > 0) derivOf[static_cast<size_t>(variableId(b, o - 1))] = id;
-    return id;
-  };
-  std::vector<std::vector<int>> eqVars;           // per equation id: variable ids
+  PantelidesVariables variables(n);
+  std::vector<int>& base = variables.base;
+  std::vector<int>& order = variables.order;
+  std::vector<int>& derivOf = variables.derivOf;
+  auto variableId = [&](int b, int o) { return variables.id(b, o); };
+  RowLists eqVars;                                // per equation id: variable ids
   std::vector<int> eqSource, eqTimes, eqDeriv;
   for (int i = 0; i < m; ++i) {
-    std::vector<int> vs;
-    for (int v : inc[static_cast<size_t>(i)].vars) vs.push_back(variableId(v, 0));
-    for (int v : inc[static_cast<size_t>(i)].ders) vs.push_back(variableId(v, 1));
-    eqVars.push_back(vs);
+    for (int k = vars.first(i); k < vars.last(i); ++k) eqVars.items.push_back(variableId(vars.item(k), 0));
+    for (int k = ders.first(i); k < ders.last(i); ++k) eqVars.items.push_back(variableId(ders.item(k), 1));
+    eqVars.closeRow();
     eqSource.push_back(i);
     eqTimes.push_back(0);
     eqDeriv.push_back(-1);
@@ -168,23 +222,28 @@ StructureReport analyseStructure(const EquationSystem& system) {
   std::vector<int> eqMark, varMark;
   std::vector<int> visitedEqs, visitedVars;
   int search = 0;
+  std::vector<int> vv, ve, dv;  // scratch of the differentiation below
+  struct Frame { int eq; int pos; int via; };
+  std::vector<Frame> frames;
   auto augment = [&](int root) {
     ++search;
-    eqMark.resize(eqVars.size(), 0);
+    eqMark.resize(static_cast<size_t>(eqVars.rows()), 0);
     varMark.resize(base.size(), 0);
     visitedEqs.clear();
     visitedVars.clear();
-    struct Frame { int eq; size_t pos; int via; };
-    std::vector<Frame> stack{{root, 0, -1}};
+    std::vector<Frame>& stack = frames;
+    stack.assign(1, Frame{root, eqVars.first(root), -1});
     eqMark[static_cast<size_t>(root)] = search;
     visitedEqs.push_back(root);
     // First pass at each level: a free active variable ends the path.
     while (!stack.empty()) {
       Frame& f = stack.back();
-      const auto& vs = eqVars[static_cast<size_t>(f.eq)];
+      const int end = eqVars.last(f.eq);
       int freeVar = -1;
-      for (int v : vs)
+      for (int k = eqVars.first(f.eq); k < end; ++k) {
+        int v = eqVars.item(k);
         if (derivOf[static_cast<size_t>(v)] < 0 && assign[static_cast<size_t>(v)] < 0) { freeVar = v; break; }
+      }
       if (freeVar >= 0) {
         varMark[static_cast<size_t>(freeVar)] = search;
         visitedVars.push_back(freeVar);
@@ -198,8 +257,8 @@ StructureReport analyseStructure(const EquationSystem& system) {
         return true;
       }
       bool descended = false;
-      while (f.pos < vs.size()) {
-        int v = vs[f.pos++];
+      while (f.pos < end) {
+        int v = eqVars.item(f.pos++);
         if (derivOf[static_cast<size_t>(v)] >= 0 || varMark[static_cast<size_t>(v)] == search) continue;
         varMark[static_cast<size_t>(v)] = search;
         visitedVars.push_back(v);
@@ -207,7 +266,7 @@ StructureReport analyseStructure(const EquationSystem& system) {
         if (next < 0 || eqMark[static_cast<size_t>(next)] == search) continue;
         eqMark[static_cast<size_t>(next)] = search;
         visitedEqs.push_back(next);
-        stack.push_back({next, 0, v});
+        stack.push_back({next, eqVars.first(next), v});
         descended = true;
         break;
       }
@@ -223,7 +282,8 @@ StructureReport analyseStructure(const EquationSystem& system) {
     int i = i0;
     while (!augment(i)) {
       // Differentiate the visited equations and variables.
-      std::vector<int> vv = visitedVars, ve = visitedEqs;
+      vv = visitedVars;
+      ve = visitedEqs;
       for (int v : vv) variableId(base[static_cast<size_t>(v)], order[static_cast<size_t>(v)] + 1);
       assign.resize(base.size(), -1);
       for (int l : ve) {
@@ -235,15 +295,16 @@ StructureReport analyseStructure(const EquationSystem& system) {
                         "' would need more than " + std::to_string(maxDifferentiations) + " differentiations";
           return rep;
         }
-        std::vector<int> dv;
-        for (int v : eqVars[static_cast<size_t>(l)]) {
+        dv.clear();
+        for (int k = eqVars.first(l); k < eqVars.last(l); ++k) {
+          int v = eqVars.item(k);
           dv.push_back(v);
           dv.push_back(variableId(base[static_cast<size_t>(v)], order[static_cast<size_t>(v)] + 1));
         }
-        std::sort(dv.begin(), dv.end());
-        dv.erase(std::unique(dv.begin(), dv.end()), dv.end());
-        int id = static_cast<int>(eqVars.size());
-        eqVars.push_back(dv);
+        sortUnique(dv);
+        int id = eqVars.rows();
+        eqVars.items.insert(eqVars.items.end(), dv.begin(), dv.end());
+        eqVars.closeRow();
         eqSource.push_back(eqSource[static_cast<size_t>(l)]);
         eqTimes.push_back(eqTimes[static_cast<size_t>(l)] + 1);
         eqDeriv.push_back(-1);

@@ -18,13 +18,42 @@ namespace ergon::expr {
 // (from releasing queued operands) only append their operands to it.
 namespace detail {
 
+namespace {
+
+// Operands waiting to be released: a stack that lives on the call stack for the usual small
+// trees (no allocation) and spills to the heap only for large ones.
+class ReleaseQueue {
+ public:
+  void push(ExprPtr e) {
+    if (size_ < kInline) inline_[size_++] = std::move(e);
+    else spill_.push_back(std::move(e));
+  }
+  bool empty() const { return size_ == 0 && spill_.empty(); }
+  ExprPtr pop() {
+    if (!spill_.empty()) {
+      ExprPtr e = std::move(spill_.back());
+      spill_.pop_back();
+      return e;
+    }
+    return std::move(inline_[--size_]);
+  }
+
+ private:
+  static constexpr size_t kInline = 32;
+  ExprPtr inline_[kInline];
+  size_t size_ = 0;
+  std::vector<ExprPtr> spill_;
+};
+
+}  // namespace
+
 void destroyNode(Node* node) noexcept {
   // The queue of the outermost call; a plain pointer, so usable even during thread exit.
-  thread_local std::vector<ExprPtr>* active = nullptr;
+  thread_local ReleaseQueue* active = nullptr;
   Operands operands = std::move(node->args);
   node->~Node();
   if (active) {
-    for (auto& a : operands) active->push_back(std::move(a));
+    for (auto& a : operands) active->push(std::move(a));
     return;
   }
   // Operands that others still hold are released directly (their nodes live on; should one
@@ -33,12 +62,11 @@ void destroyNode(Node* node) noexcept {
   bool dying = false;
   for (const auto& a : operands) dying = dying || a.use_count() == 1;
   if (!dying) return;
-  std::vector<ExprPtr> queue;
-  for (auto& a : operands) queue.push_back(std::move(a));
+  ReleaseQueue queue;
+  for (auto& a : operands) queue.push(std::move(a));
   active = &queue;
   while (!queue.empty()) {
-    ExprPtr last = std::move(queue.back());
-    queue.pop_back();
+    ExprPtr last = queue.pop();
     last.reset();  // may re-enter destroyNode(), which appends to `queue`
   }
   active = nullptr;

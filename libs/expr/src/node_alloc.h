@@ -3,10 +3,12 @@
 // iteratively, so releasing a very deep tree (a long generated sum, say) cannot overflow the
 // stack.
 
+#include <cstddef>
 #include <memory>
 #include <type_traits>
 
 #include "ergon/expr/node.h"
+#include "node_pool.h"
 
 namespace ergon::expr::detail {
 
@@ -20,8 +22,18 @@ struct NodeAllocator {
   NodeAllocator() = default;
   template <class U>
   NodeAllocator(const NodeAllocator<U>&) noexcept {}
-  T* allocate(std::size_t n) { return std::allocator<T>().allocate(n); }
-  void deallocate(T* p, std::size_t n) noexcept { std::allocator<T>().deallocate(p, n); }
+  // Single nodes (with their control block) come from the node pool.
+  T* allocate(std::size_t n) {
+    if (n == 1 && sizeof(T) <= kNodeBlockSize && alignof(T) <= alignof(std::max_align_t))
+      return static_cast<T*>(allocateNodeBlock());
+    return std::allocator<T>().allocate(n);
+  }
+  void deallocate(T* p, std::size_t n) noexcept {
+    if (n == 1 && sizeof(T) <= kNodeBlockSize && alignof(T) <= alignof(std::max_align_t))
+      releaseNodeBlock(p);
+    else
+      std::allocator<T>().deallocate(p, n);
+  }
   template <class U>
   void destroy(U* p) noexcept {
     if constexpr (std::is_same_v<U, Node>) destroyNode(p);
@@ -33,7 +45,7 @@ struct NodeAllocator {
   bool operator!=(const NodeAllocator<U>&) const noexcept { return false; }
 };
 
-// A node and its shared_ptr control block fit one 128-byte block (malloc's fast bins).
+// A node and its shared_ptr control block fit one pool block.
 static_assert(sizeof(void*) != 8 || sizeof(Node) <= 104, "expression nodes grew");
 
 /// A fresh default node; every node of the library is made by this.

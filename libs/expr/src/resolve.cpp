@@ -39,16 +39,19 @@ class Rebuilder {
   // The rebuilt `e`, or nullptr when it stays as it is (an unchanged subtree with
   // keepUnchanged, or a leaf not replaced), so that unchanged parts cost no reference counts.
   ExprPtr visit(const ExprPtr& e) {
+    // Leaves go straight to `replace` (cheaper than a memo lookup; a shared leaf, such as an
+    // unknown's, is met once per use).
+    if (e->args.empty()) {
+      ExprPtr result = replace_(*e);
+      return result == e ? nullptr : result;
+    }
     // A node with a single owner is reached only through its one parent, so it needs no memo.
     const bool shared = e.use_count() > 1;
     if (shared) {
       if (const ExprPtr* known = find(e.get())) return *known;
     }
     ExprPtr result;
-    if (e->args.empty()) {
-      result = replace_(*e);
-      if (result == e) result = nullptr;
-    } else {
+    {
       ExprPtr args[Operands::kCapacity];
       const size_t count = e->args.size();
       bool changed = false;
@@ -285,18 +288,6 @@ ExprPtr resolveSymbols(const ExprPtr& e,
   };
   Rebuilder rebuilder(replace, false);
   return rebuilder.run(e);
-}
-
-void forEachNode(const ExprPtr& e, const std::function<void(const Node&)>& visit) {
-  visit(*e);
-  for (const auto& a : e->args) forEachNode(a, visit);
-}
-
-bool containsNode(const ExprPtr& e, const std::function<bool(const Node&)>& pred) {
-  if (pred(*e)) return true;
-  for (const auto& a : e->args)
-    if (containsNode(a, pred)) return true;
-  return false;
 }
 
 int nodeCount(const ExprPtr& e) {

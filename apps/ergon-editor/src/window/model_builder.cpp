@@ -1,5 +1,7 @@
 #include "window/model_builder.h"
 
+#include <utility>
+
 #include <QThread>
 
 #include "run/document_copy.h"
@@ -29,9 +31,9 @@ bool ModelBuilder::start(const model::Component& document, const QString& file) 
   auto outcome = std::make_shared<Outcome>();
   outcome_ = outcome;
   const std::string path = file.toStdString();
-  thread_ = QThread::create([outcome, copy = deepCopy(document), path] {
+  thread_ = QThread::create([outcome, copy = deepCopy(document), path]() mutable {
     try {
-      outcome->model = std::make_shared<const dae::BuiltModel>(dae::buildModel(copy, path));
+      outcome->model = std::make_shared<const dae::BuiltModel>(dae::buildModel(std::move(copy), path));
     } catch (const std::exception& e) {
       outcome->error = QString::fromStdString(e.what());
     }

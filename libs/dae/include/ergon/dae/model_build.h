@@ -63,8 +63,9 @@ std::vector<expr::ExprPtr> allVariableExpressions(const BuiltModel& model);
 /// models, including structurally singular ones.
 BuiltModel buildModel(const std::string& file, const BuildOptions& options = {});
 
-/// Builds from a document already in memory (the editor); `file` locates references.
-BuiltModel buildModel(const model::Component& document, const std::string& file,
+/// Builds from a document already in memory (the editor); `file` locates references. The
+/// model keeps the document (pass an rvalue to hand it over instead of copying it).
+BuiltModel buildModel(model::Component document, const std::string& file,
                       const BuildOptions& options = {});
 
 }  // namespace ergon::dae

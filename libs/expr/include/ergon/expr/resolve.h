@@ -18,11 +18,31 @@ ExprPtr substitute(const ExprPtr& e, const std::function<ExprPtr(const Node& lea
 /// they become constants, and "t" becomes the Time node.
 ExprPtr resolveSymbols(const ExprPtr& e, const std::function<ExprPtr(const Node& symbol)>& lookup);
 
-/// Calls `visit` for every node, parents before children.
-void forEachNode(const ExprPtr& e, const std::function<void(const Node&)>& visit);
+/// Calls `visit(const Node&)` for every node, parents before children, at each use of a
+/// shared subtree. (Templates, so that the visitor is inlined: the build walks every
+/// equation of large models several times.)
+template <class Visit>
+void forEachNode(const Node& e, Visit&& visit) {
+  visit(e);
+  for (const auto& a : e.args) forEachNode(*a, visit);
+}
+template <class Visit>
+void forEachNode(const ExprPtr& e, Visit&& visit) {
+  forEachNode(*e, visit);
+}
 
-/// True when some node satisfies `pred`.
-bool containsNode(const ExprPtr& e, const std::function<bool(const Node&)>& pred);
+/// True when some node satisfies `pred(const Node&)`.
+template <class Pred>
+bool containsNode(const Node& e, Pred&& pred) {
+  if (pred(e)) return true;
+  for (const auto& a : e.args)
+    if (containsNode(*a, pred)) return true;
+  return false;
+}
+template <class Pred>
+bool containsNode(const ExprPtr& e, Pred&& pred) {
+  return containsNode(*e, pred);
+}
 
 /// Number of nodes (a measure of size used to limit substitution).
 int nodeCount(const ExprPtr& e);
