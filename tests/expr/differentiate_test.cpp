@@ -7,8 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
+#include <random>
+#include <cstring>
 
+#include "ergon/expr/builders.h"
 #include "ergon/expr/evaluate.h"
+#include "ergon/expr/resolve.h"
 #include "expr_test_util.h"
 
 namespace ergon::expr {
@@ -170,6 +175,73 @@ TEST(Differentiate, SharedSubtrees) {
   for (int i = 0; i < 60; ++i) e = mul(add(e, constant(1.0)), add(e, constant(2.0)));
   const ExprPtr d = partial(e, 0, false);
   EXPECT_FALSE(isConstant(d));
+}
+
+// A random tree over y[0..3], y'[0..3], t and constants, with the operators the linearity
+// test distinguishes (and a few it treats as nonlinear).
+ExprPtr randomTree(std::mt19937& random, int depth) {
+  std::uniform_int_distribution<int> pick(0, depth <= 0 ? 3 : 11);
+  std::uniform_int_distribution<int> leaf(0, 3);
+  const double constants[] = {2.0, -0.5, 3.0, 0.1, -7.25, 1.0 / 3.0};
+  switch (pick(random)) {
+    case 0: return variable(leaf(random));
+    case 1: return derivative(leaf(random));
+    case 2: return constant(constants[std::uniform_int_distribution<int>(0, 5)(random)]);
+    case 3: return timeNode();
+    case 4: return neg(randomTree(random, depth - 1));
+    case 5: return add(randomTree(random, depth - 1), randomTree(random, depth - 1));
+    case 6: return sub(randomTree(random, depth - 1), randomTree(random, depth - 1));
+    case 7: return mul(randomTree(random, depth - 1), randomTree(random, depth - 1));
+    case 8: return div(randomTree(random, depth - 1), randomTree(random, depth - 1));
+    case 9: return mul(randomTree(random, depth - 1), constant(constants[std::uniform_int_distribution<int>(0, 5)(random)]));
+    case 10: return div(randomTree(random, depth - 1), constant(constants[std::uniform_int_distribution<int>(0, 5)(random)]));
+    default: return make(Op::Sin, {randomTree(random, depth - 1)});
+  }
+}
+
+// All leaves at once give, bit for bit, what the test for one leaf gives (a zero coefficient
+// may differ in sign: an absent operand counts as +0 here, as -0 under a minus there).
+TEST(LinearDependences, MatchTheOneLeafTestBitForBit) {
+  std::mt19937 random(2026);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const ExprPtr e = randomTree(random, 1 + trial % 6);
+    const std::vector<LeafDependence> all = linearDependences(e);
+    for (size_t k = 1; k < all.size(); ++k)
+      ASSERT_LT(2 * all[k - 1].index + all[k - 1].isDerivative, 2 * all[k].index + all[k].isDerivative) << "sorted, once each";
+    for (int index = 0; index < 4; ++index)
+      for (bool isDerivative : {false, true}) {
+        const LinearDependence one = linearDependence(e, index, isDerivative);
+        LinearDependence fromAll;
+        for (const auto& d : all)
+          if (d.index == index && d.isDerivative == isDerivative) fromAll = d.dependence;
+        SCOPED_TRACE(toString(e) + ", leaf " + std::to_string(index) + (isDerivative ? "'" : ""));
+        ASSERT_EQ(fromAll.contains, one.contains);
+        if (!one.contains) continue;  // (the coefficient says nothing then)
+        ASSERT_EQ(fromAll.linear, one.linear);
+        // The same bits, but for the sign of a zero.
+        ASSERT_TRUE(fromAll.coefficient == one.coefficient &&
+                    (one.coefficient == 0.0 ||
+                     std::memcmp(&fromAll.coefficient, &one.coefficient, sizeof(double)) == 0))
+            << fromAll.coefficient << " vs " << one.coefficient;
+      }
+  }
+}
+
+// A known case: 3 x - (x' / 2) + sin(y) has x linearly (3), x' linearly (-0.5), y not.
+TEST(LinearDependences, KnownCase) {
+  const ExprPtr e = add(sub(mul(constant(3.0), variable(0)), div(derivative(0), constant(2.0))),
+                        make(Op::Sin, {variable(1)}));
+  const std::vector<LeafDependence> all = linearDependences(e);
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_EQ(all[0].index, 0);
+  EXPECT_FALSE(all[0].isDerivative);
+  EXPECT_TRUE(all[0].dependence.linear);
+  EXPECT_EQ(all[0].dependence.coefficient, 3.0);
+  EXPECT_TRUE(all[1].isDerivative);
+  EXPECT_EQ(all[1].dependence.coefficient, -0.5);
+  EXPECT_EQ(all[2].index, 1);
+  EXPECT_TRUE(all[2].dependence.contains);
+  EXPECT_FALSE(all[2].dependence.linear);
 }
 
 }  // namespace

@@ -69,12 +69,21 @@ CompiledDae::CompiledDae(const EquationSystem& system)
     if (!node) node = ex::constant(value);
     return node;
   };
+  // How each residual depends on each of its leaves, in one walk per equation; a row's
+  // columns come in increasing order, so a cursor per row finds them.
+  std::vector<std::vector<ex::LeafDependence>> dependences(static_cast<size_t>(n_));
+  for (int i = 0; i < n_; ++i) dependences[static_cast<size_t>(i)] = ex::linearDependences(residuals[static_cast<size_t>(i)]);
+  std::vector<size_t> cursor(static_cast<size_t>(n_), 0);
   for (int j = 0; j < n_; ++j) {
     for (int i : rowsOf[static_cast<size_t>(j)]) {
       pattern_.rowIndex.push_back(i);
       const ex::ExprPtr& r = residuals[static_cast<size_t>(i)];
+      const auto& row = dependences[static_cast<size_t>(i)];
+      size_t& at = cursor[static_cast<size_t>(i)];
+      while (at < row.size() && row[at].index < j) ++at;
       for (bool isDerivative : {false, true}) {
-        ex::LinearDependence lin = ex::linearDependence(r, j, isDerivative);
+        ex::LinearDependence lin;
+        if (at < row.size() && row[at].index == j && row[at].isDerivative == isDerivative) lin = row[at++].dependence;
         entries.push_back(!lin.contains ? constantNode(0.0)
                           : lin.linear  ? constantNode(lin.coefficient)
                                         : ex::partial(r, j, isDerivative));

@@ -366,7 +366,7 @@ class Flattener {
       if (!ep.port.empty()) fail(inst, e->id, what + ": a port has no named ports");
       return {node, "inner"};
     }
-    auto names = model::powerPortNames(e->kind);
+    const auto& names = model::powerPortNames(e->kind);
     std::string port = ep.port;
     if (port.empty() && names.size() == 1) port = names[0];
     if (std::find(names.begin(), names.end(), port) == names.end()) {

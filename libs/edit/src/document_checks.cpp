@@ -28,7 +28,7 @@ bool isValueShape(const model::Value& value, int depth) {
 
 // The port a bond end occupies, "" for the only port of a one-port element named or not.
 std::string occupiedPort(const model::Element& element, const model::Endpoint& end) {
-  auto names = model::powerPortNames(element.kind);
+  const auto& names = model::powerPortNames(element.kind);
   if (end.port.empty() && names.size() == 1) return names[0];
   return end.port;
 }
@@ -64,7 +64,7 @@ const model::Element& checkBondEnd(const model::Component& component, const Comp
   }
 
   // One- and two-port elements: the port must be one of theirs.
-  auto names = model::powerPortNames(element->kind);
+  const auto& names = model::powerPortNames(element->kind);
   std::string port = occupiedPort(*element, end);
   if (std::find(names.begin(), names.end(), port) == names.end())
     failAt(path, end.element,

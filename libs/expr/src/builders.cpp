@@ -20,56 +20,46 @@ namespace detail {
 
 namespace {
 
-// Operands waiting to be released: a stack that lives on the call stack for the usual small
-// trees (no allocation) and spills to the heap only for large ones.
+// Nodes whose last reference has gone, waiting to be freed: a stack that lives on the call
+// stack for the usual small trees (no allocation) and spills to the heap only for large ones.
 class ReleaseQueue {
  public:
-  void push(ExprPtr e) {
-    if (size_ < kInline) inline_[size_++] = std::move(e);
-    else spill_.push_back(std::move(e));
+  void push(const Node* n) {
+    if (size_ < kInline) inline_[size_++] = n;
+    else spill_.push_back(n);
   }
   bool empty() const { return size_ == 0 && spill_.empty(); }
-  ExprPtr pop() {
+  const Node* pop() {
     if (!spill_.empty()) {
-      ExprPtr e = std::move(spill_.back());
+      const Node* n = spill_.back();
       spill_.pop_back();
-      return e;
+      return n;
     }
-    return std::move(inline_[--size_]);
+    return inline_[--size_];
   }
 
  private:
-  static constexpr size_t kInline = 32;
-  ExprPtr inline_[kInline];
+  static constexpr size_t kInline = 64;
+  const Node* inline_[kInline];
   size_t size_ = 0;
-  std::vector<ExprPtr> spill_;
+  std::vector<const Node*> spill_;
 };
 
 }  // namespace
 
-void destroyNode(Node* node) noexcept {
-  // The queue of the outermost call; a plain pointer, so usable even during thread exit.
-  thread_local ReleaseQueue* active = nullptr;
-  Operands operands = std::move(node->args);
-  node->~Node();
-  if (active) {
-    for (auto& a : operands) active->push(std::move(a));
-    return;
-  }
-  // Operands that others still hold are released directly (their nodes live on; should one
-  // die after all, its destroyNode() is an outermost call of its own); only operands this
-  // node held last go through the queue.
-  bool dying = false;
-  for (const auto& a : operands) dying = dying || a.use_count() == 1;
-  if (!dying) return;
+// A loop instead of recursion: each freed node hands the operands it held last to the queue.
+void destroyNode(const Node* node) noexcept {
   ReleaseQueue queue;
-  for (auto& a : operands) queue.push(std::move(a));
-  active = &queue;
+  queue.push(node);
   while (!queue.empty()) {
-    ExprPtr last = queue.pop();
-    last.reset();  // may re-enter destroyNode(), which appends to `queue`
+    Node* n = const_cast<Node*>(queue.pop());
+    for (ExprPtr& a : n->args) {
+      const Node* operand = a.detach();
+      if (operand->references.fetch_sub(1, std::memory_order_acq_rel) == 1) queue.push(operand);
+    }
+    n->~Node();
+    releaseNodeBlock(n);
   }
-  active = nullptr;
 }
 
 }  // namespace detail

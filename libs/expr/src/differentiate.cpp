@@ -2,6 +2,8 @@
 
 #include "ergon/expr/differentiate.h"
 
+#include <algorithm>
+
 #include <unordered_map>
 
 #include "ergon/base/error.h"
@@ -164,6 +166,121 @@ LinearDependence linearDependence(const ExprPtr& e, int index, bool isDerivative
         if (linearDependence(arg, index, isDerivative).contains) return {true, false, 0.0};
       return {};
   }
+}
+
+namespace {
+
+// The walk behind linearDependences(): each subtree leaves its entries, sorted by key
+// (2 * index + isDerivative), at the end of `out`; operators combine their operands' runs
+// with the same arithmetic, in the same order, as linearDependence() does for one leaf.
+class DependenceWalk {
+ public:
+  struct Entry {
+    int key;
+    LinearDependence dependence;
+  };
+  std::vector<Entry> out;
+
+  void walk(const Node& e) {
+    switch (e.op) {
+      case Op::Variable: case Op::Derivative:
+        out.push_back({2 * e.index + (e.op == Op::Derivative ? 1 : 0), LinearDependence{true, true, 1.0}});
+        return;
+      case Op::Constant: case Op::Time: case Op::Symbol: case Op::External:
+        return;
+      case Op::Neg: {
+        const size_t first = out.size();
+        walk(*e.args[0]);
+        for (size_t k = first; k < out.size(); ++k) out[k].dependence.coefficient = -out[k].dependence.coefficient;
+        return;
+      }
+      case Op::Add: case Op::Sub: {
+        const size_t first = out.size();
+        walk(*e.args[0]);
+        const size_t middle = out.size();
+        walk(*e.args[1]);
+        combineSum(first, middle, e.op == Op::Add ? 1.0 : -1.0);
+        return;
+      }
+      case Op::Mul: case Op::Div: {
+        const size_t first = out.size();
+        walk(*e.args[0]);
+        const size_t middle = out.size();
+        walk(*e.args[1]);
+        const bool constantRight = isConstant(e.args[1]);
+        if (constantRight) {
+          // Only the left operand has entries: a x * c, a x / c.
+          const double c = e.args[1]->value;
+          for (size_t k = first; k < out.size(); ++k) {
+            double& coefficient = out[k].dependence.coefficient;
+            coefficient = e.op == Op::Mul ? coefficient * c : coefficient / c;
+          }
+        } else if (e.op == Op::Mul && isConstant(e.args[0])) {
+          // Only the right operand has entries: c * b x.
+          const double c = e.args[0]->value;
+          for (size_t k = first; k < out.size(); ++k) out[k].dependence.coefficient *= c;
+        } else {
+          (void)middle;
+          makeNonlinear(first);
+        }
+        return;
+      }
+      default: {
+        const size_t first = out.size();
+        for (const auto& a : e.args) walk(*a);
+        makeNonlinear(first);
+        return;
+      }
+    }
+  }
+
+ private:
+  // Merges the sorted runs [first, middle) and [middle, end): a + sign * b per key, with a
+  // missing side taken as LinearDependence{}.
+  void combineSum(size_t first, size_t middle, double sign) {
+    merged_.clear();
+    size_t i = first, j = middle;
+    const size_t end = out.size();
+    const LinearDependence none{};
+    while (i < middle || j < end) {
+      const bool takeLeft = j >= end || (i < middle && out[i].key <= out[j].key);
+      const bool takeRight = i >= middle || (j < end && out[j].key <= out[i].key);
+      const int key = takeLeft ? out[i].key : out[j].key;
+      const LinearDependence& a = takeLeft ? out[i].dependence : none;
+      const LinearDependence& b = takeRight ? out[j].dependence : none;
+      merged_.push_back({key, LinearDependence{a.contains || b.contains, a.linear && b.linear,
+                                               a.coefficient + sign * b.coefficient}});
+      if (takeLeft) ++i;
+      if (takeRight) ++j;
+    }
+    out.resize(first);
+    out.insert(out.end(), merged_.begin(), merged_.end());
+  }
+
+  // Every key from `first` on, once, as contained but not linearly.
+  void makeNonlinear(size_t first) {
+    std::sort(out.begin() + static_cast<long>(first), out.end(),
+              [](const Entry& a, const Entry& b) { return a.key < b.key; });
+    size_t kept = first;
+    for (size_t k = first; k < out.size(); ++k) {
+      if (kept > first && out[kept - 1].key == out[k].key) continue;
+      out[kept++] = {out[k].key, LinearDependence{true, false, 0.0}};
+    }
+    out.resize(kept);
+  }
+
+  std::vector<Entry> merged_;
+};
+
+}  // namespace
+
+std::vector<LeafDependence> linearDependences(const ExprPtr& e) {
+  DependenceWalk walk;
+  walk.walk(*e);
+  std::vector<LeafDependence> result;
+  result.reserve(walk.out.size());
+  for (const auto& entry : walk.out) result.push_back({entry.key / 2, entry.key % 2 == 1, entry.dependence});
+  return result;
 }
 
 }  // namespace ergon::expr

@@ -16,7 +16,7 @@ struct FreeBlock {
 
 // Blocks are carved from chunks that stay for the life of the process (released blocks are
 // reused, by nodes only).
-constexpr std::size_t kBlocksPerChunk = 512;  // 64 KB chunks
+constexpr std::size_t kBlocksPerChunk = 512;  // 48 KB chunks
 
 // Each thread keeps a list of free blocks of its own (no locking); a thread that ends hands
 // its list to the shared one, from which threads refill before carving a new chunk.

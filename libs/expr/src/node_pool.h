@@ -23,8 +23,8 @@ namespace ergon::expr::detail {
 /// Whether blocks come from the pool (else from malloc, one by one).
 inline constexpr bool kNodePool = ERGON_NODE_POOL != 0;
 
-/// Size of every pool block [bytes]: a node with its shared_ptr control block.
-inline constexpr std::size_t kNodeBlockSize = 128;
+/// Size of every pool block [bytes]: one node.
+inline constexpr std::size_t kNodeBlockSize = 96;
 
 /// A block of kNodeBlockSize bytes, aligned for any node. Throws std::bad_alloc when memory
 /// runs out.

@@ -79,15 +79,16 @@ bool isSignalBlock(ElementKind kind) {
   }
 }
 
-std::vector<std::string> powerPortNames(ElementKind kind) {
+const std::vector<std::string>& powerPortNames(ElementKind kind) {
+  static const std::vector<std::string> none, one = {"p"}, two = {"p1", "p2"};
   switch (kind) {
     case ElementKind::Se: case ElementKind::Sf: case ElementKind::C: case ElementKind::I:
     case ElementKind::R:
-      return {"p"};
+      return one;
     case ElementKind::TF: case ElementKind::GY: case ElementKind::MTF: case ElementKind::MGY:
-      return {"p1", "p2"};
+      return two;
     default:
-      return {};
+      return none;
   }
 }
 

@@ -426,7 +426,7 @@ QString DiagramScene::toolTipAt(QPointF scenePos) const {
   auto* element = static_cast<ElementItem*>(item);
   const std::string& id = element->id();
   std::string port = element->portAt(scenePos);
-  auto names = model::powerPortNames(element->kind());
+  const auto& names = model::powerPortNames(element->kind());
   if (port.empty() && names.size() == 1) port = names[0];
   if (!port.empty()) {
     QString vars = portVariables(id, port);

@@ -178,7 +178,7 @@ ElementSymbol makeElementSymbol(const model::Element& element,
   double h = symbolMetrics.ascent() + 2 * kSymbolMargin;
   w = std::max(w, h * 0.8);
   s.body = QRectF(-w / 2, -h / 2, w, h);
-  auto names = model::powerPortNames(kind);
+  const auto& names = model::powerPortNames(kind);
   if (names.size() == 2) {
     s.ports.push_back({names[0], PortSlot::Role::Power, QPointF(s.body.left(), 0.0)});
     s.ports.push_back({names[1], PortSlot::Role::Power, QPointF(s.body.right(), 0.0)});

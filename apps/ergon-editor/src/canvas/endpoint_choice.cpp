@@ -68,7 +68,7 @@ bool chooseBondEnd(const model::Component& component, const ElementItem& item, Q
   }
 
   // Two-ports: the side nearer the mouse unless it is taken.
-  auto names = model::powerPortNames(e->kind);
+  const auto& names = model::powerPortNames(e->kind);
   if (names.size() == 2) {
     std::string near = item.portNear(scenePos, true, false, false);
     auto used = usedBondPorts(component, e->id);

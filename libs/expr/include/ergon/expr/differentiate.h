@@ -2,6 +2,7 @@
 // Symbolic differentiation.
 
 #include <functional>
+#include <vector>
 
 #include "ergon/expr/node.h"
 
@@ -29,5 +30,16 @@ struct LinearDependence {
   double coefficient = 0.0;
 };
 LinearDependence linearDependence(const ExprPtr& e, int index, bool isDerivative);
+
+/// linearDependence() for every Variable and Derivative leaf of `e` in one walk (the
+/// Jacobian of a large model asks it for every entry): one entry per leaf, sorted by index,
+/// a Variable before the Derivative of the same index; each `dependence` is bit for bit what
+/// linearDependence(e, index, isDerivative) gives, but for the sign of a zero coefficient.
+struct LeafDependence {
+  int index = -1;
+  bool isDerivative = false;
+  LinearDependence dependence;
+};
+std::vector<LeafDependence> linearDependences(const ExprPtr& e);
 
 }  // namespace ergon::expr

@@ -1,10 +1,12 @@
 #pragma once
 // Expression trees: immutable nodes shared by pointer.
 
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ergon::expr {
@@ -37,7 +39,68 @@ enum class Op {
 };
 
 struct Node;
-using ExprPtr = std::shared_ptr<const Node>;
+
+namespace detail {
+void retainNode(const Node* node) noexcept;
+void releaseNode(const Node* node) noexcept;
+long nodeUseCount(const Node* node) noexcept;
+}  // namespace detail
+
+/// A counted, shared reference to an immutable node; the count lives in the node (no
+/// separate control block), and the last reference frees the node and, without recursion,
+/// every operand it held last. Reads like std::shared_ptr<const Node>.
+class ExprPtr {
+ public:
+  constexpr ExprPtr() noexcept = default;
+  constexpr ExprPtr(std::nullptr_t) noexcept {}
+  ExprPtr(const ExprPtr& other) noexcept : node_(other.node_) {
+    if (node_) detail::retainNode(node_);
+  }
+  ExprPtr(ExprPtr&& other) noexcept : node_(other.node_) { other.node_ = nullptr; }
+  ExprPtr& operator=(const ExprPtr& other) noexcept {
+    ExprPtr(other).swap(*this);
+    return *this;
+  }
+  ExprPtr& operator=(ExprPtr&& other) noexcept {
+    ExprPtr(std::move(other)).swap(*this);
+    return *this;
+  }
+  ~ExprPtr() {
+    if (node_) detail::releaseNode(node_);
+  }
+
+  const Node* get() const noexcept { return node_; }
+  const Node& operator*() const noexcept { return *node_; }
+  const Node* operator->() const noexcept { return node_; }
+  explicit operator bool() const noexcept { return node_ != nullptr; }
+  /// References to the node (0 for a null pointer).
+  long use_count() const noexcept { return node_ ? detail::nodeUseCount(node_) : 0; }
+  void reset() noexcept { ExprPtr().swap(*this); }
+  void swap(ExprPtr& other) noexcept { std::swap(node_, other.node_); }
+
+  /// Takes over a reference counted already (the library's node making and freeing).
+  static ExprPtr adopt(const Node* node) noexcept {
+    ExprPtr p;
+    p.node_ = node;
+    return p;
+  }
+  /// Gives up this reference without releasing it; returns the node.
+  const Node* detach() noexcept {
+    const Node* n = node_;
+    node_ = nullptr;
+    return n;
+  }
+
+  friend bool operator==(const ExprPtr& a, const ExprPtr& b) noexcept { return a.node_ == b.node_; }
+  friend bool operator!=(const ExprPtr& a, const ExprPtr& b) noexcept { return a.node_ != b.node_; }
+  friend bool operator==(const ExprPtr& a, std::nullptr_t) noexcept { return !a.node_; }
+  friend bool operator!=(const ExprPtr& a, std::nullptr_t) noexcept { return a.node_ != nullptr; }
+  friend bool operator==(std::nullptr_t, const ExprPtr& a) noexcept { return !a.node_; }
+  friend bool operator!=(std::nullptr_t, const ExprPtr& a) noexcept { return a.node_ != nullptr; }
+
+ private:
+  const Node* node_ = nullptr;
+};
 
 /// The operands of a node, stored in the node itself (no operator takes more than three), so
 /// that a node is one allocation. Reads like a small vector; operands are never null.
@@ -71,9 +134,10 @@ class Operands {
 };
 
 /// One node. Leaves use `value`, `name` or `index`; operators use `args`. (The members are
-/// ordered so that a node with its shared_ptr control block fits a 128-byte block.)
+/// ordered so that a node fits a 96-byte block of the node pool.)
 struct Node {
   Op op = Op::Constant;
+  mutable std::atomic<int> references{0};  ///< ExprPtrs to this node (see ExprPtr)
   int symbolIndex = 0;       ///< Symbol: 1-based index written as name[i], 0 when absent
   int index = -1;            ///< Variable/Derivative: unknown index; Table/TableSlope: table id; External: slot
   int position = -1;         ///< 0-based character offset in the source text (-1 when synthesised)
@@ -81,5 +145,16 @@ struct Node {
   std::string name;          ///< Symbol: identifier as written, e.g. "k", "m.p", "J[2]" -> name "J", symbolIndex 2
   Operands args;             ///< operands
 };
+
+namespace detail {
+/// Frees `node` (its count has dropped to 0) and the operands it held last.
+void destroyNode(const Node* node) noexcept;
+
+inline void retainNode(const Node* node) noexcept { node->references.fetch_add(1, std::memory_order_relaxed); }
+inline void releaseNode(const Node* node) noexcept {
+  if (node->references.fetch_sub(1, std::memory_order_acq_rel) == 1) destroyNode(node);
+}
+inline long nodeUseCount(const Node* node) noexcept { return node->references.load(std::memory_order_relaxed); }
+}  // namespace detail
 
 }  // namespace ergon::expr

@@ -42,7 +42,7 @@ bool isJunction(ElementKind kind);
 bool isSignalBlock(ElementKind kind);
 /// Power port names of a kind: {"p"} for one-ports, {"p1","p2"} for two-ports, {} for
 /// junctions (their ports are made by the bonds) and non-power kinds.
-std::vector<std::string> powerPortNames(ElementKind kind);
+const std::vector<std::string>& powerPortNames(ElementKind kind);
 /// The property keys a kind accepts, in the canonical order of the file format.
 const std::vector<std::string>& propertyKeys(ElementKind kind);
 
