@@ -920,21 +920,20 @@ class Flattener {
           for (int k = 0; k < dim; ++k)
             addEquation(ex::sub(across[static_cast<size_t>(k)], value[static_cast<size_t>(k)]), path,
                         isC ? "constitutive: e = e(q)" : "constitutive: f = f(p)");
+        } else if (e.has(linearKey) && dim == 1) {
+          // Scalar: e = q / C, f = p / I (solved form, so that reduction can substitute).
+          ExprMatrix K = valueToMatrix(inst, e.properties.at(linearKey), e.id, linearKey,
+                                       e.inputs.empty() ? LocalLookup() : elementLookup(inst, e, {}));
+          if (!K.isScalar())
+            fail(inst, e.id, "\"" + std::string(linearKey) + "\" must be a scalar or a 1x1 matrix");
+          addEquation(ex::sub(across[0], ex::div(x[0], K.data[0])), path,
+                      isC ? "constitutive: e = q/C" : "constitutive: f = p/I");
         } else if (e.has(linearKey)) {
           // Linear: q = C e and p = I f, written implicitly (no matrix inverse needed).
           auto value = linearMap(inst, e, linearKey, across);
-          for (int k = 0; k < dim; ++k) {
-            if (dim == 1) {
-              ExprMatrix K = valueToMatrix(inst, e.properties.at(linearKey), e.id, linearKey,
-                                           e.inputs.empty() ? LocalLookup() : elementLookup(inst, e, {}));
-              // Scalar: e = q / C, f = p / I (solved form, so that reduction can substitute).
-              addEquation(ex::sub(across[0], ex::div(x[0], K.data[0])), path,
-                          isC ? "constitutive: e = q/C" : "constitutive: f = p/I");
-            } else {
-              addEquation(ex::sub(value[static_cast<size_t>(k)], x[static_cast<size_t>(k)]), path,
-                          isC ? "constitutive: C e = q" : "constitutive: I f = p");
-            }
-          }
+          for (int k = 0; k < dim; ++k)
+            addEquation(ex::sub(value[static_cast<size_t>(k)], x[static_cast<size_t>(k)]), path,
+                        isC ? "constitutive: C e = q" : "constitutive: I f = p");
         } else {
           fail(inst, e.id, std::string("needs \"") + linearKey + "\" or a relation \"" + relationKey + "\"");
         }
