@@ -48,39 +48,45 @@ class Compiler {
 
   // Register holding the value of `e`. Iterative post-order walk (an explicit stack instead
   // of recursion) so that very deep generated expressions cannot exhaust the call stack.
+  // Only nodes with more than one reference can be met twice, so only they are remembered.
   int compile(const ExprPtr& root) {
     ERGON_ASSERT(root != nullptr);
-    pending_.assign(1, root.get());
-    while (!pending_.empty()) {
-      const Node* n = pending_.back();
-      if (byNode_.find(n)) {
-        pending_.pop_back();
-        continue;
-      }
-      bool ready = true;
-      for (const auto& a : n->args) {
-        ERGON_ASSERT(a != nullptr);
-        if (!byNode_.find(a.get())) {
-          pending_.push_back(a.get());
-          ready = false;
+    frames_.clear();
+    registers_.clear();
+    frames_.push_back({root.get(), 0});
+    while (!frames_.empty()) {
+      const Node* n = frames_.back().node;
+      const size_t next = frames_.back().nextOperand;
+      const bool shared = n->references.load(std::memory_order_relaxed) > 1;
+      if (next == 0 && shared) {
+        if (const int* known = byNode_.find(n)) {
+          registers_.push_back(*known);
+          frames_.pop_back();
+          continue;
         }
       }
-      if (!ready) continue;
-      pending_.pop_back();
-      byNode_.insert(n, emit(instructionFor(*n)));
+      if (next < n->args.size()) {
+        ERGON_ASSERT(n->args[next] != nullptr);
+        frames_.back().nextOperand = next + 1;
+        frames_.push_back({n->args[next].get(), 0});
+        continue;
+      }
+      // Every operand has its register on top of registers_, in order.
+      const size_t count = n->args.size();
+      const int* operands = registers_.data() + (registers_.size() - count);
+      const int reg = emit(instructionFor(*n, operands));
+      registers_.resize(registers_.size() - count);
+      if (shared) byNode_.insert(n, reg);
+      registers_.push_back(reg);
+      frames_.pop_back();
     }
-    return registerOf(root.get());
+    ERGON_ASSERT(registers_.size() == 1);
+    return registers_.back();
   }
 
  private:
-  int registerOf(const Node* n) const {
-    const int* r = byNode_.find(n);
-    ERGON_ASSERT(r != nullptr);
-    return *r;
-  }
-
-  // The instruction computing `n` once its operands have registers.
-  Tape::Instruction instructionFor(const Node& n) const {
+  // The instruction computing `n` from its operands' registers.
+  Tape::Instruction instructionFor(const Node& n, const int* operands) const {
     Tape::Instruction ins{n.op, -1};
     switch (n.op) {
       case Op::Constant: ins.value = n.value; break;
@@ -96,14 +102,14 @@ class Compiler {
       case Op::Table:
       case Op::TableSlope:
         ERGON_ASSERT(n.args.size() == 1 && n.index >= 0);
-        ins.a = registerOf(n.args[0].get());
+        ins.a = operands[0];
         ins.b = n.index;
         break;
       default: {
         ERGON_ASSERT(static_cast<int>(n.args.size()) == detail::arityOf(n.op));
-        ins.a = registerOf(n.args[0].get());
-        if (n.args.size() > 1) ins.b = registerOf(n.args[1].get());
-        if (n.args.size() > 2) ins.c = registerOf(n.args[2].get());
+        ins.a = operands[0];
+        if (n.args.size() > 1) ins.b = operands[1];
+        if (n.args.size() > 2) ins.c = operands[2];
       }
     }
     return ins;
@@ -123,7 +129,12 @@ class Compiler {
   std::vector<Tape::Instruction>& code_;
   detail::OpenHashMap<const Node*, int, NodeAddressHash> byNode_;
   detail::OpenHashMap<InstructionKey, int, InstructionKeyHash> byKey_;
-  std::vector<const Node*> pending_;  ///< the walk's stack, reused between outputs
+  struct Frame {
+    const Node* node;
+    size_t nextOperand;  ///< operands already walked
+  };
+  std::vector<Frame> frames_;      ///< the walk's stack, reused between outputs
+  std::vector<int> registers_;     ///< registers of walked operands not yet consumed
 };
 
 }  // namespace
