@@ -14,8 +14,8 @@
 
 namespace ergon::expr {
 
-// Iterative teardown: while the outermost destroyNode() call drains its queue, nested calls
-// (from releasing queued operands) only append their operands to it.
+// Iterative teardown: freeing a node drops its operands' counts directly, and the operands
+// that reach zero wait in a queue instead of being freed by recursion.
 namespace detail {
 
 namespace {

@@ -51,7 +51,7 @@ class Rebuilder {
       if (const ExprPtr* known = find(e.get())) return *known;
     }
     ExprPtr result;
-    {
+    {  // an operator: rebuilt when an operand changed (always, without keepUnchanged)
       ExprPtr args[Operands::kCapacity];
       const size_t count = e->args.size();
       bool changed = false;
