@@ -1,6 +1,5 @@
 #include "ergon/dae/compiled_dae.h"
 
-#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <future>
@@ -9,7 +8,6 @@
 #include "ergon/base/error.h"
 #include "ergon/expr/builders.h"
 #include "ergon/expr/differentiate.h"
-#include "ergon/expr/resolve.h"
 
 namespace ergon::dae {
 
@@ -32,31 +30,31 @@ CompiledDae::CompiledDae(const EquationSystem& system)
   if (static_cast<int>(system.equations.size()) != n_)
     throw InternalError("CompiledDae needs a square system");
 
-  // Residual tape and the incidence of each equation.
+  // Residual tape, and how each residual depends on each of its leaves (one walk per
+  // equation), which gives its incidence and which unknowns are differential.
   std::vector<ex::ExprPtr> residuals;
-  std::vector<std::vector<int>> columnsOf(static_cast<size_t>(n_));  // equation -> unknowns, sorted
+  std::vector<std::vector<ex::LeafDependence>> dependences(static_cast<size_t>(n_));
   ids_.assign(static_cast<size_t>(n_), 0.0);
   for (int i = 0; i < n_; ++i) {
     const Equation& eq = system.equations[static_cast<size_t>(i)];
     residuals.push_back(eq.residual);
     equationElements_.push_back(eq.element);
-    ex::forEachNode(eq.residual, [&](const ex::Node& node) {
-      if (node.op == ex::Op::Variable || node.op == ex::Op::Derivative)
-        columnsOf[static_cast<size_t>(i)].push_back(node.index);
-      if (node.op == ex::Op::Derivative) ids_[static_cast<size_t>(node.index)] = 1.0;
-    });
-    auto& columns = columnsOf[static_cast<size_t>(i)];
-    std::sort(columns.begin(), columns.end());
-    columns.erase(std::unique(columns.begin(), columns.end()), columns.end());
+    dependences[static_cast<size_t>(i)] = ex::linearDependences(eq.residual);
+    for (const auto& d : dependences[static_cast<size_t>(i)])
+      if (d.isDerivative) ids_[static_cast<size_t>(d.index)] = 1.0;
   }
   // The residual tape compiles on a second thread while the Jacobian is formed here.
   auto residualTape = std::async(std::launch::async,
                                  [&] { return std::make_unique<ex::Tape>(residuals, &tables_); });
 
   // CSC pattern of dF/dy + cj dF/dy', and the symbolic entries in pattern order.
+  // (The leaves come sorted by index, a Variable before the Derivative of the same index.)
   std::vector<std::vector<int>> rowsOf(static_cast<size_t>(n_));  // column -> rows
-  for (int i = 0; i < n_; ++i)
-    for (int j : columnsOf[static_cast<size_t>(i)]) rowsOf[static_cast<size_t>(j)].push_back(i);
+  for (int i = 0; i < n_; ++i) {
+    const auto& row = dependences[static_cast<size_t>(i)];
+    for (size_t k = 0; k < row.size(); ++k)
+      if (k == 0 || row[k].index != row[k - 1].index) rowsOf[static_cast<size_t>(row[k].index)].push_back(i);
+  }
   pattern_.n = n_;
   pattern_.columnStart.assign(1, 0);
   // Constant entries share one node per value (the tape would merge them anyway).
@@ -69,10 +67,7 @@ CompiledDae::CompiledDae(const EquationSystem& system)
     if (!node) node = ex::constant(value);
     return node;
   };
-  // How each residual depends on each of its leaves, in one walk per equation; a row's
-  // columns come in increasing order, so a cursor per row finds them.
-  std::vector<std::vector<ex::LeafDependence>> dependences(static_cast<size_t>(n_));
-  for (int i = 0; i < n_; ++i) dependences[static_cast<size_t>(i)] = ex::linearDependences(residuals[static_cast<size_t>(i)]);
+  // A row's columns come in increasing order, so a cursor per row finds its dependences.
   std::vector<size_t> cursor(static_cast<size_t>(n_), 0);
   for (int j = 0; j < n_; ++j) {
     for (int i : rowsOf[static_cast<size_t>(j)]) {

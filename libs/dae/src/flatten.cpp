@@ -455,18 +455,8 @@ class Flattener {
 
   // One shared leaf per unknown and per derivative: equations share them, which halves
   // the nodes a large model allocates.
-  ex::ExprPtr var(int i) {
-    if (static_cast<size_t>(i) >= varLeaves_.size()) varLeaves_.resize(static_cast<size_t>(i) + 1);
-    auto& leaf = varLeaves_[static_cast<size_t>(i)];
-    if (!leaf) leaf = ex::variable(i);
-    return leaf;
-  }
-  ex::ExprPtr der(int i) {
-    if (static_cast<size_t>(i) >= derLeaves_.size()) derLeaves_.resize(static_cast<size_t>(i) + 1);
-    auto& leaf = derLeaves_[static_cast<size_t>(i)];
-    if (!leaf) leaf = ex::derivative(i);
-    return leaf;
-  }
+  ex::ExprPtr var(int i) { return leaves_.variable(i); }
+  ex::ExprPtr der(int i) { return leaves_.derivative(i); }
 
   int addUnknown(const std::string& name, const std::string& element, UnknownRole role,
                  double start = 0.0, bool fixed = false) {
@@ -1139,7 +1129,7 @@ class Flattener {
   static constexpr int kMaxInstances = 100000;
   int instanceCount_ = 0;
   FlatModel result_;
-  std::vector<ex::ExprPtr> varLeaves_, derLeaves_;
+  ex::LeafCache leaves_;
 };
 
 }  // namespace

@@ -240,7 +240,7 @@ class Reducer {
       if (r == v && !isConstant_[static_cast<size_t>(v)]) continue;
       ex::ExprPtr def = isConstant_[static_cast<size_t>(r)]
                             ? ex::constant(s * offset_[static_cast<size_t>(r)] + o)
-                            : ex::add(ex::mul(ex::constant(s), leafOf(r)), ex::constant(o));
+                            : ex::add(ex::mul(ex::constant(s), leaves_.variable(r)), ex::constant(o));
       definition_[static_cast<size_t>(v)] = def;
       order_.push_back(v);
       replacement[static_cast<size_t>(v)] = def;
@@ -252,14 +252,6 @@ class Reducer {
       });
       checkContradiction(static_cast<int>(i));
     }
-  }
-
-  // One shared Variable leaf per unknown (definitions of its many aliases use it).
-  const ex::ExprPtr& leafOf(int v) {
-    if (leaves_.empty()) leaves_.resize(static_cast<size_t>(n_));
-    ex::ExprPtr& leaf = leaves_[static_cast<size_t>(v)];
-    if (!leaf) leaf = ex::variable(v);
-    return leaf;
   }
 
   // An equation that became constant: 0 = 0 is dropped, 0 = c is a contradiction.
@@ -394,16 +386,12 @@ class Reducer {
       out.system.unknowns.push_back(full_.unknowns[static_cast<size_t>(v)]);
     }
     // One shared leaf per renumbered unknown and derivative.
-    std::vector<ex::ExprPtr> varLeaf(out.system.unknowns.size()), derLeaf(out.system.unknowns.size());
-    for (size_t k = 0; k < varLeaf.size(); ++k) {
-      varLeaf[k] = ex::variable(static_cast<int>(k));
-      derLeaf[k] = ex::derivative(static_cast<int>(k));
-    }
+    ex::LeafCache renumbered;
     auto renumber = [&](const ex::ExprPtr& e) {
       return ex::substitute(e, [&](const ex::Node& leaf) -> ex::ExprPtr {
-        if (leaf.op == ex::Op::Variable) return varLeaf[static_cast<size_t>(out.reducedIndex[static_cast<size_t>(leaf.index)])];
+        if (leaf.op == ex::Op::Variable) return renumbered.variable(out.reducedIndex[static_cast<size_t>(leaf.index)]);
         if (leaf.op == ex::Op::Derivative)
-          return derLeaf[static_cast<size_t>(out.reducedIndex[static_cast<size_t>(leaf.index)])];
+          return renumbered.derivative(out.reducedIndex[static_cast<size_t>(leaf.index)]);
         return nullptr;
       });
     };
@@ -424,7 +412,7 @@ class Reducer {
   std::vector<ex::ExprPtr> residual_;  ///< current residual of each full-system equation
   std::vector<bool> alive_;
   std::vector<ex::ExprPtr> definition_;
-  std::vector<ex::ExprPtr> leaves_;    ///< see leafOf()
+  ex::LeafCache leaves_;               ///< leaves of the full numbering (alias definitions)
   std::vector<bool> differential_;
   std::vector<std::vector<int>> occurrences_;  ///< may hold duplicates and stale entries
   std::vector<int> order_;
@@ -447,10 +435,7 @@ ReducedSystem reduce(const EquationSystem& full, const ReductionOptions& options
 }
 
 ex::ExprPtr ReducedSystem::valueOf(int v) const {
-  if (resolved_.empty()) {
-    resolved_.resize(reducedIndex.size());
-    leaves_.resize(system.unknowns.size());
-  }
+  if (resolved_.empty()) resolved_.resize(reducedIndex.size());
   return resolve(v);
 }
 
@@ -459,13 +444,10 @@ ex::ExprPtr ReducedSystem::resolve(int v) const {
   ex::ExprPtr& cached = resolved_[static_cast<size_t>(v)];
   if (cached) return cached;
   int r = reducedIndex[static_cast<size_t>(v)];
-  if (r >= 0) {
-    if (!leaves_[static_cast<size_t>(r)]) leaves_[static_cast<size_t>(r)] = ex::variable(r);
-    return cached = leaves_[static_cast<size_t>(r)];
-  }
+  if (r >= 0) return cached = leaves_.variable(r);
   return cached = ex::substitute(definition[static_cast<size_t>(v)], [&](const ex::Node& leaf) -> ex::ExprPtr {
     if (leaf.op == ex::Op::Variable) return resolve(leaf.index);
-    if (leaf.op == ex::Op::Derivative) return ex::derivative(reducedIndex[static_cast<size_t>(leaf.index)]);
+    if (leaf.op == ex::Op::Derivative) return leaves_.derivative(reducedIndex[static_cast<size_t>(leaf.index)]);
     return nullptr;
   });
 }

@@ -149,6 +149,13 @@ bool usesExternal(const ExprPtr& e, int first, int count) {
 // Predicates.
 bool isConstant(const ExprPtr& e) { return e && e->op == Op::Constant; }
 
+const ExprPtr& LeafCache::leaf(std::vector<ExprPtr>& leaves, int index, bool isDerivative) {
+  if (static_cast<size_t>(index) >= leaves.size()) leaves.resize(static_cast<size_t>(index) + 1);
+  ExprPtr& made = leaves[static_cast<size_t>(index)];
+  if (!made) made = isDerivative ? expr::derivative(index) : expr::variable(index);
+  return made;
+}
+
 bool isConstant(const ExprPtr& e, double value) { return isConstant(e) && e->value == value; }
 
 // Arithmetic with folding of constants and neutral operands.

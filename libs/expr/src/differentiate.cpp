@@ -205,7 +205,6 @@ class DependenceWalk {
       case Op::Mul: case Op::Div: {
         const size_t first = out.size();
         walk(*e.args[0]);
-        const size_t middle = out.size();
         walk(*e.args[1]);
         const bool constantRight = isConstant(e.args[1]);
         if (constantRight) {
@@ -220,7 +219,6 @@ class DependenceWalk {
           const double c = e.args[0]->value;
           for (size_t k = first; k < out.size(); ++k) out[k].dependence.coefficient *= c;
         } else {
-          (void)middle;
           makeNonlinear(first);
         }
         return;

@@ -86,6 +86,8 @@ void* allocateNodeBlock() {
 
 void releaseNodeBlock(void* p) noexcept {
   auto* block = static_cast<FreeBlock*>(p);
+  // A thread that only releases (nodes made elsewhere) still hands its list on at its end.
+  if (threadBlocks.state == ThreadBlocks::Fresh) registerThread();
   if (threadBlocks.state == ThreadBlocks::Ended) {
     block->next = nullptr;
     giveToShared(block);

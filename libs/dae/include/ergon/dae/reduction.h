@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ergon/dae/equation_system.h"
+#include "ergon/expr/builders.h"
 
 namespace ergon::dae {
 
@@ -37,7 +38,7 @@ struct ReducedSystem {
  private:
   expr::ExprPtr resolve(int v) const;
   mutable std::vector<expr::ExprPtr> resolved_;  ///< cache, over original numbering
-  mutable std::vector<expr::ExprPtr> leaves_;    ///< shared Variable leaves, reduced numbering
+  mutable expr::LeafCache leaves_;               ///< shared leaves, reduced numbering
 };
 
 /// Reduces `full`. Throws InputError when an equation reduces to a contradiction (0 = c,

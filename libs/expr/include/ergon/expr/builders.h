@@ -2,6 +2,8 @@
 // Building expressions. The arithmetic builders fold constants and drop neutral
 // operands (x+0, x*1, x*0, x^1, --x) so that generated equations stay small.
 
+#include <vector>
+
 #include "ergon/expr/node.h"
 
 namespace ergon::expr {
@@ -30,5 +32,17 @@ ExprPtr sum(const std::vector<ExprPtr>& terms);
 
 bool isConstant(const ExprPtr& e);
 bool isConstant(const ExprPtr& e, double value);
+
+/// One shared Variable and one shared Derivative leaf per unknown index, made on first use:
+/// equations that share them allocate far fewer nodes.
+class LeafCache {
+ public:
+  const ExprPtr& variable(int index) { return leaf(variables_, index, false); }
+  const ExprPtr& derivative(int index) { return leaf(derivatives_, index, true); }
+
+ private:
+  const ExprPtr& leaf(std::vector<ExprPtr>& leaves, int index, bool isDerivative);
+  std::vector<ExprPtr> variables_, derivatives_;
+};
 
 }  // namespace ergon::expr
