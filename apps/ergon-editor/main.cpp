@@ -9,15 +9,11 @@
 #include <QTextStream>
 #include <QTimer>
 
-#include "ergon/base/large_page_heap.h"
 #include "window/figures_command.h"
 #include "window/main_window.h"
 #include "window/screenshot_command.h"
 
 int main(int argc, char** argv) {
-  // Large models build without waiting for page faults (see large_page_heap.h); before Qt
-  // allocates anything large.
-  ergon::reserveLargePageHeap();
   QApplication app(argc, argv);
   QApplication::setOrganizationName("Ergon");
   QApplication::setApplicationName("ergon-editor");

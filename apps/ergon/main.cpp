@@ -9,12 +9,9 @@
 #include "command_line.h"
 #include "command_massprops.h"
 #include "ergon/base/error.h"
-#include "ergon/base/large_page_heap.h"
 
 int main(int argc, char** argv) {
   using namespace ergon::cli;
-  // Large models build without waiting for page faults (see large_page_heap.h).
-  ergon::reserveLargePageHeap();
   // massprops has its own argument parsing (libs/geometry/cli).
   if (argc >= 2 && std::string(argv[1]) == "massprops") return massPropsCommand(argc - 1, argv + 1);
   try {

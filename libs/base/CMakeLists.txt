@@ -1,3 +1,3 @@
 ergon_add_library(base
-  SOURCES src/display.cpp src/file_io.cpp src/large_page_heap.cpp
+  SOURCES src/display.cpp src/file_io.cpp
   DEPS Threads::Threads)

@@ -9,7 +9,6 @@
 
 #include "ergon/base/error.h"
 #include "ergon/base/file_io.h"
-#include "ergon/base/large_page_heap.h"
 #include "json_tree_builder.h"
 
 namespace ergon::model {
@@ -537,10 +536,6 @@ Json componentJson(const Component& c, bool top) {
 }  // namespace
 
 Component parseComponent(const std::string& text, const std::string& fileName) {
-  // A model's build uses about 30 bytes of heap per byte of its file (measured on the chain
-  // benchmark's models, docs/performance.md): parsing, flattening, reducing, compiling.
-  constexpr std::size_t kBuildBytesPerFileByte = 30;
-  expectHeapGrowth(kBuildBytesPerFileByte * text.size());
   Json j;
   try {
     j = detail::parseJsonTree(text);
