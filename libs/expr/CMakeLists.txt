@@ -2,6 +2,7 @@
 ergon_add_library(expr
   SOURCES
     src/builders.cpp
+    src/linear_form.cpp
     src/node_pool.cpp
     src/parser.cpp
     src/resolve.cpp

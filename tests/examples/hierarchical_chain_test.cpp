@@ -23,14 +23,14 @@ TEST(HierarchicalChain, EquationCountsAndOverrides) {
   // 3 springs) = 56 unknowns. Equations per cell: 2 ports x 2 (equal effort, flow sum),
   // three 3-bond junctions x 3, I 2, C 2, R 1 = 18; 3 x 18 + Se 1 + Sf 1 = 56.
   // After reduction (algebraic unknowns linear with a constant coefficient are substituted
-  // when their definition has at most 24 nodes and no derivative): the 6 states stay, and
-  // two force variables whose definitions grow past 24 nodes along the chain are kept as
-  // algebraic unknowns with their junction equations: 8 x 8, index 1.
-  expectCounts(model, {56, 56, 8, 8});
+  // when their definition has at most 24 nodes and no derivative; the linear combinations
+  // that substitution makes are folded, so the force variables along the chain stay small
+  // enough to be substituted too): the 6 states alone, 6 x 6, an ODE (reduced index 0).
+  expectCounts(model, {56, 56, 6, 6});
   int algebraic = 0;
   for (const auto& u : model.reduced.system.unknowns) algebraic += u.role != dae::UnknownRole::State;
-  EXPECT_EQ(algebraic, 2);
-  expectIndex(model, 1, 1);
+  EXPECT_EQ(algebraic, 0);
+  expectIndex(model, 1, 0);
   // The overrides reach each instance.
   for (int i = 0; i < 3; ++i) {
     const std::string cell = "cell" + std::to_string(i + 1) + ".";

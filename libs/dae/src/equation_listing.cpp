@@ -50,11 +50,16 @@ std::string equationListing(const BuiltModel& model, const std::string& title) {
 
   out << "\nEliminated by reduction (" << (model.flat.system.unknowns.size() - model.reduced.system.unknowns.size())
       << "):\n";
+  std::vector<size_t> eliminated;
+  std::vector<expr::ExprPtr> leaves;
   for (size_t i = 0; i < model.flat.system.unknowns.size(); ++i) {
     if (model.reduced.reducedIndex[i] >= 0) continue;
-    out << "  " << model.allNames[i] << " = "
-        << show(solvedExpression(model, expr::variable(static_cast<int>(i))), sys) << "\n";
+    eliminated.push_back(i);
+    leaves.push_back(expr::variable(static_cast<int>(i)));
   }
+  const std::vector<expr::ExprPtr> values = solvedExpressions(model, leaves);
+  for (size_t k = 0; k < eliminated.size(); ++k)
+    out << "  " << model.allNames[eliminated[k]] << " = " << show(values[k], sys) << "\n";
 
   out << "\nOutputs (" << model.outputNames.size() << "):\n";
   for (size_t i = 0; i < model.outputNames.size(); ++i)

@@ -1,5 +1,6 @@
 #include "ergon/dae/model_build.h"
 
+#include <algorithm>
 #include <chrono>
 #include <future>
 #include <tuple>
@@ -71,32 +72,54 @@ void guessStartValues(EquationSystem& system) {
 
 }  // namespace
 
-ex::ExprPtr solvedExpression(const BuiltModel& b, const ex::ExprPtr& e) {
-  // Original unknowns to reduced ones (eliminated ones through their definitions) ...
-  ex::ExprPtr reduced = ex::substitute(e, [&](const ex::Node& leaf) -> ex::ExprPtr {
-    if (leaf.op == ex::Op::Variable) return b.reduced.valueOf(leaf.index);
-    if (leaf.op == ex::Op::Derivative) {
-      int r = b.reduced.reducedIndex[static_cast<size_t>(leaf.index)];
-      if (r < 0) throw InternalError("derivative of an eliminated unknown");
-      return ex::derivative(r);
+std::vector<ex::ExprPtr> solvedExpressions(const BuiltModel& b, const std::vector<ex::ExprPtr>& exprs) {
+  // The eliminated unknowns the expressions use, resolved together (one memo) ...
+  std::vector<int> used;
+  for (const auto& e : exprs)
+    ex::forEachNode(e, [&](const ex::Node& leaf) {
+      if (leaf.op == ex::Op::Variable) used.push_back(leaf.index);
+    });
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  const std::vector<ex::ExprPtr> values = b.reduced.valuesOf(used);
+  auto valueOf = [&](int v) -> const ex::ExprPtr& {
+    return values[static_cast<size_t>(std::lower_bound(used.begin(), used.end(), v) - used.begin())];
+  };
+  std::vector<ex::ExprPtr> out;
+  out.reserve(exprs.size());
+  for (const auto& e : exprs) {
+    // ... original unknowns to reduced ones (eliminated ones through their definitions) ...
+    ex::ExprPtr reduced = ex::substitute(e, [&](const ex::Node& leaf) -> ex::ExprPtr {
+      if (leaf.op == ex::Op::Variable) return valueOf(leaf.index);
+      if (leaf.op == ex::Op::Derivative) {
+        int r = b.reduced.reducedIndex[static_cast<size_t>(leaf.index)];
+        if (r < 0) throw InternalError("derivative of an eliminated unknown");
+        return ex::derivative(r);
+      }
+      return nullptr;
+    });
+    if (!b.indexReduced) {
+      out.push_back(std::move(reduced));
+      continue;
     }
-    return nullptr;
-  });
-  if (!b.indexReduced) return reduced;
-  // ... and reduced ones to those of the index-reduced system.
-  return ex::substitute(reduced, [&](const ex::Node& leaf) -> ex::ExprPtr {
-    if (leaf.op == ex::Op::Variable) return b.indexReduction.valueOf[static_cast<size_t>(leaf.index)];
-    if (leaf.op == ex::Op::Derivative) return b.indexReduction.derivativeOf[static_cast<size_t>(leaf.index)];
-    return nullptr;
-  });
+    // ... and reduced ones to those of the index-reduced system.
+    out.push_back(ex::substitute(reduced, [&](const ex::Node& leaf) -> ex::ExprPtr {
+      if (leaf.op == ex::Op::Variable) return b.indexReduction.valueOf[static_cast<size_t>(leaf.index)];
+      if (leaf.op == ex::Op::Derivative) return b.indexReduction.derivativeOf[static_cast<size_t>(leaf.index)];
+      return nullptr;
+    }));
+  }
+  return out;
 }
 
+ex::ExprPtr solvedExpression(const BuiltModel& b, const ex::ExprPtr& e) { return solvedExpressions(b, {e}).front(); }
+
 std::vector<ex::ExprPtr> allVariableExpressions(const BuiltModel& b) {
-  std::vector<ex::ExprPtr> out;
-  out.reserve(b.flat.system.unknowns.size());
-  for (size_t i = 0; i < b.flat.system.unknowns.size(); ++i)
-    out.push_back(solvedExpression(b, ex::variable(static_cast<int>(i))));
-  return out;
+  std::vector<ex::ExprPtr> leaves;
+  leaves.reserve(b.flat.system.unknowns.size());
+  ex::LeafCache cache;
+  for (size_t i = 0; i < b.flat.system.unknowns.size(); ++i) leaves.push_back(cache.variable(static_cast<int>(i)));
+  return solvedExpressions(b, leaves);
 }
 
 BuiltModel buildModel(const std::string& file, const BuildOptions& options) {
@@ -165,16 +188,18 @@ BuiltModel buildModel(model::Component document, const std::string& file,
 
   phase("index reduction");
   // Outputs as expressions of the solved system's unknowns.
+  std::vector<ex::ExprPtr> outputs;
   for (const auto& o : b.flat.outputs) {
     b.outputNames.push_back(o.name);
-    b.outputExpressions.push_back(solvedExpression(b, o.expr));
+    outputs.push_back(o.expr);
   }
+  b.outputExpressions = solvedExpressions(b, outputs);
   for (size_t i = 0; i < b.flat.system.unknowns.size(); ++i) b.allNames.push_back(b.flat.system.unknowns[i].name);
 
   // IPC blocks: what they send, over the solved unknowns. What they receive is held between
   // output times, so it may reach outputs but not the equations the solver integrates.
   for (IpcBlock block : b.flat.ipcBlocks) {
-    for (auto& in : block.inputs) in = solvedExpression(b, in);
+    block.inputs = solvedExpressions(b, block.inputs);
     b.ipcBlocks.push_back(std::move(block));
   }
   for (const auto& eq : b.solvedSystem.equations) {

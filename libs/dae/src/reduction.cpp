@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <unordered_map>
 #include <utility>
 
 #include "ergon/base/error.h"
 #include "ergon/expr/builders.h"
 #include "ergon/expr/differentiate.h"
+#include "ergon/expr/linear_form.h"
 #include "ergon/expr/resolve.h"
 
 namespace ergon::dae {
@@ -245,11 +247,12 @@ class Reducer {
       order_.push_back(v);
       replacement[static_cast<size_t>(v)] = def;
     }
+    // (Each equation's linear combinations folded, so that later substitutions start small.)
     for (size_t i = 0; i < residual_.size(); ++i) {
       if (!alive_[i]) continue;
-      residual_[i] = ex::substitute(residual_[i], [&](const ex::Node& leaf) -> ex::ExprPtr {
+      residual_[i] = ex::foldLinear(ex::substitute(residual_[i], [&](const ex::Node& leaf) -> ex::ExprPtr {
         return leaf.op == ex::Op::Variable ? replacement[static_cast<size_t>(leaf.index)] : nullptr;
-      });
+      }));
       checkContradiction(static_cast<int>(i));
     }
   }
@@ -332,7 +335,7 @@ class Reducer {
       ex::ExprPtr rest = ex::substitute(r, [&](const ex::Node& leaf) -> ex::ExprPtr {
         return leaf.op == ex::Op::Variable && leaf.index == v ? ex::constant(0.0) : nullptr;
       });
-      ex::ExprPtr def = ex::div(ex::neg(rest), slope);
+      ex::ExprPtr def = ex::foldLinear(ex::div(ex::neg(rest), slope));
       if (countUpTo(def, maxSize) > maxSize) continue;
       // A definition holding derivatives would carry them out of the equations, hiding
       // from the solver which unknowns are differential: such equations stay.
@@ -361,9 +364,11 @@ class Reducer {
     for (int j : users) {
       if (!alive_[static_cast<size_t>(j)]) continue;
       ex::ExprPtr& r = residual_[static_cast<size_t>(j)];
-      r = ex::substitute(r, [&](const ex::Node& leaf) -> ex::ExprPtr {
+      // The sums of sums that substitution makes are folded (1 - (1 - q/C)) = q/C, so that
+      // equations and the definitions made from them stay small.
+      r = ex::foldLinear(ex::substitute(r, [&](const ex::Node& leaf) -> ex::ExprPtr {
         return leaf.op == ex::Op::Variable && leaf.index == v ? def : nullptr;
-      });
+      }));
       checkContradiction(j);
       if (!alive_[static_cast<size_t>(j)]) continue;
       index(j);
@@ -434,22 +439,53 @@ ReducedSystem reduce(const EquationSystem& full, const ReductionOptions& options
   return Reducer(full, options).run();
 }
 
-ex::ExprPtr ReducedSystem::valueOf(int v) const {
-  if (resolved_.empty()) resolved_.resize(reducedIndex.size());
-  return resolve(v);
-}
+ex::ExprPtr ReducedSystem::valueOf(int v) const { return valuesOf({v}).front(); }
 
-// Original-numbered definition, resolved through other eliminated unknowns, renumbered.
-ex::ExprPtr ReducedSystem::resolve(int v) const {
-  ex::ExprPtr& cached = resolved_[static_cast<size_t>(v)];
-  if (cached) return cached;
-  int r = reducedIndex[static_cast<size_t>(v)];
-  if (r >= 0) return cached = leaves_.variable(r);
-  return cached = ex::substitute(definition[static_cast<size_t>(v)], [&](const ex::Node& leaf) -> ex::ExprPtr {
-    if (leaf.op == ex::Op::Variable) return resolve(leaf.index);
-    if (leaf.op == ex::Op::Derivative) return leaves_.derivative(reducedIndex[static_cast<size_t>(leaf.index)]);
-    return nullptr;
-  });
+// Original-numbered definitions resolved through the other eliminated unknowns they use,
+// renumbered; one memo for the whole batch. Iterative (a work stack), since chains of
+// definitions can be as long as the model is large.
+std::vector<ex::ExprPtr> ReducedSystem::valuesOf(const std::vector<int>& unknowns) const {
+  ex::LeafCache leaves;  // shared leaves, reduced numbering
+  std::unordered_map<int, ex::ExprPtr> resolved;
+  auto known = [&](int u) -> const ex::ExprPtr* {
+    const int r = reducedIndex[static_cast<size_t>(u)];
+    if (r >= 0) return &leaves.variable(r);
+    auto it = resolved.find(u);
+    return it == resolved.end() ? nullptr : &it->second;
+  };
+  std::vector<int> work;
+  std::vector<int> missing;
+  std::vector<ex::ExprPtr> out;
+  out.reserve(unknowns.size());
+  for (int v : unknowns) {
+    work.push_back(v);
+    while (!work.empty()) {
+      const int u = work.back();
+      if (known(u)) {
+        work.pop_back();
+        continue;
+      }
+      // Resolve the eliminated unknowns the definition uses first.
+      const ex::ExprPtr& def = definition[static_cast<size_t>(u)];
+      missing.clear();
+      ex::forEachNode(def, [&](const ex::Node& leaf) {
+        if (leaf.op == ex::Op::Variable && !known(leaf.index)) missing.push_back(leaf.index);
+      });
+      if (!missing.empty()) {
+        work.insert(work.end(), missing.begin(), missing.end());
+        continue;
+      }
+      work.pop_back();
+      ex::ExprPtr value = ex::foldLinear(ex::substitute(def, [&](const ex::Node& leaf) -> ex::ExprPtr {
+        if (leaf.op == ex::Op::Variable) return *known(leaf.index);
+        if (leaf.op == ex::Op::Derivative) return leaves.derivative(reducedIndex[static_cast<size_t>(leaf.index)]);
+        return nullptr;
+      }));
+      resolved.emplace(u, std::move(value));
+    }
+    out.push_back(*known(v));
+  }
+  return out;
 }
 
 }  // namespace ergon::dae

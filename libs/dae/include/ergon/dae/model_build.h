@@ -54,6 +54,9 @@ struct BuiltModel {
 /// An expression over the flat system's unknowns (as outputs are written), rewritten over
 /// the unknowns of `model.solvedSystem`.
 expr::ExprPtr solvedExpression(const BuiltModel& model, const expr::ExprPtr& e);
+/// solvedExpression for many expressions at once (the eliminated unknowns they share are
+/// resolved once).
+std::vector<expr::ExprPtr> solvedExpressions(const BuiltModel& model, const std::vector<expr::ExprPtr>& exprs);
 
 /// Every original unknown's value over the solved system's unknowns, in `allNames` order
 /// (computed on request: large models have many).

@@ -28,17 +28,14 @@ struct ReducedSystem {
 
   /// The value of original unknown `v` as an expression of the remaining unknowns
   /// (Variable/Derivative leaves in reduced numbering); kept unknowns map to themselves.
-  /// Resolved on first use and cached, so building a model costs nothing for the thousands
-  /// of eliminated unknowns nobody asks about.
+  /// Resolved on request (nothing is cached: the system stays immutable and shareable), so
+  /// building a model costs nothing for the thousands of eliminated unknowns nobody asks about.
   expr::ExprPtr valueOf(int v) const;
+  /// valueOf for many unknowns at once, resolving shared definitions once.
+  std::vector<expr::ExprPtr> valuesOf(const std::vector<int>& unknowns) const;
   int aliasCount = 0;          ///< unknowns eliminated as +-another unknown or a constant
   int substitutedCount = 0;    ///< unknowns eliminated by substituting their definition
   int removedEquations = 0;
-
- private:
-  expr::ExprPtr resolve(int v) const;
-  mutable std::vector<expr::ExprPtr> resolved_;  ///< cache, over original numbering
-  mutable expr::LeafCache leaves_;               ///< shared leaves, reduced numbering
 };
 
 /// Reduces `full`. Throws InputError when an equation reduces to a contradiction (0 = c,

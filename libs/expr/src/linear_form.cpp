@@ -1,0 +1,231 @@
+// Linear combinations: collecting, rebuilding and folding them (see linear_form.h).
+
+#include "ergon/expr/linear_form.h"
+
+#include <unordered_map>
+#include <utility>
+
+#include "ergon/expr/builders.h"
+
+namespace ergon::expr {
+
+namespace {
+
+// True for the operators a linear combination is made of: +, -, unary minus, and a product
+// or quotient with a constant factor (the quotient by a constant denominator only).
+bool isLinearOperator(const Node& n) {
+  switch (n.op) {
+    case Op::Add: case Op::Sub: case Op::Neg: return true;
+    case Op::Mul: return n.args[0]->op == Op::Constant || n.args[1]->op == Op::Constant;
+    case Op::Div: return n.args[1]->op == Op::Constant;
+    default: return false;
+  }
+}
+
+// Sums coefficients per distinct term: leaves by what they stand for (the same unknown,
+// derivative, time or external slot), other nodes by identity. Small forms search linearly;
+// large ones (long junction sums) through a hash map.
+class TermAccumulator {
+ public:
+  explicit TermAccumulator(LinearForm& form) : form_(form) {}
+
+  void add(const ExprPtr& term, double coefficient) {
+    const Key key = keyOf(*term);
+    size_t at = find(key);
+    if (at == kAbsent) {
+      at = form_.terms.size();
+      form_.terms.push_back({term, 0.0});
+      keys_.push_back(key);
+      if (!index_.empty() || keys_.size() > kLinearSearch) indexAll();
+    }
+    form_.terms[at].coefficient += coefficient;
+  }
+
+  /// Drops the terms whose coefficients cancelled, keeping the order of the others.
+  void dropCancelled() {
+    size_t kept = 0;
+    for (auto& t : form_.terms)
+      if (t.coefficient != 0.0) form_.terms[kept++] = std::move(t);
+    form_.terms.resize(kept);
+  }
+
+ private:
+  // (op, index) for Variable, Derivative, External and Time leaves; the node otherwise.
+  struct Key {
+    const Node* node;
+    int op;
+    int index;
+    bool operator==(const Key& o) const { return node == o.node && op == o.op && index == o.index; }
+  };
+  struct KeyHash {
+    size_t operator()(const Key& k) const {
+      return std::hash<const void*>()(k.node) ^ (static_cast<size_t>(k.op) * 0x9e3779b97f4a7c15ULL) ^
+             (static_cast<size_t>(static_cast<unsigned>(k.index)) << 7);
+    }
+  };
+  static constexpr size_t kAbsent = static_cast<size_t>(-1);
+  static constexpr size_t kLinearSearch = 16;
+
+  static Key keyOf(const Node& n) {
+    switch (n.op) {
+      case Op::Variable: case Op::Derivative: case Op::External: return {nullptr, static_cast<int>(n.op), n.index};
+      case Op::Time: return {nullptr, static_cast<int>(n.op), 0};
+      default: return {&n, -1, 0};
+    }
+  }
+
+  size_t find(const Key& key) const {
+    if (!index_.empty()) {
+      auto it = index_.find(key);
+      return it == index_.end() ? kAbsent : it->second;
+    }
+    for (size_t k = 0; k < keys_.size(); ++k)
+      if (keys_[k] == key) return k;
+    return kAbsent;
+  }
+
+  // Moves from linear search to the hash map once the form has grown past kLinearSearch,
+  // and keeps the map complete from then on.
+  void indexAll() {
+    for (size_t k = index_.size(); k < keys_.size(); ++k) index_.emplace(keys_[k], k);
+  }
+
+  LinearForm& form_;
+  std::vector<Key> keys_;
+  std::unordered_map<Key, size_t, KeyHash> index_;
+};
+
+// Collects the linear structure of `e` into `form`; every term passes through `mapTerm`
+// (identity for linearForm, the folded term for foldLinear). Iterative: a stack of
+// (node, scale) pairs.
+template <class MapTerm>
+void collect(const ExprPtr& e, LinearForm& form, const MapTerm& mapTerm) {
+  TermAccumulator terms(form);
+  std::vector<std::pair<const ExprPtr*, double>> pending{{&e, 1.0}};
+  while (!pending.empty()) {
+    auto [p, scale] = pending.back();
+    pending.pop_back();
+    const Node& n = **p;
+    if (n.op == Op::Constant) {
+      form.constant += scale * n.value;
+      continue;
+    }
+    if (!isLinearOperator(n)) {
+      terms.add(mapTerm(*p), scale);
+      continue;
+    }
+    // Pushed right operand first, so that terms come out in written order.
+    switch (n.op) {
+      case Op::Add:
+        pending.push_back({&n.args[1], scale});
+        pending.push_back({&n.args[0], scale});
+        break;
+      case Op::Sub:
+        pending.push_back({&n.args[1], -scale});
+        pending.push_back({&n.args[0], scale});
+        break;
+      case Op::Neg:
+        pending.push_back({&n.args[0], -scale});
+        break;
+      case Op::Mul:
+        if (n.args[0]->op == Op::Constant) pending.push_back({&n.args[1], scale * n.args[0]->value});
+        else pending.push_back({&n.args[0], scale * n.args[1]->value});
+        break;
+      default:  // Div by a constant
+        pending.push_back({&n.args[0], scale / n.args[1]->value});
+        break;
+    }
+  }
+  terms.dropCancelled();
+}
+
+// The operator nodes whose folded versions `n`'s folded version is made of: the terms of a
+// linear combination, or the operands of any other operator (leaves need no folding).
+void foldInputs(const ExprPtr& n, std::vector<const ExprPtr*>& out) {
+  out.clear();
+  if (!isLinearOperator(*n)) {
+    for (const auto& a : n->args)
+      if (!a->args.empty()) out.push_back(&a);
+    return;
+  }
+  std::vector<const ExprPtr*> pending{&n};
+  while (!pending.empty()) {
+    const ExprPtr& x = *pending.back();
+    pending.pop_back();
+    if (x->args.empty()) continue;
+    if (!isLinearOperator(*x)) {
+      out.push_back(&x);
+      continue;
+    }
+    for (const auto& a : x->args) pending.push_back(&a);
+  }
+}
+
+}  // namespace
+
+LinearForm linearForm(const ExprPtr& e) {
+  LinearForm form;
+  collect(e, form, [](const ExprPtr& term) -> const ExprPtr& { return term; });
+  return form;
+}
+
+ExprPtr fromLinearForm(const LinearForm& form) {
+  std::vector<ExprPtr> parts;
+  parts.reserve(form.terms.size() + 1);
+  for (const auto& [term, c] : form.terms) {
+    if (c == 1.0) parts.push_back(term);
+    else if (c == -1.0) parts.push_back(neg(term));
+    else if (c < 0.0) parts.push_back(neg(mul(constant(-c), term)));
+    else parts.push_back(mul(constant(c), term));
+  }
+  if (form.constant != 0.0 || parts.empty()) parts.push_back(constant(form.constant));
+  return sum(parts);
+}
+
+ExprPtr foldLinear(const ExprPtr& e) {
+  if (e->args.empty()) return e;
+  // Post-order over the operator nodes, iteratively; each node folded once (memo by node).
+  std::unordered_map<const Node*, ExprPtr> folded;
+  auto foldedOf = [&](const ExprPtr& x) -> const ExprPtr& {
+    if (x->args.empty()) return x;
+    return folded.at(x.get());
+  };
+  std::vector<std::pair<const ExprPtr*, bool>> stack{{&e, false}};
+  std::vector<const ExprPtr*> inputs;
+  while (!stack.empty()) {
+    auto& [p, expanded] = stack.back();
+    const ExprPtr& n = *p;
+    if (folded.count(n.get())) {
+      stack.pop_back();
+      continue;
+    }
+    if (!expanded) {
+      expanded = true;
+      foldInputs(n, inputs);
+      for (const ExprPtr* input : inputs)
+        if (!folded.count(input->get())) stack.push_back({input, false});
+      continue;
+    }
+    stack.pop_back();
+    // A linear combination is rebuilt from its folded terms; another operator is rebuilt
+    // when one of its operands folded.
+    ExprPtr result;
+    if (isLinearOperator(*n)) {
+      LinearForm form;
+      collect(n, form, foldedOf);
+      result = fromLinearForm(form);
+    } else {
+      std::vector<ExprPtr> args;
+      bool changed = false;
+      for (const auto& a : n->args) {
+        args.push_back(foldedOf(a));
+        changed = changed || args.back() != a;
+      }
+      result = changed ? make(n->op, std::move(args), n->index) : n;
+    }
+    folded.emplace(n.get(), std::move(result));
+  }
+  return folded.at(e.get());
+}
+
+}  // namespace ergon::expr
