@@ -3,7 +3,10 @@ project(Ergon VERSION 0.1.0 LANGUAGES C CXX)
 
 # Options, all prefixed ERGON_.
 option(ERGON_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
-option(ERGON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# ERGON_SANITIZE: OFF, ON or address (AddressSanitizer and UndefinedBehaviorSanitizer), thread
+# (ThreadSanitizer).
+set(ERGON_SANITIZE OFF CACHE STRING "Sanitizers: OFF, ON/address (ASan + UBSan) or thread (TSan)")
+set_property(CACHE ERGON_SANITIZE PROPERTY STRINGS OFF ON address thread)
 option(ERGON_BUILD_TESTS "Build the test suite" ON)
 option(ERGON_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" ON)
 option(ERGON_BUILD_FUZZERS "Build libFuzzer targets (needs clang); off: fuzz corpora run through a plain driver" OFF)

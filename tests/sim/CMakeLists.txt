@@ -1,6 +1,8 @@
-# Tests of libs/sim beyond simulation_test.cpp (in tests/dae): IPC blocks and their peers.
+# Tests of libs/sim beyond simulation_test.cpp (in tests/dae): IPC blocks and their peers,
+# concurrent runs of one built model.
 ergon_add_test(sim_tests
   SOURCES
+    concurrent_runs_test.cpp
     ipc_exchange_test.cpp
   DEPS Ergon::sim)
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/dae)

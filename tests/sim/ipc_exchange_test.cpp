@@ -164,7 +164,13 @@ TEST(IpcExchange, APeerThatRefusesToStartIsNotUsed) {
   SimulationResult r = runWith(model, peer);
   ASSERT_EQ(r.run.status, solver::RunStatus::Finished) << r.run.message;
   EXPECT_EQ(peer->calls, 0);
-  EXPECT_EQ(r.table.columns, (std::vector<std::string>{"t", "x"}));
+  // The declared outputs stay, empty.
+  ASSERT_EQ(r.table.columns, (std::vector<std::string>{"t", "x", "s", "twice"}));
+  ASSERT_FALSE(r.table.rows.empty());
+  for (const auto& row : r.table.rows) {
+    EXPECT_TRUE(std::isnan(row[2]));
+    EXPECT_TRUE(std::isnan(row[3]));
+  }
   EXPECT_NE(notesOf(r).find("ipc block 'peer': refused for the test"), std::string::npos) << notesOf(r);
 }
 

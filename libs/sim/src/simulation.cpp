@@ -47,17 +47,10 @@ class IpcPeers {
 
   bool empty() const { return peers_.empty(); }
 
-  /// Whether every peer has connected or refused; with `wait`, waits until they have.
-  bool started(bool wait) {
-    for (auto& peer : peers_)
-      if (!peer.thread->started(wait)) return false;
-    return true;
-  }
-
-  /// After started(): whether the block at `path` has a connected peer.
-  bool connected(const std::string& path) {
-    for (auto& peer : peers_)
-      if (peer.thread->block().path == path) return peer.thread->connected();
+  /// Whether the run has a peer for the block at `path` (connected or not).
+  bool has(const std::string& path) const {
+    for (const auto& peer : peers_)
+      if (peer.thread->block().path == path) return true;
     return false;
   }
 
@@ -110,8 +103,8 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   IpcPeers ipc(model, request);  // the peers start connecting now, while the run goes on
 
   // The columns: the outputs (or all variables); outputs that need the returns of an IPC
-  // block without a connected peer are left out. Chosen once every peer has connected or
-  // refused: until then samples wait (see below).
+  // block the run has no peer for are left out. A peer that refuses, dies before connecting
+  // or fails later leaves its columns in place, empty (NaN) where it gave no answer.
   std::vector<std::string> names;
   std::vector<expr::ExprPtr> exprs;
   std::unique_ptr<dae::OutputEvaluator> evaluator;
@@ -127,7 +120,7 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
         size_t needs = model.ipcBlocks.size();
         for (size_t b = 0; b < model.ipcBlocks.size() && needs == model.ipcBlocks.size(); ++b) {
           const auto& block = model.ipcBlocks[b];
-          if (!ipc.connected(block.path) &&
+          if (!ipc.has(block.path) &&
               expr::usesExternal(model.outputExpressions[i], block.firstSlot, static_cast<int>(block.returnNames.size())))
             needs = b;
         }
@@ -175,14 +168,10 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   std::deque<Sample> waiting;
   size_t rowsMade = 0;
   const std::vector<double> noReturns(static_cast<size_t>(model.flat.externalCount), std::nan(""));
-  if (ipc.empty()) chooseColumns();
+  chooseColumns();
   // Makes the rows of the waiting samples whose answers are in, oldest first; with `wait`,
   // waits for answers until at most `keep` samples are left waiting.
   auto makeRows = [&](bool wait, size_t keep) {
-    if (!evaluator) {
-      if (!ipc.started(wait)) return;
-      chooseColumns();
-    }
     for (; !waiting.empty(); waiting.pop_front(), ++rowsMade) {
       const double* externals = ipc.returns(rowsMade, wait && waiting.size() > keep);
       if (!externals) return;

@@ -26,7 +26,8 @@ struct RunRequest {
   /// plots choose from. Ignored with allVariables.
   bool outputsAndVariables = false;
   /// Peers of the model's IPC blocks, by block path ("visual"). Outputs that use the returns
-  /// of a block without a peer are left out of the table (with a note).
+  /// of a block without a peer are left out of the table (with a note); with a peer that
+  /// refuses or fails, they stay, empty (NaN) where it gave no answer.
   std::map<std::string, std::shared_ptr<Exchange>> exchanges;
 };
 
