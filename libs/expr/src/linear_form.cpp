@@ -95,11 +95,20 @@ class TermAccumulator {
   std::unordered_map<Key, size_t, KeyHash> index_;
 };
 
+// What collect() met on its way, to tell whether rebuilding from the form would change the
+// tree at all.
+struct CollectCensus {
+  int termUses = 0;       ///< terms met (a term met twice counts twice)
+  int constants = 0;      ///< constant operands met outside products and quotients
+  int scaledSums = 0;     ///< products or quotients by a constant whose other operand is a sum
+  bool mappedTerm = false;///< some term came back from mapTerm as another node
+};
+
 // Collects the linear structure of `e` into `form`; every term passes through `mapTerm`
 // (identity for linearForm, the folded term for foldLinear). Iterative: a stack of
 // (node, scale) pairs.
 template <class MapTerm>
-void collect(const ExprPtr& e, LinearForm& form, const MapTerm& mapTerm) {
+void collect(const ExprPtr& e, LinearForm& form, const MapTerm& mapTerm, CollectCensus* census = nullptr) {
   TermAccumulator terms(form);
   std::vector<std::pair<const ExprPtr*, double>> pending{{&e, 1.0}};
   while (!pending.empty()) {
@@ -108,11 +117,21 @@ void collect(const ExprPtr& e, LinearForm& form, const MapTerm& mapTerm) {
     const Node& n = **p;
     if (n.op == Op::Constant) {
       form.constant += scale * n.value;
+      if (census) ++census->constants;
       continue;
     }
     if (!isLinearOperator(n)) {
-      terms.add(mapTerm(*p), scale);
+      const ExprPtr& mapped = mapTerm(*p);
+      if (census) {
+        ++census->termUses;
+        census->mappedTerm = census->mappedTerm || mapped != *p;
+      }
+      terms.add(mapped, scale);
       continue;
+    }
+    if (census && (n.op == Op::Mul || n.op == Op::Div)) {
+      const ExprPtr& other = n.op == Op::Mul && n.args[0]->op == Op::Constant ? n.args[1] : n.args[0];
+      if (isLinearOperator(*other)) ++census->scaledSums;
     }
     // Pushed right operand first, so that terms come out in written order.
     switch (n.op) {
@@ -182,20 +201,53 @@ ExprPtr fromLinearForm(const LinearForm& form) {
   return sum(parts);
 }
 
+namespace {
+
+// The folded version of each operator node met, by node: a short list searched linearly for
+// the small trees of most equations, a hash map once it grows.
+class FoldMemo {
+ public:
+  const ExprPtr* find(const Node* n) const {
+    if (!map_.empty()) {
+      auto it = map_.find(n);
+      return it == map_.end() ? nullptr : &it->second;
+    }
+    for (const auto& [node, result] : list_)
+      if (node == n) return &result;
+    return nullptr;
+  }
+  void add(const Node* n, ExprPtr result) {
+    if (map_.empty() && list_.size() < kLinearSearch) {
+      list_.emplace_back(n, std::move(result));
+      return;
+    }
+    if (map_.empty())
+      for (auto& [node, r] : list_) map_.emplace(node, std::move(r));
+    map_.emplace(n, std::move(result));
+  }
+
+ private:
+  static constexpr size_t kLinearSearch = 32;
+  std::vector<std::pair<const Node*, ExprPtr>> list_;
+  std::unordered_map<const Node*, ExprPtr> map_;
+};
+
+}  // namespace
+
 ExprPtr foldLinear(const ExprPtr& e) {
   if (e->args.empty()) return e;
   // Post-order over the operator nodes, iteratively; each node folded once (memo by node).
-  std::unordered_map<const Node*, ExprPtr> folded;
+  FoldMemo folded;
   auto foldedOf = [&](const ExprPtr& x) -> const ExprPtr& {
     if (x->args.empty()) return x;
-    return folded.at(x.get());
+    return *folded.find(x.get());
   };
   std::vector<std::pair<const ExprPtr*, bool>> stack{{&e, false}};
   std::vector<const ExprPtr*> inputs;
   while (!stack.empty()) {
     auto& [p, expanded] = stack.back();
     const ExprPtr& n = *p;
-    if (folded.count(n.get())) {
+    if (folded.find(n.get())) {
       stack.pop_back();
       continue;
     }
@@ -203,7 +255,7 @@ ExprPtr foldLinear(const ExprPtr& e) {
       expanded = true;
       foldInputs(n, inputs);
       for (const ExprPtr* input : inputs)
-        if (!folded.count(input->get())) stack.push_back({input, false});
+        if (!folded.find(input->get())) stack.push_back({input, false});
       continue;
     }
     stack.pop_back();
@@ -211,9 +263,14 @@ ExprPtr foldLinear(const ExprPtr& e) {
     // when one of its operands folded.
     ExprPtr result;
     if (isLinearOperator(*n)) {
+      // Kept as it is when the form has nothing to merge, fold or distribute.
       LinearForm form;
-      collect(n, form, foldedOf);
-      result = fromLinearForm(form);
+      CollectCensus census;
+      collect(n, form, foldedOf, &census);
+      const bool same = !census.mappedTerm && census.scaledSums == 0 && census.constants <= 1 &&
+                        static_cast<int>(form.terms.size()) == census.termUses &&
+                        (census.constants == 0 || form.constant != 0.0);
+      result = same ? n : fromLinearForm(form);
     } else {
       std::vector<ExprPtr> args;
       bool changed = false;
@@ -223,9 +280,9 @@ ExprPtr foldLinear(const ExprPtr& e) {
       }
       result = changed ? make(n->op, std::move(args), n->index) : n;
     }
-    folded.emplace(n.get(), std::move(result));
+    folded.add(n.get(), std::move(result));
   }
-  return folded.at(e.get());
+  return *folded.find(e.get());
 }
 
 }  // namespace ergon::expr
