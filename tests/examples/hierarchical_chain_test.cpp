@@ -28,7 +28,8 @@ TEST(HierarchicalChain, EquationCountsAndOverrides) {
   // enough to be substituted too): the 6 states alone, 6 x 6, an ODE (reduced index 0).
   expectCounts(model, {56, 56, 6, 6});
   int algebraic = 0;
-  for (const auto& u : model.reduced.system.unknowns) algebraic += u.role != dae::UnknownRole::State;
+  for (const auto& u : model.reduced.system.unknowns)
+    algebraic += u.role != dae::UnknownRole::State;
   EXPECT_EQ(algebraic, 0);
   expectIndex(model, 1, 0);
   // The overrides reach each instance.
@@ -44,8 +45,10 @@ TEST(HierarchicalChain, MatchesRk4AndStaticDeflection) {
   const ExampleRun run = runExample("examples/hierarchical-chain.bgm");
   expectCleanRun(run);
   const auto t = run.column("t");
-  const std::array<std::vector<double>, 3> x = {run.column("x1"), run.column("x2"), run.column("x3")};
-  const std::array<std::vector<double>, 3> v = {run.column("v1"), run.column("v2"), run.column("v3")};
+  const std::array<std::vector<double>, 3> x = {run.column("x1"), run.column("x2"),
+                                                run.column("x3")};
+  const std::array<std::vector<double>, 3> v = {run.column("v1"), run.column("v2"),
+                                                run.column("v3")};
 
   // Reference ODE, states (p1, p2, p3, q1, q2, q3), q_i the compression of spring i:
   //   v_i = p_i/m_i, v_4 = 0 (wall); F_i = k_i q_i + b_i (v_i - v_{i+1});
@@ -54,9 +57,10 @@ TEST(HierarchicalChain, MatchesRk4AndStaticDeflection) {
   std::function<X(double, const X&)> f = [](double, const X& s) {
     std::array<double, 4> vel{s[0] / kMass[0], s[1] / kMass[1], s[2] / kMass[2], 0.0};
     std::array<double, 3> force{};
-    for (size_t i = 0; i < 3; ++i) force[i] = kStiff[i] * s[3 + i] + kDamp[i] * (vel[i] - vel[i + 1]);
-    return X{kF - force[0], force[0] - force[1], force[1] - force[2],
-             vel[0] - vel[1], vel[1] - vel[2], vel[2] - vel[3]};
+    for (size_t i = 0; i < 3; ++i)
+      force[i] = kStiff[i] * s[3 + i] + kDamp[i] * (vel[i] - vel[i + 1]);
+    return X{kF - force[0],   force[0] - force[1], force[1] - force[2],
+             vel[0] - vel[1], vel[1] - vel[2],     vel[2] - vel[3]};
   };
   // RK4 with h = 1 ms: the eigenvalues of this ODE (computed offline) are -5.10 +- 2.31i,
   // -2.69 +- 2.64i and -0.37 +- 1.45i 1/s, so |lambda h| < 0.006 and the RK4 global error
@@ -85,7 +89,8 @@ TEST(HierarchicalChain, MatchesRk4AndStaticDeflection) {
   const double d3 = kF / kStiff[2], d2 = kF / kStiff[1], d1 = kF / kStiff[0];
   const std::array<double, 3> xs = {d1 + d2 + d3, d2 + d3, d3};
   double errStatic = 0.0;
-  for (size_t i = 0; i < 3; ++i) errStatic = std::max(errStatic, std::abs(x[i].back() - xs[i]));
+  for (size_t i = 0; i < 3; ++i)
+    errStatic = std::max(errStatic, std::abs(x[i].back() - xs[i]));
   // Bound: 100*(rtol*x1 + atol); the slowest mode decays as e^{-0.37 t}, so after 60 s
   // the transient is e^{-22} ~ 3e-10 of the initial offset (~1e-10 m), far below it.
   const double bStatic = 100.0 * (run.rtol() * xs[0] + run.atol());

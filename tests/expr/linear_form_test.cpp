@@ -63,7 +63,8 @@ TEST(LinearForm, NonLinearTermsAndTheirOperandsFold) {
   const LinearForm form = linearForm(add(s, mul(constant(2.0), s)));
   ASSERT_EQ(form.terms.size(), 1u);
   EXPECT_DOUBLE_EQ(form.terms[0].coefficient, 3.0);
-  EXPECT_EQ(toString(foldLinear(parseXyz("sin(1 - (1 - x)) + y*(z - (z - 2))"))), "sin(y[0]) + y[1]*2");
+  EXPECT_EQ(toString(foldLinear(parseXyz("sin(1 - (1 - x)) + y*(z - (z - 2))"))),
+            "sin(y[0]) + y[1]*2");
   // A leaf or an expression with nothing to fold comes back as it is.
   const ExprPtr x = parseXyz("x");
   EXPECT_EQ(foldLinear(x), x);
@@ -75,10 +76,12 @@ TEST(LinearForm, NonLinearTermsAndTheirOperandsFold) {
 TEST(LinearForm, LongSumsMergeThroughTheMap) {
   std::vector<ExprPtr> terms;
   LeafCache leaves;
-  for (int k = 0; k < 3000; ++k) terms.push_back(mul(constant(1.0 + k % 3), leaves.variable(k % 1000)));
+  for (int k = 0; k < 3000; ++k)
+    terms.push_back(mul(constant(1.0 + k % 3), leaves.variable(k % 1000)));
   const LinearForm form = linearForm(sum(terms));
   ASSERT_EQ(form.terms.size(), 1000u);
-  for (const auto& term : form.terms) EXPECT_DOUBLE_EQ(term.coefficient, 6.0) << term.term->index;
+  for (const auto& term : form.terms)
+    EXPECT_DOUBLE_EQ(term.coefficient, 6.0) << term.term->index;
 }
 
 // Random smooth expressions: sums, differences, negations, constant factors and divisors, and
@@ -90,17 +93,30 @@ class RandomSmooth {
   ExprPtr operator()(int depth) {
     const int k = std::uniform_int_distribution<int>(0, depth <= 0 ? 3 : 10)(rng_);
     switch (k) {
-      case 0: return constant(std::uniform_real_distribution<double>(-5.0, 5.0)(rng_));
-      case 1: return leaves_.variable(std::uniform_int_distribution<int>(0, 2)(rng_));
-      case 2: return leaves_.derivative(0);
-      case 3: return timeNode();
-      case 4: return add((*this)(depth - 1), (*this)(depth - 1));
-      case 5: return sub((*this)(depth - 1), (*this)(depth - 1));
-      case 6: return neg((*this)(depth - 1));
-      case 7: return mul(constant(std::uniform_real_distribution<double>(-3.0, 3.0)(rng_)), (*this)(depth - 1));
-      case 8: return div((*this)(depth - 1), constant(std::uniform_real_distribution<double>(0.5, 4.0)(rng_)));
-      case 9: return make(Op::Sin, {(*this)(depth - 1)});
-      default: return make(Op::Atan, {(*this)(depth - 1)});
+      case 0:
+        return constant(std::uniform_real_distribution<double>(-5.0, 5.0)(rng_));
+      case 1:
+        return leaves_.variable(std::uniform_int_distribution<int>(0, 2)(rng_));
+      case 2:
+        return leaves_.derivative(0);
+      case 3:
+        return timeNode();
+      case 4:
+        return add((*this)(depth - 1), (*this)(depth - 1));
+      case 5:
+        return sub((*this)(depth - 1), (*this)(depth - 1));
+      case 6:
+        return neg((*this)(depth - 1));
+      case 7:
+        return mul(constant(std::uniform_real_distribution<double>(-3.0, 3.0)(rng_)),
+                   (*this)(depth - 1));
+      case 8:
+        return div((*this)(depth - 1),
+                   constant(std::uniform_real_distribution<double>(0.5, 4.0)(rng_)));
+      case 9:
+        return make(Op::Sin, {(*this)(depth - 1)});
+      default:
+        return make(Op::Atan, {(*this)(depth - 1)});
     }
   }
 
@@ -116,7 +132,8 @@ TEST(LinearForm, FoldingKeepsTheValueOfRandomExpressions) {
   for (int k = 0; k < 3000; ++k) {
     const ExprPtr e = random(6);
     const double before = valueAt(e, y);
-    EXPECT_NEAR(valueAt(foldLinear(e), y), before, 1e-11 * (1.0 + std::fabs(before))) << toString(e);
+    EXPECT_NEAR(valueAt(foldLinear(e), y), before, 1e-11 * (1.0 + std::fabs(before)))
+        << toString(e);
   }
 }
 

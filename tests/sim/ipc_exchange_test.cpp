@@ -44,8 +44,8 @@ const char* kModel = R"(
 // A peer computing from what it gets; it can refuse to start or fail at one exchange.
 class FakePeer : public Exchange {
  public:
-  int failAt = -1;              ///< exchange number (0-based) that fails; -1: none
-  int delayMicroseconds = 0;    ///< how long each exchange takes
+  int failAt = -1;            ///< exchange number (0-based) that fails; -1: none
+  int delayMicroseconds = 0;  ///< how long each exchange takes
   bool refuse = false;
   int calls = 0;
   int ended = 0;
@@ -64,7 +64,8 @@ class FakePeer : public Exchange {
       error = "the peer went away";
       return false;
     }
-    if (delayMicroseconds > 0) std::this_thread::sleep_for(std::chrono::microseconds(delayMicroseconds));
+    if (delayMicroseconds > 0)
+      std::this_thread::sleep_for(std::chrono::microseconds(delayMicroseconds));
     seen.emplace_back(t, sent);
     received = {sent[0] + sent[1], sent[0] * sent[1]};
     return true;
@@ -82,7 +83,8 @@ SimulationResult runWith(const dae::BuiltModel& model, const std::shared_ptr<Fak
 // Joins a run's notes for matching.
 std::string notesOf(const SimulationResult& r) {
   std::string all;
-  for (const auto& n : r.notes) all += n + "\n";
+  for (const auto& n : r.notes)
+    all += n + "\n";
   return all;
 }
 
@@ -97,7 +99,8 @@ TEST(IpcExchange, SendsTheInputsAtEachOutputTimeAndHoldsTheReturns) {
   ASSERT_EQ(r.table.rows.size(), 11u);
   ASSERT_EQ(peer->seen.size(), 11u);
   EXPECT_EQ(peer->ended, 1);
-  const int x = columnIndex(r.table, "x"), s = columnIndex(r.table, "s"), twice = columnIndex(r.table, "twice");
+  const int x = columnIndex(r.table, "x"), s = columnIndex(r.table, "s"),
+            twice = columnIndex(r.table, "twice");
   ASSERT_GE(twice, 0);
   for (size_t k = 0; k < r.table.rows.size(); ++k) {
     const auto& row = r.table.rows[k];
@@ -150,7 +153,8 @@ TEST(IpcExchange, APeerThatFailsMidRunLeavesItsColumnsEmptyAndTheRunGoesOn) {
     EXPECT_NEAR(r.table.rows[k][x], std::exp(-r.table.rows[k][0]), 1e-8);
   }
   EXPECT_NE(notesOf(r).find("ipc block 'peer' at t = 0.4 s: the peer went away; the run goes on"),
-            std::string::npos) << notesOf(r);
+            std::string::npos)
+      << notesOf(r);
   // Empty fields in the CSV from then on.
   const std::string csv = toCsv(r.table);
   EXPECT_NE(csv.find("\n0.4,"), std::string::npos);
@@ -171,7 +175,8 @@ TEST(IpcExchange, APeerThatRefusesToStartIsNotUsed) {
     EXPECT_TRUE(std::isnan(row[2]));
     EXPECT_TRUE(std::isnan(row[3]));
   }
-  EXPECT_NE(notesOf(r).find("ipc block 'peer': refused for the test"), std::string::npos) << notesOf(r);
+  EXPECT_NE(notesOf(r).find("ipc block 'peer': refused for the test"), std::string::npos)
+      << notesOf(r);
 }
 
 TEST(IpcExchange, OutputsOfAnUnconnectedBlockAreLeftOutWithANote) {
@@ -186,12 +191,14 @@ TEST(IpcExchange, OutputsOfAnUnconnectedBlockAreLeftOutWithANote) {
 TEST(IpcExchange, ReturnsInTheEquationsAreRefusedNamingTheElement) {
   std::string model = kModel;
   // Feed a return into the integrator's input: the dynamics would see a held value.
-  model.replace(model.find(R"({"from": "minus", "to": "x"})"), 28, R"({"from": "peer.s", "to": "x"})");
+  model.replace(model.find(R"({"from": "minus", "to": "x"})"), 28,
+                R"({"from": "peer.s", "to": "x"})");
   try {
     buildInline(model);
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("uses values returned by an ipc block"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("uses values returned by an ipc block"), std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("element x"), std::string::npos) << e.what();
   }
 }
@@ -205,7 +212,8 @@ TEST(IpcExchange, BadBlocksAreRefusedNamingTheElement) {
       {R"("returns": ["s", "prod"])", R"("returns": ["s", "s"])", "names \"s\" twice"},
       {R"("returns": ["s", "prod"])", R"("returns": ["s", "1x"])", "must be an array of names"},
       {R"("inputs": ["a", "b"], )", "", "needs \"inputs\""},
-      {R"("expr": "2*peer.prod")", R"("expr": "2*peer.nothing")", "returns s, prod, not \"nothing\""},
+      {R"("expr": "2*peer.prod")", R"("expr": "2*peer.nothing")",
+       "returns s, prod, not \"nothing\""},
   };
   for (const auto& c : cases) {
     std::string model = kModel;

@@ -27,29 +27,34 @@ std::string equationListing(const BuiltModel& model, const std::string& title) {
   std::ostringstream out;
 
   out << "Model " << title << "\n\nParameters (" << model.flat.parameters.size() << "):\n";
-  for (const auto& [name, value] : model.flat.parameters) out << "  " << name << " = " << value << "\n";
+  for (const auto& [name, value] : model.flat.parameters)
+    out << "  " << name << " = " << value << "\n";
 
   out << "\nUnknowns (" << sys.unknowns.size() << "):\n";
   for (size_t i = 0; i < sys.unknowns.size(); ++i) {
     const auto& u = sys.unknowns[i];
     out << "  y[" << i << "] " << u.name << "  " << (ids[i] != 0.0 ? "differential" : "algebraic")
-        << ", start " << u.start << (u.fixedStart ? "" : " (guess)") << ", element " << u.element << "\n";
+        << ", start " << u.start << (u.fixedStart ? "" : " (guess)") << ", element " << u.element
+        << "\n";
   }
 
   out << "\nEquations (" << sys.equations.size() << "), F(t, y, y') = 0:\n";
   for (size_t i = 0; i < sys.equations.size(); ++i) {
     const auto& eq = sys.equations[i];
-    out << "  [" << i << "] " << eq.element << " (" << eq.what << "):  " << show(eq.residual, sys) << " = 0\n";
+    out << "  [" << i << "] " << eq.element << " (" << eq.what << "):  " << show(eq.residual, sys)
+        << " = 0\n";
   }
 
   if (model.indexReduced) {
-    out << "\nIndex reduction (structural index " << model.structure.index << " -> 1): dummy derivatives";
-    for (const auto& d : model.indexReduction.dummyDerivatives) out << " " << d;
+    out << "\nIndex reduction (structural index " << model.structure.index
+        << " -> 1): dummy derivatives";
+    for (const auto& d : model.indexReduction.dummyDerivatives)
+      out << " " << d;
     out << "\n";
   }
 
-  out << "\nEliminated by reduction (" << (model.flat.system.unknowns.size() - model.reduced.system.unknowns.size())
-      << "):\n";
+  out << "\nEliminated by reduction ("
+      << (model.flat.system.unknowns.size() - model.reduced.system.unknowns.size()) << "):\n";
   std::vector<size_t> eliminated;
   std::vector<expr::ExprPtr> leaves;
   for (size_t i = 0; i < model.flat.system.unknowns.size(); ++i) {

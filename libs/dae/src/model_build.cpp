@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <future>
 #include <tuple>
 #include <utility>
-#include <cmath>
 
 #include "ergon/base/error.h"
 #include "ergon/expr/builders.h"
@@ -28,10 +28,15 @@ namespace {
 void guessStartValues(EquationSystem& system) {
   const int n = static_cast<int>(system.unknowns.size());
   std::vector<double> y(static_cast<size_t>(n)), yp(static_cast<size_t>(n), 0.0);
-  for (int i = 0; i < n; ++i) y[static_cast<size_t>(i)] = system.unknowns[static_cast<size_t>(i)].start;
+  for (int i = 0; i < n; ++i)
+    y[static_cast<size_t>(i)] = system.unknowns[static_cast<size_t>(i)].start;
 
   // One defined unknown per equation, each unknown defined once.
-  struct Definition { int equation; int unknown; double coefficient; };
+  struct Definition {
+    int equation;
+    int unknown;
+    double coefficient;
+  };
   std::vector<Definition> definitions;
   std::vector<bool> taken(static_cast<size_t>(n), false);
   for (size_t e = 0; e < system.equations.size(); ++e) {
@@ -72,7 +77,8 @@ void guessStartValues(EquationSystem& system) {
 
 }  // namespace
 
-std::vector<ex::ExprPtr> solvedExpressions(const BuiltModel& b, const std::vector<ex::ExprPtr>& exprs) {
+std::vector<ex::ExprPtr> solvedExpressions(const BuiltModel& b,
+                                           const std::vector<ex::ExprPtr>& exprs) {
   // The eliminated unknowns the expressions use, resolved together (one memo) ...
   std::vector<int> used;
   for (const auto& e : exprs)
@@ -83,7 +89,8 @@ std::vector<ex::ExprPtr> solvedExpressions(const BuiltModel& b, const std::vecto
   used.erase(std::unique(used.begin(), used.end()), used.end());
   const std::vector<ex::ExprPtr> values = b.reduced.valuesOf(used);
   auto valueOf = [&](int v) -> const ex::ExprPtr& {
-    return values[static_cast<size_t>(std::lower_bound(used.begin(), used.end(), v) - used.begin())];
+    return values[static_cast<size_t>(std::lower_bound(used.begin(), used.end(), v) -
+                                      used.begin())];
   };
   std::vector<ex::ExprPtr> out;
   out.reserve(exprs.size());
@@ -104,28 +111,34 @@ std::vector<ex::ExprPtr> solvedExpressions(const BuiltModel& b, const std::vecto
     }
     // ... and reduced ones to those of the index-reduced system.
     out.push_back(ex::substitute(reduced, [&](const ex::Node& leaf) -> ex::ExprPtr {
-      if (leaf.op == ex::Op::Variable) return b.indexReduction.valueOf[static_cast<size_t>(leaf.index)];
-      if (leaf.op == ex::Op::Derivative) return b.indexReduction.derivativeOf[static_cast<size_t>(leaf.index)];
+      if (leaf.op == ex::Op::Variable)
+        return b.indexReduction.valueOf[static_cast<size_t>(leaf.index)];
+      if (leaf.op == ex::Op::Derivative)
+        return b.indexReduction.derivativeOf[static_cast<size_t>(leaf.index)];
       return nullptr;
     }));
   }
   return out;
 }
 
-ex::ExprPtr solvedExpression(const BuiltModel& b, const ex::ExprPtr& e) { return solvedExpressions(b, {e}).front(); }
+ex::ExprPtr solvedExpression(const BuiltModel& b, const ex::ExprPtr& e) {
+  return solvedExpressions(b, {e}).front();
+}
 
 std::vector<ex::ExprPtr> allVariableExpressions(const BuiltModel& b) {
   std::vector<ex::ExprPtr> leaves;
   leaves.reserve(b.flat.system.unknowns.size());
   ex::LeafCache cache;
-  for (size_t i = 0; i < b.flat.system.unknowns.size(); ++i) leaves.push_back(cache.variable(static_cast<int>(i)));
+  for (size_t i = 0; i < b.flat.system.unknowns.size(); ++i)
+    leaves.push_back(cache.variable(static_cast<int>(i)));
   return solvedExpressions(b, leaves);
 }
 
 BuiltModel buildModel(const std::string& file, const BuildOptions& options) {
   auto start = std::chrono::steady_clock::now();
   BuiltModel built = buildModel(model::loadComponentFile(file), file, options);
-  built.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  built.buildSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return built;
 }
 
@@ -170,7 +183,8 @@ BuiltModel buildModel(model::Component document, const std::string& file,
     throw InputError(file + ": the model is structurally singular: " + b.structure.problem);
   b.reducedStructure = analyseStructure(b.reduced.system);
   if (!b.reducedStructure.wellDetermined)
-    throw InputError(file + ": the reduced model is structurally singular: " + b.reducedStructure.problem);
+    throw InputError(file +
+                     ": the reduced model is structurally singular: " + b.reducedStructure.problem);
   phase("reduced structure");
 
   // Constraints left between states (index 2 and up): differentiate them and select
@@ -182,7 +196,8 @@ BuiltModel buildModel(model::Component document, const std::string& file,
     b.solvedSystem = b.indexReduction.system;
     StructureReport check = analyseStructure(b.solvedSystem);
     if (!check.wellDetermined || check.index > 1)
-      throw InputError(file + ": index reduction left a system of index " + std::to_string(check.index) +
+      throw InputError(file + ": index reduction left a system of index " +
+                       std::to_string(check.index) +
                        (check.problem.empty() ? "" : ": " + check.problem));
   }
 
@@ -194,7 +209,8 @@ BuiltModel buildModel(model::Component document, const std::string& file,
     outputs.push_back(o.expr);
   }
   b.outputExpressions = solvedExpressions(b, outputs);
-  for (size_t i = 0; i < b.flat.system.unknowns.size(); ++i) b.allNames.push_back(b.flat.system.unknowns[i].name);
+  for (size_t i = 0; i < b.flat.system.unknowns.size(); ++i)
+    b.allNames.push_back(b.flat.system.unknowns[i].name);
 
   // IPC blocks: what they send, over the solved unknowns. What they receive is held between
   // output times, so it may reach outputs but not the equations the solver integrates.

@@ -21,10 +21,10 @@ namespace {
 // The leaves of a residual, counted at each use in the tree (as countUpTo counts nodes), to
 // bound the size of a definition solved from it without building one.
 struct LeafCensus {
-  std::vector<int> vars;        ///< Variable indices, one per use
-  std::vector<int> ders;        ///< Derivative indices, one per use
-  int others = 0;               ///< Time and External leaves
-  bool othersDistinct = true;   ///< no Time or External leaf used twice, no Symbol
+  std::vector<int> vars;       ///< Variable indices, one per use
+  std::vector<int> ders;       ///< Derivative indices, one per use
+  int others = 0;              ///< Time and External leaves
+  bool othersDistinct = true;  ///< no Time or External leaf used twice, no Symbol
 
   /// Empties the census (keeping its buffers) for another residual.
   void clear() {
@@ -37,18 +37,28 @@ struct LeafCensus {
 
   void collect(const ex::Node& n) {
     switch (n.op) {
-      case ex::Op::Variable: vars.push_back(n.index); return;
-      case ex::Op::Derivative: ders.push_back(n.index); return;
-      case ex::Op::Constant: return;
-      case ex::Op::Time: case ex::Op::External:
+      case ex::Op::Variable:
+        vars.push_back(n.index);
+        return;
+      case ex::Op::Derivative:
+        ders.push_back(n.index);
+        return;
+      case ex::Op::Constant:
+        return;
+      case ex::Op::Time:
+      case ex::Op::External:
         for (const ex::Node* seen : otherLeaves_)
-          if (seen->op == n.op && (n.op == ex::Op::Time || seen->index == n.index)) othersDistinct = false;
+          if (seen->op == n.op && (n.op == ex::Op::Time || seen->index == n.index))
+            othersDistinct = false;
         otherLeaves_.push_back(&n);
         ++others;
         return;
-      case ex::Op::Symbol: othersDistinct = false; return;
+      case ex::Op::Symbol:
+        othersDistinct = false;
+        return;
       default:
-        for (const auto& a : n.args) collect(*a);
+        for (const auto& a : n.args)
+          collect(*a);
     }
   }
 
@@ -59,7 +69,8 @@ struct LeafCensus {
   /// When no other leaf is used twice, the definition keeps all k other leaf uses, and a tree
   /// with k leaves and operators of at most three operands has at least k/2 operators more;
   /// else 0 (no bound). `sortedVars` is `vars` sorted, `sortedDers` is `ders` sorted.
-  int definitionSizeBound(int v, const std::vector<int>& sortedVars, const std::vector<int>& sortedDers) const {
+  int definitionSizeBound(int v, const std::vector<int>& sortedVars,
+                          const std::vector<int>& sortedDers) const {
     if (!othersDistinct) return 0;
     for (size_t k = 1; k < sortedDers.size(); ++k)
       if (sortedDers[k] == sortedDers[k - 1]) return 0;
@@ -102,13 +113,15 @@ class Reducer {
 
   ReducedSystem run() {
     residual_.reserve(full_.equations.size());
-    for (const auto& eq : full_.equations) residual_.push_back(eq.residual);
+    for (const auto& eq : full_.equations)
+      residual_.push_back(eq.residual);
     alive_.assign(residual_.size(), true);
     definition_.assign(static_cast<size_t>(n_), nullptr);
     differential_.assign(static_cast<size_t>(n_), false);
     occurrences_.assign(static_cast<size_t>(n_), {});
     preference_.reserve(static_cast<size_t>(n_));
-    for (const auto& u : full_.unknowns) preference_.push_back(eliminationPreference(u));
+    for (const auto& u : full_.unknowns)
+      preference_.push_back(eliminationPreference(u));
     // Which unknowns are differential, before anything is eliminated.
     for (const auto& r : residual_)
       ex::forEachNode(r, [&](const ex::Node& node) {
@@ -130,7 +143,8 @@ class Reducer {
     int var;
     double coefficient;
   };
-  static bool aliasForm(const ex::ExprPtr& e, double scale, std::vector<AliasTerm>& terms, double& constantPart) {
+  static bool aliasForm(const ex::ExprPtr& e, double scale, std::vector<AliasTerm>& terms,
+                        double& constantPart) {
     switch (e->op) {
       case ex::Op::Variable:
         if (terms.size() >= 2) return false;
@@ -141,7 +155,8 @@ class Reducer {
         return true;
       case ex::Op::Neg:
         return aliasForm(e->args[0], -scale, terms, constantPart);
-      case ex::Op::Add: case ex::Op::Sub:
+      case ex::Op::Add:
+      case ex::Op::Sub:
         return aliasForm(e->args[0], scale, terms, constantPart) &&
                aliasForm(e->args[1], e->op == ex::Op::Add ? scale : -scale, terms, constantPart);
       default:
@@ -178,7 +193,8 @@ class Reducer {
     sign_.assign(static_cast<size_t>(n_), 1.0);
     offset_.assign(static_cast<size_t>(n_), 0.0);
     isConstant_.assign(static_cast<size_t>(n_), false);
-    for (int v = 0; v < n_; ++v) parent_[static_cast<size_t>(v)] = v;
+    for (int v = 0; v < n_; ++v)
+      parent_[static_cast<size_t>(v)] = v;
 
     std::vector<AliasTerm> terms;
     for (size_t i = 0; i < residual_.size(); ++i) {
@@ -188,7 +204,8 @@ class Reducer {
       if (terms.empty()) continue;
       if (terms.size() == 2 && terms[0].var == terms[1].var) continue;
       bool unit = true;
-      for (const auto& t : terms) unit = unit && std::fabs(t.coefficient) == 1.0;
+      for (const auto& t : terms)
+        unit = unit && std::fabs(t.coefficient) == 1.0;
       if (!unit) continue;
 
       if (terms.size() == 1) {
@@ -196,7 +213,7 @@ class Reducer {
         double s, o;
         int r = relation(terms[0].var, s, o);
         if (isConstant_[static_cast<size_t>(r)] || differential_[static_cast<size_t>(r)]) continue;
-        double value = -c / terms[0].coefficient;          // x = value = s * r + o
+        double value = -c / terms[0].coefficient;  // x = value = s * r + o
         parent_[static_cast<size_t>(r)] = r;
         isConstant_[static_cast<size_t>(r)] = true;
         offset_[static_cast<size_t>(r)] = (value - o) / s;  // r = (value - o) / s
@@ -215,8 +232,9 @@ class Reducer {
       bool dx = differential_[static_cast<size_t>(rx)], dy = differential_[static_cast<size_t>(ry)];
       if (dx && dy) continue;
       // Keep the better root: differential first, then the more telling name.
-      bool keepX = dx || (!dy && eliminationPreference(full_.unknowns[static_cast<size_t>(rx)]) <
-                                     eliminationPreference(full_.unknowns[static_cast<size_t>(ry)]));
+      bool keepX =
+          dx || (!dy && eliminationPreference(full_.unknowns[static_cast<size_t>(rx)]) <
+                            eliminationPreference(full_.unknowns[static_cast<size_t>(ry)]));
       double a = terms[0].coefficient, b = terms[1].coefficient;
       // x = sx rx + ox, y = sy ry + oy, a x + b y + c = 0.
       if (keepX) {
@@ -240,9 +258,10 @@ class Reducer {
       double s, o;
       int r = relation(v, s, o);
       if (r == v && !isConstant_[static_cast<size_t>(v)]) continue;
-      ex::ExprPtr def = isConstant_[static_cast<size_t>(r)]
-                            ? ex::constant(s * offset_[static_cast<size_t>(r)] + o)
-                            : ex::add(ex::mul(ex::constant(s), leaves_.variable(r)), ex::constant(o));
+      ex::ExprPtr def =
+          isConstant_[static_cast<size_t>(r)]
+              ? ex::constant(s * offset_[static_cast<size_t>(r)] + o)
+              : ex::add(ex::mul(ex::constant(s), leaves_.variable(r)), ex::constant(o));
       definition_[static_cast<size_t>(v)] = def;
       order_.push_back(v);
       replacement[static_cast<size_t>(v)] = def;
@@ -250,9 +269,11 @@ class Reducer {
     // (Each equation's linear combinations folded, so that later substitutions start small.)
     for (size_t i = 0; i < residual_.size(); ++i) {
       if (!alive_[i]) continue;
-      residual_[i] = ex::foldLinear(ex::substitute(residual_[i], [&](const ex::Node& leaf) -> ex::ExprPtr {
-        return leaf.op == ex::Op::Variable ? replacement[static_cast<size_t>(leaf.index)] : nullptr;
-      }));
+      residual_[i] =
+          ex::foldLinear(ex::substitute(residual_[i], [&](const ex::Node& leaf) -> ex::ExprPtr {
+            return leaf.op == ex::Op::Variable ? replacement[static_cast<size_t>(leaf.index)]
+                                               : nullptr;
+          }));
       checkContradiction(static_cast<int>(i));
     }
   }
@@ -264,8 +285,9 @@ class Reducer {
     if (!ex::isConstant(r)) return;
     double c = r->value;
     if (c != 0.0 && !(std::fabs(c) < 1e-300))
-      throw InputError("equations of element '" + eq.element + "' contradict the rest of the model (" +
-                       eq.what + " reduces to 0 = " + std::to_string(c) + ")");
+      throw InputError("equations of element '" + eq.element +
+                       "' contradict the rest of the model (" + eq.what +
+                       " reduces to 0 = " + std::to_string(c) + ")");
     alive_[static_cast<size_t>(j)] = false;
     removed_++;
   }
@@ -275,7 +297,8 @@ class Reducer {
   void index(int i) {
     census_.clear();
     census_.collect(*residual_[static_cast<size_t>(i)]);
-    for (int v : census_.vars) occurrences_[static_cast<size_t>(v)].push_back(i);
+    for (int v : census_.vars)
+      occurrences_[static_cast<size_t>(v)].push_back(i);
     for (int v : census_.ders) {
       occurrences_[static_cast<size_t>(v)].push_back(i);
       differential_[static_cast<size_t>(v)] = true;
@@ -330,7 +353,8 @@ class Reducer {
       // Definitions that could not fit are not built.
       if (census.definitionSizeBound(v, sortedVars, ders) > maxSize) continue;
       ex::LinearDependence lin = ex::linearDependence(r, v, false);
-      if (!lin.contains || !lin.linear || lin.coefficient == 0.0 || !std::isfinite(lin.coefficient)) continue;
+      if (!lin.contains || !lin.linear || lin.coefficient == 0.0 || !std::isfinite(lin.coefficient))
+        continue;
       ex::ExprPtr slope = ex::constant(lin.coefficient);
       ex::ExprPtr rest = ex::substitute(r, [&](const ex::Node& leaf) -> ex::ExprPtr {
         return leaf.op == ex::Op::Variable && leaf.index == v ? ex::constant(0.0) : nullptr;
@@ -394,7 +418,8 @@ class Reducer {
     ex::LeafCache renumbered;
     auto renumber = [&](const ex::ExprPtr& e) {
       return ex::substitute(e, [&](const ex::Node& leaf) -> ex::ExprPtr {
-        if (leaf.op == ex::Op::Variable) return renumbered.variable(out.reducedIndex[static_cast<size_t>(leaf.index)]);
+        if (leaf.op == ex::Op::Variable)
+          return renumbered.variable(out.reducedIndex[static_cast<size_t>(leaf.index)]);
         if (leaf.op == ex::Op::Derivative)
           return renumbered.derivative(out.reducedIndex[static_cast<size_t>(leaf.index)]);
         return nullptr;
@@ -417,7 +442,7 @@ class Reducer {
   std::vector<ex::ExprPtr> residual_;  ///< current residual of each full-system equation
   std::vector<bool> alive_;
   std::vector<ex::ExprPtr> definition_;
-  ex::LeafCache leaves_;               ///< leaves of the full numbering (alias definitions)
+  ex::LeafCache leaves_;  ///< leaves of the full numbering (alias definitions)
   std::vector<bool> differential_;
   std::vector<std::vector<int>> occurrences_;  ///< may hold duplicates and stale entries
   std::vector<int> order_;
@@ -439,7 +464,9 @@ ReducedSystem reduce(const EquationSystem& full, const ReductionOptions& options
   return Reducer(full, options).run();
 }
 
-ex::ExprPtr ReducedSystem::valueOf(int v) const { return valuesOf({v}).front(); }
+ex::ExprPtr ReducedSystem::valueOf(int v) const {
+  return valuesOf({v}).front();
+}
 
 // Original-numbered definitions resolved through the other eliminated unknowns they use,
 // renumbered; one memo for the whole batch. Iterative (a work stack), since chains of
@@ -476,11 +503,13 @@ std::vector<ex::ExprPtr> ReducedSystem::valuesOf(const std::vector<int>& unknown
         continue;
       }
       work.pop_back();
-      ex::ExprPtr value = ex::foldLinear(ex::substitute(def, [&](const ex::Node& leaf) -> ex::ExprPtr {
-        if (leaf.op == ex::Op::Variable) return *known(leaf.index);
-        if (leaf.op == ex::Op::Derivative) return leaves.derivative(reducedIndex[static_cast<size_t>(leaf.index)]);
-        return nullptr;
-      }));
+      ex::ExprPtr value =
+          ex::foldLinear(ex::substitute(def, [&](const ex::Node& leaf) -> ex::ExprPtr {
+            if (leaf.op == ex::Op::Variable) return *known(leaf.index);
+            if (leaf.op == ex::Op::Derivative)
+              return leaves.derivative(reducedIndex[static_cast<size_t>(leaf.index)]);
+            return nullptr;
+          }));
       resolved.emplace(u, std::move(value));
     }
     out.push_back(*known(v));

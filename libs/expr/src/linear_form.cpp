@@ -15,10 +15,16 @@ namespace {
 // or quotient with a constant factor (the quotient by a constant denominator only).
 bool isLinearOperator(const Node& n) {
   switch (n.op) {
-    case Op::Add: case Op::Sub: case Op::Neg: return true;
-    case Op::Mul: return n.args[0]->op == Op::Constant || n.args[1]->op == Op::Constant;
-    case Op::Div: return n.args[1]->op == Op::Constant;
-    default: return false;
+    case Op::Add:
+    case Op::Sub:
+    case Op::Neg:
+      return true;
+    case Op::Mul:
+      return n.args[0]->op == Op::Constant || n.args[1]->op == Op::Constant;
+    case Op::Div:
+      return n.args[1]->op == Op::Constant;
+    default:
+      return false;
   }
 }
 
@@ -59,7 +65,8 @@ class TermAccumulator {
   };
   struct KeyHash {
     size_t operator()(const Key& k) const {
-      return std::hash<const void*>()(k.node) ^ (static_cast<size_t>(k.op) * 0x9e3779b97f4a7c15ULL) ^
+      return std::hash<const void*>()(k.node) ^
+             (static_cast<size_t>(k.op) * 0x9e3779b97f4a7c15ULL) ^
              (static_cast<size_t>(static_cast<unsigned>(k.index)) << 7);
     }
   };
@@ -68,9 +75,14 @@ class TermAccumulator {
 
   static Key keyOf(const Node& n) {
     switch (n.op) {
-      case Op::Variable: case Op::Derivative: case Op::External: return {nullptr, static_cast<int>(n.op), n.index};
-      case Op::Time: return {nullptr, static_cast<int>(n.op), 0};
-      default: return {&n, -1, 0};
+      case Op::Variable:
+      case Op::Derivative:
+      case Op::External:
+        return {nullptr, static_cast<int>(n.op), n.index};
+      case Op::Time:
+        return {nullptr, static_cast<int>(n.op), 0};
+      default:
+        return {&n, -1, 0};
     }
   }
 
@@ -87,7 +99,8 @@ class TermAccumulator {
   // Moves from linear search to the hash map once the form has grown past kLinearSearch,
   // and keeps the map complete from then on.
   void indexAll() {
-    for (size_t k = index_.size(); k < keys_.size(); ++k) index_.emplace(keys_[k], k);
+    for (size_t k = index_.size(); k < keys_.size(); ++k)
+      index_.emplace(keys_[k], k);
   }
 
   LinearForm& form_;
@@ -98,17 +111,18 @@ class TermAccumulator {
 // What collect() met on its way, to tell whether rebuilding from the form would change the
 // tree at all.
 struct CollectCensus {
-  int termUses = 0;       ///< terms met (a term met twice counts twice)
-  int constants = 0;      ///< constant operands met outside products and quotients
-  int scaledSums = 0;     ///< products or quotients by a constant whose other operand is a sum
-  bool mappedTerm = false;///< some term came back from mapTerm as another node
+  int termUses = 0;         ///< terms met (a term met twice counts twice)
+  int constants = 0;        ///< constant operands met outside products and quotients
+  int scaledSums = 0;       ///< products or quotients by a constant whose other operand is a sum
+  bool mappedTerm = false;  ///< some term came back from mapTerm as another node
 };
 
 // Collects the linear structure of `e` into `form`; every term passes through `mapTerm`
 // (identity for linearForm, the folded term for foldLinear). Iterative: a stack of
 // (node, scale) pairs.
 template <class MapTerm>
-void collect(const ExprPtr& e, LinearForm& form, const MapTerm& mapTerm, CollectCensus* census = nullptr) {
+void collect(const ExprPtr& e, LinearForm& form, const MapTerm& mapTerm,
+             CollectCensus* census = nullptr) {
   TermAccumulator terms(form);
   std::vector<std::pair<const ExprPtr*, double>> pending{{&e, 1.0}};
   while (!pending.empty()) {
@@ -130,7 +144,8 @@ void collect(const ExprPtr& e, LinearForm& form, const MapTerm& mapTerm, Collect
       continue;
     }
     if (census && (n.op == Op::Mul || n.op == Op::Div)) {
-      const ExprPtr& other = n.op == Op::Mul && n.args[0]->op == Op::Constant ? n.args[1] : n.args[0];
+      const ExprPtr& other =
+          n.op == Op::Mul && n.args[0]->op == Op::Constant ? n.args[1] : n.args[0];
       if (isLinearOperator(*other)) ++census->scaledSums;
     }
     // Pushed right operand first, so that terms come out in written order.
@@ -147,8 +162,10 @@ void collect(const ExprPtr& e, LinearForm& form, const MapTerm& mapTerm, Collect
         pending.push_back({&n.args[0], -scale});
         break;
       case Op::Mul:
-        if (n.args[0]->op == Op::Constant) pending.push_back({&n.args[1], scale * n.args[0]->value});
-        else pending.push_back({&n.args[0], scale * n.args[1]->value});
+        if (n.args[0]->op == Op::Constant)
+          pending.push_back({&n.args[1], scale * n.args[0]->value});
+        else
+          pending.push_back({&n.args[0], scale * n.args[1]->value});
         break;
       default:  // Div by a constant
         pending.push_back({&n.args[0], scale / n.args[1]->value});
@@ -176,7 +193,8 @@ void foldInputs(const ExprPtr& n, std::vector<const ExprPtr*>& out) {
       out.push_back(&x);
       continue;
     }
-    for (const auto& a : x->args) pending.push_back(&a);
+    for (const auto& a : x->args)
+      pending.push_back(&a);
   }
 }
 
@@ -192,10 +210,14 @@ ExprPtr fromLinearForm(const LinearForm& form) {
   std::vector<ExprPtr> parts;
   parts.reserve(form.terms.size() + 1);
   for (const auto& [term, c] : form.terms) {
-    if (c == 1.0) parts.push_back(term);
-    else if (c == -1.0) parts.push_back(neg(term));
-    else if (c < 0.0) parts.push_back(neg(mul(constant(-c), term)));
-    else parts.push_back(mul(constant(c), term));
+    if (c == 1.0)
+      parts.push_back(term);
+    else if (c == -1.0)
+      parts.push_back(neg(term));
+    else if (c < 0.0)
+      parts.push_back(neg(mul(constant(-c), term)));
+    else
+      parts.push_back(mul(constant(c), term));
   }
   if (form.constant != 0.0 || parts.empty()) parts.push_back(constant(form.constant));
   return sum(parts);
@@ -222,7 +244,8 @@ class FoldMemo {
       return;
     }
     if (map_.empty())
-      for (auto& [node, r] : list_) map_.emplace(node, std::move(r));
+      for (auto& [node, r] : list_)
+        map_.emplace(node, std::move(r));
     map_.emplace(n, std::move(result));
   }
 

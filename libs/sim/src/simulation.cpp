@@ -40,8 +40,9 @@ class IpcPeers {
     for (const auto& block : model.ipcBlocks) {
       auto it = request.exchanges.find(block.path);
       if (it == request.exchanges.end() || !it->second) continue;
-      peers_.push_back(Peer{std::make_unique<PeerThread>(block, it->second),
-                            std::make_unique<dae::OutputEvaluator>(block.inputs, model.solvedSystem.tables)});
+      peers_.push_back(
+          Peer{std::make_unique<PeerThread>(block, it->second),
+               std::make_unique<dae::OutputEvaluator>(block.inputs, model.solvedSystem.tables)});
     }
   }
 
@@ -61,7 +62,8 @@ class IpcPeers {
       peer.inputs->evaluate(t, y, yp, sent.data());
       std::string fault;
       for (size_t k = 0; k < sent.size() && fault.empty(); ++k)
-        if (!std::isfinite(sent[k])) fault = "input '" + peer.thread->block().inputNames[k] + "' is not finite";
+        if (!std::isfinite(sent[k]))
+          fault = "input '" + peer.thread->block().inputNames[k] + "' is not finite";
       peer.thread->post(t, std::move(sent), fault);
     }
   }
@@ -70,7 +72,8 @@ class IpcPeers {
   /// not answered it yet and `wait` is false.
   const double* returns(size_t k, bool wait) {
     for (auto& peer : peers_)
-      if (!peer.thread->returns(k, wait, externals_.data() + peer.thread->block().firstSlot)) return nullptr;
+      if (!peer.thread->returns(k, wait, externals_.data() + peer.thread->block().firstSlot))
+        return nullptr;
     return externals_.data();
   }
 
@@ -78,7 +81,8 @@ class IpcPeers {
   void finish(std::vector<std::string>& notes) {
     for (auto& peer : peers_) {
       peer.thread->finish();
-      for (auto& note : peer.thread->takeNotes()) notes.push_back(std::move(note));
+      for (auto& note : peer.thread->takeNotes())
+        notes.push_back(std::move(note));
     }
   }
 
@@ -121,7 +125,8 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
         for (size_t b = 0; b < model.ipcBlocks.size() && needs == model.ipcBlocks.size(); ++b) {
           const auto& block = model.ipcBlocks[b];
           if (!ipc.has(block.path) &&
-              expr::usesExternal(model.outputExpressions[i], block.firstSlot, static_cast<int>(block.returnNames.size())))
+              expr::usesExternal(model.outputExpressions[i], block.firstSlot,
+                                 static_cast<int>(block.returnNames.size())))
             needs = b;
         }
         if (needs < model.ipcBlocks.size()) {
@@ -133,7 +138,8 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
       }
       for (size_t b = 0; b < model.ipcBlocks.size(); ++b)
         if (!leftOut[b].empty())
-          result.notes.push_back("outputs " + leftOut[b] + " need ipc block '" + model.ipcBlocks[b].path +
+          result.notes.push_back("outputs " + leftOut[b] + " need ipc block '" +
+                                 model.ipcBlocks[b].path +
                                  "' connected (ergon run --visual); they are left out");
       if (request.outputsAndVariables) {
         std::vector<expr::ExprPtr> variables = dae::allVariableExpressions(model);
@@ -212,14 +218,18 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
         if (std::fabs(startValues[k] - given) > 1e-9 * std::max(1.0, std::fabs(given))) {
           char text[64];
           std::snprintf(text, sizeof text, " (given %.6g, consistent %.6g)", given, startValues[k]);
-          if (count < 3) list += (count ? ", " : "") + model.allNames[static_cast<size_t>(fixedByConstraints[k])] + text;
+          if (count < 3)
+            list += (count ? ", " : "") +
+                    model.allNames[static_cast<size_t>(fixedByConstraints[k])] + text;
           ++count;
         }
       }
       if (count > 0)
-        result.notes.push_back("the constraints fix the start of " + std::to_string(count) +
-                               (count == 1 ? " state" : " states") + " differently from the model: " + list +
-                               (count > 3 ? ", and " + std::to_string(count - 3) + " more (ergon check lists them)" : ""));
+        result.notes.push_back(
+            "the constraints fix the start of " + std::to_string(count) +
+            (count == 1 ? " state" : " states") + " differently from the model: " + list +
+            (count > 3 ? ", and " + std::to_string(count - 3) + " more (ergon check lists them)"
+                       : ""));
     }
     firstSample = false;
     sink(t, y, yp);
@@ -234,13 +244,15 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   result.run = solver::integrate(*model.dae, y0, yp0, request.solver, checkedSink, progress);
   makeRows(true, 0);
   ipc.finish(result.notes);
-  result.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.solveSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 
 std::string toCsv(const ResultTable& table) {
   std::string out;
-  for (size_t i = 0; i < table.columns.size(); ++i) out += (i ? "," : "") + table.columns[i];
+  for (size_t i = 0; i < table.columns.size(); ++i)
+    out += (i ? "," : "") + table.columns[i];
   out += "\n";
   char buffer[40];
   for (const auto& row : table.rows) {

@@ -54,7 +54,8 @@ namespace ergon::detail {
 template <class T, class = void>
 struct Streamable : std::false_type {};
 template <class T>
-struct Streamable<T, std::void_t<decltype(std::declval<std::ostream&>() << std::declval<const T&>())>>
+struct Streamable<T,
+                  std::void_t<decltype(std::declval<std::ostream&>() << std::declval<const T&>())>>
     : std::true_type {};
 template <class T>
 std::string assertValueText(const T& value) {
@@ -83,7 +84,9 @@ struct AssertBinary {
   const char* op;
   bool holds;
   bool ok() const { return holds; }
-  std::string values() const { return assertValueText(lhs) + " " + op + " " + assertValueText(rhs); }
+  std::string values() const {
+    return assertValueText(lhs) + " " + op + " " + assertValueText(rhs);
+  }
   /// For && and || (the built-in ones: they short-circuit; the whole condition shows no values).
   explicit operator bool() const { return ok(); }
 };
@@ -94,24 +97,44 @@ struct AssertLhs {
   const L& lhs;
   bool ok() const { return static_cast<bool>(lhs); }
   std::string values() const { return assertValueText(lhs); }
-  template <class R> AssertBinary<L, R> operator==(const R& r) const { return {lhs, r, "==", lhs == r}; }
-  template <class R> AssertBinary<L, R> operator!=(const R& r) const { return {lhs, r, "!=", lhs != r}; }
-  template <class R> AssertBinary<L, R> operator<(const R& r) const { return {lhs, r, "<", lhs < r}; }
-  template <class R> AssertBinary<L, R> operator<=(const R& r) const { return {lhs, r, "<=", lhs <= r}; }
-  template <class R> AssertBinary<L, R> operator>(const R& r) const { return {lhs, r, ">", lhs > r}; }
-  template <class R> AssertBinary<L, R> operator>=(const R& r) const { return {lhs, r, ">=", lhs >= r}; }
+  template <class R>
+  AssertBinary<L, R> operator==(const R& r) const {
+    return {lhs, r, "==", lhs == r};
+  }
+  template <class R>
+  AssertBinary<L, R> operator!=(const R& r) const {
+    return {lhs, r, "!=", lhs != r};
+  }
+  template <class R>
+  AssertBinary<L, R> operator<(const R& r) const {
+    return {lhs, r, "<", lhs < r};
+  }
+  template <class R>
+  AssertBinary<L, R> operator<=(const R& r) const {
+    return {lhs, r, "<=", lhs <= r};
+  }
+  template <class R>
+  AssertBinary<L, R> operator>(const R& r) const {
+    return {lhs, r, ">", lhs > r};
+  }
+  template <class R>
+  AssertBinary<L, R> operator>=(const R& r) const {
+    return {lhs, r, ">=", lhs >= r};
+  }
   /// For && and || (the built-in ones: they short-circuit; the whole condition shows no values).
   explicit operator bool() const { return ok(); }
 };
 
 struct AssertDecomposer {
   template <class L>
-  AssertLhs<L> operator<=(const L& lhs) const { return {lhs}; }
+  AssertLhs<L> operator<=(const L& lhs) const {
+    return {lhs};
+  }
 };
 
 /// Throws the InternalError of a failed ERGON_ASSERT.
-[[noreturn]] inline void assertFailed(const char* condition, const std::string& values, const char* file,
-                                      int line) {
+[[noreturn]] inline void assertFailed(const char* condition, const std::string& values,
+                                      const char* file, int line) {
   std::string message = std::string("internal error: ") + condition;
   if (!values.empty()) message += " (" + values + ")";
   throw ::ergon::InternalError(message + " at " + file + ":" + std::to_string(line));
@@ -135,10 +158,10 @@ inline void assertHolds(bool holds, const char* condition, const char* file, int
 /// Throws ergon::InternalError naming the failed condition, the values of its two sides when
 /// it is one comparison (`i < n` fails as "internal error: i < n (7 < 3) at file:line"), and
 /// its place in the source.
-#define ERGON_ASSERT(cond)                                                                 \
-  do {                                                                                     \
-    _Pragma("GCC diagnostic push") _Pragma("GCC diagnostic ignored \"-Wparentheses\"")      \
-    ::ergon::detail::assertHolds(::ergon::detail::AssertDecomposer() <= cond, #cond, __FILE__, \
-                                 __LINE__);                                                \
-    _Pragma("GCC diagnostic pop")                                                          \
+#define ERGON_ASSERT(cond)                                                               \
+  do {                                                                                   \
+    _Pragma("GCC diagnostic push")                                                       \
+        _Pragma("GCC diagnostic ignored \"-Wparentheses\"")::ergon::detail::assertHolds( \
+            ::ergon::detail::AssertDecomposer() <= cond, #cond, __FILE__, __LINE__);     \
+    _Pragma("GCC diagnostic pop")                                                        \
   } while (0)

@@ -17,8 +17,8 @@
 namespace ergon::dae {
 
 struct BuildOptions {
-  std::map<std::string, double> overrides;   ///< --set NAME=VALUE
-  std::vector<std::string> libraryDirs;      ///< empty: the default search (see ComponentLibrary)
+  std::map<std::string, double> overrides;  ///< --set NAME=VALUE
+  std::vector<std::string> libraryDirs;     ///< empty: the default search (see ComponentLibrary)
 };
 
 /// Everything the front ends show or run. Immutable after buildModel returns; several runs
@@ -32,7 +32,7 @@ struct BuiltModel {
   StructureReport structure;
   /// Structure of the reduced system; its differentiations drive the index reduction.
   StructureReport reducedStructure;
-  CausalityReport causality;                 ///< SCAP on the flat bond graph (diagnostic)
+  CausalityReport causality;  ///< SCAP on the flat bond graph (diagnostic)
   /// Index reduction, done when the reduced system has constraints to differentiate.
   bool indexReduced = false;
   IndexReduction indexReduction;
@@ -46,7 +46,7 @@ struct BuiltModel {
   /// IPC blocks, their inputs over the unknowns of solvedSystem (flat.ipcBlocks has them
   /// over the flat unknowns); outputs read their returns as External slots.
   std::vector<IpcBlock> ipcBlocks;
-  double buildSeconds = 0.0;                 ///< load to compiled DAE [s]
+  double buildSeconds = 0.0;  ///< load to compiled DAE [s]
   /// Wall time of each step of the build [s], in order ("flatten", "reduce", ...).
   std::vector<std::pair<std::string, double>> phaseSeconds;
 };
@@ -56,7 +56,8 @@ struct BuiltModel {
 expr::ExprPtr solvedExpression(const BuiltModel& model, const expr::ExprPtr& e);
 /// solvedExpression for many expressions at once (the eliminated unknowns they share are
 /// resolved once).
-std::vector<expr::ExprPtr> solvedExpressions(const BuiltModel& model, const std::vector<expr::ExprPtr>& exprs);
+std::vector<expr::ExprPtr> solvedExpressions(const BuiltModel& model,
+                                             const std::vector<expr::ExprPtr>& exprs);
 
 /// Every original unknown's value over the solved system's unknowns, in `allNames` order
 /// (computed on request: large models have many).

@@ -33,8 +33,8 @@ struct ReducedSystem {
   expr::ExprPtr valueOf(int v) const;
   /// valueOf for many unknowns at once, resolving shared definitions once.
   std::vector<expr::ExprPtr> valuesOf(const std::vector<int>& unknowns) const;
-  int aliasCount = 0;          ///< unknowns eliminated as +-another unknown or a constant
-  int substitutedCount = 0;    ///< unknowns eliminated by substituting their definition
+  int aliasCount = 0;        ///< unknowns eliminated as +-another unknown or a constant
+  int substitutedCount = 0;  ///< unknowns eliminated by substituting their definition
   int removedEquations = 0;
 };
 

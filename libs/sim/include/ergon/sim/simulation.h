@@ -15,13 +15,13 @@ namespace ergon::sim {
 
 /// Results of a run: one row per sample, first column t.
 struct ResultTable {
-  std::vector<std::string> columns;     ///< "t", then the chosen names
+  std::vector<std::string> columns;  ///< "t", then the chosen names
   std::vector<std::vector<double>> rows;
 };
 
 struct RunRequest {
-  solver::SolverOptions solver;         ///< filled from the model by defaultRequest()
-  bool allVariables = false;            ///< every variable, not only the declared outputs
+  solver::SolverOptions solver;  ///< filled from the model by defaultRequest()
+  bool allVariables = false;     ///< every variable, not only the declared outputs
   /// The declared outputs and then every variable (by hierarchical name): what the editor's
   /// plots choose from. Ignored with allVariables.
   bool outputsAndVariables = false;
@@ -34,7 +34,7 @@ struct RunRequest {
 struct SimulationResult {
   ResultTable table;
   solver::RunResult run;
-  double solveSeconds = 0.0;            ///< wall time of the integration [s]
+  double solveSeconds = 0.0;  ///< wall time of the integration [s]
   /// Things the user should know that are not solver trouble: start values the model gave
   /// for states that its constraints determine, where the consistent value differs.
   std::vector<std::string> notes;
