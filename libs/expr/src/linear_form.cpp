@@ -33,7 +33,7 @@ bool isLinearOperator(const Node& n) {
 // large ones (long junction sums) through a hash map.
 class TermAccumulator {
  public:
-  explicit TermAccumulator(LinearForm& form) : form_(form) {}
+  explicit TermAccumulator(LinearForm& form) : form_(form), keys_(scratchKeys()) { keys_.clear(); }
 
   void add(const ExprPtr& term, double coefficient) {
     const Key key = keyOf(*term);
@@ -103,8 +103,15 @@ class TermAccumulator {
       index_.emplace(keys_[k], k);
   }
 
+  // The keys' buffer, kept per thread between calls (an accumulator lives inside one call of
+  // collect(), which never runs inside another on the same thread).
+  static std::vector<Key>& scratchKeys() {
+    static thread_local std::vector<Key> keys;
+    return keys;
+  }
+
   LinearForm& form_;
-  std::vector<Key> keys_;
+  std::vector<Key>& keys_;
   std::unordered_map<Key, size_t, KeyHash> index_;
 };
 
@@ -124,7 +131,8 @@ template <class MapTerm>
 void collect(const ExprPtr& e, LinearForm& form, const MapTerm& mapTerm,
              CollectCensus* census = nullptr) {
   TermAccumulator terms(form);
-  std::vector<std::pair<const ExprPtr*, double>> pending{{&e, 1.0}};
+  static thread_local std::vector<std::pair<const ExprPtr*, double>> pending;  // reused per thread
+  pending.assign(1, {&e, 1.0});
   while (!pending.empty()) {
     auto [p, scale] = pending.back();
     pending.pop_back();
@@ -184,7 +192,8 @@ void foldInputs(const ExprPtr& n, std::vector<const ExprPtr*>& out) {
       if (!a->args.empty()) out.push_back(&a);
     return;
   }
-  std::vector<const ExprPtr*> pending{&n};
+  static thread_local std::vector<const ExprPtr*> pending;  // reused per thread
+  pending.assign(1, &n);
   while (!pending.empty()) {
     const ExprPtr& x = *pending.back();
     pending.pop_back();
@@ -265,8 +274,10 @@ ExprPtr foldLinear(const ExprPtr& e) {
     if (x->args.empty()) return x;
     return *folded.find(x.get());
   };
-  std::vector<std::pair<const ExprPtr*, bool>> stack{{&e, false}};
-  std::vector<const ExprPtr*> inputs;
+  // (The work lists are kept per thread between calls: foldLinear never runs inside itself.)
+  static thread_local std::vector<std::pair<const ExprPtr*, bool>> stack;
+  static thread_local std::vector<const ExprPtr*> inputs;
+  stack.assign(1, {&e, false});
   while (!stack.empty()) {
     auto& [p, expanded] = stack.back();
     const ExprPtr& n = *p;
