@@ -3,6 +3,7 @@
 ergon_add_test(sim_tests
   SOURCES
     concurrent_runs_test.cpp
+    row_stream_test.cpp
     ipc_exchange_test.cpp
   DEPS Ergon::sim)
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/dae)

@@ -149,18 +149,25 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
     }
     result.table.columns.push_back("t");
     result.table.columns.insert(result.table.columns.end(), names.begin(), names.end());
+    if (request.stream.columns) request.stream.columns(result.table.columns);
     evaluator = std::make_unique<dae::OutputEvaluator>(exprs, model.solvedSystem.tables);
     values.resize(static_cast<size_t>(evaluator->size()));
   };
 
-  // A row: the chosen expressions at the solution point, with the returns of its sample.
+  // A row: the chosen expressions at the solution point, with the returns of its sample; to
+  // the stream, and kept in the table unless the stream is all that wants it.
+  const bool keepRows = request.keepRows || !request.stream;
+  std::vector<double> row;
+  result.lastTime = request.solver.tStart;
   auto addRow = [&](double t, const double* y, const double* yp, const double* externals) {
     evaluator->evaluate(t, y, yp, externals, values.data());
-    std::vector<double> row;
-    row.reserve(values.size() + 1);
+    row.clear();
     row.push_back(t);
     row.insert(row.end(), values.begin(), values.end());
-    result.table.rows.push_back(std::move(row));
+    if (request.stream) request.stream.row(row);
+    if (keepRows) result.table.rows.push_back(row);
+    ++result.rowCount;
+    result.lastTime = t;
   };
 
   // Without peers each sample is a row at once. With peers a sample's inputs are posted and
@@ -249,25 +256,34 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   return result;
 }
 
+void appendCsvHeader(std::string& out, const std::vector<std::string>& columns) {
+  for (size_t i = 0; i < columns.size(); ++i) {
+    if (i) out += ',';
+    out += columns[i];
+  }
+  out += '\n';
+}
+
+void appendCsvRow(std::string& out, const std::vector<double>& row) {
+  char buffer[40];
+  for (size_t i = 0; i < row.size(); ++i) {
+    if (i) out += ',';
+    if (std::isfinite(row[i])) {
+      // Shortest text that reads back exactly.
+      auto written = std::to_chars(buffer, buffer + sizeof buffer, row[i]);
+      out.append(buffer, written.ptr);
+    } else if (!std::isnan(row[i])) {
+      out += row[i] > 0 ? "inf" : "-inf";
+    }
+  }
+  out += '\n';
+}
+
 std::string toCsv(const ResultTable& table) {
   std::string out;
-  for (size_t i = 0; i < table.columns.size(); ++i)
-    out += (i ? "," : "") + table.columns[i];
-  out += "\n";
-  char buffer[40];
-  for (const auto& row : table.rows) {
-    for (size_t i = 0; i < row.size(); ++i) {
-      if (i) out += ",";
-      if (std::isfinite(row[i])) {
-        // Shortest text that reads back exactly.
-        auto result = std::to_chars(buffer, buffer + sizeof buffer, row[i]);
-        out.append(buffer, result.ptr);
-      } else if (!std::isnan(row[i])) {
-        out += row[i] > 0 ? "inf" : "-inf";
-      }
-    }
-    out += "\n";
-  }
+  appendCsvHeader(out, table.columns);
+  for (const auto& row : table.rows)
+    appendCsvRow(out, row);
   return out;
 }
 

@@ -2,6 +2,8 @@
 // Running a built model: solver settings from the model and the caller, samples collected
 // into a table of named columns, kept even when the run fails.
 
+#include <cstddef>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -19,6 +21,14 @@ struct ResultTable {
   std::vector<std::vector<double>> rows;
 };
 
+/// Where the rows of a run go as they are made: `columns` once, before the first row, then
+/// `row` for each sample (t first, then the columns' values; NaN where a value is missing).
+struct RowStream {
+  std::function<void(const std::vector<std::string>& columns)> columns;
+  std::function<void(const std::vector<double>& row)> row;
+  explicit operator bool() const { return static_cast<bool>(row); }
+};
+
 struct RunRequest {
   solver::SolverOptions solver;  ///< filled from the model by defaultRequest()
   bool allVariables = false;     ///< every variable, not only the declared outputs
@@ -29,10 +39,17 @@ struct RunRequest {
   /// of a block without a peer are left out of the table (with a note); with a peer that
   /// refuses or fails, they stay, empty (NaN) where it gave no answer.
   std::map<std::string, std::shared_ptr<Exchange>> exchanges;
+  /// Rows as they are made (e.g. to a CSV file while the run goes on).
+  RowStream stream;
+  /// Whether the result's table keeps the rows too; false with a stream keeps only the
+  /// columns, so that the run's memory does not grow with its samples.
+  bool keepRows = true;
 };
 
 struct SimulationResult {
   ResultTable table;
+  std::size_t rowCount = 0;  ///< rows made (kept in the table or not)
+  double lastTime = 0.0;     ///< t of the last row [s] (tStart when there is none)
   solver::RunResult run;
   double solveSeconds = 0.0;  ///< wall time of the integration [s]
   /// Things the user should know that are not solver trouble: start values the model gave
@@ -50,6 +67,10 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
 /// CSV text: header "t,<names>", one row per sample, each value in the shortest text that
 /// reads back exactly; a value that could not be computed (NaN) is left empty.
 std::string toCsv(const ResultTable& table);
+/// The CSV header line of `columns` ("t,x,v\n"), appended to `out`.
+void appendCsvHeader(std::string& out, const std::vector<std::string>& columns);
+/// One CSV row of `row` (as toCsv writes it, with its newline), appended to `out`.
+void appendCsvRow(std::string& out, const std::vector<double>& row);
 
 /// Writes the CSV atomically.
 void writeCsv(const ResultTable& table, const std::string& path);
