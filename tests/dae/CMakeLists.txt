@@ -8,4 +8,5 @@ ergon_add_test(dae_tests
     index_reduction_test.cpp
     compiled_dae_test.cpp
     simulation_test.cpp
+    definitions_test.cpp
   DEPS Ergon::sim Eigen3::Eigen)

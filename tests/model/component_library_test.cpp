@@ -32,12 +32,16 @@ class EnvGuard {
  public:
   EnvGuard(const char* name, const std::optional<std::string>& value) : name_(name) {
     if (const char* old = std::getenv(name)) old_ = old;
-    if (value) ::setenv(name, value->c_str(), 1);
-    else ::unsetenv(name);
+    if (value)
+      ::setenv(name, value->c_str(), 1);
+    else
+      ::unsetenv(name);
   }
   ~EnvGuard() {
-    if (old_) ::setenv(name_.c_str(), old_->c_str(), 1);
-    else ::unsetenv(name_.c_str());
+    if (old_)
+      ::setenv(name_.c_str(), old_->c_str(), 1);
+    else
+      ::unsetenv(name_.c_str());
   }
   EnvGuard(const EnvGuard&) = delete;
   EnvGuard& operator=(const EnvGuard&) = delete;
@@ -54,12 +58,43 @@ class EnvGuard {
 // "#Name" gives the referring document's own definition object, in the referring file.
 TEST(ComponentLibrary, HashNameResolvesToTheLocalDefinition) {
   Component top = parseComponent(R"({"format": "ergon-bgm", "version": 1,
-    "definitions": {"Cell": {"name": "cell", "elements": [{"id": "p", "kind": "port"}]}}})", "/m/top.bgm");
+    "definitions": {"Cell": {"name": "cell", "elements": [{"id": "p", "kind": "port"}]}}})",
+                                 "/m/top.bgm");
   ComponentLibrary library({"/nonexistent"});
   auto resolved = library.resolve("#Cell", top, "/m/top.bgm");
   EXPECT_EQ(resolved.component.get(), top.definitions.at("Cell").get());
   EXPECT_EQ(resolved.file, "/m/top.bgm");
   EXPECT_EQ(resolved.component->name, "cell");
+}
+
+// A definition sees its siblings and the definitions of every component it is defined in, the
+// nearest first: #Pair (a sibling of Cell) is found from inside Cell, and Cell's own #Pair
+// hides the top's from inside Cell's definitions. Without the file's top made known, only a
+// component's own definitions are seen.
+TEST(ComponentLibrary, HashNameSeesTheDefinitionsOfEnclosingComponents) {
+  Component top = parseComponent(R"({"format": "ergon-bgm", "version": 1, "definitions": {
+      "Pair": {"name": "top-pair"},
+      "Cell": {"name": "cell", "definitions": {
+        "Inner": {"name": "inner"},
+        "Deep": {"name": "deep", "definitions": {"Leaf": {"name": "leaf"}}}}},
+      "Other": {"name": "other", "definitions": {"Pair": {"name": "other-pair"}}}}})",
+                                 "/m/top.bgm");
+  ComponentLibrary library({"/nonexistent"});
+  library.addDocument("/m/top.bgm", top);
+  const Component& cell = *top.definitions.at("Cell");
+  const Component& deep = *cell.definitions.at("Deep");
+  const Component& leaf = *deep.definitions.at("Leaf");
+  EXPECT_EQ(library.resolve("#Pair", cell, "/m/top.bgm").component->name, "top-pair");
+  EXPECT_EQ(library.resolve("#Inner", leaf, "/m/top.bgm").component->name, "inner");
+  EXPECT_EQ(library.resolve("#Other", leaf, "/m/top.bgm").component->name, "other");
+  const Component& other = *top.definitions.at("Other");
+  EXPECT_EQ(library.resolve("#Pair", other, "/m/top.bgm").component->name, "other-pair");
+  // A definition of another branch is not seen.
+  expectInputError([&] { library.resolve("#Leaf", cell, "/m/top.bgm"); },
+                   {"/m/top.bgm", "no definition \"Leaf\""});
+  ComponentLibrary unaware({"/nonexistent"});
+  expectInputError([&] { unaware.resolve("#Pair", cell, "/m/top.bgm"); },
+                   {"no definition \"Pair\""});
 }
 
 // An unknown "#Name" names the definition and the file.
@@ -105,7 +140,8 @@ TEST(ComponentLibrary, MissingRelativeFileIsNamed) {
 // A broken referenced file gives the loader's error naming that file.
 TEST(ComponentLibrary, BrokenReferencedFileNamesThatFile) {
   TempDir dir;
-  writeText(dir.file("broken.bgm"), "{\n  \"format\": \"ergon-bgm\",\n  \"version\": 1,\n  \"elements\": 3\n}\n");
+  writeText(dir.file("broken.bgm"),
+            "{\n  \"format\": \"ergon-bgm\",\n  \"version\": 1,\n  \"elements\": 3\n}\n");
   Component top;
   ComponentLibrary library;
   expectInputError([&] { library.resolve("broken.bgm", top, dir.file("top.bgm")); },
@@ -124,8 +160,10 @@ TEST(ComponentLibrary, LibraryReferenceSearchesExplicitDirsInOrder) {
   writeText(dir.file("lib3/mech/cell.bgm"), componentText("from-lib3"));
   Component top;
   ComponentLibrary library({dir.file("lib1"), dir.file("lib2"), dir.file("lib3")});
-  EXPECT_EQ(library.resolve("library:mech/cell.bgm", top, dir.file("m/top.bgm")).component->name, "from-lib2");
-  EXPECT_EQ(library.resolve("library:mech/only2.bgm", top, dir.file("m/top.bgm")).component->name, "only-in-lib2");
+  EXPECT_EQ(library.resolve("library:mech/cell.bgm", top, dir.file("m/top.bgm")).component->name,
+            "from-lib2");
+  EXPECT_EQ(library.resolve("library:mech/only2.bgm", top, dir.file("m/top.bgm")).component->name,
+            "only-in-lib2");
   EXPECT_EQ(library.libraryDirsFor(dir.file("m/top.bgm")),
             (std::vector<std::string>{dir.file("lib1"), dir.file("lib2"), dir.file("lib3")}));
 }
@@ -135,8 +173,9 @@ TEST(ComponentLibrary, MissingLibraryComponentListsSearchedDirs) {
   TempDir dir;
   Component top;
   ComponentLibrary library({dir.file("libA"), dir.file("libB")});
-  expectInputError([&] { library.resolve("library:mech/none.bgm", top, dir.file("top.bgm")); },
-                   {"library:mech/none.bgm", "not found in the library", dir.file("libA"), dir.file("libB")});
+  expectInputError(
+      [&] { library.resolve("library:mech/none.bgm", top, dir.file("top.bgm")); },
+      {"library:mech/none.bgm", "not found in the library", dir.file("libA"), dir.file("libB")});
 }
 
 // Explicit directories take precedence over ERGON_LIBRARY_PATH.
@@ -155,7 +194,8 @@ TEST(ComponentLibrary, LibraryReferenceThroughErgonLibraryPath) {
   TempDir dir;
   writeText(dir.file("envB/mech/cell.bgm"), componentText("from-envB"));
   writeText(dir.file("envC/mech/cell.bgm"), componentText("from-envC"));
-  EnvGuard env("ERGON_LIBRARY_PATH", dir.file("envA") + "::" + dir.file("envB") + ":" + dir.file("envC") + ":");
+  EnvGuard env("ERGON_LIBRARY_PATH",
+               dir.file("envA") + "::" + dir.file("envB") + ":" + dir.file("envC") + ":");
   Component top;
   ComponentLibrary library;
   auto dirs = library.libraryDirsFor(dir.file("m/top.bgm"));
@@ -193,12 +233,15 @@ TEST(ComponentLibrary, LibraryDirectoriesAboveTheReferringFileAreFound) {
   Component top;
   ComponentLibrary library;
   auto dirs = library.libraryDirsFor(referring);
-  auto pos = [&](const std::string& d) { return std::find(dirs.begin(), dirs.end(), d) - dirs.begin(); };
+  auto pos = [&](const std::string& d) {
+    return std::find(dirs.begin(), dirs.end(), d) - dirs.begin();
+  };
   ASSERT_LT(pos(dir.file("proj/models/library")), static_cast<long>(dirs.size()));
   ASSERT_LT(pos(dir.file("library")), static_cast<long>(dirs.size()));
   EXPECT_LT(pos(dir.file("proj/models/library")), pos(dir.file("library")));
   EXPECT_EQ(library.resolve("library:mech/cell.bgm", top, referring).component->name, "near");
-  EXPECT_EQ(library.resolve("library:mech/faronly.bgm", top, referring).component->name, "far-only");
+  EXPECT_EQ(library.resolve("library:mech/faronly.bgm", top, referring).component->name,
+            "far-only");
 }
 
 // The project's own example resolves its library component by the default search.
@@ -209,8 +252,8 @@ TEST(ComponentLibrary, ProjectExampleFindsTheProjectLibrary) {
   ComponentLibrary library;
   auto r = library.resolve("library:mechanics1d/mass-spring-cell.bgm", top, referring);
   EXPECT_EQ(r.component->name, "mass-spring-cell");
-  EXPECT_EQ(fs::path(r.file),
-            fs::weakly_canonical(std::string(ERGON_MODELS_DIR) + "/library/mechanics1d/mass-spring-cell.bgm"));
+  EXPECT_EQ(fs::path(r.file), fs::weakly_canonical(std::string(ERGON_MODELS_DIR) +
+                                                   "/library/mechanics1d/mass-spring-cell.bgm"));
 }
 
 // ---------------------------------------------------------------------------------------

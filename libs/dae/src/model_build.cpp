@@ -158,6 +158,7 @@ BuiltModel buildModel(model::Component document, const std::string& file,
 
   // Flatten and reduce.
   model::ComponentLibrary library(options.libraryDirs);
+  library.addDocument(file, b.document);  // its definitions see each other
   FlattenOptions flattenOptions;
   flattenOptions.overrides = options.overrides;
   b.flat = flatten(b.document, file, library, flattenOptions);

@@ -10,8 +10,59 @@ namespace fs = std::filesystem;
 
 namespace ergon::model {
 
+namespace {
+
+// The components that enclose `inner` as a definition in the file whose top is `top`,
+// innermost first (`top` last); empty when `inner` is the top or not found. Iterative
+// depth-first search over the definitions, with the path kept on the stack.
+std::vector<const Component*> enclosingScopes(const Component* top, const Component* inner) {
+  if (!top || top == inner) return {};
+  struct Frame {
+    const Component* component;
+    std::map<std::string, std::shared_ptr<Component>>::const_iterator next;
+  };
+  std::vector<Frame> path{{top, top->definitions.begin()}};
+  while (!path.empty()) {
+    Frame& frame = path.back();
+    if (frame.next == frame.component->definitions.end()) {
+      path.pop_back();
+      continue;
+    }
+    const Component* child = (frame.next++)->second.get();
+    if (!child) continue;
+    if (child == inner) {
+      std::vector<const Component*> scopes;
+      for (auto f = path.rbegin(); f != path.rend(); ++f)
+        scopes.push_back(f->component);
+      return scopes;
+    }
+    path.push_back({child, child->definitions.begin()});
+  }
+  return {};
+}
+
+// The canonical form of a path, for keys.
+std::string canonicalKey(const std::string& file) {
+  std::error_code ec;
+  return fs::weakly_canonical(fs::path(file), ec).string();
+}
+
+}  // namespace
+
 ComponentLibrary::ComponentLibrary(std::vector<std::string> libraryDirs)
     : libraryDirs_(std::move(libraryDirs)) {}
+
+void ComponentLibrary::addDocument(const std::string& file, const Component& top) {
+  documents_[canonicalKey(file)] = &top;
+}
+
+const Component* ComponentLibrary::topOf(const std::string& file) const {
+  const std::string key = canonicalKey(file);
+  auto document = documents_.find(key);
+  if (document != documents_.end()) return document->second;
+  auto loaded = cache_.find(key);
+  return loaded == cache_.end() ? nullptr : loaded->second.get();
+}
 
 std::vector<std::string> ComponentLibrary::libraryDirsFor(const std::string& referringFile) const {
   if (!libraryDirs_.empty()) return libraryDirs_;
@@ -45,12 +96,18 @@ std::vector<std::string> ComponentLibrary::libraryDirsFor(const std::string& ref
 ComponentLibrary::Resolved ComponentLibrary::resolve(const std::string& ref,
                                                      const Component& referring,
                                                      const std::string& referringFile) {
-  // "#Name": a definition in the same file.
+  // "#Name": a definition in the same file, the nearest enclosing one first.
   if (!ref.empty() && ref[0] == '#') {
-    auto it = referring.definitions.find(ref.substr(1));
-    if (it == referring.definitions.end())
-      throw InputError(referringFile + ": no definition \"" + ref.substr(1) + "\" in this file");
-    return {it->second, referringFile};
+    const std::string name = ref.substr(1);
+    auto it = referring.definitions.find(name);
+    if (it != referring.definitions.end()) return {it->second, referringFile};
+    for (const Component* scope : enclosingScopes(topOf(referringFile), &referring)) {
+      auto found = scope->definitions.find(name);
+      if (found != scope->definitions.end()) return {found->second, referringFile};
+    }
+    throw InputError(referringFile + ": no definition \"" + name +
+                     "\" in this file (a #Name sees the definitions of its component and of the "
+                     "components it is defined in)");
   }
 
   // Find the file: "library:" searches the library directories, else relative to the file.
@@ -69,7 +126,8 @@ ComponentLibrary::Resolved ComponentLibrary::resolve(const std::string& ref,
     }
     if (file.empty()) {
       std::string searched;
-      for (const auto& d : dirs) searched += (searched.empty() ? "" : ", ") + d;
+      for (const auto& d : dirs)
+        searched += (searched.empty() ? "" : ", ") + d;
       throw InputError("component \"" + ref + "\" not found in the library (searched: " +
                        (searched.empty() ? "no library directory found" : searched) + ")");
     }

@@ -43,21 +43,26 @@ CausalityTracker::CausalityTracker(const edit::Session& session, edit::Component
 
 std::string CausalityTracker::signatureOf(const model::Element& e) const {
   std::string s = model::kindName(e.kind) + "/" + std::to_string(e.dim);
-  for (const auto& [key, value] : e.properties) s += "/" + key + "=" + value.dump();
-  for (const auto& in : e.inputs) s += "/<" + in;
-  for (const auto& [key, value] : e.overrides) s += "/!" + key + "=" + value.dump();
+  for (const auto& [key, value] : e.properties)
+    s += "/" + key + "=" + value.dump();
+  for (const auto& in : e.inputs)
+    s += "/<" + in;
+  for (const auto& [key, value] : e.overrides)
+    s += "/!" + key + "=" + value.dump();
   return s;
 }
 
 std::string CausalityTracker::elementKey(const edit::ComponentPath& path, const std::string& id) {
   std::string key;
-  for (const auto& name : path) key += name + "/";
+  for (const auto& name : path)
+    key += name + "/";
   return key + id;
 }
 
 void CausalityTracker::recordSignatures(const model::Component& component,
                                         const edit::ComponentPath& path) {
-  for (const auto& e : component.elements) signatures_[elementKey(path, e.id)] = signatureOf(e);
+  for (const auto& e : component.elements)
+    signatures_[elementKey(path, e.id)] = signatureOf(e);
   for (const auto& [name, definition] : component.definitions) {
     if (!definition) continue;
     edit::ComponentPath inner = path;
@@ -96,7 +101,9 @@ void CausalityTracker::onChange(const edit::Change& change) {
   schedule();
 }
 
-void CausalityTracker::schedule() { timer_.start(); }
+void CausalityTracker::schedule() {
+  timer_.start();
+}
 
 void CausalityTracker::flush() {
   if (!timer_.isActive()) return;
@@ -126,6 +133,7 @@ void CausalityTracker::recompute() {
   if (component && path_.empty()) {
     try {
       model::ComponentLibrary library(canvasLibraryDirs(session_.file()));
+      library.addDocument(session_.file(), session_.document());
       dae::FlatModel flat = dae::flatten(session_.document(), session_.file(), library);
       dae::CausalityReport report = dae::assignCausality(flat.graph);
       result.valid = true;
