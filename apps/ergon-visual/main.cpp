@@ -3,15 +3,17 @@
 // (docs/protocol.md). Exit status: 0 done, 1 failure at run time, 2 bad command line, script
 // or mesh.
 
+#include <csignal>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "command_line.h"
+#include "ergon/base/display.h"
 #include "ergon/base/error.h"
+#include "ergon/ipc/session_owner.h"
 #include "ergon/scene/pose.h"
 #include "ergon/scene/script_parser.h"
-#include "ergon/base/display.h"
 #include "offscreen_session.h"
 #include "render_module.h"
 #include "results_file.h"
@@ -36,6 +38,14 @@ int main(int argc, char** argv) {
   if (options.help) {
     std::cout << visual::usage();
     return 0;
+  }
+
+  // Coupled off screen, we are the simulation's: end with it (SIGTERM when the process that
+  // started us ends), and at once if it has ended already. A window stays the user's.
+  if (!options.pipe.empty() && options.offscreen &&
+      ipc::endWithSessionOwner(options.pipe, SIGTERM) == ipc::OwnerTie::OwnerGone) {
+    std::cerr << "ergon-visual: the simulation of '" << options.pipe << "' has ended" << std::endl;
+    return kExitFailure;
   }
 
   // The script and the initial joint values.
@@ -79,8 +89,9 @@ int main(int argc, char** argv) {
   // The mode. Meshes are read when the view is made: their errors are input errors too.
   try {
     if (!options.replay.empty())
-      return options.offscreen ? visual::renderModule().runReplayOffscreen(options, scene, results)
-                               : visual::renderModule().runReplayInteractive(options, scene, results);
+      return options.offscreen
+                 ? visual::renderModule().runReplayOffscreen(options, scene, results)
+                 : visual::renderModule().runReplayInteractive(options, scene, results);
     if (!options.offscreen) return visual::renderModule().runInteractive(options, scene, joints);
     if (options.pipe.empty()) return visual::runSnapshot(options, scene, joints);
     return visual::runCoupledOffscreen(options, scene);

@@ -12,4 +12,5 @@ ergon_add_library(ipc
     src/visual_event.cpp
     src/visual_endpoint.cpp
     src/child_process.cpp
+    src/session_owner.cpp
   DEPS Ergon::base)

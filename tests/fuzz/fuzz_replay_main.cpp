@@ -66,8 +66,8 @@ bool runOne(const std::string& input, const std::string& what) {
     LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(input.data()), input.size());
   } catch (const std::exception& e) {
     saveCurrentInput();
-    std::fprintf(stderr, "fuzz_replay: %s: uncaught exception: %s\ninput saved to %s\n", what.c_str(),
-                 e.what(), kCrashFile);
+    std::fprintf(stderr, "fuzz_replay: %s: uncaught exception: %s\ninput saved to %s\n",
+                 what.c_str(), e.what(), kCrashFile);
     return false;
   } catch (...) {
     saveCurrentInput();
@@ -78,15 +78,20 @@ bool runOne(const std::string& input, const std::string& what) {
   return true;
 }
 
-// Byte strings that make mutations likelier to stay near valid JSON and expressions.
+// Byte strings that make mutations likelier to stay near valid input of the entry points.
 const std::vector<std::string> kTokens = {
     "{", "}", "[", "]", ",", ":", "\"", "0", "1", "-1", "1e308", "0.5", "null", "true", "[]", "{}",
-    "\"id\": ", "\"kind\": ", "\"dim\": 2", "\"e\": ", "\"ref\": \"#A\"", "\"inputs\": [\"u\"]", ".",
-    "(", ")", "+", "*", "^", "/", "if(", "t", "x[2]", "sin(", " ", "\n", "\\u0000"};
+    "\"id\": ", "\"kind\": ", "\"dim\": 2", "\"e\": ", "\"ref\": \"#A\"", "\"inputs\": [\"u\"]",
+    ".", "(", ")", "+", "*", "^", "/", "if(", "t", "x[2]", "sin(", " ", "\n", "\\u0000",
+    // STL, visual scripts, IPC lines.
+    "solid ", "facet normal 0 0 1 ", "vertex 1 0 0 ", "endloop ", "endfacet ", "joint 2 ",
+    "part p box 1 1 1 link 0", " axis 0 0 1", "STEP 1 0 ", "REPLY 1 0 ", "ERROR 0 syntax ", "nan"};
 
 // One random edit of `s`; `seeds` are the splice partners.
 void mutateOnce(std::string& s, const std::vector<std::string>& seeds, std::mt19937& rng) {
-  auto pick = [&](size_t n) { return n == 0 ? size_t{0} : std::uniform_int_distribution<size_t>(0, n - 1)(rng); };
+  auto pick = [&](size_t n) {
+    return n == 0 ? size_t{0} : std::uniform_int_distribution<size_t>(0, n - 1)(rng);
+  };
   switch (std::uniform_int_distribution<int>(0, 7)(rng)) {
     case 0:  // flip one bit
       if (!s.empty()) s[pick(s.size())] ^= static_cast<char>(1u << pick(8));
@@ -146,11 +151,16 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--mutations") mutations = std::stol(next());
-    else if (a == "--seed") seedValue = static_cast<unsigned>(std::stoul(next()));
-    else if (a == "--max-len") maxLen = std::stoul(next());
-    else if (a == "--budget") budget = std::stod(next());
-    else paths.push_back(a);
+    if (a == "--mutations")
+      mutations = std::stol(next());
+    else if (a == "--seed")
+      seedValue = static_cast<unsigned>(std::stoul(next()));
+    else if (a == "--max-len")
+      maxLen = std::stoul(next());
+    else if (a == "--budget")
+      budget = std::stod(next());
+    else
+      paths.push_back(a);
   }
 
   // Seeds: every regular file of the given directories (sorted, for determinism) and files.
@@ -177,7 +187,8 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  for (int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL}) std::signal(sig, onFatalSignal);
+  for (int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL})
+    std::signal(sig, onFatalSignal);
 
   // Phase 1: the seeds themselves.
   for (const auto& [name, bytes] : seeds)
@@ -185,7 +196,8 @@ int main(int argc, char** argv) {
 
   // Phase 2: deterministic mutations, bounded by the time budget.
   std::vector<std::string> bytesOnly;
-  for (const auto& s : seeds) bytesOnly.push_back(s.second);
+  for (const auto& s : seeds)
+    bytesOnly.push_back(s.second);
   std::mt19937 rng(seedValue);
   const auto start = std::chrono::steady_clock::now();
   long runs = 0;
@@ -193,20 +205,22 @@ int main(int argc, char** argv) {
   for (size_t k = 0; k < seeds.size() && !outOfTime; ++k) {
     for (long v = 0; v < mutations; ++v) {
       if ((v & 63) == 0 &&
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > budget) {
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+              budget) {
         outOfTime = true;
         break;
       }
       std::string input = seeds[k].second;
       int edits = 1 + static_cast<int>(rng() % 4);
-      for (int e = 0; e < edits; ++e) mutateOnce(input, bytesOnly, rng);
+      for (int e = 0; e < edits; ++e)
+        mutateOnce(input, bytesOnly, rng);
       if (input.size() > maxLen) input.resize(maxLen);
       if (!runOne(input, seeds[k].first + " variant " + std::to_string(v))) return 1;
       ++runs;
     }
   }
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("fuzz_replay: %zu seeds, %ld mutated inputs in %.1f s%s\n", seeds.size(), runs, seconds,
-              outOfTime ? " (time budget reached)" : "");
+  std::printf("fuzz_replay: %zu seeds, %ld mutated inputs in %.1f s%s\n", seeds.size(), runs,
+              seconds, outOfTime ? " (time budget reached)" : "");
   return 0;
 }

@@ -9,6 +9,7 @@ ergon_add_test(ipc_tests
     session_test.cpp
     fault_test.cpp
     doc_peer_test.cpp
+    peer_death_test.cpp
   DEPS Ergon::ipc
   TIMEOUT 60)
 

@@ -20,6 +20,7 @@ add_executable(visual_tests
   coupling_test.cpp
   replay_test.cpp
   coupled_run_test.cpp
+  visualizer_lifetime_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/command_line.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/results_file.cpp)
 target_include_directories(visual_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual)

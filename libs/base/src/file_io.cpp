@@ -1,17 +1,200 @@
 #include "ergon/base/file_io.h"
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <sys/file.h>
+#include <sys/random.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "ergon/base/error.h"
+#include "file_io_detail.h"
 
 namespace ergon {
+
+namespace {
+
+using detail::SaveTemporary;
+
+constexpr int kMaxSymlinkHops = 40;          // as the kernel's own limit
+constexpr char kTemporaryInfix[] = ".tmp-";  // FILE.tmp-XXXXXX, as mkstemp's template made
+constexpr std::size_t kTemporarySuffix = 6;  // the X's
+
+// A descriptor closed at the end of its scope.
+class Fd {
+ public:
+  explicit Fd(int fd = -1) : fd_(fd) {}
+  ~Fd() { reset(); }
+  Fd(const Fd&) = delete;
+  Fd& operator=(const Fd&) = delete;
+  int get() const { return fd_; }
+  bool valid() const { return fd_ >= 0; }
+  void reset(int fd = -1) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = fd;
+  }
+
+ private:
+  int fd_;
+};
+
+// The text of the current errno.
+std::string errnoText() {
+  return std::strerror(errno);
+}
+
+// True for a letter or digit (the alphabet of mkstemp's X's).
+bool isAlphanumeric(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+}
+
+// Follows symbolic links from `path` to the file a save must replace (which need not exist
+// yet), so that a save through a link writes the link's target and keeps the link.
+std::string resolveSymlinks(const std::string& path) {
+  std::string current = path;
+  for (int hop = 0; hop < kMaxSymlinkHops; ++hop) {
+    // Not a link (or not there): this is the file.
+    struct stat st {};
+    if (::lstat(current.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return current;
+
+    // The link's text, relative to the link's directory unless absolute.
+    std::vector<char> buffer(static_cast<std::size_t>(st.st_size > 0 ? st.st_size : 255) + 1);
+    ssize_t n = 0;
+    for (;;) {
+      n = ::readlink(current.c_str(), buffer.data(), buffer.size());
+      if (n < 0)
+        throw Error(path + ": cannot read the symbolic link " + current + ": " + errnoText());
+      if (static_cast<std::size_t>(n) < buffer.size()) break;
+      buffer.resize(2 * buffer.size());
+    }
+    const std::string link(buffer.data(), static_cast<std::size_t>(n));
+    if (link.empty()) return current;
+    const std::size_t slash = current.rfind('/');
+    current = (link.front() == '/' || slash == std::string::npos)
+                  ? link
+                  : current.substr(0, slash + 1) + link;
+  }
+  throw Error(path + ": too many levels of symbolic links");
+}
+
+// Splits `path` into its directory ("." when it has none) and its last component.
+void splitPath(const std::string& path, std::string& directory, std::string& name) {
+  const std::size_t slash = path.rfind('/');
+  if (slash == std::string::npos) {
+    directory = ".";
+    name = path;
+  } else {
+    directory = slash == 0 ? "/" : path.substr(0, slash);
+    name = path.substr(slash + 1);
+  }
+}
+
+// A fresh temporary name for `name`: name.tmp-XXXXXX with random letters and digits.
+std::string temporaryName(const std::string& name) {
+  static const char kAlphabet[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+  unsigned char random[kTemporarySuffix];
+  if (::getrandom(random, sizeof random, GRND_NONBLOCK) != static_cast<ssize_t>(sizeof random)) {
+    // No entropy yet: the clock and the pid are unique enough (EEXIST makes us try again).
+    auto mix = static_cast<unsigned long long>(
+                   std::chrono::steady_clock::now().time_since_epoch().count()) ^
+               (static_cast<unsigned long long>(::getpid()) << 32);
+    for (unsigned char& r : random) {
+      r = static_cast<unsigned char>(mix);
+      mix = mix * 6364136223846793005ULL + 1442695040888963407ULL;
+    }
+  }
+  std::string out = name + kTemporaryInfix;
+  for (unsigned char r : random)
+    out += kAlphabet[r % (sizeof kAlphabet - 1)];
+  return out;
+}
+
+// Writes all of `content` to `fd`; throws Error naming `path`.
+void writeAll(int fd, const std::string& content, const std::string& path) {
+  const char* data = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw Error(path + ": write failed: " + errnoText());
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+}
+
+// Writes all of `content` to `fd` and flushes it to disk; throws Error naming `path`.
+void writeAndSync(int fd, const std::string& content, const std::string& path) {
+  writeAll(fd, content, path);
+  if (::fsync(fd) != 0) throw Error(path + ": cannot flush file: " + errnoText());
+}
+
+// Gives the unnamed file `fd` the name `name` in `dirFd`: directly with AT_EMPTY_PATH (needs
+// CAP_DAC_READ_SEARCH), else through /proc/self/fd. False with errno set when it cannot.
+bool linkUnnamed(int fd, int dirFd, const std::string& name) {
+  if (::linkat(fd, "", dirFd, name.c_str(), AT_EMPTY_PATH) == 0) return true;
+  if (errno == EEXIST) return false;
+  const std::string proc = "/proc/self/fd/" + std::to_string(fd);
+  return ::linkat(AT_FDCWD, proc.c_str(), dirFd, name.c_str(), AT_SYMLINK_FOLLOW) == 0;
+}
+
+// Takes the exclusive lock of the temporary `fd` (held until it is closed).
+void lockFile(int fd) {
+  while (::flock(fd, LOCK_EX) != 0 && errno == EINTR) {
+  }
+}
+
+// True when `name` in `dirFd` is the file open as `fd` (same device and inode).
+bool namesFile(int dirFd, const std::string& name, int fd) {
+  struct stat opened {};
+  struct stat named {};
+  return ::fstat(fd, &opened) == 0 &&
+         ::fstatat(dirFd, name.c_str(), &named, AT_SYMLINK_NOFOLLOW) == 0 &&
+         named.st_dev == opened.st_dev && named.st_ino == opened.st_ino;
+}
+
+// Removes the stale save temporaries of `name` in the open directory `dirFd` (see
+// detail::removeStaleSaveTemporaries).
+int removeStale(int dirFd, const std::string& name) {
+  // The candidates, by name (a second descriptor: closedir closes the one it is given).
+  std::vector<std::string> candidates;
+  const int listFd = ::openat(dirFd, ".", O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (listFd < 0) return 0;
+  DIR* dir = ::fdopendir(listFd);
+  if (dir == nullptr) {
+    ::close(listFd);
+    return 0;
+  }
+  while (const dirent* entry = ::readdir(dir))
+    if (detail::isSaveTemporaryName(entry->d_name, name)) candidates.emplace_back(entry->d_name);
+  ::closedir(dir);
+
+  // A candidate goes when it is a regular file of ours with one link that no save holds
+  // locked, and the name still names the file inspected.
+  int removed = 0;
+  for (const std::string& candidate : candidates) {
+    Fd fd(::openat(dirFd, candidate.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC));
+    if (!fd.valid()) continue;
+    struct stat opened {};
+    if (::fstat(fd.get(), &opened) != 0 || !S_ISREG(opened.st_mode) ||
+        opened.st_uid != ::geteuid() || opened.st_nlink != 1)
+      continue;
+    if (::flock(fd.get(), LOCK_EX | LOCK_NB) != 0 || !namesFile(dirFd, candidate, fd.get()))
+      continue;
+    if (::unlinkat(dirFd, candidate.c_str(), 0) == 0) ++removed;
+  }
+  return removed;
+}
+
+}  // namespace
 
 std::string readFile(const std::string& path) {
   struct stat info {};
@@ -26,37 +209,134 @@ std::string readFile(const std::string& path) {
 }
 
 void writeFileAtomically(const std::string& path, const std::string& content) {
-  // Temporary file beside the target so that rename() stays on one file system.
-  std::string tmpl = path + ".tmp-XXXXXX";
-  int fd = mkstemp(tmpl.data());
-  if (fd < 0) throw Error(path + ": cannot create temporary file: " + std::strerror(errno));
-  fchmod(fd, 0644);
+  detail::writeFileAtomically(path, content, SaveTemporary::Unnamed);
+}
 
-  // Write everything, then flush to disk before the rename makes it visible.
-  const char* data = content.data();
-  size_t left = content.size();
-  while (left > 0) {
-    ssize_t n = ::write(fd, data, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      std::string reason = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmpl.c_str());
-      throw Error(path + ": write failed: " + reason);
+namespace detail {
+
+bool isSaveTemporaryName(std::string_view entry, std::string_view fileName) {
+  // fileName, the infix, then exactly six letters or digits.
+  const std::string_view infix = kTemporaryInfix;
+  if (entry.size() != fileName.size() + infix.size() + kTemporarySuffix) return false;
+  if (entry.substr(0, fileName.size()) != fileName) return false;
+  if (entry.substr(fileName.size(), infix.size()) != infix) return false;
+  for (char c : entry.substr(fileName.size() + infix.size()))
+    if (!isAlphanumeric(c)) return false;
+  return true;
+}
+
+int removeStaleSaveTemporaries(const std::string& directory, const std::string& fileName) {
+  const Fd dirFd(::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+  return dirFd.valid() ? removeStale(dirFd.get(), fileName) : 0;
+}
+
+void writeFileAtomically(const std::string& path, const std::string& content,
+                         SaveTemporary temporary) {
+  // A special file (a device such as /dev/null, a FIFO) is written into, not replaced:
+  // replacing it by a regular file would break it, and it has no atomic replacement anyway.
+  struct stat followed {};
+  if (::stat(path.c_str(), &followed) == 0 && !S_ISREG(followed.st_mode) &&
+      !S_ISDIR(followed.st_mode)) {
+    const Fd fd(::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC));
+    if (!fd.valid()) throw Error(path + ": cannot open: " + errnoText());
+    writeAll(fd.get(), content, path);
+    return;
+  }
+
+  // The file to replace is the end of the chain of symbolic links; its directory holds the
+  // temporary, so that the final rename stays on one file system.
+  std::string directory, name;
+  splitPath(resolveSymlinks(path), directory, name);
+  if (name.empty() || name == "." || name == "..") throw Error(path + ": not a file name");
+  const Fd dirFd(::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+  if (!dirFd.valid())
+    throw Error(path + ": cannot open the directory " + directory + ": " + errnoText());
+
+  // What the new file keeps of the old one: its mode, owner and group.
+  struct stat old {};
+  const bool exists = ::fstatat(dirFd.get(), name.c_str(), &old, AT_SYMLINK_NOFOLLOW) == 0;
+  if (exists && S_ISDIR(old.st_mode)) throw Error(path + ": cannot replace file: is a directory");
+
+  // Leftovers of earlier saves that were killed between naming their temporary and the rename.
+  removeStale(dirFd.get(), name);
+
+  // The temporary: unnamed where the file system can (nothing to leave behind if we die), else
+  // named. Either is locked while it is ours, so that no other save takes it for stale. A new
+  // file gets 0666 less the umask, as any created file.
+  Fd fd;
+  std::string named;  // the temporary's name, while it has one
+  if (temporary == SaveTemporary::Unnamed) {
+    fd.reset(::openat(dirFd.get(), ".", O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666));
+    if (!fd.valid() && errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL)
+      throw Error(path + ": cannot create temporary file: " + errnoText());
+  }
+  if (fd.valid()) {
+    lockFile(fd.get());
+  } else {
+    // A named one is locked at once and checked to be still there under its name (another
+    // save's clean-up may have found it in the moment before the lock); else another name.
+    for (int attempt = 0; attempt < 100 && !fd.valid(); ++attempt) {
+      named = temporaryName(name);
+      fd.reset(::openat(dirFd.get(), named.c_str(),
+                        O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666));
+      if (!fd.valid() && errno != EEXIST)
+        throw Error(path + ": cannot create temporary file: " + errnoText());
+      if (fd.valid()) {
+        lockFile(fd.get());
+        if (!namesFile(dirFd.get(), named, fd.get())) fd.reset();
+      }
     }
-    data += n;
-    left -= static_cast<size_t>(n);
+    if (!fd.valid()) throw Error(path + ": cannot create temporary file: too many name clashes");
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    std::string reason = std::strerror(errno);
-    ::unlink(tmpl.c_str());
-    throw Error(path + ": cannot flush file: " + reason);
-  }
-  if (std::rename(tmpl.c_str(), path.c_str()) != 0) {
-    std::string reason = std::strerror(errno);
-    ::unlink(tmpl.c_str());
-    throw Error(path + ": cannot replace file: " + reason);
+
+  // From here on a failure removes a named temporary; the file itself stays as it was.
+  try {
+    // Owner, group (best effort: only root may give a file away) and mode of the old file.
+    if (exists) {
+      if ((old.st_uid != ::geteuid() || old.st_gid != ::getegid()) &&
+          ::fchown(fd.get(), old.st_uid, old.st_gid) != 0)
+        (void)::fchown(fd.get(), static_cast<uid_t>(-1), old.st_gid);
+      if (::fchmod(fd.get(), old.st_mode & 07777) != 0)
+        throw Error(path + ": cannot keep the file's mode: " + errnoText());
+    }
+
+    // The content, on disk before any name shows it.
+    writeAndSync(fd.get(), content, path);
+
+    // An unnamed temporary of a new file becomes the file at once; otherwise it gets a name
+    // beside the file first (linkat cannot replace). Where linking fails (no /proc), the save
+    // starts again with a named temporary.
+    if (named.empty()) {
+      if (!exists && linkUnnamed(fd.get(), dirFd.get(), name)) {
+        ::fsync(dirFd.get());
+        return;
+      }
+      for (int attempt = 0; attempt < 100; ++attempt) {
+        const std::string candidate = temporaryName(name);
+        if (linkUnnamed(fd.get(), dirFd.get(), candidate)) {
+          named = candidate;
+          break;
+        }
+        if (errno != EEXIST) break;
+      }
+      if (named.empty()) {
+        fd.reset();
+        writeFileAtomically(path, content, SaveTemporary::Named);
+        return;
+      }
+    }
+
+    // The rename replaces the file in one step: readers see the old bytes or the new ones.
+    if (::renameat(dirFd.get(), named.c_str(), dirFd.get(), name.c_str()) != 0)
+      throw Error(path + ": cannot replace file: " + errnoText());
+    named.clear();
+    ::fsync(dirFd.get());
+  } catch (...) {
+    if (!named.empty()) ::unlinkat(dirFd.get(), named.c_str(), 0);
+    throw;
   }
 }
+
+}  // namespace detail
 
 }  // namespace ergon

@@ -19,12 +19,14 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::stri
   if (argv.empty()) throw InputError("internal: no program to start");
   std::vector<std::string> args = argv;
   std::vector<char*> pointers;
-  for (std::string& a : args) pointers.push_back(a.data());
+  for (std::string& a : args)
+    pointers.push_back(a.data());
   pointers.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   if (!outputFile.empty()) {
-    posix_spawn_file_actions_addopen(&actions, 1, outputFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    posix_spawn_file_actions_addopen(&actions, 1, outputFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0600);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
   } else {
     posix_spawn_file_actions_adddup2(&actions, 2, 1);
@@ -44,7 +46,9 @@ ChildProcess::~ChildProcess() {
   }
 }
 
-bool ChildProcess::running() { return wait(std::chrono::milliseconds(0)) < 0 && pid_ > 0; }
+bool ChildProcess::running() {
+  return wait(std::chrono::milliseconds(0)) < 0 && pid_ > 0;
+}
 
 // Polls waitpid: a child's exit is not an event we can wait on with a timeout portably.
 int ChildProcess::wait(std::chrono::milliseconds timeout) {
@@ -54,6 +58,8 @@ int ChildProcess::wait(std::chrono::milliseconds timeout) {
     const pid_t r = waitpid(pid_, &status, WNOHANG);
     if (r == pid_ || r < 0) {
       pid_ = -1;
+      reaped_ = true;
+      waitStatus_ = r < 0 ? -1 : status;
       exitStatus_ = r < 0 ? -1 : WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
       return exitStatus_;
     }
@@ -61,6 +67,18 @@ int ChildProcess::wait(std::chrono::milliseconds timeout) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   return exitStatus_;
+}
+
+std::string ChildProcess::exitDescription() const {
+  // Running, reaped by someone else (status unknown), exited, or killed by a signal.
+  if (!reaped_) return "is still running";
+  if (waitStatus_ < 0) return "has ended";
+  if (WIFEXITED(waitStatus_))
+    return "exited with status " + std::to_string(WEXITSTATUS(waitStatus_));
+  const int sig = WTERMSIG(waitStatus_);
+  const char* name = strsignal(sig);
+  return "was killed by signal " + std::to_string(sig) +
+         (name ? std::string(" (") + name + ")" : "");
 }
 
 void ChildProcess::kill() {

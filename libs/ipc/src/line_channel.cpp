@@ -73,18 +73,25 @@ IoStatus LineChannel::readLine(std::string& line, Clock::time_point deadline) {
       start_ = 0;
     }
 
-    // Wait for input until the deadline.
-    pollfd p{in_.get(), POLLIN, 0};
-    int n = ::poll(&p, 1, remainingMs(deadline));
+    // Wait for input until the deadline. The writing end is watched too: POLLERR there means
+    // the peer's reading end is closed, i.e. the peer is gone even when our input pipe never
+    // had a writer (which would show no end of file).
+    pollfd p[2] = {{in_.get(), POLLIN, 0}, {out_.get(), 0, 0}};
+    int n = ::poll(p, out_.valid() ? 2 : 1, remainingMs(deadline));
     if (n < 0) {
       if (errno == EINTR) continue;
       errno_ = errno;
       return IoStatus::Error;
     }
     if (n == 0) return IoStatus::Timeout;
-    if (p.revents & POLLNVAL) {
+    if ((p[0].revents | p[1].revents) & POLLNVAL) {
       errno_ = EBADF;
       return IoStatus::Error;
+    }
+    // Input still waiting is read first (a last line before the peer closed).
+    if (!(p[0].revents & (POLLIN | POLLHUP)) && (p[1].revents & (POLLERR | POLLHUP))) {
+      eof_ = true;
+      continue;
     }
 
     // Read what is there; 0 bytes means every writer has closed.

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "ergon/base/error.h"
+#include "ergon/ipc/session_owner.h"
 #include "posix_util.h"
 
 namespace ergon::ipc {
@@ -103,16 +104,6 @@ UniqueFd openOwnDirectory(const std::string& path) {
     refuseErrno(path, "cannot open");
   }
   return fd;
-}
-
-// Reads the pid written in the owner file of `dirFd`, 0 when unknown.
-long readOwnerPid(int dirFd) {
-  UniqueFd fd(
-      openat(dirFd, PipeDirectory::kOwnerFile, O_RDONLY | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK));
-  if (!fd.valid()) return 0;
-  char buf[32] = {};
-  ssize_t n = read(fd.get(), buf, sizeof buf - 1);
-  return n > 0 ? std::strtol(buf, nullptr, 10) : 0;
 }
 
 // Writes "<pid>\n" into a new owner file of `dirFd`, mode 0600.
@@ -237,7 +228,7 @@ PipeDirectory PipeDirectory::create(const std::string& baseDirectory, const std:
     UniqueFd existing = openOwnDirectory(path);
     if (existing.valid()) {
       if (flock(existing.get(), LOCK_EX | LOCK_NB) != 0) {
-        long pid = readOwnerPid(existing.get());
+        long pid = sessionOwnerPid(existing.get());
         refuse(path, "is in use by a running process" +
                          (pid > 0 ? " (pid " + std::to_string(pid) + ")" : std::string()));
       }

@@ -87,10 +87,12 @@ void SimulationEndpoint::end() {
   state_ = State::Ended;
 }
 
-Status SimulationEndpoint::open(std::chrono::milliseconds timeout) {
+Status SimulationEndpoint::open(std::chrono::milliseconds timeout,
+                                const std::function<std::string()>& peerGone) {
   if (state_ != State::Created)
     return Status(StatusCode::NotConnected, "ipc open: the session is already open or ended");
-  // Opening for writing fails with ENXIO until a reader exists; retry until the deadline.
+  // Opening for writing fails with ENXIO until a reader exists; retry until the deadline or
+  // until the visualizer is known to be gone.
   auto deadline = deadlineAfter(timeout);
   for (;;) {
     int fd = openat(directory_.fd(), PipeDirectory::kToVisual,
@@ -103,6 +105,10 @@ Status SimulationEndpoint::open(std::chrono::milliseconds timeout) {
     if (errno != ENXIO && errno != EINTR)
       return fail(StatusCode::SystemError, "ipc open: cannot open " + directory_.path() + "/" +
                                                PipeDirectory::kToVisual + ": " + errnoText(errno));
+    if (peerGone) {
+      std::string gone = peerGone();
+      if (!gone.empty()) return fail(StatusCode::PeerGone, std::move(gone));
+    }
     if (Clock::now() >= deadline)
       return Status(StatusCode::Timeout, "no visualizer connected to " + directory_.path() +
                                              " within " + std::to_string(timeout.count()) + " ms");

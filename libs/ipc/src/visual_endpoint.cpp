@@ -11,6 +11,7 @@
 
 #include "ergon/base/error.h"
 #include "ergon/ipc/pipe_directory.h"
+#include "ergon/ipc/session_owner.h"
 #include "line_channel.h"
 #include "posix_util.h"
 
@@ -23,6 +24,9 @@ using detail::IoStatus;
 using detail::UniqueFd;
 
 namespace {
+
+// How often a visualizer waiting for its simulation to listen checks that it still runs.
+constexpr std::chrono::milliseconds kOwnerCheckInterval{20};
 
 // Checks that `st` is ours, of the expected type and closed to group and others; "" when fine.
 std::string checkEntry(const struct stat& st, bool fifo) {
@@ -96,8 +100,10 @@ Status VisualEndpoint::connect(const std::string& directory, std::chrono::millis
     return unsafe("", "cannot be opened safely");
 
   // vis-to-sim for writing: fails with ENXIO until the simulation listens; retry until the
-  // deadline. A missing FIFO may still be being made, so it is retried too.
+  // deadline. A missing FIFO may still be being made, so it is retried too. Every few
+  // milliseconds the owner is looked at: a simulation that has ended will never listen.
   UniqueFd out;
+  auto nextOwnerCheck = Clock::now();
   for (;;) {
     problem.clear();
     int fd = openFifo(dirFd.get(), PipeDirectory::kToSimulation, O_WRONLY, problem);
@@ -110,6 +116,12 @@ Status VisualEndpoint::connect(const std::string& directory, std::chrono::millis
       return Status(StatusCode::SystemError, "ipc directory " + directory + ": cannot open " +
                                                  PipeDirectory::kToSimulation + ": " +
                                                  errnoText(errno));
+    if (Clock::now() >= nextOwnerCheck) {
+      if (sessionOwnerGone(dirFd.get()))
+        return Status(StatusCode::PeerGone,
+                      "the simulation of " + directory + " has ended (its session is stale)");
+      nextOwnerCheck = Clock::now() + kOwnerCheckInterval;
+    }
     if (Clock::now() >= deadline)
       return Status(StatusCode::Timeout, "no simulation listening in " + directory + " within " +
                                              std::to_string(timeout.count()) + " ms");

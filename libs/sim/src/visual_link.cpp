@@ -15,7 +15,10 @@ namespace ergon::sim {
 
 namespace {
 
-// ergon-visual started for one IPC block and coupled over a private pipe directory.
+// ergon-visual started for one IPC block and coupled over a private pipe directory. begin()
+// and end() run on the peer thread, which outlives the process it starts: an offscreen
+// ergon-visual ends itself when the thread that started it ends (ipc::endWithSessionOwner,
+// PR_SET_PDEATHSIG), so that it never outlives a simulation that is killed.
 class VisualExchange : public Exchange {
  public:
   explicit VisualExchange(VisualLaunch launch) : launch_(std::move(launch)) {}
@@ -32,8 +35,15 @@ class VisualExchange : public Exchange {
       error = e.what();
       return false;
     }
-    ipc::Status s = endpoint_->open(launch_.connectTimeout);
-    if (s.ok()) s = endpoint_->handshake(block.inputNames, block.returnNames, launch_.connectTimeout);
+    // Wait for it to connect, but not for one that has exited already (a bad script, a
+    // missing display): the child is watched as well as the pipe.
+    ipc::ChildProcess& process = *process_;
+    ipc::Status s = endpoint_->open(launch_.connectTimeout, [&process] {
+      return process.running() ? std::string()
+                               : "it " + process.exitDescription() + " before connecting";
+    });
+    if (s.ok())
+      s = endpoint_->handshake(block.inputNames, block.returnNames, launch_.connectTimeout);
     if (!s.ok()) {
       error = "ergon-visual did not connect: " + s.message();
       return false;
@@ -69,21 +79,23 @@ class VisualExchange : public Exchange {
     std::vector<std::string> argv;
     const bool display = displayAvailable();
     interactive_ = display && !launch_.offscreen;
-    const bool snapshots = std::find(launch_.arguments.begin(), launch_.arguments.end(), "--snapshot") !=
-                           launch_.arguments.end();
+    const bool snapshots = std::find(launch_.arguments.begin(), launch_.arguments.end(),
+                                     "--snapshot") != launch_.arguments.end();
     if (!display && snapshots) {
       const char* path = std::getenv("PATH");
       bool xvfb = false;
       std::string dirs = path ? path : "/usr/bin:/bin";
       for (size_t at = 0; at <= dirs.size() && !xvfb;) {
         size_t colon = dirs.find(':', at);
-        std::string dir = dirs.substr(at, colon == std::string::npos ? std::string::npos : colon - at);
+        std::string dir =
+            dirs.substr(at, colon == std::string::npos ? std::string::npos : colon - at);
         xvfb = !dir.empty() && access((dir + "/xvfb-run").c_str(), X_OK) == 0;
         at = colon == std::string::npos ? dirs.size() + 1 : colon + 1;
       }
       if (!xvfb)
-        throw InputError("there is no display ($DISPLAY is not set) and no xvfb-run to render offscreen "
-                         "(install the xvfb package)");
+        throw InputError(
+            "there is no display ($DISPLAY is not set) and no xvfb-run to render offscreen "
+            "(install the xvfb package)");
       argv = {"xvfb-run", "-a", "-s", "-screen 0 1280x1024x24"};
     }
     argv.insert(argv.end(), {launch_.program, script, "--pipe", endpoint_->directory()});
@@ -122,7 +134,8 @@ std::shared_ptr<Exchange> makeVisualExchange(const VisualLaunch& launch) {
   return std::make_shared<VisualExchange>(launch);
 }
 
-int coupleVisualizer(const dae::BuiltModel& model, const VisualLaunch& launch, RunRequest& request) {
+int coupleVisualizer(const dae::BuiltModel& model, const VisualLaunch& launch,
+                     RunRequest& request) {
   int coupled = 0;
   for (const auto& block : model.ipcBlocks) {
     if (block.script.empty()) continue;

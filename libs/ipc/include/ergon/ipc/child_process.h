@@ -21,12 +21,16 @@ class ChildProcess {
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
 
+  /// The program's process id while it runs (-1 once it has been reaped or released).
   pid_t pid() const { return pid_; }
   /// True while the program runs (reaps it when it has exited).
   bool running();
   /// Waits up to `timeout` for the program to exit: its exit status, 128 + signal, or -1
   /// when it is still running.
   int wait(std::chrono::milliseconds timeout);
+  /// How the program ended, for messages: "exited with status 1", "was killed by signal 9
+  /// (Killed)"; "is still running" before it was seen to end (see running()).
+  std::string exitDescription() const;
   /// SIGKILL at once (a crash, for tests of faults); reaps it.
   void kill();
   /// SIGTERM, then SIGKILL after `grace`; reaps it.
@@ -36,7 +40,9 @@ class ChildProcess {
 
  private:
   pid_t pid_ = -1;
-  int exitStatus_ = -1;
+  int exitStatus_ = -1;  // exit status or 128 + signal, -1 while running or when unknown
+  int waitStatus_ = -1;  // waitpid's status once reaped, -1 before or when unknown
+  bool reaped_ = false;  // the program was seen to end
 };
 
 }  // namespace ergon::ipc

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,8 +48,12 @@ class SimulationEndpoint {
   const std::string& directory() const { return directory_.path(); }
 
   /// Waits up to `timeout` for a visualizer to open its end of sim-to-vis. Timeout when none
-  /// came.
-  Status open(std::chrono::milliseconds timeout);
+  /// came. `peerGone`, when given, is asked between attempts (about every millisecond) whether
+  /// the visualizer can still come; a non-empty answer (e.g. "ergon-visual exited with status
+  /// 1") ends the wait at once with PeerGone and that text, so that a visualizer that died
+  /// while starting costs no timeout.
+  Status open(std::chrono::milliseconds timeout,
+              const std::function<std::string()>& peerGone = nullptr);
 
   /// Sends HELLO with the joint names (dim n) and returned-value names (dim m) and waits up to
   /// `timeout` for READY. PeerError when the visualizer refuses (its code and text are in the
@@ -92,10 +97,10 @@ class SimulationEndpoint {
   std::string endReason_;  // why the session ended, for NotConnected statuses
   std::size_t jointCount_ = 0, returnCount_ = 0;
   std::uint64_t seq_ = 0;
-  bool pending_ = false;     // a STEP sent whose REPLY receive() has not read yet
-  double pendingTime_ = 0.0; // its time [s]
-  std::string out_, line_;  // reused line buffers
-  Message received_;        // reused parse target
+  bool pending_ = false;      // a STEP sent whose REPLY receive() has not read yet
+  double pendingTime_ = 0.0;  // its time [s]
+  std::string out_, line_;    // reused line buffers
+  Message received_;          // reused parse target
 };
 
 }  // namespace ergon::ipc

@@ -44,7 +44,10 @@ class VisualEndpoint {
 
   /// Connects to the session directory `directory` made by the simulation, waiting up to
   /// `timeout` for the simulation to listen. Unsafe when the directory or a FIFO is a symbolic
-  /// link, not ours, or accessible to group/others; Timeout when no simulation listens.
+  /// link, not ours, or accessible to group/others; Timeout when no simulation listens;
+  /// PeerGone as soon as the simulation is known to have ended (sessionOwnerGone). Once
+  /// connected, the simulation's end shows as Disconnected from receive() even before it
+  /// opened its writing end (the reading end it held is watched too).
   Status connect(const std::string& directory, std::chrono::milliseconds timeout);
 
   /// Waits up to `timeout` for the next message and returns what happened.
