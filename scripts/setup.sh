@@ -10,8 +10,8 @@ cd "$top"
 packages=(
   build-essential cmake ninja-build ccache pkg-config git
   libsundials-dev libsuitesparse-dev libeigen3-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev googletest libbenchmark-dev
-  clang libclang-rt-14-dev
+  libgtest-dev libgmock-dev googletest libbenchmark-dev libmujoco-dev
+  clang libclang-rt-14-dev clang-format clang-tidy
   libvtk9-dev xvfb xauth
   qtbase5-dev libqt5svg5-dev libqcustomplot-dev
 )
