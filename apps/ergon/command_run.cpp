@@ -5,9 +5,12 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <string>
 
 #include "command_line.h"
 #include "ergon/base/error.h"
+#include "ergon/base/file_io.h"
 #include "ergon/sim/visual_link.h"
 
 namespace ergon::cli {
@@ -16,7 +19,9 @@ namespace {
 
 // Ctrl-C cancels the run; the samples computed so far are still written.
 volatile std::sig_atomic_t interrupted = 0;
-extern "C" void onInterrupt(int) { interrupted = 1; }
+extern "C" void onInterrupt(int) {
+  interrupted = 1;
+}
 
 }  // namespace
 
@@ -32,14 +37,16 @@ int runCommand(const CommandLine& cl, const char* argv0) {
   if (cl.maxStep) request.solver.maxStep = *cl.maxStep;
   request.allVariables = cl.all;
   if (!cl.all && model.outputNames.empty())
-    throw InputError(cl.model + ": the model declares no outputs; use --all to write every variable");
+    throw InputError(cl.model +
+                     ": the model declares no outputs; use --all to write every variable");
 
   // --visual: ergon-visual is the peer of every ipc block that names a script.
   if (cl.visual) {
     sim::VisualLaunch launch;
     launch.program = sim::visualProgramBeside(argv0);
     launch.offscreen = cl.offscreen;
-    if (!cl.snapshot.empty()) launch.arguments = {"--snapshot", cl.snapshot, "--snapshot-at", cl.snapshotAt};
+    if (!cl.snapshot.empty())
+      launch.arguments = {"--snapshot", cl.snapshot, "--snapshot-at", cl.snapshotAt};
     if (cl.trail) launch.arguments.push_back("--trail");
     if (sim::coupleVisualizer(model, launch, request) == 0)
       throw InputError(cl.model + ": --visual needs an ipc block with a \"script\" in the model");
@@ -52,7 +59,8 @@ int runCommand(const CommandLine& cl, const char* argv0) {
   auto progress = [&](double t, double tEnd) {
     if (interrupted) return false;
     if (showProgress && tEnd > request.solver.tStart) {
-      int percent = static_cast<int>(100.0 * (t - request.solver.tStart) / (tEnd - request.solver.tStart));
+      int percent =
+          static_cast<int>(100.0 * (t - request.solver.tStart) / (tEnd - request.solver.tStart));
       if (percent != lastPercent) {
         std::fprintf(stderr, "\rergon: t = %-10.4g %3d%%", t, percent);
         lastPercent = percent;
@@ -61,36 +69,55 @@ int runCommand(const CommandLine& cl, const char* argv0) {
     return true;
   };
 
+  // The rows go out as they are made, a megabyte at a time: to standard output, or into the
+  // output file's temporary, which is put in place at the end, after a failure too (a run
+  // keeps what it computed). Nothing of the samples stays in memory.
+  std::unique_ptr<AtomicFileWriter> file;
+  if (!cl.out.empty()) file = std::make_unique<AtomicFileWriter>(cl.out);
+  std::string pending;
+  auto flush = [&] {
+    if (file)
+      file->write(pending);
+    else
+      std::cout << pending;
+    pending.clear();
+  };
+  constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
+  request.stream.columns = [&](const std::vector<std::string>& columns) {
+    sim::appendCsvHeader(pending, columns);
+  };
+  request.stream.row = [&](const std::vector<double>& row) {
+    sim::appendCsvRow(pending, row);
+    if (pending.size() >= kFlushBytes) flush();
+  };
+  request.keepRows = false;
+
   sim::SimulationResult result = sim::simulate(model, request, progress);
   if (showProgress) std::fprintf(stderr, "\r%40s\r", "");
-
-  // Write what was computed, also after a failure.
-  if (cl.out.empty()) {
-    std::cout << sim::toCsv(result.table);
-  } else {
-    sim::writeCsv(result.table, cl.out);
-  }
-  for (const auto& w : result.run.warnings) std::cerr << "ergon: solver warning: " << w << "\n";
+  flush();
+  if (file) file->commit();
+  for (const auto& w : result.run.warnings)
+    std::cerr << "ergon: solver warning: " << w << "\n";
   if (!cl.quiet)
-    for (const auto& n : result.notes) std::cerr << "ergon: note: " << n << "\n";
+    for (const auto& n : result.notes)
+      std::cerr << "ergon: note: " << n << "\n";
   if (result.run.status == solver::RunStatus::Cancelled) {
-    double reached = result.table.rows.empty() ? request.solver.tStart : result.table.rows.back()[0];
-    std::cerr << "ergon: " << cl.model << ": run interrupted at t = " << reached << " ("
-              << result.table.rows.size() << " samples written)\n";
+    std::cerr << "ergon: " << cl.model << ": run interrupted at t = " << result.lastTime << " ("
+              << result.rowCount << " samples written)\n";
     return 130;
   }
   if (result.run.status == solver::RunStatus::Failed) {
     std::cerr << "ergon: " << cl.model << ": simulation failed: " << result.run.message << " ("
-              << result.table.rows.size() << " samples written)\n";
+              << result.rowCount << " samples written)\n";
     return 1;
   }
   if (!cl.quiet) {
     const auto& s = result.run.statistics;
-    std::cerr << "ergon: " << result.table.rows.size() << " samples" << (cl.out.empty() ? "" : " written to " + cl.out)
-              << "; " << s.steps << " steps, " << s.residualEvaluations << " residual and "
-              << s.jacobianEvaluations << " Jacobian evaluations, " << s.errorTestFailures
-              << " error-test and " << s.convergenceFailures << " convergence failures ("
-              << s.linearSolver << ")\n";
+    std::cerr << "ergon: " << result.rowCount << " samples"
+              << (cl.out.empty() ? "" : " written to " + cl.out) << "; " << s.steps << " steps, "
+              << s.residualEvaluations << " residual and " << s.jacobianEvaluations
+              << " Jacobian evaluations, " << s.errorTestFailures << " error-test and "
+              << s.convergenceFailures << " convergence failures (" << s.linearSolver << ")\n";
   }
   return 0;
 }

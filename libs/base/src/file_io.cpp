@@ -40,6 +40,8 @@ class Fd {
     if (fd_ >= 0) ::close(fd_);
     fd_ = fd;
   }
+  /// Gives up the descriptor without closing it.
+  void release() { fd_ = -1; }
 
  private:
   int fd_;
@@ -117,7 +119,7 @@ std::string temporaryName(const std::string& name) {
 }
 
 // Writes all of `content` to `fd`; throws Error naming `path`.
-void writeAll(int fd, const std::string& content, const std::string& path) {
+void writeAll(int fd, std::string_view content, const std::string& path) {
   const char* data = content.data();
   std::size_t left = content.size();
   while (left > 0) {
@@ -129,12 +131,6 @@ void writeAll(int fd, const std::string& content, const std::string& path) {
     data += n;
     left -= static_cast<std::size_t>(n);
   }
-}
-
-// Writes all of `content` to `fd` and flushes it to disk; throws Error naming `path`.
-void writeAndSync(int fd, const std::string& content, const std::string& path) {
-  writeAll(fd, content, path);
-  if (::fsync(fd) != 0) throw Error(path + ": cannot flush file: " + errnoText());
 }
 
 // Gives the unnamed file `fd` the name `name` in `dirFd`: directly with AT_EMPTY_PATH (needs
@@ -232,111 +228,198 @@ int removeStaleSaveTemporaries(const std::string& directory, const std::string& 
 
 void writeFileAtomically(const std::string& path, const std::string& content,
                          SaveTemporary temporary) {
+  AtomicFileWriter writer(path, temporary);
+  writer.write(content);
+  writer.commit();
+}
+
+}  // namespace detail
+
+// What an AtomicFileWriter holds between its pieces.
+struct AtomicFileWriter::State {
+  std::string path;      ///< as given
+  bool special = false;  ///< written straight into a device or FIFO (no replacement)
+  Fd dirFd;              ///< the directory of the file to replace
+  std::string name;      ///< the file's name in it
+  bool exists = false;   ///< whether the file was there
+  Fd fd;                 ///< the temporary (or the special file)
+  std::string named;     ///< the temporary's name while it has one
+  bool done = false;     ///< committed (or failed past the point of return)
+};
+
+AtomicFileWriter::AtomicFileWriter(const std::string& path)
+    : AtomicFileWriter(path, SaveTemporary::Unnamed) {}
+
+AtomicFileWriter::AtomicFileWriter(const std::string& path, SaveTemporary temporary)
+    : state_(std::make_unique<State>()) {
+  State& st = *state_;
+  st.path = path;
   // A special file (a device such as /dev/null, a FIFO) is written into, not replaced:
   // replacing it by a regular file would break it, and it has no atomic replacement anyway.
   struct stat followed {};
   if (::stat(path.c_str(), &followed) == 0 && !S_ISREG(followed.st_mode) &&
       !S_ISDIR(followed.st_mode)) {
-    const Fd fd(::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC));
-    if (!fd.valid()) throw Error(path + ": cannot open: " + errnoText());
-    writeAll(fd.get(), content, path);
+    st.fd.reset(::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC));
+    if (!st.fd.valid()) throw Error(path + ": cannot open: " + errnoText());
+    st.special = true;
     return;
   }
 
   // The file to replace is the end of the chain of symbolic links; its directory holds the
   // temporary, so that the final rename stays on one file system.
-  std::string directory, name;
-  splitPath(resolveSymlinks(path), directory, name);
-  if (name.empty() || name == "." || name == "..") throw Error(path + ": not a file name");
-  const Fd dirFd(::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
-  if (!dirFd.valid())
+  std::string directory;
+  splitPath(resolveSymlinks(path), directory, st.name);
+  if (st.name.empty() || st.name == "." || st.name == "..") throw Error(path + ": not a file name");
+  st.dirFd.reset(::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+  if (!st.dirFd.valid())
     throw Error(path + ": cannot open the directory " + directory + ": " + errnoText());
 
   // What the new file keeps of the old one: its mode, owner and group.
   struct stat old {};
-  const bool exists = ::fstatat(dirFd.get(), name.c_str(), &old, AT_SYMLINK_NOFOLLOW) == 0;
-  if (exists && S_ISDIR(old.st_mode)) throw Error(path + ": cannot replace file: is a directory");
+  st.exists = ::fstatat(st.dirFd.get(), st.name.c_str(), &old, AT_SYMLINK_NOFOLLOW) == 0;
+  if (st.exists && S_ISDIR(old.st_mode))
+    throw Error(path + ": cannot replace file: is a directory");
 
   // Leftovers of earlier saves that were killed between naming their temporary and the rename.
-  removeStale(dirFd.get(), name);
+  removeStale(st.dirFd.get(), st.name);
 
   // The temporary: unnamed where the file system can (nothing to leave behind if we die), else
   // named. Either is locked while it is ours, so that no other save takes it for stale. A new
-  // file gets 0666 less the umask, as any created file.
-  Fd fd;
-  std::string named;  // the temporary's name, while it has one
+  // file gets 0666 less the umask, as any created file. (The unnamed one is readable too, so
+  // that its content can be copied should it not get a name.)
   if (temporary == SaveTemporary::Unnamed) {
-    fd.reset(::openat(dirFd.get(), ".", O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666));
-    if (!fd.valid() && errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL)
+    st.fd.reset(::openat(st.dirFd.get(), ".", O_TMPFILE | O_RDWR | O_CLOEXEC, 0666));
+    if (!st.fd.valid() && errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL)
       throw Error(path + ": cannot create temporary file: " + errnoText());
   }
-  if (fd.valid()) {
-    lockFile(fd.get());
+  if (st.fd.valid()) {
+    lockFile(st.fd.get());
   } else {
-    // A named one is locked at once and checked to be still there under its name (another
-    // save's clean-up may have found it in the moment before the lock); else another name.
-    for (int attempt = 0; attempt < 100 && !fd.valid(); ++attempt) {
-      named = temporaryName(name);
-      fd.reset(::openat(dirFd.get(), named.c_str(),
-                        O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666));
-      if (!fd.valid() && errno != EEXIST)
-        throw Error(path + ": cannot create temporary file: " + errnoText());
-      if (fd.valid()) {
-        lockFile(fd.get());
-        if (!namesFile(dirFd.get(), named, fd.get())) fd.reset();
-      }
-    }
-    if (!fd.valid()) throw Error(path + ": cannot create temporary file: too many name clashes");
+    openNamedTemporary();
   }
 
-  // From here on a failure removes a named temporary; the file itself stays as it was.
+  // Owner, group (best effort: only root may give a file away) and mode of the old file.
+  if (st.exists) {
+    if ((old.st_uid != ::geteuid() || old.st_gid != ::getegid()) &&
+        ::fchown(st.fd.get(), old.st_uid, old.st_gid) != 0)
+      (void)::fchown(st.fd.get(), static_cast<uid_t>(-1), old.st_gid);
+    if (::fchmod(st.fd.get(), old.st_mode & 07777) != 0) {
+      abandon();
+      throw Error(path + ": cannot keep the file's mode: " + errnoText());
+    }
+  }
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  abandon();
+}
+
+void AtomicFileWriter::openNamedTemporary() {
+  // A named one is locked at once and checked to be still there under its name (another
+  // save's clean-up may have found it in the moment before the lock); else another name.
+  State& st = *state_;
+  for (int attempt = 0; attempt < 100 && !st.fd.valid(); ++attempt) {
+    st.named = temporaryName(st.name);
+    st.fd.reset(::openat(st.dirFd.get(), st.named.c_str(),
+                         O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666));
+    if (!st.fd.valid() && errno != EEXIST) {
+      st.named.clear();
+      throw Error(st.path + ": cannot create temporary file: " + errnoText());
+    }
+    if (st.fd.valid()) {
+      lockFile(st.fd.get());
+      if (!namesFile(st.dirFd.get(), st.named, st.fd.get())) st.fd.reset();
+    }
+  }
+  if (!st.fd.valid()) {
+    st.named.clear();
+    throw Error(st.path + ": cannot create temporary file: too many name clashes");
+  }
+}
+
+void AtomicFileWriter::write(std::string_view data) {
+  State& st = *state_;
+  if (st.done) throw Error(st.path + ": written after it was committed");
   try {
-    // Owner, group (best effort: only root may give a file away) and mode of the old file.
-    if (exists) {
-      if ((old.st_uid != ::geteuid() || old.st_gid != ::getegid()) &&
-          ::fchown(fd.get(), old.st_uid, old.st_gid) != 0)
-        (void)::fchown(fd.get(), static_cast<uid_t>(-1), old.st_gid);
-      if (::fchmod(fd.get(), old.st_mode & 07777) != 0)
-        throw Error(path + ": cannot keep the file's mode: " + errnoText());
-    }
-
-    // The content, on disk before any name shows it.
-    writeAndSync(fd.get(), content, path);
-
-    // An unnamed temporary of a new file becomes the file at once; otherwise it gets a name
-    // beside the file first (linkat cannot replace). Where linking fails (no /proc), the save
-    // starts again with a named temporary.
-    if (named.empty()) {
-      if (!exists && linkUnnamed(fd.get(), dirFd.get(), name)) {
-        ::fsync(dirFd.get());
-        return;
-      }
-      for (int attempt = 0; attempt < 100; ++attempt) {
-        const std::string candidate = temporaryName(name);
-        if (linkUnnamed(fd.get(), dirFd.get(), candidate)) {
-          named = candidate;
-          break;
-        }
-        if (errno != EEXIST) break;
-      }
-      if (named.empty()) {
-        fd.reset();
-        writeFileAtomically(path, content, SaveTemporary::Named);
-        return;
-      }
-    }
-
-    // The rename replaces the file in one step: readers see the old bytes or the new ones.
-    if (::renameat(dirFd.get(), named.c_str(), dirFd.get(), name.c_str()) != 0)
-      throw Error(path + ": cannot replace file: " + errnoText());
-    named.clear();
-    ::fsync(dirFd.get());
+    writeAll(st.fd.get(), data, st.path);
   } catch (...) {
-    if (!named.empty()) ::unlinkat(dirFd.get(), named.c_str(), 0);
+    abandon();
     throw;
   }
 }
 
-}  // namespace detail
+void AtomicFileWriter::commit() {
+  State& st = *state_;
+  if (st.done) return;
+  if (st.special) {
+    st.done = true;
+    return;
+  }
+  try {
+    // The content on disk before any name shows it.
+    if (::fsync(st.fd.get()) != 0) throw Error(st.path + ": cannot flush file: " + errnoText());
+
+    // An unnamed temporary of a new file becomes the file at once; otherwise it gets a name
+    // beside the file first (linkat cannot replace). Where linking fails (no /proc), its
+    // content is copied into a named temporary.
+    if (st.named.empty()) {
+      if (!st.exists && linkUnnamed(st.fd.get(), st.dirFd.get(), st.name)) {
+        ::fsync(st.dirFd.get());
+        st.done = true;
+        return;
+      }
+      for (int attempt = 0; attempt < 100; ++attempt) {
+        const std::string candidate = temporaryName(st.name);
+        if (linkUnnamed(st.fd.get(), st.dirFd.get(), candidate)) {
+          st.named = candidate;
+          break;
+        }
+        if (errno != EEXIST) break;
+      }
+      if (st.named.empty()) copyToNamedTemporary();
+    }
+
+    // The rename replaces the file in one step: readers see the old bytes or the new ones.
+    if (::renameat(st.dirFd.get(), st.named.c_str(), st.dirFd.get(), st.name.c_str()) != 0)
+      throw Error(st.path + ": cannot replace file: " + errnoText());
+    st.named.clear();
+    ::fsync(st.dirFd.get());
+    st.done = true;
+  } catch (...) {
+    abandon();
+    throw;
+  }
+}
+
+void AtomicFileWriter::copyToNamedTemporary() {
+  // The unnamed file's content, read back, into a fresh named temporary with its mode.
+  State& st = *state_;
+  Fd unnamed(st.fd.get());
+  st.fd.release();
+  struct stat mode {};
+  ::fstat(unnamed.get(), &mode);
+  openNamedTemporary();
+  ::fchmod(st.fd.get(), mode.st_mode & 07777);
+  std::vector<char> buffer(std::size_t{1} << 20);
+  for (off_t at = 0;;) {
+    const ssize_t n = ::pread(unnamed.get(), buffer.data(), buffer.size(), at);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw Error(st.path + ": cannot read the temporary back: " + errnoText());
+    if (n == 0) break;
+    writeAll(st.fd.get(), std::string_view(buffer.data(), static_cast<std::size_t>(n)), st.path);
+    at += n;
+  }
+  if (::fsync(st.fd.get()) != 0) throw Error(st.path + ": cannot flush file: " + errnoText());
+}
+
+void AtomicFileWriter::abandon() noexcept {
+  // A named temporary goes; an unnamed one vanishes with its descriptor; the file stays.
+  if (!state_ || state_->done) return;
+  State& st = *state_;
+  if (!st.named.empty()) ::unlinkat(st.dirFd.get(), st.named.c_str(), 0);
+  st.named.clear();
+  st.fd.reset();
+  st.done = true;
+}
 
 }  // namespace ergon

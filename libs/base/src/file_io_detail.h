@@ -9,7 +9,7 @@
 namespace ergon::detail {
 
 /// Where a save writes the new content before it replaces the file.
-enum class SaveTemporary {
+enum class SaveTemporary : int {
   Unnamed,  ///< O_TMPFILE in the file's directory, linked under a name only at the end
   Named,    ///< a named file FILE.tmp-XXXXXX in the directory from the start
 };

@@ -73,7 +73,7 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
                     const std::vector<double>& yp0, const SolverOptions& options,
                     const SampleSink& sink, const ProgressCallback& progress) {
   validateInputs(system, y0, yp0, options);
-  const std::vector<double> times = sampleTimes(options.tStart, options.tEnd, options.outputStep);
+  const SampleTimes times(options.tStart, options.tEnd, options.outputStep);
 
   // State shared with the callbacks; the workspace is created once for the run.
   RunContext context;
@@ -152,8 +152,8 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
   }
 
   // The first sample: the (consistent) start values.
-  sink(times.front(), N_VGetArrayPointer(y.get()), N_VGetArrayPointer(yp.get()));
-  if (progress && !progress(times.front(), options.tEnd)) {
+  sink(times[0], N_VGetArrayPointer(y.get()), N_VGetArrayPointer(yp.get()));
+  if (progress && !progress(times[0], options.tEnd)) {
     result.status = RunStatus::Cancelled;
     return finish();
   }

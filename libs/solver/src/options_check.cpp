@@ -45,10 +45,13 @@ void validateInputs(const DaeSystem& system, const std::vector<double>& y0,
     reject("tEnd", show(options.tEnd), "must not be before tStart = " + show(options.tStart));
   if (!(options.outputStep > 0.0) || !std::isfinite(options.outputStep))
     reject("outputStep", show(options.outputStep), "must be positive");
+  // Samples stream to their sinks, so the number of them costs no memory; the cap guards the
+  // disk (1e8 rows of a few columns are gigabytes of CSV).
   constexpr double kMaxSamples = 1e8;
   if ((options.tEnd - options.tStart) / options.outputStep > kMaxSamples)
     reject("outputStep", show(options.outputStep),
-           "gives more than 1e8 samples between tStart and tEnd");
+           "gives more than 1e8 samples between tStart and tEnd (gigabytes of results); "
+           "choose a larger output step or a shorter run");
   // Tolerances.
   if (!(options.rtol >= 0.0) || !std::isfinite(options.rtol))
     reject("rtol", show(options.rtol), "must be non-negative");

@@ -7,21 +7,30 @@
 
 namespace ergon::solver {
 
-std::vector<double> sampleTimes(double tStart, double tEnd, double outputStep) {
+SampleTimes::SampleTimes(double tStart, double tEnd, double outputStep)
+    : tStart_(tStart), tEnd_(tEnd), outputStep_(outputStep) {
   const double span = tEnd - tStart;  // [s]
-  const auto count = static_cast<long>(std::floor(span / outputStep + 1e-9));
-  std::vector<double> times;
-  times.reserve(static_cast<std::size_t>(count) + 2);
-  // Regular samples, by multiplication so that no rounding accumulates.
-  for (long k = 0; k <= count; ++k)
-    times.push_back(std::min(tStart + static_cast<double>(k) * outputStep, tEnd));
-  // The final sample is tEnd exactly.
+  regular_ = static_cast<long>(std::floor(span / outputStep + 1e-9));
+  // The final sample is tEnd exactly: the last regular one when it is that close, else one more.
+  const double last = std::min(tStart + static_cast<double>(regular_) * outputStep, tEnd);
   const double closeEnough = 1e-12 * std::max({std::abs(tEnd), std::abs(span), 1e-300});
-  if (std::abs(times.back() - tEnd) <= closeEnough)
-    times.back() = tEnd;
-  else
-    times.push_back(tEnd);
-  return times;
+  lastIsEnd_ = std::abs(last - tEnd) <= closeEnough;
+  size_ = static_cast<std::size_t>(regular_) + (lastIsEnd_ ? 1 : 2);
+}
+
+double SampleTimes::operator[](std::size_t k) const {
+  // Regular samples by multiplication, so that no rounding accumulates; then tEnd.
+  const auto index = static_cast<long>(k);
+  if (index > regular_ || (index == regular_ && lastIsEnd_)) return tEnd_;
+  return std::min(tStart_ + static_cast<double>(index) * outputStep_, tEnd_);
+}
+
+std::vector<double> sampleTimes(double tStart, double tEnd, double outputStep) {
+  const SampleTimes times(tStart, tEnd, outputStep);
+  std::vector<double> out(times.size());
+  for (std::size_t k = 0; k < times.size(); ++k)
+    out[k] = times[k];
+  return out;
 }
 
 }  // namespace ergon::solver

@@ -1,7 +1,9 @@
 #pragma once
 // Whole-file reading and atomic writing.
 
+#include <memory>
 #include <string>
+#include <string_view>
 
 namespace ergon {
 
@@ -25,5 +27,35 @@ std::string readFile(const std::string& path);
 /// rather than replaced (not atomically: it has no atomic replacement). Throws Error naming
 /// the path on failure (the old file is then untouched).
 void writeFileAtomically(const std::string& path, const std::string& content);
+
+namespace detail {
+enum class SaveTemporary : int;
+}
+
+/// A file written atomically in pieces (a run's CSV as its rows come): the content goes into
+/// the temporary as it is written, and commit() puts it in place as writeFileAtomically does
+/// (which is this writer with one piece). Destroyed without commit(), or after a failure, it
+/// leaves the file as it was and no temporary. Throws Error naming the path on failure.
+class AtomicFileWriter {
+ public:
+  explicit AtomicFileWriter(const std::string& path);
+  /// With the kind of temporary given (tests; see file_io_detail.h).
+  AtomicFileWriter(const std::string& path, detail::SaveTemporary temporary);
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+  /// Appends `data` to the new content.
+  void write(std::string_view data);
+  /// Puts the new content in place of the file.
+  void commit();
+
+ private:
+  struct State;
+  void openNamedTemporary();
+  void copyToNamedTemporary();
+  void abandon() noexcept;
+  std::unique_ptr<State> state_;
+};
 
 }  // namespace ergon
