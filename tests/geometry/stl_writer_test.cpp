@@ -113,7 +113,9 @@ TEST(StlWriter, Errors) {
     writeBinaryStl(makeBox(1, 1, 1), path);
     ADD_FAILURE() << "no error";
   } catch (const ergon::Error& e) {
-    EXPECT_TRUE(contains(e.what(), path + ": cannot create temporary file"));
+    // The save names the file and the directory it cannot write in.
+    EXPECT_TRUE(contains(e.what(), path + ": cannot open the directory /nonexistent/dir"))
+        << e.what();
   }
 }
 
