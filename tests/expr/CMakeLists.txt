@@ -12,6 +12,7 @@ ergon_add_test(expr_tests
     node_test.cpp
     open_hash_map_test.cpp
     node_pool_test.cpp
+    deep_tree_test.cpp
   DEPS Ergon::expr)
 # The private open-addressing map and node pool are tested directly.
 target_include_directories(expr_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/expr/src)

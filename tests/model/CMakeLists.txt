@@ -6,13 +6,14 @@ ergon_add_test(model_tests
     component_library_test.cpp
     file_io_test.cpp
     json_tree_builder_test.cpp
+    input_limits_test.cpp
   DEPS Ergon::model)
 # The private JSON tree builder is tested directly.
 target_include_directories(model_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/model/src)
 
 # Build-time (semantic) errors of models: flattening, references, structure. Needs libs/dae.
 ergon_add_test(model_errors_tests
-  SOURCES model_errors_test.cpp
+  SOURCES model_errors_test.cpp build_limits_test.cpp
   DEPS Ergon::dae)
 
 # Whole-executable entries too, so that `ctest -R model` selects these suites (the

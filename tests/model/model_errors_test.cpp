@@ -60,7 +60,8 @@ TEST(ModelBuild, BaseModelBuilds) {
 
 // The canonical example builds from its file.
 TEST(ModelBuild, CanonicalExampleBuildsFromItsFile) {
-  dae::BuiltModel b = dae::buildModel(std::string(ERGON_MODELS_DIR) + "/examples/mass-spring-damper.bgm");
+  dae::BuiltModel b =
+      dae::buildModel(std::string(ERGON_MODELS_DIR) + "/examples/mass-spring-damper.bgm");
   EXPECT_EQ(b.outputNames, (std::vector<std::string>{"x", "velocity", "energy"}));
   EXPECT_TRUE(b.structure.wellDetermined);
 }
@@ -71,14 +72,17 @@ TEST(ModelBuild, CanonicalExampleBuildsFromItsFile) {
 
 // A C with no bond: its port is dangling.
 TEST(ModelErrors, DanglingPortNamesTheElement) {
-  const std::string text = doc(kParameters + ", " + kElements + R"(, "bonds": [{"from": "force", "to": "v"},
+  const std::string text =
+      doc(kParameters + ", " + kElements + R"(, "bonds": [{"from": "force", "to": "v"},
       {"from": "v", "to": "mass"}, {"from": "v", "to": "damper"}])");
-  expectInputError([&] { build(text); }, {kFakePath, "element 'spring'", "port p is not connected", "dangling"});
+  expectInputError([&] { build(text); },
+                   {kFakePath, "element 'spring'", "port p is not connected", "dangling"});
 }
 
 // A two-port with one side unconnected names the port.
 TEST(ModelErrors, DanglingTwoPortSideNamesThePort) {
-  const std::string text = doc(R"("elements": [{"id": "s", "kind": "Se", "e": 1}, {"id": "t", "kind": "TF", "m": 2}],
+  const std::string text =
+      doc(R"("elements": [{"id": "s", "kind": "Se", "e": 1}, {"id": "t", "kind": "TF", "m": 2}],
       "bonds": [{"from": "s", "to": "t.p1"}])");
   expectInputError([&] { build(text); }, {kFakePath, "element 't'", "port p2 is not connected"});
 }
@@ -88,44 +92,59 @@ TEST(ModelErrors, JunctionWithoutBondsNamesTheJunction) {
   const std::string text = doc(kParameters + ", " + R"("elements": [
       {"id": "force", "kind": "Se", "e": "F"}, {"id": "v", "kind": "1"}, {"id": "mass", "kind": "I", "I": "m"},
       {"id": "lonely", "kind": "0"}], "bonds": [{"from": "force", "to": "v"}, {"from": "v", "to": "mass"}])");
-  expectInputError([&] { build(text); }, {kFakePath, "element 'lonely'", "the junction has no bonds"});
+  expectInputError([&] { build(text); },
+                   {kFakePath, "element 'lonely'", "the junction has no bonds"});
 }
 
 // Two bonds on the one port of an I.
 TEST(ModelErrors, DoublyConnectedPortNamesTheElement) {
-  const std::string text = doc(kParameters + ", " + kElements + R"(, "bonds": [{"from": "force", "to": "v"},
+  const std::string text =
+      doc(kParameters + ", " + kElements + R"(, "bonds": [{"from": "force", "to": "v"},
       {"from": "v", "to": "mass"}, {"from": "v", "to": "spring"}, {"from": "v", "to": "damper"},
       {"from": "v", "to": "mass"}])");
-  expectInputError([&] { build(text); }, {kFakePath, "element 'mass'", "port p has 2 bonds; a port takes one"});
+  expectInputError([&] { build(text); },
+                   {kFakePath, "element 'mass'", "port p has 2 bonds; a port takes one"});
 }
 
 // A bond to an element that does not exist.
 TEST(ModelErrors, BondToMissingElementNamesIt) {
-  const std::string text = doc(kParameters + ", " + kElements + ", " +
-                               R"("bonds": [{"from": "force", "to": "v"}, {"from": "v", "to": "ghost"}])");
-  expectInputError([&] { build(text); }, {kFakePath, "bond #2 (v -> ghost)", "no element \"ghost\""});
+  const std::string text =
+      doc(kParameters + ", " + kElements + ", " +
+          R"("bonds": [{"from": "force", "to": "v"}, {"from": "v", "to": "ghost"}])");
+  expectInputError([&] { build(text); },
+                   {kFakePath, "bond #2 (v -> ghost)", "no element \"ghost\""});
 }
 
 // A bond from an element to itself.
 TEST(ModelErrors, BondFromAnElementToItselfIsRefused) {
-  const std::string text = doc(R"("elements": [{"id": "j", "kind": "0"}], "bonds": [{"from": "j", "to": "j"}])");
-  expectInputError([&] { build(text); }, {kFakePath, "element 'j'", "connects an element to itself"});
+  const std::string text =
+      doc(R"("elements": [{"id": "j", "kind": "0"}], "bonds": [{"from": "j", "to": "j"}])");
+  expectInputError([&] { build(text); },
+                   {kFakePath, "element 'j'", "connects an element to itself"});
 }
 
 // Bonds to things without power ports: a signal block, a wrong port name, a junction port name.
 TEST(ModelErrors, BondToElementsWithoutThatPowerPort) {
-  const std::string gain = doc(R"("elements": [{"id": "s", "kind": "Se", "e": 1}, {"id": "g", "kind": "gain", "k": 2}],
+  const std::string gain =
+      doc(R"("elements": [{"id": "s", "kind": "Se", "e": 1}, {"id": "g", "kind": "gain", "k": 2}],
       "bonds": [{"from": "s", "to": "g"}])");
-  expectInputError([&] { build(gain); }, {kFakePath, "element 'g'", "a gain block has no power port"});
-  const std::string port = doc(R"("elements": [{"id": "s", "kind": "Se", "e": 1}, {"id": "t", "kind": "TF", "m": 1}],
+  expectInputError([&] { build(gain); },
+                   {kFakePath, "element 'g'", "a gain block has no power port"});
+  const std::string port =
+      doc(R"("elements": [{"id": "s", "kind": "Se", "e": 1}, {"id": "t", "kind": "TF", "m": 1}],
       "bonds": [{"from": "s", "to": "t.p3"}])");
-  expectInputError([&] { build(port); }, {kFakePath, "element 't'", "TF has ports p1, p2, not \"p3\""});
-  const std::string unnamed = doc(R"("elements": [{"id": "s", "kind": "Se", "e": 1}, {"id": "t", "kind": "TF", "m": 1}],
+  expectInputError([&] { build(port); },
+                   {kFakePath, "element 't'", "TF has ports p1, p2, not \"p3\""});
+  const std::string unnamed =
+      doc(R"("elements": [{"id": "s", "kind": "Se", "e": 1}, {"id": "t", "kind": "TF", "m": 1}],
       "bonds": [{"from": "s", "to": "t"}])");
-  expectInputError([&] { build(unnamed); }, {kFakePath, "element 't'", "TF has ports p1, p2; name one"});
-  const std::string junction = doc(R"("elements": [{"id": "s", "kind": "Se", "e": 1}, {"id": "j", "kind": "0"}],
+  expectInputError([&] { build(unnamed); },
+                   {kFakePath, "element 't'", "TF has ports p1, p2; name one"});
+  const std::string junction =
+      doc(R"("elements": [{"id": "s", "kind": "Se", "e": 1}, {"id": "j", "kind": "0"}],
       "bonds": [{"from": "s", "to": "j.a"}])");
-  expectInputError([&] { build(junction); }, {kFakePath, "element 'j'", "junction ports have no names"});
+  expectInputError([&] { build(junction); },
+                   {kFakePath, "element 'j'", "junction ports have no names"});
 }
 
 // A dim-3 I bonded to a scalar 1-junction: the sizes differ, both ends named.
@@ -134,7 +153,8 @@ TEST(ModelErrors, MismatchedVectorSizesNameBothEnds) {
       {"id": "force", "kind": "Se", "e": 1}, {"id": "v", "kind": "1"},
       {"id": "mass", "kind": "I", "dim": 3, "I": 2}],
       "bonds": [{"from": "force", "to": "v"}, {"from": "v", "to": "mass"}])");
-  expectInputError([&] { build(text); }, {kFakePath, "bond #2 (v -> mass)", "vector sizes differ", "v has 1", "mass has 3"});
+  expectInputError([&] { build(text); }, {kFakePath, "bond #2 (v -> mass)", "vector sizes differ",
+                                          "v has 1", "mass has 3"});
 }
 
 // A matrix TF sets its port sizes: a 2x3 modulus needs 3 on p1 and 2 on p2.
@@ -143,14 +163,17 @@ TEST(ModelErrors, MatrixTransformerPortSizesAreChecked) {
       {"id": "s", "kind": "Se", "dim": 2, "e": 1}, {"id": "t", "kind": "TF", "m": [[1, 0, 0], [0, 1, 0]]},
       {"id": "r", "kind": "R", "dim": 2, "R": 1}],
       "bonds": [{"from": "s", "to": "t.p1"}, {"from": "t.p2", "to": "r"}])");
-  expectInputError([&] { build(text); }, {kFakePath, "bond #1 (s -> t.p1)", "vector sizes differ", "s has 2", "t has 3"});
+  expectInputError([&] { build(text); },
+                   {kFakePath, "bond #1 (s -> t.p1)", "vector sizes differ", "s has 2", "t has 3"});
 }
 
 // The top model's own power port has nothing outside to connect to.
 TEST(ModelErrors, TopLevelPowerPortIsRefused) {
-  const std::string text = doc(R"("elements": [{"id": "p", "kind": "port"}, {"id": "r", "kind": "R", "R": 1}],
+  const std::string text =
+      doc(R"("elements": [{"id": "p", "kind": "port"}, {"id": "r", "kind": "R", "R": 1}],
       "bonds": [{"from": "p", "to": "r"}])");
-  expectInputError([&] { build(text); }, {kFakePath, "element 'p'", "not connected to anything outside"});
+  expectInputError([&] { build(text); },
+                   {kFakePath, "element 'p'", "not connected to anything outside"});
 }
 
 // ---------------------------------------------------------------------------------------
@@ -161,39 +184,47 @@ TEST(ModelErrors, TopLevelPowerPortIsRefused) {
 TEST(ModelErrors, UndefinedParameterNamesExpressionAndPosition) {
   const std::string text = doc(kParameters + ", " + R"("elements": [
       {"id": "force", "kind": "Se", "e": "F"}, {"id": "v", "kind": "1"}, {"id": "mass", "kind": "I", "I": "m"},
-      {"id": "spring", "kind": "C", "C": "1/k"}, {"id": "damper", "kind": "R", "R": "2*bb + 1"}], )" + kBonds);
-  expectInputError([&] { build(text); },
-                   {kFakePath, "element 'damper'", "\"2*bb + 1\"", "at character 3", "unknown name 'bb'"});
+      {"id": "spring", "kind": "C", "C": "1/k"}, {"id": "damper", "kind": "R", "R": "2*bb + 1"}], )" +
+                               kBonds);
+  expectInputError([&] { build(text); }, {kFakePath, "element 'damper'", "\"2*bb + 1\"",
+                                          "at character 3", "unknown name 'bb'"});
 }
 
 // An undefined name in a parameter's own value names the parameter.
 TEST(ModelErrors, UndefinedNameInAParameterValueNamesTheParameter) {
-  const std::string text = doc(std::string(R"("parameters": [{"name": "a", "value": "1 + zz"}], )") +
-                               R"("elements": [{"id": "s", "kind": "Se", "e": "a"}, {"id": "r", "kind": "R", "R": 1}],
+  const std::string text =
+      doc(std::string(R"("parameters": [{"name": "a", "value": "1 + zz"}], )") +
+          R"("elements": [{"id": "s", "kind": "Se", "e": "a"}, {"id": "r", "kind": "R", "R": 1}],
       "bonds": [{"from": "s", "to": "r"}])");
-  expectInputError([&] { build(text); }, {kFakePath, "parameter \"a\"", "\"1 + zz\"", "at character 5", "unknown name 'zz'"});
+  expectInputError([&] { build(text); }, {kFakePath, "parameter \"a\"", "\"1 + zz\"",
+                                          "at character 5", "unknown name 'zz'"});
 }
 
 // An expression syntax error gives the position.
 TEST(ModelErrors, ExpressionSyntaxErrorGivesThePosition) {
   const std::string text = doc(kParameters + ", " + R"("elements": [
       {"id": "force", "kind": "Se", "e": "F * (1 +"}, {"id": "v", "kind": "1"}, {"id": "mass", "kind": "I", "I": "m"},
-      {"id": "spring", "kind": "C", "C": "1/k"}, {"id": "damper", "kind": "R", "R": "b"}], )" + kBonds);
-  std::string message = expectInputError([&] { build(text); }, {kFakePath, "element 'force'", "\"F * (1 +\"", "at character"});
+      {"id": "spring", "kind": "C", "C": "1/k"}, {"id": "damper", "kind": "R", "R": "b"}], )" +
+                               kBonds);
+  std::string message = expectInputError(
+      [&] { build(text); }, {kFakePath, "element 'force'", "\"F * (1 +\"", "at character"});
   // "F * (1 +" has 8 characters: the end of the expression is character 9.
   EXPECT_NE(message.find("at character 9"), std::string::npos) << message;
 }
 
 // A parameter defined through a cycle of parameters, or directly in terms of itself.
 TEST(ModelErrors, ParameterDefinedInTermsOfItself) {
-  const std::string cycle = doc(R"("parameters": [{"name": "a", "value": "b + 1"}, {"name": "b", "value": "2*a"}],
+  const std::string cycle =
+      doc(R"("parameters": [{"name": "a", "value": "b + 1"}, {"name": "b", "value": "2*a"}],
       "elements": [{"id": "s", "kind": "Se", "e": "a"}, {"id": "r", "kind": "R", "R": 1}],
       "bonds": [{"from": "s", "to": "r"}])");
-  expectInputError([&] { build(cycle); }, {kFakePath, "parameter \"a\" is defined in terms of itself"});
+  expectInputError([&] { build(cycle); },
+                   {kFakePath, "parameter \"a\" is defined in terms of itself"});
   const std::string direct = doc(R"("parameters": [{"name": "k", "value": "k"}],
       "elements": [{"id": "s", "kind": "Se", "e": 1}, {"id": "r", "kind": "R", "R": "k"}],
       "bonds": [{"from": "s", "to": "r"}])");
-  expectInputError([&] { build(direct); }, {kFakePath, "parameter \"k\" is defined in terms of itself"});
+  expectInputError([&] { build(direct); },
+                   {kFakePath, "parameter \"k\" is defined in terms of itself"});
 }
 
 // A parameter must be constant: time in a parameter is refused.
@@ -201,25 +232,30 @@ TEST(ModelErrors, TimeDependentParameterIsRefused) {
   const std::string text = doc(R"~("parameters": [{"name": "a", "value": "sin(t)"}],
       "elements": [{"id": "s", "kind": "Se", "e": "a"}, {"id": "r", "kind": "R", "R": 1}],
       "bonds": [{"from": "s", "to": "r"}])~");
-  expectInputError([&] { build(text); }, {kFakePath, "parameter \"a\" must not depend on time or variables"});
+  expectInputError([&] { build(text); },
+                   {kFakePath, "parameter \"a\" must not depend on time or variables"});
 }
 
 // A constant TF modulus may not use time; MTF is suggested.
 TEST(ModelErrors, VaryingModulusOfAConstantTransformerIsRefused) {
-  const std::string text = doc(R"("elements": [{"id": "s", "kind": "Se", "e": 1}, {"id": "t", "kind": "TF", "m": "1 + t"},
+  const std::string text = doc(
+      R"("elements": [{"id": "s", "kind": "Se", "e": 1}, {"id": "t", "kind": "TF", "m": "1 + t"},
       {"id": "r", "kind": "R", "R": 1}], "bonds": [{"from": "s", "to": "t.p1"}, {"from": "t.p2", "to": "r"}])");
   expectInputError([&] { build(text); }, {kFakePath, "element 't'", "use MTF"});
 }
 
 // Elements lacking their defining property.
 TEST(ModelErrors, MissingDefiningPropertiesNameTheElement) {
-  const std::string noValue = doc(R"("elements": [{"id": "s", "kind": "Se"}, {"id": "r", "kind": "R", "R": 1}],
+  const std::string noValue =
+      doc(R"("elements": [{"id": "s", "kind": "Se"}, {"id": "r", "kind": "R", "R": 1}],
       "bonds": [{"from": "s", "to": "r"}])");
   expectInputError([&] { build(noValue); }, {kFakePath, "element 's'", "needs its value \"e\""});
-  const std::string noR = doc(R"("elements": [{"id": "s", "kind": "Se", "e": 1}, {"id": "r", "kind": "R"}],
+  const std::string noR =
+      doc(R"("elements": [{"id": "s", "kind": "Se", "e": 1}, {"id": "r", "kind": "R"}],
       "bonds": [{"from": "s", "to": "r"}])");
   expectInputError([&] { build(noR); }, {kFakePath, "element 'r'", "needs \"R\""});
-  const std::string noC = doc(R"("elements": [{"id": "s", "kind": "Sf", "f": 1}, {"id": "c", "kind": "C"}],
+  const std::string noC =
+      doc(R"("elements": [{"id": "s", "kind": "Sf", "f": 1}, {"id": "c", "kind": "C"}],
       "bonds": [{"from": "s", "to": "c"}])");
   expectInputError([&] { build(noC); }, {kFakePath, "element 'c'", "needs \"C\""});
 }
@@ -235,15 +271,18 @@ TEST(ModelErrors, OutputWithUnknownNameGivesItsPosition) {
 TEST(ModelErrors, OutputWithUnknownVariableOfAnElement) {
   const std::string text = doc(kParameters + ", " + kElements + ", " + kBonds +
                                R"(, "outputs": [{"name": "x", "expr": "spring.p"}])");
-  expectInputError([&] { build(text); }, {kFakePath, "output \"x\"", "\"spring\" has no variable \"p\""});
+  expectInputError([&] { build(text); },
+                   {kFakePath, "output \"x\"", "\"spring\" has no variable \"p\""});
 }
 
 // Table abscissae must increase.
 TEST(ModelErrors, TableWithDecreasingAbscissaeNamesTheElement) {
-  const std::string text = doc(R"("elements": [{"id": "tab", "kind": "table", "data": [[0, 1], [2, 3], [1, 4]]},
+  const std::string text =
+      doc(R"("elements": [{"id": "tab", "kind": "table", "data": [[0, 1], [2, 3], [1, 4]]},
       {"id": "s", "kind": "Se", "e": "u", "inputs": ["u"]}, {"id": "r", "kind": "R", "R": 1}],
       "bonds": [{"from": "s", "to": "r"}], "signals": [{"from": "tab", "to": "s.u"}])");
-  expectInputError([&] { build(text); }, {kFakePath, "element 'tab'", "must increase strictly (row 3)"});
+  expectInputError([&] { build(text); },
+                   {kFakePath, "element 'tab'", "must increase strictly (row 3)"});
 }
 
 // A model beside the CSV files of tests/data, whose table reads `csv`.
@@ -267,13 +306,15 @@ TEST(ModelBuild, TableFileFromTestDataLoads) {
 TEST(ModelErrors, BadTableFileLineNamesFileAndLine) {
   model::Component c = model::parseComponent(tableModel("table-bad.csv"), kDataModel);
   expectInputError([&] { dae::buildModel(c, kDataModel); },
-                   {"element 'tab'", std::string(ERGON_TEST_DATA_DIR) + "/table-bad.csv:3:", "expected two numbers"});
+                   {"element 'tab'", std::string(ERGON_TEST_DATA_DIR) + "/table-bad.csv:3:",
+                    "expected two numbers"});
 }
 
 // Repeated abscissae in a CSV table, and a missing CSV file.
 TEST(ModelErrors, RepeatedOrMissingTableFileNamesTheElement) {
   model::Component repeated = model::parseComponent(tableModel("table-repeated.csv"), kDataModel);
-  expectInputError([&] { dae::buildModel(repeated, kDataModel); }, {"element 'tab'", "must increase strictly (row 2)"});
+  expectInputError([&] { dae::buildModel(repeated, kDataModel); },
+                   {"element 'tab'", "must increase strictly (row 2)"});
   model::Component missing = model::parseComponent(tableModel("no-such-table.csv"), kDataModel);
   expectInputError([&] { dae::buildModel(missing, kDataModel); },
                    {"element 'tab'", std::string(ERGON_TEST_DATA_DIR) + "/no-such-table.csv"});
@@ -295,12 +336,14 @@ TEST(ModelErrors, UnconnectedSignalInputNamesTheBlock) {
 TEST(ModelErrors, UnconnectedNamedInputNamesTheElementAndInput) {
   const std::string text = doc(R"("elements": [{"id": "s", "kind": "Se", "e": "u", "inputs": ["u"]},
       {"id": "r", "kind": "R", "R": 1}], "bonds": [{"from": "s", "to": "r"}])");
-  expectInputError([&] { build(text); }, {kFakePath, "element 's'", "input \"u\" is not connected"});
+  expectInputError([&] { build(text); },
+                   {kFakePath, "element 's'", "input \"u\" is not connected"});
 }
 
 // Two signals into one input.
 TEST(ModelErrors, TwoSignalsIntoOneInputAreRefused) {
-  const std::string text = doc(R"("elements": [{"id": "a", "kind": "expr", "expr": "1"}, {"id": "b", "kind": "expr", "expr": "2"},
+  const std::string text = doc(
+      R"("elements": [{"id": "a", "kind": "expr", "expr": "1"}, {"id": "b", "kind": "expr", "expr": "2"},
       {"id": "s", "kind": "Se", "e": "u", "inputs": ["u"]}, {"id": "r", "kind": "R", "R": 1}],
       "bonds": [{"from": "s", "to": "r"}], "signals": [{"from": "a", "to": "s.u"}, {"from": "b", "to": "s.u"}])");
   expectInputError([&] { build(text); }, {kFakePath, "element 's'", "more than one signal"});
@@ -311,7 +354,8 @@ TEST(ModelErrors, SignalFromMissingElementIsNamed) {
   const std::string text = doc(R"("elements": [{"id": "s", "kind": "Se", "e": "u", "inputs": ["u"]},
       {"id": "r", "kind": "R", "R": 1}], "bonds": [{"from": "s", "to": "r"}],
       "signals": [{"from": "ghost", "to": "s.u"}])");
-  expectInputError([&] { build(text); }, {kFakePath, "element 's'", "ghost", "no element \"ghost\""});
+  expectInputError([&] { build(text); },
+                   {kFakePath, "element 's'", "ghost", "no element \"ghost\""});
 }
 
 // The top model's signal input has no source.
@@ -319,7 +363,8 @@ TEST(ModelErrors, TopLevelSignalInputHasNoSource) {
   const std::string text = doc(R"("elements": [{"id": "cmd", "kind": "input"},
       {"id": "s", "kind": "Se", "e": "u", "inputs": ["u"]}, {"id": "r", "kind": "R", "R": 1}],
       "bonds": [{"from": "s", "to": "r"}], "signals": [{"from": "cmd", "to": "s.u"}])");
-  expectInputError([&] { build(text); }, {kFakePath, "element 's'", "input \"cmd\" of the model has no source outside it"});
+  expectInputError([&] { build(text); }, {kFakePath, "element 's'",
+                                          "input \"cmd\" of the model has no source outside it"});
 }
 
 // Regression: the port sizes of an MTF/MGY were found by compiling its modulus in
@@ -371,7 +416,8 @@ const std::string kCellFile = R"({"format": "ergon-bgm", "version": 1, "name": "
 // A top document instantiating `ref` as "cell1" between a source and a resistor.
 std::string topUsing(const std::string& ref, const std::string& set = "") {
   return doc(R"("elements": [{"id": "s", "kind": "Sf", "f": 1},
-      {"id": "cell1", "kind": "component", "ref": ")" + ref + "\"" + (set.empty() ? "" : ", \"set\": " + set) +
+      {"id": "cell1", "kind": "component", "ref": ")" +
+             ref + "\"" + (set.empty() ? "" : ", \"set\": " + set) +
              R"(}, {"id": "r", "kind": "R", "R": 1}],
       "bonds": [{"from": "s", "to": "cell1.a"}, {"from": "cell1.b", "to": "r"}])");
 }
@@ -389,25 +435,31 @@ TEST(ModelBuild, LibraryComponentBuildsWithOverride) {
 // A component file that instantiates itself.
 TEST(ModelErrors, ComponentFileReferencingItselfIsRefused) {
   TempDir dir;
-  writeText(dir.file("self.bgm"), doc(R"("elements": [{"id": "me", "kind": "component", "ref": "self.bgm"}])"));
-  expectInputError([&] { dae::buildModel(dir.file("self.bgm")); },
-                   {dir.path(), "self.bgm", "element 'me'", "component \"self.bgm\" contains itself"});
+  writeText(dir.file("self.bgm"),
+            doc(R"("elements": [{"id": "me", "kind": "component", "ref": "self.bgm"}])"));
+  expectInputError(
+      [&] { dae::buildModel(dir.file("self.bgm")); },
+      {dir.path(), "self.bgm", "element 'me'", "component \"self.bgm\" contains itself"});
 }
 
 // Two files instantiating each other.
 TEST(ModelErrors, MutuallyReferencingComponentFilesAreRefused) {
   TempDir dir;
-  writeText(dir.file("a.bgm"), doc(R"("elements": [{"id": "useB", "kind": "component", "ref": "b.bgm"}])"));
-  writeText(dir.file("b.bgm"), doc(R"("elements": [{"id": "useA", "kind": "component", "ref": "a.bgm"}])"));
-  expectInputError([&] { dae::buildModel(dir.file("a.bgm")); }, {"contains itself", "element 'use"});
+  writeText(dir.file("a.bgm"),
+            doc(R"("elements": [{"id": "useB", "kind": "component", "ref": "b.bgm"}])"));
+  writeText(dir.file("b.bgm"),
+            doc(R"("elements": [{"id": "useA", "kind": "component", "ref": "a.bgm"}])"));
+  expectInputError([&] { dae::buildModel(dir.file("a.bgm")); },
+                   {"contains itself", "element 'use"});
 }
 
-// A definition that instantiates itself ("#Name" inside its own definitions is not found;
-// a definition referring to the file's top-level definitions is not reachable either).
-TEST(ModelErrors, DefinitionReferringToItselfIsNotFound) {
+// A definition that instantiates itself: "#Name" sees the definitions of the components it is
+// defined in, so the reference is found, and refused as a recursion.
+TEST(ModelErrors, DefinitionReferringToItselfIsRefused) {
   const std::string text = doc(R"("elements": [{"id": "x", "kind": "component", "ref": "#Loop"}],
       "definitions": {"Loop": {"elements": [{"id": "again", "kind": "component", "ref": "#Loop"}]}})");
-  expectInputError([&] { build(text); }, {kFakePath, "component 'x'", "element 'again'", "no definition \"Loop\""});
+  expectInputError([&] { build(text); },
+                   {kFakePath, "component 'x'", "element 'again'", "\"#Loop\" contains itself"});
 }
 
 // A library component that no library directory has.
@@ -416,22 +468,26 @@ TEST(ModelErrors, MissingLibraryComponentNamesTheInstance) {
   dae::BuildOptions options;
   options.libraryDirs = {dir.path()};
   expectInputError([&] { build(topUsing("library:nope/cell.bgm"), options); },
-                   {kFakePath, "element 'cell1'", "\"library:nope/cell.bgm\" not found in the library", dir.path()});
+                   {kFakePath, "element 'cell1'",
+                    "\"library:nope/cell.bgm\" not found in the library", dir.path()});
 }
 
 // A relative component file that does not exist.
 TEST(ModelErrors, MissingRelativeComponentFileNamesTheInstance) {
-  expectInputError([&] { build(topUsing("parts/none.bgm")); },
-                   {kFakePath, "element 'cell1'", "/tmp/ergon-model-errors-fake/parts/none.bgm", "not found"});
+  expectInputError(
+      [&] { build(topUsing("parts/none.bgm")); },
+      {kFakePath, "element 'cell1'", "/tmp/ergon-model-errors-fake/parts/none.bgm", "not found"});
 }
 
 // A referenced file with a loader error names that file.
 TEST(ModelErrors, BrokenComponentFileNamesThatFile) {
   TempDir dir;
-  writeText(dir.file("cell.bgm"), "{\"format\": \"ergon-bgm\", \"version\": 1,\n \"elements\": [}\n");
+  writeText(dir.file("cell.bgm"),
+            "{\"format\": \"ergon-bgm\", \"version\": 1,\n \"elements\": [}\n");
   writeText(dir.file("top.bgm"), topUsing("cell.bgm"));
-  expectInputError([&] { dae::buildModel(dir.file("top.bgm")); },
-                   {dir.file("top.bgm"), "element 'cell1'", dir.file("cell.bgm") + ":2:", "malformed JSON"});
+  expectInputError(
+      [&] { dae::buildModel(dir.file("top.bgm")); },
+      {dir.file("top.bgm"), "element 'cell1'", dir.file("cell.bgm") + ":2:", "malformed JSON"});
 }
 
 // "set" of a parameter the component does not have.
@@ -452,7 +508,8 @@ TEST(ModelErrors, BondToMissingComponentPortNamesThePort) {
   options.libraryDirs = {dir.file("lib")};
   std::string text = topUsing("library:cell.bgm");
   text.replace(text.find("cell1.b"), 7, "cell1.q");
-  expectInputError([&] { build(text, options); }, {kFakePath, "element 'cell1'", "component has no power port \"q\""});
+  expectInputError([&] { build(text, options); },
+                   {kFakePath, "element 'cell1'", "component has no power port \"q\""});
 }
 
 // An error inside a library component names the component path and its file.
@@ -463,8 +520,9 @@ TEST(ModelErrors, ErrorInsideAComponentNamesPathAndFile) {
   writeText(dir.file("lib/cell.bgm"), cell);
   dae::BuildOptions options;
   options.libraryDirs = {dir.file("lib")};
-  expectInputError([&] { build(topUsing("library:cell.bgm"), options); },
-                   {dir.file("lib/cell.bgm"), "component 'cell1'", "element 'c'", "\"1/kk\"", "at character 3"});
+  expectInputError(
+      [&] { build(topUsing("library:cell.bgm"), options); },
+      {dir.file("lib/cell.bgm"), "component 'cell1'", "element 'c'", "\"1/kk\"", "at character 3"});
 }
 
 // ---------------------------------------------------------------------------------------
@@ -477,8 +535,10 @@ TEST(ModelErrors, TwoEffortSourcesOnAZeroJunctionAreSingular) {
   const std::string text = doc(R"~("elements": [{"id": "s1", "kind": "Se", "e": "sin(t)"},
       {"id": "s2", "kind": "Se", "e": "cos(t)"}, {"id": "j", "kind": "0"}],
       "bonds": [{"from": "s1", "to": "j"}, {"from": "s2", "to": "j"}])~");
-  std::string message = expectInputError([&] { build(text); }, {kFakePath, "structurally singular"});
-  EXPECT_TRUE(message.find("s1") != std::string::npos || message.find("s2") != std::string::npos) << message;
+  std::string message =
+      expectInputError([&] { build(text); }, {kFakePath, "structurally singular"});
+  EXPECT_TRUE(message.find("s1") != std::string::npos || message.find("s2") != std::string::npos)
+      << message;
 }
 
 // Two flow sources on one 1-junction: the dual case.
@@ -486,8 +546,10 @@ TEST(ModelErrors, TwoFlowSourcesOnAOneJunctionAreSingular) {
   const std::string text = doc(R"~("elements": [{"id": "f1", "kind": "Sf", "f": "sin(t)"},
       {"id": "f2", "kind": "Sf", "f": "cos(t)"}, {"id": "j", "kind": "1"}],
       "bonds": [{"from": "f1", "to": "j"}, {"from": "f2", "to": "j"}])~");
-  std::string message = expectInputError([&] { build(text); }, {kFakePath, "structurally singular"});
-  EXPECT_TRUE(message.find("f1") != std::string::npos || message.find("f2") != std::string::npos) << message;
+  std::string message =
+      expectInputError([&] { build(text); }, {kFakePath, "structurally singular"});
+  EXPECT_TRUE(message.find("f1") != std::string::npos || message.find("f2") != std::string::npos)
+      << message;
 }
 
 // A lone time-varying Se on a 1-junction: its effort must sum to zero with nothing else,
@@ -501,7 +563,8 @@ TEST(ModelErrors, LoneEffortSourceOnAOneJunctionIsSingular) {
 // Two different constant efforts on one 0-junction: reduction finds 0 = 1 and names the
 // junction whose equation contradicts.
 TEST(ModelErrors, ContradictoryConstantSourcesNameTheJunction) {
-  const std::string text = doc(R"("elements": [{"id": "s1", "kind": "Se", "e": 1}, {"id": "s2", "kind": "Se", "e": 2},
+  const std::string text =
+      doc(R"("elements": [{"id": "s1", "kind": "Se", "e": 1}, {"id": "s2", "kind": "Se", "e": 2},
       {"id": "j", "kind": "0"}], "bonds": [{"from": "s1", "to": "j"}, {"from": "s2", "to": "j"}])");
   expectInputError([&] { build(text); }, {"element 'j'", "contradict"});
 }
@@ -509,7 +572,8 @@ TEST(ModelErrors, ContradictoryConstantSourcesNameTheJunction) {
 // Regression: a contradiction found by reduction ("... reduces to 0 = 1") named neither the
 // file nor the component path (fixed in model_build.cpp, which now adds the file).
 TEST(ModelErrors, ContradictionMessageNamesTheFile) {
-  const std::string text = doc(R"("elements": [{"id": "s1", "kind": "Se", "e": 1}, {"id": "s2", "kind": "Se", "e": 2},
+  const std::string text =
+      doc(R"("elements": [{"id": "s1", "kind": "Se", "e": 1}, {"id": "s2", "kind": "Se", "e": 2},
       {"id": "j", "kind": "0"}], "bonds": [{"from": "s1", "to": "j"}, {"from": "s2", "to": "j"}])");
   expectInputError([&] { build(text); }, {kFakePath, "element 'j'", "contradict"});
 }
@@ -517,12 +581,14 @@ TEST(ModelErrors, ContradictionMessageNamesTheFile) {
 // A lone I on a 0-junction is not singular: the zero flow is a constraint on p (index 2),
 // which index reduction handles. A lone C on a 0-junction is an ODE (q' = 0).
 TEST(ModelBuild, LoneStorageOnAJunctionIsNotSingular) {
-  const std::string inertia = doc(R"("elements": [{"id": "mass", "kind": "I", "I": 1}, {"id": "j", "kind": "0"}],
+  const std::string inertia =
+      doc(R"("elements": [{"id": "mass", "kind": "I", "I": 1}, {"id": "j", "kind": "0"}],
       "bonds": [{"from": "j", "to": "mass"}])");
   dae::BuiltModel bi = build(inertia);
   EXPECT_TRUE(bi.structure.wellDetermined);
   EXPECT_GE(bi.structure.index, 1);
-  const std::string capacitor = doc(R"("elements": [{"id": "spring", "kind": "C", "C": 1}, {"id": "j", "kind": "0"}],
+  const std::string capacitor =
+      doc(R"("elements": [{"id": "spring", "kind": "C", "C": 1}, {"id": "j", "kind": "0"}],
       "bonds": [{"from": "j", "to": "spring"}])");
   dae::BuiltModel bc = build(capacitor);
   EXPECT_TRUE(bc.structure.wellDetermined);
@@ -532,8 +598,10 @@ TEST(ModelBuild, LoneStorageOnAJunctionIsNotSingular) {
 // A small file whose definitions double at every level would expand to about a million
 // instances (found by libFuzzer): refused at once with a message, not built for minutes.
 TEST(ModelErrors, InstanceExplosionIsRefused) {
-  const std::string path = std::string(ERGON_TEST_DATA_DIR) + "/../fuzz/crashes/flatten-instance-blowup.bgm";
-  expectInputError([&] { dae::buildModel(path); }, {"flatten-instance-blowup.bgm", "more than 100000 component instances"});
+  const std::string path =
+      std::string(ERGON_TEST_DATA_DIR) + "/../fuzz/crashes/flatten-instance-blowup.bgm";
+  expectInputError([&] { dae::buildModel(path); },
+                   {"flatten-instance-blowup.bgm", "more than 100000 component instances"});
 }
 
 }  // namespace

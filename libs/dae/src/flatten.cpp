@@ -45,49 +45,62 @@ struct ParamValue {
 /// Where a bond attaches to a flat node.
 struct Attachment {
   int bond;
-  std::string port;   ///< "p", "p1", "p2", "" (junction), "inner"/"outer" (component port)
-  int sign;           ///< +1 when the bond's power points into the node
+  std::string port;  ///< "p", "p1", "p2", "" (junction), "inner"/"outer" (component port)
+  int sign;          ///< +1 when the bond's power points into the node
 };
+
+/// The parameters of a component by name (Component::findParameter scans the list; a
+/// component may have very many).
+using ParameterIndex = std::unordered_map<std::string, const model::Parameter*>;
 
 /// One instance of a component during flattening.
 struct Instance {
-  std::string path;                 ///< "" for the top, "cell1", "cell1.sub"
+  std::string path;  ///< "" for the top, "cell1", "cell1.sub"
   const Component* component = nullptr;
   std::string file;
   Instance* parent = nullptr;
-  const Element* element = nullptr; ///< the instance element in the parent
+  const Element* element = nullptr;  ///< the instance element in the parent
   std::map<std::string, std::unique_ptr<Instance>> children;  ///< by element id
-  // Parameters: 0 not evaluated, 1 being evaluated, 2 done.
+  const ParameterIndex* parameters = nullptr;  ///< of `component`, shared by its instances
+  // Parameters: kUnevaluated, kEvaluating (waiting for those it refers to), kEvaluated.
   std::unordered_map<std::string, ParamValue> params;
   std::unordered_map<std::string, int> paramState;
-  std::unordered_map<std::string, int> nodeOf;            ///< element id -> flat node
-  std::unordered_map<std::string, int> outputOf;          ///< block id -> unknown of its output
-  std::unordered_map<std::string, int> ipcOf;             ///< ipc block id -> FlatModel::ipcBlocks index
-  std::unordered_map<std::string, const Element*> byId;   ///< element id -> element
+  std::unordered_map<std::string, int> nodeOf;    ///< element id -> flat node
+  std::unordered_map<std::string, int> outputOf;  ///< block id -> unknown of its output
+  std::unordered_map<std::string, int> ipcOf;     ///< ipc block id -> FlatModel::ipcBlocks index
+  std::unordered_map<std::string, const Element*> byId;  ///< element id -> element
   /// Signal links by destination element id.
   std::unordered_map<std::string, std::vector<const model::SignalLink*>> linksInto;
 
   std::string prefix() const { return path.empty() ? "" : path + "."; }
+  const model::Parameter* findParameter(const std::string& name) const {
+    auto it = parameters->find(name);
+    return it == parameters->end() ? nullptr : it->second;
+  }
   const Element* find(const std::string& id) const {
     auto it = byId.find(id);
     return it == byId.end() ? nullptr : it->second;
   }
   void index() {
-    for (const auto& e : component->elements) byId[e.id] = &e;
-    for (const auto& l : component->signals) linksInto[l.to.element].push_back(&l);
+    for (const auto& e : component->elements)
+      byId[e.id] = &e;
+    for (const auto& l : component->signals)
+      linksInto[l.to.element].push_back(&l);
   }
 };
 
 /// The flattening pass.
 class Flattener {
  public:
-  Flattener(const std::string& file, model::ComponentLibrary& library, const FlattenOptions& options)
+  Flattener(const std::string& file, model::ComponentLibrary& library,
+            const FlattenOptions& options)
       : topFile_(file), library_(library), options_(options) {}
 
   FlatModel run(const Component& top) {
     root_ = std::make_unique<Instance>();
     root_->component = &top;
     root_->file = topFile_;
+    root_->parameters = &parameterIndex(top);
     std::vector<const Component*> stack;
     buildInstances(*root_, stack);
     evaluateAllParameters(*root_);
@@ -99,7 +112,8 @@ class Flattener {
     checkAttachments();
     // Two unknowns per bond component, and about as many equations.
     size_t bondUnknowns = 0;
-    for (const auto& b : result_.graph.bonds) bondUnknowns += 2 * static_cast<size_t>(b.dim);
+    for (const auto& b : result_.graph.bonds)
+      bondUnknowns += 2 * static_cast<size_t>(b.dim);
     result_.system.unknowns.reserve(bondUnknowns + bondUnknowns / 4);
     result_.system.equations.reserve(bondUnknowns + bondUnknowns / 4);
     createBondUnknowns();
@@ -116,9 +130,23 @@ class Flattener {
   // -------------------------------------------------------------------------------------
   [[noreturn]] void fail(const Instance& inst, const std::string& element, const std::string& msg) {
     std::string where = inst.file + ": ";
-    if (!inst.path.empty()) where += "component '" + inst.path + "': ";
-    if (!element.empty()) where += "element '" + element + "': ";
+    // (Paths and ids are quoted in part when long: the end of a path, the start of an id.)
+    if (!inst.path.empty())
+      where += "component '" + ex::excerpt(inst.path, static_cast<int>(inst.path.size())) + "': ";
+    if (!element.empty()) where += "element '" + ex::excerpt(element) + "': ";
     throw InputError(where + msg);
+  }
+
+  // A name from the input as a message quotes it (see expr::excerpt).
+  static std::string quoted(const std::string& name) { return ex::excerpt(name); }
+
+  // The parameter index of a component, made on its first instance.
+  const ParameterIndex& parameterIndex(const Component& c) {
+    auto [it, made] = parameterIndexes_.try_emplace(&c);
+    if (made)
+      for (const auto& p : c.parameters)
+        it->second.emplace(p.name, &p);
+    return it->second;
   }
 
   // -------------------------------------------------------------------------------------
@@ -128,8 +156,9 @@ class Flattener {
     if (stack.size() > 64) fail(inst, "", "components nested more than 64 deep");
     // A bound on the whole hierarchy, so that a small file cannot expand to millions.
     if (++instanceCount_ > kMaxInstances)
-      fail(inst, "", "the model expands to more than " + std::to_string(kMaxInstances) +
-                         " component instances");
+      fail(inst, "",
+           "the model expands to more than " + std::to_string(kMaxInstances) +
+               " component instances");
     stack.push_back(inst.component);
     inst.index();
     for (const auto& e : inst.component->elements) {
@@ -137,20 +166,22 @@ class Flattener {
       if (e.kind != ElementKind::Component) continue;
       model::ComponentLibrary::Resolved resolved;
       try {
-        resolved = library_.resolve(e.properties.at("ref").get<std::string>(), *inst.component, inst.file);
+        resolved =
+            library_.resolve(e.properties.at("ref").get<std::string>(), *inst.component, inst.file);
       } catch (const InputError& err) {
         fail(inst, e.id, err.what());
       }
       for (const Component* c : stack)
         if (c == resolved.component.get())
-          fail(inst, e.id, "component \"" + e.properties.at("ref").get<std::string>() +
-                               "\" contains itself");
+          fail(inst, e.id,
+               "component \"" + e.properties.at("ref").get<std::string>() + "\" contains itself");
       auto child = std::make_unique<Instance>();
       child->path = inst.prefix() + e.id;
       child->component = resolved.component.get();
       child->file = resolved.file;
       child->parent = &inst;
       child->element = &e;
+      child->parameters = &parameterIndex(*child->component);
       keepAlive_.push_back(resolved.component);
       buildInstances(*child, stack);
       inst.children[e.id] = std::move(child);
@@ -160,51 +191,171 @@ class Flattener {
 
   // -------------------------------------------------------------------------------------
   // Parameters: defaults in their own scope, "set" overrides in the parent's scope,
-  // --set overrides by hierarchical name on top.
+  // --set overrides by hierarchical name on top. Each is evaluated once, after those it
+  // refers to, without recursion (a file may chain any number of parameters), and must be
+  // finite.
   // -------------------------------------------------------------------------------------
+  static constexpr int kUnevaluated = 0, kEvaluating = 1, kEvaluated = 2;
+
   void evaluateAllParameters(Instance& inst) {
     if (inst.element) {
       for (const auto& [name, value] : inst.element->overrides)
-        if (!inst.component->findParameter(name))
-          fail(*inst.parent, inst.element->id, "sets \"" + name + "\", which component \"" +
-                                                   inst.element->properties.at("ref").get<std::string>() +
-                                                   "\" does not have");
+        if (!inst.findParameter(name))
+          fail(*inst.parent, inst.element->id,
+               "sets \"" + quoted(name) + "\", which component \"" +
+                   quoted(inst.element->properties.at("ref").get<std::string>()) +
+                   "\" does not have");
     }
     for (const auto& p : inst.component->parameters) {
       const ParamValue& v = param(inst, p.name, "");
       if (v.isScalar()) result_.parameters[inst.prefix() + p.name] = v.data[0];
     }
-    for (auto& [id, child] : inst.children) evaluateAllParameters(*child);
+    for (auto& [id, child] : inst.children)
+      evaluateAllParameters(*child);
   }
 
+  // The value of parameter `name` of `inst`; `user` is the element that refers to it (for
+  // messages).
   const ParamValue& param(Instance& inst, const std::string& name, const std::string& user) {
-    int& state = inst.paramState[name];
-    if (state == 2) return inst.params[name];
-    if (state == 1) fail(inst, user, "parameter \"" + name + "\" is defined in terms of itself");
-    state = 1;
-    const model::Parameter* p = inst.component->findParameter(name);
+    const int state = inst.paramState[name];
+    if (state == kEvaluated) return inst.params.at(name);
+    if (state == kEvaluating)
+      fail(inst, user, "parameter \"" + quoted(name) + "\" is defined in terms of itself");
+    const model::Parameter* p = inst.findParameter(name);
     ERGON_ASSERT(p != nullptr);
-    ParamValue value;
-    std::string full = inst.prefix() + name;
+    evaluateParameters(inst, *p);
+    return inst.params.at(name);
+  }
+
+  // A parameter that another one's value refers to; `user` is the element whose value it is
+  // ("" for a parameter's own value, the instance for a "set" override).
+  struct ParameterUse {
+    Instance* inst;
+    const model::Parameter* parameter;
+    std::string user;
+  };
+
+  // Evaluates parameter `p` of `inst` and, first, every parameter it depends on, in dependency
+  // order: a parameter waits on the stack (kEvaluating) until those it refers to are evaluated,
+  // so that a cycle is met as a parameter that is still waiting.
+  void evaluateParameters(Instance& inst, const model::Parameter& p) {
+    struct Pending {
+      Instance* inst;
+      const model::Parameter* parameter;
+      bool waiting;  ///< its dependencies are on the stack above it
+    };
+    std::vector<Pending> pending{{&inst, &p, false}};
+    std::vector<ParameterUse> uses;
+    while (!pending.empty()) {
+      const Pending top = pending.back();
+      int& state = top.inst->paramState[top.parameter->name];
+      if (state == kEvaluated) {
+        pending.pop_back();
+        continue;
+      }
+      // First visit: those it refers to go on top, the first one last so that it comes first.
+      if (!top.waiting) {
+        state = kEvaluating;
+        pending.back().waiting = true;
+        uses.clear();
+        parameterUses(*top.inst, *top.parameter, uses);
+        for (size_t k = uses.size(); k-- > 0;) {
+          const ParameterUse& use = uses[k];
+          const int used = use.inst->paramState[use.parameter->name];
+          if (used == kEvaluating)
+            fail(*use.inst, use.user,
+                 "parameter \"" + quoted(use.parameter->name) + "\" is defined in terms of itself");
+          if (used == kUnevaluated) pending.push_back({use.inst, use.parameter, false});
+        }
+        continue;
+      }
+      // Everything it refers to is evaluated: its own value.
+      pending.pop_back();
+      top.inst->params[top.parameter->name] = evaluateParameter(*top.inst, *top.parameter);
+      state = kEvaluated;
+    }
+  }
+
+  // The value of one parameter whose dependencies are evaluated: a --set override, a "set"
+  // override of its instance (in the parent's scope) or its own value.
+  ParamValue evaluateParameter(Instance& inst, const model::Parameter& p) {
+    const std::string full = inst.prefix() + p.name;
     auto cli = options_.overrides.find(full);
     if (cli != options_.overrides.end()) {
-      value.data = {cli->second};
+      if (!std::isfinite(cli->second))
+        fail(inst, "", "--set " + quoted(full) + ": " + finiteText(cli->second) + " is not finite");
       usedOverrides_.insert(full);
-    } else if (inst.element && inst.element->overrides.count(name)) {
-      value = evaluateValue(*inst.parent, inst.element->overrides.at(name), inst.element->id,
-                            "set \"" + name + "\"");
-    } else {
-      value = evaluateValue(inst, p->value, "", "parameter \"" + name + "\"");
+      ParamValue value;
+      value.data = {cli->second};
+      return value;
     }
-    inst.params[name] = value;
-    state = 2;
-    return inst.params[name];
+    if (inst.element && inst.element->overrides.count(p.name))
+      return evaluateValue(*inst.parent, inst.element->overrides.at(p.name), inst.element->id,
+                           "set \"" + quoted(p.name) + "\"");
+    return evaluateValue(inst, p.value, "", "parameter \"" + quoted(p.name) + "\"");
+  }
+
+  // The parameters that the value of `p` of `inst` refers to, in the order they are written,
+  // appended to `uses`.
+  void parameterUses(Instance& inst, const model::Parameter& p, std::vector<ParameterUse>& uses) {
+    if (options_.overrides.count(inst.prefix() + p.name)) return;
+    if (inst.element && inst.element->overrides.count(p.name)) {
+      valueUses(*inst.parent, inst.element->overrides.at(p.name), inst.element->id, uses);
+      return;
+    }
+    valueUses(inst, p.value, "", uses);
+  }
+
+  // The parameters of `inst` that a value refers to: as valueToMatrix() and compileText()
+  // resolve them (a string naming a parameter, then the names in each expression). Text that
+  // does not parse refers to none; compiling it reports the error.
+  void valueUses(Instance& inst, const Value& v, const std::string& user,
+                 std::vector<ParameterUse>& uses) {
+    auto text = [&](const std::string& t) {
+      ex::ExprPtr parsed;
+      try {
+        parsed = ex::parse(t);
+      } catch (const ex::ParseError&) {
+        return;
+      }
+      ex::forEachNode(parsed, [&](const ex::Node& n) {
+        if (n.op != ex::Op::Symbol || n.name.find('.') != std::string::npos) return;
+        if (const model::Parameter* used = inst.findParameter(n.name))
+          uses.push_back({&inst, used, user});
+      });
+    };
+    if (v.is_string()) {
+      const std::string& s = v.get_ref<const std::string&>();
+      if (const model::Parameter* used = inst.findParameter(s))
+        uses.push_back({&inst, used, user});
+      else
+        text(s);
+      return;
+    }
+    if (!v.is_array()) return;
+    for (const auto& x : v) {
+      if (x.is_string()) text(x.get_ref<const std::string&>());
+      if (!x.is_array()) continue;
+      for (const auto& y : x)
+        if (y.is_string()) text(y.get_ref<const std::string&>());
+    }
+  }
+
+  // A value that is not finite, as messages write it.
+  static std::string finiteText(double v) {
+    if (std::isnan(v)) return "NaN";
+    if (std::isinf(v)) return v > 0 ? "+inf" : "-inf";
+    std::ostringstream out;
+    out.precision(17);
+    out << v;
+    return out.str();
   }
 
   // Evaluates a parameter-only value (number, expression, vector or matrix) in `inst`.
   ParamValue evaluateValue(Instance& inst, const Value& v, const std::string& element,
                            const std::string& what) {
-    ExprMatrix m = valueToMatrix(inst, v, element, what, [&](const ex::Node&) { return ex::ExprPtr(); });
+    ExprMatrix m =
+        valueToMatrix(inst, v, element, what, [&](const ex::Node&) { return ex::ExprPtr(); });
     ParamValue out;
     out.rows = m.rows;
     out.cols = m.cols;
@@ -229,24 +380,26 @@ class Flattener {
         if (local) {
           if (ex::ExprPtr r = local(s)) return r;
         }
-        if (s.name.find('.') == std::string::npos && inst.component->findParameter(s.name)) {
+        if (s.name.find('.') == std::string::npos && inst.findParameter(s.name)) {
           const ParamValue& p = param(inst, s.name, element);
           if (p.isScalar()) {
             if (s.symbolIndex != 0)
-              throw ex::ParseError(s.position, "parameter '" + s.name + "' is a scalar, not indexed");
+              throw ex::ParseError(s.position,
+                                   "parameter '" + quoted(s.name) + "' is a scalar, not indexed");
             return ex::constant(p.data[0]);
           }
           int n = p.rows * p.cols;
           if (s.symbolIndex < 1 || s.symbolIndex > n)
-            throw ex::ParseError(s.position, "parameter '" + s.name + "' has " + std::to_string(n) +
-                                                 " entries: write " + s.name + "[1] to " + s.name +
-                                                 "[" + std::to_string(n) + "]");
+            throw ex::ParseError(s.position, "parameter '" + quoted(s.name) + "' has " +
+                                                 std::to_string(n) + " entries: write " +
+                                                 quoted(s.name) + "[1] to " + quoted(s.name) + "[" +
+                                                 std::to_string(n) + "]");
           return ex::constant(p.data[static_cast<size_t>(s.symbolIndex - 1)]);
         }
         return nullptr;
       });
     } catch (const ex::ParseError& e) {
-      fail(inst, element, what + " \"" + text + "\": " + e.what());
+      fail(inst, element, what + " \"" + ex::excerpt(text, e.position()) + "\": " + e.what());
     }
   }
 
@@ -255,19 +408,34 @@ class Flattener {
   ExprMatrix valueToMatrix(Instance& inst, const Value& v, const std::string& element,
                            const std::string& what, const LocalLookup& local) {
     ExprMatrix m;
-    auto scalar = [&](const Value& x) -> ex::ExprPtr {
+    // One entry: of a vector (row, no column), of a matrix (row and column, from 0) or the
+    // whole value (neither). An expression that folds to a constant must be finite.
+    auto scalar = [&](const Value& x, int row = -1, int column = -1) -> ex::ExprPtr {
+      auto entry = [&]() -> std::string {
+        if (row < 0) return "";
+        if (column < 0) return " entry " + std::to_string(row + 1);
+        return " row " + std::to_string(row + 1) + ", column " + std::to_string(column + 1);
+      };
       if (x.is_number()) return ex::constant(x.get<double>());
-      if (x.is_string()) return compileText(inst, x.get<std::string>(), element, what, local);
-      fail(inst, element, what + ": expected a number or an expression");
+      if (!x.is_string())
+        fail(inst, element, what + entry() + ": expected a number or an expression");
+      const std::string& text = x.get_ref<const std::string&>();
+      ex::ExprPtr e = compileText(inst, text, element, what, local);
+      if (ex::isConstant(e) && !std::isfinite(e->value))
+        fail(inst, element,
+             what + entry() + " = \"" + ex::excerpt(text) + "\" is not finite (" +
+                 finiteText(e->value) + ")");
+      return e;
     };
     if (v.is_string()) {
       std::string s = v.get<std::string>();
-      const model::Parameter* p = inst.component->findParameter(s);
+      const model::Parameter* p = inst.findParameter(s);
       if (p) {
         const ParamValue& pv = param(inst, s, element);
         m.rows = pv.rows;
         m.cols = pv.cols;
-        for (double d : pv.data) m.data.push_back(ex::constant(d));
+        for (double d : pv.data)
+          m.data.push_back(ex::constant(d));
         return m;
       }
     }
@@ -280,15 +448,22 @@ class Flattener {
     if (v[0].is_array()) {
       m.rows = static_cast<int>(v.size());
       m.cols = static_cast<int>(v[0].size());
+      int r = 0;
       for (const auto& row : v) {
         if (!row.is_array() || static_cast<int>(row.size()) != m.cols)
-          fail(inst, element, what + ": every row of a matrix needs " + std::to_string(m.cols) + " entries");
-        for (const auto& x : row) m.data.push_back(scalar(x));
+          fail(inst, element,
+               what + ": every row of a matrix needs " + std::to_string(m.cols) + " entries");
+        int c = 0;
+        for (const auto& x : row)
+          m.data.push_back(scalar(x, r, c++));
+        ++r;
       }
     } else {
       m.rows = static_cast<int>(v.size());
       m.cols = 1;
-      for (const auto& x : v) m.data.push_back(scalar(x));
+      int r = 0;
+      for (const auto& x : v)
+        m.data.push_back(scalar(x, r++));
     }
     return m;
   }
@@ -304,7 +479,8 @@ class Flattener {
       nodeInfo_.push_back({&inst, &e});
       attachments_.emplace_back();
     }
-    for (auto& [id, child] : inst.children) createNodes(*child);
+    for (auto& [id, child] : inst.children)
+      createNodes(*child);
   }
 
   // The vector size of a node's port. A TF/GY family modulus given as a matrix (an array of
@@ -323,7 +499,7 @@ class Flattener {
           cols = static_cast<int>(v[0].size());
         } else if (v.is_array()) {
           rows = static_cast<int>(v.size());
-        } else if (v.is_string() && inst.component->findParameter(v.get<std::string>())) {
+        } else if (v.is_string() && inst.findParameter(v.get<std::string>())) {
           const ParamValue& p = param(inst, v.get<std::string>(), e.id);
           rows = p.rows;
           cols = p.cols;
@@ -340,7 +516,8 @@ class Flattener {
   }
 
   // Resolves one end of bond number `n` to (node, port).
-  std::pair<int, std::string> bondEnd(Instance& inst, const Endpoint& ep, int n, const model::Bond& b) {
+  std::pair<int, std::string> bondEnd(Instance& inst, const Endpoint& ep, int n,
+                                      const model::Bond& b) {
     struct LazyText {
       int n;
       const model::Bond& b;
@@ -371,9 +548,11 @@ class Flattener {
     if (port.empty() && names.size() == 1) port = names[0];
     if (std::find(names.begin(), names.end(), port) == names.end()) {
       std::string list;
-      for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
-      fail(inst, e->id, what + ": " + model::kindName(e->kind) + " has ports " + list +
-                            (ep.port.empty() ? "; name one" : ", not \"" + ep.port + "\""));
+      for (const auto& name : names)
+        list += (list.empty() ? "" : ", ") + name;
+      fail(inst, e->id,
+           what + ": " + model::kindName(e->kind) + " has ports " + list +
+               (ep.port.empty() ? "; name one" : ", not \"" + ep.port + "\""));
     }
     return {node, port};
   }
@@ -384,13 +563,15 @@ class Flattener {
       ++n;
       auto [fromNode, fromPort] = bondEnd(inst, b.from, n, b);
       auto [toNode, toPort] = bondEnd(inst, b.to, n, b);
-      if (fromNode == toNode) fail(inst, b.from.element, bondText(n, b) + " connects an element to itself");
+      if (fromNode == toNode)
+        fail(inst, b.from.element, bondText(n, b) + " connects an element to itself");
       int dFrom = portDim(*nodeInfo_[fromNode].instance, *nodeInfo_[fromNode].element, fromPort);
       int dTo = portDim(*nodeInfo_[toNode].instance, *nodeInfo_[toNode].element, toPort);
       if (dFrom != dTo)
-        fail(inst, "", bondText(n, b) + ": vector sizes differ (" + result_.graph.elements[fromNode].path +
-                           " has " + std::to_string(dFrom) + ", " + result_.graph.elements[toNode].path +
-                           " has " + std::to_string(dTo) + ")");
+        fail(inst, "",
+             bondText(n, b) + ": vector sizes differ (" + result_.graph.elements[fromNode].path +
+                 " has " + std::to_string(dFrom) + ", " + result_.graph.elements[toNode].path +
+                 " has " + std::to_string(dTo) + ")");
       int bond = static_cast<int>(result_.graph.bonds.size());
       FlatBond fb;
       fb.from = fromNode;
@@ -402,7 +583,8 @@ class Flattener {
       attachments_[fromNode].push_back({bond, fromPort, -1});
       attachments_[toNode].push_back({bond, toPort, +1});
     }
-    for (auto& [id, child] : inst.children) connectBonds(*child);
+    for (auto& [id, child] : inst.children)
+      connectBonds(*child);
   }
 
   // Each port carries exactly one bond; junctions at least one.
@@ -413,21 +595,24 @@ class Flattener {
       auto& att = attachments_[i];
       auto count = [&](const std::string& port) {
         int c = 0;
-        for (const auto& a : att) c += a.port == port;
+        for (const auto& a : att)
+          c += a.port == port;
         return c;
       };
       std::vector<std::string> ports;
       if (model::isJunction(e.kind)) {
         if (att.empty()) fail(inst, e.id, "the junction has no bonds");
-        for (const auto& a : att) result_.graph.elements[i].bonds.push_back(a.bond);
+        for (const auto& a : att)
+          result_.graph.elements[i].bonds.push_back(a.bond);
         continue;
       }
       if (e.kind == ElementKind::PowerPort) {
         ports = {"inner"};
         if (inst.parent) ports.push_back("outer");
         if (!inst.parent && count("outer") == 0 && count("inner") == 1) {
-          fail(inst, e.id, "the model's own power port is not connected to anything outside; "
-                           "open a model that uses this component instead");
+          fail(inst, e.id,
+               "the model's own power port is not connected to anything outside; "
+               "open a model that uses this component instead");
         }
       } else {
         ports = model::powerPortNames(e.kind);
@@ -435,10 +620,12 @@ class Flattener {
       for (const auto& p : ports) {
         int c = count(p);
         std::string label = e.kind == ElementKind::PowerPort
-                                ? (p == "inner" ? "inside the component" : "outside, on '" + inst.path + "." + e.id + "'")
+                                ? (p == "inner" ? "inside the component"
+                                                : "outside, on '" + inst.path + "." + e.id + "'")
                                 : "port " + p;
         if (c == 0) fail(inst, e.id, label + " is not connected (dangling port)");
-        if (c > 1) fail(inst, e.id, label + " has " + std::to_string(c) + " bonds; a port takes one");
+        if (c > 1)
+          fail(inst, e.id, label + " has " + std::to_string(c) + " bonds; a port takes one");
       }
       for (const auto& p : ports)
         for (const auto& a : att)
@@ -479,7 +666,8 @@ class Flattener {
       std::string base = result_.graph.elements[node].path;
       std::string suffix;
       ElementKind k = result_.graph.elements[node].kind;
-      if (k == ElementKind::TF || k == ElementKind::MTF || k == ElementKind::GY || k == ElementKind::MGY) {
+      if (k == ElementKind::TF || k == ElementKind::MTF || k == ElementKind::GY ||
+          k == ElementKind::MGY) {
         suffix = result_.graph.elements[node].bonds.at(0) == static_cast<int>(b) ? "1" : "2";
       }
       if (rank(node) == 2) {
@@ -511,7 +699,9 @@ class Flattener {
     for (const auto& e : inst.component->elements) {
       std::string path = inst.prefix() + e.id;
       switch (e.kind) {
-        case ElementKind::Expression: case ElementKind::Gain: case ElementKind::Sum:
+        case ElementKind::Expression:
+        case ElementKind::Gain:
+        case ElementKind::Sum:
         case ElementKind::Table:
           inst.outputOf[e.id] = addUnknown(path + ".out", path, UnknownRole::Signal);
           break;
@@ -523,7 +713,8 @@ class Flattener {
           inst.outputOf[e.id] = addUnknown(path + ".out", path, UnknownRole::State, x0, true);
           break;
         }
-        case ElementKind::C: case ElementKind::I: {
+        case ElementKind::C:
+        case ElementKind::I: {
           const char* state = e.kind == ElementKind::C ? "q" : "p";
           const char* key0 = e.kind == ElementKind::C ? "q0" : "p0";
           std::vector<double> start(static_cast<size_t>(e.dim), 0.0);
@@ -551,7 +742,8 @@ class Flattener {
           break;
       }
     }
-    for (auto& [id, child] : inst.children) createBlockUnknowns(*child);
+    for (auto& [id, child] : inst.children)
+      createBlockUnknowns(*child);
   }
 
   // An IPC block's names and script; its inputs are filled in with the block equations.
@@ -559,14 +751,16 @@ class Flattener {
     IpcBlock block;
     block.path = path;
     block.inputNames = e.inputs;
-    if (block.inputNames.empty()) fail(inst, e.id, "an ipc block needs \"inputs\" (the values it sends)");
+    if (block.inputNames.empty())
+      fail(inst, e.id, "an ipc block needs \"inputs\" (the values it sends)");
     const Value* returns = e.has("returns") ? &e.properties.at("returns") : nullptr;
     if (!returns || !returns->is_array() || returns->empty())
       fail(inst, e.id, "an ipc block needs \"returns\": the names of the values that come back");
     for (const auto& r : *returns) {
       std::string name = r.is_string() ? r.get<std::string>() : "";
       if (!model::isIdentifier(name)) fail(inst, e.id, "\"returns\" must be an array of names");
-      if (std::find(block.returnNames.begin(), block.returnNames.end(), name) != block.returnNames.end())
+      if (std::find(block.returnNames.begin(), block.returnNames.end(), name) !=
+          block.returnNames.end())
         fail(inst, e.id, "\"returns\" names \"" + name + "\" twice");
       block.returnNames.push_back(name);
     }
@@ -575,7 +769,9 @@ class Flattener {
       if (!s.is_string() || s.get<std::string>().empty())
         fail(inst, e.id, "\"script\" must be the path of the peer's script");
       block.script = std::filesystem::absolute(std::filesystem::path(inst.file).parent_path() /
-                                               s.get<std::string>()).lexically_normal().string();
+                                               s.get<std::string>())
+                         .lexically_normal()
+                         .string();
     }
     block.firstSlot = result_.externalCount;
     result_.externalCount += static_cast<int>(block.returnNames.size());
@@ -643,8 +839,10 @@ class Flattener {
       auto it = std::find(block.returnNames.begin(), block.returnNames.end(), rest);
       if (it == block.returnNames.end()) {
         std::string list;
-        for (const auto& r : block.returnNames) list += (list.empty() ? "" : ", ") + r;
-        error("ipc block \"" + path + "\" returns " + list + (rest.empty() ? "; name one" : ", not \"" + rest + "\""));
+        for (const auto& r : block.returnNames)
+          list += (list.empty() ? "" : ", ") + r;
+        error("ipc block \"" + path + "\" returns " + list +
+              (rest.empty() ? "; name one" : ", not \"" + rest + "\""));
       }
       int slot = block.firstSlot + static_cast<int>(it - block.returnNames.begin());
       return ex::external(slot, path + "." + rest);
@@ -652,7 +850,8 @@ class Flattener {
 
     // Signal blocks: their output.
     if (model::isSignalBlock(e->kind)) {
-      if (!rest.empty() && rest != "out") error("block \"" + path + "\" has only the output \"out\"");
+      if (!rest.empty() && rest != "out")
+        error("block \"" + path + "\" has only the output \"out\"");
       if (e->kind == ElementKind::SignalInput) {
         if (!inst.parent) error("input \"" + path + "\" of the model has no source outside it");
         return signalInto(*inst.parent, inst.element->id, e->id, depth + 1);
@@ -678,8 +877,10 @@ class Flattener {
       bond = fe.bonds.at(0);
     }
     if (bond < 0 || (var != "e" && var != "f")) {
-      std::string options = e->kind == ElementKind::C ? "q, e, f" : e->kind == ElementKind::I ? "p, e, f"
-                            : model::powerPortNames(e->kind).size() == 2 ? "e1, f1, e2, f2" : "e, f";
+      std::string options = e->kind == ElementKind::C                    ? "q, e, f"
+                            : e->kind == ElementKind::I                  ? "p, e, f"
+                            : model::powerPortNames(e->kind).size() == 2 ? "e1, f1, e2, f2"
+                                                                         : "e, f";
       error("\"" + path + "\" has no variable \"" + rest + "\" (it has " + options + ")");
     }
     const FlatBond& fb = result_.graph.bonds[static_cast<size_t>(bond)];
@@ -700,8 +901,9 @@ class Flattener {
                     (port == "in" && link.to.port.empty()));
       if (!match) continue;
       if (found)
-        fail(inst, element, "input \"" + (port.empty() ? std::string("in") : port) +
-                                "\" has more than one signal connected");
+        fail(inst, element,
+             "input \"" + (port.empty() ? std::string("in") : port) +
+                 "\" has more than one signal connected");
       found = &link;
     }
     if (!found) {
@@ -709,10 +911,14 @@ class Flattener {
       fail(inst, element, what + " is not connected");
     }
     auto [name, idx] = splitIndex(found->from.port);
-    std::string full = found->from.port.empty() ? found->from.element : found->from.element + "." + name;
-    ex::ExprPtr r = reference(inst, full, idx, [&](const std::string& m) {
-      fail(inst, element, "signal from \"" + found->from.text() + "\": " + m);
-    }, depth);
+    std::string full =
+        found->from.port.empty() ? found->from.element : found->from.element + "." + name;
+    ex::ExprPtr r = reference(
+        inst, full, idx,
+        [&](const std::string& m) {
+          fail(inst, element, "signal from \"" + found->from.text() + "\": " + m);
+        },
+        depth);
     if (!r) fail(inst, element, "signal from \"" + found->from.text() + "\": no such element");
     return r;
   }
@@ -731,28 +937,37 @@ class Flattener {
           ok = in && in->kind == ElementKind::SignalInput;
           break;
         }
-        case ElementKind::Gain: case ElementKind::Integrator: case ElementKind::Table:
+        case ElementKind::Gain:
+        case ElementKind::Integrator:
+        case ElementKind::Table:
         case ElementKind::SignalOutput:
           ok = port.empty() || port == "in";
           break;
         case ElementKind::Sum: {
           std::string signs = to->has("signs") && to->properties.at("signs").is_string()
-                                  ? to->properties.at("signs").get<std::string>() : "";
+                                  ? to->properties.at("signs").get<std::string>()
+                                  : "";
           ok = std::find(to->inputs.begin(), to->inputs.end(), port) != to->inputs.end();
-          for (size_t i = 0; i < signs.size() && to->inputs.empty(); ++i) ok |= port == "in" + std::to_string(i + 1);
+          for (size_t i = 0; i < signs.size() && to->inputs.empty(); ++i)
+            ok |= port == "in" + std::to_string(i + 1);
           break;
         }
         default:
           ok = std::find(to->inputs.begin(), to->inputs.end(), port) != to->inputs.end();
       }
-      if (!ok) fail(inst, to->id, what + ": \"" + (port.empty() ? to->id : port) + "\" is not an input of " +
-                                      model::kindName(to->kind) + " '" + to->id + "'");
+      if (!ok)
+        fail(inst, to->id,
+             what + ": \"" + (port.empty() ? to->id : port) + "\" is not an input of " +
+                 model::kindName(to->kind) + " '" + to->id + "'");
       auto [name, idx] = splitIndex(link.from.port);
-      std::string full = link.from.port.empty() ? link.from.element : link.from.element + "." + name;
-      ex::ExprPtr r = reference(inst, full, idx, [&](const std::string& m) { fail(inst, to->id, what + ": " + m); });
+      std::string full =
+          link.from.port.empty() ? link.from.element : link.from.element + "." + name;
+      ex::ExprPtr r = reference(inst, full, idx,
+                                [&](const std::string& m) { fail(inst, to->id, what + ": " + m); });
       if (!r) fail(inst, to->id, what + ": no element \"" + link.from.element + "\"");
     }
-    for (auto& [id, child] : inst.children) checkSignalLinks(*child);
+    for (auto& [id, child] : inst.children)
+      checkSignalLinks(*child);
   }
 
   // A lookup for an element's expressions: its named signal inputs and its own variables.
@@ -785,15 +1000,17 @@ class Flattener {
   ExprMatrix modulus(Instance& inst, const Element& e) {
     const char* key = (e.kind == ElementKind::TF || e.kind == ElementKind::MTF) ? "m" : "r";
     auto it = e.properties.find(key);
-    if (it == e.properties.end()) fail(inst, e.id, std::string("needs its modulus \"") + key + "\"");
+    if (it == e.properties.end())
+      fail(inst, e.id, std::string("needs its modulus \"") + key + "\"");
     bool modulated = e.kind == ElementKind::MTF || e.kind == ElementKind::MGY;
     LocalLookup lookup = modulated ? elementLookup(inst, e, {}) : LocalLookup();
     ExprMatrix m = valueToMatrix(inst, it->second, e.id, key, lookup);
     if (!modulated)
       for (const auto& x : m.data)
         if (!ex::isConstant(x))
-          fail(inst, e.id, std::string("the modulus of a ") + model::kindName(e.kind) +
-                               " is constant; use M" + model::kindName(e.kind) + " to modulate it");
+          fail(inst, e.id,
+               std::string("the modulus of a ") + model::kindName(e.kind) + " is constant; use M" +
+                   model::kindName(e.kind) + " to modulate it");
     return m;
   }
 
@@ -804,7 +1021,8 @@ class Flattener {
     ExprMatrix m = valueToMatrix(inst, e.properties.at(key), e.id, key, lookup);
     if (m.isScalar()) return std::vector<ex::ExprPtr>(static_cast<size_t>(dim), m.data[0]);
     if (m.cols != 1 || m.rows != dim)
-      fail(inst, e.id, "\"" + key + "\" needs " + std::to_string(dim) + " values, one per component");
+      fail(inst, e.id,
+           "\"" + key + "\" needs " + std::to_string(dim) + " values, one per component");
     return m.data;
   }
 
@@ -817,15 +1035,18 @@ class Flattener {
     ExprMatrix K = valueToMatrix(inst, e.properties.at(key), e.id, key, lookup);
     std::vector<ex::ExprPtr> out;
     if (K.isScalar()) {
-      for (const auto& xi : x) out.push_back(ex::mul(K.data[0], xi));
+      for (const auto& xi : x)
+        out.push_back(ex::mul(K.data[0], xi));
       return out;
     }
     if (K.rows != dim || K.cols != dim)
-      fail(inst, e.id, "\"" + key + "\" must be a scalar or a " + std::to_string(dim) + "x" +
-                           std::to_string(dim) + " matrix");
+      fail(inst, e.id,
+           "\"" + key + "\" must be a scalar or a " + std::to_string(dim) + "x" +
+               std::to_string(dim) + " matrix");
     for (int r = 0; r < dim; ++r) {
       std::vector<ex::ExprPtr> terms;
-      for (int c = 0; c < dim; ++c) terms.push_back(ex::mul(K.at(r, c), x[static_cast<size_t>(c)]));
+      for (int c = 0; c < dim; ++c)
+        terms.push_back(ex::mul(K.at(r, c), x[static_cast<size_t>(c)]));
       out.push_back(ex::sum(terms));
     }
     return out;
@@ -840,7 +1061,8 @@ class Flattener {
         blockEquations(inst, e, path);
       }
     }
-    for (auto& [id, child] : inst.children) generateEquations(*child);
+    for (auto& [id, child] : inst.children)
+      generateEquations(*child);
   }
 
   void powerEquations(Instance& inst, const Element& e, const std::string& path) {
@@ -850,11 +1072,15 @@ class Flattener {
       const FlatBond& fb = result_.graph.bonds[static_cast<size_t>(bond)];
       return fb.to == node ? 1.0 : -1.0;  // +1: power into this element
     };
-    auto signedFlow = [&](int bond, int k) { return ex::mul(ex::constant(signOf(bond)), flowOf(bond, k)); };
+    auto signedFlow = [&](int bond, int k) {
+      return ex::mul(ex::constant(signOf(bond)), flowOf(bond, k));
+    };
 
     switch (e.kind) {
       // Junctions and component ports: common effort / common flow with a signed sum.
-      case ElementKind::ZeroJunction: case ElementKind::PowerPort: case ElementKind::OneJunction: {
+      case ElementKind::ZeroJunction:
+      case ElementKind::PowerPort:
+      case ElementKind::OneJunction: {
         bool zero = e.kind != ElementKind::OneJunction;
         int dim = result_.graph.bonds[static_cast<size_t>(fe.bonds[0])].dim;
         for (size_t i = 0; i < fe.bonds.size(); ++i)
@@ -867,15 +1093,17 @@ class Flattener {
             ex::ExprPtr common = zero ? effortOf(b, k) : flowOf(b, k);
             ex::ExprPtr other = zero ? flowOf(b, k) : effortOf(b, k);
             if (i > 0)
-              addEquation(ex::sub(common, zero ? effortOf(fe.bonds[0], k) : flowOf(fe.bonds[0], k)), path,
-                          zero ? "0-junction: equal efforts" : "1-junction: equal flows");
+              addEquation(ex::sub(common, zero ? effortOf(fe.bonds[0], k) : flowOf(fe.bonds[0], k)),
+                          path, zero ? "0-junction: equal efforts" : "1-junction: equal flows");
             terms.push_back(ex::mul(ex::constant(signOf(b)), other));
           }
-          addEquation(ex::sum(terms), path, zero ? "0-junction: flows sum to zero" : "1-junction: efforts sum to zero");
+          addEquation(ex::sum(terms), path,
+                      zero ? "0-junction: flows sum to zero" : "1-junction: efforts sum to zero");
         }
         break;
       }
-      case ElementKind::Se: case ElementKind::Sf: {
+      case ElementKind::Se:
+      case ElementKind::Sf: {
         int b = fe.bonds[0];
         int dim = result_.graph.bonds[static_cast<size_t>(b)].dim;
         const char* key = e.kind == ElementKind::Se ? "e" : "f";
@@ -883,13 +1111,16 @@ class Flattener {
         auto value = vectorProperty(inst, e, key, elementLookup(inst, e, {}), dim);
         for (int k = 0; k < dim; ++k) {
           if (e.kind == ElementKind::Se)
-            addEquation(ex::sub(effortOf(b, k), value[static_cast<size_t>(k)]), path, "source: e = value");
+            addEquation(ex::sub(effortOf(b, k), value[static_cast<size_t>(k)]), path,
+                        "source: e = value");
           else  // the flow leaving the source is the value
-            addEquation(ex::add(signedFlow(b, k), value[static_cast<size_t>(k)]), path, "source: f = value");
+            addEquation(ex::add(signedFlow(b, k), value[static_cast<size_t>(k)]), path,
+                        "source: f = value");
         }
         break;
       }
-      case ElementKind::C: case ElementKind::I: {
+      case ElementKind::C:
+      case ElementKind::I: {
         int b = fe.bonds[0];
         int dim = e.dim;
         int state = inst.outputOf.at(e.id);
@@ -899,7 +1130,8 @@ class Flattener {
           x.push_back(var(state + k));
           // C: q' = f_in, e = phi(q); I: p' = e, f_in = phi(p).
           ex::ExprPtr rate = isC ? signedFlow(b, k) : effortOf(b, k);
-          addEquation(ex::sub(der(state + k), rate), path, isC ? "storage: q' = f" : "storage: p' = e");
+          addEquation(ex::sub(der(state + k), rate), path,
+                      isC ? "storage: q' = f" : "storage: p' = e");
           across.push_back(isC ? effortOf(b, k) : signedFlow(b, k));
         }
         const char* relationKey = isC ? "e" : "f";
@@ -908,12 +1140,13 @@ class Flattener {
           auto value = vectorProperty(inst, e, relationKey,
                                       elementLookup(inst, e, {{isC ? "q" : "p", x}}), dim);
           for (int k = 0; k < dim; ++k)
-            addEquation(ex::sub(across[static_cast<size_t>(k)], value[static_cast<size_t>(k)]), path,
-                        isC ? "constitutive: e = e(q)" : "constitutive: f = f(p)");
+            addEquation(ex::sub(across[static_cast<size_t>(k)], value[static_cast<size_t>(k)]),
+                        path, isC ? "constitutive: e = e(q)" : "constitutive: f = f(p)");
         } else if (e.has(linearKey) && dim == 1) {
           // Scalar: e = q / C, f = p / I (solved form, so that reduction can substitute).
-          ExprMatrix K = valueToMatrix(inst, e.properties.at(linearKey), e.id, linearKey,
-                                       e.inputs.empty() ? LocalLookup() : elementLookup(inst, e, {}));
+          ExprMatrix K =
+              valueToMatrix(inst, e.properties.at(linearKey), e.id, linearKey,
+                            e.inputs.empty() ? LocalLookup() : elementLookup(inst, e, {}));
           if (!K.isScalar())
             fail(inst, e.id, "\"" + std::string(linearKey) + "\" must be a scalar or a 1x1 matrix");
           addEquation(ex::sub(across[0], ex::div(x[0], K.data[0])), path,
@@ -925,7 +1158,8 @@ class Flattener {
             addEquation(ex::sub(value[static_cast<size_t>(k)], x[static_cast<size_t>(k)]), path,
                         isC ? "constitutive: C e = q" : "constitutive: I f = p");
         } else {
-          fail(inst, e.id, std::string("needs \"") + linearKey + "\" or a relation \"" + relationKey + "\"");
+          fail(inst, e.id,
+               std::string("needs \"") + linearKey + "\" or a relation \"" + relationKey + "\"");
         }
         break;
       }
@@ -940,21 +1174,27 @@ class Flattener {
         if (e.has("e")) {
           auto value = vectorProperty(inst, e, "e", elementLookup(inst, e, {{"f", fv}}), dim);
           for (int k = 0; k < dim; ++k)
-            addEquation(ex::sub(ev[static_cast<size_t>(k)], value[static_cast<size_t>(k)]), path, "resistance: e = e(f)");
+            addEquation(ex::sub(ev[static_cast<size_t>(k)], value[static_cast<size_t>(k)]), path,
+                        "resistance: e = e(f)");
         } else if (e.has("f")) {
           auto value = vectorProperty(inst, e, "f", elementLookup(inst, e, {{"e", ev}}), dim);
           for (int k = 0; k < dim; ++k)
-            addEquation(ex::sub(fv[static_cast<size_t>(k)], value[static_cast<size_t>(k)]), path, "conductance: f = f(e)");
+            addEquation(ex::sub(fv[static_cast<size_t>(k)], value[static_cast<size_t>(k)]), path,
+                        "conductance: f = f(e)");
         } else if (e.has("R")) {
           auto value = linearMap(inst, e, "R", fv);
           for (int k = 0; k < dim; ++k)
-            addEquation(ex::sub(ev[static_cast<size_t>(k)], value[static_cast<size_t>(k)]), path, "resistance: e = R f");
+            addEquation(ex::sub(ev[static_cast<size_t>(k)], value[static_cast<size_t>(k)]), path,
+                        "resistance: e = R f");
         } else {
           fail(inst, e.id, "needs \"R\" or a relation \"e\" or \"f\"");
         }
         break;
       }
-      case ElementKind::TF: case ElementKind::MTF: case ElementKind::GY: case ElementKind::MGY: {
+      case ElementKind::TF:
+      case ElementKind::MTF:
+      case ElementKind::GY:
+      case ElementKind::MGY: {
         bool tf = e.kind == ElementKind::TF || e.kind == ElementKind::MTF;
         int b1 = fe.bonds[0], b2 = fe.bonds[1];
         ExprMatrix M = modulus(inst, e);
@@ -969,14 +1209,16 @@ class Flattener {
         };
         for (int i = 0; i < n2; ++i) {
           std::vector<ex::ExprPtr> terms;
-          for (int j = 0; j < n1; ++j) terms.push_back(ex::mul(entry(i, j), f1(j)));
+          for (int j = 0; j < n1; ++j)
+            terms.push_back(ex::mul(entry(i, j), f1(j)));
           // TF: f2 = M f1;  GY: e2 = G f1.
           addEquation(ex::sub(tf ? f2(i) : effortOf(b2, i), ex::sum(terms)), path,
                       tf ? "transformer: f2 = m f1" : "gyrator: e2 = r f1");
         }
         for (int j = 0; j < n1; ++j) {
           std::vector<ex::ExprPtr> terms;
-          for (int i = 0; i < n2; ++i) terms.push_back(ex::mul(entry(i, j), tf ? effortOf(b2, i) : f2(i)));
+          for (int i = 0; i < n2; ++i)
+            terms.push_back(ex::mul(entry(i, j), tf ? effortOf(b2, i) : f2(i)));
           // TF: e1 = M^T e2;  GY: e1 = G^T f2.
           addEquation(ex::sub(effortOf(b1, j), ex::sum(terms)), path,
                       tf ? "transformer: e1 = m e2" : "gyrator: e1 = r f2");
@@ -1006,10 +1248,12 @@ class Flattener {
       }
       case ElementKind::Sum: {
         std::string signs = e.has("signs") && e.properties.at("signs").is_string()
-                                ? e.properties.at("signs").get<std::string>() : "";
+                                ? e.properties.at("signs").get<std::string>()
+                                : "";
         std::vector<std::string> names = e.inputs;
         if (names.empty())
-          for (size_t i = 0; i < signs.size(); ++i) names.push_back("in" + std::to_string(i + 1));
+          for (size_t i = 0; i < signs.size(); ++i)
+            names.push_back("in" + std::to_string(i + 1));
         if (signs.empty()) signs = std::string(names.size(), '+');
         if (signs.size() != names.size() || signs.find_first_not_of("+-") != std::string::npos)
           fail(inst, e.id, "\"signs\" needs one + or - per input");
@@ -1026,7 +1270,8 @@ class Flattener {
         break;
       case ElementKind::Ipc: {
         IpcBlock& block = result_.ipcBlocks[static_cast<size_t>(inst.ipcOf.at(e.id))];
-        for (const auto& name : block.inputNames) block.inputs.push_back(input(name));
+        for (const auto& name : block.inputNames)
+          block.inputs.push_back(input(name));
         break;
       }
       case ElementKind::Table: {
@@ -1075,7 +1320,8 @@ class Flattener {
         char* end2 = nullptr;
         double x = std::strtod(line.c_str(), &end1);
         double y = comma == std::string::npos ? 0.0 : std::strtod(line.c_str() + comma + 1, &end2);
-        bool ok = comma != std::string::npos && end1 != line.c_str() && end2 != line.c_str() + comma + 1;
+        bool ok =
+            comma != std::string::npos && end1 != line.c_str() && end2 != line.c_str() + comma + 1;
         if (!ok) {
           if (table.x.empty() && lineNo == 1) continue;  // a header line
           fail(inst, e.id, path + ":" + std::to_string(lineNo) + ": expected two numbers \"x,y\"");
@@ -1089,7 +1335,8 @@ class Flattener {
     if (table.x.empty()) fail(inst, e.id, "the table is empty");
     for (size_t i = 1; i < table.x.size(); ++i)
       if (!(table.x[i] > table.x[i - 1]))
-        fail(inst, e.id, "table abscissae must increase strictly (row " + std::to_string(i + 1) + ")");
+        fail(inst, e.id,
+             "table abscissae must increase strictly (row " + std::to_string(i + 1) + ")");
     for (size_t i = 0; i < table.x.size(); ++i)
       if (!std::isfinite(table.x[i]) || !std::isfinite(table.y[i]))
         fail(inst, e.id, "table value is not finite (row " + std::to_string(i + 1) + ")");
@@ -1103,10 +1350,9 @@ class Flattener {
   void declareOutputs(Instance& inst) {
     for (const auto& o : inst.component->outputs) {
       LocalLookup lookup = [&](const ex::Node& s) -> ex::ExprPtr {
-        if (inst.component->findParameter(s.name)) return nullptr;
-        return reference(inst, s.name, s.symbolIndex, [&](const std::string& m) {
-          throw ex::ParseError(s.position, m);
-        });
+        if (inst.findParameter(s.name)) return nullptr;
+        return reference(inst, s.name, s.symbolIndex,
+                         [&](const std::string& m) { throw ex::ParseError(s.position, m); });
       };
       ex::ExprPtr e = compileText(inst, o.expr, "", "output \"" + o.name + "\"", lookup);
       result_.outputs.push_back({o.name, e});
@@ -1126,6 +1372,7 @@ class Flattener {
   std::vector<NodeInfo> nodeInfo_;
   std::vector<std::vector<Attachment>> attachments_;
   std::set<std::string> usedOverrides_;
+  std::unordered_map<const Component*, ParameterIndex> parameterIndexes_;
   static constexpr int kMaxInstances = 100000;
   int instanceCount_ = 0;
   FlatModel result_;

@@ -8,25 +8,75 @@
 
 #include "ergon/base/error.h"
 #include "ergon/expr/builders.h"
+#include "ergon/expr/resolve.h"
 
 namespace ergon::expr {
 
 namespace {
 
-// Differentiates node by node; `memo` keeps the result of shared subtrees shared.
+// Differentiates node by node; `memo` keeps the result of shared subtrees shared. Bottom-up
+// without recursion: a node waits on a stack until the operands its rule needs are
+// differentiated.
 class Differentiator {
  public:
   explicit Differentiator(const std::function<ExprPtr(const Node&)>& leafDerivative)
       : leafDerivative_(leafDerivative) {}
 
-  ExprPtr run(const ExprPtr& e) {
-    if (auto it = memo_.find(e.get()); it != memo_.end()) return it->second;
-    ExprPtr d = rule(e);
-    memo_.emplace(e.get(), d);
-    return d;
+  ExprPtr run(const ExprPtr& root) {
+    pending_.push_back({&root, false});
+    while (!pending_.empty()) {
+      Pending& top = pending_.back();
+      const ExprPtr& e = *top.node;
+      if (memo_.count(e.get())) {
+        pending_.pop();
+        continue;
+      }
+      // First its operands (the first on top, so that they are taken in order), then itself.
+      if (!top.ready) {
+        top.ready = true;
+        for (size_t k = e->args.size(); k-- > 0;)
+          if (needsOperand(*e, k)) pending_.push_back({&e->args[k], false});
+        continue;
+      }
+      pending_.pop();
+      memo_.emplace(e.get(), rule(e));
+    }
+    return memo_.at(root.get());
   }
 
  private:
+  // A node to differentiate; `ready` once its operands have been queued.
+  struct Pending {
+    const ExprPtr* node;
+    bool ready;
+  };
+
+  // Whether the rule of `e` uses the derivative of operand k: none for leaves and operators
+  // whose derivative is zero, not the constant exponent of a power, all others.
+  static bool needsOperand(const Node& e, size_t k) {
+    switch (e.op) {
+      case Op::Not:
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+      case Op::Eq:
+      case Op::Ne:
+      case Op::And:
+      case Op::Or:
+      case Op::Sign:
+      case Op::TableSlope:
+        return false;
+      case Op::Pow:
+        return k == 0 || !isConstant(e.args[1]);
+      default:
+        return true;
+    }
+  }
+
+  // The derivative of operand k, made before its parent's.
+  const ExprPtr& d(const ExprPtr& operand) const { return memo_.at(operand.get()); }
+
   static ExprPtr zero() { return constant(0.0); }
   static ExprPtr one() { return constant(1.0); }
   static ExprPtr fn(Op op, const ExprPtr& a) { return make(op, {a}); }
@@ -44,59 +94,81 @@ class Differentiator {
         ExprPtr d = leafDerivative_ ? leafDerivative_(*e) : nullptr;
         return d ? d : zero();
       }
-      case Op::Not: case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq:
-      case Op::Ne: case Op::And: case Op::Or: case Op::Sign: case Op::TableSlope:
+      case Op::Not:
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+      case Op::Eq:
+      case Op::Ne:
+      case Op::And:
+      case Op::Or:
+      case Op::Sign:
+      case Op::TableSlope:
         return zero();
       default:
         break;
     }
     const ExprPtr& a = e->args.at(0);
-    const ExprPtr da = run(a);
+    const ExprPtr& da = d(a);
     switch (e->op) {
-      case Op::Neg: return neg(da);
-      case Op::Add: return add(da, run(e->args.at(1)));
-      case Op::Sub: return sub(da, run(e->args.at(1)));
+      case Op::Neg:
+        return neg(da);
+      case Op::Add:
+        return add(da, d(e->args.at(1)));
+      case Op::Sub:
+        return sub(da, d(e->args.at(1)));
       case Op::Mul: {
         const ExprPtr& b = e->args.at(1);
-        return add(mul(da, b), mul(a, run(b)));
+        return add(mul(da, b), mul(a, d(b)));
       }
       case Op::Div: {
         // (a/b)' = a'/b - a*b'/b^2
         const ExprPtr& b = e->args.at(1);
-        return sub(div(da, b), div(mul(a, run(b)), mul(b, b)));
+        return sub(div(da, b), div(mul(a, d(b)), mul(b, b)));
       }
       case Op::Pow: {
         // (a^b)' = b*a^(b-1)*a' + a^b*log(a)*b'; the second term only for non-constant b
         const ExprPtr& b = e->args.at(1);
         ExprPtr result = mul(mul(b, pow(a, sub(b, one()))), da);
         if (isConstant(b)) return result;
-        return add(result, mul(mul(e, fn(Op::Log, a)), run(b)));
+        return add(result, mul(mul(e, fn(Op::Log, a)), d(b)));
       }
       case Op::If:
-        return make(Op::If, {a, run(e->args.at(1)), run(e->args.at(2))});
+        return make(Op::If, {a, d(e->args.at(1)), d(e->args.at(2))});
       case Op::Min:
-        return make(Op::If, {make(Op::Lt, {a, e->args.at(1)}), da, run(e->args.at(1))});
+        return make(Op::If, {make(Op::Lt, {a, e->args.at(1)}), da, d(e->args.at(1))});
       case Op::Max:
-        return make(Op::If, {make(Op::Gt, {a, e->args.at(1)}), da, run(e->args.at(1))});
+        return make(Op::If, {make(Op::Gt, {a, e->args.at(1)}), da, d(e->args.at(1))});
       case Op::Atan2: {
         // atan2(a, b)' = (b*a' - a*b') / (a^2 + b^2)
         const ExprPtr& b = e->args.at(1);
-        return div(sub(mul(b, da), mul(a, run(b))), add(mul(a, a), mul(b, b)));
+        return div(sub(mul(b, da), mul(a, d(b))), add(mul(a, a), mul(b, b)));
       }
-      case Op::Sin: return mul(fn(Op::Cos, a), da);
-      case Op::Cos: return mul(neg(fn(Op::Sin, a)), da);
+      case Op::Sin:
+        return mul(fn(Op::Cos, a), da);
+      case Op::Cos:
+        return mul(neg(fn(Op::Sin, a)), da);
       case Op::Tan: {
         const ExprPtr c = fn(Op::Cos, a);
         return div(da, mul(c, c));
       }
-      case Op::Asin: return div(da, fn(Op::Sqrt, sub(one(), mul(a, a))));
-      case Op::Acos: return neg(div(da, fn(Op::Sqrt, sub(one(), mul(a, a)))));
-      case Op::Atan: return div(da, add(one(), mul(a, a)));
-      case Op::Exp: return mul(e, da);
-      case Op::Log: return div(da, a);
-      case Op::Sqrt: return div(da, mul(constant(2.0), e));
-      case Op::Abs: return mul(fn(Op::Sign, a), da);
-      case Op::Table: return mul(make(Op::TableSlope, {a}, e->index), da);
+      case Op::Asin:
+        return div(da, fn(Op::Sqrt, sub(one(), mul(a, a))));
+      case Op::Acos:
+        return neg(div(da, fn(Op::Sqrt, sub(one(), mul(a, a)))));
+      case Op::Atan:
+        return div(da, add(one(), mul(a, a)));
+      case Op::Exp:
+        return mul(e, da);
+      case Op::Log:
+        return div(da, a);
+      case Op::Sqrt:
+        return div(da, mul(constant(2.0), e));
+      case Op::Abs:
+        return mul(fn(Op::Sign, a), da);
+      case Op::Table:
+        return mul(make(Op::TableSlope, {a}, e->index), da);
       default:
         throw InternalError("internal error: cannot differentiate operator " +
                             std::to_string(static_cast<int>(e->op)));
@@ -105,6 +177,7 @@ class Differentiator {
 
   const std::function<ExprPtr(const Node&)>& leafDerivative_;
   std::unordered_map<const Node*, ExprPtr> memo_;
+  detail::WalkStack<Pending> pending_;
 };
 
 }  // namespace
@@ -124,48 +197,88 @@ ExprPtr partial(const ExprPtr& e, int index, bool isDerivative) {
   });
 }
 
-// Structural linearity test: see the header.
-LinearDependence linearDependence(const ExprPtr& e, int index, bool isDerivative) {
-  const Op leafOp = isDerivative ? Op::Derivative : Op::Variable;
-  switch (e->op) {
-    case Op::Variable: case Op::Derivative:
-      return e->op == leafOp && e->index == index ? LinearDependence{true, true, 1.0} : LinearDependence{};
-    case Op::Constant: case Op::Time: case Op::Symbol: case Op::External:
-      return {};
-    case Op::Neg: {
-      LinearDependence a = linearDependence(e->args[0], index, isDerivative);
-      a.coefficient = -a.coefficient;
-      return a;
-    }
-    case Op::Add: case Op::Sub: {
-      LinearDependence a = linearDependence(e->args[0], index, isDerivative);
-      LinearDependence b = linearDependence(e->args[1], index, isDerivative);
-      double sign = e->op == Op::Add ? 1.0 : -1.0;
+namespace {
+
+// How one node depends on the leaf, from how its operands do (`a`, `b`: the first two; `any`:
+// whether some operand contains it), as linearDependence() defines it.
+LinearDependence combineDependence(const Node& e, const LinearDependence& a,
+                                   const LinearDependence& b, bool any) {
+  switch (e.op) {
+    case Op::Neg:
+      return {a.contains, a.linear, -a.coefficient};
+    case Op::Add:
+    case Op::Sub: {
+      double sign = e.op == Op::Add ? 1.0 : -1.0;
       return {a.contains || b.contains, a.linear && b.linear, a.coefficient + sign * b.coefficient};
     }
-    case Op::Mul: {
-      LinearDependence a = linearDependence(e->args[0], index, isDerivative);
-      LinearDependence b = linearDependence(e->args[1], index, isDerivative);
+    case Op::Mul:
       if (!a.contains && !b.contains) return {};
-      if (a.contains && !b.contains && isConstant(e->args[1]))
-        return {true, a.linear, a.coefficient * e->args[1]->value};
-      if (b.contains && !a.contains && isConstant(e->args[0]))
-        return {true, b.linear, b.coefficient * e->args[0]->value};
+      if (a.contains && !b.contains && isConstant(e.args[1]))
+        return {true, a.linear, a.coefficient * e.args[1]->value};
+      if (b.contains && !a.contains && isConstant(e.args[0]))
+        return {true, b.linear, b.coefficient * e.args[0]->value};
       return {true, false, 0.0};
-    }
-    case Op::Div: {
-      LinearDependence a = linearDependence(e->args[0], index, isDerivative);
-      LinearDependence b = linearDependence(e->args[1], index, isDerivative);
+    case Op::Div:
       if (!a.contains && !b.contains) return {};
-      if (a.contains && !b.contains && isConstant(e->args[1]))
-        return {true, a.linear, a.coefficient / e->args[1]->value};
+      if (a.contains && !b.contains && isConstant(e.args[1]))
+        return {true, a.linear, a.coefficient / e.args[1]->value};
       return {true, false, 0.0};
-    }
     default:
-      for (const auto& arg : e->args)
-        if (linearDependence(arg, index, isDerivative).contains) return {true, false, 0.0};
-      return {};
+      return any ? LinearDependence{true, false, 0.0} : LinearDependence{};
   }
+}
+
+}  // namespace
+
+// Structural linearity test: see the header. Bottom-up without recursion: an operator
+// waits on a stack while its operands' dependences are found, onto `found`.
+LinearDependence linearDependence(const ExprPtr& e, int index, bool isDerivative) {
+  const Op leafOp = isDerivative ? Op::Derivative : Op::Variable;
+  struct Pending {
+    const Node* node;
+    size_t firstFound;
+  };
+  detail::WalkStack<Pending> pending;
+  detail::WalkStack<LinearDependence> found;
+  // A leaf's dependence at once; an operator's once its operands' are found.
+  auto enter = [&](const Node& n) {
+    switch (n.op) {
+      case Op::Variable:
+      case Op::Derivative:
+        found.push_back(n.op == leafOp && n.index == index ? LinearDependence{true, true, 1.0}
+                                                           : LinearDependence{});
+        return;
+      case Op::Constant:
+      case Op::Time:
+      case Op::Symbol:
+      case Op::External:
+        found.push_back({});
+        return;
+      default:
+        pending.push_back({&n, found.size()});
+    }
+  };
+  enter(*e);
+  while (!pending.empty()) {
+    const Pending top = pending.back();
+    const size_t done = found.size() - top.firstFound;
+    const size_t count = top.node->args.size();
+    if (done < count) {
+      enter(*top.node->args[done]);
+      continue;
+    }
+    pending.pop();
+    const LinearDependence none{};
+    bool any = false;
+    for (size_t k = 0; k < count; ++k)
+      any = any || found[top.firstFound + k].contains;
+    const LinearDependence result =
+        combineDependence(*top.node, count > 0 ? found[top.firstFound] : none,
+                          count > 1 ? found[top.firstFound + 1] : none, any);
+    found.truncate(top.firstFound);
+    found.push_back(result);
+  }
+  return found.pop();
 }
 
 namespace {
@@ -181,31 +294,64 @@ class DependenceWalk {
   };
   std::vector<Entry> out;
 
-  void walk(const Node& e) {
-    switch (e.op) {
-      case Op::Variable: case Op::Derivative:
-        out.push_back({2 * e.index + (e.op == Op::Derivative ? 1 : 0), LinearDependence{true, true, 1.0}});
-        return;
-      case Op::Constant: case Op::Time: case Op::Symbol: case Op::External:
-        return;
-      case Op::Neg: {
-        const size_t first = out.size();
-        walk(*e.args[0]);
-        for (size_t k = first; k < out.size(); ++k) out[k].dependence.coefficient = -out[k].dependence.coefficient;
-        return;
+  // Without recursion: an operator waits on `pending_` while its operands leave their runs,
+  // one after the other, at the end of `out`; `middle` marks where the second one starts.
+  void walk(const Node& root) {
+    enter(root);
+    while (!pending_.empty()) {
+      Pending& top = pending_.back();
+      const Node& e = *top.node;
+      if (top.next < e.args.size()) {
+        if (top.next == 1) top.middle = out.size();
+        const Node& operand = *e.args[top.next++];
+        enter(operand);
+        continue;
       }
-      case Op::Add: case Op::Sub: {
-        const size_t first = out.size();
-        walk(*e.args[0]);
-        const size_t middle = out.size();
-        walk(*e.args[1]);
+      const Pending done = pending_.pop();
+      finish(e, done.first, done.middle);
+    }
+  }
+
+ private:
+  // An operator whose operands are being walked.
+  struct Pending {
+    const Node* node;
+    size_t first;   ///< where its run starts in `out`
+    size_t middle;  ///< where its second operand's run starts
+    size_t next;    ///< the operand to walk next
+  };
+
+  // A leaf's entry at once; an operator waits for its operands.
+  void enter(const Node& e) {
+    switch (e.op) {
+      case Op::Variable:
+      case Op::Derivative:
+        out.push_back(
+            {2 * e.index + (e.op == Op::Derivative ? 1 : 0), LinearDependence{true, true, 1.0}});
+        return;
+      case Op::Constant:
+      case Op::Time:
+      case Op::Symbol:
+      case Op::External:
+        return;
+      default:
+        pending_.push_back({&e, out.size(), out.size(), 0});
+    }
+  }
+
+  // Combines the runs of the operands of `e` (from `first`, the second's from `middle`).
+  void finish(const Node& e, size_t first, size_t middle) {
+    switch (e.op) {
+      case Op::Neg:
+        for (size_t k = first; k < out.size(); ++k)
+          out[k].dependence.coefficient = -out[k].dependence.coefficient;
+        return;
+      case Op::Add:
+      case Op::Sub:
         combineSum(first, middle, e.op == Op::Add ? 1.0 : -1.0);
         return;
-      }
-      case Op::Mul: case Op::Div: {
-        const size_t first = out.size();
-        walk(*e.args[0]);
-        walk(*e.args[1]);
+      case Op::Mul:
+      case Op::Div: {
         const bool constantRight = isConstant(e.args[1]);
         if (constantRight) {
           // Only the left operand has entries: a x * c, a x / c.
@@ -217,22 +363,19 @@ class DependenceWalk {
         } else if (e.op == Op::Mul && isConstant(e.args[0])) {
           // Only the right operand has entries: c * b x.
           const double c = e.args[0]->value;
-          for (size_t k = first; k < out.size(); ++k) out[k].dependence.coefficient *= c;
+          for (size_t k = first; k < out.size(); ++k)
+            out[k].dependence.coefficient *= c;
         } else {
           makeNonlinear(first);
         }
         return;
       }
-      default: {
-        const size_t first = out.size();
-        for (const auto& a : e.args) walk(*a);
+      default:
         makeNonlinear(first);
         return;
-      }
     }
   }
 
- private:
   // Merges the sorted runs [first, middle) and [middle, end): a + sign * b per key, with a
   // missing side taken as LinearDependence{}.
   void combineSum(size_t first, size_t middle, double sign) {
@@ -268,6 +411,7 @@ class DependenceWalk {
   }
 
   std::vector<Entry> merged_;
+  detail::WalkStack<Pending> pending_;
 };
 
 }  // namespace
@@ -277,7 +421,8 @@ std::vector<LeafDependence> linearDependences(const ExprPtr& e) {
   walk.walk(*e);
   std::vector<LeafDependence> result;
   result.reserve(walk.out.size());
-  for (const auto& entry : walk.out) result.push_back({entry.key / 2, entry.key % 2 == 1, entry.dependence});
+  for (const auto& entry : walk.out)
+    result.push_back({entry.key / 2, entry.key % 2 == 1, entry.dependence});
   return result;
 }
 

@@ -13,11 +13,11 @@ namespace ergon::expr {
 
 namespace {
 
-/// Deepest nesting of parentheses, function calls and unary operators accepted.
-constexpr int kMaxNesting = 200;
-/// Deepest tree accepted (long operator chains nest without parentheses); keeps every
-/// recursive tree walk downstream, including destruction, within the stack.
-constexpr int kMaxTreeDepth = 2000;
+// The parser's recursion is one group of frames per level of nesting, so kMaxNesting bounds
+// its stack; the walks over trees (printing, evaluation, differentiation, rewriting) keep
+// their own stacks on the heap and take trees of any depth.
+constexpr int kMaxNesting = kMaxExpressionNesting;
+constexpr int kMaxTreeDepth = kMaxExpressionDepth;
 
 // The known functions and how many arguments each takes.
 struct FunctionInfo {
@@ -27,18 +27,21 @@ struct FunctionInfo {
 };
 
 constexpr FunctionInfo kFunctions[] = {
-    {"sin", Op::Sin, 1},     {"cos", Op::Cos, 1},   {"tan", Op::Tan, 1},
-    {"asin", Op::Asin, 1},   {"acos", Op::Acos, 1}, {"atan", Op::Atan, 1},
-    {"exp", Op::Exp, 1},     {"log", Op::Log, 1},   {"sqrt", Op::Sqrt, 1},
-    {"abs", Op::Abs, 1},     {"sign", Op::Sign, 1}, {"atan2", Op::Atan2, 2},
-    {"min", Op::Min, 2},     {"max", Op::Max, 2},   {"if", Op::If, 3},
+    {"sin", Op::Sin, 1},   {"cos", Op::Cos, 1},   {"tan", Op::Tan, 1},   {"asin", Op::Asin, 1},
+    {"acos", Op::Acos, 1}, {"atan", Op::Atan, 1}, {"exp", Op::Exp, 1},   {"log", Op::Log, 1},
+    {"sqrt", Op::Sqrt, 1}, {"abs", Op::Abs, 1},   {"sign", Op::Sign, 1}, {"atan2", Op::Atan2, 2},
+    {"min", Op::Min, 2},   {"max", Op::Max, 2},   {"if", Op::If, 3},
 };
 
 bool isNameStart(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
 }
-bool isNameChar(char c) { return isNameStart(c) || (c >= '0' && c <= '9'); }
-bool isDigit(char c) { return c >= '0' && c <= '9'; }
+bool isNameChar(char c) {
+  return isNameStart(c) || (c >= '0' && c <= '9');
+}
+bool isDigit(char c) {
+  return c >= '0' && c <= '9';
+}
 
 // A character as it should appear in a message: printable ASCII as is, others as \xNN.
 std::string describeChar(char c) {
@@ -48,6 +51,43 @@ std::string describeChar(char c) {
   std::snprintf(buf, sizeof buf, "\\x%02X", static_cast<unsigned>(u));
   return buf;
 }
+
+}  // namespace
+
+// A window of the text around the position, control characters written as \xNN so that the
+// message stays on one line.
+std::string excerpt(std::string_view text, int position) {
+  size_t first = 0, last = text.size();
+  if (text.size() > kMaxQuotedLength) {
+    // kMaxQuotedLength bytes centred on the position, moved inside the text.
+    const size_t at = position < 0 ? 0 : std::min(static_cast<size_t>(position), text.size());
+    first = std::min(at > kMaxQuotedLength / 2 ? at - kMaxQuotedLength / 2 : 0,
+                     text.size() - kMaxQuotedLength);
+    last = first + kMaxQuotedLength;
+    // Whole UTF-8 sequences only: neither end of the window on a continuation byte.
+    auto continuation = [&](size_t i) {
+      return i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80;
+    };
+    while (first < last && continuation(first))
+      ++first;
+    while (last > first && continuation(last))
+      --last;
+  }
+  std::string out;
+  out.reserve(last - first + 6);
+  if (first > 0) out += "...";
+  for (size_t i = first; i < last; ++i) {
+    const auto u = static_cast<unsigned char>(text[i]);
+    if (u < 0x20 || u == 0x7f)
+      out += describeChar(text[i]);
+    else
+      out += text[i];
+  }
+  if (last < text.size()) out += "...";
+  return out;
+}
+
+namespace {
 
 // For a well-formed number that does not fit a double: true when it is too small (rather
 // than too large), judged by the decimal exponent of its leading digit.
@@ -62,10 +102,13 @@ bool underflows(std::string_view number) {
   if (i < number.size() && number[i] == '.') {
     for (++i; i < number.size() && isDigit(number[i]); ++i) {
       if (seenNonzero) break;
-      if (number[i] != '0') seenNonzero = true;
-      else --magnitude;
+      if (number[i] != '0')
+        seenNonzero = true;
+      else
+        --magnitude;
     }
-    while (i < number.size() && isDigit(number[i])) ++i;
+    while (i < number.size() && isDigit(number[i]))
+      ++i;
   }
   if (i < number.size() && (number[i] == 'e' || number[i] == 'E')) {
     ++i;
@@ -96,8 +139,7 @@ class Parser {
     Parsed result = parseExpr();
     skipSpace();
     if (!atEnd()) {
-      if (isComparison())
-        throw ParseError(pos_, "comparisons cannot be chained; use '&&'");
+      if (isComparison()) throw ParseError(pos_, "comparisons cannot be chained; use '&&'");
       if (peek() == ')') throw ParseError(pos_, "unmatched ')'");
       throw unexpected();
     }
@@ -156,8 +198,8 @@ class Parser {
       n->args.push_back(std::move(operand.node));
     }
     if (depth + 1 > kMaxTreeDepth)
-      throw ParseError(position, "expression too long: more than " +
-                                     std::to_string(kMaxTreeDepth) + " nested operators");
+      throw ParseError(position, "expression too long: more than " + std::to_string(kMaxTreeDepth) +
+                                     " nested operators");
     return {n, depth + 1};
   }
 
@@ -197,13 +239,20 @@ class Parser {
     skipSpace();
     const int at = here();
     Op op;
-    if (accept("<=")) op = Op::Le;
-    else if (accept(">=")) op = Op::Ge;
-    else if (accept("==")) op = Op::Eq;
-    else if (accept("!=")) op = Op::Ne;
-    else if (accept("<")) op = Op::Lt;
-    else if (accept(">")) op = Op::Gt;
-    else return left;
+    if (accept("<="))
+      op = Op::Le;
+    else if (accept(">="))
+      op = Op::Ge;
+    else if (accept("=="))
+      op = Op::Eq;
+    else if (accept("!="))
+      op = Op::Ne;
+    else if (accept("<"))
+      op = Op::Lt;
+    else if (accept(">"))
+      op = Op::Gt;
+    else
+      return left;
     Parsed right = parseSum();
     return makeNode(op, at, {std::move(left), std::move(right)});
   }
@@ -215,9 +264,12 @@ class Parser {
       skipSpace();
       const int at = here();
       Op op;
-      if (accept("+")) op = Op::Add;
-      else if (accept("-")) op = Op::Sub;
-      else return left;
+      if (accept("+"))
+        op = Op::Add;
+      else if (accept("-"))
+        op = Op::Sub;
+      else
+        return left;
       Parsed right = parseProd();
       left = makeNode(op, at, {std::move(left), std::move(right)});
     }
@@ -230,9 +282,12 @@ class Parser {
       skipSpace();
       const int at = here();
       Op op;
-      if (accept("*")) op = Op::Mul;
-      else if (accept("/")) op = Op::Div;
-      else return left;
+      if (accept("*"))
+        op = Op::Mul;
+      else if (accept("/"))
+        op = Op::Div;
+      else
+        return left;
       Parsed right = parseUnary();
       left = makeNode(op, at, {std::move(left), std::move(right)});
     }
@@ -291,18 +346,20 @@ class Parser {
     skipSpace();
     if (accept(")")) return;
     if (atEnd())
-      throw ParseError(here(), "expected ')' (to match '(' at character " +
-                                   std::to_string(open + 1) + ")");
+      throw ParseError(here(),
+                       "expected ')' (to match '(' at character " + std::to_string(open + 1) + ")");
     throw ParseError(here(), "expected ')' but found '" + describeChar(peek()) + "'");
   }
 
   // number := digits ('.' digits?)? | '.' digits, then optionally [eE][+-]?digits
   Parsed parseNumber() {
     const size_t start = pos_;
-    while (isDigit(peek())) ++pos_;
+    while (isDigit(peek()))
+      ++pos_;
     if (peek() == '.') {
       ++pos_;
-      while (isDigit(peek())) ++pos_;
+      while (isDigit(peek()))
+        ++pos_;
     }
     if (peek() == 'e' || peek() == 'E') {
       size_t look = pos_ + 1;
@@ -312,7 +369,8 @@ class Parser {
         throw ParseError(here(), "expected digits in the exponent of a number");
       }
       pos_ = look;
-      while (isDigit(peek())) ++pos_;
+      while (isDigit(peek()))
+        ++pos_;
     }
     double value = 0.0;
     const char* first = text_.data() + start;
@@ -323,8 +381,7 @@ class Parser {
       if (!underflows(text_.substr(start, pos_ - start)))
         throw ParseError(static_cast<int>(start), "number out of range");
       value = 0.0;
-    } else
-    if (result.ec != std::errc() || result.ptr != last)
+    } else if (result.ec != std::errc() || result.ptr != last)
       throw ParseError(static_cast<int>(start), "malformed number");
     auto n = detail::newNode();
     n->op = Op::Constant;
@@ -341,8 +398,8 @@ class Parser {
       ++pos_;
       if (!isNameStart(peek())) {
         if (atEnd()) throw ParseError(here(), "expected a name after '.' but reached the end");
-        throw ParseError(here(), "expected a name after '.' but found '" +
-                                     describeChar(peek()) + "'");
+        throw ParseError(here(),
+                         "expected a name after '.' but found '" + describeChar(peek()) + "'");
       }
       name += '.';
       name += scanIdentifier();
@@ -359,7 +416,8 @@ class Parser {
 
   std::string scanIdentifier() {
     const size_t start = pos_;
-    while (isNameChar(peek())) ++pos_;
+    while (isNameChar(peek()))
+      ++pos_;
     return std::string(text_.substr(start, pos_ - start));
   }
 
@@ -370,8 +428,8 @@ class Parser {
     const int at = here();
     if (!isDigit(peek())) {
       if (atEnd()) throw unexpected();
-      throw ParseError(at, "expected a positive integer index but found '" +
-                               describeChar(peek()) + "'");
+      throw ParseError(
+          at, "expected a positive integer index but found '" + describeChar(peek()) + "'");
     }
     long long value = 0;
     while (isDigit(peek())) {
@@ -395,19 +453,21 @@ class Parser {
     const FunctionInfo* info = nullptr;
     for (const auto& f : kFunctions)
       if (name == f.name) info = &f;
-    if (!info) throw ParseError(start, "unknown function '" + name + "'");
+    if (!info) throw ParseError(start, "unknown function '" + excerpt(name) + "'");
     const int open = here();
     ++pos_;  // '('
     std::vector<Parsed> args;
     skipSpace();
     if (peek() != ')') {
       args.push_back(parseExpr());
-      while (accept(",")) args.push_back(parseExpr());
+      while (accept(","))
+        args.push_back(parseExpr());
     }
     expectClose(open);
     const int got = static_cast<int>(args.size());
     if (got != info->arity)
-      throw ParseError(start, "function '" + name + "' takes " + std::to_string(info->arity) +
+      throw ParseError(start, "function '" + std::string(info->name) + "' takes " +
+                                  std::to_string(info->arity) +
                                   (info->arity == 1 ? " argument" : " arguments") + ", got " +
                                   std::to_string(got));
     return makeNode(info->op, start, std::move(args));

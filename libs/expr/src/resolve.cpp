@@ -3,9 +3,9 @@
 #include "ergon/expr/resolve.h"
 
 #include <algorithm>
+#include <charconv>
 #include <climits>
 #include <cmath>
-#include <charconv>
 #include <unordered_map>
 
 #include "ergon/expr/builders.h"
@@ -31,44 +31,104 @@ class Rebuilder {
       : replace_(replace), keepUnchanged_(keepUnchanged) {}
 
   ExprPtr run(const ExprPtr& e) {
-    ExprPtr rebuilt = visit(e);
+    ExprPtr rebuilt = visit(e, 0);
     return rebuilt ? rebuilt : e;
   }
 
  private:
+  // An operator whose operands are being rebuilt; theirs are results_[firstResult, ...).
+  struct Frame {
+    const ExprPtr* node;
+    size_t firstResult;
+    size_t count;  ///< operands
+    bool shared;   ///< more than one owner: the result goes to the memo
+  };
+
+  // Recursion is fastest for the usual small trees, so the first kRecursion levels recurse;
+  // a subtree below them is rebuilt with a stack of its own (visitDeep).
+  static constexpr int kRecursion = 64;
+
   // The rebuilt `e`, or nullptr when it stays as it is (an unchanged subtree with
   // keepUnchanged, or a leaf not replaced), so that unchanged parts cost no reference counts.
-  ExprPtr visit(const ExprPtr& e) {
+  // `depth`: the levels of recursion above.
+  ExprPtr visit(const ExprPtr& e, int depth) {
     // Leaves go straight to `replace` (cheaper than a memo lookup; a shared leaf, such as an
     // unknown's, is met once per use).
     if (e->args.empty()) {
       ExprPtr result = replace_(*e);
       return result == e ? nullptr : result;
     }
+    if (depth >= kRecursion) return visitDeep(e);
     // A node with a single owner is reached only through its one parent, so it needs no memo.
     const bool shared = e.use_count() > 1;
     if (shared) {
       if (const ExprPtr* known = find(e.get())) return *known;
     }
-    ExprPtr result;
-    {  // an operator: rebuilt when an operand changed (always, without keepUnchanged)
-      ExprPtr args[Operands::kCapacity];
-      const size_t count = e->args.size();
-      bool changed = false;
-      for (size_t k = 0; k < count; ++k) {
-        args[k] = visit(e->args[k]);
-        changed = changed || args[k] != nullptr;
+    ExprPtr args[Operands::kCapacity];
+    const size_t count = e->args.size();
+    for (size_t k = 0; k < count; ++k)
+      args[k] = visit(e->args[k], depth + 1);
+    ExprPtr result = rebuild(e, args, count);
+    if (shared) remember(e.get(), result);
+    return result;
+  }
+
+  // visit() without recursion: each operator waits on frames_ while its operands are
+  // rebuilt, left to right, onto results_.
+  ExprPtr visitDeep(const ExprPtr& root) {
+    enter(root);
+    while (!frames_.empty()) {
+      const Frame& top = frames_.back();
+      const size_t done = results_.size() - top.firstResult;
+      if (done < top.count) {
+        enter((*top.node)->args[done]);
+        continue;
       }
-      if (changed || !keepUnchanged_) {
-        for (size_t k = 0; k < count; ++k)
-          if (!args[k]) args[k] = e->args[k];
-        result = detail::make(e->op, args, count, e->index);
-        // A freshly built node inherits the source position of the node it replaces.
-        const bool fresh = result != args[0] && result != args[1] && result != args[2];
-        if (fresh && result->position < 0) const_cast<Node&>(*result).position = e->position;
+      const Frame frame = frames_.pop();
+      ExprPtr result = rebuild(*frame.node, &results_[frame.firstResult], frame.count);
+      results_.truncate(frame.firstResult);
+      if (frame.shared) remember(frame.node->get(), result);
+      results_.push_back(std::move(result));
+    }
+    return results_.pop();
+  }
+
+  // For visitDeep(): a leaf or a shared subtree already rebuilt gives its result at once; an
+  // operator gets a frame.
+  void enter(const ExprPtr& e) {
+    // Leaves go straight to `replace` (cheaper than a memo lookup; a shared leaf, such as an
+    // unknown's, is met once per use).
+    if (e->args.empty()) {
+      ExprPtr result = replace_(*e);
+      results_.push_back(result == e ? nullptr : std::move(result));
+      return;
+    }
+    // A node with a single owner is reached only through its one parent, so it needs no memo.
+    const bool shared = e.use_count() > 1;
+    if (shared) {
+      if (const ExprPtr* known = find(e.get())) {
+        results_.push_back(*known);
+        return;
       }
     }
-    if (shared) remember(e.get(), result);
+    frames_.push_back({&e, results_.size(), e->args.size(), shared});
+  }
+
+  // The operator `e` over its `count` rebuilt operands `args` (nullptr: unchanged, filled in
+  // here): rebuilt when an operand changed (always, without keepUnchanged), else nullptr.
+  ExprPtr rebuild(const ExprPtr& e, ExprPtr* args, size_t count) {
+    bool changed = false;
+    for (size_t k = 0; k < count; ++k)
+      changed = changed || args[k] != nullptr;
+    if (!changed && keepUnchanged_) return nullptr;
+    for (size_t k = 0; k < count; ++k)
+      if (!args[k]) args[k] = e->args[k];
+    ExprPtr result = detail::make(e->op, args, count, e->index);
+    // A freshly built node inherits the source position of the node it replaces.
+    bool fresh = true;
+    for (size_t k = 0; k < count; ++k)
+      fresh = fresh && result != args[k];
+    if (fresh && result->position < 0) const_cast<Node&>(*result).position = e->position;
     return result;
   }
 
@@ -89,7 +149,8 @@ class Rebuilder {
       return;
     }
     if (memo_.empty())
-      for (size_t k = 0; k < smallCount_; ++k) memo_.emplace(small_[k].first, small_[k].second);
+      for (size_t k = 0; k < smallCount_; ++k)
+        memo_.emplace(small_[k].first, small_[k].second);
     memo_.emplace(n, value);
   }
 
@@ -98,6 +159,8 @@ class Rebuilder {
   std::pair<const Node*, ExprPtr> small_[kSmall];
   size_t smallCount_ = 0;
   std::unordered_map<const Node*, ExprPtr> memo_;
+  detail::WalkStack<Frame> frames_;
+  detail::WalkStack<ExprPtr> results_;
 };
 
 // The Symbol as written: name or name[i].
@@ -120,46 +183,100 @@ enum Level { kOr = 1, kAnd, kCmp, kSum, kProd, kUnary, kPower, kAtom };
 
 const char* functionName(Op op) {
   switch (op) {
-    case Op::Sin: return "sin";
-    case Op::Cos: return "cos";
-    case Op::Tan: return "tan";
-    case Op::Asin: return "asin";
-    case Op::Acos: return "acos";
-    case Op::Atan: return "atan";
-    case Op::Exp: return "exp";
-    case Op::Log: return "log";
-    case Op::Sqrt: return "sqrt";
-    case Op::Abs: return "abs";
-    case Op::Sign: return "sign";
-    case Op::Atan2: return "atan2";
-    case Op::Min: return "min";
-    case Op::Max: return "max";
-    case Op::If: return "if";
-    default: return nullptr;
+    case Op::Sin:
+      return "sin";
+    case Op::Cos:
+      return "cos";
+    case Op::Tan:
+      return "tan";
+    case Op::Asin:
+      return "asin";
+    case Op::Acos:
+      return "acos";
+    case Op::Atan:
+      return "atan";
+    case Op::Exp:
+      return "exp";
+    case Op::Log:
+      return "log";
+    case Op::Sqrt:
+      return "sqrt";
+    case Op::Abs:
+      return "abs";
+    case Op::Sign:
+      return "sign";
+    case Op::Atan2:
+      return "atan2";
+    case Op::Min:
+      return "min";
+    case Op::Max:
+      return "max";
+    case Op::If:
+      return "if";
+    default:
+      return nullptr;
   }
 }
 
 // Infix operators: text and level.
 bool infixOp(Op op, const char** text, int* level) {
   switch (op) {
-    case Op::Or: *text = " || "; *level = kOr; return true;
-    case Op::And: *text = " && "; *level = kAnd; return true;
-    case Op::Lt: *text = " < "; *level = kCmp; return true;
-    case Op::Le: *text = " <= "; *level = kCmp; return true;
-    case Op::Gt: *text = " > "; *level = kCmp; return true;
-    case Op::Ge: *text = " >= "; *level = kCmp; return true;
-    case Op::Eq: *text = " == "; *level = kCmp; return true;
-    case Op::Ne: *text = " != "; *level = kCmp; return true;
-    case Op::Add: *text = " + "; *level = kSum; return true;
-    case Op::Sub: *text = " - "; *level = kSum; return true;
-    case Op::Mul: *text = "*"; *level = kProd; return true;
-    case Op::Div: *text = "/"; *level = kProd; return true;
-    default: return false;
+    case Op::Or:
+      *text = " || ";
+      *level = kOr;
+      return true;
+    case Op::And:
+      *text = " && ";
+      *level = kAnd;
+      return true;
+    case Op::Lt:
+      *text = " < ";
+      *level = kCmp;
+      return true;
+    case Op::Le:
+      *text = " <= ";
+      *level = kCmp;
+      return true;
+    case Op::Gt:
+      *text = " > ";
+      *level = kCmp;
+      return true;
+    case Op::Ge:
+      *text = " >= ";
+      *level = kCmp;
+      return true;
+    case Op::Eq:
+      *text = " == ";
+      *level = kCmp;
+      return true;
+    case Op::Ne:
+      *text = " != ";
+      *level = kCmp;
+      return true;
+    case Op::Add:
+      *text = " + ";
+      *level = kSum;
+      return true;
+    case Op::Sub:
+      *text = " - ";
+      *level = kSum;
+      return true;
+    case Op::Mul:
+      *text = "*";
+      *level = kProd;
+      return true;
+    case Op::Div:
+      *text = "/";
+      *level = kProd;
+      return true;
+    default:
+      return false;
   }
 }
 
 // Printer producing text that the parser reads back as the same tree. Writes into one
-// buffer, so the cost is linear in the length of the text.
+// buffer, so the cost is linear in the length of the text; without recursion: what remains
+// to be written waits on a stack, operands and the fixed texts between them.
 class Printer {
  public:
   Printer(const std::function<std::string(const Node&)>& leafName, std::string& out)
@@ -167,13 +284,48 @@ class Printer {
 
   // Appends the text of `e`.
   void write(const Node& e) {
+    pending_.push_back({&e, 0, nullptr});
+    while (!pending_.empty()) {
+      const Item item = pending_.pop();
+      if (!item.node) {
+        out_ += item.text;
+        continue;
+      }
+      // An operand that binds less tightly than its place asks is parenthesised.
+      if (levelOf(*item.node) < item.minLevel) {
+        out_ += '(';
+        pending_.push_back({nullptr, 0, ")"});
+      }
+      writeNode(*item.node);
+    }
+  }
+
+ private:
+  // Something still to write: an operand (`node`, parenthesised below `minLevel`) or text.
+  struct Item {
+    const Node* node;
+    int minLevel;
+    const char* text;
+  };
+
+  // Writes what comes before the first operand of `e` and queues the rest: the items are
+  // pushed last first.
+  void writeNode(const Node& e) {
     const char* op = nullptr;
     int opLevel = 0;
     switch (e.op) {
-      case Op::Constant: out_ += constantText(e.value); return;
-      case Op::Symbol: out_ += symbolText(e); return;
-      case Op::Time: out_ += 't'; return;
-      case Op::External: out_ += "external(" + e.name + ")"; return;
+      case Op::Constant:
+        out_ += constantText(e.value);
+        return;
+      case Op::Symbol:
+        out_ += symbolText(e);
+        return;
+      case Op::Time:
+        out_ += 't';
+        return;
+      case Op::External:
+        out_ += "external(" + e.name + ")";
+        return;
       case Op::Variable:
         out_ += leafName_ ? leafName_(e) : "y[" + std::to_string(e.index) + "]";
         return;
@@ -186,37 +338,39 @@ class Printer {
         operand(*e.args[0], kUnary);
         return;
       case Op::Pow:
-        operand(*e.args[0], kAtom);
-        out_ += '^';
         operand(*e.args[1], kUnary);
+        text("^");
+        operand(*e.args[0], kAtom);
         return;
       case Op::Table:
       case Op::TableSlope:
         out_ += e.op == Op::Table ? "table(" : "tableSlope(";
         out_ += std::to_string(e.index) + ", ";
+        text(")");
         operand(*e.args[0], 0);
-        out_ += ')';
         return;
       default:
         break;
     }
     if (infixOp(e.op, &op, &opLevel)) {
       // Left-associative chains need parentheses only on the right; comparisons on both.
-      operand(*e.args[0], opLevel == kCmp ? opLevel + 1 : opLevel);
-      out_ += op;
       operand(*e.args[1], opLevel + 1);
+      text(op);
+      operand(*e.args[0], opLevel == kCmp ? opLevel + 1 : opLevel);
       return;
     }
     out_ += functionName(e.op) ? functionName(e.op) : "?";
     out_ += '(';
-    for (size_t i = 0; i < e.args.size(); ++i) {
-      if (i > 0) out_ += ", ";
+    text(")");
+    for (size_t i = e.args.size(); i-- > 0;) {
       operand(*e.args[i], 0);
+      if (i > 0) text(", ");
     }
-    out_ += ')';
   }
 
- private:
+  void operand(const Node& e, int minLevel) { pending_.push_back({&e, minLevel, nullptr}); }
+  void text(const char* t) { pending_.push_back({nullptr, 0, t}); }
+
   // How tightly the printed form of `e` binds.
   static int levelOf(const Node& e) {
     const char* op = nullptr;
@@ -236,14 +390,6 @@ class Printer {
     }
   }
 
-  // Operand text, parenthesised when it binds less tightly than `minLevel`.
-  void operand(const Node& e, int minLevel) {
-    const bool parens = levelOf(e) < minLevel;
-    if (parens) out_ += '(';
-    write(e);
-    if (parens) out_ += ')';
-  }
-
   // Numbers; NaN and infinities are written as divisions that fold back to them.
   static std::string constantText(double v) {
     if (std::isnan(v)) return "0/0";
@@ -254,16 +400,40 @@ class Printer {
 
   const std::function<std::string(const Node&)>& leafName_;
   std::string& out_;
+  detail::WalkStack<Item> pending_;
 };
 
-// Tree size of `n` (shared subtrees counted at each use), saturating at INT_MAX; memoised
-// per node so that it stays linear on DAGs.
-int countNodes(const Node& n, std::unordered_map<const Node*, int>& memo) {
-  if (auto it = memo.find(&n); it != memo.end()) return it->second;
-  long long count = 1;
-  for (const auto& a : n.args) count = std::min<long long>(count + countNodes(*a, memo), INT_MAX);
-  memo.emplace(&n, static_cast<int>(count));
-  return static_cast<int>(count);
+// Tree size of `root` (shared subtrees counted at each use), saturating at INT_MAX; memoised
+// per node so that it stays linear on DAGs. Bottom-up without recursion: a node is counted
+// once its operands are (`ready`).
+int countNodes(const Node& root) {
+  std::unordered_map<const Node*, int> memo;
+  struct Pending {
+    const Node* node;
+    bool ready;
+  };
+  detail::WalkStack<Pending> pending;
+  pending.push_back({&root, false});
+  while (!pending.empty()) {
+    Pending& top = pending.back();
+    const Node* n = top.node;
+    if (memo.count(n)) {
+      pending.pop();
+      continue;
+    }
+    if (!top.ready) {
+      top.ready = true;
+      for (const auto& a : n->args)
+        pending.push_back({a.get(), false});
+      continue;
+    }
+    pending.pop();
+    long long count = 1;
+    for (const auto& a : n->args)
+      count = std::min<long long>(count + memo.at(a.get()), INT_MAX);
+    memo.emplace(n, static_cast<int>(count));
+  }
+  return memo.at(&root);
 }
 
 }  // namespace
@@ -273,8 +443,7 @@ ExprPtr substitute(const ExprPtr& e, const std::function<ExprPtr(const Node& lea
   return rebuilder.run(e);
 }
 
-ExprPtr resolveSymbols(const ExprPtr& e,
-                       const std::function<ExprPtr(const Node& symbol)>& lookup) {
+ExprPtr resolveSymbols(const ExprPtr& e, const std::function<ExprPtr(const Node& symbol)>& lookup) {
   std::function<ExprPtr(const Node&)> replace = [&](const Node& leaf) -> ExprPtr {
     if (leaf.op != Op::Symbol) return nullptr;
     if (ExprPtr found = lookup ? lookup(leaf) : nullptr) return found;
@@ -284,15 +453,14 @@ ExprPtr resolveSymbols(const ExprPtr& e,
       if (leaf.name == "t") return timeNode();
     }
     throw ParseError(leaf.position < 0 ? 0 : leaf.position,
-                     "unknown name '" + symbolText(leaf) + "'");
+                     "unknown name '" + excerpt(symbolText(leaf)) + "'");
   };
   Rebuilder rebuilder(replace, false);
   return rebuilder.run(e);
 }
 
 int nodeCount(const ExprPtr& e) {
-  std::unordered_map<const Node*, int> memo;
-  return countNodes(*e, memo);
+  return countNodes(*e);
 }
 
 std::string toString(const ExprPtr& e,

@@ -17,6 +17,21 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
+/// Deepest nesting of definitions read (a component instance nests at most 64 deep too).
+constexpr int kMaxDefinitionDepth = 64;
+
+// Text from the file (a name, a key, an endpoint) as a message quotes it: its first 200 bytes
+// and "..." when longer, never cutting a UTF-8 sequence, so that no message grows with the
+// input (as expr::excerpt() does for expressions, which this library does not link).
+std::string clipped(const std::string& text) {
+  constexpr size_t kMaxQuoted = 200;
+  if (text.size() <= kMaxQuoted) return text;
+  size_t end = kMaxQuoted;
+  while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80)
+    --end;
+  return text.substr(0, end) + "...";
+}
+
 // ---------------------------------------------------------------------------------------
 // Reading
 // ---------------------------------------------------------------------------------------
@@ -29,17 +44,19 @@ class Reader {
   // Reads the document; property values are moved out of `j`, not copied.
   Component readTop(Json& j) {
     requireObject(j, "the document");
-    checkKeys(j, {"format", "version", "name", "description", "parameters", "elements", "bonds",
-                  "signals", "outputs", "plots", "run", "definitions"},
+    checkKeys(j,
+              {"format", "version", "name", "description", "parameters", "elements", "bonds",
+               "signals", "outputs", "plots", "run", "definitions"},
               "the document", "");
     if (!j.contains("format") || !j["format"].is_string() || j["format"] != kFormatName)
       fail("", "", "not an Ergon model: \"format\" must be \"" + std::string(kFormatName) + "\"");
     if (!j.contains("version") || !j["version"].is_number_integer())
       fail("", "", "\"version\" must be an integer");
     if (!integerIn(j["version"], 1, kFormatVersion))
-      fail("", "", "format version " + j["version"].dump() +
-                       " is not supported (this Ergon reads version " +
-                       std::to_string(kFormatVersion) + ")");
+      fail("", "",
+           "format version " + j["version"].dump() +
+               " is not supported (this Ergon reads version " + std::to_string(kFormatVersion) +
+               ")");
     return readComponent(j, "");
   }
 
@@ -51,24 +68,29 @@ class Reader {
     int line = element.empty() ? 0 : lineOfElement(element);
     if (line > 0) where += ":" + std::to_string(line);
     where += ": ";
-    if (!path.empty()) where += "component '" + path + "': ";
-    if (!element.empty()) where += "element '" + element + "': ";
+    if (!path.empty()) where += "component '" + clipped(path) + "': ";
+    if (!element.empty()) where += "element '" + clipped(element) + "': ";
     throw InputError(where + message);
   }
 
   // Line of the first `"id": "<element>"` (any spacing) at or after the start of the
   // component being read, 0 when not found.
   int lineOfElement(const std::string& element) const {
-    const std::string quoted = "\"" + element + "\"";
+    const std::string needle = "\"" + element + "\"";
     for (size_t at = text_.find("\"id\"", searchFrom_); at != std::string::npos;
          at = text_.find("\"id\"", at + 4)) {
       size_t p = at + 4;
-      while (p < text_.size() && (text_[p] == ' ' || text_[p] == '\t' || text_[p] == '\n' || text_[p] == '\r')) ++p;
+      while (p < text_.size() &&
+             (text_[p] == ' ' || text_[p] == '\t' || text_[p] == '\n' || text_[p] == '\r'))
+        ++p;
       if (p >= text_.size() || text_[p] != ':') continue;
       ++p;
-      while (p < text_.size() && (text_[p] == ' ' || text_[p] == '\t' || text_[p] == '\n' || text_[p] == '\r')) ++p;
-      if (text_.compare(p, quoted.size(), quoted) == 0)
-        return 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + static_cast<long>(at), '\n'));
+      while (p < text_.size() &&
+             (text_[p] == ' ' || text_[p] == '\t' || text_[p] == '\n' || text_[p] == '\r'))
+        ++p;
+      if (text_.compare(p, needle.size(), needle) == 0)
+        return 1 + static_cast<int>(
+                       std::count(text_.begin(), text_.begin() + static_cast<long>(at), '\n'));
     }
     return 0;
   }
@@ -78,7 +100,9 @@ class Reader {
   static std::string describe(const std::string& what) { return what; }
   static std::string describe(const char* what) { return what; }
   template <class MakeText>
-  static std::string describe(const MakeText& what) { return what(); }
+  static std::string describe(const MakeText& what) {
+    return what();
+  }
 
   template <class What>
   void requireObject(const Json& j, const What& what, const std::string& path = "",
@@ -89,16 +113,17 @@ class Reader {
   // Rejects keys the format does not define (catches typos such as "paramters"); `allowed`
   // tells a key the format defines.
   template <class Allowed, class What>
-  void checkKeysWith(const Json& j, const Allowed& allowed, const What& what, const std::string& path,
-                     const std::string& element = "") {
+  void checkKeysWith(const Json& j, const Allowed& allowed, const What& what,
+                     const std::string& path, const std::string& element = "") {
     for (auto it = j.begin(); it != j.end(); ++it)
       if (!allowed(it.key()))
-        fail(path, element, "unknown field \"" + it.key() + "\" in " + describe(what));
+        fail(path, element, "unknown field \"" + clipped(it.key()) + "\" in " + describe(what));
   }
   template <class What>
   void checkKeys(const Json& j, std::initializer_list<std::string_view> allowed, const What& what,
                  const std::string& path, const std::string& element = "") {
-    checkKeysWith(j, [&](const std::string& key) { return isOneOf(key, allowed); }, what, path, element);
+    checkKeysWith(
+        j, [&](const std::string& key) { return isOneOf(key, allowed); }, what, path, element);
   }
   static bool isOneOf(const std::string& key, std::initializer_list<std::string_view> names) {
     return std::find(names.begin(), names.end(), key) != names.end();
@@ -132,7 +157,8 @@ class Reader {
     std::vector<Point> points;
     if (!j.contains(key)) return points;
     if (!j[key].is_array()) fail(path, element, std::string("\"") + key + "\" must be an array");
-    for (const auto& p : j[key]) points.push_back(readPoint(p, path, element));
+    for (const auto& p : j[key])
+      points.push_back(readPoint(p, path, element));
     return points;
   }
 
@@ -141,10 +167,12 @@ class Reader {
                   const std::string& element, int depth = 0) {
     if (v.is_number() || v.is_string()) return;
     if (v.is_array() && depth < 2) {
-      for (const auto& x : v) checkValue(x, key, path, element, depth + 1);
+      for (const auto& x : v)
+        checkValue(x, key, path, element, depth + 1);
       return;
     }
-    fail(path, element, "\"" + key + "\" must be a number, an expression or an array of them");
+    fail(path, element,
+         "\"" + clipped(key) + "\" must be a number, an expression or an array of them");
   }
 
   // An integer JSON value within [lo, hi], read without truncation.
@@ -166,7 +194,9 @@ class Reader {
     ep.element = text.substr(0, dot);
     if (dot != std::string::npos) ep.port = text.substr(dot + 1);
     if (!isIdentifier(ep.element))
-      fail(path, "", describe(what) + ": \"" + text + "\" is not an endpoint (element or element.port)");
+      fail(path, "",
+           describe(what) + ": \"" + clipped(text) +
+               "\" is not an endpoint (element or element.port)");
     return ep;
   }
 
@@ -184,9 +214,12 @@ class Reader {
         checkKeys(pj, {"name", "value", "unit", "description"}, "a parameter", path);
         Parameter p;
         p.name = getString(pj, "name", path, "", true);
-        if (!isIdentifier(p.name)) fail(path, "", "parameter name \"" + p.name + "\" is not an identifier");
-        if (!seen.insert(p.name).second) fail(path, "", "parameter \"" + p.name + "\" is defined twice");
-        if (!pj.contains("value")) fail(path, "", "parameter \"" + p.name + "\" has no \"value\"");
+        if (!isIdentifier(p.name))
+          fail(path, "", "parameter name \"" + clipped(p.name) + "\" is not an identifier");
+        if (!seen.insert(p.name).second)
+          fail(path, "", "parameter \"" + clipped(p.name) + "\" is defined twice");
+        if (!pj.contains("value"))
+          fail(path, "", "parameter \"" + clipped(p.name) + "\" has no \"value\"");
         p.value = std::move(pj["value"]);
         checkValue(p.value, p.name, path, "");
         p.unit = getString(pj, "unit", path, "", false);
@@ -195,24 +228,37 @@ class Reader {
       }
     }
 
-    // Local definitions first, so that "#Name" instances can be checked against them.
+    // Local definitions first, so that "#Name" instances can be checked against them. The
+    // reading recurses once per level of definitions, so their nesting is limited.
     if (j.contains("definitions")) {
       if (!j["definitions"].is_object()) fail(path, "", "\"definitions\" must be an object");
+      if (!j["definitions"].empty() && definitionDepth_ >= kMaxDefinitionDepth)
+        fail(path, "",
+             "definitions nested more than " + std::to_string(kMaxDefinitionDepth) + " deep");
+      ++definitionDepth_;
+      // Each key is searched from the previous one on (the keys are in file order), so that
+      // many definitions cost one pass over the text.
+      const size_t definitions = text_.find("\"definitions\"", searchFrom_);
+      size_t previousKey = definitions;
       for (auto it = j["definitions"].begin(); it != j["definitions"].end(); ++it) {
         std::string sub = path.empty() ? "#" + it.key() : path + "#" + it.key();
         // Element lines of this definition are searched from its key on.
         size_t saved = searchFrom_;
-        size_t definitions = text_.find("\"definitions\"", searchFrom_);
-        size_t key = definitions == std::string::npos ? std::string::npos
-                                                      : text_.find("\"" + it.key() + "\"", definitions);
-        if (key != std::string::npos) searchFrom_ = key;
-        requireObject(it.value(), "definition \"" + it.key() + "\"", path);
-        checkKeys(it.value(), {"name", "description", "parameters", "elements", "bonds", "signals",
-                               "outputs", "plots", "run", "definitions"},
-                  "definition \"" + it.key() + "\"", sub);
+        size_t key = previousKey == std::string::npos
+                         ? std::string::npos
+                         : text_.find("\"" + it.key() + "\"", previousKey);
+        if (key != std::string::npos) searchFrom_ = previousKey = key;
+        requireObject(
+            it.value(), [&] { return "definition \"" + clipped(it.key()) + "\""; }, path);
+        checkKeys(
+            it.value(),
+            {"name", "description", "parameters", "elements", "bonds", "signals", "outputs",
+             "plots", "run", "definitions"},
+            [&] { return "definition \"" + clipped(it.key()) + "\""; }, sub);
         c.definitions[it.key()] = std::make_shared<Component>(readComponent(it.value(), sub));
         searchFrom_ = saved;
       }
+      --definitionDepth_;
     }
 
     // Elements.
@@ -257,8 +303,10 @@ class Reader {
         o.name = getString(oj, "name", path, "", true);
         o.expr = getString(oj, "expr", path, "", true);
         o.unit = getString(oj, "unit", path, "", false);
-        if (!isIdentifier(o.name)) fail(path, "", "output name \"" + o.name + "\" is not an identifier");
-        if (!names.insert(o.name).second) fail(path, "", "output \"" + o.name + "\" is declared twice");
+        if (!isIdentifier(o.name))
+          fail(path, "", "output name \"" + clipped(o.name) + "\" is not an identifier");
+        if (!names.insert(o.name).second)
+          fail(path, "", "output \"" + clipped(o.name) + "\" is declared twice");
         c.outputs.push_back(std::move(o));
       }
     }
@@ -272,12 +320,14 @@ class Reader {
         checkKeys(pj, {"name", "title", "x_label", "y_label", "series"}, "a plot", path);
         PlotSpec plot;
         plot.name = getString(pj, "name", path, "", true);
-        if (!isIdentifier(plot.name)) fail(path, "", "plot name \"" + plot.name + "\" is not an identifier");
-        if (!names.insert(plot.name).second) fail(path, "", "plot \"" + plot.name + "\" is declared twice");
+        if (!isIdentifier(plot.name))
+          fail(path, "", "plot name \"" + clipped(plot.name) + "\" is not an identifier");
+        if (!names.insert(plot.name).second)
+          fail(path, "", "plot \"" + clipped(plot.name) + "\" is declared twice");
         plot.title = getString(pj, "title", path, "", false);
         plot.xLabel = getString(pj, "x_label", path, "", false);
         plot.yLabel = getString(pj, "y_label", path, "", false);
-        std::string what = "plot \"" + plot.name + "\"";
+        std::string what = "plot \"" + clipped(plot.name) + "\"";
         if (!pj.contains("series") || !pj["series"].is_array() || pj["series"].empty())
           fail(path, "", what + ": \"series\" must be a non-empty array");
         for (const auto& sj : pj["series"]) {
@@ -312,13 +362,15 @@ class Reader {
     requireObject(ej, "an element", path);
     Element e;
     e.id = getString(ej, "id", path, "", true);
-    if (!isIdentifier(e.id)) fail(path, "", "element id \"" + e.id + "\" is not an identifier");
+    if (!isIdentifier(e.id))
+      fail(path, "", "element id \"" + clipped(e.id) + "\" is not an identifier");
     std::string kind = getString(ej, "kind", path, e.id, true);
     auto k = kindFromName(kind);
     if (!k) {
       std::string all;
-      for (const auto& n : allKindNames()) all += (all.empty() ? "" : ", ") + n;
-      fail(path, e.id, "unknown element kind \"" + kind + "\" (known kinds: " + all + ")");
+      for (const auto& n : allKindNames())
+        all += (all.empty() ? "" : ", ") + n;
+      fail(path, e.id, "unknown element kind \"" + clipped(kind) + "\" (known kinds: " + all + ")");
     }
     e.kind = *k;
 
@@ -329,11 +381,14 @@ class Reader {
              std::find(properties.begin(), properties.end(), key) != properties.end() ||
              (e.kind == ElementKind::Component && key == "set");
     };
-    checkKeysWith(ej, allowed, [&] { return "element '" + e.id + "' (kind " + kind + ")"; }, path, e.id);
+    checkKeysWith(
+        ej, allowed, [&] { return "element '" + clipped(e.id) + "' (kind " + clipped(kind) + ")"; },
+        path, e.id);
 
     if (ej.contains("dim")) {
       // Read as 64-bit so that huge values are refused, not truncated.
-      if (!integerIn(ej["dim"], 1, 1000)) fail(path, e.id, "\"dim\" must be an integer from 1 to 1000");
+      if (!integerIn(ej["dim"], 1, 1000))
+        fail(path, e.id, "\"dim\" must be an integer from 1 to 1000");
       e.dim = static_cast<int>(ej["dim"].get<long long>());
     }
     for (const auto& key : propertyKeys(e.kind)) {
@@ -371,7 +426,8 @@ class Reader {
 
   const std::string& text_;
   std::string file_;
-  size_t searchFrom_ = 0;  ///< where the component being read starts in text_ (for lines)
+  size_t searchFrom_ = 0;    ///< where the component being read starts in text_ (for lines)
+  int definitionDepth_ = 0;  ///< definitions around the component being read
 };
 
 // ---------------------------------------------------------------------------------------
@@ -389,7 +445,10 @@ void writeJson(std::ostringstream& out, const Json& j, int indent) {
   std::string pad(static_cast<size_t>(indent), ' ');
   std::string padIn(static_cast<size_t>(indent + 2), ' ');
   if (j.is_object()) {
-    if (j.empty()) { out << "{}"; return; }
+    if (j.empty()) {
+      out << "{}";
+      return;
+    }
     out << "{\n";
     bool first = true;
     for (auto it = j.begin(); it != j.end(); ++it) {
@@ -400,10 +459,14 @@ void writeJson(std::ostringstream& out, const Json& j, int indent) {
     }
     out << "\n" << pad << "}";
   } else if (j.is_array()) {
-    if (j.empty()) { out << "[]"; return; }
+    if (j.empty()) {
+      out << "[]";
+      return;
+    }
     if (isFlatArray(j)) {
       out << "[";
-      for (size_t i = 0; i < j.size(); ++i) out << (i ? ", " : "") << j[i].dump();
+      for (size_t i = 0; i < j.size(); ++i)
+        out << (i ? ", " : "") << j[i].dump();
       out << "]";
       return;
     }
@@ -420,7 +483,9 @@ void writeJson(std::ostringstream& out, const Json& j, int indent) {
   }
 }
 
-Json pointJson(const Point& p) { return Json::array({p.x, p.y}); }
+Json pointJson(const Point& p) {
+  return Json::array({p.x, p.y});
+}
 
 Json componentJson(const Component& c, bool top) {
   Json j = Json::object();
@@ -455,7 +520,8 @@ Json componentJson(const Component& c, bool top) {
       }
       if (!e.overrides.empty()) {
         Json set = Json::object();
-        for (const auto& [name, value] : e.overrides) set[name] = value;
+        for (const auto& [name, value] : e.overrides)
+          set[name] = value;
         ej["set"] = set;
       }
       if (!e.inputs.empty()) ej["inputs"] = e.inputs;
@@ -475,7 +541,8 @@ Json componentJson(const Component& c, bool top) {
       lj["to"] = l.to.text();
       if (!l.points.empty()) {
         Json pts = Json::array();
-        for (const auto& p : l.points) pts.push_back(pointJson(p));
+        for (const auto& p : l.points)
+          pts.push_back(pointJson(p));
         lj["points"] = pts;
       }
       ls.push_back(lj);
@@ -527,7 +594,8 @@ Json componentJson(const Component& c, bool top) {
   }
   if (!c.definitions.empty()) {
     Json ds = Json::object();
-    for (const auto& [name, def] : c.definitions) ds[name] = componentJson(*def, false);
+    for (const auto& [name, def] : c.definitions)
+      ds[name] = componentJson(*def, false);
     j["definitions"] = ds;
   }
   return j;
@@ -536,18 +604,25 @@ Json componentJson(const Component& c, bool top) {
 }  // namespace
 
 Component parseComponent(const std::string& text, const std::string& fileName) {
+  // "file:line:column" of a 0-based byte offset.
+  auto place = [&](size_t offset) {
+    offset = std::min(offset, text.size());
+    int line = 1 + static_cast<int>(
+                       std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n'));
+    size_t lineStart = text.rfind('\n', offset == 0 ? 0 : offset - 1);
+    size_t column = lineStart == std::string::npos || offset == 0 ? offset + 1 : offset - lineStart;
+    return fileName + ":" + std::to_string(line) + ":" + std::to_string(column);
+  };
   Json j;
   try {
     j = detail::parseJsonTree(text);
+  } catch (const detail::JsonTooDeep& e) {
+    throw InputError(place(e.byte()) + ": JSON " + e.what());
   } catch (const nlohmann::json::parse_error& e) {
-    // Translate the byte offset into line and column.
-    size_t offset = std::min<size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
-    int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n'));
-    size_t lineStart = text.rfind('\n', offset == 0 ? 0 : offset - 1);
-    size_t column = lineStart == std::string::npos ? offset + 1 : offset - lineStart;
+    // The library counts bytes from 1.
     std::string what = e.what();
     size_t cut = what.find("syntax error");
-    throw InputError(fileName + ":" + std::to_string(line) + ":" + std::to_string(column) +
+    throw InputError(place(e.byte == 0 ? 0 : e.byte - 1) +
                      ": malformed JSON: " + (cut == std::string::npos ? what : what.substr(cut)));
   } catch (const nlohmann::json::exception& e) {
     // Other JSON errors (a number too large for a double): name the file and the number.
@@ -560,7 +635,8 @@ Component parseComponent(const std::string& text, const std::string& fileName) {
       size_t end = detail.find('\'', quote + 1);
       size_t at = text.find(detail.substr(quote + 1, end - quote - 1));
       if (at != std::string::npos)
-        line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+        line = 1 + static_cast<int>(
+                       std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
     }
     throw InputError(fileName + (line > 0 ? ":" + std::to_string(line) : std::string()) +
                      ": malformed JSON: " + detail);

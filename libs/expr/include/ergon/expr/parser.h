@@ -1,6 +1,7 @@
 #pragma once
 // Parsing expression text.
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -14,13 +15,33 @@ class ParseError : public InputError {
  public:
   ParseError(int position, const std::string& message)
       : InputError("at character " + std::to_string(position + 1) + ": " + message),
-        position_(position), message_(message) {}
-  int position() const { return position_; }     ///< 0-based offset
+        position_(position),
+        message_(message) {}
+  int position() const { return position_; }  ///< 0-based offset
   const std::string& detail() const { return message_; }
+
  private:
   int position_;
   std::string message_;
 };
+
+/// Deepest nesting of parentheses, function calls, prefix operators and exponents that
+/// parse() accepts.
+constexpr int kMaxExpressionNesting = 200;
+/// Deepest tree that parse() makes (long operator chains nest without parentheses): every
+/// parsed tree has at most this many nodes on a path from its root to a leaf.
+constexpr int kMaxExpressionDepth = 2000;
+
+/// The most characters of an expression that an error message quotes (see excerpt()).
+constexpr size_t kMaxQuotedLength = 200;
+
+/// `text` as an error message quotes it: the whole text when it has at most
+/// kMaxQuotedLength characters, otherwise that many around the 0-based `position` (from the
+/// start when `position` is negative), with "..." where it was cut; control characters are
+/// written as \xNN. The messages of the expression code and of the flattening that quote an
+/// expression or a name from the input go through this, so that none grows with its input. A
+/// cut never splits a UTF-8 sequence.
+std::string excerpt(std::string_view text, int position = -1);
 
 /// Parses text such as "k*q^3 + if(t > 1, 2, -sin(pi*t))".
 /// Grammar (lowest precedence first):
@@ -35,7 +56,8 @@ class ParseError : public InputError {
 /// Functions: sin cos tan asin acos atan exp log sqrt abs sign (one argument),
 /// atan2 min max (two), if (three). Names are returned as Symbol nodes, including
 /// pi, e and t: resolving them is the caller's job (see resolve.h).
-/// Throws ParseError with the position of the offending character.
+/// Throws ParseError with the position of the offending character, also for text nested
+/// deeper than kMaxExpressionNesting or making a tree deeper than kMaxExpressionDepth.
 ExprPtr parse(std::string_view text);
 
 }  // namespace ergon::expr

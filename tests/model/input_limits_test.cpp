@@ -1,0 +1,166 @@
+// Hostile input to the .bgm reader: JSON nested far too deep, definitions nested past their
+// limit, very many definitions, and names long enough to swamp a message. Each is refused
+// (or read) with a clear message naming the file and the place, never by a crash or a hang.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "ergon/base/error.h"
+#include "ergon/model/bgm_file.h"
+#include "json_tree_builder.h"
+#include "model_test_util.h"
+
+namespace ergon::model {
+namespace {
+
+using model_test::expectInputError;
+
+// The file name the in-memory documents pretend to come from.
+const std::string kFile = "/models/hostile.bgm";
+
+// The text of `count` copies of `piece`.
+std::string repeat(const std::string& piece, size_t count) {
+  std::string out;
+  out.reserve(piece.size() * count);
+  for (size_t k = 0; k < count; ++k)
+    out += piece;
+  return out;
+}
+
+// A document with `depth` definitions nested in one another (#D#D...#D), the innermost
+// holding one element; `elementKey` is put into that element.
+std::string nestedDefinitions(size_t depth, const std::string& elementKey = "") {
+  return R"({"format": "ergon-bgm", "version": 1, )" + repeat(R"("definitions": {"D": {)", depth) +
+         R"("elements": [{"id": "x", "kind": "0")" + elementKey + "}]" + repeat("}}", depth) + "}";
+}
+
+// ---------------------------------------------------------------------------------------
+// JSON nesting
+// ---------------------------------------------------------------------------------------
+
+// kMaxJsonDepth levels are read; one more stops the parse at the bracket that opens it, and
+// brackets inside strings do not count.
+TEST(InputLimits, JsonNestingAtTheBound) {
+  const size_t n = detail::kMaxJsonDepth;
+  const nlohmann::ordered_json deepest =
+      detail::parseJsonTree(repeat("[", n) + "\"[[[{{{\"" + repeat("]", n));
+  EXPECT_TRUE(deepest.is_array());
+  try {
+    detail::parseJsonTree("[\"[[\", " + repeat("[", n) + repeat("]", n) + "]");
+    FAIL() << "JSON nested beyond the limit was accepted";
+  } catch (const detail::JsonTooDeep& e) {
+    // The outer array is level 1: the string's brackets skipped, level n + 1 opens at
+    // offset 7 + n - 1.
+    EXPECT_EQ(e.byte(), 7 + n - 1);
+    EXPECT_NE(std::string(e.what()).find("nested more than 256 deep"), std::string::npos);
+  }
+}
+
+// An object of many members with repeated keys is built as the library builds it (a repeated
+// key keeps its first place and takes the last value); 100000 members take time linear in
+// their number (the library's own builder, compared on fewer, takes quadratic time).
+TEST(InputLimits, LargeObjectsWithRepeatedKeys) {
+  auto object = [](int members) {
+    std::string text = "{";
+    for (int k = 0; k < members; ++k)
+      text += "\"k" + std::to_string(k % (members / 2)) + "\": " + std::to_string(k) + ",";
+    return text + "\"k7\": \"last\"}";
+  };
+  const std::string small = object(2000);
+  EXPECT_EQ(detail::parseJsonTree(small).dump(), nlohmann::ordered_json::parse(small).dump());
+  const nlohmann::ordered_json built = detail::parseJsonTree(object(100000));
+  const auto& members = *built.get_ptr<const nlohmann::ordered_json::object_t*>();
+  ASSERT_EQ(members.size(), 50000u);
+  EXPECT_EQ(members.begin()->first, "k0");
+  EXPECT_EQ(members.begin()->second, 50000);
+  EXPECT_EQ(members.begin()[7].first, "k7");
+  EXPECT_EQ(members.begin()[7].second, "last");
+}
+
+// A value nested 100000 deep: refused with the file, line and column where the nesting goes
+// too deep.
+TEST(InputLimits, DeeplyNestedJsonNamesTheLineAndColumn) {
+  const std::string text =
+      "{\"format\": \"ergon-bgm\", \"version\": 1,\n\"parameters\": [{\"name\": \"k\", "
+      "\"value\": " +
+      repeat("[", 100000) + "1" + repeat("]", 100000) + "}]}";
+  // The document is level 1, "parameters" 2, the parameter 3: the value's 254th bracket is
+  // level 257, at column 39 + 253 of line 2.
+  const std::string message = expectInputError(
+      [&] { parseComponent(text, kFile); }, {kFile + ":2:" + std::to_string(39 + 253) + ": ",
+                                             "JSON objects and arrays nested more than 256 deep"});
+  EXPECT_LT(message.size(), 200u);
+}
+
+// ---------------------------------------------------------------------------------------
+// Definitions
+// ---------------------------------------------------------------------------------------
+
+// Definitions nested 100000 deep stop at the JSON limit, at once.
+TEST(InputLimits, DefinitionsNestedVeryDeepAreRefused) {
+  expectInputError([&] { parseComponent(nestedDefinitions(100000), kFile); },
+                   {kFile + ":1:", "nested more than 256 deep"});
+}
+
+// Definitions may nest 64 deep (as component instances may); the 65th level is refused,
+// naming the component that holds it.
+TEST(InputLimits, DefinitionsNestAtMost64Deep) {
+  Component top = parseComponent(nestedDefinitions(64), kFile);
+  const Component* c = &top;
+  for (int k = 0; k < 64; ++k)
+    c = c->definitions.at("D").get();
+  ASSERT_EQ(c->elements.size(), 1u);
+  EXPECT_EQ(c->elements[0].id, "x");
+  // The 64th definition holds definitions of its own: component '#D' 64 times.
+  expectInputError(
+      [&] { parseComponent(nestedDefinitions(65), kFile); },
+      {kFile + ": component '" + repeat("#D", 64) + "': definitions nested more than 64 deep"});
+  // An error inside the deepest allowed definition still names its path.
+  expectInputError(
+      [&] { parseComponent(nestedDefinitions(64, R"(, "bogus": 1)"), kFile); },
+      {"component '" + repeat("#D", 64) + "'", "element 'x'", "unknown field \"bogus\""});
+}
+
+// 100000 definitions side by side are read in one pass over the text (each key is searched
+// from the previous one), and an error in the last one names its line.
+TEST(InputLimits, ManyDefinitionsAreReadInOnePass) {
+  const int n = 100000;
+  std::string text = "{\"format\": \"ergon-bgm\", \"version\": 1, \"definitions\": {\n";
+  for (int k = 0; k < n; ++k) {
+    text += "\"D" + std::to_string(k) + "\": {\"elements\": [{\"id\": \"x\", \"kind\": \"0\"";
+    text += k + 1 == n ? ", \"bogus\": 1}]}\n" : "}]},\n";
+  }
+  text += "}}";
+  // The last definition is on line n + 1.
+  expectInputError([&] { parseComponent(text, kFile); },
+                   {kFile + ":" + std::to_string(n + 1) + ": ",
+                    "component '#D" + std::to_string(n - 1) + "'", "unknown field \"bogus\""});
+}
+
+// ---------------------------------------------------------------------------------------
+// Long names in messages
+// ---------------------------------------------------------------------------------------
+
+// Names, keys and endpoints a message quotes are cut to about 200 characters.
+TEST(InputLimits, LongNamesAreQuotedInPart) {
+  const std::string longName(100000, 'n');
+  const std::string head = R"({"format": "ergon-bgm", "version": 1, )";
+  const std::string badParameter =
+      head + R"("parameters": [{"name": "1)" + longName + R"(", "value": 1}]})";
+  std::string message = expectInputError([&] { parseComponent(badParameter, kFile); },
+                                         {"parameter name \"1nnnn", "...\" is not an identifier"});
+  EXPECT_LT(message.size(), 400u);
+  const std::string badKey = head + R"("elements": [{"id": ")" + longName + R"(", "kind": "0", ")" +
+                             longName + R"(": 1}]})";
+  message = expectInputError([&] { parseComponent(badKey, kFile); },
+                             {"element 'nnnn", "unknown field \"nnnn"});
+  EXPECT_LT(message.size(), 1000u);
+  const std::string badEndpoint =
+      head + R"("bonds": [{"from": "1)" + longName + R"(", "to": "x"}]})";
+  message = expectInputError([&] { parseComponent(badEndpoint, kFile); }, {"is not an endpoint"});
+  EXPECT_LT(message.size(), 400u);
+}
+
+}  // namespace
+}  // namespace ergon::model
