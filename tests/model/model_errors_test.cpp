@@ -599,9 +599,9 @@ TEST(ModelBuild, LoneStorageOnAJunctionIsNotSingular) {
 // instances (found by libFuzzer): refused at once with a message, not built for minutes.
 TEST(ModelErrors, InstanceExplosionIsRefused) {
   const std::string path =
-      std::string(ERGON_TEST_DATA_DIR) + "/../fuzz/crashes/flatten-instance-blowup.bgm";
+      std::string(ERGON_TEST_DATA_DIR) + "/../fuzz/corpus_bgm/regress-flatten-instance-blowup.bgm";
   expectInputError([&] { dae::buildModel(path); },
-                   {"flatten-instance-blowup.bgm", "more than 100000 component instances"});
+                   {"regress-flatten-instance-blowup.bgm", "more than 100000 component instances"});
 }
 
 }  // namespace

@@ -35,31 +35,31 @@ struct LeafCensus {
     otherLeaves_.clear();
   }
 
-  void collect(const ex::Node& n) {
-    switch (n.op) {
-      case ex::Op::Variable:
-        vars.push_back(n.index);
-        return;
-      case ex::Op::Derivative:
-        ders.push_back(n.index);
-        return;
-      case ex::Op::Constant:
-        return;
-      case ex::Op::Time:
-      case ex::Op::External:
-        for (const ex::Node* seen : otherLeaves_)
-          if (seen->op == n.op && (n.op == ex::Op::Time || seen->index == n.index))
-            othersDistinct = false;
-        otherLeaves_.push_back(&n);
-        ++others;
-        return;
-      case ex::Op::Symbol:
-        othersDistinct = false;
-        return;
-      default:
-        for (const auto& a : n.args)
-          collect(*a);
-    }
+  /// Counts the leaves of `root` (one walk on an explicit stack: residuals can be deep).
+  void collect(const ex::Node& root) {
+    ex::forEachNode(root, [&](const ex::Node& n) {
+      switch (n.op) {
+        case ex::Op::Variable:
+          vars.push_back(n.index);
+          return;
+        case ex::Op::Derivative:
+          ders.push_back(n.index);
+          return;
+        case ex::Op::Time:
+        case ex::Op::External:
+          for (const ex::Node* seen : otherLeaves_)
+            if (seen->op == n.op && (n.op == ex::Op::Time || seen->index == n.index))
+              othersDistinct = false;
+          otherLeaves_.push_back(&n);
+          ++others;
+          return;
+        case ex::Op::Symbol:
+          othersDistinct = false;
+          return;
+        default:  // constants and operators
+          return;
+      }
+    });
   }
 
   /// A lower bound on the size of every definition of `v` solved from the residual by
@@ -352,6 +352,7 @@ class Reducer {
       if (differential_[static_cast<size_t>(v)]) continue;
       // Definitions that could not fit are not built.
       if (census.definitionSizeBound(v, sortedVars, ders) > maxSize) continue;
+      if (!usersFit(v, i)) continue;
       ex::LinearDependence lin = ex::linearDependence(r, v, false);
       if (!lin.contains || !lin.linear || lin.coefficient == 0.0 || !std::isfinite(lin.coefficient))
         continue;
@@ -370,6 +371,18 @@ class Reducer {
       return true;
     }
     return false;
+  }
+
+  // Whether every other live equation that uses v is within the size limit: substituting into
+  // one past it would grow it without bound (a chain of blocks collapsing into one residual,
+  // N deep, in quadratic time), so such unknowns stay.
+  bool usersFit(int v, int definingEquation) const {
+    for (int j : occurrences_[static_cast<size_t>(v)])
+      if (j != definingEquation && alive_[static_cast<size_t>(j)] &&
+          countUpTo(residual_[static_cast<size_t>(j)], options_.maxEquationSize) >
+              options_.maxEquationSize)
+        return false;
+    return true;
   }
 
   void eliminate(int v, const ex::ExprPtr& def, int definingEquation) {

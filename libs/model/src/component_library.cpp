@@ -12,35 +12,6 @@ namespace ergon::model {
 
 namespace {
 
-// The components that enclose `inner` as a definition in the file whose top is `top`,
-// innermost first (`top` last); empty when `inner` is the top or not found. Iterative
-// depth-first search over the definitions, with the path kept on the stack.
-std::vector<const Component*> enclosingScopes(const Component* top, const Component* inner) {
-  if (!top || top == inner) return {};
-  struct Frame {
-    const Component* component;
-    std::map<std::string, std::shared_ptr<Component>>::const_iterator next;
-  };
-  std::vector<Frame> path{{top, top->definitions.begin()}};
-  while (!path.empty()) {
-    Frame& frame = path.back();
-    if (frame.next == frame.component->definitions.end()) {
-      path.pop_back();
-      continue;
-    }
-    const Component* child = (frame.next++)->second.get();
-    if (!child) continue;
-    if (child == inner) {
-      std::vector<const Component*> scopes;
-      for (auto f = path.rbegin(); f != path.rend(); ++f)
-        scopes.push_back(f->component);
-      return scopes;
-    }
-    path.push_back({child, child->definitions.begin()});
-  }
-  return {};
-}
-
 // The canonical form of a path, for keys.
 std::string canonicalKey(const std::string& file) {
   std::error_code ec;
@@ -54,6 +25,27 @@ ComponentLibrary::ComponentLibrary(std::vector<std::string> libraryDirs)
 
 void ComponentLibrary::addDocument(const std::string& file, const Component& top) {
   documents_[canonicalKey(file)] = &top;
+}
+
+const Component* ComponentLibrary::enclosingOf(const std::string& file, const Component* inner) {
+  // The definitions' parents of the file, mapped once per file (an iterative walk down from
+  // its top), so that each lookup follows parents instead of searching the file.
+  const Component* top = topOf(file);
+  if (!top) return nullptr;
+  auto& parents = enclosing_[top];
+  if (parents.empty()) {
+    parents.emplace(top, nullptr);
+    std::vector<const Component*> pending{top};
+    while (!pending.empty()) {
+      const Component* c = pending.back();
+      pending.pop_back();
+      for (const auto& [name, definition] : c->definitions)
+        if (definition && parents.emplace(definition.get(), c).second)
+          pending.push_back(definition.get());
+    }
+  }
+  auto it = parents.find(inner);
+  return it == parents.end() ? nullptr : it->second;
 }
 
 const Component* ComponentLibrary::topOf(const std::string& file) const {
@@ -101,7 +93,8 @@ ComponentLibrary::Resolved ComponentLibrary::resolve(const std::string& ref,
     const std::string name = ref.substr(1);
     auto it = referring.definitions.find(name);
     if (it != referring.definitions.end()) return {it->second, referringFile};
-    for (const Component* scope : enclosingScopes(topOf(referringFile), &referring)) {
+    for (const Component* scope = enclosingOf(referringFile, &referring); scope;
+         scope = enclosingOf(referringFile, scope)) {
       auto found = scope->definitions.find(name);
       if (found != scope->definitions.end()) return {found->second, referringFile};
     }

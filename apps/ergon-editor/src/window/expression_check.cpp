@@ -32,9 +32,9 @@ std::optional<ExpressionIssue> checkExpression(const std::string& text, int offs
     if (issue || node.op != expr::Op::Symbol) return;
     const int at = offset + std::max(node.position, 0);
     if (node.name == self)
-      issue = issueAt(at, "'" + self + "' is defined in terms of itself");
+      issue = issueAt(at, "'" + expr::excerpt(self) + "' is defined in terms of itself");
     else if (node.name != "pi" && node.name != "e" && !names.count(node.name))
-      issue = issueAt(at, "unknown name '" + node.name + "'");
+      issue = issueAt(at, "unknown name '" + expr::excerpt(node.name) + "'");
   });
   return issue;
 }

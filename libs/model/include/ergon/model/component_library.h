@@ -4,6 +4,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "ergon/model/document.h"
@@ -44,10 +45,15 @@ class ComponentLibrary {
  private:
   // The top component of `file` when it is known (a document or a loaded file), else nullptr.
   const Component* topOf(const std::string& file) const;
+  // The component of `file` that holds `inner` among its definitions, nullptr for the top or
+  // a component not in the file.
+  const Component* enclosingOf(const std::string& file, const Component* inner);
 
   std::vector<std::string> libraryDirs_;
   std::map<std::string, std::shared_ptr<const Component>> cache_;  ///< by canonical path
   std::map<std::string, const Component*> documents_;              ///< by canonical path
+  /// Per file top: each definition's enclosing component (the top's is nullptr).
+  std::map<const Component*, std::unordered_map<const Component*, const Component*>> enclosing_;
 };
 
 }  // namespace ergon::model
