@@ -14,60 +14,16 @@
 #include <vector>
 
 #include "ergon/base/file_io.h"
+#include "ergon_process.h"
 
 namespace {
 
-namespace fs = std::filesystem;
-
-const std::string kErgon = ERGON_BIN_DIR "/ergon";
-
-// A scratch directory for the test's files, removed at the end.
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "ergon-cli-limits-XXXXXX").string();
-    std::vector<char> buffer(pattern.begin(), pattern.end());
-    buffer.push_back('\0');
-    path_ = mkdtemp(buffer.data());
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string file(const std::string& name) const { return (fs::path(path_) / name).string(); }
-
- private:
-  std::string path_;
-};
-
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s)
-    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using ergon::test::TempDir;
+using Result = ergon::test::ProcessResult;
 
 // Runs ergon with `args`, capturing stdout, stderr and the exit status.
 Result ergon(const std::vector<std::string>& args) {
-  TempDir dir;
-  const std::string out = dir.file("stdout"), err = dir.file("stderr");
-  std::string command = quote(kErgon);
-  for (const auto& a : args)
-    command += " " + quote(a);
-  command += " </dev/null >" + quote(out) + " 2>" + quote(err);
-  const int raw = std::system(command.c_str());
-  Result r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = ergon::readFile(out);
-  r.err = ergon::readFile(err);
-  return r;
+  return ergon::test::runErgon(args);
 }
 
 // Writes `text` to `path`.

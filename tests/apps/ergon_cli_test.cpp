@@ -19,81 +19,46 @@
 #include "ergon/geometry/primitives.h"
 #include "ergon/geometry/stl_reader.h"
 #include "ergon/geometry/stl_writer.h"
+#include "ergon_process.h"
 
 namespace {
 
-namespace fs = std::filesystem;
-
-const std::string kErgon = ERGON_BIN_DIR "/ergon";
 const std::string kMsd = ERGON_MODELS_DIR "/examples/mass-spring-damper.bgm";
 
-// A scratch directory for the test's files, removed at the end.
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "ergon-cli-XXXXXX").string();
-    std::vector<char> buffer(pattern.begin(), pattern.end());
-    buffer.push_back('\0');
-    path_ = mkdtemp(buffer.data());
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const { return (fs::path(path_) / name).string(); }
-
- private:
-  std::string path_;
-};
-
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using ergon::test::TempDir;
+using Result = ergon::test::ProcessResult;
 
 // Runs ergon with `args`, capturing stdout, stderr and the exit status.
 Result ergon(const std::vector<std::string>& args) {
-  static int counter = 0;
-  TempDir dir;
-  std::string out = dir.file("stdout" + std::to_string(++counter)), err = dir.file("stderr");
-  std::string command = quote(kErgon);
-  for (const auto& a : args) command += " " + quote(a);
-  command += " </dev/null >" + quote(out) + " 2>" + quote(err);
-  int raw = std::system(command.c_str());
-  Result r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = ergon::readFile(out);
-  r.err = ergon::readFile(err);
-  return r;
+  return ergon::test::runErgon(args);
 }
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
   std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
+  for (std::string line; std::getline(in, line);)
+    out.push_back(line);
   return out;
 }
 
 std::vector<double> numbers(const std::string& line) {
   std::vector<double> out;
   std::istringstream in(line);
-  for (std::string cell; std::getline(in, cell, ',');) out.push_back(std::strtod(cell.c_str(), nullptr));
+  for (std::string cell; std::getline(in, cell, ',');)
+    out.push_back(std::strtod(cell.c_str(), nullptr));
   return out;
 }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 // Analytic step response of m x'' + b x' + k x = F0 from rest (underdamped).
 double msdPosition(double t, double m, double k, double b, double F0) {
   double wn = std::sqrt(k / m), zeta = b / (2.0 * std::sqrt(k * m));
   double wd = wn * std::sqrt(1.0 - zeta * zeta);
-  return F0 / k * (1.0 - std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta * wn / wd * std::sin(wd * t)));
+  return F0 / k *
+         (1.0 - std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta * wn / wd * std::sin(wd * t)));
 }
 
 // An error: nonzero status, nothing on stdout, exactly one line on stderr containing `what`.
@@ -132,7 +97,9 @@ TEST(ErgonCli, CheckPrintsCountsAndIndex) {
   EXPECT_TRUE(contains(r.out, ": OK")) << r.out;
   EXPECT_TRUE(contains(r.out, "elements: 5 (5 bond-graph nodes, 4 bonds)")) << r.out;
   EXPECT_TRUE(contains(r.out, "before reduction: 10 equations, 10 unknowns")) << r.out;
-  EXPECT_TRUE(contains(r.out, "after reduction:  2 equations, 2 unknowns (2 differential, 0 algebraic)")) << r.out;
+  EXPECT_TRUE(
+      contains(r.out, "after reduction:  2 equations, 2 unknowns (2 differential, 0 algebraic)"))
+      << r.out;
   EXPECT_TRUE(contains(r.out, "structural index: 1")) << r.out;
   EXPECT_TRUE(contains(r.out, "all storage elements in integral causality")) << r.out;
 }
@@ -191,7 +158,8 @@ TEST(ErgonCli, TimeSpanAndStepOptions) {
   EXPECT_EQ(r.status, 0) << r.err;
   auto rows = lines(r.out);
   ASSERT_EQ(rows.size(), 12u);
-  for (size_t i = 1; i < rows.size(); ++i) EXPECT_NEAR(numbers(rows[i])[0], 0.1 * static_cast<double>(i - 1), 1e-12);
+  for (size_t i = 1; i < rows.size(); ++i)
+    EXPECT_NEAR(numbers(rows[i])[0], 0.1 * static_cast<double>(i - 1), 1e-12);
   EXPECT_EQ(numbers(rows.back())[0], 1.0);
   // Without --quiet a summary line goes to stderr.
   EXPECT_TRUE(contains(r.err, "11 samples")) << r.err;
@@ -205,10 +173,12 @@ TEST(ErgonCli, AllWritesEveryVariable) {
   ASSERT_FALSE(rows.empty());
   std::vector<std::string> header;
   std::istringstream in(rows[0]);
-  for (std::string cell; std::getline(in, cell, ',');) header.push_back(cell);
+  for (std::string cell; std::getline(in, cell, ',');)
+    header.push_back(cell);
   std::sort(header.begin() + 1, header.end());
-  EXPECT_EQ(header, (std::vector<std::string>{"t", "damper.e", "damper.f", "force.e", "force.f", "mass.e", "mass.f",
-                                              "mass.p", "spring.e", "spring.f", "spring.q"}));
+  EXPECT_EQ(header,
+            (std::vector<std::string>{"t", "damper.e", "damper.f", "force.e", "force.f", "mass.e",
+                                      "mass.f", "mass.p", "spring.e", "spring.f", "spring.q"}));
   EXPECT_EQ(rows.size(), 102u);
 }
 
@@ -217,9 +187,13 @@ TEST(ErgonCli, MissingFile) {
   expectOneLineError(ergon({"run", "/nonexistent/model.bgm"}), "/nonexistent/model.bgm");
 }
 
-TEST(ErgonCli, UnknownCommand) { expectOneLineError(ergon({"frobnicate", kMsd}), "unknown command \"frobnicate\""); }
+TEST(ErgonCli, UnknownCommand) {
+  expectOneLineError(ergon({"frobnicate", kMsd}), "unknown command \"frobnicate\"");
+}
 
-TEST(ErgonCli, UnknownOption) { expectOneLineError(ergon({"run", kMsd, "--bogus"}), "\"--bogus\""); }
+TEST(ErgonCli, UnknownOption) {
+  expectOneLineError(ergon({"run", kMsd, "--bogus"}), "\"--bogus\"");
+}
 
 TEST(ErgonCli, BadNumberForRtol) {
   Result r = ergon({"run", kMsd, "--rtol", "abc"});
@@ -227,11 +201,17 @@ TEST(ErgonCli, BadNumberForRtol) {
   EXPECT_TRUE(contains(r.err, "\"abc\" is not a number")) << r.err;
 }
 
-TEST(ErgonCli, OptionWithoutValue) { expectOneLineError(ergon({"run", kMsd, "--t-end"}), "--t-end needs a value"); }
+TEST(ErgonCli, OptionWithoutValue) {
+  expectOneLineError(ergon({"run", kMsd, "--t-end"}), "--t-end needs a value");
+}
 
-TEST(ErgonCli, SetOfUnknownParameter) { expectOneLineError(ergon({"run", kMsd, "--set", "zz=1"}), "zz"); }
+TEST(ErgonCli, SetOfUnknownParameter) {
+  expectOneLineError(ergon({"run", kMsd, "--set", "zz=1"}), "zz");
+}
 
-TEST(ErgonCli, CommandWithoutModel) { expectOneLineError(ergon({"check"}), "needs a model file"); }
+TEST(ErgonCli, CommandWithoutModel) {
+  expectOneLineError(ergon({"check"}), "needs a model file");
+}
 
 // The visualizer options: only with --visual, snapshot file and times together, and a model
 // without an ipc block (with a script) refuses --visual.
@@ -239,7 +219,8 @@ TEST(ErgonCli, VisualOptionsAreChecked) {
   expectOneLineError(ergon({"run", kMsd, "--offscreen"}), "go with --visual");
   expectOneLineError(ergon({"run", kMsd, "--visual", "--snapshot", "a.png"}), "go together");
   expectOneLineError(ergon({"check", kMsd, "--visual"}), "\"--visual\"");
-  expectOneLineError(ergon({"run", kMsd, "--visual"}), "--visual needs an ipc block with a \"script\"");
+  expectOneLineError(ergon({"run", kMsd, "--visual"}),
+                     "--visual needs an ipc block with a \"script\"");
 }
 
 TEST(ErgonCli, InvalidSolverOption) {
@@ -247,13 +228,15 @@ TEST(ErgonCli, InvalidSolverOption) {
 }
 
 TEST(ErgonCli, UnwritableOutputFile) {
-  expectOneLineError(ergon({"run", kMsd, "--out", "/nonexistent/dir/x.csv"}), "/nonexistent/dir/x.csv");
+  expectOneLineError(ergon({"run", kMsd, "--out", "/nonexistent/dir/x.csv"}),
+                     "/nonexistent/dir/x.csv");
 }
 
 TEST(ErgonCli, MalformedModelFile) {
   TempDir dir;
   std::string bad = dir.file("bad.bgm");
-  std::ofstream(bad) << "{\"format\": \"ergon-bgm\", \"version\": 1, \"elements\": [ {\"id\": \"x\"\n";
+  std::ofstream(bad)
+      << "{\"format\": \"ergon-bgm\", \"version\": 1, \"elements\": [ {\"id\": \"x\"\n";
   expectOneLineError(ergon({"check", bad}), bad);
   std::string typo = dir.file("typo.bgm");
   std::ofstream(typo) << "{\"format\": \"ergon-bgm\", \"version\": 1,\n \"elements\": [\n"
@@ -282,7 +265,8 @@ TEST(ErgonCli, FailingRunWritesSamplesAndExitsOne) {
   ASSERT_GE(rows.size(), 96u);
   ASSERT_LE(rows.size(), 102u);
   EXPECT_EQ(rows[0], "t,p");
-  EXPECT_TRUE(contains(r.err, "(" + std::to_string(rows.size() - 1) + " samples written)")) << r.err;
+  EXPECT_TRUE(contains(r.err, "(" + std::to_string(rows.size() - 1) + " samples written)"))
+      << r.err;
   for (size_t i = 1; i < rows.size(); ++i) {
     auto v = numbers(rows[i]);
     EXPECT_LE(v[0], 1.0 + 1e-12);
@@ -323,9 +307,9 @@ TEST(ErgonCli, PartsMatchTheReferenceSolids) {
   ASSERT_EQ(r.status, 0) << r.err;
   struct Reference {
     const char* file;
-    double mass;                 // [kg]
-    double com[3];               // [m], DH frame of the link
-    double inertia[3];           // [kg m^2] Ixx, Iyy, Izz about the COM
+    double mass;        // [kg]
+    double com[3];      // [m], DH frame of the link
+    double inertia[3];  // [kg m^2] Ixx, Iyy, Izz about the COM
   };
   const double l1 = 0.093, l2 = 0.045;
   const Reference refs[] = {
@@ -339,7 +323,8 @@ TEST(ErgonCli, PartsMatchTheReferenceSolids) {
     EXPECT_NEAR(props.mass, ref.mass, 5e-3 * ref.mass) << ref.file;
     for (int k = 0; k < 3; ++k) {
       EXPECT_NEAR(props.centreOfMass[k], ref.com[k], 5e-3 * 0.3) << ref.file << " com " << k;
-      EXPECT_NEAR(props.inertia(k, k), ref.inertia[k], 5e-3 * ref.inertia[k]) << ref.file << " I" << k;
+      EXPECT_NEAR(props.inertia(k, k), ref.inertia[k], 5e-3 * ref.inertia[k])
+          << ref.file << " I" << k;
     }
   }
   for (const char* file : {"base.stl", "link1.stl", "link2.stl", "link3.stl", "tip.stl"})
