@@ -54,7 +54,15 @@ class Differentiator {
   // Whether the rule of `e` uses the derivative of operand k: none for leaves and operators
   // whose derivative is zero, not the constant exponent of a power, all others.
   static bool needsOperand(const Node& e, size_t k) {
-    switch (e.op) {
+    if (hasZeroDerivative(e.op)) return false;
+    if (e.op == Op::Pow) return k == 0 || !isConstant(e.args[1]);
+    return true;
+  }
+
+  // Operators whose derivative is zero wherever it exists: logic, comparisons, sign and a
+  // table's slope (piecewise constant).
+  static bool hasZeroDerivative(Op op) {
+    switch (op) {
       case Op::Not:
       case Op::Lt:
       case Op::Le:
@@ -66,11 +74,9 @@ class Differentiator {
       case Op::Or:
       case Op::Sign:
       case Op::TableSlope:
-        return false;
-      case Op::Pow:
-        return k == 0 || !isConstant(e.args[1]);
-      default:
         return true;
+      default:
+        return false;
     }
   }
 
@@ -94,19 +100,8 @@ class Differentiator {
         ExprPtr d = leafDerivative_ ? leafDerivative_(*e) : nullptr;
         return d ? d : zero();
       }
-      case Op::Not:
-      case Op::Lt:
-      case Op::Le:
-      case Op::Gt:
-      case Op::Ge:
-      case Op::Eq:
-      case Op::Ne:
-      case Op::And:
-      case Op::Or:
-      case Op::Sign:
-      case Op::TableSlope:
-        return zero();
       default:
+        if (hasZeroDerivative(e->op)) return zero();
         break;
     }
     const ExprPtr& a = e->args.at(0);
