@@ -24,6 +24,7 @@
 #include "ergon/base/error.h"
 #include "ergon/base/file_io.h"
 #include "file_io_detail.h"
+#include "temp_dir.h"
 
 namespace ergon {
 namespace {
@@ -31,26 +32,7 @@ namespace {
 namespace fs = std::filesystem;
 using detail::SaveTemporary;
 
-// A fresh directory under /tmp, removed with its content at the end.
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = "/tmp/ergon-base-test-XXXXXX";
-    if (::mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::string& path() const { return path_; }
-  std::string file(const std::string& name) const { return path_ + "/" + name; }
-
- private:
-  std::string path_;
-};
+using ergon::test::TempDir;
 
 // The bytes of a file (empty when it is missing).
 std::string bytesOf(const std::string& path) {

@@ -2,41 +2,16 @@
 // Running the ergon program from a test: a scratch directory, and the program run with
 // arguments, its standard output, standard error and exit status captured.
 
-#include <stdlib.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
-#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "ergon/base/file_io.h"
+#include "temp_dir.h"
 
 namespace ergon::test {
-
-/// A scratch directory for a test's files, removed at the end.
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "ergon-test-XXXXXX").string();
-    std::vector<char> buffer(pattern.begin(), pattern.end());
-    buffer.push_back('\0');
-    path_ = ::mkdtemp(buffer.data());
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::string& path() const { return path_; }
-  std::string file(const std::string& name) const {
-    return (std::filesystem::path(path_) / name).string();
-  }
-
- private:
-  std::string path_;
-};
 
 /// What a program run gave: its exit status (-1 when it did not exit) and its output.
 struct ProcessResult {
