@@ -9,6 +9,7 @@
 #include <string>
 
 #include "ergon/dae/model_build.h"
+#include "ergon/sim/simulation.h"
 
 namespace ergon::bench {
 
@@ -53,6 +54,19 @@ inline void buildCounters(benchmark::State& state, const dae::BuiltModel& model)
   state.counters["unknowns_solved"] = static_cast<double>(model.solvedSystem.unknowns.size());
   for (const auto& [phase, seconds] : model.phaseSeconds)
     state.counters[phaseCounterName(phase)] = seconds;
+}
+
+/// A run's solver statistics as counters (samples, steps, evaluations, failures) and its linear
+/// solver as the label.
+inline void solverCounters(benchmark::State& state, const sim::SimulationResult& result) {
+  const auto& s = result.run.statistics;
+  state.counters["samples"] = static_cast<double>(result.table.rows.size());
+  state.counters["steps"] = static_cast<double>(s.steps);
+  state.counters["residual_evals"] = static_cast<double>(s.residualEvaluations);
+  state.counters["jacobian_evals"] = static_cast<double>(s.jacobianEvaluations);
+  state.counters["error_test_fails"] = static_cast<double>(s.errorTestFailures);
+  state.counters["convergence_fails"] = static_cast<double>(s.convergenceFailures);
+  state.SetLabel(s.linearSolver);
 }
 
 }  // namespace ergon::bench

@@ -74,14 +74,8 @@ void chainSimulate(benchmark::State& state, const std::string& text) {
         break;
       }
     }
-    const auto& s = last.run.statistics;
     state.counters["unknowns_solved"] = static_cast<double>(model.solvedSystem.unknowns.size());
-    state.counters["samples"] = static_cast<double>(last.table.rows.size());
-    state.counters["steps"] = static_cast<double>(s.steps);
-    state.counters["residual_evals"] = static_cast<double>(s.residualEvaluations);
-    state.counters["jacobian_evals"] = static_cast<double>(s.jacobianEvaluations);
-    state.counters["error_test_fails"] = static_cast<double>(s.errorTestFailures);
-    state.SetLabel(s.linearSolver);
+    ergon::bench::solverCounters(state, last);
   });
 }
 

@@ -41,15 +41,8 @@ bool solveCounters(benchmark::State& state, const ergon::dae::BuiltModel& model,
     ergon::bench::fail(state, "run failed: " + result.run.message);
     return false;
   }
-  const auto& s = result.run.statistics;
-  state.counters["samples"] = static_cast<double>(result.table.rows.size());
   state.counters["unknowns"] = static_cast<double>(model.solvedSystem.unknowns.size());
-  state.counters["steps"] = static_cast<double>(s.steps);
-  state.counters["residual_evals"] = static_cast<double>(s.residualEvaluations);
-  state.counters["jacobian_evals"] = static_cast<double>(s.jacobianEvaluations);
-  state.counters["error_test_fails"] = static_cast<double>(s.errorTestFailures);
-  state.counters["convergence_fails"] = static_cast<double>(s.convergenceFailures);
-  state.SetLabel(s.linearSolver);
+  ergon::bench::solverCounters(state, result);
   return true;
 }
 
