@@ -10,6 +10,7 @@ ergon_add_library(edit
     src/remove_items.cpp
     src/link_commands.cpp
     src/component_data_commands.cpp
+    src/output_commands.cpp
     src/clipboard.cpp
     src/paste_command.cpp
     src/make_component.cpp

@@ -7,6 +7,7 @@ ergon_add_test(edit_tests
     link_commands_test.cpp
     remove_items_test.cpp
     component_data_commands_test.cpp
+    output_commands_test.cpp
     clipboard_test.cpp
     expression_names_test.cpp
     random_edits_test.cpp

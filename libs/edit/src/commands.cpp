@@ -2,11 +2,14 @@
 
 #include "ergon/edit/commands.h"
 
+#include <cctype>
+
 #include "component_data_commands.h"
 #include "element_commands.h"
 #include "ergon/base/error.h"
 #include "link_commands.h"
 #include "make_component.h"
+#include "output_commands.h"
 #include "paste_command.h"
 #include "remove_items.h"
 #include "rename_element.h"
@@ -109,6 +112,87 @@ std::unique_ptr<Command> setOutputs(const ComponentPath& path, std::vector<model
       checkOutputs);
 }
 
+namespace {
+
+// Plot columns (x and y of every series) that read `from` read `to` instead.
+void renameColumns(std::vector<model::PlotSpec>& plots, const std::string& from,
+                   const std::string& to) {
+  for (auto& plot : plots)
+    for (auto& series : plot.series) {
+      if (series.x == from) series.x = to;
+      if (series.y == from) series.y = to;
+    }
+}
+
+}  // namespace
+
+std::unique_ptr<Command> addOutput(const ComponentPath& path, model::Output output) {
+  const std::string text = "Add output '" + output.name + "'";
+  return std::make_unique<OutputListCommand>(
+      path, text,
+      [output = std::move(output)](std::vector<model::Output>& outputs,
+                                   std::vector<model::PlotSpec>&) { outputs.push_back(output); });
+}
+
+std::unique_ptr<Command> editOutput(const ComponentPath& path, const std::string& name,
+                                    model::Output output) {
+  const std::string text = output.name == name
+                               ? "Edit output '" + name + "'"
+                               : "Rename output '" + name + "' to '" + output.name + "'";
+  return std::make_unique<OutputListCommand>(
+      path, text,
+      [path, name, output = std::move(output)](std::vector<model::Output>& outputs,
+                                               std::vector<model::PlotSpec>& plots) {
+        outputs[requireOutput(outputs, path, name)] = output;
+        if (output.name != name) renameColumns(plots, name, output.name);
+      });
+}
+
+std::unique_ptr<Command> renameOutput(const ComponentPath& path, const std::string& name,
+                                      const std::string& newName) {
+  return std::make_unique<OutputListCommand>(
+      path, "Rename output '" + name + "' to '" + newName + "'",
+      [path, name, newName](std::vector<model::Output>& outputs,
+                            std::vector<model::PlotSpec>& plots) {
+        outputs[requireOutput(outputs, path, name)].name = newName;
+        renameColumns(plots, name, newName);
+      });
+}
+
+std::unique_ptr<Command> removeOutput(const ComponentPath& path, const std::string& name) {
+  return std::make_unique<OutputListCommand>(
+      path, "Remove output '" + name + "'",
+      [path, name](std::vector<model::Output>& outputs, std::vector<model::PlotSpec>&) {
+        outputs.erase(outputs.begin() +
+                      static_cast<std::ptrdiff_t>(requireOutput(outputs, path, name)));
+      });
+}
+
+std::string freshOutputName(const model::Component& component, const std::string& variable) {
+  // Every run of characters that is not part of an identifier becomes one '_'.
+  std::string base;
+  for (char c : variable) {
+    const bool word = std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+    if (word)
+      base += c;
+    else if (!base.empty() && base.back() != '_')
+      base += '_';
+  }
+  while (!base.empty() && base.back() == '_')
+    base.pop_back();
+  if (base.empty() || std::isdigit(static_cast<unsigned char>(base[0])) != 0) base = "y" + base;
+  // The first of base, base_2, base_3, ... that no output uses.
+  auto taken = [&](const std::string& name) {
+    for (const auto& o : component.outputs)
+      if (o.name == name) return true;
+    return false;
+  };
+  std::string name = base;
+  for (int n = 2; taken(name); ++n)
+    name = base + "_" + std::to_string(n);
+  return name;
+}
+
 std::unique_ptr<Command> setPlots(const ComponentPath& path, std::vector<model::PlotSpec> plots) {
   return std::make_unique<SetComponentDataCommand<std::vector<model::PlotSpec>>>(
       path, "Edit plots", std::move(plots), [](const model::Component& c) { return c.plots; },
@@ -117,7 +201,7 @@ std::unique_ptr<Command> setPlots(const ComponentPath& path, std::vector<model::
 
 std::unique_ptr<Command> setRunSettings(const ComponentPath& path, model::RunSettings run) {
   return std::make_unique<SetComponentDataCommand<model::RunSettings>>(
-      path, "Edit run settings", std::move(run), [](const model::Component& c) { return c.run; },
+      path, "Edit run settings", run, [](const model::Component& c) { return c.run; },
       [](model::Component& c, const model::RunSettings& v) { c.run = v; }, checkRunSettings);
 }
 

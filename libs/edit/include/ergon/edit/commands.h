@@ -14,9 +14,9 @@ namespace ergon::edit {
 
 /// Items of one component picked together (the canvas selection).
 struct Selection {
-  std::vector<std::string> elements;   ///< element ids
-  std::vector<int> bonds;              ///< indices into Component::bonds
-  std::vector<int> signals;            ///< indices into Component::signals
+  std::vector<std::string> elements;  ///< element ids
+  std::vector<int> bonds;             ///< indices into Component::bonds
+  std::vector<int> signals;           ///< indices into Component::signals
   bool empty() const { return elements.empty() && bonds.empty() && signals.empty(); }
 };
 
@@ -70,6 +70,20 @@ std::unique_ptr<Command> setSignalPoints(const ComponentPath& path, int signalIn
 std::unique_ptr<Command> setParameters(const ComponentPath& path,
                                        std::vector<model::Parameter> parameters);
 std::unique_ptr<Command> setOutputs(const ComponentPath& path, std::vector<model::Output> outputs);
+/// Adds output `output` at the end of the list ("Add output 'x'").
+std::unique_ptr<Command> addOutput(const ComponentPath& path, model::Output output);
+/// Replaces output `name` by `output` (expression, unit, and name: plot columns that name
+/// the output follow a new name).
+std::unique_ptr<Command> editOutput(const ComponentPath& path, const std::string& name,
+                                    model::Output output);
+/// Renames output `name`; plot columns (x and y of every series) that name it follow.
+std::unique_ptr<Command> renameOutput(const ComponentPath& path, const std::string& name,
+                                      const std::string& newName);
+/// Removes output `name` (plots that use it keep their series, shown as missing).
+std::unique_ptr<Command> removeOutput(const ComponentPath& path, const std::string& name);
+/// An output name for the variable `variable` ("mass.f" -> "mass_f", "b.p[1]" -> "b_p_1")
+/// that no output of `component` uses yet.
+std::string freshOutputName(const model::Component& component, const std::string& variable);
 std::unique_ptr<Command> setPlots(const ComponentPath& path, std::vector<model::PlotSpec> plots);
 std::unique_ptr<Command> setRunSettings(const ComponentPath& path, model::RunSettings run);
 std::unique_ptr<Command> setNameAndDescription(const ComponentPath& path, std::string name,
