@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <ostream>
+#include <utility>
 
 #include "ergon/base/error.h"
 
@@ -46,15 +47,30 @@ Coupling::Event Coupling::poll(std::chrono::milliseconds timeout) {
 }
 
 bool Coupling::handshake(const ipc::VisualEvent& e) {
-  // The simulation must send one value per joint of the script.
-  returnAxes_.clear();
-  if (static_cast<int>(e.jointNames.size()) != scene_.jointCount()) {
-    const std::string text = "the script '" + scene_.source + "' has " +
-                             std::to_string(scene_.jointCount()) +
-                             " joints, the simulation sends " + std::to_string(e.jointNames.size());
+  // Refuses the handshake with `code` and `text`, also on stderr.
+  auto refuse = [&](const std::string& text) {
     err_ << "ergon-visual: refused the handshake: " << text << std::endl;
     endpoint_.replyError(0, ipc::ErrorCode::Unsupported, text);
     return false;
+  };
+  // The joints are matched by name: every joint the simulation sends must be one of the
+  // script's; a script joint it does not send stays at 0 (its home value).
+  returnAxes_.clear();
+  std::vector<int> slots;
+  std::vector<bool> sent(scene_.joints.size(), false);
+  for (const std::string& name : e.jointNames) {
+    int found = -1;
+    for (std::size_t j = 0; j < scene_.joints.size(); ++j)
+      if (scene_.joints[j].name == name) found = static_cast<int>(j);
+    if (found < 0) {
+      std::string known;
+      for (const scene::Joint& joint : scene_.joints)
+        known += (known.empty() ? "" : ", ") + joint.name;
+      return refuse("the script '" + scene_.source + "' has no joint '" + name + "' (it has " +
+                    (known.empty() ? "none" : known) + ")");
+    }
+    slots.push_back(found);
+    sent[static_cast<std::size_t>(found)] = true;
   }
   // Only the tip coordinates in the base frame can be returned.
   std::vector<int> axes;
@@ -65,26 +81,23 @@ bool Coupling::handshake(const ipc::VisualEvent& e) {
       axes.push_back(1);
     else if (name == "pz")
       axes.push_back(2);
-    else {
-      const std::string text = "cannot compute returned value '" + name + "' (only px, py, pz)";
-      err_ << "ergon-visual: refused the handshake: " << text << std::endl;
-      endpoint_.replyError(0, ipc::ErrorCode::Unsupported, text);
-      return false;
-    }
+    else
+      return refuse("cannot compute returned value '" + name + "' (only px, py, pz)");
   }
   const ipc::Status s = endpoint_.accept();
   if (!s.ok()) {
     err_ << "ergon-visual: " << s.message() << std::endl;
     return false;
   }
-  // A joint name that differs from the script's is worth a note, not a refusal.
-  for (std::size_t i = 0; i < e.jointNames.size(); ++i)
-    if (e.jointNames[i] != scene_.joints[i].name)
-      err_ << "ergon-visual: note: joint " << i + 1 << " is '" << e.jointNames[i]
-           << "' in the simulation and '" << scene_.joints[i].name << "' in the script"
-           << std::endl;
+  // A script joint the simulation does not drive is worth a note.
+  for (std::size_t j = 0; j < sent.size(); ++j)
+    if (!sent[j])
+      err_ << "ergon-visual: note: the simulation does not send joint " << j + 1 << " '"
+           << scene_.joints[j].name << "'; it stays at 0" << std::endl;
+  jointSlots_ = slots;
   returnAxes_ = axes;
   reply_.assign(axes.size(), 0.0);
+  std::fill(joints_.begin(), joints_.end(), 0.0);
   std::fill(outside_.begin(), outside_.end(), false);
   return true;
 }
@@ -92,8 +105,12 @@ bool Coupling::handshake(const ipc::VisualEvent& e) {
 void Coupling::step(const ipc::VisualEvent& e) {
   // The kinematics; a failure (not expected: the endpoint checked count and finiteness) is
   // reported to the simulation for this step only.
+  // The values in the script's joint order (the endpoint checked their count).
+  std::vector<double> joints = joints_;
+  for (std::size_t i = 0; i < jointSlots_.size(); ++i)
+    joints[static_cast<std::size_t>(jointSlots_[i])] = e.values[i];
   try {
-    pose_ = scene::poseAt(scene_, e.values);
+    pose_ = scene::poseAt(scene_, joints);
   } catch (const Error& error) {
     endpoint_.replyError(e.seq, ipc::ErrorCode::Internal, error.what());
     return;
@@ -102,7 +119,7 @@ void Coupling::step(const ipc::VisualEvent& e) {
     reply_[i] = pose_.tipInBase[returnAxes_[i]];
   const ipc::Status s = endpoint_.reply(e.seq, e.t, reply_);
   if (!s.ok()) err_ << "ergon-visual: " << s.message() << std::endl;
-  joints_ = e.values;
+  joints_ = std::move(joints);
   t_ = e.t;
   ++steps_;
   reportLimits(e.t);

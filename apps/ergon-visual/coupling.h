@@ -45,13 +45,15 @@ class Coupling {
   const scene::Pose& pose() const { return pose_; }
   /// [s] the time of the last answered STEP.
   double time() const { return t_; }
-  /// (dim n) the joint values of the last answered STEP.
+  /// The joint values of the last answered STEP, in the script's joint order (one per joint
+  /// of the script: a joint the simulation does not send is 0).
   const std::vector<double>& joints() const { return joints_; }
   /// The number of STEPs answered.
   std::uint64_t steps() const { return steps_; }
 
  private:
-  // The handshake: joint count and returned names must be ones we can serve. True: accepted.
+  // The handshake: joints matched by name to the script's, returned names ones we can
+  // serve. True: accepted.
   bool handshake(const ipc::VisualEvent& e);
   // One STEP: pose, reply, limit warnings.
   void step(const ipc::VisualEvent& e);
@@ -62,6 +64,7 @@ class Coupling {
   std::ostream& out_;
   std::ostream& err_;
   ipc::VisualEndpoint endpoint_;
+  std::vector<int> jointSlots_;  // (dim n) the script joint (0-based) of each sent value
   std::vector<int> returnAxes_;  // (dim m) 0, 1, 2 for px, py, pz
   std::vector<double> reply_;    // (dim m) reused
   std::vector<double> joints_;

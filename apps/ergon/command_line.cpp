@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "ergon/base/error.h"
+#include "ergon/sim/paced_exchange.h"
 
 namespace ergon::cli {
 
@@ -19,13 +20,26 @@ double parseNumber(const std::string& option, const std::string& text) {
   return v;
 }
 
+// The pacing speed of --speed: "max" (0, as fast as possible) or a number in
+// [kMinSpeed, kMaxSpeed] model seconds per wall second.
+double parseSpeed(const std::string& text) {
+  if (text == "max") return 0.0;
+  const double v = parseNumber("--speed", text);
+  if (v < sim::kMinSpeed || v > sim::kMaxSpeed)
+    throw InputError("--speed \"" + text + "\": give a factor from 0.1 to 10, or max");
+  return v;
+}
+
 }  // namespace
 
 std::string helpText(const std::string& command) {
   if (command == "run")
-    return "usage: ergon run MODEL.bgm [--t-end T] [--step H] [--rtol R] [--atol A] [--max-step H]\n"
+    return "usage: ergon run MODEL.bgm [--t-end T] [--step H] [--rtol R] [--atol A] [--max-step "
+           "H]\n"
            "                 [--set NAME=VALUE ...] [--out FILE.csv] [--all] [--quiet]\n"
-           "                 [--visual [--offscreen] [--trail] [--snapshot FILE.png --snapshot-at T,...]]\n"
+           "                 [--visual [--offscreen] [--trail] [--snapshot FILE.png --snapshot-at "
+           "T,...]\n"
+           "                           [--speed F|max] [--visualizer PROGRAM]]\n"
            "Simulates the model with SUNDIALS IDA and writes CSV (header t,<names>): the model's\n"
            "declared outputs, or every variable with --all. Defaults come from the model's run\n"
            "settings. Without --out the CSV goes to standard output. A progress line is shown\n"
@@ -36,8 +50,13 @@ std::string helpText(const std::string& command) {
            "(the visual model's tip: pxv, pyv, pzv for the robot) is written beside the model's\n"
            "columns. Without a display (or with --offscreen) it runs without a window;\n"
            "--snapshot and --snapshot-at make it write images at those times (without a display\n"
-           "under xvfb-run), --trail draws the path of the tip. If the visualizer\n"
-           "dies or stops answering, the run goes on and those columns are empty from then on.\n";
+           "under xvfb-run), --trail draws the path of the tip. With a window the run is paced\n"
+           "in real time, so that a 20 s motion takes 20 s to watch; --speed F plays it F times\n"
+           "as fast (0.1 to 10), --speed max as fast as possible (the default without a window).\n"
+           "--visualizer PROGRAM starts PROGRAM instead of ergon-visual, with the same arguments\n"
+           "(SCRIPT --pipe DIR [--mesh-root ROOT] [--offscreen] ...; docs/protocol.md). If the\n"
+           "visualizer dies or stops answering, the run goes on and those columns are empty\n"
+           "from then on; a reply it gets wrong leaves that sample's columns empty.\n";
   if (command == "equations")
     return "usage: ergon equations MODEL.bgm [--set NAME=VALUE ...]\n"
            "Prints the generated equations: parameters, every unknown with its hierarchical name,\n"
@@ -45,8 +64,10 @@ std::string helpText(const std::string& command) {
            "with the element each comes from, the eliminated variables and the outputs.\n";
   if (command == "parts")
     return "usage: ergon parts [DIR]\n"
-           "Writes the STL parts of the RRP robot's visual model (base, link1..link3, tip) into DIR\n"
-           "(default stl/robot-rrp): the solids of the reference page, each in its link's DH frame,\n"
+           "Writes the STL parts of the RRP robot's visual model (base, link1..link3, tip) into "
+           "DIR\n"
+           "(default stl/robot-rrp): the solids of the reference page, each in its link's DH "
+           "frame,\n"
            "in metres; the links as binary STL, base and tip as ASCII.\n";
   if (command == "format")
     return "usage: ergon format MODEL.bgm [--check]\n"
@@ -118,6 +139,11 @@ CommandLine parseCommandLine(int argc, char** argv) {
       cl.snapshot = value(a);
     } else if (a == "--snapshot-at" && cl.command == "run") {
       cl.snapshotAt = value(a);
+    } else if (a == "--visualizer" && cl.command == "run") {
+      cl.visualizer = value(a);
+      if (cl.visualizer.empty()) throw InputError("--visualizer needs a program");
+    } else if (a == "--speed" && cl.command == "run") {
+      cl.speed = parseSpeed(value(a));
     } else if (a == "--check" && cl.command == "format") {
       cl.checkOnly = true;
     } else if (a == "--quiet" || a == "-q") {
@@ -131,8 +157,10 @@ CommandLine parseCommandLine(int argc, char** argv) {
     } else if (!a.empty() && a[0] == '-') {
       throw InputError("unknown option \"" + a + "\" for ergon " + cl.command);
     } else if (cl.command == "help" || cl.model.empty()) {
-      if (cl.command == "help") cl.help = true, cl.command = a;
-      else cl.model = a;
+      if (cl.command == "help")
+        cl.help = true, cl.command = a;
+      else
+        cl.model = a;
     } else {
       throw InputError("unexpected argument \"" + a + "\" (one model at a time)");
     }
@@ -140,17 +168,24 @@ CommandLine parseCommandLine(int argc, char** argv) {
   if (cl.help && cl.command != "help" && cl.command != "run" && cl.command != "equations" &&
       cl.command != "check" && cl.command != "format" && cl.command != "parts")
     throw InputError("no help for \"" + cl.command + "\": commands are run, equations, check");
-  bool runOptions = cl.tEnd || cl.step || cl.rtol || cl.atol || cl.maxStep || !cl.out.empty() || cl.all;
+  bool runOptions =
+      cl.tEnd || cl.step || cl.rtol || cl.atol || cl.maxStep || !cl.out.empty() || cl.all;
   if (runOptions && (cl.command == "check" || cl.command == "equations" || cl.command == "format" ||
                      cl.command == "parts"))
-    throw InputError("ergon " + cl.command + " takes only --set; --t-end, --step, --rtol, --atol, "
+    throw InputError("ergon " + cl.command +
+                     " takes only --set; --t-end, --step, --rtol, --atol, "
                      "--max-step, --out and --all are options of ergon run");
-  if ((cl.offscreen || cl.trail || !cl.snapshot.empty() || !cl.snapshotAt.empty()) && !cl.visual)
-    throw InputError("ergon run: --offscreen, --trail, --snapshot and --snapshot-at go with --visual");
+  if ((cl.offscreen || cl.trail || !cl.snapshot.empty() || !cl.snapshotAt.empty() ||
+       !cl.visualizer.empty() || cl.speed) &&
+      !cl.visual)
+    throw InputError(
+        "ergon run: --offscreen, --trail, --snapshot, --snapshot-at, --speed and --visualizer "
+        "go with --visual");
   if (cl.snapshot.empty() != cl.snapshotAt.empty())
     throw InputError("ergon run: --snapshot FILE.png and --snapshot-at T,... go together");
   if (!cl.help && cl.command != "help" && cl.command != "parts" && cl.model.empty())
-    throw InputError("ergon " + cl.command + " needs a model file (ergon " + cl.command + " --help)");
+    throw InputError("ergon " + cl.command + " needs a model file (ergon " + cl.command +
+                     " --help)");
   return cl;
 }
 

@@ -9,8 +9,10 @@
 #include <string>
 
 #include "command_line.h"
+#include "ergon/base/display.h"
 #include "ergon/base/error.h"
 #include "ergon/base/file_io.h"
+#include "ergon/sim/paced_exchange.h"
 #include "ergon/sim/visual_link.h"
 
 namespace ergon::cli {
@@ -41,15 +43,21 @@ int runCommand(const CommandLine& cl, const char* argv0) {
                      ": the model declares no outputs; use --all to write every variable");
 
   // --visual: ergon-visual is the peer of every ipc block that names a script.
+  // --visualizer names another program that speaks docs/protocol.md. The exchanges are paced
+  // (--speed; by default real time when a window is shown, else as fast as possible).
   if (cl.visual) {
     sim::VisualLaunch launch;
-    launch.program = sim::visualProgramBeside(argv0);
+    launch.program = cl.visualizer.empty() ? sim::visualProgramBeside(argv0) : cl.visualizer;
     launch.offscreen = cl.offscreen;
     if (!cl.snapshot.empty())
       launch.arguments = {"--snapshot", cl.snapshot, "--snapshot-at", cl.snapshotAt};
     if (cl.trail) launch.arguments.push_back("--trail");
     if (sim::coupleVisualizer(model, launch, request) == 0)
       throw InputError(cl.model + ": --visual needs an ipc block with a \"script\" in the model");
+    const bool window = !cl.offscreen && displayAvailable();
+    const double speed = cl.speed ? *cl.speed : (window ? 1.0 : 0.0);
+    for (auto& [path, exchange] : request.exchanges)
+      exchange = sim::pacedExchange(exchange, speed);
   }
 
   // A progress line on stderr when it is a terminal.

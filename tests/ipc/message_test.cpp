@@ -140,9 +140,23 @@ TEST(Message, NaNAndInfinity) {
 TEST(Message, UnknownVersion) {
   parseBad("HELLO ergon-ipc 2 joints 0 returns 0", ErrorCode::Version);
   parseBad("HELLO other-ipc 1 joints 0 returns 0", ErrorCode::Version);
-  parseBad("HELLO", ErrorCode::Version);
   parseBad("READY ergon-ipc 0", ErrorCode::Version);
   parseBad("READY ergon-ipc 01", ErrorCode::Version);
+}
+
+// A line that ends before a required field is a syntax error (section 5), whatever the
+// field: protocol name, version, a count, a list keyword, a seq or a code.
+TEST(Message, MissingFieldsAreSyntax) {
+  for (const char* line :
+       {"HELLO", "HELLO ergon-ipc", "HELLO ergon-ipc 1", "HELLO ergon-ipc 1 joints",
+        "HELLO ergon-ipc 1 joints 0", "HELLO ergon-ipc 1 joints 1 a",
+        "HELLO ergon-ipc 1 joints 1 a returns", "READY", "READY ergon-ipc", "STEP", "STEP 1",
+        "REPLY", "REPLY 3", "ERROR", "ERROR 1"})
+    parseBad(line, ErrorCode::Syntax);
+  // A field that is there but wrong keeps its own code.
+  parseBad("HELLO ergon-ipc 2 joints 0 returns 0", ErrorCode::Version);
+  parseBad("HELLO ergon-ipc 1 joints x returns 0", ErrorCode::Number);
+  parseBad("ERROR x syntax", ErrorCode::Number);
 }
 
 TEST(Message, HelloCountsAndNames) {

@@ -3,6 +3,7 @@
 #include "ergon/ipc/visual_endpoint.h"
 
 #include <gtest/gtest.h>
+#include <poll.h>
 #include <sys/stat.h>
 
 #include "ergon/base/error.h"
@@ -237,6 +238,45 @@ TEST_F(VisualEndpointTest, UnsafeDirectoriesAreRefused) {
   ::close(::open((dir_ + "/vis-to-sim").c_str(), O_CREAT | O_WRONLY, 0600));
   EXPECT_EQ(vis_->connect(dir_, 100ms).code(), StatusCode::Unsafe);
   EXPECT_FALSE(vis_->connected());
+}
+
+// "link/" names the directory the link points to for lstat() and O_NOFOLLOW: the trailing
+// slash must not get a symbolic link past the check; on the real directory it is harmless.
+TEST_F(VisualEndpointTest, ATrailingSlashDoesNotHideASymlink) {
+  const std::string link = base_.path() + "/link";
+  ASSERT_EQ(symlink(dir_.c_str(), link.c_str()), 0);
+  in_ = ::open((dir_ + "/vis-to-sim").c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(in_, 0);
+  for (const std::string& path : {link + "/", link + "//"}) {
+    const Status s = vis_->connect(path, 100ms);
+    EXPECT_EQ(s.code(), StatusCode::Unsafe) << path << ": " << s.message();
+    EXPECT_NE(s.message().find("symbolic link"), std::string::npos) << s.message();
+  }
+  const Status s = vis_->connect(dir_ + "/", 1s);
+  EXPECT_TRUE(s.ok()) << s.message();
+}
+
+// Section 2.3: every check happens before any FIFO is opened. With sim-to-vis open to others,
+// the visualizer refuses without ever opening vis-to-sim: the simulation's reading end never
+// saw a writer (Linux reports POLLHUP on a FIFO only after a writer has come and gone).
+TEST_F(VisualEndpointTest, AnUnsafeFifoIsRefusedBeforeEitherIsOpened) {
+  in_ = ::open((dir_ + "/vis-to-sim").c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(in_, 0);
+  ASSERT_EQ(chmod((dir_ + "/sim-to-vis").c_str(), 0644), 0);
+  const Status s = vis_->connect(dir_, 500ms);
+  EXPECT_EQ(s.code(), StatusCode::Unsafe) << s.message();
+  EXPECT_NE(s.message().find("sim-to-vis"), std::string::npos) << s.message();
+  pollfd p{in_, POLLIN, 0};
+  ASSERT_GE(::poll(&p, 1, 0), 0);
+  EXPECT_EQ(p.revents & POLLHUP, 0) << "vis-to-sim was opened for writing before the check";
+  // The same with a symbolic link in place of sim-to-vis.
+  ASSERT_EQ(unlink((dir_ + "/sim-to-vis").c_str()), 0);
+  const std::string other = base_.path() + "/other";
+  ASSERT_EQ(mkfifo(other.c_str(), 0600), 0);
+  ASSERT_EQ(symlink(other.c_str(), (dir_ + "/sim-to-vis").c_str()), 0);
+  EXPECT_EQ(vis_->connect(dir_, 500ms).code(), StatusCode::Unsafe);
+  ASSERT_GE(::poll(&p, 1, 0), 0);
+  EXPECT_EQ(p.revents & POLLHUP, 0) << "vis-to-sim was opened for writing before the check";
 }
 
 }  // namespace

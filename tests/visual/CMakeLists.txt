@@ -21,6 +21,8 @@ add_executable(visual_tests
   replay_test.cpp
   coupled_run_test.cpp
   visualizer_lifetime_test.cpp
+  protocol_conformance_test.cpp
+  paced_run_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/command_line.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/results_file.cpp)
 target_include_directories(visual_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual)

@@ -130,14 +130,54 @@ TEST(Coupling, SimulationGoneMakesTheVisualizerExit0) {
   EXPECT_NE(vis.output().find("disconnected"), std::string::npos) << vis.output();
 }
 
-TEST(Coupling, WrongJointCountIsRefused) {
+TEST(Coupling, AJointTheScriptDoesNotKnowIsUnsupported) {
   ScratchDir dir("refuse");
   SimulationEndpoint sim;
   Visualizer vis(coupledArgs(sim.directory()), dir.file("out.txt"));
   ASSERT_TRUE(sim.open(10s).ok());
-  const ipc::Status s = sim.handshake({"q1", "q2"}, {"px", "py", "pz"}, 5s);
+  const ipc::Status s = sim.handshake({"theta1", "q2"}, {"px", "py", "pz"}, 5s);
   EXPECT_EQ(s.code(), StatusCode::PeerError) << s.message();
-  EXPECT_NE(s.message().find("3 joints"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("unsupported"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("no joint 'q2'"), std::string::npos) << s.message();
+}
+
+// The joints of HELLO are matched by name, not by position: the values sent as d3, theta1,
+// theta2 give the tip of Eq. 2 at (theta1, theta2, d3).
+TEST(Coupling, JointsAreMatchedByName) {
+  ScratchDir dir("names");
+  SimulationEndpoint sim;
+  Visualizer vis(coupledArgs(sim.directory()), dir.file("out.txt"));
+  ASSERT_TRUE(sim.open(10s).ok());
+  ASSERT_TRUE(sim.handshake({"d3", "theta1", "theta2"}, {"pz", "px", "py"}, 5s).ok());
+  std::vector<double> tip;
+  for (int k = 0; k < 50; ++k) {
+    const double t = 0.2 * k;
+    const std::vector<double> q = trajectoryEq3(t);  // theta1, theta2, d3
+    ASSERT_TRUE(sim.exchange(t, {q[2], q[0], q[1]}, tip, 2000ms).ok()) << vis.output();
+    const Eigen::Vector3d expected = tipEq2(q[0], q[1], q[2]);
+    ASSERT_NEAR(tip[0], expected.z(), 1e-9) << "t = " << t;
+    ASSERT_NEAR(tip[1], expected.x(), 1e-9) << "t = " << t;
+    ASSERT_NEAR(tip[2], expected.y(), 1e-9) << "t = " << t;
+  }
+  EXPECT_TRUE(sim.goodbye(1s).ok());
+  EXPECT_EQ(vis.wait(10000), 0) << vis.output();
+}
+
+// A script joint the simulation does not send stays at 0 (its home value), with a note.
+TEST(Coupling, AJointNotSentStaysAtHome) {
+  ScratchDir dir("subset");
+  SimulationEndpoint sim;
+  Visualizer vis(coupledArgs(sim.directory()), dir.file("out.txt"));
+  ASSERT_TRUE(sim.open(10s).ok());
+  ASSERT_TRUE(sim.handshake({"theta1", "d3"}, {"px", "py", "pz"}, 5s).ok());
+  std::vector<double> tip;
+  ASSERT_TRUE(sim.exchange(0.0, {0.7, 0.15}, tip, 2000ms).ok()) << vis.output();
+  const Eigen::Vector3d expected = tipEq2(0.7, 0.0, 0.15);
+  EXPECT_NEAR((Eigen::Vector3d(tip[0], tip[1], tip[2]) - expected).norm(), 0.0, 1e-9);
+  EXPECT_TRUE(sim.goodbye(1s).ok());
+  EXPECT_EQ(vis.wait(10000), 0) << vis.output();
+  EXPECT_NE(vis.output().find("does not send joint 2 'theta2'; it stays at 0"), std::string::npos)
+      << vis.output();
 }
 
 TEST(Coupling, UnknownReturnedValueIsRefused) {

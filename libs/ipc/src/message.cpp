@@ -170,12 +170,20 @@ bool parseNames(FieldReader& fields, std::uint64_t count, const char* what,
 // Parses the version part "ergon-ipc <version>" of HELLO and READY.
 bool parseVersion(FieldReader& fields, const char* keyword, int& version, ProtocolError& error) {
   std::string_view name, number;
-  if (!fields.next(name) || name != kProtocolName)
+  // A missing field is a syntax error; a present one that differs is a version mismatch.
+  if (!fields.next(name))
+    return fail(
+        error, ErrorCode::Syntax, 0,
+        std::string(keyword) + " without the protocol name '" + std::string(kProtocolName) + "'");
+  if (name != kProtocolName)
     return fail(error, ErrorCode::Version, 0,
                 std::string(keyword) + ": unknown protocol " + quoted(name) + ", expected '" +
                     std::string(kProtocolName) + "'");
   std::uint64_t v = 0;
-  if (!fields.next(number) || !parseUnsigned(number, v) || v != kProtocolVersion)
+  if (!fields.next(number))
+    return fail(error, ErrorCode::Syntax, 0,
+                std::string(keyword) + " without the protocol version");
+  if (!parseUnsigned(number, v) || v != kProtocolVersion)
     return fail(error, ErrorCode::Version, 0,
                 std::string(keyword) + ": unsupported protocol version " + quoted(number) +
                     ", this side speaks " + std::to_string(kProtocolVersion));
@@ -405,17 +413,24 @@ bool Message::parse(std::string_view line, Message& out, ProtocolError& error) {
     if (!parseVersion(fields, "HELLO", out.version, error)) return false;
     std::string_view f;
     std::uint64_t n = 0, m = 0;
+    // A field that is missing (the line ends early) is a syntax error; "returns" in the
+    // wrong place means the joint count does not match the names.
     if (!fields.next(f) || f != "joints")
       return fail(error, ErrorCode::Syntax, 0, "HELLO: expected 'joints' after the version");
-    if (!fields.next(f) || !parseUnsigned(f, n))
+    if (!fields.next(f)) return fail(error, ErrorCode::Syntax, 0, "HELLO without a joint count");
+    if (!parseUnsigned(f, n))
       return fail(error, ErrorCode::Number, 0,
                   "HELLO: joint count " + quoted(f) + " is not an unsigned integer");
     if (!parseNames(fields, n, "joint", out.jointNames, error)) return false;
-    if (!fields.next(f) || f != "returns")
+    if (!fields.next(f))
+      return fail(error, ErrorCode::Syntax, 0,
+                  "HELLO without 'returns' after " + std::to_string(n) + " joint names");
+    if (f != "returns")
       return fail(error, ErrorCode::Count, 0,
                   "HELLO: expected 'returns' after " + std::to_string(n) + " joint names, found " +
                       quoted(f));
-    if (!fields.next(f) || !parseUnsigned(f, m))
+    if (!fields.next(f)) return fail(error, ErrorCode::Syntax, 0, "HELLO without a return count");
+    if (!parseUnsigned(f, m))
       return fail(error, ErrorCode::Number, 0,
                   "HELLO: return count " + quoted(f) + " is not an unsigned integer");
     if (!parseNames(fields, m, "returned-value", out.returnNames, error)) return false;
@@ -443,7 +458,8 @@ bool Message::parse(std::string_view line, Message& out, ProtocolError& error) {
   if (keyword == "ERROR") {
     out.kind = MessageKind::Error;
     std::string_view f;
-    if (!fields.next(f) || !parseUnsigned(f, out.seq))
+    if (!fields.next(f)) return fail(error, ErrorCode::Syntax, 0, "ERROR without seq");
+    if (!parseUnsigned(f, out.seq))
       return fail(error, ErrorCode::Number, 0,
                   "ERROR: seq " + quoted(f) + " is not an unsigned integer");
     if (!fields.next(f)) return fail(error, ErrorCode::Syntax, out.seq, "ERROR without code");

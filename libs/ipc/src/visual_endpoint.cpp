@@ -43,23 +43,36 @@ std::string checkEntry(const struct stat& st, bool fifo) {
   return "";
 }
 
-// Opens FIFO `name` of `dirFd` with `flags` (O_NOFOLLOW added) and checks the opened file.
-// Returns the descriptor, or -1 with `errorOut` set (problem text) or errno (open failure).
-int openFifo(int dirFd, const char* name, int flags, std::string& errorOut) {
-  // Check the entry itself first, without following a link.
-  struct stat st {};
-  if (fstatat(dirFd, name, &st, AT_SYMLINK_NOFOLLOW) != 0) return -1;
+// Inspects FIFO `name` of `dirFd` without following a link into `st`. Returns false with
+// `errorOut` set (problem text) or errno (ENOENT: not made yet).
+bool inspectFifo(int dirFd, const char* name, struct stat& st, std::string& errorOut) {
+  if (fstatat(dirFd, name, &st, AT_SYMLINK_NOFOLLOW) != 0) return false;
   errorOut = checkEntry(st, true);
-  if (!errorOut.empty()) return -1;
-  // Open it, then check that what was opened is the same FIFO.
+  return errorOut.empty();
+}
+
+// Opens FIFO `name` of `dirFd`, inspected before as `inspected`, with `flags` (O_NOFOLLOW
+// added) and checks that the opened file is the one inspected. Returns the descriptor, or -1
+// with `errorOut` set (problem text) or errno (open failure).
+int openFifo(int dirFd, const char* name, const struct stat& inspected, int flags,
+             std::string& errorOut) {
   UniqueFd fd(openat(dirFd, name, flags | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK));
   if (!fd.valid()) return -1;
   struct stat opened {};
-  if (fstat(fd.get(), &opened) != 0 || opened.st_ino != st.st_ino || opened.st_dev != st.st_dev) {
+  if (fstat(fd.get(), &opened) != 0 || opened.st_ino != inspected.st_ino ||
+      opened.st_dev != inspected.st_dev) {
     errorOut = "changed while it was being opened";
     return -1;
   }
   return fd.release();
+}
+
+// `path` without trailing slashes ("/" stays "/"): "dir/" would make lstat() and
+// O_NOFOLLOW follow a symbolic link named dir.
+std::string withoutTrailingSlashes(std::string path) {
+  while (path.size() > 1 && path.back() == '/')
+    path.pop_back();
+  return path;
 }
 
 }  // namespace
@@ -88,34 +101,49 @@ Status VisualEndpoint::connect(const std::string& directory, std::chrono::millis
     return Status(StatusCode::Unsafe, "ipc directory " + directory + ": " + what + problem);
   };
 
-  // The directory: a real directory (not a link), ours, private.
+  // The directory: a real directory (not a link, also when the path ends with a slash),
+  // ours, private.
+  const std::string path = withoutTrailingSlashes(directory);
   struct stat st {};
-  if (lstat(directory.c_str(), &st) != 0)
+  if (lstat(path.c_str(), &st) != 0)
     return Status(StatusCode::SystemError, "ipc directory " + directory + ": " + errnoText(errno));
   std::string problem = checkEntry(st, false);
   if (!problem.empty()) return unsafe("", problem);
-  UniqueFd dirFd(open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC));
+  UniqueFd dirFd(open(path.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC));
   struct stat opened {};
-  if (!dirFd.valid() || fstat(dirFd.get(), &opened) != 0 || opened.st_ino != st.st_ino)
+  if (!dirFd.valid() || fstat(dirFd.get(), &opened) != 0 || opened.st_ino != st.st_ino ||
+      opened.st_dev != st.st_dev)
     return unsafe("", "cannot be opened safely");
 
-  // vis-to-sim for writing: fails with ENXIO until the simulation listens; retry until the
+  // Both FIFOs are inspected (section 2.3) before either is opened; then vis-to-sim is opened
+  // for writing, which fails with ENXIO until the simulation listens: retry until the
   // deadline. A missing FIFO may still be being made, so it is retried too. Every few
   // milliseconds the owner is looked at: a simulation that has ended will never listen.
+  const char* const names[2] = {PipeDirectory::kToSimulation, PipeDirectory::kToVisual};
+  struct stat fifos[2]{};
   UniqueFd out;
   auto nextOwnerCheck = Clock::now();
   for (;;) {
-    problem.clear();
-    int fd = openFifo(dirFd.get(), PipeDirectory::kToSimulation, O_WRONLY, problem);
-    if (fd >= 0) {
-      out.reset(fd);
-      break;
+    bool inspected = true;
+    for (int i = 0; i < 2 && inspected; ++i) {
+      problem.clear();
+      inspected = inspectFifo(dirFd.get(), names[i], fifos[i], problem);
+      if (!problem.empty()) return unsafe(std::string(names[i]) + " ", problem);
+      if (!inspected && errno != ENOENT)
+        return Status(StatusCode::SystemError, "ipc directory " + directory + ": cannot inspect " +
+                                                   names[i] + ": " + errnoText(errno));
     }
-    if (!problem.empty()) return unsafe(std::string(PipeDirectory::kToSimulation) + " ", problem);
-    if (errno != ENXIO && errno != ENOENT && errno != EINTR)
-      return Status(StatusCode::SystemError, "ipc directory " + directory + ": cannot open " +
-                                                 PipeDirectory::kToSimulation + ": " +
-                                                 errnoText(errno));
+    if (inspected) {
+      int fd = openFifo(dirFd.get(), names[0], fifos[0], O_WRONLY, problem);
+      if (fd >= 0) {
+        out.reset(fd);
+        break;
+      }
+      if (!problem.empty()) return unsafe(std::string(names[0]) + " ", problem);
+      if (errno != ENXIO && errno != ENOENT && errno != EINTR)
+        return Status(StatusCode::SystemError, "ipc directory " + directory + ": cannot open " +
+                                                   names[0] + ": " + errnoText(errno));
+    }
     if (Clock::now() >= nextOwnerCheck) {
       if (sessionOwnerGone(dirFd.get()))
         return Status(StatusCode::PeerGone,
@@ -128,13 +156,13 @@ Status VisualEndpoint::connect(const std::string& directory, std::chrono::millis
     detail::sleepUntilAtMost(1, deadline);
   }
 
-  // sim-to-vis for reading: never blocks with O_NONBLOCK.
+  // sim-to-vis for reading: never blocks with O_NONBLOCK; it must still be the FIFO inspected.
   problem.clear();
-  int in = openFifo(dirFd.get(), PipeDirectory::kToVisual, O_RDONLY, problem);
+  int in = openFifo(dirFd.get(), names[1], fifos[1], O_RDONLY, problem);
   if (in < 0) {
-    if (!problem.empty()) return unsafe(std::string(PipeDirectory::kToVisual) + " ", problem);
+    if (!problem.empty()) return unsafe(std::string(names[1]) + " ", problem);
     return Status(StatusCode::SystemError, "ipc directory " + directory + ": cannot open " +
-                                               PipeDirectory::kToVisual + ": " + errnoText(errno));
+                                               names[1] + ": " + errnoText(errno));
   }
   channel_->setInput(UniqueFd(in));
   channel_->setOutput(std::move(out));

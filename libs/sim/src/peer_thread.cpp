@@ -10,7 +10,9 @@ PeerThread::PeerThread(const dae::IpcBlock& block, std::shared_ptr<Exchange> exc
   thread_ = std::thread([this] { serve(); });
 }
 
-PeerThread::~PeerThread() { finish(); }
+PeerThread::~PeerThread() {
+  finish();
+}
 
 void PeerThread::post(double t, std::vector<double> inputs, const std::string& fault) {
   {
@@ -76,7 +78,8 @@ void PeerThread::serve() {
     started_ = true;
     connected_ = ok;
     if (!ok) {
-      notes_.push_back("ipc block '" + block_.path + "': " + error + "; the run goes on without it");
+      notes_.push_back("ipc block '" + block_.path + "': " + error +
+                       "; the run goes on without it");
       failedFrom_ = 0;
       queue_.clear();
     }
@@ -84,7 +87,11 @@ void PeerThread::serve() {
   changed_.notify_all();
 
   // The exchanges, one at a time in the order posted, until the queue is closed and empty
-  // or the peer fails.
+  // or the peer fails. An exchange that answers with an error (a bad reply: the session goes
+  // on, docs/protocol.md section 6) gives NaN for its sample; the first is noted with its
+  // time, the others counted.
+  std::size_t badAnswers = 0;
+  double firstBad = 0.0;  // [s]
   while (ok) {
     Job job;
     {
@@ -103,6 +110,14 @@ void PeerThread::serve() {
       answered = false;
     }
     if (!answered && error.empty()) error = "the exchange failed";
+    if (answered && !error.empty() && badAnswers++ == 0) {
+      firstBad = job.t;
+      std::lock_guard<std::mutex> lock(mutex_);
+      char at[48];
+      std::snprintf(at, sizeof at, "at t = %.6g s", job.t);
+      notes_.push_back("ipc block '" + block_.path + "' " + at + ": " + error +
+                       "; that sample's outputs are empty and the session goes on");
+    }
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (answered) {
@@ -113,6 +128,13 @@ void PeerThread::serve() {
     }
     changed_.notify_all();
     if (!answered) break;
+  }
+  if (badAnswers > 1) {
+    char from[48];
+    std::snprintf(from, sizeof from, "from t = %.6g s", firstBad);
+    std::lock_guard<std::mutex> lock(mutex_);
+    notes_.push_back("ipc block '" + block_.path + "': " + std::to_string(badAnswers) +
+                     " samples " + from + " got no valid answer (their outputs are empty)");
   }
   exchange_->end();
 }

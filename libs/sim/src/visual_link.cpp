@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -45,9 +46,10 @@ class VisualExchange : public Exchange {
     if (s.ok())
       s = endpoint_->handshake(block.inputNames, block.returnNames, launch_.connectTimeout);
     if (!s.ok()) {
-      error = "ergon-visual did not connect: " + s.message();
+      error = programName() + " did not connect: " + s.message();
       return false;
     }
+    returnCount_ = block.returnNames.size();
     return true;
   }
 
@@ -56,7 +58,15 @@ class VisualExchange : public Exchange {
     const ipc::Status s = endpoint_->exchange(t, sent, received, launch_.replyTimeout);
     if (s.ok()) return true;
     error = s.message();
-    return false;
+    // A bad reply or an ERROR about this STEP fails this exchange only (docs/protocol.md,
+    // section 6: the session goes on): the sample gets NaN and the next exchange is made. A
+    // timeout, a closed pipe or a goodbye ends the coupling.
+    const bool sessionGoesOn =
+        (s.code() == ipc::StatusCode::ProtocolError || s.code() == ipc::StatusCode::PeerError) &&
+        endpoint_->ready();
+    if (!sessionGoesOn) return false;
+    received.assign(returnCount_, std::nan(""));
+    return true;
   }
 
   // An offscreen visualizer ends with the session; a window stays open for the user.
@@ -106,7 +116,13 @@ class VisualExchange : public Exchange {
     return argv;
   }
 
+  // The program's file name for messages ("ergon-visual", or the one --visualizer names).
+  std::string programName() const {
+    return std::filesystem::path(launch_.program).filename().string();
+  }
+
   VisualLaunch launch_;
+  std::size_t returnCount_ = 0;  ///< values per answer, from the block
   std::unique_ptr<ipc::SimulationEndpoint> endpoint_;
   std::unique_ptr<ipc::ChildProcess> process_;
   bool interactive_ = false;
