@@ -56,3 +56,10 @@ if(mujoco_FOUND)
 else()
   message(STATUS "MuJoCo not found (Debian: libmujoco-dev): robot_mujoco_benchmark is not built")
 endif()
+
+# Reading a .bgm file: parseComponent of the chain's text, and --parse-only FILE for the peak
+# RSS of a process that only parses (docs/performance.md, "Reading a model file").
+add_executable(model_read_benchmark model_read_benchmark.cpp)
+target_link_libraries(model_read_benchmark
+  PRIVATE ergon_bench_models Ergon::model benchmark::benchmark Ergon::warnings)
+add_test(NAME bench_model_read_smoke COMMAND model_read_benchmark --sizes=10,100 --benchmark_min_time=0)

@@ -5,10 +5,11 @@ ergon_add_test(model_tests
     element_kind_test.cpp
     component_library_test.cpp
     file_io_test.cpp
-    json_tree_builder_test.cpp
+    json_document_test.cpp
     input_limits_test.cpp
-  DEPS Ergon::model)
-# The private JSON tree builder is tested directly.
+  DEPS Ergon::model simdjson::simdjson)
+# The private JSON reading (libs/model/src/json_document.h, which includes simdjson) is tested
+# directly.
 target_include_directories(model_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/model/src)
 
 # Build-time (semantic) errors of models: flattening, references, structure. Needs libs/dae.

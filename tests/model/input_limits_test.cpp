@@ -8,7 +8,6 @@
 
 #include "ergon/base/error.h"
 #include "ergon/model/bgm_file.h"
-#include "json_tree_builder.h"
 #include "model_test_util.h"
 
 namespace ergon::model {
@@ -36,47 +35,8 @@ std::string nestedDefinitions(size_t depth, const std::string& elementKey = "") 
 }
 
 // ---------------------------------------------------------------------------------------
-// JSON nesting
+// JSON nesting (the bound itself, and large objects: json_document_test.cpp)
 // ---------------------------------------------------------------------------------------
-
-// kMaxJsonDepth levels are read; one more stops the parse at the bracket that opens it, and
-// brackets inside strings do not count.
-TEST(InputLimits, JsonNestingAtTheBound) {
-  const size_t n = detail::kMaxJsonDepth;
-  const nlohmann::ordered_json deepest =
-      detail::parseJsonTree(repeat("[", n) + "\"[[[{{{\"" + repeat("]", n));
-  EXPECT_TRUE(deepest.is_array());
-  try {
-    detail::parseJsonTree("[\"[[\", " + repeat("[", n) + repeat("]", n) + "]");
-    FAIL() << "JSON nested beyond the limit was accepted";
-  } catch (const detail::JsonTooDeep& e) {
-    // The outer array is level 1: the string's brackets skipped, level n + 1 opens at
-    // offset 7 + n - 1.
-    EXPECT_EQ(e.byte(), 7 + n - 1);
-    EXPECT_NE(std::string(e.what()).find("nested more than 256 deep"), std::string::npos);
-  }
-}
-
-// An object of many members with repeated keys is built as the library builds it (a repeated
-// key keeps its first place and takes the last value); 100000 members take time linear in
-// their number (the library's own builder, compared on fewer, takes quadratic time).
-TEST(InputLimits, LargeObjectsWithRepeatedKeys) {
-  auto object = [](int members) {
-    std::string text = "{";
-    for (int k = 0; k < members; ++k)
-      text += "\"k" + std::to_string(k % (members / 2)) + "\": " + std::to_string(k) + ",";
-    return text + "\"k7\": \"last\"}";
-  };
-  const std::string small = object(2000);
-  EXPECT_EQ(detail::parseJsonTree(small).dump(), nlohmann::ordered_json::parse(small).dump());
-  const nlohmann::ordered_json built = detail::parseJsonTree(object(100000));
-  const auto& members = *built.get_ptr<const nlohmann::ordered_json::object_t*>();
-  ASSERT_EQ(members.size(), 50000u);
-  EXPECT_EQ(members.begin()->first, "k0");
-  EXPECT_EQ(members.begin()->second, 50000);
-  EXPECT_EQ(members.begin()[7].first, "k7");
-  EXPECT_EQ(members.begin()[7].second, "last");
-}
 
 // A value nested 100000 deep: refused with the file, line and column where the nesting goes
 // too deep.

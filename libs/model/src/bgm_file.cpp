@@ -9,11 +9,13 @@
 
 #include "ergon/base/error.h"
 #include "ergon/base/file_io.h"
-#include "json_tree_builder.h"
+#include "json_document.h"
+#include "json_value.h"
 
 namespace ergon::model {
 
 using Json = nlohmann::ordered_json;
+using detail::JsonValue;
 
 namespace {
 
@@ -36,19 +38,22 @@ std::string clipped(const std::string& text) {
 // Reading
 // ---------------------------------------------------------------------------------------
 
-/// Parsing state: the file name, its text (to find line numbers) and the component path.
+/// Parsing state: the file name, its text (to find line numbers) and the component path. It
+/// reads the parsed text (views into simdjson's document) and checks it in a fixed order, so
+/// that a file with several errors reports the same one whatever the order of its members.
 class Reader {
  public:
   Reader(const std::string& text, std::string fileName) : text_(text), file_(std::move(fileName)) {}
 
-  // Reads the document; property values are moved out of `j`, not copied.
-  Component readTop(Json& j) {
+  // Reads the document.
+  Component readTop(const JsonValue& j) {
     requireObject(j, "the document");
     checkKeys(j,
               {"format", "version", "name", "description", "parameters", "elements", "bonds",
                "signals", "outputs", "plots", "run", "definitions"},
               "the document", "");
-    if (!j.contains("format") || !j["format"].is_string() || j["format"] != kFormatName)
+    if (!j.contains("format") || !j["format"].is_string() ||
+        j["format"].stringView() != kFormatName)
       fail("", "", "not an Ergon model: \"format\" must be \"" + std::string(kFormatName) + "\"");
     if (!j.contains("version") || !j["version"].is_number_integer())
       fail("", "", "\"version\" must be an integer");
@@ -105,7 +110,7 @@ class Reader {
   }
 
   template <class What>
-  void requireObject(const Json& j, const What& what, const std::string& path = "",
+  void requireObject(const JsonValue& j, const What& what, const std::string& path = "",
                      const std::string& element = "") {
     if (!j.is_object()) fail(path, element, describe(what) + " must be a JSON object");
   }
@@ -113,61 +118,65 @@ class Reader {
   // Rejects keys the format does not define (catches typos such as "paramters"); `allowed`
   // tells a key the format defines.
   template <class Allowed, class What>
-  void checkKeysWith(const Json& j, const Allowed& allowed, const What& what,
+  void checkKeysWith(const JsonValue& j, const Allowed& allowed, const What& what,
                      const std::string& path, const std::string& element = "") {
-    for (auto it = j.begin(); it != j.end(); ++it)
-      if (!allowed(it.key()))
-        fail(path, element, "unknown field \"" + clipped(it.key()) + "\" in " + describe(what));
+    for (std::string_view key : j.keys())
+      if (!allowed(key))
+        fail(path, element,
+             "unknown field \"" + clipped(std::string(key)) + "\" in " + describe(what));
   }
   template <class What>
-  void checkKeys(const Json& j, std::initializer_list<std::string_view> allowed, const What& what,
-                 const std::string& path, const std::string& element = "") {
+  void checkKeys(const JsonValue& j, std::initializer_list<std::string_view> allowed,
+                 const What& what, const std::string& path, const std::string& element = "") {
     checkKeysWith(
-        j, [&](const std::string& key) { return isOneOf(key, allowed); }, what, path, element);
+        j, [&](std::string_view key) { return isOneOf(key, allowed); }, what, path, element);
   }
-  static bool isOneOf(const std::string& key, std::initializer_list<std::string_view> names) {
+  static bool isOneOf(std::string_view key, std::initializer_list<std::string_view> names) {
     return std::find(names.begin(), names.end(), key) != names.end();
   }
 
-  std::string getString(const Json& j, const char* key, const std::string& path,
+  std::string getString(const JsonValue& j, const char* key, const std::string& path,
                         const std::string& element, bool required) {
-    auto it = j.find(key);
-    if (it == j.end()) {
+    JsonValue v = j;
+    if (!j.find(key, &v)) {
       if (required) fail(path, element, std::string("missing field \"") + key + "\"");
       return {};
     }
-    if (!it->is_string()) fail(path, element, std::string("\"") + key + "\" must be a string");
-    return it->get<std::string>();
+    if (!v.is_string()) fail(path, element, std::string("\"") + key + "\" must be a string");
+    return v.str();
   }
 
-  double getNumber(const Json& j, const char* key, const std::string& path, double fallback) {
-    if (!j.contains(key)) return fallback;
-    if (!j[key].is_number()) fail(path, "", std::string("\"") + key + "\" must be a number");
-    return j[key].get<double>();
+  double getNumber(const JsonValue& j, const char* key, const std::string& path, double fallback) {
+    JsonValue v = j;
+    if (!j.find(key, &v)) return fallback;
+    if (!v.is_number()) fail(path, "", std::string("\"") + key + "\" must be a number");
+    return v.number();
   }
 
-  Point readPoint(const Json& j, const std::string& path, const std::string& element) {
-    if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number())
+  Point readPoint(const JsonValue& j, const std::string& path, const std::string& element) {
+    const std::vector<JsonValue> xy = j.items();
+    if (!j.is_array() || xy.size() != 2 || !xy[0].is_number() || !xy[1].is_number())
       fail(path, element, "a point must be [x, y]");
-    return {j[0].get<double>(), j[1].get<double>()};
+    return {xy[0].number(), xy[1].number()};
   }
 
-  std::vector<Point> readPoints(const Json& j, const char* key, const std::string& path,
+  std::vector<Point> readPoints(const JsonValue& j, const char* key, const std::string& path,
                                 const std::string& element) {
     std::vector<Point> points;
-    if (!j.contains(key)) return points;
-    if (!j[key].is_array()) fail(path, element, std::string("\"") + key + "\" must be an array");
-    for (const auto& p : j[key])
+    JsonValue v = j;
+    if (!j.find(key, &v)) return points;
+    if (!v.is_array()) fail(path, element, std::string("\"") + key + "\" must be an array");
+    for (const JsonValue& p : v.items())
       points.push_back(readPoint(p, path, element));
     return points;
   }
 
   // A property value: number, expression string, or array (nested at most two levels).
-  void checkValue(const Json& v, const std::string& key, const std::string& path,
+  void checkValue(const JsonValue& v, const std::string& key, const std::string& path,
                   const std::string& element, int depth = 0) {
     if (v.is_number() || v.is_string()) return;
     if (v.is_array() && depth < 2) {
-      for (const auto& x : v)
+      for (const JsonValue& x : v.items())
         checkValue(x, key, path, element, depth + 1);
       return;
     }
@@ -176,18 +185,19 @@ class Reader {
   }
 
   // An integer JSON value within [lo, hi], read without truncation.
-  static bool integerIn(const Json& v, long long lo, long long hi) {
+  static bool integerIn(const JsonValue& v, int64_t lo, int64_t hi) {
     if (!v.is_number_integer()) return false;
     if (v.is_number_unsigned()) {
-      unsigned long long u = v.get<unsigned long long>();
-      return u <= static_cast<unsigned long long>(hi) && static_cast<long long>(u) >= lo;
+      uint64_t u = v.uint64();
+      return u <= static_cast<uint64_t>(hi) && static_cast<int64_t>(u) >= lo;
     }
-    long long x = v.get<long long>();
+    int64_t x = v.int64();
     return x >= lo && x <= hi;
   }
 
   template <class What>
-  Endpoint readEndpoint(const Json& j, const char* key, const std::string& path, const What& what) {
+  Endpoint readEndpoint(const JsonValue& j, const char* key, const std::string& path,
+                        const What& what) {
     std::string text = getString(j, key, path, "", true);
     Endpoint ep;
     size_t dot = text.find('.');
@@ -200,7 +210,7 @@ class Reader {
     return ep;
   }
 
-  Component readComponent(Json& j, const std::string& path) {
+  Component readComponent(const JsonValue& j, const std::string& path) {
     Component c;
     c.name = getString(j, "name", path, "", false);
     c.description = getString(j, "description", path, "", false);
@@ -209,7 +219,7 @@ class Reader {
     if (j.contains("parameters")) {
       if (!j["parameters"].is_array()) fail(path, "", "\"parameters\" must be an array");
       std::set<std::string> seen;
-      for (auto& pj : j["parameters"]) {
+      for (const JsonValue& pj : j["parameters"].items()) {
         requireObject(pj, "a parameter", path);
         checkKeys(pj, {"name", "value", "unit", "description"}, "a parameter", path);
         Parameter p;
@@ -220,8 +230,8 @@ class Reader {
           fail(path, "", "parameter \"" + clipped(p.name) + "\" is defined twice");
         if (!pj.contains("value"))
           fail(path, "", "parameter \"" + clipped(p.name) + "\" has no \"value\"");
-        p.value = std::move(pj["value"]);
-        checkValue(p.value, p.name, path, "");
+        checkValue(pj["value"], p.name, path, "");
+        p.value = pj["value"].toJson();
         p.unit = getString(pj, "unit", path, "", false);
         p.description = getString(pj, "description", path, "", false);
         c.parameters.push_back(std::move(p));
@@ -240,22 +250,22 @@ class Reader {
       // many definitions cost one pass over the text.
       const size_t definitions = text_.find("\"definitions\"", searchFrom_);
       size_t previousKey = definitions;
-      for (auto it = j["definitions"].begin(); it != j["definitions"].end(); ++it) {
-        std::string sub = path.empty() ? "#" + it.key() : path + "#" + it.key();
+      for (const auto& [keyText, definition] : j["definitions"].members()) {
+        const std::string name(keyText);
+        std::string sub = path.empty() ? "#" + name : path + "#" + name;
         // Element lines of this definition are searched from its key on.
         size_t saved = searchFrom_;
-        size_t key = previousKey == std::string::npos
-                         ? std::string::npos
-                         : text_.find("\"" + it.key() + "\"", previousKey);
+        size_t key = previousKey == std::string::npos ? std::string::npos
+                                                      : text_.find("\"" + name + "\"", previousKey);
         if (key != std::string::npos) searchFrom_ = previousKey = key;
         requireObject(
-            it.value(), [&] { return "definition \"" + clipped(it.key()) + "\""; }, path);
+            definition, [&] { return "definition \"" + clipped(name) + "\""; }, path);
         checkKeys(
-            it.value(),
+            definition,
             {"name", "description", "parameters", "elements", "bonds", "signals", "outputs",
              "plots", "run", "definitions"},
-            [&] { return "definition \"" + clipped(it.key()) + "\""; }, sub);
-        c.definitions[it.key()] = std::make_shared<Component>(readComponent(it.value(), sub));
+            [&] { return "definition \"" + clipped(name) + "\""; }, sub);
+        c.definitions[name] = std::make_shared<Component>(readComponent(definition, sub));
         searchFrom_ = saved;
       }
       --definitionDepth_;
@@ -265,7 +275,7 @@ class Reader {
     if (j.contains("elements")) {
       if (!j["elements"].is_array()) fail(path, "", "\"elements\" must be an array");
       std::set<std::string> ids;
-      for (auto& ej : j["elements"]) {
+      for (const JsonValue& ej : j["elements"].items()) {
         Element e = readElement(ej, path);
         if (!ids.insert(e.id).second) fail(path, e.id, "the id is used twice");
         c.elements.push_back(std::move(e));
@@ -277,7 +287,7 @@ class Reader {
       if (!j.contains(key)) return;
       if (!j[key].is_array()) fail(path, "", std::string("\"") + key + "\" must be an array");
       int n = 0;
-      for (const auto& bj : j[key]) {
+      for (const JsonValue& bj : j[key].items()) {
         ++n;
         auto what = [&] { return std::string(key) + " #" + std::to_string(n); };
         requireObject(bj, what, path);
@@ -296,7 +306,7 @@ class Reader {
     if (j.contains("outputs")) {
       if (!j["outputs"].is_array()) fail(path, "", "\"outputs\" must be an array");
       std::set<std::string> names;
-      for (const auto& oj : j["outputs"]) {
+      for (const JsonValue& oj : j["outputs"].items()) {
         requireObject(oj, "an output", path);
         checkKeys(oj, {"name", "expr", "unit"}, "an output", path);
         Output o;
@@ -315,7 +325,7 @@ class Reader {
     if (j.contains("plots")) {
       if (!j["plots"].is_array()) fail(path, "", "\"plots\" must be an array");
       std::set<std::string> names;
-      for (const auto& pj : j["plots"]) {
+      for (const JsonValue& pj : j["plots"].items()) {
         requireObject(pj, "a plot", path);
         checkKeys(pj, {"name", "title", "x_label", "y_label", "series"}, "a plot", path);
         PlotSpec plot;
@@ -330,7 +340,7 @@ class Reader {
         std::string what = "plot \"" + clipped(plot.name) + "\"";
         if (!pj.contains("series") || !pj["series"].is_array() || pj["series"].empty())
           fail(path, "", what + ": \"series\" must be a non-empty array");
-        for (const auto& sj : pj["series"]) {
+        for (const JsonValue& sj : pj["series"].items()) {
           requireObject(sj, what + ": a series", path);
           checkKeys(sj, {"y", "x", "label"}, what + ": a series", path);
           PlotSeries series;
@@ -345,7 +355,7 @@ class Reader {
 
     // Run settings.
     if (j.contains("run")) {
-      const Json& r = j["run"];
+      const JsonValue r = j["run"];
       requireObject(r, "\"run\"", path);
       checkKeys(r, {"t_end", "step", "rtol", "atol", "max_step"}, "\"run\"", path);
       c.run.present = true;
@@ -358,7 +368,7 @@ class Reader {
     return c;
   }
 
-  Element readElement(Json& ej, const std::string& path) {
+  Element readElement(const JsonValue& ej, const std::string& path) {
     requireObject(ej, "an element", path);
     Element e;
     e.id = getString(ej, "id", path, "", true);
@@ -376,7 +386,7 @@ class Reader {
 
     // Allowed keys: the common ones plus the kind's properties.
     const std::vector<std::string>& properties = propertyKeys(e.kind);
-    auto allowed = [&](const std::string& key) {
+    auto allowed = [&](std::string_view key) {
       return isOneOf(key, {"id", "kind", "dim", "inputs", "position", "rotation", "label"}) ||
              std::find(properties.begin(), properties.end(), key) != properties.end() ||
              (e.kind == ElementKind::Component && key == "set");
@@ -389,26 +399,27 @@ class Reader {
       // Read as 64-bit so that huge values are refused, not truncated.
       if (!integerIn(ej["dim"], 1, 1000))
         fail(path, e.id, "\"dim\" must be an integer from 1 to 1000");
-      e.dim = static_cast<int>(ej["dim"].get<long long>());
+      e.dim = static_cast<int>(ej["dim"].int64());
     }
     for (const auto& key : propertyKeys(e.kind)) {
       if (!ej.contains(key)) continue;
       checkValue(ej[key], key, path, e.id);
-      e.properties[key] = std::move(ej[key]);
+      e.properties[key] = ej[key].toJson();
     }
     if (ej.contains("inputs")) {
       if (!ej["inputs"].is_array()) fail(path, e.id, "\"inputs\" must be an array of names");
-      for (const auto& in : ej["inputs"]) {
-        if (!in.is_string() || !isIdentifier(in.get<std::string>()))
+      for (const JsonValue& in : ej["inputs"].items()) {
+        if (!in.is_string() || !isIdentifier(in.str()))
           fail(path, e.id, "\"inputs\" must be an array of names");
-        e.inputs.push_back(in.get<std::string>());
+        e.inputs.push_back(in.str());
       }
     }
     if (ej.contains("set")) {
       if (!ej["set"].is_object()) fail(path, e.id, "\"set\" must be an object of parameter values");
-      for (auto it = ej["set"].begin(); it != ej["set"].end(); ++it) {
-        checkValue(it.value(), it.key(), path, e.id);
-        e.overrides[it.key()] = std::move(it.value());
+      for (const auto& [name, value] : ej["set"].members()) {
+        const std::string key(name);
+        checkValue(value, key, path, e.id);
+        e.overrides[key] = value.toJson();
       }
     }
     if (e.kind == ElementKind::Component && !e.has("ref"))
@@ -418,7 +429,7 @@ class Reader {
     if (ej.contains("position")) e.position = readPoint(ej["position"], path, e.id);
     if (ej.contains("rotation")) {
       if (!ej["rotation"].is_number()) fail(path, e.id, "\"rotation\" must be a number");
-      e.rotation = ej["rotation"].get<double>();
+      e.rotation = ej["rotation"].number();
     }
     e.label = getString(ej, "label", path, e.id, false);
     return e;
@@ -604,44 +615,9 @@ Json componentJson(const Component& c, bool top) {
 }  // namespace
 
 Component parseComponent(const std::string& text, const std::string& fileName) {
-  // "file:line:column" of a 0-based byte offset.
-  auto place = [&](size_t offset) {
-    offset = std::min(offset, text.size());
-    int line = 1 + static_cast<int>(
-                       std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n'));
-    size_t lineStart = text.rfind('\n', offset == 0 ? 0 : offset - 1);
-    size_t column = lineStart == std::string::npos || offset == 0 ? offset + 1 : offset - lineStart;
-    return fileName + ":" + std::to_string(line) + ":" + std::to_string(column);
-  };
-  Json j;
-  try {
-    j = detail::parseJsonTree(text);
-  } catch (const detail::JsonTooDeep& e) {
-    throw InputError(place(e.byte()) + ": JSON " + e.what());
-  } catch (const nlohmann::json::parse_error& e) {
-    // The library counts bytes from 1.
-    std::string what = e.what();
-    size_t cut = what.find("syntax error");
-    throw InputError(place(e.byte == 0 ? 0 : e.byte - 1) +
-                     ": malformed JSON: " + (cut == std::string::npos ? what : what.substr(cut)));
-  } catch (const nlohmann::json::exception& e) {
-    // Other JSON errors (a number too large for a double): name the file and the number.
-    std::string what = e.what();
-    size_t cut = what.find("] ");
-    std::string detail = cut == std::string::npos ? what : what.substr(cut + 2);
-    size_t quote = detail.find('\'');
-    int line = 0;
-    if (quote != std::string::npos) {
-      size_t end = detail.find('\'', quote + 1);
-      size_t at = text.find(detail.substr(quote + 1, end - quote - 1));
-      if (at != std::string::npos)
-        line = 1 + static_cast<int>(
-                       std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-    }
-    throw InputError(fileName + (line > 0 ? ":" + std::to_string(line) : std::string()) +
-                     ": malformed JSON: " + detail);
-  }
-  return Reader(text, fileName).readTop(j);
+  // The text parsed by simdjson (malformed JSON is refused there), then read into the document.
+  const detail::JsonDocument json(text, fileName);
+  return Reader(text, fileName).readTop(json.root());
 }
 
 std::string serializeComponent(const Component& component) {

@@ -1,0 +1,33 @@
+#pragma once
+// Private: a JSON text parsed by simdjson (DOM), read through JsonValue views. It accepts
+// exactly the texts nlohmann's parser accepts, with the same values, and refuses the others
+// with nlohmann's message and place (json_syntax_checker.h), so that the .bgm reader's
+// behaviour does not depend on which parser reads the text.
+
+#include <string>
+
+#include <simdjson.h>
+
+#include "json_value.h"
+
+namespace ergon::model::detail {
+
+/// One parsed text. Its values are views into the parser's memory: keep the document alive
+/// while they are read.
+class JsonDocument {
+ public:
+  /// Parses `text`; throws InputError naming `fileName` and the place for a malformed text or
+  /// one nested deeper than kMaxJsonDepth.
+  JsonDocument(const std::string& text, const std::string& fileName);
+  JsonDocument(const JsonDocument&) = delete;
+  JsonDocument& operator=(const JsonDocument&) = delete;
+
+  /// The text's value.
+  JsonValue root() const { return JsonValue(root_); }
+
+ private:
+  simdjson::dom::parser parser_;
+  simdjson::dom::element root_;
+};
+
+}  // namespace ergon::model::detail
