@@ -2,8 +2,6 @@
 
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
-#include <vtkInteractorStyleTrackballCamera.h>
-#include <vtkObjectFactory.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkSmartPointer.h>
@@ -16,6 +14,7 @@
 
 #include "coupling.h"
 #include "ergon/scene/pose.h"
+#include "key_style.h"
 #include "pose_text.h"
 #include "results_file.h"
 #include "robot_view.h"
@@ -35,36 +34,6 @@ constexpr std::size_t kRecordedSteps = 1000000;
 constexpr double kRevoluteStep = 2.0 * 3.14159265358979323846 / 180.0;
 constexpr double kPrismaticStep = 0.005;
 
-// The trackball camera with the viewer's keys in front of VTK's defaults.
-class KeyStyle : public vtkInteractorStyleTrackballCamera {
- public:
-  static KeyStyle* New();
-  vtkTypeMacro(KeyStyle, vtkInteractorStyleTrackballCamera)
-
-      /// Called with the key symbol ("1", "r", "Up", ...); true when it was handled.
-      std::function<bool(const std::string&)> onKey;
-
-  void OnChar() override {
-    const char* sym = GetInteractor()->GetKeySym();
-    const std::string key = sym != nullptr ? sym : std::string(1, GetInteractor()->GetKeyCode());
-    const char code = GetInteractor()->GetKeyCode();
-    // Digits, 'r', 't', 'c' and 'p' are ours (VTK's '3' would toggle stereo, its 'r' frame
-    // the bounds, its 't' and 'c' switch interaction modes, its 'p' pick).
-    if ((code >= '0' && code <= '9') || code == 'r' || code == 'R' || code == 't' || code == 'T' ||
-        code == 'c' || code == 'C' || code == 'p' || code == 'P') {
-      if (onKey) onKey(std::string(1, code));
-      return;
-    }
-    vtkInteractorStyleTrackballCamera::OnChar();
-  }
-  void OnKeyPress() override {
-    const char* sym = GetInteractor()->GetKeySym();
-    if (sym != nullptr && onKey && onKey(sym)) return;
-    vtkInteractorStyleTrackballCamera::OnKeyPress();
-  }
-};
-vtkStandardNewMacro(KeyStyle);
-
 // Everything the timer and the keys work on.
 struct Session {
   const scene::Scene* scene = nullptr;
@@ -83,7 +52,8 @@ struct Session {
 
   // Keeps a coupled step for the replay (times increase; at most kRecordedSteps).
   void record(double t, const std::vector<double>& q) {
-    if (recording.rows() >= kRecordedSteps || (!recording.times.empty() && !(t > recording.end()))) return;
+    if (recording.rows() >= kRecordedSteps || (!recording.times.empty() && !(t > recording.end())))
+      return;
     recording.times.push_back(t);
     recording.joints.push_back(q);
   }
@@ -103,7 +73,8 @@ struct Session {
     view->addTrailPoint(pose.tipInScene);
     view->setText(poseText(*scene, joints, pose,
                            "replay of the session, t = " + std::to_string(replayT) + " s of " +
-                               std::to_string(recording.end()) + " s" + (replaying ? "" : " (end)")));
+                               std::to_string(recording.end()) + " s" +
+                               (replaying ? "" : " (end)")));
     dirty = true;
   }
 
@@ -132,11 +103,14 @@ struct Session {
     }
     if (k == "t" || k == "T") {
       view->setTrailVisible(!view->trailVisible());
+      std::cerr << "ergon-visual: tip trail " << (view->trailVisible() ? "shown" : "hidden")
+                << std::endl;
       dirty = true;
       return true;
     }
     if (k == "c" || k == "C") {
       view->setTrail({});
+      std::cerr << "ergon-visual: tip trail cleared" << std::endl;
       dirty = true;
       return true;
     }
@@ -192,8 +166,9 @@ struct Session {
           dirty = true;
         }
         if (e == Coupling::Event::Ended) {
-          state = recording.times.empty() ? "disconnected (keys pose the robot)"
-                                          : "disconnected (keys pose the robot, p replays the session)";
+          state = recording.times.empty()
+                      ? "disconnected (keys pose the robot)"
+                      : "disconnected (keys pose the robot, p replays the session)";
           joints = coupling->joints();
           showManual();
           break;
@@ -238,6 +213,10 @@ int runInteractive(const Options& options, const scene::Scene& scene, std::vecto
   interactor->SetRenderWindow(view.window());
   auto style = vtkSmartPointer<KeyStyle>::New();
   style->onKey = [&session](const std::string& k) { return session.key(k); };
+  // Digits, 'r', 't', 'c' and 'p' are the viewer's even when they do nothing now.
+  style->ownsCharacter = [](char c) {
+    return (c >= '0' && c <= '9') || std::string("rRtTcCpP").find(c) != std::string::npos;
+  };
   interactor->SetInteractorStyle(style);
   interactor->Initialize();
   view.render();

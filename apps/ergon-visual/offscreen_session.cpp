@@ -30,7 +30,8 @@ bool snapshot(SnapshotView& view, const std::string& file, double t, bool timed)
 
 int runSnapshot(const Options& options, const scene::Scene& scene,
                 const std::vector<double>& joints) {
-  const std::unique_ptr<SnapshotView> view = renderModule().makeSnapshotView(scene, options.width, options.height);
+  const std::unique_ptr<SnapshotView> view =
+      renderModule().makeSnapshotView(scene, options.width, options.height);
   const scene::Pose pose = scene::poseAt(scene, joints);
   for (const scene::LimitViolation& v : pose.outsideLimits)
     std::cerr << "ergon-visual: joint " << v.joint << " '" << v.name << "' = " << v.value
@@ -47,7 +48,11 @@ int runCoupledOffscreen(const Options& options, const scene::Scene& scene) {
     view = renderModule().makeSnapshotView(scene, options.width, options.height);
     view->setTrailVisible(options.trail);
   } else {
-    for (const scene::Part& part : scene.parts) scene::partMesh(part);
+    std::vector<std::string> warnings;
+    for (const scene::Part& part : scene.parts)
+      scene::partMeshWithWarnings(part, warnings);
+    for (const std::string& w : warnings)
+      std::cerr << "ergon-visual: warning: " << w << std::endl;
   }
 
   // Connect.
@@ -67,7 +72,8 @@ int runCoupledOffscreen(const Options& options, const scene::Scene& scene) {
   for (;;) {
     const Coupling::Event e = coupling.poll(std::chrono::milliseconds(250));
     if (e == Coupling::Event::Ended) break;
-    if (e == Coupling::Event::Step && view && options.trail) view->addTrailPoint(coupling.pose().tipInScene);
+    if (e == Coupling::Event::Step && view && options.trail)
+      view->addTrailPoint(coupling.pose().tipInScene);
     if (e != Coupling::Event::Step || next >= times.size() || coupling.time() < times[next])
       continue;
     view->show(coupling.pose(), poseText(scene, coupling.joints(), coupling.pose(),
@@ -80,8 +86,9 @@ int runCoupledOffscreen(const Options& options, const scene::Scene& scene) {
 
   // The last state, when a snapshot was asked for without times; times never reached.
   if (view && times.empty()) {
-    view->show(coupling.pose(), poseText(scene, coupling.joints(), coupling.pose(),
-                                         "t = " + std::to_string(coupling.time()) + " s (last step)"));
+    view->show(coupling.pose(),
+               poseText(scene, coupling.joints(), coupling.pose(),
+                        "t = " + std::to_string(coupling.time()) + " s (last step)"));
     if (!snapshot(*view, options.snapshot, coupling.time(), true)) status = 1;
   }
   for (; next < times.size(); ++next)

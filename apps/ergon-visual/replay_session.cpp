@@ -2,8 +2,6 @@
 
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
-#include <vtkInteractorStyleTrackballCamera.h>
-#include <vtkObjectFactory.h>
 #include <vtkProperty2D.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
@@ -22,6 +20,7 @@
 
 #include "ergon/base/error.h"
 #include "ergon/scene/pose.h"
+#include "key_style.h"
 #include "pose_text.h"
 #include "robot_view.h"
 
@@ -45,28 +44,40 @@ std::string timeText(const Results& results, double t) {
 // extended as the replay moves on and redrawn only when it goes back.
 struct RowTrail {
   std::vector<Eigen::Vector3d> tips;  ///< [m] the tip at every row, scene coordinates
-  std::size_t drawn = 0;              ///< rows on the view's trail
+  std::size_t first = 0;              ///< first row on the view's trail (moved by 'c')
+  std::size_t drawn = 0;              ///< rows first..drawn-1 are on the view's trail
 
   RowTrail(const scene::Scene& scene, const Results& results) {
     tips.reserve(results.rows());
     for (const std::vector<double>& joints : results.joints)
       tips.push_back(scene::poseAt(scene, joints).tipInScene);
   }
-  // Makes the view's trail run through rows 0..row.
+  // Makes the view's trail run through rows first..row (from `row` when it is before first).
   void showUpTo(RobotView& view, std::size_t row) {
-    if (row + 1 < drawn) {
+    if (row < first) first = row;
+    if (row + 1 < drawn || drawn < first) {
       drawn = row + 1;
-      view.setTrail(std::vector<Eigen::Vector3d>(tips.begin(), tips.begin() + static_cast<std::ptrdiff_t>(drawn)));
+      view.setTrail(
+          std::vector<Eigen::Vector3d>(tips.begin() + static_cast<std::ptrdiff_t>(first),
+                                       tips.begin() + static_cast<std::ptrdiff_t>(drawn)));
       return;
     }
-    for (; drawn <= row; ++drawn) view.addTrailPoint(tips[drawn]);
+    for (; drawn <= row; ++drawn)
+      view.addTrailPoint(tips[drawn]);
+  }
+  // Clears the trail: it starts again at `row`.
+  void clearAt(RobotView& view, std::size_t row) {
+    first = row;
+    drawn = row;
+    view.setTrail({});
+    showUpTo(view, row);
   }
 };
 
 // Poses `view` at time `t` of `results`, with `headline` (after the time) above the joints;
 // the tip trail runs through the rows up to t. Returns the pose shown.
-scene::Pose show(RobotView& view, const scene::Scene& scene, const Results& results, RowTrail& trail,
-                 double t, const std::string& headline) {
+scene::Pose show(RobotView& view, const scene::Scene& scene, const Results& results,
+                 RowTrail& trail, double t, const std::string& headline) {
   const std::vector<double> joints = results.jointsAt(t);
   scene::Pose pose = scene::poseAt(scene, joints);
   view.setPose(pose);
@@ -90,33 +101,6 @@ void reportLimits(const scene::Pose& pose, double t, std::vector<bool>& outside)
   }
   outside = now;
 }
-
-// The trackball camera with the replay's keys in front of VTK's defaults.
-class ReplayStyle : public vtkInteractorStyleTrackballCamera {
- public:
-  static ReplayStyle* New();
-  vtkTypeMacro(ReplayStyle, vtkInteractorStyleTrackballCamera)
-
-      /// Called with the key symbol ("space", "Left", "r"); true when it was handled.
-      std::function<bool(const std::string&)> onKey;
-
-  void OnChar() override {
-    const char code = GetInteractor()->GetKeyCode();
-    // Space, 'r' and 't' are ours (VTK's 'r' frames the bounds, its 't' switches the
-    // interaction mode); digits would toggle stereo.
-    if (code == ' ' || code == 'r' || code == 'R' || code == 't' || code == 'T' || (code >= '0' && code <= '9')) {
-      if (onKey) onKey(code == ' ' ? std::string("space") : std::string(1, code));
-      return;
-    }
-    vtkInteractorStyleTrackballCamera::OnChar();
-  }
-  void OnKeyPress() override {
-    const char* sym = GetInteractor()->GetKeySym();
-    if (sym != nullptr && std::string(sym) != "space" && onKey && onKey(sym)) return;
-    vtkInteractorStyleTrackballCamera::OnKeyPress();
-  }
-};
-vtkStandardNewMacro(ReplayStyle);
 
 // Everything the timer, the keys and the slider work on.
 struct Player {
@@ -148,6 +132,15 @@ struct Player {
     }
     if (k == "t" || k == "T") {
       view->setTrailVisible(!view->trailVisible());
+      std::cerr << "ergon-visual: tip trail " << (view->trailVisible() ? "shown" : "hidden")
+                << std::endl;
+      dirty = true;
+      return true;
+    }
+    // 'c': the trail starts again at the row shown.
+    if (k == "c" || k == "C") {
+      trail->clearAt(*view, results->rowAt(t));
+      std::cerr << "ergon-visual: tip trail cleared" << std::endl;
       dirty = true;
       return true;
     }
@@ -285,8 +278,12 @@ int runReplayInteractive(const Options& options, const scene::Scene& scene,
   player.outside.assign(static_cast<std::size_t>(scene.jointCount()), false);
   player.showTime();
 
-  auto style = vtkSmartPointer<ReplayStyle>::New();
+  auto style = vtkSmartPointer<KeyStyle>::New();
   style->onKey = [&player](const std::string& k) { return player.key(k); };
+  // Space, digits, 'r', 't' and 'c' are the replay's even when they do nothing now.
+  style->ownsCharacter = [](char c) {
+    return (c >= '0' && c <= '9') || std::string(" rRtTcC").find(c) != std::string::npos;
+  };
   interactor->SetInteractorStyle(style);
   interactor->Initialize();
   widget->EnabledOn();

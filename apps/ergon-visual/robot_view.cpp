@@ -22,6 +22,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <iostream>
 #include <set>
 
 #include "ergon/base/error.h"
@@ -40,11 +41,35 @@ void setMatrix(vtkMatrix4x4* m, const Eigen::Isometry3d& t) {
   m->Modified();
 }
 
+// [characters] the width of a warning line in the window (800 pixels at 14 points).
+constexpr std::size_t kWarningColumns = 90;
+
+// `text` broken at spaces into lines of at most `columns` characters (longer words stay whole).
+std::string wrapped(const std::string& text, std::size_t columns) {
+  std::string out, line, word;
+  auto flushWord = [&] {
+    if (word.empty()) return;
+    if (!line.empty() && line.size() + 1 + word.size() > columns) {
+      out += line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+    word.clear();
+  };
+  for (char c : text) {
+    if (c == ' ')
+      flushWord();
+    else
+      word += c;
+  }
+  flushWord();
+  return out + line;
+}
+
 // The default background when the script gives none (RGB).
 constexpr double kDefaultBackground[3] = {0.12, 0.13, 0.16};
 
 }  // namespace
-
 
 vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh) {
   // Points and triangles as they are.
@@ -91,7 +116,7 @@ RobotView::RobotView(const scene::Scene& scene, int width, int height, bool offs
   // One actor per part: its mesh, colour and opacity; placed through a user matrix.
   for (const scene::Part& part : scene.parts) {
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    mapper->SetInputData(toPolyData(scene::partMesh(part)));
+    mapper->SetInputData(toPolyData(scene::partMeshWithWarnings(part, warnings_)));
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
     actor->GetProperty()->SetColor(part.colour.x(), part.colour.y(), part.colour.z());
@@ -148,6 +173,23 @@ RobotView::RobotView(const scene::Scene& scene, int width, int height, bool offs
   text_->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
   text_->SetDisplayPosition(10, 10);
   renderer_->AddActor2D(text_);
+
+  // The warnings of reading the meshes: on stderr, and on the window's top line.
+  std::string warningLines;
+  for (const std::string& w : warnings_) {
+    std::cerr << "ergon-visual: warning: " << w << std::endl;
+    warningLines += (warningLines.empty() ? "" : "\n") + wrapped("warning: " + w, kWarningColumns);
+  }
+  warningText_ = vtkSmartPointer<vtkTextActor>::New();
+  warningText_->SetInput(warningLines.c_str());
+  warningText_->GetTextProperty()->SetFontSize(14);
+  warningText_->GetTextProperty()->SetColor(kWarningColour[0], kWarningColour[1],
+                                            kWarningColour[2]);
+  warningText_->GetTextProperty()->SetVerticalJustificationToTop();
+  warningText_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  warningText_->GetPositionCoordinate()->SetValue(0.01, 0.98);
+  warningText_->SetVisibility(warnings_.empty() ? 0 : 1);
+  renderer_->AddActor2D(warningText_);
 
   // The script's lights (none: VTK's automatic headlight).
   if (!scene.lights.empty()) {

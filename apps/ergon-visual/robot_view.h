@@ -32,6 +32,8 @@ namespace ergon::visual {
 inline constexpr double kLimitRed[3] = {1.0, 0.0, 0.0};
 /// The colour [RGB in 0..1] of the tip trail.
 inline constexpr double kTrailColour[3] = {1.0, 0.85, 0.1};
+/// The colour [RGB in 0..1] of the warnings shown at the top of the window.
+inline constexpr double kWarningColour[3] = {1.0, 0.8, 0.2};
 /// The most points the tip trail keeps (past it the older half is dropped).
 inline constexpr std::size_t kTrailPoints = 200000;
 
@@ -40,8 +42,10 @@ inline constexpr std::size_t kTrailPoints = 200000;
 vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh);
 
 /// The VTK scene of one robot. Reads every part's mesh when made (InputError naming the
-/// script line when one cannot be read). The render window is made but not opened: nothing
-/// touches the display until render() or writeSnapshot().
+/// script line when one cannot be read); the reader's warnings (a part that looks like
+/// millimetres, with the scale to use) go to stderr at once and stay on the window's top
+/// line (warnings()). The render window is made but not opened: nothing touches the display
+/// until render() or writeSnapshot().
 class RobotView {
  public:
   /// Builds the actors of `scene` (kept by reference; it must outlive the view) in a window of
@@ -66,6 +70,8 @@ class RobotView {
   std::size_t trailSize() const;
   /// The text shown in the lower left corner (several lines allowed).
   void setText(const std::string& text);
+  /// The warnings of reading the parts' meshes, one line each ("script:line: part NAME: ...").
+  const std::vector<std::string>& warnings() const { return warnings_; }
   /// The script's camera (or, without one, a view framing every part).
   void resetCamera();
   /// Renders one frame.
@@ -91,6 +97,8 @@ class RobotView {
   vtkSmartPointer<vtkPolyData> trail_;
   vtkSmartPointer<vtkActor> trailActor_;
   vtkSmartPointer<vtkTextActor> text_;
+  vtkSmartPointer<vtkTextActor> warningText_;  // the warnings, top left
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace ergon::visual

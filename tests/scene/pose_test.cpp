@@ -129,6 +129,32 @@ TEST(PoseAt, LimitFlags) {
       Eigen::AngleAxisd(-kPi / 2 - 1e-9, Eigen::Vector3d::UnitZ()).toRotationMatrix()));
 }
 
+// A joint stepped to its limit as the arrow keys do (2° or 5 mm at a time) lands on it up to
+// rounding and is not flagged; a step further is.
+TEST(PoseAt, AJointSteppedExactlyToItsLimitIsWithinIt) {
+  const Scene s = parseScriptText(
+      "robot r\n"
+      "joint 1 revolute name theta1 axis 0 0 1 point 0 0 0 limits -170 170\n"
+      "joint 2 prismatic name d2 axis 1 0 0 point 0 0 0 limits -0.2 0.2\n"
+      "tip 0 0 0",
+      "steps.visual", ".");
+  const double revoluteStep = 2.0 * kPi / 180.0, prismaticStep = 0.005;
+  double q1 = 0.0, q2 = 0.0;
+  for (int k = 0; k < 85; ++k)
+    q1 -= revoluteStep;
+  for (int k = 0; k < 40; ++k)
+    q2 += prismaticStep;
+  // Rounding puts both just past the limits' own doubles (by about 3e-15 and 1e-16).
+  ASSERT_LT(q1, -170.0 * kPi / 180.0);
+  ASSERT_GT(q2, 0.2);
+  EXPECT_TRUE(poseAt(s, {q1, q2}).outsideLimits.empty());
+  EXPECT_TRUE(poseAt(s, {-q1, -q2}).outsideLimits.empty());
+  const Pose beyond = poseAt(s, {q1 - revoluteStep, q2 + prismaticStep});
+  ASSERT_EQ(beyond.outsideLimits.size(), 2u);
+  EXPECT_EQ(beyond.outsideLimits[0].name, "theta1");
+  EXPECT_EQ(beyond.outsideLimits[1].name, "d2");
+}
+
 // The wrong number of values, NaN and infinity are refused, naming the joint.
 TEST(PoseAt, BadJointValues) {
   const Scene s = parseScriptText(

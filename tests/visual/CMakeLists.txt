@@ -9,8 +9,9 @@ find_package(VTK 9.1 QUIET COMPONENTS
   CommonCore CommonDataModel CommonTransforms FiltersCore FiltersSources
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
   IOGeometry IOImage InteractionStyle InteractionWidgets)
-if(NOT VTK_FOUND OR NOT TARGET ergon-visual)
-  message(STATUS "VTK not found: tests/visual are not built")
+find_package(X11 QUIET)
+if(NOT VTK_FOUND OR NOT TARGET ergon-visual OR NOT X11_FOUND)
+  message(STATUS "VTK or X11 not found: tests/visual are not built")
   return()
 endif()
 
@@ -23,11 +24,13 @@ add_executable(visual_tests
   visualizer_lifetime_test.cpp
   protocol_conformance_test.cpp
   paced_run_test.cpp
+  window_keys_test.cpp
+  mesh_warning_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/command_line.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/results_file.cpp)
 target_include_directories(visual_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual)
 target_link_libraries(visual_tests PRIVATE Ergon::scene Ergon::ipc Ergon::sim VTK::CommonCore VTK::CommonDataModel VTK::IOImage
-  GTest::gtest GTest::gtest_main Ergon::warnings)
+  X11::X11 GTest::gtest GTest::gtest_main Ergon::warnings)
 target_compile_definitions(visual_tests PRIVATE
   ERGON_VISUAL_EXE="$<TARGET_FILE:ergon-visual>"
   ERGON_VISUAL_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../.."

@@ -33,4 +33,12 @@ geometry::TriangleMesh partMesh(const Part& part, geometry::StlInfo* info) {
   throw InternalError(label + "unknown part shape");
 }
 
+geometry::TriangleMesh partMeshWithWarnings(const Part& part, std::vector<std::string>& warnings) {
+  geometry::StlInfo info;
+  geometry::TriangleMesh mesh = partMesh(part, &info);
+  for (const std::string& w : info.warnings)
+    warnings.push_back(part.where + ": part " + part.name + ": " + w);
+  return mesh;
+}
+
 }  // namespace ergon::scene

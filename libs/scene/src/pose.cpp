@@ -41,7 +41,7 @@ Pose poseAt(const Scene& scene, const std::vector<double>& jointValues) {
     const Joint& joint = scene.joints[i];
     const double q = jointValues[i];
     pose.linkInBase.push_back(pose.linkInBase.back() * jointMotion(joint, q));
-    if (q < joint.lower || q > joint.upper)
+    if (q < joint.lower - kLimitTolerance || q > joint.upper + kLimitTolerance)
       pose.outsideLimits.push_back({joint.index, joint.name, q, joint.lower, joint.upper});
   }
 

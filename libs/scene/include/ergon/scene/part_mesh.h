@@ -1,6 +1,9 @@
 #pragma once
 // The triangle mesh of a scene part, in the part's own coordinates.
 
+#include <string>
+#include <vector>
+
 #include "ergon/geometry/mesh.h"
 #include "ergon/geometry/stl_reader.h"
 #include "ergon/scene/scene.h"
@@ -13,5 +16,10 @@ namespace ergon::scene {
 /// Throws InputError "script:line: part NAME: problem" when the file cannot be read.
 /// Fills `info` for a file part when given.
 geometry::TriangleMesh partMesh(const Part& part, geometry::StlInfo* info = nullptr);
+
+/// partMesh(part), appending the reader's warnings (a mesh that looks like millimetres, with
+/// the scale to use; a truncated ASCII file) to `warnings`, each as
+/// "script:line: part NAME: warning" for the user.
+geometry::TriangleMesh partMeshWithWarnings(const Part& part, std::vector<std::string>& warnings);
 
 }  // namespace ergon::scene

@@ -38,6 +38,11 @@ struct Pose {
   std::vector<LimitViolation> outsideLimits;            ///< joints with value < lower or > upper
 };
 
+/// [rad] or [m] how far a joint value may pass a limit and still count as within it: the
+/// rounding of a value reached in steps (85 arrow-key steps of 2° make -170° only up to
+/// about 1e-14 rad), far below anything visible.
+inline constexpr double kLimitTolerance = 1e-12;
+
 /// exp([axis, point] q): the rigid motion of joint `joint` by `q` in the base frame — for a
 /// revolute joint the rotation by q [rad] about the axis through the point (right-hand rule),
 /// for a prismatic one the translation by q [m] along the axis.
@@ -45,8 +50,8 @@ Eigen::Isometry3d jointMotion(const Joint& joint, double q);
 
 /// The scene at `jointValues` (dim n, [rad] for revolute and [m] for prismatic joints, in
 /// joint order). Throws InputError when the count differs from the scene's joints or a value
-/// is NaN or infinite. Values outside the limits are used as given and listed in
-/// outsideLimits.
+/// is NaN or infinite. Values outside the limits by more than kLimitTolerance are used as
+/// given and listed in outsideLimits.
 Pose poseAt(const Scene& scene, const std::vector<double>& jointValues);
 
 }  // namespace ergon::scene

@@ -1,0 +1,90 @@
+// A part in millimetres (a 93 x 60 x 20 "m" box that is a 93 x 60 x 20 mm part): the STL
+// reader's unit warning, with the scale to use, reaches the user on stderr and on the window's
+// top line (a snapshot shows it), as `ergon massprops` gives it for the same file; with
+// `scale 0.001` the warning is gone.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "ergon/geometry/primitives.h"
+#include "ergon/geometry/stl_writer.h"
+#include "visual_image_util.h"
+#include "visual_test_util.h"
+
+namespace ergon::visual::test {
+namespace {
+
+// Pixels of the warning colour (RobotView's kWarningColour: 255, 204, 51) in the top quarter.
+int warningPixels(const Image& image) {
+  int n = 0;
+  for (int y = image.height * 3 / 4; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const unsigned char* p = image.at(x, y);
+      n += std::abs(p[0] - 255) <= 10 && std::abs(p[1] - 204) <= 10 && std::abs(p[2] - 51) <= 10;
+    }
+  return n;
+}
+
+// A script of one box part read from `stl`, with `scale`.
+void writeScript(const std::string& file, const std::string& scale) {
+  std::ofstream(file) << "robot mm\n"
+                         "joint 1 revolute axis 0 0 1 point 0 0 0\n"
+                         "part block file block.stl link 1 colour 0.6 0.6 0.7"
+                      << scale
+                      << "\n"
+                         "tip 0 0 0\n";
+}
+
+TEST(MeshWarning, AMillimetrePartIsWarnedOnStderrAndInTheWindow) {
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  ScratchDir dir("mm");
+  geometry::writeBinaryStl(geometry::makeBox(93.0, 60.0, 20.0), dir.file("block.stl"));
+
+  // In millimetres: the warning on stderr, naming the script line and the scale to use.
+  writeScript(dir.file("mm.visual"), "");
+  const auto [status, output] = runVisualizer({dir.file("mm.visual"), "--mesh-root", dir.file(""),
+                                               "--offscreen", "--snapshot", dir.file("mm.png")},
+                                              dir.file("out.txt"));
+  ASSERT_EQ(status, 0) << output;
+  EXPECT_NE(output.find("ergon-visual: warning: " + dir.file("mm.visual") + ":3: part block: "),
+            std::string::npos)
+      << output;
+  EXPECT_NE(output.find("probably in millimetres"), std::string::npos) << output;
+  EXPECT_NE(output.find("use a scale of 0.001"), std::string::npos) << output;
+  const int shown = warningPixels(readPng(dir.file("mm.png")));
+
+  // Scaled to metres: no warning anywhere.
+  writeScript(dir.file("m.visual"), " scale 0.001");
+  const auto [status2, output2] = runVisualizer({dir.file("m.visual"), "--mesh-root", dir.file(""),
+                                                 "--offscreen", "--snapshot", dir.file("m.png")},
+                                                dir.file("out2.txt"));
+  ASSERT_EQ(status2, 0) << output2;
+  EXPECT_EQ(output2.find("warning"), std::string::npos) << output2;
+  const int notShown = warningPixels(readPng(dir.file("m.png")));
+  std::cout << "[ info ] warning-coloured pixels at the top: " << shown << " with the warning, "
+            << notShown << " without\n";
+  EXPECT_GT(shown, 100);  // antialiased text: its core pixels have the exact colour
+  EXPECT_EQ(notShown, 0);
+}
+
+// Coupled off screen without snapshots the meshes are read only to check them: the warning
+// still reaches stderr.
+TEST(MeshWarning, ACoupledRunWithoutRenderingWarnsToo) {
+  ScratchDir dir("mm-coupled");
+  geometry::writeBinaryStl(geometry::makeBox(93.0, 60.0, 20.0), dir.file("block.stl"));
+  writeScript(dir.file("mm.visual"), "");
+  // No simulation: the connect times out after the meshes were read.
+  const auto [status, output] =
+      runVisualizer({dir.file("mm.visual"), "--mesh-root", dir.file(""), "--offscreen", "--pipe",
+                     dir.file(""), "--connect-timeout", "0.2"},
+                    dir.file("out.txt"));
+  EXPECT_NE(output.find("ergon-visual: warning: "), std::string::npos) << output;
+  EXPECT_NE(output.find("use a scale of 0.001"), std::string::npos) << output;
+  EXPECT_NE(status, 0) << output;
+}
+
+}  // namespace
+}  // namespace ergon::visual::test

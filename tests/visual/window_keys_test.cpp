@@ -1,0 +1,85 @@
+// The viewer's keys checked by use: key presses sent to ergon-visual's window as X delivers
+// them (KeyPress, then the character) in the interactive window and in a replay. Each key
+// acts once: `t` shows the tip trail and `t` again hides it (it used to toggle twice per
+// press, doing nothing), `c` clears it, also in a replay; `q` quits.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fstream>
+#include <iomanip>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "visual_test_util.h"
+#include "x_keys.h"
+
+namespace ergon::visual::test {
+namespace {
+
+// How often `text` occurs in `in`.
+int occurrences(const std::string& in, const std::string& text) {
+  int n = 0;
+  for (std::size_t at = in.find(text); at != std::string::npos; at = in.find(text, at + 1))
+    ++n;
+  return n;
+}
+
+// Waits up to 5 s until the visualizer's output holds `text` `count` times.
+bool waitForOutput(Visualizer& vis, const std::string& text, int count) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (std::chrono::steady_clock::now() < end) {
+    if (occurrences(vis.output(), text) >= count) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+// Presses t, t, c and q in the window of `vis`; each must act once.
+void pressTrailKeys(Visualizer& vis) {
+  XKeys keys;
+  ASSERT_TRUE(keys.valid());
+  const Window window = keys.find("ergon-visual: ", 20000);
+  ASSERT_NE(window, 0u) << vis.output();
+  keys.press(window, "t");
+  ASSERT_TRUE(waitForOutput(vis, "tip trail shown", 1)) << vis.output();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a second toggle would be in
+  EXPECT_EQ(occurrences(vis.output(), "tip trail hidden"), 0) << vis.output();
+  keys.press(window, "t");
+  ASSERT_TRUE(waitForOutput(vis, "tip trail hidden", 1)) << vis.output();
+  keys.press(window, "c");
+  ASSERT_TRUE(waitForOutput(vis, "tip trail cleared", 1)) << vis.output();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(occurrences(vis.output(), "tip trail shown"), 1) << vis.output();
+  EXPECT_EQ(occurrences(vis.output(), "tip trail hidden"), 1) << vis.output();
+  EXPECT_EQ(occurrences(vis.output(), "tip trail cleared"), 1) << vis.output();
+  keys.press(window, "q");
+  EXPECT_EQ(vis.wait(10000), 0) << vis.output();
+}
+
+TEST(WindowKeys, TrailKeysActOnceInTheWindow) {
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  ScratchDir dir("keys");
+  Visualizer vis({robotScript(), "--mesh-root", repositoryDir()}, dir.file("out.txt"));
+  pressTrailKeys(vis);
+}
+
+TEST(WindowKeys, TrailKeysActOnceInAReplay) {
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  ScratchDir dir("keys-replay");
+  {
+    std::ofstream out(dir.file("eq3.csv"));
+    out << "t,theta1,theta2,d3\n" << std::setprecision(17);
+    for (int k = 0; k <= 2000; ++k) {
+      const std::vector<double> q = trajectoryEq3(k / 100.0);
+      out << k / 100.0 << "," << q[0] << "," << q[1] << "," << q[2] << "\n";
+    }
+  }
+  Visualizer vis({robotScript(), "--mesh-root", repositoryDir(), "--replay", dir.file("eq3.csv")},
+                 dir.file("out.txt"));
+  pressTrailKeys(vis);
+}
+
+}  // namespace
+}  // namespace ergon::visual::test
