@@ -228,7 +228,9 @@ TEST(JsonDocument, LargeObjectsWithRepeatedKeys) {
   EXPECT_EQ(members[0].second.toJson(), 50000);
   EXPECT_EQ(members[7].first, "k7");
   EXPECT_EQ(members[7].second.toJson(), "last");
-  EXPECT_EQ(document.root().keys().size(), 100001u);
+  size_t keys = 0;
+  document.root().forEachKey([&](std::string_view) { return ++keys > 0; });
+  EXPECT_EQ(keys, 100001u);
 }
 
 // Looking a key up gives its last value; a missing key is not found.

@@ -120,10 +120,12 @@ class Reader {
   template <class Allowed, class What>
   void checkKeysWith(const JsonValue& j, const Allowed& allowed, const What& what,
                      const std::string& path, const std::string& element = "") {
-    for (std::string_view key : j.keys())
+    j.forEachKey([&](std::string_view key) {
       if (!allowed(key))
         fail(path, element,
              "unknown field \"" + clipped(std::string(key)) + "\" in " + describe(what));
+      return true;
+    });
   }
   template <class What>
   void checkKeys(const JsonValue& j, std::initializer_list<std::string_view> allowed,
@@ -154,10 +156,9 @@ class Reader {
   }
 
   Point readPoint(const JsonValue& j, const std::string& path, const std::string& element) {
-    const std::vector<JsonValue> xy = j.items();
-    if (!j.is_array() || xy.size() != 2 || !xy[0].is_number() || !xy[1].is_number())
+    if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number())
       fail(path, element, "a point must be [x, y]");
-    return {xy[0].number(), xy[1].number()};
+    return {j[0].number(), j[1].number()};
   }
 
   std::vector<Point> readPoints(const JsonValue& j, const char* key, const std::string& path,
@@ -275,7 +276,9 @@ class Reader {
     if (j.contains("elements")) {
       if (!j["elements"].is_array()) fail(path, "", "\"elements\" must be an array");
       std::set<std::string> ids;
-      for (const JsonValue& ej : j["elements"].items()) {
+      const std::vector<JsonValue> elements = j["elements"].items();
+      c.elements.reserve(elements.size());  // one allocation, no element moved
+      for (const JsonValue& ej : elements) {
         Element e = readElement(ej, path);
         if (!ids.insert(e.id).second) fail(path, e.id, "the id is used twice");
         c.elements.push_back(std::move(e));
@@ -287,7 +290,9 @@ class Reader {
       if (!j.contains(key)) return;
       if (!j[key].is_array()) fail(path, "", std::string("\"") + key + "\" must be an array");
       int n = 0;
-      for (const JsonValue& bj : j[key].items()) {
+      const std::vector<JsonValue> links = j[key].items();
+      out.reserve(links.size());
+      for (const JsonValue& bj : links) {
         ++n;
         auto what = [&] { return std::string(key) + " #" + std::to_string(n); };
         requireObject(bj, what, path);
@@ -402,9 +407,10 @@ class Reader {
       e.dim = static_cast<int>(ej["dim"].int64());
     }
     for (const auto& key : propertyKeys(e.kind)) {
-      if (!ej.contains(key)) continue;
-      checkValue(ej[key], key, path, e.id);
-      e.properties[key] = ej[key].toJson();
+      JsonValue value = ej;
+      if (!ej.find(key, &value)) continue;
+      checkValue(value, key, path, e.id);
+      e.properties[key] = value.toJson();
     }
     if (ej.contains("inputs")) {
       if (!ej["inputs"].is_array()) fail(path, e.id, "\"inputs\" must be an array of names");

@@ -76,7 +76,10 @@ bool JsonValue::find(std::string_view key, JsonValue* value) const {
   if (!is_object()) return false;
   bool found = false;
   for (simdjson::dom::key_value_pair member : objectOf(e_)) {
-    if (member.key != key) continue;
+    // The length and the first byte tell most keys apart without a call to memcmp.
+    if (member.key.size() != key.size() || (!key.empty() && member.key[0] != key[0]) ||
+        member.key != key)
+      continue;
     found = true;
     if (value) *value = JsonValue(member.value);
   }
@@ -87,14 +90,6 @@ JsonValue JsonValue::operator[](std::string_view key) const {
   JsonValue value = *this;
   ERGON_ASSERT(find(key, &value));
   return value;
-}
-
-std::vector<std::string_view> JsonValue::keys() const {
-  std::vector<std::string_view> keys;
-  if (!is_object()) return keys;
-  for (simdjson::dom::key_value_pair member : objectOf(e_))
-    keys.push_back(member.key);
-  return keys;
 }
 
 // Repeated keys are found by a scan in small objects and through a hash map in large ones, so

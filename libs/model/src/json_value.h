@@ -58,8 +58,15 @@ class JsonValue {
   JsonValue operator[](std::string_view key) const;
   /// Finds the last value of the key in an object; false when the object has no such key.
   bool find(std::string_view key, JsonValue* value) const;
-  /// The keys of an object in file order, a repeated key each time it appears.
-  std::vector<std::string_view> keys() const;
+  /// Calls `f(key)` for each key of an object in file order, a repeated key each time; stops at
+  /// the first key for which it returns false.
+  template <class F>
+  void forEachKey(const F& f) const {
+    simdjson::dom::object o;
+    if (e_.get_object().get(o) != simdjson::SUCCESS) return;
+    for (simdjson::dom::key_value_pair member : o)
+      if (!f(member.key)) return;
+  }
   /// The members of an object as nlohmann keeps them: each key once, in the place of its first
   /// appearance, with its last value.
   std::vector<std::pair<std::string_view, JsonValue>> members() const;
