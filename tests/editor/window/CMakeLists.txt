@@ -11,3 +11,10 @@ ergon_add_qt_test(editor_window_replay_test SOURCES window_replay_test.cpp windo
   DEPS Ergon::editor_window)
 ergon_add_qt_test(editor_window_component_plot_test SOURCES window_component_plot_test.cpp
   window_test_support.h DEPS Ergon::editor_window)
+# Outputs and variables: the context menu, the variables and outputs docks, `ergon run` on
+# the saved file (tests/support/ergon_process.h).
+ergon_add_qt_test(editor_window_outputs_test SOURCES window_outputs_test.cpp
+  window_test_support.h DEPS Ergon::editor_window)
+# Inline validation in the properties dock: invalid text is never an undo step.
+ergon_add_qt_test(editor_window_validation_test SOURCES window_validation_test.cpp
+  window_test_support.h DEPS Ergon::editor_window)

@@ -52,7 +52,8 @@ void DiagramScene::rebuild() {
   const model::Component* c = component();
   if (c == nullptr) return;
   elements_.reserve(c->elements.size());
-  for (const auto& e : c->elements) addElementItem(e);
+  for (const auto& e : c->elements)
+    addElementItem(e);
   rebuildConnections();
 }
 
@@ -95,8 +96,10 @@ void DiagramScene::rebuildConnections() {
     if (signature != signature_) causalityStale_ = true;
     signature_ = std::move(signature);
     indexConnections(*c);
-    for (size_t i = 0; i < bondCount; ++i) updateBondLine(static_cast<int>(i));
-    for (size_t i = 0; i < signalCount; ++i) updateSignalLine(static_cast<int>(i));
+    for (size_t i = 0; i < bondCount; ++i)
+      updateBondLine(static_cast<int>(i));
+    for (size_t i = 0; i < signalCount; ++i)
+      updateSignalLine(static_cast<int>(i));
     applyDecorations();
     return;
   }
@@ -104,8 +107,10 @@ void DiagramScene::rebuildConnections() {
   // Otherwise new items, keeping the selection by index where it still exists.
   causalityStale_ = true;
   edit::Selection keep = selection();
-  for (BondItem* b : bonds_) delete b;
-  for (SignalItem* s : signals_) delete s;
+  for (BondItem* b : bonds_)
+    delete b;
+  for (SignalItem* s : signals_)
+    delete s;
   bonds_.clear();
   signals_.clear();
   bondsOf_.clear();
@@ -126,8 +131,10 @@ void DiagramScene::rebuildConnections() {
     addItem(item);
   }
   indexConnections(*c);
-  for (size_t i = 0; i < bondCount; ++i) updateBondLine(static_cast<int>(i));
-  for (size_t i = 0; i < signalCount; ++i) updateSignalLine(static_cast<int>(i));
+  for (size_t i = 0; i < bondCount; ++i)
+    updateBondLine(static_cast<int>(i));
+  for (size_t i = 0; i < signalCount; ++i)
+    updateSignalLine(static_cast<int>(i));
   for (int b : keep.bonds)
     if (BondItem* item = bondItem(b)) item->setSelected(true);
   for (int s : keep.signals)
@@ -166,7 +173,8 @@ std::vector<QPointF> DiagramScene::connectionLine(const model::Endpoint& from,
   std::vector<QPointF> line;
   line.reserve(bends.size() + 2);
   line.push_back(a->attachPoint(from.port, towardA));
-  for (const auto& p : bends) line.emplace_back(p.x, p.y);
+  for (const auto& p : bends)
+    line.emplace_back(p.x, p.y);
   line.push_back(b->attachPoint(to.port, towardB));
 
   // At a port marker the line stops at the marker's rim, so that a causal stroke there stays
@@ -273,10 +281,12 @@ void DiagramScene::applyChange(const edit::Change& change) {
   for (const auto& id : change.ids) {
     auto b = bondsOf_.find(id);
     if (b != bondsOf_.end())
-      for (int index : b->second) updateBondLine(index);
+      for (int index : b->second)
+        updateBondLine(index);
     auto s = signalsOf_.find(id);
     if (s != signalsOf_.end())
-      for (int index : s->second) updateSignalLine(index);
+      for (int index : s->second)
+        updateSignalLine(index);
   }
 }
 
@@ -291,17 +301,21 @@ void DiagramScene::refreshInstancesOf(const std::string& ref) {
     ElementItem* item = elementItem(e.id);
     if (item == nullptr) continue;
     std::vector<std::string> before;
-    for (const auto& p : item->symbol().ports) before.push_back(p.name);
+    for (const auto& p : item->symbol().ports)
+      before.push_back(p.name);
     refreshElement(*item, e);
     std::vector<std::string> after;
-    for (const auto& p : item->symbol().ports) after.push_back(p.name);
+    for (const auto& p : item->symbol().ports)
+      after.push_back(p.name);
     if (before == after) continue;
     auto b = bondsOf_.find(e.id);
     if (b != bondsOf_.end())
-      for (int index : b->second) updateBondLine(index);
+      for (int index : b->second)
+        updateBondLine(index);
     auto s = signalsOf_.find(e.id);
     if (s != signalsOf_.end())
-      for (int index : s->second) updateSignalLine(index);
+      for (int index : s->second)
+        updateSignalLine(index);
   }
 }
 
@@ -317,8 +331,7 @@ void DiagramScene::causalityUpdated() {
 
 void DiagramScene::applyDecorations() {
   // Strokes and finding colours from the last analysis; none while it is out of date.
-  const CausalityResult* result =
-      causality_ && !causalityStale_ ? &causality_->result() : nullptr;
+  const CausalityResult* result = causality_ && !causalityStale_ ? &causality_->result() : nullptr;
   for (size_t i = 0; i < bonds_.size(); ++i) {
     bool known = result && result->valid && i < result->bonds.size() &&
                  result->bonds.size() == bonds_.size();
@@ -364,7 +377,7 @@ ElementItem* DiagramScene::elementAt(QPointF scenePos) const {
 
 // Tooltips --------------------------------------------------------------------------------
 
-QString DiagramScene::bondVariables(int index) const {
+std::pair<QString, QString> DiagramScene::bondVariableNames(int index) const {
   // From the flat model when the analysis is current, else named from the component.
   const model::Component* c = component();
   if (c == nullptr) return {};
@@ -373,20 +386,28 @@ QString DiagramScene::bondVariables(int index) const {
       static_cast<size_t>(index) < causality_->result().variables.size())
     names = causality_->result().variables[static_cast<size_t>(index)];
   if (names.first.isEmpty()) names = localBondVariables(*c, index);
+  return names;
+}
+
+QString DiagramScene::bondVariables(int index) const {
+  const std::pair<QString, QString> names = bondVariableNames(index);
+  if (names.first.isEmpty()) return {};
   QString text = names.first + ", " + names.second;
   if (!path_.empty()) {
     QString where;
-    for (const auto& p : path_) where += (where.isEmpty() ? "" : "/") + QString::fromStdString(p);
+    for (const auto& p : path_)
+      where += (where.isEmpty() ? "" : "/") + QString::fromStdString(p);
     text += " (inside each instance of " + where + ")";
   }
   return text;
 }
 
-QString DiagramScene::portVariables(const std::string& id, const std::string& port) const {
+int DiagramScene::bondAtPort(const std::string& id, const std::string& port) const {
   const model::Component* c = component();
-  if (c == nullptr) return {};
+  if (c == nullptr) return -1;
   const model::Element* e = c->findElement(id);
   auto names = e ? model::powerPortNames(e->kind) : std::vector<std::string>();
+  // An end matches the port by name, or as the element's only port.
   auto matches = [&](const model::Endpoint& end) {
     if (end.element != id) return false;
     if (end.port == port) return true;
@@ -394,12 +415,22 @@ QString DiagramScene::portVariables(const std::string& id, const std::string& po
            (end.port == names[0] || port == names[0] || end.port == port);
   };
   auto found = bondsOf_.find(id);
-  if (found == bondsOf_.end()) return {};
+  if (found == bondsOf_.end()) return -1;
   for (int index : found->second) {
     const model::Bond& b = c->bonds[static_cast<size_t>(index)];
-    if (matches(b.from) || matches(b.to)) return bondVariables(index);
+    if (matches(b.from) || matches(b.to)) return index;
   }
-  return {};
+  return -1;
+}
+
+std::vector<int> DiagramScene::bondsOf(const std::string& id) const {
+  auto found = bondsOf_.find(id);
+  return found == bondsOf_.end() ? std::vector<int>() : found->second;
+}
+
+QString DiagramScene::portVariables(const std::string& id, const std::string& port) const {
+  const int index = bondAtPort(id, port);
+  return index < 0 ? QString() : bondVariables(index);
 }
 
 QString DiagramScene::toolTipAt(QPointF scenePos) const {
@@ -417,7 +448,8 @@ QString DiagramScene::toolTipAt(QPointF scenePos) const {
     return text;
   }
   if (item->type() == SignalItem::Type) {
-    const model::SignalLink& s = c->signals[static_cast<size_t>(static_cast<SignalItem*>(item)->index())];
+    const model::SignalLink& s =
+        c->signals[static_cast<size_t>(static_cast<SignalItem*>(item)->index())];
     return QString::fromStdString(s.from.text()) + QString(" \u2192 ") +
            QString::fromStdString(s.to.text());
   }
@@ -430,7 +462,8 @@ QString DiagramScene::toolTipAt(QPointF scenePos) const {
   if (port.empty() && names.size() == 1) port = names[0];
   if (!port.empty()) {
     QString vars = portVariables(id, port);
-    return QString::fromStdString(id + "." + port) + ": " + (vars.isEmpty() ? "not connected" : vars);
+    return QString::fromStdString(id + "." + port) + ": " +
+           (vars.isEmpty() ? "not connected" : vars);
   }
   QString text = QString::fromStdString(id + " (" + model::kindName(element->kind()) + ")");
   auto found = bondsOf_.find(id);
@@ -438,7 +471,8 @@ QString DiagramScene::toolTipAt(QPointF scenePos) const {
     for (int index : found->second) {
       const model::Bond& b = c->bonds[static_cast<size_t>(index)];
       const model::Endpoint& other = b.from.element == id ? b.to : b.from;
-      text += "\n" + QString::fromStdString((b.from.element == id ? "to " : "from ") + other.text()) +
+      text += "\n" +
+              QString::fromStdString((b.from.element == id ? "to " : "from ") + other.text()) +
               ": " + bondVariables(index);
     }
   }
@@ -461,9 +495,11 @@ void DiagramScene::helpEvent(QGraphicsSceneHelpEvent* event) {
 edit::Selection DiagramScene::selection() const {
   edit::Selection s;
   for (QGraphicsItem* item : selectedItems()) {
-    if (item->type() == ElementItem::Type) s.elements.push_back(static_cast<ElementItem*>(item)->id());
+    if (item->type() == ElementItem::Type)
+      s.elements.push_back(static_cast<ElementItem*>(item)->id());
     if (item->type() == BondItem::Type) s.bonds.push_back(static_cast<BondItem*>(item)->index());
-    if (item->type() == SignalItem::Type) s.signals.push_back(static_cast<SignalItem*>(item)->index());
+    if (item->type() == SignalItem::Type)
+      s.signals.push_back(static_cast<SignalItem*>(item)->index());
   }
   std::sort(s.elements.begin(), s.elements.end());
   std::sort(s.bonds.begin(), s.bonds.end());
@@ -528,14 +564,17 @@ void DiagramScene::drawBackground(QPainter* painter, const QRectF& rect) {
   // Thin lines every grid step; coarser when zoomed out so that they stay a few pixels apart.
   double scale = std::abs(painter->worldTransform().m11());
   double step = kGridStep;
-  while (step * scale < 6.0) step *= 5.0;
+  while (step * scale < 6.0)
+    step *= 5.0;
   QPen pen(kGridColor, 0.0);
   painter->setPen(pen);
   double x0 = std::floor(rect.left() / step) * step;
   double y0 = std::floor(rect.top() / step) * step;
   QVector<QLineF> lines;
-  for (double x = x0; x <= rect.right(); x += step) lines.append(QLineF(x, rect.top(), x, rect.bottom()));
-  for (double y = y0; y <= rect.bottom(); y += step) lines.append(QLineF(rect.left(), y, rect.right(), y));
+  for (double x = x0; x <= rect.right(); x += step)
+    lines.append(QLineF(x, rect.top(), x, rect.bottom()));
+  for (double y = y0; y <= rect.bottom(); y += step)
+    lines.append(QLineF(rect.left(), y, rect.right(), y));
   painter->drawLines(lines);
 }
 

@@ -60,6 +60,13 @@ class DiagramScene : public QGraphicsScene {
   QString toolTipAt(QPointF scenePos) const;
   /// Hierarchical names of the variables at element `id`'s port `port` ("" for its only one).
   QString portVariables(const std::string& id, const std::string& port) const;
+  /// {effort, flow} hierarchical names of bond `index` ("mass.e", "mass.f"): the flat
+  /// model's when the causality analysis is current, else named from the component.
+  std::pair<QString, QString> bondVariableNames(int index) const;
+  /// Index of the bond at element `id`'s port `port` ("" for its only one), -1 when none.
+  int bondAtPort(const std::string& id, const std::string& port) const;
+  /// Indices of the bonds attached to element `id`.
+  std::vector<int> bondsOf(const std::string& id) const;
 
   edit::Selection selection() const;
   void setSelection(const edit::Selection& selection);
@@ -106,11 +113,11 @@ class DiagramScene : public QGraphicsScene {
   std::unordered_map<std::string, std::vector<int>> bondsOf_, signalsOf_;
   InstancePorts instancePorts_;
   const CausalityTracker* causality_ = nullptr;
-  bool causalityStale_ = true;   ///< bonds changed since the last analysis
-  std::string signature_;        ///< connectionSignature() the items were made for
+  bool causalityStale_ = true;  ///< bonds changed since the last analysis
+  std::string signature_;       ///< connectionSignature() the items were made for
   Tool* tool_ = nullptr;
   Tool* pan_ = nullptr;
-  Tool* grabbing_ = nullptr;     ///< the tool that got the last press, until release
+  Tool* grabbing_ = nullptr;  ///< the tool that got the last press, until release
   bool gridVisible_ = true;
   bool exporting_ = false;
 };

@@ -2,7 +2,9 @@
 
 #include <QApplication>
 #include <QClipboard>
+#include <QContextMenuEvent>
 #include <QKeyEvent>
+#include <QMenu>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -19,6 +21,7 @@
 #include "canvas/pan_tool.h"
 #include "canvas/place_element_tool.h"
 #include "canvas/select_tool.h"
+#include "canvas/variable_choices.h"
 #include "ergon/base/error.h"
 
 namespace ergon::editor {
@@ -37,10 +40,16 @@ constexpr double kPasteOffset = 2 * kGridStep;
 // The view's state and the services its tools use.
 struct DiagramView::Impl : ToolContext {
   Impl(DiagramView& v, edit::Session& s, edit::ComponentPath p)
-      : view(v), session(s), componentPath(std::move(p)),
+      : view(v),
+        session(s),
+        componentPath(std::move(p)),
         diagram(new DiagramScene(s, componentPath, &v)),
         causality(new CausalityTracker(s, componentPath, &v)),
-        select(*this), place(*this), drawBond(*this), drawSignal(*this), pan(*this) {}
+        select(*this),
+        place(*this),
+        drawBond(*this),
+        drawSignal(*this),
+        pan(*this) {}
 
   DiagramScene& scene() override { return *diagram; }
   QGraphicsView& graphicsView() override { return view; }
@@ -65,7 +74,8 @@ struct DiagramView::Impl : ToolContext {
     if (e == nullptr) return;
     auto ref = e->properties.find("ref");
     QString refText = ref != e->properties.end() && ref->second.is_string()
-                          ? QString::fromStdString(ref->second.get<std::string>()) : QString();
+                          ? QString::fromStdString(ref->second.get<std::string>())
+                          : QString();
     Q_EMIT view.openComponentRequested(QString::fromStdString(id), refText);
   }
   void showMessage(const QString& text) override { Q_EMIT view.message(text); }
@@ -73,11 +83,16 @@ struct DiagramView::Impl : ToolContext {
 
   editor::Tool* activeTool() {
     switch (toolKind) {
-      case Tool::Select: return &select;
-      case Tool::PlaceElement: return &place;
-      case Tool::DrawBond: return &drawBond;
-      case Tool::DrawSignal: return &drawSignal;
-      case Tool::Pan: return &pan;
+      case Tool::Select:
+        return &select;
+      case Tool::PlaceElement:
+        return &place;
+      case Tool::DrawBond:
+        return &drawBond;
+      case Tool::DrawSignal:
+        return &drawSignal;
+      case Tool::Pan:
+        return &pan;
     }
     return &select;
   }
@@ -133,8 +148,12 @@ DiagramView::~DiagramView() {
   delete impl_;
 }
 
-edit::Session& DiagramView::session() const { return impl_->session; }
-const edit::ComponentPath& DiagramView::component() const { return impl_->componentPath; }
+edit::Session& DiagramView::session() const {
+  return impl_->session;
+}
+const edit::ComponentPath& DiagramView::component() const {
+  return impl_->componentPath;
+}
 
 // Tools -------------------------------------------------------------------------------------
 
@@ -145,7 +164,9 @@ void DiagramView::setTool(Tool tool) {
   impl_->resetCursor();
 }
 
-DiagramView::Tool DiagramView::tool() const { return impl_->toolKind; }
+DiagramView::Tool DiagramView::tool() const {
+  return impl_->toolKind;
+}
 
 void DiagramView::setPlacementPrototype(const model::Element& prototype) {
   impl_->prototype = prototype;
@@ -168,7 +189,9 @@ std::string DiagramView::placeElement(const model::Element& prototype, QPointF s
 
 // Selection ---------------------------------------------------------------------------------
 
-edit::Selection DiagramView::selection() const { return impl_->diagram->selection(); }
+edit::Selection DiagramView::selection() const {
+  return impl_->diagram->selection();
+}
 
 void DiagramView::setSelection(const edit::Selection& selection) {
   impl_->diagram->setSelection(selection);
@@ -219,7 +242,8 @@ void DiagramView::duplicateSelection() {
   const model::Component* c = impl_->diagram->component();
   edit::Selection s = selection();
   if (c == nullptr || s.elements.empty()) return;
-  auto command = edit::paste(impl_->componentPath, edit::copyToText(*c, s), {kPasteOffset, kPasteOffset});
+  auto command =
+      edit::paste(impl_->componentPath, edit::copyToText(*c, s), {kPasteOffset, kPasteOffset});
   const edit::Command* pasted = command.get();
   if (!impl_->run(std::move(command))) return;
   edit::Selection copy;
@@ -242,9 +266,10 @@ void DiagramView::reverseSelectedBonds() {
     return;
   }
   std::vector<std::unique_ptr<edit::Command>> reverses;
-  for (int b : s.bonds) reverses.push_back(edit::reverseBond(impl_->componentPath, b));
-  impl_->run(std::make_unique<CommandGroup>(
-      "Reverse " + std::to_string(s.bonds.size()) + " bonds", std::move(reverses)));
+  for (int b : s.bonds)
+    reverses.push_back(edit::reverseBond(impl_->componentPath, b));
+  impl_->run(std::make_unique<CommandGroup>("Reverse " + std::to_string(s.bonds.size()) + " bonds",
+                                            std::move(reverses)));
 }
 
 // View --------------------------------------------------------------------------------------
@@ -260,8 +285,12 @@ void zoomBy(QGraphicsView& view, double factor) {
 
 }  // namespace
 
-void DiagramView::zoomIn() { zoomBy(*this, kZoomStep); }
-void DiagramView::zoomOut() { zoomBy(*this, 1.0 / kZoomStep); }
+void DiagramView::zoomIn() {
+  zoomBy(*this, kZoomStep);
+}
+void DiagramView::zoomOut() {
+  zoomBy(*this, 1.0 / kZoomStep);
+}
 
 void DiagramView::zoomToFit() {
   QRectF area = exportArea(*impl_->diagram);
@@ -270,13 +299,18 @@ void DiagramView::zoomToFit() {
   if (s > kMaxScale || s < kMinScale) zoomBy(*this, 1.0);
 }
 
-void DiagramView::setGridVisible(bool visible) { impl_->diagram->setGridVisible(visible); }
-void DiagramView::setSnapToGrid(bool snap) { impl_->snap = snap; }
+void DiagramView::setGridVisible(bool visible) {
+  impl_->diagram->setGridVisible(visible);
+}
+void DiagramView::setSnapToGrid(bool snap) {
+  impl_->snap = snap;
+}
 
 bool DiagramView::exportSvg(const QString& file, QString* error) {
   impl_->causality->flush();
-  QString title = impl_->componentPath.empty() ? QString::fromStdString(impl_->session.document().name)
-                                      : QString::fromStdString(impl_->componentPath.back());
+  QString title = impl_->componentPath.empty()
+                      ? QString::fromStdString(impl_->session.document().name)
+                      : QString::fromStdString(impl_->componentPath.back());
   return writeSvg(*impl_->diagram, file, title, error);
 }
 
@@ -285,11 +319,17 @@ bool DiagramView::exportPng(const QString& file, QString* error) {
   return writePng(*impl_->diagram, file, 2.0, error);
 }
 
-DiagramScene& DiagramView::diagramScene() const { return *impl_->diagram; }
+DiagramScene& DiagramView::diagramScene() const {
+  return *impl_->diagram;
+}
 
-void DiagramView::updateCausalityNow() { impl_->causality->flush(); }
+void DiagramView::updateCausalityNow() {
+  impl_->causality->flush();
+}
 
-bool DiagramView::causalityPending() const { return impl_->causality->pending(); }
+bool DiagramView::causalityPending() const {
+  return impl_->causality->pending();
+}
 
 // Events ------------------------------------------------------------------------------------
 
@@ -314,6 +354,54 @@ void DiagramView::keyPressEvent(QKeyEvent* event) {
     return;
   }
   QGraphicsView::keyPressEvent(event);
+}
+
+// Context menu ------------------------------------------------------------------------------
+
+QMenu* DiagramView::createContextMenu(QPoint viewPos, QWidget* parent) {
+  auto* menu = new QMenu(parent);
+  const QPointF scenePos = mapToScene(viewPos);
+
+  // The item under the mouse joins the selection the edit actions work on.
+  if (QGraphicsItem* item = impl_->diagram->pickAt(scenePos); item && !item->isSelected()) {
+    impl_->diagram->clearSelection();
+    item->setSelected(true);
+  }
+
+  // Its variables: plot each, or make it an output.
+  const std::vector<VariableChoice> choices = variablesAt(*impl_->diagram, scenePos);
+  for (const VariableChoice& v : choices) {
+    QAction* a = menu->addAction(tr("Plot %1 (%2)").arg(v.what, v.name));
+    connect(a, &QAction::triggered, this,
+            [this, name = v.name] { Q_EMIT plotVariableRequested(name); });
+  }
+  if (!choices.empty()) menu->addSeparator();
+  for (const VariableChoice& v : choices) {
+    QAction* a = menu->addAction(tr("Make output of %1 (%2)").arg(v.what, v.name));
+    connect(a, &QAction::triggered, this, [this, name = v.name] { Q_EMIT outputRequested(name); });
+  }
+  if (choices.empty() && !impl_->componentPath.empty() && impl_->diagram->pickAt(scenePos)) {
+    menu->addAction(tr("Variables: plot them from the model's top tab (one per instance)"))
+        ->setEnabled(false);
+  }
+  if (!choices.empty()) menu->addSeparator();
+
+  // Edit actions on the selection.
+  const bool selected = !selection().empty();
+  menu->addAction(tr("Rotate"), this, [this] { rotateSelection(90.0); })->setEnabled(selected);
+  menu->addAction(tr("Reverse bond"), this, [this] { reverseSelectedBonds(); })
+      ->setEnabled(!selection().bonds.empty());
+  menu->addAction(tr("Copy"), this, [this] { copySelection(); })->setEnabled(selected);
+  menu->addAction(tr("Paste"), this, [this] { paste(); });
+  menu->addAction(tr("Delete"), this, [this] { deleteSelection(); })->setEnabled(selected);
+  return menu;
+}
+
+void DiagramView::contextMenuEvent(QContextMenuEvent* event) {
+  QMenu* menu = createContextMenu(event->pos(), this);
+  menu->setAttribute(Qt::WA_DeleteOnClose);
+  menu->popup(event->globalPos());
+  event->accept();
 }
 
 }  // namespace ergon::editor

@@ -13,6 +13,8 @@
 #include "ergon/edit/session.h"
 #include "ergon/model/document.h"
 
+class QMenu;
+
 namespace ergon::editor {
 
 class DiagramScene;
@@ -61,6 +63,12 @@ class DiagramView : public QGraphicsView {
   bool exportSvg(const QString& file, QString* error = nullptr);
   bool exportPng(const QString& file, QString* error = nullptr);
 
+  /// The context menu for `viewPos` (viewport coordinates): plot or declare as an output
+  /// the variables there (a bond's effort and flow, a port's, an element's bonds and state),
+  /// then the edit actions on the selection. The caller owns the menu (contextMenuEvent
+  /// shows it; tests trigger its actions).
+  QMenu* createContextMenu(QPoint viewPos, QWidget* parent);
+
   /// The scene behind the view (its items, for tests and the benchmark).
   DiagramScene& diagramScene() const;
   /// Runs a pending causality analysis at once instead of after its debounce delay.
@@ -74,10 +82,15 @@ class DiagramView : public QGraphicsView {
   void openComponentRequested(const QString& elementId, const QString& ref);
   /// A command failed (an InputError) or a tool has something to say.
   void message(const QString& text);
+  /// "Plot effort" and the like: plot the variable `variable` (hierarchical name) against t.
+  void plotVariableRequested(const QString& variable);
+  /// "Make output": declare `variable` as an output of the model.
+  void outputRequested(const QString& variable);
 
  protected:
   void wheelEvent(QWheelEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
+  void contextMenuEvent(QContextMenuEvent* event) override;
 
  private:
   struct Impl;

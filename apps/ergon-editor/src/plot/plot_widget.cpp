@@ -2,10 +2,10 @@
 
 #include <algorithm>
 
-#include "plot/qcustomplot_header.h"
 #include <QLabel>
 #include <QMouseEvent>
 #include <QVBoxLayout>
+#include "plot/qcustomplot_header.h"
 
 #include "plot/cursor_readout.h"
 #include "plot/plot_data.h"
@@ -33,6 +33,7 @@ struct PlotWidget::Impl {
   QCustomPlot* plot = nullptr;
   QLabel* readout = nullptr;
   QCPTextElement* title = nullptr;
+  QCPItemText* message = nullptr;  ///< in the middle of the axes: no run yet, missing columns
   model::PlotSpec spec;
   std::vector<NamedRun> runs;
   QStringList notes;
@@ -127,6 +128,17 @@ void PlotWidget::Impl::updateLabels() {
   plot->legend->setWrap(std::clamp(static_cast<int>(spec.series.size()), 1, 4));
   plot->legend->setFillOrder(QCPLegend::foColumnsFirst, true);
   plot->legend->setVisible(plot->plottableCount() > 0);
+
+  // What the plot lacks, written where the curves would be.
+  QString text;
+  if (runs.empty() && !spec.series.empty()) text = QStringLiteral("No run yet: Model > Run (F5)");
+  if (!notes.isEmpty())
+    text =
+        notes.join('\n') + QStringLiteral(
+                               "\nThe run did not record it: declare it as an output, or run again "
+                               "(runs record what the open plots show).");
+  message->setText(text);
+  message->setVisible(!text.isEmpty());
 }
 
 PlotWidget::PlotWidget(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
@@ -152,6 +164,14 @@ PlotWidget::PlotWidget(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   plot->plotLayout()->addElement(1, 0, plot->legend);
   plot->plotLayout()->setRowStretchFactor(1, 0.001);
   plot->legend->setBorderPen(Qt::NoPen);
+  impl_->message = new QCPItemText(plot);
+  impl_->message->position->setType(QCPItemPosition::ptAxisRectRatio);
+  impl_->message->position->setCoords(0.5, 0.5);
+  impl_->message->setPositionAlignment(Qt::AlignCenter);
+  impl_->message->setTextAlignment(Qt::AlignCenter);
+  impl_->message->setColor(QColor(150, 40, 0));
+  impl_->message->setClipToAxisRect(false);
+  impl_->updateLabels();
   connect(plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) { impl_->fitView(); });
 
   // The readout follows the mouse.
@@ -196,6 +216,10 @@ std::vector<std::pair<double, double>> PlotWidget::graphData(int index) const {
 
 QStringList PlotWidget::notes() const {
   return impl_->notes;
+}
+
+QString PlotWidget::message() const {
+  return impl_->message->visible() ? impl_->message->text() : QString();
 }
 
 bool PlotWidget::exportPng(const QString& file, int width, int height, QString* error) {

@@ -6,10 +6,10 @@
 // Interface agreed between the plot part and the main window; the plot part owns the
 // implementation (apps/ergon-editor/src/plot/).
 
-#include <memory>
 #include <QPointF>
 #include <QString>
 #include <QWidget>
+#include <memory>
 
 #include "ergon/model/document.h"
 #include "ergon/sim/simulation.h"
@@ -20,7 +20,7 @@ namespace ergon::editor {
 
 /// A finished (or failed, partial) run shown in plots.
 struct NamedRun {
-  QString name;                                   ///< "run 1", "run 2 (rtol 1e-9)", ...
+  QString name;  ///< "run 1", "run 2 (rtol 1e-9)", ...
   std::shared_ptr<const sim::ResultTable> table;
 };
 
@@ -40,6 +40,9 @@ class PlotWidget : public QWidget {
   /// The (x, y) data of graph `index`, in drawing order (tests check the plotted series).
   std::vector<std::pair<double, double>> graphData(int index) const;
   QStringList notes() const;
+  /// The text shown in the middle of the plot ("" when none): that no run is there yet, or
+  /// which columns the runs lack (the notes).
+  QString message() const;
 
   bool exportPng(const QString& file, int width, int height, QString* error = nullptr);
   bool exportSvg(const QString& file, int width, int height, QString* error = nullptr);

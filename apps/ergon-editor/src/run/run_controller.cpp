@@ -62,6 +62,11 @@ bool RunController::start(const model::Component& document, const QString& file,
       if (current()) Q_EMIT built(lines);
     });
   };
+  events.model = [=](std::shared_ptr<const dae::BuiltModel> model) {
+    post([=] {
+      if (current()) Q_EMIT modelBuilt(model);
+    });
+  };
   events.progress = [=](double t, double tEnd) {
     post([=] {
       if (current()) Q_EMIT progress(t, tEnd);

@@ -5,10 +5,10 @@
 // Interface agreed between the run part and the main window; the run part owns the
 // implementation (apps/ergon-editor/src/run/).
 
-#include <memory>
 #include <QMetaType>
 #include <QObject>
 #include <QString>
+#include <memory>
 
 #include "ergon/dae/model_build.h"
 #include "ergon/model/document.h"
@@ -18,13 +18,13 @@ namespace ergon::editor {
 
 /// What the run dialog asks (defaults from the model's run settings).
 struct RunParameters {
-  double tEnd = 10.0;       ///< [s]
-  double step = 0.01;       ///< [s]
+  double tEnd = 10.0;  ///< [s]
+  double step = 0.01;  ///< [s]
   double rtol = 1e-6;
   double atol = 1e-8;
-  bool visual = false;      ///< couple ergon-visual with the model's visual script
-  bool variables = false;   ///< record every variable beside the outputs (to plot them)
-                            ///< (peer of its ipc blocks, see run/visual_coupling.h)
+  bool visual = false;     ///< couple ergon-visual with the model's visual script
+  bool variables = false;  ///< record every variable beside the outputs (to plot them)
+                           ///< (peer of its ipc blocks, see run/visual_coupling.h)
 };
 
 /// Run settings of a document as dialog defaults.
@@ -52,6 +52,8 @@ class RunController : public QObject {
  Q_SIGNALS:
   /// Build finished: counts and diagnostics, one line each.
   void built(const QStringList& lines);
+  /// The run's built model (after built()), shared with the run.
+  void modelBuilt(std::shared_ptr<const ergon::dae::BuiltModel> model);
   void progress(double t, double tEnd);
   /// A message for the messages dock (notes, warnings, failures naming the element).
   void message(const QString& text);

@@ -54,8 +54,10 @@ void runJob(const model::Component& document, const std::string& file, const Run
             const std::atomic<bool>& cancel, const RunJobEvents& events) {
   try {
     // Build; the counts go out at once.
-    dae::BuiltModel model = dae::buildModel(document, file);
+    auto built = std::make_shared<dae::BuiltModel>(dae::buildModel(document, file));
+    const dae::BuiltModel& model = *built;
     events.built(buildSummary(model));
+    if (events.model) events.model(built);
 
     // The 3D view: ergon-visual as the peer of the model's IPC blocks (the run says when
     // it cannot connect, in its notes).

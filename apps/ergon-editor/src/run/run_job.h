@@ -15,6 +15,8 @@ namespace ergon::editor {
 /// Where a job reports. Exactly one of `finished` and `failed` is called, last.
 struct RunJobEvents {
   std::function<void(const QStringList& lines)> built;
+  /// The built model, right after `built` (the variables dock lists its variables).
+  std::function<void(std::shared_ptr<const dae::BuiltModel> model)> model;
   std::function<void(double t, double tEnd)> progress;  ///< at most every kProgressInterval
   std::function<void(const QString& text)> message;
   std::function<void(std::shared_ptr<const sim::SimulationResult> result)> finished;

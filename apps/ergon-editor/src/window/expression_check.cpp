@@ -14,9 +14,10 @@ ExpressionIssue issueAt(int position, const std::string& detail) {
   return {"at character " + std::to_string(position + 1) + ": " + detail, position};
 }
 
-// Checks one expression that starts at `offset` of the whole text.
+// Checks one expression that starts at `offset` of the whole text; its names too unless
+// `names` is null.
 std::optional<ExpressionIssue> checkExpression(const std::string& text, int offset,
-                                               const std::set<std::string>& names,
+                                               const std::set<std::string>* names,
                                                const std::string& self) {
   // Syntax, by the parser.
   expr::ExprPtr tree;
@@ -28,12 +29,13 @@ std::optional<ExpressionIssue> checkExpression(const std::string& text, int offs
 
   // Names: the component's other parameters and the constants pi and e.
   std::optional<ExpressionIssue> issue;
+  if (names == nullptr) return issue;
   expr::forEachNode(tree, [&](const expr::Node& node) {
     if (issue || node.op != expr::Op::Symbol) return;
     const int at = offset + std::max(node.position, 0);
     if (node.name == self)
       issue = issueAt(at, "'" + expr::excerpt(self) + "' is defined in terms of itself");
-    else if (node.name != "pi" && node.name != "e" && !names.count(node.name))
+    else if (node.name != "pi" && node.name != "e" && !names->count(node.name))
       issue = issueAt(at, "unknown name '" + expr::excerpt(node.name) + "'");
   });
   return issue;
@@ -41,9 +43,12 @@ std::optional<ExpressionIssue> checkExpression(const std::string& text, int offs
 
 }  // namespace
 
-std::optional<ExpressionIssue> checkParameterValue(const std::string& text,
-                                                   const std::set<std::string>& names,
-                                                   const std::string& self) {
+namespace {
+
+// A value text: a number, an expression, or a JSON array of numbers and expressions.
+std::optional<ExpressionIssue> checkValue(const std::string& text,
+                                          const std::set<std::string>* names,
+                                          const std::string& self) {
   // Leading blanks shift positions; an empty value is an error.
   const size_t start = text.find_first_not_of(" \t");
   if (start == std::string::npos) return ExpressionIssue{"a value is required", 0};
@@ -80,6 +85,18 @@ std::optional<ExpressionIssue> checkParameterValue(const std::string& text,
 
   // A plain number or expression.
   return checkExpression(text, 0, names, self);
+}
+
+}  // namespace
+
+std::optional<ExpressionIssue> checkParameterValue(const std::string& text,
+                                                   const std::set<std::string>& names,
+                                                   const std::string& self) {
+  return checkValue(text, &names, self);
+}
+
+std::optional<ExpressionIssue> checkValueSyntax(const std::string& text) {
+  return checkValue(text, nullptr, {});
 }
 
 }  // namespace ergon::editor

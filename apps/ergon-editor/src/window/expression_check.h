@@ -20,4 +20,9 @@ std::optional<ExpressionIssue> checkParameterValue(const std::string& text,
                                                    const std::set<std::string>& names,
                                                    const std::string& self);
 
+/// Checks `text` as an element's property value (a number, an expression or an array of
+/// them) for syntax only: which names an element's expression may use (parameters, t, its
+/// inputs, the enclosing components' parameters) the build decides.
+std::optional<ExpressionIssue> checkValueSyntax(const std::string& text);
+
 }  // namespace ergon::editor

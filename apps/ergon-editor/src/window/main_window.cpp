@@ -7,8 +7,8 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QInputDialog>
-#include <QLineEdit>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QProgressBar>
@@ -25,8 +25,10 @@
 #include "window/messages_panel.h"
 #include "window/model_builder.h"
 #include "window/model_tree.h"
+#include "window/outputs_panel.h"
 #include "window/plot_area.h"
 #include "window/properties_panel.h"
+#include "window/variables_panel.h"
 
 namespace ergon::editor {
 
@@ -62,6 +64,13 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
     for (const QString& line : lines)
       messages_->addMessage(line);
   });
+  connect(run_, &RunController::modelBuilt, this,
+          [this](std::shared_ptr<const dae::BuiltModel> model) {
+            if (!runDocument_) return;
+            runDocument_->build = std::move(model);
+            if (runDocument_ == currentDocument())
+              variables_->showModel(runDocument_->build, runDocument_->displayName());
+          });
   connect(run_, &RunController::message, this, [this](const QString& text) {
     messages_->addMessage(text, MessagesPanel::Severity::Warning);
   });
@@ -125,7 +134,14 @@ void MainWindow::createDocks() {
   dock(tr("Library"), "libraryDock", library_, Qt::LeftDockWidgetArea);
   properties_ = new PropertiesPanel(this);
   properties_->setMinimumWidth(240);
-  dock(tr("Properties"), "propertiesDock", properties_, Qt::RightDockWidgetArea);
+  auto* propertiesDock =
+      dock(tr("Properties"), "propertiesDock", properties_, Qt::RightDockWidgetArea);
+  variables_ = new VariablesPanel(this);
+  auto* variablesDock = dock(tr("Variables"), "variablesDock", variables_, Qt::RightDockWidgetArea);
+  outputs_ = new OutputsPanel(this);
+  dock(tr("Outputs"), "outputsDock", outputs_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(propertiesDock, variablesDock);
+  propertiesDock->raise();
   messages_ = new MessagesPanel(this);
   auto* messagesDock = dock(tr("Messages"), "messagesDock", messages_, Qt::BottomDockWidgetArea);
   plotStack_ = new QStackedWidget(this);
@@ -158,6 +174,12 @@ void MainWindow::createDocks() {
     forCurrentView([&](DiagramView& v) { v.selectElement(id); });
   });
   connect(messages_, &MessagesPanel::messageActivated, this, &MainWindow::selectNamedElement);
+  connect(variables_, &VariablesPanel::plotRequested, this, &MainWindow::plotVariable);
+  connect(variables_, &VariablesPanel::outputRequested, this, &MainWindow::makeOutput);
+  connect(variables_, &VariablesPanel::buildRequested, this, [this] { buildModel(); });
+  connect(outputs_, &OutputsPanel::message, this, [this](const QString& text) {
+    messages_->addMessage(text, MessagesPanel::Severity::Error);
+  });
 }
 
 void MainWindow::createActions() {
@@ -331,7 +353,8 @@ void MainWindow::createMenus() {
   modelMenu->addAction(runAction_);
   modelMenu->addAction(run3dAction_);
   modelMenu->addAction(cancelAction_);
-  replayAction_ = modelMenu->addAction(tr("Re&play last run in 3D view"), this, &MainWindow::replayLastRun);
+  replayAction_ =
+      modelMenu->addAction(tr("Re&play last run in 3D view"), this, &MainWindow::replayLastRun);
   replayAction_->setObjectName("replayAction");
   replayAction_->setEnabled(false);
   modelMenu->addSeparator();

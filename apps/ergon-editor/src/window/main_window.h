@@ -8,8 +8,8 @@
 #include <memory>
 #include <vector>
 
-#include "ergon/edit/commands.h"
 #include "canvas/diagram_view.h"
+#include "ergon/edit/commands.h"
 #include "run/run_controller.h"
 #include "window/open_document.h"
 #include "window/recovery_store.h"
@@ -32,8 +32,10 @@ class LibraryPanel;
 class MessagesPanel;
 class ModelBuilder;
 class ModelTree;
+class OutputsPanel;
 class PlotArea;
 class PropertiesPanel;
+class VariablesPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -76,6 +78,8 @@ class MainWindow : public QMainWindow {
   PropertiesPanel* properties() const { return properties_; }
   LibraryPanel* library() const { return library_; }
   ModelTree* modelTree() const { return modelTree_; }
+  VariablesPanel* variables() const { return variables_; }
+  OutputsPanel* outputs() const { return outputs_; }
   /// The current document's results.
   PlotArea* plotArea() const;
 
@@ -83,6 +87,13 @@ class MainWindow : public QMainWindow {
 
   /// Replaces the current component's parameters (one command); false when refused.
   bool applyParameters(std::vector<model::Parameter> parameters);
+  /// Plots result column `column` (an output's name or a variable's hierarchical name)
+  /// against t in a new plot of the current document (kept in it: one undo step). A column
+  /// the last run did not record shows as missing until the next run, which records it.
+  bool plotVariable(const QString& column);
+  /// Declares `variable` (hierarchical name) as an output of the current document, named
+  /// after it ("mass.f" -> "mass_f"); one undo step. False (message) when refused.
+  bool makeOutput(const QString& variable);
   /// The Parameters… dialog on the current component.
   void editParameters();
   /// Builds the current document on a worker thread; the result goes to the messages.
@@ -152,6 +163,9 @@ class MainWindow : public QMainWindow {
   // Model, runs and messages (main_window_model.cpp).
   void onBuilt(std::shared_ptr<const dae::BuiltModel> model);
   void onRunFinished(std::shared_ptr<const sim::SimulationResult> result, const QString& runName);
+  /// Keeps `spec` in `document`'s plots (a fresh name when taken): one command. Returns
+  /// the name kept ("" when refused, with a message).
+  QString keepPlot(OpenDocument* document, model::PlotSpec spec);
   void setRunning(bool running);
   void forCurrentView(const std::function<void(DiagramView&)>& action);
   bool selectPath(const QStringList& segments);
@@ -168,6 +182,8 @@ class MainWindow : public QMainWindow {
   PropertiesPanel* properties_ = nullptr;
   LibraryPanel* library_ = nullptr;
   ModelTree* modelTree_ = nullptr;
+  VariablesPanel* variables_ = nullptr;
+  OutputsPanel* outputs_ = nullptr;
   QStackedWidget* plotStack_ = nullptr;
   EquationsWindow* equations_ = nullptr;
 
@@ -193,7 +209,7 @@ class MainWindow : public QMainWindow {
   QAction* panTool_ = nullptr;
   QAction* runAction_ = nullptr;
   QAction* run3dAction_ = nullptr;
-  QAction* replayAction_ = nullptr;      ///< the last run in ergon-visual's replay window
+  QAction* replayAction_ = nullptr;  ///< the last run in ergon-visual's replay window
   QAction* cancelAction_ = nullptr;
   QLabel* status_ = nullptr;
   QProgressBar* progress_ = nullptr;

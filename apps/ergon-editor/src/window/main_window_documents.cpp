@@ -21,9 +21,11 @@
 #include "window/main_window.h"
 #include "window/messages_panel.h"
 #include "window/model_tree.h"
+#include "window/outputs_panel.h"
 #include "window/plot_area.h"
 #include "window/properties_panel.h"
 #include "window/recent_files.h"
+#include "window/variables_panel.h"
 
 namespace ergon::editor {
 
@@ -64,20 +66,8 @@ OpenDocument* MainWindow::addDocument(std::unique_ptr<edit::Session> session,
   d->plotsKey = plotsKeyOf(d->session->document());
   d->plots->setModelPlots(d->session->document().plots);
   // A plot made with "New plot" is kept in the document's plots (saved with it).
-  connect(d->plots, &PlotArea::plotMade, this, [this, d](const model::PlotSpec& spec) {
-    std::vector<model::PlotSpec> plots = d->session->document().plots;
-    model::PlotSpec kept = spec;
-    auto taken = [&plots](const std::string& name) {
-      return std::any_of(plots.begin(), plots.end(), [&](const model::PlotSpec& p) { return p.name == name; });
-    };
-    for (int n = 2; taken(kept.name); ++n) kept.name = spec.name + "_" + std::to_string(n);
-    plots.push_back(kept);
-    try {
-      d->session->execute(edit::setPlots({}, plots));
-    } catch (const Error& e) {
-      messages_->addMessage(QString::fromStdString(e.what()), MessagesPanel::Severity::Error);
-    }
-  });
+  connect(d->plots, &PlotArea::plotMade, this,
+          [this, d](const model::PlotSpec& spec) { keepPlot(d, spec); });
   d->listener = d->session->subscribe(
       [this, d](const edit::Change& change) { onDocumentChanged(d, change); });
   documents_.push_back(std::move(document));
@@ -133,6 +123,8 @@ DiagramView* MainWindow::addTab(OpenDocument* document, const edit::ComponentPat
     if (v == currentView())
       properties_->showSelection(&v->session(), v->component(), v->selection());
   });
+  connect(v, &DiagramView::plotVariableRequested, this, &MainWindow::plotVariable);
+  connect(v, &DiagramView::outputRequested, this, &MainWindow::makeOutput);
   connect(v, &DiagramView::openComponentRequested, this,
           [this, v](const QString& id, const QString& ref) { openComponent(v, id, ref); });
   const int index = tabs_->addTab(v, document->displayName());
@@ -351,6 +343,7 @@ void MainWindow::onDocumentChanged(OpenDocument* document, const edit::Change& c
       change.kind == Kind::Document)
     modelTree_->refresh();
   properties_->refresh();
+  if (change.kind == Kind::Component || change.kind == Kind::Document) outputs_->refresh();
 
   // The document's plots: rebuilt when their specifications changed.
   const std::string key = plotsKeyOf(document->session->document());
@@ -375,6 +368,9 @@ void MainWindow::onCurrentTabChanged() {
     properties_->showSelection(nullptr, {}, {});
   }
   if (d) plotStack_->setCurrentWidget(d->plots);
+  // The variables of its last build, and its outputs.
+  variables_->showModel(d ? d->build : nullptr, d ? d->displayName() : QString());
+  outputs_->showDocument(d ? d->session.get() : nullptr);
 }
 
 void MainWindow::updateTitles() {

@@ -1,10 +1,12 @@
 // MainWindow: parameters, builds, equations, runs, plots, and the messages' elements.
 
+#include <algorithm>
 #include <cctype>
 
 #include <QAction>
 #include <QCoreApplication>
 #include <QDir>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
@@ -24,7 +26,9 @@
 #include "window/model_builder.h"
 #include "window/parameters_dialog.h"
 #include "window/plot_area.h"
+#include "window/plot_columns.h"
 #include "window/replay_command.h"
+#include "window/variables_panel.h"
 
 namespace ergon::editor {
 
@@ -63,6 +67,63 @@ void MainWindow::editParameters() {
   if (dialog.exec() == QDialog::Accepted) applyParameters(dialog.parameters());
 }
 
+// Variables: plots and outputs -----------------------------------------------------------
+
+QString MainWindow::keepPlot(OpenDocument* document, model::PlotSpec spec) {
+  // A name no plot of the document has yet.
+  std::vector<model::PlotSpec> plots = document->session->document().plots;
+  auto taken = [&plots](const std::string& name) {
+    return std::any_of(plots.begin(), plots.end(),
+                       [&](const model::PlotSpec& p) { return p.name == name; });
+  };
+  const std::string base = spec.name;
+  for (int n = 2; taken(spec.name); ++n)
+    spec.name = base + "_" + std::to_string(n);
+  plots.push_back(std::move(spec));
+  try {
+    document->session->execute(edit::setPlots({}, plots));
+  } catch (const Error& e) {
+    messages_->addMessage(QString::fromStdString(e.what()), MessagesPanel::Severity::Error);
+    return {};
+  }
+  return QString::fromStdString(plots.back().name);
+}
+
+bool MainWindow::plotVariable(const QString& column) {
+  OpenDocument* d = currentDocument();
+  if (!d || column.isEmpty()) return false;
+  // One series against t, named after the column; shown at once.
+  model::PlotSpec spec;
+  spec.name = edit::freshOutputName(model::Component{}, "plot_" + column.toStdString());
+  spec.title = column.toStdString();
+  spec.xLabel = "t [s]";
+  spec.series.push_back({column.toStdString(), "t", ""});
+  const QString name = keepPlot(d, spec);
+  if (name.isEmpty()) return false;
+  if (PlotWidget* p = d->plots->plot(name)) d->plots->showPlot(p);
+  if (auto* plotsDock = findChild<QDockWidget*>("plotsDock")) plotsDock->raise();
+  return true;
+}
+
+bool MainWindow::makeOutput(const QString& variable) {
+  OpenDocument* d = currentDocument();
+  if (!d || variable.isEmpty()) return false;
+  // Named after the variable; its unit is not known here.
+  const model::Component& top = d->session->document();
+  model::Output output{edit::freshOutputName(top, variable.toStdString()), variable.toStdString(),
+                       ""};
+  try {
+    d->session->execute(edit::addOutput({}, output));
+  } catch (const Error& e) {
+    messages_->addMessage(tr("Make output: %1").arg(QString::fromStdString(e.what())),
+                          MessagesPanel::Severity::Error);
+    return false;
+  }
+  messages_->addMessage(tr("Output %1 = %2 declared (a column of every run, and of ergon run)")
+                            .arg(QString::fromStdString(output.name), variable));
+  return true;
+}
+
 // Build and equations ------------------------------------------------------------------------
 
 bool MainWindow::buildModel() {
@@ -87,6 +148,11 @@ void MainWindow::showEquations() {
 void MainWindow::onBuilt(std::shared_ptr<const dae::BuiltModel> model) {
   // Counts and diagnostics to the messages; the equations window when asked for.
   lastBuild_ = model;
+  if (buildDocument_) {
+    buildDocument_->build = model;
+    if (buildDocument_ == currentDocument())
+      variables_->showModel(model, buildDocument_->displayName());
+  }
   const QString title =
       buildDocument_ ? buildDocument_->displayName() : QString::fromStdString(model->document.name);
   for (const QString& line : buildSummary(*model))
@@ -111,9 +177,23 @@ void MainWindow::onBuilt(std::shared_ptr<const dae::BuiltModel> model) {
 bool MainWindow::startRun(const RunParameters& parameters) {
   OpenDocument* d = currentDocument();
   if (!d) return false;
+  // Variables the open plots show are recorded with the outputs (and named in the messages).
+  RunParameters run = parameters;
+  std::vector<model::PlotSpec> shown;
+  for (PlotWidget* p : d->plots->plots())
+    shown.push_back(p->spec());
+  const std::vector<std::string> needed = variableColumns(d->session->document(), shown);
+  if (!needed.empty() && !run.variables) {
+    run.variables = true;
+    QStringList names;
+    for (const auto& n : needed)
+      names << QString::fromStdString(n);
+    messages_->addMessage(tr("Recording every variable for the plots of %1").arg(names.join(", ")));
+  }
+
   // The run builds and integrates on its worker; the window shows progress meanwhile.
   QString error;
-  if (!run_->start(d->session->document(), QString::fromStdString(d->session->file()), parameters,
+  if (!run_->start(d->session->document(), QString::fromStdString(d->session->file()), run,
                    &error)) {
     messages_->addMessage(error, MessagesPanel::Severity::Error);
     return false;
@@ -182,12 +262,13 @@ void MainWindow::onRunFinished(std::shared_ptr<const sim::SimulationResult> resu
 void MainWindow::replayLastRun() {
   // The run's table goes to a file of this window's (replaced by the next replay).
   if (!lastRun_ || !replayDocument_) return;
-  const QString csv = QDir(QDir::tempPath()).filePath(
-      QString("ergon-replay-%1.csv").arg(QCoreApplication::applicationPid()));
+  const QString csv =
+      QDir(QDir::tempPath())
+          .filePath(QString("ergon-replay-%1.csv").arg(QCoreApplication::applicationPid()));
   QString error;
   if (replayInVisualizer(replayDocument_->session->document(),
-                         QString::fromStdString(replayDocument_->session->file()), lastRun_->table, csv,
-                         &error))
+                         QString::fromStdString(replayDocument_->session->file()), lastRun_->table,
+                         csv, &error))
     messages_->addMessage(tr("3D view: replaying the last run (%1)").arg(csv));
   else
     messages_->addMessage(tr("3D view: %1").arg(error), MessagesPanel::Severity::Warning);
@@ -237,15 +318,18 @@ bool MainWindow::makeComponentFromSelection(const QString& name) {
   std::string base = name.toStdString();
   if (!base.empty()) base[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(base[0])));
   std::string instance;
-  for (int n = 1; instance.empty() || here.findElement(instance); ++n) instance = base + std::to_string(n);
+  for (int n = 1; instance.empty() || here.findElement(instance); ++n)
+    instance = base + std::to_string(n);
   try {
-    v->session().execute(edit::makeComponent(v->component(), selection, name.toStdString(), instance));
+    v->session().execute(
+        edit::makeComponent(v->component(), selection, name.toStdString(), instance));
   } catch (const Error& e) {
     messages_->addMessage(tr("Make component: %1").arg(QString::fromStdString(e.what())),
                           MessagesPanel::Severity::Error);
     return false;
   }
-  messages_->addMessage(tr("Made component %1 (instance %2)").arg(name, QString::fromStdString(instance)));
+  messages_->addMessage(
+      tr("Made component %1 (instance %2)").arg(name, QString::fromStdString(instance)));
   return true;
 }
 

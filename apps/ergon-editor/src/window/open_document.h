@@ -7,6 +7,10 @@
 
 #include "ergon/edit/session.h"
 
+namespace ergon::dae {
+struct BuiltModel;
+}
+
 namespace ergon::editor {
 
 class PlotArea;
@@ -20,6 +24,8 @@ struct OpenDocument {
   long autosavedChanges = 0;  ///< `changes` at the last autosave
   PlotArea* plots = nullptr;  ///< its results (owned by the plot dock's stack)
   std::string plotsKey;       ///< the document plots shown, to see when they change
+  /// Its last build (by Build or a run), whose variables the variables dock lists.
+  std::shared_ptr<const dae::BuiltModel> build;
 
   /// The file name shown in tabs and the title ("robot.bgm", "untitled").
   QString displayName() const;

@@ -110,6 +110,11 @@ QStringList PlotArea::columns() const {
   return list;
 }
 
+void PlotArea::showPlot(PlotWidget* plot) {
+  const int index = tabs_->indexOf(plot);
+  if (index >= 0) tabs_->setCurrentIndex(index);
+}
+
 PlotWidget* PlotArea::currentPlot() const {
   return qobject_cast<PlotWidget*>(tabs_->currentWidget());
 }

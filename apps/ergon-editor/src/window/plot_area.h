@@ -32,6 +32,8 @@ class PlotArea : public QWidget {
   PlotWidget* plot(const QString& name) const;
   /// Columns of the last run ("t" first), for "New plot".
   QStringList columns() const;
+  /// Makes `plot`'s tab the current one.
+  void showPlot(PlotWidget* plot);
   /// The plot of the current tab, or null.
   PlotWidget* currentPlot() const;
   /// Exports the current plot: PNG, SVG or CSV by the file's suffix. False with `error`

@@ -7,6 +7,7 @@
 
 #include "ergon/base/error.h"
 #include "window/component_target.h"
+#include "window/expression_check.h"
 #include "window/value_text.h"
 
 namespace ergon::editor {
@@ -15,6 +16,17 @@ namespace {
 
 // Field keys that are not properties: they edit the element through editElement.
 const QStringList kElementFields{"label", "dim", "inputs", "set"};
+// Properties that are not expressions (names, files, lists): checked by the build.
+const QStringList kTextProperties{"ref", "file", "script", "returns", "signs", "data"};
+// The style of a field whose text is refused.
+const char* const kInvalidStyle = "QLineEdit { background: #ffd6d6; border: 1px solid #c00000; }";
+
+// The message of an expression issue, with the text and a caret under its position.
+QString withCaret(const QString& text, const ExpressionIssue& issue) {
+  QString message = QString::fromStdString(issue.message);
+  if (issue.position < 0) return message;
+  return message + "\n" + text + "\n" + QString(issue.position, ' ') + "^";
+}
 
 QString joined(const std::vector<std::string>& names) {
   QStringList list;
@@ -34,6 +46,13 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent) {
   form_ = new QFormLayout(formHolder);
   form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
   layout->addWidget(formHolder);
+  issue_ = new QLabel(this);
+  issue_->setObjectName("propertyIssue");
+  issue_->setWordWrap(true);
+  issue_->setStyleSheet("color: #b00000;");
+  issue_->setFont(QFont("monospace"));
+  issue_->setVisible(false);
+  layout->addWidget(issue_);
   layout->addStretch(1);
 }
 
@@ -88,6 +107,8 @@ void PropertiesPanel::rebuild() {
     }
   }
   fields_.clear();
+  issue_->clear();
+  issue_->setVisible(false);
 
   const model::Element* e = element();
   if (!e) {
@@ -107,6 +128,7 @@ void PropertiesPanel::rebuild() {
     fields_[key] = edit;
     form_->addRow(label, edit);
     connect(edit, &QLineEdit::editingFinished, this, [this, key] { commit(key); });
+    connect(edit, &QLineEdit::textChanged, this, [this, key] { validate(key); });
   };
   addField("id", tr("Id"));
   form_->addRow(tr("Kind"), new QLabel(QString::fromStdString(model::kindName(e->kind))));
@@ -130,12 +152,82 @@ void PropertiesPanel::refresh() {
     if (!edit->hasFocus()) edit->setText(currentText(*e, key));
 }
 
+QString PropertiesPanel::problemOf(const model::Element& e, const QString& key,
+                                   const QString& text) const {
+  const QString t = text.trimmed();
+  // The id: an identifier no other element of the component has.
+  if (key == "id") {
+    if (!model::isIdentifier(t.toStdString()))
+      return tr("id \"%1\" is not an identifier (a letter or _, then letters, digits, _)").arg(t);
+    const model::Component* c = session_ ? componentAtPath(session_->document(), path_) : nullptr;
+    if (t.toStdString() != e.id && c && c->findElement(t.toStdString()))
+      return tr("id \"%1\" is already used in this component").arg(t);
+    return {};
+  }
+  if (key == "label") return {};
+  if (key == "dim") {
+    bool ok = false;
+    const int dim = t.toInt(&ok);
+    return ok && dim >= 1 ? QString() : tr("vector size must be a positive integer");
+  }
+  if (key == "inputs") {
+    for (const QString& name : t.split(',', Qt::SkipEmptyParts))
+      if (!model::isIdentifier(name.trimmed().toStdString()))
+        return tr("input \"%1\" is not an identifier").arg(name.trimmed());
+    return {};
+  }
+  // Overrides: a JSON object of values, each a number, an expression or an array.
+  if (key == "set") {
+    if (t.isEmpty()) return {};
+    const auto object = model::Value::parse(t.toStdString(), nullptr, false);
+    if (!object.is_object()) return tr("overrides: expected {\"name\": value, ...}");
+    for (const auto& [name, value] : object.items()) {
+      if (!model::isIdentifier(name))
+        return tr("overrides: \"%1\" is not a parameter name").arg(QString::fromStdString(name));
+      const std::string valueText = value.is_string() ? value.get<std::string>() : value.dump();
+      if (auto issue = checkValueSyntax(valueText))
+        return tr("override %1: %2")
+            .arg(QString::fromStdString(name),
+                 withCaret(QString::fromStdString(valueText), *issue));
+    }
+    return {};
+  }
+  // A property: an expression (or a number or array of them); empty removes it.
+  if (t.isEmpty() || kTextProperties.contains(key)) return {};
+  if (auto issue = checkValueSyntax(t.toStdString())) return key + ": " + withCaret(t, *issue);
+  return {};
+}
+
+bool PropertiesPanel::validate(const QString& key) {
+  const model::Element* e = element();
+  QLineEdit* edit = field(key);
+  if (!e || !edit) return false;
+  // The field's colour and tooltip; the first invalid field's message below the form.
+  const QString problem = problemOf(*e, key, edit->text());
+  edit->setProperty("problem", problem);
+  edit->setStyleSheet(problem.isEmpty() ? QString() : QString(kInvalidStyle));
+  edit->setToolTip(problem);
+  QString first;
+  for (const auto& [k, f] : fields_)
+    if (first.isEmpty()) first = f->property("problem").toString();
+  issue_->setText(first);
+  issue_->setVisible(!first.isEmpty());
+  return problem.isEmpty();
+}
+
+QString PropertiesPanel::fieldProblem(const QString& key) const {
+  QLineEdit* edit = field(key);
+  return edit ? edit->property("problem").toString() : QString();
+}
+
 void PropertiesPanel::commit(const QString& key) {
   const model::Element* e = element();
   QLineEdit* edit = field(key);
   if (!e || !edit) return;
   const QString text = edit->text().trimmed();
   if (text == currentText(*e, key)) return;
+  // Invalid text stays in its red field and makes no command.
+  if (!validate(key)) return;
 
   // One command for the field: rename, a property, or the element's other data.
   try {

@@ -1,7 +1,9 @@
 #pragma once
 // The properties dock: the selected element's id, kind and properties as text fields.
 // Each finished edit is one command: renameElement for the id, setElementProperty for a
-// property, editElement for the label, vector size, inputs and overrides.
+// property, editElement for the label, vector size, inputs and overrides. Fields are checked
+// as they are typed (expression syntax with the position, ids, sizes, inputs, overrides): an
+// invalid one turns red with the message below the form, and is never committed.
 
 #include <QWidget>
 #include <map>
@@ -28,6 +30,8 @@ class PropertiesPanel : public QWidget {
   const std::string& elementId() const { return elementId_; }
   /// The field of "id", "label", "dim", "inputs", "set" or a property key (null if absent).
   QLineEdit* field(const QString& key) const;
+  /// What is wrong with field `key`'s text now ("" when it is valid or absent).
+  QString fieldProblem(const QString& key) const;
 
  Q_SIGNALS:
   void message(const QString& text);
@@ -37,6 +41,10 @@ class PropertiesPanel : public QWidget {
  private:
   void rebuild();
   void commit(const QString& key);
+  /// Checks field `key`'s text and marks the field (red, tooltip, message below).
+  bool validate(const QString& key);
+  /// What is wrong with `text` as the value of field `key` of `element` ("" when valid).
+  QString problemOf(const model::Element& element, const QString& key, const QString& text) const;
   QString currentText(const model::Element& element, const QString& key) const;
   const model::Element* element() const;
 
@@ -47,6 +55,7 @@ class PropertiesPanel : public QWidget {
   int selectedCount_ = 0;
   QFormLayout* form_ = nullptr;
   QLabel* summary_ = nullptr;
+  QLabel* issue_ = nullptr;  ///< the message of the first invalid field, with a caret
   std::map<QString, QLineEdit*> fields_;
 };
 

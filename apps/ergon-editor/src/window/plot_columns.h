@@ -1,0 +1,17 @@
+#pragma once
+// Which columns the plots of a document need from a run: "t", the declared outputs, and
+// variables by hierarchical name ("mass.f"), which a run records only when asked.
+
+#include <string>
+#include <vector>
+
+#include "ergon/model/document.h"
+
+namespace ergon::editor {
+
+/// The columns of `plots` (x and y of every series) that are neither "t" nor an output
+/// of `document`: the variables a run must record for them, in first-use order.
+std::vector<std::string> variableColumns(const model::Component& document,
+                                         const std::vector<model::PlotSpec>& plots);
+
+}  // namespace ergon::editor

@@ -1,0 +1,259 @@
+#include "window/variables_panel.h"
+
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenu>
+#include <QPushButton>
+#include <QTreeWidget>
+#include <QTreeWidgetItemIterator>
+#include <QVBoxLayout>
+#include <functional>
+#include <map>
+
+namespace ergon::editor {
+
+namespace {
+
+constexpr int kColumnRole = Qt::UserRole + 1;    // QString: the result column ("" for groups)
+constexpr int kVariableRole = Qt::UserRole + 2;  // QString: the variable ("" for an output)
+
+// The kind of a flat unknown as the user reads it.
+QString kindText(dae::UnknownRole role) {
+  switch (role) {
+    case dae::UnknownRole::Effort:
+      return QStringLiteral("effort");
+    case dae::UnknownRole::Flow:
+      return QStringLiteral("flow");
+    case dae::UnknownRole::State:
+      return QStringLiteral("state");
+    case dae::UnknownRole::Signal:
+      break;
+  }
+  return QStringLiteral("signal");
+}
+
+// The segments of a hierarchical name: "cell1.spring.q" -> cell1, spring, q (dots inside
+// brackets, which names do not have today, stay in their segment).
+QStringList segmentsOf(const QString& name) {
+  QStringList parts;
+  QString part;
+  int depth = 0;
+  for (QChar c : name) {
+    if (c == '[') ++depth;
+    if (c == ']') --depth;
+    if (c == '.' && depth == 0) {
+      parts << part;
+      part.clear();
+    } else {
+      part += c;
+    }
+  }
+  parts << part;
+  return parts;
+}
+
+}  // namespace
+
+VariablesPanel::VariablesPanel(QWidget* parent) : QWidget(parent) {
+  // Search field and buttons above the tree, a summary below.
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(2, 2, 2, 2);
+  auto* row = new QHBoxLayout;
+  search_ = new QLineEdit(this);
+  search_->setObjectName("variablesSearch");
+  search_->setPlaceholderText(tr("Search variables"));
+  search_->setClearButtonEnabled(true);
+  row->addWidget(search_, 1);
+  plot_ = new QPushButton(tr("Plot"), this);
+  plot_->setObjectName("plotVariableButton");
+  plot_->setToolTip(tr("Plot the selected variable against t (it is recorded at the next run)"));
+  output_ = new QPushButton(tr("Make output"), this);
+  output_->setObjectName("makeOutputButton");
+  output_->setToolTip(tr("Declare the selected variable as a model output (one undo step)"));
+  auto* refresh = new QPushButton(tr("Refresh"), this);
+  refresh->setObjectName("refreshVariablesButton");
+  refresh->setToolTip(tr("Build the document again to list its variables"));
+  row->addWidget(plot_);
+  row->addWidget(output_);
+  row->addWidget(refresh);
+  layout->addLayout(row);
+  tree_ = new QTreeWidget(this);
+  tree_->setObjectName("variablesTree");
+  tree_->setColumnCount(3);
+  tree_->setHeaderLabels({tr("Variable"), tr("Kind"), tr("Unit")});
+  tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+  tree_->setContextMenuPolicy(Qt::CustomContextMenu);
+  layout->addWidget(tree_, 1);
+  summary_ = new QLabel(this);
+  summary_->setWordWrap(true);
+  layout->addWidget(summary_);
+
+  // What the widgets do.
+  connect(search_, &QLineEdit::textChanged, this, [this] { applyFilter(); });
+  connect(plot_, &QPushButton::clicked, this, &VariablesPanel::plotSelected);
+  connect(output_, &QPushButton::clicked, this, &VariablesPanel::makeOutputOfSelected);
+  connect(refresh, &QPushButton::clicked, this, &VariablesPanel::buildRequested);
+  connect(tree_, &QTreeWidget::itemDoubleClicked, this, [this](QTreeWidgetItem* item) {
+    const QString column = item->data(0, kColumnRole).toString();
+    if (!column.isEmpty()) Q_EMIT plotRequested(column);
+  });
+  connect(tree_, &QTreeWidget::itemSelectionChanged, this, [this] {
+    QTreeWidgetItem* item = tree_->currentItem();
+    plot_->setEnabled(!selectedColumn().isEmpty());
+    output_->setEnabled(item && !item->data(0, kVariableRole).toString().isEmpty());
+  });
+  connect(tree_, &QTreeWidget::customContextMenuRequested, this, [this](const QPoint& at) {
+    QTreeWidgetItem* item = tree_->itemAt(at);
+    if (!item || item->data(0, kColumnRole).toString().isEmpty()) return;
+    tree_->setCurrentItem(item);
+    QMenu menu(this);
+    menu.addAction(tr("Plot %1").arg(selectedColumn()), this, &VariablesPanel::plotSelected);
+    if (!item->data(0, kVariableRole).toString().isEmpty())
+      menu.addAction(tr("Make output of %1").arg(item->data(0, kVariableRole).toString()), this,
+                     &VariablesPanel::makeOutputOfSelected);
+    menu.exec(tree_->viewport()->mapToGlobal(at));
+  });
+  showModel(nullptr, {});
+}
+
+void VariablesPanel::showModel(std::shared_ptr<const dae::BuiltModel> model, const QString& title) {
+  model_ = std::move(model);
+  fill();
+  if (!model_) {
+    summary_->setText(title.isEmpty() ? tr("No document")
+                                      : tr("%1: build it (Model > Build or Refresh) or run it to "
+                                           "list its variables")
+                                            .arg(title));
+    return;
+  }
+  summary_->setText(tr("%1: %2 variables, %3 outputs (last build)")
+                        .arg(title)
+                        .arg(model_->flat.system.unknowns.size())
+                        .arg(model_->outputNames.size()));
+}
+
+void VariablesPanel::fill() {
+  // The declared outputs, then the variables by element.
+  tree_->clear();
+  plot_->setEnabled(false);
+  output_->setEnabled(false);
+  if (!model_) return;
+  std::map<std::string, const model::Output*> outputOfVariable;  // unit of "spring.q"
+  auto* outputs = new QTreeWidgetItem(tree_, {tr("Outputs")});
+  for (const auto& name : model_->outputNames) {
+    const model::Output* declared = nullptr;
+    for (const auto& o : model_->document.outputs)
+      if (o.name == name) declared = &o;
+    auto* item = new QTreeWidgetItem(
+        outputs, {QString::fromStdString(name), tr("output"),
+                  declared ? QString::fromStdString(declared->unit) : QString()});
+    item->setData(0, kColumnRole, QString::fromStdString(name));
+    if (declared) {
+      item->setToolTip(0, QString::fromStdString(name + " = " + declared->expr));
+      outputOfVariable[declared->expr] = declared;
+    }
+  }
+
+  // Every flat unknown under its element's item (made on the way).
+  auto* variables = new QTreeWidgetItem(tree_, {tr("Variables")});
+  std::map<QString, QTreeWidgetItem*> groups;  // "cell1.spring" -> its item
+  for (const auto& unknown : model_->flat.system.unknowns) {
+    const QString name = QString::fromStdString(unknown.name);
+    const QStringList parts = segmentsOf(name);
+    QTreeWidgetItem* parent = variables;
+    QString prefix;
+    for (int i = 0; i + 1 < parts.size(); ++i) {
+      prefix += (i ? "." : "") + parts[i];
+      auto found = groups.find(prefix);
+      if (found == groups.end())
+        found = groups.emplace(prefix, new QTreeWidgetItem(parent, {parts[i]})).first;
+      parent = found->second;
+    }
+    auto unit = outputOfVariable.find(unknown.name);
+    auto* item = new QTreeWidgetItem(
+        parent,
+        {parts.back(), kindText(unknown.role),
+         unit != outputOfVariable.end() ? QString::fromStdString(unit->second->unit) : QString()});
+    item->setData(0, kColumnRole, name);
+    item->setData(0, kVariableRole, name);
+    item->setToolTip(
+        0, name + (unknown.element.empty()
+                       ? QString()
+                       : tr(" (element %1)").arg(QString::fromStdString(unknown.element))));
+  }
+  outputs->setExpanded(true);
+  variables->setExpanded(true);
+  applyFilter();
+}
+
+void VariablesPanel::setFilter(const QString& text) {
+  search_->setText(text);
+  applyFilter();
+}
+
+void VariablesPanel::applyFilter() {
+  // A leaf shows when its name holds the text; a group when one of its children shows.
+  const QString text = search_->text().trimmed();
+  std::function<bool(QTreeWidgetItem*)> filter = [&](QTreeWidgetItem* item) {
+    const QString column = item->data(0, kColumnRole).toString();
+    bool visible = false;
+    if (!column.isEmpty()) visible = text.isEmpty() || column.contains(text, Qt::CaseInsensitive);
+    for (int i = 0; i < item->childCount(); ++i)
+      visible = filter(item->child(i)) || visible;
+    item->setHidden(!visible && item->parent() != nullptr);
+    if (!text.isEmpty() && item->childCount() > 0) item->setExpanded(visible);
+    return visible;
+  };
+  for (int i = 0; i < tree_->topLevelItemCount(); ++i)
+    filter(tree_->topLevelItem(i));
+}
+
+QTreeWidgetItem* VariablesPanel::findVariable(const QString& name) const {
+  for (QTreeWidgetItemIterator it(tree_); *it; ++it)
+    if ((*it)->data(0, kColumnRole).toString() == name) return *it;
+  return nullptr;
+}
+
+bool VariablesPanel::selectVariable(const QString& name) {
+  QTreeWidgetItem* item = findVariable(name);
+  if (!item) return false;
+  tree_->setCurrentItem(item);
+  tree_->scrollToItem(item);
+  return true;
+}
+
+QStringList VariablesPanel::visibleVariables() const {
+  QStringList names;
+  for (QTreeWidgetItemIterator it(tree_); *it; ++it) {
+    bool shown = true;
+    for (QTreeWidgetItem* i = *it; i && shown; i = i->parent())
+      shown = !i->isHidden();
+    const QString column = (*it)->data(0, kColumnRole).toString();
+    if (shown && !column.isEmpty()) names << column;
+  }
+  return names;
+}
+
+QString VariablesPanel::selectedColumn() const {
+  QTreeWidgetItem* item = tree_->currentItem();
+  return item ? item->data(0, kColumnRole).toString() : QString();
+}
+
+bool VariablesPanel::plotSelected() {
+  const QString column = selectedColumn();
+  if (column.isEmpty()) return false;
+  Q_EMIT plotRequested(column);
+  return true;
+}
+
+bool VariablesPanel::makeOutputOfSelected() {
+  QTreeWidgetItem* item = tree_->currentItem();
+  const QString variable = item ? item->data(0, kVariableRole).toString() : QString();
+  if (variable.isEmpty()) return false;
+  Q_EMIT outputRequested(variable);
+  return true;
+}
+
+}  // namespace ergon::editor

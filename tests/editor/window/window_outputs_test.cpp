@@ -1,0 +1,235 @@
+// Outputs and variables through the window: an output declared from the canvas's context
+// menu, saved, and written by `ergon run`; a variable plotted from the variables dock and
+// recorded by the next run; the outputs dock's edits as undo steps; a plot whose column no
+// run has says so.
+
+#include <QApplication>
+#include <QContextMenuEvent>
+#include <QMenu>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTreeWidget>
+#include <QtTest>
+#include <cmath>
+
+#include "canvas/diagram_scene.h"
+#include "canvas/element_item.h"
+#include "ergon/base/file_io.h"
+#include "ergon_process.h"
+#include "window/messages_panel.h"
+#include "window/outputs_panel.h"
+#include "window/plot_area.h"
+#include "window/variables_panel.h"
+#include "window_test_support.h"
+
+using namespace ergon;
+using namespace ergon::editor;
+
+namespace {
+
+// The mass-spring-damper of the example (m = 1, k = 4, b = 0.4, F0 = 2 from t = 0, at rest
+// at t = 0): x'' + 0.4 x' + 4 x = 2. With a = b/(2m) = 0.2 and wd = sqrt(k/m - a^2):
+// x(t) = F0/k (1 - e^(-a t) (cos wd t + a/wd sin wd t)), v(t) = F0/(m wd) e^(-a t) sin wd t.
+constexpr double kA = 0.2;
+const double kWd = std::sqrt(4.0 - kA * kA);
+double exactPosition(double t) {
+  return 0.5 * (1.0 - std::exp(-kA * t) * (std::cos(kWd * t) + kA / kWd * std::sin(kWd * t)));
+}
+double exactVelocity(double t) {
+  return 2.0 / kWd * std::exp(-kA * t) * std::sin(kWd * t);
+}
+
+// Opens the context menu at the centre of element `id` as a right click does, and
+// triggers its entry starting with `entry`. False when the menu or the entry is missing.
+bool triggerContextEntry(DiagramView& view, const std::string& id, const QString& entry) {
+  ElementItem* item = view.diagramScene().elementItem(id);
+  if (!item) return false;
+  view.centerOn(item);
+  const QPoint at = view.mapFromScene(item->sceneBoundingRect().center());
+  QContextMenuEvent event(QContextMenuEvent::Mouse, at, view.viewport()->mapToGlobal(at));
+  QApplication::sendEvent(view.viewport(), &event);
+  QAction* chosen = nullptr;
+  QMenu* shown = nullptr;
+  for (QMenu* menu : view.findChildren<QMenu*>()) {
+    for (QAction* a : menu->actions())
+      if (a->text().startsWith(entry)) {
+        chosen = a;
+        shown = menu;
+      }
+  }
+  if (!chosen) return false;
+  chosen->trigger();
+  shown->close();
+  return true;
+}
+
+// The output of the document named `name`, or null.
+const model::Output* outputNamed(const model::Component& c, const std::string& name) {
+  for (const auto& o : c.outputs)
+    if (o.name == name) return &o;
+  return nullptr;
+}
+
+}  // namespace
+
+class WindowOutputsTest : public QObject {
+  Q_OBJECT
+ private Q_SLOTS:
+  void initTestCase() { editor::test::useTestSettings(); }
+
+  // The example without outputs: `ergon run` refuses it. "Make output of flow" on the mass
+  // declares mass.f; saved, `ergon run` writes its column, the analytic velocity.
+  void outputByContextMenuThenErgonRun() {
+    QTemporaryDir dir;
+    MainWindow window(editor::test::quietOptions(dir.filePath("recovery")));
+    window.show();
+    QVERIFY2(window.openFile(editor::test::massSpringDamperExample()),
+             qPrintable(window.lastError()));
+    DiagramView* view = window.currentView();
+    edit::Session& session = view->session();
+
+    // Remove the three outputs in the outputs dock (one undo step each).
+    OutputsPanel* outputs = window.outputs();
+    QCOMPARE(outputs->table()->rowCount(), 3);
+    const size_t history = session.historySize();
+    while (outputs->table()->rowCount() > 0)
+      QVERIFY(outputs->removeOutput(0));
+    QCOMPARE(session.historySize(), history + 3);
+    const QString bare = dir.filePath("bare.bgm");
+    QVERIFY(window.saveAs(bare));
+    ergon::test::ProcessResult refused =
+        ergon::test::runErgon({"run", bare.toStdString(), "--t-end", "1"});
+    QVERIFY(refused.status != 0);
+
+    // The context menu on the mass: plot and output entries for its bond's flow and its state.
+    QVERIFY(triggerContextEntry(*view, "mass", "Make output of flow (mass.f)"));
+    const model::Output* declared = outputNamed(session.document(), "mass_f");
+    QVERIFY(declared);
+    QCOMPARE(QString::fromStdString(declared->expr), QString("mass.f"));
+    QCOMPARE(session.undoText(), std::string("Add output 'mass_f'"));
+    QCOMPARE(outputs->table()->rowCount(), 1);
+    QCOMPARE(outputs->table()->item(0, 1)->text(), QString("mass.f"));
+
+    // Saved and run by the command line: a column mass_f with the analytic velocity.
+    const QString file = dir.filePath("declared.bgm");
+    QVERIFY(window.saveAs(file));
+    const std::string csv = dir.filePath("out.csv").toStdString();
+    ergon::test::ProcessResult run = ergon::test::runErgon(
+        {"run", file.toStdString(), "--t-end", "5", "--step", "0.5", "--out", csv});
+    QVERIFY2(run.status == 0, run.err.c_str());
+    const QStringList lines = QString::fromStdString(readFile(csv)).trimmed().split('\n');
+    QCOMPARE(lines.size(), 1 + 11);
+    QCOMPARE(lines[0], QString("t,mass_f"));
+    for (int i = 1; i < lines.size(); ++i) {
+      const QStringList cells = lines[i].split(',');
+      QCOMPARE(cells.size(), 2);
+      const double t = cells[0].toDouble(), v = cells[1].toDouble();
+      QVERIFY2(std::abs(v - exactVelocity(t)) < 1e-5,
+               qPrintable(QString("t = %1: %2 vs %3").arg(t).arg(v).arg(exactVelocity(t))));
+    }
+  }
+
+  // Build, find spring.q in the variables dock, press Plot: a plot that says no run is
+  // there yet; the run records the variable for it (the analytic position); Make output from
+  // the dock declares mass.p.
+  void plotFromTheVariablesDock() {
+    QTemporaryDir dir;
+    MainWindow window(editor::test::quietOptions(dir.filePath("recovery")));
+    window.show();
+    QVERIFY2(window.openFile(editor::test::massSpringDamperExample()),
+             qPrintable(window.lastError()));
+    edit::Session& session = *window.currentSession();
+    VariablesPanel* variables = window.variables();
+    QVERIFY(variables->visibleVariables().isEmpty());
+
+    // Build: every variable of the flat model, the outputs first; the search narrows.
+    QSignalSpy built(&window, &MainWindow::buildFinished);
+    QVERIFY(window.buildModel());
+    QVERIFY(built.wait(60000));
+    QCOMPARE(built.first().first().toBool(), true);
+    const QStringList all = variables->visibleVariables();
+    for (const char* name : {"x", "velocity", "energy", "spring.q", "mass.p", "mass.f", "force.e"})
+      QVERIFY2(all.contains(name), name);
+    QCOMPARE(variables->findVariable("spring.q")->text(1), QString("state"));
+    QCOMPARE(variables->findVariable("mass.f")->text(1), QString("flow"));
+    QCOMPARE(variables->findVariable("spring.q")->text(2), QString("m"));  // output x's unit
+    variables->setFilter("SPRING");
+    const QStringList found = variables->visibleVariables();
+    QVERIFY(found.contains("spring.q"));
+    QVERIFY(!found.contains("mass.p"));
+    for (const QString& name : found)
+      QVERIFY2(name.contains("spring"), qPrintable(name));
+
+    // Plot it with the dock's button: one undo step, a plot waiting for a run.
+    QVERIFY(variables->selectVariable("spring.q"));
+    const size_t history = session.historySize();
+    QTest::mouseClick(variables->findChild<QPushButton*>("plotVariableButton"), Qt::LeftButton);
+    QCOMPARE(session.historySize(), history + 1);
+    PlotArea* plots = window.plotArea();
+    PlotWidget* plot = plots->plot("plot_spring_q");
+    QVERIFY(plot);
+    QCOMPARE(plots->currentPlot(), plot);
+    QVERIFY(plot->message().contains("No run yet"));
+
+    // A run records it: the analytic position.
+    RunParameters params = defaultRunParameters(session.document());
+    params.tEnd = 5.0;
+    params.step = 0.05;
+    QSignalSpy finished(&window, &MainWindow::runFinished);
+    QVERIFY(window.startRun(params));
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(plot->graphCount(), 1);
+    QVERIFY(plot->message().isEmpty());
+    const auto points = plot->graphData(0);
+    QCOMPARE(points.size(), size_t(101));
+    for (const auto& [t, x] : points)
+      QVERIFY2(std::abs(x - exactPosition(t)) < 1e-5, qPrintable(QString::number(t)));
+
+    // Make output from the dock.
+    variables->setFilter("");
+    QVERIFY(variables->selectVariable("mass.p"));
+    QTest::mouseClick(variables->findChild<QPushButton*>("makeOutputButton"), Qt::LeftButton);
+    QVERIFY(outputNamed(session.document(), "mass_p"));
+  }
+
+  // The outputs dock: a rename is one step and the plots follow; an invalid name is
+  // refused with a message and makes no step. A plot of a column no run has says so.
+  void outputsDockAndMissingColumns() {
+    QTemporaryDir dir;
+    MainWindow window(editor::test::quietOptions(dir.filePath("recovery")));
+    QVERIFY2(window.openFile(editor::test::massSpringDamperExample()),
+             qPrintable(window.lastError()));
+    edit::Session& session = *window.currentSession();
+    session.execute(edit::setPlots({}, {{"motion", "", "", "", {{"x", "t", ""}}},
+                                        {"ghost", "", "", "", {{"nothing.here", "t", ""}}}}));
+    OutputsPanel* outputs = window.outputs();
+
+    const size_t history = session.historySize();
+    QVERIFY(outputs->setCell(0, 0, "position"));
+    QCOMPARE(session.historySize(), history + 1);
+    QCOMPARE(session.document().plots[0].series[0].y, std::string("position"));
+    QVERIFY(!outputs->setCell(0, 0, "not a name"));
+    QCOMPARE(session.historySize(), history + 1);
+    QCOMPARE(outputs->table()->item(0, 0)->text(), QString("position"));
+    QVERIFY(window.messages()->messages().last().contains("is not an identifier"));
+
+    // The run records every variable (the ghost plot asks for one); the ghost's is not there.
+    RunParameters params = defaultRunParameters(session.document());
+    params.tEnd = 1.0;
+    params.step = 0.1;
+    QSignalSpy finished(&window, &MainWindow::runFinished);
+    QVERIFY(window.startRun(params));
+    QVERIFY(finished.wait(60000));
+    PlotWidget* motion = window.plotArea()->plot("motion");
+    PlotWidget* ghost = window.plotArea()->plot("ghost");
+    QVERIFY(motion && ghost);
+    QCOMPARE(motion->graphCount(), 1);
+    QVERIFY(motion->message().isEmpty());
+    QCOMPARE(ghost->graphCount(), 0);
+    QVERIFY2(ghost->message().contains("no column \"nothing.here\""), qPrintable(ghost->message()));
+  }
+};
+
+QTEST_MAIN(WindowOutputsTest)
+#include "window_outputs_test.moc"

@@ -1,0 +1,105 @@
+// Inline validation in the properties dock: what is typed is checked as it is typed (red
+// field, message with a caret under the position); invalid text is never committed, so it
+// makes no undo step and the document keeps its value.
+
+#include <QLabel>
+#include <QLineEdit>
+#include <QtTest>
+
+#include "window/properties_panel.h"
+#include "window_test_support.h"
+
+using namespace ergon;
+using namespace ergon::editor;
+
+class WindowValidationTest : public QObject {
+  Q_OBJECT
+ private Q_SLOTS:
+  void initTestCase() { test::useTestSettings(); }
+
+  // "1/(k" for the spring's C: refused inline at character 5, no step; "1/(2*k)": one step.
+  void invalidExpressionRefusedInline() {
+    QTemporaryDir dir;
+    MainWindow window(test::quietOptions(dir.filePath("recovery")));
+    window.show();
+    QVERIFY2(window.openFile(test::massSpringDamperExample()), qPrintable(window.lastError()));
+    edit::Session& session = *window.currentSession();
+    window.currentView()->selectElement("spring");
+    PropertiesPanel* panel = window.properties();
+    QCOMPARE(panel->elementId(), std::string("spring"));
+    QLineEdit* c = panel->field("C");
+    QVERIFY(c);
+    const size_t history = session.historySize();
+
+    // Typed key by key: the field turns red with the parser's message and a caret.
+    c->setFocus();
+    c->selectAll();
+    QTest::keyClicks(c, "1/(k");
+    const QString problem = panel->fieldProblem("C");
+    QVERIFY2(problem.startsWith("C: at character 5:"), qPrintable(problem));
+    QVERIFY(c->styleSheet().contains("background"));
+    auto* issue = panel->findChild<QLabel*>("propertyIssue");
+    QVERIFY(issue && !issue->isHidden());
+    QVERIFY2(issue->text().endsWith("1/(k\n    ^"), qPrintable(issue->text()));
+
+    // Enter commits nothing: the document keeps 1/k, no undo step.
+    QTest::keyClick(c, Qt::Key_Return);
+    QCOMPARE(session.historySize(), history);
+    const model::Element* spring = session.document().findElement("spring");
+    QCOMPARE(QString::fromStdString(spring->properties.at("C").get<std::string>()), QString("1/k"));
+    QCOMPARE(c->text(), QString("1/(k"));
+
+    // Corrected, it is valid again and Enter makes one step.
+    QTest::keyClicks(c, "*2)");
+    QVERIFY(panel->fieldProblem("C").isEmpty());
+    QVERIFY(c->styleSheet().isEmpty());
+    QVERIFY(issue->isHidden());
+    QTest::keyClick(c, Qt::Key_Return);
+    QCOMPARE(session.historySize(), history + 1);
+    spring = session.document().findElement("spring");
+    QCOMPARE(QString::fromStdString(spring->properties.at("C").get<std::string>()),
+             QString("1/(k*2)"));
+  }
+
+  // A taken id, a negative size and malformed overrides: each refused inline, no step.
+  void idsSizesAndInputs() {
+    QTemporaryDir dir;
+    MainWindow window(test::quietOptions(dir.filePath("recovery")));
+    window.show();
+    QVERIFY2(window.openFile(test::massSpringDamperExample()), qPrintable(window.lastError()));
+    edit::Session& session = *window.currentSession();
+    window.currentView()->selectElement("spring");
+    PropertiesPanel* panel = window.properties();
+    const size_t history = session.historySize();
+
+    struct Case {
+      const char* key;
+      const char* text;
+      const char* problem;
+    };
+    for (const Case& k : {Case{"id", "mass", "id \"mass\" is already used in this component"},
+                          Case{"id", "2x", "is not an identifier"},
+                          Case{"dim", "-1", "vector size must be a positive integer"},
+                          Case{"inputs", "a, b c", "input \"b c\" is not an identifier"}}) {
+      QLineEdit* field = panel->field(k.key);
+      QVERIFY2(field, k.key);
+      field->setFocus();
+      field->selectAll();
+      QTest::keyClicks(field, k.text);
+      QVERIFY2(panel->fieldProblem(k.key).contains(k.problem),
+               qPrintable(panel->fieldProblem(k.key)));
+      QTest::keyClick(field, Qt::Key_Return);
+      QCOMPARE(session.historySize(), history);
+      // Escape the field with the document's value again.
+      field->setText(field == panel->field("id")    ? "spring"
+                     : field == panel->field("dim") ? "1"
+                                                    : "");
+      QVERIFY(panel->fieldProblem(k.key).isEmpty());
+    }
+    QVERIFY(session.document().findElement("spring"));
+    QCOMPARE(session.document().findElement("spring")->dim, 1);
+  }
+};
+
+QTEST_MAIN(WindowValidationTest)
+#include "window_validation_test.moc"
