@@ -1,6 +1,7 @@
 // Hostile input to the .bgm reader: JSON nested far too deep, definitions nested past their
-// limit, very many definitions, and names long enough to swamp a message. Each is refused
-// (or read) with a clear message naming the file and the place, never by a crash or a hang.
+// limit, very many definitions, names long enough to swamp a message, unusual valid JSON. Each
+// is refused (or read) with a clear message naming the file and the place, never by a crash or
+// a hang.
 
 #include <gtest/gtest.h>
 
@@ -120,6 +121,33 @@ TEST(InputLimits, LongNamesAreQuotedInPart) {
       head + R"("bonds": [{"from": "1)" + longName + R"(", "to": "x"}]})";
   message = expectInputError([&] { parseComponent(badEndpoint, kFile); }, {"is not an endpoint"});
   EXPECT_LT(message.size(), 400u);
+}
+
+// ---------------------------------------------------------------------------------------
+// Unusual but valid JSON
+// ---------------------------------------------------------------------------------------
+
+// What JSON allows and nlohmann reads is read the same: a UTF-8 byte order mark is skipped, an
+// integer beyond 64 bits is the nearest double (2^64 exactly), a repeated key keeps its last
+// value, and the text ends at a NUL byte after the document.
+TEST(InputLimits, UnusualValidJsonIsReadAsNlohmannReadsIt) {
+  const std::string text = std::string("\xEF\xBB\xBF") +
+                           R"({"format": "ergon-bgm", "version": 1, "elements": [)"
+                           R"({"id": "c", "kind": "C", "C": 1, "C": 18446744073709551616,)"
+                           R"( "position": [1, 2], "position": [-0.5, 3e-400]}]})" +
+                           std::string("\0 not read", 11);
+  const Component c = parseComponent(text, kFile);
+  ASSERT_EQ(c.elements.size(), 1u);
+  const Element& e = c.elements[0];
+  ASSERT_TRUE(e.properties.at("C").is_number_float());
+  EXPECT_EQ(e.properties.at("C").get<double>(), 18446744073709551616.0);
+  EXPECT_EQ(e.position.x, -0.5);
+  EXPECT_EQ(e.position.y, 0.0);
+  // The canonical text has the double and no trace of the mark or of what followed the NUL.
+  const std::string canonical = serializeComponent(c);
+  EXPECT_NE(canonical.find("\"C\": 1.8446744073709552e+19"), std::string::npos) << canonical;
+  EXPECT_EQ(canonical.rfind("{", 0), 0u);
+  EXPECT_EQ(canonical.find("not read"), std::string::npos);
 }
 
 }  // namespace
