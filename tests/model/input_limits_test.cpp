@@ -135,7 +135,7 @@ TEST(InputLimits, UnusualValidJsonIsReadAsNlohmannReadsIt) {
                            R"({"format": "ergon-bgm", "version": 1, "elements": [)"
                            R"({"id": "c", "kind": "C", "C": 1, "C": 18446744073709551616,)"
                            R"( "position": [1, 2], "position": [-0.5, 3e-400]}]})" +
-                           std::string("\0 not read", 11);
+                           std::string("\0 not read", 10);
   const Component c = parseComponent(text, kFile);
   ASSERT_EQ(c.elements.size(), 1u);
   const Element& e = c.elements[0];
