@@ -15,15 +15,19 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkSphereSource.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkTransform.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <set>
+#include <utility>
 
 #include "ergon/base/error.h"
 #include "ergon/geometry/mesh.h"
@@ -114,9 +118,12 @@ RobotView::RobotView(const scene::Scene& scene, int width, int height, bool offs
   renderer_->SetBackground(bg.x(), bg.y(), bg.z());
 
   // One actor per part: its mesh, colour and opacity; placed through a user matrix.
+  std::vector<geometry::BoundingBox> partBoxes;
   for (const scene::Part& part : scene.parts) {
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    mapper->SetInputData(toPolyData(scene::partMeshWithWarnings(part, warnings_)));
+    const geometry::TriangleMesh mesh = scene::partMeshWithWarnings(part, warnings_);
+    partBoxes.push_back(mesh.boundingBox());
+    mapper->SetInputData(toPolyData(mesh));
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
     actor->GetProperty()->SetColor(part.colour.x(), part.colour.y(), part.colour.z());
@@ -150,6 +157,62 @@ RobotView::RobotView(const scene::Scene& scene, int width, int height, bool offs
     c->GetCaptionTextProperty()->SetFontSize(14);
   }
   renderer_->AddActor(axes_);
+
+  // What the robot can occupy, for the camera, the grid and the marker's size.
+  reach_ = scene::reachOf(scene, partBoxes);
+  const double size = std::max(reach_.all.diagonal(), 1e-3);  // [m]
+
+  // The tip marker: a sphere of 1.2 % of the reach, in a colour of its own.
+  auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+  sphere->SetRadius(0.012 * size);
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(16);
+  auto sphereMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  sphereMapper->SetInputConnection(sphere->GetOutputPort());
+  tipMarker_ = vtkSmartPointer<vtkActor>::New();
+  tipMarker_->SetMapper(sphereMapper);
+  tipMarker_->GetProperty()->SetColor(kTipColour[0], kTipColour[1], kTipColour[2]);
+  tipMarker_->GetProperty()->SetAmbient(0.5);
+  renderer_->AddActor(tipMarker_);
+
+  // The ground grid: lines in the floor plane under the reach (lowered by 0.1 % of the reach,
+  // so that they never fight with the base's bottom face for depth), and its spacing as text.
+  grid_ = scene::groundGrid(scene, reach_);
+  const Eigen::Vector3d below = -1e-3 * size * grid_.u.cross(grid_.v);
+  auto gridPoints = vtkSmartPointer<vtkPoints>::New();
+  auto gridLines = vtkSmartPointer<vtkCellArray>::New();
+  const double half = 0.5 * (grid_.lines - 1) * grid_.spacing;
+  for (int k = 0; k < grid_.lines; ++k) {
+    const double offset = -half + k * grid_.spacing;
+    for (const auto& [along, across] : {std::pair(grid_.u, grid_.v), std::pair(grid_.v, grid_.u)}) {
+      const Eigen::Vector3d a = grid_.centre + below + offset * across - half * along;
+      const Eigen::Vector3d b = grid_.centre + below + offset * across + half * along;
+      const vtkIdType ids[2] = {gridPoints->InsertNextPoint(a.data()),
+                                gridPoints->InsertNextPoint(b.data())};
+      gridLines->InsertNextCell(2, ids);
+    }
+  }
+  auto gridData = vtkSmartPointer<vtkPolyData>::New();
+  gridData->SetPoints(gridPoints);
+  gridData->SetLines(gridLines);
+  auto gridMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  gridMapper->SetInputData(gridData);
+  gridActor_ = vtkSmartPointer<vtkActor>::New();
+  gridActor_->SetMapper(gridMapper);
+  gridActor_->GetProperty()->SetColor(kGridColour[0], kGridColour[1], kGridColour[2]);
+  gridActor_->GetProperty()->SetLineWidth(1.0);
+  gridActor_->GetProperty()->LightingOff();
+  renderer_->AddActor(gridActor_);
+  char spacing[64];
+  std::snprintf(spacing, sizeof spacing, "grid: %g m squares", grid_.spacing);
+  gridText_ = vtkSmartPointer<vtkTextActor>::New();
+  gridText_->SetInput(spacing);
+  gridText_->GetTextProperty()->SetFontSize(14);
+  gridText_->GetTextProperty()->SetColor(0.75, 0.78, 0.85);
+  gridText_->GetTextProperty()->SetJustificationToRight();
+  gridText_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  gridText_->GetPositionCoordinate()->SetValue(0.99, 0.02);
+  renderer_->AddActor2D(gridText_);
 
   // The tip trail: line segments through the tip positions, hidden until asked for.
   trailPoints_ = vtkSmartPointer<vtkPoints>::New();
@@ -223,6 +286,9 @@ vtkRenderer* RobotView::renderer() const {
 }
 
 void RobotView::setPose(const scene::Pose& pose) {
+  // The tip marker follows the tip.
+  if (tipMarker_)
+    tipMarker_->SetPosition(pose.tipInScene.x(), pose.tipInScene.y(), pose.tipInScene.z());
   // Links whose joint is outside its limits.
   std::set<int> flagged;
   for (const scene::LimitViolation& v : pose.outsideLimits)
@@ -297,17 +363,26 @@ void RobotView::setText(const std::string& text) {
 }
 
 void RobotView::resetCamera() {
-  vtkCamera* camera = renderer_->GetActiveCamera();
+  // The script's direction (or the front right, above: base x, -y, z), framing the reach.
+  scene::Camera direction;
   if (scene_.camera) {
-    const scene::Camera& c = *scene_.camera;
-    camera->SetPosition(c.position.data());
-    camera->SetFocalPoint(c.focalPoint.data());
-    camera->SetViewUp(c.viewUp.data());
-    camera->SetViewAngle(c.viewAngle);
-    renderer_->ResetCameraClippingRange();
+    direction = *scene_.camera;
   } else {
-    renderer_->ResetCamera();
+    const Eigen::Matrix3d r = scene_.baseInScene.linear();
+    direction.focalPoint = Eigen::Vector3d::Zero();
+    direction.position = r * Eigen::Vector3d(1.0, -1.3, 0.8);
+    direction.viewUp = r * Eigen::Vector3d::UnitZ();
+    direction.viewAngle = 30.0;
   }
+  const int* size = window_->GetSize();
+  const double aspect = size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 4.0 / 3.0;
+  const scene::View view = scene::frame(reach_.points, direction, aspect);
+  vtkCamera* camera = renderer_->GetActiveCamera();
+  camera->SetPosition(view.position.data());
+  camera->SetFocalPoint(view.focalPoint.data());
+  camera->SetViewUp(view.viewUp.data());
+  camera->SetViewAngle(view.viewAngle);
+  renderer_->ResetCameraClippingRange();
 }
 
 void RobotView::render() {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "ergon/scene/framing.h"
 #include "ergon/scene/pose.h"
 #include "ergon/scene/scene.h"
 
@@ -32,6 +33,10 @@ namespace ergon::visual {
 inline constexpr double kLimitRed[3] = {1.0, 0.0, 0.0};
 /// The colour [RGB in 0..1] of the tip trail.
 inline constexpr double kTrailColour[3] = {1.0, 0.85, 0.1};
+/// The colour [RGB in 0..1] of the tip marker (a sphere at the tip).
+inline constexpr double kTipColour[3] = {0.1, 0.85, 1.0};
+/// The colour [RGB in 0..1] of the ground grid's lines.
+inline constexpr double kGridColour[3] = {0.40, 0.43, 0.50};
 /// The colour [RGB in 0..1] of the warnings shown at the top of the window.
 inline constexpr double kWarningColour[3] = {1.0, 0.8, 0.2};
 /// The most points the tip trail keeps (past it the older half is dropped).
@@ -72,8 +77,14 @@ class RobotView {
   void setText(const std::string& text);
   /// The warnings of reading the parts' meshes, one line each ("script:line: part NAME: ...").
   const std::vector<std::string>& warnings() const { return warnings_; }
-  /// The script's camera (or, without one, a view framing every part).
+  /// The default view: from the direction of the script's camera (with its up and view
+  /// angle; without one, from the front right and above), framing the robot at home and over
+  /// its reach (scene::reachOf, scene::frame).
   void resetCamera();
+  /// What the robot can occupy [m], scene coordinates.
+  const scene::Reach& reach() const { return reach_; }
+  /// The ground grid under it (drawn, with its spacing in the lower right corner).
+  const scene::Grid& grid() const { return grid_; }
   /// Renders one frame.
   void render();
   /// Renders and writes the window's image to `file` (PNG). Returns the time taken [ms].
@@ -98,6 +109,11 @@ class RobotView {
   vtkSmartPointer<vtkActor> trailActor_;
   vtkSmartPointer<vtkTextActor> text_;
   vtkSmartPointer<vtkTextActor> warningText_;  // the warnings, top left
+  vtkSmartPointer<vtkActor> tipMarker_;        // a sphere at the tip
+  vtkSmartPointer<vtkActor> gridActor_;        // the ground grid's lines
+  vtkSmartPointer<vtkTextActor> gridText_;     // its spacing, lower right
+  scene::Reach reach_;
+  scene::Grid grid_;
   std::vector<std::string> warnings_;
 };
 

@@ -5,4 +5,5 @@ ergon_add_library(scene
     src/script_parser.cpp
     src/pose.cpp
     src/part_mesh.cpp
+    src/framing.cpp
   DEPS Ergon::geometry Eigen3::Eigen)

@@ -6,4 +6,5 @@ ergon_add_test(scene_tests
     pose_test.cpp
     part_mesh_test.cpp
     robot_script_test.cpp
+    framing_test.cpp
   DEPS Ergon::scene)

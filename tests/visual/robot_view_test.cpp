@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 
@@ -78,6 +79,61 @@ TEST(RobotView, JointOutsideItsLimitsIsRedAndNamed) {
   std::cout << "[ info ] pure red pixels: outside the limits " << red << ", within " << redWithin
             << "\n";
   EXPECT_GT(red, redWithin + 300);
+}
+
+// Pixels of the tip marker's colour (RobotView's kTipColour: 26, 217, 255, lit: any shade
+// whose blue clearly leads red).
+int tipPixels(const Image& image) {
+  int n = 0;
+  for (int y = kTextRows; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const unsigned char* p = image.at(x, y);
+      n += p[2] > 120 && p[1] > 90 && p[0] < p[2] / 3;
+    }
+  return n;
+}
+
+// The window's fraction [0..1] of rows (bottom first) and columns in which the robot's parts
+// leave the background, i.e. its extent on screen; the grid is left out by its colour.
+double robotExtent(const Image& image) {
+  int top = -1, bottom = image.height, left = image.width, right = -1;
+  for (int y = kTextRows; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const unsigned char* p = image.at(x, y);
+      // Lit parts are brighter than the grid lines (102, 110, 128) and the background.
+      if (p[0] + p[1] + p[2] < 3 * 140) continue;
+      top = std::max(top, y);
+      bottom = std::min(bottom, y);
+      left = std::min(left, x);
+      right = std::max(right, x);
+    }
+  if (top < 0) return 0.0;
+  return std::max(static_cast<double>(top - bottom) / image.height,
+                  static_cast<double>(right - left) / image.width);
+}
+
+// The default view of the robot at 800x600: framed on its home pose and reach, so that along
+// the paper's trajectory the tip marker stays in the picture and the robot is not a speck.
+TEST(RobotView, TheDefaultViewFramesTheRobotAndShowsTheTip) {
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  ScratchDir dir("framing");
+  int fewestTip = 1 << 30;
+  double smallest = 1.0;
+  for (double t : {0.0, 2.5, 5.0, 7.5, 10.0}) {
+    const std::vector<double> q = trajectoryEq3(t);
+    const std::string joints =
+        std::to_string(q[0]) + "," + std::to_string(q[1]) + "," + std::to_string(q[2]);
+    const std::string file = dir.file("eq3-" + std::to_string(static_cast<int>(t * 10)) + ".png");
+    const auto [status, output] = snapshot(dir, file, joints);
+    ASSERT_EQ(status, 0) << output;
+    const Image image = readPng(file);
+    fewestTip = std::min(fewestTip, tipPixels(image));
+    smallest = std::min(smallest, robotExtent(image));
+  }
+  std::cout << "[ info ] along Eq. 3: tip marker at least " << fewestTip
+            << " pixels; robot at least " << smallest << " of the window across\n";
+  EXPECT_GT(fewestTip, 100);  // a visible marker, never outside the picture
+  EXPECT_GT(smallest, 0.2);   // the robot spans more than a fifth of the window
 }
 
 }  // namespace
