@@ -31,10 +31,12 @@ Coupling::Event Coupling::poll(std::chrono::milliseconds timeout) {
       return Event::Step;
     case ipc::VisualEventKind::Goodbye:
       out_ << "disconnected: the simulation said goodbye after " << steps_ << " steps" << std::endl;
+      summarizeLimits();
       return Event::Ended;
     case ipc::VisualEventKind::Disconnected:
       out_ << "disconnected: " << (e.message.empty() ? "simulation gone" : e.message) << " after "
            << steps_ << " steps" << std::endl;
+      summarizeLimits();
       return Event::Ended;
     case ipc::VisualEventKind::ProtocolError:
     case ipc::VisualEventKind::PeerError:
@@ -72,7 +74,7 @@ bool Coupling::handshake(const ipc::VisualEvent& e) {
     slots.push_back(found);
     sent[static_cast<std::size_t>(found)] = true;
   }
-  // Only the tip coordinates in the base frame can be returned.
+  // The tip coordinates in the base frame, and the number of joints outside their limits.
   std::vector<int> axes;
   for (const std::string& name : e.returnNames) {
     if (name == "px")
@@ -81,8 +83,10 @@ bool Coupling::handshake(const ipc::VisualEvent& e) {
       axes.push_back(1);
     else if (name == "pz")
       axes.push_back(2);
+    else if (name == "limits")
+      axes.push_back(kLimitsSlot);
     else
-      return refuse("cannot compute returned value '" + name + "' (only px, py, pz)");
+      return refuse("cannot compute returned value '" + name + "' (only px, py, pz, limits)");
   }
   const ipc::Status s = endpoint_.accept();
   if (!s.ok()) {
@@ -116,12 +120,14 @@ void Coupling::step(const ipc::VisualEvent& e) {
     return;
   }
   for (std::size_t i = 0; i < returnAxes_.size(); ++i)
-    reply_[i] = pose_.tipInBase[returnAxes_[i]];
+    reply_[i] = returnAxes_[i] == kLimitsSlot ? static_cast<double>(pose_.outsideLimits.size())
+                                              : pose_.tipInBase[returnAxes_[i]];
   const ipc::Status s = endpoint_.reply(e.seq, e.t, reply_);
   if (!s.ok()) err_ << "ergon-visual: " << s.message() << std::endl;
   joints_ = std::move(joints);
   t_ = e.t;
   ++steps_;
+  stepsOutside_ += pose_.outsideLimits.empty() ? 0 : 1;
   reportLimits(e.t);
 }
 
@@ -141,6 +147,12 @@ void Coupling::reportLimits(double t) {
       err_ << "ergon-visual: t = " << t << " s: joint " << i + 1 << " '" << scene_.joints[i].name
            << "' is back within its limits" << std::endl;
   outside_ = now;
+}
+
+void Coupling::summarizeLimits() {
+  if (stepsOutside_ > 0)
+    err_ << "ergon-visual: " << stepsOutside_ << " of " << steps_
+         << " steps had a joint outside its limits" << std::endl;
 }
 
 void Coupling::goodbye() {

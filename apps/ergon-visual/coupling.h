@@ -1,7 +1,8 @@
 #pragma once
 // Coupling: the visualizer's side of a session with a simulation (docs/protocol.md). Answers
 // the handshake and every STEP with the tip in the base frame from scene::poseAt, at once
-// (never waiting for rendering), and reports joints outside their limits.
+// (never waiting for rendering), and reports joints outside their limits: on stderr as they
+// go out and at the end, and as the returned value "limits" when the simulation asks for it.
 
 #include <chrono>
 #include <cstdint>
@@ -59,19 +60,25 @@ class Coupling {
   void step(const ipc::VisualEvent& e);
   // Prints a warning for every joint that has just gone outside its limits.
   void reportLimits(double t);
+  // At the end of a session: how many steps had a joint outside its limits (when any did).
+  void summarizeLimits();
+
+  // The returnAxes_ entry of the returned value "limits".
+  static constexpr int kLimitsSlot = -1;
 
   const scene::Scene& scene_;
   std::ostream& out_;
   std::ostream& err_;
   ipc::VisualEndpoint endpoint_;
   std::vector<int> jointSlots_;  // (dim n) the script joint (0-based) of each sent value
-  std::vector<int> returnAxes_;  // (dim m) 0, 1, 2 for px, py, pz
+  std::vector<int> returnAxes_;  // (dim m) 0, 1, 2 for px, py, pz; kLimitsSlot for limits
   std::vector<double> reply_;    // (dim m) reused
   std::vector<double> joints_;
   std::vector<bool> outside_;  // (dim n) joint i outside its limits at the last step
   scene::Pose pose_;
   double t_ = 0.0;
   std::uint64_t steps_ = 0;
+  std::uint64_t stepsOutside_ = 0;  // steps with a joint outside its limits
 };
 
 }  // namespace ergon::visual

@@ -212,6 +212,32 @@ TEST(Coupling, JointOutsideItsLimitsIsNamedOnce) {
   EXPECT_NE(out.find("'d3' is back within its limits"), std::string::npos) << out;
 }
 
+// The returned value "limits": how many joints are outside their limits at each step, so
+// that a run can record them as a column; a summary on stderr at the end.
+TEST(Coupling, LimitsIsAReturnedValue) {
+  ScratchDir dir("limits-returned");
+  SimulationEndpoint sim;
+  Visualizer vis(coupledArgs(sim.directory()), dir.file("out.txt"));
+  ASSERT_TRUE(sim.open(10s).ok());
+  ASSERT_TRUE(sim.handshake({"theta1", "theta2", "d3"}, {"px", "py", "pz", "limits"}, 5s).ok());
+  std::vector<double> tip;
+  // Within, d3 outside, theta2 and d3 outside, on the limits exactly, within again.
+  const std::vector<std::pair<std::vector<double>, double>> cases{
+      {{0, 0, 0}, 0}, {{0, 0, 0.3}, 1}, {{0, 2, 0.3}, 2}, {{0, kPi / 2, 0.2}, 0}, {{0, 0, 0}, 0}};
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    ASSERT_TRUE(sim.exchange(0.1 * k, cases[k].first, tip, 2000ms).ok()) << vis.output();
+    ASSERT_EQ(tip.size(), 4u);
+    EXPECT_EQ(tip[3], cases[k].second) << "step " << k;
+    const std::vector<double>& q = cases[k].first;
+    EXPECT_NEAR((Eigen::Vector3d(tip[0], tip[1], tip[2]) - tipEq2(q[0], q[1], q[2])).norm(), 0.0,
+                1e-9);
+  }
+  EXPECT_TRUE(sim.goodbye(1s).ok());
+  ASSERT_EQ(vis.wait(10000), 0) << vis.output();
+  EXPECT_NE(vis.output().find("2 of 5 steps had a joint outside its limits"), std::string::npos)
+      << vis.output();
+}
+
 TEST(Coupling, SnapshotsAtRequestedTimes) {
   if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
   ScratchDir dir("snapat");
