@@ -1,11 +1,11 @@
 // Reading a .bgm model file: the text of the chain of N mass-spring-damper cells
 // (tests/bench/chain_model.h, written by serializeComponent) parsed into a model::Component.
 //   model_read_benchmark [--sizes=10,1000,10000] [Google Benchmark options]
-//   model_read_benchmark --parse-only FILE.bgm   (reads FILE, parses it once, prints the counts
-//                                                  and the parse's wall-clock time [s] and
-//                                                  exits: the first parse in a process, and the
-//                                                  process whose peak RSS `/usr/bin/time -v`
-//                                                  measures)
+//   model_read_benchmark --parse-only FILE.bgm   (loads FILE once with loadComponentFile, as
+//                                                  `ergon` does, prints the counts and the
+//                                                  load's wall-clock time [s] and exits: the
+//                                                  first load in a process, and the process
+//                                                  whose peak RSS `/usr/bin/time -v` measures)
 // Benchmark ModelRead/N: parseComponent of the N-cell text held in memory (no file I/O).
 // Counters: the text's size [bytes] and its throughput [bytes/s]. A failed parse makes the
 // exit status 1.
@@ -20,7 +20,6 @@
 #include <vector>
 
 #include "chain_model.h"
-#include "ergon/base/file_io.h"
 #include "ergon/model/bgm_file.h"
 
 namespace {
@@ -81,12 +80,11 @@ int main(int argc, char** argv) {
   // Parse one file and stop: nothing else in the process (for its peak RSS).
   if (argc == 3 && std::string(argv[1]) == "--parse-only") {
     try {
-      const std::string text = readFile(argv[2]);
       const auto start = std::chrono::steady_clock::now();
-      const model::Component c = model::parseComponent(text, argv[2]);
-      const std::chrono::duration<double> parse = std::chrono::steady_clock::now() - start;
-      std::printf("%zu elements, %zu bonds, %zu definitions; parse %.4f s\n", c.elements.size(),
-                  c.bonds.size(), c.definitions.size(), parse.count());
+      const model::Component c = model::loadComponentFile(argv[2]);
+      const std::chrono::duration<double> load = std::chrono::steady_clock::now() - start;
+      std::printf("%zu elements, %zu bonds, %zu definitions; read and parsed in %.4f s\n",
+                  c.elements.size(), c.bonds.size(), c.definitions.size(), load.count());
       return 0;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "model_read_benchmark: %s\n", e.what());

@@ -634,7 +634,11 @@ std::string serializeComponent(const Component& component) {
 }
 
 Component loadComponentFile(const std::string& path) {
-  return parseComponent(readFile(path), path);
+  // Room for simdjson's padding after the text, so that it is parsed in place: the buffer is
+  // moved once here, and the file's text is not held twice while the document is read.
+  std::string text = readFile(path);
+  text.reserve(text.size() + detail::kJsonPadding);
+  return parseComponent(text, path);
 }
 
 void saveComponentFile(const Component& component, const std::string& path) {

@@ -120,16 +120,17 @@ JsonDocument::JsonDocument(const std::string& text, const std::string& fileName)
   // simdjson counts the levels that hold a value: one more than kMaxJsonDepth lets through
   // every text within the limit, and the few beyond it that end in an empty array or object
   // at level kMaxJsonDepth + 1, which the tape tells.
-  auto parse = [&](std::string_view json) {
+  // `padded`: the text's buffer has simdjson's padding after it, so no copy is needed.
+  auto parse = [&](std::string_view json, bool padded) {
     if (parser_.allocate(std::max<size_t>(json.size(), simdjson::dom::MINIMAL_DOCUMENT_CAPACITY),
                          kMaxJsonDepth + 1) != simdjson::SUCCESS)
       return simdjson::MEMALLOC;
-    simdjson::error_code e = parser_.parse(json.data(), json.size()).get(root_);
+    simdjson::error_code e = parser_.parse(json.data(), json.size(), !padded).get(root_);
     if (e == simdjson::SUCCESS && nestingDepth(parser_.doc) > kMaxJsonDepth)
       e = simdjson::DEPTH_ERROR;
     return e;
   };
-  simdjson::error_code error = parse(body);
+  simdjson::error_code error = parse(body, text.capacity() - text.size() >= kJsonPadding);
   if (error == simdjson::SUCCESS) return;
 
   // Refused: nlohmann's message and place, as the reader has always given them.
@@ -138,7 +139,7 @@ JsonDocument::JsonDocument(const std::string& text, const std::string& fileName)
   // nlohmann reads it: an integer beyond 64 bits (a double there) or a NUL byte after the
   // value (the end of nlohmann's input) is all that can differ.
   const std::string rewritten = asSimdjsonReadsIt(body);
-  error = parse(rewritten);  // the parser keeps its own copy of the text
+  error = parse(rewritten, false);  // the parser keeps its own copy of the text
   if (error == simdjson::SUCCESS) return;
   throw InputError(fileName + ": malformed JSON: " + simdjson::error_message(error));
 }

@@ -12,12 +12,17 @@
 
 namespace ergon::model::detail {
 
+/// Spare capacity [bytes] after a text's end that lets JsonDocument read the text in place
+/// (simdjson reads up to this far past the end); with less, it parses a padded copy.
+constexpr size_t kJsonPadding = simdjson::SIMDJSON_PADDING;
+
 /// One parsed text. Its values are views into the parser's memory: keep the document alive
 /// while they are read.
 class JsonDocument {
  public:
-  /// Parses `text`; throws InputError naming `fileName` and the place for a malformed text or
-  /// one nested deeper than kMaxJsonDepth.
+  /// Parses `text` (in place when its capacity leaves kJsonPadding bytes after its end); throws
+  /// InputError naming `fileName` and the place for a malformed text or one nested deeper than
+  /// kMaxJsonDepth.
   JsonDocument(const std::string& text, const std::string& fileName);
   JsonDocument(const JsonDocument&) = delete;
   JsonDocument& operator=(const JsonDocument&) = delete;
