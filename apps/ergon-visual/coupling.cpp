@@ -152,7 +152,7 @@ void Coupling::reportLimits(double t) {
 void Coupling::summarizeLimits() {
   if (stepsOutside_ > 0)
     err_ << "ergon-visual: " << stepsOutside_ << " of " << steps_
-         << " steps had a joint outside its limits" << std::endl;
+         << " steps had a joint out of its limits" << std::endl;
 }
 
 void Coupling::goodbye() {

@@ -5,6 +5,8 @@
 #include <vtkCamera.h>
 #include <vtkCaptionActor2D.h>
 #include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkIdTypeArray.h>
 #include <vtkLight.h>
 #include <vtkMatrix4x4.h>
 #include <vtkPNGWriter.h>
@@ -76,22 +78,39 @@ constexpr double kDefaultBackground[3] = {0.12, 0.13, 0.16};
 }  // namespace
 
 vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh) {
-  // Points and triangles as they are.
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.vertices.size()));
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
-    points->SetPoint(static_cast<vtkIdType>(i), mesh.vertices[i].data());
-  auto cells = vtkSmartPointer<vtkCellArray>::New();
-  cells->AllocateExact(static_cast<vtkIdType>(mesh.triangles.size()),
-                       static_cast<vtkIdType>(3 * mesh.triangles.size()));
-  for (const std::array<int, 3>& tri : mesh.triangles) {
-    const vtkIdType ids[3] = {tri[0], tri[1], tri[2]};
-    cells->InsertNextCell(3, ids);
+  // Points as floats (what the renderer uploads) and triangles as one offsets and one
+  // connectivity array, filled in bulk.
+  auto coordinates = vtkSmartPointer<vtkFloatArray>::New();
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(static_cast<vtkIdType>(mesh.vertices.size()));
+  float* xyz = coordinates->GetPointer(0);
+  for (const Eigen::Vector3d& v : mesh.vertices) {
+    *xyz++ = static_cast<float>(v.x());
+    *xyz++ = static_cast<float>(v.y());
+    *xyz++ = static_cast<float>(v.z());
   }
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(coordinates);
+  const auto triangles = static_cast<vtkIdType>(mesh.triangles.size());
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  offsets->SetNumberOfTuples(triangles + 1);
+  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  connectivity->SetNumberOfTuples(3 * triangles);
+  vtkIdType* offset = offsets->GetPointer(0);
+  vtkIdType* ids = connectivity->GetPointer(0);
+  for (vtkIdType t = 0; t <= triangles; ++t)
+    offset[t] = 3 * t;
+  for (const std::array<int, 3>& tri : mesh.triangles) {
+    *ids++ = tri[0];
+    *ids++ = tri[1];
+    *ids++ = tri[2];
+  }
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(offsets, connectivity);
   auto raw = vtkSmartPointer<vtkPolyData>::New();
   raw->SetPoints(points);
   raw->SetPolys(cells);
+  if (mesh.triangles.size() > kSmoothedTriangles) return raw;
 
   // Normals: smooth across shallow edges, split at sharp ones; orientation as in the mesh.
   auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
@@ -397,6 +416,7 @@ double RobotView::writeSnapshot(const std::string& file) {
   grab->SetInput(window_);
   grab->SetInputBufferTypeToRGB();
   grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();  // just rendered: a second render would double the time
   grab->Update();
   // Write to a temporary name, then rename: a reader never sees a half-written file.
   const std::string partial = file + ".part";

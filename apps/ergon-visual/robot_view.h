@@ -42,8 +42,14 @@ inline constexpr double kWarningColour[3] = {1.0, 0.8, 0.2};
 /// The most points the tip trail keeps (past it the older half is dropped).
 inline constexpr std::size_t kTrailPoints = 200000;
 
-/// A vtkPolyData (points and triangles) holding `mesh`, with point normals for smooth shading
-/// of round parts and sharp edges kept (feature angle 30°).
+/// Meshes with more triangles than this are shaded flat (each triangle by its own normal,
+/// which the renderer derives itself) instead of smoothed: computing split normals for a
+/// million triangles took longer than reading them.
+inline constexpr std::size_t kSmoothedTriangles = 200000;
+
+/// A vtkPolyData (points as floats, triangles) holding `mesh`; up to kSmoothedTriangles
+/// triangles with point normals for smooth shading of round parts and sharp edges kept
+/// (feature angle 30°), above that without normals (flat shading).
 vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh);
 
 /// The VTK scene of one robot. Reads every part's mesh when made (InputError naming the

@@ -234,7 +234,7 @@ TEST(Coupling, LimitsIsAReturnedValue) {
   }
   EXPECT_TRUE(sim.goodbye(1s).ok());
   ASSERT_EQ(vis.wait(10000), 0) << vis.output();
-  EXPECT_NE(vis.output().find("2 of 5 steps had a joint outside its limits"), std::string::npos)
+  EXPECT_NE(vis.output().find("2 of 5 steps had a joint out of its limits"), std::string::npos)
       << vis.output();
 }
 

@@ -14,10 +14,13 @@
 
 #include "ergon/base/display.h"
 #include "ergon/geometry/primitives.h"
+#include "ergon/geometry/stl_reader.h"
 #include "ergon/geometry/stl_writer.h"
 #include "ergon/scene/pose.h"
 #include "ergon/scene/script_parser.h"
 #include "robot_view.h"
+
+#include <vtkPolyData.h>
 
 namespace {
 
@@ -44,7 +47,8 @@ void timeFrames(const char* what, const ergon::scene::Scene& scene, int frames) 
   }
   std::sort(ms.begin(), ms.end());
   double mean = 0.0;
-  for (double m : ms) mean += m / static_cast<double>(ms.size());
+  for (double m : ms)
+    mean += m / static_cast<double>(ms.size());
   std::printf("| %s | %d | %.2f | %.2f | %.2f |\n", what, frames, ms[ms.size() / 2],
               ms[std::min(ms.size() - 1, ms.size() * 99 / 100)], mean);
 }
@@ -68,17 +72,43 @@ int main(int argc, char** argv) {
   timeFrames("RRP robot (5 STL parts)", robot, frames);
 
   // One part of a million triangles: 1000 meridians x 501 rings.
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ergon-frame-benchmark";
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "ergon-frame-benchmark";
   std::filesystem::create_directories(dir);
   const ergon::geometry::TriangleMesh sphere = ergon::geometry::makeSphere(0.1, 1000, 501);
   ergon::geometry::writeBinaryStl(sphere, (dir / "sphere.stl").string());
-  const std::string script = "robot ball\njoint 1 revolute axis 0 0 1 point 0 0 0\n"
-                             "part ball file sphere.stl link 1 colour 0.8 0.8 0.85 opacity 1\n"
-                             "tip 0 0 0.1\n";
+  const std::string script =
+      "robot ball\njoint 1 revolute axis 0 0 1 point 0 0 0\n"
+      "part ball file sphere.stl link 1 colour 0.8 0.8 0.85 opacity 1\n"
+      "tip 0 0 0.1\n";
   const ergon::scene::Scene big = ergon::scene::parseScriptText(script, "sphere.visual", dir);
   char name[64];
   std::snprintf(name, sizeof name, "one part, %zu triangles", sphere.triangles.size());
   timeFrames(name, big, frames);
+
+  // The first frame of the big part, by stage, against the read alone (what `ergon massprops`
+  // reads): the STL read (readStl), the whole view (read, VTK data, normals), the first render.
+  {
+    const auto t0 = Clock::now();
+    const ergon::geometry::TriangleMesh read =
+        ergon::geometry::readStl((dir / "sphere.stl").string());
+    const auto t1 = Clock::now();
+    const auto polyData = ergon::visual::toPolyData(read);
+    const auto t2 = Clock::now();
+    ergon::visual::RobotView view(big, 800, 600, true);
+    const auto t3 = Clock::now();
+    view.render();
+    const auto t4 = Clock::now();
+    auto ms = [](Clock::time_point a, Clock::time_point b) {
+      return std::chrono::duration<double, std::milli>(b - a).count();
+    };
+    std::printf(
+        "\nfirst frame of the %zu-triangle part [ms]: readStl %.0f; toPolyData %.0f; "
+        "RobotView (read + VTK data + grid) %.0f; first render %.0f; view + render %.0f "
+        "= %.2f x the read (%lld VTK cells)\n",
+        read.triangles.size(), ms(t0, t1), ms(t1, t2), ms(t2, t3), ms(t3, t4), ms(t2, t4),
+        ms(t2, t4) / ms(t0, t1), static_cast<long long>(polyData->GetNumberOfCells()));
+  }
   std::filesystem::remove_all(dir);
   return 0;
 }
