@@ -2,7 +2,8 @@
 // Private: a read-only view of one value in a parsed JSON text (a simdjson DOM element), with
 // the meaning nlohmann::ordered_json gives the same text: in an object whose key repeats, the
 // key keeps its first place and takes its last value; a number without fraction or exponent
-// is an unsigned integer when it has no sign, a signed one when it has.
+// is an unsigned integer when it has no sign, a signed one when it has (except "-0": the tape
+// keeps no sign of a zero, so it reads as the unsigned 0; its value and its text are the same).
 
 #include <cstdint>
 #include <string>
