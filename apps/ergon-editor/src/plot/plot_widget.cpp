@@ -20,7 +20,16 @@ namespace {
 struct GraphColumns {
   QString xColumn;
   QString yColumn;
+  int run = -1;  ///< index of the run it draws
+  int x = -1;    ///< column indices in the run's table
+  int y = -1;
 };
+
+// Index of `name` in `columns`, -1 when absent.
+int columnIndex(const std::vector<std::string>& columns, const std::string& name) {
+  auto it = std::find(columns.begin(), columns.end(), name);
+  return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
+}
 
 // Legend text of a series: its label, or its column name.
 QString seriesLabel(const model::PlotSeries& series) {
@@ -85,6 +94,7 @@ void PlotWidget::Impl::addCurves(const NamedRun& run, int runIndex) {
       keys << x;
       values << y;
     }
+    // (a table still growing is drawn against t as a graph; a run's end redraws it whole)
     const bool increasing = std::is_sorted(keys.begin(), keys.end());
 
     // The plottable, its pen and legend text.
@@ -100,7 +110,9 @@ void PlotWidget::Impl::addCurves(const NamedRun& run, int runIndex) {
     }
     plottable->setPen(seriesPen(static_cast<int>(s), runIndex));
     plottable->setName(seriesLabel(series) + QStringLiteral(" \u2014 ") + run.name);
-    columns.push_back({QString::fromStdString(series.x), QString::fromStdString(series.y)});
+    columns.push_back({QString::fromStdString(series.x), QString::fromStdString(series.y), runIndex,
+                       columnIndex(run.table->columns, series.x),
+                       columnIndex(run.table->columns, series.y)});
   }
 }
 
@@ -203,6 +215,41 @@ void PlotWidget::clearRuns() {
   impl_->runs.clear();
   impl_->rebuild();
   impl_->readout->clear();
+}
+
+void PlotWidget::appendRows(const QString& name, std::size_t firstRow) {
+  // The plottables of that run get the new rows' points.
+  for (size_t r = 0; r < impl_->runs.size(); ++r) {
+    const NamedRun& run = impl_->runs[r];
+    if (run.name != name || !run.table) continue;
+    const auto& rows = run.table->rows;
+    for (int i = 0; i < impl_->plot->plottableCount(); ++i) {
+      const auto k = static_cast<size_t>(i);
+      if (k >= impl_->columns.size() || impl_->columns[k].run != static_cast<int>(r)) continue;
+      const GraphColumns& c = impl_->columns[k];
+      if (c.x < 0 || c.y < 0) continue;
+      QVector<double> keys, values;
+      for (size_t row = firstRow; row < rows.size(); ++row) {
+        keys << rows[row][static_cast<size_t>(c.x)];
+        values << rows[row][static_cast<size_t>(c.y)];
+      }
+      if (auto* graph = qobject_cast<QCPGraph*>(impl_->plot->plottable(i))) {
+        graph->addData(keys, values, true);
+      } else if (auto* curve = qobject_cast<QCPCurve*>(impl_->plot->plottable(i))) {
+        QVector<double> order;
+        for (size_t row = firstRow; row < rows.size(); ++row)
+          order << static_cast<double>(row);
+        curve->addData(order, keys, values, true);
+      }
+    }
+  }
+  impl_->updateLabels();
+  impl_->fitView();
+}
+
+void PlotWidget::finishRun(const QString& name) {
+  (void)name;
+  impl_->rebuild();
 }
 
 int PlotWidget::graphCount() const {

@@ -36,6 +36,11 @@ class PlotWidget : public QWidget {
   /// note in notes()). Runs stay overlaid until clearRuns().
   void addRun(const NamedRun& run);
   void clearRuns();
+  /// Draws rows [firstRow, end) of run `name`'s table, which has grown since addRun (a run
+  /// streaming its rows).
+  void appendRows(const QString& name, std::size_t firstRow);
+  /// Redraws run `name` whole, now that its table is complete.
+  void finishRun(const QString& name);
   int graphCount() const;
   /// The (x, y) data of graph `index`, in drawing order (tests check the plotted series).
   std::vector<std::pair<double, double>> graphData(int index) const;

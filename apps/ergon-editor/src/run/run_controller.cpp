@@ -2,6 +2,8 @@
 
 #include <atomic>
 #include <functional>
+#include <iterator>
+#include <memory>
 #include <thread>
 
 #include "run/document_copy.h"
@@ -67,6 +69,25 @@ bool RunController::start(const model::Component& document, const QString& file,
       if (current()) Q_EMIT modelBuilt(model);
     });
   };
+  // The rows come in batches to a table of the GUI thread's, which the result then holds.
+  auto live = std::make_shared<sim::SimulationResult>();
+  auto liveTable = std::shared_ptr<const sim::ResultTable>(live, &live->table);
+  events.columns = [=](const std::vector<std::string>& columns) {
+    post([=] {
+      live->table.columns = columns;
+      Q_EMIT started(liveTable, runName);
+    });
+  };
+  events.rows = [=](std::vector<std::vector<double>> rows) {
+    auto batch = std::make_shared<std::vector<std::vector<double>>>(std::move(rows));
+    post([=] {
+      const std::size_t first = live->table.rows.size();
+      auto& kept = live->table.rows;
+      kept.insert(kept.end(), std::make_move_iterator(batch->begin()),
+                  std::make_move_iterator(batch->end()));
+      Q_EMIT rowsAdded(first, runName);
+    });
+  };
   events.progress = [=](double t, double tEnd) {
     post([=] {
       if (current()) Q_EMIT progress(t, tEnd);
@@ -76,7 +97,15 @@ bool RunController::start(const model::Component& document, const QString& file,
   events.finished = [=](std::shared_ptr<const sim::SimulationResult> result) {
     post([=] {
       if (current()) impl_->active = false;
-      Q_EMIT finished(result, runName);
+      // The streamed table with the run's status, statistics and notes.
+      live->run = result->run;
+      live->notes = result->notes;
+      live->rowCount = result->rowCount;
+      live->lastTime = result->lastTime;
+      live->solveSeconds = result->solveSeconds;
+      if (live->table.columns.empty()) live->table.columns = result->table.columns;
+      if (live->table.rows.empty()) live->table.rows = result->table.rows;
+      Q_EMIT finished(live, runName);
     });
   };
   events.failed = [=](const QString& text) {

@@ -52,12 +52,18 @@ class RunController : public QObject {
  Q_SIGNALS:
   /// Build finished: counts and diagnostics, one line each.
   void built(const QStringList& lines);
+  /// The run's table, when its columns are known: rows are added to it as the run makes
+  /// them (rowsAdded), and finished() delivers the result that holds it.
+  void started(std::shared_ptr<const ergon::sim::ResultTable> table, const QString& runName);
+  /// Rows [first, table->rows.size()) of the started table are new.
+  void rowsAdded(std::size_t first, const QString& runName);
   /// The run's built model (after built()), shared with the run.
   void modelBuilt(std::shared_ptr<const ergon::dae::BuiltModel> model);
   void progress(double t, double tEnd);
   /// A message for the messages dock (notes, warnings, failures naming the element).
   void message(const QString& text);
-  /// The run ended (finished, failed or cancelled); the table keeps what was computed.
+  /// The run ended (finished, failed or cancelled); the table keeps what was computed (the
+  /// table of started(), complete).
   void finished(std::shared_ptr<const ergon::sim::SimulationResult> result, const QString& runName);
   void failed(const QString& error);
 

@@ -1,7 +1,9 @@
 #include "run/run_job.h"
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
+#include <mutex>
 
 #include "ergon/base/error.h"
 #include "run/build_summary.h"
@@ -15,8 +17,11 @@ using Clock = std::chrono::steady_clock;
 
 // "run 1 finished: ..." and the like: how the run ended, in one line.
 QString endLine(const QString& runName, const sim::SimulationResult& result) {
-  const auto samples = result.table.rows.size();
-  const double reached = samples ? result.table.rows.back().front() : 0.0;
+  // (rows streamed out are counted, not kept)
+  const auto samples = std::max(result.rowCount, result.table.rows.size());
+  const double reached = !result.table.rows.empty() ? result.table.rows.back().front()
+                         : samples                  ? result.lastTime
+                                                    : 0.0;
   switch (result.run.status) {
     case solver::RunStatus::Finished:
       return QStringLiteral("%1 finished: %2 samples, solved in %3 s")
@@ -85,18 +90,42 @@ void runJob(const model::Component& document, const std::string& file, const Run
       return;
     }
 
-    // Simulate; progress is reported now and then, and polls the cancel flag.
+    // Rows stream out in batches (the stream may be called from a peer's thread).
+    std::mutex batchMutex;
+    std::vector<std::vector<double>> batch;
+    auto flush = [&] {
+      std::vector<std::vector<double>> out;
+      {
+        std::lock_guard<std::mutex> lock(batchMutex);
+        out.swap(batch);
+      }
+      if (!out.empty() && events.rows) events.rows(std::move(out));
+    };
+    if (events.rows) {
+      request.stream.columns = [&](const std::vector<std::string>& columns) {
+        if (events.columns) events.columns(columns);
+      };
+      request.stream.row = [&](const std::vector<double>& row) {
+        std::lock_guard<std::mutex> lock(batchMutex);
+        batch.push_back(row);
+      };
+      request.keepRows = false;
+    }
+
+    // Simulate; progress and rows are reported now and then, and the cancel flag polled.
     Clock::time_point lastReport{};
     auto progress = [&](double t, double tEnd) {
       const auto now = Clock::now();
       if (std::chrono::duration<double>(now - lastReport).count() >= kProgressInterval ||
           t >= tEnd) {
         lastReport = now;
+        flush();
         events.progress(t, tEnd);
       }
       return !cancel.load();
     };
     *result = sim::simulate(model, request, progress);
+    flush();
     reportRun(runName, *result, events);
     events.finished(std::move(result));
   } catch (const std::exception& e) {

@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "run/run_controller.h"
 #include "run/visual_coupling.h"
@@ -18,6 +19,11 @@ struct RunJobEvents {
   /// The built model, right after `built` (the variables dock lists its variables).
   std::function<void(std::shared_ptr<const dae::BuiltModel> model)> model;
   std::function<void(double t, double tEnd)> progress;  ///< at most every kProgressInterval
+  /// The run's columns ("t" first), once, before the first rows.
+  std::function<void(const std::vector<std::string>& columns)> columns;
+  /// Rows made since the last call, in order (at most every kProgressInterval, and at the
+  /// end): the run keeps none itself, so its memory does not grow with its samples.
+  std::function<void(std::vector<std::vector<double>> rows)> rows;
   std::function<void(const QString& text)> message;
   std::function<void(std::shared_ptr<const sim::SimulationResult> result)> finished;
   std::function<void(const QString& error)> failed;

@@ -59,33 +59,6 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
     equationsAfterBuild_ = false;
     Q_EMIT buildFinished(false);
   });
-  run_ = new RunController(this);
-  connect(run_, &RunController::built, this, [this](const QStringList& lines) {
-    for (const QString& line : lines)
-      messages_->addMessage(line);
-  });
-  connect(run_, &RunController::modelBuilt, this,
-          [this](std::shared_ptr<const dae::BuiltModel> model) {
-            if (!runDocument_) return;
-            runDocument_->build = std::move(model);
-            if (runDocument_ == currentDocument())
-              variables_->showModel(runDocument_->build, runDocument_->displayName());
-          });
-  connect(run_, &RunController::message, this, [this](const QString& text) {
-    messages_->addMessage(text, MessagesPanel::Severity::Warning);
-  });
-  connect(run_, &RunController::progress, this, [this](double t, double tEnd) {
-    progress_->setValue(tEnd > 0 ? static_cast<int>(1000.0 * t / tEnd) : 0);
-    status_->setText(tr("Running: t = %1 s of %2 s").arg(t, 0, 'g', 4).arg(tEnd, 0, 'g', 4));
-  });
-  connect(run_, &RunController::finished, this, &MainWindow::onRunFinished);
-  connect(run_, &RunController::failed, this, [this](const QString& error) {
-    messages_->addMessage(error, MessagesPanel::Severity::Error);
-    status_->setText(tr("Run failed"));
-    setRunning(run_->running());
-    Q_EMIT runFailed(error);
-  });
-
   // Docks, actions, menus, status bar.
   createDocks();
   createActions();
@@ -103,8 +76,10 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
 
 MainWindow::~MainWindow() {
   // Workers end first; the views go before their sessions; autosaves stay (not a clean exit).
-  run_->cancel();
-  run_->wait();
+  for (auto& document : documents_)
+    document->run->cancel();
+  for (auto& document : documents_)
+    document->run->wait();
   builder_->wait();
   autosave_->stop();
   while (tabs_->count() > 0) {
@@ -116,6 +91,45 @@ MainWindow::~MainWindow() {
     document->session->unsubscribe(document->listener);
     recovery_.release(document->recoverySlot);
   }
+}
+
+void MainWindow::connectRun(OpenDocument* d) {
+  // The document's own runs: their messages, progress (while it is shown) and results.
+  d->run = new RunController(this);
+  RunController* run = d->run;
+  connect(run, &RunController::built, this, [this](const QStringList& lines) {
+    for (const QString& line : lines)
+      messages_->addMessage(line);
+  });
+  connect(run, &RunController::started, this,
+          [d](std::shared_ptr<const sim::ResultTable> table, const QString& runName) {
+            d->plots->addRun({runName, std::move(table)});
+          });
+  connect(run, &RunController::rowsAdded, this,
+          [d](std::size_t first, const QString& runName) { d->plots->appendRows(runName, first); });
+  connect(run, &RunController::modelBuilt, this,
+          [this, d](std::shared_ptr<const dae::BuiltModel> model) {
+            d->build = std::move(model);
+            if (d == currentDocument()) variables_->showModel(d->build, d->displayName());
+          });
+  connect(run, &RunController::message, this, [this](const QString& text) {
+    messages_->addMessage(text, MessagesPanel::Severity::Warning);
+  });
+  connect(run, &RunController::progress, this, [this, d](double t, double tEnd) {
+    if (d != currentDocument()) return;
+    progress_->setValue(tEnd > 0 ? static_cast<int>(1000.0 * t / tEnd) : 0);
+    status_->setText(tr("Running: t = %1 s of %2 s").arg(t, 0, 'g', 4).arg(tEnd, 0, 'g', 4));
+  });
+  connect(run, &RunController::finished, this,
+          [this, d](std::shared_ptr<const sim::SimulationResult> result, const QString& runName) {
+            onRunFinished(d, std::move(result), runName);
+          });
+  connect(run, &RunController::failed, this, [this](const QString& error) {
+    messages_->addMessage(error, MessagesPanel::Severity::Error);
+    status_->setText(tr("Run failed"));
+    updateRunActions();
+    Q_EMIT runFailed(error);
+  });
 }
 
 void MainWindow::createDocks() {
@@ -386,7 +400,7 @@ void MainWindow::createStatusBar() {
   cancelButton_ = new QPushButton(tr("Cancel"), this);
   connect(cancelButton_, &QPushButton::clicked, this, &MainWindow::cancelRun);
   statusBar()->addPermanentWidget(cancelButton_);
-  setRunning(false);
+  updateRunActions();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -397,9 +411,11 @@ void MainWindow::closeEvent(QCloseEvent* event) {
       return;
     }
   }
-  // A clean exit: workers stop and the recovery files go.
-  run_->cancel();
-  run_->wait();
+  // A clean exit: runs are cancelled, workers stop and the recovery files go.
+  for (auto& document : documents_)
+    document->run->cancel();
+  for (auto& document : documents_)
+    document->run->wait();
   builder_->wait();
   autosave_->stop();
   for (auto& document : documents_) {

@@ -105,7 +105,8 @@ class MainWindow : public QMainWindow {
   /// The run dialog, then the run (`visual`: with the 3D view).
   void runWithDialog(bool visual = false);
   void cancelRun();
-  RunController* runController() const { return run_; }
+  /// The current document's runs (each document has its own, counted "run 1", "run 2", ...).
+  RunController* runController() const;
   ModelBuilder* builder() const { return builder_; }
   EquationsWindow* equationsWindow() const { return equations_; }
   /// The last successful build (null before).
@@ -162,11 +163,14 @@ class MainWindow : public QMainWindow {
 
   // Model, runs and messages (main_window_model.cpp).
   void onBuilt(std::shared_ptr<const dae::BuiltModel> model);
-  void onRunFinished(std::shared_ptr<const sim::SimulationResult> result, const QString& runName);
+  void connectRun(OpenDocument* document);
+  void onRunFinished(OpenDocument* document, std::shared_ptr<const sim::SimulationResult> result,
+                     const QString& runName);
   /// Keeps `spec` in `document`'s plots (a fresh name when taken): one command. Returns
   /// the name kept ("" when refused, with a message).
   QString keepPlot(OpenDocument* document, model::PlotSpec spec);
-  void setRunning(bool running);
+  /// Run, Cancel and the progress bar follow the current document's runs.
+  void updateRunActions();
   void forCurrentView(const std::function<void(DiagramView&)>& action);
   bool selectPath(const QStringList& segments);
   void exportDiagram(bool svg);
@@ -189,8 +193,6 @@ class MainWindow : public QMainWindow {
 
   QTimer* autosave_ = nullptr;
   ModelBuilder* builder_ = nullptr;
-  RunController* run_ = nullptr;
-  OpenDocument* runDocument_ = nullptr;
   OpenDocument* replayDocument_ = nullptr;  ///< the document whose run lastRun_ is
   OpenDocument* buildDocument_ = nullptr;
   bool equationsAfterBuild_ = false;

@@ -64,6 +64,7 @@ OpenDocument* MainWindow::addDocument(std::unique_ptr<edit::Session> session,
   d->plots = new PlotArea(plotStack_);
   plotStack_->addWidget(d->plots);
   d->plotsKey = plotsKeyOf(d->session->document());
+  connectRun(d);
   d->plots->setModelPlots(d->session->document().plots);
   // A plot made with "New plot" is kept in the document's plots (saved with it).
   connect(d->plots, &PlotArea::plotMade, this,
@@ -290,7 +291,15 @@ bool MainWindow::closeTab(int index) {
 
 void MainWindow::removeDocument(OpenDocument* document) {
   // Its views first (they refer to the session), then its plots and the session.
-  if (runDocument_ == document) runDocument_ = nullptr;
+  // Its runs are cancelled and their worker joined; what they computed goes with the
+  // plots and the controller.
+  document->run->cancel();
+  document->run->wait();
+  delete document->run;
+  document->run = nullptr;
+  if (replayDocument_ == document) lastRun_.reset();
+  if (lastBuild_ && lastBuild_ == document->build) lastBuild_.reset();
+  document->build.reset();
   if (replayDocument_ == document) {
     replayDocument_ = nullptr;
     replayAction_->setEnabled(false);
@@ -368,6 +377,7 @@ void MainWindow::onCurrentTabChanged() {
     properties_->showSelection(nullptr, {}, {});
   }
   if (d) plotStack_->setCurrentWidget(d->plots);
+  updateRunActions();
   // The variables of its last build, and its outputs.
   variables_->showModel(d ? d->build : nullptr, d ? d->displayName() : QString());
   outputs_->showDocument(d ? d->session.get() : nullptr);

@@ -193,17 +193,17 @@ bool MainWindow::startRun(const RunParameters& parameters) {
 
   // The run builds and integrates on its worker; the window shows progress meanwhile.
   QString error;
-  if (!run_->start(d->session->document(), QString::fromStdString(d->session->file()), run,
-                   &error)) {
+  if (!d->run->start(d->session->document(), QString::fromStdString(d->session->file()), run,
+                     &error)) {
     messages_->addMessage(error, MessagesPanel::Severity::Error);
     return false;
   }
-  runDocument_ = d;
   messages_->addMessage(tr("Running %1 to t = %2 s%3…")
                             .arg(d->displayName())
                             .arg(parameters.tEnd)
                             .arg(parameters.visual ? tr(" with the 3D view") : QString()));
-  setRunning(true);
+  updateRunActions();
+  progress_->setValue(0);
   return true;
 }
 
@@ -218,16 +218,22 @@ void MainWindow::runWithDialog(bool visual) {
 }
 
 void MainWindow::cancelRun() {
-  if (run_->running()) {
-    run_->cancel();
+  OpenDocument* d = currentDocument();
+  if (d && d->run && d->run->running()) {
+    d->run->cancel();
     status_->setText(tr("Cancelling…"));
   }
 }
 
-void MainWindow::onRunFinished(std::shared_ptr<const sim::SimulationResult> result,
+RunController* MainWindow::runController() const {
+  OpenDocument* d = currentDocument();
+  return d ? d->run : nullptr;
+}
+
+void MainWindow::onRunFinished(OpenDocument* d, std::shared_ptr<const sim::SimulationResult> result,
                                const QString& runName) {
   // The table goes to the plots of the document that ran.
-  setRunning(run_->running());
+  updateRunActions();
   lastRun_ = result;
   if (!result) {
     Q_EMIT runFinished(runName);
@@ -247,15 +253,15 @@ void MainWindow::onRunFinished(std::shared_ptr<const sim::SimulationResult> resu
                           ok ? MessagesPanel::Severity::Info : MessagesPanel::Severity::Error);
   for (const auto& note : result->notes)
     messages_->addMessage(QString::fromStdString(note));
-  if (runDocument_ && runDocument_->plots)
-    runDocument_->plots->addRun(
-        {runName, std::shared_ptr<const sim::ResultTable>(result, &result->table)});
+  // Streamed runs are on the plots already; a run that ended before its rows is added now.
+  if (!d->plots->finishRun(runName))
+    d->plots->addRun({runName, std::shared_ptr<const sim::ResultTable>(result, &result->table)});
   status_->setText(ok ? tr("%1 finished").arg(runName) : tr("%1 ended early").arg(runName));
-  replayDocument_ = runDocument_;
-  replayAction_->setEnabled(!table.rows.empty() && runDocument_ &&
-                            !visualScriptOf(runDocument_->session->document(),
-                                            QString::fromStdString(runDocument_->session->file()))
-                                 .isEmpty());
+  replayDocument_ = d;
+  replayAction_->setEnabled(
+      !table.rows.empty() &&
+      !visualScriptOf(d->session->document(), QString::fromStdString(d->session->file()))
+           .isEmpty());
   Q_EMIT runFinished(runName);
 }
 
@@ -274,13 +280,14 @@ void MainWindow::replayLastRun() {
     messages_->addMessage(tr("3D view: %1").arg(error), MessagesPanel::Severity::Warning);
 }
 
-void MainWindow::setRunning(bool running) {
+void MainWindow::updateRunActions() {
+  OpenDocument* d = currentDocument();
+  const bool running = d && d->run && d->run->running();
   progress_->setVisible(running);
   cancelButton_->setVisible(running);
   cancelAction_->setEnabled(running);
   runAction_->setEnabled(!running);
   run3dAction_->setEnabled(!running);
-  if (running) progress_->setValue(0);
 }
 
 // Diagram export -----------------------------------------------------------------------

@@ -1,5 +1,7 @@
 #include "window/plot_area.h"
 
+#include <algorithm>
+
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -81,6 +83,20 @@ void PlotArea::addRun(const NamedRun& run) {
   runs_.push_back(run);
   for (const auto& e : entries_)
     e.widget->addRun(run);
+}
+
+void PlotArea::appendRows(const QString& name, std::size_t firstRow) {
+  for (const auto& e : entries_)
+    e.widget->appendRows(name, firstRow);
+}
+
+bool PlotArea::finishRun(const QString& name) {
+  const bool shown = std::any_of(runs_.begin(), runs_.end(),
+                                 [&](const NamedRun& run) { return run.name == name; });
+  if (!shown) return false;
+  for (const auto& e : entries_)
+    e.widget->finishRun(name);
+  return true;
 }
 
 void PlotArea::clearRuns() {

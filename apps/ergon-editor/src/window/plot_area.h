@@ -25,6 +25,11 @@ class PlotArea : public QWidget {
   /// column against t is made first.
   void addRun(const NamedRun& run);
   void clearRuns();
+  /// A run's table grew: rows [firstRow, end) of run `name` are drawn.
+  void appendRows(const QString& name, std::size_t firstRow);
+  /// Run `name` (added while it was going) has ended: its curves are drawn whole again.
+  /// False when no run of that name is shown.
+  bool finishRun(const QString& name);
 
   const std::vector<NamedRun>& runs() const { return runs_; }
   std::vector<PlotWidget*> plots() const;

@@ -1,0 +1,123 @@
+// Runs belong to their document: each counts its own runs; the plots are fed while a run
+// goes; closing a tab mid-run cancels the run and frees what it computed; closing the window
+// cancels every run.
+
+#include <QFile>
+#include <QPointer>
+#include <QSignalSpy>
+#include <QtTest>
+#include <memory>
+
+#include "run/run_controller.h"
+#include "window/plot_area.h"
+#include "window_test_support.h"
+
+using namespace ergon;
+using namespace ergon::editor;
+
+namespace {
+
+// A run long enough to be seen going: 1e6 samples of the mass-spring-damper.
+RunParameters longRun() {
+  RunParameters p;
+  p.tEnd = 1e4;
+  p.step = 0.01;
+  return p;
+}
+
+RunParameters shortRun() {
+  RunParameters p;
+  p.tEnd = 1.0;
+  p.step = 0.1;
+  return p;
+}
+
+}  // namespace
+
+class WindowRunsTest : public QObject {
+  Q_OBJECT
+ private Q_SLOTS:
+  void initTestCase() { test::useTestSettings(); }
+
+  // Two documents: each run is "run N" of its own document.
+  void runCounterPerDocument() {
+    QTemporaryDir dir;
+    MainWindow window(test::quietOptions(dir.filePath("recovery")));
+    const QString second = dir.filePath("second.bgm");
+    QVERIFY(QFile::copy(test::massSpringDamperExample(), second));
+    QVERIFY(window.openFile(test::massSpringDamperExample()));
+    const int first = window.tabCount() - 1;
+    QVERIFY(window.openFile(second));
+    QCOMPARE(window.tabCount(), 2);
+
+    QSignalSpy finished(&window, &MainWindow::runFinished);
+    auto runIn = [&](int tab) {
+      window.findChild<QTabWidget*>()->setCurrentIndex(tab);
+      const int before = finished.count();
+      if (!window.startRun(shortRun())) return QString("not started");
+      while (finished.count() == before)
+        if (!finished.wait(60000)) return QString("no end");
+      return finished.last().first().toString();
+    };
+    QCOMPARE(runIn(first), QString("run 1"));
+    QCOMPARE(runIn(1 - first), QString("run 1"));
+    QCOMPARE(runIn(first), QString("run 2"));
+    QCOMPARE(window.plotArea()->runs().size(), size_t(2));
+  }
+
+  // A long run: its rows reach the plot while it goes. Closing its tab cancels it, and the
+  // rows it made are held by nobody afterwards.
+  void plotsFedWhileRunningAndFreedOnClose() {
+    QTemporaryDir dir;
+    MainWindow window(test::quietOptions(dir.filePath("recovery")));
+    QVERIFY(window.openFile(test::massSpringDamperExample()));
+    window.newDocument();  // a second document keeps the window's tabs
+    const QString other = window.currentView() ? window.findChild<QTabWidget*>()->tabText(1) : "";
+    window.findChild<QTabWidget*>()->setCurrentIndex(0);
+    PlotArea* plots = window.plotArea();
+    QVERIFY(plots);
+    QPointer<RunController> run = window.runController();
+    QVERIFY(window.startRun(longRun()));
+
+    // Rows arrive in the plot while the run is still going.
+    QSignalSpy rows(run.data(), &RunController::rowsAdded);
+    QVERIFY(rows.wait(60000));
+    QVERIFY(run->running());
+    PlotWidget* plot = plots->currentPlot();
+    QVERIFY(plot);
+    QTRY_VERIFY_WITH_TIMEOUT(plot->graphCount() > 0 && !plot->graphData(0).empty(), 60000);
+    QVERIFY(run->running());
+    QCOMPARE(plots->runs().size(), size_t(1));
+    std::weak_ptr<const sim::ResultTable> table = plots->runs().front().table;
+    const size_t held = table.lock()->rows.size();
+    QVERIFY(held > 0);
+    QVERIFY(held < 1000001);
+
+    // Closing the tab: the run stops, its controller and table go.
+    QVERIFY(window.closeTab(0));
+    QCOMPARE(window.tabCount(), 1);
+    QCOMPARE(window.findChild<QTabWidget*>()->tabText(0), other);
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+    QVERIFY(run.isNull());
+    QVERIFY(table.expired());
+  }
+
+  // Closing the window cancels a run that goes.
+  void closingTheWindowCancelsItsRuns() {
+    QTemporaryDir dir;
+    auto window = std::make_unique<MainWindow>(test::quietOptions(dir.filePath("recovery")));
+    QVERIFY(window->openFile(test::massSpringDamperExample()));
+    QPointer<RunController> run = window->runController();
+    QVERIFY(window->startRun(longRun()));
+    QSignalSpy rows(run.data(), &RunController::rowsAdded);
+    QVERIFY(rows.wait(60000));
+    QVERIFY(run->running());
+    QVERIFY(window->close());
+    QVERIFY(!run->running());
+    window.reset();
+    QVERIFY(run.isNull());
+  }
+};
+
+QTEST_MAIN(WindowRunsTest)
+#include "window_runs_test.moc"
