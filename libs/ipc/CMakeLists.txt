@@ -13,4 +13,4 @@ ergon_add_library(ipc
     src/visual_endpoint.cpp
     src/child_process.cpp
     src/session_owner.cpp
-  DEPS Ergon::base)
+  DEPS Ergon::base Threads::Threads)

@@ -6,11 +6,15 @@
 // far below the timeout the test would otherwise wait out.
 
 #include <gtest/gtest.h>
+#include <poll.h>
 #include <sys/prctl.h>
+#include <sys/wait.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -234,6 +238,59 @@ TEST(PeerDeath, AVisualizerTiedToItsSimulationEndsWithIt) {
   ::prctl(PR_SET_CHILD_SUBREAPER, 0);
   ASSERT_EQ(ended, visual) << "the visualizer outlived its simulation by 2 s";
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
+}
+
+// Under xvfb-run the visualizer is the simulation's grandchild: a simulation (child A) starts
+// a go-between (its child B, as xvfb-run) that starts the visualizer (C) and waits for it. C
+// is watched, not tied; when A is killed, C gets the signal at once although B lives on (B
+// reports how C ended). This test process reaps B (child subreaper).
+TEST(PeerDeath, AVisualizerUnderAGoBetweenEndsWithItsSimulation) {
+  ASSERT_EQ(::prctl(PR_SET_CHILD_SUBREAPER, 1), 0);
+  TempDir base;
+  Pipe report;
+  test::Child simulation([&] {
+    SimulationEndpoint sim(base.path());
+    const pid_t between = ::fork();
+    if (between == 0) {
+      const pid_t visual = ::fork();
+      if (visual == 0) {
+        const OwnerTie tie = endWithSessionOwner(sim.directory(), SIGTERM);
+        writeLineTo(report.fd[1],
+                    std::to_string(::getppid()) + " " + std::to_string(static_cast<int>(tie)));
+        for (;;)
+          pause();
+      }
+      int status = 0;
+      ::waitpid(visual, &status, 0);
+      writeLineTo(report.fd[1], std::to_string(status));
+      for (;;)
+        pause();
+    }
+    pause();
+  });
+  std::istringstream first(readLineFrom(report.fd[0]));
+  pid_t between = 0;
+  int tie = -1;
+  first >> between >> tie;
+  ASSERT_GT(between, 0);
+  EXPECT_EQ(tie, static_cast<int>(OwnerTie::Watched));
+
+  // Kill the simulation; the go-between reports the visualizer's end within 2 s.
+  ::kill(simulation.pid(), SIGKILL);
+  simulation.wait();
+  const auto start = Clock::now();
+  pollfd p{report.fd[0], POLLIN, 0};
+  const int ready = ::poll(&p, 1, 2000);
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  const std::string ended = ready == 1 ? readLineFrom(report.fd[0]) : "";
+  ::kill(between, SIGKILL);  // and with it, if it is still there, the visualizer's parent
+  ::waitpid(between, nullptr, 0);
+  ::prctl(PR_SET_CHILD_SUBREAPER, 0);
+  ASSERT_FALSE(ended.empty()) << "the visualizer outlived its simulation by 2 s";
+  const int status = std::stoi(ended);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
+  std::cout << "[ info ] the grandchild visualizer ended " << seconds
+            << " s after its simulation was killed\n";
 }
 
 // A visualizer whose simulation has ended before it could tie itself is told so.

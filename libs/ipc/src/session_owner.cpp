@@ -8,13 +8,16 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #ifdef __linux__
+#include <poll.h>
 #include <sys/prctl.h>
+#include <sys/syscall.h>
 #endif
 
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "ergon/ipc/pipe_directory.h"
 #include "posix_util.h"
@@ -36,6 +39,27 @@ bool processEnded(pid_t pid) {
   const std::size_t close = text.rfind(')');
   return close != std::string::npos && close + 2 < text.size() &&
          (text[close + 2] == 'Z' || text[close + 2] == 'X');
+}
+
+// The parent of process `pid` (Linux /proc), 0 when it cannot be told.
+pid_t parentOf(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text;
+  if (!std::getline(stat, text)) return 0;
+  // "pid (comm) S ppid ...": the fields after the last ')'.
+  const std::size_t close = text.rfind(')');
+  if (close == std::string::npos || close + 4 >= text.size()) return 0;
+  return static_cast<pid_t>(std::strtol(text.c_str() + close + 4, nullptr, 10));
+}
+
+// True when `pid` is an ancestor of this process beyond its parent (at most 16 levels up).
+bool isFurtherAncestor(pid_t pid) {
+  pid_t p = ::getppid();
+  for (int depth = 0; depth < 16 && p > 1; ++depth) {
+    p = parentOf(p);
+    if (p == pid) return true;
+  }
+  return false;
 }
 
 // The session directory at `directory`, opened without following a link (-1 when it cannot).
@@ -85,8 +109,27 @@ OwnerTie endWithSessionOwner(const std::string& directory, int signal) {
   if (!fd.valid()) return OwnerTie::NotParent;
   if (sessionOwnerGone(fd.get())) return OwnerTie::OwnerGone;
   const pid_t owner = sessionOwnerPid(fd.get());
-  if (owner <= 0 || ::getppid() != owner) return OwnerTie::NotParent;
+  if (owner <= 0) return OwnerTie::NotParent;
 #ifdef __linux__
+  // A further ancestor: a pidfd keeps naming the owner process even if its pid is reused
+  // later; ancestry is checked again once it is open (a pid reused before that would not be
+  // our ancestor), and a thread waits for the owner's end and sends the signal.
+  if (::getppid() != owner) {
+    if (!isFurtherAncestor(owner)) return OwnerTie::NotParent;
+    const int pidfd = static_cast<int>(::syscall(SYS_pidfd_open, owner, 0));
+    if (pidfd < 0) return OwnerTie::NotParent;
+    if (!isFurtherAncestor(owner)) {
+      ::close(pidfd);
+      return sessionOwnerGone(fd.get()) ? OwnerTie::OwnerGone : OwnerTie::NotParent;
+    }
+    std::thread([pidfd, signal] {
+      pollfd p{pidfd, POLLIN, 0};
+      while (::poll(&p, 1, -1) < 0 && errno == EINTR) {
+      }
+      ::kill(::getpid(), signal);
+    }).detach();
+    return OwnerTie::Watched;
+  }
   // The signal on the parent's end; a parent that ended before that is seen by our new
   // parent (a reaper) having another pid.
   if (::prctl(PR_SET_PDEATHSIG, signal) != 0) return OwnerTie::NotParent;

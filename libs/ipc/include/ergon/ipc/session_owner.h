@@ -25,8 +25,9 @@ bool sessionOwnerGone(const std::string& directory);
 /// What endWithSessionOwner found.
 enum class OwnerTie {
   Tied,       ///< the parent is the owner; this process gets the signal when it ends
-  NotParent,  ///< the parent is another program (e.g. xvfb-run) or the owner is unknown
+  NotParent,  ///< the owner is no ancestor of this process, or it is unknown
   OwnerGone,  ///< the owner has already ended
+  Watched,    ///< the owner is a further ancestor (e.g. xvfb-run between): a thread watches it
 };
 
 /// For a visualizer that the simulation started itself: when this process's parent is the
@@ -34,7 +35,10 @@ enum class OwnerTie {
 /// parent ends (Linux PR_SET_PDEATHSIG; elsewhere NotParent), so that the visualizer never
 /// outlives its simulation. The kernel sends it when the parent's thread that started this
 /// process ends, so a simulation must start its visualizer on a thread that outlives it (the
-/// peer thread, which waits for the visualizer before it ends). OwnerGone when the owner has
+/// peer thread, which waits for the visualizer before it ends). When the owner is not the
+/// parent but a further ancestor (the simulation started `xvfb-run ergon-visual ...`), a
+/// detached thread waits on a pidfd of the owner (Linux pidfd_open) and sends `signal` to
+/// this process when it ends, however it ends (Watched). OwnerGone when the owner has
 /// already ended, before or while the tie was made.
 OwnerTie endWithSessionOwner(const std::string& directory, int signal);
 
