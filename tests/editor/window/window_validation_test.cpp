@@ -2,10 +2,14 @@
 // field, message with a caret under the position); invalid text is never committed, so it
 // makes no undo step and the document keeps its value.
 
+#include <QFile>
 #include <QLabel>
 #include <QLineEdit>
+#include <QSignalSpy>
+#include <QTabWidget>
 #include <QtTest>
 
+#include "window/messages_panel.h"
 #include "window/properties_panel.h"
 #include "window_test_support.h"
 
@@ -98,6 +102,45 @@ class WindowValidationTest : public QObject {
     }
     QVERIFY(session.document().findElement("spring"));
     QCOMPARE(session.document().findElement("spring")->dim, 1);
+  }
+
+  // Each tab shows its document's messages; a build starts its document's list afresh, so a
+  // problem fixed since the last build is no longer listed.
+  void messagesBelongToTheirTabAndRebuildClears() {
+    QTemporaryDir dir;
+    MainWindow window(test::quietOptions(dir.filePath("recovery")));
+    const QString second = dir.filePath("second.bgm");
+    QVERIFY(QFile::copy(test::massSpringDamperExample(), second));
+    QVERIFY(window.openFile(test::massSpringDamperExample()));
+    QVERIFY(window.openFile(second));
+    auto* tabs = window.findChild<QTabWidget*>();
+    auto shown = [&] { return window.messages()->messages().join("\n"); };
+    QVERIFY(shown().contains("second.bgm"));
+    QVERIFY(!shown().contains("mass-spring-damper.bgm"));
+    tabs->setCurrentIndex(0);
+    QVERIFY(shown().contains("mass-spring-damper.bgm"));
+    QVERIFY(!shown().contains("second.bgm"));
+
+    // A dangling port: the build says so; connected again, the next build does not.
+    edit::Session& session = *window.currentSession();
+    edit::Selection bond;
+    bond.bonds = {1};  // v -> mass
+    session.execute(edit::removeItems({}, bond));
+    QSignalSpy built(&window, &MainWindow::buildFinished);
+    QVERIFY(window.buildModel());
+    QVERIFY(built.wait(60000));
+    QCOMPARE(built.last().first().toBool(), false);
+    const QString failure = window.messages()->messages().last();
+    QVERIFY2(failure.contains("element 'mass': port p is not connected"), qPrintable(failure));
+    session.undo();
+    QVERIFY(window.buildModel());
+    QVERIFY(built.wait(60000));
+    QCOMPARE(built.last().first().toBool(), true);
+    QVERIFY2(!window.messages()->messages().contains(failure), qPrintable(shown()));
+    // The other tab's list was not touched.
+    tabs->setCurrentIndex(1);
+    QVERIFY(shown().contains("second.bgm"));
+    QVERIFY(!shown().contains(failure));
   }
 };
 

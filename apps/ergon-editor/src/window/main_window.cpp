@@ -53,7 +53,8 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
   builder_ = new ModelBuilder(this);
   connect(builder_, &ModelBuilder::built, this, &MainWindow::onBuilt);
   connect(builder_, &ModelBuilder::failed, this, [this](const QString& error) {
-    messages_->addMessage(error, MessagesPanel::Severity::Error);
+    messages_->addMessageTo(buildDocument_ ? buildDocument_ : currentDocument(), error,
+                            MessagesPanel::Severity::Error);
     status_->setText(tr("Build failed"));
     buildDocument_ = nullptr;
     equationsAfterBuild_ = false;
@@ -97,9 +98,9 @@ void MainWindow::connectRun(OpenDocument* d) {
   // The document's own runs: their messages, progress (while it is shown) and results.
   d->run = new RunController(this);
   RunController* run = d->run;
-  connect(run, &RunController::built, this, [this](const QStringList& lines) {
+  connect(run, &RunController::built, this, [this, d](const QStringList& lines) {
     for (const QString& line : lines)
-      messages_->addMessage(line);
+      messages_->addMessageTo(d, line);
   });
   connect(run, &RunController::started, this,
           [d](std::shared_ptr<const sim::ResultTable> table, const QString& runName) {
@@ -112,8 +113,8 @@ void MainWindow::connectRun(OpenDocument* d) {
             d->build = std::move(model);
             if (d == currentDocument()) variables_->showModel(d->build, d->displayName());
           });
-  connect(run, &RunController::message, this, [this](const QString& text) {
-    messages_->addMessage(text, MessagesPanel::Severity::Warning);
+  connect(run, &RunController::message, this, [this, d](const QString& text) {
+    messages_->addMessageTo(d, text, MessagesPanel::Severity::Warning);
   });
   connect(run, &RunController::progress, this, [this, d](double t, double tEnd) {
     if (d != currentDocument()) return;
@@ -124,8 +125,8 @@ void MainWindow::connectRun(OpenDocument* d) {
           [this, d](std::shared_ptr<const sim::SimulationResult> result, const QString& runName) {
             onRunFinished(d, std::move(result), runName);
           });
-  connect(run, &RunController::failed, this, [this](const QString& error) {
-    messages_->addMessage(error, MessagesPanel::Severity::Error);
+  connect(run, &RunController::failed, this, [this, d](const QString& error) {
+    messages_->addMessageTo(d, error, MessagesPanel::Severity::Error);
     status_->setText(tr("Run failed"));
     updateRunActions();
     Q_EMIT runFailed(error);

@@ -300,6 +300,7 @@ void MainWindow::removeDocument(OpenDocument* document) {
   if (replayDocument_ == document) lastRun_.reset();
   if (lastBuild_ && lastBuild_ == document->build) lastBuild_.reset();
   document->build.reset();
+  messages_->forgetDocument(document);
   if (replayDocument_ == document) {
     replayDocument_ = nullptr;
     replayAction_->setEnabled(false);
@@ -378,7 +379,8 @@ void MainWindow::onCurrentTabChanged() {
   }
   if (d) plotStack_->setCurrentWidget(d->plots);
   updateRunActions();
-  // The variables of its last build, and its outputs.
+  // Its messages, the variables of its last build, and its outputs.
+  messages_->showDocument(d);
   variables_->showModel(d ? d->build : nullptr, d ? d->displayName() : QString());
   outputs_->showDocument(d ? d->session.get() : nullptr);
 }

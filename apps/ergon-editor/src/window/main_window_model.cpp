@@ -134,7 +134,9 @@ bool MainWindow::buildModel() {
     return false;
   }
   // The whole document is built, whichever of its components the tab shows.
+  // Its messages start afresh (what an earlier build said may no longer hold).
   buildDocument_ = d;
+  messages_->clearDocument(d);
   messages_->addMessage(tr("Building %1…").arg(d->displayName()));
   status_->setText(tr("Building %1…").arg(d->displayName()));
   return builder_->start(d->session->document(), QString::fromStdString(d->session->file()));
@@ -156,7 +158,7 @@ void MainWindow::onBuilt(std::shared_ptr<const dae::BuiltModel> model) {
   const QString title =
       buildDocument_ ? buildDocument_->displayName() : QString::fromStdString(model->document.name);
   for (const QString& line : buildSummary(*model))
-    messages_->addMessage(line);
+    messages_->addMessageTo(buildDocument_ ? buildDocument_ : currentDocument(), line);
   status_->setText(tr("Built %1").arg(title));
   if (equationsAfterBuild_) {
     equationsAfterBuild_ = false;
@@ -177,7 +179,9 @@ void MainWindow::onBuilt(std::shared_ptr<const dae::BuiltModel> model) {
 bool MainWindow::startRun(const RunParameters& parameters) {
   OpenDocument* d = currentDocument();
   if (!d) return false;
-  // Variables the open plots show are recorded with the outputs (and named in the messages).
+  // Its messages start afresh; variables the open plots show are recorded with the outputs
+  // (and named in the messages).
+  messages_->clearDocument(d);
   RunParameters run = parameters;
   std::vector<model::PlotSpec> shown;
   for (PlotWidget* p : d->plots->plots())
@@ -242,17 +246,18 @@ void MainWindow::onRunFinished(OpenDocument* d, std::shared_ptr<const sim::Simul
   const auto& table = result->table;
   const double tLast = table.rows.empty() || table.rows.back().empty() ? 0.0 : table.rows.back()[0];
   const bool ok = result->run.status == solver::RunStatus::Finished;
-  messages_->addMessage(tr("%1: %2 samples to t = %3 s in %4 s")
-                            .arg(runName)
-                            .arg(table.rows.size())
-                            .arg(tLast, 0, 'g', 6)
-                            .arg(result->solveSeconds, 0, 'g', 3),
-                        ok ? MessagesPanel::Severity::Info : MessagesPanel::Severity::Warning);
+  messages_->addMessageTo(d,
+                          tr("%1: %2 samples to t = %3 s in %4 s")
+                              .arg(runName)
+                              .arg(table.rows.size())
+                              .arg(tLast, 0, 'g', 6)
+                              .arg(result->solveSeconds, 0, 'g', 3),
+                          ok ? MessagesPanel::Severity::Info : MessagesPanel::Severity::Warning);
   if (!result->run.message.empty())
-    messages_->addMessage(QString::fromStdString(result->run.message),
-                          ok ? MessagesPanel::Severity::Info : MessagesPanel::Severity::Error);
+    messages_->addMessageTo(d, QString::fromStdString(result->run.message),
+                            ok ? MessagesPanel::Severity::Info : MessagesPanel::Severity::Error);
   for (const auto& note : result->notes)
-    messages_->addMessage(QString::fromStdString(note));
+    messages_->addMessageTo(d, QString::fromStdString(note));
   // Streamed runs are on the plots already; a run that ended before its rows is added now.
   if (!d->plots->finishRun(runName))
     d->plots->addRun({runName, std::shared_ptr<const sim::ResultTable>(result, &result->table)});

@@ -13,16 +13,62 @@ MessagesPanel::MessagesPanel(QWidget* parent) : QListWidget(parent) {
           [this](QListWidgetItem* item) { Q_EMIT messageActivated(item->text()); });
 }
 
+void MessagesPanel::append(const Entry& entry) {
+  // Coloured by severity, the time in the tooltip.
+  auto* item = new QListWidgetItem(entry.text, this);
+  item->setToolTip(entry.time);
+  item->setData(Qt::UserRole, static_cast<int>(entry.severity));
+  if (entry.severity == Severity::Error) item->setForeground(QColor(176, 0, 0));
+  if (entry.severity == Severity::Warning) item->setForeground(QColor(160, 96, 0));
+}
+
 void MessagesPanel::addMessage(const QString& text, Severity severity) {
-  // One entry per line, coloured by severity, the time in the tooltip.
+  addMessageTo(shown_, text, severity);
+}
+
+void MessagesPanel::addMessageTo(const void* key, const QString& text, Severity severity) {
+  // One entry per line, to the list shown or kept for later.
   const QString time = QTime::currentTime().toString("HH:mm:ss");
   for (const QString& line : text.split('\n', Qt::SkipEmptyParts)) {
-    auto* item = new QListWidgetItem(line, this);
-    item->setToolTip(time);
-    if (severity == Severity::Error) item->setForeground(QColor(176, 0, 0));
-    if (severity == Severity::Warning) item->setForeground(QColor(160, 96, 0));
+    if (key == shown_)
+      append({line, severity, time});
+    else
+      hidden_[key].push_back({line, severity, time});
+  }
+  if (key == shown_) scrollToBottom();
+}
+
+void MessagesPanel::showDocument(const void* key) {
+  if (key == shown_) return;
+  // The list shown is kept; the other document's comes back.
+  std::vector<Entry>& keep = hidden_[shown_];
+  keep.clear();
+  for (int i = 0; i < count(); ++i)
+    keep.push_back({item(i)->text(), static_cast<Severity>(item(i)->data(Qt::UserRole).toInt()),
+                    item(i)->toolTip()});
+  clear();
+  shown_ = key;
+  auto found = hidden_.find(key);
+  if (found != hidden_.end()) {
+    for (const Entry& e : found->second)
+      append(e);
+    hidden_.erase(found);
   }
   scrollToBottom();
+}
+
+void MessagesPanel::clearDocument(const void* key) {
+  if (key == shown_)
+    clear();
+  else
+    hidden_.erase(key);
+}
+
+void MessagesPanel::forgetDocument(const void* key) {
+  hidden_.erase(key);
+  if (key != shown_) return;
+  clear();
+  shown_ = nullptr;
 }
 
 QStringList MessagesPanel::messages() const {
