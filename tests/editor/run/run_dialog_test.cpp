@@ -42,6 +42,21 @@ class RunDialogTest : public QObject {
     QCOMPARE(p.atol, 1e-12);
   }
 
+  // Values are shown in the shortest text that reads back exactly.
+  void shortestRoundTripText() {
+    RunParameters p;
+    p.tEnd = 20.0;
+    p.step = 0.1;
+    p.rtol = 1e-6;
+    p.atol = 1.0 / 3.0;
+    RunDialog dialog(p);
+    QCOMPARE(field(dialog, "tEnd")->text(), QString("20"));
+    QCOMPARE(field(dialog, "step")->text(), QString("0.1"));
+    QCOMPARE(field(dialog, "rtol")->text(), QString("1e-06"));
+    QCOMPARE(field(dialog, "atol")->text().toDouble(), 1.0 / 3.0);
+    QCOMPARE(field(dialog, "atol")->text().size(), 18);  // "0." and 16 digits
+  }
+
   // Each invalid value: not accepted, the error names the field.
   void invalidValuesStayOpen_data() {
     QTest::addColumn<QString>("name");

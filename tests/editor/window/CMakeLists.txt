@@ -21,3 +21,6 @@ ergon_add_qt_test(editor_window_validation_test SOURCES window_validation_test.c
 # Runs per document: their own counter, plots fed as rows come, cancelled and freed on close.
 ergon_add_qt_test(editor_window_runs_test SOURCES window_runs_test.cpp window_test_support.h
   DEPS Ergon::editor_window)
+# How diagrams are shown: fitted when large, Ctrl+A.
+ergon_add_qt_test(editor_window_view_test SOURCES window_view_test.cpp window_test_support.h
+  DEPS Ergon::editor_window)

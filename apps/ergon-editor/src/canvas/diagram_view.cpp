@@ -5,6 +5,7 @@
 #include <QContextMenuEvent>
 #include <QKeyEvent>
 #include <QMenu>
+#include <QShowEvent>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -111,6 +112,7 @@ struct DiagramView::Impl : ToolContext {
   int listener = 0;
   long nextDragId = 1;
   bool snap = true;
+  bool shownOnce = false;  ///< the first show showed the whole diagram
 };
 
 DiagramView::DiagramView(edit::Session& session, edit::ComponentPath component, QWidget* parent)
@@ -195,6 +197,20 @@ edit::Selection DiagramView::selection() const {
 
 void DiagramView::setSelection(const edit::Selection& selection) {
   impl_->diagram->setSelection(selection);
+}
+
+void DiagramView::selectAll() {
+  // Every element, bond and signal link of the component.
+  const model::Component* c = impl_->diagram->component();
+  if (c == nullptr) return;
+  edit::Selection s;
+  for (const auto& e : c->elements)
+    s.elements.push_back(e.id);
+  for (size_t i = 0; i < c->bonds.size(); ++i)
+    s.bonds.push_back(static_cast<int>(i));
+  for (size_t i = 0; i < c->signals.size(); ++i)
+    s.signals.push_back(static_cast<int>(i));
+  setSelection(s);
 }
 
 void DiagramView::selectElement(const QString& id) {
@@ -297,6 +313,25 @@ void DiagramView::zoomToFit() {
   fitInView(area, Qt::KeepAspectRatio);
   double s = transform().m11();
   if (s > kMaxScale || s < kMinScale) zoomBy(*this, 1.0);
+}
+
+void DiagramView::showWhole() {
+  // Scale 1 and centred when the diagram fits the viewport, else fitted (never enlarged).
+  const QRectF area = exportArea(*impl_->diagram);
+  if (area.isEmpty()) return;
+  resetTransform();
+  const QRectF visible = mapToScene(viewport()->rect()).boundingRect();
+  if (area.width() > visible.width() || area.height() > visible.height())
+    zoomToFit();
+  else
+    centerOn(area.center());
+}
+
+void DiagramView::showEvent(QShowEvent* event) {
+  QGraphicsView::showEvent(event);
+  if (impl_->shownOnce) return;
+  impl_->shownOnce = true;
+  showWhole();
 }
 
 void DiagramView::setGridVisible(bool visible) {

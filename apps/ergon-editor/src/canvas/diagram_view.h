@@ -40,6 +40,8 @@ class DiagramView : public QGraphicsView {
 
   edit::Selection selection() const;
   void setSelection(const edit::Selection& selection);
+  /// Selects every element, bond and signal link of the component (Edit > Select all).
+  void selectAll();
   /// Selects and centres on an element (from a message naming it).
   void selectElement(const QString& id);
 
@@ -56,6 +58,8 @@ class DiagramView : public QGraphicsView {
   void zoomIn();
   void zoomOut();
   void zoomToFit();
+  /// The view as a diagram opens: the whole diagram at scale 1 when it fits, else fitted.
+  void showWhole();
   void setGridVisible(bool visible);
   void setSnapToGrid(bool snap);
 
@@ -90,6 +94,8 @@ class DiagramView : public QGraphicsView {
  protected:
   void wheelEvent(QWheelEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
+  /// The first time the view is shown it shows the whole diagram (showWhole).
+  void showEvent(QShowEvent* event) override;
   void contextMenuEvent(QContextMenuEvent* event) override;
 
  private:

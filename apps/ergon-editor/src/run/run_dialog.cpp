@@ -1,5 +1,8 @@
 #include "run/run_dialog.h"
 
+#include <array>
+#include <charconv>
+
 #include <QCheckBox>
 #include <QDialogButtonBox>
 #include <QFormLayout>
@@ -23,7 +26,10 @@ QLineEdit* numberField(const QString& name, QWidget* parent) {
 
 // A value as the field shows it: shortest text that reads back exactly.
 QString numberText(double v) {
-  return QString::number(v, 'g', 17);
+  // std::to_chars without a format gives the shortest text that reads back exactly.
+  std::array<char, 32> text{};
+  const auto end = std::to_chars(text.data(), text.data() + text.size(), v).ptr;
+  return QString::fromLatin1(text.data(), static_cast<int>(end - text.data()));
 }
 
 // Parses `field` into `value`; false when it holds no number.

@@ -325,6 +325,7 @@ void MainWindow::createMenus() {
   forward(tr("&Copy"), QKeySequence::Copy, [](DiagramView& v) { v.copySelection(); });
   forward(tr("&Paste"), QKeySequence::Paste, [](DiagramView& v) { v.paste(); });
   forward(tr("&Duplicate"), QKeySequence("Ctrl+D"), [](DiagramView& v) { v.duplicateSelection(); });
+  forward(tr("Select &all"), QKeySequence::SelectAll, [](DiagramView& v) { v.selectAll(); });
   forward(tr("De&lete"), QKeySequence::Delete, [](DiagramView& v) { v.deleteSelection(); });
   forward(tr("&Rotate"), QKeySequence("R"), [](DiagramView& v) { v.rotateSelection(90.0); });
   forward(tr("Re&verse bond"), QKeySequence("Ctrl+R"),
