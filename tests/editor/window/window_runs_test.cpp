@@ -86,7 +86,9 @@ class WindowRunsTest : public QObject {
     PlotWidget* plot = plots->currentPlot();
     QVERIFY(plot);
     QTRY_VERIFY_WITH_TIMEOUT(plot->graphCount() > 0 && !plot->graphData(0).empty(), 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(plots->runs().front().table->rows.size() >= 20000, 60000);
     QVERIFY(run->running());
+    QVERIFY(plot->graphData(0).size() >= 20000);  // drawn as they came
     QCOMPARE(plots->runs().size(), size_t(1));
     std::weak_ptr<const sim::ResultTable> table = plots->runs().front().table;
     const size_t held = table.lock()->rows.size();
@@ -100,6 +102,7 @@ class WindowRunsTest : public QObject {
     QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
     QVERIFY(run.isNull());
     QVERIFY(table.expired());
+    qInfo("rows held by the plots when the tab was closed: %zu (none after)", held);
   }
 
   // Closing the window cancels a run that goes.
