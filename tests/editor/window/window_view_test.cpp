@@ -4,6 +4,7 @@
 #include <QtTest>
 
 #include "canvas/diagram_scene.h"
+#include "window/messages_panel.h"
 #include "window_test_support.h"
 
 using namespace ergon;
@@ -66,6 +67,14 @@ class WindowViewTest : public QObject {
     const edit::Selection s = view->selection();
     QCOMPARE(s.elements.size(), size_t(5));
     QCOMPARE(s.bonds.size(), size_t(4));
+
+    // With the focus in a dock (the messages list) the shortcut still selects the diagram.
+    view->setSelection({});
+    QVERIFY(view->selection().empty());
+    QWidget* messages = window.messages();
+    messages->setFocus();
+    QTest::keyClick(messages, Qt::Key_A, Qt::ControlModifier);
+    QCOMPARE(view->selection().elements.size(), size_t(5));
   }
 };
 
