@@ -30,6 +30,7 @@ include(ErgonHelpers)
 # Third-party packages (Debian 12).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(tsl-robin-map REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED)
 find_package(Threads REQUIRED)
 

@@ -1,5 +1,6 @@
 ergon_add_library(dae
   SOURCES
+    src/equation_system.cpp
     src/flatten.cpp
     src/reduction.cpp
     src/structure.cpp

@@ -2,6 +2,8 @@
 ergon_add_library(expr
   SOURCES
     src/builders.cpp
+    src/graph.cpp
+    src/graph_rewrite.cpp
     src/linear_form.cpp
     src/node_pool.cpp
     src/parser.cpp
@@ -10,4 +12,4 @@ ergon_add_library(expr
     src/table.cpp
     src/evaluate.cpp
     src/tape.cpp
-  DEPS Ergon::base)
+  DEPS Ergon::base tsl::robin_map)

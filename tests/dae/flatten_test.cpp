@@ -19,17 +19,20 @@ namespace {
 namespace ex = ergon::expr;
 
 // Names of all unknowns of a system.
-std::set<std::string> unknownNames(const EquationSystem& s) {
+std::set<std::string> unknownNames(const FlatSystem& s) {
   std::set<std::string> names;
-  for (const auto& u : s.unknowns) names.insert(u.name);
+  for (const auto& u : s.unknowns)
+    names.insert(u.name);
   return names;
 }
 
 // Residuals of every equation at (t, y, yp).
-std::vector<double> residuals(const EquationSystem& s, double t, const std::vector<double>& y,
+std::vector<double> residuals(const FlatSystem& flat, double t, const std::vector<double>& y,
                               const std::vector<double>& yp) {
+  const EquationSystem s = treesOf(flat);
   std::vector<double> r;
-  for (const auto& eq : s.equations) r.push_back(evaluateAt(eq.residual, s, t, y, yp));
+  for (const auto& eq : s.equations)
+    r.push_back(evaluateAt(eq.residual, s, t, y, yp));
   return r;
 }
 
@@ -50,7 +53,8 @@ TEST(Flatten, MassSpringDamperCountsAndNames) {
   EXPECT_EQ(p.role, UnknownRole::State);
   EXPECT_TRUE(p.fixedStart);
   EXPECT_EQ(p.element, "mass");
-  const Unknown& e = flat.system.unknowns[static_cast<size_t>(unknownIndex(flat.system, "damper.e"))];
+  const Unknown& e =
+      flat.system.unknowns[static_cast<size_t>(unknownIndex(flat.system, "damper.e"))];
   EXPECT_EQ(e.role, UnknownRole::Effort);
   EXPECT_FALSE(e.fixedStart);
   EXPECT_EQ(flat.parameters.at("k"), 4.0);
@@ -71,7 +75,8 @@ TEST(Flatten, TwoJunctionGraphCountsAndJunctionBondName) {
   EXPECT_GE(unknownIndex(flat.system, "j-s.e"), 0);
   EXPECT_GE(unknownIndex(flat.system, "j-s.f"), 0);
   int junctionEquations = 0;
-  for (const auto& eq : flat.system.equations) junctionEquations += eq.element == "j" || eq.element == "s";
+  for (const auto& eq : flat.system.equations)
+    junctionEquations += eq.element == "j" || eq.element == "s";
   EXPECT_EQ(junctionEquations, 6);
 }
 
@@ -110,12 +115,14 @@ TEST(Flatten, HierarchicalNamesTwoLevelsDeep) {
   EXPECT_EQ(flat.system.equations.size(), 9u);
   EXPECT_EQ(flat.elementCount, 7);
   std::vector<std::string> paths;
-  for (const auto& e : flat.graph.elements) paths.push_back(e.path);
+  for (const auto& e : flat.graph.elements)
+    paths.push_back(e.path);
   EXPECT_EQ(paths, (std::vector<std::string>{"force", "a.p", "a.b.p", "a.b.j", "a.b.mass"}));
   for (const char* name : {"a.b.mass.p", "a.b.mass.e", "a.b.mass.f", "a.b.p.e", "a.p.f", "force.e"})
     EXPECT_GE(unknownIndex(flat.system, name), 0) << name;
-  EXPECT_EQ(flat.system.unknowns[static_cast<size_t>(unknownIndex(flat.system, "a.b.mass.p"))].element,
-            "a.b.mass");
+  EXPECT_EQ(
+      flat.system.unknowns[static_cast<size_t>(unknownIndex(flat.system, "a.b.mass.p"))].element,
+      "a.b.mass");
   // "set" expressions are evaluated in the parent's scope: a.M = M = 2, a.b.m = 2*a.M = 4.
   EXPECT_EQ(flat.parameters.at("a.M"), 2.0);
   EXPECT_EQ(flat.parameters.at("a.b.m"), 4.0);
@@ -189,7 +196,8 @@ TEST(Flatten, VectorBondsOfDimThree) {
   EXPECT_EQ(flat.system.unknowns.size(), 15u);
   EXPECT_EQ(flat.system.equations.size(), 15u);
   ASSERT_EQ(flat.graph.bonds.size(), 2u);
-  for (const auto& b : flat.graph.bonds) EXPECT_EQ(b.dim, 3);
+  for (const auto& b : flat.graph.bonds)
+    EXPECT_EQ(b.dim, 3);
   for (const char* base : {"push.e", "push.f", "body.e", "body.f", "body.p"}) {
     EXPECT_LT(unknownIndex(flat.system, base), 0) << base << " without index";
     for (int k = 1; k <= 3; ++k) {
@@ -243,12 +251,16 @@ TEST(Flatten, MatrixInertiaEquationsEvaluateToJfMinusP) {
   std::mt19937 random(7);
   std::uniform_real_distribution<double> uniform(-2.0, 2.0);
   std::vector<double> y(n), yp(n);
-  for (auto& v : y) v = uniform(random);
-  for (auto& v : yp) v = uniform(random);
+  for (auto& v : y)
+    v = uniform(random);
+  for (auto& v : yp)
+    v = uniform(random);
   Eigen::Vector3d f, p;
   for (int k = 0; k < 3; ++k) {
-    f[k] = y[static_cast<size_t>(unknownIndex(flat.system, "body.f[" + std::to_string(k + 1) + "]"))];
-    p[k] = y[static_cast<size_t>(unknownIndex(flat.system, "body.p[" + std::to_string(k + 1) + "]"))];
+    f[k] =
+        y[static_cast<size_t>(unknownIndex(flat.system, "body.f[" + std::to_string(k + 1) + "]"))];
+    p[k] =
+        y[static_cast<size_t>(unknownIndex(flat.system, "body.p[" + std::to_string(k + 1) + "]"))];
   }
   Eigen::Vector3d expected = J * f - p;
   std::vector<double> r = residuals(flat.system, 0.3, y, yp);
@@ -268,7 +280,8 @@ TEST(Flatten, MatrixInertiaEquationsEvaluateToJfMinusP) {
   Eigen::Vector3d fEnd = J.inverse() * Eigen::Vector3d(1.0, 0.0, 0.0);
   const auto& last = run.table.rows.back();
   ASSERT_DOUBLE_EQ(last[0], 1.0);
-  for (int c = 0; c < 3; ++c) EXPECT_NEAR(last[static_cast<size_t>(c + 1)], fEnd[c], 1e-9);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(last[static_cast<size_t>(c + 1)], fEnd[c], 1e-9);
 }
 
 // An MTF with a 3x2 modulus has a port p1 of dim 2 and a port p2 of dim 3. Sf (dim 2) ->
@@ -308,15 +321,18 @@ TEST(Flatten, MtfWithThreeByTwoMatrixHasPortsOfDimTwoAndThree) {
     set("tf.e2[" + std::to_string(i + 1) + "]", e2[i]);
     set("tf.f2[" + std::to_string(i + 1) + "]", f2[i]);
   }
-  for (double r : residuals(flat.system, 0.0, y, yp)) EXPECT_NEAR(r, 0.0, 1e-12);
+  for (double r : residuals(flat.system, 0.0, y, yp))
+    EXPECT_NEAR(r, 0.0, 1e-12);
   y[static_cast<size_t>(unknownIndex(flat.system, "tf.f2[3]"))] += 0.1;
   double worst = 0.0;
-  for (double r : residuals(flat.system, 0.0, y, yp)) worst = std::max(worst, std::fabs(r));
+  for (double r : residuals(flat.system, 0.0, y, yp))
+    worst = std::max(worst, std::fabs(r));
   EXPECT_GT(worst, 0.05);
 
   // A dim-3 source on p1 does not fit the 2 columns of the modulus.
   std::string wrong = body;
-  wrong.replace(wrong.find("\"dim\": 2, \"f\": [1.0, 2.0]"), 25, "\"dim\": 3, \"f\": [1.0, 2.0, 3.0]");
+  wrong.replace(wrong.find("\"dim\": 2, \"f\": [1.0, 2.0]"), 25,
+                "\"dim\": 3, \"f\": [1.0, 2.0, 3.0]");
   try {
     flattenModel(wrong);
     FAIL() << "no error";
@@ -386,7 +402,8 @@ TEST(Flatten, SignalBlocksGiveTheAnalyticIntegral) {
     double integral = ti <= 2.0 ? ti * ti : 4.0 + 4.0 * (ti - 2.0);
     EXPECT_NEAR(ramp[i], rampExact, 1e-12) << ti;
     EXPECT_NEAR(diff[i], rampExact + 2.0 * std::sin(3.0 * ti), 1e-12) << ti;
-    worst = std::max(worst, std::fabs(xs[i] - (1.0 + integral + 2.0 / 3.0 * (1.0 - std::cos(3.0 * ti)))));
+    worst = std::max(worst,
+                     std::fabs(xs[i] - (1.0 + integral + 2.0 / 3.0 * (1.0 - std::cos(3.0 * ti)))));
   }
   std::cout << "signal blocks: largest error of the integrator " << worst << "\n";
   EXPECT_LT(worst, 1e-6);
@@ -406,7 +423,8 @@ std::string rcModel(bool reverseC, bool reverseR, bool reverseSf) {
                  {"id": "cap", "kind": "C", "C": 0.5}, {"id": "res", "kind": "R", "R": 3.0}],
     "outputs": [{"name": "v", "expr": "j.e"}, {"name": "q", "expr": "cap.q"},
                 {"name": "source_effort", "expr": "src.e"}],
-    "bonds": [)J") + sf + ", " + bond(reverseC, "cap") + ", " + bond(reverseR, "res") + "]";
+    "bonds": [)J") +
+         sf + ", " + bond(reverseC, "cap") + ", " + bond(reverseR, "res") + "]";
 }
 
 TEST(Flatten, ReversedBondsOnCRAndSfGiveTheSamePhysics) {
@@ -446,8 +464,9 @@ TEST(Flatten, ReversedOnePortBondsOfMassSpringDamperGiveTheSamePhysics) {
       // The source's bond normally points into the junction, the others out of it.
       bool intoJunction = (i == 0) != (((variant >> i) & 1) != 0);
       std::string e = names[i];
-      bonds += std::string(i ? ", " : "") + (intoJunction ? "{\"from\": \"" + e + "\", \"to\": \"v\"}"
-                                                          : "{\"from\": \"v\", \"to\": \"" + e + "\"}");
+      bonds +=
+          std::string(i ? ", " : "") + (intoJunction ? "{\"from\": \"" + e + "\", \"to\": \"v\"}"
+                                                     : "{\"from\": \"v\", \"to\": \"" + e + "\"}");
     }
     SCOPED_TRACE("variant " + std::to_string(variant) + ": " + bonds);
     BuiltModel model = buildInline(R"J(
@@ -469,7 +488,8 @@ TEST(Flatten, ReversedOnePortBondsOfMassSpringDamperGiveTheSamePhysics) {
       double vel = F0 / (m * wd) * std::exp(-sigma * t[i]) * std::sin(wd * t[i]);
       double x = msdPosition(t[i], m, k, b, F0);
       worst = std::max({worst, std::fabs(energy[i] - (m * vel * vel / 2.0 + k * x * x / 2.0)),
-                        std::fabs(v[i] - junctionSign * vel), std::fabs(p[i] - junctionSign * massSign * m * vel)});
+                        std::fabs(v[i] - junctionSign * vel),
+                        std::fabs(p[i] - junctionSign * massSign * m * vel)});
     }
     EXPECT_LT(worst, 1e-7);
   }

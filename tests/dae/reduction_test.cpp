@@ -78,7 +78,8 @@ TEST(Reduction, ContradictionNamesTheElement) {
     FAIL() << "no error";
   } catch (const InputError& e) {
     std::string m = e.what();
-    EXPECT_TRUE(m.find("'first'") != std::string::npos || m.find("'second'") != std::string::npos) << m;
+    EXPECT_TRUE(m.find("'first'") != std::string::npos || m.find("'second'") != std::string::npos)
+        << m;
     EXPECT_NE(m.find("contradict"), std::string::npos) << m;
     EXPECT_NE(m.find("0 = "), std::string::npos) << m;
   }
@@ -89,7 +90,8 @@ TEST(Reduction, ConsistentDuplicateIsDropped) {
   EquationSystem s;
   s.unknowns = {{"x", "holder", UnknownRole::Signal, 0.0, false}};
   s.equations = {{ex::sub(ex::variable(0), ex::constant(1.0)), "first", "x = 1"},
-                 {ex::sub(ex::mul(ex::constant(2.0), ex::variable(0)), ex::constant(2.0)), "second", "2x = 2"}};
+                 {ex::sub(ex::mul(ex::constant(2.0), ex::variable(0)), ex::constant(2.0)), "second",
+                  "2x = 2"}};
   ReducedSystem red = reduce(s);
   EXPECT_TRUE(red.system.equations.empty());
   EXPECT_TRUE(ex::isConstant(red.valueOf(0), 1.0));
@@ -138,7 +140,7 @@ const char* kMotor = R"J(
 
 TEST(Reduction, ValueOfEliminatedUnknownsMatchesSolvingTheFullSystem) {
   FlatModel flat = flattenModel(kMotor);
-  const EquationSystem& full = flat.system;
+  const EquationSystem full = treesOf(flat.system);
   const int n = static_cast<int>(full.unknowns.size());
   ASSERT_EQ(static_cast<int>(full.equations.size()), n);
   ReducedSystem red = reduce(full);
@@ -164,7 +166,8 @@ TEST(Reduction, ValueOfEliminatedUnknownsMatchesSolvingTheFullSystem) {
       for (int k = 0; k < n; ++k)
         (differential[static_cast<size_t>(k)] ? yyp : yy)[static_cast<size_t>(k)] = z[k];
       Eigen::VectorXd r(n);
-      for (int i = 0; i < n; ++i) r[i] = eval(full.equations[static_cast<size_t>(i)].residual, full, t, yy, yyp);
+      for (int i = 0; i < n; ++i)
+        r[i] = eval(full.equations[static_cast<size_t>(i)].residual, full, t, yy, yyp);
       return r;
     };
     // F is affine in z: F(z) = A z + F(0).
@@ -180,7 +183,8 @@ TEST(Reduction, ValueOfEliminatedUnknownsMatchesSolvingTheFullSystem) {
     ASSERT_EQ(lu.rank(), n);
     Eigen::VectorXd z = lu.solve(-r0);
     ASSERT_LT(residualAt(z).norm(), 1e-10);
-    for (int k = 0; k < n; ++k) (differential[static_cast<size_t>(k)] ? yp : y)[static_cast<size_t>(k)] = z[k];
+    for (int k = 0; k < n; ++k)
+      (differential[static_cast<size_t>(k)] ? yp : y)[static_cast<size_t>(k)] = z[k];
 
     // The reduced point: the kept unknowns with their full-system values.
     const size_t nr = red.system.unknowns.size();
@@ -193,12 +197,14 @@ TEST(Reduction, ValueOfEliminatedUnknownsMatchesSolvingTheFullSystem) {
     }
     for (int k = 0; k < n; ++k) {
       double value = eval(red.valueOf(static_cast<size_t>(k)), red.system, t, yr, ypr);
-      EXPECT_NEAR(value, y[static_cast<size_t>(k)], 1e-9 * (1.0 + std::fabs(y[static_cast<size_t>(k)])))
+      EXPECT_NEAR(value, y[static_cast<size_t>(k)],
+                  1e-9 * (1.0 + std::fabs(y[static_cast<size_t>(k)])))
           << full.unknowns[static_cast<size_t>(k)].name;
     }
     // The reduced equations hold there too.
     for (const auto& eq : red.system.equations)
-      EXPECT_NEAR(eval(eq.residual, red.system, t, yr, ypr), 0.0, 1e-9) << eq.element << ": " << eq.what;
+      EXPECT_NEAR(eval(eq.residual, red.system, t, yr, ypr), 0.0, 1e-9)
+          << eq.element << ": " << eq.what;
   }
 }
 
@@ -222,7 +228,8 @@ TEST(Reduction, SmallDefinitionLimitKeepsMoreUnknowns) {
 
 // A system of four states y1..y4 (y' = -y) and one algebraic unknown v whose equation
 // `vEquation` makes from the leaves v, y1, ..., y4 (in that order).
-EquationSystem fourStatesAndV(const std::function<ex::ExprPtr(const std::vector<ex::ExprPtr>&)>& vEquation) {
+EquationSystem fourStatesAndV(
+    const std::function<ex::ExprPtr(const std::vector<ex::ExprPtr>&)>& vEquation) {
   EquationSystem s;
   s.unknowns.push_back({"v", "v", UnknownRole::Signal, 0.0, false});
   std::vector<ex::ExprPtr> leaves = {ex::variable(0)};
@@ -245,7 +252,8 @@ TEST(Reduction, DefinitionWithManyLeavesIsSubstitutedInTheSecondPass) {
   EXPECT_EQ(red.reducedIndex[0], -1);
   EXPECT_EQ(red.substitutedCount, 1);
   EXPECT_EQ(red.aliasCount, 0);
-  EXPECT_NEAR(eval(red.valueOf(0), red.system, 0.0, {1.0, 2.0, 3.0, 4.0}, {0, 0, 0, 0}), 10.0, 1e-15);
+  EXPECT_NEAR(eval(red.valueOf(0), red.system, 0.0, {1.0, 2.0, 3.0, 4.0}, {0, 0, 0, 0}), 10.0,
+              1e-15);
 }
 
 // v + S - S = 0 with the same sum S twice: its leaves cancel when 0 is put for v, so v is the

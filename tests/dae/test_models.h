@@ -35,7 +35,6 @@ inline BuiltModel buildInline(const std::string& body, const BuildOptions& optio
   return buildModel(parseModel(body), "/tmp/x.bgm", options);
 }
 
-/// Index of the unknown called `name`, -1 when there is none.
 /// The value of `e` (over the unknowns of `system`) at (t, y, yp).
 inline double evaluateAt(const expr::ExprPtr& e, const EquationSystem& system, double t,
                          const std::vector<double>& y, const std::vector<double>& yp) {
@@ -47,7 +46,10 @@ inline double evaluateAt(const expr::ExprPtr& e, const EquationSystem& system, d
   return expr::evaluate(e, ctx);
 }
 
-inline int unknownIndex(const EquationSystem& system, const std::string& name) {
+/// Index of the unknown called `name`, -1 when there is none (for a system of trees and for a
+/// flat system).
+template <class System>
+int unknownIndex(const System& system, const std::string& name) {
   for (size_t i = 0; i < system.unknowns.size(); ++i)
     if (system.unknowns[i].name == name) return static_cast<int>(i);
   return -1;
@@ -78,8 +80,8 @@ inline sim::SimulationResult runModel(const BuiltModel& model, double tEnd, doub
 inline void expectCleanRun(const sim::SimulationResult& result) {
   EXPECT_EQ(result.run.status, solver::RunStatus::Finished) << result.run.message;
   EXPECT_TRUE(result.run.warnings.empty())
-      << result.run.warnings.size() << " warnings, first: "
-      << (result.run.warnings.empty() ? "" : result.run.warnings.front());
+      << result.run.warnings.size()
+      << " warnings, first: " << (result.run.warnings.empty() ? "" : result.run.warnings.front());
 }
 
 /// One column of a result table as a vector.
@@ -88,7 +90,8 @@ inline std::vector<double> column(const sim::ResultTable& table, const std::stri
   EXPECT_GE(c, 0) << "no column " << name;
   std::vector<double> out;
   if (c < 0) return out;
-  for (const auto& row : table.rows) out.push_back(row[static_cast<size_t>(c)]);
+  for (const auto& row : table.rows)
+    out.push_back(row[static_cast<size_t>(c)]);
   return out;
 }
 
@@ -114,7 +117,8 @@ inline const char* kMassSpringDamper = R"J(
 inline double msdPosition(double t, double m, double k, double b, double F0) {
   double wn = std::sqrt(k / m), zeta = b / (2.0 * std::sqrt(k * m));
   double wd = wn * std::sqrt(1.0 - zeta * zeta);
-  return F0 / k * (1.0 - std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta * wn / wd * std::sin(wd * t)));
+  return F0 / k *
+         (1.0 - std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta * wn / wd * std::sin(wd * t)));
 }
 
 /// The pendulum in Cartesian coordinates (unit mass, rod length L, gravity g), index 3:
@@ -132,7 +136,8 @@ inline EquationSystem cartesianPendulum(double L, double g, double theta0) {
        lambda = ex::variable(4);
   s.equations = {
       {ex::add(ex::derivative(2), ex::mul(lambda, x)), "bob", "u' = -lambda x"},
-      {ex::add(ex::add(ex::derivative(3), ex::mul(lambda, y)), ex::constant(g)), "bob", "v' = -lambda y - g"},
+      {ex::add(ex::add(ex::derivative(3), ex::mul(lambda, y)), ex::constant(g)), "bob",
+       "v' = -lambda y - g"},
       {ex::sub(ex::derivative(0), u), "bob", "x' = u"},
       {ex::sub(ex::derivative(1), v), "bob", "y' = v"},
       {ex::sub(ex::add(ex::mul(x, x), ex::mul(y, y)), ex::constant(L * L)), "rod", "length"},

@@ -3,6 +3,7 @@ ergon_add_test(expr_tests
   SOURCES
     parser_test.cpp
     builders_test.cpp
+    graph_test.cpp
     linear_form_test.cpp
     differentiate_test.cpp
     evaluate_test.cpp

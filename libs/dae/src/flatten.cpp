@@ -993,8 +993,11 @@ class Flattener {
   // -------------------------------------------------------------------------------------
   // Equations
   // -------------------------------------------------------------------------------------
-  void addEquation(ex::ExprPtr residual, const std::string& element, const std::string& what) {
-    result_.system.equations.push_back({std::move(residual), element, what});
+  // Each residual goes into the model's arena at once; its tree is freed when the caller's
+  // expression goes (the flat model keeps no trees).
+  void addEquation(const ex::ExprPtr& residual, const std::string& element,
+                   const std::string& what) {
+    result_.system.equations.push_back({importer_.node(residual), element, what});
   }
 
   ExprMatrix modulus(Instance& inst, const Element& e) {
@@ -1376,6 +1379,7 @@ class Flattener {
   static constexpr int kMaxInstances = 100000;
   int instanceCount_ = 0;
   FlatModel result_;
+  ex::TreeImporter importer_{*result_.system.graph};  ///< residuals into the arena
   ex::LeafCache leaves_;
 };
 

@@ -164,20 +164,20 @@ BuiltModel buildModel(model::Component document, const std::string& file,
   b.flat = flatten(b.document, file, library, flattenOptions);
   phase("flatten");
 
-  // The full system's structure and causality (read-only) on a second thread while the
-  // reduction runs here.
-  auto analysis = std::async(std::launch::async, [&b] {
-    return std::make_pair(analyseStructure(b.flat.system), assignCausality(b.flat.graph));
-  });
+  // The full system's structure first (the reduction then adds to the arena it reads), and
+  // causality on the flat bond graph on a second thread while the reduction runs here.
+  b.structure = analyseStructure(b.flat.system);
+  phase("structure");
+  auto causality = std::async(std::launch::async, [&b] { return assignCausality(b.flat.graph); });
   try {
     b.reduced = reduce(b.flat.system);
   } catch (const InputError& e) {
-    analysis.wait();
+    causality.wait();
     throw InputError(file + ": " + e.what());
   }
   phase("reduce");
-  std::tie(b.structure, b.causality) = analysis.get();
-  phase("structure and causality (waited for)");
+  b.causality = causality.get();
+  phase("causality (waited for)");
 
   // Structure: refuse singular models with a message naming the elements.
   if (!b.structure.wellDetermined)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <set>
 #include <unordered_map>
 #include <utility>
@@ -9,6 +10,8 @@
 #include "ergon/base/error.h"
 #include "ergon/expr/builders.h"
 #include "ergon/expr/differentiate.h"
+#include "ergon/expr/graph.h"
+#include "ergon/expr/graph_rewrite.h"
 #include "ergon/expr/linear_form.h"
 #include "ergon/expr/resolve.h"
 
@@ -35,22 +38,22 @@ struct LeafCensus {
     otherLeaves_.clear();
   }
 
-  /// Counts the leaves of `root` (one walk on an explicit stack: residuals can be deep).
-  void collect(const ex::Node& root) {
-    ex::forEachNode(root, [&](const ex::Node& n) {
-      switch (n.op) {
+  /// Counts the leaves of the residual `root` (as a tree: a leaf used twice counts twice).
+  void collect(const ex::Graph& g, ex::NodeId root) {
+    ex::forEachUse(g, root, [&](ex::NodeId id) {
+      switch (g.op(id)) {
         case ex::Op::Variable:
-          vars.push_back(n.index);
+          vars.push_back(g.index(id));
           return;
         case ex::Op::Derivative:
-          ders.push_back(n.index);
+          ders.push_back(g.index(id));
           return;
         case ex::Op::Time:
         case ex::Op::External:
-          for (const ex::Node* seen : otherLeaves_)
-            if (seen->op == n.op && (n.op == ex::Op::Time || seen->index == n.index))
-              othersDistinct = false;
-          otherLeaves_.push_back(&n);
+          // (Interned: the same leaf is the same node.)
+          for (ex::NodeId seen : otherLeaves_)
+            if (seen == id) othersDistinct = false;
+          otherLeaves_.push_back(id);
           ++others;
           return;
         case ex::Op::Symbol:
@@ -85,18 +88,8 @@ struct LeafCensus {
   }
 
  private:
-  std::vector<const ex::Node*> otherLeaves_;
+  std::vector<ex::NodeId> otherLeaves_;
 };
-
-// Number of nodes of `e`, counting shared subtrees at each use, stopping past `limit`.
-int countUpTo(const ex::ExprPtr& e, int limit) {
-  int count = 1;
-  for (const auto& a : e->args) {
-    if (count > limit) break;
-    count += countUpTo(a, limit - count);
-  }
-  return count;
-}
 
 // How strongly we want to keep an unknown's name: states and element variables are kept in
 // preference to junction and port variables, which are eliminated first.
@@ -108,24 +101,31 @@ int eliminationPreference(const Unknown& u) {
 
 class Reducer {
  public:
-  Reducer(const EquationSystem& full, const ReductionOptions& options)
-      : full_(full), options_(options), n_(static_cast<int>(full.unknowns.size())) {}
+  Reducer(const FlatSystem& full, const ReductionOptions& options)
+      : full_(full),
+        options_(options),
+        n_(static_cast<int>(full.unknowns.size())),
+        graph_(full.graph),
+        g_(*graph_),
+        folder_(g_) {}
 
   ReducedSystem run() {
+    // Every rewrite below makes its nodes in the flat system's arena.
     residual_.reserve(full_.equations.size());
     for (const auto& eq : full_.equations)
       residual_.push_back(eq.residual);
     alive_.assign(residual_.size(), true);
-    definition_.assign(static_cast<size_t>(n_), nullptr);
+    definition_.assign(static_cast<size_t>(n_), ex::kNoNode);
     differential_.assign(static_cast<size_t>(n_), false);
     occurrences_.assign(static_cast<size_t>(n_), {});
     preference_.reserve(static_cast<size_t>(n_));
     for (const auto& u : full_.unknowns)
       preference_.push_back(eliminationPreference(u));
     // Which unknowns are differential, before anything is eliminated.
-    for (const auto& r : residual_)
-      ex::forEachNode(r, [&](const ex::Node& node) {
-        if (node.op == ex::Op::Derivative) differential_[static_cast<size_t>(node.index)] = true;
+    for (ex::NodeId r : residual_)
+      ex::forEachUse(g_, r, [&](ex::NodeId id) {
+        if (g_.op(id) == ex::Op::Derivative)
+          differential_[static_cast<size_t>(g_.index(id))] = true;
       });
 
     // First aliases and constants in one sweep (union-find, each equation rewritten once),
@@ -143,25 +143,33 @@ class Reducer {
     int var;
     double coefficient;
   };
-  static bool aliasForm(const ex::ExprPtr& e, double scale, std::vector<AliasTerm>& terms,
-                        double& constantPart) {
-    switch (e->op) {
-      case ex::Op::Variable:
-        if (terms.size() >= 2) return false;
-        terms.push_back({e->index, scale});
-        return true;
-      case ex::Op::Constant:
-        constantPart += scale * e->value;
-        return true;
-      case ex::Op::Neg:
-        return aliasForm(e->args[0], -scale, terms, constantPart);
-      case ex::Op::Add:
-      case ex::Op::Sub:
-        return aliasForm(e->args[0], scale, terms, constantPart) &&
-               aliasForm(e->args[1], e->op == ex::Op::Add ? scale : -scale, terms, constantPart);
-      default:
-        return false;
+  // (Iterative: a stack of (node, scale), operands in written order.)
+  bool aliasForm(ex::NodeId root, std::vector<AliasTerm>& terms, double& constantPart) {
+    aliasPending_.assign(1, {root, 1.0});
+    while (!aliasPending_.empty()) {
+      const auto [id, scale] = aliasPending_.back();
+      aliasPending_.pop_back();
+      switch (g_.op(id)) {
+        case ex::Op::Variable:
+          if (terms.size() >= 2) return false;
+          terms.push_back({g_.index(id), scale});
+          break;
+        case ex::Op::Constant:
+          constantPart += scale * g_.value(id);
+          break;
+        case ex::Op::Neg:
+          aliasPending_.emplace_back(g_.arg(id, 0), -scale);
+          break;
+        case ex::Op::Add:
+        case ex::Op::Sub:
+          aliasPending_.emplace_back(g_.arg(id, 1), g_.op(id) == ex::Op::Add ? scale : -scale);
+          aliasPending_.emplace_back(g_.arg(id, 0), scale);
+          break;
+        default:
+          return false;
+      }
     }
+    return true;
   }
 
   // Weighted union-find: value(x) = sign[x] * value(parent[x]) + offset[x]; a root that
@@ -200,7 +208,7 @@ class Reducer {
     for (size_t i = 0; i < residual_.size(); ++i) {
       terms.clear();
       double c = 0.0;
-      if (!aliasForm(residual_[i], 1.0, terms, c)) continue;
+      if (!aliasForm(residual_[i], terms, c)) continue;
       if (terms.empty()) continue;
       if (terms.size() == 2 && terms[0].var == terms[1].var) continue;
       bool unit = true;
@@ -253,15 +261,14 @@ class Reducer {
     }
 
     // Definitions of the eliminated unknowns, and one rewrite of every remaining equation.
-    std::vector<ex::ExprPtr> replacement(static_cast<size_t>(n_));
+    std::vector<ex::NodeId> replacement(static_cast<size_t>(n_), ex::kNoNode);
     for (int v = 0; v < n_; ++v) {
       double s, o;
       int r = relation(v, s, o);
       if (r == v && !isConstant_[static_cast<size_t>(v)]) continue;
-      ex::ExprPtr def =
-          isConstant_[static_cast<size_t>(r)]
-              ? ex::constant(s * offset_[static_cast<size_t>(r)] + o)
-              : ex::add(ex::mul(ex::constant(s), leaves_.variable(r)), ex::constant(o));
+      const ex::NodeId def = isConstant_[static_cast<size_t>(r)]
+                                 ? g_.constant(s * offset_[static_cast<size_t>(r)] + o)
+                                 : g_.add(g_.mul(g_.constant(s), g_.variable(r)), g_.constant(o));
       definition_[static_cast<size_t>(v)] = def;
       order_.push_back(v);
       replacement[static_cast<size_t>(v)] = def;
@@ -269,21 +276,20 @@ class Reducer {
     // (Each equation's linear combinations folded, so that later substitutions start small.)
     for (size_t i = 0; i < residual_.size(); ++i) {
       if (!alive_[i]) continue;
-      residual_[i] =
-          ex::foldLinear(ex::substitute(residual_[i], [&](const ex::Node& leaf) -> ex::ExprPtr {
-            return leaf.op == ex::Op::Variable ? replacement[static_cast<size_t>(leaf.index)]
-                                               : nullptr;
-          }));
+      residual_[i] = folder_.fold(ex::substitute(g_, residual_[i], [&](ex::NodeId leaf) {
+        return g_.op(leaf) == ex::Op::Variable ? replacement[static_cast<size_t>(g_.index(leaf))]
+                                               : ex::kNoNode;
+      }));
       checkContradiction(static_cast<int>(i));
     }
   }
 
   // An equation that became constant: 0 = 0 is dropped, 0 = c is a contradiction.
   void checkContradiction(int j) {
-    const Equation& eq = full_.equations[static_cast<size_t>(j)];
-    const ex::ExprPtr& r = residual_[static_cast<size_t>(j)];
-    if (!ex::isConstant(r)) return;
-    double c = r->value;
+    const FlatEquation& eq = full_.equations[static_cast<size_t>(j)];
+    const ex::NodeId r = residual_[static_cast<size_t>(j)];
+    if (!g_.isConstant(r)) return;
+    double c = g_.value(r);
     if (c != 0.0 && !(std::fabs(c) < 1e-300))
       throw InputError("equations of element '" + eq.element +
                        "' contradict the rest of the model (" + eq.what +
@@ -296,7 +302,7 @@ class Reducer {
   // Records which unknowns equation i uses.
   void index(int i) {
     census_.clear();
-    census_.collect(*residual_[static_cast<size_t>(i)]);
+    census_.collect(g_, residual_[static_cast<size_t>(i)]);
     for (int v : census_.vars)
       occurrences_[static_cast<size_t>(v)].push_back(i);
     for (int v : census_.ders) {
@@ -328,11 +334,11 @@ class Reducer {
   }
 
   bool eliminateWith(int i, int maxSize) {
-    const ex::ExprPtr& r = residual_[static_cast<size_t>(i)];
-    if (countUpTo(r, options_.maxEquationSize) > options_.maxEquationSize) return false;
+    const ex::NodeId r = residual_[static_cast<size_t>(i)];
+    if (ex::countUpTo(g_, r, options_.maxEquationSize) > options_.maxEquationSize) return false;
     LeafCensus& census = census_;
     census.clear();
-    census.collect(*r);
+    census.collect(g_, r);
     std::vector<int>& sortedVars = census.vars;
     std::sort(sortedVars.begin(), sortedVars.end());
     std::sort(census.ders.begin(), census.ders.end());
@@ -353,20 +359,19 @@ class Reducer {
       // Definitions that could not fit are not built.
       if (census.definitionSizeBound(v, sortedVars, ders) > maxSize) continue;
       if (!usersFit(v, i)) continue;
-      ex::LinearDependence lin = ex::linearDependence(r, v, false);
+      ex::LinearDependence lin = ex::linearDependence(g_, r, v, false);
       if (!lin.contains || !lin.linear || lin.coefficient == 0.0 || !std::isfinite(lin.coefficient))
         continue;
-      ex::ExprPtr slope = ex::constant(lin.coefficient);
-      ex::ExprPtr rest = ex::substitute(r, [&](const ex::Node& leaf) -> ex::ExprPtr {
-        return leaf.op == ex::Op::Variable && leaf.index == v ? ex::constant(0.0) : nullptr;
-      });
-      ex::ExprPtr def = ex::foldLinear(ex::div(ex::neg(rest), slope));
-      if (countUpTo(def, maxSize) > maxSize) continue;
+      const ex::NodeId slope = g_.constant(lin.coefficient);
+      const ex::NodeId zero = g_.constant(0.0);
+      const ex::NodeId leafV = g_.variable(v);
+      const ex::NodeId rest = ex::substitute(
+          g_, r, [&](ex::NodeId leaf) { return leaf == leafV ? zero : ex::kNoNode; });
+      const ex::NodeId def = folder_.fold(g_.div(g_.neg(rest), slope));
+      if (ex::countUpTo(g_, def, maxSize) > maxSize) continue;
       // A definition holding derivatives would carry them out of the equations, hiding
       // from the solver which unknowns are differential: such equations stay.
-      if (!ders.empty() &&
-          ex::containsNode(def, [](const ex::Node& node) { return node.op == ex::Op::Derivative; }))
-        continue;
+      if (!ders.empty() && ex::containsOp(g_, def, ex::Op::Derivative)) continue;
       eliminate(v, def, i);
       return true;
     }
@@ -379,16 +384,16 @@ class Reducer {
   bool usersFit(int v, int definingEquation) const {
     for (int j : occurrences_[static_cast<size_t>(v)])
       if (j != definingEquation && alive_[static_cast<size_t>(j)] &&
-          countUpTo(residual_[static_cast<size_t>(j)], options_.maxEquationSize) >
+          ex::countUpTo(g_, residual_[static_cast<size_t>(j)], options_.maxEquationSize) >
               options_.maxEquationSize)
         return false;
     return true;
   }
 
-  void eliminate(int v, const ex::ExprPtr& def, int definingEquation) {
+  void eliminate(int v, ex::NodeId def, int definingEquation) {
     definition_[static_cast<size_t>(v)] = def;
     order_.push_back(v);
-    bool alias = countUpTo(def, 3) <= 3;
+    bool alias = ex::countUpTo(g_, def, 3) <= 3;
     (alias ? aliasCount_ : substitutedCount_)++;
     alive_[static_cast<size_t>(definingEquation)] = false;
     removed_++;
@@ -400,12 +405,12 @@ class Reducer {
     users.erase(std::unique(users.begin(), users.end()), users.end());
     for (int j : users) {
       if (!alive_[static_cast<size_t>(j)]) continue;
-      ex::ExprPtr& r = residual_[static_cast<size_t>(j)];
+      ex::NodeId& r = residual_[static_cast<size_t>(j)];
       // The sums of sums that substitution makes are folded (1 - (1 - q/C)) = q/C, so that
       // equations and the definitions made from them stay small.
-      r = ex::foldLinear(ex::substitute(r, [&](const ex::Node& leaf) -> ex::ExprPtr {
-        return leaf.op == ex::Op::Variable && leaf.index == v ? def : nullptr;
-      }));
+      const ex::NodeId leafV = g_.variable(v);
+      r = folder_.fold(ex::substitute(
+          g_, r, [&](ex::NodeId leaf) { return leaf == leafV ? def : ex::kNoNode; }));
       checkContradiction(j);
       if (!alive_[static_cast<size_t>(j)]) continue;
       index(j);
@@ -423,39 +428,40 @@ class Reducer {
     // Renumber the kept unknowns.
     out.reducedIndex.assign(static_cast<size_t>(n_), -1);
     for (int v = 0; v < n_; ++v) {
-      if (definition_[static_cast<size_t>(v)]) continue;
+      if (definition_[static_cast<size_t>(v)] != ex::kNoNode) continue;
       out.reducedIndex[static_cast<size_t>(v)] = static_cast<int>(out.system.unknowns.size());
       out.system.unknowns.push_back(full_.unknowns[static_cast<size_t>(v)]);
     }
-    // One shared leaf per renumbered unknown and derivative.
-    ex::LeafCache renumbered;
-    auto renumber = [&](const ex::ExprPtr& e) {
-      return ex::substitute(e, [&](const ex::Node& leaf) -> ex::ExprPtr {
-        if (leaf.op == ex::Op::Variable)
-          return renumbered.variable(out.reducedIndex[static_cast<size_t>(leaf.index)]);
-        if (leaf.op == ex::Op::Derivative)
-          return renumbered.derivative(out.reducedIndex[static_cast<size_t>(leaf.index)]);
-        return nullptr;
+    // The remaining residuals renumbered, as trees (one exporter: they share their leaves).
+    auto renumber = [&](ex::NodeId e) {
+      return ex::substitute(g_, e, [&](ex::NodeId leaf) {
+        const ex::Op op = g_.op(leaf);
+        if (op != ex::Op::Variable && op != ex::Op::Derivative) return ex::kNoNode;
+        const int to = out.reducedIndex[static_cast<size_t>(g_.index(leaf))];
+        return op == ex::Op::Variable ? g_.variable(to) : g_.derivative(to);
       });
     };
-
-    out.definition = std::move(definition_);
+    ex::TreeExporter exporter(g_);
     for (size_t i = 0; i < residual_.size(); ++i) {
       if (!alive_[i]) continue;
-      Equation eq = full_.equations[i];
-      eq.residual = renumber(residual_[i]);
-      out.system.equations.push_back(std::move(eq));
+      const FlatEquation& eq = full_.equations[i];
+      out.system.equations.push_back({exporter.tree(renumber(residual_[i])), eq.element, eq.what});
     }
+    out.definition = std::move(definition_);
+    out.graph = graph_;
     return out;
   }
 
-  const EquationSystem& full_;
+  const FlatSystem& full_;
   ReductionOptions options_;
   int n_;
-  std::vector<ex::ExprPtr> residual_;  ///< current residual of each full-system equation
+  std::shared_ptr<ex::Graph> graph_;  ///< the arena of every expression the reduction makes
+  ex::Graph& g_;
+  ex::LinearFolder folder_;           ///< what each node folds to, kept for the whole reduction
+  std::vector<ex::NodeId> residual_;  ///< current residual of each full-system equation
   std::vector<bool> alive_;
-  std::vector<ex::ExprPtr> definition_;
-  ex::LeafCache leaves_;  ///< leaves of the full numbering (alias definitions)
+  std::vector<ex::NodeId> definition_;                       ///< kNoNode for a kept unknown
+  std::vector<std::pair<ex::NodeId, double>> aliasPending_;  ///< scratch of aliasForm()
   std::vector<bool> differential_;
   std::vector<std::vector<int>> occurrences_;  ///< may hold duplicates and stale entries
   std::vector<int> order_;
@@ -473,8 +479,12 @@ class Reducer {
 
 }  // namespace
 
-ReducedSystem reduce(const EquationSystem& full, const ReductionOptions& options) {
+ReducedSystem reduce(const FlatSystem& full, const ReductionOptions& options) {
   return Reducer(full, options).run();
+}
+
+ReducedSystem reduce(const EquationSystem& full, const ReductionOptions& options) {
+  return reduce(flatSystemOf(full), options);
 }
 
 ex::ExprPtr ReducedSystem::valueOf(int v) const {
@@ -493,6 +503,8 @@ std::vector<ex::ExprPtr> ReducedSystem::valuesOf(const std::vector<int>& unknown
     auto it = resolved.find(u);
     return it == resolved.end() ? nullptr : &it->second;
   };
+  // Definitions as trees, made on request (they share their subtrees as the arena does).
+  ex::TreeExporter exporter(*graph);
   std::vector<int> work;
   std::vector<int> missing;
   std::vector<ex::ExprPtr> out;
@@ -506,7 +518,7 @@ std::vector<ex::ExprPtr> ReducedSystem::valuesOf(const std::vector<int>& unknown
         continue;
       }
       // Resolve the eliminated unknowns the definition uses first.
-      const ex::ExprPtr& def = definition[static_cast<size_t>(u)];
+      const ex::ExprPtr def = exporter.tree(definition[static_cast<size_t>(u)]);
       missing.clear();
       ex::forEachNode(def, [&](const ex::Node& leaf) {
         if (leaf.op == ex::Op::Variable && !known(leaf.index)) missing.push_back(leaf.index);

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "ergon/expr/graph_rewrite.h"
 #include "ergon/expr/resolve.h"
 
 namespace ergon::dae {
@@ -30,7 +31,8 @@ struct RowLists {
 // Maximum bipartite matching of the rows of `adjacency` to `columns` columns.
 std::vector<int> matchRows(const RowLists& adjacency, int columns) {
   int rows = adjacency.rows();
-  std::vector<int> rowMatch(static_cast<size_t>(rows), -1), colMatch(static_cast<size_t>(columns), -1);
+  std::vector<int> rowMatch(static_cast<size_t>(rows), -1),
+      colMatch(static_cast<size_t>(columns), -1);
 
   // Cheap greedy start.
   for (int r = 0; r < rows; ++r)
@@ -92,10 +94,12 @@ void sortUnique(std::vector<int>& v) {
 // The variables of Pantelides' algorithm: (unknown, derivative order) pairs numbered in the
 // order they are first asked for; asking for a derivative also makes the lower orders.
 struct PantelidesVariables {
-  std::vector<int> base, order, derivOf;  ///< per variable id: unknown, order, next derivative (-1: none)
-  std::vector<int> undifferentiated;      ///< per unknown: id of order 0 (-1: none yet)
+  std::vector<int> base, order,
+      derivOf;  ///< per variable id: unknown, order, next derivative (-1: none)
+  std::vector<int> undifferentiated;  ///< per unknown: id of order 0 (-1: none yet)
 
-  explicit PantelidesVariables(int unknowns) : undifferentiated(static_cast<size_t>(unknowns), -1) {}
+  explicit PantelidesVariables(int unknowns)
+      : undifferentiated(static_cast<size_t>(unknowns), -1) {}
 
   int id(int b, int o) {
     if (int found = find(b, o); found >= 0) return found;
@@ -116,7 +120,8 @@ struct PantelidesVariables {
   // The id of (b, o), or -1.
   int find(int b, int o) const {
     int v = undifferentiated[static_cast<size_t>(b)];
-    for (int k = 0; k < o && v >= 0; ++k) v = derivOf[static_cast<size_t>(v)];
+    for (int k = 0; k < o && v >= 0; ++k)
+      v = derivOf[static_cast<size_t>(v)];
     return v;
   }
 };
@@ -132,7 +137,13 @@ std::vector<int> maximumMatching(const std::vector<std::vector<int>>& adjacency,
   return matchRows(rows, columns);
 }
 
-StructureReport analyseStructure(const EquationSystem& system) {
+namespace {
+
+// The analysis of a system whose equation i's leaves collectLeaves(i, vars, ders) appends (equation
+// i's Variable and Derivative indices, one per use): the same for the trees of an EquationSystem
+// and the arena of a FlatSystem.
+template <class System, class CollectLeaves>
+StructureReport analyse(const System& system, const CollectLeaves& collectLeaves) {
   StructureReport rep;
   int n = static_cast<int>(system.unknowns.size());
   int m = static_cast<int>(system.equations.size());
@@ -147,13 +158,11 @@ StructureReport analyseStructure(const EquationSystem& system) {
   for (int i = 0; i < m; ++i) {
     usedVars.clear();
     usedDers.clear();
-    ex::forEachNode(system.equations[static_cast<size_t>(i)].residual, [&](const ex::Node& node) {
-      if (node.op == ex::Op::Variable) usedVars.push_back(node.index);
-      if (node.op == ex::Op::Derivative) usedDers.push_back(node.index);
-    });
+    collectLeaves(i, usedVars, usedDers);
     sortUnique(usedVars);
     sortUnique(usedDers);
-    for (int u : usedDers) differential[static_cast<size_t>(u)] = true;
+    for (int u : usedDers)
+      differential[static_cast<size_t>(u)] = true;
     vars.items.insert(vars.items.end(), usedVars.begin(), usedVars.end());
     vars.closeRow();
     ders.items.insert(ders.items.end(), usedDers.begin(), usedDers.end());
@@ -162,21 +171,23 @@ StructureReport analyseStructure(const EquationSystem& system) {
                    std::back_inserter(any.items));
     any.closeRow();
   }
-  rep.differentialCount = static_cast<int>(std::count(differential.begin(), differential.end(), true));
+  rep.differentialCount =
+      static_cast<int>(std::count(differential.begin(), differential.end(), true));
 
   // Structural regularity: match equations to unknowns, any occurrence counting.
   std::vector<int> match = matchRows(any, n);
   std::vector<bool> colUsed(static_cast<size_t>(n), false);
   for (int i = 0; i < m; ++i) {
-    if (match[static_cast<size_t>(i)] >= 0) colUsed[static_cast<size_t>(match[static_cast<size_t>(i)])] = true;
-    else rep.surplusEquations.push_back(i);
+    if (match[static_cast<size_t>(i)] >= 0)
+      colUsed[static_cast<size_t>(match[static_cast<size_t>(i)])] = true;
+    else
+      rep.surplusEquations.push_back(i);
   }
   for (int j = 0; j < n; ++j)
     if (!colUsed[static_cast<size_t>(j)]) rep.undeterminedUnknowns.push_back(j);
   if (!rep.surplusEquations.empty() || !rep.undeterminedUnknowns.empty()) {
     std::string text;
-    if (m != n)
-      text += std::to_string(m) + " equations for " + std::to_string(n) + " unknowns. ";
+    if (m != n) text += std::to_string(m) + " equations for " + std::to_string(n) + " unknowns. ";
     auto listElements = [&](const std::vector<int>& items, bool equations) {
       std::set<std::string> names;
       std::string out;
@@ -189,9 +200,11 @@ StructureReport analyseStructure(const EquationSystem& system) {
       return out;
     };
     if (!rep.undeterminedUnknowns.empty())
-      text += "Under-determined: nothing determines " + listElements(rep.undeterminedUnknowns, false) + ". ";
+      text += "Under-determined: nothing determines " +
+              listElements(rep.undeterminedUnknowns, false) + ". ";
     if (!rep.surplusEquations.empty())
-      text += "Over-determined: surplus equations from " + listElements(rep.surplusEquations, true) + ".";
+      text += "Over-determined: surplus equations from " +
+              listElements(rep.surplusEquations, true) + ".";
     rep.problem = text;
     return rep;
   }
@@ -205,17 +218,19 @@ StructureReport analyseStructure(const EquationSystem& system) {
   std::vector<int>& order = variables.order;
   std::vector<int>& derivOf = variables.derivOf;
   auto variableId = [&](int b, int o) { return variables.id(b, o); };
-  RowLists eqVars;                                // per equation id: variable ids
+  RowLists eqVars;  // per equation id: variable ids
   std::vector<int> eqSource, eqTimes, eqDeriv;
   for (int i = 0; i < m; ++i) {
-    for (int k = vars.first(i); k < vars.last(i); ++k) eqVars.items.push_back(variableId(vars.item(k), 0));
-    for (int k = ders.first(i); k < ders.last(i); ++k) eqVars.items.push_back(variableId(ders.item(k), 1));
+    for (int k = vars.first(i); k < vars.last(i); ++k)
+      eqVars.items.push_back(variableId(vars.item(k), 0));
+    for (int k = ders.first(i); k < ders.last(i); ++k)
+      eqVars.items.push_back(variableId(ders.item(k), 1));
     eqVars.closeRow();
     eqSource.push_back(i);
     eqTimes.push_back(0);
     eqDeriv.push_back(-1);
   }
-  std::vector<int> assign(base.size(), -1);       // variable -> equation
+  std::vector<int> assign(base.size(), -1);  // variable -> equation
 
   // One augmenting-path search from equation `root` (iterative depth-first).
   // Marks hold the number of the search that set them, so no clearing is needed.
@@ -223,7 +238,11 @@ StructureReport analyseStructure(const EquationSystem& system) {
   std::vector<int> visitedEqs, visitedVars;
   int search = 0;
   std::vector<int> vv, ve, dv;  // scratch of the differentiation below
-  struct Frame { int eq; int pos; int via; };
+  struct Frame {
+    int eq;
+    int pos;
+    int via;
+  };
   std::vector<Frame> frames;
   auto augment = [&](int root) {
     ++search;
@@ -242,7 +261,10 @@ StructureReport analyseStructure(const EquationSystem& system) {
       int freeVar = -1;
       for (int k = eqVars.first(f.eq); k < end; ++k) {
         int v = eqVars.item(k);
-        if (derivOf[static_cast<size_t>(v)] < 0 && assign[static_cast<size_t>(v)] < 0) { freeVar = v; break; }
+        if (derivOf[static_cast<size_t>(v)] < 0 && assign[static_cast<size_t>(v)] < 0) {
+          freeVar = v;
+          break;
+        }
       }
       if (freeVar >= 0) {
         varMark[static_cast<size_t>(freeVar)] = search;
@@ -259,7 +281,8 @@ StructureReport analyseStructure(const EquationSystem& system) {
       bool descended = false;
       while (f.pos < end) {
         int v = eqVars.item(f.pos++);
-        if (derivOf[static_cast<size_t>(v)] >= 0 || varMark[static_cast<size_t>(v)] == search) continue;
+        if (derivOf[static_cast<size_t>(v)] >= 0 || varMark[static_cast<size_t>(v)] == search)
+          continue;
         varMark[static_cast<size_t>(v)] = search;
         visitedVars.push_back(v);
         int next = assign[static_cast<size_t>(v)];
@@ -284,15 +307,17 @@ StructureReport analyseStructure(const EquationSystem& system) {
       // Differentiate the visited equations and variables.
       vv = visitedVars;
       ve = visitedEqs;
-      for (int v : vv) variableId(base[static_cast<size_t>(v)], order[static_cast<size_t>(v)] + 1);
+      for (int v : vv)
+        variableId(base[static_cast<size_t>(v)], order[static_cast<size_t>(v)] + 1);
       assign.resize(base.size(), -1);
       for (int l : ve) {
         if (eqTimes[static_cast<size_t>(l)] + 1 > maxDifferentiations) {
           rep.index = -1;
           rep.wellDetermined = false;
-          rep.problem = "the structural index could not be found: equations of '" +
-                        system.equations[static_cast<size_t>(eqSource[static_cast<size_t>(l)])].element +
-                        "' would need more than " + std::to_string(maxDifferentiations) + " differentiations";
+          rep.problem =
+              "the structural index could not be found: equations of '" +
+              system.equations[static_cast<size_t>(eqSource[static_cast<size_t>(l)])].element +
+              "' would need more than " + std::to_string(maxDifferentiations) + " differentiations";
           return rep;
         }
         dv.clear();
@@ -329,8 +354,30 @@ StructureReport analyseStructure(const EquationSystem& system) {
   std::map<int, int> times;
   for (size_t e = 0; e < eqTimes.size(); ++e)
     if (eqTimes[e] > 0) times[eqSource[e]] = std::max(times[eqSource[e]], eqTimes[e]);
-  for (const auto& [eq, t] : times) rep.differentiatedEquations.push_back({eq, t});
+  for (const auto& [eq, t] : times)
+    rep.differentiatedEquations.push_back({eq, t});
   return rep;
+}
+
+}  // namespace
+
+StructureReport analyseStructure(const EquationSystem& system) {
+  return analyse(system, [&](int i, std::vector<int>& vars, std::vector<int>& ders) {
+    ex::forEachNode(system.equations[static_cast<size_t>(i)].residual, [&](const ex::Node& node) {
+      if (node.op == ex::Op::Variable) vars.push_back(node.index);
+      if (node.op == ex::Op::Derivative) ders.push_back(node.index);
+    });
+  });
+}
+
+StructureReport analyseStructure(const FlatSystem& system) {
+  const ex::Graph& g = *system.graph;
+  return analyse(system, [&](int i, std::vector<int>& vars, std::vector<int>& ders) {
+    ex::forEachUse(g, system.equations[static_cast<size_t>(i)].residual, [&](ex::NodeId id) {
+      if (g.op(id) == ex::Op::Variable) vars.push_back(g.index(id));
+      if (g.op(id) == ex::Op::Derivative) ders.push_back(g.index(id));
+    });
+  });
 }
 
 }  // namespace ergon::dae

@@ -13,17 +13,17 @@ namespace ergon::dae {
 
 /// One power element of the flat bond graph (for causality analysis and diagnostics).
 struct FlatElement {
-  std::string path;            ///< "cell1.spring"
+  std::string path;  ///< "cell1.spring"
   model::ElementKind kind;
-  std::vector<int> bonds;      ///< attached bonds, in port order (p1, p2 for two-ports)
+  std::vector<int> bonds;  ///< attached bonds, in port order (p1, p2 for two-ports)
 };
 
 /// One scalar-or-vector bond of the flat bond graph.
 struct FlatBond {
-  int from = -1, to = -1;      ///< FlatElement indices; power positive from -> to
+  int from = -1, to = -1;  ///< FlatElement indices; power positive from -> to
   int dim = 1;
-  int effort = -1;             ///< index of the unknown e[1] (e[k] = effort + 2*(k-1))
-  int flow = -1;               ///< index of the unknown f[1] (f[k] = flow + 2*(k-1))
+  int effort = -1;  ///< index of the unknown e[1] (e[k] = effort + 2*(k-1))
+  int flow = -1;    ///< index of the unknown f[1] (f[k] = flow + 2*(k-1))
   /// Where the bond is drawn: the instance path of the component holding it ("" for the
   /// top) and its index in that component's `bonds` (the editor maps causality back).
   std::string owner;
@@ -44,22 +44,22 @@ struct OutputDefinition {
 /// An IPC block (kind "ipc"): at each output time the run sends its inputs to another
 /// program and holds what comes back as its outputs (External leaves) until the next time.
 struct IpcBlock {
-  std::string path;                     ///< "visual"
-  std::string script;                   ///< the peer's script, absolute ("" when not given)
-  std::vector<std::string> inputNames;  ///< sent, in this order
-  std::vector<expr::ExprPtr> inputs;    ///< their values over the flat system's unknowns
-  std::vector<std::string> returnNames; ///< received, in this order
-  int firstSlot = 0;                    ///< External slots firstSlot .. + returnNames.size()
+  std::string path;                      ///< "visual"
+  std::string script;                    ///< the peer's script, absolute ("" when not given)
+  std::vector<std::string> inputNames;   ///< sent, in this order
+  std::vector<expr::ExprPtr> inputs;     ///< their values over the flat system's unknowns
+  std::vector<std::string> returnNames;  ///< received, in this order
+  int firstSlot = 0;                     ///< External slots firstSlot .. + returnNames.size()
 };
 
 struct FlatModel {
-  EquationSystem system;
+  FlatSystem system;
   FlatGraph graph;
-  std::vector<OutputDefinition> outputs;  ///< the top component's declared outputs
-  int elementCount = 0;                   ///< all elements, every level, blocks included
+  std::vector<OutputDefinition> outputs;     ///< the top component's declared outputs
+  int elementCount = 0;                      ///< all elements, every level, blocks included
   std::map<std::string, double> parameters;  ///< every scalar parameter by hierarchical name
-  std::vector<IpcBlock> ipcBlocks;        ///< in the order of their External slots
-  int externalCount = 0;                  ///< External slots in use
+  std::vector<IpcBlock> ipcBlocks;           ///< in the order of their External slots
+  int externalCount = 0;                     ///< External slots in use
 };
 
 struct FlattenOptions {

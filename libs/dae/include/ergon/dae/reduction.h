@@ -2,11 +2,13 @@
 // Reduction before solving: alias elimination (junction equalities), constant folding and
 // substitution of trivially solvable equations.
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "ergon/dae/equation_system.h"
 #include "ergon/expr/builders.h"
+#include "ergon/expr/graph.h"
 
 namespace ergon::dae {
 
@@ -22,9 +24,12 @@ struct ReducedSystem {
   EquationSystem system;
   /// For every original unknown: its index in `system`, or -1 when eliminated.
   std::vector<int> reducedIndex;
+  /// The arena of the reduction: every definition below is a node of it. Immutable once
+  /// reduce() returns (shared by copies of the system).
+  std::shared_ptr<const expr::Graph> graph;
   /// For every eliminated original unknown: its definition over original unknowns (which may
-  /// be eliminated too); nullptr for kept unknowns.
-  std::vector<expr::ExprPtr> definition;
+  /// be eliminated too), a node of `graph`; expr::kNoNode for kept unknowns.
+  std::vector<expr::NodeId> definition;
 
   /// The value of original unknown `v` as an expression of the remaining unknowns
   /// (Variable/Derivative leaves in reduced numbering); kept unknowns map to themselves.
@@ -40,6 +45,9 @@ struct ReducedSystem {
 
 /// Reduces `full`. Throws InputError when an equation reduces to a contradiction (0 = c,
 /// c != 0), naming its element.
+/// The reduction's nodes are made in full's arena (see FlatSystem).
+ReducedSystem reduce(const FlatSystem& full, const ReductionOptions& options = {});
+/// The same for a system of trees (flatSystemOf(full), reduced).
 ReducedSystem reduce(const EquationSystem& full, const ReductionOptions& options = {});
 
 }  // namespace ergon::dae

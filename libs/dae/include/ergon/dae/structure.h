@@ -11,10 +11,10 @@
 namespace ergon::dae {
 
 struct StructureReport {
-  bool wellDetermined = false;      ///< as many equations as unknowns and a perfect matching
+  bool wellDetermined = false;  ///< as many equations as unknowns and a perfect matching
   int equationCount = 0;
   int unknownCount = 0;
-  int differentialCount = 0;        ///< unknowns whose derivative appears
+  int differentialCount = 0;  ///< unknowns whose derivative appears
   /// Structural index: 0 (ODE in disguise), 1, 2, ...; -1 when not well determined.
   int index = -1;
   /// Equations Pantelides differentiates (indices into the equations), with how often.
@@ -28,6 +28,8 @@ struct StructureReport {
 
 /// Analyses `system`. Never throws for modelling problems: they are reported.
 StructureReport analyseStructure(const EquationSystem& system);
+/// The same for the flat model's system (its residuals in the arena).
+StructureReport analyseStructure(const FlatSystem& system);
 
 /// Maximum bipartite matching of rows to columns; `adjacency[row]` lists columns.
 /// Returns for each row its column or -1. Iterative augmenting paths (no deep recursion).

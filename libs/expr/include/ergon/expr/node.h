@@ -12,30 +12,54 @@
 namespace ergon::expr {
 
 /// Kinds of expression node.
-enum class Op {
+enum class Op : unsigned char {
   // Leaves
-  Constant,  ///< value
-  Symbol,    ///< name (unresolved identifier, possibly dotted, optional 1-based [index])
-  Variable,  ///< index: unknown y[index] of a DAE
-  Derivative,///< index: its time derivative y'[index]
-  Time,      ///< the independent variable t
-  External,  ///< index: a value set from outside between samples (IPC returns), held
-             ///< constant between two exchanges; name: what it is ("vis.px")
+  Constant,    ///< value
+  Symbol,      ///< name (unresolved identifier, possibly dotted, optional 1-based [index])
+  Variable,    ///< index: unknown y[index] of a DAE
+  Derivative,  ///< index: its time derivative y'[index]
+  Time,        ///< the independent variable t
+  External,    ///< index: a value set from outside between samples (IPC returns), held
+               ///< constant between two exchanges; name: what it is ("vis.px")
   // Unary
-  Neg, Not,
+  Neg,
+  Not,
   // Binary
-  Add, Sub, Mul, Div, Pow,
-  Lt, Le, Gt, Ge, Eq, Ne,  ///< comparisons give 1 or 0
-  And, Or,                 ///< logical, operands nonzero = true
+  Add,
+  Sub,
+  Mul,
+  Div,
+  Pow,
+  Lt,
+  Le,
+  Gt,
+  Ge,
+  Eq,
+  Ne,  ///< comparisons give 1 or 0
+  And,
+  Or,  ///< logical, operands nonzero = true
   // Ternary
-  If,        ///< if(cond, then, else)
+  If,  ///< if(cond, then, else)
   // Functions of one argument
-  Sin, Cos, Tan, Asin, Acos, Atan, Exp, Log, Sqrt, Abs, Sign,
+  Sin,
+  Cos,
+  Tan,
+  Asin,
+  Acos,
+  Atan,
+  Exp,
+  Log,
+  Sqrt,
+  Abs,
+  Sign,
   // Functions of two arguments
-  Atan2, Min, Max,
+  Atan2,
+  Min,
+  Max,
   // Piecewise-linear interpolation in table `index` (see Tables) at args[0]; TableSlope
   // is its derivative (slope of the segment), used by differentiation.
-  Table, TableSlope,
+  Table,
+  TableSlope,
 };
 
 struct Node;
@@ -138,23 +162,29 @@ class Operands {
 struct Node {
   Op op = Op::Constant;
   mutable std::atomic<int> references{0};  ///< ExprPtrs to this node (see ExprPtr)
-  int symbolIndex = 0;       ///< Symbol: 1-based index written as name[i], 0 when absent
-  int index = -1;            ///< Variable/Derivative: unknown index; Table/TableSlope: table id; External: slot
-  int position = -1;         ///< 0-based character offset in the source text (-1 when synthesised)
-  double value = 0.0;        ///< Constant
-  std::string name;          ///< Symbol: identifier as written, e.g. "k", "m.p", "J[2]" -> name "J", symbolIndex 2
-  Operands args;             ///< operands
+  int symbolIndex = 0;  ///< Symbol: 1-based index written as name[i], 0 when absent
+  int index =
+      -1;  ///< Variable/Derivative: unknown index; Table/TableSlope: table id; External: slot
+  int position = -1;   ///< 0-based character offset in the source text (-1 when synthesised)
+  double value = 0.0;  ///< Constant
+  std::string
+      name;  ///< Symbol: identifier as written, e.g. "k", "m.p", "J[2]" -> name "J", symbolIndex 2
+  Operands args;  ///< operands
 };
 
 namespace detail {
 /// Frees `node` (its count has dropped to 0) and the operands it held last.
 void destroyNode(const Node* node) noexcept;
 
-inline void retainNode(const Node* node) noexcept { node->references.fetch_add(1, std::memory_order_relaxed); }
+inline void retainNode(const Node* node) noexcept {
+  node->references.fetch_add(1, std::memory_order_relaxed);
+}
 inline void releaseNode(const Node* node) noexcept {
   if (node->references.fetch_sub(1, std::memory_order_acq_rel) == 1) destroyNode(node);
 }
-inline long nodeUseCount(const Node* node) noexcept { return node->references.load(std::memory_order_relaxed); }
+inline long nodeUseCount(const Node* node) noexcept {
+  return node->references.load(std::memory_order_relaxed);
+}
 }  // namespace detail
 
 }  // namespace ergon::expr

@@ -1,0 +1,199 @@
+#pragma once
+// The expression arena of one model: compact nodes with 32-bit ids, hash-consed so that a
+// subexpression built twice is one node, constants in a table of their own. Nodes are never
+// freed one by one; the arena goes as a whole. Builders fold as the tree builders of
+// builders.h do (the same rules, so that an expression prints the same either way).
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <tsl/robin_map.h>
+#include <tsl/robin_set.h>
+
+#include "ergon/expr/node.h"
+
+namespace ergon::expr {
+
+/// A node of a Graph, by position in its arena.
+using NodeId = std::uint32_t;
+/// No node (an absent operand, a kept unknown's missing definition).
+inline constexpr NodeId kNoNode = 0xffffffffU;
+
+/// One node in 16 bytes. Leaves keep their payload in `a` (and `b`): Constant, the index of
+/// its value in the constant table; Variable and Derivative, the unknown's index; External,
+/// its slot (a) and name id (b); Symbol, its name id (a) and 1-based index (b, 0 when
+/// absent); Time, nothing. Operators keep their operands in a, b, c (kNoNode when absent);
+/// Table and TableSlope their table id in c.
+struct GraphNode {
+  Op op = Op::Constant;
+  std::uint8_t arity = 0;  ///< operands (0 for leaves)
+  std::uint16_t unused = 0;
+  std::uint32_t a = kNoNode, b = kNoNode, c = kNoNode;
+  bool operator==(const GraphNode& o) const {
+    return op == o.op && arity == o.arity && a == o.a && b == o.b && c == o.c;
+  }
+};
+static_assert(sizeof(GraphNode) == 16, "a graph node is 16 bytes");
+
+/// A hash for node ids and node addresses as keys of hash maps. (The standard hash of an
+/// integer or a pointer is the value itself; ids and addresses come in clustered runs, which
+/// makes the long probe sequences of open addressing. This one mixes the bits.)
+struct MixHash {
+  size_t operator()(std::uint64_t x) const {
+    x ^= x >> 33;
+    x *= 0xff51afd7ed558ccdULL;
+    x ^= x >> 33;
+    return static_cast<size_t>(x);
+  }
+  size_t operator()(const void* p) const { return (*this)(reinterpret_cast<std::uintptr_t>(p)); }
+};
+
+/// The nodes of a graph in blocks of fixed size: appending never moves the nodes already
+/// there (no doubling copy of the whole table at its peak), and ids index it directly.
+class NodeTable {
+ public:
+  const GraphNode& operator[](NodeId id) const { return blocks_[id >> kShift][id & kMask]; }
+  size_t size() const { return size_; }
+  void push_back(const GraphNode& n) {
+    if ((size_ & kMask) == 0) blocks_.push_back(std::make_unique<GraphNode[]>(kBlock));
+    blocks_.back()[size_ & kMask] = n;
+    ++size_;
+  }
+  size_t bytes() const {
+    return blocks_.size() * kBlock * sizeof(GraphNode) + blocks_.capacity() * sizeof(void*);
+  }
+
+ private:
+  static constexpr int kShift = 14;  // 16384 nodes (256 kB) a block
+  static constexpr size_t kBlock = size_t{1} << kShift;
+  static constexpr size_t kMask = kBlock - 1;
+  std::vector<std::unique_ptr<GraphNode[]>> blocks_;
+  size_t size_ = 0;
+};
+
+class Graph {
+ public:
+  Graph();
+  Graph(const Graph&) = delete;
+  Graph& operator=(const Graph&) = delete;
+  // (Not movable either: the node index refers to the node table by address. Hold a graph
+  // by pointer to pass it on.)
+  Graph(Graph&&) = delete;
+  Graph& operator=(Graph&&) = delete;
+
+  // Leaves (each distinct leaf is one node).
+  NodeId constant(double value);
+  NodeId variable(int index) { return leaf(Op::Variable, index); }
+  NodeId derivative(int index) { return leaf(Op::Derivative, index); }
+  NodeId time() { return leaf(Op::Time, -1); }
+  NodeId external(int slot, std::string_view name);
+  NodeId symbol(std::string_view name, int symbolIndex = 0);
+
+  // Arithmetic with the folding of builders.h.
+  NodeId neg(NodeId a);
+  NodeId add(NodeId a, NodeId b);
+  NodeId sub(NodeId a, NodeId b);
+  NodeId mul(NodeId a, NodeId b);
+  NodeId div(NodeId a, NodeId b);
+  NodeId pow(NodeId a, NodeId b);
+  /// Any operator or function node (`count` operands), folded to a constant when every
+  /// operand is constant; `table` is the table id of Table and TableSlope.
+  NodeId make(Op op, const NodeId* args, size_t count, int table = -1);
+  /// Sum of terms, as builders.h's sum() shapes it (empty: 0).
+  NodeId sum(const std::vector<NodeId>& terms);
+
+  // Reading.
+  const GraphNode& node(NodeId id) const { return nodes_[id]; }
+  Op op(NodeId id) const { return nodes_[id].op; }
+  int arity(NodeId id) const { return nodes_[id].arity; }
+  /// Operand k (0-based) of an operator.
+  NodeId arg(NodeId id, int k) const {
+    const GraphNode& n = nodes_[id];
+    return k == 0 ? n.a : k == 1 ? n.b : n.c;
+  }
+  bool isLeaf(NodeId id) const { return nodes_[id].arity == 0; }
+  bool isConstant(NodeId id) const { return nodes_[id].op == Op::Constant; }
+  bool isConstant(NodeId id, double value) const {
+    return isConstant(id) && constants_[nodes_[id].a] == value;
+  }
+  /// The value of a Constant.
+  double value(NodeId id) const { return constants_[nodes_[id].a]; }
+  /// The unknown of a Variable or Derivative, the slot of an External, the table of a Table
+  /// or TableSlope, the 1-based index of a Symbol; -1 otherwise.
+  int index(NodeId id) const;
+  /// The name of a Symbol or External.
+  const std::string& name(NodeId id) const;
+
+  /// Nodes in the arena.
+  size_t size() const { return nodes_.size(); }
+  /// Bytes the arena holds (nodes, constants, names and their indices).
+  size_t bytes() const;
+
+ private:
+  friend class TreeImporter;
+  NodeId leaf(Op op, int index);
+  NodeId intern(const GraphNode& n);
+  NodeId operatorNode(Op op, NodeId a, NodeId b = kNoNode, NodeId c = kNoNode, int table = -1);
+  bool sameLeaf(NodeId a, NodeId b) const;
+  bool sameConstant(NodeId a, NodeId b) const;
+  NodeId sumRange(const std::vector<NodeId>& terms, size_t first, size_t last);
+  std::uint32_t nameId(std::string_view name);
+
+  // Hashing of nodes by content, looked up by id (the set stores ids only).
+  struct NodeHash {
+    using is_transparent = void;
+    const NodeTable* nodes;
+    size_t operator()(const GraphNode& n) const;
+    size_t operator()(NodeId id) const { return (*this)((*nodes)[id]); }
+  };
+  struct NodeEqual {
+    using is_transparent = void;
+    const NodeTable* nodes;
+    bool operator()(NodeId x, NodeId y) const { return x == y; }
+    bool operator()(const GraphNode& n, NodeId id) const { return n == (*nodes)[id]; }
+    bool operator()(NodeId id, const GraphNode& n) const { return n == (*nodes)[id]; }
+  };
+
+  NodeTable nodes_;
+  std::vector<double> constants_;
+  std::vector<std::string> names_;
+  // (Ids only, hashes not stored: a rehash computes them again from the nodes. 8 bytes a
+  // bucket.)
+  tsl::robin_set<NodeId, NodeHash, NodeEqual> index_;
+  tsl::robin_map<std::uint64_t, std::uint32_t, MixHash> constantIndex_;  ///< by bit pattern
+  tsl::robin_map<std::string, std::uint32_t> nameIndex_;
+};
+
+/// Expression trees (the parser's and the flattening's) into a graph, node for node without
+/// folding again. A node shared within one tree is imported once; nothing is remembered from
+/// one tree to the next (a freed node's address may come back as another node).
+class TreeImporter {
+ public:
+  explicit TreeImporter(Graph& graph) : graph_(graph) {}
+  /// `e` as a node of the graph.
+  NodeId node(const ExprPtr& e);
+
+ private:
+  Graph& graph_;
+  tsl::robin_map<const Node*, NodeId, MixHash> shared_;
+  std::vector<std::pair<const Node*, bool>> stack_;
+  std::vector<NodeId> results_;
+};
+
+/// Trees made from a graph's nodes: one exporter keeps what it made, so that expressions
+/// exported one after the other share their common subtrees (and leaves) as trees.
+class TreeExporter {
+ public:
+  explicit TreeExporter(const Graph& graph) : graph_(graph) {}
+  /// Node `id` as an expression tree.
+  ExprPtr tree(NodeId id);
+
+ private:
+  const Graph& graph_;
+  tsl::robin_map<NodeId, ExprPtr, MixHash> made_;
+};
+
+}  // namespace ergon::expr

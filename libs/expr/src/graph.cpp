@@ -1,0 +1,376 @@
+// The expression arena: interning, the folding builders, and trees at the boundary.
+
+#include "ergon/expr/graph.h"
+
+#include <cmath>
+#include <cstring>
+#include <utility>
+
+#include "ergon/base/error.h"
+#include "ergon/expr/builders.h"
+#include "node_alloc.h"
+#include "op_math.h"
+
+namespace ergon::expr {
+
+// A node's hash: its 16 bytes mixed as two 64-bit words.
+size_t Graph::NodeHash::operator()(const GraphNode& n) const {
+  std::uint64_t w0 = 0, w1 = 0;
+  static_assert(sizeof(GraphNode) == 2 * sizeof(std::uint64_t));
+  std::memcpy(&w0, &n, sizeof w0);
+  std::memcpy(&w1, reinterpret_cast<const char*>(&n) + sizeof w0, sizeof w1);
+  std::uint64_t h = w0 * 0x9e3779b97f4a7c15ULL;
+  h ^= (w1 + 0x632be59bd9b4e019ULL) * 0xbf58476d1ce4e5b9ULL;
+  return static_cast<size_t>(h ^ (h >> 31));
+}
+
+// (A fuller index than the library's default of 0.5: a node is 16 bytes, its bucket 8.)
+Graph::Graph() : index_(0, NodeHash{&nodes_}, NodeEqual{&nodes_}) {
+  index_.max_load_factor(0.8F);
+}
+
+// Interning: the node with this content, made once.
+NodeId Graph::intern(const GraphNode& n) {
+  auto it = index_.find(n);
+  if (it != index_.end()) return *it;
+  if (nodes_.size() >= kNoNode) throw InputError("expression arena full (2^32 nodes)");
+  const auto id = static_cast<NodeId>(nodes_.size());
+  nodes_.push_back(n);
+  index_.insert(id);
+  return id;
+}
+
+NodeId Graph::leaf(Op op, int index) {
+  GraphNode n;
+  n.op = op;
+  n.a = static_cast<std::uint32_t>(index);
+  return intern(n);
+}
+
+// Constants by bit pattern: -0 and 0 stay apart, NaN payloads too (as sameConstant does).
+NodeId Graph::constant(double value) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &value, sizeof bits);
+  auto it = constantIndex_.find(bits);
+  std::uint32_t slot = 0;
+  if (it != constantIndex_.end()) {
+    slot = it->second;
+  } else {
+    slot = static_cast<std::uint32_t>(constants_.size());
+    constants_.push_back(value);
+    constantIndex_.emplace(bits, slot);
+  }
+  GraphNode n;
+  n.op = Op::Constant;
+  n.a = slot;
+  return intern(n);
+}
+
+std::uint32_t Graph::nameId(std::string_view name) {
+  auto it = nameIndex_.find(std::string(name));
+  if (it != nameIndex_.end()) return it->second;
+  const auto id = static_cast<std::uint32_t>(names_.size());
+  names_.emplace_back(name);
+  nameIndex_.emplace(std::string(name), id);
+  return id;
+}
+
+NodeId Graph::external(int slot, std::string_view name) {
+  GraphNode n;
+  n.op = Op::External;
+  n.a = static_cast<std::uint32_t>(slot);
+  n.b = nameId(name);
+  return intern(n);
+}
+
+NodeId Graph::symbol(std::string_view name, int symbolIndex) {
+  GraphNode n;
+  n.op = Op::Symbol;
+  n.a = nameId(name);
+  n.b = static_cast<std::uint32_t>(symbolIndex);
+  return intern(n);
+}
+
+int Graph::index(NodeId id) const {
+  const GraphNode& n = nodes_[id];
+  switch (n.op) {
+    case Op::Variable:
+    case Op::Derivative:
+    case Op::External:
+      return static_cast<int>(n.a);
+    case Op::Symbol:
+      return static_cast<int>(n.b);
+    case Op::Table:
+    case Op::TableSlope:
+      return static_cast<int>(n.c);
+    default:
+      return -1;
+  }
+}
+
+const std::string& Graph::name(NodeId id) const {
+  const GraphNode& n = nodes_[id];
+  ERGON_ASSERT(n.op == Op::Symbol || n.op == Op::External);
+  return names_[n.op == Op::Symbol ? n.a : n.b];
+}
+
+size_t Graph::bytes() const {
+  size_t total = nodes_.bytes() + constants_.capacity() * sizeof(double) +
+                 index_.bucket_count() * 8 +
+                 constantIndex_.bucket_count() * (sizeof(std::uint64_t) + 8 + 8);
+  for (const auto& s : names_)
+    total += sizeof(std::string) + s.capacity();
+  return total;
+}
+
+NodeId Graph::operatorNode(Op op, NodeId a, NodeId b, NodeId c, int table) {
+  GraphNode n;
+  n.op = op;
+  n.arity = static_cast<std::uint8_t>(c != kNoNode ? 3 : b != kNoNode ? 2 : 1);
+  n.a = a;
+  n.b = b;
+  n.c = table >= 0 ? static_cast<std::uint32_t>(table) : c;
+  return intern(n);
+}
+
+// The same unknown, derivative, external or time leaf, or the same (non-constant) node: with
+// interning, one test of ids.
+bool Graph::sameLeaf(NodeId a, NodeId b) const {
+  return a == b && !isConstant(a);
+}
+
+bool Graph::sameConstant(NodeId a, NodeId b) const {
+  return a == b && isConstant(a);
+}
+
+// The builders: the rules of builders.cpp, operand for operand, so that expressions come out
+// alike whichever representation built them.
+NodeId Graph::neg(NodeId a) {
+  if (isConstant(a)) return constant(-value(a));
+  if (op(a) == Op::Neg) return arg(a, 0);
+  if (op(a) == Op::Sub) return sub(arg(a, 1), arg(a, 0));
+  return operatorNode(Op::Neg, a);
+}
+
+NodeId Graph::add(NodeId a, NodeId b) {
+  if (isConstant(a) && isConstant(b)) return constant(value(a) + value(b));
+  if (isConstant(b, 0.0)) return a;
+  if (isConstant(a, 0.0)) return b;
+  if (op(b) == Op::Neg) return sub(a, arg(b, 0));
+  if (isConstant(b) && value(b) < 0) return operatorNode(Op::Sub, a, constant(-value(b)));
+  if (op(a) == Op::Neg) return sub(b, arg(a, 0));
+  return operatorNode(Op::Add, a, b);
+}
+
+NodeId Graph::sub(NodeId a, NodeId b) {
+  if (isConstant(a) && isConstant(b)) return constant(value(a) - value(b));
+  if (sameLeaf(a, b)) return constant(0.0);
+  if (isConstant(b, 0.0)) return a;
+  if (isConstant(a, 0.0)) return neg(b);
+  if (op(b) == Op::Neg) return add(a, arg(b, 0));
+  if (isConstant(b) && value(b) < 0) return operatorNode(Op::Add, a, constant(-value(b)));
+  if (op(a) == Op::Neg) return neg(add(arg(a, 0), b));
+  return operatorNode(Op::Sub, a, b);
+}
+
+NodeId Graph::mul(NodeId a, NodeId b) {
+  if (isConstant(a) && isConstant(b)) return constant(value(a) * value(b));
+  if (isConstant(a, 0.0) || isConstant(b, 0.0)) return constant(0.0);
+  if (isConstant(a, 1.0)) return b;
+  if (isConstant(b, 1.0)) return a;
+  if (isConstant(a, -1.0)) return neg(b);
+  if (isConstant(b, -1.0)) return neg(a);
+  if (op(a) == Op::Neg && op(b) == Op::Neg) return mul(arg(a, 0), arg(b, 0));
+  if (op(a) == Op::Neg) return neg(mul(arg(a, 0), b));
+  if (op(b) == Op::Neg) return neg(mul(a, arg(b, 0)));
+  return operatorNode(Op::Mul, a, b);
+}
+
+NodeId Graph::div(NodeId a, NodeId b) {
+  if (isConstant(a) && isConstant(b)) return constant(value(a) / value(b));
+  if (isConstant(b, 1.0)) return a;
+  if (isConstant(b, -1.0)) return neg(a);
+  if (isConstant(a, 0.0)) return constant(0.0);
+  if (op(a) == Op::Neg && op(b) == Op::Neg) return div(arg(a, 0), arg(b, 0));
+  if (op(a) == Op::Neg) return neg(div(arg(a, 0), b));
+  if (op(b) == Op::Neg) return neg(div(a, arg(b, 0)));
+  return operatorNode(Op::Div, a, b);
+}
+
+NodeId Graph::pow(NodeId a, NodeId b) {
+  if (isConstant(a) && isConstant(b)) return constant(std::pow(value(a), value(b)));
+  if (isConstant(b, 1.0)) return a;
+  if (isConstant(b, 0.0)) return constant(1.0);
+  return operatorNode(Op::Pow, a, b);
+}
+
+// Generic construction: arithmetic through the builders above, operators whose operands are
+// all constant evaluated.
+NodeId Graph::make(Op op, const NodeId* args, size_t count, int table) {
+  const int arity = detail::arityOf(op);
+  ERGON_ASSERT(arity > 0);
+  ERGON_ASSERT(static_cast<int>(count) == arity);
+  switch (op) {
+    case Op::Neg:
+      return neg(args[0]);
+    case Op::Add:
+      return add(args[0], args[1]);
+    case Op::Sub:
+      return sub(args[0], args[1]);
+    case Op::Mul:
+      return mul(args[0], args[1]);
+    case Op::Div:
+      return div(args[0], args[1]);
+    case Op::Pow:
+      return pow(args[0], args[1]);
+    case Op::If:
+      if (isConstant(args[0])) return detail::truthOf(value(args[0])) ? args[1] : args[2];
+      if (args[1] == args[2] || sameConstant(args[1], args[2])) return args[1];
+      return operatorNode(op, args[0], args[1], args[2]);
+    case Op::Table:
+    case Op::TableSlope:
+      return operatorNode(op, args[0], kNoNode, kNoNode, table);
+    default:
+      break;
+  }
+  if (arity == 1 && isConstant(args[0])) return constant(detail::applyUnary(op, value(args[0])));
+  if (arity == 2 && isConstant(args[0]) && isConstant(args[1]))
+    return constant(detail::applyBinary(op, value(args[0]), value(args[1])));
+  return operatorNode(op, args[0], arity > 1 ? args[1] : kNoNode, arity > 2 ? args[2] : kNoNode);
+}
+
+// Left to right for short runs, halved beyond (builders.cpp's sumRange).
+NodeId Graph::sumRange(const std::vector<NodeId>& terms, size_t first, size_t last) {
+  constexpr size_t kChain = 16;
+  if (last - first <= kChain) {
+    NodeId total = terms[first];
+    for (size_t i = first + 1; i < last; ++i)
+      total = add(total, terms[i]);
+    return total;
+  }
+  const size_t middle = first + (last - first + 1) / 2;
+  return add(sumRange(terms, first, middle), sumRange(terms, middle, last));
+}
+
+NodeId Graph::sum(const std::vector<NodeId>& terms) {
+  if (terms.empty()) return constant(0.0);
+  return sumRange(terms, 0, terms.size());
+}
+
+// A tree into the graph: post-order on an explicit stack; operands' ids wait on results_.
+// Only shared nodes are remembered (a node with one owner is met once).
+NodeId TreeImporter::node(const ExprPtr& e) {
+  stack_.assign(1, {e.get(), false});
+  results_.clear();
+  if (!shared_.empty()) shared_.clear();
+  while (!stack_.empty()) {
+    auto [n, expanded] = stack_.back();
+    const bool shared = n->references.load(std::memory_order_relaxed) > 1;
+    if (shared) {
+      auto it = shared_.find(n);
+      if (it != shared_.end()) {
+        stack_.pop_back();
+        results_.push_back(it->second);
+        continue;
+      }
+    }
+    if (!expanded && !n->args.empty()) {
+      stack_.back().second = true;
+      // Pushed right to left so that operands are imported (and their ids wait) in order.
+      for (size_t k = n->args.size(); k-- > 0;)
+        stack_.emplace_back(n->args[k].get(), false);
+      continue;
+    }
+    stack_.pop_back();
+    Graph& g = graph_;
+    NodeId id = kNoNode;
+    switch (n->op) {
+      case Op::Constant:
+        id = g.constant(n->value);
+        break;
+      case Op::Symbol:
+        id = g.symbol(n->name, n->symbolIndex);
+        break;
+      case Op::Variable:
+        id = g.variable(n->index);
+        break;
+      case Op::Derivative:
+        id = g.derivative(n->index);
+        break;
+      case Op::Time:
+        id = g.time();
+        break;
+      case Op::External:
+        id = g.external(n->index, n->name);
+        break;
+      default: {
+        const size_t count = n->args.size();
+        NodeId ids[3] = {kNoNode, kNoNode, kNoNode};
+        for (size_t k = 0; k < count; ++k)
+          ids[k] = results_[results_.size() - count + k];
+        results_.resize(results_.size() - count);
+        const bool table = n->op == Op::Table || n->op == Op::TableSlope;
+        id = g.operatorNode(n->op, ids[0], ids[1], ids[2], table ? n->index : -1);
+      }
+    }
+    if (shared) shared_.emplace(n, id);
+    results_.push_back(id);
+  }
+  return results_.back();
+}
+
+// A graph node into a tree: post-order, each node made once per exporter.
+ExprPtr TreeExporter::tree(NodeId root) {
+  std::vector<std::pair<NodeId, bool>> stack{{root, false}};
+  while (!stack.empty()) {
+    auto& [id, expanded] = stack.back();
+    if (made_.count(id)) {
+      stack.pop_back();
+      continue;
+    }
+    const int arity = graph_.arity(id);
+    if (!expanded && arity > 0) {
+      expanded = true;
+      const NodeId self = id;
+      for (int k = 0; k < arity; ++k)
+        if (!made_.count(graph_.arg(self, k))) stack.emplace_back(graph_.arg(self, k), false);
+      continue;
+    }
+    const NodeId done = id;
+    stack.pop_back();
+    ExprPtr t;
+    switch (graph_.op(done)) {
+      case Op::Constant:
+        t = constant(graph_.value(done));
+        break;
+      case Op::Symbol:
+        t = symbol(graph_.name(done), graph_.index(done));
+        break;
+      case Op::Variable:
+        t = variable(graph_.index(done));
+        break;
+      case Op::Derivative:
+        t = derivative(graph_.index(done));
+        break;
+      case Op::Time:
+        t = timeNode();
+        break;
+      case Op::External:
+        t = external(graph_.index(done), graph_.name(done));
+        break;
+      default: {
+        // As the graph has it, without folding again.
+        auto n = detail::newNode();
+        n->op = graph_.op(done);
+        n->index = graph_.index(done);
+        for (int k = 0; k < arity; ++k)
+          n->args.push_back(made_.at(graph_.arg(done, k)));
+        t = std::move(n);
+      }
+    }
+    made_.emplace(done, std::move(t));
+  }
+  return made_.at(root);
+}
+
+}  // namespace ergon::expr

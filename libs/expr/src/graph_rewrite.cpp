@@ -1,0 +1,367 @@
+// Walks and rewrites of graph expressions (see graph_rewrite.h).
+
+#include "ergon/expr/graph_rewrite.h"
+
+#include <utility>
+
+namespace ergon::expr {
+
+int countUpTo(const Graph& g, NodeId root, int limit) {
+  int count = 0;
+  detail::WalkStack<NodeId, 64> pending;
+  pending.push_back(root);
+  while (!pending.empty() && count <= limit) {
+    const NodeId id = pending.pop();
+    ++count;
+    for (int k = g.arity(id); k-- > 0;)
+      pending.push_back(g.arg(id, k));
+  }
+  return count;
+}
+
+bool containsOp(const Graph& g, NodeId root, Op op) {
+  detail::WalkStack<NodeId, 64> pending;
+  pending.push_back(root);
+  while (!pending.empty()) {
+    const NodeId id = pending.pop();
+    if (g.op(id) == op) return true;
+    for (int k = g.arity(id); k-- > 0;)
+      pending.push_back(g.arg(id, k));
+  }
+  return false;
+}
+
+// The rewrite memo: linear search while short, a hash map from then on.
+NodeId RewriteMemo::find(NodeId id) const {
+  if (!map_.empty()) {
+    auto it = map_.find(id);
+    return it == map_.end() ? kNoNode : it->second;
+  }
+  for (const auto& [from, to] : list_)
+    if (from == id) return to;
+  return kNoNode;
+}
+
+void RewriteMemo::add(NodeId id, NodeId result) {
+  if (map_.empty() && list_.size() < kLinearSearch) {
+    list_.emplace_back(id, result);
+    return;
+  }
+  if (map_.empty())
+    for (const auto& [from, to] : list_)
+      map_.emplace(from, to);
+  map_.emplace(id, result);
+}
+
+void RewriteMemo::clear() {
+  list_.clear();
+  if (!map_.empty()) map_.clear();
+}
+
+namespace detail {
+
+RewriteScratch& rewriteScratch() {
+  static thread_local RewriteScratch scratch;  // substitute() never runs inside itself
+  return scratch;
+}
+
+// `id` with operands `args`: the same node when none changed, else made again (folding).
+NodeId rebuild(Graph& g, NodeId id, const NodeId* args) {
+  const int arity = g.arity(id);
+  bool changed = false;
+  for (int k = 0; k < arity; ++k)
+    changed = changed || args[k] != g.arg(id, k);
+  if (!changed) return id;
+  return g.make(g.op(id), args, static_cast<size_t>(arity), g.index(id));
+}
+
+}  // namespace detail
+
+namespace {
+
+// The operators a linear combination is made of: +, -, unary minus, and a product or
+// quotient with a constant factor (the quotient by a constant denominator only).
+bool isLinearOperator(const Graph& g, NodeId id) {
+  switch (g.op(id)) {
+    case Op::Add:
+    case Op::Sub:
+    case Op::Neg:
+      return true;
+    case Op::Mul:
+      return g.isConstant(g.arg(id, 0)) || g.isConstant(g.arg(id, 1));
+    case Op::Div:
+      return g.isConstant(g.arg(id, 1));
+    default:
+      return false;
+  }
+}
+
+// c0 + sum_k coefficient_k * term_k, terms in order of first appearance (the terms' buffer
+// is the caller's, reused).
+struct GraphLinearForm {
+  double constant = 0.0;
+  std::vector<std::pair<NodeId, double>>& terms;
+};
+
+// What collect() met, to tell whether rebuilding from the form would change anything
+// (linear_form.cpp's CollectCensus).
+struct CollectCensus {
+  int termUses = 0;
+  int constants = 0;
+  int scaledSums = 0;
+  bool mappedTerm = false;
+};
+
+// Collects the linear structure of `root` into `form`, every term through `mapTerm`; equal
+// terms (one id, with interning) merged, cancelled ones dropped.
+template <class MapTerm>
+void collect(const Graph& g, NodeId root, GraphLinearForm& form, const MapTerm& mapTerm,
+             CollectCensus& census) {
+  constexpr size_t kLinearSearch = 16;
+  tsl::robin_map<NodeId, size_t, MixHash> where;  // used once the form is long
+  auto addTerm = [&](NodeId term, double c) {
+    size_t at = form.terms.size();
+    if (!where.empty()) {
+      auto it = where.find(term);
+      if (it != where.end()) at = it->second;
+    } else {
+      for (size_t k = 0; k < form.terms.size(); ++k)
+        if (form.terms[k].first == term) at = k;
+    }
+    if (at == form.terms.size()) {
+      form.terms.emplace_back(term, 0.0);
+      if (!where.empty() || form.terms.size() > kLinearSearch)
+        for (size_t k = where.size(); k < form.terms.size(); ++k)
+          where.emplace(form.terms[k].first, k);
+    }
+    form.terms[at].second += c;
+  };
+  detail::WalkStack<std::pair<NodeId, double>, 64> pending;
+  pending.push_back({root, 1.0});
+  while (!pending.empty()) {
+    const auto [id, scale] = pending.pop();
+    if (g.isConstant(id)) {
+      form.constant += scale * g.value(id);
+      ++census.constants;
+      continue;
+    }
+    if (!isLinearOperator(g, id)) {
+      const NodeId mapped = mapTerm(id);
+      ++census.termUses;
+      census.mappedTerm = census.mappedTerm || mapped != id;
+      addTerm(mapped, scale);
+      continue;
+    }
+    const Op op = g.op(id);
+    const NodeId a = g.arg(id, 0);
+    if (op == Op::Mul || op == Op::Div) {
+      const NodeId other = op == Op::Mul && g.isConstant(a) ? g.arg(id, 1) : a;
+      if (isLinearOperator(g, other)) ++census.scaledSums;
+    }
+    // Right operand first, so that terms come out in written order.
+    switch (op) {
+      case Op::Add:
+        pending.push_back({g.arg(id, 1), scale});
+        pending.push_back({a, scale});
+        break;
+      case Op::Sub:
+        pending.push_back({g.arg(id, 1), -scale});
+        pending.push_back({a, scale});
+        break;
+      case Op::Neg:
+        pending.push_back({a, -scale});
+        break;
+      case Op::Mul:
+        if (g.isConstant(a))
+          pending.push_back({g.arg(id, 1), scale * g.value(a)});
+        else
+          pending.push_back({a, scale * g.value(g.arg(id, 1))});
+        break;
+      default:  // Div by a constant
+        pending.push_back({a, scale / g.value(g.arg(id, 1))});
+        break;
+    }
+  }
+  size_t kept = 0;
+  for (auto& t : form.terms)
+    if (t.second != 0.0) form.terms[kept++] = t;
+  form.terms.resize(kept);
+}
+
+// The form as an expression (linear_form.cpp's fromLinearForm).
+NodeId fromForm(Graph& g, const GraphLinearForm& form, std::vector<NodeId>& parts) {
+  parts.clear();
+  for (const auto& [term, c] : form.terms) {
+    if (c == 1.0)
+      parts.push_back(term);
+    else if (c == -1.0)
+      parts.push_back(g.neg(term));
+    else if (c < 0.0)
+      parts.push_back(g.neg(g.mul(g.constant(-c), term)));
+    else
+      parts.push_back(g.mul(g.constant(c), term));
+  }
+  if (form.constant != 0.0 || parts.empty()) parts.push_back(g.constant(form.constant));
+  return g.sum(parts);
+}
+
+// The operator nodes whose folded versions `id`'s is made of: the terms of a combination,
+// or the operands of another operator (leaves need no folding).
+void foldInputs(const Graph& g, NodeId id, std::vector<NodeId>& out) {
+  out.clear();
+  if (!isLinearOperator(g, id)) {
+    for (int k = 0; k < g.arity(id); ++k)
+      if (!g.isLeaf(g.arg(id, k))) out.push_back(g.arg(id, k));
+    return;
+  }
+  detail::WalkStack<NodeId, 64> pending;
+  pending.push_back(id);
+  while (!pending.empty()) {
+    const NodeId x = pending.pop();
+    if (g.isLeaf(x)) continue;
+    if (!isLinearOperator(g, x)) {
+      out.push_back(x);
+      continue;
+    }
+    for (int k = 0; k < g.arity(x); ++k)
+      pending.push_back(g.arg(x, k));
+  }
+}
+
+}  // namespace
+
+NodeId LinearFolder::foldedOf(NodeId id) const {
+  if (g_.isLeaf(id)) return id;
+  return id < folded_.size() ? folded_[id] : kNoNode;
+}
+
+// One node whose inputs are folded: a combination rebuilt from its folded terms (kept when
+// it has nothing to merge, fold or distribute), another operator rebuilt when an operand
+// folded.
+NodeId LinearFolder::foldOne(NodeId id) {
+  if (isLinearOperator(g_, id)) {
+    terms_.clear();
+    GraphLinearForm form{0.0, terms_};
+    CollectCensus census;
+    collect(
+        g_, id, form, [&](NodeId t) { return foldedOf(t); }, census);
+    const bool same = !census.mappedTerm && census.scaledSums == 0 && census.constants <= 1 &&
+                      static_cast<int>(form.terms.size()) == census.termUses &&
+                      (census.constants == 0 || form.constant != 0.0);
+    return same ? id : fromForm(g_, form, parts_);
+  }
+  NodeId args[3] = {kNoNode, kNoNode, kNoNode};
+  for (int k = 0; k < g_.arity(id); ++k)
+    args[k] = foldedOf(g_.arg(id, k));
+  return detail::rebuild(g_, id, args);
+}
+
+// Post-order over the operator nodes not folded yet, iteratively.
+NodeId LinearFolder::fold(NodeId root) {
+  if (g_.isLeaf(root)) return root;
+  if (foldedOf(root) != kNoNode) return foldedOf(root);
+  stack_.assign(1, {root, false});
+  while (!stack_.empty()) {
+    auto [id, expanded] = stack_.back();
+    if (foldedOf(id) != kNoNode) {
+      stack_.pop_back();
+      continue;
+    }
+    if (!expanded) {
+      stack_.back().second = true;
+      foldInputs(g_, id, inputs_);
+      for (NodeId input : inputs_)
+        if (foldedOf(input) == kNoNode) stack_.emplace_back(input, false);
+      continue;
+    }
+    stack_.pop_back();
+    const NodeId result = foldOne(id);
+    if (folded_.size() < g_.size()) folded_.resize(g_.size(), kNoNode);
+    folded_[id] = result;
+  }
+  return folded_[root];
+}
+
+// Bottom-up without recursion (differentiate.cpp's linearDependence on a graph).
+LinearDependence linearDependence(const Graph& g, NodeId root, int index, bool isDerivative) {
+  const Op leafOp = isDerivative ? Op::Derivative : Op::Variable;
+  struct Pending {
+    NodeId id;
+    size_t firstFound;
+  };
+  detail::WalkStack<Pending, 32> pending;
+  detail::WalkStack<LinearDependence, 64> found;
+  auto enter = [&](NodeId id) {
+    switch (g.op(id)) {
+      case Op::Variable:
+      case Op::Derivative:
+        found.push_back(g.op(id) == leafOp && g.index(id) == index
+                            ? LinearDependence{true, true, 1.0}
+                            : LinearDependence{});
+        return;
+      case Op::Constant:
+      case Op::Time:
+      case Op::Symbol:
+      case Op::External:
+        found.push_back({});
+        return;
+      default:
+        pending.push_back({id, found.size()});
+    }
+  };
+  enter(root);
+  while (!pending.empty()) {
+    const Pending top = pending.back();
+    const size_t done = found.size() - top.firstFound;
+    const auto count = static_cast<size_t>(g.arity(top.id));
+    if (done < count) {
+      enter(g.arg(top.id, static_cast<int>(done)));
+      continue;
+    }
+    pending.pop();
+    const LinearDependence none{};
+    const LinearDependence a = count > 0 ? found[top.firstFound] : none;
+    const LinearDependence b = count > 1 ? found[top.firstFound + 1] : none;
+    bool any = false;
+    for (size_t k = 0; k < count; ++k)
+      any = any || found[top.firstFound + k].contains;
+    LinearDependence result;
+    switch (g.op(top.id)) {
+      case Op::Neg:
+        result = {a.contains, a.linear, -a.coefficient};
+        break;
+      case Op::Add:
+      case Op::Sub: {
+        const double sign = g.op(top.id) == Op::Add ? 1.0 : -1.0;
+        result = {a.contains || b.contains, a.linear && b.linear,
+                  a.coefficient + sign * b.coefficient};
+        break;
+      }
+      case Op::Mul:
+        if (!a.contains && !b.contains)
+          result = {};
+        else if (a.contains && !b.contains && g.isConstant(g.arg(top.id, 1)))
+          result = {true, a.linear, a.coefficient * g.value(g.arg(top.id, 1))};
+        else if (b.contains && !a.contains && g.isConstant(g.arg(top.id, 0)))
+          result = {true, b.linear, b.coefficient * g.value(g.arg(top.id, 0))};
+        else
+          result = {true, false, 0.0};
+        break;
+      case Op::Div:
+        if (!a.contains && !b.contains)
+          result = {};
+        else if (a.contains && !b.contains && g.isConstant(g.arg(top.id, 1)))
+          result = {true, a.linear, a.coefficient / g.value(g.arg(top.id, 1))};
+        else
+          result = {true, false, 0.0};
+        break;
+      default:
+        result = any ? LinearDependence{true, false, 0.0} : LinearDependence{};
+    }
+    found.truncate(top.firstFound);
+    found.push_back(result);
+  }
+  return found.pop();
+}
+
+}  // namespace ergon::expr
