@@ -64,7 +64,8 @@ std::string equationListing(const BuiltModel& model, const std::string& title) {
   }
   const std::vector<expr::ExprPtr> values = solvedExpressions(model, leaves);
   for (size_t k = 0; k < eliminated.size(); ++k)
-    out << "  " << model.allNames[eliminated[k]] << " = " << show(values[k], sys) << "\n";
+    out << "  " << model.flat.system.unknowns[static_cast<size_t>(eliminated[k])].name << " = "
+        << show(values[k], sys) << "\n";
 
   out << "\nOutputs (" << model.outputNames.size() << "):\n";
   for (size_t i = 0; i < model.outputNames.size(); ++i)

@@ -134,6 +134,14 @@ std::vector<ex::ExprPtr> allVariableExpressions(const BuiltModel& b) {
   return solvedExpressions(b, leaves);
 }
 
+std::vector<std::string> allVariableNames(const BuiltModel& b) {
+  std::vector<std::string> names;
+  names.reserve(b.flat.system.unknowns.size());
+  for (const auto& u : b.flat.system.unknowns)
+    names.push_back(u.name);
+  return names;
+}
+
 BuiltModel buildModel(const std::string& file, const BuildOptions& options) {
   auto start = std::chrono::steady_clock::now();
   BuiltModel built = buildModel(model::loadComponentFile(file), file, options);
@@ -210,8 +218,6 @@ BuiltModel buildModel(model::Component document, const std::string& file,
     outputs.push_back(o.expr);
   }
   b.outputExpressions = solvedExpressions(b, outputs);
-  for (size_t i = 0; i < b.flat.system.unknowns.size(); ++i)
-    b.allNames.push_back(b.flat.system.unknowns[i].name);
 
   // IPC blocks: what they send, over the solved unknowns. What they receive is held between
   // output times, so it may reach outputs but not the equations the solver integrates.

@@ -9,6 +9,7 @@
 #include "ergon/base/error.h"
 #include "ergon/expr/builders.h"
 #include "ergon/expr/resolve.h"
+#include "linear_dependence_rules.h"
 
 namespace ergon::expr {
 
@@ -194,33 +195,13 @@ ExprPtr partial(const ExprPtr& e, int index, bool isDerivative) {
 
 namespace {
 
-// How one node depends on the leaf, from how its operands do (`a`, `b`: the first two; `any`:
-// whether some operand contains it), as linearDependence() defines it.
+// combineDependence() of linear_dependence_rules.h for a tree node.
 LinearDependence combineDependence(const Node& e, const LinearDependence& a,
                                    const LinearDependence& b, bool any) {
-  switch (e.op) {
-    case Op::Neg:
-      return {a.contains, a.linear, -a.coefficient};
-    case Op::Add:
-    case Op::Sub: {
-      double sign = e.op == Op::Add ? 1.0 : -1.0;
-      return {a.contains || b.contains, a.linear && b.linear, a.coefficient + sign * b.coefficient};
-    }
-    case Op::Mul:
-      if (!a.contains && !b.contains) return {};
-      if (a.contains && !b.contains && isConstant(e.args[1]))
-        return {true, a.linear, a.coefficient * e.args[1]->value};
-      if (b.contains && !a.contains && isConstant(e.args[0]))
-        return {true, b.linear, b.coefficient * e.args[0]->value};
-      return {true, false, 0.0};
-    case Op::Div:
-      if (!a.contains && !b.contains) return {};
-      if (a.contains && !b.contains && isConstant(e.args[1]))
-        return {true, a.linear, a.coefficient / e.args[1]->value};
-      return {true, false, 0.0};
-    default:
-      return any ? LinearDependence{true, false, 0.0} : LinearDependence{};
-  }
+  const size_t n = e.args.size();
+  const double* first = n > 0 && isConstant(e.args[0]) ? &e.args[0]->value : nullptr;
+  const double* second = n > 1 && isConstant(e.args[1]) ? &e.args[1]->value : nullptr;
+  return detail::combineDependence(e.op, a, b, any, first, second);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <utility>
 
+#include "linear_dependence_rules.h"
+
 namespace ergon::expr {
 
 int countUpTo(const Graph& g, NodeId root, int limit) {
@@ -325,39 +327,12 @@ LinearDependence linearDependence(const Graph& g, NodeId root, int index, bool i
     bool any = false;
     for (size_t k = 0; k < count; ++k)
       any = any || found[top.firstFound + k].contains;
-    LinearDependence result;
-    switch (g.op(top.id)) {
-      case Op::Neg:
-        result = {a.contains, a.linear, -a.coefficient};
-        break;
-      case Op::Add:
-      case Op::Sub: {
-        const double sign = g.op(top.id) == Op::Add ? 1.0 : -1.0;
-        result = {a.contains || b.contains, a.linear && b.linear,
-                  a.coefficient + sign * b.coefficient};
-        break;
-      }
-      case Op::Mul:
-        if (!a.contains && !b.contains)
-          result = {};
-        else if (a.contains && !b.contains && g.isConstant(g.arg(top.id, 1)))
-          result = {true, a.linear, a.coefficient * g.value(g.arg(top.id, 1))};
-        else if (b.contains && !a.contains && g.isConstant(g.arg(top.id, 0)))
-          result = {true, b.linear, b.coefficient * g.value(g.arg(top.id, 0))};
-        else
-          result = {true, false, 0.0};
-        break;
-      case Op::Div:
-        if (!a.contains && !b.contains)
-          result = {};
-        else if (a.contains && !b.contains && g.isConstant(g.arg(top.id, 1)))
-          result = {true, a.linear, a.coefficient / g.value(g.arg(top.id, 1))};
-        else
-          result = {true, false, 0.0};
-        break;
-      default:
-        result = any ? LinearDependence{true, false, 0.0} : LinearDependence{};
-    }
+    const auto constantAt = [&](size_t k) -> const double* {
+      if (k >= count || !g.isConstant(g.arg(top.id, static_cast<int>(k)))) return nullptr;
+      return &g.constantValue(g.arg(top.id, static_cast<int>(k)));
+    };
+    const LinearDependence result =
+        detail::combineDependence(g.op(top.id), a, b, any, constantAt(0), constantAt(1));
     found.truncate(top.firstFound);
     found.push_back(result);
   }

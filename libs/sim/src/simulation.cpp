@@ -115,7 +115,7 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   std::vector<double> values;
   auto chooseColumns = [&] {
     if (request.allVariables) {
-      names = model.allNames;
+      names = dae::allVariableNames(model);
       exprs = dae::allVariableExpressions(model);
     } else {
       // One pass over the outputs: each kept, or listed under the first unconnected block it needs.
@@ -143,7 +143,8 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
                                  "' connected (ergon run --visual); they are left out");
       if (request.outputsAndVariables) {
         std::vector<expr::ExprPtr> variables = dae::allVariableExpressions(model);
-        names.insert(names.end(), model.allNames.begin(), model.allNames.end());
+        const std::vector<std::string> all = dae::allVariableNames(model);
+        names.insert(names.end(), all.begin(), all.end());
         exprs.insert(exprs.end(), variables.begin(), variables.end());
       }
     }
@@ -206,9 +207,11 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   std::vector<int> fixedByConstraints;
   std::vector<expr::ExprPtr> fixedExprs;
   for (const auto& name : model.indexReduction.statesMadeAlgebraic) {
-    auto it = std::find(model.allNames.begin(), model.allNames.end(), name);
-    if (it == model.allNames.end()) continue;
-    int i = static_cast<int>(it - model.allNames.begin());
+    const auto& unknowns = model.flat.system.unknowns;
+    auto it = std::find_if(unknowns.begin(), unknowns.end(),
+                           [&](const dae::Unknown& u) { return u.name == name; });
+    if (it == unknowns.end()) continue;
+    int i = static_cast<int>(it - unknowns.begin());
     fixedByConstraints.push_back(i);
     fixedExprs.push_back(dae::solvedExpression(model, expr::variable(i)));
   }
@@ -227,7 +230,8 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
           std::snprintf(text, sizeof text, " (given %.6g, consistent %.6g)", given, startValues[k]);
           if (count < 3)
             list += (count ? ", " : "") +
-                    model.allNames[static_cast<size_t>(fixedByConstraints[k])] + text;
+                    model.flat.system.unknowns[static_cast<size_t>(fixedByConstraints[k])].name +
+                    text;
           ++count;
         }
       }

@@ -39,8 +39,6 @@ struct BuiltModel {
   /// The index-1 system the solver integrates: `reduced.system`, or the index-reduced one.
   EquationSystem solvedSystem;
   std::shared_ptr<const CompiledDae> dae;
-  /// Every original unknown's name (see allVariableExpressions for their values).
-  std::vector<std::string> allNames;
   std::vector<std::string> outputNames;
   std::vector<expr::ExprPtr> outputExpressions;  ///< over the unknowns of solvedSystem
   /// IPC blocks, their inputs over the unknowns of solvedSystem (flat.ipcBlocks has them
@@ -59,7 +57,11 @@ expr::ExprPtr solvedExpression(const BuiltModel& model, const expr::ExprPtr& e);
 std::vector<expr::ExprPtr> solvedExpressions(const BuiltModel& model,
                                              const std::vector<expr::ExprPtr>& exprs);
 
-/// Every original unknown's value over the solved system's unknowns, in `allNames` order
+/// Every original unknown's name, in the flat system's order (made on request: large models
+/// have many).
+std::vector<std::string> allVariableNames(const BuiltModel& model);
+
+/// Every original unknown's value over the solved system's unknowns, in allVariableNames order
 /// (computed on request: large models have many).
 std::vector<expr::ExprPtr> allVariableExpressions(const BuiltModel& model);
 

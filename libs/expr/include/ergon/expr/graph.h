@@ -121,6 +121,8 @@ class Graph {
   }
   /// The value of a Constant.
   double value(NodeId id) const { return constants_[nodes_[id].a]; }
+  /// The same, by reference into the constant table (stable until the next constant is made).
+  const double& constantValue(NodeId id) const { return constants_[nodes_[id].a]; }
   /// The unknown of a Variable or Derivative, the slot of an External, the table of a Table
   /// or TableSlope, the 1-based index of a Symbol; -1 otherwise.
   int index(NodeId id) const;
