@@ -95,6 +95,19 @@ TEST(Graph, LeavesAndSubexpressionsAreStoredOnce) {
   EXPECT_EQ(g.name(g.symbol("J", 2)), "J");
 }
 
+// Released, the index comes back when a node is made: the same content is the same node.
+TEST(Graph, AReleasedIndexComesBackWhenANodeIsMade) {
+  Graph g;
+  const NodeId sum = g.add(g.variable(0), g.constant(2.0));
+  const size_t before = g.size();
+  g.releaseIndex();
+  EXPECT_EQ(g.op(sum), Op::Add);  // nodes are still read as before
+  EXPECT_EQ(g.add(g.variable(0), g.constant(2.0)), sum);
+  EXPECT_EQ(g.size(), before);
+  EXPECT_NE(g.mul(sum, sum), sum);
+  EXPECT_EQ(g.size(), before + 1);
+}
+
 TEST(Graph, ConstantsKeepTheirBits) {
   Graph g;
   EXPECT_EQ(g.constant(2.5), g.constant(2.5));

@@ -161,15 +161,19 @@ BuiltModel buildModel(model::Component document, const std::string& file,
     phaseStart = now;
   };
   b.file = file;
-  b.document = std::move(document);
-  phase("keep document");
+  b.name = document.name;
+  b.run = document.run;
+  b.declaredOutputs = document.outputs;
 
-  // Flatten and reduce.
-  model::ComponentLibrary library(options.libraryDirs);
-  library.addDocument(file, b.document);  // its definitions see each other
-  FlattenOptions flattenOptions;
-  flattenOptions.overrides = options.overrides;
-  b.flat = flatten(b.document, file, library, flattenOptions);
+  // Flatten; the document and the definitions it referred to are freed once flattened.
+  {
+    model::ComponentLibrary library(options.libraryDirs);
+    library.addDocument(file, document);  // its definitions see each other
+    FlattenOptions flattenOptions;
+    flattenOptions.overrides = options.overrides;
+    b.flat = flatten(document, file, library, flattenOptions);
+  }
+  document = model::Component();
   phase("flatten");
 
   // The full system's structure first (the reduction then adds to the arena it reads), and
@@ -183,6 +187,8 @@ BuiltModel buildModel(model::Component document, const std::string& file,
     causality.wait();
     throw InputError(file + ": " + e.what());
   }
+  // The arena makes no more nodes (definitions are only read from now on).
+  b.flat.system.graph->releaseIndex();
   phase("reduce");
   b.causality = causality.get();
   phase("causality (waited for)");

@@ -29,8 +29,21 @@ Graph::Graph() : index_(0, NodeHash{&nodes_}, NodeEqual{&nodes_}) {
   index_.max_load_factor(0.8F);
 }
 
-// Interning: the node with this content, made once.
+void Graph::releaseIndex() {
+  decltype(index_)(0, NodeHash{&nodes_}, NodeEqual{&nodes_}).swap(index_);
+  index_.max_load_factor(0.8F);
+  indexed_ = false;
+}
+
+// Interning: the node with this content, made once (the index made again first when it was
+// released).
 NodeId Graph::intern(const GraphNode& n) {
+  if (!indexed_) {
+    index_.reserve(nodes_.size());
+    for (size_t id = 0; id < nodes_.size(); ++id)
+      index_.insert(static_cast<NodeId>(id));
+    indexed_ = true;
+  }
   auto it = index_.find(n);
   if (it != index_.end()) return *it;
   if (nodes_.size() >= kNoNode) throw InputError("expression arena full (2^32 nodes)");

@@ -19,7 +19,7 @@ namespace ergon::sim {
 
 RunRequest defaultRequest(const dae::BuiltModel& model) {
   RunRequest r;
-  const model::RunSettings& run = model.document.run;
+  const model::RunSettings& run = model.run;
   r.solver.tStart = 0.0;
   r.solver.tEnd = run.tEnd;
   r.solver.outputStep = run.step;

@@ -156,7 +156,7 @@ void MainWindow::onBuilt(std::shared_ptr<const dae::BuiltModel> model) {
       variables_->showModel(model, buildDocument_->displayName());
   }
   const QString title =
-      buildDocument_ ? buildDocument_->displayName() : QString::fromStdString(model->document.name);
+      buildDocument_ ? buildDocument_->displayName() : QString::fromStdString(model->name);
   for (const QString& line : buildSummary(*model))
     messages_->addMessageTo(buildDocument_ ? buildDocument_ : currentDocument(), line);
   status_->setText(tr("Built %1").arg(title));

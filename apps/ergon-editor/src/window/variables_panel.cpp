@@ -144,7 +144,7 @@ void VariablesPanel::fill() {
   auto* outputs = new QTreeWidgetItem(tree_, {tr("Outputs")});
   for (const auto& name : model_->outputNames) {
     const model::Output* declared = nullptr;
-    for (const auto& o : model_->document.outputs)
+    for (const auto& o : model_->declaredOutputs)
       if (o.name == name) declared = &o;
     auto* item = new QTreeWidgetItem(
         outputs, {QString::fromStdString(name), tr("output"),

@@ -25,7 +25,12 @@ struct BuildOptions {
 /// may share one.
 struct BuiltModel {
   std::string file;
-  model::Component document;
+  /// What is kept of the document: its name, run settings and declared outputs (as written,
+  /// with their units). The document itself is not kept: nothing of a run needs it, and a
+  /// large model's document is tens of megabytes.
+  std::string name;
+  model::RunSettings run;
+  std::vector<model::Output> declaredOutputs;
   FlatModel flat;
   ReducedSystem reduced;
   /// Structure of the model's full acausal system (its structural index is the model's).
@@ -70,7 +75,7 @@ std::vector<expr::ExprPtr> allVariableExpressions(const BuiltModel& model);
 BuiltModel buildModel(const std::string& file, const BuildOptions& options = {});
 
 /// Builds from a document already in memory (the editor); `file` locates references. The
-/// model keeps the document (pass an rvalue to hand it over instead of copying it).
+/// document is freed once flattened (pass an rvalue to hand it over instead of copying it).
 BuiltModel buildModel(model::Component document, const std::string& file,
                       const BuildOptions& options = {});
 

@@ -131,6 +131,10 @@ class Graph {
 
   /// Nodes in the arena.
   size_t size() const { return nodes_.size(); }
+  /// Frees the index that finds a node by its content (half the arena's memory), when the
+  /// nodes that will be made are made: the nodes stay as they are; a node made afterwards
+  /// indexes the arena again first.
+  void releaseIndex();
   /// Bytes the arena holds (nodes, constants, names and their indices).
   size_t bytes() const;
 
@@ -165,6 +169,7 @@ class Graph {
   // (Ids only, hashes not stored: a rehash computes them again from the nodes. 8 bytes a
   // bucket.)
   tsl::robin_set<NodeId, NodeHash, NodeEqual> index_;
+  bool indexed_ = true;  ///< false after releaseIndex() until the next node is made
   tsl::robin_map<std::uint64_t, std::uint32_t, MixHash> constantIndex_;  ///< by bit pattern
   tsl::robin_map<std::string, std::uint32_t> nameIndex_;
 };
