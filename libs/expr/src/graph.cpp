@@ -127,15 +127,6 @@ const std::string& Graph::name(NodeId id) const {
   return names_[n.op == Op::Symbol ? n.a : n.b];
 }
 
-size_t Graph::bytes() const {
-  size_t total = nodes_.bytes() + constants_.capacity() * sizeof(double) +
-                 index_.bucket_count() * 8 +
-                 constantIndex_.bucket_count() * (sizeof(std::uint64_t) + 8 + 8);
-  for (const auto& s : names_)
-    total += sizeof(std::string) + s.capacity();
-  return total;
-}
-
 NodeId Graph::operatorNode(Op op, NodeId a, NodeId b, NodeId c, int table) {
   GraphNode n;
   n.op = op;

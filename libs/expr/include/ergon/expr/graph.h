@@ -62,9 +62,6 @@ class NodeTable {
     blocks_.back()[size_ & kMask] = n;
     ++size_;
   }
-  size_t bytes() const {
-    return blocks_.size() * kBlock * sizeof(GraphNode) + blocks_.capacity() * sizeof(void*);
-  }
 
  private:
   static constexpr int kShift = 14;  // 16384 nodes (256 kB) a block
@@ -135,8 +132,6 @@ class Graph {
   /// nodes that will be made are made: the nodes stay as they are; a node made afterwards
   /// indexes the arena again first.
   void releaseIndex();
-  /// Bytes the arena holds (nodes, constants, names and their indices).
-  size_t bytes() const;
 
  private:
   friend class TreeImporter;
