@@ -195,66 +195,23 @@ ExprPtr partial(const ExprPtr& e, int index, bool isDerivative) {
 
 namespace {
 
-// combineDependence() of linear_dependence_rules.h for a tree node.
-LinearDependence combineDependence(const Node& e, const LinearDependence& a,
-                                   const LinearDependence& b, bool any) {
-  const size_t n = e.args.size();
-  const double* first = n > 0 && isConstant(e.args[0]) ? &e.args[0]->value : nullptr;
-  const double* second = n > 1 && isConstant(e.args[1]) ? &e.args[1]->value : nullptr;
-  return detail::combineDependence(e.op, a, b, any, first, second);
-}
+// The tree as linearDependenceOf() reads it.
+struct TreeView {
+  static Op op(const Node* n) { return n->op; }
+  static int index(const Node* n) { return n->index; }
+  static size_t arity(const Node* n) { return n->args.size(); }
+  static const Node* arg(const Node* n, size_t k) { return n->args[k].get(); }
+  static const double* constantOf(const Node* n) {
+    return n->op == Op::Constant ? &n->value : nullptr;
+  }
+};
 
 }  // namespace
 
 // Structural linearity test: see the header. Bottom-up without recursion: an operator
 // waits on a stack while its operands' dependences are found, onto `found`.
 LinearDependence linearDependence(const ExprPtr& e, int index, bool isDerivative) {
-  const Op leafOp = isDerivative ? Op::Derivative : Op::Variable;
-  struct Pending {
-    const Node* node;
-    size_t firstFound;
-  };
-  detail::WalkStack<Pending> pending;
-  detail::WalkStack<LinearDependence> found;
-  // A leaf's dependence at once; an operator's once its operands' are found.
-  auto enter = [&](const Node& n) {
-    switch (n.op) {
-      case Op::Variable:
-      case Op::Derivative:
-        found.push_back(n.op == leafOp && n.index == index ? LinearDependence{true, true, 1.0}
-                                                           : LinearDependence{});
-        return;
-      case Op::Constant:
-      case Op::Time:
-      case Op::Symbol:
-      case Op::External:
-        found.push_back({});
-        return;
-      default:
-        pending.push_back({&n, found.size()});
-    }
-  };
-  enter(*e);
-  while (!pending.empty()) {
-    const Pending top = pending.back();
-    const size_t done = found.size() - top.firstFound;
-    const size_t count = top.node->args.size();
-    if (done < count) {
-      enter(*top.node->args[done]);
-      continue;
-    }
-    pending.pop();
-    const LinearDependence none{};
-    bool any = false;
-    for (size_t k = 0; k < count; ++k)
-      any = any || found[top.firstFound + k].contains;
-    const LinearDependence result =
-        combineDependence(*top.node, count > 0 ? found[top.firstFound] : none,
-                          count > 1 ? found[top.firstFound + 1] : none, any);
-    found.truncate(top.firstFound);
-    found.push_back(result);
-  }
-  return found.pop();
+  return detail::linearDependenceOf(TreeView{}, e.get(), index, isDerivative);
 }
 
 namespace {

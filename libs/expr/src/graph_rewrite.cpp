@@ -284,59 +284,24 @@ NodeId LinearFolder::fold(NodeId root) {
   return folded_[root];
 }
 
-// Bottom-up without recursion (differentiate.cpp's linearDependence on a graph).
-LinearDependence linearDependence(const Graph& g, NodeId root, int index, bool isDerivative) {
-  const Op leafOp = isDerivative ? Op::Derivative : Op::Variable;
-  struct Pending {
-    NodeId id;
-    size_t firstFound;
-  };
-  detail::WalkStack<Pending, 32> pending;
-  detail::WalkStack<LinearDependence, 64> found;
-  auto enter = [&](NodeId id) {
-    switch (g.op(id)) {
-      case Op::Variable:
-      case Op::Derivative:
-        found.push_back(g.op(id) == leafOp && g.index(id) == index
-                            ? LinearDependence{true, true, 1.0}
-                            : LinearDependence{});
-        return;
-      case Op::Constant:
-      case Op::Time:
-      case Op::Symbol:
-      case Op::External:
-        found.push_back({});
-        return;
-      default:
-        pending.push_back({id, found.size()});
-    }
-  };
-  enter(root);
-  while (!pending.empty()) {
-    const Pending top = pending.back();
-    const size_t done = found.size() - top.firstFound;
-    const auto count = static_cast<size_t>(g.arity(top.id));
-    if (done < count) {
-      enter(g.arg(top.id, static_cast<int>(done)));
-      continue;
-    }
-    pending.pop();
-    const LinearDependence none{};
-    const LinearDependence a = count > 0 ? found[top.firstFound] : none;
-    const LinearDependence b = count > 1 ? found[top.firstFound + 1] : none;
-    bool any = false;
-    for (size_t k = 0; k < count; ++k)
-      any = any || found[top.firstFound + k].contains;
-    const auto constantAt = [&](size_t k) -> const double* {
-      if (k >= count || !g.isConstant(g.arg(top.id, static_cast<int>(k)))) return nullptr;
-      return &g.constantValue(g.arg(top.id, static_cast<int>(k)));
-    };
-    const LinearDependence result =
-        detail::combineDependence(g.op(top.id), a, b, any, constantAt(0), constantAt(1));
-    found.truncate(top.firstFound);
-    found.push_back(result);
+namespace {
+
+// The graph as linearDependenceOf() reads it.
+struct GraphView {
+  const Graph& g;
+  Op op(NodeId id) const { return g.op(id); }
+  int index(NodeId id) const { return g.index(id); }
+  int arity(NodeId id) const { return g.arity(id); }
+  NodeId arg(NodeId id, size_t k) const { return g.arg(id, static_cast<int>(k)); }
+  const double* constantOf(NodeId id) const {
+    return g.isConstant(id) ? &g.constantValue(id) : nullptr;
   }
-  return found.pop();
+};
+
+}  // namespace
+
+LinearDependence linearDependence(const Graph& g, NodeId root, int index, bool isDerivative) {
+  return detail::linearDependenceOf(GraphView{g}, root, index, isDerivative);
 }
 
 }  // namespace ergon::expr

@@ -1,8 +1,10 @@
 #pragma once
 // Private: how an operator's dependence on one leaf follows from its operands' (the rules of
-// linearDependence() in differentiate.h), shared by the tree and the graph versions.
+// linearDependence() in differentiate.h) and the walk that applies them, shared by the tree
+// and the graph versions.
 
 #include "ergon/expr/differentiate.h"
+#include "ergon/expr/resolve.h"
 
 namespace ergon::expr::detail {
 
@@ -32,6 +34,63 @@ inline LinearDependence combineDependence(Op op, const LinearDependence& a,
     default:
       return any ? LinearDependence{true, false, 0.0} : LinearDependence{};
   }
+}
+
+/// linearDependence() over any representation of expressions, bottom-up without recursion (an
+/// operator waits on a stack while its operands' dependences are found): `view` gives op(x),
+/// index(x), arity(x), arg(x, k) and constantOf(x) (the value of a Constant, else null) of its
+/// node references `Ref`.
+template <class Ref, class View>
+LinearDependence linearDependenceOf(const View& view, Ref root, int index, bool isDerivative) {
+  const Op leafOp = isDerivative ? Op::Derivative : Op::Variable;
+  struct Pending {
+    Ref node;
+    size_t firstFound;
+  };
+  WalkStack<Pending, 32> pending;
+  WalkStack<LinearDependence, 64> found;
+  // A leaf's dependence at once; an operator's once its operands' are found.
+  auto enter = [&](Ref x) {
+    switch (view.op(x)) {
+      case Op::Variable:
+      case Op::Derivative:
+        found.push_back(view.op(x) == leafOp && view.index(x) == index
+                            ? LinearDependence{true, true, 1.0}
+                            : LinearDependence{});
+        return;
+      case Op::Constant:
+      case Op::Time:
+      case Op::Symbol:
+      case Op::External:
+        found.push_back({});
+        return;
+      default:
+        pending.push_back({x, found.size()});
+    }
+  };
+  enter(root);
+  while (!pending.empty()) {
+    const Pending top = pending.back();
+    const size_t done = found.size() - top.firstFound;
+    const auto count = static_cast<size_t>(view.arity(top.node));
+    if (done < count) {
+      enter(view.arg(top.node, done));
+      continue;
+    }
+    pending.pop();
+    const LinearDependence none{};
+    bool any = false;
+    for (size_t k = 0; k < count; ++k)
+      any = any || found[top.firstFound + k].contains;
+    const LinearDependence result =
+        combineDependence(view.op(top.node), count > 0 ? found[top.firstFound] : none,
+                          count > 1 ? found[top.firstFound + 1] : none, any,
+                          count > 0 ? view.constantOf(view.arg(top.node, 0)) : nullptr,
+                          count > 1 ? view.constantOf(view.arg(top.node, 1)) : nullptr);
+    found.truncate(top.firstFound);
+    found.push_back(result);
+  }
+  return found.pop();
 }
 
 }  // namespace ergon::expr::detail
