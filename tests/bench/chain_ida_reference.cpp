@@ -35,6 +35,8 @@
 #include <string>
 #include <vector>
 
+#include "reference_csv.h"
+
 namespace {
 
 // Parameters of chain_model.cpp and its run settings.
@@ -294,12 +296,7 @@ int run(sunindextype cells, const std::string& outFile) {
                "Jacobian evaluations %ld, error-test failures %ld, solve %.4f s\n",
                static_cast<long>(cells), static_cast<long>(n), steps, residuals + linearResiduals,
                jacobians, errorTests, solveSeconds);
-  std::FILE* out = outFile.empty() ? stdout : std::fopen(outFile.c_str(), "wb");
-  if (!out) throw std::runtime_error("cannot write " + outFile);
-  const bool written = std::fwrite(csv.data(), 1, csv.size(), out) == csv.size();
-  const bool closed = out == stdout ? std::fflush(out) == 0 : std::fclose(out) == 0;
-  if (!written || !closed)
-    throw std::runtime_error("cannot write " + (outFile.empty() ? "stdout" : outFile));
+  ergon::bench::writeReferenceCsv(csv, outFile);
   return 0;
 }
 

@@ -29,6 +29,8 @@
 #include <string>
 #include <utility>
 
+#include "reference_csv.h"
+
 namespace {
 
 // Geometry, material and gravity of the reference page.
@@ -242,12 +244,7 @@ int run(const std::string& outFile, const std::string& xmlFile) {
   const auto t2 = Clock::now();
 
   // The CSV, to the file or standard output.
-  std::FILE* out = outFile.empty() ? stdout : std::fopen(outFile.c_str(), "wb");
-  if (!out) throw std::runtime_error("cannot write " + outFile);
-  const bool written = std::fwrite(csv.data(), 1, csv.size(), out) == csv.size();
-  const bool closed = out == stdout ? std::fflush(out) == 0 : std::fclose(out) == 0;
-  if (!written || !closed)
-    throw std::runtime_error("cannot write " + (outFile.empty() ? "stdout" : outFile));
+  ergon::bench::writeReferenceCsv(csv, outFile);
   const auto t3 = Clock::now();
   auto ms = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
