@@ -8,6 +8,7 @@ ergon_add_library(solver
     src/options_check.cpp
     src/sample_times.cpp
     src/failure_report.cpp
+    src/serial_vector_ops.cpp
   DEPS Ergon::base
   PRIVATE_DEPS
     SUNDIALS::ida_shared

@@ -7,5 +7,8 @@ ergon_add_test(solver_tests
     sample_times_test.cpp
     failure_test.cpp
     options_test.cpp
-  DEPS Ergon::solver
+    serial_vector_ops_test.cpp
+  DEPS Ergon::solver SUNDIALS::nvecserial_shared
   LABELS solver)
+# The optimised serial vector operations are private to libs/solver (serial_vector_ops.h).
+target_include_directories(solver_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/solver/src)

@@ -14,6 +14,7 @@
 #include "options_check.h"
 #include "run_context.h"
 #include "sample_times.h"
+#include "serial_vector_ops.h"
 #include "sundials_check.h"
 #include "sundials_handles.h"
 
@@ -25,6 +26,7 @@ namespace {
 VectorPtr makeVector(SUNContext context, const std::vector<double>& values) {
   VectorPtr vector(N_VNew_Serial(static_cast<sunindextype>(values.size()), context));
   checkCreated(vector.get(), "N_VNew_Serial");
+  useOptimisedSerialOperations(vector.get());
   std::copy(values.begin(), values.end(), N_VGetArrayPointer(vector.get()));
   return vector;
 }
