@@ -20,8 +20,9 @@ int checkCommand(const CommandLine& cl) {
       << " bond-graph nodes, " << model.flat.graph.bonds.size() << " bonds)\n";
   out << "  before reduction: " << full.equations.size() << " equations, " << full.unknowns.size()
       << " unknowns\n";
-  out << "  after reduction:  " << reduced.equations.size() << " equations, " << reduced.unknowns.size()
-      << " unknowns (" << model.reducedStructure.differentialCount << " differential, "
+  out << "  after reduction:  " << reduced.equations.size() << " equations, "
+      << reduced.unknowns.size() << " unknowns (" << model.reducedStructure.differentialCount
+      << " differential, "
       << reduced.unknowns.size() - static_cast<size_t>(model.reducedStructure.differentialCount)
       << " algebraic)\n";
   out << "  eliminated: " << model.reduced.aliasCount << " aliases and constants, "
@@ -32,19 +33,24 @@ int checkCommand(const CommandLine& cl) {
     for (const auto& [eq, times] : model.reducedStructure.differentiatedEquations)
       elements.insert(reduced.equations[static_cast<size_t>(eq)].element);
     out << "  constraints differentiated by index analysis:";
-    for (const auto& e : elements) out << " " << e;
+    for (const auto& e : elements)
+      out << " " << e;
     out << "\n";
   }
   out << "Causality (SCAP):\n";
   std::istringstream lines(model.causality.summary());
-  for (std::string line; std::getline(lines, line);) out << "  " << line << "\n";
+  for (std::string line; std::getline(lines, line);)
+    out << "  " << line << "\n";
   if (model.indexReduced) {
-    out << "  index reduction: " << model.solvedSystem.equations.size() << " equations after differentiation; dummy derivatives:";
-    for (const auto& d : model.indexReduction.dummyDerivatives) out << " " << d;
+    out << "  index reduction: " << model.solvedSystem.equations.size()
+        << " equations after differentiation; dummy derivatives:";
+    for (const auto& d : model.indexReduction.dummyDerivatives)
+      out << " " << d;
     out << "\n";
     if (!model.indexReduction.statesMadeAlgebraic.empty()) {
       out << "  start values computed from the constraints for:";
-      for (const auto& s : model.indexReduction.statesMadeAlgebraic) out << " " << s;
+      for (const auto& s : model.indexReduction.statesMadeAlgebraic)
+        out << " " << s;
       out << "\n";
     }
   }

@@ -189,9 +189,10 @@ CommandLine parseCommandLine(int argc, char** argv) {
   return cl;
 }
 
-dae::BuiltModel buildFromCommandLine(const CommandLine& cl) {
+dae::BuiltModel buildFromCommandLine(const CommandLine& cl, bool keepForListings) {
   dae::BuildOptions options;
   options.overrides = cl.overrides;
+  options.keepForListings = keepForListings;
   return dae::buildModel(cl.model, options);
 }
 

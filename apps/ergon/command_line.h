@@ -40,7 +40,7 @@ CommandLine parseCommandLine(int argc, char** argv);
 std::string helpText(const std::string& command);
 
 /// Builds the model named on the command line with its --set overrides.
-dae::BuiltModel buildFromCommandLine(const CommandLine& cl);
+dae::BuiltModel buildFromCommandLine(const CommandLine& cl, bool keepForListings = true);
 
 /// `argv0` locates ergon-visual beside the program for --visual.
 int runCommand(const CommandLine& cl, const char* argv0);

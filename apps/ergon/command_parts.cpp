@@ -14,8 +14,8 @@ namespace ergon::cli {
 
 namespace {
 
-constexpr double kL1 = 0.093;  // [m] height of joint 2 above joint 1
-constexpr double kL2 = 0.045;  // [m] offset of the prismatic axis along link 2
+constexpr double kL1 = 0.093;   // [m] height of joint 2 above joint 1
+constexpr double kL2 = 0.045;   // [m] offset of the prismatic axis along link 2
 constexpr int kSegments = 128;  // around each cylinder: volume exact, inertia within 1e-7
 
 // A mesh moved by `offset` (no rotation).
@@ -48,7 +48,9 @@ int partsCommand(const CommandLine& cl) {
   geometry::writeBinaryStl(link3, dir + "/link3.stl", header);
   geometry::writeAsciiStl(base, dir + "/base.stl", "base");
   geometry::writeAsciiStl(tip, dir + "/tip.stl", "tip");
-  if (!cl.quiet) std::cerr << "ergon: wrote base.stl, link1.stl, link2.stl, link3.stl, tip.stl in " << dir << "\n";
+  if (!cl.quiet)
+    std::cerr << "ergon: wrote base.stl, link1.stl, link2.stl, link3.stl, tip.stl in " << dir
+              << "\n";
   return 0;
 }
 

@@ -28,7 +28,9 @@ extern "C" void onInterrupt(int) {
 }  // namespace
 
 int runCommand(const CommandLine& cl, const char* argv0) {
-  dae::BuiltModel model = buildFromCommandLine(cl);
+  // This program only runs the model: unless every variable is written, the build frees what
+  // only listings need before it compiles (--all needs it).
+  dae::BuiltModel model = buildFromCommandLine(cl, /*keepForListings=*/cl.all);
 
   // Solver settings: the model's defaults, then the command line.
   sim::RunRequest request = sim::defaultRequest(model);

@@ -236,8 +236,9 @@ TEST(GraphRewrite, LinearDependenceMatchesTheTreeTest) {
         const LinearDependence byGraph = linearDependence(g, id, v, isDerivative);
         EXPECT_EQ(byGraph.contains, byTree.contains) << toString(e);
         EXPECT_EQ(byGraph.linear, byTree.linear) << toString(e);
-        if (byTree.contains && byTree.linear)
+        if (byTree.contains && byTree.linear) {
           EXPECT_TRUE(sameValue(byGraph.coefficient, byTree.coefficient, 0.0)) << toString(e);
+        }
       }
   }
 }

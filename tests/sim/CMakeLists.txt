@@ -1,9 +1,10 @@
 # Tests of libs/sim beyond simulation_test.cpp (in tests/dae): IPC blocks and their peers,
-# concurrent runs of one built model.
+# concurrent runs of one built model, models built only to run.
 ergon_add_test(sim_tests
   SOURCES
     concurrent_runs_test.cpp
     row_stream_test.cpp
     ipc_exchange_test.cpp
+    run_only_build_test.cpp
   DEPS Ergon::sim)
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/dae)

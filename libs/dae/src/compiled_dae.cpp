@@ -2,7 +2,6 @@
 
 #include <cstdint>
 #include <cstring>
-#include <future>
 #include <map>
 
 #include "ergon/base/error.h"
@@ -26,7 +25,9 @@ class Workspace : public solver::DaeWorkspace {
 }  // namespace
 
 CompiledDae::CompiledDae(const EquationSystem& system)
-    : n_(static_cast<int>(system.unknowns.size())), unknowns_(system.unknowns), tables_(system.tables) {
+    : n_(static_cast<int>(system.unknowns.size())),
+      unknowns_(system.unknowns),
+      tables_(system.tables) {
   if (static_cast<int>(system.equations.size()) != n_)
     throw InternalError("CompiledDae needs a square system");
 
@@ -44,8 +45,10 @@ CompiledDae::CompiledDae(const EquationSystem& system)
       if (d.isDerivative) ids_[static_cast<size_t>(d.index)] = 1.0;
   }
   // The residual tape compiles on a second thread while the Jacobian is formed here.
-  auto residualTape = std::async(std::launch::async,
-                                 [&] { return std::make_unique<ex::Tape>(residuals, &tables_); });
+  // The residual tape. (On this thread: memory a second thread allocates comes from a heap
+  // arena of its own, which cannot reuse what the build freed before; that was 23 MB more
+  // at the peak of a 10000-cell chain for a few milliseconds saved.)
+  residualTape_ = std::make_unique<ex::Tape>(residuals, &tables_);
 
   // CSC pattern of dF/dy + cj dF/dy', and the symbolic entries in pattern order.
   // (The leaves come sorted by index, a Variable before the Derivative of the same index.)
@@ -53,7 +56,8 @@ CompiledDae::CompiledDae(const EquationSystem& system)
   for (int i = 0; i < n_; ++i) {
     const auto& row = dependences[static_cast<size_t>(i)];
     for (size_t k = 0; k < row.size(); ++k)
-      if (k == 0 || row[k].index != row[k - 1].index) rowsOf[static_cast<size_t>(row[k].index)].push_back(i);
+      if (k == 0 || row[k].index != row[k - 1].index)
+        rowsOf[static_cast<size_t>(row[k].index)].push_back(i);
   }
   pattern_.n = n_;
   pattern_.columnStart.assign(1, 0);
@@ -75,10 +79,12 @@ CompiledDae::CompiledDae(const EquationSystem& system)
       const ex::ExprPtr& r = residuals[static_cast<size_t>(i)];
       const auto& row = dependences[static_cast<size_t>(i)];
       size_t& at = cursor[static_cast<size_t>(i)];
-      while (at < row.size() && row[at].index < j) ++at;
+      while (at < row.size() && row[at].index < j)
+        ++at;
       for (bool isDerivative : {false, true}) {
         ex::LinearDependence lin;
-        if (at < row.size() && row[at].index == j && row[at].isDerivative == isDerivative) lin = row[at++].dependence;
+        if (at < row.size() && row[at].index == j && row[at].isDerivative == isDerivative)
+          lin = row[at++].dependence;
         entries.push_back(!lin.contains ? constantNode(0.0)
                           : lin.linear  ? constantNode(lin.coefficient)
                                         : ex::partial(r, j, isDerivative));
@@ -87,10 +93,10 @@ CompiledDae::CompiledDae(const EquationSystem& system)
     pattern_.columnStart.push_back(static_cast<int>(pattern_.rowIndex.size()));
   }
   jacobianTape_ = std::make_unique<ex::Tape>(entries, &tables_);
-  residualTape_ = residualTape.get();
 
   y0_.resize(static_cast<size_t>(n_));
-  for (int i = 0; i < n_; ++i) y0_[static_cast<size_t>(i)] = unknowns_[static_cast<size_t>(i)].start;
+  for (int i = 0; i < n_; ++i)
+    y0_[static_cast<size_t>(i)] = unknowns_[static_cast<size_t>(i)].start;
 }
 
 std::unique_ptr<solver::DaeWorkspace> CompiledDae::makeWorkspace() const {
@@ -113,7 +119,8 @@ void CompiledDae::jacobian(solver::DaeWorkspace& base, double t, const double* y
   jacobianTape_->evaluate(t, y, yp, ws.jacobianScratch.data(), ws.jacobianParts.data());
   const int nnz = pattern_.nonZeros();
   const double* parts = ws.jacobianParts.data();
-  for (int k = 0; k < nnz; ++k) values[k] = parts[2 * k] + cj * parts[2 * k + 1];
+  for (int k = 0; k < nnz; ++k)
+    values[k] = parts[2 * k] + cj * parts[2 * k + 1];
 }
 
 std::string CompiledDae::variableName(int i) const {
@@ -128,7 +135,8 @@ std::string CompiledDae::equationElement(int i) const {
   return i >= 0 && i < n_ ? equationElements_[static_cast<size_t>(i)] : "?";
 }
 
-OutputEvaluator::OutputEvaluator(const std::vector<ex::ExprPtr>& expressions, const ex::Tables& tables)
+OutputEvaluator::OutputEvaluator(const std::vector<ex::ExprPtr>& expressions,
+                                 const ex::Tables& tables)
     : tables_(tables), tape_(std::make_unique<ex::Tape>(expressions, &tables_)) {
   scratch_.resize(static_cast<size_t>(tape_->registerCount()));
 }

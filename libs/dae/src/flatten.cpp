@@ -679,6 +679,8 @@ class Flattener {
       for (int kk = 0; kk < fb.dim; ++kk) {
         int e = addUnknown(indexed(base + ".e" + suffix, kk, fb.dim), base, UnknownRole::Effort);
         int f = addUnknown(indexed(base + ".f" + suffix, kk, fb.dim), base, UnknownRole::Flow);
+        result_.system.unknowns[static_cast<size_t>(e)].betweenJunctions = rank(node) == 2;
+        result_.system.unknowns[static_cast<size_t>(f)].betweenJunctions = rank(node) == 2;
         if (kk == 0) {
           fb.effort = e;
           fb.flow = f;

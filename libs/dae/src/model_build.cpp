@@ -5,6 +5,7 @@
 #include <cmath>
 #include <future>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 
 #include "ergon/base/error.h"
@@ -79,6 +80,7 @@ void guessStartValues(EquationSystem& system) {
 
 std::vector<ex::ExprPtr> solvedExpressions(const BuiltModel& b,
                                            const std::vector<ex::ExprPtr>& exprs) {
+  ERGON_ASSERT(b.listable);  // not when built without keepForListings
   // The eliminated unknowns the expressions use, resolved together (one memo) ...
   std::vector<int> used;
   for (const auto& e : exprs)
@@ -135,11 +137,32 @@ std::vector<ex::ExprPtr> allVariableExpressions(const BuiltModel& b) {
 }
 
 std::vector<std::string> allVariableNames(const BuiltModel& b) {
+  ERGON_ASSERT(b.listable);  // not when built without keepForListings
   std::vector<std::string> names;
   names.reserve(b.flat.system.unknowns.size());
   for (const auto& u : b.flat.system.unknowns)
     names.push_back(u.name);
   return names;
+}
+
+// For a model built only to run: frees what a run does not read (see
+// BuildOptions::keepForListings) but the solved system's equations, which compiling needs.
+// What stays: the outputs and ipc blocks over the solved unknowns, the solved unknowns and
+// tables, the external slots, the constrained starts and the names of the states index
+// reduction made algebraic (the start values need them).
+static void releaseListingData(BuiltModel& model) {
+  const int externalCount = model.flat.externalCount;
+  model.flat = FlatModel();
+  model.flat.externalCount = externalCount;
+  model.reduced = ReducedSystem();
+  model.structure = StructureReport();
+  model.reducedStructure = StructureReport();
+  model.causality = CausalityReport();
+  std::vector<std::string> statesMadeAlgebraic =
+      std::move(model.indexReduction.statesMadeAlgebraic);
+  model.indexReduction = IndexReduction();
+  model.indexReduction.statesMadeAlgebraic = std::move(statesMadeAlgebraic);
+  model.listable = false;
 }
 
 BuiltModel buildModel(const std::string& file, const BuildOptions& options) {
@@ -238,10 +261,31 @@ BuiltModel buildModel(model::Component document, const std::string& file,
                      "so only outputs (and blocks that feed only outputs) may use them");
   }
 
+  // States whose start the constraints fix (index reduction): a run compares the consistent
+  // start with the given one.
+  if (!b.indexReduction.statesMadeAlgebraic.empty()) {
+    std::unordered_map<std::string, int> flatIndex;
+    for (size_t i = 0; i < b.flat.system.unknowns.size(); ++i)
+      flatIndex.emplace(b.flat.system.unknowns[i].name, static_cast<int>(i));
+    std::vector<ex::ExprPtr> leaves;
+    for (const auto& name : b.indexReduction.statesMadeAlgebraic) {
+      auto it = flatIndex.find(name);
+      if (it == flatIndex.end()) continue;
+      const Unknown& u = b.flat.system.unknowns[static_cast<size_t>(it->second)];
+      b.constrainedStarts.push_back({u.name, u.start, nullptr});
+      leaves.push_back(ex::variable(it->second));
+    }
+    std::vector<ex::ExprPtr> values = solvedExpressions(b, leaves);
+    for (size_t k = 0; k < values.size(); ++k)
+      b.constrainedStarts[k].value = std::move(values[k]);
+  }
+
   phase("outputs and ipc blocks");
   guessStartValues(b.solvedSystem);
   phase("start guesses");
+  if (!options.keepForListings) releaseListingData(b);
   b.dae = std::make_shared<const CompiledDae>(b.solvedSystem);
+  if (!options.keepForListings) b.solvedSystem.equations = std::vector<Equation>();
   phase("compile");
   b.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return b;

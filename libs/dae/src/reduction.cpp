@@ -95,7 +95,7 @@ struct LeafCensus {
 // preference to junction and port variables, which are eliminated first.
 int eliminationPreference(const Unknown& u) {
   if (u.role == UnknownRole::State) return 0;
-  if (u.element.find('-') != std::string::npos) return 3;  // junction-to-junction bond
+  if (u.betweenJunctions) return 3;
   return 1;
 }
 

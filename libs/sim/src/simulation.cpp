@@ -204,17 +204,9 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   };
 
   // States whose start the constraints fix (index reduction): compare with what was given.
-  std::vector<int> fixedByConstraints;
   std::vector<expr::ExprPtr> fixedExprs;
-  for (const auto& name : model.indexReduction.statesMadeAlgebraic) {
-    const auto& unknowns = model.flat.system.unknowns;
-    auto it = std::find_if(unknowns.begin(), unknowns.end(),
-                           [&](const dae::Unknown& u) { return u.name == name; });
-    if (it == unknowns.end()) continue;
-    int i = static_cast<int>(it - unknowns.begin());
-    fixedByConstraints.push_back(i);
-    fixedExprs.push_back(dae::solvedExpression(model, expr::variable(i)));
-  }
+  for (const auto& c : model.constrainedStarts)
+    fixedExprs.push_back(c.value);
   dae::OutputEvaluator startCheck(fixedExprs, model.solvedSystem.tables);
   std::vector<double> startValues(fixedExprs.size());
   bool firstSample = true;
@@ -224,14 +216,11 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
       std::string list;
       int count = 0;
       for (size_t k = 0; k < fixedExprs.size(); ++k) {
-        double given = model.flat.system.unknowns[static_cast<size_t>(fixedByConstraints[k])].start;
+        const double given = model.constrainedStarts[k].given;
         if (std::fabs(startValues[k] - given) > 1e-9 * std::max(1.0, std::fabs(given))) {
           char text[64];
           std::snprintf(text, sizeof text, " (given %.6g, consistent %.6g)", given, startValues[k]);
-          if (count < 3)
-            list += (count ? ", " : "") +
-                    model.flat.system.unknowns[static_cast<size_t>(fixedByConstraints[k])].name +
-                    text;
+          if (count < 3) list += (count ? ", " : "") + model.constrainedStarts[k].name + text;
           ++count;
         }
       }

@@ -29,6 +29,8 @@ struct Unknown {
   /// q of a C or p of an I (as opposed to an integrator's output): index reduction prefers
   /// to let these follow from the constraints rather than positions and orientations.
   bool storage = false;
+  /// e or f of a bond between two junctions: the reduction eliminates these first.
+  bool betweenJunctions = false;
 };
 
 struct Equation {

@@ -19,6 +19,13 @@ namespace ergon::dae {
 struct BuildOptions {
   std::map<std::string, double> overrides;  ///< --set NAME=VALUE
   std::vector<std::string> libraryDirs;     ///< empty: the default search (see ComponentLibrary)
+  /// False for a program that only runs the model (`ergon run` without --all): the build
+  /// frees what only listings need (the flat system and bond graph, the expression arena,
+  /// the reduction, the structure reports) before it compiles, and the solved system's
+  /// equations after, so that compiling and running reuse that memory. The model then runs
+  /// as any other, but `listable` is false: allVariableNames, allVariableExpressions and
+  /// solvedExpression refuse, and listings have nothing to list.
+  bool keepForListings = true;
 };
 
 /// Everything the front ends show or run. Immutable after buildModel returns; several runs
@@ -49,6 +56,18 @@ struct BuiltModel {
   /// IPC blocks, their inputs over the unknowns of solvedSystem (flat.ipcBlocks has them
   /// over the flat unknowns); outputs read their returns as External slots.
   std::vector<IpcBlock> ipcBlocks;
+  /// A state whose start value the constraints fix after index reduction: the value the
+  /// model gave, and its value over the solved system's unknowns (a run compares the two).
+  struct ConstrainedStart {
+    std::string name;
+    double given = 0.0;
+    expr::ExprPtr value;
+  };
+  std::vector<ConstrainedStart> constrainedStarts;
+  /// False when built with BuildOptions::keepForListings false: the flat system, the
+  /// reduction and the solved system's equations are gone (listings and every-variable runs
+  /// need them).
+  bool listable = true;
   double buildSeconds = 0.0;  ///< load to compiled DAE [s]
   /// Wall time of each step of the build [s], in order ("flatten", "reduce", ...).
   std::vector<std::pair<std::string, double>> phaseSeconds;
