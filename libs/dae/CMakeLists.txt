@@ -2,6 +2,7 @@ ergon_add_library(dae
   SOURCES
     src/equation_system.cpp
     src/flatten.cpp
+    src/element_laws.cpp
     src/reduction.cpp
     src/structure.cpp
     src/compiled_dae.cpp

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "element_laws.h"
 #include "ergon/base/error.h"
 #include "ergon/base/file_io.h"
 #include "ergon/expr/builders.h"
@@ -18,6 +19,7 @@
 
 namespace ergon::dae {
 
+using detail::ExprMatrix;
 using model::Component;
 using model::Element;
 using model::ElementKind;
@@ -26,14 +28,6 @@ using model::Value;
 namespace ex = ergon::expr;
 
 namespace {
-
-/// A matrix of expressions (rows x cols); scalars are 1 x 1, vectors n x 1.
-struct ExprMatrix {
-  int rows = 0, cols = 0;
-  std::vector<ex::ExprPtr> data;  ///< row-major
-  const ex::ExprPtr& at(int r, int c) const { return data[static_cast<size_t>(r * cols + c)]; }
-  bool isScalar() const { return rows == 1 && cols == 1; }
-};
 
 /// An evaluated parameter: scalar, vector (n x 1) or matrix.
 struct ParamValue {
@@ -689,13 +683,6 @@ class Flattener {
     }
   }
 
-  ex::ExprPtr effortOf(int bond, int k) {
-    return var(result_.graph.bonds[static_cast<size_t>(bond)].effort + 2 * k);
-  }
-  ex::ExprPtr flowOf(int bond, int k) {
-    return var(result_.graph.bonds[static_cast<size_t>(bond)].flow + 2 * k);
-  }
-
   // Block outputs and storage states.
   void createBlockUnknowns(Instance& inst) {
     for (const auto& e : inst.component->elements) {
@@ -1002,294 +989,68 @@ class Flattener {
     result_.system.equations.push_back({importer_.node(residual), element, what});
   }
 
-  ExprMatrix modulus(Instance& inst, const Element& e) {
-    const char* key = (e.kind == ElementKind::TF || e.kind == ElementKind::MTF) ? "m" : "r";
-    auto it = e.properties.find(key);
-    if (it == e.properties.end())
-      fail(inst, e.id, std::string("needs its modulus \"") + key + "\"");
-    bool modulated = e.kind == ElementKind::MTF || e.kind == ElementKind::MGY;
-    LocalLookup lookup = modulated ? elementLookup(inst, e, {}) : LocalLookup();
-    ExprMatrix m = valueToMatrix(inst, it->second, e.id, key, lookup);
-    if (!modulated)
-      for (const auto& x : m.data)
-        if (!ex::isConstant(x))
-          fail(inst, e.id,
-               std::string("the modulus of a ") + model::kindName(e.kind) + " is constant; use M" +
-                   model::kindName(e.kind) + " to modulate it");
-    return m;
-  }
-
-  // The values of property `key` for a vector of `dim`: one expression each (a scalar is
-  // repeated for every component).
-  std::vector<ex::ExprPtr> vectorProperty(Instance& inst, const Element& e, const std::string& key,
-                                          const LocalLookup& lookup, int dim) {
-    ExprMatrix m = valueToMatrix(inst, e.properties.at(key), e.id, key, lookup);
-    if (m.isScalar()) return std::vector<ex::ExprPtr>(static_cast<size_t>(dim), m.data[0]);
-    if (m.cols != 1 || m.rows != dim)
-      fail(inst, e.id,
-           "\"" + key + "\" needs " + std::to_string(dim) + " values, one per component");
-    return m.data;
-  }
-
-  // Linear relation lhs_k = sum_j K_kj x_j with K a scalar (isotropic) or dim x dim matrix.
-  std::vector<ex::ExprPtr> linearMap(Instance& inst, const Element& e, const std::string& key,
-                                     const std::vector<ex::ExprPtr>& x) {
-    int dim = static_cast<int>(x.size());
-    bool modulated = !e.inputs.empty();
-    LocalLookup lookup = modulated ? elementLookup(inst, e, {}) : LocalLookup();
-    ExprMatrix K = valueToMatrix(inst, e.properties.at(key), e.id, key, lookup);
-    std::vector<ex::ExprPtr> out;
-    if (K.isScalar()) {
-      for (const auto& xi : x)
-        out.push_back(ex::mul(K.data[0], xi));
-      return out;
+  // -------------------------------------------------------------------------------------
+  // Equations: each element's law (element_laws.h) through a context over this flattening.
+  // -------------------------------------------------------------------------------------
+  class LawContext : public detail::ElementLawContext {
+   public:
+    LawContext(Flattener& f, Instance& inst, const Element& e, const std::string& path)
+        : f_(f), inst_(inst), e_(e), path_(path) {
+      if (model::isPowerElement(e.kind)) node_ = inst.nodeOf.at(e.id);
     }
-    if (K.rows != dim || K.cols != dim)
-      fail(inst, e.id,
-           "\"" + key + "\" must be a scalar or a " + std::to_string(dim) + "x" +
-               std::to_string(dim) + " matrix");
-    for (int r = 0; r < dim; ++r) {
-      std::vector<ex::ExprPtr> terms;
-      for (int c = 0; c < dim; ++c)
-        terms.push_back(ex::mul(K.at(r, c), x[static_cast<size_t>(c)]));
-      out.push_back(ex::sum(terms));
+    const Element& element() const override { return e_; }
+    int bondCount() const override { return static_cast<int>(bonds().size()); }
+    int bondDim(int port) const override { return bond(port).dim; }
+    ex::ExprPtr effort(int port, int k) override { return f_.var(bond(port).effort + 2 * k); }
+    ex::ExprPtr flow(int port, int k) override { return f_.var(bond(port).flow + 2 * k); }
+    double powerSign(int port) const override { return bond(port).to == node_ ? 1.0 : -1.0; }
+    ex::ExprPtr own(int k) override { return f_.var(inst_.outputOf.at(e_.id) + k); }
+    ex::ExprPtr ownRate(int k) override { return f_.der(inst_.outputOf.at(e_.id) + k); }
+    detail::ExprMatrix matrix(const std::string& key, const detail::LocalValues& locals,
+                              bool withInputs) override {
+      LocalLookup lookup = withInputs ? f_.elementLookup(inst_, e_, locals) : LocalLookup();
+      return f_.valueToMatrix(inst_, e_.properties.at(key), e_.id, key, lookup);
     }
-    return out;
-  }
+    ex::ExprPtr input(const std::string& name) override {
+      return f_.signalInto(inst_, e_.id, name, 0);
+    }
+    bool hasInputConnected() const override { return inst_.linksInto.count(e_.id) != 0; }
+    int table() override { return f_.loadTable(inst_, e_); }
+    void equation(const ex::ExprPtr& residual, const char* what) override {
+      f_.addEquation(residual, path_, what);
+    }
+    [[noreturn]] void fail(const std::string& message) override { f_.fail(inst_, e_.id, message); }
+
+   private:
+    const std::vector<int>& bonds() const {
+      return f_.result_.graph.elements[static_cast<size_t>(node_)].bonds;
+    }
+    const FlatBond& bond(int port) const {
+      return f_.result_.graph.bonds[static_cast<size_t>(bonds()[static_cast<size_t>(port)])];
+    }
+    Flattener& f_;
+    Instance& inst_;
+    const Element& e_;
+    const std::string& path_;
+    int node_ = -1;  ///< the flat node of a power element
+  };
 
   void generateEquations(Instance& inst) {
     for (const auto& e : inst.component->elements) {
       std::string path = inst.prefix() + e.id;
-      if (model::isPowerElement(e.kind)) {
-        powerEquations(inst, e, path);
-      } else if (e.kind != ElementKind::Component) {
-        blockEquations(inst, e, path);
+      if (detail::ElementLaw law = detail::elementLaw(e.kind)) {
+        LawContext context(*this, inst, e, path);
+        law(context);
+      } else if (e.kind == ElementKind::Ipc) {
+        // An ipc block's inputs are sent, not solved for: they go to the block, not into
+        // equations.
+        IpcBlock& block = result_.ipcBlocks[static_cast<size_t>(inst.ipcOf.at(e.id))];
+        for (const auto& name : block.inputNames)
+          block.inputs.push_back(signalInto(inst, e.id, name, 0));
       }
     }
     for (auto& [id, child] : inst.children)
       generateEquations(*child);
-  }
-
-  void powerEquations(Instance& inst, const Element& e, const std::string& path) {
-    int node = inst.nodeOf.at(e.id);
-    const FlatElement& fe = result_.graph.elements[static_cast<size_t>(node)];
-    auto signOf = [&](int bond) {
-      const FlatBond& fb = result_.graph.bonds[static_cast<size_t>(bond)];
-      return fb.to == node ? 1.0 : -1.0;  // +1: power into this element
-    };
-    auto signedFlow = [&](int bond, int k) {
-      return ex::mul(ex::constant(signOf(bond)), flowOf(bond, k));
-    };
-
-    switch (e.kind) {
-      // Junctions and component ports: common effort / common flow with a signed sum.
-      case ElementKind::ZeroJunction:
-      case ElementKind::PowerPort:
-      case ElementKind::OneJunction: {
-        bool zero = e.kind != ElementKind::OneJunction;
-        int dim = result_.graph.bonds[static_cast<size_t>(fe.bonds[0])].dim;
-        for (size_t i = 0; i < fe.bonds.size(); ++i)
-          if (result_.graph.bonds[static_cast<size_t>(fe.bonds[i])].dim != dim)
-            fail(inst, e.id, "bonds of different vector sizes meet at this junction");
-        for (int k = 0; k < dim; ++k) {
-          std::vector<ex::ExprPtr> terms;
-          for (size_t i = 0; i < fe.bonds.size(); ++i) {
-            int b = fe.bonds[i];
-            ex::ExprPtr common = zero ? effortOf(b, k) : flowOf(b, k);
-            ex::ExprPtr other = zero ? flowOf(b, k) : effortOf(b, k);
-            if (i > 0)
-              addEquation(ex::sub(common, zero ? effortOf(fe.bonds[0], k) : flowOf(fe.bonds[0], k)),
-                          path, zero ? "0-junction: equal efforts" : "1-junction: equal flows");
-            terms.push_back(ex::mul(ex::constant(signOf(b)), other));
-          }
-          addEquation(ex::sum(terms), path,
-                      zero ? "0-junction: flows sum to zero" : "1-junction: efforts sum to zero");
-        }
-        break;
-      }
-      case ElementKind::Se:
-      case ElementKind::Sf: {
-        int b = fe.bonds[0];
-        int dim = result_.graph.bonds[static_cast<size_t>(b)].dim;
-        const char* key = e.kind == ElementKind::Se ? "e" : "f";
-        if (!e.has(key)) fail(inst, e.id, std::string("needs its value \"") + key + "\"");
-        auto value = vectorProperty(inst, e, key, elementLookup(inst, e, {}), dim);
-        for (int k = 0; k < dim; ++k) {
-          if (e.kind == ElementKind::Se)
-            addEquation(ex::sub(effortOf(b, k), value[static_cast<size_t>(k)]), path,
-                        "source: e = value");
-          else  // the flow leaving the source is the value
-            addEquation(ex::add(signedFlow(b, k), value[static_cast<size_t>(k)]), path,
-                        "source: f = value");
-        }
-        break;
-      }
-      case ElementKind::C:
-      case ElementKind::I: {
-        int b = fe.bonds[0];
-        int dim = e.dim;
-        int state = inst.outputOf.at(e.id);
-        bool isC = e.kind == ElementKind::C;
-        std::vector<ex::ExprPtr> x, across, through;
-        for (int k = 0; k < dim; ++k) {
-          x.push_back(var(state + k));
-          // C: q' = f_in, e = phi(q); I: p' = e, f_in = phi(p).
-          ex::ExprPtr rate = isC ? signedFlow(b, k) : effortOf(b, k);
-          addEquation(ex::sub(der(state + k), rate), path,
-                      isC ? "storage: q' = f" : "storage: p' = e");
-          across.push_back(isC ? effortOf(b, k) : signedFlow(b, k));
-        }
-        const char* relationKey = isC ? "e" : "f";
-        const char* linearKey = isC ? "C" : "I";
-        if (e.has(relationKey)) {
-          auto value = vectorProperty(inst, e, relationKey,
-                                      elementLookup(inst, e, {{isC ? "q" : "p", x}}), dim);
-          for (int k = 0; k < dim; ++k)
-            addEquation(ex::sub(across[static_cast<size_t>(k)], value[static_cast<size_t>(k)]),
-                        path, isC ? "constitutive: e = e(q)" : "constitutive: f = f(p)");
-        } else if (e.has(linearKey) && dim == 1) {
-          // Scalar: e = q / C, f = p / I (solved form, so that reduction can substitute).
-          ExprMatrix K =
-              valueToMatrix(inst, e.properties.at(linearKey), e.id, linearKey,
-                            e.inputs.empty() ? LocalLookup() : elementLookup(inst, e, {}));
-          if (!K.isScalar())
-            fail(inst, e.id, "\"" + std::string(linearKey) + "\" must be a scalar or a 1x1 matrix");
-          addEquation(ex::sub(across[0], ex::div(x[0], K.data[0])), path,
-                      isC ? "constitutive: e = q/C" : "constitutive: f = p/I");
-        } else if (e.has(linearKey)) {
-          // Linear: q = C e and p = I f, written implicitly (no matrix inverse needed).
-          auto value = linearMap(inst, e, linearKey, across);
-          for (int k = 0; k < dim; ++k)
-            addEquation(ex::sub(value[static_cast<size_t>(k)], x[static_cast<size_t>(k)]), path,
-                        isC ? "constitutive: C e = q" : "constitutive: I f = p");
-        } else {
-          fail(inst, e.id,
-               std::string("needs \"") + linearKey + "\" or a relation \"" + relationKey + "\"");
-        }
-        break;
-      }
-      case ElementKind::R: {
-        int b = fe.bonds[0];
-        int dim = result_.graph.bonds[static_cast<size_t>(b)].dim;
-        std::vector<ex::ExprPtr> ev, fv;
-        for (int k = 0; k < dim; ++k) {
-          ev.push_back(effortOf(b, k));
-          fv.push_back(signedFlow(b, k));
-        }
-        if (e.has("e")) {
-          auto value = vectorProperty(inst, e, "e", elementLookup(inst, e, {{"f", fv}}), dim);
-          for (int k = 0; k < dim; ++k)
-            addEquation(ex::sub(ev[static_cast<size_t>(k)], value[static_cast<size_t>(k)]), path,
-                        "resistance: e = e(f)");
-        } else if (e.has("f")) {
-          auto value = vectorProperty(inst, e, "f", elementLookup(inst, e, {{"e", ev}}), dim);
-          for (int k = 0; k < dim; ++k)
-            addEquation(ex::sub(fv[static_cast<size_t>(k)], value[static_cast<size_t>(k)]), path,
-                        "conductance: f = f(e)");
-        } else if (e.has("R")) {
-          auto value = linearMap(inst, e, "R", fv);
-          for (int k = 0; k < dim; ++k)
-            addEquation(ex::sub(ev[static_cast<size_t>(k)], value[static_cast<size_t>(k)]), path,
-                        "resistance: e = R f");
-        } else {
-          fail(inst, e.id, "needs \"R\" or a relation \"e\" or \"f\"");
-        }
-        break;
-      }
-      case ElementKind::TF:
-      case ElementKind::MTF:
-      case ElementKind::GY:
-      case ElementKind::MGY: {
-        bool tf = e.kind == ElementKind::TF || e.kind == ElementKind::MTF;
-        int b1 = fe.bonds[0], b2 = fe.bonds[1];
-        ExprMatrix M = modulus(inst, e);
-        int n1 = result_.graph.bonds[static_cast<size_t>(b1)].dim;
-        int n2 = result_.graph.bonds[static_cast<size_t>(b2)].dim;
-        // Port 1 flow into the element, port 2 flow out of it.
-        auto f1 = [&](int j) { return signedFlow(b1, j); };
-        auto f2 = [&](int i) { return ex::neg(signedFlow(b2, i)); };
-        auto entry = [&](int i, int j) -> ex::ExprPtr {
-          if (M.isScalar()) return i == j ? M.data[0] : ex::constant(0.0);
-          return M.at(i, j);
-        };
-        for (int i = 0; i < n2; ++i) {
-          std::vector<ex::ExprPtr> terms;
-          for (int j = 0; j < n1; ++j)
-            terms.push_back(ex::mul(entry(i, j), f1(j)));
-          // TF: f2 = M f1;  GY: e2 = G f1.
-          addEquation(ex::sub(tf ? f2(i) : effortOf(b2, i), ex::sum(terms)), path,
-                      tf ? "transformer: f2 = m f1" : "gyrator: e2 = r f1");
-        }
-        for (int j = 0; j < n1; ++j) {
-          std::vector<ex::ExprPtr> terms;
-          for (int i = 0; i < n2; ++i)
-            terms.push_back(ex::mul(entry(i, j), tf ? effortOf(b2, i) : f2(i)));
-          // TF: e1 = M^T e2;  GY: e1 = G^T f2.
-          addEquation(ex::sub(effortOf(b1, j), ex::sum(terms)), path,
-                      tf ? "transformer: e1 = m e2" : "gyrator: e1 = r f2");
-        }
-        break;
-      }
-      default:
-        break;
-    }
-  }
-
-  void blockEquations(Instance& inst, const Element& e, const std::string& path) {
-    auto input = [&](const std::string& name) { return signalInto(inst, e.id, name, 0); };
-    switch (e.kind) {
-      case ElementKind::Expression: {
-        if (!e.has("expr")) fail(inst, e.id, "needs \"expr\"");
-        auto value = vectorProperty(inst, e, "expr", elementLookup(inst, e, {}), 1);
-        addEquation(ex::sub(var(inst.outputOf.at(e.id)), value[0]), path, "block: out = expr");
-        break;
-      }
-      case ElementKind::Gain: {
-        if (!e.has("k")) fail(inst, e.id, "needs its gain \"k\"");
-        auto k = vectorProperty(inst, e, "k", elementLookup(inst, e, {}), 1);
-        addEquation(ex::sub(var(inst.outputOf.at(e.id)), ex::mul(k[0], input(""))), path,
-                    "block: out = k in");
-        break;
-      }
-      case ElementKind::Sum: {
-        std::string signs = e.has("signs") && e.properties.at("signs").is_string()
-                                ? e.properties.at("signs").get<std::string>()
-                                : "";
-        std::vector<std::string> names = e.inputs;
-        if (names.empty())
-          for (size_t i = 0; i < signs.size(); ++i)
-            names.push_back("in" + std::to_string(i + 1));
-        if (signs.empty()) signs = std::string(names.size(), '+');
-        if (signs.size() != names.size() || signs.find_first_not_of("+-") != std::string::npos)
-          fail(inst, e.id, "\"signs\" needs one + or - per input");
-        std::vector<ex::ExprPtr> terms;
-        for (size_t i = 0; i < names.size(); ++i) {
-          ex::ExprPtr in = input(names[i]);
-          terms.push_back(signs[i] == '-' ? ex::neg(in) : in);
-        }
-        addEquation(ex::sub(var(inst.outputOf.at(e.id)), ex::sum(terms)), path, "block: out = sum");
-        break;
-      }
-      case ElementKind::Integrator:
-        addEquation(ex::sub(der(inst.outputOf.at(e.id)), input("")), path, "block: out' = in");
-        break;
-      case ElementKind::Ipc: {
-        IpcBlock& block = result_.ipcBlocks[static_cast<size_t>(inst.ipcOf.at(e.id))];
-        for (const auto& name : block.inputNames)
-          block.inputs.push_back(input(name));
-        break;
-      }
-      case ElementKind::Table: {
-        int id = loadTable(inst, e);
-        bool connected = inst.linksInto.count(e.id) != 0;
-        ex::ExprPtr x = connected ? input("") : ex::timeNode();
-        addEquation(ex::sub(var(inst.outputOf.at(e.id)), ex::make(ex::Op::Table, {x}, id)), path,
-                    "block: out = table(in)");
-        break;
-      }
-      default:
-        break;
-    }
   }
 
   // Table data, inline ("data": [[x, y], ...]) or from a two-column CSV file.

@@ -1,0 +1,310 @@
+// The laws of the element kinds (see element_laws.h): junctions and component ports,
+// sources, storages, resistors, transformers and gyrators, and the signal blocks.
+
+#include "element_laws.h"
+
+#include "ergon/expr/builders.h"
+
+namespace ergon::dae::detail {
+
+namespace ex = ergon::expr;
+using model::Element;
+using model::ElementKind;
+
+namespace {
+
+// ---------------------------------------------------------------------------------------
+// Bond variables and properties as expressions
+// ---------------------------------------------------------------------------------------
+
+// `x` times the bond's power sign at `port`: positive when power flows into the element.
+ex::ExprPtr signedInto(ElementLawContext& c, int port, const ex::ExprPtr& x) {
+  return ex::mul(ex::constant(c.powerSign(port)), x);
+}
+// The flow into the element through `port` (component k).
+ex::ExprPtr flowIn(ElementLawContext& c, int port, int k) {
+  return signedInto(c, port, c.flow(port, k));
+}
+
+// The values of property `key` for a vector of `dim`: one expression each (a scalar is
+// repeated for every component). They see `locals` and the signal inputs.
+std::vector<ex::ExprPtr> vectorProperty(ElementLawContext& c, const std::string& key,
+                                        const LocalValues& locals, int dim) {
+  ExprMatrix m = c.matrix(key, locals, true);
+  if (m.isScalar()) return std::vector<ex::ExprPtr>(static_cast<size_t>(dim), m.data[0]);
+  if (m.cols != 1 || m.rows != dim)
+    c.fail("\"" + key + "\" needs " + std::to_string(dim) + " values, one per component");
+  return m.data;
+}
+
+// lhs_k = sum_j K_kj x_j with K property `key`: a scalar (isotropic) or a dim x dim matrix.
+// K sees the signal inputs when the element declares some (it is modulated).
+std::vector<ex::ExprPtr> linearMap(ElementLawContext& c, const std::string& key,
+                                   const std::vector<ex::ExprPtr>& x) {
+  const int dim = static_cast<int>(x.size());
+  ExprMatrix K = c.matrix(key, {}, !c.element().inputs.empty());
+  std::vector<ex::ExprPtr> out;
+  if (K.isScalar()) {
+    for (const auto& xi : x)
+      out.push_back(ex::mul(K.data[0], xi));
+    return out;
+  }
+  if (K.rows != dim || K.cols != dim)
+    c.fail("\"" + key + "\" must be a scalar or a " + std::to_string(dim) + "x" +
+           std::to_string(dim) + " matrix");
+  for (int r = 0; r < dim; ++r) {
+    std::vector<ex::ExprPtr> terms;
+    for (int col = 0; col < dim; ++col)
+      terms.push_back(ex::mul(K.at(r, col), x[static_cast<size_t>(col)]));
+    out.push_back(ex::sum(terms));
+  }
+  return out;
+}
+
+// The modulus of a two-port ("m" of a transformer, "r" of a gyrator): constant unless the
+// kind is modulated.
+ExprMatrix modulus(ElementLawContext& c) {
+  const Element& e = c.element();
+  const char* key = (e.kind == ElementKind::TF || e.kind == ElementKind::MTF) ? "m" : "r";
+  if (!e.has(key)) c.fail(std::string("needs its modulus \"") + key + "\"");
+  const bool modulated = e.kind == ElementKind::MTF || e.kind == ElementKind::MGY;
+  ExprMatrix m = c.matrix(key, {}, modulated);
+  if (!modulated)
+    for (const auto& x : m.data)
+      if (!ex::isConstant(x))
+        c.fail(std::string("the modulus of a ") + model::kindName(e.kind) + " is constant; use M" +
+               model::kindName(e.kind) + " to modulate it");
+  return m;
+}
+
+// ---------------------------------------------------------------------------------------
+// Power elements
+// ---------------------------------------------------------------------------------------
+
+// Junctions and component ports: a common effort (0-junction, port) or flow (1-junction)
+// and a signed sum of the other variable, for every component of the bonds.
+void junctionLaw(ElementLawContext& c) {
+  const bool zero = c.element().kind != ElementKind::OneJunction;
+  const int dim = c.bondDim(0);
+  for (int i = 0; i < c.bondCount(); ++i)
+    if (c.bondDim(i) != dim) c.fail("bonds of different vector sizes meet at this junction");
+  for (int k = 0; k < dim; ++k) {
+    std::vector<ex::ExprPtr> terms;
+    for (int i = 0; i < c.bondCount(); ++i) {
+      ex::ExprPtr common = zero ? c.effort(i, k) : c.flow(i, k);
+      ex::ExprPtr other = zero ? c.flow(i, k) : c.effort(i, k);
+      if (i > 0)
+        c.equation(ex::sub(common, zero ? c.effort(0, k) : c.flow(0, k)),
+                   zero ? "0-junction: equal efforts" : "1-junction: equal flows");
+      terms.push_back(signedInto(c, i, other));
+    }
+    c.equation(ex::sum(terms),
+               zero ? "0-junction: flows sum to zero" : "1-junction: efforts sum to zero");
+  }
+}
+
+// Sources: e = value (Se) or a flow value leaving the source (Sf), per component.
+void sourceLaw(ElementLawContext& c) {
+  const bool effortSource = c.element().kind == ElementKind::Se;
+  const int dim = c.bondDim(0);
+  const char* key = effortSource ? "e" : "f";
+  if (!c.element().has(key)) c.fail(std::string("needs its value \"") + key + "\"");
+  auto value = vectorProperty(c, key, {}, dim);
+  for (int k = 0; k < dim; ++k) {
+    if (effortSource)
+      c.equation(ex::sub(c.effort(0, k), value[static_cast<size_t>(k)]), "source: e = value");
+    else  // the flow leaving the source is the value
+      c.equation(ex::add(flowIn(c, 0, k), value[static_cast<size_t>(k)]), "source: f = value");
+  }
+}
+
+// Storages: C q' = f, e = e(q) (or e = q/C, C e = q); I p' = e, f = f(p) (or f = p/I, I f = p).
+void storageLaw(ElementLawContext& c) {
+  const Element& e = c.element();
+  const int dim = e.dim;
+  const bool isC = e.kind == ElementKind::C;
+  std::vector<ex::ExprPtr> x, across;
+  for (int k = 0; k < dim; ++k) {
+    x.push_back(c.own(k));
+    ex::ExprPtr rate = isC ? flowIn(c, 0, k) : c.effort(0, k);
+    c.equation(ex::sub(c.ownRate(k), rate), isC ? "storage: q' = f" : "storage: p' = e");
+    across.push_back(isC ? c.effort(0, k) : flowIn(c, 0, k));
+  }
+  const char* relationKey = isC ? "e" : "f";
+  const char* linearKey = isC ? "C" : "I";
+  if (e.has(relationKey)) {
+    auto value = vectorProperty(c, relationKey, {{isC ? "q" : "p", x}}, dim);
+    for (int k = 0; k < dim; ++k)
+      c.equation(ex::sub(across[static_cast<size_t>(k)], value[static_cast<size_t>(k)]),
+                 isC ? "constitutive: e = e(q)" : "constitutive: f = f(p)");
+  } else if (e.has(linearKey) && dim == 1) {
+    // Scalar: e = q / C, f = p / I (solved form, so that reduction can substitute).
+    ExprMatrix K = c.matrix(linearKey, {}, !e.inputs.empty());
+    if (!K.isScalar())
+      c.fail("\"" + std::string(linearKey) + "\" must be a scalar or a 1x1 matrix");
+    c.equation(ex::sub(across[0], ex::div(x[0], K.data[0])),
+               isC ? "constitutive: e = q/C" : "constitutive: f = p/I");
+  } else if (e.has(linearKey)) {
+    // Linear: q = C e and p = I f, written implicitly (no matrix inverse needed).
+    auto value = linearMap(c, linearKey, across);
+    for (int k = 0; k < dim; ++k)
+      c.equation(ex::sub(value[static_cast<size_t>(k)], x[static_cast<size_t>(k)]),
+                 isC ? "constitutive: C e = q" : "constitutive: I f = p");
+  } else {
+    c.fail(std::string("needs \"") + linearKey + "\" or a relation \"" + relationKey + "\"");
+  }
+}
+
+// Resistors: e = e(f), f = f(e) or e = R f, per component.
+void resistorLaw(ElementLawContext& c) {
+  const Element& e = c.element();
+  const int dim = c.bondDim(0);
+  std::vector<ex::ExprPtr> ev, fv;
+  for (int k = 0; k < dim; ++k) {
+    ev.push_back(c.effort(0, k));
+    fv.push_back(flowIn(c, 0, k));
+  }
+  if (e.has("e")) {
+    auto value = vectorProperty(c, "e", {{"f", fv}}, dim);
+    for (int k = 0; k < dim; ++k)
+      c.equation(ex::sub(ev[static_cast<size_t>(k)], value[static_cast<size_t>(k)]),
+                 "resistance: e = e(f)");
+  } else if (e.has("f")) {
+    auto value = vectorProperty(c, "f", {{"e", ev}}, dim);
+    for (int k = 0; k < dim; ++k)
+      c.equation(ex::sub(fv[static_cast<size_t>(k)], value[static_cast<size_t>(k)]),
+                 "conductance: f = f(e)");
+  } else if (e.has("R")) {
+    auto value = linearMap(c, "R", fv);
+    for (int k = 0; k < dim; ++k)
+      c.equation(ex::sub(ev[static_cast<size_t>(k)], value[static_cast<size_t>(k)]),
+                 "resistance: e = R f");
+  } else {
+    c.fail("needs \"R\" or a relation \"e\" or \"f\"");
+  }
+}
+
+// Transformers (f2 = M f1, e1 = M^T e2) and gyrators (e2 = G f1, e1 = G^T f2), with port 1's
+// flow into the element and port 2's out of it; a scalar modulus is M times the identity.
+void twoPortLaw(ElementLawContext& c) {
+  const ElementKind kind = c.element().kind;
+  const bool tf = kind == ElementKind::TF || kind == ElementKind::MTF;
+  ExprMatrix M = modulus(c);
+  const int n1 = c.bondDim(0);
+  const int n2 = c.bondDim(1);
+  auto f1 = [&](int j) { return flowIn(c, 0, j); };
+  auto f2 = [&](int i) { return ex::neg(flowIn(c, 1, i)); };
+  auto entry = [&](int i, int j) -> ex::ExprPtr {
+    if (M.isScalar()) return i == j ? M.data[0] : ex::constant(0.0);
+    return M.at(i, j);
+  };
+  for (int i = 0; i < n2; ++i) {
+    std::vector<ex::ExprPtr> terms;
+    for (int j = 0; j < n1; ++j)
+      terms.push_back(ex::mul(entry(i, j), f1(j)));
+    c.equation(ex::sub(tf ? f2(i) : c.effort(1, i), ex::sum(terms)),
+               tf ? "transformer: f2 = m f1" : "gyrator: e2 = r f1");
+  }
+  for (int j = 0; j < n1; ++j) {
+    std::vector<ex::ExprPtr> terms;
+    for (int i = 0; i < n2; ++i)
+      terms.push_back(ex::mul(entry(i, j), tf ? c.effort(1, i) : f2(i)));
+    c.equation(ex::sub(c.effort(0, j), ex::sum(terms)),
+               tf ? "transformer: e1 = m e2" : "gyrator: e1 = r f2");
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Signal blocks
+// ---------------------------------------------------------------------------------------
+
+// out = expr (of the named inputs and parameters).
+void expressionLaw(ElementLawContext& c) {
+  if (!c.element().has("expr")) c.fail("needs \"expr\"");
+  auto value = vectorProperty(c, "expr", {}, 1);
+  c.equation(ex::sub(c.own(0), value[0]), "block: out = expr");
+}
+
+// out = k in.
+void gainLaw(ElementLawContext& c) {
+  if (!c.element().has("k")) c.fail("needs its gain \"k\"");
+  auto k = vectorProperty(c, "k", {}, 1);
+  c.equation(ex::sub(c.own(0), ex::mul(k[0], c.input(""))), "block: out = k in");
+}
+
+// out = the inputs with their signs ("signs": one + or - per input; inputs named by
+// "inputs", or in1, in2, ... one per sign).
+void sumLaw(ElementLawContext& c) {
+  const Element& e = c.element();
+  std::string signs = e.has("signs") && e.properties.at("signs").is_string()
+                          ? e.properties.at("signs").get<std::string>()
+                          : "";
+  std::vector<std::string> names = e.inputs;
+  if (names.empty())
+    for (size_t i = 0; i < signs.size(); ++i)
+      names.push_back("in" + std::to_string(i + 1));
+  if (signs.empty()) signs = std::string(names.size(), '+');
+  if (signs.size() != names.size() || signs.find_first_not_of("+-") != std::string::npos)
+    c.fail("\"signs\" needs one + or - per input");
+  std::vector<ex::ExprPtr> terms;
+  for (size_t i = 0; i < names.size(); ++i) {
+    ex::ExprPtr in = c.input(names[i]);
+    terms.push_back(signs[i] == '-' ? ex::neg(in) : in);
+  }
+  c.equation(ex::sub(c.own(0), ex::sum(terms)), "block: out = sum");
+}
+
+// out' = in.
+void integratorLaw(ElementLawContext& c) {
+  c.equation(ex::sub(c.ownRate(0), c.input("")), "block: out' = in");
+}
+
+// out = table(in), or table(t) when no signal is connected.
+void tableLaw(ElementLawContext& c) {
+  const int id = c.table();
+  ex::ExprPtr x = c.hasInputConnected() ? c.input("") : ex::timeNode();
+  c.equation(ex::sub(c.own(0), ex::make(ex::Op::Table, {x}, id)), "block: out = table(in)");
+}
+
+}  // namespace
+
+// The table: one law per kind.
+ElementLaw elementLaw(ElementKind kind) {
+  switch (kind) {
+    case ElementKind::ZeroJunction:
+    case ElementKind::OneJunction:
+    case ElementKind::PowerPort:
+      return junctionLaw;
+    case ElementKind::Se:
+    case ElementKind::Sf:
+      return sourceLaw;
+    case ElementKind::C:
+    case ElementKind::I:
+      return storageLaw;
+    case ElementKind::R:
+      return resistorLaw;
+    case ElementKind::TF:
+    case ElementKind::MTF:
+    case ElementKind::GY:
+    case ElementKind::MGY:
+      return twoPortLaw;
+    case ElementKind::Expression:
+      return expressionLaw;
+    case ElementKind::Gain:
+      return gainLaw;
+    case ElementKind::Sum:
+      return sumLaw;
+    case ElementKind::Integrator:
+      return integratorLaw;
+    case ElementKind::Table:
+      return tableLaw;
+    case ElementKind::SignalInput:
+    case ElementKind::SignalOutput:
+    case ElementKind::Ipc:
+    case ElementKind::Component:
+      return nullptr;
+  }
+  return nullptr;
+}
+
+}  // namespace ergon::dae::detail
