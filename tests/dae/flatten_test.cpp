@@ -76,7 +76,7 @@ TEST(Flatten, TwoJunctionGraphCountsAndJunctionBondName) {
   EXPECT_GE(unknownIndex(flat.system, "j-s.f"), 0);
   int junctionEquations = 0;
   for (const auto& eq : flat.system.equations)
-    junctionEquations += eq.element == "j" || eq.element == "s";
+    junctionEquations += flat.system.elementOf(eq) == "j" || flat.system.elementOf(eq) == "s";
   EXPECT_EQ(junctionEquations, 6);
 }
 
@@ -266,9 +266,9 @@ TEST(Flatten, MatrixInertiaEquationsEvaluateToJfMinusP) {
   std::vector<double> r = residuals(flat.system, 0.3, y, yp);
   int k = 0;
   for (size_t i = 0; i < flat.system.equations.size(); ++i) {
-    if (flat.system.equations[i].what != "constitutive: I f = p") continue;
+    if (flat.system.descriptionOf(flat.system.equations[i]) != "constitutive: I f = p") continue;
     ASSERT_LT(k, 3);
-    EXPECT_EQ(flat.system.equations[i].element, "body");
+    EXPECT_EQ(flat.system.elementOf(flat.system.equations[i]), "body");
     EXPECT_NEAR(r[i], expected[k], 1e-12) << "row " << k;
     ++k;
   }

@@ -2,7 +2,24 @@
 
 #include "ergon/dae/equation_system.h"
 
+#include <algorithm>
+
 namespace ergon::dae {
+
+// The element entry is shared with the previous equation's when it is the same element (an
+// element's equations come together); descriptions are few and looked up from the last.
+void FlatSystem::addEquation(expr::NodeId residual, const std::string& element,
+                             const std::string& what) {
+  if (elementPaths.empty() || elementPaths.back() != element) elementPaths.push_back(element);
+  auto description = std::find(descriptions.rbegin(), descriptions.rend(), what);
+  if (description == descriptions.rend()) {
+    descriptions.push_back(what);
+    description = descriptions.rbegin();
+  }
+  const auto descriptionIndex = static_cast<std::uint32_t>(descriptions.rend() - description - 1);
+  equations.push_back(
+      {residual, static_cast<std::uint32_t>(elementPaths.size() - 1), descriptionIndex});
+}
 
 FlatSystem flatSystemOf(const EquationSystem& system) {
   FlatSystem flat;
@@ -11,7 +28,7 @@ FlatSystem flatSystemOf(const EquationSystem& system) {
   expr::TreeImporter importer(*flat.graph);
   flat.equations.reserve(system.equations.size());
   for (const auto& eq : system.equations)
-    flat.equations.push_back({importer.node(eq.residual), eq.element, eq.what});
+    flat.addEquation(importer.node(eq.residual), eq.element, eq.what);
   return flat;
 }
 
@@ -22,7 +39,8 @@ EquationSystem treesOf(const FlatSystem& system) {
   expr::TreeExporter exporter(*system.graph);
   trees.equations.reserve(system.equations.size());
   for (const auto& eq : system.equations)
-    trees.equations.push_back({exporter.tree(eq.residual), eq.element, eq.what});
+    trees.equations.push_back(
+        {exporter.tree(eq.residual), system.elementOf(eq), system.descriptionOf(eq)});
   return trees;
 }
 

@@ -986,7 +986,7 @@ class Flattener {
   // expression goes (the flat model keeps no trees).
   void addEquation(const ex::ExprPtr& residual, const std::string& element,
                    const std::string& what) {
-    result_.system.equations.push_back({importer_.node(residual), element, what});
+    result_.system.addEquation(importer_.node(residual), element, what);
   }
 
   // -------------------------------------------------------------------------------------

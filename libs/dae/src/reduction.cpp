@@ -291,8 +291,8 @@ class Reducer {
     if (!g_.isConstant(r)) return;
     double c = g_.value(r);
     if (c != 0.0 && !(std::fabs(c) < 1e-300))
-      throw InputError("equations of element '" + eq.element +
-                       "' contradict the rest of the model (" + eq.what +
+      throw InputError("equations of element '" + full_.elementOf(eq) +
+                       "' contradict the rest of the model (" + full_.descriptionOf(eq) +
                        " reduces to 0 = " + std::to_string(c) + ")");
     alive_[static_cast<size_t>(j)] = false;
     removed_++;
@@ -445,7 +445,8 @@ class Reducer {
     for (size_t i = 0; i < residual_.size(); ++i) {
       if (!alive_[i]) continue;
       const FlatEquation& eq = full_.equations[i];
-      out.system.equations.push_back({exporter.tree(renumber(residual_[i])), eq.element, eq.what});
+      out.system.equations.push_back(
+          {exporter.tree(renumber(residual_[i])), full_.elementOf(eq), full_.descriptionOf(eq)});
     }
     out.definition = std::move(definition_);
     out.graph = graph_;

@@ -139,6 +139,14 @@ std::vector<int> maximumMatching(const std::vector<std::vector<int>>& adjacency,
 
 namespace {
 
+// The element of equation k, for messages.
+const std::string& equationElement(const EquationSystem& system, int k) {
+  return system.equations[static_cast<size_t>(k)].element;
+}
+const std::string& equationElement(const FlatSystem& system, int k) {
+  return system.elementOf(system.equations[static_cast<size_t>(k)]);
+}
+
 // The analysis of a system whose equation i's leaves collectLeaves(i, vars, ders) appends (equation
 // i's Variable and Derivative indices, one per use): the same for the trees of an EquationSystem
 // and the arena of a FlatSystem.
@@ -192,8 +200,8 @@ StructureReport analyse(const System& system, const CollectLeaves& collectLeaves
       std::set<std::string> names;
       std::string out;
       for (int k : items) {
-        std::string name = equations ? system.equations[static_cast<size_t>(k)].element
-                                     : system.unknowns[static_cast<size_t>(k)].name;
+        std::string name =
+            equations ? equationElement(system, k) : system.unknowns[static_cast<size_t>(k)].name;
         if (names.insert(name).second && names.size() <= 8) out += (out.empty() ? "" : ", ") + name;
       }
       if (names.size() > 8) out += ", ...";
@@ -314,10 +322,10 @@ StructureReport analyse(const System& system, const CollectLeaves& collectLeaves
         if (eqTimes[static_cast<size_t>(l)] + 1 > maxDifferentiations) {
           rep.index = -1;
           rep.wellDetermined = false;
-          rep.problem =
-              "the structural index could not be found: equations of '" +
-              system.equations[static_cast<size_t>(eqSource[static_cast<size_t>(l)])].element +
-              "' would need more than " + std::to_string(maxDifferentiations) + " differentiations";
+          rep.problem = "the structural index could not be found: equations of '" +
+                        equationElement(system, eqSource[static_cast<size_t>(l)]) +
+                        "' would need more than " + std::to_string(maxDifferentiations) +
+                        " differentiations";
           return rep;
         }
         dv.clear();

@@ -2,6 +2,7 @@
 // The acausal equation system of a flattened model: every port variable and every storage
 // state is an unknown; equations are residuals F(t, y, y') = 0 in implicit form.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -46,11 +47,12 @@ struct EquationSystem {
   expr::Tables tables;  ///< data of Table nodes (indexed by node index)
 };
 
-/// One equation of the flat model: its residual is a node of the model's expression graph.
+/// One equation of the flat model (12 bytes): its residual is a node of the model's
+/// expression graph, its element and description indices into the flat system's tables.
 struct FlatEquation {
   expr::NodeId residual = expr::kNoNode;  ///< F_i(t, y, y') over the flat unknowns
-  std::string element;                    ///< element whose relation this is
-  std::string what;                       ///< short description, e.g. "storage: q' = f"
+  std::uint32_t element = 0;              ///< FlatSystem::elementPaths: whose relation this is
+  std::uint32_t description = 0;          ///< FlatSystem::descriptions, e.g. "storage: q' = f"
 };
 
 /// The flat model's acausal system, its residuals in one expression arena (hash-consed:
@@ -61,7 +63,19 @@ struct FlatSystem {
   std::shared_ptr<expr::Graph> graph = std::make_shared<expr::Graph>();
   std::vector<Unknown> unknowns;
   std::vector<FlatEquation> equations;
+  /// The paths of the elements the equations belong to (an element's consecutive equations
+  /// share one entry) and the distinct descriptions: the strings of 140 000 equations are a
+  /// few thousand.
+  std::vector<std::string> elementPaths;
+  std::vector<std::string> descriptions;
   expr::Tables tables;  ///< data of Table nodes (indexed by node index)
+
+  /// Appends an equation, its element and description entered in the tables.
+  void addEquation(expr::NodeId residual, const std::string& element, const std::string& what);
+  const std::string& elementOf(const FlatEquation& eq) const { return elementPaths[eq.element]; }
+  const std::string& descriptionOf(const FlatEquation& eq) const {
+    return descriptions[eq.description];
+  }
 };
 
 /// A system of trees as a flat system, in an arena of its own.
