@@ -21,8 +21,13 @@ class Exchange {
   /// why, when the peer is not there or refuses the names; the run then goes on without it.
   virtual bool begin(const dae::IpcBlock& block, std::string& error) = 0;
   /// One exchange at output time `t` [s]: `sent` are the block's inputs (in inputNames
-  /// order), `received` gets the returns (in returnNames order). False, with `error`, when the
-  /// peer has gone or did not answer in time; no further exchange is then attempted.
+  /// order), `received` gets the returns (in returnNames order). Three outcomes:
+  /// - true with `error` empty: `received` holds the peer's answer;
+  /// - true with `error` set: this sample failed but the session goes on (a bad reply, or an
+  ///   ERROR about this STEP: docs/protocol.md section 6); `received` holds one NaN per
+  ///   return, the run records that sample's outputs as empty and makes the next exchange;
+  /// - false with `error`: the peer has gone or did not answer in time; no further exchange
+  ///   is then attempted.
   virtual bool exchange(double t, const std::vector<double>& sent, std::vector<double>& received,
                         std::string& error) = 0;
   /// After the run (finished, failed or cancelled): an orderly goodbye. Never throws.
