@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "edit_test_util.h"
 #include "error_checks.h"
 
@@ -121,6 +123,95 @@ TEST(RotateElements, AddsDegreesAndWrapsAround) {
   while (session.canUndo())
     session.undo();
   EXPECT_EQ(textOf(session), before);
+}
+
+// Align and distribute: one command each, on the positions; the bend points of a bond whose
+// two ends move alike go along; undo and redo give the documents back.
+TEST(AlignElements, LinesUpAndSpacesPositions) {
+  // a (0, 10), b (50, 40), c (20, 100), j (200, 0), d (190, 5); a bond a -> b bent at (25, 70).
+  auto make = [] {
+    auto session = std::make_unique<Session>();
+    session->execute(edit::addElement({}, element("a", ElementKind::C, {0, 10})));
+    session->execute(edit::addElement({}, element("b", ElementKind::I, {50, 40})));
+    session->execute(edit::addElement({}, element("c", ElementKind::R, {20, 100})));
+    session->execute(edit::addElement({}, element("j", ElementKind::OneJunction, {200, 0})));
+    session->execute(edit::addElement({}, element("d", ElementKind::C, {190, 5})));
+    model::Bond ab = bond("a", "b");
+    ab.points = {{25, 70}};
+    session->execute(edit::addBond({}, ab));
+    return session;
+  };
+  auto align = [&](std::vector<std::string> ids, edit::Alignment alignment) {
+    auto session = make();
+    expectUndoRedo(*session, edit::alignElements({}, std::move(ids), alignment));
+    return session;
+  };
+  auto at = [](const Session& s, const std::string& id) {
+    return s.document().findElement(id)->position;
+  };
+
+  auto left = align({"a", "b", "c"}, edit::Alignment::Left);
+  EXPECT_EQ(at(*left, "a").x, 0);
+  EXPECT_EQ(at(*left, "b").x, 0);
+  EXPECT_EQ(at(*left, "c").x, 0);
+  EXPECT_EQ(at(*left, "b").y, 40);  // the other coordinate stays
+  EXPECT_EQ(at(*left, "j").x, 200);
+  // a stayed and b moved: the bend point of a -> b stays.
+  EXPECT_EQ(left->document().bonds[0].points[0].x, 25);
+  EXPECT_EQ(left->undoText(), "Align 3 elements");
+
+  auto middle = align({"a", "b"}, edit::Alignment::Middle);
+  EXPECT_EQ(at(*middle, "a").y, 25);
+  EXPECT_EQ(at(*middle, "b").y, 25);
+  EXPECT_EQ(at(*align({"a", "c"}, edit::Alignment::Right), "a").x, 20);
+  EXPECT_EQ(at(*align({"b", "c"}, edit::Alignment::Bottom), "b").y, 100);
+  EXPECT_EQ(at(*align({"b", "c"}, edit::Alignment::Top), "c").y, 40);
+  EXPECT_EQ(at(*align({"a", "j"}, edit::Alignment::Centre), "a").x, 100);
+
+  // Distributed: the outermost stay, the others evenly between them in their order.
+  auto spread = align({"j", "a", "d", "b"}, edit::Alignment::DistributeHorizontally);
+  EXPECT_EQ(at(*spread, "a").x, 0);
+  EXPECT_NEAR(at(*spread, "b").x, 200.0 / 3, 1e-12);
+  EXPECT_NEAR(at(*spread, "d").x, 400.0 / 3, 1e-12);
+  EXPECT_EQ(at(*spread, "j").x, 200);
+  EXPECT_EQ(spread->undoText(), "Distribute 4 elements");
+  auto column = align({"a", "b", "c"}, edit::Alignment::DistributeVertically);
+  EXPECT_EQ(at(*column, "a").y, 10);
+  EXPECT_EQ(at(*column, "b").y, 55);
+  EXPECT_EQ(at(*column, "c").y, 100);
+}
+
+// Moved alike (both ends of a bond aligned by the same amount), the bend points go along;
+// too few elements are refused with a message, making no step.
+TEST(AlignElements, BendPointsFollowAndTooFewAreRefused) {
+  Session session;
+  session.execute(edit::addElement({}, element("a", ElementKind::C, {0, 10})));
+  session.execute(edit::addElement({}, element("b", ElementKind::I, {50, 10})));
+  session.execute(edit::addElement({}, element("c", ElementKind::R, {20, 100})));
+  model::Bond ab = bond("a", "b");
+  ab.points = {{25, 40}};
+  session.execute(edit::addBond({}, ab));
+  session.execute(edit::alignElements({}, {"a", "b", "c"}, edit::Alignment::Bottom));
+  EXPECT_EQ(session.document().bonds[0].points[0].y, 130);
+  EXPECT_EQ(session.document().bonds[0].points[0].x, 25);
+
+  const size_t steps = session.historySize();
+  EXPECT_TRUE(test::contains(test::inputErrorOf([&] {
+                               session.execute(
+                                   edit::alignElements({}, {"a"}, edit::Alignment::Left));
+                             }),
+                             "align needs at least two elements"));
+  EXPECT_TRUE(test::contains(
+      test::inputErrorOf([&] {
+        session.execute(edit::alignElements({}, {"a", "b"}, edit::Alignment::DistributeVertically));
+      }),
+      "distribute needs at least three elements"));
+  EXPECT_TRUE(
+      test::contains(test::inputErrorOf([&] {
+                       session.execute(edit::alignElements({}, {"a", "zz"}, edit::Alignment::Left));
+                     }),
+                     "zz"));
+  EXPECT_EQ(session.historySize(), steps);
 }
 
 }  // namespace

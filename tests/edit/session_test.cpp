@@ -51,6 +51,24 @@ TEST(Session, FailedCommandChangesNothingAndIsNotRecorded) {
   EXPECT_FALSE(session.modified());
 }
 
+// A read-only session (an instance's inside shown in the editor) refuses every command with
+// its reason, changing nothing; made editable again, it takes them.
+TEST(Session, ReadOnlyRefusesCommandsWithItsReason) {
+  Session session(massSpringDamper());
+  const std::string before = textOf(session);
+  session.setReadOnly("the inside of instance cell1, shown read-only");
+  EXPECT_TRUE(session.readOnly());
+  const std::string message =
+      test::inputErrorOf([&] { session.execute(edit::rotateElements({}, {"spring"}, 90.0)); });
+  EXPECT_EQ(message, "the inside of instance cell1, shown read-only");
+  EXPECT_EQ(textOf(session), before);
+  EXPECT_EQ(session.historySize(), 0u);
+  session.setReadOnly("");
+  EXPECT_FALSE(session.readOnly());
+  session.execute(edit::rotateElements({}, {"spring"}, 90.0));
+  EXPECT_EQ(session.historySize(), 1u);
+}
+
 // Executing after an undo drops the commands that could have been redone.
 TEST(Session, ExecuteAfterUndoDropsTheRedoTail) {
   Session session;

@@ -5,6 +5,7 @@
 #include <cctype>
 
 #include "component_data_commands.h"
+#include "document_checks.h"
 #include "element_commands.h"
 #include "ergon/base/error.h"
 #include "link_commands.h"
@@ -35,6 +36,23 @@ std::unique_ptr<Command> removeItems(const ComponentPath& path, const Selection&
 std::unique_ptr<Command> moveElements(const ComponentPath& path, std::vector<std::string> ids,
                                       model::Point delta, long dragId) {
   return std::make_unique<MoveElementsCommand>(path, std::move(ids), delta, dragId);
+}
+
+std::unique_ptr<Command> alignElements(const ComponentPath& path, std::vector<std::string> ids,
+                                       Alignment alignment) {
+  const bool distribute = alignment == Alignment::DistributeHorizontally ||
+                          alignment == Alignment::DistributeVertically;
+  const std::string text =
+      std::string(distribute ? "Distribute " : "Align ") + std::to_string(ids.size()) + " elements";
+  MoveElementsCommand::Layout layout = [path, alignment,
+                                        distribute](const std::vector<model::Point>& positions) {
+    if (positions.size() < (distribute ? 3u : 2u))
+      failAt(path, "",
+             distribute ? "distribute needs at least three elements"
+                        : "align needs at least two elements");
+    return alignedPositions(positions, alignment);
+  };
+  return std::make_unique<MoveElementsCommand>(path, std::move(ids), std::move(layout), text);
 }
 
 std::unique_ptr<Command> rotateElements(const ComponentPath& path, std::vector<std::string> ids,

@@ -1,6 +1,9 @@
 #include "element_commands.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <numeric>
 #include <set>
 
 #include "document_checks.h"
@@ -75,27 +78,39 @@ MoveElementsCommand::MoveElementsCommand(ComponentPath path, std::vector<std::st
     if (seen.insert(id).second) ids_.push_back(std::move(id));
 }
 
+MoveElementsCommand::MoveElementsCommand(ComponentPath path, std::vector<std::string> ids,
+                                         Layout layout, std::string text)
+    : MoveElementsCommand(std::move(path), std::move(ids), {}, 0) {
+  layout_ = std::move(layout);
+  text_ = std::move(text);
+}
+
 std::string MoveElementsCommand::text() const {
-  return "Move " + elementsText(ids_);
+  return layout_ ? text_ : "Move " + elementsText(ids_);
 }
 
 void MoveElementsCommand::plan(const model::Component& component) {
-  // Element positions.
-  std::set<std::string> moved(ids_.begin(), ids_.end());
-  for (const auto& id : ids_) {
-    model::Point p = component.findElement(id)->position;
-    before_.push_back(p);
-    after_.push_back({p.x + delta_.x, p.y + delta_.y});
+  // Element positions: moved by delta_, or where the layout puts them.
+  for (const auto& id : ids_)
+    before_.push_back(component.findElement(id)->position);
+  after_ = layout_ ? layout_(before_) : before_;
+  ERGON_ASSERT(after_.size() == before_.size());
+  std::map<std::string, model::Point> moved;  // each element's own move
+  for (size_t i = 0; i < ids_.size(); ++i) {
+    if (!layout_) after_[i] = {before_[i].x + delta_.x, before_[i].y + delta_.y};
+    moved[ids_[i]] = {after_[i].x - before_[i].x, after_[i].y - before_[i].y};
   }
-  // Bend points of the bonds and links whose two ends move.
+  // Bend points of the bonds and links whose two ends move alike.
   auto planLinks = [&](const auto& links, std::vector<Points>& out) {
     for (size_t i = 0; i < links.size(); ++i) {
       const auto& link = links[i];
-      if (link.points.empty() || !moved.count(link.from.element) || !moved.count(link.to.element))
-        continue;
+      auto from = moved.find(link.from.element), to = moved.find(link.to.element);
+      if (link.points.empty() || from == moved.end() || to == moved.end()) continue;
+      const model::Point d = from->second;
+      if (d.x != to->second.x || d.y != to->second.y || (d.x == 0 && d.y == 0)) continue;
       Points points{static_cast<int>(i), link.points, link.points};
       for (auto& p : points.after)
-        p = {p.x + delta_.x, p.y + delta_.y};
+        p = {p.x + d.x, p.y + d.y};
       out.push_back(std::move(points));
     }
   };
@@ -154,6 +169,54 @@ bool MoveElementsCommand::mergeWith(const Command& next) {
     signals_[i].after = move->signals_[i].after;
   delta_ = {delta_.x + move->delta_.x, delta_.y + move->delta_.y};
   return true;
+}
+
+// Aligning --------------------------------------------------------------------------------
+
+std::vector<model::Point> alignedPositions(std::vector<model::Point> positions,
+                                           Alignment alignment) {
+  if (positions.size() < 2) return positions;
+  const bool horizontal = alignment == Alignment::Left || alignment == Alignment::Centre ||
+                          alignment == Alignment::Right ||
+                          alignment == Alignment::DistributeHorizontally;
+  auto coordinate = [horizontal](model::Point& p) -> double& { return horizontal ? p.x : p.y; };
+  double low = coordinate(positions.front()), high = low;
+  for (model::Point& p : positions) {
+    low = std::min(low, coordinate(p));
+    high = std::max(high, coordinate(p));
+  }
+  switch (alignment) {
+    case Alignment::Left:
+    case Alignment::Top:
+      for (model::Point& p : positions)
+        coordinate(p) = low;
+      break;
+    case Alignment::Centre:
+    case Alignment::Middle:
+      for (model::Point& p : positions)
+        coordinate(p) = (low + high) / 2;
+      break;
+    case Alignment::Right:
+    case Alignment::Bottom:
+      for (model::Point& p : positions)
+        coordinate(p) = high;
+      break;
+    case Alignment::DistributeHorizontally:
+    case Alignment::DistributeVertically: {
+      // In their order along the axis (ties in the order given), the outermost staying.
+      std::vector<size_t> order(positions.size());
+      std::iota(order.begin(), order.end(), size_t(0));
+      std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+        return coordinate(positions[a]) < coordinate(positions[b]);
+      });
+      const double step = (high - low) / static_cast<double>(positions.size() - 1);
+      for (size_t k = 0; k < order.size(); ++k)
+        coordinate(positions[order[k]]) =
+            k + 1 == order.size() ? high : low + step * static_cast<double>(k);
+      break;
+    }
+  }
+  return positions;
 }
 
 // Rotating --------------------------------------------------------------------------------

@@ -6,9 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "ergon/edit/commands.h"
 #include "ergon/edit/session.h"
 
 namespace ergon::edit {
+
+/// The positions `alignment` gives `positions` (fewer than two: as they are).
+std::vector<model::Point> alignedPositions(std::vector<model::Point> positions,
+                                           Alignment alignment);
 
 /// Appends an element, under a fresh id when its own is empty or taken.
 class AddElementCommand : public Command {
@@ -31,8 +36,13 @@ class AddElementCommand : public Command {
 /// old and new coordinates so that undo restores them bit for bit.
 class MoveElementsCommand : public Command {
  public:
+  /// New positions from the old ones, in ids order (alignments).
+  using Layout = std::function<std::vector<model::Point>(const std::vector<model::Point>&)>;
   MoveElementsCommand(ComponentPath path, std::vector<std::string> ids, model::Point delta,
                       long dragId);
+  /// Moves each element where `layout` puts it, named `text` ("Align 3 elements").
+  MoveElementsCommand(ComponentPath path, std::vector<std::string> ids, Layout layout,
+                      std::string text);
   std::string text() const override;
   void apply(model::Component& top) override;
   void revert(model::Component& top) override;
@@ -55,6 +65,8 @@ class MoveElementsCommand : public Command {
   std::vector<std::string> ids_;
   model::Point delta_;
   long dragId_;
+  Layout layout_;     ///< set: the positions come from it instead of delta_
+  std::string text_;  ///< with a layout: the menu text
   bool planned_ = false;
   std::vector<model::Point> before_, after_;  ///< element positions, in ids_ order
   std::vector<Points> bonds_, signals_;

@@ -52,6 +52,7 @@ const model::Component& Session::component(const ComponentPath& path) const {
 
 void Session::execute(std::unique_ptr<Command> command) {
   ERGON_ASSERT(command != nullptr);
+  if (!readOnly_.empty()) throw InputError(readOnly_);
   // Apply first: on InputError nothing has changed and nothing is recorded.
   command->apply(document_);
   std::vector<Change> changes = command->changes();

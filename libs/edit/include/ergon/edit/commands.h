@@ -38,6 +38,23 @@ std::unique_ptr<Command> removeItems(const ComponentPath& path, const Selection&
 std::unique_ptr<Command> moveElements(const ComponentPath& path, std::vector<std::string> ids,
                                       model::Point delta, long dragId = 0);
 
+/// How alignElements lines elements up, on their positions (the symbols' centres).
+enum class Alignment {
+  Left,                    ///< to the smallest x
+  Centre,                  ///< to the middle of the smallest and largest x
+  Right,                   ///< to the largest x
+  Top,                     ///< to the smallest y
+  Middle,                  ///< to the middle of the smallest and largest y
+  Bottom,                  ///< to the largest y
+  DistributeHorizontally,  ///< x evenly spaced between the outermost, in their x order
+  DistributeVertically,    ///< y evenly spaced between the outermost, in their y order
+};
+/// Aligns (at least two) or distributes (at least three) elements in one command, as a move of
+/// each: the bend points of a bond or link whose two ends move alike move with them. Undo restores
+/// them.
+std::unique_ptr<Command> alignElements(const ComponentPath& path, std::vector<std::string> ids,
+                                       Alignment alignment);
+
 /// Rotates elements by `degrees` (clockwise) about their own positions.
 std::unique_ptr<Command> rotateElements(const ComponentPath& path, std::vector<std::string> ids,
                                         double degrees);

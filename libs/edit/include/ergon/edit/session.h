@@ -28,7 +28,7 @@ struct Change {
   };
   Kind kind = Kind::Document;
   ComponentPath component;
-  std::vector<std::string> ids;   ///< element ids concerned (Kind::Elements)
+  std::vector<std::string> ids;  ///< element ids concerned (Kind::Elements)
 };
 
 /// One user action. Stores what it needs to undo itself (old and new values, or a
@@ -46,7 +46,10 @@ class Command {
   virtual std::vector<Change> changes() const = 0;
   /// Folds `next` into this command when both belong to one user action (the mouse moves
   /// of one drag carry the same mergeKey); returns false when they do not merge.
-  virtual bool mergeWith(const Command& next) { (void)next; return false; }
+  virtual bool mergeWith(const Command& next) {
+    (void)next;
+    return false;
+  }
   /// Commands with equal non-zero keys merge (see mergeWith); 0: never.
   virtual long mergeKey() const { return 0; }
 };
@@ -83,6 +86,11 @@ class Session {
   /// commands describe the old document) and modified() becomes true.
   void replaceDocument(model::Component document);
 
+  /// A session shown for reading only (an instance's inside): every command is refused
+  /// with InputError(`reason`); "" makes it editable again.
+  void setReadOnly(std::string reason) { readOnly_ = std::move(reason); }
+  bool readOnly() const { return !readOnly_.empty(); }
+
   /// Listeners are called after each change; the returned id unsubscribes.
   using Listener = std::function<void(const Change&)>;
   int subscribe(Listener listener);
@@ -94,10 +102,11 @@ class Session {
   model::Component document_;
   std::string file_;
   std::vector<std::unique_ptr<Command>> history_;
-  size_t index_ = 0;                      ///< commands [0, index_) are applied
-  size_t cleanIndex_ = 0;                 ///< index_ at the last save; SIZE_MAX when lost
+  size_t index_ = 0;       ///< commands [0, index_) are applied
+  size_t cleanIndex_ = 0;  ///< index_ at the last save; SIZE_MAX when lost
   std::vector<std::pair<int, Listener>> listeners_;
   int nextListener_ = 1;
+  std::string readOnly_;  ///< why commands are refused ("" when they are not)
 };
 
 /// Mutable access to the component at `path` inside `top` (for command implementations);
