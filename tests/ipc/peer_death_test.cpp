@@ -76,6 +76,35 @@ TEST(ChildProcess, DescribesHowTheProgramEnded) {
       << killed.exitDescription();
 }
 
+// The state letter of process `pid` in /proc ('Z': a zombie), or 0 when it is gone.
+char processState(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text;
+  if (!std::getline(stat, text)) return 0;
+  const auto paren = text.rfind(')');  // "pid (name) S ...": the name may hold spaces
+  return paren == std::string::npos || paren + 2 >= text.size() ? 0 : text[paren + 2];
+}
+
+// A released child (a 3D window left to the user) is reaped as soon as it ends: no zombie
+// stays while this process goes on (before, it stayed one until the editor exited).
+TEST(ChildProcess, AReleasedProgramIsReapedWhenItEnds) {
+  pid_t pid = -1;
+  {
+    ChildProcess window({"sleep", "0.2"});
+    pid = window.pid();
+    ASSERT_GT(pid, 0);
+    window.release();
+    EXPECT_EQ(window.pid(), -1);
+  }
+  EXPECT_NE(processState(pid), 0) << "the released program was stopped";
+  const auto start = Clock::now();
+  while (processState(pid) != 0 && Clock::now() - start < 5s)
+    std::this_thread::sleep_for(10ms);
+  const char state = processState(pid);
+  EXPECT_EQ(state, 0) << "process " << pid << " is still there in state " << state;
+  EXPECT_LT(Clock::now() - start, 2s);
+}
+
 // ---------------------------------------------------------------------------------------
 // The simulation side: a visualizer that dies before connecting
 // ---------------------------------------------------------------------------------------

@@ -5,6 +5,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <cerrno>
 #include <cstring>
 #include <thread>
 
@@ -93,6 +94,18 @@ void ChildProcess::stop(std::chrono::milliseconds grace) {
   if (wait(grace) >= 0 || pid_ <= 0) return;
   ::kill(pid_, SIGKILL);
   wait(std::chrono::milliseconds(5000));
+}
+
+void ChildProcess::release() {
+  const pid_t pid = pid_;
+  pid_ = -1;
+  if (pid <= 0 || reaped_) return;
+  // A detached waiter: it blocks on this child only and ends when the child does.
+  std::thread([pid] {
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+  }).detach();
 }
 
 }  // namespace ergon::ipc

@@ -35,8 +35,10 @@ class ChildProcess {
   void kill();
   /// SIGTERM, then SIGKILL after `grace`; reaps it.
   void stop(std::chrono::milliseconds grace = std::chrono::milliseconds(500));
-  /// Lets the program run on after this object is gone (a window the user keeps).
-  void release() { pid_ = -1; }
+  /// Lets the program run on after this object is gone (a window the user keeps). It is
+  /// reaped as soon as it ends (a thread of its own waits for it), so a window the user
+  /// quits leaves no zombie behind while this process goes on.
+  void release();
 
  private:
   pid_t pid_ = -1;
