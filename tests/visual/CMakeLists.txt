@@ -26,7 +26,9 @@ add_executable(visual_tests
   paced_run_test.cpp
   window_keys_test.cpp
   mesh_warning_test.cpp
+  pose_text_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/command_line.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/pose_text.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/results_file.cpp)
 target_include_directories(visual_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual)
 target_link_libraries(visual_tests PRIVATE Ergon::scene Ergon::ipc Ergon::sim VTK::CommonCore VTK::CommonDataModel VTK::IOImage
