@@ -1,11 +1,14 @@
 // PlotWidget: the plotted series are the run's columns, overlaid runs, curves of one column
 // against another, notes on missing columns, labels, the cursor readout and the exports.
 
-#include "plot/qcustomplot_header.h"
+#include <QAction>
+#include <QClipboard>
 #include <QFile>
+#include <QGuiApplication>
 #include <QImage>
 #include <QTemporaryDir>
 #include <QtTest>
+#include "plot/qcustomplot_header.h"
 
 #include "plot/plot_style.h"
 #include "plot/plot_widget.h"
@@ -196,6 +199,71 @@ class PlotWidgetTest : public QObject {
     QCOMPARE(cells[7].toDouble(), run2.table->rows[2][2]);
     // Past run 2's end its cells are empty.
     QVERIFY(lines[10].split(',')[7].isEmpty());
+  }
+
+  // One y axis per unit: x [m] on the left, v [m/s] on the right, each titled with its
+  // series; a second run keeps the axes; without units one axis again; the grid is shown.
+  void oneAxisPerUnit() {
+    PlotWidget plot;
+    plot.setSpec(timeSpec());
+    plot.setUnits({{"x", "m"}, {"v", "m/s"}});
+    plot.addRun(circleRun("run 1"));
+    plot.addRun(circleRun("run 2", 51, 2.0));
+    QCOMPARE(plot.valueAxisLabels(), (QStringList{"position [m]", "v [m/s]"}));
+    QCOMPARE(plot.valueAxisOf(0), 0);
+    QCOMPARE(plot.valueAxisOf(1), 1);
+    QCOMPARE(plot.valueAxisOf(2), 0);
+    QCOMPARE(plot.valueAxisOf(3), 1);
+    QCustomPlot* qcp = plot.customPlot();
+    QVERIFY(qcp->yAxis2->visible());
+    QVERIFY(qcp->yAxis->grid()->visible());
+    QVERIFY(qcp->xAxis->grid()->visible());
+    // Each axis spans its own curves: v of run 2 reaches 2, x of run 2 as well, but each
+    // axis holds its own.
+    QVERIFY(qcp->yAxis2->range().upper >= 2.0);
+
+    // A third unit: a further axis on the right.
+    model::PlotSpec three = timeSpec();
+    three.series.push_back({"t", "t", "time"});
+    plot.setSpec(three);
+    plot.setUnits({{"x", "m"}, {"v", "m/s"}, {"t", "s"}});
+    QCOMPARE(plot.valueAxisLabels().size(), 3);
+    QCOMPARE(plot.valueAxisLabels()[2], QString("time [s]"));
+    QCOMPARE(qcp->axisRect()->axes(QCPAxis::atRight).size(), 2);
+
+    // No units: one axis titled by the spec.
+    plot.setSpec(timeSpec());
+    plot.setUnits({});
+    QCOMPARE(plot.valueAxisLabels(), QStringList{"x [m], v [m/s]"});
+    QVERIFY(!qcp->yAxis2->visible());
+    QCOMPARE(qcp->axisRect()->axes(QCPAxis::atRight).size(), 1);
+  }
+
+  // Copy as CSV (Ctrl+Shift+C on the plot): the export's text on the clipboard, with numbers
+  // that read back bit for bit (17 significant digits).
+  void copyCsvWithAllDigits() {
+    PlotWidget plot;
+    plot.setSpec(timeSpec());
+    const NamedRun run = circleRun("run 1", 7);
+    plot.addRun(run);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    QGuiApplication::clipboard()->clear();
+    plot.customPlot()->setFocus();
+    QTest::keyClick(plot.customPlot(), Qt::Key_C, Qt::ControlModifier | Qt::ShiftModifier);
+    const QString text = QGuiApplication::clipboard()->text();
+    QCOMPARE(text, plot.csv());
+    const QStringList lines = text.split('\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 1 + 7);
+    for (int r = 1; r < lines.size(); ++r) {
+      const QStringList cells = lines[r].split(',');
+      const auto& row = run.table->rows[static_cast<size_t>(r - 1)];
+      QCOMPARE(cells[0].toDouble(), row[0]);  // QCOMPARE on doubles is fuzzy: check bits too
+      QVERIFY(cells[1].toDouble() == row[1]);
+      QVERIFY(cells[3].toDouble() == row[2]);
+    }
+    QVERIFY(text.contains(QString::number(run.table->rows[1][1], 'g', 17)));
+    QVERIFY(plot.customPlot()->findChild<QAction*>("copyCsv"));
   }
 
   // A file that cannot be written: false and a message naming it.

@@ -13,6 +13,7 @@
 
 #include <cmath>
 
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QSignalSpy>
 #include <QtTest>
@@ -22,6 +23,15 @@ namespace ergon::editor {
 namespace {
 
 using Result = std::shared_ptr<const sim::SimulationResult>;
+
+// Why a coupled run cannot be tested here (null when it can).
+const char* visualizerMissing(const sim::VisualLaunch& launch) {
+  if (!QFileInfo(QString::fromStdString(launch.program)).isExecutable())
+    return "ergon-visual is not built";
+  if (!ergon::displayAvailable() && QStandardPaths::findExecutable("xvfb-run").isEmpty())
+    return "no display and no xvfb-run";
+  return nullptr;
+}
 
 // Longest wait for a run's end in these tests [ms] (a limit, not a timing measurement).
 constexpr int kRunTimeoutMs = 60000;
@@ -314,10 +324,7 @@ class RunControllerTest : public QObject {
   // those columns are left out.
   void robotCoupledToTheVisualizer() {
     const sim::VisualLaunch launch = editorVisualLaunch();
-    if (!QFileInfo(QString::fromStdString(launch.program)).isExecutable())
-      QSKIP("ergon-visual is not built");
-    if (!ergon::displayAvailable() && QStandardPaths::findExecutable("xvfb-run").isEmpty())
-      QSKIP("no display and no xvfb-run");
+    if (const char* why = visualizerMissing(launch)) QSKIP(why);
     QVERIFY(launch.offscreen);  // the tests run on the offscreen platform
 
     const std::string file = test::modelPath("robot-rrp/robot.bgm");
@@ -352,6 +359,45 @@ class RunControllerTest : public QObject {
     const Result alone = finished.at(1).at(0).value<Result>();
     QVERIFY(column(alone->table, "pxv").empty());
     QVERIFY(!column(alone->table, "px").empty());
+  }
+
+  // The run dialog's 3D view fields: the program started instead of ergon-visual (here
+  // ergon-visual named explicitly), the exchanges paced at the speed (0.5 s of model time at
+  // 1x takes at least 0.5 s); a program that is not there is named in the messages and the
+  // run goes on without it.
+  void visualizerAndSpeed() {
+    const sim::VisualLaunch launch = editorVisualLaunch();
+    if (const char* why = visualizerMissing(launch)) QSKIP(why);
+    const std::string file = test::modelPath("robot-rrp/robot.bgm");
+    const model::Component document = model::loadComponentFile(file);
+    RunController controller;
+    QSignalSpy finished(&controller, &RunController::finished);
+    QSignalSpy messages(&controller, &RunController::message);
+    RunParameters params = defaultRunParameters(document);
+    QCOMPARE(params.speed, 0.0);  // offscreen: as fast as possible by default
+    params.tEnd = 0.5;
+    params.visual = true;
+    params.visualizer = QString::fromStdString(launch.program);
+    params.speed = 1.0;
+    QElapsedTimer clock;
+    clock.start();
+    QVERIFY(controller.start(document, QString::fromStdString(file), params));
+    QVERIFY(finished.wait(kRunTimeoutMs));
+    const double paced = clock.elapsed() / 1000.0;
+    qInfo("[measured] 0.5 s of model time at 1x: %.3f s", paced);
+    QVERIFY2(anyContains(texts(messages), "paced at 1x real time"),
+             qPrintable(texts(messages).join('\n')));
+    QCOMPARE(finished.front().at(0).value<Result>()->run.status, solver::RunStatus::Finished);
+    QVERIFY(!column(finished.front().at(0).value<Result>()->table, "pxv").empty());
+    QVERIFY(paced >= 0.45);
+
+    // A program that is not there: named, and the run goes on.
+    messages.clear();
+    params.visualizer = "/nonexistent/ergon-peer";
+    QVERIFY(controller.start(document, QString::fromStdString(file), params));
+    QVERIFY(finished.wait(kRunTimeoutMs));
+    QVERIFY2(anyContains(texts(messages), "ergon-peer"), qPrintable(texts(messages).join('\n')));
+    QCOMPARE(finished.at(1).at(0).value<Result>()->run.status, solver::RunStatus::Finished);
   }
 
   // Destroying a controller mid-run cancels and joins its worker.

@@ -116,6 +116,46 @@ class RunDialogTest : public QObject {
     QVERIFY(p.visual);
     QVERIFY(p.variables);
   }
+
+  // The 3D view's speed and program, as `ergon run --speed F|max --visualizer PROGRAM`:
+  // enabled with the 3D view; a factor from 0.1 to 10 or max; anything else refused.
+  void speedAndVisualizer() {
+    RunParameters defaults;
+    defaults.speed = 1.0;
+    RunDialog dialog(defaults);
+    dialog.show();
+    QCOMPARE(field(dialog, "speed")->text(), QString("1"));
+    QVERIFY(!field(dialog, "speed")->isEnabled());
+    dialog.findChild<QCheckBox*>("visual")->setChecked(true);
+    QVERIFY(field(dialog, "speed")->isEnabled());
+    QVERIFY(field(dialog, "visualizer")->isEnabled());
+    field(dialog, "visualizer")->setText(" /opt/peer/my-visualizer ");
+    for (const auto& [text, speed] : {std::pair<QString, double>{"max", 0.0},
+                                      {"MAX", 0.0},
+                                      {"0.1", 0.1},
+                                      {"2.5", 2.5},
+                                      {"10", 10.0}}) {
+      field(dialog, "speed")->setText(text);
+      QVERIFY2(dialog.errorText().isEmpty(), qPrintable(text));
+      QCOMPARE(dialog.parameters().speed, speed);
+    }
+    QCOMPARE(dialog.parameters().visualizer, QString("/opt/peer/my-visualizer"));
+    for (const char* bad : {"0", "20", "0.05", "slow", "-1"}) {
+      field(dialog, "speed")->setText(bad);
+      dialog.accept();
+      QVERIFY2(dialog.errorText().contains("speed"), bad);
+      QVERIFY(dialog.result() != int(QDialog::Accepted));
+    }
+    field(dialog, "speed")->setText("max");
+    dialog.accept();
+    QCOMPARE(dialog.result(), int(QDialog::Accepted));
+    QCOMPARE(dialog.parameters().speed, 0.0);
+
+    // Shown again: max as max.
+    RunDialog again(dialog.parameters());
+    QCOMPARE(field(again, "speed")->text(), QString("max"));
+    QCOMPARE(field(again, "visualizer")->text(), QString("/opt/peer/my-visualizer"));
+  }
 };
 
 }  // namespace ergon::editor

@@ -24,3 +24,6 @@ ergon_add_qt_test(editor_window_runs_test SOURCES window_runs_test.cpp window_te
 # How diagrams are shown: fitted when large, Ctrl+A.
 ergon_add_qt_test(editor_window_view_test SOURCES window_view_test.cpp window_test_support.h
   DEPS Ergon::editor_window)
+# The canvas through the window: problems marked on elements, find element, align.
+ergon_add_qt_test(editor_window_canvas_test SOURCES window_canvas_test.cpp window_test_support.h
+  DEPS Ergon::editor_window)

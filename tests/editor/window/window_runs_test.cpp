@@ -6,7 +6,9 @@
 #include <QPointer>
 #include <QSignalSpy>
 #include <QtTest>
+
 #include <memory>
+#include "plot/qcustomplot_header.h"
 
 #include "run/run_controller.h"
 #include "window/plot_area.h"
@@ -63,6 +65,38 @@ class WindowRunsTest : public QObject {
     QCOMPARE(runIn(1 - first), QString("run 1"));
     QCOMPARE(runIn(first), QString("run 2"));
     QCOMPARE(window.plotArea()->runs().size(), size_t(2));
+  }
+
+  // Runs are named by what changed since the document's last run (the legend says it): a
+  // parameter ("k = 9") and a run setting ("rtol 1e-09"); the same inputs again: no suffix.
+  void runsNamedByWhatChanged() {
+    test::QuietWindow w;
+    MainWindow& window = w.window;
+    QVERIFY(w.open(test::massSpringDamperExample()));
+    QSignalSpy finished(&window, &MainWindow::runFinished);
+    auto run = [&](const RunParameters& p) {
+      const int before = finished.count();
+      if (!window.startRun(p)) return QString("not started");
+      while (finished.count() == before)
+        if (!finished.wait(60000)) return QString("no end");
+      return finished.last().first().toString();
+    };
+    QCOMPARE(run(shortRun()), QString("run 1"));
+    std::vector<model::Parameter> parameters = window.currentSession()->document().parameters;
+    for (model::Parameter& p : parameters)
+      if (p.name == "k") p.value = 9.0;
+    QVERIFY(window.applyParameters(parameters));
+    QCOMPARE(run(shortRun()), QString("run 2 (k = 9)"));
+    RunParameters tighter = shortRun();
+    tighter.rtol = 1e-9;
+    QCOMPARE(run(tighter), QString("run 3 (rtol 1e-09)"));
+    QCOMPARE(run(tighter), QString("run 4"));
+    // The legend of a plot names the curves by those runs.
+    PlotWidget* plot = window.plotArea()->plots().front();
+    QStringList names;
+    for (int i = 0; i < plot->customPlot()->plottableCount(); ++i)
+      names << plot->customPlot()->plottable(i)->name();
+    QVERIFY2(names.join('\n').contains("run 2 (k = 9)"), qPrintable(names.join('\n')));
   }
 
   // A long run: its rows reach the plot while it goes. Closing its tab cancels it, and the

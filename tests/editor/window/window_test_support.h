@@ -35,6 +35,23 @@ inline WindowOptions quietOptions(const QString& recoveryDir) {
   return options;
 }
 
+/// A window that asks nothing, its recovery files in a temporary directory of its own, shown
+/// and exposed (most window tests start with one).
+struct QuietWindow {
+  QTemporaryDir dir;
+  MainWindow window{quietOptions(dir.filePath("recovery"))};
+  QuietWindow() {
+    window.show();
+    if (!QTest::qWaitForWindowExposed(&window)) qWarning("the window was not exposed");
+  }
+  /// Opens `file` (a failure fails the test with the loader's message).
+  bool open(const QString& file) {
+    if (window.openFile(file)) return true;
+    qWarning("%s", qPrintable(window.lastError()));
+    return false;
+  }
+};
+
 /// The library's element of a kind ("Se", "1", ...), as dragged from the library dock.
 inline model::Element libraryElement(MainWindow& window, const QString& kind) {
   QTreeWidgetItem* item = window.library()->findItem(kind);

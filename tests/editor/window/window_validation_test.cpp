@@ -7,6 +7,7 @@
 #include <QLineEdit>
 #include <QSignalSpy>
 #include <QTabWidget>
+#include <QTableWidget>
 #include <QtTest>
 
 #include "window/messages_panel.h"
@@ -141,6 +142,61 @@ class WindowValidationTest : public QObject {
     tabs->setCurrentIndex(1);
     QVERIFY(shown().contains("second.bgm"));
     QVERIFY(!shown().contains(failure));
+  }
+
+  // A component instance's overrides: a table of its component's parameters with their
+  // defaults and units; an override typed in a cell is checked (refused inline, no step),
+  // a valid one is one step, an empty cell removes it.
+  void overridesTable() {
+    test::QuietWindow w;
+    QVERIFY(w.open(QString(ERGON_MODELS_DIR) + "/examples/hierarchical-chain.bgm"));
+    MainWindow& window = w.window;
+    edit::Session& session = *window.currentSession();
+    window.currentView()->selectElement("cell1");
+    PropertiesPanel* panel = window.properties();
+    QCOMPARE(panel->elementId(), std::string("cell1"));
+    QVERIFY(!panel->field("set"));  // no raw JSON field
+    QTableWidget* table = panel->overridesTable();
+    QVERIFY(table);
+    QCOMPARE(table->rowCount(), 3);
+    QStringList names, units, values;
+    for (int r = 0; r < 3; ++r) {
+      names << table->item(r, 0)->text();
+      units << table->item(r, 2)->text();
+      values << table->item(r, 3)->text();
+      QVERIFY(!(table->item(r, 1)->flags() & Qt::ItemIsEditable));
+      QVERIFY(table->item(r, 3)->flags() & Qt::ItemIsEditable);
+    }
+    QCOMPARE(names, (QStringList{"m", "k", "b"}));
+    QCOMPARE(units[0], QString("kg"));
+    QCOMPARE(values, (QStringList{"1.0", "10.0", "4.0"}));
+    QVERIFY(!table->item(1, 1)->text().isEmpty());  // the library's default
+    const size_t history = session.historySize();
+
+    // Refused: red cell, the message with a caret, no step.
+    table->item(1, 3)->setText("2*(");
+    QVERIFY2(panel->overrideProblem(1).startsWith("override k: "),
+             qPrintable(panel->overrideProblem(1)));
+    auto* issue = panel->findChild<QLabel*>("propertyIssue");
+    QVERIFY(issue && !issue->isHidden());
+    QCOMPARE(session.historySize(), history);
+    QCOMPARE(session.document().findElement("cell1")->overrides.at("k"), model::Value(10.0));
+
+    // Valid: one step each; an empty cell removes the override.
+    table->item(1, 3)->setText("15");
+    QVERIFY(panel->overrideProblem(1).isEmpty());
+    QVERIFY(issue->isHidden());
+    QCOMPARE(session.historySize(), history + 1);
+    QCOMPARE(session.document().findElement("cell1")->overrides.at("k"), model::Value(15));
+    table = panel->overridesTable();
+    table->item(2, 3)->setText("");
+    QCOMPARE(session.historySize(), history + 2);
+    QCOMPARE(session.document().findElement("cell1")->overrides.count("b"), size_t(0));
+    QCOMPARE(panel->overridesTable()->item(2, 3)->text(), QString());
+
+    // Undone: the table shows the document's override again.
+    session.undo();
+    QCOMPARE(panel->overridesTable()->item(2, 3)->text(), QString("4.0"));
   }
 };
 

@@ -60,6 +60,8 @@ void DiagramScene::rebuild() {
 ElementItem* DiagramScene::addElementItem(const model::Element& element) {
   auto* item = new ElementItem(element.id);
   refreshElement(*item, element);
+  auto problems = problems_.find(element.id);
+  if (problems != problems_.end()) item->setProblems(problems->second);
   addItem(item);
   elements_[element.id] = item;
   return item;
@@ -460,12 +462,16 @@ QString DiagramScene::toolTipAt(QPointF scenePos) const {
   std::string port = element->portAt(scenePos);
   const auto& names = model::powerPortNames(element->kind());
   if (port.empty() && names.size() == 1) port = names[0];
+  QString problems;
+  for (const QString& problem : element->problems())
+    problems += "\n\u26a0 " + problem;
   if (!port.empty()) {
     QString vars = portVariables(id, port);
     return QString::fromStdString(id + "." + port) + ": " +
-           (vars.isEmpty() ? "not connected" : vars);
+           (vars.isEmpty() ? "not connected" : vars) + problems;
   }
   QString text = QString::fromStdString(id + " (" + model::kindName(element->kind()) + ")");
+  text += problems;
   auto found = bondsOf_.find(id);
   if (found != bondsOf_.end()) {
     for (int index : found->second) {
@@ -477,6 +483,14 @@ QString DiagramScene::toolTipAt(QPointF scenePos) const {
     }
   }
   return text;
+}
+
+void DiagramScene::setProblems(const std::map<std::string, QStringList>& problems) {
+  problems_ = problems;
+  for (const auto& [id, item] : elements_) {
+    auto found = problems_.find(id);
+    item->setProblems(found == problems_.end() ? QStringList() : found->second);
+  }
 }
 
 void DiagramScene::helpEvent(QGraphicsSceneHelpEvent* event) {

@@ -4,6 +4,8 @@
 // notifications, draws the grid, and hands mouse events to the active tool.
 
 #include <QGraphicsScene>
+#include <QStringList>
+#include <map>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -55,6 +57,11 @@ class DiagramScene : public QGraphicsScene {
   ElementItem* elementAt(QPointF scenePos) const;
   /// The topmost element, bond or signal item under `scenePos`.
   QGraphicsItem* pickAt(QPointF scenePos) const;
+
+  /// Problems of the last build or run by element id (outlined; in the tooltips). Kept for
+  /// elements made later (an undo brings a removed element back with its mark).
+  void setProblems(const std::map<std::string, QStringList>& problems);
+  const std::map<std::string, QStringList>& problems() const { return problems_; }
 
   /// Text shown when hovering `scenePos`: a port's or bond's variables, a finding's reason.
   QString toolTipAt(QPointF scenePos) const;
@@ -112,6 +119,7 @@ class DiagramScene : public QGraphicsScene {
   /// Bonds and signal links attached to each element id (indices).
   std::unordered_map<std::string, std::vector<int>> bondsOf_, signalsOf_;
   InstancePorts instancePorts_;
+  std::map<std::string, QStringList> problems_;
   const CausalityTracker* causality_ = nullptr;
   bool causalityStale_ = true;  ///< bonds changed since the last analysis
   std::string signature_;       ///< connectionSignature() the items were made for

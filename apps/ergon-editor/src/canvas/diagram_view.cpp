@@ -9,6 +9,8 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <vector>
 
 #include "canvas/canvas_style.h"
 #include "canvas/causality_tracker.h"
@@ -39,6 +41,22 @@ constexpr double kPasteOffset = 2 * kGridStep;
 }  // namespace
 
 // The view's state and the services its tools use.
+namespace {
+
+// The reference ("#Name", "library:...") of instance `id` of the scene's component; "" when
+// it has none.
+QString instanceRef(const DiagramScene& scene, const std::string& id) {
+  const model::Component* c = scene.component();
+  const model::Element* e = c ? c->findElement(id) : nullptr;
+  if (e == nullptr) return {};
+  auto ref = e->properties.find("ref");
+  return ref != e->properties.end() && ref->second.is_string()
+             ? QString::fromStdString(ref->second.get<std::string>())
+             : QString();
+}
+
+}  // namespace
+
 struct DiagramView::Impl : ToolContext {
   Impl(DiagramView& v, edit::Session& s, edit::ComponentPath p)
       : view(v),
@@ -71,13 +89,8 @@ struct DiagramView::Impl : ToolContext {
   void placePrototype(QPointF scenePos) override { view.placeElement(prototype, scenePos); }
   void openInstance(const std::string& id) override {
     const model::Component* c = diagram->component();
-    const model::Element* e = c ? c->findElement(id) : nullptr;
-    if (e == nullptr) return;
-    auto ref = e->properties.find("ref");
-    QString refText = ref != e->properties.end() && ref->second.is_string()
-                          ? QString::fromStdString(ref->second.get<std::string>())
-                          : QString();
-    Q_EMIT view.openComponentRequested(QString::fromStdString(id), refText);
+    if (c == nullptr || c->findElement(id) == nullptr) return;
+    Q_EMIT view.openComponentRequested(QString::fromStdString(id), instanceRef(*diagram, id));
   }
   void showMessage(const QString& text) override { Q_EMIT view.message(text); }
   void resetCursor() override { view.viewport()->setCursor(activeTool()->cursor()); }
@@ -220,6 +233,10 @@ void DiagramView::selectElement(const QString& id) {
   if (ElementItem* item = impl_->diagram->elementItem(id.toStdString())) centerOn(item);
 }
 
+void DiagramView::setProblems(const std::map<std::string, QStringList>& problems) {
+  impl_->diagram->setProblems(problems);
+}
+
 // Edit actions ------------------------------------------------------------------------------
 
 void DiagramView::deleteSelection() {
@@ -271,6 +288,39 @@ void DiagramView::rotateSelection(double degrees) {
   edit::Selection s = selection();
   if (s.elements.empty()) return;
   impl_->run(edit::rotateElements(impl_->componentPath, s.elements, degrees));
+}
+
+void DiagramView::alignSelection(edit::Alignment alignment) {
+  edit::Selection s = selection();
+  if (s.elements.empty()) return;
+  impl_->run(edit::alignElements(impl_->componentPath, s.elements, alignment));
+}
+
+QString DiagramView::findElement(const QString& text) {
+  // The id as typed, then as an id or label ignoring case, then a part of one; in the
+  // document's order.
+  const model::Component* c = impl_->diagram->component();
+  const QString wanted = text.trimmed();
+  if (!c || wanted.isEmpty()) return {};
+  auto label = [](const model::Element& e) { return QString::fromStdString(e.label); };
+  std::vector<std::function<bool(const model::Element&)>> tests = {
+      [&](const model::Element& e) { return QString::fromStdString(e.id) == wanted; },
+      [&](const model::Element& e) {
+        return QString::fromStdString(e.id).compare(wanted, Qt::CaseInsensitive) == 0 ||
+               label(e).compare(wanted, Qt::CaseInsensitive) == 0;
+      },
+      [&](const model::Element& e) {
+        return QString::fromStdString(e.id).contains(wanted, Qt::CaseInsensitive) ||
+               label(e).contains(wanted, Qt::CaseInsensitive);
+      }};
+  for (const auto& test : tests)
+    for (const model::Element& e : c->elements)
+      if (test(e)) {
+        const QString id = QString::fromStdString(e.id);
+        selectElement(id);
+        return id;
+      }
+  return {};
 }
 
 void DiagramView::reverseSelectedBonds() {
@@ -401,6 +451,18 @@ QMenu* DiagramView::createContextMenu(QPoint viewPos, QWidget* parent) {
   if (QGraphicsItem* item = impl_->diagram->pickAt(scenePos); item && !item->isSelected()) {
     impl_->diagram->clearSelection();
     item->setSelected(true);
+  }
+
+  // An instance: its inside (this instance's, read-only) or the definition it refers to.
+  if (ElementItem* item = impl_->diagram->elementAt(scenePos);
+      item && item->kind() == model::ElementKind::Component) {
+    const QString id = QString::fromStdString(item->id());
+    const QString refText = instanceRef(*impl_->diagram, item->id());
+    menu->addAction(tr("Show inside (this instance)"), this,
+                    [this, id, refText] { Q_EMIT openComponentRequested(id, refText); });
+    menu->addAction(tr("Edit definition"), this,
+                    [this, id, refText] { Q_EMIT editDefinitionRequested(id, refText); });
+    menu->addSeparator();
   }
 
   // Its variables: plot each, or make it an output.

@@ -8,6 +8,8 @@
 
 #include <QGraphicsView>
 #include <QString>
+#include <QStringList>
+#include <map>
 
 #include "ergon/edit/commands.h"
 #include "ergon/edit/session.h"
@@ -44,6 +46,8 @@ class DiagramView : public QGraphicsView {
   void selectAll();
   /// Selects and centres on an element (from a message naming it).
   void selectElement(const QString& id);
+  /// Marks the elements the last build or run found problems at (by id: the messages).
+  void setProblems(const std::map<std::string, QStringList>& problems);
 
   // Edit actions on the selection (each one command).
   void deleteSelection();
@@ -53,6 +57,11 @@ class DiagramView : public QGraphicsView {
   void duplicateSelection();
   void rotateSelection(double degrees = 90.0);
   void reverseSelectedBonds();
+  /// Aligns or distributes the selected elements (one command; a message when refused).
+  void alignSelection(edit::Alignment alignment);
+  /// Selects and centres the first element whose id is `text`, else whose id or label is
+  /// `text` ignoring case, else contains it; returns its id ("" when none).
+  QString findElement(const QString& text);
 
   // View.
   void zoomIn();
@@ -82,8 +91,11 @@ class DiagramView : public QGraphicsView {
 
  Q_SIGNALS:
   void selectionChanged();
-  /// Double-click on a component instance: its reference ("#Name", "library:...", path).
+  /// Double-click on a component instance (and "Show inside" in its context menu): its
+  /// reference ("#Name", "library:...", path). The window shows this instance's inside.
   void openComponentRequested(const QString& elementId, const QString& ref);
+  /// "Edit definition" in an instance's context menu: open the component it refers to.
+  void editDefinitionRequested(const QString& elementId, const QString& ref);
   /// A command failed (an InputError) or a tool has something to say.
   void message(const QString& text);
   /// "Plot effort" and the like: plot the variable `variable` (hierarchical name) against t.

@@ -18,22 +18,40 @@ ElementItem::ElementItem(std::string id) : id_(std::move(id)) {
 
 void ElementItem::refresh(const model::Element& element,
                           const std::vector<PortSlot>& instancePorts) {
-  // Rebuild the cached symbol and the bounds it needs (body, caption, port markers and names).
+  // Rebuild the cached symbol and the bounds it needs (body, caption, port markers and names);
+  // place and turn it as the document says. The texts stay upright: they are laid out in the
+  // element's frame turned back (upright()), so the bounds take them back through the turn.
   prepareGeometryChange();
   kind_ = element.kind;
   symbol_ = makeElementSymbol(element, instancePorts);
-  QRectF r = symbol_.body.adjusted(-kPortRadius - 1, -kPortRadius - 1, kPortRadius + 1,
-                                   kPortRadius + 1);
-  QFontMetricsF m(captionFont());
-  if (!symbol_.caption.isEmpty()) r = r.united(captionRect());
-  if (symbol_.portMarkers)
-    for (const auto& p : symbol_.ports) r = r.united(portNameRect(p, m));
-  bounds_ = r;
-
-  // Place and turn it as the document says.
   setPos(element.position.x, element.position.y);
   setRotation(element.rotation);
+  const QTransform back = upright().inverted();
+  QRectF r =
+      symbol_.body.adjusted(-kPortRadius - 1, -kPortRadius - 1, kPortRadius + 1, kPortRadius + 1);
+  r = r.united(back.mapRect(uprightBody()));
+  QFontMetricsF m(captionFont());
+  if (!symbol_.caption.isEmpty()) r = r.united(back.mapRect(captionRect()));
+  if (symbol_.portMarkers)
+    for (const auto& p : symbol_.ports)
+      r = r.united(back.mapRect(portNameRect(p, m)));
+  bounds_ =
+      r.adjusted(-kProblemMargin - 1, -kProblemMargin - 1, kProblemMargin + 1, kProblemMargin + 1);
   update();
+}
+
+void ElementItem::setProblems(const QStringList& problems) {
+  if (problems == problems_) return;
+  problems_ = problems;
+  update();
+}
+
+QTransform ElementItem::upright() const {
+  return QTransform().rotate(rotation());
+}
+
+QRectF ElementItem::uprightBody() const {
+  return upright().mapRect(symbol_.body);
 }
 
 QPointF ElementItem::attachPoint(const std::string& port, QPointF toward) const {
@@ -92,7 +110,9 @@ std::string ElementItem::portAt(QPointF scenePos) const {
   return {};
 }
 
-QRectF ElementItem::boundingRect() const { return bounds_; }
+QRectF ElementItem::boundingRect() const {
+  return bounds_;
+}
 
 QPainterPath ElementItem::shape() const {
   QPainterPath path;
@@ -130,65 +150,91 @@ void ElementItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
   }
   painter->setBrush(Qt::NoBrush);
 
+  // Ports with a fixed place: a small circle.
+  for (const auto& p : symbol_.ports) {
+    if (!symbol_.portMarkers) continue;
+    painter->setPen(QPen(ink, 1.0));
+    painter->setBrush(p.role == PortSlot::Role::Power ? QBrush(Qt::white) : QBrush(kSignalColor));
+    painter->drawEllipse(p.pos, kPortRadius, kPortRadius);
+  }
+  painter->setBrush(Qt::NoBrush);
+
+  // A problem of the last build or run: a red outline (the tooltip gives the message).
+  if (!problems_.isEmpty()) {
+    painter->setPen(QPen(kProblemColor, 2.0, Qt::DashLine));
+    painter->drawRect(
+        symbol_.body.adjusted(-kProblemMargin, -kProblemMargin, kProblemMargin, kProblemMargin));
+  }
+
+  // The texts, upright whatever the element's rotation: drawn in the frame turned back.
+  painter->save();
+  painter->setTransform(upright().inverted(), true);
+  painter->setPen(QPen(ink));
+  const QRectF upBody = uprightBody();
+
   // Text: the symbol alone, or a title line above a detail line.
   if (symbol_.shape == ElementSymbol::Shape::Text || symbol_.shape == ElementSymbol::Shape::Port) {
     painter->setFont(symbolFont());
-    painter->drawText(body, Qt::AlignCenter, symbol_.title);
+    painter->drawText(upBody, Qt::AlignCenter | Qt::TextDontClip, symbol_.title);
   } else {
     QFontMetricsF big(symbolFont()), small(captionFont());
     bool blockKindSmall = symbol_.shape == ElementSymbol::Shape::Block;
     const QFont& titleFont = blockKindSmall ? captionFont() : symbolFont();
     const QFont& detailFont = blockKindSmall ? symbolFont() : captionFont();
     double titleH = blockKindSmall ? small.height() : big.height();
-    QRectF titleRect(body.left(), body.top() + kSymbolMargin, body.width(), titleH);
-    QRectF detailRect(body.left(), titleRect.bottom(), body.width(),
-                      body.bottom() - titleRect.bottom() - kSymbolMargin);
-    if (symbol_.detail.isEmpty()) titleRect = body;
+    QRectF titleRect(upBody.left(), upBody.top() + kSymbolMargin, upBody.width(), titleH);
+    QRectF detailRect(upBody.left(), titleRect.bottom(), upBody.width(),
+                      upBody.bottom() - titleRect.bottom() - kSymbolMargin);
+    if (symbol_.detail.isEmpty()) titleRect = upBody;
     painter->setFont(titleFont);
-    painter->drawText(titleRect, Qt::AlignCenter, symbol_.title);
+    painter->drawText(titleRect, Qt::AlignCenter | Qt::TextDontClip, symbol_.title);
     if (!symbol_.detail.isEmpty()) {
       painter->setFont(detailFont);
       if (!blockKindSmall) painter->setPen(kCaptionColor);
-      painter->drawText(detailRect, Qt::AlignCenter, symbol_.detail);
+      painter->drawText(detailRect, Qt::AlignCenter | Qt::TextDontClip, symbol_.detail);
     }
   }
 
-  // Ports with a fixed place: a small circle, the port's name outside above the bond.
+  // The ports' names outside, above their bonds.
   painter->setFont(captionFont());
   QFontMetricsF m(captionFont());
   for (const auto& p : symbol_.ports) {
     if (!symbol_.portMarkers) continue;
-    painter->setPen(QPen(ink, 1.0));
-    painter->setBrush(p.role == PortSlot::Role::Power ? QBrush(Qt::white) : QBrush(kSignalColor));
-    painter->drawEllipse(p.pos, kPortRadius, kPortRadius);
     painter->setPen(kCaptionColor);
-    QRectF r = portNameRect(p, m);
-    painter->drawText(r, Qt::AlignBottom | (p.pos.x() < 0 ? Qt::AlignRight : Qt::AlignLeft),
+    const bool left = upright().map(p.pos).x() < 0;
+    painter->drawText(portNameRect(p, m), Qt::AlignBottom | (left ? Qt::AlignRight : Qt::AlignLeft),
                       QString::fromStdString(p.name));
   }
-  painter->setBrush(Qt::NoBrush);
 
   // Caption: under the symbol, or small at its lower right (junction ids).
   if (!symbol_.caption.isEmpty()) {
-    painter->setFont(captionFont());
     painter->setPen(selected ? kSelectionColor : kCaptionColor);
     painter->drawText(captionRect(), Qt::AlignHCenter | Qt::AlignTop, symbol_.caption);
   }
+  painter->restore();
 }
 
 QRectF ElementItem::captionRect() const {
   QFontMetricsF m(captionFont());
+  const QRectF body = uprightBody();
   double w = m.horizontalAdvance(symbol_.caption) + 2;
   if (symbol_.captionAtCorner)
-    return QRectF(symbol_.body.right() - 2, symbol_.body.bottom() - m.height() / 2, w, m.height());
-  return QRectF(-w / 2, symbol_.body.bottom() + 1, w, m.height() + 1);
+    return QRectF(body.right() - 2, body.bottom() - m.height() / 2, w, m.height());
+  return QRectF(body.center().x() - w / 2, body.bottom() + 1, w, m.height() + 1);
 }
 
 QRectF ElementItem::portNameRect(const PortSlot& port, const QFontMetricsF& m) const {
   // Outside the box, just above the port's bond.
+  const QPointF pos = upright().map(port.pos);
   double w = m.horizontalAdvance(QString::fromStdString(port.name)) + 2;
-  double x = port.pos.x() < 0 ? port.pos.x() - kPortRadius - w : port.pos.x() + kPortRadius;
-  return QRectF(x, port.pos.y() - 1 - m.height(), w, m.height());
+  double x = pos.x() < 0 ? pos.x() - kPortRadius - w : pos.x() + kPortRadius;
+  return QRectF(x, pos.y() - 1 - m.height(), w, m.height());
+}
+
+QRectF ElementItem::textRect() const {
+  QRectF r = uprightBody();
+  if (!symbol_.caption.isEmpty()) r = r.united(captionRect());
+  return r;
 }
 
 }  // namespace ergon::editor

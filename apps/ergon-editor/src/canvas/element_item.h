@@ -4,6 +4,8 @@
 
 #include <QFontMetricsF>
 #include <QGraphicsItem>
+#include <QStringList>
+#include <QTransform>
 #include <string>
 
 #include "canvas/element_symbol.h"
@@ -20,6 +22,15 @@ class ElementItem : public QGraphicsItem {
   const ElementSymbol& symbol() const { return symbol_; }
   /// Takes the element's appearance, position and rotation from the document.
   void refresh(const model::Element& element, const std::vector<PortSlot>& instancePorts);
+
+  /// Problems the last build or run found here (outlined in red; the tooltip lists them).
+  void setProblems(const QStringList& problems);
+  const QStringList& problems() const { return problems_; }
+  /// The element's turn (its rotation): the texts are drawn in the frame it turns back, so
+  /// they stay upright whatever the rotation.
+  QTransform upright() const;
+  /// Where the symbol's text and caption go, in that upright frame (tests).
+  QRectF textRect() const;
 
   /// Scene point where a line toward `toward` (scene) leaves the symbol; a named port with a
   /// fixed slot (two-ports, instances) attaches at its slot.
@@ -38,6 +49,8 @@ class ElementItem : public QGraphicsItem {
   void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
  private:
+  /// The body, caption and port names in the upright frame.
+  QRectF uprightBody() const;
   QRectF captionRect() const;
   QRectF portNameRect(const PortSlot& port, const QFontMetricsF& metrics) const;
 
@@ -45,6 +58,7 @@ class ElementItem : public QGraphicsItem {
   model::ElementKind kind_ = model::ElementKind::OneJunction;
   ElementSymbol symbol_;
   QRectF bounds_;
+  QStringList problems_;
 };
 
 }  // namespace ergon::editor

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include <QAction>
+#include <QClipboard>
+#include <QGuiApplication>
 #include <QLabel>
 #include <QMouseEvent>
 #include <QVBoxLayout>
@@ -46,9 +49,16 @@ struct PlotWidget::Impl {
   model::PlotSpec spec;
   std::vector<NamedRun> runs;
   QStringList notes;
-  std::vector<GraphColumns> columns;  ///< one per plottable, in drawing order
+  std::vector<GraphColumns> columns;         ///< one per plottable, in drawing order
+  std::map<std::string, std::string> units;  ///< of result columns
+  /// The y axes by unit, left to right: plot->yAxis first, then yAxis2, then added ones.
+  std::vector<std::pair<std::string, QCPAxis*>> valueAxes;
 
   void rebuild();
+  void resetAxes();
+  /// The y axis of a series whose y is `column` (made when its unit has none yet).
+  QCPAxis* axisFor(const std::string& column);
+  std::string unitOf(const std::string& column) const;
   void fitView();
   void addCurves(const NamedRun& run, int runIndex);
   void updateLabels();
@@ -57,6 +67,7 @@ struct PlotWidget::Impl {
 // Redraws every run's curves from scratch (after a new spec).
 void PlotWidget::Impl::rebuild() {
   plot->clearPlottables();
+  resetAxes();
   columns.clear();
   notes.clear();
   for (size_t r = 0; r < runs.size(); ++r)
@@ -65,10 +76,52 @@ void PlotWidget::Impl::rebuild() {
   fitView();
 }
 
+// Back to the one y axis on the left (the others go with their curves).
+void PlotWidget::Impl::resetAxes() {
+  for (size_t i = 2; i < valueAxes.size(); ++i)
+    plot->axisRect()->removeAxis(valueAxes[i].second);
+  plot->yAxis2->setVisible(false);
+  plot->yAxis2->setLabel({});
+  valueAxes.clear();
+}
+
+std::string PlotWidget::Impl::unitOf(const std::string& column) const {
+  auto found = units.find(column);
+  return found == units.end() ? std::string() : found->second;
+}
+
+QCPAxis* PlotWidget::Impl::axisFor(const std::string& column) {
+  // The axis of the column's unit; no unit: the first axis.
+  const std::string unit = unitOf(column);
+  if (valueAxes.empty()) valueAxes.emplace_back(unit, plot->yAxis);
+  if (unit.empty()) return valueAxes.front().second;
+  for (const auto& [u, axis] : valueAxes)
+    if (u == unit) return axis;
+  if (valueAxes.front().first.empty() && valueAxes.size() == 1 && plot->plottableCount() == 0) {
+    valueAxes.front().first = unit;
+    return plot->yAxis;
+  }
+  // A new unit: the right axis, then more on the right; the grid stays the first axis's.
+  QCPAxis* axis =
+      valueAxes.size() == 1 ? plot->yAxis2 : plot->axisRect()->addAxis(QCPAxis::atRight);
+  axis->setVisible(true);
+  axis->setTickLabels(true);
+  axis->grid()->setVisible(false);
+  valueAxes.emplace_back(unit, axis);
+  QList<QCPAxis*> vertical;
+  for (const auto& entry : valueAxes)
+    vertical << entry.second;
+  plot->axisRect()->setRangeDragAxes({plot->xAxis}, vertical);
+  plot->axisRect()->setRangeZoomAxes({plot->xAxis}, vertical);
+  return axis;
+}
+
 // Shows every curve, with a little room above and below.
 void PlotWidget::Impl::fitView() {
   plot->rescaleAxes();
-  if (plot->plottableCount() > 0) plot->yAxis->scaleRange(1.05, plot->yAxis->range().center());
+  if (plot->plottableCount() > 0)
+    for (const auto& entry : valueAxes)
+      entry.second->scaleRange(1.05, entry.second->range().center());
   plot->replot();
 }
 
@@ -99,12 +152,13 @@ void PlotWidget::Impl::addCurves(const NamedRun& run, int runIndex) {
 
     // The plottable, its pen and legend text.
     QCPAbstractPlottable* plottable = nullptr;
+    QCPAxis* valueAxis = axisFor(series.y);
     if (increasing) {
-      QCPGraph* graph = plot->addGraph(plot->xAxis, plot->yAxis);
+      QCPGraph* graph = plot->addGraph(plot->xAxis, valueAxis);
       graph->setData(keys, values, true);
       plottable = graph;
     } else {
-      auto* curve = new QCPCurve(plot->xAxis, plot->yAxis);
+      auto* curve = new QCPCurve(plot->xAxis, valueAxis);
       curve->setData(keys, values);
       plottable = curve;
     }
@@ -136,6 +190,20 @@ void PlotWidget::Impl::updateLabels() {
   if (yLabel.isEmpty() && spec.series.size() == 1) yLabel = seriesLabel(spec.series[0]);
   plot->xAxis->setLabel(xLabel);
   plot->yAxis->setLabel(yLabel);
+  // Several units: each axis titled with its series and its unit.
+  if (valueAxes.size() > 1) {
+    for (const auto& [unit, axis] : valueAxes) {
+      QStringList names;
+      for (const model::PlotSeries& series : spec.series) {
+        const std::string u = unitOf(series.y);
+        const bool here = u == unit || (u.empty() && axis == plot->yAxis);
+        if (here && !names.contains(seriesLabel(series))) names << seriesLabel(series);
+      }
+      QString text = names.join(QStringLiteral(", "));
+      if (!unit.empty()) text += QStringLiteral(" [%1]").arg(QString::fromStdString(unit));
+      axis->setLabel(text);
+    }
+  }
   // Legend below the plot: a row per run, a column per series (at most four).
   plot->legend->setWrap(std::clamp(static_cast<int>(spec.series.size()), 1, 4));
   plot->legend->setFillOrder(QCPLegend::foColumnsFirst, true);
@@ -186,6 +254,16 @@ PlotWidget::PlotWidget(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   impl_->updateLabels();
   connect(plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) { impl_->fitView(); });
 
+  // Copy as CSV, from the plot's context menu or Ctrl+Shift+C (Ctrl+C copies the diagram's
+  // selection).
+  auto* copy = new QAction(tr("Copy as CSV"), plot);
+  copy->setObjectName(QStringLiteral("copyCsv"));
+  copy->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+C")));
+  copy->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  connect(copy, &QAction::triggered, this, &PlotWidget::copyCsv);
+  plot->addAction(copy);
+  plot->setContextMenuPolicy(Qt::ActionsContextMenu);
+
   // The readout follows the mouse.
   connect(plot, &QCustomPlot::mouseMove, this, [this](QMouseEvent* event) {
     impl_->readout->setText(readoutText(*impl_->plot, event->localPos()));
@@ -197,6 +275,28 @@ PlotWidget::~PlotWidget() = default;
 void PlotWidget::setSpec(const model::PlotSpec& spec) {
   impl_->spec = spec;
   impl_->rebuild();
+}
+
+void PlotWidget::setUnits(const std::map<std::string, std::string>& units) {
+  if (units == impl_->units) return;
+  impl_->units = units;
+  impl_->rebuild();
+}
+
+QStringList PlotWidget::valueAxisLabels() const {
+  QStringList labels;
+  for (const auto& entry : impl_->valueAxes)
+    labels << entry.second->label();
+  if (labels.isEmpty()) labels << impl_->plot->yAxis->label();
+  return labels;
+}
+
+int PlotWidget::valueAxisOf(int index) const {
+  if (index < 0 || index >= impl_->plot->plottableCount()) return -1;
+  const QCPAxis* axis = impl_->plot->plottable(index)->valueAxis();
+  for (size_t i = 0; i < impl_->valueAxes.size(); ++i)
+    if (impl_->valueAxes[i].second == axis) return static_cast<int>(i);
+  return -1;
 }
 
 const model::PlotSpec& PlotWidget::spec() const {
@@ -277,7 +377,7 @@ bool PlotWidget::exportSvg(const QString& file, int width, int height, QString* 
   return writePlotSvg(*impl_->plot, file, width, height, error);
 }
 
-bool PlotWidget::exportCsv(const QString& file, QString* error) {
+QString PlotWidget::csv() const {
   // Each plottable's name, columns and points (plottables added from outside through
   // customPlot() have no result columns: "x", "y").
   std::vector<CsvGraph> graphs;
@@ -288,7 +388,15 @@ bool PlotWidget::exportCsv(const QString& file, QString* error) {
                                   : GraphColumns{QStringLiteral("x"), QStringLiteral("y")};
     graphs.push_back({impl_->plot->plottable(i)->name(), cols.xColumn, cols.yColumn, graphData(i)});
   }
-  return writeTextFile(file, csvText(graphs), error);
+  return QString::fromStdString(csvText(graphs));
+}
+
+bool PlotWidget::exportCsv(const QString& file, QString* error) {
+  return writeTextFile(file, csv().toStdString(), error);
+}
+
+void PlotWidget::copyCsv() const {
+  QGuiApplication::clipboard()->setText(csv());
 }
 
 QString PlotWidget::readoutAt(QPointF pixel) const {

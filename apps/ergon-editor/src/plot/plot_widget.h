@@ -1,7 +1,8 @@
 #pragma once
 // A plot of run results (QCustomPlot): the series of a model::PlotSpec for each of several
-// named runs overlaid, zoom and pan with the mouse, a cursor readout, export as PNG, SVG and
-// CSV. The same code draws the editor's plots and the offscreen figures.
+// named runs overlaid, one y axis per unit, zoom and pan with the mouse, a cursor readout,
+// export as PNG, SVG and CSV, CSV to the clipboard. The same code draws the editor's plots
+// and the offscreen figures.
 //
 // Interface agreed between the plot part and the main window; the plot part owns the
 // implementation (apps/ergon-editor/src/plot/).
@@ -9,7 +10,9 @@
 #include <QPointF>
 #include <QString>
 #include <QWidget>
+#include <map>
 #include <memory>
+#include <string>
 
 #include "ergon/model/document.h"
 #include "ergon/sim/simulation.h"
@@ -32,6 +35,14 @@ class PlotWidget : public QWidget {
 
   void setSpec(const model::PlotSpec& spec);
   const model::PlotSpec& spec() const;
+  /// Units of result columns ("x" -> "m", "mass.f" -> "m/s"): the series get one y axis per
+  /// unit (the first on the left, the others on the right), each titled with its series and
+  /// unit. Columns without a unit share the first axis.
+  void setUnits(const std::map<std::string, std::string>& units);
+  /// The y axes drawn, left to right: their titles (tests).
+  QStringList valueAxisLabels() const;
+  /// The index among valueAxisLabels() of the axis graph `index` is drawn against.
+  int valueAxisOf(int index) const;
   /// Adds a run's curves (one per series; a column missing from the run is skipped with a
   /// note in notes()). Runs stay overlaid until clearRuns().
   void addRun(const NamedRun& run);
@@ -51,8 +62,12 @@ class PlotWidget : public QWidget {
 
   bool exportPng(const QString& file, int width, int height, QString* error = nullptr);
   bool exportSvg(const QString& file, int width, int height, QString* error = nullptr);
-  /// The plotted series as CSV: one block of columns per graph.
+  /// The plotted series as CSV: one block of columns per graph, numbers with 17
+  /// significant digits (they read back exactly).
   bool exportCsv(const QString& file, QString* error = nullptr);
+  QString csv() const;
+  /// Copies csv() to the clipboard (Ctrl+Shift+C on the plot, and its context menu).
+  void copyCsv() const;
 
   /// The cursor readout for the mouse at `pixel` (coordinates in customPlot()): x, then each
   /// graph's y nearest there; the readout label shows it as the mouse moves.

@@ -45,7 +45,9 @@ bool RunController::start(const model::Component& document, const QString& file,
   if (impl_->worker.joinable()) impl_->worker.join();
 
   // This run's name, id and cancel flag.
-  const QString runName = nextRunName();
+  const QString runName = params.label.isEmpty()
+                              ? nextRunName()
+                              : QStringLiteral("%1 (%2)").arg(nextRunName(), params.label);
   ++impl_->runCount;
   const int generation = ++impl_->generation;
   auto cancelFlag = std::make_shared<std::atomic<bool>>(false);

@@ -25,9 +25,18 @@ struct RunParameters {
   bool visual = false;     ///< couple ergon-visual with the model's visual script
   bool variables = false;  ///< record every variable beside the outputs (to plot them)
                            ///< (peer of its ipc blocks, see run/visual_coupling.h)
+  /// With the 3D view: model seconds per wall second the exchanges are paced at
+  /// (sim::kMinSpeed..kMaxSpeed), 0 as fast as possible (`ergon run --speed F|max`).
+  double speed = 1.0;
+  /// With the 3D view: the program started instead of ergon-visual ("" for ergon-visual),
+  /// with the same arguments (`ergon run --visualizer PROGRAM`).
+  QString visualizer;
+  /// What sets this run apart, added to its name: "run 2 (k = 9)" ("" for "run 2").
+  QString label;
 };
 
-/// Run settings of a document as dialog defaults.
+/// Run settings of a document as dialog defaults; the 3D view paced in real time when it is
+/// a window, as fast as possible when the editor runs offscreen.
 RunParameters defaultRunParameters(const model::Component& document);
 
 class RunController : public QObject {
@@ -46,7 +55,8 @@ class RunController : public QObject {
   void cancel();
   /// Blocks until the worker ends (tests; shutdown); its last signals are still queued.
   void wait();
-  /// Name the next run will get ("run 1", "run 2", ...).
+  /// Name the next run will get ("run 1", "run 2", ...; with RunParameters::label after it
+  /// in parentheses).
   QString nextRunName() const;
 
  Q_SIGNALS:

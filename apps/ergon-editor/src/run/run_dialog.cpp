@@ -51,6 +51,16 @@ RunDialog::RunDialog(const RunParameters& defaults, QWidget* parent) : QDialog(p
   atol_ = numberField(QStringLiteral("atol"), this);
   visual_ = new QCheckBox(tr("Show in the 3D view (ergon-visual)"), this);
   visual_->setObjectName(QStringLiteral("visual"));
+  speed_ = numberField(QStringLiteral("speed"), this);
+  speed_->setToolTip(
+      tr("Model seconds per wall second while the 3D view shows the run "
+         "(0.1 to 10), or max: as fast as possible"));
+  visualizer_ = new QLineEdit(this);
+  visualizer_->setObjectName(QStringLiteral("visualizer"));
+  visualizer_->setPlaceholderText(tr("ergon-visual"));
+  visualizer_->setToolTip(
+      tr("Another program speaking docs/protocol.md, started with "
+         "ergon-visual's arguments"));
   variables_ = new QCheckBox(tr("Record every variable (to plot any of them)"), this);
   variables_->setObjectName(QStringLiteral("variables"));
   auto* form = new QFormLayout;
@@ -59,7 +69,15 @@ RunDialog::RunDialog(const RunParameters& defaults, QWidget* parent) : QDialog(p
   form->addRow(tr("Relative tolerance:"), rtol_);
   form->addRow(tr("Absolute tolerance:"), atol_);
   form->addRow(visual_);
+  form->addRow(tr("3D view speed (F or max):"), speed_);
+  form->addRow(tr("3D view program:"), visualizer_);
   form->addRow(variables_);
+  // The 3D view's settings matter only with it.
+  auto follow = [this](bool on) {
+    speed_->setEnabled(on);
+    visualizer_->setEnabled(on);
+  };
+  connect(visual_, &QCheckBox::toggled, this, follow);
 
   // The error line, hidden while there is nothing to say.
   error_ = new QLabel(this);
@@ -96,6 +114,10 @@ void RunDialog::setParameters(const RunParameters& params) {
   rtol_->setText(numberText(params.rtol));
   atol_->setText(numberText(params.atol));
   visual_->setChecked(params.visual);
+  speed_->setEnabled(params.visual);
+  visualizer_->setEnabled(params.visual);
+  speed_->setText(params.speed > 0.0 ? numberText(params.speed) : QStringLiteral("max"));
+  visualizer_->setText(params.visualizer);
   variables_->setChecked(params.variables);
   error_->clear();
   error_->hide();
@@ -118,6 +140,12 @@ QString RunDialog::readFields(RunParameters* params) const {
       return tr("The %1 is not a number: \"%2\".").arg(names[i], fields[i].first->text());
   params->visual = visual_->isChecked();
   params->variables = variables_->isChecked();
+  const QString speed = speed_->text().trimmed();
+  if (speed.compare(QStringLiteral("max"), Qt::CaseInsensitive) == 0)
+    params->speed = 0.0;
+  else if (!readNumber(speed_, &params->speed) || params->speed <= 0.0)
+    return tr("The speed must be a factor from 0.1 to 10, or max: \"%1\".").arg(speed_->text());
+  params->visualizer = visualizer_->text().trimmed();
   // ... within its range.
   return checkRunParameters(*params);
 }

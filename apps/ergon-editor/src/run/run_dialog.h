@@ -1,6 +1,7 @@
 #pragma once
-// The Run dialog: end time, output step, tolerances and the 3D view, with defaults from the
-// model's run settings; wrong values are reported in the dialog, which then stays open.
+// The Run dialog: end time, output step, tolerances and the 3D view (its speed and the program
+// started), with defaults from the model's run settings; wrong values are reported in the dialog,
+// which then stays open.
 
 #include <QDialog>
 
@@ -37,6 +38,8 @@ class RunDialog : public QDialog {
   QLineEdit* rtol_ = nullptr;
   QLineEdit* atol_ = nullptr;
   QCheckBox* visual_ = nullptr;
+  QLineEdit* speed_ = nullptr;       ///< "1", "0.5", "max"
+  QLineEdit* visualizer_ = nullptr;  ///< "" for ergon-visual
   QCheckBox* variables_ = nullptr;
   QLabel* error_ = nullptr;
   RunParameters accepted_;

@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "ergon/base/error.h"
+#include "ergon/sim/paced_exchange.h"
 #include "run/build_summary.h"
 #include "run/run_parameters.h"
 
@@ -68,11 +69,21 @@ void runJob(const model::Component& document, const std::string& file, const Run
     // it cannot connect, in its notes).
     sim::RunRequest request = runRequest(model, params);
     if (params.visual) {
-      const int coupled = sim::coupleVisualizer(model, visual, request);
+      // The dialog's visualizer instead of ergon-visual; the exchanges paced at its speed.
+      sim::VisualLaunch launch = visual;
+      if (!params.visualizer.trimmed().isEmpty())
+        launch.program = params.visualizer.trimmed().toStdString();
+      const int coupled = sim::coupleVisualizer(model, launch, request);
+      for (auto& [path, exchange] : request.exchanges)
+        exchange = sim::pacedExchange(exchange, params.speed);
+      const QString pace = params.speed > 0.0
+                               ? QStringLiteral(", paced at %1x real time").arg(params.speed)
+                               : QStringLiteral(", as fast as possible");
       events.message(coupled > 0
-                         ? QStringLiteral("%1: 3D view: %2 started for %3 ipc block(s)")
-                               .arg(runName, QString::fromStdString(visual.program))
+                         ? QStringLiteral("%1: 3D view: %2 started for %3 ipc block(s)%4")
+                               .arg(runName, QString::fromStdString(launch.program))
                                .arg(coupled)
+                               .arg(pace)
                          : QStringLiteral("%1: 3D view: the model has no ipc block with a visual "
                                           "script; running without it")
                                .arg(runName));

@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "ergon/sim/paced_exchange.h"
+#include "run/visual_coupling.h"
+
 namespace ergon::editor {
 
 RunParameters defaultRunParameters(const model::Component& document) {
@@ -10,6 +13,7 @@ RunParameters defaultRunParameters(const model::Component& document) {
   p.step = document.run.step;
   p.rtol = document.run.rtol;
   p.atol = document.run.atol;
+  p.speed = editorVisualLaunch().offscreen ? 0.0 : 1.0;
   return p;
 }
 
@@ -33,6 +37,11 @@ QString checkRunParameters(const RunParameters& params) {
   if (params.step <= 0.0) return QStringLiteral("The output step must be positive.");
   if (params.rtol <= 0.0) return QStringLiteral("The relative tolerance must be positive.");
   if (params.atol <= 0.0) return QStringLiteral("The absolute tolerance must be positive.");
+  if (!std::isfinite(params.speed) ||
+      (params.speed != 0.0 && (params.speed < sim::kMinSpeed || params.speed > sim::kMaxSpeed)))
+    return QStringLiteral("The speed must be a factor from %1 to %2, or max.")
+        .arg(sim::kMinSpeed)
+        .arg(sim::kMaxSpeed);
   return {};
 }
 

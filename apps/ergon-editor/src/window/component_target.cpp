@@ -45,4 +45,31 @@ std::optional<ComponentTarget> resolveComponentTarget(
   }
 }
 
+std::shared_ptr<const model::Component> instanceComponent(
+    const model::Component& top, const edit::ComponentPath& from, const model::Element& element,
+    const std::string& file, std::string* error, std::string* componentFile) {
+  auto ref = element.properties.find("ref");
+  if (element.kind != model::ElementKind::Component || ref == element.properties.end() ||
+      !ref->second.is_string()) {
+    if (error) *error = "element '" + element.id + "' is not a component instance";
+    return nullptr;
+  }
+  const std::string text = ref->second.get<std::string>();
+  model::ComponentLibrary library;
+  auto target = resolveComponentTarget(top, from, text, file, library, error);
+  if (!target) return nullptr;
+  if (componentFile) *componentFile = target->local ? file : target->file;
+  if (target->local) {
+    const model::Component* c = componentAtPath(top, target->path);
+    return std::shared_ptr<const model::Component>(std::shared_ptr<const model::Component>(), c);
+  }
+  try {
+    const model::Component* referring = componentAtPath(top, from);
+    return library.resolve(text, referring ? *referring : top, file).component;
+  } catch (const Error& e) {
+    if (error) *error = e.what();
+    return nullptr;
+  }
+}
+
 }  // namespace ergon::editor

@@ -2,6 +2,7 @@
 // Where a component instance's reference leads: a definition of the same document (a tab
 // on the same session) or another file (a document of its own).
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -22,6 +23,14 @@ struct ComponentTarget {
 std::optional<ComponentTarget> resolveComponentTarget(
     const model::Component& top, const edit::ComponentPath& from, const std::string& ref,
     const std::string& file, model::ComponentLibrary& library, std::string* error = nullptr);
+
+/// The component instance `element` (in the component at `from` of `top`, loaded from
+/// `file`) refers to: a definition of the document (not owned: it lives in `top`) or the
+/// component of another file; `componentFile` gets the file it lives in. Null, with the
+/// reason in `error`, when it does not resolve.
+std::shared_ptr<const model::Component> instanceComponent(
+    const model::Component& top, const edit::ComponentPath& from, const model::Element& element,
+    const std::string& file, std::string* error = nullptr, std::string* componentFile = nullptr);
 
 /// The component at `path` of `top`, or null when the path names no definition.
 const model::Component* componentAtPath(const model::Component& top,

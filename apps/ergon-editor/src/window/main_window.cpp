@@ -189,6 +189,8 @@ void MainWindow::createDocks() {
     forCurrentView([&](DiagramView& v) { v.selectElement(id); });
   });
   connect(messages_, &MessagesPanel::messageActivated, this, &MainWindow::selectNamedElement);
+  connect(messages_, &MessagesPanel::problemsChanged, this,
+          [this](const void* key) { markProblems(static_cast<const OpenDocument*>(key)); });
   connect(variables_, &VariablesPanel::plotRequested, this, &MainWindow::plotVariable);
   connect(variables_, &VariablesPanel::outputRequested, this, &MainWindow::makeOutput);
   connect(variables_, &VariablesPanel::buildRequested, this, [this] { buildModel(); });
@@ -337,6 +339,33 @@ void MainWindow::createMenus() {
     if (ok && !name.isEmpty()) makeComponentFromSelection(name);
   });
   edit->addSeparator();
+  // Align and distribute the selected elements (on their centres), one command each.
+  QMenu* align = edit->addMenu(tr("A&lign"));
+  align->setObjectName("alignMenu");
+  const std::pair<QString, edit::Alignment> alignments[] = {
+      {tr("Align &left"), edit::Alignment::Left},
+      {tr("Align &centres"), edit::Alignment::Centre},
+      {tr("Align &right"), edit::Alignment::Right},
+      {tr("Align &top"), edit::Alignment::Top},
+      {tr("Align &middles"), edit::Alignment::Middle},
+      {tr("Align &bottom"), edit::Alignment::Bottom},
+      {tr("Distribute &horizontally"), edit::Alignment::DistributeHorizontally},
+      {tr("Distribute &vertically"), edit::Alignment::DistributeVertically}};
+  for (const auto& [text, alignment] : alignments) {
+    const edit::Alignment a = alignment;
+    if (a == edit::Alignment::Top || a == edit::Alignment::DistributeHorizontally)
+      align->addSeparator();
+    align->addAction(text, this,
+                     [this, a] { forCurrentView([a](DiagramView& v) { v.alignSelection(a); }); });
+  }
+  edit->addAction(
+      tr("&Find element…"), this,
+      [this] {
+        find_->setFocus(Qt::ShortcutFocusReason);
+        find_->selectAll();
+      },
+      QKeySequence::Find);
+  edit->addSeparator();
   QMenu* toolsMenu = edit->addMenu(tr("&Tools"));
   toolsMenu->addActions(tools_->actions());
 
@@ -388,6 +417,15 @@ void MainWindow::createMenus() {
   bar->addSeparator();
   bar->addAction(runAction_);
   bar->addAction(cancelAction_);
+  bar->addSeparator();
+  // Find element (Ctrl+F): an id or label, Enter selects and centres it.
+  find_ = new QLineEdit(bar);
+  find_->setObjectName("findField");
+  find_->setPlaceholderText(tr("Find element (Ctrl+F)"));
+  find_->setClearButtonEnabled(true);
+  find_->setMaximumWidth(220);
+  connect(find_, &QLineEdit::returnPressed, this, [this] { findElement(find_->text()); });
+  bar->addWidget(find_);
 }
 
 void MainWindow::createStatusBar() {

@@ -18,6 +18,7 @@
 class QAction;
 class QActionGroup;
 class QLabel;
+class QLineEdit;
 class QMenu;
 class QProgressBar;
 class QPushButton;
@@ -65,8 +66,21 @@ class MainWindow : public QMainWindow {
   /// Opens the component an instance refers to: a definition in a tab on the same session,
   /// another file as a document of its own.
   bool openComponent(DiagramView* from, const QString& elementId, const QString& ref);
+  /// Goes down into instance `elementId` of `from`'s component: a read-only tab of THIS
+  /// instance's inside (its component with the instance's overrides as its parameter
+  /// values), titled "file › instance"; editing it is refused with a message ("Edit
+  /// definition", openComponent, is the explicit way to change the shared definition).
+  /// Double-click on an instance does this. Returns the tab, null (message) when the
+  /// instance does not resolve.
+  DiagramView* showInstance(DiagramView* from, const QString& elementId);
   /// Selects the element a message names ("comp.path.elem"); false when none is found.
   bool selectNamedElement(const QString& message);
+  /// Find element: selects and centres, in the current tab, the element whose id or label is
+  /// `text` (DiagramView::findElement), or the element a dotted path names from the top
+  /// ("cell2.spring"); false, with a message, when none matches.
+  bool findElement(const QString& text);
+  /// The tool bar's find field (Ctrl+F puts the focus there).
+  QLineEdit* findField() const { return find_; }
   /// Makes a component `name` (a definition of this document) from the current view's
   /// selection, replaced by an instance of it; one command. False (message in the dock) when
   /// refused. The menu entry asks for the name.
@@ -173,6 +187,9 @@ class MainWindow : public QMainWindow {
   void updateRunActions();
   void forCurrentView(const std::function<void(DiagramView&)>& action);
   bool selectPath(const QStringList& segments);
+  /// Marks on `document`'s tabs (or on `only`, a tab being made) the elements its errors and
+  /// warnings name.
+  void markProblems(const OpenDocument* document, DiagramView* only = nullptr);
   void exportDiagram(bool svg);
 
   WindowOptions options_;
@@ -213,6 +230,7 @@ class MainWindow : public QMainWindow {
   QAction* run3dAction_ = nullptr;
   QAction* replayAction_ = nullptr;  ///< the last run in ergon-visual's replay window
   QAction* cancelAction_ = nullptr;
+  QLineEdit* find_ = nullptr;
   QLabel* status_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QPushButton* cancelButton_ = nullptr;

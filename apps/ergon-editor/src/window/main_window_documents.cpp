@@ -23,6 +23,7 @@
 #include "window/model_tree.h"
 #include "window/outputs_panel.h"
 #include "window/plot_area.h"
+#include "window/plot_columns.h"
 #include "window/properties_panel.h"
 #include "window/recent_files.h"
 #include "window/variables_panel.h"
@@ -65,6 +66,7 @@ OpenDocument* MainWindow::addDocument(std::unique_ptr<edit::Session> session,
   plotStack_->addWidget(d->plots);
   d->plotsKey = plotsKeyOf(d->session->document());
   connectRun(d);
+  d->plots->setUnits(columnUnits(d->session->document()));
   d->plots->setModelPlots(d->session->document().plots);
   // A plot made with "New plot" is kept in the document's plots (saved with it).
   connect(d->plots, &PlotArea::plotMade, this,
@@ -127,7 +129,10 @@ DiagramView* MainWindow::addTab(OpenDocument* document, const edit::ComponentPat
   connect(v, &DiagramView::plotVariableRequested, this, &MainWindow::plotVariable);
   connect(v, &DiagramView::outputRequested, this, &MainWindow::makeOutput);
   connect(v, &DiagramView::openComponentRequested, this,
+          [this, v](const QString& id, const QString&) { showInstance(v, id); });
+  connect(v, &DiagramView::editDefinitionRequested, this,
           [this, v](const QString& id, const QString& ref) { openComponent(v, id, ref); });
+  markProblems(document, v);
   const int index = tabs_->addTab(v, document->displayName());
   tabs_->setCurrentIndex(index);
   updateTitles();
@@ -164,6 +169,50 @@ bool MainWindow::openComponent(DiagramView* from, const QString& elementId, cons
   return openFile(QString::fromStdString(target->file));
 }
 
+DiagramView* MainWindow::showInstance(DiagramView* from, const QString& elementId) {
+  if (!from) return nullptr;
+  const edit::Session& session = from->session();
+  const model::Component* here = componentAtPath(session.document(), from->component());
+  const model::Element* instance = here ? here->findElement(elementId.toStdString()) : nullptr;
+  std::string error = "no element '" + elementId.toStdString() + "'";
+  std::string file;  // where its references resolve from (never saved to: read-only)
+  auto component = instance ? instanceComponent(session.document(), from->component(), *instance,
+                                                session.file(), &error, &file)
+                            : nullptr;
+  if (!component) {
+    messages_->addMessage(tr("%1: %2").arg(elementId, QString::fromStdString(error)),
+                          MessagesPanel::Severity::Error);
+    return nullptr;
+  }
+
+  // Its inside as this instance has it: the overrides are the parameters' values; the
+  // definitions it may refer to by "#Name" come along.
+  model::Component inside = *component;
+  for (model::Parameter& p : inside.parameters) {
+    auto set = instance->overrides.find(p.name);
+    if (set != instance->overrides.end()) p.value = set->second;
+  }
+  edit::ComponentPath path = from->component();
+  for (size_t depth = path.size() + 1; depth-- > 0;) {
+    const edit::ComponentPath prefix(path.begin(), path.begin() + static_cast<long>(depth));
+    if (const model::Component* c = componentAtPath(session.document(), prefix))
+      for (const auto& [name, definition] : c->definitions)
+        inside.definitions.emplace(name, definition);
+  }
+
+  // A tab of its own, over a session that refuses edits.
+  const OpenDocument* owner = documentOf(&session);
+  const QString title = tr("%1 \u203a %2").arg(owner ? owner->displayName() : QString(), elementId);
+  auto view = std::make_unique<edit::Session>(std::move(inside), file);
+  view->setReadOnly(tr("%1 is the inside of instance %2, shown read-only: use Edit definition "
+                       "(context menu) to change the component it refers to")
+                        .arg(title, elementId)
+                        .toStdString());
+  OpenDocument* d = addDocument(std::move(view), title);
+  messages_->addMessage(tr("Showing the inside of %1 (read-only)").arg(title));
+  return d ? currentView() : nullptr;
+}
+
 void MainWindow::newDocument() {
   // An empty model named untitled, untitled-2, ...
   ++untitledCount_;
@@ -175,10 +224,10 @@ void MainWindow::newDocument() {
 }
 
 bool MainWindow::openFile(const QString& file) {
-  // An open document of that file: show it.
+  // An open document of that file (not an instance's inside shown from it): show it.
   const QString path = QFileInfo(file).absoluteFilePath();
   for (const auto& d : documents_) {
-    if (!d->session->file().empty() &&
+    if (!d->session->file().empty() && !d->session->readOnly() &&
         QFileInfo(QString::fromStdString(d->session->file())).absoluteFilePath() == path) {
       showComponent(*d->session, {});
       return true;
@@ -227,6 +276,12 @@ bool MainWindow::saveAs(const QString& file) {
 }
 
 bool MainWindow::saveDocument(OpenDocument* document, const QString& file) {
+  // An instance's inside is never saved (its file is the shared definition's).
+  if (document->session->readOnly()) {
+    showError(tr("%1 is read-only (the inside of an instance): it is not saved")
+                  .arg(document->displayName()));
+    return false;
+  }
   // Atomic save by the session; the recovery file is no longer needed.
   try {
     document->session->save(file.toStdString());
@@ -355,7 +410,9 @@ void MainWindow::onDocumentChanged(OpenDocument* document, const edit::Change& c
   properties_->refresh();
   if (change.kind == Kind::Component || change.kind == Kind::Document) outputs_->refresh();
 
-  // The document's plots: rebuilt when their specifications changed.
+  // The document's plots: one y axis per unit of the outputs; rebuilt when their
+  // specifications changed.
+  document->plots->setUnits(columnUnits(document->session->document()));
   const std::string key = plotsKeyOf(document->session->document());
   if (key != document->plotsKey) {
     document->plotsKey = key;

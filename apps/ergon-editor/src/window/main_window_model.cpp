@@ -1,7 +1,9 @@
 // MainWindow: parameters, builds, equations, runs, plots, and the messages' elements.
 
 #include <algorithm>
+#include <array>
 #include <cctype>
+#include <charconv>
 
 #include <QAction>
 #include <QCoreApplication>
@@ -27,7 +29,9 @@
 #include "window/parameters_dialog.h"
 #include "window/plot_area.h"
 #include "window/plot_columns.h"
+#include "window/problem_marks.h"
 #include "window/replay_command.h"
+#include "window/value_text.h"
 #include "window/variables_panel.h"
 
 namespace ergon::editor {
@@ -195,6 +199,33 @@ bool MainWindow::startRun(const RunParameters& parameters) {
     messages_->addMessage(tr("Recording every variable for the plots of %1").arg(names.join(", ")));
   }
 
+  // Named by what changed since the document's last run: "run 2 (k = 9, rtol 1e-09)".
+  auto text = [](const model::Value& v) {
+    // Numbers in the shortest text that reads back ("9", "1e-09"), the rest as written.
+    if (!v.is_number()) return valueToText(v);
+    std::array<char, 32> digits{};
+    const auto end =
+        std::to_chars(digits.data(), digits.data() + digits.size(), v.get<double>()).ptr;
+    return QString::fromLatin1(digits.data(), static_cast<int>(end - digits.data()));
+  };
+  std::map<std::string, QString> inputs;
+  for (const model::Parameter& p : d->session->document().parameters)
+    inputs[p.name] = text(p.value);
+  const std::pair<const char*, double> settings[] = {
+      {" t_end", run.tEnd}, {" step", run.step}, {" rtol", run.rtol}, {" atol", run.atol}};
+  for (const auto& [name, value] : settings)
+    inputs[name] = text(model::Value(value));
+  QStringList changed;
+  if (!d->lastRunInputs.empty())
+    for (const auto& [name, now] : inputs) {
+      auto before = d->lastRunInputs.find(name);
+      if (before != d->lastRunInputs.end() && before->second == now) continue;
+      const bool setting = name.front() == ' ';
+      changed << (setting ? QString::fromStdString(name.substr(1)) + " " + now
+                          : QString::fromStdString(name) + " = " + now);
+    }
+  if (run.label.isEmpty()) run.label = changed.join(", ");
+
   // The run builds and integrates on its worker; the window shows progress meanwhile.
   QString error;
   if (!d->run->start(d->session->document(), QString::fromStdString(d->session->file()), run,
@@ -202,6 +233,7 @@ bool MainWindow::startRun(const RunParameters& parameters) {
     messages_->addMessage(error, MessagesPanel::Severity::Error);
     return false;
   }
+  d->lastRunInputs = std::move(inputs);
   messages_->addMessage(tr("Running %1 to t = %2 s%3…")
                             .arg(d->displayName())
                             .arg(parameters.tEnd)
@@ -345,10 +377,34 @@ bool MainWindow::makeComponentFromSelection(const QString& name) {
   return true;
 }
 
+bool MainWindow::findElement(const QString& text) {
+  DiagramView* v = currentView();
+  if (!v || text.trimmed().isEmpty()) return false;
+  if (!v->findElement(text).isEmpty()) return true;
+  if (text.contains('.') && selectPath(text.trimmed().split('.'))) return true;
+  messages_->addMessage(tr("Find: no element matches \"%1\"").arg(text.trimmed()));
+  return false;
+}
+
 bool MainWindow::selectNamedElement(const QString& message) {
   for (const QString& target : messageTargets(message))
     if (selectPath(target.split('.'))) return true;
   return false;
+}
+
+void MainWindow::markProblems(const OpenDocument* document, DiagramView* only) {
+  if (!document) return;
+  const QStringList problems = messages_->problems(document);
+  const edit::Session& session = *document->session;
+  auto mark = [&](DiagramView* v) {
+    v->setProblems(problemMarks(session.document(), session.file(), v->component(), problems));
+  };
+  if (only) {
+    mark(only);
+    return;
+  }
+  for (int i = 0; i < tabCount(); ++i)
+    if (&view(i)->session() == &session) mark(view(i));
 }
 
 bool MainWindow::selectPath(const QStringList& segments) {

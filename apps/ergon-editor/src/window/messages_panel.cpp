@@ -36,6 +36,7 @@ void MessagesPanel::addMessageTo(const void* key, const QString& text, Severity 
       hidden_[key].push_back({line, severity, time});
   }
   if (key == shown_) scrollToBottom();
+  if (severity != Severity::Info) Q_EMIT problemsChanged(key);
 }
 
 void MessagesPanel::showDocument(const void* key) {
@@ -58,10 +59,27 @@ void MessagesPanel::showDocument(const void* key) {
 }
 
 void MessagesPanel::clearDocument(const void* key) {
+  const bool had = !problems(key).isEmpty();
   if (key == shown_)
     clear();
   else
     hidden_.erase(key);
+  if (had) Q_EMIT problemsChanged(key);
+}
+
+QStringList MessagesPanel::problems(const void* key) const {
+  QStringList texts;
+  if (key == shown_) {
+    for (int i = 0; i < count(); ++i)
+      if (static_cast<Severity>(item(i)->data(Qt::UserRole).toInt()) != Severity::Info)
+        texts << item(i)->text();
+    return texts;
+  }
+  auto found = hidden_.find(key);
+  if (found != hidden_.end())
+    for (const Entry& e : found->second)
+      if (e.severity != Severity::Info) texts << e.text;
+  return texts;
 }
 
 void MessagesPanel::forgetDocument(const void* key) {

@@ -31,8 +31,12 @@ class MessagesPanel : public QListWidget {
   void forgetDocument(const void* key);
   /// The document whose list is shown.
   const void* shownDocument() const { return shown_; }
+  /// The errors and warnings in the list of document `key` (what the canvas marks).
+  QStringList problems(const void* key) const;
 
  Q_SIGNALS:
+  /// The errors and warnings of document `key` changed (added or cleared).
+  void problemsChanged(const void* key);
   /// A message was clicked (or activated): select what it names.
   void messageActivated(const QString& text);
 

@@ -3,7 +3,9 @@
 // definitions), autosave state and results.
 
 #include <QString>
+#include <map>
 #include <memory>
+#include <string>
 
 #include "ergon/edit/session.h"
 
@@ -28,8 +30,12 @@ struct OpenDocument {
   std::string plotsKey;          ///< the document plots shown, to see when they change
   /// Its last build (by Build or a run), whose variables the variables dock lists.
   std::shared_ptr<const dae::BuiltModel> build;
+  /// What its last run started from, to name the next one by what changed: each parameter's
+  /// value and the run settings, as text ("k" -> "9", "rtol" -> "1e-09").
+  std::map<std::string, QString> lastRunInputs;
 
-  /// The file name shown in tabs and the title ("robot.bgm", "untitled").
+  /// The file name shown in tabs and the title ("robot.bgm", "untitled"; an instance's
+  /// inside: "robot.bgm › link2").
   QString displayName() const;
 };
 

@@ -41,6 +41,7 @@ PlotArea::PlotArea(QWidget* parent) : QWidget(parent) {
 void PlotArea::insert(const model::PlotSpec& spec, bool fromModel) {
   // A plot widget over every run so far; model plots before the user's.
   auto* widget = new PlotWidget(tabs_);
+  widget->setUnits(units_);
   widget->setSpec(spec);
   for (const auto& run : runs_)
     widget->addRun(run);
@@ -54,6 +55,12 @@ void PlotArea::insert(const model::PlotSpec& spec, bool fromModel) {
   tabs_->insertTab(at, widget, title);
   tabs_->setTabToolTip(at, QString::fromStdString(spec.name));
   entries_.insert(entries_.begin() + at, {widget, fromModel});
+}
+
+void PlotArea::setUnits(const std::map<std::string, std::string>& units) {
+  units_ = units;
+  for (const auto& e : entries_)
+    e.widget->setUnits(units);
 }
 
 void PlotArea::setModelPlots(const std::vector<model::PlotSpec>& plots) {

@@ -3,6 +3,8 @@
 // then the plots made with "New plot"), every finished run overlaid by name.
 
 #include <QWidget>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "ergon/model/document.h"
@@ -19,6 +21,8 @@ class PlotArea : public QWidget {
 
   /// The document's plots (replacing the previous ones; user plots stay). Runs are redrawn.
   void setModelPlots(const std::vector<model::PlotSpec>& plots);
+  /// Units of result columns (the declared outputs'): every plot draws one y axis per unit.
+  void setUnits(const std::map<std::string, std::string>& units);
   /// Adds a plot of the user's ("New plot"); runs so far are drawn on it.
   PlotWidget* addPlot(const model::PlotSpec& spec);
   /// Overlays a finished run on every plot. When there is no plot at all, a plot of every
@@ -64,6 +68,7 @@ class PlotArea : public QWidget {
   QTabWidget* tabs_ = nullptr;
   std::vector<Entry> entries_;
   std::vector<NamedRun> runs_;
+  std::map<std::string, std::string> units_;
   int userPlots_ = 0;
 };
 

@@ -24,4 +24,19 @@ std::vector<std::string> variableColumns(const model::Component& document,
   return needed;
 }
 
+std::map<std::string, std::string> columnUnits(const model::Component& document) {
+  std::map<std::string, std::string> units;
+  for (const model::Output& output : document.outputs) {
+    if (output.unit.empty()) continue;
+    units[output.name] = output.unit;
+    // An output that is a variable's name: that column has the unit too.
+    const std::string& e = output.expr;
+    const bool plainName = !e.empty() && e.find_first_not_of(
+                                             "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                             "0123456789_.[]") == std::string::npos;
+    if (plainName) units.emplace(e, output.unit);
+  }
+  return units;
+}
+
 }  // namespace ergon::editor

@@ -2,6 +2,7 @@
 // Which columns the plots of a document need from a run: "t", the declared outputs, and
 // variables by hierarchical name ("mass.f"), which a run records only when asked.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -13,5 +14,9 @@ namespace ergon::editor {
 /// of `document`: the variables a run must record for them, in first-use order.
 std::vector<std::string> variableColumns(const model::Component& document,
                                          const std::vector<model::PlotSpec>& plots);
+
+/// The units the outputs of `document` declare, by column: the output's name, and the
+/// variable an output is a plain name of ("x" -> "m" and "spring.q" -> "m").
+std::map<std::string, std::string> columnUnits(const model::Component& document);
 
 }  // namespace ergon::editor

@@ -1,9 +1,15 @@
 #include "window/properties_panel.h"
 
+#include <QApplication>
 #include <QFormLayout>
+#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QSignalBlocker>
+#include <QTableWidget>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 #include "ergon/base/error.h"
 #include "window/component_target.h"
@@ -107,6 +113,8 @@ void PropertiesPanel::rebuild() {
     }
   }
   fields_.clear();
+  overrides_ = nullptr;
+  parameters_.clear();
   issue_->clear();
   issue_->setVisible(false);
 
@@ -138,7 +146,117 @@ void PropertiesPanel::rebuild() {
   if (model::isPowerElement(e->kind)) addField("dim", tr("Vector size"));
   if (model::isSignalBlock(e->kind) || model::isPowerElement(e->kind))
     addField("inputs", tr("Inputs"));
-  if (e->kind == model::ElementKind::Component) addField("set", tr("Overrides"));
+  if (e->kind != model::ElementKind::Component) return;
+
+  // Overrides: a table of the component's parameters when it resolves, else the JSON text.
+  auto component = instanceComponent(session_->document(), path_, *e, session_->file());
+  if (!component) {
+    addField("set", tr("Overrides"));
+    return;
+  }
+  parameters_ = component->parameters;
+  overrides_ = new QTableWidget(0, 4);
+  overrides_->setObjectName("overridesTable");
+  overrides_->setHorizontalHeaderLabels(
+      {tr("Parameter"), tr("Default"), tr("Unit"), tr("Override")});
+  overrides_->horizontalHeader()->setStretchLastSection(true);
+  overrides_->verticalHeader()->setVisible(false);
+  overrides_->setMinimumHeight(120);
+  form_->addRow(new QLabel(tr("Parameter overrides")));
+  form_->addRow(overrides_);
+  fillOverrides(*e);
+  connect(overrides_, &QTableWidget::cellChanged, this, [this](int row, int column) {
+    if (column == 3) overrideEdited(row);
+  });
+}
+
+void PropertiesPanel::fillOverrides(const model::Element& e) {
+  // A row per parameter (its default, unit and override), then the overrides of other names.
+  const QSignalBlocker quiet(overrides_);
+  std::vector<std::string> names;
+  for (const model::Parameter& p : parameters_)
+    names.push_back(p.name);
+  for (const auto& [name, value] : e.overrides)
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  overrides_->setRowCount(static_cast<int>(names.size()));
+  for (size_t r = 0; r < names.size(); ++r) {
+    const auto row = static_cast<int>(r);
+    const model::Parameter* p = r < parameters_.size() ? &parameters_[r] : nullptr;
+    auto fixed = [](const QString& text) {
+      auto* item = new QTableWidgetItem(text);
+      item->setFlags(item->flags() & ~Qt::ItemIsEditable);
+      return item;
+    };
+    overrides_->setItem(row, 0, fixed(QString::fromStdString(names[r])));
+    overrides_->setItem(row, 1, fixed(p ? valueToText(p->value) : tr("(not a parameter)")));
+    overrides_->setItem(row, 2, fixed(p ? QString::fromStdString(p->unit) : QString()));
+    if (p && !p->description.empty())
+      overrides_->item(row, 0)->setToolTip(QString::fromStdString(p->description));
+    auto found = e.overrides.find(names[r]);
+    auto* value =
+        new QTableWidgetItem(found == e.overrides.end() ? QString() : valueToText(found->second));
+    overrides_->setItem(row, 3, value);
+    value->setData(Qt::UserRole, p ? QString()
+                                   : tr("override %1: the component has no parameter of that name")
+                                         .arg(QString::fromStdString(names[r])));
+    if (!p) value->setBackground(QColor(255, 214, 214));
+  }
+  overrides_->resizeColumnsToContents();
+}
+
+QString PropertiesPanel::overrideProblem(int row) const {
+  if (!overrides_ || row < 0 || row >= overrides_->rowCount() || !overrides_->item(row, 3))
+    return {};
+  return overrides_->item(row, 3)->data(Qt::UserRole).toString();
+}
+
+void PropertiesPanel::overrideEdited(int row) {
+  const model::Element* e = element();
+  if (!e || !overrides_) return;
+  QTableWidgetItem* cell = overrides_->item(row, 3);
+  const QString name = overrides_->item(row, 0)->text();
+  const QString text = cell->text().trimmed();
+  const bool known = static_cast<size_t>(row) < parameters_.size();
+
+  // Checked as a value: an invalid one stays red in its cell, with the message below.
+  QString problem;
+  if (!known && !text.isEmpty())
+    problem = tr("override %1: the component has no parameter of that name").arg(name);
+  if (auto issue = text.isEmpty() ? std::nullopt : checkValueSyntax(text.toStdString()))
+    problem = tr("override %1: %2").arg(name, withCaret(text, *issue));
+  {
+    const QSignalBlocker quiet(overrides_);
+    cell->setData(Qt::UserRole, problem);
+    cell->setBackground(problem.isEmpty() ? QBrush() : QBrush(QColor(255, 214, 214)));
+    cell->setToolTip(problem);
+  }
+  showIssue();
+  if (!problem.isEmpty()) return;
+
+  // One command: the element with that override set (or removed when empty).
+  model::Element changed = *e;
+  if (text.isEmpty())
+    changed.overrides.erase(name.toStdString());
+  else
+    changed.overrides[name.toStdString()] = valueFromText(text);
+  if (changed.overrides == e->overrides) return;
+  try {
+    session_->execute(edit::editElement(path_, elementId_, changed));
+  } catch (const std::exception& error) {
+    Q_EMIT message(QString::fromStdString(error.what()));
+    if (const model::Element* now = element()) fillOverrides(*now);
+  }
+}
+
+void PropertiesPanel::showIssue() {
+  // The first invalid field's or override's message below the form.
+  QString first;
+  for (const auto& [k, f] : fields_)
+    if (first.isEmpty()) first = f->property("problem").toString();
+  for (int r = 0; overrides_ && r < overrides_->rowCount() && first.isEmpty(); ++r)
+    first = overrideProblem(r);
+  issue_->setText(first);
+  issue_->setVisible(!first.isEmpty());
 }
 
 void PropertiesPanel::refresh() {
@@ -150,6 +268,17 @@ void PropertiesPanel::refresh() {
   }
   for (auto& [key, edit] : fields_)
     if (!edit->hasFocus()) edit->setText(currentText(*e, key));
+  // The overrides table, unless a cell is being edited or holds refused text.
+  QWidget* focus = QApplication::focusWidget();
+  const bool editing =
+      overrides_ && focus && focus != overrides_ && overrides_->isAncestorOf(focus);
+  if (overrides_ && !editing) {
+    bool refused = false;
+    for (int r = 0; r < overrides_->rowCount(); ++r)
+      refused =
+          refused || (static_cast<size_t>(r) < parameters_.size() && !overrideProblem(r).isEmpty());
+    if (!refused) fillOverrides(*e);
+  }
 }
 
 QString PropertiesPanel::problemOf(const model::Element& e, const QString& key,
@@ -207,11 +336,7 @@ bool PropertiesPanel::validate(const QString& key) {
   edit->setProperty("problem", problem);
   edit->setStyleSheet(problem.isEmpty() ? QString() : QString(kInvalidStyle));
   edit->setToolTip(problem);
-  QString first;
-  for (const auto& [k, f] : fields_)
-    if (first.isEmpty()) first = f->property("problem").toString();
-  issue_->setText(first);
-  issue_->setVisible(!first.isEmpty());
+  showIssue();
   return problem.isEmpty();
 }
 

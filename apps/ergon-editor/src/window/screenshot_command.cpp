@@ -40,8 +40,10 @@ int runScreenshotCommand(const QString& png, const QString& file, QTextStream& e
   if (!window.startRun(defaultRunParameters(window.currentSession()->document()))) return 1;
   loop.exec();
 
-  // The plots in front, laid out and painted, then the grab.
+  // The plots and the variables of the run's build in front, laid out and painted, then the
+  // grab.
   for (QDockWidget* d : window.findChildren<QDockWidget*>()) {
+    if (d->objectName() == "variablesDock") d->raise();
     if (d->objectName() != "plotsDock") continue;
     d->raise();
     window.resizeDocks({d}, {window.height() * 2 / 5}, Qt::Vertical);
