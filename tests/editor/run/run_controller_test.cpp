@@ -24,6 +24,22 @@ namespace {
 
 using Result = std::shared_ptr<const sim::SimulationResult>;
 
+// A run of a model of models/ by a controller of its own, its signals recorded; `params`
+// start from the model's run settings.
+struct ModelRun {
+  std::string file;
+  model::Component document;
+  RunController controller;
+  QSignalSpy finished{&controller, &RunController::finished};
+  QSignalSpy messages{&controller, &RunController::message};
+  RunParameters params;
+  explicit ModelRun(const char* model)
+      : file(test::modelPath(model)),
+        document(model::loadComponentFile(file)),
+        params(defaultRunParameters(document)) {}
+  bool start() { return controller.start(document, QString::fromStdString(file), params); }
+};
+
 // Why a coupled run cannot be tested here (null when it can).
 const char* visualizerMissing(const sim::VisualLaunch& launch) {
   if (!QFileInfo(QString::fromStdString(launch.program)).isExecutable())
@@ -306,17 +322,12 @@ class RunControllerTest : public QObject {
 
   // The 3D view asked for on a model without an IPC block: said, and the run goes on.
   void visualWithoutIpcBlock() {
-    const std::string file = test::modelPath("examples/mass-spring-damper.bgm");
-    const model::Component document = model::loadComponentFile(file);
-    RunController controller;
-    QSignalSpy finished(&controller, &RunController::finished);
-    QSignalSpy messages(&controller, &RunController::message);
-    RunParameters params = defaultRunParameters(document);
-    params.visual = true;
-    QVERIFY(controller.start(document, QString::fromStdString(file), params));
-    QVERIFY(finished.wait(kRunTimeoutMs));
-    QVERIFY(anyContains(texts(messages), "no ipc block"));
-    QCOMPARE(finished.front().at(0).value<Result>()->run.status, solver::RunStatus::Finished);
+    ModelRun r("examples/mass-spring-damper.bgm");
+    r.params.visual = true;
+    QVERIFY(r.start());
+    QVERIFY(r.finished.wait(kRunTimeoutMs));
+    QVERIFY(anyContains(texts(r.messages), "no ipc block"));
+    QCOMPARE(r.finished.front().at(0).value<Result>()->run.status, solver::RunStatus::Finished);
   }
 
   // The robot coupled to ergon-visual: the visual model's tip (pxv, pyv, pzv, returned over
@@ -327,18 +338,14 @@ class RunControllerTest : public QObject {
     if (const char* why = visualizerMissing(launch)) QSKIP(why);
     QVERIFY(launch.offscreen);  // the tests run on the offscreen platform
 
-    const std::string file = test::modelPath("robot-rrp/robot.bgm");
-    const model::Component document = model::loadComponentFile(file);
-    RunController controller;
-    QSignalSpy finished(&controller, &RunController::finished);
-    QSignalSpy messages(&controller, &RunController::message);
-    RunParameters params = defaultRunParameters(document);
-    params.tEnd = 0.5;
-    params.visual = true;
-    QVERIFY(controller.start(document, QString::fromStdString(file), params));
-    QVERIFY(finished.wait(kRunTimeoutMs));
-    const Result coupled = finished.front().at(0).value<Result>();
-    QVERIFY2(!anyContains(texts(messages), "without it"), qPrintable(texts(messages).join('\n')));
+    ModelRun r("robot-rrp/robot.bgm");
+    r.params.tEnd = 0.5;
+    r.params.visual = true;
+    QVERIFY(r.start());
+    QVERIFY(r.finished.wait(kRunTimeoutMs));
+    const Result coupled = r.finished.front().at(0).value<Result>();
+    QVERIFY2(!anyContains(texts(r.messages), "without it"),
+             qPrintable(texts(r.messages).join('\n')));
     QCOMPARE(coupled->run.status, solver::RunStatus::Finished);
     QCOMPARE(coupled->table.rows.size(), size_t{51});
     double worst = 0.0;
@@ -353,10 +360,10 @@ class RunControllerTest : public QObject {
     QVERIFY(worst < 1e-6);
 
     // The same run without the 3D view: no visual columns.
-    params.visual = false;
-    QVERIFY(controller.start(document, QString::fromStdString(file), params));
-    QVERIFY(finished.wait(kRunTimeoutMs));
-    const Result alone = finished.at(1).at(0).value<Result>();
+    r.params.visual = false;
+    QVERIFY(r.start());
+    QVERIFY(r.finished.wait(kRunTimeoutMs));
+    const Result alone = r.finished.at(1).at(0).value<Result>();
     QVERIFY(column(alone->table, "pxv").empty());
     QVERIFY(!column(alone->table, "px").empty());
   }
@@ -368,36 +375,32 @@ class RunControllerTest : public QObject {
   void visualizerAndSpeed() {
     const sim::VisualLaunch launch = editorVisualLaunch();
     if (const char* why = visualizerMissing(launch)) QSKIP(why);
-    const std::string file = test::modelPath("robot-rrp/robot.bgm");
-    const model::Component document = model::loadComponentFile(file);
-    RunController controller;
-    QSignalSpy finished(&controller, &RunController::finished);
-    QSignalSpy messages(&controller, &RunController::message);
-    RunParameters params = defaultRunParameters(document);
-    QCOMPARE(params.speed, 0.0);  // offscreen: as fast as possible by default
-    params.tEnd = 0.5;
-    params.visual = true;
-    params.visualizer = QString::fromStdString(launch.program);
-    params.speed = 1.0;
+    ModelRun r("robot-rrp/robot.bgm");
+    QCOMPARE(r.params.speed, 0.0);  // offscreen: as fast as possible by default
+    r.params.tEnd = 0.5;
+    r.params.visual = true;
+    r.params.visualizer = QString::fromStdString(launch.program);
+    r.params.speed = 1.0;
     QElapsedTimer clock;
     clock.start();
-    QVERIFY(controller.start(document, QString::fromStdString(file), params));
-    QVERIFY(finished.wait(kRunTimeoutMs));
+    QVERIFY(r.start());
+    QVERIFY(r.finished.wait(kRunTimeoutMs));
     const double paced = clock.elapsed() / 1000.0;
     qInfo("[measured] 0.5 s of model time at 1x: %.3f s", paced);
-    QVERIFY2(anyContains(texts(messages), "paced at 1x real time"),
-             qPrintable(texts(messages).join('\n')));
-    QCOMPARE(finished.front().at(0).value<Result>()->run.status, solver::RunStatus::Finished);
-    QVERIFY(!column(finished.front().at(0).value<Result>()->table, "pxv").empty());
+    QVERIFY2(anyContains(texts(r.messages), "paced at 1x real time"),
+             qPrintable(texts(r.messages).join('\n')));
+    QCOMPARE(r.finished.front().at(0).value<Result>()->run.status, solver::RunStatus::Finished);
+    QVERIFY(!column(r.finished.front().at(0).value<Result>()->table, "pxv").empty());
     QVERIFY(paced >= 0.45);
 
     // A program that is not there: named, and the run goes on.
-    messages.clear();
-    params.visualizer = "/nonexistent/ergon-peer";
-    QVERIFY(controller.start(document, QString::fromStdString(file), params));
-    QVERIFY(finished.wait(kRunTimeoutMs));
-    QVERIFY2(anyContains(texts(messages), "ergon-peer"), qPrintable(texts(messages).join('\n')));
-    QCOMPARE(finished.at(1).at(0).value<Result>()->run.status, solver::RunStatus::Finished);
+    r.messages.clear();
+    r.params.visualizer = "/nonexistent/ergon-peer";
+    QVERIFY(r.start());
+    QVERIFY(r.finished.wait(kRunTimeoutMs));
+    QVERIFY2(anyContains(texts(r.messages), "ergon-peer"),
+             qPrintable(texts(r.messages).join('\n')));
+    QCOMPARE(r.finished.at(1).at(0).value<Result>()->run.status, solver::RunStatus::Finished);
   }
 
   // Destroying a controller mid-run cancels and joins its worker.

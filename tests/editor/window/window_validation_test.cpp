@@ -24,9 +24,8 @@ class WindowValidationTest : public QObject {
 
   // "1/(k" for the spring's C: refused inline at character 5, no step; "1/(2*k)": one step.
   void invalidExpressionRefusedInline() {
-    QTemporaryDir dir;
-    MainWindow window(test::quietOptions(dir.filePath("recovery")));
-    window.show();
+    test::QuietWindow w;
+    MainWindow& window = w.window;
     QVERIFY2(window.openFile(test::massSpringDamperExample()), qPrintable(window.lastError()));
     edit::Session& session = *window.currentSession();
     window.currentView()->selectElement("spring");
@@ -68,9 +67,8 @@ class WindowValidationTest : public QObject {
 
   // A taken id, a negative size and malformed overrides: each refused inline, no step.
   void idsSizesAndInputs() {
-    QTemporaryDir dir;
-    MainWindow window(test::quietOptions(dir.filePath("recovery")));
-    window.show();
+    test::QuietWindow w;
+    MainWindow& window = w.window;
     QVERIFY2(window.openFile(test::massSpringDamperExample()), qPrintable(window.lastError()));
     edit::Session& session = *window.currentSession();
     window.currentView()->selectElement("spring");

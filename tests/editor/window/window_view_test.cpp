@@ -56,10 +56,8 @@ class WindowViewTest : public QObject {
 
   // Ctrl+A on the canvas: the five elements and four bonds of the mass-spring-damper.
   void selectAllWithCtrlA() {
-    QTemporaryDir dir;
-    MainWindow window(test::quietOptions(dir.filePath("recovery")));
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    test::QuietWindow w;
+    MainWindow& window = w.window;
     QVERIFY(window.openFile(test::massSpringDamperExample()));
     DiagramView* view = window.currentView();
     view->setFocus();
