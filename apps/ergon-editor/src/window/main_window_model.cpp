@@ -393,7 +393,10 @@ bool MainWindow::selectNamedElement(const QString& message) {
 }
 
 void MainWindow::markProblems(const OpenDocument* document, DiagramView* only) {
-  if (!document) return;
+  // Only a document still open (a message may name one that was closed meanwhile).
+  if (std::none_of(documents_.begin(), documents_.end(),
+                   [document](const auto& d) { return d.get() == document; }))
+    return;
   const QStringList problems = messages_->problems(document);
   const edit::Session& session = *document->session;
   auto mark = [&](DiagramView* v) {
