@@ -1,4 +1,4 @@
-foreach(app ergon ergon-visual ergon-editor)
+foreach(app ergon ergon-sweep-mpi ergon-visual ergon-editor)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/CMakeLists.txt)
     add_subdirectory(${app})
   endif()

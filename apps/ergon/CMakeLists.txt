@@ -1,11 +1,16 @@
+# The command-line parsing and the sweep's set-up, shared by ergon and ergon-sweep-mpi.
+add_library(ergon_cli STATIC command_line.cpp command_sweep.cpp)
+target_include_directories(ergon_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ergon_cli PUBLIC Ergon::sweep PRIVATE Ergon::warnings)
+
 add_executable(ergon
   main.cpp
-  command_line.cpp
   command_run.cpp
+  command_compare.cpp
   command_equations.cpp
   command_check.cpp
   command_format.cpp
   command_parts.cpp
   ${PROJECT_SOURCE_DIR}/libs/geometry/cli/command_massprops.cpp)
 target_include_directories(ergon PRIVATE ${PROJECT_SOURCE_DIR}/libs/geometry/cli)
-target_link_libraries(ergon PRIVATE Ergon::sim Ergon::geometry Ergon::warnings)
+target_link_libraries(ergon PRIVATE ergon_cli Ergon::geometry Ergon::warnings)

@@ -1,24 +1,14 @@
 #include "command_line.h"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-
 #include "ergon/base/error.h"
 #include "ergon/sim/paced_exchange.h"
+#include "ergon/sweep/sweep_plan.h"
 
 namespace ergon::cli {
 
 namespace {
 
-double parseNumber(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  errno = 0;
-  double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-    throw InputError(option + ": \"" + text + "\" is not a number");
-  return v;
-}
+using sweep::parseNumber;
 
 // The pacing speed of --speed: "max" (0, as fast as possible) or a number in
 // [kMinSpeed, kMaxSpeed] model seconds per wall second.
@@ -28,6 +18,20 @@ double parseSpeed(const std::string& text) {
   if (v < sim::kMinSpeed || v > sim::kMaxSpeed)
     throw InputError("--speed \"" + text + "\": give a factor from 0.1 to 10, or max");
   return v;
+}
+
+// The options of ergon sweep that go together.
+void checkSweepOptions(const CommandLine& cl) {
+  if (cl.out.empty()) throw InputError("ergon sweep needs --out DIR (the sweep's directory)");
+  if (cl.vary.empty() && cl.sample.empty())
+    throw InputError("ergon sweep needs --vary NAME=A:B:N or --sample NAME=uniform(A,B) ...");
+  if (!cl.vary.empty() && !cl.sample.empty())
+    throw InputError(
+        "ergon sweep: --vary (a grid) and --sample (drawn values) do not go "
+        "together; use one or the other");
+  if (!cl.sample.empty() && !cl.runs) throw InputError("ergon sweep: --sample needs --runs N");
+  if ((cl.runs || cl.seed) && cl.sample.empty())
+    throw InputError("ergon sweep: --runs and --seed go with --sample");
 }
 
 }  // namespace
@@ -57,6 +61,34 @@ std::string helpText(const std::string& command) {
            "(SCRIPT --pipe DIR [--mesh-root ROOT] [--offscreen] ...; docs/protocol.md). If the\n"
            "visualizer dies or stops answering, the run goes on and those columns are empty\n"
            "from then on; a reply it gets wrong leaves that sample's columns empty.\n";
+  if (command == "sweep")
+    return "usage: ergon sweep MODEL.bgm --out DIR [--vary NAME=A:B:N ...]\n"
+           "                   [--sample NAME=uniform(A,B)|normal(MU,SIGMA) ... --runs N [--seed "
+           "S]]\n"
+           "                   [--jobs K] [--resume] [--set NAME=VALUE ...] [--t-end T] [--step "
+           "H]\n"
+           "                   [--rtol R] [--atol A] [--max-step H] [--all] [--quiet]\n"
+           "Runs the model many times with other parameter values. --vary gives a grid: the\n"
+           "Cartesian product of the --varys (N values from A to B, both included; the first\n"
+           "--vary changes slowest). --sample draws --runs N runs from a generator seeded with\n"
+           "--seed (default 1): the same seed gives the same values on any number of jobs.\n"
+           "Writes DIR/runs/run-NNNNNN.csv, each what 'ergon run MODEL --set NAME=VALUE ...'\n"
+           "writes for its values, and DIR/summary.csv: one row per run (run, the values,\n"
+           "status, steps, and per column final, min and max, then the message of a run that\n"
+           "failed). A run that fails does not stop the others; the exit status is then 1.\n"
+           "--jobs K runs K at once on threads (default: the number of cores). --resume skips\n"
+           "the runs whose files are complete (after a sweep was stopped). The progress line\n"
+           "(runs done, failed, time left) is shown on stderr when it is a terminal.\n"
+           "Under MPI: mpirun -n R ergon-sweep-mpi MODEL.bgm --out DIR ... (docs/sweeps.md).\n";
+  if (command == "compare")
+    return "usage: ergon compare A.csv B.csv [--columns C1,C2,...] [--path X,Y,Z] [--json]\n"
+           "Compares two runs' CSV files at A's times within B's time range (B interpolated\n"
+           "linearly when the grids differ): per column (the named ones, or all the two have\n"
+           "in common) the maximum and the RMS of |B - A|. With --path, the three columns are\n"
+           "a path in space: the RMS and maximum distance at common times, the Hausdorff\n"
+           "distance and the discrete Frechet distance between the two sampled paths.\n"
+           "--json prints {\"columns\": {\"NAME\": {\"max\": ..., \"rms\": ...}, ...},\n"
+           "\"path\": {\"rms\": ..., \"max\": ..., \"hausdorff\": ..., \"frechet\": ...}}.\n";
   if (command == "equations")
     return "usage: ergon equations MODEL.bgm [--set NAME=VALUE ...]\n"
            "Prints the generated equations: parameters, every unknown with its hierarchical name,\n"
@@ -83,6 +115,8 @@ std::string helpText(const std::string& command) {
          "Ergon: bond-graph models to DAEs, solved with SUNDIALS IDA.\n\n"
          "Commands:\n"
          "  run MODEL.bgm        simulate and write CSV\n"
+         "  sweep MODEL.bgm      many runs over parameter values (grid or sampled)\n"
+         "  compare A.csv B.csv  differences between two runs' CSV files\n"
          "  equations MODEL.bgm  print the generated equations\n"
          "  check MODEL.bgm      validate and print the structure\n"
          "  format MODEL.bgm     rewrite a model file in canonical form\n"
@@ -103,8 +137,11 @@ CommandLine parseCommandLine(int argc, char** argv) {
     cl.command = "help";
     return cl;
   }
-  if (cl.command != "run" && cl.command != "equations" && cl.command != "check" &&
-      cl.command != "format" && cl.command != "parts" && cl.command != "help")
+  auto known = [](const std::string& c) {
+    return c == "run" || c == "sweep" || c == "compare" || c == "equations" || c == "check" ||
+           c == "format" || c == "parts";
+  };
+  if (!known(cl.command) && cl.command != "help")
     throw InputError("unknown command \"" + cl.command + "\" (try: ergon --help)");
 
   for (int i = 2; i < argc; ++i) {
@@ -144,6 +181,30 @@ CommandLine parseCommandLine(int argc, char** argv) {
       if (cl.visualizer.empty()) throw InputError("--visualizer needs a program");
     } else if (a == "--speed" && cl.command == "run") {
       cl.speed = parseSpeed(value(a));
+    } else if (a == "--vary" && cl.command == "sweep") {
+      cl.vary.push_back(value(a));
+    } else if (a == "--sample" && cl.command == "sweep") {
+      cl.sample.push_back(value(a));
+    } else if ((a == "--runs" || a == "--jobs") && cl.command == "sweep") {
+      const std::string text = value(a);
+      const double n = parseNumber(a, text);
+      if (n < 1 || n != static_cast<double>(static_cast<int>(n)))
+        throw InputError(a + " \"" + text + "\": give a whole number, 1 or more");
+      (a == "--runs" ? cl.runs : cl.jobs) = static_cast<int>(n);
+    } else if (a == "--seed" && cl.command == "sweep") {
+      const std::string text = value(a);
+      const double n = parseNumber(a, text);
+      if (n < 0 || n > 9007199254740992.0 || n != static_cast<double>(static_cast<std::int64_t>(n)))
+        throw InputError(a + " \"" + text + "\": give a whole number from 0 to 2^53");
+      cl.seed = static_cast<std::uint64_t>(n);
+    } else if (a == "--resume" && cl.command == "sweep") {
+      cl.resume = true;
+    } else if (a == "--columns" && cl.command == "compare") {
+      cl.columns = value(a);
+    } else if (a == "--path" && cl.command == "compare") {
+      cl.path = value(a);
+    } else if (a == "--json" && cl.command == "compare") {
+      cl.json = true;
     } else if (a == "--check" && cl.command == "format") {
       cl.checkOnly = true;
     } else if (a == "--quiet" || a == "-q") {
@@ -156,6 +217,8 @@ CommandLine parseCommandLine(int argc, char** argv) {
       cl.overrides[s.substr(0, eq)] = parseNumber("--set " + s.substr(0, eq), s.substr(eq + 1));
     } else if (!a.empty() && a[0] == '-') {
       throw InputError("unknown option \"" + a + "\" for ergon " + cl.command);
+    } else if (cl.command == "compare" && !cl.model.empty() && cl.second.empty()) {
+      cl.second = a;
     } else if (cl.command == "help" || cl.model.empty()) {
       if (cl.command == "help")
         cl.help = true, cl.command = a;
@@ -165,16 +228,18 @@ CommandLine parseCommandLine(int argc, char** argv) {
       throw InputError("unexpected argument \"" + a + "\" (one model at a time)");
     }
   }
-  if (cl.help && cl.command != "help" && cl.command != "run" && cl.command != "equations" &&
-      cl.command != "check" && cl.command != "format" && cl.command != "parts")
-    throw InputError("no help for \"" + cl.command + "\": commands are run, equations, check");
+  if (cl.help && cl.command != "help" && !known(cl.command))
+    throw InputError("no help for \"" + cl.command +
+                     "\": commands are run, sweep, compare, equations, check, format, parts");
   bool runOptions =
       cl.tEnd || cl.step || cl.rtol || cl.atol || cl.maxStep || !cl.out.empty() || cl.all;
   if (runOptions && (cl.command == "check" || cl.command == "equations" || cl.command == "format" ||
-                     cl.command == "parts"))
+                     cl.command == "parts" || cl.command == "compare"))
     throw InputError("ergon " + cl.command +
-                     " takes only --set; --t-end, --step, --rtol, --atol, "
-                     "--max-step, --out and --all are options of ergon run");
+                     " takes none of --t-end, --step, --rtol, --atol, "
+                     "--max-step, --out and --all: they are options of ergon run and ergon sweep");
+  if (cl.command == "compare" && !cl.overrides.empty())
+    throw InputError("ergon compare takes no --set");
   if ((cl.offscreen || cl.trail || !cl.snapshot.empty() || !cl.snapshotAt.empty() ||
        !cl.visualizer.empty() || cl.speed) &&
       !cl.visual)
@@ -184,9 +249,28 @@ CommandLine parseCommandLine(int argc, char** argv) {
   if (cl.snapshot.empty() != cl.snapshotAt.empty())
     throw InputError("ergon run: --snapshot FILE.png and --snapshot-at T,... go together");
   if (!cl.help && cl.command != "help" && cl.command != "parts" && cl.model.empty())
-    throw InputError("ergon " + cl.command + " needs a model file (ergon " + cl.command +
-                     " --help)");
+    throw InputError("ergon " + cl.command + " needs a " +
+                     (cl.command == "compare" ? "CSV file" : "model file") + " (ergon " +
+                     cl.command + " --help)");
+  if (!cl.help && cl.command == "compare" && cl.second.empty())
+    throw InputError("ergon compare needs two CSV files: ergon compare A.csv B.csv");
+  if (!cl.help && cl.command == "sweep") checkSweepOptions(cl);
   return cl;
+}
+
+sim::RunRequest runRequest(const CommandLine& cl, const dae::BuiltModel& model) {
+  // Solver settings: the model's defaults, then the command line.
+  sim::RunRequest request = sim::defaultRequest(model);
+  if (cl.tEnd) request.solver.tEnd = *cl.tEnd;
+  if (cl.step) request.solver.outputStep = *cl.step;
+  if (cl.rtol) request.solver.rtol = *cl.rtol;
+  if (cl.atol) request.solver.atol = *cl.atol;
+  if (cl.maxStep) request.solver.maxStep = *cl.maxStep;
+  request.allVariables = cl.all;
+  if (!cl.all && model.outputNames.empty())
+    throw InputError(cl.model +
+                     ": the model declares no outputs; use --all to write every variable");
+  return request;
 }
 
 dae::BuiltModel buildFromCommandLine(const CommandLine& cl) {

@@ -1,6 +1,8 @@
 #pragma once
 // Parsing of the ergon command line shared by the subcommands.
 
+#include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -8,16 +10,17 @@
 
 #include "ergon/dae/model_build.h"
 #include "ergon/sim/simulation.h"
+#include "ergon/sweep/thread_sweep.h"
 
 namespace ergon::cli {
 
 /// Options common to the subcommands; each takes what it needs.
 struct CommandLine {
-  std::string command;  ///< run, equations, check, help
-  std::string model;    ///< MODEL.bgm (parts: the output directory)
+  std::string command;  ///< run, sweep, compare, equations, check, format, parts, help
+  std::string model;    ///< MODEL.bgm (parts: the output directory; compare: A.csv)
   std::optional<double> tEnd, step, rtol, atol, maxStep;
   std::map<std::string, double> overrides;
-  std::string out;   ///< --out FILE.csv
+  std::string out;   ///< --out FILE.csv (sweep: the directory)
   bool all = false;  ///< --all
   bool help = false;
   bool quiet = false;
@@ -31,6 +34,18 @@ struct CommandLine {
   /// run --speed F|max (with --visual) [model s per wall s]: 0.1..10, 0 for "max" (as fast as
   /// possible); unset: real time (1) when a window is shown, else as fast as possible.
   std::optional<double> speed;
+  // sweep
+  std::vector<std::string> vary;      ///< --vary NAME=A:B:N, in order
+  std::vector<std::string> sample;    ///< --sample NAME=uniform(A,B)|normal(MU,SIGMA), in order
+  std::optional<int> runs;            ///< --runs N (with --sample)
+  std::optional<std::uint64_t> seed;  ///< --seed S (with --sample; default 1)
+  std::optional<int> jobs;            ///< --jobs K (default: the number of cores)
+  bool resume = false;                ///< --resume
+  // compare
+  std::string second;   ///< B.csv
+  std::string columns;  ///< --columns C1,C2,...
+  std::string path;     ///< --path X,Y,Z
+  bool json = false;    ///< --json
 };
 
 /// Parses argv; throws InputError naming the offending argument.
@@ -42,11 +57,28 @@ std::string helpText(const std::string& command);
 /// Builds the model named on the command line with its --set overrides.
 dae::BuiltModel buildFromCommandLine(const CommandLine& cl);
 
+/// The run request of ergon run (and of each run of ergon sweep): the model's run settings,
+/// then --t-end, --step, --rtol, --atol, --max-step and --all. Throws InputError when there
+/// is nothing to write (no declared outputs and no --all).
+sim::RunRequest runRequest(const CommandLine& cl, const dae::BuiltModel& model);
+
+/// The sweep the command line asks for (--vary or --sample, each run's request as ergon run's).
+/// Throws InputError for a malformed --vary or --sample.
+sweep::SweepSetup sweepSetup(const CommandLine& cl);
+/// The sweep's progress line on stderr when it is a terminal (none with --quiet or otherwise).
+std::function<void(const sweep::SweepProgress&)> sweepProgressLine(const CommandLine& cl);
+/// The last line of a sweep ("N runs, F failed`detail`; DIR/summary.csv") unless --quiet; the
+/// exit status: 1 when a run failed.
+int sweepEnd(const CommandLine& cl, const sweep::Sweep& sweep, const sweep::SweepDirectory& dir,
+             const std::vector<std::string>& rows, const std::string& detail);
+
 /// `argv0` locates ergon-visual beside the program for --visual.
 int runCommand(const CommandLine& cl, const char* argv0);
 int equationsCommand(const CommandLine& cl);
 int checkCommand(const CommandLine& cl);
 int formatCommand(const CommandLine& cl);
 int partsCommand(const CommandLine& cl);
+int sweepCommand(const CommandLine& cl);
+int compareCommand(const CommandLine& cl);
 
 }  // namespace ergon::cli

@@ -30,17 +30,7 @@ extern "C" void onInterrupt(int) {
 int runCommand(const CommandLine& cl, const char* argv0) {
   dae::BuiltModel model = buildFromCommandLine(cl);
 
-  // Solver settings: the model's defaults, then the command line.
-  sim::RunRequest request = sim::defaultRequest(model);
-  if (cl.tEnd) request.solver.tEnd = *cl.tEnd;
-  if (cl.step) request.solver.outputStep = *cl.step;
-  if (cl.rtol) request.solver.rtol = *cl.rtol;
-  if (cl.atol) request.solver.atol = *cl.atol;
-  if (cl.maxStep) request.solver.maxStep = *cl.maxStep;
-  request.allVariables = cl.all;
-  if (!cl.all && model.outputNames.empty())
-    throw InputError(cl.model +
-                     ": the model declares no outputs; use --all to write every variable");
+  sim::RunRequest request = runRequest(cl, model);
 
   // --visual: ergon-visual is the peer of every ipc block that names a script.
   // --visualizer names another program that speaks docs/protocol.md. The exchanges are paced

@@ -1,4 +1,5 @@
-// ergon: the command-line front end (run, equations, check). Links neither Qt nor VTK.
+// ergon: the command-line front end (run, sweep, compare, equations, check, ...). Links neither Qt
+// nor VTK.
 
 #include <cstdio>
 #include <exception>
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (cl.command == "run") return runCommand(cl, argv[0]);
+    if (cl.command == "sweep") return sweepCommand(cl);
+    if (cl.command == "compare") return compareCommand(cl);
     if (cl.command == "equations") return equationsCommand(cl);
     if (cl.command == "check") return checkCommand(cl);
     if (cl.command == "format") return formatCommand(cl);

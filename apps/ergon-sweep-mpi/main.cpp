@@ -1,0 +1,178 @@
+// ergon-sweep-mpi: `mpirun -n R ergon-sweep-mpi MODEL.bgm --out DIR ...` runs ergon sweep over
+// R ranks. Rank 0 hands out the runs one at a time to the ranks that ask (dynamic scheduling)
+// and writes every file; ranks 1..R-1 run them (each a build and a run, as ergon sweep's
+// threads do) and send back the summary line and the CSV. With one rank it is ergon sweep.
+
+#include <mpi.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "command_line.h"
+#include "ergon/base/error.h"
+
+namespace {
+
+using namespace ergon;
+
+constexpr int kTagResult = 1;  ///< worker -> rank 0: a run's result (or, first, none)
+constexpr int kTagWork = 2;    ///< rank 0 -> worker: the index of the next run, -1 to stop
+
+// A run's result as bytes: index, whether it has a CSV, the lengths, then the row and the CSV.
+struct ResultHeader {
+  std::int32_t index;
+  std::int32_t hasCsv;
+  std::uint64_t rowSize;
+  std::uint64_t csvSize;
+};
+
+std::string packResult(const sweep::RunRecord& record, const std::string& row) {
+  ResultHeader h{record.index, record.hasCsv ? 1 : 0, row.size(), record.csv.size()};
+  std::string bytes(sizeof h, '\0');
+  std::memcpy(bytes.data(), &h, sizeof h);
+  return bytes + row + record.csv;
+}
+
+// A result back into a record (index, CSV) and its row.
+void unpackResult(const std::vector<char>& bytes, sweep::RunRecord& record, std::string& row) {
+  ResultHeader h{};
+  ERGON_ASSERT(bytes.size() >= sizeof h);
+  std::memcpy(&h, bytes.data(), sizeof h);
+  ERGON_ASSERT(bytes.size() == sizeof h + h.rowSize + h.csvSize);
+  record.index = h.index;
+  record.hasCsv = h.hasCsv != 0;
+  row.assign(bytes.data() + sizeof h, h.rowSize);
+  record.csv.assign(bytes.data() + sizeof h + h.rowSize, h.csvSize);
+}
+
+double seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Rank 0: hands out the runs and writes what comes back.
+int coordinate(const cli::CommandLine& cl, const sweep::Sweep& sweep,
+               const sweep::SweepDirectory& dir, int ranks) {
+  sweep::SweepStart start = sweep::sweepStart(sweep, dir, cl.resume);
+  sweep::ProgressCounter counter(sweep.runCount(), start.skipped, start.skippedFailed);
+  const auto progress = cli::sweepProgressLine(cl);
+  if (progress) progress(counter.state());
+  size_t next = 0;
+  int working = ranks - 1;
+  double busy = 0.0;  // rank 0's time for the runs it dispatched and wrote [s]
+  std::vector<char> bytes;
+  while (working > 0) {
+    MPI_Status status;
+    MPI_Probe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &status);
+    int size = 0;
+    MPI_Get_count(&status, MPI_CHAR, &size);
+    bytes.resize(static_cast<size_t>(size));
+    MPI_Recv(bytes.data(), size, MPI_CHAR, status.MPI_SOURCE, kTagResult, MPI_COMM_WORLD,
+             MPI_STATUS_IGNORE);
+    const double t0 = seconds();
+    // The worker's next run first, so that it works while this one is written.
+    const std::int32_t work = next < start.todo.size() ? start.todo[next++] : -1;
+    MPI_Send(&work, 1, MPI_INT32_T, status.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
+    if (work < 0) --working;
+    if (!bytes.empty()) {
+      sweep::RunRecord record;
+      std::string row;
+      unpackResult(bytes, record, row);
+      dir.write(record, row);
+      const sweep::SweepProgress p = counter.add(sweep::rowFailed(sweep, record.index, row));
+      start.rows[static_cast<size_t>(record.index)] = std::move(row);
+      if (progress) progress(p);
+    }
+    busy += seconds() - t0;
+  }
+  dir.writeSummary(sweep::summaryText(sweep, start.rows));
+  char detail[128];
+  const size_t made = start.todo.size();
+  std::snprintf(detail, sizeof detail, " on %d ranks (rank 0: %.3g ms per run)", ranks,
+                made ? 1e3 * busy / static_cast<double>(made) : 0.0);
+  return cli::sweepEnd(cl, sweep, dir, start.rows, detail);
+}
+
+// Ranks 1..R-1: ask for runs until there are none.
+void work(const sweep::Sweep& sweep) {
+  std::string result;  // nothing the first time: just asking
+  for (;;) {
+    MPI_Send(result.data(), static_cast<int>(result.size()), MPI_CHAR, 0, kTagResult,
+             MPI_COMM_WORLD);
+    std::int32_t index = -1;
+    MPI_Recv(&index, 1, MPI_INT32_T, 0, kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (index < 0) return;
+    const sweep::RunRecord record = sweep.run(index);
+    result = packResult(record, sweep.summaryRow(record));
+  }
+}
+
+// Every rank sets up the sweep; if any cannot (the same bad input everywhere, or rank 0's
+// directory), all stop: rank 0 says why, or a rank that failed where rank 0 did not.
+int sweepOnRanks(int argc, char** argv, int rank, int ranks) {
+  std::vector<char*> args = {argv[0], const_cast<char*>("sweep")};
+  args.insert(args.end(), argv + 1, argv + argc);
+  std::string error;
+  int code = 2;
+  cli::CommandLine cl;
+  std::unique_ptr<sweep::Sweep> sweep;
+  std::unique_ptr<sweep::SweepDirectory> dir;
+  try {
+    cl = cli::parseCommandLine(static_cast<int>(args.size()), args.data());
+    if (cl.help || cl.command == "help") {
+      if (rank == 0) std::cout << cli::helpText("sweep");
+      return 0;
+    }
+    sweep = std::make_unique<sweep::Sweep>(cli::sweepSetup(cl));
+    if (rank == 0) dir = std::make_unique<sweep::SweepDirectory>(cl.out);
+  } catch (const InternalError& e) {
+    error = std::string(e.what()) + " (this is a bug in Ergon)";
+    code = 3;
+  } catch (const Error& e) {
+    error = e.what();
+  }
+  int ok = error.empty() ? 1 : 0, allOk = 0, rank0Ok = ok;
+  MPI_Allreduce(&ok, &allOk, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  MPI_Bcast(&rank0Ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (!allOk) {
+    if (!ok && (rank == 0 || rank0Ok))
+      std::cerr << "ergon-sweep-mpi: " << (rank ? "rank " + std::to_string(rank) + ": " : "")
+                << error << "\n";
+    return ok ? 2 : code;
+  }
+  if (ranks == 1)
+    return cli::sweepEnd(
+        cl, *sweep, *dir,
+        sweep::runOnThreads(*sweep, *dir, 1, cl.resume, cli::sweepProgressLine(cl)), "");
+  if (rank == 0) return coordinate(cl, *sweep, *dir, ranks);
+  work(*sweep);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  int status = 0;
+  try {
+    status = sweepOnRanks(argc, argv, rank, ranks);
+  } catch (const std::exception& e) {
+    // A file rank 0 cannot write, or a defect: nothing sensible goes on.
+    std::cerr << "ergon-sweep-mpi: rank " << rank << ": " << e.what() << "\n";
+    MPI_Abort(MPI_COMM_WORLD, 2);
+  }
+  // Every rank's status to rank 0, which exits with the worst.
+  int worst = 0;
+  MPI_Reduce(&status, &worst, 1, MPI_INT, MPI_MAX, 0, MPI_COMM_WORLD);
+  MPI_Finalize();
+  return rank == 0 ? worst : 0;
+}

@@ -1,0 +1,58 @@
+// ergon sweep: many runs of one model over parameter values, on threads.
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include "command_line.h"
+
+namespace ergon::cli {
+
+sweep::SweepSetup sweepSetup(const CommandLine& cl) {
+  sweep::SweepSetup setup;
+  setup.modelFile = cl.model;
+  setup.overrides = cl.overrides;
+  if (!cl.vary.empty()) {
+    std::vector<sweep::Variation> variations;
+    for (const auto& v : cl.vary)
+      variations.push_back(sweep::parseVariation(v));
+    setup.plan = sweep::gridPlan(variations);
+  } else {
+    std::vector<sweep::Sampling> samplings;
+    for (const auto& s : cl.sample)
+      samplings.push_back(sweep::parseSampling(s));
+    setup.plan = sweep::samplePlan(samplings, cl.runs.value_or(0), cl.seed.value_or(1));
+  }
+  setup.request = [cl](const dae::BuiltModel& model) { return runRequest(cl, model); };
+  return setup;
+}
+
+std::function<void(const sweep::SweepProgress&)> sweepProgressLine(const CommandLine& cl) {
+  if (cl.quiet || !isatty(STDERR_FILENO)) return {};
+  return [](const sweep::SweepProgress& p) {
+    std::fprintf(stderr, "\rergon sweep: %-60s", sweep::progressText(p).c_str());
+    if (p.done == p.total) std::fprintf(stderr, "\r%80s\r", "");
+  };
+}
+
+int sweepEnd(const CommandLine& cl, const sweep::Sweep& sweep, const sweep::SweepDirectory& dir,
+             const std::vector<std::string>& rows, const std::string& detail) {
+  const int failed = sweep::failedCount(sweep, rows);
+  if (!cl.quiet)
+    std::cerr << "ergon sweep: " << sweep.runCount() << " runs, " << failed << " failed" << detail
+              << "; " << dir.summaryFile() << "\n";
+  return failed ? 1 : 0;
+}
+
+int sweepCommand(const CommandLine& cl) {
+  const sweep::Sweep sweep(sweepSetup(cl));
+  const sweep::SweepDirectory dir(cl.out);
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const std::vector<std::string> rows =
+      sweep::runOnThreads(sweep, dir, cl.jobs.value_or(cores), cl.resume, sweepProgressLine(cl));
+  return sweepEnd(cl, sweep, dir, rows, "");
+}
+
+}  // namespace ergon::cli

@@ -1,0 +1,68 @@
+#pragma once
+// One sweep: a model file, the values of its runs, and how each run is set up. A run is what
+// `ergon run MODEL --set NAME=VALUE ...` does for its values, its CSV in memory.
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ergon/dae/model_build.h"
+#include "ergon/sim/simulation.h"
+#include "ergon/sweep/sweep_plan.h"
+
+namespace ergon::sweep {
+
+/// The run request for a built model (solver settings and columns, as ergon run makes it).
+using RequestMaker = std::function<sim::RunRequest(const dae::BuiltModel& model)>;
+
+struct SweepSetup {
+  std::string modelFile;
+  std::map<std::string, double> overrides;  ///< --set, the same in every run
+  SweepPlan plan;
+  RequestMaker request;
+};
+
+/// What one run gave: its status, its statistics per column and its CSV.
+struct RunRecord {
+  int index = 0;        ///< 0-based; the run's number is index + 1
+  std::string status;   ///< ok, failed, cancelled (the solver's), error (refused or not built)
+  std::string message;  ///< why it failed ("" when ok)
+  long steps = 0;       ///< solver steps
+  std::size_t rows = 0;
+  /// Per column after t: the last value, the smallest and the largest (NaN when none).
+  std::vector<double> finals, mins, maxs;
+  bool hasCsv = false;  ///< false when the run was refused before it ran (no file)
+  std::string csv;      ///< byte for byte what ergon run writes for these values
+};
+
+/// A sweep ready to run: the model is built once with the common overrides to check the
+/// varied names and to fix the columns every run must have.
+class Sweep {
+ public:
+  /// Throws InputError naming the model, or a varied name the model has no parameter for.
+  explicit Sweep(SweepSetup setup);
+
+  int runCount() const { return static_cast<int>(setup_.plan.values.size()); }
+  const SweepPlan& plan() const { return setup_.plan; }
+  /// The run's columns after t (the model's declared outputs, or every variable).
+  const std::vector<std::string>& columns() const { return columns_; }
+
+  /// Runs run `index`. Never throws for the run's own trouble (a value the model refuses, a
+  /// failing solver, columns that differ from the others'): that is the record's status.
+  /// Safe to call from several threads at once.
+  RunRecord run(int index) const;
+
+  /// "run,<names>,status,steps,<column>_final,<column>_min,<column>_max,...,message\n".
+  std::string summaryHeader() const;
+  /// The summary line of a run (numbers in their shortest exact text, the message quoted).
+  std::string summaryRow(const RunRecord& record) const;
+  /// The start of run `index`'s summary line: its number and values ("3,0.5,2,").
+  std::string rowPrefix(int index) const;
+
+ private:
+  SweepSetup setup_;
+  std::vector<std::string> columns_;
+};
+
+}  // namespace ergon::sweep

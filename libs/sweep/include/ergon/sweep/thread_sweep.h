@@ -1,0 +1,66 @@
+#pragma once
+// Running a sweep's runs on threads, writing their files as they finish.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ergon/sweep/sweep.h"
+#include "ergon/sweep/sweep_directory.h"
+
+namespace ergon::sweep {
+
+/// Where a sweep stands, for a progress line.
+struct SweepProgress {
+  int done = 0;    ///< runs complete (skipped ones included)
+  int failed = 0;  ///< of those, not ok
+  int total = 0;
+  double elapsed = 0.0;   ///< [s] since the sweep started
+  double remaining = -1;  ///< [s] estimated from the runs made so far; -1 before the first
+};
+
+/// Counts runs and estimates the time left from the rate of the runs made in this process.
+class ProgressCounter {
+ public:
+  ProgressCounter(int total, int skipped, int skippedFailed);
+  /// Counts one more run; returns the new state.
+  SweepProgress add(bool failed);
+  SweepProgress state() const;
+
+ private:
+  SweepProgress progress_;
+  int skipped_ = 0;
+  double start_ = 0.0;
+};
+
+/// The progress line: "12/100 runs, 1 failed, about 34 s left".
+std::string progressText(const SweepProgress& progress);
+
+/// Whether a summary line is of a run that did not end ok (its status field).
+bool rowFailed(const Sweep& sweep, int index, const std::string& row);
+
+/// What is left to run: with --resume, the runs whose files are complete are read back.
+struct SweepStart {
+  std::vector<std::string> rows;  ///< by run index; the complete runs' lines, "" for the others
+  std::vector<int> todo;          ///< the indices still to run, in order
+  int skipped = 0, skippedFailed = 0;
+};
+/// The start of a sweep in `dir` (every run to do unless `resume`). Throws InputError when
+/// `dir` holds another sweep's runs.
+SweepStart sweepStart(const Sweep& sweep, const SweepDirectory& dir, bool resume);
+
+/// Runs every run of `sweep` on `jobs` threads (taken in order as threads come free), writing
+/// each into `dir` as it ends; with `resume`, runs whose files are complete are skipped.
+/// Returns the summary lines in run order (written to summary.csv as well). `progress` is
+/// called (under a lock) after each run.
+std::vector<std::string> runOnThreads(const Sweep& sweep, const SweepDirectory& dir, int jobs,
+                                      bool resume,
+                                      const std::function<void(const SweepProgress&)>& progress);
+
+/// How many of the lines (in run order) are of runs that did not end ok.
+int failedCount(const Sweep& sweep, const std::vector<std::string>& rows);
+
+/// summary.csv's text: the header, then the lines in order.
+std::string summaryText(const Sweep& sweep, const std::vector<std::string>& rows);
+
+}  // namespace ergon::sweep

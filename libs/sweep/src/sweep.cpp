@@ -1,0 +1,178 @@
+#include "ergon/sweep/sweep.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "ergon/base/error.h"
+#include "ergon/ipc/message.h"
+
+namespace ergon::sweep {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A number as a CSV field: its shortest exact text, empty for NaN.
+void appendField(std::string& out, double value) {
+  out += ',';
+  if (!std::isnan(value)) ipc::appendNumber(out, value);
+}
+
+// A text as a CSV field, quoted when it holds a comma, a quote or a line break.
+void appendText(std::string& out, const std::string& text) {
+  out += ',';
+  if (text.find_first_of(",\"\n\r") == std::string::npos) {
+    out += text;
+    return;
+  }
+  out += '"';
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c == '\n' || c == '\r' ? ' ' : c;
+  }
+  out += '"';
+}
+
+// The columns a run of `model` writes (t first), from a run cancelled before its first step.
+std::vector<std::string> runColumns(const dae::BuiltModel& model, const RequestMaker& makeRequest) {
+  sim::RunRequest request = makeRequest(model);
+  std::vector<std::string> columns;
+  request.stream.columns = [&](const std::vector<std::string>& c) { columns = c; };
+  request.stream.row = [](const std::vector<double>&) {};
+  request.keepRows = false;
+  sim::simulate(model, request, [](double, double) { return false; });
+  return columns;
+}
+
+}  // namespace
+
+Sweep::Sweep(SweepSetup setup) : setup_(std::move(setup)) {
+  dae::BuildOptions options;
+  options.overrides = setup_.overrides;
+  const dae::BuiltModel model = dae::buildModel(setup_.modelFile, options);
+  // Every varied name is a scalar parameter of the model.
+  for (const auto& name : setup_.plan.names) {
+    if (model.flat.parameters.count(name)) continue;
+    std::string known;
+    int listed = 0;
+    for (const auto& [p, value] : model.flat.parameters)
+      if (listed++ < 12) known += (known.empty() ? "" : ", ") + p;
+    if (listed > 12) known += ", ...";
+    throw InputError(setup_.modelFile + ": no parameter \"" + name + "\" to vary" +
+                     (known.empty() ? " (the model has none)" : " (parameters: " + known + ")"));
+  }
+  columns_ = runColumns(model, setup_.request);
+  if (!columns_.empty()) columns_.erase(columns_.begin());
+}
+
+RunRecord Sweep::run(int index) const {
+  ERGON_ASSERT(index >= 0 && index < runCount());
+  RunRecord record;
+  record.index = index;
+  const size_t n = columns_.size();
+  record.finals.assign(n, kNaN);
+  record.mins.assign(n, kNaN);
+  record.maxs.assign(n, kNaN);
+  try {
+    // The model with this run's values on top of --set: what ergon run --set builds.
+    dae::BuildOptions options;
+    options.overrides = setup_.overrides;
+    const auto& values = setup_.plan.values[static_cast<size_t>(index)];
+    for (size_t k = 0; k < values.size(); ++k)
+      options.overrides[setup_.plan.names[k]] = values[k];
+    const dae::BuiltModel model = dae::buildModel(setup_.modelFile, options);
+
+    // The rows as ergon run writes them, the statistics as they come.
+    sim::RunRequest request = setup_.request(model);
+    bool sameColumns = true;
+    request.stream.columns = [&](const std::vector<std::string>& columns) {
+      sameColumns = columns.size() == n + 1 &&
+                    std::equal(columns.begin() + 1, columns.end(), columns_.begin());
+      sim::appendCsvHeader(record.csv, columns);
+    };
+    request.stream.row = [&](const std::vector<double>& row) {
+      sim::appendCsvRow(record.csv, row);
+      if (!sameColumns) return;
+      for (size_t c = 0; c < n; ++c) {
+        const double v = row[c + 1];
+        record.finals[c] = v;
+        if (std::isnan(v)) continue;
+        if (!(record.mins[c] <= v)) record.mins[c] = v;
+        if (!(record.maxs[c] >= v)) record.maxs[c] = v;
+      }
+    };
+    request.keepRows = false;
+    const sim::SimulationResult result = sim::simulate(model, request);
+    if (!sameColumns) {
+      std::string names;
+      for (const auto& name : setup_.plan.names)
+        names += (names.empty() ? "" : ", ") + name;
+      record.status = "error";
+      record.message = "the values of " + names +
+                       " change the model's columns (a parameter that changes the structure "
+                       "cannot be swept)";
+      record.csv.clear();
+      record.finals.assign(n, kNaN);
+      record.mins.assign(n, kNaN);
+      record.maxs.assign(n, kNaN);
+      return record;
+    }
+    record.hasCsv = true;
+    record.rows = result.rowCount;
+    record.steps = result.run.statistics.steps;
+    switch (result.run.status) {
+      case solver::RunStatus::Failed:
+        record.status = "failed";
+        break;
+      case solver::RunStatus::Cancelled:
+        record.status = "cancelled";
+        break;
+      default:
+        record.status = "ok";
+    }
+    record.message = result.run.message;
+  } catch (const Error& e) {
+    record.status = "error";
+    record.message = e.what();
+    record.hasCsv = false;
+    record.csv.clear();
+  }
+  return record;
+}
+
+std::string Sweep::summaryHeader() const {
+  std::string out = "run";
+  for (const auto& name : setup_.plan.names)
+    out += "," + name;
+  out += ",status,steps";
+  for (const auto& c : columns_)
+    out += "," + c + "_final," + c + "_min," + c + "_max";
+  out += ",message\n";
+  return out;
+}
+
+std::string Sweep::rowPrefix(int index) const {
+  std::string out = std::to_string(index + 1);
+  for (double v : setup_.plan.values[static_cast<size_t>(index)])
+    appendField(out, v);
+  out += ',';
+  return out;
+}
+
+std::string Sweep::summaryRow(const RunRecord& record) const {
+  std::string out = rowPrefix(record.index);
+  out += record.status;
+  out += ',';
+  if (record.hasCsv) out += std::to_string(record.steps);
+  for (size_t c = 0; c < columns_.size(); ++c) {
+    appendField(out, record.finals[c]);
+    appendField(out, record.mins[c]);
+    appendField(out, record.maxs[c]);
+  }
+  appendText(out, record.message);
+  out += '\n';
+  return out;
+}
+
+}  // namespace ergon::sweep

@@ -1,0 +1,105 @@
+// ergon-sweep-mpi under mpirun with 2 and 3 ranks (oversubscribed) writes the same files as
+// ergon sweep on threads, a failing run included; bad input stops every rank with one message.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+
+#include "ergon/base/file_io.h"
+#include "ergon_process.h"
+#include "error_checks.h"
+#include "model_run.h"
+
+namespace ergon::test {
+namespace {
+
+// Every file of a sweep directory by its path below it, with its bytes.
+std::map<std::string, std::string> filesOf(const std::string& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    if (e.is_regular_file())
+      files[std::filesystem::relative(e.path(), dir).string()] = readFile(e.path().string());
+  return files;
+}
+
+// mpirun -n `ranks` ergon-sweep-mpi ARGS (as root too), its status and output.
+ProcessResult mpiSweep(int ranks, const std::vector<std::string>& args, const TempDir& scratch) {
+  std::string command =
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+      "OMPI_MCA_rmaps_base_oversubscribe=1 "
+      "mpirun --oversubscribe -n " +
+      std::to_string(ranks) + " " + shellQuote(ERGON_BIN_DIR "/ergon-sweep-mpi");
+  for (const auto& a : args)
+    command += " " + shellQuote(a);
+  command += " </dev/null >" + shellQuote(scratch.file("mpi.out")) + " 2>" +
+             shellQuote(scratch.file("mpi.err"));
+  const int raw = std::system(command.c_str());
+  ProcessResult r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = readFile(scratch.file("mpi.out"));
+  r.err = readFile(scratch.file("mpi.err"));
+  return r;
+}
+
+TEST(ErgonSweepMpi, TwoAndThreeRanksWriteTheFilesOfAThreadSweep) {
+  TempDir dir;
+  const std::string model = modelPath("examples/mass-spring-damper.bgm");
+  // m = 0 fails: a failing run amid good ones.
+  const std::vector<std::string> sweep = {model,     "--vary",  "m=0:2:5", "--vary",
+                                          "k=1:3:3", "--t-end", "4"};
+  std::vector<std::string> threads = {"sweep"};
+  threads.insert(threads.end(), sweep.begin(), sweep.end());
+  threads.insert(threads.end(), {"--out", dir.file("threads"), "--jobs", "2", "-q"});
+  const ProcessResult t = runErgon(threads);
+  ASSERT_EQ(t.status, 1) << t.err;  // one run failed
+  const auto expected = filesOf(dir.file("threads"));
+  ASSERT_EQ(expected.size(), 31u);  // 15 rows, 15 CSVs (a failed run keeps its samples), summary
+  for (int ranks : {2, 3}) {
+    const std::string out = dir.file("mpi" + std::to_string(ranks));
+    std::vector<std::string> args = sweep;
+    args.insert(args.end(), {"--out", out});
+    const ProcessResult r = mpiSweep(ranks, args, dir);
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_TRUE(contains(r.err, "15 runs, 3 failed on " + std::to_string(ranks) + " ranks"))
+        << r.err;
+    EXPECT_TRUE(filesOf(out) == expected) << ranks << " ranks";
+  }
+}
+
+TEST(ErgonSweepMpi, SampledRobotRunsAsOnThreads) {
+  TempDir dir;
+  const std::vector<std::string> sweep = {modelPath("robot-rrp/robot.bgm"),
+                                          "--sample",
+                                          "theta2_amp=uniform(0.1,0.5)",
+                                          "--runs",
+                                          "5",
+                                          "--seed",
+                                          "5",
+                                          "--t-end",
+                                          "1"};
+  std::vector<std::string> threads = {"sweep"};
+  threads.insert(threads.end(), sweep.begin(), sweep.end());
+  threads.insert(threads.end(), {"--out", dir.file("threads"), "-q"});
+  ASSERT_EQ(runErgon(threads).status, 0);
+  std::vector<std::string> args = sweep;
+  args.insert(args.end(), {"--out", dir.file("mpi"), "-q"});
+  const ProcessResult r = mpiSweep(3, args, dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(filesOf(dir.file("mpi")) == filesOf(dir.file("threads")));
+}
+
+TEST(ErgonSweepMpi, BadInputStopsEveryRankWithOneMessage) {
+  TempDir dir;
+  const ProcessResult r = mpiSweep(
+      2,
+      {modelPath("examples/mass-spring-damper.bgm"), "--out", dir.file("s"), "--vary", "kk=1:2:2"},
+      dir);
+  EXPECT_NE(r.status, 0);
+  EXPECT_TRUE(contains(r.err, "ergon-sweep-mpi: ")) << r.err;
+  EXPECT_TRUE(contains(r.err, "no parameter \"kk\" to vary")) << r.err;
+  EXPECT_EQ(r.err.find("rank 1"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace ergon::test
