@@ -3,25 +3,14 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <map>
-
 #include "ergon/base/file_io.h"
 #include "ergon_process.h"
 #include "error_checks.h"
 #include "model_run.h"
+#include "sweep_files.h"
 
 namespace ergon::test {
 namespace {
-
-// Every file of a sweep directory by its path below it, with its bytes.
-std::map<std::string, std::string> filesOf(const std::string& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
-    if (e.is_regular_file())
-      files[std::filesystem::relative(e.path(), dir).string()] = readFile(e.path().string());
-  return files;
-}
 
 // mpirun -n `ranks` ergon-sweep-mpi ARGS (as root too), its status and output.
 ProcessResult mpiSweep(int ranks, const std::vector<std::string>& args, const TempDir& scratch) {
@@ -53,7 +42,7 @@ TEST(ErgonSweepMpi, TwoAndThreeRanksWriteTheFilesOfAThreadSweep) {
   threads.insert(threads.end(), {"--out", dir.file("threads"), "--jobs", "2", "-q"});
   const ProcessResult t = runErgon(threads);
   ASSERT_EQ(t.status, 1) << t.err;  // one run failed
-  const auto expected = filesOf(dir.file("threads"));
+  const auto expected = sweepFiles(dir.file("threads"));
   ASSERT_EQ(expected.size(), 31u);  // 15 rows, 15 CSVs (a failed run keeps its samples), summary
   for (int ranks : {2, 3}) {
     const std::string out = dir.file("mpi" + std::to_string(ranks));
@@ -63,7 +52,7 @@ TEST(ErgonSweepMpi, TwoAndThreeRanksWriteTheFilesOfAThreadSweep) {
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_TRUE(contains(r.err, "15 runs, 3 failed on " + std::to_string(ranks) + " ranks"))
         << r.err;
-    EXPECT_TRUE(filesOf(out) == expected) << ranks << " ranks";
+    EXPECT_TRUE(sweepFiles(out) == expected) << ranks << " ranks";
   }
 }
 
@@ -86,7 +75,7 @@ TEST(ErgonSweepMpi, SampledRobotRunsAsOnThreads) {
   args.insert(args.end(), {"--out", dir.file("mpi"), "-q"});
   const ProcessResult r = mpiSweep(3, args, dir);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_TRUE(filesOf(dir.file("mpi")) == filesOf(dir.file("threads")));
+  EXPECT_TRUE(sweepFiles(dir.file("mpi")) == sweepFiles(dir.file("threads")));
 }
 
 TEST(ErgonSweepMpi, BadInputStopsEveryRankWithOneMessage) {

@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "ergon/base/file_io.h"
 #include "ergon_process.h"
 #include "error_checks.h"
 #include "model_run.h"
+#include "sweep_files.h"
 
 namespace ergon::test {
 namespace {
@@ -79,11 +81,33 @@ TEST(ErgonSweep, SampledRobotRunsAreTheFilesOfErgonRunOnAnyNumberOfJobs) {
   };
   sweepWith("one", "1");
   sweepWith("two", "2");
-  for (const auto& e : std::filesystem::directory_iterator(dir.file("one/runs")))
-    EXPECT_EQ(readFile(e.path().string()),
-              readFile(dir.file("two/runs/" + e.path().filename().string())));
-  EXPECT_EQ(readFile(dir.file("one/summary.csv")), readFile(dir.file("two/summary.csv")));
+  EXPECT_TRUE(sweepFiles(dir.file("one")) == sweepFiles(dir.file("two")));
   expectRunsAsErgonRun(model, dir.file("one"), {"--t-end", "2"});
+}
+
+TEST(ErgonSweep, ResumeAfterTheSweepWasKilledHalfway) {
+  TempDir dir;
+  const std::string model = modelPath("robot-rrp/robot.bgm");
+  std::vector<std::string> args = {"sweep",  model, "--vary", "omega=0.5:1.5:10", "--t-end", "3",
+                                   "--jobs", "2",   "-q"};
+  auto withOut = [&](const std::string& out, std::vector<std::string> more) {
+    std::vector<std::string> a = args;
+    a.insert(a.end(), {"--out", dir.file(out)});
+    a.insert(a.end(), more.begin(), more.end());
+    return a;
+  };
+  ASSERT_EQ(runErgon(withOut("full", {})).status, 0);
+  // Killed (SIGKILL) at some point of the sweep: whatever it had finished is complete.
+  std::string command = "timeout -s KILL 0.6 " + shellQuote(ERGON_BIN_DIR "/ergon");
+  for (const auto& a : withOut("killed", {}))
+    command += " " + shellQuote(a);
+  std::system((command + " >/dev/null 2>&1").c_str());
+  const ProcessResult r = runErgon(withOut("killed", {"--resume"}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  // The resumed sweep has every file of the full one, byte for byte, and no temporaries.
+  const auto full = sweepFiles(dir.file("full"));
+  EXPECT_EQ(full.size(), 21u);
+  EXPECT_TRUE(full == sweepFiles(dir.file("killed")));
 }
 
 TEST(ErgonSweep, BadInputIsAMessage) {

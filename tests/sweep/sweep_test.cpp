@@ -17,6 +17,7 @@
 #include "ergon/sweep/thread_sweep.h"
 #include "error_checks.h"
 #include "model_run.h"
+#include "sweep_files.h"
 #include "temp_dir.h"
 
 namespace ergon::sweep {
@@ -51,15 +52,6 @@ sim::ResultTable tableOf(const std::string& csv, const test::TempDir& dir) {
   const std::string path = dir.file("table.csv");
   writeFileAtomically(path, csv);
   return readCsvTable(path);
-}
-
-// Every file under DIR/runs and summary.csv, by name, with its bytes.
-std::map<std::string, std::string> filesOf(const std::string& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(dir + "/runs"))
-    files[e.path().filename().string()] = readFile(e.path().string());
-  files["summary.csv"] = readFile(dir + "/summary.csv");
-  return files;
 }
 
 TEST(Sweep, EachRunFollowsTheAnalyticResponseOfItsStiffness) {
@@ -115,7 +107,7 @@ TEST(Sweep, OneAndTwoThreadsWriteTheSameFiles) {
   test::TempDir dir;
   runOnThreads(sweep, SweepDirectory(dir.file("one")), 1, false, {});
   runOnThreads(sweep, SweepDirectory(dir.file("two")), 2, false, {});
-  const auto one = filesOf(dir.file("one")), two = filesOf(dir.file("two"));
+  const auto one = test::sweepFiles(dir.file("one")), two = test::sweepFiles(dir.file("two"));
   EXPECT_EQ(one.size(), 17u);  // 8 CSVs, 8 rows, the summary
   EXPECT_TRUE(one == two);
 }
@@ -125,7 +117,7 @@ TEST(Sweep, ResumeRunsOnlyWhatIsMissing) {
   test::TempDir dir;
   const SweepDirectory out(dir.file("sweep"));
   runOnThreads(sweep, out, 2, false, {});
-  const auto complete = filesOf(out.path());
+  const auto complete = test::sweepFiles(out.path());
   // As if stopped halfway: the last three runs' files gone, a temporary left, summary gone.
   for (int i = 3; i < 6; ++i) {
     std::filesystem::remove(out.runFile(i));
@@ -136,9 +128,9 @@ TEST(Sweep, ResumeRunsOnlyWhatIsMissing) {
   writeFileAtomically(out.runFile(0), "marked\n");
   std::vector<SweepProgress> seen;
   runOnThreads(sweep, out, 2, true, [&](const SweepProgress& p) { seen.push_back(p); });
-  auto resumed = filesOf(out.path());
-  EXPECT_EQ(resumed["run-000001.csv"], "marked\n");
-  resumed["run-000001.csv"] = complete.at("run-000001.csv");
+  auto resumed = test::sweepFiles(out.path());
+  EXPECT_EQ(resumed["runs/run-000001.csv"], "marked\n");
+  resumed["runs/run-000001.csv"] = complete.at("runs/run-000001.csv");
   EXPECT_TRUE(resumed == complete);
   ASSERT_FALSE(seen.empty());
   EXPECT_EQ(seen.front().done, 3);  // the three complete ones, counted at the start
