@@ -1,18 +1,24 @@
 // ergon-sweep-mpi: `mpirun -n R ergon-sweep-mpi MODEL.bgm --out DIR ...` runs ergon sweep over
 // R ranks. Rank 0 hands out the runs one at a time to the ranks that ask (dynamic scheduling)
-// and writes every file; ranks 1..R-1 run them (each a build and a run, as ergon sweep's
-// threads do) and send back the summary line and the CSV. With one rank it is ergon sweep.
+// and writes every file (on a few threads); ranks 1..R-1 run them (each a build and a run, as ergon
+// sweep's threads do) and send back the summary line and the CSV. With one rank it is ergon sweep.
 
 #include <mpi.h>
 
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <exception>
+#include <functional>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include "command_line.h"
@@ -56,26 +62,109 @@ double seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// Rank 0: hands out the runs and writes what comes back.
+// Rank 0's writers: the files of the runs that came back are written (each atomically, flushed
+// to disk) on a few threads, so that the disk's latency does not hold up the dispatching.
+class Writers {
+ public:
+  Writers(const sweep::Sweep& sweep, const sweep::SweepDirectory& dir, sweep::SweepStart& start,
+          sweep::ProgressCounter& counter,
+          std::function<void(const sweep::SweepProgress&)> progress, int threads)
+      : sweep_(sweep), dir_(dir), start_(start), counter_(counter), progress_(std::move(progress)) {
+    for (int t = 0; t < threads; ++t)
+      threads_.emplace_back([this] { drain(); });
+  }
+  ~Writers() { stop(); }
+  Writers(const Writers&) = delete;
+  Writers& operator=(const Writers&) = delete;
+
+  void push(sweep::RunRecord record, std::string row) {
+    std::lock_guard<std::mutex> guard(lock_);
+    queue_.push_back({std::move(record), std::move(row)});
+    ready_.notify_one();
+  }
+  /// Waits for every file; rethrows the first write that failed.
+  void finish() {
+    stop();
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+  }
+
+ private:
+  // The writers write what is queued and end.
+  void stop() {
+    {
+      std::lock_guard<std::mutex> guard(lock_);
+      closed_ = true;
+      ready_.notify_all();
+    }
+    for (auto& t : threads_)
+      if (t.joinable()) t.join();
+  }
+
+  void drain() {
+    for (;;) {
+      std::pair<sweep::RunRecord, std::string> item;
+      {
+        std::unique_lock<std::mutex> guard(lock_);
+        ready_.wait(guard, [&] { return closed_ || !queue_.empty(); });
+        if (queue_.empty()) return;
+        item = std::move(queue_.front());
+        queue_.pop_front();
+      }
+      try {
+        dir_.write(item.first, item.second);
+      } catch (...) {
+        std::lock_guard<std::mutex> guard(lock_);
+        if (!error_) error_ = std::current_exception();
+        continue;
+      }
+      std::lock_guard<std::mutex> guard(lock_);
+      const int index = item.first.index;
+      const sweep::SweepProgress p = counter_.add(sweep::rowFailed(sweep_, index, item.second));
+      start_.rows[static_cast<size_t>(index)] = std::move(item.second);
+      if (progress_) progress_(p);
+    }
+  }
+
+  const sweep::Sweep& sweep_;
+  const sweep::SweepDirectory& dir_;
+  sweep::SweepStart& start_;
+  sweep::ProgressCounter& counter_;
+  std::function<void(const sweep::SweepProgress&)> progress_;
+  std::mutex lock_;
+  std::condition_variable ready_;
+  std::deque<std::pair<sweep::RunRecord, std::string>> queue_;
+  bool closed_ = false;
+  std::exception_ptr error_;
+  std::vector<std::thread> threads_;
+};
+
+// Rank 0: hands out the runs and has what comes back written.
 int coordinate(const cli::CommandLine& cl, const sweep::Sweep& sweep,
                const sweep::SweepDirectory& dir, int ranks) {
+  constexpr int kWriterThreads = 4;
   sweep::SweepStart start = sweep::sweepStart(sweep, dir, cl.resume);
   sweep::ProgressCounter counter(sweep.runCount(), start.skipped, start.skippedFailed);
   const auto progress = cli::sweepProgressLine(cl);
   if (progress) progress(counter.state());
+  Writers writers(sweep, dir, start, counter, progress, kWriterThreads);
   size_t next = 0;
   int working = ranks - 1;
-  double busy = 0.0;  // rank 0's time for the runs it dispatched and wrote [s]
+  double busy = 0.0;  // rank 0's own time for the runs it dispatched [s]
   std::vector<char> bytes;
   while (working > 0) {
+    // Polled with short sleeps: a blocking probe spins, taking a core from the workers.
     MPI_Status status;
-    MPI_Probe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &status);
+    for (int arrived = 0;;) {
+      MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &arrived, &status);
+      if (arrived) break;
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
+    }
+    const double t0 = seconds();
     int size = 0;
     MPI_Get_count(&status, MPI_CHAR, &size);
     bytes.resize(static_cast<size_t>(size));
     MPI_Recv(bytes.data(), size, MPI_CHAR, status.MPI_SOURCE, kTagResult, MPI_COMM_WORLD,
              MPI_STATUS_IGNORE);
-    const double t0 = seconds();
     // The worker's next run first, so that it works while this one is written.
     const std::int32_t work = next < start.todo.size() ? start.todo[next++] : -1;
     MPI_Send(&work, 1, MPI_INT32_T, status.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
@@ -84,17 +173,15 @@ int coordinate(const cli::CommandLine& cl, const sweep::Sweep& sweep,
       sweep::RunRecord record;
       std::string row;
       unpackResult(bytes, record, row);
-      dir.write(record, row);
-      const sweep::SweepProgress p = counter.add(sweep::rowFailed(sweep, record.index, row));
-      start.rows[static_cast<size_t>(record.index)] = std::move(row);
-      if (progress) progress(p);
+      writers.push(std::move(record), std::move(row));
     }
     busy += seconds() - t0;
   }
+  writers.finish();
   dir.writeSummary(sweep::summaryText(sweep, start.rows));
   char detail[128];
   const size_t made = start.todo.size();
-  std::snprintf(detail, sizeof detail, " on %d ranks (rank 0: %.3g ms per run)", ranks,
+  std::snprintf(detail, sizeof detail, " on %d ranks (rank 0: %.3g ms per run dispatched)", ranks,
                 made ? 1e3 * busy / static_cast<double>(made) : 0.0);
   return cli::sweepEnd(cl, sweep, dir, start.rows, detail);
 }
