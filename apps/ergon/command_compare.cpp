@@ -10,16 +10,8 @@ namespace ergon::cli {
 namespace {
 
 // "a,b,c" as its names ("" gives none).
-std::vector<std::string> splitNames(const std::string& text) {
-  std::vector<std::string> names;
-  if (text.empty()) return names;
-  size_t start = 0;
-  for (;;) {
-    const size_t comma = text.find(',', start);
-    names.push_back(text.substr(start, comma - start));
-    if (comma == std::string::npos) return names;
-    start = comma + 1;
-  }
+std::vector<std::string> names(const std::string& text) {
+  return text.empty() ? std::vector<std::string>{} : sweep::splitCsvLine(text);
 }
 
 }  // namespace
@@ -27,8 +19,7 @@ std::vector<std::string> splitNames(const std::string& text) {
 int compareCommand(const CommandLine& cl) {
   const sim::ResultTable a = sweep::readCsvTable(cl.model);
   const sim::ResultTable b = sweep::readCsvTable(cl.second);
-  const sweep::Comparison c =
-      sweep::compareTables(a, b, splitNames(cl.columns), splitNames(cl.path));
+  const sweep::Comparison c = sweep::compareTables(a, b, names(cl.columns), names(cl.path));
   std::cout << (cl.json ? sweep::comparisonJson(c) : sweep::comparisonText(c));
   return 0;
 }

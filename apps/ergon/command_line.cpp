@@ -1,14 +1,14 @@
 #include "command_line.h"
 
+#include <cmath>
+
 #include "ergon/base/error.h"
+#include "ergon/base/number_text.h"
 #include "ergon/sim/paced_exchange.h"
-#include "ergon/sweep/sweep_plan.h"
 
 namespace ergon::cli {
 
 namespace {
-
-using sweep::parseNumber;
 
 // The pacing speed of --speed: "max" (0, as fast as possible) or a number in
 // [kMinSpeed, kMaxSpeed] model seconds per wall second.
@@ -188,13 +188,13 @@ CommandLine parseCommandLine(int argc, char** argv) {
     } else if ((a == "--runs" || a == "--jobs") && cl.command == "sweep") {
       const std::string text = value(a);
       const double n = parseNumber(a, text);
-      if (n < 1 || n != static_cast<double>(static_cast<int>(n)))
+      if (n < 1 || n > 1e9 || n != std::floor(n))
         throw InputError(a + " \"" + text + "\": give a whole number, 1 or more");
       (a == "--runs" ? cl.runs : cl.jobs) = static_cast<int>(n);
     } else if (a == "--seed" && cl.command == "sweep") {
       const std::string text = value(a);
       const double n = parseNumber(a, text);
-      if (n < 0 || n > 9007199254740992.0 || n != static_cast<double>(static_cast<std::int64_t>(n)))
+      if (n < 0 || n > 9007199254740992.0 || n != std::floor(n))
         throw InputError(a + " \"" + text + "\": give a whole number from 0 to 2^53");
       cl.seed = static_cast<std::uint64_t>(n);
     } else if (a == "--resume" && cl.command == "sweep") {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "ergon/base/file_io.h"
+#include "ergon/sweep/csv_compare.h"
 #include "ergon_process.h"
 #include "error_checks.h"
 #include "model_run.h"
@@ -17,15 +18,6 @@
 namespace ergon::test {
 namespace {
 
-// The fields of a summary line (no quoted field in the part read here).
-std::vector<std::string> fields(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  for (std::string f; std::getline(in, f, ',');)
-    out.push_back(f);
-  return out;
-}
-
 // Checks every run of the sweep in DIR against ergon run MODEL --set NAME=VALUE ... (values
 // from the summary, in their exact text), with `extra` run options.
 void expectRunsAsErgonRun(const std::string& model, const std::string& dir,
@@ -33,12 +25,12 @@ void expectRunsAsErgonRun(const std::string& model, const std::string& dir,
   std::stringstream summary(readFile(dir + "/summary.csv"));
   std::string header;
   std::getline(summary, header);
-  const std::vector<std::string> names = fields(header);
+  const std::vector<std::string> names = sweep::splitCsvLine(header);
   const size_t statusAt = std::find(names.begin(), names.end(), "status") - names.begin();
   TempDir scratch;
   int runs = 0;
   for (std::string line; std::getline(summary, line); ++runs) {
-    const std::vector<std::string> f = fields(line);
+    const std::vector<std::string> f = sweep::splitCsvLine(line);
     std::vector<std::string> args = {"run", model, "-q", "-o", scratch.file("one.csv")};
     for (size_t k = 1; k < statusAt; ++k) {
       args.push_back("--set");

@@ -1,6 +1,5 @@
 #include "command_massprops.h"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +8,7 @@
 #include <new>
 
 #include "ergon/base/error.h"
+#include "ergon/base/number_text.h"
 #include "ergon/geometry/mass_properties.h"
 #include "ergon/geometry/mesh_check.h"
 #include "ergon/geometry/stl_reader.h"
@@ -19,11 +19,7 @@ namespace {
 
 // A positive finite number given to `option`; InputError otherwise.
 double parsePositive(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-    throw InputError(option + ": \"" + text + "\" is not a number");
+  const double v = parseNumber(option, text);
   if (!(v > 0)) throw InputError(option + ": " + text + " is not positive");
   return v;
 }

@@ -18,18 +18,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// The fields of one CSV line (no quoting: ergon run's files have none).
-std::vector<std::string> splitLine(const std::string& line) {
-  std::vector<std::string> fields;
-  size_t start = 0;
-  for (;;) {
-    const size_t comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma - start));
-    if (comma == std::string::npos) return fields;
-    start = comma + 1;
-  }
-}
-
 // The index of column `name` in `table`, or -1.
 int columnIndex(const sim::ResultTable& table, const std::string& name) {
   auto it = std::find(table.columns.begin(), table.columns.end(), name);
@@ -131,6 +119,17 @@ void appendJsonString(std::string& out, const std::string& s) {
 
 }  // namespace
 
+std::vector<std::string> splitCsvLine(const std::string& line) {
+  std::vector<std::string> fields;
+  size_t start = 0;
+  for (;;) {
+    const size_t comma = line.find(',', start);
+    fields.push_back(line.substr(start, comma - start));
+    if (comma == std::string::npos) return fields;
+    start = comma + 1;
+  }
+}
+
 sim::ResultTable readCsvTable(const std::string& path) {
   const std::string text = readFile(path);
   std::istringstream in(text);
@@ -138,11 +137,11 @@ sim::ResultTable readCsvTable(const std::string& path) {
   std::string line;
   if (!std::getline(in, line) || line.empty())
     throw InputError(path + ": empty (a CSV file with a header t,<names> is expected)");
-  table.columns = splitLine(line);
+  table.columns = splitCsvLine(line);
   if (table.columns[0] != "t") throw InputError(path + ":1: the first column is not t");
   for (int number = 2; std::getline(in, line); ++number) {
     if (line.empty()) continue;
-    const std::vector<std::string> fields = splitLine(line);
+    const std::vector<std::string> fields = splitCsvLine(line);
     if (fields.size() != table.columns.size())
       throw InputError(path + ":" + std::to_string(number) + ": " + std::to_string(fields.size()) +
                        " fields where the header has " + std::to_string(table.columns.size()));

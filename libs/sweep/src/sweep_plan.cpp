@@ -1,12 +1,11 @@
 #include "ergon/sweep/sweep_plan.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <random>
 #include <set>
 
 #include "ergon/base/error.h"
+#include "ergon/base/number_text.h"
 
 namespace ergon::sweep {
 
@@ -35,15 +34,6 @@ double unitDraw(std::mt19937_64& generator) {
 }
 
 }  // namespace
-
-double parseNumber(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-    throw InputError(option + ": \"" + text + "\" is not a number");
-  return v;
-}
 
 Variation parseVariation(const std::string& text) {
   const std::string form = "NAME=A:B:N (N values from A to B)";

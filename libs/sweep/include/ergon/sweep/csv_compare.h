@@ -10,6 +10,9 @@
 
 namespace ergon::sweep {
 
+/// The comma-separated fields of one line, unquoted (ergon run's files quote nothing).
+std::vector<std::string> splitCsvLine(const std::string& line);
+
 /// Reads a CSV file as ergon run writes it (header "t,<names>", numbers, empty for a missing
 /// value). Throws InputError naming the file and line of anything else.
 sim::ResultTable readCsvTable(const std::string& path);

@@ -31,9 +31,6 @@ struct SweepPlan {
   std::vector<std::vector<double>> values;
 };
 
-/// `text` as a finite number; throws InputError "OPTION: "TEXT" is not a number" otherwise.
-double parseNumber(const std::string& option, const std::string& text);
-
 /// Parses "NAME=A:B:N"; throws InputError quoting the text and saying what is wrong.
 Variation parseVariation(const std::string& text);
 /// Parses "NAME=uniform(A,B)" or "NAME=normal(MU,SIGMA)"; throws InputError likewise.
