@@ -12,7 +12,8 @@ scripts/check-style.sh build
 ctest --test-dir build --output-on-failure -j "$(nproc 2>/dev/null || echo 2)" --timeout 600
 
 # The data-race check: the dae and sim tests (concurrent runs of one built model among them)
-# under ThreadSanitizer, in a build directory of their own with only those tests.
+# and the sweep's library tests (concurrent builds and runs on threads) under ThreadSanitizer,
+# in a build directory of their own with only those tests.
 tsan_args=(-S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DERGON_SANITIZE=thread
            -DERGON_BUILD_BENCHMARKS=OFF)
 if command -v ccache >/dev/null 2>&1; then
@@ -20,9 +21,10 @@ if command -v ccache >/dev/null 2>&1; then
 fi
 cmake "${tsan_args[@]}" > build-tsan-configure.log 2>&1 || { cat build-tsan-configure.log; exit 1; }
 rm -f build-tsan-configure.log
-cmake --build build-tsan -j "$(nproc 2>/dev/null || echo 2)" --target dae_tests sim_tests
+cmake --build build-tsan -j "$(nproc 2>/dev/null || echo 2)" --target dae_tests sim_tests sweep_tests
 TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" build-tsan/tests/sim_tests
 TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" build-tsan/tests/dae_tests
+TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" build-tsan/tests/sweep_tests
 
 # The fuzz targets under libFuzzer (clang, ASan, UBSan), each run briefly: a second build
 # directory with only those targets.

@@ -1,13 +1,15 @@
-# Tests of libs/sweep (plans, runs, the sweep directory, CSV comparison) and of the ergon
-# sweep and ergon compare commands (byte identity with ergon run).
+# Tests of libs/sweep: plans, runs (against analytic responses), the sweep directory and
+# --resume, runs on threads (also run under ThreadSanitizer by test.sh), CSV comparison.
 ergon_add_test(sweep_tests
   SOURCES
     sweep_plan_test.cpp
     sweep_test.cpp
     csv_compare_test.cpp
-    ergon_sweep_test.cpp
   DEPS Ergon::sweep)
-add_dependencies(sweep_tests ergon)
+
+# The ergon sweep and ergon compare commands (byte identity with ergon run, bad input).
+ergon_add_test(sweep_cli_tests SOURCES ergon_sweep_test.cpp DEPS Ergon::sweep)
+add_dependencies(sweep_cli_tests ergon)
 
 # ergon-sweep-mpi under mpirun (when MPI is there; the test runs mpirun from PATH).
 if(TARGET ergon-sweep-mpi)
