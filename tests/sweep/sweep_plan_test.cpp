@@ -81,6 +81,13 @@ TEST(SweepPlan, MalformedInputIsNamed) {
                        "k: given twice"));
   EXPECT_TRUE(contains(inputErrorOf([] { samplePlan({parseSampling("k=uniform(1,2)")}, 0, 1); }),
                        "--runs"));
+  EXPECT_TRUE(contains(inputErrorOf([] {
+                         gridPlan({parseVariation("a=0:1:1000"), parseVariation("b=0:1:1001")});
+                       }),
+                       "more than 1000000 runs"));
+  EXPECT_TRUE(
+      contains(inputErrorOf([] { samplePlan({parseSampling("k=uniform(1,2)")}, 2000000, 1); }),
+               "--runs: give 1 to 1000000 runs"));
 }
 
 }  // namespace

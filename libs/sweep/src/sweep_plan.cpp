@@ -88,18 +88,20 @@ SweepPlan gridPlan(const std::vector<Variation>& variations) {
   for (const auto& v : variations)
     plan.names.push_back(v.name);
   checkNamesOnce(plan.names, "--vary");
+  double total = 1;
+  for (const auto& v : variations)
+    total *= v.count;
+  if (total > kMaxRuns)
+    throw InputError("--vary: the grid has more than " + std::to_string(kMaxRuns) + " runs");
   // The values of each variation, the ends exact.
   std::vector<std::vector<double>> axes;
-  double total = 1;
   for (const auto& v : variations) {
     std::vector<double> axis(static_cast<size_t>(v.count));
     for (int i = 0; i < v.count; ++i)
       axis[static_cast<size_t>(i)] =
           i == v.count - 1 ? v.to : v.from + (v.to - v.from) * i / (v.count - 1);
     axes.push_back(std::move(axis));
-    total *= v.count;
   }
-  if (total > 1e7) throw InputError("--vary: the grid has more than 10 million runs");
   if (variations.empty()) return plan;
   // Odometer over the axes, the last turning fastest.
   std::vector<size_t> at(axes.size(), 0);
@@ -117,7 +119,8 @@ SweepPlan gridPlan(const std::vector<Variation>& variations) {
 }
 
 SweepPlan samplePlan(const std::vector<Sampling>& samplings, int runs, std::uint64_t seed) {
-  if (runs < 1) throw InputError("--runs: give 1 or more runs");
+  if (runs < 1 || runs > kMaxRuns)
+    throw InputError("--runs: give 1 to " + std::to_string(kMaxRuns) + " runs");
   SweepPlan plan;
   for (const auto& s : samplings)
     plan.names.push_back(s.name);

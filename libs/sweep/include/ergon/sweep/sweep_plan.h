@@ -8,6 +8,9 @@
 
 namespace ergon::sweep {
 
+/// The most runs a sweep takes (its values are made before it starts).
+constexpr int kMaxRuns = 1000000;
+
 /// --vary NAME=A:B:N: N values from A to B, both included, evenly spaced.
 struct Variation {
   std::string name;
@@ -37,14 +40,14 @@ Variation parseVariation(const std::string& text);
 Sampling parseSampling(const std::string& text);
 
 /// The Cartesian product of the variations, the first varying slowest (as nested loops).
-/// Throws InputError for a name given twice.
+/// Throws InputError for a name given twice or more than kMaxRuns runs.
 SweepPlan gridPlan(const std::vector<Variation>& variations);
 
 /// `runs` runs, each drawing one value per sampling in the order given, from one
 /// std::mt19937_64 seeded with `seed`, in run order: the values depend on the seed alone
 /// (never on how many jobs or ranks run them). Uniform: A + (B - A) u with u in [0, 1) from 53
-/// bits; normal: Box-Muller from two such draws. Throws InputError for runs < 1 or a name
-/// given twice.
+/// bits; normal: Box-Muller from two such draws. Throws InputError for runs < 1 or > kMaxRuns,
+/// or a name given twice.
 SweepPlan samplePlan(const std::vector<Sampling>& samplings, int runs, std::uint64_t seed);
 
 }  // namespace ergon::sweep
