@@ -63,6 +63,10 @@ TEST(CsvCompare, CircleAgainstShiftedCircle) {
   }
   const Comparison c = compareTables(a, b, {}, {"px", "py", "pz"});
   ASSERT_TRUE(c.path);
+  // The columns too: px differs by d everywhere, py and pz not at all.
+  ASSERT_EQ(c.columns.size(), 3u);
+  EXPECT_NEAR(c.columns[0].max, d, 1e-15);
+  EXPECT_EQ(c.columns[1].max, 0.0);
   EXPECT_NEAR(c.path->rms, d, 1e-15);
   EXPECT_NEAR(c.path->max, d, 1e-15);
   // Hausdorff: the point of a at angle 0 is d from b's circle (closer to none of its samples);

@@ -172,7 +172,7 @@ Comparison compareTables(const sim::ResultTable& a, const sim::ResultTable& b,
                          const std::vector<std::string>& path) {
   // The columns compared: those named, or all they share.
   std::vector<std::string> names = columns;
-  if (names.empty() && path.empty())
+  if (names.empty())
     for (size_t k = 1; k < a.columns.size(); ++k)
       if (columnIndex(b, a.columns[k]) >= 0) names.push_back(a.columns[k]);
   auto both = [&](const std::string& name) {
