@@ -273,9 +273,10 @@ sim::RunRequest runRequest(const CommandLine& cl, const dae::BuiltModel& model) 
   return request;
 }
 
-dae::BuiltModel buildFromCommandLine(const CommandLine& cl) {
+dae::BuiltModel buildFromCommandLine(const CommandLine& cl, bool keepForListings) {
   dae::BuildOptions options;
   options.overrides = cl.overrides;
+  options.keepForListings = keepForListings;
   return dae::buildModel(cl.model, options);
 }
 

@@ -55,7 +55,7 @@ CommandLine parseCommandLine(int argc, char** argv);
 std::string helpText(const std::string& command);
 
 /// Builds the model named on the command line with its --set overrides.
-dae::BuiltModel buildFromCommandLine(const CommandLine& cl);
+dae::BuiltModel buildFromCommandLine(const CommandLine& cl, bool keepForListings = true);
 
 /// The run request of ergon run (and of each run of ergon sweep): the model's run settings,
 /// then --t-end, --step, --rtol, --atol, --max-step and --all. Throws InputError when there

@@ -25,6 +25,7 @@ sweep::SweepSetup sweepSetup(const CommandLine& cl) {
       samplings.push_back(sweep::parseSampling(s));
     setup.plan = sweep::samplePlan(samplings, cl.runs.value_or(0), cl.seed.value_or(1));
   }
+  setup.keepForListings = cl.all;  // as ergon run builds
   setup.request = [cl](const dae::BuiltModel& model) { return runRequest(cl, model); };
   return setup;
 }

@@ -78,6 +78,7 @@ RunRecord Sweep::run(int index) const {
     // The model with this run's values on top of --set: what ergon run --set builds.
     dae::BuildOptions options;
     options.overrides = setup_.overrides;
+    options.keepForListings = setup_.keepForListings;
     const auto& values = setup_.plan.values[static_cast<size_t>(index)];
     for (size_t k = 0; k < values.size(); ++k)
       options.overrides[setup_.plan.names[k]] = values[k];

@@ -21,6 +21,9 @@ struct SweepSetup {
   std::map<std::string, double> overrides;  ///< --set, the same in every run
   SweepPlan plan;
   RequestMaker request;
+  /// The runs' builds keep what listings need (dae::BuildOptions::keepForListings): as ergon
+  /// run builds, true only when every variable is written.
+  bool keepForListings = true;
 };
 
 /// What one run gave: its status, its statistics per column and its CSV.
