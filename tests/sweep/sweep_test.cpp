@@ -30,6 +30,7 @@ SweepSetup msdSetup(SweepPlan plan, double tEnd = 10.0) {
   SweepSetup setup;
   setup.modelFile = kMsd;
   setup.plan = std::move(plan);
+  setup.keepForListings = false;  // as ergon run builds without --all
   setup.request = [tEnd](const dae::BuiltModel& model) {
     sim::RunRequest request = sim::defaultRequest(model);
     request.solver.tEnd = tEnd;
