@@ -1,0 +1,18 @@
+# Tests of libs/sweep: plans, runs (against analytic responses), the sweep directory and
+# --resume, runs on threads (also run under ThreadSanitizer by test.sh), CSV comparison.
+ergon_add_test(sweep_tests
+  SOURCES
+    sweep_plan_test.cpp
+    sweep_test.cpp
+    csv_compare_test.cpp
+  DEPS Ergon::sweep)
+
+# The ergon sweep and ergon compare commands (byte identity with ergon run, bad input).
+ergon_add_test(sweep_cli_tests SOURCES ergon_sweep_test.cpp DEPS Ergon::sweep)
+add_dependencies(sweep_cli_tests ergon)
+
+# ergon-sweep-mpi under mpirun (when MPI is there; the test runs mpirun from PATH).
+if(TARGET ergon-sweep-mpi)
+  ergon_add_test(sweep_mpi_tests SOURCES ergon_sweep_mpi_test.cpp DEPS Ergon::sweep)
+  add_dependencies(sweep_mpi_tests ergon ergon-sweep-mpi)
+endif()
