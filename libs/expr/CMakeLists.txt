@@ -11,5 +11,6 @@ ergon_add_library(expr
     src/differentiate.cpp
     src/table.cpp
     src/evaluate.cpp
+    src/discontinuities.cpp
     src/tape.cpp
   DEPS Ergon::base tsl::robin_map)

@@ -7,6 +7,8 @@ ergon_add_library(solver
     src/sundials_check.cpp
     src/options_check.cpp
     src/sample_times.cpp
+    src/event_times.cpp
+    src/consistent_values.cpp
     src/failure_report.cpp
   DEPS Ergon::base
   PRIVATE_DEPS

@@ -5,5 +5,6 @@ ergon_add_test(sim_tests
     concurrent_runs_test.cpp
     row_stream_test.cpp
     ipc_exchange_test.cpp
+    model_events_test.cpp
   DEPS Ergon::sim)
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/dae)

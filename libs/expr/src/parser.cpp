@@ -33,6 +33,14 @@ constexpr FunctionInfo kFunctions[] = {
     {"min", Op::Min, 2},   {"max", Op::Max, 2},   {"if", Op::If, 3},
 };
 
+// Functions of time written with comparisons of t (see Parser::timeFunction); Op::Time marks
+// them.
+constexpr FunctionInfo kTimeFunctions[] = {
+    {"step", Op::Time, 1},
+    {"pulse", Op::Time, 2},
+    {"ramp", Op::Time, 1},
+};
+
 bool isNameStart(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
 }
@@ -453,6 +461,8 @@ class Parser {
     const FunctionInfo* info = nullptr;
     for (const auto& f : kFunctions)
       if (name == f.name) info = &f;
+    for (const auto& f : kTimeFunctions)
+      if (name == f.name) info = &f;
     if (!info) throw ParseError(start, "unknown function '" + excerpt(name) + "'");
     const int open = here();
     ++pos_;  // '('
@@ -470,7 +480,32 @@ class Parser {
                                   std::to_string(info->arity) +
                                   (info->arity == 1 ? " argument" : " arguments") + ", got " +
                                   std::to_string(got));
+    if (info->op == Op::Time) return timeFunction(name, start, std::move(args));
     return makeNode(info->op, start, std::move(args));
+  }
+
+  // step(t0) = (t >= t0), pulse(t0, T) = (t >= t0 && t < t0 + T), ramp(t0) = max(t - t0, 0):
+  // written with comparisons of t, so that their switching times are events.
+  Parsed timeFunction(const std::string& name, int start, std::vector<Parsed> args) {
+    auto time = [&]() -> Parsed {
+      auto n = detail::newNode();
+      n->op = Op::Time;
+      n->position = start;
+      return {n, 1};
+    };
+    auto zero = [&]() -> Parsed {
+      auto n = detail::newNode();
+      n->op = Op::Constant;
+      n->position = start;
+      return {n, 1};
+    };
+    if (name == "step") return makeNode(Op::Ge, start, {time(), args[0]});
+    if (name == "ramp")
+      return makeNode(Op::Max, start, {makeNode(Op::Sub, start, {time(), args[0]}), zero()});
+    Parsed on = makeNode(Op::Ge, start, {time(), args[0]});
+    Parsed end = makeNode(Op::Add, start, {args[0], args[1]});
+    Parsed off = makeNode(Op::Lt, start, {time(), std::move(end)});
+    return makeNode(Op::And, start, {std::move(on), std::move(off)});
   }
 
   std::string_view text_;

@@ -13,6 +13,7 @@
 
 #include "ergon/base/file_io.h"
 #include "ergon/dae/start_values.h"
+#include "model_events.h"
 #include "peer_thread.h"
 
 namespace ergon::sim {
@@ -252,7 +253,11 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   std::string transferNote = dae::transferStartValues(model, request.solver.tStart, y0, yp0);
   if (!transferNote.empty()) result.notes.push_back(transferNote);
   auto start = std::chrono::steady_clock::now();
-  result.run = solver::integrate(*model.dae, y0, yp0, request.solver, checkedSink, progress);
+  // The model's switching points as events of the run.
+  solver::SolverOptions options = request.solver;
+  ModelEvents events(model);
+  events.addTo(options);
+  result.run = solver::integrate(*model.dae, y0, yp0, options, checkedSink, progress);
   makeRows(true, 0);
   ipc.finish(result.notes);
   result.solveSeconds =

@@ -109,6 +109,18 @@ int sparseJacobianCallback(double t, double cj, N_Vector y, N_Vector yp, N_Vecto
   return kSuccess;
 }
 
+// Switching functions; an exception is kept for after IDA returns.
+int rootCallback(double t, N_Vector y, N_Vector yp, double* g, void* userData) {
+  RunContext& context = contextOf(userData);
+  try {
+    (*context.roots)(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), g);
+  } catch (...) {
+    context.pendingException = std::current_exception();
+    return kUnrecoverable;
+  }
+  return kSuccess;
+}
+
 // Error handler: IDA_WARNING messages become run warnings, the rest are kept for the
 // failure message.
 void errorHandlerCallback(int errorCode, const char* /*module*/, const char* function, char* msg,

@@ -20,6 +20,9 @@ int denseJacobianCallback(double t, double cj, N_Vector y, N_Vector yp, N_Vector
 int sparseJacobianCallback(double t, double cj, N_Vector y, N_Vector yp, N_Vector r, SUNMatrix jac,
                            void* userData, N_Vector tmp1, N_Vector tmp2, N_Vector tmp3);
 
+/// The switching functions of the run's state events: g = roots(t, y, y'); -1 when they threw.
+int rootCallback(double t, N_Vector y, N_Vector yp, double* g, void* userData);
+
 /// Collects IDA's warnings and error messages into the RunContext instead of stderr.
 void errorHandlerCallback(int errorCode, const char* module, const char* function, char* msg,
                           void* userData);

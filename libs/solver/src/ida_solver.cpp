@@ -8,6 +8,8 @@
 #include <ida/ida.h>
 #include <nvector/nvector_serial.h>
 
+#include "consistent_values.h"
+#include "event_times.h"
 #include "failure_report.h"
 #include "ida_callbacks.h"
 #include "linear_solver_setup.h"
@@ -20,6 +22,10 @@
 namespace ergon::solver {
 
 namespace {
+
+// State events in a row, each within twice the restart offset of the one before, after which
+// root finding is given up (a chattering condition).
+constexpr long kMaxEventsNearby = 20;
 
 // A serial vector of size n holding `values`.
 VectorPtr makeVector(SUNContext context, const std::vector<double>& values) {
@@ -48,13 +54,14 @@ SolverStatistics collectStatistics(void* ida, const std::string& linearSolver) {
   return stats;
 }
 
-// Rethrows an exception the system threw inside a callback.
-void rethrowPending(RunContext& context) {
-  if (context.pendingException) {
-    std::exception_ptr pending = context.pendingException;
-    context.pendingException = nullptr;
-    std::rethrow_exception(pending);
-  }
+// Adds the counters of `more` to `total` (order and step stay those of `total`).
+void addCounters(SolverStatistics& total, const SolverStatistics& more) {
+  total.steps += more.steps;
+  total.residualEvaluations += more.residualEvaluations;
+  total.jacobianEvaluations += more.jacobianEvaluations;
+  total.errorTestFailures += more.errorTestFailures;
+  total.nonlinearIterations += more.nonlinearIterations;
+  total.convergenceFailures += more.convergenceFailures;
 }
 
 // Fills the result of a failed IDASolve / IDACalcIC.
@@ -115,41 +122,65 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
                      sunContext.get());
 
   RunResult result;
+  // IDA's counters up to the last restart (IDAReInit zeroes them).
+  SolverStatistics counted;
   // Statistics and warnings are reported on every return path.
   auto finish = [&]() {
+    const long timeEvents = result.statistics.timeEvents;
+    const long stateEvents = result.statistics.stateEvents;
     result.statistics = collectStatistics(ida, linear.name);
+    addCounters(result.statistics, counted);
+    result.statistics.timeEvents = timeEvents;
+    result.statistics.stateEvents = stateEvents;
     result.warnings = context.warnings;
     return result;
   };
 
   // Consistent start: IDA corrects the algebraic y and the differential y'.
+  const double span = options.tEnd - options.tStart;  // [s]
+  // The first time IDA is asked for after a (re)start at t: the next sample, within tEnd.
+  auto firstOutputAfter = [&](double t) {
+    const double step = std::min(options.outputStep, options.tEnd - t);
+    return t + (step > 0.0 ? step : options.outputStep);
+  };
   if (options.computeConsistentStart) {
-    const double span = options.tEnd - options.tStart;  // [s]
-    const double firstOutput =
-        span > 0.0 ? std::min(options.outputStep, span) : options.outputStep;  // [s]
-    // Converge the start well below the integration's own error level (IDA's default
-    // 0.033 of it leaves visible start-up errors in algebraic outputs such as efforts).
-    checkIda(IDASetNonlinConvCoefIC(ida, 1e-4), "IDASetNonlinConvCoefIC");
-    checkIda(IDASetMaxNumItersIC(ida, 50), "IDASetMaxNumItersIC");
-    int flag = IDACalcIC(ida, IDA_YA_YDP_INIT, options.tStart + firstOutput);
-    rethrowPending(context);
-    // Tight absolute tolerances can ask for corrections below rounding: the line search then
-    // finds no decrease, or Newton no convergence. Once more from the same start, with full
-    // Newton steps and IDA's own convergence coefficient (which at such tolerances is still
-    // far below the integration's error level).
-    if (flag == IDA_LINESEARCH_FAIL || flag == IDA_CONV_FAIL) {
-      checkIda(IDAReInit(ida, options.tStart, y.get(), yp.get()), "IDAReInit");
-      checkIda(IDASetLineSearchOffIC(ida, SUNTRUE), "IDASetLineSearchOffIC");
-      checkIda(IDASetNonlinConvCoefIC(ida, 0.0033), "IDASetNonlinConvCoefIC");
-      flag = IDACalcIC(ida, IDA_YA_YDP_INIT, options.tStart + firstOutput);
-      rethrowPending(context);
-    }
+    const int flag = computeConsistentValues(
+        ida, options.tStart,
+        span > 0.0 ? firstOutputAfter(options.tStart) : options.tStart + options.outputStep,
+        y.get(), yp.get(), context);
     if (flag < 0) {
       markFailed(result, ida, "IDACalcIC", flag, y.get(), yp.get(), context, sunContext.get());
       return finish();
     }
-    checkIda(IDAGetConsistentIC(ida, y.get(), yp.get()), "IDAGetConsistentIC");
   }
+
+  // State events: IDA's root finding on the switching functions.
+  if (options.rootCount > 0 && options.roots) {
+    context.roots = &options.roots;
+    checkIda(IDARootInit(ida, options.rootCount, rootCallback), "IDARootInit");
+    checkIda(IDASetNoInactiveRootWarn(ida), "IDASetNoInactiveRootWarn");
+  }
+  EventTimes events(options.timeEvents, options.tStart, options.tEnd);
+
+  // After an event at tEvent: IDA restarts just after it (so that a condition such as t > t0
+  // holds), from the values there, made consistent again when values may jump.
+  long eventsNearby = 0;  // consecutive state events closer together than the restart offset
+  double lastEvent = options.tStart;  // [s]
+  auto restart = [&](double tEvent, bool jump) -> bool {
+    const double tRestart = std::min(events.offsetPast(tEvent), options.tEnd);  // [s]
+    // IDAReInit zeroes IDA's counters: keep what they counted so far.
+    addCounters(counted, collectStatistics(ida, linear.name));
+    checkIda(IDAReInit(ida, tRestart, y.get(), yp.get()), "IDAReInit");
+    jump = events.skipUntil(tRestart) || jump;
+    if (!jump || !options.computeConsistentStart || tRestart >= options.tEnd) return true;
+    const int flag = computeConsistentValues(ida, tRestart, firstOutputAfter(tRestart), y.get(),
+                                             yp.get(), context);
+    if (flag < 0) {
+      markFailed(result, ida, "IDACalcIC", flag, y.get(), yp.get(), context, sunContext.get());
+      return false;
+    }
+    return true;
+  };
 
   // The first sample: the (consistent) start values.
   sink(times[0], N_VGetArrayPointer(y.get()), N_VGetArrayPointer(yp.get()));
@@ -158,23 +189,60 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
     return finish();
   }
 
-  // The other samples: IDA in normal mode to each sample time (never past tEnd).
-  for (std::size_t k = 1; k < times.size(); ++k) {
-    double reached = times[k];  // [s]
-    const int flag = IDASolve(ida, times[k], &reached, y.get(), yp.get(), IDA_NORMAL);
-    rethrowPending(context);
-    if (flag < 0) {
-      markFailed(result, ida, "IDASolve", flag, y.get(), yp.get(), context, sunContext.get());
-      return finish();
+  // The other samples: IDA in normal mode to each sample time, never past the next time
+  // event or tEnd; a sample at an event's time gets the values after it.
+  double now = options.tStart;  // [s] where IDA's solution is
+  for (std::size_t k = 1; k < times.size();) {
+    const double tSample = times[k];  // [s]
+    if (tSample > now) {
+      const double tStop = std::min(events.next(), options.tEnd);  // [s]
+      checkIda(IDASetStopTime(ida, tStop), "IDASetStopTime");
+      const double target = std::min(tSample, tStop);  // [s]
+      double reached = target;                         // [s]
+      const int flag = IDASolve(ida, target, &reached, y.get(), yp.get(), IDA_NORMAL);
+      rethrowPending(context);
+      if (flag < 0) {
+        markFailed(result, ida, "IDASolve", flag, y.get(), yp.get(), context, sunContext.get());
+        return finish();
+      }
+      if (flag == IDA_ROOT_RETURN) {
+        // A switching function crossed zero at `reached`: restart there.
+        ++result.statistics.stateEvents;
+        eventsNearby = reached - lastEvent <= 2.0 * (events.offsetPast(reached) - reached)
+                           ? eventsNearby + 1
+                           : 0;
+        lastEvent = reached;
+        if (eventsNearby >= kMaxEventsNearby) {
+          // A condition that switches back and forth at one point (chattering): root finding
+          // is given up for the rest of the run, with a warning.
+          context.warnings.push_back(
+              "events: a switching condition chattered near t = " + std::to_string(reached) +
+              " s (" + std::to_string(eventsNearby) +
+              " events in a row at one point); state events are off from there on");
+          checkIda(IDARootInit(ida, 0, nullptr), "IDARootInit");
+        }
+        if (!restart(reached, true)) return finish();
+        now = std::max(reached, events.offsetPast(reached));
+        continue;
+      }
+      now = reached;
+      if (target == tStop && tStop < options.tEnd) {
+        // A time event: restart past it.
+        ++result.statistics.timeEvents;
+        if (!restart(tStop, false)) return finish();
+        now = std::min(events.offsetPast(tStop), options.tEnd);
+      }
+      if (target < tSample) continue;
     }
     // A new sample interval: the NaN retries start again.
     context.nanRetries = 0;
     // IDA interpolates to the sample time exactly; deliver the computed time itself.
-    sink(times[k], N_VGetArrayPointer(y.get()), N_VGetArrayPointer(yp.get()));
-    if (progress && !progress(times[k], options.tEnd)) {
+    sink(tSample, N_VGetArrayPointer(y.get()), N_VGetArrayPointer(yp.get()));
+    if (progress && !progress(tSample, options.tEnd)) {
       result.status = RunStatus::Cancelled;
       return finish();
     }
+    ++k;
   }
   result.status = RunStatus::Finished;
   return finish();

@@ -2,6 +2,7 @@
 // State of one run shared with the IDA callbacks through IDA's user data pointer.
 
 #include <exception>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,6 +28,9 @@ struct RunContext {
   /// residual that is NaN beyond some time does not make IDA creep towards it forever.
   int nanRetries = 0;
   static constexpr int kMaxNanRetries = 100;
+
+  /// The switching functions of state events (SolverOptions::roots), or null.
+  const std::function<void(double, const double*, const double*, double*)>* roots = nullptr;
 
   /// Exception thrown by the system inside a callback, rethrown once IDA has returned.
   std::exception_ptr pendingException;

@@ -54,7 +54,9 @@ std::string excerpt(std::string_view text, int position = -1);
 ///   atom   := number | name ('[' integer ']')? | name '(' args ')' | '(' expr ')'
 ///   name   := [A-Za-z_][A-Za-z0-9_]* ('.' [A-Za-z_][A-Za-z0-9_]*)*
 /// Functions: sin cos tan asin acos atan exp log sqrt abs sign (one argument),
-/// atan2 min max (two), if (three). Names are returned as Symbol nodes, including
+/// atan2 min max (two), if (three), and the functions of time step(t0) = (t >= t0),
+/// pulse(t0, T) = (t >= t0 && t < t0 + T) and ramp(t0) = max(t - t0, 0), returned in those
+/// forms (with a Time leaf for t). Names are returned as Symbol nodes, including
 /// pi, e and t: resolving them is the caller's job (see resolve.h).
 /// Throws ParseError with the position of the offending character, also for text nested
 /// deeper than kMaxExpressionNesting or making a tree deeper than kMaxExpressionDepth.

@@ -16,15 +16,15 @@ enum class LinearSolverKind {
 };
 
 struct SolverOptions {
-  double tStart = 0.0;          ///< [s]
-  double tEnd = 1.0;            ///< [s]
-  double outputStep = 0.01;     ///< [s] spacing of the samples; tEnd is always sampled
-  double rtol = 1e-6;           ///< relative tolerance
-  double atol = 1e-8;           ///< absolute tolerance, used when atolPerVariable is empty
+  double tStart = 0.0;                  ///< [s]
+  double tEnd = 1.0;                    ///< [s]
+  double outputStep = 0.01;             ///< [s] spacing of the samples; tEnd is always sampled
+  double rtol = 1e-6;                   ///< relative tolerance
+  double atol = 1e-8;                   ///< absolute tolerance, used when atolPerVariable is empty
   std::vector<double> atolPerVariable;  ///< size n when given
-  double maxStep = 0.0;         ///< [s], 0: no limit
-  double initialStep = 0.0;     ///< [s], 0: IDA's choice
-  int maxSteps = 100000;        ///< internal steps allowed between two samples
+  double maxStep = 0.0;                 ///< [s], 0: no limit
+  double initialStep = 0.0;             ///< [s], 0: IDA's choice
+  int maxSteps = 100000;                ///< internal steps allowed between two samples
   /// Keep algebraic unknowns out of the local error test (needed for index-2 systems).
   bool suppressAlgebraic = false;
   /// Let IDACalcIC correct the algebraic y and the differential y' at tStart (index 1 only).
@@ -32,19 +32,34 @@ struct SolverOptions {
   bool computeConsistentStart = true;
   LinearSolverKind linearSolver = LinearSolverKind::Automatic;
   int denseLimit = 40;
+
+  /// A time where the model switches: the integration stops there and restarts.
+  struct TimeEvent {
+    double t = 0.0;    ///< [s]
+    bool jump = true;  ///< values may jump (recompute the algebraic y and y'); false: a kink
+  };
+  /// Time events in any order; those strictly between tStart and tEnd are used.
+  std::vector<TimeEvent> timeEvents;
+  /// State events: rootCount switching functions g(t, y, y') written into g[0..rootCount);
+  /// each zero crossing stops the integration at the crossing (IDA's root finding) and
+  /// restarts it from consistent values.
+  int rootCount = 0;
+  std::function<void(double t, const double* y, const double* yp, double* g)> roots;
 };
 
 /// Counters from IDA, reported after a run.
 struct SolverStatistics {
   long steps = 0;
-  long residualEvaluations = 0;   ///< including those for the Jacobian
+  long residualEvaluations = 0;  ///< including those for the Jacobian
   long jacobianEvaluations = 0;
   long errorTestFailures = 0;
   long nonlinearIterations = 0;
-  long convergenceFailures = 0;   ///< nonlinear solver convergence failures
+  long convergenceFailures = 0;  ///< nonlinear solver convergence failures
+  long timeEvents = 0;           ///< restarts at time events
+  long stateEvents = 0;          ///< restarts at zero crossings of switching functions
   int lastOrder = 0;
   double lastStep = 0.0;
-  std::string linearSolver;       ///< "dense" or "klu"
+  std::string linearSolver;  ///< "dense" or "klu"
 };
 
 enum class RunStatus { Finished, Failed, Cancelled };

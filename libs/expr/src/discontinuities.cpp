@@ -1,0 +1,224 @@
+// The switching points of expressions: time events computed up front, root functions for
+// the rest.
+
+#include "ergon/expr/discontinuities.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <set>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+
+#include "ergon/expr/builders.h"
+#include "ergon/expr/evaluate.h"
+
+namespace ergon::expr {
+
+namespace {
+
+// What a subexpression depends on.
+constexpr std::uint8_t kUsesTime = 1;
+constexpr std::uint8_t kUsesUnknowns = 2;
+
+// Dependencies of every node under the roots, by a post-order walk without recursion.
+class Dependencies {
+ public:
+  std::uint8_t of(const Node* node) {
+    auto found = memo_.find(node);
+    if (found != memo_.end()) return found->second;
+    std::vector<std::pair<const Node*, bool>> pending{{node, false}};
+    while (!pending.empty()) {
+      auto [n, ready] = pending.back();
+      if (memo_.count(n)) {
+        pending.pop_back();
+        continue;
+      }
+      if (!ready) {
+        pending.back().second = true;
+        for (const auto& a : n->args)
+          if (!memo_.count(a.get())) pending.emplace_back(a.get(), false);
+        continue;
+      }
+      pending.pop_back();
+      std::uint8_t flags = 0;
+      switch (n->op) {
+        case Op::Time:
+          flags = kUsesTime;
+          break;
+        case Op::Variable:
+        case Op::Derivative:
+        case Op::External:
+          flags = kUsesUnknowns;
+          break;
+        default:
+          break;
+      }
+      for (const auto& a : n->args)
+        flags |= memo_.at(a.get());
+      memo_.emplace(n, flags);
+    }
+    return memo_.at(node);
+  }
+
+ private:
+  std::unordered_map<const Node*, std::uint8_t> memo_;
+};
+
+// g(t) for a function of t alone.
+double valueAt(const ExprPtr& g, double t, const Tables& tables) {
+  EvalContext context;
+  context.t = t;
+  context.tables = &tables;
+  return evaluate(g, context);
+}
+
+// g(t) = a t + b, when g is linear in t (checked at a few points, to rounding); false otherwise.
+bool linearInTime(const ExprPtr& g, const Tables& tables, double& a, double& b) {
+  b = valueAt(g, 0.0, tables);
+  a = valueAt(g, 1.0, tables) - b;
+  if (!std::isfinite(a) || !std::isfinite(b) || a == 0.0) return false;
+  for (double t : {-3.7, 0.37, 2.9, 1234.5}) {
+    const double expected = a * t + b;
+    const double scale = std::fabs(a * t) + std::fabs(b);
+    if (!(std::fabs(valueAt(g, t, tables) - expected) <= 1e-12 * scale)) return false;
+  }
+  return true;
+}
+
+// Gathers switching functions; keeps each (operator, operands) once.
+class Collector {
+ public:
+  explicit Collector(const Tables& tables) : tables_(tables) {}
+
+  void visit(const ExprPtr& root) {
+    std::vector<const Node*> pending{root.get()};
+    while (!pending.empty()) {
+      const Node* n = pending.back();
+      pending.pop_back();
+      if (!visited_.insert(n).second) continue;
+      for (const auto& a : n->args)
+        pending.push_back(a.get());
+      consider(*n);
+    }
+  }
+
+  Discontinuities finish() {
+    std::sort(
+        result_.times.begin(), result_.times.end(),
+        [](const Discontinuities::Time& x, const Discontinuities::Time& y) { return x.t < y.t; });
+    // One entry per time: a jump when any switch there is one.
+    std::vector<Discontinuities::Time> merged;
+    for (const auto& time : result_.times) {
+      if (!merged.empty() && merged.back().t == time.t)
+        merged.back().jump = merged.back().jump || time.jump;
+      else
+        merged.push_back(time);
+    }
+    result_.times = std::move(merged);
+    return std::move(result_);
+  }
+
+ private:
+  // The switching function of a node, if it has one.
+  void consider(const Node& n) {
+    switch (n.op) {
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+        add(n, n.args[0], n.args[1], true, true);
+        break;
+      case Op::Min:
+      case Op::Max:
+        add(n, n.args[0], n.args[1], false, false);
+        break;
+      case Op::Sign:
+        add(n, n.args[0], nullptr, true, true);
+        break;
+      case Op::Abs:
+        add(n, n.args[0], nullptr, false, false);
+        break;
+      case Op::If: {
+        // A condition that is not itself a comparison or logic switches where it is zero.
+        const Op c = n.args[0]->op;
+        const bool logic = c == Op::Lt || c == Op::Le || c == Op::Gt || c == Op::Ge ||
+                           c == Op::Eq || c == Op::Ne || c == Op::And || c == Op::Or ||
+                           c == Op::Not;
+        if (!logic) add(n, n.args[0], nullptr, true, true);
+        break;
+      }
+      case Op::Table:
+        addTable(n);
+        break;
+      default:
+        break;
+    }
+  }
+
+  // The switch a - b (or a alone): a time event when it is linear in t, a root function when
+  // it depends on unknowns (if `stateEvent`) or is not linear in t.
+  void add(const Node& n, const ExprPtr& a, const ExprPtr& b, bool jump, bool stateEvent) {
+    const std::uint8_t flags = dependencies_.of(a.get()) | (b ? dependencies_.of(b.get()) : 0);
+    if (flags == 0) return;
+    if (!seen_.insert({n.op, a.get(), b ? b.get() : nullptr}).second) return;
+    const ExprPtr g = b ? sub(a, b) : a;
+    if (flags == kUsesTime) {
+      double slope = 0.0, offset = 0.0;
+      if (linearInTime(g, tables_, slope, offset)) {
+        result_.times.push_back({-offset / slope, jump});
+        return;
+      }
+      result_.roots.push_back(g);
+      return;
+    }
+    if (stateEvent) result_.roots.push_back(g);
+  }
+
+  // A table in t: its breakpoints, where its slope changes.
+  void addTable(const Node& n) {
+    const ExprPtr& at = n.args[0];
+    if (dependencies_.of(at.get()) != kUsesTime || n.index < 0 ||
+        static_cast<std::size_t>(n.index) >= tables_.size())
+      return;
+    if (!seenTables_.insert({at.get(), n.index}).second) return;
+    double slope = 0.0, offset = 0.0;
+    if (!linearInTime(at, tables_, slope, offset)) return;
+    for (double x : tables_[static_cast<std::size_t>(n.index)].x)
+      result_.times.push_back({(x - offset) / slope, false});
+  }
+
+  struct Key {
+    Op op;
+    const Node* a;
+    const Node* b;
+    bool operator==(const Key& other) const {
+      return op == other.op && a == other.a && b == other.b;
+    }
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      const std::hash<const void*> h;
+      return h(k.a) * 31u + h(k.b) * 7u + static_cast<std::size_t>(k.op);
+    }
+  };
+
+  const Tables& tables_;
+  Dependencies dependencies_;
+  std::unordered_set<const Node*> visited_;
+  std::unordered_set<Key, KeyHash> seen_;
+  std::set<std::pair<const Node*, int>> seenTables_;  ///< (argument, table id)
+  Discontinuities result_;
+};
+
+}  // namespace
+
+Discontinuities findDiscontinuities(const std::vector<ExprPtr>& expressions, const Tables& tables) {
+  Collector collector(tables);
+  for (const auto& e : expressions)
+    if (e) collector.visit(e);
+  return collector.finish();
+}
+
+}  // namespace ergon::expr

@@ -1,0 +1,30 @@
+#pragma once
+// The time events of a run, in order, and how far past an event the integration restarts.
+
+#include <cstddef>
+#include <vector>
+
+#include "ergon/solver/ida_solver.h"
+
+namespace ergon::solver {
+
+class EventTimes {
+ public:
+  /// The events strictly between tStart and tEnd [s], sorted, one per time (a jump when any
+  /// of that time is one).
+  EventTimes(const std::vector<SolverOptions::TimeEvent>& events, double tStart, double tEnd);
+  /// The next event's time [s], +infinity when there is none.
+  double next() const;
+  /// Drops the events at or before t [s]; returns whether values may jump at one of them.
+  bool skipUntil(double t);
+  /// Where IDA restarts after an event at t [s]: a little past it (1e-12 of the larger of
+  /// |t| and the run's span), so that the conditions that switch at t have switched.
+  double offsetPast(double t) const;
+
+ private:
+  std::vector<SolverOptions::TimeEvent> events_;
+  std::size_t next_ = 0;
+  double span_ = 0.0;  ///< [s]
+};
+
+}  // namespace ergon::solver

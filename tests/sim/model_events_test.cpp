@@ -1,0 +1,212 @@
+// Events of whole runs (libs/sim/src/model_events.cpp with the solver's event handling):
+// pulses shorter than IDA's step, a force step whose jump lands in an algebraic unknown in
+// both bond orders, and state events of a bang-bang force, each against a closed form.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "model_run.h"
+#include "temp_dir.h"
+
+namespace ergon::sim {
+namespace {
+
+using test::ModelRun;
+
+// Writes `text` to `name` in `dir` and returns its path.
+std::string writeModel(const test::TempDir& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir.file(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Unit-step response x(s) of m x'' + b x' + k x = 1 from rest (s < 0: 0), and its velocity.
+struct StepResponse {
+  double m, k, b;
+  double w0() const { return std::sqrt(k / m); }
+  double zeta() const { return b / (2.0 * std::sqrt(k * m)); }
+  double wd() const { return w0() * std::sqrt(1.0 - zeta() * zeta()); }
+  double x(double s) const {
+    if (s <= 0.0) return 0.0;
+    const double z = zeta();
+    return 1.0 / k *
+           (1.0 - std::exp(-z * w0() * s) *
+                      (std::cos(wd() * s) + z / std::sqrt(1.0 - z * z) * std::sin(wd() * s)));
+  }
+  double v(double s) const {
+    if (s <= 0.0) return 0.0;
+    return 1.0 / k * w0() / std::sqrt(1.0 - zeta() * zeta()) * std::exp(-zeta() * w0() * s) *
+           std::sin(wd() * s);
+  }
+};
+
+// A mass-spring-damper driven by the force `force`, outputs x and v, run settings `run`.
+std::string massSpringDamper(const std::string& force, const std::string& run) {
+  return R"({"format": "ergon-bgm", "version": 1, "name": "msd",
+  "parameters": [{"name": "m", "value": 1.0}, {"name": "k", "value": 4.0},
+                 {"name": "b", "value": 0.4}],
+  "elements": [
+    {"id": "force", "kind": "Se", "e": ")" +
+         force + R"(", "position": [0.0, 0.0]},
+    {"id": "v", "kind": "1", "position": [1.0, 0.0]},
+    {"id": "mass", "kind": "I", "I": "m", "position": [2.0, 0.0]},
+    {"id": "spring", "kind": "C", "C": "1/k", "position": [3.0, 0.0]},
+    {"id": "damper", "kind": "R", "R": "b", "position": [4.0, 0.0]}],
+  "bonds": [{"from": "force", "to": "v"}, {"from": "v", "to": "mass"},
+            {"from": "v", "to": "spring"}, {"from": "v", "to": "damper"}],
+  "outputs": [{"name": "x", "expr": "spring.q"}, {"name": "v", "expr": "mass.f"}],
+  "run": )" +
+         run + "}";
+}
+
+// Largest |column - exact(t)| over the samples.
+double maxError(const ModelRun& run, const std::string& column,
+                const std::function<double(double)>& exact) {
+  const auto t = run.column("t");
+  const auto values = run.column(column);
+  double worst = 0.0;
+  for (size_t i = 0; i < t.size(); ++i)
+    worst = std::max(worst, std::fabs(values[i] - exact(t[i])));
+  return worst;
+}
+
+// A 0.2 s force bump in a 3 s run sampled every 0.5 s: IDA's steps are longer than the bump,
+// yet the run stops at both of its edges and matches the superposed step responses.
+TEST(ModelEvents, ShortPulseIsNotSteppedOver) {
+  const test::TempDir dir;
+  constexpr double kF = 5.0, kT1 = 1.1, kT = 0.2;
+  for (const std::string force : {"5*if(t >= 1.1 && t <= 1.1 + 0.2, 1, 0)", "5*pulse(1.1, 0.2)"}) {
+    SCOPED_TRACE(force);
+    const ModelRun run = test::runModelFile(writeModel(
+        dir, "pulse.bgm",
+        massSpringDamper(force, R"({"t_end": 3.0, "step": 0.5, "rtol": 1e-08, "atol": 1e-10})")));
+    test::expectCleanRun(run);
+    const StepResponse unit{1.0, 4.0, 0.4};
+    auto x = [&](double t) { return kF * (unit.x(t - kT1) - unit.x(t - kT1 - kT)); };
+    auto v = [&](double t) { return kF * (unit.v(t - kT1) - unit.v(t - kT1 - kT)); };
+    EXPECT_GT(std::fabs(run.final("x")), 0.05);  // the bump moved the mass
+    EXPECT_LT(maxError(run, "x", x), 1e-6);
+    EXPECT_LT(maxError(run, "v", v), 1e-6);
+    EXPECT_EQ(run.result.run.statistics.timeEvents, 2);
+  }
+}
+
+// step(t0) and ramp(t0): a force F0 step(2) + r ramp(4) against the superposed responses
+// (the ramp's response is the integral of the step response).
+TEST(ModelEvents, StepAndRampAreTimeEvents) {
+  const test::TempDir dir;
+  const ModelRun run = test::runModelFile(
+      writeModel(dir, "ramp.bgm",
+                 massSpringDamper("2*step(2) + 0.5*ramp(4)",
+                                  R"({"t_end": 6.0, "step": 1.5, "rtol": 1e-09, "atol": 1e-11})")));
+  test::expectCleanRun(run);
+  const StepResponse unit{1.0, 4.0, 0.4};
+  // The response to a unit ramp is the integral of the step response (the system is linear
+  // and time-invariant): Simpson's rule on the closed form.
+  auto rampResponse = [&](double s) {
+    if (s <= 0.0) return 0.0;
+    const int n = 2000;
+    const double h = s / n;
+    double sum = unit.x(0.0) + unit.x(s);
+    for (int i = 1; i < n; ++i)
+      sum += (i % 2 ? 4.0 : 2.0) * unit.x(i * h);
+    return sum * h / 3.0;
+  };
+  auto x = [&](double t) { return 2.0 * unit.x(t - 2.0) + 0.5 * rampResponse(t - 4.0); };
+  EXPECT_LT(maxError(run, "x", x), 1e-7);
+  EXPECT_EQ(run.result.run.statistics.timeEvents, 2);
+}
+
+// Two masses on one 1-junction (index 2: the second mass's momentum follows from the first,
+// and the first's effort is an algebraic unknown) pushed by a force step at t = 5 s. The jump
+// lands in that algebraic effort; with the disturbance bond listed first or last the run
+// gives the same, closed-form, result.
+TEST(ModelEvents, ForceStepIntoAlgebraicUnknownInBothBondOrders) {
+  const test::TempDir dir;
+  const std::string head = R"m({"format": "ergon-bgm", "version": 1, "name": "two-masses",
+  "parameters": [{"name": "m1", "value": 1.0}, {"name": "m2", "value": 3.0},
+                 {"name": "k", "value": 16.0}, {"name": "b", "value": 2.0},
+                 {"name": "F0", "value": 3.0}, {"name": "t0", "value": 5.0}],
+  "elements": [
+    {"id": "dist", "kind": "Se", "e": "if(t >= t0, F0, 0)", "position": [0.0, 0.0]},
+    {"id": "v", "kind": "1", "position": [1.0, 0.0]},
+    {"id": "mass1", "kind": "I", "I": "m1", "position": [2.0, 0.0]},
+    {"id": "mass2", "kind": "I", "I": "m2", "position": [2.0, 1.0]},
+    {"id": "spring", "kind": "C", "C": "1/k", "position": [3.0, 0.0]},
+    {"id": "damper", "kind": "R", "R": "b", "position": [4.0, 0.0]}],
+  "outputs": [{"name": "x", "expr": "spring.q"}, {"name": "v", "expr": "mass1.f"},
+              {"name": "e1", "expr": "mass1.e"}],
+  "run": {"t_end": 10.0, "step": 0.01, "rtol": 1e-08, "atol": 1e-10},
+  "bonds": )m";
+  const std::string disturbance = R"({"from": "dist", "to": "v"})";
+  const std::string others =
+      R"({"from": "v", "to": "mass1"}, {"from": "v", "to": "mass2"},
+         {"from": "v", "to": "spring"}, {"from": "v", "to": "damper"})";
+  const StepResponse unit{4.0, 16.0, 2.0};
+  constexpr double kF0 = 3.0, kT0 = 5.0, kM1 = 1.0;
+  auto x = [&](double t) { return kF0 * unit.x(t - kT0); };
+  auto v = [&](double t) { return kF0 * unit.v(t - kT0); };
+  // The effort of mass 1: m1 times the acceleration (F - k x - b v)/(m1 + m2); after the step.
+  auto e1 = [&](double t) {
+    const double force = t >= kT0 ? kF0 : 0.0;
+    return kM1 * (force - 16.0 * x(t) - 2.0 * v(t)) / 4.0;
+  };
+  std::vector<std::vector<double>> finals;
+  for (const std::string& bonds :
+       {"[" + disturbance + ", " + others + "]", "[" + others + ", " + disturbance + "]"}) {
+    SCOPED_TRACE(bonds);
+    const ModelRun run = test::runModelFile(writeModel(dir, "two.bgm", head + bonds + "}"));
+    test::expectCleanRun(run);
+    ASSERT_TRUE(run.model.indexReduced);
+    EXPECT_LT(maxError(run, "x", x), 1e-7);
+    EXPECT_LT(maxError(run, "v", v), 1e-7);
+    // The sample at t0 itself carries the values after the step.
+    EXPECT_LT(maxError(run, "e1", e1), 1e-6);
+    EXPECT_EQ(run.result.run.statistics.timeEvents, 1);
+    finals.push_back({run.final("x"), run.final("v"), run.final("e1")});
+  }
+  for (size_t i = 0; i < 3; ++i)
+    EXPECT_NEAR(finals[0][i], finals[1][i], 1e-8);
+}
+
+// A bang-bang force F = -F0 sign(x) on a free mass (state events: the condition depends on the
+// position, an integrator of the velocity). From x = A at rest, x falls as a parabola and
+// crosses zero at t1 = sqrt(2 m A / F0), then every 2 t1: the run stops at each crossing.
+TEST(ModelEvents, BangBangForceSwitchesAtZeroCrossings) {
+  const test::TempDir dir;
+  constexpr double kMass = 2.0, kF0 = 1.0, kA = 0.5;
+  const ModelRun run = test::runModelFile(writeModel(dir, "bang.bgm", R"m({
+  "format": "ergon-bgm", "version": 1, "name": "bang-bang",
+  "parameters": [{"name": "m", "value": 2.0}, {"name": "F0", "value": 1.0}],
+  "elements": [
+    {"id": "force", "kind": "Se", "e": "if(x > 0, -F0, F0)", "inputs": ["x"],
+     "position": [0.0, 0.0]},
+    {"id": "mass", "kind": "I", "I": "m", "position": [1.0, 0.0]},
+    {"id": "pos", "kind": "integrator", "x0": 0.5, "position": [2.0, 0.0]}],
+  "bonds": [{"from": "force", "to": "mass"}],
+  "signals": [{"from": "mass.f", "to": "pos"}, {"from": "pos", "to": "force.x"}],
+  "outputs": [{"name": "x", "expr": "pos.out"}, {"name": "v", "expr": "mass.f"}],
+  "run": {"t_end": 10.0, "step": 0.05, "rtol": 1e-09, "atol": 1e-11}})m"));
+  test::expectCleanRun(run);
+  const double t1 = std::sqrt(2.0 * kMass * kA / kF0);  // [s]
+  const double a = kF0 / kMass;                         // [m/s^2]
+  // Period 4 t1: with s = t shifted into [-t1, 3 t1), x = A - a s^2/2 for s < t1, then the
+  // mirrored parabola -A + a (s - 2 t1)^2/2.
+  auto x = [&](double t) {
+    const double s = std::fmod(t + t1, 4.0 * t1) - t1;
+    if (s < t1) return kA - a * s * s / 2.0;
+    return -kA + a * (s - 2.0 * t1) * (s - 2.0 * t1) / 2.0;
+  };
+  EXPECT_LT(maxError(run, "x", x), 1e-6);
+  // Crossings at t1, 3 t1, 5 t1, ... below 10 s.
+  const long crossings = static_cast<long>(std::floor((10.0 / t1 + 1.0) / 2.0));
+  EXPECT_EQ(run.result.run.statistics.stateEvents, crossings);
+  EXPECT_EQ(run.result.run.statistics.timeEvents, 0);
+}
+
+}  // namespace
+}  // namespace ergon::sim
