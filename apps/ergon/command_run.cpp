@@ -125,7 +125,10 @@ int runCommand(const CommandLine& cl, const char* argv0) {
               << (cl.out.empty() ? "" : " written to " + cl.out) << "; " << s.steps << " steps, "
               << s.residualEvaluations << " residual and " << s.jacobianEvaluations
               << " Jacobian evaluations, " << s.errorTestFailures << " error-test and "
-              << s.convergenceFailures << " convergence failures (" << s.linearSolver << ")\n";
+              << s.convergenceFailures << " convergence failures (" << s.linearSolver << ")";
+    if (s.timeEvents + s.stateEvents > 0)
+      std::cerr << "; " << s.timeEvents << " time and " << s.stateEvents << " state events";
+    std::cerr << "\n";
   }
   return 0;
 }

@@ -10,6 +10,7 @@ ergon_add_test(expr_tests
     tape_test.cpp
     resolve_test.cpp
     table_test.cpp
+    discontinuities_test.cpp
     node_test.cpp
     open_hash_map_test.cpp
     node_pool_test.cpp

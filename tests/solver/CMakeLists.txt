@@ -7,5 +7,8 @@ ergon_add_test(solver_tests
     sample_times_test.cpp
     failure_test.cpp
     options_test.cpp
+    event_times_test.cpp
   DEPS Ergon::solver
   LABELS solver)
+# The private event list is tested directly.
+target_include_directories(solver_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/solver/src)

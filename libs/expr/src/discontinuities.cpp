@@ -22,10 +22,19 @@ namespace {
 constexpr std::uint8_t kUsesTime = 1;
 constexpr std::uint8_t kUsesUnknowns = 2;
 
-// Dependencies of every node under the roots, by a post-order walk without recursion.
+// What every node under the roots depends on, and a hash of its structure (equal trees made
+// apart hash alike), by a post-order walk without recursion.
 class Dependencies {
  public:
-  std::uint8_t of(const Node* node) {
+  struct Info {
+    std::uint8_t flags = 0;
+    std::size_t hash = 0;
+  };
+  std::uint8_t of(const Node* node) { return info(node).flags; }
+  std::size_t hashOf(const Node* node) { return info(node).hash; }
+
+ private:
+  const Info& info(const Node* node) {
     auto found = memo_.find(node);
     if (found != memo_.end()) return found->second;
     std::vector<std::pair<const Node*, bool>> pending{{node, false}};
@@ -42,28 +51,32 @@ class Dependencies {
         continue;
       }
       pending.pop_back();
-      std::uint8_t flags = 0;
+      Info made;
       switch (n->op) {
         case Op::Time:
-          flags = kUsesTime;
+          made.flags = kUsesTime;
           break;
         case Op::Variable:
         case Op::Derivative:
         case Op::External:
-          flags = kUsesUnknowns;
+          made.flags = kUsesUnknowns;
           break;
         default:
           break;
       }
-      for (const auto& a : n->args)
-        flags |= memo_.at(a.get());
-      memo_.emplace(n, flags);
+      made.hash = std::hash<int>()(static_cast<int>(n->op)) * 1000003u ^
+                  std::hash<double>()(n->value) * 31u ^ std::hash<int>()(n->index);
+      for (const auto& a : n->args) {
+        const Info& operand = memo_.at(a.get());
+        made.flags |= operand.flags;
+        made.hash = made.hash * 1000003u + operand.hash;
+      }
+      memo_.emplace(n, made);
     }
     return memo_.at(node);
   }
 
- private:
-  std::unordered_map<const Node*, std::uint8_t> memo_;
+  std::unordered_map<const Node*, Info> memo_;
 };
 
 // g(t) for a function of t alone.
@@ -162,7 +175,9 @@ class Collector {
   void add(const Node& n, const ExprPtr& a, const ExprPtr& b, bool jump, bool stateEvent) {
     const std::uint8_t flags = dependencies_.of(a.get()) | (b ? dependencies_.of(b.get()) : 0);
     if (flags == 0) return;
-    if (!seen_.insert({n.op, a.get(), b ? b.get() : nullptr}).second) return;
+    if (!seen_.insert({n.op, dependencies_.hashOf(a.get()), b ? dependencies_.hashOf(b.get()) : 0})
+             .second)
+      return;
     const ExprPtr g = b ? sub(a, b) : a;
     if (flags == kUsesTime) {
       double slope = 0.0, offset = 0.0;
@@ -182,25 +197,24 @@ class Collector {
     if (dependencies_.of(at.get()) != kUsesTime || n.index < 0 ||
         static_cast<std::size_t>(n.index) >= tables_.size())
       return;
-    if (!seenTables_.insert({at.get(), n.index}).second) return;
+    if (!seenTables_.insert({dependencies_.hashOf(at.get()), n.index}).second) return;
     double slope = 0.0, offset = 0.0;
     if (!linearInTime(at, tables_, slope, offset)) return;
     for (double x : tables_[static_cast<std::size_t>(n.index)].x)
       result_.times.push_back({(x - offset) / slope, false});
   }
 
+  // A switch by its operator and the structure of its operands.
   struct Key {
     Op op;
-    const Node* a;
-    const Node* b;
+    std::size_t a, b;
     bool operator==(const Key& other) const {
       return op == other.op && a == other.a && b == other.b;
     }
   };
   struct KeyHash {
     std::size_t operator()(const Key& k) const {
-      const std::hash<const void*> h;
-      return h(k.a) * 31u + h(k.b) * 7u + static_cast<std::size_t>(k.op);
+      return k.a * 31u + k.b * 7u + static_cast<std::size_t>(k.op);
     }
   };
 
@@ -208,7 +222,7 @@ class Collector {
   Dependencies dependencies_;
   std::unordered_set<const Node*> visited_;
   std::unordered_set<Key, KeyHash> seen_;
-  std::set<std::pair<const Node*, int>> seenTables_;  ///< (argument, table id)
+  std::set<std::pair<std::size_t, int>> seenTables_;  ///< (argument's hash, table id)
   Discontinuities result_;
 };
 

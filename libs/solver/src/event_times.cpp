@@ -32,6 +32,18 @@ double EventTimes::next() const {
   return next_ < events_.size() ? events_[next_].t : std::numeric_limits<double>::infinity();
 }
 
+void EventTimes::skipDenseKinks(double step) {
+  while (next_ + 1 < events_.size() && !events_[next_].jump &&
+         events_[next_ + 1].t - events_[next_].t < step)
+    ++next_;
+}
+
+bool EventTimes::jumpUntil(double t) const {
+  for (std::size_t i = next_; i < events_.size() && events_[i].t <= t; ++i)
+    if (events_[i].jump) return true;
+  return false;
+}
+
 bool EventTimes::skipUntil(double t) {
   // Events this close behind a restart are passed with it (their jumps are in the restart's
   // consistent values).

@@ -15,6 +15,10 @@ class EventTimes {
   EventTimes(const std::vector<SolverOptions::TimeEvent>& events, double tStart, double tEnd);
   /// The next event's time [s], +infinity when there is none.
   double next() const;
+  /// Drops the next events while they are kinks followed by another event within `step` [s].
+  void skipDenseKinks(double step);
+  /// Whether values may jump at one of the events up to t [s] not yet dropped.
+  bool jumpUntil(double t) const;
   /// Drops the events at or before t [s]; returns whether values may jump at one of them.
   bool skipUntil(double t);
   /// Where IDA restarts after an event at t [s]: a little past it (1e-12 of the larger of

@@ -23,9 +23,10 @@ namespace ergon::solver {
 
 namespace {
 
-// State events in a row, each within twice the restart offset of the one before, after which
-// root finding is given up (a chattering condition).
+// State events in a row, each within kNearbyEvents of the run's span after the one before,
+// after which root finding is given up (a chattering condition).
 constexpr long kMaxEventsNearby = 20;
+constexpr double kNearbyEvents = 1e-8;
 
 // A serial vector of size n holding `values`.
 VectorPtr makeVector(SUNContext context, const std::vector<double>& values) {
@@ -164,7 +165,7 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
 
   // After an event at tEvent: IDA restarts just after it (so that a condition such as t > t0
   // holds), from the values there, made consistent again when values may jump.
-  long eventsNearby = 0;  // consecutive state events closer together than the restart offset
+  long eventsNearby = 0;              // consecutive state events close together (see kNearbyEvents)
   double lastEvent = options.tStart;  // [s]
   auto restart = [&](double tEvent, bool jump) -> bool {
     const double tRestart = std::min(events.offsetPast(tEvent), options.tEnd);  // [s]
@@ -195,6 +196,11 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
   for (std::size_t k = 1; k < times.size();) {
     const double tSample = times[k];  // [s]
     if (tSample > now) {
+      // Kinks closer together than IDA's current step are stepped over (a table sampled
+      // more finely than the solution needs would otherwise cost a step per breakpoint).
+      double step = 0.0;  // [s]
+      IDAGetCurrentStep(ida, &step);
+      events.skipDenseKinks(step);
       const double tStop = std::min(events.next(), options.tEnd);  // [s]
       checkIda(IDASetStopTime(ida, tStop), "IDASetStopTime");
       const double target = std::min(tSample, tStop);  // [s]
@@ -208,17 +214,16 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
       if (flag == IDA_ROOT_RETURN) {
         // A switching function crossed zero at `reached`: restart there.
         ++result.statistics.stateEvents;
-        eventsNearby = reached - lastEvent <= 2.0 * (events.offsetPast(reached) - reached)
-                           ? eventsNearby + 1
-                           : 0;
+        eventsNearby = reached - lastEvent <= kNearbyEvents * span ? eventsNearby + 1 : 0;
         lastEvent = reached;
         if (eventsNearby >= kMaxEventsNearby) {
           // A condition that switches back and forth at one point (chattering): root finding
           // is given up for the rest of the run, with a warning.
           context.warnings.push_back(
               "events: a switching condition chattered near t = " + std::to_string(reached) +
-              " s (" + std::to_string(eventsNearby) +
-              " events in a row at one point); state events are off from there on");
+              " s (" + std::to_string(eventsNearby) + " events in a row, each within " +
+              std::to_string(kNearbyEvents * span) +
+              " s of the one before); state events are off from there on");
           checkIda(IDARootInit(ida, 0, nullptr), "IDARootInit");
         }
         if (!restart(reached, true)) return finish();
@@ -227,10 +232,16 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
       }
       now = reached;
       if (target == tStop && tStop < options.tEnd) {
-        // A time event: restart past it.
         ++result.statistics.timeEvents;
-        if (!restart(tStop, false)) return finish();
-        now = std::min(events.offsetPast(tStop), options.tEnd);
+        if (events.jumpUntil(events.offsetPast(tStop))) {
+          // Values may jump: restart past the event from consistent values.
+          if (!restart(tStop, true)) return finish();
+          now = std::min(events.offsetPast(tStop), options.tEnd);
+        } else {
+          // Only slopes change (a kink): IDA goes on from the event without a restart, so
+          // that no step straddles it and the step size it has found is kept.
+          events.skipUntil(tStop);
+        }
       }
       if (target < tSample) continue;
     }

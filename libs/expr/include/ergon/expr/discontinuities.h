@@ -28,7 +28,8 @@ struct Discontinuities {
 /// the function a - b, for abs and sign their argument, for a table x(s) - x_i at each
 /// breakpoint x_i when its argument s is linear in t. Tables whose argument depends on
 /// unknowns give no events (their breakpoints are stepped over, as before). Shared
-/// subexpressions are visited once; a switching function met twice is kept once.
+/// subexpressions are visited once; a switch met twice (the same operator on operands of the
+/// same structure, by a 64-bit structural hash) is kept once.
 Discontinuities findDiscontinuities(const std::vector<ExprPtr>& expressions, const Tables& tables);
 
 }  // namespace ergon::expr
