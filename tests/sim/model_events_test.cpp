@@ -210,3 +210,97 @@ TEST(ModelEvents, BangBangForceSwitchesAtZeroCrossings) {
 
 }  // namespace
 }  // namespace ergon::sim
+
+namespace ergon::sim {
+namespace {
+
+// A ball dropped from h0 onto the floor (restitution e): the event "when x < 0" reinitialises
+// its momentum to -e p. Free flight between bounces; the bounce times and heights in closed
+// form: falls to the floor at t1 = sqrt(2 h0/g) with speed v0 = g t1, then flights of 2 e^k
+// v0 / g.
+TEST(ModelEvents, BouncingBallReinitialisesItsMomentum) {
+  const test::TempDir dir;
+  constexpr double kG = 9.81, kH0 = 1.0, kE = 0.8, kMass = 0.5;
+  const ModelRun run = test::runModelFile(writeModel(dir, "ball.bgm", R"m({
+  "format": "ergon-bgm", "version": 1, "name": "bouncing-ball",
+  "parameters": [{"name": "m", "value": 0.5}, {"name": "g", "value": 9.81},
+                 {"name": "e_r", "value": 0.8}],
+  "elements": [
+    {"id": "gravity", "kind": "Se", "e": "-m*g", "position": [0.0, 0.0]},
+    {"id": "ball", "kind": "I", "I": "m", "position": [1.0, 0.0]},
+    {"id": "height", "kind": "integrator", "x0": 1.0, "position": [2.0, 0.0]}],
+  "bonds": [{"from": "gravity", "to": "ball"}],
+  "signals": [{"from": "ball.f", "to": "height"}],
+  "outputs": [{"name": "x", "expr": "height"}, {"name": "v", "expr": "ball.f"}],
+  "events": [{"when": "height < 0", "reinit": [{"state": "ball.p", "value": "-e_r*ball.p"}]}],
+  "run": {"t_end": 3.0, "step": 0.01, "rtol": 1e-09, "atol": 1e-11}})m"));
+  test::expectCleanRun(run);
+  // Bounce times and the speed leaving each bounce.
+  const double t1 = std::sqrt(2.0 * kH0 / kG), v0 = kG * t1;
+  std::vector<double> bounces{t1}, speeds{v0 * kE};
+  while (bounces.back() < 3.0) {
+    bounces.push_back(bounces.back() + 2.0 * speeds.back() / kG);
+    speeds.push_back(speeds.back() * kE);
+  }
+  auto x = [&](double t) {
+    if (t < t1) return kH0 - kG * t * t / 2.0;
+    size_t k = 0;
+    while (k + 1 < bounces.size() && bounces[k + 1] <= t)
+      ++k;
+    const double s = t - bounces[k];
+    return speeds[k] * s - kG * s * s / 2.0;
+  };
+  EXPECT_LT(maxError(run, "x", x), 1e-6);
+  const long expected = static_cast<long>(bounces.size()) - 1;  // those before 3 s
+  EXPECT_EQ(run.result.run.statistics.stateEvents, expected);
+  (void)kMass;
+}
+
+// A thermostat with hysteresis: the heater (an integrator with no rate, i.e. a memory that
+// only events change) goes off when the room passes Thi and on when it falls below Tlo. The
+// room follows T' = (P h - (T - Ta)/R)/C: exponentials between switches, at analytic times.
+TEST(ModelEvents, ThermostatWithHysteresisSwitchesAtAnalyticTimes) {
+  const test::TempDir dir;
+  const ModelRun run = test::runModelFile(writeModel(dir, "thermostat.bgm", R"m({
+  "format": "ergon-bgm", "version": 1, "name": "thermostat",
+  "parameters": [{"name": "Ta", "value": 10.0}, {"name": "PR", "value": 15.0},
+                 {"name": "tau", "value": 100.0}, {"name": "Tlo", "value": 19.0},
+                 {"name": "Thi", "value": 21.0}],
+  "elements": [
+    {"id": "rate", "kind": "expr", "expr": "(Ta + PR*h - T)/tau", "inputs": ["T", "h"],
+     "position": [0.0, 0.0]},
+    {"id": "room", "kind": "integrator", "x0": 18.0, "position": [1.0, 0.0]},
+    {"id": "none", "kind": "gain", "k": 0.0, "position": [2.0, 0.0]},
+    {"id": "heater", "kind": "integrator", "x0": 1.0, "position": [3.0, 0.0]}],
+  "signals": [{"from": "rate", "to": "room"}, {"from": "room", "to": "rate.T"},
+              {"from": "heater", "to": "rate.h"}, {"from": "room", "to": "none"},
+              {"from": "none", "to": "heater"}],
+  "outputs": [{"name": "T", "expr": "room"}, {"name": "h", "expr": "heater"}],
+  "events": [{"when": "room > Thi", "reinit": [{"state": "heater", "value": "0"}]},
+             {"when": "room < Tlo", "reinit": [{"state": "heater", "value": "1"}]}],
+  "run": {"t_end": 400.0, "step": 0.5, "rtol": 1e-09, "atol": 1e-11}})m"));
+  test::expectCleanRun(run);
+  constexpr double kTa = 10.0, kPR = 15.0, kTau = 100.0, kLo = 19.0, kHi = 21.0;
+  // Switching times: heat 18 -> 21, then cool 21 -> 19 and heat 19 -> 21 in turn.
+  const double heatFirst = kTau * std::log((kTa + kPR - 18.0) / (kTa + kPR - kHi));
+  const double cool = kTau * std::log((kHi - kTa) / (kLo - kTa));
+  const double heat = kTau * std::log((kTa + kPR - kLo) / (kTa + kPR - kHi));
+  std::vector<double> switches{heatFirst};
+  while (switches.back() < 400.0)
+    switches.push_back(switches.back() + (switches.size() % 2 ? cool : heat));
+  auto temperature = [&](double t) {
+    if (t < heatFirst) return kTa + kPR + (18.0 - kTa - kPR) * std::exp(-t / kTau);
+    size_t k = 0;
+    while (k + 1 < switches.size() && switches[k + 1] <= t)
+      ++k;
+    const double s = t - switches[k];
+    const bool heating = k % 2 == 1;  // after the first switch (off), then on, off, ...
+    const double from = heating ? kLo : kHi, to = heating ? kTa + kPR : kTa;
+    return to + (from - to) * std::exp(-s / kTau);
+  };
+  EXPECT_LT(maxError(run, "T", temperature), 1e-6);
+  EXPECT_EQ(run.result.run.statistics.stateEvents, static_cast<long>(switches.size()) - 1);
+}
+
+}  // namespace
+}  // namespace ergon::sim

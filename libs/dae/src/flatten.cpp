@@ -1351,14 +1351,28 @@ class Flattener {
   // Outputs of the top component: expressions over hierarchical variable names.
   // -------------------------------------------------------------------------------------
   void declareOutputs(Instance& inst) {
+    LocalLookup lookup = [&](const ex::Node& s) -> ex::ExprPtr {
+      if (inst.findParameter(s.name)) return nullptr;
+      return reference(inst, s.name, s.symbolIndex,
+                       [&](const std::string& m) { throw ex::ParseError(s.position, m); });
+    };
     for (const auto& o : inst.component->outputs) {
-      LocalLookup lookup = [&](const ex::Node& s) -> ex::ExprPtr {
-        if (inst.findParameter(s.name)) return nullptr;
-        return reference(inst, s.name, s.symbolIndex,
-                         [&](const std::string& m) { throw ex::ParseError(s.position, m); });
-      };
       ex::ExprPtr e = compileText(inst, o.expr, "", "output \"" + o.name + "\"", lookup);
       result_.outputs.push_back({o.name, e});
+    }
+    // Events: the condition, and each reinitialised state with its new value (docs/file-format.md).
+    for (const auto& event : inst.component->events) {
+      const std::string what = "event \"" + ex::excerpt(event.when) + "\"";
+      FlatEvent flat;
+      flat.when = event.when;
+      flat.condition = compileText(inst, event.when, "", what, lookup);
+      for (const auto& [state, value] : event.reinit) {
+        const ex::ExprPtr target = compileText(inst, state, "", what, lookup);
+        if (target->op != ex::Op::Variable)
+          fail(inst, "", what + ": \"" + ex::excerpt(state) + "\" is not a variable");
+        flat.reinit.push_back({target->index, compileText(inst, value, "", what, lookup)});
+      }
+      result_.events.push_back(std::move(flat));
     }
   }
 

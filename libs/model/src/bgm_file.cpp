@@ -50,7 +50,7 @@ class Reader {
     requireObject(j, "the document");
     checkKeys(j,
               {"format", "version", "name", "description", "parameters", "elements", "bonds",
-               "signals", "outputs", "plots", "run", "definitions"},
+               "signals", "outputs", "events", "plots", "run", "definitions"},
               "the document", "");
     if (!j.contains("format") || !j["format"].is_string() ||
         j["format"].stringView() != kFormatName)
@@ -326,6 +326,27 @@ class Reader {
       }
     }
 
+    // Events (the top component's; a definition with them is refused by its keys).
+    if (j.contains("events")) {
+      if (!j["events"].is_array()) fail(path, "", "\"events\" must be an array");
+      for (const JsonValue& ej : j["events"].items()) {
+        requireObject(ej, "an event", path);
+        checkKeys(ej, {"when", "reinit"}, "an event", path);
+        EventAction event;
+        event.when = getString(ej, "when", path, "", true);
+        if (!ej.contains("reinit") || !ej["reinit"].is_array() || ej["reinit"].empty())
+          fail(path, "",
+               "event \"" + clipped(event.when) + "\": \"reinit\" must be a non-empty array");
+        for (const JsonValue& rj : ej["reinit"].items()) {
+          requireObject(rj, "a reinit", path);
+          checkKeys(rj, {"state", "value"}, "a reinit", path);
+          event.reinit.emplace_back(getString(rj, "state", path, "", true),
+                                    getString(rj, "value", path, "", true));
+        }
+        c.events.push_back(std::move(event));
+      }
+    }
+
     // Plots.
     if (j.contains("plots")) {
       if (!j["plots"].is_array()) fail(path, "", "\"plots\" must be an array");
@@ -578,6 +599,23 @@ Json componentJson(const Component& c, bool top) {
       os.push_back(oj);
     }
     j["outputs"] = os;
+  }
+  if (!c.events.empty()) {
+    Json es = Json::array();
+    for (const auto& event : c.events) {
+      Json ej = Json::object();
+      ej["when"] = event.when;
+      Json rs = Json::array();
+      for (const auto& [state, value] : event.reinit) {
+        Json rj = Json::object();
+        rj["state"] = state;
+        rj["value"] = value;
+        rs.push_back(rj);
+      }
+      ej["reinit"] = rs;
+      es.push_back(ej);
+    }
+    j["events"] = es;
   }
   if (!c.plots.empty()) {
     Json ps = Json::array();

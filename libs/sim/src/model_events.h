@@ -1,8 +1,10 @@
 #pragma once
-// The events of a run: the switching points of the equations a built model integrates,
-// handed to the solver (time events, and root functions for state events).
+// The events of a run: the switching points of the equations a built model integrates (time
+// events, and root functions for state events) and the model's own events (a condition that
+// reinitialises states), handed to the solver.
 
 #include <memory>
+#include <vector>
 
 #include "ergon/dae/model_build.h"
 #include "ergon/solver/ida_solver.h"
@@ -11,15 +13,28 @@ namespace ergon::sim {
 
 class ModelEvents {
  public:
-  /// Finds the switching points of `model`'s integrated equations.
+  /// Finds the switching points of `model`'s integrated equations and maps its events onto
+  /// the solved unknowns. Throws InputError for an event whose condition is not one
+  /// comparison or that reinitialises a variable the solver does not integrate as a state.
   explicit ModelEvents(const dae::BuiltModel& model);
-  /// Adds the events to `options` (its roots evaluate through this object, which must outlive
-  /// the run; one run at a time).
+  ModelEvents(const ModelEvents&) = delete;
+  ModelEvents& operator=(const ModelEvents&) = delete;
+  /// Adds the events to `options` (its callbacks evaluate through this object, which must
+  /// outlive the run; one run at a time).
   void addTo(solver::SolverOptions& options);
 
  private:
+  // The model's events whose condition became true at t: their states take their new values.
+  void act(double t, const int* crossed, double* y, const double* yp);
+
   std::vector<solver::SolverOptions::TimeEvent> times_;
   std::unique_ptr<dae::OutputEvaluator> roots_;
+  std::vector<int> directions_;  ///< per root
+  int conditionRoots_ = 0;       ///< roots of the equations' own conditions, before the events'
+  /// Per model event, its reinitialised states: (solved unknown, index in values_).
+  std::vector<std::vector<std::pair<int, int>>> targets_;
+  std::unique_ptr<dae::OutputEvaluator> values_;  ///< the new values of every event
+  std::vector<double> newValues_;
 };
 
 }  // namespace ergon::sim

@@ -160,6 +160,11 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
     context.roots = &options.roots;
     checkIda(IDARootInit(ida, options.rootCount, rootCallback), "IDARootInit");
     checkIda(IDASetNoInactiveRootWarn(ida), "IDASetNoInactiveRootWarn");
+    if (!options.rootDirections.empty()) {
+      std::vector<int> directions = options.rootDirections;
+      directions.resize(static_cast<std::size_t>(options.rootCount), 0);
+      checkIda(IDASetRootDirection(ida, directions.data()), "IDASetRootDirection");
+    }
   }
   EventTimes events(options.timeEvents, options.tStart, options.tEnd);
 
@@ -216,6 +221,13 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
         ++result.statistics.stateEvents;
         eventsNearby = reached - lastEvent <= kNearbyEvents * span ? eventsNearby + 1 : 0;
         lastEvent = reached;
+        // The model's actions (reinitialised states) before the restart.
+        if (options.onStateEvent) {
+          std::vector<int> crossed(static_cast<std::size_t>(options.rootCount), 0);
+          checkIda(IDAGetRootInfo(ida, crossed.data()), "IDAGetRootInfo");
+          options.onStateEvent(reached, crossed.data(), N_VGetArrayPointer(y.get()),
+                               N_VGetArrayPointer(yp.get()));
+        }
         if (eventsNearby >= kMaxEventsNearby) {
           // A condition that switches back and forth at one point (chattering): root finding
           // is given up for the rest of the run, with a warning.

@@ -3,6 +3,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ergon/dae/equation_system.h"
@@ -41,6 +42,13 @@ struct OutputDefinition {
   expr::ExprPtr expr;
 };
 
+/// An event of the top component (model::EventAction) over the flat system's unknowns.
+struct FlatEvent {
+  std::string when;         ///< the condition as written
+  expr::ExprPtr condition;  ///< one comparison (checked when the model runs)
+  std::vector<std::pair<int, expr::ExprPtr>> reinit;  ///< (flat unknown, its new value)
+};
+
 /// An IPC block (kind "ipc"): at each output time the run sends its inputs to another
 /// program and holds what comes back as its outputs (External leaves) until the next time.
 struct IpcBlock {
@@ -56,6 +64,7 @@ struct FlatModel {
   FlatSystem system;
   FlatGraph graph;
   std::vector<OutputDefinition> outputs;     ///< the top component's declared outputs
+  std::vector<FlatEvent> events;             ///< the top component's events
   int elementCount = 0;                      ///< all elements, every level, blocks included
   std::map<std::string, double> parameters;  ///< every scalar parameter by hierarchical name
   std::vector<IpcBlock> ipcBlocks;           ///< in the order of their External slots

@@ -31,23 +31,23 @@ struct Point {
 struct Parameter {
   std::string name;
   Value value;
-  std::string unit;         ///< informative, e.g. "kg*m^2"
+  std::string unit;  ///< informative, e.g. "kg*m^2"
   std::string description;
 };
 
 /// One element of a component: a bond-graph element, a signal block, a port or an instance.
 struct Element {
-  std::string id;           ///< unique within its component, [A-Za-z_][A-Za-z0-9_]*
+  std::string id;  ///< unique within its component, [A-Za-z_][A-Za-z0-9_]*
   ElementKind kind = ElementKind::OneJunction;
-  int dim = 1;              ///< vector size of its power ports (1: scalar bonds)
+  int dim = 1;  ///< vector size of its power ports (1: scalar bonds)
   /// Kind-specific properties (see propertyKeys): "e", "f", "C", "I", "R", "m", "r", "q0",
   /// "p0", "k", "x0", "signs", "expr", "data", "file", "ref".
   std::map<std::string, Value> properties;
-  std::vector<std::string> inputs;            ///< names of its signal inputs
-  std::map<std::string, Value> overrides;     ///< Component: parameter overrides ("set")
+  std::vector<std::string> inputs;         ///< names of its signal inputs
+  std::map<std::string, Value> overrides;  ///< Component: parameter overrides ("set")
   Point position;
-  double rotation = 0.0;    ///< [deg], clockwise in the diagram
-  std::string label;        ///< optional display text
+  double rotation = 0.0;  ///< [deg], clockwise in the diagram
+  std::string label;      ///< optional display text
 
   bool has(const std::string& key) const { return properties.count(key) != 0; }
 };
@@ -55,7 +55,7 @@ struct Element {
 /// One end of a bond or signal link: "elem", "elem.port" or "instance.port".
 struct Endpoint {
   std::string element;
-  std::string port;         ///< empty: the element's only port (or a new junction port)
+  std::string port;  ///< empty: the element's only port (or a new junction port)
   std::string text() const { return port.empty() ? element : element + "." + port; }
 };
 
@@ -81,31 +81,39 @@ struct Output {
   std::string unit;
 };
 
+/// A state event of the top component: when the condition `when` (one comparison of its
+/// variables, such as "ball.q < 0") becomes true, each state named in `reinit` takes the value
+/// of its expression, evaluated just before the event.
+struct EventAction {
+  std::string when;
+  std::vector<std::pair<std::string, std::string>> reinit;  ///< (state name, expression)
+};
+
 /// One curve of a plot: column `y` of a run against column `x` ("t" for time). Columns are
 /// the model's outputs (or variables by hierarchical name when a run keeps them all).
 struct PlotSeries {
   std::string y;
   std::string x = "t";
-  std::string label;         ///< legend text; empty: the column name
+  std::string label;  ///< legend text; empty: the column name
 };
 
 /// A plot the model opens with, drawn by the editor and exported by `ergon-editor --figures`.
 struct PlotSpec {
-  std::string name;          ///< identifier, also the exported file's base name
+  std::string name;  ///< identifier, also the exported file's base name
   std::string title;
-  std::string xLabel;        ///< axis titles with units, e.g. "t [s]"
+  std::string xLabel;  ///< axis titles with units, e.g. "t [s]"
   std::string yLabel;
   std::vector<PlotSeries> series;
 };
 
 /// Default run settings of a model.
 struct RunSettings {
-  double tEnd = 10.0;        ///< [s]
-  double step = 0.01;        ///< [s] output interval
+  double tEnd = 10.0;  ///< [s]
+  double step = 0.01;  ///< [s] output interval
   double rtol = 1e-6;
   double atol = 1e-8;
   std::optional<double> maxStep;  ///< [s]
-  bool present = false;      ///< written to the file only when given there
+  bool present = false;           ///< written to the file only when given there
 };
 
 /// A component document: the top-level model or a library component.
@@ -117,6 +125,7 @@ struct Component {
   std::vector<Bond> bonds;
   std::vector<SignalLink> signals;
   std::vector<Output> outputs;
+  std::vector<EventAction> events;  ///< the top component's only
   std::vector<PlotSpec> plots;
   RunSettings run;
   /// Components defined inside this file, instantiated with "ref": "#Name".

@@ -45,6 +45,13 @@ struct SolverOptions {
   /// restarts it from consistent values.
   int rootCount = 0;
   std::function<void(double t, const double* y, const double* yp, double* g)> roots;
+  /// Per root: +1 to stop only where it rises through zero, -1 only where it falls, 0 both
+  /// (empty: 0 for all).
+  std::vector<int> rootDirections;
+  /// Called at a state event, before the restart, with per root +1 (rose through zero), -1
+  /// (fell) or 0 (did not cross); it may change y (a reinitialisation of states), from which
+  /// the restart makes the algebraic y and y' consistent.
+  std::function<void(double t, const int* crossed, double* y, double* yp)> onStateEvent;
 };
 
 /// Counters from IDA, reported after a run.
