@@ -24,9 +24,11 @@ using model_test::TempDir;
 // Structural equality of documents, field by field (definitions recursively).
 // ---------------------------------------------------------------------------------------
 
-void expectSamePoints(const std::vector<Point>& a, const std::vector<Point>& b, const std::string& what) {
+void expectSamePoints(const std::vector<Point>& a, const std::vector<Point>& b,
+                      const std::string& what) {
   ASSERT_EQ(a.size(), b.size()) << what;
-  for (size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(a[i] == b[i]) << what << " point " << i;
+  for (size_t i = 0; i < a.size(); ++i)
+    EXPECT_TRUE(a[i] == b[i]) << what << " point " << i;
 }
 
 void expectSameComponent(const Component& a, const Component& b, const std::string& where = "top") {
@@ -140,7 +142,8 @@ Component fullComponent() {
   // One element of every kind, with the properties each kind accepts.
   c.elements.push_back(element("force", ElementKind::Se, {0, 100}, {{"e", "if(t >= 1, 2, 0)"}}));
   c.elements.push_back(element("flow", ElementKind::Sf, {10, 20}, {{"f", 0.25}}));
-  Element spring = element("spring", ElementKind::C, {240, 100}, {{"C", "1/k"}, {"q0", Value::array({0.0, 0.1, 0.2})}});
+  Element spring = element("spring", ElementKind::C, {240, 100},
+                           {{"C", "1/k"}, {"q0", Value::array({0.0, 0.1, 0.2})}});
   spring.dim = 3;
   c.elements.push_back(spring);
   Element inertia = element("mass", ElementKind::I, {120, 0}, {{"I", "M"}, {"p0", 0.0}});
@@ -151,8 +154,9 @@ Component fullComponent() {
   Element nonlinear = element("valve", ElementKind::R, {1, 2}, {{"f", "sign(e)*sqrt(abs(e))"}});
   nonlinear.label = "R: valve";
   c.elements.push_back(nonlinear);
-  c.elements.push_back(element("lever", ElementKind::TF, {3, 4},
-                               {{"m", Value::array({Value::array({1.0, 2.0}), Value::array({3.0, 4.0})})}}));
+  c.elements.push_back(
+      element("lever", ElementKind::TF, {3, 4},
+              {{"m", Value::array({Value::array({1.0, 2.0}), Value::array({3.0, 4.0})})}}));
   c.elements.push_back(element("motor", ElementKind::GY, {5, 6}, {{"r", 0.05}}));
   Element mtf = element("gear", ElementKind::MTF, {7, 8}, {{"m", "u"}});
   mtf.inputs = {"u"};
@@ -175,9 +179,11 @@ Component fullComponent() {
   c.elements.push_back(element("amp", ElementKind::Gain, {23, 24}, {{"k", -3}}));
   c.elements.push_back(element("err", ElementKind::Sum, {25, 26}, {{"signs", "+-"}}));
   c.elements.push_back(element("integ", ElementKind::Integrator, {27, 28}, {{"x0", 1.0}}));
-  c.elements.push_back(element("curve", ElementKind::Table, {29, 30},
-                               {{"data", Value::array({Value::array({0.0, 0.0}), Value::array({1.0, 2.0})})}}));
-  c.elements.push_back(element("measured", ElementKind::Table, {31, 32}, {{"file", "data/curve.csv"}}));
+  c.elements.push_back(
+      element("curve", ElementKind::Table, {29, 30},
+              {{"data", Value::array({Value::array({0.0, 0.0}), Value::array({1.0, 2.0})})}}));
+  c.elements.push_back(
+      element("measured", ElementKind::Table, {31, 32}, {{"file", "data/curve.csv"}}));
   Element peer = element("peer", ElementKind::Ipc, {37, 38},
                          {{"returns", Value::array({"px", "py"})}, {"script", "robot.visual"}});
   peer.inputs = {"a", "b"};
@@ -200,7 +206,8 @@ Component fullComponent() {
   c.outputs.push_back({"power", "force.e*force.f", ""});
 
   // Plots: a time plot with labels and one output against another.
-  c.plots.push_back({"motion", "Motion", "t [s]", "x [m]", {{"x", "t", ""}, {"power", "t", "P [W]"}}});
+  c.plots.push_back(
+      {"motion", "Motion", "t [s]", "x [m]", {{"x", "t", ""}, {"power", "t", "P [W]"}}});
   c.plots.push_back({"phase", "", "", "", {{"power", "x", ""}}});
 
   // Run settings with max_step.
@@ -251,8 +258,10 @@ TEST(BgmRoundTrip, FullDocumentSerializesParsesAndReserializesIdentically) {
 TEST(BgmRoundTrip, FullDocumentCoversEveryElementKind) {
   Component parsed = parseComponent(serializeComponent(fullComponent()), "full.bgm");
   std::set<std::string> kinds;
-  for (const auto& e : parsed.elements) kinds.insert(kindName(e.kind));
-  for (const auto& name : allKindNames()) EXPECT_TRUE(kinds.count(name)) << "kind " << name << " missing";
+  for (const auto& e : parsed.elements)
+    kinds.insert(kindName(e.kind));
+  for (const auto& name : allKindNames())
+    EXPECT_TRUE(kinds.count(name)) << "kind " << name << " missing";
 }
 
 // Run settings without max_step stay without it; with it, it is written as "max_step".
@@ -286,6 +295,38 @@ TEST(BgmRoundTrip, AbsentRunSettingsAreNotWritten) {
   EXPECT_FALSE(parseComponent(text, "bare.bgm").run.present);
 }
 
+// Events of the top component are read, written after the outputs and read back alike; a
+// definition cannot have them, and an event needs a non-empty reinit list.
+TEST(BgmRoundTrip, EventsRoundTrip) {
+  Component c;
+  c.name = "ball";
+  c.events.push_back({"height < 0", {{"ball.p", "-e_r*ball.p"}, {"spin.p", "0"}}});
+  const std::string text = serializeComponent(c);
+  EXPECT_NE(text.find("\"events\": [\n    {\n      \"when\": \"height < 0\""), std::string::npos)
+      << text;
+  const Component back = parseComponent(text, "ball.bgm");
+  ASSERT_EQ(back.events.size(), 1u);
+  EXPECT_EQ(back.events[0].when, "height < 0");
+  ASSERT_EQ(back.events[0].reinit.size(), 2u);
+  EXPECT_EQ(back.events[0].reinit[0].first, "ball.p");
+  EXPECT_EQ(back.events[0].reinit[0].second, "-e_r*ball.p");
+  EXPECT_EQ(serializeComponent(back), text);
+  expectInputError(
+      [&] {
+        parseComponent(R"({"format": "ergon-bgm", "version": 1,
+          "definitions": {"D": {"events": []}}})",
+                       "/models/bad.bgm");
+      },
+      {"unknown field \"events\""});
+  expectInputError(
+      [&] {
+        parseComponent(R"({"format": "ergon-bgm", "version": 1,
+          "events": [{"when": "x < 0", "reinit": []}]})",
+                       "/models/bad.bgm");
+      },
+      {"\"reinit\" must be a non-empty array"});
+}
+
 // The minimal document is exactly the format header, 2-space indented, final newline.
 TEST(BgmRoundTrip, EmptyDocumentIsTheFormatHeader) {
   EXPECT_EQ(serializeComponent(Component{}),
@@ -297,9 +338,11 @@ TEST(BgmRoundTrip, WriterKeepsVectorsOnOneLineAndMatricesOneRowALine) {
   std::string text = serializeComponent(fullComponent());
   EXPECT_NE(text.find("\"value\": [1.0, \"m\", -2.5]"), std::string::npos) << text;
   EXPECT_NE(text.find("\"value\": [\n        [1.0, 0.0],\n        [0.0, \"k\"]\n      ]"),
-            std::string::npos) << text;
+            std::string::npos)
+      << text;
   EXPECT_NE(text.find("\"points\": [\n        [10.0, 20.0],\n        [30.5, -40.0]\n      ]"),
-            std::string::npos) << text;
+            std::string::npos)
+      << text;
   EXPECT_NE(text.find("\"from\": \"mass.p[2]\""), std::string::npos) << text;
 }
 
@@ -322,7 +365,8 @@ TEST(BgmRoundTrip, EveryShippedModelFileIsCanonical) {
     if (entry.path().extension() != ".bgm") continue;
     ++files;
     const std::string text = readText(entry.path().string());
-    EXPECT_EQ(serializeComponent(parseComponent(text, entry.path().string())), text) << entry.path();
+    EXPECT_EQ(serializeComponent(parseComponent(text, entry.path().string())), text)
+        << entry.path();
   }
   EXPECT_GE(files, 2);
 }
@@ -338,7 +382,8 @@ TEST(BgmRoundTrip, SaveThenLoadGivesTheSameDocument) {
 
 // Key order in the input does not matter; the output uses the canonical order.
 TEST(BgmRoundTrip, KeysInAnyOrderAreWrittenInCanonicalOrder) {
-  const std::string shuffled = R"({"elements": [{"position": [1, 2], "kind": "Se", "e": 1, "id": "s"}],
+  const std::string shuffled =
+      R"({"elements": [{"position": [1, 2], "kind": "Se", "e": 1, "id": "s"}],
     "version": 1, "name": "n", "format": "ergon-bgm"})";
   Component c = parseComponent(shuffled, "shuffled.bgm");
   std::string text = serializeComponent(c);
@@ -376,7 +421,9 @@ std::string withElements(const std::string& elements) {
          "\n  ]\n}\n";
 }
 
-Component parseIt(const std::string& text) { return parseComponent(text, "/models/bad.bgm"); }
+Component parseIt(const std::string& text) {
+  return parseComponent(text, "/models/bad.bgm");
+}
 
 // Malformed JSON: the message gives file:line:column of the offending character.
 TEST(BgmLoaderErrors, MalformedJsonGivesLineAndColumn) {
@@ -387,8 +434,10 @@ TEST(BgmLoaderErrors, MalformedJsonGivesLineAndColumn) {
 // Malformed JSON on the first line and truncated input also give positions (the column
 // is where the offending token ends, as nlohmann::json reports it).
 TEST(BgmLoaderErrors, MalformedJsonOnFirstLineAndTruncatedInput) {
-  expectInputError([&] { parseIt("{\"format\" \"ergon-bgm\"}"); }, {"/models/bad.bgm:1:21:", "malformed JSON"});
-  expectInputError([&] { parseIt("{\n  \"format\": \"ergon-bgm\",\n"); }, {"/models/bad.bgm:3:", "malformed JSON"});
+  expectInputError([&] { parseIt("{\"format\" \"ergon-bgm\"}"); },
+                   {"/models/bad.bgm:1:21:", "malformed JSON"});
+  expectInputError([&] { parseIt("{\n  \"format\": \"ergon-bgm\",\n"); },
+                   {"/models/bad.bgm:3:", "malformed JSON"});
   expectInputError([&] { parseIt(""); }, {"/models/bad.bgm:1:", "malformed JSON"});
 }
 
@@ -401,8 +450,10 @@ TEST(BgmLoaderErrors, TopLevelArrayIsRejected) {
 TEST(BgmLoaderErrors, WrongFormatIsRejected) {
   expectInputError([&] { parseIt(R"({"format": "other-tool", "version": 1})"); },
                    {"/models/bad.bgm", "not an Ergon model", "\"format\" must be \"ergon-bgm\""});
-  expectInputError([&] { parseIt(R"({"version": 1})"); }, {"/models/bad.bgm", "not an Ergon model"});
-  expectInputError([&] { parseIt(R"({"format": 7, "version": 1})"); }, {"/models/bad.bgm", "\"format\""});
+  expectInputError([&] { parseIt(R"({"version": 1})"); },
+                   {"/models/bad.bgm", "not an Ergon model"});
+  expectInputError([&] { parseIt(R"({"format": 7, "version": 1})"); },
+                   {"/models/bad.bgm", "\"format\""});
 }
 
 // A newer (or invalid) version is refused with both version numbers.
@@ -428,22 +479,26 @@ TEST(BgmLoaderErrors, UnknownElementKindListsKnownKinds) {
   const std::string text = withElements(
       "    {\n      \"id\": \"s\",\n      \"kind\": \"Se\",\n      \"e\": 1\n    },\n"
       "    {\n      \"id\": \"thing\",\n      \"kind\": \"Capacitor\"\n    }");
-  std::string message = expectInputError(
-      [&] { parseIt(text); },
-      {"/models/bad.bgm:11:", "element 'thing'", "unknown element kind \"Capacitor\"", "known kinds:"});
+  std::string message = expectInputError([&] { parseIt(text); },
+                                         {"/models/bad.bgm:11:", "element 'thing'",
+                                          "unknown element kind \"Capacitor\"", "known kinds:"});
   for (const auto& name : allKindNames())
-    EXPECT_NE(message.find(name), std::string::npos) << "known kinds lack " << name << ": " << message;
+    EXPECT_NE(message.find(name), std::string::npos)
+        << "known kinds lack " << name << ": " << message;
 }
 
 // A property that the kind does not accept ("e" on a TF) is named with the kind.
 TEST(BgmLoaderErrors, UnknownPropertyForKindIsNamed) {
-  const std::string text = withElements("    {\n      \"id\": \"lever\",\n      \"kind\": \"TF\",\n"
-                                        "      \"m\": 2,\n      \"e\": 1\n    }");
+  const std::string text = withElements(
+      "    {\n      \"id\": \"lever\",\n      \"kind\": \"TF\",\n"
+      "      \"m\": 2,\n      \"e\": 1\n    }");
   expectInputError([&] { parseIt(text); },
                    {"/models/bad.bgm:6:", "element 'lever'", "unknown field \"e\"", "kind TF"});
   // "C" belongs to C elements only.
-  const std::string onI = withElements("    {\n      \"id\": \"mass\",\n      \"kind\": \"I\",\n      \"C\": 2\n    }");
-  expectInputError([&] { parseIt(onI); }, {"/models/bad.bgm:6:", "element 'mass'", "unknown field \"C\"", "kind I"});
+  const std::string onI =
+      withElements("    {\n      \"id\": \"mass\",\n      \"kind\": \"I\",\n      \"C\": 2\n    }");
+  expectInputError([&] { parseIt(onI); },
+                   {"/models/bad.bgm:6:", "element 'mass'", "unknown field \"C\"", "kind I"});
 }
 
 // A duplicate element id is refused, naming the id and a line.
@@ -462,8 +517,10 @@ TEST(BgmLoaderErrors, ErrorInADefinitionGivesTheLineOfThatElement) {
       "{\n  \"format\": \"ergon-bgm\",\n  \"version\": 1,\n  \"elements\": [\n    {\n"
       "      \"id\": \"spring\",\n      \"kind\": \"C\",\n      \"C\": 1\n    }\n  ],\n"
       "  \"definitions\": {\n    \"Cell\": {\n      \"elements\": [\n        {\n"
-      "          \"kind\": \"Q\",\n          \"id\": \"spring\"\n        }\n      ]\n    }\n  }\n}\n";
-  expectInputError([&] { parseIt(text); }, {"/models/bad.bgm:16:", "component '#Cell'", "element 'spring'"});
+      "          \"kind\": \"Q\",\n          \"id\": \"spring\"\n        }\n      ]\n    }\n  "
+      "}\n}\n";
+  expectInputError([&] { parseIt(text); },
+                   {"/models/bad.bgm:16:", "component '#Cell'", "element 'spring'"});
 }
 
 // A parameter defined twice is named.
@@ -480,7 +537,8 @@ TEST(BgmLoaderErrors, BadParametersAreRejected) {
   };
   expectInputError([&] { parseIt(doc(R"({"name": "2k", "value": 1})")); },
                    {"/models/bad.bgm", "parameter name \"2k\" is not an identifier"});
-  expectInputError([&] { parseIt(doc(R"({"name": "k"})")); }, {"/models/bad.bgm", "parameter \"k\" has no \"value\""});
+  expectInputError([&] { parseIt(doc(R"({"name": "k"})")); },
+                   {"/models/bad.bgm", "parameter \"k\" has no \"value\""});
   expectInputError([&] { parseIt(doc(R"({"name": "k", "value": true})")); },
                    {"/models/bad.bgm", "\"k\" must be a number, an expression or an array"});
   expectInputError([&] { parseIt(doc(R"({"name": "k", "value": [[[1]]]})")); },
@@ -494,17 +552,20 @@ TEST(BgmLoaderErrors, BadParametersAreRejected) {
 // "dim" must be an integer from 1 to 1000: 0, -1, 1.5, "3" and 1001 are refused.
 TEST(BgmLoaderErrors, BadDimIsRejected) {
   for (const std::string dim : {"0", "-1", "1.5", "\"3\"", "1001", "null", "[2]"}) {
-    const std::string text = withElements("    {\n      \"id\": \"mass\",\n      \"kind\": \"I\",\n"
-                                          "      \"I\": 1,\n      \"dim\": " + dim + "\n    }");
-    expectInputError([&] { parseIt(text); },
-                     {"/models/bad.bgm:6:", "element 'mass'", "\"dim\" must be an integer from 1 to 1000"});
+    const std::string text = withElements(
+        "    {\n      \"id\": \"mass\",\n      \"kind\": \"I\",\n"
+        "      \"I\": 1,\n      \"dim\": " +
+        dim + "\n    }");
+    expectInputError([&] { parseIt(text); }, {"/models/bad.bgm:6:", "element 'mass'",
+                                              "\"dim\" must be an integer from 1 to 1000"});
   }
 }
 
 // The boundary values 1 and 1000 are accepted.
 TEST(BgmReader, DimBoundsOneAndThousandAreAccepted) {
   for (int dim : {1, 1000}) {
-    const std::string text = withElements("{\"id\": \"j\", \"kind\": \"0\", \"dim\": " + std::to_string(dim) + "}");
+    const std::string text =
+        withElements("{\"id\": \"j\", \"kind\": \"0\", \"dim\": " + std::to_string(dim) + "}");
     EXPECT_EQ(parseIt(text).elements.at(0).dim, dim);
   }
 }
@@ -514,7 +575,8 @@ TEST(BgmReader, DimBoundsOneAndThousandAreAccepted) {
 // read as 1 (fixed in bgm_file.cpp, integerIn).
 TEST(BgmLoaderErrors, HugeIntegerDimIsRejectedNotTruncated) {
   const std::string text = withElements("{\"id\": \"j\", \"kind\": \"0\", \"dim\": 4294967297}");
-  expectInputError([&] { parseIt(text); }, {"element 'j'", "\"dim\" must be an integer from 1 to 1000"});
+  expectInputError([&] { parseIt(text); },
+                   {"element 'j'", "\"dim\" must be an integer from 1 to 1000"});
   expectInputError([&] { parseIt(R"({"format": "ergon-bgm", "version": 4294967297})"); },
                    {"/models/bad.bgm", "version"});
 }
@@ -522,31 +584,40 @@ TEST(BgmLoaderErrors, HugeIntegerDimIsRejectedNotTruncated) {
 // Bad endpoint text in a bond or a signal: named with the link's number.
 TEST(BgmLoaderErrors, BadEndpointTextIsRejected) {
   for (const std::string end : {"", ".p", "1abc", "a-b", "a b", " a"}) {
-    const std::string text = R"({"format": "ergon-bgm", "version": 1, "bonds": [{"from": "a", "to": "b"},
-      {"from": "a", "to": ")" + end + R"("}]})";
+    const std::string text =
+        R"({"format": "ergon-bgm", "version": 1, "bonds": [{"from": "a", "to": "b"},
+      {"from": "a", "to": ")" +
+        end + R"("}]})";
     expectInputError([&] { parseIt(text); },
                      {"/models/bad.bgm", "bonds #2", "\"" + end + "\" is not an endpoint"});
   }
-  const std::string signal = R"({"format": "ergon-bgm", "version": 1, "signals": [{"from": "9x", "to": "g"}]})";
-  expectInputError([&] { parseIt(signal); }, {"/models/bad.bgm", "signals #1", "\"9x\" is not an endpoint"});
+  const std::string signal =
+      R"({"format": "ergon-bgm", "version": 1, "signals": [{"from": "9x", "to": "g"}]})";
+  expectInputError([&] { parseIt(signal); },
+                   {"/models/bad.bgm", "signals #1", "\"9x\" is not an endpoint"});
   const std::string missing = R"({"format": "ergon-bgm", "version": 1, "bonds": [{"from": "a"}]})";
   expectInputError([&] { parseIt(missing); }, {"/models/bad.bgm", "missing field \"to\""});
-  const std::string number = R"({"format": "ergon-bgm", "version": 1, "bonds": [{"from": "a", "to": 3}]})";
+  const std::string number =
+      R"({"format": "ergon-bgm", "version": 1, "bonds": [{"from": "a", "to": 3}]})";
   expectInputError([&] { parseIt(number); }, {"/models/bad.bgm", "\"to\" must be a string"});
 }
 
 // "elements", "bonds", "signals" and "outputs" must be arrays.
 TEST(BgmLoaderErrors, NonArrayListsAreRejected) {
   for (const std::string key : {"elements", "bonds", "signals", "outputs"}) {
-    const std::string text = R"({"format": "ergon-bgm", "version": 1, ")" + key + R"(": {"id": "x"}})";
-    expectInputError([&] { parseIt(text); }, {"/models/bad.bgm", "\"" + key + "\" must be an array"});
+    const std::string text =
+        R"({"format": "ergon-bgm", "version": 1, ")" + key + R"(": {"id": "x"}})";
+    expectInputError([&] { parseIt(text); },
+                     {"/models/bad.bgm", "\"" + key + "\" must be an array"});
   }
 }
 
 // An element that is not an object, or lacks "id" / "kind", or has a bad id.
 TEST(BgmLoaderErrors, MalformedElementsAreRejected) {
-  expectInputError([&] { parseIt(withElements("42")); }, {"/models/bad.bgm", "an element must be a JSON object"});
-  expectInputError([&] { parseIt(withElements(R"({"kind": "0"})")); }, {"/models/bad.bgm", "missing field \"id\""});
+  expectInputError([&] { parseIt(withElements("42")); },
+                   {"/models/bad.bgm", "an element must be a JSON object"});
+  expectInputError([&] { parseIt(withElements(R"({"kind": "0"})")); },
+                   {"/models/bad.bgm", "missing field \"id\""});
   expectInputError([&] { parseIt(withElements("{\n      \"id\": \"j\"\n    }")); },
                    {"/models/bad.bgm:6:", "element 'j'", "missing field \"kind\""});
   expectInputError([&] { parseIt(withElements(R"({"id": "a.b", "kind": "0"})")); },
@@ -556,14 +627,22 @@ TEST(BgmLoaderErrors, MalformedElementsAreRejected) {
 // Element fields of the wrong type: position, rotation, label, inputs, property values.
 TEST(BgmLoaderErrors, ElementFieldsOfWrongTypeAreRejected) {
   auto one = [](const std::string& fields) {
-    return withElements("    {\n      \"id\": \"g\",\n      \"kind\": \"gain\",\n      " + fields + "\n    }");
+    return withElements("    {\n      \"id\": \"g\",\n      \"kind\": \"gain\",\n      " + fields +
+                        "\n    }");
   };
-  expectInputError([&] { parseIt(one(R"("position": [1])")); }, {"/models/bad.bgm:6:", "element 'g'", "a point must be [x, y]"});
-  expectInputError([&] { parseIt(one(R"("rotation": "90")")); }, {"/models/bad.bgm:6:", "element 'g'", "\"rotation\" must be a number"});
-  expectInputError([&] { parseIt(one(R"("label": 3)")); }, {"/models/bad.bgm:6:", "element 'g'", "\"label\" must be a string"});
-  expectInputError([&] { parseIt(one(R"("inputs": ["a", "b c"])")); }, {"/models/bad.bgm:6:", "element 'g'", "\"inputs\" must be an array of names"});
-  expectInputError([&] { parseIt(one(R"("inputs": "a")")); }, {"/models/bad.bgm:6:", "element 'g'", "\"inputs\" must be an array of names"});
-  expectInputError([&] { parseIt(one(R"("k": {"x": 1})")); }, {"/models/bad.bgm:6:", "element 'g'", "\"k\" must be a number, an expression or an array"});
+  expectInputError([&] { parseIt(one(R"("position": [1])")); },
+                   {"/models/bad.bgm:6:", "element 'g'", "a point must be [x, y]"});
+  expectInputError([&] { parseIt(one(R"("rotation": "90")")); },
+                   {"/models/bad.bgm:6:", "element 'g'", "\"rotation\" must be a number"});
+  expectInputError([&] { parseIt(one(R"("label": 3)")); },
+                   {"/models/bad.bgm:6:", "element 'g'", "\"label\" must be a string"});
+  expectInputError([&] { parseIt(one(R"("inputs": ["a", "b c"])")); },
+                   {"/models/bad.bgm:6:", "element 'g'", "\"inputs\" must be an array of names"});
+  expectInputError([&] { parseIt(one(R"("inputs": "a")")); },
+                   {"/models/bad.bgm:6:", "element 'g'", "\"inputs\" must be an array of names"});
+  expectInputError(
+      [&] { parseIt(one(R"("k": {"x": 1})")); },
+      {"/models/bad.bgm:6:", "element 'g'", "\"k\" must be a number, an expression or an array"});
 }
 
 // Outputs: bad name, duplicate name, missing expression.
@@ -575,9 +654,11 @@ TEST(BgmLoaderErrors, BadOutputsAreRejected) {
                    {"/models/bad.bgm", "output name \"x.y\" is not an identifier"});
   expectInputError([&] { parseIt(doc(R"({"name": "", "expr": "1"})")); },
                    {"/models/bad.bgm", "output name \"\" is not an identifier"});
-  expectInputError([&] { parseIt(doc(R"({"name": "x", "expr": "1"}, {"name": "x", "expr": "2"})")); },
-                   {"/models/bad.bgm", "output \"x\" is declared twice"});
-  expectInputError([&] { parseIt(doc(R"({"name": "x"})")); }, {"/models/bad.bgm", "missing field \"expr\""});
+  expectInputError(
+      [&] { parseIt(doc(R"({"name": "x", "expr": "1"}, {"name": "x", "expr": "2"})")); },
+      {"/models/bad.bgm", "output \"x\" is declared twice"});
+  expectInputError([&] { parseIt(doc(R"({"name": "x"})")); },
+                   {"/models/bad.bgm", "missing field \"expr\""});
 }
 
 TEST(BgmLoaderErrors, BadPlotsAreRejected) {
@@ -586,62 +667,80 @@ TEST(BgmLoaderErrors, BadPlotsAreRejected) {
   };
   expectInputError([&] { parseIt(doc(R"({"name": "fig 1", "series": [{"y": "x"}]})")); },
                    {"/models/bad.bgm", "plot name \"fig 1\" is not an identifier"});
-  expectInputError([&] { parseIt(doc(R"({"name": "a", "series": [{"y": "x"}]}, {"name": "a", "series": [{"y": "x"}]})")); },
-                   {"/models/bad.bgm", "plot \"a\" is declared twice"});
+  expectInputError(
+      [&] {
+        parseIt(
+            doc(R"({"name": "a", "series": [{"y": "x"}]}, {"name": "a", "series": [{"y": "x"}]})"));
+      },
+      {"/models/bad.bgm", "plot \"a\" is declared twice"});
   expectInputError([&] { parseIt(doc(R"({"name": "a", "series": []})")); },
                    {"/models/bad.bgm", "plot \"a\": \"series\" must be a non-empty array"});
   expectInputError([&] { parseIt(doc(R"({"name": "a", "series": [{"x": "t"}]})")); },
                    {"/models/bad.bgm", "missing field \"y\""});
-  expectInputError([&] { parseIt(doc(R"({"name": "a", "series": [{"y": "x", "colour": "red"}]})")); },
-                   {"/models/bad.bgm", "colour"});
+  expectInputError(
+      [&] { parseIt(doc(R"({"name": "a", "series": [{"y": "x", "colour": "red"}]})")); },
+      {"/models/bad.bgm", "colour"});
 }
 
 // "set" belongs to component instances only.
 TEST(BgmLoaderErrors, SetOnANonComponentIsRejected) {
-  const std::string text = withElements("    {\n      \"id\": \"spring\",\n      \"kind\": \"C\",\n"
-                                        "      \"C\": 1,\n      \"set\": {\"k\": 2}\n    }");
+  const std::string text = withElements(
+      "    {\n      \"id\": \"spring\",\n      \"kind\": \"C\",\n"
+      "      \"C\": 1,\n      \"set\": {\"k\": 2}\n    }");
   expectInputError([&] { parseIt(text); },
                    {"/models/bad.bgm:6:", "element 'spring'", "unknown field \"set\"", "kind C"});
 }
 
 // "set" on a component must be an object of values.
 TEST(BgmLoaderErrors, SetOfWrongTypeIsRejected) {
-  const std::string text = withElements("    {\n      \"id\": \"cell\",\n      \"kind\": \"component\",\n"
-                                        "      \"ref\": \"#C\",\n      \"set\": [1]\n    }");
-  expectInputError([&] { parseIt(text); }, {"/models/bad.bgm:6:", "element 'cell'", "\"set\" must be an object"});
+  const std::string text = withElements(
+      "    {\n      \"id\": \"cell\",\n      \"kind\": \"component\",\n"
+      "      \"ref\": \"#C\",\n      \"set\": [1]\n    }");
+  expectInputError([&] { parseIt(text); },
+                   {"/models/bad.bgm:6:", "element 'cell'", "\"set\" must be an object"});
 }
 
 // A component instance without "ref", or with a "ref" that is not a string.
 TEST(BgmLoaderErrors, ComponentWithoutRefIsRejected) {
-  const std::string text = withElements("    {\n      \"id\": \"cell1\",\n      \"kind\": \"component\"\n    }");
-  expectInputError([&] { parseIt(text); }, {"/models/bad.bgm:6:", "element 'cell1'", "needs \"ref\""});
-  const std::string numeric = withElements("    {\n      \"id\": \"cell1\",\n      \"kind\": \"component\",\n      \"ref\": 3\n    }");
-  expectInputError([&] { parseIt(numeric); }, {"/models/bad.bgm:6:", "element 'cell1'", "\"ref\" must be a string"});
+  const std::string text =
+      withElements("    {\n      \"id\": \"cell1\",\n      \"kind\": \"component\"\n    }");
+  expectInputError([&] { parseIt(text); },
+                   {"/models/bad.bgm:6:", "element 'cell1'", "needs \"ref\""});
+  const std::string numeric = withElements(
+      "    {\n      \"id\": \"cell1\",\n      \"kind\": \"component\",\n      \"ref\": 3\n    }");
+  expectInputError([&] { parseIt(numeric); },
+                   {"/models/bad.bgm:6:", "element 'cell1'", "\"ref\" must be a string"});
 }
 
 // Errors inside a definition name the component path ("#Cell").
 TEST(BgmLoaderErrors, ErrorsInDefinitionsNameTheComponentPath) {
   const std::string text =
       "{\n  \"format\": \"ergon-bgm\",\n  \"version\": 1,\n  \"definitions\": {\n    \"Cell\": {\n"
-      "      \"elements\": [\n        {\n          \"id\": \"bad\",\n          \"kind\": \"Q\"\n        }\n"
+      "      \"elements\": [\n        {\n          \"id\": \"bad\",\n          \"kind\": \"Q\"\n   "
+      "     }\n"
       "      ]\n    }\n  }\n}\n";
-  expectInputError([&] { parseIt(text); },
-                   {"/models/bad.bgm:8:", "component '#Cell'", "element 'bad'", "unknown element kind \"Q\""});
+  expectInputError([&] { parseIt(text); }, {"/models/bad.bgm:8:", "component '#Cell'",
+                                            "element 'bad'", "unknown element kind \"Q\""});
   // Nested definitions give the full path.
-  const std::string nested = R"({"format": "ergon-bgm", "version": 1, "definitions": {"A": {"definitions":
+  const std::string nested =
+      R"({"format": "ergon-bgm", "version": 1, "definitions": {"A": {"definitions":
     {"B": {"elements": [{"id": "x", "kind": "0", "bogus": 1}]}}}}})";
-  expectInputError([&] { parseIt(nested); }, {"/models/bad.bgm", "component '#A#B'", "element 'x'", "unknown field \"bogus\""});
+  expectInputError([&] { parseIt(nested); }, {"/models/bad.bgm", "component '#A#B'", "element 'x'",
+                                              "unknown field \"bogus\""});
   // A definition may not carry "format" / "version".
-  const std::string header = R"({"format": "ergon-bgm", "version": 1, "definitions": {"A": {"version": 1}}})";
-  expectInputError([&] { parseIt(header); }, {"/models/bad.bgm", "component '#A'", "unknown field \"version\""});
+  const std::string header =
+      R"({"format": "ergon-bgm", "version": 1, "definitions": {"A": {"version": 1}}})";
+  expectInputError([&] { parseIt(header); },
+                   {"/models/bad.bgm", "component '#A'", "unknown field \"version\""});
 }
 
 // Run settings: unknown field and non-numeric values.
 TEST(BgmLoaderErrors, BadRunSettingsAreRejected) {
   expectInputError([&] { parseIt(R"({"format": "ergon-bgm", "version": 1, "run": {"tend": 1}})"); },
                    {"/models/bad.bgm", "unknown field \"tend\" in \"run\""});
-  expectInputError([&] { parseIt(R"({"format": "ergon-bgm", "version": 1, "run": {"t_end": "10"}})"); },
-                   {"/models/bad.bgm", "\"t_end\" must be a number"});
+  expectInputError(
+      [&] { parseIt(R"({"format": "ergon-bgm", "version": 1, "run": {"t_end": "10"}})"); },
+      {"/models/bad.bgm", "\"t_end\" must be a number"});
   expectInputError([&] { parseIt(R"({"format": "ergon-bgm", "version": 1, "run": 5})"); },
                    {"/models/bad.bgm", "\"run\" must be a JSON object"});
 }
@@ -649,15 +748,17 @@ TEST(BgmLoaderErrors, BadRunSettingsAreRejected) {
 // A missing file gives an InputError naming the path.
 TEST(BgmLoaderErrors, MissingFileIsNamed) {
   TempDir dir;
-  expectInputError([&] { loadComponentFile(dir.file("nope.bgm")); }, {dir.file("nope.bgm"), "cannot open"});
+  expectInputError([&] { loadComponentFile(dir.file("nope.bgm")); },
+                   {dir.file("nope.bgm"), "cannot open"});
 }
 
 // Regression: a number too large for a double (1e400) made nlohmann::json throw
 // json::out_of_range (406), which escaped parseComponent as a non-ergon exception; the
 // loader now gives an InputError with the file and line (found by the loader fuzzer).
 TEST(BgmLoaderErrors, OutOfRangeNumberIsAnInputErrorWithFileAndLine) {
-  const std::string text = "{\n  \"format\": \"ergon-bgm\",\n  \"version\": 1,\n"
-                           "  \"parameters\": [{\"name\": \"k\", \"value\": 1e400}]\n}\n";
+  const std::string text =
+      "{\n  \"format\": \"ergon-bgm\",\n  \"version\": 1,\n"
+      "  \"parameters\": [{\"name\": \"k\", \"value\": 1e400}]\n}\n";
   expectInputError([&] { parseIt(text); }, {"/models/bad.bgm:4:"});
 }
 

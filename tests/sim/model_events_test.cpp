@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "ergon/base/error.h"
 #include "model_run.h"
 #include "temp_dir.h"
 
@@ -300,6 +301,34 @@ TEST(ModelEvents, ThermostatWithHysteresisSwitchesAtAnalyticTimes) {
   };
   EXPECT_LT(maxError(run, "T", temperature), 1e-6);
   EXPECT_EQ(run.result.run.statistics.stateEvents, static_cast<long>(switches.size()) - 1);
+}
+
+// An event whose condition is not one comparison, or that reinitialises a variable the
+// solver does not integrate as a state, is refused when the run starts, naming it.
+TEST(ModelEvents, BadEventsAreRefusedNamingThem) {
+  const test::TempDir dir;
+  const std::string head = R"m({"format": "ergon-bgm", "version": 1, "name": "bad",
+  "elements": [{"id": "gravity", "kind": "Se", "e": "-1", "position": [0.0, 0.0]},
+               {"id": "ball", "kind": "I", "I": "1", "position": [1.0, 0.0]}],
+  "bonds": [{"from": "gravity", "to": "ball"}],
+  "run": {"t_end": 1.0, "step": 0.5, "rtol": 1e-08, "atol": 1e-10},
+  "events": )m";
+  auto message = [&](const std::string& events) {
+    try {
+      test::runModelFile(writeModel(dir, "bad.bgm", head + events + "}"));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message(R"([{"when": "ball.p < 0 && t > 1", "reinit": [{"state": "ball.p",
+                          "value": "0"}]}])")
+                .find("the condition must be one comparison"),
+            std::string::npos);
+  EXPECT_NE(message(R"([{"when": "ball.p < -0.5", "reinit": [{"state": "gravity.e",
+                          "value": "0"}]}])")
+                .find("'gravity.e' is not a state the solver integrates"),
+            std::string::npos);
 }
 
 }  // namespace
