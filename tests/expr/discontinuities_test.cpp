@@ -82,15 +82,11 @@ TEST(Discontinuities, StateConditionsAndNonlinearTimeAreRoots) {
   EXPECT_TRUE(d.times.empty());
   // x - 0.5 (once), v, sin(t); abs and min of unknowns are kinks, a constant switches never.
   ASSERT_EQ(d.roots.size(), 3u);
+  // Their values at t = 1, x = 0.75, v = -2.
   const double y[2] = {0.75, -2.0};
-  const double yp[2] = {0.0, 0.0};
-  EvalContext context;
-  context.t = 1.0;
-  context.y = y;
-  context.yp = yp;
   std::vector<double> values;
   for (const auto& g : d.roots)
-    values.push_back(evaluate(g, context));
+    values.push_back(evaluate(g, EvalContext{1.0, y, y, nullptr, nullptr}));
   std::sort(values.begin(), values.end());
   EXPECT_DOUBLE_EQ(values[0], -2.0);
   EXPECT_DOUBLE_EQ(values[1], 0.25);

@@ -27,6 +27,16 @@ TEST(EventTimes, KeepsTheEventsInsideTheRunInOrderOncePerTime) {
   EXPECT_NEAR(events.offsetPast(2.0) - 2.0, 5e-12, 1e-15);
 }
 
+// Options of a run from 0 to tEnd [s], sampled every step [s], at the given tolerances.
+SolverOptions runOptions(double tEnd, double step, double rtol, double atol) {
+  SolverOptions options;
+  options.tEnd = tEnd;
+  options.outputStep = step;
+  options.rtol = rtol;
+  options.atol = atol;
+  return options;
+}
+
 // x' = z, 0 = z - u(t) with u = 0 before t0 and 1 after (the jump lands in the algebraic z).
 LambdaSystem switchedSystem(double t0) {
   return LambdaSystem(
@@ -46,11 +56,7 @@ LambdaSystem switchedSystem(double t0) {
 TEST(IdaEvents, TimeEventRestartsWithTheJumpedAlgebraicValue) {
   constexpr double kT0 = 0.73;
   const LambdaSystem system = switchedSystem(kT0);
-  SolverOptions options;
-  options.tEnd = 2.0;
-  options.outputStep = 0.5;
-  options.rtol = 1e-8;
-  options.atol = 1e-10;
+  SolverOptions options = runOptions(2.0, 0.5, 1e-8, 1e-10);
   options.timeEvents = {{kT0, true}};
   Samples samples;
   const RunResult result = integrate(system, {0.0, 0.0}, {0.0, 0.0}, options, samples.sink(2));
@@ -78,11 +84,7 @@ TEST(IdaEvents, ChatteringConditionIsGivenUpWithAWarning) {
         r[0] = yp[0] + y[0] - (y[0] < 0.5 ? 1.0 : 0.0);
       },
       [](double, const double*, const double*, double cj, double* v) { v[0] = 1.0 + cj; });
-  SolverOptions options;
-  options.tEnd = 1.0;
-  options.outputStep = 0.1;
-  options.rtol = 1e-8;
-  options.atol = 1e-10;
+  SolverOptions options = runOptions(1.0, 0.1, 1e-8, 1e-10);
   options.rootCount = 1;
   options.roots = [](double, const double* y, const double*, double* g) { g[0] = y[0] - 0.5; };
   Samples samples;
@@ -116,11 +118,7 @@ TEST(IdaEvents, StateEventAtTheAnalyticCrossing) {
         v[2] = -1.0;
         v[3] = cj;
       });
-  SolverOptions options;
-  options.tEnd = 2.5;
-  options.outputStep = 0.05;
-  options.rtol = 1e-9;
-  options.atol = 1e-11;
+  SolverOptions options = runOptions(2.5, 0.05, 1e-9, 1e-11);
   options.rootCount = 1;
   options.roots = [](double, const double* y, const double*, double* g) { g[0] = y[0]; };
   Samples samples;
