@@ -97,6 +97,23 @@ TEST(ComponentLibrary, HashNameSeesTheDefinitionsOfEnclosingComponents) {
                    {"no definition \"Pair\""});
 }
 
+// The definitions of a file the library loads itself (a referenced file, not the model the
+// build started from) see each other too: #Pair from inside that file's Cell, through a
+// relative reference and through a symbolic link to the file.
+TEST(ComponentLibrary, DefinitionsOfAReferencedFileSeeEachOther) {
+  TempDir dir;
+  writeText(dir.file("lib/cells.bgm"), R"({"format": "ergon-bgm", "version": 1, "name": "cells",
+    "definitions": {"Pair": {"name": "pair"}, "Cell": {"name": "cell"}}})");
+  fs::create_symlink(dir.file("lib/cells.bgm"), dir.file("lib/link.bgm"));
+  Component top;
+  for (const char* ref : {"lib/cells.bgm", "lib/link.bgm"}) {
+    ComponentLibrary library({dir.file("nolib")});
+    const auto cells = library.resolve(ref, top, dir.file("top.bgm"));
+    const auto cell = library.resolve("#Cell", *cells.component, cells.file);
+    EXPECT_EQ(library.resolve("#Pair", *cell.component, cell.file).component->name, "pair") << ref;
+  }
+}
+
 // An unknown "#Name" names the definition and the file.
 TEST(ComponentLibrary, UnknownHashNameIsAnInputError) {
   Component top;
