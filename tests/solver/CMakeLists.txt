@@ -8,7 +8,9 @@ ergon_add_test(solver_tests
     failure_test.cpp
     options_test.cpp
     serial_vector_ops_test.cpp
+    event_times_test.cpp
   DEPS Ergon::solver SUNDIALS::nvecserial_shared
   LABELS solver)
-# The optimised serial vector operations are private to libs/solver (serial_vector_ops.h).
+# The optimised serial vector operations (serial_vector_ops.h) and the event list are private
+# to libs/solver and tested directly.
 target_include_directories(solver_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/solver/src)
