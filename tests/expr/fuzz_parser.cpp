@@ -36,8 +36,18 @@ bool sameValue(double a, double b) {
   return std::memcmp(&a, &b, sizeof(double)) == 0;
 }
 
+// The time leaf that step, pulse and ramp make prints as t, which parses as the symbol t (the
+// time unless a parameter of that name shadows it): the two are the same node here.
+bool isTimeSpelling(const Node& n) {
+  return n.op == Op::Time || (n.op == Op::Symbol && n.name == "t" && n.symbolIndex == 0);
+}
+bool isTimeSpelling(const ExprPtr& e) {
+  return isTimeSpelling(*e);
+}
+
 // Structural equality ignoring positions.
 bool sameTree(const ExprPtr& a, const ExprPtr& b) {
+  if (isTimeSpelling(a) && isTimeSpelling(b)) return true;
   if (a->op != b->op || a->index != b->index || a->name != b->name ||
       a->symbolIndex != b->symbolIndex || a->args.size() != b->args.size())
     return false;
@@ -47,12 +57,15 @@ bool sameTree(const ExprPtr& a, const ExprPtr& b) {
   return true;
 }
 
-// Every name becomes the constant 1, or (in the second variant) one of three unknowns.
+// Every name but t (the time, as the model's resolver has it) becomes the constant 1, or (in
+// the second variant) one of three unknowns.
 ExprPtr toConstants(const ExprPtr& e) {
-  return resolveSymbols(e, [](const Node&) { return constant(1.0); });
+  return resolveSymbols(
+      e, [](const Node& s) { return isTimeSpelling(s) ? timeNode() : constant(1.0); });
 }
 ExprPtr toVariables(const ExprPtr& e) {
   return resolveSymbols(e, [](const Node& s) {
+    if (isTimeSpelling(s)) return timeNode();
     return variable(static_cast<int>((s.name.size() + static_cast<size_t>(s.symbolIndex)) % 3));
   });
 }
