@@ -47,4 +47,4 @@ if(ERGON_BUILD_TESTS)
 endif()
 
 # Standing check: the core libraries include neither Qt nor VTK.
-ergon_check_core_headers(base expr model edit geometry scene ipc dae solver sim sweep)
+ergon_check_core_headers(base expr model edit geometry scene ipc dae solver sim sweep urdf)

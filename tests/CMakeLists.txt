@@ -1,6 +1,6 @@
 include(GoogleTest)
 # Tests mirror the source tree: tests/<lib>/ for libs/<lib>/, tests/apps/ for the programs.
-foreach(dir base expr model edit editor geometry scene ipc dae solver sim sweep apps visual examples robot mechanics3d fuzz bench)
+foreach(dir base expr model edit editor geometry scene ipc dae solver sim sweep urdf apps visual examples robot mechanics3d fuzz bench)
   if(dir STREQUAL "bench" AND NOT ERGON_BUILD_BENCHMARKS)
     continue()
   endif()

@@ -1,0 +1,9 @@
+# URDF import (no Qt, no VTK): the reader (tinyxml2) and the robot description with its frame
+# mathematics; the writers of a .bgm model (mechanics3d library) and of a visual script.
+find_package(tinyxml2 CONFIG REQUIRED)
+ergon_add_library(urdf
+  SOURCES
+    src/robot.cpp
+    src/urdf_reader.cpp
+  DEPS Ergon::base Eigen3::Eigen
+  PRIVATE_DEPS tinyxml2::tinyxml2)
