@@ -122,6 +122,7 @@ std::string helpText(const std::string& command) {
          "  format MODEL.bgm     rewrite a model file in canonical form\n"
          "  massprops FILE.stl   mass, centre of mass and inertia of a closed mesh\n"
          "  parts [DIR]          write the RRP robot's STL parts\n"
+         "  import-urdf ROBOT.urdf -o DIR  a URDF robot to a model and a visual script\n"
          "  help [COMMAND]       this text, or a command's\n\n"
          "'ergon COMMAND --help' describes each command.\n";
 }

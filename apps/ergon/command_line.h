@@ -80,5 +80,7 @@ int formatCommand(const CommandLine& cl);
 int partsCommand(const CommandLine& cl);
 int sweepCommand(const CommandLine& cl);
 int compareCommand(const CommandLine& cl);
+/// ergon import-urdf ROBOT.urdf -o DIR ... (its own arguments, argv[0] being "import-urdf").
+int importUrdfCommand(int argc, char** argv);
 
 }  // namespace ergon::cli

@@ -5,5 +5,9 @@ ergon_add_library(urdf
   SOURCES
     src/robot.cpp
     src/urdf_reader.cpp
-  DEPS Ergon::base Eigen3::Eigen
+    src/joint_motion.cpp
+    src/bgm_writer.cpp
+    src/visual_writer.cpp
+    src/urdf_import.cpp
+  DEPS Ergon::base Ergon::model Ergon::expr Eigen3::Eigen
   PRIVATE_DEPS tinyxml2::tinyxml2)

@@ -1,5 +1,16 @@
-# Tests of libs/urdf: the reader against hand-computed frames and its error messages.
+# Tests of libs/urdf: the reader against hand-computed frames and its error messages, and
+# imported robots against independent oracles: orocos KDL (kinematics and inverse dynamics from
+# the same numbers) and MuJoCo (which reads the same URDF).
 ergon_add_test(urdf_tests
   SOURCES
     urdf_reader_test.cpp
   DEPS Ergon::urdf)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OROCOS_KDL REQUIRED IMPORTED_TARGET orocos-kdl)
+ergon_add_test(urdf_oracle_tests
+  SOURCES
+    kdl_oracle_test.cpp
+  DEPS Ergon::urdf Ergon::sim PkgConfig::OROCOS_KDL
+  LABELS robot
+  TIMEOUT 600)

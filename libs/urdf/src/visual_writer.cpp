@@ -1,0 +1,182 @@
+#include "ergon/urdf/visual_writer.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <set>
+
+#include "ergon/base/error.h"
+
+namespace ergon::urdf {
+
+namespace {
+
+// Shortest text that reads back as exactly `v`.
+std::string numberText(double v) {
+  if (v == 0.0) return "0";
+  char buffer[40];
+  char* last = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
+  return std::string(buffer, last);
+}
+
+std::string vectorText(const Eigen::Vector3d& v) {
+  return numberText(v.x()) + " " + numberText(v.y()) + " " + numberText(v.z());
+}
+
+// A name of the script: letters, digits, '_', '-' and '.'.
+std::string scriptName(const std::string& name) {
+  std::string out;
+  for (char c : name)
+    out +=
+        (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.') ? c : '_';
+  return out.empty() ? "_" : out;
+}
+
+bool isStl(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string tail = path.substr(path.size() - 4);
+  std::transform(tail.begin(), tail.end(), tail.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return tail == ".stl";
+}
+
+// The link the script's chain ends at: the tip, else the first leaf down the first children.
+int chainEnd(const Robot& robot, const std::string& tipLink) {
+  if (!tipLink.empty()) {
+    const int tip = robot.linkIndex(tipLink);
+    if (tip < 0) throw InputError("--tip " + tipLink + ": the robot has no such link");
+    return tip;
+  }
+  int l = robot.root;
+  while (!robot.links[static_cast<size_t>(l)].childJoints.empty())
+    l = robot.joints[static_cast<size_t>(robot.links[static_cast<size_t>(l)].childJoints[0])].child;
+  return l;
+}
+
+}  // namespace
+
+VisualScript makeVisualScript(const Robot& robot, const ImportSettings& settings) {
+  VisualScript out;
+  const int endLink = chainEnd(robot, settings.tipLink);
+  for (int j : robot.pathTo(endLink))
+    if (isMoving(robot.joints[static_cast<size_t>(j)].type)) out.joints.push_back(j);
+  const std::vector<Pose> home = linkPoses(robot, std::vector<double>(robot.joints.size(), 0.0));
+
+  // The script's link of each robot link: the number of the last chain joint on its path, -1
+  // when a joint off the chain moves it.
+  auto scriptLink = [&](int l) {
+    int number = 0;
+    for (int j : robot.pathTo(l)) {
+      if (!isMoving(robot.joints[static_cast<size_t>(j)].type)) continue;
+      auto it = std::find(out.joints.begin(), out.joints.end(), j);
+      if (it == out.joints.end()) return -1;
+      number = static_cast<int>(it - out.joints.begin()) + 1;
+    }
+    return number;
+  };
+
+  std::string& s = out.text;
+  s += "# Visual model of the robot '" + robot.name + "', written by ergon import-urdf from\n# " +
+       robot.file +
+       " (docs/urdf.md, docs/visual-script.md). Lengths in metres, angles in degrees;\n"
+       "# everything in the base frame (the root link's) at the home pose, every joint 0.\n\n";
+  s += "# The base frame in the scene: z up the screen.\n";
+  s += "robot " + scriptName(robot.name) + " rotation -90 1 0 0\n\n";
+
+  // Joints: the chain's moving joints, axis and a point on it at home.
+  s += "# Joints of the chain from the root to the tip link, numbered from the root.\n";
+  for (size_t i = 0; i < out.joints.size(); ++i) {
+    const Joint& jt = robot.joints[static_cast<size_t>(out.joints[i])];
+    const Pose frame = compose(home[static_cast<size_t>(jt.parent)], jt.origin);
+    const bool prismatic = jt.type == JointType::Prismatic;
+    s += "joint " + std::to_string(i + 1) + (prismatic ? " prismatic" : " revolute") + " name " +
+         scriptName(jt.name) + " axis " + vectorText(frame.R * jt.axis) + " point " +
+         vectorText(frame.p);
+    if (jt.limits.lower && jt.limits.upper) {
+      const double unit = prismatic ? 1.0 : 180.0 / M_PI;
+      s += " limits " + numberText(*jt.limits.lower * unit) + " " +
+           numberText(*jt.limits.upper * unit);
+    }
+    s += "\n";
+  }
+
+  // Parts: each visual of each link the chain moves, placed at home.
+  s += "\n# Parts: the URDF's visuals, placed in the base frame at home.\n";
+  std::set<std::string> partNames;
+  std::vector<std::string> leftOut;
+  for (size_t l = 0; l < robot.links.size(); ++l) {
+    const Link& link = robot.links[l];
+    const int number = scriptLink(static_cast<int>(l));
+    if (number < 0) {
+      if (!link.visuals.empty()) leftOut.push_back(link.name);
+      continue;
+    }
+    for (size_t v = 0; v < link.visuals.size(); ++v) {
+      const Visual& visual = link.visuals[v];
+      std::string name =
+          scriptName(link.name + (link.visuals.size() > 1 ? "_" + std::to_string(v + 1) : ""));
+      while (partNames.count(name) != 0)
+        name += "_";
+      std::string shape;
+      const Geometry& g = visual.geometry;
+      switch (g.kind) {
+        case Geometry::Kind::Box:
+          shape = "box " + vectorText(g.size);
+          break;
+        case Geometry::Kind::Cylinder:
+          shape = "cylinder " + numberText(g.radius) + " " + numberText(g.length);
+          break;
+        case Geometry::Kind::Sphere:
+          shape = "sphere " + numberText(g.radius);
+          break;
+        case Geometry::Kind::Mesh: {
+          const std::string where = robot.file + ":" + std::to_string(visual.line) + ": link '" +
+                                    link.name + "': mesh '" + g.meshUri + "'";
+          if (!isStl(g.meshFile)) {
+            out.warnings.push_back(where + " is not STL: left out of the visual script");
+            continue;
+          }
+          if (g.scale.x() != g.scale.y() || g.scale.x() != g.scale.z()) {
+            out.warnings.push_back(where +
+                                   " has a non-uniform scale: left out of the visual script");
+            continue;
+          }
+          const std::string copy = "meshes/" + name + ".stl";
+          out.meshes.emplace_back(g.meshFile, copy);
+          shape = "file " + copy;
+          if (g.scale.x() != 1.0) shape += " scale " + numberText(g.scale.x());
+          break;
+        }
+      }
+      partNames.insert(name);
+      const Pose placement = compose(home[l], visual.origin);
+      s += "part " + name + " " + shape + " link " + std::to_string(number) + " position " +
+           vectorText(placement.p) + " axes " + vectorText(placement.R.col(0)) + " " +
+           vectorText(placement.R.col(1));
+      if (visual.rgba) {
+        const Eigen::Vector4d& c = *visual.rgba;
+        s += " colour " + numberText(c[0]) + " " + numberText(c[1]) + " " + numberText(c[2]) +
+             " opacity " + numberText(c[3]);
+      }
+      s += "\n";
+    }
+  }
+  if (!leftOut.empty()) {
+    std::string names;
+    for (const auto& n : leftOut)
+      names += (names.empty() ? "" : ", ") + n;
+    out.warnings.push_back(robot.file + ": the visual script holds one chain (to '" +
+                           robot.links[static_cast<size_t>(endLink)].name + "'); the parts of " +
+                           names + " on other branches are left out");
+  }
+
+  // The tip: the origin of the chain's last link.
+  s += "\n# The tip: the origin of link '" + robot.links[static_cast<size_t>(endLink)].name +
+       "' at home.\n";
+  s += "tip " + vectorText(home[static_cast<size_t>(endLink)].p) + " link " +
+       std::to_string(scriptLink(endLink)) + "\n";
+  return out;
+}
+
+}  // namespace ergon::urdf
