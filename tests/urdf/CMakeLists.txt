@@ -14,3 +14,11 @@ ergon_add_test(urdf_oracle_tests
   DEPS Ergon::urdf Ergon::sim PkgConfig::OROCOS_KDL
   LABELS robot
   TIMEOUT 600)
+
+find_package(mujoco CONFIG REQUIRED)
+ergon_add_test(urdf_mujoco_tests
+  SOURCES
+    mujoco_oracle_test.cpp
+  DEPS Ergon::urdf Ergon::sim mujoco::mujoco
+  LABELS robot
+  TIMEOUT 600)
