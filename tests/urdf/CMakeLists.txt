@@ -11,7 +11,9 @@ pkg_check_modules(OROCOS_KDL REQUIRED IMPORTED_TARGET orocos-kdl)
 ergon_add_test(urdf_oracle_tests
   SOURCES
     kdl_oracle_test.cpp
-  DEPS Ergon::urdf Ergon::sim PkgConfig::OROCOS_KDL
+    visual_script_test.cpp
+    import_command_test.cpp
+  DEPS Ergon::urdf Ergon::sim Ergon::scene PkgConfig::OROCOS_KDL
   LABELS robot
   TIMEOUT 600)
 

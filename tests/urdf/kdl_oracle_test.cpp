@@ -70,6 +70,9 @@ constexpr double kGravity = -9.81;  // [m/s^2] along the world z
 void expectMatchesKdl(const RobotSpec& spec, const test::ModelRun& run, const std::string& tip,
                       double effortTolerance, double tipTolerance) {
   test::expectCleanRun(run);
+  // The start momenta are those of the start velocities: the run notes no inconsistent start.
+  for (const auto& note : run.result.notes)
+    ADD_FAILURE() << note;
   const KDL::Tree tree = treeOf(spec);
   KDL::Chain chain;
   ASSERT_TRUE(tree.getChain(spec.links.front().name, tip, chain));

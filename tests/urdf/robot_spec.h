@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,7 @@ struct RobotSpec {
   std::vector<LinkSpec> links;  ///< the root first
   std::vector<JointSpec> joints;
   std::string extra;  ///< more URDF inside <robot> (the <mujoco> compiler settings)
+  std::map<std::string, std::string> visuals;  ///< link name -> its <visual> elements (URDF)
 };
 
 /// Shortest round-trip text of a number.
@@ -78,7 +80,8 @@ inline std::string urdfText(const RobotSpec& spec) {
            "\"/><mass value=\"" + num(l.mass) + "\"/><inertia ixx=\"" + num(l.ixx) + "\" ixy=\"" +
            num(l.ixy) + "\" ixz=\"" + num(l.ixz) + "\" iyy=\"" + num(l.iyy) + "\" iyz=\"" +
            num(l.iyz) + "\" izz=\"" + num(l.izz) + "\"/></inertial>\n";
-    s += "  </link>\n";
+    auto v = spec.visuals.find(l.name);
+    s += (v == spec.visuals.end() ? "" : v->second) + "  </link>\n";
   }
   for (const JointSpec& j : spec.joints) {
     s += "  <joint name=\"" + j.name + "\" type=\"" + j.type + "\"><parent link=\"" + j.parent +

@@ -3,6 +3,8 @@
 #include <cctype>
 #include <set>
 
+#include <Eigen/Geometry>
+
 #include "ergon/base/error.h"
 #include "ergon/expr/builders.h"
 #include "ergon/expr/resolve.h"
@@ -78,6 +80,7 @@ class ModelWriter {
   model::Component c_;
   std::set<std::string> ids_;
   std::vector<Pose> world_;      // per link: its frame in the world at the start pose
+  std::vector<Twist> twist_;     // per link: its twist at the start pose
   std::vector<int> carrier_;     // per link: the link whose body carries it (root: ground)
   std::vector<Pose> inCarrier_;  // per link: its frame in its carrier's link frame
   std::vector<std::vector<int>> attached_;        // per carrier: the joints to bodies it carries
@@ -199,6 +202,12 @@ void ModelWriter::addBody(int l) {
     e.overrides["rb"] = vectorValue(b);
     e.overrides["r_init"] = vectorValue(pose.p + pose.R * in.com);
     e.overrides["q_init"] = model::Value::array({q[0], q[1], q[2], q[3]});
+    // The start momenta of the start velocities: m v_C (world), J w (body axes).
+    const Twist& v = twist_[static_cast<size_t>(l)];
+    const Eigen::Vector3d arm = pose.R * in.com;
+    const double share = 1.0 / static_cast<double>(count);
+    e.overrides["p_init"] = vectorValue(share * in.mass * (v.linear + v.angular.cross(arm)));
+    e.overrides["h_init"] = vectorValue(share * in.inertia * pose.R.transpose() * v.angular);
     pieces_[static_cast<size_t>(l)].push_back(e.id);
   }
   // A leaf's point b and rotational port b carry nothing.
@@ -345,11 +354,15 @@ model::Component ModelWriter::write(const VisualCoupling& visual) {
                                "upper limit of joint " + jt.name + " (URDF; not enforced)"});
   }
 
-  // The start pose: every joint at its motion's value at t = 0.
-  std::vector<double> q0(robot_.joints.size(), 0.0);
-  for (size_t j = 0; j < q0.size(); ++j)
+  // The start pose: every joint at its motion's value at t = 0, moving at its rate then when
+  // the drives prescribe velocities (effort drives start at rest).
+  std::vector<double> q0(robot_.joints.size(), 0.0), qd0(robot_.joints.size(), 0.0);
+  for (size_t j = 0; j < q0.size(); ++j) {
     q0[j] = motions_[j].start;
+    if (settings_.drive == Drive::Velocity) qd0[j] = motions_[j].startRate;
+  }
   world_ = linkPoses(robot_, q0);
+  twist_ = linkTwists(robot_, world_, qd0);
   classifyLinks();
   place_.assign(robot_.links.size(), model::Point{});
   pieces_.assign(robot_.links.size(), {});

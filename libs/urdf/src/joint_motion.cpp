@@ -32,6 +32,7 @@ JointMotion motionOf(const expr::ExprPtr& position) {
   m.rate = expr::toString(rate);
   expr::EvalContext at0;
   m.start = expr::evaluate(position, at0);
+  m.startRate = expr::evaluate(rate, at0);
   return m;
 }
 

@@ -96,4 +96,33 @@ std::vector<Pose> linkPoses(const Robot& robot, const std::vector<double>& q) {
   return poses;
 }
 
+std::vector<Twist> linkTwists(const Robot& robot, const std::vector<Pose>& poses,
+                              const std::vector<double>& qd) {
+  ERGON_ASSERT(qd.size() == robot.joints.size());
+  std::vector<Twist> twists(robot.links.size());
+  // From the root outwards: the parent's twist carried to the child's origin, plus the joint's.
+  std::vector<int> pending{robot.root};
+  while (!pending.empty()) {
+    const int l = pending.back();
+    pending.pop_back();
+    const Twist& parent = twists[static_cast<size_t>(l)];
+    for (int j : robot.links[static_cast<size_t>(l)].childJoints) {
+      const Joint& joint = robot.joints[static_cast<size_t>(j)];
+      const size_t c = static_cast<size_t>(joint.child);
+      const Eigen::Vector3d offset = poses[c].p - poses[static_cast<size_t>(l)].p;
+      // The axis in the world: the joint frame's, which the motion leaves it in.
+      const Eigen::Vector3d axis = poses[c].R * joint.axis;
+      Twist& child = twists[c];
+      child.angular = parent.angular;
+      child.linear = parent.linear + parent.angular.cross(offset);
+      if (joint.type == JointType::Revolute || joint.type == JointType::Continuous)
+        child.angular += axis * qd[static_cast<size_t>(j)];
+      else if (joint.type == JointType::Prismatic)
+        child.linear += axis * qd[static_cast<size_t>(j)];
+      pending.push_back(joint.child);
+    }
+  }
+  return twists;
+}
+
 }  // namespace ergon::urdf

@@ -11,9 +11,10 @@
 namespace ergon::urdf {
 
 struct JointMotion {
-  std::string position;  ///< [rad or m] expression of t (the model's expression language)
-  std::string rate;      ///< [rad/s or m/s] d position / dt, as text
-  double start = 0.0;    ///< [rad or m] position at t = 0
+  std::string position;    ///< [rad or m] expression of t (the model's expression language)
+  std::string rate;        ///< [rad/s or m/s] d position / dt, as text
+  double start = 0.0;      ///< [rad or m] position at t = 0
+  double startRate = 0.0;  ///< [rad/s or m/s] rate at t = 0
 };
 
 /// One motion per joint (by index; fixed joints hold 0): the given expressions (of t only; pi

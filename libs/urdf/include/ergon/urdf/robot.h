@@ -128,4 +128,16 @@ Pose jointMotion(const Joint& joint, double q);
 /// fixed joints' values are ignored).
 std::vector<Pose> linkPoses(const Robot& robot, const std::vector<double>& q);
 
+/// The velocity of a link frame in the world frame: angular velocity [rad/s] and the velocity
+/// of the frame's origin [m/s].
+struct Twist {
+  Eigen::Vector3d angular = Eigen::Vector3d::Zero();
+  Eigen::Vector3d linear = Eigen::Vector3d::Zero();
+};
+
+/// Every link's twist for joint values `q` and rates `qd` (one each per joint, by index), the
+/// root at rest; `poses` are linkPoses(robot, q).
+std::vector<Twist> linkTwists(const Robot& robot, const std::vector<Pose>& poses,
+                              const std::vector<double>& qd);
+
 }  // namespace ergon::urdf
