@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <kdl/chain.hpp>
+#include <kdl/chainfdsolver_recursive_newton_euler.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/tree.hpp>
@@ -171,6 +172,83 @@ TEST(UrdfKdl, TwoArmsOnOneTorso) {
   test::TempDir dir;
   const RobotSpec spec = twoArms();
   expectMatchesKdl(spec, importAndRun(spec, dir, "left_hand"), "left_hand", 1e-6, 1e-8);
+}
+
+}  // namespace
+}  // namespace ergon::urdf_test
+
+namespace ergon::urdf_test {
+namespace {
+
+// Effort mode, every effort 0: the chain falls from its start pose at rest. The oracle integrates
+// KDL's forward dynamics (ChainFdSolver_RNE) with classical RK4 at 0.1 ms; the joint positions
+// agree over `horizon` [s] within `tolerance` [rad or m].
+void expectForwardMotionMatchesKdl(RobotSpec spec, const std::string& tip, double horizon,
+                                   double tolerance) {
+  for (JointSpec& j : spec.joints)
+    j.amplitude = j.speed = 0.0;  // constant: the start pose
+  test::TempDir dir;
+  const test::ModelRun run = importAndRun(spec, dir, "", urdf::Drive::Effort,
+                                          [&](sim::RunRequest& r) { r.solver.tEnd = horizon; });
+  test::expectCleanRun(run);
+  const KDL::Tree tree = treeOf(spec);
+  KDL::Chain chain;
+  ASSERT_TRUE(tree.getChain(spec.links.front().name, tip, chain));
+  KDL::ChainFdSolver_RNE fd(chain, KDL::Vector(0, 0, kGravity));
+  const unsigned n = chain.getNrOfJoints();
+  std::vector<const JointSpec*> moving;
+  for (const JointSpec& j : spec.joints)
+    if (j.moving()) moving.push_back(&j);
+  ASSERT_EQ(moving.size(), n);
+  // x = (q, qd); x' = (qd, FD(q, qd)).
+  auto rate = [&](const std::vector<double>& x) {
+    KDL::JntArray q(n), qd(n), tau(n), qdd(n);
+    for (unsigned i = 0; i < n; ++i) {
+      q(i) = x[i];
+      qd(i) = x[n + i];
+    }
+    KDL::Wrenches none(chain.getNrOfSegments(), KDL::Wrench::Zero());
+    EXPECT_GE(fd.CartToJnt(q, qd, tau, none, qdd), 0);
+    std::vector<double> dx(2 * n);
+    for (unsigned i = 0; i < n; ++i) {
+      dx[i] = x[n + i];
+      dx[n + i] = qdd(i);
+    }
+    return dx;
+  };
+  std::vector<double> x(2 * n, 0.0);
+  for (unsigned i = 0; i < n; ++i)
+    x[i] = moving[i]->offset;
+  const double h = 1e-4;
+  double time = 0.0;
+  std::vector<std::vector<double>> ours;
+  for (const auto* j : moving)
+    ours.push_back(run.column(j->name));
+  const auto t = run.column("t");
+  double worst = 0.0;
+  for (size_t k = 0; k < t.size(); ++k) {
+    while (time < t[k] - 0.5 * h) {
+      auto axpy = [&](const std::vector<double>& a, double s, const std::vector<double>& b) {
+        std::vector<double> r(a.size());
+        for (size_t i = 0; i < a.size(); ++i)
+          r[i] = a[i] + s * b[i];
+        return r;
+      };
+      const auto k1 = rate(x), k2 = rate(axpy(x, h / 2, k1)), k3 = rate(axpy(x, h / 2, k2)),
+                 k4 = rate(axpy(x, h, k3));
+      for (size_t i = 0; i < x.size(); ++i)
+        x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+      time += h;
+    }
+    for (unsigned i = 0; i < n; ++i)
+      worst = std::max(worst, std::abs(ours[i][k] - x[i]));
+  }
+  report(spec.name + " effort mode: joint positions vs KDL over " + num(horizon) + " s", worst);
+  EXPECT_LT(worst, tolerance);
+}
+
+TEST(UrdfKdl, FallingArmInEffortMode) {
+  expectForwardMotionMatchesKdl(arm6(), "tool0", 0.5, 1e-7);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -108,7 +109,8 @@ inline std::map<std::string, std::string> motions(const RobotSpec& spec) {
 /// ERGON_LIBRARY_PATH, and runs the model at its own settings.
 inline test::ModelRun importAndRun(const RobotSpec& spec, const test::TempDir& dir,
                                    const std::string& tip,
-                                   urdf::Drive drive = urdf::Drive::Velocity) {
+                                   urdf::Drive drive = urdf::Drive::Velocity,
+                                   const std::function<void(sim::RunRequest&)>& adjust = {}) {
   ::setenv("ERGON_LIBRARY_PATH", (std::string(ERGON_MODELS_DIR) + "/library").c_str(), 1);
   const std::string urdfFile = dir.file(spec.name + ".urdf");
   {
@@ -123,7 +125,7 @@ inline test::ModelRun importAndRun(const RobotSpec& spec, const test::TempDir& d
   settings.motions = motions(spec);
   const urdf::ImportOutput output = urdf::importUrdf(urdfFile, {}, settings);
   urdf::writeImport(output, dir.file("out"));
-  return test::runModelFile(dir.file("out/" + output.modelFile));
+  return test::runModelFile(dir.file("out/" + output.modelFile), {}, adjust);
 }
 
 /// Prints and records a measured quantity.
