@@ -4,6 +4,7 @@ find_package(tinyxml2 CONFIG REQUIRED)
 ergon_add_library(urdf
   SOURCES
     src/robot.cpp
+    src/names.cpp
     src/urdf_reader.cpp
     src/joint_motion.cpp
     src/bgm_writer.cpp

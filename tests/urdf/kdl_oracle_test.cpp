@@ -15,8 +15,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 
+#include "ergon/base/error.h"
 #include "robot_spec.h"
 #include "test_robots.h"
 
@@ -249,6 +251,59 @@ void expectForwardMotionMatchesKdl(RobotSpec spec, const std::string& tip, doubl
 
 TEST(UrdfKdl, FallingArmInEffortMode) {
   expectForwardMotionMatchesKdl(arm6(), "tool0", 0.5, 1e-7);
+}
+
+}  // namespace
+}  // namespace ergon::urdf_test
+
+namespace ergon::urdf_test {
+namespace {
+
+// A <mimic> joint without a motion of its own follows multiplier * its joint's motion + offset:
+// the pendulum's elbow mimics the shoulder (2 q + 0.1), and KDL gets the elbow's motion so.
+TEST(UrdfKdl, MimicJointFollowsItsJoint) {
+  RobotSpec spec = pendulum();
+  JointSpec& shoulder = spec.joints[0];
+  JointSpec& elbow = spec.joints[1];
+  elbow.offset = 2 * shoulder.offset + 0.1;
+  elbow.amplitude = 2 * shoulder.amplitude;
+  elbow.omega = shoulder.omega;
+  elbow.phase = shoulder.phase;
+  std::string text = urdfText(spec);
+  const std::string elbowAxis = "<joint name=\"elbow\"";
+  const size_t at = text.find("<axis", text.find(elbowAxis));
+  text.insert(at, "<mimic joint=\"shoulder\" multiplier=\"2\" offset=\"0.1\"/>");
+  test::TempDir dir;
+  {
+    FILE* f = std::fopen(dir.file("p.urdf").c_str(), "w");
+    std::fwrite(text.data(), 1, text.size(), f);
+    std::fclose(f);
+  }
+  urdf::ImportSettings settings;
+  settings.tipLink = "tool";
+  settings.motions["shoulder"] = motions(spec)["shoulder"];
+  ::setenv("ERGON_LIBRARY_PATH", (std::string(ERGON_MODELS_DIR) + "/library").c_str(), 1);
+  urdf::writeImport(urdf::importUrdf(dir.file("p.urdf"), {}, settings), dir.file("out"));
+  const test::ModelRun run = test::runModelFile(dir.file("out/pendulum.bgm"));
+  expectMatchesKdl(spec, run, "tool", 1e-6, 1e-8);
+}
+
+// Joint names that differ only in characters an identifier cannot hold are refused.
+TEST(UrdfKdl, JointNamesThatCollideAsOutputsAreRefused) {
+  RobotSpec spec = pendulum();
+  spec.joints[0].name = "arm-joint";
+  spec.joints[1].name = "arm_joint";
+  test::TempDir dir;
+  try {
+    importAndRun(spec, dir, "tool");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(std::string(e.what()).find("<joint name=\"arm_joint\">: its output name "
+                                           "'arm_joint' is joint 'arm-joint''s too") !=
+                std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #include "ergon/urdf/bgm_writer.h"
 
-#include <cctype>
+#include <map>
 #include <set>
 
 #include <Eigen/Geometry>
@@ -8,16 +8,9 @@
 #include "ergon/base/error.h"
 #include "ergon/expr/builders.h"
 #include "ergon/expr/resolve.h"
+#include "ergon/urdf/names.h"
 
 namespace ergon::urdf {
-
-std::string identifierOf(const std::string& name) {
-  std::string id;
-  for (char c : name)
-    id += (std::isalnum(static_cast<unsigned char>(c)) || c == '_') ? c : '_';
-  if (id.empty() || std::isdigit(static_cast<unsigned char>(id[0]))) id = "_" + id;
-  return id;
-}
 
 namespace {
 
@@ -288,11 +281,17 @@ void ModelWriter::addJoint(int j) {
 
 // J and J_effort for every moving joint; tip_x, tip_y, tip_z of the tip link's origin.
 void ModelWriter::addOutputs() {
+  std::map<std::string, std::string> jointOf;  // output name -> its joint
   for (size_t j = 0; j < robot_.joints.size(); ++j) {
     const Joint& jt = robot_.joints[j];
     if (!isMoving(jt.type)) continue;
     const bool linear = jt.type == JointType::Prismatic;
     const std::string name = identifierOf(jt.name);
+    // Two joints whose names differ only in characters an identifier cannot hold.
+    if (!jointOf.emplace(name, jt.name).second)
+      throw InputError(robot_.file + ":" + std::to_string(jt.line) + ": <joint name=\"" + jt.name +
+                       "\">: its output name '" + name + "' is joint '" + jointOf[name] +
+                       "''s too; rename one");
     c_.outputs.push_back({name, jointId_[j] + ".value", linear ? "m" : "rad"});
     c_.outputs.push_back({name + "_effort", driveId_[j] + ".e", linear ? "N" : "N*m"});
   }

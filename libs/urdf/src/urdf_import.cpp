@@ -1,6 +1,5 @@
 #include "ergon/urdf/urdf_import.h"
 
-#include <cctype>
 #include <filesystem>
 
 #include "ergon/base/error.h"
@@ -9,23 +8,10 @@
 #include "ergon/model/component_library.h"
 #include "ergon/urdf/bgm_writer.h"
 #include "ergon/urdf/joint_motion.h"
+#include "ergon/urdf/names.h"
 #include "ergon/urdf/visual_writer.h"
 
 namespace ergon::urdf {
-
-namespace {
-
-// The robot's name as a file name: letters, digits, '_', '-' and '.'; never "." or "..".
-std::string fileNameOf(const std::string& name) {
-  std::string out;
-  for (char c : name)
-    out +=
-        (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.') ? c : '_';
-  if (out.empty() || out.find_first_not_of('.') == std::string::npos) out = "robot";
-  return out;
-}
-
-}  // namespace
 
 ImportOutput importUrdf(const std::string& path, const ReadOptions& read,
                         const ImportSettings& settings) {

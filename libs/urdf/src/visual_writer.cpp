@@ -7,6 +7,7 @@
 #include <set>
 
 #include "ergon/base/error.h"
+#include "ergon/urdf/names.h"
 
 namespace ergon::urdf {
 
@@ -22,15 +23,6 @@ std::string numberText(double v) {
 
 std::string vectorText(const Eigen::Vector3d& v) {
   return numberText(v.x()) + " " + numberText(v.y()) + " " + numberText(v.z());
-}
-
-// A name of the script: letters, digits, '_', '-' and '.'.
-std::string scriptName(const std::string& name) {
-  std::string out;
-  for (char c : name)
-    out +=
-        (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.') ? c : '_';
-  return out.empty() ? "_" : out;
 }
 
 bool isStl(const std::string& path) {
@@ -82,7 +74,7 @@ VisualScript makeVisualScript(const Robot& robot, const ImportSettings& settings
        " (docs/urdf.md, docs/visual-script.md). Lengths in metres, angles in degrees;\n"
        "# everything in the base frame (the root link's) at the home pose, every joint 0.\n\n";
   s += "# The base frame in the scene: z up the screen.\n";
-  s += "robot " + scriptName(robot.name) + " rotation -90 1 0 0\n\n";
+  s += "robot " + fileNameOf(robot.name) + " rotation -90 1 0 0\n\n";
 
   // Joints: the chain's moving joints, axis and a point on it at home.
   s += "# Joints of the chain from the root to the tip link, numbered from the root.\n";
@@ -91,7 +83,7 @@ VisualScript makeVisualScript(const Robot& robot, const ImportSettings& settings
     const Pose frame = compose(home[static_cast<size_t>(jt.parent)], jt.origin);
     const bool prismatic = jt.type == JointType::Prismatic;
     s += "joint " + std::to_string(i + 1) + (prismatic ? " prismatic" : " revolute") + " name " +
-         scriptName(jt.name) + " axis " + vectorText(frame.R * jt.axis) + " point " +
+         identifierOf(jt.name) + " axis " + vectorText(frame.R * jt.axis) + " point " +
          vectorText(frame.p);
     if (jt.limits.lower && jt.limits.upper) {
       const double unit = prismatic ? 1.0 : 180.0 / M_PI;
@@ -115,7 +107,7 @@ VisualScript makeVisualScript(const Robot& robot, const ImportSettings& settings
     for (size_t v = 0; v < link.visuals.size(); ++v) {
       const Visual& visual = link.visuals[v];
       std::string name =
-          scriptName(link.name + (link.visuals.size() > 1 ? "_" + std::to_string(v + 1) : ""));
+          fileNameOf(link.name + (link.visuals.size() > 1 ? "_" + std::to_string(v + 1) : ""));
       while (partNames.count(name) != 0)
         name += "_";
       std::string shape;

@@ -21,10 +21,6 @@ struct VisualCoupling {
   std::vector<int> joints;
 };
 
-/// `name` made an identifier ([A-Za-z_][A-Za-z0-9_]*: other characters become '_', a leading
-/// digit gets a '_' before it).
-std::string identifierOf(const std::string& name);
-
 /// The model: one instance per link (a fixed base for the root and the links fixed to it; a
 /// rigid body for every other link with mass, split into equal pieces welded by junctions where
 /// it carries several joints) and per joint (a revolute or prismatic joint; a fixed joint to a
