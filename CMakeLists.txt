@@ -33,6 +33,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(tsl-robin-map REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)  # libhdf5-dev (serial): ergon sweep --hdf5
 
 # Where the model library lives, compiled in as the fallback search path.
 set(ERGON_SOURCE_MODELS_DIR ${PROJECT_SOURCE_DIR}/models)

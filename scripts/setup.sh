@@ -10,7 +10,7 @@ cd "$top"
 packages=(
   build-essential cmake ninja-build ccache pkg-config git
   libsundials-dev libsuitesparse-dev libeigen3-dev nlohmann-json3-dev
-  libsimdjson-dev robin-map-dev openmpi-bin libopenmpi-dev
+  libsimdjson-dev robin-map-dev openmpi-bin libopenmpi-dev libhdf5-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev libmujoco-dev
   clang libclang-rt-14-dev clang-format clang-tidy
   libvtk9-dev xvfb xauth

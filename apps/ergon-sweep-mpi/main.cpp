@@ -66,10 +66,10 @@ double seconds() {
 // to disk) on a few threads, so that the disk's latency does not hold up the dispatching.
 class Writers {
  public:
-  Writers(const sweep::Sweep& sweep, const sweep::SweepDirectory& dir, sweep::SweepStart& start,
+  Writers(const sweep::Sweep& sweep, const sweep::SweepOutput& out, sweep::SweepStart& start,
           sweep::ProgressCounter& counter,
           std::function<void(const sweep::SweepProgress&)> progress, int threads)
-      : sweep_(sweep), dir_(dir), start_(start), counter_(counter), progress_(std::move(progress)) {
+      : sweep_(sweep), out_(out), start_(start), counter_(counter), progress_(std::move(progress)) {
     for (int t = 0; t < threads; ++t)
       threads_.emplace_back([this] { drain(); });
   }
@@ -111,7 +111,7 @@ class Writers {
         queue_.pop_front();
       }
       try {
-        dir_.write(item.first, item.second);
+        out_.write(item.first, item.second);
       } catch (...) {
         std::lock_guard<std::mutex> guard(lock_);
         if (!error_) error_ = std::current_exception();
@@ -126,7 +126,7 @@ class Writers {
   }
 
   const sweep::Sweep& sweep_;
-  const sweep::SweepDirectory& dir_;
+  const sweep::SweepOutput& out_;
   sweep::SweepStart& start_;
   sweep::ProgressCounter& counter_;
   std::function<void(const sweep::SweepProgress&)> progress_;
@@ -139,14 +139,14 @@ class Writers {
 };
 
 // Rank 0: hands out the runs and has what comes back written.
-int coordinate(const cli::CommandLine& cl, const sweep::Sweep& sweep,
-               const sweep::SweepDirectory& dir, int ranks) {
+int coordinate(const cli::CommandLine& cl, const sweep::Sweep& sweep, const sweep::SweepOutput& out,
+               int ranks) {
   constexpr int kWriterThreads = 4;
-  sweep::SweepStart start = sweep::sweepStart(sweep, dir, cl.resume);
+  sweep::SweepStart start = sweep::sweepStart(sweep, out, cl.resume);
   sweep::ProgressCounter counter(sweep.runCount(), start.skipped, start.skippedFailed);
   const auto progress = cli::sweepProgressLine(cl);
   if (progress) progress(counter.state());
-  Writers writers(sweep, dir, start, counter, progress, kWriterThreads);
+  Writers writers(sweep, out, start, counter, progress, kWriterThreads);
   size_t next = 0;
   int working = ranks - 1;
   double busy = 0.0;  // rank 0's own time for the runs it dispatched [s]
@@ -178,12 +178,12 @@ int coordinate(const cli::CommandLine& cl, const sweep::Sweep& sweep,
     busy += seconds() - t0;
   }
   writers.finish();
-  dir.writeSummary(sweep::summaryText(sweep, start.rows));
+  out.finish(sweep, start.rows);
   char detail[128];
   const size_t made = start.todo.size();
   std::snprintf(detail, sizeof detail, " on %d ranks (rank 0: %.3g ms per run dispatched)", ranks,
                 made ? 1e3 * busy / static_cast<double>(made) : 0.0);
-  return cli::sweepEnd(cl, sweep, dir, start.rows, detail);
+  return cli::sweepEnd(cl, sweep, out, start.rows, detail);
 }
 
 // Ranks 1..R-1: ask for runs until there are none.
@@ -209,7 +209,7 @@ int sweepOnRanks(int argc, char** argv, int rank, int ranks) {
   int code = 2;
   cli::CommandLine cl;
   std::unique_ptr<sweep::Sweep> sweep;
-  std::unique_ptr<sweep::SweepDirectory> dir;
+  std::unique_ptr<sweep::SweepOutput> out;
   try {
     cl = cli::parseCommandLine(static_cast<int>(args.size()), args.data());
     if (cl.help || cl.command == "help") {
@@ -217,7 +217,7 @@ int sweepOnRanks(int argc, char** argv, int rank, int ranks) {
       return 0;
     }
     sweep = std::make_unique<sweep::Sweep>(cli::sweepSetup(cl));
-    if (rank == 0) dir = std::make_unique<sweep::SweepDirectory>(cl.out);
+    if (rank == 0) out = cli::sweepOutput(cl, *sweep);
   } catch (const InternalError& e) {
     error = std::string(e.what()) + " (this is a bug in Ergon)";
     code = 3;
@@ -235,9 +235,9 @@ int sweepOnRanks(int argc, char** argv, int rank, int ranks) {
   }
   if (ranks == 1)
     return cli::sweepEnd(
-        cl, *sweep, *dir,
-        sweep::runOnThreads(*sweep, *dir, 1, cl.resume, cli::sweepProgressLine(cl)), "");
-  if (rank == 0) return coordinate(cl, *sweep, *dir, ranks);
+        cl, *sweep, *out,
+        sweep::runOnThreads(*sweep, *out, 1, cl.resume, cli::sweepProgressLine(cl)), "");
+  if (rank == 0) return coordinate(cl, *sweep, *out, ranks);
   work(*sweep);
   return 0;
 }

@@ -32,6 +32,11 @@ void checkSweepOptions(const CommandLine& cl) {
   if (!cl.sample.empty() && !cl.runs) throw InputError("ergon sweep: --sample needs --runs N");
   if ((cl.runs || cl.seed) && cl.sample.empty())
     throw InputError("ergon sweep: --runs and --seed go with --sample");
+  if (cl.hdf5 && cl.resume)
+    throw InputError(
+        "ergon sweep: --resume does not go with --hdf5 (DIR/sweep.h5 is written whole when the "
+        "sweep ends, so a stopped sweep leaves nothing to resume); resume a CSV sweep, or run "
+        "again");
 }
 
 }  // namespace
@@ -65,9 +70,8 @@ std::string helpText(const std::string& command) {
     return "usage: ergon sweep MODEL.bgm --out DIR [--vary NAME=A:B:N ...]\n"
            "                   [--sample NAME=uniform(A,B)|normal(MU,SIGMA) ... --runs N [--seed "
            "S]]\n"
-           "                   [--jobs K] [--resume] [--set NAME=VALUE ...] [--t-end T] [--step "
-           "H]\n"
-           "                   [--rtol R] [--atol A] [--max-step H] [--all] [--quiet]\n"
+           "                   [--jobs K] [--resume | --hdf5] [--set NAME=VALUE ...] [--t-end T]\n"
+           "                   [--step H] [--rtol R] [--atol A] [--max-step H] [--all] [--quiet]\n"
            "Runs the model many times with other parameter values. --vary gives a grid: the\n"
            "Cartesian product of the --varys (N values from A to B, both included; the first\n"
            "--vary changes slowest). --sample draws --runs N runs from a generator seeded with\n"
@@ -79,6 +83,9 @@ std::string helpText(const std::string& command) {
            "--jobs K runs K at once on threads (default: the number of cores). --resume skips\n"
            "the runs whose files are complete (after a sweep was stopped). The progress line\n"
            "(runs done, failed, time left) is shown on stderr when it is a terminal.\n"
+           "--hdf5 writes one file, DIR/sweep.h5, instead: a dataset per run (/runs/run-NNNNNN,\n"
+           "its column names in the attribute columns) and the summary as a table (/summary);\n"
+           "it is renamed into place when the sweep ends (no --resume).\n"
            "Under MPI: mpirun -n R ergon-sweep-mpi MODEL.bgm --out DIR ... (docs/sweeps.md).\n";
   if (command == "compare")
     return "usage: ergon compare A.csv B.csv [--columns C1,C2,...] [--path X,Y,Z] [--json]\n"
@@ -199,6 +206,8 @@ CommandLine parseCommandLine(int argc, char** argv) {
       cl.seed = static_cast<std::uint64_t>(n);
     } else if (a == "--resume" && cl.command == "sweep") {
       cl.resume = true;
+    } else if (a == "--hdf5" && cl.command == "sweep") {
+      cl.hdf5 = true;
     } else if (a == "--columns" && cl.command == "compare") {
       cl.columns = value(a);
     } else if (a == "--path" && cl.command == "compare") {

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,6 +42,7 @@ struct CommandLine {
   std::optional<std::uint64_t> seed;  ///< --seed S (with --sample; default 1)
   std::optional<int> jobs;            ///< --jobs K (default: the number of cores)
   bool resume = false;                ///< --resume
+  bool hdf5 = false;                  ///< --hdf5: DIR/sweep.h5 instead of the CSV files
   // compare
   std::string second;   ///< B.csv
   std::string columns;  ///< --columns C1,C2,...
@@ -65,11 +67,14 @@ sim::RunRequest runRequest(const CommandLine& cl, const dae::BuiltModel& model);
 /// The sweep the command line asks for (--vary or --sample, each run's request as ergon run's).
 /// Throws InputError for a malformed --vary or --sample.
 sweep::SweepSetup sweepSetup(const CommandLine& cl);
+/// Where the sweep's results go: DIR's CSV files, or DIR/sweep.h5 with --hdf5. Throws
+/// InputError naming DIR when it cannot be written.
+std::unique_ptr<sweep::SweepOutput> sweepOutput(const CommandLine& cl, const sweep::Sweep& sweep);
 /// The sweep's progress line on stderr when it is a terminal (none with --quiet or otherwise).
 std::function<void(const sweep::SweepProgress&)> sweepProgressLine(const CommandLine& cl);
-/// The last line of a sweep ("N runs, F failed`detail`; DIR/summary.csv") unless --quiet; the
-/// exit status: 1 when a run failed.
-int sweepEnd(const CommandLine& cl, const sweep::Sweep& sweep, const sweep::SweepDirectory& dir,
+/// The last line of a sweep ("N runs, F failed`detail`; DIR/summary.csv or DIR/sweep.h5") unless
+/// --quiet; the exit status: 1 when a run failed.
+int sweepEnd(const CommandLine& cl, const sweep::Sweep& sweep, const sweep::SweepOutput& out,
              const std::vector<std::string>& rows, const std::string& detail);
 
 /// `argv0` locates ergon-visual beside the program for --visual.

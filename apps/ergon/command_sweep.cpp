@@ -7,6 +7,8 @@
 #include <thread>
 
 #include "command_line.h"
+#include "ergon/sweep/hdf5_sweep_file.h"
+#include "ergon/sweep/sweep_directory.h"
 
 namespace ergon::cli {
 
@@ -30,6 +32,11 @@ sweep::SweepSetup sweepSetup(const CommandLine& cl) {
   return setup;
 }
 
+std::unique_ptr<sweep::SweepOutput> sweepOutput(const CommandLine& cl, const sweep::Sweep& sweep) {
+  if (cl.hdf5) return std::make_unique<sweep::Hdf5SweepFile>(cl.out, sweep);
+  return std::make_unique<sweep::SweepDirectory>(cl.out);
+}
+
 std::function<void(const sweep::SweepProgress&)> sweepProgressLine(const CommandLine& cl) {
   if (cl.quiet || !isatty(STDERR_FILENO)) return {};
   return [](const sweep::SweepProgress& p) {
@@ -38,22 +45,22 @@ std::function<void(const sweep::SweepProgress&)> sweepProgressLine(const Command
   };
 }
 
-int sweepEnd(const CommandLine& cl, const sweep::Sweep& sweep, const sweep::SweepDirectory& dir,
+int sweepEnd(const CommandLine& cl, const sweep::Sweep& sweep, const sweep::SweepOutput& out,
              const std::vector<std::string>& rows, const std::string& detail) {
   const int failed = sweep::failedCount(sweep, rows);
   if (!cl.quiet)
     std::cerr << "ergon sweep: " << sweep.runCount() << " runs, " << failed << " failed" << detail
-              << "; " << dir.summaryFile() << "\n";
+              << "; " << out.resultFile() << "\n";
   return failed ? 1 : 0;
 }
 
 int sweepCommand(const CommandLine& cl) {
   const sweep::Sweep sweep(sweepSetup(cl));
-  const sweep::SweepDirectory dir(cl.out);
+  const std::unique_ptr<sweep::SweepOutput> out = sweepOutput(cl, sweep);
   const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const std::vector<std::string> rows =
-      sweep::runOnThreads(sweep, dir, cl.jobs.value_or(cores), cl.resume, sweepProgressLine(cl));
-  return sweepEnd(cl, sweep, dir, rows, "");
+      sweep::runOnThreads(sweep, *out, cl.jobs.value_or(cores), cl.resume, sweepProgressLine(cl));
+  return sweepEnd(cl, sweep, *out, rows, "");
 }
 
 }  // namespace ergon::cli

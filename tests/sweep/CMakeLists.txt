@@ -11,8 +11,12 @@ ergon_add_test(sweep_tests
 ergon_add_test(sweep_cli_tests SOURCES ergon_sweep_test.cpp DEPS Ergon::sweep)
 add_dependencies(sweep_cli_tests ergon)
 
+# ergon sweep --hdf5, read back with the HDF5 C API against the CSV files of the same sweep.
+ergon_add_test(sweep_hdf5_tests SOURCES ergon_sweep_hdf5_test.cpp DEPS Ergon::sweep hdf5::hdf5)
+add_dependencies(sweep_hdf5_tests ergon)
+
 # ergon-sweep-mpi under mpirun (when MPI is there; the test runs mpirun from PATH).
 if(TARGET ergon-sweep-mpi)
-  ergon_add_test(sweep_mpi_tests SOURCES ergon_sweep_mpi_test.cpp DEPS Ergon::sweep)
+  ergon_add_test(sweep_mpi_tests SOURCES ergon_sweep_mpi_test.cpp DEPS Ergon::sweep hdf5::hdf5)
   add_dependencies(sweep_mpi_tests ergon ergon-sweep-mpi)
 endif()

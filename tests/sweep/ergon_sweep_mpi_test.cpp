@@ -1,11 +1,13 @@
 // ergon-sweep-mpi under mpirun with 2 and 3 ranks (oversubscribed) writes the same files as
-// ergon sweep on threads, a failing run included; bad input stops every rank with one message.
+// ergon sweep on threads (and with --hdf5 their values), a failing run included; bad input
+// stops every rank with one message.
 
 #include <gtest/gtest.h>
 
 #include "ergon/base/file_io.h"
 #include "ergon_process.h"
 #include "error_checks.h"
+#include "hdf5_sweep_read.h"
 #include "model_run.h"
 #include "sweep_files.h"
 
@@ -54,6 +56,12 @@ TEST(ErgonSweepMpi, TwoAndThreeRanksWriteTheFilesOfAThreadSweep) {
         << r.err;
     EXPECT_TRUE(sweepFiles(out) == expected) << ranks << " ranks";
   }
+  // With --hdf5, rank 0 writes the one file, with the values of the thread sweep's files.
+  std::vector<std::string> args = sweep;
+  args.insert(args.end(), {"--out", dir.file("mpi-h5"), "--hdf5"});
+  const ProcessResult r = mpiSweep(2, args, dir);
+  EXPECT_EQ(r.status, 1) << r.err;
+  expectHdf5AsCsv(dir.file("mpi-h5/sweep.h5"), dir.file("threads"));
 }
 
 TEST(ErgonSweepMpi, SampledRobotRunsAsOnThreads) {

@@ -131,7 +131,10 @@ std::vector<std::string> splitCsvLine(const std::string& line) {
 }
 
 sim::ResultTable readCsvTable(const std::string& path) {
-  const std::string text = readFile(path);
+  return parseCsvTable(readFile(path), path);
+}
+
+sim::ResultTable parseCsvTable(const std::string& text, const std::string& path) {
   std::istringstream in(text);
   sim::ResultTable table;
   std::string line;

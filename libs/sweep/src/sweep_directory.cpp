@@ -7,6 +7,7 @@
 
 #include "ergon/base/error.h"
 #include "ergon/base/file_io.h"
+#include "ergon/sweep/thread_sweep.h"
 
 namespace ergon::sweep {
 
@@ -55,8 +56,8 @@ void SweepDirectory::write(const RunRecord& record, const std::string& row) cons
   writeFileAtomically(rowFile(record.index), row);
 }
 
-void SweepDirectory::writeSummary(const std::string& text) const {
-  writeFileAtomically(summaryFile(), text);
+void SweepDirectory::finish(const Sweep& sweep, const std::vector<std::string>& rows) const {
+  writeFileAtomically(summaryFile(), summaryText(sweep, rows));
 }
 
 }  // namespace ergon::sweep

@@ -69,12 +69,12 @@ std::string summaryText(const Sweep& sweep, const std::vector<std::string>& rows
   return text;
 }
 
-SweepStart sweepStart(const Sweep& sweep, const SweepDirectory& dir, bool resume) {
+SweepStart sweepStart(const Sweep& sweep, const SweepOutput& out, bool resume) {
   SweepStart start;
   const int total = sweep.runCount();
   start.rows.resize(static_cast<size_t>(total));
   for (int i = 0; i < total; ++i) {
-    std::optional<std::string> row = resume ? dir.completedRow(sweep, i) : std::nullopt;
+    std::optional<std::string> row = resume ? out.completedRow(sweep, i) : std::nullopt;
     if (!row) {
       start.todo.push_back(i);
       continue;
@@ -86,10 +86,10 @@ SweepStart sweepStart(const Sweep& sweep, const SweepDirectory& dir, bool resume
   return start;
 }
 
-std::vector<std::string> runOnThreads(const Sweep& sweep, const SweepDirectory& dir, int jobs,
+std::vector<std::string> runOnThreads(const Sweep& sweep, const SweepOutput& out, int jobs,
                                       bool resume,
                                       const std::function<void(const SweepProgress&)>& progress) {
-  SweepStart start = sweepStart(sweep, dir, resume);
+  SweepStart start = sweepStart(sweep, out, resume);
   std::vector<std::string>& rows = start.rows;
   const std::vector<int>& todo = start.todo;
   ProgressCounter counter(sweep.runCount(), start.skipped, start.skippedFailed);
@@ -107,7 +107,7 @@ std::vector<std::string> runOnThreads(const Sweep& sweep, const SweepDirectory& 
       try {
         const RunRecord record = sweep.run(todo[k]);
         std::string row = sweep.summaryRow(record);
-        dir.write(record, row);
+        out.write(record, row);
         std::lock_guard<std::mutex> guard(lock);
         const SweepProgress p = counter.add(record.status != "ok");
         rows[static_cast<size_t>(record.index)] = std::move(row);
@@ -128,7 +128,7 @@ std::vector<std::string> runOnThreads(const Sweep& sweep, const SweepDirectory& 
   for (auto& t : pool)
     t.join();
   if (error) std::rethrow_exception(error);
-  dir.writeSummary(summaryText(sweep, rows));
+  out.finish(sweep, rows);
   return rows;
 }
 

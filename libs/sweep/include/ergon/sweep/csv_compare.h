@@ -16,6 +16,8 @@ std::vector<std::string> splitCsvLine(const std::string& line);
 /// Reads a CSV file as ergon run writes it (header "t,<names>", numbers, empty for a missing
 /// value). Throws InputError naming the file and line of anything else.
 sim::ResultTable readCsvTable(const std::string& path);
+/// The same from the file's text; `path` names it in messages.
+sim::ResultTable parseCsvTable(const std::string& text, const std::string& path);
 
 /// One column's difference b - a at the common times.
 struct ColumnDifference {

@@ -48,6 +48,7 @@ class Sweep {
 
   int runCount() const { return static_cast<int>(setup_.plan.values.size()); }
   const SweepPlan& plan() const { return setup_.plan; }
+  const std::string& modelFile() const { return setup_.modelFile; }
   /// The run's columns after t (the model's declared outputs, or every variable).
   const std::vector<std::string>& columns() const { return columns_; }
 

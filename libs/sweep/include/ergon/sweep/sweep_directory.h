@@ -5,11 +5,11 @@
 #include <optional>
 #include <string>
 
-#include "ergon/sweep/sweep.h"
+#include "ergon/sweep/sweep_output.h"
 
 namespace ergon::sweep {
 
-class SweepDirectory {
+class SweepDirectory : public SweepOutput {
  public:
   /// Creates DIR and DIR/runs when missing; throws InputError naming DIR when it cannot, or
   /// when it cannot write there.
@@ -21,14 +21,15 @@ class SweepDirectory {
   /// DIR/runs/run-NNNNNN.row.
   std::string rowFile(int index) const;
   std::string summaryFile() const { return dir_ + "/summary.csv"; }
+  std::string resultFile() const override { return summaryFile(); }
 
   /// The summary line of a run already complete (for --resume), when it is there. Throws
   /// InputError when that line is of other values: DIR holds another sweep.
-  std::optional<std::string> completedRow(const Sweep& sweep, int index) const;
+  std::optional<std::string> completedRow(const Sweep& sweep, int index) const override;
   /// Writes a run's files, each atomically: its CSV (when it has one), then its summary line.
-  void write(const RunRecord& record, const std::string& row) const;
+  void write(const RunRecord& record, const std::string& row) const override;
   /// Writes summary.csv atomically.
-  void writeSummary(const std::string& text) const;
+  void finish(const Sweep& sweep, const std::vector<std::string>& rows) const override;
 
  private:
   std::string dir_;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "ergon/sweep/sweep.h"
-#include "ergon/sweep/sweep_directory.h"
+#include "ergon/sweep/sweep_output.h"
 
 namespace ergon::sweep {
 
@@ -45,15 +45,15 @@ struct SweepStart {
   std::vector<int> todo;          ///< the indices still to run, in order
   int skipped = 0, skippedFailed = 0;
 };
-/// The start of a sweep in `dir` (every run to do unless `resume`). Throws InputError when
-/// `dir` holds another sweep's runs.
-SweepStart sweepStart(const Sweep& sweep, const SweepDirectory& dir, bool resume);
+/// The start of a sweep written to `out` (every run to do unless `resume`). Throws InputError
+/// when `out` holds another sweep's runs.
+SweepStart sweepStart(const Sweep& sweep, const SweepOutput& out, bool resume);
 
 /// Runs every run of `sweep` on `jobs` threads (taken in order as threads come free), writing
-/// each into `dir` as it ends; with `resume`, runs whose files are complete are skipped.
-/// Returns the summary lines in run order (written to summary.csv as well). `progress` is
+/// each into `out` as it ends; with `resume`, runs whose files are complete are skipped.
+/// Returns the summary lines in run order (written to the summary as well). `progress` is
 /// called (under a lock) after each run.
-std::vector<std::string> runOnThreads(const Sweep& sweep, const SweepDirectory& dir, int jobs,
+std::vector<std::string> runOnThreads(const Sweep& sweep, const SweepOutput& out, int jobs,
                                       bool resume,
                                       const std::function<void(const SweepProgress&)>& progress);
 

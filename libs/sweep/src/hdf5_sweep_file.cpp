@@ -1,0 +1,237 @@
+#include "ergon/sweep/hdf5_sweep_file.h"
+
+#include <fcntl.h>
+#include <hdf5.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+
+#include "ergon/base/error.h"
+#include "ergon/sweep/csv_compare.h"
+
+namespace ergon::sweep {
+
+namespace {
+
+static_assert(sizeof(hid_t) == sizeof(std::int64_t), "an hid_t is kept as an int64_t");
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// An HDF5 identifier closed at the end of its scope; a negative one is an error naming the
+// file and what could not be done.
+class Id {
+ public:
+  Id(hid_t id, herr_t (*close)(hid_t), const std::string& file, const std::string& what)
+      : id_(id), close_(close) {
+    if (id_ < 0) throw InputError(file + ": HDF5: cannot " + what);
+  }
+  ~Id() { close_(id_); }
+  Id(const Id&) = delete;
+  Id& operator=(const Id&) = delete;
+  hid_t get() const { return id_; }
+
+ private:
+  hid_t id_;
+  herr_t (*close_)(hid_t);
+};
+
+// A failed HDF5 call (a negative status) as an error naming the file.
+void check(herr_t status, const std::string& file, const std::string& what) {
+  if (status < 0) throw InputError(file + ": HDF5: cannot " + what);
+}
+
+// The variable-length UTF-8 string type.
+hid_t newStringType() {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  if (type >= 0 && (H5Tset_size(type, H5T_VARIABLE) < 0 || H5Tset_cset(type, H5T_CSET_UTF8) < 0)) {
+    H5Tclose(type);
+    return -1;
+  }
+  return type;
+}
+
+// Attribute `name` of `object`: the texts as a 1-D array of strings.
+void writeStrings(hid_t object, const char* name, const std::vector<std::string>& texts,
+                  const std::string& file) {
+  const hsize_t n = texts.size();
+  const Id space(H5Screate_simple(1, &n, nullptr), H5Sclose, file, "make a dataspace");
+  const Id type(newStringType(), H5Tclose, file, "make a string type");
+  const Id attribute(H5Acreate2(object, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                     H5Aclose, file, std::string("write the attribute ") + name);
+  std::vector<const char*> pointers;
+  for (const auto& t : texts)
+    pointers.push_back(t.c_str());
+  check(H5Awrite(attribute.get(), type.get(), pointers.data()), file,
+        std::string("write the attribute ") + name);
+}
+
+// "run-000042" for index 41.
+std::string runName(int index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "run-%06d", index + 1);
+  return name;
+}
+
+// A number field of a summary line: empty is NaN.
+double numberField(const std::string& text) {
+  return text.empty() ? kNaN : std::strtod(text.c_str(), nullptr);
+}
+
+// The message field of a summary line (the rest of it), unquoted.
+std::string messageField(std::string text) {
+  if (!text.empty() && text.back() == '\n') text.pop_back();
+  if (text.size() < 2 || text.front() != '"') return text;
+  std::string out;
+  for (size_t i = 1; i + 1 < text.size(); ++i) {
+    out += text[i];
+    if (text[i] == '"') ++i;  // "" is one quote
+  }
+  return out;
+}
+
+// Makes sure what was written to `path` is on disk (before it is renamed into place).
+void syncFile(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+Hdf5SweepFile::Hdf5SweepFile(const std::string& dir, const Sweep& sweep)
+    : file_(dir + "/sweep.h5"), partial_(dir + "/sweep.h5.partial") {
+  if (dir.empty()) throw InputError("--out: give the sweep's directory");
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError("--out " + dir + ": cannot create the directory: " + ec.message());
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are thrown, not printed
+  handle_ = H5Fcreate(partial_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (handle_ < 0) throw InputError(partial_ + ": HDF5: cannot create the file");
+  try {
+    const Id runs(H5Gcreate2(handle_, "runs", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                  partial_, "make the group /runs");
+    writeStrings(handle_, "model", {sweep.modelFile()}, partial_);
+    writeStrings(handle_, "varied", sweep.plan().names, partial_);
+  } catch (...) {
+    H5Fclose(handle_);
+    handle_ = -1;
+    std::filesystem::remove(partial_, ec);
+    throw;
+  }
+}
+
+Hdf5SweepFile::~Hdf5SweepFile() {
+  if (handle_ >= 0) H5Fclose(handle_);
+  std::error_code ec;
+  if (!finished_) std::filesystem::remove(partial_, ec);
+}
+
+std::optional<std::string> Hdf5SweepFile::completedRow(const Sweep&, int) const {
+  return std::nullopt;
+}
+
+void Hdf5SweepFile::write(const RunRecord& record, const std::string&) const {
+  if (!record.hasCsv) return;  // refused before it ran: only its summary line
+  const std::string name = "runs/" + runName(record.index);
+  const sim::ResultTable table = parseCsvTable(record.csv, name);
+  const hsize_t dims[2] = {table.rows.size(), table.columns.size()};
+  std::vector<double> values;
+  values.reserve(dims[0] * dims[1]);
+  for (const auto& row : table.rows)
+    values.insert(values.end(), row.begin(), row.end());
+
+  std::lock_guard<std::mutex> guard(lock_);
+  const Id space(H5Screate_simple(2, dims, nullptr), H5Sclose, partial_, "make a dataspace");
+  const Id data(H5Dcreate2(handle_, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
+                           H5P_DEFAULT, H5P_DEFAULT),
+                H5Dclose, partial_, "make the dataset /" + name);
+  if (!values.empty())
+    check(H5Dwrite(data.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+          partial_, "write /" + name);
+  writeStrings(data.get(), "columns", table.columns, partial_);
+}
+
+void Hdf5SweepFile::finish(const Sweep& sweep, const std::vector<std::string>& rows) const {
+  // The summary's fields, each 8 bytes: run and steps (int64), the values, finals, minima and
+  // maxima (double), status and message (strings).
+  enum class Kind { Integer, Number, Text };
+  std::vector<std::pair<std::string, Kind>> fields = {{"run", Kind::Integer}};
+  for (const auto& n : sweep.plan().names)
+    fields.emplace_back(n, Kind::Number);
+  fields.emplace_back("status", Kind::Text);
+  fields.emplace_back("steps", Kind::Integer);
+  for (const auto& c : sweep.columns())
+    for (const char* s : {"_final", "_min", "_max"})
+      fields.emplace_back(c + s, Kind::Number);
+  fields.emplace_back("message", Kind::Text);
+  const size_t width = 8 * fields.size();
+
+  std::lock_guard<std::mutex> guard(lock_);
+  const Id text(newStringType(), H5Tclose, partial_, "make a string type");
+  const Id type(H5Tcreate(H5T_COMPOUND, width), H5Tclose, partial_, "make the summary's type");
+  for (size_t k = 0; k < fields.size(); ++k) {
+    const hid_t member = fields[k].second == Kind::Integer  ? H5T_NATIVE_INT64
+                         : fields[k].second == Kind::Number ? H5T_NATIVE_DOUBLE
+                                                            : text.get();
+    check(H5Tinsert(type.get(), fields[k].first.c_str(), 8 * k, member), partial_,
+          "add the summary field " + fields[k].first);
+  }
+
+  // The lines as records: the fields before the message hold no comma.
+  std::vector<unsigned char> bytes(width * rows.size());
+  std::vector<std::string> texts;
+  texts.reserve(2 * rows.size());
+  for (size_t r = 0; r < rows.size(); ++r) {
+    const std::string& line = rows[r];
+    size_t at = 0;
+    for (size_t k = 0; k < fields.size(); ++k) {
+      unsigned char* slot = bytes.data() + r * width + 8 * k;
+      std::string field;
+      if (k + 1 == fields.size()) {
+        field = messageField(line.substr(at));
+      } else {
+        const size_t comma = line.find(',', at);
+        ERGON_ASSERT(comma != std::string::npos);
+        field = line.substr(at, comma - at);
+        at = comma + 1;
+      }
+      if (fields[k].second == Kind::Text) {
+        texts.push_back(std::move(field));
+        const char* p = texts.back().c_str();
+        std::memcpy(slot, &p, sizeof p);
+      } else if (fields[k].second == Kind::Integer) {
+        const std::int64_t v = field.empty() ? -1 : std::strtoll(field.c_str(), nullptr, 10);
+        std::memcpy(slot, &v, sizeof v);
+      } else {
+        const double v = numberField(field);
+        std::memcpy(slot, &v, sizeof v);
+      }
+    }
+  }
+  {
+    const hsize_t n = rows.size();
+    const Id space(H5Screate_simple(1, &n, nullptr), H5Sclose, partial_, "make a dataspace");
+    const Id data(H5Dcreate2(handle_, "summary", type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                             H5P_DEFAULT),
+                  H5Dclose, partial_, "make the dataset /summary");
+    if (n > 0)
+      check(H5Dwrite(data.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), partial_,
+            "write /summary");
+  }
+
+  // Closed, on disk, then in place.
+  check(H5Fclose(handle_), partial_, "close the file");
+  handle_ = -1;
+  syncFile(partial_);
+  std::error_code ec;
+  std::filesystem::rename(partial_, file_, ec);
+  if (ec) throw InputError(file_ + ": cannot rename " + partial_ + " to it: " + ec.message());
+  finished_ = true;
+}
+
+}  // namespace ergon::sweep
