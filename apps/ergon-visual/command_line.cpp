@@ -34,6 +34,20 @@ std::vector<double> parseList(const std::string& text, const std::string& what) 
   return values;
 }
 
+// "A,B,C": names separated by commas, none empty.
+std::vector<std::string> parseNames(const std::string& text, const std::string& what) {
+  std::vector<std::string> names;
+  std::string item;
+  std::istringstream in(text);
+  while (std::getline(in, item, ','))
+    names.push_back(item);
+  if (names.empty() || text.back() == ',' ||
+      std::find(names.begin(), names.end(), std::string()) != names.end())
+    throw InputError("ergon-visual: " + what +
+                     ": expected column names separated by commas, got '" + text + "'");
+  return names;
+}
+
 // "WxH" with both in 16 .. 8192.
 void parseSize(const std::string& text, Options& options) {
   const std::size_t x = text.find('x');
@@ -75,7 +89,14 @@ Options parseCommandLine(const std::vector<std::string>& args) {
     } else if (a == "--pipe") {
       options.pipe = value();
     } else if (a == "--replay") {
-      options.replay = value();
+      // One file or more: the arguments up to the next option (once the script is given;
+      // before it, the next argument is the script).
+      options.replay.push_back(value());
+      while (!options.script.empty() && i + 1 < args.size() && !args[i + 1].empty() &&
+             args[i + 1][0] != '-')
+        options.replay.push_back(args[++i]);
+    } else if (a == "--power") {
+      options.power = parseNames(value(), "--power");
     } else if (a == "--snapshot-at") {
       for (double t : parseList(value(), "--snapshot-at"))
         options.snapshotTimes.push_back(t);
@@ -100,6 +121,8 @@ Options parseCommandLine(const std::vector<std::string>& args) {
   if (options.script.empty()) throw InputError("ergon-visual: no script given");
   if (!options.replay.empty() && !options.pipe.empty())
     throw InputError("ergon-visual: --replay and --pipe exclude each other");
+  if (!options.power.empty() && options.replay.empty())
+    throw InputError("ergon-visual: --power goes with --replay (the efforts come from its files)");
   if (!options.replay.empty() && !options.joints.empty())
     throw InputError("ergon-visual: --replay and --joints exclude each other");
   if (!options.snapshotTimes.empty() &&
@@ -118,15 +141,20 @@ Options parseCommandLine(const std::vector<std::string>& args) {
 
 std::string usage() {
   return "usage: ergon-visual SCRIPT.visual [options]\n"
-         "       ergon-visual SCRIPT.visual --replay RESULTS.csv [--offscreen --snapshot FILE\n"
-         "                    [--snapshot-at T,...]]\n"
+         "       ergon-visual SCRIPT.visual --replay RESULTS.csv [MORE.csv ...] [--offscreen\n"
+         "                    --snapshot FILE [--snapshot-at T,...]]\n"
          "  --mesh-root DIR      directory every mesh must lie in (default: the current one)\n"
          "  --joints q1,q2,...   joint values [rad, m] to show (default: home)\n"
          "  --offscreen          render without a window (needs --snapshot or --pipe)\n"
          "  --snapshot FILE.png  write the rendered image ({i}, {t}: index, time)\n"
          "  --pipe DIR           couple to the simulation whose session directory is DIR\n"
          "  --replay FILE.csv    replay what 'ergon run' wrote (header t,<names>): each joint\n"
-         "                       from the column of its name (else the first n after t)\n"
+         "                       from the column of its name (else the first n after t);\n"
+         "                       more files after it: ghosts (translucent, own colours, each\n"
+         "                       with its tip trail) under the same time slider\n"
+         "  --power E1,E2,...    with --replay: power view, each joint's link coloured by the\n"
+         "                       power its drive delivers (column Ej x the joint's rate), a\n"
+         "                       colour bar in watts; one effort column per joint\n"
          "  --snapshot-at T,...  with --pipe: snapshots at the first steps with t >= T;\n"
          "                       with --replay: at t = T (interpolated, clamped to the file)\n"
          "  --size WxH           window size in pixels (default 800x600)\n"

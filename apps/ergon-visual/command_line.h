@@ -9,13 +9,18 @@ namespace ergon::visual {
 
 /// Everything the command line says.
 struct Options {
-  std::string script;                 ///< the visual script (.visual)
-  std::string meshRoot = ".";         ///< directory every mesh must lie in (--mesh-root)
-  bool offscreen = false;             ///< render without a window (--offscreen)
-  std::string snapshot;               ///< PNG file or pattern (--snapshot); empty: none
-  std::vector<double> joints;         ///< (dim n) [rad]/[m] initial joints (--joints); empty: home
-  std::string pipe;                   ///< session directory (--pipe); empty: not coupled
-  std::string replay;                 ///< results CSV to replay (--replay); empty: none
+  std::string script;          ///< the visual script (.visual)
+  std::string meshRoot = ".";  ///< directory every mesh must lie in (--mesh-root)
+  bool offscreen = false;      ///< render without a window (--offscreen)
+  std::string snapshot;        ///< PNG file or pattern (--snapshot); empty: none
+  std::vector<double> joints;  ///< (dim n) [rad]/[m] initial joints (--joints); empty: home
+  std::string pipe;            ///< session directory (--pipe); empty: not coupled
+  /// Results CSVs to replay together (--replay A.csv B.csv ...): the first as the script's
+  /// robot, the others as ghosts; empty: no replay.
+  std::vector<std::string> replay;
+  /// Power view (--power E1,E2,...): the effort column of each joint's drive, in joint order
+  /// (with --replay); empty: off.
+  std::vector<std::string> power;
   std::vector<double> snapshotTimes;  ///< [s] ascending (--snapshot-at, repeatable)
   int width = 800;                    ///< [pixel] window width (--size WxH)
   int height = 600;                   ///< [pixel] window height

@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
   // The script and the initial joint values.
   scene::Scene scene;
   std::vector<double> joints;
-  visual::Results results;
+  std::vector<visual::Results> results;  // the --replay files, in order
   try {
     scene::ScriptOptions scriptOptions;
     scriptOptions.meshRoot = options.meshRoot;
@@ -62,13 +62,18 @@ int main(int argc, char** argv) {
       throw InputError("ergon-visual: --joints: the script '" + options.script + "' has " +
                        std::to_string(scene.jointCount()) + " joints, " +
                        std::to_string(joints.size()) + " values given");
-    if (!options.replay.empty()) {
-      std::vector<std::string> names;
-      for (const scene::Joint& j : scene.joints)
-        names.push_back(j.name);
-      results = visual::readResults(options.replay, names);
-      if (results.byPosition)
-        std::cerr << "ergon-visual: " << options.replay
+    // Every replayed file, read whole before anything is shown.
+    std::vector<std::string> names;
+    for (const scene::Joint& j : scene.joints)
+      names.push_back(j.name);
+    if (!options.power.empty() && options.power.size() != names.size())
+      throw InputError("ergon-visual: --power: the script '" + options.script + "' has " +
+                       std::to_string(names.size()) + " joints, " +
+                       std::to_string(options.power.size()) + " effort columns given");
+    for (const std::string& file : options.replay) {
+      results.push_back(visual::readResults(file, names, options.power));
+      if (results.back().byPosition)
+        std::cerr << "ergon-visual: " << file
                   << ": no column is named after a joint; replaying the first " << names.size()
                   << " columns after t" << std::endl;
     }

@@ -35,12 +35,16 @@ class SnapshotView {
 /// read (naming the script line), like the rest of the program.
 struct RenderModule {
   /// An off-screen view of `scene` (kept by reference) at `width` x `height` pixels.
-  std::unique_ptr<SnapshotView> (*makeSnapshotView)(const scene::Scene& scene, int width, int height);
+  std::unique_ptr<SnapshotView> (*makeSnapshotView)(const scene::Scene& scene, int width,
+                                                    int height);
   /// The window (interactive_session.h); returns the exit status.
-  int (*runInteractive)(const Options& options, const scene::Scene& scene, std::vector<double> joints);
+  int (*runInteractive)(const Options& options, const scene::Scene& scene,
+                        std::vector<double> joints);
   /// Replay off screen and in a window (replay_session.h); return the exit status.
-  int (*runReplayOffscreen)(const Options& options, const scene::Scene& scene, const Results& results);
-  int (*runReplayInteractive)(const Options& options, const scene::Scene& scene, const Results& results);
+  int (*runReplayOffscreen)(const Options& options, const scene::Scene& scene,
+                            const std::vector<Results>& results);
+  int (*runReplayInteractive)(const Options& options, const scene::Scene& scene,
+                              const std::vector<Results>& results);
 };
 
 /// The name of the function the module exports: `const RenderModule* NAME()`.

@@ -13,10 +13,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "ergon/base/error.h"
 #include "ergon/scene/pose.h"
@@ -32,22 +35,37 @@ using Clock = std::chrono::steady_clock;
 // [ms] the frame period of the window.
 constexpr int kFrameMs = 16;
 
-// "t = 1.234 s of 20 s".
-std::string timeText(const Results& results, double t) {
+// The time span of the runs together [s]: from the earliest start to the latest end.
+struct Span {
+  double start = 0.0, end = 0.0;
+};
+Span spanOf(const std::vector<Results>& runs) {
+  Span span{runs.front().start(), runs.front().end()};
+  for (const Results& r : runs) {
+    span.start = std::min(span.start, r.start());
+    span.end = std::max(span.end, r.end());
+  }
+  return span;
+}
+
+// "replay t = 1.234 s (file: 0 .. 20 s)".
+std::string timeText(const Span& span, double t) {
   char buffer[96];
-  std::snprintf(buffer, sizeof buffer, "replay t = %.3f s (file: %g .. %g s)", t, results.start(),
-                results.end());
+  std::snprintf(buffer, sizeof buffer, "replay t = %.3f s (file: %g .. %g s)", t, span.start,
+                span.end);
   return buffer;
 }
 
-// The tip trail of a replay: the path through the tips of the rows up to the one shown,
-// extended as the replay moves on and redrawn only when it goes back.
+// The tip trail of one run of a replay: the path through the tips of the rows up to the one
+// shown, extended as the replay moves on and redrawn only when it goes back.
 struct RowTrail {
+  std::size_t robot = 0;              ///< the view's robot (0 the script's, then the ghosts)
   std::vector<Eigen::Vector3d> tips;  ///< [m] the tip at every row, scene coordinates
   std::size_t first = 0;              ///< first row on the view's trail (moved by 'c')
   std::size_t drawn = 0;              ///< rows first..drawn-1 are on the view's trail
 
-  RowTrail(const scene::Scene& scene, const Results& results) {
+  RowTrail(const scene::Scene& scene, const Results& results, std::size_t robotNumber)
+      : robot(robotNumber) {
     tips.reserve(results.rows());
     for (const std::vector<double>& joints : results.joints)
       tips.push_back(scene::poseAt(scene, joints).tipInScene);
@@ -57,32 +75,70 @@ struct RowTrail {
     if (row < first) first = row;
     if (row + 1 < drawn || drawn < first) {
       drawn = row + 1;
-      view.setTrail(
-          std::vector<Eigen::Vector3d>(tips.begin() + static_cast<std::ptrdiff_t>(first),
-                                       tips.begin() + static_cast<std::ptrdiff_t>(drawn)));
+      view.setTrail(std::vector<Eigen::Vector3d>(tips.begin() + static_cast<std::ptrdiff_t>(first),
+                                                 tips.begin() + static_cast<std::ptrdiff_t>(drawn)),
+                    robot);
       return;
     }
     for (; drawn <= row; ++drawn)
-      view.addTrailPoint(tips[drawn]);
+      view.addTrailPoint(tips[drawn], robot);
   }
   // Clears the trail: it starts again at `row`.
   void clearAt(RobotView& view, std::size_t row) {
     first = row;
     drawn = row;
-    view.setTrail({});
+    view.setTrail({}, robot);
     showUpTo(view, row);
   }
 };
 
-// Poses `view` at time `t` of `results`, with `headline` (after the time) above the joints;
-// the tip trail runs through the rows up to t. Returns the pose shown.
-scene::Pose show(RobotView& view, const scene::Scene& scene, const Results& results,
-                 RowTrail& trail, double t, const std::string& headline) {
-  const std::vector<double> joints = results.jointsAt(t);
-  scene::Pose pose = scene::poseAt(scene, joints);
+// The runs of a replay in one view: the first as the script's robot, each other as a ghost in
+// a colour of its own (kGhostColours), every one with its tip trail; with power, the first
+// run's links coloured by the power of the joints that drive them (joint j drives link j).
+struct Runs {
+  const scene::Scene& scene;
+  const std::vector<Results>& results;
+  Span span;
+  std::vector<RowTrail> trails;  // (dim runs)
+  std::string legend;            // "ghosts: b.csv blue, c.csv orange" (empty for one run)
+
+  Runs(RobotView& view, const scene::Scene& s, const std::vector<Results>& r)
+      : scene(s), results(r), span(spanOf(r)) {
+    // Power view: the first run's links by their drives' power, on a scale of its largest
+    // (1 W when it delivers none).
+    if (!results.front().power.empty()) {
+      const double largest = results.front().largestPower();
+      view.setPowerScale(largest > 0.0 ? largest : 1.0);
+    }
+    trails.emplace_back(scene, results.front(), 0);
+    for (std::size_t k = 1; k < results.size(); ++k) {
+      const GhostColour& c = kGhostColours[(k - 1) % std::size(kGhostColours)];
+      const std::size_t robot =
+          view.addGhost(Eigen::Vector3d(c.rgb[0], c.rgb[1], c.rgb[2]), kGhostOpacity);
+      trails.emplace_back(scene, results[k], robot);
+      legend += std::string(legend.empty() ? "\nghosts: " : ", ") +
+                std::filesystem::path(results[k].file).filename().string() + " " + c.name;
+    }
+  }
+};
+
+// Poses every run of `runs` in `view` at time `t`, with `headline` (after the time) above the
+// first run's joints; the tip trails run through the rows up to t. Returns the first run's
+// pose.
+scene::Pose show(RobotView& view, Runs& runs, double t, const std::string& headline) {
+  for (std::size_t k = 1; k < runs.results.size(); ++k) {
+    view.setPose(scene::poseAt(runs.scene, runs.results[k].jointsAt(t)), k);
+    runs.trails[k].showUpTo(view, runs.results[k].rowAt(t));
+  }
+  const Results& first = runs.results.front();
+  const std::vector<double> joints = first.jointsAt(t);
+  scene::Pose pose = scene::poseAt(runs.scene, joints);
+  const std::vector<double> power = first.powerAt(t);  // empty without power view
+  for (std::size_t j = 0; j < power.size(); ++j)
+    view.setLinkColour(static_cast<int>(j) + 1, view.powerColour(power[j]));
   view.setPose(pose);
-  trail.showUpTo(view, results.rowAt(t));
-  view.setText(poseText(scene, joints, pose, timeText(results, t) + headline));
+  runs.trails.front().showUpTo(view, first.rowAt(t));
+  view.setText(poseText(runs.scene, joints, pose, timeText(runs.span, t) + headline + runs.legend));
   return pose;
 }
 
@@ -104,9 +160,8 @@ void reportLimits(const scene::Pose& pose, double t, std::vector<bool>& outside)
 
 // Everything the timer, the keys and the slider work on.
 struct Player {
-  const scene::Scene* scene = nullptr;
-  const Results* results = nullptr;
-  std::unique_ptr<RowTrail> trail;
+  const Results* results = nullptr;  // the first run's (its rows for the arrows)
+  std::unique_ptr<Runs> runs;
   RobotView* view = nullptr;
   vtkSliderRepresentation2D* slider = nullptr;
   double t = 0.0;             // [s] the time shown
@@ -119,7 +174,7 @@ struct Player {
     const std::size_t row = results->rowAt(t);
     const std::string headline = std::string(playing ? ", playing" : ", paused") + ", row " +
                                  std::to_string(row + 1) + " of " + std::to_string(results->rows());
-    reportLimits(show(*view, *scene, *results, *trail, t, headline), t, outside);
+    reportLimits(show(*view, *runs, t, headline), t, outside);
     slider->SetValue(t);
     dirty = true;
   }
@@ -139,14 +194,15 @@ struct Player {
     }
     // 'c': the trail starts again at the row shown.
     if (k == "c" || k == "C") {
-      trail->clearAt(*view, results->rowAt(t));
+      for (std::size_t r = 0; r < runs->trails.size(); ++r)
+        runs->trails[r].clearAt(*view, runs->results[r].rowAt(t));
       std::cerr << "ergon-visual: tip trail cleared" << std::endl;
       dirty = true;
       return true;
     }
     if (k == "space") {
       playing = !playing;
-      if (playing && t >= results->end()) t = results->start();  // at the end: play again
+      if (playing && t >= runs->span.end) t = runs->span.start;  // at the end: play again
       last = Clock::now();
       showTime();
       return true;
@@ -169,7 +225,7 @@ struct Player {
 
   // The slider was moved: show its time.
   void slid() {
-    t = std::clamp(slider->GetValue(), results->start(), results->end());
+    t = std::clamp(slider->GetValue(), runs->span.start, runs->span.end);
     last = Clock::now();
     showTime();
   }
@@ -179,8 +235,8 @@ struct Player {
     const Clock::time_point now = Clock::now();
     if (playing) {
       t += std::chrono::duration<double>(now - last).count();
-      if (t >= results->end()) {
-        t = results->end();
+      if (t >= runs->span.end) {
+        t = runs->span.end;
         playing = false;
       }
       showTime();
@@ -215,19 +271,20 @@ bool snapshot(RobotView& view, const std::string& file, double t) {
 
 }  // namespace
 
-int runReplayOffscreen(const Options& options, const scene::Scene& scene, const Results& results) {
+int runReplayOffscreen(const Options& options, const scene::Scene& scene,
+                       const std::vector<Results>& results) {
   RobotView view(scene, options.width, options.height, true);
-  view.setTrailVisible(options.trail);
-  RowTrail trail(scene, results);
+  Runs runs(view, scene, results);
+  view.setTrailVisible(options.trail || results.size() > 1);
   std::vector<bool> outside(static_cast<std::size_t>(scene.jointCount()), false);
   std::vector<double> times = options.snapshotTimes;
-  if (times.empty()) times.push_back(results.end());
+  if (times.empty()) times.push_back(runs.span.end);
   int status = 0;
   for (std::size_t i = 0; i < times.size(); ++i) {
-    const double t = std::clamp(times[i], results.start(), results.end());
+    const double t = std::clamp(times[i], runs.span.start, runs.span.end);
     const std::string note =
         t != times[i] ? " (clamped from " + std::to_string(times[i]) + ")" : std::string();
-    reportLimits(show(view, scene, results, trail, t, note), t, outside);
+    reportLimits(show(view, runs, t, note), t, outside);
     const std::string file = options.snapshotTimes.empty()
                                  ? options.snapshot
                                  : snapshotFileName(options.snapshot, i, times.size(), times[i]);
@@ -237,16 +294,17 @@ int runReplayOffscreen(const Options& options, const scene::Scene& scene, const 
 }
 
 int runReplayInteractive(const Options& options, const scene::Scene& scene,
-                         const Results& results) {
+                         const std::vector<Results>& results) {
   RobotView view(scene, options.width, options.height, false);
+  auto runs = std::make_unique<Runs>(view, scene, results);
   auto interactor = vtkSmartPointer<vtkRenderWindowInteractor>::New();
   interactor->SetRenderWindow(view.window());
 
   // The time slider along the bottom, right of the text.
   auto slider = vtkSmartPointer<vtkSliderRepresentation2D>::New();
-  slider->SetMinimumValue(results.start());
-  slider->SetMaximumValue(results.end());
-  slider->SetValue(results.start());
+  slider->SetMinimumValue(runs->span.start);
+  slider->SetMaximumValue(runs->span.end);
+  slider->SetValue(runs->span.start);
   slider->SetTitleText("t [s]");
   slider->GetPoint1Coordinate()->SetCoordinateSystemToNormalizedDisplay();
   slider->GetPoint1Coordinate()->SetValue(0.45, 0.06);
@@ -268,13 +326,12 @@ int runReplayInteractive(const Options& options, const scene::Scene& scene,
   widget->SetAnimationModeToJump();
 
   Player player;
-  player.scene = &scene;
-  player.results = &results;
+  player.results = &results.front();
   player.view = &view;
-  player.trail = std::make_unique<RowTrail>(scene, results);
-  view.setTrailVisible(options.trail);
+  player.t = runs->span.start;
+  player.runs = std::move(runs);
+  view.setTrailVisible(options.trail || results.size() > 1);
   player.slider = slider;
-  player.t = results.start();
   player.outside.assign(static_cast<std::size_t>(scene.jointCount()), false);
   player.showTime();
 

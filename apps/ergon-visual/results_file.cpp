@@ -33,17 +33,51 @@ bool blank(const std::string& line) {
   return line.find_first_not_of(" \t\r") == std::string::npos;
 }
 
+// Row values at `t` of `rows` over `times`: linear between the rows around it, the ends outside.
+std::vector<double> interpolated(const std::vector<double>& times,
+                                 const std::vector<std::vector<double>>& rows, std::size_t i,
+                                 double t) {
+  if (!(t > times.front())) return rows.front();
+  if (t >= times.back()) return rows.back();
+  const double w = (t - times[i]) / (times[i + 1] - times[i]);
+  std::vector<double> v(rows[i].size());
+  for (std::size_t j = 0; j < v.size(); ++j)
+    v[j] = rows[i][j] + w * (rows[i + 1][j] - rows[i][j]);
+  return v;
+}
+
+// [W] effort x rate per row and joint, the rate by central differences (one-sided at the ends).
+std::vector<std::vector<double>> powerOf(const Results& r,
+                                         const std::vector<std::vector<double>>& efforts) {
+  std::vector<std::vector<double>> power(r.rows());
+  for (std::size_t i = 0; i < r.rows(); ++i) {
+    const std::size_t a = i > 0 ? i - 1 : i, b = i + 1 < r.rows() ? i + 1 : i;
+    power[i].assign(efforts[i].size(), 0.0);
+    if (a == b) continue;  // one row: no rate
+    for (std::size_t j = 0; j < efforts[i].size(); ++j) {
+      const double rate = (r.joints[b][j] - r.joints[a][j]) / (r.times[b] - r.times[a]);
+      power[i][j] = efforts[i][j] * rate;
+    }
+  }
+  return power;
+}
+
 }  // namespace
 
 std::vector<double> Results::jointsAt(double t) const {
-  if (!(t > times.front())) return joints.front();
-  if (t >= times.back()) return joints.back();
-  const std::size_t i = rowAt(t);  // times[i] <= t < times[i + 1]
-  const double w = (t - times[i]) / (times[i + 1] - times[i]);
-  std::vector<double> q(joints[i].size());
-  for (std::size_t j = 0; j < q.size(); ++j)
-    q[j] = joints[i][j] + w * (joints[i + 1][j] - joints[i][j]);
-  return q;
+  return interpolated(times, joints, rowAt(t), t);
+}
+
+std::vector<double> Results::powerAt(double t) const {
+  return power.empty() ? std::vector<double>() : interpolated(times, power, rowAt(t), t);
+}
+
+double Results::largestPower() const {
+  double largest = 0.0;
+  for (const std::vector<double>& row : power)
+    for (double p : row)
+      largest = std::max(largest, std::abs(p));
+  return largest;
 }
 
 std::size_t Results::rowAt(double t) const {
@@ -51,7 +85,8 @@ std::size_t Results::rowAt(double t) const {
   return after == times.begin() ? 0 : static_cast<std::size_t>(after - times.begin()) - 1;
 }
 
-Results readResults(const std::string& file, const std::vector<std::string>& jointNames) {
+Results readResults(const std::string& file, const std::vector<std::string>& jointNames,
+                    const std::vector<std::string>& effortColumns) {
   const std::string where = "ergon-visual: " + file;
   std::ifstream in(file);
   if (!in) throw InputError(where + ": cannot open the results file (--replay)");
@@ -101,6 +136,14 @@ Results readResults(const std::string& file, const std::vector<std::string>& joi
   }
   for (std::size_t j = 0; j < n; ++j)
     results.jointColumns.push_back(header[column[j]]);
+  // The drive efforts' columns, for the power.
+  std::vector<std::size_t> effortColumn;
+  for (const std::string& name : effortColumns) {
+    const auto it = std::find(header.begin() + 1, header.end(), name);
+    if (it == header.end()) throw fail(1, "no column '" + name + "' (--power)");
+    effortColumn.push_back(static_cast<std::size_t>(it - header.begin()));
+  }
+  std::vector<std::vector<double>> efforts;
 
   // The rows.
   std::vector<double> values(header.size());
@@ -131,11 +174,19 @@ Results readResults(const std::string& file, const std::vector<std::string>& joi
       if (!std::isfinite(q[j]))
         throw fail(lineNo, "joint column '" + header[column[j]] + "' is not finite");
     }
+    std::vector<double> e(effortColumn.size());
+    for (std::size_t j = 0; j < e.size(); ++j) {
+      e[j] = values[effortColumn[j]];
+      if (!std::isfinite(e[j]))
+        throw fail(lineNo, "effort column '" + header[effortColumn[j]] + "' is not finite");
+    }
     results.times.push_back(values[0]);
     results.joints.push_back(std::move(q));
+    efforts.push_back(std::move(e));
   }
   if (in.bad()) throw InputError(where + ": read error");
   if (results.times.empty()) throw fail(lineNo + 1, "no rows after the header");
+  if (!effortColumns.empty()) results.power = powerOf(results, efforts);
   return results;
 }
 

@@ -16,6 +16,10 @@ struct Results {
   bool byPosition = false;                  ///< no joint name matched: the first n columns after t
   std::vector<double> times;                ///< [s] (dim rows) strictly increasing
   std::vector<std::vector<double>> joints;  ///< (dim rows, n) [rad]/[m] joint values per row
+  /// (dim rows, n) [W] the power each joint's drive delivers, effort x rate (read with effort
+  /// columns; empty otherwise): the effort column's value times the joint's rate, the time
+  /// derivative of its column by central differences between rows (one-sided at the ends).
+  std::vector<std::vector<double>> power;
 
   /// The number of rows (at least 1).
   std::size_t rows() const { return times.size(); }
@@ -27,6 +31,10 @@ struct Results {
   std::vector<double> jointsAt(double t) const;
   /// The 0-based row with the largest time <= t (0 before the start).
   std::size_t rowAt(double t) const;
+  /// [W] the joints' power at `t`, linear between rows like jointsAt (power read).
+  std::vector<double> powerAt(double t) const;
+  /// [W] the largest |power| of any joint in any row (0 without power).
+  double largestPower() const;
 };
 
 /// Reads `file` for the joints named `jointNames` (dim n, in chain order). Each joint takes the
@@ -35,6 +43,10 @@ struct Results {
 /// read, a line is malformed (field count, a field that is not a number, a non-finite time or
 /// joint value), t is not strictly increasing, a joint's column is missing (some names matched
 /// but not all) or there are too few columns or no rows.
-Results readResults(const std::string& file, const std::vector<std::string>& jointNames);
+/// `effortColumns` (empty, or dim n in joint order): the columns of the joints' drive efforts
+/// [N m]/[N] for the power (ergon-visual --power); a missing or non-finite one is an
+/// InputError too.
+Results readResults(const std::string& file, const std::vector<std::string>& jointNames,
+                    const std::vector<std::string>& effortColumns = {});
 
 }  // namespace ergon::visual

@@ -8,6 +8,7 @@
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkLight.h>
+#include <vtkLookupTable.h>
 #include <vtkMatrix4x4.h>
 #include <vtkPNGWriter.h>
 #include <vtkPoints.h>
@@ -17,6 +18,7 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
@@ -123,6 +125,69 @@ vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh) {
   vtkSmartPointer<vtkPolyData> out = normals->GetOutput();
   return out;
 }
+
+// A tip trail: line segments through tip positions, in one colour, unlit.
+struct RobotView::Trail {
+  vtkSmartPointer<vtkPoints> points = vtkSmartPointer<vtkPoints>::New();
+  vtkSmartPointer<vtkCellArray> lines = vtkSmartPointer<vtkCellArray>::New();
+  vtkSmartPointer<vtkPolyData> data = vtkSmartPointer<vtkPolyData>::New();
+  vtkSmartPointer<vtkActor> actor = vtkSmartPointer<vtkActor>::New();
+
+  Trail(vtkRenderer* renderer, const double colour[3], double width, bool visible) {
+    data->SetPoints(points);
+    data->SetLines(lines);
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(data);
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+    actor->GetProperty()->SetLineWidth(static_cast<float>(width));
+    actor->GetProperty()->LightingOff();
+    actor->SetVisibility(visible ? 1 : 0);
+    renderer->AddActor(actor);
+  }
+  void modified() {
+    points->Modified();
+    lines->Modified();
+    data->Modified();
+  }
+  // Appends a point; a repeat of the last is skipped, past the cap the older half goes.
+  void add(const Eigen::Vector3d& p) {
+    const vtkIdType n = points->GetNumberOfPoints();
+    if (n > 0) {
+      double last[3];
+      points->GetPoint(n - 1, last);
+      if (last[0] == p.x() && last[1] == p.y() && last[2] == p.z()) return;
+    }
+    if (n >= static_cast<vtkIdType>(kTrailPoints)) {
+      std::vector<Eigen::Vector3d> kept;
+      for (vtkIdType i = n / 2; i < n; ++i) {
+        double q[3];
+        points->GetPoint(i, q);
+        kept.emplace_back(q[0], q[1], q[2]);
+      }
+      kept.push_back(p);
+      set(kept);
+      return;
+    }
+    const vtkIdType id = points->InsertNextPoint(p.data());
+    if (id > 0) {
+      const vtkIdType segment[2] = {id - 1, id};
+      lines->InsertNextCell(2, segment);
+    }
+    modified();
+  }
+  void set(const std::vector<Eigen::Vector3d>& tips) {
+    points->Reset();
+    lines->Reset();
+    for (const Eigen::Vector3d& p : tips) {
+      const vtkIdType id = points->InsertNextPoint(p.data());
+      if (id == 0) continue;
+      const vtkIdType segment[2] = {id - 1, id};
+      lines->InsertNextCell(2, segment);
+    }
+    modified();
+  }
+};
 
 RobotView::RobotView(const scene::Scene& scene, int width, int height, bool offscreen)
     : scene_(scene) {
@@ -234,20 +299,7 @@ RobotView::RobotView(const scene::Scene& scene, int width, int height, bool offs
   renderer_->AddActor2D(gridText_);
 
   // The tip trail: line segments through the tip positions, hidden until asked for.
-  trailPoints_ = vtkSmartPointer<vtkPoints>::New();
-  trailLines_ = vtkSmartPointer<vtkCellArray>::New();
-  trail_ = vtkSmartPointer<vtkPolyData>::New();
-  trail_->SetPoints(trailPoints_);
-  trail_->SetLines(trailLines_);
-  auto trailMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  trailMapper->SetInputData(trail_);
-  trailActor_ = vtkSmartPointer<vtkActor>::New();
-  trailActor_->SetMapper(trailMapper);
-  trailActor_->GetProperty()->SetColor(kTrailColour[0], kTrailColour[1], kTrailColour[2]);
-  trailActor_->GetProperty()->SetLineWidth(3.0);
-  trailActor_->GetProperty()->LightingOff();
-  trailActor_->SetVisibility(0);
-  renderer_->AddActor(trailActor_);
+  trails_.push_back(std::make_unique<Trail>(renderer_, kTrailColour, 3.0, false));
 
   // The text line (joint values, time, messages).
   text_ = vtkSmartPointer<vtkTextActor>::New();
@@ -304,7 +356,14 @@ vtkRenderer* RobotView::renderer() const {
   return renderer_;
 }
 
-void RobotView::setPose(const scene::Pose& pose) {
+void RobotView::setPose(const scene::Pose& pose, std::size_t robot) {
+  ERGON_ASSERT(robot <= ghosts_.size());
+  if (robot > 0) {
+    const Ghost& ghost = ghosts_[robot - 1];
+    for (std::size_t i = 0; i < ghost.matrices.size(); ++i)
+      setMatrix(ghost.matrices[i], pose.partInScene[i]);
+    return;
+  }
   // The tip marker follows the tip.
   if (tipMarker_)
     tipMarker_->SetPosition(pose.tipInScene.x(), pose.tipInScene.y(), pose.tipInScene.z());
@@ -315,66 +374,112 @@ void RobotView::setPose(const scene::Pose& pose) {
   for (std::size_t i = 0; i < actors_.size(); ++i) {
     const scene::Part& part = scene_.parts[i];
     setMatrix(matrices_[i], pose.partInScene[i]);
+    const auto link = static_cast<std::size_t>(part.link);
+    const Eigen::Vector3d colour =
+        link < linkColours_.size() && linkColours_[link] ? *linkColours_[link] : part.colour;
     if (flagged.count(part.link) != 0)
       actors_[i]->GetProperty()->SetColor(kLimitRed[0], kLimitRed[1], kLimitRed[2]);
     else
-      actors_[i]->GetProperty()->SetColor(part.colour.x(), part.colour.y(), part.colour.z());
+      actors_[i]->GetProperty()->SetColor(colour.x(), colour.y(), colour.z());
   }
+}
+
+std::size_t RobotView::addGhost(const Eigen::Vector3d& colour, double opacity) {
+  // The script's parts again, sharing their meshes, in one colour and translucent.
+  Ghost ghost;
+  ghost.colour = colour;
+  for (const vtkSmartPointer<vtkActor>& original : actors_) {
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(original->GetMapper());
+    actor->GetProperty()->SetColor(colour.x(), colour.y(), colour.z());
+    actor->GetProperty()->SetOpacity(opacity);
+    actor->GetProperty()->SetSpecular(0.2);
+    auto matrix = vtkSmartPointer<vtkMatrix4x4>::New();
+    matrix->DeepCopy(original->GetUserMatrix());
+    actor->SetUserMatrix(matrix);
+    renderer_->AddActor(actor);
+    ghost.actors.push_back(actor);
+    ghost.matrices.push_back(matrix);
+  }
+  ghosts_.push_back(std::move(ghost));
+  // Its trail, a little thinner than the script robot's.
+  trails_.push_back(std::make_unique<Trail>(renderer_, colour.data(), 2.0, trailsVisible_));
+  // Drawn in VTK's translucent pass, blended in order without depth peeling (which does not
+  // combine with the window's multisampling here: the ghosts were not drawn at all).
+  return ghosts_.size();
+}
+
+void RobotView::setLinkColour(int link, const std::optional<Eigen::Vector3d>& colour) {
+  ERGON_ASSERT(link >= 0);
+  const auto at = static_cast<std::size_t>(link);
+  if (linkColours_.size() <= at) linkColours_.resize(at + 1);
+  linkColours_[at] = colour;
+}
+
+void RobotView::setPowerScale(double largest) {
+  ERGON_ASSERT(largest > 0.0);
+  // Blue (absorbed) through grey (none) to red (delivered), linear in watts.
+  powerColours_ = vtkSmartPointer<vtkLookupTable>::New();
+  const int n = 255;
+  powerColours_->SetNumberOfTableValues(n);
+  for (int i = 0; i < n; ++i) {
+    const double u = 2.0 * i / (n - 1) - 1.0;  // -1 .. 1
+    const double grey = 0.8;
+    const Eigen::Vector3d end =
+        u < 0 ? Eigen::Vector3d(0.15, 0.35, 1.0) : Eigen::Vector3d(1.0, 0.2, 0.1);
+    const Eigen::Vector3d c =
+        (1.0 - std::abs(u)) * Eigen::Vector3d::Constant(grey) + std::abs(u) * end;
+    powerColours_->SetTableValue(i, c.x(), c.y(), c.z(), 1.0);
+  }
+  powerColours_->SetTableRange(-largest, largest);
+  powerColours_->Build();
+  if (!powerBar_) {
+    powerBar_ = vtkSmartPointer<vtkScalarBarActor>::New();
+    powerBar_->SetTitle("power [W]");
+    powerBar_->SetNumberOfLabels(5);
+    powerBar_->SetLabelFormat("%.3g");
+    powerBar_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    powerBar_->GetPositionCoordinate()->SetValue(0.88, 0.3);
+    powerBar_->SetWidth(0.1);
+    powerBar_->SetHeight(0.6);
+    powerBar_->GetTitleTextProperty()->SetFontSize(14);
+    powerBar_->GetLabelTextProperty()->SetFontSize(12);
+    powerBar_->UnconstrainedFontSizeOn();
+    renderer_->AddActor2D(powerBar_);
+  }
+  powerBar_->SetLookupTable(powerColours_);
+}
+
+Eigen::Vector3d RobotView::powerColour(double watts) const {
+  ERGON_ASSERT(powerColours_);
+  double rgb[3];
+  powerColours_->GetColor(watts, rgb);
+  return {rgb[0], rgb[1], rgb[2]};
 }
 
 void RobotView::setTrailVisible(bool visible) {
-  trailActor_->SetVisibility(visible ? 1 : 0);
+  trailsVisible_ = visible;
+  for (const auto& trail : trails_)
+    trail->actor->SetVisibility(visible ? 1 : 0);
 }
 
 bool RobotView::trailVisible() const {
-  return trailActor_->GetVisibility() != 0;
+  return trailsVisible_;
 }
 
-void RobotView::addTrailPoint(const Eigen::Vector3d& tipInScene) {
-  const vtkIdType n = trailPoints_->GetNumberOfPoints();
-  if (n > 0) {
-    double last[3];
-    trailPoints_->GetPoint(n - 1, last);
-    if (last[0] == tipInScene.x() && last[1] == tipInScene.y() && last[2] == tipInScene.z()) return;
-  }
-  // Past the cap the older half goes.
-  if (n >= static_cast<vtkIdType>(kTrailPoints)) {
-    std::vector<Eigen::Vector3d> kept;
-    for (vtkIdType i = n / 2; i < n; ++i) {
-      double p[3];
-      trailPoints_->GetPoint(i, p);
-      kept.emplace_back(p[0], p[1], p[2]);
-    }
-    kept.push_back(tipInScene);
-    setTrail(kept);
-    return;
-  }
-  const vtkIdType id = trailPoints_->InsertNextPoint(tipInScene.data());
-  if (id > 0) {
-    const vtkIdType segment[2] = {id - 1, id};
-    trailLines_->InsertNextCell(2, segment);
-  }
-  trailPoints_->Modified();
-  trailLines_->Modified();
-  trail_->Modified();
+void RobotView::addTrailPoint(const Eigen::Vector3d& tipInScene, std::size_t robot) {
+  ERGON_ASSERT(robot < trails_.size());
+  trails_[robot]->add(tipInScene);
 }
 
-void RobotView::setTrail(const std::vector<Eigen::Vector3d>& tipsInScene) {
-  trailPoints_->Reset();
-  trailLines_->Reset();
-  for (const Eigen::Vector3d& p : tipsInScene) {
-    const vtkIdType id = trailPoints_->InsertNextPoint(p.data());
-    if (id == 0) continue;
-    const vtkIdType segment[2] = {id - 1, id};
-    trailLines_->InsertNextCell(2, segment);
-  }
-  trailPoints_->Modified();
-  trailLines_->Modified();
-  trail_->Modified();
+void RobotView::setTrail(const std::vector<Eigen::Vector3d>& tipsInScene, std::size_t robot) {
+  ERGON_ASSERT(robot < trails_.size());
+  trails_[robot]->set(tipsInScene);
 }
 
-std::size_t RobotView::trailSize() const {
-  return static_cast<std::size_t>(trailPoints_->GetNumberOfPoints());
+std::size_t RobotView::trailSize(std::size_t robot) const {
+  ERGON_ASSERT(robot < trails_.size());
+  return static_cast<std::size_t>(trails_[robot]->points->GetNumberOfPoints());
 }
 
 void RobotView::setText(const std::string& text) {

@@ -6,6 +6,8 @@
 #include <vtkSmartPointer.h>
 
 #include <cstddef>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,8 @@ class vtkPolyData;
 class vtkRenderWindow;
 class vtkRenderer;
 class vtkTextActor;
+class vtkLookupTable;
+class vtkScalarBarActor;
 
 namespace ergon::geometry {
 struct TriangleMesh;
@@ -33,6 +37,16 @@ namespace ergon::visual {
 inline constexpr double kLimitRed[3] = {1.0, 0.0, 0.0};
 /// The colour [RGB in 0..1] of the tip trail.
 inline constexpr double kTrailColour[3] = {1.0, 0.85, 0.1};
+/// The colours of the ghosts of a replay of several runs, in order (then again from the first).
+struct GhostColour {
+  const char* name;
+  double rgb[3];  ///< [RGB in 0..1]
+};
+inline constexpr GhostColour kGhostColours[] = {
+    {"blue", {0.25, 0.55, 1.0}},   {"orange", {1.0, 0.45, 0.1}}, {"green", {0.3, 0.9, 0.3}},
+    {"magenta", {0.95, 0.3, 0.9}}, {"cyan", {0.2, 0.9, 0.9}},    {"white", {0.95, 0.95, 0.95}}};
+/// The opacity of a ghost's parts (0..1).
+inline constexpr double kGhostOpacity = 0.4;
 /// The colour [RGB in 0..1] of the tip marker (a sphere at the tip).
 inline constexpr double kTipColour[3] = {0.1, 0.85, 1.0};
 /// The colour [RGB in 0..1] of the ground grid's lines.
@@ -67,18 +81,33 @@ class RobotView {
   RobotView& operator=(const RobotView&) = delete;
 
   /// Places every part by `pose` (partInScene) and colours red the parts of links whose
-  /// joint is in pose.outsideLimits (the others get their script colour back).
-  void setPose(const scene::Pose& pose);
-  /// The tip trail, the path the tip has drawn: a line through tip positions in scene
-  /// coordinates [m], hidden until setTrailVisible(true) (its points are kept either way).
+  /// joint is in pose.outsideLimits (the others get their script colour back). `robot` 0 is
+  /// the robot of the script, 1..ghostCount() its ghosts (placed only: no limit colours, no
+  /// tip marker).
+  void setPose(const scene::Pose& pose, std::size_t robot = 0);
+  /// Adds a ghost: every part once more, in one colour [RGB in 0..1] at `opacity` (0..1), with
+  /// its own tip trail in that colour. Returns its robot number (1, 2, ...).
+  std::size_t addGhost(const Eigen::Vector3d& colour, double opacity);
+  std::size_t ghostCount() const { return ghosts_.size(); }
+  /// Colours the parts of link `link` (1-based; 0 the base) of the script's robot, over their
+  /// script colour (a joint outside its limits still shows red); none: the script's again.
+  void setLinkColour(int link, const std::optional<Eigen::Vector3d>& colour);
+  /// Power view: a colour bar in watts from -largest to +largest (right edge) and the colours
+  /// of powerColour for that range; largest [W] > 0.
+  void setPowerScale(double largest);
+  /// The colour [RGB in 0..1] of `watts` on the power scale: blue (absorbed) through grey (0)
+  /// to red (delivered), clamped to the scale's ends.
+  Eigen::Vector3d powerColour(double watts) const;
+  /// The tip trails, the paths the tips have drawn: lines through tip positions in scene
+  /// coordinates [m], hidden until setTrailVisible(true) (their points are kept either way).
   void setTrailVisible(bool visible);
   bool trailVisible() const;
-  /// Appends a tip position (a repeat of the last one is skipped).
-  void addTrailPoint(const Eigen::Vector3d& tipInScene);
-  /// Replaces the trail by these tip positions (empty: no trail).
-  void setTrail(const std::vector<Eigen::Vector3d>& tipsInScene);
-  /// The number of points on the trail.
-  std::size_t trailSize() const;
+  /// Appends a tip position to robot `robot`'s trail (a repeat of the last one is skipped).
+  void addTrailPoint(const Eigen::Vector3d& tipInScene, std::size_t robot = 0);
+  /// Replaces robot `robot`'s trail by these tip positions (empty: no trail).
+  void setTrail(const std::vector<Eigen::Vector3d>& tipsInScene, std::size_t robot = 0);
+  /// The number of points on robot `robot`'s trail.
+  std::size_t trailSize(std::size_t robot = 0) const;
   /// The text shown in the lower left corner (several lines allowed).
   void setText(const std::string& text);
   /// The warnings of reading the parts' meshes, one line each ("script:line: part NAME: ...").
@@ -109,10 +138,20 @@ class RobotView {
   std::vector<vtkSmartPointer<vtkActor>> actors_;        // (dim parts)
   std::vector<vtkSmartPointer<vtkMatrix4x4>> matrices_;  // (dim parts) actor user matrices
   vtkSmartPointer<vtkAxesActor> axes_;
-  vtkSmartPointer<vtkPoints> trailPoints_;
-  vtkSmartPointer<vtkCellArray> trailLines_;
-  vtkSmartPointer<vtkPolyData> trail_;
-  vtkSmartPointer<vtkActor> trailActor_;
+  // A ghost: an actor and a user matrix per part, and its colour.
+  struct Ghost {
+    std::vector<vtkSmartPointer<vtkActor>> actors;
+    std::vector<vtkSmartPointer<vtkMatrix4x4>> matrices;
+    Eigen::Vector3d colour;
+  };
+  std::vector<Ghost> ghosts_;
+  // A tip trail: line segments through tip positions (robot_view.cpp), one per robot.
+  struct Trail;
+  std::vector<std::unique_ptr<Trail>> trails_;  // (dim 1 + ghosts) the script's robot first
+  bool trailsVisible_ = false;
+  std::vector<std::optional<Eigen::Vector3d>> linkColours_;  // by link (0 the base)
+  vtkSmartPointer<vtkLookupTable> powerColours_;             // power view: W to colour
+  vtkSmartPointer<vtkScalarBarActor> powerBar_;
   vtkSmartPointer<vtkTextActor> text_;
   vtkSmartPointer<vtkTextActor> warningText_;  // the warnings, top left
   vtkSmartPointer<vtkActor> tipMarker_;        // a sphere at the tip

@@ -15,6 +15,7 @@
 #include "command_line.h"
 #include "ergon/base/error.h"
 #include "results_file.h"
+#include "robot_view.h"
 #include "visual_image_util.h"
 #include "visual_test_util.h"
 
@@ -22,15 +23,29 @@ namespace ergon::visual::test {
 namespace {
 
 // Writes the Eq. 3 trajectory, t = 0 .. 20 s step 0.01 s, as `ergon run` would (header
-// t,theta1,theta2,d3 and a column that is not a joint).
-void writeEq3(const std::string& file) {
+// t,theta1,theta2,d3 and a column that is not a joint), theta1 turned by `theta1Offset` [rad].
+void writeEq3(const std::string& file, double theta1Offset = 0.0) {
   std::ofstream out(file);
   out << "t,theta1,theta2,d3,tau1\n" << std::setprecision(17);
   for (int k = 0; k <= 2000; ++k) {
     const double t = k / 100.0;
     const std::vector<double> q = trajectoryEq3(t);
-    out << t << "," << q[0] << "," << q[1] << "," << q[2] << ",0.5\n";
+    out << t << "," << q[0] + theta1Offset << "," << q[1] << "," << q[2] << ",0.5\n";
   }
+}
+
+// Pixels within 8 of `rgb` (8-bit), above the text rows.
+int pixelsOfColour(const Image& image, const double rgb[3]) {
+  int n = 0;
+  for (int y = kTextRows; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const unsigned char* p = image.at(x, y);
+      bool near = true;
+      for (int c = 0; c < 3; ++c)
+        near = near && std::abs(p[c] - 255.0 * rgb[c]) <= 8.0;
+      n += near;
+    }
+  return n;
 }
 
 void writeText(const std::string& file, const std::string& text) {
@@ -114,7 +129,8 @@ TEST(Replay, TheTipTrailShowsThePathUpToTheTimeShown) {
   // at 5 s the arc the tip swept over the first quarter of the motion.
   auto snapshots = [&](const std::string& pattern, bool trail) {
     std::vector<std::string> args = replayArgs(dir.file("eq3.csv"));
-    for (const char* a : {"--offscreen", "--snapshot", "", "--snapshot-at", "0,5"}) args.emplace_back(a);
+    for (const char* a : {"--offscreen", "--snapshot", "", "--snapshot-at", "0,5"})
+      args.emplace_back(a);
     args[7] = dir.file(pattern);
     if (trail) args.emplace_back("--trail");
     const auto [status, output] = runVisualizer(args, dir.file("out.txt"));
@@ -133,6 +149,138 @@ TEST(Replay, TheTipTrailShowsThePathUpToTheTimeShown) {
   EXPECT_EQ(trailStart, 0);
   // The tip moves about 0.2 m · 160° ≈ 0.56 m in the first 5 s: a line of a few hundred pixels.
   EXPECT_GT(trailAt5, 200);
+}
+
+TEST(Replay, SeveralRunsShowAsGhostsWithTheirTipPaths) {
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  ScratchDir dir("replay-ghosts");
+  // The same motion, the second run turned by 1.2 rad about the first joint: a second robot
+  // beside the first.
+  writeEq3(dir.file("a.csv"));
+  writeEq3(dir.file("b.csv"), 1.2);
+  auto snapshot = [&](const std::vector<std::string>& files, const std::string& png) {
+    std::vector<std::string> args = {robotScript(), "--mesh-root", repositoryDir(), "--replay"};
+    args.insert(args.end(), files.begin(), files.end());
+    for (const std::string& a : {std::string("--offscreen"), std::string("--snapshot"),
+                                 dir.file(png), std::string("--snapshot-at"), std::string("5")})
+      args.push_back(a);
+    const auto [status, output] = runVisualizer(args, dir.file("out.txt"));
+    EXPECT_EQ(status, 0) << output;
+    return readPng(dir.file(png));
+  };
+  const Image one = snapshot({dir.file("a.csv")}, "one.png");
+  const Image two = snapshot({dir.file("a.csv"), dir.file("b.csv")}, "two.png");
+  const int total = one.width * (one.height - kTextRows);
+  const double* blue = kGhostColours[0].rgb;
+  const int robotOne = robotPixels(one), robotTwo = robotPixels(two);
+  const int changed = differentPixels(one, two);
+  const int ghostTrail = pixelsOfColour(two, blue), ghostTrailAlone = pixelsOfColour(one, blue);
+  std::cout << "[ info ] robot pixels: one run " << robotOne << ", two runs " << robotTwo
+            << ", changed " << changed << "; ghost-trail pixels " << ghostTrail
+            << ", first-run trail pixels " << trailPixels(two) << "\n";
+  // The ghost adds a robot's worth of pixels (the first robot is the same in both), and its
+  // tip path in its colour; the first run keeps its own trail (trails are on with several
+  // runs).
+  EXPECT_GT(robotTwo, robotOne + total / 200);
+  EXPECT_GT(changed, total / 100);
+  EXPECT_EQ(ghostTrailAlone, 0);
+  EXPECT_GT(ghostTrail, 100);
+  EXPECT_GT(trailPixels(two), 200);
+  EXPECT_EQ(trailPixels(one), 0);  // one run: no trail unless --trail
+}
+
+TEST(ResultsFile, PowerIsEffortTimesTheJointRate) {
+  ScratchDir dir("results-power");
+  // theta1 = 2 t, theta2 = -t (rates 2 and -1 rad/s), d3 = t^2 (rate 2 t inside the file);
+  // efforts 3 N m, 4 N m and 1 N.
+  std::ofstream out(dir.file("p.csv"));
+  out << "t,theta1,theta2,d3,tau1,tau2,F3\n";
+  for (int k = 0; k <= 10; ++k) {
+    const double t = 0.5 * k;
+    out << t << "," << 2 * t << "," << -t << "," << t * t << ",3,4,1\n";
+  }
+  out.close();
+  const Results r =
+      readResults(dir.file("p.csv"), {"theta1", "theta2", "d3"}, {"tau1", "tau2", "F3"});
+  ASSERT_EQ(r.power.size(), 11u);
+  for (std::size_t i = 0; i < r.rows(); ++i) {
+    EXPECT_NEAR(r.power[i][0], 6.0, 1e-12) << i;
+    EXPECT_NEAR(r.power[i][1], -4.0, 1e-12) << i;
+    if (i > 0 && i + 1 < r.rows()) {
+      EXPECT_NEAR(r.power[i][2], 2.0 * r.times[i], 1e-12) << i;
+    }
+  }
+  // Between rows: linear, like the joints.
+  EXPECT_NEAR(r.powerAt(2.25)[2], 4.5, 1e-12);
+  EXPECT_NEAR(r.largestPower(), 9.5, 1e-12);  // d3 at the end: one-sided (25 - 20.25) / 0.5
+  // A column the file lacks is named.
+  try {
+    readResults(dir.file("p.csv"), {"theta1", "theta2", "d3"}, {"tau1", "tau9", "F3"});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("p.csv:1: no column 'tau9' (--power)"), std::string::npos)
+        << e.what();
+  }
+}
+
+// Writes Eq. 3 with drive efforts tau_j = sign * rate_j / (largest rate_j)^2: every joint's
+// power is sign * (rate_j / largest rate_j)^2, full scale at t = 10 s (home, fastest).
+void writeEq3WithPower(const std::string& file, double sign) {
+  const double amplitude[3] = {-160.0 * kPi / 180.0, -30.0 * kPi / 180.0, -0.150};
+  std::ofstream out(file);
+  out << "t,theta1,theta2,d3,tau1,tau2,F3\n" << std::setprecision(17);
+  for (int k = 0; k <= 2000; ++k) {
+    const double t = k / 100.0;
+    const std::vector<double> q = trajectoryEq3(t);
+    out << t << "," << q[0] << "," << q[1] << "," << q[2];
+    for (double a : amplitude) {
+      const double largest = std::abs(a) * kPi / 10.0;
+      out << "," << sign * a * kPi / 10.0 * std::cos(kPi * t / 10.0) / (largest * largest);
+    }
+    out << "\n";
+  }
+}
+
+TEST(Replay, PowerViewColoursTheLinksByTheirDrivesPower) {
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  ScratchDir dir("replay-power");
+  writeEq3WithPower(dir.file("delivered.csv"), 1.0);
+  writeEq3WithPower(dir.file("absorbed.csv"), -1.0);
+  auto snapshot = [&](const std::string& csv, const std::string& png) {
+    std::vector<std::string> args = replayArgs(csv);
+    for (const std::string& a : {std::string("--power"), std::string("tau1,tau2,F3"),
+                                 std::string("--offscreen"), std::string("--snapshot"),
+                                 dir.file(png), std::string("--snapshot-at"), std::string("10")})
+      args.push_back(a);
+    const auto [status, output] = runVisualizer(args, dir.file("out.txt"));
+    EXPECT_EQ(status, 0) << output;
+    return readPng(dir.file(png));
+  };
+  // Reddish (delivered) and bluish (absorbed) pixels: the same pose, only the colours differ.
+  auto count = [](const Image& image, bool red) {
+    int n = 0;
+    for (int y = kTextRows; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x) {
+        const unsigned char* p = image.at(x, y);
+        n += red ? p[0] > p[2] + 80 && p[0] > p[1] + 60 : p[2] > p[0] + 100;
+      }
+    return n;
+  };
+  const Image delivered = snapshot(dir.file("delivered.csv"), "delivered.png");
+  const Image absorbed = snapshot(dir.file("absorbed.csv"), "absorbed.png");
+  const int total = delivered.width * (delivered.height - kTextRows);
+  std::cout << "[ info ] power view: delivered " << count(delivered, true) << " red, "
+            << count(delivered, false) << " blue; absorbed " << count(absorbed, true) << " red, "
+            << count(absorbed, false) << " blue pixels\n";
+  EXPECT_GT(count(delivered, true), count(absorbed, true) + total / 200);
+  EXPECT_GT(count(absorbed, false), count(delivered, false) + total / 200);
+  // A count of effort columns other than the joints' is an input error.
+  std::vector<std::string> args = replayArgs(dir.file("delivered.csv"));
+  for (const char* a : {"--power", "tau1,tau2", "--offscreen", "--snapshot", "x.png"})
+    args.emplace_back(a);
+  const auto [status, output] = runVisualizer(args, dir.file("out.txt"));
+  EXPECT_EQ(status, 2) << output;
+  EXPECT_NE(output.find("--power: the script"), std::string::npos) << output;
 }
 
 TEST(Replay, TimesOutsideTheFileClampToItsEnds) {
@@ -192,7 +340,13 @@ TEST(Replay, BadResultsFilesAreStatus2WithTheLine) {
 }
 
 TEST(Replay, CommandLineCombinations) {
-  EXPECT_EQ(parseCommandLine({"a.visual", "--replay", "r.csv"}).replay, "r.csv");
+  EXPECT_EQ(parseCommandLine({"a.visual", "--replay", "r.csv"}).replay,
+            std::vector<std::string>{"r.csv"});
+  // Several files: those up to the next option.
+  EXPECT_EQ(parseCommandLine({"a.visual", "--replay", "r.csv", "s.csv", "u.csv", "--offscreen",
+                              "--snapshot", "x.png"})
+                .replay,
+            (std::vector<std::string>{"r.csv", "s.csv", "u.csv"}));
   EXPECT_NO_THROW(parseCommandLine({"a.visual", "--replay", "r.csv", "--offscreen", "--snapshot",
                                     "x.png", "--snapshot-at", "1"}));
   for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
@@ -200,6 +354,8 @@ TEST(Replay, CommandLineCombinations) {
            {"a.visual", "--replay", "r.csv", "--pipe", "d"},
            {"a.visual", "--replay", "r.csv", "--joints", "0,0,0"},
            {"a.visual", "--replay", "r.csv", "--offscreen"},
+           {"a.visual", "--power", "tau1,tau2,F3"},
+           {"a.visual", "--replay", "r.csv", "--power", "tau1,,F3"},
            {"a.visual", "--replay", "r.csv", "--snapshot-at", "1"},
            {"a.visual", "--replay", "r.csv", "--snapshot", "x.png", "--snapshot-at", "1"}})
     EXPECT_THROW(parseCommandLine(args), InputError) << ::testing::PrintToString(args);
