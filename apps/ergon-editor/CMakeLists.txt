@@ -36,7 +36,8 @@ ergon_editor_part(canvas DEPS Ergon::edit Ergon::dae Qt5::Widgets Qt5::Svg)
 ergon_editor_part(plot DEPS Ergon::sim Ergon::model Qt5::Widgets Qt5::Svg QCustomPlot::QCustomPlot)
 ergon_editor_part(run DEPS Ergon::sim Ergon::dae Qt5::Widgets)
 if(TARGET ergon_editor_canvas AND TARGET ergon_editor_plot AND TARGET ergon_editor_run)
-  ergon_editor_part(window DEPS Ergon::editor_canvas Ergon::editor_plot Ergon::editor_run Qt5::Widgets)
+  ergon_editor_part(window DEPS Ergon::editor_canvas Ergon::editor_plot Ergon::editor_run Ergon::sweep
+    Qt5::Widgets)
 endif()
 
 if(TARGET ergon_editor_window AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)

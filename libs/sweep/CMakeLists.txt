@@ -5,6 +5,7 @@ ergon_add_library(sweep
     src/sweep.cpp
     src/sweep_directory.cpp
     src/hdf5_sweep_file.cpp
+    src/sweep_summary.cpp
     src/thread_sweep.cpp
     src/csv_compare.cpp
   DEPS Ergon::sim Threads::Threads

@@ -12,6 +12,7 @@
 
 #include "ergon/base/error.h"
 #include "ergon/sweep/csv_compare.h"
+#include "ergon/sweep/sweep_summary.h"
 
 namespace ergon::sweep {
 
@@ -79,18 +80,6 @@ std::string runName(int index) {
 // A number field of a summary line: empty is NaN.
 double numberField(const std::string& text) {
   return text.empty() ? kNaN : std::strtod(text.c_str(), nullptr);
-}
-
-// The message field of a summary line (the rest of it), unquoted.
-std::string messageField(std::string text) {
-  if (!text.empty() && text.back() == '\n') text.pop_back();
-  if (text.size() < 2 || text.front() != '"') return text;
-  std::string out;
-  for (size_t i = 1; i + 1 < text.size(); ++i) {
-    out += text[i];
-    if (text[i] == '"') ++i;  // "" is one quote
-  }
-  return out;
 }
 
 // Makes sure what was written to `path` is on disk (before it is renamed into place).
@@ -182,24 +171,16 @@ void Hdf5SweepFile::finish(const Sweep& sweep, const std::vector<std::string>& r
           "add the summary field " + fields[k].first);
   }
 
-  // The lines as records: the fields before the message hold no comma.
+  // The lines as records.
   std::vector<unsigned char> bytes(width * rows.size());
   std::vector<std::string> texts;
   texts.reserve(2 * rows.size());
   for (size_t r = 0; r < rows.size(); ++r) {
-    const std::string& line = rows[r];
-    size_t at = 0;
+    const std::vector<std::string> line = splitSummaryLine(rows[r], fields.size());
+    ERGON_ASSERT(line.size() == fields.size());
     for (size_t k = 0; k < fields.size(); ++k) {
       unsigned char* slot = bytes.data() + r * width + 8 * k;
-      std::string field;
-      if (k + 1 == fields.size()) {
-        field = messageField(line.substr(at));
-      } else {
-        const size_t comma = line.find(',', at);
-        ERGON_ASSERT(comma != std::string::npos);
-        field = line.substr(at, comma - at);
-        at = comma + 1;
-      }
+      std::string field = line[k];
       if (fields[k].second == Kind::Text) {
         texts.push_back(std::move(field));
         const char* p = texts.back().c_str();

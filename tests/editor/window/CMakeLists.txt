@@ -27,3 +27,7 @@ ergon_add_qt_test(editor_window_view_test SOURCES window_view_test.cpp window_te
 # The canvas through the window: problems marked on elements, find element, align.
 ergon_add_qt_test(editor_window_canvas_test SOURCES window_canvas_test.cpp window_test_support.h
   DEPS Ergon::editor_window)
+# The sweep view over a sweep ergon sweep writes: table, coloured overlay, metrics, replay.
+ergon_add_qt_test(editor_window_sweep_test SOURCES window_sweep_test.cpp window_test_support.h
+  DEPS Ergon::editor_window)
+add_dependencies(editor_window_sweep_test ergon)

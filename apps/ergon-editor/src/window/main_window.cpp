@@ -286,6 +286,11 @@ void MainWindow::createMenus() {
       QKeySequence::Open);
   recentMenu_ = file->addMenu(tr("Open &recent"));
   connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::fillRecentMenu);
+  file->addAction(tr("Open s&weep…"), this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(
+        this, tr("Open sweep (the directory ergon sweep --out wrote)"));
+    if (!dir.isEmpty()) openSweep(dir);
+  });
   file->addSeparator();
   file->addAction(tr("&Save"), this, &MainWindow::save, QKeySequence::Save);
   file->addAction(

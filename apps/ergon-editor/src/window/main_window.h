@@ -36,6 +36,7 @@ class ModelTree;
 class OutputsPanel;
 class PlotArea;
 class PropertiesPanel;
+class SweepWindow;
 class VariablesPanel;
 
 class MainWindow : public QMainWindow {
@@ -56,6 +57,11 @@ class MainWindow : public QMainWindow {
   bool saveAs(const QString& file = {});
   /// Closes a tab; the document's last tab asks to save its changes. False: cancelled.
   bool closeTab(int index);
+
+  /// Opens the sweep directory `dir` that ergon sweep wrote (File > Open sweep…) in a window
+  /// of its own; its runs replay with the current document's visual script. Returns the
+  /// window; null, with the reason in the messages and lastError(), when DIR holds no sweep.
+  SweepWindow* openSweep(const QString& dir);
 
   int tabCount() const;
   DiagramView* view(int index) const;

@@ -31,6 +31,7 @@
 #include "window/plot_columns.h"
 #include "window/problem_marks.h"
 #include "window/replay_command.h"
+#include "window/sweep_window.h"
 #include "window/value_text.h"
 #include "window/variables_panel.h"
 
@@ -315,6 +316,31 @@ void MainWindow::replayLastRun() {
     messages_->addMessage(tr("3D view: replaying the last run (%1)").arg(csv));
   else
     messages_->addMessage(tr("3D view: %1").arg(error), MessagesPanel::Severity::Warning);
+}
+
+SweepWindow* MainWindow::openSweep(const QString& dir) {
+  // The summary (the run files are read as they are plotted); replays with the current
+  // document's visual script.
+  sweep::SweepSummary summary;
+  try {
+    summary = sweep::readSweepSummary(dir.toStdString());
+  } catch (const Error& e) {
+    lastError_ = QString::fromStdString(e.what());
+    messages_->addMessage(tr("Open sweep: %1").arg(lastError_), MessagesPanel::Severity::Error);
+    return nullptr;
+  }
+  const OpenDocument* d = currentDocument();
+  const QString script =
+      d ? visualScriptOf(d->session->document(), QString::fromStdString(d->session->file()))
+        : QString();
+  const std::size_t runs = summary.rows.size();
+  auto* window = new SweepWindow(std::move(summary), script, this);
+  window->setWindowFlag(Qt::Window);
+  window->setAttribute(Qt::WA_DeleteOnClose);
+  window->resize(1100, 650);
+  window->show();
+  messages_->addMessage(tr("Opened the sweep %1 (%2 runs)").arg(dir).arg(runs));
+  return window;
 }
 
 void MainWindow::updateRunActions() {
