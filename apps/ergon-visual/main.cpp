@@ -71,7 +71,9 @@ int main(int argc, char** argv) {
                        std::to_string(names.size()) + " joints, " +
                        std::to_string(options.power.size()) + " effort columns given");
     for (const std::string& file : options.replay) {
-      results.push_back(visual::readResults(file, names, options.power));
+      // Only the first run is coloured by power: only its file needs the effort columns.
+      results.push_back(visual::readResults(
+          file, names, results.empty() ? options.power : std::vector<std::string>{}));
       if (results.back().byPosition)
         std::cerr << "ergon-visual: " << file
                   << ": no column is named after a joint; replaying the first " << names.size()

@@ -371,5 +371,19 @@ TEST(Replay, WindowPlaysAndStaysOpen) {
   EXPECT_EQ(vis.output().find("ergon-visual:"), std::string::npos) << vis.output();
 }
 
+TEST(Replay, WindowPlaysSeveralRunsAndStaysOpen) {
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  ScratchDir dir("replay-window-ghosts");
+  writeEq3(dir.file("a.csv"));
+  writeEq3(dir.file("b.csv"), 0.8);
+  writeEq3WithPower(dir.file("c.csv"), 1.0);
+  std::vector<std::string> args = replayArgs(dir.file("c.csv"));
+  args.insert(args.end(), {dir.file("a.csv"), dir.file("b.csv"), "--power", "tau1,tau2,F3"});
+  Visualizer vis(args, dir.file("out.txt"));
+  // Three robots (two ghosts) and the power view play without exiting or failing.
+  EXPECT_EQ(vis.wait(2500), -1) << vis.output();
+  EXPECT_EQ(vis.output().find("ergon-visual:"), std::string::npos) << vis.output();
+}
+
 }  // namespace
 }  // namespace ergon::visual::test

@@ -130,8 +130,8 @@ class WindowSweepTest : public QObject {
     QVERIFY2(text.contains(expected), qPrintable(text + " / expected " + expected));
   }
 
-  // The replay is ergon-visual --replay with the selected runs' files, in run order; without a
-  // visual script (the mass-spring-damper has none) it says so.
+  // The replay is ergon-visual --replay with the selected runs' files, in run order (or a
+  // clicked curve's run); without a visual script (the mass-spring-damper has none) it says so.
   void replayTakesTheSelectedRuns() {
     MainWindow window;
     SweepWindow* plain = window.openSweep(sweepDir());
@@ -139,6 +139,13 @@ class WindowSweepTest : public QObject {
     plain->selectRuns({2});
     QVERIFY(plain->replayArguments().isEmpty());
     QVERIFY(!plain->replaySelected());
+    QVERIFY(plain->message().contains("No visual script"));
+
+    // A click on a curve picks its run (and replays it: here it says why it cannot).
+    plain->setPlottedColumn("x");
+    const std::size_t third = plain->graphRuns()[2];
+    QVERIFY(!plain->pickCurve(2));
+    QCOMPARE(plain->selectedRuns(), (std::vector<std::size_t>{third}));
     QVERIFY(plain->message().contains("No visual script"));
 
     SweepWindow sweep(sweep::readSweepSummary(sweepDir().toStdString()), "/robot/robot.visual");

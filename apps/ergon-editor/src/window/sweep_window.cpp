@@ -108,6 +108,12 @@ SweepWindow::SweepWindow(sweep::SweepSummary summary, QString script, QWidget* p
   connect(column_, &QComboBox::currentTextChanged, this, [this] { redraw(); });
   connect(replay, &QPushButton::clicked, this, [this] { replaySelected(); });
   connect(compare, &QPushButton::clicked, this, [this] { compareSelected(); });
+  plot_->setInteraction(QCP::iSelectPlottables);
+  connect(plot_, &QCustomPlot::plottableClick, this,
+          [this](QCPAbstractPlottable* plottable, int, QMouseEvent*) {
+            for (int g = 0; g < plot_->graphCount(); ++g)
+              if (plot_->graph(g) == plottable) pickCurve(g);
+          });
   redraw();
 }
 
@@ -276,6 +282,12 @@ bool SweepWindow::replaySelected() {
   if (!QProcess::startDetached(program, arguments)) return fail(tr("Cannot start %1").arg(program));
   message_->setText(tr("Replaying %1 runs in %2").arg(selectedRuns().size()).arg(program));
   return true;
+}
+
+bool SweepWindow::pickCurve(int graph) {
+  if (graph < 0 || graph >= static_cast<int>(graphRuns_.size())) return false;
+  selectRuns({graphRuns_[static_cast<std::size_t>(graph)]});
+  return replaySelected();
 }
 
 QString SweepWindow::message() const {

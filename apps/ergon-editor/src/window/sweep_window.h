@@ -1,10 +1,10 @@
 #pragma once
 // The sweep view (File > Open sweep…): a sweep directory that `ergon sweep` wrote. Its summary
 // as a sortable table; one column of every run overlaid in a plot, each run's curve coloured
-// by the value of a varied parameter (with a colour bar); the runs picked in the table
-// replayed together in ergon-visual (`--replay A.csv B.csv ...`: the first opaque, the others
-// ghosts) and the first two compared (`ergon compare`'s metrics; the tip path when the runs
-// have px, py, pz).
+// by the value of a varied parameter (with a colour bar); the runs picked in the table (or a
+// curve clicked) replayed together in ergon-visual (`--replay A.csv B.csv ...`: the first opaque,
+// the others ghosts) and the first two compared (`ergon compare`'s metrics; the tip path when the
+// runs have px, py, pz).
 
 #include <QWidget>
 #include <map>
@@ -46,6 +46,8 @@ class SweepWindow : public QWidget {
   /// Starts ergon-visual on the selected runs, detached; false (with the reason shown) when it
   /// cannot.
   bool replaySelected();
+  /// A click on curve `graph` of the plot: selects its run in the table and replays it.
+  bool pickCurve(int graph);
 
   QTableView* table() const { return table_; }
   QCustomPlot* plot() const { return plot_; }
