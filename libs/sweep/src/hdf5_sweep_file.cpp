@@ -4,6 +4,8 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -11,6 +13,7 @@
 #include <limits>
 
 #include "ergon/base/error.h"
+#include "ergon/ipc/message.h"
 #include "ergon/sweep/csv_compare.h"
 #include "ergon/sweep/sweep_summary.h"
 
@@ -213,6 +216,145 @@ void Hdf5SweepFile::finish(const Sweep& sweep, const std::vector<std::string>& r
   std::filesystem::rename(partial_, file_, ec);
   if (ec) throw InputError(file_ + ": cannot rename " + partial_ + " to it: " + ec.message());
   finished_ = true;
+}
+
+namespace {
+
+// The open file `file` for reading; InputError naming it when it is not an HDF5 file.
+hid_t openForReading(const std::string& file) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are thrown, not printed
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) throw InputError(file + ": cannot open it as an HDF5 file");
+  return f;
+}
+
+// Strings read through `type` (variable-length) into texts, the HDF5 memory freed.
+std::vector<std::string> takeStrings(std::vector<char*>& pointers) {
+  std::vector<std::string> texts;
+  for (char* p : pointers) {
+    texts.emplace_back(p ? p : "");
+    H5free_memory(p);
+  }
+  return texts;
+}
+
+// One field of every record of the compound dataset `data`, as doubles or as strings.
+std::vector<double> readNumberField(hid_t data, std::size_t n, const std::string& field,
+                                    const std::string& file) {
+  const Id type(H5Tcreate(H5T_COMPOUND, sizeof(double)), H5Tclose, file, "read /summary");
+  check(H5Tinsert(type.get(), field.c_str(), 0, H5T_NATIVE_DOUBLE), file, "read /summary");
+  std::vector<double> values(n);
+  if (n > 0)
+    check(H5Dread(data, type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), file,
+          "read the field " + field + " of /summary");
+  return values;
+}
+std::vector<std::string> readTextField(hid_t data, std::size_t n, const std::string& field,
+                                       const std::string& file) {
+  const Id text(newStringType(), H5Tclose, file, "make a string type");
+  const Id type(H5Tcreate(H5T_COMPOUND, sizeof(char*)), H5Tclose, file, "read /summary");
+  check(H5Tinsert(type.get(), field.c_str(), 0, text.get()), file, "read /summary");
+  std::vector<char*> pointers(n, nullptr);
+  if (n > 0)
+    check(H5Dread(data, type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data()), file,
+          "read the field " + field + " of /summary");
+  return takeStrings(pointers);
+}
+
+}  // namespace
+
+SweepSummary readHdf5Summary(const std::string& dir, const std::string& file) {
+  const Id f(openForReading(file), H5Fclose, file, "open it");
+  if (H5Lexists(f.get(), "summary", H5P_DEFAULT) <= 0)
+    throw InputError(file + ": no /summary (not a sweep's file, or a sweep that did not end)");
+  const Id data(H5Dopen2(f.get(), "summary", H5P_DEFAULT), H5Dclose, file, "open /summary");
+  const Id type(H5Dget_type(data.get()), H5Tclose, file, "read /summary's type");
+  const Id space(H5Dget_space(data.get()), H5Sclose, file, "read /summary's size");
+  if (H5Tget_class(type.get()) != H5T_COMPOUND)
+    throw InputError(file + ": /summary is not a table");
+  const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.get()));
+
+  // Each field into summary.csv's text: integers as integers (steps -1 empty), numbers in
+  // their shortest exact text (NaN empty), strings as they are.
+  SweepSummary s;
+  s.dir = dir;
+  s.hdf5 = file;
+  s.rows.assign(n, {});
+  const int members = H5Tget_nmembers(type.get());
+  for (int m = 0; m < members; ++m) {
+    char* raw = H5Tget_member_name(type.get(), static_cast<unsigned>(m));
+    const std::string name = raw ? raw : "";
+    H5free_memory(raw);
+    s.columns.push_back(name);
+    const H5T_class_t kind = H5Tget_member_class(type.get(), static_cast<unsigned>(m));
+    if (kind == H5T_STRING) {
+      std::vector<std::string> texts = readTextField(data.get(), n, name, file);
+      for (std::size_t r = 0; r < n; ++r)
+        s.rows[r].push_back(std::move(texts[r]));
+      continue;
+    }
+    const std::vector<double> values = readNumberField(data.get(), n, name, file);
+    for (std::size_t r = 0; r < n; ++r) {
+      std::string text;
+      if (kind == H5T_INTEGER) {
+        if (!(name == "steps" && values[r] < 0)) text = std::to_string(std::llround(values[r]));
+      } else if (!std::isnan(values[r])) {
+        ipc::appendNumber(text, values[r]);
+      }
+      s.rows[r].push_back(std::move(text));
+    }
+  }
+  const auto status = std::find(s.columns.begin(), s.columns.end(), "status");
+  if (s.columns.empty() || s.columns.front() != "run" || status == s.columns.end() ||
+      s.columns.back() != "message")
+    throw InputError(file +
+                     ": /summary is not a sweep's summary (expected run,<names>,status,"
+                     "...,message)");
+  s.varied.assign(s.columns.begin() + 1, status);
+  return s;
+}
+
+bool hasHdf5Run(const std::string& file, int run) {
+  const Id f(openForReading(file), H5Fclose, file, "open it");
+  const std::string name = "runs/" + runName(run - 1);
+  return H5Lexists(f.get(), "runs", H5P_DEFAULT) > 0 &&
+         H5Lexists(f.get(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
+sim::ResultTable readHdf5Run(const std::string& file, int run) {
+  const Id f(openForReading(file), H5Fclose, file, "open it");
+  const std::string name = "runs/" + runName(run - 1);
+  if (!hasHdf5Run(file, run))
+    throw InputError(file + ": no /" + name + " (run " + std::to_string(run) + " has no samples)");
+  const Id data(H5Dopen2(f.get(), name.c_str(), H5P_DEFAULT), H5Dclose, file, "open /" + name);
+  const Id space(H5Dget_space(data.get()), H5Sclose, file, "read /" + name + "'s size");
+  hsize_t dims[2] = {0, 0};
+  if (H5Sget_simple_extent_ndims(space.get()) != 2)
+    throw InputError(file + ": /" + name + " is not a table of samples");
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  sim::ResultTable table;
+  {
+    const Id attribute(H5Aopen(data.get(), "columns", H5P_DEFAULT), H5Aclose, file,
+                       "read the columns of /" + name);
+    const Id attributeSpace(H5Aget_space(attribute.get()), H5Sclose, file, "read the columns");
+    const Id text(newStringType(), H5Tclose, file, "make a string type");
+    std::vector<char*> pointers(
+        static_cast<std::size_t>(H5Sget_simple_extent_npoints(attributeSpace.get())), nullptr);
+    check(H5Aread(attribute.get(), text.get(), pointers.data()), file,
+          "read the columns of /" + name);
+    table.columns = takeStrings(pointers);
+  }
+  if (table.columns.size() != dims[1])
+    throw InputError(file + ": /" + name + " has " + std::to_string(dims[1]) + " columns and " +
+                     std::to_string(table.columns.size()) + " column names");
+  std::vector<double> values(dims[0] * dims[1]);
+  if (!values.empty())
+    check(H5Dread(data.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+          file, "read /" + name);
+  for (std::size_t i = 0; i < dims[0]; ++i)
+    table.rows.emplace_back(values.begin() + static_cast<std::ptrdiff_t>(i * dims[1]),
+                            values.begin() + static_cast<std::ptrdiff_t>((i + 1) * dims[1]));
+  return table;
 }
 
 }  // namespace ergon::sweep

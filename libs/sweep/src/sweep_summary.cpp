@@ -10,6 +10,7 @@
 #include "ergon/base/error.h"
 #include "ergon/base/file_io.h"
 #include "ergon/sweep/csv_compare.h"
+#include "ergon/sweep/hdf5_sweep_file.h"
 
 namespace ergon::sweep {
 
@@ -55,16 +56,27 @@ std::string SweepSummary::runFile(std::size_t row) const {
   return dir + name;
 }
 
-bool SweepSummary::hasRunFile(std::size_t row) const {
+bool SweepSummary::hasRun(std::size_t row) const {
+  if (!hdf5.empty()) return hasHdf5Run(hdf5, std::atoi(rows.at(row).at(0).c_str()));
   std::error_code ec;
   return std::filesystem::is_regular_file(runFile(row), ec);
+}
+
+sim::ResultTable SweepSummary::runTable(std::size_t row) const {
+  if (!hdf5.empty()) return readHdf5Run(hdf5, std::atoi(rows.at(row).at(0).c_str()));
+  return readCsvTable(runFile(row));
 }
 
 SweepSummary readSweepSummary(const std::string& dir) {
   const std::string file = dir + "/summary.csv";
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    throw InputError(file + ": no summary here (open the directory ergon sweep --out wrote)");
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    if (std::filesystem::is_regular_file(dir + "/sweep.h5", ec))
+      return readHdf5Summary(dir, dir + "/sweep.h5");
+    throw InputError(file +
+                     ": no summary here, nor a sweep.h5 (open the directory ergon sweep "
+                     "--out wrote)");
+  }
   SweepSummary s;
   s.dir = dir;
   std::istringstream in(readFile(file));

@@ -158,12 +158,49 @@ class WindowSweepTest : public QObject {
     QCOMPARE(arguments[3], sweepDir() + "/runs/run-000004.csv");
   }
 
+  // A sweep written with --hdf5 (sweep.h5 alone) shows the same table, the same curves and
+  // replays the same samples as the CSV sweep.
+  void anHdf5SweepShowsAsTheCsvSweep() {
+    const QString h5 = dir_.filePath("h5");
+    const ergon::test::ProcessResult r =
+        ergon::test::runErgon({"sweep", kMsd.toStdString(), "--vary", "k=1:4:4", "--t-end", "2",
+                               "--out", h5.toStdString(), "--hdf5", "-q"});
+    QVERIFY2(r.status == 0, r.err.c_str());
+    MainWindow window;
+    SweepWindow* fromCsv = window.openSweep(sweepDir());
+    SweepWindow* fromH5 = window.openSweep(h5);
+    QVERIFY(fromCsv && fromH5);
+    const QAbstractItemModel* a = fromCsv->table()->model();
+    const QAbstractItemModel* b = fromH5->table()->model();
+    QCOMPARE(b->rowCount(), a->rowCount());
+    QCOMPARE(b->columnCount(), a->columnCount());
+    for (int row = 0; row < a->rowCount(); ++row)
+      for (int c = 0; c < a->columnCount(); ++c)
+        QCOMPARE(b->index(row, c).data().toString(), a->index(row, c).data().toString());
+    fromH5->setPlottedColumn("x");
+    fromCsv->setPlottedColumn("x");
+    QCOMPARE(fromH5->plot()->graphCount(), 4);
+    for (int g = 0; g < 4; ++g)
+      QCOMPARE(fromH5->plot()->graph(g)->data()->size(), fromCsv->plot()->graph(g)->data()->size());
+    // Replayed from a CSV written from the HDF5 dataset: the run file's samples.
+    SweepWindow sweep(sweep::readSweepSummary(h5.toStdString()), "/robot/robot.visual");
+    sweep.selectRuns({1});
+    const QStringList arguments = sweep.replayArguments();
+    QVERIFY(arguments.size() >= 3);
+    const sim::ResultTable replayed = sweep::readCsvTable(arguments[2].toStdString());
+    const sim::ResultTable original =
+        sweep::readCsvTable((sweepDir() + "/runs/run-000002.csv").toStdString());
+    QCOMPARE(replayed.columns, original.columns);
+    QVERIFY(replayed.rows == original.rows);
+    QFile::remove(arguments[2]);
+  }
+
   // A directory without summary.csv, or with another CSV as summary.csv, is refused by name.
   void aDirectoryWithoutASweepIsRefused() {
     MainWindow window;
     QTemporaryDir empty;
     QVERIFY(!window.openSweep(empty.path()));
-    QVERIFY2(window.lastError().contains("summary.csv: no summary here"),
+    QVERIFY2(window.lastError().contains("summary.csv: no summary here, nor a sweep.h5"),
              qPrintable(window.lastError()));
     QFile other(empty.filePath("summary.csv"));
     QVERIFY(other.open(QIODevice::WriteOnly));

@@ -1,6 +1,8 @@
 #include "window/sweep_window.h"
 
 #include <QComboBox>
+#include <QCoreApplication>
+#include <QDir>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QItemSelectionModel>
@@ -81,6 +83,7 @@ SweepWindow::SweepWindow(sweep::SweepSummary summary, QString script, QWidget* p
   colourScale_->setGradient(curveGradient());
   metrics_ = new QPlainTextEdit(this);
   metrics_->setReadOnly(true);
+  metrics_->setLineWrapMode(QPlainTextEdit::NoWrap);
   metrics_->setFont(QFont("monospace"));
   metrics_->setPlaceholderText(tr("Select two runs and press Compare"));
   message_ = new QLabel(this);
@@ -138,9 +141,9 @@ void SweepWindow::fillTable() {
 
 const sim::ResultTable* SweepWindow::runTable(std::size_t row) {
   if (auto it = tables_.find(row); it != tables_.end()) return &it->second;
-  if (!summary_.hasRunFile(row)) return nullptr;
   try {
-    return &tables_.emplace(row, sweep::readCsvTable(summary_.runFile(row))).first->second;
+    if (!summary_.hasRun(row)) return nullptr;
+    return &tables_.emplace(row, summary_.runTable(row)).first->second;
   } catch (const Error& e) {
     message_->setText(QString::fromStdString(e.what()));
     return nullptr;
@@ -255,12 +258,31 @@ QString SweepWindow::compareSelected() {
   return metrics_->toPlainText();
 }
 
-QStringList SweepWindow::replayArguments() const {
+QStringList SweepWindow::replayArguments() {
+  if (script_.isEmpty()) return {};
   const std::vector<std::size_t> runs = selectedRuns();
   QStringList files;
-  for (std::size_t r : runs)
-    if (summary_.hasRunFile(r)) files << QString::fromStdString(summary_.runFile(r));
-  if (script_.isEmpty() || files.isEmpty()) return {};
+  for (std::size_t r : runs) {
+    if (summary_.hdf5.empty()) {
+      if (summary_.hasRun(r)) files << QString::fromStdString(summary_.runFile(r));
+      continue;
+    }
+    // A run of sweep.h5 as the CSV ergon-visual reads, in the temporary directory.
+    const sim::ResultTable* table = runTable(r);
+    if (!table) continue;
+    const QString csv = QDir(QDir::tempPath())
+                            .filePath(QString("ergon-sweep-%1-run-%2.csv")
+                                          .arg(QCoreApplication::applicationPid())
+                                          .arg(QString::fromStdString(summary_.rows[r][0])));
+    try {
+      sim::writeCsv(*table, csv.toStdString());
+    } catch (const Error& e) {
+      message_->setText(QString::fromStdString(e.what()));
+      return {};
+    }
+    files << csv;
+  }
+  if (files.isEmpty()) return {};
   QStringList arguments{script_, "--replay"};
   arguments << files;
   const std::string root = sim::visualMeshRoot(script_.toStdString());

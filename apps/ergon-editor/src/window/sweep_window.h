@@ -41,8 +41,9 @@ class SweepWindow : public QWidget {
   void selectRuns(const std::vector<std::size_t>& rows);
   /// The metrics of the first two selected runs, shown below the plot (and returned).
   QString compareSelected();
-  /// ergon-visual's arguments for replaying the selected runs (empty with no script or run).
-  QStringList replayArguments() const;
+  /// ergon-visual's arguments for replaying the selected runs (empty with no script or run);
+  /// the runs of a sweep.h5 are written as CSV files in the temporary directory first.
+  QStringList replayArguments();
   /// Starts ergon-visual on the selected runs, detached; false (with the reason shown) when it
   /// cannot.
   bool replaySelected();

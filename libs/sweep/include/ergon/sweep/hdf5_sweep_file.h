@@ -9,7 +9,9 @@
 #include <mutex>
 #include <string>
 
+#include "ergon/sim/simulation.h"
 #include "ergon/sweep/sweep_output.h"
+#include "ergon/sweep/sweep_summary.h"
 
 namespace ergon::sweep {
 
@@ -37,5 +39,15 @@ class Hdf5SweepFile : public SweepOutput {
   mutable std::int64_t handle_ = -1;  ///< the open file (an hid_t), -1 once closed
   mutable bool finished_ = false;
 };
+
+/// The summary of `file` (a sweep.h5) with the fields as summary.csv writes them (numbers in
+/// their shortest exact text, empty for NaN and for steps -1); `dir` and `hdf5` set. Throws
+/// InputError naming the file when it cannot be read or holds no sweep.
+SweepSummary readHdf5Summary(const std::string& dir, const std::string& file);
+/// The samples of run number `run` (1-based) in `file`; InputError naming the file and the
+/// run when it has no such dataset.
+sim::ResultTable readHdf5Run(const std::string& file, int run);
+/// Whether `file` holds a dataset for run number `run`.
+bool hasHdf5Run(const std::string& file, int run);
 
 }  // namespace ergon::sweep
