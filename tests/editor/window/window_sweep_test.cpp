@@ -195,6 +195,25 @@ class WindowSweepTest : public QObject {
     QFile::remove(arguments[2]);
   }
 
+  // A sweep of more runs than the overlay draws: every second run of 250, the table whole.
+  void aLargeSweepIsPlottedThinned() {
+    const QString big = dir_.filePath("big");
+    const ergon::test::ProcessResult r =
+        ergon::test::runErgon({"sweep", kMsd.toStdString(), "--vary", "k=1:4:250", "--t-end", "0.2",
+                               "--out", big.toStdString(), "--hdf5", "-q"});
+    QVERIFY2(r.status == 0, r.err.c_str());
+    MainWindow window;
+    SweepWindow* sweep = window.openSweep(big);
+    QVERIFY(sweep);
+    QCOMPARE(sweep->table()->model()->rowCount(), 250);
+    QCOMPARE(sweep->plot()->graphCount(), 125);
+    QCOMPARE(sweep->graphRuns().front(), std::size_t{0});
+    QCOMPARE(sweep->graphRuns()[1], std::size_t{2});
+    QVERIFY2(sweep->message().contains("one run in 2 of the 250 runs"), qPrintable(sweep->message()));
+    // The colour bar still spans every run's value.
+    QCOMPARE(sweep->colourScale()->dataRange().upper, 4.0);
+  }
+
   // A directory without summary.csv, or with another CSV as summary.csv, is refused by name.
   void aDirectoryWithoutASweepIsRefused() {
     MainWindow window;

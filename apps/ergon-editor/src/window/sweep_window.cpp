@@ -182,8 +182,17 @@ void SweepWindow::redraw() {
   colourScale_->axis()->setLabel(colourBy_->currentText());
   QCPColorGradient gradient = curveGradient();  // color() is not const
 
-  // One curve per run that has the column, in its parameter's colour.
-  for (std::size_t r = 0; r < summary_.rows.size(); ++r) {
+  // One curve per run that has the column, in its parameter's colour; of a large sweep every
+  // stride-th run, so that the runs read and drawn stay at most kMaxCurves.
+  const std::size_t runs = summary_.rows.size();
+  const std::size_t stride = runs > kMaxCurves ? (runs + kMaxCurves - 1) / kMaxCurves : 1;
+  if (stride > 1)
+    message_->setText(tr("Plotting one run in %1 of the %2 runs (at most %3 curves); the "
+                         "table has them all.")
+                          .arg(stride)
+                          .arg(runs)
+                          .arg(kMaxCurves));
+  for (std::size_t r = 0; r < runs; r += stride) {
     const sim::ResultTable* t = runTable(r);
     if (!t) continue;
     const auto c = std::find(t->columns.begin(), t->columns.end(), name);

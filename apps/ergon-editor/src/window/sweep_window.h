@@ -28,6 +28,9 @@ class SweepWindow : public QWidget {
   Q_OBJECT
 
  public:
+  /// The most curves the overlay draws: a larger sweep is plotted with every k-th run.
+  static constexpr std::size_t kMaxCurves = 200;
+
   /// Shows `summary`; `script` is the visual script the runs are replayed with ("" when the
   /// current model has none: replay then says so).
   SweepWindow(sweep::SweepSummary summary, QString script, QWidget* parent = nullptr);
