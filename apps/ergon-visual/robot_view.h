@@ -37,14 +37,15 @@ namespace ergon::visual {
 inline constexpr double kLimitRed[3] = {1.0, 0.0, 0.0};
 /// The colour [RGB in 0..1] of the tip trail.
 inline constexpr double kTrailColour[3] = {1.0, 0.85, 0.1};
-/// The colours of the ghosts of a replay of several runs, in order (then again from the first).
+/// The colours of the ghosts of a replay of several runs, in order (then again from the first);
+/// the ones nearest the script robot's yellow trail and the power view's red come last.
 struct GhostColour {
   const char* name;
   double rgb[3];  ///< [RGB in 0..1]
 };
 inline constexpr GhostColour kGhostColours[] = {
-    {"blue", {0.25, 0.55, 1.0}},   {"orange", {1.0, 0.45, 0.1}}, {"green", {0.3, 0.9, 0.3}},
-    {"magenta", {0.95, 0.3, 0.9}}, {"cyan", {0.2, 0.9, 0.9}},    {"white", {0.95, 0.95, 0.95}}};
+    {"blue", {0.25, 0.55, 1.0}}, {"green", {0.3, 0.9, 0.3}},   {"magenta", {0.95, 0.3, 0.9}},
+    {"cyan", {0.2, 0.9, 0.9}},   {"orange", {1.0, 0.45, 0.1}}, {"white", {0.95, 0.95, 0.95}}};
 /// The opacity of a ghost's parts (0..1).
 inline constexpr double kGhostOpacity = 0.4;
 /// The colour [RGB in 0..1] of the tip marker (a sphere at the tip).
