@@ -5,6 +5,7 @@ ergon_add_test(sweep_tests
     sweep_plan_test.cpp
     sweep_test.cpp
     csv_compare_test.cpp
+    sweep_summary_test.cpp
   DEPS Ergon::sweep)
 
 # The ergon sweep and ergon compare commands (byte identity with ergon run, bad input).
