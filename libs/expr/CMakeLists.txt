@@ -12,5 +12,6 @@ ergon_add_library(expr
     src/table.cpp
     src/evaluate.cpp
     src/discontinuities.cpp
+    src/matrix_expression.cpp
     src/tape.cpp
   DEPS Ergon::base tsl::robin_map)

@@ -7,6 +7,7 @@ ergon_add_library(model
   SOURCES
     src/element_kind.cpp
     src/document.cpp
+    src/bundle.cpp
     src/bgm_file.cpp
     src/json_document.cpp
     src/json_syntax_checker.cpp

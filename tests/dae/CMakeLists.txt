@@ -9,4 +9,6 @@ ergon_add_test(dae_tests
     compiled_dae_test.cpp
     simulation_test.cpp
     definitions_test.cpp
+    matrix_signals_test.cpp
+    bundle_lowering_test.cpp
   DEPS Ergon::sim Eigen3::Eigen)

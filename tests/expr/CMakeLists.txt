@@ -11,10 +11,11 @@ ergon_add_test(expr_tests
     resolve_test.cpp
     table_test.cpp
     discontinuities_test.cpp
+    matrix_expression_test.cpp
     node_test.cpp
     open_hash_map_test.cpp
     node_pool_test.cpp
     deep_tree_test.cpp
-  DEPS Ergon::expr)
+  DEPS Ergon::expr Eigen3::Eigen)
 # The private open-addressing map and node pool are tested directly.
 target_include_directories(expr_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/expr/src)

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "ergon/expr/builders.h"
 #include "ergon/expr/differentiate.h"
 #include "ergon/expr/evaluate.h"
+#include "ergon/expr/matrix_expression.h"
 #include "ergon/expr/parser.h"
 #include "ergon/expr/resolve.h"
 #include "ergon/expr/tape.h"
@@ -49,7 +51,8 @@ bool isTimeSpelling(const ExprPtr& e) {
 bool sameTree(const ExprPtr& a, const ExprPtr& b) {
   if (isTimeSpelling(a) && isTimeSpelling(b)) return true;
   if (a->op != b->op || a->index != b->index || a->name != b->name ||
-      a->symbolIndex != b->symbolIndex || a->args.size() != b->args.size())
+      a->symbolIndex != b->symbolIndex || a->symbolColumn != b->symbolColumn ||
+      a->args.size() != b->args.size())
     return false;
   if (a->op == Op::Constant && !sameValue(a->value, b->value)) return false;
   for (size_t i = 0; i < a->args.size(); ++i)
@@ -59,15 +62,35 @@ bool sameTree(const ExprPtr& a, const ExprPtr& b) {
 
 // Every name but t (the time, as the model's resolver has it) becomes the constant 1, or (in
 // the second variant) one of three unknowns.
+// The shape a name stands for in the harness: names starting with 'v' are 3-vectors, with 'M'
+// 3x3 matrices, others scalars (so that the matrix functions and products are exercised).
+ExprMatrix shaped(const Node& s, const std::function<ExprPtr(int entry)>& entry) {
+  const int rows = (s.name[0] == 'v' || s.name[0] == 'M') ? 3 : 1;
+  const int cols = s.name[0] == 'M' ? 3 : 1;
+  ExprMatrix m(rows, cols);
+  for (int k = 0; k < rows * cols; ++k)
+    m.data[static_cast<size_t>(k)] = entry(k);
+  return m;
+}
+
+// Entry 0 of the expanded tree (a shape error or an unknown name rejects the input, as in
+// models).
+ExprPtr firstEntry(const ExprMatrix& m) {
+  return m.data.at(0);
+}
+
 ExprPtr toConstants(const ExprPtr& e) {
-  return resolveSymbols(
-      e, [](const Node& s) { return isTimeSpelling(s) ? timeNode() : constant(1.0); });
+  return firstEntry(expandMatrix(e, [](const Node& s) {
+    if (isTimeSpelling(s)) return ExprMatrix::scalar(timeNode());
+    return shaped(s, [](int k) { return constant(1.0 + 0.25 * k); });
+  }));
 }
 ExprPtr toVariables(const ExprPtr& e) {
-  return resolveSymbols(e, [](const Node& s) {
-    if (isTimeSpelling(s)) return timeNode();
-    return variable(static_cast<int>((s.name.size() + static_cast<size_t>(s.symbolIndex)) % 3));
-  });
+  return firstEntry(expandMatrix(e, [](const Node& s) {
+    if (isTimeSpelling(s)) return ExprMatrix::scalar(timeNode());
+    const int base = static_cast<int>(s.name.size() + static_cast<size_t>(s.symbolIndex));
+    return shaped(s, [base](int k) { return variable((base + k) % 3); });
+  }));
 }
 
 void exercise(const std::string& text) {

@@ -73,6 +73,7 @@ void expectSameComponent(const Component& a, const Component& b, const std::stri
   };
   sameLinks(a.bonds, b.bonds, "bond");
   sameLinks(a.signals, b.signals, "signal");
+  sameLinks(a.connections, b.connections, "connection");
 
   ASSERT_EQ(a.outputs.size(), b.outputs.size()) << where;
   for (size_t i = 0; i < a.outputs.size(); ++i) {
@@ -200,6 +201,15 @@ Component fullComponent() {
   c.bonds.push_back({{"cell1", "right"}, {"cell2", "left"}, {{1, 1}}});
   c.signals.push_back({{"integ", ""}, {"law", "a"}, {}});
   c.signals.push_back({{"mass", "p[2]"}, {"law", "b"}, {{5, 5}, {6, 6}, {7, 7}}});
+
+  // A bundle port with a bond and a matrix signal, and connections between bundles.
+  c.elements.push_back(
+      element("frame", ElementKind::Bundle, {300, 300},
+              {{"type", "frame"},
+               {"members", model::Value::parse(R"([{"name": "v", "bond": 3, "direction": "in"},
+                                           {"name": "R", "signal": [3, 3], "direction": "out"}])")}}));
+  c.connections.push_back({{"frame", ""}, {"cell1", "a"}, {{2, 2}}});
+  c.connections.push_back({{"cell1", "b"}, {"cell2", "a"}, {}});
 
   // Outputs with and without a unit.
   c.outputs.push_back({"x", "spring.q[1]", "m"});

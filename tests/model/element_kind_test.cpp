@@ -13,13 +13,17 @@ namespace ergon::model {
 namespace {
 
 // Every kind, in declaration order.
-const std::vector<ElementKind> kAllKinds = {
-    ElementKind::Se, ElementKind::Sf, ElementKind::C, ElementKind::I, ElementKind::R,
-    ElementKind::TF, ElementKind::GY, ElementKind::MTF, ElementKind::MGY,
-    ElementKind::ZeroJunction, ElementKind::OneJunction, ElementKind::PowerPort,
-    ElementKind::SignalInput, ElementKind::SignalOutput, ElementKind::Expression,
-    ElementKind::Gain, ElementKind::Sum, ElementKind::Integrator, ElementKind::Table,
-    ElementKind::Ipc, ElementKind::Component};
+const std::vector<ElementKind> kAllKinds = {ElementKind::Se,          ElementKind::Sf,
+                                            ElementKind::C,           ElementKind::I,
+                                            ElementKind::R,           ElementKind::TF,
+                                            ElementKind::GY,          ElementKind::MTF,
+                                            ElementKind::MGY,         ElementKind::ZeroJunction,
+                                            ElementKind::OneJunction, ElementKind::PowerPort,
+                                            ElementKind::SignalInput, ElementKind::SignalOutput,
+                                            ElementKind::Bundle,      ElementKind::Expression,
+                                            ElementKind::Gain,        ElementKind::Sum,
+                                            ElementKind::Integrator,  ElementKind::Table,
+                                            ElementKind::Ipc,         ElementKind::Component};
 
 // The file names of the kinds are the documented ones.
 TEST(ElementKind, NamesAreTheFileFormatNames) {
@@ -59,7 +63,9 @@ TEST(ElementKind, UnknownNamesGiveNothing) {
 // Each kind is exactly one of: power element, signal block, component instance.
 TEST(ElementKind, ClassificationIsAPartition) {
   for (ElementKind k : kAllKinds) {
-    int classes = int(isPowerElement(k)) + int(isSignalBlock(k)) + int(k == ElementKind::Component);
+    // Hierarchy: instances, and bundles (ports of both kinds, lowered before flattening).
+    int classes = int(isPowerElement(k)) + int(isSignalBlock(k)) +
+                  int(k == ElementKind::Component || k == ElementKind::Bundle);
     EXPECT_EQ(classes, 1) << kindName(k);
   }
   EXPECT_TRUE(isJunction(ElementKind::ZeroJunction));
@@ -77,7 +83,8 @@ TEST(ElementKind, ClassificationIsAPartition) {
 
 // One-ports have "p", two-ports "p1" and "p2", junctions, ports and blocks none.
 TEST(ElementKind, PowerPortNames) {
-  for (ElementKind k : {ElementKind::Se, ElementKind::Sf, ElementKind::C, ElementKind::I, ElementKind::R})
+  for (ElementKind k :
+       {ElementKind::Se, ElementKind::Sf, ElementKind::C, ElementKind::I, ElementKind::R})
     EXPECT_EQ(powerPortNames(k), std::vector<std::string>{"p"}) << kindName(k);
   for (ElementKind k : {ElementKind::TF, ElementKind::GY, ElementKind::MTF, ElementKind::MGY})
     EXPECT_EQ(powerPortNames(k), (std::vector<std::string>{"p1", "p2"})) << kindName(k);
@@ -100,14 +107,17 @@ TEST(ElementKind, PropertyKeysPerKind) {
   EXPECT_EQ(propertyKeys(ElementKind::MTF), V{"m"});
   EXPECT_EQ(propertyKeys(ElementKind::GY), V{"r"});
   EXPECT_EQ(propertyKeys(ElementKind::MGY), V{"r"});
-  EXPECT_EQ(propertyKeys(ElementKind::Expression), V{"expr"});
-  EXPECT_EQ(propertyKeys(ElementKind::Gain), V{"k"});
-  EXPECT_EQ(propertyKeys(ElementKind::Sum), V{"signs"});
-  EXPECT_EQ(propertyKeys(ElementKind::Integrator), V{"x0"});
+  EXPECT_EQ(propertyKeys(ElementKind::Expression), (V{"expr", "shape"}));
+  EXPECT_EQ(propertyKeys(ElementKind::Gain), (V{"k", "shape"}));
+  EXPECT_EQ(propertyKeys(ElementKind::Sum), (V{"signs", "shape"}));
+  EXPECT_EQ(propertyKeys(ElementKind::Integrator), (V{"x0", "shape"}));
+  EXPECT_EQ(propertyKeys(ElementKind::SignalInput), V{"shape"});
+  EXPECT_EQ(propertyKeys(ElementKind::SignalOutput), V{"shape"});
+  EXPECT_EQ(propertyKeys(ElementKind::Bundle), (V{"type", "members"}));
   EXPECT_EQ(propertyKeys(ElementKind::Table), (V{"data", "file"}));
   EXPECT_EQ(propertyKeys(ElementKind::Component), V{"ref"});
-  for (ElementKind k : {ElementKind::ZeroJunction, ElementKind::OneJunction, ElementKind::PowerPort,
-                        ElementKind::SignalInput, ElementKind::SignalOutput})
+  for (ElementKind k :
+       {ElementKind::ZeroJunction, ElementKind::OneJunction, ElementKind::PowerPort})
     EXPECT_TRUE(propertyKeys(k).empty()) << kindName(k);
 }
 
@@ -115,9 +125,14 @@ TEST(ElementKind, PropertyKeysPerKind) {
 TEST(ElementKind, LoaderAcceptsEveryPropertyKeyOfEveryKind) {
   for (ElementKind k : kAllKinds) {
     std::string props;
-    for (const auto& key : propertyKeys(k)) props += ", \"" + key + "\": \"1\"";
-    const std::string text = R"({"format": "ergon-bgm", "version": 1, "elements": [{"id": "x", "kind": ")" +
-                             kindName(k) + "\"" + props + "}]}";
+    for (const auto& key : propertyKeys(k))
+      props += ", \"" + key + "\": \"1\"";
+    // A bundle's members are checked when read (bundle.h): a real one.
+    if (k == ElementKind::Bundle)
+      props = R"(, "type": "frame", "members": [{"name": "t", "bond": 1, "direction": "in"}])";
+    const std::string text =
+        R"({"format": "ergon-bgm", "version": 1, "elements": [{"id": "x", "kind": ")" +
+        kindName(k) + "\"" + props + "}]}";
     Component c = parseComponent(text, "kinds.bgm");
     ASSERT_EQ(c.elements.size(), 1u) << kindName(k);
     EXPECT_EQ(c.elements[0].kind, k);
@@ -125,7 +140,7 @@ TEST(ElementKind, LoaderAcceptsEveryPropertyKeyOfEveryKind) {
     std::string out = serializeComponent(c);
     size_t last = 0;
     for (const auto& key : propertyKeys(k)) {
-      size_t at = out.find("\"" + key + "\": \"1\"");
+      size_t at = out.find("\"" + key + "\": ");
       ASSERT_NE(at, std::string::npos) << kindName(k) << " " << key << "\n" << out;
       EXPECT_GT(at, last) << kindName(k) << " key order";
       last = at;

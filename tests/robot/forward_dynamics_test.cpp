@@ -16,12 +16,12 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <unistd.h>
 
 #include "rnea.h"
 #include "robot_helpers.h"
@@ -34,8 +34,9 @@ namespace fs = std::filesystem;
 // [s] sampling of the effort tables: with 1e-3 s the interpolation error dominates (joint error
 // 8.7e-8 over 0..1 s, 4.7e4 IDA steps), with 1e-4 s 7.9e-9 and 4.2e3 steps.
 constexpr double kTableStep = 1e-4;
-constexpr double kHorizon = 1.5;     // [s] how long the joints can follow Eq. 3 within 1e-5 (see below)
-constexpr double kTEnd = 20.0;       // [s]
+constexpr double kHorizon =
+    1.5;                        // [s] how long the joints can follow Eq. 3 within 1e-5 (see below)
+constexpr double kTEnd = 20.0;  // [s]
 const char* const kEffortFiles[3] = {"tau1", "tau2", "F3"};
 const char* const kJoints[3] = {"theta1", "theta2", "d3"};
 
@@ -94,7 +95,8 @@ class ForwardModelCopy {
 
 /// The kinematic robot's every variable over its run (t = 0 is the first row).
 RobotRun kinematicRunAll() {
-  return runModel(modelPath("robot-rrp/robot.bgm"), {}, [](sim::RunRequest& r) { r.allVariables = true; });
+  return runModel(modelPath("robot-rrp/robot.bgm"), {},
+                  [](sim::RunRequest& r) { r.allVariables = true; });
 }
 
 /// Index of the solved unknown named `name` in a built model, -1 if none.
@@ -114,7 +116,8 @@ std::vector<double> referenceForwardErrors(double h, double sample, const Eigen:
     const Eigen::Vector3d q = x.head<3>(), qd = x.tail<3>(), zero = Eigen::Vector3d::Zero();
     const Eigen::Vector3d gravity = rnea(q, zero, zero);
     Eigen::Matrix3d M;
-    for (int j = 0; j < 3; ++j) M.col(j) = rnea(q, zero, Eigen::Vector3d::Unit(j)) - gravity;
+    for (int j = 0; j < 3; ++j)
+      M.col(j) = rnea(q, zero, Eigen::Vector3d::Unit(j)) - gravity;
     Vector6d d;
     d.head<3>() = qd;
     d.tail<3>() = M.ldlt().solve(referenceEfforts(t) - rnea(q, qd, zero));
@@ -129,8 +132,8 @@ std::vector<double> referenceForwardErrors(double h, double sample, const Eigen:
   double running = worst.front();
   for (long k = 0; k < steps; ++k) {
     const double t = static_cast<double>(k) * h;
-    const Vector6d k1 = rate(t, x), k2 = rate(t + h / 2, x + h / 2 * k1), k3 = rate(t + h / 2, x + h / 2 * k2),
-                   k4 = rate(t + h, x + h * k3);
+    const Vector6d k1 = rate(t, x), k2 = rate(t + h / 2, x + h / 2 * k1),
+                   k3 = rate(t + h / 2, x + h / 2 * k2), k4 = rate(t + h, x + h * k3);
     x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
     const double e = (x.head<3>() - trajectory(t + h).q).cwiseAbs().maxCoeff();
     running = std::isfinite(e) ? std::max(running, e) : INFINITY;
@@ -140,15 +143,18 @@ std::vector<double> referenceForwardErrors(double h, double sample, const Eigen:
 }
 
 /// Largest |q - q_Eq3| over the samples with t <= tMax, from sampled joint columns.
-double jointErrorUpTo(const std::vector<double>& t, const std::array<std::vector<double>, 3>& q, double tMax) {
+double jointErrorUpTo(const std::vector<double>& t, const std::array<std::vector<double>, 3>& q,
+                      double tMax) {
   double worst = 0.0;
   for (size_t i = 0; i < t.size() && t[i] <= tMax + 1e-12; ++i)
-    for (int j = 0; j < 3; ++j) worst = std::max(worst, std::abs(q[static_cast<size_t>(j)][i] - trajectory(t[i]).q(j)));
+    for (int j = 0; j < 3; ++j)
+      worst = std::max(worst, std::abs(q[static_cast<size_t>(j)][i] - trajectory(t[i]).q(j)));
   return worst;
 }
 
 /// First sample time at which |q - q_Eq3| exceeds `bound` (t_end + 1 if never).
-double firstExceeding(const std::vector<double>& t, const std::array<std::vector<double>, 3>& q, double bound) {
+double firstExceeding(const std::vector<double>& t, const std::array<std::vector<double>, 3>& q,
+                      double bound) {
   for (size_t i = 0; i < t.size(); ++i)
     for (int j = 0; j < 3; ++j)
       if (!(std::abs(q[static_cast<size_t>(j)][i] - trajectory(t[i]).q(j)) <= bound)) return t[i];
@@ -169,7 +175,8 @@ TEST(RobotForward, Eq3IsAnUnstableSolutionOfTheEffortDrivenRobot) {
   // ... and a perturbation of 1e-12 rad on theta2(0) grows by more than 1e6 within 2 s
   // (an unstable mode with a growth rate near 10/s): 1e-5 over 20 s is out of reach of any
   // open-loop forward simulation (the round-off alone reaches O(1) before 5 s).
-  const std::vector<double> perturbed = referenceForwardErrors(1e-3, 0.5, Eigen::Vector3d(0.0, 1e-12, 0.0));
+  const std::vector<double> perturbed =
+      referenceForwardErrors(1e-3, 0.5, Eigen::Vector3d(0.0, 1e-12, 0.0));
   report("reference RK4, theta2(0) + 1e-12 rad: joint error over 0..2 s", perturbed[4]);
   report("reference RK4, theta2(0) + 1e-12 rad: growth factor over 2 s", perturbed[4] / 1e-12);
   EXPECT_GT(perturbed[4], 1e6 * 1e-12);
@@ -183,7 +190,8 @@ TEST(RobotForward, ModelMatchesTheKinematicRobotAtTheStart) {
   const dae::BuiltModel forward = dae::buildModel(copy.file(), ForwardModelCopy::options());
   const RobotRun kinematic = kinematicRunAll();
   expectFullRobotRun(kinematic);
-  for (const char* p : {"link1.m", "link2.m", "link3.m", "joint1.q_init", "joint2.q_init", "joint3.q_init"}) {
+  for (const char* p :
+       {"link1.m", "link2.m", "link3.m", "joint1.q_init", "joint2.q_init", "joint3.q_init"}) {
     SCOPED_TRACE(p);
     ASSERT_TRUE(forward.flat.parameters.count(p));
     EXPECT_EQ(forward.flat.parameters.at(p), kinematic.model.flat.parameters.at(p));
@@ -193,19 +201,25 @@ TEST(RobotForward, ModelMatchesTheKinematicRobotAtTheStart) {
   for (int i = 1; i <= 3; ++i) {
     for (const char* storage : {"mass", "Irot"}) {
       for (int k = 1; k <= 3; ++k) {
-        const std::string name = "link" + std::to_string(i) + "." + storage + ".p[" + std::to_string(k) + "]";
+        const std::string name =
+            "link" + std::to_string(i) + "." + storage + ".p[" + std::to_string(k) + "]";
         SCOPED_TRACE(name);
         const int index = unknownIndex(forward, name);
         ASSERT_GE(index, 0);
         const double given = forward.dae->startValues()[static_cast<size_t>(index)];
-        const double expected = kinematic.column(name).front();
+        // The kinematic robot's bodies (body.bgm) call the rotational inertia "inertia".
+        const std::string kinematicName = "link" + std::to_string(i) + "." +
+                                          (std::string(storage) == "Irot" ? "inertia" : storage) +
+                                          ".p[" + std::to_string(k) + "]";
+        const double expected = kinematic.column(kinematicName).front();
         worst = std::max(worst, std::abs(given - expected));
         EXPECT_NEAR(given, expected, 1e-15);
         ++compared;
       }
     }
   }
-  report("forward model p_init/h_init vs kinematic momenta at t = 0, max [kg m/s or kg m^2/s]", worst);
+  report("forward model p_init/h_init vs kinematic momenta at t = 0, max [kg m/s or kg m^2/s]",
+         worst);
   EXPECT_EQ(compared, 18);
 }
 
@@ -218,8 +232,10 @@ TEST(RobotForward, FollowsEq3WithTheModelSettings) {
   const RobotRun run = runModel(copy.file(), ForwardModelCopy::options());
   expectFullRobotRun(run);
   const auto t = run.column("t");
-  const std::array<std::vector<double>, 3> q{run.column("theta1"), run.column("theta2"), run.column("d3")};
-  report("forward model, standard start: joint error over 0..1.5 s", jointErrorUpTo(t, q, kHorizon));
+  const std::array<std::vector<double>, 3> q{run.column("theta1"), run.column("theta2"),
+                                             run.column("d3")};
+  report("forward model, standard start: joint error over 0..1.5 s",
+         jointErrorUpTo(t, q, kHorizon));
   report("forward model, standard start: joint error over 0..20 s", jointErrorUpTo(t, q, kTEnd));
   EXPECT_LE(jointErrorUpTo(t, q, kHorizon), 1e-5);
 }
@@ -239,11 +255,13 @@ TEST(RobotForward, FollowsEq3FromAConsistentStart) {
   for (int i = 0; i < forward.dae->size(); ++i) {
     auto it = std::find(columns.begin(), columns.end(), forward.dae->variableName(i));
     if (it == columns.end()) continue;
-    y0[static_cast<size_t>(i)] = kinematic.result.table.rows.front()[static_cast<size_t>(it - columns.begin())];
+    y0[static_cast<size_t>(i)] =
+        kinematic.result.table.rows.front()[static_cast<size_t>(it - columns.begin())];
     ++taken;
   }
   report("forward model unknowns started from the kinematic robot", taken);
-  for (int j = 1; j <= 3; ++j) ASSERT_GE(unknownIndex(forward, "joint" + std::to_string(j) + ".ax.f1"), 0);
+  for (int j = 1; j <= 3; ++j)
+    ASSERT_GE(unknownIndex(forward, "joint" + std::to_string(j) + ".ax.f1"), 0);
   // Integrate, sampling the declared outputs every 0.01 s.
   const sim::RunRequest request = sim::defaultRequest(forward);
   dae::OutputEvaluator outputs(forward.outputExpressions, forward.solvedSystem.tables);
@@ -253,20 +271,23 @@ TEST(RobotForward, FollowsEq3FromAConsistentStart) {
   auto sink = [&](double time, const double* y, const double* yp) {
     outputs.evaluate(time, y, yp, values.data());
     t.push_back(time);
-    for (size_t k = 0; k < values.size(); ++k) columnsOut[forward.outputNames[k]].push_back(values[k]);
+    for (size_t k = 0; k < values.size(); ++k)
+      columnsOut[forward.outputNames[k]].push_back(values[k]);
   };
   const std::vector<double> yp0(y0.size(), 0.0);
   const solver::RunResult result = solver::integrate(*forward.dae, y0, yp0, request.solver, sink);
   report("forward model run: steps", static_cast<double>(result.statistics.steps));
   // Not asserted Finished over 20 s: the motion leaves Eq. 3 (instability) and may end anywhere.
-  const std::array<std::vector<double>, 3> q{columnsOut["theta1"], columnsOut["theta2"], columnsOut["d3"]};
+  const std::array<std::vector<double>, 3> q{columnsOut["theta1"], columnsOut["theta2"],
+                                             columnsOut["d3"]};
   ASSERT_GE(t.size(), 201u) << result.message;
   EXPECT_TRUE(result.warnings.empty()) << result.warnings.front();
   // The joint efforts are the table values.
   double effortError = 0.0;
   for (size_t i = 0; i < t.size(); ++i)
     for (int j = 0; j < 3; ++j)
-      effortError = std::max(effortError, std::abs(columnsOut[kEffortFiles[j]][i] - referenceEfforts(t[i])(j)));
+      effortError = std::max(effortError,
+                             std::abs(columnsOut[kEffortFiles[j]][i] - referenceEfforts(t[i])(j)));
   report("forward model: |effort - RNEA| at the samples", effortError);
   EXPECT_LE(effortError, 1e-12);
   // Joint errors: 1e-5 over 20 s is out of reach (Eq3IsAnUnstableSolutionOfTheEffortDrivenRobot);
@@ -277,8 +298,10 @@ TEST(RobotForward, FollowsEq3FromAConsistentStart) {
   report("forward model, consistent start: joint error over 0..1.5 s", errorHorizon);
   report("forward model, consistent start: joint error over 0..2 s", jointErrorUpTo(t, q, 2.0));
   report("forward model, consistent start: joint error over 0..20 s", jointErrorUpTo(t, q, kTEnd));
-  report("forward model, consistent start: first t with joint error > 1e-5 [s]", firstExceeding(t, q, 1e-5));
-  report("forward model run: status (0 finished, 1 failed)", result.status == solver::RunStatus::Finished ? 0 : 1);
+  report("forward model, consistent start: first t with joint error > 1e-5 [s]",
+         firstExceeding(t, q, 1e-5));
+  report("forward model run: status (0 finished, 1 failed)",
+         result.status == solver::RunStatus::Finished ? 0 : 1);
   EXPECT_LE(errorHorizon, 1e-5);
 }
 

@@ -218,22 +218,46 @@ void twoPortLaw(ElementLawContext& c) {
 // Signal blocks
 // ---------------------------------------------------------------------------------------
 
-// out = expr (of the named inputs and parameters).
-void expressionLaw(ElementLawContext& c) {
-  if (!c.element().has("expr")) c.fail("needs \"expr\"");
-  auto value = vectorProperty(c, "expr", {}, 1);
-  c.equation(ex::sub(c.own(0), value[0]), "block: out = expr");
+// A block's value must have the shape of its output (declared, or found from its inputs).
+void requireOutputShape(ElementLawContext& c, const ExprMatrix& value, const ExprMatrix& out,
+                        const std::string& what) {
+  if (!value.sameShape(out))
+    c.fail(what + " is " + ex::shapeText(value) + " but the output is " + ex::shapeText(out) +
+           " (its \"shape\")");
 }
 
-// out = k in.
+// One equation out[k] - value[k] (or out'[k] - value[k]) per entry.
+void entryEquations(ElementLawContext& c, const ExprMatrix& out, const ExprMatrix& value,
+                    const char* what) {
+  for (size_t k = 0; k < out.data.size(); ++k)
+    c.equation(ex::sub(out.data[k], value.data[k]), what);
+}
+
+// out = expr (of the named inputs and parameters): a scalar, vector or matrix.
+void expressionLaw(ElementLawContext& c) {
+  if (!c.element().has("expr")) c.fail("needs \"expr\"");
+  const ExprMatrix value = c.matrix("expr", {}, true);
+  const ExprMatrix out = c.signalOutput(false);
+  requireOutputShape(c, value, out, "its expression");
+  entryEquations(c, out, value, "block: out = expr");
+}
+
+// out = k in (k a scalar, or a matrix times a vector or matrix input).
 void gainLaw(ElementLawContext& c) {
   if (!c.element().has("k")) c.fail("needs its gain \"k\"");
-  auto k = vectorProperty(c, "k", {}, 1);
-  c.equation(ex::sub(c.own(0), ex::mul(k[0], c.input(""))), "block: out = k in");
+  const ExprMatrix k = c.matrix("k", {}, true);
+  const ExprMatrix in = c.input("");
+  if (!k.isScalar() && !in.isScalar() && k.cols != in.rows)
+    c.fail("the gain is " + ex::shapeText(k) + " and the input " + ex::shapeText(in) +
+           ": the sizes do not fit k * in");
+  const ExprMatrix out = c.signalOutput(false);
+  const ExprMatrix value = ex::multiply(k, in);
+  requireOutputShape(c, value, out, "k * in");
+  entryEquations(c, out, value, "block: out = k in");
 }
 
 // out = the inputs with their signs ("signs": one + or - per input; inputs named by
-// "inputs", or in1, in2, ... one per sign).
+// "inputs", or in1, in2, ... one per sign), entry by entry.
 void sumLaw(ElementLawContext& c) {
   const Element& e = c.element();
   std::string signs = e.has("signs") && e.properties.at("signs").is_string()
@@ -246,23 +270,37 @@ void sumLaw(ElementLawContext& c) {
   if (signs.empty()) signs = std::string(names.size(), '+');
   if (signs.size() != names.size() || signs.find_first_not_of("+-") != std::string::npos)
     c.fail("\"signs\" needs one + or - per input");
-  std::vector<ex::ExprPtr> terms;
+  const ExprMatrix out = c.signalOutput(false);
+  std::vector<std::vector<ex::ExprPtr>> terms(out.data.size());
   for (size_t i = 0; i < names.size(); ++i) {
-    ex::ExprPtr in = c.input(names[i]);
-    terms.push_back(signs[i] == '-' ? ex::neg(in) : in);
+    const ExprMatrix in = c.input(names[i]);
+    requireOutputShape(c, in, out, "input \"" + names[i] + "\"");
+    for (size_t k = 0; k < in.data.size(); ++k)
+      terms[k].push_back(signs[i] == '-' ? ex::neg(in.data[k]) : in.data[k]);
   }
-  c.equation(ex::sub(c.own(0), ex::sum(terms)), "block: out = sum");
+  ExprMatrix value(out.rows, out.cols);
+  for (size_t k = 0; k < terms.size(); ++k)
+    value.data[k] = ex::sum(terms[k]);
+  entryEquations(c, out, value, "block: out = sum");
 }
 
-// out' = in.
+// out' = in, entry by entry.
 void integratorLaw(ElementLawContext& c) {
-  c.equation(ex::sub(c.ownRate(0), c.input("")), "block: out' = in");
+  const ExprMatrix in = c.input("");
+  const ExprMatrix rates = c.signalOutput(true);
+  requireOutputShape(c, in, rates, "the input");
+  entryEquations(c, rates, in, "block: out' = in");
 }
 
 // out = table(in), or table(t) when no signal is connected.
 void tableLaw(ElementLawContext& c) {
   const int id = c.table();
-  ex::ExprPtr x = c.hasInputConnected() ? c.input("") : ex::timeNode();
+  ex::ExprPtr x = ex::timeNode();
+  if (c.hasInputConnected()) {
+    const ExprMatrix in = c.input("");
+    if (!in.isScalar()) c.fail("a table's input is a scalar, not " + ex::shapeText(in));
+    x = in.data[0];
+  }
   c.equation(ex::sub(c.own(0), ex::make(ex::Op::Table, {x}, id)), "block: out = table(in)");
 }
 

@@ -8,19 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "ergon/expr/matrix_expression.h"
 #include "ergon/expr/node.h"
 #include "ergon/model/document.h"
 #include "ergon/model/element_kind.h"
 
 namespace ergon::dae::detail {
 
-/// A matrix of expressions (rows x cols); scalars are 1 x 1, vectors n x 1.
-struct ExprMatrix {
-  int rows = 0, cols = 0;
-  std::vector<expr::ExprPtr> data;  ///< row-major
-  const expr::ExprPtr& at(int r, int c) const { return data[static_cast<size_t>(r * cols + c)]; }
-  bool isScalar() const { return rows == 1 && cols == 1; }
-};
+/// A matrix of expressions (matrix_expression.h); scalars are 1 x 1, vectors n x 1.
+using ExprMatrix = expr::ExprMatrix;
 
 /// Names an element's expressions may use besides parameters and its signal inputs: its own
 /// variables ("q" of a C, "f" of an R), each a vector of its components.
@@ -52,8 +48,11 @@ class ElementLawContext {
   /// the element's signal inputs, then parameters; an undefined name is an error that names
   /// the element and the property.
   virtual ExprMatrix matrix(const std::string& key, const LocalValues& locals, bool withInputs) = 0;
-  /// The signal connected to input `name` ("" for the only input).
-  virtual expr::ExprPtr input(const std::string& name) = 0;
+  /// The signal connected to input `name` ("" for the only input): a scalar, vector or matrix.
+  virtual ExprMatrix input(const std::string& name) = 0;
+  /// A signal block's output unknowns in the shape of its output (with `rates`, their time
+  /// derivatives).
+  virtual ExprMatrix signalOutput(bool rates) = 0;
   /// Whether any signal is connected to the element.
   virtual bool hasInputConnected() const = 0;
   /// The element's table (from "data" or "file"), as a table id of the flat system.

@@ -1,25 +1,30 @@
 #include "ergon/dae/flatten.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <unordered_map>
+#include <unordered_set>
 
+#include "bundle_lowering.h"
 #include "element_laws.h"
 #include "ergon/base/error.h"
 #include "ergon/base/file_io.h"
 #include "ergon/expr/builders.h"
 #include "ergon/expr/evaluate.h"
+#include "ergon/expr/matrix_expression.h"
 #include "ergon/expr/parser.h"
 #include "ergon/expr/resolve.h"
 
 namespace ergon::dae {
 
-using detail::ExprMatrix;
+using expr::ExprMatrix;
 using model::Component;
 using model::Element;
 using model::ElementKind;
@@ -36,6 +41,12 @@ struct ParamValue {
   bool isScalar() const { return rows == 1 && cols == 1; }
 };
 
+/// The shape of a signal: rows x cols (1 x 1 a scalar, n x 1 a vector).
+struct SignalShape {
+  int rows = 1, cols = 1;
+  int size() const { return rows * cols; }
+};
+
 /// Where a bond attaches to a flat node.
 struct Attachment {
   int bond;
@@ -49,8 +60,9 @@ using ParameterIndex = std::unordered_map<std::string, const model::Parameter*>;
 
 /// One instance of a component during flattening.
 struct Instance {
-  std::string path;  ///< "" for the top, "cell1", "cell1.sub"
-  const Component* component = nullptr;
+  std::string path;                      ///< "" for the top, "cell1", "cell1.sub"
+  const Component* declared = nullptr;   ///< as the file has it (references resolve from it)
+  const Component* component = nullptr;  ///< as flattened: `declared` with its bundles lowered
   std::string file;
   Instance* parent = nullptr;
   const Element* element = nullptr;  ///< the instance element in the parent
@@ -63,6 +75,10 @@ struct Instance {
   std::unordered_map<std::string, int> outputOf;  ///< block id -> unknown of its output
   std::unordered_map<std::string, int> ipcOf;     ///< ipc block id -> FlatModel::ipcBlocks index
   std::unordered_map<std::string, const Element*> byId;  ///< element id -> element
+  /// Block id -> the shape of its output (see Flattener::blockShape), and the blocks whose
+  /// shape is being found.
+  std::unordered_map<std::string, SignalShape> shapes;
+  std::unordered_set<std::string> shaping;
   /// Signal links by destination element id.
   std::unordered_map<std::string, std::vector<const model::SignalLink*>> linksInto;
 
@@ -92,8 +108,9 @@ class Flattener {
 
   FlatModel run(const Component& top) {
     root_ = std::make_unique<Instance>();
-    root_->component = &top;
+    root_->declared = &top;
     root_->file = topFile_;
+    root_->component = &lowered(*root_);
     root_->parameters = &parameterIndex(top);
     std::vector<const Component*> stack;
     buildInstances(*root_, stack);
@@ -153,26 +170,21 @@ class Flattener {
       fail(inst, "",
            "the model expands to more than " + std::to_string(kMaxInstances) +
                " component instances");
-    stack.push_back(inst.component);
+    stack.push_back(inst.declared);
     inst.index();
     for (const auto& e : inst.component->elements) {
       result_.elementCount++;
       if (e.kind != ElementKind::Component) continue;
-      model::ComponentLibrary::Resolved resolved;
-      try {
-        resolved =
-            library_.resolve(e.properties.at("ref").get<std::string>(), *inst.component, inst.file);
-      } catch (const InputError& err) {
-        fail(inst, e.id, err.what());
-      }
+      const model::ComponentLibrary::Resolved resolved = resolve(inst, e);
       for (const Component* c : stack)
         if (c == resolved.component.get())
           fail(inst, e.id,
                "component \"" + e.properties.at("ref").get<std::string>() + "\" contains itself");
       auto child = std::make_unique<Instance>();
       child->path = inst.prefix() + e.id;
-      child->component = resolved.component.get();
+      child->declared = resolved.component.get();
       child->file = resolved.file;
+      child->component = &lowered(*child);
       child->parent = &inst;
       child->element = &e;
       child->parameters = &parameterIndex(*child->component);
@@ -181,6 +193,35 @@ class Flattener {
       inst.children[e.id] = std::move(child);
     }
     stack.pop_back();
+  }
+
+  // The component instance element `e` of `inst` refers to.
+  model::ComponentLibrary::Resolved resolve(Instance& inst, const Element& e) {
+    try {
+      return library_.resolve(e.properties.at("ref").get<std::string>(), *inst.declared, inst.file);
+    } catch (const InputError& err) {
+      fail(inst, e.id, err.what());
+    }
+  }
+
+  // The component of `inst` as the flattening reads it: its declared component with bundles
+  // and connections lowered to ports, bonds and links (bundle_lowering.h), made once per
+  // component; the declared one itself when it has none.
+  const Component& lowered(Instance& inst) {
+    const Component& c = *inst.declared;
+    auto [it, made] = lowered_.try_emplace(&c);
+    if (made) {
+      detail::InstanceComponent componentOf = [&](const Element& e) -> const Component& {
+        model::ComponentLibrary::Resolved resolved = resolve(inst, e);
+        keepAlive_.push_back(resolved.component);
+        return *resolved.component;
+      };
+      detail::LoweringFailure failure = [&](const std::string& element, const std::string& m) {
+        fail(inst, element, m);
+      };
+      it->second = detail::lowerBundles(c, componentOf, failure);
+    }
+    return it->second ? *it->second : c;
   }
 
   // -------------------------------------------------------------------------------------
@@ -348,8 +389,7 @@ class Flattener {
   // Evaluates a parameter-only value (number, expression, vector or matrix) in `inst`.
   ParamValue evaluateValue(Instance& inst, const Value& v, const std::string& element,
                            const std::string& what) {
-    ExprMatrix m =
-        valueToMatrix(inst, v, element, what, [&](const ex::Node&) { return ex::ExprPtr(); });
+    ExprMatrix m = valueToMatrix(inst, v, element, what, LocalLookup());
     ParamValue out;
     out.rows = m.rows;
     out.cols = m.cols;
@@ -363,42 +403,58 @@ class Flattener {
   // -------------------------------------------------------------------------------------
   // Expressions
   // -------------------------------------------------------------------------------------
-  using LocalLookup = std::function<ex::ExprPtr(const ex::Node& symbol)>;
+  /// The value of a name in an element's expressions (its locals, its signal inputs, the
+  /// variables an output names), or an empty matrix when it is not one of them.
+  using LocalLookup = std::function<ExprMatrix(const ex::Node& symbol)>;
 
-  // Parses and resolves one expression text: locals first, then parameters, then built-ins.
-  ex::ExprPtr compileText(Instance& inst, const std::string& text, const std::string& element,
-                          const std::string& what, const LocalLookup& local) {
+  // A parameter's value as a matrix of constants.
+  static ExprMatrix parameterMatrix(const ParamValue& p) {
+    ExprMatrix m(p.rows, p.cols);
+    for (size_t k = 0; k < p.data.size(); ++k)
+      m.data[k] = ex::constant(p.data[k]);
+    return m;
+  }
+
+  // Parses one expression text and expands it into a matrix of scalar expressions
+  // (matrix_expression.h): names are locals first, then parameters, then built-ins.
+  ExprMatrix compileMatrix(Instance& inst, const std::string& text, const std::string& element,
+                           const std::string& what, const LocalLookup& local) {
     try {
       ex::ExprPtr parsed = ex::parse(text);
-      return ex::resolveSymbols(parsed, [&](const ex::Node& s) -> ex::ExprPtr {
+      return ex::expandMatrix(parsed, [&](const ex::Node& s) -> ExprMatrix {
         if (local) {
-          if (ex::ExprPtr r = local(s)) return r;
+          ExprMatrix r = local(s);
+          if (!r.empty()) return r;
         }
-        if (s.name.find('.') == std::string::npos && inst.findParameter(s.name)) {
-          const ParamValue& p = param(inst, s.name, element);
-          if (p.isScalar()) {
-            if (s.symbolIndex != 0)
-              throw ex::ParseError(s.position,
-                                   "parameter '" + quoted(s.name) + "' is a scalar, not indexed");
-            return ex::constant(p.data[0]);
-          }
-          int n = p.rows * p.cols;
-          if (s.symbolIndex < 1 || s.symbolIndex > n)
-            throw ex::ParseError(s.position, "parameter '" + quoted(s.name) + "' has " +
-                                                 std::to_string(n) + " entries: write " +
-                                                 quoted(s.name) + "[1] to " + quoted(s.name) + "[" +
-                                                 std::to_string(n) + "]");
-          return ex::constant(p.data[static_cast<size_t>(s.symbolIndex - 1)]);
-        }
-        return nullptr;
+        if (s.name.find('.') == std::string::npos && inst.findParameter(s.name))
+          return parameterMatrix(param(inst, s.name, element));
+        return {};
       });
     } catch (const ex::ParseError& e) {
       fail(inst, element, what + " \"" + ex::excerpt(text, e.position()) + "\": " + e.what());
     }
   }
 
-  // Turns a property value into a matrix of expressions. A string naming a vector or matrix
-  // parameter gives that parameter; a string expression gives 1 x 1; arrays give n x 1 or r x c.
+  // One expression text that must have a scalar value.
+  ex::ExprPtr compileText(Instance& inst, const std::string& text, const std::string& element,
+                          const std::string& what, const LocalLookup& local) {
+    ExprMatrix m = compileMatrix(inst, text, element, what, local);
+    if (!m.isScalar()) {
+      // A name alone: how to write its entries; else what the value is.
+      const bool name = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.';
+      });
+      fail(inst, element,
+           what + " \"" + ex::excerpt(text) + "\" is " + ex::shapeText(m) +
+               (name ? ": write " + text + "[1] to " + text + "[" + std::to_string(m.size()) + "]"
+                     : ", not a scalar (write one entry, as in x[1])"));
+    }
+    return m.data[0];
+  }
+
+  // Turns a property value into a matrix of expressions: a number gives 1 x 1, a string the
+  // value of its expression (a vector or matrix parameter's name, "R*skew(r)"), arrays n x 1
+  // or r x c of scalar entries.
   ExprMatrix valueToMatrix(Instance& inst, const Value& v, const std::string& element,
                            const std::string& what, const LocalLookup& local) {
     ExprMatrix m;
@@ -414,7 +470,7 @@ class Flattener {
       if (!x.is_string())
         fail(inst, element, what + entry() + ": expected a number or an expression");
       const std::string& text = x.get_ref<const std::string&>();
-      ex::ExprPtr e = compileText(inst, text, element, what, local);
+      ex::ExprPtr e = compileText(inst, text, element, what + entry(), local);
       if (ex::isConstant(e) && !std::isfinite(e->value))
         fail(inst, element,
              what + entry() + " = \"" + ex::excerpt(text) + "\" is not finite (" +
@@ -422,16 +478,14 @@ class Flattener {
       return e;
     };
     if (v.is_string()) {
-      std::string s = v.get<std::string>();
-      const model::Parameter* p = inst.findParameter(s);
-      if (p) {
-        const ParamValue& pv = param(inst, s, element);
-        m.rows = pv.rows;
-        m.cols = pv.cols;
-        for (double d : pv.data)
-          m.data.push_back(ex::constant(d));
-        return m;
-      }
+      const std::string& text = v.get_ref<const std::string&>();
+      m = compileMatrix(inst, text, element, what, local);
+      for (const auto& e : m.data)
+        if (ex::isConstant(e) && !std::isfinite(e->value))
+          fail(inst, element,
+               what + " = \"" + ex::excerpt(text) + "\" is not finite (" + finiteText(e->value) +
+                   ")");
+      return m;
     }
     if (!v.is_array()) {
       m.rows = m.cols = 1;
@@ -478,8 +532,9 @@ class Flattener {
   }
 
   // The vector size of a node's port. A TF/GY family modulus given as a matrix (an array of
-  // rows, or the name of a matrix parameter) sets its ports' sizes; its expressions are not
-  // compiled here, since signal inputs cannot be resolved before every node exists.
+  // rows, or an expression with a matrix value) sets its ports' sizes; its signal inputs
+  // count by their shapes here (valueShape), since they cannot be resolved before every node
+  // exists.
   int portDim(Instance& inst, const Element& e, const std::string& port) {
     if (e.kind == ElementKind::TF || e.kind == ElementKind::MTF || e.kind == ElementKind::GY ||
         e.kind == ElementKind::MGY) {
@@ -493,10 +548,10 @@ class Flattener {
           cols = static_cast<int>(v[0].size());
         } else if (v.is_array()) {
           rows = static_cast<int>(v.size());
-        } else if (v.is_string() && inst.findParameter(v.get<std::string>())) {
-          const ParamValue& p = param(inst, v.get<std::string>(), e.id);
-          rows = p.rows;
-          cols = p.cols;
+        } else if (v.is_string()) {
+          const SignalShape shape = valueShape(inst, e, key);
+          rows = shape.rows;
+          cols = shape.cols;
         }
         if (rows != 1 || cols != 1) return port == "p1" ? cols : rows;
       }
@@ -692,16 +747,14 @@ class Flattener {
         case ElementKind::Gain:
         case ElementKind::Sum:
         case ElementKind::Table:
-          inst.outputOf[e.id] = addUnknown(path + ".out", path, UnknownRole::Signal);
+          inst.outputOf[e.id] = addBlockOutputs(inst, e, UnknownRole::Signal);
           break;
         case ElementKind::Ipc:
           inst.ipcOf[e.id] = createIpcBlock(inst, e, path);
           break;
-        case ElementKind::Integrator: {
-          double x0 = scalarParameterValue(inst, e, "x0", 0.0);
-          inst.outputOf[e.id] = addUnknown(path + ".out", path, UnknownRole::State, x0, true);
+        case ElementKind::Integrator:
+          inst.outputOf[e.id] = addBlockOutputs(inst, e, UnknownRole::State);
           break;
-        }
         case ElementKind::C:
         case ElementKind::I: {
           const char* state = e.kind == ElementKind::C ? "q" : "p";
@@ -733,6 +786,34 @@ class Flattener {
     }
     for (auto& [id, child] : inst.children)
       createBlockUnknowns(*child);
+  }
+
+  // The unknowns of a block's output, one per entry of its shape ("b.out", or "b.out[1]" ..
+  // row by row), with an integrator's start values x0 (a scalar fills every entry); returns
+  // the first.
+  int addBlockOutputs(Instance& inst, const Element& e, UnknownRole role) {
+    const std::string path = inst.prefix() + e.id;
+    const SignalShape shape = blockShape(inst, e);
+    std::vector<double> start(static_cast<size_t>(shape.size()), 0.0);
+    const bool state = role == UnknownRole::State;
+    if (state && e.has("x0")) {
+      ParamValue v = evaluateValue(inst, e.properties.at("x0"), e.id, "x0");
+      if (v.isScalar())
+        std::fill(start.begin(), start.end(), v.data[0]);
+      else if (v.rows == shape.rows && v.cols == shape.cols)
+        start = v.data;
+      else
+        fail(inst, e.id,
+             "x0 is " + ex::shapeText(v.rows, v.cols) + " but the output is " +
+                 ex::shapeText(shape.rows, shape.cols));
+    }
+    int first = -1;
+    for (int k = 0; k < shape.size(); ++k) {
+      int u = addUnknown(indexed(path + ".out", k, shape.size()), path, role,
+                         start[static_cast<size_t>(k)], state);
+      if (k == 0) first = u;
+    }
+    return first;
   }
 
   // An IPC block's names and script; its inputs are filled in with the block equations.
@@ -790,25 +871,49 @@ class Flattener {
     }
   }
 
-  // The expression for `name[index]` (index 0: none) seen from `inst`; `name` may be
-  // dotted ("cell1.spring.q"). Returns nullptr when nothing of that name exists; throws
-  // (through `error`) when it exists but is used wrongly.
-  ex::ExprPtr reference(Instance& inst, const std::string& name, int index,
-                        const std::function<void(const std::string&)>& error, int depth = 0) {
+  // The element a dotted name starts with, and the rest of the name after it: the first
+  // segment, or the first two for the port of a bundle's member ("frame.R", see
+  // bundle_lowering.h).
+  static const Element* leadingElement(const Instance& inst, const std::string& name,
+                                       std::string& rest) {
+    const size_t dot = name.find('.');
+    if (const Element* e = inst.find(name.substr(0, dot))) {
+      rest = dot == std::string::npos ? "" : name.substr(dot + 1);
+      return e;
+    }
+    if (dot == std::string::npos) return nullptr;
+    const size_t second = name.find('.', dot + 1);
+    rest = second == std::string::npos ? "" : name.substr(second + 1);
+    return inst.find(name.substr(0, second));
+  }
+
+  // The signal value of `name[index]` seen from `inst`: the whole value for index 0 (a
+  // scalar, or a vector or matrix: a vector bond's variable, a block with a shape), else one
+  // entry (1-based, row-major); `name` may be dotted ("cell1.spring.q"). Returns an empty
+  // matrix when nothing of that name exists; throws (through `error`) when it exists but is
+  // used wrongly.
+  ExprMatrix reference(Instance& inst, const std::string& name, int index,
+                       const std::function<void(const std::string&)>& error, int depth = 0) {
     if (depth > 256) error("signal connections form a loop through component ports");
-    size_t dot = name.find('.');
-    std::string head = name.substr(0, dot);
-    std::string rest = dot == std::string::npos ? "" : name.substr(dot + 1);
-    const Element* e = inst.find(head);
-    if (!e) return nullptr;
+    std::string rest;
+    const Element* e = leadingElement(inst, name, rest);
+    if (!e) return {};
     std::string path = inst.prefix() + e->id;
 
-    auto pick = [&](int first, int dim, int stride, const std::string& what) -> ex::ExprPtr {
-      if (dim == 1 && index <= 1) return var(first);
-      if (index < 1 || index > dim)
-        error(what + " is a vector of " + std::to_string(dim) + ": write " + what + "[1] to " +
-              what + "[" + std::to_string(dim) + "]");
-      return var(first + stride * (index - 1));
+    // Entry `index` of `value`, named `what` in messages (the whole value for index 0).
+    auto pick = [&](ExprMatrix value, const std::string& what) -> ExprMatrix {
+      if (index == 0 || (index == 1 && value.isScalar())) return value;
+      if (index < 1 || index > value.size())
+        error(what + " is " + ex::shapeText(value) + ": write " + what + "[1] to " + what + "[" +
+              std::to_string(value.size()) + "]");
+      return ExprMatrix::scalar(value.data[static_cast<size_t>(index - 1)]);
+    };
+    // `count` unknowns from `first`, `stride` apart, as an n-vector.
+    auto unknowns = [&](int first, int count, int stride) {
+      ExprMatrix m(count, 1);
+      for (int k = 0; k < count; ++k)
+        m.data[static_cast<size_t>(k)] = var(first + stride * k);
+      return m;
     };
 
     // Component instance: an output port or anything inside.
@@ -816,9 +921,8 @@ class Flattener {
       Instance& child = *inst.children.at(e->id);
       if (rest.empty()) error("\"" + path + "\" is a component; name something inside it");
       const Element* port = child.find(rest);
-      if (port && port->kind == ElementKind::SignalOutput) {
-        return signalInto(child, port->id, "", depth + 1);
-      }
+      if (port && port->kind == ElementKind::SignalOutput)
+        return pick(signalInto(child, port->id, "", depth + 1), path + "." + rest);
       return reference(child, rest, index, error, depth + 1);
     }
 
@@ -834,7 +938,7 @@ class Flattener {
               (rest.empty() ? "; name one" : ", not \"" + rest + "\""));
       }
       int slot = block.firstSlot + static_cast<int>(it - block.returnNames.begin());
-      return ex::external(slot, path + "." + rest);
+      return pick(ExprMatrix::scalar(ex::external(slot, path + "." + rest)), path + "." + rest);
     }
 
     // Signal blocks: their output.
@@ -843,17 +947,18 @@ class Flattener {
         error("block \"" + path + "\" has only the output \"out\"");
       if (e->kind == ElementKind::SignalInput) {
         if (!inst.parent) error("input \"" + path + "\" of the model has no source outside it");
-        return signalInto(*inst.parent, inst.element->id, e->id, depth + 1);
+        return pick(signalInto(*inst.parent, inst.element->id, e->id, depth + 1), path);
       }
-      if (e->kind == ElementKind::SignalOutput) return signalInto(inst, e->id, "", depth + 1);
-      return var(inst.outputOf.at(e->id));
+      if (e->kind == ElementKind::SignalOutput)
+        return pick(signalInto(inst, e->id, "", depth + 1), path);
+      return pick(blockOutput(inst, *e), path);
     }
 
     // Power elements: states and port variables.
     int node = inst.nodeOf.at(e->id);
     const FlatElement& fe = result_.graph.elements[static_cast<size_t>(node)];
     if ((e->kind == ElementKind::C && rest == "q") || (e->kind == ElementKind::I && rest == "p"))
-      return pick(inst.outputOf.at(e->id), e->dim, 1, path + "." + rest);
+      return pick(unknowns(inst.outputOf.at(e->id), e->dim, 1), path + "." + rest);
     int bond = -1;
     std::string var = rest;
     if (model::isJunction(e->kind) || e->kind == ElementKind::PowerPort) {
@@ -873,28 +978,35 @@ class Flattener {
       error("\"" + path + "\" has no variable \"" + rest + "\" (it has " + options + ")");
     }
     const FlatBond& fb = result_.graph.bonds[static_cast<size_t>(bond)];
-    return pick(var == "e" ? fb.effort : fb.flow, fb.dim, 2, path + "." + rest);
+    return pick(unknowns(var == "e" ? fb.effort : fb.flow, fb.dim, 2), path + "." + rest);
   }
 
-  // The source connected to input `port` of element `element` in `inst` (port empty: the
-  // element's only input).
-  ex::ExprPtr signalInto(Instance& inst, const std::string& element, const std::string& port,
-                         int depth) {
+  // The signal link into input `port` of element `element` in `inst` (port empty: the
+  // element's only input), or nullptr when none is; two are an error.
+  const model::SignalLink* linkInto(Instance& inst, const std::string& element,
+                                    const std::string& port) {
     const model::SignalLink* found = nullptr;
-    static const std::vector<const model::SignalLink*> none;
     auto links = inst.linksInto.find(element);
-    for (const model::SignalLink* linkPtr : links == inst.linksInto.end() ? none : links->second) {
-      const model::SignalLink& link = *linkPtr;
-      bool match = link.to.element == element &&
-                   (link.to.port == port || (port.empty() && link.to.port == "in") ||
-                    (port == "in" && link.to.port.empty()));
+    if (links == inst.linksInto.end()) return nullptr;
+    for (const model::SignalLink* link : links->second) {
+      bool match = link->to.element == element &&
+                   (link->to.port == port || (port.empty() && link->to.port == "in") ||
+                    (port == "in" && link->to.port.empty()));
       if (!match) continue;
       if (found)
         fail(inst, element,
              "input \"" + (port.empty() ? std::string("in") : port) +
                  "\" has more than one signal connected");
-      found = &link;
+      found = link;
     }
+    return found;
+  }
+
+  // The source connected to input `port` of element `element` in `inst` (port empty: the
+  // element's only input).
+  ExprMatrix signalInto(Instance& inst, const std::string& element, const std::string& port,
+                        int depth) {
+    const model::SignalLink* found = linkInto(inst, element, port);
     if (!found) {
       std::string what = port.empty() ? "the input" : "input \"" + port + "\"";
       fail(inst, element, what + " is not connected");
@@ -902,17 +1014,139 @@ class Flattener {
     auto [name, idx] = splitIndex(found->from.port);
     std::string full =
         found->from.port.empty() ? found->from.element : found->from.element + "." + name;
-    ex::ExprPtr r = reference(
+    ExprMatrix r = reference(
         inst, full, idx,
         [&](const std::string& m) {
           fail(inst, element, "signal from \"" + found->from.text() + "\": " + m);
         },
         depth);
-    if (!r) fail(inst, element, "signal from \"" + found->from.text() + "\": no such element");
+    if (r.empty())
+      fail(inst, element, "signal from \"" + found->from.text() + "\": no such element");
     return r;
   }
 
-  // Every signal link ends at a real input and starts at a real source.
+  // -------------------------------------------------------------------------------------
+  // Signal shapes: a block's output is a scalar, a vector or a matrix. A block declares it
+  // ("shape") or has the shape of what it computes, found here from the declared shapes
+  // and the sizes of bonds before any equation is written.
+  // -------------------------------------------------------------------------------------
+  // The block's "shape": a size n (an n-vector) or [rows, columns]; none when not declared.
+  std::optional<SignalShape> declaredShape(Instance& inst, const Element& e) {
+    auto it = e.properties.find("shape");
+    if (it == e.properties.end()) return std::nullopt;
+    const Value& v = it->second;
+    auto size = [&](const Value& x) {
+      const bool whole = x.is_number() && x.get<double>() >= 1 && x.get<double>() <= 100000 &&
+                         x.get<double>() == std::floor(x.get<double>());
+      if (!whole)
+        fail(inst, e.id, "\"shape\" must be a size n or [rows, columns], of positive integers");
+      return static_cast<int>(x.get<double>());
+    };
+    if (v.is_number()) return SignalShape{size(v), 1};
+    if (v.is_array() && (v.size() == 1 || v.size() == 2))
+      return SignalShape{size(v[0]), v.size() == 2 ? size(v[1]) : 1};
+    fail(inst, e.id, "\"shape\" must be a size n or [rows, columns], of positive integers");
+  }
+
+  // The shape of a block's output: declared, or found from its expression or inputs. A
+  // block met again while its own shape is being found (a signal loop) counts as a scalar
+  // there; its law then checks that this was right.
+  SignalShape blockShape(Instance& inst, const Element& e) {
+    if (auto it = inst.shapes.find(e.id); it != inst.shapes.end()) return it->second;
+    if (auto declared = declaredShape(inst, e)) return inst.shapes[e.id] = *declared;
+    if (!inst.shaping.insert(e.id).second) return {};
+    SignalShape shape;
+    switch (e.kind) {
+      case ElementKind::Expression:
+        if (e.has("expr")) shape = valueShape(inst, e, "expr");
+        break;
+      case ElementKind::Gain: {
+        const SignalShape k = e.has("k") ? valueShape(inst, e, "k") : SignalShape{};
+        const SignalShape in = inputShape(inst, e, "");
+        if (k.size() != 1 && in.size() != 1 && k.cols != in.rows)
+          fail(inst, e.id,
+               "the gain is " + ex::shapeText(k.rows, k.cols) + " and the input " +
+                   ex::shapeText(in.rows, in.cols) + ": the sizes do not fit k * in");
+        shape = k.size() == 1 ? in : in.size() == 1 ? k : SignalShape{k.rows, in.cols};
+        break;
+      }
+      case ElementKind::Sum:
+        shape = inputShape(inst, e, e.inputs.empty() ? "in1" : e.inputs[0]);
+        break;
+      case ElementKind::Integrator:
+        if (e.has("x0")) shape = valueShape(inst, e, "x0");
+        break;
+      case ElementKind::SignalOutput:
+        shape = inputShape(inst, e, "");
+        break;
+      default:
+        break;
+    }
+    inst.shaping.erase(e.id);
+    return inst.shapes[e.id] = shape;
+  }
+
+  // The shape of property `key` of `e`, its signal inputs standing for values of their shapes.
+  SignalShape valueShape(Instance& inst, const Element& e, const std::string& key) {
+    LocalLookup placeholders = [&](const ex::Node& s) -> ExprMatrix {
+      if (std::find(e.inputs.begin(), e.inputs.end(), s.name) == e.inputs.end()) return {};
+      const SignalShape in = inputShape(inst, e, s.name);
+      ExprMatrix m(in.rows, in.cols);
+      for (auto& x : m.data)
+        x = ex::symbol(s.name);
+      return m;
+    };
+    ExprMatrix m = valueToMatrix(inst, e.properties.at(key), e.id, key, placeholders);
+    return {m.rows, m.cols};
+  }
+
+  // The shape of what is connected to input `port` of `e` (a scalar when nothing is).
+  SignalShape inputShape(Instance& inst, const Element& e, const std::string& port) {
+    const model::SignalLink* link = linkInto(inst, e.id, port);
+    if (!link) return {};
+    auto [name, idx] = splitIndex(link->from.port);
+    if (idx != 0) return {};
+    return sourceShape(
+        inst, link->from.port.empty() ? link->from.element : link->from.element + "." + name);
+  }
+
+  // The shape of the signal source `name` seen from `inst` (as reference() resolves it; a
+  // name that does not resolve counts as a scalar: reference() reports it).
+  SignalShape sourceShape(Instance& inst, const std::string& name) {
+    struct Depth {
+      int& depth;
+      explicit Depth(int& d) : depth(++d) {}
+      ~Depth() { --depth; }
+    } guard(shapeDepth_);
+    if (shapeDepth_ > 256) fail(inst, "", "signal connections form a loop through component ports");
+    std::string rest;
+    const Element* e = leadingElement(inst, name, rest);
+    if (!e) return {};
+    if (e->kind == ElementKind::Component) {
+      Instance& child = *inst.children.at(e->id);
+      const Element* port = child.find(rest);
+      if (port && port->kind == ElementKind::SignalOutput) return blockShape(child, *port);
+      return rest.empty() ? SignalShape{} : sourceShape(child, rest);
+    }
+    if (e->kind == ElementKind::Ipc) return {};
+    if (model::isSignalBlock(e->kind)) return blockShape(inst, *e);
+    if (model::powerPortNames(e->kind).size() == 2 && rest.size() == 2)
+      return {portDim(inst, *e, rest[1] == '2' ? "p2" : "p1"), 1};
+    return {e->dim, 1};
+  }
+
+  // A block's output unknowns as a matrix of its shape.
+  ExprMatrix blockOutput(Instance& inst, const Element& e) {
+    const SignalShape shape = blockShape(inst, e);
+    ExprMatrix m(shape.rows, shape.cols);
+    const int first = inst.outputOf.at(e.id);
+    for (int k = 0; k < shape.size(); ++k)
+      m.data[static_cast<size_t>(k)] = var(first + k);
+    return m;
+  }
+
+  // Every signal link ends at a real input and starts at a real source, of the shape the
+  // input declares.
   void checkSignalLinks(Instance& inst) {
     for (const auto& link : inst.component->signals) {
       std::string what = "signal " + link.from.text() + " -> " + link.to.text();
@@ -920,16 +1154,24 @@ class Flattener {
       if (!to) fail(inst, "", what + ": no element \"" + link.to.element + "\"");
       bool ok = false;
       const std::string& port = link.to.port;
+      const Element* declaring = nullptr;  ///< the port block whose "shape" the link must have
+      Instance* declaringInstance = &inst;
       switch (to->kind) {
         case ElementKind::Component: {
-          const Element* in = inst.children.at(to->id)->find(port);
+          Instance& child = *inst.children.at(to->id);
+          const Element* in = child.find(port);
           ok = in && in->kind == ElementKind::SignalInput;
+          declaring = in;
+          declaringInstance = &child;
           break;
         }
+        case ElementKind::SignalOutput:
+          ok = port.empty() || port == "in";
+          declaring = to;
+          break;
         case ElementKind::Gain:
         case ElementKind::Integrator:
         case ElementKind::Table:
-        case ElementKind::SignalOutput:
           ok = port.empty() || port == "in";
           break;
         case ElementKind::Sum: {
@@ -951,31 +1193,37 @@ class Flattener {
       auto [name, idx] = splitIndex(link.from.port);
       std::string full =
           link.from.port.empty() ? link.from.element : link.from.element + "." + name;
-      ex::ExprPtr r = reference(inst, full, idx,
-                                [&](const std::string& m) { fail(inst, to->id, what + ": " + m); });
-      if (!r) fail(inst, to->id, what + ": no element \"" + link.from.element + "\"");
+      ExprMatrix r = reference(inst, full, idx,
+                               [&](const std::string& m) { fail(inst, to->id, what + ": " + m); });
+      if (r.empty()) fail(inst, to->id, what + ": no element \"" + link.from.element + "\"");
+      if (declaring) {
+        const std::optional<SignalShape> shape = declaredShape(*declaringInstance, *declaring);
+        const SignalShape want = shape ? *shape : SignalShape{};
+        if ((shape || declaring->kind == ElementKind::SignalInput) &&
+            (r.rows != want.rows || r.cols != want.cols))
+          fail(inst, to->id,
+               what + ": " + link.to.text() + " takes " + ex::shapeText(want.rows, want.cols) +
+                   ", " + link.from.text() + " gives " + ex::shapeText(r));
+      }
     }
     for (auto& [id, child] : inst.children)
       checkSignalLinks(*child);
   }
 
-  // A lookup for an element's expressions: its named signal inputs and its own variables.
+  // A lookup for an element's expressions: its own variables ("q" of a C), then its named
+  // signal inputs.
   LocalLookup elementLookup(Instance& inst, const Element& e,
                             const std::map<std::string, std::vector<ex::ExprPtr>>& locals) {
-    return [this, &inst, &e, locals](const ex::Node& s) -> ex::ExprPtr {
+    return [this, &inst, &e, locals](const ex::Node& s) -> ExprMatrix {
       auto it = locals.find(s.name);
       if (it != locals.end()) {
-        int n = static_cast<int>(it->second.size());
-        if (n == 1 && s.symbolIndex <= 1) return it->second[0];
-        if (s.symbolIndex < 1 || s.symbolIndex > n)
-          throw ex::ParseError(s.position, "'" + s.name + "' is a vector of " + std::to_string(n) +
-                                               ": write " + s.name + "[1] to " + s.name + "[" +
-                                               std::to_string(n) + "]");
-        return it->second[static_cast<size_t>(s.symbolIndex - 1)];
+        ExprMatrix m(static_cast<int>(it->second.size()), 1);
+        m.data = it->second;
+        return m;
       }
       if (std::find(e.inputs.begin(), e.inputs.end(), s.name) != e.inputs.end())
         return signalInto(inst, e.id, s.name, 0);
-      return nullptr;
+      return {};
     };
   }
 
@@ -1011,8 +1259,15 @@ class Flattener {
       LocalLookup lookup = withInputs ? f_.elementLookup(inst_, e_, locals) : LocalLookup();
       return f_.valueToMatrix(inst_, e_.properties.at(key), e_.id, key, lookup);
     }
-    ex::ExprPtr input(const std::string& name) override {
+    ExprMatrix input(const std::string& name) override {
       return f_.signalInto(inst_, e_.id, name, 0);
+    }
+    ExprMatrix signalOutput(bool rates) override {
+      ExprMatrix out = f_.blockOutput(inst_, e_);
+      if (rates)
+        for (size_t k = 0; k < out.data.size(); ++k)
+          out.data[k] = f_.der(inst_.outputOf.at(e_.id) + static_cast<int>(k));
+      return out;
     }
     bool hasInputConnected() const override { return inst_.linksInto.count(e_.id) != 0; }
     int table() override { return f_.loadTable(inst_, e_); }
@@ -1045,8 +1300,14 @@ class Flattener {
         // An ipc block's inputs are sent, not solved for: they go to the block, not into
         // equations.
         IpcBlock& block = result_.ipcBlocks[static_cast<size_t>(inst.ipcOf.at(e.id))];
-        for (const auto& name : block.inputNames)
-          block.inputs.push_back(signalInto(inst, e.id, name, 0));
+        for (const auto& name : block.inputNames) {
+          ExprMatrix value = signalInto(inst, e.id, name, 0);
+          if (!value.isScalar())
+            fail(inst, e.id,
+                 "input \"" + name + "\" is " + ex::shapeText(value) +
+                     "; an ipc block sends scalars (connect one entry, as in x[1])");
+          block.inputs.push_back(value.data[0]);
+        }
       }
     }
     for (auto& [id, child] : inst.children)
@@ -1114,9 +1375,9 @@ class Flattener {
   // Outputs of the top component: expressions over hierarchical variable names.
   // -------------------------------------------------------------------------------------
   void declareOutputs(Instance& inst) {
-    LocalLookup lookup = [&](const ex::Node& s) -> ex::ExprPtr {
-      if (inst.findParameter(s.name)) return nullptr;
-      return reference(inst, s.name, s.symbolIndex,
+    LocalLookup lookup = [&](const ex::Node& s) -> ExprMatrix {
+      if (inst.findParameter(s.name)) return {};
+      return reference(inst, s.name, 0,
                        [&](const std::string& m) { throw ex::ParseError(s.position, m); });
     };
     for (const auto& o : inst.component->outputs) {
@@ -1153,11 +1414,14 @@ class Flattener {
   std::vector<std::vector<Attachment>> attachments_;
   std::set<std::string> usedOverrides_;
   std::unordered_map<const Component*, ParameterIndex> parameterIndexes_;
+  /// Declared component -> its lowered copy (nullptr: it has no bundles, see lowered()).
+  std::unordered_map<const Component*, std::shared_ptr<const Component>> lowered_;
   static constexpr int kMaxInstances = 100000;
   int instanceCount_ = 0;
   FlatModel result_;
   ex::TreeImporter importer_{*result_.system.graph};  ///< residuals into the arena
   ex::LeafCache leaves_;
+  int shapeDepth_ = 0;  ///< sourceShape() calls in progress (a bound on signal loops)
 };
 
 }  // namespace

@@ -54,7 +54,8 @@ RemoveItemsCommand::RemoveItemsCommand(ComponentPath path, Selection selection)
     : path_(std::move(path)), selection_(std::move(selection)) {}
 
 std::string RemoveItemsCommand::text() const {
-  size_t n = selection_.elements.size() + selection_.bonds.size() + selection_.signals.size();
+  size_t n = selection_.elements.size() + selection_.bonds.size() + selection_.signals.size() +
+             selection_.connections.size();
   if (selection_.elements.size() == 1 && n == 1)
     return "Delete element '" + selection_.elements[0] + "'";
   return "Delete " + std::to_string(n) + (n == 1 ? " item" : " items");
@@ -73,11 +74,14 @@ void RemoveItemsCommand::apply(model::Component& top) {
   auto bondIndices = linksToRemove(component.bonds, selection_.bonds, ids, path_, "bond");
   auto signalIndices =
       linksToRemove(component.signals, selection_.signals, ids, path_, "signal link");
+  auto connectionIndices =
+      linksToRemove(component.connections, selection_.connections, ids, path_, "connection");
 
   // Take them out, keeping each with its index.
   elements_ = takeOut(component.elements, elementIndices);
   bonds_ = takeOut(component.bonds, bondIndices);
   signals_ = takeOut(component.signals, signalIndices);
+  connections_ = takeOut(component.connections, connectionIndices);
 }
 
 void RemoveItemsCommand::revert(model::Component& top) {
@@ -85,6 +89,7 @@ void RemoveItemsCommand::revert(model::Component& top) {
   putBack(component.elements, elements_);
   putBack(component.bonds, bonds_);
   putBack(component.signals, signals_);
+  putBack(component.connections, connections_);
 }
 
 std::vector<Change> RemoveItemsCommand::changes() const {

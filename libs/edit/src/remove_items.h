@@ -26,6 +26,7 @@ class RemoveItemsCommand : public Command {
   std::vector<std::pair<int, model::Element>> elements_;  ///< removed, by ascending index
   std::vector<std::pair<int, model::Bond>> bonds_;
   std::vector<std::pair<int, model::SignalLink>> signals_;
+  std::vector<std::pair<int, model::Connection>> connections_;
 };
 
 }  // namespace ergon::edit

@@ -21,7 +21,7 @@ std::vector<RenameElementCommand::Parts> RenameElementCommand::partsAlong(
   for (size_t depth = 0; depth <= path_.size(); ++depth) {
     const model::Component& c =
         componentAt(top, ComponentPath(path_.begin(), path_.begin() + static_cast<long>(depth)));
-    parts.push_back({c.elements, c.bonds, c.signals, c.outputs, c.plots});
+    parts.push_back({c.elements, c.bonds, c.signals, c.connections, c.outputs, c.plots});
   }
   return parts;
 }
@@ -34,6 +34,7 @@ void RenameElementCommand::restore(model::Component& top, const std::vector<Part
     c.elements = p.elements;
     c.bonds = p.bonds;
     c.signals = p.signals;
+    c.connections = p.connections;
     c.outputs = p.outputs;
     c.plots = p.plots;
   }
@@ -53,6 +54,7 @@ void RenameElementCommand::rename(model::Component& top) const {
   };
   renameEnds(component.bonds);
   renameEnds(component.signals);
+  renameEnds(component.connections);
 
   // Outputs: dotted references, and the bare id unless a parameter has that name.
   auto isParameter = [&](const std::string& name) {
@@ -91,7 +93,8 @@ void RenameElementCommand::rename(model::Component& top) const {
   // holds the definition, name it through the instances.
   const bool port = element.kind == model::ElementKind::PowerPort ||
                     element.kind == model::ElementKind::SignalInput ||
-                    element.kind == model::ElementKind::SignalOutput;
+                    element.kind == model::ElementKind::SignalOutput ||
+                    element.kind == model::ElementKind::Bundle;
   if (port) {
     model::Component& parent = componentAt(top, ComponentPath(path_.begin(), path_.end() - 1));
     for (const auto& instance : instancesOf(parent, path_.back())) {
@@ -102,6 +105,18 @@ void RenameElementCommand::rename(model::Component& top) const {
       };
       renamePortEnds(parent.bonds);
       renamePortEnds(parent.signals);
+      renamePortEnds(parent.connections);
+      // A bundle's members are named through it from outside ("body.a.t").
+      if (element.kind == model::ElementKind::Bundle) {
+        auto renameMemberEnds = [&](auto& links) {
+          for (auto& link : links)
+            for (auto* end : {&link.from, &link.to})
+              if (end->element == instance && end->port.rfind(id_ + ".", 0) == 0)
+                end->port = newId_ + end->port.substr(id_.size());
+        };
+        renameMemberEnds(parent.bonds);
+        renameMemberEnds(parent.signals);
+      }
     }
   }
 

@@ -29,6 +29,7 @@ class RenameElementCommand : public Command {
     std::vector<model::Element> elements;
     std::vector<model::Bond> bonds;
     std::vector<model::SignalLink> signals;
+    std::vector<model::Connection> connections;
     std::vector<model::Output> outputs;
     std::vector<model::PlotSpec> plots;
   };

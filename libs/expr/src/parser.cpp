@@ -33,6 +33,13 @@ constexpr FunctionInfo kFunctions[] = {
     {"min", Op::Min, 2},   {"max", Op::Max, 2},   {"if", Op::If, 3},
 };
 
+// Functions of vectors and matrices, kept as Op::Call nodes by name for expandMatrix
+// (matrix_expression.h).
+constexpr FunctionInfo kMatrixFunctions[] = {
+    {"transpose", Op::Call, 1}, {"skew", Op::Call, 1}, {"cross", Op::Call, 2},
+    {"dot", Op::Call, 2},       {"norm", Op::Call, 1}, {"identity", Op::Call, 1},
+};
+
 // Functions of time written with comparisons of t (see Parser::timeFunction); Op::Time marks
 // them.
 constexpr FunctionInfo kTimeFunctions[] = {
@@ -196,9 +203,10 @@ class Parser {
   }
 
   // Node construction with position and depth bookkeeping.
-  Parsed makeNode(Op op, int position, std::vector<Parsed> operands) {
+  Parsed makeNode(Op op, int position, std::vector<Parsed> operands, std::string name = {}) {
     auto n = detail::newNode();
     n->op = op;
+    n->name = std::move(name);
     n->position = position;
     int depth = 0;
     for (auto& operand : operands) {
@@ -418,7 +426,16 @@ class Parser {
     n->op = Op::Symbol;
     n->name = name;
     n->position = start;
-    if (peek() == '[') n->symbolIndex = parseIndex();
+    if (peek() == '[') {
+      ++pos_;  // '['
+      n->symbolIndex = parseIndex();
+      if (accept(",")) n->symbolColumn = parseIndex();
+      skipSpace();
+      if (!accept("]")) {
+        if (atEnd()) throw ParseError(here(), "expected ']' but reached the end");
+        throw ParseError(here(), "expected ']' but found '" + describeChar(peek()) + "'");
+      }
+    }
     return {n, 1};
   }
 
@@ -429,9 +446,8 @@ class Parser {
     return std::string(text_.substr(start, pos_ - start));
   }
 
-  // '[' positive integer ']'
+  // A positive integer index (after '[' or ',').
   int parseIndex() {
-    ++pos_;  // '['
     skipSpace();
     const int at = here();
     if (!isDigit(peek())) {
@@ -449,10 +465,6 @@ class Parser {
       throw ParseError(at, "index must be a positive integer");
     if (value == 0) throw ParseError(at, "index must be a positive integer (indices start at 1)");
     skipSpace();
-    if (!accept("]")) {
-      if (atEnd()) throw ParseError(here(), "expected ']' but reached the end");
-      throw ParseError(here(), "expected ']' but found '" + describeChar(peek()) + "'");
-    }
     return static_cast<int>(value);
   }
 
@@ -462,6 +474,8 @@ class Parser {
     for (const auto& f : kFunctions)
       if (name == f.name) info = &f;
     for (const auto& f : kTimeFunctions)
+      if (name == f.name) info = &f;
+    for (const auto& f : kMatrixFunctions)
       if (name == f.name) info = &f;
     if (!info) throw ParseError(start, "unknown function '" + excerpt(name) + "'");
     const int open = here();
@@ -481,7 +495,7 @@ class Parser {
                                   (info->arity == 1 ? " argument" : " arguments") + ", got " +
                                   std::to_string(got));
     if (info->op == Op::Time) return timeFunction(name, start, std::move(args));
-    return makeNode(info->op, start, std::move(args));
+    return makeNode(info->op, start, std::move(args), info->op == Op::Call ? name : std::string());
   }
 
   // step(t0) = (t >= t0), pulse(t0, T) = (t >= t0 && t < t0 + T), ramp(t0) = max(t - t0, 0):

@@ -15,6 +15,14 @@
 
 namespace ergon::expr {
 
+std::string symbolText(const Node& n) {
+  if (n.symbolIndex == 0) return n.name;
+  if (n.symbolColumn != 0)
+    return n.name + "[" + std::to_string(n.symbolIndex) + ", " + std::to_string(n.symbolColumn) +
+           "]";
+  return n.name + "[" + std::to_string(n.symbolIndex) + "]";
+}
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -121,6 +129,12 @@ class Rebuilder {
     for (size_t k = 0; k < count; ++k)
       changed = changed || args[k] != nullptr;
     if (!changed && keepUnchanged_) return nullptr;
+    // A matrix function belongs to expandMatrix (matrix_expression.h); a scalar rewrite
+    // refuses it as input.
+    if (e->op == Op::Call)
+      throw ParseError(e->position < 0 ? 0 : e->position,
+                       "function '" + excerpt(e->name) +
+                           "' takes vectors or matrices, which are not allowed here");
     for (size_t k = 0; k < count; ++k)
       if (!args[k]) args[k] = e->args[k];
     ExprPtr result = detail::make(e->op, args, count, e->index);
@@ -162,12 +176,6 @@ class Rebuilder {
   detail::WalkStack<Frame> frames_;
   detail::WalkStack<ExprPtr> results_;
 };
-
-// The Symbol as written: name or name[i].
-std::string symbolText(const Node& n) {
-  if (n.symbolIndex == 0) return n.name;
-  return n.name + "[" + std::to_string(n.symbolIndex) + "]";
-}
 
 // Shortest text that reads back as exactly `v` (finite v), like trying "%.{p}g" for
 // p = 1..17 but also choosing plain notation when shorter (25000, not 2.5e+04); to_chars
@@ -359,7 +367,10 @@ class Printer {
       operand(*e.args[0], opLevel == kCmp ? opLevel + 1 : opLevel);
       return;
     }
-    out_ += functionName(e.op) ? functionName(e.op) : "?";
+    if (e.op == Op::Call)
+      out_ += e.name;
+    else
+      out_ += functionName(e.op) ? functionName(e.op) : "?";
     out_ += '(';
     text(")");
     for (size_t i = e.args.size(); i-- > 0;) {

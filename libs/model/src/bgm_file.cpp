@@ -9,6 +9,7 @@
 
 #include "ergon/base/error.h"
 #include "ergon/base/file_io.h"
+#include "ergon/model/bundle.h"
 #include "json_document.h"
 #include "json_value.h"
 
@@ -50,7 +51,7 @@ class Reader {
     requireObject(j, "the document");
     checkKeys(j,
               {"format", "version", "name", "description", "parameters", "elements", "bonds",
-               "signals", "outputs", "events", "plots", "run", "definitions"},
+               "signals", "connections", "outputs", "events", "plots", "run", "definitions"},
               "the document", "");
     if (!j.contains("format") || !j["format"].is_string() ||
         j["format"].stringView() != kFormatName)
@@ -263,8 +264,8 @@ class Reader {
             definition, [&] { return "definition \"" + clipped(name) + "\""; }, path);
         checkKeys(
             definition,
-            {"name", "description", "parameters", "elements", "bonds", "signals", "outputs",
-             "plots", "run", "definitions"},
+            {"name", "description", "parameters", "elements", "bonds", "signals", "connections",
+             "outputs", "plots", "run", "definitions"},
             [&] { return "definition \"" + clipped(name) + "\""; }, sub);
         c.definitions[name] = std::make_shared<Component>(readComponent(definition, sub));
         searchFrom_ = saved;
@@ -306,6 +307,7 @@ class Reader {
     };
     readLinks("bonds", c.bonds);
     readLinks("signals", c.signals);
+    readLinks("connections", c.connections);
 
     // Outputs.
     if (j.contains("outputs")) {
@@ -430,8 +432,23 @@ class Reader {
     for (const auto& key : propertyKeys(e.kind)) {
       JsonValue value = ej;
       if (!ej.find(key, &value)) continue;
+      if (e.kind == ElementKind::Bundle) {
+        e.properties[key] = value.toJson();
+        continue;
+      }
       checkValue(value, key, path, e.id);
       e.properties[key] = value.toJson();
+    }
+    // A bundle's members and type (bundle.h).
+    if (e.kind == ElementKind::Bundle) {
+      if (e.has("type") && (!e.properties["type"].is_string() ||
+                            !isIdentifier(e.properties["type"].get<std::string>())))
+        fail(path, e.id, "\"type\" must be a name (an identifier)");
+      try {
+        bundleMembers(e);
+      } catch (const InputError& err) {
+        fail(path, e.id, err.what());
+      }
     }
     if (ej.contains("inputs")) {
       if (!ej["inputs"].is_array()) fail(path, e.id, "\"inputs\" must be an array of names");
@@ -589,6 +606,7 @@ Json componentJson(const Component& c, bool top) {
   };
   writeLinks("bonds", c.bonds);
   writeLinks("signals", c.signals);
+  writeLinks("connections", c.connections);
   if (!c.outputs.empty()) {
     Json os = Json::array();
     for (const auto& o : c.outputs) {

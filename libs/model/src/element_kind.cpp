@@ -8,7 +8,7 @@ namespace ergon::model {
 namespace {
 
 // File names of the kinds, in declaration order.
-const std::array<std::pair<ElementKind, const char*>, 21> kKindNames = {{
+const std::array<std::pair<ElementKind, const char*>, 22> kKindNames = {{
     {ElementKind::Se, "Se"},
     {ElementKind::Sf, "Sf"},
     {ElementKind::C, "C"},
@@ -23,6 +23,7 @@ const std::array<std::pair<ElementKind, const char*>, 21> kKindNames = {{
     {ElementKind::PowerPort, "port"},
     {ElementKind::SignalInput, "input"},
     {ElementKind::SignalOutput, "output"},
+    {ElementKind::Bundle, "bundle"},
     {ElementKind::Expression, "expr"},
     {ElementKind::Gain, "gain"},
     {ElementKind::Sum, "sum"},
@@ -48,15 +49,24 @@ std::optional<ElementKind> kindFromName(const std::string& name) {
 
 std::vector<std::string> allKindNames() {
   std::vector<std::string> names;
-  for (size_t i = 0; i < kKindNames.size(); ++i) names.emplace_back(kKindNames[i].second);
+  for (size_t i = 0; i < kKindNames.size(); ++i)
+    names.emplace_back(kKindNames[i].second);
   return names;
 }
 
 bool isPowerElement(ElementKind kind) {
   switch (kind) {
-    case ElementKind::Se: case ElementKind::Sf: case ElementKind::C: case ElementKind::I:
-    case ElementKind::R: case ElementKind::TF: case ElementKind::GY: case ElementKind::MTF:
-    case ElementKind::MGY: case ElementKind::ZeroJunction: case ElementKind::OneJunction:
+    case ElementKind::Se:
+    case ElementKind::Sf:
+    case ElementKind::C:
+    case ElementKind::I:
+    case ElementKind::R:
+    case ElementKind::TF:
+    case ElementKind::GY:
+    case ElementKind::MTF:
+    case ElementKind::MGY:
+    case ElementKind::ZeroJunction:
+    case ElementKind::OneJunction:
     case ElementKind::PowerPort:
       return true;
     default:
@@ -70,9 +80,14 @@ bool isJunction(ElementKind kind) {
 
 bool isSignalBlock(ElementKind kind) {
   switch (kind) {
-    case ElementKind::SignalInput: case ElementKind::SignalOutput: case ElementKind::Expression:
-    case ElementKind::Gain: case ElementKind::Sum: case ElementKind::Integrator:
-    case ElementKind::Table: case ElementKind::Ipc:
+    case ElementKind::SignalInput:
+    case ElementKind::SignalOutput:
+    case ElementKind::Expression:
+    case ElementKind::Gain:
+    case ElementKind::Sum:
+    case ElementKind::Integrator:
+    case ElementKind::Table:
+    case ElementKind::Ipc:
       return true;
     default:
       return false;
@@ -82,10 +97,16 @@ bool isSignalBlock(ElementKind kind) {
 const std::vector<std::string>& powerPortNames(ElementKind kind) {
   static const std::vector<std::string> none, one = {"p"}, two = {"p1", "p2"};
   switch (kind) {
-    case ElementKind::Se: case ElementKind::Sf: case ElementKind::C: case ElementKind::I:
+    case ElementKind::Se:
+    case ElementKind::Sf:
+    case ElementKind::C:
+    case ElementKind::I:
     case ElementKind::R:
       return one;
-    case ElementKind::TF: case ElementKind::GY: case ElementKind::MTF: case ElementKind::MGY:
+    case ElementKind::TF:
+    case ElementKind::GY:
+    case ElementKind::MTF:
+    case ElementKind::MGY:
       return two;
     default:
       return none;
@@ -98,26 +119,51 @@ const std::vector<std::string>& propertyKeys(ElementKind kind) {
   static const std::vector<std::string> c = {"C", "e", "q0"}, i = {"I", "f", "p0"};
   static const std::vector<std::string> r = {"R", "e", "f"};
   static const std::vector<std::string> tf = {"m"}, gy = {"r"};
-  static const std::vector<std::string> expr = {"expr"}, gain = {"k"}, sum = {"signs"};
-  static const std::vector<std::string> integrator = {"x0"}, table = {"data", "file"};
+  static const std::vector<std::string> expr = {"expr", "shape"}, gain = {"k", "shape"};
+  static const std::vector<std::string> sum = {"signs", "shape"};
+  static const std::vector<std::string> integrator = {"x0", "shape"}, table = {"data", "file"};
+  static const std::vector<std::string> signalPort = {"shape"};
+  static const std::vector<std::string> bundle = {"type", "members"};
   static const std::vector<std::string> component = {"ref"};
   static const std::vector<std::string> ipc = {"returns", "script"};
   switch (kind) {
-    case ElementKind::Se: return se;
-    case ElementKind::Sf: return sf;
-    case ElementKind::C: return c;
-    case ElementKind::I: return i;
-    case ElementKind::R: return r;
-    case ElementKind::TF: case ElementKind::MTF: return tf;
-    case ElementKind::GY: case ElementKind::MGY: return gy;
-    case ElementKind::Expression: return expr;
-    case ElementKind::Gain: return gain;
-    case ElementKind::Sum: return sum;
-    case ElementKind::Integrator: return integrator;
-    case ElementKind::Table: return table;
-    case ElementKind::Component: return component;
-    case ElementKind::Ipc: return ipc;
-    default: return none;
+    case ElementKind::Se:
+      return se;
+    case ElementKind::Sf:
+      return sf;
+    case ElementKind::C:
+      return c;
+    case ElementKind::I:
+      return i;
+    case ElementKind::R:
+      return r;
+    case ElementKind::TF:
+    case ElementKind::MTF:
+      return tf;
+    case ElementKind::GY:
+    case ElementKind::MGY:
+      return gy;
+    case ElementKind::Expression:
+      return expr;
+    case ElementKind::Gain:
+      return gain;
+    case ElementKind::Sum:
+      return sum;
+    case ElementKind::Integrator:
+      return integrator;
+    case ElementKind::Table:
+      return table;
+    case ElementKind::Component:
+      return component;
+    case ElementKind::Ipc:
+      return ipc;
+    case ElementKind::SignalInput:
+    case ElementKind::SignalOutput:
+      return signalPort;
+    case ElementKind::Bundle:
+      return bundle;
+    default:
+      return none;
   }
 }
 

@@ -10,6 +10,7 @@
 #include "canvas/bond_item.h"
 #include "canvas/bond_variable_names.h"
 #include "canvas/canvas_style.h"
+#include "canvas/connection_item.h"
 #include "canvas/connection_signature.h"
 #include "canvas/element_item.h"
 #include "canvas/line_geometry.h"
@@ -47,8 +48,10 @@ void DiagramScene::rebuild() {
   elements_.clear();
   bonds_.clear();
   signals_.clear();
+  connections_.clear();
   bondsOf_.clear();
   signalsOf_.clear();
+  connectionsOf_.clear();
   const model::Component* c = component();
   if (c == nullptr) return;
   elements_.reserve(c->elements.size());
@@ -102,6 +105,7 @@ void DiagramScene::rebuildConnections() {
       updateBondLine(static_cast<int>(i));
     for (size_t i = 0; i < signalCount; ++i)
       updateSignalLine(static_cast<int>(i));
+    rebuildBundleConnections();
     applyDecorations();
     return;
   }
@@ -141,7 +145,58 @@ void DiagramScene::rebuildConnections() {
     if (BondItem* item = bondItem(b)) item->setSelected(true);
   for (int s : keep.signals)
     if (SignalItem* item = signalItem(s)) item->setSelected(true);
+  rebuildBundleConnections();
   applyDecorations();
+}
+
+void DiagramScene::rebuildBundleConnections() {
+  for (ConnectionItem* k : connections_)
+    delete k;
+  connections_.clear();
+  connectionsOf_.clear();
+  const model::Component* c = component();
+  if (c == nullptr) return;
+  for (size_t i = 0; i < c->connections.size(); ++i) {
+    const model::Connection& k = c->connections[i];
+    auto* item = new ConnectionItem(static_cast<int>(i));
+    item->setToolTip(QString::fromStdString("connection " + k.from.text() + " \u2014 " +
+                                            k.to.text() +
+                                            ": one line for every member of the two bundles"));
+    connections_.push_back(item);
+    addItem(item);
+    connectionsOf_[k.from.element].push_back(static_cast<int>(i));
+    connectionsOf_[k.to.element].push_back(static_cast<int>(i));
+    updateConnectionLine(static_cast<int>(i));
+  }
+}
+
+void DiagramScene::updateConnectionLine(int index) {
+  const model::Component* c = component();
+  ConnectionItem* item = connectionItem(index);
+  if (c == nullptr || item == nullptr || static_cast<size_t>(index) >= c->connections.size())
+    return;
+  const model::Connection& k = c->connections[static_cast<size_t>(index)];
+  item->setLine(connectionLine(k.from, k.to, k.points));
+}
+
+ConnectionItem* DiagramScene::connectionItem(int index) const {
+  if (index < 0 || static_cast<size_t>(index) >= connections_.size()) return nullptr;
+  return connections_[static_cast<size_t>(index)];
+}
+
+void DiagramScene::updateLinesOf(const std::string& id) {
+  auto b = bondsOf_.find(id);
+  if (b != bondsOf_.end())
+    for (int index : b->second)
+      updateBondLine(index);
+  auto s = signalsOf_.find(id);
+  if (s != signalsOf_.end())
+    for (int index : s->second)
+      updateSignalLine(index);
+  auto k = connectionsOf_.find(id);
+  if (k != connectionsOf_.end())
+    for (int index : k->second)
+      updateConnectionLine(index);
 }
 
 void DiagramScene::indexConnections(const model::Component& c) {
@@ -280,16 +335,8 @@ void DiagramScene::applyChange(const edit::Change& change) {
     rebuildConnections();
     return;
   }
-  for (const auto& id : change.ids) {
-    auto b = bondsOf_.find(id);
-    if (b != bondsOf_.end())
-      for (int index : b->second)
-        updateBondLine(index);
-    auto s = signalsOf_.find(id);
-    if (s != signalsOf_.end())
-      for (int index : s->second)
-        updateSignalLine(index);
-  }
+  for (const auto& id : change.ids)
+    updateLinesOf(id);
 }
 
 void DiagramScene::refreshInstancesOf(const std::string& ref) {
@@ -310,14 +357,7 @@ void DiagramScene::refreshInstancesOf(const std::string& ref) {
     for (const auto& p : item->symbol().ports)
       after.push_back(p.name);
     if (before == after) continue;
-    auto b = bondsOf_.find(e.id);
-    if (b != bondsOf_.end())
-      for (int index : b->second)
-        updateBondLine(index);
-    auto s = signalsOf_.find(e.id);
-    if (s != signalsOf_.end())
-      for (int index : s->second)
-        updateSignalLine(index);
+    updateLinesOf(e.id);
   }
 }
 

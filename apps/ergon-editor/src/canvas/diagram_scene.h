@@ -20,6 +20,7 @@ namespace ergon::editor {
 class BondItem;
 class ElementItem;
 class SignalItem;
+class ConnectionItem;
 class Tool;
 
 class DiagramScene : public QGraphicsScene {
@@ -47,6 +48,9 @@ class DiagramScene : public QGraphicsScene {
   SignalItem* signalItem(int index) const;
   int bondItemCount() const { return static_cast<int>(bonds_.size()); }
   int signalItemCount() const { return static_cast<int>(signals_.size()); }
+  /// The item of connection `index` (model::Connection; nullptr when none).
+  ConnectionItem* connectionItem(int index) const;
+  int connectionItemCount() const { return static_cast<int>(connections_.size()); }
   /// The bond or signal item of `link` (nullptr when none).
   QGraphicsItem* linkItem(LinkRef link) const;
   /// Draws `link` through the bend points `bends` instead of the document's (a drag's
@@ -106,6 +110,11 @@ class DiagramScene : public QGraphicsScene {
   void refreshInstancesOf(const std::string& ref);
   void updateBondLine(int index);
   void updateSignalLine(int index);
+  /// Re-creates the items of the component's connections between bundles, and redraws one.
+  void rebuildBundleConnections();
+  void updateConnectionLine(int index);
+  /// Redraws every bond, link and connection attached to element `id`.
+  void updateLinesOf(const std::string& id);
   void applyDecorations();
   std::vector<QPointF> connectionLine(const model::Endpoint& from, const model::Endpoint& to,
                                       const std::vector<model::Point>& bends) const;
@@ -116,8 +125,9 @@ class DiagramScene : public QGraphicsScene {
   std::unordered_map<std::string, ElementItem*> elements_;
   std::vector<BondItem*> bonds_;
   std::vector<SignalItem*> signals_;
-  /// Bonds and signal links attached to each element id (indices).
-  std::unordered_map<std::string, std::vector<int>> bondsOf_, signalsOf_;
+  std::vector<ConnectionItem*> connections_;
+  /// Bonds, signal links and connections attached to each element id (indices).
+  std::unordered_map<std::string, std::vector<int>> bondsOf_, signalsOf_, connectionsOf_;
   InstancePorts instancePorts_;
   std::map<std::string, QStringList> problems_;
   const CausalityTracker* causality_ = nullptr;

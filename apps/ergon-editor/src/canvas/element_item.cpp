@@ -154,6 +154,14 @@ void ElementItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
   for (const auto& p : symbol_.ports) {
     if (!symbol_.portMarkers) continue;
     painter->setPen(QPen(ink, 1.0));
+    // A bundle's port is a dark square (a connection joins it), a bond's a white circle, a
+    // signal's a green one.
+    if (p.role == PortSlot::Role::Bundle) {
+      painter->setBrush(QBrush(ink));
+      painter->drawRect(QRectF(p.pos.x() - kPortRadius, p.pos.y() - kPortRadius, 2 * kPortRadius,
+                               2 * kPortRadius));
+      continue;
+    }
     painter->setBrush(p.role == PortSlot::Role::Power ? QBrush(Qt::white) : QBrush(kSignalColor));
     painter->drawEllipse(p.pos, kPortRadius, kPortRadius);
   }

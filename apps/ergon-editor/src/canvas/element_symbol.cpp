@@ -34,12 +34,18 @@ QString blockDetail(const model::Element& e) {
     return it == e.properties.end() ? QString() : valueText(it->second);
   };
   switch (e.kind) {
-    case ElementKind::Expression: return elided(prop("expr"));
-    case ElementKind::Gain: return elided(QString(QChar(0x00D7)) + " " + prop("k"));
-    case ElementKind::Sum: return prop("signs");
-    case ElementKind::Integrator: return QString(QChar(0x222B));
-    case ElementKind::Table: return e.has("file") ? elided(prop("file")) : QString("data");
-    default: return {};
+    case ElementKind::Expression:
+      return elided(prop("expr"));
+    case ElementKind::Gain:
+      return elided(QString(QChar(0x00D7)) + " " + prop("k"));
+    case ElementKind::Sum:
+      return prop("signs");
+    case ElementKind::Integrator:
+      return QString(QChar(0x222B));
+    case ElementKind::Table:
+      return e.has("file") ? elided(prop("file")) : QString("data");
+    default:
+      return {};
   }
 }
 
@@ -59,15 +65,17 @@ void layoutInstancePorts(ElementSymbol& s, const std::vector<PortSlot>& ports) {
   std::vector<PortSlot> left, right;
   std::vector<PortSlot> power;
   for (const auto& p : ports)
-    if (p.role == PortSlot::Role::Power) power.push_back(p);
+    if (p.role == PortSlot::Role::Power || p.role == PortSlot::Role::Bundle) power.push_back(p);
   size_t half = (power.size() + 1) / 2;
-  for (size_t i = 0; i < power.size(); ++i) (i < half ? left : right).push_back(power[i]);
+  for (size_t i = 0; i < power.size(); ++i)
+    (i < half ? left : right).push_back(power[i]);
   for (const auto& p : ports) {
     if (p.role == PortSlot::Role::SignalIn) left.push_back(p);
     if (p.role == PortSlot::Role::SignalOut) right.push_back(p);
   }
   double pitch = 16.0;
-  double h = std::max(s.body.height(), pitch * static_cast<double>(std::max(left.size(), right.size())) + 12.0);
+  double h = std::max(s.body.height(),
+                      pitch * static_cast<double>(std::max(left.size(), right.size())) + 12.0);
   s.body = QRectF(-s.body.width() / 2, -h / 2, s.body.width(), h);
   auto place = [&](std::vector<PortSlot>& side, double x) {
     double n = static_cast<double>(side.size());
@@ -83,7 +91,8 @@ void layoutInstancePorts(ElementSymbol& s, const std::vector<PortSlot>& ports) {
 // An ipc block's ports: its signal inputs, then the names of its returns.
 std::vector<PortSlot> ipcPorts(const model::Element& e) {
   std::vector<PortSlot> ports;
-  for (const auto& name : e.inputs) ports.push_back({name, PortSlot::Role::SignalIn, QPointF()});
+  for (const auto& name : e.inputs)
+    ports.push_back({name, PortSlot::Role::SignalIn, QPointF()});
   auto returns = e.properties.find("returns");
   if (returns != e.properties.end() && returns->second.is_array())
     for (const auto& name : returns->second)
@@ -110,7 +119,8 @@ ElementSymbol makeElementSymbol(const model::Element& element,
     s.title = QString::fromStdString(element.id);
     auto ref = element.properties.find("ref");
     QString refText = ref == element.properties.end() ? QString() : valueText(ref->second);
-    s.caption = element.label.empty() ? elided(shortRef(refText)) : QString::fromStdString(element.label);
+    s.caption =
+        element.label.empty() ? elided(shortRef(refText)) : QString::fromStdString(element.label);
     double w = std::max(symbolMetrics.horizontalAdvance(s.title) + 3 * kSymbolMargin, 40.0);
     double h = symbolMetrics.height() + 2 * kSymbolMargin;
     s.body = QRectF(-w / 2, -h / 2, w, h);
@@ -139,7 +149,8 @@ ElementSymbol makeElementSymbol(const model::Element& element,
     s.title = kindText;
     s.detail = blockDetail(element);
     double w = std::max(detailMetrics.horizontalAdvance(s.title),
-                        symbolMetrics.horizontalAdvance(s.detail)) + 3 * kSymbolMargin;
+                        symbolMetrics.horizontalAdvance(s.detail)) +
+               3 * kSymbolMargin;
     double h = detailMetrics.height() + (s.detail.isEmpty() ? 0.0 : symbolMetrics.height()) +
                2 * kSymbolMargin;
     w = std::max(w, 30.0);
@@ -149,11 +160,17 @@ ElementSymbol makeElementSymbol(const model::Element& element,
 
   // External ports (inside view): a small outlined tag with the port's id.
   if (kind == ElementKind::PowerPort || kind == ElementKind::SignalInput ||
-      kind == ElementKind::SignalOutput) {
+      kind == ElementKind::SignalOutput || kind == ElementKind::Bundle) {
     s.shape = ElementSymbol::Shape::Port;
     s.title = QString::fromStdString(element.id);
-    s.detail = kind == ElementKind::PowerPort ? QString("port")
-               : kind == ElementKind::SignalInput ? QString("in") : QString("out");
+    auto type = element.properties.find("type");
+    s.detail = kind == ElementKind::PowerPort     ? QString("port")
+               : kind == ElementKind::SignalInput ? QString("in")
+               : kind == ElementKind::Bundle
+                   ? (type != element.properties.end() && type->second.is_string()
+                          ? QString::fromStdString(type->second.get<std::string>())
+                          : QString("bundle"))
+                   : QString("out");
     s.caption = element.label.empty() ? QString() : QString::fromStdString(element.label);
     double w = symbolMetrics.horizontalAdvance(s.title) + 3 * kSymbolMargin;
     double h = symbolMetrics.height() + kSymbolMargin;
@@ -172,7 +189,7 @@ ElementSymbol makeElementSymbol(const model::Element& element,
     s.title = kindText + ":" + QString::fromStdString(element.id);
   }
   s.caption = model::isJunction(kind) && element.label.empty() ? QString::fromStdString(element.id)
-                                                                : QString();
+                                                               : QString();
   s.captionAtCorner = true;
   double w = symbolMetrics.horizontalAdvance(s.title) + 2 * kSymbolMargin;
   double h = symbolMetrics.ascent() + 2 * kSymbolMargin;

@@ -15,7 +15,7 @@ namespace ergon::editor {
 
 /// One port of an element as drawn, in the element's own coordinates (before rotation).
 struct PortSlot {
-  enum class Role { Power, SignalIn, SignalOut };
+  enum class Role { Power, SignalIn, SignalOut, Bundle };  ///< Bundle: joined by a connection
   std::string name;
   Role role = Role::Power;
   QPointF pos;
@@ -29,13 +29,13 @@ struct ElementSymbol {
     Port,      ///< an external port of the component (inside view)
   };
   Shape shape = Shape::Text;
-  QString title;              ///< symbol text, block kind, instance or port id
-  QString detail;             ///< block expression ("" when none)
-  QString caption;            ///< id, label or ref written under the symbol (or beside it)
+  QString title;                 ///< symbol text, block kind, instance or port id
+  QString detail;                ///< block expression ("" when none)
+  QString caption;               ///< id, label or ref written under the symbol (or beside it)
   bool captionAtCorner = false;  ///< written small at the lower right (junction ids)
-  QRectF body;                ///< outline, centred on the element's position
-  std::vector<PortSlot> ports;  ///< ports drawn at fixed places (two-ports, instances, ipc)
-  bool portMarkers = false;   ///< the ports are drawn, with their names (instances, ipc)
+  QRectF body;                   ///< outline, centred on the element's position
+  std::vector<PortSlot> ports;   ///< ports drawn at fixed places (two-ports, instances, ipc)
+  bool portMarkers = false;      ///< the ports are drawn, with their names (instances, ipc)
 };
 
 /// The symbol of `element`. For an instance, `instancePorts` are the ports of the referenced

@@ -9,7 +9,8 @@ namespace ergon::editor {
 using model::ElementKind;
 
 std::vector<std::string> canvasLibraryDirs(const std::string& file) {
-  std::vector<std::string> dirs = model::ComponentLibrary().libraryDirsFor(file.empty() ? "." : file);
+  std::vector<std::string> dirs =
+      model::ComponentLibrary().libraryDirsFor(file.empty() ? "." : file);
 #ifdef ERGON_SOURCE_MODELS_DIR
   if (dirs.empty()) dirs.push_back(std::string(ERGON_SOURCE_MODELS_DIR) + "/library");
 #endif
@@ -34,7 +35,9 @@ const std::vector<PortSlot>& InstancePorts::portsOf(const edit::Session& session
   scopes.push_back(&session.document());
   for (const model::Component* scope : scopes) {
     try {
-      target = library.resolve(ref, *scope, session.file().empty() ? "./unsaved.bgm" : session.file()).component;
+      target =
+          library.resolve(ref, *scope, session.file().empty() ? "./unsaved.bgm" : session.file())
+              .component;
       break;
     } catch (const Error&) {
     }
@@ -46,11 +49,14 @@ const std::vector<PortSlot>& InstancePorts::portsOf(const edit::Session& session
     if (e.kind == ElementKind::PowerPort) ports.push_back({e.id, PortSlot::Role::Power, {}});
     if (e.kind == ElementKind::SignalInput) ports.push_back({e.id, PortSlot::Role::SignalIn, {}});
     if (e.kind == ElementKind::SignalOutput) ports.push_back({e.id, PortSlot::Role::SignalOut, {}});
+    if (e.kind == ElementKind::Bundle) ports.push_back({e.id, PortSlot::Role::Bundle, {}});
   }
   return ports;
 }
 
-void InstancePorts::clear() { cache_.clear(); }
+void InstancePorts::clear() {
+  cache_.clear();
+}
 
 void addConnectedPorts(const model::Component& component, const std::string& id,
                        std::vector<PortSlot>& ports) {
@@ -67,6 +73,10 @@ void addConnectedPorts(const model::Component& component, const std::string& id,
   for (const auto& s : component.signals) {
     add(s.from, PortSlot::Role::SignalOut);
     add(s.to, PortSlot::Role::SignalIn);
+  }
+  for (const auto& k : component.connections) {
+    add(k.from, PortSlot::Role::Bundle);
+    add(k.to, PortSlot::Role::Bundle);
   }
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// The ports a component instance shows: the PowerPort, SignalInput and SignalOutput elements
-// of the component its "ref" names, resolved through the document's definitions or the
+// The ports a component instance shows: the PowerPort, SignalInput, SignalOutput and Bundle
+// elements of the component its "ref" names, resolved through the document's definitions or the
 // component library, cached by ref until the document's definitions change.
 
 #include <map>

@@ -17,7 +17,10 @@ struct Selection {
   std::vector<std::string> elements;  ///< element ids
   std::vector<int> bonds;             ///< indices into Component::bonds
   std::vector<int> signals;           ///< indices into Component::signals
-  bool empty() const { return elements.empty() && bonds.empty() && signals.empty(); }
+  std::vector<int> connections;       ///< indices into Component::connections
+  bool empty() const {
+    return elements.empty() && bonds.empty() && signals.empty() && connections.empty();
+  }
 };
 
 // Elements -------------------------------------------------------------------------------

@@ -51,15 +51,17 @@ std::string excerpt(std::string_view text, int position = -1);
 ///   sum    := prod (('+'|'-') prod)*   prod := unary (('*'|'/') unary)*
 ///   unary  := ('-'|'+'|'!') unary | power
 ///   power  := atom ('^' unary)?        (right-associative; -2^2 = -4, 2^-1 = 0.5)
-///   atom   := number | name ('[' integer ']')? | name '(' args ')' | '(' expr ')'
+///   atom   := number | name ('[' integer (',' integer)? ']')? | name '(' args ')' | '(' expr ')'
 ///   name   := [A-Za-z_][A-Za-z0-9_]* ('.' [A-Za-z_][A-Za-z0-9_]*)*
 /// Functions: sin cos tan asin acos atan exp log sqrt abs sign (one argument),
 /// atan2 min max (two), if (three), and the functions of time step(t0) = (t >= t0),
 /// pulse(t0, T) = (t >= t0 && t < t0 + T) and ramp(t0) = max(t - t0, 0), returned in those
-/// forms (with a Time leaf for t). Names are returned as Symbol nodes, including
-/// pi, e and t: resolving them is the caller's job (see resolve.h).
-/// Throws ParseError with the position of the offending character, also for text nested
-/// deeper than kMaxExpressionNesting or making a tree deeper than kMaxExpressionDepth.
+/// forms (with a Time leaf for t), and the matrix functions transpose(M), skew(v), cross(a, b),
+/// dot(a, b), norm(v) and identity(n) as Op::Call nodes named after the function (see expandMatrix
+/// in matrix_expression.h, which every caller of parse() uses). Names are returned as Symbol nodes,
+/// including pi, e and t: resolving them is the caller's job (see resolve.h). Throws ParseError
+/// with the position of the offending character, also for text nested deeper than
+/// kMaxExpressionNesting or making a tree deeper than kMaxExpressionDepth.
 ExprPtr parse(std::string_view text);
 
 }  // namespace ergon::expr

@@ -127,6 +127,9 @@ bool containsNode(const ExprPtr& e, Pred&& pred) {
   return containsNode(*e, pred);
 }
 
+/// A Symbol as written: name, name[i] or name[i, j].
+std::string symbolText(const Node& symbol);
+
 /// Number of nodes (a measure of size used to limit substitution).
 int nodeCount(const ExprPtr& e);
 

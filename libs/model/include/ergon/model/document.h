@@ -73,6 +73,16 @@ struct SignalLink {
   std::vector<Point> points;
 };
 
+/// A connection between two bundle ports (bundle.h): it joins every member of one with the
+/// member of the same name of the other (bonds pointing from the "out" side to the "in" side,
+/// signals from the side that gives them to the side that takes them). Ends are
+/// "instance.bundle" or, for the component's own bundles, "bundle".
+struct Connection {
+  Endpoint from;
+  Endpoint to;
+  std::vector<Point> points;  ///< bend points between the two ends
+};
+
 /// A named result of a run: an expression of the component's variables (dotted names such
 /// as "spring.q" or "link2.body.Irot.p[1]") and parameters.
 struct Output {
@@ -124,6 +134,7 @@ struct Component {
   std::vector<Element> elements;
   std::vector<Bond> bonds;
   std::vector<SignalLink> signals;
+  std::vector<Connection> connections;
   std::vector<Output> outputs;
   std::vector<EventAction> events;  ///< the top component's only
   std::vector<PlotSpec> plots;
