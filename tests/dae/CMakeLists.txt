@@ -9,4 +9,5 @@ ergon_add_test(dae_tests
     compiled_dae_test.cpp
     simulation_test.cpp
     definitions_test.cpp
+    element_laws_test.cpp
   DEPS Ergon::sim Eigen3::Eigen)

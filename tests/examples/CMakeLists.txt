@@ -7,6 +7,7 @@ ergon_add_test(examples_tests
     dc_motor_test.cpp
     two_tanks_test.cpp
     pendulum_test.cpp
+    cartesian_pendulum_test.cpp
     rigid_inertias_test.cpp
     algebraic_loop_test.cpp
     hierarchical_chain_test.cpp

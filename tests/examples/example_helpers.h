@@ -24,7 +24,6 @@ using test::maxAbsError;
 using test::modelPath;
 using ExampleRun = test::ModelRun;
 
-
 /// Builds `relative` (under models/) and runs it with the model's run settings, optionally
 /// with parameter overrides and changes to the request (a longer t_end, every variable).
 inline ExampleRun runExample(const std::string& relative,
@@ -55,12 +54,12 @@ inline void expectIndex(const dae::BuiltModel& model, int full, int reduced) {
   EXPECT_EQ(model.reducedStructure.index, reduced);
 }
 
-
-
 /// Running trapezoidal integral of samples g(t_i): result[i] = int_{t_0}^{t_i} g dt.
-inline std::vector<double> cumulativeTrapezoid(const std::vector<double>& t, const std::vector<double>& g) {
+inline std::vector<double> cumulativeTrapezoid(const std::vector<double>& t,
+                                               const std::vector<double>& g) {
   std::vector<double> out(t.size(), 0.0);
-  for (size_t i = 1; i < t.size(); ++i) out[i] = out[i - 1] + 0.5 * (t[i] - t[i - 1]) * (g[i] + g[i - 1]);
+  for (size_t i = 1; i < t.size(); ++i)
+    out[i] = out[i - 1] + 0.5 * (t[i] - t[i - 1]) * (g[i] + g[i - 1]);
   return out;
 }
 
@@ -73,16 +72,54 @@ inline double trapezoidErrorBound(const std::vector<double>& t, const std::vecto
   if (n < 3) return 0.0;
   const double h = t[1] - t[0];
   std::vector<double> d2(n, 0.0);
-  for (size_t i = 1; i + 1 < n; ++i) d2[i] = std::abs(g[i + 1] - 2.0 * g[i] + g[i - 1]) / (h * h);
+  for (size_t i = 1; i + 1 < n; ++i)
+    d2[i] = std::abs(g[i + 1] - 2.0 * g[i] + g[i - 1]) / (h * h);
   d2[0] = d2[1];
   d2[n - 1] = d2[n - 2];
   double sum = 0.0;
-  for (size_t i = 0; i + 1 < n; ++i) sum += h * h * h / 12.0 * std::max(d2[i], d2[i + 1]);
+  for (size_t i = 0; i + 1 < n; ++i)
+    sum += h * h * h / 12.0 * std::max(d2[i], d2[i + 1]);
   return sum;
 }
 
 using test::expectErrorBelow;
 using test::reportError;
+
+/// Complete elliptic integral of the first kind K(k) by the arithmetic-geometric mean: the
+/// exact period of a pendulum released at rest from theta0 is 4 sqrt(L/g) K(sin(theta0/2)).
+inline double ellipticK(double k) {
+  double a = 1.0, b = std::sqrt(1.0 - k * k);
+  for (int i = 0; i < 50 && std::abs(a - b) > 1e-16 * a; ++i) {
+    const double an = 0.5 * (a + b);
+    b = std::sqrt(a * b);
+    a = an;
+  }
+  return M_PI / (2.0 * a);
+}
+
+/// The times where the sampled x(t) crosses zero downwards, located by cubic Hermite
+/// interpolation of (x, v = x') between samples (interpolation error O(h^4)) and bisection.
+inline std::vector<double> downwardCrossings(const std::vector<double>& t,
+                                             const std::vector<double>& x,
+                                             const std::vector<double>& v) {
+  std::vector<double> crossings;
+  for (size_t i = 0; i + 1 < t.size(); ++i) {
+    if (!(x[i] > 0.0 && x[i + 1] <= 0.0)) continue;
+    const double h = t[i + 1] - t[i];
+    auto hermite = [&](double s) {  // s in [0, 1]
+      const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s;
+      const double h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
+      return h00 * x[i] + h10 * h * v[i] + h01 * x[i + 1] + h11 * h * v[i + 1];
+    };
+    double lo = 0.0, hi = 1.0;  // bisection: hermite(lo) > 0 >= hermite(hi)
+    for (int k = 0; k < 60; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (hermite(mid) > 0.0 ? lo : hi) = mid;
+    }
+    crossings.push_back(t[i] + 0.5 * (lo + hi) * h);
+  }
+  return crossings;
+}
 
 /// Classical fixed-step RK4 for x' = f(t, x), sampled at every `sampleStep` (with `substeps`
 /// RK4 steps between samples) from 0 to tEnd; an independent reference for linear ODEs
@@ -96,7 +133,8 @@ std::vector<std::array<double, N>> rk4(
   const double h = sampleStep / substeps;
   auto axpy = [](const std::array<double, N>& a, double s, const std::array<double, N>& b) {
     std::array<double, N> r{};
-    for (size_t i = 0; i < N; ++i) r[i] = a[i] + s * b[i];
+    for (size_t i = 0; i < N; ++i)
+      r[i] = a[i] + s * b[i];
     return r;
   };
   for (long k = 0; k < n; ++k) {
@@ -106,7 +144,8 @@ std::vector<std::array<double, N>> rk4(
       const auto k2 = f(t + h / 2, axpy(x, h / 2, k1));
       const auto k3 = f(t + h / 2, axpy(x, h / 2, k2));
       const auto k4 = f(t + h, axpy(x, h, k3));
-      for (size_t i = 0; i < N; ++i) x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+      for (size_t i = 0; i < N; ++i)
+        x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
     }
     samples.push_back(x);
   }

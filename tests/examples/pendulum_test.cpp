@@ -11,17 +11,6 @@ namespace {
 // Parameters of the model file [SI units].
 constexpr double kM = 1.0, kL = 1.0, kG = 9.81, kTheta0 = 1.0;
 
-// Complete elliptic integral of the first kind K(k) by the arithmetic-geometric mean.
-double ellipticK(double k) {
-  double a = 1.0, b = std::sqrt(1.0 - k * k);
-  for (int i = 0; i < 50 && std::abs(a - b) > 1e-16 * a; ++i) {
-    const double an = 0.5 * (a + b);
-    b = std::sqrt(a * b);
-    a = an;
-  }
-  return M_PI / (2.0 * a);
-}
-
 TEST(Pendulum, EquationCounts) {
   const auto model = dae::buildModel(modelPath("examples/pendulum.bgm"));
   // Before reduction: 3 bonds (inertia, gravity C, damper on one 1-junction) -> 6 port
@@ -48,32 +37,19 @@ TEST(Pendulum, UndampedEnergyAndPeriod) {
   const double e0 = kM * kG * kL * (1.0 - std::cos(kTheta0));
   EXPECT_NEAR(energy.front(), e0, 1e-12);
   double drift = 0.0;
-  for (double e : energy) drift = std::max(drift, std::abs(e - e0) / e0);
+  for (double e : energy)
+    drift = std::max(drift, std::abs(e - e0) / e0);
   // Bound: relative 100*rtol. BDF does not conserve energy exactly; its drift is the
   // accumulated local error, controlled to rtol per step.
   const double boundE = 100.0 * run.rtol();
   expectErrorBelow("pendulum relative energy drift", drift, boundE);
 
-  // Period from the downward zero crossings of the angle, located by cubic Hermite
-  // interpolation of (theta, omega) between samples (interpolation error O(h^4), ~1e-10 s).
-  std::vector<double> crossings;
-  for (size_t i = 0; i + 1 < t.size(); ++i) {
-    if (!(theta[i] > 0.0 && theta[i + 1] <= 0.0)) continue;
-    const double h = t[i + 1] - t[i];
-    auto hermite = [&](double s) {  // s in [0, 1]
-      const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s;
-      const double h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
-      return h00 * theta[i] + h10 * h * omega[i] + h01 * theta[i + 1] + h11 * h * omega[i + 1];
-    };
-    double lo = 0.0, hi = 1.0;  // bisection: hermite(lo) > 0 >= hermite(hi)
-    for (int k = 0; k < 60; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      (hermite(mid) > 0.0 ? lo : hi) = mid;
-    }
-    crossings.push_back(t[i] + 0.5 * (lo + hi) * h);
-  }
+  // Period from the downward zero crossings of the angle (cubic Hermite of (theta, omega)
+  // between samples, ~1e-10 s).
+  const std::vector<double> crossings = downwardCrossings(t, theta, omega);
   ASSERT_GE(crossings.size(), 5u);
-  const double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  const double period =
+      (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
   const double exact = 4.0 * std::sqrt(kL / kG) * ellipticK(std::sin(kTheta0 / 2.0));
   // The first crossing is a quarter period after the release.
   const double quarterError = std::abs(crossings.front() - exact / 4.0) / exact;
@@ -94,7 +70,8 @@ TEST(Pendulum, DampedEnergyBalance) {
   const auto omega = run.column("angular_velocity");
   const auto energy = run.column("energy");
   std::vector<double> power(t.size());
-  for (size_t i = 0; i < t.size(); ++i) power[i] = b * omega[i] * omega[i];
+  for (size_t i = 0; i < t.size(); ++i)
+    power[i] = b * omega[i] * omega[i];
   const auto dissipated = cumulativeTrapezoid(t, power);
   double worst = 0.0;
   for (size_t i = 0; i < t.size(); ++i) {

@@ -13,13 +13,17 @@ namespace ergon::model {
 namespace {
 
 // Every kind, in declaration order.
-const std::vector<ElementKind> kAllKinds = {
-    ElementKind::Se, ElementKind::Sf, ElementKind::C, ElementKind::I, ElementKind::R,
-    ElementKind::TF, ElementKind::GY, ElementKind::MTF, ElementKind::MGY,
-    ElementKind::ZeroJunction, ElementKind::OneJunction, ElementKind::PowerPort,
-    ElementKind::SignalInput, ElementKind::SignalOutput, ElementKind::Expression,
-    ElementKind::Gain, ElementKind::Sum, ElementKind::Integrator, ElementKind::Table,
-    ElementKind::Ipc, ElementKind::Component};
+const std::vector<ElementKind> kAllKinds = {ElementKind::Se,          ElementKind::Sf,
+                                            ElementKind::C,           ElementKind::I,
+                                            ElementKind::R,           ElementKind::TF,
+                                            ElementKind::GY,          ElementKind::MTF,
+                                            ElementKind::MGY,         ElementKind::ZeroJunction,
+                                            ElementKind::OneJunction, ElementKind::PowerPort,
+                                            ElementKind::SignalInput, ElementKind::SignalOutput,
+                                            ElementKind::Expression,  ElementKind::Gain,
+                                            ElementKind::Sum,         ElementKind::Integrator,
+                                            ElementKind::Table,       ElementKind::Ipc,
+                                            ElementKind::Component};
 
 // The file names of the kinds are the documented ones.
 TEST(ElementKind, NamesAreTheFileFormatNames) {
@@ -77,7 +81,8 @@ TEST(ElementKind, ClassificationIsAPartition) {
 
 // One-ports have "p", two-ports "p1" and "p2", junctions, ports and blocks none.
 TEST(ElementKind, PowerPortNames) {
-  for (ElementKind k : {ElementKind::Se, ElementKind::Sf, ElementKind::C, ElementKind::I, ElementKind::R})
+  for (ElementKind k :
+       {ElementKind::Se, ElementKind::Sf, ElementKind::C, ElementKind::I, ElementKind::R})
     EXPECT_EQ(powerPortNames(k), std::vector<std::string>{"p"}) << kindName(k);
   for (ElementKind k : {ElementKind::TF, ElementKind::GY, ElementKind::MTF, ElementKind::MGY})
     EXPECT_EQ(powerPortNames(k), (std::vector<std::string>{"p1", "p2"})) << kindName(k);
@@ -93,7 +98,7 @@ TEST(ElementKind, PropertyKeysPerKind) {
   using V = std::vector<std::string>;
   EXPECT_EQ(propertyKeys(ElementKind::Se), V{"e"});
   EXPECT_EQ(propertyKeys(ElementKind::Sf), V{"f"});
-  EXPECT_EQ(propertyKeys(ElementKind::C), (V{"C", "e", "q0"}));
+  EXPECT_EQ(propertyKeys(ElementKind::C), (V{"C", "e", "q0", "q"}));
   EXPECT_EQ(propertyKeys(ElementKind::I), (V{"I", "f", "p0"}));
   EXPECT_EQ(propertyKeys(ElementKind::R), (V{"R", "e", "f"}));
   EXPECT_EQ(propertyKeys(ElementKind::TF), V{"m"});
@@ -115,9 +120,11 @@ TEST(ElementKind, PropertyKeysPerKind) {
 TEST(ElementKind, LoaderAcceptsEveryPropertyKeyOfEveryKind) {
   for (ElementKind k : kAllKinds) {
     std::string props;
-    for (const auto& key : propertyKeys(k)) props += ", \"" + key + "\": \"1\"";
-    const std::string text = R"({"format": "ergon-bgm", "version": 1, "elements": [{"id": "x", "kind": ")" +
-                             kindName(k) + "\"" + props + "}]}";
+    for (const auto& key : propertyKeys(k))
+      props += ", \"" + key + "\": \"1\"";
+    const std::string text =
+        R"({"format": "ergon-bgm", "version": 1, "elements": [{"id": "x", "kind": ")" +
+        kindName(k) + "\"" + props + "}]}";
     Component c = parseComponent(text, "kinds.bgm");
     ASSERT_EQ(c.elements.size(), 1u) << kindName(k);
     EXPECT_EQ(c.elements[0].kind, k);

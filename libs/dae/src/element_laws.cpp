@@ -118,9 +118,36 @@ void sourceLaw(ElementLawContext& c) {
   }
 }
 
+// Rigid storage (a position-level constraint): a C whose displacement "q" is an expression of
+// its signal inputs, with compliance 0 (or none given). Per component k: q_k(inputs) = 0. The
+// bond's effort (the constraint force, [N] for a length) is an unknown that the index
+// reduction determines; its flow is whatever the bonded network gives (for a workless
+// constraint the moduli that bring the flows to it are the gradient of q). No state.
+void rigidStorageLaw(ElementLawContext& c) {
+  const Element& e = c.element();
+  if (e.has("C")) {
+    ExprMatrix K = c.matrix("C", {}, false);
+    for (const auto& k : K.data)
+      if (!ex::isConstant(k, 0.0))
+        c.fail("a C with a displacement \"q\" is rigid: its \"C\" must be 0 or left out");
+  }
+  if (e.has("e"))
+    c.fail("a rigid C (with \"q\") has no relation \"e\": its effort is the constraint force");
+  if (e.has("q0")) c.fail("a rigid C (with \"q\") has no state: \"q0\" does not apply");
+  if (e.inputs.empty()) c.fail("a rigid C needs signal \"inputs\" for its displacement \"q\"");
+  const int dim = c.bondDim(0);
+  auto q = vectorProperty(c, "q", {}, dim);
+  for (int k = 0; k < dim; ++k)
+    c.equation(q[static_cast<size_t>(k)], kRigidConstraint);
+}
+
 // Storages: C q' = f, e = e(q) (or e = q/C, C e = q); I p' = e, f = f(p) (or f = p/I, I f = p).
 void storageLaw(ElementLawContext& c) {
   const Element& e = c.element();
+  if (isRigidStorage(e)) {
+    rigidStorageLaw(c);
+    return;
+  }
   const int dim = e.dim;
   const bool isC = e.kind == ElementKind::C;
   std::vector<ex::ExprPtr> x, across;
@@ -267,6 +294,10 @@ void tableLaw(ElementLawContext& c) {
 }
 
 }  // namespace
+
+bool isRigidStorage(const Element& e) {
+  return e.kind == ElementKind::C && e.has("q");
+}
 
 // The table: one law per kind.
 ElementLaw elementLaw(ElementKind kind) {

@@ -65,6 +65,13 @@ class ElementLawContext {
   [[noreturn]] virtual void fail(const std::string& message) = 0;
 };
 
+/// The description of a rigid C's constraint equation (listings, and how the build finds them).
+inline constexpr const char* kRigidConstraint = "rigid C: constraint q(inputs) = 0";
+
+/// Whether `e` is a rigid C (a position-level constraint): a C with a displacement "q" given
+/// as an expression of its signal inputs. It has no state of its own.
+bool isRigidStorage(const model::Element& e);
+
 /// Writes the equations of one element.
 using ElementLaw = void (*)(ElementLawContext& context);
 

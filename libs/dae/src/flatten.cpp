@@ -704,6 +704,7 @@ class Flattener {
         }
         case ElementKind::C:
         case ElementKind::I: {
+          if (detail::isRigidStorage(e)) break;  // a position-level constraint: no state
           const char* state = e.kind == ElementKind::C ? "q" : "p";
           const char* key0 = e.kind == ElementKind::C ? "q0" : "p0";
           std::vector<double> start(static_cast<size_t>(e.dim), 0.0);

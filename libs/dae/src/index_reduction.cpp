@@ -24,9 +24,15 @@ namespace {
 /// Variable(j * kOrders + m).
 constexpr int kOrders = 16;
 
-int encode(int unknown, int order) { return unknown * kOrders + order; }
-int unknownOf(int code) { return code / kOrders; }
-int orderOf(int code) { return code % kOrders; }
+int encode(int unknown, int order) {
+  return unknown * kOrders + order;
+}
+int unknownOf(int code) {
+  return code / kOrders;
+}
+int orderOf(int code) {
+  return code % kOrders;
+}
 
 // Rewrites Variable j / Derivative j of the input into encoded order-0 / order-1 leaves.
 ex::ExprPtr toEncoded(const ex::ExprPtr& e) {
@@ -41,7 +47,8 @@ ex::ExprPtr toEncoded(const ex::ExprPtr& e) {
 ex::ExprPtr timeDerivative(const ex::ExprPtr& e) {
   return ex::differentiate(e, [](const ex::Node& leaf) -> ex::ExprPtr {
     if (leaf.op == ex::Op::Variable) {
-      if (orderOf(leaf.index) + 1 >= kOrders) throw InputError("index reduction needs derivatives of order 16 or more");
+      if (orderOf(leaf.index) + 1 >= kOrders)
+        throw InputError("index reduction needs derivatives of order 16 or more");
       return ex::variable(leaf.index + 1);
     }
     if (leaf.op == ex::Op::Time) return ex::constant(1.0);
@@ -83,12 +90,15 @@ IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& str
 
   // 1. The equations and their time derivatives F_i^(k), k = 0..nu_i.
   std::vector<int> nu(static_cast<size_t>(m), 0);
-  for (const auto& [eq, times] : structure.differentiatedEquations) nu[static_cast<size_t>(eq)] = times;
+  for (const auto& [eq, times] : structure.differentiatedEquations)
+    nu[static_cast<size_t>(eq)] = times;
   std::vector<std::vector<ex::ExprPtr>> derivatives(static_cast<size_t>(m));
   for (int i = 0; i < m; ++i) {
-    derivatives[static_cast<size_t>(i)].push_back(toEncoded(sys.equations[static_cast<size_t>(i)].residual));
+    derivatives[static_cast<size_t>(i)].push_back(
+        toEncoded(sys.equations[static_cast<size_t>(i)].residual));
     for (int k = 1; k <= nu[static_cast<size_t>(i)]; ++k)
-      derivatives[static_cast<size_t>(i)].push_back(timeDerivative(derivatives[static_cast<size_t>(i)].back()));
+      derivatives[static_cast<size_t>(i)].push_back(
+          timeDerivative(derivatives[static_cast<size_t>(i)].back()));
   }
 
   // 2. Highest order of each unknown in the differentiated system.
@@ -104,22 +114,26 @@ IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& str
   // Numeric point for the selection: start values, derivatives 0; a seeded random point
   // when the start point happens to be degenerate.
   std::vector<double> point(static_cast<size_t>(n * kOrders), 0.0);
-  for (int j = 0; j < n; ++j) point[static_cast<size_t>(encode(j, 0))] = sys.unknowns[static_cast<size_t>(j)].start;
+  for (int j = 0; j < n; ++j)
+    point[static_cast<size_t>(encode(j, 0))] = sys.unknowns[static_cast<size_t>(j)].start;
   std::mt19937 random(12345);
 
   // 3. Dummy derivatives, level by level (Mattsson-Soederlind).
   std::set<int> dummies;  // encoded
   int maxNu = 0;
-  for (int v : nu) maxNu = std::max(maxNu, v);
+  for (int v : nu)
+    maxNu = std::max(maxNu, v);
   std::set<int> candidates;  // encoded x_j^(m)
   for (int j = 0; j < n; ++j)
-    if (highest[static_cast<size_t>(j)] >= 1) candidates.insert(encode(j, highest[static_cast<size_t>(j)]));
+    if (highest[static_cast<size_t>(j)] >= 1)
+      candidates.insert(encode(j, highest[static_cast<size_t>(j)]));
   for (int s = 0; s < maxNu; ++s) {
     std::vector<ex::ExprPtr> level;
     std::vector<int> levelSource;
     for (int i = 0; i < m; ++i)
       if (nu[static_cast<size_t>(i)] - s >= 1) {
-        level.push_back(derivatives[static_cast<size_t>(i)][static_cast<size_t>(nu[static_cast<size_t>(i)] - s)]);
+        level.push_back(derivatives[static_cast<size_t>(i)]
+                                   [static_cast<size_t>(nu[static_cast<size_t>(i)] - s)]);
         levelSource.push_back(i);
       }
     if (level.empty()) break;
@@ -146,42 +160,71 @@ IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& str
     std::vector<std::vector<ex::ExprPtr>> partials(order.size());
     for (size_t c = 0; c < order.size(); ++c)
       for (size_t r = 0; r < level.size(); ++r)
-        partials[c].push_back(holds[r].count(order[c]) ? ex::partial(level[r], order[c], false) : nullptr);
+        partials[c].push_back(holds[r].count(order[c]) ? ex::partial(level[r], order[c], false)
+                                                       : nullptr);
 
-    // Greedy selection of columns that raise the numeric rank (Gram-Schmidt against the
-    // columns chosen so far), at a second point if the first is degenerate.
+    // Selection of columns that raise the numeric rank: Gram-Schmidt with column pivoting
+    // within each preference tier (of the candidates of the best tier left, the one farthest,
+    // relative to its own length, from the span of those chosen so far), so that the choice
+    // is the best-conditioned one at the start point and does not depend on the order the
+    // elements are written in (a pendulum in Cartesian coordinates keeps as its state the
+    // coordinate whose constraint gradient is small). At a second point if the first is
+    // degenerate.
     std::vector<int> selected;
     const Eigen::Index rows = static_cast<Eigen::Index>(level.size());
-    for (int attempt = 0; attempt < 2 && static_cast<int>(selected.size()) < static_cast<int>(level.size()); ++attempt) {
+    for (int attempt = 0;
+         attempt < 2 && static_cast<int>(selected.size()) < static_cast<int>(level.size());
+         ++attempt) {
       selected.clear();
       if (attempt == 1)
-        for (auto& v : point) v = std::uniform_real_distribution<double>(0.3, 1.7)(random);
+        for (auto& v : point)
+          v = std::uniform_real_distribution<double>(0.3, 1.7)(random);
       ex::EvalContext ctx;
       ctx.t = 0.0;
       ctx.y = point.data();
       ctx.tables = &sys.tables;
-      std::vector<Eigen::VectorXd> basis;  // orthonormal
-      for (size_t c = 0; c < order.size() && selected.size() < level.size(); ++c) {
-        Eigen::VectorXd col = Eigen::VectorXd::Zero(rows);
+      // Each candidate's column, its length and what is left of it off the chosen span.
+      std::vector<Eigen::VectorXd> rest(order.size());
+      std::vector<double> length(order.size(), 0.0);
+      std::vector<bool> open(order.size(), false);
+      for (size_t c = 0; c < order.size(); ++c) {
+        rest[c] = Eigen::VectorXd::Zero(rows);
         for (size_t r = 0; r < level.size(); ++r)
-          if (partials[c][r]) col[static_cast<Eigen::Index>(r)] = ex::evaluate(partials[c][r], ctx);
-        double norm = col.norm();
-        if (!(norm > 0.0) || !std::isfinite(norm)) continue;
-        // Twice-applied Gram-Schmidt for stability; accept when enough remains.
-        Eigen::VectorXd rest = col;
-        for (int pass = 0; pass < 2; ++pass)
-          for (const auto& b : basis) rest -= b.dot(rest) * b;
-        double left = rest.norm();
-        if (left <= 1e-10 * norm) continue;
-        basis.push_back(rest / left);
-        selected.push_back(order[c]);
+          if (partials[c][r])
+            rest[c][static_cast<Eigen::Index>(r)] = ex::evaluate(partials[c][r], ctx);
+        length[c] = rest[c].norm();
+        open[c] = length[c] > 0.0 && std::isfinite(length[c]);
       }
+      for (int tier = 0; tier <= 2; ++tier)
+        while (selected.size() < level.size()) {
+          size_t best = order.size();
+          double bestLeft = 1e-10;  // accepted only when more than this fraction remains
+          for (size_t c = 0; c < order.size(); ++c) {
+            if (!open[c] || rank(order[c]) != tier) continue;
+            const double left = rest[c].norm() / length[c];
+            if (left > bestLeft) {
+              bestLeft = left;
+              best = c;
+            }
+          }
+          if (best == order.size()) break;
+          open[best] = false;
+          selected.push_back(order[best]);
+          // The others lose their part along the new direction (twice, for stability).
+          const Eigen::VectorXd direction = rest[best] / rest[best].norm();
+          for (size_t c = 0; c < order.size(); ++c)
+            if (open[c])
+              for (int pass = 0; pass < 2; ++pass)
+                rest[c] -= direction.dot(rest[c]) * direction;
+        }
     }
     if (selected.size() < level.size()) {
       std::set<std::string> elements;
-      for (int i : levelSource) elements.insert(sys.equations[static_cast<size_t>(i)].element);
+      for (int i : levelSource)
+        elements.insert(sys.equations[static_cast<size_t>(i)].element);
       std::string list;
-      for (const auto& e : elements) list += (list.empty() ? "" : ", ") + e;
+      for (const auto& e : elements)
+        list += (list.empty() ? "" : ", ") + e;
       throw InputError("index reduction failed: the differentiated constraints of " + list +
                        " are dependent (the model is singular or over-constrained)");
     }
@@ -214,7 +257,8 @@ IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& str
     const Unknown& u = sys.unknowns[static_cast<size_t>(j)];
     int c = highest[static_cast<size_t>(j)];
     int dummyCount = 0;
-    for (int k = 0; k <= c; ++k) dummyCount += dummies.count(encode(j, k)) ? 1 : 0;
+    for (int k = 0; k <= c; ++k)
+      dummyCount += dummies.count(encode(j, k)) ? 1 : 0;
     int r = c - dummyCount;
     int previousState = -1;
     for (int k = 0; k <= c; ++k) {
@@ -236,8 +280,9 @@ IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& str
     if (c >= 1 && r == 0 && u.fixedStart) out.statesMadeAlgebraic.push_back(u.name);
   }
   std::sort(out.statesMadeAlgebraic.begin(), out.statesMadeAlgebraic.end());
-  out.statesMadeAlgebraic.erase(std::unique(out.statesMadeAlgebraic.begin(), out.statesMadeAlgebraic.end()),
-                                out.statesMadeAlgebraic.end());
+  out.statesMadeAlgebraic.erase(
+      std::unique(out.statesMadeAlgebraic.begin(), out.statesMadeAlgebraic.end()),
+      out.statesMadeAlgebraic.end());
 
   // 5. Equations over the new unknowns.
   auto decode = [&](const ex::ExprPtr& e) {
@@ -253,13 +298,16 @@ IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& str
     for (size_t k = 0; k < derivatives[static_cast<size_t>(i)].size(); ++k) {
       Equation d = eq;
       d.residual = decode(derivatives[static_cast<size_t>(i)][k]);
-      if (k > 0) d.what = eq.what + (k == 1 ? ", differentiated" : ", differentiated " + std::to_string(k) + " times");
+      if (k > 0)
+        d.what = eq.what +
+                 (k == 1 ? ", differentiated" : ", differentiated " + std::to_string(k) + " times");
       out.system.equations.push_back(std::move(d));
     }
   }
   for (const auto& [a, b] : chains)
     out.system.equations.push_back({ex::sub(ex::derivative(a), ex::variable(b)),
-                                    out.system.unknowns[static_cast<size_t>(a)].element, "state chain"});
+                                    out.system.unknowns[static_cast<size_t>(a)].element,
+                                    "state chain"});
 
   // The differentiated equations in terms of the states' own right-hand sides: a derivative
   // x' of a state that an undifferentiated equation or a chain defines explicitly (x' = f(t, y))
@@ -272,12 +320,14 @@ IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& str
   std::map<int, ex::ExprPtr> rateOf;  // state (new numbering) -> f
   std::vector<bool> differentiated;   // per equation of out.system
   for (int i = 0; i < m; ++i)
-    for (size_t k = 0; k < derivatives[static_cast<size_t>(i)].size(); ++k) differentiated.push_back(k > 0);
+    for (size_t k = 0; k < derivatives[static_cast<size_t>(i)].size(); ++k)
+      differentiated.push_back(k > 0);
   differentiated.resize(out.system.equations.size(), false);  // the chains
   for (size_t e = 0; e < out.system.equations.size(); ++e) {
     if (differentiated[e]) continue;
     int state = -1;
-    if (ex::ExprPtr f = explicitDerivative(out.system.equations[e], state)) rateOf.emplace(state, f);
+    if (ex::ExprPtr f = explicitDerivative(out.system.equations[e], state))
+      rateOf.emplace(state, f);
   }
   for (size_t e = 0; e < out.system.equations.size(); ++e) {
     if (!differentiated[e]) continue;
@@ -292,7 +342,8 @@ IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& str
   // 6. Values of the input's unknowns and derivatives.
   for (int j = 0; j < n; ++j) {
     out.valueOf.push_back(leafOf[static_cast<size_t>(encode(j, 0))]);
-    ex::ExprPtr d = highest[static_cast<size_t>(j)] >= 1 ? leafOf[static_cast<size_t>(encode(j, 1))] : nullptr;
+    ex::ExprPtr d =
+        highest[static_cast<size_t>(j)] >= 1 ? leafOf[static_cast<size_t>(encode(j, 1))] : nullptr;
     out.derivativeOf.push_back(d ? d : ex::constant(0.0));
   }
   return out;

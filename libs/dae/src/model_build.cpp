@@ -8,6 +8,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "element_laws.h"
 #include "ergon/base/error.h"
 #include "ergon/expr/builders.h"
 #include "ergon/expr/differentiate.h"
@@ -278,6 +279,20 @@ BuiltModel buildModel(model::Component document, const std::string& file,
     std::vector<ex::ExprPtr> values = solvedExpressions(b, leaves);
     for (size_t k = 0; k < values.size(); ++k)
       b.constrainedStarts[k].value = std::move(values[k]);
+  }
+
+  // Position-level constraints (rigid C elements): their residuals over the solved unknowns.
+  {
+    ex::TreeExporter exporter(*b.flat.system.graph);
+    std::vector<ex::ExprPtr> residuals;
+    for (const auto& eq : b.flat.system.equations) {
+      if (b.flat.system.descriptionOf(eq) != detail::kRigidConstraint) continue;
+      b.positionConstraints.push_back({b.flat.system.elementOf(eq), nullptr});
+      residuals.push_back(exporter.tree(eq.residual));
+    }
+    std::vector<ex::ExprPtr> solved = solvedExpressions(b, residuals);
+    for (size_t k = 0; k < solved.size(); ++k)
+      b.positionConstraints[k].residual = std::move(solved[k]);
   }
 
   phase("outputs and ipc blocks");

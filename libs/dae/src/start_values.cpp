@@ -8,6 +8,11 @@
 
 namespace ergon::dae {
 
+namespace {
+// How far from zero [the unit of q] a position constraint may be at the start.
+constexpr double kPositionTolerance = 1e-9;
+}  // namespace
+
 std::string transferStartValues(const BuiltModel& model, double t0, std::vector<double>& y0,
                                 std::vector<double>& yp0) {
   const CompiledDae& dae = *model.dae;
@@ -21,8 +26,12 @@ std::string transferStartValues(const BuiltModel& model, double t0, std::vector<
     for (int i = 0; i < n; ++i)
       if (unknowns[static_cast<size_t>(i)].name == name) given.push_back(i);
   for (int i = 0; i < n; ++i)
-    if (ids[static_cast<size_t>(i)] != 0.0 && !unknowns[static_cast<size_t>(i)].fixedStart) fresh.push_back(i);
-  if (given.empty() || fresh.empty()) return {};
+    if (ids[static_cast<size_t>(i)] != 0.0 && !unknowns[static_cast<size_t>(i)].fixedStart)
+      fresh.push_back(i);
+  // Position-level constraints are assembled here too: the algebraic positions are solved
+  // from them, from the states' given values, before IDACalcIC sees the start.
+  const bool assemble = !model.positionConstraints.empty();
+  if ((given.empty() || fresh.empty()) && !assemble) return {};
 
   // Free: every algebraic y, the new states' y, every differential y'. Fixed: the given
   // states' y and the algebraic y' (which appear nowhere).
@@ -41,7 +50,8 @@ std::string transferStartValues(const BuiltModel& model, double t0, std::vector<
   std::vector<double> r(static_cast<size_t>(n)), j0(static_cast<size_t>(pattern.nonZeros())),
       j1(static_cast<size_t>(pattern.nonZeros()));
   std::vector<int> columnY(static_cast<size_t>(n), -1), columnYp(static_cast<size_t>(n), -1);
-  for (size_t k = 0; k < freeY.size(); ++k) columnY[static_cast<size_t>(freeY[k])] = static_cast<int>(k);
+  for (size_t k = 0; k < freeY.size(); ++k)
+    columnY[static_cast<size_t>(freeY[k])] = static_cast<int>(k);
   for (size_t k = 0; k < freeYp.size(); ++k)
     columnYp[static_cast<size_t>(freeYp[k])] = static_cast<int>(freeY.size() + k);
 
@@ -53,9 +63,11 @@ std::string transferStartValues(const BuiltModel& model, double t0, std::vector<
     dae.jacobian(*ws, t0, y0.data(), yp0.data(), 1.0, j1.data());  // dF/dy + dF/dy'
     Eigen::MatrixXd A = Eigen::MatrixXd::Zero(rows, m);
     Eigen::VectorXd b(rows);
-    for (int i = 0; i < n; ++i) b[i] = -equationWeight * r[static_cast<size_t>(i)];
+    for (int i = 0; i < n; ++i)
+      b[i] = -equationWeight * r[static_cast<size_t>(i)];
     for (int c = 0; c < n; ++c)
-      for (int k = pattern.columnStart[static_cast<size_t>(c)]; k < pattern.columnStart[static_cast<size_t>(c) + 1]; ++k) {
+      for (int k = pattern.columnStart[static_cast<size_t>(c)];
+           k < pattern.columnStart[static_cast<size_t>(c) + 1]; ++k) {
         int row = pattern.rowIndex[static_cast<size_t>(k)];
         if (columnY[static_cast<size_t>(c)] >= 0)
           A(row, columnY[static_cast<size_t>(c)]) = equationWeight * j0[static_cast<size_t>(k)];
@@ -66,11 +78,13 @@ std::string transferStartValues(const BuiltModel& model, double t0, std::vector<
     for (size_t g = 0; g < given.size(); ++g) {
       int i = given[g];
       A(n + static_cast<int>(g), columnY[static_cast<size_t>(i)]) = 1.0;
-      b[n + static_cast<int>(g)] = unknowns[static_cast<size_t>(i)].start - y0[static_cast<size_t>(i)];
+      b[n + static_cast<int>(g)] =
+          unknowns[static_cast<size_t>(i)].start - y0[static_cast<size_t>(i)];
     }
     Eigen::VectorXd step = A.colPivHouseholderQr().solve(b);
     if (!step.allFinite()) return "the start values could not be carried over to the new states";
-    for (size_t k = 0; k < freeY.size(); ++k) y0[static_cast<size_t>(freeY[k])] += step[static_cast<Eigen::Index>(k)];
+    for (size_t k = 0; k < freeY.size(); ++k)
+      y0[static_cast<size_t>(freeY[k])] += step[static_cast<Eigen::Index>(k)];
     for (size_t k = 0; k < freeYp.size(); ++k)
       yp0[static_cast<size_t>(freeYp[k])] += step[static_cast<Eigen::Index>(freeY.size() + k)];
     lastNorm = step.norm();
@@ -89,11 +103,35 @@ std::string transferStartValues(const BuiltModel& model, double t0, std::vector<
   }
   if (worst > 1e-9) {
     char text[160];
-    std::snprintf(text, sizeof text, "the constraints do not allow the given start values: %s is %.6g off",
+    std::snprintf(text, sizeof text,
+                  "the constraints do not allow the given start values: %s is %.6g off",
                   worstName.c_str(), worst);
     return text;
   }
   return {};
+}
+
+std::string positionConstraintGap(const BuiltModel& model, double t0, const std::vector<double>& y0,
+                                  const std::vector<double>& yp0) {
+  if (model.positionConstraints.empty()) return {};
+  std::vector<expr::ExprPtr> residuals;
+  for (const auto& c : model.positionConstraints)
+    residuals.push_back(c.residual);
+  OutputEvaluator evaluate(residuals, model.solvedSystem.tables);
+  std::vector<double> value(residuals.size());
+  evaluate.evaluate(t0, y0.data(), yp0.data(), value.data());
+  // The worst constraint, when one is not met to within the tolerance.
+  size_t worst = value.size();
+  for (size_t k = 0; k < value.size(); ++k)
+    if (!(std::fabs(value[k]) <= kPositionTolerance) &&
+        (worst == value.size() || !(std::fabs(value[k]) <= std::fabs(value[worst]))))
+      worst = k;
+  if (worst == value.size()) return {};
+  char text[64];
+  std::snprintf(text, sizeof text, "%.6g", value[worst]);
+  return "the start positions cannot meet the position constraint of element " +
+         model.positionConstraints[worst].element + ": its residual q is " + text +
+         " after assembly (the states it depends on keep their given values)";
 }
 
 }  // namespace ergon::dae

@@ -48,15 +48,24 @@ std::optional<ElementKind> kindFromName(const std::string& name) {
 
 std::vector<std::string> allKindNames() {
   std::vector<std::string> names;
-  for (size_t i = 0; i < kKindNames.size(); ++i) names.emplace_back(kKindNames[i].second);
+  for (size_t i = 0; i < kKindNames.size(); ++i)
+    names.emplace_back(kKindNames[i].second);
   return names;
 }
 
 bool isPowerElement(ElementKind kind) {
   switch (kind) {
-    case ElementKind::Se: case ElementKind::Sf: case ElementKind::C: case ElementKind::I:
-    case ElementKind::R: case ElementKind::TF: case ElementKind::GY: case ElementKind::MTF:
-    case ElementKind::MGY: case ElementKind::ZeroJunction: case ElementKind::OneJunction:
+    case ElementKind::Se:
+    case ElementKind::Sf:
+    case ElementKind::C:
+    case ElementKind::I:
+    case ElementKind::R:
+    case ElementKind::TF:
+    case ElementKind::GY:
+    case ElementKind::MTF:
+    case ElementKind::MGY:
+    case ElementKind::ZeroJunction:
+    case ElementKind::OneJunction:
     case ElementKind::PowerPort:
       return true;
     default:
@@ -70,9 +79,14 @@ bool isJunction(ElementKind kind) {
 
 bool isSignalBlock(ElementKind kind) {
   switch (kind) {
-    case ElementKind::SignalInput: case ElementKind::SignalOutput: case ElementKind::Expression:
-    case ElementKind::Gain: case ElementKind::Sum: case ElementKind::Integrator:
-    case ElementKind::Table: case ElementKind::Ipc:
+    case ElementKind::SignalInput:
+    case ElementKind::SignalOutput:
+    case ElementKind::Expression:
+    case ElementKind::Gain:
+    case ElementKind::Sum:
+    case ElementKind::Integrator:
+    case ElementKind::Table:
+    case ElementKind::Ipc:
       return true;
     default:
       return false;
@@ -82,10 +96,16 @@ bool isSignalBlock(ElementKind kind) {
 const std::vector<std::string>& powerPortNames(ElementKind kind) {
   static const std::vector<std::string> none, one = {"p"}, two = {"p1", "p2"};
   switch (kind) {
-    case ElementKind::Se: case ElementKind::Sf: case ElementKind::C: case ElementKind::I:
+    case ElementKind::Se:
+    case ElementKind::Sf:
+    case ElementKind::C:
+    case ElementKind::I:
     case ElementKind::R:
       return one;
-    case ElementKind::TF: case ElementKind::GY: case ElementKind::MTF: case ElementKind::MGY:
+    case ElementKind::TF:
+    case ElementKind::GY:
+    case ElementKind::MTF:
+    case ElementKind::MGY:
       return two;
     default:
       return none;
@@ -95,7 +115,7 @@ const std::vector<std::string>& powerPortNames(ElementKind kind) {
 const std::vector<std::string>& propertyKeys(ElementKind kind) {
   static const std::vector<std::string> none;
   static const std::vector<std::string> se = {"e"}, sf = {"f"};
-  static const std::vector<std::string> c = {"C", "e", "q0"}, i = {"I", "f", "p0"};
+  static const std::vector<std::string> c = {"C", "e", "q0", "q"}, i = {"I", "f", "p0"};
   static const std::vector<std::string> r = {"R", "e", "f"};
   static const std::vector<std::string> tf = {"m"}, gy = {"r"};
   static const std::vector<std::string> expr = {"expr"}, gain = {"k"}, sum = {"signs"};
@@ -103,21 +123,38 @@ const std::vector<std::string>& propertyKeys(ElementKind kind) {
   static const std::vector<std::string> component = {"ref"};
   static const std::vector<std::string> ipc = {"returns", "script"};
   switch (kind) {
-    case ElementKind::Se: return se;
-    case ElementKind::Sf: return sf;
-    case ElementKind::C: return c;
-    case ElementKind::I: return i;
-    case ElementKind::R: return r;
-    case ElementKind::TF: case ElementKind::MTF: return tf;
-    case ElementKind::GY: case ElementKind::MGY: return gy;
-    case ElementKind::Expression: return expr;
-    case ElementKind::Gain: return gain;
-    case ElementKind::Sum: return sum;
-    case ElementKind::Integrator: return integrator;
-    case ElementKind::Table: return table;
-    case ElementKind::Component: return component;
-    case ElementKind::Ipc: return ipc;
-    default: return none;
+    case ElementKind::Se:
+      return se;
+    case ElementKind::Sf:
+      return sf;
+    case ElementKind::C:
+      return c;
+    case ElementKind::I:
+      return i;
+    case ElementKind::R:
+      return r;
+    case ElementKind::TF:
+    case ElementKind::MTF:
+      return tf;
+    case ElementKind::GY:
+    case ElementKind::MGY:
+      return gy;
+    case ElementKind::Expression:
+      return expr;
+    case ElementKind::Gain:
+      return gain;
+    case ElementKind::Sum:
+      return sum;
+    case ElementKind::Integrator:
+      return integrator;
+    case ElementKind::Table:
+      return table;
+    case ElementKind::Component:
+      return component;
+    case ElementKind::Ipc:
+      return ipc;
+    default:
+      return none;
   }
 }
 

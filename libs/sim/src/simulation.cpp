@@ -12,6 +12,7 @@
 #include "ergon/expr/builders.h"
 
 #include "ergon/base/file_io.h"
+#include "ergon/dae/algebraic_unknowns.h"
 #include "ergon/dae/start_values.h"
 #include "model_events.h"
 #include "peer_thread.h"
@@ -211,7 +212,20 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   dae::OutputEvaluator startCheck(fixedExprs, model.solvedSystem.tables);
   std::vector<double> startValues(fixedExprs.size());
   bool firstSample = true;
+  // With position constraints (rigid C), each sample is put back onto the constraints: IDA's
+  // interpolation between its steps holds them only to the integration's error level.
+  std::unique_ptr<dae::ConsistentSample> onConstraints;
+  if (!model.positionConstraints.empty())
+    onConstraints = std::make_unique<dae::ConsistentSample>(*model.dae);
+  std::vector<double> ySample, ypSample;
   auto checkedSink = [&](double t, const double* y, const double* yp) {
+    if (onConstraints) {
+      ySample.assign(y, y + n);
+      ypSample.assign(yp, yp + n);
+      onConstraints->correct(t, ySample, ypSample);
+      y = ySample.data();
+      yp = ypSample.data();
+    }
     if (firstSample && !fixedExprs.empty()) {
       startCheck.evaluate(t, y, yp, startValues.data());
       std::string list;
@@ -241,6 +255,13 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   std::vector<double> yp0(y0.size(), 0.0);
   std::string transferNote = dae::transferStartValues(model, request.solver.tStart, y0, yp0);
   if (!transferNote.empty()) result.notes.push_back(transferNote);
+  // Never run with a gap in a position constraint (rigid C) that the assembly could not close.
+  const std::string gap = dae::positionConstraintGap(model, request.solver.tStart, y0, yp0);
+  if (!gap.empty()) {
+    result.run.status = solver::RunStatus::Failed;
+    result.run.message = gap;
+    return result;
+  }
   auto start = std::chrono::steady_clock::now();
   // The model's switching points as events of the run.
   solver::SolverOptions options = request.solver;

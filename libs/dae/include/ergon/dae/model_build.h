@@ -64,6 +64,14 @@ struct BuiltModel {
     expr::ExprPtr value;
   };
   std::vector<ConstrainedStart> constrainedStarts;
+  /// A position-level constraint (a rigid C, "q" of its inputs = 0): the element and the
+  /// residual q over the solved system's unknowns [the unit of q]. A run assembles the start
+  /// positions onto it and refuses to start where it cannot be met.
+  struct PositionConstraint {
+    std::string element;
+    expr::ExprPtr residual;
+  };
+  std::vector<PositionConstraint> positionConstraints;
   /// False when built with BuildOptions::keepForListings false: the flat system, the
   /// reduction and the solved system's equations are gone (listings and every-variable runs
   /// need them).
