@@ -10,6 +10,5 @@ ergon_add_library(dae
     src/index_reduction.cpp
     src/model_build.cpp
     src/start_values.cpp
-    src/algebraic_unknowns.cpp
     src/equation_listing.cpp
   DEPS Ergon::model Ergon::expr Ergon::solver Eigen3::Eigen Threads::Threads)

@@ -9,10 +9,12 @@ ergon_add_library(solver
     src/sample_times.cpp
     src/event_times.cpp
     src/consistent_values.cpp
+    src/algebraic_unknowns.cpp
     src/failure_report.cpp
     src/serial_vector_ops.cpp
   DEPS Ergon::base
   PRIVATE_DEPS
+    Eigen3::Eigen
     SUNDIALS::ida_shared
     SUNDIALS::nvecserial_shared
     SUNDIALS::sunmatrixdense_shared

@@ -18,7 +18,8 @@ constexpr double kTightAtol = 1e-12;
 
 /// Largest distance |p_model - p_Eq2(q_Eq3(t))| [m] over the samples of a run.
 double tipError(const RobotRun& run) {
-  const auto t = run.column("t"), px = run.column("px"), py = run.column("py"), pz = run.column("pz");
+  const auto t = run.column("t"), px = run.column("px"), py = run.column("py"),
+             pz = run.column("pz");
   double worst = 0.0;
   for (size_t i = 0; i < t.size(); ++i) {
     const Eigen::Vector3d exact = tipEq2(trajectory(t[i]).q);
@@ -86,19 +87,48 @@ TEST(RobotTip, FollowsEq2WithinATenthOfANanometreWithTightTolerances) {
 // IDA's difference quotient and the run fell into tiny steps: rtol 1e-10 / atol 1e-12 gave a
 // worse tip than the defaults); index reduction now writes the states' right-hand sides there
 // (docs/architecture.md, "Index reduction"). Measured by these tests (tip
-// error [m], rtol/atol): 1e-10/1e-11 (the model's) 5.2e-10; 1e-10/1e-12 1.0e-10; 1e-11/1e-12 5.3e-11. Still
-// weak: at rtol 1e-8 with atol 1e-12 the unknowns that stay at zero along Eq. 3 (link 2's and
-// link 3's rot_R31) hold the error test to 1/atol and IDA falls back to order 1 (4e-7 m, 8 s).
+// error [m], rtol/atol): 1e-10/1e-11 (the model's) 5.2e-10; 1e-10/1e-12 1.0e-10;
+// 1e-11/1e-12 5.3e-11. Still weak: at rtol 1e-8 with atol 1e-12 the unknowns that stay at zero
+// along Eq. 3 (link 2's and link 3's rot_R31) held the error test to 1/atol and IDA fell back to
+// order 1 (4e-7 m, 8 s); see the next test.
 TEST(RobotTip, ASmallerAbsoluteToleranceDoesNotDegradeTheTip) {
   const RobotRun defaults = runModel(modelPath("robot-rrp/robot.bgm"));
-  const RobotRun run = runModel(modelPath("robot-rrp/robot.bgm"), {}, [](sim::RunRequest& r) { r.solver.atol = 1e-12; });
+  const RobotRun run = runModel(modelPath("robot-rrp/robot.bgm"), {},
+                                [](sim::RunRequest& r) { r.solver.atol = 1e-12; });
   expectFullRobotRun(defaults);
   expectFullRobotRun(run);
   const double tip = tipError(run), tipDefaults = tipError(defaults);
   report("tip |p - p_Eq2| max, default rtol, atol 1e-12 [m]", tip);
-  report("IDA steps, default rtol, atol 1e-12", static_cast<double>(run.result.run.statistics.steps));
+  report("IDA steps, default rtol, atol 1e-12",
+         static_cast<double>(run.result.run.statistics.steps));
   EXPECT_LE(tip, tipDefaults);
   EXPECT_LE(tip, 1e-8);
+}
+
+// At rtol 1e-8 an absolute tolerance 100 times smaller (1e-12 instead of 1e-10) must neither
+// spoil the tip nor multiply the work: the error is rtol's, and the unknowns that stay near
+// zero (the rotation entries) are tested against the error the states induce in them
+// (docs/architecture.md, "Error weights"). Before, atol 1e-12 held IDA at order 1: 65 710
+// steps, tip 4.2e-7 m. Bounds: the tip within rtol times the reach (about 1 m), the steps
+// within twice those at atol 1e-10 (measured: 1007 and 1292 steps, tips 8.5e-10 and 1.7e-9 m).
+TEST(RobotTip, ASmallerAbsoluteToleranceAtRtol1e8NeedsFewMoreSteps) {
+  const auto withAtol = [](double atol) {
+    return runModel(modelPath("robot-rrp/robot.bgm"), {}, [atol](sim::RunRequest& r) {
+      r.solver.rtol = 1e-8;
+      r.solver.atol = atol;
+    });
+  };
+  const RobotRun loose = withAtol(1e-10);
+  const RobotRun tight = withAtol(1e-12);
+  expectFullRobotRun(loose);
+  expectFullRobotRun(tight);
+  report("tip |p - p_Eq2| max, rtol 1e-8, atol 1e-12 [m]", tipError(tight));
+  report("IDA steps, rtol 1e-8, atol 1e-10",
+         static_cast<double>(loose.result.run.statistics.steps));
+  report("IDA steps, rtol 1e-8, atol 1e-12",
+         static_cast<double>(tight.result.run.statistics.steps));
+  EXPECT_LE(tipError(tight), 1e-8);
+  EXPECT_LE(tight.result.run.statistics.steps, 2 * loose.result.run.statistics.steps);
 }
 
 // Far tighter tolerances still start and give a smaller error. IDACalcIC once failed at atol

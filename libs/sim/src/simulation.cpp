@@ -12,7 +12,6 @@
 #include "ergon/expr/builders.h"
 
 #include "ergon/base/file_io.h"
-#include "ergon/dae/algebraic_unknowns.h"
 #include "ergon/dae/start_values.h"
 #include "model_events.h"
 #include "peer_thread.h"
@@ -212,20 +211,7 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   dae::OutputEvaluator startCheck(fixedExprs, model.solvedSystem.tables);
   std::vector<double> startValues(fixedExprs.size());
   bool firstSample = true;
-  // With position constraints (rigid C), each sample is put back onto the constraints: IDA's
-  // interpolation between its steps holds them only to the integration's error level.
-  std::unique_ptr<dae::ConsistentSample> onConstraints;
-  if (!model.positionConstraints.empty())
-    onConstraints = std::make_unique<dae::ConsistentSample>(*model.dae);
-  std::vector<double> ySample, ypSample;
   auto checkedSink = [&](double t, const double* y, const double* yp) {
-    if (onConstraints) {
-      ySample.assign(y, y + n);
-      ypSample.assign(yp, yp + n);
-      onConstraints->correct(t, ySample, ypSample);
-      y = ySample.data();
-      yp = ypSample.data();
-    }
     if (firstSample && !fixedExprs.empty()) {
       startCheck.evaluate(t, y, yp, startValues.data());
       std::string list;
@@ -265,6 +251,9 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   auto start = std::chrono::steady_clock::now();
   // The model's switching points as events of the run.
   solver::SolverOptions options = request.solver;
+  // With position constraints (rigid C), each sample is put back onto the constraints: IDA's
+  // interpolation between its steps holds them only to the integration's error level.
+  if (!model.positionConstraints.empty()) options.projectSamples = true;
   ModelEvents events(model);
   events.addTo(options);
   result.run = solver::integrate(*model.dae, y0, yp0, options, checkedSink, progress);

@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <exception>
+#include <memory>
 
 #include <ida/ida.h>
 #include <nvector/nvector_serial.h>
 
+#include "algebraic_unknowns.h"
 #include "consistent_values.h"
 #include "event_times.h"
 #include "failure_report.h"
@@ -28,6 +30,12 @@ namespace {
 // after which root finding is given up (a chattering condition).
 constexpr long kMaxEventsNearby = 20;
 constexpr double kNearbyEvents = 1e-8;
+
+// Newton's convergence test in each step, relative to the error tolerance (IDA's default
+// 0.33): the Newton error left in the unknowns is noise in IDA's error estimate, and with
+// IDA's default it held the robot at rtol 1e-8 / atol 1e-12 at order 1 (65 710 steps);
+// at a tenth of it, 1 292 steps (docs/performance.md, session 8).
+constexpr double kNonlinearConvergence = 0.033;
 
 // A serial vector of size n holding `values`.
 VectorPtr makeVector(SUNContext context, const std::vector<double>& values) {
@@ -118,6 +126,7 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
   checkIda(IDASetSuppressAlg(ida, options.suppressAlgebraic ? SUNTRUE : SUNFALSE),
            "IDASetSuppressAlg");
   checkIda(IDASetMaxStep(ida, options.maxStep), "IDASetMaxStep");
+  checkIda(IDASetNonlinConvCoef(ida, kNonlinearConvergence), "IDASetNonlinConvCoef");
   checkIda(IDASetInitStep(ida, options.initialStep), "IDASetInitStep");
   checkIda(IDASetMaxNumSteps(ida, options.maxSteps), "IDASetMaxNumSteps");
   checkIda(IDASetStopTime(ida, options.tEnd), "IDASetStopTime");
@@ -157,6 +166,42 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
     }
   }
 
+  // Error weights: the algebraic unknowns' absolute tolerances from the states', at the
+  // consistent start.
+  if (options.stateInducedTolerances && options.atolPerVariable.empty()) {
+    const int n = system.size();
+    const double* yStart = N_VGetArrayPointer(y.get());
+    const double* ypStart = N_VGetArrayPointer(yp.get());
+    const std::vector<double> tolerances = stateInducedTolerances(
+        system, options.tStart, std::vector<double>(yStart, yStart + n),
+        std::vector<double>(ypStart, ypStart + n), options.rtol, options.atol);
+    if (!tolerances.empty()) {
+      atolVector = makeVector(sunContext.get(), tolerances);
+      checkIda(IDASVtolerances(ida, options.rtol, atolVector.get()), "IDASVtolerances");
+      // IDA sets up new tolerances at its next initialisation only (IDACalcIC did that one):
+      // re-initialise at the start, from the consistent values, keeping the counters.
+      addCounters(counted, collectStatistics(ida, linear.name));
+      checkIda(IDAReInit(ida, options.tStart, y.get(), yp.get()), "IDAReInit");
+    }
+  }
+
+  // Samples, put back onto F = 0 when asked for (SolverOptions::projectSamples).
+  std::unique_ptr<ConsistentSample> projection;
+  if (options.projectSamples) projection = std::make_unique<ConsistentSample>(system);
+  std::vector<double> ySample, ypSample;
+  auto deliver = [&](double t) {
+    const double* yNow = N_VGetArrayPointer(y.get());
+    const double* ypNow = N_VGetArrayPointer(yp.get());
+    if (!projection) {
+      sink(t, yNow, ypNow);
+      return;
+    }
+    ySample.assign(yNow, yNow + system.size());
+    ypSample.assign(ypNow, ypNow + system.size());
+    projection->correct(t, ySample, ypSample);
+    sink(t, ySample.data(), ypSample.data());
+  };
+
   // State events: IDA's root finding on the switching functions.
   if (options.rootCount > 0 && options.roots) {
     context.roots = &options.roots;
@@ -191,7 +236,7 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
   };
 
   // The first sample: the (consistent) start values.
-  sink(times[0], N_VGetArrayPointer(y.get()), N_VGetArrayPointer(yp.get()));
+  deliver(times[0]);
   if (progress && !progress(times[0], options.tEnd)) {
     result.status = RunStatus::Cancelled;
     return finish();
@@ -262,7 +307,7 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
     // A new sample interval: the NaN retries start again.
     context.nanRetries = 0;
     // IDA interpolates to the sample time exactly; deliver the computed time itself.
-    sink(tSample, N_VGetArrayPointer(y.get()), N_VGetArrayPointer(yp.get()));
+    deliver(tSample);
     if (progress && !progress(tSample, options.tEnd)) {
       result.status = RunStatus::Cancelled;
       return finish();

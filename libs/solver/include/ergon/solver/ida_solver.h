@@ -27,6 +27,14 @@ struct SolverOptions {
   int maxSteps = 100000;                ///< internal steps allowed between two samples
   /// Keep algebraic unknowns out of the local error test (needed for index-2 systems).
   bool suppressAlgebraic = false;
+  /// Absolute tolerances of the algebraic unknowns from the states' (when atolPerVariable is
+  /// empty): each algebraic unknown z is tested against the larger of atol and the error
+  /// the states' tolerances induce in it, sum_j |dz/dx_j| (rtol |x_j| + atol), computed at the
+  /// consistent start (src/algebraic_unknowns.h).
+  bool stateInducedTolerances = true;
+  /// Put each sample back onto F = 0: the algebraic y and the differential y' solved by
+  /// Newton from the states IDA interpolated (models with position-level constraints).
+  bool projectSamples = false;
   /// Let IDACalcIC correct the algebraic y and the differential y' at tStart (index 1 only).
   /// When false, (y0, y'0) must already be consistent.
   bool computeConsistentStart = true;
