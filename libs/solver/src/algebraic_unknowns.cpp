@@ -15,8 +15,12 @@ namespace {
 
 // Newton iterations at most for a sample, and the correction (relative to the point) that
 // ends them.
-constexpr int kMaxIterations = 6;
-constexpr double kConverged = 1e-15;
+constexpr int kMaxIterations = 20;
+constexpr double kConverged = 1e-14;
+// A step whose largest component is below this (relative to the point) is rounding.
+constexpr double kRounding = 1e-12;
+// The smallest fraction of a Newton step the line search tries.
+constexpr double kSmallestFraction = 1.0 / 1024.0;
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
@@ -79,36 +83,63 @@ ConsistentSample::ConsistentSample(const DaeSystem& system)
 
 ConsistentSample::~ConsistentSample() = default;
 
-void ConsistentSample::correct(double t, std::vector<double>& y, std::vector<double>& yp) {
+bool ConsistentSample::correct(double t, std::vector<double>& y, std::vector<double>& yp) {
   const DaeSystem& system = data_->system;
   const int n = system.size();
   const auto& ids = system.differentialIds();
   std::vector<double>& r = data_->residual;
   std::vector<double> y1 = y, yp1 = yp;
-  bool converged = false;
+  double size1 = residualSize(system, *data_->workspace, t, y1, yp1, r);
+  const double size0 = size1;
+  bool converged = size1 == 0.0;
   for (int iteration = 0; iteration < kMaxIterations && !converged; ++iteration) {
     system.residual(*data_->workspace, t, y1.data(), yp1.data(), r.data());
     const JacobianParts parts = jacobianParts(system, *data_->workspace, t, y1.data(), yp1.data());
     Eigen::SparseLU<SparseMatrix> lu(parts.free);
-    if (lu.info() != Eigen::Success) return;
+    if (lu.info() != Eigen::Success) break;
     const Eigen::VectorXd step = lu.solve(-Eigen::Map<const Eigen::VectorXd>(r.data(), n));
-    if (lu.info() != Eigen::Success || !step.allFinite()) return;
-    double size = 0.0, scale = 1.0;
+    if (lu.info() != Eigen::Success || !step.allFinite()) break;
+    // Line search: the full step, else halved until the largest residual decreases.
+    std::vector<double> y2, yp2;
+    double size2 = INFINITY;
+    for (double fraction = 1.0; fraction >= kSmallestFraction; fraction *= 0.5) {
+      y2 = y1;
+      yp2 = yp1;
+      for (int c = 0; c < n; ++c) {
+        const auto cc = static_cast<size_t>(c);
+        (ids[cc] != 0.0 ? yp2[cc] : y2[cc]) += fraction * step[c];
+      }
+      size2 = residualSize(system, *data_->workspace, t, y2, yp2, r);
+      if (size2 < size1) break;
+    }
+    if (!(size2 < size1)) {
+      // No decrease: converged when the step is below rounding already.
+      double largest = 0.0, scale = 1.0;
+      for (int c = 0; c < n; ++c) {
+        const auto cc = static_cast<size_t>(c);
+        largest = std::max(largest, std::fabs(step[c]));
+        scale = std::max(scale, std::fabs(ids[cc] != 0.0 ? yp1[cc] : y1[cc]));
+      }
+      converged = largest <= kRounding * scale;
+      break;
+    }
+    y1 = std::move(y2);
+    yp1 = std::move(yp2);
+    size1 = size2;
+    double largest = 0.0, scale = 1.0;
     for (int c = 0; c < n; ++c) {
       const auto cc = static_cast<size_t>(c);
-      double& value = ids[cc] != 0.0 ? yp1[cc] : y1[cc];
-      value += step[c];
-      size = std::max(size, std::fabs(step[c]));
-      scale = std::max(scale, std::fabs(value));
+      largest = std::max(largest, std::fabs(step[c]));
+      scale = std::max(scale, std::fabs(ids[cc] != 0.0 ? yp1[cc] : y1[cc]));
     }
-    converged = size <= kConverged * scale;
+    converged = largest <= kConverged * scale || size1 == 0.0;
   }
-  // Not converged to rounding: kept only when the residual did become smaller.
-  if (converged || residualSize(system, *data_->workspace, t, y1, yp1, r) <
-                       residualSize(system, *data_->workspace, t, y, yp, r)) {
+  // Kept when converged or at least closer to F = 0 than before.
+  if (converged || size1 < size0) {
     y = y1;
     yp = yp1;
   }
+  return converged;
 }
 
 std::vector<double> stateInducedTolerances(const DaeSystem& system, double t,

@@ -7,6 +7,8 @@
 //   position-level constraints (a rigid rod's length) that shows as a drift of the constraint
 //   of that size. ConsistentSample solves the algebraic y and the differential y' from the
 //   interpolated x by Newton's method.
+// - Systems without states (a resistor network behind a source): nothing to integrate, the
+//   algebraic system is solved at each sample time by the same Newton iteration.
 // - Error weights. An algebraic unknown z(t, x) cannot be more accurate than the states allow:
 //   an error dx moves it by dz = (dz/dx) dx. Its absolute tolerance in IDA's error test is that
 //   induced error, sum_j |dz/dx_j| (rtol |x_j| + atol), when larger than atol; otherwise
@@ -27,9 +29,10 @@ class ConsistentSample {
   ConsistentSample(const ConsistentSample&) = delete;
   ConsistentSample& operator=(const ConsistentSample&) = delete;
   /// Corrects y (algebraic entries) and yp (differential entries) in place so that
-  /// F(t, y, yp) = 0 with the differential y unchanged; leaves them as they were when Newton
-  /// does not converge (a singular Jacobian, non-finite values).
-  void correct(double t, std::vector<double>& y, std::vector<double>& yp);
+  /// F(t, y, yp) = 0 with the differential y unchanged: Newton's method with a line search
+  /// on the largest residual. Returns whether it converged (to rounding); when not, keeps the
+  /// best point found if it is closer to F = 0 than the one given.
+  bool correct(double t, std::vector<double>& y, std::vector<double>& yp);
 
  private:
   struct Data;

@@ -19,6 +19,7 @@
 #include "run_context.h"
 #include "sample_times.h"
 #include "serial_vector_ops.h"
+#include "stateless_run.h"
 #include "sundials_check.h"
 #include "sundials_handles.h"
 
@@ -92,6 +93,8 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
                     const SampleSink& sink, const ProgressCallback& progress) {
   validateInputs(system, y0, yp0, options);
   const SampleTimes times(options.tStart, options.tEnd, options.outputStep);
+  // Nothing to integrate without states: the algebraic system is solved at each sample.
+  if (hasNoStates(system)) return solveAtSamples(system, y0, yp0, times, sink, progress);
 
   // State shared with the callbacks; the workspace is created once for the run.
   RunContext context;

@@ -74,7 +74,7 @@ void validateInputs(const DaeSystem& system, const std::vector<double>& y0,
   if (options.denseLimit < 0)
     reject("denseLimit", show(options.denseLimit), "must be non-negative");
   // The system and the initial values.
-  if (n <= 0) reject("system size", show(n), "the system has no unknowns");
+  if (n < 0) reject("system size", show(n), "must not be negative");
   checkSize("y0", y0.size(), n);
   checkSize("yp0", yp0.size(), n);
   if (system.differentialIds().size() != static_cast<std::size_t>(n))
