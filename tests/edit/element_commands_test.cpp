@@ -48,7 +48,7 @@ TEST(AddElement, RefusesFieldsTheFormatRefuses) {
   };
   std::string m = errorOf(element("spring", ElementKind::C, {}, {{"K", 1.0}}));
   EXPECT_TRUE(test::contains(m, "element 'spring'"));
-  EXPECT_TRUE(test::contains(m, "no property \"K\" (it has C, e, q0)"));
+  EXPECT_TRUE(test::contains(m, "no property \"K\" (it has C, e, q0, q)"));
   EXPECT_TRUE(
       test::contains(errorOf(element("3x", ElementKind::C)), "\"3x\" is not an identifier"));
   EXPECT_TRUE(test::contains(errorOf(element("a.b", ElementKind::C)), "not an identifier"));
