@@ -11,4 +11,5 @@ ergon_add_test(dae_tests
     definitions_test.cpp
     matrix_signals_test.cpp
     bundle_lowering_test.cpp
+    element_laws_test.cpp
   DEPS Ergon::sim Eigen3::Eigen)

@@ -100,7 +100,7 @@ TEST(ElementKind, PropertyKeysPerKind) {
   using V = std::vector<std::string>;
   EXPECT_EQ(propertyKeys(ElementKind::Se), V{"e"});
   EXPECT_EQ(propertyKeys(ElementKind::Sf), V{"f"});
-  EXPECT_EQ(propertyKeys(ElementKind::C), (V{"C", "e", "q0"}));
+  EXPECT_EQ(propertyKeys(ElementKind::C), (V{"C", "e", "q0", "q"}));
   EXPECT_EQ(propertyKeys(ElementKind::I), (V{"I", "f", "p0"}));
   EXPECT_EQ(propertyKeys(ElementKind::R), (V{"R", "e", "f"}));
   EXPECT_EQ(propertyKeys(ElementKind::TF), V{"m"});

@@ -116,7 +116,7 @@ const std::vector<std::string>& powerPortNames(ElementKind kind) {
 const std::vector<std::string>& propertyKeys(ElementKind kind) {
   static const std::vector<std::string> none;
   static const std::vector<std::string> se = {"e"}, sf = {"f"};
-  static const std::vector<std::string> c = {"C", "e", "q0"}, i = {"I", "f", "p0"};
+  static const std::vector<std::string> c = {"C", "e", "q0", "q"}, i = {"I", "f", "p0"};
   static const std::vector<std::string> r = {"R", "e", "f"};
   static const std::vector<std::string> tf = {"m"}, gy = {"r"};
   static const std::vector<std::string> expr = {"expr", "shape"}, gain = {"k", "shape"};

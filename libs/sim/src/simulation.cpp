@@ -241,9 +241,19 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   std::vector<double> yp0(y0.size(), 0.0);
   std::string transferNote = dae::transferStartValues(model, request.solver.tStart, y0, yp0);
   if (!transferNote.empty()) result.notes.push_back(transferNote);
+  // Never run with a gap in a position constraint (rigid C) that the assembly could not close.
+  const std::string gap = dae::positionConstraintGap(model, request.solver.tStart, y0, yp0);
+  if (!gap.empty()) {
+    result.run.status = solver::RunStatus::Failed;
+    result.run.message = gap;
+    return result;
+  }
   auto start = std::chrono::steady_clock::now();
   // The model's switching points as events of the run.
   solver::SolverOptions options = request.solver;
+  // With position constraints (rigid C), each sample is put back onto the constraints: IDA's
+  // interpolation between its steps holds them only to the integration's error level.
+  if (!model.positionConstraints.empty()) options.projectSamples = true;
   ModelEvents events(model);
   events.addTo(options);
   result.run = solver::integrate(*model.dae, y0, yp0, options, checkedSink, progress);
