@@ -43,4 +43,6 @@ endif()
 if(TARGET ergon_editor_window AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
   add_executable(ergon-editor main.cpp)
   target_link_libraries(ergon-editor PRIVATE Ergon::editor_window Ergon::warnings)
+  # Opening a sweep.h5 loads the HDF5 module (libs/sweep/src/hdf5_module.h).
+  add_dependencies(ergon-editor ergon-sweep-hdf5)
 endif()

@@ -7,3 +7,6 @@ if(NOT MPI_CXX_FOUND)
 endif()
 add_executable(ergon-sweep-mpi main.cpp)
 target_link_libraries(ergon-sweep-mpi PRIVATE ergon_cli MPI::MPI_CXX Ergon::warnings)
+
+# --hdf5 loads the HDF5 module (libs/sweep/src/hdf5_module.h).
+add_dependencies(ergon-sweep-mpi ergon-sweep-hdf5)

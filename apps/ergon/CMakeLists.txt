@@ -15,3 +15,6 @@ add_executable(ergon
   ${PROJECT_SOURCE_DIR}/libs/geometry/cli/command_massprops.cpp)
 target_include_directories(ergon PRIVATE ${PROJECT_SOURCE_DIR}/libs/geometry/cli)
 target_link_libraries(ergon PRIVATE ergon_cli Ergon::geometry Ergon::urdf Ergon::warnings)
+
+# `ergon sweep --hdf5` loads the HDF5 module (libs/sweep/src/hdf5_module.h).
+add_dependencies(ergon ergon-sweep-hdf5)

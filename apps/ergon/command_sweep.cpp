@@ -33,7 +33,7 @@ sweep::SweepSetup sweepSetup(const CommandLine& cl) {
 }
 
 std::unique_ptr<sweep::SweepOutput> sweepOutput(const CommandLine& cl, const sweep::Sweep& sweep) {
-  if (cl.hdf5) return std::make_unique<sweep::Hdf5SweepFile>(cl.out, sweep);
+  if (cl.hdf5) return sweep::openHdf5SweepFile(cl.out, sweep);
   return std::make_unique<sweep::SweepDirectory>(cl.out);
 }
 

@@ -34,7 +34,7 @@ std::vector<ex::ExprPtr> vectorProperty(ElementLawContext& c, const std::string&
   if (m.isScalar()) return std::vector<ex::ExprPtr>(static_cast<size_t>(dim), m.data[0]);
   if (m.cols != 1 || m.rows != dim)
     c.fail("\"" + key + "\" needs " + std::to_string(dim) + " values, one per component");
-  return m.data;
+  return std::vector<ex::ExprPtr>(m.data.begin(), m.data.end());
 }
 
 // lhs_k = sum_j K_kj x_j with K property `key`: a scalar (isotropic) or a dim x dim matrix.

@@ -1219,7 +1219,7 @@ class Flattener {
       auto it = locals.find(s.name);
       if (it != locals.end()) {
         ExprMatrix m(static_cast<int>(it->second.size()), 1);
-        m.data = it->second;
+        m.data.assign(it->second.begin(), it->second.end());
         return m;
       }
       if (std::find(e.inputs.begin(), e.inputs.end(), s.name) != e.inputs.end())

@@ -1,4 +1,6 @@
-#include "ergon/sweep/hdf5_sweep_file.h"
+// The HDF5 module (hdf5_module.h), libergon-sweep-hdf5.so: a sweep's results in one HDF5 file
+// and reading them back (the layout: hdf5_sweep_file.h, docs/sweeps.md). Everything here is
+// internal but the entry point, which the loader asks for the functions.
 
 #include <fcntl.h>
 #include <hdf5.h>
@@ -11,15 +13,39 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <memory>
+#include <mutex>
+#include <optional>
 
 #include "ergon/base/error.h"
 #include "ergon/ipc/message.h"
 #include "ergon/sweep/csv_compare.h"
 #include "ergon/sweep/sweep_summary.h"
+#include "hdf5_module.h"
 
 namespace ergon::sweep {
 
 namespace {
+
+// A sweep's results written into DIR/sweep.h5.partial, renamed DIR/sweep.h5 by finish().
+class Hdf5SweepFile : public SweepOutput {
+ public:
+  Hdf5SweepFile(const std::string& dir, const Sweep& sweep);
+  ~Hdf5SweepFile() override;
+  Hdf5SweepFile(const Hdf5SweepFile&) = delete;
+  Hdf5SweepFile& operator=(const Hdf5SweepFile&) = delete;
+  std::string resultFile() const override { return file_; }
+  std::optional<std::string> completedRow(const Sweep& sweep, int index) const override;
+  void write(const RunRecord& record, const std::string& row) const override;
+  void finish(const Sweep& sweep, const std::vector<std::string>& rows) const override;
+
+ private:
+  std::string file_;     ///< DIR/sweep.h5
+  std::string partial_;  ///< DIR/sweep.h5.partial, renamed to file_ by finish()
+  mutable std::mutex lock_;
+  mutable std::int64_t handle_ = -1;  ///< the open file (an hid_t), -1 once closed
+  mutable bool finished_ = false;
+};
 
 static_assert(sizeof(hid_t) == sizeof(std::int64_t), "an hid_t is kept as an int64_t");
 
@@ -92,8 +118,6 @@ void syncFile(const std::string& path) {
   ::fsync(fd);
   ::close(fd);
 }
-
-}  // namespace
 
 Hdf5SweepFile::Hdf5SweepFile(const std::string& dir, const Sweep& sweep)
     : file_(dir + "/sweep.h5"), partial_(dir + "/sweep.h5.partial") {
@@ -218,8 +242,6 @@ void Hdf5SweepFile::finish(const Sweep& sweep, const std::vector<std::string>& r
   finished_ = true;
 }
 
-namespace {
-
 // The open file `file` for reading; InputError naming it when it is not an HDF5 file.
 hid_t openForReading(const std::string& file) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are thrown, not printed
@@ -261,9 +283,8 @@ std::vector<std::string> readTextField(hid_t data, std::size_t n, const std::str
   return takeStrings(pointers);
 }
 
-}  // namespace
 
-SweepSummary readHdf5Summary(const std::string& dir, const std::string& file) {
+SweepSummary readSummary(const std::string& dir, const std::string& file) {
   const Id f(openForReading(file), H5Fclose, file, "open it");
   if (H5Lexists(f.get(), "summary", H5P_DEFAULT) <= 0)
     throw InputError(file + ": no /summary (not a sweep's file, or a sweep that did not end)");
@@ -314,17 +335,17 @@ SweepSummary readHdf5Summary(const std::string& dir, const std::string& file) {
   return s;
 }
 
-bool hasHdf5Run(const std::string& file, int run) {
+bool hasRun(const std::string& file, int run) {
   const Id f(openForReading(file), H5Fclose, file, "open it");
   const std::string name = "runs/" + runName(run - 1);
   return H5Lexists(f.get(), "runs", H5P_DEFAULT) > 0 &&
          H5Lexists(f.get(), name.c_str(), H5P_DEFAULT) > 0;
 }
 
-sim::ResultTable readHdf5Run(const std::string& file, int run) {
+sim::ResultTable readRun(const std::string& file, int run) {
   const Id f(openForReading(file), H5Fclose, file, "open it");
   const std::string name = "runs/" + runName(run - 1);
-  if (!hasHdf5Run(file, run))
+  if (!hasRun(file, run))
     throw InputError(file + ": no /" + name + " (run " + std::to_string(run) + " has no samples)");
   const Id data(H5Dopen2(f.get(), name.c_str(), H5P_DEFAULT), H5Dclose, file, "open /" + name);
   const Id space(H5Dget_space(data.get()), H5Sclose, file, "read /" + name + "'s size");
@@ -357,4 +378,18 @@ sim::ResultTable readHdf5Run(const std::string& file, int run) {
   return table;
 }
 
+std::unique_ptr<SweepOutput> open(const std::string& dir, const Sweep& sweep) {
+  return std::make_unique<Hdf5SweepFile>(dir, sweep);
+}
+
+}  // namespace
+
 }  // namespace ergon::sweep
+
+// The module's entry point (hdf5_module.h): the functions above.
+extern "C" __attribute__((visibility("default"))) const ergon::sweep::Hdf5Module*
+ergonSweepHdf5Module() {
+  static const ergon::sweep::Hdf5Module module{ergon::sweep::open, ergon::sweep::readSummary,
+                                               ergon::sweep::readRun, ergon::sweep::hasRun};
+  return &module;
+}

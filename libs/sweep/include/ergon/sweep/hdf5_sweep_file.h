@@ -4,9 +4,13 @@
 // and the summary as a table (/summary, a compound dataset with a field per summary column).
 // The file is written as DIR/sweep.h5.partial and renamed when the sweep is done, so a
 // sweep.h5 that is there is complete. Layout: docs/sweeps.md, "HDF5".
+//
+// The HDF5 library (and the ~30 libraries it pulls in: curl, Kerberos, TLS) is in the module
+// libergon-sweep-hdf5.so beside the program's lib directory (hdf5_module.h), loaded the first
+// time one of these functions is called, so that a process that writes no HDF5 file (every
+// `ergon run`) does not load it: it cost each process 7 MB and 10 ms.
 
-#include <cstdint>
-#include <mutex>
+#include <memory>
 #include <string>
 
 #include "ergon/sim/simulation.h"
@@ -15,30 +19,11 @@
 
 namespace ergon::sweep {
 
-class Hdf5SweepFile : public SweepOutput {
- public:
-  /// Creates DIR when missing and starts DIR/sweep.h5.partial; throws InputError naming the
-  /// file when it cannot.
-  Hdf5SweepFile(const std::string& dir, const Sweep& sweep);
-  /// Closes the file; a sweep that did not finish leaves no sweep.h5 (the partial file is
-  /// removed).
-  ~Hdf5SweepFile() override;
-  Hdf5SweepFile(const Hdf5SweepFile&) = delete;
-  Hdf5SweepFile& operator=(const Hdf5SweepFile&) = delete;
-
-  std::string resultFile() const override { return file_; }
-  /// None: an HDF5 sweep is not resumed (ergon sweep refuses --resume with --hdf5).
-  std::optional<std::string> completedRow(const Sweep& sweep, int index) const override;
-  void write(const RunRecord& record, const std::string& row) const override;
-  void finish(const Sweep& sweep, const std::vector<std::string>& rows) const override;
-
- private:
-  std::string file_;     ///< DIR/sweep.h5
-  std::string partial_;  ///< DIR/sweep.h5.partial, renamed to file_ by finish()
-  mutable std::mutex lock_;
-  mutable std::int64_t handle_ = -1;  ///< the open file (an hid_t), -1 once closed
-  mutable bool finished_ = false;
-};
+/// The results of `sweep` into DIR/sweep.h5: creates DIR when missing and starts
+/// DIR/sweep.h5.partial; throws InputError naming the file when it cannot. The output is not
+/// resumable (completedRow gives none: ergon sweep refuses --resume with --hdf5); a sweep that
+/// did not finish leaves no sweep.h5 (the partial file is removed when the output goes).
+std::unique_ptr<SweepOutput> openHdf5SweepFile(const std::string& dir, const Sweep& sweep);
 
 /// The summary of `file` (a sweep.h5) with the fields as summary.csv writes them (numbers in
 /// their shortest exact text, empty for NaN and for steps -1); `dir` and `hdf5` set. Throws
