@@ -283,7 +283,6 @@ std::vector<std::string> readTextField(hid_t data, std::size_t n, const std::str
   return takeStrings(pointers);
 }
 
-
 SweepSummary readSummary(const std::string& dir, const std::string& file) {
   const Id f(openForReading(file), H5Fclose, file, "open it");
   if (H5Lexists(f.get(), "summary", H5P_DEFAULT) <= 0)

@@ -209,7 +209,8 @@ class WindowSweepTest : public QObject {
     QCOMPARE(sweep->plot()->graphCount(), 125);
     QCOMPARE(sweep->graphRuns().front(), std::size_t{0});
     QCOMPARE(sweep->graphRuns()[1], std::size_t{2});
-    QVERIFY2(sweep->message().contains("one run in 2 of the 250 runs"), qPrintable(sweep->message()));
+    QVERIFY2(sweep->message().contains("one run in 2 of the 250 runs"),
+             qPrintable(sweep->message()));
     // The colour bar still spans every run's value.
     QCOMPARE(sweep->colourScale()->dataRange().upper, 4.0);
   }

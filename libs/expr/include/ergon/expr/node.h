@@ -173,8 +173,8 @@ struct Node {
   int position = -1;   ///< 0-based character offset in the source text (-1 when synthesised)
   double value = 0.0;  ///< Constant
   std::string name;    ///< Symbol: identifier as written, e.g. "k", "m.p", "J[2]" -> name "J",
-                     ///< symbolIndex 2; Call: the function's name
-  Operands args;  ///< operands
+                       ///< symbolIndex 2; Call: the function's name
+  Operands args;       ///< operands
 };
 
 namespace detail {
