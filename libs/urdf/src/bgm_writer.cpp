@@ -1,27 +1,27 @@
 #include "ergon/urdf/bgm_writer.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
 
 #include <Eigen/Geometry>
 
+#include "bgm_writer_earlier.h"
 #include "ergon/base/error.h"
-#include "ergon/expr/builders.h"
-#include "ergon/expr/resolve.h"
 #include "ergon/urdf/names.h"
 
 namespace ergon::urdf {
 
 namespace {
 
-constexpr const char* kRigidBody = "library:mechanics3d/rigid-body.bgm";
-constexpr const char* kRevolute = "library:mechanics3d/revolute-joint.bgm";
-constexpr const char* kPrismatic = "library:mechanics3d/prismatic-joint.bgm";
-constexpr const char* kFixedBase = "library:mechanics3d/fixed-base.bgm";
-constexpr const char* kFreeEnd = "library:mechanics3d/free-end.bgm";
-constexpr const char* kOrientation[] = {"R11", "R12", "R13", "R21", "R22",
-                                        "R23", "R31", "R32", "R33"};
-constexpr double kColumn = 500.0;  // [diagram units] between tree levels
+constexpr const char* kWorld = "library:mechanics3d/world.bgm";
+constexpr const char* kBody = "library:mechanics3d/body.bgm";
+constexpr const char* kRevolute = "library:mechanics3d/revolute.bgm";
+constexpr const char* kPrismatic = "library:mechanics3d/prismatic.bgm";
+constexpr const char* kFixed = "library:mechanics3d/fixed.bgm";
+constexpr const char* kBranch = "library:mechanics3d/branch.bgm";
+constexpr int kBranchOutputs = 3;  // b1, b2, b3 of branch.bgm
+constexpr double kStep = 200.0;    // [diagram units] between instances along a chain
 constexpr double kRow = 300.0;     // between branches
 
 model::Value vectorValue(const Eigen::Vector3d& v) {
@@ -39,7 +39,29 @@ model::Endpoint end(const std::string& element, const std::string& port = "") {
   return model::Endpoint{element, port};
 }
 
+bool isIdentity(const Pose& pose) {
+  return pose.p.isZero(0.0) && pose.R.isIdentity(0.0);
+}
+
+// Where the writer is in the diagram: the column of the next instance and its row.
+struct Place {
+  double x = 0.0;
+  double y = 0.0;
+  model::Point next() {
+    const model::Point at{x, y};
+    x += kStep;
+    return at;
+  }
+};
+
 // Writes the model of one robot; the state of one makeModel call.
+//
+// Every link frame is a frame bundle that gives its pose with bonds in (power into what
+// carries the link): the world's `frame` for the root, a body's `b` for a link with mass (its
+// frames a and b both at the link's origin, body axes = link axes), a fixed offset's `b` for a
+// link without mass on a fixed joint. A joint hangs from its parent's link frame through a
+// fixed offset (its origin, unless the identity) and gives its child's link frame (the joint
+// frame moved by q) to the child's body.
 class ModelWriter {
  public:
   ModelWriter(const Robot& robot, const ImportSettings& settings,
@@ -52,35 +74,35 @@ class ModelWriter {
   const Link& link(int l) const { return robot_.links[static_cast<size_t>(l)]; }
   const Joint& joint(int j) const { return robot_.joints[static_cast<size_t>(j)]; }
   std::string uniqueId(const std::string& wanted);
-  void classifyLinks();
-  double layOut(int carrier, int depth);
-  void addBase();
-  void addBody(int l);
-  void addJoint(int j);
-  void addOutputs();
-  void addVisual(const VisualCoupling& visual);
-  model::Element& add(const std::string& id, model::ElementKind kind, model::Point at);
+  void checkLinks() const;
+  model::Element& add(const std::string& wanted, const char* ref, model::Point at);
+  void connect(model::Endpoint from, model::Endpoint to) {
+    c_.connections.push_back(model::Connection{std::move(from), std::move(to), {}});
+  }
   void bond(model::Endpoint from, model::Endpoint to) {
     c_.bonds.push_back(model::Bond{std::move(from), std::move(to), {}});
   }
   void signal(model::Endpoint from, model::Endpoint to) {
     c_.signals.push_back(model::SignalLink{std::move(from), std::move(to), {}});
   }
+  void addChildren(int l, const model::Endpoint& frame, Place at, bool onGround);
+  std::vector<model::Endpoint> split(int l, const model::Endpoint& frame, size_t count, Place& at);
+  void addJoint(int j, model::Endpoint from, Place at, bool onGround);
+  std::string addBody(int l, model::Point at);
+  void addDrive(int j, const std::string& id, model::Point at);
+  void addOutputs();
+  void addVisual(const VisualCoupling& visual);
 
   const Robot& robot_;
   const ImportSettings& settings_;
   const std::vector<JointMotion>& motions_;
   model::Component c_;
   std::set<std::string> ids_;
-  std::vector<Pose> world_;      // per link: its frame in the world at the start pose
-  std::vector<Twist> twist_;     // per link: its twist at the start pose
-  std::vector<int> carrier_;     // per link: the link whose body carries it (root: ground)
-  std::vector<Pose> inCarrier_;  // per link: its frame in its carrier's link frame
-  std::vector<std::vector<int>> attached_;        // per carrier: the joints to bodies it carries
-  std::vector<std::vector<std::string>> pieces_;  // per carrier: its instances, one per joint
-  std::vector<model::Point> place_;               // per carrier: where its first piece goes
-  std::vector<std::string> jointId_, driveId_;    // per joint
-  double nextRow_ = 0.0;
+  std::vector<Pose> world_;                     // per link: its frame in the world at the start
+  std::vector<Twist> twist_;                    // per link: its twist at the start pose
+  std::vector<model::Endpoint> frame_;          // per link: the bundle that gives its frame
+  std::vector<std::string> jointId_, driveId_;  // per moving joint
+  double nextRow_ = 0.0;                        // the first row no branch uses yet
 };
 
 // An element id not taken yet: `wanted`, else wanted_2, wanted_3, ...
@@ -92,194 +114,157 @@ std::string ModelWriter::uniqueId(const std::string& wanted) {
   return id;
 }
 
-model::Element& ModelWriter::add(const std::string& id, model::ElementKind kind, model::Point at) {
+// An instance of a library component.
+model::Element& ModelWriter::add(const std::string& wanted, const char* ref, model::Point at) {
   model::Element e;
-  e.id = id;
-  e.kind = kind;
+  e.id = uniqueId(wanted);
+  e.kind = model::ElementKind::Component;
   e.position = at;
+  e.properties["ref"] = ref;
   c_.elements.push_back(std::move(e));
   return c_.elements.back();
 }
 
-// Which body carries each link: the root and every link fixed to it are the ground; a link with
-// mass is a body of its own; a massless link fixed to another is a frame on that one's carrier.
-// The joints whose child is a body are attached to the carrier of their parent.
-void ModelWriter::classifyLinks() {
-  const size_t n = robot_.links.size();
-  carrier_.assign(n, robot_.root);
-  inCarrier_.assign(n, Pose{});
-  attached_.assign(n, {});
-  std::vector<int> pending{robot_.root};
-  while (!pending.empty()) {
-    const int l = pending.back();
-    pending.pop_back();
-    for (int j : link(l).childJoints) {
-      const Joint& jt = joint(j);
-      const int child = jt.child;
-      const bool onGround = carrier_[static_cast<size_t>(l)] == robot_.root;
-      const Pose viaParent = compose(inCarrier_[static_cast<size_t>(l)], jt.origin);
-      if (jt.type == JointType::Fixed && (onGround || link(child).inertial.mass <= 0.0)) {
-        // Fixed to the ground, or a massless frame: rides on the parent's carrier.
-        carrier_[static_cast<size_t>(child)] = carrier_[static_cast<size_t>(l)];
-        inCarrier_[static_cast<size_t>(child)] = viaParent;
-      } else if (link(child).inertial.mass <= 0.0) {
-        throw InputError(robot_.file + ":" + std::to_string(link(child).line) + ": <link name=\"" +
-                         link(child).name + "\">: no mass, but " + typeName(jt.type) + " joint '" +
-                         jt.name +
-                         "' moves it: a moving link needs a mass and a positive-definite inertia");
-      } else {
-        carrier_[static_cast<size_t>(child)] = child;
-        attached_[static_cast<size_t>(carrier_[static_cast<size_t>(l)])].push_back(j);
-      }
-      pending.push_back(child);
-    }
+// A joint's child is a body (a joint gives its frame to a body's frame a), so a moving joint
+// needs a child with mass; and something must move.
+void ModelWriter::checkLinks() const {
+  bool moves = false;
+  for (const Joint& jt : robot_.joints) {
+    if (!isMoving(jt.type)) continue;
+    moves = true;
+    const Link& child = link(jt.child);
+    if (child.inertial.mass <= 0.0)
+      throw InputError(robot_.file + ":" + std::to_string(child.line) + ": <link name=\"" +
+                       child.name + "\">: no mass, but " + typeName(jt.type) + " joint '" +
+                       jt.name +
+                       "' moves it: a moving link needs a mass and a positive-definite inertia");
   }
-  if (attached_[static_cast<size_t>(robot_.root)].empty())
+  if (!moves)
     throw InputError(robot_.file + ": robot '" + robot_.name +
                      "': no link moves (nothing but fixed joints, or no joints)");
 }
 
-// Diagram positions: carriers by depth from left to right, each branch a row of its own; a
-// carrier sits at the row of its first branch. Returns the carrier's row [diagram units].
-double ModelWriter::layOut(int carrier, int depth) {
-  double row = nextRow_;
-  const auto& joints = attached_[static_cast<size_t>(carrier)];
-  for (size_t k = 0; k < joints.size(); ++k) {
-    const double childRow = layOut(joint(joints[k]).child, depth + 1);
-    if (k == 0) row = childRow;
-  }
-  if (joints.empty()) nextRow_ += kRow;
-  place_[static_cast<size_t>(carrier)] = model::Point{kColumn * depth, row};
-  return row;
-}
-
-// The ground: one fixed base per joint it carries (each holds its joint's parent side still).
-void ModelWriter::addBase() {
-  const int root = robot_.root;
-  const auto& joints = attached_[static_cast<size_t>(root)];
-  for (size_t k = 0; k < joints.size(); ++k) {
-    const model::Point at = place_[static_cast<size_t>(joint(joints[k]).child)];
-    model::Element& e =
-        add(uniqueId(link(root).name), model::ElementKind::Component, model::Point{0.0, at.y});
-    e.properties["ref"] = kFixedBase;
-    pieces_[static_cast<size_t>(root)].push_back(e.id);
-  }
-}
-
-// A link's body: rigid-body instances with the link's axes as body axes (origin at its centre
-// of mass), point a at the link's origin (where its parent joint attaches), point b at the
-// k-th joint it carries; several pieces share mass and inertia equally and are welded by two
-// 1-junctions on the parent joint's side (common velocity of point a, common angular velocity).
-void ModelWriter::addBody(int l) {
-  const Inertial& in = link(l).inertial;
-  const auto& joints = attached_[static_cast<size_t>(l)];
-  const size_t count = std::max<size_t>(1, joints.size());
-  const Pose& pose = world_[static_cast<size_t>(l)];
-  const Eigen::Vector4d q = quaternionOf(pose.R);
-  const model::Point at = place_[static_cast<size_t>(l)];
-  for (size_t k = 0; k < count; ++k) {
-    Eigen::Vector3d b = Eigen::Vector3d::Zero();
-    double y = at.y;
-    if (k < joints.size()) {
-      const Joint& jt = joint(joints[k]);
-      b = compose(inCarrier_[static_cast<size_t>(jt.parent)], jt.origin).p - in.com;
-      y = place_[static_cast<size_t>(jt.child)].y;
+// The frames that link l's child joints hang from: its own frame for one child, else the
+// outputs of branch instances (b1, b2, b3; the last output of a full branch carries the next
+// branch).
+std::vector<model::Endpoint> ModelWriter::split(int l, const model::Endpoint& frame, size_t count,
+                                                Place& at) {
+  std::vector<model::Endpoint> out;
+  model::Endpoint from = frame;
+  while (out.size() + 1 < count) {
+    const std::string id = add(link(l).name + "_branch", kBranch, at.next()).id;
+    connect(from, end(id, "a"));
+    const size_t left = count - out.size();
+    const int used = left > kBranchOutputs ? kBranchOutputs - 1 : static_cast<int>(left);
+    for (int k = 1; k <= used; ++k)
+      out.push_back(end(id, "b" + std::to_string(k)));
+    if (left > kBranchOutputs) {
+      from = end(id, "b" + std::to_string(kBranchOutputs));
+    } else {
+      return out;
     }
-    model::Element& e =
-        add(uniqueId(link(l).name), model::ElementKind::Component, model::Point{at.x, y});
-    e.properties["ref"] = kRigidBody;
-    e.overrides["m"] = in.mass / static_cast<double>(count);
-    e.overrides["J"] = matrixValue(in.inertia / static_cast<double>(count));
-    e.overrides["g"] = model::Value::array({"g_x", "g_y", "g_z"});
-    e.overrides["ra"] = vectorValue(-in.com);
-    e.overrides["rb"] = vectorValue(b);
-    e.overrides["r_init"] = vectorValue(pose.p + pose.R * in.com);
-    e.overrides["q_init"] = model::Value::array({q[0], q[1], q[2], q[3]});
-    // The start momenta of the start velocities: m v_C (world), J w (body axes).
-    const Twist& v = twist_[static_cast<size_t>(l)];
-    const Eigen::Vector3d arm = pose.R * in.com;
-    const double share = 1.0 / static_cast<double>(count);
-    e.overrides["p_init"] = vectorValue(share * in.mass * (v.linear + v.angular.cross(arm)));
-    e.overrides["h_init"] = vectorValue(share * in.inertia * pose.R.transpose() * v.angular);
-    pieces_[static_cast<size_t>(l)].push_back(e.id);
   }
-  // A leaf's point b and rotational port b carry nothing.
+  out.push_back(from);
+  return out;
+}
+
+// The subtree below link l, whose frame `frame` gives: each child joint with its child, the
+// first on l's row, the others on rows of their own. `onGround`: l does not move (the root and
+// the links fixed to it).
+void ModelWriter::addChildren(int l, const model::Endpoint& frame, Place at, bool onGround) {
+  frame_[static_cast<size_t>(l)] = frame;
+  const auto& joints = link(l).childJoints;
   if (joints.empty()) {
-    const std::string body = pieces_[static_cast<size_t>(l)][0];
-    const std::string force = uniqueId(link(l).name + "_end_force");
-    add(force, model::ElementKind::Component, model::Point{at.x + 200.0, at.y}).properties["ref"] =
-        kFreeEnd;
-    const std::string torque = uniqueId(link(l).name + "_end_torque");
-    add(torque, model::ElementKind::Component, model::Point{at.x + 200.0, at.y + 80.0})
-        .properties["ref"] = kFreeEnd;
-    bond(end(force, "p"), end(body, "b"));
-    bond(end(torque, "p"), end(body, "rb"));
+    nextRow_ = std::max(nextRow_, at.y + kRow);
+    return;
+  }
+  const std::vector<model::Endpoint> from = split(l, frame, joints.size(), at);
+  for (size_t k = 0; k < joints.size(); ++k) {
+    Place child = at;
+    if (k > 0) child.y = nextRow_;
+    addJoint(joints[k], from[k], child, onGround);
   }
 }
 
-// A joint to a body: a revolute or prismatic joint component between the parent's carrier
-// piece and the child's body, its axis in the carrier's body axes, driven (moving joints) or
-// locked by a zero rate (fixed joints).
-void ModelWriter::addJoint(int j) {
+// Joint j hanging from `from`, its parent's frame: the fixed offset of its origin (a fixed
+// joint's offset is the joint itself), then for a moving joint the revolute or prismatic
+// joint (axis as in URDF, in the joint frame) with its drive and the child's body; for a fixed
+// joint to a link with mass off the ground, a revolute joint locked by a zero rate (the offset
+// cannot give a pose to a body: both give the pose with bonds in); a link without mass, or one
+// fixed to the ground, is the offset's frame b.
+void ModelWriter::addJoint(int j, model::Endpoint from, Place at, bool onGround) {
   const Joint& jt = joint(j);
-  const int parentCarrier = carrier_[static_cast<size_t>(jt.parent)];
-  const auto& siblings = attached_[static_cast<size_t>(parentCarrier)];
-  const size_t k =
-      static_cast<size_t>(std::find(siblings.begin(), siblings.end(), j) - siblings.begin());
-  const std::string parentPiece = pieces_[static_cast<size_t>(parentCarrier)][k];
-  const bool onGround = parentCarrier == robot_.root;
-  const model::Point at = place_[static_cast<size_t>(jt.child)];
-  const model::Point jointAt{at.x - kColumn / 2, at.y};
+  const Link& child = link(jt.child);
+  if (!isMoving(jt.type) || !isIdentity(jt.origin)) {
+    model::Element& e = add(isMoving(jt.type) ? jt.name + "_origin" : jt.name, kFixed, at.next());
+    e.overrides["r"] = vectorValue(jt.origin.p);
+    e.overrides["R0"] = matrixValue(jt.origin.R);
+    connect(from, end(e.id, "a"));
+    from = end(e.id, "b");
+  }
+  if (!isMoving(jt.type) && (onGround || child.inertial.mass <= 0.0)) {
+    addChildren(jt.child, from, at, onGround);
+    return;
+  }
 
-  model::Element& e = add(uniqueId(jt.name), model::ElementKind::Component, jointAt);
-  jointId_[static_cast<size_t>(j)] = e.id;
-  e.properties["ref"] = jt.type == JointType::Prismatic ? kPrismatic : kRevolute;
-  const Eigen::Matrix3d toCarrier = inCarrier_[static_cast<size_t>(jt.parent)].R * jt.origin.R;
-  e.overrides["axis"] = vectorValue(isMoving(jt.type) ? Eigen::Vector3d(toCarrier * jt.axis)
-                                                      : Eigen::Vector3d::UnitZ());
+  const char* ref = jt.type == JointType::Prismatic ? kPrismatic : kRevolute;
+  const model::Point jointAt = at.next();
+  model::Element& e = add(isMoving(jt.type) ? jt.name : jt.name + "_weld", ref, jointAt);
+  e.overrides["axis"] = vectorValue(isMoving(jt.type) ? jt.axis : Eigen::Vector3d::UnitZ());
   e.overrides["q_init"] = isMoving(jt.type) ? motions_[static_cast<size_t>(j)].start : 0.0;
   const std::string id = e.id;
-
-  // Parent side: the carrier piece's point b and rotational port b (the base's p and r).
-  bond(end(id, "pa"), end(parentPiece, onGround ? "p" : "b"));
-  bond(end(id, "ra"), end(parentPiece, onGround ? "r" : "rb"));
-  for (const char* r : kOrientation)
-    signal(end(parentPiece, r), end(id, r));
-
-  // Child side: its body's point a and rotational port a, through junctions for pieces.
-  const auto& childPieces = pieces_[static_cast<size_t>(jt.child)];
-  if (childPieces.size() == 1) {
-    bond(end(id, "pb"), end(childPieces[0], "a"));
-    bond(end(id, "rb"), end(childPieces[0], "ra"));
-  } else {
-    const std::string pa = uniqueId(link(jt.child).name + "_weld_a");
-    add(pa, model::ElementKind::OneJunction, model::Point{jointAt.x + 120.0, at.y - 60.0}).dim = 3;
-    const std::string ra = uniqueId(link(jt.child).name + "_weld_ra");
-    add(ra, model::ElementKind::OneJunction, model::Point{jointAt.x + 120.0, at.y + 60.0}).dim = 3;
-    bond(end(id, "pb"), end(pa));
-    bond(end(id, "rb"), end(ra));
-    for (const auto& piece : childPieces) {
-      bond(end(pa), end(piece, "a"));
-      bond(end(ra), end(piece, "ra"));
-    }
-  }
-
-  // The drive: the joint rate (velocity), an effort (effort), or zero rate (fixed).
-  const std::string source = uniqueId(jt.name + (isMoving(jt.type) ? "_drive" : "_lock"));
-  driveId_[static_cast<size_t>(j)] = source;
-  const model::Point sourceAt{jointAt.x, jointAt.y + 150.0};
-  if (!isMoving(jt.type)) {
-    add(source, model::ElementKind::Sf, sourceAt).properties["f"] = 0.0;
-  } else if (settings_.drive == Drive::Velocity) {
-    add(source, model::ElementKind::Sf, sourceAt).properties["f"] =
-        motions_[static_cast<size_t>(j)].rate;
-  } else {
-    add(source, model::ElementKind::Se, sourceAt).properties["e"] = 0.0;
-  }
-  bond(end(source), end(id, "drive"));
+  connect(from, end(id, "a"));
+  addDrive(j, id, model::Point{jointAt.x, jointAt.y + 150.0});
+  const std::string body = addBody(jt.child, at.next());
+  connect(end(id, "b"), end(body, "a"));
+  addChildren(jt.child, end(body, "b"), at, false);
 }
 
-// J and J_effort for every moving joint; tip_x, tip_y, tip_z of the tip link's origin.
+// The source at joint j's drive port: the joint rate (velocity), an effort (effort), or zero
+// rate (a locked fixed joint).
+void ModelWriter::addDrive(int j, const std::string& id, model::Point at) {
+  const Joint& jt = joint(j);
+  const std::string source = uniqueId(jt.name + (isMoving(jt.type) ? "_drive" : "_lock"));
+  model::Element e;
+  e.id = source;
+  e.position = at;
+  if (!isMoving(jt.type)) {
+    e.kind = model::ElementKind::Sf;
+    e.properties["f"] = 0.0;
+  } else if (settings_.drive == Drive::Velocity) {
+    e.kind = model::ElementKind::Sf;
+    e.properties["f"] = motions_[static_cast<size_t>(j)].rate;
+  } else {
+    e.kind = model::ElementKind::Se;
+    e.properties["e"] = 0.0;
+  }
+  c_.elements.push_back(std::move(e));
+  bond(end(source), end(id, "drive"));
+  if (isMoving(jt.type)) {
+    jointId_[static_cast<size_t>(j)] = id;
+    driveId_[static_cast<size_t>(j)] = source;
+  }
+}
+
+// Link l's body: body axes = the link's axes, frames a and b at the link's origin (ra = rb = -c
+// from the centre of mass c), J the tensor in link axes; the start momenta m v_C (world) and
+// J w (body axes) of the start velocities, so that the start is consistent.
+std::string ModelWriter::addBody(int l, model::Point at) {
+  const Inertial& in = link(l).inertial;
+  const Pose& pose = world_[static_cast<size_t>(l)];
+  const Twist& v = twist_[static_cast<size_t>(l)];
+  model::Element& e = add(link(l).name, kBody, at);
+  e.overrides["m"] = in.mass;
+  e.overrides["J"] = matrixValue(in.inertia);
+  e.overrides["g"] = model::Value::array({"g_x", "g_y", "g_z"});
+  e.overrides["ra"] = vectorValue(-in.com);
+  e.overrides["rb"] = vectorValue(-in.com);
+  e.overrides["p_init"] = vectorValue(in.mass * (v.linear + v.angular.cross(pose.R * in.com)));
+  e.overrides["h_init"] = vectorValue(in.inertia * pose.R.transpose() * v.angular);
+  return e.id;
+}
+
+// J and J_effort for every moving joint; tip_x, tip_y, tip_z: the tip link's frame's x.
 void ModelWriter::addOutputs() {
   std::map<std::string, std::string> jointOf;  // output name -> its joint
   for (size_t j = 0; j < robot_.joints.size(); ++j) {
@@ -292,43 +277,34 @@ void ModelWriter::addOutputs() {
       throw InputError(robot_.file + ":" + std::to_string(jt.line) + ": <joint name=\"" + jt.name +
                        "\">: its output name '" + name + "' is joint '" + jointOf[name] +
                        "''s too; rename one");
-    c_.outputs.push_back({name, jointId_[j] + ".value", linear ? "m" : "rad"});
+    c_.outputs.push_back({name, jointId_[j] + ".q", linear ? "m" : "rad"});
     c_.outputs.push_back({name + "_effort", driveId_[j] + ".e", linear ? "N" : "N*m"});
   }
   if (settings_.tipLink.empty()) return;
   const int tip = robot_.linkIndex(settings_.tipLink);
   if (tip < 0) throw InputError("--tip " + settings_.tipLink + ": the robot has no such link");
-  const int carrier = carrier_[static_cast<size_t>(tip)];
-  const Eigen::Vector3d d = inCarrier_[static_cast<size_t>(tip)].p;
+  const model::Endpoint& frame = frame_[static_cast<size_t>(tip)];
   const char* names[] = {"tip_x", "tip_y", "tip_z"};
-  for (int i = 0; i < 3; ++i) {
-    // On the ground a constant; on a body x_a + R d, point a being its link's origin.
-    expr::ExprPtr value = expr::constant(d[i]);
-    if (carrier != robot_.root) {
-      const std::string body = pieces_[static_cast<size_t>(carrier)][0];
-      value = expr::symbol(body + ".xa" + std::to_string(i + 1));
-      for (int k = 0; k < 3; ++k)
-        if (d[k] != 0.0)
-          value = expr::add(value, expr::mul(expr::symbol(body + "." + kOrientation[3 * i + k]),
-                                             expr::constant(d[k])));
-    }
-    c_.outputs.push_back({names[i], expr::toString(value), "m"});
-  }
+  for (int i = 0; i < 3; ++i)
+    c_.outputs.push_back(
+        {names[i], frame.element + "." + frame.port + ".x[" + std::to_string(i + 1) + "]", "m"});
 }
 
 // The ipc block that sends the visual script's joints to ergon-visual (ergon run --visual).
 void ModelWriter::addVisual(const VisualCoupling& visual) {
   if (visual.script.empty() || visual.joints.empty()) return;
-  model::Element& e =
-      add(uniqueId("visual"), model::ElementKind::Ipc, model::Point{kColumn * 2, nextRow_ + kRow});
+  model::Element e;
+  e.id = uniqueId("visual");
+  e.kind = model::ElementKind::Ipc;
+  e.position = model::Point{2 * kStep, nextRow_};
   e.properties["script"] = visual.script;
   e.properties["returns"] = model::Value::array({"px", "py", "pz"});
-  const std::string id = e.id;
   for (int j : visual.joints) {
     const std::string name = identifierOf(joint(j).name);
-    c_.elements.back().inputs.push_back(name);
-    signal(end(jointId_[static_cast<size_t>(j)], "value"), end(id, name));
+    e.inputs.push_back(name);
+    signal(end(jointId_[static_cast<size_t>(j)], "q"), end(e.id, name));
   }
+  c_.elements.push_back(std::move(e));
 }
 
 model::Component ModelWriter::write(const VisualCoupling& visual) {
@@ -352,6 +328,7 @@ model::Component ModelWriter::write(const VisualCoupling& visual) {
       c_.parameters.push_back({identifierOf(jt.name) + "_upper", *jt.limits.upper, unit,
                                "upper limit of joint " + jt.name + " (URDF; not enforced)"});
   }
+  checkLinks();
 
   // The start pose: every joint at its motion's value at t = 0, moving at its rate then when
   // the drives prescribe velocities (effort drives start at rest).
@@ -362,29 +339,14 @@ model::Component ModelWriter::write(const VisualCoupling& visual) {
   }
   world_ = linkPoses(robot_, q0);
   twist_ = linkTwists(robot_, world_, qd0);
-  classifyLinks();
-  place_.assign(robot_.links.size(), model::Point{});
-  pieces_.assign(robot_.links.size(), {});
+  frame_.assign(robot_.links.size(), model::Endpoint{});
   jointId_.assign(robot_.joints.size(), "");
   driveId_.assign(robot_.joints.size(), "");
-  layOut(robot_.root, 0);
 
-  // Instances: the base, the bodies in tree order with the joints that carry them.
-  addBase();
-  std::vector<int> order;
-  std::vector<int> pending{robot_.root};
-  while (!pending.empty()) {
-    const int carrier = pending.back();
-    pending.pop_back();
-    const auto& joints = attached_[static_cast<size_t>(carrier)];
-    for (auto it = joints.rbegin(); it != joints.rend(); ++it)
-      pending.push_back(joint(*it).child);
-    if (carrier != robot_.root) order.push_back(carrier);
-  }
-  for (int l : order)
-    addBody(l);
-  for (int l : order)
-    addJoint(link(l).parentJoint);
+  // The world at the root link's frame, then the tree from it.
+  Place at;
+  const std::string base = add(link(robot_.root).name, kWorld, at.next()).id;
+  addChildren(robot_.root, end(base, "frame"), at, true);
   addOutputs();
   addVisual(visual);
   c_.run.tEnd = settings_.tEnd;
@@ -400,6 +362,9 @@ model::Component ModelWriter::write(const VisualCoupling& visual) {
 model::Component makeModel(const Robot& robot, const ImportSettings& settings,
                            const std::vector<JointMotion>& motions, const VisualCoupling& visual) {
   ERGON_ASSERT(motions.size() == robot.joints.size());
+  // Effort mode stays on the earlier library for now: on the frame components a falling robot
+  // reaches configurations where the states chosen at the start are singular (docs/urdf.md).
+  if (settings.drive == Drive::Effort) return makeEarlierModel(robot, settings, motions, visual);
   return ModelWriter(robot, settings, motions).write(visual);
 }
 

@@ -1,8 +1,7 @@
 #pragma once
-// The bond-graph model of a robot description, wired from today's mechanics3d library
-// (rigid-body, revolute-joint, prismatic-joint, fixed-base, free-end; docs/mechanics3d.md).
-// The one file that knows how those components connect: the frame-connector library of
-// issue 12 replaces this writer, not the description.
+// The bond-graph model of a robot description, wired from the frame components of the
+// mechanics3d library (world, body, revolute, prismatic, fixed, branch; docs/mechanics3d.md):
+// the one file that knows how those components connect.
 
 #include <string>
 #include <vector>
@@ -21,12 +20,15 @@ struct VisualCoupling {
   std::vector<int> joints;
 };
 
-/// The model: one instance per link (a fixed base for the root and the links fixed to it; a
-/// rigid body for every other link with mass, split into equal pieces welded by junctions where
-/// it carries several joints) and per joint (a revolute or prismatic joint; a fixed joint to a
-/// link with mass is a revolute joint locked by a zero rate, one to a massless link a frame on
-/// its parent), each moving joint driven by a flow source of its rate (velocity) or an effort
-/// source (effort). Outputs J and J_effort per moving joint, tip_x/y/z with a tip link.
+/// The model: a world at the root link's frame; a body per link with mass that a moving joint
+/// moves (body axes = link axes, frames a and b at the link's origin); per moving joint a
+/// revolute (also continuous) or prismatic joint, hung from its parent's frame through a fixed
+/// offset of its origin (unless the identity) and driven by a flow source of its rate
+/// (velocity) or an effort source (effort); per fixed joint a fixed offset, whose frame b is
+/// the child's frame when the child has no mass or is fixed to the root, else carries a
+/// revolute joint locked by a zero rate and the child's body; a branch where a link frame
+/// carries several joints. Outputs J and J_effort per moving joint, tip_x/y/z with a tip link.
+/// In effort mode, for now, the model on the earlier components (src/bgm_writer_earlier.h).
 /// Throws InputError for a massless link that a moving joint moves, or a robot that does not
 /// move at all.
 model::Component makeModel(const Robot& robot, const ImportSettings& settings,
