@@ -176,6 +176,14 @@ TEST(UrdfKdl, TwoArmsOnOneTorso) {
   expectMatchesKdl(spec, importAndRun(spec, dir, "left_hand"), "left_hand", 1e-6, 1e-8);
 }
 
+// Four joints on one link (a branch on a branch), an origin that is a pure rotation, a link
+// with mass fixed to the root and a second frame on the root.
+TEST(UrdfKdl, FourJointsOnOneHub) {
+  test::TempDir dir;
+  const RobotSpec spec = star();
+  expectMatchesKdl(spec, importAndRun(spec, dir, "tool"), "tool", 1e-6, 1e-8);
+}
+
 }  // namespace
 }  // namespace ergon::urdf_test
 

@@ -160,6 +160,10 @@ TEST(UrdfMujoco, TwoArmsOnOneTorso) {
   checkAgainstMujoco(twoArms(), "right_hand");
 }
 
+TEST(UrdfMujoco, FourJointsOnOneHub) {
+  checkAgainstMujoco(star(), "tool");
+}
+
 // Effort mode, every effort 0: the robot falls from its start pose (each joint at its motion's
 // value at t = 0, at rest). MuJoCo integrates the same URDF with RK4 at 0.1 ms; the joint
 // positions agree over `horizon` [s] within `tolerance` [rad or m].

@@ -250,4 +250,31 @@ inline RobotSpec twoArms() {
   return s;
 }
 
+// A hub carrying four joints (two branch instances in the model): a revolute at an offset, a
+// revolute whose origin is a pure rotation, a prismatic and a fixed tool frame; the hub turns
+// on a pedestal with mass fixed to the root (ground), and the root also carries a massless
+// camera frame.
+inline RobotSpec star() {
+  RobotSpec s;
+  s.name = "star";
+  s.links = {
+      massless("base"),
+      {"pedestal", 5.0, {0.0, 0.0, 0.1}, {}, 0.05, 0.0, 0.0, 0.05, 0.0, 0.02},
+      massless("camera"),
+      {"hub", 3.0, {0.01, 0.02, 0.05}, {0.1, 0.0, 0.2}, 0.02, 0.001, 0.0, 0.025, 0.0, 0.03},
+      {"arm1", 1.0, {0.1, 0.0, 0.0}, {}, 0.001, 0.0, 0.0, 0.004, 0.0, 0.004},
+      {"arm2", 0.8, {0.0, 0.0, 0.12}, {0.0, 0.3, 0.0}, 0.003, 0.0, 0.0002, 0.003, 0.0, 0.0008},
+      {"arm3", 0.6, {0.05, 0.0, 0.0}, {}, 0.0005, 0.0, 0.0, 0.002, 0.0, 0.002},
+      massless("tool")};
+  s.joints = {
+      {"mount", "fixed", "base", "pedestal", {0, 0, 0.2}, {}, {0, 0, 1}},
+      {"lens", "fixed", "base", "camera", {0.5, 0, 1.0}, {0, 0.4, 0}, {0, 0, 1}},
+      {"yaw", "revolute", "pedestal", "hub", {0, 0, 0.3}, {}, {0, 0, 1}, 0.2, 0.8, 0.9, 0.0},
+      {"a1", "revolute", "hub", "arm1", {0.2, 0, 0.05}, {}, {0, 1, 0}, 0.3, 0.6, 1.2, 0.4},
+      {"a2", "revolute", "hub", "arm2", {0, 0, 0}, {0.4, 0.2, 0}, {1, 0, 0}, -0.2, 0.5, 0.7, 0.1},
+      {"a3", "prismatic", "hub", "arm3", {-0.2, 0, 0.1}, {0, 0, 3.0}, {1, 0, 0}, 0.05, 0.05, 1.5},
+      {"a4", "fixed", "hub", "tool", {0, 0.2, 0}, {0.3, 0, 0}, {0, 0, 1}}};
+  return s;
+}
+
 }  // namespace ergon::urdf_test
