@@ -371,6 +371,7 @@ ElementLaw elementLaw(ElementKind kind) {
     case ElementKind::SignalOutput:
     case ElementKind::Ipc:
     case ElementKind::Component:
+    case ElementKind::Bundle:  // lowered to ports before the laws (bundle_lowering.h)
       return nullptr;
   }
   return nullptr;

@@ -174,7 +174,7 @@ void CanvasBendPointsTest::handlesOnlyOnSelectedLinks() {
   drag(view, {100, 40}, {160, 100}, 6);
   QCOMPARE(session.historySize(), size_t(1));
   QVERIFY(session.document().bonds[0].points[0] == (model::Point{160, 100}));
-  view.setSelection({{"se", "j"}, {}, {}});
+  view.setSelection({{"se", "j"}, {}, {}, {}});
   drag(view, {0, 0}, {20, 20}, 4);
   QVERIFY(session.document().bonds[0].points[0] == (model::Point{180, 120}));
   QCOMPARE(view.diagramScene().bondItem(0)->line()[1], QPointF(180, 120));
@@ -203,7 +203,7 @@ void CanvasBendPointsTest::handleDrawnAndEscapeAbandonsDrag() {
     return image.pixelColor(view.mapFromScene(QPointF(100, 40))).lightness();
   };
   int unselected = lightnessAtBend();
-  view.setSelection({{}, {0}, {}});
+  view.setSelection({{}, {0}, {}, {}});
   int selected = lightnessAtBend();
   QVERIFY2(unselected < 200 && selected > 245,
            qPrintable(QString("%1 %2").arg(unselected).arg(selected)));
