@@ -6,8 +6,10 @@
 // closure solved by Newton, velocities and accelerations from its derivatives, the torque by
 // virtual work). four-bar-free.bgm is the same four-bar without a drive, swinging under
 // gravity: its crank angle and rate are checked against the one-DOF equation of motion
-// integrated by RK4. Angles are polar angles in the y-z plane from +y towards +z [rad]
-// (positive about +x); torques about +x [N m], positive in the crank's positive direction.
+// integrated by RK4 (the model's run settings are rtol 1e-10, atol 1e-12: at 1e-8 its crank
+// angle is 5e-6 rad off, 1.7e-6 of its peak, by the model's own integration error). Angles are
+// polar angles in the y-z plane from +y towards +z [rad] (positive about +x); torques about +x [N
+// m], positive in the crank's positive direction.
 
 #include <array>
 #include <cmath>
@@ -28,7 +30,7 @@ constexpr double kRad = 0.01;                             // rod radius [m]
 constexpr double kG = 9.81;                               // gravity [m/s^2]
 constexpr double kOmega = 2 * M_PI;                       // crank rate of the driven model [rad/s]
 constexpr double kTheta0 = 0.3;                           // start crank angle, driven model [rad]
-constexpr double kTheta0Free = 1.2;                       // start crank angle, free model [rad]
+constexpr double kTheta0Free = -0.9;                      // start crank angle, free model [rad]
 constexpr std::array<double, 3> kMass = {0.2, 0.7, 0.6};  // crank, coupler, rocker [kg]
 constexpr std::array<double, 3> kLength = {kA, kB, kC};   // [m]
 
@@ -227,6 +229,67 @@ TEST(FourBar, StartWithAGapIsAssembled) {
   EXPECT_NEAR(run.column("psi3").front(), psi3, 1e-9);
   EXPECT_NEAR(run.column("psi2").front(), psi2, 1e-9);
   EXPECT_LT(run.column("closure").front(), 1e-9);
+}
+
+// One-DOF equation of motion of the free four-bar in the crank angle: the generalised force
+// crankLoad is affine in the crank acceleration, M(psi1) psi1'' + h(psi1, psi1') = 0, so
+// psi1'' = -h/M with h the load at zero acceleration and M the load of a unit acceleration
+// at rest minus the gravity load. x = (psi1, psi1'); the closure guesses follow the motion.
+std::array<double, 2> freeFourBar(const std::array<double, 2>& x, double& psi2, double& psi3) {
+  const Kinematics unitRate = kinematics(x[0], 1.0, 0.0, psi2, psi3);
+  const double h = crankLoad(kinematics(x[0], x[1], 0.0, psi2, psi3), unitRate);
+  const double gravity = crankLoad(kinematics(x[0], 0.0, 0.0, psi2, psi3), unitRate);
+  const double mass = crankLoad(kinematics(x[0], 0.0, 1.0, psi2, psi3), unitRate) - gravity;
+  return {x[1], -h / mass};
+}
+
+TEST(FourBarFree, CrankAngleAndRateFollowTheOneDofEquation) {
+  const ModelRun run = runModel("four-bar-free.bgm");
+  expectCleanRun(run);
+  EXPECT_TRUE(run.result.notes.empty()) << run.result.notes.front();
+  const auto t = run.column("t");
+  const auto theta = run.column("theta");
+  const auto rate = run.column("theta_rate");
+  const auto closure = run.column("closure");
+  const auto energy = run.column("energy");
+  double psi2 = 0.0, psi3 = 0.0;
+  openBranch(kTheta0Free, psi2, psi3);
+  const double step = t[1] - t[0];  // [s]
+  // Reference: RK4 at 1e-4 s (local error ~1e-16 per step, negligible beside the solver's).
+  const auto ref =
+      rk4<2>([&](const std::array<double, 2>& x) { return freeFourBar(x, psi2, psi3); },
+             {kTheta0Free, 0.0}, t.back(), step, 100);
+  ASSERT_EQ(ref.size(), t.size());
+  double errTheta = 0.0, errRate = 0.0, peakTheta = 0.0, peakRate = 0.0, worstClosure = 0.0,
+         drift = 0.0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    errTheta = std::max(errTheta, std::abs(theta[i] - ref[i][0]));
+    errRate = std::max(errRate, std::abs(rate[i] - ref[i][1]));
+    peakTheta = std::max(peakTheta, std::abs(ref[i][0]));
+    peakRate = std::max(peakRate, std::abs(ref[i][1]));
+    worstClosure = std::max(worstClosure, closure[i]);
+    drift = std::max(drift, std::abs(energy[i] - energy.front()));
+  }
+  // Bounds: 1e-6 of each quantity's peak (issue 12); closure 1e-9 m.
+  expectErrorBelow("free four-bar crank angle max abs error vs RK4 [rad]", errTheta,
+                   1e-6 * peakTheta);
+  expectErrorBelow("free four-bar crank rate max abs error vs RK4 [rad/s]", errRate,
+                   1e-6 * peakRate);
+  expectErrorBelow("free four-bar closure error max over the run [m]", worstClosure, 1e-9);
+  expectErrorBelow("free four-bar closure error at 10 s [m]", closure.back(), 1e-9);
+  // Energy: drift below 100*rtol of the energy above the rest pose (the largest kinetic
+  // energy; the rest pose's potential from the test's own kinematics, minimised over a grid).
+  double rest = 1e300;
+  for (int k = 0; k < 3600; ++k) {
+    const Kinematics pose = kinematics(-M_PI + 2 * M_PI * k / 3600, 0.0, 0.0, psi2, psi3);
+    double potential = 0.0;
+    for (size_t i = 0; i < 3; ++i)
+      potential += kMass[i] * kG * pose.x[i].z;
+    rest = std::min(rest, potential);
+  }
+  expectErrorBelow("free four-bar energy drift over 10 s [J]", drift,
+                   100 * run.rtol() * (energy.front() - rest));
+  std::cout << "[measured] free four-bar peak crank rate " << peakRate << " rad/s\n";
 }
 
 }  // namespace
