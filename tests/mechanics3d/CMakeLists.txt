@@ -4,6 +4,7 @@ ergon_add_test(mechanics3d_tests
   SOURCES
     double_pendulum_test.cpp
     four_bar_test.cpp
+    slider_crank_test.cpp
     tumbling_body_test.cpp
     model_files_test.cpp
   DEPS Ergon::sim Eigen3::Eigen
