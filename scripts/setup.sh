@@ -12,7 +12,7 @@ packages=(
   libsundials-dev libsuitesparse-dev libeigen3-dev nlohmann-json3-dev
   libsimdjson-dev robin-map-dev openmpi-bin libopenmpi-dev libhdf5-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev libmujoco-dev
-  libtinyxml2-dev liborocos-kdl-dev libboost-dev
+  libtinyxml2-dev liborocos-kdl-dev
   clang libclang-rt-14-dev clang-format clang-tidy
   libvtk9-dev xvfb xauth
   qtbase5-dev libqt5svg5-dev libqcustomplot-dev

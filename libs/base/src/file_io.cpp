@@ -10,8 +10,10 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 #include <vector>
 
 #include "ergon/base/error.h"
@@ -191,6 +193,16 @@ int removeStale(int dirFd, const std::string& name) {
 }
 
 }  // namespace
+
+std::string moduleBesideProgram(const std::string& file) {
+  std::error_code ec;
+  const std::filesystem::path program = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return file;
+  const std::filesystem::path dir = program.parent_path();
+  const std::filesystem::path inLib = dir.parent_path() / "lib" / file;
+  if (std::filesystem::exists(inLib, ec)) return inLib.string();
+  return (dir / file).string();
+}
 
 std::string readFile(const std::string& path) {
   struct stat info {};

@@ -30,36 +30,8 @@ std::string operationText(const Node& n) {
     case Op::Or:
     case Op::Not:
       return "a logical operator";
-    case Op::Sin:
-      return "sin()";
-    case Op::Cos:
-      return "cos()";
-    case Op::Tan:
-      return "tan()";
-    case Op::Asin:
-      return "asin()";
-    case Op::Acos:
-      return "acos()";
-    case Op::Atan:
-      return "atan()";
-    case Op::Exp:
-      return "exp()";
-    case Op::Log:
-      return "log()";
-    case Op::Sqrt:
-      return "sqrt()";
-    case Op::Abs:
-      return "abs()";
-    case Op::Sign:
-      return "sign()";
-    case Op::Atan2:
-      return "atan2()";
-    case Op::Min:
-      return "min()";
-    case Op::Max:
-      return "max()";
     default:
-      return "this operation";
+      return functionName(n.op) ? std::string(functionName(n.op)) + "()" : "this operation";
   }
 }
 

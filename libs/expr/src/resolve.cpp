@@ -15,6 +15,43 @@
 
 namespace ergon::expr {
 
+const char* functionName(Op op) {
+  switch (op) {
+    case Op::Sin:
+      return "sin";
+    case Op::Cos:
+      return "cos";
+    case Op::Tan:
+      return "tan";
+    case Op::Asin:
+      return "asin";
+    case Op::Acos:
+      return "acos";
+    case Op::Atan:
+      return "atan";
+    case Op::Exp:
+      return "exp";
+    case Op::Log:
+      return "log";
+    case Op::Sqrt:
+      return "sqrt";
+    case Op::Abs:
+      return "abs";
+    case Op::Sign:
+      return "sign";
+    case Op::Atan2:
+      return "atan2";
+    case Op::Min:
+      return "min";
+    case Op::Max:
+      return "max";
+    case Op::If:
+      return "if";
+    default:
+      return nullptr;
+  }
+}
+
 std::string symbolText(const Node& n) {
   if (n.symbolIndex == 0) return n.name;
   if (n.symbolColumn != 0)
@@ -188,43 +225,6 @@ std::string numberText(double v) {
 
 // Binding strength of each printed form; higher binds tighter.
 enum Level { kOr = 1, kAnd, kCmp, kSum, kProd, kUnary, kPower, kAtom };
-
-const char* functionName(Op op) {
-  switch (op) {
-    case Op::Sin:
-      return "sin";
-    case Op::Cos:
-      return "cos";
-    case Op::Tan:
-      return "tan";
-    case Op::Asin:
-      return "asin";
-    case Op::Acos:
-      return "acos";
-    case Op::Atan:
-      return "atan";
-    case Op::Exp:
-      return "exp";
-    case Op::Log:
-      return "log";
-    case Op::Sqrt:
-      return "sqrt";
-    case Op::Abs:
-      return "abs";
-    case Op::Sign:
-      return "sign";
-    case Op::Atan2:
-      return "atan2";
-    case Op::Min:
-      return "min";
-    case Op::Max:
-      return "max";
-    case Op::If:
-      return "if";
-    default:
-      return nullptr;
-  }
-}
 
 // Infix operators: text and level.
 bool infixOp(Op op, const char** text, int* level) {

@@ -3,11 +3,8 @@
 
 #include <dlfcn.h>
 
-#include <filesystem>
-#include <mutex>
-#include <system_error>
-
 #include "ergon/base/error.h"
+#include "ergon/base/file_io.h"
 #include "ergon/sweep/hdf5_sweep_file.h"
 #include "hdf5_module.h"
 
@@ -15,29 +12,17 @@ namespace ergon::sweep {
 
 namespace {
 
-// The module's path: <program dir>/../lib/FILE, else <program dir>/FILE.
-std::filesystem::path modulePath() {
-  std::error_code ec;
-  const std::filesystem::path program = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) return kHdf5ModuleFile;
-  const std::filesystem::path dir = program.parent_path();
-  const std::filesystem::path inLib = dir.parent_path() / "lib" / kHdf5ModuleFile;
-  if (std::filesystem::exists(inLib, ec)) return inLib;
-  return dir / kHdf5ModuleFile;
-}
-
 // Loads the module and asks it for its functions; it stays loaded for the program's life.
 const Hdf5Module* load() {
-  const std::filesystem::path path = modulePath();
+  const std::string path = moduleBesideProgram(kHdf5ModuleFile);
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     const char* why = dlerror();
-    throw Error("cannot load the HDF5 module " + path.string() + ": " +
-                (why ? why : "unknown reason"));
+    throw Error("cannot load the HDF5 module " + path + ": " + (why ? why : "unknown reason"));
   }
   using Entry = const Hdf5Module* (*)();
   auto entry = reinterpret_cast<Entry>(dlsym(handle, kHdf5ModuleEntry));
-  if (!entry) throw Error("the HDF5 module " + path.string() + " has no " + kHdf5ModuleEntry);
+  if (!entry) throw Error("the HDF5 module " + path + " has no " + kHdf5ModuleEntry);
   return entry();
 }
 

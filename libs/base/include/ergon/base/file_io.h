@@ -10,6 +10,10 @@ namespace ergon {
 /// Reads a whole file; throws InputError naming the path when it cannot be read.
 std::string readFile(const std::string& path);
 
+/// Where the running program's loadable module `file` is: <program dir>/../lib/FILE when that
+/// exists (the build and install layout), else <program dir>/FILE.
+std::string moduleBesideProgram(const std::string& file);
+
 /// Writes `content` to `path` atomically: whatever happens (the process killed at any moment
 /// included), the file holds either its old bytes or the new ones, and no temporary file
 /// stays behind once the next save of the same file has run (docs/reliability.md).

@@ -3,7 +3,6 @@
 // matrix of scalar trees, one per entry. Element properties, signal blocks and signals use
 // this; every later stage (reduction, differentiation, tapes) sees only scalar trees.
 
-#include <boost/container/small_vector.hpp>
 #include <functional>
 #include <string>
 #include <vector>
@@ -13,12 +12,9 @@
 namespace ergon::expr {
 
 /// A matrix of expressions (rows x cols, row-major); a scalar is 1 x 1, a vector n x 1.
-/// A scalar's entry is held inline (no allocation): the flattening expands every expression
-/// of a model through these, most of them scalars.
 struct ExprMatrix {
-  using Entries = boost::container::small_vector<ExprPtr, 1>;
   int rows = 0, cols = 0;
-  Entries data;  ///< row-major
+  std::vector<ExprPtr> data;  ///< row-major
 
   ExprMatrix() = default;
   ExprMatrix(int r, int c) : rows(r), cols(c), data(static_cast<size_t>(r * c)) {}

@@ -127,6 +127,10 @@ bool containsNode(const ExprPtr& e, Pred&& pred) {
   return containsNode(*e, pred);
 }
 
+/// The name a function node is written with ("sin", "atan2", "if"), or nullptr for operators
+/// and leaves.
+const char* functionName(Op op);
+
 /// A Symbol as written: name, name[i] or name[i, j].
 std::string symbolText(const Node& symbol);
 
