@@ -121,7 +121,8 @@ void editBendPoints(edit::Session& session, DiagramView& view, LinkRef link) {
 // An effort source at (0, 0) bonded to a 0-junction at (200, 0) through `bends`.
 model::Component bondDocument(const std::vector<model::Point>& bends) {
   model::Component doc;
-  doc.elements = {element("se", ElementKind::Se, 0, 0), element("j", ElementKind::ZeroJunction, 200, 0)};
+  doc.elements = {element("se", ElementKind::Se, 0, 0),
+                  element("j", ElementKind::ZeroJunction, 200, 0)};
   doc.bonds.push_back({{"se", ""}, {"j", ""}, bends});
   return doc;
 }
