@@ -120,6 +120,9 @@ int runCommand(const CommandLine& cl, const char* argv0) {
               << s.convergenceFailures << " convergence failures (" << s.linearSolver << ")";
     if (s.timeEvents + s.stateEvents > 0)
       std::cerr << "; " << s.timeEvents << " time and " << s.stateEvents << " state events";
+    if (s.stateSelections > 0)
+      std::cerr << "; " << s.stateSelections << " state selection switch"
+                << (s.stateSelections == 1 ? "" : "es");
     std::cerr << "\n";
   }
   return 0;

@@ -10,6 +10,7 @@ ergon_add_library(dae
     src/causality.cpp
     src/index_reduction.cpp
     src/model_build.cpp
+    src/solved_events.cpp
     src/start_values.cpp
     src/equation_listing.cpp
   DEPS Ergon::model Ergon::expr Ergon::solver Eigen3::Eigen Threads::Threads)

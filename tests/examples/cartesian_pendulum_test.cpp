@@ -1,7 +1,9 @@
 // models/examples/cartesian-pendulum.bgm: a position-level constraint (a rigid C, index 3).
 // The rod length held to 1e-10 over 10 s, the period against 4 sqrt(L/g) K(sin(theta0/2))
 // (K by the arithmetic-geometric mean), the energy, and start positions off the constraint:
-// assembled onto it when a position can follow, refused when none can.
+// assembled onto it when a position can follow, refused when none can. Large swings need
+// dynamic state selection (the coordinate kept as a state cannot determine the other where
+// the rod is aligned with its axis): the swing against RK4 of theta'' = -g/L sin(theta).
 
 #include <cmath>
 
@@ -112,6 +114,67 @@ TEST(CartesianPendulum, StartNoPositionCanReachIsRefused) {
   EXPECT_NE(run.result.run.message.find("residual q is 0.2"), std::string::npos)
       << run.result.run.message;
   EXPECT_TRUE(run.result.table.rows.empty());
+}
+
+// The largest distance between the bob's sampled positions and those of the angle pendulum
+// theta'' = -(g/L) sin(theta) from rest at theta0, integrated by RK4 [m].
+double positionErrorAgainstRk4(const ExampleRun& run, double theta0) {
+  const auto t = run.column("t"), x = run.column("x"), y = run.column("y");
+  const auto reference = rk4<2>(
+      [](double, const std::array<double, 2>& s) {
+        return std::array<double, 2>{s[1], -kG / kL * std::sin(s[0])};
+      },
+      {theta0, 0.0}, t.back(), t[1] - t[0], 200);
+  EXPECT_EQ(reference.size(), t.size());
+  double error = 0.0;
+  for (size_t i = 0; i < t.size() && i < reference.size(); ++i)
+    error = std::max(error, std::hypot(x[i] - kL * std::sin(reference[i][0]),
+                                       y[i] + kL * std::cos(reference[i][0])));
+  return error;
+}
+
+TEST(CartesianPendulum, SwingThroughTheBottomSwitchesTheStates) {
+  // From theta0 = 1.2 the start keeps y as the state (x has the larger constraint gradient);
+  // at the bottom y cannot determine x, and the run switches to x, which stays good (|x|
+  // never reaches L on this swing): one switch, accuracy at the model's rtol 1e-8.
+  const double theta0 = 1.2;
+  const ExampleRun run = runExample(kModel, {{"theta0", theta0}});
+  test::expectCleanRunWithStateSwitches(run);
+  EXPECT_EQ(run.result.run.statistics.stateSelections, 1);
+  ASSERT_EQ(run.result.run.warnings.size(), 1u);
+  EXPECT_NE(run.result.run.warnings.front().find("der(y.out)"), std::string::npos)
+      << run.result.run.warnings.front();
+  expectErrorBelow("cartesian pendulum theta0 = 1.2 max position error vs RK4 [m]",
+                   positionErrorAgainstRk4(run, theta0), 1e-6 * kL);
+  const auto x = run.column("x"), y = run.column("y");
+  double lengthError = 0.0;
+  for (size_t i = 0; i < x.size(); ++i)
+    lengthError = std::max(lengthError, std::abs(std::hypot(x[i], y[i]) - kL));
+  expectErrorBelow("cartesian pendulum theta0 = 1.2 max rod length error [m]", lengthError, 1e-10);
+}
+
+TEST(CartesianPendulum, SwingAboveTheHorizontalSwitchesBackAndForth) {
+  // From theta0 = 2.5 (above the horizontal) each coordinate in turn becomes unable to
+  // determine the other (x where the rod is vertical, y where it is horizontal): about four
+  // switches per period. The angle pendulum from 2.5 rad is itself sensitive (an error of
+  // 1.2e-5 m at rtol 1e-8 for the angle model pendulum.bgm), so compared at rtol 1e-10.
+  const double theta0 = 2.5;
+  const ExampleRun run = runExample(kModel, {{"theta0", theta0}}, [](sim::RunRequest& r) {
+    r.solver.rtol = 1e-10;
+    r.solver.atol = 1e-12;
+  });
+  test::expectCleanRunWithStateSwitches(run);
+  EXPECT_GE(run.result.run.statistics.stateSelections, 10);
+  expectErrorBelow("cartesian pendulum theta0 = 2.5 max position error vs RK4 [m]",
+                   positionErrorAgainstRk4(run, theta0), 1e-6 * kL);
+  // Energy: drift relative to the largest kinetic energy, m g L (1 - cos theta0).
+  const auto energy = run.column("energy");
+  const double e0 = -kM * kG * kL * std::cos(theta0);
+  double drift = 0.0;
+  for (double e : energy)
+    drift = std::max(drift, std::abs(e - e0) / (kM * kG * kL * (1.0 - std::cos(theta0))));
+  expectErrorBelow("cartesian pendulum theta0 = 2.5 energy drift / largest kinetic energy", drift,
+                   100.0 * run.rtol());
 }
 
 }  // namespace

@@ -23,13 +23,15 @@ TEST(RigidInertias, EquationCountsAndIndex) {
   // Index 2: the constraint between the two states is differentiated once.
   expectIndex(model, 2, 2);
   EXPECT_FALSE(model.reducedStructure.differentiatedEquations.empty());
-  // Index reduction adds the differentiated constraint p1'/J1 = p2'/J2 and makes
-  // der(inertia2.p) a dummy derivative (an algebraic unknown): 4 x 4, index 1.
+  // Index reduction adds the differentiated constraint p1'/J1 = p2'/J2 and makes one
+  // momentum's derivative a dummy (an algebraic unknown): that with the larger coefficient in
+  // the row, 1/J1 = 2 against 1/J2 = 0.67, so the smaller inertia's momentum follows from the
+  // larger one's: der(inertia1.p). 4 x 4, index 1.
   ASSERT_TRUE(model.indexReduced);
   EXPECT_EQ(model.solvedSystem.unknowns.size(), 4u);
   EXPECT_EQ(model.solvedSystem.equations.size(), 4u);
   ASSERT_EQ(model.indexReduction.dummyDerivatives.size(), 1u);
-  EXPECT_EQ(model.indexReduction.dummyDerivatives[0], "der(inertia2.p)");
+  EXPECT_EQ(model.indexReduction.dummyDerivatives[0], "der(inertia1.p)");
   // SCAP puts the second inertia in derivative causality.
   ASSERT_EQ(model.causality.derivativeStorage.size(), 1u);
   EXPECT_EQ(model.causality.derivativeStorage[0], "inertia2");

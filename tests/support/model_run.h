@@ -38,7 +38,8 @@ struct ModelRun {
     const auto c = static_cast<size_t>(it - cols.begin());
     std::vector<double> values;
     values.reserve(result.table.rows.size());
-    for (const auto& row : result.table.rows) values.push_back(row[c]);
+    for (const auto& row : result.table.rows)
+      values.push_back(row[c]);
     return values;
   }
   /// The value of a column in the last sample.
@@ -66,6 +67,16 @@ inline void expectCleanRun(const ModelRun& run) {
   EXPECT_TRUE(run.result.run.warnings.empty())
       << run.result.run.warnings.size() << " warnings, first: "
       << (run.result.run.warnings.empty() ? "" : run.result.run.warnings.front());
+  ASSERT_FALSE(run.result.table.rows.empty());
+  EXPECT_NEAR(run.result.table.rows.back()[0], run.request.solver.tEnd, 1e-9);
+}
+
+/// As expectCleanRun, but the run may have switched its choice of states (dynamic state
+/// selection): every warning it has is one of those switches.
+inline void expectCleanRunWithStateSwitches(const ModelRun& run) {
+  EXPECT_EQ(run.result.run.status, solver::RunStatus::Finished) << run.result.run.message;
+  for (const auto& w : run.result.run.warnings)
+    EXPECT_EQ(w.rfind("state selection: ", 0), 0u) << w;
   ASSERT_FALSE(run.result.table.rows.empty());
   EXPECT_NEAR(run.result.table.rows.back()[0], run.request.solver.tEnd, 1e-9);
 }

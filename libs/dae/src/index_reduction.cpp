@@ -13,6 +13,7 @@
 #include "ergon/expr/differentiate.h"
 #include "ergon/expr/evaluate.h"
 #include "ergon/expr/resolve.h"
+#include "ergon/expr/tape.h"
 
 namespace ergon::dae {
 
@@ -84,149 +85,145 @@ ex::ExprPtr explicitDerivative(const Equation& eq, int& state) {
 
 }  // namespace
 
-IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& structure) {
-  const int n = static_cast<int>(sys.unknowns.size());
-  const int m = static_cast<int>(sys.equations.size());
+// The equations and their time derivatives, the orders they reach, and for each level of
+// the dummy-derivative selection its equations and the partial derivatives of those with
+// respect to every unknown that can be a candidate there: what choosing the dummy
+// derivatives at any point needs, kept for the run (read only).
+struct DerivativeLevels {
+  EquationSystem input;
+  int n = 0;
+  int m = 0;
+  std::vector<int> nu;                                ///< per equation: times differentiated
+  std::vector<std::vector<ex::ExprPtr>> derivatives;  ///< per equation: F_i^(k), encoded
+  std::vector<int> highest;                           ///< per unknown: highest order
+  struct Level {
+    std::vector<ex::ExprPtr> rows;  ///< the equations of this level (encoded)
+    std::vector<int> source;        ///< the input equation of each row
+    /// For each unknown's code that can be a candidate here (x_j^(highest_j - s)): the
+    /// partial derivative of each row (nullptr where the row does not hold it).
+    std::map<int, std::vector<ex::ExprPtr>> partials;
+    /// The non-null partials compiled, in `partials` order (column by column, row by row),
+    /// with the row and column of each output.
+    std::unique_ptr<ex::Tape> tape;
+    std::vector<std::pair<int, int>> entries;  ///< (row, column) of each tape output
+  };
+  std::vector<Level> levels;
 
-  // 1. The equations and their time derivatives F_i^(k), k = 0..nu_i.
-  std::vector<int> nu(static_cast<size_t>(m), 0);
-  for (const auto& [eq, times] : structure.differentiatedEquations)
-    nu[static_cast<size_t>(eq)] = times;
-  std::vector<std::vector<ex::ExprPtr>> derivatives(static_cast<size_t>(m));
-  for (int i = 0; i < m; ++i) {
-    derivatives[static_cast<size_t>(i)].push_back(
-        toEncoded(sys.equations[static_cast<size_t>(i)].residual));
-    for (int k = 1; k <= nu[static_cast<size_t>(i)]; ++k)
-      derivatives[static_cast<size_t>(i)].push_back(
-          timeDerivative(derivatives[static_cast<size_t>(i)].back()));
+  // Preference tier of a candidate: derivatives of unknowns without a given start value
+  // first, then of storage states (momenta of inertias in derivative causality), integrator
+  // states (positions, orientations) last, so that those stay integrated.
+  int rank(int code) const {
+    const Unknown& u = input.unknowns[static_cast<size_t>(unknownOf(code))];
+    return !u.fixedStart ? 0 : u.storage ? 1 : 2;
   }
+};
 
-  // 2. Highest order of each unknown in the differentiated system.
-  std::vector<int> highest(static_cast<size_t>(n), 0);
-  for (const auto& list : derivatives)
-    for (const auto& e : list)
-      ex::forEachNode(e, [&](const ex::Node& node) {
-        if (node.op == ex::Op::Variable)
-          highest[static_cast<size_t>(unknownOf(node.index))] =
-              std::max(highest[static_cast<size_t>(unknownOf(node.index))], orderOf(node.index));
-      });
+namespace {
 
-  // Numeric point for the selection: start values, derivatives 0; a seeded random point
-  // when the start point happens to be degenerate.
-  std::vector<double> point(static_cast<size_t>(n * kOrders), 0.0);
-  for (int j = 0; j < n; ++j)
-    point[static_cast<size_t>(encode(j, 0))] = sys.unknowns[static_cast<size_t>(j)].start;
-  std::mt19937 random(12345);
+// The Jacobian of a level's rows with respect to all its possible candidates at (t, point),
+// each row scaled to unit length (so that the equations' units do not matter), with the
+// candidates' codes in `codes` (column order).
+Eigen::MatrixXd levelJacobian(const DerivativeLevels::Level& level, double t, const double* point,
+                              std::vector<int>& codes) {
+  codes.clear();
+  for (const auto& entry : level.partials)
+    codes.push_back(entry.first);
+  const auto rows = static_cast<Eigen::Index>(level.rows.size());
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(rows, static_cast<Eigen::Index>(codes.size()));
+  std::vector<double> scratch(static_cast<size_t>(level.tape->registerCount()));
+  std::vector<double> values(level.entries.size());
+  level.tape->evaluate(t, point, nullptr, scratch.data(), values.data());
+  for (size_t k = 0; k < values.size(); ++k)
+    jacobian(level.entries[k].first, level.entries[k].second) = values[k];
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const double norm = jacobian.row(r).norm();
+    if (norm > 0.0 && std::isfinite(norm)) jacobian.row(r) /= norm;
+  }
+  return jacobian;
+}
 
-  // 3. Dummy derivatives, level by level (Mattsson-Soederlind).
-  std::set<int> dummies;  // encoded
-  int maxNu = 0;
-  for (int v : nu)
-    maxNu = std::max(maxNu, v);
-  std::set<int> candidates;  // encoded x_j^(m)
-  for (int j = 0; j < n; ++j)
-    if (highest[static_cast<size_t>(j)] >= 1)
-      candidates.insert(encode(j, highest[static_cast<size_t>(j)]));
-  for (int s = 0; s < maxNu; ++s) {
-    std::vector<ex::ExprPtr> level;
-    std::vector<int> levelSource;
-    for (int i = 0; i < m; ++i)
-      if (nu[static_cast<size_t>(i)] - s >= 1) {
-        level.push_back(derivatives[static_cast<size_t>(i)]
-                                   [static_cast<size_t>(nu[static_cast<size_t>(i)] - s)]);
-        levelSource.push_back(i);
-      }
-    if (level.empty()) break;
-
-    // Candidates in order of preference: derivatives of unknowns without a given start
-    // value first, then of storage states (momenta of inertias in derivative causality),
-    // integrator states (positions, orientations) last, so that those stay integrated.
-    std::vector<int> order(candidates.begin(), candidates.end());
-    auto rank = [&](int code) {
-      const Unknown& u = sys.unknowns[static_cast<size_t>(unknownOf(code))];
-      return !u.fixedStart ? 0 : u.storage ? 1 : 2;
-    };
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-      if (rank(a) != rank(b)) return rank(a) < rank(b);
-      return a > b;
-    });
-    // Which candidates each level equation holds: partial derivatives only where they can
-    // be non-zero.
-    std::vector<std::set<int>> holds(level.size());
-    for (size_t r = 0; r < level.size(); ++r)
-      ex::forEachNode(level[r], [&](const ex::Node& node) {
-        if (node.op == ex::Op::Variable) holds[r].insert(node.index);
-      });
-    std::vector<std::vector<ex::ExprPtr>> partials(order.size());
-    for (size_t c = 0; c < order.size(); ++c)
-      for (size_t r = 0; r < level.size(); ++r)
-        partials[c].push_back(holds[r].count(order[c]) ? ex::partial(level[r], order[c], false)
-                                                       : nullptr);
-
-    // Selection of columns that raise the numeric rank: Gram-Schmidt with column pivoting
-    // within each preference tier (of the candidates of the best tier left, the one farthest,
-    // relative to its own length, from the span of those chosen so far), so that the choice
-    // is the best-conditioned one at the start point and does not depend on the order the
-    // elements are written in (a pendulum in Cartesian coordinates keeps as its state the
-    // coordinate whose constraint gradient is small). At a second point if the first is
-    // degenerate.
-    std::vector<int> selected;
-    const Eigen::Index rows = static_cast<Eigen::Index>(level.size());
-    for (int attempt = 0;
-         attempt < 2 && static_cast<int>(selected.size()) < static_cast<int>(level.size());
-         ++attempt) {
-      selected.clear();
-      if (attempt == 1)
-        for (auto& v : point)
-          v = std::uniform_real_distribution<double>(0.3, 1.7)(random);
-      ex::EvalContext ctx;
-      ctx.t = 0.0;
-      ctx.y = point.data();
-      ctx.tables = &sys.tables;
-      // Each candidate's column, its length and what is left of it off the chosen span.
-      std::vector<Eigen::VectorXd> rest(order.size());
-      std::vector<double> length(order.size(), 0.0);
-      std::vector<bool> open(order.size(), false);
-      for (size_t c = 0; c < order.size(); ++c) {
-        rest[c] = Eigen::VectorXd::Zero(rows);
-        for (size_t r = 0; r < level.size(); ++r)
-          if (partials[c][r])
-            rest[c][static_cast<Eigen::Index>(r)] = ex::evaluate(partials[c][r], ctx);
-        length[c] = rest[c].norm();
-        open[c] = length[c] > 0.0 && std::isfinite(length[c]);
-      }
-      for (int tier = 0; tier <= 2; ++tier)
-        while (selected.size() < level.size()) {
-          size_t best = order.size();
-          double bestLeft = 1e-10;  // accepted only when more than this fraction remains
-          for (size_t c = 0; c < order.size(); ++c) {
-            if (!open[c] || rank(order[c]) != tier) continue;
-            const double left = rest[c].norm() / length[c];
-            if (left > bestLeft) {
-              bestLeft = left;
-              best = c;
-            }
-          }
-          if (best == order.size()) break;
-          open[best] = false;
-          selected.push_back(order[best]);
-          // The others lose their part along the new direction (twice, for stability).
-          const Eigen::VectorXd direction = rest[best] / rest[best].norm();
-          for (size_t c = 0; c < order.size(); ++c)
-            if (open[c])
-              for (int pass = 0; pass < 2; ++pass)
-                rest[c] -= direction.dot(rest[c]) * direction;
-        }
+// Selection of columns that raise the numeric rank: Gram-Schmidt with column pivoting
+// within each preference tier (of the candidates of the best tier left, the one with the
+// most left off the span of those chosen so far, in the row-scaled Jacobian), so that the
+// choice is the best-conditioned one at the point and does not depend on the order the
+// elements are written in (a pendulum in Cartesian coordinates keeps as its state the
+// coordinate whose constraint gradient is small).
+std::vector<int> pivotedSelection(const DerivativeLevels& d, const DerivativeLevels::Level& level,
+                                  const std::vector<int>& order, double t, const double* point) {
+  std::vector<int> codes;
+  const Eigen::MatrixXd jacobian = levelJacobian(level, t, point, codes);
+  std::vector<Eigen::VectorXd> rest(order.size());
+  std::vector<bool> open(order.size(), false);
+  for (size_t c = 0; c < order.size(); ++c) {
+    auto at = std::lower_bound(codes.begin(), codes.end(), order[c]);
+    if (at == codes.end() || *at != order[c]) {
+      rest[c] = Eigen::VectorXd::Zero(jacobian.rows());
+      continue;
     }
-    if (selected.size() < level.size()) {
-      std::set<std::string> elements;
-      for (int i : levelSource)
-        elements.insert(sys.equations[static_cast<size_t>(i)].element);
-      std::string list;
-      for (const auto& e : elements)
-        list += (list.empty() ? "" : ", ") + e;
-      throw InputError("index reduction failed: the differentiated constraints of " + list +
-                       " are dependent (the model is singular or over-constrained)");
+    rest[c] = jacobian.col(at - codes.begin());
+    const double length = rest[c].norm();
+    open[c] = length > 0.0 && std::isfinite(length);
+  }
+  std::vector<int> selected;
+  for (int tier = 0; tier <= 2; ++tier)
+    while (selected.size() < level.rows.size()) {
+      size_t best = order.size();
+      double bestLeft = 1e-10;  // accepted only when more than this is left
+      for (size_t c = 0; c < order.size(); ++c) {
+        if (!open[c] || d.rank(order[c]) != tier) continue;
+        const double left = rest[c].norm();
+        if (left > bestLeft) {
+          bestLeft = left;
+          best = c;
+        }
+      }
+      if (best == order.size()) break;
+      open[best] = false;
+      selected.push_back(order[best]);
+      // The others lose their part along the new direction (twice, for stability).
+      const Eigen::VectorXd direction = rest[best] / rest[best].norm();
+      for (size_t c = 0; c < order.size(); ++c)
+        if (open[c])
+          for (int pass = 0; pass < 2; ++pass)
+            rest[c] -= direction.dot(rest[c]) * direction;
+    }
+  return selected;
+}
+
+// The candidates of the first level: the highest derivative of every unknown that has one.
+std::set<int> firstCandidates(const DerivativeLevels& d) {
+  std::set<int> candidates;
+  for (int j = 0; j < d.n; ++j)
+    if (d.highest[static_cast<size_t>(j)] >= 1)
+      candidates.insert(encode(j, d.highest[static_cast<size_t>(j)]));
+  return candidates;
+}
+
+// Candidates in order of preference (tier, then the higher code first).
+std::vector<int> preferenceOrder(const DerivativeLevels& d, const std::set<int>& candidates) {
+  std::vector<int> order(candidates.begin(), candidates.end());
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    if (d.rank(a) != d.rank(b)) return d.rank(a) < d.rank(b);
+    return a > b;
+  });
+  return order;
+}
+
+// The dummy derivatives chosen at `point` (encoded values of every x_j^(k)), level by level
+// (Mattsson-Soederlind). Empty when a level's differentiated constraints are dependent at the
+// point; `failedLevel` is then that level.
+std::set<int> chooseDummies(const DerivativeLevels& d, double t, const double* point,
+                            int& failedLevel) {
+  std::set<int> dummies;
+  std::set<int> candidates = firstCandidates(d);
+  failedLevel = -1;
+  for (size_t s = 0; s < d.levels.size(); ++s) {
+    const DerivativeLevels::Level& level = d.levels[s];
+    std::vector<int> selected =
+        pivotedSelection(d, level, preferenceOrder(d, candidates), t, point);
+    if (selected.size() < level.rows.size()) {
+      failedLevel = static_cast<int>(s);
+      return {};
     }
     candidates.clear();
     for (int code : selected) {
@@ -234,12 +231,137 @@ IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& str
       if (orderOf(code) >= 1) candidates.insert(code - 1);
     }
   }
+  return dummies;
+}
+
+// The quality of the dummy derivatives `dummies` at (t, point): the smallest over the levels
+// of an estimate of the smallest singular value of the level's row-scaled Jacobian columns of
+// its dummies, the smallest |R_kk| of their QR factorisation with column pivoting (0 when
+// singular; at most 1 for a level of one row).
+double qualityOf(const DerivativeLevels& d, const std::vector<int>& dummies, double t,
+                 const double* point) {
+  double quality = 1.0;
+  for (size_t s = 0; s < d.levels.size(); ++s) {
+    const DerivativeLevels::Level& level = d.levels[s];
+    std::vector<int> codes;
+    const Eigen::MatrixXd jacobian = levelJacobian(level, t, point, codes);
+    Eigen::MatrixXd chosen(jacobian.rows(), jacobian.rows());
+    Eigen::Index column = 0;
+    for (int code : dummies) {
+      if (d.highest[static_cast<size_t>(unknownOf(code))] - orderOf(code) != static_cast<int>(s))
+        continue;
+      auto at = std::lower_bound(codes.begin(), codes.end(), code);
+      if (at == codes.end() || *at != code || column == chosen.cols()) return 0.0;
+      chosen.col(column++) = jacobian.col(at - codes.begin());
+    }
+    if (column != chosen.cols() || !chosen.allFinite()) return 0.0;
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(chosen);
+    quality = std::min(quality, qr.matrixR().diagonal().cwiseAbs().minCoeff());
+  }
+  return quality;
+}
+
+// The differentiated equations, the highest orders and the levels with their partial
+// derivatives, for `sys` and the differentiations `structure` lists.
+std::shared_ptr<DerivativeLevels> differentiate(const EquationSystem& sys,
+                                                const StructureReport& structure) {
+  auto d = std::make_shared<DerivativeLevels>();
+  d->input = sys;
+  d->n = static_cast<int>(sys.unknowns.size());
+  d->m = static_cast<int>(sys.equations.size());
+  const int n = d->n;
+  const int m = d->m;
+
+  // 1. The equations and their time derivatives F_i^(k), k = 0..nu_i.
+  d->nu.assign(static_cast<size_t>(m), 0);
+  for (const auto& [eq, times] : structure.differentiatedEquations)
+    d->nu[static_cast<size_t>(eq)] = times;
+  d->derivatives.resize(static_cast<size_t>(m));
+  for (int i = 0; i < m; ++i) {
+    auto& list = d->derivatives[static_cast<size_t>(i)];
+    list.push_back(toEncoded(sys.equations[static_cast<size_t>(i)].residual));
+    for (int k = 1; k <= d->nu[static_cast<size_t>(i)]; ++k)
+      list.push_back(timeDerivative(list.back()));
+  }
+
+  // 2. Highest order of each unknown in the differentiated system.
+  d->highest.assign(static_cast<size_t>(n), 0);
+  for (const auto& list : d->derivatives)
+    for (const auto& e : list)
+      ex::forEachNode(e, [&](const ex::Node& node) {
+        if (node.op == ex::Op::Variable)
+          d->highest[static_cast<size_t>(unknownOf(node.index))] =
+              std::max(d->highest[static_cast<size_t>(unknownOf(node.index))], orderOf(node.index));
+      });
+
+  // 3. The levels: level s holds the equations differentiated at least s + 1 times, each
+  // at its (nu_i - s)-th derivative; its candidates are x_j^(highest_j - s).
+  int maxNu = 0;
+  for (int v : d->nu)
+    maxNu = std::max(maxNu, v);
+  for (int s = 0; s < maxNu; ++s) {
+    DerivativeLevels::Level level;
+    for (int i = 0; i < m; ++i)
+      if (d->nu[static_cast<size_t>(i)] - s >= 1) {
+        level.rows.push_back(d->derivatives[static_cast<size_t>(i)][static_cast<size_t>(
+            d->nu[static_cast<size_t>(i)] - s)]);
+        level.source.push_back(i);
+      }
+    if (level.rows.empty()) break;
+    // Which candidates each row holds: partial derivatives only where they can be non-zero.
+    std::vector<std::set<int>> holds(level.rows.size());
+    for (size_t r = 0; r < level.rows.size(); ++r)
+      ex::forEachNode(level.rows[r], [&](const ex::Node& node) {
+        if (node.op == ex::Op::Variable) holds[r].insert(node.index);
+      });
+    for (int j = 0; j < n; ++j) {
+      const int order = d->highest[static_cast<size_t>(j)] - s;
+      if (d->highest[static_cast<size_t>(j)] < 1 || order < 0) continue;
+      const int code = encode(j, order);
+      std::vector<ex::ExprPtr> column(level.rows.size());
+      bool any = false;
+      for (size_t r = 0; r < level.rows.size(); ++r)
+        if (holds[r].count(code)) {
+          column[r] = ex::partial(level.rows[r], code, false);
+          any = true;
+        }
+      if (any) level.partials.emplace(code, std::move(column));
+    }
+    std::vector<ex::ExprPtr> compiled;
+    int columnIndex = 0;
+    for (const auto& [code, column] : level.partials) {
+      for (size_t r = 0; r < column.size(); ++r)
+        if (column[r]) {
+          compiled.push_back(column[r]);
+          level.entries.emplace_back(static_cast<int>(r), columnIndex);
+        }
+      ++columnIndex;
+    }
+    level.tape = std::make_unique<ex::Tape>(compiled, &d->input.tables);
+    d->levels.push_back(std::move(level));
+  }
+  return d;
+}
+
+// The index-1 system for the dummy derivatives `dummies` (encoded) over the differentiated
+// equations of `d`.
+IndexReduction assemble(const std::shared_ptr<const DerivativeLevels>& levels,
+                        const std::set<int>& dummies) {
+  const DerivativeLevels& d = *levels;
+  const EquationSystem& sys = d.input;
+  const int n = d.n;
+  const int m = d.m;
+  const auto& highest = d.highest;
+  const auto& derivatives = d.derivatives;
 
   // 4. New unknowns: for unknown j with top non-dummy order r, orders 0..r-1 are states,
   // order r is the derivative of state r-1 (or algebraic when r = 0), orders above r
   // are algebraic dummy derivatives.
   IndexReduction out;
+  out.levels = levels;
+  out.dummies.assign(dummies.begin(), dummies.end());
   out.system.tables = sys.tables;
+  out.slots.resize(static_cast<size_t>(n));
   std::vector<ex::ExprPtr> leafOf(static_cast<size_t>(n * kOrders));
   auto addUnknown = [&](const Unknown& base, int order, UnknownRole role) {
     Unknown u = base;
@@ -261,18 +383,22 @@ IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& str
       dummyCount += dummies.count(encode(j, k)) ? 1 : 0;
     int r = c - dummyCount;
     int previousState = -1;
+    auto& slots = out.slots[static_cast<size_t>(j)];
     for (int k = 0; k <= c; ++k) {
       int code = encode(j, k);
       if (k < r) {
         int id = addUnknown(u, k, u.role);
         if (previousState >= 0) chains.push_back({previousState, id});
         leafOf[static_cast<size_t>(code)] = ex::variable(id);
+        slots.push_back({id, false, true});
         previousState = id;
       } else if (k == r && r >= 1) {
         leafOf[static_cast<size_t>(code)] = ex::derivative(previousState);
+        slots.push_back({previousState, true, false});
       } else {
         int id = addUnknown(u, k, u.role);
         leafOf[static_cast<size_t>(code)] = ex::variable(id);
+        slots.push_back({id, false, false});
         if (k > r && k >= 1) out.dummyDerivatives.push_back(derivativeName(u.name, k));
         if (k == 0 && u.fixedStart && c >= 1) out.statesMadeAlgebraic.push_back(u.name);
       }
@@ -296,12 +422,12 @@ IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& str
   for (int i = 0; i < m; ++i) {
     const Equation& eq = sys.equations[static_cast<size_t>(i)];
     for (size_t k = 0; k < derivatives[static_cast<size_t>(i)].size(); ++k) {
-      Equation d = eq;
-      d.residual = decode(derivatives[static_cast<size_t>(i)][k]);
+      Equation e = eq;
+      e.residual = decode(derivatives[static_cast<size_t>(i)][k]);
       if (k > 0)
-        d.what = eq.what +
+        e.what = eq.what +
                  (k == 1 ? ", differentiated" : ", differentiated " + std::to_string(k) + " times");
-      out.system.equations.push_back(std::move(d));
+      out.system.equations.push_back(std::move(e));
     }
   }
   for (const auto& [a, b] : chains)
@@ -342,11 +468,117 @@ IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& str
   // 6. Values of the input's unknowns and derivatives.
   for (int j = 0; j < n; ++j) {
     out.valueOf.push_back(leafOf[static_cast<size_t>(encode(j, 0))]);
-    ex::ExprPtr d =
+    ex::ExprPtr der =
         highest[static_cast<size_t>(j)] >= 1 ? leafOf[static_cast<size_t>(encode(j, 1))] : nullptr;
-    out.derivativeOf.push_back(d ? d : ex::constant(0.0));
+    out.derivativeOf.push_back(der ? der : ex::constant(0.0));
   }
   return out;
+}
+
+}  // namespace
+
+IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& structure) {
+  const std::shared_ptr<const DerivativeLevels> levels = differentiate(sys, structure);
+  const DerivativeLevels& d = *levels;
+
+  // Numeric point for the selection: start values, derivatives 0; a seeded random point
+  // when the start point happens to be degenerate.
+  std::vector<double> point(static_cast<size_t>(d.n * kOrders), 0.0);
+  for (int j = 0; j < d.n; ++j)
+    point[static_cast<size_t>(encode(j, 0))] = sys.unknowns[static_cast<size_t>(j)].start;
+  std::mt19937 random(12345);
+  int failedLevel = -1;
+  std::set<int> dummies = chooseDummies(d, 0.0, point.data(), failedLevel);
+  if (failedLevel >= 0) {
+    for (auto& v : point)
+      v = std::uniform_real_distribution<double>(0.3, 1.7)(random);
+    dummies = chooseDummies(d, 0.0, point.data(), failedLevel);
+  }
+  if (failedLevel >= 0) {
+    std::set<std::string> elements;
+    for (int i : d.levels[static_cast<size_t>(failedLevel)].source)
+      elements.insert(sys.equations[static_cast<size_t>(i)].element);
+    std::string list;
+    for (const auto& e : elements)
+      list += (list.empty() ? "" : ", ") + e;
+    throw InputError("index reduction failed: the differentiated constraints of " + list +
+                     " are dependent (the model is singular or over-constrained)");
+  }
+  return assemble(levels, dummies);
+}
+
+ex::ExprPtr overIndexReduction(const IndexReduction& reduction, const ex::ExprPtr& e) {
+  return ex::substitute(e, [&](const ex::Node& leaf) -> ex::ExprPtr {
+    if (leaf.op == ex::Op::Variable) return reduction.valueOf[static_cast<size_t>(leaf.index)];
+    if (leaf.op == ex::Op::Derivative)
+      return reduction.derivativeOf[static_cast<size_t>(leaf.index)];
+    return nullptr;
+  });
+}
+
+bool hasStateChoice(const IndexReduction& reduction) {
+  if (!reduction.levels) return false;
+  for (const auto& level : reduction.levels->levels)
+    if (level.partials.size() > level.rows.size()) return true;
+  return false;
+}
+
+SelectionPoint selectionPoint(const IndexReduction& reduction, double t, const double* y,
+                              const double* yp) {
+  ERGON_ASSERT(reduction.levels);
+  SelectionPoint point;
+  point.t = t;
+  point.values.assign(static_cast<size_t>(reduction.levels->n * kOrders), 0.0);
+  for (size_t j = 0; j < reduction.slots.size(); ++j)
+    for (size_t k = 0; k < reduction.slots[j].size(); ++k) {
+      const IndexReduction::Slot& slot = reduction.slots[j][k];
+      point.values[static_cast<size_t>(encode(static_cast<int>(j), static_cast<int>(k)))] =
+          slot.derivative ? yp[slot.unknown] : y[slot.unknown];
+    }
+  return point;
+}
+
+void fillFromPoint(const IndexReduction& reduction, const SelectionPoint& point, double* y,
+                   double* yp) {
+  for (size_t j = 0; j < reduction.slots.size(); ++j) {
+    const auto& slots = reduction.slots[j];
+    for (size_t k = 0; k < slots.size(); ++k) {
+      const double value =
+          point.values[static_cast<size_t>(encode(static_cast<int>(j), static_cast<int>(k)))];
+      if (slots[k].derivative) {
+        yp[slots[k].unknown] = value;
+      } else {
+        y[slots[k].unknown] = value;
+        // A state's derivative is the value of the next order.
+        if (slots[k].state)
+          yp[slots[k].unknown] = point.values[static_cast<size_t>(
+              encode(static_cast<int>(j), static_cast<int>(k) + 1))];
+      }
+    }
+  }
+}
+
+double selectionQuality(const IndexReduction& reduction, const SelectionPoint& point) {
+  ERGON_ASSERT(reduction.levels);
+  return qualityOf(*reduction.levels, reduction.dummies, point.t, point.values.data());
+}
+
+SelectionCheck checkSelection(const IndexReduction& reduction, const SelectionPoint& point) {
+  ERGON_ASSERT(reduction.levels);
+  const DerivativeLevels& d = *reduction.levels;
+  SelectionCheck check;
+  check.current = qualityOf(d, reduction.dummies, point.t, point.values.data());
+  int failedLevel = -1;
+  std::set<int> best = chooseDummies(d, point.t, point.values.data(), failedLevel);
+  if (failedLevel >= 0) return check;
+  check.bestDummies.assign(best.begin(), best.end());
+  check.best = qualityOf(d, check.bestDummies, point.t, point.values.data());
+  return check;
+}
+
+IndexReduction reselect(const IndexReduction& reduction, const std::vector<int>& dummies) {
+  ERGON_ASSERT(reduction.levels);
+  return assemble(reduction.levels, std::set<int>(dummies.begin(), dummies.end()));
 }
 
 }  // namespace ergon::dae

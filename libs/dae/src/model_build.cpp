@@ -15,6 +15,7 @@
 #include "ergon/expr/evaluate.h"
 #include "ergon/expr/resolve.h"
 #include "ergon/model/bgm_file.h"
+#include "solved_events.h"
 
 namespace ergon::dae {
 
@@ -79,8 +80,8 @@ void guessStartValues(EquationSystem& system) {
 
 }  // namespace
 
-std::vector<ex::ExprPtr> solvedExpressions(const BuiltModel& b,
-                                           const std::vector<ex::ExprPtr>& exprs) {
+std::vector<ex::ExprPtr> reducedExpressions(const BuiltModel& b,
+                                            const std::vector<ex::ExprPtr>& exprs) {
   ERGON_ASSERT(b.listable);  // not when built without keepForListings
   // The eliminated unknowns the expressions use, resolved together (one memo) ...
   std::vector<int> used;
@@ -95,11 +96,12 @@ std::vector<ex::ExprPtr> solvedExpressions(const BuiltModel& b,
     return values[static_cast<size_t>(std::lower_bound(used.begin(), used.end(), v) -
                                       used.begin())];
   };
+  // ... and the original unknowns replaced by reduced ones (eliminated ones through their
+  // definitions).
   std::vector<ex::ExprPtr> out;
   out.reserve(exprs.size());
-  for (const auto& e : exprs) {
-    // ... original unknowns to reduced ones (eliminated ones through their definitions) ...
-    ex::ExprPtr reduced = ex::substitute(e, [&](const ex::Node& leaf) -> ex::ExprPtr {
+  for (const auto& e : exprs)
+    out.push_back(ex::substitute(e, [&](const ex::Node& leaf) -> ex::ExprPtr {
       if (leaf.op == ex::Op::Variable) return valueOf(leaf.index);
       if (leaf.op == ex::Op::Derivative) {
         int r = b.reduced.reducedIndex[static_cast<size_t>(leaf.index)];
@@ -107,20 +109,17 @@ std::vector<ex::ExprPtr> solvedExpressions(const BuiltModel& b,
         return ex::derivative(r);
       }
       return nullptr;
-    });
-    if (!b.indexReduced) {
-      out.push_back(std::move(reduced));
-      continue;
-    }
-    // ... and reduced ones to those of the index-reduced system.
-    out.push_back(ex::substitute(reduced, [&](const ex::Node& leaf) -> ex::ExprPtr {
-      if (leaf.op == ex::Op::Variable)
-        return b.indexReduction.valueOf[static_cast<size_t>(leaf.index)];
-      if (leaf.op == ex::Op::Derivative)
-        return b.indexReduction.derivativeOf[static_cast<size_t>(leaf.index)];
-      return nullptr;
     }));
-  }
+  return out;
+}
+
+std::vector<ex::ExprPtr> solvedExpressions(const BuiltModel& b,
+                                           const std::vector<ex::ExprPtr>& exprs) {
+  std::vector<ex::ExprPtr> out = reducedExpressions(b, exprs);
+  // Reduced unknowns to those of the index-reduced system.
+  if (b.indexReduced)
+    for (auto& e : out)
+      e = overIndexReduction(b.indexReduction, e);
   return out;
 }
 
@@ -159,10 +158,13 @@ static void releaseListingData(BuiltModel& model) {
   model.structure = StructureReport();
   model.reducedStructure = StructureReport();
   model.causality = CausalityReport();
-  std::vector<std::string> statesMadeAlgebraic =
-      std::move(model.indexReduction.statesMadeAlgebraic);
-  model.indexReduction = IndexReduction();
-  model.indexReduction.statesMadeAlgebraic = std::move(statesMadeAlgebraic);
+  // What is kept of the index reduction: the start values and the state selection need it.
+  IndexReduction kept;
+  kept.statesMadeAlgebraic = std::move(model.indexReduction.statesMadeAlgebraic);
+  kept.slots = std::move(model.indexReduction.slots);
+  kept.dummies = std::move(model.indexReduction.dummies);
+  kept.levels = std::move(model.indexReduction.levels);
+  model.indexReduction = std::move(kept);
   model.listable = false;
 }
 
@@ -295,6 +297,23 @@ BuiltModel buildModel(model::Component document, const std::string& file,
       b.positionConstraints[k].residual = std::move(solved[k]);
   }
 
+  // Switching points and the model's events, over the solved unknowns.
+  detail::solveEvents(b);
+  // For another choice of states during a run: the outputs, ipc inputs and position
+  // constraints over the reduced system's unknowns, before index reduction.
+  if (b.indexReduced && hasStateChoice(b.indexReduction)) {
+    auto before = std::make_shared<BuiltModel::BeforeIndexReduction>();
+    before->outputs = reducedExpressions(b, outputs);
+    for (const auto& block : b.flat.ipcBlocks)
+      before->ipcInputs.push_back(reducedExpressions(b, block.inputs));
+    std::vector<ex::ExprPtr> residuals;
+    ex::TreeExporter exporter(*b.flat.system.graph);
+    for (const auto& eq : b.flat.system.equations)
+      if (b.flat.system.descriptionOf(eq) == detail::kRigidConstraint)
+        residuals.push_back(exporter.tree(eq.residual));
+    before->positionConstraints = reducedExpressions(b, residuals);
+    b.beforeIndexReduction = std::move(before);
+  }
   phase("outputs and ipc blocks");
   guessStartValues(b.solvedSystem);
   phase("start guesses");
@@ -303,6 +322,40 @@ BuiltModel buildModel(model::Component document, const std::string& file,
   if (!options.keepForListings) b.solvedSystem.equations = std::vector<Equation>();
   phase("compile");
   b.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return b;
+}
+
+BuiltModel withStateChoice(const BuiltModel& model, const std::vector<int>& dummies) {
+  ERGON_ASSERT(model.beforeIndexReduction);
+  const BuiltModel::BeforeIndexReduction& before = *model.beforeIndexReduction;
+  BuiltModel b;
+  b.file = model.file;
+  b.name = model.name;
+  b.run = model.run;
+  b.declaredOutputs = model.declaredOutputs;
+  b.flat.externalCount = model.flat.externalCount;
+  b.indexReduced = true;
+  b.indexReduction = reselect(model.indexReduction, dummies);
+  b.solvedSystem = b.indexReduction.system;
+  b.beforeIndexReduction = model.beforeIndexReduction;
+  b.listable = false;
+  // Outputs, ipc inputs and position constraints over the new unknowns.
+  b.outputNames = model.outputNames;
+  for (const auto& e : before.outputs)
+    b.outputExpressions.push_back(overIndexReduction(b.indexReduction, e));
+  b.ipcBlocks = model.ipcBlocks;
+  for (size_t k = 0; k < b.ipcBlocks.size() && k < before.ipcInputs.size(); ++k)
+    for (size_t i = 0; i < b.ipcBlocks[k].inputs.size(); ++i)
+      b.ipcBlocks[k].inputs[i] = overIndexReduction(b.indexReduction, before.ipcInputs[k][i]);
+  b.positionConstraints = model.positionConstraints;
+  for (size_t k = 0; k < b.positionConstraints.size(); ++k)
+    b.positionConstraints[k].residual =
+        overIndexReduction(b.indexReduction, before.positionConstraints[k]);
+  // The switching points of the new equations (a model with its own events does not
+  // switch: see simulate).
+  detail::solveEvents(b);
+  b.dae = std::make_shared<const CompiledDae>(b.solvedSystem);
+  b.solvedSystem.equations = std::vector<Equation>();
   return b;
 }
 

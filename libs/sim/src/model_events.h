@@ -13,9 +13,8 @@ namespace ergon::sim {
 
 class ModelEvents {
  public:
-  /// Finds the switching points of `model`'s integrated equations and maps its events onto
-  /// the solved unknowns. Throws InputError for an event whose condition is not one
-  /// comparison or that reinitialises a variable the solver does not integrate as a state.
+  /// The switching points of `model`'s integrated equations and its events (the build
+  /// found both over the solved unknowns, BuiltModel::switching and BuiltModel::events).
   explicit ModelEvents(const dae::BuiltModel& model);
   ModelEvents(const ModelEvents&) = delete;
   ModelEvents& operator=(const ModelEvents&) = delete;

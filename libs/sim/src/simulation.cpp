@@ -100,6 +100,59 @@ class IpcPeers {
 // memory of a sample is its y and y': 2n doubles).
 constexpr size_t kMaxWaitingSamples = 4096;
 
+// Dynamic state selection: at every sample the quality of the choice of states
+// (dae::SelectionCheck: the smallest singular value of the dummy derivatives' columns of the
+// row-scaled Jacobian, 0 singular) is compared with that of the choice the selection would
+// make there. That is taken when it is kSwitchGain times better (the factor keeps two choices
+// of similar quality from alternating); from kHoldGain times better on, IDA is held at the
+// samples so that no step goes past one where the switch will be due. The qualities
+// themselves depend on the model's units and sizes (1e-3 is usual for a mechanism); only
+// their ratio decides. Each switch is a warning, up to kSwitchWarnings of them.
+constexpr double kSwitchGain = 3.0;
+constexpr double kHoldGain = 1.5;
+constexpr long kSwitchWarnings = 10;
+
+// The warning of a switch at t to the dummy derivatives `dummies`.
+std::string switchWarning(double t, const dae::SelectionCheck& check,
+                          const std::vector<std::string>& dummies) {
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "state selection: switched at t = %.9g s (the states' quality had fallen to %.3g, "
+                "the new choice's is %.3g); dummy derivatives now: ",
+                t, check.current, check.best);
+  std::string out = text;
+  for (size_t k = 0; k < dummies.size(); ++k)
+    out += (k ? ", " : "") + dummies[k];
+  return out;
+}
+
+// Adds a segment of a run to the run so far: its counters, events and warnings; its status,
+// message and end (stopped or not) replace those before.
+void addSegment(solver::RunResult& run, solver::RunResult segment) {
+  solver::SolverStatistics& total = run.statistics;
+  const solver::SolverStatistics& more = segment.statistics;
+  total.steps += more.steps;
+  total.residualEvaluations += more.residualEvaluations;
+  total.jacobianEvaluations += more.jacobianEvaluations;
+  total.errorTestFailures += more.errorTestFailures;
+  total.nonlinearIterations += more.nonlinearIterations;
+  total.convergenceFailures += more.convergenceFailures;
+  total.timeEvents += more.timeEvents;
+  total.stateEvents += more.stateEvents;
+  total.lastOrder = more.lastOrder;
+  total.lastStep = more.lastStep;
+  total.linearSolver = more.linearSolver;
+  run.status = segment.status;
+  run.message = std::move(segment.message);
+  run.failureTime = segment.failureTime;
+  run.worstVariable = segment.worstVariable;
+  run.warnings.insert(run.warnings.end(), segment.warnings.begin(), segment.warnings.end());
+  run.stopped = segment.stopped;
+  run.stopTime = segment.stopTime;
+  run.stopY = std::move(segment.stopY);
+  run.stopYp = std::move(segment.stopYp);
+}
+
 }  // namespace
 
 SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& request,
@@ -114,10 +167,22 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   std::vector<expr::ExprPtr> exprs;
   std::unique_ptr<dae::OutputEvaluator> evaluator;
   std::vector<double> values;
+  // Dynamic state selection: a run whose model had a choice of states may change it when the
+  // choice made at the start becomes ill-conditioned (see switchStates below); not with
+  // ipc peers or the model's own events, whose values are tied to the start's choice.
+  const bool canSwitch = model.beforeIndexReduction && ipc.empty() && model.events.empty();
+  std::vector<expr::ExprPtr> reducedColumns;  // the columns over the reduced system (canSwitch)
+  auto allVariablesReduced = [&] {
+    std::vector<expr::ExprPtr> leaves;
+    for (size_t i = 0; i < model.flat.system.unknowns.size(); ++i)
+      leaves.push_back(expr::variable(static_cast<int>(i)));
+    return dae::reducedExpressions(model, leaves);
+  };
   auto chooseColumns = [&] {
     if (request.allVariables) {
       names = dae::allVariableNames(model);
       exprs = dae::allVariableExpressions(model);
+      if (canSwitch) reducedColumns = allVariablesReduced();
     } else {
       // One pass over the outputs: each kept, or listed under the first unconnected block it needs.
       std::vector<std::string> leftOut(model.ipcBlocks.size());
@@ -136,6 +201,7 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
         }
         names.push_back(model.outputNames[i]);
         exprs.push_back(model.outputExpressions[i]);
+        if (canSwitch) reducedColumns.push_back(model.beforeIndexReduction->outputs[i]);
       }
       for (size_t b = 0; b < model.ipcBlocks.size(); ++b)
         if (!leftOut[b].empty())
@@ -147,6 +213,10 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
         const std::vector<std::string> all = dae::allVariableNames(model);
         names.insert(names.end(), all.begin(), all.end());
         exprs.insert(exprs.end(), variables.begin(), variables.end());
+        if (canSwitch) {
+          const std::vector<expr::ExprPtr> reduced = allVariablesReduced();
+          reducedColumns.insert(reducedColumns.end(), reduced.begin(), reduced.end());
+        }
       }
     }
     result.table.columns.push_back("t");
@@ -254,9 +324,81 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   // With position constraints (rigid C), each sample is put back onto the constraints: IDA's
   // interpolation between its steps holds them only to the integration's error level.
   if (!model.positionConstraints.empty()) options.projectSamples = true;
-  ModelEvents events(model);
-  events.addTo(options);
-  result.run = solver::integrate(*model.dae, y0, yp0, options, checkedSink, progress);
+  const solver::SolverOptions segmentOptions = options;
+  auto events = std::make_unique<ModelEvents>(model);
+  events->addTo(options);
+
+  // The run in segments: a segment ends at a sample where the choice of states has become
+  // ill-conditioned (another choice is kSwitchGain times better), and the next goes on from
+  // that sample with the better choice, from the same values of every unknown and
+  // derivative.
+  const dae::BuiltModel* current = &model;
+  std::unique_ptr<dae::BuiltModel> switched;
+  dae::SelectionCheck check;
+  // A look for alternatives costs far more than the quality alone: one is taken where the
+  // quality falls (a choice only becomes worse there) and at every sample while a better
+  // choice is in sight (`watching`), so that a model whose choice stays the best pays for
+  // little more than its quality where it improves.
+  double previous = 0.0;  // the quality at the sample before (0: none yet)
+  bool watching = false;
+  if (canSwitch)
+    options.afterSample = [&](double t, const double* y, const double* yp) {
+      using Action = solver::SolverOptions::SampleAction;
+      const dae::SelectionPoint point = dae::selectionPoint(current->indexReduction, t, y, yp);
+      const double quality = dae::selectionQuality(current->indexReduction, point);
+      const bool falling = previous == 0.0 || quality < previous;
+      previous = quality;
+      if (!watching && !falling) return Action::Continue;
+      check = dae::checkSelection(current->indexReduction, point);
+      watching = !check.bestDummies.empty() &&
+                 check.bestDummies != current->indexReduction.dummies &&
+                 check.best > kHoldGain * check.current;
+      if (watching && check.best > kSwitchGain * check.current) {
+        watching = false;
+        previous = 0.0;
+        return Action::Stop;
+      }
+      return watching ? Action::Hold : Action::Continue;
+    };
+  for (;;) {
+    solver::RunResult segment =
+        solver::integrate(*current->dae, y0, yp0, options, checkedSink, progress);
+    addSegment(result.run, std::move(segment));
+    if (!result.run.stopped) break;
+    result.run.stopped = false;
+    // The values of every unknown and derivative at the sample, into the new choice's.
+    const dae::SelectionPoint point =
+        dae::selectionPoint(current->indexReduction, result.run.stopTime, result.run.stopY.data(),
+                            result.run.stopYp.data());
+    auto next = std::make_unique<dae::BuiltModel>(dae::withStateChoice(model, check.bestDummies));
+    y0.assign(next->solvedSystem.unknowns.size(), 0.0);
+    yp0.assign(y0.size(), 0.0);
+    dae::fillFromPoint(next->indexReduction, point, y0.data(), yp0.data());
+    ++result.run.statistics.stateSelections;
+    if (result.run.statistics.stateSelections <= kSwitchWarnings)
+      result.run.warnings.push_back(
+          switchWarning(result.run.stopTime, check, next->indexReduction.dummyDerivatives));
+    // The columns, the switching points and the options of the next segment.
+    std::vector<expr::ExprPtr> columns;
+    for (const auto& e : reducedColumns)
+      columns.push_back(dae::overIndexReduction(next->indexReduction, e));
+    evaluator = std::make_unique<dae::OutputEvaluator>(columns, next->solvedSystem.tables);
+    switched = std::move(next);
+    current = switched.get();
+    auto afterSample = options.afterSample;
+    options = segmentOptions;
+    options.afterSample = std::move(afterSample);
+    options.tStart = result.run.stopTime;
+    options.sampleOrigin = request.solver.tStart;
+    options.deliverStart = false;
+    options.projectSamples = !current->positionConstraints.empty();
+    events = std::make_unique<ModelEvents>(*current);
+    events->addTo(options);
+  }
+  if (result.run.statistics.stateSelections > kSwitchWarnings)
+    result.run.warnings.push_back(
+        "state selection: " + std::to_string(result.run.statistics.stateSelections) +
+        " switches in all (the first " + std::to_string(kSwitchWarnings) + " are listed)");
   makeRows(true, 0);
   ipc.finish(result.notes);
   result.solveSeconds =

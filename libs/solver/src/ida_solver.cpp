@@ -3,6 +3,7 @@
 #include "ergon/solver/ida_solver.h"
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <memory>
 
@@ -92,7 +93,13 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
                     const std::vector<double>& yp0, const SolverOptions& options,
                     const SampleSink& sink, const ProgressCallback& progress) {
   validateInputs(system, y0, yp0, options);
-  const SampleTimes times(options.tStart, options.tEnd, options.outputStep);
+  // The samples of the run (from sampleOrigin when it continues one), from tStart's on.
+  const bool continued = !std::isnan(options.sampleOrigin);
+  const SampleTimes times(continued ? options.sampleOrigin : options.tStart, options.tEnd,
+                          options.outputStep);
+  std::size_t firstSample = 0;
+  while (firstSample + 1 < times.size() && times[firstSample] < options.tStart)
+    ++firstSample;
   // Nothing to integrate without states: the algebraic system is solved at each sample.
   if (hasNoStates(system)) return solveAtSamples(system, y0, yp0, times, sink, progress);
 
@@ -192,17 +199,28 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
   std::unique_ptr<ConsistentSample> projection;
   if (options.projectSamples) projection = std::make_unique<ConsistentSample>(system);
   std::vector<double> ySample, ypSample;
+  bool hold = false;  // IDA is not to step past the next sample (SampleAction::Hold)
+  // Delivers the sample at t; true when afterSample ends the run there.
   auto deliver = [&](double t) {
     const double* yNow = N_VGetArrayPointer(y.get());
     const double* ypNow = N_VGetArrayPointer(yp.get());
-    if (!projection) {
-      sink(t, yNow, ypNow);
-      return;
+    if (projection) {
+      ySample.assign(yNow, yNow + system.size());
+      ypSample.assign(ypNow, ypNow + system.size());
+      projection->correct(t, ySample, ypSample);
+      yNow = ySample.data();
+      ypNow = ypSample.data();
     }
-    ySample.assign(yNow, yNow + system.size());
-    ypSample.assign(ypNow, ypNow + system.size());
-    projection->correct(t, ySample, ypSample);
-    sink(t, ySample.data(), ypSample.data());
+    sink(t, yNow, ypNow);
+    if (!options.afterSample) return false;
+    const SolverOptions::SampleAction action = options.afterSample(t, yNow, ypNow);
+    hold = action == SolverOptions::SampleAction::Hold;
+    if (action != SolverOptions::SampleAction::Stop) return false;
+    result.stopped = true;
+    result.stopTime = t;
+    result.stopY.assign(yNow, yNow + system.size());
+    result.stopYp.assign(ypNow, ypNow + system.size());
+    return true;
   };
 
   // State events: IDA's root finding on the switching functions.
@@ -239,16 +257,18 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
   };
 
   // The first sample: the (consistent) start values.
-  deliver(times[0]);
-  if (progress && !progress(times[0], options.tEnd)) {
-    result.status = RunStatus::Cancelled;
-    return finish();
+  if (!continued || options.deliverStart) {
+    if (deliver(times[firstSample])) return finish();
+    if (progress && !progress(times[firstSample], options.tEnd)) {
+      result.status = RunStatus::Cancelled;
+      return finish();
+    }
   }
 
   // The other samples: IDA in normal mode to each sample time, never past the next time
   // event or tEnd; a sample at an event's time gets the values after it.
   double now = options.tStart;  // [s] where IDA's solution is
-  for (std::size_t k = 1; k < times.size();) {
+  for (std::size_t k = firstSample + 1; k < times.size();) {
     const double tSample = times[k];  // [s]
     if (tSample > now) {
       // Kinks closer together than IDA's current step are stepped over (a table sampled
@@ -257,7 +277,9 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
       IDAGetCurrentStep(ida, &step);
       events.skipDenseKinks(step);
       const double tStop = std::min(events.next(), options.tEnd);  // [s]
-      checkIda(IDASetStopTime(ida, tStop), "IDASetStopTime");
+      // Held (SampleAction::Hold), IDA does not step past the sample either: a choice of
+      // states about to be switched there must not have been stepped beyond.
+      checkIda(IDASetStopTime(ida, hold ? std::min(tStop, tSample) : tStop), "IDASetStopTime");
       const double target = std::min(tSample, tStop);  // [s]
       double reached = target;                         // [s]
       const int flag = IDASolve(ida, target, &reached, y.get(), yp.get(), IDA_NORMAL);
@@ -310,7 +332,10 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
     // A new sample interval: the NaN retries start again.
     context.nanRetries = 0;
     // IDA interpolates to the sample time exactly; deliver the computed time itself.
-    deliver(tSample);
+    if (deliver(tSample)) {
+      result.status = RunStatus::Finished;
+      return finish();
+    }
     if (progress && !progress(tSample, options.tEnd)) {
       result.status = RunStatus::Cancelled;
       return finish();

@@ -12,6 +12,7 @@
 #include "ergon/dae/index_reduction.h"
 #include "ergon/dae/reduction.h"
 #include "ergon/dae/structure.h"
+#include "ergon/expr/discontinuities.h"
 #include "ergon/model/document.h"
 
 namespace ergon::dae {
@@ -72,6 +73,28 @@ struct BuiltModel {
     expr::ExprPtr residual;
   };
   std::vector<PositionConstraint> positionConstraints;
+  /// The switching points of the solved equations (time events, and switching functions
+  /// whose zero crossings are state events), over the solved system's unknowns; found by the
+  /// build, so that a model built only to run keeps them.
+  expr::Discontinuities switching;
+  /// One of the model's own events over the solved system's unknowns: it happens where
+  /// `rise` rises through zero (its condition becomes true), and sets each state (a solved
+  /// unknown the solver integrates) to its new value, computed from the values before it.
+  struct SolvedEvent {
+    std::string when;  ///< the condition as written
+    expr::ExprPtr rise;
+    std::vector<std::pair<int, expr::ExprPtr>> reinit;
+  };
+  std::vector<SolvedEvent> events;
+  /// What a run needs to change the choice of states (dynamic state selection, when index
+  /// reduction had a choice): the outputs, the ipc blocks' inputs and the position
+  /// constraints' residuals over the unknowns of the reduced system, before index reduction.
+  struct BeforeIndexReduction {
+    std::vector<expr::ExprPtr> outputs;
+    std::vector<std::vector<expr::ExprPtr>> ipcInputs;
+    std::vector<expr::ExprPtr> positionConstraints;
+  };
+  std::shared_ptr<const BeforeIndexReduction> beforeIndexReduction;
   /// False when built with BuildOptions::keepForListings false: the flat system, the
   /// reduction and the solved system's equations are gone (listings and every-variable runs
   /// need them).
@@ -88,6 +111,17 @@ expr::ExprPtr solvedExpression(const BuiltModel& model, const expr::ExprPtr& e);
 /// resolved once).
 std::vector<expr::ExprPtr> solvedExpressions(const BuiltModel& model,
                                              const std::vector<expr::ExprPtr>& exprs);
+
+/// The first half of solvedExpressions: over the unknowns of `model.reduced.system`.
+std::vector<expr::ExprPtr> reducedExpressions(const BuiltModel& model,
+                                              const std::vector<expr::ExprPtr>& exprs);
+
+/// The model a run continues with when its states are chosen anew (dynamic state selection):
+/// the same equations with the dummy derivatives `dummies` (SelectionCheck::bestDummies),
+/// compiled, its outputs, ipc inputs, position constraints and switching points over the
+/// new unknowns. Needs `model.beforeIndexReduction`; the result is not listable and has no
+/// events of its own.
+BuiltModel withStateChoice(const BuiltModel& model, const std::vector<int>& dummies);
 
 /// Every original unknown's name, in the flat system's order (made on request: large models
 /// have many).

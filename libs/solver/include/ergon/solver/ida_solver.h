@@ -2,6 +2,7 @@
 // Integration of a DaeSystem with SUNDIALS IDA (variable-order, variable-step BDF).
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,21 @@ struct SolverOptions {
   /// (fell) or 0 (did not cross); it may change y (a reinitialisation of states), from which
   /// the restart makes the algebraic y and y' consistent.
   std::function<void(double t, const int* crossed, double* y, double* yp)> onStateEvent;
+
+  /// Continuing a run (dynamic state selection restarts the integration on another system):
+  /// the samples are those of a run from `sampleOrigin` (NaN: tStart), of which tStart must
+  /// be one, and the sample at tStart itself is not delivered when `deliverStart` is false.
+  double sampleOrigin = std::numeric_limits<double>::quiet_NaN();  ///< [s]
+  bool deliverStart = true;
+  /// What the integration does after a sample (SolverOptions::afterSample).
+  enum class SampleAction {
+    Continue,  ///< on, IDA stepping past the next sample as it likes
+    Hold,      ///< on, but IDA does not step past the next sample
+    Stop,      ///< end the integration at this sample (RunResult::stopped)
+  };
+  /// Called after each sample is delivered, with what was delivered, so that the caller can
+  /// end the integration there and go on with another system (dynamic state selection).
+  std::function<SampleAction(double t, const double* y, const double* yp)> afterSample;
 };
 
 /// Counters from IDA, reported after a run.
@@ -72,6 +88,7 @@ struct SolverStatistics {
   long convergenceFailures = 0;  ///< nonlinear solver convergence failures
   long timeEvents = 0;           ///< restarts at time events
   long stateEvents = 0;          ///< restarts at zero crossings of switching functions
+  long stateSelections = 0;      ///< switches of the choice of states (dynamic state selection)
   int lastOrder = 0;
   double lastStep = 0.0;
   std::string linearSolver;  ///< "dense" or "klu"
@@ -88,6 +105,11 @@ struct RunResult {
   SolverStatistics statistics;
   /// Warnings IDA reported (never printed to stderr by the solver).
   std::vector<std::string> warnings;
+  /// Ended by SolverOptions::afterSample at `stopTime` (status Finished): `stopY` and
+  /// `stopYp` are the sample delivered there.
+  bool stopped = false;
+  double stopTime = 0.0;  ///< [s]
+  std::vector<double> stopY, stopYp;
 };
 
 /// Called at each sample time with the solution there. Samples already delivered stay
