@@ -6,11 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <fstream>
 #include <string>
 
 #include "ergon/base/error.h"
 #include "ergon/dae/model_build.h"
 #include "ergon/sim/simulation.h"
+#include "temp_dir.h"
 
 namespace ergon::sim {
 namespace {
@@ -64,6 +66,37 @@ TEST(RunOnlyBuild, TheRobotRunsAsAKeptModelDoes) {
 TEST(RunOnlyBuild, ExamplesRunAsKeptModelsDo) {
   checkRunOnlyBuild(std::string(ERGON_MODELS_DIR) + "/examples/hierarchical-chain.bgm", 2.0);
   checkRunOnlyBuild(std::string(ERGON_MODELS_DIR) + "/examples/signal-blocks.bgm", 2.0);
+}
+
+// Switching points and the model's own events are found by the build: a model built only to
+// run keeps them (it once lost both: a pulse 0.01 s long in a run of 1 s steps was stepped
+// over, and an event never fired). The integral of the pulse is its length; the ball's momentum
+// is reset to 0 when it first falls below -0.5 (p = -t under a unit force: at t = 0.5).
+TEST(RunOnlyBuild, EventsAndSwitchingPointsAreKept) {
+  const test::TempDir dir;
+  const std::string file = dir.file("events.bgm");
+  std::ofstream(file) << R"m({"format": "ergon-bgm", "version": 1, "name": "events",
+  "elements": [{"id": "u", "kind": "expr", "expr": "pulse(1, 0.01)", "position": [0.0, 0.0]},
+               {"id": "x", "kind": "integrator", "x0": 0.0, "position": [1.0, 0.0]},
+               {"id": "gravity", "kind": "Se", "e": "-1", "position": [0.0, 1.0]},
+               {"id": "ball", "kind": "I", "I": "1", "position": [1.0, 1.0]}],
+  "bonds": [{"from": "gravity", "to": "ball"}],
+  "signals": [{"from": "u", "to": "x"}],
+  "events": [{"when": "ball.p < -0.5", "reinit": [{"state": "ball.p", "value": "0"}]}],
+  "outputs": [{"name": "x", "expr": "x"}, {"name": "p", "expr": "ball.p"}],
+  "run": {"t_end": 3.0, "step": 1.0, "rtol": 1e-08, "atol": 1e-10}})m";
+  checkRunOnlyBuild(file, 3.0);
+  dae::BuildOptions options;
+  options.keepForListings = false;
+  const dae::BuiltModel model = dae::buildModel(file, options);
+  const SimulationResult r = runOutputs(model, 3.0);
+  EXPECT_GE(r.run.statistics.timeEvents, 2);
+  EXPECT_GE(r.run.statistics.stateEvents, 1);
+  ASSERT_EQ(r.table.rows.size(), 4u);
+  EXPECT_NEAR(r.table.rows.back()[1], 0.01, 1e-9);  // x(3) = the pulse's length [s]
+  // p(3): reset to 0 at 0.5 s, falls again, reset at 1.0, 1.5, ..., 3.0: between 0 and -0.5.
+  EXPECT_LE(r.table.rows.back()[2], 1e-9);
+  EXPECT_GE(r.table.rows.back()[2], -0.5 - 1e-9);
 }
 
 }  // namespace
