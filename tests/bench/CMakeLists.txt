@@ -36,6 +36,15 @@ target_link_libraries(robot_benchmark
 target_compile_definitions(robot_benchmark PRIVATE ERGON_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 add_test(NAME bench_robot_smoke COMMAND robot_benchmark --benchmark_min_time=0)
 
+# One run of a sweep against one solve of the same model (docs/performance.md, "Sweeps").
+add_executable(sweep_benchmark sweep_benchmark.cpp)
+target_link_libraries(sweep_benchmark
+  PRIVATE Ergon::sweep benchmark::benchmark Ergon::warnings)
+target_compile_definitions(sweep_benchmark PRIVATE ERGON_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+add_test(NAME bench_sweep_smoke
+         COMMAND sweep_benchmark ${PROJECT_SOURCE_DIR}/models/examples/mass-spring-damper.bgm
+                 k=1:4:3 --benchmark_min_time=0)
+
 # The RRP robot's job done by MuJoCo (libmujoco-dev), when it is installed; the test checks
 # it against the tests' Newton-Euler and Eq. 2, and its columns against `ergon run`'s.
 find_package(mujoco CONFIG QUIET)
