@@ -7,6 +7,7 @@ ergon_add_test(robot_tests
     tip_test.cpp
     efforts_test.cpp
     forward_dynamics_test.cpp
+    tip_sensor_test.cpp
   DEPS Ergon::sim Eigen3::Eigen
   LABELS robot
   TIMEOUT 600)
