@@ -12,6 +12,7 @@ add_executable(ergon
   command_format.cpp
   command_parts.cpp
   command_import_urdf.cpp
+  command_visual_script.cpp
   ${PROJECT_SOURCE_DIR}/libs/geometry/cli/command_massprops.cpp)
 target_include_directories(ergon PRIVATE ${PROJECT_SOURCE_DIR}/libs/geometry/cli)
 target_link_libraries(ergon PRIVATE ergon_cli Ergon::geometry Ergon::urdf Ergon::warnings)

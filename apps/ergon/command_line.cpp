@@ -1,6 +1,7 @@
 #include "command_line.h"
 
 #include <cmath>
+#include <utility>
 
 #include "ergon/base/error.h"
 #include "ergon/base/number_text.h"
@@ -54,7 +55,9 @@ std::string helpText(const std::string& command) {
            "settings. Without --out the CSV goes to standard output. A progress line is shown\n"
            "on stderr when it is a terminal. When the solver fails, the samples computed so\n"
            "far are written and the exit status is 1.\n"
-           "--visual starts ergon-visual with the script of the model's ipc block and couples it\n"
+           "--visual starts ergon-visual with the script of the model's ipc block (a block that\n"
+           "names no script gets the one ergon visual-script writes from the model) and couples "
+           "it\n"
            "over named pipes: the block's inputs go out at each output time and what comes back\n"
            "(the visual model's tip: pxv, pyv, pzv for the robot) is written beside the model's\n"
            "columns. Without a display (or with --offscreen) it runs without a window;\n"
@@ -130,6 +133,7 @@ std::string helpText(const std::string& command) {
          "  massprops FILE.stl   mass, centre of mass and inertia of a closed mesh\n"
          "  parts [DIR]          write the RRP robot's STL parts\n"
          "  import-urdf ROBOT.urdf -o DIR  a URDF robot to a model and a visual script\n"
+         "  visual-script MODEL.bgm -o FILE.visual  the visual script of a mechanics3d model\n"
          "  help [COMMAND]       this text, or a command's\n\n"
          "'ergon COMMAND --help' describes each command.\n";
 }
@@ -283,11 +287,25 @@ sim::RunRequest runRequest(const CommandLine& cl, const dae::BuiltModel& model) 
   return request;
 }
 
-dae::BuiltModel buildFromCommandLine(const CommandLine& cl, bool keepForListings) {
+namespace {
+
+// The build options of the command line.
+dae::BuildOptions buildOptions(const CommandLine& cl, bool keepForListings) {
   dae::BuildOptions options;
   options.overrides = cl.overrides;
   options.keepForListings = keepForListings;
-  return dae::buildModel(cl.model, options);
+  return options;
+}
+
+}  // namespace
+
+dae::BuiltModel buildFromCommandLine(const CommandLine& cl, bool keepForListings) {
+  return dae::buildModel(cl.model, buildOptions(cl, keepForListings));
+}
+
+dae::BuiltModel buildFromCommandLine(const CommandLine& cl, model::Component document,
+                                     bool keepForListings) {
+  return dae::buildModel(std::move(document), cl.model, buildOptions(cl, keepForListings));
 }
 
 }  // namespace ergon::cli

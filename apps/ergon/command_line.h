@@ -58,6 +58,9 @@ std::string helpText(const std::string& command);
 
 /// Builds the model named on the command line with its --set overrides.
 dae::BuiltModel buildFromCommandLine(const CommandLine& cl, bool keepForListings = true);
+/// The same from the model's document, loaded already (and changed: ergon run --visual).
+dae::BuiltModel buildFromCommandLine(const CommandLine& cl, model::Component document,
+                                     bool keepForListings);
 
 /// The run request of ergon run (and of each run of ergon sweep): the model's run settings,
 /// then --t-end, --step, --rtol, --atol, --max-step and --all. Throws InputError when there
@@ -87,5 +90,7 @@ int sweepCommand(const CommandLine& cl);
 int compareCommand(const CommandLine& cl);
 /// ergon import-urdf ROBOT.urdf -o DIR ... (its own arguments, argv[0] being "import-urdf").
 int importUrdfCommand(int argc, char** argv);
+/// ergon visual-script MODEL.bgm -o FILE.visual ... (its own arguments, argv[0] "visual-script").
+int visualScriptCommand(int argc, char** argv);
 
 }  // namespace ergon::cli

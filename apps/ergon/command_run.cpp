@@ -4,6 +4,8 @@
 
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -12,8 +14,10 @@
 #include "ergon/base/display.h"
 #include "ergon/base/error.h"
 #include "ergon/base/file_io.h"
+#include "ergon/model/bgm_file.h"
 #include "ergon/sim/paced_exchange.h"
 #include "ergon/sim/visual_link.h"
+#include "ergon/urdf/model_scene.h"
 
 namespace ergon::cli {
 
@@ -25,16 +29,68 @@ extern "C" void onInterrupt(int) {
   interrupted = 1;
 }
 
+// A private directory for the generated visual script, removed with everything in it when
+// the run ends (the visualizer has read the script and its meshes by then).
+class ScratchDirectory {
+ public:
+  ScratchDirectory() {
+    const char* tmp = std::getenv("TMPDIR");
+    std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/ergon-scene-XXXXXX";
+    if (!mkdtemp(pattern.data()))
+      throw InputError(pattern + ": cannot make a directory for the visual script");
+    path_ = pattern;
+  }
+  ~ScratchDirectory() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  ScratchDirectory(const ScratchDirectory&) = delete;
+  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// --visual: every ipc block of the top component that names no script gets the one ergon
+// visual-script writes from the model, in `scratch`. False when every block names one.
+bool addGeneratedScripts(model::Component& document, const std::string& file,
+                         std::unique_ptr<ScratchDirectory>& scratch) {
+  bool added = false;
+  for (auto& e : document.elements) {
+    if (e.kind != model::ElementKind::Ipc || e.has("script")) continue;
+    if (!scratch) scratch = std::make_unique<ScratchDirectory>();
+    const urdf::VisualScript script = urdf::modelVisualScript(document, file);
+    for (const auto& w : script.warnings)
+      std::cerr << "ergon: warning: " << w << "\n";
+    const std::string target = scratch->path() + "/" + e.id + ".visual";
+    urdf::writeVisualScript(script, target);
+    e.properties["script"] = target;
+    added = true;
+  }
+  return added;
+}
+
 }  // namespace
 
 int runCommand(const CommandLine& cl, const char* argv0) {
   // This program only runs the model: unless every variable is written, the build frees what
-  // only listings need before it compiles (--all needs it).
-  dae::BuiltModel model = buildFromCommandLine(cl, /*keepForListings=*/cl.all);
+  // only listings need before it compiles (--all needs it). With --visual, an ipc block that
+  // names no script gets the model's own (ergon visual-script).
+  std::unique_ptr<ScratchDirectory> scratch;
+  dae::BuiltModel model = [&] {
+    if (cl.visual) {
+      model::Component document = model::loadComponentFile(cl.model);
+      if (addGeneratedScripts(document, cl.model, scratch))
+        return buildFromCommandLine(cl, std::move(document), /*keepForListings=*/cl.all);
+    }
+    return buildFromCommandLine(cl, /*keepForListings=*/cl.all);
+  }();
 
   sim::RunRequest request = runRequest(cl, model);
 
-  // --visual: ergon-visual is the peer of every ipc block that names a script.
+  // --visual: ergon-visual is the peer of every ipc block that names a script (its own or the
+  // generated one).
   // --visualizer names another program that speaks docs/protocol.md. The exchanges are paced
   // (--speed; by default real time when a window is shown, else as fast as possible).
   if (cl.visual) {

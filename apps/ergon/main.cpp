@@ -16,9 +16,11 @@ int main(int argc, char** argv) {
   // massprops has its own argument parsing (libs/geometry/cli).
   if (argc >= 2 && std::string(argv[1]) == "massprops") return massPropsCommand(argc - 1, argv + 1);
   try {
-    // import-urdf has its own argument parsing too.
+    // import-urdf and visual-script have their own argument parsing too.
     if (argc >= 2 && std::string(argv[1]) == "import-urdf")
       return importUrdfCommand(argc - 1, argv + 1);
+    if (argc >= 2 && std::string(argv[1]) == "visual-script")
+      return visualScriptCommand(argc - 1, argv + 1);
     CommandLine cl = parseCommandLine(argc, argv);
     if (cl.command == "help" || cl.help) {
       std::cout << helpText(cl.command == "help" ? "" : cl.command);

@@ -1,5 +1,6 @@
 # URDF import (no Qt, no VTK): the reader (tinyxml2) and the robot description with its frame
-# mathematics; the writers of a .bgm model (mechanics3d library) and of a visual script.
+# mathematics; the writers of a .bgm model (mechanics3d library) and of a visual script; the
+# scene of a model built from the mechanics3d library (its robot description from the model).
 find_package(tinyxml2 CONFIG REQUIRED)
 ergon_add_library(urdf
   SOURCES
@@ -11,5 +12,6 @@ ergon_add_library(urdf
     src/bgm_writer_earlier.cpp
     src/visual_writer.cpp
     src/urdf_import.cpp
-  DEPS Ergon::base Ergon::model Ergon::expr Eigen3::Eigen
+    src/model_scene.cpp
+  DEPS Ergon::base Ergon::model Ergon::expr Ergon::dae Eigen3::Eigen
   PRIVATE_DEPS tinyxml2::tinyxml2)

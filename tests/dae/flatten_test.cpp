@@ -180,6 +180,40 @@ TEST(Flatten, SetOfMissingParameterNamesTheInstance) {
   }
 }
 
+// Text parameters ('...') are kept as written, default or "set", and not evaluated; vector and
+// matrix parameters are kept by hierarchical name beside the scalars; an expression that uses
+// text is refused, naming the parameter.
+TEST(Flatten, TextAndArrayParametersAreKept) {
+  std::string body = kNested;
+  body.replace(body.find("\"parameters\": [{\"name\": \"m\", \"value\": 1.0}]"), 43,
+               "\"parameters\": [{\"name\": \"m\", \"value\": 1.0}, "
+               "{\"name\": \"look\", \"value\": \"'sphere 1'\"}, "
+               "{\"name\": \"r\", \"value\": [1.0, \"2*m\", 3.0]}, "
+               "{\"name\": \"R\", \"value\": [[1.0, 2.0], [3.0, \"m\"]]}]");
+  body.replace(body.find("\"set\": {\"m\": \"2*M\"}"), 19,
+               "\"set\": {\"m\": \"2*M\", \"look\": \"'box 1 2 3'\"}");
+  FlatModel flat = flattenModel(body);
+  EXPECT_EQ(flat.textParameters.at("a.b.look"), "box 1 2 3");
+  EXPECT_EQ(flat.parameters.count("a.b.look"), 0u);
+  const ArrayParameter& r = flat.arrayParameters.at("a.b.r");
+  EXPECT_EQ(r.rows, 3);
+  EXPECT_EQ(r.cols, 1);
+  EXPECT_EQ(r.data, (std::vector<double>{1.0, 8.0, 3.0}));  // m = 2 M = 4
+  const ArrayParameter& R = flat.arrayParameters.at("a.b.R");
+  EXPECT_EQ(R.rows, 2);
+  EXPECT_EQ(R.cols, 2);
+  EXPECT_EQ(R.data, (std::vector<double>{1.0, 2.0, 3.0, 4.0}));  // row-major
+
+  body.replace(body.find("\"I\": \"m\""), 8, "\"I\": \"look\"");
+  try {
+    flattenModel(body);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("parameter \"look\" is text"), std::string::npos)
+        << e.what();
+  }
+}
+
 // Vector bonds of dim 3: Se -> 1 -> I, all dim 3. Bond unknowns 2 bonds x 3 x 2 = 12, states 3:
 // 15. Equations: Se 3, junction (1 equal + 1 sum) x 3 = 6, I (storage + constitutive) x 3 = 6:
 // 15. Each component is named with [1]..[3]; with e = (1, 2t, 3) and I = 2: p = (t, t^2, 3t).

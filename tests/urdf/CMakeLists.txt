@@ -6,6 +6,12 @@ ergon_add_test(urdf_tests
     urdf_reader_test.cpp
   DEPS Ergon::urdf)
 
+# The scene from a model (ergon visual-script) against the paper's robot and hand-computed frames.
+ergon_add_test(urdf_scene_tests
+  SOURCES
+    model_scene_test.cpp
+  DEPS Ergon::urdf Ergon::scene)
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OROCOS_KDL REQUIRED IMPORTED_TARGET orocos-kdl)
 ergon_add_test(urdf_oracle_tests

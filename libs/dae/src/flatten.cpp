@@ -242,11 +242,40 @@ class Flattener {
                    "\" does not have");
     }
     for (const auto& p : inst.component->parameters) {
+      // Text ('...', docs/file-format.md) is kept as written; expressions cannot use it.
+      const auto text = options_.overrides.count(inst.prefix() + p.name)
+                            ? std::nullopt
+                            : textOf(effectiveValue(inst, p));
+      if (text) {
+        result_.textParameters[inst.prefix() + p.name] = *text;
+        continue;
+      }
       const ParamValue& v = param(inst, p.name, "");
-      if (v.isScalar()) result_.parameters[inst.prefix() + p.name] = v.data[0];
+      if (v.isScalar())
+        result_.parameters[inst.prefix() + p.name] = v.data[0];
+      else
+        result_.arrayParameters[inst.prefix() + p.name] = {v.rows, v.cols, v.data};
     }
     for (auto& [id, child] : inst.children)
       evaluateAllParameters(*child);
+  }
+
+  // The value a parameter of `inst` has as written: its instance's "set" override, else its
+  // own (a --set override is always a number).
+  static const Value& effectiveValue(const Instance& inst, const model::Parameter& p) {
+    if (inst.element && inst.element->overrides.count(p.name))
+      return inst.element->overrides.at(p.name);
+    return p.value;
+  }
+
+  // The text of a text value: a string in single quotes, "'box 0.1 0.2 0.3'" (no other
+  // quote inside); nullopt for numbers, expressions and arrays.
+  static std::optional<std::string> textOf(const Value& v) {
+    if (!v.is_string()) return std::nullopt;
+    const std::string& s = v.get_ref<const std::string&>();
+    if (s.size() < 2 || s.front() != '\'' || s.back() != '\'' || s.find('\'', 1) != s.size() - 1)
+      return std::nullopt;
+    return s.substr(1, s.size() - 2);
   }
 
   // The value of parameter `name` of `inst`; `user` is the element that refers to it (for
@@ -315,6 +344,10 @@ class Flattener {
   // override of its instance (in the parent's scope) or its own value.
   ParamValue evaluateParameter(Instance& inst, const model::Parameter& p) {
     const std::string full = inst.prefix() + p.name;
+    if (textOf(effectiveValue(inst, p)) && !options_.overrides.count(full))
+      fail(inst, "",
+           "parameter \"" + quoted(p.name) +
+               "\" is text (in single quotes): an expression cannot use it");
     auto cli = options_.overrides.find(full);
     if (cli != options_.overrides.end()) {
       if (!std::isfinite(cli->second))

@@ -48,7 +48,8 @@ int chainEnd(const Robot& robot, const std::string& tipLink) {
 
 }  // namespace
 
-VisualScript makeVisualScript(const Robot& robot, const ImportSettings& settings) {
+VisualScript makeVisualScript(const Robot& robot, const ImportSettings& settings,
+                              const std::string& writtenBy) {
   VisualScript out;
   const int endLink = chainEnd(robot, settings.tipLink);
   for (int j : robot.pathTo(endLink))
@@ -69,7 +70,7 @@ VisualScript makeVisualScript(const Robot& robot, const ImportSettings& settings
   };
 
   std::string& s = out.text;
-  s += "# Visual model of the robot '" + robot.name + "', written by ergon import-urdf from\n# " +
+  s += "# Visual model of the robot '" + robot.name + "', written by " + writtenBy + " from\n# " +
        robot.file +
        " (docs/urdf.md, docs/visual-script.md). Lengths in metres, angles in degrees;\n"
        "# everything in the base frame (the root link's) at the home pose, every joint 0.\n\n";
@@ -94,7 +95,7 @@ VisualScript makeVisualScript(const Robot& robot, const ImportSettings& settings
   }
 
   // Parts: each visual of each link the chain moves, placed at home.
-  s += "\n# Parts: the URDF's visuals, placed in the base frame at home.\n";
+  s += "\n# Parts: the visuals of the links the chain moves, placed in the base frame at home.\n";
   std::set<std::string> partNames;
   std::vector<std::string> leftOut;
   for (size_t l = 0; l < robot.links.size(); ++l) {

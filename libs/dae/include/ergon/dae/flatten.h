@@ -60,6 +60,12 @@ struct IpcBlock {
   int firstSlot = 0;                     ///< External slots firstSlot .. + returnNames.size()
 };
 
+/// A parameter's value that is not a scalar: a vector (n x 1) or a matrix, row-major.
+struct ArrayParameter {
+  int rows = 0, cols = 0;
+  std::vector<double> data;
+};
+
 struct FlatModel {
   FlatSystem system;
   FlatGraph graph;
@@ -67,8 +73,11 @@ struct FlatModel {
   std::vector<FlatEvent> events;             ///< the top component's events
   int elementCount = 0;                      ///< all elements, every level, blocks included
   std::map<std::string, double> parameters;  ///< every scalar parameter by hierarchical name
-  std::vector<IpcBlock> ipcBlocks;           ///< in the order of their External slots
-  int externalCount = 0;                     ///< External slots in use
+  std::map<std::string, ArrayParameter> arrayParameters;  ///< every vector and matrix one
+  /// Every text parameter ('...' in the file) by hierarchical name, without the quotes.
+  std::map<std::string, std::string> textParameters;
+  std::vector<IpcBlock> ipcBlocks;  ///< in the order of their External slots
+  int externalCount = 0;            ///< External slots in use
 };
 
 struct FlattenOptions {

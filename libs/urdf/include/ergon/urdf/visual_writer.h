@@ -26,6 +26,8 @@ struct VisualScript {
 /// STL meshes with a uniform scale; other meshes and links of other branches are left out with
 /// a warning), and the tip at the origin of the tip link. The base frame is the root link's,
 /// z up in the scene.
-VisualScript makeVisualScript(const Robot& robot, const ImportSettings& settings);
+/// `writtenBy` names the command in the script's first comment.
+VisualScript makeVisualScript(const Robot& robot, const ImportSettings& settings,
+                              const std::string& writtenBy = "ergon import-urdf");
 
 }  // namespace ergon::urdf

@@ -1,0 +1,379 @@
+#include "ergon/urdf/model_scene.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include <Eigen/LU>
+
+#include "ergon/base/error.h"
+#include "ergon/base/file_io.h"
+#include "ergon/dae/flatten.h"
+#include "ergon/model/component_library.h"
+
+namespace ergon::urdf {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The mechanics3d frame components the walk knows, by their file's name.
+enum class Part { World, Body, Revolute, Prismatic, Fixed, Branch };
+
+const std::map<std::string, Part>& partsByName() {
+  static const std::map<std::string, Part> parts = {
+      {"world", Part::World},         {"body", Part::Body},   {"revolute", Part::Revolute},
+      {"prismatic", Part::Prismatic}, {"fixed", Part::Fixed}, {"branch", Part::Branch}};
+  return parts;
+}
+
+// The frames of a part that take their pose (from what they are connected to) and those that
+// give one.
+bool takesPose(Part part, const std::string& port) {
+  return part != Part::World && port == "a";
+}
+
+// A model being read: its instances, connections and evaluated parameters.
+class ModelWalk {
+ public:
+  ModelWalk(const model::Component& document, const std::string& file)
+      : doc_(document), file_(file) {
+    // Which instances are mechanics3d frame components (by the file their reference names).
+    model::ComponentLibrary library;
+    library.addDocument(file, document);
+    for (const auto& e : document.elements) {
+      if (e.kind != model::ElementKind::Component || !e.has("ref")) continue;
+      const auto& ref = e.properties.at("ref");
+      if (!ref.is_string()) continue;
+      const fs::path resolved = library.resolve(ref.get<std::string>(), document, file).file;
+      const auto it = partsByName().find(resolved.stem().string());
+      if (it != partsByName().end() && resolved.parent_path().filename() == "mechanics3d")
+        parts_[e.id] = it->second;
+    }
+    // The parameters as the model is built with them (the flattening evaluates them all).
+    flat_ = dae::flatten(document, file, library);
+  }
+
+  Robot robot() {
+    robot_.name = doc_.name.empty() ? fs::path(file_).stem().string() : doc_.name;
+    robot_.file = file_;
+    robot_.root = addLink("world frame", -1);
+    nameJointsAfterIpcInputs();
+    // Each connection gives the pose of one frame to one that takes it.
+    std::map<std::string, std::vector<std::string>> takers;  // giver frame -> taker frames
+    for (const auto& c : doc_.connections) {
+      const bool fromKnown = parts_.count(c.from.element) != 0;
+      const bool toKnown = parts_.count(c.to.element) != 0;
+      if (!fromKnown && !toKnown) continue;
+      if (!fromKnown || !toKnown)
+        fail(fromKnown ? c.to.element : c.from.element,
+             "connected to " + (fromKnown ? c.from.text() : c.to.text()) +
+                 ", but not a mechanics3d frame component (world, body, revolute, prismatic, "
+                 "fixed, branch)");
+      const bool fromTakes = takesPose(parts_.at(c.from.element), c.from.port);
+      const bool toTakes = takesPose(parts_.at(c.to.element), c.to.port);
+      if (fromTakes == toTakes)
+        fail(c.from.element, "the connection " + c.from.text() + " - " + c.to.text() +
+                                 " joins two frames that both " + (fromTakes ? "take" : "give") +
+                                 " a pose");
+      takers[fromTakes ? c.to.text() : c.from.text()].push_back(fromTakes ? c.from.element
+                                                                          : c.to.element);
+    }
+    // From every world outwards: each instance whose frame a takes a pose adds its frames.
+    std::vector<std::pair<std::string, int>> pending;  // (giver frame, its link), in order
+    for (const auto& e : doc_.elements) {
+      auto it = parts_.find(e.id);
+      if (it == parts_.end() || it->second != Part::World) continue;
+      Joint placement = fixedJoint(e.id, vector3(e.id, "x0"), rotation(e.id, "R0"));
+      pending.emplace_back(e.id + ".frame",
+                           addJoint(placement, robot_.root, e.id, e.id + ".frame"));
+    }
+    if (pending.empty())
+      throw InputError(file_ + ": no instance of mechanics3d/world.bgm: the scene needs a base");
+    std::map<std::string, bool> reached;
+    for (size_t k = 0; k < pending.size(); ++k) {
+      const auto [frame, link] = pending[k];
+      for (const auto& id : takers[frame]) {
+        reached[id] = true;
+        for (auto& given : addInstance(id, link))
+          pending.push_back(std::move(given));
+      }
+    }
+    for (const auto& [id, part] : parts_)
+      if (part != Part::World && !reached[id])
+        robot_.warnings.push_back(file_ + ": instance " + id +
+                                  " is not connected to a world: left out of the scene");
+    return robot_;
+  }
+
+  // The link of the frame "INSTANCE.PORT" (a frame that gives a pose), -1 when none.
+  int linkOfFrame(const std::string& frame) const {
+    auto it = frameLinks_.find(frame);
+    return it == frameLinks_.end() ? -1 : it->second;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& instance, const std::string& problem) const {
+    throw InputError(file_ + ": instance " + instance + ": " + problem);
+  }
+  [[noreturn]] void failParameter(const std::string& instance, const std::string& parameter,
+                                  const std::string& problem) const {
+    fail(instance, "parameter " + parameter + ": " + problem);
+  }
+
+  // Parameter values of an instance, checked for their shape.
+  double scalar(const std::string& instance, const std::string& name) const {
+    auto it = flat_.parameters.find(instance + "." + name);
+    if (it == flat_.parameters.end()) failParameter(instance, name, "expected a number");
+    return it->second;
+  }
+  Eigen::Vector3d vector3(const std::string& instance, const std::string& name) const {
+    auto it = flat_.arrayParameters.find(instance + "." + name);
+    if (it == flat_.arrayParameters.end() || it->second.rows != 3 || it->second.cols != 1)
+      failParameter(instance, name, "expected a vector of 3 numbers");
+    return {it->second.data[0], it->second.data[1], it->second.data[2]};
+  }
+  Eigen::Matrix3d rotation(const std::string& instance, const std::string& name) const {
+    auto it = flat_.arrayParameters.find(instance + "." + name);
+    if (it == flat_.arrayParameters.end() || it->second.rows != 3 || it->second.cols != 3)
+      failParameter(instance, name, "expected a 3x3 matrix");
+    Eigen::Matrix3d R;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        R(r, c) = it->second.data[static_cast<size_t>(3 * r + c)];
+    if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-9 || R.determinant() < 0)
+      failParameter(instance, name, "is not a rotation (orthonormal, determinant 1)");
+    return R;
+  }
+  Eigen::Vector3d unitAxis(const std::string& instance) const {
+    const Eigen::Vector3d a = vector3(instance, "axis");
+    if (std::abs(a.norm() - 1.0) > 1e-9)
+      failParameter(instance, "axis",
+                    "is not a unit vector (its length is " + std::to_string(a.norm()) + ")");
+    return a;
+  }
+
+  int addLink(const std::string& name, int parentJoint) {
+    Link link;
+    link.name = name;
+    link.parentJoint = parentJoint;
+    robot_.links.push_back(link);
+    return static_cast<int>(robot_.links.size()) - 1;
+  }
+  static Joint fixedJoint(const std::string& name, const Eigen::Vector3d& p,
+                          const Eigen::Matrix3d& R) {
+    Joint j;
+    j.name = name;
+    j.type = JointType::Fixed;
+    j.origin.p = p;
+    j.origin.R = R;
+    return j;
+  }
+  // Adds `joint` from `parent` to a new link `childName`, the link of the frame `frame`
+  // ("INSTANCE.PORT"; default the link's name); returns the new link.
+  int addJoint(Joint joint, int parent, const std::string& childName, std::string frame = "") {
+    joint.parent = parent;
+    const int j = static_cast<int>(robot_.joints.size());
+    joint.child = addLink(childName, j);
+    robot_.links[static_cast<size_t>(parent)].childJoints.push_back(j);
+    const int child = joint.child;
+    robot_.joints.push_back(std::move(joint));
+    frameLinks_[frame.empty() ? childName : frame] = child;
+    return child;
+  }
+
+  // The frames instance `id` adds under `link` (its frame a's), as (frame, link) pairs of the
+  // frames that give a pose on.
+  std::vector<std::pair<std::string, int>> addInstance(const std::string& id, int link) {
+    switch (parts_.at(id)) {
+      case Part::Body: {
+        const int a = addJoint(
+            fixedJoint(id + ".a", Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity()), link, id);
+        addShape(id, a);
+        const Eigen::Vector3d ab = vector3(id, "rb") - vector3(id, "ra");
+        return {{id + ".b",
+                 addJoint(fixedJoint(id + ".b", ab, Eigen::Matrix3d::Identity()), a, id + ".b")}};
+      }
+      case Part::Revolute:
+      case Part::Prismatic: {
+        Joint j = fixedJoint(jointName(id), Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity());
+        j.axis = unitAxis(id);
+        if (!locked(id)) {
+          j.type = parts_.at(id) == Part::Revolute ? JointType::Revolute : JointType::Prismatic;
+          limits(id, j);
+        }
+        return {{id + ".b", addJoint(j, link, id + ".b")}};
+      }
+      case Part::Fixed:
+        return {{id + ".b",
+                 addJoint(fixedJoint(id, vector3(id, "r"), rotation(id, "R0")), link, id + ".b")}};
+      case Part::Branch:
+        for (const char* port : {"b1", "b2", "b3"})
+          frameLinks_[id + "." + port] = link;
+        return {{id + ".b1", link}, {id + ".b2", link}, {id + ".b3", link}};
+      case Part::World:
+        break;
+    }
+    fail(id, "a world cannot hang from another frame");
+  }
+
+  // A joint's name in the scene: the ipc input its q reaches, else its id.
+  std::string jointName(const std::string& id) const {
+    auto it = ipcNames_.find(id);
+    return it == ipcNames_.end() ? id : it->second;
+  }
+  void nameJointsAfterIpcInputs() {
+    for (const auto& s : doc_.signals) {
+      const model::Element* to = doc_.findElement(s.to.element);
+      if (!to || to->kind != model::ElementKind::Ipc) continue;
+      auto it = parts_.find(s.from.element);
+      if (it != parts_.end() && (it->second == Part::Revolute || it->second == Part::Prismatic) &&
+          s.from.port == "q")
+        ipcNames_[s.from.element] = s.to.port;
+    }
+  }
+
+  // Whether a revolute or prismatic joint's drive is a flow source of zero (a weld).
+  bool locked(const std::string& id) const {
+    for (const auto& b : doc_.bonds) {
+      const model::Endpoint* other = nullptr;
+      if (b.to.element == id && b.to.port == "drive") other = &b.from;
+      if (b.from.element == id && b.from.port == "drive") other = &b.to;
+      if (!other) continue;
+      const model::Element* source = doc_.findElement(other->element);
+      if (!source || source->kind != model::ElementKind::Sf || !source->has("f")) return false;
+      const auto& f = source->properties.at("f");
+      return (f.is_number() && f.get<double>() == 0.0) || (f.is_string() && f == "0");
+    }
+    return false;
+  }
+
+  // The top component's ID_lower and ID_upper [rad or m], when both are there.
+  void limits(const std::string& id, Joint& joint) const {
+    auto lower = flat_.parameters.find(id + "_lower");
+    auto upper = flat_.parameters.find(id + "_upper");
+    if (lower == flat_.parameters.end() || upper == flat_.parameters.end()) return;
+    if (lower->second > upper->second)
+      throw InputError(file_ + ": parameter " + id + "_lower is above " + id + "_upper");
+    joint.limits.lower = lower->second;
+    joint.limits.upper = upper->second;
+  }
+
+  // The visual of a body: its shape text, placement and colour.
+  void addShape(const std::string& id, int link) {
+    auto text = flat_.textParameters.find(id + ".shape");
+    if (text == flat_.textParameters.end()) {
+      if (flat_.parameters.count(id + ".shape") || flat_.arrayParameters.count(id + ".shape"))
+        failParameter(id, "shape", "expected text in single quotes, such as 'box 0.1 0.2 0.3'");
+      return;
+    }
+    std::istringstream words(text->second);
+    std::string kind;
+    if (!(words >> kind)) return;  // '': no shape
+    Visual visual;
+    visual.name = id;
+    Geometry& g = visual.geometry;
+    auto numbers = [&](size_t n) {
+      std::vector<double> v;
+      double x = 0.0;
+      while (words >> x)
+        v.push_back(x);
+      if (v.size() != n || !words.eof() ||
+          std::any_of(v.begin(), v.end(), [](double d) { return !(d > 0.0) || !std::isfinite(d); }))
+        failParameter(id, "shape",
+                      "'" + text->second + "': " + kind + " takes " + std::to_string(n) +
+                          " positive number" + (n > 1 ? "s" : "") + " [m]");
+      return v;
+    };
+    std::string tail = text->second;
+    std::transform(tail.begin(), tail.end(), tail.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const bool stl = tail.size() > 4 && tail.compare(tail.size() - 4, 4, ".stl") == 0;
+    if (kind == "box") {
+      const auto v = numbers(3);
+      g.kind = Geometry::Kind::Box;
+      g.size = {v[0], v[1], v[2]};
+    } else if (kind == "cylinder") {
+      const auto v = numbers(2);
+      g.kind = Geometry::Kind::Cylinder;
+      g.radius = v[0];
+      g.length = v[1];
+    } else if (kind == "sphere") {
+      g.kind = Geometry::Kind::Sphere;
+      g.radius = numbers(1)[0];
+    } else if (stl) {
+      g.kind = Geometry::Kind::Mesh;
+      g.meshUri = text->second;
+      const fs::path path = fs::path(file_).parent_path() / text->second;
+      std::error_code ec;
+      if (!fs::is_regular_file(path, ec))
+        failParameter(id, "shape", "'" + text->second + "': no such file (" + path.string() + ")");
+      g.meshFile = path.string();
+    } else {
+      failParameter(id, "shape",
+                    "'" + text->second +
+                        "': give 'box X Y Z', 'cylinder RADIUS LENGTH', 'sphere RADIUS' or an "
+                        "STL file 'FILE.stl'");
+    }
+    visual.origin.p = vector3(id, "shape_r");
+    visual.origin.R = rotation(id, "shape_R");
+    const Eigen::Vector3d colour = vector3(id, "colour");
+    if ((colour.array() < 0.0).any() || (colour.array() > 1.0).any())
+      failParameter(id, "colour", "red, green and blue must lie in [0, 1]");
+    visual.rgba = Eigen::Vector4d(colour.x(), colour.y(), colour.z(), 1.0);
+    robot_.links[static_cast<size_t>(link)].visuals.push_back(visual);
+  }
+
+  const model::Component& doc_;
+  std::string file_;
+  dae::FlatModel flat_;
+  std::map<std::string, Part> parts_;            ///< mechanics3d instances by id
+  std::map<std::string, std::string> ipcNames_;  ///< joint instance -> ipc input
+  std::map<std::string, int> frameLinks_;        ///< "INSTANCE.PORT" -> link
+  Robot robot_;
+};
+
+}  // namespace
+
+Robot robotOfModel(const model::Component& document, const std::string& file) {
+  return ModelWalk(document, file).robot();
+}
+
+VisualScript modelVisualScript(const model::Component& document, const std::string& file,
+                               const ModelSceneOptions& options) {
+  ModelWalk walk(document, file);
+  const Robot robot = walk.robot();
+  ImportSettings settings;
+  if (!options.tip.empty()) {
+    const int tip = walk.linkOfFrame(options.tip);
+    if (tip < 0)
+      throw InputError(file + ": --tip " + options.tip +
+                       ": no frame of that name gives a pose (give INSTANCE.PORT, such as "
+                       "link3.b)");
+    settings.tipLink = robot.links[static_cast<size_t>(tip)].name;
+  }
+  VisualScript script = makeVisualScript(robot, settings, "ergon visual-script");
+  script.warnings.insert(script.warnings.begin(), robot.warnings.begin(), robot.warnings.end());
+  return script;
+}
+
+void writeVisualScript(const VisualScript& script, const std::string& file) {
+  std::error_code ec;
+  const fs::path dir = fs::path(file).parent_path();
+  for (const auto& [from, to] : script.meshes) {
+    const fs::path target = dir / to;
+    fs::create_directories(target.parent_path(), ec);
+    if (ec)
+      throw InputError(target.parent_path().string() +
+                       ": cannot create the directory: " + ec.message());
+    writeFileAtomically(target.string(), readFile(from));
+  }
+  if (!dir.empty()) fs::create_directories(dir, ec);
+  writeFileAtomically(file, script.text);
+}
+
+}  // namespace ergon::urdf

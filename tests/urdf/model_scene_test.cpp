@@ -1,0 +1,243 @@
+// The scene from a model (libs/urdf model_scene.h, ergon visual-script): the RRP robot's
+// generated script, read by libs/scene as ergon-visual reads it, against the paper (the tip
+// along Eq. 3 against Eq. 2, the STL parts on their DH frames), a one-joint model's box
+// against the frame computed by hand, and bad input named by instance and parameter.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "ergon/model/bgm_file.h"
+#include "ergon/scene/pose.h"
+#include "ergon/scene/script_parser.h"
+#include "ergon/urdf/model_scene.h"
+#include "ergon_process.h"
+#include "error_checks.h"
+#include "temp_dir.h"
+
+namespace ergon::urdf_test {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kL1 = 0.093;  // [m] (shared/design/reference-robot.md)
+constexpr double kL2 = 0.045;  // [m]
+constexpr double kL3 = 0.2;    // [m]
+
+const std::string kRobot = std::string(ERGON_MODELS_DIR) + "/robot-rrp/robot.bgm";
+
+// Paper Eq. 2: the tip in the base frame [m] for θ1, θ2 [rad] and d3 [m].
+Eigen::Vector3d tipEq2(double t1, double t2, double d3) {
+  const double d = kL3 + d3;
+  return {(kL2 * std::sin(t2) - d * std::cos(t2)) * std::sin(t1),
+          (-kL2 * std::sin(t2) + d * std::cos(t2)) * std::cos(t1),
+          kL1 + kL2 * std::cos(t2) + d * std::sin(t2)};
+}
+
+// Paper Eq. 3: the joint values (θ1, θ2 [rad], d3 [m]) at time t [s].
+std::vector<double> trajectoryEq3(double t) {
+  const double s = std::sin(kPi * t / 10.0);
+  return {-160.0 * kPi / 180.0 * s, -30.0 * kPi / 180.0 * s, -0.150 * s};
+}
+
+// Standard DH transform A = Rz(θ) Tz(d) Tx(a) Rx(α), and the DH frames 1..3 of the paper's
+// Table 1 in the base frame for joint values q.
+Eigen::Isometry3d dh(double a, double alpha, double d, double theta) {
+  return Eigen::Isometry3d(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()) *
+                           Eigen::Translation3d(0, 0, d) * Eigen::Translation3d(a, 0, 0) *
+                           Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitX()));
+}
+std::vector<Eigen::Isometry3d> dhFrames(const std::vector<double>& q) {
+  const Eigen::Isometry3d f1 = dh(0, kPi / 2, kL1, kPi / 2 + q[0]);
+  const Eigen::Isometry3d f2 = f1 * dh(kL2, kPi / 2, 0, kPi / 2 + q[1]);
+  const Eigen::Isometry3d f3 = f2 * dh(0, 0, kL3 + q[2], 0);
+  return {f1, f2, f3};
+}
+
+// The robot's script generated into `dir` and read back (mesh root: its directory).
+scene::Scene generatedRobotScene(const test::TempDir& dir) {
+  const model::Component doc = model::loadComponentFile(kRobot);
+  const urdf::VisualScript script = urdf::modelVisualScript(doc, kRobot);
+  urdf::writeVisualScript(script, dir.file("robot.visual"));
+  return scene::parseScript(dir.file("robot.visual"));
+}
+
+// The joints are the model's: axes and points at home, named after the ipc block's inputs,
+// with the limits of the model's parameters; the tip rides on the prismatic link.
+TEST(ModelScene, RobotJointsComeFromTheModel) {
+  test::TempDir dir;
+  const scene::Scene s = generatedRobotScene(dir);
+  ASSERT_EQ(s.jointCount(), 3);
+  EXPECT_EQ(s.joints[0].name, "theta1");
+  EXPECT_EQ(s.joints[1].name, "theta2");
+  EXPECT_EQ(s.joints[2].name, "d3");
+  EXPECT_EQ(s.joints[0].type, scene::JointType::kRevolute);
+  EXPECT_EQ(s.joints[2].type, scene::JointType::kPrismatic);
+  EXPECT_LT((s.joints[1].axis - Eigen::Vector3d::UnitX()).norm(), 1e-15);
+  EXPECT_LT((s.joints[1].point - Eigen::Vector3d(0, 0, kL1)).norm(), 1e-15);
+  EXPECT_LT((s.joints[2].axis - Eigen::Vector3d::UnitY()).norm(), 1e-15);
+  EXPECT_NEAR(s.joints[0].upper, 170.0 * kPi / 180.0, 1e-14);
+  EXPECT_NEAR(s.joints[1].lower, -kPi / 2, 1e-14);
+  EXPECT_NEAR(s.joints[2].upper, 0.2, 1e-15);
+  EXPECT_LT((s.tip - Eigen::Vector3d(0, kL3, kL1 + kL2)).norm(), 1e-15);
+  EXPECT_EQ(s.tipLink, 3);
+}
+
+// The tip from poseAt along Eq. 3 (2001 samples, 0..20 s) against Eq. 2, within 1e-12 m.
+TEST(ModelScene, RobotTipAlongTrajectoryMatchesEq2) {
+  test::TempDir dir;
+  const scene::Scene s = generatedRobotScene(dir);
+  double worst = 0.0;
+  for (int k = 0; k <= 2000; ++k) {
+    const std::vector<double> q = trajectoryEq3(0.01 * k);
+    const scene::Pose pose = scene::poseAt(s, q);
+    worst = std::max(worst, (pose.tipInBase - tipEq2(q[0], q[1], q[2])).cwiseAbs().maxCoeff());
+    EXPECT_TRUE(pose.outsideLimits.empty()) << "t = " << 0.01 * k;
+  }
+  std::cout << "generated script: largest tip error along Eq. 3: " << worst << " m\n";
+  EXPECT_LT(worst, 1e-12);
+}
+
+// The bodies' STL parts (shape, shape_r, shape_R) sit on their DH frames at random joint
+// values: T_i(q) · placement = A1 ··· Ai(q), within 1e-12; the meshes were copied beside the
+// script.
+TEST(ModelScene, RobotPartsFollowTheirDhFrames) {
+  test::TempDir dir;
+  const scene::Scene s = generatedRobotScene(dir);
+  ASSERT_EQ(s.parts.size(), 3u);
+  for (const auto& part : s.parts)
+    EXPECT_TRUE(fs::is_regular_file(dir.file(part.file))) << part.file;
+  std::mt19937 rng(20261224);
+  std::uniform_real_distribution<double> angle(-kPi, kPi), slide(-0.2, 0.2);
+  for (int trial = 0; trial < 100; ++trial) {
+    const std::vector<double> q = {angle(rng), angle(rng), slide(rng)};
+    const scene::Pose pose = scene::poseAt(s, q);
+    const std::vector<Eigen::Isometry3d> frames = dhFrames(q);
+    for (size_t i = 0; i < s.parts.size(); ++i) {
+      const int link = s.parts[i].link;
+      ASSERT_EQ(s.parts[i].name, "link" + std::to_string(link));
+      EXPECT_LT((pose.partInBase[i].matrix() - frames[static_cast<size_t>(link - 1)].matrix())
+                    .cwiseAbs()
+                    .maxCoeff(),
+                1e-12)
+          << s.parts[i].name << " at trial " << trial;
+    }
+  }
+}
+
+// A one-joint model written by the test: a world placed at x0, turned by R0, a revolute joint
+// about an oblique axis, a body with a box shape placed by shape_r and shape_R.
+std::string oneJointModel(const std::string& shape, const std::string& axis = "[0.6, 0.0, 0.8]") {
+  return R"J({"format": "ergon-bgm", "version": 1, "name": "one",
+  "parameters": [{"name": "h", "value": 0.5}],
+  "elements": [
+    {"id": "ground", "kind": "component", "ref": "library:mechanics3d/world.bgm",
+     "set": {"x0": [0.1, 0.2, "h"], "R0": [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]},
+     "position": [0, 0]},
+    {"id": "hinge", "kind": "component", "ref": "library:mechanics3d/revolute.bgm",
+     "set": {"axis": )J" +
+         axis + R"J(}, "position": [100, 0]},
+    {"id": "drive", "kind": "Sf", "f": "cos(t)", "position": [100, 100]},
+    {"id": "arm", "kind": "component", "ref": "library:mechanics3d/body.bgm",
+     "set": {"ra": [0.0, 0.0, -0.1], "rb": [0.0, 0.0, 0.3], "shape": ")J" +
+         shape + R"J(", "shape_r": [0.0, 0.0, 0.2],
+             "shape_R": [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]],
+             "colour": [0.1, 0.2, 0.3]},
+     "position": [200, 0]}],
+  "bonds": [{"from": "drive", "to": "hinge.drive"}],
+  "connections": [{"from": "ground.frame", "to": "hinge.a"}, {"from": "hinge.b", "to": "arm.a"}],
+  "outputs": [{"name": "q", "expr": "hinge.q"}]})J";
+}
+
+std::string writeModel(const test::TempDir& dir, const std::string& text) {
+  ::setenv("ERGON_LIBRARY_PATH", (std::string(ERGON_MODELS_DIR) + "/library").c_str(), 1);
+  std::ofstream(dir.file("one.bgm")) << text;
+  return dir.file("one.bgm");
+}
+
+// The box's pose at a joint value, computed by hand: world W = (R0, x0), the joint's rotation
+// about R0·axis through x0, the shape at shape_r, shape_R in the body's frame a (at the joint).
+TEST(ModelScene, ABoxShapeSitsWhereTheFramesPutIt) {
+  test::TempDir dir;
+  const std::string file = writeModel(dir, oneJointModel("'box 0.1 0.2 0.3'"));
+  const urdf::VisualScript script = urdf::modelVisualScript(model::loadComponentFile(file), file);
+  const scene::Scene s = scene::parseScriptText(script.text, "one.visual", dir.path());
+  ASSERT_EQ(s.jointCount(), 1);
+  ASSERT_EQ(s.parts.size(), 1u);
+  EXPECT_EQ(s.parts[0].shape, scene::PartShape::kBox);
+  EXPECT_EQ(s.parts[0].sides, Eigen::Vector3d(0.1, 0.2, 0.3));
+  EXPECT_EQ(s.parts[0].colour, Eigen::Vector3d(0.1, 0.2, 0.3));
+  Eigen::Matrix3d R0, shapeR;
+  R0 << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+  shapeR << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  const Eigen::Vector3d x0(0.1, 0.2, 0.5), axis(0.6, 0.0, 0.8);
+  for (double q : {0.0, 0.7, -2.5}) {
+    const scene::Pose pose = scene::poseAt(s, {q});
+    const Eigen::Matrix3d R = R0 * Eigen::AngleAxisd(q, axis).toRotationMatrix();
+    const Eigen::Vector3d position = x0 + R * Eigen::Vector3d(0, 0, 0.2);
+    EXPECT_LT((pose.partInBase[0].translation() - position).norm(), 1e-15) << q;
+    EXPECT_LT((pose.partInBase[0].linear() - R * shapeR).cwiseAbs().maxCoeff(), 1e-15) << q;
+    // The tip: the chain's end, the body's frame b, 0.4 m from a along the body's z.
+    EXPECT_LT((pose.tipInBase - (x0 + R * Eigen::Vector3d(0, 0, 0.4))).norm(), 1e-15) << q;
+  }
+}
+
+// Bad shapes, a non-unit axis, a model without a world: the message names the instance and
+// the parameter.
+TEST(ModelScene, BadInputNamesTheInstanceAndParameter) {
+  test::TempDir dir;
+  auto messageOf = [&](const std::string& text) {
+    const std::string file = writeModel(dir, text);
+    return test::inputErrorOf(
+        [&] { urdf::modelVisualScript(model::loadComponentFile(file), file); });
+  };
+  EXPECT_TRUE(test::contains(messageOf(oneJointModel("'cube 1'")),
+                             "one.bgm: instance arm: parameter shape: 'cube 1': give 'box X Y Z'"));
+  EXPECT_TRUE(test::contains(messageOf(oneJointModel("'box 0.1 0.2'")),
+                             "instance arm: parameter shape: 'box 0.1 0.2': box takes 3 positive"));
+  EXPECT_TRUE(
+      test::contains(messageOf(oneJointModel("'sphere -1'")),
+                     "instance arm: parameter shape: 'sphere -1': sphere takes 1 positive"));
+  EXPECT_TRUE(test::contains(messageOf(oneJointModel("'parts/missing.stl'")),
+                             "instance arm: parameter shape: 'parts/missing.stl': no such file"));
+  EXPECT_TRUE(test::contains(messageOf(oneJointModel("0.5")),
+                             "instance arm: parameter shape: expected text in single quotes"));
+  EXPECT_TRUE(test::contains(messageOf(oneJointModel("''", "[1.0, 1.0, 0.0]")),
+                             "instance hinge: parameter axis: is not a unit vector"));
+  const std::string spring = std::string(ERGON_MODELS_DIR) + "/examples/mass-spring-damper.bgm";
+  EXPECT_TRUE(test::contains(test::inputErrorOf([&] {
+                               urdf::modelVisualScript(model::loadComponentFile(spring), spring);
+                             }),
+                             "mass-spring-damper.bgm: no instance of mechanics3d/world.bgm"));
+}
+
+// ergon visual-script as a program: the script and its meshes written, usage errors.
+TEST(VisualScriptCommand, WritesTheScriptAndItsMeshes) {
+  test::TempDir dir;
+  const auto r = test::runErgon(
+      {"visual-script", kRobot, "-o", dir.file("out/robot.visual"), "--tip", "link3.b"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(test::contains(r.err, "(3 joint(s), 3 mesh file(s))"));
+  EXPECT_TRUE(fs::is_regular_file(dir.file("out/meshes/link1.stl")));
+  const scene::Scene s = scene::parseScript(dir.file("out/robot.visual"));
+  EXPECT_EQ(s.jointCount(), 3);
+
+  const auto badTip =
+      test::runErgon({"visual-script", kRobot, "-o", dir.file("x.visual"), "--tip", "link3.a"});
+  EXPECT_EQ(badTip.status, 2);
+  EXPECT_TRUE(test::contains(badTip.err, "--tip link3.a: no frame of that name gives a pose"));
+  EXPECT_FALSE(fs::exists(dir.file("x.visual")));
+  const auto usage = test::runErgon({"visual-script", kRobot});
+  EXPECT_EQ(usage.status, 2);
+  EXPECT_TRUE(test::contains(usage.err, "visual-script needs MODEL.bgm and -o FILE.visual"));
+}
+
+}  // namespace
+}  // namespace ergon::urdf_test
