@@ -37,7 +37,7 @@ ergon_editor_part(plot DEPS Ergon::sim Ergon::model Qt5::Widgets Qt5::Svg QCusto
 ergon_editor_part(run DEPS Ergon::sim Ergon::dae Qt5::Widgets)
 if(TARGET ergon_editor_canvas AND TARGET ergon_editor_plot AND TARGET ergon_editor_run)
   ergon_editor_part(window DEPS Ergon::editor_canvas Ergon::editor_plot Ergon::editor_run Ergon::sweep
-    Qt5::Widgets)
+    Ergon::urdf Qt5::Widgets)
 endif()
 
 if(TARGET ergon_editor_window AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)

@@ -53,12 +53,20 @@ class ScratchDirectory {
 };
 
 // --visual: every ipc block of the top component that names no script gets the one ergon
-// visual-script writes from the model, in `scratch`. False when every block names one.
+// visual-script writes from the model, in `scratch` (ergon-visual's mesh root then). False
+// when every block names one; a model whose blocks mix both is refused (one mesh root).
 bool addGeneratedScripts(model::Component& document, const std::string& file,
                          std::unique_ptr<ScratchDirectory>& scratch) {
+  std::string named, unnamed;
+  for (const auto& e : document.elements)
+    if (e.kind == model::ElementKind::Ipc) (e.has("script") ? named : unnamed) = e.id;
+  if (unnamed.empty()) return false;
+  if (!named.empty())
+    throw InputError(file + ": --visual: ipc block " + named + " names a script and " + unnamed +
+                     " none; give each a script, or none to use the model's own");
   bool added = false;
   for (auto& e : document.elements) {
-    if (e.kind != model::ElementKind::Ipc || e.has("script")) continue;
+    if (e.kind != model::ElementKind::Ipc) continue;
     if (!scratch) scratch = std::make_unique<ScratchDirectory>();
     const urdf::VisualScript script = urdf::modelVisualScript(document, file);
     for (const auto& w : script.warnings)
@@ -77,7 +85,7 @@ int runCommand(const CommandLine& cl, const char* argv0) {
   // This program only runs the model: unless every variable is written, the build frees what
   // only listings need before it compiles (--all needs it). With --visual, an ipc block that
   // names no script gets the model's own (ergon visual-script).
-  std::unique_ptr<ScratchDirectory> scratch;
+  std::unique_ptr<ScratchDirectory> scratch;  // the generated scripts, when there are any
   dae::BuiltModel model = [&] {
     if (cl.visual) {
       model::Component document = model::loadComponentFile(cl.model);
@@ -97,6 +105,7 @@ int runCommand(const CommandLine& cl, const char* argv0) {
     sim::VisualLaunch launch;
     launch.program = cl.visualizer.empty() ? sim::visualProgramBeside(argv0) : cl.visualizer;
     launch.offscreen = cl.offscreen;
+    if (scratch) launch.meshRoot = scratch->path();
     if (!cl.snapshot.empty())
       launch.arguments = {"--snapshot", cl.snapshot, "--snapshot-at", cl.snapshotAt};
     if (cl.trail) launch.arguments.push_back("--trail");

@@ -31,3 +31,6 @@ ergon_add_qt_test(editor_window_canvas_test SOURCES window_canvas_test.cpp windo
 ergon_add_qt_test(editor_window_sweep_test SOURCES window_sweep_test.cpp window_test_support.h
   DEPS Ergon::editor_window)
 add_dependencies(editor_window_sweep_test ergon)
+# File > Import URDF…: a URDF written by the test opened as a model, a bad one named by line.
+ergon_add_qt_test(editor_window_urdf_import_test SOURCES window_urdf_import_test.cpp
+  window_test_support.h DEPS Ergon::editor_window)

@@ -96,6 +96,19 @@ class WindowDialogsTest : public QObject {
     QVERIFY(checkParameterValue("[1.0, ", {}, "v"));
   }
 
+  // Text in single quotes is a value (a body's shape); an unclosed or doubly quoted one is not.
+  void textValues() {
+    QVERIFY(!checkParameterValue("'box 0.1 0.2 0.3'", {}, "shape"));
+    QVERIFY(!checkValueSyntax(" '../parts/arm.stl' "));
+    QVERIFY(!checkValueSyntax("''"));
+    auto unclosed = checkValueSyntax("'box 1");
+    QVERIFY(unclosed);
+    QVERIFY(unclosed->message.find("end with a single quote") != std::string::npos);
+    auto twice = checkValueSyntax("'a'b'");
+    QVERIFY(twice);
+    QCOMPARE(twice->position, 2);
+  }
+
   void valueText() {
     QCOMPARE(valueToText(model::Value("1/k")), QString("1/k"));
     QCOMPARE(valueToText(model::Value(0.25)), QString("0.25"));

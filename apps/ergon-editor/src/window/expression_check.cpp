@@ -53,6 +53,16 @@ std::optional<ExpressionIssue> checkValue(const std::string& text,
   const size_t start = text.find_first_not_of(" \t");
   if (start == std::string::npos) return ExpressionIssue{"a value is required", 0};
 
+  // Text in single quotes (docs/file-format.md, "Text parameters"): no other quote inside.
+  const size_t end = text.find_last_not_of(" \t");
+  if (text[start] == '\'') {
+    const size_t quote = text.find('\'', start + 1);
+    if (quote == end) return std::nullopt;
+    return issueAt(static_cast<int>(quote == std::string::npos ? end : quote),
+                   quote == std::string::npos ? "text must end with a single quote"
+                                              : "text may hold no other single quote");
+  }
+
   // Arrays: JSON syntax first, then each string entry as an expression at its own place.
   if (text[start] == '[') {
     nlohmann::json array;

@@ -286,6 +286,7 @@ void MainWindow::createMenus() {
       QKeySequence::Open);
   recentMenu_ = file->addMenu(tr("Open &recent"));
   connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::fillRecentMenu);
+  file->addAction(tr("&Import URDF…"), this, &MainWindow::importUrdfWithDialog);
   file->addAction(tr("Open s&weep…"), this, [this] {
     const QString dir = QFileDialog::getExistingDirectory(
         this, tr("Open sweep (the directory ergon sweep --out wrote)"));

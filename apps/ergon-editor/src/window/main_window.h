@@ -58,6 +58,13 @@ class MainWindow : public QMainWindow {
   /// Closes a tab; the document's last tab asks to save its changes. False: cancelled.
   bool closeTab(int index);
 
+  /// Imports the URDF robot `urdf` into `dir` (libs/urdf, as ergon import-urdf with its
+  /// defaults: DIR/NAME.bgm, NAME.visual, meshes/) and opens the model in a new tab. A URDF
+  /// that is refused writes nothing and shows the importer's message (file and line; box and
+  /// messages dock); returns false then. File > Import URDF… asks for both with file dialogs.
+  bool importUrdf(const QString& urdf, const QString& dir);
+  void importUrdfWithDialog();
+
   /// Opens the sweep directory `dir` that ergon sweep wrote (File > Open sweep…) in a window
   /// of its own; its runs replay with the current document's visual script. Returns the
   /// window; null, with the reason in the messages and lastError(), when DIR holds no sweep.
