@@ -21,4 +21,15 @@ if [[ -x "$build/bin/ergon-visual" ]]; then
     --speed max --snapshot "$out/robot-3d.png" --snapshot-at 20 --out "$csv" --quiet
   rm -f "$csv"
 fi
+# An imported URDF arm in the 3D window (docs/urdf.md's example, docs/images/demo_arm.urdf):
+# imported, run coupled to ergon-visual, the snapshot at t = 2 s.
+if [[ -x "$build/bin/ergon-visual" ]]; then
+  arm="$(mktemp -d)"
+  "$build/bin/ergon" import-urdf "$out/demo_arm.urdf" -o "$arm" --tip tool0 \
+    --motion 'j1=0.8*sin(0.5*t)' --motion 'j2=0.4+0.3*sin(t)' --motion 'j3=0.6*sin(0.7*t)'
+  ERGON_LIBRARY_PATH="$top/models/library" "${xvfb[@]}" "$build/bin/ergon" run \
+    "$arm/demo_arm.bgm" --visual --offscreen --speed max --snapshot "$out/urdf-arm-3d.png" \
+    --snapshot-at 2 --t-end 3 --out "$arm/run.csv" --quiet
+  rm -rf "$arm"
+fi
 echo "written: $(ls "$out"/*.png | xargs -n1 basename | tr '\n' ' ')"

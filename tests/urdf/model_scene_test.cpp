@@ -189,6 +189,29 @@ TEST(ModelScene, ABoxShapeSitsWhereTheFramesPutIt) {
   }
 }
 
+// A joint held still (a flow source of 0) whose q reaches no ipc block is rigid where the model
+// holds it, at its q_init: no joint in the script, the box where the turned frame puts it.
+TEST(ModelScene, AJointHeldStillIsRigidAtItsStartValue) {
+  test::TempDir dir;
+  std::string text = oneJointModel("'box 0.1 0.2 0.3'");
+  text.replace(text.find("\"cos(t)\""), 8, "0.0");
+  text.replace(text.find("\"axis\": "), 8, "\"q_init\": 0.7, \"axis\": ");
+  const std::string file = writeModel(dir, text);
+  const urdf::VisualScript script = urdf::modelVisualScript(model::loadComponentFile(file), file);
+  const scene::Scene s = scene::parseScriptText(script.text, "one.visual", dir.path());
+  ASSERT_EQ(s.jointCount(), 0);
+  ASSERT_EQ(s.parts.size(), 1u);
+  Eigen::Matrix3d R0;
+  R0 << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+  const Eigen::Matrix3d R =
+      R0 * Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.6, 0.0, 0.8)).toRotationMatrix();
+  const scene::Pose pose = scene::poseAt(s, {});
+  EXPECT_LT((pose.partInBase[0].translation() -
+             (Eigen::Vector3d(0.1, 0.2, 0.5) + R * Eigen::Vector3d(0, 0, 0.2)))
+                .norm(),
+            1e-15);
+}
+
 // Bad shapes, a non-unit axis, a model without a world: the message names the instance and
 // the parameter.
 TEST(ModelScene, BadInputNamesTheInstanceAndParameter) {

@@ -13,8 +13,10 @@
 
 #include "ergon/geometry/primitives.h"
 #include "ergon/geometry/stl_writer.h"
+#include "ergon/model/bgm_file.h"
 #include "ergon/scene/pose.h"
 #include "ergon/scene/script_parser.h"
+#include "ergon/urdf/model_scene.h"
 #include "robot_spec.h"
 #include "test_robots.h"
 
@@ -124,6 +126,69 @@ TEST(UrdfVisualScript, PartsAndTipFollowTheChain) {
           std::max(worst, distance(pose.partInBase[p], kdlPartFrame(tree, "base", frames[p], q)));
   }
   report("visual script parts and tip vs KDL (max entry)", worst);
+  EXPECT_LT(worst, 1e-12);
+}
+
+// KDL's tree of a spec (the oracle tests' construction).
+KDL::Tree kdlTree(const RobotSpec& spec) {
+  KDL::Tree tree(spec.links.front().name);
+  for (const JointSpec& j : spec.joints) {
+    const KDL::Frame origin(KDL::Rotation::RPY(j.rpy.x, j.rpy.y, j.rpy.z),
+                            KDL::Vector(j.xyz.x, j.xyz.y, j.xyz.z));
+    KDL::Vector axis(j.axis.x, j.axis.y, j.axis.z);
+    axis.Normalize();
+    const KDL::Joint joint =
+        j.moving() ? KDL::Joint(j.name, origin.p, origin.M * axis,
+                                j.type == "prismatic" ? KDL::Joint::TransAxis : KDL::Joint::RotAxis)
+                   : KDL::Joint(j.name, KDL::Joint::Fixed);
+    EXPECT_TRUE(tree.addSegment(KDL::Segment(j.child, joint, origin), j.parent));
+  }
+  return tree;
+}
+
+// The scene an imported model gives of itself (ergon visual-script on the written .bgm: the
+// frames of its fixed offsets, joints, bodies and the weld before the flange with mass), at
+// random joint values against KDL's forward kinematics of the URDF's numbers: the tip frame's
+// origin, within 1e-12 m.
+TEST(UrdfVisualScript, AnImportedModelsOwnSceneMatchesKdl) {
+  test::TempDir dir;
+  const RobotSpec spec = prismaticContinuousFlange();
+  const std::string urdfFile = dir.file("slider.urdf");
+  {
+    FILE* f = std::fopen(urdfFile.c_str(), "w");
+    const std::string text = urdfText(spec);
+    std::fwrite(text.data(), 1, text.size(), f);
+    std::fclose(f);
+  }
+  urdf::ImportSettings settings;
+  settings.tipLink = "tool0";
+  urdf::writeImport(urdf::importUrdf(urdfFile, {}, settings), dir.file("out"));
+  ::setenv("ERGON_LIBRARY_PATH", (std::string(ERGON_MODELS_DIR) + "/library").c_str(), 1);
+  const std::string modelFile = dir.file("out/slider.bgm");
+  urdf::ModelSceneOptions options;
+  options.tip = "tool.b";  // the fixed joint to the massless tool frame
+  const urdf::VisualScript script =
+      urdf::modelVisualScript(model::loadComponentFile(modelFile), modelFile, options);
+  const scene::Scene scene = scene::parseScriptText(script.text, "slider.visual", dir.path());
+  // The three moving joints, named as the URDF names them; the weld is rigid.
+  ASSERT_EQ(scene.jointCount(), 3);
+  EXPECT_EQ(scene.joints[0].name, "turn");
+  EXPECT_EQ(scene.joints[1].name, "slide");
+  EXPECT_EQ(scene.joints[2].name, "spin");
+  EXPECT_EQ(scene.joints[1].type, scene::JointType::kPrismatic);
+
+  const KDL::Tree tree = kdlTree(spec);
+  std::mt19937 random(29);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0), slide(-0.3, 0.3);
+  double worst = 0.0;
+  for (int trial = 0; trial < 50; ++trial) {
+    const std::vector<double> q = {angle(random), slide(random), 4.0 * angle(random)};
+    const scene::Pose pose = scene::poseAt(scene, q);
+    const KDL::Frame tip = kdlPartFrame(tree, "base", {"tool0", {}, {}}, q);
+    for (int i = 0; i < 3; ++i)
+      worst = std::max(worst, std::abs(pose.tipInBase[i] - tip.p[i]));
+  }
+  report("the imported model's own scene: tip vs KDL (max entry)", worst);
   EXPECT_LT(worst, 1e-12);
 }
 

@@ -202,8 +202,12 @@ class ModelWalk {
       case Part::Prismatic: {
         Joint j = fixedJoint(jointName(id), Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity());
         j.axis = unitAxis(id);
-        if (!locked(id)) {
-          j.type = parts_.at(id) == Part::Revolute ? JointType::Revolute : JointType::Prismatic;
+        j.type = parts_.at(id) == Part::Revolute ? JointType::Revolute : JointType::Prismatic;
+        if (locked(id) && !ipcNames_.count(id)) {
+          // Held still at its start value and sent to no ipc block: rigid, where it is held.
+          j.origin = jointMotion(j, scalar(id, "q_init"));
+          j.type = JointType::Fixed;
+        } else {
           limits(id, j);
         }
         return {{id + ".b", addJoint(j, link, id + ".b")}};

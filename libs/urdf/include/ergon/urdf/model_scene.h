@@ -23,7 +23,8 @@ struct ModelSceneOptions {
 /// its references and the STL files its bodies name): one link per frame of the world,
 /// joint, body and fixed instances (a branch's frames are its frame a's), one joint per
 /// instance. Moving joints are named after the ipc block input their q reaches (else after
-/// the instance); a revolute joint whose drive is a flow source of 0 is fixed. Parameters:
+/// the instance); a joint whose drive is a flow source of 0 and whose q reaches no ipc block is
+/// rigid at its q_init. Parameters:
 /// world x0, R0; body ra, rb and shape, shape_r, shape_R, colour (the visual); revolute and
 /// prismatic axis; fixed r, R0; the top component's INSTANCE_lower, INSTANCE_upper [rad or m]
 /// are a joint's limits. Throws InputError naming the instance and parameter for bad input.
