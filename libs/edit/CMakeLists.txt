@@ -9,6 +9,7 @@ ergon_add_library(edit
     src/rename_element.cpp
     src/remove_items.cpp
     src/link_commands.cpp
+    src/connection_commands.cpp
     src/component_data_commands.cpp
     src/output_commands.cpp
     src/clipboard.cpp

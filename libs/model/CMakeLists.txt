@@ -8,6 +8,7 @@ ergon_add_library(model
     src/element_kind.cpp
     src/document.cpp
     src/bundle.cpp
+    src/bundle_connection.cpp
     src/bgm_file.cpp
     src/json_document.cpp
     src/json_syntax_checker.cpp

@@ -5,6 +5,7 @@ ergon_add_test(edit_tests
     element_commands_test.cpp
     rename_element_test.cpp
     link_commands_test.cpp
+    connection_commands_test.cpp
     remove_items_test.cpp
     component_data_commands_test.cpp
     output_commands_test.cpp

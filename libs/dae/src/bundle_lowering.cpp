@@ -11,6 +11,7 @@
 
 #include "ergon/base/error.h"
 #include "ergon/model/bundle.h"
+#include "ergon/model/bundle_connection.h"
 
 namespace ergon::dae::detail {
 
@@ -21,21 +22,6 @@ using model::ElementKind;
 using model::Endpoint;
 
 namespace {
-
-// One end of a connection: a bundle of the component itself ("frame") or of an instance
-// ("body.a").
-struct BundleEnd {
-  const Element* bundle = nullptr;
-  std::vector<BundleMember> members;
-  bool own = true;       ///< the component's own bundle (seen from inside)
-  std::string instance;  ///< the instance, for an instance's bundle
-  std::string text;      ///< as written
-  /// The endpoint of member `name` in the lowered component.
-  Endpoint member(const std::string& name) const {
-    if (own) return {bundle->id + "." + name, ""};
-    return {instance, bundle->id + "." + name};
-  }
-};
 
 const Element* bundleOf(const Component& c, const std::string& id) {
   const Element* e = c.findElement(id);
@@ -198,100 +184,25 @@ class Lowering {
     return list;
   }
 
-  // What a connection's end names: an own bundle or an instance's.
-  BundleEnd end(const Endpoint& ep, const std::string& what) {
-    BundleEnd out;
-    out.text = ep.text();
-    const Element* e = c_.findElement(ep.element);
-    if (!e) fail_("", what + ": no element \"" + ep.element + "\"");
-    if (e->kind == ElementKind::Component) {
-      if (ep.port.empty())
-        fail_(e->id, what + ": \"" + e->id + "\" is a component; name one of its bundles");
-      const Element* port = child(*e).findElement(ep.port);
-      if (!port)
-        fail_(e->id, what + ": component \"" + e->id + "\" has no bundle \"" + ep.port + "\"");
-      if (port->kind != ElementKind::Bundle)
-        fail_(e->id, what + ": \"" + ep.text() + "\" is " + kindText(port->kind) +
-                         ", not a bundle; connect it with a " +
-                         (port->kind == ElementKind::PowerPort ? "bond" : "signal link"));
-      out.bundle = port;
-      out.own = false;
-      out.instance = e->id;
-    } else {
-      if (e->kind != ElementKind::Bundle)
-        fail_(e->id, what + ": \"" + ep.text() + "\" is " + kindText(e->kind) +
-                         ", not a bundle; connect it with a " +
-                         (model::isPowerElement(e->kind) ? "bond" : "signal link"));
-      if (!ep.port.empty())
-        fail_(e->id,
-              what + ": a connection joins a whole bundle; write \"" + e->id + "\", not a member");
-      out.bundle = e;
-    }
-    out.members = members(*out.bundle);
-    return out;
-  }
-
-  static std::string kindText(ElementKind kind) {
-    switch (kind) {
-      case ElementKind::PowerPort:
-        return "a power port";
-      case ElementKind::SignalInput:
-        return "a signal input";
-      case ElementKind::SignalOutput:
-        return "a signal output";
-      case ElementKind::ZeroJunction:
-        return "a 0-junction";
-      case ElementKind::OneJunction:
-        return "a 1-junction";
-      default:
-        return "a " + model::kindName(kind);
-    }
-  }
-
-  // The bonds and links of one connection, after checking that the two ends fit.
+  // The bonds and links of one connection, after checking that the two ends fit (the checks
+  // the editor's edit::addConnection makes too: model/bundle_connection.h).
   void connect(const model::Connection& k, const std::string& what, Component& out) {
-    const BundleEnd a = end(k.from, what);
-    const BundleEnd b = end(k.to, what);
-    const std::string typeA = model::bundleType(*a.bundle), typeB = model::bundleType(*b.bundle);
-    if (!typeA.empty() && !typeB.empty() && typeA != typeB)
-      fail_("", what + ": " + a.text + " is a \"" + typeA + "\" bundle and " + b.text + " a \"" +
-                    typeB + "\" bundle");
-    auto find = [](const BundleEnd& side, const std::string& name) -> const BundleMember* {
-      for (const BundleMember& m : side.members)
-        if (m.name == name) return &m;
-      return nullptr;
-    };
-    for (const BundleMember& m : b.members)
-      if (!find(a, m.name))
-        fail_("", what + ": member \"" + m.name + "\" of " + b.text + " is not in " + a.text);
-    for (const BundleMember& ma : a.members) {
-      const BundleMember* mb = find(b, ma.name);
-      if (!mb)
-        fail_("", what + ": member \"" + ma.name + "\" of " + a.text + " is not in " + b.text);
-      const bool sameKind =
-          ma.isBond == mb->isBond &&
-          (ma.isBond ? ma.dim == mb->dim : ma.rows == mb->rows && ma.cols == mb->cols);
-      if (!sameKind)
-        fail_("", what + ": member \"" + ma.name + "\" is " + model::memberText(ma) + " in " +
-                      a.text + " and " + model::memberText(*mb) + " in " + b.text);
-      // Seen from this component, an own bundle's member points the other way.
-      const bool aIn = a.own ? !ma.in : ma.in;
-      const bool bIn = b.own ? !mb->in : mb->in;
-      if (aIn == bIn) {
-        const std::string both = a.text + " and " + b.text;
-        if (ma.isBond)
-          fail_("", what + ": member \"" + ma.name + "\": power is positive into both " + both +
-                        "; a bond goes from one side (\"direction\": \"out\") to the other");
-        fail_("", what + ": member \"" + ma.name + "\": " +
-                      (aIn ? "both " + both + " take it in" : "both " + both + " give it") +
-                      "; a signal goes from the side that gives it to the side that takes it");
+    try {
+      auto componentOf = [this](const Element& instance) -> const Component& {
+        return child(instance);
+      };
+      const model::ConnectionEnd a = model::connectionEnd(c_, k.from, componentOf);
+      const model::ConnectionEnd b = model::connectionEnd(c_, k.to, componentOf);
+      for (const model::JoinedMember& m : model::joinedMembers(a, b)) {
+        const Endpoint from = m.fromA ? a.member(m.member->name) : b.member(m.member->name);
+        const Endpoint to = m.fromA ? b.member(m.member->name) : a.member(m.member->name);
+        if (m.member->isBond)
+          out.bonds.push_back({from, to, {}});
+        else
+          out.signals.push_back({from, to, {}});
       }
-      const Endpoint from = aIn ? b.member(ma.name) : a.member(ma.name);
-      const Endpoint to = aIn ? a.member(ma.name) : b.member(ma.name);
-      if (ma.isBond)
-        out.bonds.push_back({from, to, {}});
-      else
-        out.signals.push_back({from, to, {}});
+    } catch (const model::ConnectionError& e) {
+      fail_(e.element(), what + ": " + e.what());
     }
   }
 

@@ -5,6 +5,7 @@
 #include <cctype>
 
 #include "component_data_commands.h"
+#include "connection_commands.h"
 #include "document_checks.h"
 #include "element_commands.h"
 #include "ergon/base/error.h"
@@ -110,6 +111,13 @@ std::unique_ptr<Command> setSignalPoints(const ComponentPath& path, int signalIn
                                          std::vector<model::Point> points) {
   return std::make_unique<SetPointsCommand<model::SignalLink>>(path, signalIndex,
                                                                std::move(points));
+}
+
+// Connections between bundles --------------------------------------------------------------
+
+std::unique_ptr<Command> addConnection(const ComponentPath& path, model::Connection connection,
+                                       InstanceResolver resolve) {
+  return std::make_unique<AddConnectionCommand>(path, std::move(connection), std::move(resolve));
 }
 
 // Component-level data --------------------------------------------------------------------

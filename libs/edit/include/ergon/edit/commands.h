@@ -4,6 +4,7 @@
 // document (unique ids, existing elements and ports, one bond per port) happen in apply()
 // and fail with InputError naming the element.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -83,6 +84,27 @@ std::unique_ptr<Command> setBondPoints(const ComponentPath& path, int bondIndex,
 std::unique_ptr<Command> addSignal(const ComponentPath& path, model::SignalLink link);
 std::unique_ptr<Command> setSignalPoints(const ComponentPath& path, int signalIndex,
                                          std::vector<model::Point> points);
+
+// Connections between bundles ------------------------------------------------------------
+
+/// The component an instance element of `component` (inside the document `top`) refers to,
+/// for the checks that need it (a connection's bundles). Throws InputError naming the
+/// reference when it does not resolve.
+using InstanceResolver = std::function<std::shared_ptr<const model::Component>(
+    const model::Component& component, const model::Component& top,
+    const model::Element& instance)>;
+/// Resolves as the build does: "#Name" from the definitions of `component` (then of `top`),
+/// "library:" references under `libraryDirs`, other paths relative to `file` (the document's
+/// file, "" when unsaved).
+InstanceResolver libraryResolver(std::string file, std::vector<std::string> libraryDirs);
+
+/// Adds a connection between two bundles ("instance.bundle", or an own bundle's id), checked
+/// as the build checks it (model/bundle_connection.h: both ends are bundles of one type with
+/// the same members, each member given by one side and taken by the other) and refused when a
+/// bundle whose bonds or inputs it reaches is connected already; the message names both ends.
+/// `resolve` finds the instances' components (for the checks, at every apply).
+std::unique_ptr<Command> addConnection(const ComponentPath& path, model::Connection connection,
+                                       InstanceResolver resolve);
 
 // Component-level data ------------------------------------------------------------------
 
