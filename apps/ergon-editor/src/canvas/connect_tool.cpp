@@ -2,12 +2,17 @@
 
 #include <QPen>
 
+#include "canvas/canvas_style.h"
 #include "canvas/diagram_scene.h"
 #include "canvas/element_item.h"
+#include "canvas/endpoint_choice.h"
+#include "ergon/edit/commands.h"
 
 namespace ergon::editor {
 
-ConnectTool::~ConnectTool() { cancel(); }
+ConnectTool::~ConnectTool() {
+  cancel();
+}
 
 void ConnectTool::press(QGraphicsSceneMouseEvent& event) {
   if (event.button() != Qt::LeftButton) return;
@@ -17,16 +22,19 @@ void ConnectTool::press(QGraphicsSceneMouseEvent& event) {
   ElementItem* item = scene.elementAt(event.scenePos());
   if (component == nullptr || item == nullptr) return;
 
-  // The start end, then a preview line from it to the mouse.
+  // The start end (a bundle, or what the tool connects), then a preview line from it to the
+  // mouse.
   QString why;
-  if (!startAt(*component, *item, event.scenePos(), &start_, &why)) {
+  bundle_ = chooseBundleEnd(*item, event.scenePos(), true, &start_);
+  if (!bundle_ && !startAt(*component, *item, event.scenePos(), &start_, &why)) {
     if (!why.isEmpty()) context_.showMessage(why);
     return;
   }
   active_ = true;
   QPointF from = item->attachPoint(start_.port, event.scenePos());
   preview_ = new QGraphicsLineItem(QLineF(from, event.scenePos()));
-  preview_->setPen(QPen(previewColor(), 0.0, Qt::DashLine));
+  preview_->setPen(bundle_ ? QPen(kInkColor, 2.0, Qt::DashLine)
+                           : QPen(previewColor(), 0.0, Qt::DashLine));
   preview_->setZValue(10.0);
   scene.addItem(preview_);
 }
@@ -48,6 +56,7 @@ void ConnectTool::release(QGraphicsSceneMouseEvent& event) {
   const model::Component* component = scene.component();
   ElementItem* item = scene.elementAt(event.scenePos());
   if (component == nullptr || item == nullptr || item->id() == from.element) return;
+  if (bundle_) return finishConnection(*item, event.scenePos(), std::move(from));
   model::Endpoint to;
   QString why;
   if (!finishAt(*component, *item, event.scenePos(), &to, &why)) {
@@ -55,6 +64,22 @@ void ConnectTool::release(QGraphicsSceneMouseEvent& event) {
     return;
   }
   context_.run(connect(std::move(from), std::move(to)));
+}
+
+void ConnectTool::finishConnection(const ElementItem& item, QPointF pos, model::Endpoint from) {
+  // The nearest bundle of the element released on; the command checks that the two fit.
+  model::Endpoint to;
+  if (!chooseBundleEnd(item, pos, false, &to)) {
+    context_.showMessage(QString::fromStdString("a connection joins two bundles; " + item.id() +
+                                                " has none (drag from " + from.text() +
+                                                " to a bundle port)"));
+    return;
+  }
+  model::Connection connection;
+  connection.from = std::move(from);
+  connection.to = std::move(to);
+  context_.run(edit::addConnection(context_.path(), std::move(connection),
+                                   context_.scene().instanceResolver()));
 }
 
 void ConnectTool::cancel() {

@@ -11,6 +11,7 @@
 #include "canvas/bond_variable_names.h"
 #include "canvas/canvas_style.h"
 #include "canvas/connection_item.h"
+#include "canvas/connection_members.h"
 #include "canvas/connection_signature.h"
 #include "canvas/element_item.h"
 #include "canvas/line_geometry.h"
@@ -150,6 +151,10 @@ void DiagramScene::rebuildConnections() {
 }
 
 void DiagramScene::rebuildBundleConnections() {
+  // New items, keeping the selection by index where it still exists.
+  std::vector<int> keep;
+  for (ConnectionItem* k : connections_)
+    if (k->isSelected()) keep.push_back(k->index());
   for (ConnectionItem* k : connections_)
     delete k;
   connections_.clear();
@@ -168,6 +173,8 @@ void DiagramScene::rebuildBundleConnections() {
     connectionsOf_[k.to.element].push_back(static_cast<int>(i));
     updateConnectionLine(static_cast<int>(i));
   }
+  for (int index : keep)
+    if (ConnectionItem* item = connectionItem(index)) item->setSelected(true);
 }
 
 void DiagramScene::updateConnectionLine(int index) {
@@ -406,7 +413,9 @@ QGraphicsItem* DiagramScene::linkItem(LinkRef link) const {
 QGraphicsItem* DiagramScene::pickAt(QPointF scenePos) const {
   for (QGraphicsItem* item : items(scenePos, Qt::IntersectsItemShape, Qt::DescendingOrder)) {
     int t = item->type();
-    if (t == ElementItem::Type || t == BondItem::Type || t == SignalItem::Type) return item;
+    if (t == ElementItem::Type || t == BondItem::Type || t == SignalItem::Type ||
+        t == ConnectionItem::Type)
+      return item;
   }
   return nullptr;
 }
@@ -489,6 +498,8 @@ QString DiagramScene::toolTipAt(QPointF scenePos) const {
     if (!bond->decoration().note.isEmpty()) text += "\n" + bond->decoration().note;
     return text;
   }
+  if (item->type() == ConnectionItem::Type)
+    return connectionToolTip(static_cast<ConnectionItem*>(item)->index());
   if (item->type() == SignalItem::Type) {
     const model::SignalLink& s =
         c->signals[static_cast<size_t>(static_cast<SignalItem*>(item)->index())];
@@ -506,6 +517,9 @@ QString DiagramScene::toolTipAt(QPointF scenePos) const {
   for (const QString& problem : element->problems())
     problems += "\n\u26a0 " + problem;
   if (!port.empty()) {
+    QString bundle = bundlePortText(id, port);
+    if (!bundle.isEmpty())
+      return QString::fromStdString(id + "." + port) + ": " + bundle + problems;
     QString vars = portVariables(id, port);
     return QString::fromStdString(id + "." + port) + ": " +
            (vars.isEmpty() ? "not connected" : vars) + problems;
@@ -523,6 +537,36 @@ QString DiagramScene::toolTipAt(QPointF scenePos) const {
     }
   }
   return text;
+}
+
+QString DiagramScene::connectionToolTip(int index) const {
+  // The ends, then one line per member the connection joins (or why it joins none).
+  const model::Component* c = component();
+  ConnectionItem* item = connectionItem(index);
+  if (c == nullptr || item == nullptr || static_cast<size_t>(index) >= c->connections.size())
+    return {};
+  return item->toolTip() + "\n" +
+         connectionMembersText(*c, session_.document(), c->connections[static_cast<size_t>(index)],
+                               instanceResolver());
+}
+
+QString DiagramScene::bundlePortText(const std::string& id, const std::string& port) const {
+  // Only bundle ports of instances whose component resolves.
+  const model::Component* c = component();
+  const model::Element* e = c ? c->findElement(id) : nullptr;
+  if (e == nullptr || e->kind != ElementKind::Component) return {};
+  try {
+    auto target = instanceResolver()(*c, session_.document(), *e);
+    const model::Element* bundle = target ? target->findElement(port) : nullptr;
+    if (bundle == nullptr || bundle->kind != ElementKind::Bundle) return {};
+    return bundleMembersText(*bundle);
+  } catch (const Error&) {
+    return {};
+  }
+}
+
+edit::InstanceResolver DiagramScene::instanceResolver() const {
+  return edit::libraryResolver(session_.file(), canvasLibraryDirs(session_.file()));
 }
 
 void DiagramScene::setProblems(const std::map<std::string, QStringList>& problems) {
@@ -554,10 +598,13 @@ edit::Selection DiagramScene::selection() const {
     if (item->type() == BondItem::Type) s.bonds.push_back(static_cast<BondItem*>(item)->index());
     if (item->type() == SignalItem::Type)
       s.signals.push_back(static_cast<SignalItem*>(item)->index());
+    if (item->type() == ConnectionItem::Type)
+      s.connections.push_back(static_cast<ConnectionItem*>(item)->index());
   }
   std::sort(s.elements.begin(), s.elements.end());
   std::sort(s.bonds.begin(), s.bonds.end());
   std::sort(s.signals.begin(), s.signals.end());
+  std::sort(s.connections.begin(), s.connections.end());
   return s;
 }
 
@@ -569,6 +616,8 @@ void DiagramScene::setSelection(const edit::Selection& s) {
     if (BondItem* item = bondItem(b)) item->setSelected(true);
   for (int i : s.signals)
     if (SignalItem* item = signalItem(i)) item->setSelected(true);
+  for (int i : s.connections)
+    if (ConnectionItem* item = connectionItem(i)) item->setSelected(true);
 }
 
 // Events to tools --------------------------------------------------------------------------

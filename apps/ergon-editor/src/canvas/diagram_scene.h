@@ -59,7 +59,7 @@ class DiagramScene : public QGraphicsScene {
   void redrawLink(LinkRef link);
   /// The topmost element under `scenePos` (nullptr when none).
   ElementItem* elementAt(QPointF scenePos) const;
-  /// The topmost element, bond or signal item under `scenePos`.
+  /// The topmost element, bond, signal or connection item under `scenePos`.
   QGraphicsItem* pickAt(QPointF scenePos) const;
 
   /// Problems of the last build or run by element id (outlined; in the tooltips). Kept for
@@ -69,6 +69,12 @@ class DiagramScene : public QGraphicsScene {
 
   /// Text shown when hovering `scenePos`: a port's or bond's variables, a finding's reason.
   QString toolTipAt(QPointF scenePos) const;
+  /// The tooltip of connection `index`: its ends and the members it joins, one per line.
+  QString connectionToolTip(int index) const;
+  /// The members of the bundle `port` of instance `id` ("" when it is no bundle port).
+  QString bundlePortText(const std::string& id, const std::string& port) const;
+  /// How the canvas resolves instances to their components (connections' checks, members).
+  edit::InstanceResolver instanceResolver() const;
   /// Hierarchical names of the variables at element `id`'s port `port` ("" for its only one).
   QString portVariables(const std::string& id, const std::string& port) const;
   /// {effort, flow} hierarchical names of bond `index` ("mass.e", "mass.f"): the flat

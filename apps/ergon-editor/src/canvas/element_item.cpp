@@ -80,8 +80,8 @@ bool ElementItem::slotPosition(const std::string& port, QPointF* scenePos) const
   return false;
 }
 
-std::string ElementItem::portNear(QPointF scenePos, bool power, bool signalIn,
-                                  bool signalOut) const {
+std::string ElementItem::portNear(QPointF scenePos, bool power, bool signalIn, bool signalOut,
+                                  bool bundle) const {
   // The nearest port among the wanted roles.
   QPointF local = mapFromScene(scenePos);
   std::string best;
@@ -89,7 +89,8 @@ std::string ElementItem::portNear(QPointF scenePos, bool power, bool signalIn,
   for (const auto& p : symbol_.ports) {
     bool wanted = (p.role == PortSlot::Role::Power && power) ||
                   (p.role == PortSlot::Role::SignalIn && signalIn) ||
-                  (p.role == PortSlot::Role::SignalOut && signalOut);
+                  (p.role == PortSlot::Role::SignalOut && signalOut) ||
+                  (p.role == PortSlot::Role::Bundle && bundle);
     if (!wanted) continue;
     QPointF d = p.pos - local;
     double distance = d.x() * d.x() + d.y() * d.y();

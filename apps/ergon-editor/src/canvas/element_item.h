@@ -39,7 +39,8 @@ class ElementItem : public QGraphicsItem {
   bool slotPosition(const std::string& port, QPointF* scenePos) const;
   /// The slot port nearest to `scenePos` among those with one of the wanted roles; "" when
   /// the element has no slot ports.
-  std::string portNear(QPointF scenePos, bool power, bool signalIn, bool signalOut) const;
+  std::string portNear(QPointF scenePos, bool power, bool signalIn, bool signalOut,
+                       bool bundle = false) const;
   /// The slot port within a few units of `scenePos` ("" when none).
   std::string portAt(QPointF scenePos) const;
 

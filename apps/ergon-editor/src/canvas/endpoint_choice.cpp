@@ -37,6 +37,26 @@ std::string firstFree(const std::vector<std::string>& names, const std::set<std:
 
 }  // namespace
 
+bool chooseBundleEnd(const ElementItem& item, QPointF scenePos, bool pressed,
+                     model::Endpoint* end) {
+  end->element = item.id();
+  end->port.clear();
+  if (item.kind() == ElementKind::Bundle) return true;
+  if (item.kind() != ElementKind::Component) return false;
+
+  // An instance: the bundle port pressed, or the nearest one at the release.
+  std::string port;
+  if (pressed) {
+    const std::string at = item.portAt(scenePos);
+    for (const auto& p : item.symbol().ports)
+      if (p.name == at && p.role == PortSlot::Role::Bundle) port = at;
+  } else {
+    port = item.portNear(scenePos, false, false, false, true);
+  }
+  end->port = port;
+  return !port.empty();
+}
+
 bool chooseBondEnd(const model::Component& component, const ElementItem& item, QPointF scenePos,
                    model::Endpoint* end, QString* why) {
   const model::Element* e = component.findElement(item.id());
@@ -108,13 +128,27 @@ bool chooseSignalSource(const model::Component& component, const ElementItem& it
         *why = QString::fromStdString(e->id) + " returns nothing; name its returns";
       return !end->port.empty();
     // Power elements: the variable that tells most about them.
-    case ElementKind::C: end->port = "q"; return true;
-    case ElementKind::I: end->port = "p"; return true;
-    case ElementKind::ZeroJunction: end->port = "e"; return true;
-    case ElementKind::OneJunction: end->port = "f"; return true;
-    case ElementKind::Se: end->port = "f"; return true;
-    case ElementKind::Sf: end->port = "e"; return true;
-    case ElementKind::R: end->port = "f"; return true;
+    case ElementKind::C:
+      end->port = "q";
+      return true;
+    case ElementKind::I:
+      end->port = "p";
+      return true;
+    case ElementKind::ZeroJunction:
+      end->port = "e";
+      return true;
+    case ElementKind::OneJunction:
+      end->port = "f";
+      return true;
+    case ElementKind::Se:
+      end->port = "f";
+      return true;
+    case ElementKind::Sf:
+      end->port = "e";
+      return true;
+    case ElementKind::R:
+      end->port = "f";
+      return true;
     case ElementKind::TF:
     case ElementKind::GY:
     case ElementKind::MTF:
@@ -150,8 +184,10 @@ bool chooseSignalTarget(const model::Component& component, const ElementItem& it
       if (names.empty()) {
         auto signs = e->properties.find("signs");
         size_t n = signs != e->properties.end() && signs->second.is_string()
-                       ? signs->second.get<std::string>().size() : 2;
-        for (size_t i = 1; i <= n; ++i) names.push_back("in" + std::to_string(i));
+                       ? signs->second.get<std::string>().size()
+                       : 2;
+        for (size_t i = 1; i <= n; ++i)
+          names.push_back("in" + std::to_string(i));
       }
       end->port = firstFree(names, used);
       return true;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "ergon/base/error.h"
+#include "ergon/edit/commands.h"
 
 namespace ergon::editor {
 
@@ -24,23 +25,21 @@ const std::vector<PortSlot>& InstancePorts::portsOf(const edit::Session& session
   if (found != cache_.end()) return found->second;
   std::vector<PortSlot>& ports = cache_[ref];
 
-  // Resolve from the edited component's definitions, then from the top document's.
+  // Resolved as a connection's checks resolve it (edit::libraryResolver).
   std::shared_ptr<const model::Component> target;
-  model::ComponentLibrary library(canvasLibraryDirs(session.file()));
-  std::vector<const model::Component*> scopes;
+  model::Element instance;
+  instance.kind = ElementKind::Component;
+  instance.properties["ref"] = ref;
+  const edit::InstanceResolver resolve =
+      edit::libraryResolver(session.file(), canvasLibraryDirs(session.file()));
   try {
-    scopes.push_back(&session.component(path));
-  } catch (const Error&) {
-  }
-  scopes.push_back(&session.document());
-  for (const model::Component* scope : scopes) {
+    const model::Component* scope = &session.document();
     try {
-      target =
-          library.resolve(ref, *scope, session.file().empty() ? "./unsaved.bgm" : session.file())
-              .component;
-      break;
+      scope = &session.component(path);
     } catch (const Error&) {
     }
+    target = resolve(*scope, session.document(), instance);
+  } catch (const Error&) {
   }
   if (!target) return ports;
 
