@@ -102,6 +102,8 @@ TEST(AddConnection, RefusesOtherTypesAndUnresolvedInstances) {
   };
   EXPECT_TRUE(test::contains(errorOf("link1.b", "shaft.end"),
                              "link1.b is a \"frame\" bundle and shaft.end a \"flange\" bundle"));
+  EXPECT_TRUE(test::contains(errorOf("link1.b", "ghost.a"),
+                             "element 'ghost': connection link1.b -> ghost.a: "));
   EXPECT_TRUE(test::contains(errorOf("link1.b", "ghost.a"), "Nowhere"));
   EXPECT_EQ(session.historySize(), 0u);
 }

@@ -78,7 +78,12 @@ void AddConnectionCommand::apply(model::Component& top) {
   // stay alive while the ends point into them.
   std::vector<std::shared_ptr<const model::Component>> held;
   auto componentOf = [&](const model::Element& instance) -> const model::Component& {
-    std::shared_ptr<const model::Component> c = resolve_(component, top, instance);
+    std::shared_ptr<const model::Component> c;
+    try {
+      c = resolve_(component, top, instance);
+    } catch (const InputError& e) {
+      failAt(path_, instance.id, what + ": " + e.what());
+    }
     if (!c) failAt(path_, instance.id, what + ": its component does not resolve");
     held.push_back(c);
     return *held.back();

@@ -31,3 +31,7 @@ ergon_add_qt_test(editor_window_canvas_test SOURCES window_canvas_test.cpp windo
 ergon_add_qt_test(editor_window_sweep_test SOURCES window_sweep_test.cpp window_test_support.h
   DEPS Ergon::editor_window)
 add_dependencies(editor_window_sweep_test ergon)
+# The RRP robot built through the widgets from the mechanics3d library and run: its tip and
+# efforts against the shipped model's through the core.
+ergon_add_qt_test(editor_window_build_robot_test SOURCES window_build_robot_test.cpp
+  window_test_support.h DEPS Ergon::editor_window)

@@ -213,7 +213,7 @@ void DiagramView::setSelection(const edit::Selection& selection) {
 }
 
 void DiagramView::selectAll() {
-  // Every element, bond and signal link of the component.
+  // Every element, bond, signal link and connection of the component.
   const model::Component* c = impl_->diagram->component();
   if (c == nullptr) return;
   edit::Selection s;
@@ -223,6 +223,8 @@ void DiagramView::selectAll() {
     s.bonds.push_back(static_cast<int>(i));
   for (size_t i = 0; i < c->signals.size(); ++i)
     s.signals.push_back(static_cast<int>(i));
+  for (size_t i = 0; i < c->connections.size(); ++i)
+    s.connections.push_back(static_cast<int>(i));
   setSelection(s);
 }
 

@@ -42,7 +42,8 @@ class DiagramView : public QGraphicsView {
 
   edit::Selection selection() const;
   void setSelection(const edit::Selection& selection);
-  /// Selects every element, bond and signal link of the component (Edit > Select all).
+  /// Selects every element, bond, signal link and connection of the component (Edit > Select
+  /// all).
   void selectAll();
   /// Selects and centres on an element (from a message naming it).
   void selectElement(const QString& id);

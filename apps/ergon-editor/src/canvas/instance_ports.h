@@ -33,8 +33,9 @@ class InstancePorts {
 void addConnectedPorts(const model::Component& component, const std::string& id,
                        std::vector<PortSlot>& ports);
 
-/// The library directories the canvas resolves "library:" refs with for a document saved as
-/// `file` (the usual search, or the source tree's models/library when that finds none).
+/// The library directories the editor resolves "library:" refs with for a document saved as
+/// `file` (the usual search, or the source tree's models/library when that finds none): the
+/// canvas, Model > Build and runs, so that an unsaved document builds what it shows.
 std::vector<std::string> canvasLibraryDirs(const std::string& file);
 
 }  // namespace ergon::editor

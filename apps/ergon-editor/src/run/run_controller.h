@@ -9,6 +9,8 @@
 #include <QObject>
 #include <QString>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "ergon/dae/model_build.h"
 #include "ergon/model/document.h"
@@ -33,6 +35,8 @@ struct RunParameters {
   QString visualizer;
   /// What sets this run apart, added to its name: "run 2 (k = 9)" ("" for "run 2").
   QString label;
+  /// Where "library:" references resolve (empty: the default search of the model library).
+  std::vector<std::string> libraryDirs;
 };
 
 /// Run settings of a document as dialog defaults; the 3D view paced in real time when it is

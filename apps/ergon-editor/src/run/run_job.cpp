@@ -60,7 +60,9 @@ void runJob(const model::Component& document, const std::string& file, const Run
             const std::atomic<bool>& cancel, const RunJobEvents& events) {
   try {
     // Build; the counts go out at once.
-    auto built = std::make_shared<dae::BuiltModel>(dae::buildModel(document, file));
+    dae::BuildOptions options;
+    options.libraryDirs = params.libraryDirs;
+    auto built = std::make_shared<dae::BuiltModel>(dae::buildModel(document, file, options));
     const dae::BuiltModel& model = *built;
     events.built(buildSummary(model));
     if (events.model) events.model(built);

@@ -1,5 +1,6 @@
 #include "window/component_target.h"
 
+#include "canvas/instance_ports.h"
 #include "ergon/base/error.h"
 
 namespace ergon::editor {
@@ -55,7 +56,7 @@ std::shared_ptr<const model::Component> instanceComponent(
     return nullptr;
   }
   const std::string text = ref->second.get<std::string>();
-  model::ComponentLibrary library;
+  model::ComponentLibrary library(canvasLibraryDirs(file));
   auto target = resolveComponentTarget(top, from, text, file, library, error);
   if (!target) return nullptr;
   if (componentFile) *componentFile = target->local ? file : target->file;

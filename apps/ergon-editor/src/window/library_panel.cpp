@@ -1,7 +1,12 @@
 #include "window/library_panel.h"
 
 #include <QMimeData>
+#include <QTreeWidgetItemIterator>
 
+#include "canvas/connection_members.h"
+#include "ergon/base/error.h"
+#include "ergon/model/bgm_file.h"
+#include "ergon/model/bundle.h"
 #include "ergon/model/element_kind.h"
 #include "window/element_mime.h"
 #include "window/element_prototypes.h"
@@ -70,9 +75,72 @@ void LibraryPanel::reload() {
     }
     model::Element instance = elementPrototype(model::ElementKind::Component);
     instance.properties["ref"] = found.ref.toStdString();
-    leaf(parentItem, found.ref.section('/', -1), instance, found.ref + "\n" + found.file);
+    QTreeWidgetItem* item = leaf(parentItem, found.ref.section('/', -1), instance, {});
+    addPorts(item, found);
   }
   expandAll();
+  // Components show their ports when opened (collapsed: the groups stay short).
+  for (QTreeWidgetItemIterator it(components); *it; ++it)
+    if (!(*it)->data(0, kElementRole).toByteArray().isEmpty()) (*it)->setExpanded(false);
+}
+
+void LibraryPanel::addPorts(QTreeWidgetItem* item, const LibraryComponent& found) {
+  // The component's description and ports in the tooltip; a child entry per port, and under
+  // a bundle one per member (neither drags: they are not elements).
+  QString tip = found.ref + "\n" + found.file;
+  model::Component component;
+  try {
+    component = model::loadComponentFile(found.file.toStdString());
+  } catch (const Error& e) {
+    item->setToolTip(0, tip + "\n" + QString::fromStdString(e.what()));
+    return;
+  }
+  if (!component.description.empty()) tip += "\n" + QString::fromStdString(component.description);
+  auto child = [](QTreeWidgetItem* parent, const QString& text, const QString& childTip) {
+    auto* c = new QTreeWidgetItem(parent, {text});
+    c->setFlags(Qt::ItemIsEnabled);
+    c->setToolTip(0, childTip);
+    return c;
+  };
+  for (const model::Element& e : component.elements) {
+    QString what;
+    switch (e.kind) {
+      case model::ElementKind::PowerPort:
+        what = e.dim > 1 ? tr("power port, %1-bond").arg(e.dim) : tr("power port");
+        break;
+      case model::ElementKind::SignalInput:
+        what = tr("signal input");
+        break;
+      case model::ElementKind::SignalOutput:
+        what = tr("signal output");
+        break;
+      case model::ElementKind::Bundle:
+        what = bundleMembersText(e);
+        break;
+      default:
+        continue;
+    }
+    const QString id = QString::fromStdString(e.id);
+    tip += "\n  " + id + ": " + what;
+    if (e.kind != model::ElementKind::Bundle) {
+      child(item, id + " \u2014 " + what, what);
+      continue;
+    }
+    const std::string type = model::bundleType(e);
+    QTreeWidgetItem* bundle = child(
+        item, id + " \u2014 " + QString::fromStdString(type.empty() ? "bundle" : type + " bundle"),
+        what);
+    try {
+      for (const model::BundleMember& m : model::bundleMembers(e)) {
+        const QString member = QString::fromStdString(m.name + ": " + model::memberText(m) +
+                                                      (m.in ? ", in" : ", out"));
+        child(bundle, member, member);
+      }
+    } catch (const Error&) {
+      // Malformed members: the bundle's entry and the tooltip carry the message.
+    }
+  }
+  item->setToolTip(0, tip);
 }
 
 std::optional<model::Element> LibraryPanel::elementOf(const QTreeWidgetItem* item) const {

@@ -1,11 +1,13 @@
 #pragma once
 // The library dock: element kinds, signal blocks and the components found under the library
-// directories. Items drag onto the canvas as elements (kElementMimeType); activating one
-// asks for it as the placement tool's prototype.
+// directories, each component with its ports (bundles with their members) as child entries
+// and in its tooltip. Items drag onto the canvas as elements (kElementMimeType); activating
+// one asks for it as the placement tool's prototype.
 
 #include <QTreeWidget>
 
 #include "ergon/model/document.h"
+#include "window/element_prototypes.h"
 
 namespace ergon::editor {
 
@@ -28,6 +30,10 @@ class LibraryPanel : public QTreeWidget {
  protected:
   QMimeData* mimeData(const QList<QTreeWidgetItem*> items) const override;
   QStringList mimeTypes() const override;
+
+ private:
+  /// Under a component's entry, its ports (and a bundle's members); its tooltip lists them.
+  void addPorts(QTreeWidgetItem* item, const LibraryComponent& found);
 };
 
 }  // namespace ergon::editor

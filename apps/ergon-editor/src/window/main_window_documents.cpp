@@ -13,6 +13,7 @@
 #include <QTabWidget>
 #include <QTimer>
 
+#include "canvas/instance_ports.h"
 #include "ergon/base/error.h"
 #include "ergon/edit/commands.h"
 #include "ergon/model/bgm_file.h"
@@ -156,7 +157,7 @@ DiagramView* MainWindow::showComponent(edit::Session& session, const edit::Compo
 bool MainWindow::openComponent(DiagramView* from, const QString& elementId, const QString& ref) {
   if (!from) return false;
   // Resolve the reference as seen from the component the instance sits in.
-  model::ComponentLibrary library;
+  model::ComponentLibrary library(canvasLibraryDirs(from->session().file()));
   std::string error;
   auto target = resolveComponentTarget(from->session().document(), from->component(),
                                        ref.toStdString(), from->session().file(), library, &error);

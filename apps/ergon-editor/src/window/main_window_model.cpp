@@ -15,6 +15,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 
+#include "canvas/instance_ports.h"
 #include "ergon/base/error.h"
 #include "ergon/dae/equation_listing.h"
 #include "ergon/edit/commands.h"
@@ -188,6 +189,7 @@ bool MainWindow::startRun(const RunParameters& parameters) {
   // (and named in the messages).
   messages_->clearDocument(d);
   RunParameters run = parameters;
+  if (run.libraryDirs.empty()) run.libraryDirs = canvasLibraryDirs(d->session->file());
   std::vector<model::PlotSpec> shown;
   for (PlotWidget* p : d->plots->plots())
     shown.push_back(p->spec());
@@ -448,7 +450,7 @@ bool MainWindow::selectPath(const QStringList& segments) {
   bool inDocument = true;
   edit::ComponentPath path;
   const model::Component* component = top;
-  model::ComponentLibrary library;
+  model::ComponentLibrary library(canvasLibraryDirs(file));
   for (int i = 0; i < segments.size(); ++i) {
     const model::Element* element = component->findElement(segments[i].toStdString());
     if (!element) return false;

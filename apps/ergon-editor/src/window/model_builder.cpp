@@ -4,6 +4,7 @@
 
 #include <QThread>
 
+#include "canvas/instance_ports.h"
 #include "run/document_copy.h"
 
 namespace ergon::editor {
@@ -30,10 +31,14 @@ bool ModelBuilder::start(const model::Component& document, const QString& file) 
   // original); errors become the outcome's message.
   auto outcome = std::make_shared<Outcome>();
   outcome_ = outcome;
+  // "library:" references resolve where the canvas finds them (for an unsaved document too).
   const std::string path = file.toStdString();
-  thread_ = QThread::create([outcome, copy = deepCopy(document), path]() mutable {
+  dae::BuildOptions options;
+  options.libraryDirs = canvasLibraryDirs(path);
+  thread_ = QThread::create([outcome, copy = deepCopy(document), path, options]() mutable {
     try {
-      outcome->model = std::make_shared<const dae::BuiltModel>(dae::buildModel(std::move(copy), path));
+      outcome->model =
+          std::make_shared<const dae::BuiltModel>(dae::buildModel(std::move(copy), path, options));
     } catch (const std::exception& e) {
       outcome->error = QString::fromStdString(e.what());
     }

@@ -2,6 +2,7 @@
 
 #include <QFileInfo>
 
+#include "canvas/instance_ports.h"
 #include "ergon/model/bgm_file.h"
 #include "ergon/model/component_library.h"
 #include "window/component_target.h"
@@ -115,7 +116,7 @@ void ModelTree::refresh() {
   auto* root = new QTreeWidgetItem(this, {title_, QString::fromStdString(top.name)});
   root->setData(0, kLocalRole, true);
   root->setData(0, kPathRole, QStringList());
-  model::ComponentLibrary library;
+  model::ComponentLibrary library(canvasLibraryDirs(session_->file()));
   addInstances(root, top, top, {}, true, session_->file(), library, 0);
   expandToDepth(2);
   resizeColumnToContents(0);

@@ -4,6 +4,7 @@
 #include <utility>
 #include <vector>
 
+#include "canvas/instance_ports.h"
 #include "window/component_target.h"
 #include "window/message_targets.h"
 
@@ -18,7 +19,7 @@ std::optional<std::vector<std::pair<edit::ComponentPath, std::string>>> walk(
   std::vector<std::pair<edit::ComponentPath, std::string>> steps;
   const model::Component* component = &top;
   edit::ComponentPath path;
-  model::ComponentLibrary library;
+  model::ComponentLibrary library(canvasLibraryDirs(file));
   for (int i = 0; i < segments.size() && component; ++i) {
     const std::string id = segments[i].toStdString();
     const model::Element* element = component->findElement(id);
