@@ -7,6 +7,7 @@
 // through the core (dae::buildModel, sim::simulate) to 1e-9.
 
 #include <QDropEvent>
+#include <QLabel>
 #include <QMimeData>
 #include <QSignalSpy>
 #include <QTableWidget>
@@ -202,7 +203,8 @@ class WindowBuildRobotTest : public QObject {
     }
     view->setTool(DiagramView::Tool::Select);
 
-    // A connection clicked is selected and its tooltip lists the four members it joins.
+    // A connection clicked is selected; its tooltip and the properties dock list the four
+    // members it joins.
     ConnectionItem* first = scene.connectionItem(0);
     const std::vector<QPointF>& line = first->line();
     const QPointF middle = (line.front() + line.back()) / 2;
@@ -212,6 +214,13 @@ class WindowBuildRobotTest : public QObject {
     QVERIFY2(tip.contains("members (4)"), qPrintable(tip));
     QVERIFY(tip.contains(QString("R: a 3x3 matrix signal, base.frame \u2192 joint1.a")));
     QVERIFY(tip.contains(QString("v: a 3-bond, joint1.a \u2192 base.frame")));
+    // The properties dock shows the selected connection's ends and members too.
+    QVERIFY(window.properties()->elementId().empty());
+    auto* members = window.properties()->findChild<QLabel*>("connectionMembers");
+    QVERIFY(members != nullptr);
+    QVERIFY2(
+        members->text().contains(QString("R: a 3x3 matrix signal, base.frame \u2192 joint1.a")),
+        qPrintable(members->text()));
 
     // Parameters as the dialog applies them, the outputs typed into the Outputs dock (the
     // visual model's columns left out), the run settings as the file has them.

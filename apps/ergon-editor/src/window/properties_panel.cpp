@@ -11,6 +11,8 @@
 
 #include <algorithm>
 
+#include "canvas/connection_members.h"
+#include "canvas/instance_ports.h"
 #include "ergon/base/error.h"
 #include "window/component_target.h"
 #include "window/expression_check.h"
@@ -68,10 +70,31 @@ void PropertiesPanel::showSelection(edit::Session* session, const edit::Componen
   session_ = session;
   path_ = path;
   const size_t links = selection.signals.size();  // Qt's macro of that name set aside
-  selectedCount_ = static_cast<int>(selection.elements.size() + selection.bonds.size() + links);
+  selectedCount_ = static_cast<int>(selection.elements.size() + selection.bonds.size() + links +
+                                    selection.connections.size());
   elementId_ = selection.elements.size() == 1 && selectedCount_ == 1 ? selection.elements.front()
                                                                      : std::string();
+  connection_ =
+      selection.connections.size() == 1 && selectedCount_ == 1 ? selection.connections.front() : -1;
   rebuild();
+}
+
+bool PropertiesPanel::showConnection() {
+  // One connection selected: its ends, and the members it joins (read only).
+  const model::Component* c = session_ ? componentAtPath(session_->document(), path_) : nullptr;
+  if (c == nullptr || connection_ < 0 || static_cast<size_t>(connection_) >= c->connections.size())
+    return false;
+  const model::Connection& k = c->connections[static_cast<size_t>(connection_)];
+  summary_->setText(
+      tr("Connection %1 \u2014 %2")
+          .arg(QString::fromStdString(k.from.text()), QString::fromStdString(k.to.text())));
+  auto* members = new QLabel(connectionMembersText(
+      *c, session_->document(), k,
+      edit::libraryResolver(session_->file(), canvasLibraryDirs(session_->file()))));
+  members->setObjectName("connectionMembers");
+  members->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  form_->addRow(members);
+  return true;
 }
 
 const model::Element* PropertiesPanel::element() const {
@@ -119,6 +142,7 @@ void PropertiesPanel::rebuild() {
   issue_->setVisible(false);
 
   const model::Element* e = element();
+  if (!e && showConnection()) return;
   if (!e) {
     summary_->setText(selectedCount_ == 0 ? tr("Nothing selected")
                                           : tr("%n items selected", nullptr, selectedCount_));

@@ -1,5 +1,6 @@
 #pragma once
-// The properties dock: the selected element's id, kind and properties as text fields.
+// The properties dock: the selected element's id, kind and properties as text fields (a
+// selected connection: its ends and the members it joins).
 // Each finished edit is one command: renameElement for the id, setElementProperty for a
 // property, editElement for the label, vector size, inputs and overrides. Fields are checked
 // as they are typed (expression syntax with the position, ids, sizes, inputs, overrides): an
@@ -57,6 +58,8 @@ class PropertiesPanel : public QWidget {
   QString problemOf(const model::Element& element, const QString& key, const QString& text) const;
   QString currentText(const model::Element& element, const QString& key) const;
   const model::Element* element() const;
+  /// With one connection selected: its ends and members instead of fields; false otherwise.
+  bool showConnection();
   /// Fills the overrides table from the document (`parameters`: the component's).
   void fillOverrides(const model::Element& element);
   /// An override cell was edited: checked, then committed as one command when valid.
@@ -66,6 +69,7 @@ class PropertiesPanel : public QWidget {
   edit::Session* session_ = nullptr;
   edit::ComponentPath path_;
   std::string elementId_;
+  int connection_ = -1;  ///< the one connection selected (index), -1 when none
   model::ElementKind kind_ = model::ElementKind::OneJunction;
   int selectedCount_ = 0;
   QFormLayout* form_ = nullptr;
