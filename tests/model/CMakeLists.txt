@@ -2,6 +2,7 @@
 ergon_add_test(model_tests
   SOURCES
     bgm_file_test.cpp
+    bundle_connection_test.cpp
     element_kind_test.cpp
     component_library_test.cpp
     file_io_test.cpp
