@@ -44,6 +44,19 @@ TEST(AddConnection, RebuildsTheRobotsFrames) {
                  edit::addConnection({}, connection("joint1.a", "base.frame"), robotResolver()));
 }
 
+// A connection's bend points are set in one step; a connection that is not there is named.
+TEST(AddConnection, BendPoints) {
+  Session session(model::loadComponentFile(kRobot), kRobot);
+  const std::string after =
+      expectUndoRedo(session, edit::setConnectionPoints({}, 1, {{200.0, 40.0}, {220.0, 40.0}}));
+  EXPECT_EQ(session.document().connections[1].points.size(), 2u);
+  EXPECT_EQ(session.document().connections[1].points[1].x, 220.0);
+  EXPECT_TRUE(test::contains(
+      test::inputErrorOf([&] { session.execute(edit::setConnectionPoints({}, 8, {})); }),
+      "there is no connection #9"));
+  EXPECT_EQ(textOf(session), after);
+}
+
 // Type, member and direction errors are the build's, naming both ends; a second connection
 // on a frame and ends that are not bundles are refused too. Nothing changes on a refusal.
 TEST(AddConnection, RefusesWhatTheBuildRefuses) {

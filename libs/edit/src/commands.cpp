@@ -120,6 +120,12 @@ std::unique_ptr<Command> addConnection(const ComponentPath& path, model::Connect
   return std::make_unique<AddConnectionCommand>(path, std::move(connection), std::move(resolve));
 }
 
+std::unique_ptr<Command> setConnectionPoints(const ComponentPath& path, int connectionIndex,
+                                             std::vector<model::Point> points) {
+  return std::make_unique<SetPointsCommand<model::Connection>>(path, connectionIndex,
+                                                               std::move(points));
+}
+
 // Component-level data --------------------------------------------------------------------
 
 std::unique_ptr<Command> setParameters(const ComponentPath& path,

@@ -11,20 +11,23 @@ namespace ergon::edit {
 
 namespace {
 
-// The bonds or the signal links of a component, by the link type.
+// The bonds, the connections or the signal links of a component, by the link type.
 template <typename Link>
 std::vector<Link>& linksOf(model::Component& component) {
   if constexpr (std::is_same_v<Link, model::Bond>) {
     return component.bonds;
+  } else if constexpr (std::is_same_v<Link, model::Connection>) {
+    return component.connections;
   } else {
     return component.signals;
   }
 }
 
-// "bond" or "signal link", for texts and messages.
+// "bond", "connection" or "signal link", for texts and messages.
 template <typename Link>
 std::string linkWord() {
-  return std::is_same_v<Link, model::Bond> ? "bond" : "signal link";
+  if (std::is_same_v<Link, model::Bond>) return "bond";
+  return std::is_same_v<Link, model::Connection> ? "connection" : "signal link";
 }
 
 // The link number `index`, or InputError naming it.
@@ -143,5 +146,6 @@ std::vector<Change> SetPointsCommand<Link>::changes() const {
 
 template class SetPointsCommand<model::Bond>;
 template class SetPointsCommand<model::SignalLink>;
+template class SetPointsCommand<model::Connection>;
 
 }  // namespace ergon::edit

@@ -50,7 +50,8 @@ class ReverseBondCommand : public Command {
   int index_;
 };
 
-/// Sets the bend points of a bond (`Link` = model::Bond) or a signal link (model::SignalLink).
+/// Sets the bend points of a bond (`Link` = model::Bond), a signal link (model::SignalLink) or
+/// a connection between bundles (model::Connection).
 template <typename Link>
 class SetPointsCommand : public Command {
  public:

@@ -1,14 +1,16 @@
-// Bend points of bonds and signal links edited with the Select tool and the mouse: a
-// double-click on a selected line inserts one, dragging its handle moves it (previewed, one
-// undo step, snapped to the grid unless snapping is off), a double-click on the handle
-// removes it; each undoes and redoes as one step.
+// Bend points of bonds, signal links and connections edited with the Select tool and the
+// mouse: a double-click on a selected line inserts one, dragging its handle moves it
+// (previewed, one undo step, snapped to the grid unless snapping is off), a double-click on the
+// handle removes it; each undoes and redoes as one step.
 
 #include <QtTest>
 #include <cmath>
 
 #include "canvas/bond_item.h"
+#include "canvas/connection_item.h"
 #include "canvas/diagram_scene.h"
 #include "canvas/diagram_view.h"
+#include "canvas/element_item.h"
 #include "canvas/link_points.h"
 #include "canvas/signal_item.h"
 #include "canvas_mouse.h"
@@ -127,6 +129,31 @@ model::Component bondDocument(const std::vector<model::Point>& bends) {
   return doc;
 }
 
+// Two instances joined by a connection from the right side of "l" (its bundle port at
+// (0, 0)) to the left side of "r" (at (200, 0)).
+model::Component connectionDocument() {
+  auto bundle = [](const std::string& id) {
+    model::Element b = element(id, ElementKind::Bundle, 0, 0);
+    b.properties["members"] =
+        model::Value::parse(R"([{"name": "f", "bond": 1, "direction": "in"}])");
+    return b;
+  };
+  auto left = std::make_shared<model::Component>();
+  left->elements = {element("p", ElementKind::PowerPort, 0, 0), bundle("b")};
+  auto right = std::make_shared<model::Component>();
+  right->elements = {bundle("a")};
+  model::Component doc;
+  doc.definitions["L"] = left;
+  doc.definitions["R"] = right;
+  model::Element l = element("l", ElementKind::Component, -20, 0);
+  l.properties["ref"] = "#L";
+  model::Element r = element("r", ElementKind::Component, 220, 0);
+  r.properties["ref"] = "#R";
+  doc.elements = {l, r};
+  doc.connections.push_back({{"l", "b"}, {"r", "a"}, {}});
+  return doc;
+}
+
 }  // namespace
 
 class CanvasBendPointsTest : public QObject {
@@ -134,6 +161,7 @@ class CanvasBendPointsTest : public QObject {
  private Q_SLOTS:
   void bondBendPoints();
   void signalBendPoints();
+  void connectionBendPoints();
   void handlesOnlyOnSelectedLinks();
   void handleDrawnAndEscapeAbandonsDrag();
 };
@@ -158,6 +186,19 @@ void CanvasBendPointsTest::signalBendPoints() {
   DiagramView view(session, {});
   prepare(view);
   editBendPoints(session, view, {LinkRef::Kind::Signal, 0});
+}
+
+void CanvasBendPointsTest::connectionBendPoints() {
+  const model::Component doc = connectionDocument();
+  edit::Session session(doc);
+  DiagramView view(session, {});
+  prepare(view);
+  QPointF from, to;
+  QVERIFY(view.diagramScene().elementItem("l")->slotPosition("b", &from));
+  QVERIFY(view.diagramScene().elementItem("r")->slotPosition("a", &to));
+  QCOMPARE(from.y(), 0.0);
+  QCOMPARE(to.y(), 0.0);
+  editBendPoints(session, view, {LinkRef::Kind::Connection, 0});
 }
 
 void CanvasBendPointsTest::handlesOnlyOnSelectedLinks() {

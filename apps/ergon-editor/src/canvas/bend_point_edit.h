@@ -1,8 +1,8 @@
 #pragma once
-// Editing the bend points of the selected bonds and signal links, for the Select tool: drag
-// a handle to move its point (drawn as a preview during the drag, snapped to the grid, one
-// command at release), double-click a handle to remove its point, double-click the line
-// elsewhere to insert one there. The document stays the only holder of the points.
+// Editing the bend points of the selected bonds, signal links and connections, for the Select
+// tool: drag a handle to move its point (drawn as a preview during the drag, snapped to the
+// grid, one command at release), double-click a handle to remove its point, double-click the
+// line elsewhere to insert one there. The document stays the only holder of the points.
 
 #include <QPointF>
 #include <vector>

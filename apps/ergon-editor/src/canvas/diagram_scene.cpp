@@ -151,30 +151,36 @@ void DiagramScene::rebuildConnections() {
 }
 
 void DiagramScene::rebuildBundleConnections() {
-  // New items, keeping the selection by index where it still exists.
-  std::vector<int> keep;
-  for (ConnectionItem* k : connections_)
-    if (k->isSelected()) keep.push_back(k->index());
-  for (ConnectionItem* k : connections_)
-    delete k;
-  connections_.clear();
-  connectionsOf_.clear();
+  // The same number of connections: the items stay and re-read their ends and bend points
+  // (what a drag of a bend point needs); otherwise new items, keeping the selection by index
+  // where it still exists.
   const model::Component* c = component();
-  if (c == nullptr) return;
-  for (size_t i = 0; i < c->connections.size(); ++i) {
+  const size_t count = c ? c->connections.size() : 0;
+  if (c == nullptr || count != connections_.size()) {
+    std::vector<int> keep;
+    for (ConnectionItem* k : connections_)
+      if (k->isSelected()) keep.push_back(k->index());
+    for (ConnectionItem* k : connections_)
+      delete k;
+    connections_.clear();
+    for (size_t i = 0; i < count; ++i) {
+      auto* item = new ConnectionItem(static_cast<int>(i));
+      connections_.push_back(item);
+      addItem(item);
+    }
+    for (int index : keep)
+      if (ConnectionItem* item = connectionItem(index)) item->setSelected(true);
+  }
+  connectionsOf_.clear();
+  for (size_t i = 0; i < count; ++i) {
     const model::Connection& k = c->connections[i];
-    auto* item = new ConnectionItem(static_cast<int>(i));
-    item->setToolTip(QString::fromStdString("connection " + k.from.text() + " \u2014 " +
-                                            k.to.text() +
-                                            ": one line for every member of the two bundles"));
-    connections_.push_back(item);
-    addItem(item);
+    connections_[i]->setToolTip(
+        QString::fromStdString("connection " + k.from.text() + " \u2014 " + k.to.text() +
+                               ": one line for every member of the two bundles"));
     connectionsOf_[k.from.element].push_back(static_cast<int>(i));
     connectionsOf_[k.to.element].push_back(static_cast<int>(i));
     updateConnectionLine(static_cast<int>(i));
   }
-  for (int index : keep)
-    if (ConnectionItem* item = connectionItem(index)) item->setSelected(true);
 }
 
 void DiagramScene::updateConnectionLine(int index) {
@@ -275,6 +281,9 @@ void DiagramScene::previewLinkPoints(LinkRef link, const std::vector<model::Poin
   if (link.kind == LinkRef::Kind::Bond) {
     if (BondItem* item = bondItem(link.index))
       item->setLine(connectionLine(c->bonds[i].from, c->bonds[i].to, bends));
+  } else if (link.kind == LinkRef::Kind::Connection) {
+    if (ConnectionItem* item = connectionItem(link.index))
+      item->setLine(connectionLine(c->connections[i].from, c->connections[i].to, bends));
   } else if (SignalItem* item = signalItem(link.index)) {
     item->setLine(connectionLine(c->signals[i].from, c->signals[i].to, bends));
   }
@@ -283,6 +292,8 @@ void DiagramScene::previewLinkPoints(LinkRef link, const std::vector<model::Poin
 void DiagramScene::redrawLink(LinkRef link) {
   if (link.kind == LinkRef::Kind::Bond)
     updateBondLine(link.index);
+  else if (link.kind == LinkRef::Kind::Connection)
+    updateConnectionLine(link.index);
   else
     updateSignalLine(link.index);
 }
@@ -407,6 +418,7 @@ SignalItem* DiagramScene::signalItem(int index) const {
 
 QGraphicsItem* DiagramScene::linkItem(LinkRef link) const {
   if (link.kind == LinkRef::Kind::Bond) return bondItem(link.index);
+  if (link.kind == LinkRef::Kind::Connection) return connectionItem(link.index);
   return signalItem(link.index);
 }
 

@@ -51,7 +51,7 @@ class DiagramScene : public QGraphicsScene {
   /// The item of connection `index` (model::Connection; nullptr when none).
   ConnectionItem* connectionItem(int index) const;
   int connectionItemCount() const { return static_cast<int>(connections_.size()); }
-  /// The bond or signal item of `link` (nullptr when none).
+  /// The bond, signal or connection item of `link` (nullptr when none).
   QGraphicsItem* linkItem(LinkRef link) const;
   /// Draws `link` through the bend points `bends` instead of the document's (a drag's
   /// preview); redrawLink() draws it from the document again.
@@ -116,7 +116,8 @@ class DiagramScene : public QGraphicsScene {
   void refreshInstancesOf(const std::string& ref);
   void updateBondLine(int index);
   void updateSignalLine(int index);
-  /// Re-creates the items of the component's connections between bundles, and redraws one.
+  /// Updates the items of the component's connections between bundles (made anew when their
+  /// number changes), and redraws one.
   void rebuildBundleConnections();
   void updateConnectionLine(int index);
   /// Redraws every bond, link and connection attached to element `id`.

@@ -6,6 +6,7 @@
 
 #include "canvas/bond_item.h"
 #include "canvas/canvas_style.h"
+#include "canvas/connection_item.h"
 #include "canvas/signal_item.h"
 
 namespace ergon::editor {
@@ -16,6 +17,8 @@ LinkRef linkOf(const QGraphicsItem* item) {
     return {LinkRef::Kind::Bond, static_cast<const BondItem*>(item)->index()};
   if (item->type() == SignalItem::Type)
     return {LinkRef::Kind::Signal, static_cast<const SignalItem*>(item)->index()};
+  if (item->type() == ConnectionItem::Type)
+    return {LinkRef::Kind::Connection, static_cast<const ConnectionItem*>(item)->index()};
   return {};
 }
 
@@ -23,6 +26,8 @@ const std::vector<QPointF>* drawnLine(const QGraphicsItem* item) {
   if (item == nullptr) return nullptr;
   if (item->type() == BondItem::Type) return &static_cast<const BondItem*>(item)->line();
   if (item->type() == SignalItem::Type) return &static_cast<const SignalItem*>(item)->line();
+  if (item->type() == ConnectionItem::Type)
+    return &static_cast<const ConnectionItem*>(item)->line();
   return nullptr;
 }
 
@@ -31,6 +36,8 @@ const std::vector<model::Point>* linkPoints(const model::Component& component, L
   auto i = static_cast<size_t>(link.index);
   if (link.kind == LinkRef::Kind::Bond)
     return i < component.bonds.size() ? &component.bonds[i].points : nullptr;
+  if (link.kind == LinkRef::Kind::Connection)
+    return i < component.connections.size() ? &component.connections[i].points : nullptr;
   return i < component.signals.size() ? &component.signals[i].points : nullptr;
 }
 
@@ -38,6 +45,8 @@ std::unique_ptr<edit::Command> setLinkPoints(const edit::ComponentPath& path, Li
                                              std::vector<model::Point> points) {
   if (link.kind == LinkRef::Kind::Bond)
     return edit::setBondPoints(path, link.index, std::move(points));
+  if (link.kind == LinkRef::Kind::Connection)
+    return edit::setConnectionPoints(path, link.index, std::move(points));
   return edit::setSignalPoints(path, link.index, std::move(points));
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// Bend points of bonds and signal links: which link a canvas item shows, its points in the
-// document, the one command that sets them, and where on its drawn line the mouse is (a bend
+// Bend points of bonds, signal links and connections: which link a canvas item shows, its points in
+// the document, the one command that sets them, and where on its drawn line the mouse is (a bend
 // handle, a segment).
 
 #include <QPointF>
@@ -14,15 +14,15 @@ class QGraphicsItem;
 
 namespace ergon::editor {
 
-/// A bond or a signal link of the edited component, by index.
+/// A bond, a signal link or a connection between bundles of the edited component, by index.
 struct LinkRef {
-  enum class Kind { Bond, Signal };
+  enum class Kind { Bond, Signal, Connection };
   Kind kind = Kind::Bond;
   int index = -1;
   bool valid() const { return index >= 0; }
 };
 
-/// The link `item` draws (invalid when it is no BondItem or SignalItem).
+/// The link `item` draws (invalid when it is no BondItem, SignalItem or ConnectionItem).
 LinkRef linkOf(const QGraphicsItem* item);
 /// The line `item` draws (nullptr when it is no link item).
 const std::vector<QPointF>* drawnLine(const QGraphicsItem* item);
@@ -39,6 +39,8 @@ int bendHandleAt(const std::vector<QPointF>& line, QPointF scenePos);
 /// index); `onSegment` receives the nearest point on it. -1 for a line without segments.
 int segmentNear(const std::vector<QPointF>& line, QPointF scenePos, QPointF* onSegment);
 
-inline model::Point toPoint(QPointF p) { return {p.x(), p.y()}; }
+inline model::Point toPoint(QPointF p) {
+  return {p.x(), p.y()};
+}
 
 }  // namespace ergon::editor

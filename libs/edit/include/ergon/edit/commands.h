@@ -105,6 +105,8 @@ InstanceResolver libraryResolver(std::string file, std::vector<std::string> libr
 /// `resolve` finds the instances' components (for the checks, at every apply).
 std::unique_ptr<Command> addConnection(const ComponentPath& path, model::Connection connection,
                                        InstanceResolver resolve);
+std::unique_ptr<Command> setConnectionPoints(const ComponentPath& path, int connectionIndex,
+                                             std::vector<model::Point> points);
 
 // Component-level data ------------------------------------------------------------------
 
