@@ -5,6 +5,7 @@
 #include <cctype>
 
 #include "component_data_commands.h"
+#include "connection_commands.h"
 #include "document_checks.h"
 #include "element_commands.h"
 #include "ergon/base/error.h"
@@ -109,6 +110,19 @@ std::unique_ptr<Command> addSignal(const ComponentPath& path, model::SignalLink 
 std::unique_ptr<Command> setSignalPoints(const ComponentPath& path, int signalIndex,
                                          std::vector<model::Point> points) {
   return std::make_unique<SetPointsCommand<model::SignalLink>>(path, signalIndex,
+                                                               std::move(points));
+}
+
+// Connections between bundles --------------------------------------------------------------
+
+std::unique_ptr<Command> addConnection(const ComponentPath& path, model::Connection connection,
+                                       InstanceResolver resolve) {
+  return std::make_unique<AddConnectionCommand>(path, std::move(connection), std::move(resolve));
+}
+
+std::unique_ptr<Command> setConnectionPoints(const ComponentPath& path, int connectionIndex,
+                                             std::vector<model::Point> points) {
+  return std::make_unique<SetPointsCommand<model::Connection>>(path, connectionIndex,
                                                                std::move(points));
 }
 

@@ -34,3 +34,7 @@ add_dependencies(editor_window_sweep_test ergon)
 # File > Import URDF…: a URDF written by the test opened as a model, a bad one named by line.
 ergon_add_qt_test(editor_window_urdf_import_test SOURCES window_urdf_import_test.cpp
   window_test_support.h DEPS Ergon::editor_window)
+# The RRP robot built through the widgets from the mechanics3d library and run: its tip and
+# efforts against the shipped model's through the core.
+ergon_add_qt_test(editor_window_build_robot_test SOURCES window_build_robot_test.cpp
+  window_test_support.h DEPS Ergon::editor_window)

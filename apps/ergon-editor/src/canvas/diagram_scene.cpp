@@ -11,6 +11,7 @@
 #include "canvas/bond_variable_names.h"
 #include "canvas/canvas_style.h"
 #include "canvas/connection_item.h"
+#include "canvas/connection_members.h"
 #include "canvas/connection_signature.h"
 #include "canvas/element_item.h"
 #include "canvas/line_geometry.h"
@@ -150,20 +151,32 @@ void DiagramScene::rebuildConnections() {
 }
 
 void DiagramScene::rebuildBundleConnections() {
-  for (ConnectionItem* k : connections_)
-    delete k;
-  connections_.clear();
-  connectionsOf_.clear();
+  // The same number of connections: the items stay and re-read their ends and bend points
+  // (what a drag of a bend point needs); otherwise new items, keeping the selection by index
+  // where it still exists.
   const model::Component* c = component();
-  if (c == nullptr) return;
-  for (size_t i = 0; i < c->connections.size(); ++i) {
+  const size_t count = c ? c->connections.size() : 0;
+  if (c == nullptr || count != connections_.size()) {
+    std::vector<int> keep;
+    for (ConnectionItem* k : connections_)
+      if (k->isSelected()) keep.push_back(k->index());
+    for (ConnectionItem* k : connections_)
+      delete k;
+    connections_.clear();
+    for (size_t i = 0; i < count; ++i) {
+      auto* item = new ConnectionItem(static_cast<int>(i));
+      connections_.push_back(item);
+      addItem(item);
+    }
+    for (int index : keep)
+      if (ConnectionItem* item = connectionItem(index)) item->setSelected(true);
+  }
+  connectionsOf_.clear();
+  for (size_t i = 0; i < count; ++i) {
     const model::Connection& k = c->connections[i];
-    auto* item = new ConnectionItem(static_cast<int>(i));
-    item->setToolTip(QString::fromStdString("connection " + k.from.text() + " \u2014 " +
-                                            k.to.text() +
-                                            ": one line for every member of the two bundles"));
-    connections_.push_back(item);
-    addItem(item);
+    connections_[i]->setToolTip(
+        QString::fromStdString("connection " + k.from.text() + " \u2014 " + k.to.text() +
+                               ": one line for every member of the two bundles"));
     connectionsOf_[k.from.element].push_back(static_cast<int>(i));
     connectionsOf_[k.to.element].push_back(static_cast<int>(i));
     updateConnectionLine(static_cast<int>(i));
@@ -268,6 +281,9 @@ void DiagramScene::previewLinkPoints(LinkRef link, const std::vector<model::Poin
   if (link.kind == LinkRef::Kind::Bond) {
     if (BondItem* item = bondItem(link.index))
       item->setLine(connectionLine(c->bonds[i].from, c->bonds[i].to, bends));
+  } else if (link.kind == LinkRef::Kind::Connection) {
+    if (ConnectionItem* item = connectionItem(link.index))
+      item->setLine(connectionLine(c->connections[i].from, c->connections[i].to, bends));
   } else if (SignalItem* item = signalItem(link.index)) {
     item->setLine(connectionLine(c->signals[i].from, c->signals[i].to, bends));
   }
@@ -276,6 +292,8 @@ void DiagramScene::previewLinkPoints(LinkRef link, const std::vector<model::Poin
 void DiagramScene::redrawLink(LinkRef link) {
   if (link.kind == LinkRef::Kind::Bond)
     updateBondLine(link.index);
+  else if (link.kind == LinkRef::Kind::Connection)
+    updateConnectionLine(link.index);
   else
     updateSignalLine(link.index);
 }
@@ -400,13 +418,16 @@ SignalItem* DiagramScene::signalItem(int index) const {
 
 QGraphicsItem* DiagramScene::linkItem(LinkRef link) const {
   if (link.kind == LinkRef::Kind::Bond) return bondItem(link.index);
+  if (link.kind == LinkRef::Kind::Connection) return connectionItem(link.index);
   return signalItem(link.index);
 }
 
 QGraphicsItem* DiagramScene::pickAt(QPointF scenePos) const {
   for (QGraphicsItem* item : items(scenePos, Qt::IntersectsItemShape, Qt::DescendingOrder)) {
     int t = item->type();
-    if (t == ElementItem::Type || t == BondItem::Type || t == SignalItem::Type) return item;
+    if (t == ElementItem::Type || t == BondItem::Type || t == SignalItem::Type ||
+        t == ConnectionItem::Type)
+      return item;
   }
   return nullptr;
 }
@@ -489,6 +510,8 @@ QString DiagramScene::toolTipAt(QPointF scenePos) const {
     if (!bond->decoration().note.isEmpty()) text += "\n" + bond->decoration().note;
     return text;
   }
+  if (item->type() == ConnectionItem::Type)
+    return connectionToolTip(static_cast<ConnectionItem*>(item)->index());
   if (item->type() == SignalItem::Type) {
     const model::SignalLink& s =
         c->signals[static_cast<size_t>(static_cast<SignalItem*>(item)->index())];
@@ -506,6 +529,9 @@ QString DiagramScene::toolTipAt(QPointF scenePos) const {
   for (const QString& problem : element->problems())
     problems += "\n\u26a0 " + problem;
   if (!port.empty()) {
+    QString bundle = bundlePortText(id, port);
+    if (!bundle.isEmpty())
+      return QString::fromStdString(id + "." + port) + ": " + bundle + problems;
     QString vars = portVariables(id, port);
     return QString::fromStdString(id + "." + port) + ": " +
            (vars.isEmpty() ? "not connected" : vars) + problems;
@@ -523,6 +549,36 @@ QString DiagramScene::toolTipAt(QPointF scenePos) const {
     }
   }
   return text;
+}
+
+QString DiagramScene::connectionToolTip(int index) const {
+  // The ends, then one line per member the connection joins (or why it joins none).
+  const model::Component* c = component();
+  ConnectionItem* item = connectionItem(index);
+  if (c == nullptr || item == nullptr || static_cast<size_t>(index) >= c->connections.size())
+    return {};
+  return item->toolTip() + "\n" +
+         connectionMembersText(*c, session_.document(), c->connections[static_cast<size_t>(index)],
+                               instanceResolver());
+}
+
+QString DiagramScene::bundlePortText(const std::string& id, const std::string& port) const {
+  // Only bundle ports of instances whose component resolves.
+  const model::Component* c = component();
+  const model::Element* e = c ? c->findElement(id) : nullptr;
+  if (e == nullptr || e->kind != ElementKind::Component) return {};
+  try {
+    auto target = instanceResolver()(*c, session_.document(), *e);
+    const model::Element* bundle = target ? target->findElement(port) : nullptr;
+    if (bundle == nullptr || bundle->kind != ElementKind::Bundle) return {};
+    return bundleMembersText(*bundle);
+  } catch (const Error&) {
+    return {};
+  }
+}
+
+edit::InstanceResolver DiagramScene::instanceResolver() const {
+  return edit::libraryResolver(session_.file(), canvasLibraryDirs(session_.file()));
 }
 
 void DiagramScene::setProblems(const std::map<std::string, QStringList>& problems) {
@@ -554,10 +610,13 @@ edit::Selection DiagramScene::selection() const {
     if (item->type() == BondItem::Type) s.bonds.push_back(static_cast<BondItem*>(item)->index());
     if (item->type() == SignalItem::Type)
       s.signals.push_back(static_cast<SignalItem*>(item)->index());
+    if (item->type() == ConnectionItem::Type)
+      s.connections.push_back(static_cast<ConnectionItem*>(item)->index());
   }
   std::sort(s.elements.begin(), s.elements.end());
   std::sort(s.bonds.begin(), s.bonds.end());
   std::sort(s.signals.begin(), s.signals.end());
+  std::sort(s.connections.begin(), s.connections.end());
   return s;
 }
 
@@ -569,6 +628,8 @@ void DiagramScene::setSelection(const edit::Selection& s) {
     if (BondItem* item = bondItem(b)) item->setSelected(true);
   for (int i : s.signals)
     if (SignalItem* item = signalItem(i)) item->setSelected(true);
+  for (int i : s.connections)
+    if (ConnectionItem* item = connectionItem(i)) item->setSelected(true);
 }
 
 // Events to tools --------------------------------------------------------------------------
