@@ -131,12 +131,7 @@ std::string switchWarning(double t, const dae::SelectionCheck& check,
 void addSegment(solver::RunResult& run, solver::RunResult segment) {
   solver::SolverStatistics& total = run.statistics;
   const solver::SolverStatistics& more = segment.statistics;
-  total.steps += more.steps;
-  total.residualEvaluations += more.residualEvaluations;
-  total.jacobianEvaluations += more.jacobianEvaluations;
-  total.errorTestFailures += more.errorTestFailures;
-  total.nonlinearIterations += more.nonlinearIterations;
-  total.convergenceFailures += more.convergenceFailures;
+  solver::addCounters(total, more);
   total.timeEvents += more.timeEvents;
   total.stateEvents += more.stateEvents;
   total.lastOrder = more.lastOrder;

@@ -67,16 +67,6 @@ SolverStatistics collectStatistics(void* ida, const std::string& linearSolver) {
   return stats;
 }
 
-// Adds the counters of `more` to `total` (order and step stay those of `total`).
-void addCounters(SolverStatistics& total, const SolverStatistics& more) {
-  total.steps += more.steps;
-  total.residualEvaluations += more.residualEvaluations;
-  total.jacobianEvaluations += more.jacobianEvaluations;
-  total.errorTestFailures += more.errorTestFailures;
-  total.nonlinearIterations += more.nonlinearIterations;
-  total.convergenceFailures += more.convergenceFailures;
-}
-
 // Fills the result of a failed IDASolve / IDACalcIC.
 void markFailed(RunResult& result, void* ida, const char* function, int flag, N_Vector y,
                 N_Vector yp, RunContext& context, SUNContext sunContext) {
@@ -88,6 +78,15 @@ void markFailed(RunResult& result, void* ida, const char* function, int flag, N_
 }
 
 }  // namespace
+
+void addCounters(SolverStatistics& total, const SolverStatistics& more) {
+  total.steps += more.steps;
+  total.residualEvaluations += more.residualEvaluations;
+  total.jacobianEvaluations += more.jacobianEvaluations;
+  total.errorTestFailures += more.errorTestFailures;
+  total.nonlinearIterations += more.nonlinearIterations;
+  total.convergenceFailures += more.convergenceFailures;
+}
 
 RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
                     const std::vector<double>& yp0, const SolverOptions& options,

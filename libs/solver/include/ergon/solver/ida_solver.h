@@ -112,6 +112,10 @@ struct RunResult {
   std::vector<double> stopY, stopYp;
 };
 
+/// Adds the counters of IDA's work in `more` (steps, evaluations, failures, iterations) to
+/// `total`; events, order, step and solver name stay those of `total`.
+void addCounters(SolverStatistics& total, const SolverStatistics& more);
+
 /// Called at each sample time with the solution there. Samples already delivered stay
 /// delivered when the run fails later.
 using SampleSink = std::function<void(double t, const double* y, const double* yp)>;
