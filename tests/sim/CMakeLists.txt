@@ -8,5 +8,6 @@ ergon_add_test(sim_tests
     run_only_build_test.cpp
     model_events_test.cpp
     stateless_run_test.cpp
+    permuted_models_test.cpp
   DEPS Ergon::sim)
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/dae)

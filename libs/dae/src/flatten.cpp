@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -81,6 +82,12 @@ struct Instance {
   std::unordered_set<std::string> shaping;
   /// Signal links by destination element id.
   std::unordered_map<std::string, std::vector<const model::SignalLink*>> linksInto;
+  /// The order in which the flattening takes the elements (by id) and the bonds (indices
+  /// into component->bonds, by their ends' text, ties in file order), so that the nodes,
+  /// unknowns and equations it makes, and with them the reduction's choices and every
+  /// run's arithmetic, do not depend on the order in which the file lists them.
+  std::vector<const Element*> elementOrder;
+  std::vector<int> bondOrder;
 
   std::string prefix() const { return path.empty() ? "" : path + "."; }
   const model::Parameter* findParameter(const std::string& name) const {
@@ -92,10 +99,25 @@ struct Instance {
     return it == byId.end() ? nullptr : it->second;
   }
   void index() {
-    for (const auto& e : component->elements)
+    elementOrder.clear();
+    for (const auto& e : component->elements) {
       byId[e.id] = &e;
+      elementOrder.push_back(&e);
+    }
     for (const auto& l : component->signals)
       linksInto[l.to.element].push_back(&l);
+    std::sort(elementOrder.begin(), elementOrder.end(),
+              [](const Element* a, const Element* b) { return a->id < b->id; });
+    const auto& bonds = component->bonds;
+    bondOrder.resize(bonds.size());
+    for (size_t i = 0; i < bonds.size(); ++i)
+      bondOrder[i] = static_cast<int>(i);
+    auto key = [&bonds](int i) {
+      const model::Bond& b = bonds[static_cast<size_t>(i)];
+      return std::tie(b.from.element, b.from.port, b.to.element, b.to.port);
+    };
+    std::stable_sort(bondOrder.begin(), bondOrder.end(),
+                     [&key](int a, int b) { return key(a) < key(b); });
   }
 };
 
@@ -172,7 +194,8 @@ class Flattener {
                " component instances");
     stack.push_back(inst.declared);
     inst.index();
-    for (const auto& e : inst.component->elements) {
+    for (const Element* element : inst.elementOrder) {
+      const Element& e = *element;
       result_.elementCount++;
       if (e.kind != ElementKind::Component) continue;
       const model::ComponentLibrary::Resolved resolved = resolve(inst, e);
@@ -520,7 +543,8 @@ class Flattener {
   // Flat nodes: every power element (ports of instances included), in hierarchy order.
   // -------------------------------------------------------------------------------------
   void createNodes(Instance& inst) {
-    for (const auto& e : inst.component->elements) {
+    for (const Element* element : inst.elementOrder) {
+      const Element& e = *element;
       if (!model::isPowerElement(e.kind)) continue;
       inst.nodeOf[e.id] = static_cast<int>(result_.graph.elements.size());
       result_.graph.elements.push_back({inst.prefix() + e.id, e.kind, {}});
@@ -607,9 +631,9 @@ class Flattener {
   }
 
   void connectBonds(Instance& inst) {
-    int n = 0;
-    for (const auto& b : inst.component->bonds) {
-      ++n;
+    for (int index : inst.bondOrder) {
+      const model::Bond& b = inst.component->bonds[static_cast<size_t>(index)];
+      const int n = index + 1;  // as messages number the bonds: in file order, from 1
       auto [fromNode, fromPort] = bondEnd(inst, b.from, n, b);
       auto [toNode, toPort] = bondEnd(inst, b.to, n, b);
       if (fromNode == toNode)
@@ -740,7 +764,8 @@ class Flattener {
 
   // Block outputs and storage states.
   void createBlockUnknowns(Instance& inst) {
-    for (const auto& e : inst.component->elements) {
+    for (const Element* element : inst.elementOrder) {
+      const Element& e = *element;
       std::string path = inst.prefix() + e.id;
       switch (e.kind) {
         case ElementKind::Expression:
@@ -1292,7 +1317,8 @@ class Flattener {
   };
 
   void generateEquations(Instance& inst) {
-    for (const auto& e : inst.component->elements) {
+    for (const Element* element : inst.elementOrder) {
+      const Element& e = *element;
       std::string path = inst.prefix() + e.id;
       if (detail::ElementLaw law = detail::elementLaw(e.kind)) {
         LawContext context(*this, inst, e, path);
