@@ -120,6 +120,11 @@ int runCommand(const CommandLine& cl, const char* argv0) {
               << s.convergenceFailures << " convergence failures (" << s.linearSolver << ")";
     if (s.timeEvents + s.stateEvents > 0)
       std::cerr << "; " << s.timeEvents << " time and " << s.stateEvents << " state events";
+    if (s.eventsWithinMinimumStep + s.chatteringConditions > 0)
+      std::cerr << " (" << s.eventsWithinMinimumStep << " within the minimum step, "
+                << s.chatteringConditions << " chattering)";
+    if (s.consistentValueRetries > 0)
+      std::cerr << "; " << s.consistentValueRetries << " IDACalcIC retries";
     std::cerr << "\n";
   }
   return 0;

@@ -8,6 +8,7 @@ ergon_add_library(solver
     src/options_check.cpp
     src/sample_times.cpp
     src/event_times.cpp
+    src/accuracy_warnings.cpp
     src/consistent_values.cpp
     src/algebraic_unknowns.cpp
     src/stateless_run.cpp

@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "test_systems.h"
 
@@ -94,7 +96,8 @@ TEST(IdaEvents, ChatteringConditionIsGivenUpWithAWarning) {
   // discontinuous on the sliding line, and IDA may then give up too: a model that slides needs
   // another formulation.)
   ASSERT_FALSE(result.warnings.empty()) << result.message;
-  EXPECT_NE(result.warnings.front().find("chattered"), std::string::npos);
+  EXPECT_TRUE(std::any_of(result.warnings.begin(), result.warnings.end(),
+                          [](const std::string& w) { return w.find("chattered") != w.npos; }));
   EXPECT_GE(result.statistics.stateEvents, 20);
   ASSERT_GE(samples.t.size(), 7u);
   for (size_t k = 0; k < samples.t.size(); ++k)

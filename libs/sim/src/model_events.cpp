@@ -5,6 +5,7 @@
 #include "ergon/base/error.h"
 #include "ergon/expr/builders.h"
 #include "ergon/expr/discontinuities.h"
+#include "ergon/expr/resolve.h"
 
 namespace ergon::sim {
 
@@ -39,6 +40,14 @@ ModelEvents::ModelEvents(const dae::BuiltModel& model) {
   std::vector<expr::ExprPtr> roots = std::move(found.roots);
   conditionRoots_ = static_cast<int>(roots.size());
   directions_.assign(roots.size(), 0);
+  // Their names in warnings: the switching function over the solved unknowns' names.
+  const auto& unknowns = model.solvedSystem.unknowns;
+  auto leafName = [&unknowns](const expr::Node& leaf) {
+    const std::string& name = unknowns[static_cast<std::size_t>(leaf.index)].name;
+    return leaf.op == expr::Op::Derivative ? "der(" + name + ")" : name;
+  };
+  for (const auto& root : roots)
+    rootNames_.push_back("the switching function " + expr::toString(root, leafName));
 
   // The model's events: a root each (rising: the condition becomes true), and the new values
   // of the states they reinitialise, all over the solved unknowns.
@@ -70,6 +79,8 @@ ModelEvents::ModelEvents(const dae::BuiltModel& model) {
     std::vector<expr::ExprPtr> solved = dae::solvedExpressions(model, flat);
     const size_t events = model.flat.events.size();
     roots.insert(roots.end(), solved.begin(), solved.begin() + static_cast<long>(events));
+    for (const auto& event : model.flat.events)
+      rootNames_.push_back("the condition \"" + event.when + "\"");
     directions_.resize(roots.size(), 1);
     values_ = std::make_unique<dae::OutputEvaluator>(
         std::vector<expr::ExprPtr>(solved.begin() + static_cast<long>(events), solved.end()),
@@ -85,6 +96,7 @@ void ModelEvents::addTo(solver::SolverOptions& options) {
   if (!roots_) return;
   options.rootCount = roots_->size();
   options.rootDirections = directions_;
+  options.rootNames = rootNames_;
   dae::OutputEvaluator* roots = roots_.get();
   options.roots = [roots](double t, const double* y, const double* yp, double* g) {
     roots->evaluate(t, y, yp, g);

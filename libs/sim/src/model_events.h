@@ -4,6 +4,7 @@
 // reinitialises states), handed to the solver.
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "ergon/dae/model_build.h"
@@ -29,8 +30,9 @@ class ModelEvents {
 
   std::vector<solver::SolverOptions::TimeEvent> times_;
   std::unique_ptr<dae::OutputEvaluator> roots_;
-  std::vector<int> directions_;  ///< per root
-  int conditionRoots_ = 0;       ///< roots of the equations' own conditions, before the events'
+  std::vector<int> directions_;         ///< per root
+  std::vector<std::string> rootNames_;  ///< per root, for warnings
+  int conditionRoots_ = 0;  ///< roots of the equations' own conditions, before the events'
   /// Per model event, its reinitialised states: (solved unknown, index in values_).
   std::vector<std::vector<std::pair<int, int>>> targets_;
   std::unique_ptr<dae::OutputEvaluator> values_;  ///< the new values of every event

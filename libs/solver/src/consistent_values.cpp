@@ -32,6 +32,7 @@ int computeConsistentValues(void* ida, double t, double tout1, N_Vector y, N_Vec
   // Newton steps and IDA's own convergence coefficient (which at such tolerances is still
   // far below the integration's error level).
   if (flag == IDA_LINESEARCH_FAIL || flag == IDA_CONV_FAIL) {
+    ++context.consistentValueRetries;
     checkIda(IDAReInit(ida, t, y, yp), "IDAReInit");
     checkIda(IDASetLineSearchOffIC(ida, SUNTRUE), "IDASetLineSearchOffIC");
     checkIda(IDASetNonlinConvCoefIC(ida, 0.0033), "IDASetNonlinConvCoefIC");

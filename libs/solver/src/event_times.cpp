@@ -32,6 +32,12 @@ double EventTimes::next() const {
   return next_ < events_.size() ? events_[next_].t : std::numeric_limits<double>::infinity();
 }
 
+double EventTimes::nextAfter(double t) const {
+  for (std::size_t i = next_; i < events_.size(); ++i)
+    if (events_[i].t > t) return events_[i].t;
+  return std::numeric_limits<double>::infinity();
+}
+
 void EventTimes::skipDenseKinks(double step) {
   while (next_ + 1 < events_.size() && !events_[next_].jump &&
          events_[next_ + 1].t - events_[next_].t < step)
@@ -54,7 +60,11 @@ bool EventTimes::skipUntil(double t) {
 }
 
 double EventTimes::offsetPast(double t) const {
-  return t + 1e-12 * std::max(std::fabs(t), span_);
+  return t + offset(t);
+}
+
+double EventTimes::offset(double t) const {
+  return 1e-12 * std::max(std::fabs(t), span_);
 }
 
 }  // namespace ergon::solver

@@ -9,6 +9,7 @@
 #include <ida/ida.h>
 #include <nvector/nvector_serial.h>
 
+#include "accuracy_warnings.h"
 #include "algebraic_unknowns.h"
 #include "consistent_values.h"
 #include "event_times.h"
@@ -137,6 +138,7 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
                      sunContext.get());
 
   RunResult result;
+  AccuracyWarnings risks(context.warnings);  // where accuracy is at risk: warnings, counters
   // IDA's counters up to the last restart (IDAReInit zeroes them).
   SolverStatistics counted;
   // Statistics and warnings are reported on every return path.
@@ -147,7 +149,9 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
     addCounters(result.statistics, counted);
     result.statistics.timeEvents = timeEvents;
     result.statistics.stateEvents = stateEvents;
+    result.statistics.consistentValueRetries = context.consistentValueRetries;
     result.warnings = context.warnings;
+    risks.report(result.statistics, result.warnings);
     return result;
   };
 
@@ -222,20 +226,36 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
   // holds), from the values there, made consistent again when values may jump.
   long eventsNearby = 0;              // consecutive state events close together (see kNearbyEvents)
   double lastEvent = options.tStart;  // [s]
+  double lastRestart = options.tStart;   // [s] where IDA was last restarted after an event
+  double restartEvent = options.tStart;  // [s] the event of that restart
   auto restart = [&](double tEvent, bool jump) -> bool {
     const double tRestart = std::min(events.offsetPast(tEvent), options.tEnd);  // [s]
+    lastRestart = tRestart;
+    restartEvent = tEvent;
     // IDAReInit zeroes IDA's counters: keep what they counted so far.
     addCounters(counted, collectStatistics(ida, linear.name));
     checkIda(IDAReInit(ida, tRestart, y.get(), yp.get()), "IDAReInit");
+    // Time events between the event and the restart are taken with it, not located.
+    if (events.nextAfter(tEvent) <= tRestart)
+      risks.eventWithinMinimumStep("a time event", events.nextAfter(tEvent), tEvent,
+                                   events.offset(tEvent));
     jump = events.skipUntil(tRestart) || jump;
     if (!jump || !options.computeConsistentStart || tRestart >= options.tEnd) return true;
+    const long retriesBefore = context.consistentValueRetries;
     const int flag = computeConsistentValues(ida, tRestart, firstOutputAfter(tRestart), y.get(),
                                              yp.get(), context);
     if (flag < 0) {
       markFailed(result, ida, "IDACalcIC", flag, y.get(), yp.get(), context, sunContext.get());
       return false;
     }
+    if (context.consistentValueRetries > retriesBefore) risks.restartRetried(tEvent);
     return true;
+  };
+  // What root k is, for warnings.
+  auto rootName = [&](std::size_t k) {
+    return k < options.rootNames.size() && !options.rootNames[k].empty()
+               ? options.rootNames[k]
+               : "switching function " + std::to_string(k + 1);
   };
 
   // The first sample: the (consistent) start values.
@@ -270,22 +290,24 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
         // A switching function crossed zero at `reached`: restart there.
         ++result.statistics.stateEvents;
         eventsNearby = reached - lastEvent <= kNearbyEvents * span ? eventsNearby + 1 : 0;
+        std::vector<int> crossed(static_cast<std::size_t>(options.rootCount), 0);
+        checkIda(IDAGetRootInfo(ida, crossed.data()), "IDAGetRootInfo");
+        const auto first = static_cast<std::size_t>(
+            std::find_if(crossed.begin(), crossed.end(), [](int c) { return c != 0; }) -
+            crossed.begin());
+        // A crossing within the minimum step after a restart is not resolved from it.
+        if (lastRestart > options.tStart && reached - lastRestart <= events.offset(restartEvent))
+          risks.eventWithinMinimumStep("the state event of " + rootName(first), reached,
+                                       restartEvent, events.offset(restartEvent));
         lastEvent = reached;
         // The model's actions (reinitialised states) before the restart.
-        if (options.onStateEvent) {
-          std::vector<int> crossed(static_cast<std::size_t>(options.rootCount), 0);
-          checkIda(IDAGetRootInfo(ida, crossed.data()), "IDAGetRootInfo");
+        if (options.onStateEvent)
           options.onStateEvent(reached, crossed.data(), N_VGetArrayPointer(y.get()),
                                N_VGetArrayPointer(yp.get()));
-        }
         if (eventsNearby >= kMaxEventsNearby) {
           // A condition that switches back and forth at one point (chattering): root finding
           // is given up for the rest of the run, with a warning.
-          context.warnings.push_back(
-              "events: a switching condition chattered near t = " + std::to_string(reached) +
-              " s (" + std::to_string(eventsNearby) + " events in a row, each within " +
-              std::to_string(kNearbyEvents * span) +
-              " s of the one before); state events are off from there on");
+          risks.chattered(rootName(first), reached, eventsNearby, kNearbyEvents * span);
           checkIda(IDARootInit(ida, 0, nullptr), "IDARootInit");
         }
         if (!restart(reached, true)) return finish();

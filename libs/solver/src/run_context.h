@@ -32,6 +32,9 @@ struct RunContext {
   /// The switching functions of state events (SolverOptions::roots), or null.
   const std::function<void(double, const double*, const double*, double*)>* roots = nullptr;
 
+  /// IDACalcIC runs that needed computeConsistentValues' retry (consistent_values.h).
+  long consistentValueRetries = 0;
+
   /// Exception thrown by the system inside a callback, rethrown once IDA has returned.
   std::exception_ptr pendingException;
 

@@ -56,6 +56,9 @@ struct SolverOptions {
   /// Per root: +1 to stop only where it rises through zero, -1 only where it falls, 0 both
   /// (empty: 0 for all).
   std::vector<int> rootDirections;
+  /// Per root: what it is, for warnings ("the condition height < 0"); empty or shorter:
+  /// "switching function k".
+  std::vector<std::string> rootNames;
   /// Called at a state event, before the restart, with per root +1 (rose through zero), -1
   /// (fell) or 0 (did not cross); it may change y (a reinitialisation of states), from which
   /// the restart makes the algebraic y and y' consistent.
@@ -72,6 +75,17 @@ struct SolverStatistics {
   long convergenceFailures = 0;  ///< nonlinear solver convergence failures
   long timeEvents = 0;           ///< restarts at time events
   long stateEvents = 0;          ///< restarts at zero crossings of switching functions
+  /// Accuracy at risk (each also a warning of the run, RunResult::warnings):
+  /// events closer to the event before than the smallest step the run resolves between
+  /// events (the restart offset, 1e-12 of the larger of |t| and the span), so that they were
+  /// taken with that event's restart instead of being located on their own;
+  long eventsWithinMinimumStep = 0;
+  /// conditions that chattered (root finding was given up for the rest of the run: 0 or 1);
+  long chatteringConditions = 0;
+  /// consistent values (IDACalcIC) that needed the retry with full Newton steps and a looser
+  /// convergence test, at the start (no warning: very tight tolerances need it) and at
+  /// restarts after events (a warning).
+  long consistentValueRetries = 0;
   int lastOrder = 0;
   double lastStep = 0.0;
   std::string linearSolver;  ///< "dense" or "klu"
