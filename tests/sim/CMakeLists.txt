@@ -1,5 +1,6 @@
 # Tests of libs/sim beyond simulation_test.cpp (in tests/dae): IPC blocks and their peers,
-# concurrent runs of one built model, models built only to run.
+# concurrent runs of one built model, models built only to run, events, runs without states,
+# results that do not depend on the file's order, warnings where accuracy is at risk.
 ergon_add_test(sim_tests
   SOURCES
     concurrent_runs_test.cpp
@@ -9,5 +10,6 @@ ergon_add_test(sim_tests
     model_events_test.cpp
     stateless_run_test.cpp
     permuted_models_test.cpp
+    accuracy_warnings_test.cpp
   DEPS Ergon::sim)
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/dae)

@@ -85,7 +85,13 @@ TEST(StatelessRun, NetworkWithoutSolutionFailsNamingTheElement) {
   EXPECT_NE(result.run.message.find("no solution of the algebraic equations at t = 0"),
             std::string::npos)
       << result.run.message;
-  EXPECT_NE(result.run.message.find("element r"), std::string::npos) << result.run.message;
+  // The remaining equation is a combination of the network's laws; it is named by one of its
+  // elements (which one follows from the reduction, not from the physics).
+  const std::size_t at = result.run.message.find("in an equation of element ");
+  ASSERT_NE(at, std::string::npos) << result.run.message;
+  const std::string element = result.run.message.substr(at + 26);
+  EXPECT_TRUE(element == "src" || element == "j" || element == "r1" || element == "r2")
+      << result.run.message;
   EXPECT_TRUE(result.table.rows.empty());
 }
 

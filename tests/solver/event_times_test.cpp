@@ -76,6 +76,49 @@ TEST(IdaEvents, TimeEventRestartsWithTheJumpedAlgebraicValue) {
   EXPECT_GT(result.statistics.steps, 4);
 }
 
+// A condition that switches at the start itself: z = [t > 0] as a time event at tStart, and
+// z = [sin(3t) > 0] through a root function that is zero at tStart (the run ends before the
+// sine falls again at pi/3). The first sample keeps the values at t = 0 (z = 0); the run
+// restarts just past it with z = 1, and x = t. Before, IDA's first step straddled the switch
+// and failed its error test at every step size.
+TEST(IdaEvents, SwitchAtTheStartRestartsJustPastIt) {
+  for (const bool timeEvent : {true, false}) {
+    SCOPED_TRACE(timeEvent ? "time event" : "root function");
+    const LambdaSystem system(
+        densePattern(2), {1.0, 0.0},
+        [timeEvent](double t, const double* y, const double* yp, double* r) {
+          r[0] = yp[0] - y[1];
+          r[1] = y[1] - ((timeEvent ? t : std::sin(3.0 * t)) > 0.0 ? 1.0 : 0.0);
+        },
+        [](double, const double*, const double*, double cj, double* v) {
+          v[0] = cj;
+          v[1] = 0.0;
+          v[2] = -1.0;
+          v[3] = 1.0;
+        });
+    SolverOptions options = runOptions(1.0, 0.25, 1e-8, 1e-10);
+    if (timeEvent) {
+      options.timeEvents = {{0.0, true}};
+    } else {
+      options.rootCount = 1;
+      options.roots = [](double t, const double*, const double*, double* g) {
+        g[0] = std::sin(3.0 * t);
+      };
+    }
+    Samples samples;
+    const RunResult result = integrate(system, {0.0, 0.0}, {0.0, 0.0}, options, samples.sink(2));
+    ASSERT_EQ(result.status, RunStatus::Finished) << result.message;
+    EXPECT_TRUE(result.warnings.empty());
+    ASSERT_EQ(samples.t.size(), 5u);
+    EXPECT_EQ(samples.y[0][1], 0.0);  // at t = 0 the condition is false
+    for (size_t k = 1; k < samples.t.size(); ++k) {
+      const double t = samples.t[k];
+      EXPECT_NEAR(samples.y[k][0], t, 1e-8) << "t = " << t;
+      EXPECT_NEAR(samples.y[k][1], 1.0, 1e-8) << "t = " << t;
+    }
+  }
+}
+
 TEST(IdaEvents, ChatteringConditionIsGivenUpWithAWarning) {
   // x' = -x + [x < 0.5] from x = 1: x decays as e^-t to 0.5 at t1 = ln 2; below 0.5 the
   // condition pushes it back up at once (x' = 1 - x > 0), above it pulls it down: it slides

@@ -3,6 +3,7 @@
 #include "accuracy_warnings.h"
 
 #include <charconv>
+#include <cstdio>
 
 namespace ergon::solver {
 
@@ -11,6 +12,17 @@ std::string timeText(double t) {
   const auto written = std::to_chars(buffer, buffer + sizeof buffer, t);
   return std::string(buffer, written.ptr);
 }
+
+namespace {
+
+// The text of a duration [s] in warnings: three significant digits ("4.2e-08").
+std::string durationText(double seconds) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.3g", seconds);
+  return buffer;
+}
+
+}  // namespace
 
 void AccuracyWarnings::add(Kind& kind, const std::string& text) {
   if (kind.count++ > 0) return;
@@ -25,7 +37,7 @@ void AccuracyWarnings::eventWithinMinimumStep(const std::string& what, double t,
     return;
   }
   add(withinMinimumStep_, "events: " + what + " at t = " + timeText(t) +
-                              " s is within the minimum step (" + timeText(minimumStep) +
+                              " s is within the minimum step (" + durationText(minimumStep) +
                               " s) after the event at t = " + timeText(before) +
                               " s, closer than the run resolves: the two are taken as one "
                               "switch, and what happens between them is lost");
@@ -33,7 +45,8 @@ void AccuracyWarnings::eventWithinMinimumStep(const std::string& what, double t,
 
 void AccuracyWarnings::chattered(const std::string& what, double t, long events, double window) {
   add(chattered_, "events: " + what + " chattered near t = " + timeText(t) + " s (" +
-                      std::to_string(events) + " events in a row, each within " + timeText(window) +
+                      std::to_string(events) + " events in a row, each within " +
+                      durationText(window) +
                       " s of the one before); state events are off from there on");
 }
 

@@ -11,9 +11,9 @@ namespace ergon::solver {
 EventTimes::EventTimes(const std::vector<SolverOptions::TimeEvent>& events, double tStart,
                        double tEnd)
     : span_(tEnd - tStart) {
-  // Those inside the run, sorted; one entry per time.
+  // Those of the run (at its start included), sorted; one entry per time.
   for (const auto& event : events)
-    if (event.t > tStart && event.t < tEnd) events_.push_back(event);
+    if (event.t >= tStart && event.t < tEnd) events_.push_back(event);
   std::sort(events_.begin(), events_.end(),
             [](const SolverOptions::TimeEvent& a, const SolverOptions::TimeEvent& b) {
               return a.t < b.t;

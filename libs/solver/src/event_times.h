@@ -10,8 +10,8 @@ namespace ergon::solver {
 
 class EventTimes {
  public:
-  /// The events strictly between tStart and tEnd [s], sorted, one per time (a jump when any
-  /// of that time is one).
+  /// The events from tStart on and before tEnd [s], sorted, one per time (a jump when any of
+  /// that time is one).
   EventTimes(const std::vector<SolverOptions::TimeEvent>& events, double tStart, double tEnd);
   /// The next event's time [s], +infinity when there is none.
   double next() const;

@@ -3,6 +3,7 @@
 #include "ergon/solver/ida_solver.h"
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <memory>
 
@@ -265,9 +266,47 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
     return finish();
   }
 
+  // A switch at the start itself (t > 0 at tStart = 0, a switching function that is zero
+  // there): the first sample keeps the values at tStart, and the run restarts just past it from
+  // values consistent with the switched equations (left as they are, IDA's first step would
+  // straddle the switch and fail its error test at any step size).
+  double now = options.tStart;  // [s] where IDA's solution is
+  const bool timeEventAtStart = events.jumpUntil(events.offsetPast(options.tStart));
+  bool switchesAtStart = timeEventAtStart;
+  if (!switchesAtStart && context.roots) {
+    std::vector<double> g(static_cast<std::size_t>(options.rootCount));
+    options.roots(options.tStart, N_VGetArrayPointer(y.get()), N_VGetArrayPointer(yp.get()),
+                  g.data());
+    switchesAtStart = std::find(g.begin(), g.end(), 0.0) != g.end();
+  }
+  // Only where the equations do change there (t >= 0 holds on both sides of t = 0, t > 0 does
+  // not): the residual of the start values just past tStart against a jump's size, 1e-6 of the
+  // values' scale (a smooth residual changes by about 1e-12 of its rate there).
+  if (switchesAtStart && span > 0.0) {
+    const int n = system.size();
+    const double* yStart = N_VGetArrayPointer(y.get());
+    const double* ypStart = N_VGetArrayPointer(yp.get());
+    std::vector<double> before(static_cast<std::size_t>(n)), after(before.size());
+    system.residual(*context.workspace, options.tStart, yStart, ypStart, before.data());
+    system.residual(*context.workspace, events.offsetPast(options.tStart), yStart, ypStart,
+                    after.data());
+    double scale = 1.0;
+    for (int i = 0; i < n; ++i)
+      scale = std::max({scale, std::fabs(yStart[i]), std::fabs(ypStart[i])});
+    switchesAtStart = false;
+    for (std::size_t i = 0; i < before.size() && !switchesAtStart; ++i)
+      switchesAtStart = std::fabs(after[i] - before[i]) > 1e-6 * scale;
+  }
+  if (switchesAtStart) {
+    if (timeEventAtStart) ++result.statistics.timeEvents;
+    if (!restart(options.tStart, true)) return finish();
+    now = std::min(events.offsetPast(options.tStart), options.tEnd);
+  } else {
+    events.skipUntil(options.tStart);  // kinks at the start change nothing
+  }
+
   // The other samples: IDA in normal mode to each sample time, never past the next time
   // event or tEnd; a sample at an event's time gets the values after it.
-  double now = options.tStart;  // [s] where IDA's solution is
   for (std::size_t k = 1; k < times.size();) {
     const double tSample = times[k];  // [s]
     if (tSample > now) {

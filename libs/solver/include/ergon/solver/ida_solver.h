@@ -46,7 +46,8 @@ struct SolverOptions {
     double t = 0.0;    ///< [s]
     bool jump = true;  ///< values may jump (recompute the algebraic y and y'); false: a kink
   };
-  /// Time events in any order; those strictly between tStart and tEnd are used.
+  /// Time events in any order; those from tStart on and before tEnd are used (one at tStart
+  /// that may jump, like a zero of a root function there, restarts the run just past tStart).
   std::vector<TimeEvent> timeEvents;
   /// State events: rootCount switching functions g(t, y, y') written into g[0..rootCount);
   /// each zero crossing stops the integration at the crossing (IDA's root finding) and

@@ -1,0 +1,94 @@
+// Warnings where accuracy is at risk, through whole models (libs/sim/src/model_events.cpp names
+// each root for the solver's warnings): a bouncing ball that comes to rest chatters, and the
+// warning names the event's condition and a time at the analytic rest time; a pulse shorter
+// than the minimum step between events is named with its two times.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "model_run.h"
+#include "temp_dir.h"
+
+namespace ergon::sim {
+namespace {
+
+// Writes `text` to `name` in `dir` and returns its path.
+std::string writeModel(const test::TempDir& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir.file(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+// The first warning that holds `part`, or "".
+std::string warningWith(const test::ModelRun& run, const std::string& part) {
+  for (const auto& w : run.result.run.warnings)
+    if (w.find(part) != std::string::npos) return w;
+  return "";
+}
+
+// A ball dropped from h0 with restitution e comes to rest after infinitely many bounces, at
+// t_rest = t1 (1 + e) / (1 - e) with t1 = sqrt(2 h0 / g) (the flights form a geometric series).
+// The run passes it: the bounces chatter, state events are turned off with a warning that names
+// the condition "height < 0" and a time within 1e-6 s of t_rest, counted in the statistics.
+TEST(ModelAccuracyWarnings, BouncingBallAtRestChattersNamingItsCondition) {
+  const test::TempDir dir;
+  constexpr double kG = 9.81, kH0 = 1.0, kE = 0.8;
+  const test::ModelRun run = test::runModelFile(writeModel(dir, "ball.bgm", R"m({
+  "format": "ergon-bgm", "version": 1, "name": "bouncing-ball",
+  "parameters": [{"name": "m", "value": 0.5}, {"name": "g", "value": 9.81},
+                 {"name": "e_r", "value": 0.8}],
+  "elements": [
+    {"id": "gravity", "kind": "Se", "e": "-m*g", "position": [0.0, 0.0]},
+    {"id": "ball", "kind": "I", "I": "m", "position": [1.0, 0.0]},
+    {"id": "height", "kind": "integrator", "x0": 1.0, "position": [2.0, 0.0]}],
+  "bonds": [{"from": "gravity", "to": "ball"}],
+  "signals": [{"from": "ball.f", "to": "height"}],
+  "outputs": [{"name": "x", "expr": "height"}],
+  "events": [{"when": "height < 0", "reinit": [{"state": "ball.p", "value": "-e_r*ball.p"}]}],
+  "run": {"t_end": 4.2, "step": 0.01, "rtol": 1e-09, "atol": 1e-11}})m"));
+  const double tRest = std::sqrt(2.0 * kH0 / kG) * (1.0 + kE) / (1.0 - kE);
+  EXPECT_EQ(run.result.run.statistics.chatteringConditions, 1);
+  const std::string warning = warningWith(run, "chattered");
+  ASSERT_FALSE(warning.empty()) << run.result.run.message;
+  EXPECT_NE(warning.find("the condition \"height < 0\" chattered near t = "), std::string::npos)
+      << warning;
+  const std::size_t at = warning.find("near t = ") + 9;
+  EXPECT_NEAR(std::stod(warning.substr(at)), tRest, 1e-6) << warning;
+  EXPECT_EQ(warning.find('\n'), std::string::npos);
+}
+
+// A force pulse of 1e-13 s at t = 1 in a 2 s run: both its edges are time events, closer than
+// the minimum step between events (1e-12 of the span, 2e-12 s), so the second is taken with the
+// first's restart, with a warning naming both times; without the pulse, no warning.
+TEST(ModelAccuracyWarnings, PulseShorterThanTheMinimumStepIsNamed) {
+  const test::TempDir dir;
+  for (const std::string force : {"pulse(1, 1e-13)", "pulse(1, 0.1)"}) {
+    SCOPED_TRACE(force);
+    const test::ModelRun run = test::runModelFile(writeModel(dir, "pulse.bgm", R"m({
+  "format": "ergon-bgm", "version": 1, "name": "pulse",
+  "elements": [
+    {"id": "force", "kind": "Se", "e": ")m" + force + R"m(", "position": [0.0, 0.0]},
+    {"id": "mass", "kind": "I", "I": 1.0, "position": [1.0, 0.0]}],
+  "bonds": [{"from": "force", "to": "mass"}],
+  "outputs": [{"name": "v", "expr": "mass.f"}],
+  "run": {"t_end": 2.0, "step": 0.5, "rtol": 1e-08, "atol": 1e-10}})m"));
+    ASSERT_EQ(run.result.run.status, solver::RunStatus::Finished) << run.result.run.message;
+    const std::string warning = warningWith(run, "within the minimum step");
+    if (force == "pulse(1, 0.1)") {
+      EXPECT_TRUE(run.result.run.warnings.empty());
+      EXPECT_NEAR(run.final("v"), 0.1, 1e-9);  // the impulse of the pulse
+      continue;
+    }
+    EXPECT_EQ(run.result.run.statistics.eventsWithinMinimumStep, 1);
+    EXPECT_NE(warning.find("a time event at t = 1.0000000000001 s is within the minimum step "
+                           "(2e-12 s) after the event at t = 1 s"),
+              std::string::npos)
+        << warning;
+  }
+}
+
+}  // namespace
+}  // namespace ergon::sim
