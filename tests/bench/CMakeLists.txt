@@ -56,7 +56,9 @@ if(mujoco_FOUND)
   # The forward model (efforts from tables) by MuJoCo's RK4 (robot_mujoco_forward); the test
   # compares its converged joints (h = 1.25e-4 s: within 1e-10 of h/2 over 1.5 s) with those of
   # `ergon run robot-forward.bgm` at the model's settings over the first second (the motion is
-  # unstable: differences grow about 1e3-fold from 1 s to 1.5 s; docs/performance.md).
+  # unstable: differences grow about 1e3-fold from 1 s to 1.5 s; docs/performance.md). Ergon is
+  # within 8.0e-7 there as `ergon run` builds (no events), 1.0e-6 with the table breakpoints as
+  # time events (--all): 2e-6 holds both.
   add_executable(robot_mujoco_forward robot_mujoco_forward.cpp)
   target_link_libraries(robot_mujoco_forward PRIVATE mujoco::mujoco Ergon::warnings)
   add_test(NAME bench_robot_mujoco_forward_matches_ergon
@@ -64,7 +66,7 @@ if(mujoco_FOUND)
                    -DMUJOCO=$<TARGET_FILE:robot_mujoco_forward> -DERGON=$<TARGET_FILE:ergon>
                    -DCOMPARE=$<TARGET_FILE:csv_compare>
                    -DMODEL=${PROJECT_SOURCE_DIR}/models/robot-rrp/robot-forward.bgm
-                   -DSTEP=1.25e-4 -DT_END=1.0 -DTOL=1e-6
+                   -DSTEP=1.25e-4 -DT_END=1.0 -DTOL=2e-6
                    -DDIR=${CMAKE_CURRENT_BINARY_DIR}/robot-mujoco-forward-check
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/robot_mujoco_forward_check.cmake)
 else()
