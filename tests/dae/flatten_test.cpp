@@ -106,7 +106,8 @@ const char* kNested = R"J(
   "bonds": [{"from": "force", "to": "a.p"}],
   "outputs": [{"name": "v", "expr": "a.b.mass.f"}, {"name": "p", "expr": "a.b.mass.p"}])J";
 
-// Flat nodes force, a.p, a.b.p, a.b.j, a.b.mass; bonds force->a.p, a.p->a.b.p, a.b.p->a.b.j,
+// Flat nodes force, a.p, a.b.j, a.b.mass, a.b.p (each component's elements by id, the
+// instances' after their parent's); bonds force->a.p, a.p->a.b.p, a.b.p->a.b.j,
 // a.b.j->a.b.mass: 8 bond unknowns + the state = 9. Equations: Se 1, two ports 2 each,
 // the 2-bond junction 2, I 2 = 9. Elements at every level: 2 + 2 + 3 = 7.
 TEST(Flatten, HierarchicalNamesTwoLevelsDeep) {
@@ -117,7 +118,7 @@ TEST(Flatten, HierarchicalNamesTwoLevelsDeep) {
   std::vector<std::string> paths;
   for (const auto& e : flat.graph.elements)
     paths.push_back(e.path);
-  EXPECT_EQ(paths, (std::vector<std::string>{"force", "a.p", "a.b.p", "a.b.j", "a.b.mass"}));
+  EXPECT_EQ(paths, (std::vector<std::string>{"force", "a.p", "a.b.j", "a.b.mass", "a.b.p"}));
   for (const char* name : {"a.b.mass.p", "a.b.mass.e", "a.b.mass.f", "a.b.p.e", "a.p.f", "force.e"})
     EXPECT_GE(unknownIndex(flat.system, name), 0) << name;
   EXPECT_EQ(

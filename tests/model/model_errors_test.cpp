@@ -562,11 +562,14 @@ TEST(ModelErrors, LoneEffortSourceOnAOneJunctionIsSingular) {
 
 // Two different constant efforts on one 0-junction: reduction finds 0 = 1 and names the
 // junction whose equation contradicts.
-TEST(ModelErrors, ContradictoryConstantSourcesNameTheJunction) {
+// The message names the element whose equation is left contradictory: the flattening takes
+// elements by id (j, s1, s2), so the reduction meets the contradiction in s2's equation, in
+// whatever order the file lists them.
+TEST(ModelErrors, ContradictoryConstantSourcesNameAnElement) {
   const std::string text =
       doc(R"("elements": [{"id": "s1", "kind": "Se", "e": 1}, {"id": "s2", "kind": "Se", "e": 2},
       {"id": "j", "kind": "0"}], "bonds": [{"from": "s1", "to": "j"}, {"from": "s2", "to": "j"}])");
-  expectInputError([&] { build(text); }, {"element 'j'", "contradict"});
+  expectInputError([&] { build(text); }, {"element 's2'", "contradict"});
 }
 
 // Regression: a contradiction found by reduction ("... reduces to 0 = 1") named neither the
@@ -575,7 +578,7 @@ TEST(ModelErrors, ContradictionMessageNamesTheFile) {
   const std::string text =
       doc(R"("elements": [{"id": "s1", "kind": "Se", "e": 1}, {"id": "s2", "kind": "Se", "e": 2},
       {"id": "j", "kind": "0"}], "bonds": [{"from": "s1", "to": "j"}, {"from": "s2", "to": "j"}])");
-  expectInputError([&] { build(text); }, {kFakePath, "element 'j'", "contradict"});
+  expectInputError([&] { build(text); }, {kFakePath, "element 's2'", "contradict"});
 }
 
 // A lone I on a 0-junction is not singular: the zero flow is a constraint on p (index 2),

@@ -260,8 +260,14 @@ TEST(RobotForward, FollowsEq3FromAConsistentStart) {
     ++taken;
   }
   report("forward model unknowns started from the kinematic robot", taken);
-  for (int j = 1; j <= 3; ++j)
-    ASSERT_GE(unknownIndex(forward, "joint" + std::to_string(j) + ".ax.f1"), 0);
+  // The joint rates are among them, under the name of the alias the reduction kept (the
+  // flattening's order, by element id, decides which: "jointN.ax.f1" or "jointN.ax.f2[3]").
+  for (int j = 1; j <= 3; ++j) {
+    const std::string joint = "joint" + std::to_string(j) + ".ax.";
+    EXPECT_TRUE(unknownIndex(forward, joint + "f1") >= 0 ||
+                unknownIndex(forward, joint + "f2[3]") >= 0)
+        << joint;
+  }
   // Integrate, sampling the declared outputs every 0.01 s.
   const sim::RunRequest request = sim::defaultRequest(forward);
   dae::OutputEvaluator outputs(forward.outputExpressions, forward.solvedSystem.tables);
