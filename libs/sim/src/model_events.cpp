@@ -2,6 +2,8 @@
 
 #include "model_events.h"
 
+#include "ergon/expr/resolve.h"
+
 namespace ergon::sim {
 
 ModelEvents::ModelEvents(const dae::BuiltModel& model) {
@@ -11,6 +13,14 @@ ModelEvents::ModelEvents(const dae::BuiltModel& model) {
   std::vector<expr::ExprPtr> roots = model.switching.roots;
   conditionRoots_ = static_cast<int>(roots.size());
   directions_.assign(roots.size(), 0);
+  // Their names in warnings: the switching function over the solved unknowns' names.
+  const auto& unknowns = model.solvedSystem.unknowns;
+  auto leafName = [&unknowns](const expr::Node& leaf) {
+    const std::string& name = unknowns[static_cast<std::size_t>(leaf.index)].name;
+    return leaf.op == expr::Op::Derivative ? "der(" + name + ")" : name;
+  };
+  for (const auto& root : roots)
+    rootNames_.push_back("the switching function " + expr::toString(root, leafName));
 
   // The model's events: a rising root each (the condition becomes true), and the new values
   // of the states they reinitialise.
@@ -24,6 +34,8 @@ ModelEvents::ModelEvents(const dae::BuiltModel& model) {
         values.push_back(value);
       }
     }
+    for (const auto& event : model.events)
+      rootNames_.push_back("the condition \"" + event.when + "\"");
     directions_.resize(roots.size(), 1);
     values_ = std::make_unique<dae::OutputEvaluator>(values, model.solvedSystem.tables);
     newValues_.resize(static_cast<size_t>(values_->size()));
@@ -37,6 +49,7 @@ void ModelEvents::addTo(solver::SolverOptions& options) {
   if (!roots_) return;
   options.rootCount = roots_->size();
   options.rootDirections = directions_;
+  options.rootNames = rootNames_;
   dae::OutputEvaluator* roots = roots_.get();
   options.roots = [roots](double t, const double* y, const double* yp, double* g) {
     roots->evaluate(t, y, yp, g);

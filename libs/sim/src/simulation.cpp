@@ -134,6 +134,9 @@ void addSegment(solver::RunResult& run, solver::RunResult segment) {
   solver::addCounters(total, more);
   total.timeEvents += more.timeEvents;
   total.stateEvents += more.stateEvents;
+  total.eventsWithinMinimumStep += more.eventsWithinMinimumStep;
+  total.chatteringConditions += more.chatteringConditions;
+  total.consistentValueRetries += more.consistentValueRetries;
   total.lastOrder = more.lastOrder;
   total.lastStep = more.lastStep;
   total.linearSolver = more.linearSolver;

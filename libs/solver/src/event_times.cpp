@@ -11,9 +11,9 @@ namespace ergon::solver {
 EventTimes::EventTimes(const std::vector<SolverOptions::TimeEvent>& events, double tStart,
                        double tEnd)
     : span_(tEnd - tStart) {
-  // Those inside the run, sorted; one entry per time.
+  // Those of the run (at its start included), sorted; one entry per time.
   for (const auto& event : events)
-    if (event.t > tStart && event.t < tEnd) events_.push_back(event);
+    if (event.t >= tStart && event.t < tEnd) events_.push_back(event);
   std::sort(events_.begin(), events_.end(),
             [](const SolverOptions::TimeEvent& a, const SolverOptions::TimeEvent& b) {
               return a.t < b.t;
@@ -30,6 +30,12 @@ EventTimes::EventTimes(const std::vector<SolverOptions::TimeEvent>& events, doub
 
 double EventTimes::next() const {
   return next_ < events_.size() ? events_[next_].t : std::numeric_limits<double>::infinity();
+}
+
+double EventTimes::nextAfter(double t) const {
+  for (std::size_t i = next_; i < events_.size(); ++i)
+    if (events_[i].t > t) return events_[i].t;
+  return std::numeric_limits<double>::infinity();
 }
 
 void EventTimes::skipDenseKinks(double step) {
@@ -54,7 +60,11 @@ bool EventTimes::skipUntil(double t) {
 }
 
 double EventTimes::offsetPast(double t) const {
-  return t + 1e-12 * std::max(std::fabs(t), span_);
+  return t + offset(t);
+}
+
+double EventTimes::offset(double t) const {
+  return 1e-12 * std::max(std::fabs(t), span_);
 }
 
 }  // namespace ergon::solver

@@ -10,6 +10,7 @@
 #include <ida/ida.h>
 #include <nvector/nvector_serial.h>
 
+#include "accuracy_warnings.h"
 #include "algebraic_unknowns.h"
 #include "consistent_values.h"
 #include "event_times.h"
@@ -143,6 +144,7 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
                      sunContext.get());
 
   RunResult result;
+  AccuracyWarnings risks(context.warnings);  // where accuracy is at risk: warnings, counters
   // IDA's counters up to the last restart (IDAReInit zeroes them).
   SolverStatistics counted;
   // Statistics and warnings are reported on every return path.
@@ -153,7 +155,9 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
     addCounters(result.statistics, counted);
     result.statistics.timeEvents = timeEvents;
     result.statistics.stateEvents = stateEvents;
+    result.statistics.consistentValueRetries = context.consistentValueRetries;
     result.warnings = context.warnings;
+    risks.report(result.statistics, result.warnings);
     return result;
   };
 
@@ -239,20 +243,36 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
   // holds), from the values there, made consistent again when values may jump.
   long eventsNearby = 0;              // consecutive state events close together (see kNearbyEvents)
   double lastEvent = options.tStart;  // [s]
+  double lastRestart = options.tStart;   // [s] where IDA was last restarted after an event
+  double restartEvent = options.tStart;  // [s] the event of that restart
   auto restart = [&](double tEvent, bool jump) -> bool {
     const double tRestart = std::min(events.offsetPast(tEvent), options.tEnd);  // [s]
+    lastRestart = tRestart;
+    restartEvent = tEvent;
     // IDAReInit zeroes IDA's counters: keep what they counted so far.
     addCounters(counted, collectStatistics(ida, linear.name));
     checkIda(IDAReInit(ida, tRestart, y.get(), yp.get()), "IDAReInit");
+    // Time events between the event and the restart are taken with it, not located.
+    if (events.nextAfter(tEvent) <= tRestart)
+      risks.eventWithinMinimumStep("a time event", events.nextAfter(tEvent), tEvent,
+                                   events.offset(tEvent));
     jump = events.skipUntil(tRestart) || jump;
     if (!jump || !options.computeConsistentStart || tRestart >= options.tEnd) return true;
+    const long retriesBefore = context.consistentValueRetries;
     const int flag = computeConsistentValues(ida, tRestart, firstOutputAfter(tRestart), y.get(),
                                              yp.get(), context);
     if (flag < 0) {
       markFailed(result, ida, "IDACalcIC", flag, y.get(), yp.get(), context, sunContext.get());
       return false;
     }
+    if (context.consistentValueRetries > retriesBefore) risks.restartRetried(tEvent);
     return true;
+  };
+  // What root k is, for warnings.
+  auto rootName = [&](std::size_t k) {
+    return k < options.rootNames.size() && !options.rootNames[k].empty()
+               ? options.rootNames[k]
+               : "switching function " + std::to_string(k + 1);
   };
 
   // The first sample: the (consistent) start values.
@@ -264,9 +284,47 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
     }
   }
 
+  // A switch at the start itself (t > 0 at tStart = 0, a switching function that is zero
+  // there): the first sample keeps the values at tStart, and the run restarts just past it from
+  // values consistent with the switched equations (left as they are, IDA's first step would
+  // straddle the switch and fail its error test at any step size).
+  double now = options.tStart;  // [s] where IDA's solution is
+  const bool timeEventAtStart = events.jumpUntil(events.offsetPast(options.tStart));
+  bool switchesAtStart = timeEventAtStart;
+  if (!switchesAtStart && context.roots) {
+    std::vector<double> g(static_cast<std::size_t>(options.rootCount));
+    options.roots(options.tStart, N_VGetArrayPointer(y.get()), N_VGetArrayPointer(yp.get()),
+                  g.data());
+    switchesAtStart = std::find(g.begin(), g.end(), 0.0) != g.end();
+  }
+  // Only where the equations do change there (t >= 0 holds on both sides of t = 0, t > 0 does
+  // not): the residual of the start values just past tStart against a jump's size, 1e-6 of the
+  // values' scale (a smooth residual changes by about 1e-12 of its rate there).
+  if (switchesAtStart && span > 0.0) {
+    const int n = system.size();
+    const double* yStart = N_VGetArrayPointer(y.get());
+    const double* ypStart = N_VGetArrayPointer(yp.get());
+    std::vector<double> before(static_cast<std::size_t>(n)), after(before.size());
+    system.residual(*context.workspace, options.tStart, yStart, ypStart, before.data());
+    system.residual(*context.workspace, events.offsetPast(options.tStart), yStart, ypStart,
+                    after.data());
+    double scale = 1.0;
+    for (int i = 0; i < n; ++i)
+      scale = std::max({scale, std::fabs(yStart[i]), std::fabs(ypStart[i])});
+    switchesAtStart = false;
+    for (std::size_t i = 0; i < before.size() && !switchesAtStart; ++i)
+      switchesAtStart = std::fabs(after[i] - before[i]) > 1e-6 * scale;
+  }
+  if (switchesAtStart) {
+    if (timeEventAtStart) ++result.statistics.timeEvents;
+    if (!restart(options.tStart, true)) return finish();
+    now = std::min(events.offsetPast(options.tStart), options.tEnd);
+  } else {
+    events.skipUntil(options.tStart);  // kinks at the start change nothing
+  }
+
   // The other samples: IDA in normal mode to each sample time, never past the next time
   // event or tEnd; a sample at an event's time gets the values after it.
-  double now = options.tStart;  // [s] where IDA's solution is
   for (std::size_t k = firstSample + 1; k < times.size();) {
     const double tSample = times[k];  // [s]
     if (tSample > now) {
@@ -291,22 +349,24 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
         // A switching function crossed zero at `reached`: restart there.
         ++result.statistics.stateEvents;
         eventsNearby = reached - lastEvent <= kNearbyEvents * span ? eventsNearby + 1 : 0;
+        std::vector<int> crossed(static_cast<std::size_t>(options.rootCount), 0);
+        checkIda(IDAGetRootInfo(ida, crossed.data()), "IDAGetRootInfo");
+        const auto first = static_cast<std::size_t>(
+            std::find_if(crossed.begin(), crossed.end(), [](int c) { return c != 0; }) -
+            crossed.begin());
+        // A crossing within the minimum step after a restart is not resolved from it.
+        if (lastRestart > options.tStart && reached - lastRestart <= events.offset(restartEvent))
+          risks.eventWithinMinimumStep("the state event of " + rootName(first), reached,
+                                       restartEvent, events.offset(restartEvent));
         lastEvent = reached;
         // The model's actions (reinitialised states) before the restart.
-        if (options.onStateEvent) {
-          std::vector<int> crossed(static_cast<std::size_t>(options.rootCount), 0);
-          checkIda(IDAGetRootInfo(ida, crossed.data()), "IDAGetRootInfo");
+        if (options.onStateEvent)
           options.onStateEvent(reached, crossed.data(), N_VGetArrayPointer(y.get()),
                                N_VGetArrayPointer(yp.get()));
-        }
         if (eventsNearby >= kMaxEventsNearby) {
           // A condition that switches back and forth at one point (chattering): root finding
           // is given up for the rest of the run, with a warning.
-          context.warnings.push_back(
-              "events: a switching condition chattered near t = " + std::to_string(reached) +
-              " s (" + std::to_string(eventsNearby) + " events in a row, each within " +
-              std::to_string(kNearbyEvents * span) +
-              " s of the one before); state events are off from there on");
+          risks.chattered(rootName(first), reached, eventsNearby, kNearbyEvents * span);
           checkIda(IDARootInit(ida, 0, nullptr), "IDARootInit");
         }
         if (!restart(reached, true)) return finish();
