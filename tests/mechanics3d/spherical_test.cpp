@@ -40,10 +40,12 @@ std::string mjcf() {
 TEST(SphericalPendulum, StartsInTheGivenPose) {
   const ModelRun run = runModel(kFile, {}, [](sim::RunRequest& r) { r.solver.tEnd = 0.01; });
   expectCleanRun(run);
-  // Tilted by theta0 about x: C = -L (0, -sin theta0, cos theta0).
-  EXPECT_NEAR(run.column("x").front(), 0.0, 1e-15);
-  EXPECT_NEAR(run.column("y").front(), kL * std::sin(kTheta0), 1e-15);
-  EXPECT_NEAR(run.column("z").front(), -kL * std::cos(kTheta0), 1e-15);
+  // Tilted by theta0 about x: C = -L (0, -sin theta0, cos theta0). The start is the consistent
+  // one IDACalcIC solves for (the quaternion's entries among its unknowns), exact to a few
+  // rounding units of L: 1e-14 m (1.8e-15 m off in x, measured).
+  EXPECT_NEAR(run.column("x").front(), 0.0, 1e-14);
+  EXPECT_NEAR(run.column("y").front(), kL * std::sin(kTheta0), 1e-14);
+  EXPECT_NEAR(run.column("z").front(), -kL * std::cos(kTheta0), 1e-14);
   // Kinetic energy of the start: (1/2) w . J_pivot w, J_pivot = J + m L^2 diag(1, 1, 0).
   const double kinetic = 0.5 * ((kJ[0] + kM * kL * kL) * kW0[0] * kW0[0] +
                                 (kJ[1] + kM * kL * kL) * kW0[1] * kW0[1] + kJ[2] * kW0[2] * kW0[2]);

@@ -296,6 +296,29 @@ TEST(BgmRoundTrip, RunSettingsWithAndWithoutMaxStep) {
   EXPECT_EQ(serializeComponent(parsed), text);
 }
 
+// "states": "dynamic" is read and written back; left out, the choice is static; any other
+// value is refused naming the key and the two values it may take.
+TEST(BgmRoundTrip, RunSettingsStates) {
+  Component c;
+  c.run.present = true;
+  std::string text = serializeComponent(c);
+  EXPECT_EQ(text.find("states"), std::string::npos) << text;
+  EXPECT_FALSE(parseComponent(text, "run.bgm").run.dynamicStates);
+  c.run.dynamicStates = true;
+  text = serializeComponent(c);
+  EXPECT_NE(text.find("\"states\": \"dynamic\""), std::string::npos) << text;
+  const Component parsed = parseComponent(text, "run.bgm");
+  EXPECT_TRUE(parsed.run.dynamicStates);
+  EXPECT_EQ(serializeComponent(parsed), text);
+  expectInputError(
+      [&] {
+        parseComponent(R"({"format": "ergon-bgm", "version": 1,
+          "run": {"states": "sometimes"}})",
+                       "/models/bad.bgm");
+      },
+      {"/models/bad.bgm", "\"states\" is \"sometimes\"", "\"static\"", "\"dynamic\""});
+}
+
 // A document without run settings writes no "run" and reads back with present == false.
 TEST(BgmRoundTrip, AbsentRunSettingsAreNotWritten) {
   Component c;

@@ -385,13 +385,22 @@ class Reader {
     if (j.contains("run")) {
       const JsonValue r = j["run"];
       requireObject(r, "\"run\"", path);
-      checkKeys(r, {"t_end", "step", "rtol", "atol", "max_step"}, "\"run\"", path);
+      checkKeys(r, {"t_end", "step", "rtol", "atol", "max_step", "states"}, "\"run\"", path);
       c.run.present = true;
       c.run.tEnd = getNumber(r, "t_end", path, c.run.tEnd);
       c.run.step = getNumber(r, "step", path, c.run.step);
       c.run.rtol = getNumber(r, "rtol", path, c.run.rtol);
       c.run.atol = getNumber(r, "atol", path, c.run.atol);
       if (r.contains("max_step")) c.run.maxStep = getNumber(r, "max_step", path, 0.0);
+      if (r.contains("states")) {
+        const std::string states = getString(r, "states", path, "", true);
+        if (states != "static" && states != "dynamic")
+          fail(path, "",
+               "\"run\": \"states\" is \"" + states +
+                   "\"; it is \"static\" (the choice of states made at the start) or "
+                   "\"dynamic\" (chosen again during the run)");
+        c.run.dynamicStates = states == "dynamic";
+      }
     }
     return c;
   }
@@ -663,6 +672,7 @@ Json componentJson(const Component& c, bool top) {
     r["rtol"] = c.run.rtol;
     r["atol"] = c.run.atol;
     if (c.run.maxStep) r["max_step"] = *c.run.maxStep;
+    if (c.run.dynamicStates) r["states"] = "dynamic";
     j["run"] = r;
   }
   if (!c.definitions.empty()) {

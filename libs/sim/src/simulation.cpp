@@ -27,6 +27,7 @@ RunRequest defaultRequest(const dae::BuiltModel& model) {
   r.solver.rtol = run.rtol;
   r.solver.atol = run.atol;
   if (run.maxStep) r.solver.maxStep = *run.maxStep;
+  r.dynamicStates = run.dynamicStates;
   return r;
 }
 
@@ -165,10 +166,12 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   std::vector<expr::ExprPtr> exprs;
   std::unique_ptr<dae::OutputEvaluator> evaluator;
   std::vector<double> values;
-  // Dynamic state selection: a run whose model had a choice of states may change it when the
-  // choice made at the start becomes ill-conditioned (see switchStates below); not with
-  // ipc peers or the model's own events, whose values are tied to the start's choice.
-  const bool canSwitch = model.beforeIndexReduction && ipc.empty() && model.events.empty();
+  // Dynamic state selection (asked for by the request): a run whose model had a choice of
+  // states may change it when the choice made at the start becomes ill-conditioned (see the
+  // segments below); not with ipc peers or the model's own events, whose values are tied to
+  // the start's choice.
+  const bool canSwitch =
+      request.dynamicStates && model.beforeIndexReduction && ipc.empty() && model.events.empty();
   std::vector<expr::ExprPtr> reducedColumns;  // the columns over the reduced system (canSwitch)
   auto allVariablesReduced = [&] {
     std::vector<expr::ExprPtr> leaves;

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "bgm_writer_earlier.h"
 #include "ergon/base/error.h"
 #include "ergon/urdf/names.h"
 
@@ -361,6 +362,9 @@ model::Component ModelWriter::write(const VisualCoupling& visual) {
 model::Component makeModel(const Robot& robot, const ImportSettings& settings,
                            const std::vector<JointMotion>& motions, const VisualCoupling& visual) {
   ERGON_ASSERT(motions.size() == robot.joints.size());
+  // Effort mode stays on the earlier library for now: on the frame components a falling robot
+  // reaches configurations where the states chosen at the start are singular (docs/urdf.md).
+  if (settings.drive == Drive::Effort) return makeEarlierModel(robot, settings, motions, visual);
   return ModelWriter(robot, settings, motions).write(visual);
 }
 

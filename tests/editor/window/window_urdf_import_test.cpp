@@ -103,7 +103,8 @@ class WindowUrdfImportTest : public QObject {
               "name=\"a\">\n</robot>\n");
     const int tabs = window.tabCount();
     QVERIFY(!window.importUrdf(dir.filePath("bad.urdf"), dir.filePath("out")));
-    QVERIFY2(window.lastError().contains("bad.urdf:3: malformed XML"), qPrintable(window.lastError()));
+    QVERIFY2(window.lastError().contains("bad.urdf:3: malformed XML"),
+             qPrintable(window.lastError()));
     QVERIFY(window.messages()->messages().contains(window.lastError()));
     bool boxShown = false;
     for (QMessageBox* box : window.findChildren<QMessageBox*>())

@@ -123,7 +123,10 @@ struct RunSettings {
   double rtol = 1e-6;
   double atol = 1e-8;
   std::optional<double> maxStep;  ///< [s]
-  bool present = false;           ///< written to the file only when given there
+  /// "states": "dynamic": the run may choose its states again where the choice made at the
+  /// start becomes ill-conditioned (dynamic state selection); "static" (the default) keeps it.
+  bool dynamicStates = false;
+  bool present = false;  ///< written to the file only when given there
 };
 
 /// A component document: the top-level model or a library component.
