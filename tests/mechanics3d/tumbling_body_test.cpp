@@ -69,8 +69,9 @@ TEST(TumblingBody, ConservesEnergyAndAngularMomentumWhileItFlips) {
     normQ = std::max(normQ, std::abs(q - 1.0));
   }
   // Bounds: 1e-6 relative for E and |H|, 1e-6 rad for the direction of H, and 1e-8 for
-  // |q| - 1 (the model's rtol 1e-10 keeps the norm's accumulated local error below it; at
-  // rtol 1e-8 the first steps leave |q| - 1 = -1.5e-7, which kq = 1/s pulls back in ~1 s).
+  // |q| - 1 (the free joint's quaternion (s, u) is integrated without a pull back to the unit
+  // norm, whose drift is the integration error alone: 1.5e-9 at the model's rtol 1e-10; the
+  // orientation R(s, u) divides by |q|^2, so a drift would not turn the body).
   const double bound = 1e-6, boundQ = 1e-8;
   expectErrorBelow("tumbling body relative kinetic energy drift", driftE, bound);
   expectErrorBelow("tumbling body relative |H| drift (base frame)", driftH, bound);
