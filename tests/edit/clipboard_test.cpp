@@ -128,5 +128,78 @@ TEST(Clipboard, RefusesTextThatIsNoFragment) {
                              "names element 'b', which it does not hold"));
 }
 
+// A two-instance document: "l" (bundle "b") joined to "r" (bundle "a") by a connection with a
+// bend point, and a third instance "x" joined to nothing.
+model::Component connectedInstances() {
+  auto bundle = [](const std::string& id) {
+    return element(
+        id, ElementKind::Bundle, {},
+        {{"members", model::Value::parse(R"([{"name": "f", "bond": 1, "direction": "in"}])")}});
+  };
+  auto left = std::make_shared<model::Component>();
+  left->elements = {bundle("b")};
+  auto right = std::make_shared<model::Component>();
+  right->elements = {bundle("a")};
+  model::Component c;
+  c.definitions["L"] = left;
+  c.definitions["R"] = right;
+  c.elements = {element("l", ElementKind::Component, {0, 0}, {{"ref", "#L"}}),
+                element("r", ElementKind::Component, {200, 0}, {{"ref", "#R"}}),
+                element("x", ElementKind::Component, {200, 200}, {{"ref", "#R"}})};
+  c.connections.push_back({{"l", "b"}, {"r", "a"}, {{100, 40}}});
+  return c;
+}
+
+// Connections between bundles go along when both their ends are copied, renamed with them.
+TEST(Clipboard, ConnectionsAmongTheSelectionGoAlong) {
+  model::Component c = connectedInstances();
+  model::Component one = model::parseComponent(edit::copyToText(c, elements({"l", "x"})), "f");
+  EXPECT_TRUE(one.connections.empty()) << "r is not copied";
+  const std::string text = edit::copyToText(c, elements({"l", "r"}));
+  model::Component both = model::parseComponent(text, "fragment");
+  ASSERT_EQ(both.connections.size(), 1u);
+  EXPECT_EQ(both.definitions.size(), 2u);
+
+  Session session(c);
+  auto command = edit::paste({}, text, {0, 100});
+  edit::Command& ref = *command;
+  expectUndoRedo(session, std::move(command));
+  EXPECT_EQ(edit::pastedElementIds(ref), (std::vector<std::string>{"l1", "r1"}));
+  const model::Component& d = session.document();
+  ASSERT_EQ(d.connections.size(), 2u);
+  EXPECT_EQ(d.connections[1].from.text(), "l1.b");
+  EXPECT_EQ(d.connections[1].to.text(), "r1.a");
+  ASSERT_EQ(d.connections[1].points.size(), 1u);
+  EXPECT_EQ(d.connections[1].points[0], (model::Point{100, 140}));
+  EXPECT_EQ(d.connections[0].from.text(), "l.b") << "the original stays";
+  EXPECT_EQ(session.undoText(), "Paste 2 elements");
+}
+
+// A fragment whose connection names an element it does not hold is refused.
+TEST(Clipboard, RefusesAConnectionToAnElementNotCopied) {
+  const std::string text = R"({"format": "ergon-bgm", "version": 1,
+      "elements": [{"id": "a", "kind": "0"}], "connections": [{"from": "a.b", "to": "z.c"}]})";
+  EXPECT_TRUE(test::contains(test::inputErrorOf([&] {
+                               edit::paste({}, text, {0, 0});
+                             }),
+                             "names element 'z', which it does not hold"));
+}
+
+// Pasting at a point puts the middle of the copied elements' box there, in whole grid steps.
+TEST(Clipboard, PasteAtAPointCentresTheFragmentThere) {
+  Session session(massSpringDamper());
+  const model::Component& c = session.document();
+  const std::string text = edit::copyToText(c, elements({"force", "mass", "damper"}));
+  // force (0, 100), mass (120, 0), damper (120, 200): their box's middle is (60, 100).
+  session.execute(edit::pasteAt({}, text, {507, 296}));
+  EXPECT_EQ(session.document().findElement("mass1")->position, (model::Point{567, 196}));
+  EXPECT_EQ(session.document().findElement("force1")->position, (model::Point{447, 296}));
+  session.undo();
+  // With a grid of 20 the move (447, 196) becomes (440, 200).
+  session.execute(edit::pasteAt({}, text, {507, 296}, 20.0));
+  EXPECT_EQ(session.document().findElement("force1")->position, (model::Point{440, 300}));
+  EXPECT_EQ(session.document().findElement("damper1")->position, (model::Point{560, 400}));
+}
+
 }  // namespace
 }  // namespace ergon::edit_test

@@ -3,6 +3,7 @@
 #include "ergon/edit/commands.h"
 
 #include <cctype>
+#include <cmath>
 
 #include "component_data_commands.h"
 #include "connection_commands.h"
@@ -256,6 +257,16 @@ std::unique_ptr<Command> setNameAndDescription(const ComponentPath& path, std::s
 std::unique_ptr<Command> paste(const ComponentPath& path, const std::string& text,
                                model::Point offset) {
   return std::make_unique<PasteCommand>(path, parseFragment(text), offset);
+}
+
+std::unique_ptr<Command> pasteAt(const ComponentPath& path, const std::string& text,
+                                 model::Point centre, double grid) {
+  // The move from the fragment's centre to `centre`, in whole grid steps when asked.
+  model::Component fragment = parseFragment(text);
+  const model::Point from = fragmentCentre(fragment);
+  model::Point offset{centre.x - from.x, centre.y - from.y};
+  if (grid > 0) offset = {std::round(offset.x / grid) * grid, std::round(offset.y / grid) * grid};
+  return std::make_unique<PasteCommand>(path, std::move(fragment), offset);
 }
 
 std::vector<std::string> pastedElementIds(const Command& pasteCommand) {

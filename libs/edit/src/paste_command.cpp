@@ -1,5 +1,6 @@
 #include "paste_command.h"
 
+#include <algorithm>
 #include <cctype>
 #include <set>
 
@@ -39,7 +40,19 @@ model::Component parseFragment(const std::string& text) {
   };
   checkEnds(fragment.bonds, "bond");
   checkEnds(fragment.signals, "signal");
+  checkEnds(fragment.connections, "connection");
   return fragment;
+}
+
+model::Point fragmentCentre(const model::Component& fragment) {
+  // The middle of the smallest and largest coordinates.
+  if (fragment.elements.empty()) return {0, 0};
+  model::Point low = fragment.elements.front().position, high = low;
+  for (const auto& element : fragment.elements) {
+    low = {std::min(low.x, element.position.x), std::min(low.y, element.position.y)};
+    high = {std::max(high.x, element.position.x), std::max(high.y, element.position.y)};
+  }
+  return {(low.x + high.x) / 2, (low.y + high.y) / 2};
 }
 
 PasteCommand::PasteCommand(ComponentPath path, model::Component fragment, model::Point offset)
@@ -66,8 +79,10 @@ void PasteCommand::plan(const model::Component& component) {
     elements.push_back(std::move(element));
   }
 
-  // Bonds and links follow the new ids and the offset; each is checked among the pasted
-  // elements (their ports are free in the component).
+  // Bonds, links and connections follow the new ids and the offset; bonds and links are
+  // checked among the pasted elements (their ports are free in the component). A connection
+  // joins two pasted elements, which no other connection reaches: its bundles' types and
+  // members the build checks, as it does for the copied document.
   model::Component scratch;
   scratch.elements = elements;
   auto follow = [&](auto link) {
@@ -87,6 +102,10 @@ void PasteCommand::plan(const model::Component& component) {
                 static_cast<int>(scratch.signals.size()) - 1);
   }
 
+  std::vector<model::Connection> connections;
+  for (const auto& connection : fragment_.connections)
+    connections.push_back(follow(connection));
+
   // Parameters and definitions the component does not have yet.
   std::vector<model::Parameter> parameters;
   for (const auto& p : fragment_.parameters)
@@ -98,6 +117,7 @@ void PasteCommand::plan(const model::Component& component) {
   elements_ = std::move(elements);
   bonds_ = std::move(scratch.bonds);
   signals_ = std::move(scratch.signals);
+  connections_ = std::move(connections);
   parameters_ = std::move(parameters);
   definitions_ = std::move(definitions);
   planned_ = true;
@@ -110,10 +130,13 @@ void PasteCommand::apply(model::Component& top) {
   elementsBefore_ = component.elements.size();
   bondsBefore_ = component.bonds.size();
   signalsBefore_ = component.signals.size();
+  connectionsBefore_ = component.connections.size();
   parametersBefore_ = component.parameters.size();
   component.elements.insert(component.elements.end(), elements_.begin(), elements_.end());
   component.bonds.insert(component.bonds.end(), bonds_.begin(), bonds_.end());
   component.signals.insert(component.signals.end(), signals_.begin(), signals_.end());
+  component.connections.insert(component.connections.end(), connections_.begin(),
+                               connections_.end());
   component.parameters.insert(component.parameters.end(), parameters_.begin(), parameters_.end());
   for (const auto& [name, definition] : definitions_)
     component.definitions[name] = definition;
@@ -124,6 +147,7 @@ void PasteCommand::revert(model::Component& top) {
   component.elements.resize(elementsBefore_);
   component.bonds.resize(bondsBefore_);
   component.signals.resize(signalsBefore_);
+  component.connections.resize(connectionsBefore_);
   component.parameters.resize(parametersBefore_);
   for (const auto& [name, definition] : definitions_)
     component.definitions.erase(name);

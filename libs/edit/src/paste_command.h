@@ -11,11 +11,14 @@
 namespace ergon::edit {
 
 /// The fragment clipboard text holds; InputError when it is not one (not a .bgm document,
-/// no elements, or a bond or link to an element it does not hold).
+/// no elements, or a bond, link or connection to an element it does not hold).
 model::Component parseFragment(const std::string& text);
+/// The centre of the box round a fragment's element positions [scene units].
+model::Point fragmentCentre(const model::Component& fragment);
 
-/// Appends a fragment's elements (moved by an offset, clashing ids renamed), bonds and links,
-/// and the parameters and definitions the component lacks; undo takes them off the ends.
+/// Appends a fragment's elements (moved by an offset, clashing ids renamed), bonds, links and
+/// connections, and the parameters and definitions the component lacks; undo takes them off
+/// the ends.
 class PasteCommand : public Command {
  public:
   PasteCommand(ComponentPath path, model::Component fragment, model::Point offset);
@@ -37,9 +40,11 @@ class PasteCommand : public Command {
   std::vector<model::Element> elements_;
   std::vector<model::Bond> bonds_;
   std::vector<model::SignalLink> signals_;
+  std::vector<model::Connection> connections_;
   std::vector<model::Parameter> parameters_;
   std::map<std::string, std::shared_ptr<model::Component>> definitions_;
-  size_t elementsBefore_ = 0, bondsBefore_ = 0, signalsBefore_ = 0, parametersBefore_ = 0;
+  size_t elementsBefore_ = 0, bondsBefore_ = 0, signalsBefore_ = 0, connectionsBefore_ = 0;
+  size_t parametersBefore_ = 0;
 };
 
 }  // namespace ergon::edit

@@ -86,14 +86,17 @@ bool BendPointEdit::doubleClick(QPointF scenePos, bool mayInsert) {
   link = linkOf(hit);
   const std::vector<model::Point>* stored = c ? linkPoints(*c, link) : nullptr;
   const std::vector<QPointF>* line = drawnLine(hit);
-  if (!hit || !hit->isSelected() || stored == nullptr || line == nullptr ||
+  const std::vector<QPointF>* route = drawnRoute(hit);
+  if (!hit || !hit->isSelected() || stored == nullptr || line == nullptr || route == nullptr ||
       line->size() != stored->size() + 2)
     return false;
+  // On the drawn polyline (an orthogonal route has more corners than bend points): the new
+  // point goes after the bend points the route passes before that segment.
   QPointF foot;
-  int segment = segmentNear(*line, scenePos, &foot);
+  int segment = segmentNear(*route, scenePos, &foot);
   if (segment < 0) return false;
   points = *stored;
-  points.insert(points.begin() + segment, toPoint(foot));
+  points.insert(points.begin() + bendsBefore(*line, *route, segment), toPoint(foot));
   setPoints(link, std::move(points));
   return true;
 }

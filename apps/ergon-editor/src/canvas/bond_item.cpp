@@ -14,10 +14,11 @@ BondItem::BondItem(int index) : index_(index) {
   setZValue(2.0);  // above the symbols: strokes at instance ports stay visible
 }
 
-void BondItem::setLine(std::vector<QPointF> points) {
-  if (points == points_) return;
+void BondItem::setLine(std::vector<QPointF> points, std::vector<QPointF> route) {
+  if (points == points_ && route == route_) return;
   prepareGeometryChange();
   points_ = std::move(points);
+  route_ = std::move(route);
   rebuildPaths();
   update();
 }
@@ -30,22 +31,26 @@ void BondItem::setDecoration(const BondDecoration& decoration) {
   update();
 }
 
-QPointF BondItem::halfArrowTip() const { return points_.empty() ? QPointF() : points_.back(); }
+QPointF BondItem::halfArrowTip() const {
+  return route().empty() ? QPointF() : route().back();
+}
 
 QPointF BondItem::halfArrowBarb() const {
   // The barb goes back along the last segment and off to its left (on screen).
-  if (points_.size() < 2) return halfArrowTip();
-  QPointF tip = points_.back();
-  QPointF u = unitVector(points_[points_.size() - 2], tip);
+  const std::vector<QPointF>& drawn = route();
+  if (drawn.size() < 2) return halfArrowTip();
+  QPointF tip = drawn.back();
+  QPointF u = unitVector(drawn[drawn.size() - 2], tip);
   return tip - u * kHalfArrowLength + leftNormal(u) * (kHalfArrowLength * 0.6);
 }
 
 QLineF BondItem::causalStroke() const {
   // Across the bond at the end that receives the effort.
-  if (points_.size() < 2 || decoration_.stroke == BondDecoration::Stroke::None) return {};
+  const std::vector<QPointF>& drawn = route();
+  if (drawn.size() < 2 || decoration_.stroke == BondDecoration::Stroke::None) return {};
   bool atTo = decoration_.stroke == BondDecoration::Stroke::AtTo;
-  QPointF end = atTo ? points_.back() : points_.front();
-  QPointF next = atTo ? points_[points_.size() - 2] : points_[1];
+  QPointF end = atTo ? drawn.back() : drawn.front();
+  QPointF next = atTo ? drawn[drawn.size() - 2] : drawn[1];
   QPointF n = leftNormal(unitVector(next, end)) * (kCausalStrokeLength / 2);
   return QLineF(end - n, end + n);
 }
@@ -54,9 +59,11 @@ void BondItem::rebuildPaths() {
   // The polyline, the marks at its ends, and a wider outline to pick it with the mouse.
   line_ = QPainterPath();
   marks_ = QPainterPath();
-  if (points_.size() >= 2) {
-    line_.moveTo(points_.front());
-    for (size_t i = 1; i < points_.size(); ++i) line_.lineTo(points_[i]);
+  const std::vector<QPointF>& drawn = route();
+  if (drawn.size() >= 2) {
+    line_.moveTo(drawn.front());
+    for (size_t i = 1; i < drawn.size(); ++i)
+      line_.lineTo(drawn[i]);
     marks_.moveTo(halfArrowTip());
     marks_.lineTo(halfArrowBarb());
     QLineF stroke = causalStroke();
@@ -73,9 +80,13 @@ void BondItem::rebuildPaths() {
   bounds_ = all.boundingRect().adjusted(-kPickWidth, -kPickWidth, kPickWidth, kPickWidth);
 }
 
-QRectF BondItem::boundingRect() const { return bounds_; }
+QRectF BondItem::boundingRect() const {
+  return bounds_;
+}
 
-QPainterPath BondItem::shape() const { return pick_; }
+QPainterPath BondItem::shape() const {
+  return pick_;
+}
 
 void BondItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget*) {
   const bool selected = option->state & QStyle::State_Selected;

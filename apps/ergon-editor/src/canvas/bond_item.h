@@ -18,9 +18,13 @@ class BondItem : public QGraphicsItem {
   explicit BondItem(int index);
 
   int index() const { return index_; }
-  /// The drawn line in scene coordinates: the `from` end, the bend points, the `to` end.
-  void setLine(std::vector<QPointF> points);
+  /// The line in scene coordinates: the `from` end, the bend points, the `to` end; `route`
+  /// is the polyline drawn through them (an orthogonal route), empty to draw `points`.
+  void setLine(std::vector<QPointF> points, std::vector<QPointF> route = {});
   const std::vector<QPointF>& line() const { return points_; }
+  /// The drawn polyline (line() itself unless a route was given); the half-arrow and the
+  /// causal stroke sit on its end segments.
+  const std::vector<QPointF>& route() const { return route_.empty() ? points_ : route_; }
   void setDecoration(const BondDecoration& decoration);
   const BondDecoration& decoration() const { return decoration_; }
 
@@ -40,10 +44,11 @@ class BondItem : public QGraphicsItem {
 
   int index_;
   std::vector<QPointF> points_;
+  std::vector<QPointF> route_;
   BondDecoration decoration_;
-  QPainterPath line_;     ///< the polyline
-  QPainterPath marks_;    ///< half-arrow and stroke
-  QPainterPath pick_;     ///< hit area
+  QPainterPath line_;   ///< the polyline
+  QPainterPath marks_;  ///< half-arrow and stroke
+  QPainterPath pick_;   ///< hit area
   QRectF bounds_;
 };
 

@@ -189,7 +189,7 @@ void DiagramScene::updateConnectionLine(int index) {
   if (c == nullptr || item == nullptr || static_cast<size_t>(index) >= c->connections.size())
     return;
   const model::Connection& k = c->connections[static_cast<size_t>(index)];
-  item->setLine(connectionLine(k.from, k.to, k.points));
+  drawLink(item, k.from, k.to, k.points);
 }
 
 ConnectionItem* DiagramScene::connectionItem(int index) const {
@@ -227,8 +227,10 @@ void DiagramScene::indexConnections(const model::Component& c) {
 
 std::vector<QPointF> DiagramScene::connectionLine(const model::Endpoint& from,
                                                   const model::Endpoint& to,
-                                                  const std::vector<model::Point>& bends) const {
+                                                  const std::vector<model::Point>& bends,
+                                                  std::vector<QPointF>* route) const {
   // Each end leaves its symbol toward the first bend point or the other end's anchor.
+  route->clear();
   ElementItem* a = elementItem(from.element);
   ElementItem* b = elementItem(to.element);
   if (a == nullptr || b == nullptr) return {};
@@ -242,19 +244,63 @@ std::vector<QPointF> DiagramScene::connectionLine(const model::Endpoint& from,
   QPointF towardB = bends.empty() ? anchorA : QPointF(bends.back().x, bends.back().y);
   std::vector<QPointF> line;
   line.reserve(bends.size() + 2);
-  line.push_back(a->attachPoint(from.port, towardA));
   for (const auto& p : bends)
     line.emplace_back(p.x, p.y);
-  line.push_back(b->attachPoint(to.port, towardB));
-
-  // At a port marker the line stops at the marker's rim, so that a causal stroke there stays
-  // clear of the instance's outline.
   QPointF slot;
-  if (a->slotPosition(from.port, &slot))
-    line.front() += unitVector(line.front(), line[1]) * kPortRadius;
-  if (b->slotPosition(to.port, &slot))
-    line.back() += unitVector(line.back(), line[line.size() - 2]) * kPortRadius;
+  const bool slotA = a->slotPosition(from.port, &slot);
+  const bool slotB = b->slotPosition(to.port, &slot);
+
+  // Straight: from the rim toward the next point; at a port marker the line stops at the
+  // marker's rim, so that a causal stroke there stays clear of the instance's outline.
+  if (!orthogonal_) {
+    line.insert(line.begin(), a->attachPoint(from.port, towardA));
+    line.push_back(b->attachPoint(to.port, towardB));
+    if (slotA) line.front() += unitVector(line.front(), line[1]) * kPortRadius;
+    if (slotB) line.back() += unitVector(line.back(), line[line.size() - 2]) * kPortRadius;
+    return line;
+  }
+
+  // Orthogonal: perpendicular out of each side, through the bend points, round the boxes;
+  // a port marker's rim is a marker radius out along the side's normal.
+  RouteEnd endA = a->routeEnd(from.port, towardA);
+  RouteEnd endB = b->routeEnd(to.port, towardB);
+  if (slotA) endA.point += endA.normal * kPortRadius;
+  if (slotB) endB.point += endB.normal * kPortRadius;
+  std::vector<QPointF> via = line;
+  *route = orthogonalRoute(endA, endB, via, obstacles());
+  line.insert(line.begin(), endA.point);
+  line.push_back(endB.point);
   return line;
+}
+
+std::vector<QRectF> DiagramScene::obstacles() const {
+  std::vector<QRectF> boxes;
+  boxes.reserve(elements_.size());
+  for (const auto& entry : elements_)
+    boxes.push_back(entry.second->sceneBody());
+  return boxes;
+}
+
+template <class Item>
+void DiagramScene::drawLink(Item* item, const model::Endpoint& from, const model::Endpoint& to,
+                            const std::vector<model::Point>& bends) const {
+  std::vector<QPointF> route;
+  std::vector<QPointF> line = connectionLine(from, to, bends, &route);
+  item->setLine(std::move(line), std::move(route));
+}
+
+void DiagramScene::setOrthogonalRouting(bool orthogonal) {
+  if (orthogonal == orthogonal_) return;
+  orthogonal_ = orthogonal;
+  const model::Component* c = component();
+  if (c == nullptr) return;
+  for (int i = 0; i < bondItemCount(); ++i)
+    updateBondLine(i);
+  for (int i = 0; i < signalItemCount(); ++i)
+    updateSignalLine(i);
+  for (int i = 0; i < connectionItemCount(); ++i)
+    updateConnectionLine(i);
+  applyDecorations();
 }
 
 void DiagramScene::updateBondLine(int index) {
@@ -262,7 +308,7 @@ void DiagramScene::updateBondLine(int index) {
   BondItem* item = bondItem(index);
   if (c == nullptr || item == nullptr || static_cast<size_t>(index) >= c->bonds.size()) return;
   const model::Bond& b = c->bonds[static_cast<size_t>(index)];
-  item->setLine(connectionLine(b.from, b.to, b.points));
+  drawLink(item, b.from, b.to, b.points);
 }
 
 void DiagramScene::updateSignalLine(int index) {
@@ -270,7 +316,7 @@ void DiagramScene::updateSignalLine(int index) {
   SignalItem* item = signalItem(index);
   if (c == nullptr || item == nullptr || static_cast<size_t>(index) >= c->signals.size()) return;
   const model::SignalLink& s = c->signals[static_cast<size_t>(index)];
-  item->setLine(connectionLine(s.from, s.to, s.points));
+  drawLink(item, s.from, s.to, s.points);
 }
 
 void DiagramScene::previewLinkPoints(LinkRef link, const std::vector<model::Point>& bends) {
@@ -280,12 +326,12 @@ void DiagramScene::previewLinkPoints(LinkRef link, const std::vector<model::Poin
   auto i = static_cast<size_t>(link.index);
   if (link.kind == LinkRef::Kind::Bond) {
     if (BondItem* item = bondItem(link.index))
-      item->setLine(connectionLine(c->bonds[i].from, c->bonds[i].to, bends));
+      drawLink(item, c->bonds[i].from, c->bonds[i].to, bends);
   } else if (link.kind == LinkRef::Kind::Connection) {
     if (ConnectionItem* item = connectionItem(link.index))
-      item->setLine(connectionLine(c->connections[i].from, c->connections[i].to, bends));
+      drawLink(item, c->connections[i].from, c->connections[i].to, bends);
   } else if (SignalItem* item = signalItem(link.index)) {
-    item->setLine(connectionLine(c->signals[i].from, c->signals[i].to, bends));
+    drawLink(item, c->signals[i].from, c->signals[i].to, bends);
   }
 }
 

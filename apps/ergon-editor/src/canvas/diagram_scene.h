@@ -93,6 +93,10 @@ class DiagramScene : public QGraphicsScene {
   void setTools(Tool* tool, Tool* pan);
   void setGridVisible(bool visible);
   bool gridVisible() const { return gridVisible_; }
+  /// Straight lines through the bend points (false, the default) or orthogonal routes
+  /// (orthogonal_route.h) for every bond, signal link and connection; redraws them all.
+  void setOrthogonalRouting(bool orthogonal);
+  bool orthogonalRouting() const { return orthogonal_; }
   /// While exporting the grid is not drawn.
   void setExporting(bool exporting) { exporting_ = exporting; }
 
@@ -123,8 +127,17 @@ class DiagramScene : public QGraphicsScene {
   /// Redraws every bond, link and connection attached to element `id`.
   void updateLinesOf(const std::string& id);
   void applyDecorations();
+  /// The line of a link: its two ends and its bend points; `route` receives the orthogonal
+  /// route drawn through them (left empty for straight lines).
   std::vector<QPointF> connectionLine(const model::Endpoint& from, const model::Endpoint& to,
-                                      const std::vector<model::Point>& bends) const;
+                                      const std::vector<model::Point>& bends,
+                                      std::vector<QPointF>* route) const;
+  /// Gives `item` (a bond, signal or connection item) the line and route of a link.
+  template <class Item>
+  void drawLink(Item* item, const model::Endpoint& from, const model::Endpoint& to,
+                const std::vector<model::Point>& bends) const;
+  /// The element boxes routes keep out of (scene).
+  std::vector<QRectF> obstacles() const;
   QString bondVariables(int index) const;
 
   edit::Session& session_;
@@ -144,6 +157,7 @@ class DiagramScene : public QGraphicsScene {
   Tool* pan_ = nullptr;
   Tool* grabbing_ = nullptr;  ///< the tool that got the last press, until release
   bool gridVisible_ = true;
+  bool orthogonal_ = false;
   bool exporting_ = false;
 };
 

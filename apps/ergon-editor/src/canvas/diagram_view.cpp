@@ -5,6 +5,7 @@
 #include <QContextMenuEvent>
 #include <QKeyEvent>
 #include <QMenu>
+#include <QMimeData>
 #include <QShowEvent>
 #include <QWheelEvent>
 #include <algorithm>
@@ -21,6 +22,7 @@
 #include "canvas/draw_signal_tool.h"
 #include "canvas/element_item.h"
 #include "canvas/line_geometry.h"
+#include "canvas/link_points.h"
 #include "canvas/pan_tool.h"
 #include "canvas/place_element_tool.h"
 #include "canvas/select_tool.h"
@@ -248,10 +250,15 @@ void DiagramView::deleteSelection() {
 }
 
 void DiagramView::copySelection() {
+  // The fragment under its own media type and as plain text (readable JSON elsewhere).
   const model::Component* c = impl_->diagram->component();
   edit::Selection s = selection();
   if (c == nullptr || s.empty()) return;
-  QApplication::clipboard()->setText(QString::fromStdString(edit::copyToText(*c, s)));
+  const QByteArray text = QByteArray::fromStdString(edit::copyToText(*c, s));
+  auto* mime = new QMimeData;
+  mime->setData(QString::fromLatin1(edit::kFragmentMimeType), text);
+  mime->setText(QString::fromUtf8(text));
+  QApplication::clipboard()->setMimeData(mime);
 }
 
 void DiagramView::cutSelection() {
@@ -260,11 +267,47 @@ void DiagramView::cutSelection() {
   deleteSelection();
 }
 
+namespace {
+
+// The clipboard's fragment: its own media type, else its text ("" when empty).
+std::string clipboardFragment() {
+  const QMimeData* data = QApplication::clipboard()->mimeData();
+  if (data == nullptr) return {};
+  const QString type = QString::fromLatin1(edit::kFragmentMimeType);
+  if (data->hasFormat(type)) return data->data(type).toStdString();
+  return data->text().toStdString();
+}
+
+}  // namespace
+
 void DiagramView::paste() {
-  // The clipboard's fragment, offset from where it was copied; the pasted elements selected.
-  std::string text = QApplication::clipboard()->text().toStdString();
+  // The clipboard's fragment, offset from where it was copied.
+  const std::string text = clipboardFragment();
   if (text.empty()) return;
-  auto command = edit::paste(impl_->componentPath, text, {kPasteOffset, kPasteOffset});
+  pasteCommand([&] {
+    return edit::paste(impl_->componentPath, text, {kPasteOffset, kPasteOffset});
+  });
+}
+
+void DiagramView::pasteAt(QPointF scenePos) {
+  // The clipboard's fragment centred at `scenePos`, in whole grid steps when snapping.
+  const std::string text = clipboardFragment();
+  if (text.empty()) return;
+  pasteCommand([&] {
+    return edit::pasteAt(impl_->componentPath, text, toPoint(scenePos),
+                         impl_->snap ? kGridStep : 0.0);
+  });
+}
+
+void DiagramView::pasteCommand(const std::function<std::unique_ptr<edit::Command>()>& make) {
+  // Text that is no fragment is named in the messages; the pasted elements are selected.
+  std::unique_ptr<edit::Command> command;
+  try {
+    command = make();
+  } catch (const Error& error) {
+    Q_EMIT message(tr("Paste: %1").arg(QString::fromStdString(error.what())));
+    return;
+  }
   const edit::Command* pasted = command.get();
   if (!impl_->run(std::move(command))) return;
   edit::Selection s;
@@ -277,13 +320,10 @@ void DiagramView::duplicateSelection() {
   const model::Component* c = impl_->diagram->component();
   edit::Selection s = selection();
   if (c == nullptr || s.elements.empty()) return;
-  auto command =
-      edit::paste(impl_->componentPath, edit::copyToText(*c, s), {kPasteOffset, kPasteOffset});
-  const edit::Command* pasted = command.get();
-  if (!impl_->run(std::move(command))) return;
-  edit::Selection copy;
-  copy.elements = edit::pastedElementIds(*pasted);
-  setSelection(copy);
+  const std::string text = edit::copyToText(*c, s);
+  pasteCommand([&] {
+    return edit::paste(impl_->componentPath, text, {kPasteOffset, kPasteOffset});
+  });
 }
 
 void DiagramView::rotateSelection(double degrees) {
@@ -392,6 +432,12 @@ void DiagramView::setGridVisible(bool visible) {
 void DiagramView::setSnapToGrid(bool snap) {
   impl_->snap = snap;
 }
+void DiagramView::setOrthogonalRouting(bool orthogonal) {
+  impl_->diagram->setOrthogonalRouting(orthogonal);
+}
+bool DiagramView::orthogonalRouting() const {
+  return impl_->diagram->orthogonalRouting();
+}
 
 bool DiagramView::exportSvg(const QString& file, QString* error) {
   impl_->causality->flush();
@@ -490,8 +536,10 @@ QMenu* DiagramView::createContextMenu(QPoint viewPos, QWidget* parent) {
   menu->addAction(tr("Rotate"), this, [this] { rotateSelection(90.0); })->setEnabled(selected);
   menu->addAction(tr("Reverse bond"), this, [this] { reverseSelectedBonds(); })
       ->setEnabled(!selection().bonds.empty());
+  menu->addAction(tr("Cut"), this, [this] { cutSelection(); })->setEnabled(selected);
   menu->addAction(tr("Copy"), this, [this] { copySelection(); })->setEnabled(selected);
-  menu->addAction(tr("Paste"), this, [this] { paste(); });
+  menu->addAction(tr("Paste here"), this, [this, scenePos] { pasteAt(scenePos); })
+      ->setEnabled(!clipboardFragment().empty());
   menu->addAction(tr("Delete"), this, [this] { deleteSelection(); })->setEnabled(selected);
   return menu;
 }

@@ -9,7 +9,9 @@
 #include <QGraphicsView>
 #include <QString>
 #include <QStringList>
+#include <functional>
 #include <map>
+#include <memory>
 
 #include "ergon/edit/commands.h"
 #include "ergon/edit/session.h"
@@ -52,9 +54,16 @@ class DiagramView : public QGraphicsView {
 
   // Edit actions on the selection (each one command).
   void deleteSelection();
+  /// Puts the selection on the clipboard as a fragment (edit::copyToText): under
+  /// edit::kFragmentMimeType and as plain text.
   void copySelection();
   void cutSelection();
+  /// Pastes the clipboard's fragment two grid steps right and down of where it was copied
+  /// (Ctrl+V); pasteAt centres it at a scene point (the context menu's "Paste here"). One
+  /// command each, the pasted elements selected; text that is no fragment is refused with a
+  /// message.
   void paste();
+  void pasteAt(QPointF scenePos);
   void duplicateSelection();
   void rotateSelection(double degrees = 90.0);
   void reverseSelectedBonds();
@@ -72,6 +81,10 @@ class DiagramView : public QGraphicsView {
   void showWhole();
   void setGridVisible(bool visible);
   void setSnapToGrid(bool snap);
+  /// Orthogonal routes (true) or straight lines through the bend points (false, the
+  /// default) for the tab's bonds, signal links and connections (DiagramScene).
+  void setOrthogonalRouting(bool orthogonal);
+  bool orthogonalRouting() const;
 
   /// Exports the whole diagram; returns false and sets `error` when the file cannot be written.
   bool exportSvg(const QString& file, QString* error = nullptr);
@@ -112,6 +125,8 @@ class DiagramView : public QGraphicsView {
   void contextMenuEvent(QContextMenuEvent* event) override;
 
  private:
+  void pasteCommand(const std::function<std::unique_ptr<edit::Command>()>& make);
+
   struct Impl;
   Impl* impl_;
 };

@@ -3,6 +3,7 @@
 #include <QFontMetricsF>
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -68,6 +69,39 @@ QPointF ElementItem::attachPoint(const std::string& port, QPointF toward) const 
   double ty = ay > 1e-9 ? body.height() / 2 / ay : std::numeric_limits<double>::infinity();
   double t = std::min({tx, ty, 1.0});
   return mapToScene(d * t);
+}
+
+RouteEnd ElementItem::routeEnd(const std::string& port, QPointF toward) const {
+  // The side in the element's own frame, then its normal turned into the scene.
+  const QRectF body = symbol_.body.adjusted(-1, -1, 1, 1);
+  QPointF local;
+  QPointF normal;
+  const PortSlot* slot = nullptr;
+  for (const auto& p : symbol_.ports)
+    if (!port.empty() && p.name == port) slot = &p;
+  if (slot != nullptr) {
+    // The side the slot is nearest to.
+    local = slot->pos;
+    const double left = std::abs(local.x() - body.left()),
+                 right = std::abs(local.x() - body.right());
+    const double top = std::abs(local.y() - body.top()),
+                 bottom = std::abs(local.y() - body.bottom());
+    const double nearest = std::min({left, right, top, bottom});
+    normal = nearest == left    ? QPointF(-1, 0)
+             : nearest == right ? QPointF(1, 0)
+             : nearest == top   ? QPointF(0, -1)
+                                : QPointF(0, 1);
+  } else {
+    // The middle of the side facing `toward`.
+    normal = nearestAxis(mapFromScene(toward) - body.center());
+    local = body.center() + QPointF(normal.x() * body.width() / 2, normal.y() * body.height() / 2);
+  }
+  const QPointF sceneNormal = nearestAxis(mapToScene(normal) - mapToScene(QPointF(0, 0)));
+  return {mapToScene(local), sceneNormal};
+}
+
+QRectF ElementItem::sceneBody() const {
+  return mapRectToScene(symbol_.body);
 }
 
 bool ElementItem::slotPosition(const std::string& port, QPointF* scenePos) const {

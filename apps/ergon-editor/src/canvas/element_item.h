@@ -9,6 +9,7 @@
 #include <string>
 
 #include "canvas/element_symbol.h"
+#include "canvas/orthogonal_route.h"
 
 namespace ergon::editor {
 
@@ -35,6 +36,12 @@ class ElementItem : public QGraphicsItem {
   /// Scene point where a line toward `toward` (scene) leaves the symbol; a named port with a
   /// fixed slot (two-ports, instances) attaches at its slot.
   QPointF attachPoint(const std::string& port, QPointF toward) const;
+  /// Where an orthogonal route attaches: a slot port at its slot, on the side of the body
+  /// nearest to it; another port at the middle of the body's side that faces `toward`
+  /// (scene). The normal is that side's, in the scene.
+  RouteEnd routeEnd(const std::string& port, QPointF toward) const;
+  /// The body's box in the scene (what routes keep out of).
+  QRectF sceneBody() const;
   /// True when `port` has a fixed slot; `scenePos` receives its place.
   bool slotPosition(const std::string& port, QPointF* scenePos) const;
   /// The slot port nearest to `scenePos` among those with one of the wanted roles; "" when

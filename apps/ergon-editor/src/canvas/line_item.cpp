@@ -11,14 +11,15 @@ LineItem::LineItem(int index, double width, double z) : index_(index), width_(wi
   setZValue(z);
 }
 
-void LineItem::setLine(std::vector<QPointF> points) {
+void LineItem::setLine(std::vector<QPointF> points, std::vector<QPointF> route) {
   // The drawn paths, then a band of the pick width (plus the line's own) around them.
-  if (points == points_) return;
+  if (points == points_ && route == route_) return;
   prepareGeometryChange();
   points_ = std::move(points);
+  route_ = std::move(route);
   line_ = QPainterPath();
   QPainterPath filled;
-  if (points_.size() >= 2) layout(points_, &line_, &filled);
+  if (this->route().size() >= 2) layout(this->route(), &line_, &filled);
   const double band = kPickWidth + width_;
   QPainterPathStroker stroker;
   stroker.setWidth(band);

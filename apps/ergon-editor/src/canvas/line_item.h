@@ -12,9 +12,13 @@ namespace ergon::editor {
 class LineItem : public QGraphicsItem {
  public:
   int index() const { return index_; }
-  /// The drawn line in scene coordinates: one end, the bend points, the other end.
-  void setLine(std::vector<QPointF> points);
+  /// The line in scene coordinates: one end, the bend points, the other end; `route` is the
+  /// polyline drawn from the one end to the other through the bend points (an orthogonal
+  /// route), empty to draw `points` themselves.
+  void setLine(std::vector<QPointF> points, std::vector<QPointF> route = {});
   const std::vector<QPointF>& line() const { return points_; }
+  /// The drawn polyline (line() itself unless a route was given).
+  const std::vector<QPointF>& route() const { return route_.empty() ? points_ : route_; }
 
   QRectF boundingRect() const override { return bounds_; }
   QPainterPath shape() const override { return pick_; }
@@ -34,6 +38,7 @@ class LineItem : public QGraphicsItem {
   int index_;
   double width_;
   std::vector<QPointF> points_;
+  std::vector<QPointF> route_;
   QPainterPath line_;
   QPainterPath pick_;
   QRectF bounds_;

@@ -31,6 +31,15 @@ const std::vector<QPointF>* drawnLine(const QGraphicsItem* item) {
   return nullptr;
 }
 
+const std::vector<QPointF>* drawnRoute(const QGraphicsItem* item) {
+  if (item == nullptr) return nullptr;
+  if (item->type() == BondItem::Type) return &static_cast<const BondItem*>(item)->route();
+  if (item->type() == SignalItem::Type) return &static_cast<const SignalItem*>(item)->route();
+  if (item->type() == ConnectionItem::Type)
+    return &static_cast<const ConnectionItem*>(item)->route();
+  return nullptr;
+}
+
 const std::vector<model::Point>* linkPoints(const model::Component& component, LinkRef link) {
   if (!link.valid()) return nullptr;
   auto i = static_cast<size_t>(link.index);
@@ -89,6 +98,17 @@ int segmentNear(const std::vector<QPointF>& line, QPointF scenePos, QPointF* onS
     }
   }
   return best;
+}
+
+int bendsBefore(const std::vector<QPointF>& line, const std::vector<QPointF>& route, int segment) {
+  // Walk the route's vertices up to the segment's start, passing each bend point as it comes.
+  size_t next = 1;  // the next bend point of `line` to meet
+  for (size_t r = 0; r <= static_cast<size_t>(std::max(segment, 0)) && r < route.size(); ++r) {
+    if (next + 1 >= line.size()) break;
+    const QPointF d = route[r] - line[next];
+    if (std::abs(d.x()) < 1e-6 && std::abs(d.y()) < 1e-6) ++next;
+  }
+  return static_cast<int>(next) - 1;
 }
 
 }  // namespace ergon::editor

@@ -26,6 +26,9 @@ struct LinkRef {
 LinkRef linkOf(const QGraphicsItem* item);
 /// The line `item` draws (nullptr when it is no link item).
 const std::vector<QPointF>* drawnLine(const QGraphicsItem* item);
+/// The polyline `item` draws: its line, or the orthogonal route through it (nullptr when it
+/// is no link item).
+const std::vector<QPointF>* drawnRoute(const QGraphicsItem* item);
 /// The document's bend points of `link` (nullptr when it does not exist).
 const std::vector<model::Point>* linkPoints(const model::Component& component, LinkRef link);
 /// The command giving `link` the bend points `points`.
@@ -38,6 +41,11 @@ int bendHandleAt(const std::vector<QPointF>& line, QPointF scenePos);
 /// The segment of a drawn line nearest to `scenePos` (a bend point inserted there gets this
 /// index); `onSegment` receives the nearest point on it. -1 for a line without segments.
 int segmentNear(const std::vector<QPointF>& line, QPointF scenePos, QPointF* onSegment);
+
+/// How many bend points of `line` (ends and bend points) come before segment `segment` of
+/// `route`, a polyline through them that has each bend point as a vertex: the index a bend
+/// point inserted on that segment gets.
+int bendsBefore(const std::vector<QPointF>& line, const std::vector<QPointF>& route, int segment);
 
 inline model::Point toPoint(QPointF p) {
   return {p.x(), p.y()};

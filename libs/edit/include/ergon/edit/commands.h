@@ -135,13 +135,22 @@ std::unique_ptr<Command> setNameAndDescription(const ComponentPath& path, std::s
 
 // Clipboard -----------------------------------------------------------------------------
 
-/// The selection as text (a .bgm document holding the selected elements and the bonds and
-/// links between them), for the clipboard; works between documents.
+/// The media type of copied fragments on the clipboard (beside the same text as plain text).
+inline constexpr const char* kFragmentMimeType = "application/x-ergon-bgm-fragment";
+/// The selection as text (a .bgm document holding the selected elements, the bonds, signal
+/// links and connections between bundles with both ends among them, and the parameters and
+/// local definitions they use), for the clipboard; works between documents.
 std::string copyToText(const model::Component& component, const Selection& selection);
-/// Pastes clipboard text, moving the pasted elements by `offset`; clashing ids are renamed.
-/// Throws InputError when the text is not a copied fragment.
+/// Pastes clipboard text, moving the pasted elements by `offset`; clashing ids are renamed
+/// (the bonds, links and connections follow). One command. Throws InputError when the text
+/// is not a copied fragment.
 std::unique_ptr<Command> paste(const ComponentPath& path, const std::string& text,
                                model::Point offset);
+/// Pastes clipboard text so that the centre of its elements' positions (the middle of their
+/// box) lands at `centre` [scene units]; with `grid` > 0 the move is a whole number of grid
+/// steps (elements on the grid stay on it), the nearest to that.
+std::unique_ptr<Command> pasteAt(const ComponentPath& path, const std::string& text,
+                                 model::Point centre, double grid = 0.0);
 /// Ids the last apply() of a paste command created (to select them).
 std::vector<std::string> pastedElementIds(const Command& pasteCommand);
 
