@@ -38,3 +38,14 @@ ergon_add_qt_test(editor_window_urdf_import_test SOURCES window_urdf_import_test
 # efforts against the shipped model's through the core.
 ergon_add_qt_test(editor_window_build_robot_test SOURCES window_build_robot_test.cpp
   window_test_support.h DEPS Ergon::editor_window)
+# Copy, cut and paste through the Edit menu, shortcuts and context menu, between documents;
+# View > Orthogonal lines per document.
+ergon_add_qt_test(editor_window_clipboard_test SOURCES window_clipboard_test.cpp
+  window_test_support.h DEPS Ergon::editor_window)
+# The variables dock's watched values (last sample, time cursor, new runs) and the variables
+# of a definition's tab.
+ergon_add_qt_test(editor_window_watch_test SOURCES window_watch_test.cpp window_test_support.h
+  DEPS Ergon::editor_window)
+# The read-only inside of an instance follows the instance's overrides and closes with it.
+ergon_add_qt_test(editor_window_inside_test SOURCES window_inside_test.cpp window_test_support.h
+  DEPS Ergon::editor_window)

@@ -73,4 +73,37 @@ std::shared_ptr<const model::Component> instanceComponent(
   }
 }
 
+std::optional<model::Component> instanceInside(const model::Component& top,
+                                               const edit::ComponentPath& from,
+                                               const std::string& id, const std::string& file,
+                                               std::string* error, std::string* componentFile) {
+  // The instance and its component; then the overrides as the parameters' values.
+  const model::Component* here = componentAtPath(top, from);
+  const model::Element* instance = here ? here->findElement(id) : nullptr;
+  if (instance == nullptr) {
+    if (error) *error = "no element '" + id + "'";
+    return std::nullopt;
+  }
+  auto component = instanceComponent(top, from, *instance, file, error, componentFile);
+  if (!component) return std::nullopt;
+  model::Component inside = *component;
+  for (model::Parameter& p : inside.parameters) {
+    auto set = instance->overrides.find(p.name);
+    if (set != instance->overrides.end()) p.value = set->second;
+  }
+  addReachableDefinitions(inside, top, from);
+  return inside;
+}
+
+void addReachableDefinitions(model::Component& component, const model::Component& top,
+                             const edit::ComponentPath& path) {
+  // From the component at `path` out to the top; emplace keeps a nearer one.
+  for (size_t depth = path.size() + 1; depth-- > 0;) {
+    const edit::ComponentPath prefix(path.begin(), path.begin() + static_cast<long>(depth));
+    if (const model::Component* c = componentAtPath(top, prefix))
+      for (const auto& [name, definition] : c->definitions)
+        component.definitions.emplace(name, definition);
+  }
+}
+
 }  // namespace ergon::editor

@@ -36,4 +36,21 @@ std::shared_ptr<const model::Component> instanceComponent(
 const model::Component* componentAtPath(const model::Component& top,
                                         const edit::ComponentPath& path);
 
+/// The inside of instance `id` of the component at `from` of `top` (loaded from `file`) as
+/// THIS instance has it: its component with the instance's overrides as the parameters'
+/// values, and the definitions its "#Name" references may reach. Nullopt, with the reason
+/// in `error`, when there is no such element or it does not resolve; `componentFile` gets
+/// the file its references resolve from.
+std::optional<model::Component> instanceInside(const model::Component& top,
+                                               const edit::ComponentPath& from,
+                                               const std::string& id, const std::string& file,
+                                               std::string* error = nullptr,
+                                               std::string* componentFile = nullptr);
+
+/// Gives `component` (seen from the component at `path` of `top`) the definitions its
+/// "#Name" references may reach: those of the component at `path` and of each enclosing one
+/// (the nearest first; a name `component` defines itself stays its own).
+void addReachableDefinitions(model::Component& component, const model::Component& top,
+                             const edit::ComponentPath& path);
+
 }  // namespace ergon::editor

@@ -52,6 +52,14 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
   // Workers: builds and runs.
   builder_ = new ModelBuilder(this);
   connect(builder_, &ModelBuilder::built, this, &MainWindow::onBuilt);
+  // The variables of a definition's tab: that definition built on its own.
+  definitionBuilder_ = new ModelBuilder(this);
+  connect(definitionBuilder_, &ModelBuilder::built, this,
+          [this](std::shared_ptr<const dae::BuiltModel> model) {
+            onDefinitionBuilt(std::move(model), {});
+          });
+  connect(definitionBuilder_, &ModelBuilder::failed, this,
+          [this](const QString& error) { onDefinitionBuilt(nullptr, error); });
   connect(builder_, &ModelBuilder::failed, this, [this](const QString& error) {
     messages_->addMessageTo(buildDocument_ ? buildDocument_ : currentDocument(), error,
                             MessagesPanel::Severity::Error);
@@ -82,6 +90,7 @@ MainWindow::~MainWindow() {
   for (auto& document : documents_)
     document->run->wait();
   builder_->wait();
+  definitionBuilder_->wait();
   autosave_->stop();
   while (tabs_->count() > 0) {
     QWidget* w = tabs_->widget(0);
@@ -111,7 +120,7 @@ void MainWindow::connectRun(OpenDocument* d) {
   connect(run, &RunController::modelBuilt, this,
           [this, d](std::shared_ptr<const dae::BuiltModel> model) {
             d->build = std::move(model);
-            if (d == currentDocument()) variables_->showModel(d->build, d->displayName());
+            if (d == currentDocument()) showVariablesOfCurrentTab();
           });
   connect(run, &RunController::message, this, [this, d](const QString& text) {
     messages_->addMessageTo(d, text, MessagesPanel::Severity::Warning);
@@ -193,7 +202,17 @@ void MainWindow::createDocks() {
           [this](const void* key) { markProblems(static_cast<const OpenDocument*>(key)); });
   connect(variables_, &VariablesPanel::plotRequested, this, &MainWindow::plotVariable);
   connect(variables_, &VariablesPanel::outputRequested, this, &MainWindow::makeOutput);
-  connect(variables_, &VariablesPanel::buildRequested, this, [this] { buildModel(); });
+  connect(variables_, &VariablesPanel::buildRequested, this, [this] {
+    // In a definition's tab the definition on its own, else the document.
+    DiagramView* v = currentView();
+    if (v && !v->component().empty())
+      buildDefinitionVariables();
+    else
+      buildModel();
+  });
+  connect(variables_, &VariablesPanel::watchedChanged, this, [this](const QStringList& columns) {
+    if (OpenDocument* d = currentDocument()) d->watched = columns;
+  });
   connect(outputs_, &OutputsPanel::message, this, [this](const QString& text) {
     messages_->addMessage(text, MessagesPanel::Severity::Error);
   });
@@ -259,6 +278,13 @@ void MainWindow::createActions() {
     for (int i = 0; i < tabCount(); ++i)
       view(i)->setSnapToGrid(on);
   });
+  // The current document's routing.
+  orthogonal_ = new QAction(tr("&Orthogonal lines"), this);
+  orthogonal_->setCheckable(true);
+  orthogonal_->setStatusTip(
+      tr("Route bonds, signal links and connections with horizontal and "
+         "vertical segments round the elements"));
+  connect(orthogonal_, &QAction::toggled, this, [this](bool on) { setOrthogonalRouting(on); });
 
   // Runs.
   runAction_ = new QAction(tr("&Run…"), this);
@@ -388,6 +414,7 @@ void MainWindow::createMenus() {
       QKeySequence("Ctrl+0"));
   viewMenu->addAction(grid_);
   viewMenu->addAction(snap_);
+  viewMenu->addAction(orthogonal_);
   viewMenu->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>())
     viewMenu->addAction(d->toggleViewAction());
@@ -463,6 +490,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   for (auto& document : documents_)
     document->run->wait();
   builder_->wait();
+  definitionBuilder_->wait();
   autosave_->stop();
   for (auto& document : documents_) {
     recovery_.remove(document->recoverySlot);

@@ -5,6 +5,7 @@
 // worker threads with progress and Cancel in the status bar.
 
 #include <QMainWindow>
+#include <QPointer>
 #include <memory>
 #include <vector>
 
@@ -99,6 +100,10 @@ class MainWindow : public QMainWindow {
   /// refused. The menu entry asks for the name.
   bool makeComponentFromSelection(const QString& name);
 
+  /// Orthogonal routes (or straight lines) in every tab of the current document (View >
+  /// Orthogonal lines; a setting of the open document, not saved in its file).
+  void setOrthogonalRouting(bool orthogonal);
+
   // Docks ----------------------------------------------------------------------------
 
   MessagesPanel* messages() const { return messages_; }
@@ -179,6 +184,8 @@ class MainWindow : public QMainWindow {
   OpenDocument* currentDocument() const;
   DiagramView* addTab(OpenDocument* document, const edit::ComponentPath& path);
   void removeDocument(OpenDocument* document);
+  /// The read-only insides shown from `document` take its instances' overrides again.
+  void refreshInsidesOf(OpenDocument* document);
   bool saveDocument(OpenDocument* document, const QString& file);
   bool confirmClose(OpenDocument* document);
   void onDocumentChanged(OpenDocument* document, const edit::Change& change);
@@ -203,6 +210,18 @@ class MainWindow : public QMainWindow {
   /// Marks on `document`'s tabs (or on `only`, a tab being made) the elements its errors and
   /// warnings name.
   void markProblems(const OpenDocument* document, DiagramView* only = nullptr);
+
+  // The variables dock (main_window_variables.cpp).
+  /// The dock for the current tab: in a document's top tab (or an instance's inside) its last
+  /// build; in a definition's tab the definition built on its own (buildDefinitionVariables),
+  /// or why it does not build alone; the watched values of the document's last run.
+  void showVariablesOfCurrentTab();
+  /// Builds the current tab's definition on its own (as a model of its own, with the
+  /// definitions it can reach) for the variables dock.
+  void buildDefinitionVariables();
+  void onDefinitionBuilt(std::shared_ptr<const dae::BuiltModel> model, const QString& error);
+  /// The watched values from `document`'s last run.
+  void showWatchedRun(OpenDocument* document);
   void exportDiagram(bool svg);
 
   WindowOptions options_;
@@ -223,7 +242,10 @@ class MainWindow : public QMainWindow {
 
   QTimer* autosave_ = nullptr;
   ModelBuilder* builder_ = nullptr;
-  OpenDocument* replayDocument_ = nullptr;  ///< the document whose run lastRun_ is
+  ModelBuilder* definitionBuilder_ = nullptr;  ///< a definition's own build (variables dock)
+  QPointer<DiagramView> definitionView_;       ///< the tab that build is for
+  bool definitionAgain_ = false;               ///< another tab asked while it was going
+  OpenDocument* replayDocument_ = nullptr;     ///< the document whose run lastRun_ is
   OpenDocument* buildDocument_ = nullptr;
   bool equationsAfterBuild_ = false;
   std::shared_ptr<const dae::BuiltModel> lastBuild_;
@@ -234,6 +256,7 @@ class MainWindow : public QMainWindow {
   QAction* redo_ = nullptr;
   QAction* grid_ = nullptr;
   QAction* snap_ = nullptr;
+  QAction* orthogonal_ = nullptr;  ///< the current document's routing (its tabs follow it)
   QActionGroup* tools_ = nullptr;
   QAction* selectTool_ = nullptr;
   QAction* bondTool_ = nullptr;

@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QMenu>
 #include <QMessageBox>
+#include <QSignalBlocker>
 #include <QStackedWidget>
 #include <QTabWidget>
 #include <QTimer>
@@ -117,6 +118,7 @@ DiagramView* MainWindow::addTab(OpenDocument* document, const edit::ComponentPat
   auto* v = new DiagramView(*document->session, path, tabs_);
   v->setGridVisible(grid_->isChecked());
   v->setSnapToGrid(snap_->isChecked());
+  v->setOrthogonalRouting(document->orthogonal);
   auto* drops = new ElementDropFilter(v);
   connect(drops, &ElementDropFilter::message, this, [this](const QString& text) {
     messages_->addMessage(text, MessagesPanel::Severity::Error);
@@ -171,47 +173,58 @@ bool MainWindow::openComponent(DiagramView* from, const QString& elementId, cons
 }
 
 DiagramView* MainWindow::showInstance(DiagramView* from, const QString& elementId) {
+  // Its inside as this instance has it (the overrides are the parameters' values).
   if (!from) return nullptr;
   const edit::Session& session = from->session();
-  const model::Component* here = componentAtPath(session.document(), from->component());
-  const model::Element* instance = here ? here->findElement(elementId.toStdString()) : nullptr;
-  std::string error = "no element '" + elementId.toStdString() + "'";
+  std::string error;
   std::string file;  // where its references resolve from (never saved to: read-only)
-  auto component = instance ? instanceComponent(session.document(), from->component(), *instance,
-                                                session.file(), &error, &file)
-                            : nullptr;
-  if (!component) {
+  std::optional<model::Component> inside =
+      instanceInside(session.document(), from->component(), elementId.toStdString(), session.file(),
+                     &error, &file);
+  if (!inside) {
     messages_->addMessage(tr("%1: %2").arg(elementId, QString::fromStdString(error)),
                           MessagesPanel::Severity::Error);
     return nullptr;
   }
 
-  // Its inside as this instance has it: the overrides are the parameters' values; the
-  // definitions it may refer to by "#Name" come along.
-  model::Component inside = *component;
-  for (model::Parameter& p : inside.parameters) {
-    auto set = instance->overrides.find(p.name);
-    if (set != instance->overrides.end()) p.value = set->second;
-  }
-  edit::ComponentPath path = from->component();
-  for (size_t depth = path.size() + 1; depth-- > 0;) {
-    const edit::ComponentPath prefix(path.begin(), path.begin() + static_cast<long>(depth));
-    if (const model::Component* c = componentAtPath(session.document(), prefix))
-      for (const auto& [name, definition] : c->definitions)
-        inside.definitions.emplace(name, definition);
-  }
-
-  // A tab of its own, over a session that refuses edits.
-  const OpenDocument* owner = documentOf(&session);
+  // A tab of its own, over a session that refuses edits; it follows the instance (below).
+  OpenDocument* owner = documentOf(&session);
   const QString title = tr("%1 \u203a %2").arg(owner ? owner->displayName() : QString(), elementId);
-  auto view = std::make_unique<edit::Session>(std::move(inside), file);
+  auto view = std::make_unique<edit::Session>(std::move(*inside), file);
   view->setReadOnly(tr("%1 is the inside of instance %2, shown read-only: use Edit definition "
                        "(context menu) to change the component it refers to")
                         .arg(title, elementId)
                         .toStdString());
   OpenDocument* d = addDocument(std::move(view), title);
+  if (d) {
+    d->insideOf = owner;
+    d->insidePath = from->component();
+    d->insideInstance = elementId.toStdString();
+  }
   messages_->addMessage(tr("Showing the inside of %1 (read-only)").arg(title));
   return d ? currentView() : nullptr;
+}
+
+void MainWindow::refreshInsidesOf(OpenDocument* document) {
+  // Each read-only inside shown from `document` takes the instance as it is now; one whose
+  // instance is gone (or no longer resolves) closes, with a message.
+  std::vector<OpenDocument*> insides;
+  for (const auto& d : documents_)
+    if (d->insideOf == document) insides.push_back(d.get());
+  for (OpenDocument* d : insides) {
+    std::string error;
+    std::optional<model::Component> inside =
+        instanceInside(document->session->document(), d->insidePath, d->insideInstance,
+                       document->session->file(), &error);
+    if (!inside) {
+      messages_->addMessageTo(
+          document, tr("Closed %1: %2").arg(d->displayName(), QString::fromStdString(error)));
+      removeDocument(d);
+      continue;
+    }
+    if (model::serializeComponent(*inside) != model::serializeComponent(d->session->document()))
+      d->session->replaceDocument(std::move(*inside));
+  }
 }
 
 void MainWindow::newDocument() {
@@ -301,7 +314,8 @@ bool MainWindow::saveDocument(OpenDocument* document, const QString& file) {
 
 bool MainWindow::confirmClose(OpenDocument* document) {
   // Ask about unsaved changes: save, discard or keep the document open.
-  if (!document->session->modified()) return true;
+  // A read-only inside has nothing to save (its changes are the instance's, shown again).
+  if (!document->session->modified() || document->session->readOnly()) return true;
   SaveChoice choice = SaveChoice::Cancel;
   if (options_.askSave) {
     choice = options_.askSave(document->displayName());
@@ -346,6 +360,13 @@ bool MainWindow::closeTab(int index) {
 }
 
 void MainWindow::removeDocument(OpenDocument* document) {
+  // The read-only insides shown from it go first.
+  for (;;) {
+    auto inside = std::find_if(documents_.begin(), documents_.end(),
+                               [&](const auto& d) { return d->insideOf == document; });
+    if (inside == documents_.end()) break;
+    removeDocument(inside->get());
+  }
   // Its views first (they refer to the session), then its plots and the session.
   // Its runs are cancelled and their worker joined; what they computed goes with the
   // plots and the controller.
@@ -385,6 +406,14 @@ void MainWindow::removeDocument(OpenDocument* document) {
 
 void MainWindow::onDocumentChanged(OpenDocument* document, const edit::Change& change) {
   ++document->changes;
+  // The read-only insides shown from it follow their instances, once the command returned.
+  if (std::any_of(documents_.begin(), documents_.end(),
+                  [&](const auto& d) { return d->insideOf == document; }))
+    QTimer::singleShot(0, this, [this, document] {
+      // Only while the document is still open (the pointer is compared, not followed).
+      for (const auto& d : documents_)
+        if (d.get() == document) return refreshInsidesOf(document);
+    });
   updateTitles();
 
   // Tabs of definitions that are gone (an undone "make component") close, once the
@@ -421,11 +450,24 @@ void MainWindow::onDocumentChanged(OpenDocument* document, const edit::Change& c
   }
 }
 
+void MainWindow::setOrthogonalRouting(bool orthogonal) {
+  OpenDocument* d = currentDocument();
+  if (d == nullptr) return;
+  d->orthogonal = orthogonal;
+  for (int i = 0; i < tabCount(); ++i)
+    if (&view(i)->session() == d->session.get()) view(i)->setOrthogonalRouting(orthogonal);
+  if (orthogonal_ && orthogonal_->isChecked() != orthogonal) orthogonal_->setChecked(orthogonal);
+}
+
 void MainWindow::onCurrentTabChanged() {
   // Title, history actions, docks and plots follow the current tab.
   updateTitles();
   updateEditActions();
   OpenDocument* d = currentDocument();
+  if (orthogonal_) {
+    const QSignalBlocker block(orthogonal_);
+    orthogonal_->setChecked(d != nullptr && d->orthogonal);
+  }
   DiagramView* v = currentView();
   modelTree_->showDocument(d ? d->session.get() : nullptr, d ? d->displayName() : QString());
   if (v) {
@@ -439,7 +481,7 @@ void MainWindow::onCurrentTabChanged() {
   updateRunActions();
   // Its messages, the variables of its last build, and its outputs.
   messages_->showDocument(d);
-  variables_->showModel(d ? d->build : nullptr, d ? d->displayName() : QString());
+  showVariablesOfCurrentTab();
   outputs_->showDocument(d ? d->session.get() : nullptr);
 }
 
@@ -512,7 +554,7 @@ QString MainWindow::currentRecoveryFile() const {
 void MainWindow::autosaveNow() {
   // Modified documents changed since their last autosave; saved ones need none.
   for (auto& d : documents_) {
-    if (!d->session->modified()) {
+    if (!d->session->modified() || d->session->readOnly()) {
       recovery_.remove(d->recoverySlot);
       d->recoverySlot.clear();
       continue;

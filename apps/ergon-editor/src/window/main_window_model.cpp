@@ -158,8 +158,7 @@ void MainWindow::onBuilt(std::shared_ptr<const dae::BuiltModel> model) {
   lastBuild_ = model;
   if (buildDocument_) {
     buildDocument_->build = model;
-    if (buildDocument_ == currentDocument())
-      variables_->showModel(model, buildDocument_->displayName());
+    if (buildDocument_ == currentDocument()) showVariablesOfCurrentTab();
   }
   const QString title =
       buildDocument_ ? buildDocument_->displayName() : QString::fromStdString(model->name);
@@ -193,6 +192,14 @@ bool MainWindow::startRun(const RunParameters& parameters) {
   std::vector<model::PlotSpec> shown;
   for (PlotWidget* p : d->plots->plots())
     shown.push_back(p->spec());
+  // The watched columns count as one more plot's.
+  model::PlotSpec watchedColumns;
+  for (const QString& column : d->watched) {
+    model::PlotSeries series;
+    series.y = column.toStdString();
+    watchedColumns.series.push_back(std::move(series));
+  }
+  shown.push_back(std::move(watchedColumns));
   const std::vector<std::string> needed = variableColumns(d->session->document(), shown);
   if (!needed.empty() && !run.variables) {
     run.variables = true;
@@ -297,6 +304,7 @@ void MainWindow::onRunFinished(OpenDocument* d, std::shared_ptr<const sim::Simul
   if (!d->plots->finishRun(runName))
     d->plots->addRun({runName, std::shared_ptr<const sim::ResultTable>(result, &result->table)});
   status_->setText(ok ? tr("%1 finished").arg(runName) : tr("%1 ended early").arg(runName));
+  if (d == currentDocument()) showWatchedRun(d);
   replayDocument_ = d;
   replayAction_->setEnabled(
       !table.rows.empty() &&

@@ -3,6 +3,7 @@
 // definitions), autosave state and results.
 
 #include <QString>
+#include <QStringList>
 #include <map>
 #include <memory>
 #include <string>
@@ -25,9 +26,17 @@ struct OpenDocument {
   QString recoverySlot;          ///< its autosave file ("" until first autosaved)
   long changes = 0;              ///< changes announced so far
   long autosavedChanges = 0;     ///< `changes` at the last autosave
+  bool orthogonal = false;       ///< its tabs draw orthogonal routes (View > Orthogonal lines)
   PlotArea* plots = nullptr;     ///< its results (owned by the plot dock's stack)
   RunController* run = nullptr;  ///< its runs (owned by the window; deleted with the document)
   std::string plotsKey;          ///< the document plots shown, to see when they change
+  /// A read-only inside of an instance (MainWindow::showInstance): the document, component
+  /// and instance it shows; it follows that instance's overrides and closes with it.
+  OpenDocument* insideOf = nullptr;
+  edit::ComponentPath insidePath;
+  std::string insideInstance;
+  /// The watched result columns of the variables dock.
+  QStringList watched;
   /// Its last build (by Build or a run), whose variables the variables dock lists.
   std::shared_ptr<const dae::BuiltModel> build;
   /// What its last run started from, to name the next one by what changed: each parameter's

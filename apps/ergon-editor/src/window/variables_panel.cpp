@@ -9,8 +9,12 @@
 #include <QTreeWidget>
 #include <QTreeWidgetItemIterator>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <map>
+
+#include "ergon/expr/table.h"
 
 namespace ergon::editor {
 
@@ -75,14 +79,31 @@ VariablesPanel::VariablesPanel(QWidget* parent) : QWidget(parent) {
   auto* refresh = new QPushButton(tr("Refresh"), this);
   refresh->setObjectName("refreshVariablesButton");
   refresh->setToolTip(tr("Build the document again to list its variables"));
+  watch_ = new QPushButton(tr("Watch"), this);
+  watch_->setObjectName("watchVariableButton");
+  watch_->setToolTip(
+      tr("Show the selected variable's value in the last run at the top of the "
+         "list (again: stop watching it)"));
   row->addWidget(plot_);
   row->addWidget(output_);
+  row->addWidget(watch_);
   row->addWidget(refresh);
   layout->addLayout(row);
+  // The time cursor of the watched values: empty for the last sample.
+  auto* cursorRow = new QHBoxLayout;
+  cursorRow->addWidget(new QLabel(tr("Watched at t [s]:"), this));
+  cursorField_ = new QLineEdit(this);
+  cursorField_->setObjectName("watchTimeField");
+  cursorField_->setPlaceholderText(tr("last sample"));
+  cursorField_->setToolTip(
+      tr("The time the watched values are read at (interpolated between "
+         "samples); empty: the last sample of the last run"));
+  cursorRow->addWidget(cursorField_, 1);
+  layout->addLayout(cursorRow);
   tree_ = new QTreeWidget(this);
   tree_->setObjectName("variablesTree");
-  tree_->setColumnCount(3);
-  tree_->setHeaderLabels({tr("Variable"), tr("Kind"), tr("Unit")});
+  tree_->setColumnCount(4);
+  tree_->setHeaderLabels({tr("Variable"), tr("Kind"), tr("Unit"), tr("Value")});
   tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
   tree_->setContextMenuPolicy(Qt::CustomContextMenu);
   layout->addWidget(tree_, 1);
@@ -95,6 +116,17 @@ VariablesPanel::VariablesPanel(QWidget* parent) : QWidget(parent) {
   connect(plot_, &QPushButton::clicked, this, &VariablesPanel::plotSelected);
   connect(output_, &QPushButton::clicked, this, &VariablesPanel::makeOutputOfSelected);
   connect(refresh, &QPushButton::clicked, this, &VariablesPanel::buildRequested);
+  connect(watch_, &QPushButton::clicked, this, &VariablesPanel::toggleWatchSelected);
+  connect(cursorField_, &QLineEdit::editingFinished, this, [this] {
+    // A number sets the cursor, empty text clears it; other text is refused (red field).
+    const QString text = cursorField_->text().trimmed();
+    bool ok = true;
+    const double t = text.toDouble(&ok);
+    const bool valid = text.isEmpty() || (ok && std::isfinite(t));
+    cursorField_->setStyleSheet(valid ? QString() : QStringLiteral("background: #fdd"));
+    cursorField_->setToolTip(valid ? QString() : tr("at t: \"%1\" is not a number").arg(text));
+    if (valid) setCursorTime(text.isEmpty() ? std::nullopt : std::optional<double>(t));
+  });
   connect(tree_, &QTreeWidget::itemDoubleClicked, this, [this](QTreeWidgetItem* item) {
     const QString column = item->data(0, kColumnRole).toString();
     if (!column.isEmpty()) Q_EMIT plotRequested(column);
@@ -103,6 +135,8 @@ VariablesPanel::VariablesPanel(QWidget* parent) : QWidget(parent) {
     QTreeWidgetItem* item = tree_->currentItem();
     plot_->setEnabled(!selectedColumn().isEmpty());
     output_->setEnabled(item && !item->data(0, kVariableRole).toString().isEmpty());
+    watch_->setEnabled(!selectedColumn().isEmpty());
+    watch_->setText(watched_.contains(selectedColumn()) ? tr("Unwatch") : tr("Watch"));
   });
   connect(tree_, &QTreeWidget::customContextMenuRequested, this, [this](const QPoint& at) {
     QTreeWidgetItem* item = tree_->itemAt(at);
@@ -113,6 +147,9 @@ VariablesPanel::VariablesPanel(QWidget* parent) : QWidget(parent) {
     if (!item->data(0, kVariableRole).toString().isEmpty())
       menu.addAction(tr("Make output of %1").arg(item->data(0, kVariableRole).toString()), this,
                      &VariablesPanel::makeOutputOfSelected);
+    menu.addAction((watched_.contains(selectedColumn()) ? tr("Stop watching %1") : tr("Watch %1"))
+                       .arg(selectedColumn()),
+                   this, &VariablesPanel::toggleWatchSelected);
     menu.exec(tree_->viewport()->mapToGlobal(at));
   });
   showModel(nullptr, {});
@@ -134,12 +171,23 @@ void VariablesPanel::showModel(std::shared_ptr<const dae::BuiltModel> model, con
                         .arg(model_->outputNames.size()));
 }
 
+void VariablesPanel::showMessage(const QString& message) {
+  model_.reset();
+  fill();
+  summary_->setText(message);
+}
+
 void VariablesPanel::fill() {
-  // The declared outputs, then the variables by element.
+  // The watched entries, the declared outputs, then the variables by element.
   tree_->clear();
   plot_->setEnabled(false);
   output_->setEnabled(false);
-  if (!model_) return;
+  watch_->setEnabled(false);
+  watchedGroup_ = new QTreeWidgetItem(tree_, {tr("Watched")});
+  if (!model_) {
+    fillWatched();
+    return;
+  }
   std::map<std::string, const model::Output*> outputOfVariable;  // unit of "spring.q"
   auto* outputs = new QTreeWidgetItem(tree_, {tr("Outputs")});
   for (const auto& name : model_->outputNames) {
@@ -185,6 +233,7 @@ void VariablesPanel::fill() {
   }
   outputs->setExpanded(true);
   variables->setExpanded(true);
+  fillWatched();
   applyFilter();
 }
 
@@ -211,9 +260,99 @@ void VariablesPanel::applyFilter() {
 }
 
 QTreeWidgetItem* VariablesPanel::findVariable(const QString& name) const {
+  // Outside the watched group (whose entries repeat names of the tree).
   for (QTreeWidgetItemIterator it(tree_); *it; ++it)
-    if ((*it)->data(0, kColumnRole).toString() == name) return *it;
+    if ((*it)->parent() != watchedGroup_ && (*it)->data(0, kColumnRole).toString() == name)
+      return *it;
   return nullptr;
+}
+
+// Watching ------------------------------------------------------------------------------
+
+void VariablesPanel::setWatched(const QStringList& columns) {
+  watched_ = columns;
+  fillWatched();
+}
+
+bool VariablesPanel::toggleWatchSelected() {
+  const QString column = selectedColumn();
+  if (column.isEmpty()) return false;
+  if (watched_.contains(column))
+    watched_.removeAll(column);
+  else
+    watched_ << column;
+  fillWatched();
+  watch_->setText(watched_.contains(column) ? tr("Unwatch") : tr("Watch"));
+  Q_EMIT watchedChanged(watched_);
+  return true;
+}
+
+void VariablesPanel::showRun(const QString& runName,
+                             std::shared_ptr<const sim::ResultTable> table) {
+  runName_ = runName;
+  table_ = std::move(table);
+  fillWatched();
+}
+
+void VariablesPanel::setCursorTime(std::optional<double> t) {
+  cursor_ = t;
+  const QString text = t ? QString::number(*t, 'g', 10) : QString();
+  if (cursorField_->text().trimmed() != text) cursorField_->setText(text);
+  fillWatched();
+}
+
+QString VariablesPanel::watchedValue(const QString& column) const {
+  for (int i = 0; watchedGroup_ && i < watchedGroup_->childCount(); ++i)
+    if (watchedGroup_->child(i)->data(0, kColumnRole).toString() == column)
+      return watchedGroup_->child(i)->text(3);
+  return {};
+}
+
+QString VariablesPanel::valueText(const QString& column) const {
+  // The column's samples (each time once: the last sample at an event's time), read at the
+  // cursor or at the end.
+  if (!table_) return tr("no run yet");
+  const auto& columns = table_->columns;
+  const auto found = std::find(columns.begin(), columns.end(), column.toStdString());
+  if (found == columns.end()) return tr("not recorded in %1").arg(runName_);
+  const auto index = static_cast<size_t>(found - columns.begin());
+  expr::Table samples;
+  for (const auto& row : table_->rows) {
+    if (row.size() <= index || !std::isfinite(row[index])) continue;
+    if (!samples.x.empty() && row[0] <= samples.x.back()) {
+      if (row[0] == samples.x.back()) samples.y.back() = row[index];
+      continue;
+    }
+    samples.x.push_back(row[0]);
+    samples.y.push_back(row[index]);
+  }
+  if (samples.x.empty()) return tr("no samples in %1").arg(runName_);
+  const double value = cursor_ ? samples.value(*cursor_) : samples.y.back();
+  return QString::number(value, 'g', 6);
+}
+
+void VariablesPanel::fillWatched() {
+  // One entry per watched column, its value in column 3 and where it was read in the tooltip.
+  if (watchedGroup_ == nullptr) return;
+  for (QTreeWidgetItem* child : watchedGroup_->takeChildren())
+    delete child;
+  const QString where =
+      table_ ? (cursor_ ? tr("%1 at t = %2 s").arg(runName_).arg(*cursor_, 0, 'g', 10)
+                        : tr("%1, last sample").arg(runName_))
+             : tr("no run yet");
+  for (const QString& column : watched_) {
+    auto* item =
+        new QTreeWidgetItem(watchedGroup_, {column, tr("watched"), QString(), valueText(column)});
+    item->setData(0, kColumnRole, column);
+    if (QTreeWidgetItem* entry = findVariable(column)) {
+      item->setText(1, entry->text(1));
+      item->setText(2, entry->text(2));
+      item->setData(0, kVariableRole, entry->data(0, kVariableRole));
+    }
+    item->setToolTip(3, where);
+  }
+  watchedGroup_->setHidden(watched_.isEmpty());
+  watchedGroup_->setExpanded(true);
 }
 
 bool VariablesPanel::selectVariable(const QString& name) {
@@ -231,9 +370,13 @@ QStringList VariablesPanel::visibleVariables() const {
     for (QTreeWidgetItem* i = *it; i && shown; i = i->parent())
       shown = !i->isHidden();
     const QString column = (*it)->data(0, kColumnRole).toString();
-    if (shown && !column.isEmpty()) names << column;
+    if (shown && !column.isEmpty() && (*it)->parent() != watchedGroup_) names << column;
   }
   return names;
+}
+
+QString VariablesPanel::summary() const {
+  return summary_->text();
 }
 
 QString VariablesPanel::selectedColumn() const {

@@ -3,12 +3,16 @@
 // element ("cell1" > "spring" > "q"), with its kind (effort, flow, state, signal) and its
 // unit where a declared output gives one, the declared outputs first; a search field filters
 // by name. Any entry can be plotted or made a model output (buttons, double-click, context
-// menu); the window does the work.
+// menu); the window does the work. Watched entries head the tree with their value in the
+// document's last run, at the dock's time cursor ("at t", empty: the last sample).
 
+#include <QStringList>
 #include <QWidget>
 #include <memory>
+#include <optional>
 
 #include "ergon/dae/model_build.h"
+#include "ergon/sim/simulation.h"
 
 class QLabel;
 class QLineEdit;
@@ -26,6 +30,25 @@ class VariablesPanel : public QWidget {
   /// Shows the variables of `model` (null: none yet, with a hint to build). `title` names
   /// the document.
   void showModel(std::shared_ptr<const dae::BuiltModel> model, const QString& title);
+  /// Shows `message` instead of a build's variables (a definition that does not build on its
+  /// own says why).
+  void showMessage(const QString& message);
+
+  // Watching -------------------------------------------------------------------------
+
+  /// The watched result columns (output names or hierarchical variable names), in order.
+  void setWatched(const QStringList& columns);
+  const QStringList& watched() const { return watched_; }
+  /// Watches the selected entry, or stops watching it when it is watched; false when none.
+  bool toggleWatchSelected();
+  /// The run watched entries show their values from (null table: none yet).
+  void showRun(const QString& runName, std::shared_ptr<const sim::ResultTable> table);
+  /// The time [s] watched values are read at, interpolated linearly between samples (at an
+  /// event's time the sample after it); nullopt: the last sample. The "at t" field shows it.
+  void setCursorTime(std::optional<double> t);
+  std::optional<double> cursorTime() const { return cursor_; }
+  /// The value text of watched column `column` ("" when it is not watched).
+  QString watchedValue(const QString& column) const;
   /// Filters by `text` (case-insensitive substring of the hierarchical name); the search
   /// field shows it.
   void setFilter(const QString& text);
@@ -42,6 +65,8 @@ class VariablesPanel : public QWidget {
   bool plotSelected();
   bool makeOutputOfSelected();
   QTreeWidget* tree() const { return tree_; }
+  /// The line under the tree: what is listed ("<title>: N variables, M outputs") or why not.
+  QString summary() const;
 
  Q_SIGNALS:
   /// Plot column `column` (an output name or a variable's hierarchical name) against t.
@@ -50,10 +75,15 @@ class VariablesPanel : public QWidget {
   void outputRequested(const QString& variable);
   /// The user asked for a fresh build (the Refresh button).
   void buildRequested();
+  /// The watched columns changed (Watch button or context menu).
+  void watchedChanged(const QStringList& columns);
 
  private:
   void fill();
   void applyFilter();
+  /// The "Watched" group: one entry per watched column with its value.
+  void fillWatched();
+  QString valueText(const QString& column) const;
 
   std::shared_ptr<const dae::BuiltModel> model_;
   QLineEdit* search_ = nullptr;
@@ -61,6 +91,13 @@ class VariablesPanel : public QWidget {
   QLabel* summary_ = nullptr;
   QPushButton* plot_ = nullptr;
   QPushButton* output_ = nullptr;
+  QPushButton* watch_ = nullptr;
+  QLineEdit* cursorField_ = nullptr;
+  QTreeWidgetItem* watchedGroup_ = nullptr;
+  QStringList watched_;
+  QString runName_;
+  std::shared_ptr<const sim::ResultTable> table_;
+  std::optional<double> cursor_;
 };
 
 }  // namespace ergon::editor
