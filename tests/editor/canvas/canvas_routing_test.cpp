@@ -16,6 +16,7 @@
 #include "canvas/link_points.h"
 #include "canvas/signal_item.h"
 #include "canvas_mouse.h"
+#include "ergon/model/bgm_file.h"
 
 using namespace ergon;
 using namespace ergon::editor;
@@ -184,6 +185,7 @@ class CanvasRoutingTest : public QObject {
   void routesStayOrthogonalWhenElementsMove();
   void routesGoRoundBoxes();
   void bendPointsSurviveMovesAndEdits();
+  void theRobotRoutesWhole();
 };
 
 void CanvasRoutingTest::straightByDefaultOrthogonalOnRequest() {
@@ -322,6 +324,20 @@ void CanvasRoutingTest::bendPointsSurviveMovesAndEdits() {
   QVERIFY(session.document().bonds[0].points == (std::vector<model::Point>{{100, 80}}));
   QVERIFY(session.document().findElement("j")->position == (model::Point{200, 0}));
   problems = routingProblems(scene, session.document());
+  QVERIFY2(problems.isEmpty(), qPrintable(problems));
+}
+
+void CanvasRoutingTest::theRobotRoutesWhole() {
+  // The shipped robot (instances of the mechanics3d library, frame connections, signal links
+  // to its ipc block): every line routed, ends on their ports.
+  const std::string file = ERGON_MODELS_DIR "/robot-rrp/robot.bgm";
+  edit::Session session(model::loadComponentFile(file), file);
+  DiagramView view(session, {});
+  prepare(view);
+  view.setOrthogonalRouting(true);
+  const model::Component& robot = session.document();
+  QVERIFY(!robot.connections.empty());
+  const QString problems = routingProblems(view.diagramScene(), robot);
   QVERIFY2(problems.isEmpty(), qPrintable(problems));
 }
 
