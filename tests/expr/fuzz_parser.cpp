@@ -79,36 +79,30 @@ ExprPtr firstEntry(const ExprMatrix& m) {
   return m.data.at(0);
 }
 
-ExprPtr toConstants(const ExprPtr& e) {
-  return firstEntry(expandMatrix(e, [](const Node& s) {
+ExprMatrix constantsOf(const ExprPtr& e) {
+  return expandMatrix(e, [](const Node& s) {
     if (isTimeSpelling(s)) return ExprMatrix::scalar(timeNode());
     return shaped(s, [](int k) { return constant(1.0 + 0.25 * k); });
-  }));
+  });
 }
-ExprPtr toVariables(const ExprPtr& e) {
-  return firstEntry(expandMatrix(e, [](const Node& s) {
+ExprMatrix variablesOf(const ExprPtr& e) {
+  return expandMatrix(e, [](const Node& s) {
     if (isTimeSpelling(s)) return ExprMatrix::scalar(timeNode());
     const int base = static_cast<int>(s.name.size() + static_cast<size_t>(s.symbolIndex));
     return shaped(s, [base](int k) { return variable((base + k) % 3); });
-  }));
+  });
+}
+ExprPtr toConstants(const ExprPtr& e) {
+  return firstEntry(constantsOf(e));
 }
 
-void exercise(const std::string& text) {
-  const ExprPtr parsed = parse(text);
+// The entries of a vector or matrix value (a literal, a product) that are checked: the first
+// few, so that a large literal costs no more than a few scalars.
+constexpr size_t kCheckedEntries = 4;
 
-  // Printing and parsing again gives the same tree.
-  const std::string printed = toString(parsed);
-  ExprPtr reparsed;
-  try {
-    reparsed = parse(printed);
-  } catch (const ParseError& error) {
-    fail(std::string("printed text does not parse: ") + error.what() + "\nprinted: " + printed,
-         text);
-  }
-  if (!sameTree(parsed, reparsed)) fail("round trip changed the tree: " + printed, text);
-
+// One entry: `folded` with constants for the names, `e` with unknowns.
+void exerciseEntry(const ExprPtr& folded, const ExprPtr& e, const std::string& text) {
   // Constant version: evaluation, tape and folded round trip agree.
-  const ExprPtr folded = toConstants(parsed);
   const EvalContext none;
   const double direct = evaluate(folded, none);
   const Tape constantTape({folded});
@@ -120,7 +114,6 @@ void exercise(const std::string& text) {
   if (!sameValue(direct, reread)) fail("folded round trip changed the value", text);
 
   // Variable version: value, derivatives and a tape of both.
-  const ExprPtr e = toVariables(parsed);
   const double y[3] = {0.7, -1.3, 2.1};
   EvalContext context;
   context.y = y;
@@ -142,6 +135,28 @@ void exercise(const std::string& text) {
     fail("tape differs from evaluate", text);
   (void)toString(d1);
   (void)nodeCount(d0);
+}
+
+void exercise(const std::string& text) {
+  const ExprPtr parsed = parse(text);
+
+  // Printing and parsing again gives the same tree.
+  const std::string printed = toString(parsed);
+  ExprPtr reparsed;
+  try {
+    reparsed = parse(printed);
+  } catch (const ParseError& error) {
+    fail(std::string("printed text does not parse: ") + error.what() + "\nprinted: " + printed,
+         text);
+  }
+  if (!sameTree(parsed, reparsed)) fail("round trip changed the tree: " + printed, text);
+
+  // Every checked entry of the value, with constants and with unknowns for its names.
+  const ExprMatrix constants = constantsOf(parsed);
+  const ExprMatrix variables = variablesOf(parsed);
+  if (!constants.sameShape(variables)) fail("the two expansions differ in shape", text);
+  for (size_t k = 0; k < constants.data.size() && k < kCheckedEntries; ++k)
+    exerciseEntry(constants.data[k], variables.data[k], text);
 }
 
 }  // namespace

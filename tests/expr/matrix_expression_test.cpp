@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <string>
 
 #include "ergon/expr/builders.h"
@@ -157,6 +158,79 @@ TEST(MatrixExpression, ParsedCallsPrintAsWritten) {
   EXPECT_EQ(toString(parse("R[1, 2] + R[3]")), "R[1, 2] + R[3]");
   EXPECT_THROW(parse("cross(a)"), ParseError);
   EXPECT_THROW(parse("R[1, 0]"), ParseError);
+}
+
+// Literals against the same matrices written out by hand in Eigen.
+TEST(MatrixExpression, LiteralsMatchHandWrittenMatrices) {
+  const Eigen::Matrix3d r = R();
+  const Eigen::Vector3d a = vec(kA);
+  const double k = kValues[kK];
+
+  Eigen::Vector3d column(k, 2.0, -a.y());
+  EXPECT_TRUE(valueOf(expand("[k, 2, -a[2]]")).isApprox(column, 0.0));
+  ASSERT_EQ(expand("[k, 2, -a[2]]").cols, 1);
+
+  Eigen::Matrix<double, 2, 3> byRows;
+  byRows << 1.0, k, 0.5, a.x() * k, 0.0, std::sin(k);
+  EXPECT_TRUE(valueOf(expand("[[1, k, 1/2], [a[1]*k, 0, sin(k)]]")).isApprox(byRows, 0.0));
+
+  Eigen::RowVector3d row(3.0, 4.0, k);
+  EXPECT_TRUE(valueOf(expand("[[3, 4, k]]")).isApprox(row, 0.0));
+  Eigen::Vector2d rowsOfOne(k, 7.0);
+  EXPECT_TRUE(valueOf(expand("[[k], [7]]")).isApprox(rowsOfOne, 0.0));
+  EXPECT_TRUE(expand("[k]").isScalar());
+
+  // In products, sums and the matrix functions like any other value.
+  const Eigen::Vector3d f(0.0, 2.0 * k, 0.0);
+  EXPECT_TRUE(valueOf(expand("R*[0, 2*k, 0]")).isApprox(r * f, 1e-15));
+  EXPECT_TRUE(valueOf(expand("a + [1, 2, 3]")).isApprox(a + Eigen::Vector3d(1, 2, 3), 1e-15));
+  EXPECT_TRUE(
+      valueOf(expand("cross([1, 0, 0], a)")).isApprox(Eigen::Vector3d(1, 0, 0).cross(a), 1e-15));
+  Eigen::Matrix3d diag = Eigen::Vector3d(1.0, k, 3.0).asDiagonal();
+  EXPECT_TRUE(valueOf(expand("transpose(R)*[[1, 0, 0], [0, k, 0], [0, 0, 3]]*R"))
+                  .isApprox(r.transpose() * diag * r, 1e-14));
+  EXPECT_TRUE(valueOf(expand("[[1, 2], [3, 4]]*[1, -1]")).isApprox(Eigen::Vector2d(-1, -1), 0.0));
+  EXPECT_TRUE(valueOf(expand("if(k > 1, [1, 2], [3, 4])")).isApprox(Eigen::Vector2d(1, 2), 0.0));
+
+  // Entries of time and of the unknowns stay expressions: [r cos(w t), r sin(w t), 0] at t.
+  EvalContext context;
+  context.y = kValues;
+  context.t = 0.7;
+  const ExprMatrix turning = expand("[k*cos(2*t), k*sin(2*t), 0]");
+  ASSERT_EQ(turning.rows, 3);
+  EXPECT_EQ(evaluate(turning.data[0], context), k * std::cos(2 * 0.7));
+  EXPECT_EQ(evaluate(turning.data[1], context), k * std::sin(2 * 0.7));
+  EXPECT_EQ(evaluate(turning.data[2], context), 0.0);
+}
+
+// An entry that is not a scalar is refused at its own position, naming its row and number.
+TEST(MatrixExpression, LiteralEntriesAreScalars) {
+  ParseError e = errorOf("[1, a, 2]");
+  EXPECT_EQ(e.position(), 4);
+  EXPECT_EQ(e.detail(),
+            "entry 2 of the literal is a 3-vector: the entries of a literal are scalars");
+  e = errorOf("[[1, 2], [k, R*a]]");
+  EXPECT_EQ(e.position(), 13);
+  EXPECT_EQ(e.detail(),
+            "row 2, entry 2 of the literal is a 3-vector: the entries of a literal are scalars");
+  e = errorOf("[([1, 2]), 3]");
+  EXPECT_EQ(e.position(), 1);
+  EXPECT_NE(e.detail().find("entry 1 of the literal is a 2-vector"), std::string::npos);
+  e = errorOf("[1, 2] + [1, 2, 3]");
+  EXPECT_EQ(e.detail(), "'+' of a 2-vector and a 3-vector: the shapes differ");
+  e = errorOf("[1, kk]");
+  EXPECT_EQ(e.position(), 4);
+  EXPECT_EQ(e.detail(), "unknown name 'kk'");
+}
+
+// A scalar rewrite (resolveSymbols) refuses a literal, saying so.
+TEST(MatrixExpression, ScalarRewritesRefuseLiterals) {
+  try {
+    resolveSymbols(parse("1 + [1, 2]"), {});
+    ADD_FAILURE() << "a literal was resolved as a scalar";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.detail(), "a vector or matrix literal is not allowed here");
+  }
 }
 
 TEST(MatrixExpression, ShapeText) {

@@ -233,19 +233,113 @@ TEST(Parser, NestingLimits) {
   EXPECT_NE(errorOf(std::string(10000, '-') + "1").detail().find("nested too deeply"),
             std::string::npos);
   std::string powers = "2";
-  for (int i = 0; i < 5000; ++i) powers += "^2";
+  for (int i = 0; i < 5000; ++i)
+    powers += "^2";
   EXPECT_NE(errorOf(powers).detail().find("nested too deeply"), std::string::npos);
   std::string calls;
-  for (int i = 0; i < 5000; ++i) calls += "sin(";
+  for (int i = 0; i < 5000; ++i)
+    calls += "sin(";
   EXPECT_NE(errorOf(calls).detail().find("nested too deeply"), std::string::npos);
   // Moderate nesting is fine.
   EXPECT_EQ(value(std::string(150, '(') + "1" + std::string(150, ')')), 1.0);
   // Long operator chains are limited too (their trees are deep).
   std::string sum = "1";
-  for (int i = 0; i < 1500; ++i) sum += "+1";
+  for (int i = 0; i < 1500; ++i)
+    sum += "+1";
   EXPECT_EQ(value(sum), 1501.0);
-  for (int i = 0; i < 10000; ++i) sum += "+1";
+  for (int i = 0; i < 10000; ++i)
+    sum += "+1";
   EXPECT_NE(errorOf(sum).detail().find("too long"), std::string::npos);
+}
+
+// Literals: the chain of cells parser.h describes, each at the start of its entry or row,
+// numbered in its list.
+TEST(Parser, LiteralCells) {
+  const ExprPtr v = parse("[a, 2*b,  c]");
+  ASSERT_EQ(v->op, Op::Call);
+  EXPECT_EQ(v->name, literal::kVector);
+  EXPECT_EQ(v->position, 1);
+  EXPECT_EQ(v->index, 1);
+  EXPECT_EQ(v->args[0]->name, "a");
+  const ExprPtr second = v->args[1];
+  EXPECT_EQ(second->name, literal::kEntries);
+  EXPECT_EQ(second->position, 4);
+  EXPECT_EQ(second->index, 2);
+  EXPECT_EQ(second->args[0]->op, Op::Mul);
+  const ExprPtr third = second->args[1];
+  EXPECT_EQ(third->position, 10);
+  EXPECT_EQ(third->index, 3);
+  EXPECT_EQ(third->args.size(), 1u);
+
+  const ExprPtr m = parse("[[1, 2], [3, 4]]");
+  EXPECT_EQ(m->name, literal::kMatrix);
+  EXPECT_EQ(m->position, 1);
+  const ExprPtr row1 = m->args[0];
+  EXPECT_EQ(row1->name, literal::kVector);
+  EXPECT_EQ(row1->symbolIndex, 1);
+  EXPECT_EQ(row1->args[1]->symbolIndex, 1);
+  const ExprPtr rows = m->args[1];
+  EXPECT_EQ(rows->name, literal::kRows);
+  EXPECT_EQ(rows->position, 9);
+  EXPECT_EQ(rows->index, 2);
+  EXPECT_EQ(rows->args[0]->symbolIndex, 2);
+  EXPECT_EQ(rows->args[0]->args[1]->args[0]->value, 4.0);
+  EXPECT_TRUE(literal::isLiteral(*m));
+  EXPECT_FALSE(literal::isLiteral(*rows));
+  EXPECT_TRUE(literal::isCell(*rows));
+}
+
+// Literals print as written; a literal inside a vector literal is parenthesised.
+TEST(Parser, LiteralsPrintAsWritten) {
+  for (const char* text : {"[a, b, c]", "[[1, 2], [3, 4]]", "[[t]]", "[x]", "R*[0, -F, 0] + v",
+                           "[sin(t), if(t > 1, 2, 3), -a^2]", "[a, ([b, c])]", "[[a, b]]*[1, 2]",
+                           "[[([b, c]), 1]]", "-[1, 2]"})
+    EXPECT_EQ(toString(parse(text)), text);
+  EXPECT_EQ(toString(parse(" [ 1 ,2 ]")), "[1, 2]");
+  // An entry that starts with a literal keeps its parentheses, or it would read as a row.
+  EXPECT_EQ(toString(parse("[([1, 2])*2, 3]")), "[([1, 2]*2), 3]");
+  EXPECT_EQ(toString(parse("[([1, 2]) + v, 3]")), "[([1, 2] + v), 3]");
+  EXPECT_EQ(toString(parse("[2*[1, 2], 3]")), "[2*[1, 2], 3]");
+}
+
+// Malformed literals: the message and the 0-based position of the offending character.
+TEST(Parser, LiteralErrors) {
+  struct Case {
+    const char* text;
+    int position;
+    const char* detail;
+  };
+  const Case cases[] = {
+      {"[[1, 2], [3, 4, 5]]", 9, "row 2 has 3 entries, row 1 has 2"},
+      {"[[1, 2], [3]]", 9, "row 2 has 1 entry, row 1 has 2"},
+      {"[[1, 2], [3, 4], [5, 6, 7]]", 17, "row 3 has 3 entries, row 1 has 2"},
+      {"[]", 1, "empty vector literal"},
+      {"[ ]", 2, "empty vector literal"},
+      {"[[1], []]", 7, "row 2 is empty"},
+      {"[1, [2, 3]]", 4, "entry 2 is a list but entry 1 is not"},
+      {"[[1, 2], 3]", 9, "expected '[' to start row 2"},
+      {"[[1, [2]]]", 5, "entry 2 of row 1 is a list"},
+      {"[[[1]]]", 2, "entry 1 of row 1 is a list"},
+      {"[1, 2", 5, "expected ']' (to match '[' at character 1)"},
+      {"x + [[1, 2], [3, 4]", 19, "expected ']' (to match '[' at character 5)"},
+      {"[1 2]", 3, "expected ',' or ']' after entry 1 but found '2'"},
+      {"[[1] 2]", 5, "expected ',' or ']' after row 1 but found '2'"},
+      {"[1, ]", 4, "unexpected character ']'"},
+      {"[1, 2]]", 6, "unexpected character ']'"},
+  };
+  for (const Case& c : cases) {
+    const ParseError error = errorOf(c.text);
+    EXPECT_EQ(error.position(), c.position) << "'" << c.text << "': " << error.what();
+    EXPECT_NE(error.detail().find(c.detail), std::string::npos)
+        << "'" << c.text << "': " << error.detail();
+  }
+  EXPECT_EQ(std::string(errorOf("[[1, 2], [3, 4, 5]]").what()),
+            "at character 10: row 2 has 3 entries, row 1 has 2");
+  // Deep nesting of literals in parentheses is refused like any other nesting.
+  std::string deep;
+  for (int i = 0; i < 5000; ++i)
+    deep += "[(";
+  EXPECT_NE(errorOf(deep).detail().find("nested too deeply"), std::string::npos);
 }
 
 }  // namespace

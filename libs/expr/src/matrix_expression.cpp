@@ -3,6 +3,7 @@
 
 #include "ergon/expr/matrix_expression.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <utility>
 
@@ -157,8 +158,34 @@ ExprPtr dotOf(const ExprMatrix& a, const ExprMatrix& b) {
   return sum(terms);
 }
 
-// The matrix functions (Op::Call).
-ExprMatrix call(const Node& n, ExprMatrix* a) {
+// A cell of a literal (parser.h): its entry on top of the column of the entries after it, or
+// its row (a column, laid down) on top of the rows after it.
+ExprMatrix literalCell(const Node& n, const ExprMatrix* a, size_t count) {
+  const ExprMatrix* rest = count > 1 ? &a[1] : nullptr;
+  if (n.name == literal::kVector || n.name == literal::kEntries) {
+    if (!a[0].isScalar())
+      fail(n, (n.symbolIndex > 0 ? "row " + std::to_string(n.symbolIndex) + ", " : std::string()) +
+                  "entry " + std::to_string(n.index) + " of the literal is " + shapeText(a[0]) +
+                  ": the entries of a literal are scalars");
+    ExprMatrix out(1 + (rest ? rest->rows : 0), 1);
+    out.data[0] = a[0].data[0];
+    if (rest) std::copy(rest->data.begin(), rest->data.end(), out.data.begin() + 1);
+    return out;
+  }
+  // A row: the parser has made every row as long as the first.
+  const ExprMatrix& row = a[0];
+  if (rest && rest->cols != row.rows)
+    fail(n, "row " + std::to_string(n.index) + " has " + std::to_string(row.rows) +
+                " entries, the rows after it " + std::to_string(rest->cols));
+  ExprMatrix out(1 + (rest ? rest->rows : 0), row.rows);
+  std::copy(row.data.begin(), row.data.end(), out.data.begin());
+  if (rest) std::copy(rest->data.begin(), rest->data.end(), out.data.begin() + row.rows);
+  return out;
+}
+
+// The matrix functions and the cells of literals (Op::Call).
+ExprMatrix call(const Node& n, ExprMatrix* a, size_t count) {
+  if (literal::isCell(n)) return literalCell(n, a, count);
   const std::string& f = n.name;
   if (f == "transpose") return transposed(a[0]);
   if (f == "identity") {
@@ -207,7 +234,7 @@ ExprMatrix apply(const ExprPtr& e, ExprMatrix* a, size_t count, const MatrixLook
     case Op::Symbol:
       return symbolValue(e, lookup);
     case Op::Call:
-      return call(n, a);
+      return call(n, a, count);
     case Op::Neg: {
       ExprMatrix out(a[0].rows, a[0].cols);
       for (size_t k = 0; k < a[0].data.size(); ++k)

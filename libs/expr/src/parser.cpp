@@ -208,6 +208,11 @@ class Parser {
     n->op = op;
     n->name = std::move(name);
     n->position = position;
+    return withOperands(n, position, std::move(operands));
+  }
+
+  // The node `n` over `operands`, refused when the tree grows too deep.
+  Parsed withOperands(detail::NewNode& n, int position, std::vector<Parsed> operands) {
     int depth = 0;
     for (auto& operand : operands) {
       depth = std::max(depth, operand.depth);
@@ -340,13 +345,14 @@ class Parser {
     return makeNode(Op::Pow, at, {std::move(base), std::move(exponent)});
   }
 
-  // atom := number | name ('[' integer ']')? | name '(' args ')' | '(' expr ')'
+  // atom := number | name ('[' integer ']')? | name '(' args ')' | '(' expr ')' | literal
   Parsed parseAtom() {
     skipSpace();
     if (atEnd()) throw unexpected();
     const char c = peek();
     if (isDigit(c) || (c == '.' && isDigit(peek(1)))) return parseNumber();
     if (isNameStart(c)) return parseNameOrCall();
+    if (c == '[') return parseLiteral();
     if (c == '(') {
       const int open = here();
       ++pos_;
@@ -355,6 +361,107 @@ class Parser {
       return inner;
     }
     throw unexpected();
+  }
+
+  // literal := '[' expr (',' expr)* ']' | '[' row (',' row)* ']': a vector, or a matrix
+  // whose rows all have as many entries as the first (parser.h, namespace literal).
+  Parsed parseLiteral() {
+    const int open = here();
+    DepthGuard guard(*this);
+    ++pos_;  // '['
+    skipSpace();
+    if (peek() != '[') return parseEntries(open, 0, nullptr);
+    std::vector<Parsed> rows;
+    std::vector<int> starts;
+    int columns = 0;
+    for (;;) {
+      skipSpace();
+      const int start = here();
+      const std::string row = "row " + std::to_string(rows.size() + 1);
+      if (peek() != '[')
+        throw ParseError(start, "expected '[' to start " + row +
+                                    ": a matrix is a list of rows, as in [[a, b], [c, d]]");
+      DepthGuard rowGuard(*this);
+      ++pos_;  // '['
+      int count = 0;
+      rows.push_back(parseEntries(start, static_cast<int>(rows.size()) + 1, &count));
+      starts.push_back(start);
+      if (rows.size() == 1)
+        columns = count;
+      else if (count != columns)
+        throw ParseError(
+            start, row + " has " + entriesText(count) + ", row 1 has " + std::to_string(columns));
+      if (!endOfListItem(open, row)) break;
+    }
+    return chain(std::move(rows), starts, literal::kMatrix, literal::kRows, 0);
+  }
+
+  // The entries of a list whose '[' at `open` has been read, up to and with its ']': a
+  // vector literal (`row` 0) or row `row` of a matrix; `count` receives how many there are.
+  Parsed parseEntries(int open, int row, int* count) {
+    std::vector<Parsed> entries;
+    std::vector<int> starts;
+    const std::string list = row == 0 ? std::string("the vector") : "row " + std::to_string(row);
+    skipSpace();
+    if (peek() == ']')
+      throw ParseError(here(), row == 0 ? "empty vector literal: write its entries, as in [a, b, c]"
+                                        : list + " is empty");
+    for (;;) {
+      skipSpace();
+      const int start = here();
+      const std::string entry = "entry " + std::to_string(entries.size() + 1);
+      if (peek() == '[') {
+        if (row != 0)
+          throw ParseError(start, entry + " of " + list +
+                                      " is a list: a literal is a vector [a, b] or a matrix of "
+                                      "rows [[a, b], [c, d]], nested no deeper");
+        throw ParseError(start, entry +
+                                    " is a list but entry 1 is not: a matrix is a list of "
+                                    "rows, as in [[a, b], [c, d]]");
+      }
+      entries.push_back(parseExpr());
+      starts.push_back(start);
+      if (!endOfListItem(open, entry)) break;
+    }
+    if (count) *count = static_cast<int>(entries.size());
+    return chain(std::move(entries), starts, literal::kVector, literal::kEntries, row);
+  }
+
+  // After an item of a list opened at `open`: true after a ',' (another item follows), false
+  // after the closing ']'.
+  bool endOfListItem(int open, const std::string& item) {
+    skipSpace();
+    if (accept(",")) return true;
+    if (accept("]")) return false;
+    if (atEnd())
+      throw ParseError(here(),
+                       "expected ']' (to match '[' at character " + std::to_string(open + 1) + ")");
+    throw ParseError(
+        here(), "expected ',' or ']' after " + item + " but found '" + describeChar(peek()) + "'");
+  }
+
+  static std::string entriesText(int count) {
+    return std::to_string(count) + (count == 1 ? " entry" : " entries");
+  }
+
+  // The cells of a list (parser.h): `head` holding the first item, `tail` the others, each
+  // over the rest of the list; made from the last item back.
+  Parsed chain(std::vector<Parsed> items, const std::vector<int>& starts, const char* head,
+               const char* tail, int row) {
+    Parsed rest;
+    for (size_t k = items.size(); k-- > 0;) {
+      auto n = detail::newNode();
+      n->op = Op::Call;
+      n->name = k == 0 ? head : tail;
+      n->position = starts[k];
+      n->index = static_cast<int>(k) + 1;
+      n->symbolIndex = row;
+      std::vector<Parsed> operands;
+      operands.push_back(std::move(items[k]));
+      if (rest.node) operands.push_back(std::move(rest));
+      rest = withOperands(n, starts[k], std::move(operands));
+    }
+    return rest;
   }
 
   // The ')' closing a group or call opened at `open`.
@@ -528,6 +635,19 @@ class Parser {
 };
 
 }  // namespace
+
+namespace literal {
+
+bool isCell(const Node& n) {
+  return n.op == Op::Call &&
+         (n.name == kVector || n.name == kEntries || n.name == kMatrix || n.name == kRows);
+}
+
+bool isLiteral(const Node& n) {
+  return n.op == Op::Call && (n.name == kVector || n.name == kMatrix);
+}
+
+}  // namespace literal
 
 ExprPtr parse(std::string_view text) {
   if (text.size() > 100000000) throw ParseError(0, "expression too long");

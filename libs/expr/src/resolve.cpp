@@ -170,8 +170,10 @@ class Rebuilder {
     // refuses it as input.
     if (e->op == Op::Call)
       throw ParseError(e->position < 0 ? 0 : e->position,
-                       "function '" + excerpt(e->name) +
-                           "' takes vectors or matrices, which are not allowed here");
+                       literal::isCell(*e)
+                           ? std::string("a vector or matrix literal is not allowed here")
+                           : "function '" + excerpt(e->name) +
+                                 "' takes vectors or matrices, which are not allowed here");
     for (size_t k = 0; k < count; ++k)
       if (!args[k]) args[k] = e->args[k];
     ExprPtr result = detail::make(e->op, args, count, e->index);
@@ -367,6 +369,10 @@ class Printer {
       operand(*e.args[0], opLevel == kCmp ? opLevel + 1 : opLevel);
       return;
     }
+    if (literal::isLiteral(e)) {
+      writeLiteral(e);
+      return;
+    }
     if (e.op == Op::Call)
       out_ += e.name;
     else
@@ -377,6 +383,39 @@ class Printer {
       operand(*e.args[i], 0);
       if (i > 0) text(", ");
     }
+  }
+
+  // A literal as written, "[a, b]" or "[[a, b], [c, d]]" (parser.h): the items of its chain
+  // of cells, queued last first. An entry whose text may start with a literal is
+  // parenthesised (written bare, "[[1, 2]*v, 3]" would read as a matrix's rows).
+  void writeLiteral(const Node& head) {
+    std::vector<const Node*> items;
+    for (const Node* cell = &head; cell;
+         cell = cell->args.size() > 1 ? cell->args[1].get() : nullptr)
+      items.push_back(cell->args[0].get());
+    const bool rows = head.name == literal::kMatrix;
+    out_ += '[';
+    text("]");
+    for (size_t k = items.size(); k-- > 0;) {
+      const bool group = !rows && startsWithLiteral(*items[k]);
+      if (group) text(")");
+      operand(*items[k], 0);
+      if (group) text("(");
+      if (k > 0) text(", ");
+    }
+  }
+
+  // Whether the text of `e` may start with a literal: it is one, or its leftmost operand
+  // is (whether or not that operand gets parentheses).
+  static bool startsWithLiteral(const Node& e) {
+    const Node* n = &e;
+    const char* op = nullptr;
+    int level = 0;
+    while (!literal::isLiteral(*n)) {
+      if (n->op != Op::Pow && !infixOp(n->op, &op, &level)) return false;
+      n = n->args[0].get();
+    }
+    return true;
   }
 
   void operand(const Node& e, int minLevel) { pending_.push_back({&e, minLevel, nullptr}); }

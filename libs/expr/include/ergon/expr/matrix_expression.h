@@ -49,6 +49,8 @@ using MatrixLookup = std::function<ExprMatrix(const Node& symbol)>;
 
 /// Expands the parsed tree `parsed` into one scalar tree per entry. Symbols go through
 /// `lookup` first; names it does not know are the built-ins (pi, e, t) or an error.
+///  - `[a, b, c]` is a column vector, `[[a, b], [c, d]]` a matrix by rows (parser.h); the
+///    entries must be scalars.
 ///  - `x[k]` is entry k (1-based, row-major) of a vector or matrix, `x[i, j]` row i,
 ///    column j of a matrix; a scalar takes no index.
 ///  - `+`, `-`: entrywise, between equal shapes; unary `-` on any shape.

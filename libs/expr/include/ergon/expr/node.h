@@ -60,9 +60,10 @@ enum class Op : unsigned char {
   // is its derivative (slope of the segment), used by differentiation.
   Table,
   TableSlope,
-  // A matrix function by name (transpose, skew, cross, dot, norm), as parsed: only in parsed
-  // trees. expandMatrix (matrix_expression.h) turns it into scalar operations before anything
-  // else sees the tree; every other walk treats it as an internal error.
+  // A matrix function by name (transpose, skew, cross, dot, norm), or a cell of a vector or
+  // matrix literal (parser.h, namespace literal), as parsed: only in parsed trees. expandMatrix
+  // (matrix_expression.h) turns it into scalar operations before anything else sees the tree;
+  // every other walk treats it as an internal error.
   Call,
 };
 
@@ -166,15 +167,16 @@ class Operands {
 struct Node {
   Op op = Op::Constant;
   mutable std::atomic<int> references{0};  ///< ExprPtrs to this node (see ExprPtr)
-  int symbolIndex = 0;   ///< Symbol: 1-based index written as name[i] or name[i, j], 0 when absent
+  int symbolIndex = 0;   ///< Symbol: 1-based index written as name[i] or name[i, j], 0 when
+                         ///< absent; a literal's entry cell (Call): its row, 0 in a vector
   int symbolColumn = 0;  ///< Symbol: 1-based column written as name[i, j], 0 when absent
-  int index =
-      -1;  ///< Variable/Derivative: unknown index; Table/TableSlope: table id; External: slot
-  int position = -1;   ///< 0-based character offset in the source text (-1 when synthesised)
-  double value = 0.0;  ///< Constant
-  std::string name;    ///< Symbol: identifier as written, e.g. "k", "m.p", "J[2]" -> name "J",
-                       ///< symbolIndex 2; Call: the function's name
-  Operands args;       ///< operands
+  int index = -1;        ///< Variable/Derivative: unknown index; Table/TableSlope: table id;
+                         ///< External: slot; a literal's cell (Call): its entry's or row's number
+  int position = -1;     ///< 0-based character offset in the source text (-1 when synthesised)
+  double value = 0.0;    ///< Constant
+  std::string name;      ///< Symbol: identifier as written, e.g. "k", "m.p", "J[2]" -> name "J",
+                         ///< symbolIndex 2; Call: the function's name
+  Operands args;         ///< operands
 };
 
 namespace detail {
