@@ -254,10 +254,25 @@ TEST(Flatten, VectorBondsOfDimThree) {
   }
 }
 
-// A vector variable named without its index is refused, telling how to index it.
-TEST(Flatten, VectorOutputWithoutIndexIsAnInputError) {
+// A vector variable named without its index is a vector output, one column per entry in the
+// output's place; where a scalar is needed (an event's new value), it is refused, telling how
+// to index it.
+TEST(Flatten, VectorOutputWithoutIndexIsOneOutputPerEntry) {
   std::string body = kVector3;
   body.replace(body.find("body.p[1]"), 9, "body.p");
+  const FlatModel flat = flattenModel(body);
+  std::vector<std::string> names;
+  for (const auto& o : flat.outputs)
+    names.push_back(o.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"p1[1]", "p1[2]", "p1[3]", "p2", "f2", "p3"}));
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_EQ(flat.outputs[static_cast<size_t>(k)].expr->op, expr::Op::Variable);
+    EXPECT_EQ(flat.outputs[static_cast<size_t>(k)].expr->index,
+              unknownIndex(flat.system, "body.p[" + std::to_string(k + 1) + "]"));
+  }
+
+  body += R"J(, "events": [{"when": "body.p[1] > 1",
+                             "reinit": [{"state": "body.p[1]", "value": "body.p"}]}])J";
   try {
     flattenModel(body);
     FAIL() << "no error";

@@ -159,11 +159,14 @@ TEST(MatrixSignals, ShapeErrorsNameBothEnds) {
   });
   EXPECT_TRUE(contains(message, "'+' of a 3-vector and a scalar"));
 
+  // A vector where a scalar is needed (an event's condition; an output may be a vector).
   message = inputErrorOf([&] {
     flattenModel(R"J(
       "parameters": [{"name": "r", "value": [1.0, 2.0, 3.0]}],
-      "elements": [{"id": "b", "kind": "expr", "expr": "cross(r, r)"}],
-      "outputs": [{"name": "y", "expr": "b"}])J");
+      "elements": [{"id": "b", "kind": "expr", "expr": "cross(r, r)"},
+                   {"id": "one", "kind": "expr", "expr": "1"}, {"id": "x", "kind": "integrator"}],
+      "signals": [{"from": "one", "to": "x"}],
+      "events": [{"when": "b", "reinit": [{"state": "x", "value": "0"}]}])J");
   });
   EXPECT_TRUE(contains(message, "\"b\" is a 3-vector: write b[1] to b[3]"));
 }

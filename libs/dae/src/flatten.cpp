@@ -22,6 +22,7 @@
 #include "ergon/expr/matrix_expression.h"
 #include "ergon/expr/parser.h"
 #include "ergon/expr/resolve.h"
+#include "ergon/model/bundle.h"
 
 namespace ergon::dae {
 
@@ -982,6 +983,7 @@ class Flattener {
       const Element* port = child.find(rest);
       if (port && port->kind == ElementKind::SignalOutput)
         return pick(signalInto(child, port->id, "", depth + 1), path + "." + rest);
+      if (!port) refuseBundle(child, rest, path + "." + rest, error);
       return reference(child, rest, index, error, depth + 1);
     }
 
@@ -1038,6 +1040,24 @@ class Flattener {
     }
     const FlatBond& fb = result_.graph.bonds[static_cast<size_t>(bond)];
     return pick(unknowns(var == "e" ? fb.effort : fb.flow, fb.dim, 2), path + "." + rest);
+  }
+
+  // A name that is a bundle of `inst` as declared (lowered, it is one port per member) has no
+  // value of its own: refused through `error`, listing its members and how to name one.
+  static void refuseBundle(const Instance& inst, const std::string& id, const std::string& path,
+                           const std::function<void(const std::string&)>& error) {
+    const Element* bundle = inst.declared->findElement(id);
+    if (!bundle || bundle->kind != ElementKind::Bundle) return;
+    std::string members, signal, bond;
+    for (const model::BundleMember& m : model::bundleMembers(*bundle)) {
+      members += (members.empty() ? "" : ", ") + m.name + " " + model::memberText(m);
+      if (!m.isBond && signal.empty()) signal = path + "." + m.name;
+      if (m.isBond && bond.empty()) bond = path + "." + m.name + ".f";
+    }
+    std::string example = signal.empty() ? bond : bond.empty() ? signal : signal + ", " + bond;
+    error("\"" + path + "\" is a bundle (" + members +
+          "), not a value: name a signal member or a bond member's effort or flow (" + example +
+          ")");
   }
 
   // The signal link into input `port` of element `element` in `inst` (port empty: the
@@ -1440,9 +1460,12 @@ class Flattener {
       return reference(inst, s.name, 0,
                        [&](const std::string& m) { throw ex::ParseError(s.position, m); });
     };
+    // An output of a vector or matrix is one column per entry, named as the entries of a
+    // vector unknown are: "xC[1]" .. "xC[3]", a matrix's row by row (docs/file-format.md).
     for (const auto& o : inst.component->outputs) {
-      ex::ExprPtr e = compileText(inst, o.expr, "", "output \"" + o.name + "\"", lookup);
-      result_.outputs.push_back({o.name, e});
+      const ExprMatrix m = compileMatrix(inst, o.expr, "", "output \"" + o.name + "\"", lookup);
+      for (int k = 0; k < m.size(); ++k)
+        result_.outputs.push_back({indexed(o.name, k, m.size()), m.data[static_cast<size_t>(k)]});
     }
     // Events: the condition, and each reinitialised state with its new value (docs/file-format.md).
     for (const auto& event : inst.component->events) {
