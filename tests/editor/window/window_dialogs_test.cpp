@@ -11,6 +11,7 @@
 #include "window/message_targets.h"
 #include "window/new_plot_dialog.h"
 #include "window/parameters_dialog.h"
+#include "window/plot_columns.h"
 #include "window/value_text.h"
 
 using namespace ergon;
@@ -94,6 +95,16 @@ class WindowDialogsTest : public QObject {
     QCOMPARE(issue->position, 9);  // the q inside the second entry
     QVERIFY(!checkParameterValue(R"([[1.0, "k"], [0, 2]])", {"k", "v"}, "v"));
     QVERIFY(checkParameterValue("[1.0, ", {}, "v"));
+    // Text in brackets that is not JSON is a literal expression, its names checked.
+    QVERIFY(!checkParameterValue("[0, -k, 2*pi]", {"k", "v"}, "v"));
+    QVERIFY(!checkParameterValue("[[1, k], [0, 1]]", {"k", "v"}, "v"));
+    auto unknown = checkParameterValue("[0, -kk, 0]", {"k", "v"}, "v");
+    QVERIFY(unknown);
+    QCOMPARE(unknown->position, 5);
+    auto rows = checkValueSyntax("[[1, k], [0]]");
+    QVERIFY(rows);
+    QVERIFY(rows->message.find("row 2 has 1 entry, row 1 has 2") != std::string::npos);
+    QCOMPARE(valueFromText("[0, -k, 0]"), model::Value("[0, -k, 0]"));
   }
 
   // Text in single quotes is a value (a body's shape); an unclosed or doubly quoted one is not.
@@ -107,6 +118,16 @@ class WindowDialogsTest : public QObject {
     auto twice = checkValueSyntax("'a'b'");
     QVERIFY(twice);
     QCOMPARE(twice->position, 2);
+  }
+
+  // The entries of a vector output are columns of every run; other names are variables.
+  void vectorOutputColumns() {
+    model::Component document;
+    document.outputs.push_back({"xC", "rod.xC", "m"});
+    model::PlotSpec plot;
+    plot.series.push_back({"xC[3]", "xC[1]", ""});
+    plot.series.push_back({"rod.mass.p[2]", "t", ""});
+    QCOMPARE(variableColumns(document, {plot}), (std::vector<std::string>{"rod.mass.p[2]"}));
   }
 
   void valueText() {

@@ -87,6 +87,10 @@ void PlotWidget::Impl::resetAxes() {
 
 std::string PlotWidget::Impl::unitOf(const std::string& column) const {
   auto found = units.find(column);
+  // An entry of a vector or matrix output ("xC[2]") has the unit of the whole.
+  const size_t open = column.rfind('[');
+  if (found == units.end() && open != std::string::npos && column.back() == ']')
+    found = units.find(column.substr(0, open));
   return found == units.end() ? std::string() : found->second;
 }
 

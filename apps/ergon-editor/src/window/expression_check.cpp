@@ -64,13 +64,14 @@ std::optional<ExpressionIssue> checkValue(const std::string& text,
   }
 
   // Arrays: JSON syntax first, then each string entry as an expression at its own place.
+  // Text in brackets that is not JSON is an expression, a vector or matrix literal of names
+  // ("[0, -m*g, 0]"), and is checked as one.
   if (text[start] == '[') {
     nlohmann::json array;
     try {
       array = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-      const int at = e.byte > 0 ? static_cast<int>(e.byte) - 1 : 0;
-      return issueAt(std::min(at, static_cast<int>(text.size())), "malformed array");
+    } catch (const nlohmann::json::parse_error&) {
+      return checkExpression(text, 0, names, self);
     }
     size_t searchFrom = start;
     std::optional<ExpressionIssue> issue;

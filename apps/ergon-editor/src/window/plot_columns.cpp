@@ -5,14 +5,27 @@
 
 namespace ergon::editor {
 
+namespace {
+
+// The name a column is an entry of ("xC" for "xC[2]", a vector output's column), or "".
+std::string wholeOf(const std::string& column) {
+  const size_t open = column.rfind('[');
+  if (open == std::string::npos || open == 0 || column.back() != ']') return {};
+  return column.substr(0, open);
+}
+
+}  // namespace
+
 std::vector<std::string> variableColumns(const model::Component& document,
                                          const std::vector<model::PlotSpec>& plots) {
   std::set<std::string> known{"t"};
   for (const auto& o : document.outputs)
     known.insert(o.name);
   std::vector<std::string> needed;
+  // Outputs and their entries (a vector output xC is the columns xC[1], xC[2], ...) are
+  // columns of every run.
   auto need = [&](const std::string& column) {
-    if (!column.empty() && known.count(column) == 0 &&
+    if (!column.empty() && known.count(column) == 0 && known.count(wholeOf(column)) == 0 &&
         std::find(needed.begin(), needed.end(), column) == needed.end())
       needed.push_back(column);
   };
