@@ -10,6 +10,7 @@ ergon_add_library(solver
     src/event_times.cpp
     src/accuracy_warnings.cpp
     src/consistent_values.cpp
+    src/blocked_crossing.cpp
     src/algebraic_unknowns.cpp
     src/stateless_run.cpp
     src/failure_report.cpp

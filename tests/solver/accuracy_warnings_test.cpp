@@ -1,6 +1,6 @@
 // Warnings where accuracy is at risk (libs/solver/src/accuracy_warnings.cpp and the event loop
 // of ida_solver.cpp): an event within the minimum step of the one before, a condition that
-// chattered, a restart whose consistent values needed IDACalcIC's retry. Each is one line of
+// chattered, a restart whose consistent values needed a retry. Each is one line of
 // the run's warnings, naming what and when, and a counter of its statistics; the runs' values
 // are checked against their closed forms as well.
 
@@ -114,8 +114,9 @@ TEST(AccuracyWarnings, ChatteringConditionIsNamedAndCounted) {
 // x' = z, 0 = z - 1 - [t > t0] + A sin(K (z - 1)): the algebraic z jumps from 1 to 2 at t0,
 // and its residual carries deterministic noise of about 3e-3 of the error level at z = 2 (as
 // cancellation does in a large residual), exactly zero at the start value z = 1. At the restart
-// IDACalcIC's tight test (1e-4 of the error level, with its line search) cannot get below the
-// noise; the retry (full Newton steps, 0.0033) can: a warning names the event's time.
+// Newton's method (converged to rounding) cannot get below the noise, nor can IDACalcIC's
+// tight test (1e-4 of the error level, with its line search); its retry (full Newton steps,
+// 0.0033) can: a warning names the event's time.
 TEST(AccuracyWarnings, RestartThatNeededTheConsistentValueRetry) {
   constexpr double kT0 = 0.73, kRtol = 1e-8, kAtol = 1e-10;
   constexpr double kNoise = 3e-3 * (2.0 * kRtol + kAtol);  // 3e-3 of z = 2's error level
@@ -136,9 +137,11 @@ TEST(AccuracyWarnings, RestartThatNeededTheConsistentValueRetry) {
   Samples samples;
   const RunResult result = integrate(system, {0.0, 1.0}, {1.0, 0.0}, options, samples.sink(2));
   ASSERT_EQ(result.status, RunStatus::Finished) << result.message;
-  EXPECT_EQ(result.statistics.consistentValueRetries, 1);
-  EXPECT_TRUE(hasWarning(result.warnings,
-                         {"the restart after the event at t = 0.73 s", "IDACalcIC's retry"}))
+  // Newton's failure and IDACalcIC's own retry.
+  EXPECT_EQ(result.statistics.consistentValueRetries, 2);
+  EXPECT_EQ(result.statistics.eventReinitialisations, 1);
+  EXPECT_TRUE(
+      hasWarning(result.warnings, {"the restart after the event at t = 0.73 s", "needed a retry"}))
       << (result.warnings.empty() ? "no warning" : result.warnings.front());
   for (size_t k = 0; k < samples.t.size(); ++k) {
     const double t = samples.t[k];

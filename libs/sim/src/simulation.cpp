@@ -138,6 +138,8 @@ void addSegment(solver::RunResult& run, solver::RunResult segment) {
   total.eventsWithinMinimumStep += more.eventsWithinMinimumStep;
   total.chatteringConditions += more.chatteringConditions;
   total.consistentValueRetries += more.consistentValueRetries;
+  total.eventReinitialisations += more.eventReinitialisations;
+  total.blockedCrossings += more.blockedCrossings;
   total.lastOrder = more.lastOrder;
   total.lastStep = more.lastStep;
   total.linearSolver = more.linearSolver;

@@ -53,9 +53,9 @@ void AccuracyWarnings::chattered(const std::string& what, double t, long events,
 void AccuracyWarnings::restartRetried(double t) {
   add(restartRetried_,
       "events: the restart after the event at t = " + timeText(t) +
-          " s needed IDACalcIC's retry (full Newton steps, convergence test 0.0033 instead of "
-          "1e-4 of the error level): the algebraic unknowns and derivatives there are less "
-          "accurate");
+          " s needed a retry (Newton's method from the states did not converge; IDACalcIC "
+          "computed the consistent values): the algebraic unknowns and derivatives there may "
+          "be less accurate");
 }
 
 void AccuracyWarnings::report(SolverStatistics& statistics,

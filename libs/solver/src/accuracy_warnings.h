@@ -1,6 +1,6 @@
 #pragma once
 // Warnings of a run where accuracy is at risk: events closer together than the run resolves,
-// conditions that chattered, restarts whose consistent values needed IDACalcIC's retry. Each
+// conditions that chattered, restarts whose consistent values needed a retry. Each
 // kind is one line of the run's warnings, added where it first occurs (the count of the
 // others is appended at the end of the run), and a counter of its statistics.
 
@@ -23,7 +23,7 @@ class AccuracyWarnings {
   /// The condition `what` chattered near `t` [s]: `events` state events in a row, each within
   /// `window` [s] of the one before; root finding is off from there on.
   void chattered(const std::string& what, double t, long events, double window);
-  /// The restart after the event at `t` [s] needed IDACalcIC's retry.
+  /// The restart after the event at `t` [s] needed a retry (IDACalcIC after Newton's method).
   void restartRetried(double t);
 
   /// Adds the counters to `statistics`; in `warnings` (a copy of the run's), appends to each

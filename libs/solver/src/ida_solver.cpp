@@ -6,12 +6,14 @@
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <optional>
 
 #include <ida/ida.h>
 #include <nvector/nvector_serial.h>
 
 #include "accuracy_warnings.h"
 #include "algebraic_unknowns.h"
+#include "blocked_crossing.h"
 #include "consistent_values.h"
 #include "event_times.h"
 #include "failure_report.h"
@@ -149,12 +151,13 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
   SolverStatistics counted;
   // Statistics and warnings are reported on every return path.
   auto finish = [&]() {
-    const long timeEvents = result.statistics.timeEvents;
-    const long stateEvents = result.statistics.stateEvents;
+    const SolverStatistics events = result.statistics;  // the event counters kept so far
     result.statistics = collectStatistics(ida, linear.name);
     addCounters(result.statistics, counted);
-    result.statistics.timeEvents = timeEvents;
-    result.statistics.stateEvents = stateEvents;
+    result.statistics.timeEvents = events.timeEvents;
+    result.statistics.stateEvents = events.stateEvents;
+    result.statistics.eventReinitialisations = events.eventReinitialisations;
+    result.statistics.blockedCrossings = events.blockedCrossings;
     result.statistics.consistentValueRetries = context.consistentValueRetries;
     result.warnings = context.warnings;
     risks.report(result.statistics, result.warnings);
@@ -245,6 +248,11 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
   double lastEvent = options.tStart;  // [s]
   double lastRestart = options.tStart;   // [s] where IDA was last restarted after an event
   double restartEvent = options.tStart;  // [s] the event of that restart
+  // Consistent values after events: Newton with a line search on the full system, the states
+  // fixed (the one iteration of algebraic_unknowns.h that stateless runs and projected samples
+  // use); IDACalcIC (with its own retry) where it does not converge.
+  ConsistentSample reinitialisation(system);
+  std::vector<double> yEvent, ypEvent;
   auto restart = [&](double tEvent, bool jump) -> bool {
     const double tRestart = std::min(events.offsetPast(tEvent), options.tEnd);  // [s]
     lastRestart = tRestart;
@@ -258,15 +266,50 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
                                    events.offset(tEvent));
     jump = events.skipUntil(tRestart) || jump;
     if (!jump || !options.computeConsistentStart || tRestart >= options.tEnd) return true;
-    const long retriesBefore = context.consistentValueRetries;
+    ++result.statistics.eventReinitialisations;
+    const int n = system.size();
+    double* yNow = N_VGetArrayPointer(y.get());
+    double* ypNow = N_VGetArrayPointer(yp.get());
+    yEvent.assign(yNow, yNow + n);
+    ypEvent.assign(ypNow, ypNow + n);
+    if (reinitialisation.correct(tRestart, yEvent, ypEvent)) {
+      std::copy(yEvent.begin(), yEvent.end(), yNow);
+      std::copy(ypEvent.begin(), ypEvent.end(), ypNow);
+      checkIda(IDAReInit(ida, tRestart, y.get(), yp.get()), "IDAReInit");
+      return true;
+    }
+    // Newton did not converge: IDACalcIC from the values before, counted and warned about as
+    // a retry.
+    ++context.consistentValueRetries;
     const int flag = computeConsistentValues(ida, tRestart, firstOutputAfter(tRestart), y.get(),
                                              yp.get(), context);
     if (flag < 0) {
       markFailed(result, ida, "IDACalcIC", flag, y.get(), yp.get(), context, sunContext.get());
       return false;
     }
-    if (context.consistentValueRetries > retriesBefore) risks.restartRetried(tEvent);
+    risks.restartRetried(tEvent);
     return true;
+  };
+  // After IDASolve failed with `flag`: the crossing of a switching function within the step
+  // IDA last tried, when there is one (blocked_crossing.h); y and yp then hold IDA's last
+  // point, whose derivatives the restart recomputes.
+  std::vector<double> yLast, ypLast;
+  auto blockedCrossing = [&](int flag) -> std::optional<BlockedCrossing> {
+    if (!context.roots || (flag != IDA_ERR_FAIL && flag != IDA_CONV_FAIL)) return std::nullopt;
+    double tn = 0.0, tried = 0.0, completed = 0.0;  // [s]
+    IDAGetCurrentTime(ida, &tn);
+    IDAGetCurrentStep(ida, &tried);
+    IDAGetLastStep(ida, &completed);
+    // IDASolve left y(tn) in y; the derivatives there from F = 0 (IDA's history may hold
+    // too low an order after the failures to give them).
+    const int n = system.size();
+    yLast.assign(N_VGetArrayPointer(y.get()), N_VGetArrayPointer(y.get()) + n);
+    ypLast.assign(N_VGetArrayPointer(yp.get()), N_VGetArrayPointer(yp.get()) + n);
+    if (!reinitialisation.correct(tn, yLast, ypLast)) return std::nullopt;
+    // The step that failed was up to 4 times (IDA's largest cut) the one it would try next;
+    // then the last completed step.
+    return findBlockedCrossing(options.roots, options.rootCount, options.rootDirections, tn, yLast,
+                               ypLast, {8.0 * std::fabs(tried), std::fabs(completed)});
   };
   // What root k is, for warnings.
   auto rootName = [&](std::size_t k) {
@@ -341,16 +384,27 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
       double reached = target;                         // [s]
       const int flag = IDASolve(ida, target, &reached, y.get(), yp.get(), IDA_NORMAL);
       rethrowPending(context);
+      std::vector<int> crossed(static_cast<std::size_t>(options.rootCount), 0);
       if (flag < 0) {
-        markFailed(result, ida, "IDASolve", flag, y.get(), yp.get(), context, sunContext.get());
-        return finish();
+        // A crossing IDA's steps could not pass (an algebraic unknown jumps there) is a state
+        // event; any other failure ends the run.
+        const std::optional<BlockedCrossing> blocked = blockedCrossing(flag);
+        if (!blocked || blocked->t > target) {
+          markFailed(result, ida, "IDASolve", flag, y.get(), yp.get(), context, sunContext.get());
+          return finish();
+        }
+        ++result.statistics.blockedCrossings;
+        reached = blocked->t;
+        std::copy(blocked->y.begin(), blocked->y.end(), N_VGetArrayPointer(y.get()));
+        std::copy(ypLast.begin(), ypLast.end(), N_VGetArrayPointer(yp.get()));
+        crossed = blocked->crossed;
+      } else if (flag == IDA_ROOT_RETURN) {
+        checkIda(IDAGetRootInfo(ida, crossed.data()), "IDAGetRootInfo");
       }
-      if (flag == IDA_ROOT_RETURN) {
+      if (flag == IDA_ROOT_RETURN || flag < 0) {
         // A switching function crossed zero at `reached`: restart there.
         ++result.statistics.stateEvents;
         eventsNearby = reached - lastEvent <= kNearbyEvents * span ? eventsNearby + 1 : 0;
-        std::vector<int> crossed(static_cast<std::size_t>(options.rootCount), 0);
-        checkIda(IDAGetRootInfo(ida, crossed.data()), "IDAGetRootInfo");
         const auto first = static_cast<std::size_t>(
             std::find_if(crossed.begin(), crossed.end(), [](int c) { return c != 0; }) -
             crossed.begin());
@@ -360,6 +414,8 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
                                        restartEvent, events.offset(restartEvent));
         lastEvent = reached;
         // The model's actions (reinitialised states) before the restart.
+        const std::vector<double> yBefore(N_VGetArrayPointer(y.get()),
+                                          N_VGetArrayPointer(y.get()) + system.size());
         if (options.onStateEvent)
           options.onStateEvent(reached, crossed.data(), N_VGetArrayPointer(y.get()),
                                N_VGetArrayPointer(yp.get()));
@@ -368,6 +424,19 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
           // is given up for the rest of the run, with a warning.
           risks.chattered(rootName(first), reached, eventsNearby, kNearbyEvents * span);
           checkIda(IDARootInit(ida, 0, nullptr), "IDARootInit");
+          context.roots = nullptr;
+        }
+        // The states move on to the restart (they are continuous), so that a condition on
+        // them has switched there as a condition on t has: IDA's root lies on the zero of the
+        // switching function, where `x > 0.5` is still false. Those the event reinitialised
+        // start from their new values at the restart.
+        {
+          const std::vector<double>& differential = system.differentialIds();
+          double* yNow = N_VGetArrayPointer(y.get());
+          const double* ypNow = N_VGetArrayPointer(yp.get());
+          const double past = std::min(events.offsetPast(reached), options.tEnd) - reached;
+          for (std::size_t i = 0; i < differential.size(); ++i)
+            if (differential[i] != 0.0 && yNow[i] == yBefore[i]) yNow[i] += past * ypNow[i];
         }
         if (!restart(reached, true)) return finish();
         now = std::max(reached, events.offsetPast(reached));

@@ -104,6 +104,15 @@ struct SolverStatistics {
   /// convergence test, at the start (no warning: very tight tolerances need it) and at
   /// restarts after events (a warning).
   long consistentValueRetries = 0;
+  /// Consistent values computed after events (restarts where values may jump): the algebraic
+  /// y and the differential y' solved by Newton's method with a line search from the states,
+  /// which the event does not change (src/algebraic_unknowns.h); IDACalcIC only where that
+  /// does not converge (counted in consistentValueRetries, with a warning).
+  long eventReinitialisations = 0;
+  /// State events IDA's steps could not cross (the crossing makes an algebraic unknown jump,
+  /// so no step across it passes the error test): found within the step IDA failed on and
+  /// taken as events there (src/blocked_crossing.h); also counted in stateEvents.
+  long blockedCrossings = 0;
   int lastOrder = 0;
   double lastStep = 0.0;
   std::string linearSolver;  ///< "dense" or "klu"
