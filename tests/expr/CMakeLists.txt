@@ -10,6 +10,7 @@ ergon_add_test(expr_tests
     tape_test.cpp
     resolve_test.cpp
     table_test.cpp
+    cubic_table_test.cpp
     discontinuities_test.cpp
     matrix_expression_test.cpp
     node_test.cpp

@@ -114,7 +114,7 @@ TEST(ElementKind, PropertyKeysPerKind) {
   EXPECT_EQ(propertyKeys(ElementKind::SignalInput), V{"shape"});
   EXPECT_EQ(propertyKeys(ElementKind::SignalOutput), V{"shape"});
   EXPECT_EQ(propertyKeys(ElementKind::Bundle), (V{"type", "members"}));
-  EXPECT_EQ(propertyKeys(ElementKind::Table), (V{"data", "file"}));
+  EXPECT_EQ(propertyKeys(ElementKind::Table), (V{"data", "file", "interpolation"}));
   EXPECT_EQ(propertyKeys(ElementKind::Component), V{"ref"});
   for (ElementKind k :
        {ElementKind::ZeroJunction, ElementKind::OneJunction, ElementKind::PowerPort})

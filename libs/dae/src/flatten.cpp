@@ -1427,6 +1427,15 @@ class Flattener {
     for (size_t i = 0; i < table.x.size(); ++i)
       if (!std::isfinite(table.x[i]) || !std::isfinite(table.y[i]))
         fail(inst, e.id, "table value is not finite (row " + std::to_string(i + 1) + ")");
+    // Interpolation between the rows: "linear" (the default) or "cubic" (the not-a-knot spline).
+    if (e.has("interpolation")) {
+      const Value& kind = e.properties.at("interpolation");
+      const std::string name = kind.is_string() ? kind.get<std::string>() : kind.dump();
+      if (name == "cubic")
+        table.makeCubic();
+      else if (name != "linear")
+        fail(inst, e.id, "\"interpolation\" must be \"linear\" or \"cubic\", not \"" + name + "\"");
+    }
     result_.system.tables.push_back(std::move(table));
     return static_cast<int>(result_.system.tables.size()) - 1;
   }

@@ -191,7 +191,8 @@ class Collector {
     if (stateEvent) result_.roots.push_back(g);
   }
 
-  // A table in t: its breakpoints, where its slope changes.
+  // A table in t: its breakpoints, where its slope changes (a cubic table's only at its
+  // ends, where it is held).
   void addTable(const Node& n) {
     const ExprPtr& at = n.args[0];
     if (dependencies_.of(at.get()) != kUsesTime || n.index < 0 ||
@@ -200,7 +201,13 @@ class Collector {
     if (!seenTables_.insert({dependencies_.hashOf(at.get()), n.index}).second) return;
     double slope = 0.0, offset = 0.0;
     if (!linearInTime(at, tables_, slope, offset)) return;
-    for (double x : tables_[static_cast<std::size_t>(n.index)].x)
+    const Table& table = tables_[static_cast<std::size_t>(n.index)];
+    if (table.interpolation == Interpolation::Cubic) {
+      result_.times.push_back({(table.x.front() - offset) / slope, false});
+      if (table.x.size() > 1) result_.times.push_back({(table.x.back() - offset) / slope, false});
+      return;
+    }
+    for (double x : table.x)
       result_.times.push_back({(x - offset) / slope, false});
   }
 

@@ -121,7 +121,8 @@ const std::vector<std::string>& propertyKeys(ElementKind kind) {
   static const std::vector<std::string> tf = {"m"}, gy = {"r"};
   static const std::vector<std::string> expr = {"expr", "shape"}, gain = {"k", "shape"};
   static const std::vector<std::string> sum = {"signs", "shape"};
-  static const std::vector<std::string> integrator = {"x0", "shape"}, table = {"data", "file"};
+  static const std::vector<std::string> integrator = {"x0", "shape"},
+                                        table = {"data", "file", "interpolation"};
   static const std::vector<std::string> signalPort = {"shape"};
   static const std::vector<std::string> bundle = {"type", "members"};
   static const std::vector<std::string> component = {"ref"};
