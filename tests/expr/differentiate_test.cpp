@@ -6,10 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <random>
 #include <string>
 #include <vector>
-#include <random>
-#include <cstring>
 
 #include "ergon/expr/builders.h"
 #include "ergon/expr/evaluate.h"
@@ -21,7 +21,7 @@ namespace {
 
 using testing::parseXyz;
 
-const Tables kTables{{{-1.0, 0.0, 2.0}, {1.0, 3.0, -1.0}}};
+const Tables kTables{{{-1.0, 0.0, 2.0}, {1.0, 3.0, -1.0}, Interpolation::Linear, {}}};
 
 // Value of `e` at unknowns (x, y).
 double at(const ExprPtr& e, double x, double y) {
@@ -104,7 +104,8 @@ TEST(Differentiate, MatchesFiniteDifferences) {
       {"x*tan(y)", -2, 2, 0.5},
       {"atan(x/y)*asin(y)", -2, 2, 0.5},
   };
-  for (const Case& c : cases) checkAgainstFiniteDifferences(c);
+  for (const Case& c : cases)
+    checkAgainstFiniteDifferences(c);
 }
 
 // Tables: the derivative is the segment slope times the inner derivative.
@@ -172,7 +173,8 @@ TEST(Differentiate, LeafDerivatives) {
 // Shared subtrees stay shared: differentiating a deep DAG is fast.
 TEST(Differentiate, SharedSubtrees) {
   ExprPtr e = variable(0);
-  for (int i = 0; i < 60; ++i) e = mul(add(e, constant(1.0)), add(e, constant(2.0)));
+  for (int i = 0; i < 60; ++i)
+    e = mul(add(e, constant(1.0)), add(e, constant(2.0)));
   const ExprPtr d = partial(e, 0, false);
   EXPECT_FALSE(isConstant(d));
 }
@@ -184,18 +186,32 @@ ExprPtr randomTree(std::mt19937& random, int depth) {
   std::uniform_int_distribution<int> leaf(0, 3);
   const double constants[] = {2.0, -0.5, 3.0, 0.1, -7.25, 1.0 / 3.0};
   switch (pick(random)) {
-    case 0: return variable(leaf(random));
-    case 1: return derivative(leaf(random));
-    case 2: return constant(constants[std::uniform_int_distribution<int>(0, 5)(random)]);
-    case 3: return timeNode();
-    case 4: return neg(randomTree(random, depth - 1));
-    case 5: return add(randomTree(random, depth - 1), randomTree(random, depth - 1));
-    case 6: return sub(randomTree(random, depth - 1), randomTree(random, depth - 1));
-    case 7: return mul(randomTree(random, depth - 1), randomTree(random, depth - 1));
-    case 8: return div(randomTree(random, depth - 1), randomTree(random, depth - 1));
-    case 9: return mul(randomTree(random, depth - 1), constant(constants[std::uniform_int_distribution<int>(0, 5)(random)]));
-    case 10: return div(randomTree(random, depth - 1), constant(constants[std::uniform_int_distribution<int>(0, 5)(random)]));
-    default: return make(Op::Sin, {randomTree(random, depth - 1)});
+    case 0:
+      return variable(leaf(random));
+    case 1:
+      return derivative(leaf(random));
+    case 2:
+      return constant(constants[std::uniform_int_distribution<int>(0, 5)(random)]);
+    case 3:
+      return timeNode();
+    case 4:
+      return neg(randomTree(random, depth - 1));
+    case 5:
+      return add(randomTree(random, depth - 1), randomTree(random, depth - 1));
+    case 6:
+      return sub(randomTree(random, depth - 1), randomTree(random, depth - 1));
+    case 7:
+      return mul(randomTree(random, depth - 1), randomTree(random, depth - 1));
+    case 8:
+      return div(randomTree(random, depth - 1), randomTree(random, depth - 1));
+    case 9:
+      return mul(randomTree(random, depth - 1),
+                 constant(constants[std::uniform_int_distribution<int>(0, 5)(random)]));
+    case 10:
+      return div(randomTree(random, depth - 1),
+                 constant(constants[std::uniform_int_distribution<int>(0, 5)(random)]));
+    default:
+      return make(Op::Sin, {randomTree(random, depth - 1)});
   }
 }
 
@@ -207,7 +223,9 @@ TEST(LinearDependences, MatchTheOneLeafTestBitForBit) {
     const ExprPtr e = randomTree(random, 1 + trial % 6);
     const std::vector<LeafDependence> all = linearDependences(e);
     for (size_t k = 1; k < all.size(); ++k)
-      ASSERT_LT(2 * all[k - 1].index + all[k - 1].isDerivative, 2 * all[k].index + all[k].isDerivative) << "sorted, once each";
+      ASSERT_LT(2 * all[k - 1].index + all[k - 1].isDerivative,
+                2 * all[k].index + all[k].isDerivative)
+          << "sorted, once each";
     for (int index = 0; index < 4; ++index)
       for (bool isDerivative : {false, true}) {
         const LinearDependence one = linearDependence(e, index, isDerivative);

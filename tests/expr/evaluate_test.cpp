@@ -78,11 +78,9 @@ TEST(Evaluate, LazyBranches) {
   EvalContext c;
   c.y = y;
   const ExprPtr bad = symbol("unresolved");
-  EXPECT_EQ(evaluate(make(Op::If, {make(Op::Gt, {variable(0), constant(0)}), variable(0), bad}),
-                     c),
+  EXPECT_EQ(evaluate(make(Op::If, {make(Op::Gt, {variable(0), constant(0)}), variable(0), bad}), c),
             2.0);
-  EXPECT_EQ(evaluate(make(Op::If, {make(Op::Lt, {variable(0), constant(0)}), bad, variable(0)}),
-                     c),
+  EXPECT_EQ(evaluate(make(Op::If, {make(Op::Lt, {variable(0), constant(0)}), bad, variable(0)}), c),
             2.0);
   EXPECT_EQ(evaluate(make(Op::And, {make(Op::Lt, {variable(0), constant(0)}), bad}), c), 0.0);
   EXPECT_EQ(evaluate(make(Op::Or, {make(Op::Gt, {variable(0), constant(0)}), bad}), c), 1.0);
@@ -91,7 +89,8 @@ TEST(Evaluate, LazyBranches) {
 
 // Tables come from the context.
 TEST(Evaluate, Tables) {
-  const Tables tables{{{0.0, 1.0}, {0.0, 2.0}}, {{0.0}, {5.0}}};
+  const Tables tables{{{0.0, 1.0}, {0.0, 2.0}, Interpolation::Linear, {}},
+                      {{0.0}, {5.0}, Interpolation::Linear, {}}};
   const double y[1] = {0.25};
   EvalContext c;
   c.y = y;

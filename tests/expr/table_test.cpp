@@ -9,7 +9,7 @@
 namespace ergon::expr {
 namespace {
 
-const Table kTable{{0.0, 1.0, 3.0}, {10.0, 20.0, 0.0}};
+const Table kTable{{0.0, 1.0, 3.0}, {10.0, 20.0, 0.0}, Interpolation::Linear, {}};
 
 // Linear between breakpoints, exact at breakpoints.
 TEST(Table, Interpolates) {
@@ -42,7 +42,7 @@ TEST(Table, Slope) {
 
 // One point: constant, slope zero.
 TEST(Table, SinglePoint) {
-  const Table single{{2.0}, {7.0}};
+  const Table single{{2.0}, {7.0}, Interpolation::Linear, {}};
   for (double at : {-1.0, 2.0, 5.0}) {
     EXPECT_EQ(single.value(at), 7.0);
     EXPECT_EQ(single.slope(at), 0.0);

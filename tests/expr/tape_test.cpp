@@ -26,8 +26,8 @@ double runTape(const Tape& tape, double t, const double* y, const double* yp) {
 
 // Several outputs, each equal to its tree value.
 TEST(Tape, Outputs) {
-  const std::vector<ExprPtr> outputs = {parseXyz("x + y*z"), parseXyz("sin(x) - t"),
-                                        constant(4.0), parseXyz("xd^2")};
+  const std::vector<ExprPtr> outputs = {parseXyz("x + y*z"), parseXyz("sin(x) - t"), constant(4.0),
+                                        parseXyz("xd^2")};
   const Tape tape(outputs);
   EXPECT_EQ(tape.outputCount(), 4);
   const double y[3] = {0.5, 2.0, -3.0};
@@ -79,7 +79,7 @@ TEST(Tape, IfSelects) {
 
 // Tables are read through the referenced list.
 TEST(Tape, Tables) {
-  const Tables tables{{{0.0, 1.0}, {0.0, 2.0}}};
+  const Tables tables{{{0.0, 1.0}, {0.0, 2.0}, Interpolation::Linear, {}}};
   const ExprPtr e = add(make(Op::Table, {variable(0)}, 0), make(Op::TableSlope, {variable(0)}, 0));
   const double y[1] = {0.25};
   EXPECT_EQ(runTape(Tape({e}, &tables), 0.0, y, nullptr), 0.5 + 2.0);
@@ -90,7 +90,8 @@ TEST(Tape, Tables) {
 // Long generated sums compile without recursion and share their repeated terms.
 TEST(Tape, LongSums) {
   std::vector<ExprPtr> terms;
-  for (int i = 0; i < 10000; ++i) terms.push_back(mul(variable(i % 10), variable((i + 1) % 10)));
+  for (int i = 0; i < 10000; ++i)
+    terms.push_back(mul(variable(i % 10), variable((i + 1) % 10)));
   const ExprPtr total = sum(terms);
   const Tape tape({total});
   // At most: leaves, distinct products, additions (balanced halves may repeat and share).
@@ -102,7 +103,8 @@ TEST(Tape, LongSums) {
 // A left-folded chain 100000 deep (built without sum()) compiles and is released safely.
 TEST(Tape, DeepChain) {
   ExprPtr chain = variable(0);
-  for (int i = 0; i < 100000; ++i) chain = add(chain, constant(1.0));
+  for (int i = 0; i < 100000; ++i)
+    chain = add(chain, constant(1.0));
   const Tape tape({chain});
   const double y[1] = {0.0};
   EXPECT_EQ(runTape(tape, 0.0, y, nullptr), 100000.0);
@@ -117,13 +119,14 @@ TEST(Tape, RejectsSymbols) {
 
 // Same values as evaluate() on many random expressions: bit for bit (NaN matches NaN).
 TEST(Tape, MatchesEvaluate) {
-  const Tables tables{{{-1.0, 0.0, 0.5, 2.0}, {3.0, -1.0, 0.0, 4.0}}};
+  const Tables tables{{{-1.0, 0.0, 0.5, 2.0}, {3.0, -1.0, 0.0, 4.0}, Interpolation::Linear, {}}};
   testing::RandomExpr random(12345u, true);
   int compared = 0;
   for (int n = 0; n < 1000; ++n) {
     std::vector<ExprPtr> outputs;
     const int count = random.uniformInt(1, 3);
-    for (int k = 0; k < count; ++k) outputs.push_back(random(random.uniformInt(1, 6)));
+    for (int k = 0; k < count; ++k)
+      outputs.push_back(random(random.uniformInt(1, 6)));
     const Tape tape(outputs, &tables);
     std::vector<double> scratch(static_cast<size_t>(tape.registerCount()));
     std::vector<double> out(outputs.size());

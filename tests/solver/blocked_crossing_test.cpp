@@ -73,7 +73,9 @@ TEST(BlockedCrossing, AlgebraicJumpAtAStateEventRestartsThere) {
       const double t = samples.t[k];
       EXPECT_NEAR(samples.y[k][0], t, 100 * rtol) << "t = " << t;
       EXPECT_NEAR(samples.y[k][1], std::max(0.0, t - 0.5), 100 * rtol) << "t = " << t;
-      if (std::fabs(t - 0.5) > 1e-9) EXPECT_EQ(samples.y[k][2], t > 0.5 ? 1.0 : 0.0);
+      if (std::fabs(t - 0.5) > 1e-9) {
+        EXPECT_EQ(samples.y[k][2], t > 0.5 ? 1.0 : 0.0);
+      }
     }
   }
 }
