@@ -14,4 +14,5 @@ ergon_add_test(dae_tests
     element_laws_test.cpp
     vector_outputs_test.cpp
     literal_values_test.cpp
+    table_interpolation_test.cpp
   DEPS Ergon::sim Eigen3::Eigen)
