@@ -7,7 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "ergon/scene/script_parser.h"
@@ -153,6 +157,94 @@ TEST(PoseAt, AJointSteppedExactlyToItsLimitIsWithinIt) {
   ASSERT_EQ(beyond.outsideLimits.size(), 2u);
   EXPECT_EQ(beyond.outsideLimits[0].name, "theta1");
   EXPECT_EQ(beyond.outsideLimits[1].name, "d2");
+}
+
+// A tree: a torso turning about z, a left arm (shoulder and elbow about x) and a right arm
+// (sliding along -y) on it, and a post on the base turning about its own axis. Each link's
+// frame is composed in the test link by link, from the link it hangs on (a rotation or a
+// translation in that link's frame at the joint's offset), and the tips and parts are checked
+// against those frames at random joint values.
+TEST(PoseAt, TreeMatchesFramesComposedLinkByLink) {
+  const Scene s = parseScriptText(
+      "robot r\n"
+      "joint 1 revolute name torso axis 0 0 1 point 0 0 0\n"
+      "joint 2 revolute name left_shoulder parent 1 axis 1 0 0 point 0 0.2 1\n"
+      "joint 3 prismatic name right_slide parent 1 axis 0 -1 0 point 0 -0.2 1\n"
+      "joint 4 revolute name left_elbow parent 2 axis 1 0 0 point 0 0.5 1\n"
+      "joint 5 revolute name post parent 0 axis 0 0 1 point 2 0 0\n"
+      "part upper box 0.3 0.05 0.05 link 2 position 0 0.35 1 rotation 90 0 0 1\n"
+      "part lower box 0.4 0.05 0.05 link 4 position 0 0.7 1\n"
+      "part right box 0.05 0.3 0.05 link 3 position 0 -0.35 1\n"
+      "part pole cylinder 0.05 1 link 5 position 2 0 0.5\n"
+      "tip 0 0.9 1 link 4 name left_hand\n"
+      "tip 0 -0.5 1 link 3 name right_hand\n"
+      "tip 2.1 0 1 link 5 name post_top",
+      "tree.visual", ".");
+  using Iso = Eigen::Isometry3d;
+  auto rotation = [](double angle, const Eigen::Vector3d& axis) {
+    return Iso(Eigen::AngleAxisd(angle, axis));
+  };
+  auto shift = [](const Eigen::Vector3d& d) { return Iso(Eigen::Translation3d(d)); };
+  std::mt19937 random(35);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0), slide(-0.3, 0.3);
+  double worst = 0.0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const std::vector<double> q = {angle(random), angle(random), slide(random), angle(random),
+                                   angle(random)};
+    // Link frames: origin at the joint, axes as the base's at home.
+    const Iso torso = rotation(q[0], Eigen::Vector3d::UnitZ());
+    const Iso shoulder = torso * shift({0, 0.2, 1}) * rotation(q[1], Eigen::Vector3d::UnitX());
+    const Iso elbow = shoulder * shift({0, 0.3, 0}) * rotation(q[3], Eigen::Vector3d::UnitX());
+    const Iso right = torso * shift({0, -0.2, 1}) * shift({0, -q[2], 0});
+    const Iso post = shift({2, 0, 0}) * rotation(q[4], Eigen::Vector3d::UnitZ());
+    const Pose pose = poseAt(s, q);
+    auto gap = [](const Iso& a, const Iso& b) {
+      return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff();
+    };
+    worst = std::max(worst, (pose.tipInBase - elbow * Eigen::Vector3d(0, 0.4, 0)).norm());
+    ASSERT_EQ(pose.moreTipsInBase.size(), 2u);
+    worst = std::max(worst, (pose.moreTipsInBase[0] - right * Eigen::Vector3d(0, -0.3, 0)).norm());
+    worst = std::max(worst, (pose.moreTipsInBase[1] - post * Eigen::Vector3d(0.1, 0, 1)).norm());
+    worst =
+        std::max(worst, gap(pose.partInBase[0], shoulder * shift({0, 0.15, 0}) *
+                                                    rotation(kPi / 2, Eigen::Vector3d::UnitZ())));
+    worst = std::max(worst, gap(pose.partInBase[1], elbow * shift({0, 0.2, 0})));
+    worst = std::max(worst, gap(pose.partInBase[2], right * shift({0, -0.15, 0})));
+    worst = std::max(worst, gap(pose.partInBase[3], post * shift({0, 0, 0.5})));
+    // The scene frame is the base frame here.
+    EXPECT_EQ(pose.moreTipsInScene[0], pose.moreTipsInBase[0]);
+  }
+  EXPECT_LT(worst, 1e-14);
+}
+
+// The tree example of docs/visual-script.md parses, and its hands are where the frames
+// composed link by link put them.
+TEST(PoseAt, TheDocumentedTreeExample) {
+  const std::filesystem::path root = std::filesystem::canonical(ERGON_MODELS_DIR).parent_path();
+  std::ifstream in(root / "docs" / "visual-script.md", std::ios::binary);
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t section = doc.find("## Example: a tree");
+  ASSERT_NE(section, std::string::npos);
+  const size_t start = doc.find("```\n", section) + 4;
+  const std::string text = doc.substr(start, doc.find("```\n", start) - start);
+  const Scene s = parseScriptText(text, "visual-script.md", ".");
+  ASSERT_EQ(s.jointCount(), 5);
+  EXPECT_EQ(s.tipName, "left_hand");
+  ASSERT_EQ(s.moreTips.size(), 1u);
+  for (const std::vector<double>& q : std::vector<std::vector<double>>{
+           {0.4, -0.7, 1.1, 0.5, 0.15}, {-2.0, 1.2, -0.3, -1.0, 0.05}}) {
+    const Eigen::Matrix3d Rt = Eigen::AngleAxisd(q[0], Eigen::Vector3d::UnitZ()).matrix();
+    const Eigen::Matrix3d Rs = Rt * Eigen::AngleAxisd(q[1], Eigen::Vector3d::UnitX()).matrix();
+    const Eigen::Matrix3d Re = Rs * Eigen::AngleAxisd(q[2], Eigen::Vector3d::UnitX()).matrix();
+    const Eigen::Matrix3d Rr = Rt * Eigen::AngleAxisd(q[3], Eigen::Vector3d::UnitX()).matrix();
+    const Eigen::Vector3d left = Rt * Eigen::Vector3d(0, 0.1, 0.5) +
+                                 Rs * Eigen::Vector3d(0, 0.3, 0) + Re * Eigen::Vector3d(0, 0.3, 0);
+    const Eigen::Vector3d right =
+        Rt * Eigen::Vector3d(0, -0.1, 0.5) + Rr * Eigen::Vector3d(0, -0.6 - q[4], 0);
+    const Pose pose = poseAt(s, q);
+    EXPECT_LT((pose.tipInBase - left).norm(), 1e-14);
+    EXPECT_LT((pose.moreTipsInBase[0] - right).norm(), 1e-14);
+  }
 }
 
 // The wrong number of values, NaN and infinity are refused, naming the joint.

@@ -145,6 +145,45 @@ TEST_F(ScriptParser, TipLinkAndNumberForms) {
   EXPECT_EQ(s.tip, Eigen::Vector3d(0.1, -0.025, 0.5));
 }
 
+// A tree: each joint names the link it hangs on (default the one before: a chain), and
+// further tips are named; the first tip is the tip.
+TEST_F(ScriptParser, TreeJointsAndNamedTips) {
+  const Scene s = parse(
+      "robot r\n"
+      "joint 1 revolute axis 0 0 1 point 0 0 0\n"
+      "joint 2 revolute parent 1 axis 1 0 0 point 0 0 1\n"
+      "joint 3 prismatic axis 0 1 0 point 0 0 1\n"
+      "joint 4 revolute parent 1 name right axis 1 0 0 point 0 0 1\n"
+      "joint 5 revolute parent 0 axis 0 0 1 point 2 0 0\n"
+      "tip 0 1 1 link 3 name left_hand\n"
+      "tip 0 -1 1 link 4 name right_hand\n"
+      "tip 2 0 1 name post");
+  ASSERT_EQ(s.jointCount(), 5);
+  const std::vector<int> parents = {0, 1, 2, 1, 0};
+  for (int i = 0; i < 5; ++i)
+    EXPECT_EQ(s.joints[static_cast<std::size_t>(i)].parent, parents[static_cast<std::size_t>(i)])
+        << i;
+  EXPECT_EQ(s.tip, Eigen::Vector3d(0, 1, 1));
+  EXPECT_EQ(s.tipLink, 3);
+  EXPECT_EQ(s.tipName, "left_hand");
+  ASSERT_EQ(s.moreTips.size(), 2u);
+  EXPECT_EQ(s.moreTips[0].name, "right_hand");
+  EXPECT_EQ(s.moreTips[0].link, 4);
+  EXPECT_EQ(s.moreTips[0].point, Eigen::Vector3d(0, -1, 1));
+  EXPECT_EQ(s.moreTips[0].line, 8);
+  EXPECT_EQ(s.moreTips[1].name, "post");
+  EXPECT_EQ(s.moreTips[1].link, 5);  // default: the last link, as for the tip
+
+  // A script without 'parent' is a chain, its tip unnamed.
+  const Scene chain = parse(
+      "robot r\njoint 1 revolute axis 0 0 1 point 0 0 0\n"
+      "joint 2 revolute axis 1 0 0 point 0 0 1\ntip 0 0 1");
+  EXPECT_EQ(chain.joints[0].parent, 0);
+  EXPECT_EQ(chain.joints[1].parent, 1);
+  EXPECT_TRUE(chain.tipName.empty());
+  EXPECT_TRUE(chain.moreTips.empty());
+}
+
 // A quoted path holds blanks; a path into a subdirectory is fine.
 TEST_F(ScriptParser, QuotedAndNestedPaths) {
   test::writeBoxStl(dir_.path() / "my parts" / "a b.stl");
@@ -232,9 +271,29 @@ TEST_F(ScriptParser, ErrorsNameLineAndProblem) {
       {"robot r\npart a file link 0\ntip 0 0 0", 2, "only .stl mesh files"},
       {"robot r\npart a file\ntip 0 0 0", 2, "missing the STL file's path"},
       {"robot r\npart a file \"\" link 0\ntip 0 0 0", 2, "the file's path is empty"},
+      {"robot r\njoint 1 revolute parent 1 axis 0 0 1 point 0 0 0\ntip 0 0 0", 2,
+       "joint 1: the parent must be 0 (the base) or a joint numbered before this one (1..0), "
+       "not 1"},
+      {"robot r\njoint 1 revolute axis 0 0 1 point 0 0 0\n"
+       "joint 2 revolute parent 3 axis 0 0 1 point 0 0 0\ntip 0 0 0",
+       3, "joint 2: the parent must be 0 (the base) or a joint numbered before this one (1..1)"},
+      {"robot r\njoint 1 revolute parent -1 axis 0 0 1 point 0 0 0\ntip 0 0 0", 2,
+       "the parent must be 0"},
+      {"robot r\njoint 1 revolute parent 0 parent 0 axis 0 0 1 point 0 0 0\ntip 0 0 0", 2,
+       "'parent' given twice"},
+      {"robot r\njoint 1 revolute parent base axis 0 0 1 point 0 0 0\ntip 0 0 0", 2,
+       "(an integer), got 'base'"},
       // Tip.
       {"robot r\ntip 0 0\n", 2, "missing number 3 of 3 after 'tip'"},
       {"robot r\ntip 0 0 0\ntip 0 0 0", 3, "tip is given twice (first on line 2)"},
+      {"robot r\ntip 0 0 0\ntip 0 0 0", 3, "a further tip needs 'name NAME'"},
+      {"robot r\ntip 0 0 0 name a\ntip 1 0 0 name a", 3, "tip a: a tip of this name exists"},
+      {"robot r\ntip 0 0 0\ntip 0 0 0 name b\ntip 1 0 0 name b", 4,
+       "tip b: a tip of this name exists already (line 3)"},
+      {"robot r\ntip 0 0 0 name 2nd", 2, "the tip's name '2nd' must be an identifier"},
+      {"robot r\ntip 0 0 0 name a.b", 2, "returned as a.b_x"},
+      {"robot r\ntip 0 0 0\n\ntip 0 0 0 name b link 1", 4,
+       "tip b: link 1 does not exist (the robot has 0 joints)"},
       {"robot r\ntip 0 0 0 link 2", 1 + 1, "tip: link 2 does not exist (the robot has 0 joints)"},
       {"robot r\ntip 0 0 0 on 2", 2, "unknown clause 'on'"},
       // Camera.
@@ -326,11 +385,12 @@ TEST(MeshPathPolicy, RefusesWhatLeavesTheRoot) {
       {"missing.stl", "cannot find the mesh file 'missing.stl'"},
       {"dir.stl", "is not a regular file"},
   };
-  for (const auto& [file, problem] : refused) {
+  for (const auto& refusal : refused) {
+    const std::string& file = refusal.first;
     SCOPED_TRACE(file);
     const std::string message = inputErrorOf([&] { parsePart(file); });
     EXPECT_TRUE(contains(message, "t.visual:2: part p: "));
-    EXPECT_TRUE(contains(message, problem));
+    EXPECT_TRUE(contains(message, refusal.second));
   }
 
   // Inside the script's directory, also through a link that stays inside.

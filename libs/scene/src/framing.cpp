@@ -35,7 +35,7 @@ std::vector<Eigen::Vector3d> corners(const geometry::BoundingBox& box) {
   return out;
 }
 
-// Adds the corners of the parts' boxes placed as in `pose`, and the tip, to `points` and
+// Adds the corners of the parts' boxes placed as in `pose`, and the tips, to `points` and
 // `box`.
 void addPose(geometry::BoundingBox& box, std::vector<Eigen::Vector3d>& points, const Pose& pose,
              const std::vector<geometry::BoundingBox>& partBoxes) {
@@ -47,6 +47,7 @@ void addPose(geometry::BoundingBox& box, std::vector<Eigen::Vector3d>& points, c
     }
   }
   points.push_back(pose.tipInScene);
+  points.insert(points.end(), pose.moreTipsInScene.begin(), pose.moreTipsInScene.end());
   extend(box, points.back());
 }
 

@@ -33,14 +33,21 @@ Pose poseAt(const Scene& scene, const std::vector<double>& jointValues) {
       throw InputError(scene.source + ": the value of joint " + std::to_string(i + 1) + " (" +
                        scene.joints[i].name + ") is not a finite number");
 
-  // Product of exponentials along the chain, and the joints outside their limits.
+  // Product of exponentials down the tree (each joint after the link it hangs on, which the
+  // script numbers before it), and the joints outside their limits.
   Pose pose;
   pose.linkInBase.reserve(n + 1);
   pose.linkInBase.push_back(Eigen::Isometry3d::Identity());
   for (std::size_t i = 0; i < n; ++i) {
     const Joint& joint = scene.joints[i];
     const double q = jointValues[i];
-    pose.linkInBase.push_back(pose.linkInBase.back() * jointMotion(joint, q));
+    const int parent = joint.parent == kPreviousLink ? static_cast<int>(i) : joint.parent;
+    if (parent < 0 || static_cast<std::size_t>(parent) > i)
+      throw InputError(scene.source + ": joint " + std::to_string(i + 1) + " (" + joint.name +
+                       ") hangs on link " + std::to_string(parent) +
+                       ", which is not the base or a joint before it");
+    pose.linkInBase.push_back(pose.linkInBase[static_cast<std::size_t>(parent)] *
+                              jointMotion(joint, q));
     if (q < joint.lower - kLimitTolerance || q > joint.upper + kLimitTolerance)
       pose.outsideLimits.push_back({joint.index, joint.name, q, joint.lower, joint.upper});
   }
@@ -67,6 +74,13 @@ Pose poseAt(const Scene& scene, const std::vector<double>& jointValues) {
                      " does not exist");
   pose.tipInBase = pose.linkInBase[static_cast<std::size_t>(scene.tipLink)] * scene.tip;
   pose.tipInScene = scene.baseInScene * pose.tipInBase;
+  for (const Tip& tip : scene.moreTips) {
+    if (tip.link < 0 || static_cast<std::size_t>(tip.link) > n)
+      throw InputError(scene.source + ": tip " + tip.name + ": link " + std::to_string(tip.link) +
+                       " does not exist");
+    pose.moreTipsInBase.push_back(pose.linkInBase[static_cast<std::size_t>(tip.link)] * tip.point);
+    pose.moreTipsInScene.push_back(scene.baseInScene * pose.moreTipsInBase.back());
+  }
   return pose;
 }
 

@@ -102,6 +102,14 @@ std::vector<Token> tokenize(std::string_view line, const std::string& where) {
   return tokens;
 }
 
+// True for an identifier: a letter or '_', then letters, digits and '_'.
+bool isIdentifier(std::string_view s) {
+  auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
+  return !s.empty() && letter(s.front()) && std::all_of(s.begin(), s.end(), [&](char c) {
+    return letter(c) || (c >= '0' && c <= '9');
+  });
+}
+
 // A path quoted for messages: whole up to 4096 bytes, non-printable bytes shown as '?'.
 std::string quotePath(std::string_view path) {
   return quote(path, 4096);
@@ -341,7 +349,8 @@ class Parser {
     }
   }
 
-  // joint INDEX revolute|prismatic [name NAME] axis X Y Z point X Y Z [limits LO HI]
+  // joint INDEX revolute|prismatic [name NAME] [parent P] axis X Y Z point X Y Z
+  //   [limits LO HI]
   void joint(Statement& st, int line) {
     Joint j;
     j.line = line;
@@ -359,6 +368,7 @@ class Parser {
     else
       st.fail("unknown joint type " + quote(type) + " (expected revolute or prismatic)");
     j.name = "joint" + std::to_string(j.index);
+    j.parent = j.index - 1;
 
     // Clauses in any order; axis and point are required.
     while (!st.done()) {
@@ -366,6 +376,13 @@ class Parser {
       if (kw == "name") {
         st.once(kw);
         j.name = st.name("the joint's name");
+      } else if (kw == "parent") {
+        // The link it hangs on: the base or the link of a joint numbered before it.
+        st.once(kw);
+        j.parent = st.integer("the parent link (0 = base, i = the link after joint i)");
+        if (j.parent < 0 || j.parent >= j.index)
+          st.fail("the parent must be 0 (the base) or a joint numbered before this one (1.." +
+                  std::to_string(j.index - 1) + "), not " + std::to_string(j.parent));
       } else if (kw == "axis") {
         st.once(kw);
         j.axis = st.direction(kw);
@@ -384,7 +401,7 @@ class Parser {
         j.lower = lower * unit;
         j.upper = upper * unit;
       } else {
-        st.fail("unknown clause " + quote(kw) + " (expected name, axis, point or limits)");
+        st.fail("unknown clause " + quote(kw) + " (expected name, parent, axis, point or limits)");
       }
     }
     if (!st.seen("axis")) st.fail("missing 'axis X Y Z'");
@@ -462,21 +479,49 @@ class Parser {
     scene_.parts.push_back(std::move(p));
   }
 
-  // tip X Y Z [link N]
+  // tip X Y Z [link N] [name NAME]: the first is the tip (px, py, pz); further ones are named.
   void tip(Statement& st, int line) {
-    if (tipLine_ != 0)
-      st.fail("the tip is given twice (first on line " + std::to_string(tipLine_) + ")");
-    tipLine_ = line;
-    scene_.tip = st.vector3("tip");
-    tipLinkGiven_ = false;
+    Tip t;
+    t.line = line;
+    t.point = st.vector3("tip");
+    bool linkGiven = false;
     while (!st.done()) {
       const std::string kw = st.word("a clause");
-      if (kw != "link") st.fail("unknown clause " + quote(kw) + " (expected link)");
       st.once(kw);
-      scene_.tipLink = st.integer("the link number");
-      if (scene_.tipLink < 0) st.fail("the link number must be 0 (base) or a joint's number");
-      tipLinkGiven_ = true;
+      if (kw == "link") {
+        t.link = st.integer("the link number");
+        if (t.link < 0) st.fail("the link number must be 0 (base) or a joint's number");
+        linkGiven = true;
+      } else if (kw == "name") {
+        t.name = st.name("the tip's name");
+        if (!isIdentifier(t.name))
+          st.fail("the tip's name " + quote(t.name) +
+                  " must be an identifier (a letter or '_', then letters, digits, '_'): it is "
+                  "returned as " +
+                  t.name + "_x, " + t.name + "_y, " + t.name + "_z");
+        st.setLabel("tip " + t.name);
+        for (const Tip& other : scene_.moreTips)
+          if (other.name == t.name)
+            st.fail("a tip of this name exists already (line " + std::to_string(other.line) + ")");
+        if (tipLine_ != 0 && scene_.tipName == t.name)
+          st.fail("a tip of this name exists already (line " + std::to_string(tipLine_) + ")");
+      } else {
+        st.fail("unknown clause " + quote(kw) + " (expected link or name)");
+      }
     }
+    if (tipLine_ == 0) {
+      tipLine_ = line;
+      scene_.tip = t.point;
+      scene_.tipLink = t.link;
+      scene_.tipName = t.name;
+      tipLinkGiven_ = linkGiven;
+      return;
+    }
+    if (t.name.empty())
+      st.fail("the tip is given twice (first on line " + std::to_string(tipLine_) +
+              "); a further tip needs 'name NAME'");
+    if (!linkGiven) t.link = -1;  // the last link, once the joints are known
+    scene_.moreTips.push_back(std::move(t));
   }
 
   // camera position X Y Z focal X Y Z [up X Y Z] [angle DEG]
@@ -601,6 +646,12 @@ class Parser {
     if (scene_.tipLink > n)
       throw InputError(source_ + ":" + std::to_string(tipLine_) + ": tip: link " +
                        std::to_string(scene_.tipLink) + " does not exist (" + joints + ")");
+    for (Tip& t : scene_.moreTips) {
+      if (t.link < 0) t.link = n;
+      if (t.link > n)
+        throw InputError(source_ + ":" + std::to_string(t.line) + ": tip " + t.name + ": link " +
+                         std::to_string(t.link) + " does not exist (" + joints + ")");
+    }
   }
 
   std::string source_;

@@ -15,8 +15,8 @@ namespace ergon::scene {
 /// What the robot can occupy, in scene coordinates [m].
 struct Reach {
   geometry::BoundingBox home;  ///< the parts at the home pose
-  geometry::BoundingBox all;   ///< the parts and the tip over the sampled joint ranges, and home
-  /// The points `all` bounds: the corners of every part's box and the tip, at every pose.
+  geometry::BoundingBox all;   ///< the parts and the tips over the sampled joint ranges, and home
+  /// The points `all` bounds: the corners of every part's box and the tips, at every pose.
   std::vector<Eigen::Vector3d> points;
 };
 

@@ -23,7 +23,8 @@ struct LimitViolation {
 /// The scene at given joint values. Link transforms are displacements from the home pose:
 /// a point fixed to link i at x_home (base frame, home pose) is at linkInBase[i] · x_home.
 struct Pose {
-  /// (dim n + 1) T_i = T_{i-1} · exp([axis_i, point_i] q_i), T_0 = identity; base frame [m].
+  /// (dim n + 1) T_i = T_parent(i) · exp([axis_i, point_i] q_i), T_0 = identity (parent(i) the
+  /// link joint i hangs on: i - 1 in a chain); base frame [m].
   std::vector<Eigen::Isometry3d> linkInBase;
   /// (dim n + 1) baseInScene · T_i: base-frame home coordinates to scene coordinates [m].
   std::vector<Eigen::Isometry3d> linkInScene;
@@ -35,7 +36,9 @@ struct Pose {
   std::vector<Eigen::Isometry3d> partInScene;
   Eigen::Vector3d tipInBase{Eigen::Vector3d::Zero()};   ///< [m] tip point, base frame
   Eigen::Vector3d tipInScene{Eigen::Vector3d::Zero()};  ///< [m] tip point, scene frame
-  std::vector<LimitViolation> outsideLimits;            ///< joints with value < lower or > upper
+  std::vector<Eigen::Vector3d> moreTipsInBase;   ///< (dim moreTips) [m] the further tips, base
+  std::vector<Eigen::Vector3d> moreTipsInScene;  ///< (dim moreTips) [m] the same, scene frame
+  std::vector<LimitViolation> outsideLimits;     ///< joints with value < lower or > upper
 };
 
 /// [rad] or [m] how far a joint value may pass a limit and still count as within it: the

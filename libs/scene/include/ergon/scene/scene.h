@@ -19,10 +19,16 @@ enum class JointType {
   kPrismatic,  ///< translation along the axis; joint value in [m]
 };
 
-/// One joint of the serial chain, described at the home pose (all joint values zero) in the
-/// robot's base frame O0X0Y0Z0.
+/// Joint::parent of a joint that hangs on the link of the joint before it (a chain).
+inline constexpr int kPreviousLink = -1;
+
+/// One joint of the robot's tree (a serial chain when every joint hangs on the one before),
+/// described at the home pose (all joint values zero) in the robot's base frame O0X0Y0Z0.
 struct Joint {
-  int index = 0;                                   ///< 1-based position in the chain
+  int index = 0;  ///< 1-based number in the script; link `index` is the link it moves
+  /// The link it hangs on: 0 the base, else a joint number below `index`; kPreviousLink (the
+  /// default of a joint made in code): index - 1, the chain. The parser always sets it.
+  int parent = kPreviousLink;
   std::string name;                                ///< for messages and the limit flag ("theta1")
   JointType type = JointType::kRevolute;           ///< revolute or prismatic
   Eigen::Vector3d axis{Eigen::Vector3d::UnitZ()};  ///< unit direction, base frame at home;
@@ -95,16 +101,27 @@ struct Light {
   int line = 0;                                         ///< script line that declared it
 };
 
+/// A further tip point, reported back under its name (NAME_x, NAME_y, NAME_z).
+struct Tip {
+  std::string name;                                ///< an identifier, unique among the tips
+  Eigen::Vector3d point{Eigen::Vector3d::Zero()};  ///< [m] base frame at home
+  int link = 0;                                    ///< the link carrying it (0 = the base)
+  int line = 0;                                    ///< script line that declared it
+};
+
 /// Everything a visual script describes.
 struct Scene {
   std::string source;     ///< the script's name for messages (its path)
   std::string robotName;  ///< name given in the `robot` statement
   /// Pose of the base frame O0X0Y0Z0 in the scene frame: x_scene = baseInScene · x_base [m].
   Eigen::Isometry3d baseInScene{Eigen::Isometry3d::Identity()};
-  std::vector<Joint> joints;                     ///< in chain order; joints[i].index == i + 1
-  std::vector<Part> parts;                       ///< in script order
+  std::vector<Joint> joints;  ///< in script order; joints[i].index == i + 1, parents first
+  std::vector<Part> parts;    ///< in script order
+  /// The tip: the first `tip` statement, returned as px, py, pz.
   Eigen::Vector3d tip{Eigen::Vector3d::Zero()};  ///< [m] tip point, base frame at home
   int tipLink = 0;                               ///< link carrying the tip (default: the last one)
+  std::string tipName;                           ///< its name ("" none): also NAME_x, ...
+  std::vector<Tip> moreTips;                     ///< the further tips, each named, in order
   std::optional<Camera> camera;                  ///< none: the viewer frames the scene itself
   std::vector<Light> lights;                     ///< none: the viewer's default lighting
   std::optional<Eigen::Vector3d> background;     ///< RGB in [0, 1]; none: viewer default
