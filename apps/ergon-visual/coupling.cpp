@@ -74,19 +74,18 @@ bool Coupling::handshake(const ipc::VisualEvent& e) {
     slots.push_back(found);
     sent[static_cast<std::size_t>(found)] = true;
   }
-  // The tip coordinates in the base frame, and the number of joints outside their limits.
+  // The tip coordinates in the base frame (px, py, pz; a named tip's also NAME_x, NAME_y,
+  // NAME_z), and the number of joints outside their limits.
   std::vector<int> axes;
   for (const std::string& name : e.returnNames) {
-    if (name == "px")
-      axes.push_back(0);
-    else if (name == "py")
-      axes.push_back(1);
-    else if (name == "pz")
-      axes.push_back(2);
-    else if (name == "limits")
-      axes.push_back(kLimitsSlot);
-    else
-      return refuse("cannot compute returned value '" + name + "' (only px, py, pz, limits)");
+    const int slot = returnSlot(name);
+    if (slot == kUnknownSlot) {
+      std::string known = "px, py, pz, limits";
+      for (const std::string& tip : tipNames())
+        known += ", " + tip + "_x, " + tip + "_y, " + tip + "_z";
+      return refuse("cannot compute returned value '" + name + "' (only " + known + ")");
+    }
+    axes.push_back(slot);
   }
   const ipc::Status s = endpoint_.accept();
   if (!s.ok()) {
@@ -119,9 +118,15 @@ void Coupling::step(const ipc::VisualEvent& e) {
     endpoint_.replyError(e.seq, ipc::ErrorCode::Internal, error.what());
     return;
   }
-  for (std::size_t i = 0; i < returnAxes_.size(); ++i)
-    reply_[i] = returnAxes_[i] == kLimitsSlot ? static_cast<double>(pose_.outsideLimits.size())
-                                              : pose_.tipInBase[returnAxes_[i]];
+  for (std::size_t i = 0; i < returnAxes_.size(); ++i) {
+    const int slot = returnAxes_[i];
+    if (slot == kLimitsSlot)
+      reply_[i] = static_cast<double>(pose_.outsideLimits.size());
+    else if (slot < 3)
+      reply_[i] = pose_.tipInBase[slot];
+    else
+      reply_[i] = pose_.moreTipsInBase[static_cast<std::size_t>(slot / 3 - 1)][slot % 3];
+  }
   const ipc::Status s = endpoint_.reply(e.seq, e.t, reply_);
   if (!s.ok()) err_ << "ergon-visual: " << s.message() << std::endl;
   joints_ = std::move(joints);
@@ -129,6 +134,32 @@ void Coupling::step(const ipc::VisualEvent& e) {
   ++steps_;
   stepsOutside_ += pose_.outsideLimits.empty() ? 0 : 1;
   reportLimits(e.t);
+}
+
+std::vector<std::string> Coupling::tipNames() const {
+  std::vector<std::string> names;
+  if (!scene_.tipName.empty()) names.push_back(scene_.tipName);
+  for (const scene::Tip& tip : scene_.moreTips)
+    names.push_back(tip.name);
+  return names;
+}
+
+int Coupling::returnSlot(const std::string& name) const {
+  // The tip's coordinates, the limit count, then NAME_x, NAME_y, NAME_z of a named tip: the
+  // tip itself (slots 0..2) or further tip k (slots 3 (k + 1) + axis).
+  if (name == "px") return 0;
+  if (name == "py") return 1;
+  if (name == "pz") return 2;
+  if (name == "limits") return kLimitsSlot;
+  if (name.size() < 3 || name[name.size() - 2] != '_') return kUnknownSlot;
+  const std::string tip = name.substr(0, name.size() - 2);
+  const char axis = name.back();
+  if (axis != 'x' && axis != 'y' && axis != 'z') return kUnknownSlot;
+  const int offset = axis - 'x';
+  if (!tip.empty() && tip == scene_.tipName) return offset;
+  for (std::size_t k = 0; k < scene_.moreTips.size(); ++k)
+    if (scene_.moreTips[k].name == tip) return 3 * static_cast<int>(k + 1) + offset;
+  return kUnknownSlot;
 }
 
 void Coupling::reportLimits(double t) {

@@ -3,6 +3,7 @@
 // the handshake and every STEP with the tip in the base frame from scene::poseAt, at once
 // (never waiting for rendering), and reports joints outside their limits: on stderr as they
 // go out and at the end, and as the returned value "limits" when the simulation asks for it.
+// Named tips are returned as NAME_x, NAME_y, NAME_z (docs/visual-script.md).
 
 #include <chrono>
 #include <cstdint>
@@ -63,15 +64,22 @@ class Coupling {
   // At the end of a session: how many steps had a joint outside its limits (when any did).
   void summarizeLimits();
 
-  // The returnAxes_ entry of the returned value "limits".
+  // The names of the script's named tips: the tip's (when it has one), then the further ones.
+  std::vector<std::string> tipNames() const;
+  // The returnAxes_ entry of a returned name, kUnknownSlot for one we cannot compute.
+  int returnSlot(const std::string& name) const;
+
+  // The returnAxes_ entries of the returned value "limits" and of an unknown name.
   static constexpr int kLimitsSlot = -1;
+  static constexpr int kUnknownSlot = -2;
 
   const scene::Scene& scene_;
   std::ostream& out_;
   std::ostream& err_;
   ipc::VisualEndpoint endpoint_;
   std::vector<int> jointSlots_;  // (dim n) the script joint (0-based) of each sent value
-  std::vector<int> returnAxes_;  // (dim m) 0, 1, 2 for px, py, pz; kLimitsSlot for limits
+  std::vector<int> returnAxes_;  // (dim m) 0, 1, 2 for px, py, pz (or the tip's NAME_x ...);
+                                 // 3 (k + 1) + axis for further tip k; kLimitsSlot for limits
   std::vector<double> reply_;    // (dim m) reused
   std::vector<double> joints_;
   std::vector<bool> outside_;  // (dim n) joint i outside its limits at the last step

@@ -258,6 +258,14 @@ RobotView::RobotView(const scene::Scene& scene, int width, int height, bool offs
   tipMarker_->GetProperty()->SetColor(kTipColour[0], kTipColour[1], kTipColour[2]);
   tipMarker_->GetProperty()->SetAmbient(0.5);
   renderer_->AddActor(tipMarker_);
+  // The further tips (of the other branches of a tree) get the same marker.
+  for (std::size_t k = 0; k < scene.moreTips.size(); ++k) {
+    auto marker = vtkSmartPointer<vtkActor>::New();
+    marker->SetMapper(sphereMapper);
+    marker->SetProperty(tipMarker_->GetProperty());
+    renderer_->AddActor(marker);
+    moreTipMarkers_.push_back(marker);
+  }
 
   // The ground grid: lines in the floor plane under the reach (lowered by 0.1 % of the reach,
   // so that they never fight with the base's bottom face for depth), and its spacing as text.
@@ -367,6 +375,10 @@ void RobotView::setPose(const scene::Pose& pose, std::size_t robot) {
   // The tip marker follows the tip.
   if (tipMarker_)
     tipMarker_->SetPosition(pose.tipInScene.x(), pose.tipInScene.y(), pose.tipInScene.z());
+  for (std::size_t k = 0; k < moreTipMarkers_.size() && k < pose.moreTipsInScene.size(); ++k) {
+    const Eigen::Vector3d& p = pose.moreTipsInScene[k];
+    moreTipMarkers_[k]->SetPosition(p.x(), p.y(), p.z());
+  }
   // Links whose joint is outside its limits.
   std::set<int> flagged;
   for (const scene::LimitViolation& v : pose.outsideLimits)

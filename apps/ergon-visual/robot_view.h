@@ -1,7 +1,8 @@
 #pragma once
 // RobotView: the VTK scene of a visual script — one actor per part (its mesh as vtkPolyData,
-// colour, opacity, a user matrix from scene::poseAt), the base frame's axes, a text line, the
-// script's camera, lights and background — and snapshots of it as PNG files.
+// colour, opacity, a user matrix from scene::poseAt), the base frame's axes, a marker at every
+// tip, a text line, the script's camera, lights and background — and snapshots of it as PNG
+// files.
 
 #include <vtkSmartPointer.h>
 
@@ -154,10 +155,11 @@ class RobotView {
   vtkSmartPointer<vtkLookupTable> powerColours_;             // power view: W to colour
   vtkSmartPointer<vtkScalarBarActor> powerBar_;
   vtkSmartPointer<vtkTextActor> text_;
-  vtkSmartPointer<vtkTextActor> warningText_;  // the warnings, top left
-  vtkSmartPointer<vtkActor> tipMarker_;        // a sphere at the tip
-  vtkSmartPointer<vtkActor> gridActor_;        // the ground grid's lines
-  vtkSmartPointer<vtkTextActor> gridText_;     // its spacing, lower right
+  vtkSmartPointer<vtkTextActor> warningText_;              // the warnings, top left
+  vtkSmartPointer<vtkActor> tipMarker_;                    // a sphere at the tip
+  std::vector<vtkSmartPointer<vtkActor>> moreTipMarkers_;  // (dim moreTips) one at each other
+  vtkSmartPointer<vtkActor> gridActor_;                    // the ground grid's lines
+  vtkSmartPointer<vtkTextActor> gridText_;                 // its spacing, lower right
   scene::Reach reach_;
   scene::Grid grid_;
   std::vector<std::string> warnings_;

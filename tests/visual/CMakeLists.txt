@@ -29,6 +29,8 @@ add_executable(visual_tests
   pose_text_test.cpp
   urdf_mesh_view_test.cpp
   generated_script_run_test.cpp
+  tree_view_test.cpp
+  tree_coupling_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/command_line.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/pose_text.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/results_file.cpp)
