@@ -212,6 +212,126 @@ TEST(ModelScene, AJointHeldStillIsRigidAtItsStartValue) {
             1e-15);
 }
 
+// A branched mechanism in nested components: the top holds a world and a Torso; the Torso (a
+// definition of the file) a waist joint, its body, a branch on the body's frame b and two Arm
+// instances on the branch's b1 and b2; each Arm an offset, a shoulder joint and an upper arm.
+// The frames pass through the components' own bundles; the left shoulder's q reaches the top's
+// ipc block out through two output ports. The script is a tree (the arms hang on the waist),
+// with a tip at each hand, and at random joint values every part and tip sits where the frames
+// composed in the test put it.
+std::string nestedArmsModel() {
+  const std::string frameIn =
+      R"J([{"name": "v", "bond": 3, "direction": "out"}, {"name": "w", "bond": 3, "direction": "out"},
+         {"name": "x", "signal": 3, "direction": "in"}, {"name": "R", "signal": [3, 3], "direction": "in"}])J";
+  return R"J({"format": "ergon-bgm", "version": 1, "name": "nested",
+  "definitions": {
+    "Arm": {
+      "parameters": [{"name": "offset", "value": [0.0, 0.2, 0.0]}, {"name": "axis", "value": [1.0, 0.0, 0.0]},
+                     {"name": "L", "value": 0.3},
+                     {"name": "shoulder_lower", "value": -1.0}, {"name": "shoulder_upper", "value": 1.5}],
+      "elements": [
+        {"id": "base", "kind": "bundle", "type": "frame", "members": )J" +
+         frameIn + R"J(, "position": [0, 0]},
+        {"id": "off", "kind": "component", "ref": "library:mechanics3d/fixed.bgm", "set": {"r": "offset"}, "position": [100, 0]},
+        {"id": "shoulder", "kind": "component", "ref": "library:mechanics3d/revolute.bgm", "set": {"axis": "axis"}, "position": [200, 0]},
+        {"id": "drive", "kind": "Sf", "f": "cos(t)", "position": [200, 100]},
+        {"id": "upper", "kind": "component", "ref": "library:mechanics3d/body.bgm",
+         "set": {"rb": [0.0, "L", 0.0], "shape": "'box 0.04 0.3 0.04'"}, "position": [300, 0]},
+        {"id": "q", "kind": "output", "position": [300, 100]}],
+      "bonds": [{"from": "drive", "to": "shoulder.drive"}],
+      "signals": [{"from": "shoulder.q", "to": "q"}],
+      "connections": [{"from": "base", "to": "off.a"}, {"from": "off.b", "to": "shoulder.a"},
+                      {"from": "shoulder.b", "to": "upper.a"}]
+    },
+    "Torso": {
+      "elements": [
+        {"id": "base", "kind": "bundle", "type": "frame", "members": )J" +
+         frameIn + R"J(, "position": [0, 0]},
+        {"id": "waist", "kind": "component", "ref": "library:mechanics3d/revolute.bgm", "set": {"axis": [0.0, 0.0, 1.0]}, "position": [100, 0]},
+        {"id": "turn", "kind": "Sf", "f": "sin(t)", "position": [100, 100]},
+        {"id": "chest", "kind": "component", "ref": "library:mechanics3d/body.bgm",
+         "set": {"ra": [0.0, 0.0, -0.2], "rb": [0.0, 0.0, 0.3], "shape": "'box 0.2 0.4 0.5'"}, "position": [200, 0]},
+        {"id": "fork", "kind": "component", "ref": "library:mechanics3d/branch.bgm", "position": [300, 0]},
+        {"id": "left", "kind": "component", "ref": "#Arm", "position": [400, 0]},
+        {"id": "right", "kind": "component", "ref": "#Arm",
+         "set": {"offset": [0.0, -0.2, 0.0], "axis": [0.0, 0.6, 0.8], "L": -0.25}, "position": [400, 100]},
+        {"id": "left_q", "kind": "output", "position": [500, 0]}],
+      "bonds": [{"from": "turn", "to": "waist.drive"}],
+      "signals": [{"from": "left.q", "to": "left_q"}],
+      "connections": [{"from": "base", "to": "waist.a"}, {"from": "waist.b", "to": "chest.a"},
+                      {"from": "chest.b", "to": "fork.a"}, {"from": "fork.b1", "to": "left.base"},
+                      {"from": "fork.b2", "to": "right.base"}]
+    }
+  },
+  "elements": [
+    {"id": "ground", "kind": "component", "ref": "library:mechanics3d/world.bgm",
+     "set": {"x0": [0.1, 0.0, 0.5], "R0": [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]}, "position": [0, 0]},
+    {"id": "torso", "kind": "component", "ref": "#Torso", "position": [100, 0]},
+    {"id": "visual", "kind": "ipc", "inputs": ["left_shoulder"], "returns": ["px", "py", "pz"], "position": [200, 0]}],
+  "signals": [{"from": "torso.left_q", "to": "visual.left_shoulder"}],
+  "connections": [{"from": "ground.frame", "to": "torso.base"}],
+  "outputs": [{"name": "q", "expr": "torso.left_q"}]})J";
+}
+
+TEST(ModelScene, NestedComponentsAndABranchGiveATree) {
+  test::TempDir dir;
+  const std::string file = writeModel(dir, nestedArmsModel());
+  const urdf::VisualScript script = urdf::modelVisualScript(model::loadComponentFile(file), file);
+  EXPECT_TRUE(script.warnings.empty()) << script.warnings.front();
+  const scene::Scene s = scene::parseScriptText(script.text, "nested.visual", dir.path());
+  ASSERT_EQ(s.jointCount(), 3) << script.text;
+  EXPECT_EQ(s.joints[0].name, "torso_waist");    // its path, made an identifier
+  EXPECT_EQ(s.joints[1].name, "left_shoulder");  // the ipc input its q reaches
+  EXPECT_EQ(s.joints[2].name, "torso_right_shoulder");
+  EXPECT_EQ(s.joints[1].parent, 1);
+  EXPECT_EQ(s.joints[2].parent, 1);
+  EXPECT_NEAR(s.joints[2].lower, -1.0, 1e-15);  // the Arm's shoulder_lower, shoulder_upper
+  EXPECT_NEAR(s.joints[2].upper, 1.5, 1e-15);
+  EXPECT_EQ(s.tipName, "torso_left_upper_b");
+  ASSERT_EQ(s.moreTips.size(), 1u);
+  EXPECT_EQ(s.moreTips[0].name, "torso_right_upper_b");
+  ASSERT_EQ(s.parts.size(), 3u);
+
+  // The frames composed here: the world (R0, x0), the waist about R0 z, the chest's frame b
+  // 0.5 m up its z, each arm's offset, its shoulder about its axis, its upper arm's frame b.
+  Eigen::Matrix3d R0;
+  R0 << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+  const Eigen::Vector3d x0(0.1, 0.0, 0.5);
+  std::mt19937 random(35);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0);
+  double worst = 0.0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const std::vector<double> q = {angle(random), angle(random), angle(random)};
+    const Eigen::Matrix3d Rw = R0 * Eigen::AngleAxisd(q[0], Eigen::Vector3d::UnitZ()).matrix();
+    const Eigen::Vector3d& chestA = x0;  // the chest's frame a, at the waist
+    const Eigen::Vector3d chestB = x0 + Rw * Eigen::Vector3d(0, 0, 0.5);
+    struct ArmFrames {
+      Eigen::Vector3d a, b;
+      Eigen::Matrix3d R;
+    };
+    auto arm = [&](const Eigen::Vector3d& offset, const Eigen::Vector3d& axis, double L,
+                   double value) {
+      const Eigen::Vector3d shoulder = chestB + Rw * offset;
+      const Eigen::Matrix3d R = Rw * Eigen::AngleAxisd(value, axis).matrix();
+      return ArmFrames{shoulder, shoulder + R * Eigen::Vector3d(0, L, 0), R};
+    };
+    const ArmFrames left = arm({0, 0.2, 0}, {1, 0, 0}, 0.3, q[1]);
+    const ArmFrames right = arm({0, -0.2, 0}, {0, 0.6, 0.8}, -0.25, q[2]);
+    const scene::Pose pose = scene::poseAt(s, q);
+    worst = std::max(worst, (pose.tipInBase - left.b).norm());
+    worst = std::max(worst, (pose.moreTipsInBase[0] - right.b).norm());
+    // The parts: the chest, then each upper arm, at its body's frame a.
+    const std::vector<std::pair<Eigen::Vector3d, Eigen::Matrix3d>> frames = {
+        {chestA, Rw}, {left.a, left.R}, {right.a, right.R}};
+    for (size_t i = 0; i < frames.size(); ++i) {
+      worst = std::max(worst, (pose.partInBase[i].translation() - frames[i].first).norm());
+      worst =
+          std::max(worst, (pose.partInBase[i].linear() - frames[i].second).cwiseAbs().maxCoeff());
+    }
+  }
+  EXPECT_LT(worst, 1e-14);
+}
+
 // Bad shapes, a non-unit axis, a model without a world: the message names the instance and
 // the parameter.
 TEST(ModelScene, BadInputNamesTheInstanceAndParameter) {

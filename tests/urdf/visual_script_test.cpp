@@ -9,6 +9,8 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/tree.hpp>
 
+#include <fstream>
+#include <map>
 #include <random>
 
 #include "ergon/geometry/primitives.h"
@@ -146,6 +148,114 @@ KDL::Tree kdlTree(const RobotSpec& spec) {
   return tree;
 }
 
+// KDL's frame of `link` in the root's frame at the joint values `q` (by joint name), times the
+// origin (xyz, rpy) given in the link's frame.
+KDL::Frame kdlFrameByName(const KDL::Tree& tree, const std::string& root, const std::string& link,
+                          const std::map<std::string, double>& q, const Vec3& xyz = {},
+                          const Vec3& rpy = {}) {
+  KDL::Chain chain;
+  EXPECT_TRUE(tree.getChain(root, link, chain));
+  KDL::JntArray jq(chain.getNrOfJoints());
+  unsigned k = 0;
+  for (const KDL::Segment& segment : chain.segments)
+    if (segment.getJoint().getType() != KDL::Joint::Fixed)
+      jq(k++) = q.at(segment.getJoint().getName());
+  KDL::Frame f;
+  KDL::ChainFkSolverPos_recursive(chain).JntToCart(jq, f);
+  return f * KDL::Frame(KDL::Rotation::RPY(rpy.x, rpy.y, rpy.z), KDL::Vector(xyz.x, xyz.y, xyz.z));
+}
+
+// A branched robot gives a tree script: every moving joint after the one its link hangs on,
+// every link's parts, the tip at the tip link and a named tip at every other leaf a joint
+// moves. At random joint values every part and every tip sits where KDL's forward kinematics
+// of the URDF's numbers puts it: the two arms on one torso (a box, a cylinder and a sphere on
+// each branch) and the hub with four joints on a fixed pedestal.
+TEST(UrdfVisualScript, ABranchedRobotGivesATreeScript) {
+  struct Case {
+    RobotSpec spec;
+    std::string tip;                   // --tip ("" none)
+    std::vector<std::string> parents;  // each script joint's parent joint ("" the base)
+    std::vector<std::string> tips;     // the tip first
+  };
+  RobotSpec arms = twoArms();
+  const std::vector<VisualFrame> frames = {
+      {"torso", {0.0, 0.0, 0.25}, {0.0, 0.0, 0.3}},
+      {"left_upper", {0.0, 0.15, 0.0}, {1.5707963267948966, 0, 0}},
+      {"left_lower", {0.0, 0.12, 0.01}, {0.2, 0.0, 0.0}},
+      {"right_upper", {0.0, -0.15, 0.0}, {-1.5707963267948966, 0, 0}},
+      {"right_lower", {0.01, -0.1, 0.0}, {0.0, 0.4, 0.1}}};
+  const std::vector<std::string> shapes = {
+      "<box size=\"0.2 0.3 0.5\"/>", "<cylinder radius=\"0.03\" length=\"0.3\"/>",
+      "<sphere radius=\"0.04\"/>", "<cylinder radius=\"0.03\" length=\"0.3\"/>",
+      "<box size=\"0.04 0.2 0.04\"/>"};
+  for (size_t k = 0; k < frames.size(); ++k)
+    arms.visuals[frames[k].link] =
+        "<visual>" + originText(frames[k]) + "<geometry>" + shapes[k] + "</geometry></visual>";
+  const std::vector<Case> cases = {
+      {arms,
+       "left_hand",
+       {"", "waist", "left_shoulder", "waist", "right_shoulder"},
+       {"left_hand", "right_hand"}},
+      {star(), "", {"", "yaw", "yaw", "yaw"}, {"arm1", "arm2", "arm3", "tool"}}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.spec.name);
+    test::TempDir dir;
+    const std::string urdfFile = dir.file(c.spec.name + ".urdf");
+    std::ofstream(urdfFile) << urdfText(c.spec);
+    urdf::ImportSettings settings;
+    settings.tipLink = c.tip;
+    urdf::writeImport(urdf::importUrdf(urdfFile, {}, settings), dir.file("out"));
+    const scene::Scene scene = scene::parseScript(dir.file("out/" + c.spec.name + ".visual"));
+
+    // The tree: each joint's parent, by name.
+    ASSERT_EQ(static_cast<size_t>(scene.jointCount()), c.parents.size());
+    for (size_t i = 0; i < c.parents.size(); ++i) {
+      const int parent = scene.joints[i].parent;
+      EXPECT_EQ(parent == 0 ? std::string() : scene.joints[static_cast<size_t>(parent - 1)].name,
+                c.parents[i])
+          << scene.joints[i].name;
+    }
+    ASSERT_EQ(scene.moreTips.size() + 1, c.tips.size());
+    EXPECT_EQ(scene.tipName, c.tips[0]);
+    ASSERT_EQ(scene.parts.size(), c.spec.visuals.size());
+
+    const KDL::Tree tree = kdlTree(c.spec);
+    std::mt19937 random(35);
+    std::uniform_real_distribution<double> angle(-3.0, 3.0), slide(-0.3, 0.3);
+    double worst = 0.0;
+    for (int trial = 0; trial < 30; ++trial) {
+      std::vector<double> q;
+      std::map<std::string, double> byName;
+      for (const scene::Joint& j : scene.joints) {
+        q.push_back(j.type == scene::JointType::kPrismatic ? slide(random) : angle(random));
+        byName[j.name] = q.back();
+      }
+      const scene::Pose pose = scene::poseAt(scene, q);
+      auto tipGap = [&](const Eigen::Vector3d& ours, const std::string& link) {
+        const KDL::Frame f = kdlFrameByName(tree, "base", link, byName);
+        return std::max({std::abs(ours.x() - f.p.x()), std::abs(ours.y() - f.p.y()),
+                         std::abs(ours.z() - f.p.z())});
+      };
+      worst = std::max(worst, tipGap(pose.tipInBase, c.tips[0]));
+      for (size_t k = 0; k < scene.moreTips.size(); ++k) {
+        EXPECT_EQ(scene.moreTips[k].name, c.tips[k + 1]);
+        worst = std::max(worst, tipGap(pose.moreTipsInBase[k], c.tips[k + 1]));
+      }
+      // The parts, in the order of the URDF's links.
+      size_t part = 0;
+      for (const LinkSpec& link : c.spec.links)
+        for (const VisualFrame& v : frames)
+          if (v.link == link.name && c.spec.visuals.count(v.link) != 0)
+            worst = std::max(worst,
+                             distance(pose.partInBase[part++],
+                                      kdlFrameByName(tree, "base", v.link, byName, v.xyz, v.rpy)));
+      EXPECT_EQ(part, scene.parts.size());
+    }
+    report(c.spec.name + ": tree script's parts and tips vs KDL (max entry)", worst);
+    EXPECT_LT(worst, 1e-12);
+  }
+}
+
 // The scene an imported model gives of itself (ergon visual-script on the written .bgm: the
 // frames of its fixed offsets, joints, bodies and the weld before the flange with mass), at
 // random joint values against KDL's forward kinematics of the URDF's numbers: the tip frame's
@@ -189,6 +299,62 @@ TEST(UrdfVisualScript, AnImportedModelsOwnSceneMatchesKdl) {
       worst = std::max(worst, std::abs(pose.tipInBase[i] - tip.p[i]));
   }
   report("the imported model's own scene: tip vs KDL (max entry)", worst);
+  EXPECT_LT(worst, 1e-12);
+}
+
+// The scene of an imported branched robot's model (the two arms: the torso's frame split by a
+// branch) is a tree: ergon visual-script's walk of the written .bgm gives both arms' joints on
+// the waist, the left hand as the tip and the right hand as a named tip, against KDL at random
+// joint values.
+TEST(UrdfVisualScript, AnImportedBranchedModelsOwnSceneIsATree) {
+  test::TempDir dir;
+  const RobotSpec spec = twoArms();
+  const std::string urdfFile = dir.file("twoarms.urdf");
+  std::ofstream(urdfFile) << urdfText(spec);
+  urdf::writeImport(urdf::importUrdf(urdfFile, {}, {}), dir.file("out"));
+  ::setenv("ERGON_LIBRARY_PATH", (std::string(ERGON_MODELS_DIR) + "/library").c_str(), 1);
+  const std::string modelFile = dir.file("out/twoarms.bgm");
+  urdf::ModelSceneOptions options;
+  options.tip = "left_wrist.b";
+  const urdf::VisualScript script =
+      urdf::modelVisualScript(model::loadComponentFile(modelFile), modelFile, options);
+  const scene::Scene scene = scene::parseScriptText(script.text, "twoarms.visual", dir.path());
+  ASSERT_EQ(scene.jointCount(), 5) << script.text;
+  std::map<std::string, int> number;
+  for (const scene::Joint& j : scene.joints)
+    number[j.name] = j.index;
+  EXPECT_EQ(scene.joints[static_cast<size_t>(number.at("left_shoulder") - 1)].parent,
+            number.at("waist"));
+  EXPECT_EQ(scene.joints[static_cast<size_t>(number.at("right_shoulder") - 1)].parent,
+            number.at("waist"));
+  EXPECT_EQ(scene.joints[static_cast<size_t>(number.at("right_elbow") - 1)].parent,
+            number.at("right_shoulder"));
+  const scene::Tip* right = nullptr;
+  for (const scene::Tip& t : scene.moreTips)
+    if (t.name == "right_wrist_b") right = &t;
+  ASSERT_NE(right, nullptr) << script.text;
+  const size_t rightIndex = static_cast<size_t>(right - scene.moreTips.data());
+
+  const KDL::Tree tree = kdlTree(spec);
+  std::mt19937 random(36);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0), slide(-0.3, 0.3);
+  double worst = 0.0;
+  for (int trial = 0; trial < 30; ++trial) {
+    std::vector<double> q;
+    std::map<std::string, double> byName;
+    for (const scene::Joint& j : scene.joints) {
+      q.push_back(j.type == scene::JointType::kPrismatic ? slide(random) : angle(random));
+      byName[j.name] = q.back();
+    }
+    const scene::Pose pose = scene::poseAt(scene, q);
+    const KDL::Frame left = kdlFrameByName(tree, "base", "left_hand", byName);
+    const KDL::Frame rightHand = kdlFrameByName(tree, "base", "right_hand", byName);
+    for (int i = 0; i < 3; ++i) {
+      worst = std::max(worst, std::abs(pose.tipInBase[i] - left.p[i]));
+      worst = std::max(worst, std::abs(pose.moreTipsInBase[rightIndex][i] - rightHand.p[i]));
+    }
+  }
+  report("the imported two arms' own scene: both hands vs KDL (max entry)", worst);
   EXPECT_LT(worst, 1e-12);
 }
 

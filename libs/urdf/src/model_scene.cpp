@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -37,25 +38,24 @@ bool takesPose(Part part, const std::string& port) {
   return part != Part::World && port == "a";
 }
 
-// A model being read: its instances, connections and evaluated parameters.
+// The instance path and the port of a frame node "PATH.PORT".
+std::pair<std::string, std::string> splitFrame(const std::string& node) {
+  const size_t dot = node.rfind('.');
+  if (dot == std::string::npos) return {"", node};
+  return {node.substr(0, dot), node.substr(dot + 1)};
+}
+
+// A model being read: its instances (in the top component and in the instances of its own
+// components, at any depth), connections and evaluated parameters.
 class ModelWalk {
  public:
   ModelWalk(const model::Component& document, const std::string& file)
       : doc_(document), file_(file) {
-    // Which instances are mechanics3d frame components (by the file their reference names).
-    model::ComponentLibrary library;
-    library.addDocument(file, document);
-    for (const auto& e : document.elements) {
-      if (e.kind != model::ElementKind::Component || !e.has("ref")) continue;
-      const auto& ref = e.properties.at("ref");
-      if (!ref.is_string()) continue;
-      const fs::path resolved = library.resolve(ref.get<std::string>(), document, file).file;
-      const auto it = partsByName().find(resolved.stem().string());
-      if (it != partsByName().end() && resolved.parent_path().filename() == "mechanics3d")
-        parts_[e.id] = it->second;
-    }
-    // The parameters as the model is built with them (the flattening evaluates them all).
-    flat_ = dae::flatten(document, file, library);
+    // The parameters as the model is built with them (the flattening evaluates them all, and
+    // refuses a component that contains itself or nests too deep before the walk below).
+    library_.addDocument(file, document);
+    flat_ = dae::flatten(document, file, library_);
+    collect(document, file, "");
   }
 
   Robot robot() {
@@ -63,34 +63,49 @@ class ModelWalk {
     robot_.file = file_;
     robot_.root = addLink("world frame", -1);
     nameJointsAfterIpcInputs();
-    // Each connection gives the pose of one frame to one that takes it.
-    std::map<std::string, std::vector<std::string>> takers;  // giver frame -> taker frames
-    for (const auto& c : doc_.connections) {
-      const bool fromKnown = parts_.count(c.from.element) != 0;
-      const bool toKnown = parts_.count(c.to.element) != 0;
-      if (!fromKnown && !toKnown) continue;
-      if (!fromKnown || !toKnown)
-        fail(fromKnown ? c.to.element : c.from.element,
-             "connected to " + (fromKnown ? c.from.text() : c.to.text()) +
-                 ", but not a mechanics3d frame component (world, body, revolute, prismatic, "
-                 "fixed, branch)");
-      const bool fromTakes = takesPose(parts_.at(c.from.element), c.from.port);
-      const bool toTakes = takesPose(parts_.at(c.to.element), c.to.port);
-      if (fromTakes == toTakes)
-        fail(c.from.element, "the connection " + c.from.text() + " - " + c.to.text() +
-                                 " joins two frames that both " + (fromTakes ? "take" : "give") +
-                                 " a pose");
-      takers[fromTakes ? c.to.text() : c.from.text()].push_back(fromTakes ? c.from.element
-                                                                          : c.to.element);
+    // Each group of connected frames (joined directly or through the bundles of the model's
+    // own components) gives the pose of its one giving frame to the frames that take it.
+    std::map<std::string, std::vector<std::string>> takers;  // giver frame -> taker instances
+    std::map<std::string, std::vector<std::string>> groups;  // group -> its frames, in order
+    std::vector<std::string> groupOrder;
+    for (const std::string& node : frameNodes_) {
+      const std::string root = find(node);
+      if (groups.count(root) == 0) groupOrder.push_back(root);
+      groups[root].push_back(node);
+    }
+    for (const std::string& root : groupOrder) {
+      std::vector<std::string> givers, taking, known;
+      std::string unknown;
+      for (const std::string& node : groups[root]) {
+        const auto [path, port] = splitFrame(node);
+        auto it = parts_.find(path);
+        if (it == parts_.end()) {
+          if (otherInstances_.count(path) != 0 && unknown.empty()) unknown = path;
+          continue;  // else a bundle of one of the model's own components: a wire through it
+        }
+        known.push_back(node);
+        (takesPose(it->second, port) ? taking : givers).push_back(node);
+      }
+      if (known.empty()) continue;
+      if (!unknown.empty())
+        fail(unknown, "connected to " + known.front() +
+                          ", but not a mechanics3d frame component (world, body, revolute, "
+                          "prismatic, fixed, branch)");
+      if (givers.size() > 1)
+        fail(splitFrame(givers[1]).first, "the connection of " + givers[0] + " and " + givers[1] +
+                                              " joins two frames that both give a pose");
+      if (givers.empty() && taking.size() > 1)
+        fail(splitFrame(taking[1]).first, "the connection of " + taking[0] + " and " + taking[1] +
+                                              " joins two frames that both take a pose");
+      for (const std::string& t : taking)
+        if (!givers.empty()) takers[givers[0]].push_back(splitFrame(t).first);
     }
     // From every world outwards: each instance whose frame a takes a pose adds its frames.
     std::vector<std::pair<std::string, int>> pending;  // (giver frame, its link), in order
-    for (const auto& e : doc_.elements) {
-      auto it = parts_.find(e.id);
-      if (it == parts_.end() || it->second != Part::World) continue;
-      Joint placement = fixedJoint(e.id, vector3(e.id, "x0"), rotation(e.id, "R0"));
-      pending.emplace_back(e.id + ".frame",
-                           addJoint(placement, robot_.root, e.id, e.id + ".frame"));
+    for (const std::string& id : order_) {
+      if (parts_.at(id) != Part::World) continue;
+      Joint placement = fixedJoint(id, vector3(id, "x0"), rotation(id, "R0"));
+      pending.emplace_back(id + ".frame", addJoint(placement, robot_.root, id, id + ".frame"));
     }
     if (pending.empty())
       throw InputError(file_ + ": no instance of mechanics3d/world.bgm: the scene needs a base");
@@ -103,8 +118,8 @@ class ModelWalk {
           pending.push_back(std::move(given));
       }
     }
-    for (const auto& [id, part] : parts_)
-      if (part != Part::World && !reached[id])
+    for (const std::string& id : order_)
+      if (parts_.at(id) != Part::World && !reached[id])
         robot_.warnings.push_back(file_ + ": instance " + id +
                                   " is not connected to a world: left out of the scene");
     return robot_;
@@ -123,6 +138,64 @@ class ModelWalk {
   [[noreturn]] void failParameter(const std::string& instance, const std::string& parameter,
                                   const std::string& problem) const {
     fail(instance, "parameter " + parameter + ": " + problem);
+  }
+
+  // Records the mechanics3d instances of `component` (loaded from `file`) under the path
+  // `prefix` ("" at the top, "arm." inside the instance arm), its connections, the signals
+  // that may carry a joint's q to an ipc block, and recurses into the instances of the model's
+  // own components.
+  void collect(const model::Component& component, const std::string& file,
+               const std::string& prefix) {
+    for (const auto& e : component.elements) {
+      const std::string path = prefix + e.id;
+      if (e.kind == model::ElementKind::SignalOutput) outputPorts_.insert(path);
+      if (e.kind != model::ElementKind::Component || !e.has("ref")) continue;
+      const auto& ref = e.properties.at("ref");
+      if (!ref.is_string()) continue;
+      const auto resolved = library_.resolve(ref.get<std::string>(), component, file);
+      const fs::path where = resolved.file;
+      if (where.parent_path().filename() == "mechanics3d") {
+        // A frame component by the file its reference names, or another of the library's.
+        const auto it = partsByName().find(where.stem().string());
+        if (it == partsByName().end()) {
+          otherInstances_.insert(path);
+          continue;
+        }
+        parts_[path] = it->second;
+        owners_[path] = &component;
+        prefixes_[path] = prefix;
+        order_.push_back(path);
+      } else if (resolved.component) {
+        collect(*resolved.component, resolved.file, path + ".");
+      }
+    }
+    // A connection's end is "instance.bundle" or, for the component's own bundle, "bundle":
+    // either way PREFIX + its text names the same frame as the view from outside does.
+    for (const auto& c : component.connections) {
+      const std::string from = prefix + c.from.text();
+      const std::string to = prefix + c.to.text();
+      for (const std::string& node : {from, to})
+        if (seenNodes_.insert(node).second) frameNodes_.push_back(node);
+      join(from, to);
+    }
+    for (const auto& sg : component.signals) {
+      signalEdges_[prefix + sg.from.text()].push_back(prefix + sg.to.text());
+      const model::Element* to = component.findElement(sg.to.element);
+      if (to && to->kind == model::ElementKind::Ipc) ipcInputs_[prefix + sg.to.text()] = sg.to.port;
+    }
+  }
+
+  // Union-find over frame nodes: the representative of `node`'s group, and joining two.
+  std::string find(const std::string& node) {
+    auto it = unionParent_.find(node);
+    if (it == unionParent_.end() || it->second == node) return node;
+    const std::string root = find(it->second);
+    unionParent_[node] = root;
+    return root;
+  }
+  void join(const std::string& a, const std::string& b) {
+    const std::string ra = find(a), rb = find(b);
+    if (ra != rb) unionParent_[rb] = ra;
   }
 
   // Parameter values of an instance, checked for their shape.
@@ -225,30 +298,43 @@ class ModelWalk {
     fail(id, "a world cannot hang from another frame");
   }
 
-  // A joint's name in the scene: the ipc input its q reaches, else its id.
+  // A joint's name in the scene: the ipc input its q reaches, else its path.
   std::string jointName(const std::string& id) const {
     auto it = ipcNames_.find(id);
     return it == ipcNames_.end() ? id : it->second;
   }
+  // The ipc input each joint's q reaches, directly or out through its components' output
+  // ports (whose inside and outside views have one name).
   void nameJointsAfterIpcInputs() {
-    for (const auto& s : doc_.signals) {
-      const model::Element* to = doc_.findElement(s.to.element);
-      if (!to || to->kind != model::ElementKind::Ipc) continue;
-      auto it = parts_.find(s.from.element);
-      if (it != parts_.end() && (it->second == Part::Revolute || it->second == Part::Prismatic) &&
-          s.from.port == "q")
-        ipcNames_[s.from.element] = s.to.port;
+    for (const std::string& id : order_) {
+      if (parts_.at(id) != Part::Revolute && parts_.at(id) != Part::Prismatic) continue;
+      std::vector<std::string> frontier = {id + ".q"};
+      for (size_t k = 0; k < frontier.size() && ipcNames_.count(id) == 0; ++k) {
+        auto edges = signalEdges_.find(frontier[k]);
+        if (edges == signalEdges_.end()) continue;
+        for (const std::string& to : edges->second) {
+          auto ipc = ipcInputs_.find(to);
+          if (ipc != ipcInputs_.end()) {
+            ipcNames_[id] = ipc->second;
+            break;
+          }
+          if (outputPorts_.count(to) != 0) frontier.push_back(to);
+        }
+      }
     }
   }
 
-  // Whether a revolute or prismatic joint's drive is a flow source of zero (a weld).
-  bool locked(const std::string& id) const {
-    for (const auto& b : doc_.bonds) {
+  // Whether a revolute or prismatic joint's drive is a flow source of zero (a weld), in the
+  // component that holds the joint.
+  bool locked(const std::string& path) const {
+    const model::Component& owner = *owners_.at(path);
+    const std::string id = path.substr(prefixes_.at(path).size());
+    for (const auto& b : owner.bonds) {
       const model::Endpoint* other = nullptr;
       if (b.to.element == id && b.to.port == "drive") other = &b.from;
       if (b.from.element == id && b.from.port == "drive") other = &b.to;
       if (!other) continue;
-      const model::Element* source = doc_.findElement(other->element);
+      const model::Element* source = owner.findElement(other->element);
       if (!source || source->kind != model::ElementKind::Sf || !source->has("f")) return false;
       const auto& f = source->properties.at("f");
       return (f.is_number() && f.get<double>() == 0.0) || (f.is_string() && f == "0");
@@ -256,13 +342,14 @@ class ModelWalk {
     return false;
   }
 
-  // The top component's ID_lower and ID_upper [rad or m], when both are there.
-  void limits(const std::string& id, Joint& joint) const {
-    auto lower = flat_.parameters.find(id + "_lower");
-    auto upper = flat_.parameters.find(id + "_upper");
+  // The parameters ID_lower and ID_upper [rad or m] of the component that holds the joint
+  // (the top component's for a joint at the top), when both are there.
+  void limits(const std::string& path, Joint& joint) const {
+    auto lower = flat_.parameters.find(path + "_lower");
+    auto upper = flat_.parameters.find(path + "_upper");
     if (lower == flat_.parameters.end() || upper == flat_.parameters.end()) return;
     if (lower->second > upper->second)
-      throw InputError(file_ + ": parameter " + id + "_lower is above " + id + "_upper");
+      throw InputError(file_ + ": parameter " + path + "_lower is above " + path + "_upper");
     joint.limits.lower = lower->second;
     joint.limits.upper = upper->second;
   }
@@ -334,10 +421,21 @@ class ModelWalk {
 
   const model::Component& doc_;
   std::string file_;
+  model::ComponentLibrary library_;
   dae::FlatModel flat_;
-  std::map<std::string, Part> parts_;            ///< mechanics3d instances by id
-  std::map<std::string, std::string> ipcNames_;  ///< joint instance -> ipc input
-  std::map<std::string, int> frameLinks_;        ///< "INSTANCE.PORT" -> link
+  std::map<std::string, Part> parts_;  ///< mechanics3d frame instances by path ("arm.link2")
+  std::vector<std::string> order_;     ///< their paths in the order of the walk
+  std::map<std::string, const model::Component*> owners_;  ///< path -> component holding it
+  std::map<std::string, std::string> prefixes_;            ///< path -> its component's prefix
+  std::set<std::string> otherInstances_;  ///< instances of other mechanics3d components
+  std::vector<std::string> frameNodes_;   ///< every connection's ends, in order, once each
+  std::set<std::string> seenNodes_;
+  std::map<std::string, std::string> unionParent_;               ///< frame groups (union-find)
+  std::map<std::string, std::vector<std::string>> signalEdges_;  ///< from -> to, full paths
+  std::map<std::string, std::string> ipcInputs_;  ///< "PATH.visual.theta1" -> "theta1"
+  std::set<std::string> outputPorts_;             ///< the paths of components' output ports
+  std::map<std::string, std::string> ipcNames_;   ///< joint instance -> ipc input
+  std::map<std::string, int> frameLinks_;         ///< "INSTANCE.PORT" -> link
   Robot robot_;
 };
 

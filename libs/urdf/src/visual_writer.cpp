@@ -52,22 +52,48 @@ VisualScript makeVisualScript(const Robot& robot, const ImportSettings& settings
                               const std::string& writtenBy) {
   VisualScript out;
   const int endLink = chainEnd(robot, settings.tipLink);
-  for (int j : robot.pathTo(endLink))
-    if (isMoving(robot.joints[static_cast<size_t>(j)].type)) out.joints.push_back(j);
+  // The script's joints: every moving joint of the tree, depth first from the root (children
+  // in the file's order), so that each comes after the joint its link hangs on.
+  std::vector<int> stack = {robot.root};
+  while (!stack.empty()) {
+    const int l = stack.back();
+    stack.pop_back();
+    const auto& children = robot.links[static_cast<size_t>(l)].childJoints;
+    for (auto it = children.rbegin(); it != children.rend(); ++it)
+      stack.push_back(robot.joints[static_cast<size_t>(*it)].child);
+    const int parentJoint = robot.links[static_cast<size_t>(l)].parentJoint;
+    if (parentJoint >= 0 && isMoving(robot.joints[static_cast<size_t>(parentJoint)].type))
+      out.joints.push_back(parentJoint);
+  }
   const std::vector<Pose> home = linkPoses(robot, std::vector<double>(robot.joints.size(), 0.0));
 
-  // The script's link of each robot link: the number of the last chain joint on its path, -1
-  // when a joint off the chain moves it.
+  // The script's link of each robot link: the number of the last moving joint on its path
+  // (0: the base, which nothing moves).
   auto scriptLink = [&](int l) {
     int number = 0;
     for (int j : robot.pathTo(l)) {
-      if (!isMoving(robot.joints[static_cast<size_t>(j)].type)) continue;
       auto it = std::find(out.joints.begin(), out.joints.end(), j);
-      if (it == out.joints.end()) return -1;
-      number = static_cast<int>(it - out.joints.begin()) + 1;
+      if (it != out.joints.end()) number = static_cast<int>(it - out.joints.begin()) + 1;
     }
     return number;
   };
+
+  // The tips: the tip link's origin, then that of every other leaf a joint moves, each named
+  // after its link (made unique).
+  std::vector<std::pair<int, std::string>> tips;  // (link, name)
+  std::set<std::string> tipNames;
+  auto addTip = [&](int l) {
+    std::string name = identifierOf(robot.links[static_cast<size_t>(l)].name);
+    while (tipNames.count(name) != 0)
+      name += "_";
+    tipNames.insert(name);
+    tips.emplace_back(l, name);
+  };
+  addTip(endLink);
+  for (size_t l = 0; l < robot.links.size(); ++l)
+    if (static_cast<int>(l) != endLink && robot.links[l].childJoints.empty() &&
+        scriptLink(static_cast<int>(l)) > 0)
+      addTip(static_cast<int>(l));
 
   std::string& s = out.text;
   s += "# Visual model of the robot '" + robot.name + "', written by " + writtenBy + " from\n# " +
@@ -77,15 +103,16 @@ VisualScript makeVisualScript(const Robot& robot, const ImportSettings& settings
   s += "# The base frame in the scene: z up the screen.\n";
   s += "robot " + fileNameOf(robot.name) + " rotation -90 1 0 0\n\n";
 
-  // Joints: the chain's moving joints, axis and a point on it at home.
-  s += "# Joints of the chain from the root to the tip link, numbered from the root.\n";
+  // Joints: the tree's moving joints, the link each hangs on, axis and a point on it at home.
+  s += "# Joints of the tree, numbered from the root; each hangs on its parent link (0: the\n"
+       "# base, i: the link after joint i).\n";
   for (size_t i = 0; i < out.joints.size(); ++i) {
     const Joint& jt = robot.joints[static_cast<size_t>(out.joints[i])];
     const Pose frame = compose(home[static_cast<size_t>(jt.parent)], jt.origin);
     const bool prismatic = jt.type == JointType::Prismatic;
     s += "joint " + std::to_string(i + 1) + (prismatic ? " prismatic" : " revolute") + " name " +
-         identifierOf(jt.name) + " axis " + vectorText(frame.R * jt.axis) + " point " +
-         vectorText(frame.p);
+         identifierOf(jt.name) + " parent " + std::to_string(scriptLink(jt.parent)) + " axis " +
+         vectorText(frame.R * jt.axis) + " point " + vectorText(frame.p);
     if (jt.limits.lower && jt.limits.upper) {
       const double unit = prismatic ? 1.0 : 180.0 / M_PI;
       s += " limits " + numberText(*jt.limits.lower * unit) + " " +
@@ -94,17 +121,12 @@ VisualScript makeVisualScript(const Robot& robot, const ImportSettings& settings
     s += "\n";
   }
 
-  // Parts: each visual of each link the chain moves, placed at home.
-  s += "\n# Parts: the visuals of the links the chain moves, placed in the base frame at home.\n";
+  // Parts: each visual of each link, placed at home.
+  s += "\n# Parts: the visuals of the links, placed in the base frame at home.\n";
   std::set<std::string> partNames;
-  std::vector<std::string> leftOut;
   for (size_t l = 0; l < robot.links.size(); ++l) {
     const Link& link = robot.links[l];
     const int number = scriptLink(static_cast<int>(l));
-    if (number < 0) {
-      if (!link.visuals.empty()) leftOut.push_back(link.name);
-      continue;
-    }
     for (size_t v = 0; v < link.visuals.size(); ++v) {
       const Visual& visual = link.visuals[v];
       std::string name =
@@ -155,20 +177,13 @@ VisualScript makeVisualScript(const Robot& robot, const ImportSettings& settings
       s += "\n";
     }
   }
-  if (!leftOut.empty()) {
-    std::string names;
-    for (const auto& n : leftOut)
-      names += (names.empty() ? "" : ", ") + n;
-    out.warnings.push_back(robot.file + ": the visual script holds one chain (to '" +
-                           robot.links[static_cast<size_t>(endLink)].name + "'); the parts of " +
-                           names + " on other branches are left out");
-  }
 
-  // The tip: the origin of the chain's last link.
+  // The tips: the tip link's origin (px, py, pz), then the other leaves', at home.
   s += "\n# The tip: the origin of link '" + robot.links[static_cast<size_t>(endLink)].name +
-       "' at home.\n";
-  s += "tip " + vectorText(home[static_cast<size_t>(endLink)].p) + " link " +
-       std::to_string(scriptLink(endLink)) + "\n";
+       "' at home" + (tips.size() > 1 ? "; then the other ends of the tree" : "") + ".\n";
+  for (const auto& [l, name] : tips)
+    s += "tip " + vectorText(home[static_cast<size_t>(l)].p) + " link " +
+         std::to_string(scriptLink(l)) + " name " + name + "\n";
   return out;
 }
 

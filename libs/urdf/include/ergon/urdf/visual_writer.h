@@ -16,17 +16,19 @@ struct VisualScript {
   std::string text;
   /// (mesh file read, path written relative to the script: meshes/PART.stl)
   std::vector<std::pair<std::string, std::string>> meshes;
-  std::vector<int> joints;  ///< the moving joints of the script, in its order (joint 1, 2, ...)
+  std::vector<int> joints;  ///< the moving joints of the script, in its order (joint 1, 2, ...):
+                            ///< robot joint indices, depth first from the root
   std::vector<std::string> warnings;
 };
 
-/// The script of the chain from the root to the tip link (--tip, else the first leaf following
-/// the first child of each link): its moving joints at the home pose (every joint 0) with their
-/// limits, the parts of every link that only those joints move (boxes, cylinders, spheres and
-/// STL meshes with a uniform scale; other meshes and links of other branches are left out with
-/// a warning), and the tip at the origin of the tip link. The base frame is the root link's,
-/// z up in the scene.
-/// `writtenBy` names the command in the script's first comment.
+/// The script of the robot's tree: every moving joint at the home pose (every joint 0), depth
+/// first from the root (children in the file's order), each naming the link it hangs on, with
+/// its limits; the parts of every link (boxes, cylinders, spheres and STL meshes with a uniform
+/// scale; other meshes are left out with a warning); the tip at the origin of the tip link
+/// (--tip, else the first leaf following the first child of each link), and a further tip at
+/// the origin of every other leaf link a joint moves, each named after its link. The base frame
+/// is the root link's, z up in the scene. `writtenBy` names the command in the script's first
+/// comment.
 VisualScript makeVisualScript(const Robot& robot, const ImportSettings& settings,
                               const std::string& writtenBy = "ergon import-urdf");
 
