@@ -165,6 +165,26 @@ KDL::Frame kdlFrameByName(const KDL::Tree& tree, const std::string& root, const 
   return f * KDL::Frame(KDL::Rotation::RPY(rpy.x, rpy.y, rpy.z), KDL::Vector(xyz.x, xyz.y, xyz.z));
 }
 
+// Random values of a script's joints (revolute in -3..3 rad, prismatic in -0.3..0.3 m), in
+// joint order and by name.
+std::pair<std::vector<double>, std::map<std::string, double>> randomJointValues(
+    const scene::Scene& scene, std::mt19937& random) {
+  std::uniform_real_distribution<double> angle(-3.0, 3.0), slide(-0.3, 0.3);
+  std::vector<double> q;
+  std::map<std::string, double> byName;
+  for (const scene::Joint& j : scene.joints) {
+    q.push_back(j.type == scene::JointType::kPrismatic ? slide(random) : angle(random));
+    byName[j.name] = q.back();
+  }
+  return {q, byName};
+}
+
+// The largest difference of a point's coordinates from a KDL frame's origin [m].
+double originGap(const Eigen::Vector3d& ours, const KDL::Frame& theirs) {
+  return std::max({std::abs(ours.x() - theirs.p.x()), std::abs(ours.y() - theirs.p.y()),
+                   std::abs(ours.z() - theirs.p.z())});
+}
+
 // A branched robot gives a tree script: every moving joint after the one its link hangs on,
 // every link's parts, the tip at the tip link and a named tip at every other leaf a joint
 // moves. At random joint values every part and every tip sits where KDL's forward kinematics
@@ -221,20 +241,14 @@ TEST(UrdfVisualScript, ABranchedRobotGivesATreeScript) {
 
     const KDL::Tree tree = kdlTree(c.spec);
     std::mt19937 random(35);
-    std::uniform_real_distribution<double> angle(-3.0, 3.0), slide(-0.3, 0.3);
     double worst = 0.0;
     for (int trial = 0; trial < 30; ++trial) {
-      std::vector<double> q;
-      std::map<std::string, double> byName;
-      for (const scene::Joint& j : scene.joints) {
-        q.push_back(j.type == scene::JointType::kPrismatic ? slide(random) : angle(random));
-        byName[j.name] = q.back();
-      }
+      const auto values = randomJointValues(scene, random);
+      const std::vector<double>& q = values.first;
+      const std::map<std::string, double>& byName = values.second;
       const scene::Pose pose = scene::poseAt(scene, q);
       auto tipGap = [&](const Eigen::Vector3d& ours, const std::string& link) {
-        const KDL::Frame f = kdlFrameByName(tree, "base", link, byName);
-        return std::max({std::abs(ours.x() - f.p.x()), std::abs(ours.y() - f.p.y()),
-                         std::abs(ours.z() - f.p.z())});
+        return originGap(ours, kdlFrameByName(tree, "base", link, byName));
       };
       worst = std::max(worst, tipGap(pose.tipInBase, c.tips[0]));
       for (size_t k = 0; k < scene.moreTips.size(); ++k) {
@@ -337,22 +351,16 @@ TEST(UrdfVisualScript, AnImportedBranchedModelsOwnSceneIsATree) {
 
   const KDL::Tree tree = kdlTree(spec);
   std::mt19937 random(36);
-  std::uniform_real_distribution<double> angle(-3.0, 3.0), slide(-0.3, 0.3);
   double worst = 0.0;
   for (int trial = 0; trial < 30; ++trial) {
-    std::vector<double> q;
-    std::map<std::string, double> byName;
-    for (const scene::Joint& j : scene.joints) {
-      q.push_back(j.type == scene::JointType::kPrismatic ? slide(random) : angle(random));
-      byName[j.name] = q.back();
-    }
+    const auto values = randomJointValues(scene, random);
+    const std::vector<double>& q = values.first;
+    const std::map<std::string, double>& byName = values.second;
     const scene::Pose pose = scene::poseAt(scene, q);
-    const KDL::Frame left = kdlFrameByName(tree, "base", "left_hand", byName);
-    const KDL::Frame rightHand = kdlFrameByName(tree, "base", "right_hand", byName);
-    for (int i = 0; i < 3; ++i) {
-      worst = std::max(worst, std::abs(pose.tipInBase[i] - left.p[i]));
-      worst = std::max(worst, std::abs(pose.moreTipsInBase[rightIndex][i] - rightHand.p[i]));
-    }
+    worst = std::max(worst,
+                     originGap(pose.tipInBase, kdlFrameByName(tree, "base", "left_hand", byName)));
+    worst = std::max(worst, originGap(pose.moreTipsInBase[rightIndex],
+                                      kdlFrameByName(tree, "base", "right_hand", byName)));
   }
   report("the imported two arms' own scene: both hands vs KDL (max entry)", worst);
   EXPECT_LT(worst, 1e-12);

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "ergon/scene/framing.h"
+#include "ergon/scene/part_mesh.h"
+#include "ergon/scene/scene.h"
 #include "visual_image_util.h"
 #include "visual_test_util.h"
 
@@ -102,6 +104,24 @@ inline Match match(const Image& image, int c, const scene::View& view,
   if (m.expected > 0) m.expectedCentre /= m.expected;
   if (m.seen > 0) m.seenCentre /= m.seen;
   return m;
+}
+
+// The camera ergon-visual takes for `s` (which has a camera statement): the script's direction,
+// framed on the reach of the parts' meshes at 800x600 pixels.
+inline scene::View viewerCamera(const scene::Scene& s) {
+  std::vector<geometry::BoundingBox> meshBoxes;
+  for (const auto& part : s.parts)
+    meshBoxes.push_back(scene::partMesh(part).boundingBox());
+  return scene::frame(scene::reachOf(s, meshBoxes).points, *s.camera, 800.0 / 600.0);
+}
+
+// Where the labels x0, y0, z0 at the tips of the base frame's axes (0.1 m long) are drawn in
+// an 800x600 image [pixels].
+inline std::vector<Eigen::Vector2d> axisLabels(const scene::View& view, const scene::Scene& s) {
+  std::vector<Eigen::Vector2d> labels;
+  for (int i = 0; i < 3; ++i)
+    labels.push_back(project(view, s.baseInScene * (0.1 * Eigen::Vector3d::Unit(i)), 800, 600));
+  return labels;
 }
 
 }  // namespace ergon::visual::test

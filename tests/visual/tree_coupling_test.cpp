@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <chrono>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,23 +29,36 @@ tip 0 0.4 0.3 link 2 name left_hand
 tip 0 -0.4 0.3 link 3 name right_hand
 )";
 
-TEST(TreeCoupling, EveryNamedTipIsAReturnedValue) {
-  ScratchDir dir("tree-coupling");
-  const std::string script = dir.file("tree.visual");
-  std::ofstream(script) << kTree;
-  ipc::SimulationEndpoint sim;
-  Visualizer vis({script, "--offscreen", "--pipe", sim.directory()}, dir.file("out.txt"));
-  ASSERT_TRUE(sim.open(10s).ok());
+// The tree's script in a scratch directory, ergon-visual coupled to it off screen, the session
+// open (the handshake is the test's).
+class TreeCoupling : public ::testing::Test {
+ protected:
+  TreeCoupling() : dir_("tree-coupling"), script_(dir_.file("tree.visual")) {
+    std::ofstream(script_) << kTree;
+    vis_ = std::make_unique<Visualizer>(
+        std::vector<std::string>{script_, "--offscreen", "--pipe", sim_.directory()},
+        dir_.file("out.txt"));
+  }
+  void SetUp() override { ASSERT_TRUE(sim_.open(10s).ok()); }
+
+  ScratchDir dir_;
+  std::string script_;
+  ipc::SimulationEndpoint sim_;
+  std::unique_ptr<Visualizer> vis_;
+};
+
+TEST_F(TreeCoupling, EveryNamedTipIsAReturnedValue) {
+  Visualizer& vis = *vis_;
   ASSERT_TRUE(
-      sim.handshake(
-             {"waist", "left", "right"},
-             {"right_hand_z", "px", "py", "pz", "right_hand_x", "right_hand_y", "left_hand_y"}, 5s)
+      sim_.handshake(
+              {"waist", "left", "right"},
+              {"right_hand_z", "px", "py", "pz", "right_hand_x", "right_hand_y", "left_hand_y"}, 5s)
           .ok())
       << vis.output();
   std::vector<double> back;
   for (int k = 0; k < 20; ++k) {
     const std::vector<double> q = {0.3 * k - 2.0, 0.2 * k - 1.5, 0.01 * k - 0.1};
-    ASSERT_TRUE(sim.exchange(0.1 * k, q, back, 2000ms).ok()) << vis.output();
+    ASSERT_TRUE(sim_.exchange(0.1 * k, q, back, 2000ms).ok()) << vis.output();
     ASSERT_EQ(back.size(), 7u);
     // The hands, composed link by link: the torso turned about z, the left arm turned about x
     // at its shoulder on the torso, the right one slid along -y from its shoulder.
@@ -61,18 +75,12 @@ TEST(TreeCoupling, EveryNamedTipIsAReturnedValue) {
     EXPECT_NEAR(back[5], right.y(), 1e-14);
     EXPECT_NEAR(back[0], right.z(), 1e-14);
   }
-  EXPECT_TRUE(sim.goodbye(1s).ok());
+  EXPECT_TRUE(sim_.goodbye(1s).ok());
   EXPECT_EQ(vis.wait(10000), 0) << vis.output();
 }
 
-TEST(TreeCoupling, ATipNameTheScriptDoesNotHaveIsRefused) {
-  ScratchDir dir("tree-refuse");
-  const std::string script = dir.file("tree.visual");
-  std::ofstream(script) << kTree;
-  ipc::SimulationEndpoint sim;
-  Visualizer vis({script, "--offscreen", "--pipe", sim.directory()}, dir.file("out.txt"));
-  ASSERT_TRUE(sim.open(10s).ok());
-  const ipc::Status s = sim.handshake({"waist"}, {"px", "foot_x"}, 5s);
+TEST_F(TreeCoupling, ATipNameTheScriptDoesNotHaveIsRefused) {
+  const ipc::Status s = sim_.handshake({"waist"}, {"px", "foot_x"}, 5s);
   EXPECT_EQ(s.code(), ipc::StatusCode::PeerError) << s.message();
   EXPECT_NE(s.message().find("cannot compute returned value 'foot_x'"), std::string::npos)
       << s.message();

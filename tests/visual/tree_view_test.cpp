@@ -59,14 +59,8 @@ TEST(TreeView, EachBranchIsDrawnWhereItsFramesPutIt) {
   const std::string script = dir.file("tree.visual");
   std::ofstream(script) << kTree;
   const scene::Scene s = scene::parseScript(script);
-  std::vector<geometry::BoundingBox> meshBoxes;
-  for (const auto& part : s.parts)
-    meshBoxes.push_back(scene::partMesh(part).boundingBox());
-  const scene::View view =
-      scene::frame(scene::reachOf(s, meshBoxes).points, *s.camera, 800.0 / 600.0);
-  std::vector<Eigen::Vector2d> labels;
-  for (int i = 0; i < 3; ++i)
-    labels.push_back(project(view, s.baseInScene * (0.1 * Eigen::Vector3d::Unit(i)), 800, 600));
+  const scene::View view = viewerCamera(s);
+  const std::vector<Eigen::Vector2d> labels = axisLabels(view, s);
 
   // Two poses at which the faces of the arms that the camera sees are lit (a face the default
   // lights leave dark does not show its colour, and the match counts it missing).

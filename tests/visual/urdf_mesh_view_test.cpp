@@ -85,17 +85,9 @@ TEST(UrdfMeshView, AnImportedMeshRobotShowsItsPartsWhereTheirFramesPutThem) {
   for (const auto& part : s.parts)
     EXPECT_EQ(part.shape, scene::PartShape::kFile) << part.name;
 
-  // The camera the viewer takes: the script's direction, framed on the reach at 800x600.
-  std::vector<geometry::BoundingBox> meshBoxes;
-  for (const auto& part : s.parts)
-    meshBoxes.push_back(scene::partMesh(part).boundingBox());
-  const scene::View view =
-      scene::frame(scene::reachOf(s, meshBoxes).points, *s.camera, 800.0 / 600.0);
-
-  // The labels x0, y0, z0 at the tips of the base frame's axes (0.1 m long).
-  std::vector<Eigen::Vector2d> labels;
-  for (int i = 0; i < 3; ++i)
-    labels.push_back(project(view, s.baseInScene * (0.1 * Eigen::Vector3d::Unit(i)), 800, 600));
+  // The camera the viewer takes, and where it draws the labels of the base frame's axes.
+  const scene::View view = viewerCamera(s);
+  const std::vector<Eigen::Vector2d> labels = axisLabels(view, s);
 
   for (const auto& q : std::vector<std::vector<double>>{{0.0, 0.0}, {0.9, -0.7}}) {
     const std::string png = dir.file("arm-" + std::to_string(q[0]) + ".png");
