@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <utility>
+#include <vector>
 
 #include "ergon/base/error.h"
 #include "ergon/base/number_text.h"
@@ -40,7 +41,43 @@ void checkSweepOptions(const CommandLine& cl) {
         "again");
 }
 
+// X,Y,Z of --gravity [m/s^2].
+std::array<double, 3> parseGravity(const std::string& text) {
+  std::vector<std::string> parts{""};
+  for (char c : text) {
+    if (c == ',')
+      parts.emplace_back();
+    else
+      parts.back() += c;
+  }
+  if (parts.size() != 3) throw InputError("--gravity \"" + text + "\": give X,Y,Z");
+  return {parseNumber("--gravity", parts[0]), parseNumber("--gravity", parts[1]),
+          parseNumber("--gravity", parts[2])};
+}
+
+// The options of import-urdf and visual-script that go together: a file and -o, and none of
+// the run's.
+void checkImportOptions(const CommandLine& cl) {
+  const bool urdf = cl.command == "import-urdf";
+  if (cl.tEnd || cl.step || cl.rtol || cl.atol || cl.maxStep || cl.all || !cl.overrides.empty())
+    throw InputError("ergon " + cl.command +
+                     " takes none of --t-end, --step, --rtol, --atol, --max-step, --all and "
+                     "--set: they are options of ergon run and ergon sweep");
+  if (cl.model.empty() || cl.out.empty())
+    throw InputError(
+        cl.command +
+        (urdf ? " needs ROBOT.urdf and -o DIR\n" : " needs MODEL.bgm and -o FILE.visual\n") +
+        helpText(cl.command));
+}
+
 }  // namespace
+
+std::pair<std::string, std::string> assignment(const std::string& option, const std::string& text) {
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(option + " \"" + text + "\": write NAME=VALUE");
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
 
 std::string helpText(const std::string& command) {
   if (command == "run")
@@ -121,6 +158,41 @@ std::string helpText(const std::string& command) {
            "Validates the model and prints its structure: counts of elements, equations and\n"
            "unknowns before and after reduction, the structural index, and the causality\n"
            "diagnostics (storage in derivative causality, algebraic loops).\n";
+  if (command == "import-urdf")
+    return "usage: ergon import-urdf ROBOT.urdf -o DIR [--tip LINK] [--drive velocity|effort]\n"
+           "                         [--motion JOINT=EXPR ...] [--gravity X,Y,Z] [--package "
+           "NAME=DIR ...]\n"
+           "Writes DIR/NAME.bgm (NAME: the robot's name), a model of the robot from the "
+           "mechanics3d\n"
+           "library: one instance per link and per joint, each moving joint J driven so that its\n"
+           "position follows --motion J=EXPR (an expression of t; default 0), or with --drive "
+           "effort\n"
+           "by an effort source of 0 to edit. Outputs J [rad or m] and J_effort [N m or N, "
+           "positive in\n"
+           "the joint's positive direction] per moving joint; with --tip LINK also tip_x, tip_y,\n"
+           "tip_z [m], the origin of LINK's frame in the world. Gravity defaults to 0,0,-9.81 "
+           "m/s^2.\n"
+           "Also writes DIR/NAME.visual, the visual script of the robot's tree with the URDF's\n"
+           "visual geometry (STL meshes copied to DIR/meshes); its tip is LINK's origin (else the\n"
+           "first leaf's), with a named tip at every other leaf. package:// mesh paths resolve\n"
+           "through --package NAME=DIR. Nothing is written when the URDF or an option is "
+           "refused.\n";
+  if (command == "visual-script")
+    return "usage: ergon visual-script MODEL.bgm -o FILE.visual [--tip INSTANCE.PORT]\n"
+           "Writes the visual script of a model built from the mechanics3d frame library (world, "
+           "body,\n"
+           "revolute, prismatic, fixed, branch; at the top or inside the model's own components,\n"
+           "at any depth): the tree from the world, its joints at the home pose (every joint 0)\n"
+           "from the joints' axes and the frames' offsets, limits from the parameters "
+           "JOINT_lower\n"
+           "and JOINT_upper, and a part for every body whose 'shape' parameter names one ('box X "
+           "Y Z',\n"
+           "'cylinder RADIUS LENGTH', 'sphere RADIUS' or 'FILE.stl'; placed by shape_r, shape_R,\n"
+           "coloured by colour; STL files are copied to meshes/ beside FILE.visual). Joints are\n"
+           "named after the ipc block inputs their q reaches. The tip is the origin of\n"
+           "INSTANCE.PORT (a frame that gives a pose, e.g. link3.b), else of the first leaf; "
+           "every\n"
+           "other leaf of the tree gets a named tip.\n";
   return "usage: ergon COMMAND [ARGS]\n"
          "Ergon: bond-graph models to DAEs, solved with SUNDIALS IDA.\n\n"
          "Commands:\n"
@@ -151,8 +223,9 @@ CommandLine parseCommandLine(int argc, char** argv) {
   }
   auto known = [](const std::string& c) {
     return c == "run" || c == "sweep" || c == "compare" || c == "equations" || c == "check" ||
-           c == "format" || c == "parts";
+           c == "format" || c == "parts" || c == "import-urdf" || c == "visual-script";
   };
+  const bool importing = cl.command == "import-urdf" || cl.command == "visual-script";
   if (!known(cl.command) && cl.command != "help")
     throw InputError("unknown command \"" + cl.command + "\" (try: ergon --help)");
 
@@ -219,16 +292,28 @@ CommandLine parseCommandLine(int argc, char** argv) {
       cl.path = value(a);
     } else if (a == "--json" && cl.command == "compare") {
       cl.json = true;
+    } else if (a == "--tip" && importing) {
+      cl.tip = value(a);
+    } else if (a == "--drive" && cl.command == "import-urdf") {
+      cl.drive = value(a);
+      if (cl.drive != "velocity" && cl.drive != "effort")
+        throw InputError("--drive \"" + cl.drive + "\": give velocity or effort");
+    } else if (a == "--motion" && cl.command == "import-urdf") {
+      const auto [joint, text] = assignment(a, value(a));
+      if (!cl.motions.emplace(joint, text).second)
+        throw InputError("--motion " + joint + ": given twice");
+    } else if (a == "--gravity" && cl.command == "import-urdf") {
+      cl.gravity = parseGravity(value(a));
+    } else if (a == "--package" && cl.command == "import-urdf") {
+      const auto [name, path] = assignment(a, value(a));
+      cl.packages[name] = path;
     } else if (a == "--check" && cl.command == "format") {
       cl.checkOnly = true;
     } else if (a == "--quiet" || a == "-q") {
       cl.quiet = true;
     } else if (a == "--set") {
-      std::string s = value(a);
-      size_t eq = s.find('=');
-      if (eq == std::string::npos || eq == 0)
-        throw InputError("--set \"" + s + "\": write NAME=VALUE");
-      cl.overrides[s.substr(0, eq)] = parseNumber("--set " + s.substr(0, eq), s.substr(eq + 1));
+      const auto [name, text] = assignment(a, value(a));
+      cl.overrides[name] = parseNumber("--set " + name, text);
     } else if (!a.empty() && a[0] == '-') {
       throw InputError("unknown option \"" + a + "\" for ergon " + cl.command);
     } else if (cl.command == "compare" && !cl.model.empty() && cl.second.empty()) {
@@ -244,7 +329,9 @@ CommandLine parseCommandLine(int argc, char** argv) {
   }
   if (cl.help && cl.command != "help" && !known(cl.command))
     throw InputError("no help for \"" + cl.command +
-                     "\": commands are run, sweep, compare, equations, check, format, parts");
+                     "\": commands are run, sweep, compare, equations, check, format, parts, "
+                     "import-urdf, visual-script");
+  if (!cl.help && importing) checkImportOptions(cl);
   bool runOptions =
       cl.tEnd || cl.step || cl.rtol || cl.atol || cl.maxStep || !cl.out.empty() || cl.all;
   if (runOptions && (cl.command == "check" || cl.command == "equations" || cl.command == "format" ||

@@ -1,6 +1,7 @@
 #pragma once
 // Parsing of the ergon command line shared by the subcommands.
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -17,11 +18,14 @@ namespace ergon::cli {
 
 /// Options common to the subcommands; each takes what it needs.
 struct CommandLine {
-  std::string command;  ///< run, sweep, compare, equations, check, format, parts, help
-  std::string model;    ///< MODEL.bgm (parts: the output directory; compare: A.csv)
+  std::string command;  ///< run, sweep, compare, equations, check, format, parts, import-urdf,
+                        ///< visual-script, help
+  std::string model;    ///< MODEL.bgm (parts: the output directory; compare: A.csv;
+                        ///< import-urdf: ROBOT.urdf)
   std::optional<double> tEnd, step, rtol, atol, maxStep;
   std::map<std::string, double> overrides;
-  std::string out;   ///< --out FILE.csv (sweep: the directory)
+  std::string out;   ///< --out FILE.csv (sweep, import-urdf: the directory; visual-script:
+                     ///< FILE.visual)
   bool all = false;  ///< --all
   bool help = false;
   bool quiet = false;
@@ -48,7 +52,17 @@ struct CommandLine {
   std::string columns;  ///< --columns C1,C2,...
   std::string path;     ///< --path X,Y,Z
   bool json = false;    ///< --json
+  // import-urdf and visual-script
+  std::string tip;    ///< --tip LINK (import-urdf), INSTANCE.PORT
+  std::string drive;  ///< --drive velocity|effort (import-urdf; "": velocity)
+  std::map<std::string, std::string> motions;    ///< --motion JOINT=EXPR, each joint once
+  std::optional<std::array<double, 3>> gravity;  ///< --gravity X,Y,Z [m/s^2]
+  std::map<std::string, std::string> packages;   ///< --package NAME=DIR
 };
+
+/// NAME and VALUE of `text` given to `option` as NAME=VALUE; throws InputError naming the
+/// option when there is no '=' or no name.
+std::pair<std::string, std::string> assignment(const std::string& option, const std::string& text);
 
 /// Parses argv; throws InputError naming the offending argument.
 CommandLine parseCommandLine(int argc, char** argv);
@@ -88,9 +102,9 @@ int formatCommand(const CommandLine& cl);
 int partsCommand(const CommandLine& cl);
 int sweepCommand(const CommandLine& cl);
 int compareCommand(const CommandLine& cl);
-/// ergon import-urdf ROBOT.urdf -o DIR ... (its own arguments, argv[0] being "import-urdf").
-int importUrdfCommand(int argc, char** argv);
-/// ergon visual-script MODEL.bgm -o FILE.visual ... (its own arguments, argv[0] "visual-script").
-int visualScriptCommand(int argc, char** argv);
+/// ergon import-urdf ROBOT.urdf -o DIR [--tip LINK] [--drive ...] [--motion J=EXPR ...] ...
+int importUrdfCommand(const CommandLine& cl);
+/// ergon visual-script MODEL.bgm -o FILE.visual [--tip INSTANCE.PORT]
+int visualScriptCommand(const CommandLine& cl);
 
 }  // namespace ergon::cli

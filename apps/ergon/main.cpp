@@ -16,11 +16,6 @@ int main(int argc, char** argv) {
   // massprops has its own argument parsing (libs/geometry/cli).
   if (argc >= 2 && std::string(argv[1]) == "massprops") return massPropsCommand(argc - 1, argv + 1);
   try {
-    // import-urdf and visual-script have their own argument parsing too.
-    if (argc >= 2 && std::string(argv[1]) == "import-urdf")
-      return importUrdfCommand(argc - 1, argv + 1);
-    if (argc >= 2 && std::string(argv[1]) == "visual-script")
-      return visualScriptCommand(argc - 1, argv + 1);
     CommandLine cl = parseCommandLine(argc, argv);
     if (cl.command == "help" || cl.help) {
       std::cout << helpText(cl.command == "help" ? "" : cl.command);
@@ -33,6 +28,8 @@ int main(int argc, char** argv) {
     if (cl.command == "check") return checkCommand(cl);
     if (cl.command == "format") return formatCommand(cl);
     if (cl.command == "parts") return partsCommand(cl);
+    if (cl.command == "import-urdf") return importUrdfCommand(cl);
+    if (cl.command == "visual-script") return visualScriptCommand(cl);
     return 2;
   } catch (const ergon::InternalError& e) {
     std::cerr << "ergon: " << e.what() << " (this is a bug in Ergon)\n";
