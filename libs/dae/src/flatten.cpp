@@ -746,10 +746,11 @@ class Flattener {
     return dim == 1 ? name : name + "[" + std::to_string(k + 1) + "]";
   }
 
-  // One shared leaf per unknown and per derivative: equations share them, which halves
-  // the nodes a large model allocates.
-  ex::ExprPtr var(int i) { return leaves_.variable(i); }
-  ex::ExprPtr der(int i) { return leaves_.derivative(i); }
+  // A leaf of an unknown or its derivative, made for the tree that uses it: each residual
+  // is imported into the arena (which holds one node per leaf) as soon as it is made, so
+  // its leaves go with it instead of 140 000 of them staying alive for the whole flattening.
+  static ex::ExprPtr var(int i) { return ex::variable(i); }
+  static ex::ExprPtr der(int i) { return ex::derivative(i); }
 
   int addUnknown(const std::string& name, const std::string& element, UnknownRole role,
                  double start = 0.0, bool fixed = false) {
@@ -1480,7 +1481,6 @@ class Flattener {
   int instanceCount_ = 0;
   FlatModel result_;
   ex::TreeImporter importer_{*result_.system.graph};  ///< residuals into the arena
-  ex::LeafCache leaves_;
   int shapeDepth_ = 0;  ///< sourceShape() calls in progress (a bound on signal loops)
 };
 
