@@ -203,21 +203,28 @@ BuiltModel buildModel(model::Component document, const std::string& file,
   phase("flatten");
 
   // The full system's structure first (the reduction then adds to the arena it reads), and
-  // causality on the flat bond graph on a second thread while the reduction runs here.
+  // causality on the flat bond graph on a second thread while the reduction runs here. A
+  // model built only to run frees the causality report unread (it is a diagnostic of
+  // listings: ergon check, the editor), so it is not computed: neither the second core's
+  // time nor the second thread's heap arena.
   b.structure = analyseStructure(b.flat.system);
   phase("structure");
-  auto causality = std::async(std::launch::async, [&b] { return assignCausality(b.flat.graph); });
+  std::future<CausalityReport> causality;
+  if (options.keepForListings)
+    causality = std::async(std::launch::async, [&b] { return assignCausality(b.flat.graph); });
   try {
     b.reduced = reduce(b.flat.system);
   } catch (const InputError& e) {
-    causality.wait();
+    if (causality.valid()) causality.wait();
     throw InputError(file + ": " + e.what());
   }
   // The arena makes no more nodes (definitions are only read from now on).
   b.flat.system.graph->releaseIndex();
   phase("reduce");
-  b.causality = causality.get();
-  phase("causality (waited for)");
+  if (causality.valid()) {
+    b.causality = causality.get();
+    phase("causality (waited for)");
+  }
 
   // Structure: refuse singular models with a message naming the elements.
   if (!b.structure.wellDetermined)

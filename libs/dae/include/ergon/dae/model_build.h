@@ -22,10 +22,11 @@ struct BuildOptions {
   std::vector<std::string> libraryDirs;     ///< empty: the default search (see ComponentLibrary)
   /// False for a program that only runs the model (`ergon run` without --all): the build
   /// frees what only listings need (the flat system and bond graph, the expression arena,
-  /// the reduction, the structure reports) before it compiles, and the solved system's
-  /// equations after, so that compiling and running reuse that memory. The model then runs
-  /// as any other, but `listable` is false: allVariableNames, allVariableExpressions and
-  /// solvedExpression refuse, and listings have nothing to list.
+  /// the reduction, the structure reports; the causality report is not made at all) before
+  /// it compiles, and the solved system's equations after, so that compiling and running
+  /// reuse that memory. The model then runs as any other, but `listable` is false:
+  /// allVariableNames, allVariableExpressions and solvedExpression refuse, and listings have
+  /// nothing to list.
   bool keepForListings = true;
 };
 
@@ -45,7 +46,8 @@ struct BuiltModel {
   StructureReport structure;
   /// Structure of the reduced system; its differentiations drive the index reduction.
   StructureReport reducedStructure;
-  CausalityReport causality;  ///< SCAP on the flat bond graph (diagnostic)
+  /// SCAP on the flat bond graph (diagnostic; empty when built without keepForListings).
+  CausalityReport causality;
   /// Index reduction, done when the reduced system has constraints to differentiate.
   bool indexReduced = false;
   IndexReduction indexReduction;
