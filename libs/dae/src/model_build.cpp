@@ -200,6 +200,9 @@ BuiltModel buildModel(model::Component document, const std::string& file,
     b.flat = flatten(document, file, library, flattenOptions);
   }
   document = model::Component();
+  // The flat bond graph serves causality only, which a model built only to run does not
+  // assign: the reduction reuses its memory.
+  if (!options.keepForListings) b.flat.graph = FlatGraph();
   phase("flatten");
 
   // The full system's structure first (the reduction then adds to the arena it reads), and
