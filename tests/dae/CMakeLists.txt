@@ -12,4 +12,5 @@ ergon_add_test(dae_tests
     matrix_signals_test.cpp
     bundle_lowering_test.cpp
     element_laws_test.cpp
+    model_build_test.cpp
   DEPS Ergon::sim Eigen3::Eigen)
