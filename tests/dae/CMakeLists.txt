@@ -15,4 +15,5 @@ ergon_add_test(dae_tests
     vector_outputs_test.cpp
     literal_values_test.cpp
     table_interpolation_test.cpp
+    model_build_test.cpp
   DEPS Ergon::sim Eigen3::Eigen)
