@@ -13,10 +13,10 @@ namespace {
 
 // Parameters of the model file [SI units]: a solid box a x b x c of mass m.
 constexpr double kM = 2.0, kA = 0.3, kB = 0.2, kC = 0.1;  // [kg], [m]
-constexpr double kOmega = 5.0;                             // spin about y [rad/s]
-constexpr double kEps = 0.01;                              // perturbation about x, z [rad/s]
-const std::array<double, 3> kJ = {kM * (kB * kB + kC * kC) / 12, kM * (kA * kA + kC * kC) / 12,
-                                  kM * (kA * kA + kB * kB) / 12};  // principal inertias [kg m^2]
+constexpr double kOmega = 5.0;                            // spin about y [rad/s]
+constexpr double kEps = 0.01;                             // perturbation about x, z [rad/s]
+const std::array<double, 3> kJ = {kM * (kB * kB + kC * kC) / 12, kM*(kA* kA + kC * kC) / 12,
+                                  kM*(kA* kA + kB * kB) / 12};  // principal inertias [kg m^2]
 
 constexpr const char* kFile = "tumbling-body.bgm";
 
@@ -27,7 +27,6 @@ std::array<double, 3> euler(const std::array<double, 3>& w) {
           -(w[0] * h[1] - w[1] * h[0]) / kJ[2]};
 }
 
-
 TEST(TumblingBody, ConservesEnergyAndAngularMomentumWhileItFlips) {
   const ModelRun run = runModel(kFile);
   expectCleanRun(run);
@@ -35,7 +34,8 @@ TEST(TumblingBody, ConservesEnergyAndAngularMomentumWhileItFlips) {
   const auto wy = run.column("wy");
   const auto kinetic = run.column("kinetic");
   const auto hx = run.column("Hx"), hy = run.column("Hy"), hz = run.column("Hz");
-  const auto q0 = run.column("q0"), q1 = run.column("q1"), q2 = run.column("q2"), q3 = run.column("q3");
+  const auto q0 = run.column("q0"), q1 = run.column("q1"), q2 = run.column("q2"),
+             q3 = run.column("q3");
 
   // Start: body axes = base axes, w = (eps, Omega, eps): E = 1/2 sum J_k w_k^2, H = J w.
   const double e0 = 0.5 * (kJ[0] * kEps * kEps + kJ[1] * kOmega * kOmega + kJ[2] * kEps * kEps);
@@ -52,8 +52,8 @@ TEST(TumblingBody, ConservesEnergyAndAngularMomentumWhileItFlips) {
     if ((wy[i] > 0.0) != (wy[i - 1] > 0.0)) flips.push_back(t[i]);
   ASSERT_GE(flips.size(), 2u) << "no flip and flip back within the run";
   EXPECT_LT(*std::min_element(wy.begin(), wy.end()), -0.99 * kOmega);
-  std::cout << "[measured] tumbling body: w_y changes sign " << flips.size() << " times, first at t = "
-            << flips.front() << " s, then " << flips[1] << " s\n";
+  std::cout << "[measured] tumbling body: w_y changes sign " << flips.size()
+            << " times, first at t = " << flips.front() << " s, then " << flips[1] << " s\n";
 
   // Invariants over the run: energy, |H|, direction of H (angle to H(0)), |q| - 1.
   double driftE = 0.0, driftH = 0.0, angleH = 0.0, normQ = 0.0;
@@ -64,7 +64,8 @@ TEST(TumblingBody, ConservesEnergyAndAngularMomentumWhileItFlips) {
     // Angle from |H(0) x H| / (|H(0)| |H|), accurate for small angles.
     const double cx = h0[1] * hz[i] - h0[2] * hy[i], cy = h0[2] * hx[i] - h0[0] * hz[i],
                  cz = h0[0] * hy[i] - h0[1] * hx[i];
-    angleH = std::max(angleH, std::asin(std::min(1.0, std::sqrt(cx * cx + cy * cy + cz * cz) / (h0norm * h))));
+    angleH = std::max(
+        angleH, std::asin(std::min(1.0, std::sqrt(cx * cx + cy * cy + cz * cz) / (h0norm * h))));
     const double q = std::sqrt(q0[i] * q0[i] + q1[i] * q1[i] + q2[i] * q2[i] + q3[i] * q3[i]);
     normQ = std::max(normQ, std::abs(q - 1.0));
   }
@@ -91,7 +92,8 @@ TEST(TumblingBody, AngularVelocityFollowsEulersEquations) {
   ASSERT_EQ(ref.size(), t.size());
   double err = 0.0;
   for (size_t i = 0; i < t.size(); ++i)
-    err = std::max({err, std::abs(wx[i] - ref[i][0]), std::abs(wy[i] - ref[i][1]), std::abs(wz[i] - ref[i][2])});
+    err = std::max({err, std::abs(wx[i] - ref[i][0]), std::abs(wy[i] - ref[i][1]),
+                    std::abs(wz[i] - ref[i][2])});
   // Near the separatrix the flip times are sensitive to the state: the amplification S of
   // a perturbation of w(0) over the run, from the reference with each component of w(0)
   // moved by dw (finite differences), is about 1e4 here.
@@ -102,9 +104,11 @@ TEST(TumblingBody, AngularVelocityFollowsEulersEquations) {
     moved[k] += dw;
     const auto other = rk4<3>(euler, moved, t.back(), step, 100);
     for (size_t i = 0; i < t.size(); ++i)
-      for (size_t j = 0; j < 3; ++j) amplification = std::max(amplification, std::abs(other[i][j] - ref[i][j]) / dw);
+      for (size_t j = 0; j < 3; ++j)
+        amplification = std::max(amplification, std::abs(other[i][j] - ref[i][j]) / dw);
   }
-  std::cout << "[measured] tumbling body: amplification of a perturbation of w(0) over the run: " << amplification << "\n";
+  std::cout << "[measured] tumbling body: amplification of a perturbation of w(0) over the run: "
+            << amplification << "\n";
   // Bound: 100*rtol of the spin rate, amplified by S. It catches wrong dynamics (errors of
   // the order of Omega), not the solver's accuracy, which the invariants above test sharply.
   const double bound = 100.0 * run.rtol() * kOmega * amplification;
