@@ -46,7 +46,9 @@ double Table::value(double at) const {
   const size_t i = segmentOf(x, at);
   const double h = x[i + 1] - x[i];
   const double b = (at - x[i]) / h, a = 1.0 - b;  // the weights of the rows i+1 and i
-  const double line = a * y[i] + b * y[i + 1];
+  // The line, written as it always was (the same rounding: a run of a linear table gives the
+  // bits it gave before cubic tables existed).
+  const double line = y[i] + b * (y[i + 1] - y[i]);
   if (interpolation == Interpolation::Linear || curvature.empty()) return line;
   // The cubic between the rows: the line plus the curvature terms (the spline's moments).
   return line + ((a * a * a - a) * curvature[i] + (b * b * b - b) * curvature[i + 1]) * h * h / 6.0;
