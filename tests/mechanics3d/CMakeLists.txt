@@ -11,6 +11,7 @@ ergon_add_test(mechanics3d_tests
     force_torque_test.cpp
     sensors_test.cpp
     free_test.cpp
+    hinge_loop_test.cpp
   DEPS Ergon::sim Eigen3::Eigen
   LABELS mechanics3d
   TIMEOUT 600)

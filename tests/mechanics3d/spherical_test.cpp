@@ -1,6 +1,8 @@
 // models/mechanics3d-examples/spherical-pendulum.bgm: a rigid body with an asymmetric inertia
 // hanging from a world frame by the spherical joint (library:mechanics3d/spherical.bgm), tilted
 // and started with an angular velocity that has components out of the plane of the tilt.
+// spherical-loop.bgm: the same pendulum as a closed loop, the body on a free joint held at the
+// pivot by the spherical cut joint (library:mechanics3d/spherical-cut.bgm, index 3).
 // Against MuJoCo (the same body on a ball joint, integrated with RK4 at 0.1 ms): the centre of
 // mass and the orientation along the motion; and its energy is conserved.
 
@@ -25,6 +27,7 @@ constexpr std::array<double, 3> kW0 = {0.5, 2.0,
                                        1.0};  // initial angular velocity, body axes [rad/s]
 
 constexpr const char* kFile = "spherical-pendulum.bgm";
+constexpr const char* kLoopFile = "spherical-loop.bgm";
 
 // The same body in MJCF: a ball joint at the world origin, the centre of mass L below the
 // body's origin along its -z, principal axes along the body axes; no damping, no armature.
@@ -52,8 +55,9 @@ TEST(SphericalPendulum, StartsInTheGivenPose) {
   EXPECT_NEAR(run.column("kinetic").front(), kinetic, 1e-14);
 }
 
-TEST(SphericalPendulum, FollowsMujocosBallJoint) {
-  const ModelRun run = runModel(kFile);
+// Runs `file` and compares its centre of mass and orientation entries with MuJoCo's ball joint.
+void expectMujocosBallJoint(const std::string& file) {
+  const ModelRun run = runModel(file);
   expectCleanRun(run);
   MjModelPtr m = loadMjcf(mjcf(), 1e-4);
   ASSERT_TRUE(m);
@@ -81,14 +85,15 @@ TEST(SphericalPendulum, FollowsMujocosBallJoint) {
   EXPECT_GT(swing, 0.3 * kL);
   // Bounds: 100*rtol of L and of 1 (the accumulated local error of BDF, as for the double
   // pendulum's angles).
-  expectErrorBelow("spherical pendulum centre of mass vs MuJoCo ball joint, max [m]", positionError,
+  expectErrorBelow(file + ": centre of mass vs MuJoCo ball joint, max [m]", positionError,
                    100.0 * run.rtol() * kL);
-  expectErrorBelow("spherical pendulum orientation entries vs MuJoCo, max", orientationError,
+  expectErrorBelow(file + ": orientation entries vs MuJoCo, max", orientationError,
                    100.0 * run.rtol());
 }
 
-TEST(SphericalPendulum, EnergyIsConserved) {
-  const ModelRun run = runModel(kFile);
+// Runs `file` and checks that its energy stays at the start's.
+void expectEnergyConserved(const std::string& file) {
+  const ModelRun run = runModel(file);
   expectCleanRun(run);
   const auto energy = run.column("energy");
   const auto kinetic = run.column("kinetic");
@@ -98,8 +103,33 @@ TEST(SphericalPendulum, EnergyIsConserved) {
   double drift = 0.0;
   for (double e : energy)
     drift = std::max(drift, std::abs(e - e0) / scale);
-  expectErrorBelow("spherical pendulum relative energy drift over 10 s (scale: peak kinetic)",
-                   drift, 100.0 * run.rtol());
+  expectErrorBelow(file + ": relative energy drift over 10 s (scale: peak kinetic)", drift,
+                   100.0 * run.rtol());
+}
+
+TEST(SphericalPendulum, FollowsMujocosBallJoint) {
+  expectMujocosBallJoint(kFile);
+}
+
+TEST(SphericalPendulum, EnergyIsConserved) {
+  expectEnergyConserved(kFile);
+}
+
+// The loop version: the same motion, the pivot held by the cut joint at position level.
+TEST(SphericalLoop, FollowsMujocosBallJoint) {
+  expectMujocosBallJoint(kLoopFile);
+}
+
+TEST(SphericalLoop, EnergyIsConserved) {
+  expectEnergyConserved(kLoopFile);
+}
+
+TEST(SphericalLoop, PivotStaysClosed) {
+  const ModelRun run = runModel(kLoopFile);
+  expectCleanRun(run);
+  const auto closure = run.column("closure");
+  expectErrorBelow("spherical loop: pivot closure error over 10 s, max [m]",
+                   *std::max_element(closure.begin(), closure.end()), 1e-9);
 }
 
 }  // namespace
