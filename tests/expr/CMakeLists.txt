@@ -6,6 +6,7 @@ ergon_add_test(expr_tests
     graph_test.cpp
     linear_form_test.cpp
     differentiate_test.cpp
+    partials_test.cpp
     evaluate_test.cpp
     tape_test.cpp
     resolve_test.cpp

@@ -71,23 +71,41 @@ CompiledDae::CompiledDae(const EquationSystem& system)
     if (!node) node = ex::constant(value);
     return node;
   };
+  // The nonlinear entries of each row, all of a row's partials in one walk of its residual
+  // (aligned with the row's dependences; empty where the entry is a constant).
+  std::vector<std::vector<ex::ExprPtr>> rowPartials(static_cast<size_t>(n_));
+  for (int i = 0; i < n_; ++i) {
+    const auto& row = dependences[static_cast<size_t>(i)];
+    std::vector<ex::UnknownLeaf> leaves;
+    for (const auto& d : row)
+      if (d.dependence.contains && !d.dependence.linear)
+        leaves.push_back({d.index, d.isDerivative});
+    std::vector<ex::ExprPtr> found = ex::partials(residuals[static_cast<size_t>(i)], leaves);
+    auto& aligned = rowPartials[static_cast<size_t>(i)];
+    aligned.resize(row.size());
+    for (size_t k = 0, next = 0; k < row.size(); ++k)
+      if (row[k].dependence.contains && !row[k].dependence.linear)
+        aligned[k] = std::move(found[next++]);
+  }
   // A row's columns come in increasing order, so a cursor per row finds its dependences.
   std::vector<size_t> cursor(static_cast<size_t>(n_), 0);
   for (int j = 0; j < n_; ++j) {
     for (int i : rowsOf[static_cast<size_t>(j)]) {
       pattern_.rowIndex.push_back(i);
-      const ex::ExprPtr& r = residuals[static_cast<size_t>(i)];
       const auto& row = dependences[static_cast<size_t>(i)];
       size_t& at = cursor[static_cast<size_t>(i)];
       while (at < row.size() && row[at].index < j)
         ++at;
       for (bool isDerivative : {false, true}) {
         ex::LinearDependence lin;
-        if (at < row.size() && row[at].index == j && row[at].isDerivative == isDerivative)
-          lin = row[at++].dependence;
+        size_t k = row.size();
+        if (at < row.size() && row[at].index == j && row[at].isDerivative == isDerivative) {
+          k = at++;
+          lin = row[k].dependence;
+        }
         entries.push_back(!lin.contains ? constantNode(0.0)
                           : lin.linear  ? constantNode(lin.coefficient)
-                                        : ex::partial(r, j, isDerivative));
+                                        : rowPartials[static_cast<size_t>(i)][k]);
       }
     }
     pattern_.columnStart.push_back(static_cast<int>(pattern_.rowIndex.size()));

@@ -15,6 +15,115 @@ namespace ergon::expr {
 
 namespace {
 
+// Operators whose derivative is zero wherever it exists: logic, comparisons, sign and a
+// table's slope (piecewise constant).
+bool hasZeroDerivative(Op op) {
+  switch (op) {
+    case Op::Not:
+    case Op::Lt:
+    case Op::Le:
+    case Op::Gt:
+    case Op::Ge:
+    case Op::Eq:
+    case Op::Ne:
+    case Op::And:
+    case Op::Or:
+    case Op::Sign:
+    case Op::TableSlope:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Whether the rule of `e` uses the derivative of operand k: none for leaves and operators
+// whose derivative is zero, not the constant exponent of a power, all others.
+bool needsOperand(const Node& e, size_t k) {
+  if (hasZeroDerivative(e.op)) return false;
+  if (e.op == Op::Pow) return k == 0 || !isConstant(e.args[1]);
+  return true;
+}
+
+ExprPtr zero() {
+  return constant(0.0);
+}
+ExprPtr one() {
+  return constant(1.0);
+}
+ExprPtr fn(Op op, const ExprPtr& a) {
+  return make(op, {a});
+}
+
+// The derivative of an operator node (not a leaf, not one whose derivative is zero) in terms
+// of its operands and their derivatives, d(operand).
+template <class OperandDerivative>
+ExprPtr operatorRule(const ExprPtr& e, const OperandDerivative& d) {
+  const ExprPtr& a = e->args.at(0);
+  const ExprPtr& da = d(a);
+  switch (e->op) {
+    case Op::Neg:
+      return neg(da);
+    case Op::Add:
+      return add(da, d(e->args.at(1)));
+    case Op::Sub:
+      return sub(da, d(e->args.at(1)));
+    case Op::Mul: {
+      const ExprPtr& b = e->args.at(1);
+      return add(mul(da, b), mul(a, d(b)));
+    }
+    case Op::Div: {
+      // (a/b)' = a'/b - a*b'/b^2
+      const ExprPtr& b = e->args.at(1);
+      return sub(div(da, b), div(mul(a, d(b)), mul(b, b)));
+    }
+    case Op::Pow: {
+      // (a^b)' = b*a^(b-1)*a' + a^b*log(a)*b'; the second term only for non-constant b
+      const ExprPtr& b = e->args.at(1);
+      ExprPtr result = mul(mul(b, pow(a, sub(b, one()))), da);
+      if (isConstant(b)) return result;
+      return add(result, mul(mul(e, fn(Op::Log, a)), d(b)));
+    }
+    case Op::If:
+      return make(Op::If, {a, d(e->args.at(1)), d(e->args.at(2))});
+    case Op::Min:
+      return make(Op::If, {make(Op::Lt, {a, e->args.at(1)}), da, d(e->args.at(1))});
+    case Op::Max:
+      return make(Op::If, {make(Op::Gt, {a, e->args.at(1)}), da, d(e->args.at(1))});
+    case Op::Atan2: {
+      // atan2(a, b)' = (b*a' - a*b') / (a^2 + b^2)
+      const ExprPtr& b = e->args.at(1);
+      return div(sub(mul(b, da), mul(a, d(b))), add(mul(a, a), mul(b, b)));
+    }
+    case Op::Sin:
+      return mul(fn(Op::Cos, a), da);
+    case Op::Cos:
+      return mul(neg(fn(Op::Sin, a)), da);
+    case Op::Tan: {
+      const ExprPtr c = fn(Op::Cos, a);
+      return div(da, mul(c, c));
+    }
+    case Op::Asin:
+      return div(da, fn(Op::Sqrt, sub(one(), mul(a, a))));
+    case Op::Acos:
+      return neg(div(da, fn(Op::Sqrt, sub(one(), mul(a, a)))));
+    case Op::Atan:
+      return div(da, add(one(), mul(a, a)));
+    case Op::Exp:
+      return mul(e, da);
+    case Op::Log:
+      return div(da, a);
+    case Op::Sqrt:
+      return div(da, mul(constant(2.0), e));
+    case Op::Abs:
+      return mul(fn(Op::Sign, a), da);
+    case Op::Table:
+      return mul(make(Op::TableSlope, {a}, e->index), da);
+    default:
+      throw InternalError("internal error: cannot differentiate operator " +
+                          std::to_string(static_cast<int>(e->op)));
+  }
+}
+
 // Differentiates node by node; `memo` keeps the result of shared subtrees shared. Bottom-up
 // without recursion: a node waits on a stack until the operands its rule needs are
 // differentiated.
@@ -52,41 +161,8 @@ class Differentiator {
     bool ready;
   };
 
-  // Whether the rule of `e` uses the derivative of operand k: none for leaves and operators
-  // whose derivative is zero, not the constant exponent of a power, all others.
-  static bool needsOperand(const Node& e, size_t k) {
-    if (hasZeroDerivative(e.op)) return false;
-    if (e.op == Op::Pow) return k == 0 || !isConstant(e.args[1]);
-    return true;
-  }
-
-  // Operators whose derivative is zero wherever it exists: logic, comparisons, sign and a
-  // table's slope (piecewise constant).
-  static bool hasZeroDerivative(Op op) {
-    switch (op) {
-      case Op::Not:
-      case Op::Lt:
-      case Op::Le:
-      case Op::Gt:
-      case Op::Ge:
-      case Op::Eq:
-      case Op::Ne:
-      case Op::And:
-      case Op::Or:
-      case Op::Sign:
-      case Op::TableSlope:
-        return true;
-      default:
-        return false;
-    }
-  }
-
   // The derivative of operand k, made before its parent's.
   const ExprPtr& d(const ExprPtr& operand) const { return memo_.at(operand.get()); }
-
-  static ExprPtr zero() { return constant(0.0); }
-  static ExprPtr one() { return constant(1.0); }
-  static ExprPtr fn(Op op, const ExprPtr& a) { return make(op, {a}); }
 
   // The derivative of one node in terms of its operands and their derivatives.
   ExprPtr rule(const ExprPtr& e) {
@@ -105,70 +181,7 @@ class Differentiator {
         if (hasZeroDerivative(e->op)) return zero();
         break;
     }
-    const ExprPtr& a = e->args.at(0);
-    const ExprPtr& da = d(a);
-    switch (e->op) {
-      case Op::Neg:
-        return neg(da);
-      case Op::Add:
-        return add(da, d(e->args.at(1)));
-      case Op::Sub:
-        return sub(da, d(e->args.at(1)));
-      case Op::Mul: {
-        const ExprPtr& b = e->args.at(1);
-        return add(mul(da, b), mul(a, d(b)));
-      }
-      case Op::Div: {
-        // (a/b)' = a'/b - a*b'/b^2
-        const ExprPtr& b = e->args.at(1);
-        return sub(div(da, b), div(mul(a, d(b)), mul(b, b)));
-      }
-      case Op::Pow: {
-        // (a^b)' = b*a^(b-1)*a' + a^b*log(a)*b'; the second term only for non-constant b
-        const ExprPtr& b = e->args.at(1);
-        ExprPtr result = mul(mul(b, pow(a, sub(b, one()))), da);
-        if (isConstant(b)) return result;
-        return add(result, mul(mul(e, fn(Op::Log, a)), d(b)));
-      }
-      case Op::If:
-        return make(Op::If, {a, d(e->args.at(1)), d(e->args.at(2))});
-      case Op::Min:
-        return make(Op::If, {make(Op::Lt, {a, e->args.at(1)}), da, d(e->args.at(1))});
-      case Op::Max:
-        return make(Op::If, {make(Op::Gt, {a, e->args.at(1)}), da, d(e->args.at(1))});
-      case Op::Atan2: {
-        // atan2(a, b)' = (b*a' - a*b') / (a^2 + b^2)
-        const ExprPtr& b = e->args.at(1);
-        return div(sub(mul(b, da), mul(a, d(b))), add(mul(a, a), mul(b, b)));
-      }
-      case Op::Sin:
-        return mul(fn(Op::Cos, a), da);
-      case Op::Cos:
-        return mul(neg(fn(Op::Sin, a)), da);
-      case Op::Tan: {
-        const ExprPtr c = fn(Op::Cos, a);
-        return div(da, mul(c, c));
-      }
-      case Op::Asin:
-        return div(da, fn(Op::Sqrt, sub(one(), mul(a, a))));
-      case Op::Acos:
-        return neg(div(da, fn(Op::Sqrt, sub(one(), mul(a, a)))));
-      case Op::Atan:
-        return div(da, add(one(), mul(a, a)));
-      case Op::Exp:
-        return mul(e, da);
-      case Op::Log:
-        return div(da, a);
-      case Op::Sqrt:
-        return div(da, mul(constant(2.0), e));
-      case Op::Abs:
-        return mul(fn(Op::Sign, a), da);
-      case Op::Table:
-        return mul(make(Op::TableSlope, {a}, e->index), da);
-      default:
-        throw InternalError("internal error: cannot differentiate operator " +
-                            std::to_string(static_cast<int>(e->op)));
-    }
+    return operatorRule(e, [this](const ExprPtr& operand) -> const ExprPtr& { return d(operand); });
   }
 
   const std::function<ExprPtr(const Node&)>& leafDerivative_;
@@ -191,6 +204,104 @@ ExprPtr partial(const ExprPtr& e, int index, bool isDerivative) {
     if (leaf.op == wanted && leaf.index == index) return constant(1.0);
     return nullptr;
   });
+}
+
+namespace {
+
+// Partial derivatives by several leaves in one walk: each node keeps the derivatives by the
+// leaves below it (slot, derivative), sorted by slot; a node without any is not
+// differentiated. Bottom-up without recursion, as Differentiator.
+class PartialsWalk {
+ public:
+  explicit PartialsWalk(const std::vector<UnknownLeaf>& leaves)
+      : slots_(leaves.size()), zero_(constant(0.0)) {
+    for (size_t k = 0; k < leaves.size(); ++k)
+      slotOf_.emplace(code(leaves[k].index, leaves[k].isDerivative), static_cast<int>(k));
+  }
+
+  std::vector<ExprPtr> run(const ExprPtr& root) {
+    pending_.push_back({&root, false});
+    while (!pending_.empty()) {
+      Pending& top = pending_.back();
+      const ExprPtr& e = *top.node;
+      if (memo_.count(e.get())) {
+        pending_.pop();
+        continue;
+      }
+      if (!top.ready) {
+        top.ready = true;
+        for (size_t k = e->args.size(); k-- > 0;)
+          if (needsOperand(*e, k)) pending_.push_back({&e->args[k], false});
+        continue;
+      }
+      pending_.pop();
+      memo_.emplace(e.get(), rule(e));
+    }
+    std::vector<ExprPtr> out(slots_);
+    for (const auto& [slot, derivative] : memo_.at(root.get()))
+      out[static_cast<size_t>(slot)] = derivative;
+    for (auto& d : out)
+      if (!d) d = constant(0.0);
+    return out;
+  }
+
+ private:
+  struct Pending {
+    const ExprPtr* node;
+    bool ready;
+  };
+  using Sparse = std::vector<std::pair<int, ExprPtr>>;  // (slot, derivative), by slot
+
+  static long code(int index, bool isDerivative) { return 2L * index + (isDerivative ? 1 : 0); }
+
+  // The derivative of `operand` by the leaf of `slot` (the constant 0 when it has none).
+  const ExprPtr& lookup(const ExprPtr& operand, int slot) const {
+    const Sparse& entries = memo_.at(operand.get());
+    auto it = std::lower_bound(entries.begin(), entries.end(), slot,
+                               [](const auto& entry, int s) { return entry.first < s; });
+    return it != entries.end() && it->first == slot ? it->second : zero_;
+  }
+
+  // The derivatives of one node by the leaves below it.
+  Sparse rule(const ExprPtr& e) {
+    if (e->op == Op::Variable || e->op == Op::Derivative) {
+      auto it = slotOf_.find(code(e->index, e->op == Op::Derivative));
+      if (it == slotOf_.end()) return {};
+      return {{it->second, constant(1.0)}};
+    }
+    if (e->args.empty() || hasZeroDerivative(e->op)) return {};
+    // The slots below: the union of the needed operands'.
+    std::vector<int> slots;
+    for (size_t k = 0; k < e->args.size(); ++k) {
+      if (!needsOperand(*e, k)) continue;
+      for (const auto& entry : memo_.at(e->args[k].get()))
+        slots.push_back(entry.first);
+    }
+    std::sort(slots.begin(), slots.end());
+    slots.erase(std::unique(slots.begin(), slots.end()), slots.end());
+    Sparse out;
+    out.reserve(slots.size());
+    for (int slot : slots)
+      out.emplace_back(slot,
+                       operatorRule(e, [this, slot](const ExprPtr& operand) -> const ExprPtr& {
+                         return lookup(operand, slot);
+                       }));
+    return out;
+  }
+
+  size_t slots_;
+  ExprPtr zero_;
+  std::unordered_map<long, int> slotOf_;
+  std::unordered_map<const Node*, Sparse> memo_;
+  detail::WalkStack<Pending> pending_;
+};
+
+}  // namespace
+
+std::vector<ExprPtr> partials(const ExprPtr& e, const std::vector<UnknownLeaf>& leaves) {
+  ERGON_ASSERT(e != nullptr);
+  if (leaves.empty()) return {};
+  return PartialsWalk(leaves).run(e);
 }
 
 namespace {

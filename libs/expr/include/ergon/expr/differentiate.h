@@ -15,10 +15,26 @@ namespace ergon::expr {
 ///  - time derivative: Time -> 1, Variable i -> Derivative i, ...
 /// Non-smooth functions: abs' = sign, sign' = 0, comparisons' = 0, min/max/if differentiate
 /// branch-wise (if(c, a', b')), Table -> TableSlope * arg'.
-ExprPtr differentiate(const ExprPtr& e, const std::function<ExprPtr(const Node& leaf)>& leafDerivative);
+ExprPtr differentiate(const ExprPtr& e,
+                      const std::function<ExprPtr(const Node& leaf)>& leafDerivative);
 
 /// Partial derivative by the unknown y[index] (isDerivative false) or y'[index] (true).
 ExprPtr partial(const ExprPtr& e, int index, bool isDerivative);
+
+/// An unknown's leaf: y[index] (isDerivative false) or y'[index] (true).
+struct UnknownLeaf {
+  int index = -1;
+  bool isDerivative = false;
+};
+
+/// partial() by each of `leaves` in one walk of `e` (the Jacobian's rows): entry k is
+/// partial(e, leaves[k].index, leaves[k].isDerivative) made by the same rules, operand by
+/// operand, except that a subtree without the leaf is not differentiated (its derivative is
+/// the constant 0), so the walk costs the sum over nodes of the leaves below each, not the
+/// number of leaves times the size of `e`. Where partial() builds a derivative that is zero
+/// without folding to the constant (if(c, 0, 0) of a condition without the leaf), this gives
+/// the constant: the same values wherever the expressions are finite.
+std::vector<ExprPtr> partials(const ExprPtr& e, const std::vector<UnknownLeaf>& leaves);
 
 /// How `e` depends on the leaf y[index] (or y'[index]): through +, -, unary minus and
 /// products or quotients by constants only (`linear`, with the constant `coefficient`),
