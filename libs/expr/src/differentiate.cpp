@@ -124,6 +124,36 @@ ExprPtr operatorRule(const ExprPtr& e, const OperandDerivative& d) {
   }
 }
 
+// The bottom-up walk both differentiations share, without recursion: a node waits on a
+// stack until the operands its rule needs (needsOperand) are done, the first on top so that
+// they are taken in order; `memo` keeps each node's result, so shared subtrees are done once.
+template <class Result, class Rule>
+void walkBottomUp(const ExprPtr& root, std::unordered_map<const Node*, Result>& memo,
+                  const Rule& rule) {
+  struct Pending {
+    const ExprPtr* node;
+    bool ready;  // its operands queued
+  };
+  detail::WalkStack<Pending> pending;
+  pending.push_back({&root, false});
+  while (!pending.empty()) {
+    Pending& top = pending.back();
+    const ExprPtr& e = *top.node;
+    if (memo.count(e.get())) {
+      pending.pop();
+      continue;
+    }
+    if (!top.ready) {
+      top.ready = true;
+      for (size_t k = e->args.size(); k-- > 0;)
+        if (needsOperand(*e, k)) pending.push_back({&e->args[k], false});
+      continue;
+    }
+    pending.pop();
+    memo.emplace(e.get(), rule(e));
+  }
+}
+
 // Differentiates node by node; `memo` keeps the result of shared subtrees shared. Bottom-up
 // without recursion: a node waits on a stack until the operands its rule needs are
 // differentiated.
@@ -133,34 +163,11 @@ class Differentiator {
       : leafDerivative_(leafDerivative) {}
 
   ExprPtr run(const ExprPtr& root) {
-    pending_.push_back({&root, false});
-    while (!pending_.empty()) {
-      Pending& top = pending_.back();
-      const ExprPtr& e = *top.node;
-      if (memo_.count(e.get())) {
-        pending_.pop();
-        continue;
-      }
-      // First its operands (the first on top, so that they are taken in order), then itself.
-      if (!top.ready) {
-        top.ready = true;
-        for (size_t k = e->args.size(); k-- > 0;)
-          if (needsOperand(*e, k)) pending_.push_back({&e->args[k], false});
-        continue;
-      }
-      pending_.pop();
-      memo_.emplace(e.get(), rule(e));
-    }
+    walkBottomUp(root, memo_, [this](const ExprPtr& e) { return rule(e); });
     return memo_.at(root.get());
   }
 
  private:
-  // A node to differentiate; `ready` once its operands have been queued.
-  struct Pending {
-    const ExprPtr* node;
-    bool ready;
-  };
-
   // The derivative of operand k, made before its parent's.
   const ExprPtr& d(const ExprPtr& operand) const { return memo_.at(operand.get()); }
 
@@ -186,7 +193,6 @@ class Differentiator {
 
   const std::function<ExprPtr(const Node&)>& leafDerivative_;
   std::unordered_map<const Node*, ExprPtr> memo_;
-  detail::WalkStack<Pending> pending_;
 };
 
 }  // namespace
@@ -210,7 +216,7 @@ namespace {
 
 // Partial derivatives by several leaves in one walk: each node keeps the derivatives by the
 // leaves below it (slot, derivative), sorted by slot; a node without any is not
-// differentiated. Bottom-up without recursion, as Differentiator.
+// differentiated.
 class PartialsWalk {
  public:
   explicit PartialsWalk(const std::vector<UnknownLeaf>& leaves)
@@ -220,23 +226,7 @@ class PartialsWalk {
   }
 
   std::vector<ExprPtr> run(const ExprPtr& root) {
-    pending_.push_back({&root, false});
-    while (!pending_.empty()) {
-      Pending& top = pending_.back();
-      const ExprPtr& e = *top.node;
-      if (memo_.count(e.get())) {
-        pending_.pop();
-        continue;
-      }
-      if (!top.ready) {
-        top.ready = true;
-        for (size_t k = e->args.size(); k-- > 0;)
-          if (needsOperand(*e, k)) pending_.push_back({&e->args[k], false});
-        continue;
-      }
-      pending_.pop();
-      memo_.emplace(e.get(), rule(e));
-    }
+    walkBottomUp(root, memo_, [this](const ExprPtr& e) { return rule(e); });
     std::vector<ExprPtr> out(slots_);
     for (const auto& [slot, derivative] : memo_.at(root.get()))
       out[static_cast<size_t>(slot)] = derivative;
@@ -246,10 +236,6 @@ class PartialsWalk {
   }
 
  private:
-  struct Pending {
-    const ExprPtr* node;
-    bool ready;
-  };
   using Sparse = std::vector<std::pair<int, ExprPtr>>;  // (slot, derivative), by slot
 
   static long code(int index, bool isDerivative) { return 2L * index + (isDerivative ? 1 : 0); }
@@ -293,7 +279,6 @@ class PartialsWalk {
   ExprPtr zero_;
   std::unordered_map<long, int> slotOf_;
   std::unordered_map<const Node*, Sparse> memo_;
-  detail::WalkStack<Pending> pending_;
 };
 
 }  // namespace
