@@ -55,11 +55,76 @@ std::array<double, 3> parseGravity(const std::string& text) {
           parseNumber("--gravity", parts[2])};
 }
 
+// The value of --set NAME=[a, b, c] (a vector, 3 x 1) or NAME=[[a, b], [c, d]] (a matrix
+// by rows), as the model's literals write them; every entry a number.
+dae::ArrayParameter parseArrayValue(const std::string& option, const std::string& text) {
+  auto refuse = [&](const std::string& why) -> dae::ArrayParameter {
+    throw InputError(option + " \"" + text + "\": " + why +
+                     " (write [a, b, c] for a vector, [[a, b], [c, d]] for a matrix by rows)");
+  };
+  // The text of `s` between a '[' at `at` and its ']', as the entries between commas, nested
+  // brackets kept whole; `at` ends after the ']'.
+  auto items = [&](const std::string& s, size_t& at) {
+    std::vector<std::string> out{""};
+    int depth = 0;
+    for (++at; at < s.size(); ++at) {
+      const char c = s[at];
+      if (c == '[') ++depth;
+      if (c == ']' && depth-- == 0) {
+        ++at;
+        return out;
+      }
+      if (c == ',' && depth == 0)
+        out.emplace_back();
+      else
+        out.back() += c;
+    }
+    refuse("a '[' is not closed");
+    return out;
+  };
+  auto trimmed = [](const std::string& s) {
+    const size_t first = s.find_first_not_of(" \t");
+    return first == std::string::npos ? std::string()
+                                      : s.substr(first, s.find_last_not_of(" \t") - first + 1);
+  };
+  const std::string whole = trimmed(text);
+  if (whole.empty() || whole.front() != '[') refuse("not a number, vector or matrix");
+  size_t at = text.find('[');
+  const std::vector<std::string> rows = items(text, at);
+  if (!trimmed(text.substr(at)).empty()) refuse("text after the closing ']'");
+  dae::ArrayParameter value;
+  const bool matrix = trimmed(rows.front()).rfind('[', 0) == 0;
+  for (const std::string& row : rows) {
+    const std::string entry = trimmed(row);
+    if (matrix != (entry.rfind('[', 0) == 0))
+      refuse("either every item is a number (a vector) or every item a row in brackets");
+    if (!matrix) {
+      // A vector: every item is a number.
+      value.data.push_back(parseNumber(option, entry));
+      value.cols = 1;
+      ++value.rows;
+      continue;
+    }
+    // A matrix row.
+    size_t inner = row.find('[');
+    const std::vector<std::string> entries = items(row, inner);
+    if (!trimmed(row.substr(inner)).empty()) refuse("text after a row's ']'");
+    if (value.rows > 0 && static_cast<size_t>(value.cols) != entries.size())
+      refuse("the rows have different lengths");
+    for (const std::string& e : entries)
+      value.data.push_back(parseNumber(option, trimmed(e)));
+    value.cols = static_cast<int>(entries.size());
+    ++value.rows;
+  }
+  return value;
+}
+
 // The options of import-urdf and visual-script that go together: a file and -o, and none of
 // the run's.
 void checkImportOptions(const CommandLine& cl) {
   const bool urdf = cl.command == "import-urdf";
-  if (cl.tEnd || cl.step || cl.rtol || cl.atol || cl.maxStep || cl.all || !cl.overrides.empty())
+  if (cl.tEnd || cl.step || cl.rtol || cl.atol || cl.maxStep || cl.all || !cl.overrides.empty() ||
+      !cl.arrayOverrides.empty())
     throw InputError("ergon " + cl.command +
                      " takes none of --t-end, --step, --rtol, --atol, --max-step, --all and "
                      "--set: they are options of ergon run and ergon sweep");
@@ -92,6 +157,8 @@ std::string helpText(const std::string& command) {
            "settings. Without --out the CSV goes to standard output. A progress line is shown\n"
            "on stderr when it is a terminal. When the solver fails, the samples computed so\n"
            "far are written and the exit status is 1.\n"
+           "--set NAME=VALUE replaces a parameter: a number, a vector [a,b,c] or a matrix by\n"
+           "rows [[a,b],[c,d]], of the shape of the value it replaces.\n"
            "--visual starts ergon-visual with the script of the model's ipc block (a block that\n"
            "names no script gets the one ergon visual-script writes from the model) and couples "
            "it\n"
@@ -313,7 +380,12 @@ CommandLine parseCommandLine(int argc, char** argv) {
       cl.quiet = true;
     } else if (a == "--set") {
       const auto [name, text] = assignment(a, value(a));
-      cl.overrides[name] = parseNumber("--set " + name, text);
+      cl.overrides.erase(name);
+      cl.arrayOverrides.erase(name);
+      if (text.find('[') != std::string::npos)
+        cl.arrayOverrides[name] = parseArrayValue("--set " + name, text);
+      else
+        cl.overrides[name] = parseNumber("--set " + name, text);
     } else if (!a.empty() && a[0] == '-') {
       throw InputError("unknown option \"" + a + "\" for ergon " + cl.command);
     } else if (cl.command == "compare" && !cl.model.empty() && cl.second.empty()) {
@@ -339,7 +411,7 @@ CommandLine parseCommandLine(int argc, char** argv) {
     throw InputError("ergon " + cl.command +
                      " takes none of --t-end, --step, --rtol, --atol, "
                      "--max-step, --out and --all: they are options of ergon run and ergon sweep");
-  if (cl.command == "compare" && !cl.overrides.empty())
+  if (cl.command == "compare" && (!cl.overrides.empty() || !cl.arrayOverrides.empty()))
     throw InputError("ergon compare takes no --set");
   if ((cl.offscreen || cl.trail || !cl.snapshot.empty() || !cl.snapshotAt.empty() ||
        !cl.visualizer.empty() || cl.speed) &&
@@ -380,6 +452,7 @@ namespace {
 dae::BuildOptions buildOptions(const CommandLine& cl, bool keepForListings) {
   dae::BuildOptions options;
   options.overrides = cl.overrides;
+  options.arrayOverrides = cl.arrayOverrides;
   options.keepForListings = keepForListings;
   return options;
 }

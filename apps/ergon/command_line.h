@@ -23,7 +23,9 @@ struct CommandLine {
   std::string model;    ///< MODEL.bgm (parts: the output directory; compare: A.csv;
                         ///< import-urdf: ROBOT.urdf)
   std::optional<double> tEnd, step, rtol, atol, maxStep;
-  std::map<std::string, double> overrides;
+  std::map<std::string, double> overrides;  ///< --set NAME=VALUE
+  /// --set NAME=[a, b, c] (3 x 1) or NAME=[[a, b], [c, d]] (rows): vectors and matrices.
+  std::map<std::string, dae::ArrayParameter> arrayOverrides;
   std::string out;   ///< --out FILE.csv (sweep, import-urdf: the directory; visual-script:
                      ///< FILE.visual)
   bool all = false;  ///< --all

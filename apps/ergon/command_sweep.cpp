@@ -16,6 +16,7 @@ sweep::SweepSetup sweepSetup(const CommandLine& cl) {
   sweep::SweepSetup setup;
   setup.modelFile = cl.model;
   setup.overrides = cl.overrides;
+  setup.arrayOverrides = cl.arrayOverrides;
   if (!cl.vary.empty()) {
     std::vector<sweep::Variation> variations;
     for (const auto& v : cl.vary)

@@ -141,6 +141,9 @@ class Flattener {
     for (const auto& [name, value] : options_.overrides)
       if (!usedOverrides_.count(name))
         throw InputError("--set " + name + ": the model has no parameter of that name");
+    for (const auto& [name, value] : options_.arrayOverrides)
+      if (!usedOverrides_.count(name))
+        throw InputError("--set " + name + ": the model has no parameter of that name");
     createNodes(*root_);
     connectBonds(*root_);
     checkAttachments();
@@ -267,9 +270,8 @@ class Flattener {
     }
     for (const auto& p : inst.component->parameters) {
       // Text ('...', docs/file-format.md) is kept as written; expressions cannot use it.
-      const auto text = options_.overrides.count(inst.prefix() + p.name)
-                            ? std::nullopt
-                            : textOf(effectiveValue(inst, p));
+      const auto text =
+          overridden(inst.prefix() + p.name) ? std::nullopt : textOf(effectiveValue(inst, p));
       if (text) {
         result_.textParameters[inst.prefix() + p.name] = *text;
         continue;
@@ -364,23 +366,49 @@ class Flattener {
     }
   }
 
+  // Whether a --set override (scalar, vector or matrix) names the parameter `full`.
+  bool overridden(const std::string& full) const {
+    return options_.overrides.count(full) || options_.arrayOverrides.count(full);
+  }
+
   // The value of one parameter whose dependencies are evaluated: a --set override, a "set"
-  // override of its instance (in the parent's scope) or its own value.
+  // override of its instance (in the parent's scope) or its own value. A --set override must
+  // have the shape of the value it replaces (a text parameter takes any).
   ParamValue evaluateParameter(Instance& inst, const model::Parameter& p) {
     const std::string full = inst.prefix() + p.name;
-    if (textOf(effectiveValue(inst, p)) && !options_.overrides.count(full))
+    const bool text = textOf(effectiveValue(inst, p)).has_value();
+    if (text && !overridden(full))
       fail(inst, "",
            "parameter \"" + quoted(p.name) +
                "\" is text (in single quotes): an expression cannot use it");
-    auto cli = options_.overrides.find(full);
-    if (cli != options_.overrides.end()) {
-      if (!std::isfinite(cli->second))
-        fail(inst, "", "--set " + quoted(full) + ": " + finiteText(cli->second) + " is not finite");
-      usedOverrides_.insert(full);
-      ParamValue value;
+    if (!overridden(full)) return writtenValue(inst, p);
+    ParamValue value;
+    if (auto cli = options_.overrides.find(full); cli != options_.overrides.end()) {
       value.data = {cli->second};
-      return value;
+    } else {
+      const ArrayParameter& array = options_.arrayOverrides.at(full);
+      value.rows = array.rows;
+      value.cols = array.cols;
+      value.data = array.data;
     }
+    for (double x : value.data)
+      if (!std::isfinite(x))
+        fail(inst, "", "--set " + quoted(full) + ": " + finiteText(x) + " is not finite");
+    if (!text) {
+      const ParamValue written = writtenValue(inst, p);
+      if (written.rows != value.rows || written.cols != value.cols)
+        fail(inst, "",
+             "--set " + quoted(full) + ": the value given is " +
+                 ex::shapeText(value.rows, value.cols) + " but parameter \"" + quoted(p.name) +
+                 "\" is " + ex::shapeText(written.rows, written.cols));
+    }
+    usedOverrides_.insert(full);
+    return value;
+  }
+
+  // The value of a parameter as the file writes it: its instance's "set" override (in the
+  // parent's scope) or its own value.
+  ParamValue writtenValue(Instance& inst, const model::Parameter& p) {
     if (inst.element && inst.element->overrides.count(p.name))
       return evaluateValue(*inst.parent, inst.element->overrides.at(p.name), inst.element->id,
                            "set \"" + quoted(p.name) + "\"");
@@ -388,9 +416,10 @@ class Flattener {
   }
 
   // The parameters that the value of `p` of `inst` refers to, in the order they are written,
-  // appended to `uses`.
+  // appended to `uses` (also when a --set override replaces it: its shape is checked against
+  // the written value's; a text value refers to none).
   void parameterUses(Instance& inst, const model::Parameter& p, std::vector<ParameterUse>& uses) {
-    if (options_.overrides.count(inst.prefix() + p.name)) return;
+    if (overridden(inst.prefix() + p.name) && textOf(effectiveValue(inst, p))) return;
     if (inst.element && inst.element->overrides.count(p.name)) {
       valueUses(*inst.parent, inst.element->overrides.at(p.name), inst.element->id, uses);
       return;

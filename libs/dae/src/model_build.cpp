@@ -197,6 +197,7 @@ BuiltModel buildModel(model::Component document, const std::string& file,
     library.addDocument(file, document);  // its definitions see each other
     FlattenOptions flattenOptions;
     flattenOptions.overrides = options.overrides;
+    flattenOptions.arrayOverrides = options.arrayOverrides;
     b.flat = flatten(document, file, library, flattenOptions);
   }
   document = model::Component();

@@ -50,6 +50,7 @@ std::vector<std::string> runColumns(const dae::BuiltModel& model, const RequestM
 Sweep::Sweep(SweepSetup setup) : setup_(std::move(setup)) {
   dae::BuildOptions options;
   options.overrides = setup_.overrides;
+  options.arrayOverrides = setup_.arrayOverrides;
   const dae::BuiltModel model = dae::buildModel(setup_.modelFile, options);
   // Every varied name is a scalar parameter of the model.
   for (const auto& name : setup_.plan.names) {
@@ -78,6 +79,7 @@ RunRecord Sweep::run(int index) const {
     // The model with this run's values on top of --set: what ergon run --set builds.
     dae::BuildOptions options;
     options.overrides = setup_.overrides;
+    options.arrayOverrides = setup_.arrayOverrides;
     options.keepForListings = setup_.keepForListings;
     const auto& values = setup_.plan.values[static_cast<size_t>(index)];
     for (size_t k = 0; k < values.size(); ++k)

@@ -83,6 +83,9 @@ struct FlatModel {
 struct FlattenOptions {
   /// Parameter overrides by hierarchical name ("k", "cell1.k"), numeric.
   std::map<std::string, double> overrides;
+  /// Vector and matrix overrides (--set r0=[1,2,3]) by hierarchical name; each must have the
+  /// shape of the value it replaces.
+  std::map<std::string, ArrayParameter> arrayOverrides;
 };
 
 /// Flattens `top` (loaded from `file`), resolving component references through `library`.

@@ -19,7 +19,9 @@ namespace ergon::dae {
 
 struct BuildOptions {
   std::map<std::string, double> overrides;  ///< --set NAME=VALUE
-  std::vector<std::string> libraryDirs;     ///< empty: the default search (see ComponentLibrary)
+  /// --set NAME=[a, b, c] or [[a, b], [c, d]], shaped as the value it replaces.
+  std::map<std::string, ArrayParameter> arrayOverrides;
+  std::vector<std::string> libraryDirs;  ///< empty: the default search (see ComponentLibrary)
   /// False for a program that only runs the model (`ergon run` without --all): the build
   /// frees what only listings need (the flat system and bond graph, the expression arena,
   /// the reduction, the structure reports; the causality report is not made at all) before

@@ -18,7 +18,8 @@ using RequestMaker = std::function<sim::RunRequest(const dae::BuiltModel& model)
 
 struct SweepSetup {
   std::string modelFile;
-  std::map<std::string, double> overrides;  ///< --set, the same in every run
+  std::map<std::string, double> overrides;                    ///< --set, the same in every run
+  std::map<std::string, dae::ArrayParameter> arrayOverrides;  ///< vector and matrix --set
   SweepPlan plan;
   RequestMaker request;
   /// The runs' builds keep what listings need (dae::BuildOptions::keepForListings): as ergon
