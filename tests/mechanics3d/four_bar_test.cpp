@@ -7,7 +7,8 @@
 // virtual work). four-bar-free.bgm is the same four-bar without a drive, swinging under
 // gravity: its crank angle and rate are checked against the one-DOF equation of motion
 // integrated by RK4 (the model's run settings are rtol 1e-10, atol 1e-12: at 1e-8 its crank
-// angle is 5e-6 rad off, 1.7e-6 of its peak, by the model's own integration error). Angles are
+// angle is 1.4e-5 rad off, 4.9e-6 of its peak, a phase error of the integration that no choice
+// of states tried removes: docs/architecture.md, "The free four-bar at rtol 1e-8"). Angles are
 // polar angles in the y-z plane from +y towards +z [rad] (positive about +x); torques about +x [N
 // m], positive in the crank's positive direction.
 
