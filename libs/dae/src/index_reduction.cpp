@@ -109,12 +109,24 @@ struct DerivativeLevels {
   };
   std::vector<Level> levels;
 
+  /// Per unknown: whether it is the rate of an integrator state (an equation c x' + k u = 0
+  /// with x an integrator, c and k constants: a joint rate, or a momentum whose velocity is
+  /// one).
+  std::vector<bool> integratorRate;
+
   // Preference tier of a candidate: derivatives of unknowns without a given start value
-  // first, then of storage states (momenta of inertias in derivative causality), integrator
-  // states (positions, orientations) last, so that those stay integrated.
+  // first, then of storage states (momenta of inertias in derivative causality), then of the
+  // rates of integrator states, integrator states (positions, orientations) last, so that
+  // those stay integrated. A rate of a position keeps its derivative, the position's second
+  // derivative, while it can: in a tree of joints the joint rates never become singular
+  // states, whereas a body's momentum chosen instead can (the forward robot,
+  // docs/mechanics3d.md).
   int rank(int code) const {
-    const Unknown& u = input.unknowns[static_cast<size_t>(unknownOf(code))];
-    return !u.fixedStart ? 0 : u.storage ? 1 : 2;
+    const auto j = static_cast<size_t>(unknownOf(code));
+    const Unknown& u = input.unknowns[j];
+    if (u.fixedStart && !u.storage) return 3;
+    if (integratorRate[j]) return 2;
+    return !u.fixedStart ? 0 : 1;
   }
 };
 
@@ -165,7 +177,7 @@ std::vector<int> pivotedSelection(const DerivativeLevels& d, const DerivativeLev
     open[c] = length > 0.0 && std::isfinite(length);
   }
   std::vector<int> selected;
-  for (int tier = 0; tier <= 2; ++tier)
+  for (int tier = 0; tier <= 3; ++tier)
     while (selected.size() < level.rows.size()) {
       size_t best = order.size();
       double bestLeft = 1e-10;  // accepted only when more than this is left
@@ -282,6 +294,30 @@ std::shared_ptr<DerivativeLevels> differentiate(const EquationSystem& sys,
     list.push_back(toEncoded(sys.equations[static_cast<size_t>(i)].residual));
     for (int k = 1; k <= d->nu[static_cast<size_t>(i)]; ++k)
       list.push_back(timeDerivative(list.back()));
+  }
+
+  // The rates of integrator states: equations c x' + k u = 0 over one integrator state x and
+  // one other unknown u, both with constant coefficients.
+  d->integratorRate.assign(static_cast<size_t>(n), false);
+  for (const Equation& eq : sys.equations) {
+    int derivative = -1, variable = -1, leaves = 0;
+    ex::forEachNode(eq.residual, [&](const ex::Node& node) {
+      if (node.op == ex::Op::Derivative) {
+        derivative = node.index;
+        ++leaves;
+      }
+      if (node.op == ex::Op::Variable) {
+        variable = node.index;
+        ++leaves;
+      }
+    });
+    if (leaves != 2 || derivative < 0 || variable < 0 || variable == derivative) continue;
+    const Unknown& x = sys.unknowns[static_cast<size_t>(derivative)];
+    if (!x.fixedStart || x.storage) continue;
+    const ex::LinearDependence a = ex::linearDependence(eq.residual, derivative, true);
+    const ex::LinearDependence b = ex::linearDependence(eq.residual, variable, false);
+    if (a.linear && b.linear && a.coefficient != 0.0 && b.coefficient != 0.0)
+      d->integratorRate[static_cast<size_t>(variable)] = true;
   }
 
   // 2. Highest order of each unknown in the differentiated system.
