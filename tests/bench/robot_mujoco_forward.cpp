@@ -1,5 +1,5 @@
 // Comparison program: the RRP robot's forward model (models/robot-rrp/robot-forward.bgm: the
-// joint efforts from three tables of t, piecewise linear) done by MuJoCo with its fixed-step
+// joint efforts from three tables of t, cubic splines) done by MuJoCo with its fixed-step
 // RK4 integrator (no Ergon library), to time and compare with `ergon run robot-forward.bgm`.
 // The robot is robot_mjcf.h's; it starts as robot-forward.bgm does, at the home pose with the
 // joint rates of Eq. 3 at t = 0. The efforts enter as generalised forces (qfrc_applied, positive
@@ -39,16 +39,71 @@ using ergon::bench::robotMjcf;
 
 constexpr double kOutputStep = 0.01;  // [s]
 
-/// A table "x,y" per line after a header line, piecewise linear in x, held constant outside.
+/// A table "x,y" per line after a header line, interpolated in x as robot-forward.bgm's tables
+/// are ("interpolation": "cubic"): the not-a-knot cubic spline through the rows (a line for two
+/// rows, the parabola for three), held constant outside. `curvature` holds the spline's second
+/// derivatives at the rows, from prepare().
 struct Table {
-  std::vector<double> x, y;
+  std::vector<double> x, y, curvature;
+
+  /// The second derivatives M_i: continuity of the first derivative at the inner rows,
+  /// h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1} = 6 (d_i - d_{i-1}) with d_i the
+  /// slope of segment i, and not-a-knot at both ends (the third derivative continuous at x_1
+  /// and x_{n-2}: M_0 and M_{n-1} eliminated into the first and last rows), by the Thomas
+  /// algorithm.
+  void prepare() {
+    const std::size_t n = x.size();
+    curvature.assign(n, 0.0);
+    if (n < 3) return;
+    std::vector<double> h(n - 1), d(n - 1);
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      h[i] = x[i + 1] - x[i];
+      d[i] = (y[i + 1] - y[i]) / h[i];
+    }
+    if (n == 3) {  // the parabola: one constant second derivative
+      const double m = 2.0 * (d[1] - d[0]) / (h[0] + h[1]);
+      curvature.assign(n, m);
+      return;
+    }
+    // Unknowns M_1 .. M_{n-2}: sub-diagonal a, diagonal b, super-diagonal c, right side r.
+    const std::size_t m = n - 2;
+    std::vector<double> a(m, 0.0), b(m), c(m, 0.0), r(m);
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::size_t i = k + 1;
+      a[k] = h[i - 1];
+      b[k] = 2.0 * (h[i - 1] + h[i]);
+      c[k] = h[i];
+      r[k] = 6.0 * (d[i] - d[i - 1]);
+    }
+    // M_0 = ((h0 + h1) M_1 - h0 M_2) / h1 into the first row, and the mirror at the end.
+    b[0] += h[0] * (h[0] + h[1]) / h[1];
+    c[0] -= h[0] * h[0] / h[1];
+    const double hl = h[n - 2], hp = h[n - 3];
+    b[m - 1] += hl * (hp + hl) / hp;
+    a[m - 1] -= hl * hl / hp;
+    for (std::size_t k = 1; k < m; ++k) {
+      const double w = a[k] / b[k - 1];
+      b[k] -= w * c[k - 1];
+      r[k] -= w * r[k - 1];
+    }
+    std::vector<double> inner(m);
+    inner[m - 1] = r[m - 1] / b[m - 1];
+    for (std::size_t k = m - 1; k-- > 0;)
+      inner[k] = (r[k] - c[k] * inner[k + 1]) / b[k];
+    for (std::size_t k = 0; k < m; ++k)
+      curvature[k + 1] = inner[k];
+    curvature[0] = ((h[0] + h[1]) * curvature[1] - h[0] * curvature[2]) / h[1];
+    curvature[n - 1] = ((hp + hl) * curvature[n - 2] - hl * curvature[n - 3]) / hp;
+  }
 
   double value(double at) const {
     if (at <= x.front()) return y.front();
     if (at >= x.back()) return y.back();
     const auto i = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), at) - x.begin());
-    const double w = (at - x[i - 1]) / (x[i] - x[i - 1]);
-    return y[i - 1] + w * (y[i] - y[i - 1]);
+    const double h = x[i] - x[i - 1], u = x[i] - at, v = at - x[i - 1];
+    const double m0 = curvature[i - 1], m1 = curvature[i];
+    return (m0 * u * u * u + m1 * v * v * v) / (6.0 * h) + (y[i - 1] / h - m0 * h / 6.0) * u +
+           (y[i] / h - m1 * h / 6.0) * v;
   }
 };
 
@@ -75,6 +130,7 @@ Table readTable(const std::string& path) {
     table.y.push_back(y);
   }
   if (table.x.empty()) throw std::runtime_error(path + ": no rows");
+  table.prepare();
   return table;
 }
 

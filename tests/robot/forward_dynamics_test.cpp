@@ -10,9 +10,11 @@
 //    efforts departs from Eq. 3 by 1e-5 after about 2.5 s and by O(1) after 4 s, from
 //    round-off alone. No open-loop simulation can follow Eq. 3 for 20 s.
 //  * After index reduction the bodies' momenta are algebraic and the joint rates are the
-//    states: p_init/h_init reach them through dae::transferStartValues (checked by
-//    FollowsEq3WithTheModelSettings; FollowsEq3FromAConsistentStart starts the solver
-//    directly from the kinematic robot's values instead).
+//    states (joint 1's as link 1's angular momentum about its axis, link1.inertia.p[3],
+//    which the reduction keeps for it): p_init/h_init reach the others through
+//    dae::transferStartValues (checked by FollowsEq3WithTheModelSettings;
+//    FollowsEq3FromAConsistentStart starts the solver directly from the kinematic robot's
+//    values instead). The model is on the frame components, as robot.bgm is.
 
 #include <gtest/gtest.h>
 
@@ -31,8 +33,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// [s] sampling of the effort tables: with 1e-3 s the interpolation error dominates (joint error
-// 8.7e-8 over 0..1 s, 4.7e4 IDA steps), with 1e-4 s 7.9e-9 and 4.2e3 steps.
+// [s] sampling of the effort tables (the model interpolates them by cubic splines).
 constexpr double kTableStep = 1e-4;
 constexpr double kHorizon =
     1.5;                        // [s] how long the joints can follow Eq. 3 within 1e-5 (see below)
@@ -199,7 +200,7 @@ TEST(RobotForward, ModelMatchesTheKinematicRobotAtTheStart) {
   double worst = 0.0;
   int compared = 0;
   for (int i = 1; i <= 3; ++i) {
-    for (const char* storage : {"mass", "Irot"}) {
+    for (const char* storage : {"mass", "inertia"}) {
       for (int k = 1; k <= 3; ++k) {
         const std::string name =
             "link" + std::to_string(i) + "." + storage + ".p[" + std::to_string(k) + "]";
@@ -207,11 +208,8 @@ TEST(RobotForward, ModelMatchesTheKinematicRobotAtTheStart) {
         const int index = unknownIndex(forward, name);
         ASSERT_GE(index, 0);
         const double given = forward.dae->startValues()[static_cast<size_t>(index)];
-        // The kinematic robot's bodies (body.bgm) call the rotational inertia "inertia".
-        const std::string kinematicName = "link" + std::to_string(i) + "." +
-                                          (std::string(storage) == "Irot" ? "inertia" : storage) +
-                                          ".p[" + std::to_string(k) + "]";
-        const double expected = kinematic.column(kinematicName).front();
+        // Both robots are built from body.bgm: the same names.
+        const double expected = kinematic.column(name).front();
         worst = std::max(worst, std::abs(given - expected));
         EXPECT_NEAR(given, expected, 1e-15);
         ++compared;
@@ -223,9 +221,10 @@ TEST(RobotForward, ModelMatchesTheKinematicRobotAtTheStart) {
   EXPECT_EQ(compared, 18);
 }
 
-// The ordinary path, as `ergon run`: the index reduction makes the 18 body momenta algebraic
-// and the joint rates jointN.ax.f1 states without a given start; the model's p_init/h_init
-// reach those states through dae::transferStartValues. The bound is 1e-5 over the first
+// The ordinary path, as `ergon run`: the index reduction makes 17 body momenta algebraic
+// and keeps the joint rates as states (joint2.ax.f1, joint3.ax.f1 without a given start, and
+// link1.inertia.p[3] for joint 1); the model's p_init/h_init reach them through
+// dae::transferStartValues. The bound is 1e-5 over the first
 // 1.5 s, not 20 s: Eq. 3 is unstable (Eq3IsAnUnstableSolutionOfTheEffortDrivenRobot).
 TEST(RobotForward, FollowsEq3WithTheModelSettings) {
   ForwardModelCopy copy;
@@ -260,13 +259,12 @@ TEST(RobotForward, FollowsEq3FromAConsistentStart) {
     ++taken;
   }
   report("forward model unknowns started from the kinematic robot", taken);
-  // The joint rates are among them, under the name of the alias the reduction kept (the
-  // flattening's order, by element id, decides which: "jointN.ax.f1" or "jointN.ax.f2[3]").
-  for (int j = 1; j <= 3; ++j) {
-    const std::string joint = "joint" + std::to_string(j) + ".ax.";
-    EXPECT_TRUE(unknownIndex(forward, joint + "f1") >= 0 ||
-                unknownIndex(forward, joint + "f2[3]") >= 0)
-        << joint;
+  // The joint rates are among them: those of joints 2 and 3 and link 1's angular momentum
+  // about joint 1's axis, all three states of the forward model.
+  for (const char* rate : {"joint2.ax.f1", "joint3.ax.f1", "link1.inertia.p[3]"}) {
+    const int index = unknownIndex(forward, rate);
+    ASSERT_GE(index, 0) << rate;
+    EXPECT_EQ(forward.dae->differentialIds()[static_cast<size_t>(index)], 1.0) << rate;
   }
   // Integrate, sampling the declared outputs every 0.01 s.
   const sim::RunRequest request = sim::defaultRequest(forward);
