@@ -9,6 +9,7 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/tree.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <random>
@@ -364,6 +365,36 @@ TEST(UrdfVisualScript, AnImportedBranchedModelsOwnSceneIsATree) {
   }
   report("the imported two arms' own scene: both hands vs KDL (max entry)", worst);
   EXPECT_LT(worst, 1e-12);
+}
+
+TEST(UrdfVisualScript, TheImportedModelAsksForEveryTip) {
+  // The two arms with --tip left_hand: the model's ipc block must ask ergon-visual for the tip
+  // (px, py, pz) and for every further tip the written script names (NAME_x, NAME_y, NAME_z),
+  // as read back from the script by libs/scene.
+  test::TempDir dir;
+  const std::string urdfFile = dir.file("twoarms.urdf");
+  std::ofstream(urdfFile) << urdfText(twoArms());
+  urdf::ImportSettings settings;
+  settings.tipLink = "left_hand";
+  urdf::writeImport(urdf::importUrdf(urdfFile, {}, settings), dir.file("out"));
+  const scene::Scene scene = scene::parseScript(dir.file("out/twoarms.visual"));
+  ASSERT_FALSE(scene.moreTips.empty());
+  std::vector<std::string> expected = {"px", "py", "pz"};
+  for (const scene::Tip& t : scene.moreTips)
+    for (const char* axis : {"_x", "_y", "_z"})
+      expected.push_back(t.name + axis);
+  const model::Component model = model::loadComponentFile(dir.file("out/twoarms.bgm"));
+  std::vector<std::string> returns;
+  int blocks = 0;
+  for (const model::Element& e : model.elements) {
+    if (e.kind != model::ElementKind::Ipc) continue;
+    ++blocks;
+    for (const auto& name : e.properties.at("returns"))
+      returns.push_back(name.get<std::string>());
+  }
+  EXPECT_EQ(blocks, 1);
+  EXPECT_EQ(returns, expected);
+  EXPECT_NE(std::find(returns.begin(), returns.end(), "right_hand_x"), returns.end());
 }
 
 }  // namespace

@@ -109,9 +109,9 @@ struct DerivativeLevels {
   };
   std::vector<Level> levels;
 
-  /// Per unknown: whether it is the rate of an integrator state (an equation c x' + k u = 0
-  /// with x an integrator, c and k constants: a joint rate, or a momentum whose velocity is
-  /// one).
+  /// Per unknown: whether it is a rate of an integrator state (an equation
+  /// c x' + sum k_i u_i = 0 with x an integrator, c and the k_i constants: a joint rate, or the
+  /// momenta whose velocities make one).
   std::vector<bool> integratorRate;
 
   // Preference tier of a candidate: derivatives of unknowns without a given start value
@@ -296,28 +296,29 @@ std::shared_ptr<DerivativeLevels> differentiate(const EquationSystem& sys,
       list.push_back(timeDerivative(list.back()));
   }
 
-  // The rates of integrator states: equations c x' + k u = 0 over one integrator state x and
-  // one other unknown u, both with constant coefficients.
+  // The rates of integrator states: equations c x' + k_1 u_1 + ... + k_r u_r = 0 over one
+  // integrator state x and other unknowns u_i, all with constant coefficients (a joint's rate,
+  // or the difference of two bodies' angular velocities about its axis).
   d->integratorRate.assign(static_cast<size_t>(n), false);
   for (const Equation& eq : sys.equations) {
-    int derivative = -1, variable = -1, leaves = 0;
+    std::set<int> derivatives, variables;
     ex::forEachNode(eq.residual, [&](const ex::Node& node) {
-      if (node.op == ex::Op::Derivative) {
-        derivative = node.index;
-        ++leaves;
-      }
-      if (node.op == ex::Op::Variable) {
-        variable = node.index;
-        ++leaves;
-      }
+      if (node.op == ex::Op::Derivative) derivatives.insert(node.index);
+      if (node.op == ex::Op::Variable) variables.insert(node.index);
     });
-    if (leaves != 2 || derivative < 0 || variable < 0 || variable == derivative) continue;
-    const Unknown& x = sys.unknowns[static_cast<size_t>(derivative)];
-    if (!x.fixedStart || x.storage) continue;
-    const ex::LinearDependence a = ex::linearDependence(eq.residual, derivative, true);
-    const ex::LinearDependence b = ex::linearDependence(eq.residual, variable, false);
-    if (a.linear && b.linear && a.coefficient != 0.0 && b.coefficient != 0.0)
-      d->integratorRate[static_cast<size_t>(variable)] = true;
+    if (derivatives.size() != 1 || variables.empty()) continue;
+    const int x = *derivatives.begin();
+    const Unknown& state = sys.unknowns[static_cast<size_t>(x)];
+    if (!state.fixedStart || state.storage || variables.count(x) != 0) continue;
+    const ex::LinearDependence own = ex::linearDependence(eq.residual, x, true);
+    bool linear = own.linear && own.coefficient != 0.0;
+    for (int u : variables) {
+      const ex::LinearDependence term = ex::linearDependence(eq.residual, u, false);
+      linear = linear && term.linear && term.coefficient != 0.0;
+    }
+    if (!linear) continue;
+    for (int u : variables)
+      d->integratorRate[static_cast<size_t>(u)] = true;
   }
 
   // 2. Highest order of each unknown in the differentiated system.

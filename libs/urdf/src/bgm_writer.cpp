@@ -290,7 +290,8 @@ void ModelWriter::addOutputs() {
         {names[i], frame.element + "." + frame.port + ".x[" + std::to_string(i + 1) + "]", "m"});
 }
 
-// The ipc block that sends the visual script's joints to ergon-visual (ergon run --visual).
+// The ipc block that sends the visual script's joints to ergon-visual (ergon run --visual) and
+// asks for every tip of the script (tipReturns).
 void ModelWriter::addVisual(const VisualCoupling& visual) {
   if (visual.script.empty() || visual.joints.empty()) return;
   model::Element e;
@@ -298,7 +299,7 @@ void ModelWriter::addVisual(const VisualCoupling& visual) {
   e.kind = model::ElementKind::Ipc;
   e.position = model::Point{2 * kStep, nextRow_};
   e.properties["script"] = visual.script;
-  e.properties["returns"] = model::Value::array({"px", "py", "pz"});
+  e.properties["returns"] = tipReturns(visual);
   for (int j : visual.joints) {
     const std::string name = identifierOf(joint(j).name);
     e.inputs.push_back(name);
@@ -359,11 +360,20 @@ model::Component ModelWriter::write(const VisualCoupling& visual) {
 
 }  // namespace
 
+model::Value tipReturns(const VisualCoupling& visual) {
+  model::Value returns = model::Value::array({"px", "py", "pz"});
+  for (size_t k = 1; k < visual.tips.size(); ++k)
+    for (const char* axis : {"_x", "_y", "_z"})
+      returns.push_back(visual.tips[k] + axis);
+  return returns;
+}
+
 model::Component makeModel(const Robot& robot, const ImportSettings& settings,
                            const std::vector<JointMotion>& motions, const VisualCoupling& visual) {
   ERGON_ASSERT(motions.size() == robot.joints.size());
-  // Effort mode stays on the earlier library for now: on the frame components a falling robot
-  // reaches configurations where the states chosen at the start are singular (docs/urdf.md).
+  // Effort mode stays on the earlier library for now: on the frame components the 6-joint arm
+  // of the tests fails at t = 0.475 s (IDA_CONV_FAIL) although its states are its joint rates
+  // (docs/urdf.md, "Effort mode").
   if (settings.drive == Drive::Effort) return makeEarlierModel(robot, settings, motions, visual);
   return ModelWriter(robot, settings, motions).write(visual);
 }

@@ -24,8 +24,8 @@ ImportOutput importUrdf(const std::string& path, const ReadOptions& read,
   // The scene first: the model's ipc block sends the script's joints.
   const VisualScript script = makeVisualScript(robot, settings);
   out.warnings.insert(out.warnings.end(), script.warnings.begin(), script.warnings.end());
-  const model::Component model =
-      makeModel(robot, settings, motions, VisualCoupling{base + ".visual", script.joints});
+  const model::Component model = makeModel(
+      robot, settings, motions, VisualCoupling{base + ".visual", script.joints, script.tips});
   out.files.emplace_back(out.modelFile, model::serializeComponent(model));
   out.files.emplace_back(base + ".visual", script.text);
   for (const auto& [from, to] : script.meshes)
@@ -49,7 +49,7 @@ std::vector<std::string> writeImport(const ImportOutput& output, const std::stri
   const std::string modelPath = (fs::path(dir) / output.modelFile).string();
   bool found = false;
   for (const auto& d : model::ComponentLibrary().libraryDirsFor(modelPath))
-    found = found || fs::is_regular_file(fs::path(d) / "mechanics3d" / "rigid-body.bgm", ec);
+    found = found || fs::is_regular_file(fs::path(d) / "mechanics3d" / "body.bgm", ec);
   if (!found)
     notes.push_back(modelPath +
                     ": the mechanics3d library is not found from here; set ERGON_LIBRARY_PATH to "

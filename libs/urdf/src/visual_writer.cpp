@@ -94,6 +94,8 @@ VisualScript makeVisualScript(const Robot& robot, const ImportSettings& settings
     if (static_cast<int>(l) != endLink && robot.links[l].childJoints.empty() &&
         scriptLink(static_cast<int>(l)) > 0)
       addTip(static_cast<int>(l));
+  for (const auto& tip : tips)
+    out.tips.push_back(tip.second);
 
   std::string& s = out.text;
   s += "# Visual model of the robot '" + robot.name + "', written by " + writtenBy + " from\n# " +

@@ -14,11 +14,17 @@
 namespace ergon::urdf {
 
 /// The ipc block that couples the model to its visual script: the script's file name
-/// (relative to the model) and the joints it moves, in its order.
+/// (relative to the model), the joints it moves, in its order, and its tips' names (the tip
+/// first; VisualScript::tips).
 struct VisualCoupling {
   std::string script;
   std::vector<int> joints;
+  std::vector<std::string> tips;
 };
+
+/// The values the ipc block asks ergon-visual for: the tip as px, py, pz, then each further tip
+/// NAME as NAME_x, NAME_y, NAME_z [m, base frame] (docs/protocol.md).
+model::Value tipReturns(const VisualCoupling& visual);
 
 /// The model: a world at the root link's frame; a body per link with mass that a moving joint
 /// moves (body axes = link axes, frames a and b at the link's origin); per moving joint a

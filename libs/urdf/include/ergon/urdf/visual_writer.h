@@ -18,6 +18,9 @@ struct VisualScript {
   std::vector<std::pair<std::string, std::string>> meshes;
   std::vector<int> joints;  ///< the moving joints of the script, in its order (joint 1, 2, ...):
                             ///< robot joint indices, depth first from the root
+  /// The names of the script's tips, in its order: the tip first, then the other leaves
+  /// (ergon-visual returns the first as px, py, pz and each as NAME_x, NAME_y, NAME_z).
+  std::vector<std::string> tips;
   std::vector<std::string> warnings;
 };
 
