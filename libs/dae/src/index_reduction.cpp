@@ -109,12 +109,24 @@ struct DerivativeLevels {
   };
   std::vector<Level> levels;
 
+  /// Per unknown: whether it is a rate of an integrator state (an equation
+  /// c x' + sum k_i u_i = 0 with x an integrator, c and the k_i constants: a joint rate, or the
+  /// momenta whose velocities make one).
+  std::vector<bool> integratorRate;
+
   // Preference tier of a candidate: derivatives of unknowns without a given start value
-  // first, then of storage states (momenta of inertias in derivative causality), integrator
-  // states (positions, orientations) last, so that those stay integrated.
+  // first, then of storage states (momenta of inertias in derivative causality), then of the
+  // rates of integrator states, integrator states (positions, orientations) last, so that
+  // those stay integrated. A rate of a position keeps its derivative, the position's second
+  // derivative, while it can: in a tree of joints the joint rates never become singular
+  // states, whereas a body's momentum chosen instead can (the forward robot,
+  // docs/mechanics3d.md).
   int rank(int code) const {
-    const Unknown& u = input.unknowns[static_cast<size_t>(unknownOf(code))];
-    return !u.fixedStart ? 0 : u.storage ? 1 : 2;
+    const auto j = static_cast<size_t>(unknownOf(code));
+    const Unknown& u = input.unknowns[j];
+    if (u.fixedStart && !u.storage) return 3;
+    if (integratorRate[j]) return 2;
+    return !u.fixedStart ? 0 : 1;
   }
 };
 
@@ -165,7 +177,7 @@ std::vector<int> pivotedSelection(const DerivativeLevels& d, const DerivativeLev
     open[c] = length > 0.0 && std::isfinite(length);
   }
   std::vector<int> selected;
-  for (int tier = 0; tier <= 2; ++tier)
+  for (int tier = 0; tier <= 3; ++tier)
     while (selected.size() < level.rows.size()) {
       size_t best = order.size();
       double bestLeft = 1e-10;  // accepted only when more than this is left
@@ -282,6 +294,31 @@ std::shared_ptr<DerivativeLevels> differentiate(const EquationSystem& sys,
     list.push_back(toEncoded(sys.equations[static_cast<size_t>(i)].residual));
     for (int k = 1; k <= d->nu[static_cast<size_t>(i)]; ++k)
       list.push_back(timeDerivative(list.back()));
+  }
+
+  // The rates of integrator states: equations c x' + k_1 u_1 + ... + k_r u_r = 0 over one
+  // integrator state x and other unknowns u_i, all with constant coefficients (a joint's rate,
+  // or the difference of two bodies' angular velocities about its axis).
+  d->integratorRate.assign(static_cast<size_t>(n), false);
+  for (const Equation& eq : sys.equations) {
+    std::set<int> derivatives, variables;
+    ex::forEachNode(eq.residual, [&](const ex::Node& node) {
+      if (node.op == ex::Op::Derivative) derivatives.insert(node.index);
+      if (node.op == ex::Op::Variable) variables.insert(node.index);
+    });
+    if (derivatives.size() != 1 || variables.empty()) continue;
+    const int x = *derivatives.begin();
+    const Unknown& state = sys.unknowns[static_cast<size_t>(x)];
+    if (!state.fixedStart || state.storage || variables.count(x) != 0) continue;
+    const ex::LinearDependence own = ex::linearDependence(eq.residual, x, true);
+    bool linear = own.linear && own.coefficient != 0.0;
+    for (int u : variables) {
+      const ex::LinearDependence term = ex::linearDependence(eq.residual, u, false);
+      linear = linear && term.linear && term.coefficient != 0.0;
+    }
+    if (!linear) continue;
+    for (int u : variables)
+      d->integratorRate[static_cast<size_t>(u)] = true;
   }
 
   // 2. Highest order of each unknown in the differentiated system.

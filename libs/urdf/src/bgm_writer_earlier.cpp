@@ -316,13 +316,14 @@ void ModelWriter::addOutputs() {
   }
 }
 
-// The ipc block that sends the visual script's joints to ergon-visual (ergon run --visual).
+// The ipc block that sends the visual script's joints to ergon-visual (ergon run --visual) and
+// asks for every tip of the script (tipReturns).
 void ModelWriter::addVisual(const VisualCoupling& visual) {
   if (visual.script.empty() || visual.joints.empty()) return;
   model::Element& e =
       add(uniqueId("visual"), model::ElementKind::Ipc, model::Point{kColumn * 2, nextRow_ + kRow});
   e.properties["script"] = visual.script;
-  e.properties["returns"] = model::Value::array({"px", "py", "pz"});
+  e.properties["returns"] = tipReturns(visual);
   const std::string id = e.id;
   for (int j : visual.joints) {
     const std::string name = identifierOf(joint(j).name);
