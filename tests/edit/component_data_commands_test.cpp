@@ -1,4 +1,5 @@
-// A component's own data: parameters, outputs, plots, run settings, name and description.
+// A component's own data: parameters, outputs, plots, run settings, name and description, and
+// the document's layout.
 
 #include <gtest/gtest.h>
 
@@ -71,6 +72,34 @@ TEST(ComponentData, OutputsPlotsRunAndTitle) {
       test::contains(test::inputErrorOf([&] { session.execute(edit::setRunSettings({}, run)); }),
                      "must be positive"));
   EXPECT_EQ(session.historySize(), 4u);
+}
+
+// The layout (View > Orthogonal lines) is one undo step on the top component: it marks the
+// document modified, is written to its text and is gone again after undo.
+TEST(ComponentData, LayoutIsAnUndoStepThatModifiesTheDocument) {
+  Session session(massSpringDamper());
+  EXPECT_FALSE(session.modified());
+  model::Layout layout;
+  layout.routing = model::Routing::Orthogonal;
+  const std::string text = expectUndoRedo(session, edit::setLayout(layout));
+  EXPECT_NE(text.find("\"layout\": {\n    \"routing\": \"orthogonal\"\n  }"), std::string::npos)
+      << text;
+  EXPECT_EQ(session.undoText(), "Orthogonal lines");
+  EXPECT_TRUE(session.modified());
+  EXPECT_EQ(session.document().layout.routing, model::Routing::Orthogonal);
+  session.undo();
+  EXPECT_FALSE(session.modified());
+  EXPECT_EQ(session.document().layout.routing, model::Routing::Straight);
+  EXPECT_EQ(textOf(session).find("\"layout\""), std::string::npos);
+
+  // Its change names the top component, so that views of every tab follow it.
+  std::vector<edit::Change> seen;
+  const int id = session.subscribe([&](const edit::Change& change) { seen.push_back(change); });
+  session.redo();
+  session.unsubscribe(id);
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_EQ(seen[0].kind, edit::Change::Kind::Component);
+  EXPECT_TRUE(seen[0].component.empty());
 }
 
 }  // namespace

@@ -8,6 +8,7 @@ ergon_add_test(model_tests
     file_io_test.cpp
     json_document_test.cpp
     input_limits_test.cpp
+    layout_test.cpp
   DEPS Ergon::model simdjson::simdjson)
 # The private JSON reading (libs/model/src/json_document.h, which includes simdjson) is tested
 # directly.

@@ -252,6 +252,14 @@ std::unique_ptr<Command> setNameAndDescription(const ComponentPath& path, std::s
       nullptr);
 }
 
+std::unique_ptr<Command> setLayout(model::Layout layout) {
+  const char* text =
+      layout.routing == model::Routing::Orthogonal ? "Orthogonal lines" : "Straight lines";
+  return std::make_unique<SetComponentDataCommand<model::Layout>>(
+      ComponentPath{}, text, layout, [](const model::Component& c) { return c.layout; },
+      [](model::Component& c, const model::Layout& v) { c.layout = v; }, nullptr);
+}
+
 // Clipboard -------------------------------------------------------------------------------
 
 std::unique_ptr<Command> paste(const ComponentPath& path, const std::string& text,

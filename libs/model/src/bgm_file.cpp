@@ -49,10 +49,11 @@ class Reader {
   // Reads the document.
   Component readTop(const JsonValue& j) {
     requireObject(j, "the document");
-    checkKeys(j,
-              {"format", "version", "name", "description", "parameters", "elements", "bonds",
-               "signals", "connections", "outputs", "events", "plots", "run", "definitions"},
-              "the document", "");
+    checkKeys(
+        j,
+        {"format", "version", "name", "description", "parameters", "elements", "bonds", "signals",
+         "connections", "outputs", "events", "plots", "run", "layout", "definitions"},
+        "the document", "");
     if (!j.contains("format") || !j["format"].is_string() ||
         j["format"].stringView() != kFormatName)
       fail("", "", "not an Ergon model: \"format\" must be \"" + std::string(kFormatName) + "\"");
@@ -63,7 +64,9 @@ class Reader {
            "format version " + j["version"].dump() +
                " is not supported (this Ergon reads version " + std::to_string(kFormatVersion) +
                ")");
-    return readComponent(j, "");
+    Component c = readComponent(j, "");
+    if (j.contains("layout")) c.layout = readLayout(j["layout"]);
+    return c;
   }
 
  private:
@@ -405,6 +408,24 @@ class Reader {
     return c;
   }
 
+  // The top component's drawing settings ("layout"); a value the format does not define is
+  // refused, naming it.
+  Layout readLayout(const JsonValue& lj) {
+    requireObject(lj, "\"layout\"");
+    checkKeys(lj, {"routing"}, "\"layout\"", "");
+    Layout layout;
+    if (lj.contains("routing")) {
+      const std::string routing = getString(lj, "routing", "", "", true);
+      if (routing != "straight" && routing != "orthogonal")
+        fail("", "",
+             "\"layout\": \"routing\" is \"" + clipped(routing) +
+                 "\"; it is \"straight\" (lines through their bend points, the default) or "
+                 "\"orthogonal\" (horizontal and vertical segments)");
+      layout.routing = routing == "orthogonal" ? Routing::Orthogonal : Routing::Straight;
+    }
+    return layout;
+  }
+
   Element readElement(const JsonValue& ej, const std::string& path) {
     requireObject(ej, "an element", path);
     Element e;
@@ -674,6 +695,12 @@ Json componentJson(const Component& c, bool top) {
     if (c.run.maxStep) r["max_step"] = *c.run.maxStep;
     if (c.run.dynamicStates) r["states"] = "dynamic";
     j["run"] = r;
+  }
+  // The drawing settings, only where they differ from the defaults.
+  if (top && c.layout != Layout{}) {
+    Json l = Json::object();
+    if (c.layout.routing == Routing::Orthogonal) l["routing"] = "orthogonal";
+    j["layout"] = l;
   }
   if (!c.definitions.empty()) {
     Json ds = Json::object();

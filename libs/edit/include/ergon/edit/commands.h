@@ -132,6 +132,9 @@ std::unique_ptr<Command> setPlots(const ComponentPath& path, std::vector<model::
 std::unique_ptr<Command> setRunSettings(const ComponentPath& path, model::RunSettings run);
 std::unique_ptr<Command> setNameAndDescription(const ComponentPath& path, std::string name,
                                                std::string description);
+/// Sets the document's drawing settings (the top component's layout, saved in its file): View >
+/// Orthogonal lines. Announced as a Change::Kind::Component of the top component.
+std::unique_ptr<Command> setLayout(model::Layout layout);
 
 // Clipboard -----------------------------------------------------------------------------
 

@@ -22,7 +22,7 @@ struct Change {
   enum class Kind {
     Elements,     ///< elements added, removed or changed: `ids` names them
     Bonds,        ///< bonds or signal links changed; indices may have shifted
-    Component,    ///< parameters, outputs, plots, run settings, name or description
+    Component,    ///< parameters, outputs, plots, run settings, name, description or layout
     Definitions,  ///< nested definitions added or removed
     Document,     ///< anything may have changed (load, recovery)
   };

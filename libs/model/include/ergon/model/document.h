@@ -129,6 +129,18 @@ struct RunSettings {
   bool present = false;  ///< written to the file only when given there
 };
 
+/// How the editor draws a document's bonds, signal links and connections: straight through
+/// their bend points (the default) or as horizontal and vertical segments.
+enum class Routing { Straight, Orthogonal };
+
+/// The diagram's drawing settings (the file's "layout" object, top component only). The
+/// defaults are left out of the file, so that a file without "layout" reads and writes unchanged.
+struct Layout {
+  Routing routing = Routing::Straight;
+  bool operator==(const Layout& o) const { return routing == o.routing; }
+  bool operator!=(const Layout& o) const { return !(*this == o); }
+};
+
 /// A component document: the top-level model or a library component.
 struct Component {
   std::string name;
@@ -142,6 +154,7 @@ struct Component {
   std::vector<EventAction> events;  ///< the top component's only
   std::vector<PlotSpec> plots;
   RunSettings run;
+  Layout layout;  ///< the top component's only (a definition's is not read or written)
   /// Components defined inside this file, instantiated with "ref": "#Name".
   std::map<std::string, std::shared_ptr<Component>> definitions;
 
