@@ -1,17 +1,23 @@
 // Copy, cut and paste through the window: the Edit menu's actions and their shortcuts, the
 // canvas context menu's "Paste here" at the mouse, between two documents' tabs; the clipboard
 // holds the fragment under its media type and as readable .bgm JSON; pasting is one undo
-// step with fresh ids; text that is no fragment is refused with a message. And View >
-// Orthogonal lines, a setting of each open document.
+// step with fresh ids; text that is no fragment is refused with a message; Ctrl+V pastes at
+// the mouse when it is over the canvas. And View > Orthogonal lines, a setting of each open
+// document saved in its file.
 
 #include <QClipboard>
+#include <QCursor>
+#include <QFile>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMimeData>
 #include <QTabWidget>
 #include <QtTest>
 
+#include <cmath>
+
 #include "canvas/bond_item.h"
+#include "canvas/canvas_style.h"
 #include "canvas/diagram_scene.h"
 #include "window/messages_panel.h"
 #include "window_test_support.h"
@@ -38,6 +44,25 @@ QAction* barAction(MainWindow& window, const QString& menuName, const QString& t
   for (QAction* a : window.menuBar()->actions())
     if (a->menu() && QString(a->text()).remove('&') == menuName) return menuAction(a->menu(), text);
   return nullptr;
+}
+
+// The whole file as bytes.
+QByteArray fileBytes(const QString& path) {
+  QFile file(path);
+  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+// True when every segment of every bond `view` draws is horizontal or vertical.
+bool bondsOrthogonal(DiagramView* view) {
+  for (int b = 0; b < view->diagramScene().bondItemCount(); ++b) {
+    const std::vector<QPointF>& route = view->diagramScene().bondItem(b)->route();
+    if (route.size() < 2) return false;
+    for (size_t i = 1; i < route.size(); ++i) {
+      const QPointF d = route[i] - route[i - 1];
+      if (std::abs(d.x()) > 1e-9 && std::abs(d.y()) > 1e-9) return false;
+    }
+  }
+  return true;
 }
 
 edit::Selection elements(std::vector<std::string> ids) {
@@ -197,6 +222,133 @@ class WindowClipboardTest : public QObject {
     QVERIFY(!orthogonal->isChecked());
     tabs->setCurrentWidget(first);
     QVERIFY(orthogonal->isChecked());
+  }
+
+  // The routing is the document's, saved in its file: toggling it is an undo step that marks
+  // the document modified; saved, the file is the original with a "layout" object after
+  // "run" (docs/file-format.md); reopened in a new window it draws orthogonally; toggled back
+  // and saved, the file is the original byte for byte.
+  void orthogonalLinesSavedAndReopened() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath("msd.bgm");
+    QVERIFY(QFile::copy(kMassSpringDamper, file));
+    const QByteArray original = fileBytes(file);
+    QVERIFY(original.endsWith("  }\n}\n"));
+    QByteArray routed = original;
+    routed.chop(3);  // "\n}\n": the layout goes after the run object
+    routed += ",\n  \"layout\": {\n    \"routing\": \"orthogonal\"\n  }\n}\n";
+    {
+      test::QuietWindow w;
+      MainWindow& window = w.window;
+      QVERIFY(w.open(file));
+      DiagramView* view = window.currentView();
+      edit::Session& session = view->session();
+      QAction* orthogonal = barAction(window, "View", "Orthogonal lines");
+      QVERIFY(orthogonal != nullptr && !orthogonal->isChecked());
+      orthogonal->trigger();
+      QVERIFY(view->orthogonalRouting());
+      QVERIFY(bondsOrthogonal(view));
+      QVERIFY(session.modified());
+      QCOMPARE(session.historySize(), size_t(1));
+      QCOMPARE(QString::fromStdString(session.undoText()), QString("Orthogonal lines"));
+      QVERIFY(window.windowTitle().contains('*'));
+
+      // Edit > Undo names it, draws straight lines again and clears the check mark; redo again.
+      QAction* undo = barAction(window, "Edit", "Undo Orthogonal lines");
+      QVERIFY(undo != nullptr);
+      undo->trigger();
+      QVERIFY(!view->orthogonalRouting());
+      QVERIFY(!orthogonal->isChecked());
+      QVERIFY(!session.modified());
+      QAction* redo = barAction(window, "Edit", "Redo Orthogonal lines");
+      QVERIFY(redo != nullptr);
+      redo->trigger();
+      QVERIFY(view->orthogonalRouting());
+      QVERIFY(orthogonal->isChecked());
+
+      QVERIFY(window.save());
+      QVERIFY(!session.modified());
+      QCOMPARE(fileBytes(file), routed);
+    }
+    {
+      test::QuietWindow w;
+      MainWindow& window = w.window;
+      QVERIFY(w.open(file));
+      DiagramView* view = window.currentView();
+      QVERIFY(view->orthogonalRouting());
+      QVERIFY(bondsOrthogonal(view));
+      QAction* orthogonal = barAction(window, "View", "Orthogonal lines");
+      QVERIFY(orthogonal->isChecked());
+      QVERIFY(!view->session().modified());
+      orthogonal->trigger();
+      QVERIFY(!view->orthogonalRouting());
+      QVERIFY(window.save());
+      QCOMPARE(fileBytes(file), original);
+    }
+  }
+
+  // A file whose routing the format does not know is refused, naming the file and the value.
+  void unknownRoutingIsRefused() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath("bad.bgm");
+    QByteArray text = fileBytes(kMassSpringDamper);
+    text.chop(3);
+    text += ",\n  \"layout\": {\"routing\": \"curved\"}\n}\n";
+    {
+      QFile out(file);
+      QVERIFY(out.open(QIODevice::WriteOnly));
+      out.write(text);
+    }
+    test::QuietWindow w;
+    const int tabs = w.window.tabCount();
+    QVERIFY(!w.window.openFile(file));
+    QVERIFY(w.window.lastError().contains(file));
+    QVERIFY(w.window.lastError().contains("\"curved\""));
+    QCOMPARE(w.window.tabCount(), tabs);
+  }
+
+  // Ctrl+V with the mouse over the canvas puts the middle of the pasted elements at the mouse
+  // (in whole grid steps, snapping being on); with the mouse elsewhere, two grid steps right
+  // and down of where they were copied.
+  void ctrlVPastesAtTheMouse() {
+    test::QuietWindow w;
+    MainWindow& window = w.window;
+    QVERIFY(w.open(kMassSpringDamper));
+    DiagramView* view = window.currentView();
+    edit::Session& session = view->session();
+    view->setSelection(elements({"spring", "damper"}));
+    view->copySelection();
+
+    // The mouse at a point of the canvas: spring (240, 100) and damper (120, 200) have their
+    // middle at (180, 150), which moves to the mouse's scene point, rounded to grid steps.
+    const QPoint local = view->viewport()->rect().center() + QPoint(37, -23);
+    QCursor::setPos(view->viewport()->mapToGlobal(local));
+    QCoreApplication::processEvents();
+    const QPointF scene = view->mapToScene(local);
+    const double dx = std::round((scene.x() - 180.0) / kGridStep) * kGridStep;
+    const double dy = std::round((scene.y() - 150.0) / kGridStep) * kGridStep;
+    view->setFocus();
+    QTest::keyClick(view, Qt::Key_V, Qt::ControlModifier);
+    QCOMPARE(session.historySize(), size_t(1));
+    const model::Element* spring = session.document().findElement("spring1");
+    QVERIFY(spring != nullptr);
+    QCOMPARE(spring->position.x, 240.0 + dx);
+    QCOMPARE(spring->position.y, 100.0 + dy);
+    QCOMPARE(session.document().findElement("damper1")->position.x, 120.0 + dx);
+    QCOMPARE(session.document().findElement("damper1")->position.y, 200.0 + dy);
+    QVERIFY(std::abs(dx) + std::abs(dy) > 2 * kGridStep);  // not where the offset puts it
+
+    // The mouse over the menu bar (not the canvas): the offset used without a mouse.
+    QWidget* bar = window.menuBar();
+    QCursor::setPos(bar->mapToGlobal(QPoint(bar->width() - 5, bar->height() / 2)));
+    QCoreApplication::processEvents();
+    QVERIFY(!view->mouseScenePos());
+    QTest::keyClick(view, Qt::Key_V, Qt::ControlModifier);
+    QCOMPARE(session.historySize(), size_t(2));
+    const model::Element* offset = session.document().findElement("spring2");
+    QVERIFY(offset != nullptr);
+    QCOMPARE(offset->position.x, 240.0 + 2 * kGridStep);
+    QCOMPARE(offset->position.y, 100.0 + 2 * kGridStep);
   }
 };
 

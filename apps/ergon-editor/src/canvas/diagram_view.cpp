@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QClipboard>
 #include <QContextMenuEvent>
+#include <QCursor>
 #include <QKeyEvent>
 #include <QMenu>
 #include <QMimeData>
@@ -280,8 +281,20 @@ std::string clipboardFragment() {
 
 }  // namespace
 
+std::optional<QPointF> DiagramView::mouseScenePos() const {
+  // The cursor's place when the canvas is the widget under it (not a dock, menu or other window).
+  const QPoint global = QCursor::pos();
+  if (QApplication::widgetAt(global) != viewport()) return std::nullopt;
+  return mapToScene(viewport()->mapFromGlobal(global));
+}
+
 void DiagramView::paste() {
-  // The clipboard's fragment, offset from where it was copied.
+  // The clipboard's fragment at the mouse when it is over the canvas, else offset from where
+  // it was copied.
+  if (const std::optional<QPointF> mouse = mouseScenePos()) {
+    pasteAt(*mouse);
+    return;
+  }
   const std::string text = clipboardFragment();
   if (text.empty()) return;
   pasteCommand([&] {

@@ -12,6 +12,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "ergon/edit/commands.h"
 #include "ergon/edit/session.h"
@@ -58,12 +59,15 @@ class DiagramView : public QGraphicsView {
   /// edit::kFragmentMimeType and as plain text.
   void copySelection();
   void cutSelection();
-  /// Pastes the clipboard's fragment two grid steps right and down of where it was copied
-  /// (Ctrl+V); pasteAt centres it at a scene point (the context menu's "Paste here"). One
-  /// command each, the pasted elements selected; text that is no fragment is refused with a
-  /// message.
+  /// Pastes the clipboard's fragment (Ctrl+V): centred at the mouse when it is over the canvas
+  /// (mouseScenePos, as pasteAt), else two grid steps right and down of where it was copied.
+  /// pasteAt centres it at a scene point (the context menu's "Paste here"). One command each,
+  /// the pasted elements selected; text that is no fragment is refused with a message.
   void paste();
   void pasteAt(QPointF scenePos);
+  /// The mouse's place in the scene [scene units] when the canvas is the widget under it;
+  /// nothing when it is elsewhere (a dock, a menu, another window).
+  std::optional<QPointF> mouseScenePos() const;
   void duplicateSelection();
   void rotateSelection(double degrees = 90.0);
   void reverseSelectedBonds();

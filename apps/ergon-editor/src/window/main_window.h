@@ -101,8 +101,10 @@ class MainWindow : public QMainWindow {
   bool makeComponentFromSelection(const QString& name);
 
   /// Orthogonal routes (or straight lines) in every tab of the current document (View >
-  /// Orthogonal lines; a setting of the open document, not saved in its file).
-  void setOrthogonalRouting(bool orthogonal);
+  /// Orthogonal lines): the document's layout, saved in its file, set by one undo step
+  /// (edit::setLayout). An instance's inside follows, and sets, the document it is shown
+  /// from. False (message) when refused.
+  bool setOrthogonalRouting(bool orthogonal);
 
   // Docks ----------------------------------------------------------------------------
 
@@ -190,6 +192,9 @@ class MainWindow : public QMainWindow {
   bool confirmClose(OpenDocument* document);
   void onDocumentChanged(OpenDocument* document, const edit::Change& change);
   void onCurrentTabChanged();
+  /// The tabs of `document` and of the insides shown from it draw as its layout says; the
+  /// View menu's check mark follows the current document's.
+  void applyRouting(OpenDocument* document);
   void updateTitles();
   void updateEditActions();
   void showError(const QString& text);

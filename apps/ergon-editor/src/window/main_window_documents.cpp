@@ -118,7 +118,7 @@ DiagramView* MainWindow::addTab(OpenDocument* document, const edit::ComponentPat
   auto* v = new DiagramView(*document->session, path, tabs_);
   v->setGridVisible(grid_->isChecked());
   v->setSnapToGrid(snap_->isChecked());
-  v->setOrthogonalRouting(document->orthogonal);
+  v->setOrthogonalRouting(document->orthogonal());
   auto* drops = new ElementDropFilter(v);
   connect(drops, &ElementDropFilter::message, this, [this](const QString& text) {
     messages_->addMessage(text, MessagesPanel::Severity::Error);
@@ -200,6 +200,7 @@ DiagramView* MainWindow::showInstance(DiagramView* from, const QString& elementI
     d->insideOf = owner;
     d->insidePath = from->component();
     d->insideInstance = elementId.toStdString();
+    if (owner != nullptr) applyRouting(documentOf(d->layoutOwner().session.get()));
   }
   messages_->addMessage(tr("Showing the inside of %1 (read-only)").arg(title));
   return d ? currentView() : nullptr;
@@ -406,6 +407,9 @@ void MainWindow::removeDocument(OpenDocument* document) {
 
 void MainWindow::onDocumentChanged(OpenDocument* document, const edit::Change& change) {
   ++document->changes;
+  // Its tabs (and its insides') draw as its layout says, after an undo or a reload too.
+  if (change.kind == edit::Change::Kind::Component || change.kind == edit::Change::Kind::Document)
+    applyRouting(document);
   // The read-only insides shown from it follow their instances, once the command returned.
   if (std::any_of(documents_.begin(), documents_.end(),
                   [&](const auto& d) { return d->insideOf == document; }))
@@ -450,13 +454,41 @@ void MainWindow::onDocumentChanged(OpenDocument* document, const edit::Change& c
   }
 }
 
-void MainWindow::setOrthogonalRouting(bool orthogonal) {
+bool MainWindow::setOrthogonalRouting(bool orthogonal) {
+  // One command on the document that holds the layout (an inside's: the one it is shown
+  // from); its change notification redraws the tabs (applyRouting).
   OpenDocument* d = currentDocument();
-  if (d == nullptr) return;
-  d->orthogonal = orthogonal;
-  for (int i = 0; i < tabCount(); ++i)
-    if (&view(i)->session() == d->session.get()) view(i)->setOrthogonalRouting(orthogonal);
-  if (orthogonal_ && orthogonal_->isChecked() != orthogonal) orthogonal_->setChecked(orthogonal);
+  if (d == nullptr) return false;
+  OpenDocument* owner = documentOf(d->layoutOwner().session.get());
+  if (owner == nullptr) return false;
+  if (owner->orthogonal() == orthogonal) {
+    applyRouting(owner);
+    return true;
+  }
+  model::Layout layout = owner->session->document().layout;
+  layout.routing = orthogonal ? model::Routing::Orthogonal : model::Routing::Straight;
+  try {
+    owner->session->execute(edit::setLayout(layout));
+  } catch (const Error& error) {
+    messages_->addMessage(QString::fromStdString(error.what()), MessagesPanel::Severity::Error);
+    applyRouting(owner);
+    return false;
+  }
+  return true;
+}
+
+void MainWindow::applyRouting(OpenDocument* document) {
+  // Every tab whose document takes its layout from `document`, and the check mark.
+  for (int i = 0; i < tabCount(); ++i) {
+    const OpenDocument* d = documentOf(&view(i)->session());
+    if (d != nullptr && &d->layoutOwner() == document)
+      view(i)->setOrthogonalRouting(document->orthogonal());
+  }
+  const OpenDocument* current = currentDocument();
+  if (orthogonal_ && current != nullptr && orthogonal_->isChecked() != current->orthogonal()) {
+    const QSignalBlocker block(orthogonal_);
+    orthogonal_->setChecked(current->orthogonal());
+  }
 }
 
 void MainWindow::onCurrentTabChanged() {
@@ -466,7 +498,7 @@ void MainWindow::onCurrentTabChanged() {
   OpenDocument* d = currentDocument();
   if (orthogonal_) {
     const QSignalBlocker block(orthogonal_);
-    orthogonal_->setChecked(d != nullptr && d->orthogonal);
+    orthogonal_->setChecked(d != nullptr && d->orthogonal());
   }
   DiagramView* v = currentView();
   modelTree_->showDocument(d ? d->session.get() : nullptr, d ? d->displayName() : QString());

@@ -12,4 +12,17 @@ QString OpenDocument::displayName() const {
   return untitledName.isEmpty() ? QStringLiteral("untitled") : untitledName;
 }
 
+const OpenDocument& OpenDocument::layoutOwner() const {
+  // Up the chain of insides (an inside shown from an inside) to an editable document.
+  const OpenDocument* d = this;
+  while (d->insideOf != nullptr)
+    d = d->insideOf;
+  return *d;
+}
+
+bool OpenDocument::orthogonal() const {
+  const OpenDocument& owner = layoutOwner();
+  return owner.session && owner.session->document().layout.routing == model::Routing::Orthogonal;
+}
+
 }  // namespace ergon::editor

@@ -26,7 +26,6 @@ struct OpenDocument {
   QString recoverySlot;          ///< its autosave file ("" until first autosaved)
   long changes = 0;              ///< changes announced so far
   long autosavedChanges = 0;     ///< `changes` at the last autosave
-  bool orthogonal = false;       ///< its tabs draw orthogonal routes (View > Orthogonal lines)
   PlotArea* plots = nullptr;     ///< its results (owned by the plot dock's stack)
   RunController* run = nullptr;  ///< its runs (owned by the window; deleted with the document)
   std::string plotsKey;          ///< the document plots shown, to see when they change
@@ -46,6 +45,11 @@ struct OpenDocument {
   /// The file name shown in tabs and the title ("robot.bgm", "untitled"; an instance's
   /// inside: "robot.bgm › link2").
   QString displayName() const;
+  /// The document whose file holds how its tabs are drawn (its layout): this one, or for an
+  /// instance's inside the document it is shown from (followed up to a document of its own).
+  const OpenDocument& layoutOwner() const;
+  /// Whether its tabs draw orthogonal routes (the layout owner's "layout": "routing").
+  bool orthogonal() const;
 };
 
 }  // namespace ergon::editor
