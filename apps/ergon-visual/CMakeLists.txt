@@ -22,6 +22,7 @@ set_property(TARGET ergon_base ergon_geometry ergon_scene ergon_ipc PROPERTY POS
 add_library(ergon-visual-render MODULE
   render_module_entry.cpp
   robot_view.cpp
+  coarse_mesh.cpp
   key_style.cpp
   interactive_session.cpp
   replay_session.cpp)

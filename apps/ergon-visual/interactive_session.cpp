@@ -146,8 +146,10 @@ struct Session {
     return false;
   }
 
-  // One frame: answer steps for up to kAnswerMs, then render when something changed.
+  // One frame: answer steps for up to kAnswerMs, then render when something changed (the
+  // first frame after the window's coarse one draws the full meshes).
   void frame() {
+    if (view->showFullDetail()) dirty = true;
     if (coupling != nullptr && coupling->connected()) {
       const Clock::time_point end = Clock::now() + std::chrono::milliseconds(kAnswerMs);
       bool stepped = false;
@@ -199,7 +201,8 @@ void onTimer(vtkObject*, unsigned long, void* clientData, void*) {
 }  // namespace
 
 int runInteractive(const Options& options, const scene::Scene& scene, std::vector<double> joints) {
-  RobotView view(scene, options.width, options.height, false);
+  // The first frame at once, from coarse meshes of the large parts; the full ones next.
+  RobotView view(scene, options.width, options.height, false, Detail::CoarseFirst);
   Session session;
   session.scene = &scene;
   session.view = &view;

@@ -230,8 +230,10 @@ struct Player {
     showTime();
   }
 
-  // One frame: advance with wall time while playing, render when something changed.
+  // One frame: advance with wall time while playing, render when something changed (the
+  // first frame after the window's coarse one draws the full meshes).
   void frame() {
+    if (view->showFullDetail()) dirty = true;
     const Clock::time_point now = Clock::now();
     if (playing) {
       t += std::chrono::duration<double>(now - last).count();
@@ -295,7 +297,8 @@ int runReplayOffscreen(const Options& options, const scene::Scene& scene,
 
 int runReplayInteractive(const Options& options, const scene::Scene& scene,
                          const std::vector<Results>& results) {
-  RobotView view(scene, options.width, options.height, false);
+  // The first frame at once, from coarse meshes of the large parts; the full ones next.
+  RobotView view(scene, options.width, options.height, false, Detail::CoarseFirst);
   auto runs = std::make_unique<Runs>(view, scene, results);
   auto interactor = vtkSmartPointer<vtkRenderWindowInteractor>::New();
   interactor->SetRenderWindow(view.window());

@@ -33,6 +33,7 @@
 #include <set>
 #include <utility>
 
+#include "coarse_mesh.h"
 #include "ergon/base/error.h"
 #include "ergon/geometry/mesh.h"
 #include "ergon/scene/part_mesh.h"
@@ -72,6 +73,30 @@ std::string wrapped(const std::string& text, std::size_t columns) {
   }
   flushWord();
   return out + line;
+}
+
+// A part's mesh as the view draws it: its VTK data, and for a large part of a window's view
+// the coarse data of its first frame; its box [m] in its own coordinates; the reader's warnings.
+struct PartData {
+  vtkSmartPointer<vtkPolyData> full;
+  vtkSmartPointer<vtkPolyData> coarse;  // null: drawn whole from the start
+  geometry::BoundingBox box;
+  std::vector<std::string> warnings;
+};
+
+// Reads every part of `scene` (InputError naming the script line when one cannot be read).
+std::vector<PartData> readParts(const scene::Scene& scene, Detail detail) {
+  std::vector<PartData> parts;
+  for (const scene::Part& part : scene.parts) {
+    PartData data;
+    const geometry::TriangleMesh mesh = scene::partMeshWithWarnings(part, data.warnings);
+    data.box = mesh.boundingBox();
+    data.full = toPolyData(mesh);
+    if (detail == Detail::CoarseFirst && mesh.triangles.size() > kProgressiveTriangles)
+      data.coarse = toPolyData(coarseMesh(mesh, kCoarseTriangles));
+    parts.push_back(std::move(data));
+  }
+  return parts;
 }
 
 // The default background when the script gives none (RGB).
@@ -189,7 +214,8 @@ struct RobotView::Trail {
   }
 };
 
-RobotView::RobotView(const scene::Scene& scene, int width, int height, bool offscreen)
+RobotView::RobotView(const scene::Scene& scene, int width, int height, bool offscreen,
+                     Detail detail)
     : scene_(scene) {
   renderer_ = vtkSmartPointer<vtkRenderer>::New();
   window_ = vtkSmartPointer<vtkRenderWindow>::New();
@@ -201,13 +227,18 @@ RobotView::RobotView(const scene::Scene& scene, int width, int height, bool offs
       Eigen::Vector3d(kDefaultBackground[0], kDefaultBackground[1], kDefaultBackground[2]));
   renderer_->SetBackground(bg.x(), bg.y(), bg.z());
 
-  // One actor per part: its mesh, colour and opacity; placed through a user matrix.
+  // One actor per part: its mesh (a large one coarse first, the whole kept for later),
+  // colour and opacity; placed through a user matrix.
+  std::vector<PartData> parts = readParts(scene, detail);
   std::vector<geometry::BoundingBox> partBoxes;
-  for (const scene::Part& part : scene.parts) {
+  for (std::size_t i = 0; i < scene.parts.size(); ++i) {
+    const scene::Part& part = scene.parts[i];
+    PartData& data = parts[i];
+    warnings_.insert(warnings_.end(), data.warnings.begin(), data.warnings.end());
+    partBoxes.push_back(data.box);
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    const geometry::TriangleMesh mesh = scene::partMeshWithWarnings(part, warnings_);
-    partBoxes.push_back(mesh.boundingBox());
-    mapper->SetInputData(toPolyData(mesh));
+    mapper->SetInputData(data.coarse ? data.coarse : data.full);
+    fullData_.push_back(data.coarse ? data.full : nullptr);
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
     actor->GetProperty()->SetColor(part.colour.x(), part.colour.y(), part.colour.z());
@@ -524,6 +555,29 @@ void RobotView::resetCamera() {
 void RobotView::render() {
   renderer_->ResetCameraClippingRange();
   window_->Render();
+}
+
+bool RobotView::showFullDetail() {
+  // The whole meshes into the parts' mappers (their ghosts share them).
+  bool changed = false;
+  for (std::size_t i = 0; i < actors_.size(); ++i) {
+    if (!fullData_[i]) continue;
+    auto* mapper = vtkPolyDataMapper::SafeDownCast(actors_[i]->GetMapper());
+    if (mapper == nullptr) continue;
+    mapper->SetInputData(fullData_[i]);
+    fullData_[i] = nullptr;
+    changed = true;
+  }
+  return changed;
+}
+
+std::size_t RobotView::drawnTriangles() const {
+  std::size_t triangles = 0;
+  for (const vtkSmartPointer<vtkActor>& actor : actors_) {
+    auto* data = vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput());
+    if (data != nullptr) triangles += static_cast<std::size_t>(data->GetNumberOfPolys());
+  }
+  return triangles;
 }
 
 double RobotView::writeSnapshot(const std::string& file) {

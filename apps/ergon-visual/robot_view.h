@@ -63,6 +63,16 @@ inline constexpr std::size_t kTrailPoints = 200000;
 /// million triangles took longer than reading them.
 inline constexpr std::size_t kSmoothedTriangles = 200000;
 
+/// Parts with more triangles than this are drawn first from a coarse mesh (coarse_mesh.h) of
+/// about kCoarseTriangles triangles in a view made with Detail::CoarseFirst.
+inline constexpr std::size_t kProgressiveTriangles = 200000;
+inline constexpr std::size_t kCoarseTriangles = 20000;
+
+/// What a view's first frame draws: every mesh whole (snapshots, benchmarks), or the large
+/// ones (over kProgressiveTriangles) from a coarse level of detail until showFullDetail()
+/// (windows: a first frame soon, the full meshes on the next).
+enum class Detail { Full, CoarseFirst };
+
 /// A vtkPolyData (points as floats, triangles) holding `mesh`; up to kSmoothedTriangles
 /// triangles with point normals for smooth shading of round parts and sharp edges kept
 /// (feature angle 30°), above that without normals (flat shading).
@@ -76,8 +86,10 @@ vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh);
 class RobotView {
  public:
   /// Builds the actors of `scene` (kept by reference; it must outlive the view) in a window of
-  /// `width` x `height` pixels, off screen when `offscreen`.
-  RobotView(const scene::Scene& scene, int width, int height, bool offscreen);
+  /// `width` x `height` pixels, off screen when `offscreen`; with Detail::CoarseFirst the
+  /// large meshes are drawn coarse until showFullDetail().
+  RobotView(const scene::Scene& scene, int width, int height, bool offscreen,
+            Detail detail = Detail::Full);
   ~RobotView();
   RobotView(const RobotView&) = delete;
   RobotView& operator=(const RobotView&) = delete;
@@ -124,6 +136,11 @@ class RobotView {
   const scene::Grid& grid() const { return grid_; }
   /// Renders one frame.
   void render();
+  /// Replaces the coarse meshes of a Detail::CoarseFirst view by the full ones (for the next
+  /// render); false when every part is drawn whole already.
+  bool showFullDetail();
+  /// The number of triangles the parts are drawn with now (their ghosts not counted).
+  std::size_t drawnTriangles() const;
   /// Renders and writes the window's image to `file` (PNG). Returns the time taken [ms].
   /// Throws Error when the file cannot be written.
   double writeSnapshot(const std::string& file);
@@ -139,6 +156,8 @@ class RobotView {
   vtkSmartPointer<vtkRenderer> renderer_;
   std::vector<vtkSmartPointer<vtkActor>> actors_;        // (dim parts)
   std::vector<vtkSmartPointer<vtkMatrix4x4>> matrices_;  // (dim parts) actor user matrices
+  std::vector<vtkSmartPointer<vtkPolyData>> fullData_;   // (dim parts) the whole mesh of a
+                                                         // part drawn coarse, else null
   vtkSmartPointer<vtkAxesActor> axes_;
   // A ghost: an actor and a user matrix per part, and its colour.
   struct Ghost {

@@ -45,6 +45,20 @@ target_compile_definitions(visual_tests PRIVATE
 set_target_properties(visual_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 add_dependencies(visual_tests ergon-visual ergon)
 
+# RobotView and the coarse meshes of a window's first frame, in process: no display needed (no
+# view is rendered).
+ergon_add_test(visual_view_tests
+  SOURCES
+    coarse_mesh_test.cpp
+    robot_view_detail_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/robot_view.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/coarse_mesh.cpp
+  DEPS Ergon::scene Ergon::geometry ${VTK_LIBRARIES}
+  LABELS visual)
+target_include_directories(visual_view_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual)
+target_compile_definitions(visual_view_tests PRIVATE ERGON_VISUAL_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
+vtk_module_autoinit(TARGETS visual_view_tests MODULES ${VTK_LIBRARIES})
+
 # One ctest entry (one X server for all cases), under xvfb-run when no display is set.
 find_program(ERGON_XVFB_RUN xvfb-run)
 set(launcher "")
@@ -60,7 +74,8 @@ set_tests_properties(visual_tests PROPERTIES TIMEOUT 180 LABELS "visual")
 
 # Benchmark (by hand, under xvfb-run): frame times of the robot scene and of a 1M-triangle part.
 add_executable(frame_benchmark frame_benchmark.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/robot_view.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/robot_view.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/coarse_mesh.cpp)
 target_include_directories(frame_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual)
 target_link_libraries(frame_benchmark PRIVATE Ergon::scene Ergon::geometry ${VTK_LIBRARIES} Ergon::warnings)
 target_compile_definitions(frame_benchmark PRIVATE ERGON_VISUAL_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")

@@ -2,6 +2,11 @@
 // scenes: the RRP robot of models/robot-rrp/robot.visual moving along Eq. 3, and one part of
 // one million triangles (a UV sphere written as binary STL). Needs an X display (xvfb-run).
 // Usage: frame_benchmark [FRAMES]   (default 300)
+//        frame_benchmark --write-sphere FILE.stl   (the million-triangle sphere, binary STL)
+//        frame_benchmark --first-frame FILE.stl [--full] [--offscreen]
+//          the first frame of a window showing FILE.stl as one part, in this fresh process (its
+//          OpenGL start-up included): by stage, drawn coarse first (Detail::CoarseFirst, as
+//          ergon-visual's windows do) then whole, or whole at once with --full
 
 #include <algorithm>
 #include <chrono>
@@ -9,9 +14,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include <time.h>
+#include <unistd.h>
+
+#include "coarse_mesh.h"
 #include "ergon/base/display.h"
 #include "ergon/geometry/primitives.h"
 #include "ergon/geometry/stl_reader.h"
@@ -53,14 +65,100 @@ void timeFrames(const char* what, const ergon::scene::Scene& scene, int frames) 
               ms[std::min(ms.size() - 1, ms.size() * 99 / 100)], mean);
 }
 
+// The one-part scene of `stl` (its directory the mesh root).
+ergon::scene::Scene onePart(const std::filesystem::path& stl) {
+  const std::string script =
+      "robot ball\njoint 1 revolute axis 0 0 1 point 0 0 0\npart ball file " +
+      stl.filename().string() + " link 1 colour 0.8 0.8 0.85 opacity 1\ntip 0 0 0.1\n";
+  return ergon::scene::parseScriptText(script, "sphere.visual", stl.parent_path());
+}
+
+// [ms] since this process started (its start time in /proc, in clock ticks since boot, against
+// CLOCK_BOOTTIME): library loading included, to 10 ms.
+double msSinceProcessStart() {
+  std::ifstream stat("/proc/self/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  std::istringstream fields(text.substr(text.rfind(')') + 2));
+  std::string field;
+  for (int k = 3; k <= 22 && fields >> field; ++k) {
+  }
+  timespec now{};
+  clock_gettime(CLOCK_BOOTTIME, &now);
+  const double startMs = std::stod(field) * 1000.0 / static_cast<double>(sysconf(_SC_CLK_TCK));
+  return static_cast<double>(now.tv_sec) * 1000.0 + static_cast<double>(now.tv_nsec) / 1e6 -
+         startMs;
+}
+
+// The first frame of a window on `stl`, by stage [ms], from the start of this process's work.
+int firstFrame(const std::filesystem::path& stl, bool full, bool offscreen) {
+  auto ms = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  };
+  const auto t0 = Clock::now();
+  const ergon::scene::Scene scene = onePart(stl);
+  ergon::visual::RobotView view(
+      scene, 800, 600, offscreen,
+      full ? ergon::visual::Detail::Full : ergon::visual::Detail::CoarseFirst);
+  const auto t1 = Clock::now();
+  const std::size_t firstTriangles = view.drawnTriangles();
+  view.render();
+  const auto t2 = Clock::now();
+  std::printf(
+      "first frame (%s, %zu triangles drawn): view (read, VTK data%s) %.0f ms; "
+      "first render (OpenGL start-up included) %.0f ms; total %.0f ms\n",
+      full ? "whole mesh" : "coarse first", firstTriangles, full ? "" : ", coarse mesh", ms(t0, t1),
+      ms(t1, t2), ms(t0, t2));
+  std::printf("first frame %.0f ms after the process started (its libraries loaded)\n",
+              msSinceProcessStart());
+  if (view.showFullDetail()) {
+    view.render();
+    const auto t3 = Clock::now();
+    std::printf(
+        "next frame (%zu triangles drawn): %.0f ms; whole mesh shown %.0f ms after "
+        "the start\n",
+        view.drawnTriangles(), ms(t2, t3), ms(t0, t3));
+  }
+
+  // The view's stages again, one by one (warm now): the read, the coarse mesh, the VTK data.
+  const auto r0 = Clock::now();
+  const ergon::geometry::TriangleMesh mesh = ergon::geometry::readStl(stl.string());
+  const auto r1 = Clock::now();
+  const ergon::geometry::TriangleMesh coarse =
+      ergon::visual::coarseMesh(mesh, ergon::visual::kCoarseTriangles);
+  const auto r2 = Clock::now();
+  const auto coarseData = ergon::visual::toPolyData(coarse);
+  const auto r3 = Clock::now();
+  const auto fullData = ergon::visual::toPolyData(mesh);
+  const auto r4 = Clock::now();
+  std::printf(
+      "stages (warm): readStl %.0f ms; coarseMesh %.0f ms (%zu triangles); toPolyData "
+      "coarse (with normals) %.0f ms; toPolyData whole %.0f ms\n",
+      ms(r0, r1), ms(r1, r2), coarse.triangles.size(), ms(r2, r3), ms(r3, r4));
+  return coarseData && fullData ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int frames = argc > 1 ? std::max(10, std::atoi(argv[1])) : 300;
+  // The million-triangle sphere as a file, and the first frame of a window on a file.
+  const std::string mode = argc > 1 ? argv[1] : "";
+  if (mode == "--write-sphere" && argc > 2) {
+    ergon::geometry::writeBinaryStl(ergon::geometry::makeSphere(0.1, 1000, 501), argv[2]);
+    return 0;
+  }
   if (!ergon::displayAvailable()) {
     std::fprintf(stderr, "frame_benchmark: needs an X display (run it under xvfb-run -a)\n");
     return 1;
   }
+  if (mode == "--first-frame" && argc > 2) {
+    bool full = false, offscreen = false;
+    for (int i = 3; i < argc; ++i) {
+      full = full || std::string(argv[i]) == "--full";
+      offscreen = offscreen || std::string(argv[i]) == "--offscreen";
+    }
+    return firstFrame(std::filesystem::absolute(argv[2]), full, offscreen);
+  }
+  const int frames = argc > 1 ? std::max(10, std::atoi(argv[1])) : 300;
   const std::filesystem::path repo = ERGON_VISUAL_REPO_DIR;
   std::printf("| scene | frames | median [ms] | p99 [ms] | mean [ms] |\n|---|---|---|---|---|\n");
 
@@ -77,11 +175,7 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(dir);
   const ergon::geometry::TriangleMesh sphere = ergon::geometry::makeSphere(0.1, 1000, 501);
   ergon::geometry::writeBinaryStl(sphere, (dir / "sphere.stl").string());
-  const std::string script =
-      "robot ball\njoint 1 revolute axis 0 0 1 point 0 0 0\n"
-      "part ball file sphere.stl link 1 colour 0.8 0.8 0.85 opacity 1\n"
-      "tip 0 0 0.1\n";
-  const ergon::scene::Scene big = ergon::scene::parseScriptText(script, "sphere.visual", dir);
+  const ergon::scene::Scene big = onePart(dir / "sphere.stl");
   char name[64];
   std::snprintf(name, sizeof name, "one part, %zu triangles", sphere.triangles.size());
   timeFrames(name, big, frames);
