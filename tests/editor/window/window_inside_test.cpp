@@ -121,6 +121,28 @@ class WindowInsideTest : public QObject {
     QCOMPARE(window.tabCount(), 1);  // a fresh untitled document
     QVERIFY(!window.currentSession()->readOnly());
   }
+  // An inside is drawn as the document it is shown from: toggling Orthogonal lines in its tab
+  // is one undo step of that document (the inside refuses edits), and both tabs follow it.
+  void insideFollowsTheDocumentsRouting() {
+    test::QuietWindow w;
+    MainWindow& window = w.window;
+    QVERIFY(w.open(kChain));
+    DiagramView* top = window.currentView();
+    edit::Session& chain = top->session();
+    DiagramView* inside = window.showInstance(top, "cell2");
+    QVERIFY(inside != nullptr);
+    QVERIFY(!inside->orthogonalRouting());
+    QVERIFY(window.setOrthogonalRouting(true));  // in the inside's tab, the current one
+    QCOMPARE(window.currentView(), inside);
+    QVERIFY(inside->orthogonalRouting());
+    QVERIFY(top->orthogonalRouting());
+    QCOMPARE(chain.document().layout.routing, model::Routing::Orthogonal);
+    QCOMPARE(chain.historySize(), size_t(1));
+    QCOMPARE(inside->session().historySize(), size_t(0));
+    chain.undo();
+    QVERIFY(!inside->orthogonalRouting());
+    QVERIFY(!top->orthogonalRouting());
+  }
 };
 
 QTEST_MAIN(WindowInsideTest)
