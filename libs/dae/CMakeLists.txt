@@ -1,6 +1,7 @@
 ergon_add_library(dae
   SOURCES
     src/equation_system.cpp
+    src/unknown_names.cpp
     src/flatten.cpp
     src/bundle_lowering.cpp
     src/element_laws.cpp

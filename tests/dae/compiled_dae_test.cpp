@@ -37,11 +37,13 @@ void expectValidPattern(const solver::SparsePattern& p, int n) {
   EXPECT_EQ(p.columnStart.back(), p.nonZeros());
   for (int j = 0; j < n; ++j) {
     ASSERT_LE(p.columnStart[static_cast<size_t>(j)], p.columnStart[static_cast<size_t>(j + 1)]);
-    for (int k = p.columnStart[static_cast<size_t>(j)]; k < p.columnStart[static_cast<size_t>(j + 1)]; ++k) {
+    for (int k = p.columnStart[static_cast<size_t>(j)];
+         k < p.columnStart[static_cast<size_t>(j + 1)]; ++k) {
       EXPECT_GE(p.rowIndex[static_cast<size_t>(k)], 0);
       EXPECT_LT(p.rowIndex[static_cast<size_t>(k)], n);
       if (k > p.columnStart[static_cast<size_t>(j)]) {
-        EXPECT_LT(p.rowIndex[static_cast<size_t>(k - 1)], p.rowIndex[static_cast<size_t>(k)]) << "column " << j;
+        EXPECT_LT(p.rowIndex[static_cast<size_t>(k - 1)], p.rowIndex[static_cast<size_t>(k)])
+            << "column " << j;
       }
     }
   }
@@ -55,18 +57,22 @@ double checkJacobian(const CompiledDae& dae, unsigned seed) {
   const auto& p = dae.jacobianPattern();
   auto ws = dae.makeWorkspace();
   std::mt19937 random(seed);
-  std::uniform_real_distribution<double> value(0.5, 1.5), rate(-1.0, 1.0), cjs(0.1, 10.0), times(0.1, 5.0);
+  std::uniform_real_distribution<double> value(0.5, 1.5), rate(-1.0, 1.0), cjs(0.1, 10.0),
+      times(0.1, 5.0);
   double worst = 0.0;
   for (int trial = 0; trial < 5; ++trial) {
     std::vector<double> y(static_cast<size_t>(n)), yp(static_cast<size_t>(n));
-    for (auto& v : y) v = value(random);
-    for (auto& v : yp) v = rate(random);
+    for (auto& v : y)
+      v = value(random);
+    for (auto& v : yp)
+      v = rate(random);
     const double cj = cjs(random), t = times(random);
     std::vector<double> values(static_cast<size_t>(p.nonZeros()));
     dae.jacobian(*ws, t, y.data(), yp.data(), cj, values.data());
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, n);
     for (int j = 0; j < n; ++j)
-      for (int k = p.columnStart[static_cast<size_t>(j)]; k < p.columnStart[static_cast<size_t>(j + 1)]; ++k)
+      for (int k = p.columnStart[static_cast<size_t>(j)];
+           k < p.columnStart[static_cast<size_t>(j + 1)]; ++k)
         J(p.rowIndex[static_cast<size_t>(k)], j) = values[static_cast<size_t>(k)];
     std::vector<double> rPlus(static_cast<size_t>(n)), rMinus(static_cast<size_t>(n));
     for (int j = 0; j < n; ++j) {
@@ -103,7 +109,7 @@ void expectFlagsAndStarts(const CompiledDae& dae, const EquationSystem& system) 
   ASSERT_EQ(dae.startValues().size(), system.unknowns.size());
   for (size_t i = 0; i < system.unknowns.size(); ++i) {
     EXPECT_EQ(dae.startValues()[i], system.unknowns[i].start);
-    EXPECT_EQ(dae.variableName(static_cast<int>(i)), system.unknowns[i].name);
+    EXPECT_EQ(dae.variableName(static_cast<int>(i)), system.nameOf(static_cast<int>(i)));
   }
 }
 
@@ -125,7 +131,8 @@ TEST(CompiledDae, ExamplesHaveExactJacobiansAndValidPatterns) {
     expectFlagsAndStarts(dae, model.solvedSystem);
     double worst = checkJacobian(dae, seed++);
     std::cout << std::filesystem::path(file).filename().string() << ": n = " << dae.size()
-              << ", nnz = " << dae.jacobianPattern().nonZeros() << ", largest Jacobian error " << worst << "\n";
+              << ", nnz = " << dae.jacobianPattern().nonZeros() << ", largest Jacobian error "
+              << worst << "\n";
   }
 }
 
@@ -165,7 +172,8 @@ TEST(CompiledDae, InlineModelsHaveExactJacobians) {
 // A non-square system is a defect of the caller, refused as an internal error.
 TEST(CompiledDae, NonSquareSystemIsRefused) {
   EquationSystem s;
-  s.unknowns = {{"x", "a", UnknownRole::Signal, 0.0, false}, {"y", "a", UnknownRole::Signal, 0.0, false}};
+  s.addUnknown("a", "x", UnknownRole::Signal);
+  s.addUnknown("a", "y", UnknownRole::Signal);
   s.equations = {{ex::sub(ex::variable(0), ex::variable(1)), "a", "x = y"}};
   EXPECT_THROW(CompiledDae{s}, InternalError);
 }
@@ -185,11 +193,13 @@ TEST(CompiledDae, ExamplesRunWithoutWarnings) {
     sim::RunRequest request = sim::defaultRequest(model);
     sim::SimulationResult r = sim::simulate(model, request);
     expectCleanRun(r);
-    const auto expectedRows = static_cast<size_t>(std::floor(request.solver.tEnd / request.solver.outputStep + 1e-9)) + 1;
+    const auto expectedRows =
+        static_cast<size_t>(std::floor(request.solver.tEnd / request.solver.outputStep + 1e-9)) + 1;
     EXPECT_GE(r.table.rows.size(), expectedRows);
     EXPECT_LE(r.table.rows.size(), expectedRows + 1);
     for (const auto& row : r.table.rows)
-      for (double v : row) ASSERT_TRUE(std::isfinite(v));
+      for (double v : row)
+        ASSERT_TRUE(std::isfinite(v));
   }
 }
 

@@ -21,8 +21,8 @@ namespace ex = ergon::expr;
 // Names of all unknowns of a system.
 std::set<std::string> unknownNames(const FlatSystem& s) {
   std::set<std::string> names;
-  for (const auto& u : s.unknowns)
-    names.insert(u.name);
+  for (size_t i = 0; i < s.unknowns.size(); ++i)
+    names.insert(s.nameOf(static_cast<int>(i)));
   return names;
 }
 
@@ -52,7 +52,7 @@ TEST(Flatten, MassSpringDamperCountsAndNames) {
   const Unknown& p = flat.system.unknowns[static_cast<size_t>(unknownIndex(flat.system, "mass.p"))];
   EXPECT_EQ(p.role, UnknownRole::State);
   EXPECT_TRUE(p.fixedStart);
-  EXPECT_EQ(p.element, "mass");
+  EXPECT_EQ(std::string(flat.system.names->element(p)), "mass");
   const Unknown& e =
       flat.system.unknowns[static_cast<size_t>(unknownIndex(flat.system, "damper.e"))];
   EXPECT_EQ(e.role, UnknownRole::Effort);
@@ -121,9 +121,8 @@ TEST(Flatten, HierarchicalNamesTwoLevelsDeep) {
   EXPECT_EQ(paths, (std::vector<std::string>{"force", "a.p", "a.b.j", "a.b.mass", "a.b.p"}));
   for (const char* name : {"a.b.mass.p", "a.b.mass.e", "a.b.mass.f", "a.b.p.e", "a.p.f", "force.e"})
     EXPECT_GE(unknownIndex(flat.system, name), 0) << name;
-  EXPECT_EQ(
-      flat.system.unknowns[static_cast<size_t>(unknownIndex(flat.system, "a.b.mass.p"))].element,
-      "a.b.mass");
+  EXPECT_EQ(std::string(flat.system.unknownElement(unknownIndex(flat.system, "a.b.mass.p"))),
+            "a.b.mass");
   // "set" expressions are evaluated in the parent's scope: a.M = M = 2, a.b.m = 2*a.M = 4.
   EXPECT_EQ(flat.parameters.at("a.M"), 2.0);
   EXPECT_EQ(flat.parameters.at("a.b.m"), 4.0);

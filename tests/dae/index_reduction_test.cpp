@@ -21,15 +21,11 @@ namespace {
 
 namespace ex = ergon::expr;
 
-// Splits "der2(x)" into ("x", 2), "der(x)" into ("x", 1), "x" into ("x", 0).
-std::pair<std::string, int> derivativeOrder(const std::string& name) {
-  if (name.rfind("der(", 0) == 0) return {name.substr(4, name.size() - 5), 1};
-  if (name.rfind("der", 0) == 0) {
-    size_t open = name.find('(');
-    if (open != std::string::npos && name.back() == ')')
-      return {name.substr(open + 1, name.size() - open - 2), std::stoi(name.substr(3, open - 3))};
-  }
-  return {name, 0};
+// The variable an unknown of `system` is a derivative of ("x" of der2(rod.x)) and the order
+// (2), from the unknown's own parts.
+std::pair<std::string, int> variableAndOrder(const EquationSystem& system, size_t i) {
+  const Unknown& u = system.unknowns[i];
+  return {std::string(system.names->variable(u.variable)), u.order};
 }
 
 // Crossing times of zero by a sampled signal s with derivative ds, each located by the root
@@ -41,15 +37,18 @@ std::vector<double> zeroCrossings(const std::vector<double>& t, const std::vecto
     if ((s[i] < 0.0) == (s[i + 1] < 0.0)) continue;
     const double h = t[i + 1] - t[i];
     auto hermite = [&](double tau) {
-      double h00 = 2 * tau * tau * tau - 3 * tau * tau + 1, h10 = tau * tau * tau - 2 * tau * tau + tau;
+      double h00 = 2 * tau * tau * tau - 3 * tau * tau + 1,
+             h10 = tau * tau * tau - 2 * tau * tau + tau;
       double h01 = -2 * tau * tau * tau + 3 * tau * tau, h11 = tau * tau * tau - tau * tau;
       return h00 * s[i] + h10 * h * ds[i] + h01 * s[i + 1] + h11 * h * ds[i + 1];
     };
     double a = 0.0, b = 1.0;
     for (int k = 0; k < 100; ++k) {
       double m = 0.5 * (a + b);
-      if ((hermite(a) < 0.0) == (hermite(m) < 0.0)) a = m;
-      else b = m;
+      if ((hermite(a) < 0.0) == (hermite(m) < 0.0))
+        a = m;
+      else
+        b = m;
     }
     out.push_back(t[i] + 0.5 * (a + b) * h);
   }
@@ -114,24 +113,35 @@ TEST(IndexReduction, CartesianPendulumKeepsItsLengthAndPeriod) {
   EXPECT_LE(after.index, 1);
   EXPECT_FALSE(red.dummyDerivatives.empty());
   std::cout << "pendulum: " << red.system.unknowns.size() << " unknowns; dummy derivatives:";
-  for (const auto& d : red.dummyDerivatives) std::cout << " " << d;
+  for (const auto& d : red.dummyDerivatives)
+    std::cout << " " << d;
   std::cout << "\n";
 
   // Derivatives of every original unknown at rest at theta0 (theta' = 0, so every term
   // with a factor theta' vanishes): theta'' = a = -(g/L) sin(theta0), theta''' = 0.
   const double acc = -(g / L) * std::sin(theta0);
-  std::map<std::pair<std::string, int>, double> at0 = {
-      {{"x", 0}, L * std::sin(theta0)}, {{"x", 1}, 0.0}, {{"x", 2}, L * std::cos(theta0) * acc}, {{"x", 3}, 0.0},
-      {{"y", 0}, -L * std::cos(theta0)}, {{"y", 1}, 0.0}, {{"y", 2}, L * std::sin(theta0) * acc}, {{"y", 3}, 0.0},
-      {{"u", 0}, 0.0}, {{"u", 1}, L * std::cos(theta0) * acc}, {{"u", 2}, 0.0},
-      {{"v", 0}, 0.0}, {{"v", 1}, L * std::sin(theta0) * acc}, {{"v", 2}, 0.0},
-      {{"lambda", 0}, g * std::cos(theta0) / L}, {{"lambda", 1}, 0.0}};
+  std::map<std::pair<std::string, int>, double> at0 = {{{"x", 0}, L * std::sin(theta0)},
+                                                       {{"x", 1}, 0.0},
+                                                       {{"x", 2}, L * std::cos(theta0) * acc},
+                                                       {{"x", 3}, 0.0},
+                                                       {{"y", 0}, -L * std::cos(theta0)},
+                                                       {{"y", 1}, 0.0},
+                                                       {{"y", 2}, L * std::sin(theta0) * acc},
+                                                       {{"y", 3}, 0.0},
+                                                       {{"u", 0}, 0.0},
+                                                       {{"u", 1}, L * std::cos(theta0) * acc},
+                                                       {{"u", 2}, 0.0},
+                                                       {{"v", 0}, 0.0},
+                                                       {{"v", 1}, L * std::sin(theta0) * acc},
+                                                       {{"v", 2}, 0.0},
+                                                       {{"lambda", 0}, g * std::cos(theta0) / L},
+                                                       {{"lambda", 1}, 0.0}};
   const size_t n = red.system.unknowns.size();
   std::vector<double> y0(n), yp0(n, 0.0);
   for (size_t i = 0; i < n; ++i) {
-    auto [base, order] = derivativeOrder(red.system.unknowns[i].name);
+    auto [base, order] = variableAndOrder(red.system, i);
     auto value = at0.find({base, order});
-    ASSERT_NE(value, at0.end()) << red.system.unknowns[i].name;
+    ASSERT_NE(value, at0.end()) << red.system.nameOf(static_cast<int>(i));
     y0[i] = value->second;
     auto rate = at0.find({base, order + 1});
     if (rate != at0.end()) yp0[i] = rate->second;
@@ -139,14 +149,15 @@ TEST(IndexReduction, CartesianPendulumKeepsItsLengthAndPeriod) {
   CompiledDae dae(red.system);
   for (size_t i = 0; i < n; ++i)
     if (dae.differentialIds()[i] != 0.0) {
-      auto [base, order] = derivativeOrder(red.system.unknowns[i].name);
-      ASSERT_TRUE(at0.count({base, order + 1})) << red.system.unknowns[i].name;
+      auto [base, order] = variableAndOrder(red.system, i);
+      ASSERT_TRUE(at0.count({base, order + 1})) << red.system.nameOf(static_cast<int>(i));
     }
   // The start is consistent: every residual vanishes.
   auto ws = dae.makeWorkspace();
   std::vector<double> r(n);
   dae.residual(*ws, 0.0, y0.data(), yp0.data(), r.data());
-  for (size_t i = 0; i < n; ++i) EXPECT_NEAR(r[i], 0.0, 1e-12) << "equation " << i;
+  for (size_t i = 0; i < n; ++i)
+    EXPECT_NEAR(r[i], 0.0, 1e-12) << "equation " << i;
 
   // x, y and u = x' of the original system from the reduced unknowns.
   OutputEvaluator outputs({red.valueOf[0], red.valueOf[1], red.valueOf[2]}, red.system.tables);
@@ -159,13 +170,14 @@ TEST(IndexReduction, CartesianPendulumKeepsItsLengthAndPeriod) {
   options.rtol = 1e-10;
   options.atol = 1e-12;
   options.computeConsistentStart = false;
-  solver::RunResult run = solver::integrate(dae, y0, yp0, options, [&](double t, const double* y, const double* yp) {
-    outputs.evaluate(t, y, yp, out.data());
-    ts.push_back(t);
-    xs.push_back(out[0]);
-    us.push_back(out[2]);
-    worstLength = std::max(worstLength, std::fabs(std::hypot(out[0], out[1]) - L));
-  });
+  solver::RunResult run =
+      solver::integrate(dae, y0, yp0, options, [&](double t, const double* y, const double* yp) {
+        outputs.evaluate(t, y, yp, out.data());
+        ts.push_back(t);
+        xs.push_back(out[0]);
+        us.push_back(out[2]);
+        worstLength = std::max(worstLength, std::fabs(std::hypot(out[0], out[1]) - L));
+      });
   ASSERT_EQ(run.status, solver::RunStatus::Finished) << run.message;
   EXPECT_TRUE(run.warnings.empty()) << run.warnings.size() << " warnings";
   ASSERT_EQ(ts.size(), 501u);
@@ -174,9 +186,9 @@ TEST(IndexReduction, CartesianPendulumKeepsItsLengthAndPeriod) {
   double period = periodFromCrossings(zeroCrossings(ts, xs, us));
   double reference = rk4PendulumPeriod(L, g, theta0, 5.0, 1e-4);
   double exact = exactPendulumPeriod(L, g, theta0);
-  std::cout << "pendulum: length error " << worstLength << ", period " << period << ", relative difference to RK4 "
-            << std::fabs(period - reference) / reference << ", RK4 to exact " << std::fabs(reference - exact) / exact
-            << "\n";
+  std::cout << "pendulum: length error " << worstLength << ", period " << period
+            << ", relative difference to RK4 " << std::fabs(period - reference) / reference
+            << ", RK4 to exact " << std::fabs(reference - exact) / exact << "\n";
   EXPECT_NEAR(reference, exact, 1e-6 * exact);  // the reference itself
   EXPECT_NEAR(period, reference, 1e-4 * reference);
 }
@@ -213,7 +225,8 @@ TEST(IndexReduction, RigidlyCoupledInertiasShareTheTorqueByTheirInertia) {
     double exact = T / b * (1.0 - std::exp(-b * t[i] / (J1 + J2)));
     worstSpeed = std::max(worstSpeed, std::fabs(w[i] - exact));
   }
-  std::cout << "rigid inertias: torque share error " << worstShare << ", speed error " << worstSpeed << "\n";
+  std::cout << "rigid inertias: torque share error " << worstShare << ", speed error " << worstSpeed
+            << "\n";
   EXPECT_LT(worstShare, 1e-9);
   EXPECT_LT(worstSpeed, 1e-7 * T / b);
 }
@@ -289,13 +302,15 @@ TEST(IndexReduction, CoupledMatrixInertiasAccelerateTogether) {
   EXPECT_EQ(model.indexReduction.dummyDerivatives.size(), 3u);
   Eigen::Matrix3d J;
   J << 2.0, 0.5, 0.0, 0.5, 3.0, 0.2, 0.0, 0.2, 4.0;
-  Eigen::Vector3d acceleration = (J + Eigen::Matrix3d::Identity()).inverse() * Eigen::Vector3d(1.0, 2.0, 3.0);
+  Eigen::Vector3d acceleration =
+      (J + Eigen::Matrix3d::Identity()).inverse() * Eigen::Vector3d(1.0, 2.0, 3.0);
   sim::SimulationResult r = runModel(model, 2.0, 0.1);
   expectCleanRun(r);
   ASSERT_EQ(r.table.rows.size(), 21u);
   for (const auto& row : r.table.rows)
     for (int k = 0; k < 3; ++k) {
-      EXPECT_NEAR(row[static_cast<size_t>(1 + k)], acceleration[k] * row[0], 1e-9) << "t " << row[0];
+      EXPECT_NEAR(row[static_cast<size_t>(1 + k)], acceleration[k] * row[0], 1e-9)
+          << "t " << row[0];
       EXPECT_NEAR(row[static_cast<size_t>(4 + k)], acceleration[k], 1e-9) << "t " << row[0];
     }
 }

@@ -42,7 +42,7 @@ TEST(Reduction, ChainOfTwoPortJunctionsCollapsesToOneState) {
   ReducedSystem red = reduce(flat.system);
   ASSERT_EQ(red.system.unknowns.size(), 1u);
   ASSERT_EQ(red.system.equations.size(), 1u);
-  EXPECT_EQ(red.system.unknowns[0].name, "mass.p");
+  EXPECT_EQ(red.system.nameOf(0), "mass.p");
   EXPECT_EQ(red.removedEquations, 8);
   EXPECT_EQ(red.aliasCount + red.substitutedCount, 8);
 
@@ -53,7 +53,7 @@ TEST(Reduction, ChainOfTwoPortJunctionsCollapsesToOneState) {
   // Efforts folded to the constant 7; flows evaluate to p/m.
   for (size_t i = 0; i < flat.system.unknowns.size(); ++i) {
     const Unknown& u = flat.system.unknowns[i];
-    SCOPED_TRACE(u.name);
+    SCOPED_TRACE(flat.system.nameOf(static_cast<int>(i)));
     if (u.role == UnknownRole::Effort) {
       EXPECT_EQ(red.reducedIndex[i], -1);
       EXPECT_TRUE(ex::isConstant(red.valueOf(i), 7.0)) << ex::toString(red.valueOf(i));
@@ -70,7 +70,7 @@ TEST(Reduction, ChainOfTwoPortJunctionsCollapsesToOneState) {
 // one of them, the other reduces to 0 = c and is refused, naming its element.
 TEST(Reduction, ContradictionNamesTheElement) {
   EquationSystem s;
-  s.unknowns = {{"x", "holder", UnknownRole::Signal, 0.0, false}};
+  s.addUnknown("holder", "x", UnknownRole::Signal);
   s.equations = {{ex::sub(ex::variable(0), ex::constant(1.0)), "first", "x = 1"},
                  {ex::sub(ex::variable(0), ex::constant(2.0)), "second", "x = 2"}};
   try {
@@ -88,7 +88,7 @@ TEST(Reduction, ContradictionNamesTheElement) {
 // A consistent duplicate (x = 1 and 2x = 2) is no contradiction: it reduces to 0 = 0.
 TEST(Reduction, ConsistentDuplicateIsDropped) {
   EquationSystem s;
-  s.unknowns = {{"x", "holder", UnknownRole::Signal, 0.0, false}};
+  s.addUnknown("holder", "x", UnknownRole::Signal);
   s.equations = {{ex::sub(ex::variable(0), ex::constant(1.0)), "first", "x = 1"},
                  {ex::sub(ex::mul(ex::constant(2.0), ex::variable(0)), ex::constant(2.0)), "second",
                   "2x = 2"}};
@@ -199,7 +199,7 @@ TEST(Reduction, ValueOfEliminatedUnknownsMatchesSolvingTheFullSystem) {
       double value = eval(red.valueOf(static_cast<size_t>(k)), red.system, t, yr, ypr);
       EXPECT_NEAR(value, y[static_cast<size_t>(k)],
                   1e-9 * (1.0 + std::fabs(y[static_cast<size_t>(k)])))
-          << full.unknowns[static_cast<size_t>(k)].name;
+          << full.nameOf(k);
     }
     // The reduced equations hold there too.
     for (const auto& eq : red.system.equations)
@@ -219,10 +219,11 @@ TEST(Reduction, SmallDefinitionLimitKeepsMoreUnknowns) {
   EXPECT_GT(few.system.unknowns.size(), many.system.unknowns.size());
   EXPECT_EQ(few.system.unknowns.size(), few.system.equations.size());
   EXPECT_EQ(many.system.unknowns.size(), many.system.equations.size());
-  for (const auto& u : flat.system.unknowns)
-    if (u.role == UnknownRole::State) {
-      EXPECT_GE(unknownIndex(few.system, u.name), 0) << u.name;
-      EXPECT_GE(unknownIndex(many.system, u.name), 0) << u.name;
+  for (size_t i = 0; i < flat.system.unknowns.size(); ++i)
+    if (flat.system.unknowns[i].role == UnknownRole::State) {
+      const std::string name = flat.system.nameOf(static_cast<int>(i));
+      EXPECT_GE(unknownIndex(few.system, name), 0) << name;
+      EXPECT_GE(unknownIndex(many.system, name), 0) << name;
     }
 }
 
@@ -231,10 +232,10 @@ TEST(Reduction, SmallDefinitionLimitKeepsMoreUnknowns) {
 EquationSystem fourStatesAndV(
     const std::function<ex::ExprPtr(const std::vector<ex::ExprPtr>&)>& vEquation) {
   EquationSystem s;
-  s.unknowns.push_back({"v", "v", UnknownRole::Signal, 0.0, false});
+  s.addUnknown("", "v", UnknownRole::Signal);
   std::vector<ex::ExprPtr> leaves = {ex::variable(0)};
   for (int k = 1; k <= 4; ++k) {
-    s.unknowns.push_back({"y" + std::to_string(k), "y", UnknownRole::State, 1.0, true});
+    s.addUnknown("", "y" + std::to_string(k), UnknownRole::State, 1.0, true);
     leaves.push_back(ex::variable(k));
     s.equations.push_back({ex::add(ex::derivative(k), leaves.back()), "y", "y' = -y"});
   }

@@ -61,7 +61,8 @@ int bruteForceMatchingSize(const std::vector<std::vector<int>>& adj, int columns
 }
 
 // Checks that `match` is a matching of `adj` and returns its size.
-int checkedMatchingSize(const std::vector<std::vector<int>>& adj, int columns, const std::vector<int>& match) {
+int checkedMatchingSize(const std::vector<std::vector<int>>& adj, int columns,
+                        const std::vector<int>& match) {
   EXPECT_EQ(match.size(), adj.size());
   std::set<int> usedColumns;
   int size = 0;
@@ -69,14 +70,16 @@ int checkedMatchingSize(const std::vector<std::vector<int>>& adj, int columns, c
     int c = match[r];
     if (c < 0) continue;
     EXPECT_LT(c, columns);
-    EXPECT_NE(std::find(adj[r].begin(), adj[r].end(), c), adj[r].end()) << "row " << r << " has no column " << c;
+    EXPECT_NE(std::find(adj[r].begin(), adj[r].end(), c), adj[r].end())
+        << "row " << r << " has no column " << c;
     EXPECT_TRUE(usedColumns.insert(c).second) << "column " << c << " matched twice";
     ++size;
   }
   return size;
 }
 
-std::vector<std::vector<int>> randomGraph(std::mt19937& random, int rows, int columns, double density) {
+std::vector<std::vector<int>> randomGraph(std::mt19937& random, int rows, int columns,
+                                          double density) {
   std::bernoulli_distribution edge(density);
   std::vector<std::vector<int>> adj(static_cast<size_t>(rows));
   for (auto& row : adj) {
@@ -96,7 +99,8 @@ TEST(MaximumMatching, RandomSmallGraphsMatchBruteForce) {
     double density = std::uniform_real_distribution<double>(0.05, 0.6)(random);
     auto adj = randomGraph(random, rows, columns, density);
     auto match = maximumMatching(adj, columns);
-    ASSERT_EQ(checkedMatchingSize(adj, columns, match), bruteForceMatchingSize(adj, columns)) << "trial " << trial;
+    ASSERT_EQ(checkedMatchingSize(adj, columns, match), bruteForceMatchingSize(adj, columns))
+        << "trial " << trial;
   }
 }
 
@@ -109,7 +113,8 @@ TEST(MaximumMatching, RandomLargerGraphsMatchKuhn) {
     double density = std::uniform_real_distribution<double>(0.005, 0.08)(random);
     auto adj = randomGraph(random, rows, columns, density);
     auto match = maximumMatching(adj, columns);
-    ASSERT_EQ(checkedMatchingSize(adj, columns, match), kuhnMatchingSize(adj, columns)) << "trial " << trial;
+    ASSERT_EQ(checkedMatchingSize(adj, columns, match), kuhnMatchingSize(adj, columns))
+        << "trial " << trial;
   }
 }
 
@@ -118,18 +123,22 @@ TEST(MaximumMatching, RandomLargerGraphsMatchKuhn) {
 TEST(MaximumMatching, LongAugmentingPathIsFound) {
   const int n = 200000;
   std::vector<std::vector<int>> adj(static_cast<size_t>(n));
-  for (int r = 0; r + 1 < n; ++r) adj[static_cast<size_t>(r)] = {r + 1, r};
+  for (int r = 0; r + 1 < n; ++r)
+    adj[static_cast<size_t>(r)] = {r + 1, r};
   adj[static_cast<size_t>(n - 1)] = {n - 1};
   auto match = maximumMatching(adj, n);
-  for (int r = 0; r < n; ++r) ASSERT_EQ(match[static_cast<size_t>(r)], r) << "row " << r;
+  for (int r = 0; r < n; ++r)
+    ASSERT_EQ(match[static_cast<size_t>(r)], r) << "row " << r;
 }
 
 // a' = -a, b' = a - b: an ODE, index 0, nothing differentiated.
 TEST(AnalyseStructure, OdeHasIndexZero) {
   EquationSystem s;
-  s.unknowns = {{"a", "A", UnknownRole::State, 1.0, true}, {"b", "B", UnknownRole::State, 0.0, true}};
-  s.equations = {{ex::add(ex::derivative(0), ex::variable(0)), "A", "a' = -a"},
-                 {ex::add(ex::sub(ex::derivative(1), ex::variable(0)), ex::variable(1)), "B", "b' = a - b"}};
+  s.addUnknown("A", "a", UnknownRole::State, 1.0, true);
+  s.addUnknown("B", "b", UnknownRole::State, 0.0, true);
+  s.equations = {
+      {ex::add(ex::derivative(0), ex::variable(0)), "A", "a' = -a"},
+      {ex::add(ex::sub(ex::derivative(1), ex::variable(0)), ex::variable(1)), "B", "b' = a - b"}};
   StructureReport rep = analyseStructure(s);
   EXPECT_TRUE(rep.wellDetermined);
   EXPECT_EQ(rep.index, 0);
@@ -164,7 +173,8 @@ TEST(AnalyseStructure, TwoInertiasOnOneJunctionHaveIndexTwo) {
   EXPECT_TRUE(rep.wellDetermined);
   EXPECT_EQ(rep.index, 2);
   ASSERT_FALSE(rep.differentiatedEquations.empty());
-  for (const auto& [eq, times] : rep.differentiatedEquations) EXPECT_EQ(times, 1);
+  for (const auto& [eq, times] : rep.differentiatedEquations)
+    EXPECT_EQ(times, 1);
 }
 
 // A flow source driving an inertia fixes its momentum (p = m f(t)): index 2.
@@ -192,8 +202,8 @@ TEST(AnalyseStructure, CartesianPendulumHasIndexThree) {
 // One equation for two unknowns: under-determined, the free unknown named.
 TEST(AnalyseStructure, UnderDeterminedNamesTheFreeUnknown) {
   EquationSystem s;
-  s.unknowns = {{"left.x", "left", UnknownRole::Signal, 0.0, false},
-                {"right.y", "right", UnknownRole::Signal, 0.0, false}};
+  s.addUnknown("left", "x", UnknownRole::Signal);
+  s.addUnknown("right", "y", UnknownRole::Signal);
   s.equations = {{ex::sub(ex::variable(0), ex::constant(1.0)), "left", "x = 1"}};
   StructureReport rep = analyseStructure(s);
   EXPECT_FALSE(rep.wellDetermined);
@@ -208,9 +218,10 @@ TEST(AnalyseStructure, UnderDeterminedNamesTheFreeUnknown) {
 // Two equations for one unknown: over-determined, the surplus equation's element named.
 TEST(AnalyseStructure, OverDeterminedNamesTheSurplusElement) {
   EquationSystem s;
-  s.unknowns = {{"x", "holder", UnknownRole::Signal, 0.0, false}};
-  s.equations = {{ex::sub(ex::variable(0), ex::constant(1.0)), "holder", "x = 1"},
-                 {ex::sub(ex::mul(ex::variable(0), ex::variable(0)), ex::timeNode()), "extra", "x^2 = t"}};
+  s.addUnknown("holder", "x", UnknownRole::Signal);
+  s.equations = {
+      {ex::sub(ex::variable(0), ex::constant(1.0)), "holder", "x = 1"},
+      {ex::sub(ex::mul(ex::variable(0), ex::variable(0)), ex::timeNode()), "extra", "x^2 = t"}};
   StructureReport rep = analyseStructure(s);
   EXPECT_FALSE(rep.wellDetermined);
   EXPECT_EQ(rep.index, -1);
@@ -236,7 +247,8 @@ TEST(AnalyseStructure, TwoEffortSourcesOnAZeroJunctionAreSingular) {
   EXPECT_EQ(rep.undeterminedUnknowns.size(), 1u);
   EXPECT_NE(rep.problem.find("Over-determined"), std::string::npos) << rep.problem;
   EXPECT_NE(rep.problem.find("Under-determined"), std::string::npos) << rep.problem;
-  EXPECT_TRUE(rep.problem.find("src1.f") != std::string::npos || rep.problem.find("src2.f") != std::string::npos)
+  EXPECT_TRUE(rep.problem.find("src1.f") != std::string::npos ||
+              rep.problem.find("src2.f") != std::string::npos)
       << rep.problem;
 }
 

@@ -51,7 +51,7 @@ inline double evaluateAt(const expr::ExprPtr& e, const EquationSystem& system, d
 template <class System>
 int unknownIndex(const System& system, const std::string& name) {
   for (size_t i = 0; i < system.unknowns.size(); ++i)
-    if (system.unknowns[i].name == name) return static_cast<int>(i);
+    if (system.nameOf(static_cast<int>(i)) == name) return static_cast<int>(i);
   return -1;
 }
 
@@ -127,11 +127,11 @@ inline double msdPosition(double t, double m, double k, double b, double F0) {
 inline EquationSystem cartesianPendulum(double L, double g, double theta0) {
   namespace ex = ergon::expr;
   EquationSystem s;
-  s.unknowns = {{"x", "rod", UnknownRole::State, L * std::sin(theta0), true},
-                {"y", "rod", UnknownRole::State, -L * std::cos(theta0), true},
-                {"u", "bob", UnknownRole::State, 0.0, true},
-                {"v", "bob", UnknownRole::State, 0.0, true},
-                {"lambda", "rod", UnknownRole::Signal, g * std::cos(theta0) / L, false}};
+  s.addUnknown("rod", "x", UnknownRole::State, L * std::sin(theta0), true);
+  s.addUnknown("rod", "y", UnknownRole::State, -L * std::cos(theta0), true);
+  s.addUnknown("bob", "u", UnknownRole::State, 0.0, true);
+  s.addUnknown("bob", "v", UnknownRole::State, 0.0, true);
+  s.addUnknown("rod", "lambda", UnknownRole::Signal, g * std::cos(theta0) / L, false);
   auto x = ex::variable(0), y = ex::variable(1), u = ex::variable(2), v = ex::variable(3),
        lambda = ex::variable(4);
   s.equations = {

@@ -34,8 +34,8 @@ TEST(CartesianPendulum, RigidRodGivesIndexThree) {
   EXPECT_EQ(once, 1);
   EXPECT_EQ(twice, 1);
   // The rod has no state of its own.
-  for (const auto& u : model.flat.system.unknowns)
-    EXPECT_NE(u.name, "rod.q");
+  for (size_t i = 0; i < model.flat.system.unknowns.size(); ++i)
+    EXPECT_NE(model.flat.system.nameOf(static_cast<int>(i)), "rod.q");
 }
 
 TEST(CartesianPendulum, LengthHeldAndPeriodExact) {

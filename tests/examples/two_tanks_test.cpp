@@ -25,7 +25,8 @@ TEST(TwoTanks, EquationCounts) {
   // 0-junction p2 equation: 2 states + tank2.f = 3 x 3, index 1.
   expectCounts(model, {20, 20, 3, 3});
   std::vector<std::string> kept;
-  for (const auto& u : model.reduced.system.unknowns) kept.push_back(u.name);
+  for (size_t i = 0; i < model.reduced.system.unknowns.size(); ++i)
+    kept.push_back(model.reduced.system.nameOf(static_cast<int>(i)));
   EXPECT_EQ(kept, (std::vector<std::string>{"tank2.f", "tank1.q", "tank2.q"}));
   expectIndex(model, 1, 1);
 }
@@ -59,12 +60,14 @@ TEST(TwoTanks, SteadyLevelsAndMassBalance) {
   // Mass balance: V(t) - V(0) = integral of (Qin - q_out) dt, by the trapezoidal rule
   // over the samples.
   std::vector<double> net(t.size());
-  for (size_t i = 0; i < t.size(); ++i) net[i] = kQin - qOut[i];
+  for (size_t i = 0; i < t.size(); ++i)
+    net[i] = kQin - qOut[i];
   const auto integral = cumulativeTrapezoid(t, net);
   const double v0 = kA1 * kH10 + kA2 * kH20;
   EXPECT_NEAR(volume.front(), v0, 1e-12);
   double worst = 0.0;
-  for (size_t i = 0; i < t.size(); ++i) worst = std::max(worst, std::abs(volume[i] - v0 - integral[i]));
+  for (size_t i = 0; i < t.size(); ++i)
+    worst = std::max(worst, std::abs(volume[i] - v0 - integral[i]));
   // Bound: trapezoid quadrature error (sum over the intervals of h^3/12 |g''|) plus
   // 100*rtol of the largest stored volume (solver error of the states).
   const double bound = trapezoidErrorBound(t, net) + 100.0 * run.rtol() * maxAbs(volume);

@@ -27,6 +27,7 @@ class Workspace : public solver::DaeWorkspace {
 CompiledDae::CompiledDae(const EquationSystem& system)
     : n_(static_cast<int>(system.unknowns.size())),
       unknowns_(system.unknowns),
+      names_(system.names),
       tables_(system.tables) {
   if (static_cast<int>(system.equations.size()) != n_)
     throw InternalError("CompiledDae needs a square system");
@@ -124,11 +125,11 @@ void CompiledDae::jacobian(solver::DaeWorkspace& base, double t, const double* y
 }
 
 std::string CompiledDae::variableName(int i) const {
-  return i >= 0 && i < n_ ? unknowns_[static_cast<size_t>(i)].name : "?";
+  return i >= 0 && i < n_ ? names_->name(unknowns_[static_cast<size_t>(i)]) : "?";
 }
 
 std::string CompiledDae::variableElement(int i) const {
-  return i >= 0 && i < n_ ? unknowns_[static_cast<size_t>(i)].element : "?";
+  return i >= 0 && i < n_ ? std::string(names_->element(unknowns_[static_cast<size_t>(i)])) : "?";
 }
 
 std::string CompiledDae::equationElement(int i) const {

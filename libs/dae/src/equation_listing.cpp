@@ -14,7 +14,7 @@ namespace {
 // Names Variable and Derivative leaves after the unknowns of `system`.
 std::string show(const expr::ExprPtr& e, const EquationSystem& system) {
   return expr::toString(e, [&](const expr::Node& leaf) {
-    const std::string& name = system.unknowns[static_cast<size_t>(leaf.index)].name;
+    const std::string name = system.nameOf(leaf.index);
     return leaf.op == expr::Op::Derivative ? "der(" + name + ")" : name;
   });
 }
@@ -33,9 +33,10 @@ std::string equationListing(const BuiltModel& model, const std::string& title) {
   out << "\nUnknowns (" << sys.unknowns.size() << "):\n";
   for (size_t i = 0; i < sys.unknowns.size(); ++i) {
     const auto& u = sys.unknowns[i];
-    out << "  y[" << i << "] " << u.name << "  " << (ids[i] != 0.0 ? "differential" : "algebraic")
-        << ", start " << u.start << (u.fixedStart ? "" : " (guess)") << ", element " << u.element
-        << "\n";
+    out << "  y[" << i << "] " << sys.nameOf(static_cast<int>(i)) << "  "
+        << (ids[i] != 0.0 ? "differential" : "algebraic") << ", start " << u.start
+        << (u.fixedStart ? "" : " (guess)") << ", element "
+        << sys.unknownElement(static_cast<int>(i)) << "\n";
   }
 
   out << "\nEquations (" << sys.equations.size() << "), F(t, y, y') = 0:\n";
@@ -64,7 +65,7 @@ std::string equationListing(const BuiltModel& model, const std::string& title) {
   }
   const std::vector<expr::ExprPtr> values = solvedExpressions(model, leaves);
   for (size_t k = 0; k < eliminated.size(); ++k)
-    out << "  " << model.flat.system.unknowns[static_cast<size_t>(eliminated[k])].name << " = "
+    out << "  " << model.flat.system.nameOf(static_cast<int>(eliminated[k])) << " = "
         << show(values[k], sys) << "\n";
 
   out << "\nOutputs (" << model.outputNames.size() << "):\n";

@@ -21,9 +21,22 @@ void FlatSystem::addEquation(expr::NodeId residual, const std::string& element,
       {residual, static_cast<std::uint32_t>(elementPaths.size() - 1), descriptionIndex});
 }
 
+// The unknown's parts entered in the names table.
+Unknown& EquationSystem::addUnknown(std::string_view element, std::string_view variable,
+                                    UnknownRole role, double start, bool fixedStart,
+                                    std::uint32_t component) {
+  Unknown u = names->unknown(element, variable, component);
+  u.role = role;
+  u.start = start;
+  u.fixedStart = fixedStart;
+  unknowns.push_back(u);
+  return unknowns.back();
+}
+
 FlatSystem flatSystemOf(const EquationSystem& system) {
   FlatSystem flat;
   flat.unknowns = system.unknowns;
+  flat.names = system.names;
   flat.tables = system.tables;
   expr::TreeImporter importer(*flat.graph);
   flat.equations.reserve(system.equations.size());
@@ -35,6 +48,7 @@ FlatSystem flatSystemOf(const EquationSystem& system) {
 EquationSystem treesOf(const FlatSystem& system) {
   EquationSystem trees;
   trees.unknowns = system.unknowns;
+  trees.names = system.names;
   trees.tables = system.tables;
   expr::TreeExporter exporter(*system.graph);
   trees.equations.reserve(system.equations.size());

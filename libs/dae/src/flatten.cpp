@@ -743,8 +743,14 @@ class Flattener {
   // -------------------------------------------------------------------------------------
   // Unknowns
   // -------------------------------------------------------------------------------------
+  // An output's name for entry k of dim (as unknowns are named: "x[1]" .. "x[dim]").
   static std::string indexed(const std::string& name, int k, int dim) {
     return dim == 1 ? name : name + "[" + std::to_string(k + 1) + "]";
+  }
+
+  // The entry of a vector variable an unknown is: k + 1 (1-based), 0 for a scalar.
+  static std::uint32_t component(int k, int dim) {
+    return dim == 1 ? 0 : static_cast<std::uint32_t>(k + 1);
   }
 
   // A leaf of an unknown or its derivative, made for the tree that uses it: each residual
@@ -753,9 +759,14 @@ class Flattener {
   static ex::ExprPtr var(int i) { return ex::variable(i); }
   static ex::ExprPtr der(int i) { return ex::derivative(i); }
 
-  int addUnknown(const std::string& name, const std::string& element, UnknownRole role,
-                 double start = 0.0, bool fixed = false) {
-    result_.system.unknowns.push_back({name, element, role, start, fixed});
+  // An unknown named "element.variable" (entry `comp` of a vector), in the flat system.
+  int addUnknown(const std::string& element, const char* variable, std::uint32_t comp,
+                 UnknownRole role, double start = 0.0, bool fixed = false) {
+    Unknown u = result_.system.names->unknown(element, variable, comp);
+    u.role = role;
+    u.start = start;
+    u.fixedStart = fixed;
+    result_.system.unknowns.push_back(u);
     return static_cast<int>(result_.system.unknowns.size()) - 1;
   }
 
@@ -772,11 +783,14 @@ class Flattener {
       FlatBond& fb = result_.graph.bonds[b];
       int node = rank(fb.from) <= rank(fb.to) ? fb.from : fb.to;
       std::string base = result_.graph.elements[node].path;
-      std::string suffix;
+      const char* effort = "e";
+      const char* flow = "f";
       ElementKind k = result_.graph.elements[node].kind;
       if (k == ElementKind::TF || k == ElementKind::MTF || k == ElementKind::GY ||
           k == ElementKind::MGY) {
-        suffix = result_.graph.elements[node].bonds.at(0) == static_cast<int>(b) ? "1" : "2";
+        const bool first = result_.graph.elements[node].bonds.at(0) == static_cast<int>(b);
+        effort = first ? "e1" : "e2";
+        flow = first ? "f1" : "f2";
       }
       if (rank(node) == 2) {
         const std::string& a = result_.graph.elements[fb.from].path;
@@ -785,8 +799,8 @@ class Flattener {
         base = a + "-" + (dot == std::string::npos ? c : c.substr(dot + 1));
       }
       for (int kk = 0; kk < fb.dim; ++kk) {
-        int e = addUnknown(indexed(base + ".e" + suffix, kk, fb.dim), base, UnknownRole::Effort);
-        int f = addUnknown(indexed(base + ".f" + suffix, kk, fb.dim), base, UnknownRole::Flow);
+        int e = addUnknown(base, effort, component(kk, fb.dim), UnknownRole::Effort);
+        int f = addUnknown(base, flow, component(kk, fb.dim), UnknownRole::Flow);
         result_.system.unknowns[static_cast<size_t>(e)].betweenJunctions = rank(node) == 2;
         result_.system.unknowns[static_cast<size_t>(f)].betweenJunctions = rank(node) == 2;
         if (kk == 0) {
@@ -833,7 +847,7 @@ class Flattener {
           }
           int first = -1;
           for (int k = 0; k < e.dim; ++k) {
-            int u = addUnknown(indexed(path + "." + state, k, e.dim), path, UnknownRole::State,
+            int u = addUnknown(path, state, component(k, e.dim), UnknownRole::State,
                                start[static_cast<size_t>(k)], true);
             result_.system.unknowns[static_cast<size_t>(u)].storage = true;
             if (k == 0) first = u;
@@ -870,7 +884,7 @@ class Flattener {
     }
     int first = -1;
     for (int k = 0; k < shape.size(); ++k) {
-      int u = addUnknown(indexed(path + ".out", k, shape.size()), path, role,
+      int u = addUnknown(path, "out", component(k, shape.size()), role,
                          start[static_cast<size_t>(k)], state);
       if (k == 0) first = u;
     }

@@ -57,12 +57,6 @@ ex::ExprPtr timeDerivative(const ex::ExprPtr& e) {
   });
 }
 
-std::string derivativeName(const std::string& name, int order) {
-  if (order == 0) return name;
-  if (order == 1) return "der(" + name + ")";
-  return "der" + std::to_string(order) + "(" + name + ")";
-}
-
 // The right-hand side f of an equation c*x' + g(t, y) = 0 that defines the derivative of one
 // state x explicitly (c a non-zero constant, no other derivative in it): f = -g/c, with
 // `state` set to x. nullptr when the equation is not of that form.
@@ -361,11 +355,12 @@ IndexReduction assemble(const std::shared_ptr<const DerivativeLevels>& levels,
   out.levels = levels;
   out.dummies.assign(dummies.begin(), dummies.end());
   out.system.tables = sys.tables;
+  out.system.names = sys.names;
   out.slots.resize(static_cast<size_t>(n));
   std::vector<ex::ExprPtr> leafOf(static_cast<size_t>(n * kOrders));
   auto addUnknown = [&](const Unknown& base, int order, UnknownRole role) {
     Unknown u = base;
-    u.name = derivativeName(base.name, order);
+    u.order = static_cast<std::uint8_t>(order);  // named der(...) on demand
     if (order > 0) {
       u.role = role;
       u.start = 0.0;
@@ -399,11 +394,11 @@ IndexReduction assemble(const std::shared_ptr<const DerivativeLevels>& levels,
         int id = addUnknown(u, k, u.role);
         leafOf[static_cast<size_t>(code)] = ex::variable(id);
         slots.push_back({id, false, false});
-        if (k > r && k >= 1) out.dummyDerivatives.push_back(derivativeName(u.name, k));
-        if (k == 0 && u.fixedStart && c >= 1) out.statesMadeAlgebraic.push_back(u.name);
+        if (k > r && k >= 1) out.dummyDerivatives.push_back(out.system.nameOf(id));
+        if (k == 0 && u.fixedStart && c >= 1) out.statesMadeAlgebraic.push_back(sys.nameOf(j));
       }
     }
-    if (c >= 1 && r == 0 && u.fixedStart) out.statesMadeAlgebraic.push_back(u.name);
+    if (c >= 1 && r == 0 && u.fixedStart) out.statesMadeAlgebraic.push_back(sys.nameOf(j));
   }
   std::sort(out.statesMadeAlgebraic.begin(), out.statesMadeAlgebraic.end());
   out.statesMadeAlgebraic.erase(
@@ -432,8 +427,7 @@ IndexReduction assemble(const std::shared_ptr<const DerivativeLevels>& levels,
   }
   for (const auto& [a, b] : chains)
     out.system.equations.push_back({ex::sub(ex::derivative(a), ex::variable(b)),
-                                    out.system.unknowns[static_cast<size_t>(a)].element,
-                                    "state chain"});
+                                    std::string(out.system.unknownElement(a)), "state chain"});
 
   // The differentiated equations in terms of the states' own right-hand sides: a derivative
   // x' of a state that an undifferentiated equation or a chain defines explicitly (x' = f(t, y))

@@ -140,8 +140,8 @@ std::vector<std::string> allVariableNames(const BuiltModel& b) {
   ERGON_ASSERT(b.listable);  // not when built without keepForListings
   std::vector<std::string> names;
   names.reserve(b.flat.system.unknowns.size());
-  for (const auto& u : b.flat.system.unknowns)
-    names.push_back(u.name);
+  for (size_t i = 0; i < b.flat.system.unknowns.size(); ++i)
+    names.push_back(b.flat.system.nameOf(static_cast<int>(i)));
   return names;
 }
 
@@ -279,13 +279,13 @@ BuiltModel buildModel(model::Component document, const std::string& file,
   if (!b.indexReduction.statesMadeAlgebraic.empty()) {
     std::unordered_map<std::string, int> flatIndex;
     for (size_t i = 0; i < b.flat.system.unknowns.size(); ++i)
-      flatIndex.emplace(b.flat.system.unknowns[i].name, static_cast<int>(i));
+      flatIndex.emplace(b.flat.system.nameOf(static_cast<int>(i)), static_cast<int>(i));
     std::vector<ex::ExprPtr> leaves;
     for (const auto& name : b.indexReduction.statesMadeAlgebraic) {
       auto it = flatIndex.find(name);
       if (it == flatIndex.end()) continue;
       const Unknown& u = b.flat.system.unknowns[static_cast<size_t>(it->second)];
-      b.constrainedStarts.push_back({u.name, u.start, nullptr});
+      b.constrainedStarts.push_back({name, u.start, nullptr});
       leaves.push_back(ex::variable(it->second));
     }
     std::vector<ex::ExprPtr> values = solvedExpressions(b, leaves);

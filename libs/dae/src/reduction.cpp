@@ -424,6 +424,7 @@ class Reducer {
     out.substitutedCount = substitutedCount_;
     out.removedEquations = removed_;
     out.system.tables = full_.tables;
+    out.system.names = full_.names;
 
     // Renumber the kept unknowns.
     out.reducedIndex.assign(static_cast<size_t>(n_), -1);

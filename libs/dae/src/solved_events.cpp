@@ -63,7 +63,7 @@ void solveEvents(BuiltModel& model) {
     out.rise = solved[next++];
     for (const auto& [unknown, value] : event.reinit) {
       const expr::ExprPtr target = solvedExpression(model, expr::variable(unknown));
-      const std::string& name = model.flat.system.unknowns[static_cast<size_t>(unknown)].name;
+      const std::string name = model.flat.system.nameOf(unknown);
       if (target->op != expr::Op::Variable || !differential[static_cast<size_t>(target->index)])
         throw InputError(model.file + ": event \"" + event.when + "\": '" + name +
                          "' is not a state the solver integrates (it follows from other "

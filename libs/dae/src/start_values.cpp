@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include <Eigen/Dense>
 
@@ -22,9 +23,13 @@ std::string transferStartValues(const BuiltModel& model, double t0, std::vector<
 
   // The states made algebraic (with their given values) and the new states.
   std::vector<int> given, fresh;
-  for (const auto& name : model.indexReduction.statesMadeAlgebraic)
+  const auto& madeAlgebraic = model.indexReduction.statesMadeAlgebraic;
+  std::vector<std::string> names;  // the solved unknowns', made once when there are any
+  for (int i = 0; i < n && !madeAlgebraic.empty(); ++i)
+    names.push_back(model.solvedSystem.nameOf(i));
+  for (const auto& name : madeAlgebraic)
     for (int i = 0; i < n; ++i)
-      if (unknowns[static_cast<size_t>(i)].name == name) given.push_back(i);
+      if (names[static_cast<size_t>(i)] == name) given.push_back(i);
   for (int i = 0; i < n; ++i)
     if (ids[static_cast<size_t>(i)] != 0.0 && !unknowns[static_cast<size_t>(i)].fixedStart)
       fresh.push_back(i);
@@ -98,7 +103,7 @@ std::string transferStartValues(const BuiltModel& model, double t0, std::vector<
     double gap = std::fabs(y0[static_cast<size_t>(i)] - unknowns[static_cast<size_t>(i)].start);
     if (gap > worst) {
       worst = gap;
-      worstName = unknowns[static_cast<size_t>(i)].name;
+      worstName = names[static_cast<size_t>(i)];
     }
   }
   if (worst > 1e-9) {

@@ -200,8 +200,7 @@ StructureReport analyse(const System& system, const CollectLeaves& collectLeaves
       std::set<std::string> names;
       std::string out;
       for (int k : items) {
-        std::string name =
-            equations ? equationElement(system, k) : system.unknowns[static_cast<size_t>(k)].name;
+        std::string name = equations ? equationElement(system, k) : system.nameOf(k);
         if (names.insert(name).second && names.size() <= 8) out += (out.empty() ? "" : ", ") + name;
       }
       if (names.size() > 8) out += ", ...";

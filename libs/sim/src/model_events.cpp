@@ -14,9 +14,9 @@ ModelEvents::ModelEvents(const dae::BuiltModel& model) {
   conditionRoots_ = static_cast<int>(roots.size());
   directions_.assign(roots.size(), 0);
   // Their names in warnings: the switching function over the solved unknowns' names.
-  const auto& unknowns = model.solvedSystem.unknowns;
-  auto leafName = [&unknowns](const expr::Node& leaf) {
-    const std::string& name = unknowns[static_cast<std::size_t>(leaf.index)].name;
+  const dae::EquationSystem& solved = model.solvedSystem;
+  auto leafName = [&solved](const expr::Node& leaf) {
+    const std::string name = solved.nameOf(leaf.index);
     return leaf.op == expr::Op::Derivative ? "der(" + name + ")" : name;
   };
   for (const auto& root : roots)

@@ -22,7 +22,7 @@ bool contains(const std::vector<std::string>& list, const std::string& s) {
 // The name of a bond variable as shown, "x.e" or "x.e[1..3]" for a vector bond.
 QString variableName(const dae::FlatModel& flat, int unknown, int dim) {
   if (unknown < 0 || static_cast<size_t>(unknown) >= flat.system.unknowns.size()) return {};
-  QString name = QString::fromStdString(flat.system.unknowns[static_cast<size_t>(unknown)].name);
+  QString name = QString::fromStdString(flat.system.nameOf(unknown));
   if (dim > 1 && name.endsWith("[1]")) {
     name.chop(1);
     name += ".." + QString::number(dim) + "]";

@@ -207,8 +207,12 @@ void VariablesPanel::fill() {
   // Every flat unknown under its element's item (made on the way).
   auto* variables = new QTreeWidgetItem(tree_, {tr("Variables")});
   std::map<QString, QTreeWidgetItem*> groups;  // "cell1.spring" -> its item
-  for (const auto& unknown : model_->flat.system.unknowns) {
-    const QString name = QString::fromStdString(unknown.name);
+  const dae::FlatSystem& flat = model_->flat.system;
+  for (size_t u = 0; u < flat.unknowns.size(); ++u) {
+    const dae::Unknown& unknown = flat.unknowns[u];
+    const std::string flatName = flat.nameOf(static_cast<int>(u));
+    const std::string_view element = flat.unknownElement(static_cast<int>(u));
+    const QString name = QString::fromStdString(flatName);
     const QStringList parts = segmentsOf(name);
     QTreeWidgetItem* parent = variables;
     QString prefix;
@@ -219,7 +223,7 @@ void VariablesPanel::fill() {
         found = groups.emplace(prefix, new QTreeWidgetItem(parent, {parts[i]})).first;
       parent = found->second;
     }
-    auto unit = outputOfVariable.find(unknown.name);
+    auto unit = outputOfVariable.find(flatName);
     auto* item = new QTreeWidgetItem(
         parent,
         {parts.back(), kindText(unknown.role),
@@ -227,9 +231,10 @@ void VariablesPanel::fill() {
     item->setData(0, kColumnRole, name);
     item->setData(0, kVariableRole, name);
     item->setToolTip(
-        0, name + (unknown.element.empty()
-                       ? QString()
-                       : tr(" (element %1)").arg(QString::fromStdString(unknown.element))));
+        0, name + (element.empty() ? QString()
+                                   : tr(" (element %1)")
+                                         .arg(QString::fromUtf8(
+                                             element.data(), static_cast<int>(element.size())))));
   }
   outputs->setExpanded(true);
   variables->setExpanded(true);

@@ -37,6 +37,7 @@ class CompiledDae : public solver::DaeSystem {
  private:
   int n_ = 0;
   std::vector<Unknown> unknowns_;
+  std::shared_ptr<const UnknownNames> names_;  ///< what the unknowns' names are made from
   std::vector<std::string> equationElements_;
   expr::Tables tables_;
   std::unique_ptr<expr::Tape> residualTape_;

@@ -5,8 +5,10 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "ergon/dae/unknown_names.h"
 #include "ergon/expr/graph.h"
 #include "ergon/expr/node.h"
 #include "ergon/expr/table.h"
@@ -14,24 +16,28 @@
 namespace ergon::dae {
 
 /// What an unknown stands for.
-enum class UnknownRole {
+enum class UnknownRole : std::uint8_t {
   Effort,  ///< e of a bond
   Flow,    ///< f of a bond
   State,   ///< q of a C, p of an I, output of an integrator
   Signal,  ///< output of a signal block
 };
 
+/// One unknown (24 bytes, no strings): its name is made on demand from its parts by
+/// UnknownNames::name (EquationSystem::nameOf, FlatSystem::nameOf).
 struct Unknown {
-  std::string name;     ///< hierarchical, e.g. "cell1.spring.q" or "link2.body.Irot.p[1]"
-  std::string element;  ///< hierarchical path of the element it belongs to
+  std::uint32_t element = 0;    ///< UnknownNames::path: the element (or bond) it belongs to
+  std::uint32_t variable = 0;   ///< UnknownNames::variable: "q", "p", "e1", "f", "out", ...
+  std::uint32_t component = 0;  ///< entry k of a vector variable (1-based); 0 for a scalar
   UnknownRole role = UnknownRole::Signal;
-  double start = 0.0;       ///< start value (a guess for algebraic unknowns)
+  std::uint8_t order = 0;   ///< derivative order of an unknown index reduction made (der(x))
   bool fixedStart = false;  ///< start value given by the model (states), not a guess
   /// q of a C or p of an I (as opposed to an integrator's output): index reduction prefers
   /// to let these follow from the constraints rather than positions and orientations.
   bool storage = false;
   /// e or f of a bond between two junctions: the reduction eliminates these first.
   bool betweenJunctions = false;
+  double start = 0.0;  ///< start value (a guess for algebraic unknowns)
 };
 
 struct Equation {
@@ -45,6 +51,20 @@ struct EquationSystem {
   std::vector<Unknown> unknowns;
   std::vector<Equation> equations;
   expr::Tables tables;  ///< data of Table nodes (indexed by node index)
+  /// The paths and variable names the unknowns refer to (shared by every system made from
+  /// the same flat model).
+  std::shared_ptr<UnknownNames> names = std::make_shared<UnknownNames>();
+
+  /// Unknown i's name ("cell1.spring.q", "der(link.x[2])"), made on demand.
+  std::string nameOf(int i) const { return names->name(unknowns[static_cast<size_t>(i)]); }
+  /// The path of the element unknown i belongs to.
+  std::string_view unknownElement(int i) const {
+    return names->element(unknowns[static_cast<size_t>(i)]);
+  }
+  /// Appends an unknown named "element.variable" ("variable" when element is empty), or
+  /// "element.variable[component]" for entry `component` (1-based) of a vector; returns it.
+  Unknown& addUnknown(std::string_view element, std::string_view variable, UnknownRole role,
+                      double start = 0.0, bool fixedStart = false, std::uint32_t component = 0);
 };
 
 /// One equation of the flat model (12 bytes): its residual is a node of the model's
@@ -69,7 +89,15 @@ struct FlatSystem {
   std::vector<std::string> elementPaths;
   std::vector<std::string> descriptions;
   expr::Tables tables;  ///< data of Table nodes (indexed by node index)
+  /// The paths and variable names the unknowns refer to.
+  std::shared_ptr<UnknownNames> names = std::make_shared<UnknownNames>();
 
+  /// Unknown i's name, made on demand (as EquationSystem::nameOf).
+  std::string nameOf(int i) const { return names->name(unknowns[static_cast<size_t>(i)]); }
+  /// The path of the element unknown i belongs to.
+  std::string_view unknownElement(int i) const {
+    return names->element(unknowns[static_cast<size_t>(i)]);
+  }
   /// Appends an equation, its element and description entered in the tables.
   void addEquation(expr::NodeId residual, const std::string& element, const std::string& what);
   const std::string& elementOf(const FlatEquation& eq) const { return elementPaths[eq.element]; }
