@@ -16,4 +16,5 @@ ergon_add_test(dae_tests
     literal_values_test.cpp
     table_interpolation_test.cpp
     model_build_test.cpp
+    unknown_names_test.cpp
   DEPS Ergon::sim Eigen3::Eigen)
