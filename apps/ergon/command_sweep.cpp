@@ -48,9 +48,12 @@ std::function<void(const sweep::SweepProgress&)> sweepProgressLine(const Command
 int sweepEnd(const CommandLine& cl, const sweep::Sweep& sweep, const sweep::SweepOutput& out,
              const std::vector<std::string>& rows, const std::string& detail) {
   const int failed = sweep::failedCount(sweep, rows);
-  if (!cl.quiet)
+  if (!cl.quiet) {
     std::cerr << "ergon sweep: " << sweep.runCount() << " runs, " << failed << " failed" << detail
               << "; " << out.resultFile() << "\n";
+    // Which runs one build served (docs/sweeps.md, "One build for many runs").
+    if (!sweep.buildNote().empty()) std::cerr << "ergon sweep: " << sweep.buildNote() << "\n";
+  }
   return failed ? 1 : 0;
 }
 

@@ -2,6 +2,7 @@
 ergon_add_library(expr
   SOURCES
     src/builders.cpp
+    src/recipe_trace.cpp
     src/graph.cpp
     src/graph_rewrite.cpp
     src/linear_form.cpp

@@ -4,6 +4,7 @@ ergon_add_library(sweep
   SOURCES
     src/sweep_plan.cpp
     src/sweep.cpp
+    src/shared_build.cpp
     src/sweep_directory.cpp
     src/hdf5_module_loader.cpp
     src/sweep_summary.cpp

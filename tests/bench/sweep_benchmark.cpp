@@ -7,9 +7,12 @@
 //   SolveCsv   the same solve with its rows streamed into CSV text in memory, as a sweep's run
 //              makes them (sim::appendCsvRow, rows not kept): what a run of a model compiled
 //              once would cost at the least;
-//   SweepRun   one run as `ergon sweep` makes it (sweep::Sweep::run: the build with the run's
-//              values, the solve, its CSV text and per-column statistics, in memory: no file
-//              is written); on 2 threads it is two runs at once, as `--jobs 2`.
+//   SweepRun   one run as `ergon sweep` makes it (sweep::Sweep::run: the run's model from the
+//              sweep's one build, or a build of its own where that cannot serve it, the
+//              solve, its CSV text and per-column statistics, in memory: no file is written);
+//              on 2 threads it is two runs at once, as `--jobs 2`;
+//   SweepRunAlone  the same with every run built on its own (SweepSetup::shareBuild false:
+//              what a sweep's run cost before one build served them).
 // Counters: cpu_ms, the thread CPU time of one run [ms], averaged over runs and threads
 // (on a shared machine the steadier figure); times are wall-clock. Default: the robot with
 // g = 9.7:9.9:24. A failed run makes the exit status 1.
@@ -44,13 +47,14 @@ double threadCpuSeconds() {
 }
 
 /// The sweep of `subject` with the run request of a plain run, built as `ergon run` builds
-/// (keeping nothing for listings).
-ergon::sweep::SweepSetup sweepSetup(const Subject& subject) {
+/// (keeping nothing for listings); `share`: one build serves the runs it can.
+ergon::sweep::SweepSetup sweepSetup(const Subject& subject, bool share = true) {
   ergon::sweep::SweepSetup setup;
   setup.modelFile = subject.model;
   setup.plan = ergon::sweep::gridPlan({ergon::sweep::parseVariation(subject.variation)});
   setup.request = [](const ergon::dae::BuiltModel& m) { return ergon::sim::defaultRequest(m); };
   setup.keepForListings = false;
+  setup.shareBuild = share;
   return setup;
 }
 
@@ -145,13 +149,15 @@ int main(int argc, char** argv) {
 
   // The sweep is set up once (its constructor builds the model once to fix the columns), as
   // ergon sweep does before its runs.
-  std::shared_ptr<const ergon::sweep::Sweep> sweep;
+  std::shared_ptr<const ergon::sweep::Sweep> sweep, alone;
   try {
     sweep = std::make_shared<const ergon::sweep::Sweep>(sweepSetup(subject));
+    alone = std::make_shared<const ergon::sweep::Sweep>(sweepSetup(subject, false));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sweep_benchmark: %s\n", e.what());
     return 1;
   }
+  std::fprintf(stderr, "sweep_benchmark: %s\n", sweep->buildNote().c_str());
   using benchmark::RegisterBenchmark;
   RegisterBenchmark("Solve", solve, subject, false)->UseRealTime()->Unit(benchmark::kMillisecond);
   RegisterBenchmark("SolveCsv", solve, subject, true)->UseRealTime()->Unit(benchmark::kMillisecond);
@@ -160,6 +166,7 @@ int main(int argc, char** argv) {
       ->Threads(2)
       ->UseRealTime()
       ->Unit(benchmark::kMillisecond);
+  RegisterBenchmark("SweepRunAlone", sweepRun, alone)->UseRealTime()->Unit(benchmark::kMillisecond);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return ergon::bench::gFailed ? 1 : 0;

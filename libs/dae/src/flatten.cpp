@@ -21,6 +21,7 @@
 #include "ergon/expr/evaluate.h"
 #include "ergon/expr/matrix_expression.h"
 #include "ergon/expr/parser.h"
+#include "ergon/expr/recipe_trace.h"
 #include "ergon/expr/resolve.h"
 #include "ergon/model/bundle.h"
 
@@ -40,6 +41,9 @@ namespace {
 struct ParamValue {
   int rows = 1, cols = 1;
   std::vector<double> data;
+  /// Under a recipe trace (expr/recipe_trace.h): each entry's recipe, -1 when it has none;
+  /// empty when no entry has one.
+  std::vector<int> recipes;
   bool isScalar() const { return rows == 1 && cols == 1; }
 };
 
@@ -379,12 +383,17 @@ class Flattener {
       usedOverrides_.insert(full);
       ParamValue value;
       value.data = {cli->second};
+      // A traced parameter's value is a recipe leaf.
+      if (ex::RecipeTrace* trace = ex::activeTrace()) {
+        const int leaf = trace->parameterIndex(full);
+        if (leaf >= 0) value.recipes = {trace->leaf(leaf)};
+      }
       return value;
     }
     if (inst.element && inst.element->overrides.count(p.name))
       return evaluateValue(*inst.parent, inst.element->overrides.at(p.name), inst.element->id,
-                           "set \"" + quoted(p.name) + "\"");
-    return evaluateValue(inst, p.value, "", "parameter \"" + quoted(p.name) + "\"");
+                           "set \"" + quoted(p.name) + "\"", true);
+    return evaluateValue(inst, p.value, "", "parameter \"" + quoted(p.name) + "\"", true);
   }
 
   // The parameters that the value of `p` of `inst` refers to, in the order they are written,
@@ -443,16 +452,27 @@ class Flattener {
     return out.str();
   }
 
-  // Evaluates a parameter-only value (number, expression, vector or matrix) in `inst`.
+  // Evaluates a parameter-only value (number, expression, vector or matrix) in `inst`. Under
+  // a recipe trace a parameter's value keeps its entries' recipes (`keepRecipes`); any other
+  // value made from traced parameters is used as a number (a start value, a setting), which
+  // no recipe follows: the trace escapes.
   ParamValue evaluateValue(Instance& inst, const Value& v, const std::string& element,
-                           const std::string& what) {
+                           const std::string& what, bool keepRecipes = false) {
     ExprMatrix m = valueToMatrix(inst, v, element, what, LocalLookup());
     ParamValue out;
     out.rows = m.rows;
     out.cols = m.cols;
+    ex::RecipeTrace* trace = ex::activeTrace();
     for (const auto& e : m.data) {
       if (!ex::isConstant(e)) fail(inst, element, what + " must not depend on time or variables");
       out.data.push_back(e->value);
+      const int recipe = trace ? trace->recipeOf(e.get()) : -1;
+      if (recipe < 0) continue;
+      if (!keepRecipes)
+        trace->escape(inst.prefix() + element + ": " + what + " is a number made from " +
+                      "varied parameters");
+      out.recipes.resize(m.data.size(), -1);
+      out.recipes[out.data.size() - 1] = recipe;
     }
     return out;
   }
@@ -464,11 +484,23 @@ class Flattener {
   /// variables an output names), or an empty matrix when it is not one of them.
   using LocalLookup = std::function<ExprMatrix(const ex::Node& symbol)>;
 
+  // Whether a constant is finite (a guard under a recipe trace: a value that makes it
+  // infinite is refused).
+  static bool finiteConstant(const ex::ExprPtr& e) {
+    ex::RecipeTrace* trace = ex::activeTrace();
+    if (!trace) return std::isfinite(e->value);
+    return ex::traced::finite({e->value, trace->recipeOf(e.get())}, "a value must be finite");
+  }
+
   // A parameter's value as a matrix of constants.
+  // (Under a recipe trace each constant keeps its entry's recipe.)
   static ExprMatrix parameterMatrix(const ParamValue& p) {
     ExprMatrix m(p.rows, p.cols);
-    for (size_t k = 0; k < p.data.size(); ++k)
+    ex::RecipeTrace* trace = p.recipes.empty() ? nullptr : ex::activeTrace();
+    for (size_t k = 0; k < p.data.size(); ++k) {
       m.data[k] = ex::constant(p.data[k]);
+      if (trace) trace->tag(m.data[k], p.recipes[k]);
+    }
     return m;
   }
 
@@ -528,7 +560,7 @@ class Flattener {
         fail(inst, element, what + entry() + ": expected a number or an expression");
       const std::string& text = x.get_ref<const std::string&>();
       ex::ExprPtr e = compileText(inst, text, element, what + entry(), local);
-      if (ex::isConstant(e) && !std::isfinite(e->value))
+      if (ex::isConstant(e) && !finiteConstant(e))
         fail(inst, element,
              what + entry() + " = \"" + ex::excerpt(text) + "\" is not finite (" +
                  finiteText(e->value) + ")");
@@ -538,7 +570,7 @@ class Flattener {
       const std::string& text = v.get_ref<const std::string&>();
       m = compileMatrix(inst, text, element, what, local);
       for (const auto& e : m.data)
-        if (ex::isConstant(e) && !std::isfinite(e->value))
+        if (ex::isConstant(e) && !finiteConstant(e))
           fail(inst, element,
                what + " = \"" + ex::excerpt(text) + "\" is not finite (" + finiteText(e->value) +
                    ")");

@@ -12,6 +12,7 @@
 #include "ergon/expr/builders.h"
 #include "ergon/expr/differentiate.h"
 #include "ergon/expr/evaluate.h"
+#include "ergon/expr/recipe_trace.h"
 #include "ergon/expr/resolve.h"
 #include "ergon/expr/tape.h"
 
@@ -75,12 +76,16 @@ ex::ExprPtr explicitDerivative(const Equation& eq, int& state) {
   derivatives.erase(std::unique(derivatives.begin(), derivatives.end()), derivatives.end());
   if (derivatives.size() != 1) return nullptr;
   const ex::LinearDependence lin = ex::linearDependence(eq.residual, derivatives.front(), true);
-  if (!lin.contains || !lin.linear || lin.coefficient == 0.0) return nullptr;
+  if (!lin.contains || !lin.linear ||
+      ex::traced::equals({lin.coefficient, lin.recipe}, 0.0, "a derivative's coefficient"))
+    return nullptr;
   state = derivatives.front();
   const ex::ExprPtr rest = ex::substitute(eq.residual, [&](const ex::Node& leaf) -> ex::ExprPtr {
     return leaf.op == ex::Op::Derivative ? ex::constant(0.0) : nullptr;
   });
-  return ex::neg(ex::div(rest, ex::constant(lin.coefficient)));
+  ex::ExprPtr coefficient = ex::constant(lin.coefficient);
+  if (ex::RecipeTrace* trace = ex::activeTrace()) trace->tag(coefficient, lin.recipe);
+  return ex::neg(ex::div(rest, coefficient));
 }
 
 }  // namespace
@@ -480,6 +485,16 @@ IndexReduction assemble(const std::shared_ptr<const DerivativeLevels>& levels,
 IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& structure) {
   const std::shared_ptr<const DerivativeLevels> levels = differentiate(sys, structure);
   const DerivativeLevels& d = *levels;
+  // Under a recipe trace: the choice below is taken on the partials' values, which no
+  // guard follows; partials made from varied parameters make the trace escape.
+  if (ex::RecipeTrace* trace = ex::activeTrace()) {
+    for (const auto& level : d.levels)
+      for (const auto& [code, column] : level.partials)
+        for (const auto& partial : column)
+          if (partial && trace->holdsRecipe(partial))
+            trace->escape("the index reduction: its choice of dummy derivatives depends on " +
+                          std::string("varied parameters"));
+  }
 
   // Numeric point for the selection: start values, derivatives 0; a seeded random point
   // when the start point happens to be degenerate.

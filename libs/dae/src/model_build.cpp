@@ -21,8 +21,6 @@ namespace ergon::dae {
 
 namespace ex = ergon::expr;
 
-namespace {
-
 // Better start guesses for signal-block outputs than 0: every equation that is linear with a
 // constant coefficient in an algebraic unknown without a given start value defines it from
 // the others; a few sweeps of these definitions (derivatives taken as 0) give, for example,
@@ -77,8 +75,6 @@ void guessStartValues(EquationSystem& system) {
   for (const auto& d : definitions)
     system.unknowns[static_cast<size_t>(d.unknown)].start = y[static_cast<size_t>(d.unknown)];
 }
-
-}  // namespace
 
 std::vector<ex::ExprPtr> reducedExpressions(const BuiltModel& b,
                                             const std::vector<ex::ExprPtr>& exprs) {

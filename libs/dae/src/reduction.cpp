@@ -13,6 +13,7 @@
 #include "ergon/expr/graph.h"
 #include "ergon/expr/graph_rewrite.h"
 #include "ergon/expr/linear_form.h"
+#include "ergon/expr/recipe_trace.h"
 #include "ergon/expr/resolve.h"
 
 namespace ergon::dae {
@@ -143,8 +144,17 @@ class Reducer {
     int var;
     double coefficient;
   };
+  // The offsets of aliases are numbers with their recipes under a recipe trace
+  // (recipe_trace.h): the same operations, recorded when an operand has a recipe.
+  using Number = ex::TracedNumber;
+  static Number times(double a, Number b) { return ex::traced::apply(ex::Op::Mul, {a, -1}, b); }
+  static Number plus(Number a, Number b) { return ex::traced::apply(ex::Op::Add, a, b); }
+  static Number minus(Number a, Number b) { return ex::traced::apply(ex::Op::Sub, a, b); }
+  static Number over(Number a, double b) { return ex::traced::apply(ex::Op::Div, a, {b, -1}); }
+  static Number negated(Number a) { return ex::traced::apply(ex::Op::Neg, a); }
+
   // (Iterative: a stack of (node, scale), operands in written order.)
-  bool aliasForm(ex::NodeId root, std::vector<AliasTerm>& terms, double& constantPart) {
+  bool aliasForm(ex::NodeId root, std::vector<AliasTerm>& terms, Number& constantPart) {
     aliasPending_.assign(1, {root, 1.0});
     while (!aliasPending_.empty()) {
       const auto [id, scale] = aliasPending_.back();
@@ -155,7 +165,7 @@ class Reducer {
           terms.push_back({g_.index(id), scale});
           break;
         case ex::Op::Constant:
-          constantPart += scale * g_.value(id);
+          constantPart = plus(constantPart, times(scale, {g_.value(id), g_.recipeOf(id)}));
           break;
         case ex::Op::Neg:
           aliasPending_.emplace_back(g_.arg(id, 0), -scale);
@@ -175,7 +185,7 @@ class Reducer {
   // Weighted union-find: value(x) = sign[x] * value(parent[x]) + offset[x]; a root that
   // is a constant has the value offset[root]. Returns the root of x with x = s * root + o,
   // compressing the path on the way.
-  int relation(int x, double& s, double& o) {
+  int relation(int x, double& s, Number& o) {
     path_.clear();
     int r = x;
     while (parent_[static_cast<size_t>(r)] != r) {
@@ -183,12 +193,12 @@ class Reducer {
       r = parent_[static_cast<size_t>(r)];
     }
     s = 1.0;
-    o = 0.0;
+    o = Number{};
     for (size_t k = path_.size(); k-- > 0;) {
       int node = path_[k];
       // node = sign * (S * root + O) + offset
       s = sign_[static_cast<size_t>(node)] * s;
-      o = sign_[static_cast<size_t>(node)] * o + offset_[static_cast<size_t>(node)];
+      o = plus(times(sign_[static_cast<size_t>(node)], o), offset_[static_cast<size_t>(node)]);
       parent_[static_cast<size_t>(node)] = r;
       sign_[static_cast<size_t>(node)] = s;
       offset_[static_cast<size_t>(node)] = o;
@@ -199,7 +209,7 @@ class Reducer {
   void eliminateAliases() {
     parent_.resize(static_cast<size_t>(n_));
     sign_.assign(static_cast<size_t>(n_), 1.0);
-    offset_.assign(static_cast<size_t>(n_), 0.0);
+    offset_.assign(static_cast<size_t>(n_), Number{});
     isConstant_.assign(static_cast<size_t>(n_), false);
     for (int v = 0; v < n_; ++v)
       parent_[static_cast<size_t>(v)] = v;
@@ -207,7 +217,7 @@ class Reducer {
     std::vector<AliasTerm> terms;
     for (size_t i = 0; i < residual_.size(); ++i) {
       terms.clear();
-      double c = 0.0;
+      Number c;
       if (!aliasForm(residual_[i], terms, c)) continue;
       if (terms.empty()) continue;
       if (terms.size() == 2 && terms[0].var == terms[1].var) continue;
@@ -218,13 +228,14 @@ class Reducer {
 
       if (terms.size() == 1) {
         // a x + c = 0: x is the constant -c / a, through its root.
-        double s, o;
+        double s;
+        Number o;
         int r = relation(terms[0].var, s, o);
         if (isConstant_[static_cast<size_t>(r)] || differential_[static_cast<size_t>(r)]) continue;
-        double value = -c / terms[0].coefficient;  // x = value = s * r + o
+        const Number value = over(negated(c), terms[0].coefficient);  // x = value = s * r + o
         parent_[static_cast<size_t>(r)] = r;
         isConstant_[static_cast<size_t>(r)] = true;
-        offset_[static_cast<size_t>(r)] = (value - o) / s;  // r = (value - o) / s
+        offset_[static_cast<size_t>(r)] = over(minus(value, o), s);  // r = (value - o) / s
         alive_[i] = false;
         removed_++;
         aliasCount_++;
@@ -232,7 +243,8 @@ class Reducer {
       }
 
       // a x + b y + c = 0 with |a| = |b| = 1: x = -(b/a) y - c/a. Join the two classes.
-      double sx, ox, sy, oy;
+      double sx, sy;
+      Number ox, oy;
       int rx = relation(terms[0].var, sx, ox);
       int ry = relation(terms[1].var, sy, oy);
       if (rx == ry) continue;  // already related: the equation stays (checked by reduction)
@@ -249,11 +261,13 @@ class Reducer {
         // ry = (-(a (sx rx + ox) + c)/b - oy) / sy
         parent_[static_cast<size_t>(ry)] = rx;
         sign_[static_cast<size_t>(ry)] = -a * sx / (b * sy);
-        offset_[static_cast<size_t>(ry)] = (-(a * ox + c) / b - oy) / sy;
+        offset_[static_cast<size_t>(ry)] =
+            over(minus(over(negated(plus(times(a, ox), c)), b), oy), sy);
       } else {
         parent_[static_cast<size_t>(rx)] = ry;
         sign_[static_cast<size_t>(rx)] = -b * sy / (a * sx);
-        offset_[static_cast<size_t>(rx)] = (-(b * oy + c) / a - ox) / sx;
+        offset_[static_cast<size_t>(rx)] =
+            over(minus(over(negated(plus(times(b, oy), c)), a), ox), sx);
       }
       alive_[i] = false;
       removed_++;
@@ -263,12 +277,15 @@ class Reducer {
     // Definitions of the eliminated unknowns, and one rewrite of every remaining equation.
     std::vector<ex::NodeId> replacement(static_cast<size_t>(n_), ex::kNoNode);
     for (int v = 0; v < n_; ++v) {
-      double s, o;
+      double s;
+      Number o;
       int r = relation(v, s, o);
       if (r == v && !isConstant_[static_cast<size_t>(v)]) continue;
-      const ex::NodeId def = isConstant_[static_cast<size_t>(r)]
-                                 ? g_.constant(s * offset_[static_cast<size_t>(r)] + o)
-                                 : g_.add(g_.mul(g_.constant(s), g_.variable(r)), g_.constant(o));
+      const Number value = plus(times(s, offset_[static_cast<size_t>(r)]), o);
+      const ex::NodeId def =
+          isConstant_[static_cast<size_t>(r)]
+              ? g_.constant(value.value, value.recipe)
+              : g_.add(g_.mul(g_.constant(s), g_.variable(r)), g_.constant(o.value, o.recipe));
       definition_[static_cast<size_t>(v)] = def;
       order_.push_back(v);
       replacement[static_cast<size_t>(v)] = def;
@@ -290,6 +307,10 @@ class Reducer {
     const ex::NodeId r = residual_[static_cast<size_t>(j)];
     if (!g_.isConstant(r)) return;
     double c = g_.value(r);
+    if (g_.recipeOf(r) >= 0)
+      if (ex::RecipeTrace* trace = ex::activeTrace())
+        trace->escape("the reduction: an equation of element '" + full_.elementOf(eq) +
+                      "' reduced to a constant made from varied parameters");
     if (c != 0.0 && !(std::fabs(c) < 1e-300))
       throw InputError("equations of element '" + full_.elementOf(eq) +
                        "' contradict the rest of the model (" + full_.descriptionOf(eq) +
@@ -360,9 +381,12 @@ class Reducer {
       if (census.definitionSizeBound(v, sortedVars, ders) > maxSize) continue;
       if (!usersFit(v, i)) continue;
       ex::LinearDependence lin = ex::linearDependence(g_, r, v, false);
-      if (!lin.contains || !lin.linear || lin.coefficient == 0.0 || !std::isfinite(lin.coefficient))
+      if (!lin.contains || !lin.linear) continue;
+      const ex::TracedNumber coefficient{lin.coefficient, lin.recipe};
+      if (ex::traced::equals(coefficient, 0.0, "a definition's coefficient") ||
+          !ex::traced::finite(coefficient, "a definition's coefficient"))
         continue;
-      const ex::NodeId slope = g_.constant(lin.coefficient);
+      const ex::NodeId slope = g_.constant(lin.coefficient, lin.recipe);
       const ex::NodeId zero = g_.constant(0.0);
       const ex::NodeId leafV = g_.variable(v);
       const ex::NodeId rest = ex::substitute(
@@ -467,7 +491,8 @@ class Reducer {
   std::vector<std::vector<int>> occurrences_;  ///< may hold duplicates and stale entries
   std::vector<int> order_;
   std::vector<int> parent_;
-  std::vector<double> sign_, offset_;
+  std::vector<double> sign_;
+  std::vector<Number> offset_;
   std::vector<bool> isConstant_;
   std::vector<int> path_;
   std::vector<bool> queued_;

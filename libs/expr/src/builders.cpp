@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ergon/base/error.h"
+#include "ergon/expr/recipe_trace.h"
 #include "node_alloc.h"
 #include "op_math.h"
 
@@ -25,8 +26,10 @@ namespace {
 class ReleaseQueue {
  public:
   void push(const Node* n) {
-    if (size_ < kInline) inline_[size_++] = n;
-    else spill_.push_back(n);
+    if (size_ < kInline)
+      inline_[size_++] = n;
+    else
+      spill_.push_back(n);
   }
   bool empty() const { return size_ == 0 && spill_.empty(); }
   const Node* pop() {
@@ -71,16 +74,45 @@ ExprPtr node(Op op, const ExprPtr* args, size_t count, int index) {
   auto n = detail::newNode();
   n->op = op;
   n->index = index;
-  for (size_t k = 0; k < count; ++k) n->args.push_back(args[k]);
+  for (size_t k = 0; k < count; ++k)
+    n->args.push_back(args[k]);
   return n;
 }
 ExprPtr node(Op op, std::initializer_list<ExprPtr> args) {
   return node(op, args.begin(), args.size(), -1);
 }
 
-// Bit-identical constants (distinguishes -0 from 0, keeps NaN payloads apart).
+// Bit-identical constants (distinguishes -0 from 0, keeps NaN payloads apart); under a
+// recipe trace, the decision is a guard when either constant has a recipe.
 bool sameConstant(const ExprPtr& a, const ExprPtr& b) {
-  return isConstant(a) && isConstant(b) && std::memcmp(&a->value, &b->value, sizeof(double)) == 0;
+  if (!isConstant(a) || !isConstant(b)) return false;
+  const bool same = std::memcmp(&a->value, &b->value, sizeof(double)) == 0;
+  if (RecipeTrace* trace = activeTrace()) {
+    const RecipeOperand ra = traced::operandOf(*trace, a), rb = traced::operandOf(*trace, b);
+    if (ra.recipe >= 0 || rb.recipe >= 0)
+      trace->guard(ra, GuardTest::SameBits, rb, same, "if() with equal branches");
+  }
+  return same;
+}
+
+// A constant folded from constant operands (`b` null for one operand): under a recipe trace
+// it keeps the recipe `op` of its operands' recipes when one has a recipe.
+ExprPtr folded(double value, Op op, const ExprPtr& a, const ExprPtr* b = nullptr) {
+  ExprPtr c = constant(value);
+  if (RecipeTrace* trace = activeTrace()) {
+    const RecipeOperand ra = traced::operandOf(*trace, a);
+    const RecipeOperand rb = b ? traced::operandOf(*trace, *b) : RecipeOperand{};
+    if (ra.recipe >= 0 || rb.recipe >= 0) trace->tag(c, trace->apply(op, ra, rb));
+  }
+  return c;
+}
+
+// A negative constant (the builders turn + into -), a guard under a trace.
+bool negativeConstant(const ExprPtr& e) {
+  if (!isConstant(e)) return false;
+  RecipeTrace* trace = activeTrace();
+  if (!trace) return e->value < 0;
+  return traced::less({e->value, trace->recipeOf(e.get())}, 0.0, "a negative constant term");
 }
 
 }  // namespace
@@ -141,13 +173,16 @@ bool usesExternal(const ExprPtr& e, int first, int count) {
     if (n->op == Op::External && (count <= 0 || (n->index >= first && n->index < first + count)))
       return true;
     if (n->args.empty() || (n.use_count() > 1 && !seen.insert(n.get()).second)) continue;
-    for (const auto& a : n->args) pending.push_back(&a);
+    for (const auto& a : n->args)
+      pending.push_back(&a);
   }
   return false;
 }
 
 // Predicates.
-bool isConstant(const ExprPtr& e) { return e && e->op == Op::Constant; }
+bool isConstant(const ExprPtr& e) {
+  return e && e->op == Op::Constant;
+}
 
 const ExprPtr& LeafCache::leaf(std::vector<ExprPtr>& leaves, int index, bool isDerivative) {
   if (static_cast<size_t>(index) >= leaves.size()) leaves.resize(static_cast<size_t>(index) + 1);
@@ -156,23 +191,29 @@ const ExprPtr& LeafCache::leaf(std::vector<ExprPtr>& leaves, int index, bool isD
   return made;
 }
 
-bool isConstant(const ExprPtr& e, double value) { return isConstant(e) && e->value == value; }
+// Under a recipe trace the comparison of a constant with a recipe is a guard.
+bool isConstant(const ExprPtr& e, double value) {
+  if (!isConstant(e)) return false;
+  RecipeTrace* trace = activeTrace();
+  if (!trace) return e->value == value;
+  return traced::equals({e->value, trace->recipeOf(e.get())}, value, "a constant compared");
+}
 
 // Arithmetic with folding of constants and neutral operands.
 // Negations are pulled outward (exact in IEEE arithmetic): x*-1 = -x, a + -b = a - b, ...
 ExprPtr neg(const ExprPtr& a) {
-  if (isConstant(a)) return constant(-a->value);
+  if (isConstant(a)) return folded(-a->value, Op::Neg, a);
   if (a->op == Op::Neg) return a->args[0];
   if (a->op == Op::Sub) return sub(a->args[1], a->args[0]);
   return node(Op::Neg, {a});
 }
 
 ExprPtr add(const ExprPtr& a, const ExprPtr& b) {
-  if (isConstant(a) && isConstant(b)) return constant(a->value + b->value);
+  if (isConstant(a) && isConstant(b)) return folded(a->value + b->value, Op::Add, a, &b);
   if (isConstant(b, 0.0)) return a;
   if (isConstant(a, 0.0)) return b;
   if (b->op == Op::Neg) return sub(a, b->args[0]);
-  if (isConstant(b) && b->value < 0) return node(Op::Sub, {a, constant(-b->value)});
+  if (negativeConstant(b)) return node(Op::Sub, {a, folded(-b->value, Op::Neg, b)});
   if (a->op == Op::Neg) return sub(b, a->args[0]);
   return node(Op::Add, {a, b});
 }
@@ -187,18 +228,18 @@ static bool sameLeaf(const ExprPtr& a, const ExprPtr& b) {
 }
 
 ExprPtr sub(const ExprPtr& a, const ExprPtr& b) {
-  if (isConstant(a) && isConstant(b)) return constant(a->value - b->value);
+  if (isConstant(a) && isConstant(b)) return folded(a->value - b->value, Op::Sub, a, &b);
   if (sameLeaf(a, b)) return constant(0.0);
   if (isConstant(b, 0.0)) return a;
   if (isConstant(a, 0.0)) return neg(b);
   if (b->op == Op::Neg) return add(a, b->args[0]);
-  if (isConstant(b) && b->value < 0) return node(Op::Add, {a, constant(-b->value)});
+  if (negativeConstant(b)) return node(Op::Add, {a, folded(-b->value, Op::Neg, b)});
   if (a->op == Op::Neg) return neg(add(a->args[0], b));
   return node(Op::Sub, {a, b});
 }
 
 ExprPtr mul(const ExprPtr& a, const ExprPtr& b) {
-  if (isConstant(a) && isConstant(b)) return constant(a->value * b->value);
+  if (isConstant(a) && isConstant(b)) return folded(a->value * b->value, Op::Mul, a, &b);
   if (isConstant(a, 0.0) || isConstant(b, 0.0)) return constant(0.0);
   if (isConstant(a, 1.0)) return b;
   if (isConstant(b, 1.0)) return a;
@@ -211,7 +252,7 @@ ExprPtr mul(const ExprPtr& a, const ExprPtr& b) {
 }
 
 ExprPtr div(const ExprPtr& a, const ExprPtr& b) {
-  if (isConstant(a) && isConstant(b)) return constant(a->value / b->value);
+  if (isConstant(a) && isConstant(b)) return folded(a->value / b->value, Op::Div, a, &b);
   if (isConstant(b, 1.0)) return a;
   if (isConstant(b, -1.0)) return neg(a);
   if (isConstant(a, 0.0)) return constant(0.0);
@@ -222,7 +263,7 @@ ExprPtr div(const ExprPtr& a, const ExprPtr& b) {
 }
 
 ExprPtr pow(const ExprPtr& a, const ExprPtr& b) {
-  if (isConstant(a) && isConstant(b)) return constant(std::pow(a->value, b->value));
+  if (isConstant(a) && isConstant(b)) return folded(std::pow(a->value, b->value), Op::Pow, a, &b);
   if (isConstant(b, 1.0)) return a;
   if (isConstant(b, 0.0)) return constant(1.0);
   return node(Op::Pow, {a, b});
@@ -240,16 +281,23 @@ ExprPtr make(Op op, const ExprPtr* args, size_t count, int index) {
   const int arity = arityOf(op);
   ERGON_ASSERT(arity > 0);
   ERGON_ASSERT(static_cast<int>(count) == arity);
-  for (size_t k = 0; k < count; ++k) ERGON_ASSERT(args[k] != nullptr);
+  for (size_t k = 0; k < count; ++k)
+    ERGON_ASSERT(args[k] != nullptr);
   switch (op) {
-    case Op::Neg: return neg(args[0]);
-    case Op::Add: return add(args[0], args[1]);
-    case Op::Sub: return sub(args[0], args[1]);
-    case Op::Mul: return mul(args[0], args[1]);
-    case Op::Div: return div(args[0], args[1]);
-    case Op::Pow: return pow(args[0], args[1]);
+    case Op::Neg:
+      return neg(args[0]);
+    case Op::Add:
+      return add(args[0], args[1]);
+    case Op::Sub:
+      return sub(args[0], args[1]);
+    case Op::Mul:
+      return mul(args[0], args[1]);
+    case Op::Div:
+      return div(args[0], args[1]);
+    case Op::Pow:
+      return pow(args[0], args[1]);
     case Op::If:
-      if (isConstant(args[0])) return truthOf(args[0]->value) ? args[1] : args[2];
+      if (isConstant(args[0])) return isConstant(args[0], 0.0) ? args[2] : args[1];
       if (args[1] == args[2] || sameConstant(args[1], args[2])) return args[1];
       return node(op, args, count, index);
     case Op::Table:
@@ -258,9 +306,9 @@ ExprPtr make(Op op, const ExprPtr* args, size_t count, int index) {
     default:
       break;
   }
-  if (arity == 1 && isConstant(args[0])) return constant(applyUnary(op, args[0]->value));
+  if (arity == 1 && isConstant(args[0])) return folded(applyUnary(op, args[0]->value), op, args[0]);
   if (arity == 2 && isConstant(args[0]) && isConstant(args[1]))
-    return constant(applyBinary(op, args[0]->value, args[1]->value));
+    return folded(applyBinary(op, args[0]->value, args[1]->value), op, args[0], &args[1]);
   return node(op, args, count, index);
 }
 
@@ -274,7 +322,8 @@ ExprPtr sumRange(const std::vector<ExprPtr>& terms, size_t first, size_t last) {
   constexpr size_t kChain = 16;
   if (last - first <= kChain) {
     ExprPtr total = terms[first];
-    for (size_t i = first + 1; i < last; ++i) total = add(total, terms[i]);
+    for (size_t i = first + 1; i < last; ++i)
+      total = add(total, terms[i]);
     return total;
   }
   const size_t middle = first + (last - first + 1) / 2;

@@ -8,6 +8,7 @@
 
 #include "ergon/base/error.h"
 #include "ergon/expr/builders.h"
+#include "ergon/expr/recipe_trace.h"
 #include "ergon/expr/resolve.h"
 #include "linear_dependence_rules.h"
 
@@ -203,6 +204,10 @@ struct TreeView {
   static const Node* arg(const Node* n, size_t k) { return n->args[k].get(); }
   static const double* constantOf(const Node* n) {
     return n->op == Op::Constant ? &n->value : nullptr;
+  }
+  static int recipeOf(const Node* n) {
+    const RecipeTrace* trace = activeTrace();
+    return trace && n->op == Op::Constant ? trace->recipeOf(n) : -1;
   }
 };
 

@@ -8,6 +8,7 @@
 
 #include "ergon/base/error.h"
 #include "ergon/expr/builders.h"
+#include "ergon/expr/recipe_trace.h"
 #include "node_alloc.h"
 #include "op_math.h"
 
@@ -61,7 +62,21 @@ NodeId Graph::leaf(Op op, int index) {
 }
 
 // Constants by bit pattern: -0 and 0 stay apart, NaN payloads too (as sameConstant does).
+// Under a recipe trace each one is registered with its recipe (-1: a literal).
 NodeId Graph::constant(double value) {
+  return constant(value, -1);
+}
+
+int Graph::recipeOf(NodeId id) const {
+  const RecipeTrace* trace = activeTrace();
+  if (!trace || !isConstant(id)) return -1;
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &constants_[nodes_[id].a], sizeof bits);
+  return trace->arenaRecipe(this, bits);
+}
+
+NodeId Graph::constant(double value, int recipe) {
+  if (RecipeTrace* trace = activeTrace()) trace->interned(this, value, recipe);
   std::uint64_t bits = 0;
   std::memcpy(&bits, &value, sizeof bits);
   auto it = constantIndex_.find(bits);
@@ -147,43 +162,66 @@ bool Graph::sameConstant(NodeId a, NodeId b) const {
   return a == b && isConstant(a);
 }
 
+// Under a recipe trace: a constant folded from constant operands keeps the recipe of its
+// operands' (`b` kNoNode for one operand), and decisions on constants with recipes are guards.
+NodeId Graph::folded(double v, Op op, NodeId a, NodeId b) {
+  RecipeTrace* trace = activeTrace();
+  if (!trace) return constant(v);
+  const RecipeOperand ra{recipeOf(a), value(a)};
+  const RecipeOperand rb = b == kNoNode ? RecipeOperand{} : RecipeOperand{recipeOf(b), value(b)};
+  if (ra.recipe < 0 && rb.recipe < 0) return constant(v);
+  return constant(v, trace->apply(op, ra, rb));
+}
+
+bool Graph::constantIs(NodeId id, double v) const {
+  if (!isConstant(id)) return false;
+  if (!activeTrace()) return value(id) == v;
+  return traced::equals({value(id), recipeOf(id)}, v, "a constant compared");
+}
+
+bool Graph::negativeConstant(NodeId id) const {
+  if (!isConstant(id)) return false;
+  if (!activeTrace()) return value(id) < 0;
+  return traced::less({value(id), recipeOf(id)}, 0.0, "a negative constant term");
+}
+
 // The builders: the rules of builders.cpp, operand for operand, so that expressions come out
 // alike whichever representation built them.
 NodeId Graph::neg(NodeId a) {
-  if (isConstant(a)) return constant(-value(a));
+  if (isConstant(a)) return folded(-value(a), Op::Neg, a);
   if (op(a) == Op::Neg) return arg(a, 0);
   if (op(a) == Op::Sub) return sub(arg(a, 1), arg(a, 0));
   return operatorNode(Op::Neg, a);
 }
 
 NodeId Graph::add(NodeId a, NodeId b) {
-  if (isConstant(a) && isConstant(b)) return constant(value(a) + value(b));
-  if (isConstant(b, 0.0)) return a;
-  if (isConstant(a, 0.0)) return b;
+  if (isConstant(a) && isConstant(b)) return folded(value(a) + value(b), Op::Add, a, b);
+  if (constantIs(b, 0.0)) return a;
+  if (constantIs(a, 0.0)) return b;
   if (op(b) == Op::Neg) return sub(a, arg(b, 0));
-  if (isConstant(b) && value(b) < 0) return operatorNode(Op::Sub, a, constant(-value(b)));
+  if (negativeConstant(b)) return operatorNode(Op::Sub, a, folded(-value(b), Op::Neg, b));
   if (op(a) == Op::Neg) return sub(b, arg(a, 0));
   return operatorNode(Op::Add, a, b);
 }
 
 NodeId Graph::sub(NodeId a, NodeId b) {
-  if (isConstant(a) && isConstant(b)) return constant(value(a) - value(b));
+  if (isConstant(a) && isConstant(b)) return folded(value(a) - value(b), Op::Sub, a, b);
   if (sameLeaf(a, b)) return constant(0.0);
-  if (isConstant(b, 0.0)) return a;
-  if (isConstant(a, 0.0)) return neg(b);
+  if (constantIs(b, 0.0)) return a;
+  if (constantIs(a, 0.0)) return neg(b);
   if (op(b) == Op::Neg) return add(a, arg(b, 0));
-  if (isConstant(b) && value(b) < 0) return operatorNode(Op::Add, a, constant(-value(b)));
+  if (negativeConstant(b)) return operatorNode(Op::Add, a, folded(-value(b), Op::Neg, b));
   if (op(a) == Op::Neg) return neg(add(arg(a, 0), b));
   return operatorNode(Op::Sub, a, b);
 }
 
 NodeId Graph::mul(NodeId a, NodeId b) {
-  if (isConstant(a) && isConstant(b)) return constant(value(a) * value(b));
-  if (isConstant(a, 0.0) || isConstant(b, 0.0)) return constant(0.0);
-  if (isConstant(a, 1.0)) return b;
-  if (isConstant(b, 1.0)) return a;
-  if (isConstant(a, -1.0)) return neg(b);
-  if (isConstant(b, -1.0)) return neg(a);
+  if (isConstant(a) && isConstant(b)) return folded(value(a) * value(b), Op::Mul, a, b);
+  if (constantIs(a, 0.0) || constantIs(b, 0.0)) return constant(0.0);
+  if (constantIs(a, 1.0)) return b;
+  if (constantIs(b, 1.0)) return a;
+  if (constantIs(a, -1.0)) return neg(b);
+  if (constantIs(b, -1.0)) return neg(a);
   if (op(a) == Op::Neg && op(b) == Op::Neg) return mul(arg(a, 0), arg(b, 0));
   if (op(a) == Op::Neg) return neg(mul(arg(a, 0), b));
   if (op(b) == Op::Neg) return neg(mul(a, arg(b, 0)));
@@ -191,10 +229,10 @@ NodeId Graph::mul(NodeId a, NodeId b) {
 }
 
 NodeId Graph::div(NodeId a, NodeId b) {
-  if (isConstant(a) && isConstant(b)) return constant(value(a) / value(b));
-  if (isConstant(b, 1.0)) return a;
-  if (isConstant(b, -1.0)) return neg(a);
-  if (isConstant(a, 0.0)) return constant(0.0);
+  if (isConstant(a) && isConstant(b)) return folded(value(a) / value(b), Op::Div, a, b);
+  if (constantIs(b, 1.0)) return a;
+  if (constantIs(b, -1.0)) return neg(a);
+  if (constantIs(a, 0.0)) return constant(0.0);
   if (op(a) == Op::Neg && op(b) == Op::Neg) return div(arg(a, 0), arg(b, 0));
   if (op(a) == Op::Neg) return neg(div(arg(a, 0), b));
   if (op(b) == Op::Neg) return neg(div(a, arg(b, 0)));
@@ -202,9 +240,9 @@ NodeId Graph::div(NodeId a, NodeId b) {
 }
 
 NodeId Graph::pow(NodeId a, NodeId b) {
-  if (isConstant(a) && isConstant(b)) return constant(std::pow(value(a), value(b)));
-  if (isConstant(b, 1.0)) return a;
-  if (isConstant(b, 0.0)) return constant(1.0);
+  if (isConstant(a) && isConstant(b)) return folded(std::pow(value(a), value(b)), Op::Pow, a, b);
+  if (constantIs(b, 1.0)) return a;
+  if (constantIs(b, 0.0)) return constant(1.0);
   return operatorNode(Op::Pow, a, b);
 }
 
@@ -228,7 +266,7 @@ NodeId Graph::make(Op op, const NodeId* args, size_t count, int table) {
     case Op::Pow:
       return pow(args[0], args[1]);
     case Op::If:
-      if (isConstant(args[0])) return detail::truthOf(value(args[0])) ? args[1] : args[2];
+      if (isConstant(args[0])) return constantIs(args[0], 0.0) ? args[2] : args[1];
       if (args[1] == args[2] || sameConstant(args[1], args[2])) return args[1];
       return operatorNode(op, args[0], args[1], args[2]);
     case Op::Table:
@@ -237,9 +275,10 @@ NodeId Graph::make(Op op, const NodeId* args, size_t count, int table) {
     default:
       break;
   }
-  if (arity == 1 && isConstant(args[0])) return constant(detail::applyUnary(op, value(args[0])));
+  if (arity == 1 && isConstant(args[0]))
+    return folded(detail::applyUnary(op, value(args[0])), op, args[0]);
   if (arity == 2 && isConstant(args[0]) && isConstant(args[1]))
-    return constant(detail::applyBinary(op, value(args[0]), value(args[1])));
+    return folded(detail::applyBinary(op, value(args[0]), value(args[1])), op, args[0], args[1]);
   return operatorNode(op, args[0], arity > 1 ? args[1] : kNoNode, arity > 2 ? args[2] : kNoNode);
 }
 
@@ -289,9 +328,11 @@ NodeId TreeImporter::node(const ExprPtr& e) {
     Graph& g = graph_;
     NodeId id = kNoNode;
     switch (n->op) {
-      case Op::Constant:
-        id = g.constant(n->value);
+      case Op::Constant: {
+        const RecipeTrace* trace = activeTrace();
+        id = g.constant(n->value, trace ? trace->recipeOf(n) : -1);
         break;
+      }
       case Op::Symbol:
         id = g.symbol(n->name, n->symbolIndex);
         break;
@@ -346,6 +387,7 @@ ExprPtr TreeExporter::tree(NodeId root) {
     switch (graph_.op(done)) {
       case Op::Constant:
         t = constant(graph_.value(done));
+        if (RecipeTrace* trace = activeTrace()) trace->tag(t, graph_.recipeOf(done));
         break;
       case Op::Symbol:
         t = symbol(graph_.name(done), graph_.index(done));

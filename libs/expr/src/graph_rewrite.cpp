@@ -4,6 +4,7 @@
 
 #include <utility>
 
+#include "ergon/expr/recipe_trace.h"
 #include "linear_dependence_rules.h"
 
 namespace ergon::expr {
@@ -98,11 +99,63 @@ bool isLinearOperator(const Graph& g, NodeId id) {
   }
 }
 
+// The numbers the linear folding computes with: doubles, or under a recipe trace numbers
+// with their recipes (recipe_trace.h), with the same operations in the same order.
+double numberOf(const Graph& g, NodeId id, double /*kind*/) {
+  return g.value(id);
+}
+TracedNumber numberOf(const Graph& g, NodeId id, TracedNumber /*kind*/) {
+  return {g.value(id), g.recipeOf(id)};
+}
+double times(double a, double b) {
+  return a * b;
+}
+TracedNumber times(TracedNumber a, TracedNumber b) {
+  return traced::apply(Op::Mul, a, b);
+}
+double over(double a, double b) {
+  return a / b;
+}
+TracedNumber over(TracedNumber a, TracedNumber b) {
+  return traced::apply(Op::Div, a, b);
+}
+double plus(double a, double b) {
+  return a + b;
+}
+TracedNumber plus(TracedNumber a, TracedNumber b) {
+  return traced::apply(Op::Add, a, b);
+}
+double minus(double a) {
+  return -a;
+}
+TracedNumber minus(TracedNumber a) {
+  return traced::apply(Op::Neg, a);
+}
+bool equals(double a, double than) {
+  return a == than;
+}
+bool equals(TracedNumber a, double than) {
+  return traced::equals(a, than, "a linear coefficient");
+}
+bool negative(double a) {
+  return a < 0.0;
+}
+bool negative(TracedNumber a) {
+  return traced::less(a, 0.0, "a linear coefficient's sign");
+}
+NodeId constantNode(Graph& g, double c) {
+  return g.constant(c);
+}
+NodeId constantNode(Graph& g, TracedNumber c) {
+  return g.constant(c.value, c.recipe);
+}
+
 // c0 + sum_k coefficient_k * term_k, terms in order of first appearance (the terms' buffer
 // is the caller's, reused).
+template <class Num>
 struct GraphLinearForm {
-  double constant = 0.0;
-  std::vector<std::pair<NodeId, double>>& terms;
+  Num constant{};
+  std::vector<std::pair<NodeId, Num>>& terms;
 };
 
 // What collect() met, to tell whether rebuilding from the form would change anything
@@ -116,12 +169,12 @@ struct CollectCensus {
 
 // Collects the linear structure of `root` into `form`, every term through `mapTerm`; equal
 // terms (one id, with interning) merged, cancelled ones dropped.
-template <class MapTerm>
-void collect(const Graph& g, NodeId root, GraphLinearForm& form, const MapTerm& mapTerm,
+template <class Num, class MapTerm>
+void collect(const Graph& g, NodeId root, GraphLinearForm<Num>& form, const MapTerm& mapTerm,
              CollectCensus& census) {
   constexpr size_t kLinearSearch = 16;
   tsl::robin_map<NodeId, size_t, MixHash> where;  // used once the form is long
-  auto addTerm = [&](NodeId term, double c) {
+  auto addTerm = [&](NodeId term, Num c) {
     size_t at = form.terms.size();
     if (!where.empty()) {
       auto it = where.find(term);
@@ -131,19 +184,19 @@ void collect(const Graph& g, NodeId root, GraphLinearForm& form, const MapTerm& 
         if (form.terms[k].first == term) at = k;
     }
     if (at == form.terms.size()) {
-      form.terms.emplace_back(term, 0.0);
+      form.terms.emplace_back(term, Num{});
       if (!where.empty() || form.terms.size() > kLinearSearch)
         for (size_t k = where.size(); k < form.terms.size(); ++k)
           where.emplace(form.terms[k].first, k);
     }
-    form.terms[at].second += c;
+    form.terms[at].second = plus(form.terms[at].second, c);
   };
-  detail::WalkStack<std::pair<NodeId, double>, 64> pending;
-  pending.push_back({root, 1.0});
+  detail::WalkStack<std::pair<NodeId, Num>, 64> pending;
+  pending.push_back({root, Num{1.0}});
   while (!pending.empty()) {
     const auto [id, scale] = pending.pop();
     if (g.isConstant(id)) {
-      form.constant += scale * g.value(id);
+      form.constant = plus(form.constant, times(scale, numberOf(g, id, scale)));
       ++census.constants;
       continue;
     }
@@ -167,44 +220,60 @@ void collect(const Graph& g, NodeId root, GraphLinearForm& form, const MapTerm& 
         pending.push_back({a, scale});
         break;
       case Op::Sub:
-        pending.push_back({g.arg(id, 1), -scale});
+        pending.push_back({g.arg(id, 1), minus(scale)});
         pending.push_back({a, scale});
         break;
       case Op::Neg:
-        pending.push_back({a, -scale});
+        pending.push_back({a, minus(scale)});
         break;
       case Op::Mul:
         if (g.isConstant(a))
-          pending.push_back({g.arg(id, 1), scale * g.value(a)});
+          pending.push_back({g.arg(id, 1), times(scale, numberOf(g, a, scale))});
         else
-          pending.push_back({a, scale * g.value(g.arg(id, 1))});
+          pending.push_back({a, times(scale, numberOf(g, g.arg(id, 1), scale))});
         break;
       default:  // Div by a constant
-        pending.push_back({a, scale / g.value(g.arg(id, 1))});
+        pending.push_back({a, over(scale, numberOf(g, g.arg(id, 1), scale))});
         break;
     }
   }
   size_t kept = 0;
   for (auto& t : form.terms)
-    if (t.second != 0.0) form.terms[kept++] = t;
+    if (!equals(t.second, 0.0)) form.terms[kept++] = t;
   form.terms.resize(kept);
 }
 
 // The form as an expression (linear_form.cpp's fromLinearForm).
-NodeId fromForm(Graph& g, const GraphLinearForm& form, std::vector<NodeId>& parts) {
+template <class Num>
+NodeId fromForm(Graph& g, const GraphLinearForm<Num>& form, std::vector<NodeId>& parts) {
   parts.clear();
   for (const auto& [term, c] : form.terms) {
-    if (c == 1.0)
+    if (equals(c, 1.0))
       parts.push_back(term);
-    else if (c == -1.0)
+    else if (equals(c, -1.0))
       parts.push_back(g.neg(term));
-    else if (c < 0.0)
-      parts.push_back(g.neg(g.mul(g.constant(-c), term)));
+    else if (negative(c))
+      parts.push_back(g.neg(g.mul(constantNode(g, minus(c)), term)));
     else
-      parts.push_back(g.mul(g.constant(c), term));
+      parts.push_back(g.mul(constantNode(g, c), term));
   }
-  if (form.constant != 0.0 || parts.empty()) parts.push_back(g.constant(form.constant));
+  if (!equals(form.constant, 0.0) || parts.empty()) parts.push_back(constantNode(g, form.constant));
   return g.sum(parts);
+}
+
+// One combination folded: its form collected over the folded terms, rebuilt unless it has
+// nothing to merge, fold or distribute.
+template <class Num, class MapTerm>
+NodeId foldCombination(Graph& g, NodeId id, std::vector<std::pair<NodeId, Num>>& terms,
+                       std::vector<NodeId>& parts, const MapTerm& mapTerm) {
+  terms.clear();
+  GraphLinearForm<Num> form{Num{}, terms};
+  CollectCensus census;
+  collect(g, id, form, mapTerm, census);
+  const bool same = !census.mappedTerm && census.scaledSums == 0 && census.constants <= 1 &&
+                    static_cast<int>(form.terms.size()) == census.termUses &&
+                    (census.constants == 0 || !equals(form.constant, 0.0));
+  return same ? id : fromForm(g, form, parts);
 }
 
 // The operator nodes whose folded versions `id`'s is made of: the terms of a combination,
@@ -242,15 +311,12 @@ NodeId LinearFolder::foldedOf(NodeId id) const {
 // folded.
 NodeId LinearFolder::foldOne(NodeId id) {
   if (isLinearOperator(g_, id)) {
-    terms_.clear();
-    GraphLinearForm form{0.0, terms_};
-    CollectCensus census;
-    collect(
-        g_, id, form, [&](NodeId t) { return foldedOf(t); }, census);
-    const bool same = !census.mappedTerm && census.scaledSums == 0 && census.constants <= 1 &&
-                      static_cast<int>(form.terms.size()) == census.termUses &&
-                      (census.constants == 0 || form.constant != 0.0);
-    return same ? id : fromForm(g_, form, parts_);
+    auto mapTerm = [&](NodeId t) { return foldedOf(t); };
+    if (activeTrace()) {
+      std::vector<std::pair<NodeId, TracedNumber>> terms;
+      return foldCombination(g_, id, terms, parts_, mapTerm);
+    }
+    return foldCombination(g_, id, terms_, parts_, mapTerm);
   }
   NodeId args[3] = {kNoNode, kNoNode, kNoNode};
   for (int k = 0; k < g_.arity(id); ++k)
@@ -296,6 +362,7 @@ struct GraphView {
   const double* constantOf(NodeId id) const {
     return g.isConstant(id) ? &g.constantValue(id) : nullptr;
   }
+  int recipeOf(NodeId id) const { return g.recipeOf(id); }
 };
 
 }  // namespace

@@ -4,6 +4,7 @@
 // and the graph versions.
 
 #include "ergon/expr/differentiate.h"
+#include "ergon/expr/recipe_trace.h"
 #include "ergon/expr/resolve.h"
 
 namespace ergon::expr::detail {
@@ -33,6 +34,39 @@ inline LinearDependence combineDependence(Op op, const LinearDependence& a,
       return {true, false, 0.0};
     default:
       return any ? LinearDependence{true, false, 0.0} : LinearDependence{};
+  }
+}
+
+/// Under a recipe trace: `result`'s coefficient with its recipe, by the operations
+/// combineDependence() applied (`firstRecipe`, `secondRecipe`: the constant operands').
+inline void traceDependence(Op op, const LinearDependence& a, const LinearDependence& b,
+                            const double* first, const double* second, int firstRecipe,
+                            int secondRecipe, LinearDependence& result) {
+  if (!result.contains || !result.linear) return;
+  auto number = [](const LinearDependence& d) { return TracedNumber{d.coefficient, d.recipe}; };
+  switch (op) {
+    case Op::Neg:
+      result.recipe = traced::apply(Op::Neg, number(a)).recipe;
+      return;
+    case Op::Add:
+    case Op::Sub: {
+      const TracedNumber sign{op == Op::Add ? 1.0 : -1.0, -1};
+      result.recipe =
+          traced::apply(Op::Add, number(a), traced::apply(Op::Mul, sign, number(b))).recipe;
+      return;
+    }
+    case Op::Mul:
+      if (a.contains && second)
+        result.recipe = traced::apply(Op::Mul, number(a), {*second, secondRecipe}).recipe;
+      else if (b.contains && first)
+        result.recipe = traced::apply(Op::Mul, number(b), {*first, firstRecipe}).recipe;
+      return;
+    case Op::Div:
+      if (a.contains && second)
+        result.recipe = traced::apply(Op::Div, number(a), {*second, secondRecipe}).recipe;
+      return;
+    default:
+      return;
   }
 }
 
@@ -82,11 +116,15 @@ LinearDependence linearDependenceOf(const View& view, Ref root, int index, bool 
     bool any = false;
     for (size_t k = 0; k < count; ++k)
       any = any || found[top.firstFound + k].contains;
-    const LinearDependence result =
-        combineDependence(view.op(top.node), count > 0 ? found[top.firstFound] : none,
-                          count > 1 ? found[top.firstFound + 1] : none, any,
-                          count > 0 ? view.constantOf(view.arg(top.node, 0)) : nullptr,
-                          count > 1 ? view.constantOf(view.arg(top.node, 1)) : nullptr);
+    const LinearDependence& a = count > 0 ? found[top.firstFound] : none;
+    const LinearDependence& b = count > 1 ? found[top.firstFound + 1] : none;
+    const double* first = count > 0 ? view.constantOf(view.arg(top.node, 0)) : nullptr;
+    const double* second = count > 1 ? view.constantOf(view.arg(top.node, 1)) : nullptr;
+    LinearDependence result = combineDependence(view.op(top.node), a, b, any, first, second);
+    if (activeTrace())
+      traceDependence(view.op(top.node), a, b, first, second,
+                      first ? view.recipeOf(view.arg(top.node, 0)) : -1,
+                      second ? view.recipeOf(view.arg(top.node, 1)) : -1, result);
     found.truncate(top.firstFound);
     found.push_back(result);
   }

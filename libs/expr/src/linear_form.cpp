@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "ergon/expr/builders.h"
+#include "ergon/expr/recipe_trace.h"
 
 namespace ergon::expr {
 
@@ -35,7 +36,7 @@ class TermAccumulator {
  public:
   explicit TermAccumulator(LinearForm& form) : form_(form), keys_(scratchKeys()) { keys_.clear(); }
 
-  void add(const ExprPtr& term, double coefficient) {
+  void add(const ExprPtr& term, double coefficient, int recipe = -1) {
     const Key key = keyOf(*term);
     size_t at = find(key);
     if (at == kAbsent) {
@@ -44,14 +45,23 @@ class TermAccumulator {
       keys_.push_back(key);
       if (!index_.empty() || keys_.size() > kLinearSearch) indexAll();
     }
-    form_.terms[at].coefficient += coefficient;
+    LinearTerm& t = form_.terms[at];
+    if (t.recipe >= 0 || recipe >= 0) {  // (only under a recipe trace)
+      const TracedNumber sum =
+          traced::apply(Op::Add, {t.coefficient, t.recipe}, {coefficient, recipe});
+      t.coefficient = sum.value;
+      t.recipe = sum.recipe;
+      return;
+    }
+    t.coefficient += coefficient;
   }
 
   /// Drops the terms whose coefficients cancelled, keeping the order of the others.
   void dropCancelled() {
     size_t kept = 0;
     for (auto& t : form_.terms)
-      if (t.coefficient != 0.0) form_.terms[kept++] = std::move(t);
+      if (!traced::equals({t.coefficient, t.recipe}, 0.0, "a linear coefficient"))
+        form_.terms[kept++] = std::move(t);
     form_.terms.resize(kept);
   }
 
@@ -131,24 +141,51 @@ template <class MapTerm>
 void collect(const ExprPtr& e, LinearForm& form, const MapTerm& mapTerm,
              CollectCensus* census = nullptr) {
   TermAccumulator terms(form);
-  static thread_local std::vector<std::pair<const ExprPtr*, double>> pending;  // reused per thread
-  pending.assign(1, {&e, 1.0});
+  // (node, scale, the scale's recipe under a recipe trace), reused per thread.
+  struct Pending {
+    const ExprPtr* node;
+    double scale;
+    int recipe;
+  };
+  static thread_local std::vector<Pending> pending;
+  const RecipeTrace* trace = activeTrace();
+  auto recipeOf = [&](const ExprPtr& c) { return trace ? trace->recipeOf(c.get()) : -1; };
+  // scale op value, the result's recipe alongside (-1 without a trace).
+  auto scaled = [&](Op op, const Pending& s, double value, int recipe) -> Pending {
+    if (s.recipe < 0 && recipe < 0)
+      return {nullptr, op == Op::Mul ? s.scale * value : s.scale / value, -1};
+    const TracedNumber r = traced::apply(op, {s.scale, s.recipe}, {value, recipe});
+    return {nullptr, r.value, r.recipe};
+  };
+  auto negated = [&](const ExprPtr* node, const Pending& s) -> Pending {
+    if (s.recipe < 0) return {node, -s.scale, -1};
+    return {node, -s.scale, traced::apply(Op::Neg, {s.scale, s.recipe}).recipe};
+  };
+  pending.assign(1, {&e, 1.0, -1});
   while (!pending.empty()) {
-    auto [p, scale] = pending.back();
+    const Pending top = pending.back();
     pending.pop_back();
-    const Node& n = **p;
+    const Node& n = **top.node;
     if (n.op == Op::Constant) {
-      form.constant += scale * n.value;
+      const Pending product = scaled(Op::Mul, top, n.value, recipeOf(*top.node));
+      if (form.constantRecipe >= 0 || product.recipe >= 0) {
+        const TracedNumber sum = traced::apply(Op::Add, {form.constant, form.constantRecipe},
+                                               {product.scale, product.recipe});
+        form.constant = sum.value;
+        form.constantRecipe = sum.recipe;
+      } else {
+        form.constant += product.scale;
+      }
       if (census) ++census->constants;
       continue;
     }
     if (!isLinearOperator(n)) {
-      const ExprPtr& mapped = mapTerm(*p);
+      const ExprPtr& mapped = mapTerm(*top.node);
       if (census) {
         ++census->termUses;
-        census->mappedTerm = census->mappedTerm || mapped != *p;
+        census->mappedTerm = census->mappedTerm || mapped != *top.node;
       }
-      terms.add(mapped, scale);
+      terms.add(mapped, top.scale, top.recipe);
       continue;
     }
     if (census && (n.op == Op::Mul || n.op == Op::Div)) {
@@ -159,25 +196,30 @@ void collect(const ExprPtr& e, LinearForm& form, const MapTerm& mapTerm,
     // Pushed right operand first, so that terms come out in written order.
     switch (n.op) {
       case Op::Add:
-        pending.push_back({&n.args[1], scale});
-        pending.push_back({&n.args[0], scale});
+        pending.push_back({&n.args[1], top.scale, top.recipe});
+        pending.push_back({&n.args[0], top.scale, top.recipe});
         break;
       case Op::Sub:
-        pending.push_back({&n.args[1], -scale});
-        pending.push_back({&n.args[0], scale});
+        pending.push_back(negated(&n.args[1], top));
+        pending.push_back({&n.args[0], top.scale, top.recipe});
         break;
       case Op::Neg:
-        pending.push_back({&n.args[0], -scale});
+        pending.push_back(negated(&n.args[0], top));
         break;
-      case Op::Mul:
-        if (n.args[0]->op == Op::Constant)
-          pending.push_back({&n.args[1], scale * n.args[0]->value});
-        else
-          pending.push_back({&n.args[0], scale * n.args[1]->value});
+      case Op::Mul: {
+        const bool left = n.args[0]->op == Op::Constant;
+        const ExprPtr& c = left ? n.args[0] : n.args[1];
+        Pending next = scaled(Op::Mul, top, c->value, recipeOf(c));
+        next.node = left ? &n.args[1] : &n.args[0];
+        pending.push_back(next);
         break;
-      default:  // Div by a constant
-        pending.push_back({&n.args[0], scale / n.args[1]->value});
+      }
+      default: {  // Div by a constant
+        Pending next = scaled(Op::Div, top, n.args[1]->value, recipeOf(n.args[1]));
+        next.node = &n.args[0];
+        pending.push_back(next);
         break;
+      }
     }
   }
   terms.dropCancelled();
@@ -215,20 +257,39 @@ LinearForm linearForm(const ExprPtr& e) {
   return form;
 }
 
+namespace {
+
+// A coefficient as a constant: under a recipe trace with its recipe (negated by `negate`).
+ExprPtr coefficientNode(double c, int recipe, bool negate) {
+  RecipeTrace* trace = recipe >= 0 ? activeTrace() : nullptr;
+  if (!trace) return constant(negate ? -c : c);
+  const TracedNumber r = negate ? traced::apply(Op::Neg, {c, recipe}) : TracedNumber{c, recipe};
+  ExprPtr out = constant(r.value);
+  trace->tag(out, r.recipe);
+  return out;
+}
+
+}  // namespace
+
+// (Under a recipe trace each comparison of a coefficient with a recipe is a guard.)
 ExprPtr fromLinearForm(const LinearForm& form) {
   std::vector<ExprPtr> parts;
   parts.reserve(form.terms.size() + 1);
-  for (const auto& [term, c] : form.terms) {
-    if (c == 1.0)
+  const char* site = "a linear coefficient";
+  for (const auto& [term, c, recipe] : form.terms) {
+    const TracedNumber n{c, recipe};
+    if (traced::equals(n, 1.0, site))
       parts.push_back(term);
-    else if (c == -1.0)
+    else if (traced::equals(n, -1.0, site))
       parts.push_back(neg(term));
-    else if (c < 0.0)
-      parts.push_back(neg(mul(constant(-c), term)));
+    else if (traced::less(n, 0.0, site))
+      parts.push_back(neg(mul(coefficientNode(c, recipe, true), term)));
     else
-      parts.push_back(mul(constant(c), term));
+      parts.push_back(mul(coefficientNode(c, recipe, false), term));
   }
-  if (form.constant != 0.0 || parts.empty()) parts.push_back(constant(form.constant));
+  const TracedNumber c0{form.constant, form.constantRecipe};
+  if (!traced::equals(c0, 0.0, site) || parts.empty())
+    parts.push_back(coefficientNode(form.constant, form.constantRecipe, false));
   return sum(parts);
 }
 
@@ -301,9 +362,11 @@ ExprPtr foldLinear(const ExprPtr& e) {
       LinearForm form;
       CollectCensus census;
       collect(n, form, foldedOf, &census);
-      const bool same = !census.mappedTerm && census.scaledSums == 0 && census.constants <= 1 &&
-                        static_cast<int>(form.terms.size()) == census.termUses &&
-                        (census.constants == 0 || form.constant != 0.0);
+      const bool same =
+          !census.mappedTerm && census.scaledSums == 0 && census.constants <= 1 &&
+          static_cast<int>(form.terms.size()) == census.termUses &&
+          (census.constants == 0 || !traced::equals({form.constant, form.constantRecipe}, 0.0,
+                                                    "a linear combination's constant"));
       result = same ? n : fromLinearForm(form);
     } else {
       std::vector<ExprPtr> args;

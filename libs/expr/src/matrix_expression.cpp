@@ -9,6 +9,7 @@
 
 #include "ergon/expr/builders.h"
 #include "ergon/expr/parser.h"
+#include "ergon/expr/recipe_trace.h"
 #include "ergon/expr/resolve.h"
 
 namespace ergon::expr {
@@ -193,6 +194,11 @@ ExprMatrix call(const Node& n, ExprMatrix* a, size_t count) {
                       a[0].data[0]->value <= 1000 &&
                       a[0].data[0]->value == static_cast<int>(a[0].data[0]->value);
     if (!size) fail(n, "identity() takes a size: a whole number from 1 to 1000");
+    // (A size is a decision no recipe follows: under a recipe trace, one made from varied
+    // parameters makes the trace escape.)
+    if (RecipeTrace* trace = activeTrace())
+      if (trace->recipeOf(a[0].data[0].get()) >= 0)
+        trace->escape("identity(): its size is made from varied parameters");
     const int dim = static_cast<int>(a[0].data[0]->value);
     ExprMatrix out(dim, dim);
     for (int r = 0; r < dim; ++r)

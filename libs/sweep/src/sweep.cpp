@@ -64,6 +64,91 @@ Sweep::Sweep(SweepSetup setup) : setup_(std::move(setup)) {
   }
   columns_ = runColumns(model, setup_.request);
   if (!columns_.empty()) columns_.erase(columns_.begin());
+  if (setup_.shareBuild && !setup_.keepForListings && runCount() > 0) shareOneBuild();
+}
+
+// One build for the runs (docs/sweeps.md, "One build for many runs"): made at base values,
+// verified against a build of its own for another run's values, and each run's values checked
+// against its guards before any run starts.
+void Sweep::shareOneBuild() {
+  const std::vector<std::vector<double>>& runs = setup_.plan.values;
+  served_.assign(runs.size(), 0);
+  auto builtAlone = [&](const std::string& why) {
+    buildNote_ = "every run is built on its own: " + why;
+    shared_.reset();
+  };
+  std::shared_ptr<SharedBuild> shared;
+  try {
+    shared = std::make_shared<SharedBuild>(setup_.modelFile, setup_.overrides, setup_.plan.names,
+                                           baseValues(runs));
+  } catch (const Error& e) {
+    builtAlone(std::string("the base values do not build (") + e.what() + ")");
+    return;
+  }
+  if (!shared->refused().empty()) {
+    builtAlone(shared->refused());
+    return;
+  }
+  // The guards of every run; the served run farthest from the base values is built on its
+  // own as well and compared with the model the shared build makes for it: a place of the
+  // build that kept no recipe would show there.
+  std::vector<std::string> reasons(runs.size());
+  const std::vector<double> base = baseValues(runs);
+  int probe = -1;
+  double farthest = -1.0;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    reasons[i] = shared->check(runs[i]);
+    if (!reasons[i].empty()) continue;
+    double distance = 0.0;
+    for (size_t k = 0; k < base.size(); ++k)
+      distance += std::fabs(runs[i][k] - base[k]) / (std::fabs(base[k]) + 1e-300);
+    if (distance > farthest) {
+      farthest = distance;
+      probe = static_cast<int>(i);
+    }
+  }
+  if (probe < 0) {
+    builtAlone("no run's values keep the decisions of the build (" + reasons.front() + ")");
+    return;
+  }
+  try {
+    dae::BuildOptions options;
+    options.overrides = setup_.overrides;
+    for (size_t k = 0; k < setup_.plan.names.size(); ++k)
+      options.overrides[setup_.plan.names[k]] = runs[static_cast<size_t>(probe)][k];
+    const dae::BuiltModel fresh = dae::buildModel(setup_.modelFile, options);
+    const std::string difference =
+        modelDifference(*shared->modelFor(runs[static_cast<size_t>(probe)], true), fresh);
+    if (!difference.empty()) {
+      builtAlone("a place of the build keeps no recipe (run " + std::to_string(probe + 1) + ": " +
+                 difference + ")");
+      return;
+    }
+  } catch (const Error& e) {
+    builtAlone("run " + std::to_string(probe + 1) + " does not build on its own (" + e.what() +
+               ")");
+    return;
+  }
+  shared_ = std::move(shared);
+  int count = 0, listed = 0;
+  std::string alone;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    served_[i] = reasons[i].empty() ? 1 : 0;
+    count += served_[i];
+    if (reasons[i].empty()) continue;
+    if (listed++ < 3)
+      alone += (alone.empty() ? "" : "; ") + std::string("run ") + std::to_string(i + 1) + ": " +
+               reasons[i];
+    else if (listed == 4)
+      alone += "; ...";
+  }
+  buildNote_ =
+      "one build serves " + std::to_string(count) + " of " + std::to_string(runs.size()) + " runs";
+  if (!alone.empty()) buildNote_ += "; the others are built on their own (" + alone + ")";
+}
+
+bool Sweep::sharesBuild(int index) const {
+  return shared_ && served_[static_cast<size_t>(index)] != 0;
 }
 
 RunRecord Sweep::run(int index) const {
@@ -82,7 +167,11 @@ RunRecord Sweep::run(int index) const {
     const auto& values = setup_.plan.values[static_cast<size_t>(index)];
     for (size_t k = 0; k < values.size(); ++k)
       options.overrides[setup_.plan.names[k]] = values[k];
-    const dae::BuiltModel model = dae::buildModel(setup_.modelFile, options);
+    std::shared_ptr<const dae::BuiltModel> shared;
+    if (sharesBuild(index)) shared = shared_->modelFor(values);
+    const dae::BuiltModel own =
+        shared ? dae::BuiltModel() : dae::buildModel(setup_.modelFile, options);
+    const dae::BuiltModel& model = shared ? *shared : own;
 
     // The rows as ergon run writes them, the statistics as they come.
     sim::RunRequest request = setup_.request(model);

@@ -133,6 +133,11 @@ std::vector<std::string> allVariableNames(const BuiltModel& model);
 /// (computed on request: large models have many).
 std::vector<expr::ExprPtr> allVariableExpressions(const BuiltModel& model);
 
+/// Start guesses for the algebraic unknowns of `system` without a given start value, from
+/// the equations linear in them (as the build makes them, after index reduction). A build
+/// made once for many runs (libs/sweep) makes them again for each run's equations.
+void guessStartValues(EquationSystem& system);
+
 /// Builds from a file. Throws InputError (file, component, element, position) for bad
 /// models, including structurally singular ones.
 BuiltModel buildModel(const std::string& file, const BuildOptions& options = {});

@@ -15,7 +15,8 @@ namespace ergon::expr {
 ///  - time derivative: Time -> 1, Variable i -> Derivative i, ...
 /// Non-smooth functions: abs' = sign, sign' = 0, comparisons' = 0, min/max/if differentiate
 /// branch-wise (if(c, a', b')), Table -> TableSlope * arg'.
-ExprPtr differentiate(const ExprPtr& e, const std::function<ExprPtr(const Node& leaf)>& leafDerivative);
+ExprPtr differentiate(const ExprPtr& e,
+                      const std::function<ExprPtr(const Node& leaf)>& leafDerivative);
 
 /// Partial derivative by the unknown y[index] (isDerivative false) or y'[index] (true).
 ExprPtr partial(const ExprPtr& e, int index, bool isDerivative);
@@ -28,6 +29,8 @@ struct LinearDependence {
   bool contains = false;
   bool linear = true;
   double coefficient = 0.0;
+  /// Under a recipe trace (recipe_trace.h): the coefficient's recipe, -1 when none.
+  int recipe = -1;
 };
 LinearDependence linearDependence(const ExprPtr& e, int index, bool isDerivative);
 

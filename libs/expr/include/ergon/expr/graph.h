@@ -83,6 +83,10 @@ class Graph {
 
   // Leaves (each distinct leaf is one node).
   NodeId constant(double value);
+  /// A constant with its recipe under a recipe trace (recipe_trace.h; -1: a literal).
+  NodeId constant(double value, int recipe);
+  /// The recipe of a constant under the active recipe trace (-1: none, or no trace).
+  int recipeOf(NodeId id) const;
   NodeId variable(int index) { return leaf(Op::Variable, index); }
   NodeId derivative(int index) { return leaf(Op::Derivative, index); }
   NodeId time() { return leaf(Op::Time, -1); }
@@ -140,6 +144,11 @@ class Graph {
   NodeId operatorNode(Op op, NodeId a, NodeId b = kNoNode, NodeId c = kNoNode, int table = -1);
   bool sameLeaf(NodeId a, NodeId b) const;
   bool sameConstant(NodeId a, NodeId b) const;
+  // Folding under a recipe trace (graph.cpp): a folded constant with its recipe, and the
+  // builders' decisions on constants recorded as guards.
+  NodeId folded(double v, Op op, NodeId a, NodeId b = kNoNode);
+  bool constantIs(NodeId id, double v) const;
+  bool negativeConstant(NodeId id) const;
   NodeId sumRange(const std::vector<NodeId>& terms, size_t first, size_t last);
   std::uint32_t nameId(std::string_view name);
 

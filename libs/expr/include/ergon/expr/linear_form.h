@@ -14,11 +14,13 @@ namespace ergon::expr {
 struct LinearTerm {
   ExprPtr term;        ///< a leaf, or an operator that is not linear in the sense above
   double coefficient;  ///< never 0 in a collected form
+  int recipe = -1;     ///< under a recipe trace (recipe_trace.h): the coefficient's, -1 none
 };
 
 /// c0 + sum_k coefficient_k * term_k.
 struct LinearForm {
   double constant = 0.0;
+  int constantRecipe = -1;        ///< under a recipe trace: the constant's recipe, -1 when none
   std::vector<LinearTerm> terms;  ///< in order of first appearance, each term once
 };
 

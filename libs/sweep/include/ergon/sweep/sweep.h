@@ -4,11 +4,13 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "ergon/dae/model_build.h"
 #include "ergon/sim/simulation.h"
+#include "ergon/sweep/shared_build.h"
 #include "ergon/sweep/sweep_plan.h"
 
 namespace ergon::sweep {
@@ -24,6 +26,9 @@ struct SweepSetup {
   /// The runs' builds keep what listings need (dae::BuildOptions::keepForListings): as ergon
   /// run builds, true only when every variable is written.
   bool keepForListings = true;
+  /// One build serves the runs whose values it can (SharedBuild; not with keepForListings,
+  /// whose runs list every variable): false builds every run on its own.
+  bool shareBuild = true;
 };
 
 /// What one run gave: its status, its statistics per column and its CSV.
@@ -57,6 +62,12 @@ class Sweep {
   /// Safe to call from several threads at once.
   RunRecord run(int index) const;
 
+  /// Whether run `index` is made from the sweep's one build (else it is built on its own).
+  bool sharesBuild(int index) const;
+  /// What the sweep's one build serves, and why the other runs are built on their own (a
+  /// line for the user; "" when every run is built on its own because sharing is off).
+  const std::string& buildNote() const { return buildNote_; }
+
   /// "run,<names>,status,steps,<column>_final,<column>_min,<column>_max,...,message\n".
   std::string summaryHeader() const;
   /// The summary line of a run (numbers in their shortest exact text, the message quoted).
@@ -65,8 +76,13 @@ class Sweep {
   std::string rowPrefix(int index) const;
 
  private:
+  void shareOneBuild();
+
   SweepSetup setup_;
   std::vector<std::string> columns_;
+  std::shared_ptr<const SharedBuild> shared_;  ///< null when every run is built on its own
+  std::vector<char> served_;                   ///< by run: made from shared_
+  std::string buildNote_;
 };
 
 }  // namespace ergon::sweep

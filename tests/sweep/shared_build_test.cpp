@@ -1,0 +1,141 @@
+// One build for many runs (SharedBuild): the model a run is made from, for many values,
+// against the model built afresh with those values (dae::buildModel, as ergon run --set
+// builds): every solved equation, output, start value and switching point, each constant bit
+// for bit. Values that change a decision of the build are refused, and a sweep then builds
+// those runs on their own, its files the same as a sweep that builds every run.
+
+#include "ergon/sweep/shared_build.h"
+
+#include <gtest/gtest.h>
+
+#include "ergon/sweep/sweep.h"
+#include "model_run.h"
+
+namespace ergon::sweep {
+namespace {
+
+const std::string kRobot = test::modelPath("robot-rrp/robot.bgm");
+const std::string kMsd = test::modelPath("examples/mass-spring-damper.bgm");
+const std::string kChain = test::modelPath("examples/hierarchical-chain.bgm");
+
+// The model built afresh for `names` = `values`, kept for listings (its solved equations).
+dae::BuiltModel fresh(const std::string& file, const std::vector<std::string>& names,
+                      const std::vector<double>& values) {
+  dae::BuildOptions options;
+  for (size_t k = 0; k < names.size(); ++k)
+    options.overrides[names[k]] = values[k];
+  return dae::buildModel(file, options);
+}
+
+// Every value in `runs` that the shared build serves gives the fresh build's model; returns
+// how many it served.
+int servedAlike(const SharedBuild& shared, const std::string& file,
+                const std::vector<std::string>& names,
+                const std::vector<std::vector<double>>& runs) {
+  int served = 0;
+  for (const auto& values : runs) {
+    if (!shared.check(values).empty()) continue;
+    ++served;
+    EXPECT_EQ(modelDifference(*shared.modelFor(values, true), fresh(file, names, values)), "")
+        << names[0] << " = " << values[0];
+  }
+  return served;
+}
+
+TEST(SharedBuild, RobotGravityGridIsTheFreshBuildBitForBit) {
+  const SharedBuild shared(kRobot, {}, {"g"}, {9.8});
+  ASSERT_EQ(shared.refused(), "");
+  std::vector<std::vector<double>> runs;
+  for (int i = 0; i < 24; ++i)
+    runs.push_back({9.7 + 0.2 * i / 23});
+  for (double g : {0.5, 3.7, 9.81, 24.0})
+    runs.push_back({g});
+  EXPECT_EQ(servedAlike(shared, kRobot, {"g"}, runs), static_cast<int>(runs.size()));
+  // No gravity drops the gravity terms: that run is refused.
+  EXPECT_NE(shared.check({0.0}), "");
+}
+
+TEST(SharedBuild, RobotMotionParametersAreRefusedByTheIndexReduction) {
+  // The dummy derivatives are chosen from partial derivatives that hold omega and the
+  // amplitudes: no guard follows that choice yet, so the build serves no other values.
+  for (const char* name : {"omega", "theta1_amp", "theta2_amp", "d3_amp"}) {
+    const SharedBuild shared(kRobot, {}, {name}, {0.43});
+    EXPECT_NE(shared.refused().find("index reduction"), std::string::npos) << name;
+    EXPECT_NE(shared.check({0.5}), "") << name;
+  }
+}
+
+TEST(SharedBuild, MassSpringDamperStiffnessAndDampingAreTheFreshBuild) {
+  const std::vector<std::string> names{"k", "b"};
+  const SharedBuild shared(kMsd, {}, names, {2.75, 0.45});
+  ASSERT_EQ(shared.refused(), "");
+  std::vector<std::vector<double>> runs;
+  for (double k : {1.5, 2.0, 3.3, 4.0, 17.0})
+    for (double b : {0.1, 0.2, 0.7, 3.0, -0.45})
+      runs.push_back({k, b});
+  // Each pair keeps the decisions (none has b = 1/k, a constant the arena would merge).
+  EXPECT_EQ(servedAlike(shared, kMsd, names, runs), static_cast<int>(runs.size()));
+  // k = 1 makes the compliance 1/k a factor 1, b = 0 drops the damper's term, b = 1 is a
+  // factor 1, and b = 0.5 at k = 2 is the constant 1/k: decisions the base build took
+  // otherwise.
+  EXPECT_NE(shared.check({1.0, 0.45}), "");
+  EXPECT_NE(shared.check({2.75, 0.0}), "");
+  EXPECT_NE(shared.check({2.75, 1.0}), "");
+  EXPECT_NE(shared.check({2.0, 0.5}), "");
+}
+
+TEST(SharedBuild, ChainDamperRoundingResidueIsADecision) {
+  // At b = 4 merging coefficients leaves a residue that cancels exactly; at 4.4 it does not
+  // (docs/sweeps.md): built at 4.4, the build cannot serve b = 4.
+  const SharedBuild shared(kChain, {}, {"cell1.b"}, {4.4});
+  ASSERT_EQ(shared.refused(), "");
+  EXPECT_NE(shared.check({4.0}), "");
+  const int served =
+      servedAlike(shared, kChain, {"cell1.b"}, {{4.2}, {4.4}, {4.6}, {5.3}, {7.9}, {4.0}});
+  EXPECT_GE(served, 1);
+  EXPECT_EQ(modelDifference(*shared.modelFor({4.4}, true), fresh(kChain, {"cell1.b"}, {4.4})), "");
+}
+
+TEST(SharedBuild, BaseValuesAvoidZeroAndOne) {
+  EXPECT_EQ(baseValues({{0.0}, {1.0}, {2.0}}), (std::vector<double>{2.0}));
+  EXPECT_EQ(baseValues({{-1.0}, {0.0}, {1.0}, {0.5}}), (std::vector<double>{0.5}));
+  EXPECT_EQ(baseValues({{1.5, 0.0}, {2.5, 1.0}, {3.5, 3.0}}), (std::vector<double>{2.5, 3.0}));
+}
+
+// A sweep of the mass-spring-damper over [0, 3].
+SweepSetup msdSetup(SweepPlan plan, bool share) {
+  SweepSetup setup;
+  setup.modelFile = kMsd;
+  setup.plan = std::move(plan);
+  setup.keepForListings = false;
+  setup.shareBuild = share;
+  setup.request = [](const dae::BuiltModel& model) {
+    sim::RunRequest request = sim::defaultRequest(model);
+    request.solver.tEnd = 3.0;
+    return request;
+  };
+  return setup;
+}
+
+TEST(SharedBuild, SweepFilesAreThoseOfRunsBuiltOnTheirOwn) {
+  const SweepPlan plan = gridPlan({parseVariation("b=0:1:5"), parseVariation("k=2:6:3")});
+  const Sweep shared(msdSetup(plan, true));
+  const Sweep alone(msdSetup(plan, false));
+  EXPECT_NE(shared.buildNote().find("one build serves"), std::string::npos) << shared.buildNote();
+  int served = 0;
+  for (int i = 0; i < shared.runCount(); ++i) {
+    served += shared.sharesBuild(i) ? 1 : 0;
+    EXPECT_FALSE(alone.sharesBuild(i));
+    const RunRecord a = shared.run(i), b = alone.run(i);
+    EXPECT_EQ(a.status, b.status);
+    EXPECT_EQ(a.csv, b.csv) << "run " << i + 1;
+    EXPECT_EQ(shared.summaryRow(a), alone.summaryRow(b));
+  }
+  // Built on their own: b = 0 and b = 1 (three runs each: a term dropped, a factor 1), and
+  // b = 1/k (b = 0.25 at k = 4, b = 0.5 at k = 2: the arena would merge the two constants).
+  EXPECT_FALSE(shared.sharesBuild(0));
+  EXPECT_EQ(served, 15 - 8);
+}
+
+}  // namespace
+}  // namespace ergon::sweep
