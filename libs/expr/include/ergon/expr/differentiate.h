@@ -44,6 +44,8 @@ struct LinearDependence {
   bool contains = false;
   bool linear = true;
   double coefficient = 0.0;
+  /// Under a recipe trace (recipe_trace.h): the coefficient's recipe, -1 when none.
+  int recipe = -1;
 };
 LinearDependence linearDependence(const ExprPtr& e, int index, bool isDerivative);
 
