@@ -121,8 +121,9 @@ TEST(AlgebraicLoopEvents, LoopThroughATfJumpsItsNodeVoltageAtTheSourceStep) {
     ASSERT_NEAR(run.column("t").back(), kLoopEnd, 1e-12);
     // The loop's unknown stays algebraic in the solved system.
     bool shuntSolved = false;
-    for (const auto& unknown : run.model.solvedSystem.unknowns)
-      shuntSolved = shuntSolved || unknown.name == "r2.f";
+    const auto& solved = run.model.solvedSystem;
+    for (size_t i = 0; i < solved.unknowns.size(); ++i)
+      shuntSolved = shuntSolved || solved.nameOf(static_cast<int>(i)) == "r2.f";
     EXPECT_TRUE(shuntSolved);
     EXPECT_EQ(run.result.run.statistics.timeEvents, 1);
     // Bounds: 1e-5 of the quantity's scale at the default rtol 1e-6, 1e-8 at rtol 1e-10.

@@ -19,11 +19,13 @@ namespace ergon::sweep {
 namespace ex = ergon::expr;
 
 SharedBuild::SharedBuild(const std::string& file, const std::map<std::string, double>& overrides,
-                         const std::vector<std::string>& names, const std::vector<double>& base)
+                         const std::vector<std::string>& names, const std::vector<double>& base,
+                         const std::map<std::string, dae::ArrayParameter>& arrayOverrides)
     : trace_(std::make_unique<ex::RecipeTrace>(names)) {
   ERGON_ASSERT(names.size() == base.size());
   dae::BuildOptions options;
   options.overrides = overrides;
+  options.arrayOverrides = arrayOverrides;
   for (size_t k = 0; k < names.size(); ++k)
     options.overrides[names[k]] = base[k];
   {
@@ -83,6 +85,7 @@ std::shared_ptr<const dae::BuiltModel> SharedBuild::modelFor(const std::vector<d
   // The solved system: its unknowns as before the start guesses, its equations rewritten.
   const dae::EquationSystem& before = b.indexReduced ? b.indexReduction.system : b.reduced.system;
   m->solvedSystem.unknowns = before.unknowns;
+  m->solvedSystem.names = b.solvedSystem.names;  // the names the unknowns' indices refer to
   m->solvedSystem.tables = b.solvedSystem.tables;
   m->solvedSystem.equations = b.solvedSystem.equations;
   std::vector<ex::ExprPtr> residuals;
@@ -146,10 +149,12 @@ std::string modelDifference(const dae::BuiltModel& a, const dae::BuiltModel& b) 
   if (ua.size() != ub.size())
     return "solved unknowns: " + std::to_string(ua.size()) + " against " +
            std::to_string(ub.size());
-  for (size_t i = 0; i < ua.size(); ++i)
-    if (ua[i].name != ub[i].name || ua[i].role != ub[i].role ||
+  for (size_t i = 0; i < ua.size(); ++i) {
+    const std::string name = a.solvedSystem.nameOf(static_cast<int>(i));
+    if (name != b.solvedSystem.nameOf(static_cast<int>(i)) || ua[i].role != ub[i].role ||
         ua[i].fixedStart != ub[i].fixedStart || !sameBits(ua[i].start, ub[i].start))
-      return "solved unknown " + ua[i].name + " differs (or its start value)";
+      return "solved unknown " + name + " differs (or its start value)";
+  }
   std::vector<ex::ExprPtr> ea, eb;
   for (const auto& eq : a.solvedSystem.equations)
     ea.push_back(eq.residual);

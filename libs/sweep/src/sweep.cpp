@@ -81,7 +81,7 @@ void Sweep::shareOneBuild() {
   std::shared_ptr<SharedBuild> shared;
   try {
     shared = std::make_shared<SharedBuild>(setup_.modelFile, setup_.overrides, setup_.plan.names,
-                                           baseValues(runs));
+                                           baseValues(runs), setup_.arrayOverrides);
   } catch (const Error& e) {
     builtAlone(std::string("the base values do not build (") + e.what() + ")");
     return;

@@ -18,11 +18,12 @@ namespace ergon::sweep {
 
 class SharedBuild {
  public:
-  /// Builds `file` with `overrides` and the parameters `names` at `base` under a trace, the
-  /// model kept for listings (its reduced and solved systems are what runs are made from).
-  /// Throws what dae::buildModel throws.
+  /// Builds `file` with `overrides` (and the vector and matrix `arrayOverrides`) and the
+  /// parameters `names` at `base` under a trace, the model kept for listings (its reduced and
+  /// solved systems are what runs are made from). Throws what dae::buildModel throws.
   SharedBuild(const std::string& file, const std::map<std::string, double>& overrides,
-              const std::vector<std::string>& names, const std::vector<double>& base);
+              const std::vector<std::string>& names, const std::vector<double>& base,
+              const std::map<std::string, dae::ArrayParameter>& arrayOverrides = {});
 
   /// Why this build can serve no other values ("" when it can): a place of the build that
   /// keeps no recipe met a varied parameter.
