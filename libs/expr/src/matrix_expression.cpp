@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <unordered_map>
 #include <utility>
 
 #include "ergon/expr/builders.h"
@@ -100,12 +101,39 @@ ExprMatrix scaled(const ExprPtr& s, const ExprMatrix& m, bool scalarFirst) {
   return out;
 }
 
+// Operations an entry of a matrix product may have when written out as a tree: the entries
+// share their operands, so a chain of products grows as a graph, but printing an equation and
+// evaluating a parameter walk it as a tree, exponentially often in the chain's length.
+constexpr double kMaxProductTree = 1e5;
+
+// The size of `e` written out as a tree (shared subtrees counted at each use), found over the
+// graph once per node; it stops growing past `cap`.
+double treeSizeUpTo(const ExprPtr& e, double cap, std::unordered_map<const Node*, double>& size) {
+  auto known = size.find(e.get());
+  if (known != size.end()) return known->second;
+  double total = 1.0;
+  for (const auto& arg : e->args) {
+    total += treeSizeUpTo(arg, cap, size);
+    if (total > cap) break;
+  }
+  size.emplace(e.get(), total);
+  return total;
+}
+
 ExprMatrix product(const Node& n, const ExprMatrix& a, const ExprMatrix& b) {
   if (!a.isScalar() && !b.isScalar() && a.cols != b.rows)
     fail(n, "'*' of " + shapeText(a) + " and " + shapeText(b) +
                 ": the sizes do not fit a matrix product" +
                 (a.cols == 1 && b.cols == 1 ? " (for vectors, use dot() or cross())" : ""));
-  return multiply(a, b);
+  ExprMatrix out = multiply(a, b);
+  std::unordered_map<const Node*, double> size;
+  for (const auto& entry : out.data)
+    if (treeSizeUpTo(entry, kMaxProductTree, size) > kMaxProductTree)
+      fail(n, "'*' of " + shapeText(a) + " and " + shapeText(b) +
+                  ": an entry of the product would have more than 100000 operations written "
+                  "out (a chain of matrix products too long to expand; split it with "
+                  "parameters)");
+  return out;
 }
 
 }  // namespace
