@@ -9,7 +9,6 @@ ergon_add_library(urdf
     src/urdf_reader.cpp
     src/joint_motion.cpp
     src/bgm_writer.cpp
-    src/bgm_writer_earlier.cpp
     src/visual_writer.cpp
     src/urdf_import.cpp
     src/model_scene.cpp

@@ -271,5 +271,39 @@ TEST(Reduction, CancellingLeavesStillGiveATinyDefinition) {
   EXPECT_TRUE(ex::isConstant(red.valueOf(0), 0.0)) << ex::toString(red.valueOf(0));
 }
 
+// The cosine of a quarter turn leaves 2.2e-16 in a rotation: an unknown multiplied by it is not
+// solved for (its definition would be 2^52 times the equation). x appears linearly only there,
+// beside y with coefficient 1 (E1) or sin(t) (E2): x stays an unknown, y is eliminated.
+TEST(Reduction, AnUnknownWhoseCoefficientIsRoundingIsNotSolvedFor) {
+  const double residue = 2.220446049250313e-16;
+  for (bool varying : {false, true}) {
+    SCOPED_TRACE(varying ? "beside sin(t) y" : "beside y");
+    EquationSystem s;
+    s.addUnknown("a", "x", UnknownRole::Signal);
+    s.addUnknown("b", "y", UnknownRole::Signal);
+    const ex::ExprPtr x = ex::variable(0), y = ex::variable(1);
+    const ex::ExprPtr other = varying ? ex::mul(ex::make(ex::Op::Sin, {ex::timeNode()}), y) : y;
+    s.equations = {{ex::sub(ex::add(ex::mul(ex::constant(residue), x), other), ex::constant(1.0)),
+                    "e1", "residue x + y = 1"},
+                   {ex::sub(ex::add(ex::mul(x, x), y), ex::constant(5.0)), "e2", "x^2 + y = 5"}};
+    const ReducedSystem red = reduce(s);
+    EXPECT_GE(red.reducedIndex[0], 0) << "x was solved for through its rounding coefficient";
+    ASSERT_EQ(red.system.unknowns.size(), 1u);
+  }
+}
+
+// A small coefficient with nothing beside it to be small against is an ordinary one:
+// 1e-15 x = 1 defines x = 1e15 (a femtofarad's charge in SI units is such a number).
+TEST(Reduction, ASmallCoefficientAloneIsSolvedFor) {
+  EquationSystem s;
+  s.addUnknown("a", "x", UnknownRole::Signal);
+  s.equations = {{ex::sub(ex::mul(ex::constant(1e-15), ex::variable(0)), ex::constant(1.0)), "e1",
+                  "1e-15 x = 1"}};
+  const ReducedSystem red = reduce(s);
+  EXPECT_EQ(red.reducedIndex[0], -1);
+  EXPECT_NEAR(eval(red.valueOf(0), red.system, 0.0, {}, {}) / 1e15, 1.0, 1e-15)
+      << ex::toString(red.valueOf(0));
+}
+
 }  // namespace
 }  // namespace ergon::dae::test

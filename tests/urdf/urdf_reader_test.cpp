@@ -110,6 +110,28 @@ TEST(UrdfReader, ReadsFramesInertiaJointsAndTree) {
   EXPECT_EQ(r.links[0].inertial.mass, 0.0);
 }
 
+// Quarter turns written as 1.5707963267948966 are exact: the entries that are 0 and +-1 in
+// theory are those numbers (not the 6e-17 and 2.2e-16 cos(pi/2) leaves), and a general
+// rotation is Rz Ry Rx to rounding.
+TEST(UrdfReader, QuarterTurnsAreExact) {
+  const double q = 1.5707963267948966;
+  Eigen::Matrix3d expected;
+  expected << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  EXPECT_EQ(rpyRotation(Eigen::Vector3d(q, 0, 0)), expected);
+  expected << 0, 0, 1, 0, 1, 0, -1, 0, 0;
+  EXPECT_EQ(rpyRotation(Eigen::Vector3d(0, q, 0)), expected);
+  expected << 0, 0, 1, 1, 0, 0, 0, 1, 0;
+  EXPECT_EQ(rpyRotation(Eigen::Vector3d(q, 0, q)), expected);
+  // -pi/2 and pi.
+  expected << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+  EXPECT_EQ(rpyRotation(Eigen::Vector3d(-q, 0, 0)), expected);
+  expected << -1, 0, 0, 0, -1, 0, 0, 0, 1;
+  EXPECT_EQ(rpyRotation(Eigen::Vector3d(0, 0, M_PI)), expected);
+  // Nothing else moves: a rotation by 1e-9 keeps its small entries.
+  const Eigen::Matrix3d small = rpyRotation(Eigen::Vector3d(1e-9, 0, 0));
+  EXPECT_EQ(small(2, 1), std::sin(1e-9));
+}
+
 TEST(UrdfReader, ForwardKinematicsComposesOriginsAndMotions) {
   const std::string text =
       robot(link("a") + link("b") + link("c") +

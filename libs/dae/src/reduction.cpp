@@ -384,7 +384,8 @@ class Reducer {
       if (!lin.contains || !lin.linear) continue;
       const ex::TracedNumber coefficient{lin.coefficient, lin.recipe};
       if (ex::traced::equals(coefficient, 0.0, "a definition's coefficient") ||
-          !ex::traced::finite(coefficient, "a definition's coefficient"))
+          !ex::traced::finite(coefficient, "a definition's coefficient") ||
+          isRoundingResidue(r, v, coefficient, vars, ders))
         continue;
       const ex::NodeId slope = g_.constant(lin.coefficient, lin.recipe);
       const ex::NodeId zero = g_.constant(0.0);
@@ -400,6 +401,37 @@ class Reducer {
       return true;
     }
     return false;
+  }
+
+  // Whether v's coefficient in residual r is rounding beside the other unknowns' (below
+  // kResidueRatio of the largest): solving for v would divide by it (2.2e-16 left by the cosine
+  // of a quarter turn makes a definition 2^52 times the equation), so v stays an unknown and
+  // the equation a residual, which Newton solves with pivoting. Only a coefficient below
+  // kSuspicious is compared, so the other coefficients are rarely looked at.
+  bool isRoundingResidue(ex::NodeId r, int v, const ex::TracedNumber& coefficient,
+                         const std::vector<int>& others, const std::vector<int>& ders) const {
+    constexpr double kSuspicious = 1e-10;
+    constexpr double kResidueRatio = 1e-13;
+    const ex::TracedNumber size = ex::traced::apply(ex::Op::Abs, coefficient);
+    if (!ex::traced::less(size, kSuspicious, "a definition's coefficient's size")) return false;
+    double largest = 0.0;
+    auto compare = [&](int u, bool isDerivative) {
+      const ex::LinearDependence lin = ex::linearDependence(g_, r, u, isDerivative);
+      if (!lin.contains) return;
+      // A coefficient that varies (sin(q) f) counts as one: its size is not known here.
+      if (!lin.linear || !std::isfinite(lin.coefficient)) {
+        largest = std::max(largest, 1.0);
+        return;
+      }
+      if (lin.recipe >= 0 && ex::activeTrace() != nullptr)
+        ex::activeTrace()->escape("the scale of a definition's coefficient");
+      largest = std::max(largest, std::fabs(lin.coefficient));
+    };
+    for (int u : others)
+      if (u != v) compare(u, false);
+    for (int u : ders)
+      compare(u, true);
+    return ex::traced::less(size, kResidueRatio * largest, "a definition's coefficient's size");
   }
 
   // Whether every other live equation that uses v is within the size limit: substituting into

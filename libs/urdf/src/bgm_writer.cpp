@@ -6,7 +6,6 @@
 
 #include <Eigen/Geometry>
 
-#include "bgm_writer_earlier.h"
 #include "ergon/base/error.h"
 #include "ergon/urdf/names.h"
 
@@ -371,10 +370,6 @@ model::Value tipReturns(const VisualCoupling& visual) {
 model::Component makeModel(const Robot& robot, const ImportSettings& settings,
                            const std::vector<JointMotion>& motions, const VisualCoupling& visual) {
   ERGON_ASSERT(motions.size() == robot.joints.size());
-  // Effort mode stays on the earlier library for now: on the frame components the 6-joint arm
-  // of the tests fails at t = 0.475 s (IDA_CONV_FAIL) although its states are its joint rates
-  // (docs/urdf.md, "Effort mode").
-  if (settings.drive == Drive::Effort) return makeEarlierModel(robot, settings, motions, visual);
   return ModelWriter(robot, settings, motions).write(visual);
 }
 

@@ -1,5 +1,8 @@
 #include "ergon/urdf/robot.h"
 
+#include <cmath>
+#include <limits>
+
 #include <Eigen/Geometry>
 
 #include "ergon/base/error.h"
@@ -14,10 +17,21 @@ Pose compose(const Pose& a, const Pose& b) {
 }
 
 Eigen::Matrix3d rpyRotation(const Eigen::Vector3d& rpy) {
-  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
+  Eigen::Matrix3d R = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                       Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                       Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                          .toRotationMatrix();
+  // Entries within rounding of 0 or +-1 are those values: a quarter turn written as
+  // 1.5707963267948966 means one, and the 2.2e-16 its cosine leaves would otherwise be a
+  // coefficient in the model's equations that the reduction may solve for (dividing by it).
+  constexpr double kRounding = 4.0 * std::numeric_limits<double>::epsilon();
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) {
+      double& x = R(i, k);
+      if (std::fabs(x) <= kRounding) x = 0.0;
+      if (std::fabs(std::fabs(x) - 1.0) <= kRounding) x = std::copysign(1.0, x);
+    }
+  return R;
 }
 
 Eigen::Vector4d quaternionOf(const Eigen::Matrix3d& R) {
