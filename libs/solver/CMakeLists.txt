@@ -7,6 +7,7 @@ ergon_add_library(solver
     src/sundials_check.cpp
     src/options_check.cpp
     src/sample_times.cpp
+    src/event_accumulation.cpp
     src/event_times.cpp
     src/accuracy_warnings.cpp
     src/consistent_values.cpp

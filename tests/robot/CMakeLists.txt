@@ -8,6 +8,7 @@ ergon_add_test(robot_tests
     efforts_test.cpp
     forward_dynamics_test.cpp
     tip_sensor_test.cpp
+    diagram_test.cpp
   DEPS Ergon::sim Eigen3::Eigen
   LABELS robot
   TIMEOUT 600)

@@ -16,5 +16,6 @@ ergon_add_test(sim_tests
     algebraic_jump_events_test.cpp
     algebraic_loop_events_test.cpp
     cubic_table_run_test.cpp
+    vector_signals_test.cpp
   DEPS Ergon::sim)
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/dae)

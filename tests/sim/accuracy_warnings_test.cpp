@@ -1,7 +1,8 @@
 // Warnings where accuracy is at risk, through whole models (libs/sim/src/model_events.cpp names
-// each root for the solver's warnings): a bouncing ball that comes to rest chatters, and the
-// warning names the event's condition and a time at the analytic rest time; a pulse shorter
-// than the minimum step between events is named with its two times.
+// each root for the solver's warnings): a bouncing ball whose bounces accumulate stops with a
+// failure naming the event's condition and the analytic rest time (not a warning: its events
+// cannot be given up); a pulse shorter than the minimum step between events is named with its
+// two times.
 
 #include <gtest/gtest.h>
 
@@ -29,11 +30,12 @@ std::string warningWith(const test::ModelRun& run, const std::string& part) {
   return "";
 }
 
-// A ball dropped from h0 with restitution e comes to rest after infinitely many bounces, at
+// A ball dropped from h0 with restitution e bounces infinitely often before
 // t_rest = t1 (1 + e) / (1 - e) with t1 = sqrt(2 h0 / g) (the flights form a geometric series).
-// The run passes it: the bounces chatter, state events are turned off with a warning that names
-// the condition "height < 0" and a time within 1e-6 s of t_rest, counted in the statistics.
-TEST(ModelAccuracyWarnings, BouncingBallAtRestChattersNamingItsCondition) {
+// At rtol 1e-9 the bounces come within 1e-8 of the span of each other before t_rest: the run
+// stops there with a failure that names the condition "height < 0" and the limit within 1e-6 s
+// of t_rest; no state event is turned off and nothing is counted as chattering that went on.
+TEST(ModelAccuracyWarnings, BouncingBallStopsNamingItsConditionAtTheZenoPoint) {
   const test::TempDir dir;
   constexpr double kG = 9.81, kH0 = 1.0, kE = 0.8;
   const test::ModelRun run = test::runModelFile(writeModel(dir, "ball.bgm", R"m({
@@ -50,14 +52,14 @@ TEST(ModelAccuracyWarnings, BouncingBallAtRestChattersNamingItsCondition) {
   "events": [{"when": "height < 0", "reinit": [{"state": "ball.p", "value": "-e_r*ball.p"}]}],
   "run": {"t_end": 4.2, "step": 0.01, "rtol": 1e-09, "atol": 1e-11}})m"));
   const double tRest = std::sqrt(2.0 * kH0 / kG) * (1.0 + kE) / (1.0 - kE);
-  EXPECT_EQ(run.result.run.statistics.chatteringConditions, 1);
-  const std::string warning = warningWith(run, "chattered");
-  ASSERT_FALSE(warning.empty()) << run.result.run.message;
-  EXPECT_NE(warning.find("the condition \"height < 0\" chattered near t = "), std::string::npos)
-      << warning;
-  const std::size_t at = warning.find("near t = ") + 9;
-  EXPECT_NEAR(std::stod(warning.substr(at)), tRest, 1e-6) << warning;
-  EXPECT_EQ(warning.find('\n'), std::string::npos);
+  ASSERT_EQ(run.result.run.status, solver::RunStatus::Failed);
+  const std::string& message = run.result.run.message;
+  const std::string limit = "the events of the condition \"height < 0\" accumulate toward t = ";
+  const std::size_t at = message.find(limit);
+  ASSERT_NE(at, std::string::npos) << message;
+  EXPECT_NEAR(std::stod(message.substr(at + limit.size())), tRest, 1e-6) << message;
+  EXPECT_EQ(run.result.run.statistics.chatteringConditions, 0);
+  EXPECT_TRUE(warningWith(run, "chattered").empty());
 }
 
 // A force pulse of 1e-13 s at t = 1 in a 2 s run: both its edges are time events, closer than

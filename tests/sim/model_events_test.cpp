@@ -257,6 +257,96 @@ TEST(ModelEvents, BouncingBallReinitialisesItsMomentum) {
   (void)kMass;
 }
 
+// The same ball, at the default settings, to 10 s: its bounces accumulate toward
+// t_rest = t1 (1 + e) / (1 - e) (infinitely many, shorter and shorter), which no run can pass.
+// The run stops before t_rest with a failure naming the condition and a limit within 1e-6 s of
+// t_rest; every sample it wrote is above the floor (none fell through it).
+TEST(ModelEvents, BouncingBallStopsAtItsZenoPoint) {
+  const test::TempDir dir;
+  constexpr double kG = 9.81, kH0 = 1.0, kE = 0.8;
+  const ModelRun run = test::runModelFile(writeModel(dir, "ball.bgm", R"m({
+  "format": "ergon-bgm", "version": 1, "name": "bouncing-ball",
+  "parameters": [{"name": "m", "value": 0.5}, {"name": "g", "value": 9.81},
+                 {"name": "e_r", "value": 0.8}],
+  "elements": [
+    {"id": "gravity", "kind": "Se", "e": "-m*g", "position": [0.0, 0.0]},
+    {"id": "ball", "kind": "I", "I": "m", "position": [1.0, 0.0]},
+    {"id": "height", "kind": "integrator", "x0": 1.0, "position": [2.0, 0.0]}],
+  "bonds": [{"from": "gravity", "to": "ball"}],
+  "signals": [{"from": "ball.f", "to": "height"}],
+  "outputs": [{"name": "x", "expr": "height"}],
+  "events": [{"when": "height < 0", "reinit": [{"state": "ball.p", "value": "-e_r*ball.p"}]}],
+  "run": {"t_end": 10.0, "step": 0.01}})m"));
+  const double tRest = std::sqrt(2.0 * kH0 / kG) * (1.0 + kE) / (1.0 - kE);
+  ASSERT_EQ(run.result.run.status, solver::RunStatus::Failed);
+  const std::string& message = run.result.run.message;
+  const std::string limit = "the events of the condition \"height < 0\" accumulate toward t = ";
+  const std::size_t at = message.find(limit);
+  ASSERT_NE(at, std::string::npos) << message;
+  EXPECT_NEAR(std::stod(message.substr(at + limit.size())), tRest, 1e-6) << message;
+  EXPECT_NE(message.find("Zeno point"), std::string::npos) << message;
+  EXPECT_LT(run.result.run.failureTime, tRest);
+  const std::vector<double> t = run.column("t"), x = run.column("x");
+  ASSERT_FALSE(t.empty());
+  EXPECT_LT(t.back(), tRest);
+  EXPECT_GT(t.back(), tRest - 0.02);
+  for (double height : x)
+    EXPECT_GT(height, -1e-9);
+}
+
+// A ball that comes to rest, written as docs/file-format.md says: a memory `flight` (an
+// integrator with no rate) that the bounce sets to 0 when the rebound would be slower than
+// v_rest, gravity times `flight`, and the height set to 0 at each bounce. At the default
+// settings, to 10 s: the parabolas of the closed form, bounce by bounce, then at rest on the
+// floor from the last bounce on.
+TEST(ModelEvents, BouncingBallComesToRestWhereTheModelSaysSo) {
+  const test::TempDir dir;
+  constexpr double kG = 9.81, kH0 = 1.0, kE = 0.8, kRest = 0.01;
+  const ModelRun run = test::runModelFile(writeModel(dir, "ball.bgm", R"m({
+  "format": "ergon-bgm", "version": 1, "name": "resting-ball",
+  "parameters": [{"name": "m", "value": 0.5}, {"name": "g", "value": 9.81},
+                 {"name": "e_r", "value": 0.8}, {"name": "v_rest", "value": 0.01}],
+  "elements": [
+    {"id": "gravity", "kind": "Se", "inputs": ["flying"], "e": "-m*g*flying",
+     "position": [0.0, 0.0]},
+    {"id": "ball", "kind": "I", "I": "m", "position": [1.0, 0.0]},
+    {"id": "height", "kind": "integrator", "x0": 1.0, "position": [2.0, 0.0]},
+    {"id": "none", "kind": "gain", "k": 0.0, "position": [3.0, 0.0]},
+    {"id": "flight", "kind": "integrator", "x0": 1.0, "position": [4.0, 0.0]}],
+  "bonds": [{"from": "gravity", "to": "ball"}],
+  "signals": [{"from": "ball.f", "to": "height"}, {"from": "height", "to": "none"},
+              {"from": "none", "to": "flight"}, {"from": "flight", "to": "gravity.flying"}],
+  "outputs": [{"name": "x", "expr": "height"}, {"name": "flying", "expr": "flight"}],
+  "events": [{"when": "height < 0", "reinit": [
+    {"state": "ball.p", "value": "if(-ball.p < m*v_rest/e_r, 0, -e_r*ball.p)"},
+    {"state": "flight", "value": "if(-ball.p < m*v_rest/e_r, 0, 1)"},
+    {"state": "height", "value": "0"}]}],
+  "run": {"t_end": 10.0, "step": 0.01}})m"));
+  test::expectCleanRun(run);
+  // Bounce k at bounces[k] with the speed arriving there; rest at the first bounce whose
+  // rebound would be slower than v_rest.
+  const double t1 = std::sqrt(2.0 * kH0 / kG);
+  std::vector<double> bounces{t1}, arriving{kG * t1};
+  while (kE * arriving.back() >= kRest) {
+    arriving.push_back(kE * arriving.back());
+    bounces.push_back(bounces.back() + 2.0 * arriving.back() / kG);
+  }
+  const double tRest = bounces.back();
+  auto x = [&](double t) {
+    if (t < t1) return kH0 - kG * t * t / 2.0;
+    if (t >= tRest) return 0.0;
+    size_t k = 0;
+    while (k + 1 < bounces.size() && bounces[k + 1] <= t)
+      ++k;
+    const double s = t - bounces[k];
+    return kE * arriving[k] * s - kG * s * s / 2.0;
+  };
+  EXPECT_LT(maxError(run, "x", x), 1e-8);
+  EXPECT_EQ(run.result.run.statistics.stateEvents, static_cast<long>(bounces.size()));
+  EXPECT_EQ(run.column("x").back(), 0.0);
+  EXPECT_EQ(run.column("flying").back(), 0.0);
+}
+
 // A thermostat with hysteresis: the heater (an integrator with no rate, i.e. a memory that
 // only events change) goes off when the room passes Thi and on when it falls below Tlo. The
 // room follows T' = (P h - (T - Ta)/R)/C: exponentials between switches, at analytic times.

@@ -8,6 +8,7 @@ ergon_add_test(solver_tests
     failure_test.cpp
     options_test.cpp
     serial_vector_ops_test.cpp
+    event_accumulation_test.cpp
     event_times_test.cpp
     algebraic_unknowns_test.cpp
     accuracy_warnings_test.cpp

@@ -50,6 +50,9 @@ void ModelEvents::addTo(solver::SolverOptions& options) {
   options.rootCount = roots_->size();
   options.rootDirections = directions_;
   options.rootNames = rootNames_;
+  options.reinitialisingRoots.assign(static_cast<size_t>(roots_->size()), false);
+  for (int k = conditionRoots_; k < roots_->size(); ++k)
+    options.reinitialisingRoots[static_cast<size_t>(k)] = true;
   dae::OutputEvaluator* roots = roots_.get();
   options.roots = [roots](double t, const double* y, const double* yp, double* g) {
     roots->evaluate(t, y, yp, g);

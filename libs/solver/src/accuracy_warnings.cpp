@@ -13,16 +13,11 @@ std::string timeText(double t) {
   return std::string(buffer, written.ptr);
 }
 
-namespace {
-
-// The text of a duration [s] in warnings: three significant digits ("4.2e-08").
 std::string durationText(double seconds) {
   char buffer[40];
   std::snprintf(buffer, sizeof buffer, "%.3g", seconds);
   return buffer;
 }
-
-}  // namespace
 
 void AccuracyWarnings::add(Kind& kind, const std::string& text) {
   if (kind.count++ > 0) return;

@@ -45,5 +45,7 @@ class AccuracyWarnings {
 
 /// The text of a time [s] in warnings: shortest exact form ("1.0000000000001").
 std::string timeText(double t);
+/// The text of a duration [s] in warnings: three significant digits ("4.2e-08").
+std::string durationText(double seconds);
 
 }  // namespace ergon::solver

@@ -15,6 +15,7 @@
 #include "algebraic_unknowns.h"
 #include "blocked_crossing.h"
 #include "consistent_values.h"
+#include "event_accumulation.h"
 #include "event_times.h"
 #include "failure_report.h"
 #include "ida_callbacks.h"
@@ -244,8 +245,12 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
 
   // After an event at tEvent: IDA restarts just after it (so that a condition such as t > t0
   // holds), from the values there, made consistent again when values may jump.
-  long eventsNearby = 0;              // consecutive state events close together (see kNearbyEvents)
-  double lastEvent = options.tStart;  // [s]
+  long eventsNearby = 0;  // consecutive state events close together (see kNearbyEvents)
+  EventAccumulation accumulation(options.rootCount, span);  // Zeno points of each root
+  auto reinitialises = [&](std::size_t k) {
+    return k < options.reinitialisingRoots.size() && options.reinitialisingRoots[k];
+  };
+  double lastEvent = options.tStart;     // [s]
   double lastRestart = options.tStart;   // [s] where IDA was last restarted after an event
   double restartEvent = options.tStart;  // [s] the event of that restart
   // Consistent values after events: Newton with a line search on the full system, the states
@@ -413,6 +418,20 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
           risks.eventWithinMinimumStep("the state event of " + rootName(first), reached,
                                        restartEvent, events.offset(restartEvent));
         lastEvent = reached;
+        // Events of a reinitialising root that accumulate (a Zeno point) or chatter end the
+        // run there, before their event is taken.
+        if (reinitialises(first)) {
+          const std::optional<Accumulation> zeno =
+              accumulation.record(static_cast<int>(first), reached);
+          if (zeno || eventsNearby >= kMaxEventsNearby) {
+            result.status = RunStatus::Failed;
+            result.failureTime = reached;
+            result.message = zeno ? accumulationMessage(rootName(first), reached, *zeno)
+                                  : chatteringMessage(rootName(first), reached, eventsNearby,
+                                                      kNearbyEvents * span);
+            return finish();
+          }
+        }
         // The model's actions (reinitialised states) before the restart.
         const std::vector<double> yBefore(N_VGetArrayPointer(y.get()),
                                           N_VGetArrayPointer(y.get()) + system.size());

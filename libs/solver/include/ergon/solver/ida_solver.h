@@ -65,6 +65,11 @@ struct SolverOptions {
   /// (fell) or 0 (did not cross); it may change y (a reinitialisation of states), from which
   /// the restart makes the algebraic y and y' consistent.
   std::function<void(double t, const int* crossed, double* y, double* yp)> onStateEvent;
+  /// Per root: whether its events reinitialise states (a model's own events; empty or
+  /// shorter: no). Where such a root's events accumulate toward a time (a Zeno point, as a
+  /// bouncing ball's) or chatter, the run stops there with a failure naming it, instead of
+  /// turning root finding off: going on without its reinitialisations would be wrong.
+  std::vector<bool> reinitialisingRoots;
 
   /// Continuing a run (dynamic state selection restarts the integration on another system):
   /// the samples are those of a run from `sampleOrigin` (NaN: tStart), of which tStart must
