@@ -173,14 +173,13 @@ NodeId Graph::folded(double v, Op op, NodeId a, NodeId b) {
   return constant(v, trace->apply(op, ra, rb));
 }
 
-bool Graph::constantIs(NodeId id, double v) const {
-  if (!isConstant(id)) return false;
+// (The constants' side of constantIs and negativeConstant: `id` is a Constant.)
+bool Graph::constantEquals(NodeId id, double v) const {
   if (!activeTrace()) return value(id) == v;
   return traced::equals({value(id), recipeOf(id)}, v, "a constant compared");
 }
 
-bool Graph::negativeConstant(NodeId id) const {
-  if (!isConstant(id)) return false;
+bool Graph::constantNegative(NodeId id) const {
   if (!activeTrace()) return value(id) < 0;
   return traced::less({value(id), recipeOf(id)}, 0.0, "a negative constant term");
 }

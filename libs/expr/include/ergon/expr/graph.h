@@ -147,8 +147,12 @@ class Graph {
   // Folding under a recipe trace (graph.cpp): a folded constant with its recipe, and the
   // builders' decisions on constants recorded as guards.
   NodeId folded(double v, Op op, NodeId a, NodeId b = kNoNode);
-  bool constantIs(NodeId id, double v) const;
-  bool negativeConstant(NodeId id) const;
+  // Whether an operand is the constant v, or a negative constant: inline for the usual
+  // operand, which is no constant; a constant's test (traced or not) in graph.cpp.
+  bool constantIs(NodeId id, double v) const { return isConstant(id) && constantEquals(id, v); }
+  bool negativeConstant(NodeId id) const { return isConstant(id) && constantNegative(id); }
+  bool constantEquals(NodeId id, double v) const;
+  bool constantNegative(NodeId id) const;
   NodeId sumRange(const std::vector<NodeId>& terms, size_t first, size_t last);
   std::uint32_t nameId(std::string_view name);
 
