@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <utility>
@@ -108,7 +109,7 @@ class Reducer {
         n_(static_cast<int>(full.unknowns.size())),
         graph_(full.graph),
         g_(*graph_),
-        folder_(g_) {}
+        folder_(std::in_place, g_) {}
 
   ReducedSystem run() {
     // Every rewrite below makes its nodes in the flat system's arena.
@@ -293,7 +294,7 @@ class Reducer {
     // (Each equation's linear combinations folded, so that later substitutions start small.)
     for (size_t i = 0; i < residual_.size(); ++i) {
       if (!alive_[i]) continue;
-      residual_[i] = folder_.fold(ex::substitute(g_, residual_[i], [&](ex::NodeId leaf) {
+      residual_[i] = folder_->fold(ex::substitute(g_, residual_[i], [&](ex::NodeId leaf) {
         return g_.op(leaf) == ex::Op::Variable ? replacement[static_cast<size_t>(g_.index(leaf))]
                                                : ex::kNoNode;
       }));
@@ -391,7 +392,7 @@ class Reducer {
       const ex::NodeId leafV = g_.variable(v);
       const ex::NodeId rest = ex::substitute(
           g_, r, [&](ex::NodeId leaf) { return leaf == leafV ? zero : ex::kNoNode; });
-      const ex::NodeId def = folder_.fold(g_.div(g_.neg(rest), slope));
+      const ex::NodeId def = folder_->fold(g_.div(g_.neg(rest), slope));
       if (ex::countUpTo(g_, def, maxSize) > maxSize) continue;
       // A definition holding derivatives would carry them out of the equations, hiding
       // from the solver which unknowns are differential: such equations stay.
@@ -433,7 +434,7 @@ class Reducer {
       // The sums of sums that substitution makes are folded (1 - (1 - q/C)) = q/C, so that
       // equations and the definitions made from them stay small.
       const ex::NodeId leafV = g_.variable(v);
-      r = folder_.fold(ex::substitute(
+      r = folder_->fold(ex::substitute(
           g_, r, [&](ex::NodeId leaf) { return leaf == leafV ? def : ex::kNoNode; }));
       checkContradiction(j);
       if (!alive_[static_cast<size_t>(j)]) continue;
@@ -457,7 +458,8 @@ class Reducer {
       out.reducedIndex[static_cast<size_t>(v)] = static_cast<int>(out.system.unknowns.size());
       out.system.unknowns.push_back(full_.unknowns[static_cast<size_t>(v)]);
     }
-    // The remaining residuals renumbered, as trees (one exporter: they share their leaves).
+    // The remaining residuals renumbered in the arena, then as trees (one exporter: they
+    // share their leaves).
     auto renumber = [&](ex::NodeId e) {
       return ex::substitute(g_, e, [&](ex::NodeId leaf) {
         const ex::Op op = g_.op(leaf);
@@ -466,16 +468,43 @@ class Reducer {
         return op == ex::Op::Variable ? g_.variable(to) : g_.derivative(to);
       });
     };
+    std::vector<ex::NodeId> renumbered;
+    for (size_t i = 0; i < residual_.size(); ++i)
+      if (alive_[i]) renumbered.push_back(renumber(residual_[i]));
+    releaseScratch();
     ex::TreeExporter exporter(g_);
+    size_t k = 0;
     for (size_t i = 0; i < residual_.size(); ++i) {
       if (!alive_[i]) continue;
       const FlatEquation& eq = full_.equations[i];
       out.system.equations.push_back(
-          {exporter.tree(renumber(residual_[i])), full_.elementOf(eq), full_.descriptionOf(eq)});
+          {exporter.tree(renumbered[k++]), full_.elementOf(eq), full_.descriptionOf(eq)});
     }
     out.definition = std::move(definition_);
     out.graph = graph_;
     return out;
+  }
+
+  // Once the arena makes no more nodes (the residuals renumbered): frees the linear folder's
+  // table by node, the occurrence lists, the other working vectors and the arena's index
+  // (graph.h: releaseIndex), so that exporting the reduced system's trees, the peak of a
+  // large build, reuses their memory. Node ids stay as they are.
+  void releaseScratch() {
+    folder_.reset();
+    std::vector<std::vector<int>>().swap(occurrences_);
+    std::vector<int>().swap(order_);
+    std::vector<int>().swap(parent_);
+    std::vector<double>().swap(sign_);
+    std::vector<Number>().swap(offset_);
+    std::vector<bool>().swap(isConstant_);
+    std::vector<int>().swap(path_);
+    std::vector<bool>().swap(queued_);
+    std::vector<int>().swap(touched_);
+    std::vector<int>().swap(preference_);
+    std::vector<int>().swap(candidates_);
+    std::vector<std::pair<ex::NodeId, double>>().swap(aliasPending_);
+    census_ = LeafCensus();
+    g_.releaseIndex();
   }
 
   const FlatSystem& full_;
@@ -483,7 +512,8 @@ class Reducer {
   int n_;
   std::shared_ptr<ex::Graph> graph_;  ///< the arena of every expression the reduction makes
   ex::Graph& g_;
-  ex::LinearFolder folder_;           ///< what each node folds to, kept for the whole reduction
+  /// What each node folds to, kept for the whole reduction (released by finish()).
+  std::optional<ex::LinearFolder> folder_;
   std::vector<ex::NodeId> residual_;  ///< current residual of each full-system equation
   std::vector<bool> alive_;
   std::vector<ex::NodeId> definition_;                       ///< kNoNode for a kept unknown
