@@ -2,7 +2,6 @@ ergon_add_library(dae
   SOURCES
     src/equation_system.cpp
     src/unknown_names.cpp
-    src/freed_memory.cpp
     src/flatten.cpp
     src/bundle_lowering.cpp
     src/element_laws.cpp

@@ -17,5 +17,4 @@ ergon_add_test(dae_tests
     table_interpolation_test.cpp
     model_build_test.cpp
     unknown_names_test.cpp
-    freed_memory_test.cpp
   DEPS Ergon::sim Eigen3::Eigen)

@@ -10,7 +10,6 @@
 
 #include "element_laws.h"
 #include "ergon/base/error.h"
-#include "ergon/dae/freed_memory.h"
 #include "ergon/expr/builders.h"
 #include "ergon/expr/differentiate.h"
 #include "ergon/expr/evaluate.h"
@@ -201,9 +200,6 @@ BuiltModel buildModel(model::Component document, const std::string& file,
   // The flat bond graph serves causality only, which a model built only to run does not
   // assign: the reduction reuses its memory.
   if (!options.keepForListings) b.flat.graph = FlatGraph();
-  // What the document and the flattening freed goes back to the system before the
-  // reduction allocates (freed_memory.h): N = 10000 chain, 83 -> 25 MB resident.
-  returnFreedMemory();
   phase("flatten");
 
   // The full system's structure first (the reduction then adds to the arena it reads), and
@@ -328,12 +324,7 @@ BuiltModel buildModel(model::Component document, const std::string& file,
   phase("outputs and ipc blocks");
   guessStartValues(b.solvedSystem);
   phase("start guesses");
-  if (!options.keepForListings) {
-    releaseListingData(b);
-    // The same for the flat system, the arena and the reduction before compiling and
-    // solving (N = 10000 chain: 58 -> 22 MB resident).
-    returnFreedMemory();
-  }
+  if (!options.keepForListings) releaseListingData(b);
   b.dae = std::make_shared<const CompiledDae>(b.solvedSystem);
   if (!options.keepForListings) b.solvedSystem.equations = std::vector<Equation>();
   phase("compile");
