@@ -379,6 +379,29 @@ TEST(BgmRoundTrip, WriterKeepsVectorsOnOneLineAndMatricesOneRowALine) {
   EXPECT_NE(text.find("\"from\": \"mass.p[2]\""), std::string::npos) << text;
 }
 
+// A position or bend point that is a negative zero (as snapping -0.4 to the grid makes) is
+// written 0.0: saved files never hold -0.0.
+TEST(BgmRoundTrip, NegativeZeroPositionsAreWrittenAsZero) {
+  Component c;
+  Element a;
+  a.id = "a";
+  a.kind = ElementKind::ZeroJunction;
+  a.position = {-0.0, -0.0};
+  Element b = a;
+  b.id = "b";
+  b.position = {20.0, -0.0};
+  c.elements = {a, b};
+  Bond bond;
+  bond.from.element = "a";
+  bond.to.element = "b";
+  bond.points = {{-0.0, 10.0}};
+  c.bonds = {bond};
+  const std::string text = serializeComponent(c);
+  EXPECT_EQ(text.find("-0.0"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"position\": [0.0, 0.0]"), std::string::npos) << text;
+  EXPECT_NE(text.find("[0.0, 10.0]"), std::string::npos) << text;
+}
+
 // Parsing then serializing the canonical example reproduces it byte for byte.
 TEST(BgmRoundTrip, CanonicalExampleFileIsReproducedByteForByte) {
   const std::string path = std::string(ERGON_MODELS_DIR) + "/examples/mass-spring-damper.bgm";

@@ -568,8 +568,10 @@ void writeJson(std::ostringstream& out, const Json& j, int indent) {
   }
 }
 
+// A position or bend point [scene units]; a negative zero (a snapped -0.4, a centred paste)
+// is written 0.0, never -0.0.
 Json pointJson(const Point& p) {
-  return Json::array({p.x, p.y});
+  return Json::array({p.x + 0.0, p.y + 0.0});
 }
 
 Json componentJson(const Component& c, bool top) {

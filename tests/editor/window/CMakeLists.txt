@@ -49,3 +49,28 @@ ergon_add_qt_test(editor_window_watch_test SOURCES window_watch_test.cpp window_
 # The read-only inside of an instance follows the instance's overrides and closes with it.
 ergon_add_qt_test(editor_window_inside_test SOURCES window_inside_test.cpp window_test_support.h
   DEPS Ergon::editor_window)
+# The 3D view with windows: a viewer quit mid-run or after its run is reaped at once and the
+# run goes on. Qt's xcb platform on an X server (xvfb-run when no display is set), keys sent
+# to ergon-visual's window as X delivers them (tests/visual/x_keys.h).
+find_package(X11 QUIET)
+if(TARGET ergon-visual AND X11_FOUND)
+  add_executable(editor_window_viewer_test window_viewer_test.cpp window_test_support.h)
+  set_target_properties(editor_window_viewer_test PROPERTIES AUTOMOC ON
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  target_link_libraries(editor_window_viewer_test PRIVATE Ergon::editor_window Qt5::Test X11::X11
+    Ergon::warnings)
+  target_include_directories(editor_window_viewer_test PRIVATE
+    ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests/visual)
+  target_compile_definitions(editor_window_viewer_test PRIVATE
+    ERGON_MODELS_DIR="${PROJECT_SOURCE_DIR}/models" ERGON_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
+  add_dependencies(editor_window_viewer_test ergon-visual)
+  find_program(ERGON_XVFB_RUN xvfb-run)
+  set(launcher "")
+  if("$ENV{DISPLAY}" STREQUAL "" AND ERGON_XVFB_RUN)
+    set(launcher ${ERGON_XVFB_RUN} -a -s "-screen 0 1600x1000x24")
+  endif()
+  add_test(NAME editor_window_viewer_test
+    COMMAND ${launcher} $<TARGET_FILE:editor_window_viewer_test>)
+  set_tests_properties(editor_window_viewer_test PROPERTIES TIMEOUT 300
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;ERGON_LIBRARY_PATH=${PROJECT_SOURCE_DIR}/models/library")
+endif()

@@ -4,6 +4,7 @@
 
 #include <QFile>
 #include <QPointer>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QtTest>
 
@@ -97,6 +98,39 @@ class WindowRunsTest : public QObject {
     for (int i = 0; i < plot->customPlot()->plottableCount(); ++i)
       names << plot->customPlot()->plottable(i)->name();
     QVERIFY2(names.join('\n').contains("run 2 (k = 9)"), qPrintable(names.join('\n')));
+  }
+
+  // "Clear old runs" under the plots: every run but the last leaves every plot, and their
+  // tables are freed; the next run is still counted on.
+  void clearOldRuns() {
+    test::QuietWindow w;
+    MainWindow& window = w.window;
+    QVERIFY(w.open(test::massSpringDamperExample()));
+    QSignalSpy finished(&window, &MainWindow::runFinished);
+    for (int i = 0; i < 3; ++i) {
+      QVERIFY(window.startRun(shortRun()));
+      QVERIFY(finished.wait(60000));
+    }
+    PlotArea* plots = window.plotArea();
+    QCOMPARE(plots->runs().size(), size_t(3));
+    std::weak_ptr<const sim::ResultTable> first = plots->runs().front().table;
+    PlotWidget* plot = plots->plots().front();
+    const int perRun = plot->graphCount() / 3;
+    QVERIFY(perRun > 0);
+
+    auto* button = plots->findChild<QPushButton*>("clearOldRunsButton");
+    QVERIFY(button);
+    QTest::mouseClick(button, Qt::LeftButton);
+    QCOMPARE(plots->runs().size(), size_t(1));
+    QCOMPARE(plots->runs().front().name, QString("run 3"));
+    QCOMPARE(plot->graphCount(), perRun);
+    QVERIFY(plot->customPlot()->plottable(0)->name().endsWith("run 3"));
+    QVERIFY(first.expired());
+
+    QVERIFY(window.startRun(shortRun()));
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(finished.last().first().toString(), QString("run 4"));
+    QCOMPARE(plots->runs().size(), size_t(2));
   }
 
   // A long run: its rows reach the plot while it goes. Closing its tab cancels it, and the

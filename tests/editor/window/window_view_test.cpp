@@ -1,9 +1,16 @@
 // How a diagram is shown and selected through the window: a large diagram opens fitted (the
-// robot), a small one at scale 1 and whole; Ctrl+A selects everything of the tab.
+// robot), a small one at scale 1 and whole; Ctrl+A selects everything of the tab; the view
+// stays where it is through drops, moves and a dock's resize; zoom to selection; the tool
+// bar's buttons keep their places when the Undo entry names a step.
 
+#include <QDockWidget>
+#include <QToolBar>
+#include <QToolButton>
 #include <QtTest>
 
+#include "../canvas/canvas_mouse.h"
 #include "canvas/diagram_scene.h"
+#include "canvas/element_item.h"
 #include "window/messages_panel.h"
 #include "window_test_support.h"
 
@@ -17,6 +24,20 @@ bool showsEverything(DiagramView& view) {
   const QRectF shown = view.mapToScene(view.viewport()->rect()).boundingRect();
   const QRectF items = view.diagramScene().itemsBoundingRect();
   return shown.adjusted(-1, -1, 1, 1).contains(items);
+}
+
+// Where the centre of element `id` is drawn in the viewport [pixels].
+QPointF drawnAt(DiagramView& view, const std::string& id) {
+  ElementItem* item = view.diagramScene().elementItem(id);
+  return item ? QPointF(view.mapFromScene(item->sceneBoundingRect().center())) : QPointF(-1e9, 0);
+}
+
+// The tool bar's button of the action whose text starts with `text`.
+QWidget* toolButton(MainWindow& window, const QString& text) {
+  auto* bar = window.findChild<QToolBar*>("toolsBar");
+  for (QAction* a : bar->actions())
+    if (QString(a->text()).remove('&').startsWith(text)) return bar->widgetForAction(a);
+  return nullptr;
 }
 
 }  // namespace
@@ -73,6 +94,96 @@ class WindowViewTest : public QObject {
     messages->setFocus();
     QTest::keyClick(messages, Qt::Key_A, Qt::ControlModifier);
     QCOMPARE(view->selection().elements.size(), size_t(5));
+  }
+
+  // Drops, a drag and a wider dock do not move what the view shows: the mass stays on the
+  // same pixels (the view used to re-centre the grown diagram after each).
+  void theViewStaysWhereItIs() {
+    test::QuietWindow w;
+    MainWindow& window = w.window;
+    window.resize(1400, 900);
+    QVERIFY(window.openFile(test::massSpringDamperExample()));
+    QCoreApplication::processEvents();
+    DiagramView* view = window.currentView();
+    const QPointF before = drawnAt(*view, "mass");
+
+    // Two drops right of and below the diagram, as the library's drops place them.
+    const std::string added =
+        view->placeElement(test::libraryElement(window, "C"), QPointF(700, 300));
+    QVERIFY(!added.empty());
+    view->placeElement(test::libraryElement(window, "R"), QPointF(-400, 500));
+    QCoreApplication::processEvents();
+    QCOMPARE(drawnAt(*view, "mass"), before);
+
+    // A drag of the new element with the select tool.
+    const QPointF from = view->diagramScene().elementItem(added)->sceneBoundingRect().center();
+    testing::drag(*view, from, from + QPointF(120, 80));
+    QCoreApplication::processEvents();
+    const model::Element* moved = window.currentSession()->document().findElement(added);
+    QVERIFY(moved && moved->position.x > 750);
+    QCOMPARE(drawnAt(*view, "mass"), before);
+
+    // The properties dock made 200 pixels wider: the canvas narrows on its right.
+    auto* dock = window.findChild<QDockWidget*>("propertiesDock");
+    const int width = dock->width();
+    window.resizeDocks({dock}, {width + 200}, Qt::Horizontal);
+    QCoreApplication::processEvents();
+    QVERIFY(dock->width() > width);
+    QCOMPARE(drawnAt(*view, "mass"), before);
+  }
+
+  // View > Zoom to selection (Ctrl+9, with the focus in a dock too): the selected element
+  // fills the view, whole.
+  void zoomToSelection() {
+    test::QuietWindow w;
+    MainWindow& window = w.window;
+    QVERIFY(window.openFile(QString(ERGON_MODELS_DIR) + "/robot-rrp/robot.bgm"));
+    QCoreApplication::processEvents();
+    DiagramView* view = window.currentView();
+    const double fitted = view->transform().m11();
+    view->selectElement("link2");
+    window.messages()->setFocus();
+    QTest::keyClick(window.messages(), Qt::Key_9, Qt::ControlModifier);
+    const QRectF element = view->diagramScene().elementItem("link2")->sceneBoundingRect();
+    const QRectF shown = view->mapToScene(view->viewport()->rect()).boundingRect();
+    QVERIFY(view->transform().m11() > 2 * fitted);
+    QVERIFY(shown.contains(element));
+    QVERIFY(element.width() > shown.width() / 4 || element.height() > shown.height() / 4);
+  }
+
+  // The plots get real room: the bottom docks take two fifths of the window's height when it
+  // is first shown (a plot was about 50 pixels tall).
+  void plotsHaveRoom() {
+    QTemporaryDir dir;
+    MainWindow window(test::quietOptions(dir.filePath("recovery")));
+    window.resize(1280, 860);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QCoreApplication::processEvents();
+    auto* plots = window.findChild<QDockWidget*>("plotsDock");
+    QVERIFY(plots);
+    plots->raise();  // as a run does
+    QTRY_VERIFY2(plots->height() >= window.height() / 3,
+                 qPrintable(QString::number(plots->height())));
+  }
+
+  // The Undo button says "Undo" whatever step it undoes (the menu entry and its tooltip name
+  // the step), so the buttons after it keep their places.
+  void toolBarButtonsKeepTheirPlaces() {
+    test::QuietWindow w;
+    MainWindow& window = w.window;
+    QWidget* run = toolButton(window, "Run");
+    QVERIFY(run);
+    const QRect before = run->geometry();
+    DiagramView* view = window.currentView();
+    QVERIFY(!view->placeElement(test::libraryElement(window, "C"), QPointF(0, 0)).empty());
+    QCoreApplication::processEvents();
+    auto* undo = qobject_cast<QToolButton*>(toolButton(window, "Undo"));
+    QVERIFY(undo);
+    QCOMPARE(undo->text(), QString("Undo"));
+    QVERIFY2(undo->toolTip().startsWith("Undo ") && undo->toolTip().size() > 5,
+             qPrintable(undo->toolTip()));
+    QCOMPARE(run->geometry(), before);
   }
 };
 

@@ -2,16 +2,22 @@
 // variable shows its value in the document's last run, at the last sample or at the dock's
 // time cursor (against the mass-spring-damper's analytic solution), is recorded by runs,
 // follows a new run and belongs to its document; a definition's tab lists the definition's
-// own variables when it builds alone, else says why.
+// own variables when it builds alone, else says why; the canvas's tooltips name an element's
+// law and give its variables' values in the last run.
 
 #include <QLineEdit>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTabWidget>
+#include <QTreeWidget>
 #include <QtTest>
 #include <cmath>
 
+#include "canvas/diagram_scene.h"
+#include "canvas/element_item.h"
 #include "run/run_parameters.h"
+#include "window/library_panel.h"
 #include "window/variables_panel.h"
 #include "window_test_support.h"
 
@@ -62,6 +68,35 @@ class WindowWatchTest : public QObject {
   Q_OBJECT
  private Q_SLOTS:
   void initTestCase() { test::useTestSettings(); }
+
+  // Hovering the mass: its id, kind, law and the property that sets it; its bond's effort and
+  // flow, the flow with its value in the last run (the output "velocity" is mass.f) against
+  // the closed form. Before a run the names alone.
+  void tooltipsNameTheLawAndTheLastRunsValues() {
+    test::QuietWindow w;
+    MainWindow& window = w.window;
+    QVERIFY(w.open(kMassSpringDamper));
+    DiagramScene& scene = window.currentView()->diagramScene();
+    const QPointF mass = scene.elementItem("mass")->sceneBoundingRect().center();
+    const QString before = scene.toolTipAt(mass);
+    QVERIFY2(before.startsWith("mass (I): inertia: p' = e; f = p/I"), qPrintable(before));
+    QVERIFY2(before.contains("\nI = m"), qPrintable(before));
+    QVERIFY2(before.contains("mass.f") && !before.contains("mass.f ="), qPrintable(before));
+
+    QVERIFY(run(window, 2.0, 0.01));
+    const QString after = scene.toolTipAt(mass);
+    const QRegularExpression flow("mass\\.f = ([-+0-9.e]+) \\(run 1, t = 2 s\\)");
+    const QRegularExpressionMatch m = flow.match(after);
+    QVERIFY2(m.hasMatch(), qPrintable(after));
+    const double v = m.captured(1).toDouble();
+    const double exact = Exact{}.p(2.0);  // m = 1: v = p
+    QVERIFY2(std::abs(v - exact) < 1e-5 * std::abs(exact), qPrintable(after));
+    QVERIFY2(!after.contains("mass.e ="), qPrintable(after));  // not recorded: no value
+
+    // The library's entries say what each kind is; its `output` that it is no model output.
+    QVERIFY(window.library()->findItem("I")->toolTip(0).contains("inertia: p' = e"));
+    QVERIFY(window.library()->findItem("output")->toolTip(0).contains("not a model output"));
+  }
 
   void watchedValuesFollowRunsAndTheCursor() {
     test::QuietWindow w;

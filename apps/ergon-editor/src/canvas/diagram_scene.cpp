@@ -14,6 +14,7 @@
 #include "canvas/connection_members.h"
 #include "canvas/connection_signature.h"
 #include "canvas/element_item.h"
+#include "canvas/element_summary.h"
 #include "canvas/line_geometry.h"
 #include "canvas/signal_item.h"
 #include "canvas/tool.h"
@@ -499,9 +500,14 @@ std::pair<QString, QString> DiagramScene::bondVariableNames(int index) const {
 }
 
 QString DiagramScene::bondVariables(int index) const {
+  // Each name with its value in the last run when that run recorded it.
   const std::pair<QString, QString> names = bondVariableNames(index);
   if (names.first.isEmpty()) return {};
-  QString text = names.first + ", " + names.second;
+  auto withValue = [this](const QString& name) {
+    const QString value = valueLookup_ ? valueLookup_(name) : QString();
+    return value.isEmpty() ? name : name + " = " + value;
+  };
+  QString text = withValue(names.first) + ", " + withValue(names.second);
   if (!path_.empty()) {
     QString where;
     for (const auto& p : path_)
@@ -565,25 +571,37 @@ QString DiagramScene::toolTipAt(QPointF scenePos) const {
            QString::fromStdString(s.to.text());
   }
 
-  // An element: the port under the mouse, or each of its bonds.
+  // An element: its id, label and kind, its law and the properties that set it; then the
+  // port under the mouse (a one-port's only port), or each of its bonds.
   auto* element = static_cast<ElementItem*>(item);
   const std::string& id = element->id();
-  std::string port = element->portAt(scenePos);
-  const auto& names = model::powerPortNames(element->kind());
-  if (port.empty() && names.size() == 1) port = names[0];
+  QString header = QString::fromStdString(id + " (" + model::kindName(element->kind()) + ")");
+  const model::Element* e = c->findElement(id);
+  if (e != nullptr && !e->label.empty() && e->label != id)
+    header += QString::fromStdString(" \u201c" + e->label + "\u201d");
+  const QString law = kindSummary(element->kind());
+  if (!law.isEmpty()) header += ": " + law;
+  if (e != nullptr && !lawProperties(*e).isEmpty()) header += "\n" + lawProperties(*e);
   QString problems;
   for (const QString& problem : element->problems())
     problems += "\n\u26a0 " + problem;
+
+  std::string port = element->portAt(scenePos);
+  const bool onMarker = !port.empty();
+  const auto& names = model::powerPortNames(element->kind());
+  if (port.empty() && names.size() == 1) port = names[0];
   if (!port.empty()) {
-    QString bundle = bundlePortText(id, port);
-    if (!bundle.isEmpty())
-      return QString::fromStdString(id + "." + port) + ": " + bundle + problems;
-    QString vars = portVariables(id, port);
-    return QString::fromStdString(id + "." + port) + ": " +
-           (vars.isEmpty() ? "not connected" : vars) + problems;
+    QString text = QString::fromStdString(id + "." + port) + ": ";
+    const QString bundle = bundlePortText(id, port);
+    if (!bundle.isEmpty()) {
+      text += bundle;
+    } else {
+      const QString vars = portVariables(id, port);
+      text += vars.isEmpty() ? QStringLiteral("not connected") : vars;
+    }
+    return (onMarker ? text : header + "\n" + text) + problems;
   }
-  QString text = QString::fromStdString(id + " (" + model::kindName(element->kind()) + ")");
-  text += problems;
+  QString text = header + problems;
   auto found = bondsOf_.find(id);
   if (found != bondsOf_.end()) {
     for (int index : found->second) {

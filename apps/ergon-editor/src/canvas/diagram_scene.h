@@ -5,6 +5,7 @@
 
 #include <QGraphicsScene>
 #include <QStringList>
+#include <functional>
 #include <map>
 #include <string>
 #include <unordered_map>
@@ -67,7 +68,14 @@ class DiagramScene : public QGraphicsScene {
   void setProblems(const std::map<std::string, QStringList>& problems);
   const std::map<std::string, QStringList>& problems() const { return problems_; }
 
-  /// Text shown when hovering `scenePos`: a port's or bond's variables, a finding's reason.
+  /// The value of a variable (hierarchical name) in the document's last run, as text with
+  /// where it was read ("0.5 (run 2, t = 20 s)"); "" when that run did not record it.
+  using ValueLookup = std::function<QString(const QString& variable)>;
+  /// The tooltips show variables with their values through `lookup` (none: names only).
+  void setValueLookup(ValueLookup lookup) { valueLookup_ = std::move(lookup); }
+
+  /// Text shown when hovering `scenePos`: an element's id, kind, law and law's properties;
+  /// a port's or bond's variables (with their values in the last run); a finding's reason.
   QString toolTipAt(QPointF scenePos) const;
   /// The tooltip of connection `index`: its ends and the members it joins, one per line.
   QString connectionToolTip(int index) const;
@@ -150,6 +158,7 @@ class DiagramScene : public QGraphicsScene {
   std::unordered_map<std::string, std::vector<int>> bondsOf_, signalsOf_, connectionsOf_;
   InstancePorts instancePorts_;
   std::map<std::string, QStringList> problems_;
+  ValueLookup valueLookup_;
   const CausalityTracker* causality_ = nullptr;
   bool causalityStale_ = true;  ///< bonds changed since the last analysis
   std::string signature_;       ///< connectionSignature() the items were made for

@@ -7,6 +7,7 @@
 #include <QKeyEvent>
 #include <QMenu>
 #include <QMimeData>
+#include <QResizeEvent>
 #include <QShowEvent>
 #include <QWheelEvent>
 #include <algorithm>
@@ -136,8 +137,10 @@ DiagramView::DiagramView(edit::Session& session, edit::ComponentPath component, 
   // The scene, drawn smoothly, zooming about the mouse.
   setScene(impl_->diagram);
   setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
+  // The view stays where the user put it: a resize (a dock growing) keeps the top left
+  // corner, and the scroll area always holds what is shown (keepViewStill).
   setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
-  setResizeAnchor(QGraphicsView::AnchorViewCenter);
+  setResizeAnchor(QGraphicsView::NoAnchor);
   setDragMode(QGraphicsView::NoDrag);
   setViewportUpdateMode(QGraphicsView::MinimalViewportUpdate);
   setFocusPolicy(Qt::StrongFocus);
@@ -149,6 +152,7 @@ DiagramView::DiagramView(edit::Session& session, edit::ComponentPath component, 
   impl_->listener = session.subscribe([this](const edit::Change& change) {
     impl_->diagram->applyChange(change);
     impl_->causality->onChange(change);
+    keepViewStill();
   });
   connect(impl_->causality, &CausalityTracker::updated, this,
           [this] { impl_->diagram->causalityUpdated(); });
@@ -408,16 +412,56 @@ void zoomBy(QGraphicsView& view, double factor) {
 
 void DiagramView::zoomIn() {
   zoomBy(*this, kZoomStep);
+  keepViewStill();
 }
 void DiagramView::zoomOut() {
   zoomBy(*this, 1.0 / kZoomStep);
+  keepViewStill();
 }
 
 void DiagramView::zoomToFit() {
-  QRectF area = exportArea(*impl_->diagram);
+  fitArea(exportArea(*impl_->diagram));
+}
+
+void DiagramView::zoomToSelection() {
+  // The selected items' box, with a margin; the whole diagram when nothing is selected.
+  QRectF area;
+  for (QGraphicsItem* item : impl_->diagram->selectedItems())
+    area = area.united(item->sceneBoundingRect());
+  if (area.isEmpty()) return zoomToFit();
+  fitArea(area.adjusted(-kGridStep, -kGridStep, kGridStep, kGridStep));
+}
+
+void DiagramView::fitArea(const QRectF& area) {
+  // Fitted within the zoom limits, centred; the scroll area holds it first.
+  if (area.isEmpty()) return;
+  keepViewStill(area);
   fitInView(area, Qt::KeepAspectRatio);
-  double s = transform().m11();
-  if (s > kMaxScale || s < kMinScale) zoomBy(*this, 1.0);
+  zoomBy(*this, 1.0);
+  keepViewStill(area);
+  centerOn(area.center());
+}
+
+void DiagramView::keepViewStill(const QRectF& also) {
+  // The scroll area: the items with a margin of half a viewport on each side, what the
+  // viewport shows now (so that no change of the items makes the view jump or re-centre)
+  // and `also`.
+  const QRectF visible = mapToScene(viewport()->rect()).boundingRect();
+  QRectF area = impl_->diagram->itemsBoundingRect();
+  area.adjust(-visible.width() / 2, -visible.height() / 2, visible.width() / 2,
+              visible.height() / 2);
+  area = area.united(visible).united(also);
+  if (area != sceneRect()) setSceneRect(area);
+}
+
+void DiagramView::resizeEvent(QResizeEvent* event) {
+  QGraphicsView::resizeEvent(event);
+  keepViewStill();
+}
+
+void DiagramView::scrollContentsBy(int dx, int dy) {
+  QGraphicsView::scrollContentsBy(dx, dy);
+  keepViewStill();
 }
 
 void DiagramView::showWhole() {
@@ -426,10 +470,12 @@ void DiagramView::showWhole() {
   if (area.isEmpty()) return;
   resetTransform();
   const QRectF visible = mapToScene(viewport()->rect()).boundingRect();
-  if (area.width() > visible.width() || area.height() > visible.height())
+  if (area.width() > visible.width() || area.height() > visible.height()) {
     zoomToFit();
-  else
+  } else {
+    keepViewStill(area);
     centerOn(area.center());
+  }
 }
 
 void DiagramView::showEvent(QShowEvent* event) {
@@ -484,6 +530,7 @@ void DiagramView::wheelEvent(QWheelEvent* event) {
   double notches = event->angleDelta().y() / 120.0;
   if (notches == 0.0) return QGraphicsView::wheelEvent(event);
   zoomBy(*this, std::pow(kZoomStep, notches));
+  keepViewStill();
   event->accept();
 }
 

@@ -81,6 +81,9 @@ class DiagramView : public QGraphicsView {
   void zoomIn();
   void zoomOut();
   void zoomToFit();
+  /// Fits the selected items (with a grid step round them) into the view; the whole diagram
+  /// when nothing is selected (View > Zoom to selection).
+  void zoomToSelection();
   /// The view as a diagram opens: the whole diagram at scale 1 when it fits, else fitted.
   void showWhole();
   void setGridVisible(bool visible);
@@ -127,8 +130,15 @@ class DiagramView : public QGraphicsView {
   /// The first time the view is shown it shows the whole diagram (showWhole).
   void showEvent(QShowEvent* event) override;
   void contextMenuEvent(QContextMenuEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+  void scrollContentsBy(int dx, int dy) override;
 
  private:
+  /// Scales and scrolls so that `area` [scene] fills the view, centred.
+  void fitArea(const QRectF& area);
+  /// Sets the view's scroll area to the items (with half a viewport round them), what the
+  /// viewport shows and `also`, so that no edit, drop, move or resize scrolls the view.
+  void keepViewStill(const QRectF& also = {});
   void pasteCommand(const std::function<std::unique_ptr<edit::Command>()>& make);
 
   struct Impl;

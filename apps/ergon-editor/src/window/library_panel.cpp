@@ -4,6 +4,7 @@
 #include <QTreeWidgetItemIterator>
 
 #include "canvas/connection_members.h"
+#include "canvas/element_summary.h"
 #include "ergon/base/error.h"
 #include "ergon/model/bgm_file.h"
 #include "ergon/model/bundle.h"
@@ -51,12 +52,14 @@ void LibraryPanel::reload() {
   auto* power = group(tr("Bond-graph elements"));
   for (auto kind : powerKinds()) {
     const QString name = QString::fromStdString(model::kindName(kind));
-    leaf(power, name, elementPrototype(kind), tr("element %1").arg(name));
+    leaf(power, name, elementPrototype(kind),
+         tr("element %1 \u2014 %2").arg(name, kindSummary(kind)));
   }
   auto* blocks = group(tr("Signal blocks"));
   for (auto kind : signalKinds()) {
     const QString name = QString::fromStdString(model::kindName(kind));
-    leaf(blocks, name, elementPrototype(kind), tr("block %1").arg(name));
+    leaf(blocks, name, elementPrototype(kind),
+         tr("block %1 \u2014 %2").arg(name, kindSummary(kind)));
   }
 
   // Components of the library directories, grouped by sub-directory.

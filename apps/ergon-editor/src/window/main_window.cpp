@@ -14,6 +14,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
+#include <QShowEvent>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -220,7 +221,10 @@ void MainWindow::createDocks() {
 
 void MainWindow::createActions() {
   // Undo and redo of the current document.
+  // The tool bar's buttons say "Undo" and "Redo" (their width never changes); the menu entries
+  // and the tooltips name the step (updateEditActions).
   undo_ = new QAction(tr("&Undo"), this);
+  undo_->setIconText(tr("Undo"));
   undo_->setShortcut(QKeySequence::Undo);
   connect(undo_, &QAction::triggered, this, [this] {
     if (auto* s = currentSession(); s && s->canUndo()) {
@@ -232,6 +236,7 @@ void MainWindow::createActions() {
     }
   });
   redo_ = new QAction(tr("&Redo"), this);
+  redo_->setIconText(tr("Redo"));
   redo_->setShortcut(QKeySequence::Redo);
   connect(redo_, &QAction::triggered, this, [this] {
     if (auto* s = currentSession(); s && s->canRedo()) {
@@ -412,6 +417,10 @@ void MainWindow::createMenus() {
   viewMenu->addAction(
       tr("Zoom to &fit"), this, [this] { forCurrentView([](DiagramView& v) { v.zoomToFit(); }); },
       QKeySequence("Ctrl+0"));
+  viewMenu->addAction(
+      tr("Zoom to &selection"), this,
+      [this] { forCurrentView([](DiagramView& v) { v.zoomToSelection(); }); },
+      QKeySequence("Ctrl+9"));
   viewMenu->addAction(grid_);
   viewMenu->addAction(snap_);
   viewMenu->addAction(orthogonal_);
@@ -474,6 +483,18 @@ void MainWindow::createStatusBar() {
   connect(cancelButton_, &QPushButton::clicked, this, &MainWindow::cancelRun);
   statusBar()->addPermanentWidget(cancelButton_);
   updateRunActions();
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  // Plots get real room: the bottom docks two fifths of the window's height at first.
+  QMainWindow::showEvent(event);
+  if (shownOnce_) return;
+  shownOnce_ = true;
+  // (once the window is laid out: the next turn of the event loop).
+  QTimer::singleShot(0, this, [this] {
+    if (auto* bottom = findChild<QDockWidget*>("messagesDock"))  // the tab shown of the two
+      resizeDocks({bottom}, {height() * 2 / 5}, Qt::Vertical);
+  });
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -168,6 +168,8 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  /// The first show gives the bottom docks (messages, plots) two fifths of the height.
+  void showEvent(QShowEvent* event) override;
 
  public Q_SLOTS:
   /// Opens ergon-visual on the last run's table (play, pause, time slider).
@@ -253,6 +255,7 @@ class MainWindow : public QMainWindow {
   OpenDocument* replayDocument_ = nullptr;     ///< the document whose run lastRun_ is
   OpenDocument* buildDocument_ = nullptr;
   bool equationsAfterBuild_ = false;
+  bool shownOnce_ = false;  ///< the docks were given their first sizes
   std::shared_ptr<const dae::BuiltModel> lastBuild_;
   std::shared_ptr<const sim::SimulationResult> lastRun_;
 

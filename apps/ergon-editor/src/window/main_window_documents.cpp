@@ -14,6 +14,7 @@
 #include <QTabWidget>
 #include <QTimer>
 
+#include "canvas/diagram_scene.h"
 #include "canvas/instance_ports.h"
 #include "ergon/base/error.h"
 #include "ergon/edit/commands.h"
@@ -28,6 +29,7 @@
 #include "window/plot_columns.h"
 #include "window/properties_panel.h"
 #include "window/recent_files.h"
+#include "window/run_values.h"
 #include "window/variables_panel.h"
 
 namespace ergon::editor {
@@ -135,6 +137,22 @@ DiagramView* MainWindow::addTab(OpenDocument* document, const edit::ComponentPat
           [this, v](const QString& id, const QString&) { showInstance(v, id); });
   connect(v, &DiagramView::editDefinitionRequested, this,
           [this, v](const QString& id, const QString& ref) { openComponent(v, id, ref); });
+  // The top tab's tooltips give the variables' values in the document's last run.
+  if (path.empty() && document->insideOf == nullptr) {
+    v->diagramScene().setValueLookup([document](const QString& variable) -> QString {
+      if (document->plots->runs().empty()) return {};
+      const NamedRun& last = document->plots->runs().back();
+      if (!last.table) return {};
+      const std::string column =
+          columnOfVariable(*last.table, document->session->document(), variable.toStdString());
+      const std::optional<double> value =
+          column.empty() ? std::nullopt : columnValue(*last.table, column);
+      if (!value) return {};
+      return QStringLiteral("%1 (%2, t = %3 s)")
+          .arg(QString::number(*value, 'g', 6), last.name)
+          .arg(last.table->rows.back().front(), 0, 'g', 6);
+    });
+  }
   markProblems(document, v);
   const int index = tabs_->addTab(v, document->displayName());
   tabs_->setCurrentIndex(index);
@@ -546,6 +564,8 @@ void MainWindow::updateEditActions() {
                                    : tr("&Undo"));
   redo_->setText(s && s->canRedo() ? tr("&Redo %1").arg(QString::fromStdString(s->redoText()))
                                    : tr("&Redo"));
+  undo_->setToolTip(QString(undo_->text()).remove('&'));
+  redo_->setToolTip(QString(redo_->text()).remove('&'));
 }
 
 void MainWindow::showError(const QString& text) {

@@ -29,9 +29,14 @@ PlotArea::PlotArea(QWidget* parent) : QWidget(parent) {
   exportPlot->setObjectName("exportPlotButton");
   exportPlot->setToolTip(tr("Export the plot shown as PNG, SVG or CSV"));
   connect(exportPlot, &QPushButton::clicked, this, &PlotArea::exportDialog);
+  auto* keepLast = new QPushButton(tr("Clear old runs"), corner);
+  keepLast->setObjectName("clearOldRunsButton");
+  keepLast->setToolTip(tr("Remove every run but the last from the plots (and free them)"));
+  connect(keepLast, &QPushButton::clicked, this, &PlotArea::keepLastRun);
   auto* newPlot = new QPushButton(tr("New plot…"), corner);
   newPlot->setObjectName("newPlotButton");
   connect(newPlot, &QPushButton::clicked, this, &PlotArea::newPlotDialog);
+  buttons->addWidget(keepLast);
   buttons->addWidget(exportPlot);
   buttons->addWidget(newPlot);
   tabs_->setCornerWidget(corner, Qt::TopRightCorner);
@@ -110,6 +115,16 @@ void PlotArea::clearRuns() {
   runs_.clear();
   for (const auto& e : entries_)
     e.widget->clearRuns();
+}
+
+void PlotArea::keepLastRun() {
+  // The last run (a run going on keeps streaming into it) drawn alone again.
+  if (runs_.size() < 2) return;
+  const NamedRun last = runs_.back();
+  clearRuns();
+  runs_.push_back(last);
+  for (const auto& e : entries_)
+    e.widget->addRun(last);
 }
 
 std::vector<PlotWidget*> PlotArea::plots() const {

@@ -29,6 +29,9 @@ class PlotArea : public QWidget {
   /// column against t is made first.
   void addRun(const NamedRun& run);
   void clearRuns();
+  /// Drops every run but the last from the plots (the "Clear old runs" button): their
+  /// tables are freed unless held elsewhere.
+  void keepLastRun();
   /// A run's table grew: rows [firstRow, end) of run `name` are drawn.
   void appendRows(const QString& name, std::size_t firstRow);
   /// Run `name` (added while it was going) has ended: its curves are drawn whole again.

@@ -14,7 +14,7 @@
 #include <functional>
 #include <map>
 
-#include "ergon/expr/table.h"
+#include "window/run_values.h"
 
 namespace ergon::editor {
 
@@ -314,26 +314,14 @@ QString VariablesPanel::watchedValue(const QString& column) const {
 }
 
 QString VariablesPanel::valueText(const QString& column) const {
-  // The column's samples (each time once: the last sample at an event's time), read at the
-  // cursor or at the end.
+  // The column read at the cursor or at the last sample (columnValue).
   if (!table_) return tr("no run yet");
   const auto& columns = table_->columns;
-  const auto found = std::find(columns.begin(), columns.end(), column.toStdString());
-  if (found == columns.end()) return tr("not recorded in %1").arg(runName_);
-  const auto index = static_cast<size_t>(found - columns.begin());
-  expr::Table samples;
-  for (const auto& row : table_->rows) {
-    if (row.size() <= index || !std::isfinite(row[index])) continue;
-    if (!samples.x.empty() && row[0] <= samples.x.back()) {
-      if (row[0] == samples.x.back()) samples.y.back() = row[index];
-      continue;
-    }
-    samples.x.push_back(row[0]);
-    samples.y.push_back(row[index]);
-  }
-  if (samples.x.empty()) return tr("no samples in %1").arg(runName_);
-  const double value = cursor_ ? samples.value(*cursor_) : samples.y.back();
-  return QString::number(value, 'g', 6);
+  if (std::find(columns.begin(), columns.end(), column.toStdString()) == columns.end())
+    return tr("not recorded in %1").arg(runName_);
+  const std::optional<double> value = columnValue(*table_, column.toStdString(), cursor_);
+  if (!value) return tr("no samples in %1").arg(runName_);
+  return QString::number(*value, 'g', 6);
 }
 
 void VariablesPanel::fillWatched() {
