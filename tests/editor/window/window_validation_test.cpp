@@ -2,6 +2,7 @@
 // field, message with a caret under the position); invalid text is never committed, so it
 // makes no undo step and the document keeps its value.
 
+#include <QDockWidget>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
@@ -104,10 +105,13 @@ class WindowValidationTest : public QObject {
   }
 
   // Each tab shows its document's messages; a build starts its document's list afresh, so a
-  // problem fixed since the last build is no longer listed.
+  // problem fixed since the last build is no longer listed; a failed build brings the
+  // messages dock in front of the plots.
   void messagesBelongToTheirTabAndRebuildClears() {
     QTemporaryDir dir;
     MainWindow window(test::quietOptions(dir.filePath("recovery")));
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
     const QString second = dir.filePath("second.bgm");
     QVERIFY(QFile::copy(test::massSpringDamperExample(), second));
     QVERIFY(window.openFile(test::massSpringDamperExample()));
@@ -127,8 +131,13 @@ class WindowValidationTest : public QObject {
     session.execute(edit::removeItems({}, bond));
     QSignalSpy built(&window, &MainWindow::buildFinished);
     QVERIFY(window.buildModel());
+    auto* messagesDock = window.findChild<QDockWidget*>("messagesDock");
+    window.findChild<QDockWidget*>("plotsDock")->raise();  // as after a run
+    QTRY_VERIFY(messagesDock->visibleRegion().isEmpty());
     QVERIFY(built.wait(60000));
     QCOMPARE(built.last().first().toBool(), false);
+    // The failure is in front: the messages dock is raised over the plots.
+    QTRY_VERIFY(!messagesDock->visibleRegion().isEmpty());
     const QString failure = window.messages()->messages().last();
     QVERIFY2(failure.contains("element 'mass': port p is not connected"), qPrintable(failure));
     session.undo();

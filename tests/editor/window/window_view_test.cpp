@@ -23,6 +23,9 @@ namespace {
 bool showsEverything(DiagramView& view) {
   const QRectF shown = view.mapToScene(view.viewport()->rect()).boundingRect();
   const QRectF items = view.diagramScene().itemsBoundingRect();
+  if (!shown.adjusted(-1, -1, 1, 1).contains(items))
+    qInfo("shown %g %g %g %g items %g %g %g %g", shown.left(), shown.top(), shown.right(),
+          shown.bottom(), items.left(), items.top(), items.right(), items.bottom());
   return shown.adjusted(-1, -1, 1, 1).contains(items);
 }
 

@@ -444,13 +444,13 @@ void DiagramView::fitArea(const QRectF& area) {
 
 void DiagramView::keepViewStill(const QRectF& also) {
   // The scroll area: the items with a margin of half a viewport on each side, what the
-  // viewport shows now (so that no change of the items makes the view jump or re-centre)
-  // and `also`.
+  // viewport shows now with a whole viewport round it (so that no change of the items makes
+  // the view jump or re-centre, and a pan can always go on) and `also`.
   const QRectF visible = mapToScene(viewport()->rect()).boundingRect();
-  QRectF area = impl_->diagram->itemsBoundingRect();
-  area.adjust(-visible.width() / 2, -visible.height() / 2, visible.width() / 2,
-              visible.height() / 2);
-  area = area.united(visible).united(also);
+  const double w = visible.width();
+  const double h = visible.height();
+  QRectF area = impl_->diagram->itemsBoundingRect().adjusted(-w / 2, -h / 2, w / 2, h / 2);
+  area = area.united(visible.adjusted(-w, -h, w, h)).united(also);
   if (area != sceneRect()) setSceneRect(area);
 }
 

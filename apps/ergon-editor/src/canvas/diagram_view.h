@@ -137,7 +137,8 @@ class DiagramView : public QGraphicsView {
   /// Scales and scrolls so that `area` [scene] fills the view, centred.
   void fitArea(const QRectF& area);
   /// Sets the view's scroll area to the items (with half a viewport round them), what the
-  /// viewport shows and `also`, so that no edit, drop, move or resize scrolls the view.
+  /// viewport shows (with a viewport round it) and `also`, so that no edit, drop, move or
+  /// resize scrolls the view and a pan can always go on.
   void keepViewStill(const QRectF& also = {});
   void pasteCommand(const std::function<std::unique_ptr<edit::Command>()>& make);
 

@@ -62,8 +62,9 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
   connect(definitionBuilder_, &ModelBuilder::failed, this,
           [this](const QString& error) { onDefinitionBuilt(nullptr, error); });
   connect(builder_, &ModelBuilder::failed, this, [this](const QString& error) {
-    messages_->addMessageTo(buildDocument_ ? buildDocument_ : currentDocument(), error,
-                            MessagesPanel::Severity::Error);
+    OpenDocument* failed = buildDocument_ ? buildDocument_ : currentDocument();
+    messages_->addMessageTo(failed, error, MessagesPanel::Severity::Error);
+    if (failed == currentDocument()) showMessagesDock();
     status_->setText(tr("Build failed"));
     buildDocument_ = nullptr;
     equationsAfterBuild_ = false;
@@ -137,6 +138,7 @@ void MainWindow::connectRun(OpenDocument* d) {
           });
   connect(run, &RunController::failed, this, [this, d](const QString& error) {
     messages_->addMessageTo(d, error, MessagesPanel::Severity::Error);
+    if (d == currentDocument()) showMessagesDock();
     status_->setText(tr("Run failed"));
     updateRunActions();
     Q_EMIT runFailed(error);
@@ -483,6 +485,14 @@ void MainWindow::createStatusBar() {
   connect(cancelButton_, &QPushButton::clicked, this, &MainWindow::cancelRun);
   statusBar()->addPermanentWidget(cancelButton_);
   updateRunActions();
+}
+
+void MainWindow::showMessagesDock() {
+  // In front of the plots it shares the bottom with, shown when it was closed.
+  if (auto* dock = findChild<QDockWidget*>("messagesDock")) {
+    dock->show();
+    dock->raise();
+  }
 }
 
 void MainWindow::showEvent(QShowEvent* event) {

@@ -181,6 +181,9 @@ class MainWindow : public QMainWindow {
   void createActions();
   void createMenus();
   void createStatusBar();
+  /// Brings the messages dock to the front (a build or run of the current document failed:
+  /// its message must not hide behind the plots).
+  void showMessagesDock();
 
   // Documents and tabs (main_window_documents.cpp).
   OpenDocument* addDocument(std::unique_ptr<edit::Session> session, const QString& untitled = {});
