@@ -108,13 +108,16 @@ class WindowViewerTest : public QObject {
     test::QuietWindow w;
     MainWindow& window = w.window;
     QVERIFY(w.open(QStringLiteral(ERGON_MODELS_DIR "/robot-rrp/robot.bgm")));
-    const RunParameters params = robotWithViewer(window.currentSession()->document(), 6.0);
+    // 30 s paced in real time: the quit comes well before the end however slowly the window
+    // opens; after it the run goes on unpaced.
+    const RunParameters params = robotWithViewer(window.currentSession()->document(), 30.0);
     QCOMPARE(params.speed, 1.0);  // with windows the 3D view is paced in real time
     QSignalSpy finished(&window, &MainWindow::runFinished);
     QVERIFY(window.startRun(params));
     const pid_t viewer = waitForViewer();
     QVERIFY2(viewer > 0, "ergon-visual was not started");
     QVERIFY(quitViewerWindow());
+    QVERIFY2(window.runController()->running(), "the run ended before the viewer was quit");
     QTRY_VERIFY_WITH_TIMEOUT(processState(viewer) == 0, 10000);  // reaped: no /proc entry
     // The run goes on to its end (no longer paced: there is nothing to watch), the viewer's
     // leaving noted.
@@ -123,7 +126,7 @@ class WindowViewerTest : public QObject {
     QVERIFY(result);
     QCOMPARE(result->run.status, solver::RunStatus::Finished);
     QVERIFY(!result->table.rows.empty());
-    QVERIFY(std::abs(result->table.rows.back().front() - 6.0) < 1e-9);  // the whole run
+    QVERIFY(std::abs(result->table.rows.back().front() - 30.0) < 1e-9);  // the whole run
     QStringList notes;
     for (const std::string& note : result->notes)
       notes << QString::fromStdString(note);
