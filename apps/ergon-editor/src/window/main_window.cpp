@@ -14,6 +14,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
+#include <QShowEvent>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -61,8 +62,9 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
   connect(definitionBuilder_, &ModelBuilder::failed, this,
           [this](const QString& error) { onDefinitionBuilt(nullptr, error); });
   connect(builder_, &ModelBuilder::failed, this, [this](const QString& error) {
-    messages_->addMessageTo(buildDocument_ ? buildDocument_ : currentDocument(), error,
-                            MessagesPanel::Severity::Error);
+    OpenDocument* failed = buildDocument_ ? buildDocument_ : currentDocument();
+    messages_->addMessageTo(failed, error, MessagesPanel::Severity::Error);
+    if (failed == currentDocument()) showMessagesDock();
     status_->setText(tr("Build failed"));
     buildDocument_ = nullptr;
     equationsAfterBuild_ = false;
@@ -136,6 +138,7 @@ void MainWindow::connectRun(OpenDocument* d) {
           });
   connect(run, &RunController::failed, this, [this, d](const QString& error) {
     messages_->addMessageTo(d, error, MessagesPanel::Severity::Error);
+    if (d == currentDocument()) showMessagesDock();
     status_->setText(tr("Run failed"));
     updateRunActions();
     Q_EMIT runFailed(error);
@@ -220,7 +223,10 @@ void MainWindow::createDocks() {
 
 void MainWindow::createActions() {
   // Undo and redo of the current document.
+  // The tool bar's buttons say "Undo" and "Redo" (their width never changes); the menu entries
+  // and the tooltips name the step (updateEditActions).
   undo_ = new QAction(tr("&Undo"), this);
+  undo_->setIconText(tr("Undo"));
   undo_->setShortcut(QKeySequence::Undo);
   connect(undo_, &QAction::triggered, this, [this] {
     if (auto* s = currentSession(); s && s->canUndo()) {
@@ -232,6 +238,7 @@ void MainWindow::createActions() {
     }
   });
   redo_ = new QAction(tr("&Redo"), this);
+  redo_->setIconText(tr("Redo"));
   redo_->setShortcut(QKeySequence::Redo);
   connect(redo_, &QAction::triggered, this, [this] {
     if (auto* s = currentSession(); s && s->canRedo()) {
@@ -412,6 +419,10 @@ void MainWindow::createMenus() {
   viewMenu->addAction(
       tr("Zoom to &fit"), this, [this] { forCurrentView([](DiagramView& v) { v.zoomToFit(); }); },
       QKeySequence("Ctrl+0"));
+  viewMenu->addAction(
+      tr("Zoom to &selection"), this,
+      [this] { forCurrentView([](DiagramView& v) { v.zoomToSelection(); }); },
+      QKeySequence("Ctrl+9"));
   viewMenu->addAction(grid_);
   viewMenu->addAction(snap_);
   viewMenu->addAction(orthogonal_);
@@ -474,6 +485,26 @@ void MainWindow::createStatusBar() {
   connect(cancelButton_, &QPushButton::clicked, this, &MainWindow::cancelRun);
   statusBar()->addPermanentWidget(cancelButton_);
   updateRunActions();
+}
+
+void MainWindow::showMessagesDock() {
+  // In front of the plots it shares the bottom with, shown when it was closed.
+  if (auto* dock = findChild<QDockWidget*>("messagesDock")) {
+    dock->show();
+    dock->raise();
+  }
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  // Plots get real room: the bottom docks two fifths of the window's height at first.
+  QMainWindow::showEvent(event);
+  if (shownOnce_) return;
+  shownOnce_ = true;
+  // (once the window is laid out: the next turn of the event loop).
+  QTimer::singleShot(0, this, [this] {
+    if (auto* bottom = findChild<QDockWidget*>("messagesDock"))  // the tab shown of the two
+      resizeDocks({bottom}, {height() * 2 / 5}, Qt::Vertical);
+  });
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
