@@ -19,6 +19,7 @@ ergon_add_test(expr_tests
     node_pool_test.cpp
     deep_tree_test.cpp
     recipe_trace_test.cpp
+    tape_recipe_test.cpp
   DEPS Ergon::expr Eigen3::Eigen)
 # The private open-addressing map and node pool are tested directly.
 target_include_directories(expr_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/expr/src)

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "ergon/sweep/sweep.h"
 #include "model_run.h"
 
@@ -94,6 +96,53 @@ TEST(SharedBuild, ChainDamperRoundingResidueIsADecision) {
       servedAlike(shared, kChain, {"cell1.b"}, {{4.2}, {4.4}, {4.6}, {5.3}, {7.9}, {4.0}});
   EXPECT_GE(served, 1);
   EXPECT_EQ(modelDifference(*shared.modelFor({4.4}, true), fresh(kChain, {"cell1.b"}, {4.4})), "");
+}
+
+// A served run's compiled tapes (the base build's, copied with the constant slots that have
+// a recipe rewritten) against the tapes a fresh build compiles for its values: the same
+// instructions, every constant slot bit for bit; and the rewrite does change slots (the
+// varied parameters reach the tapes, so the comparison is not one of the base's tapes).
+void expectTapesOfFreshBuild(const SharedBuild& shared, const std::string& file,
+                             const std::vector<std::string>& names,
+                             const std::vector<double>& values) {
+  ASSERT_EQ(shared.check(values), "");
+  const auto served = shared.modelFor(values);
+  const dae::BuiltModel built = fresh(file, names, values);
+  EXPECT_EQ(tapeDifference(*served->dae, *built.dae), "") << names[0] << " = " << values[0];
+  using TapeOf = const expr::Tape& (dae::CompiledDae::*)() const;
+  for (TapeOf tape : {&dae::CompiledDae::residualTape, &dae::CompiledDae::jacobianTape}) {
+    const std::vector<double> mine = ((*served->dae).*tape)().constants();
+    const std::vector<double> theirs = ((*built.dae).*tape)().constants();
+    const std::vector<double> base = ((*shared.base().dae).*tape)().constants();
+    ASSERT_EQ(mine.size(), theirs.size());
+    ASSERT_EQ(mine.size(), base.size());
+    int changed = 0;
+    for (size_t k = 0; k < mine.size(); ++k) {
+      EXPECT_EQ(std::memcmp(&mine[k], &theirs[k], sizeof(double)), 0)
+          << "slot " << k << ": " << mine[k] << " against " << theirs[k];
+      changed += mine[k] != base[k] ? 1 : 0;
+    }
+    EXPECT_GT(changed, 0);
+  }
+}
+
+TEST(SharedBuild, RobotGravityTapesAreTheFreshBuildsSlotForSlot) {
+  const SharedBuild shared(kRobot, {}, {"g"}, {9.8});
+  ASSERT_EQ(shared.refused(), "");
+  EXPECT_FALSE(shared.base().dae->residualTape().recipeSlots().empty());
+  EXPECT_FALSE(shared.base().dae->jacobianTape().recipeSlots().empty());
+  for (double g : {9.7, 9.8869565217391312, 3.7, 24.0})
+    expectTapesOfFreshBuild(shared, kRobot, {"g"}, {g});
+}
+
+TEST(SharedBuild, MassSpringDamperTapesAreTheFreshBuildsSlotForSlot) {
+  const std::vector<std::string> names{"k", "b"};
+  const SharedBuild shared(kMsd, {}, names, {2.75, 0.45});
+  ASSERT_EQ(shared.refused(), "");
+  EXPECT_FALSE(shared.base().dae->jacobianTape().recipeSlots().empty());
+  for (const auto& values : std::vector<std::vector<double>>{
+           {1.5, 0.1}, {3.3, 0.7}, {17.0, 3.0}, {2.75, -0.45}, {4.0, 0.2}})
+    expectTapesOfFreshBuild(shared, kMsd, names, values);
 }
 
 TEST(SharedBuild, BaseValuesAvoidZeroAndOne) {

@@ -3,10 +3,12 @@
 #include <cstdint>
 #include <cstring>
 #include <map>
+#include <utility>
 
 #include "ergon/base/error.h"
 #include "ergon/expr/builders.h"
 #include "ergon/expr/differentiate.h"
+#include "ergon/expr/recipe_trace.h"
 
 namespace ergon::dae {
 
@@ -62,14 +64,19 @@ CompiledDae::CompiledDae(const EquationSystem& system)
   }
   pattern_.n = n_;
   pattern_.columnStart.assign(1, 0);
-  // Constant entries share one node per value (the tape would merge them anyway).
+  // Constant entries share one node per value (the tape would merge them anyway); under a
+  // recipe trace one per value and recipe, the node given the coefficient's recipe.
   std::vector<ex::ExprPtr> entries;
-  std::map<std::uint64_t, ex::ExprPtr> constants;
-  auto constantNode = [&](double value) -> const ex::ExprPtr& {
+  std::map<std::pair<std::uint64_t, int>, ex::ExprPtr> constants;
+  ex::RecipeTrace* trace = ex::activeTrace();
+  auto constantNode = [&](double value, int recipe = -1) -> const ex::ExprPtr& {
     std::uint64_t bits;
     std::memcpy(&bits, &value, sizeof bits);
-    ex::ExprPtr& node = constants[bits];
-    if (!node) node = ex::constant(value);
+    ex::ExprPtr& node = constants[{bits, recipe}];
+    if (!node) {
+      node = ex::constant(value);
+      if (trace) trace->tag(node, recipe);
+    }
     return node;
   };
   // The nonlinear entries of each row, all of a row's partials in one walk of its residual
@@ -105,7 +112,7 @@ CompiledDae::CompiledDae(const EquationSystem& system)
           lin = row[k].dependence;
         }
         entries.push_back(!lin.contains ? constantNode(0.0)
-                          : lin.linear  ? constantNode(lin.coefficient)
+                          : lin.linear  ? constantNode(lin.coefficient, lin.recipe)
                                         : rowPartials[static_cast<size_t>(i)][k]);
       }
     }
@@ -113,6 +120,32 @@ CompiledDae::CompiledDae(const EquationSystem& system)
   }
   jacobianTape_ = std::make_unique<ex::Tape>(entries, &tables_);
 
+  y0_.resize(static_cast<size_t>(n_));
+  for (int i = 0; i < n_; ++i)
+    y0_[static_cast<size_t>(i)] = unknowns_[static_cast<size_t>(i)].start;
+}
+
+// A copy with other recipe values: the tapes copied with their constant slots rewritten, the
+// rest shared or copied as it is.
+std::shared_ptr<const CompiledDae> CompiledDae::withRecipeValues(
+    const std::vector<double>& recipeValues, const std::vector<Unknown>& unknowns) const {
+  ERGON_ASSERT(static_cast<int>(unknowns.size()) == n_);
+  std::shared_ptr<CompiledDae> copy(new CompiledDae(*this, unknowns));
+  copy->residualTape_ =
+      std::make_unique<ex::Tape>(residualTape_->withRecipeValues(recipeValues, &copy->tables_));
+  copy->jacobianTape_ =
+      std::make_unique<ex::Tape>(jacobianTape_->withRecipeValues(recipeValues, &copy->tables_));
+  return copy;
+}
+
+CompiledDae::CompiledDae(const CompiledDae& other, const std::vector<Unknown>& unknowns)
+    : n_(other.n_),
+      unknowns_(unknowns),
+      names_(other.names_),
+      equationElements_(other.equationElements_),
+      tables_(other.tables_),
+      pattern_(other.pattern_),
+      ids_(other.ids_) {
   y0_.resize(static_cast<size_t>(n_));
   for (int i = 0; i < n_; ++i)
     y0_[static_cast<size_t>(i)] = unknowns_[static_cast<size_t>(i)].start;

@@ -377,6 +377,10 @@ class DependenceWalk {
   void finish(const Node& e, size_t first, size_t middle) {
     switch (e.op) {
       case Op::Neg:
+        if (trace_) {
+          scaleTraced(first, Op::Neg, {});
+          return;
+        }
         for (size_t k = first; k < out.size(); ++k)
           out[k].dependence.coefficient = -out[k].dependence.coefficient;
         return;
@@ -390,6 +394,10 @@ class DependenceWalk {
         if (constantRight) {
           // Only the left operand has entries: a x * c, a x / c.
           const double c = e.args[1]->value;
+          if (trace_) {
+            scaleTraced(first, e.op, {c, trace_->recipeOf(e.args[1].get())});
+            return;
+          }
           for (size_t k = first; k < out.size(); ++k) {
             double& coefficient = out[k].dependence.coefficient;
             coefficient = e.op == Op::Mul ? coefficient * c : coefficient / c;
@@ -397,6 +405,10 @@ class DependenceWalk {
         } else if (e.op == Op::Mul && isConstant(e.args[0])) {
           // Only the right operand has entries: c * b x.
           const double c = e.args[0]->value;
+          if (trace_) {
+            scaleTraced(first, Op::Mul, {c, trace_->recipeOf(e.args[0].get())});
+            return;
+          }
           for (size_t k = first; k < out.size(); ++k)
             out[k].dependence.coefficient *= c;
         } else {
@@ -425,12 +437,31 @@ class DependenceWalk {
       const LinearDependence& b = takeRight ? out[j].dependence : none;
       merged_.push_back({key, LinearDependence{a.contains || b.contains, a.linear && b.linear,
                                                a.coefficient + sign * b.coefficient}});
+      if (trace_ && merged_.back().dependence.linear)
+        merged_.back().dependence.recipe =
+            traced::apply(Op::Add, number(a),
+                          traced::apply(Op::Mul, TracedNumber{sign, -1}, number(b)))
+                .recipe;
       if (takeLeft) ++i;
       if (takeRight) ++j;
     }
     out.resize(first);
     out.insert(out.end(), merged_.begin(), merged_.end());
   }
+
+  // Under a recipe trace: the coefficients from `first` on, each `op` (Neg, or Mul or Div by
+  // `c`) of itself, with their recipes (the same arithmetic as without a trace).
+  void scaleTraced(size_t first, Op op, TracedNumber c) {
+    for (size_t k = first; k < out.size(); ++k) {
+      LinearDependence& d = out[k].dependence;
+      const TracedNumber r =
+          op == Op::Neg ? traced::apply(Op::Neg, number(d)) : traced::apply(op, number(d), c);
+      d.coefficient = r.value;
+      d.recipe = d.linear ? r.recipe : -1;
+    }
+  }
+
+  static TracedNumber number(const LinearDependence& d) { return {d.coefficient, d.recipe}; }
 
   // Every key from `first` on, once, as contained but not linearly.
   void makeNonlinear(size_t first) {
@@ -446,6 +477,7 @@ class DependenceWalk {
 
   std::vector<Entry> merged_;
   detail::WalkStack<Pending> pending_;
+  RecipeTrace* trace_ = activeTrace();  ///< null without a recipe trace (the usual case)
 };
 
 }  // namespace

@@ -131,6 +131,11 @@ void RecipeTrace::interned(const void* arena, double value, int recipe) {
         "a merge of equal constants");
 }
 
+const void* RecipeTrace::newSpace() {
+  spaces_.push_back(std::make_unique<char>());
+  return spaces_.back().get();
+}
+
 // Evaluation: the operations of each recipe in the order recorded, with the numeric meaning
 // the folding uses (op_math.h), so that the bits are those a build with the values folds.
 double RecipeTrace::operandValue(const RecipeOperand& o,

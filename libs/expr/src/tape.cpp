@@ -7,6 +7,7 @@
 #include <initializer_list>
 
 #include "ergon/base/error.h"
+#include "ergon/expr/recipe_trace.h"
 #include "op_math.h"
 #include "open_hash_map.h"
 
@@ -27,10 +28,10 @@ struct InstructionKey {
 struct InstructionKeyHash {
   size_t operator()(const InstructionKey& k) const {
     std::uint64_t h = static_cast<std::uint64_t>(k.op) * 0x9E3779B97F4A7C15ull;
-    for (std::uint64_t part : {static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.a)),
-                               static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.b)),
-                               static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.c)),
-                               k.valueBits}) {
+    for (std::uint64_t part :
+         {static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.a)),
+          static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.b)),
+          static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.c)), k.valueBits}) {
       h ^= part + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
     }
     return detail::mixBits(h);
@@ -38,13 +39,20 @@ struct InstructionKeyHash {
 };
 
 struct NodeAddressHash {
-  size_t operator()(const Node* n) const { return detail::mixBits(reinterpret_cast<std::uintptr_t>(n)); }
+  size_t operator()(const Node* n) const {
+    return detail::mixBits(reinterpret_cast<std::uintptr_t>(n));
+  }
 };
 
 // Emits one instruction per distinct subtree; each instruction writes its own register.
 class Compiler {
  public:
-  explicit Compiler(std::vector<Tape::Instruction>& code) : code_(code) {}
+  /// Under a recipe trace, `recipeSlots` receives the constant slots with a recipe, and the
+  /// trace the merges of equal constants into one slot (interned in `space`, a key of its own).
+  Compiler(std::vector<Tape::Instruction>& code, std::vector<std::pair<int, int>>& recipeSlots)
+      : code_(code), recipeSlots_(recipeSlots), trace_(activeTrace()) {
+    if (trace_) space_ = trace_->newSpace();
+  }
 
   // Register holding the value of `e`. Iterative post-order walk (an explicit stack instead
   // of recursion) so that very deep generated expressions cannot exhaust the call stack.
@@ -74,7 +82,7 @@ class Compiler {
       // Every operand has its register on top of registers_, in order.
       const size_t count = n->args.size();
       const int* operands = registers_.data() + (registers_.size() - count);
-      const int reg = emit(instructionFor(*n, operands));
+      const int reg = emit(instructionFor(*n, operands), n);
       registers_.resize(registers_.size() - count);
       if (shared) byNode_.insert(n, reg);
       registers_.push_back(reg);
@@ -89,8 +97,11 @@ class Compiler {
   Tape::Instruction instructionFor(const Node& n, const int* operands) const {
     Tape::Instruction ins{n.op, -1};
     switch (n.op) {
-      case Op::Constant: ins.value = n.value; break;
-      case Op::Time: break;
+      case Op::Constant:
+        ins.value = n.value;
+        break;
+      case Op::Time:
+        break;
       case Op::Variable:
       case Op::Derivative:
       case Op::External:
@@ -115,34 +126,43 @@ class Compiler {
     return ins;
   }
 
-  // Reuses the register of an identical instruction, or appends a new one.
-  int emit(Tape::Instruction ins) {
+  // Reuses the register of an identical instruction, or appends a new one. Under a trace a
+  // constant tells the trace its recipe (a constant slot shared by two recipes, or a recipe
+  // and a literal, is a merge the trace guards) and a new slot keeps its recipe.
+  int emit(Tape::Instruction ins, const Node* n) {
     InstructionKey key{ins.op, ins.a, ins.b, ins.c, 0};
     std::memcpy(&key.valueBits, &ins.value, sizeof(double));
+    const int recipe = trace_ && ins.op == Op::Constant ? trace_->recipeOf(n) : -1;
+    if (trace_ && ins.op == Op::Constant) trace_->interned(space_, ins.value, recipe);
     if (const int* known = byKey_.find(key)) return *known;
     ins.dst = static_cast<int>(code_.size());
     code_.push_back(ins);
     byKey_.insert(key, ins.dst);
+    if (recipe >= 0) recipeSlots_.emplace_back(ins.dst, recipe);
     return ins.dst;
   }
 
   std::vector<Tape::Instruction>& code_;
+  std::vector<std::pair<int, int>>& recipeSlots_;
+  RecipeTrace* trace_;
+  const void* space_ = nullptr;
   detail::OpenHashMap<const Node*, int, NodeAddressHash> byNode_;
   detail::OpenHashMap<InstructionKey, int, InstructionKeyHash> byKey_;
   struct Frame {
     const Node* node;
     size_t nextOperand;  ///< operands already walked
   };
-  std::vector<Frame> frames_;      ///< the walk's stack, reused between outputs
-  std::vector<int> registers_;     ///< registers of walked operands not yet consumed
+  std::vector<Frame> frames_;   ///< the walk's stack, reused between outputs
+  std::vector<int> registers_;  ///< registers of walked operands not yet consumed
 };
 
 }  // namespace
 
 Tape::Tape(const std::vector<ExprPtr>& outputs, const Tables* tables) : tables_(tables) {
-  Compiler compiler(code_);
+  Compiler compiler(code_, recipeSlots_);
   outputRegisters_.reserve(outputs.size());
-  for (const auto& e : outputs) outputRegisters_.push_back(compiler.compile(e));
+  for (const auto& e : outputs)
+    outputRegisters_.push_back(compiler.compile(e));
   registerCount_ = static_cast<int>(code_.size());
 }
 
@@ -158,8 +178,12 @@ void Tape::evaluate(double t, const double* y, const double* yp, const double* e
   for (const Instruction& ins : code_) {
     double v;
     switch (ins.op) {
-      case Op::Constant: v = ins.value; break;
-      case Op::Time: v = t; break;
+      case Op::Constant:
+        v = ins.value;
+        break;
+      case Op::Time:
+        v = t;
+        break;
       case Op::Variable:
         if (!y) throw InternalError("internal error: tape evaluated without unknowns");
         v = y[ins.a];
@@ -169,10 +193,13 @@ void Tape::evaluate(double t, const double* y, const double* yp, const double* e
         v = yp[ins.a];
         break;
       case Op::External:
-        if (!externals) throw InternalError("internal error: tape evaluated without external values");
+        if (!externals)
+          throw InternalError("internal error: tape evaluated without external values");
         v = externals[ins.a];
         break;
-      case Op::If: v = detail::truthOf(r[ins.a]) ? r[ins.b] : r[ins.c]; break;
+      case Op::If:
+        v = detail::truthOf(r[ins.a]) ? r[ins.b] : r[ins.c];
+        break;
       case Op::Table:
       case Op::TableSlope: {
         if (!tables_ || ins.b >= static_cast<int>(tables_->size()))
@@ -182,8 +209,18 @@ void Tape::evaluate(double t, const double* y, const double* yp, const double* e
         v = ins.op == Op::Table ? table.value(r[ins.a]) : table.slope(r[ins.a]);
         break;
       }
-      case Op::Neg: case Op::Not: case Op::Sin: case Op::Cos: case Op::Tan: case Op::Asin:
-      case Op::Acos: case Op::Atan: case Op::Exp: case Op::Log: case Op::Sqrt: case Op::Abs:
+      case Op::Neg:
+      case Op::Not:
+      case Op::Sin:
+      case Op::Cos:
+      case Op::Tan:
+      case Op::Asin:
+      case Op::Acos:
+      case Op::Atan:
+      case Op::Exp:
+      case Op::Log:
+      case Op::Sqrt:
+      case Op::Abs:
       case Op::Sign:
         v = detail::applyUnary(ins.op, r[ins.a]);
         break;
@@ -193,7 +230,25 @@ void Tape::evaluate(double t, const double* y, const double* yp, const double* e
     }
     r[ins.dst] = v;
   }
-  for (size_t k = 0; k < outputRegisters_.size(); ++k) out[k] = r[outputRegisters_[k]];
+  for (size_t k = 0; k < outputRegisters_.size(); ++k)
+    out[k] = r[outputRegisters_[k]];
+}
+
+// The constant table and its copy with other recipe values.
+std::vector<double> Tape::constants() const {
+  std::vector<double> out;
+  for (const Instruction& ins : code_)
+    if (ins.op == Op::Constant) out.push_back(ins.value);
+  return out;
+}
+
+Tape Tape::withRecipeValues(const std::vector<double>& recipeValues, const Tables* tables) const {
+  Tape copy = *this;
+  copy.tables_ = tables;
+  for (const auto& [instruction, recipe] : recipeSlots_)
+    copy.code_[static_cast<size_t>(instruction)].value =
+        recipeValues.at(static_cast<size_t>(recipe));
+  return copy;
 }
 
 bool Tape::usesExternals() const {

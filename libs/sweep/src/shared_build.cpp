@@ -13,6 +13,7 @@
 
 #include "ergon/base/error.h"
 #include "ergon/expr/discontinuities.h"
+#include "ergon/expr/tape.h"
 
 namespace ergon::sweep {
 
@@ -95,7 +96,8 @@ std::shared_ptr<const dae::BuiltModel> SharedBuild::modelFor(const std::vector<d
   }
   m->switching = ex::findDiscontinuities(residuals, m->solvedSystem.tables);
   dae::guessStartValues(m->solvedSystem);
-  m->dae = std::make_shared<const dae::CompiledDae>(m->solvedSystem);
+  // The compiled tapes: the base build's, their constant slots with recipes rewritten.
+  m->dae = b.dae->withRecipeValues(recipeValues, m->solvedSystem.unknowns);
   m->listable = false;
   if (!keepEquations) m->solvedSystem.equations = std::vector<dae::Equation>();
   return m;
@@ -138,7 +140,30 @@ std::string treesDiffer(const std::string& what, const std::vector<ex::ExprPtr>&
   return "";
 }
 
+// The first of two tapes' differences: instruction counts, or a constant slot's bits.
+std::string tapesDiffer(const std::string& what, const ex::Tape& a, const ex::Tape& b) {
+  if (a.instructionCount() != b.instructionCount() || a.outputCount() != b.outputCount())
+    return what + ": " + std::to_string(a.instructionCount()) + " instructions against " +
+           std::to_string(b.instructionCount());
+  const std::vector<double> ca = a.constants(), cb = b.constants();
+  for (size_t k = 0; k < ca.size(); ++k)
+    if (!sameBits(ca[k], cb[k]))
+      return what + ": constant slot " + std::to_string(k + 1) + " differs";
+  return "";
+}
+
 }  // namespace
+
+std::string tapeDifference(const dae::CompiledDae& a, const dae::CompiledDae& b) {
+  if (a.size() != b.size()) return "the compiled systems' sizes differ";
+  std::string d = tapesDiffer("the residual tape", a.residualTape(), b.residualTape());
+  if (d.empty()) d = tapesDiffer("the Jacobian tape", a.jacobianTape(), b.jacobianTape());
+  if (!d.empty()) return d;
+  for (size_t i = 0; i < a.startValues().size(); ++i)
+    if (!sameBits(a.startValues()[i], b.startValues()[i]))
+      return "the compiled start value " + std::to_string(i + 1) + " differs";
+  return "";
+}
 
 std::string modelDifference(const dae::BuiltModel& a, const dae::BuiltModel& b) {
   if (a.outputNames != b.outputNames) return "the outputs' names differ";
@@ -183,6 +208,9 @@ std::string modelDifference(const dae::BuiltModel& a, const dae::BuiltModel& b) 
   for (size_t k = 0; k < ta.size(); ++k)
     if (!sameBits(ta[k].t, tb[k].t) || ta[k].jump != tb[k].jump) return "a time event differs";
   d = treesDiffer("switching function", a.switching.roots, b.switching.roots);
+  if (!d.empty()) return d;
+  if (!a.dae || !b.dae) return a.dae || b.dae ? "one has no compiled system" : "";
+  d = tapeDifference(*a.dae, *b.dae);
   if (!d.empty()) return d;
   if (a.events.size() != b.events.size()) return "the events differ";
   for (size_t k = 0; k < a.events.size(); ++k) {

@@ -33,8 +33,20 @@ class CompiledDae : public solver::DaeSystem {
   const std::vector<double>& startValues() const { return y0_; }
   int residualInstructions() const { return residualTape_->instructionCount(); }
   int jacobianInstructions() const { return jacobianTape_->instructionCount(); }
+  const expr::Tape& residualTape() const { return *residualTape_; }
+  const expr::Tape& jacobianTape() const { return *jacobianTape_; }
+
+  /// Compiled under a recipe trace (expr/recipe_trace.h): this DAE with the recipes' values
+  /// `recipeValues` in the tapes' constant slots and the unknowns `unknowns` (the same ones,
+  /// with their start values for those values): what compiling the system the trace's
+  /// recipes make for them gives, when its guards hold, without compiling it again.
+  std::shared_ptr<const CompiledDae> withRecipeValues(const std::vector<double>& recipeValues,
+                                                      const std::vector<Unknown>& unknowns) const;
 
  private:
+  /// withRecipeValues(): everything of `other` but the tapes, with `unknowns`.
+  CompiledDae(const CompiledDae& other, const std::vector<Unknown>& unknowns);
+
   int n_ = 0;
   std::vector<Unknown> unknowns_;
   std::shared_ptr<const UnknownNames> names_;  ///< what the unknowns' names are made from

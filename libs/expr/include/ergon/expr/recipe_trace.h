@@ -9,6 +9,7 @@
 // cannot serve other values). Without an active trace nothing is recorded.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -80,6 +81,9 @@ class RecipeTrace {
   /// first recipe of a bit pattern stays its recipe; a later one, or a literal, meeting it is
   /// a merge of equal constants and guarded as such.
   void interned(const void* arena, double value, int recipe);
+  /// A key for interned() that no arena and no other caller has (a compiled tape's constant
+  /// table: its slots are interned like an arena's constants), valid for the trace's life.
+  const void* newSpace();
 
   /// Every recipe's value for parameter values `values` (in parameters() order).
   std::vector<double> evaluate(const std::vector<double>& values) const;
@@ -115,6 +119,7 @@ class RecipeTrace {
   std::unordered_map<const Node*, int> nodeRecipes_;
   std::vector<ExprPtr> kept_;
   std::unordered_map<ArenaKey, int, ArenaKeyHash> arenaRecipes_;  ///< -1: a literal slot
+  std::vector<std::unique_ptr<char>> spaces_;                     ///< the keys newSpace() gave
   std::string escaped_;
 };
 

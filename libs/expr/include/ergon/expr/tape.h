@@ -2,6 +2,7 @@
 // Compiled expressions: a flat instruction list over a register file. Evaluation walks no
 // tree and allocates nothing; common subexpressions are computed once.
 
+#include <utility>
 #include <vector>
 
 #include "ergon/expr/evaluate.h"
@@ -29,11 +30,22 @@ class Tape {
   /// True when some output depends on an External leaf.
   bool usesExternals() const;
 
+  /// The tape's constant table: the value of each Constant instruction, in tape order.
+  std::vector<double> constants() const;
+  /// Compiled under a recipe trace (recipe_trace.h): the constant slots whose values have a
+  /// recipe, as (instruction, recipe); empty without a trace.
+  const std::vector<std::pair<int, int>>& recipeSlots() const { return recipeSlots_; }
+  /// A copy whose constant slots with a recipe hold the recipes' values `recipeValues`
+  /// (RecipeTrace::evaluate), evaluating with `tables` (which must outlive it): the tape the
+  /// same expressions with those values compile to, when the trace's guards hold.
+  Tape withRecipeValues(const std::vector<double>& recipeValues, const Tables* tables) const;
+
   struct Instruction {
     Op op;
     int dst;
-    int a = -1, b = -1, c = -1;  ///< operand registers, or leaf index for Variable/Derivative, table id
-    double value = 0.0;          ///< Constant
+    int a = -1, b = -1,
+        c = -1;          ///< operand registers, or leaf index for Variable/Derivative, table id
+    double value = 0.0;  ///< Constant
   };
 
  private:
@@ -41,6 +53,7 @@ class Tape {
   std::vector<int> outputRegisters_;
   int registerCount_ = 0;
   const Tables* tables_ = nullptr;
+  std::vector<std::pair<int, int>> recipeSlots_;  ///< (instruction, recipe) under a trace
 };
 
 }  // namespace ergon::expr

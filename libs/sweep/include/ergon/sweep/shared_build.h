@@ -2,9 +2,10 @@
 // One build for many runs (docs/sweeps.md, "One build for many runs"): the model is built
 // once under a recipe trace (expr/recipe_trace.h) at base values of the varied parameters;
 // a run's model is that build with its constants re-evaluated from their recipes for the
-// run's values, its start guesses, switching points and compiled tapes made again from the
-// rewritten equations. A run whose values would make the build decide otherwise (a guard)
-// is not served: it is built on its own, as ergon run builds.
+// run's values: its compiled tapes copied with their constant slots rewritten, its start
+// guesses and switching points made again from the rewritten equations. A run whose values would
+// make the build decide otherwise (a guard) is not served: it is built on its own, as ergon run
+// builds.
 
 #include <map>
 #include <memory>
@@ -50,6 +51,11 @@ class SharedBuild {
 /// position constraints, switching points, events), every constant compared bit for bit;
 /// "" when nothing does. `a` must be listable (its solved equations kept); `b` too.
 std::string modelDifference(const dae::BuiltModel& a, const dae::BuiltModel& b);
+
+/// What differs between two compiled systems: the residual and Jacobian tapes' instruction
+/// counts and constant tables, slot for slot and bit for bit, and the start values; "" when
+/// nothing does (part of modelDifference).
+std::string tapeDifference(const dae::CompiledDae& a, const dae::CompiledDae& b);
 
 /// Base values for a grid or sample of values `runs` (runs[i][k] of parameter k): for each
 /// parameter the run value nearest the middle of its range that is not 0 or +-1 (those make
