@@ -57,16 +57,6 @@ TEST(SharedBuild, RobotGravityGridIsTheFreshBuildBitForBit) {
   EXPECT_NE(shared.check({0.0}), "");
 }
 
-TEST(SharedBuild, RobotMotionParametersAreRefusedByTheIndexReduction) {
-  // The dummy derivatives are chosen from partial derivatives that hold omega and the
-  // amplitudes: no guard follows that choice yet, so the build serves no other values.
-  for (const char* name : {"omega", "theta1_amp", "theta2_amp", "d3_amp"}) {
-    const SharedBuild shared(kRobot, {}, {name}, {0.43});
-    EXPECT_NE(shared.refused().find("index reduction"), std::string::npos) << name;
-    EXPECT_NE(shared.check({0.5}), "") << name;
-  }
-}
-
 TEST(SharedBuild, MassSpringDamperStiffnessAndDampingAreTheFreshBuild) {
   const std::vector<std::string> names{"k", "b"};
   const SharedBuild shared(kMsd, {}, names, {2.75, 0.45});
@@ -101,7 +91,8 @@ TEST(SharedBuild, ChainDamperRoundingResidueIsADecision) {
 // A served run's compiled tapes (the base build's, copied with the constant slots that have
 // a recipe rewritten) against the tapes a fresh build compiles for its values: the same
 // instructions, every constant slot bit for bit; and the rewrite does change slots (the
-// varied parameters reach the tapes, so the comparison is not one of the base's tapes).
+// varied parameters reach the tapes, so the comparison is not one of the base's tapes; a
+// motion parameter of the robot reaches only the residual's).
 void expectTapesOfFreshBuild(const SharedBuild& shared, const std::string& file,
                              const std::vector<std::string>& names,
                              const std::vector<double>& values) {
@@ -110,20 +101,20 @@ void expectTapesOfFreshBuild(const SharedBuild& shared, const std::string& file,
   const dae::BuiltModel built = fresh(file, names, values);
   EXPECT_EQ(tapeDifference(*served->dae, *built.dae), "") << names[0] << " = " << values[0];
   using TapeOf = const expr::Tape& (dae::CompiledDae::*)() const;
+  int changed = 0;
   for (TapeOf tape : {&dae::CompiledDae::residualTape, &dae::CompiledDae::jacobianTape}) {
     const std::vector<double> mine = ((*served->dae).*tape)().constants();
     const std::vector<double> theirs = ((*built.dae).*tape)().constants();
     const std::vector<double> base = ((*shared.base().dae).*tape)().constants();
     ASSERT_EQ(mine.size(), theirs.size());
     ASSERT_EQ(mine.size(), base.size());
-    int changed = 0;
     for (size_t k = 0; k < mine.size(); ++k) {
       EXPECT_EQ(std::memcmp(&mine[k], &theirs[k], sizeof(double)), 0)
           << "slot " << k << ": " << mine[k] << " against " << theirs[k];
       changed += mine[k] != base[k] ? 1 : 0;
     }
-    EXPECT_GT(changed, 0);
   }
+  EXPECT_GT(changed, 0);
 }
 
 TEST(SharedBuild, RobotGravityTapesAreTheFreshBuildsSlotForSlot) {
@@ -143,6 +134,25 @@ TEST(SharedBuild, MassSpringDamperTapesAreTheFreshBuildsSlotForSlot) {
   for (const auto& values : std::vector<std::vector<double>>{
            {1.5, 0.1}, {3.3, 0.7}, {17.0, 3.0}, {2.75, -0.45}, {4.0, 0.2}})
     expectTapesOfFreshBuild(shared, kMsd, names, values);
+}
+
+TEST(SharedBuild, RobotMotionParametersAreServedWhereTheDummyChoiceStands) {
+  // The dummy derivatives are chosen from partial derivatives that hold omega and the
+  // amplitudes: a guard chooses them again for a run's values (the levels' tapes with their
+  // constant slots rewritten) and serves the run when the choice is the same.
+  const std::vector<std::pair<std::string, double>> motion{{"omega", 0.3141592653589793},
+                                                           {"theta1_amp", -2.792526803190927},
+                                                           {"theta2_amp", -0.5235987755982988},
+                                                           {"d3_amp", -0.15}};
+  for (const auto& [name, value] : motion) {
+    const SharedBuild shared(kRobot, {}, {name}, {value});
+    ASSERT_EQ(shared.refused(), "") << name;
+    std::vector<std::vector<double>> runs;
+    for (double f : {0.5, 0.8, 1.3, 2.0})
+      runs.push_back({value * f});
+    EXPECT_EQ(servedAlike(shared, kRobot, {name}, runs), static_cast<int>(runs.size())) << name;
+    expectTapesOfFreshBuild(shared, kRobot, {name}, {value * 1.3});
+  }
 }
 
 TEST(SharedBuild, BaseValuesAvoidZeroAndOne) {

@@ -245,6 +245,46 @@ std::set<int> chooseDummies(const DerivativeLevels& d, double t, const double* p
   return dummies;
 }
 
+// The dummy derivatives chosen at t = 0 and `point`, or at a seeded random point (then in
+// `point`) when they cannot be chosen there; `failedLevel` as chooseDummies gives it.
+std::set<int> chooseDummiesAt(const DerivativeLevels& d, std::vector<double>& point,
+                              int& failedLevel) {
+  std::set<int> dummies = chooseDummies(d, 0.0, point.data(), failedLevel);
+  if (failedLevel >= 0) {
+    std::mt19937 random(12345);
+    for (auto& v : point)
+      v = std::uniform_real_distribution<double>(0.3, 1.7)(random);
+    dummies = chooseDummies(d, 0.0, point.data(), failedLevel);
+  }
+  return dummies;
+}
+
+// Under a recipe trace: `d` with the recipes' values `recipeValues` in its levels' compiled
+// partials (each tape copied, its constant slots with a recipe rewritten: Tape::
+// withRecipeValues), what choosing the dummy derivatives for those values reads.
+std::shared_ptr<const DerivativeLevels> withRecipeValues(const DerivativeLevels& d,
+                                                         const std::vector<double>& recipeValues) {
+  auto out = std::make_shared<DerivativeLevels>();
+  out->input.unknowns = d.input.unknowns;
+  out->input.tables = d.input.tables;
+  out->n = d.n;
+  out->m = d.m;
+  out->nu = d.nu;
+  out->highest = d.highest;
+  out->integratorRate = d.integratorRate;
+  for (const auto& level : d.levels) {
+    DerivativeLevels::Level copy;
+    copy.rows = level.rows;
+    copy.source = level.source;
+    copy.partials = level.partials;
+    copy.entries = level.entries;
+    copy.tape =
+        std::make_unique<ex::Tape>(level.tape->withRecipeValues(recipeValues, &out->input.tables));
+    out->levels.push_back(std::move(copy));
+  }
+  return out;
+}
+
 // The quality of the dummy derivatives `dummies` at (t, point): the smallest over the levels
 // of an estimate of the smallest singular value of the level's row-scaled Jacobian columns of
 // its dummies, the smallest |R_kk| of their QR factorisation with column pivoting (0 when
@@ -516,29 +556,34 @@ IndexReduction assemble(const std::shared_ptr<const DerivativeLevels>& levels,
 IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& structure) {
   const std::shared_ptr<const DerivativeLevels> levels = differentiate(sys, structure);
   const DerivativeLevels& d = *levels;
-  // Under a recipe trace: the choice below is taken on the partials' values, which no
-  // guard follows; partials made from varied parameters make the trace escape.
-  if (ex::RecipeTrace* trace = ex::activeTrace()) {
-    for (const auto& level : d.levels)
-      for (const auto& [code, column] : level.partials)
-        for (const auto& partial : column)
-          if (partial && trace->holdsRecipe(partial))
-            trace->escape("the index reduction: its choice of dummy derivatives depends on " +
-                          std::string("varied parameters"));
-  }
 
   // Numeric point for the selection: start values, derivatives 0; a seeded random point
   // when the start point happens to be degenerate.
   std::vector<double> point(static_cast<size_t>(d.n * kOrders), 0.0);
   for (int j = 0; j < d.n; ++j)
     point[static_cast<size_t>(encode(j, 0))] = sys.unknowns[static_cast<size_t>(j)].start;
-  std::mt19937 random(12345);
+  const std::vector<double> startPoint = point;
   int failedLevel = -1;
-  std::set<int> dummies = chooseDummies(d, 0.0, point.data(), failedLevel);
-  if (failedLevel >= 0) {
-    for (auto& v : point)
-      v = std::uniform_real_distribution<double>(0.3, 1.7)(random);
-    dummies = chooseDummies(d, 0.0, point.data(), failedLevel);
+  std::set<int> dummies = chooseDummiesAt(d, point, failedLevel);
+  // Under a recipe trace: the choice was taken on the partials' values; when they hold
+  // varied parameters, a guard chooses again with a run's values (the levels' tapes copied
+  // with their constant slots rewritten) and holds when the choice is the same.
+  if (ex::RecipeTrace* trace = ex::activeTrace(); trace && failedLevel < 0) {
+    bool traced = false;
+    for (const auto& level : d.levels)
+      for (const auto& entry : level.partials)
+        for (const auto& partial : entry.second)
+          traced = traced || (partial && trace->holdsRecipe(partial));
+    if (traced)
+      trace->guardChoice(
+          [levels, startPoint, dummies](const std::vector<double>& recipeValues) {
+            const std::shared_ptr<const DerivativeLevels> run =
+                withRecipeValues(*levels, recipeValues);
+            std::vector<double> at = startPoint;
+            int failed = -1;
+            return chooseDummiesAt(*run, at, failed) == dummies && failed < 0;
+          },
+          "the index reduction's choice of dummy derivatives");
   }
   if (failedLevel >= 0) {
     std::set<std::string> elements;

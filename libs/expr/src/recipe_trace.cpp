@@ -85,6 +85,11 @@ void RecipeTrace::guard(RecipeOperand lhs, GuardTest test, RecipeOperand rhs, bo
   guards_.push_back({lhs, rhs, test, outcome, site});
 }
 
+void RecipeTrace::guardChoice(std::function<bool(const std::vector<double>&)> holds,
+                              const char* site) {
+  choices_.push_back({std::move(holds), site});
+}
+
 void RecipeTrace::escape(const std::string& why) {
   if (escaped_.empty()) escaped_ = why;
 }
@@ -189,6 +194,9 @@ std::string RecipeTrace::broken(const std::vector<double>& recipeValues) const {
     return describe(g.lhs) + " = " + constantText(l) + " changes a decision of the build (" +
            g.site + ")";
   }
+  for (const ChoiceGuard& c : choices_)
+    if (!c.holds(recipeValues))
+      return std::string("the values change a choice of the build (") + c.site + ")";
   // Constants the arenas kept apart must stay apart: equal bits would be one slot.
   std::unordered_set<ArenaKey, ArenaKeyHash> seen;
   seen.reserve(arenaRecipes_.size());

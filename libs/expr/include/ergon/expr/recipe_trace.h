@@ -9,6 +9,7 @@
 // cannot serve other values). Without an active trace nothing is recorded.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -63,6 +64,11 @@ class RecipeTrace {
   int apply(Op op, RecipeOperand a, RecipeOperand b = {});
   /// Records a decision with its outcome.
   void guard(RecipeOperand lhs, GuardTest test, RecipeOperand rhs, bool outcome, const char* site);
+  /// Records a decision taken numerically on values made from recipes (a choice no single
+  /// comparison states, such as the index reduction's dummy derivatives): `holds` tells, from
+  /// the recipes' values (evaluate), whether a build with those values would decide alike.
+  void guardChoice(std::function<bool(const std::vector<double>& recipeValues)> holds,
+                   const char* site);
   /// Marks the trace as escaped: `why` says which place read a traced value without keeping
   /// its recipe (the first reason is kept).
   void escape(const std::string& why);
@@ -116,6 +122,11 @@ class RecipeTrace {
   std::vector<int> leaves_;  ///< by parameter: its leaf recipe, -1 before its first use
   std::vector<Step> steps_;
   std::vector<Guard> guards_;
+  struct ChoiceGuard {
+    std::function<bool(const std::vector<double>&)> holds;
+    const char* site;
+  };
+  std::vector<ChoiceGuard> choices_;
   std::unordered_map<const Node*, int> nodeRecipes_;
   std::vector<ExprPtr> kept_;
   std::unordered_map<ArenaKey, int, ArenaKeyHash> arenaRecipes_;  ///< -1: a literal slot
