@@ -155,6 +155,28 @@ TEST(SharedBuild, RobotMotionParametersAreServedWhereTheDummyChoiceStands) {
   }
 }
 
+TEST(SharedBuild, ADifferentDummyChoiceIsBuiltOnItsOwn) {
+  // Two inertias on one speed: the constraint p1 / J1 = p2 / J2 differentiated, the dummy
+  // derivative is the momentum whose column 1 / J is the larger (pivoting), so J1 below J2
+  // and J1 above it choose differently.
+  const std::string file = test::modelPath("examples/rigid-inertias.bgm");
+  const SharedBuild shared(file, {}, {"J1"}, {0.5});
+  ASSERT_EQ(shared.refused(), "");
+  EXPECT_EQ(servedAlike(shared, file, {"J1"}, {{0.3}, {0.7}, {1.2}}), 3);
+  const std::string refused = shared.check({3.0});
+  EXPECT_NE(refused.find("dummy derivatives"), std::string::npos) << refused;
+  // The oracle: built afresh, the two values integrate other unknowns (differential ones).
+  const auto statesOf = [&](double j1) {
+    const dae::BuiltModel m = fresh(file, {"J1"}, {j1});
+    std::vector<std::string> states;
+    for (int i = 0; i < m.dae->size(); ++i)
+      if (m.dae->differentialIds()[static_cast<size_t>(i)] != 0.0)
+        states.push_back(m.solvedSystem.nameOf(i));
+    return states;
+  };
+  EXPECT_NE(statesOf(0.5), statesOf(3.0));
+}
+
 TEST(SharedBuild, BaseValuesAvoidZeroAndOne) {
   EXPECT_EQ(baseValues({{0.0}, {1.0}, {2.0}}), (std::vector<double>{2.0}));
   EXPECT_EQ(baseValues({{-1.0}, {0.0}, {1.0}, {0.5}}), (std::vector<double>{0.5}));
