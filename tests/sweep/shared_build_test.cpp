@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "ergon/sweep/sweep.h"
 #include "model_run.h"
 
@@ -55,16 +57,6 @@ TEST(SharedBuild, RobotGravityGridIsTheFreshBuildBitForBit) {
   EXPECT_NE(shared.check({0.0}), "");
 }
 
-TEST(SharedBuild, RobotMotionParametersAreRefusedByTheIndexReduction) {
-  // The dummy derivatives are chosen from partial derivatives that hold omega and the
-  // amplitudes: no guard follows that choice yet, so the build serves no other values.
-  for (const char* name : {"omega", "theta1_amp", "theta2_amp", "d3_amp"}) {
-    const SharedBuild shared(kRobot, {}, {name}, {0.43});
-    EXPECT_NE(shared.refused().find("index reduction"), std::string::npos) << name;
-    EXPECT_NE(shared.check({0.5}), "") << name;
-  }
-}
-
 TEST(SharedBuild, MassSpringDamperStiffnessAndDampingAreTheFreshBuild) {
   const std::vector<std::string> names{"k", "b"};
   const SharedBuild shared(kMsd, {}, names, {2.75, 0.45});
@@ -94,6 +86,95 @@ TEST(SharedBuild, ChainDamperRoundingResidueIsADecision) {
       servedAlike(shared, kChain, {"cell1.b"}, {{4.2}, {4.4}, {4.6}, {5.3}, {7.9}, {4.0}});
   EXPECT_GE(served, 1);
   EXPECT_EQ(modelDifference(*shared.modelFor({4.4}, true), fresh(kChain, {"cell1.b"}, {4.4})), "");
+}
+
+// A served run's compiled tapes (the base build's, copied with the constant slots that have
+// a recipe rewritten) against the tapes a fresh build compiles for its values: the same
+// instructions, every constant slot bit for bit; and the rewrite does change slots (the
+// varied parameters reach the tapes, so the comparison is not one of the base's tapes; a
+// motion parameter of the robot reaches only the residual's).
+void expectTapesOfFreshBuild(const SharedBuild& shared, const std::string& file,
+                             const std::vector<std::string>& names,
+                             const std::vector<double>& values) {
+  ASSERT_EQ(shared.check(values), "");
+  const auto served = shared.modelFor(values);
+  const dae::BuiltModel built = fresh(file, names, values);
+  EXPECT_EQ(tapeDifference(*served->dae, *built.dae), "") << names[0] << " = " << values[0];
+  using TapeOf = const expr::Tape& (dae::CompiledDae::*)() const;
+  int changed = 0;
+  for (TapeOf tape : {&dae::CompiledDae::residualTape, &dae::CompiledDae::jacobianTape}) {
+    const std::vector<double> mine = ((*served->dae).*tape)().constants();
+    const std::vector<double> theirs = ((*built.dae).*tape)().constants();
+    const std::vector<double> base = ((*shared.base().dae).*tape)().constants();
+    ASSERT_EQ(mine.size(), theirs.size());
+    ASSERT_EQ(mine.size(), base.size());
+    for (size_t k = 0; k < mine.size(); ++k) {
+      EXPECT_EQ(std::memcmp(&mine[k], &theirs[k], sizeof(double)), 0)
+          << "slot " << k << ": " << mine[k] << " against " << theirs[k];
+      changed += mine[k] != base[k] ? 1 : 0;
+    }
+  }
+  EXPECT_GT(changed, 0);
+}
+
+TEST(SharedBuild, RobotGravityTapesAreTheFreshBuildsSlotForSlot) {
+  const SharedBuild shared(kRobot, {}, {"g"}, {9.8});
+  ASSERT_EQ(shared.refused(), "");
+  EXPECT_FALSE(shared.base().dae->residualTape().recipeSlots().empty());
+  EXPECT_FALSE(shared.base().dae->jacobianTape().recipeSlots().empty());
+  for (double g : {9.7, 9.8869565217391312, 3.7, 24.0})
+    expectTapesOfFreshBuild(shared, kRobot, {"g"}, {g});
+}
+
+TEST(SharedBuild, MassSpringDamperTapesAreTheFreshBuildsSlotForSlot) {
+  const std::vector<std::string> names{"k", "b"};
+  const SharedBuild shared(kMsd, {}, names, {2.75, 0.45});
+  ASSERT_EQ(shared.refused(), "");
+  EXPECT_FALSE(shared.base().dae->jacobianTape().recipeSlots().empty());
+  for (const auto& values : std::vector<std::vector<double>>{
+           {1.5, 0.1}, {3.3, 0.7}, {17.0, 3.0}, {2.75, -0.45}, {4.0, 0.2}})
+    expectTapesOfFreshBuild(shared, kMsd, names, values);
+}
+
+TEST(SharedBuild, RobotMotionParametersAreServedWhereTheDummyChoiceStands) {
+  // The dummy derivatives are chosen from partial derivatives that hold omega and the
+  // amplitudes: a guard chooses them again for a run's values (the levels' tapes with their
+  // constant slots rewritten) and serves the run when the choice is the same.
+  const std::vector<std::pair<std::string, double>> motion{{"omega", 0.3141592653589793},
+                                                           {"theta1_amp", -2.792526803190927},
+                                                           {"theta2_amp", -0.5235987755982988},
+                                                           {"d3_amp", -0.15}};
+  for (const auto& [name, value] : motion) {
+    const SharedBuild shared(kRobot, {}, {name}, {value});
+    ASSERT_EQ(shared.refused(), "") << name;
+    std::vector<std::vector<double>> runs;
+    for (double f : {0.5, 0.8, 1.3, 2.0})
+      runs.push_back({value * f});
+    EXPECT_EQ(servedAlike(shared, kRobot, {name}, runs), static_cast<int>(runs.size())) << name;
+    expectTapesOfFreshBuild(shared, kRobot, {name}, {value * 1.3});
+  }
+}
+
+TEST(SharedBuild, ADifferentDummyChoiceIsBuiltOnItsOwn) {
+  // Two inertias on one speed: the constraint p1 / J1 = p2 / J2 differentiated, the dummy
+  // derivative is the momentum whose column 1 / J is the larger (pivoting), so J1 below J2
+  // and J1 above it choose differently.
+  const std::string file = test::modelPath("examples/rigid-inertias.bgm");
+  const SharedBuild shared(file, {}, {"J1"}, {0.5});
+  ASSERT_EQ(shared.refused(), "");
+  EXPECT_EQ(servedAlike(shared, file, {"J1"}, {{0.3}, {0.7}, {1.2}}), 3);
+  const std::string refused = shared.check({3.0});
+  EXPECT_NE(refused.find("dummy derivatives"), std::string::npos) << refused;
+  // The oracle: built afresh, the two values integrate other unknowns (differential ones).
+  const auto statesOf = [&](double j1) {
+    const dae::BuiltModel m = fresh(file, {"J1"}, {j1});
+    std::vector<std::string> states;
+    for (int i = 0; i < m.dae->size(); ++i)
+      if (m.dae->differentialIds()[static_cast<size_t>(i)] != 0.0)
+        states.push_back(m.solvedSystem.nameOf(i));
+    return states;
+  };
+  EXPECT_NE(statesOf(0.5), statesOf(3.0));
 }
 
 TEST(SharedBuild, BaseValuesAvoidZeroAndOne) {

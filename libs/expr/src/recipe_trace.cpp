@@ -85,6 +85,11 @@ void RecipeTrace::guard(RecipeOperand lhs, GuardTest test, RecipeOperand rhs, bo
   guards_.push_back({lhs, rhs, test, outcome, site});
 }
 
+void RecipeTrace::guardChoice(std::function<bool(const std::vector<double>&)> holds,
+                              const char* site) {
+  choices_.push_back({std::move(holds), site});
+}
+
 void RecipeTrace::escape(const std::string& why) {
   if (escaped_.empty()) escaped_ = why;
 }
@@ -129,6 +134,11 @@ void RecipeTrace::interned(const void* arena, double value, int recipe) {
   // keep the same bits for a build with other values to make them one slot too.
   guard({recipe, value}, GuardTest::SameBits, {it->second, value}, true,
         "a merge of equal constants");
+}
+
+const void* RecipeTrace::newSpace() {
+  spaces_.push_back(std::make_unique<char>());
+  return spaces_.back().get();
 }
 
 // Evaluation: the operations of each recipe in the order recorded, with the numeric meaning
@@ -184,6 +194,9 @@ std::string RecipeTrace::broken(const std::vector<double>& recipeValues) const {
     return describe(g.lhs) + " = " + constantText(l) + " changes a decision of the build (" +
            g.site + ")";
   }
+  for (const ChoiceGuard& c : choices_)
+    if (!c.holds(recipeValues))
+      return std::string("the values change a choice of the build (") + c.site + ")";
   // Constants the arenas kept apart must stay apart: equal bits would be one slot.
   std::unordered_set<ArenaKey, ArenaKeyHash> seen;
   seen.reserve(arenaRecipes_.size());
