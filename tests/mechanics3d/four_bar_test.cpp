@@ -17,7 +17,9 @@
 #include <cstdio>
 #include <string>
 
+#include "ergon/base/file_io.h"
 #include "mechanics3d_helpers.h"
+#include "temp_dir.h"
 
 namespace ergon::mechanics3d_test {
 namespace {
@@ -230,6 +232,29 @@ TEST(FourBar, StartWithAGapIsAssembled) {
   EXPECT_NEAR(run.column("psi3").front(), psi3, 1e-9);
   EXPECT_NEAR(run.column("psi2").front(), psi2, 1e-9);
   EXPECT_LT(run.column("closure").front(), 1e-9);
+}
+
+// The ground pivot D moved 0.5 m along the ground line: a + b + c = 0.75 m < 0.9 m, so no
+// position of the links closes the loop. The run is refused before any sample, with a message
+// naming the cut joint's closure and the residual left after assembly.
+TEST(FourBar, StartNoAssemblyCanCloseIsRefused) {
+  ::setenv("ERGON_LIBRARY_PATH", ERGON_MODELS_DIR "/library", 1);
+  const test::TempDir dir;
+  std::string text = readFile(examplePath("four-bar.bgm"));
+  const std::string pivot = "\"x0\": \"[0, d, 0]\"";
+  const std::size_t at = text.find(pivot);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, pivot.size(), "\"x0\": \"[0, d + 0.5, 0]\"");
+  const std::string path = dir.file("four-bar-far.bgm");
+  writeFileAtomically(path, text);
+  const ModelRun run = test::runModelFile(path);
+  ASSERT_EQ(run.result.run.status, solver::RunStatus::Failed);
+  const std::string& message = run.result.run.message;
+  EXPECT_NE(message.find("the start positions cannot meet the position constraint of element "
+                         "cut.closure: its residual q is "),
+            std::string::npos)
+      << message;
+  EXPECT_TRUE(run.result.table.rows.empty());
 }
 
 // One-DOF equation of motion of the free four-bar in the crank angle: the generalised force
