@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -359,6 +361,207 @@ TEST(ModelScene, BadInputNamesTheInstanceAndParameter) {
                                urdf::modelVisualScript(model::loadComponentFile(spring), spring);
                              }),
                              "mass-spring-damper.bgm: no instance of mechanics3d/world.bgm"));
+}
+
+// The mechanics3d examples, with the library found as `ergon run` finds it.
+std::string example(const std::string& name) {
+  ::setenv("ERGON_LIBRARY_PATH", (std::string(ERGON_MODELS_DIR) + "/library").c_str(), 1);
+  return std::string(ERGON_MODELS_DIR) + "/mechanics3d-examples/" + name + ".bgm";
+}
+
+// Gives the body `id` of `doc` a box shape centred at `r` from its frame a (body axes).
+void addBox(model::Component& doc, const std::string& id, const Eigen::Vector3d& sides,
+            const Eigen::Vector3d& r) {
+  for (auto& e : doc.elements) {
+    if (e.id != id) continue;
+    e.overrides["shape"] = "'box " + std::to_string(sides.x()) + " " + std::to_string(sides.y()) +
+                           " " + std::to_string(sides.z()) + "'";
+    e.overrides["shape_r"] = model::Value::array({r.x(), r.y(), r.z()});
+    return;
+  }
+  FAIL() << "no element " << id;
+}
+
+// The script of an example (its bodies given boxes by `shape`), read back by libs/scene.
+scene::Scene exampleScene(const std::string& name,
+                          const std::function<void(model::Component&)>& shape = {}) {
+  const std::string file = example(name);
+  model::Component doc = model::loadComponentFile(file);
+  if (shape) shape(doc);
+  const urdf::VisualScript script = urdf::modelVisualScript(doc, file);
+  EXPECT_TRUE(script.warnings.empty()) << script.warnings.front();
+  return scene::parseScriptText(script.text, name + ".visual", fs::path(file).parent_path());
+}
+
+Eigen::Matrix3d rotationAbout(const Eigen::Vector3d& axis, double angle) {
+  return Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+}
+
+// The planar four-bar (models/mechanics3d-examples/four-bar.bgm): the cut joint that closes
+// the loop at C poses nothing, so the scene is the tree of its revolute joints, the crank and
+// coupler from pivot A and the rocker from pivot D. At random joint values its three rods
+// (boxes centred on them) and both tips sit where the forward kinematics written here puts
+// them; at the model's start values (its parameters' formulas, written again here) the
+// coupler's end meets the rocker's: the loop closes in the scene.
+TEST(ModelScene, TheFourBarsSceneIsItsTreeOfRevoluteJoints) {
+  const double a = 0.1, b = 0.35, c = 0.3, d = 0.4;  // [m] crank, coupler, rocker, ground
+  const scene::Scene s = exampleScene("four-bar", [&](model::Component& doc) {
+    addBox(doc, "crank", {0.02, 0.02, a}, {0, 0, -a / 2});
+    addBox(doc, "coupler", {0.02, 0.02, b}, {0, 0, -b / 2});
+    addBox(doc, "rocker", {0.02, 0.02, c}, {0, 0, -c / 2});
+  });
+  ASSERT_EQ(s.jointCount(), 3);
+  EXPECT_EQ(s.joints[0].name, "jointA");
+  EXPECT_EQ(s.joints[1].name, "jointB");
+  EXPECT_EQ(s.joints[2].name, "jointD");
+  EXPECT_EQ(s.joints[0].parent, 0);
+  EXPECT_EQ(s.joints[1].parent, 1);
+  EXPECT_EQ(s.joints[2].parent, 0);
+  ASSERT_EQ(s.parts.size(), 3u);
+  ASSERT_EQ(s.moreTips.size(), 1u);
+  EXPECT_EQ(s.tipName, "coupler_b");
+  EXPECT_EQ(s.moreTips[0].name, "rocker_b");
+
+  // Forward kinematics: each joint about the world's x through its pivot, each rod's frame b
+  // its length down its own -z from its frame a.
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), down(0, 0, -1), D(0, d, 0);
+  struct Frames {
+    std::vector<Eigen::Vector3d> a, b;
+    std::vector<Eigen::Matrix3d> R;
+  };
+  auto frames = [&](const std::vector<double>& q) {
+    Frames f;
+    const Eigen::Matrix3d RA = rotationAbout(x, q[0]), RB = RA * rotationAbout(x, q[1]),
+                          RD = rotationAbout(x, q[2]);
+    const Eigen::Vector3d B = RA * (a * down), C = B + RB * (b * down), Cr = D + RD * (c * down);
+    f.a = {Eigen::Vector3d::Zero(), B, D};
+    f.b = {B, C, Cr};
+    f.R = {RA, RB, RD};
+    return f;
+  };
+  const double lengths[] = {a, b, c};
+  std::mt19937 random(13);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  double worst = 0.0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const std::vector<double> q = {angle(random), angle(random), angle(random)};
+    const scene::Pose pose = scene::poseAt(s, q);
+    const Frames f = frames(q);
+    worst = std::max(worst, (pose.tipInBase - f.b[1]).norm());
+    worst = std::max(worst, (pose.moreTipsInBase[0] - f.b[2]).norm());
+    for (size_t p = 0; p < 3; ++p) {  // the parts by name: the crank, coupler and rocker
+      const char* rods[] = {"crank", "coupler", "rocker"};
+      const size_t i = static_cast<size_t>(std::find(rods, rods + 3, s.parts[p].name) - rods);
+      ASSERT_LT(i, 3u) << s.parts[p].name;
+      const Eigen::Vector3d centre = f.a[i] + f.R[i] * (lengths[i] / 2 * down);
+      worst = std::max(worst, (pose.partInBase[p].translation() - centre).norm());
+      worst = std::max(worst, (pose.partInBase[p].linear() - f.R[i]).cwiseAbs().maxCoeff());
+    }
+  }
+  EXPECT_LT(worst, 1e-14);
+
+  // The start: the crank at theta0 from +y, the coupler's and rocker's angles of the closed
+  // loop (law of cosines), as joint angles from -z (q = angle + pi/2, relative for the
+  // coupler).
+  const double theta0 = 0.3;
+  const Eigen::Vector2d B0(a * std::cos(theta0), a * std::sin(theta0));
+  const double rBD = (Eigen::Vector2d(d, 0) - B0).norm();
+  const double psi2 =
+      std::atan2(-B0.y(), d - B0.x()) + std::acos((b * b + rBD * rBD - c * c) / (2 * b * rBD));
+  const Eigen::Vector2d C0 = B0 + b * Eigen::Vector2d(std::cos(psi2), std::sin(psi2));
+  const double psi3 = std::atan2(C0.y(), C0.x() - d);
+  const scene::Pose start = scene::poseAt(s, {theta0 + kPi / 2, psi2 - theta0, psi3 + kPi / 2});
+  EXPECT_LT((start.tipInBase - start.moreTipsInBase[0]).norm(), 1e-14);
+  EXPECT_LT((start.tipInBase - Eigen::Vector3d(0, C0.x(), C0.y())).norm(), 1e-14);
+}
+
+// The sensed arm (sensed-arm.bgm): its frame sensor and relative sensor pose nothing and are
+// passed over; the two links' boxes and the tip (the second link's frame b, which the frame
+// sensor reads) against forward kinematics: joint 1 about z, joint 2 about the first link's y
+// at its end, both links along their body x.
+TEST(ModelScene, TheSensedArmsSensorsArePassedOver) {
+  const double L1 = 0.5, L2 = 0.3;  // [m]
+  const scene::Scene s = exampleScene("sensed-arm", [&](model::Component& doc) {
+    addBox(doc, "link1", {L1, 0.04, 0.04}, {L1 / 2, 0, 0});
+    addBox(doc, "link2", {L2, 0.03, 0.03}, {L2 / 2, 0, 0});
+  });
+  ASSERT_EQ(s.jointCount(), 2);
+  EXPECT_EQ(s.joints[0].name, "joint1");
+  EXPECT_EQ(s.joints[1].name, "joint2");
+  EXPECT_EQ(s.joints[1].parent, 1);
+  ASSERT_EQ(s.parts.size(), 2u);
+  EXPECT_TRUE(s.moreTips.empty());
+  std::mt19937 random(21);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  double worst = 0.0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const std::vector<double> q = {angle(random), angle(random)};
+    const Eigen::Matrix3d R1 = rotationAbout(Eigen::Vector3d::UnitZ(), q[0]);
+    const Eigen::Matrix3d R2 = R1 * rotationAbout(Eigen::Vector3d::UnitY(), q[1]);
+    const Eigen::Vector3d elbow = R1 * Eigen::Vector3d(L1, 0, 0);
+    const Eigen::Vector3d tip = elbow + R2 * Eigen::Vector3d(L2, 0, 0);
+    const scene::Pose pose = scene::poseAt(s, q);
+    worst = std::max(worst, (pose.tipInBase - tip).norm());
+    worst = std::max(
+        worst, (pose.partInBase[0].translation() - R1 * Eigen::Vector3d(L1 / 2, 0, 0)).norm());
+    worst = std::max(
+        worst,
+        (pose.partInBase[1].translation() - (elbow + R2 * Eigen::Vector3d(L2 / 2, 0, 0))).norm());
+    worst = std::max(worst, (pose.partInBase[0].linear() - R1).cwiseAbs().maxCoeff());
+    worst = std::max(worst, (pose.partInBase[1].linear() - R2).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-14);
+}
+
+// A universal joint is two revolute joints (q1 about axis1, then q2 about axis2 on the cross:
+// R = Rot(axis1, q1) Rot(axis2, q2)), a cylindrical joint a revolute and a prismatic joint on
+// one axis (x_b = x_a + axis d, R_b = Rot(axis, q)); each named after its instance and signal.
+// The pendulum bob's and the dropped body's frames b against those formulas.
+TEST(ModelScene, UniversalAndCylindricalJointsAreTwoScriptJoints) {
+  const scene::Scene cardan = exampleScene("universal-pendulum");
+  ASSERT_EQ(cardan.jointCount(), 2);
+  EXPECT_EQ(cardan.joints[0].name, "cardan_q1");
+  EXPECT_EQ(cardan.joints[1].name, "cardan_q2");
+  EXPECT_EQ(cardan.joints[1].parent, 1);
+  const scene::Scene slide = exampleScene("cylindrical-drop");
+  ASSERT_EQ(slide.jointCount(), 2);
+  EXPECT_EQ(slide.joints[0].name, "joint_q");
+  EXPECT_EQ(slide.joints[1].name, "joint_d");
+  EXPECT_EQ(slide.joints[0].type, scene::JointType::kRevolute);
+  EXPECT_EQ(slide.joints[1].type, scene::JointType::kPrismatic);
+  std::mt19937 random(8);
+  std::uniform_real_distribution<double> angle(-kPi, kPi), distance(-1.0, 1.0);
+  double worst = 0.0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const double q1 = angle(random), q2 = angle(random), d = distance(random);
+    const Eigen::Matrix3d R =
+        rotationAbout(Eigen::Vector3d::UnitX(), q1) * rotationAbout(Eigen::Vector3d::UnitY(), q2);
+    const double L = 0.4, r = 0.15;  // [m] the bob's ra, the body's -ra
+    worst = std::max(
+        worst, (scene::poseAt(cardan, {q1, q2}).tipInBase - R * Eigen::Vector3d(0, 0, -L)).norm());
+    const Eigen::Vector3d body =
+        Eigen::Vector3d(0, 0, d) +
+        rotationAbout(Eigen::Vector3d::UnitZ(), q1) * Eigen::Vector3d(r, 0, 0);
+    worst = std::max(worst, (scene::poseAt(slide, {q1, d}).tipInBase - body).norm());
+  }
+  EXPECT_LT(worst, 1e-14);
+}
+
+// A spherical or free joint is refused, naming the instance and the joints the scene has.
+TEST(ModelScene, ASphericalJointIsRefusedNamingIt) {
+  const std::string file = example("spherical-pendulum");
+  const std::string message =
+      test::inputErrorOf([&] { urdf::modelVisualScript(model::loadComponentFile(file), file); });
+  EXPECT_TRUE(test::contains(message,
+                             "spherical-pendulum.bgm: instance ball: a spherical joint: the "
+                             "scene's joints are revolute, prismatic, universal (two revolute "
+                             "joints) and cylindrical (a revolute and a prismatic joint) ones"))
+      << message;
+  const std::string thrown = example("thrown-box");
+  EXPECT_TRUE(test::contains(test::inputErrorOf([&] {
+                               urdf::modelVisualScript(model::loadComponentFile(thrown), thrown);
+                             }),
+                             "instance flight: a free joint: the scene's joints are"));
 }
 
 // ergon visual-script as a program: the script and its meshes written, usage errors.

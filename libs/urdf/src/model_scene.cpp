@@ -22,20 +22,73 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The mechanics3d frame components the walk knows, by their file's name.
-enum class Part { World, Body, Revolute, Prismatic, Fixed, Branch };
+// The mechanics3d frame components the walk knows, by their file's name. Passive ones
+// (sensors, force and torque sources, cut joints) take their frames' poses and pose nothing:
+// the scene passes over them (a cut joint only closes a loop of the tree).
+enum class Part {
+  World,
+  Body,
+  Revolute,
+  Prismatic,
+  Universal,
+  Cylindrical,
+  Fixed,
+  Branch,
+  Passive,
+  Spherical,
+  Free
+};
 
 const std::map<std::string, Part>& partsByName() {
   static const std::map<std::string, Part> parts = {
-      {"world", Part::World},         {"body", Part::Body},   {"revolute", Part::Revolute},
-      {"prismatic", Part::Prismatic}, {"fixed", Part::Fixed}, {"branch", Part::Branch}};
+      {"world", Part::World},          {"body", Part::Body},
+      {"revolute", Part::Revolute},    {"prismatic", Part::Prismatic},
+      {"universal", Part::Universal},  {"cylindrical", Part::Cylindrical},
+      {"fixed", Part::Fixed},          {"branch", Part::Branch},
+      {"spherical", Part::Spherical},  {"free", Part::Free},
+      {"frame-sensor", Part::Passive}, {"relative-sensor", Part::Passive},
+      {"force", Part::Passive},        {"torque", Part::Passive},
+      {"revolute-cut", Part::Passive}, {"revolute-cut-3d", Part::Passive},
+      {"spherical-cut", Part::Passive}};
   return parts;
 }
 
+// One axis of a joint component as a scene joint: the signal output that carries its value
+// (rad or m), the drive port, the start-value and axis parameters, revolute or prismatic.
+struct JointAxis {
+  const char* signal;
+  const char* drive;
+  const char* init;
+  const char* axis;
+  JointType type;
+};
+
+// The axes of a joint component, frame a to frame b in this order (a universal joint's second
+// axis is in the cross's axes, a cylindrical joint's slide along its turning axis); none for
+// the other parts.
+std::vector<JointAxis> jointAxes(Part part) {
+  switch (part) {
+    case Part::Revolute:
+      return {{"q", "drive", "q_init", "axis", JointType::Revolute}};
+    case Part::Prismatic:
+      return {{"q", "drive", "q_init", "axis", JointType::Prismatic}};
+    case Part::Universal:
+      return {{"q1", "drive1", "q1_init", "axis1", JointType::Revolute},
+              {"q2", "drive2", "q2_init", "axis2", JointType::Revolute}};
+    case Part::Cylindrical:
+      return {{"q", "drive", "q_init", "axis", JointType::Revolute},
+              {"d", "slide", "d_init", "axis", JointType::Prismatic}};
+    default:
+      return {};
+  }
+}
+
 // The frames of a part that take their pose (from what they are connected to) and those that
-// give one.
+// give one: a world gives its frame, a passive part takes all of its frames, the others take
+// frame a and give the rest.
 bool takesPose(Part part, const std::string& port) {
-  return part != Part::World && port == "a";
+  if (part == Part::World) return false;
+  return part == Part::Passive || port == "a";
 }
 
 // The instance path and the port of a frame node "PATH.PORT".
@@ -89,8 +142,9 @@ class ModelWalk {
       if (known.empty()) continue;
       if (!unknown.empty())
         fail(unknown, "connected to " + known.front() +
-                          ", but not a mechanics3d frame component (world, body, revolute, "
-                          "prismatic, fixed, branch)");
+                          ", but not a mechanics3d frame component the scene knows (world, "
+                          "body, revolute, prismatic, universal, cylindrical, fixed, branch; "
+                          "sensors, forces, torques and cut joints are passed over)");
       if (givers.size() > 1)
         fail(splitFrame(givers[1]).first, "the connection of " + givers[0] + " and " + givers[1] +
                                               " joins two frames that both give a pose");
@@ -222,10 +276,10 @@ class ModelWalk {
       failParameter(instance, name, "is not a rotation (orthonormal, determinant 1)");
     return R;
   }
-  Eigen::Vector3d unitAxis(const std::string& instance) const {
-    const Eigen::Vector3d a = vector3(instance, "axis");
+  Eigen::Vector3d unitAxis(const std::string& instance, const std::string& name) const {
+    const Eigen::Vector3d a = vector3(instance, name);
     if (std::abs(a.norm() - 1.0) > 1e-9)
-      failParameter(instance, "axis",
+      failParameter(instance, name,
                     "is not a unit vector (its length is " + std::to_string(a.norm()) + ")");
     return a;
   }
@@ -272,19 +326,27 @@ class ModelWalk {
                  addJoint(fixedJoint(id + ".b", ab, Eigen::Matrix3d::Identity()), a, id + ".b")}};
       }
       case Part::Revolute:
-      case Part::Prismatic: {
-        Joint j = fixedJoint(jointName(id), Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity());
-        j.axis = unitAxis(id);
-        j.type = parts_.at(id) == Part::Revolute ? JointType::Revolute : JointType::Prismatic;
-        if (locked(id) && !ipcNames_.count(id)) {
-          // Held still at its start value and sent to no ipc block: rigid, where it is held.
-          j.origin = jointMotion(j, scalar(id, "q_init"));
-          j.type = JointType::Fixed;
-        } else {
-          limits(id, j);
+      case Part::Prismatic:
+      case Part::Universal:
+      case Part::Cylindrical: {
+        // One scene joint per axis, each on the link of the one before (a universal joint's
+        // cross, a cylindrical joint's slid frame), the last giving frame b.
+        const std::vector<JointAxis> axes = jointAxes(parts_.at(id));
+        for (size_t k = 0; k < axes.size(); ++k) {
+          const bool last = k + 1 == axes.size();
+          const std::string frame = last ? id + ".b" : id + "." + axes[k].signal;
+          link = addJoint(axisJoint(id, axes[k], axes.size() > 1), link, frame);
         }
-        return {{id + ".b", addJoint(j, link, id + ".b")}};
+        return {{id + ".b", link}};
       }
+      case Part::Spherical:
+      case Part::Free:
+        fail(id, std::string("a ") + (parts_.at(id) == Part::Free ? "free" : "spherical") +
+                     " joint: the scene's joints are revolute, prismatic, universal (two "
+                     "revolute joints) and cylindrical (a revolute and a prismatic joint) ones; "
+                     "the visual script has no joint for a rotation of three angles");
+      case Part::Passive:
+        return {};  // poses nothing: a sensor, a force or torque, a cut joint closing a loop
       case Part::Fixed:
         return {{id + ".b",
                  addJoint(fixedJoint(id, vector3(id, "r"), rotation(id, "R0")), link, id + ".b")}};
@@ -298,41 +360,61 @@ class ModelWalk {
     fail(id, "a world cannot hang from another frame");
   }
 
-  // A joint's name in the scene: the ipc input its q reaches, else its path.
-  std::string jointName(const std::string& id) const {
-    auto it = ipcNames_.find(id);
-    return it == ipcNames_.end() ? id : it->second;
+  // The scene joint of one axis of the joint instance `id`: about or along the axis
+  // parameter (frame a's axes, or the cross's for a universal joint's second), named after the
+  // ipc input its value reaches, else after its path (with the signal's name when the
+  // instance has several axes: "wrist.q1"); rigid at its start value when its drive is a flow
+  // source of zero and its value reaches no ipc block.
+  Joint axisJoint(const std::string& id, const JointAxis& axis, bool several) const {
+    const std::string signal = id + "." + axis.signal;
+    auto ipc = ipcNames_.find(signal);
+    const std::string path = several ? signal : id;
+    Joint j = fixedJoint(ipc == ipcNames_.end() ? path : ipc->second, Eigen::Vector3d::Zero(),
+                         Eigen::Matrix3d::Identity());
+    j.axis = unitAxis(id, axis.axis);
+    j.type = axis.type;
+    if (locked(id, axis.drive) && ipc == ipcNames_.end()) {
+      // Held still at its start value and sent to no ipc block: rigid, where it is held.
+      j.origin = jointMotion(j, scalar(id, axis.init));
+      j.type = JointType::Fixed;
+    } else {
+      limits(several ? id + "_" + axis.signal : id, j);
+    }
+    return j;
   }
-  // The ipc input each joint's q reaches, directly or out through its components' output
-  // ports (whose inside and outside views have one name).
+
+  // The ipc input each joint axis's value reaches ("PATH.q" -> "theta1"), directly or out
+  // through its components' output ports (whose inside and outside views have one name).
   void nameJointsAfterIpcInputs() {
     for (const std::string& id : order_) {
-      if (parts_.at(id) != Part::Revolute && parts_.at(id) != Part::Prismatic) continue;
-      std::vector<std::string> frontier = {id + ".q"};
-      for (size_t k = 0; k < frontier.size() && ipcNames_.count(id) == 0; ++k) {
-        auto edges = signalEdges_.find(frontier[k]);
-        if (edges == signalEdges_.end()) continue;
-        for (const std::string& to : edges->second) {
-          auto ipc = ipcInputs_.find(to);
-          if (ipc != ipcInputs_.end()) {
-            ipcNames_[id] = ipc->second;
-            break;
+      for (const JointAxis& axis : jointAxes(parts_.at(id))) {
+        const std::string signal = id + "." + axis.signal;
+        std::vector<std::string> frontier = {signal};
+        for (size_t k = 0; k < frontier.size() && ipcNames_.count(signal) == 0; ++k) {
+          auto edges = signalEdges_.find(frontier[k]);
+          if (edges == signalEdges_.end()) continue;
+          for (const std::string& to : edges->second) {
+            auto ipc = ipcInputs_.find(to);
+            if (ipc != ipcInputs_.end()) {
+              ipcNames_[signal] = ipc->second;
+              break;
+            }
+            if (outputPorts_.count(to) != 0) frontier.push_back(to);
           }
-          if (outputPorts_.count(to) != 0) frontier.push_back(to);
         }
       }
     }
   }
 
-  // Whether a revolute or prismatic joint's drive is a flow source of zero (a weld), in the
-  // component that holds the joint.
-  bool locked(const std::string& path) const {
+  // Whether the drive port `port` of a joint is bonded to a flow source of zero (a weld), in
+  // the component that holds the joint.
+  bool locked(const std::string& path, const std::string& port) const {
     const model::Component& owner = *owners_.at(path);
     const std::string id = path.substr(prefixes_.at(path).size());
     for (const auto& b : owner.bonds) {
       const model::Endpoint* other = nullptr;
-      if (b.to.element == id && b.to.port == "drive") other = &b.from;
-      if (b.from.element == id && b.from.port == "drive") other = &b.to;
+      if (b.to.element == id && b.to.port == port) other = &b.from;
+      if (b.from.element == id && b.from.port == port) other = &b.to;
       if (!other) continue;
       const model::Element* source = owner.findElement(other->element);
       if (!source || source->kind != model::ElementKind::Sf || !source->has("f")) return false;
@@ -342,14 +424,15 @@ class ModelWalk {
     return false;
   }
 
-  // The parameters ID_lower and ID_upper [rad or m] of the component that holds the joint
-  // (the top component's for a joint at the top), when both are there.
-  void limits(const std::string& path, Joint& joint) const {
-    auto lower = flat_.parameters.find(path + "_lower");
-    auto upper = flat_.parameters.find(path + "_upper");
+  // The parameters NAME_lower and NAME_upper [rad or m] of the component that holds the joint
+  // (NAME: the path of the joint, "wrist" or "wrist_q1" for an axis of several; the top
+  // component's for a joint at the top), when both are there.
+  void limits(const std::string& name, Joint& joint) const {
+    auto lower = flat_.parameters.find(name + "_lower");
+    auto upper = flat_.parameters.find(name + "_upper");
     if (lower == flat_.parameters.end() || upper == flat_.parameters.end()) return;
     if (lower->second > upper->second)
-      throw InputError(file_ + ": parameter " + path + "_lower is above " + path + "_upper");
+      throw InputError(file_ + ": parameter " + name + "_lower is above " + name + "_upper");
     joint.limits.lower = lower->second;
     joint.limits.upper = upper->second;
   }
@@ -434,7 +517,7 @@ class ModelWalk {
   std::map<std::string, std::vector<std::string>> signalEdges_;  ///< from -> to, full paths
   std::map<std::string, std::string> ipcInputs_;  ///< "PATH.visual.theta1" -> "theta1"
   std::set<std::string> outputPorts_;             ///< the paths of components' output ports
-  std::map<std::string, std::string> ipcNames_;   ///< joint instance -> ipc input
+  std::map<std::string, std::string> ipcNames_;   ///< "PATH.q" of a joint -> ipc input
   std::map<std::string, int> frameLinks_;         ///< "INSTANCE.PORT" -> link
   Robot robot_;
 };

@@ -22,11 +22,15 @@ struct ModelSceneOptions {
 /// The robot description of the top component `document` (loaded from `file`, which locates
 /// its references and the STL files its bodies name): one link per frame of the world,
 /// joint, body and fixed instances (a branch's frames are its frame a's), one joint per
-/// instance. Moving joints are named after the ipc block input their q reaches (else after
-/// the instance); a joint whose drive is a flow source of 0 and whose q reaches no ipc block is
-/// rigid at its q_init. Parameters:
-/// world x0, R0; body ra, rb and shape, shape_r, shape_R, colour (the visual); revolute and
-/// prismatic axis; fixed r, R0; the top component's INSTANCE_lower, INSTANCE_upper [rad or m]
+/// instance and axis (a universal joint: two revolute joints, q1 about axis1 then q2 about
+/// axis2 on the cross; a cylindrical joint: a revolute joint q and a prismatic joint d on its
+/// axis). Sensors, forces, torques and cut joints pose nothing and are passed over; a
+/// spherical or free joint is refused. Moving joints are named after the ipc block input
+/// their value reaches (else after the instance, "INSTANCE.q1" for one of several axes); a
+/// joint whose drive is a flow source of 0 and whose value reaches no ipc block is rigid at
+/// its start value. Parameters: world x0, R0; body ra, rb and shape, shape_r, shape_R, colour
+/// (the visual); the joints' axis (axis1, axis2); fixed r, R0; the holding component's
+/// INSTANCE_lower, INSTANCE_upper (INSTANCE_q1_lower, ... for one of several axes) [rad or m]
 /// are a joint's limits. Throws InputError naming the instance and parameter for bad input.
 Robot robotOfModel(const model::Component& document, const std::string& file);
 
