@@ -5,7 +5,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
+#include "ergon/model/bgm_file.h"
 #include "ergon_process.h"
 #include "error_checks.h"
 #include "robot_spec.h"
@@ -34,6 +38,19 @@ TEST(ImportUrdfCommand, WritesTheModelAndTheScript) {
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_TRUE(
       test::contains(run.out, "t,shoulder,shoulder_effort,elbow,elbow_effort,tip_x,tip_y,tip_z\n"));
+  // The visual tip the ipc block asks for is declared as outputs (pxv = visual.px, ...), which
+  // a run without --visual leaves out with its note.
+  const model::Component model = model::loadComponentFile(dir.file("out/pendulum.bgm"));
+  std::vector<std::pair<std::string, std::string>> visualOutputs;
+  for (const model::Output& o : model.outputs)
+    if (o.expr.rfind("visual.", 0) == 0) visualOutputs.emplace_back(o.name, o.expr);
+  const std::vector<std::pair<std::string, std::string>> expected = {
+      {"pxv", "visual.px"}, {"pyv", "visual.py"}, {"pzv", "visual.pz"}};
+  EXPECT_EQ(visualOutputs, expected);
+  EXPECT_TRUE(test::contains(run.err,
+                             "outputs pxv, pyv, pzv need ipc block 'visual' connected (ergon run "
+                             "--visual); they are left out"))
+      << run.err;
 }
 
 TEST(ImportUrdfCommand, WritesNothingWhenItRefuses) {

@@ -13,6 +13,7 @@
 #include <kdl/treefksolverpos_recursive.hpp>
 #include <kdl/treeidsolver_recursive_newton_euler.hpp>
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -73,9 +74,10 @@ constexpr double kGravity = -9.81;  // [m/s^2] along the world z
 void expectMatchesKdl(const RobotSpec& spec, const test::ModelRun& run, const std::string& tip,
                       double effortTolerance, double tipTolerance) {
   test::expectCleanRun(run);
-  // The start momenta are those of the start velocities: the run notes no inconsistent start.
+  // The start momenta are those of the start velocities: the run notes no inconsistent start
+  // (its one note: the visual tip's outputs, left out of a run without ergon-visual).
   for (const auto& note : run.result.notes)
-    ADD_FAILURE() << note;
+    if (note.find("need ipc block 'visual' connected") == std::string::npos) ADD_FAILURE() << note;
   const KDL::Tree tree = treeOf(spec);
   KDL::Chain chain;
   ASSERT_TRUE(tree.getChain(spec.links.front().name, tip, chain));
@@ -312,6 +314,100 @@ TEST(UrdfKdl, JointNamesThatCollideAsOutputsAreRefused) {
         << e.what();
   }
   EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
+}
+
+}  // namespace
+}  // namespace ergon::urdf_test
+
+namespace ergon::urdf_test {
+namespace {
+
+// Effort mode: a <mimic> joint is driven through its joint's effort source (a 1-junction at
+// the leader's drive, a TF of the multiplier to the follower's). The pendulum's elbow mimics
+// the shoulder (2 q + 0.1), every effort 0: the pair falls from rest as one degree of freedom
+// s = q_shoulder, q = (s, 2 s + 0.1). The oracle: KDL's inverse dynamics (ChainIdSolver_RNE)
+// reduced to s by virtual work, s'' = -J·b(q, q') / (J·M J), J = (1, 2), M J and the bias b
+// from RNE calls, integrated by classical RK4 at 0.1 ms; the elbow's effort is RNE's elbow
+// torque along that motion (the shoulder's is then -2 times it, the source's 0).
+TEST(UrdfKdl, MimicJointInEffortModeIsDrivenThroughItsJoint) {
+  RobotSpec spec = pendulum();
+  for (JointSpec& j : spec.joints)
+    j.amplitude = j.speed = 0.0;
+  std::string text = urdfText(spec);
+  const size_t at = text.find("<axis", text.find("<joint name=\"elbow\""));
+  text.insert(at, "<mimic joint=\"shoulder\" multiplier=\"2\" offset=\"0.1\"/>");
+  test::TempDir dir;
+  {
+    FILE* f = std::fopen(dir.file("p.urdf").c_str(), "w");
+    std::fwrite(text.data(), 1, text.size(), f);
+    std::fclose(f);
+  }
+  urdf::ImportSettings settings;
+  settings.drive = urdf::Drive::Effort;
+  settings.motions["shoulder"] = motions(spec)["shoulder"];
+  ::setenv("ERGON_LIBRARY_PATH", (std::string(ERGON_MODELS_DIR) + "/library").c_str(), 1);
+  urdf::writeImport(urdf::importUrdf(dir.file("p.urdf"), {}, settings), dir.file("out"));
+  const double horizon = 2.0;  // [s]
+  const test::ModelRun run = test::runModelFile(
+      dir.file("out/pendulum.bgm"), {}, [&](sim::RunRequest& r) { r.solver.tEnd = horizon; });
+  test::expectCleanRun(run);
+
+  const KDL::Tree tree = treeOf(spec);
+  KDL::Chain chain;
+  ASSERT_TRUE(tree.getChain("base", "tool", chain));
+  ASSERT_EQ(chain.getNrOfJoints(), 2u);
+  KDL::ChainIdSolver_RNE rne(chain, KDL::Vector(0, 0, kGravity));
+  const double k = 2.0, offset = 0.1;
+  // The joint torques for s, s', s'' (no external wrenches).
+  auto torques = [&](double s, double sd, double sdd) {
+    KDL::JntArray q(2), qd(2), qdd(2), tau(2);
+    q(0) = s;
+    q(1) = k * s + offset;
+    qd(0) = sd;
+    qd(1) = k * sd;
+    qdd(0) = sdd;
+    qdd(1) = k * sdd;
+    KDL::Wrenches none(chain.getNrOfSegments(), KDL::Wrench::Zero());
+    EXPECT_GE(rne.CartToJnt(q, qd, qdd, none, tau), 0);
+    return Eigen::Vector2d(tau(0), tau(1));
+  };
+  const Eigen::Vector2d J(1.0, k);
+  auto acceleration = [&](double s, double sd) {
+    const Eigen::Vector2d bias = torques(s, sd, 0.0);
+    const Eigen::Vector2d MJ = torques(s, 0.0, 1.0) - torques(s, 0.0, 0.0);
+    return -J.dot(bias) / J.dot(MJ);
+  };
+  Eigen::Vector2d x(spec.joints[0].offset, 0.0);  // (s, s'), from rest
+  auto rate = [&](const Eigen::Vector2d& y) {
+    return Eigen::Vector2d(y[1], acceleration(y[0], y[1]));
+  };
+  const double h = 1e-4;
+  double time = 0.0, worstAngle = 0.0, worstEffort = 0.0, peak = 0.0, worstSource = 0.0;
+  const auto t = run.column("t");
+  const auto shoulder = run.column("shoulder"), elbow = run.column("elbow");
+  const auto elbowEffort = run.column("elbow_effort"),
+             shoulderEffort = run.column("shoulder_effort");
+  for (size_t n = 0; n < t.size(); ++n) {
+    while (time < t[n] - 0.5 * h) {
+      const Eigen::Vector2d k1 = rate(x), k2 = rate(x + h / 2 * k1), k3 = rate(x + h / 2 * k2),
+                            k4 = rate(x + h * k3);
+      x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+      time += h;
+    }
+    worstAngle = std::max(worstAngle, std::abs(shoulder[n] - x[0]));
+    worstAngle = std::max(worstAngle, std::abs(elbow[n] - (k * x[0] + offset)));
+    const Eigen::Vector2d tau = torques(x[0], x[1], acceleration(x[0], x[1]));
+    worstEffort = std::max(worstEffort, std::abs(elbowEffort[n] - tau[1]));
+    peak = std::max(peak, std::abs(tau[1]));
+    worstSource = std::max(worstSource, std::abs(shoulderEffort[n]));
+  }
+  report("pendulum mimic effort mode: joint positions vs KDL over 2 s", worstAngle);
+  report("pendulum mimic effort mode: elbow effort error / peak (peak " + num(peak) + ")",
+         worstEffort / peak);
+  EXPECT_LT(worstAngle, 1e-7);
+  EXPECT_LT(worstEffort, 1e-6 * peak);
+  EXPECT_GT(peak, 0.1);  // [N m] the coupling carries a real torque
+  EXPECT_EQ(worstSource, 0.0);
 }
 
 }  // namespace

@@ -395,6 +395,15 @@ TEST(UrdfVisualScript, TheImportedModelAsksForEveryTip) {
   EXPECT_EQ(blocks, 1);
   EXPECT_EQ(returns, expected);
   EXPECT_NE(std::find(returns.begin(), returns.end(), "right_hand_x"), returns.end());
+  // Each return is an output, named as the RRP robot names its visual tip (px -> pxv), so
+  // that a run with --visual writes the visual tips.
+  for (const std::string& name : expected) {
+    const auto output = std::find_if(model.outputs.begin(), model.outputs.end(),
+                                     [&](const model::Output& o) { return o.name == name + "v"; });
+    ASSERT_NE(output, model.outputs.end()) << name;
+    EXPECT_EQ(output->expr, "visual." + name);
+    EXPECT_EQ(output->unit, "m");
+  }
 }
 
 }  // namespace

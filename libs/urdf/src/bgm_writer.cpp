@@ -1,6 +1,7 @@
 #include "ergon/urdf/bgm_writer.h"
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -89,6 +90,8 @@ class ModelWriter {
   void addJoint(int j, model::Endpoint from, Place at, bool onGround);
   std::string addBody(int l, model::Point at);
   void addDrive(int j, const std::string& id, model::Point at);
+  int leaderOf(int j) const;
+  void addMimicCouplings();
   void addOutputs();
   void addVisual(const VisualCoupling& visual);
 
@@ -97,11 +100,14 @@ class ModelWriter {
   const std::vector<JointMotion>& motions_;
   model::Component c_;
   std::set<std::string> ids_;
-  std::vector<Pose> world_;                     // per link: its frame in the world at the start
-  std::vector<Twist> twist_;                    // per link: its twist at the start pose
-  std::vector<model::Endpoint> frame_;          // per link: the bundle that gives its frame
-  std::vector<std::string> jointId_, driveId_;  // per moving joint
-  double nextRow_ = 0.0;                        // the first row no branch uses yet
+  std::vector<Pose> world_;               // per link: its frame in the world at the start
+  std::vector<Twist> twist_;              // per link: its twist at the start pose
+  std::vector<model::Endpoint> frame_;    // per link: the bundle that gives its frame
+  std::vector<std::string> jointId_;      // per moving joint
+  std::vector<std::string> effortOf_;     // per moving joint: its J_effort expression
+  std::vector<double> q0_;                // per joint: its start value [rad or m]
+  std::vector<model::Point> drivePlace_;  // per moving joint: where its drive is drawn
+  double nextRow_ = 0.0;                  // the first row no branch uses yet
 };
 
 // An element id not taken yet: `wanted`, else wanted_2, wanted_3, ...
@@ -210,7 +216,7 @@ void ModelWriter::addJoint(int j, model::Endpoint from, Place at, bool onGround)
   const model::Point jointAt = at.next();
   model::Element& e = add(isMoving(jt.type) ? jt.name : jt.name + "_weld", ref, jointAt);
   e.overrides["axis"] = vectorValue(isMoving(jt.type) ? jt.axis : Eigen::Vector3d::UnitZ());
-  e.overrides["q_init"] = isMoving(jt.type) ? motions_[static_cast<size_t>(j)].start : 0.0;
+  e.overrides["q_init"] = isMoving(jt.type) ? q0_[static_cast<size_t>(j)] : 0.0;
   const std::string id = e.id;
   connect(from, end(id, "a"));
   addDrive(j, id, model::Point{jointAt.x, jointAt.y + 150.0});
@@ -220,9 +226,15 @@ void ModelWriter::addJoint(int j, model::Endpoint from, Place at, bool onGround)
 }
 
 // The source at joint j's drive port: the joint rate (velocity), an effort (effort), or zero
-// rate (a locked fixed joint).
+// rate (a locked fixed joint). In effort mode a <mimic> joint has none: addMimicCouplings
+// bonds it to its joint's source.
 void ModelWriter::addDrive(int j, const std::string& id, model::Point at) {
   const Joint& jt = joint(j);
+  if (isMoving(jt.type) && settings_.drive == Drive::Effort && jt.mimic) {
+    jointId_[static_cast<size_t>(j)] = id;
+    drivePlace_[static_cast<size_t>(j)] = at;
+    return;
+  }
   const std::string source = uniqueId(jt.name + (isMoving(jt.type) ? "_drive" : "_lock"));
   model::Element e;
   e.id = source;
@@ -241,7 +253,62 @@ void ModelWriter::addDrive(int j, const std::string& id, model::Point at) {
   bond(end(source), end(id, "drive"));
   if (isMoving(jt.type)) {
     jointId_[static_cast<size_t>(j)] = id;
-    driveId_[static_cast<size_t>(j)] = source;
+    effortOf_[static_cast<size_t>(j)] = source + ".e";
+    drivePlace_[static_cast<size_t>(j)] = at;
+  }
+}
+
+// The joint a <mimic> joint j follows (URDF: a moving joint other than j), -1 for none. A
+// chain of mimics that comes back to j is refused.
+int ModelWriter::leaderOf(int j) const {
+  const auto& mimic = joint(j).mimic;
+  if (!mimic) return -1;
+  int leader = robot_.jointIndex(mimic->joint);
+  for (size_t steps = 0; leader >= 0 && joint(leader).mimic; ++steps) {
+    if (steps > robot_.joints.size() || leader == j)
+      throw InputError(robot_.file + ":" + std::to_string(joint(j).line) + ": <joint name=\"" +
+                       joint(j).name + "\">: its <mimic> joints follow each other in a cycle");
+    leader = robot_.jointIndex(joint(leader).mimic->joint);
+  }
+  return robot_.jointIndex(mimic->joint);
+}
+
+// Effort mode: every <mimic> joint F of joint L is driven through L's drive, value(F) =
+// multiplier value(L) + offset: a 1-junction `L_coupling` at L's drive port (the common rate
+// q_L') and from it a TF `F_mimic` of modulus multiplier to F's drive port (q_F' = multiplier
+// q_L', and the effort at the junction multiplier tau_F), so that L's effort source drives both
+// (it supplies tau_L + multiplier tau_F); the offset is in the start values. F_effort is the
+// TF's effort at F's drive port, tau_F.
+void ModelWriter::addMimicCouplings() {
+  if (settings_.drive != Drive::Effort) return;
+  std::map<int, std::string> junction;  // a joint that others mimic -> the 1-junction at its drive
+  for (size_t f = 0; f < robot_.joints.size(); ++f) {
+    const int l = leaderOf(static_cast<int>(f));
+    if (l < 0 || junction.count(l) != 0) continue;
+    const size_t leader = static_cast<size_t>(l);
+    model::Element e;
+    e.id = uniqueId(joint(l).name + "_coupling");
+    e.kind = model::ElementKind::OneJunction;
+    e.position = model::Point{drivePlace_[leader].x - 75.0, drivePlace_[leader].y};
+    for (model::Bond& b : c_.bonds)
+      if (b.to.element == jointId_[leader] && b.to.port == "drive") b.to = end(e.id, "");
+    bond(end(e.id, ""), end(jointId_[leader], "drive"));
+    junction[l] = e.id;
+    c_.elements.push_back(std::move(e));
+  }
+  for (size_t f = 0; f < robot_.joints.size(); ++f) {
+    const int l = leaderOf(static_cast<int>(f));
+    if (l < 0) continue;
+    model::Element e;
+    e.id = uniqueId(joint(static_cast<int>(f)).name + "_mimic");
+    e.kind = model::ElementKind::TF;
+    e.position = drivePlace_[f];
+    e.properties["m"] = joint(static_cast<int>(f)).mimic->multiplier;
+    bond(end(junction.at(l), ""), end(e.id, "p1"));
+    auto own = junction.find(static_cast<int>(f));
+    bond(end(e.id, "p2"), own != junction.end() ? end(own->second, "") : end(jointId_[f], "drive"));
+    effortOf_[f] = e.id + ".e2";
+    c_.elements.push_back(std::move(e));
   }
 }
 
@@ -277,7 +344,7 @@ void ModelWriter::addOutputs() {
                        "\">: its output name '" + name + "' is joint '" + jointOf[name] +
                        "''s too; rename one");
     c_.outputs.push_back({name, jointId_[j] + ".q", linear ? "m" : "rad"});
-    c_.outputs.push_back({name + "_effort", driveId_[j] + ".e", linear ? "N" : "N*m"});
+    c_.outputs.push_back({name + "_effort", effortOf_[j], linear ? "N" : "N*m"});
   }
   if (settings_.tipLink.empty()) return;
   const int tip = robot_.linkIndex(settings_.tipLink);
@@ -290,7 +357,10 @@ void ModelWriter::addOutputs() {
 }
 
 // The ipc block that sends the visual script's joints to ergon-visual (ergon run --visual) and
-// asks for every tip of the script (tipReturns).
+// asks for every tip of the script (tipReturns), and an output of each return, named as the
+// RRP robot names its visual tip (px -> pxv = visual.px, right_hand_x -> right_hand_xv) [m,
+// world frame]: the visual tips are columns of a run with --visual (without, they are left out
+// with a note).
 void ModelWriter::addVisual(const VisualCoupling& visual) {
   if (visual.script.empty() || visual.joints.empty()) return;
   model::Element e;
@@ -303,6 +373,16 @@ void ModelWriter::addVisual(const VisualCoupling& visual) {
     const std::string name = identifierOf(joint(j).name);
     e.inputs.push_back(name);
     signal(end(jointId_[static_cast<size_t>(j)], "q"), end(e.id, name));
+  }
+  std::set<std::string> taken;
+  for (const model::Output& o : c_.outputs)
+    taken.insert(o.name);
+  for (const auto& r : e.properties["returns"]) {
+    const std::string name = r.get<std::string>() + "v";
+    if (!taken.insert(name).second)
+      throw InputError(robot_.file + ": the output '" + name + "' of the visual tip '" +
+                       r.get<std::string>() + "' is also a joint's output; rename the joint");
+    c_.outputs.push_back({name, e.id + "." + r.get<std::string>(), "m"});
   }
   c_.elements.push_back(std::move(e));
 }
@@ -332,21 +412,35 @@ model::Component ModelWriter::write(const VisualCoupling& visual) {
 
   // The start pose: every joint at its motion's value at t = 0, moving at its rate then when
   // the drives prescribe velocities (effort drives start at rest).
-  std::vector<double> q0(robot_.joints.size(), 0.0), qd0(robot_.joints.size(), 0.0);
-  for (size_t j = 0; j < q0.size(); ++j) {
-    q0[j] = motions_[j].start;
+  // In effort mode a <mimic> joint starts where its joint puts it (multiplier q + offset,
+  // following a chain of mimics), whatever its own motion says.
+  std::vector<double> qd0(robot_.joints.size(), 0.0);
+  q0_.assign(robot_.joints.size(), 0.0);
+  for (size_t j = 0; j < q0_.size(); ++j) {
+    q0_[j] = motions_[j].start;
     if (settings_.drive == Drive::Velocity) qd0[j] = motions_[j].startRate;
   }
-  world_ = linkPoses(robot_, q0);
+  if (settings_.drive == Drive::Effort) {
+    std::function<double(int)> start = [&](int j) {
+      const int l = leaderOf(j);
+      if (l < 0) return motions_[static_cast<size_t>(j)].start;
+      return joint(j).mimic->multiplier * start(l) + joint(j).mimic->offset;
+    };
+    for (size_t j = 0; j < q0_.size(); ++j)
+      q0_[j] = start(static_cast<int>(j));
+  }
+  world_ = linkPoses(robot_, q0_);
   twist_ = linkTwists(robot_, world_, qd0);
   frame_.assign(robot_.links.size(), model::Endpoint{});
   jointId_.assign(robot_.joints.size(), "");
-  driveId_.assign(robot_.joints.size(), "");
+  effortOf_.assign(robot_.joints.size(), "");
+  drivePlace_.assign(robot_.joints.size(), model::Point{});
 
   // The world at the root link's frame, then the tree from it.
   Place at;
   const std::string base = add(link(robot_.root).name, kWorld, at.next()).id;
   addChildren(robot_.root, end(base, "frame"), at, true);
+  addMimicCouplings();
   addOutputs();
   addVisual(visual);
   c_.run.tEnd = settings_.tEnd;
