@@ -33,10 +33,13 @@ model::Value tipReturns(const VisualCoupling& visual);
 /// (velocity) or an effort source (effort); per fixed joint a fixed offset, whose frame b is
 /// the child's frame when the child has no mass or is fixed to the root, else carries a
 /// revolute joint locked by a zero rate and the child's body; a branch where a link frame
-/// carries several joints. Outputs J and J_effort per moving joint, tip_x/y/z with a tip link.
-/// In effort mode, for now, the model on the earlier components (src/bgm_writer_earlier.h).
-/// Throws InputError for a massless link that a moving joint moves, or a robot that does not
-/// move at all.
+/// carries several joints. In effort mode a <mimic> joint is driven through its joint's source
+/// (a 1-junction at that joint's drive, a TF of the multiplier to the mimic's drive), starting
+/// at multiplier q + offset. Outputs J and J_effort per moving joint, tip_x/y/z with a tip
+/// link, and an output per return of the ipc block (px -> pxv = visual.px, NAME_x ->
+/// NAME_xv) [m]. Throws InputError for a massless link that a moving joint moves, a robot that
+/// does not move at all, mimics that follow each other in a cycle, or an output name taken
+/// twice.
 model::Component makeModel(const Robot& robot, const ImportSettings& settings,
                            const std::vector<JointMotion>& motions, const VisualCoupling& visual);
 
