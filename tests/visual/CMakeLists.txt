@@ -29,13 +29,14 @@ add_executable(visual_tests
   pose_text_test.cpp
   urdf_mesh_view_test.cpp
   generated_script_run_test.cpp
+  imported_visual_tip_test.cpp
   tree_view_test.cpp
   tree_coupling_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/command_line.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/pose_text.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/results_file.cpp)
 target_include_directories(visual_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual)
-target_link_libraries(visual_tests PRIVATE Ergon::scene Ergon::ipc Ergon::sim Ergon::urdf
+target_link_libraries(visual_tests PRIVATE Ergon::scene Ergon::ipc Ergon::sim Ergon::sweep Ergon::urdf
   Ergon::geometry VTK::CommonCore VTK::CommonDataModel VTK::IOImage
   X11::X11 GTest::gtest GTest::gtest_main Ergon::warnings)
 target_compile_definitions(visual_tests PRIVATE
