@@ -41,7 +41,11 @@ constexpr double kNearbyEvents = 1e-8;
 // 0.33): the Newton error left in the unknowns is noise in IDA's error estimate, and with
 // IDA's default it held the robot at rtol 1e-8 / atol 1e-12 at order 1 (65 710 steps);
 // at a tenth of it, 1 292 steps (docs/performance.md, session 8).
+// A system without algebraic unknowns (an ODE in implicit form) keeps IDA's own 0.33: the
+// tighter test cost the mass-spring-damper chain 12 % more Newton iterations for the same
+// accuracy (docs/performance.md, session 12).
 constexpr double kNonlinearConvergence = 0.033;
+constexpr double kNonlinearConvergenceOde = 0.33;
 
 // A serial vector of size n holding `values`.
 VectorPtr makeVector(SUNContext context, const std::vector<double>& values) {
@@ -139,7 +143,11 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
   checkIda(IDASetSuppressAlg(ida, options.suppressAlgebraic ? SUNTRUE : SUNFALSE),
            "IDASetSuppressAlg");
   checkIda(IDASetMaxStep(ida, options.maxStep), "IDASetMaxStep");
-  checkIda(IDASetNonlinConvCoef(ida, kNonlinearConvergence), "IDASetNonlinConvCoef");
+  const auto& differential = system.differentialIds();
+  const bool ode = std::all_of(differential.begin(), differential.end(),
+                               [](double id) { return id != 0.0; });
+  checkIda(IDASetNonlinConvCoef(ida, ode ? kNonlinearConvergenceOde : kNonlinearConvergence),
+           "IDASetNonlinConvCoef");
   checkIda(IDASetInitStep(ida, options.initialStep), "IDASetInitStep");
   checkIda(IDASetMaxNumSteps(ida, options.maxSteps), "IDASetMaxNumSteps");
   checkIda(IDASetStopTime(ida, options.tEnd), "IDASetStopTime");
