@@ -193,7 +193,8 @@ std::string helpText(const std::string& command) {
            "--hdf5 writes one file, DIR/sweep.h5, instead: a dataset per run (/runs/run-NNNNNN,\n"
            "its column names in the attribute columns) and the summary as a table (/summary);\n"
            "it is renamed into place when the sweep ends (no --resume).\n"
-           "Under MPI: mpirun -n R ergon-sweep-mpi MODEL.bgm --out DIR ... (docs/sweeps.md).\n";
+           "Under MPI: mpirun -n R ergon-sweep-mpi MODEL.bgm --out DIR ... (docs/sweeps.md);\n"
+           "ergon sweep started as one of several MPI ranks refuses to run.\n";
   if (command == "compare")
     return "usage: ergon compare A.csv B.csv [--columns C1,C2,...] [--path X,Y,Z] [--json]\n"
            "Compares two runs' CSV files at A's times within B's time range (B interpolated\n"

@@ -3,14 +3,39 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <string>
 #include <thread>
 
 #include "command_line.h"
+#include "ergon/base/error.h"
 #include "ergon/sweep/hdf5_sweep_file.h"
 #include "ergon/sweep/sweep_directory.h"
 
 namespace ergon::cli {
+
+namespace {
+
+// Refuses to run when the environment says this process is one of several MPI ranks
+// (mpirun -n R ergon sweep ...): every rank would run the whole sweep into the same directory.
+// Open MPI sets OMPI_COMM_WORLD_SIZE, MPICH's Hydra and Slurm's PMI set PMI_SIZE.
+void refuseUnderMpi() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
+    const char* value = std::getenv(name);
+    if (value == nullptr) continue;
+    char* end = nullptr;
+    const long ranks = std::strtol(value, &end, 10);
+    if (end == value || *end != '\0' || ranks <= 1) continue;
+    throw InputError("ergon sweep: this process is one of " + std::to_string(ranks) +
+                     " MPI ranks (" + name + "=" + value +
+                     "), and each would run the whole sweep into the same directory; run "
+                     "'mpirun -n R ergon-sweep-mpi MODEL.bgm --out DIR ...' instead, which "
+                     "spreads the runs over the ranks (docs/sweeps.md, \"MPI: ergon-sweep-mpi\")");
+  }
+}
+
+}  // namespace
 
 sweep::SweepSetup sweepSetup(const CommandLine& cl) {
   sweep::SweepSetup setup;
@@ -59,6 +84,7 @@ int sweepEnd(const CommandLine& cl, const sweep::Sweep& sweep, const sweep::Swee
 }
 
 int sweepCommand(const CommandLine& cl) {
+  refuseUnderMpi();
   const sweep::Sweep sweep(sweepSetup(cl));
   const std::unique_ptr<sweep::SweepOutput> out = sweepOutput(cl, sweep);
   const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
