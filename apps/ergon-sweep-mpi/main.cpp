@@ -1,10 +1,12 @@
 // ergon-sweep-mpi: `mpirun -n R ergon-sweep-mpi MODEL.bgm --out DIR ...` runs ergon sweep over
-// R ranks. Rank 0 hands out the runs one at a time to the ranks that ask (dynamic scheduling)
-// and writes every file (on a few threads); ranks 1..R-1 run them (each a build and a run, as ergon
-// sweep's threads do) and send back the summary line and the CSV. With one rank it is ergon sweep.
+// R ranks. Rank 0 hands out the runs one at a time to the ranks that ask (dynamic scheduling),
+// runs runs itself on a second thread between them, and writes every file (on a few threads);
+// ranks 1..R-1 run them (each as ergon sweep's threads do) and send back the summary line and
+// the CSV. So R ranks are R workers. With one rank it is ergon sweep --jobs 1.
 
 #include <mpi.h>
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -138,7 +140,50 @@ class Writers {
   std::vector<std::thread> threads_;
 };
 
-// Rank 0: hands out the runs and has what comes back written.
+// Rank 0's own runs: a thread that takes the next run from the same counter as the
+// dispatching (so the scheduling stays dynamic) and queues its files for the writers. MPI is
+// called on the main thread only.
+class LocalWorker {
+ public:
+  LocalWorker(const sweep::Sweep& sweep, const std::vector<int>& todo, std::atomic<size_t>& next,
+              Writers& writers)
+      : thread_([&sweep, &todo, &next, &writers, this] {
+          try {
+            for (;;) {
+              const size_t k = next.fetch_add(1);
+              if (k >= todo.size()) return;
+              sweep::RunRecord record = sweep.run(todo[k]);
+              std::string row = sweep.summaryRow(record);
+              writers.push(std::move(record), std::move(row));
+              ++runs_;
+            }
+          } catch (...) {
+            // Not a run's own trouble (that is its record): a defect or no memory. The
+            // dispatching hands out nothing more; finish() rethrows it.
+            error_ = std::current_exception();
+            next = todo.size();
+          }
+        }) {}
+  ~LocalWorker() {
+    if (thread_.joinable()) thread_.join();
+  }
+  LocalWorker(const LocalWorker&) = delete;
+  LocalWorker& operator=(const LocalWorker&) = delete;
+
+  /// Waits for the run in hand; returns how many runs this thread made. Rethrows its error.
+  size_t finish() {
+    thread_.join();
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+    return runs_;
+  }
+
+ private:
+  size_t runs_ = 0;
+  std::exception_ptr error_;
+  std::thread thread_;  ///< last: started once the members above are there
+};
+
+// Rank 0: hands out the runs, makes runs of its own between, and has every result written.
 int coordinate(const cli::CommandLine& cl, const sweep::Sweep& sweep, const sweep::SweepOutput& out,
                int ranks) {
   constexpr int kWriterThreads = 4;
@@ -147,9 +192,11 @@ int coordinate(const cli::CommandLine& cl, const sweep::Sweep& sweep, const swee
   const auto progress = cli::sweepProgressLine(cl);
   if (progress) progress(counter.state());
   Writers writers(sweep, out, start, counter, progress, kWriterThreads);
-  size_t next = 0;
+  std::atomic<size_t> next{0};  // the next entry of start.todo to hand out or run here
+  LocalWorker local(sweep, start.todo, next, writers);
   int working = ranks - 1;
-  double busy = 0.0;  // rank 0's own time for the runs it dispatched [s]
+  size_t dispatched = 0;  // runs sent to ranks 1..R-1
+  double busy = 0.0;      // rank 0's own time for the runs it dispatched [s]
   std::vector<char> bytes;
   while (working > 0) {
     // Polled with short sleeps: a blocking probe spins, taking a core from the workers.
@@ -166,9 +213,14 @@ int coordinate(const cli::CommandLine& cl, const sweep::Sweep& sweep, const swee
     MPI_Recv(bytes.data(), size, MPI_CHAR, status.MPI_SOURCE, kTagResult, MPI_COMM_WORLD,
              MPI_STATUS_IGNORE);
     // The worker's next run first, so that it works while this one is written.
-    const std::int32_t work = next < start.todo.size() ? start.todo[next++] : -1;
+    const size_t k = next.fetch_add(1);
+    const std::int32_t work = k < start.todo.size() ? start.todo[k] : -1;
     MPI_Send(&work, 1, MPI_INT32_T, status.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
-    if (work < 0) --working;
+    if (work < 0) {
+      --working;
+    } else {
+      ++dispatched;
+    }
     if (!bytes.empty()) {
       sweep::RunRecord record;
       std::string row;
@@ -177,12 +229,14 @@ int coordinate(const cli::CommandLine& cl, const sweep::Sweep& sweep, const swee
     }
     busy += seconds() - t0;
   }
+  const size_t own = local.finish();
   writers.finish();
   out.finish(sweep, start.rows);
-  char detail[128];
-  const size_t made = start.todo.size();
-  std::snprintf(detail, sizeof detail, " on %d ranks (rank 0: %.3g ms per run dispatched)", ranks,
-                made ? 1e3 * busy / static_cast<double>(made) : 0.0);
+  char detail[160];
+  std::snprintf(detail, sizeof detail,
+                " on %d ranks (rank 0: %.3g ms per run dispatched, %zu of %zu runs made there)",
+                ranks, dispatched ? 1e3 * busy / static_cast<double>(dispatched) : 0.0, own,
+                start.todo.size());
   return cli::sweepEnd(cl, sweep, out, start.rows, detail);
 }
 
@@ -245,7 +299,9 @@ int sweepOnRanks(int argc, char** argv, int rank, int ranks) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
+  // Rank 0 has threads (its own runs, the writers); only its main thread calls MPI.
+  int provided = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
   int rank = 0, ranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);

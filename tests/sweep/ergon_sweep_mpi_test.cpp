@@ -1,8 +1,10 @@
 // ergon-sweep-mpi under mpirun with 2 and 3 ranks (oversubscribed) writes the same files as
-// ergon sweep on threads (and with --hdf5 their values), a failing run included; bad input
-// stops every rank with one message.
+// ergon sweep on threads (and with --hdf5 their values), a failing run included, with rank 0
+// making runs too; bad input stops every rank with one message.
 
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "ergon/base/file_io.h"
 #include "ergon_process.h"
@@ -54,6 +56,13 @@ TEST(ErgonSweepMpi, TwoAndThreeRanksWriteTheFilesOfAThreadSweep) {
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_TRUE(contains(r.err, "15 runs, 3 failed on " + std::to_string(ranks) + " ranks"))
         << r.err;
+    // Rank 0 runs runs too (it takes the first as the others start asking).
+    const size_t made = r.err.find(" of 15 runs made there");
+    ASSERT_NE(made, std::string::npos) << r.err;
+    const size_t countAt = r.err.rfind(' ', made - 1) + 1;
+    const int own = std::stoi(r.err.substr(countAt, made - countAt));
+    EXPECT_GE(own, 1) << r.err;
+    EXPECT_LE(own, 15) << r.err;
     EXPECT_TRUE(sweepFiles(out) == expected) << ranks << " ranks";
   }
   // With --hdf5, rank 0 writes the one file, with the values of the thread sweep's files.
