@@ -186,17 +186,20 @@ pid_t startErgon(const std::vector<std::string>& args) {
   return failed ? -1 : pid;
 }
 
-// Waits until `path` exists while process `pid` runs (at most two minutes); false when the
-// process ended first or the time ran out.
-bool waitForFile(const std::string& path, pid_t pid) {
+// Waits until `path` exists while process `pid` runs (at most two minutes), then kills the
+// process (SIGKILL) and reaps it. False when the process ended first or the time ran out.
+bool killOnceThere(const std::string& path, pid_t pid) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::minutes(2);
+  bool there = false;
   while (std::chrono::steady_clock::now() < until) {
-    if (std::filesystem::exists(path)) return true;
-    int status = 0;
-    if (waitpid(pid, &status, WNOHANG) == pid) return std::filesystem::exists(path);
+    there = std::filesystem::exists(path);
+    if (there) break;
+    if (waitpid(pid, nullptr, WNOHANG) == pid) return std::filesystem::exists(path);
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  return false;
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  return there;
 }
 
 TEST(ErgonSweep, ResumeAfterTheSweepWasKilledHalfway) {
@@ -215,9 +218,7 @@ TEST(ErgonSweep, ResumeAfterTheSweepWasKilledHalfway) {
   // complete, and the rest is missing.
   const pid_t pid = startErgon(withOut("killed", {}));
   ASSERT_GT(pid, 0);
-  const bool third = waitForFile(dir.file("killed/runs/run-000003.row"), pid);
-  kill(pid, SIGKILL);
-  waitpid(pid, nullptr, 0);
+  const bool third = killOnceThere(dir.file("killed/runs/run-000003.row"), pid);
   ASSERT_TRUE(third) << "the sweep ended or hung before its third run was complete";
   int rows = 0;
   for (const auto& [name, bytes] : sweepFiles(dir.file("killed")))
