@@ -143,9 +143,8 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
   checkIda(IDASetSuppressAlg(ida, options.suppressAlgebraic ? SUNTRUE : SUNFALSE),
            "IDASetSuppressAlg");
   checkIda(IDASetMaxStep(ida, options.maxStep), "IDASetMaxStep");
-  const auto& differential = system.differentialIds();
-  const bool ode = std::all_of(differential.begin(), differential.end(),
-                               [](double id) { return id != 0.0; });
+  const auto& roles = system.differentialIds();
+  const bool ode = std::all_of(roles.begin(), roles.end(), [](double id) { return id != 0.0; });
   checkIda(IDASetNonlinConvCoef(ida, ode ? kNonlinearConvergenceOde : kNonlinearConvergence),
            "IDASetNonlinConvCoef");
   checkIda(IDASetInitStep(ida, options.initialStep), "IDASetInitStep");
