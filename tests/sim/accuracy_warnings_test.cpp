@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "bouncing_ball.h"
 #include "model_run.h"
 #include "temp_dir.h"
 
@@ -37,21 +38,11 @@ std::string warningWith(const test::ModelRun& run, const std::string& part) {
 // of t_rest; no state event is turned off and nothing is counted as chattering that went on.
 TEST(ModelAccuracyWarnings, BouncingBallStopsNamingItsConditionAtTheZenoPoint) {
   const test::TempDir dir;
-  constexpr double kG = 9.81, kH0 = 1.0, kE = 0.8;
-  const test::ModelRun run = test::runModelFile(writeModel(dir, "ball.bgm", R"m({
-  "format": "ergon-bgm", "version": 1, "name": "bouncing-ball",
-  "parameters": [{"name": "m", "value": 0.5}, {"name": "g", "value": 9.81},
-                 {"name": "e_r", "value": 0.8}],
-  "elements": [
-    {"id": "gravity", "kind": "Se", "e": "-m*g", "position": [0.0, 0.0]},
-    {"id": "ball", "kind": "I", "I": "m", "position": [1.0, 0.0]},
-    {"id": "height", "kind": "integrator", "x0": 1.0, "position": [2.0, 0.0]}],
-  "bonds": [{"from": "gravity", "to": "ball"}],
-  "signals": [{"from": "ball.f", "to": "height"}],
-  "outputs": [{"name": "x", "expr": "height"}],
-  "events": [{"when": "height < 0", "reinit": [{"state": "ball.p", "value": "-e_r*ball.p"}]}],
-  "run": {"t_end": 4.2, "step": 0.01, "rtol": 1e-09, "atol": 1e-11}})m"));
-  const double tRest = std::sqrt(2.0 * kH0 / kG) * (1.0 + kE) / (1.0 - kE);
+  const test::ModelRun run = test::runModelFile(
+      writeModel(dir, "ball.bgm",
+                 test_models::bouncingBall(
+                     R"r({"t_end": 4.2, "step": 0.01, "rtol": 1e-09, "atol": 1e-11})r")));
+  const double tRest = test_models::ballRestTime();
   ASSERT_EQ(run.result.run.status, solver::RunStatus::Failed);
   const std::string& message = run.result.run.message;
   const std::string limit = "the events of the condition \"height < 0\" accumulate toward t = ";

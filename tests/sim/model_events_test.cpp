@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "bouncing_ball.h"
 #include "ergon/base/error.h"
 #include "model_run.h"
 #include "temp_dir.h"
@@ -221,20 +222,12 @@ namespace {
 // v0 / g.
 TEST(ModelEvents, BouncingBallReinitialisesItsMomentum) {
   const test::TempDir dir;
-  constexpr double kG = 9.81, kH0 = 1.0, kE = 0.8, kMass = 0.5;
-  const ModelRun run = test::runModelFile(writeModel(dir, "ball.bgm", R"m({
-  "format": "ergon-bgm", "version": 1, "name": "bouncing-ball",
-  "parameters": [{"name": "m", "value": 0.5}, {"name": "g", "value": 9.81},
-                 {"name": "e_r", "value": 0.8}],
-  "elements": [
-    {"id": "gravity", "kind": "Se", "e": "-m*g", "position": [0.0, 0.0]},
-    {"id": "ball", "kind": "I", "I": "m", "position": [1.0, 0.0]},
-    {"id": "height", "kind": "integrator", "x0": 1.0, "position": [2.0, 0.0]}],
-  "bonds": [{"from": "gravity", "to": "ball"}],
-  "signals": [{"from": "ball.f", "to": "height"}],
-  "outputs": [{"name": "x", "expr": "height"}, {"name": "v", "expr": "ball.f"}],
-  "events": [{"when": "height < 0", "reinit": [{"state": "ball.p", "value": "-e_r*ball.p"}]}],
-  "run": {"t_end": 3.0, "step": 0.01, "rtol": 1e-09, "atol": 1e-11}})m"));
+  constexpr double kG = test_models::kBallGravity, kH0 = test_models::kBallDrop,
+                   kE = test_models::kBallRestitution;
+  const ModelRun run = test::runModelFile(
+      writeModel(dir, "ball.bgm",
+                 test_models::bouncingBall(
+                     R"r({"t_end": 3.0, "step": 0.01, "rtol": 1e-09, "atol": 1e-11})r")));
   test::expectCleanRun(run);
   // Bounce times and the speed leaving each bounce.
   const double t1 = std::sqrt(2.0 * kH0 / kG), v0 = kG * t1;
@@ -254,7 +247,6 @@ TEST(ModelEvents, BouncingBallReinitialisesItsMomentum) {
   EXPECT_LT(maxError(run, "x", x), 1e-6);
   const long expected = static_cast<long>(bounces.size()) - 1;  // those before 3 s
   EXPECT_EQ(run.result.run.statistics.stateEvents, expected);
-  (void)kMass;
 }
 
 // The same ball, at the default settings, to 10 s: its bounces accumulate toward
@@ -263,21 +255,9 @@ TEST(ModelEvents, BouncingBallReinitialisesItsMomentum) {
 // t_rest; every sample it wrote is above the floor (none fell through it).
 TEST(ModelEvents, BouncingBallStopsAtItsZenoPoint) {
   const test::TempDir dir;
-  constexpr double kG = 9.81, kH0 = 1.0, kE = 0.8;
-  const ModelRun run = test::runModelFile(writeModel(dir, "ball.bgm", R"m({
-  "format": "ergon-bgm", "version": 1, "name": "bouncing-ball",
-  "parameters": [{"name": "m", "value": 0.5}, {"name": "g", "value": 9.81},
-                 {"name": "e_r", "value": 0.8}],
-  "elements": [
-    {"id": "gravity", "kind": "Se", "e": "-m*g", "position": [0.0, 0.0]},
-    {"id": "ball", "kind": "I", "I": "m", "position": [1.0, 0.0]},
-    {"id": "height", "kind": "integrator", "x0": 1.0, "position": [2.0, 0.0]}],
-  "bonds": [{"from": "gravity", "to": "ball"}],
-  "signals": [{"from": "ball.f", "to": "height"}],
-  "outputs": [{"name": "x", "expr": "height"}],
-  "events": [{"when": "height < 0", "reinit": [{"state": "ball.p", "value": "-e_r*ball.p"}]}],
-  "run": {"t_end": 10.0, "step": 0.01}})m"));
-  const double tRest = std::sqrt(2.0 * kH0 / kG) * (1.0 + kE) / (1.0 - kE);
+  const ModelRun run = test::runModelFile(
+      writeModel(dir, "ball.bgm", test_models::bouncingBall(R"r({"t_end": 10.0, "step": 0.01})r")));
+  const double tRest = test_models::ballRestTime();
   ASSERT_EQ(run.result.run.status, solver::RunStatus::Failed);
   const std::string& message = run.result.run.message;
   const std::string limit = "the events of the condition \"height < 0\" accumulate toward t = ";
