@@ -42,13 +42,7 @@ TEST(ModelAccuracyWarnings, BouncingBallStopsNamingItsConditionAtTheZenoPoint) {
       writeModel(dir, "ball.bgm",
                  test_models::bouncingBall(
                      R"r({"t_end": 4.2, "step": 0.01, "rtol": 1e-09, "atol": 1e-11})r")));
-  const double tRest = test_models::ballRestTime();
-  ASSERT_EQ(run.result.run.status, solver::RunStatus::Failed);
-  const std::string& message = run.result.run.message;
-  const std::string limit = "the events of the condition \"height < 0\" accumulate toward t = ";
-  const std::size_t at = message.find(limit);
-  ASSERT_NE(at, std::string::npos) << message;
-  EXPECT_NEAR(std::stod(message.substr(at + limit.size())), tRest, 1e-6) << message;
+  test_models::expectStoppedAtTheZenoPoint(run);
   EXPECT_EQ(run.result.run.statistics.chatteringConditions, 0);
   EXPECT_TRUE(warningWith(run, "chattered").empty());
 }

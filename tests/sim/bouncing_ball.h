@@ -4,8 +4,12 @@
 // from 1 m, and the model event "height < 0" that reinitialises its momentum to -e_r p
 // (e_r = 0.8). Outputs x (height [m]) and v (velocity [m/s]); `run` is the model's run block.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <string>
+
+#include "model_run.h"
 
 namespace ergon::sim::test_models {
 
@@ -33,6 +37,18 @@ inline std::string bouncingBall(const std::string& run) {
 inline double ballRestTime() {
   return std::sqrt(2.0 * kBallDrop / kBallGravity) * (1.0 + kBallRestitution) /
          (1.0 - kBallRestitution);
+}
+
+/// Checks that `run` stopped with a failure naming the ball's condition and the time its
+/// events accumulate toward, within 1e-6 s of ballRestTime().
+inline void expectStoppedAtTheZenoPoint(const test::ModelRun& run) {
+  ASSERT_EQ(run.result.run.status, solver::RunStatus::Failed);
+  const std::string& message = run.result.run.message;
+  const std::string limit = "the events of the condition \"height < 0\" accumulate toward t = ";
+  const std::size_t at = message.find(limit);
+  ASSERT_NE(at, std::string::npos) << message;
+  EXPECT_NEAR(std::stod(message.substr(at + limit.size())), ballRestTime(), 1e-6) << message;
+  EXPECT_NE(message.find("Zeno point"), std::string::npos) << message;
 }
 
 }  // namespace ergon::sim::test_models

@@ -257,14 +257,8 @@ TEST(ModelEvents, BouncingBallStopsAtItsZenoPoint) {
   const test::TempDir dir;
   const ModelRun run = test::runModelFile(
       writeModel(dir, "ball.bgm", test_models::bouncingBall(R"r({"t_end": 10.0, "step": 0.01})r")));
+  test_models::expectStoppedAtTheZenoPoint(run);
   const double tRest = test_models::ballRestTime();
-  ASSERT_EQ(run.result.run.status, solver::RunStatus::Failed);
-  const std::string& message = run.result.run.message;
-  const std::string limit = "the events of the condition \"height < 0\" accumulate toward t = ";
-  const std::size_t at = message.find(limit);
-  ASSERT_NE(at, std::string::npos) << message;
-  EXPECT_NEAR(std::stod(message.substr(at + limit.size())), tRest, 1e-6) << message;
-  EXPECT_NE(message.find("Zeno point"), std::string::npos) << message;
   EXPECT_LT(run.result.run.failureTime, tRest);
   const std::vector<double> t = run.column("t"), x = run.column("x");
   ASSERT_FALSE(t.empty());
