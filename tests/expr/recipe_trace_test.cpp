@@ -14,21 +14,13 @@
 #include "ergon/expr/graph.h"
 #include "ergon/expr/graph_rewrite.h"
 #include "ergon/expr/linear_form.h"
+#include "recipe_test_support.h"
 
 namespace ergon::expr {
 namespace {
 
-// The same bits.
-bool sameBits(double a, double b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
-}
-
-// The traced parameter k's value as a constant with its leaf recipe.
-ExprPtr parameter(RecipeTrace& trace, double value) {
-  ExprPtr c = constant(value);
-  trace.tag(c, trace.leaf(0));
-  return c;
-}
+using recipe_test::parameter;
+using recipe_test::sameBits;
 
 // A folded expression of k: 2 * (k + 0.5) / sin(k) - k^2.
 ExprPtr folded(const ExprPtr& k) {

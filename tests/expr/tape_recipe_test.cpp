@@ -15,21 +15,13 @@
 #include "ergon/expr/differentiate.h"
 #include "ergon/expr/recipe_trace.h"
 #include "ergon/expr/tape.h"
+#include "recipe_test_support.h"
 
 namespace ergon::expr {
 namespace {
 
-// The same bits.
-bool sameBits(double a, double b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
-}
-
-// The traced parameter k's value as a constant with its leaf recipe.
-ExprPtr parameter(RecipeTrace& trace, double value) {
-  ExprPtr c = constant(value);
-  trace.tag(c, trace.leaf(0));
-  return c;
-}
+using recipe_test::parameter;
+using recipe_test::sameBits;
 
 // A residual of k over y0, y1 and y1': k y0 + y1 / k - 3 (k y1') + k sin(y0) y1 - 2.5.
 ExprPtr residual(const ExprPtr& k) {

@@ -20,6 +20,7 @@
 #include <map>
 
 #include "ergon/base/error.h"
+#include "ergon/base/file_io.h"
 #include "robot_spec.h"
 #include "test_robots.h"
 
@@ -269,6 +270,14 @@ TEST(UrdfKdl, FallingArmInEffortMode) {
 namespace ergon::urdf_test {
 namespace {
 
+// Writes `spec`'s URDF to `path` with the elbow mimicking the shoulder: 2 q_shoulder + 0.1.
+void writeElbowMimic(const RobotSpec& spec, const std::string& path) {
+  std::string text = urdfText(spec);
+  const size_t at = text.find("<axis", text.find("<joint name=\"elbow\""));
+  text.insert(at, "<mimic joint=\"shoulder\" multiplier=\"2\" offset=\"0.1\"/>");
+  writeFileAtomically(path, text);
+}
+
 // A <mimic> joint without a motion of its own follows multiplier * its joint's motion + offset:
 // the pendulum's elbow mimics the shoulder (2 q + 0.1), and KDL gets the elbow's motion so.
 TEST(UrdfKdl, MimicJointFollowsItsJoint) {
@@ -279,16 +288,8 @@ TEST(UrdfKdl, MimicJointFollowsItsJoint) {
   elbow.amplitude = 2 * shoulder.amplitude;
   elbow.omega = shoulder.omega;
   elbow.phase = shoulder.phase;
-  std::string text = urdfText(spec);
-  const std::string elbowAxis = "<joint name=\"elbow\"";
-  const size_t at = text.find("<axis", text.find(elbowAxis));
-  text.insert(at, "<mimic joint=\"shoulder\" multiplier=\"2\" offset=\"0.1\"/>");
   test::TempDir dir;
-  {
-    FILE* f = std::fopen(dir.file("p.urdf").c_str(), "w");
-    std::fwrite(text.data(), 1, text.size(), f);
-    std::fclose(f);
-  }
+  writeElbowMimic(spec, dir.file("p.urdf"));
   urdf::ImportSettings settings;
   settings.tipLink = "tool";
   settings.motions["shoulder"] = motions(spec)["shoulder"];
@@ -333,15 +334,8 @@ TEST(UrdfKdl, MimicJointInEffortModeIsDrivenThroughItsJoint) {
   RobotSpec spec = pendulum();
   for (JointSpec& j : spec.joints)
     j.amplitude = j.speed = 0.0;
-  std::string text = urdfText(spec);
-  const size_t at = text.find("<axis", text.find("<joint name=\"elbow\""));
-  text.insert(at, "<mimic joint=\"shoulder\" multiplier=\"2\" offset=\"0.1\"/>");
   test::TempDir dir;
-  {
-    FILE* f = std::fopen(dir.file("p.urdf").c_str(), "w");
-    std::fwrite(text.data(), 1, text.size(), f);
-    std::fclose(f);
-  }
+  writeElbowMimic(spec, dir.file("p.urdf"));
   urdf::ImportSettings settings;
   settings.drive = urdf::Drive::Effort;
   settings.motions["shoulder"] = motions(spec)["shoulder"];
