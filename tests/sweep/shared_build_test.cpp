@@ -218,5 +218,53 @@ TEST(SharedBuild, SweepFilesAreThoseOfRunsBuiltOnTheirOwn) {
   EXPECT_EQ(served, 15 - 8);
 }
 
+// A sweep of the Cartesian pendulum released at 1.2 rad over [0, 3] s: its runs choose their
+// states anew as the bob swings ("states": "dynamic"), so the choice's levels hold the varied
+// gravity.
+SweepSetup pendulumSetup(SweepPlan plan, bool share) {
+  SweepSetup setup;
+  setup.modelFile = test::modelPath("examples/cartesian-pendulum.bgm");
+  setup.overrides["theta0"] = 1.2;
+  setup.plan = std::move(plan);
+  setup.keepForListings = false;
+  setup.shareBuild = share;
+  setup.request = [](const dae::BuiltModel& model) {
+    sim::RunRequest request = sim::defaultRequest(model);
+    request.solver.tEnd = 3.0;
+    return request;
+  };
+  return setup;
+}
+
+TEST(SharedBuild, RunsThatChooseTheirStatesAnewAreServed) {
+  const SweepPlan plan = gridPlan({parseVariation("g=8:12:3")});
+  const Sweep shared(pendulumSetup(plan, true));
+  const Sweep alone(pendulumSetup(plan, false));
+  for (int i = 0; i < shared.runCount(); ++i) {
+    EXPECT_TRUE(shared.sharesBuild(i)) << "run " << i + 1;
+    const RunRecord a = shared.run(i), b = alone.run(i);
+    EXPECT_EQ(a.status, "ok") << a.message;
+    EXPECT_EQ(a.csv, b.csv) << "run " << i + 1;
+    // Each run does change its states (so the served levels were read).
+    dae::BuildOptions options;
+    options.overrides = {{"theta0", 1.2}, {"g", plan.values[static_cast<size_t>(i)][0]}};
+    const dae::BuiltModel model = dae::buildModel(shared.modelFile(), options);
+    sim::RunRequest request = sim::defaultRequest(model);
+    request.solver.tEnd = 3.0;
+    EXPECT_GT(sim::simulate(model, request).run.statistics.stateSelections, 0) << "run " << i + 1;
+  }
+  // The served models against fresh builds, the columns before index reduction included.
+  const SharedBuild build(shared.modelFile(), {{"theta0", 1.2}}, {"g"}, {10.0}, {});
+  for (double g : {8.0, 12.0}) {
+    ASSERT_EQ(build.check({g}), "");
+    dae::BuildOptions options;
+    options.overrides = {{"theta0", 1.2}, {"g", g}};
+    EXPECT_EQ(
+        modelDifference(*build.modelFor({g}, true), dae::buildModel(shared.modelFile(), options)),
+        "")
+        << "g = " << g;
+  }
+}
+
 }  // namespace
 }  // namespace ergon::sweep

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <random>
 #include <set>
@@ -261,22 +262,43 @@ std::set<int> chooseDummiesAt(const DerivativeLevels& d, std::vector<double>& po
 
 // Under a recipe trace: `d` with the recipes' values `recipeValues` in its levels' compiled
 // partials (each tape copied, its constant slots with a recipe rewritten: Tape::
-// withRecipeValues), what choosing the dummy derivatives for those values reads.
-std::shared_ptr<const DerivativeLevels> withRecipeValues(const DerivativeLevels& d,
-                                                         const std::vector<double>& recipeValues) {
+// withRecipeValues), what choosing the dummy derivatives for those values reads. With
+// `rewrite` (a RecipeRewriter of the same values) the trees are rewritten too, so that the
+// index-1 systems assembled from the copy are those a build with the values assembles.
+std::shared_ptr<const DerivativeLevels> withRecipeValues(
+    const DerivativeLevels& d, const std::vector<double>& recipeValues,
+    const std::function<ex::ExprPtr(const ex::ExprPtr&)>& rewrite = nullptr) {
+  auto tree = [&](const ex::ExprPtr& e) { return rewrite && e ? rewrite(e) : e; };
   auto out = std::make_shared<DerivativeLevels>();
   out->input.unknowns = d.input.unknowns;
   out->input.tables = d.input.tables;
+  out->input.names = d.input.names;
   out->n = d.n;
   out->m = d.m;
   out->nu = d.nu;
   out->highest = d.highest;
   out->integratorRate = d.integratorRate;
+  if (rewrite) {
+    out->input.equations = d.input.equations;
+    for (auto& eq : out->input.equations)
+      eq.residual = tree(eq.residual);
+    out->derivatives = d.derivatives;
+    for (auto& orders : out->derivatives)
+      for (auto& e : orders)
+        e = tree(e);
+  }
   for (const auto& level : d.levels) {
     DerivativeLevels::Level copy;
     copy.rows = level.rows;
     copy.source = level.source;
     copy.partials = level.partials;
+    if (rewrite) {
+      for (auto& row : copy.rows)
+        row = tree(row);
+      for (auto& entry : copy.partials)
+        for (auto& partial : entry.second)
+          partial = tree(partial);
+    }
     copy.entries = level.entries;
     copy.tape =
         std::make_unique<ex::Tape>(level.tape->withRecipeValues(recipeValues, &out->input.tables));
@@ -665,6 +687,18 @@ SelectionCheck checkSelection(const IndexReduction& reduction, const SelectionPo
   check.bestDummies.assign(best.begin(), best.end());
   check.best = qualityOf(d, check.bestDummies, point.t, point.values.data());
   return check;
+}
+
+IndexReduction withRecipeValues(const IndexReduction& reduction,
+                                const std::function<ex::ExprPtr(const ex::ExprPtr&)>& rewrite,
+                                const std::vector<double>& recipeValues) {
+  ERGON_ASSERT(reduction.levels && rewrite);
+  IndexReduction out;
+  out.statesMadeAlgebraic = reduction.statesMadeAlgebraic;
+  out.slots = reduction.slots;
+  out.dummies = reduction.dummies;
+  out.levels = withRecipeValues(*reduction.levels, recipeValues, rewrite);
+  return out;
 }
 
 IndexReduction reselect(const IndexReduction& reduction, const std::vector<int>& dummies) {

@@ -34,10 +34,6 @@ SharedBuild::SharedBuild(const std::string& file, const std::map<std::string, do
     base_ = dae::buildModel(file, options);
   }
   refused_ = trace_->escaped();
-  // A run that chooses its states anew takes the index reduction's levels, which hold the
-  // base values: such models are built for each run.
-  if (refused_.empty() && base_.run.dynamicStates && base_.beforeIndexReduction)
-    refused_ = "the model chooses its states during a run (\"states\": \"dynamic\")";
 }
 
 std::string SharedBuild::check(const std::vector<double>& values) const {
@@ -83,6 +79,24 @@ std::shared_ptr<const dae::BuiltModel> SharedBuild::modelFor(const std::vector<d
   }
   m->indexReduced = b.indexReduced;
   m->indexReduction.statesMadeAlgebraic = b.indexReduction.statesMadeAlgebraic;
+  // What a run that chooses its states anew reads (dynamic state selection): the levels of
+  // the differentiated equations and the columns before index reduction, with the run's values.
+  if (b.indexReduction.levels)
+    m->indexReduction = dae::withRecipeValues(
+        b.indexReduction, [&](const ex::ExprPtr& e) { return rewrite(e); }, recipeValues);
+  if (b.beforeIndexReduction) {
+    auto before = std::make_shared<dae::BuiltModel::BeforeIndexReduction>();
+    for (const auto& e : b.beforeIndexReduction->outputs)
+      before->outputs.push_back(rewrite(e));
+    for (const auto& inputs : b.beforeIndexReduction->ipcInputs) {
+      before->ipcInputs.emplace_back();
+      for (const auto& e : inputs)
+        before->ipcInputs.back().push_back(rewrite(e));
+    }
+    for (const auto& e : b.beforeIndexReduction->positionConstraints)
+      before->positionConstraints.push_back(rewrite(e));
+    m->beforeIndexReduction = std::move(before);
+  }
   // The solved system: its unknowns as before the start guesses, its equations rewritten.
   const dae::EquationSystem& before = b.indexReduced ? b.indexReduction.system : b.reduced.system;
   m->solvedSystem.unknowns = before.unknowns;
@@ -197,6 +211,17 @@ std::string modelDifference(const dae::BuiltModel& a, const dae::BuiltModel& b) 
     if (!sameBits(a.constrainedStarts[k].given, b.constrainedStarts[k].given) ||
         !sameTree(a.constrainedStarts[k].value, b.constrainedStarts[k].value))
       return "constrained start " + a.constrainedStarts[k].name + " differs";
+  if (!a.beforeIndexReduction != !b.beforeIndexReduction)
+    return "one can choose its states anew, the other not";
+  if (a.beforeIndexReduction) {
+    const auto& x = *a.beforeIndexReduction;
+    const auto& y = *b.beforeIndexReduction;
+    d = treesDiffer("output before index reduction", x.outputs, y.outputs);
+    if (d.empty())
+      d = treesDiffer("position constraint before index reduction", x.positionConstraints,
+                      y.positionConstraints);
+    if (!d.empty()) return d;
+  }
   if (a.positionConstraints.size() != b.positionConstraints.size())
     return "the position constraints differ";
   for (size_t k = 0; k < a.positionConstraints.size(); ++k)

@@ -3,6 +3,7 @@
 // method (Mattsson and Soederlind), turning a DAE of index 2 or more into an index-1 DAE
 // that IDA integrates and IDACalcIC initialises.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -73,6 +74,14 @@ IndexReduction reduceIndex(const EquationSystem& system, const StructureReport& 
 /// An expression over the input system's unknowns (values and derivatives), rewritten over
 /// the unknowns of `reduction.system`.
 expr::ExprPtr overIndexReduction(const IndexReduction& reduction, const expr::ExprPtr& e);
+
+/// What a run's state selection reads of `reduction` (the slots, the dummies and the
+/// differentiated levels), for other parameter values under a recipe trace (a sweep's served
+/// run): every tree rewritten by `rewrite` (a RecipeRewriter), the levels' compiled partials
+/// with the recipes' values `recipeValues`. Needs `reduction.levels`.
+IndexReduction withRecipeValues(const IndexReduction& reduction,
+                                const std::function<expr::ExprPtr(const expr::ExprPtr&)>& rewrite,
+                                const std::vector<double>& recipeValues);
 
 /// Whether another choice of dummy derivatives exists (some level has more candidates than
 /// equations), so that a run may switch between choices (dynamic state selection).
