@@ -3,12 +3,17 @@
 // (K by the arithmetic-geometric mean), the energy, and start positions off the constraint:
 // assembled onto it when a position can follow, refused when none can. Large swings need
 // dynamic state selection (the coordinate kept as a state cannot determine the other where
-// the rod is aligned with its axis): the swing against RK4 of theta'' = -g/L sin(theta).
+// the rod is aligned with its axis), the default: the swing at the model's own settings, which
+// say nothing about states, against RK4 of theta'' = -g/L sin(theta) at a fine step; with
+// "states": "static" the run keeps the start's choice.
 
 #include <cmath>
 
+#include "ergon/base/file_io.h"
 #include "ergon/dae/equation_listing.h"
+#include "ergon/model/bgm_file.h"
 #include "example_helpers.h"
+#include "temp_dir.h"
 
 namespace ergon::examples_test {
 namespace {
@@ -136,9 +141,14 @@ double positionErrorAgainstRk4(const ExampleRun& run, double theta0) {
 TEST(CartesianPendulum, SwingThroughTheBottomSwitchesTheStates) {
   // From theta0 = 1.2 the start keeps y as the state (x has the larger constraint gradient);
   // at the bottom y cannot determine x, and the run switches to x, which stays good (|x|
-  // never reaches L on this swing): one switch, accuracy at the model's rtol 1e-8.
+  // never reaches L on this swing): one switch, accuracy at the model's rtol 1e-8. The
+  // model's run settings do not name the states: the switch is the default's.
+  const std::string text = readFile(modelPath(kModel));
+  EXPECT_EQ(text.find("\"states\""), std::string::npos);
   const double theta0 = 1.2;
   const ExampleRun run = runExample(kModel, {{"theta0", theta0}});
+  EXPECT_TRUE(run.model.run.dynamicStates);
+  EXPECT_TRUE(run.request.dynamicStates);
   test::expectCleanRunWithStateSwitches(run);
   EXPECT_EQ(run.result.run.statistics.stateSelections, 1);
   ASSERT_EQ(run.result.run.warnings.size(), 1u);
@@ -151,6 +161,25 @@ TEST(CartesianPendulum, SwingThroughTheBottomSwitchesTheStates) {
   for (size_t i = 0; i < x.size(); ++i)
     lengthError = std::max(lengthError, std::abs(std::hypot(x[i], y[i]) - kL));
   expectErrorBelow("cartesian pendulum theta0 = 1.2 max rod length error [m]", lengthError, 1e-10);
+}
+
+TEST(CartesianPendulum, StaticStatesKeepTheStartsChoice) {
+  // The same swing from 1.2 rad with "states": "static" in the file: no switch is made (the
+  // run keeps y as its state through the bottom, where it cannot determine x; it fails there
+  // or loses accuracy, which is why the static choice is no longer the default).
+  model::Component component = model::loadComponentFile(modelPath(kModel));
+  component.run.dynamicStates = false;
+  const test::TempDir dir;
+  const std::string file = dir.file("cartesian-pendulum.bgm");
+  writeFileAtomically(file, model::serializeComponent(component));
+  EXPECT_NE(readFile(file).find("\"states\": \"static\""), std::string::npos);
+  dae::BuildOptions options;
+  options.overrides = {{"theta0", 1.2}};
+  const ExampleRun run = test::runModelFile(file, options);
+  EXPECT_FALSE(run.request.dynamicStates);
+  EXPECT_EQ(run.result.run.statistics.stateSelections, 0);
+  for (const auto& w : run.result.run.warnings)
+    EXPECT_EQ(w.find("state selection"), std::string::npos) << w;
 }
 
 TEST(CartesianPendulum, SwingAboveTheHorizontalSwitchesBackAndForth) {

@@ -296,20 +296,31 @@ TEST(BgmRoundTrip, RunSettingsWithAndWithoutMaxStep) {
   EXPECT_EQ(serializeComponent(parsed), text);
 }
 
-// "states": "dynamic" is read and written back; left out, the choice is static; any other
-// value is refused naming the key and the two values it may take.
+// "states": "static" is read and written back; left out, the choice is dynamic (the
+// default, which the writer leaves out), and "dynamic" written out reads as the default; any
+// other value is refused naming the key and the two values it may take.
 TEST(BgmRoundTrip, RunSettingsStates) {
   Component c;
   c.run.present = true;
   std::string text = serializeComponent(c);
   EXPECT_EQ(text.find("states"), std::string::npos) << text;
-  EXPECT_FALSE(parseComponent(text, "run.bgm").run.dynamicStates);
-  c.run.dynamicStates = true;
+  EXPECT_TRUE(parseComponent(text, "run.bgm").run.dynamicStates);
+  c.run.dynamicStates = false;
   text = serializeComponent(c);
-  EXPECT_NE(text.find("\"states\": \"dynamic\""), std::string::npos) << text;
+  EXPECT_NE(text.find("\"states\": \"static\""), std::string::npos) << text;
   const Component parsed = parseComponent(text, "run.bgm");
-  EXPECT_TRUE(parsed.run.dynamicStates);
+  EXPECT_FALSE(parsed.run.dynamicStates);
   EXPECT_EQ(serializeComponent(parsed), text);
+  // Asked for by name, dynamic is the default: read as such and not written.
+  const Component dynamic = parseComponent(R"({"format": "ergon-bgm", "version": 1,
+    "run": {"t_end": 2.0, "states": "dynamic"}})",
+                                           "run.bgm");
+  EXPECT_TRUE(dynamic.run.dynamicStates);
+  EXPECT_EQ(serializeComponent(dynamic).find("states"), std::string::npos);
+  // A static choice on a document without other run settings still reaches the file.
+  Component bare;
+  bare.run.dynamicStates = false;
+  EXPECT_FALSE(parseComponent(serializeComponent(bare), "run.bgm").run.dynamicStates);
   expectInputError(
       [&] {
         parseComponent(R"({"format": "ergon-bgm", "version": 1,

@@ -400,8 +400,8 @@ class Reader {
         if (states != "static" && states != "dynamic")
           fail(path, "",
                "\"run\": \"states\" is \"" + states +
-                   "\"; it is \"static\" (the choice of states made at the start) or "
-                   "\"dynamic\" (chosen again during the run)");
+                   "\"; it is \"dynamic\" (the default: chosen again during the run) or "
+                   "\"static\" (the choice of states made at the start, kept)");
         c.run.dynamicStates = states == "dynamic";
       }
     }
@@ -688,14 +688,14 @@ Json componentJson(const Component& c, bool top) {
     }
     j["plots"] = ps;
   }
-  if (c.run.present) {
+  if (c.run.present || !c.run.dynamicStates) {
     Json r = Json::object();
     r["t_end"] = c.run.tEnd;
     r["step"] = c.run.step;
     r["rtol"] = c.run.rtol;
     r["atol"] = c.run.atol;
     if (c.run.maxStep) r["max_step"] = *c.run.maxStep;
-    if (c.run.dynamicStates) r["states"] = "dynamic";
+    if (!c.run.dynamicStates) r["states"] = "static";  // "dynamic" is the default
     j["run"] = r;
   }
   // The drawing settings, only where they differ from the defaults.

@@ -123,10 +123,13 @@ struct RunSettings {
   double rtol = 1e-6;
   double atol = 1e-8;
   std::optional<double> maxStep;  ///< [s]
-  /// "states": "dynamic": the run may choose its states again where the choice made at the
-  /// start becomes ill-conditioned (dynamic state selection); "static" (the default) keeps it.
-  bool dynamicStates = false;
-  bool present = false;  ///< written to the file only when given there
+  /// "states": "dynamic" (the default): the run may choose its states again where the choice
+  /// made at the start becomes ill-conditioned (dynamic state selection); "static" keeps the
+  /// start's choice for the whole run.
+  bool dynamicStates = true;
+  /// Written to the file only when given there (or when a setting differs from its default
+  /// that has no number to show it: "states": "static").
+  bool present = false;
 };
 
 /// How the editor draws a document's bonds, signal links and connections: straight through

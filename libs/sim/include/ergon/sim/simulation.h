@@ -33,8 +33,9 @@ struct RunRequest {
   solver::SolverOptions solver;  ///< filled from the model by defaultRequest()
   bool allVariables = false;     ///< every variable, not only the declared outputs
   /// Choose the states again during the run where the start's choice becomes ill-conditioned
-  /// (dynamic state selection; from the model's "states": "dynamic" by defaultRequest()).
-  bool dynamicStates = false;
+  /// (dynamic state selection, the default; false from the model's "states": "static" by
+  /// defaultRequest()).
+  bool dynamicStates = true;
   /// The declared outputs and then every variable (by hierarchical name): what the editor's
   /// plots choose from. Ignored with allVariables.
   bool outputsAndVariables = false;
