@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <map>
 
 #include "ergon/sweep/sweep.h"
 #include "model_run.h"
@@ -175,6 +176,35 @@ TEST(SharedBuild, ADifferentDummyChoiceIsBuiltOnItsOwn) {
     return states;
   };
   EXPECT_NE(statesOf(0.5), statesOf(3.0));
+}
+
+TEST(SharedBuild, AServedRunSwitchesItsStatesAsAFreshBuildDoes) {
+  // The Cartesian pendulum from 1.2 rad switches its choice of states once at the bottom
+  // (dynamic state selection, the default): a run served for another gravity rates and
+  // switches its choice with its own values (the index reduction's levels rewritten), so its
+  // rows and statistics are those of the model built afresh with that gravity, bit for bit.
+  const std::string file = test::modelPath("examples/cartesian-pendulum.bgm");
+  const std::map<std::string, double> start{{"theta0", 1.2}};
+  const SharedBuild shared(file, start, {"g"}, {9.81});
+  ASSERT_EQ(shared.refused(), "");
+  for (const double g : {9.0, 10.5}) {
+    SCOPED_TRACE("g = " + std::to_string(g));
+    ASSERT_EQ(shared.check({g}), "");
+    const auto served = shared.modelFor({g});
+    ASSERT_TRUE(served->beforeIndexReduction);
+    dae::BuildOptions options;
+    options.overrides = start;
+    options.overrides["g"] = g;
+    options.keepForListings = false;
+    const dae::BuiltModel alone = dae::buildModel(file, options);
+    const sim::SimulationResult a = sim::simulate(*served, sim::defaultRequest(*served));
+    const sim::SimulationResult b = sim::simulate(alone, sim::defaultRequest(alone));
+    ASSERT_EQ(a.run.status, solver::RunStatus::Finished) << a.run.message;
+    EXPECT_EQ(b.run.statistics.stateSelections, 1);
+    EXPECT_EQ(a.run.statistics.stateSelections, b.run.statistics.stateSelections);
+    EXPECT_EQ(a.run.statistics.steps, b.run.statistics.steps);
+    EXPECT_EQ(sim::toCsv(a.table), sim::toCsv(b.table));
+  }
 }
 
 TEST(SharedBuild, BaseValuesAvoidZeroAndOne) {

@@ -262,8 +262,8 @@ std::set<int> chooseDummiesAt(const DerivativeLevels& d, std::vector<double>& po
 // Under a recipe trace: `d` with the recipes' values `recipeValues` in its levels' compiled
 // partials (each tape copied, its constant slots with a recipe rewritten: Tape::
 // withRecipeValues), what choosing the dummy derivatives for those values reads.
-std::shared_ptr<const DerivativeLevels> withRecipeValues(const DerivativeLevels& d,
-                                                         const std::vector<double>& recipeValues) {
+std::shared_ptr<DerivativeLevels> withRecipeValues(const DerivativeLevels& d,
+                                                   const std::vector<double>& recipeValues) {
   auto out = std::make_shared<DerivativeLevels>();
   out->input.unknowns = d.input.unknowns;
   out->input.tables = d.input.tables;
@@ -670,6 +670,42 @@ SelectionCheck checkSelection(const IndexReduction& reduction, const SelectionPo
 IndexReduction reselect(const IndexReduction& reduction, const std::vector<int>& dummies) {
   ERGON_ASSERT(reduction.levels);
   return assemble(reduction.levels, std::set<int>(dummies.begin(), dummies.end()));
+}
+
+IndexReduction withRecipeValues(const IndexReduction& reduction,
+                                const std::function<ex::ExprPtr(const ex::ExprPtr&)>& rewrite,
+                                const std::vector<double>& recipeValues) {
+  // The index-1 system and the values of the input's unknowns over it.
+  IndexReduction out = reduction;
+  for (auto& eq : out.system.equations)
+    eq.residual = rewrite(eq.residual);
+  for (auto& e : out.valueOf)
+    e = rewrite(e);
+  for (auto& e : out.derivativeOf)
+    e = rewrite(e);
+  if (!reduction.levels) return out;
+  // The levels: the tapes from the internal copy, the trees that assembling a new choice
+  // reads (the input system, the equations' derivatives, each level's rows and partials).
+  const DerivativeLevels& d = *reduction.levels;
+  const std::shared_ptr<DerivativeLevels> levels = withRecipeValues(d, recipeValues);
+  levels->input.names = d.input.names;
+  levels->input.equations = d.input.equations;
+  for (auto& eq : levels->input.equations)
+    eq.residual = rewrite(eq.residual);
+  levels->derivatives = d.derivatives;
+  for (auto& list : levels->derivatives)
+    for (auto& e : list)
+      e = rewrite(e);
+  for (size_t s = 0; s < levels->levels.size(); ++s) {
+    DerivativeLevels::Level& level = levels->levels[s];
+    for (auto& row : level.rows)
+      row = rewrite(row);
+    for (auto& entry : level.partials)
+      for (auto& partial : entry.second)
+        if (partial) partial = rewrite(partial);
+  }
+  out.levels = levels;
+  return out;
 }
 
 }  // namespace ergon::dae

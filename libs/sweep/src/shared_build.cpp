@@ -34,10 +34,6 @@ SharedBuild::SharedBuild(const std::string& file, const std::map<std::string, do
     base_ = dae::buildModel(file, options);
   }
   refused_ = trace_->escaped();
-  // A run that chooses its states anew takes the index reduction's levels, which hold the
-  // base values: such models are built for each run.
-  if (refused_.empty() && base_.run.dynamicStates && base_.beforeIndexReduction)
-    refused_ = "the model chooses its states during a run (\"states\": \"dynamic\")";
 }
 
 std::string SharedBuild::check(const std::vector<double>& values) const {
@@ -83,6 +79,23 @@ std::shared_ptr<const dae::BuiltModel> SharedBuild::modelFor(const std::vector<d
   }
   m->indexReduced = b.indexReduced;
   m->indexReduction.statesMadeAlgebraic = b.indexReduction.statesMadeAlgebraic;
+  // A run that may choose its states again (dynamic state selection, the default): the index
+  // reduction's levels and the expressions over the reduced system with the run's values.
+  if (b.beforeIndexReduction && b.run.dynamicStates) {
+    auto rewriteTree = [&rewrite](const ex::ExprPtr& e) { return rewrite(e); };
+    m->indexReduction = dae::withRecipeValues(b.indexReduction, rewriteTree, recipeValues);
+    auto before = std::make_shared<dae::BuiltModel::BeforeIndexReduction>();
+    for (const auto& e : b.beforeIndexReduction->outputs)
+      before->outputs.push_back(rewrite(e));
+    for (const auto& inputs : b.beforeIndexReduction->ipcInputs) {
+      before->ipcInputs.emplace_back();
+      for (const auto& e : inputs)
+        before->ipcInputs.back().push_back(rewrite(e));
+    }
+    for (const auto& e : b.beforeIndexReduction->positionConstraints)
+      before->positionConstraints.push_back(rewrite(e));
+    m->beforeIndexReduction = std::move(before);
+  }
   // The solved system: its unknowns as before the start guesses, its equations rewritten.
   const dae::EquationSystem& before = b.indexReduced ? b.indexReduction.system : b.reduced.system;
   m->solvedSystem.unknowns = before.unknowns;

@@ -3,6 +3,7 @@
 // method (Mattsson and Soederlind), turning a DAE of index 2 or more into an index-1 DAE
 // that IDA integrates and IDACalcIC initialises.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -98,5 +99,14 @@ SelectionCheck checkSelection(const IndexReduction& reduction, const SelectionPo
 /// The same differentiated equations with the dummy derivatives `dummies` (from
 /// SelectionCheck::bestDummies).
 IndexReduction reselect(const IndexReduction& reduction, const std::vector<int>& dummies);
+
+/// `reduction` for other values of the parameters a sweep varies (libs/sweep's shared build):
+/// its equations and differentiated equations with their constants made from those parameters
+/// re-evaluated (`rewrite`: a tree with its recipe constants rewritten), its levels' compiled
+/// partials with their constant slots rewritten (`recipeValues`), so that a run of those
+/// values rates and switches its choice of states as a build with them would.
+IndexReduction withRecipeValues(const IndexReduction& reduction,
+                                const std::function<expr::ExprPtr(const expr::ExprPtr&)>& rewrite,
+                                const std::vector<double>& recipeValues);
 
 }  // namespace ergon::dae
