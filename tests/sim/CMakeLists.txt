@@ -2,7 +2,7 @@
 # concurrent runs of one built model, models built only to run, events, runs without states,
 # results that do not depend on the file's order, warnings where accuracy is at risk, events
 # that make an algebraic unknown jump (rigid pairs; electrical networks with a loop through a TF
-# or a flow source at a C || R).
+# or a flow source at a C || R), a reaction network against its closed form.
 ergon_add_test(sim_tests
   SOURCES
     concurrent_runs_test.cpp
@@ -15,6 +15,7 @@ ergon_add_test(sim_tests
     accuracy_warnings_test.cpp
     algebraic_jump_events_test.cpp
     algebraic_loop_events_test.cpp
+    reaction_network_test.cpp
     cubic_table_run_test.cpp
     vector_signals_test.cpp
   DEPS Ergon::sim)

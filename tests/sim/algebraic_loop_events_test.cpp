@@ -20,6 +20,7 @@
 #include <string>
 
 #include "model_run.h"
+#include "network_models.h"
 #include "temp_dir.h"
 
 namespace ergon::sim {
@@ -44,32 +45,6 @@ constexpr double kE0 = 2.0, kE1 = 10.0, kT1 = 0.4;  // source before and after t
 constexpr double kR1 = 1000.0, kR2 = 2000.0, kR3 = 500.0, kN = 2.5, kC = 1e-3;  // [Ohm], [F]
 constexpr double kR2After = 2.0 * kR2;  // the shunt from t1 on [Ohm]
 constexpr double kLoopEnd = 2.0;        // [s]
-
-// Se(E) -> 1{R1} -> TF n -> 0{R2, 2 R2 from t1} (the node) -> 1{R3, C}.
-std::string tfLoop() {
-  return R"m({"format": "ergon-bgm", "version": 1, "name": "tf-loop",
-  "parameters": [{"name": "E0", "value": 2.0}, {"name": "E1", "value": 10.0},
-                 {"name": "t1", "value": 0.4}, {"name": "R1", "value": 1000.0},
-                 {"name": "R2", "value": 2000.0}, {"name": "R3", "value": 500.0},
-                 {"name": "n", "value": 2.5}, {"name": "C", "value": 0.001}],
-  "elements": [
-    {"id": "source", "kind": "Se", "e": "E0 + (E1 - E0)*step(t1)", "position": [0.0, 0.0]},
-    {"id": "s", "kind": "1", "position": [1.0, 0.0]},
-    {"id": "r1", "kind": "R", "R": "R1", "position": [1.0, 1.0]},
-    {"id": "tf", "kind": "TF", "m": "n", "position": [2.0, 0.0]},
-    {"id": "node", "kind": "0", "position": [3.0, 0.0]},
-    {"id": "r2", "kind": "R", "R": "R2*(1 + step(t1))", "position": [3.0, 1.0]},
-    {"id": "m", "kind": "1", "position": [4.0, 0.0]},
-    {"id": "r3", "kind": "R", "R": "R3", "position": [4.0, 1.0]},
-    {"id": "capacitor", "kind": "C", "C": "C", "position": [5.0, 0.0]}],
-  "bonds": [{"from": "source", "to": "s"}, {"from": "s", "to": "r1"},
-            {"from": "s", "to": "tf.p1"}, {"from": "tf.p2", "to": "node"},
-            {"from": "node", "to": "r2"}, {"from": "node", "to": "m"},
-            {"from": "m", "to": "r3"}, {"from": "m", "to": "capacitor"}],
-  "outputs": [{"name": "v_C", "expr": "capacitor.e"}, {"name": "v_node", "expr": "node.e"},
-              {"name": "i_source", "expr": "r1.f"}, {"name": "i_shunt", "expr": "r2.f"}],
-  "run": {"t_end": 2.0, "step": 0.01}})m";
-}
 
 // The loop's closed form, phase by phase (before t1: E0 and R2; from t1: E1 and 2 R2). Seen
 // from the TF's secondary, the source is E/n behind R1/n^2; with the shunt Rs at the node,
@@ -116,7 +91,7 @@ TEST(AlgebraicLoopEvents, LoopThroughATfJumpsItsNodeVoltageAtTheSourceStep) {
   const TfLoopSolution exact;
   for (const bool tight : {false, true}) {
     SCOPED_TRACE(tight ? "rtol 1e-10" : "default settings");
-    const ModelRun run = runText(dir, tfLoop(), tight);
+    const ModelRun run = runText(dir, test_models::tfLoop(), tight);
     test::expectCleanRun(run);
     ASSERT_NEAR(run.column("t").back(), kLoopEnd, 1e-12);
     // The loop's unknown stays algebraic in the solved system.
@@ -150,25 +125,6 @@ TEST(AlgebraicLoopEvents, LoopThroughATfJumpsItsNodeVoltageAtTheSourceStep) {
 // C || R behind a flow source: parameters [SI units].
 constexpr double kF0 = 1.0, kF1 = 3.0, kRp = 1.0, kCp = 0.5;  // [A], [Ohm], [F]
 
-// Sf(f) -> 0{C, R}, started at rest at the steady state of f0 (q0 = C R f0: every value 1 or
-// 0), the flow stepping to f1 at t1.
-std::string parallelRc() {
-  return R"m({"format": "ergon-bgm", "version": 1, "name": "parallel-rc",
-  "parameters": [{"name": "f0", "value": 1.0}, {"name": "f1", "value": 3.0},
-                 {"name": "t1", "value": 0.4}, {"name": "R", "value": 1.0},
-                 {"name": "C", "value": 0.5}],
-  "elements": [
-    {"id": "source", "kind": "Sf", "f": "f0 + (f1 - f0)*step(t1)", "position": [0.0, 0.0]},
-    {"id": "j", "kind": "0", "position": [1.0, 0.0]},
-    {"id": "capacitor", "kind": "C", "C": "C", "q0": "C*R*f0", "position": [2.0, 0.0]},
-    {"id": "resistor", "kind": "R", "R": "R", "position": [1.0, 1.0]}],
-  "bonds": [{"from": "source", "to": "j"}, {"from": "j", "to": "capacitor"},
-            {"from": "j", "to": "resistor"}],
-  "outputs": [{"name": "v", "expr": "j.e"}, {"name": "i_C", "expr": "capacitor.f"},
-              {"name": "i_R", "expr": "resistor.f"}],
-  "run": {"t_end": 2.0, "step": 0.01}})m";
-}
-
 // The closed form: v = R f0 until t1, then v = R f1 + (R f0 - R f1) exp(-(t - t1)/(R C)); the
 // resistor carries v/R and the capacitor the rest, which jumps from 0 to f1 - f0 at t1.
 double parallelVoltage(double t) {
@@ -183,7 +139,7 @@ TEST(AlgebraicLoopEvents, ParallelRcBehindAFlowSourceJumpsTheCapacitorFlowAtTheS
   const test::TempDir dir;
   for (const bool tight : {false, true}) {
     SCOPED_TRACE(tight ? "rtol 1e-10" : "default settings");
-    const ModelRun run = runText(dir, parallelRc(), tight);
+    const ModelRun run = runText(dir, test_models::parallelRc(), tight);
     test::expectCleanRun(run);
     EXPECT_EQ(run.result.run.statistics.timeEvents, 1);
     const double bound = tight ? 1e-8 : 1e-5;

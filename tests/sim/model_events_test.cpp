@@ -11,6 +11,7 @@
 
 #include "bouncing_ball.h"
 #include "ergon/base/error.h"
+#include "event_models.h"
 #include "model_run.h"
 #include "temp_dir.h"
 
@@ -46,25 +47,6 @@ struct StepResponse {
   }
 };
 
-// A mass-spring-damper driven by the force `force`, outputs x and v, run settings `run`.
-std::string massSpringDamper(const std::string& force, const std::string& run) {
-  return R"({"format": "ergon-bgm", "version": 1, "name": "msd",
-  "parameters": [{"name": "m", "value": 1.0}, {"name": "k", "value": 4.0},
-                 {"name": "b", "value": 0.4}],
-  "elements": [
-    {"id": "force", "kind": "Se", "e": ")" +
-         force + R"(", "position": [0.0, 0.0]},
-    {"id": "v", "kind": "1", "position": [1.0, 0.0]},
-    {"id": "mass", "kind": "I", "I": "m", "position": [2.0, 0.0]},
-    {"id": "spring", "kind": "C", "C": "1/k", "position": [3.0, 0.0]},
-    {"id": "damper", "kind": "R", "R": "b", "position": [4.0, 0.0]}],
-  "bonds": [{"from": "force", "to": "v"}, {"from": "v", "to": "mass"},
-            {"from": "v", "to": "spring"}, {"from": "v", "to": "damper"}],
-  "outputs": [{"name": "x", "expr": "spring.q"}, {"name": "v", "expr": "mass.f"}],
-  "run": )" +
-         run + "}";
-}
-
 // Largest |column - exact(t)| over the samples.
 double maxError(const ModelRun& run, const std::string& column,
                 const std::function<double(double)>& exact) {
@@ -83,9 +65,10 @@ TEST(ModelEvents, ShortPulseIsNotSteppedOver) {
   constexpr double kF = 5.0, kT1 = 1.1, kT = 0.2;
   for (const std::string force : {"5*if(t >= 1.1 && t <= 1.1 + 0.2, 1, 0)", "5*pulse(1.1, 0.2)"}) {
     SCOPED_TRACE(force);
-    const ModelRun run = test::runModelFile(writeModel(
-        dir, "pulse.bgm",
-        massSpringDamper(force, R"({"t_end": 3.0, "step": 0.5, "rtol": 1e-08, "atol": 1e-10})")));
+    const ModelRun run = test::runModelFile(
+        writeModel(dir, "pulse.bgm",
+                   test_models::massSpringDamper(
+                       force, R"({"t_end": 3.0, "step": 0.5, "rtol": 1e-08, "atol": 1e-10})")));
     test::expectCleanRun(run);
     const StepResponse unit{1.0, 4.0, 0.4};
     auto x = [&](double t) { return kF * (unit.x(t - kT1) - unit.x(t - kT1 - kT)); };
@@ -103,8 +86,9 @@ TEST(ModelEvents, StepAndRampAreTimeEvents) {
   const test::TempDir dir;
   const ModelRun run = test::runModelFile(
       writeModel(dir, "ramp.bgm",
-                 massSpringDamper("2*step(2) + 0.5*ramp(4)",
-                                  R"({"t_end": 6.0, "step": 1.5, "rtol": 1e-09, "atol": 1e-11})")));
+                 test_models::massSpringDamper(
+                     "2*step(2) + 0.5*ramp(4)",
+                     R"({"t_end": 6.0, "step": 1.5, "rtol": 1e-09, "atol": 1e-11})")));
   test::expectCleanRun(run);
   const StepResponse unit{1.0, 4.0, 0.4};
   // The response to a unit ramp is the integral of the step response (the system is linear
@@ -326,24 +310,8 @@ TEST(ModelEvents, BouncingBallComesToRestWhereTheModelSaysSo) {
 // room follows T' = (P h - (T - Ta)/R)/C: exponentials between switches, at analytic times.
 TEST(ModelEvents, ThermostatWithHysteresisSwitchesAtAnalyticTimes) {
   const test::TempDir dir;
-  const ModelRun run = test::runModelFile(writeModel(dir, "thermostat.bgm", R"m({
-  "format": "ergon-bgm", "version": 1, "name": "thermostat",
-  "parameters": [{"name": "Ta", "value": 10.0}, {"name": "PR", "value": 15.0},
-                 {"name": "tau", "value": 100.0}, {"name": "Tlo", "value": 19.0},
-                 {"name": "Thi", "value": 21.0}],
-  "elements": [
-    {"id": "rate", "kind": "expr", "expr": "(Ta + PR*h - T)/tau", "inputs": ["T", "h"],
-     "position": [0.0, 0.0]},
-    {"id": "room", "kind": "integrator", "x0": 18.0, "position": [1.0, 0.0]},
-    {"id": "none", "kind": "gain", "k": 0.0, "position": [2.0, 0.0]},
-    {"id": "heater", "kind": "integrator", "x0": 1.0, "position": [3.0, 0.0]}],
-  "signals": [{"from": "rate", "to": "room"}, {"from": "room", "to": "rate.T"},
-              {"from": "heater", "to": "rate.h"}, {"from": "room", "to": "none"},
-              {"from": "none", "to": "heater"}],
-  "outputs": [{"name": "T", "expr": "room"}, {"name": "h", "expr": "heater"}],
-  "events": [{"when": "room > Thi", "reinit": [{"state": "heater", "value": "0"}]},
-             {"when": "room < Tlo", "reinit": [{"state": "heater", "value": "1"}]}],
-  "run": {"t_end": 400.0, "step": 0.5, "rtol": 1e-09, "atol": 1e-11}})m"));
+  const ModelRun run =
+      test::runModelFile(writeModel(dir, "thermostat.bgm", test_models::thermostat()));
   test::expectCleanRun(run);
   constexpr double kTa = 10.0, kPR = 15.0, kTau = 100.0, kLo = 19.0, kHi = 21.0;
   // Switching times: heat 18 -> 21, then cool 21 -> 19 and heat 19 -> 21 in turn.

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
@@ -24,7 +25,10 @@
 #include "ergon/dae/model_build.h"
 #include "ergon/model/bgm_file.h"
 #include "ergon/sim/simulation.h"
+#include "event_models.h"
 #include "model_run.h"
+#include "network_models.h"
+#include "reaction_network.h"
 #include "temp_dir.h"
 
 namespace ergon::sim {
@@ -136,13 +140,20 @@ const char* const kModelFiles[] = {
     "examples/series-rlc.bgm",
     "examples/signal-blocks.bgm",
     "examples/two-tanks.bgm",
+    "mechanics3d-examples/arm-force.bgm",
+    "mechanics3d-examples/arm-torque.bgm",
+    "mechanics3d-examples/cylindrical-drop.bgm",
     "mechanics3d-examples/double-pendulum.bgm",
     "mechanics3d-examples/four-bar-free.bgm",
     "mechanics3d-examples/four-bar.bgm",
     "mechanics3d-examples/hinge-loop.bgm",
+    "mechanics3d-examples/sensed-arm.bgm",
     "mechanics3d-examples/slider-crank.bgm",
     "mechanics3d-examples/spherical-loop.bgm",
+    "mechanics3d-examples/spherical-pendulum.bgm",
+    "mechanics3d-examples/thrown-box.bgm",
     "mechanics3d-examples/tumbling-body.bgm",
+    "mechanics3d-examples/universal-pendulum.bgm",
     "robot-rrp/robot.bgm",
     "robot-rrp/robot-forward.bgm",
 };
@@ -178,7 +189,7 @@ INSTANTIATE_TEST_SUITE_P(Models, PermutedModelFile, ::testing::ValuesIn(kModelFi
 // effort (two masses on one 1-junction, index 2), a bouncing ball (a model event that
 // reinitialises a momentum, its height through a gain and an integrator) and a nonlinear
 // resistor network without states.
-const char* const kHeldModels[] = {
+const char* const kHeldHere[] = {
     R"m({"format": "ergon-bgm", "version": 1, "name": "two-masses",
   "parameters": [{"name": "F0", "value": 3.0}, {"name": "t0", "value": 5.0}],
   "elements": [
@@ -219,7 +230,22 @@ const char* const kHeldModels[] = {
   "run": {"t_end": 2.0, "step": 0.1}})m",
 };
 
-class PermutedHeldModel : public ::testing::TestWithParam<const char*> {};
+// Every held model: those above, and those of the other tests of the issue's cases (the
+// loop through a TF and the C || R behind a flow source whose algebraic unknowns jump at a
+// time event, the thermostat with hysteresis, a pulse shorter than IDA's step into a
+// mass-spring-damper, the reaction network at K_B = 2.0001).
+std::vector<std::string> heldModels() {
+  std::vector<std::string> models(std::begin(kHeldHere), std::end(kHeldHere));
+  models.push_back(test_models::tfLoop());
+  models.push_back(test_models::parallelRc());
+  models.push_back(test_models::thermostat());
+  models.push_back(test_models::massSpringDamper(
+      "5*pulse(1.1, 0.2)", R"({"t_end": 3.0, "step": 0.5, "rtol": 1e-08, "atol": 1e-10})"));
+  models.push_back(test_models::reactionNetwork());
+  return models;
+}
+
+class PermutedHeldModel : public ::testing::TestWithParam<std::string> {};
 
 // Each held model, as written and in kPermutations shuffled orders.
 TEST_P(PermutedHeldModel, RunsAsWritten) {
@@ -236,8 +262,8 @@ TEST_P(PermutedHeldModel, RunsAsWritten) {
       {}, 0.0, written.name);
 }
 
-INSTANTIATE_TEST_SUITE_P(Issue17, PermutedHeldModel, ::testing::ValuesIn(kHeldModels),
-                         [](const ::testing::TestParamInfo<const char*>& model) {
+INSTANTIATE_TEST_SUITE_P(Issue17, PermutedHeldModel, ::testing::ValuesIn(heldModels()),
+                         [](const ::testing::TestParamInfo<std::string>& model) {
                            return testName(model::parseComponent(model.param, "held.bgm").name);
                          });
 
