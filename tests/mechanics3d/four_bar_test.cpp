@@ -417,5 +417,29 @@ TEST(FourBarFree, AtRtol1e8AsAccurateAsTheOneDofOdeUnderIda) {
                    model[0], odeError);
 }
 
+TEST(FourBarFree, TolerancesAtRoundingFailWithAdvice) {
+  // At atol 1e-15 the unknowns near zero (the cut's separation) have an error tolerance
+  // within rounding of the model's values: the first step's corrector cannot converge
+  // (IDA_CONV_FAIL at t = 2.5e-15 s), and the message says to loosen the tolerances. Ten
+  // times looser, the same start runs.
+  for (const double atol : {1e-15, 1e-14}) {
+    const ModelRun run = runModel("four-bar-free.bgm", {}, [&](sim::RunRequest& r) {
+      r.solver.rtol = 1e-13;
+      r.solver.atol = atol;
+      r.solver.tEnd = 0.02;
+    });
+    if (atol == 1e-15) {
+      ASSERT_EQ(run.result.run.status, solver::RunStatus::Failed);
+      const std::string& message = run.result.run.message;
+      EXPECT_NE(message.find("IDA_CONV_FAIL"), std::string::npos) << message;
+      EXPECT_NE(message.find("close to the rounding of the model's values"), std::string::npos)
+          << message;
+      EXPECT_NE(message.find("loosen the tolerances"), std::string::npos) << message;
+    } else {
+      EXPECT_EQ(run.result.run.status, solver::RunStatus::Finished) << run.result.run.message;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ergon::mechanics3d_test

@@ -2,7 +2,9 @@
 
 #include "failure_report.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -110,6 +112,40 @@ std::string describeVariable(const DaeSystem& system, int i) {
   return "'" + system.variableName(i) + "' of element '" + system.variableElement(i) + "'";
 }
 
+// Where a step's corrector or error test failed on unknown `worst`: advice when that
+// unknown's error tolerance (rtol |y| + atol, from IDA's weight) is within kRoundingMargin
+// units of rounding of the largest |y| among the unknowns of its equations (the size of the
+// terms it is computed from): the Newton iteration of each step (its test at a fraction of
+// that tolerance) then cannot get below their rounding, whatever the step (four-bar-free.bgm
+// at atol 1e-15 fails at t = 2.5e-15 s so, four-bar.bgm at atol 1e-14 at 6.09 s). Empty
+// otherwise.
+std::string toleranceAdvice(void* ida, const SparsePattern& pattern, int flag, int worst,
+                            N_Vector y, SUNContext sunContext) {
+  constexpr double kRoundingMargin = 1e4;
+  const int n = pattern.n;
+  if ((flag != IDA_CONV_FAIL && flag != IDA_ERR_FAIL) || worst < 0 || worst >= n) return "";
+  VectorPtr weights(N_VNew_Serial(n, sunContext));
+  if (!weights || IDAGetErrWeights(ida, weights.get()) != IDA_SUCCESS) return "";
+  const double weight = N_VGetArrayPointer(weights.get())[worst];  // [1/unit of the unknown]
+  const double* values = N_VGetArrayPointer(y);
+  double largest = 0.0;
+  for (int k = pattern.columnStart[worst]; k < pattern.columnStart[worst + 1]; ++k)
+    for (int i : unknownsOfEquation(pattern, pattern.rowIndex[k]))
+      if (std::isfinite(values[i])) largest = std::max(largest, std::abs(values[i]));
+  if (!(weight > 0.0) || !std::isfinite(weight) || largest == 0.0) return "";
+  const double tolerance = 1.0 / weight;
+  const double rounding = std::numeric_limits<double>::epsilon() * largest;
+  if (tolerance > kRoundingMargin * rounding) return "";
+  std::ostringstream out;
+  out.precision(3);
+  out << "; that unknown's error tolerance (" << tolerance
+      << ") is close to the rounding of the model's values in its equations (largest |y| "
+      << largest << ", rounding " << rounding
+      << "), which the iteration of each step cannot get below: loosen the tolerances "
+         "(--atol, the tolerance of unknowns near zero, or --rtol) by a factor of 10 or more";
+  return out.str();
+}
+
 }  // namespace
 
 FailureReport reportFailure(void* ida, const char* function, int flag, N_Vector y, N_Vector yp,
@@ -167,6 +203,7 @@ FailureReport reportFailure(void* ida, const char* function, int flag, N_Vector 
     }
   }
 
+  out << toleranceAdvice(ida, system.jacobianPattern(), flag, report.worstVariable, y, sunContext);
   // IDA's own last error message.
   if (!context.errors.empty()) out << " [" << context.errors.back() << "]";
   report.message = out.str();
