@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -125,18 +128,68 @@ std::string positionConstraintGap(const BuiltModel& model, double t0, const std:
   OutputEvaluator evaluate(residuals, model.solvedSystem.tables);
   std::vector<double> value(residuals.size());
   evaluate.evaluate(t0, y0.data(), yp0.data(), value.data());
-  // The worst constraint, when one is not met to within the tolerance.
-  size_t worst = value.size();
-  for (size_t k = 0; k < value.size(); ++k)
-    if (!(std::fabs(value[k]) <= kPositionTolerance) &&
-        (worst == value.size() || !(std::fabs(value[k]) <= std::fabs(value[worst]))))
+  // Met when every component is within the tolerance (a value that is not finite is not).
+  bool met = true;
+  for (double v : value)
+    met = met && std::fabs(v) <= kPositionTolerance;
+  if (met) return {};
+  // The gap of each element at `value`: the length |q| of its residual vector (the components
+  // of one rigid C) [the unit of q], in the order of the model's constraints.
+  auto gapsOf = [&](const std::vector<double>& values) {
+    std::vector<std::pair<std::string, double>> gaps;
+    for (size_t k = 0; k < values.size(); ++k) {
+      const std::string& element = model.positionConstraints[k].element;
+      auto at = std::find_if(gaps.begin(), gaps.end(),
+                             [&](const auto& gap) { return gap.first == element; });
+      if (at == gaps.end()) at = gaps.insert(gaps.end(), {element, 0.0});
+      at->second += values[k] * values[k];
+    }
+    for (auto& gap : gaps)
+      gap.second = std::sqrt(gap.second);
+    return gaps;
+  };
+  // The worst element after assembly (one not finite is the worst), and its gap at the
+  // model's given start values (derivatives 0), before the assembly moved anything.
+  const auto assembled = gapsOf(value);
+  size_t worst = 0;
+  for (size_t k = 1; k < assembled.size(); ++k)
+    if (std::isfinite(assembled[worst].second) && !(assembled[k].second <= assembled[worst].second))
       worst = k;
-  if (worst == value.size()) return {};
-  char text[64];
-  std::snprintf(text, sizeof text, "%.6g", value[worst]);
+  const std::vector<double> givenYp(model.dae->startValues().size(), 0.0);
+  evaluate.evaluate(t0, model.dae->startValues().data(), givenYp.data(), value.data());
+  const double given = gapsOf(value)[worst].second;
+  char text[96];
+  std::snprintf(text, sizeof text, "%.6g after assembly and %.6g at the given start values",
+                assembled[worst].second, given);
   return "the start positions cannot meet the position constraint of element " +
-         model.positionConstraints[worst].element + ": its residual q is " + text +
-         " after assembly (the states it depends on keep their given values)";
+         assembled[worst].first + ": its residual q is " + text +
+         " (its length |q|; the states it depends on keep their given values)";
+}
+
+std::unique_ptr<BuiltModel> chooseStatesAtStart(const BuiltModel& model, double t0,
+                                                std::vector<double>& y0, std::vector<double>& yp0,
+                                                std::string& note) {
+  if (!model.beforeIndexReduction) return nullptr;
+  // The model's choice at the start, and the selection's there.
+  const SelectionPoint point = selectionPoint(model.indexReduction, t0, y0.data(), yp0.data());
+  if (selectionQuality(model.indexReduction, point) > kSingularChoice) return nullptr;
+  const SelectionCheck check = checkSelection(model.indexReduction, point);
+  if (check.bestDummies.empty() || check.best <= kSingularChoice) return nullptr;
+  auto chosen = std::make_unique<BuiltModel>(withStateChoice(model, check.bestDummies));
+  // The same start (every unknown and derivative) in the new choice's unknowns.
+  y0.assign(chosen->solvedSystem.unknowns.size(), 0.0);
+  yp0.assign(y0.size(), 0.0);
+  fillFromPoint(chosen->indexReduction, point, y0.data(), yp0.data());
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "state selection: the states chosen by the build are singular at the assembled "
+                "start (quality %.3g); chosen there instead (quality %.3g), dummy derivatives: ",
+                check.current, check.best);
+  note = text;
+  const auto& dummies = chosen->indexReduction.dummyDerivatives;
+  for (size_t k = 0; k < dummies.size(); ++k)
+    note += (k ? ", " : "") + dummies[k];
+  return chosen;
 }
 
 }  // namespace ergon::dae

@@ -168,13 +168,33 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   std::vector<expr::ExprPtr> exprs;
   std::unique_ptr<dae::OutputEvaluator> evaluator;
   std::vector<double> values;
-  // Dynamic state selection (asked for by the request): a run whose model had a choice of
-  // states may change it when the choice made at the start becomes ill-conditioned (see the
-  // segments below); not with ipc peers or the model's own events, whose values are tied to
-  // the start's choice.
-  const bool canSwitch =
-      request.dynamicStates && model.beforeIndexReduction && ipc.empty() && model.events.empty();
-  std::vector<expr::ExprPtr> reducedColumns;  // the columns over the reduced system (canSwitch)
+  // A run whose model had a choice of states may change it: at an assembled start where the
+  // build's choice is singular (dae::chooseStatesAtStart), and, with dynamic state selection
+  // (asked for by the request), when the choice becomes ill-conditioned (see the segments
+  // below); not with ipc peers or the model's own events, whose values are tied to the
+  // build's choice.
+  const bool canChoose = model.beforeIndexReduction && ipc.empty() && model.events.empty();
+  const bool canSwitch = request.dynamicStates && canChoose;
+
+  // Start values: the model's, carried over to states that index reduction introduced, the
+  // positions assembled onto the position constraints (rigid C).
+  std::vector<double> y0 = model.dae->startValues();
+  std::vector<double> yp0(y0.size(), 0.0);
+  const std::string transferNote = dae::transferStartValues(model, request.solver.tStart, y0, yp0);
+  const std::string gap = dae::positionConstraintGap(model, request.solver.tStart, y0, yp0);
+  // An assembled start where the build's choice of states is singular: the states chosen
+  // there (the same start in the new choice's unknowns).
+  std::string startChoiceNote;
+  std::unique_ptr<dae::BuiltModel> startChoice;
+  if (canChoose && gap.empty() && !model.positionConstraints.empty())
+    startChoice = dae::chooseStatesAtStart(model, request.solver.tStart, y0, yp0, startChoiceNote);
+  // The model the run goes on with: the build's, or the choice made at the start or at a
+  // switch (dynamic state selection, below).
+  const dae::BuiltModel* current = startChoice ? startChoice.get() : &model;
+
+  // The columns over the reduced system, for a run that may change its choice of states.
+  const bool overReduced = canSwitch || startChoice;
+  std::vector<expr::ExprPtr> reducedColumns;
   auto allVariablesReduced = [&] {
     std::vector<expr::ExprPtr> leaves;
     for (size_t i = 0; i < model.flat.system.unknowns.size(); ++i)
@@ -185,7 +205,7 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
     if (request.allVariables) {
       names = dae::allVariableNames(model);
       exprs = dae::allVariableExpressions(model);
-      if (canSwitch) reducedColumns = allVariablesReduced();
+      if (overReduced) reducedColumns = allVariablesReduced();
     } else {
       // One pass over the outputs: each kept, or listed under the first unconnected block it needs.
       std::vector<std::string> leftOut(model.ipcBlocks.size());
@@ -204,7 +224,7 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
         }
         names.push_back(model.outputNames[i]);
         exprs.push_back(model.outputExpressions[i]);
-        if (canSwitch) reducedColumns.push_back(model.beforeIndexReduction->outputs[i]);
+        if (overReduced) reducedColumns.push_back(model.beforeIndexReduction->outputs[i]);
       }
       for (size_t b = 0; b < model.ipcBlocks.size(); ++b)
         if (!leftOut[b].empty())
@@ -216,7 +236,7 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
         const std::vector<std::string> all = dae::allVariableNames(model);
         names.insert(names.end(), all.begin(), all.end());
         exprs.insert(exprs.end(), variables.begin(), variables.end());
-        if (canSwitch) {
+        if (overReduced) {
           const std::vector<expr::ExprPtr> reduced = allVariablesReduced();
           reducedColumns.insert(reducedColumns.end(), reduced.begin(), reduced.end());
         }
@@ -284,9 +304,21 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   dae::OutputEvaluator startCheck(fixedExprs, model.solvedSystem.tables);
   std::vector<double> startValues(fixedExprs.size());
   bool firstSample = true;
+  std::vector<double> buildY, buildYp;  // the first sample in the build's unknowns
   auto checkedSink = [&](double t, const double* y, const double* yp) {
     if (firstSample && !fixedExprs.empty()) {
-      startCheck.evaluate(t, y, yp, startValues.data());
+      const double* firstY = y;
+      const double* firstYp = yp;
+      if (current != &model) {
+        buildY.assign(n, 0.0);
+        buildYp.assign(n, 0.0);
+        dae::fillFromPoint(model.indexReduction,
+                           dae::selectionPoint(current->indexReduction, t, y, yp), buildY.data(),
+                           buildYp.data());
+        firstY = buildY.data();
+        firstYp = buildYp.data();
+      }
+      startCheck.evaluate(t, firstY, firstYp, startValues.data());
       std::string list;
       int count = 0;
       for (size_t k = 0; k < fixedExprs.size(); ++k) {
@@ -309,17 +341,20 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
     sink(t, y, yp);
   };
 
-  // Start values: the model's, carried over to states that index reduction introduced.
-  std::vector<double> y0 = model.dae->startValues();
-  std::vector<double> yp0(y0.size(), 0.0);
-  std::string transferNote = dae::transferStartValues(model, request.solver.tStart, y0, yp0);
   if (!transferNote.empty()) result.notes.push_back(transferNote);
   // Never run with a gap in a position constraint (rigid C) that the assembly could not close.
-  const std::string gap = dae::positionConstraintGap(model, request.solver.tStart, y0, yp0);
   if (!gap.empty()) {
     result.run.status = solver::RunStatus::Failed;
     result.run.message = gap;
     return result;
+  }
+  // The columns over the states chosen at the start.
+  if (startChoice) {
+    result.notes.push_back(startChoiceNote);
+    std::vector<expr::ExprPtr> columns;
+    for (const auto& e : reducedColumns)
+      columns.push_back(dae::overIndexReduction(startChoice->indexReduction, e));
+    evaluator = std::make_unique<dae::OutputEvaluator>(columns, startChoice->solvedSystem.tables);
   }
   auto start = std::chrono::steady_clock::now();
   // The model's switching points as events of the run.
@@ -328,15 +363,14 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   // interpolation between its steps holds them only to the integration's error level.
   if (!model.positionConstraints.empty()) options.projectSamples = true;
   const solver::SolverOptions segmentOptions = options;
-  auto events = std::make_unique<ModelEvents>(model);
+  auto events = std::make_unique<ModelEvents>(*current);
   events->addTo(options);
 
   // The run in segments: a segment ends at a sample where the choice of states has become
   // ill-conditioned (another choice is kSwitchGain times better), and the next goes on from
   // that sample with the better choice, from the same values of every unknown and
   // derivative.
-  const dae::BuiltModel* current = &model;
-  std::unique_ptr<dae::BuiltModel> switched;
+  std::unique_ptr<dae::BuiltModel> switched = std::move(startChoice);
   dae::SelectionCheck check;
   // A look for alternatives costs far more than the quality alone: one is taken where the
   // quality falls (a choice only becomes worse there) and at every sample while a better
