@@ -15,6 +15,8 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <iostream>
 #include <string>
 
 #include "ergon/base/file_io.h"
@@ -234,9 +236,17 @@ TEST(FourBar, StartWithAGapIsAssembled) {
   EXPECT_LT(run.column("closure").front(), 1e-9);
 }
 
+// The number that follows `label` in `text` (NaN when there is none).
+double numberAfter(const std::string& text, const std::string& label) {
+  const std::size_t at = text.find(label);
+  if (at == std::string::npos) return std::nan("");
+  return std::strtod(text.c_str() + at + label.size(), nullptr);
+}
+
 // The ground pivot D moved 0.5 m along the ground line: a + b + c = 0.75 m < 0.9 m, so no
 // position of the links closes the loop. The run is refused before any sample, with a message
-// naming the cut joint's closure and the residual left after assembly.
+// naming the cut joint's closure and the size of its gap |q| (the in-plane distance of the
+// cut's two frames [m]) after assembly and at the given start.
 TEST(FourBar, StartNoAssemblyCanCloseIsRefused) {
   ::setenv("ERGON_LIBRARY_PATH", ERGON_MODELS_DIR "/library", 1);
   const test::TempDir dir;
@@ -244,17 +254,37 @@ TEST(FourBar, StartNoAssemblyCanCloseIsRefused) {
   const std::string pivot = "\"x0\": \"[0, d, 0]\"";
   const std::size_t at = text.find(pivot);
   ASSERT_NE(at, std::string::npos);
+  const double shift = 0.5;  // [m]
   text.replace(at, pivot.size(), "\"x0\": \"[0, d + 0.5, 0]\"");
   const std::string path = dir.file("four-bar-far.bgm");
   writeFileAtomically(path, text);
   const ModelRun run = test::runModelFile(path);
   ASSERT_EQ(run.result.run.status, solver::RunStatus::Failed);
   const std::string& message = run.result.run.message;
+  std::cout << "[measured] four-bar with D 0.5 m out of reach: " << message << "\n";
   EXPECT_NE(message.find("the start positions cannot meet the position constraint of element "
                          "cut.closure: its residual q is "),
             std::string::npos)
       << message;
   EXPECT_TRUE(run.result.table.rows.empty());
+  // At the given start the links are in the closed pose of the original four-bar, with C at
+  // the crank's side and D's side shifted by exactly the pivot's move: a gap of 0.5 m
+  // (printed to 6 significant digits).
+  const double given = numberAfter(message, " after assembly and ");
+  EXPECT_NEAR(given, shift, 5e-7) << message;
+  // After assembly the coupler's joint angle (the state) keeps its given value, so crank and
+  // coupler are one rigid piece turning about A, with C at |AC| from A, and C's other side
+  // is on the rocker's circle of radius c about D: no position is closer than
+  // |AD| - |AC| - c. The reported gap cannot be below that, and is finite.
+  double psi2 = 0.0, psi3 = 0.0;
+  openBranch(kTheta0, psi2, psi3);
+  const Vec2 c = kA * unit(kTheta0) + kB * unit(psi2);            // C at the given start [m]
+  const double nearest = kD + shift - std::sqrt(dot(c, c)) - kC;  // [m]
+  const double assembled = numberAfter(message, "its residual q is ");
+  ASSERT_TRUE(std::isfinite(assembled)) << message;
+  EXPECT_GE(assembled, nearest * (1 - 1e-6)) << message;
+  std::cout << "[measured] four-bar with D out of reach: gap after assembly " << assembled
+            << " m, the nearest any position comes " << nearest << " m\n";
 }
 
 // One-DOF equation of motion of the free four-bar in the crank angle: the generalised force
