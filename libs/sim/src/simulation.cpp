@@ -111,6 +111,9 @@ constexpr size_t kMaxWaitingSamples = 4096;
 // their ratio decides. Each switch is a warning, up to kSwitchWarnings of them.
 constexpr double kSwitchGain = 3.0;
 constexpr double kHoldGain = 1.5;
+// A choice's next look for a better one is due where its quality has fallen below this
+// fraction of the highest since its last look.
+constexpr double kLookFall = 0.9;
 constexpr long kSwitchWarnings = 10;
 
 // The warning of a switch at t to the dummy derivatives `dummies`.
@@ -373,26 +376,29 @@ SimulationResult simulate(const dae::BuiltModel& model, const RunRequest& reques
   std::unique_ptr<dae::BuiltModel> switched = std::move(startChoice);
   dae::SelectionCheck check;
   // A look for alternatives costs far more than the quality alone: one is taken where the
-  // quality falls (a choice only becomes worse there) and at every sample while a better
-  // choice is in sight (`watching`), so that a model whose choice stays the best pays for
-  // little more than its quality where it improves.
-  double previous = 0.0;  // the quality at the sample before (0: none yet)
+  // quality has fallen below kLookFall of the highest it had since the last look (a choice
+  // only becomes worse where its quality falls) and at every sample while a better choice is
+  // in sight (`watching`), so that a model whose choice stays the best pays for little more
+  // than its quality (the robot's falls a little at most samples: a look at each fall cost
+  // four times its solve).
+  double reference = 0.0;  // the highest quality since the last look (0: look at the next)
   bool watching = false;
   if (canSwitch)
     options.afterSample = [&](double t, const double* y, const double* yp) {
       using Action = solver::SolverOptions::SampleAction;
       const dae::SelectionPoint point = dae::selectionPoint(current->indexReduction, t, y, yp);
       const double quality = dae::selectionQuality(current->indexReduction, point);
-      const bool falling = previous == 0.0 || quality < previous;
-      previous = quality;
-      if (!watching && !falling) return Action::Continue;
+      const bool fallen = reference == 0.0 || quality < kLookFall * reference;
+      reference = std::max(reference, quality);
+      if (!watching && !fallen) return Action::Continue;
+      reference = quality;
       check = dae::checkSelection(current->indexReduction, point);
       watching = !check.bestDummies.empty() &&
                  check.bestDummies != current->indexReduction.dummies &&
                  check.best > kHoldGain * check.current;
       if (watching && check.best > kSwitchGain * check.current) {
         watching = false;
-        previous = 0.0;
+        reference = 0.0;
         return Action::Stop;
       }
       return watching ? Action::Hold : Action::Continue;
