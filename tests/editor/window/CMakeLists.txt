@@ -34,10 +34,12 @@ add_dependencies(editor_window_sweep_test ergon)
 # File > Import URDF…: a URDF written by the test opened as a model, a bad one named by line.
 ergon_add_qt_test(editor_window_urdf_import_test SOURCES window_urdf_import_test.cpp
   window_test_support.h DEPS Ergon::editor_window)
-# The RRP robot built through the widgets from the mechanics3d library and run: its tip and
-# efforts against the shipped model's through the core.
+# The RRP robot built through the widgets and dialogs from the mechanics3d library and run:
+# its tip against Eq. 2, its efforts against the Newton-Euler model of tests/robot (rnea.cpp),
+# the saved file against the shipped models/robot-rrp/robot.bgm.
 ergon_add_qt_test(editor_window_build_robot_test SOURCES window_build_robot_test.cpp
-  window_test_support.h DEPS Ergon::editor_window)
+  window_test_support.h ${PROJECT_SOURCE_DIR}/tests/robot/rnea.cpp
+  DEPS Ergon::editor_window Eigen3::Eigen)
 # Copy, cut and paste through the Edit menu, shortcuts and context menu, between documents;
 # View > Orthogonal lines per document.
 ergon_add_qt_test(editor_window_clipboard_test SOURCES window_clipboard_test.cpp

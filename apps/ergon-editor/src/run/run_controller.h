@@ -27,6 +27,9 @@ struct RunParameters {
   bool visual = false;     ///< couple ergon-visual with the model's visual script
   bool variables = false;  ///< record every variable beside the outputs (to plot them)
                            ///< (peer of its ipc blocks, see run/visual_coupling.h)
+  /// The run dialog's "Save these settings with the model": end time, step and tolerances
+  /// become the document's run settings (one undo step) before the run starts.
+  bool keep = false;
   /// With the 3D view: model seconds per wall second the exchanges are paced at
   /// (sim::kMinSpeed..kMaxSpeed), 0 as fast as possible (`ergon run --speed F|max`).
   double speed = 1.0;

@@ -63,6 +63,11 @@ RunDialog::RunDialog(const RunParameters& defaults, QWidget* parent) : QDialog(p
          "ergon-visual's arguments"));
   variables_ = new QCheckBox(tr("Record every variable (to plot any of them)"), this);
   variables_->setObjectName(QStringLiteral("variables"));
+  keep_ = new QCheckBox(tr("Save these settings with the model"), this);
+  keep_->setObjectName(QStringLiteral("keep"));
+  keep_->setToolTip(
+      tr("End time, output step and tolerances become the model's run settings "
+         "(saved in its file; one undo step)"));
   auto* form = new QFormLayout;
   form->addRow(tr("End time [s]:"), tEnd_);
   form->addRow(tr("Output step [s]:"), step_);
@@ -72,6 +77,7 @@ RunDialog::RunDialog(const RunParameters& defaults, QWidget* parent) : QDialog(p
   form->addRow(tr("3D view speed (F or max):"), speed_);
   form->addRow(tr("3D view program:"), visualizer_);
   form->addRow(variables_);
+  form->addRow(keep_);
   // The 3D view's settings matter only with it.
   auto follow = [this](bool on) {
     speed_->setEnabled(on);
@@ -89,6 +95,8 @@ RunDialog::RunDialog(const RunParameters& defaults, QWidget* parent) : QDialog(p
   // OK / Cancel.
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   buttons->button(QDialogButtonBox::Ok)->setText(tr("Run"));
+  buttons->button(QDialogButtonBox::Ok)->setObjectName(QStringLiteral("run"));
+  buttons->button(QDialogButtonBox::Cancel)->setObjectName(QStringLiteral("cancel"));
   connect(buttons, &QDialogButtonBox::accepted, this, &RunDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &RunDialog::reject);
 
@@ -119,6 +127,7 @@ void RunDialog::setParameters(const RunParameters& params) {
   speed_->setText(params.speed > 0.0 ? numberText(params.speed) : QStringLiteral("max"));
   visualizer_->setText(params.visualizer);
   variables_->setChecked(params.variables);
+  keep_->setChecked(params.keep);
   error_->clear();
   error_->hide();
 }
@@ -140,6 +149,7 @@ QString RunDialog::readFields(RunParameters* params) const {
       return tr("The %1 is not a number: \"%2\".").arg(names[i], fields[i].first->text());
   params->visual = visual_->isChecked();
   params->variables = variables_->isChecked();
+  params->keep = keep_->isChecked();
   const QString speed = speed_->text().trimmed();
   if (speed.compare(QStringLiteral("max"), Qt::CaseInsensitive) == 0)
     params->speed = 0.0;

@@ -41,6 +41,7 @@ class RunDialog : public QDialog {
   QLineEdit* speed_ = nullptr;       ///< "1", "0.5", "max"
   QLineEdit* visualizer_ = nullptr;  ///< "" for ergon-visual
   QCheckBox* variables_ = nullptr;
+  QCheckBox* keep_ = nullptr;  ///< save the settings with the model
   QLabel* error_ = nullptr;
   RunParameters accepted_;
 };

@@ -51,6 +51,11 @@ model::Element elementPrototype(ElementKind kind) {
       p["expr"] = "u";
       element.inputs = {"u"};
       break;
+    case ElementKind::Ipc:
+      // One input and one return, to be renamed; no script: any peer.
+      p["returns"] = nlohmann::ordered_json::array({"y"});
+      element.inputs = {"u"};
+      break;
     case ElementKind::Table:
       p["data"] = nlohmann::ordered_json::array(
           {nlohmann::ordered_json::array({0.0, 0.0}), nlohmann::ordered_json::array({1.0, 1.0})});
@@ -73,7 +78,7 @@ std::vector<ElementKind> powerKinds() {
 std::vector<ElementKind> signalKinds() {
   return {ElementKind::SignalInput, ElementKind::SignalOutput, ElementKind::Expression,
           ElementKind::Gain,        ElementKind::Sum,          ElementKind::Integrator,
-          ElementKind::Table};
+          ElementKind::Table,       ElementKind::Ipc};
 }
 
 QStringList libraryDirectories() {

@@ -279,6 +279,7 @@ void MainWindow::createActions() {
       view(i)->setGridVisible(on);
   });
   snap_ = new QAction(tr("S&nap to grid"), this);
+  snap_->setObjectName("snapAction");
   snap_->setCheckable(true);
   snap_->setChecked(true);
   connect(snap_, &QAction::toggled, this, [this](bool on) {
@@ -295,6 +296,7 @@ void MainWindow::createActions() {
 
   // Runs.
   runAction_ = new QAction(tr("&Run…"), this);
+  runAction_->setObjectName("runAction");
   runAction_->setShortcut(QKeySequence("F5"));
   connect(runAction_, &QAction::triggered, this, [this] { runWithDialog(false); });
   run3dAction_ = new QAction(tr("Run with &3D view…"), this);
@@ -432,8 +434,9 @@ void MainWindow::createMenus() {
 
   // Model: parameters, build, equations, runs, plots.
   QMenu* modelMenu = menuBar()->addMenu(tr("&Model"));
-  modelMenu->addAction(tr("&Parameters…"), this, &MainWindow::editParameters,
-                       QKeySequence("Ctrl+P"));
+  modelMenu
+      ->addAction(tr("&Parameters…"), this, &MainWindow::editParameters, QKeySequence("Ctrl+P"))
+      ->setObjectName("parametersAction");
   modelMenu->addSeparator();
   modelMenu->addAction(
       tr("&Build"), this, [this] { buildModel(); }, QKeySequence("Ctrl+B"));

@@ -260,7 +260,23 @@ void MainWindow::runWithDialog(bool visual) {
   RunParameters defaults = defaultRunParameters(d->session->document());
   defaults.visual = visual;
   RunDialog dialog(defaults, this);
-  if (dialog.exec() == QDialog::Accepted) startRun(dialog.parameters());
+  if (dialog.exec() != QDialog::Accepted) return;
+  const RunParameters parameters = dialog.parameters();
+  // Kept: the settings become the model's (its other settings, such as max_step, stay).
+  if (parameters.keep) {
+    model::RunSettings settings = d->session->document().run;
+    settings.tEnd = parameters.tEnd;
+    settings.step = parameters.step;
+    settings.rtol = parameters.rtol;
+    settings.atol = parameters.atol;
+    settings.present = true;
+    try {
+      d->session->execute(edit::setRunSettings({}, settings));
+    } catch (const Error& e) {
+      messages_->addMessage(QString::fromStdString(e.what()), MessagesPanel::Severity::Error);
+    }
+  }
+  startRun(parameters);
 }
 
 void MainWindow::cancelRun() {

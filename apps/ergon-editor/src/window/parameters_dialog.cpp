@@ -64,6 +64,8 @@ ParametersDialog::ParametersDialog(const std::vector<model::Parameter>& paramete
   auto* rowButtons = new QHBoxLayout;
   auto* add = new QPushButton(tr("Add parameter"), this);
   auto* remove = new QPushButton(tr("Remove parameter"), this);
+  add->setObjectName(QStringLiteral("addParameter"));
+  remove->setObjectName(QStringLiteral("removeParameter"));
   rowButtons->addWidget(add);
   rowButtons->addWidget(remove);
   rowButtons->addStretch(1);
@@ -79,6 +81,7 @@ ParametersDialog::ParametersDialog(const std::vector<model::Parameter>& paramete
 
   // The error line: the message, then the text with a caret under the position.
   error_ = new QLabel(this);
+  error_->setObjectName(QStringLiteral("error"));
   error_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
   error_->setStyleSheet("color: #b00000");
   error_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -87,6 +90,8 @@ ParametersDialog::ParametersDialog(const std::vector<model::Parameter>& paramete
   // OK and Cancel; OK only while every row is fine.
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   ok_ = buttons->button(QDialogButtonBox::Ok);
+  ok_->setObjectName(QStringLiteral("ok"));
+  buttons->button(QDialogButtonBox::Cancel)->setObjectName(QStringLiteral("cancel"));
   connect(buttons, &QDialogButtonBox::accepted, this, [this] {
     if (acceptable()) accept();
   });
@@ -133,7 +138,8 @@ void ParametersDialog::removeRow(int row) {
 }
 
 void ParametersDialog::relayout() {
-  // Rows sit below the header line, in their list order.
+  // Rows sit below the header line, in their list order; the fields are named by row
+  // ("name_0", "value_0", "unit_0", "description_0", ...: tests find them so).
   for (const auto& row : rows_)
     for (QLineEdit* field : {row.name, row.value, row.unit, row.description})
       grid_->removeWidget(field);
@@ -143,6 +149,11 @@ void ParametersDialog::relayout() {
     grid_->addWidget(rows_[i].value, r, 1);
     grid_->addWidget(rows_[i].unit, r, 2);
     grid_->addWidget(rows_[i].description, r, 3);
+    const QString n = QString::number(i);
+    rows_[i].name->setObjectName(QStringLiteral("name_") + n);
+    rows_[i].value->setObjectName(QStringLiteral("value_") + n);
+    rows_[i].unit->setObjectName(QStringLiteral("unit_") + n);
+    rows_[i].description->setObjectName(QStringLiteral("description_") + n);
   }
   grid_->setRowStretch(static_cast<int>(rows_.size()) + 1, 1);
 }
