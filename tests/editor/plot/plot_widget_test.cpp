@@ -1,5 +1,6 @@
 // PlotWidget: the plotted series are the run's columns, overlaid runs, curves of one column
-// against another, notes on missing columns, labels, the cursor readout and the exports.
+// against another, notes on missing columns, labels, the cursor readout and the exports; a run
+// hidden and shown again from the context menu, markers at the samples.
 
 #include <QAction>
 #include <QClipboard>
@@ -15,6 +16,33 @@
 #include "plot_test_data.h"
 
 namespace ergon::editor {
+
+namespace {
+
+// The context menu's action named `objectName` whose data is `data` (any data when empty).
+QAction* menuAction(const PlotWidget& plot, const QString& objectName, const QString& data = {}) {
+  for (QAction* a : plot.customPlot()->actions())
+    if (a->objectName() == objectName && (data.isEmpty() || a->data().toString() == data)) return a;
+  return nullptr;
+}
+
+// The names in the legend, in its order.
+QStringList legendNames(const PlotWidget& plot) {
+  QStringList names;
+  QCPLegend* legend = plot.customPlot()->legend;
+  for (int i = 0; i < legend->itemCount(); ++i)
+    if (auto* item = qobject_cast<QCPPlottableLegendItem*>(legend->item(i)))
+      names << item->plottable()->name();
+  return names;
+}
+
+// The plot as drawn at the widget's size.
+QImage drawn(const PlotWidget& plot) {
+  plot.customPlot()->replot();
+  return plot.customPlot()->toPixmap().toImage();
+}
+
+}  // namespace
 
 using test::circleRun;
 using test::nonBackgroundPixels;
@@ -64,6 +92,101 @@ class PlotWidgetTest : public QObject {
     plot.clearRuns();
     QCOMPARE(plot.graphCount(), 0);
     QCOMPARE(plot.spec().name, std::string("motion"));
+  }
+
+  // A run hidden from the context menu ("Show run 2" unchecked) is not drawn: fewer pixels
+  // inked, the axes of a plot of the other run alone, legend, readout and CSV without it;
+  // checked again, it is back.
+  void hideOneRun() {
+    PlotWidget plot;
+    plot.setSpec(timeSpec());
+    plot.addRun(circleRun("run 1"));
+    plot.addRun(circleRun("run 2", 51, 2.0));
+    plot.resize(480, 320);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    const QImage both = drawn(plot);
+    const QCPRange bothRange = plot.customPlot()->yAxis->range();
+    const QStringList bothLegend = legendNames(plot);
+    QCOMPARE(bothLegend.size(), 4);
+
+    QCOMPARE(plot.runNames(), QStringList({"run 1", "run 2"}));
+    QAction* show2 = menuAction(plot, "showRun", "run 2");
+    QVERIFY(show2 != nullptr && menuAction(plot, "showRun", "run 1") != nullptr);
+    QCOMPARE(show2->text(), QString("Show run 2"));
+    QVERIFY(show2->isCheckable() && show2->isChecked());
+    show2->trigger();
+    QVERIFY(!plot.runShown("run 2"));
+    QVERIFY(plot.runShown("run 1"));
+    QCOMPARE(plot.graphCount(), 4);
+    QVERIFY(plot.graphShown(0) && plot.graphShown(1));
+    QVERIFY(!plot.graphShown(2) && !plot.graphShown(3));
+    QCOMPARE(legendNames(plot), bothLegend.mid(0, 2));
+    // run 1 has amplitude 1, run 2 amplitude 2: the view fits run 1 alone.
+    QVERIFY(plot.customPlot()->yAxis->range().upper < 1.5);
+    QVERIFY(!plot.csv().contains("run 2"));
+    QVERIFY(plot.csv().contains("run 1"));
+    const QString readout = plot.readoutAt(QPointF(200, 100));
+    QVERIFY2(!readout.contains("run 2") && readout.contains("run 1"), qPrintable(readout));
+    // Fewer pixels inked than with both runs, and the ranges of a plot of run 1 alone.
+    QVERIFY(nonBackgroundPixels(drawn(plot)) < nonBackgroundPixels(both));
+    PlotWidget alone;
+    alone.setSpec(timeSpec());
+    alone.addRun(circleRun("run 1"));
+    QCOMPARE(plot.customPlot()->xAxis->range(), alone.customPlot()->xAxis->range());
+    QCOMPARE(plot.customPlot()->yAxis->range(), alone.customPlot()->yAxis->range());
+
+    // Shown again: as before it was hidden.
+    show2->trigger();
+    QVERIFY(plot.runShown("run 2"));
+    QVERIFY(plot.graphShown(2) && plot.graphShown(3));
+    QCOMPARE(plot.customPlot()->legend->itemCount(), 4);
+    QVERIFY(plot.customPlot()->yAxis->range().upper > 2.0);
+    QCOMPARE(plot.customPlot()->yAxis->range(), bothRange);
+    QCOMPARE(legendNames(plot), bothLegend);
+
+    // A run that is not there changes nothing; the next run comes shown, with its entry.
+    plot.setRunShown("run 9", false);
+    plot.addRun(circleRun("run 3", 21, 0.5));
+    QVERIFY(plot.runShown("run 3") && plot.graphShown(4));
+    QVERIFY(menuAction(plot, "showRun", "run 3") != nullptr);
+    // Clearing the runs drops their entries.
+    plot.clearRuns();
+    QVERIFY(menuAction(plot, "showRun") == nullptr);
+  }
+
+  // Markers at the samples: off by default; the context menu's "Markers at samples" puts a
+  // circle on every sample of every curve, a second click takes them off again.
+  void markersAtSamples() {
+    PlotWidget plot;
+    plot.setSpec(timeSpec());
+    plot.addRun(circleRun("run 1", 21));
+    QVERIFY(!plot.markers());
+    QVERIFY(!plot.graphHasMarkers(0) && !plot.graphHasMarkers(1));
+    const QImage lines = drawn(plot);
+    QAction* markers = menuAction(plot, "markers");
+    QVERIFY(markers != nullptr && markers->isCheckable() && !markers->isChecked());
+    markers->trigger();
+    QVERIFY(plot.markers());
+    QVERIFY(plot.graphHasMarkers(0) && plot.graphHasMarkers(1));
+    QCOMPARE(plot.customPlot()->graph(0)->scatterStyle().shape(), QCPScatterStyle::ssCircle);
+    // Circles on 21 samples of each curve cover more pixels than the lines alone.
+    const QImage withMarkers = drawn(plot);
+    QVERIFY(nonBackgroundPixels(withMarkers) > nonBackgroundPixels(lines));
+    // A run added later gets them too, and a curve of one column against another.
+    plot.addRun(circleRun("run 2", 11));
+    QVERIFY(plot.graphHasMarkers(2) && plot.graphHasMarkers(3));
+    markers->trigger();
+    QVERIFY(!plot.markers());
+    QVERIFY(!plot.graphHasMarkers(0) && !plot.graphHasMarkers(3));
+    PlotWidget phase;
+    model::PlotSpec spec;
+    spec.name = "phase";
+    spec.series = {{"v", "x", ""}};
+    phase.setSpec(spec);
+    phase.addRun(circleRun("run 1", 21));
+    phase.setMarkers(true);
+    QVERIFY(phase.graphHasMarkers(0));
   }
 
   // Pens stay distinct for more runs than there are dash patterns.

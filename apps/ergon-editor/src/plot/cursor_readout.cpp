@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "plot/qcustomplot_header.h"
 #include <QStringList>
+#include "plot/qcustomplot_header.h"
 
 namespace ergon::editor {
 
@@ -53,6 +53,7 @@ QString readoutText(QCustomPlot& plot, QPointF pixel) {
   // Each curve's nearest point (curves also name their own x, which differs per point).
   for (int i = 0; i < plot.plottableCount(); ++i) {
     QCPAbstractPlottable* p = plot.plottable(i);
+    if (!p->visible()) continue;  // a hidden run's curve
     double key = 0.0, value = 0.0;
     if (auto graph = qobject_cast<QCPGraph*>(p)) {
       if (nearestByKey(*graph, x, &key, &value))

@@ -1,12 +1,14 @@
 #include "plot/plot_widget.h"
 
 #include <algorithm>
+#include <set>
 
 #include <QAction>
 #include <QClipboard>
 #include <QGuiApplication>
 #include <QLabel>
 #include <QMouseEvent>
+#include <QSignalBlocker>
 #include <QVBoxLayout>
 #include "plot/qcustomplot_header.h"
 
@@ -53,6 +55,11 @@ struct PlotWidget::Impl {
   std::map<std::string, std::string> units;  ///< of result columns
   /// The y axes by unit, left to right: plot->yAxis first, then yAxis2, then added ones.
   std::vector<std::pair<std::string, QCPAxis*>> valueAxes;
+  std::set<QString> hidden;  ///< names of the runs not drawn in this plot
+  bool markers = false;      ///< a marker at every sample (QCPScatterStyle)
+  QAction* markersAction = nullptr;
+  QAction* runsSeparator = nullptr;
+  std::vector<QAction*> runActions;  ///< "Show run N", one per run, checkable
 
   void rebuild();
   void resetAxes();
@@ -62,6 +69,10 @@ struct PlotWidget::Impl {
   void fitView();
   void addCurves(const NamedRun& run, int runIndex);
   void updateLabels();
+  /// Shows or hides each plottable by its run, its markers as set (after new curves).
+  void applyVisibility();
+  /// The context menu's "Show run N" entries, one per run, checked when the run is drawn.
+  void updateRunActions(PlotWidget* widget);
 };
 
 // Redraws every run's curves from scratch (after a new spec).
@@ -72,8 +83,51 @@ void PlotWidget::Impl::rebuild() {
   notes.clear();
   for (size_t r = 0; r < runs.size(); ++r)
     addCurves(runs[r], static_cast<int>(r));
+  applyVisibility();
   updateLabels();
   fitView();
+}
+
+void PlotWidget::Impl::applyVisibility() {
+  // A hidden run's curves are neither drawn nor in the legend; every curve of a plot with
+  // markers gets a small circle at each sample.
+  const QCPScatterStyle scatter = markers ? QCPScatterStyle(QCPScatterStyle::ssCircle, 5.0)
+                                          : QCPScatterStyle(QCPScatterStyle::ssNone);
+  for (int i = 0; i < plot->plottableCount(); ++i) {
+    const auto k = static_cast<size_t>(i);
+    QCPAbstractPlottable* p = plot->plottable(i);
+    const bool shown = k >= columns.size() || columns[k].run < 0 ||
+                       hidden.count(runs[static_cast<size_t>(columns[k].run)].name) == 0;
+    p->setVisible(shown);
+    if (shown)
+      p->addToLegend();
+    else
+      p->removeFromLegend();
+    if (auto* graph = qobject_cast<QCPGraph*>(p)) graph->setScatterStyle(scatter);
+    if (auto* curve = qobject_cast<QCPCurve*>(p)) curve->setScatterStyle(scatter);
+  }
+}
+
+void PlotWidget::Impl::updateRunActions(PlotWidget* widget) {
+  // Made anew: one entry per run, in run order, after the separator.
+  for (QAction* a : runActions) {
+    plot->removeAction(a);
+    a->deleteLater();
+  }
+  runActions.clear();
+  for (const NamedRun& run : runs) {
+    auto* show = new QAction(PlotWidget::tr("Show %1").arg(run.name), plot);
+    show->setObjectName(QStringLiteral("showRun"));
+    show->setData(run.name);
+    show->setCheckable(true);
+    show->setChecked(hidden.count(run.name) == 0);
+    const QString name = run.name;
+    QObject::connect(show, &QAction::toggled, widget,
+                     [widget, name](bool on) { widget->setRunShown(name, on); });
+    plot->addAction(show);
+    runActions.push_back(show);
+  }
+  runsSeparator->setVisible(!runs.empty());
 }
 
 // Back to the one y axis on the left (the others go with their curves).
@@ -120,9 +174,9 @@ QCPAxis* PlotWidget::Impl::axisFor(const std::string& column) {
   return axis;
 }
 
-// Shows every curve, with a little room above and below.
+// Shows every curve drawn, with a little room above and below.
 void PlotWidget::Impl::fitView() {
-  plot->rescaleAxes();
+  plot->rescaleAxes(true);
   if (plot->plottableCount() > 0)
     for (const auto& entry : valueAxes)
       entry.second->scaleRange(1.05, entry.second->range().center());
@@ -268,6 +322,17 @@ PlotWidget::PlotWidget(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   plot->addAction(copy);
   plot->setContextMenuPolicy(Qt::ActionsContextMenu);
 
+  // Markers at the samples (off by default), then a "Show run N" entry per run.
+  impl_->markersAction = new QAction(tr("Markers at samples"), plot);
+  impl_->markersAction->setObjectName(QStringLiteral("markers"));
+  impl_->markersAction->setCheckable(true);
+  connect(impl_->markersAction, &QAction::toggled, this, &PlotWidget::setMarkers);
+  plot->addAction(impl_->markersAction);
+  impl_->runsSeparator = new QAction(plot);
+  impl_->runsSeparator->setSeparator(true);
+  impl_->runsSeparator->setVisible(false);
+  plot->addAction(impl_->runsSeparator);
+
   // The readout follows the mouse.
   connect(plot, &QCustomPlot::mouseMove, this, [this](QMouseEvent* event) {
     impl_->readout->setText(readoutText(*impl_->plot, event->localPos()));
@@ -311,14 +376,76 @@ void PlotWidget::addRun(const NamedRun& run) {
   // The new run's curves go on top of the others; the view shows them all.
   impl_->runs.push_back(run);
   impl_->addCurves(run, static_cast<int>(impl_->runs.size()) - 1);
+  impl_->applyVisibility();
+  impl_->updateRunActions(this);
   impl_->updateLabels();
   impl_->fitView();
 }
 
 void PlotWidget::clearRuns() {
   impl_->runs.clear();
+  impl_->hidden.clear();
   impl_->rebuild();
+  impl_->updateRunActions(this);
   impl_->readout->clear();
+}
+
+void PlotWidget::setRunShown(const QString& name, bool shown) {
+  // Only runs of this plot; the view fits what is drawn.
+  const bool known = std::any_of(impl_->runs.begin(), impl_->runs.end(),
+                                 [&](const NamedRun& r) { return r.name == name; });
+  if (!known || shown == runShown(name)) return;
+  if (shown)
+    impl_->hidden.erase(name);
+  else
+    impl_->hidden.insert(name);
+  for (QAction* a : impl_->runActions)
+    if (a->data().toString() == name) {
+      const QSignalBlocker quiet(a);
+      a->setChecked(shown);
+    }
+  impl_->applyVisibility();
+  impl_->updateLabels();
+  impl_->fitView();
+}
+
+bool PlotWidget::runShown(const QString& name) const {
+  return impl_->hidden.count(name) == 0;
+}
+
+QStringList PlotWidget::runNames() const {
+  QStringList names;
+  for (const NamedRun& run : impl_->runs)
+    names << run.name;
+  return names;
+}
+
+void PlotWidget::setMarkers(bool on) {
+  if (on == impl_->markers) return;
+  impl_->markers = on;
+  {
+    const QSignalBlocker quiet(impl_->markersAction);
+    impl_->markersAction->setChecked(on);
+  }
+  impl_->applyVisibility();
+  impl_->plot->replot();
+}
+
+bool PlotWidget::markers() const {
+  return impl_->markers;
+}
+
+bool PlotWidget::graphShown(int index) const {
+  if (index < 0 || index >= impl_->plot->plottableCount()) return false;
+  return impl_->plot->plottable(index)->visible();
+}
+
+bool PlotWidget::graphHasMarkers(int index) const {
+  if (index < 0 || index >= impl_->plot->plottableCount()) return false;
+  QCPAbstractPlottable* p = impl_->plot->plottable(index);
+  if (auto* graph = qobject_cast<QCPGraph*>(p)) return !graph->scatterStyle().isNone();
+  if (auto* curve = qobject_cast<QCPCurve*>(p)) return !curve->scatterStyle().isNone();
+  return false;
 }
 
 void PlotWidget::appendRows(const QString& name, std::size_t firstRow) {
@@ -387,6 +514,7 @@ QString PlotWidget::csv() const {
   std::vector<CsvGraph> graphs;
   for (int i = 0; i < impl_->plot->plottableCount(); ++i) {
     const auto k = static_cast<size_t>(i);
+    if (!impl_->plot->plottable(i)->visible()) continue;  // a hidden run's
     const GraphColumns cols = k < impl_->columns.size()
                                   ? impl_->columns[k]
                                   : GraphColumns{QStringLiteral("x"), QStringLiteral("y")};

@@ -47,6 +47,20 @@ class PlotWidget : public QWidget {
   /// note in notes()). Runs stay overlaid until clearRuns().
   void addRun(const NamedRun& run);
   void clearRuns();
+  /// Hides or shows run `name`'s curves in this plot (the context menu's "Show run N"
+  /// entries): a hidden run is not drawn, not in the legend, the readout or the CSV, and the
+  /// view fits what is drawn. Runs are not saved, so neither is this.
+  void setRunShown(const QString& name, bool shown);
+  bool runShown(const QString& name) const;
+  /// The runs overlaid, in run order.
+  QStringList runNames() const;
+  /// A marker at every sample of every curve (the context menu's "Markers at samples"; off
+  /// by default).
+  void setMarkers(bool on);
+  bool markers() const;
+  /// Whether graph `index` is drawn, and with markers (tests).
+  bool graphShown(int index) const;
+  bool graphHasMarkers(int index) const;
   /// Draws rows [firstRow, end) of run `name`'s table, which has grown since addRun (a run
   /// streaming its rows).
   void appendRows(const QString& name, std::size_t firstRow);
