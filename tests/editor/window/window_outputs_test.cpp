@@ -1,7 +1,7 @@
 // Outputs and variables through the window: an output declared from the canvas's context
 // menu, saved, and written by `ergon run`; a variable plotted from the variables dock and
 // recorded by the next run; the outputs dock's edits as undo steps; a plot whose column no
-// run has says so.
+// run has says so; an `output` block placed in the top component is warned about.
 
 #include <QApplication>
 #include <QContextMenuEvent>
@@ -228,6 +228,58 @@ class WindowOutputsTest : public QObject {
     QVERIFY(motion->message().isEmpty());
     QCOMPARE(ghost->graphCount(), 0);
     QVERIFY2(ghost->message().contains("no column \"nothing.here\""), qPrintable(ghost->message()));
+  }
+  // An `output` block placed in the model's top component declares no model output: the
+  // messages warn once per block (naming it, so that the canvas marks it), a move does not
+  // warn again, a build clears the list and warns again; a component with ports (a library
+  // file opened for editing) and a definition's output ports are not warned about.
+  void outputBlockInTheTopComponentIsWarned() {
+    editor::test::QuietWindow w;
+    MainWindow& window = w.window;
+    window.newDocument();
+    editor::test::buildMassSpringDamper(window);
+    DiagramView* view = window.currentView();
+    auto warnings = [&window] {
+      QStringList found;
+      for (const QString& m : window.messages()->messages())
+        if (m.contains("output block in the model's top component has no effect")) found << m;
+      return found;
+    };
+    QVERIFY(warnings().isEmpty());
+    const std::string out =
+        view->placeElement(editor::test::libraryElement(window, "output"), QPointF(300, 0));
+    QCOMPARE(warnings().size(), 1);
+    QVERIFY2(warnings().front().contains(QString("element '%1'").arg(QString::fromStdString(out))),
+             qPrintable(warnings().front()));
+    QVERIFY(warnings().front().contains("Outputs dock"));
+    ElementItem* item = view->diagramScene().elementItem(out);
+    QVERIFY(item != nullptr);
+    QCOMPARE(item->problems().size(), 1);
+    // Moved: still one warning.
+    window.currentSession()->execute(edit::moveElements({}, {out}, model::Point{20.0, 0.0}));
+    QCOMPARE(warnings().size(), 1);
+    // A second block: its own warning.
+    const std::string second =
+        view->placeElement(editor::test::libraryElement(window, "output"), QPointF(300, 100));
+    QCOMPARE(warnings().size(), 2);
+    QVERIFY(
+        warnings().last().contains(QString("element '%1'").arg(QString::fromStdString(second))));
+    // A build starts the list afresh and warns of both again, once each.
+    QSignalSpy built(&window, &MainWindow::buildFinished);
+    window.buildModel();
+    QVERIFY(built.wait(30000));
+    QCOMPARE(warnings().size(), 2);
+    // Removed: no warning at the next build.
+    edit::Selection both;
+    both.elements = {out, second};
+    window.currentSession()->execute(edit::removeItems({}, both));
+    window.buildModel();
+    QVERIFY(built.wait(30000));
+    QVERIFY(warnings().isEmpty());
+
+    // A library component opened for editing has ports: its output blocks are not warned.
+    QVERIFY(w.open(QString(ERGON_MODELS_DIR) + "/library/mechanics3d/revolute.bgm"));
+    QVERIFY(warnings().isEmpty());
   }
 };
 

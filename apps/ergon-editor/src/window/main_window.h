@@ -196,6 +196,9 @@ class MainWindow : public QMainWindow {
   bool saveDocument(OpenDocument* document, const QString& file);
   bool confirmClose(OpenDocument* document);
   void onDocumentChanged(OpenDocument* document, const edit::Change& change);
+  /// Warns in `document`'s messages of each `output` block of its top component that `change`
+  /// placed (nullptr: of every one not warned of since the messages were cleared).
+  void warnOutputBlocks(OpenDocument* document, const edit::Change* change);
   void onCurrentTabChanged();
   /// The tabs of `document` and of the insides shown from it draw as its layout says; the
   /// View menu's check mark follows the current document's.

@@ -24,6 +24,7 @@
 #include "window/main_window.h"
 #include "window/messages_panel.h"
 #include "window/model_tree.h"
+#include "window/output_block_warning.h"
 #include "window/outputs_panel.h"
 #include "window/plot_area.h"
 #include "window/plot_columns.h"
@@ -281,7 +282,9 @@ bool MainWindow::openFile(const QString& file) {
   if (documents_.size() == 1 && documents_.front()->session->file().empty() &&
       !documents_.front()->session->modified() && documents_.front()->session->historySize() == 0)
     replaced = documents_.front().get();
-  addDocument(std::make_unique<edit::Session>(std::move(document), path.toStdString()));
+  OpenDocument* opened =
+      addDocument(std::make_unique<edit::Session>(std::move(document), path.toStdString()));
+  warnOutputBlocks(opened, nullptr);
   if (replaced) removeDocument(replaced);
   RecentFiles::add(path);
   messages_->addMessage(tr("Opened %1").arg(path));
@@ -437,6 +440,7 @@ void MainWindow::onDocumentChanged(OpenDocument* document, const edit::Change& c
         if (d.get() == document) return refreshInsidesOf(document);
     });
   updateTitles();
+  warnOutputBlocks(document, &change);
 
   // Tabs of definitions that are gone (an undone "make component") close, once the
   // command that removed them has returned.
@@ -469,6 +473,27 @@ void MainWindow::onDocumentChanged(OpenDocument* document, const edit::Change& c
   if (key != document->plotsKey) {
     document->plotsKey = key;
     document->plots->setModelPlots(document->session->document().plots);
+  }
+}
+
+void MainWindow::warnOutputBlocks(OpenDocument* document, const edit::Change* change) {
+  // Output blocks of the top component placed (pasted, renamed, loaded) since the messages
+  // were last cleared: one warning each. Without a change: every one (after a clear). An
+  // instance's inside shows a component, whose output blocks are its ports.
+  if (document->insideOf != nullptr) return;
+  const std::set<std::string> blocks = topLevelOutputBlocks(document->session->document());
+  std::set<std::string>& warned = document->warnedOutputBlocks;
+  for (auto it = warned.begin(); it != warned.end();)
+    it = blocks.count(*it) != 0 ? std::next(it) : warned.erase(it);
+  using Kind = edit::Change::Kind;
+  const bool concerned = change == nullptr || change->kind == Kind::Document ||
+                         (change->kind == Kind::Elements && change->component.empty());
+  if (!concerned) return;
+  for (const std::string& id : blocks) {
+    const bool named = change == nullptr || change->kind == Kind::Document ||
+                       std::find(change->ids.begin(), change->ids.end(), id) != change->ids.end();
+    if (!named || !warned.insert(id).second) continue;
+    messages_->addMessageTo(document, outputBlockWarning(id), MessagesPanel::Severity::Warning);
   }
 }
 

@@ -143,6 +143,8 @@ bool MainWindow::buildModel() {
   // Its messages start afresh (what an earlier build said may no longer hold).
   buildDocument_ = d;
   messages_->clearDocument(d);
+  d->warnedOutputBlocks.clear();
+  warnOutputBlocks(d, nullptr);
   messages_->addMessage(tr("Building %1…").arg(d->displayName()));
   status_->setText(tr("Building %1…").arg(d->displayName()));
   return builder_->start(d->session->document(), QString::fromStdString(d->session->file()));
@@ -187,6 +189,8 @@ bool MainWindow::startRun(const RunParameters& parameters) {
   // Its messages start afresh; variables the open plots show are recorded with the outputs
   // (and named in the messages).
   messages_->clearDocument(d);
+  d->warnedOutputBlocks.clear();
+  warnOutputBlocks(d, nullptr);
   RunParameters run = parameters;
   if (run.libraryDirs.empty()) run.libraryDirs = canvasLibraryDirs(d->session->file());
   std::vector<model::PlotSpec> shown;

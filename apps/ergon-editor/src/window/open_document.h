@@ -6,6 +6,7 @@
 #include <QStringList>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "ergon/edit/session.h"
@@ -41,6 +42,9 @@ struct OpenDocument {
   /// What its last run started from, to name the next one by what changed: each parameter's
   /// value and the run settings, as text ("k" -> "9", "rtol" -> "1e-09").
   std::map<std::string, QString> lastRunInputs;
+  /// The `output` blocks of its top component warned about since its messages were last
+  /// cleared (window/output_block_warning.h), so that each is named once.
+  std::set<std::string> warnedOutputBlocks;
 
   /// The file name shown in tabs and the title ("robot.bgm", "untitled"; an instance's
   /// inside: "robot.bgm › link2").
