@@ -10,6 +10,9 @@ ergon_add_qt_test(canvas_ipc_block_test SOURCES canvas_ipc_block_test.cpp DEPS E
 ergon_add_qt_test(canvas_marks_test SOURCES canvas_marks_test.cpp DEPS Ergon::editor_canvas)
 ergon_add_qt_test(canvas_connections_test SOURCES canvas_connections_test.cpp DEPS Ergon::editor_canvas)
 ergon_add_qt_test(canvas_routing_test SOURCES canvas_routing_test.cpp DEPS Ergon::editor_canvas)
+# Level-of-detail labels: left out below kMinLabelPixels on screen, back when zoomed in.
+ergon_add_qt_test(canvas_level_of_detail_test SOURCES canvas_level_of_detail_test.cpp
+  DEPS Ergon::editor_canvas)
 
 add_executable(canvas_benchmark canvas_benchmark.cpp)
 target_link_libraries(canvas_benchmark PRIVATE Ergon::editor_canvas Qt5::Test Ergon::warnings)

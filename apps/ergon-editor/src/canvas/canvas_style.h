@@ -17,6 +17,10 @@ inline constexpr double kPickWidth = 8.0;            ///< width of a line's hit 
 inline constexpr double kBendHandleSize = 6.0;       ///< side of a selected line's bend handles
 inline constexpr int kSymbolFontSize = 13;           ///< [pt] bond-graph symbol text
 inline constexpr int kCaptionFontSize = 8;           ///< [pt] ids and labels
+/// [screen pixels] Level of detail: a label whose font would be drawn with a smaller pixel
+/// size on screen is left out (drawn again when zoomed in), so that a large diagram at fit
+/// size is not a smear of text.
+inline constexpr double kMinLabelPixels = 6.0;
 
 // Colours of the diagram.
 inline const QColor kInkColor{20, 20, 20};
@@ -27,6 +31,8 @@ inline const QColor kSignalColor{30, 100, 60};
 inline const QColor kGridColor{220, 220, 225};
 inline const QColor kBlockFill{245, 248, 252};
 inline const QColor kInstanceFill{250, 246, 236};
+/// A bond-graph symbol's text too small to read (level of detail): a bar where it would be.
+inline const QColor kGreekedTextColor{175, 175, 180};
 // Causality findings drawn on bonds.
 inline const QColor kDerivativeColor{200, 40, 40};  ///< storage in derivative causality
 inline const QColor kArbitraryColor{220, 130, 0};   ///< arbitrary choice (algebraic loop)

@@ -209,7 +209,19 @@ void ElementItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
         symbol_.body.adjusted(-kProblemMargin, -kProblemMargin, kProblemMargin, kProblemMargin));
   }
 
-  // The texts, upright whatever the element's rotation: drawn in the frame turned back.
+  // The texts, upright whatever the element's rotation: drawn in the frame turned back. A
+  // text too small on screen at this zoom is left out (level of detail); a bond-graph
+  // symbol's or a port tag's own text (I:mass, 1, a port's id) is the element's only mark, so
+  // a grey bar takes its place.
+  const double scale =
+      QStyleOptionGraphicsItem::levelOfDetailFromTransform(painter->worldTransform());
+  drawnTexts_.clear();
+  auto text = [&](const QRectF& rect, int flags, const QString& s, const QFont& font) {
+    if (s.isEmpty() || !labelReadable(font, scale)) return;
+    painter->setFont(font);
+    painter->drawText(rect, flags, s);
+    drawnTexts_ << s;
+  };
   painter->save();
   painter->setTransform(upright().inverted(), true);
   painter->setPen(QPen(ink));
@@ -217,8 +229,12 @@ void ElementItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
 
   // Text: the symbol alone, or a title line above a detail line.
   if (symbol_.shape == ElementSymbol::Shape::Text || symbol_.shape == ElementSymbol::Shape::Port) {
-    painter->setFont(symbolFont());
-    painter->drawText(upBody, Qt::AlignCenter | Qt::TextDontClip, symbol_.title);
+    if (labelReadable(symbolFont(), scale))
+      text(upBody, Qt::AlignCenter | Qt::TextDontClip, symbol_.title, symbolFont());
+    else
+      painter->fillRect(
+          upBody.adjusted(kSymbolMargin, upBody.height() / 3, -kSymbolMargin, -upBody.height() / 3),
+          kGreekedTextColor);
   } else {
     QFontMetricsF big(symbolFont()), small(captionFont());
     bool blockKindSmall = symbol_.shape == ElementSymbol::Shape::Block;
@@ -229,31 +245,24 @@ void ElementItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
     QRectF detailRect(upBody.left(), titleRect.bottom(), upBody.width(),
                       upBody.bottom() - titleRect.bottom() - kSymbolMargin);
     if (symbol_.detail.isEmpty()) titleRect = upBody;
-    painter->setFont(titleFont);
-    painter->drawText(titleRect, Qt::AlignCenter | Qt::TextDontClip, symbol_.title);
-    if (!symbol_.detail.isEmpty()) {
-      painter->setFont(detailFont);
-      if (!blockKindSmall) painter->setPen(kCaptionColor);
-      painter->drawText(detailRect, Qt::AlignCenter | Qt::TextDontClip, symbol_.detail);
-    }
+    text(titleRect, Qt::AlignCenter | Qt::TextDontClip, symbol_.title, titleFont);
+    if (!blockKindSmall) painter->setPen(kCaptionColor);
+    text(detailRect, Qt::AlignCenter | Qt::TextDontClip, symbol_.detail, detailFont);
   }
 
   // The ports' names outside, above their bonds.
-  painter->setFont(captionFont());
   QFontMetricsF m(captionFont());
   for (const auto& p : symbol_.ports) {
     if (!symbol_.portMarkers) continue;
     painter->setPen(kCaptionColor);
     const bool left = upright().map(p.pos).x() < 0;
-    painter->drawText(portNameRect(p, m), Qt::AlignBottom | (left ? Qt::AlignRight : Qt::AlignLeft),
-                      QString::fromStdString(p.name));
+    text(portNameRect(p, m), Qt::AlignBottom | (left ? Qt::AlignRight : Qt::AlignLeft),
+         QString::fromStdString(p.name), captionFont());
   }
 
   // Caption: under the symbol, or small at its lower right (junction ids).
-  if (!symbol_.caption.isEmpty()) {
-    painter->setPen(selected ? kSelectionColor : kCaptionColor);
-    painter->drawText(captionRect(), Qt::AlignHCenter | Qt::AlignTop, symbol_.caption);
-  }
+  painter->setPen(selected ? kSelectionColor : kCaptionColor);
+  text(captionRect(), Qt::AlignHCenter | Qt::AlignTop, symbol_.caption, captionFont());
   painter->restore();
 }
 

@@ -32,6 +32,8 @@ class ElementItem : public QGraphicsItem {
   QTransform upright() const;
   /// Where the symbol's text and caption go, in that upright frame (tests).
   QRectF textRect() const;
+  /// The texts the last paint drew (labels too small on screen at its zoom left out; tests).
+  const QStringList& drawnTexts() const { return drawnTexts_; }
 
   /// Scene point where a line toward `toward` (scene) leaves the symbol; a named port with a
   /// fixed slot (two-ports, instances) attaches at its slot.
@@ -67,6 +69,7 @@ class ElementItem : public QGraphicsItem {
   ElementSymbol symbol_;
   QRectF bounds_;
   QStringList problems_;
+  QStringList drawnTexts_;  ///< by the last paint
 };
 
 }  // namespace ergon::editor

@@ -1,5 +1,7 @@
 #include "canvas/symbol_fonts.h"
 
+#include <QFontInfo>
+
 #include "canvas/canvas_style.h"
 
 namespace ergon::editor {
@@ -20,6 +22,15 @@ const QFont& captionFont() {
     return f;
   }();
   return font;
+}
+
+double screenPixelSize(const QFont& font, double scale) {
+  // The font's pixel size in scene units (points at the screen's resolution), scaled.
+  return QFontInfo(font).pixelSize() * scale;
+}
+
+bool labelReadable(const QFont& font, double scale) {
+  return screenPixelSize(font, scale) >= kMinLabelPixels;
 }
 
 }  // namespace ergon::editor
