@@ -231,8 +231,8 @@ class WindowOutputsTest : public QObject {
   }
   // An `output` block placed in the model's top component declares no model output: the
   // messages warn once per block (naming it, so that the canvas marks it), a move does not
-  // warn again, a build clears the list and warns again; a component with ports (a library
-  // file opened for editing) and a definition's output ports are not warned about.
+  // warn again, an undo that brings one back does, a build clears the list and warns again; a
+  // component with ports (a library file opened for editing) is not warned about.
   void outputBlockInTheTopComponentIsWarned() {
     editor::test::QuietWindow w;
     MainWindow& window = w.window;
@@ -273,6 +273,10 @@ class WindowOutputsTest : public QObject {
     edit::Selection both;
     both.elements = {out, second};
     window.currentSession()->execute(edit::removeItems({}, both));
+    // Brought back by undo: named again (the build's two warnings are still listed).
+    window.currentSession()->undo();
+    QCOMPARE(warnings().size(), 4);
+    window.currentSession()->redo();
     window.buildModel();
     QVERIFY(built.wait(30000));
     QVERIFY(warnings().isEmpty());
