@@ -143,6 +143,8 @@ bool MainWindow::buildModel() {
   // Its messages start afresh (what an earlier build said may no longer hold).
   buildDocument_ = d;
   messages_->clearDocument(d);
+  d->warnedOutputBlocks.clear();
+  warnOutputBlocks(d, nullptr);
   messages_->addMessage(tr("Building %1…").arg(d->displayName()));
   status_->setText(tr("Building %1…").arg(d->displayName()));
   return builder_->start(d->session->document(), QString::fromStdString(d->session->file()));
@@ -187,6 +189,8 @@ bool MainWindow::startRun(const RunParameters& parameters) {
   // Its messages start afresh; variables the open plots show are recorded with the outputs
   // (and named in the messages).
   messages_->clearDocument(d);
+  d->warnedOutputBlocks.clear();
+  warnOutputBlocks(d, nullptr);
   RunParameters run = parameters;
   if (run.libraryDirs.empty()) run.libraryDirs = canvasLibraryDirs(d->session->file());
   std::vector<model::PlotSpec> shown;
@@ -260,7 +264,23 @@ void MainWindow::runWithDialog(bool visual) {
   RunParameters defaults = defaultRunParameters(d->session->document());
   defaults.visual = visual;
   RunDialog dialog(defaults, this);
-  if (dialog.exec() == QDialog::Accepted) startRun(dialog.parameters());
+  if (dialog.exec() != QDialog::Accepted) return;
+  const RunParameters parameters = dialog.parameters();
+  // Kept: the settings become the model's (its other settings, such as max_step, stay).
+  if (parameters.keep) {
+    model::RunSettings settings = d->session->document().run;
+    settings.tEnd = parameters.tEnd;
+    settings.step = parameters.step;
+    settings.rtol = parameters.rtol;
+    settings.atol = parameters.atol;
+    settings.present = true;
+    try {
+      d->session->execute(edit::setRunSettings({}, settings));
+    } catch (const Error& e) {
+      messages_->addMessage(QString::fromStdString(e.what()), MessagesPanel::Severity::Error);
+    }
+  }
+  startRun(parameters);
 }
 
 void MainWindow::cancelRun() {
