@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "ergon/base/error.h"
+#include "ergon/scene/joint_values.h"
 
 namespace ergon::visual {
 
@@ -12,7 +13,7 @@ Coupling::Coupling(const scene::Scene& scene, std::ostream& out, std::ostream& e
     : scene_(scene),
       out_(out),
       err_(err),
-      joints_(scene.joints.size(), 0.0),
+      joints_(scene::homeValues(scene)),
       outside_(scene.joints.size(), false),
       pose_(scene::poseAt(scene, joints_)) {}
 
@@ -55,22 +56,23 @@ bool Coupling::handshake(const ipc::VisualEvent& e) {
     endpoint_.replyError(0, ipc::ErrorCode::Unsupported, text);
     return false;
   };
-  // The joints are matched by name: every joint the simulation sends must be one of the
-  // script's; a script joint it does not send stays at 0 (its home value).
+  // The joints are matched by name: every value the simulation sends must be one of the
+  // script's (a joint's name; a ball or free joint's name with the suffix of each of its
+  // values, docs/protocol.md); a value it does not send stays at its home value.
   returnAxes_.clear();
+  const std::vector<std::string> names = scene::valueNames(scene_);
   std::vector<int> slots;
-  std::vector<bool> sent(scene_.joints.size(), false);
+  std::vector<bool> sent(names.size(), false);
   for (const std::string& name : e.jointNames) {
-    int found = -1;
-    for (std::size_t j = 0; j < scene_.joints.size(); ++j)
-      if (scene_.joints[j].name == name) found = static_cast<int>(j);
-    if (found < 0) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) {
       std::string known;
-      for (const scene::Joint& joint : scene_.joints)
-        known += (known.empty() ? "" : ", ") + joint.name;
+      for (const std::string& n : names)
+        known += (known.empty() ? "" : ", ") + n;
       return refuse("the script '" + scene_.source + "' has no joint '" + name + "' (it has " +
                     (known.empty() ? "none" : known) + ")");
     }
+    const int found = static_cast<int>(it - names.begin());
     slots.push_back(found);
     sent[static_cast<std::size_t>(found)] = true;
   }
@@ -92,15 +94,22 @@ bool Coupling::handshake(const ipc::VisualEvent& e) {
     err_ << "ergon-visual: " << s.message() << std::endl;
     return false;
   }
-  // A script joint the simulation does not drive is worth a note.
-  for (std::size_t j = 0; j < sent.size(); ++j)
-    if (!sent[j])
+  // A script joint (or a value of one) the simulation does not drive is worth a note.
+  const std::vector<double> home = scene::homeValues(scene_);
+  for (int j = 0; j < scene_.jointCount(); ++j) {
+    const scene::Joint& joint = scene_.joints[static_cast<std::size_t>(j)];
+    const int first = scene::firstValue(scene_, j), count = scene::valueCount(joint.type);
+    for (int k = first; k < first + count; ++k) {
+      if (sent[static_cast<std::size_t>(k)]) continue;
       err_ << "ergon-visual: note: the simulation does not send joint " << j + 1 << " '"
-           << scene_.joints[j].name << "'; it stays at 0" << std::endl;
+           << names[static_cast<std::size_t>(k)] << "'; it stays at "
+           << home[static_cast<std::size_t>(k)] << std::endl;
+    }
+  }
   jointSlots_ = slots;
   returnAxes_ = axes;
   reply_.assign(axes.size(), 0.0);
-  std::fill(joints_.begin(), joints_.end(), 0.0);
+  joints_ = home;
   std::fill(outside_.begin(), outside_.end(), false);
   return true;
 }

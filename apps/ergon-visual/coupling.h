@@ -47,8 +47,8 @@ class Coupling {
   const scene::Pose& pose() const { return pose_; }
   /// [s] the time of the last answered STEP.
   double time() const { return t_; }
-  /// The joint values of the last answered STEP, in the script's joint order (one per joint
-  /// of the script: a joint the simulation does not send is 0).
+  /// The joint values of the last answered STEP, in the script's joint order (dim
+  /// scene::valueCount: a value the simulation does not send is its home value).
   const std::vector<double>& joints() const { return joints_; }
   /// The number of STEPs answered.
   std::uint64_t steps() const { return steps_; }
@@ -77,7 +77,7 @@ class Coupling {
   std::ostream& out_;
   std::ostream& err_;
   ipc::VisualEndpoint endpoint_;
-  std::vector<int> jointSlots_;  // (dim n) the script joint (0-based) of each sent value
+  std::vector<int> jointSlots_;  // (dim n) the script value (0-based) of each sent value
   std::vector<int> returnAxes_;  // (dim m) 0, 1, 2 for px, py, pz (or the tip's NAME_x ...);
                                  // 3 (k + 1) + axis for further tip k; kLimitsSlot for limits
   std::vector<double> reply_;    // (dim m) reused

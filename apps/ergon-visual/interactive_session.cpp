@@ -6,13 +6,16 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkSmartPointer.h>
 
+#include <Eigen/Geometry>
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "coupling.h"
+#include "ergon/scene/joint_values.h"
 #include "ergon/scene/pose.h"
 #include "key_style.h"
 #include "pose_text.h"
@@ -39,7 +42,7 @@ struct Session {
   const scene::Scene* scene = nullptr;
   RobotView* view = nullptr;
   Coupling* coupling = nullptr;  // null: not coupled
-  std::vector<double> joints;    // manual pose (dim n)
+  std::vector<double> joints;    // manual pose (dim scene::valueCount)
   int selected = 0;              // 0-based selected joint
   bool dirty = true;             // the view needs a render
   bool coupledOnce = false;      // a session was ready at some time
@@ -131,15 +134,29 @@ struct Session {
       return true;
     }
     if (k == "0" && manual) {
-      std::fill(joints.begin(), joints.end(), 0.0);
+      joints = scene::homeValues(*scene);
       showManual();
       return true;
     }
     if ((k == "Up" || k == "Right" || k == "Down" || k == "Left") && manual &&
         scene->jointCount() > 0) {
       const double sign = (k == "Up" || k == "Right") ? 1.0 : -1.0;
-      const bool revolute = scene->joints[selected].type == scene::JointType::kRevolute;
-      joints[selected] += sign * (revolute ? kRevoluteStep : kPrismaticStep);
+      const scene::JointType type = scene->joints[static_cast<std::size_t>(selected)].type;
+      double* q = joints.data() + scene::firstValue(*scene, selected);
+      if (type == scene::JointType::kRevolute || type == scene::JointType::kPrismatic) {
+        q[0] += sign * (type == scene::JointType::kRevolute ? kRevoluteStep : kPrismaticStep);
+      } else {
+        // A ball or free joint turns about its child frame's z axis: q <- q (x) (c, 0, 0, s).
+        if (type == scene::JointType::kFree) q += 3;
+        const double c = std::cos(0.5 * sign * kRevoluteStep);
+        const double s = std::sin(0.5 * sign * kRevoluteStep);
+        const Eigen::Quaterniond turned =
+            Eigen::Quaterniond(q[0], q[1], q[2], q[3]) * Eigen::Quaterniond(c, 0.0, 0.0, s);
+        q[0] = turned.w();
+        q[1] = turned.x();
+        q[2] = turned.y();
+        q[3] = turned.z();
+      }
       showManual();
       return true;
     }

@@ -12,6 +12,7 @@
 #include "ergon/base/display.h"
 #include "ergon/base/error.h"
 #include "ergon/ipc/session_owner.h"
+#include "ergon/scene/joint_values.h"
 #include "ergon/scene/pose.h"
 #include "ergon/scene/script_parser.h"
 #include "offscreen_session.h"
@@ -56,16 +57,19 @@ int main(int argc, char** argv) {
     scene::ScriptOptions scriptOptions;
     scriptOptions.meshRoot = options.meshRoot;
     scene = scene::parseScript(options.script, scriptOptions);
-    joints =
-        options.joints.empty() ? std::vector<double>(scene.joints.size(), 0.0) : options.joints;
-    if (static_cast<int>(joints.size()) != scene.jointCount())
+    const int count = scene::valueCount(scene);
+    joints = options.joints.empty() ? scene::homeValues(scene) : options.joints;
+    if (static_cast<int>(joints.size()) != count)
       throw InputError("ergon-visual: --joints: the script '" + options.script + "' has " +
-                       std::to_string(scene.jointCount()) + " joints, " +
-                       std::to_string(joints.size()) + " values given");
-    // Every replayed file, read whole before anything is shown.
-    std::vector<std::string> names;
-    for (const scene::Joint& j : scene.joints)
-      names.push_back(j.name);
+                       std::to_string(scene.jointCount()) + " joints" +
+                       (count == scene.jointCount() ? "" : " of " + std::to_string(count) +
+                                                               " values (docs/visual-script.md)") +
+                       ", " + std::to_string(joints.size()) + " values given");
+    // Every replayed file, read whole before anything is shown: a column per value.
+    const std::vector<std::string> names = scene::valueNames(scene);
+    if (!options.power.empty() && count != scene.jointCount())
+      throw InputError("ergon-visual: --power: the script '" + options.script +
+                       "' has ball or free joints, which have no drive to colour by");
     if (!options.power.empty() && options.power.size() != names.size())
       throw InputError("ergon-visual: --power: the script '" + options.script + "' has " +
                        std::to_string(names.size()) + " joints, " +

@@ -1,8 +1,12 @@
 #include "pose_text.h"
 
+#include <Eigen/Geometry>
+
 #include <iomanip>
 #include <set>
 #include <sstream>
+
+#include "ergon/scene/joint_values.h"
 
 namespace ergon::visual {
 namespace {
@@ -29,13 +33,28 @@ std::string poseText(const scene::Scene& scene, const std::vector<double>& joint
     flagged.insert(v.joint);
   std::ostringstream text;
   if (!headline.empty()) text << headline << "\n";
-  for (std::size_t i = 0; i < scene.joints.size() && i < joints.size(); ++i) {
-    const scene::Joint& j = scene.joints[i];
+  std::size_t at = 0;  // the joint's first value
+  for (const scene::Joint& j : scene.joints) {
+    const std::size_t count = static_cast<std::size_t>(scene::valueCount(j.type));
+    if (at + count > joints.size()) break;
+    const double* q = joints.data() + at;
+    at += count;
     text << j.index << " " << j.name << " = ";
-    if (j.type == scene::JointType::kRevolute)
-      text << fixed(joints[i] * 180.0 / kPi, 2) << " deg";
-    else
-      text << fixed(joints[i], 4) << " m";
+    if (j.type == scene::JointType::kRevolute) {
+      text << fixed(q[0] * 180.0 / kPi, 2) << " deg";
+    } else if (j.type == scene::JointType::kPrismatic) {
+      text << fixed(q[0], 4) << " m";
+    } else {
+      // A free joint's position, then the turn as an angle about an axis (frame a's axes).
+      if (j.type == scene::JointType::kFree) {
+        text << "(" << fixed(q[0], 4) << ", " << fixed(q[1], 4) << ", " << fixed(q[2], 4)
+             << ") m, ";
+        q += 3;
+      }
+      const Eigen::AngleAxisd turn(Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized());
+      text << fixed(turn.angle() * 180.0 / kPi, 2) << " deg about (" << fixed(turn.axis().x(), 3)
+           << ", " << fixed(turn.axis().y(), 3) << ", " << fixed(turn.axis().z(), 3) << ")";
+    }
     if (flagged.count(j.index) != 0) text << "  OUTSIDE LIMITS";
     text << "\n";
   }

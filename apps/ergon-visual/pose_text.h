@@ -10,7 +10,9 @@
 namespace ergon::visual {
 
 /// The text shown under the robot: `headline`, then one line per joint (revolute in degrees,
-/// prismatic in metres, "outside limits" when flagged in `pose`), then the tip in the base frame.
+/// prismatic in metres, a ball joint's turn as degrees about an axis, a free joint's position
+/// and turn; "outside limits" when flagged in `pose`), then the tip in the base frame.
+/// `joints` are the scene's values (dim scene::valueCount).
 std::string poseText(const scene::Scene& scene, const std::vector<double>& joints,
                      const scene::Pose& pose, const std::string& headline);
 

@@ -36,6 +36,7 @@
 #include "coarse_mesh.h"
 #include "ergon/base/error.h"
 #include "ergon/geometry/mesh.h"
+#include "ergon/scene/joint_values.h"
 #include "ergon/scene/part_mesh.h"
 
 namespace ergon::visual {
@@ -381,7 +382,7 @@ RobotView::RobotView(const scene::Scene& scene, int width, int height, bool offs
     }
   }
 
-  setPose(scene::poseAt(scene, std::vector<double>(scene.joints.size(), 0.0)));
+  setPose(scene::poseAt(scene, scene::homeValues(scene)));
   resetCamera();
 }
 

@@ -4,6 +4,7 @@ ergon_add_library(scene
   SOURCES
     src/script_parser.cpp
     src/pose.cpp
+    src/joint_values.cpp
     src/part_mesh.cpp
     src/framing.cpp
   DEPS Ergon::geometry Eigen3::Eigen)

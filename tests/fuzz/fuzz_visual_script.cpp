@@ -66,7 +66,7 @@ void checkScene(const Scene& scene, const fs::path& meshRoot) {
   for (const Part& p : scene.parts) {
     if (!names.insert(p.name).second) fail("two parts named " + p.name);
     if (p.link < 0 || p.link > n) fail("part " + p.name + " on link " + std::to_string(p.link));
-    if (!(p.scale > 0.0) || !(p.opacity >= 0.0 && p.opacity <= 1.0))
+    if (!(p.scale.array() > 0.0).all() || !(p.opacity >= 0.0 && p.opacity <= 1.0))
       fail("part " + p.name + ": scale or opacity out of range");
     if (p.shape == PartShape::kFile && !inside(p.resolvedPath, meshRoot))
       fail("part " + p.name + ": mesh " + p.resolvedPath.string() + " outside the mesh root");

@@ -7,8 +7,11 @@
 
 #include <cmath>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "ergon/geometry/mesh_check.h"
+#include "ergon/geometry/primitives.h"
 #include "ergon/scene/pose.h"
 #include "ergon/scene/script_parser.h"
 #include "scene_test_util.h"
@@ -69,6 +72,66 @@ TEST(PartMesh, FileWithScale) {
   const geometry::TriangleMesh mesh = partMesh(s.parts[0], &info);
   EXPECT_TRUE(info.binary);
   EXPECT_TRUE(mesh.boundingBox().size().isApprox(Eigen::Vector3d(0.01, 0.02, 0.03), 1e-7));
+}
+
+// `scale SX SY SZ`: the file's vertices and the primitives' sizes stretched per axis, the
+// placement unchanged; the bounds against the sides times the factors, and a mesh that is
+// large only before its scale is not taken for millimetres (nor one large after it missed).
+TEST(PartMesh, NonUniformScale) {
+  ScratchDir dir("mesh-scale-xyz");
+  test::writeBoxStl(dir.path() / "box.stl", 0.5, 0.25, 0.125);
+  test::writeBoxStl(dir.path() / "mm.stl", 100, 200, 300);
+  const Scene s = parseScriptText(
+      "robot r\n"
+      "part m file box.stl scale 1 2 3 link 0 position 1 0 0 rotation 90 0 0 1\n"
+      "part b box 0.1 0.2 0.3 scale 2 0.5 4 link 0\n"
+      "part c cylinder 0.1 0.2 scale 1 2 0.5 link 0 segments 8\n"
+      "part u file mm.stl scale 0.001 0.002 0.003 link 0\n"
+      "part big file box.stl scale 100 0.001 0.001 link 0\n"
+      "tip 0 0 0",
+      "xyz.visual", dir.path());
+  EXPECT_EQ(s.parts[0].scale, Eigen::Vector3d(1, 2, 3));
+  // The file's box: 0.5 x 0.25 x 0.125 becomes 0.5 x 0.5 x 0.375, centred at its origin.
+  const geometry::BoundingBox m = partMesh(s.parts[0]).boundingBox();
+  EXPECT_EQ(m.min, Eigen::Vector3d(-0.25, -0.25, -0.1875));
+  EXPECT_EQ(m.max, Eigen::Vector3d(0.25, 0.25, 0.1875));
+  // Placed: turned 90° about z (x onto y) and moved by (1, 0, 0); corners by hand.
+  const Pose home = poseAt(s, {});
+  const Eigen::Vector3d lo = home.partInBase[0] * m.min, hi = home.partInBase[0] * m.max;
+  EXPECT_LT((lo - Eigen::Vector3d(1.25, -0.25, -0.1875)).norm(), 1e-15);
+  EXPECT_LT((hi - Eigen::Vector3d(0.75, 0.25, 0.1875)).norm(), 1e-15);
+  // The box primitive's sides times the factors; the cylinder an elliptic one, radius 0.1
+  // along x and 0.2 along y, height 0.1.
+  const geometry::BoundingBox b = partMesh(s.parts[1]).boundingBox();
+  EXPECT_LT((b.size() - Eigen::Vector3d(0.2, 0.1, 1.2)).norm(), 1e-15);
+  const geometry::TriangleMesh cyl = partMesh(s.parts[2]);
+  const geometry::TriangleMesh round = geometry::makeCylinder(0.1, 0.2, 8, 2);
+  ASSERT_EQ(cyl.vertexCount(), round.vertexCount());
+  for (std::size_t k = 0; k < cyl.vertexCount(); ++k) {
+    const Eigen::Vector3d& v = round.vertices[k];
+    EXPECT_EQ(cyl.vertices[k], Eigen::Vector3d(v.x(), 2 * v.y(), 0.5 * v.z()));
+  }
+  // 100 x 200 x 300 "millimetres" scaled to 0.1 x 0.4 x 0.9 m: no units warning; a metre box
+  // stretched to 50 m: the warning, after the scale.
+  std::vector<std::string> warnings;
+  const geometry::BoundingBox u = partMeshWithWarnings(s.parts[3], warnings).boundingBox();
+  EXPECT_LT((u.size() - Eigen::Vector3d(0.1, 0.4, 0.9)).norm(), 1e-15);
+  EXPECT_TRUE(warnings.empty()) << warnings.front();
+  partMeshWithWarnings(s.parts[4], warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_TRUE(contains(warnings[0], "xyz.visual:6: part big: "));
+  EXPECT_TRUE(contains(warnings[0], "the bounding-box diagonal after the scale is 50.0"));
+  // Two factors, or a non-positive one, are refused.
+  EXPECT_TRUE(contains(inputErrorOf([&] {
+                         parseScriptText("robot r\npart p box 1 1 1 link 0 scale 1 2\ntip 0 0 0",
+                                         "two.visual", ".");
+                       }),
+                       "two.visual:2: part p: missing the scale along z at the end of the line"));
+  EXPECT_TRUE(contains(inputErrorOf([&] {
+                         parseScriptText("robot r\npart p box 1 1 1 link 0 scale 1 0 2\ntip 0 0 0",
+                                         "zero.visual", ".");
+                       }),
+                       "zero.visual:2: part p: the scale must be positive"));
 }
 
 // A file that parses as a path but not as STL: the error names the script line and the part.

@@ -91,7 +91,7 @@ TEST_F(ScriptParser, ReadsEverything) {
       (p1.placement.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY()));
   EXPECT_EQ(p1.colour, Eigen::Vector3d(0.1, 0.2, 0.3));
   EXPECT_EQ(p1.opacity, 0.5);
-  EXPECT_EQ(p1.scale, 0.001);
+  EXPECT_EQ(p1.scale, Eigen::Vector3d::Constant(0.001));
   EXPECT_EQ(p1.line, 6);
   EXPECT_EQ(p1.where, "t.visual:6");
   EXPECT_EQ(s.parts[1].shape, PartShape::kBox);

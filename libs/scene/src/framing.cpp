@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "ergon/scene/joint_values.h"
 #include "ergon/scene/pose.h"
 
 namespace ergon::scene {
@@ -51,18 +52,33 @@ void addPose(geometry::BoundingBox& box, std::vector<Eigen::Vector3d>& points, c
   extend(box, points.back());
 }
 
-// The values joint `j` takes in the samples: `count` spread over its range.
-std::vector<double> jointSamples(const Joint& j, int count) {
+// The values joint `j` takes in the samples: `count` spread over its range (each sample the
+// joint's values). A ball joint turns its frame's z axis onto each axis direction, ±x, ±y and
+// -z, and a free joint does the same at frame a's origin (its position has no range).
+std::vector<std::vector<double>> jointSamples(const Joint& j, int count) {
+  if (j.type == JointType::kBall || j.type == JointType::kFree) {
+    const double h = std::sqrt(0.5);  // cos and sin of a quarter turn's half angle
+    const std::vector<std::vector<double>> turns = {
+        {1, 0, 0, 0}, {h, h, 0, 0}, {h, -h, 0, 0}, {h, 0, h, 0}, {h, 0, -h, 0}, {0, 1, 0, 0}};
+    if (j.type == JointType::kBall) return turns;
+    std::vector<std::vector<double>> out;
+    for (const std::vector<double>& turn : turns) {
+      out.push_back({0.0, 0.0, 0.0});
+      out.back().insert(out.back().end(), turn.begin(), turn.end());
+    }
+    return out;
+  }
   double lower = j.lower, upper = j.upper;
   if (j.type == JointType::kRevolute) {
     lower = std::max(lower, -kPi);
     upper = std::min(upper, kPi);
   } else if (!std::isfinite(lower) || !std::isfinite(upper)) {
-    return {0.0};  // an unlimited slide: no reach to go by
+    return {{0.0}};  // an unlimited slide: no reach to go by
   }
-  std::vector<double> out;
+  std::vector<std::vector<double>> out;
   for (int k = 0; k < count; ++k)
-    out.push_back(count == 1 ? 0.5 * (lower + upper) : lower + (upper - lower) * k / (count - 1));
+    out.push_back(
+        {count == 1 ? 0.5 * (lower + upper) : lower + (upper - lower) * k / (count - 1)});
   return out;
 }
 
@@ -80,21 +96,22 @@ Reach reachOf(const Scene& scene, const std::vector<geometry::BoundingBox>& part
   // Home.
   Reach reach;
   const std::size_t n = scene.joints.size();
-  addPose(reach.home, reach.points, poseAt(scene, std::vector<double>(n, 0.0)), partBoxes);
+  addPose(reach.home, reach.points, poseAt(scene, homeValues(scene)), partBoxes);
   reach.all = reach.home;
   if (n == 0) return reach;
 
-  // A grid of joint values over the ranges, the same count per joint.
+  // A grid of joint values over the ranges, about the same count per joint.
   const int perJoint = std::clamp(
       static_cast<int>(std::floor(std::pow(kSamples, 1.0 / static_cast<double>(n)))), 2, 9);
-  std::vector<std::vector<double>> values;
+  std::vector<std::vector<std::vector<double>>> values;
   for (const Joint& j : scene.joints)
     values.push_back(jointSamples(j, perJoint));
   std::vector<std::size_t> at(n, 0);
-  std::vector<double> q(n, 0.0);
+  std::vector<double> q;
   for (;;) {
+    q.clear();
     for (std::size_t i = 0; i < n; ++i)
-      q[i] = values[i][at[i]];
+      q.insert(q.end(), values[i][at[i]].begin(), values[i][at[i]].end());
     addPose(reach.all, reach.points, poseAt(scene, q), partBoxes);
     // The next combination (odometer order).
     std::size_t i = 0;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "ergon/base/error.h"
+#include "ergon/scene/joint_values.h"
 
 namespace ergon::scene {
 
@@ -22,16 +23,45 @@ Eigen::Isometry3d jointMotion(const Joint& joint, double q) {
   return motion;
 }
 
+Eigen::Isometry3d jointMotion(const Joint& joint, const double* values) {
+  if (joint.type == JointType::kRevolute || joint.type == JointType::kPrismatic)
+    return jointMotion(joint, values[0]);
+  // The quaternion (w, x, y, z): the last four values, normalised.
+  const double* q = joint.type == JointType::kFree ? values + 3 : values;
+  Eigen::Quaterniond turn(q[0], q[1], q[2], q[3]);
+  const double length = turn.norm();
+  if (!(length >= 1e-12))
+    throw InputError("joint " + std::to_string(joint.index) + " (" + joint.name +
+                     "): the quaternion (" + std::to_string(q[0]) + ", " + std::to_string(q[1]) +
+                     ", " + std::to_string(q[2]) + ", " + std::to_string(q[3]) +
+                     ") is no rotation (its length is below 1e-12)");
+  turn.coeffs() /= length;
+  // Turned about the point in frame a's axes F, then moved by F r (a free joint).
+  const Eigen::Matrix3d r = joint.frame * turn.toRotationMatrix() * joint.frame.transpose();
+  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+  motion.linear() = r;
+  motion.translation() = joint.point - r * joint.point;
+  if (joint.type == JointType::kFree)
+    motion.translation() += joint.frame * Eigen::Vector3d(values[0], values[1], values[2]);
+  return motion;
+}
+
 Pose poseAt(const Scene& scene, const std::vector<double>& jointValues) {
-  // One finite value per joint.
+  // Each joint's count of finite values (one for revolute and prismatic joints).
   const std::size_t n = scene.joints.size();
-  if (jointValues.size() != n)
+  const std::size_t count = static_cast<std::size_t>(valueCount(scene));
+  if (jointValues.size() != count)
     throw InputError(scene.source + ": " + std::to_string(jointValues.size()) +
-                     " joint values given for a robot with " + std::to_string(n) + " joints");
+                     " joint values given for a robot with " + std::to_string(n) + " joints" +
+                     (count == n ? "" : " (" + std::to_string(count) + " values)"));
+  std::vector<std::size_t> first(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i)
-    if (!std::isfinite(jointValues[i]))
-      throw InputError(scene.source + ": the value of joint " + std::to_string(i + 1) + " (" +
-                       scene.joints[i].name + ") is not a finite number");
+    first[i + 1] = first[i] + static_cast<std::size_t>(valueCount(scene.joints[i].type));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = first[i]; k < first[i + 1]; ++k)
+      if (!std::isfinite(jointValues[k]))
+        throw InputError(scene.source + ": the value " + (first[i + 1] - first[i] > 1 ? std::to_string(k - first[i] + 1) + " " : std::string()) + "of joint " + std::to_string(i + 1) + " (" +
+                         scene.joints[i].name + ") is not a finite number");
 
   // Product of exponentials down the tree (each joint after the link it hangs on, which the
   // script numbers before it), and the joints outside their limits.
@@ -40,14 +70,22 @@ Pose poseAt(const Scene& scene, const std::vector<double>& jointValues) {
   pose.linkInBase.push_back(Eigen::Isometry3d::Identity());
   for (std::size_t i = 0; i < n; ++i) {
     const Joint& joint = scene.joints[i];
-    const double q = jointValues[i];
+    const double* values = jointValues.data() + first[i];
     const int parent = joint.parent == kPreviousLink ? static_cast<int>(i) : joint.parent;
     if (parent < 0 || static_cast<std::size_t>(parent) > i)
       throw InputError(scene.source + ": joint " + std::to_string(i + 1) + " (" + joint.name +
                        ") hangs on link " + std::to_string(parent) +
                        ", which is not the base or a joint before it");
-    pose.linkInBase.push_back(pose.linkInBase[static_cast<std::size_t>(parent)] *
-                              jointMotion(joint, q));
+    Eigen::Isometry3d motion;
+    try {
+      motion = jointMotion(joint, values);
+    } catch (const InputError& e) {
+      throw InputError(scene.source + ": " + e.what());
+    }
+    pose.linkInBase.push_back(pose.linkInBase[static_cast<std::size_t>(parent)] * motion);
+    // Only revolute and prismatic joints have limits.
+    if (first[i + 1] - first[i] != 1) continue;
+    const double q = values[0];
     if (q < joint.lower - kLimitTolerance || q > joint.upper + kLimitTolerance)
       pose.outsideLimits.push_back({joint.index, joint.name, q, joint.lower, joint.upper});
   }

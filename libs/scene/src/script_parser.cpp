@@ -145,6 +145,17 @@ class Statement {
   /// True when every token has been read.
   bool done() const { return next_ >= tokens_.size(); }
 
+  /// True when the next token is an unquoted number (a clause's keyword never is).
+  bool nextIsNumber() const {
+    if (done() || tokens_[next_].quoted) return false;
+    std::string_view s = tokens_[next_].text;
+    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+    double value = 0.0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+    return !s.empty() && (ec == std::errc() || ec == std::errc::result_out_of_range) &&
+           end == s.data() + s.size();
+  }
+
   /// The next token as an unquoted word; `what` names it when missing.
   std::string word(const std::string& what) {
     const Token& t = take(what);
@@ -351,6 +362,7 @@ class Parser {
 
   // joint INDEX revolute|prismatic [name NAME] [parent P] axis X Y Z point X Y Z
   //   [limits LO HI]
+  // joint INDEX ball|free [name NAME] [parent P] point X Y Z [rotation ... | axes ...]
   void joint(Statement& st, int line) {
     Joint j;
     j.line = line;
@@ -360,13 +372,18 @@ class Parser {
     if (j.index != expected)
       st.fail("joints must be numbered 1, 2, ... in order: expected joint " +
               std::to_string(expected));
-    const std::string type = st.word("the joint type (revolute or prismatic)");
+    const std::string type = st.word("the joint type (revolute, prismatic, ball or free)");
     if (type == "revolute")
       j.type = JointType::kRevolute;
     else if (type == "prismatic")
       j.type = JointType::kPrismatic;
+    else if (type == "ball")
+      j.type = JointType::kBall;
+    else if (type == "free")
+      j.type = JointType::kFree;
     else
-      st.fail("unknown joint type " + quote(type) + " (expected revolute or prismatic)");
+      st.fail("unknown joint type " + quote(type) + " (expected revolute, prismatic, ball or free)");
+    const bool turnsFreely = j.type == JointType::kBall || j.type == JointType::kFree;
     j.name = "joint" + std::to_string(j.index);
     j.parent = j.index - 1;
 
@@ -383,13 +400,17 @@ class Parser {
         if (j.parent < 0 || j.parent >= j.index)
           st.fail("the parent must be 0 (the base) or a joint numbered before this one (1.." +
                   std::to_string(j.index - 1) + "), not " + std::to_string(j.parent));
-      } else if (kw == "axis") {
+      } else if (kw == "axis" && !turnsFreely) {
         st.once(kw);
         j.axis = st.direction(kw);
+      } else if ((kw == "rotation" || kw == "axes") && turnsFreely) {
+        // A ball or free joint's frame a at home: the axes its values are given in.
+        st.once(kw, "the orientation ('rotation' or 'axes')");
+        j.frame = readRotation(st, kw);
       } else if (kw == "point") {
         st.once(kw);
         j.point = st.vector3(kw);
-      } else if (kw == "limits") {
+      } else if (kw == "limits" && !turnsFreely) {
         st.once(kw);
         const bool revolute = j.type == JointType::kRevolute;
         const double unit = revolute ? kDegree : 1.0;
@@ -400,11 +421,15 @@ class Parser {
           st.fail("the lower limit " + show(lower) + " exceeds the upper limit " + show(upper));
         j.lower = lower * unit;
         j.upper = upper * unit;
+      } else if (turnsFreely) {
+        st.fail("unknown clause " + quote(kw) + " (a " + type +
+                " joint takes name, parent, point, and rotation or axes; it has no axis and "
+                "no limits)");
       } else {
         st.fail("unknown clause " + quote(kw) + " (expected name, parent, axis, point or limits)");
       }
     }
-    if (!st.seen("axis")) st.fail("missing 'axis X Y Z'");
+    if (!turnsFreely && !st.seen("axis")) st.fail("missing 'axis X Y Z'");
     if (!st.seen("point")) st.fail("missing 'point X Y Z'");
     scene_.joints.push_back(std::move(j));
   }
@@ -458,9 +483,14 @@ class Parser {
         p.opacity = st.number("the opacity");
         if (p.opacity < 0.0 || p.opacity > 1.0) st.fail("the opacity must lie in [0, 1]");
       } else if (kw == "scale") {
+        // One factor for all three axes, or one per axis (x, y, z).
         st.once(kw);
-        p.scale = st.number("the scale factor");
-        if (!(p.scale > 0.0)) st.fail("the scale must be positive");
+        p.scale.setConstant(st.number("the scale factor"));
+        if (st.nextIsNumber()) {
+          p.scale.y() = st.number("the scale along y");
+          p.scale.z() = st.number("the scale along z");
+        }
+        if (!(p.scale.array() > 0.0).all()) st.fail("the scale must be positive");
       } else if (kw == "segments") {
         st.once(kw);
         p.segments = st.integer("the number of segments");

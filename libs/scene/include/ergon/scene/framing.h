@@ -22,7 +22,8 @@ struct Reach {
 
 /// The parts' boxes (`partBoxes`, dim parts, each in its part's own coordinates, e.g.
 /// TriangleMesh::boundingBox()) placed at home and at joint values spread over every joint's
-/// limits (a revolute joint without limits: -180°..180°; a prismatic one: its home only),
+/// limits (a revolute joint without limits: -180°..180°; a prismatic one: its home only; a
+/// ball or free joint: its frame z axis turned onto ±x, ±y and -z, at home for a free one),
 /// about 700 poses in all.
 Reach reachOf(const Scene& scene, const std::vector<geometry::BoundingBox>& partBoxes);
 

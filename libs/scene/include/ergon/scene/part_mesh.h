@@ -10,7 +10,7 @@
 
 namespace ergon::scene {
 
-/// The mesh of `part` in its own coordinates [m], scaled by part.scale: its STL file read with
+/// The mesh of `part` in its own coordinates [m], scaled by part.scale (per axis): its STL file read with
 /// geometry::readStl (from part.resolvedPath), or its primitive tessellated (equal-volume fit,
 /// part.segments facets around). Place it with Pose::partInBase / partInScene.
 /// Throws InputError "script:line: part NAME: problem" when the file cannot be read.

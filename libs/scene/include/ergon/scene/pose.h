@@ -46,15 +46,24 @@ struct Pose {
 /// about 1e-14 rad), far below anything visible.
 inline constexpr double kLimitTolerance = 1e-12;
 
-/// exp([axis, point] q): the rigid motion of joint `joint` by `q` in the base frame — for a
-/// revolute joint the rotation by q [rad] about the axis through the point (right-hand rule),
-/// for a prismatic one the translation by q [m] along the axis.
+/// exp([axis, point] q): the rigid motion of a revolute or prismatic joint `joint` by `q` in
+/// the base frame — for a revolute joint the rotation by q [rad] about the axis through the
+/// point (right-hand rule), for a prismatic one the translation by q [m] along the axis.
 Eigen::Isometry3d jointMotion(const Joint& joint, double q);
 
-/// The scene at `jointValues` (dim n, [rad] for revolute and [m] for prismatic joints, in
-/// joint order). Throws InputError when the count differs from the scene's joints or a value
-/// is NaN or infinite. Values outside the limits by more than kLimitTolerance are used as
-/// given and listed in outsideLimits.
+/// The rigid motion of any joint in the base frame at home, from its valueCount(joint.type)
+/// values at `values`: a revolute or prismatic joint's as above; a ball joint's
+/// x ↦ F R(q) Fᵀ (x − p) + p, with F = joint.frame (frame a's axes at home), p = joint.point
+/// and R(q) the rotation of the quaternion q = (w, x, y, z) normalised; a free joint's the same
+/// rotation followed by the translation F r, r = (x, y, z) [m] in frame a's axes. Throws
+/// InputError naming the joint when a quaternion's length is below 1e-12 (no rotation).
+Eigen::Isometry3d jointMotion(const Joint& joint, const double* values);
+
+/// The scene at `jointValues` (dim valueCount(scene) in joint order, see joint_values.h:
+/// [rad] for revolute and [m] for prismatic joints, a quaternion for a ball joint, a position
+/// [m] and a quaternion for a free one). Throws InputError when the count differs from the
+/// scene's, a value is NaN or infinite or a quaternion is zero. Values outside the limits by
+/// more than kLimitTolerance are used as given and listed in outsideLimits.
 Pose poseAt(const Scene& scene, const std::vector<double>& jointValues);
 
 }  // namespace ergon::scene

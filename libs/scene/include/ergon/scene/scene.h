@@ -17,6 +17,12 @@ namespace ergon::scene {
 enum class JointType {
   kRevolute,   ///< rotation about the axis through the point; joint value in [rad]
   kPrismatic,  ///< translation along the axis; joint value in [m]
+  /// A ball joint: frame b turns about the point relative to frame a; 4 values, the unit
+  /// quaternion (w, x, y, z) of b's axes relative to a's, in a's axes (normalised when used).
+  kBall,
+  /// A free (6-DOF) joint: 7 values, b's origin relative to a's in a's axes (x, y, z) [m], then
+  /// a ball joint's quaternion (w, x, y, z).
+  kFree,
 };
 
 /// Joint::parent of a joint that hangs on the link of the joint before it (a chain).
@@ -30,12 +36,17 @@ struct Joint {
   /// default of a joint made in code): index - 1, the chain. The parser always sets it.
   int parent = kPreviousLink;
   std::string name;                                ///< for messages and the limit flag ("theta1")
-  JointType type = JointType::kRevolute;           ///< revolute or prismatic
+  JointType type = JointType::kRevolute;           ///< revolute, prismatic, ball or free
   Eigen::Vector3d axis{Eigen::Vector3d::UnitZ()};  ///< unit direction, base frame at home;
                                                    ///< positive values by the right-hand rule
                                                    ///< (revolute) or along it (prismatic)
   Eigen::Vector3d point{Eigen::Vector3d::Zero()};  ///< [m] a point on the axis, base frame
-  double lower = -std::numeric_limits<double>::infinity();  ///< [rad] or [m] lower limit
+                                                   ///< (kBall, kFree: frame a's origin)
+  /// kBall, kFree: the axes of the joint's frame a at home in the base frame (columns x, y, z),
+  /// which the quaternion and the position are given in. Unused by revolute and prismatic ones.
+  Eigen::Matrix3d frame{Eigen::Matrix3d::Identity()};
+  /// [rad] or [m] lower limit (revolute and prismatic joints; ball and free ones have none)
+  double lower = -std::numeric_limits<double>::infinity();
   double upper = std::numeric_limits<double>::infinity();   ///< [rad] or [m] upper limit
   int line = 0;                                             ///< script line that declared it
 };
@@ -66,9 +77,9 @@ struct Part {
   /// x_base = placement · x_part [m]. For a part modelled in its link's DH frame, the pose of
   /// that DH frame at home.
   Eigen::Isometry3d placement{Eigen::Isometry3d::Identity()};
-  double scale = 1.0;                     ///< multiplies the part's own coordinates (mesh
-                                          ///< vertices, primitive sizes) before placement;
-                                          ///< 0.001 for a file in millimetres
+  /// Multiplies the part's own coordinates along its x, y and z axes (mesh vertices, primitive
+  /// sizes) before placement; (0.001, 0.001, 0.001) for a file in millimetres. Positive.
+  Eigen::Vector3d scale{Eigen::Vector3d::Ones()};
   Eigen::Vector3d colour{0.8, 0.8, 0.8};  ///< RGB, each in [0, 1]
   double opacity = 1.0;                   ///< 0 (invisible) .. 1 (opaque)
   int line = 0;                           ///< script line that declared it
