@@ -12,5 +12,5 @@ ergon_add_library(urdf
     src/visual_writer.cpp
     src/urdf_import.cpp
     src/model_scene.cpp
-  DEPS Ergon::base Ergon::model Ergon::expr Ergon::dae Eigen3::Eigen
+  DEPS Ergon::base Ergon::model Ergon::expr Ergon::dae Ergon::scene Eigen3::Eigen
   PRIVATE_DEPS tinyxml2::tinyxml2)

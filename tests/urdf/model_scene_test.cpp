@@ -547,21 +547,116 @@ TEST(ModelScene, UniversalAndCylindricalJointsAreTwoScriptJoints) {
   EXPECT_LT(worst, 1e-14);
 }
 
-// A spherical or free joint is refused, naming the instance and the joints the scene has.
-TEST(ModelScene, ASphericalJointIsRefusedNamingIt) {
+// The rotation of the quaternion (w, x, y, z) divided by its length, entry by entry.
+Eigen::Matrix3d rotationOfQuaternion(double w, double x, double y, double z) {
+  const double n = std::sqrt(w * w + x * x + y * y + z * z);
+  w /= n;
+  x /= n;
+  y /= n;
+  z /= n;
+  Eigen::Matrix3d r;
+  r << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),  //
+      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),    //
+      2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
+  return r;
+}
+
+// The spherical pendulum's script: a ball joint at the pivot (the world's frame), named after
+// the instance, with the bob's box and the tip (its frame b, the centre of mass L below the
+// pivot) turned about the pivot by the quaternion's rotation.
+TEST(ModelScene, TheSphericalPendulumHangsOnABallJoint) {
+  const Eigen::Vector3d boxAt(0.0, 0.0, -0.1);  // from the bob's frame a, body axes
+  const scene::Scene s = exampleScene("spherical-pendulum", [&](model::Component& doc) {
+    addBox(doc, "bob", Eigen::Vector3d(0.05, 0.05, 0.8), boxAt);
+  });
+  ASSERT_EQ(s.jointCount(), 1);
+  EXPECT_EQ(s.joints[0].type, scene::JointType::kBall);
+  EXPECT_EQ(s.joints[0].name, "ball");
+  EXPECT_EQ(s.joints[0].point, Eigen::Vector3d::Zero());
+  EXPECT_EQ(s.tipLink, 1);
+  ASSERT_EQ(s.parts.size(), 1u);
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double worst = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    const double w = unit(random), x = unit(random), y = unit(random), z = unit(random);
+    const Eigen::Matrix3d R = rotationOfQuaternion(w, x, y, z);
+    const scene::Pose pose = scene::poseAt(s, {w, x, y, z});
+    worst = std::max(worst, (pose.tipInBase - R * Eigen::Vector3d(0, 0, -0.4)).norm());
+    worst = std::max(worst, (pose.partInBase[0].translation() - R * boxAt).norm());
+    worst = std::max(worst, (pose.partInBase[0].linear() - R).norm());
+  }
+  EXPECT_LT(worst, 1e-14);
+}
+
+// The tumbling body's script: a free joint at the ground's frame, the box (its frame a, which
+// is also the tip) moved by the position and turned by the quaternion.
+TEST(ModelScene, TheTumblingBodyFliesOnAFreeJoint) {
+  const scene::Scene s = exampleScene("tumbling-body", [&](model::Component& doc) {
+    addBox(doc, "body", Eigen::Vector3d(0.3, 0.2, 0.1), Eigen::Vector3d::Zero());
+  });
+  ASSERT_EQ(s.jointCount(), 1);
+  EXPECT_EQ(s.joints[0].type, scene::JointType::kFree);
+  EXPECT_EQ(s.joints[0].name, "flight");
+  ASSERT_EQ(s.parts.size(), 1u);
+  EXPECT_EQ(s.parts[0].shape, scene::PartShape::kBox);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double worst = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    const Eigen::Vector3d r(unit(random), unit(random), unit(random));
+    const double w = unit(random), x = unit(random), y = unit(random), z = unit(random);
+    const Eigen::Matrix3d R = rotationOfQuaternion(w, x, y, z);
+    const scene::Pose pose = scene::poseAt(s, {r.x(), r.y(), r.z(), w, x, y, z});
+    worst = std::max(worst, (pose.tipInBase - r).norm());
+    worst = std::max(worst, (pose.partInBase[0].translation() - r).norm());
+    worst = std::max(worst, (pose.partInBase[0].linear() - R).norm());
+  }
+  EXPECT_LT(worst, 1e-14);
+  // The other examples with ball and free joints (loops closed by cut joints, a thrown box)
+  // give scripts too.
+  for (const char* name : {"hinge-loop", "spherical-loop", "thrown-box"}) {
+    const scene::Scene other = exampleScene(name);
+    ASSERT_EQ(other.jointCount(), 1) << name;
+    EXPECT_EQ(other.joints[0].type, scene::JointType::kFree) << name;
+  }
+}
+
+// A ball joint whose quaternion reaches an ipc block's inputs NAME_qw .. NAME_qz is named NAME;
+// an entry that reaches an input of another name is refused, naming both.
+TEST(ModelScene, ABallJointIsNamedAfterTheIpcInputsOfItsQuaternion) {
+  test::TempDir dir;
   const std::string file = example("spherical-pendulum");
-  const std::string message =
-      test::inputErrorOf([&] { urdf::modelVisualScript(model::loadComponentFile(file), file); });
-  EXPECT_TRUE(test::contains(message,
-                             "spherical-pendulum.bgm: instance ball: a spherical joint: the "
-                             "scene's joints are revolute, prismatic, universal (two revolute "
-                             "joints) and cylindrical (a revolute and a prismatic joint) ones"))
-      << message;
-  const std::string thrown = example("thrown-box");
-  EXPECT_TRUE(test::contains(test::inputErrorOf([&] {
-                               urdf::modelVisualScript(model::loadComponentFile(thrown), thrown);
-                             }),
-                             "instance flight: a free joint: the scene's joints are"));
+  auto withInputs = [&](const std::vector<std::string>& inputs) {
+    model::Component doc = model::loadComponentFile(file);
+    model::Element visual;
+    visual.id = "visual";
+    visual.kind = model::ElementKind::Ipc;
+    visual.inputs = inputs;
+    visual.properties["returns"] = model::Value::array({"px", "py", "pz"});
+    doc.elements.push_back(visual);
+    for (size_t k = 0; k < inputs.size(); ++k) {
+      model::SignalLink link;
+      link.from = {"ball", "quat[" + std::to_string(k + 1) + "]"};
+      link.to = {"visual", inputs[k]};
+      doc.signals.push_back(link);
+    }
+    const std::string copy = dir.file("pendulum.bgm");
+    model::saveComponentFile(doc, copy);
+    return copy;
+  };
+  const std::string named = withInputs({"pend_qw", "pend_qx", "pend_qy", "pend_qz"});
+  const urdf::VisualScript script = urdf::modelVisualScript(model::loadComponentFile(named), named);
+  const scene::Scene s = scene::parseScriptText(script.text, "p.visual", dir.path());
+  ASSERT_EQ(s.jointCount(), 1);
+  EXPECT_EQ(s.joints[0].name, "pend");
+  const std::string wrong = withInputs({"pend_qw", "swing_qx"});
+  EXPECT_TRUE(test::contains(
+      test::inputErrorOf(
+          [&] { urdf::modelVisualScript(model::loadComponentFile(wrong), wrong); }),
+      "pendulum.bgm: instance ball: ball.quat[2] reaches the ipc input swing_qx, expected "
+      "pend_qx (as ball.quat[1] reaches pend_qw): a ball joint's values go to NAME_qw ... "
+      "NAME_qz"));
 }
 
 // ergon visual-script as a program: the script and its meshes written, usage errors.

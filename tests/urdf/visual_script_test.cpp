@@ -94,7 +94,7 @@ TEST(UrdfVisualScript, PartsAndTipFollowTheChain) {
   const scene::Scene scene = scene::parseScript(dir.file("out/arm6.visual"));
   ASSERT_EQ(scene.jointCount(), 6);
   ASSERT_EQ(scene.parts.size(), 4u);
-  EXPECT_EQ(scene.parts[3].scale, 0.001);
+  EXPECT_EQ(scene.parts[3].scale, Eigen::Vector3d::Constant(0.001));
 
   // KDL's tree of the same numbers (the oracle tests' construction).
   KDL::Tree tree("base");

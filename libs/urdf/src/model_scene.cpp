@@ -15,6 +15,7 @@
 #include "ergon/base/file_io.h"
 #include "ergon/dae/flatten.h"
 #include "ergon/model/component_library.h"
+#include "ergon/scene/joint_values.h"
 
 namespace ergon::urdf {
 
@@ -143,7 +144,8 @@ class ModelWalk {
       if (!unknown.empty())
         fail(unknown, "connected to " + known.front() +
                           ", but not a mechanics3d frame component the scene knows (world, "
-                          "body, revolute, prismatic, universal, cylindrical, fixed, branch; "
+                          "body, revolute, prismatic, universal, cylindrical, spherical, free, "
+                          "fixed, branch; "
                           "sensors, forces, torques and cut joints are passed over)");
       if (givers.size() > 1)
         fail(splitFrame(givers[1]).first, "the connection of " + givers[0] + " and " + givers[1] +
@@ -340,11 +342,15 @@ class ModelWalk {
         return {{id + ".b", link}};
       }
       case Part::Spherical:
-      case Part::Free:
-        fail(id, std::string("a ") + (parts_.at(id) == Part::Free ? "free" : "spherical") +
-                     " joint: the scene's joints are revolute, prismatic, universal (two "
-                     "revolute joints) and cylindrical (a revolute and a prismatic joint) ones; "
-                     "the visual script has no joint for a rotation of three angles");
+      case Part::Free: {
+        // A ball or free joint at frame a (the link's frame): its values are the quaternion
+        // output quat (and the position r), named after the ipc inputs they reach.
+        const bool free = parts_.at(id) == Part::Free;
+        Joint j = fixedJoint(turningJointName(id, free), Eigen::Vector3d::Zero(),
+                             Eigen::Matrix3d::Identity());
+        j.type = free ? JointType::Free : JointType::Spherical;
+        return {{id + ".b", addJoint(j, link, id + ".b")}};
+      }
       case Part::Passive:
         return {};  // poses nothing: a sensor, a force or torque, a cut joint closing a loop
       case Part::Fixed:
@@ -383,27 +389,67 @@ class ModelWalk {
     return j;
   }
 
-  // The ipc input each joint axis's value reaches ("PATH.q" -> "theta1"), directly or out
-  // through its components' output ports (whose inside and outside views have one name).
-  void nameJointsAfterIpcInputs() {
-    for (const std::string& id : order_) {
-      for (const JointAxis& axis : jointAxes(parts_.at(id))) {
-        const std::string signal = id + "." + axis.signal;
-        std::vector<std::string> frontier = {signal};
-        for (size_t k = 0; k < frontier.size() && ipcNames_.count(signal) == 0; ++k) {
-          auto edges = signalEdges_.find(frontier[k]);
-          if (edges == signalEdges_.end()) continue;
-          for (const std::string& to : edges->second) {
-            auto ipc = ipcInputs_.find(to);
-            if (ipc != ipcInputs_.end()) {
-              ipcNames_[signal] = ipc->second;
-              break;
-            }
-            if (outputPorts_.count(to) != 0) frontier.push_back(to);
-          }
-        }
+  // The ipc input the signal `signal` ("PATH.q") reaches, directly or out through its
+  // components' output ports (whose inside and outside views have one name); "" when none.
+  std::string ipcInputReached(const std::string& signal) const {
+    std::vector<std::string> frontier = {signal};
+    for (size_t k = 0; k < frontier.size(); ++k) {
+      auto edges = signalEdges_.find(frontier[k]);
+      if (edges == signalEdges_.end()) continue;
+      for (const std::string& to : edges->second) {
+        auto ipc = ipcInputs_.find(to);
+        if (ipc != ipcInputs_.end()) return ipc->second;
+        if (outputPorts_.count(to) != 0) frontier.push_back(to);
       }
     }
+    return "";
+  }
+
+  // The ipc input each joint axis's value reaches ("PATH.q" -> "theta1").
+  void nameJointsAfterIpcInputs() {
+    for (const std::string& id : order_)
+      for (const JointAxis& axis : jointAxes(parts_.at(id))) {
+        const std::string signal = id + "." + axis.signal;
+        const std::string input = ipcInputReached(signal);
+        if (!input.empty()) ipcNames_[signal] = input;
+      }
+  }
+
+  // The scene name of the ball (or free) joint `id`: NAME when its values reach ipc inputs
+  // NAME_qw, NAME_qx, ... (the quaternion quat[1..4], for a free joint after the position
+  // r[1..3] as NAME_x, NAME_y, NAME_z: scene::valueSuffixes), else its path. An entry that
+  // reaches an input of another name is refused, naming both.
+  std::string turningJointName(const std::string& id, bool free) const {
+    std::vector<std::string> signals;
+    if (free)
+      for (const char* r : {"r[1]", "r[2]", "r[3]"})
+        signals.push_back(id + "." + r);
+    for (const char* q : {"quat[1]", "quat[2]", "quat[3]", "quat[4]"})
+      signals.push_back(id + "." + q);
+    const std::vector<std::string>& suffixes =
+        scene::valueSuffixes(free ? scene::JointType::kFree : scene::JointType::kBall);
+    std::string name;
+    size_t named = 0;  // the entry that gave the name
+    for (size_t k = 0; k < signals.size(); ++k) {
+      const std::string input = ipcInputReached(signals[k]);
+      if (input.empty()) continue;
+      const std::string& suffix = suffixes[k];
+      const bool fits = input.size() > suffix.size() &&
+                        input.compare(input.size() - suffix.size(), suffix.size(), suffix) == 0;
+      const std::string stem = fits ? input.substr(0, input.size() - suffix.size()) : "";
+      if (!fits || (!name.empty() && stem != name))
+        fail(id, signals[k] + " reaches the ipc input " + input + ", expected " +
+                     (name.empty() ? "NAME" : name) + suffix +
+                     (name.empty() ? "" : " (as " + signals[named] + " reaches " + name +
+                                              suffixes[named] + ")") +
+                     ": a " + (free ? "free" : "ball") + " joint's values go to NAME" +
+                     suffixes.front() + " ... NAME" + suffixes.back());
+      if (name.empty()) {
+        name = stem;
+        named = k;
+      }
+    }
+    return name.empty() ? id : name;
   }
 
   // Whether the drive port `port` of a joint is bonded to a flow source of zero (a weld), in

@@ -55,6 +55,10 @@ const char* typeName(JointType type) {
       return "prismatic";
     case JointType::Fixed:
       return "fixed";
+    case JointType::Spherical:
+      return "spherical";
+    case JointType::Free:
+      return "free";
   }
   return "fixed";
 }

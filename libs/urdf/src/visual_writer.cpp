@@ -112,8 +112,18 @@ VisualScript makeVisualScript(const Robot& robot, const ImportSettings& settings
     const Joint& jt = robot.joints[static_cast<size_t>(out.joints[i])];
     const Pose frame = compose(home[static_cast<size_t>(jt.parent)], jt.origin);
     const bool prismatic = jt.type == JointType::Prismatic;
-    s += "joint " + std::to_string(i + 1) + (prismatic ? " prismatic" : " revolute") + " name " +
-         identifierOf(jt.name) + " parent " + std::to_string(scriptLink(jt.parent)) + " axis " +
+    const std::string head = "joint " + std::to_string(i + 1);
+    const std::string tail = " name " + identifierOf(jt.name) + " parent " +
+                             std::to_string(scriptLink(jt.parent)) + " point " +
+                             vectorText(frame.p);
+    if (jt.type == JointType::Spherical || jt.type == JointType::Free) {
+      // A ball or free joint: frame a at home (its origin and axes), which its values use.
+      s += head + (jt.type == JointType::Free ? " free" : " ball") + tail + " axes " +
+           vectorText(frame.R.col(0)) + " " + vectorText(frame.R.col(1)) + "\n";
+      continue;
+    }
+    s += head + (prismatic ? " prismatic" : " revolute") + " name " + identifierOf(jt.name) +
+         " parent " + std::to_string(scriptLink(jt.parent)) + " axis " +
          vectorText(frame.R * jt.axis) + " point " + vectorText(frame.p);
     if (jt.limits.lower && jt.limits.upper) {
       const double unit = prismatic ? 1.0 : 180.0 / M_PI;
@@ -154,15 +164,14 @@ VisualScript makeVisualScript(const Robot& robot, const ImportSettings& settings
             out.warnings.push_back(where + " is not STL: left out of the visual script");
             continue;
           }
-          if (g.scale.x() != g.scale.y() || g.scale.x() != g.scale.z()) {
-            out.warnings.push_back(where +
-                                   " has a non-uniform scale: left out of the visual script");
-            continue;
-          }
           const std::string copy = "meshes/" + name + ".stl";
           out.meshes.emplace_back(g.meshFile, copy);
           shape = "file " + copy;
-          if (g.scale.x() != 1.0) shape += " scale " + numberText(g.scale.x());
+          // One factor when the scale is uniform, else one per axis.
+          if (g.scale.x() != g.scale.y() || g.scale.x() != g.scale.z())
+            shape += " scale " + vectorText(g.scale);
+          else if (g.scale.x() != 1.0)
+            shape += " scale " + numberText(g.scale.x());
           break;
         }
       }

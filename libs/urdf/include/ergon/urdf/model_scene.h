@@ -24,9 +24,11 @@ struct ModelSceneOptions {
 /// joint, body and fixed instances (a branch's frames are its frame a's), one joint per
 /// instance and axis (a universal joint: two revolute joints, q1 about axis1 then q2 about
 /// axis2 on the cross; a cylindrical joint: a revolute joint q and a prismatic joint d on its
-/// axis). Sensors, forces, torques and cut joints pose nothing and are passed over; a
-/// spherical or free joint is refused. Moving joints are named after the ipc block input
-/// their value reaches (else after the instance, "INSTANCE.q1" for one of several axes); a
+/// axis; a spherical or free joint: a ball or free joint at its frame a, fed its output quat
+/// and, for a free joint, r). Sensors, forces, torques and cut joints pose nothing and are
+/// passed over. Moving joints are named after the ipc block input their value reaches (else
+/// after the instance, "INSTANCE.q1" for one of several axes; a ball joint NAME when its quat
+/// reaches NAME_qw .. NAME_qz, a free joint when its r and quat reach NAME_x .. NAME_qz); a
 /// joint whose drive is a flow source of 0 and whose value reaches no ipc block is rigid at
 /// its start value. Parameters: world x0, R0; body ra, rb and shape, shape_r, shape_R, colour
 /// (the visual); the joints' axis (axis1, axis2); fixed r, R0; the holding component's

@@ -69,7 +69,10 @@ struct Link {
   std::vector<int> childJoints;  ///< in the order of the file
 };
 
-enum class JointType { Revolute, Continuous, Prismatic, Fixed };
+/// Spherical and Free are not URDF's (its `floating` is refused): they are the mechanics3d
+/// ball and free joints of a model's scene (ergon visual-script), posed by a quaternion (and a
+/// position); jointMotion and linkPoses leave them at home (identity).
+enum class JointType { Revolute, Continuous, Prismatic, Fixed, Spherical, Free };
 
 /// Joint limits (URDF `<limit>`): lower and upper [rad or m] for revolute and prismatic
 /// joints; effort [N m or N] and velocity [rad/s or m/s] as given (0 when absent).
@@ -101,7 +104,7 @@ struct Joint {
 
 /// True for the joints that move (revolute, continuous, prismatic).
 bool isMoving(JointType type);
-/// "revolute", "continuous", "prismatic" or "fixed".
+/// "revolute", "continuous", "prismatic", "fixed", "spherical" or "free".
 const char* typeName(JointType type);
 
 /// A robot: a tree of links joined by joints, rooted at the one link that is no joint's child.
@@ -122,7 +125,7 @@ struct Robot {
 
 /// The child link's frame in the joint frame for joint value `q` [rad or m]: a rotation by q
 /// about the axis (revolute, continuous), a translation by q along it (prismatic), identity
-/// (fixed).
+/// (fixed, spherical and free: their home).
 Pose jointMotion(const Joint& joint, double q);
 /// Every link's frame in the world (root) frame, for joint values `q` (one per joint, by index;
 /// fixed joints' values are ignored).

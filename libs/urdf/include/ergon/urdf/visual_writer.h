@@ -26,8 +26,9 @@ struct VisualScript {
 
 /// The script of the robot's tree: every moving joint at the home pose (every joint 0), depth
 /// first from the root (children in the file's order), each naming the link it hangs on, with
-/// its limits; the parts of every link (boxes, cylinders, spheres and STL meshes with a uniform
-/// scale; other meshes are left out with a warning); the tip at the origin of the tip link
+/// its limits (a spherical or free joint: a ball or free joint at its frame at home); the parts
+/// of every link (boxes, cylinders, spheres and STL meshes with their scale, one factor or one
+/// per axis; other meshes are left out with a warning); the tip at the origin of the tip link
 /// (--tip, else the first leaf following the first child of each link), and a further tip at
 /// the origin of every other leaf link a joint moves, each named after its link. The base frame
 /// is the root link's, z up in the scene. `writtenBy` names the command in the script's first
