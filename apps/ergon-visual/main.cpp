@@ -62,8 +62,9 @@ int main(int argc, char** argv) {
     if (static_cast<int>(joints.size()) != count)
       throw InputError("ergon-visual: --joints: the script '" + options.script + "' has " +
                        std::to_string(scene.jointCount()) + " joints" +
-                       (count == scene.jointCount() ? "" : " of " + std::to_string(count) +
-                                                               " values (docs/visual-script.md)") +
+                       (count == scene.jointCount()
+                            ? ""
+                            : " of " + std::to_string(count) + " values (docs/visual-script.md)") +
                        ", " + std::to_string(joints.size()) + " values given");
     // Every replayed file, read whole before anything is shown: a column per value.
     const std::vector<std::string> names = scene::valueNames(scene);

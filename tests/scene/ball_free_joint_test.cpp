@@ -32,7 +32,7 @@ Eigen::Matrix3d rotationOf(double w, double x, double y, double z) {
   z /= n;
   Eigen::Matrix3d r;
   r << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),  //
-      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),    //
+      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),   //
       2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
   return r;
 }
@@ -153,10 +153,13 @@ TEST(BallFreeJoints, BadValuesAndStatementsAreNamed) {
   EXPECT_TRUE(contains(inputErrorOf([&] { poseAt(s, values); }),
                        "joint 3 (flyer): the quaternion (0.000000, 0.000000, 0.000000, "
                        "0.000000) is no rotation"));
-  EXPECT_TRUE(contains(inputErrorOf([&] { poseAt(s, {1, 0, 0, 0, 0}); }),
+  EXPECT_TRUE(contains(inputErrorOf([&] {
+                         poseAt(s, {1, 0, 0, 0, 0});
+                       }),
                        "5 joint values given for a robot with 3 joints (12 values)"));
   auto script = [](const std::string& joint) {
-    return inputErrorOf([&] { parseScriptText("robot r\n" + joint + "\ntip 0 0 0\n", "b.visual", "."); });
+    return inputErrorOf(
+        [&] { parseScriptText("robot r\n" + joint + "\ntip 0 0 0\n", "b.visual", "."); });
   };
   EXPECT_TRUE(contains(script("joint 1 ball point 0 0 0 axis 0 0 1"),
                        "b.visual:2: joint 1: unknown clause 'axis' (a ball joint takes name, "
@@ -165,8 +168,9 @@ TEST(BallFreeJoints, BadValuesAndStatementsAreNamed) {
   EXPECT_TRUE(contains(script("joint 1 ball"), "b.visual:2: joint 1: missing 'point X Y Z'"));
   EXPECT_TRUE(contains(script("joint 1 revolute axis 0 0 1 point 0 0 0 axes 1 0 0 0 1 0"),
                        "unknown clause 'axes'"));
-  EXPECT_TRUE(contains(script("joint 1 spherical point 0 0 0"),
-                       "unknown joint type 'spherical' (expected revolute, prismatic, ball or free)"));
+  EXPECT_TRUE(
+      contains(script("joint 1 spherical point 0 0 0"),
+               "unknown joint type 'spherical' (expected revolute, prismatic, ball or free)"));
 }
 
 }  // namespace

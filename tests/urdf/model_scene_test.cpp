@@ -556,7 +556,7 @@ Eigen::Matrix3d rotationOfQuaternion(double w, double x, double y, double z) {
   z /= n;
   Eigen::Matrix3d r;
   r << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),  //
-      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),    //
+      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),   //
       2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
   return r;
 }
@@ -652,8 +652,7 @@ TEST(ModelScene, ABallJointIsNamedAfterTheIpcInputsOfItsQuaternion) {
   EXPECT_EQ(s.joints[0].name, "pend");
   const std::string wrong = withInputs({"pend_qw", "swing_qx"});
   EXPECT_TRUE(test::contains(
-      test::inputErrorOf(
-          [&] { urdf::modelVisualScript(model::loadComponentFile(wrong), wrong); }),
+      test::inputErrorOf([&] { urdf::modelVisualScript(model::loadComponentFile(wrong), wrong); }),
       "pendulum.bgm: instance ball: ball.quat[2] reaches the ipc input swing_qx, expected "
       "pend_qx (as ball.quat[1] reaches pend_qw): a ball joint's values go to NAME_qw ... "
       "NAME_qz"));

@@ -11,12 +11,14 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <random>
 
 #include "ergon/geometry/primitives.h"
 #include "ergon/geometry/stl_writer.h"
 #include "ergon/model/bgm_file.h"
+#include "ergon/scene/part_mesh.h"
 #include "ergon/scene/pose.h"
 #include "ergon/scene/script_parser.h"
 #include "ergon/urdf/model_scene.h"
@@ -404,6 +406,52 @@ TEST(UrdfVisualScript, TheImportedModelAsksForEveryTip) {
     EXPECT_EQ(output->expr, "visual." + name);
     EXPECT_EQ(output->unit, "m");
   }
+}
+
+// A mesh with a non-uniform scale (scale="1 2 3") is written with its three factors, and the
+// scene stretches its vertices along the mesh's own axes before the visual origin places it:
+// the bounds of the placed vertices at home against those computed by hand.
+TEST(UrdfVisualScript, AMeshScaledPerAxisKeepsItsThreeFactors) {
+  test::TempDir dir;
+  // A box 0.5 x 0.125 x 0.25 (exact in the STL's floats) centred at its origin.
+  geometry::writeBinaryStl(geometry::makeBox(0.5, 0.125, 0.25), dir.file("bar.stl"), "bar");
+  const std::string urdfFile = dir.file("stretch.urdf");
+  std::ofstream(urdfFile)
+      << "<robot name=\"stretch\">\n"
+         "  <link name=\"base\"><visual><origin xyz=\"0.1 0.2 0.3\" rpy=\"0 0 "
+         "1.5707963267948966\"/>"
+         "<geometry><mesh filename=\"bar.stl\" scale=\"1 2 3\"/></geometry></visual></link>\n"
+         "  <link name=\"arm\"><inertial><mass value=\"1\"/>"
+         "<inertia ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" ixz=\"0\" "
+         "iyz=\"0\"/></inertial></link>\n"
+         "  <joint name=\"j1\" type=\"revolute\"><parent link=\"base\"/><child link=\"arm\"/>"
+         "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" "
+         "velocity=\"1\"/></joint>\n"
+         "</robot>\n";
+  const urdf::ImportOutput output = urdf::importUrdf(urdfFile, {}, {});
+  for (const std::string& w : output.warnings)
+    EXPECT_EQ(w.find("scale"), std::string::npos) << w;
+  urdf::writeImport(output, dir.file("out"));
+  std::ifstream in(dir.file("out/stretch.visual"));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(" scale 1 2 3 "), std::string::npos) << text;
+  const scene::Scene scene = scene::parseScript(dir.file("out/stretch.visual"));
+  ASSERT_EQ(scene.parts.size(), 1u);
+  EXPECT_EQ(scene.parts[0].scale, Eigen::Vector3d(1, 2, 3));
+
+  // Scaled: half sides 0.25, 0.125, 0.375 along the mesh's x, y, z; the yaw of 90° turns its x
+  // onto the base's y and its y onto -x; the origin moves the centre to (0.1, 0.2, 0.3).
+  const geometry::TriangleMesh mesh = scene::partMesh(scene.parts[0]);
+  const scene::Pose home = scene::poseAt(scene, {0.0});
+  Eigen::Vector3d low = Eigen::Vector3d::Constant(1e9), high = -low;
+  for (const Eigen::Vector3d& v : mesh.vertices) {
+    const Eigen::Vector3d placed = home.partInBase[0] * v;
+    low = low.cwiseMin(placed);
+    high = high.cwiseMax(placed);
+  }
+  const Eigen::Vector3d centre(0.1, 0.2, 0.3), half(0.125, 0.25, 0.375);
+  EXPECT_LT((low - (centre - half)).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((high - (centre + half)).cwiseAbs().maxCoeff(), 1e-15);
 }
 
 }  // namespace

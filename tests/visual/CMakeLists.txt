@@ -29,6 +29,7 @@ add_executable(visual_tests
   pose_text_test.cpp
   urdf_mesh_view_test.cpp
   generated_script_run_test.cpp
+  ball_joint_run_test.cpp
   imported_visual_tip_test.cpp
   tree_view_test.cpp
   tree_coupling_test.cpp

@@ -58,8 +58,8 @@ void addPose(geometry::BoundingBox& box, std::vector<Eigen::Vector3d>& points, c
 std::vector<std::vector<double>> jointSamples(const Joint& j, int count) {
   if (j.type == JointType::kBall || j.type == JointType::kFree) {
     const double h = std::sqrt(0.5);  // cos and sin of a quarter turn's half angle
-    const std::vector<std::vector<double>> turns = {
-        {1, 0, 0, 0}, {h, h, 0, 0}, {h, -h, 0, 0}, {h, 0, h, 0}, {h, 0, -h, 0}, {0, 1, 0, 0}};
+    const std::vector<std::vector<double>> turns = {{1, 0, 0, 0}, {h, h, 0, 0},  {h, -h, 0, 0},
+                                                    {h, 0, h, 0}, {h, 0, -h, 0}, {0, 1, 0, 0}};
     if (j.type == JointType::kBall) return turns;
     std::vector<std::vector<double>> out;
     for (const std::vector<double>& turn : turns) {
@@ -77,8 +77,7 @@ std::vector<std::vector<double>> jointSamples(const Joint& j, int count) {
   }
   std::vector<std::vector<double>> out;
   for (int k = 0; k < count; ++k)
-    out.push_back(
-        {count == 1 ? 0.5 * (lower + upper) : lower + (upper - lower) * k / (count - 1)});
+    out.push_back({count == 1 ? 0.5 * (lower + upper) : lower + (upper - lower) * k / (count - 1)});
   return out;
 }
 

@@ -60,8 +60,11 @@ Pose poseAt(const Scene& scene, const std::vector<double>& jointValues) {
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t k = first[i]; k < first[i + 1]; ++k)
       if (!std::isfinite(jointValues[k]))
-        throw InputError(scene.source + ": the value " + (first[i + 1] - first[i] > 1 ? std::to_string(k - first[i] + 1) + " " : std::string()) + "of joint " + std::to_string(i + 1) + " (" +
-                         scene.joints[i].name + ") is not a finite number");
+        throw InputError(
+            scene.source + ": the value " +
+            (first[i + 1] - first[i] > 1 ? std::to_string(k - first[i] + 1) + " " : std::string()) +
+            "of joint " + std::to_string(i + 1) + " (" + scene.joints[i].name +
+            ") is not a finite number");
 
   // Product of exponentials down the tree (each joint after the link it hangs on, which the
   // script numbers before it), and the joints outside their limits.

@@ -382,7 +382,8 @@ class Parser {
     else if (type == "free")
       j.type = JointType::kFree;
     else
-      st.fail("unknown joint type " + quote(type) + " (expected revolute, prismatic, ball or free)");
+      st.fail("unknown joint type " + quote(type) +
+              " (expected revolute, prismatic, ball or free)");
     const bool turnsFreely = j.type == JointType::kBall || j.type == JointType::kFree;
     j.name = "joint" + std::to_string(j.index);
     j.parent = j.index - 1;

@@ -440,8 +440,9 @@ class ModelWalk {
       if (!fits || (!name.empty() && stem != name))
         fail(id, signals[k] + " reaches the ipc input " + input + ", expected " +
                      (name.empty() ? "NAME" : name) + suffix +
-                     (name.empty() ? "" : " (as " + signals[named] + " reaches " + name +
-                                              suffixes[named] + ")") +
+                     (name.empty()
+                          ? ""
+                          : " (as " + signals[named] + " reaches " + name + suffixes[named] + ")") +
                      ": a " + (free ? "free" : "ball") + " joint's values go to NAME" +
                      suffixes.front() + " ... NAME" + suffixes.back());
       if (name.empty()) {

@@ -10,11 +10,11 @@
 
 namespace ergon::scene {
 
-/// The mesh of `part` in its own coordinates [m], scaled by part.scale (per axis): its STL file read with
-/// geometry::readStl (from part.resolvedPath), or its primitive tessellated (equal-volume fit,
-/// part.segments facets around). Place it with Pose::partInBase / partInScene.
-/// Throws InputError "script:line: part NAME: problem" when the file cannot be read.
-/// Fills `info` for a file part when given.
+/// The mesh of `part` in its own coordinates [m], scaled by part.scale (per axis): its STL file
+/// read with geometry::readStl (from part.resolvedPath), or its primitive tessellated (equal-volume
+/// fit, part.segments facets around). Place it with Pose::partInBase / partInScene. Throws
+/// InputError "script:line: part NAME: problem" when the file cannot be read. Fills `info` for a
+/// file part when given.
 geometry::TriangleMesh partMesh(const Part& part, geometry::StlInfo* info = nullptr);
 
 /// partMesh(part), appending the reader's warnings (a mesh that looks like millimetres, with

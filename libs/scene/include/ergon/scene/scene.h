@@ -47,8 +47,8 @@ struct Joint {
   Eigen::Matrix3d frame{Eigen::Matrix3d::Identity()};
   /// [rad] or [m] lower limit (revolute and prismatic joints; ball and free ones have none)
   double lower = -std::numeric_limits<double>::infinity();
-  double upper = std::numeric_limits<double>::infinity();   ///< [rad] or [m] upper limit
-  int line = 0;                                             ///< script line that declared it
+  double upper = std::numeric_limits<double>::infinity();  ///< [rad] or [m] upper limit
+  int line = 0;                                            ///< script line that declared it
 };
 
 /// The shape of a part: a mesh file or a primitive solid centred at the part's origin.
