@@ -112,19 +112,18 @@ VisualScript makeVisualScript(const Robot& robot, const ImportSettings& settings
     const Joint& jt = robot.joints[static_cast<size_t>(out.joints[i])];
     const Pose frame = compose(home[static_cast<size_t>(jt.parent)], jt.origin);
     const bool prismatic = jt.type == JointType::Prismatic;
-    const std::string head = "joint " + std::to_string(i + 1);
-    const std::string tail = " name " + identifierOf(jt.name) + " parent " +
-                             std::to_string(scriptLink(jt.parent)) + " point " +
-                             vectorText(frame.p);
-    if (jt.type == JointType::Spherical || jt.type == JointType::Free) {
+    const bool free = jt.type == JointType::Free;
+    const bool turns = free || jt.type == JointType::Spherical;
+    s += "joint " + std::to_string(i + 1) +
+         (turns ? (free ? " free" : " ball") : (prismatic ? " prismatic" : " revolute")) +
+         " name " + identifierOf(jt.name) + " parent " + std::to_string(scriptLink(jt.parent));
+    if (turns) {
       // A ball or free joint: frame a at home (its origin and axes), which its values use.
-      s += head + (jt.type == JointType::Free ? " free" : " ball") + tail + " axes " +
-           vectorText(frame.R.col(0)) + " " + vectorText(frame.R.col(1)) + "\n";
+      s += " point " + vectorText(frame.p) + " axes " + vectorText(frame.R.col(0)) + " " +
+           vectorText(frame.R.col(1)) + "\n";
       continue;
     }
-    s += head + (prismatic ? " prismatic" : " revolute") + " name " + identifierOf(jt.name) +
-         " parent " + std::to_string(scriptLink(jt.parent)) + " axis " +
-         vectorText(frame.R * jt.axis) + " point " + vectorText(frame.p);
+    s += " axis " + vectorText(frame.R * jt.axis) + " point " + vectorText(frame.p);
     if (jt.limits.lower && jt.limits.upper) {
       const double unit = prismatic ? 1.0 : 180.0 / M_PI;
       s += " limits " + numberText(*jt.limits.lower * unit) + " " +
