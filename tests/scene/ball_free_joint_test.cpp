@@ -14,6 +14,7 @@
 #include "ergon/scene/joint_values.h"
 #include "ergon/scene/pose.h"
 #include "ergon/scene/script_parser.h"
+#include "quaternion_rotation.h"
 #include "scene_test_util.h"
 
 namespace ergon::scene {
@@ -21,21 +22,6 @@ namespace {
 
 using test::contains;
 using test::inputErrorOf;
-
-// The rotation of the quaternion (w, x, y, z) after dividing it by its length, entry by entry
-// (the textbook formula, independent of Eigen's quaternion class).
-Eigen::Matrix3d rotationOf(double w, double x, double y, double z) {
-  const double n = std::sqrt(w * w + x * x + y * y + z * z);
-  w /= n;
-  x /= n;
-  y /= n;
-  z /= n;
-  Eigen::Matrix3d r;
-  r << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),  //
-      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),   //
-      2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
-  return r;
-}
 
 // A script: a ball joint at (0.1, 0.2, 0.3) whose frame a is turned 90° about x (a's y is the
 // base's z), a revolute joint on it, and a free joint on the revolute's link with frame a turned
@@ -101,7 +87,7 @@ TEST(BallFreeJoints, PoseMatchesForwardKinematicsByHand) {
     f1.col(0) = Eigen::Vector3d(1, 0, 0);
     f1.col(1) = Eigen::Vector3d(0, 0, 1);
     f1.col(2) = Eigen::Vector3d(0, -1, 0);
-    const Eigen::Matrix3d r1 = f1 * rotationOf(a, b, c, d) * f1.transpose();
+    const Eigen::Matrix3d r1 = f1 * ergon::test::rotationOfQuaternion(a, b, c, d) * f1.transpose();
     const Eigen::Vector3d t1 = p1 - r1 * p1;
     const Eigen::Vector3d p2(0.1, 0.2, 0.0);
     const double ce = std::cos(elbow), se = std::sin(elbow);
@@ -119,7 +105,7 @@ TEST(BallFreeJoints, PoseMatchesForwardKinematicsByHand) {
     const Eigen::Vector3d xa = r2 * p3 + t2;
     const Eigen::Matrix3d ra = r2 * f3;
     const Eigen::Vector3d xb = xa + ra * r;
-    const Eigen::Matrix3d rb = ra * rotationOf(e, f, g, h);
+    const Eigen::Matrix3d rb = ra * ergon::test::rotationOfQuaternion(e, f, g, h);
     // A point at home u = F3ᵀ (x − p3) in b's axes is now at xb + R_b u.
     auto onBody = [&](const Eigen::Vector3d& x) {
       return Eigen::Vector3d(xb + rb * (f3.transpose() * (x - p3)));

@@ -183,10 +183,12 @@ TEST(SharedBuild, BaseValuesAvoidZeroAndOne) {
   EXPECT_EQ(baseValues({{1.5, 0.0}, {2.5, 1.0}, {3.5, 3.0}}), (std::vector<double>{2.5, 3.0}));
 }
 
-// A sweep of the mass-spring-damper over [0, 3].
-SweepSetup msdSetup(SweepPlan plan, bool share) {
+// A sweep of `file` over [0, 3] s with the common overrides `overrides`.
+SweepSetup sweepSetup(const std::string& file, SweepPlan plan, bool share,
+                      const std::map<std::string, double>& overrides = {}) {
   SweepSetup setup;
-  setup.modelFile = kMsd;
+  setup.modelFile = file;
+  setup.overrides = overrides;
   setup.plan = std::move(plan);
   setup.keepForListings = false;
   setup.shareBuild = share;
@@ -200,8 +202,8 @@ SweepSetup msdSetup(SweepPlan plan, bool share) {
 
 TEST(SharedBuild, SweepFilesAreThoseOfRunsBuiltOnTheirOwn) {
   const SweepPlan plan = gridPlan({parseVariation("b=0:1:5"), parseVariation("k=2:6:3")});
-  const Sweep shared(msdSetup(plan, true));
-  const Sweep alone(msdSetup(plan, false));
+  const Sweep shared(sweepSetup(kMsd, plan, true));
+  const Sweep alone(sweepSetup(kMsd, plan, false));
   EXPECT_NE(shared.buildNote().find("one build serves"), std::string::npos) << shared.buildNote();
   int served = 0;
   for (int i = 0; i < shared.runCount(); ++i) {
@@ -218,28 +220,15 @@ TEST(SharedBuild, SweepFilesAreThoseOfRunsBuiltOnTheirOwn) {
   EXPECT_EQ(served, 15 - 8);
 }
 
-// A sweep of the Cartesian pendulum released at 1.2 rad over [0, 3] s: its runs choose their
-// states anew as the bob swings ("states": "dynamic"), so the choice's levels hold the varied
-// gravity.
-SweepSetup pendulumSetup(SweepPlan plan, bool share) {
-  SweepSetup setup;
-  setup.modelFile = test::modelPath("examples/cartesian-pendulum.bgm");
-  setup.overrides["theta0"] = 1.2;
-  setup.plan = std::move(plan);
-  setup.keepForListings = false;
-  setup.shareBuild = share;
-  setup.request = [](const dae::BuiltModel& model) {
-    sim::RunRequest request = sim::defaultRequest(model);
-    request.solver.tEnd = 3.0;
-    return request;
-  };
-  return setup;
-}
+// The Cartesian pendulum released at 1.2 rad: its runs choose their states anew as the bob
+// swings (dynamic state selection), so the choice's levels hold the varied gravity.
+const std::string kPendulum = test::modelPath("examples/cartesian-pendulum.bgm");
+const std::map<std::string, double> kFromAHighAngle = {{"theta0", 1.2}};
 
 TEST(SharedBuild, RunsThatChooseTheirStatesAnewAreServed) {
   const SweepPlan plan = gridPlan({parseVariation("g=8:12:3")});
-  const Sweep shared(pendulumSetup(plan, true));
-  const Sweep alone(pendulumSetup(plan, false));
+  const Sweep shared(sweepSetup(kPendulum, plan, true, kFromAHighAngle));
+  const Sweep alone(sweepSetup(kPendulum, plan, false, kFromAHighAngle));
   for (int i = 0; i < shared.runCount(); ++i) {
     EXPECT_TRUE(shared.sharesBuild(i)) << "run " << i + 1;
     const RunRecord a = shared.run(i), b = alone.run(i);

@@ -21,6 +21,8 @@
 #include "ergon/urdf/model_scene.h"
 #include "ergon_process.h"
 #include "error_checks.h"
+#include "quaternion_rotation.h"
+#include "spherical_pendulum_ipc.h"
 #include "temp_dir.h"
 
 namespace ergon::urdf_test {
@@ -547,20 +549,6 @@ TEST(ModelScene, UniversalAndCylindricalJointsAreTwoScriptJoints) {
   EXPECT_LT(worst, 1e-14);
 }
 
-// The rotation of the quaternion (w, x, y, z) divided by its length, entry by entry.
-Eigen::Matrix3d rotationOfQuaternion(double w, double x, double y, double z) {
-  const double n = std::sqrt(w * w + x * x + y * y + z * z);
-  w /= n;
-  x /= n;
-  y /= n;
-  z /= n;
-  Eigen::Matrix3d r;
-  r << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),  //
-      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),   //
-      2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
-  return r;
-}
-
 // The spherical pendulum's script: a ball joint at the pivot (the world's frame), named after
 // the instance, with the bob's box and the tip (its frame b, the centre of mass L below the
 // pivot) turned about the pivot by the quaternion's rotation.
@@ -580,7 +568,7 @@ TEST(ModelScene, TheSphericalPendulumHangsOnABallJoint) {
   double worst = 0.0;
   for (int k = 0; k < 100; ++k) {
     const double w = unit(random), x = unit(random), y = unit(random), z = unit(random);
-    const Eigen::Matrix3d R = rotationOfQuaternion(w, x, y, z);
+    const Eigen::Matrix3d R = test::rotationOfQuaternion(w, x, y, z);
     const scene::Pose pose = scene::poseAt(s, {w, x, y, z});
     worst = std::max(worst, (pose.tipInBase - R * Eigen::Vector3d(0, 0, -0.4)).norm());
     worst = std::max(worst, (pose.partInBase[0].translation() - R * boxAt).norm());
@@ -606,7 +594,7 @@ TEST(ModelScene, TheTumblingBodyFliesOnAFreeJoint) {
   for (int k = 0; k < 100; ++k) {
     const Eigen::Vector3d r(unit(random), unit(random), unit(random));
     const double w = unit(random), x = unit(random), y = unit(random), z = unit(random);
-    const Eigen::Matrix3d R = rotationOfQuaternion(w, x, y, z);
+    const Eigen::Matrix3d R = test::rotationOfQuaternion(w, x, y, z);
     const scene::Pose pose = scene::poseAt(s, {r.x(), r.y(), r.z(), w, x, y, z});
     worst = std::max(worst, (pose.tipInBase - r).norm());
     worst = std::max(worst, (pose.partInBase[0].translation() - r).norm());
@@ -629,18 +617,7 @@ TEST(ModelScene, ABallJointIsNamedAfterTheIpcInputsOfItsQuaternion) {
   const std::string file = example("spherical-pendulum");
   auto withInputs = [&](const std::vector<std::string>& inputs) {
     model::Component doc = model::loadComponentFile(file);
-    model::Element visual;
-    visual.id = "visual";
-    visual.kind = model::ElementKind::Ipc;
-    visual.inputs = inputs;
-    visual.properties["returns"] = model::Value::array({"px", "py", "pz"});
-    doc.elements.push_back(visual);
-    for (size_t k = 0; k < inputs.size(); ++k) {
-      model::SignalLink link;
-      link.from = {"ball", "quat[" + std::to_string(k + 1) + "]"};
-      link.to = {"visual", inputs[k]};
-      doc.signals.push_back(link);
-    }
+    test::addQuaternionIpcBlock(doc, inputs);
     const std::string copy = dir.file("pendulum.bgm");
     model::saveComponentFile(doc, copy);
     return copy;

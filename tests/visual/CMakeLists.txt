@@ -36,7 +36,8 @@ add_executable(visual_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/command_line.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/pose_text.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/results_file.cpp)
-target_include_directories(visual_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual)
+target_include_directories(visual_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual
+  ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(visual_tests PRIVATE Ergon::scene Ergon::ipc Ergon::sim Ergon::sweep Ergon::urdf
   Ergon::geometry VTK::CommonCore VTK::CommonDataModel VTK::IOImage
   X11::X11 GTest::gtest GTest::gtest_main Ergon::warnings)

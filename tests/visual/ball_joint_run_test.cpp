@@ -21,6 +21,8 @@
 #include <vector>
 
 #include "ergon/model/bgm_file.h"
+#include "quaternion_rotation.h"
+#include "spherical_pendulum_ipc.h"
 #include "visual_test_util.h"
 
 namespace ergon::visual {
@@ -53,19 +55,7 @@ TEST(BallJointRun, TheVisualTipOfTheSphericalPendulumIsTheModelsTip) {
   const fs::path examples = fs::path(test::repositoryDir()) / "models/mechanics3d-examples";
   model::Component doc = model::loadComponentFile((examples / "spherical-pendulum.bgm").string());
   // The ipc block: the quaternion out, the tip back as outputs pxv, pyv, pzv.
-  model::Element visual;
-  visual.id = "visual";
-  visual.kind = model::ElementKind::Ipc;
-  const std::vector<std::string> inputs = {"ball_qw", "ball_qx", "ball_qy", "ball_qz"};
-  visual.inputs = inputs;
-  visual.properties["returns"] = model::Value::array({"px", "py", "pz"});
-  doc.elements.push_back(visual);
-  for (size_t k = 0; k < inputs.size(); ++k) {
-    model::SignalLink link;
-    link.from = {"ball", "quat[" + std::to_string(k + 1) + "]"};
-    link.to = {"visual", inputs[k]};
-    doc.signals.push_back(link);
-  }
+  ergon::test::addQuaternionIpcBlock(doc, {"ball_qw", "ball_qx", "ball_qy", "ball_qz"});
   for (const char* axis : {"x", "y", "z"}) {
     model::Output out;
     out.name = std::string("p") + axis + "v";
@@ -104,11 +94,8 @@ TEST(BallJointRun, TheVisualTipOfTheSphericalPendulumIsTheModelsTip) {
     const Eigen::Vector3d visualTip(pxv[k], pyv[k], pzv[k]), modelTip(x[k], y[k], z[k]);
     ASSERT_TRUE(visualTip.allFinite()) << "sample " << k << "\n" << output;
     // The tip at (0, 0, -L) turned by the normalised quaternion's rotation (its third column).
-    const double n = std::sqrt(qw[k] * qw[k] + qx[k] * qx[k] + qy[k] * qy[k] + qz[k] * qz[k]);
-    const double w = qw[k] / n, a = qx[k] / n, b = qy[k] / n, c = qz[k] / n;
     const Eigen::Vector3d turned =
-        -length *
-        Eigen::Vector3d(2 * (a * c + w * b), 2 * (b * c - w * a), 1 - 2 * (a * a + b * b));
+        -length * ergon::test::rotationOfQuaternion(qw[k], qx[k], qy[k], qz[k]).col(2);
     exact = std::max(exact, (visualTip - turned).cwiseAbs().maxCoeff());
     worst = std::max(worst, (visualTip - modelTip).cwiseAbs().maxCoeff());
     swing = std::max(swing, (modelTip - Eigen::Vector3d(x[0], y[0], z[0])).norm());
