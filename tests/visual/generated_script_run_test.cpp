@@ -24,25 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The CSV's columns by name (header row, then numbers).
-std::map<std::string, std::vector<double>> readCsv(const std::string& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream header(line);
-  for (std::string name; std::getline(header, name, ',');)
-    names.push_back(name);
-  std::map<std::string, std::vector<double>> columns;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string cell;
-    for (size_t c = 0; c < names.size() && std::getline(row, cell, ','); ++c)
-      columns[names[c]].push_back(cell.empty() ? std::nan("") : std::stod(cell));
-  }
-  return columns;
-}
-
 TEST(GeneratedScriptRun, TheVisualTipOfTheModelsOwnScriptFollowsEq2) {
   if (!displayAvailable()) GTEST_SKIP() << "no X display (the suite runs under xvfb-run)";
   test::ScratchDir dir("generated");
@@ -71,7 +52,7 @@ TEST(GeneratedScriptRun, TheVisualTipOfTheModelsOwnScriptFollowsEq2) {
   const std::string output((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
   ASSERT_EQ(status, 0) << output;
 
-  auto columns = readCsv(csv);
+  auto columns = test::csvColumns(csv);
   const auto &t1 = columns["theta1"], &t2 = columns["theta2"], &d3 = columns["d3"];
   const auto &pxv = columns["pxv"], &pyv = columns["pyv"], &pzv = columns["pzv"];
   ASSERT_EQ(t1.size(), 2001u);

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -29,6 +30,26 @@ inline std::string repositoryDir() {
 /// The RRP robot's visual script.
 inline std::string robotScript() {
   return repositoryDir() + "/models/robot-rrp/robot.visual";
+}
+
+/// The columns of a CSV file that ergon run wrote, by name (the header row, then numbers; an
+/// empty cell is NaN).
+inline std::map<std::string, std::vector<double>> csvColumns(const std::string& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');)
+    names.push_back(name);
+  std::map<std::string, std::vector<double>> columns;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (size_t c = 0; c < names.size() && std::getline(row, cell, ','); ++c)
+      columns[names[c]].push_back(cell.empty() ? std::nan("") : std::stod(cell));
+  }
+  return columns;
 }
 
 /// A directory in the temporary directory unique to this process and `name`, removed at the end.
