@@ -54,12 +54,10 @@ TEST(BallJointRun, TheVisualTipOfTheSphericalPendulumIsTheModelsTip) {
   ::setenv("ERGON_LIBRARY_PATH", (test::repositoryDir() + "/models/library").c_str(), 1);
 
   const std::string csv = dir.file("run.csv");
-  ipc::ChildProcess run({std::string(ERGON_BIN_DIR) + "/ergon", "run", model, "--visual",
-                         "--offscreen", "--t-end", "3", "--out", csv, "--quiet"},
-                        dir.file("out.txt"));
-  const int status = run.wait(std::chrono::milliseconds(120000));
-  std::ifstream log(dir.file("out.txt"));
-  const std::string output((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  const auto [status, output] =
+      test::runProgram({std::string(ERGON_BIN_DIR) + "/ergon", "run", model, "--visual",
+                        "--offscreen", "--t-end", "3", "--out", csv, "--quiet"},
+                       dir.file("out.txt"));
   ASSERT_EQ(status, 0) << output;
 
   auto columns = test::csvColumns(csv);

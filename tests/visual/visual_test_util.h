@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -107,6 +108,18 @@ inline std::pair<int, std::string> runVisualizer(const std::vector<std::string>&
   Visualizer v(args, outputFile);
   const int status = v.wait(timeoutMs);
   return {status, v.output()};
+}
+
+/// Runs `command` (the program, then its arguments) to its end, its output into `outputFile`:
+/// {exit status, output}.
+inline std::pair<int, std::string> runProgram(const std::vector<std::string>& command,
+                                              const std::string& outputFile,
+                                              int timeoutMs = 120000) {
+  ipc::ChildProcess child(command, outputFile);
+  const int status = child.wait(std::chrono::milliseconds(timeoutMs));
+  std::ifstream log(outputFile);
+  return {status,
+          std::string(std::istreambuf_iterator<char>(log), std::istreambuf_iterator<char>())};
 }
 
 constexpr double kPi = 3.14159265358979323846;
