@@ -10,6 +10,7 @@ ergon_add_library(dae
     src/compiled_dae.cpp
     src/causality.cpp
     src/index_reduction.cpp
+    src/pivoted_qr_quality.cpp
     src/model_build.cpp
     src/solved_events.cpp
     src/start_values.cpp

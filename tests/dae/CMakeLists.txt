@@ -6,6 +6,7 @@ ergon_add_test(dae_tests
     structure_test.cpp
     causality_test.cpp
     index_reduction_test.cpp
+    pivoted_qr_quality_test.cpp
     compiled_dae_test.cpp
     simulation_test.cpp
     definitions_test.cpp
@@ -18,3 +19,5 @@ ergon_add_test(dae_tests
     model_build_test.cpp
     unknown_names_test.cpp
   DEPS Ergon::sim Eigen3::Eigen)
+# The private kernel of the state selection's quality (libs/dae/src/pivoted_qr_quality.h).
+target_include_directories(dae_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/dae/src)

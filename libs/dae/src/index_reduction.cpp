@@ -16,6 +16,7 @@
 #include "ergon/expr/recipe_trace.h"
 #include "ergon/expr/resolve.h"
 #include "ergon/expr/tape.h"
+#include "pivoted_qr_quality.h"
 
 namespace ergon::dae {
 
@@ -307,29 +308,75 @@ std::shared_ptr<const DerivativeLevels> withRecipeValues(
   return out;
 }
 
+// The quality of `level`'s chosen candidates at (t, point): the smallest |R_kk| of the QR
+// factorisation with column pivoting of the level's row-scaled Jacobian (levelJacobian's
+// scaling) restricted to the candidates in `columns` (their column indices, as many as the
+// level has rows); 0 when singular, at most 1 (pivoted_qr_quality.h).
+double chosenColumnsQuality(const DerivativeLevels::Level& level, const std::vector<int>& columns,
+                            double t, const double* point) {
+  const size_t n = level.rows.size();
+  std::vector<double> scratch(static_cast<size_t>(level.tape->registerCount()));
+  std::vector<double> values(level.entries.size());
+  level.tape->evaluate(t, point, nullptr, scratch.data(), values.data());
+
+  // Each row's length over every candidate of the level, by which its entries are divided.
+  std::vector<double> length(n, 0.0);
+  for (size_t k = 0; k < values.size(); ++k)
+    length[static_cast<size_t>(level.entries[k].first)] += values[k] * values[k];
+  for (double& l : length)
+    l = std::sqrt(l);
+
+  // The chosen columns' scaled entries, row by row.
+  std::vector<int> chosenIndex(level.partials.size(), -1);  // per level column: its place
+  for (size_t c = 0; c < columns.size(); ++c)
+    chosenIndex[static_cast<size_t>(columns[c])] = static_cast<int>(c);
+  SparseRows chosen;
+  chosen.size = n;
+  chosen.rowStart.assign(n + 1, 0);
+  for (const auto& [row, column] : level.entries)
+    if (chosenIndex[static_cast<size_t>(column)] >= 0)
+      ++chosen.rowStart[static_cast<size_t>(row) + 1];
+  for (size_t r = 0; r < n; ++r)
+    chosen.rowStart[r + 1] += chosen.rowStart[r];
+  chosen.entries.resize(static_cast<size_t>(chosen.rowStart[n]));
+  std::vector<int> fill(chosen.rowStart.begin(), chosen.rowStart.end() - 1);
+  // (The level's entries are column by column, so each row's come in column order.)
+  for (size_t k = 0; k < values.size(); ++k) {
+    const auto [row, column] = level.entries[k];
+    const int c = chosenIndex[static_cast<size_t>(column)];
+    if (c < 0) continue;
+    const double l = length[static_cast<size_t>(row)];
+    const double v = l > 0.0 && std::isfinite(l) ? values[k] / l : values[k];
+    if (!std::isfinite(v)) return 0.0;
+    chosen.entries[static_cast<size_t>(fill[static_cast<size_t>(row)]++)] = {c, v};
+  }
+  return smallestPivotedQrDiagonal(chosen);
+}
+
 // The quality of the dummy derivatives `dummies` at (t, point): the smallest over the levels
-// of an estimate of the smallest singular value of the level's row-scaled Jacobian columns of
-// its dummies, the smallest |R_kk| of their QR factorisation with column pivoting (0 when
-// singular; at most 1 for a level of one row).
+// of chosenColumnsQuality, an estimate of the smallest singular value of the level's
+// row-scaled Jacobian columns of its dummies (0 when singular; at most 1 for a level of one
+// row).
 double qualityOf(const DerivativeLevels& d, const std::vector<int>& dummies, double t,
                  const double* point) {
   double quality = 1.0;
   for (size_t s = 0; s < d.levels.size(); ++s) {
     const DerivativeLevels::Level& level = d.levels[s];
+    // The level's column of each of its dummies (the columns are the partials' codes).
     std::vector<int> codes;
-    const Eigen::MatrixXd jacobian = levelJacobian(level, t, point, codes);
-    Eigen::MatrixXd chosen(jacobian.rows(), jacobian.rows());
-    Eigen::Index column = 0;
+    codes.reserve(level.partials.size());
+    for (const auto& entry : level.partials)
+      codes.push_back(entry.first);
+    std::vector<int> columns;
     for (int code : dummies) {
       if (d.highest[static_cast<size_t>(unknownOf(code))] - orderOf(code) != static_cast<int>(s))
         continue;
       auto at = std::lower_bound(codes.begin(), codes.end(), code);
-      if (at == codes.end() || *at != code || column == chosen.cols()) return 0.0;
-      chosen.col(column++) = jacobian.col(at - codes.begin());
+      if (at == codes.end() || *at != code || columns.size() == level.rows.size()) return 0.0;
+      columns.push_back(static_cast<int>(at - codes.begin()));
     }
-    if (column != chosen.cols() || !chosen.allFinite()) return 0.0;
-    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(chosen);
-    quality = std::min(quality, qr.matrixR().diagonal().cwiseAbs().minCoeff());
+    if (columns.size() != level.rows.size()) return 0.0;
+    quality = std::min(quality, chosenColumnsQuality(level, columns, t, point));
   }
   return quality;
 }
