@@ -676,10 +676,72 @@ ex::ExprPtr overIndexReduction(const IndexReduction& reduction, const ex::ExprPt
   });
 }
 
+namespace {
+
+// Whether the choice `dummies` is regular at every point of `level` (level number `s`): its
+// columns' matrix is, after permutations, triangular with a non-zero constant on the diagonal
+// (each dummy derivative defined explicitly by its own equation from the states and the
+// dummies before it; an entry no row holds is zero everywhere), found by peeling rows and
+// columns with one entry left whose entry is such a constant. Its determinant is then the
+// product of those constants at every point: the choice never becomes singular, and no other
+// choice can be needed.
+bool regularEverywhere(const DerivativeLevels& d, size_t s, const std::vector<int>& dummies) {
+  const DerivativeLevels::Level& level = d.levels[s];
+  const size_t n = level.rows.size();
+  // The chosen columns' partials (row, column, partial).
+  struct Entry {
+    size_t row, column;
+    const ex::ExprPtr* partial;
+  };
+  std::vector<Entry> entries;
+  size_t columns = 0;
+  for (int code : dummies) {
+    if (d.highest[static_cast<size_t>(unknownOf(code))] - orderOf(code) != static_cast<int>(s))
+      continue;
+    auto at = level.partials.find(code);
+    if (at == level.partials.end()) return false;
+    for (size_t r = 0; r < at->second.size(); ++r)
+      if (at->second[r]) entries.push_back({r, columns, &at->second[r]});
+    ++columns;
+  }
+  if (columns != n) return false;
+  std::vector<int> rowLeft(n, 0), columnLeft(n, 0);
+  for (const Entry& e : entries) {
+    ++rowLeft[e.row];
+    ++columnLeft[e.column];
+  }
+  std::vector<bool> rowOut(n, false), columnOut(n, false);
+  size_t peeled = 0;
+  for (bool progress = true; progress && peeled < n;) {
+    progress = false;
+    for (const Entry& e : entries) {
+      if (rowOut[e.row] || columnOut[e.column]) continue;
+      if (rowLeft[e.row] != 1 && columnLeft[e.column] != 1) continue;
+      const ex::ExprPtr& partial = *e.partial;
+      if (!ex::isConstant(partial) || partial->value == 0.0) continue;
+      rowOut[e.row] = columnOut[e.column] = true;
+      ++peeled;
+      progress = true;
+      for (const Entry& other : entries) {
+        if (other.row == e.row && !columnOut[other.column]) --columnLeft[other.column];
+        if (other.column == e.column && !rowOut[other.row]) --rowLeft[other.row];
+      }
+    }
+  }
+  return peeled == n;
+}
+
+}  // namespace
+
 bool hasStateChoice(const IndexReduction& reduction) {
   if (!reduction.levels) return false;
-  for (const auto& level : reduction.levels->levels)
-    if (level.partials.size() > level.rows.size()) return true;
+  const DerivativeLevels& d = *reduction.levels;
+  bool alternatives = false;
+  for (const auto& level : d.levels)
+    alternatives = alternatives || level.partials.size() > level.rows.size();
+  if (!alternatives) return false;
+  for (size_t s = 0; s < d.levels.size(); ++s)
+    if (!regularEverywhere(d, s, reduction.dummies)) return true;
   return false;
 }
 

@@ -83,8 +83,12 @@ IndexReduction withRecipeValues(const IndexReduction& reduction,
                                 const std::function<expr::ExprPtr(const expr::ExprPtr&)>& rewrite,
                                 const std::vector<double>& recipeValues);
 
-/// Whether another choice of dummy derivatives exists (some level has more candidates than
-/// equations), so that a run may switch between choices (dynamic state selection).
+/// Whether a run may need another choice of dummy derivatives (dynamic state selection):
+/// another choice exists (some level has more candidates than equations) and the build's
+/// choice is not regular at every point. A choice whose columns are, at every level, after
+/// permutations triangular with non-zero constants on the diagonal (each dummy derivative
+/// defined explicitly from the states and the dummies before it: a tree of joints, a
+/// rotation made from a quaternion) never becomes singular, and is kept without being rated.
 bool hasStateChoice(const IndexReduction& reduction);
 
 /// The values of the input's unknowns and derivatives at a solution (y, y') of
