@@ -12,7 +12,8 @@ if(NOT VTK_FOUND)
 endif()
 
 # What the program and its rendering module share (no VTK).
-add_library(ergon_visual_common OBJECT command_line.cpp coupling.cpp pose_text.cpp results_file.cpp)
+add_library(ergon_visual_common OBJECT command_line.cpp coupling.cpp pose_text.cpp
+  power_meter.cpp results_file.cpp)
 target_link_libraries(ergon_visual_common PUBLIC Ergon::scene Ergon::ipc PRIVATE Ergon::warnings)
 set_target_properties(ergon_visual_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The libraries linked into the module must be position independent too.

@@ -43,8 +43,8 @@ std::vector<std::string> parseNames(const std::string& text, const std::string& 
     names.push_back(item);
   if (names.empty() || text.back() == ',' ||
       std::find(names.begin(), names.end(), std::string()) != names.end())
-    throw InputError("ergon-visual: " + what +
-                     ": expected column names separated by commas, got '" + text + "'");
+    throw InputError("ergon-visual: " + what + ": expected names separated by commas, got '" +
+                     text + "'");
   return names;
 }
 
@@ -97,6 +97,12 @@ Options parseCommandLine(const std::vector<std::string>& args) {
         options.replay.push_back(args[++i]);
     } else if (a == "--power") {
       options.power = parseNames(value(), "--power");
+    } else if (a == "--power-rates") {
+      options.powerRates = parseNames(value(), "--power-rates");
+    } else if (a == "--power-range") {
+      options.powerRange = parseNumber(value(), "--power-range");
+      if (options.powerRange <= 0)
+        throw InputError("ergon-visual: --power-range must be a power > 0 [W]");
     } else if (a == "--snapshot-at") {
       for (double t : parseList(value(), "--snapshot-at"))
         options.snapshotTimes.push_back(t);
@@ -121,8 +127,17 @@ Options parseCommandLine(const std::vector<std::string>& args) {
   if (options.script.empty()) throw InputError("ergon-visual: no script given");
   if (!options.replay.empty() && !options.pipe.empty())
     throw InputError("ergon-visual: --replay and --pipe exclude each other");
-  if (!options.power.empty() && options.replay.empty())
-    throw InputError("ergon-visual: --power goes with --replay (the efforts come from its files)");
+  if (!options.power.empty() && options.replay.empty() && options.pipe.empty())
+    throw InputError(
+        "ergon-visual: --power goes with --replay FILE or --pipe DIR (the efforts come from the "
+        "file's columns or the simulation's values)");
+  if (!options.powerRates.empty() && (options.power.empty() || options.pipe.empty()))
+    throw InputError("ergon-visual: --power-rates goes with --pipe DIR and --power E1,E2,...");
+  if (!options.powerRates.empty() && options.powerRates.size() != options.power.size())
+    throw InputError("ergon-visual: --power-rates: " + std::to_string(options.powerRates.size()) +
+                     " rates for " + std::to_string(options.power.size()) + " efforts (--power)");
+  if (options.powerRange > 0 && options.power.empty())
+    throw InputError("ergon-visual: --power-range goes with --power");
   if (!options.replay.empty() && !options.joints.empty())
     throw InputError("ergon-visual: --replay and --joints exclude each other");
   if (!options.snapshotTimes.empty() &&
@@ -152,9 +167,14 @@ std::string usage() {
          "                       from the column of its name (else the first n after t);\n"
          "                       more files after it: ghosts (translucent, own colours, each\n"
          "                       with its tip trail) under the same time slider\n"
-         "  --power E1,E2,...    with --replay: power view, each joint's link coloured by the\n"
-         "                       power its drive delivers (column Ej x the joint's rate), a\n"
-         "                       colour bar in watts; one effort column per joint\n"
+         "  --power E1,E2,...    power view: each joint's link coloured by the power its drive\n"
+         "                       delivers (effort Ej x the joint's rate), a colour bar in\n"
+         "                       watts; one effort per joint: with --replay a column, with\n"
+         "                       --pipe a value the simulation sends, named in its HELLO\n"
+         "  --power-rates R1,... with --pipe --power: the joints' rates, values it sends\n"
+         "                       (default: difference quotients of the last two steps)\n"
+         "  --power-range W      with --power: the colour bar from -W to +W [W] (default: the\n"
+         "                       largest |power| of the file, or seen so far when coupled)\n"
          "  --snapshot-at T,...  with --pipe: snapshots at the first steps with t >= T;\n"
          "                       with --replay: at t = T (interpolated, clamped to the file)\n"
          "  --size WxH           window size in pixels (default 800x600)\n"

@@ -18,9 +18,15 @@ struct Options {
   /// Results CSVs to replay together (--replay A.csv B.csv ...): the first as the script's
   /// robot, the others as ghosts; empty: no replay.
   std::vector<std::string> replay;
-  /// Power view (--power E1,E2,...): the effort column of each joint's drive, in joint order
-  /// (with --replay); empty: off.
+  /// Power view (--power E1,E2,...): the effort of each joint's drive, in joint order: with
+  /// --replay its column, with --pipe the name of its value in HELLO; empty: off.
   std::vector<std::string> power;
+  /// With --pipe and --power (--power-rates R1,R2,...): the HELLO names of the joints' rates,
+  /// in joint order; empty: each rate is the difference quotient of the last two STEPs.
+  std::vector<std::string> powerRates;
+  /// [W] with --power (--power-range W): the colour bar runs from -W to +W; 0: from the
+  /// largest |power| (of the file in a replay, seen so far in a coupled run).
+  double powerRange = 0.0;
   std::vector<double> snapshotTimes;  ///< [s] ascending (--snapshot-at, repeatable)
   int width = 800;                    ///< [pixel] window width (--size WxH)
   int height = 600;                   ///< [pixel] window height

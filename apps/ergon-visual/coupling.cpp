@@ -17,6 +17,11 @@ Coupling::Coupling(const scene::Scene& scene, std::ostream& out, std::ostream& e
       outside_(scene.joints.size(), false),
       pose_(scene::poseAt(scene, joints_)) {}
 
+void Coupling::measurePower(const std::vector<std::string>& efforts,
+                            const std::vector<std::string>& rates) {
+  power_.emplace(efforts, rates);
+}
+
 ipc::Status Coupling::connect(const std::string& directory, std::chrono::milliseconds timeout) {
   return endpoint_.connect(directory, timeout);
 }
@@ -58,13 +63,22 @@ bool Coupling::handshake(const ipc::VisualEvent& e) {
   };
   // The joints are matched by name: every value the simulation sends must be one of the
   // script's (a joint's name; a ball or free joint's name with the suffix of each of its
-  // values, docs/protocol.md); a value it does not send stays at its home value.
+  // values, docs/protocol.md), or an effort or rate of the power view; a value it does not
+  // send stays at its home value.
   returnAxes_.clear();
+  if (power_) {
+    const std::string missing = power_->bind(e.jointNames);
+    if (!missing.empty()) return refuse(missing);
+  }
   const std::vector<std::string> names = scene::valueNames(scene_);
   std::vector<int> slots;
   std::vector<bool> sent(names.size(), false);
   for (const std::string& name : e.jointNames) {
     const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end() && power_ && power_->carries(name)) {
+      slots.push_back(kPowerSlot);
+      continue;
+    }
     if (it == names.end()) {
       std::string known;
       for (const std::string& n : names)
@@ -120,7 +134,8 @@ void Coupling::step(const ipc::VisualEvent& e) {
   // The values in the script's joint order (the endpoint checked their count).
   std::vector<double> joints = joints_;
   for (std::size_t i = 0; i < jointSlots_.size(); ++i)
-    joints[static_cast<std::size_t>(jointSlots_[i])] = e.values[i];
+    if (jointSlots_[i] != kPowerSlot)
+      joints[static_cast<std::size_t>(jointSlots_[i])] = e.values[i];
   try {
     pose_ = scene::poseAt(scene_, joints);
   } catch (const Error& error) {
@@ -138,6 +153,7 @@ void Coupling::step(const ipc::VisualEvent& e) {
   }
   const ipc::Status s = endpoint_.reply(e.seq, e.t, reply_);
   if (!s.ok()) err_ << "ergon-visual: " << s.message() << std::endl;
+  if (power_) power_->step(e.t, e.values, joints);
   joints_ = std::move(joints);
   t_ = e.t;
   ++steps_;

@@ -19,6 +19,7 @@
 #include "ergon/scene/pose.h"
 #include "key_style.h"
 #include "pose_text.h"
+#include "power_meter.h"
 #include "results_file.h"
 #include "robot_view.h"
 
@@ -52,6 +53,7 @@ struct Session {
   bool replaying = false;        // the recording plays (after the session)
   double replayT = 0.0;          // [s] the recording's time shown
   Clock::time_point lastFrame;   // wall time of the last replayed frame
+  double powerRange = 0.0;       // [W] --power-range (0: the largest |power| so far)
 
   // Keeps a coupled step for the replay (times increase; at most kRecordedSteps).
   void record(double t, const std::vector<double>& q) {
@@ -195,10 +197,14 @@ struct Session {
         if (e == Coupling::Event::Nothing) break;  // timeout: nothing more this frame
       }
       if (stepped && coupling->connected()) {
+        // Power view: the links by their drives' power, the power under the headline.
+        const PowerMeter* meter = coupling->power();
+        if (meter != nullptr) view->showPower(meter->scale(powerRange), meter->watts());
         view->setPose(coupling->pose());
         view->setText(poseText(*scene, coupling->joints(), coupling->pose(),
                                "coupled, t = " + std::to_string(coupling->time()) + " s, " +
-                                   std::to_string(coupling->steps()) + " steps"));
+                                   std::to_string(coupling->steps()) + " steps" +
+                                   (meter ? "\npower: " + powerText(*meter, 3) : "")));
         dirty = true;
       }
     }
@@ -245,6 +251,8 @@ int runInteractive(const Options& options, const scene::Scene& scene, std::vecto
   std::unique_ptr<Coupling> coupling;
   if (!options.pipe.empty()) {
     coupling = std::make_unique<Coupling>(scene, std::cout, std::cerr);
+    if (!options.power.empty()) coupling->measurePower(options.power, options.powerRates);
+    session.powerRange = options.powerRange;
     const ipc::Status s = coupling->connect(
         options.pipe, std::chrono::milliseconds(static_cast<long>(options.connectTimeout * 1000)));
     if (!s.ok()) {

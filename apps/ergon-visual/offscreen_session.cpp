@@ -7,6 +7,7 @@
 #include "ergon/scene/part_mesh.h"
 #include "ergon/scene/pose.h"
 #include "pose_text.h"
+#include "power_meter.h"
 #include "render_module.h"
 
 namespace ergon::visual {
@@ -24,6 +25,17 @@ bool snapshot(SnapshotView& view, const std::string& file, double t, bool timed)
     std::cerr << e.what() << std::endl;
     return false;
   }
+}
+
+// Power view: colours the links of `view` by the power of the last step, and says on stdout
+// what they show (every digit, for a reader that checks them).
+void showPower(SnapshotView& view, const Coupling& coupling, double range) {
+  const PowerMeter* meter = coupling.power();
+  if (meter == nullptr) return;
+  view.showPower(meter->scale(range), meter->watts());
+  std::cout << "power at t = " << coupling.time() << " s: " << powerText(*meter, 17)
+            << " (colour bar -" << meter->scale(range) << " .. " << meter->scale(range) << " W)"
+            << std::endl;
 }
 
 }  // namespace
@@ -55,8 +67,9 @@ int runCoupledOffscreen(const Options& options, const scene::Scene& scene) {
       std::cerr << "ergon-visual: warning: " << w << std::endl;
   }
 
-  // Connect.
+  // Connect (with the power view: its efforts and rates among the values).
   Coupling coupling(scene, std::cout, std::cerr);
+  if (!options.power.empty()) coupling.measurePower(options.power, options.powerRates);
   const ipc::Status s = coupling.connect(
       options.pipe, std::chrono::milliseconds(static_cast<long>(options.connectTimeout * 1000)));
   if (!s.ok()) {
@@ -76,6 +89,7 @@ int runCoupledOffscreen(const Options& options, const scene::Scene& scene) {
       view->addTrailPoint(coupling.pose().tipInScene);
     if (e != Coupling::Event::Step || next >= times.size() || coupling.time() < times[next])
       continue;
+    showPower(*view, coupling, options.powerRange);
     view->show(coupling.pose(), poseText(scene, coupling.joints(), coupling.pose(),
                                          "t = " + std::to_string(coupling.time()) + " s"));
     for (; next < times.size() && coupling.time() >= times[next]; ++next)
@@ -86,6 +100,7 @@ int runCoupledOffscreen(const Options& options, const scene::Scene& scene) {
 
   // The last state, when a snapshot was asked for without times; times never reached.
   if (view && times.empty()) {
+    showPower(*view, coupling, options.powerRange);
     view->show(coupling.pose(),
                poseText(scene, coupling.joints(), coupling.pose(),
                         "t = " + std::to_string(coupling.time()) + " s (last step)"));

@@ -17,7 +17,8 @@ int runSnapshot(const Options& options, const scene::Scene& scene,
 
 /// Couples to the simulation at options.pipe and answers every STEP; writes a snapshot at the
 /// first step with t >= each options.snapshotTimes (or, with --snapshot alone, of the last
-/// state at the end). Returns the exit status: 0 when the session ended (goodbye or
+/// state at the end), with --power the links coloured by their drives' power and the power on
+/// stdout at each snapshot. Returns the exit status: 0 when the session ended (goodbye or
 /// disconnection), 1 when it could not start.
 int runCoupledOffscreen(const Options& options, const scene::Scene& scene);
 

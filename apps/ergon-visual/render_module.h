@@ -23,6 +23,9 @@ class SnapshotView {
   /// Places the parts by `pose` (parts of joints outside their limits in red) and sets the
   /// text under the robot.
   virtual void show(const scene::Pose& pose, const std::string& text) = 0;
+  /// Power view: the links coloured by `watts` on a scale of `scale` [W] for the next show()
+  /// (RobotView::showPower).
+  virtual void showPower(double scale, const std::vector<double>& watts) = 0;
   /// The tip trail (RobotView::setTrailVisible, addTrailPoint).
   virtual void setTrailVisible(bool visible) = 0;
   virtual void addTrailPoint(const Eigen::Vector3d& tipInScene) = 0;

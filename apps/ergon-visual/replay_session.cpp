@@ -102,13 +102,16 @@ struct Runs {
   std::vector<RowTrail> trails;  // (dim runs)
   std::string legend;            // "ghosts: b.csv blue, c.csv orange" (empty for one run)
 
-  Runs(RobotView& view, const scene::Scene& s, const std::vector<Results>& r)
+  double powerScale = 1.0;  // [W] the power view's colour bar runs from -it to +it
+
+  Runs(RobotView& view, const scene::Scene& s, const std::vector<Results>& r, double powerRange)
       : scene(s), results(r), span(spanOf(r)) {
-    // Power view: the first run's links by their drives' power, on a scale of its largest
-    // (1 W when it delivers none).
+    // Power view: the first run's links by their drives' power, on a scale of --power-range or
+    // of its largest (1 W when it delivers none).
     if (!results.front().power.empty()) {
       const double largest = results.front().largestPower();
-      view.setPowerScale(largest > 0.0 ? largest : 1.0);
+      powerScale = powerRange > 0.0 ? powerRange : (largest > 0.0 ? largest : 1.0);
+      view.setPowerScale(powerScale);
     }
     trails.emplace_back(scene, results.front(), 0);
     for (std::size_t k = 1; k < results.size(); ++k) {
@@ -133,9 +136,7 @@ scene::Pose show(RobotView& view, Runs& runs, double t, const std::string& headl
   const Results& first = runs.results.front();
   const std::vector<double> joints = first.jointsAt(t);
   scene::Pose pose = scene::poseAt(runs.scene, joints);
-  const std::vector<double> power = first.powerAt(t);  // empty without power view
-  for (std::size_t j = 0; j < power.size(); ++j)
-    view.setLinkColour(static_cast<int>(j) + 1, view.powerColour(power[j]));
+  if (!first.power.empty()) view.showPower(runs.powerScale, first.powerAt(t));
   view.setPose(pose);
   runs.trails.front().showUpTo(view, first.rowAt(t));
   view.setText(poseText(runs.scene, joints, pose, timeText(runs.span, t) + headline + runs.legend));
@@ -276,7 +277,7 @@ bool snapshot(RobotView& view, const std::string& file, double t) {
 int runReplayOffscreen(const Options& options, const scene::Scene& scene,
                        const std::vector<Results>& results) {
   RobotView view(scene, options.width, options.height, true);
-  Runs runs(view, scene, results);
+  Runs runs(view, scene, results, options.powerRange);
   view.setTrailVisible(options.trail || results.size() > 1);
   std::vector<bool> outside(static_cast<std::size_t>(scene.jointCount()), false);
   std::vector<double> times = options.snapshotTimes;
@@ -299,7 +300,7 @@ int runReplayInteractive(const Options& options, const scene::Scene& scene,
                          const std::vector<Results>& results) {
   // The first frame at once, from coarse meshes of the large parts; the full ones next.
   RobotView view(scene, options.width, options.height, false, Detail::CoarseFirst);
-  auto runs = std::make_unique<Runs>(view, scene, results);
+  auto runs = std::make_unique<Runs>(view, scene, results, options.powerRange);
   auto interactor = vtkSmartPointer<vtkRenderWindowInteractor>::New();
   interactor->SetRenderWindow(view.window());
 

@@ -492,6 +492,7 @@ void RobotView::setPowerScale(double largest) {
     renderer_->AddActor2D(powerBar_);
   }
   powerBar_->SetLookupTable(powerColours_);
+  powerScale_ = largest;
 }
 
 Eigen::Vector3d RobotView::powerColour(double watts) const {
@@ -499,6 +500,12 @@ Eigen::Vector3d RobotView::powerColour(double watts) const {
   double rgb[3];
   powerColours_->GetColor(watts, rgb);
   return {rgb[0], rgb[1], rgb[2]};
+}
+
+void RobotView::showPower(double scale, const std::vector<double>& watts) {
+  if (scale != powerScale_) setPowerScale(scale);
+  for (std::size_t j = 0; j < watts.size(); ++j)
+    setLinkColour(static_cast<int>(j) + 1, powerColour(watts[j]));
 }
 
 void RobotView::setTrailVisible(bool visible) {

@@ -112,6 +112,9 @@ class RobotView {
   /// The colour [RGB in 0..1] of `watts` on the power scale: blue (absorbed) through grey (0)
   /// to red (delivered), clamped to the scale's ends.
   Eigen::Vector3d powerColour(double watts) const;
+  /// Power view of one moment: the scale at `scale` [W] > 0 (setPowerScale, only when it
+  /// changed) and link j + 1 in the powerColour of `watts[j]` [W] (joint j drives link j + 1).
+  void showPower(double scale, const std::vector<double>& watts);
   /// The tip trails, the paths the tips have drawn: lines through tip positions in scene
   /// coordinates [m], hidden until setTrailVisible(true) (their points are kept either way).
   void setTrailVisible(bool visible);
@@ -173,6 +176,7 @@ class RobotView {
   std::vector<std::optional<Eigen::Vector3d>> linkColours_;  // by link (0 the base)
   vtkSmartPointer<vtkLookupTable> powerColours_;             // power view: W to colour
   vtkSmartPointer<vtkScalarBarActor> powerBar_;
+  double powerScale_ = 0.0;  // [W] the scale of powerColours_ (0: none yet)
   vtkSmartPointer<vtkTextActor> text_;
   vtkSmartPointer<vtkTextActor> warningText_;              // the warnings, top left
   vtkSmartPointer<vtkActor> tipMarker_;                    // a sphere at the tip

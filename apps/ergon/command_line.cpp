@@ -151,7 +151,9 @@ std::string helpText(const std::string& command) {
            "                 [--set NAME=VALUE ...] [--out FILE.csv] [--all] [--quiet]\n"
            "                 [--visual [--offscreen] [--trail] [--snapshot FILE.png --snapshot-at "
            "T,...]\n"
-           "                           [--speed F|max] [--visualizer PROGRAM]]\n"
+           "                           [--speed F|max] [--visualizer PROGRAM]\n"
+           "                           [--visual-power E1,... [--visual-power-rates R1,...]\n"
+           "                            [--visual-power-range W]]]\n"
            "Simulates the model with SUNDIALS IDA and writes CSV (header t,<names>): the model's\n"
            "declared outputs, or every variable with --all. Defaults come from the model's run\n"
            "settings. Without --out the CSV goes to standard output. A progress line is shown\n"
@@ -172,7 +174,12 @@ std::string helpText(const std::string& command) {
            "--visualizer PROGRAM starts PROGRAM instead of ergon-visual, with the same arguments\n"
            "(SCRIPT --pipe DIR [--mesh-root ROOT] [--offscreen] ...; docs/protocol.md). If the\n"
            "visualizer dies or stops answering, the run goes on and those columns are empty\n"
-           "from then on; a reply it gets wrong leaves that sample's columns empty.\n";
+           "from then on; a reply it gets wrong leaves that sample's columns empty.\n"
+           "--visual-power E1,E2,... shows the power view: each joint's link coloured by the\n"
+           "power its drive delivers, Ej x the joint's rate, Ej the names of the drives' efforts\n"
+           "among the ipc block's inputs; --visual-power-rates R1,... names the rates among them\n"
+           "(else ergon-visual takes difference quotients), --visual-power-range W fixes the\n"
+           "colour bar to -W..W watts (ergon-visual --power, --power-rates, --power-range).\n";
   if (command == "sweep")
     return "usage: ergon sweep MODEL.bgm --out DIR [--vary NAME=A:B:N ...]\n"
            "                   [--sample NAME=uniform(A,B)|normal(MU,SIGMA) ... --runs N [--seed "
@@ -336,6 +343,12 @@ CommandLine parseCommandLine(int argc, char** argv) {
     } else if (a == "--visualizer" && cl.command == "run") {
       cl.visualizer = value(a);
       if (cl.visualizer.empty()) throw InputError("--visualizer needs a program");
+    } else if (a == "--visual-power" && cl.command == "run") {
+      cl.visualPower = value(a);
+    } else if (a == "--visual-power-rates" && cl.command == "run") {
+      cl.visualPowerRates = value(a);
+    } else if (a == "--visual-power-range" && cl.command == "run") {
+      cl.visualPowerRange = value(a);
     } else if (a == "--speed" && cl.command == "run") {
       cl.speed = parseSpeed(value(a));
     } else if (a == "--vary" && cl.command == "sweep") {
@@ -424,6 +437,11 @@ CommandLine parseCommandLine(int argc, char** argv) {
     throw InputError(
         "ergon run: --offscreen, --trail, --snapshot, --snapshot-at, --speed and --visualizer "
         "go with --visual");
+  if (!cl.visualPower.empty() && !cl.visual)
+    throw InputError("ergon run: --visual-power goes with --visual");
+  if ((!cl.visualPowerRates.empty() || !cl.visualPowerRange.empty()) && cl.visualPower.empty())
+    throw InputError(
+        "ergon run: --visual-power-rates and --visual-power-range go with --visual-power");
   if (cl.snapshot.empty() != cl.snapshotAt.empty())
     throw InputError("ergon run: --snapshot FILE.png and --snapshot-at T,... go together");
   if (!cl.help && cl.command != "help" && cl.command != "parts" && cl.model.empty())

@@ -38,6 +38,13 @@ struct CommandLine {
   std::string snapshot;    ///< run --snapshot FILE.png (with --visual)
   std::string snapshotAt;  ///< run --snapshot-at T,... (with --visual)
   std::string visualizer;  ///< run --visualizer PROGRAM (with --visual; "": ergon-visual)
+  /// run --visual-power E1,E2,... (with --visual): the power view, passed to ergon-visual as
+  /// --power (the names of the drive efforts the ipc block sends; "": off)
+  std::string visualPower;
+  /// run --visual-power-rates R1,R2,... (with --visual-power): passed as --power-rates
+  std::string visualPowerRates;
+  /// run --visual-power-range W (with --visual-power) [W]: passed as --power-range
+  std::string visualPowerRange;
   /// run --speed F|max (with --visual) [model s per wall s]: 0.1..10, 0 for "max" (as fast as
   /// possible); unset: real time (1) when a window is shown, else as fast as possible.
   std::optional<double> speed;

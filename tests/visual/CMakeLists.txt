@@ -33,8 +33,11 @@ add_executable(visual_tests
   imported_visual_tip_test.cpp
   tree_view_test.cpp
   tree_coupling_test.cpp
+  power_meter_test.cpp
+  power_run_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/command_line.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/pose_text.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/power_meter.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/results_file.cpp)
 target_include_directories(visual_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual
   ${PROJECT_SOURCE_DIR}/tests/support)
