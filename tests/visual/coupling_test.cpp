@@ -1,10 +1,13 @@
 // ergon-visual coupled to an ipc::SimulationEndpoint (the test is the simulation): the tip
 // along the paper's trajectory (Eq. 3, 2001 exchanges) against Eq. 2, a killed visualizer,
-// a refused handshake, the limit warning, snapshots at requested times.
+// a refused handshake, the limit warning, snapshots at requested times, the power view's
+// efforts sent beside the joints (docs/protocol.md, "Further values").
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -256,6 +259,90 @@ TEST(Coupling, SnapshotsAtRequestedTimes) {
   std::cout << "[ info ] " << vis.output();
   EXPECT_TRUE(std::filesystem::exists(dir.file("at-0.5.png"))) << vis.output();
   EXPECT_TRUE(std::filesystem::exists(dir.file("at-2.png"))) << vis.output();
+}
+
+// The power view: efforts sent among the joints, in any order, by name. The joints still give
+// Eq. 2's tip; the power printed at the snapshot is each effort times the joint's backward
+// difference quotient, computed here from the values sent; the colour bar's range is the
+// largest |power| up to then.
+TEST(Coupling, PowerViewTakesTheEffortsByNameBesideTheJoints) {
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  ScratchDir dir("power");
+  SimulationEndpoint sim;
+  Visualizer vis(coupledArgs(sim.directory(), {"--power", "tau1,tau2,F3", "--snapshot",
+                                               dir.file("p.png"), "--snapshot-at", "1"}),
+                 dir.file("out.txt"));
+  ASSERT_TRUE(sim.open(10s).ok());
+  const ipc::Status hello =
+      sim.handshake({"tau2", "theta1", "F3", "theta2", "d3", "tau1"}, {"px", "py", "pz"}, 5s);
+  ASSERT_TRUE(hello.ok()) << hello.message() << "\n" << vis.output();
+  // Efforts [N m, N m, N] that change with time, so that the products are not the rates'.
+  const auto effort = [](int j, double t) { return (j + 1.0) * (1.0 + t) * (j == 1 ? -1 : 1); };
+  std::vector<double> tip, expected(3, 0.0), previous = trajectoryEq3(0.0);
+  double largest = 0.0, lastT = 0.0;
+  for (int k = 0; k <= 100; ++k) {
+    const double t = 0.01 * k;
+    const std::vector<double> q = trajectoryEq3(t);
+    const std::vector<double> sent = {effort(1, t), q[0], effort(2, t), q[1], q[2], effort(0, t)};
+    ASSERT_TRUE(sim.exchange(t, sent, tip, 2000ms).ok()) << "k = " << k << "\n" << vis.output();
+    ASSERT_LT((Eigen::Vector3d(tip[0], tip[1], tip[2]) - tipEq2(q[0], q[1], q[2])).norm(), 1e-9);
+    for (int j = 0; j < 3 && k > 0; ++j) {
+      expected[j] = effort(j, t) * (q[j] - previous[j]) / (t - lastT);
+      largest = std::max(largest, std::abs(expected[j]));
+    }
+    previous = q;
+    lastT = t;
+  }
+  EXPECT_TRUE(sim.goodbye(1s).ok());
+  EXPECT_EQ(vis.wait(), 0) << vis.output();
+  const std::vector<double> shown = printedPower(vis.output(), "1", {"tau1", "tau2", "F3"});
+  ASSERT_EQ(shown.size(), 4u) << vis.output();
+  for (int j = 0; j < 3; ++j)
+    EXPECT_NEAR(shown[j], expected[j], 1e-12 * std::abs(expected[j])) << "joint " << j + 1;
+  EXPECT_NEAR(shown[3], largest, 1e-5 * largest) << vis.output();  // printed to 6 digits
+  EXPECT_TRUE(std::filesystem::exists(dir.file("p.png"))) << vis.output();
+}
+
+// A power name HELLO does not have refuses the handshake, naming it and HELLO's names.
+TEST(Coupling, APowerNameHelloLacksIsUnsupported) {
+  ScratchDir dir("power-refuse");
+  SimulationEndpoint sim;
+  Visualizer vis(coupledArgs(sim.directory(), {"--power", "tau1,tau2,F3"}), dir.file("out.txt"));
+  ASSERT_TRUE(sim.open(10s).ok());
+  const ipc::Status s =
+      sim.handshake({"theta1", "theta2", "d3", "tau1", "tau2"}, {"px", "py", "pz"}, 5s);
+  EXPECT_EQ(s.code(), StatusCode::PeerError) << s.message();
+  EXPECT_NE(s.message().find("unsupported: --power: the simulation sends no value 'F3' (its "
+                             "HELLO names theta1, theta2, d3, tau1, tau2)"),
+            std::string::npos)
+      << s.message();
+}
+
+// The window shows the power view while it answers (the colours, the power under the
+// headline) and stays after the goodbye.
+TEST(Coupling, InteractiveWindowShowsThePowerView) {
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  ScratchDir dir("power-window");
+  SimulationEndpoint sim;
+  Visualizer vis({robotScript(), "--mesh-root", repositoryDir(), "--pipe", sim.directory(),
+                  "--power", "tau1,tau2,F3", "--power-rates", "w1,w2,v3"},
+                 dir.file("out.txt"));
+  ASSERT_TRUE(sim.open(10s).ok());
+  ASSERT_TRUE(sim.handshake({"theta1", "theta2", "d3", "tau1", "tau2", "F3", "w1", "w2", "v3"},
+                            {"px", "py", "pz"}, 5s)
+                  .ok())
+      << vis.output();
+  std::vector<double> tip;
+  for (int k = 0; k <= 200; ++k) {
+    const double t = 0.01 * k;
+    std::vector<double> sent = trajectoryEq3(t);
+    sent.insert(sent.end(), {0.5, -0.2, 1.0, 0.1 * t, 0.2, -0.3});
+    ASSERT_TRUE(sim.exchange(t, sent, tip, 2000ms).ok()) << "k = " << k << "\n" << vis.output();
+  }
+  EXPECT_TRUE(sim.goodbye(1s).ok());
+  EXPECT_EQ(vis.wait(500), -1) << vis.output();
+  EXPECT_NE(vis.output().find("disconnected"), std::string::npos) << vis.output();
+  EXPECT_EQ(vis.output().find("ergon-visual:"), std::string::npos) << vis.output();
 }
 
 }  // namespace

@@ -89,25 +89,6 @@ std::pair<int, std::string> runCoupled(const test::ScratchDir& dir, const std::s
   return test::runProgram(command, dir.file(name + ".txt"));
 }
 
-// What ergon-visual printed at the snapshot at `t`: "power at t = T s: tau1 P1 W, ... (colour
-// bar -S .. S W)" read as {P1, P2, P3, S}; empty when the line is not there.
-std::vector<double> printedPower(const std::string& output, const std::string& t) {
-  const std::string head = "power at t = " + t + " s: ";
-  const size_t at = output.find(head);
-  if (at == std::string::npos) return {};
-  const std::string line = output.substr(at, output.find('\n', at) - at);
-  std::vector<double> values;
-  for (const std::string& name : kEfforts) {
-    const size_t p = line.find(" " + name + " ");
-    if (p == std::string::npos) return {};
-    values.push_back(std::strtod(line.c_str() + p + name.size() + 2, nullptr));
-  }
-  const size_t bar = line.find(" .. ");
-  if (bar == std::string::npos) return {};
-  values.push_back(std::strtod(line.c_str() + bar + 4, nullptr));
-  return values;
-}
-
 // Red-tinted pixels (the power view's delivering end) above the text and left of the colour
 // bar (which stands right of 0.88 of the width).
 int redPixels(const test::Image& image) {
@@ -153,8 +134,8 @@ TEST(PowerRun, TheCoupledRobotShowsEachDrivesEffortTimesRate) {
   double worstExact = 0.0, worstQuotient = 0.0;
   for (const auto& [at, row] : {std::pair<std::string, size_t>{"2", 200}, {"5", 500}}) {
     ASSERT_NEAR(t[row], std::stod(at), 1e-12);
-    const std::vector<double> shown = printedPower(exact, at);
-    const std::vector<double> estimated = printedPower(quotient, at);
+    const std::vector<double> shown = test::printedPower(exact, at, kEfforts);
+    const std::vector<double> estimated = test::printedPower(quotient, at, kEfforts);
     ASSERT_EQ(shown.size(), 4u) << exact;
     ASSERT_EQ(estimated.size(), 4u) << quotient;
     double largest = 0.0;

@@ -122,6 +122,27 @@ inline std::pair<int, std::string> runProgram(const std::vector<std::string>& co
           std::string(std::istreambuf_iterator<char>(log), std::istreambuf_iterator<char>())};
 }
 
+/// What ergon-visual --power printed at the snapshot at `t` (as it prints the time): "power at
+/// t = T s: E1 P1 W, E2 P2 W, ... (colour bar -S .. S W)" read as {P1, P2, ..., S} [W] for the
+/// efforts `names`; empty when the line or a name is not there.
+inline std::vector<double> printedPower(const std::string& output, const std::string& t,
+                                        const std::vector<std::string>& names) {
+  const std::string head = "power at t = " + t + " s: ";
+  const size_t at = output.find(head);
+  if (at == std::string::npos) return {};
+  const std::string line = output.substr(at, output.find('\n', at) - at);
+  std::vector<double> values;
+  for (const std::string& name : names) {
+    const size_t p = line.find(" " + name + " ");
+    if (p == std::string::npos) return {};
+    values.push_back(std::strtod(line.c_str() + p + name.size() + 2, nullptr));
+  }
+  const size_t bar = line.find(" .. ");
+  if (bar == std::string::npos) return {};
+  values.push_back(std::strtod(line.c_str() + bar + 4, nullptr));
+  return values;
+}
+
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kL1 = 0.093;  // [m]
 constexpr double kL2 = 0.045;  // [m]
