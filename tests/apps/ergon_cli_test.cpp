@@ -213,11 +213,18 @@ TEST(ErgonCli, CommandWithoutModel) {
   expectOneLineError(ergon({"check"}), "needs a model file");
 }
 
-// The visualizer options: only with --visual, snapshot file and times together, and a model
-// without an ipc block (with a script) refuses --visual.
+// The visualizer options: only with --visual (the power view's rates and range only with
+// --visual-power), snapshot file and times together, and a model without an ipc block (with
+// a script) refuses --visual.
 TEST(ErgonCli, VisualOptionsAreChecked) {
   expectOneLineError(ergon({"run", kMsd, "--offscreen"}), "go with --visual");
   expectOneLineError(ergon({"run", kMsd, "--visual", "--snapshot", "a.png"}), "go together");
+  expectOneLineError(ergon({"run", kMsd, "--visual-power", "tau1"}),
+                     "--visual-power goes with --visual");
+  expectOneLineError(ergon({"run", kMsd, "--visual", "--visual-power-rates", "w1"}),
+                     "go with --visual-power");
+  expectOneLineError(ergon({"run", kMsd, "--visual", "--visual-power-range", "2"}),
+                     "go with --visual-power");
   expectOneLineError(ergon({"check", kMsd, "--visual"}), "\"--visual\"");
   expectOneLineError(ergon({"run", kMsd, "--visual"}),
                      "--visual needs an ipc block with a \"script\"");

@@ -199,18 +199,6 @@ TEST(PowerRun, APowerNameTheBlockDoesNotSendIsRefusedAtHello) {
   const auto [plainStatus, plain] = runCoupled(dir, model, "plain", {});
   EXPECT_EQ(plainStatus, 0) << plain;
   EXPECT_NE(plain.find("has no joint 'tau1'"), std::string::npos) << plain;
-  // The power options of ergon run go with --visual (--visual-power for the others).
-  const std::string ergon = std::string(ERGON_BIN_DIR) + "/ergon";
-  const auto [noVisual, noVisualOut] = test::runProgram(
-      {ergon, "run", model, "--visual-power", "tau1,tau2,F3"}, dir.file("novisual.txt"));
-  EXPECT_EQ(noVisual, 2) << noVisualOut;
-  EXPECT_NE(noVisualOut.find("--visual-power goes with --visual"), std::string::npos)
-      << noVisualOut;
-  const auto [noPower, noPowerOut] =
-      test::runProgram({ergon, "run", model, "--visual", "--visual-power-rates", "w1,w2,v3"},
-                       dir.file("nopower.txt"));
-  EXPECT_EQ(noPower, 2) << noPowerOut;
-  EXPECT_NE(noPowerOut.find("go with --visual-power"), std::string::npos) << noPowerOut;
 }
 
 }  // namespace
