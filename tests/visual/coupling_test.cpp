@@ -270,7 +270,7 @@ TEST(Coupling, PowerViewTakesTheEffortsByNameBesideTheJoints) {
   ScratchDir dir("power");
   SimulationEndpoint sim;
   Visualizer vis(coupledArgs(sim.directory(), {"--power", "tau1,tau2,F3", "--snapshot",
-                                               dir.file("p.png"), "--snapshot-at", "1"}),
+                                               dir.file("p.png"), "--snapshot-at", "0.5"}),
                  dir.file("out.txt"));
   ASSERT_TRUE(sim.open(10s).ok());
   const ipc::Status hello =
@@ -278,8 +278,9 @@ TEST(Coupling, PowerViewTakesTheEffortsByNameBesideTheJoints) {
   ASSERT_TRUE(hello.ok()) << hello.message() << "\n" << vis.output();
   // Efforts [N m, N m, N] that change with time, so that the products are not the rates'.
   const auto effort = [](int j, double t) { return (j + 1.0) * (1.0 + t) * (j == 1 ? -1 : 1); };
-  std::vector<double> tip, expected(3, 0.0), previous = trajectoryEq3(0.0);
-  double largest = 0.0, lastT = 0.0;
+  // The snapshot mid-run (its rendering delays the next reply, not the goodbye).
+  std::vector<double> tip, power(3, 0.0), expected, previous = trajectoryEq3(0.0);
+  double largest = 0.0, largestThen = 0.0, lastT = 0.0;
   for (int k = 0; k <= 100; ++k) {
     const double t = 0.01 * k;
     const std::vector<double> q = trajectoryEq3(t);
@@ -287,19 +288,23 @@ TEST(Coupling, PowerViewTakesTheEffortsByNameBesideTheJoints) {
     ASSERT_TRUE(sim.exchange(t, sent, tip, 2000ms).ok()) << "k = " << k << "\n" << vis.output();
     ASSERT_LT((Eigen::Vector3d(tip[0], tip[1], tip[2]) - tipEq2(q[0], q[1], q[2])).norm(), 1e-9);
     for (int j = 0; j < 3 && k > 0; ++j) {
-      expected[j] = effort(j, t) * (q[j] - previous[j]) / (t - lastT);
-      largest = std::max(largest, std::abs(expected[j]));
+      power[j] = effort(j, t) * (q[j] - previous[j]) / (t - lastT);
+      largest = std::max(largest, std::abs(power[j]));
+    }
+    if (k == 50) {
+      expected = power;
+      largestThen = largest;
     }
     previous = q;
     lastT = t;
   }
   EXPECT_TRUE(sim.goodbye(1s).ok());
-  EXPECT_EQ(vis.wait(), 0) << vis.output();
-  const std::vector<double> shown = printedPower(vis.output(), "1", {"tau1", "tau2", "F3"});
+  EXPECT_EQ(vis.wait(20000), 0) << vis.output();
+  const std::vector<double> shown = printedPower(vis.output(), "0.5", {"tau1", "tau2", "F3"});
   ASSERT_EQ(shown.size(), 4u) << vis.output();
   for (int j = 0; j < 3; ++j)
     EXPECT_NEAR(shown[j], expected[j], 1e-12 * std::abs(expected[j])) << "joint " << j + 1;
-  EXPECT_NEAR(shown[3], largest, 1e-5 * largest) << vis.output();  // printed to 6 digits
+  EXPECT_NEAR(shown[3], largestThen, 1e-5 * largestThen) << vis.output();  // to 6 digits
   EXPECT_TRUE(std::filesystem::exists(dir.file("p.png"))) << vis.output();
 }
 
