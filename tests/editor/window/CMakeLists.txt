@@ -21,6 +21,12 @@ ergon_add_qt_test(editor_window_validation_test SOURCES window_validation_test.c
 # Runs per document: their own counter, plots fed as rows come, cancelled and freed on close.
 ergon_add_qt_test(editor_window_runs_test SOURCES window_runs_test.cpp window_test_support.h
   DEPS Ergon::editor_window)
+# Closing a tab mid-run frees its memory: a long chain with every variable recorded, the
+# resident set and the process's threads before, during and after (tests/bench/chain_model.h).
+ergon_add_qt_test(editor_window_close_run_memory_test SOURCES window_close_run_memory_test.cpp
+  window_test_support.h DEPS Ergon::editor_window ergon_bench_models)
+target_include_directories(editor_window_close_run_memory_test PRIVATE
+  ${PROJECT_SOURCE_DIR}/tests/bench)
 # How diagrams are shown: fitted when large, Ctrl+A.
 ergon_add_qt_test(editor_window_view_test SOURCES window_view_test.cpp window_test_support.h
   DEPS Ergon::editor_window)
