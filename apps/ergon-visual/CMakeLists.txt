@@ -12,8 +12,11 @@ if(NOT VTK_FOUND)
 endif()
 
 # What the program and its rendering module share (no VTK).
-add_library(ergon_visual_common OBJECT command_line.cpp coupling.cpp pose_text.cpp results_file.cpp)
-target_link_libraries(ergon_visual_common PUBLIC Ergon::scene Ergon::ipc PRIVATE Ergon::warnings)
+# The parts' meshes are read (part_meshes.h) by the program, on a worker while the module loads.
+add_library(ergon_visual_common OBJECT command_line.cpp coupling.cpp pose_text.cpp results_file.cpp
+  part_meshes.cpp coarse_mesh.cpp)
+target_link_libraries(ergon_visual_common PUBLIC Ergon::scene Ergon::ipc Threads::Threads
+  PRIVATE Ergon::warnings)
 set_target_properties(ergon_visual_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The libraries linked into the module must be position independent too.
 set_property(TARGET ergon_base ergon_geometry ergon_scene ergon_ipc PROPERTY POSITION_INDEPENDENT_CODE ON)
@@ -22,7 +25,7 @@ set_property(TARGET ergon_base ergon_geometry ergon_scene ergon_ipc PROPERTY POS
 add_library(ergon-visual-render MODULE
   render_module_entry.cpp
   robot_view.cpp
-  coarse_mesh.cpp
+  window_start.cpp
   key_style.cpp
   interactive_session.cpp
   replay_session.cpp)

@@ -21,6 +21,7 @@
 #include "pose_text.h"
 #include "results_file.h"
 #include "robot_view.h"
+#include "window_start.h"
 
 namespace ergon::visual {
 namespace {
@@ -217,9 +218,13 @@ void onTimer(vtkObject*, unsigned long, void* clientData, void*) {
 
 }  // namespace
 
-int runInteractive(const Options& options, const scene::Scene& scene, std::vector<double> joints) {
-  // The first frame at once, from coarse meshes of the large parts; the full ones next.
-  RobotView view(scene, options.width, options.height, false, Detail::CoarseFirst);
+int runInteractive(const Options& options, const scene::Scene& scene, std::vector<double> joints,
+                   PartMeshReader& meshes) {
+  // The window opens while the meshes are read; the first frame comes at once from coarse
+  // meshes of the large parts, the full ones next.
+  OpenedWindow opened = openWindow(scene, options.width, options.height, meshes);
+  RobotView& view = *opened.view;
+  vtkRenderWindowInteractor* interactor = opened.interactor;
   Session session;
   session.scene = &scene;
   session.view = &view;
@@ -228,9 +233,7 @@ int runInteractive(const Options& options, const scene::Scene& scene, std::vecto
   session.state = options.pipe.empty() ? "not coupled (keys pose the robot)" : "connecting";
   session.showManual();
 
-  // The window, the trackball camera with our keys, the frame timer.
-  auto interactor = vtkSmartPointer<vtkRenderWindowInteractor>::New();
-  interactor->SetRenderWindow(view.window());
+  // The trackball camera with our keys, the frame timer.
   auto style = vtkSmartPointer<KeyStyle>::New();
   style->onKey = [&session](const std::string& k) { return session.key(k); };
   // Digits, 'r', 't', 'c' and 'p' are the viewer's even when they do nothing now.
@@ -238,7 +241,6 @@ int runInteractive(const Options& options, const scene::Scene& scene, std::vecto
     return (c >= '0' && c <= '9') || std::string("rRtTcCpP").find(c) != std::string::npos;
   };
   interactor->SetInteractorStyle(style);
-  interactor->Initialize();
   view.render();
 
   // Connect (the window shows the home pose meanwhile).

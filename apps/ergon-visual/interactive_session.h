@@ -6,6 +6,7 @@
 
 #include "command_line.h"
 #include "ergon/scene/scene.h"
+#include "part_meshes.h"
 
 namespace ergon::visual {
 
@@ -13,7 +14,9 @@ namespace ergon::visual {
 /// and runs until the window is closed. Keys: 1..9 select a joint, arrows change it (when no
 /// simulation is connected), 0 home, r resets the view, t shows or hides the tip trail (on
 /// from the start with options.trail), c clears it, p replays the steps of a session that has
-/// ended (at wall-clock speed), q quits. Returns the exit status.
-int runInteractive(const Options& options, const scene::Scene& scene, std::vector<double> joints);
+/// ended (at wall-clock speed), q quits. The window opens while `meshes` (a reader of
+/// `scene`'s parts, Detail::CoarseFirst) are read (window_start.h). Returns the exit status.
+int runInteractive(const Options& options, const scene::Scene& scene, std::vector<double> joints,
+                   PartMeshReader& meshes);
 
 }  // namespace ergon::visual

@@ -5,6 +5,7 @@
 
 #include <csignal>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "ergon/scene/pose.h"
 #include "ergon/scene/script_parser.h"
 #include "offscreen_session.h"
+#include "part_meshes.h"
 #include "render_module.h"
 #include "results_file.h"
 
@@ -98,13 +100,19 @@ int main(int argc, char** argv) {
     return kExitFailure;
   }
 
-  // The mode. Meshes are read when the view is made: their errors are input errors too.
+  // The mode. Meshes are read when the view is made: their errors are input errors too. A
+  // window's meshes are read on a worker from now on, while the renderer's libraries load
+  // and the window opens (part_meshes.h).
   try {
+    std::unique_ptr<visual::PartMeshReader> meshes;
+    if (!options.offscreen)
+      meshes = std::make_unique<visual::PartMeshReader>(scene, visual::Detail::CoarseFirst);
     if (!options.replay.empty())
       return options.offscreen
                  ? visual::renderModule().runReplayOffscreen(options, scene, results)
-                 : visual::renderModule().runReplayInteractive(options, scene, results);
-    if (!options.offscreen) return visual::renderModule().runInteractive(options, scene, joints);
+                 : visual::renderModule().runReplayInteractive(options, scene, results, *meshes);
+    if (!options.offscreen)
+      return visual::renderModule().runInteractive(options, scene, joints, *meshes);
     if (options.pipe.empty()) return visual::runSnapshot(options, scene, joints);
     return visual::runCoupledOffscreen(options, scene);
   } catch (const InputError& e) {

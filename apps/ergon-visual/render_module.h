@@ -12,6 +12,7 @@
 #include "command_line.h"
 #include "ergon/scene/pose.h"
 #include "ergon/scene/scene.h"
+#include "part_meshes.h"
 #include "results_file.h"
 
 namespace ergon::visual {
@@ -37,14 +38,15 @@ struct RenderModule {
   /// An off-screen view of `scene` (kept by reference) at `width` x `height` pixels.
   std::unique_ptr<SnapshotView> (*makeSnapshotView)(const scene::Scene& scene, int width,
                                                     int height);
-  /// The window (interactive_session.h); returns the exit status.
+  /// The window (interactive_session.h), opened while `meshes` (started by the program
+  /// before it loaded this module) are read; returns the exit status.
   int (*runInteractive)(const Options& options, const scene::Scene& scene,
-                        std::vector<double> joints);
+                        std::vector<double> joints, PartMeshReader& meshes);
   /// Replay off screen and in a window (replay_session.h); return the exit status.
   int (*runReplayOffscreen)(const Options& options, const scene::Scene& scene,
                             const std::vector<Results>& results);
   int (*runReplayInteractive)(const Options& options, const scene::Scene& scene,
-                              const std::vector<Results>& results);
+                              const std::vector<Results>& results, PartMeshReader& meshes);
 };
 
 /// The name of the function the module exports: `const RenderModule* NAME()`.

@@ -26,6 +26,7 @@
 #include "key_style.h"
 #include "pose_text.h"
 #include "robot_view.h"
+#include "window_start.h"
 
 namespace ergon::visual {
 namespace {
@@ -296,12 +297,13 @@ int runReplayOffscreen(const Options& options, const scene::Scene& scene,
 }
 
 int runReplayInteractive(const Options& options, const scene::Scene& scene,
-                         const std::vector<Results>& results) {
-  // The first frame at once, from coarse meshes of the large parts; the full ones next.
-  RobotView view(scene, options.width, options.height, false, Detail::CoarseFirst);
+                         const std::vector<Results>& results, PartMeshReader& meshes) {
+  // The window opens while the meshes are read; the first frame comes at once from coarse
+  // meshes of the large parts, the full ones next.
+  OpenedWindow opened = openWindow(scene, options.width, options.height, meshes);
+  RobotView& view = *opened.view;
+  vtkRenderWindowInteractor* interactor = opened.interactor;
   auto runs = std::make_unique<Runs>(view, scene, results);
-  auto interactor = vtkSmartPointer<vtkRenderWindowInteractor>::New();
-  interactor->SetRenderWindow(view.window());
 
   // The time slider along the bottom, right of the text.
   auto slider = vtkSmartPointer<vtkSliderRepresentation2D>::New();
@@ -345,7 +347,6 @@ int runReplayInteractive(const Options& options, const scene::Scene& scene,
     return (c >= '0' && c <= '9') || std::string(" rRtTcC").find(c) != std::string::npos;
   };
   interactor->SetInteractorStyle(style);
-  interactor->Initialize();
   widget->EnabledOn();
 
   auto moved = vtkSmartPointer<vtkCallbackCommand>::New();

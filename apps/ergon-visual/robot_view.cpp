@@ -33,11 +33,9 @@
 #include <set>
 #include <utility>
 
-#include "coarse_mesh.h"
 #include "ergon/base/error.h"
 #include "ergon/geometry/mesh.h"
 #include "ergon/scene/joint_values.h"
-#include "ergon/scene/part_mesh.h"
 
 namespace ergon::visual {
 namespace {
@@ -75,33 +73,6 @@ std::string wrapped(const std::string& text, std::size_t columns) {
   flushWord();
   return out + line;
 }
-
-// A part's mesh as the view draws it: its VTK data, and for a large part of a window's view
-// the coarse data of its first frame; its box [m] in its own coordinates; the reader's warnings.
-struct PartData {
-  vtkSmartPointer<vtkPolyData> full;
-  vtkSmartPointer<vtkPolyData> coarse;  // null: drawn whole from the start
-  geometry::BoundingBox box;
-  std::vector<std::string> warnings;
-};
-
-// Reads every part of `scene` (InputError naming the script line when one cannot be read).
-std::vector<PartData> readParts(const scene::Scene& scene, Detail detail) {
-  std::vector<PartData> parts;
-  for (const scene::Part& part : scene.parts) {
-    PartData data;
-    const geometry::TriangleMesh mesh = scene::partMeshWithWarnings(part, data.warnings);
-    data.box = mesh.boundingBox();
-    data.full = toPolyData(mesh);
-    if (detail == Detail::CoarseFirst && mesh.triangles.size() > kProgressiveTriangles)
-      data.coarse = toPolyData(coarseMesh(mesh, kCoarseTriangles));
-    parts.push_back(std::move(data));
-  }
-  return parts;
-}
-
-// The default background when the script gives none (RGB).
-constexpr double kDefaultBackground[3] = {0.12, 0.13, 0.16};
 
 }  // namespace
 
@@ -215,31 +186,63 @@ struct RobotView::Trail {
   }
 };
 
+void addLights(vtkRenderer* renderer, const scene::Scene& scene) {
+  if (scene.lights.empty()) return;
+  renderer->AutomaticLightCreationOff();
+  for (const scene::Light& l : scene.lights) {
+    auto light = vtkSmartPointer<vtkLight>::New();
+    if (l.type == scene::LightType::kScene) light->SetLightTypeToSceneLight();
+    if (l.type == scene::LightType::kCamera) light->SetLightTypeToCameraLight();
+    if (l.type == scene::LightType::kHead) light->SetLightTypeToHeadlight();
+    light->SetPosition(l.position.data());
+    light->SetFocalPoint(l.focalPoint.data());
+    light->SetColor(l.colour.data());
+    light->SetIntensity(l.intensity);
+    light->PositionalOff();
+    renderer->AddLight(light);
+  }
+}
+
+vtkSmartPointer<vtkRenderWindow> makeRenderWindow(const scene::Scene& scene, int width, int height,
+                                                  bool offscreen) {
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetSize(width, height);
+  window->SetWindowName(("ergon-visual: " + scene.robotName).c_str());
+  if (offscreen) window->SetOffScreenRendering(1);
+  return window;
+}
+
 RobotView::RobotView(const scene::Scene& scene, int width, int height, bool offscreen,
                      Detail detail)
+    : RobotView(scene, makeRenderWindow(scene, width, height, offscreen),
+                readPartMeshes(scene, detail)) {}
+
+RobotView::RobotView(const scene::Scene& scene, vtkRenderWindow* window,
+                     std::vector<PartMesh> meshes)
     : scene_(scene) {
+  ERGON_ASSERT(meshes.size() == scene.parts.size());
   renderer_ = vtkSmartPointer<vtkRenderer>::New();
-  window_ = vtkSmartPointer<vtkRenderWindow>::New();
-  window_->SetSize(width, height);
-  window_->SetWindowName(("ergon-visual: " + scene.robotName).c_str());
-  if (offscreen) window_->SetOffScreenRendering(1);
+  window_ = window;
   window_->AddRenderer(renderer_);
   const Eigen::Vector3d bg = scene.background.value_or(
       Eigen::Vector3d(kDefaultBackground[0], kDefaultBackground[1], kDefaultBackground[2]));
   renderer_->SetBackground(bg.x(), bg.y(), bg.z());
 
   // One actor per part: its mesh (a large one coarse first, the whole kept for later),
-  // colour and opacity; placed through a user matrix.
-  std::vector<PartData> parts = readParts(scene, detail);
+  // colour and opacity; placed through a user matrix. The meshes go as their VTK data is made.
   std::vector<geometry::BoundingBox> partBoxes;
   for (std::size_t i = 0; i < scene.parts.size(); ++i) {
     const scene::Part& part = scene.parts[i];
-    PartData& data = parts[i];
+    PartMesh& data = meshes[i];
     warnings_.insert(warnings_.end(), data.warnings.begin(), data.warnings.end());
-    partBoxes.push_back(data.box);
+    partBoxes.push_back(data.mesh.boundingBox());
+    vtkSmartPointer<vtkPolyData> full = toPolyData(data.mesh);
+    vtkSmartPointer<vtkPolyData> coarse =
+        data.coarse.triangles.empty() ? nullptr : toPolyData(data.coarse);
+    data = PartMesh{};
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    mapper->SetInputData(data.coarse ? data.coarse : data.full);
-    fullData_.push_back(data.coarse ? data.full : nullptr);
+    mapper->SetInputData(coarse ? coarse : full);
+    fullData_.push_back(coarse ? full : nullptr);
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
     actor->GetProperty()->SetColor(part.colour.x(), part.colour.y(), part.colour.z());
@@ -366,21 +369,7 @@ RobotView::RobotView(const scene::Scene& scene, int width, int height, bool offs
   renderer_->AddActor2D(warningText_);
 
   // The script's lights (none: VTK's automatic headlight).
-  if (!scene.lights.empty()) {
-    renderer_->AutomaticLightCreationOff();
-    for (const scene::Light& l : scene.lights) {
-      auto light = vtkSmartPointer<vtkLight>::New();
-      if (l.type == scene::LightType::kScene) light->SetLightTypeToSceneLight();
-      if (l.type == scene::LightType::kCamera) light->SetLightTypeToCameraLight();
-      if (l.type == scene::LightType::kHead) light->SetLightTypeToHeadlight();
-      light->SetPosition(l.position.data());
-      light->SetFocalPoint(l.focalPoint.data());
-      light->SetColor(l.colour.data());
-      light->SetIntensity(l.intensity);
-      light->PositionalOff();
-      renderer_->AddLight(light);
-    }
-  }
+  addLights(renderer_, scene);
 
   setPose(scene::poseAt(scene, scene::homeValues(scene)));
   resetCamera();

@@ -15,6 +15,7 @@
 #include "ergon/scene/framing.h"
 #include "ergon/scene/pose.h"
 #include "ergon/scene/scene.h"
+#include "part_meshes.h"
 
 class vtkActor;
 class vtkCellArray;
@@ -34,6 +35,8 @@ struct TriangleMesh;
 
 namespace ergon::visual {
 
+/// The background [RGB in 0..1] when the script gives none.
+inline constexpr double kDefaultBackground[3] = {0.12, 0.13, 0.16};
 /// The colour [RGB in 0..1] of a part whose joint is outside its limits.
 inline constexpr double kLimitRed[3] = {1.0, 0.0, 0.0};
 /// The colour [RGB in 0..1] of the tip trail.
@@ -63,20 +66,19 @@ inline constexpr std::size_t kTrailPoints = 200000;
 /// million triangles took longer than reading them.
 inline constexpr std::size_t kSmoothedTriangles = 200000;
 
-/// Parts with more triangles than this are drawn first from a coarse mesh (coarse_mesh.h) of
-/// about kCoarseTriangles triangles in a view made with Detail::CoarseFirst.
-inline constexpr std::size_t kProgressiveTriangles = 200000;
-inline constexpr std::size_t kCoarseTriangles = 20000;
-
-/// What a view's first frame draws: every mesh whole (snapshots, benchmarks), or the large
-/// ones (over kProgressiveTriangles) from a coarse level of detail until showFullDetail()
-/// (windows: a first frame soon, the full meshes on the next).
-enum class Detail { Full, CoarseFirst };
-
 /// A vtkPolyData (points as floats, triangles) holding `mesh`; up to kSmoothedTriangles
 /// triangles with point normals for smooth shading of round parts and sharp edges kept
 /// (feature angle 30°), above that without normals (flat shading).
 vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh);
+
+/// The render window of a view of `scene`: `width` x `height` pixels, named "ergon-visual:
+/// ROBOT", off screen when `offscreen`; not opened yet (the interactor's Initialize or the
+/// first render opens it).
+vtkSmartPointer<vtkRenderWindow> makeRenderWindow(const scene::Scene& scene, int width, int height,
+                                                  bool offscreen);
+
+/// Adds the script's lights to `renderer` (none: VTK's automatic headlight stays).
+void addLights(vtkRenderer* renderer, const scene::Scene& scene);
 
 /// The VTK scene of one robot. Reads every part's mesh when made (InputError naming the
 /// script line when one cannot be read); the reader's warnings (a part that looks like
@@ -90,6 +92,10 @@ class RobotView {
   /// large meshes are drawn coarse until showFullDetail().
   RobotView(const scene::Scene& scene, int width, int height, bool offscreen,
             Detail detail = Detail::Full);
+  /// The same in `window` (makeRenderWindow; opened already or not) from `meshes`, the parts'
+  /// meshes (dim scene.parts, readPartMeshes or PartMeshReader::take): a part with a coarse
+  /// mesh is drawn from it until showFullDetail().
+  RobotView(const scene::Scene& scene, vtkRenderWindow* window, std::vector<PartMesh> meshes);
   ~RobotView();
   RobotView(const RobotView&) = delete;
   RobotView& operator=(const RobotView&) = delete;

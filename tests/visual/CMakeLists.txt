@@ -48,15 +48,17 @@ target_compile_definitions(visual_tests PRIVATE
 set_target_properties(visual_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 add_dependencies(visual_tests ergon-visual ergon)
 
-# RobotView and the coarse meshes of a window's first frame, in process: no display needed (no
-# view is rendered).
+# RobotView, the parts' meshes read on a worker and the coarse meshes of a window's first frame,
+# in process: no display needed (no view is rendered).
 ergon_add_test(visual_view_tests
   SOURCES
     coarse_mesh_test.cpp
+    part_meshes_test.cpp
     robot_view_detail_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/robot_view.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/part_meshes.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/coarse_mesh.cpp
-  DEPS Ergon::scene Ergon::geometry ${VTK_LIBRARIES}
+  DEPS Ergon::scene Ergon::geometry ${VTK_LIBRARIES} Threads::Threads
   LABELS visual)
 target_include_directories(visual_view_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual)
 target_compile_definitions(visual_view_tests PRIVATE ERGON_VISUAL_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
@@ -78,9 +80,12 @@ set_tests_properties(visual_tests PROPERTIES TIMEOUT 180 LABELS "visual")
 # Benchmark (by hand, under xvfb-run): frame times of the robot scene and of a 1M-triangle part.
 add_executable(frame_benchmark frame_benchmark.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/robot_view.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/window_start.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/part_meshes.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/coarse_mesh.cpp)
 target_include_directories(frame_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual)
-target_link_libraries(frame_benchmark PRIVATE Ergon::scene Ergon::geometry ${VTK_LIBRARIES} Ergon::warnings)
+target_link_libraries(frame_benchmark PRIVATE Ergon::scene Ergon::geometry ${VTK_LIBRARIES} Threads::Threads
+  Ergon::warnings)
 target_compile_definitions(frame_benchmark PRIVATE ERGON_VISUAL_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
 vtk_module_autoinit(TARGETS frame_benchmark MODULES ${VTK_LIBRARIES})
 

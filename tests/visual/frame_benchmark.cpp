@@ -3,10 +3,12 @@
 // one million triangles (a UV sphere written as binary STL). Needs an X display (xvfb-run).
 // Usage: frame_benchmark [FRAMES]   (default 300)
 //        frame_benchmark --write-sphere FILE.stl   (the million-triangle sphere, binary STL)
-//        frame_benchmark --first-frame FILE.stl [--full] [--offscreen]
+//        frame_benchmark --first-frame FILE.stl [--full] [--offscreen] [--sequential]
 //          the first frame of a window showing FILE.stl as one part, in this fresh process (its
 //          OpenGL start-up included): by stage, drawn coarse first (Detail::CoarseFirst, as
-//          ergon-visual's windows do) then whole, or whole at once with --full
+//          ergon-visual's windows do) then whole, or whole at once with --full; the meshes read
+//          while the window opens (openWindow, as ergon-visual does), or with --sequential
+//          read first and the window opened after
 
 #include <algorithm>
 #include <chrono>
@@ -16,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -30,9 +33,13 @@
 #include "ergon/geometry/stl_writer.h"
 #include "ergon/scene/pose.h"
 #include "ergon/scene/script_parser.h"
+#include "part_meshes.h"
 #include "robot_view.h"
+#include "window_start.h"
 
 #include <vtkPolyData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
 
 namespace {
 
@@ -89,25 +96,59 @@ double msSinceProcessStart() {
          startMs;
 }
 
-// The first frame of a window on `stl`, by stage [ms], from the start of this process's work.
-int firstFrame(const std::filesystem::path& stl, bool full, bool offscreen) {
+// The first frame of a window on `stl`, by stage [ms], from the start of this process's work:
+// as ergon-visual's windows start (the meshes read on a worker while the window opens,
+// window_start.h), or with `sequential` the read first and the window after it; off screen,
+// the view made and rendered without an interactor (as snapshots are).
+int firstFrame(const std::filesystem::path& stl, bool full, bool offscreen, bool sequential) {
   auto ms = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
   };
   const auto t0 = Clock::now();
   const ergon::scene::Scene scene = onePart(stl);
-  ergon::visual::RobotView view(
-      scene, 800, 600, offscreen,
-      full ? ergon::visual::Detail::Full : ergon::visual::Detail::CoarseFirst);
+  const ergon::visual::Detail detail =
+      full ? ergon::visual::Detail::Full : ergon::visual::Detail::CoarseFirst;
+  ergon::visual::OpenedWindow opened;
+  std::unique_ptr<ergon::visual::RobotView> offscreenView;
+  double readMs = 0.0;                     // the read alone, when it is not overlapped
+  ergon::visual::WindowStartTimes stages;  // openWindow's stages
+  if (offscreen) {
+    offscreenView = std::make_unique<ergon::visual::RobotView>(scene, 800, 600, true, detail);
+  } else {
+    ergon::visual::PartMeshReader reader(scene, detail);
+    if (sequential) {
+      std::vector<ergon::visual::PartMesh> meshes = reader.take();
+      readMs = ms(t0, Clock::now());
+      opened.window = ergon::visual::makeRenderWindow(scene, 800, 600, false);
+      opened.interactor = vtkSmartPointer<vtkRenderWindowInteractor>::New();
+      opened.interactor->SetRenderWindow(opened.window);
+      opened.interactor->Initialize();
+      opened.view =
+          std::make_unique<ergon::visual::RobotView>(scene, opened.window, std::move(meshes));
+    } else {
+      opened = ergon::visual::openWindow(scene, 800, 600, reader, &stages);
+    }
+  }
+  ergon::visual::RobotView& view = offscreen ? *offscreenView : *opened.view;
   const auto t1 = Clock::now();
   const std::size_t firstTriangles = view.drawnTriangles();
   view.render();
   const auto t2 = Clock::now();
   std::printf(
-      "first frame (%s, %zu triangles drawn): view (read, VTK data%s) %.0f ms; "
-      "first render (OpenGL start-up included) %.0f ms; total %.0f ms\n",
-      full ? "whole mesh" : "coarse first", firstTriangles, full ? "" : ", coarse mesh", ms(t0, t1),
+      "first frame (%s, %s, %zu triangles drawn): view (%s) %.0f ms; "
+      "first render %.0f ms; total %.0f ms\n",
+      full ? "whole mesh" : "coarse first",
+      offscreen ? "off screen"
+                : (sequential ? "read, then the window" : "read while the window opens"),
+      firstTriangles, offscreen ? "read, VTK data" : "read, window opened, VTK data", ms(t0, t1),
       ms(t1, t2), ms(t0, t2));
+  if (sequential) std::printf("of which the read (readPartMeshes) %.0f ms\n", readMs);
+  if (!offscreen && !sequential)
+    std::printf(
+        "of which: window and context made %.0f ms; stand-ins and \"reading\" frame drawn "
+        "%.0f ms; waiting for the meshes %.0f ms; VTK data %.0f ms\n",
+        ms(t0, stages.opened), ms(stages.opened, stages.waiting), ms(stages.waiting, stages.read),
+        ms(stages.read, t1));
   std::printf("first frame %.0f ms after the process started (its libraries loaded)\n",
               msSinceProcessStart());
   if (view.showFullDetail()) {
@@ -151,12 +192,13 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (mode == "--first-frame" && argc > 2) {
-    bool full = false, offscreen = false;
+    bool full = false, offscreen = false, sequential = false;
     for (int i = 3; i < argc; ++i) {
       full = full || std::string(argv[i]) == "--full";
       offscreen = offscreen || std::string(argv[i]) == "--offscreen";
+      sequential = sequential || std::string(argv[i]) == "--sequential";
     }
-    return firstFrame(std::filesystem::absolute(argv[2]), full, offscreen);
+    return firstFrame(std::filesystem::absolute(argv[2]), full, offscreen, sequential);
   }
   const int frames = argc > 1 ? std::max(10, std::atoi(argv[1])) : 300;
   const std::filesystem::path repo = ERGON_VISUAL_REPO_DIR;
