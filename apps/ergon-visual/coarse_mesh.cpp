@@ -78,4 +78,24 @@ geometry::TriangleMesh coarseMesh(const geometry::TriangleMesh& mesh, std::size_
   return coarse;
 }
 
+std::vector<Eigen::Vector3f> vertexNormals(const geometry::TriangleMesh& mesh) {
+  // Each triangle's area-weighted normal added to its corners, then made unit length.
+  std::vector<Eigen::Vector3d> sums(mesh.vertices.size(), Eigen::Vector3d::Zero());
+  for (const std::array<int, 3>& t : mesh.triangles) {
+    const Eigen::Vector3d& a = mesh.vertices[static_cast<std::size_t>(t[0])];
+    const Eigen::Vector3d n = (mesh.vertices[static_cast<std::size_t>(t[1])] - a)
+                                  .cross(mesh.vertices[static_cast<std::size_t>(t[2])] - a);
+    for (int k : t)
+      sums[static_cast<std::size_t>(k)] += n;
+  }
+  std::vector<Eigen::Vector3f> normals;
+  normals.reserve(sums.size());
+  for (const Eigen::Vector3d& n : sums) {
+    const double length = n.norm();
+    normals.emplace_back(length > 0.0 ? Eigen::Vector3f((n / length).cast<float>())
+                                      : Eigen::Vector3f::UnitZ());
+  }
+  return normals;
+}
+
 }  // namespace ergon::visual

@@ -3,7 +3,9 @@
 // million triangles is drawn first from a few thousand, and from all of them on the next
 // frame (progressive display, RobotView's Detail::CoarseFirst). No VTK.
 
+#include <Eigen/Core>
 #include <cstddef>
+#include <vector>
 
 #include "ergon/geometry/mesh.h"
 
@@ -17,5 +19,12 @@ namespace ergon::visual {
 /// `triangles`, or has no area, is returned as it is. The result looks like the mesh seen from
 /// far (details smaller than h are gone); it is for a first frame, never for measuring.
 geometry::TriangleMesh coarseMesh(const geometry::TriangleMesh& mesh, std::size_t triangles);
+
+/// Unit normals of `mesh`'s vertices (dim vertices) for smooth shading: at each vertex the mean
+/// of its triangles' normals weighted by their areas ((b - a) x (c - a), outward for a mesh
+/// oriented as TriangleMesh says); (0, 0, 1) for a vertex of no triangle with area. Made on
+/// the reader's worker for a coarse mesh, so that the window's main thread does not compute
+/// them (no splitting at sharp edges: a coarse mesh is shown for one frame).
+std::vector<Eigen::Vector3f> vertexNormals(const geometry::TriangleMesh& mesh);
 
 }  // namespace ergon::visual

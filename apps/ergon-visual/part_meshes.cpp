@@ -9,14 +9,17 @@
 namespace ergon::visual {
 
 std::vector<PartMesh> readPartMeshes(const scene::Scene& scene, Detail detail) {
-  // Each part's mesh with the reader's warnings; a large one's coarse level of detail too.
+  // Each part's mesh with the reader's warnings; a large one's coarse level of detail and
+  // its normals too.
   std::vector<PartMesh> parts;
   parts.reserve(scene.parts.size());
   for (const scene::Part& part : scene.parts) {
     PartMesh data;
     data.mesh = scene::partMeshWithWarnings(part, data.warnings);
-    if (detail == Detail::CoarseFirst && data.mesh.triangles.size() > kProgressiveTriangles)
+    if (detail == Detail::CoarseFirst && data.mesh.triangles.size() > kProgressiveTriangles) {
       data.coarse = coarseMesh(data.mesh, kCoarseTriangles);
+      data.coarseNormals = vertexNormals(data.coarse);
+    }
     parts.push_back(std::move(data));
   }
   return parts;

@@ -4,6 +4,7 @@
 // and its OpenGL context start, so that a window's first frame waits for the longer of the
 // two instead of their sum (docs/performance.md, session 14).
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <future>
 #include <string>
@@ -25,11 +26,13 @@ inline constexpr std::size_t kCoarseTriangles = 20000;
 enum class Detail { Full, CoarseFirst };
 
 /// One part's mesh [m, the part's own coordinates] as read, its coarse level of detail when
-/// it is drawn coarse first (else no triangles), and the reader's warnings for the user
+/// it is drawn coarse first (else no triangles) with the coarse mesh's unit vertex normals
+/// (vertexNormals, dim coarse.vertices), and the reader's warnings for the user
 /// ("script:line: part NAME: ...").
 struct PartMesh {
   geometry::TriangleMesh mesh;
   geometry::TriangleMesh coarse;
+  std::vector<Eigen::Vector3f> coarseNormals;
   std::vector<std::string> warnings;
 };
 

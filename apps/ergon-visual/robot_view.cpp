@@ -11,6 +11,7 @@
 #include <vtkLookupTable.h>
 #include <vtkMatrix4x4.h>
 #include <vtkPNGWriter.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -74,9 +75,8 @@ std::string wrapped(const std::string& text, std::size_t columns) {
   return out + line;
 }
 
-}  // namespace
-
-vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh) {
+// A vtkPolyData of `mesh`'s points (as floats) and triangles, without normals.
+vtkSmartPointer<vtkPolyData> rawPolyData(const geometry::TriangleMesh& mesh) {
   // Points as floats (what the renderer uploads) and triangles as one offsets and one
   // connectivity array, filled in bulk.
   auto coordinates = vtkSmartPointer<vtkFloatArray>::New();
@@ -109,6 +109,13 @@ vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh) {
   auto raw = vtkSmartPointer<vtkPolyData>::New();
   raw->SetPoints(points);
   raw->SetPolys(cells);
+  return raw;
+}
+
+}  // namespace
+
+vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh) {
+  vtkSmartPointer<vtkPolyData> raw = rawPolyData(mesh);
   if (mesh.triangles.size() > kSmoothedTriangles) return raw;
 
   // Normals: smooth across shallow edges, split at sharp ones; orientation as in the mesh.
@@ -121,6 +128,23 @@ vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh) {
   normals->Update();
   vtkSmartPointer<vtkPolyData> out = normals->GetOutput();
   return out;
+}
+
+vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh,
+                                        const std::vector<Eigen::Vector3f>& normals) {
+  ERGON_ASSERT(normals.size() == mesh.vertices.size());
+  vtkSmartPointer<vtkPolyData> data = rawPolyData(mesh);
+  auto array = vtkSmartPointer<vtkFloatArray>::New();
+  array->SetNumberOfComponents(3);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(normals.size()));
+  float* xyz = array->GetPointer(0);
+  for (const Eigen::Vector3f& n : normals) {
+    *xyz++ = n.x();
+    *xyz++ = n.y();
+    *xyz++ = n.z();
+  }
+  data->GetPointData()->SetNormals(array);
+  return data;
 }
 
 // A tip trail: line segments through tip positions, in one colour, unlit.
@@ -228,21 +252,24 @@ RobotView::RobotView(const scene::Scene& scene, vtkRenderWindow* window,
       Eigen::Vector3d(kDefaultBackground[0], kDefaultBackground[1], kDefaultBackground[2]));
   renderer_->SetBackground(bg.x(), bg.y(), bg.z());
 
-  // One actor per part: its mesh (a large one coarse first, the whole kept for later),
-  // colour and opacity; placed through a user matrix. The meshes go as their VTK data is made.
+  // One actor per part: its mesh (a large one coarse first, the whole kept for later, its VTK
+  // data made when it is shown), colour and opacity; placed through a user matrix. The meshes
+  // go as their VTK data is made.
   std::vector<geometry::BoundingBox> partBoxes;
   for (std::size_t i = 0; i < scene.parts.size(); ++i) {
     const scene::Part& part = scene.parts[i];
     PartMesh& data = meshes[i];
     warnings_.insert(warnings_.end(), data.warnings.begin(), data.warnings.end());
     partBoxes.push_back(data.mesh.boundingBox());
-    vtkSmartPointer<vtkPolyData> full = toPolyData(data.mesh);
-    vtkSmartPointer<vtkPolyData> coarse =
-        data.coarse.triangles.empty() ? nullptr : toPolyData(data.coarse);
-    data = PartMesh{};
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    mapper->SetInputData(coarse ? coarse : full);
-    fullData_.push_back(coarse ? full : nullptr);
+    if (data.coarse.triangles.empty()) {
+      mapper->SetInputData(toPolyData(data.mesh));
+      fullMeshes_.push_back(nullptr);
+    } else {
+      mapper->SetInputData(toPolyData(data.coarse, data.coarseNormals));
+      fullMeshes_.push_back(std::make_unique<geometry::TriangleMesh>(std::move(data.mesh)));
+    }
+    data = PartMesh{};
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
     actor->GetProperty()->SetColor(part.colour.x(), part.colour.y(), part.colour.z());
@@ -551,11 +578,11 @@ bool RobotView::showFullDetail() {
   // The whole meshes into the parts' mappers (their ghosts share them).
   bool changed = false;
   for (std::size_t i = 0; i < actors_.size(); ++i) {
-    if (!fullData_[i]) continue;
+    if (!fullMeshes_[i]) continue;
     auto* mapper = vtkPolyDataMapper::SafeDownCast(actors_[i]->GetMapper());
     if (mapper == nullptr) continue;
-    mapper->SetInputData(fullData_[i]);
-    fullData_[i] = nullptr;
+    mapper->SetInputData(toPolyData(*fullMeshes_[i]));
+    fullMeshes_[i] = nullptr;
     changed = true;
   }
   return changed;

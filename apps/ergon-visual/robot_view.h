@@ -70,6 +70,10 @@ inline constexpr std::size_t kSmoothedTriangles = 200000;
 /// triangles with point normals for smooth shading of round parts and sharp edges kept
 /// (feature angle 30°), above that without normals (flat shading).
 vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh);
+/// A vtkPolyData holding `mesh` with the given unit point normals (dim vertices), for smooth
+/// shading without computing them here.
+vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh,
+                                        const std::vector<Eigen::Vector3f>& normals);
 
 /// The render window of a view of `scene`: `width` x `height` pixels, named "ergon-visual:
 /// ROBOT", off screen when `offscreen`; not opened yet (the interactor's Initialize or the
@@ -162,8 +166,9 @@ class RobotView {
   vtkSmartPointer<vtkRenderer> renderer_;
   std::vector<vtkSmartPointer<vtkActor>> actors_;        // (dim parts)
   std::vector<vtkSmartPointer<vtkMatrix4x4>> matrices_;  // (dim parts) actor user matrices
-  std::vector<vtkSmartPointer<vtkPolyData>> fullData_;   // (dim parts) the whole mesh of a
-                                                         // part drawn coarse, else null
+  // (dim parts) the whole mesh of a part drawn coarse (its VTK data made when it is shown),
+  // else null.
+  std::vector<std::unique_ptr<geometry::TriangleMesh>> fullMeshes_;
   vtkSmartPointer<vtkAxesActor> axes_;
   // A ghost: an actor and a user matrix per part, and its colour.
   struct Ghost {

@@ -1,12 +1,14 @@
 // The coarse level of detail of a window's first frame (apps/ergon-visual/coarse_mesh.h),
 // checked against the analytic sphere it approximates: its size, where its vertices lie, the
-// volume it encloses and its orientation (the signed volume of geometry::checkClosedOriented).
+// volume it encloses and its orientation (the signed volume of geometry::checkClosedOriented);
+// the vertex normals it is shaded with against the sphere's radial directions.
 
 #include "coarse_mesh.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "ergon/geometry/mesh_check.h"
 #include "ergon/geometry/primitives.h"
@@ -63,6 +65,36 @@ TEST(CoarseMesh, AMeshWithoutAreaIsLeftAsItIs) {
   flat.vertices = {Eigen::Vector3d::Zero()};
   flat.triangles.assign(100, {0, 0, 0});
   EXPECT_EQ(coarseMesh(flat, 10).triangles.size(), 100u);
+}
+
+// The vertex normals a coarse mesh is shaded with: on a sphere about the radial direction
+// (within the angle one grid cell subtends, h / r), outward.
+TEST(CoarseMesh, ASphereVertexNormalsPointOutward) {
+  const double radius = 0.1;  // [m]
+  const geometry::TriangleMesh coarse =
+      coarseMesh(geometry::makeSphere(radius, 400, 201, geometry::RoundFit::kInscribed), 5000);
+  const std::vector<Eigen::Vector3f> normals = vertexNormals(coarse);
+  ASSERT_EQ(normals.size(), coarse.vertices.size());
+  const double h = std::sqrt(2.0 * 4.0 * kPi * radius * radius / 5000.0);
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    EXPECT_NEAR(normals[i].cast<double>().norm(), 1.0, 1e-6);
+    EXPECT_GT(normals[i].cast<double>().dot(coarse.vertices[i].normalized()), std::cos(h / radius))
+        << "vertex " << i;
+  }
+}
+
+// One triangle: its unit normal (b - a) x (c - a) at its corners; a vertex of no triangle
+// gets +z.
+TEST(CoarseMesh, ATrianglesNormalIsAtItsCorners) {
+  geometry::TriangleMesh mesh;
+  mesh.vertices = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 2, 0), Eigen::Vector3d(0, 0, 3),
+                   Eigen::Vector3d(5, 5, 5)};
+  mesh.triangles = {{0, 1, 2}};
+  const std::vector<Eigen::Vector3f> normals = vertexNormals(mesh);
+  ASSERT_EQ(normals.size(), 4u);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_EQ(normals[static_cast<std::size_t>(k)], Eigen::Vector3f(1, 0, 0)) << "corner " << k;
+  EXPECT_EQ(normals[3], Eigen::Vector3f(0, 0, 1));
 }
 
 }  // namespace

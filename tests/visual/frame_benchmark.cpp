@@ -167,14 +167,16 @@ int firstFrame(const std::filesystem::path& stl, bool full, bool offscreen, bool
   const ergon::geometry::TriangleMesh coarse =
       ergon::visual::coarseMesh(mesh, ergon::visual::kCoarseTriangles);
   const auto r2 = Clock::now();
-  const auto coarseData = ergon::visual::toPolyData(coarse);
+  const std::vector<Eigen::Vector3f> normals = ergon::visual::vertexNormals(coarse);
   const auto r3 = Clock::now();
-  const auto fullData = ergon::visual::toPolyData(mesh);
+  const auto coarseData = ergon::visual::toPolyData(coarse, normals);
   const auto r4 = Clock::now();
+  const auto fullData = ergon::visual::toPolyData(mesh);
+  const auto r5 = Clock::now();
   std::printf(
-      "stages (warm): readStl %.0f ms; coarseMesh %.0f ms (%zu triangles); toPolyData "
-      "coarse (with normals) %.0f ms; toPolyData whole %.0f ms\n",
-      ms(r0, r1), ms(r1, r2), coarse.triangles.size(), ms(r2, r3), ms(r3, r4));
+      "stages (warm): readStl %.0f ms; coarseMesh %.0f ms (%zu triangles); its vertexNormals "
+      "%.0f ms; toPolyData coarse (with those normals) %.0f ms; toPolyData whole %.0f ms\n",
+      ms(r0, r1), ms(r1, r2), coarse.triangles.size(), ms(r2, r3), ms(r3, r4), ms(r4, r5));
   return coarseData && fullData ? 0 : 1;
 }
 
