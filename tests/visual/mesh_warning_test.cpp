@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "ergon/geometry/primitives.h"
 #include "ergon/geometry/stl_writer.h"
@@ -68,6 +70,34 @@ TEST(MeshWarning, AMillimetrePartIsWarnedOnStderrAndInTheWindow) {
             << notShown << " without\n";
   EXPECT_GT(shown, 100);  // antialiased text: its core pixels have the exact colour
   EXPECT_EQ(notShown, 0);
+}
+
+// A window reads its meshes on a worker while it opens (part_meshes.h): a part's warning still
+// reaches stderr, and a mesh that cannot be read still ends the program as an input error
+// (exit status 2) naming the script line, the window closed again.
+TEST(MeshWarning, AWindowsMeshesReadWhileItOpensWarnAndFailAsBefore) {
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  ScratchDir dir("window-mesh");
+  std::ofstream(dir.file("block.stl")) << "solid block\n  facet normal 0 0 1\n";
+  writeScript(dir.file("bad.visual"), "");
+  const auto [status, output] =
+      runVisualizer({dir.file("bad.visual"), "--mesh-root", dir.file("")}, dir.file("out.txt"));
+  EXPECT_EQ(status, 2) << output;
+  EXPECT_NE(output.find(dir.file("bad.visual") + ":3: part block: "), std::string::npos) << output;
+
+  // A millimetre part: the window opens with the warning (q is not needed: the run is killed
+  // once the warning is out).
+  geometry::writeBinaryStl(geometry::makeBox(93.0, 60.0, 20.0), dir.file("block.stl"));
+  Visualizer window({dir.file("bad.visual"), "--mesh-root", dir.file("")}, dir.file("out2.txt"));
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (window.output().find("use a scale of 0.001") == std::string::npos &&
+         std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_NE(
+      window.output().find("ergon-visual: warning: " + dir.file("bad.visual") + ":3: part block: "),
+      std::string::npos)
+      << window.output();
+  window.kill();
 }
 
 // Coupled off screen without snapshots the meshes are read only to check them: the warning
