@@ -11,6 +11,7 @@
 #include <vtkLookupTable.h>
 #include <vtkMatrix4x4.h>
 #include <vtkPNGWriter.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -33,11 +34,9 @@
 #include <set>
 #include <utility>
 
-#include "coarse_mesh.h"
 #include "ergon/base/error.h"
 #include "ergon/geometry/mesh.h"
 #include "ergon/scene/joint_values.h"
-#include "ergon/scene/part_mesh.h"
 
 namespace ergon::visual {
 namespace {
@@ -76,36 +75,8 @@ std::string wrapped(const std::string& text, std::size_t columns) {
   return out + line;
 }
 
-// A part's mesh as the view draws it: its VTK data, and for a large part of a window's view
-// the coarse data of its first frame; its box [m] in its own coordinates; the reader's warnings.
-struct PartData {
-  vtkSmartPointer<vtkPolyData> full;
-  vtkSmartPointer<vtkPolyData> coarse;  // null: drawn whole from the start
-  geometry::BoundingBox box;
-  std::vector<std::string> warnings;
-};
-
-// Reads every part of `scene` (InputError naming the script line when one cannot be read).
-std::vector<PartData> readParts(const scene::Scene& scene, Detail detail) {
-  std::vector<PartData> parts;
-  for (const scene::Part& part : scene.parts) {
-    PartData data;
-    const geometry::TriangleMesh mesh = scene::partMeshWithWarnings(part, data.warnings);
-    data.box = mesh.boundingBox();
-    data.full = toPolyData(mesh);
-    if (detail == Detail::CoarseFirst && mesh.triangles.size() > kProgressiveTriangles)
-      data.coarse = toPolyData(coarseMesh(mesh, kCoarseTriangles));
-    parts.push_back(std::move(data));
-  }
-  return parts;
-}
-
-// The default background when the script gives none (RGB).
-constexpr double kDefaultBackground[3] = {0.12, 0.13, 0.16};
-
-}  // namespace
-
-vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh) {
+// A vtkPolyData of `mesh`'s points (as floats) and triangles, without normals.
+vtkSmartPointer<vtkPolyData> rawPolyData(const geometry::TriangleMesh& mesh) {
   // Points as floats (what the renderer uploads) and triangles as one offsets and one
   // connectivity array, filled in bulk.
   auto coordinates = vtkSmartPointer<vtkFloatArray>::New();
@@ -138,6 +109,13 @@ vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh) {
   auto raw = vtkSmartPointer<vtkPolyData>::New();
   raw->SetPoints(points);
   raw->SetPolys(cells);
+  return raw;
+}
+
+}  // namespace
+
+vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh) {
+  vtkSmartPointer<vtkPolyData> raw = rawPolyData(mesh);
   if (mesh.triangles.size() > kSmoothedTriangles) return raw;
 
   // Normals: smooth across shallow edges, split at sharp ones; orientation as in the mesh.
@@ -150,6 +128,23 @@ vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh) {
   normals->Update();
   vtkSmartPointer<vtkPolyData> out = normals->GetOutput();
   return out;
+}
+
+vtkSmartPointer<vtkPolyData> toPolyData(const geometry::TriangleMesh& mesh,
+                                        const std::vector<Eigen::Vector3f>& normals) {
+  ERGON_ASSERT(normals.size() == mesh.vertices.size());
+  vtkSmartPointer<vtkPolyData> data = rawPolyData(mesh);
+  auto array = vtkSmartPointer<vtkFloatArray>::New();
+  array->SetNumberOfComponents(3);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(normals.size()));
+  float* xyz = array->GetPointer(0);
+  for (const Eigen::Vector3f& n : normals) {
+    *xyz++ = n.x();
+    *xyz++ = n.y();
+    *xyz++ = n.z();
+  }
+  data->GetPointData()->SetNormals(array);
+  return data;
 }
 
 // A tip trail: line segments through tip positions, in one colour, unlit.
@@ -215,31 +210,66 @@ struct RobotView::Trail {
   }
 };
 
+void addLights(vtkRenderer* renderer, const scene::Scene& scene) {
+  if (scene.lights.empty()) return;
+  renderer->AutomaticLightCreationOff();
+  for (const scene::Light& l : scene.lights) {
+    auto light = vtkSmartPointer<vtkLight>::New();
+    if (l.type == scene::LightType::kScene) light->SetLightTypeToSceneLight();
+    if (l.type == scene::LightType::kCamera) light->SetLightTypeToCameraLight();
+    if (l.type == scene::LightType::kHead) light->SetLightTypeToHeadlight();
+    light->SetPosition(l.position.data());
+    light->SetFocalPoint(l.focalPoint.data());
+    light->SetColor(l.colour.data());
+    light->SetIntensity(l.intensity);
+    light->PositionalOff();
+    renderer->AddLight(light);
+  }
+}
+
+vtkSmartPointer<vtkRenderWindow> makeRenderWindow(const scene::Scene& scene, int width, int height,
+                                                  bool offscreen) {
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetSize(width, height);
+  window->SetWindowName(("ergon-visual: " + scene.robotName).c_str());
+  if (offscreen) window->SetOffScreenRendering(1);
+  return window;
+}
+
 RobotView::RobotView(const scene::Scene& scene, int width, int height, bool offscreen,
                      Detail detail)
+    : RobotView(scene, makeRenderWindow(scene, width, height, offscreen),
+                readPartMeshes(scene, detail)) {}
+
+RobotView::RobotView(const scene::Scene& scene, vtkRenderWindow* window,
+                     std::vector<PartMesh> meshes)
     : scene_(scene) {
+  ERGON_ASSERT(meshes.size() == scene.parts.size());
   renderer_ = vtkSmartPointer<vtkRenderer>::New();
-  window_ = vtkSmartPointer<vtkRenderWindow>::New();
-  window_->SetSize(width, height);
-  window_->SetWindowName(("ergon-visual: " + scene.robotName).c_str());
-  if (offscreen) window_->SetOffScreenRendering(1);
+  window_ = window;
   window_->AddRenderer(renderer_);
   const Eigen::Vector3d bg = scene.background.value_or(
       Eigen::Vector3d(kDefaultBackground[0], kDefaultBackground[1], kDefaultBackground[2]));
   renderer_->SetBackground(bg.x(), bg.y(), bg.z());
 
-  // One actor per part: its mesh (a large one coarse first, the whole kept for later),
-  // colour and opacity; placed through a user matrix.
-  std::vector<PartData> parts = readParts(scene, detail);
+  // One actor per part: its mesh (a large one coarse first, the whole kept for later, its VTK
+  // data made when it is shown), colour and opacity; placed through a user matrix. The meshes
+  // go as their VTK data is made.
   std::vector<geometry::BoundingBox> partBoxes;
   for (std::size_t i = 0; i < scene.parts.size(); ++i) {
     const scene::Part& part = scene.parts[i];
-    PartData& data = parts[i];
+    PartMesh& data = meshes[i];
     warnings_.insert(warnings_.end(), data.warnings.begin(), data.warnings.end());
-    partBoxes.push_back(data.box);
+    partBoxes.push_back(data.mesh.boundingBox());
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    mapper->SetInputData(data.coarse ? data.coarse : data.full);
-    fullData_.push_back(data.coarse ? data.full : nullptr);
+    if (data.coarse.triangles.empty()) {
+      mapper->SetInputData(toPolyData(data.mesh));
+      fullMeshes_.push_back(nullptr);
+    } else {
+      mapper->SetInputData(toPolyData(data.coarse, data.coarseNormals));
+      fullMeshes_.push_back(std::make_unique<geometry::TriangleMesh>(std::move(data.mesh)));
+    }
+    data = PartMesh{};
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
     actor->GetProperty()->SetColor(part.colour.x(), part.colour.y(), part.colour.z());
@@ -366,21 +396,7 @@ RobotView::RobotView(const scene::Scene& scene, int width, int height, bool offs
   renderer_->AddActor2D(warningText_);
 
   // The script's lights (none: VTK's automatic headlight).
-  if (!scene.lights.empty()) {
-    renderer_->AutomaticLightCreationOff();
-    for (const scene::Light& l : scene.lights) {
-      auto light = vtkSmartPointer<vtkLight>::New();
-      if (l.type == scene::LightType::kScene) light->SetLightTypeToSceneLight();
-      if (l.type == scene::LightType::kCamera) light->SetLightTypeToCameraLight();
-      if (l.type == scene::LightType::kHead) light->SetLightTypeToHeadlight();
-      light->SetPosition(l.position.data());
-      light->SetFocalPoint(l.focalPoint.data());
-      light->SetColor(l.colour.data());
-      light->SetIntensity(l.intensity);
-      light->PositionalOff();
-      renderer_->AddLight(light);
-    }
-  }
+  addLights(renderer_, scene);
 
   setPose(scene::poseAt(scene, scene::homeValues(scene)));
   resetCamera();
@@ -569,11 +585,11 @@ bool RobotView::showFullDetail() {
   // The whole meshes into the parts' mappers (their ghosts share them).
   bool changed = false;
   for (std::size_t i = 0; i < actors_.size(); ++i) {
-    if (!fullData_[i]) continue;
+    if (!fullMeshes_[i]) continue;
     auto* mapper = vtkPolyDataMapper::SafeDownCast(actors_[i]->GetMapper());
     if (mapper == nullptr) continue;
-    mapper->SetInputData(fullData_[i]);
-    fullData_[i] = nullptr;
+    mapper->SetInputData(toPolyData(*fullMeshes_[i]));
+    fullMeshes_[i] = nullptr;
     changed = true;
   }
   return changed;
