@@ -1,16 +1,21 @@
 // ergon-sweep-mpi: `mpirun -n R ergon-sweep-mpi MODEL.bgm --out DIR ...` runs ergon sweep over
-// R ranks. Rank 0 hands out the runs one at a time to the ranks that ask (dynamic scheduling),
-// runs runs itself on a second thread between them, and writes every file (on a few threads);
-// ranks 1..R-1 run them (each as ergon sweep's threads do) and send back the summary line and
-// the CSV. So R ranks are R workers. With one rank it is ergon sweep --jobs 1.
+// R ranks. Every rank sets up the sweep on a thread while MPI starts (MPI_Init mostly waits on
+// the launcher); rank 0, known from the launcher's environment, starts its own runs as soon as
+// its set-up is done. Rank 0 hands out the runs to the ranks that ask (dynamic scheduling, each
+// worker holding the next run's index before its current run ends), makes runs itself on a
+// second thread, and writes every file (on a few threads); ranks 1..R-1 run them (each as
+// ergon sweep's threads do) and send back the summary line and the CSV in one message. So R
+// ranks are R workers. With one rank it is ergon sweep --jobs 1.
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <exception>
@@ -30,8 +35,11 @@ namespace {
 
 using namespace ergon;
 
-constexpr int kTagResult = 1;  ///< worker -> rank 0: a run's result (or, first, none)
-constexpr int kTagWork = 2;    ///< rank 0 -> worker: the index of the next run, -1 to stop
+constexpr int kTagResult = 1;  ///< worker -> rank 0: a run's result, or (empty) a request
+constexpr int kTagWork = 2;    ///< rank 0 -> worker: the index of a run, -1 for none left
+/// Requests a worker keeps open at rank 0: one for the run it makes, one for the next.
+constexpr int kSlots = 2;
+constexpr int kWriterThreads = 4;  ///< rank 0's threads writing files
 
 // A run's result as bytes: index, whether it has a CSV, the lengths, then the row and the CSV.
 struct ResultHeader {
@@ -183,131 +191,257 @@ class LocalWorker {
   std::thread thread_;  ///< last: started once the members above are there
 };
 
-// Rank 0: hands out the runs, makes runs of its own between, and has every result written.
-int coordinate(const cli::CommandLine& cl, const sweep::Sweep& sweep, const sweep::SweepOutput& out,
-               int ranks) {
-  constexpr int kWriterThreads = 4;
-  sweep::SweepStart start = sweep::sweepStart(sweep, out, cl.resume);
-  sweep::ProgressCounter counter(sweep.runCount(), start.skipped, start.skippedFailed);
-  const auto progress = cli::sweepProgressLine(cl);
-  if (progress) progress(counter.state());
-  Writers writers(sweep, out, start, counter, progress, kWriterThreads);
-  std::atomic<size_t> next{0};  // the next entry of start.todo to hand out or run here
-  LocalWorker local(sweep, start.todo, next, writers);
+// Rank 0's part of the sweep: the runs to make, their progress, the writers and its own runs
+// (started as soon as this is made).
+class RankZero {
+ public:
+  RankZero(const cli::CommandLine& cl, const sweep::Sweep& sweep,
+           std::unique_ptr<sweep::SweepOutput> out)
+      : out_(std::move(out)),
+        start_(sweep::sweepStart(sweep, *out_, cl.resume)),
+        counter_(sweep.runCount(), start_.skipped, start_.skippedFailed) {
+    const auto progress = cli::sweepProgressLine(cl);
+    if (progress) progress(counter_.state());
+    writers_ = std::make_unique<Writers>(sweep, *out_, start_, counter_, progress, kWriterThreads);
+    local_ = std::make_unique<LocalWorker>(sweep, start_.todo, next_, *writers_);
+  }
+  RankZero(const RankZero&) = delete;
+  RankZero& operator=(const RankZero&) = delete;
+  ~RankZero() { stop(); }
+
+  const sweep::SweepOutput& out() const { return *out_; }
+  const std::vector<int>& todo() const { return start_.todo; }
+  /// How many runs are not handed out yet (to a rank or to rank 0's own thread).
+  size_t remaining() const { return todo().size() - std::min(next_.load(), todo().size()); }
+  /// The next run to hand out, -1 when none is left.
+  std::int32_t take() {
+    const size_t k = next_.fetch_add(1);
+    return k < todo().size() ? todo()[k] : -1;
+  }
+  void write(sweep::RunRecord record, std::string row) {
+    writers_->push(std::move(record), std::move(row));
+  }
+  /// Waits for rank 0's own runs and every file; returns how many runs rank 0 made.
+  /// Rethrows the first error of its runs or writers.
+  size_t finish() {
+    const size_t own = local_->finish();
+    writers_->finish();
+    return own;
+  }
+  /// The summary's rows (complete after finish()).
+  const std::vector<std::string>& rows() const { return start_.rows; }
+  /// Hands out nothing more and waits for the run in hand (when another rank cannot set up).
+  void stop() {
+    next_ = todo().size();
+    local_.reset();
+    writers_.reset();
+  }
+
+ private:
+  std::unique_ptr<sweep::SweepOutput> out_;
+  sweep::SweepStart start_;
+  sweep::ProgressCounter counter_;
+  std::atomic<size_t> next_{0};  ///< the next entry of start_.todo to hand out or run here
+  std::unique_ptr<Writers> writers_;
+  std::unique_ptr<LocalWorker> local_;
+};
+
+// What rank 0 knows of a worker: requests it has not answered, runs handed out and not back,
+// and how many of its requests were answered with "none left".
+struct WorkerState {
+  int held = 0;
+  int inHand = 0;
+  int refused = 0;
+};
+
+// Polls for a worker's message with short sleeps (a blocking probe spins, taking a core from
+// the runs) and receives it into `bytes`; returns its source.
+int receiveFromAWorker(std::vector<char>& bytes) {
+  MPI_Status status;
+  for (int arrived = 0;;) {
+    MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &arrived, &status);
+    if (arrived) break;
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  int size = 0;
+  MPI_Get_count(&status, MPI_CHAR, &size);
+  bytes.resize(static_cast<size_t>(size));
+  MPI_Recv(bytes.data(), size, MPI_CHAR, status.MPI_SOURCE, kTagResult, MPI_COMM_WORLD,
+           MPI_STATUS_IGNORE);
+  return status.MPI_SOURCE;
+}
+
+// Rank 0: answers the workers' requests while its own thread makes runs, has every result
+// written, then writes the summary. A worker that is busy gets its next run ahead only while
+// at least one run per rank is left, so that the last runs go to whoever is free first.
+int coordinate(const cli::CommandLine& cl, const sweep::Sweep& sweep, RankZero& zero, int ranks) {
+  std::vector<WorkerState> workers(static_cast<size_t>(ranks));
   int working = ranks - 1;
   size_t dispatched = 0;  // runs sent to ranks 1..R-1
-  double busy = 0.0;      // rank 0's own time for the runs it dispatched [s]
+  double busy = 0.0;      // rank 0's own time for the messages it answered [s]
   std::vector<char> bytes;
   while (working > 0) {
-    // Polled with short sleeps: a blocking probe spins, taking a core from the workers.
-    MPI_Status status;
-    for (int arrived = 0;;) {
-      MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &arrived, &status);
-      if (arrived) break;
-      std::this_thread::sleep_for(std::chrono::microseconds(500));
-    }
+    const int source = receiveFromAWorker(bytes);
     const double t0 = seconds();
-    int size = 0;
-    MPI_Get_count(&status, MPI_CHAR, &size);
-    bytes.resize(static_cast<size_t>(size));
-    MPI_Recv(bytes.data(), size, MPI_CHAR, status.MPI_SOURCE, kTagResult, MPI_COMM_WORLD,
-             MPI_STATUS_IGNORE);
-    // The worker's next run first, so that it works while this one is written.
-    const size_t k = next.fetch_add(1);
-    const std::int32_t work = k < start.todo.size() ? start.todo[k] : -1;
-    MPI_Send(&work, 1, MPI_INT32_T, status.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
-    if (work < 0) {
-      --working;
-    } else {
-      ++dispatched;
+    WorkerState& w = workers[static_cast<size_t>(source)];
+    ++w.held;
+    if (!bytes.empty()) --w.inHand;
+    // The worker's next runs first, so that it works while this one is written.
+    while (w.held > 0) {
+      const size_t left = zero.remaining();
+      if (w.inHand > 0 && left > 0 && left < static_cast<size_t>(ranks)) break;
+      const std::int32_t work = left > 0 ? zero.take() : -1;
+      MPI_Send(&work, 1, MPI_INT32_T, source, kTagWork, MPI_COMM_WORLD);
+      --w.held;
+      if (work >= 0) {
+        ++w.inHand;
+        ++dispatched;
+      } else if (++w.refused == kSlots) {
+        --working;
+      }
     }
     if (!bytes.empty()) {
       sweep::RunRecord record;
       std::string row;
       unpackResult(bytes, record, row);
-      writers.push(std::move(record), std::move(row));
+      zero.write(std::move(record), std::move(row));
     }
     busy += seconds() - t0;
   }
-  const size_t own = local.finish();
-  writers.finish();
-  out.finish(sweep, start.rows);
+  const size_t own = zero.finish();
+  const std::vector<std::string>& rows = zero.rows();
+  zero.out().finish(sweep, rows);
+  if (ranks == 1) return cli::sweepEnd(cl, sweep, zero.out(), rows, "");
   char detail[160];
   std::snprintf(detail, sizeof detail,
                 " on %d ranks (rank 0: %.3g ms per run dispatched, %zu of %zu runs made there)",
                 ranks, dispatched ? 1e3 * busy / static_cast<double>(dispatched) : 0.0, own,
-                start.todo.size());
-  return cli::sweepEnd(cl, sweep, out, start.rows, detail);
+                zero.todo().size());
+  return cli::sweepEnd(cl, sweep, zero.out(), rows, detail);
 }
 
-// Ranks 1..R-1: ask for runs until there are none.
+// Ranks 1..R-1: keep kSlots requests open at rank 0, so that the next run's index is there
+// when a run ends; each result goes back in one message that is also the next request.
 void work(const sweep::Sweep& sweep) {
-  std::string result;  // nothing the first time: just asking
-  for (;;) {
-    MPI_Send(result.data(), static_cast<int>(result.size()), MPI_CHAR, 0, kTagResult,
-             MPI_COMM_WORLD);
+  for (int slot = 0; slot < kSlots; ++slot)
+    MPI_Send(nullptr, 0, MPI_CHAR, 0, kTagResult, MPI_COMM_WORLD);
+  for (int open = kSlots; open > 0;) {
     std::int32_t index = -1;
     MPI_Recv(&index, 1, MPI_INT32_T, 0, kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    if (index < 0) return;
+    --open;
+    if (index < 0) continue;
     const sweep::RunRecord record = sweep.run(index);
-    result = packResult(record, sweep.summaryRow(record));
+    const std::string result = packResult(record, sweep.summaryRow(record));
+    MPI_Send(result.data(), static_cast<int>(result.size()), MPI_CHAR, 0, kTagResult,
+             MPI_COMM_WORLD);
+    ++open;
   }
 }
 
-// Every rank sets up the sweep; if any cannot (the same bad input everywhere, or rank 0's
-// directory), all stop: rank 0 says why, or a rank that failed where rank 0 did not.
-int sweepOnRanks(int argc, char** argv, int rank, int ranks) {
-  std::vector<char*> args = {argv[0], const_cast<char*>("sweep")};
-  args.insert(args.end(), argv + 1, argv + argc);
-  std::string error;
-  int code = 2;
-  cli::CommandLine cl;
-  std::unique_ptr<sweep::Sweep> sweep;
-  std::unique_ptr<sweep::SweepOutput> out;
-  try {
-    cl = cli::parseCommandLine(static_cast<int>(args.size()), args.data());
-    if (cl.help || cl.command == "help") {
-      if (rank == 0) std::cout << cli::helpText("sweep");
-      return 0;
-    }
-    sweep = std::make_unique<sweep::Sweep>(cli::sweepSetup(cl));
-    if (rank == 0) out = cli::sweepOutput(cl, *sweep);
-  } catch (const InternalError& e) {
-    error = std::string(e.what()) + " (this is a bug in Ergon)";
-    code = 3;
-  } catch (const Error& e) {
-    error = e.what();
+// The launcher's rank of this process, read before MPI starts: Open MPI, PMIx (srun
+// --mpi=pmix) and MPICH's Hydra set it; -1 when none does.
+int launcherRank() {
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"}) {
+    const char* value = std::getenv(name);
+    if (value == nullptr) continue;
+    char* end = nullptr;
+    const long rank = std::strtol(value, &end, 10);
+    if (end != value && *end == '\0' && rank >= 0) return static_cast<int>(rank);
   }
-  int ok = error.empty() ? 1 : 0, allOk = 0, rank0Ok = ok;
+  return -1;
+}
+
+// What a rank sets up before the sweep: the command line, the sweep (the model's build and
+// the shared build) and, on rank 0, its part; or why it could not.
+struct Setup {
+  cli::CommandLine cl;
+  bool help = false;
+  std::unique_ptr<sweep::Sweep> sweep;
+  std::unique_ptr<RankZero> zero;
+  std::string error;              ///< for the user ("" when set up)
+  int code = 2;                   ///< the exit status for `error`
+  std::exception_ptr unexpected;  ///< not bad input: a defect or no memory
+};
+
+// Runs one step of the set-up, recording in `s` why it failed.
+template <typename Step>
+void recordFailure(Setup& s, const Step& step) {
+  try {
+    step();
+  } catch (const InternalError& e) {
+    s.error = std::string(e.what()) + " (this is a bug in Ergon)";
+    s.code = 3;
+  } catch (const Error& e) {
+    s.error = e.what();
+  } catch (...) {
+    s.unexpected = std::current_exception();
+  }
+}
+
+// Rank 0's part: the output (DIR or the HDF5 file), what is left to run, and its own runs.
+void setUpRankZero(Setup& s) {
+  recordFailure(s, [&] {
+    s.zero = std::make_unique<RankZero>(s.cl, *s.sweep, cli::sweepOutput(s.cl, *s.sweep));
+  });
+}
+
+// The command line and the sweep; `asRankZero` makes rank 0's part too (and starts its runs).
+void setUp(int argc, char** argv, bool asRankZero, Setup& s) {
+  recordFailure(s, [&] {
+    std::vector<char*> args = {argv[0], const_cast<char*>("sweep")};
+    args.insert(args.end(), argv + 1, argv + argc);
+    s.cl = cli::parseCommandLine(static_cast<int>(args.size()), args.data());
+    s.help = s.cl.help || s.cl.command == "help";
+    if (!s.help) s.sweep = std::make_unique<sweep::Sweep>(cli::sweepSetup(s.cl));
+  });
+  if (asRankZero && s.sweep) setUpRankZero(s);
+}
+
+// Every rank has set up the sweep; if any could not (the same bad input everywhere, or rank
+// 0's directory), all stop: rank 0 says why, or a rank that failed where rank 0 did not.
+int sweepOnRanks(Setup& s, int rank, int ranks) {
+  if (s.unexpected) std::rethrow_exception(s.unexpected);
+  if (s.help) {
+    if (rank == 0) std::cout << cli::helpText("sweep");
+    return 0;
+  }
+  ERGON_ASSERT(rank == 0 || !s.zero);
+  if (rank == 0 && !s.zero && s.sweep) {
+    setUpRankZero(s);
+    if (s.unexpected) std::rethrow_exception(s.unexpected);
+  }
+  int ok = s.error.empty() ? 1 : 0, allOk = 0, rank0Ok = ok;
   MPI_Allreduce(&ok, &allOk, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
   MPI_Bcast(&rank0Ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
   if (!allOk) {
+    if (s.zero) s.zero->stop();
     if (!ok && (rank == 0 || rank0Ok))
       std::cerr << "ergon-sweep-mpi: " << (rank ? "rank " + std::to_string(rank) + ": " : "")
-                << error << "\n";
-    return ok ? 2 : code;
+                << s.error << "\n";
+    return ok ? 2 : s.code;
   }
-  if (ranks == 1)
-    return cli::sweepEnd(
-        cl, *sweep, *out,
-        sweep::runOnThreads(*sweep, *out, 1, cl.resume, cli::sweepProgressLine(cl)), "");
-  if (rank == 0) return coordinate(cl, *sweep, *out, ranks);
-  work(*sweep);
+  if (rank == 0) return coordinate(s.cl, *s.sweep, *s.zero, ranks);
+  work(*s.sweep);
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Rank 0 has threads (its own runs, the writers); only its main thread calls MPI.
+  // The set-up runs on a thread while MPI starts; on the rank the launcher calls 0, rank 0's
+  // runs start there too. Rank 0 has threads (its own runs, the writers); only the main
+  // thread calls MPI.
+  Setup setup;
+  std::thread settingUp([&] { setUp(argc, argv, launcherRank() == 0, setup); });
   int provided = 0;
   MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
   int rank = 0, ranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  settingUp.join();
   int status = 0;
   try {
-    status = sweepOnRanks(argc, argv, rank, ranks);
+    status = sweepOnRanks(setup, rank, ranks);
   } catch (const std::exception& e) {
     // A file rank 0 cannot write, or a defect: nothing sensible goes on.
     std::cerr << "ergon-sweep-mpi: rank " << rank << ": " << e.what() << "\n";
