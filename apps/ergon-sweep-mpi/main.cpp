@@ -10,6 +10,7 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -254,6 +255,16 @@ struct WorkerState {
   int refused = 0;
 };
 
+// Waits for `request` with short sleeps: a blocking wait spins, taking a core from the runs
+// (rank 0's own while it agrees with the others, another rank's at the end).
+void waitSleeping(MPI_Request& request) {
+  for (int done = 0;;) {
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done) return;
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+}
+
 // Polls for a worker's message with short sleeps (a blocking probe spins, taking a core from
 // the runs) and receives it into `bytes`; returns its source.
 int receiveFromAWorker(std::vector<char>& bytes) {
@@ -410,9 +421,13 @@ int sweepOnRanks(Setup& s, int rank, int ranks) {
     setUpRankZero(s);
     if (s.unexpected) std::rethrow_exception(s.unexpected);
   }
-  int ok = s.error.empty() ? 1 : 0, allOk = 0, rank0Ok = ok;
-  MPI_Allreduce(&ok, &allOk, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-  MPI_Bcast(&rank0Ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  // One collective: whether every rank set up, and whether rank 0 did.
+  const int ok = s.error.empty() ? 1 : 0;
+  std::array<int, 2> mine = {ok, rank == 0 ? ok : 1}, all = {0, 0};
+  MPI_Request agreeing = MPI_REQUEST_NULL;
+  MPI_Iallreduce(mine.data(), all.data(), 2, MPI_INT, MPI_MIN, MPI_COMM_WORLD, &agreeing);
+  waitSleeping(agreeing);
+  const bool allOk = all[0] != 0, rank0Ok = all[1] != 0;
   if (!allOk) {
     if (s.zero) s.zero->stop();
     if (!ok && (rank == 0 || rank0Ok))
@@ -449,7 +464,9 @@ int main(int argc, char** argv) {
   }
   // Every rank's status to rank 0, which exits with the worst.
   int worst = 0;
-  MPI_Reduce(&status, &worst, 1, MPI_INT, MPI_MAX, 0, MPI_COMM_WORLD);
+  MPI_Request reducing = MPI_REQUEST_NULL;
+  MPI_Ireduce(&status, &worst, 1, MPI_INT, MPI_MAX, 0, MPI_COMM_WORLD, &reducing);
+  waitSleeping(reducing);
   MPI_Finalize();
   return rank == 0 ? worst : 0;
 }
