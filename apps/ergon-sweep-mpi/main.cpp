@@ -21,6 +21,7 @@
 #include <deque>
 #include <exception>
 #include <functional>
+#include <future>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -38,6 +39,7 @@ using namespace ergon;
 
 constexpr int kTagResult = 1;  ///< worker -> rank 0: a run's result, or (empty) a request
 constexpr int kTagWork = 2;    ///< rank 0 -> worker: the index of a run, -1 for none left
+constexpr int kTagClaim = 3;   ///< worker -> rank 0, first: the run it made before MPI was up
 /// Requests a worker keeps open at rank 0: one for the run it makes, one for the next.
 constexpr int kSlots = 2;
 constexpr int kWriterThreads = 4;  ///< rank 0's threads writing files
@@ -192,15 +194,53 @@ class LocalWorker {
   std::thread thread_;  ///< last: started once the members above are there
 };
 
+// Where the launcher put this process, read before MPI starts: Open MPI and MPICH's Hydra say
+// (OMPI_COMM_WORLD_RANK and _SIZE, PMI_RANK and PMI_SIZE); rank -1 when neither does.
+struct LauncherPlace {
+  int rank = -1;
+  int size = 0;
+};
+
+LauncherPlace launcherPlace() {
+  auto number = [](const char* name) {
+    const char* value = std::getenv(name);
+    if (value == nullptr) return -1L;
+    char* end = nullptr;
+    const long n = std::strtol(value, &end, 10);
+    return end != value && *end == '\0' && n >= 0 ? n : -1L;
+  };
+  for (const auto& [rank, size] : {std::pair{"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE"},
+                                   std::pair{"PMI_RANK", "PMI_SIZE"}}) {
+    const long r = number(rank), n = number(size);
+    if (r >= 0 && r < n) return {static_cast<int>(r), static_cast<int>(n)};
+  }
+  return {};
+}
+
+// The run a worker makes before MPI is up, as soon as its build is done: in a fresh sweep (no
+// --resume: every run is to make) under a launcher that says where each rank is, rank r
+// (1..R-1) starts with run index r - 1, and rank 0 with index R - 1. -1 for none.
+int firstRunOf(int rank, const LauncherPlace& place, const cli::CommandLine& cl, int runs) {
+  if (cl.resume || place.size <= 1 || rank < 1 || rank >= place.size || rank > runs) return -1;
+  return rank - 1;
+}
+
 // Rank 0's part of the sweep: the runs to make, their progress, the writers and its own runs
 // (started as soon as this is made).
 class RankZero {
  public:
+  /// `place`: where the launcher says the ranks are, for the runs the workers start on before
+  /// MPI is up (firstRunOf), which rank 0 keeps for them.
   RankZero(const cli::CommandLine& cl, const sweep::Sweep& sweep,
-           std::unique_ptr<sweep::SweepOutput> out)
+           std::unique_ptr<sweep::SweepOutput> out, const LauncherPlace& place)
       : out_(std::move(out)),
         start_(sweep::sweepStart(sweep, *out_, cl.resume)),
         counter_(sweep.runCount(), start_.skipped, start_.skippedFailed) {
+    for (int r = 0; r < place.size; ++r)
+      kept_.push_back(firstRunOf(r, place, cl, sweep.runCount()));
+    // Those are the first entries of the runs to make (all of them, in order).
+    next_ = static_cast<size_t>(
+        std::count_if(kept_.begin(), kept_.end(), [](int i) { return i >= 0; }));
     const auto progress = cli::sweepProgressLine(cl);
     if (progress) progress(counter_.state());
     writers_ = std::make_unique<Writers>(sweep, *out_, start_, counter_, progress, kWriterThreads);
@@ -214,6 +254,10 @@ class RankZero {
   const std::vector<int>& todo() const { return start_.todo; }
   /// How many runs are not handed out yet (to a rank or to rank 0's own thread).
   size_t remaining() const { return todo().size() - std::min(next_.load(), todo().size()); }
+  /// The run kept for worker `rank` to start on before MPI is up, -1 for none.
+  int keptFor(int rank) const {
+    return rank < static_cast<int>(kept_.size()) ? kept_[static_cast<size_t>(rank)] : -1;
+  }
   /// The next run to hand out, -1 when none is left.
   std::int32_t take() {
     const size_t k = next_.fetch_add(1);
@@ -241,6 +285,7 @@ class RankZero {
  private:
   std::unique_ptr<sweep::SweepOutput> out_;
   sweep::SweepStart start_;
+  std::vector<int> kept_;  ///< by rank: the run kept for it (firstRunOf)
   sweep::ProgressCounter counter_;
   std::atomic<size_t> next_{0};  ///< the next entry of start_.todo to hand out or run here
   std::unique_ptr<Writers> writers_;
@@ -266,19 +311,19 @@ void waitSleeping(MPI_Request& request) {
 }
 
 // Polls for a worker's message with short sleeps (a blocking probe spins, taking a core from
-// the runs) and receives it into `bytes`; returns its source.
-int receiveFromAWorker(std::vector<char>& bytes) {
+// the runs) and receives it into `bytes`; returns its source and sets `tag`.
+int receiveFromAWorker(std::vector<char>& bytes, int& tag) {
   MPI_Status status;
   for (int arrived = 0;;) {
-    MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &arrived, &status);
+    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &arrived, &status);
     if (arrived) break;
     std::this_thread::sleep_for(std::chrono::microseconds(500));
   }
   int size = 0;
   MPI_Get_count(&status, MPI_CHAR, &size);
   bytes.resize(static_cast<size_t>(size));
-  MPI_Recv(bytes.data(), size, MPI_CHAR, status.MPI_SOURCE, kTagResult, MPI_COMM_WORLD,
-           MPI_STATUS_IGNORE);
+  tag = status.MPI_TAG;
+  MPI_Recv(bytes.data(), size, MPI_CHAR, status.MPI_SOURCE, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
   return status.MPI_SOURCE;
 }
 
@@ -292,11 +337,28 @@ int coordinate(const cli::CommandLine& cl, const sweep::Sweep& sweep, RankZero& 
   double busy = 0.0;      // rank 0's own time for the messages it answered [s]
   std::vector<char> bytes;
   while (working > 0) {
-    const int source = receiveFromAWorker(bytes);
+    int tag = 0;
+    const int source = receiveFromAWorker(bytes, tag);
     const double t0 = seconds();
     WorkerState& w = workers[static_cast<size_t>(source)];
     ++w.held;
-    if (!bytes.empty()) --w.inHand;
+    const bool isResult = tag == kTagResult && !bytes.empty();
+    if (isResult) --w.inHand;
+    if (tag == kTagClaim) {
+      // The worker's first message: the run it is making already, or none (then the run kept
+      // for it is its first).
+      std::int32_t claimed = -1;
+      ERGON_ASSERT(bytes.size() == sizeof claimed);
+      std::memcpy(&claimed, bytes.data(), sizeof claimed);
+      const std::int32_t kept = zero.keptFor(source);
+      ERGON_ASSERT(claimed < 0 || claimed == kept);
+      if (claimed < 0 && kept >= 0) {
+        MPI_Send(&kept, 1, MPI_INT32_T, source, kTagWork, MPI_COMM_WORLD);
+        --w.held;
+        ++dispatched;
+      }
+      if (kept >= 0) ++w.inHand;
+    }
     // The worker's next runs first, so that it works while this one is written.
     while (w.held > 0) {
       const size_t left = zero.remaining();
@@ -311,7 +373,7 @@ int coordinate(const cli::CommandLine& cl, const sweep::Sweep& sweep, RankZero& 
         --working;
       }
     }
-    if (!bytes.empty()) {
+    if (isResult) {
       sweep::RunRecord record;
       std::string row;
       unpackResult(bytes, record, row);
@@ -331,40 +393,37 @@ int coordinate(const cli::CommandLine& cl, const sweep::Sweep& sweep, RankZero& 
   return cli::sweepEnd(cl, sweep, zero.out(), rows, detail);
 }
 
+// The result of a run as one message to rank 0 (which is also a request for the next).
+void sendResult(const sweep::Sweep& sweep, const sweep::RunRecord& record) {
+  const std::string result = packResult(record, sweep.summaryRow(record));
+  MPI_Send(result.data(), static_cast<int>(result.size()), MPI_CHAR, 0, kTagResult, MPI_COMM_WORLD);
+}
+
 // Ranks 1..R-1: keep kSlots requests open at rank 0, so that the next run's index is there
-// when a run ends; each result goes back in one message that is also the next request.
-void work(const sweep::Sweep& sweep) {
-  for (int slot = 0; slot < kSlots; ++slot)
+// when a run ends; each result goes back in one message that is also the next request. The
+// first message says which run the rank is making already (`firstRun`, made by `making`).
+void work(const sweep::Sweep& sweep, std::int32_t firstRun,
+          const std::function<sweep::RunRecord()>& making) {
+  MPI_Send(&firstRun, 1, MPI_INT32_T, 0, kTagClaim, MPI_COMM_WORLD);
+  if (firstRun >= 0)
+    sendResult(sweep, making());
+  else
     MPI_Send(nullptr, 0, MPI_CHAR, 0, kTagResult, MPI_COMM_WORLD);
   for (int open = kSlots; open > 0;) {
     std::int32_t index = -1;
     MPI_Recv(&index, 1, MPI_INT32_T, 0, kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     --open;
     if (index < 0) continue;
-    const sweep::RunRecord record = sweep.run(index);
-    const std::string result = packResult(record, sweep.summaryRow(record));
-    MPI_Send(result.data(), static_cast<int>(result.size()), MPI_CHAR, 0, kTagResult,
-             MPI_COMM_WORLD);
+    sendResult(sweep, sweep.run(index));
     ++open;
   }
-}
-
-// The launcher's rank of this process, read before MPI starts: Open MPI, PMIx (srun
-// --mpi=pmix) and MPICH's Hydra set it; -1 when none does.
-int launcherRank() {
-  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"}) {
-    const char* value = std::getenv(name);
-    if (value == nullptr) continue;
-    char* end = nullptr;
-    const long rank = std::strtol(value, &end, 10);
-    if (end != value && *end == '\0' && rank >= 0) return static_cast<int>(rank);
-  }
-  return -1;
 }
 
 // What a rank sets up before the sweep: the command line, the sweep (the model's build and
 // the shared build) and, on rank 0, its part; or why it could not.
 struct Setup {
+  LauncherPlace place;
+  std::promise<void> ready;  ///< set up (or failed); the first run may still be going
   cli::CommandLine cl;
   bool help = false;
   std::unique_ptr<sweep::Sweep> sweep;
@@ -372,6 +431,9 @@ struct Setup {
   std::string error;              ///< for the user ("" when set up)
   int code = 2;                   ///< the exit status for `error`
   std::exception_ptr unexpected;  ///< not bad input: a defect or no memory
+  int firstRun = -1;              ///< the run a worker makes before MPI is up (firstRunOf)
+  sweep::RunRecord first;         ///< its record, once the set-up thread has ended
+  std::exception_ptr firstError;  ///< a defect or no memory in that run
 };
 
 // Runs one step of the set-up, recording in `s` why it failed.
@@ -392,12 +454,13 @@ void recordFailure(Setup& s, const Step& step) {
 // Rank 0's part: the output (DIR or the HDF5 file), what is left to run, and its own runs.
 void setUpRankZero(Setup& s) {
   recordFailure(s, [&] {
-    s.zero = std::make_unique<RankZero>(s.cl, *s.sweep, cli::sweepOutput(s.cl, *s.sweep));
+    s.zero = std::make_unique<RankZero>(s.cl, *s.sweep, cli::sweepOutput(s.cl, *s.sweep), s.place);
   });
 }
 
-// The command line and the sweep; `asRankZero` makes rank 0's part too (and starts its runs).
-void setUp(int argc, char** argv, bool asRankZero, Setup& s) {
+// The command line and the sweep; on the launcher's rank 0 rank 0's part too (and its runs
+// start), on another rank its first run is made after (firstRunOf).
+void setUp(int argc, char** argv, Setup& s) {
   recordFailure(s, [&] {
     std::vector<char*> args = {argv[0], const_cast<char*>("sweep")};
     args.insert(args.end(), argv + 1, argv + argc);
@@ -405,18 +468,28 @@ void setUp(int argc, char** argv, bool asRankZero, Setup& s) {
     s.help = s.cl.help || s.cl.command == "help";
     if (!s.help) s.sweep = std::make_unique<sweep::Sweep>(cli::sweepSetup(s.cl));
   });
-  if (asRankZero && s.sweep) setUpRankZero(s);
+  if (s.place.rank == 0 && s.sweep) setUpRankZero(s);
+  if (s.sweep && s.error.empty())
+    s.firstRun = firstRunOf(s.place.rank, s.place, s.cl, s.sweep->runCount());
+  s.ready.set_value();
+  if (s.firstRun < 0) return;
+  try {
+    s.first = s.sweep->run(s.firstRun);
+  } catch (...) {
+    s.firstError = std::current_exception();
+  }
 }
 
 // Every rank has set up the sweep; if any could not (the same bad input everywhere, or rank
 // 0's directory), all stop: rank 0 says why, or a rank that failed where rank 0 did not.
-int sweepOnRanks(Setup& s, int rank, int ranks) {
+// `settingUp` is the set-up thread, still making a worker's first run.
+int sweepOnRanks(Setup& s, int rank, int ranks, std::thread& settingUp) {
   if (s.unexpected) std::rethrow_exception(s.unexpected);
   if (s.help) {
     if (rank == 0) std::cout << cli::helpText("sweep");
     return 0;
   }
-  ERGON_ASSERT(rank == 0 || !s.zero);
+  ERGON_ASSERT(s.place.rank < 0 || (s.place.rank == rank && s.place.size == ranks));
   if (rank == 0 && !s.zero && s.sweep) {
     setUpRankZero(s);
     if (s.unexpected) std::rethrow_exception(s.unexpected);
@@ -436,7 +509,11 @@ int sweepOnRanks(Setup& s, int rank, int ranks) {
     return ok ? 2 : s.code;
   }
   if (rank == 0) return coordinate(s.cl, *s.sweep, *s.zero, ranks);
-  work(*s.sweep);
+  work(*s.sweep, s.firstRun, [&] {
+    settingUp.join();
+    if (s.firstError) std::rethrow_exception(s.firstError);
+    return std::move(s.first);
+  });
   return 0;
 }
 
@@ -447,21 +524,24 @@ int main(int argc, char** argv) {
   // runs start there too. Rank 0 has threads (its own runs, the writers); only the main
   // thread calls MPI.
   Setup setup;
-  std::thread settingUp([&] { setUp(argc, argv, launcherRank() == 0, setup); });
+  setup.place = launcherPlace();
+  std::future<void> ready = setup.ready.get_future();
+  std::thread settingUp([&] { setUp(argc, argv, setup); });
   int provided = 0;
   MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
   int rank = 0, ranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  settingUp.join();
+  ready.wait();
   int status = 0;
   try {
-    status = sweepOnRanks(setup, rank, ranks);
+    status = sweepOnRanks(setup, rank, ranks, settingUp);
   } catch (const std::exception& e) {
     // A file rank 0 cannot write, or a defect: nothing sensible goes on.
     std::cerr << "ergon-sweep-mpi: rank " << rank << ": " << e.what() << "\n";
     MPI_Abort(MPI_COMM_WORLD, 2);
   }
+  if (settingUp.joinable()) settingUp.join();
   // Every rank's status to rank 0, which exits with the worst.
   int worst = 0;
   MPI_Request reducing = MPI_REQUEST_NULL;

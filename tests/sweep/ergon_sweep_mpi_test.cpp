@@ -25,12 +25,14 @@ namespace {
 
 // mpirun -n `ranks` ergon-sweep-mpi ARGS (as root too), its status and output; `ranks` 0
 // starts the program without mpirun (MPI's singleton: no launcher says which rank it is).
-ProcessResult mpiSweep(int ranks, const std::vector<std::string>& args, const TempDir& scratch) {
+// `program` replaces ergon-sweep-mpi (a script that starts it).
+ProcessResult mpiSweep(int ranks, const std::vector<std::string>& args, const TempDir& scratch,
+                       const std::string& program = ERGON_BIN_DIR "/ergon-sweep-mpi") {
   std::string command =
       "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
       "OMPI_MCA_rmaps_base_oversubscribe=1 ";
   if (ranks > 0) command += "mpirun --oversubscribe -n " + std::to_string(ranks) + " ";
-  command += shellQuote(ERGON_BIN_DIR "/ergon-sweep-mpi");
+  command += shellQuote(program);
   for (const auto& a : args)
     command += " " + shellQuote(a);
   command += " </dev/null >" + shellQuote(scratch.file("mpi.out")) + " 2>" +
@@ -127,6 +129,26 @@ TEST(ErgonSweepMpi, MoreRanksThanRunsAndOneRankWriteTheFilesOfErgonRun) {
     EXPECT_EQ(contains(r.err, "on 3 ranks"), ranks == 3) << r.err;
     EXPECT_EQ(expectRunsAsErgonRun(model, out, {"--t-end", "4"}), 2) << ranks << " ranks";
   }
+}
+
+TEST(ErgonSweepMpi, AWorkerTheLauncherDoesNotPlaceGetsTheRunKeptForIt) {
+  // Rank 0 keeps run 1 for rank 1 and run 2 for rank 2 to start on before MPI is up; here
+  // they do not know their rank before MPI is up, so rank 0 hands those runs out first.
+  TempDir dir;
+  const std::string model = modelPath("examples/mass-spring-damper.bgm");
+  const std::string unplaced = dir.file("unplaced.sh");
+  writeFileAtomically(
+      unplaced,
+      "#!/bin/sh\n[ \"$OMPI_COMM_WORLD_RANK\" = 0 ] || unset OMPI_COMM_WORLD_RANK\nexec " +
+          shellQuote(ERGON_BIN_DIR "/ergon-sweep-mpi") + " \"$@\"\n");
+  std::filesystem::permissions(unplaced, std::filesystem::perms::owner_all);
+  const std::string out = dir.file("mpi");
+  const ProcessResult r =
+      mpiSweep(3, {model, "--vary", "m=0:2:3", "--vary", "k=1:2:2", "--t-end", "3", "--out", out},
+               dir, unplaced);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "6 runs, 2 failed on 3 ranks")) << r.err;
+  EXPECT_EQ(expectRunsAsErgonRun(model, out, {"--t-end", "3"}), 6);
 }
 
 TEST(ErgonSweepMpi, ResumeMakesOnlyTheMissingRuns) {
