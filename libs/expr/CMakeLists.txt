@@ -5,6 +5,7 @@ ergon_add_library(expr
     src/recipe_trace.cpp
     src/graph.cpp
     src/graph_rewrite.cpp
+    src/leaf_form.cpp
     src/linear_form.cpp
     src/node_pool.cpp
     src/parser.cpp

@@ -5,6 +5,7 @@ ergon_add_test(expr_tests
     builders_test.cpp
     graph_test.cpp
     linear_form_test.cpp
+    leaf_form_test.cpp
     differentiate_test.cpp
     partials_test.cpp
     evaluate_test.cpp

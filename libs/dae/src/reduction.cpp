@@ -13,6 +13,7 @@
 #include "ergon/expr/differentiate.h"
 #include "ergon/expr/graph.h"
 #include "ergon/expr/graph_rewrite.h"
+#include "ergon/expr/leaf_form.h"
 #include "ergon/expr/linear_form.h"
 #include "ergon/expr/recipe_trace.h"
 #include "ergon/expr/resolve.h"
@@ -369,6 +370,12 @@ class Reducer {
     vars.assign(sortedVars.begin(), sortedVars.end());
     vars.erase(std::unique(vars.begin(), vars.end()), vars.end());
 
+    // A residual that is a linear combination of leaves tells what each definition would
+    // be at least, before it is built (not under a recipe trace, whose guards the folding
+    // of a built definition records).
+    const bool leafForm =
+        ex::activeTrace() == nullptr && ex::collectLeafLinearForm(g_, r, leafForm_);
+
     // Candidates: algebraic unknowns in which the residual is linear with a constant
     // coefficient; the least telling name goes first.
     std::sort(vars.begin(), vars.end(), [&](int a, int b) {
@@ -381,6 +388,13 @@ class Reducer {
       // Definitions that could not fit are not built.
       if (census.definitionSizeBound(v, sortedVars, ders) > maxSize) continue;
       if (!usersFit(v, i)) continue;
+      // Definitions that surely could not fit, or would hold a derivative (both refused
+      // below), are not built either.
+      if (leafForm) {
+        const ex::SolvedFormBound bound = ex::solvedFormBound(g_, leafForm_, v);
+        if (bound.known && (bound.minSize > maxSize || (bound.holdsDerivative && !ders.empty())))
+          continue;
+      }
       ex::LinearDependence lin = ex::linearDependence(g_, r, v, false);
       if (!lin.contains || !lin.linear) continue;
       const ex::TracedNumber coefficient{lin.coefficient, lin.recipe};
@@ -534,6 +548,7 @@ class Reducer {
     std::vector<int>().swap(touched_);
     std::vector<int>().swap(preference_);
     std::vector<int>().swap(candidates_);
+    leafForm_ = ex::LeafLinearForm();
     std::vector<std::pair<ex::NodeId, double>>().swap(aliasPending_);
     census_ = LeafCensus();
     g_.releaseIndex();
@@ -564,6 +579,7 @@ class Reducer {
   std::vector<int> preference_;  ///< eliminationPreference of each unknown, computed once
   LeafCensus census_;            ///< scratch of index() and eliminateWith()
   std::vector<int> candidates_;  ///< scratch of eliminateWith()
+  ex::LeafLinearForm leafForm_;  ///< scratch of eliminateWith()
 };
 
 }  // namespace
