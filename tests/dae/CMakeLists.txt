@@ -17,4 +17,7 @@ ergon_add_test(dae_tests
     table_interpolation_test.cpp
     model_build_test.cpp
     unknown_names_test.cpp
+    text_order_test.cpp
   DEPS Ergon::sim Eigen3::Eigen)
+# The private sort key of the flattening is tested directly.
+target_include_directories(dae_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/dae/src)

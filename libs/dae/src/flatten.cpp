@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -12,6 +13,7 @@
 #include <tuple>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 
 #include "bundle_lowering.h"
 #include "element_laws.h"
@@ -24,6 +26,7 @@
 #include "ergon/expr/recipe_trace.h"
 #include "ergon/expr/resolve.h"
 #include "ergon/model/bundle.h"
+#include "text_order.h"
 
 namespace ergon::dae {
 
@@ -111,18 +114,32 @@ struct Instance {
     }
     for (const auto& l : component->signals)
       linksInto[l.to.element].push_back(&l);
-    std::sort(elementOrder.begin(), elementOrder.end(),
-              [](const Element* a, const Element* b) { return a->id < b->id; });
+    // Both orders compare the first eight bytes of the leading text as one integer first
+    // (orderPrefix), the whole text only when those are equal: the same order, with the
+    // same sort, as comparing the strings alone.
+    std::vector<std::pair<std::uint64_t, const Element*>> elements;
+    elements.reserve(elementOrder.size());
+    for (const Element* e : elementOrder)
+      elements.emplace_back(detail::orderPrefix(e->id), e);
+    std::sort(elements.begin(), elements.end(), [](const auto& a, const auto& b) {
+      return a.first != b.first ? a.first < b.first : a.second->id < b.second->id;
+    });
+    for (size_t i = 0; i < elements.size(); ++i)
+      elementOrder[i] = elements[i].second;
     const auto& bonds = component->bonds;
-    bondOrder.resize(bonds.size());
-    for (size_t i = 0; i < bonds.size(); ++i)
-      bondOrder[i] = static_cast<int>(i);
     auto key = [&bonds](int i) {
       const model::Bond& b = bonds[static_cast<size_t>(i)];
       return std::tie(b.from.element, b.from.port, b.to.element, b.to.port);
     };
-    std::stable_sort(bondOrder.begin(), bondOrder.end(),
-                     [&key](int a, int b) { return key(a) < key(b); });
+    std::vector<std::pair<std::uint64_t, int>> bondKeys(bonds.size());
+    for (size_t i = 0; i < bonds.size(); ++i)
+      bondKeys[i] = {detail::orderPrefix(bonds[i].from.element), static_cast<int>(i)};
+    std::stable_sort(bondKeys.begin(), bondKeys.end(), [&key](const auto& a, const auto& b) {
+      return a.first != b.first ? a.first < b.first : key(a.second) < key(b.second);
+    });
+    bondOrder.resize(bonds.size());
+    for (size_t i = 0; i < bonds.size(); ++i)
+      bondOrder[i] = bondKeys[i].second;
   }
 };
 

@@ -118,6 +118,8 @@ class Reducer {
     for (const auto& eq : full_.equations)
       residual_.push_back(eq.residual);
     alive_.assign(residual_.size(), true);
+    countedResidual_.assign(residual_.size(), ex::kNoNode);
+    residualSize_.assign(residual_.size(), 0);
     definition_.assign(static_cast<size_t>(n_), ex::kNoNode);
     differential_.assign(static_cast<size_t>(n_), false);
     occurrences_.assign(static_cast<size_t>(n_), {});
@@ -358,7 +360,7 @@ class Reducer {
 
   bool eliminateWith(int i, int maxSize) {
     const ex::NodeId r = residual_[static_cast<size_t>(i)];
-    if (ex::countUpTo(g_, r, options_.maxEquationSize) > options_.maxEquationSize) return false;
+    if (pastSizeLimit(i)) return false;
     LeafCensus& census = census_;
     census.clear();
     census.collect(g_, r);
@@ -452,13 +454,21 @@ class Reducer {
   // Whether every other live equation that uses v is within the size limit: substituting into
   // one past it would grow it without bound (a chain of blocks collapsing into one residual,
   // N deep, in quadratic time), so such unknowns stay.
-  bool usersFit(int v, int definingEquation) const {
+  bool usersFit(int v, int definingEquation) {
     for (int j : occurrences_[static_cast<size_t>(v)])
-      if (j != definingEquation && alive_[static_cast<size_t>(j)] &&
-          ex::countUpTo(g_, residual_[static_cast<size_t>(j)], options_.maxEquationSize) >
-              options_.maxEquationSize)
-        return false;
+      if (j != definingEquation && alive_[static_cast<size_t>(j)] && pastSizeLimit(j)) return false;
     return true;
+  }
+
+  // Whether equation j's residual is past the size limit, counted once for each residual it
+  // has (usersFit asks it of the same equations for every candidate).
+  bool pastSizeLimit(int j) {
+    const auto k = static_cast<size_t>(j);
+    if (countedResidual_[k] != residual_[k]) {
+      residualSize_[k] = ex::countUpTo(g_, residual_[k], options_.maxEquationSize);
+      countedResidual_[k] = residual_[k];
+    }
+    return residualSize_[k] > options_.maxEquationSize;
   }
 
   void eliminate(int v, ex::NodeId def, int definingEquation) {
@@ -548,6 +558,8 @@ class Reducer {
     std::vector<int>().swap(touched_);
     std::vector<int>().swap(preference_);
     std::vector<int>().swap(candidates_);
+    std::vector<ex::NodeId>().swap(countedResidual_);
+    std::vector<int>().swap(residualSize_);
     leafForm_ = ex::LeafLinearForm();
     std::vector<std::pair<ex::NodeId, double>>().swap(aliasPending_);
     census_ = LeafCensus();
@@ -580,6 +592,10 @@ class Reducer {
   LeafCensus census_;            ///< scratch of index() and eliminateWith()
   std::vector<int> candidates_;  ///< scratch of eliminateWith()
   ex::LeafLinearForm leafForm_;  ///< scratch of eliminateWith()
+  /// Of each equation: the residual last counted (kNoNode: none yet) and its node count,
+  /// counting stops past the size limit (pastSizeLimit()).
+  std::vector<ex::NodeId> countedResidual_;
+  std::vector<int> residualSize_;
 };
 
 }  // namespace
