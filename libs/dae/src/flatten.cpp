@@ -787,6 +787,7 @@ class Flattener {
       std::vector<std::string> ports;
       if (model::isJunction(e.kind)) {
         if (att.empty()) fail(inst, e.id, "the junction has no bonds");
+        result_.graph.elements[i].bonds.reserve(att.size());
         for (const auto& a : att)
           result_.graph.elements[i].bonds.push_back(a.bond);
         continue;

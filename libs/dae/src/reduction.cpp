@@ -329,11 +329,20 @@ class Reducer {
     census_.clear();
     census_.collect(g_, residual_[static_cast<size_t>(i)]);
     for (int v : census_.vars)
-      occurrences_[static_cast<size_t>(v)].push_back(i);
+      addOccurrence(v, i);
     for (int v : census_.ders) {
-      occurrences_[static_cast<size_t>(v)].push_back(i);
+      addOccurrence(v, i);
       differential_[static_cast<size_t>(v)] = true;
     }
+  }
+
+  // Records that equation i uses unknown v. A list starts with room for six entries: the
+  // 24 bytes that glibc's smallest block holds anyway, so that the usual few uses need no
+  // reallocation as the list grows one by one.
+  void addOccurrence(int v, int i) {
+    std::vector<int>& list = occurrences_[static_cast<size_t>(v)];
+    if (list.capacity() == 0) list.reserve(6);
+    list.push_back(i);
   }
 
   // Tries to eliminate one unknown with each live equation, defining it by the equation;
