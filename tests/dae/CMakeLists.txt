@@ -18,6 +18,8 @@ ergon_add_test(dae_tests
     table_interpolation_test.cpp
     model_build_test.cpp
     unknown_names_test.cpp
+    text_order_test.cpp
   DEPS Ergon::sim Eigen3::Eigen)
-# The private kernel of the state selection's quality (libs/dae/src/pivoted_qr_quality.h).
+# Private parts tested directly: the state selection's quality (pivoted_qr_quality.h) and the
+# flattening's sort key (text_order.h).
 target_include_directories(dae_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/dae/src)

@@ -13,6 +13,7 @@
 #include "ergon/expr/differentiate.h"
 #include "ergon/expr/graph.h"
 #include "ergon/expr/graph_rewrite.h"
+#include "ergon/expr/leaf_form.h"
 #include "ergon/expr/linear_form.h"
 #include "ergon/expr/recipe_trace.h"
 #include "ergon/expr/resolve.h"
@@ -117,6 +118,8 @@ class Reducer {
     for (const auto& eq : full_.equations)
       residual_.push_back(eq.residual);
     alive_.assign(residual_.size(), true);
+    countedResidual_.assign(residual_.size(), ex::kNoNode);
+    residualSize_.assign(residual_.size(), 0);
     definition_.assign(static_cast<size_t>(n_), ex::kNoNode);
     differential_.assign(static_cast<size_t>(n_), false);
     occurrences_.assign(static_cast<size_t>(n_), {});
@@ -326,11 +329,20 @@ class Reducer {
     census_.clear();
     census_.collect(g_, residual_[static_cast<size_t>(i)]);
     for (int v : census_.vars)
-      occurrences_[static_cast<size_t>(v)].push_back(i);
+      addOccurrence(v, i);
     for (int v : census_.ders) {
-      occurrences_[static_cast<size_t>(v)].push_back(i);
+      addOccurrence(v, i);
       differential_[static_cast<size_t>(v)] = true;
     }
+  }
+
+  // Records that equation i uses unknown v. A list starts with room for six entries: the
+  // 24 bytes that glibc's smallest block holds anyway, so that the usual few uses need no
+  // reallocation as the list grows one by one.
+  void addOccurrence(int v, int i) {
+    std::vector<int>& list = occurrences_[static_cast<size_t>(v)];
+    if (list.capacity() == 0) list.reserve(6);
+    list.push_back(i);
   }
 
   // Tries to eliminate one unknown with each live equation, defining it by the equation;
@@ -357,7 +369,7 @@ class Reducer {
 
   bool eliminateWith(int i, int maxSize) {
     const ex::NodeId r = residual_[static_cast<size_t>(i)];
-    if (ex::countUpTo(g_, r, options_.maxEquationSize) > options_.maxEquationSize) return false;
+    if (pastSizeLimit(i)) return false;
     LeafCensus& census = census_;
     census.clear();
     census.collect(g_, r);
@@ -368,6 +380,12 @@ class Reducer {
     std::vector<int>& vars = candidates_;
     vars.assign(sortedVars.begin(), sortedVars.end());
     vars.erase(std::unique(vars.begin(), vars.end()), vars.end());
+
+    // A residual that is a linear combination of leaves tells what each definition would
+    // be at least, before it is built (not under a recipe trace, whose guards the folding
+    // of a built definition records).
+    const bool leafForm =
+        ex::activeTrace() == nullptr && ex::collectLeafLinearForm(g_, r, leafForm_);
 
     // Candidates: algebraic unknowns in which the residual is linear with a constant
     // coefficient; the least telling name goes first.
@@ -381,6 +399,13 @@ class Reducer {
       // Definitions that could not fit are not built.
       if (census.definitionSizeBound(v, sortedVars, ders) > maxSize) continue;
       if (!usersFit(v, i)) continue;
+      // Definitions that surely could not fit, or would hold a derivative (both refused
+      // below), are not built either.
+      if (leafForm) {
+        const ex::SolvedFormBound bound = ex::solvedFormBound(g_, leafForm_, v);
+        if (bound.known && (bound.minSize > maxSize || (bound.holdsDerivative && !ders.empty())))
+          continue;
+      }
       ex::LinearDependence lin = ex::linearDependence(g_, r, v, false);
       if (!lin.contains || !lin.linear) continue;
       const ex::TracedNumber coefficient{lin.coefficient, lin.recipe};
@@ -438,13 +463,21 @@ class Reducer {
   // Whether every other live equation that uses v is within the size limit: substituting into
   // one past it would grow it without bound (a chain of blocks collapsing into one residual,
   // N deep, in quadratic time), so such unknowns stay.
-  bool usersFit(int v, int definingEquation) const {
+  bool usersFit(int v, int definingEquation) {
     for (int j : occurrences_[static_cast<size_t>(v)])
-      if (j != definingEquation && alive_[static_cast<size_t>(j)] &&
-          ex::countUpTo(g_, residual_[static_cast<size_t>(j)], options_.maxEquationSize) >
-              options_.maxEquationSize)
-        return false;
+      if (j != definingEquation && alive_[static_cast<size_t>(j)] && pastSizeLimit(j)) return false;
     return true;
+  }
+
+  // Whether equation j's residual is past the size limit, counted once for each residual it
+  // has (usersFit asks it of the same equations for every candidate).
+  bool pastSizeLimit(int j) {
+    const auto k = static_cast<size_t>(j);
+    if (countedResidual_[k] != residual_[k]) {
+      residualSize_[k] = ex::countUpTo(g_, residual_[k], options_.maxEquationSize);
+      countedResidual_[k] = residual_[k];
+    }
+    return residualSize_[k] > options_.maxEquationSize;
   }
 
   void eliminate(int v, ex::NodeId def, int definingEquation) {
@@ -534,6 +567,9 @@ class Reducer {
     std::vector<int>().swap(touched_);
     std::vector<int>().swap(preference_);
     std::vector<int>().swap(candidates_);
+    std::vector<ex::NodeId>().swap(countedResidual_);
+    std::vector<int>().swap(residualSize_);
+    leafForm_ = ex::LeafLinearForm();
     std::vector<std::pair<ex::NodeId, double>>().swap(aliasPending_);
     census_ = LeafCensus();
     g_.releaseIndex();
@@ -564,6 +600,11 @@ class Reducer {
   std::vector<int> preference_;  ///< eliminationPreference of each unknown, computed once
   LeafCensus census_;            ///< scratch of index() and eliminateWith()
   std::vector<int> candidates_;  ///< scratch of eliminateWith()
+  ex::LeafLinearForm leafForm_;  ///< scratch of eliminateWith()
+  /// Of each equation: the residual last counted (kNoNode: none yet) and its node count,
+  /// counting stops past the size limit (pastSizeLimit()).
+  std::vector<ex::NodeId> countedResidual_;
+  std::vector<int> residualSize_;
 };
 
 }  // namespace
