@@ -7,6 +7,7 @@ ergon_add_test(dae_tests
     causality_test.cpp
     index_reduction_test.cpp
     pivoted_qr_quality_test.cpp
+    state_choice_test.cpp
     compiled_dae_test.cpp
     simulation_test.cpp
     definitions_test.cpp
