@@ -4,6 +4,7 @@
 #include <functional>
 #include <iterator>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 #include "run/document_copy.h"
@@ -80,13 +81,36 @@ bool RunController::start(const model::Component& document, const QString& file,
       Q_EMIT started(liveTable, runName);
     });
   };
+  // Rows that arrive while the GUI thread is still busy with earlier ones wait in one buffer
+  // with one event posted for all of them, so that a GUI slower than the run (a plot of
+  // hundreds of columns) takes them in large steps instead of falling behind by one queued
+  // event and one redraw per batch.
+  struct PendingRows {
+    std::mutex lock;
+    std::vector<std::vector<double>> rows;
+    bool posted = false;  ///< a drain event is queued
+  };
+  auto pending = std::make_shared<PendingRows>();
   events.rows = [=](std::vector<std::vector<double>> rows) {
-    auto batch = std::make_shared<std::vector<std::vector<double>>>(std::move(rows));
+    {
+      const std::lock_guard<std::mutex> hold(pending->lock);
+      auto& waiting = pending->rows;
+      waiting.insert(waiting.end(), std::make_move_iterator(rows.begin()),
+                     std::make_move_iterator(rows.end()));
+      if (pending->posted) return;
+      pending->posted = true;
+    }
     post([=] {
+      std::vector<std::vector<double>> batch;
+      {
+        const std::lock_guard<std::mutex> hold(pending->lock);
+        batch.swap(pending->rows);
+        pending->posted = false;
+      }
       const std::size_t first = live->table.rows.size();
       auto& kept = live->table.rows;
-      kept.insert(kept.end(), std::make_move_iterator(batch->begin()),
-                  std::make_move_iterator(batch->end()));
+      kept.insert(kept.end(), std::make_move_iterator(batch.begin()),
+                  std::make_move_iterator(batch.end()));
       Q_EMIT rowsAdded(first, runName);
     });
   };
