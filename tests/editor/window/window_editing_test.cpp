@@ -91,6 +91,31 @@ class WindowEditingTest : public QObject {
     QCOMPARE(test::fileText(second), test::fileText(first));
   }
 
+  // A first run that records every variable: the automatic plot still draws only the
+  // model's three declared outputs, not every column of the table.
+  void automaticPlotDrawsTheOutputsOfARunWithEveryVariable() {
+    QTemporaryDir dir;
+    MainWindow window(test::quietOptions(dir.filePath("recovery")));
+    test::buildMassSpringDamper(window);
+    RunParameters params;
+    params.tEnd = 2.0;
+    params.step = 0.05;
+    params.variables = true;
+    QSignalSpy finished(&window, &MainWindow::runFinished);
+    QVERIFY(window.startRun(params));
+    QVERIFY(finished.wait(60000));
+    auto result = window.lastRun();
+    QVERIFY(result);
+    const auto& document = window.currentSession()->document();
+    QCOMPARE(document.outputs.size(), size_t(3));
+    QVERIFY(result->table.columns.size() > 1 + document.outputs.size());
+    PlotWidget* outputs = window.plotArea()->plot("outputs");
+    QVERIFY(outputs);
+    QCOMPARE(outputs->graphCount(), 3);
+    for (size_t k = 0; k < document.outputs.size(); ++k)
+      QCOMPARE(outputs->spec().series[k].y, document.outputs[k].name);
+  }
+
   // A run: the plot of the document's plot spec draws the table's columns; a second run
   // is overlaid.
   void runAndPlot() {

@@ -9,6 +9,7 @@
 #include "plot/plot_widget.h"
 #include "run/run_controller.h"
 #include "window/default_plot.h"
+#include "window/plot_columns.h"
 
 namespace ergon::editor {
 
@@ -72,7 +73,8 @@ int runFiguresCommand(const QString& dir, const QString& file, bool visual, QTex
   if (!result->run.message.empty()) err << QString::fromStdString(result->run.message) << "\n";
 
   // The figures, one file per plot of the model (every output against t when it has none).
-  if (document.plots.empty()) document.plots.push_back(outputsPlot(result->table.columns));
+  if (document.plots.empty())
+    document.plots.push_back(outputsPlot(result->table.columns, outputNames(document)));
   QDir().mkpath(dir);
   QStringList written;
   if (!exportFigures(

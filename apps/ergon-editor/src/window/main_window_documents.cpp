@@ -72,6 +72,7 @@ OpenDocument* MainWindow::addDocument(std::unique_ptr<edit::Session> session,
   d->plotsKey = plotsKeyOf(d->session->document());
   connectRun(d);
   d->plots->setUnits(columnUnits(d->session->document()));
+  d->plots->setOutputNames(outputNames(d->session->document()));
   d->plots->setModelPlots(d->session->document().plots);
   // A plot made with "New plot" is kept in the document's plots (saved with it).
   connect(d->plots, &PlotArea::plotMade, this,
@@ -469,6 +470,7 @@ void MainWindow::onDocumentChanged(OpenDocument* document, const edit::Change& c
   // The document's plots: one y axis per unit of the outputs; rebuilt when their
   // specifications changed.
   document->plots->setUnits(columnUnits(document->session->document()));
+  document->plots->setOutputNames(outputNames(document->session->document()));
   const std::string key = plotsKeyOf(document->session->document());
   if (key != document->plotsKey) {
     document->plotsKey = key;

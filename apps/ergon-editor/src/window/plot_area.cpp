@@ -89,9 +89,9 @@ PlotWidget* PlotArea::addPlot(const model::PlotSpec& spec) {
 }
 
 void PlotArea::addRun(const NamedRun& run) {
-  // A first run of a model without plots: every column against t.
+  // A first run of a model without plots: its outputs against t.
   if (entries_.empty() && run.table && run.table->columns.size() > 1)
-    insert(outputsPlot(run.table->columns), false);
+    insert(outputsPlot(run.table->columns, outputNames_), false);
   runs_.push_back(run);
   for (const auto& e : entries_)
     e.widget->addRun(run);

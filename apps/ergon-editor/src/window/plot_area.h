@@ -23,6 +23,8 @@ class PlotArea : public QWidget {
   void setModelPlots(const std::vector<model::PlotSpec>& plots);
   /// Units of result columns (the declared outputs'): every plot draws one y axis per unit.
   void setUnits(const std::map<std::string, std::string>& units);
+  /// The model's declared outputs' names: the automatic plot of a first run draws those.
+  void setOutputNames(const std::vector<std::string>& names) { outputNames_ = names; }
   /// Adds a plot of the user's ("New plot"); runs so far are drawn on it.
   PlotWidget* addPlot(const model::PlotSpec& spec);
   /// Overlays a finished run on every plot. When there is no plot at all, a plot of every
@@ -72,6 +74,7 @@ class PlotArea : public QWidget {
   std::vector<Entry> entries_;
   std::vector<NamedRun> runs_;
   std::map<std::string, std::string> units_;
+  std::vector<std::string> outputNames_;  ///< the declared outputs (setOutputNames)
   int userPlots_ = 0;
 };
 

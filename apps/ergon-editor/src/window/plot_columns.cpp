@@ -52,4 +52,11 @@ std::map<std::string, std::string> columnUnits(const model::Component& document)
   return units;
 }
 
+std::vector<std::string> outputNames(const model::Component& document) {
+  std::vector<std::string> names;
+  for (const model::Output& output : document.outputs)
+    names.push_back(output.name);
+  return names;
+}
+
 }  // namespace ergon::editor

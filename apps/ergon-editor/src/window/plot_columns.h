@@ -21,4 +21,7 @@ std::vector<std::string> variableColumns(const model::Component& document,
 /// an entry of a vector column ("xC[2]") the unit of the whole.
 std::map<std::string, std::string> columnUnits(const model::Component& document);
 
+/// The names of `document`'s declared outputs, in their order.
+std::vector<std::string> outputNames(const model::Component& document);
+
 }  // namespace ergon::editor
