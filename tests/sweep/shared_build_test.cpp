@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstring>
 
 #include "ergon/sweep/sweep.h"
@@ -218,6 +219,33 @@ TEST(SharedBuild, SweepFilesAreThoseOfRunsBuiltOnTheirOwn) {
   // b = 1/k (b = 0.25 at k = 4, b = 0.5 at k = 2: the arena would merge the two constants).
   EXPECT_FALSE(shared.sharesBuild(0));
   EXPECT_EQ(served, 15 - 8);
+}
+
+// A verification that finds a difference (given here by the comparison: a place of the
+// build that forgot its recipe would give one) makes every run built on its own, also the
+// runs made from the shared build while the verification was still going on.
+TEST(SharedBuild, AFailedVerificationBuildsEveryRunOnItsOwn) {
+  const SweepPlan plan = gridPlan({parseVariation("k=2:6:3")});
+  SweepSetup failing = sweepSetup(kMsd, plan, true);
+  std::atomic<int> compared{0};
+  failing.difference = [&](const dae::BuiltModel& served, const dae::BuiltModel& fresh) {
+    ++compared;
+    EXPECT_EQ(modelDifference(served, fresh), "");
+    return std::string("a constant differs");
+  };
+  const Sweep shared(std::move(failing));
+  const Sweep alone(sweepSetup(kMsd, plan, false));
+  // The runs first, while the verification may still be going on.
+  for (int i = 0; i < shared.runCount(); ++i) {
+    const RunRecord a = shared.run(i), b = alone.run(i);
+    EXPECT_EQ(a.status, "ok") << a.message;
+    EXPECT_EQ(a.csv, b.csv) << "run " << i + 1;
+    EXPECT_FALSE(shared.sharesBuild(i)) << "run " << i + 1;
+  }
+  EXPECT_EQ(compared.load(), 1);
+  EXPECT_EQ(shared.buildNote(),
+            "every run is built on its own: a place of the build keeps no recipe (run 1: a "
+            "constant differs)");
 }
 
 // The Cartesian pendulum released at 1.2 rad: its runs choose their states anew as the bob

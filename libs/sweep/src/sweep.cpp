@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <limits>
 
 #include "ergon/base/error.h"
@@ -48,10 +49,26 @@ std::vector<std::string> runColumns(const dae::BuiltModel& model, const RequestM
 }  // namespace
 
 Sweep::Sweep(SweepSetup setup) : setup_(std::move(setup)) {
-  dae::BuildOptions options;
-  options.overrides = setup_.overrides;
-  options.arrayOverrides = setup_.arrayOverrides;
-  const dae::BuiltModel model = dae::buildModel(setup_.modelFile, options);
+  // One build for the runs when it may serve them: its base model is the model the varied
+  // names are checked on and the columns are taken from (the runs' values, not the file's).
+  std::shared_ptr<SharedBuild> shared;
+  if (setup_.shareBuild && !setup_.keepForListings && runCount() > 0) {
+    try {
+      shared = std::make_shared<SharedBuild>(setup_.modelFile, setup_.overrides, setup_.plan.names,
+                                             baseValues(setup_.plan.values), setup_.arrayOverrides);
+    } catch (const Error& e) {
+      buildNote_ = std::string("every run is built on its own: the base values do not build (") +
+                   e.what() + ")";
+    }
+  }
+  dae::BuiltModel plain;
+  if (!shared) {
+    dae::BuildOptions options;
+    options.overrides = setup_.overrides;
+    options.arrayOverrides = setup_.arrayOverrides;
+    plain = dae::buildModel(setup_.modelFile, options);
+  }
+  const dae::BuiltModel& model = shared ? shared->base() : plain;
   // Every varied name is a scalar parameter of the model.
   for (const auto& name : setup_.plan.names) {
     if (model.flat.parameters.count(name)) continue;
@@ -65,29 +82,17 @@ Sweep::Sweep(SweepSetup setup) : setup_(std::move(setup)) {
   }
   columns_ = runColumns(model, setup_.request);
   if (!columns_.empty()) columns_.erase(columns_.begin());
-  if (setup_.shareBuild && !setup_.keepForListings && runCount() > 0) shareOneBuild();
+  if (shared) shareOneBuild(std::move(shared));
 }
 
 // One build for the runs (docs/sweeps.md, "One build for many runs"): made at base values,
-// verified against a build of its own for another run's values, and each run's values checked
-// against its guards before any run starts.
-void Sweep::shareOneBuild() {
+// each run's values checked against its guards before any run starts, and verified against a
+// build of its own for another run's values on a thread beside the first runs.
+void Sweep::shareOneBuild(std::shared_ptr<SharedBuild> shared) {
   const std::vector<std::vector<double>>& runs = setup_.plan.values;
   served_.assign(runs.size(), 0);
-  auto builtAlone = [&](const std::string& why) {
-    buildNote_ = "every run is built on its own: " + why;
-    shared_.reset();
-  };
-  std::shared_ptr<SharedBuild> shared;
-  try {
-    shared = std::make_shared<SharedBuild>(setup_.modelFile, setup_.overrides, setup_.plan.names,
-                                           baseValues(runs), setup_.arrayOverrides);
-  } catch (const Error& e) {
-    builtAlone(std::string("the base values do not build (") + e.what() + ")");
-    return;
-  }
   if (!shared->refused().empty()) {
-    builtAlone(shared->refused());
+    buildNote_ = "every run is built on its own: " + shared->refused();
     return;
   }
   // The guards of every run; the served run farthest from the base values is built on its
@@ -109,28 +114,12 @@ void Sweep::shareOneBuild() {
     }
   }
   if (probe < 0) {
-    builtAlone("no run's values keep the decisions of the build (" + reasons.front() + ")");
+    buildNote_ =
+        "every run is built on its own: no run's values keep the decisions of the "
+        "build (" +
+        reasons.front() + ")";
     return;
   }
-  try {
-    dae::BuildOptions options;
-    options.overrides = setup_.overrides;
-    for (size_t k = 0; k < setup_.plan.names.size(); ++k)
-      options.overrides[setup_.plan.names[k]] = runs[static_cast<size_t>(probe)][k];
-    const dae::BuiltModel fresh = dae::buildModel(setup_.modelFile, options);
-    const std::string difference =
-        modelDifference(*shared->modelFor(runs[static_cast<size_t>(probe)], true), fresh);
-    if (!difference.empty()) {
-      builtAlone("a place of the build keeps no recipe (run " + std::to_string(probe + 1) + ": " +
-                 difference + ")");
-      return;
-    }
-  } catch (const Error& e) {
-    builtAlone("run " + std::to_string(probe + 1) + " does not build on its own (" + e.what() +
-               ")");
-    return;
-  }
-  shared_ = std::move(shared);
   int count = 0, listed = 0;
   std::string alone;
   for (size_t i = 0; i < runs.size(); ++i) {
@@ -146,14 +135,65 @@ void Sweep::shareOneBuild() {
   buildNote_ =
       "one build serves " + std::to_string(count) + " of " + std::to_string(runs.size()) + " runs";
   if (!alone.empty()) buildNote_ += "; the others are built on their own (" + alone + ")";
+  shared_ = shared;
+
+  // The verification, on its own thread: everything it reads is its own copy.
+  dae::BuildOptions options;
+  options.overrides = setup_.overrides;
+  options.arrayOverrides = setup_.arrayOverrides;
+  const std::vector<double> values = runs[static_cast<size_t>(probe)];
+  for (size_t k = 0; k < setup_.plan.names.size(); ++k)
+    options.overrides[setup_.plan.names[k]] = values[k];
+  verification_ = std::async(
+      std::launch::async,
+      [shared, options, values, probe, file = setup_.modelFile,
+       difference = setup_.difference]() -> std::string {
+        const std::string run = "run " + std::to_string(probe + 1);
+        try {
+          const dae::BuiltModel fresh = dae::buildModel(file, options);
+          const std::string d = difference(*shared->modelFor(values, true), fresh);
+          return d.empty() ? d : "a place of the build keeps no recipe (" + run + ": " + d + ")";
+        } catch (const Error& e) {
+          return run + " does not build on its own (" + e.what() + ")";
+        }
+      });
 }
 
-bool Sweep::sharesBuild(int index) const {
+void Sweep::settle() const {
+  std::call_once(settled_, [this] {
+    if (!verification_.valid()) return;
+    const std::string why = verification_.get();
+    if (why.empty()) return;
+    buildNote_ = "every run is built on its own: " + why;
+    verificationFailed_ = true;
+  });
+}
+
+bool Sweep::servedBeforeVerification(int index) const {
   return shared_ && served_[static_cast<size_t>(index)] != 0;
 }
 
+bool Sweep::sharesBuild(int index) const {
+  settle();
+  return !verificationFailed_ && servedBeforeVerification(index);
+}
+
+const std::string& Sweep::buildNote() const {
+  settle();
+  return buildNote_;
+}
+
+// A served run is made while the verification may still be running, and made again on its
+// own build when the verification finds a difference.
 RunRecord Sweep::run(int index) const {
   ERGON_ASSERT(index >= 0 && index < runCount());
+  const bool served = servedBeforeVerification(index);
+  RunRecord record = runWith(index, served);
+  if (served && !sharesBuild(index)) record = runWith(index, false);
+  return record;
+}
+
+RunRecord Sweep::runWith(int index, bool served) const {
   RunRecord record;
   record.index = index;
   const size_t n = columns_.size();
@@ -170,7 +210,7 @@ RunRecord Sweep::run(int index) const {
     for (size_t k = 0; k < values.size(); ++k)
       options.overrides[setup_.plan.names[k]] = values[k];
     std::shared_ptr<const dae::BuiltModel> shared;
-    if (sharesBuild(index)) shared = shared_->modelFor(values);
+    if (served) shared = shared_->modelFor(values);
     const dae::BuiltModel own =
         shared ? dae::BuiltModel() : dae::buildModel(setup_.modelFile, options);
     const dae::BuiltModel& model = shared ? *shared : own;

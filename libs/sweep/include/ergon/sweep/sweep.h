@@ -3,8 +3,10 @@
 // `ergon run MODEL --set NAME=VALUE ...` does for its values, its CSV in memory.
 
 #include <functional>
+#include <future>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,11 @@ struct SweepSetup {
   /// One build serves the runs whose values it can (SharedBuild; not with keepForListings,
   /// whose runs list every variable): false builds every run on its own.
   bool shareBuild = true;
+  /// What differs between the shared build's model for a run and the model built on its own
+  /// for the run's values ("" when nothing does): the verification of the shared build
+  /// (modelDifference; a test may give another comparison).
+  std::function<std::string(const dae::BuiltModel& served, const dae::BuiltModel& fresh)>
+      difference = modelDifference;
 };
 
 /// What one run gave: its status, its statistics per column and its CSV.
@@ -45,8 +52,11 @@ struct RunRecord {
   std::string csv;      ///< byte for byte what ergon run writes for these values
 };
 
-/// A sweep ready to run: the model is built once with the common overrides to check the
-/// varied names and to fix the columns every run must have.
+/// A sweep ready to run: the model is built once with the common overrides (at the shared
+/// build's base values when one build serves the runs) to check the varied names and to fix
+/// the columns every run must have. The shared build's verification (a run built on its own
+/// and compared) runs on a thread of its own beside the first runs; a served run waits for it
+/// before it returns and is run again on its own build if the verification fails.
 class Sweep {
  public:
   /// Throws InputError naming the model, or a varied name the model has no parameter for.
@@ -64,10 +74,12 @@ class Sweep {
   RunRecord run(int index) const;
 
   /// Whether run `index` is made from the sweep's one build (else it is built on its own).
+  /// Waits for the verification.
   bool sharesBuild(int index) const;
   /// What the sweep's one build serves, and why the other runs are built on their own (a
   /// line for the user; "" when every run is built on its own because sharing is off).
-  const std::string& buildNote() const { return buildNote_; }
+  /// Waits for the verification.
+  const std::string& buildNote() const;
 
   /// "run,<names>,status,steps,<column>_final,<column>_min,<column>_max,...,message\n".
   std::string summaryHeader() const;
@@ -77,13 +89,23 @@ class Sweep {
   std::string rowPrefix(int index) const;
 
  private:
-  void shareOneBuild();
+  void shareOneBuild(std::shared_ptr<SharedBuild> shared);
+  // The verification's outcome taken in, once: on a difference every run is built on its own.
+  void settle() const;
+  // Whether run `index` is to be made from the shared build, before the verification is in.
+  bool servedBeforeVerification(int index) const;
+  RunRecord runWith(int index, bool served) const;
 
   SweepSetup setup_;
   std::vector<std::string> columns_;
-  std::shared_ptr<const SharedBuild> shared_;  ///< null when every run is built on its own
-  std::vector<char> served_;                   ///< by run: made from shared_
-  std::string buildNote_;
+  /// null when every run is built on its own; set before any run and never changed
+  std::shared_ptr<const SharedBuild> shared_;
+  std::vector<char> served_;  ///< by run: made from shared_ (while shared_ is not null)
+  mutable std::string buildNote_;
+  /// The verification's outcome: why the shared build cannot serve ("" when it can).
+  mutable std::future<std::string> verification_;
+  mutable std::once_flag settled_;
+  mutable bool verificationFailed_ = false;  ///< set by settle(): every run on its own build
 };
 
 }  // namespace ergon::sweep
