@@ -11,7 +11,10 @@
 #include "run/visual_coupling.h"
 #include "signal_checks.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -369,29 +372,47 @@ class RunControllerTest : public QObject {
   }
 
   // The run dialog's 3D view fields: the program started instead of ergon-visual (here
-  // ergon-visual named explicitly), the exchanges paced at the speed (0.5 s of model time at
-  // 1x takes at least 0.5 s); a program that is not there is named in the messages and the
-  // run goes on without it.
+  // ergon-visual named explicitly), the exchanges paced at the speed: the rows, made as the
+  // viewer's answers come, arrive in the window their model time apart within 10 % (from the
+  // row at t >= 0.3 s to the row at t >= 1.8 s); a program that is not there is named in the
+  // messages and the run goes on without it.
   void visualizerAndSpeed() {
     const sim::VisualLaunch launch = editorVisualLaunch();
     if (const char* why = visualizerMissing(launch)) QSKIP(why);
     ModelRun r("robot-rrp/robot.bgm");
     QCOMPARE(r.params.speed, 0.0);  // offscreen: as fast as possible by default
-    r.params.tEnd = 0.5;
+    r.params.tEnd = 2.0;
     r.params.visual = true;
     r.params.visualizer = QString::fromStdString(launch.program);
     r.params.speed = 1.0;
+    // When each row came [s of wall time], with its model time [s].
     QElapsedTimer clock;
+    std::shared_ptr<const sim::ResultTable> table;
+    std::vector<std::pair<double, double>> arrivals;  // (model time, wall time) [s]
+    QObject::connect(&r.controller, &RunController::started,
+                     [&](std::shared_ptr<const sim::ResultTable> t, const QString&) { table = t; });
+    QObject::connect(&r.controller, &RunController::rowsAdded, [&](std::size_t, const QString&) {
+      if (table && !table->rows.empty())
+        arrivals.emplace_back(table->rows.back()[0], clock.elapsed() / 1000.0);
+    });
     clock.start();
     QVERIFY(r.start());
     QVERIFY(r.finished.wait(kRunTimeoutMs));
-    const double paced = clock.elapsed() / 1000.0;
-    qInfo("[measured] 0.5 s of model time at 1x: %.3f s", paced);
     QVERIFY2(anyContains(texts(r.messages), "paced at 1x real time"),
              qPrintable(texts(r.messages).join('\n')));
     QCOMPARE(r.finished.front().at(0).value<Result>()->run.status, solver::RunStatus::Finished);
     QVERIFY(!column(r.finished.front().at(0).value<Result>()->table, "pxv").empty());
-    QVERIFY(paced >= 0.45);
+    const auto firstFrom = [&](double t) {
+      return *std::find_if(arrivals.begin(), arrivals.end(),
+                           [&](const std::pair<double, double>& a) { return a.first >= t; });
+    };
+    QVERIFY(!arrivals.empty() && arrivals.back().first >= 1.8);
+    const auto [t1, w1] = firstFrom(0.3);
+    const auto [t2, w2] = firstFrom(1.8);
+    qInfo("[measured] rows at t = %.3f s and %.3f s at 1x: %.3f s of wall time apart", t1, t2,
+          w2 - w1);
+    QVERIFY2(std::fabs((w2 - w1) - (t2 - t1)) <= 0.1 * (t2 - t1),
+             qPrintable(QString::number(w2 - w1)));
 
     // A program that is not there: named, and the run goes on.
     r.messages.clear();

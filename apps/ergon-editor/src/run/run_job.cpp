@@ -103,16 +103,23 @@ void runJob(const model::Component& document, const std::string& file, const Run
       return;
     }
 
-    // Rows stream out in batches (the stream may be called from a peer's thread).
+    // Rows stream out in batches, at the progress reports and, when the rows come from a
+    // peer's thread (a coupled run's rows are made as the viewer answers, paced, long after
+    // the integration), from the stream itself every kProgressInterval. A batch goes out
+    // under the lock, so that batches keep their order whichever thread sends them.
     std::mutex batchMutex;
     std::vector<std::vector<double>> batch;
-    auto flush = [&] {
+    Clock::time_point lastFlush = Clock::now();
+    auto flushLocked = [&] {
+      lastFlush = Clock::now();
+      if (batch.empty() || !events.rows) return;
       std::vector<std::vector<double>> out;
-      {
-        std::lock_guard<std::mutex> lock(batchMutex);
-        out.swap(batch);
-      }
-      if (!out.empty() && events.rows) events.rows(std::move(out));
+      out.swap(batch);
+      events.rows(std::move(out));
+    };
+    auto flush = [&] {
+      std::lock_guard<std::mutex> lock(batchMutex);
+      flushLocked();
     };
     if (events.rows) {
       request.stream.columns = [&](const std::vector<std::string>& columns) {
@@ -121,6 +128,8 @@ void runJob(const model::Component& document, const std::string& file, const Run
       request.stream.row = [&](const std::vector<double>& row) {
         std::lock_guard<std::mutex> lock(batchMutex);
         batch.push_back(row);
+        if (std::chrono::duration<double>(Clock::now() - lastFlush).count() >= kProgressInterval)
+          flushLocked();
       };
       request.keepRows = false;
     }
