@@ -9,8 +9,10 @@
 #include <QtTest>
 
 #include "../canvas/canvas_mouse.h"
+#include "canvas/canvas_style.h"
 #include "canvas/diagram_scene.h"
 #include "canvas/element_item.h"
+#include "canvas/symbol_fonts.h"
 #include "window/messages_panel.h"
 #include "window_test_support.h"
 
@@ -63,6 +65,47 @@ class WindowViewTest : public QObject {
     QVERIFY(view);
     QVERIFY(view->transform().m11() < 1.0);  // the robot does not fit at scale 1
     QVERIFY(showsEverything(*view));
+  }
+
+  // The robot opened in a window of a laptop's size (1280 x 800, the docks as they open):
+  // fitted, what names each element (an instance's id, a bond-graph symbol, a block's id) is
+  // drawn, in the symbol font at no less than kMinLabelPixels on screen, and no two elements
+  // overlap.
+  void largeDiagramIsReadableWhenFitted() {
+    QTemporaryDir dir;
+    MainWindow window(test::quietOptions(dir.filePath("recovery")));
+    window.resize(1280, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY2(window.openFile(QString(ERGON_MODELS_DIR) + "/robot-rrp/robot.bgm"),
+             qPrintable(window.lastError()));
+    QCoreApplication::processEvents();
+    DiagramView* view = window.currentView();
+    QVERIFY(view);
+    QVERIFY(showsEverything(*view));
+    const double scale = view->transform().m11();
+    const double pixels = screenPixelSize(symbolFont(), scale);
+    qInfo("robot fitted at %.3f pixels per unit: titles %.1f pixels high", scale, pixels);
+    QVERIFY2(pixels >= kMinLabelPixels, qPrintable(QString::number(pixels)));
+    view->viewport()->grab();
+    std::vector<std::pair<QString, QRect>> titles;
+    for (QGraphicsItem* item : view->diagramScene().items()) {
+      auto* element = dynamic_cast<ElementItem*>(item);
+      if (!element) continue;
+      // What names the element, in the symbol font: a block's id (under its small kind),
+      // else the title.
+      const ElementSymbol& symbol = element->symbol();
+      const QString& title =
+          symbol.shape == ElementSymbol::Shape::Block ? symbol.detail : symbol.title;
+      if (title.isEmpty()) continue;
+      QVERIFY2(element->drawnTexts().contains(title), qPrintable(title));
+      titles.emplace_back(title, view->mapFromScene(element->sceneBoundingRect()).boundingRect());
+    }
+    QVERIFY(titles.size() >= 10);
+    for (std::size_t i = 0; i < titles.size(); ++i)
+      for (std::size_t j = i + 1; j < titles.size(); ++j)
+        QVERIFY2(!titles[i].second.intersects(titles[j].second),
+                 qPrintable(titles[i].first + " and " + titles[j].first + " overlap"));
   }
 
   void smallDiagramOpensWholeAtScaleOne() {
