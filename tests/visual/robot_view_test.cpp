@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 
 #include "visual_image_util.h"
@@ -61,6 +62,35 @@ TEST(RobotView, SnapshotsShowTheRobotAndFollowThePose) {
   EXPECT_GT(homeRobot, total / 100);  // the robot covers more than 1 % of the image
   EXPECT_GT(poseRobot, total / 100);
   EXPECT_GT(changed, total / 400);  // the second pose moved it visibly
+}
+
+// Pixels of the grid's spacing text (RGB 0.75, 0.78, 0.85) in the band 0.02 of the height
+// above the bottom, 20 rows high, between x0 and x1 (fractions of the width).
+int gridTextPixels(const Image& image, double x0, double x1) {
+  const int bottom = static_cast<int>(0.02 * image.height);
+  int n = 0;
+  for (int y = bottom; y < bottom + 20; ++y)
+    for (int x = static_cast<int>(x0 * image.width); x < static_cast<int>(x1 * image.width); ++x) {
+      const unsigned char* p = image.at(x, y);
+      if (std::abs(p[0] - 191) < 25 && std::abs(p[1] - 199) < 25 && std::abs(p[2] - 217) < 25) ++n;
+    }
+  return n;
+}
+
+// The ground grid's spacing is written in the lower right corner ("grid: 0.1 m squares",
+// right-aligned at 0.99 of the width): its light grey pixels are there, and not in the
+// middle of the band (the pose's text is at the left).
+TEST(RobotView, TheGridSpacingIsWrittenInTheLowerRightCorner) {
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  ScratchDir dir("grid-text");
+  const auto [status, output] = snapshot(dir, dir.file("home.png"), "");
+  ASSERT_EQ(status, 0) << output;
+  const Image home = readPng(dir.file("home.png"));
+  const int right = gridTextPixels(home, 0.8, 0.99), middle = gridTextPixels(home, 0.45, 0.8);
+  std::cout << "[ info ] grid text pixels: lower right " << right << ", lower middle " << middle
+            << "\n";
+  EXPECT_GT(right, 60);
+  EXPECT_LT(middle, right / 10);
 }
 
 TEST(RobotView, JointOutsideItsLimitsIsRedAndNamed) {
