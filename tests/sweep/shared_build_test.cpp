@@ -30,6 +30,15 @@ dae::BuiltModel fresh(const std::string& file, const std::vector<std::string>& n
   return dae::buildModel(file, options);
 }
 
+// The unknowns a built model integrates (its differential ones), by name.
+std::vector<std::string> statesOf(const dae::BuiltModel& m) {
+  std::vector<std::string> states;
+  for (int i = 0; i < m.dae->size(); ++i)
+    if (m.dae->differentialIds()[static_cast<size_t>(i)] != 0.0)
+      states.push_back(m.solvedSystem.nameOf(i));
+  return states;
+}
+
 // Every value in `runs` that the shared build serves gives the fresh build's model; returns
 // how many it served.
 int servedAlike(const SharedBuild& shared, const std::string& file,
@@ -167,15 +176,7 @@ TEST(SharedBuild, ADifferentDummyChoiceIsBuiltOnItsOwn) {
   const std::string refused = shared.check({3.0});
   EXPECT_NE(refused.find("dummy derivatives"), std::string::npos) << refused;
   // The oracle: built afresh, the two values integrate other unknowns (differential ones).
-  const auto statesOf = [&](double j1) {
-    const dae::BuiltModel m = fresh(file, {"J1"}, {j1});
-    std::vector<std::string> states;
-    for (int i = 0; i < m.dae->size(); ++i)
-      if (m.dae->differentialIds()[static_cast<size_t>(i)] != 0.0)
-        states.push_back(m.solvedSystem.nameOf(i));
-    return states;
-  };
-  EXPECT_NE(statesOf(0.5), statesOf(3.0));
+  EXPECT_NE(statesOf(fresh(file, {"J1"}, {0.5})), statesOf(fresh(file, {"J1"}, {3.0})));
 }
 
 TEST(SharedBuild, BaseValuesAvoidZeroAndOne) {
@@ -252,6 +253,35 @@ TEST(SharedBuild, AFailedVerificationBuildsEveryRunOnItsOwn) {
 // swings (dynamic state selection), so the choice's levels hold the varied gravity.
 const std::string kPendulum = test::modelPath("examples/cartesian-pendulum.bgm");
 const std::map<std::string, double> kFromAHighAngle = {{"theta0", 1.2}};
+
+// Start values made from a varied parameter (the pendulum's x0 = L sin(theta0) and y0 =
+// -L cos(theta0), fixed by the rod's constraint for one of them: a constrained start) are
+// served: each run's starts, guesses, constrained starts and tapes are the fresh build's. The
+// dummy derivative is chosen at the start point: below 45 degrees the bob's x, above it its
+// y (the larger coordinate of the rod's gradient), so a start across it is built on its own.
+TEST(SharedBuild, StartValuesMadeFromAVariedParameterAreServed) {
+  const SharedBuild shared(kPendulum, {}, {"theta0"}, {0.45});
+  ASSERT_EQ(shared.refused(), "");
+  const std::vector<std::vector<double>> runs{{0.1}, {0.2}, {0.3}, {0.6}, {0.7}};
+  EXPECT_EQ(servedAlike(shared, kPendulum, {"theta0"}, runs), static_cast<int>(runs.size()));
+  EXPECT_NE(shared.check({1.0}).find("the index reduction's choice of dummy derivatives"),
+            std::string::npos)
+      << shared.check({1.0});
+  EXPECT_NE(statesOf(fresh(kPendulum, {"theta0"}, {0.6})),
+            statesOf(fresh(kPendulum, {"theta0"}, {1.0})));
+  // And the runs' files are those of runs built on their own.
+  const SweepPlan plan = gridPlan({parseVariation("theta0=0.3:0.7:4")});
+  const Sweep served(sweepSetup(kPendulum, plan, true));
+  const Sweep alone(sweepSetup(kPendulum, plan, false));
+  EXPECT_NE(served.buildNote().find("one build serves 4 of 4"), std::string::npos)
+      << served.buildNote();
+  for (int i = 0; i < served.runCount(); ++i) {
+    EXPECT_TRUE(served.sharesBuild(i));
+    const RunRecord a = served.run(i), b = alone.run(i);
+    EXPECT_EQ(a.status, "ok") << a.message;
+    EXPECT_EQ(a.csv, b.csv) << "run " << i + 1;
+  }
+}
 
 TEST(SharedBuild, RunsThatChooseTheirStatesAnewAreServed) {
   const SweepPlan plan = gridPlan({parseVariation("g=8:12:3")});

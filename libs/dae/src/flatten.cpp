@@ -839,11 +839,14 @@ class Flattener {
   static ex::ExprPtr der(int i) { return ex::derivative(i); }
 
   // An unknown named "element.variable" (entry `comp` of a vector), in the flat system.
+  // (`startRecipe`: the start's recipe under a recipe trace, -1 for none.)
   int addUnknown(const std::string& element, const char* variable, std::uint32_t comp,
-                 UnknownRole role, double start = 0.0, bool fixed = false) {
+                 UnknownRole role, double start = 0.0, bool fixed = false,
+                 std::int32_t startRecipe = -1) {
     Unknown u = result_.system.names->unknown(element, variable, comp);
     u.role = role;
     u.start = start;
+    u.startRecipe = startRecipe;
     u.fixedStart = fixed;
     result_.system.unknowns.push_back(u);
     return static_cast<int>(result_.system.unknowns.size()) - 1;
@@ -914,20 +917,24 @@ class Flattener {
           const char* state = e.kind == ElementKind::C ? "q" : "p";
           const char* key0 = e.kind == ElementKind::C ? "q0" : "p0";
           std::vector<double> start(static_cast<size_t>(e.dim), 0.0);
+          std::vector<std::int32_t> recipes(static_cast<size_t>(e.dim), -1);
           if (e.has(key0)) {
-            ParamValue v = evaluateValue(inst, e.properties.at(key0), e.id, key0);
+            ParamValue v = evaluateValue(inst, e.properties.at(key0), e.id, key0, true);
             if (v.isScalar()) {
               std::fill(start.begin(), start.end(), v.data[0]);
+              if (!v.recipes.empty()) std::fill(recipes.begin(), recipes.end(), v.recipes[0]);
             } else if (static_cast<int>(v.data.size()) == e.dim && v.cols == 1) {
               start = v.data;
+              if (!v.recipes.empty()) recipes.assign(v.recipes.begin(), v.recipes.end());
             } else {
               fail(inst, e.id, std::string(key0) + " needs " + std::to_string(e.dim) + " values");
             }
           }
           int first = -1;
           for (int k = 0; k < e.dim; ++k) {
-            int u = addUnknown(path, state, component(k, e.dim), UnknownRole::State,
-                               start[static_cast<size_t>(k)], true);
+            int u =
+                addUnknown(path, state, component(k, e.dim), UnknownRole::State,
+                           start[static_cast<size_t>(k)], true, recipes[static_cast<size_t>(k)]);
             result_.system.unknowns[static_cast<size_t>(u)].storage = true;
             if (k == 0) first = u;
           }
@@ -949,14 +956,17 @@ class Flattener {
     const std::string path = inst.prefix() + e.id;
     const SignalShape shape = blockShape(inst, e);
     std::vector<double> start(static_cast<size_t>(shape.size()), 0.0);
+    std::vector<std::int32_t> recipes(static_cast<size_t>(shape.size()), -1);
     const bool state = role == UnknownRole::State;
     if (state && e.has("x0")) {
-      ParamValue v = evaluateValue(inst, e.properties.at("x0"), e.id, "x0");
-      if (v.isScalar())
+      ParamValue v = evaluateValue(inst, e.properties.at("x0"), e.id, "x0", true);
+      if (v.isScalar()) {
         std::fill(start.begin(), start.end(), v.data[0]);
-      else if (v.rows == shape.rows && v.cols == shape.cols)
+        if (!v.recipes.empty()) std::fill(recipes.begin(), recipes.end(), v.recipes[0]);
+      } else if (v.rows == shape.rows && v.cols == shape.cols) {
         start = v.data;
-      else
+        if (!v.recipes.empty()) recipes.assign(v.recipes.begin(), v.recipes.end());
+      } else
         fail(inst, e.id,
              "x0 is " + ex::shapeText(v.rows, v.cols) + " but the output is " +
                  ex::shapeText(shape.rows, shape.cols));
@@ -964,7 +974,7 @@ class Flattener {
     int first = -1;
     for (int k = 0; k < shape.size(); ++k) {
       int u = addUnknown(path, "out", component(k, shape.size()), role,
-                         start[static_cast<size_t>(k)], state);
+                         start[static_cast<size_t>(k)], state, recipes[static_cast<size_t>(k)]);
       if (k == 0) first = u;
     }
     return first;

@@ -272,6 +272,8 @@ std::shared_ptr<const DerivativeLevels> withRecipeValues(
   auto tree = [&](const ex::ExprPtr& e) { return rewrite && e ? rewrite(e) : e; };
   auto out = std::make_shared<DerivativeLevels>();
   out->input.unknowns = d.input.unknowns;
+  for (Unknown& u : out->input.unknowns)
+    if (u.startRecipe >= 0) u.start = recipeValues[static_cast<size_t>(u.startRecipe)];
   out->input.tables = d.input.tables;
   out->input.names = d.input.names;
   out->n = d.n;
@@ -515,6 +517,7 @@ IndexReduction assemble(const std::shared_ptr<const DerivativeLevels>& levels,
     if (order > 0) {
       u.role = role;
       u.start = 0.0;
+      u.startRecipe = -1;
       u.fixedStart = false;
     }
     out.system.unknowns.push_back(u);
@@ -638,7 +641,11 @@ IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& str
   // varied parameters, a guard chooses again with a run's values (the levels' tapes copied
   // with their constant slots rewritten) and holds when the choice is the same.
   if (ex::RecipeTrace* trace = ex::activeTrace(); trace && failedLevel < 0) {
+    // (Start values made from varied parameters are the choice's point: a run chooses at its
+    // own start.)
     bool traced = false;
+    for (const Unknown& u : sys.unknowns)
+      traced = traced || u.startRecipe >= 0;
     for (const auto& level : d.levels)
       for (const auto& entry : level.partials)
         for (const auto& partial : entry.second)
@@ -649,6 +656,9 @@ IndexReduction reduceIndex(const EquationSystem& sys, const StructureReport& str
             const std::shared_ptr<const DerivativeLevels> run =
                 withRecipeValues(*levels, recipeValues);
             std::vector<double> at = startPoint;
+            for (int j = 0; j < run->n; ++j)
+              at[static_cast<size_t>(encode(j, 0))] =
+                  run->input.unknowns[static_cast<size_t>(j)].start;
             int failed = -1;
             return chooseDummiesAt(*run, at, failed) == dummies && failed < 0;
           },

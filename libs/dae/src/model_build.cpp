@@ -282,7 +282,7 @@ BuiltModel buildModel(model::Component document, const std::string& file,
       auto it = flatIndex.find(name);
       if (it == flatIndex.end()) continue;
       const Unknown& u = b.flat.system.unknowns[static_cast<size_t>(it->second)];
-      b.constrainedStarts.push_back({name, u.start, nullptr});
+      b.constrainedStarts.push_back({name, u.start, u.startRecipe, nullptr});
       leaves.push_back(ex::variable(it->second));
     }
     std::vector<ex::ExprPtr> values = solvedExpressions(b, leaves);

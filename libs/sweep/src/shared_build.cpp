@@ -66,8 +66,10 @@ std::shared_ptr<const dae::BuiltModel> SharedBuild::modelFor(const std::vector<d
     for (auto& input : block.inputs)
       input = rewrite(input);
   m->constrainedStarts = b.constrainedStarts;
-  for (auto& c : m->constrainedStarts)
+  for (auto& c : m->constrainedStarts) {
     c.value = rewrite(c.value);
+    if (c.givenRecipe >= 0) c.given = recipeValues[static_cast<size_t>(c.givenRecipe)];
+  }
   m->positionConstraints = b.positionConstraints;
   for (auto& c : m->positionConstraints)
     c.residual = rewrite(c.residual);
@@ -97,9 +99,12 @@ std::shared_ptr<const dae::BuiltModel> SharedBuild::modelFor(const std::vector<d
       before->positionConstraints.push_back(rewrite(e));
     m->beforeIndexReduction = std::move(before);
   }
-  // The solved system: its unknowns as before the start guesses, its equations rewritten.
+  // The solved system: its unknowns as before the start guesses (the starts made from varied
+  // parameters with the run's values), its equations rewritten.
   const dae::EquationSystem& before = b.indexReduced ? b.indexReduction.system : b.reduced.system;
   m->solvedSystem.unknowns = before.unknowns;
+  for (dae::Unknown& u : m->solvedSystem.unknowns)
+    if (u.startRecipe >= 0) u.start = recipeValues[static_cast<size_t>(u.startRecipe)];
   m->solvedSystem.names = b.solvedSystem.names;  // the names the unknowns' indices refer to
   m->solvedSystem.tables = b.solvedSystem.tables;
   m->solvedSystem.equations = b.solvedSystem.equations;

@@ -37,8 +37,12 @@ struct Unknown {
   bool storage = false;
   /// e or f of a bond between two junctions: the reduction eliminates these first.
   bool betweenJunctions = false;
+  /// Under a recipe trace (expr/recipe_trace.h): the recipe of a start value made from
+  /// varied parameters (q0, p0, x0), -1 for none; a sweep's run takes its value from it.
+  std::int32_t startRecipe = -1;
   double start = 0.0;  ///< start value (a guess for algebraic unknowns)
 };
+static_assert(sizeof(Unknown) == 32, "an Unknown stays 32 bytes");
 
 struct Equation {
   expr::ExprPtr residual;  ///< F_i(t, y, y'): Variable/Derivative leaves index `unknowns`

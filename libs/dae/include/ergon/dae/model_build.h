@@ -66,6 +66,7 @@ struct BuiltModel {
   struct ConstrainedStart {
     std::string name;
     double given = 0.0;
+    std::int32_t givenRecipe = -1;  ///< under a recipe trace: the recipe of `given` (-1: none)
     expr::ExprPtr value;
   };
   std::vector<ConstrainedStart> constrainedStarts;
