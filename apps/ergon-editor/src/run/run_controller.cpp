@@ -119,7 +119,9 @@ bool RunController::start(const model::Component& document, const QString& file,
       if (current()) Q_EMIT progress(t, tEnd);
     });
   };
-  events.message = [=](const QString& text) { post([=] { Q_EMIT message(text); }); };
+  events.message = [=](const QString& text, bool warning) {
+    post([=] { Q_EMIT message(text, warning); });
+  };
   events.finished = [=](std::shared_ptr<const sim::SimulationResult> result) {
     post([=] {
       if (current()) impl_->active = false;

@@ -77,8 +77,11 @@ class RunController : public QObject {
   /// The run's built model (after built()), shared with the run.
   void modelBuilt(std::shared_ptr<const ergon::dae::BuiltModel> model);
   void progress(double t, double tEnd);
-  /// A message for the messages dock (notes, warnings, failures naming the element).
-  void message(const QString& text);
+  /// A message for the messages dock: `warning` for a problem the user should look at (a
+  /// solver warning, a run that failed, a 3D view that could not be had), false for a note
+  /// (what the run did: its notes, how it ended, the 3D view started). Only warnings mark the
+  /// elements they name on the canvas.
+  void message(const QString& text, bool warning);
   /// The run ended (finished, failed or cancelled); the table keeps what was computed (the
   /// table of started(), complete).
   void finished(std::shared_ptr<const ergon::sim::SimulationResult> result, const QString& runName);

@@ -42,15 +42,17 @@ QString endLine(const QString& runName, const sim::SimulationResult& result) {
       .arg(samples);
 }
 
-// Notes and warnings of a run, then how it ended.
+// Notes and warnings of a run, then how it ended (a failure as a warning, else a note).
 void reportRun(const QString& runName, const sim::SimulationResult& result,
                const RunJobEvents& events) {
   for (const auto& note : result.notes)
-    events.message(QStringLiteral("%1: note: %2").arg(runName, QString::fromStdString(note)));
+    events.message(QStringLiteral("%1: note: %2").arg(runName, QString::fromStdString(note)),
+                   false);
   for (const auto& warning : result.run.warnings)
     events.message(
-        QStringLiteral("%1: solver warning: %2").arg(runName, QString::fromStdString(warning)));
-  events.message(endLine(runName, result));
+        QStringLiteral("%1: solver warning: %2").arg(runName, QString::fromStdString(warning)),
+        true);
+  events.message(endLine(runName, result), result.run.status == solver::RunStatus::Failed);
 }
 
 }  // namespace
@@ -88,7 +90,8 @@ void runJob(const model::Component& document, const std::string& file, const Run
                                .arg(pace)
                          : QStringLiteral("%1: 3D view: the model has no ipc block with a visual "
                                           "script; running without it")
-                               .arg(runName));
+                               .arg(runName),
+                     coupled == 0);
     }
 
     // Cancelled during the build: an empty, cancelled result.

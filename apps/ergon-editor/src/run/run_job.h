@@ -24,7 +24,8 @@ struct RunJobEvents {
   /// Rows made since the last call, in order (at most every kProgressInterval, and at the
   /// end): the run keeps none itself, so its memory does not grow with its samples.
   std::function<void(std::vector<std::vector<double>> rows)> rows;
-  std::function<void(const QString& text)> message;
+  /// A message; `warning` as RunController::message says (false: a note).
+  std::function<void(const QString& text, bool warning)> message;
   std::function<void(std::shared_ptr<const sim::SimulationResult> result)> finished;
   std::function<void(const QString& error)> failed;
 };

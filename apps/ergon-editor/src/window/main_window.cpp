@@ -124,8 +124,9 @@ void MainWindow::connectRun(OpenDocument* d) {
             d->build = std::move(model);
             if (d == currentDocument()) showVariablesOfCurrentTab();
           });
-  connect(run, &RunController::message, this, [this, d](const QString& text) {
-    messages_->addMessageTo(d, text, MessagesPanel::Severity::Warning);
+  connect(run, &RunController::message, this, [this, d](const QString& text, bool warning) {
+    messages_->addMessageTo(
+        d, text, warning ? MessagesPanel::Severity::Warning : MessagesPanel::Severity::Info);
   });
   connect(run, &RunController::progress, this, [this, d](double t, double tEnd) {
     if (d != currentDocument()) return;

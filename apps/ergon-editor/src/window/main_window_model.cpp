@@ -318,8 +318,7 @@ void MainWindow::onRunFinished(OpenDocument* d, std::shared_ptr<const sim::Simul
   if (!result->run.message.empty())
     messages_->addMessageTo(d, QString::fromStdString(result->run.message),
                             ok ? MessagesPanel::Severity::Info : MessagesPanel::Severity::Error);
-  for (const auto& note : result->notes)
-    messages_->addMessageTo(d, QString::fromStdString(note));
+  // (the run's notes came as its messages, "run N: note: ...")
   // Streamed runs are on the plots already; a run that ended before its rows is added now.
   if (!d->plots->finishRun(runName))
     d->plots->addRun({runName, std::shared_ptr<const sim::ResultTable>(result, &result->table)});

@@ -28,7 +28,7 @@ bool MainWindow::importUrdf(const QString& urdf, const QString& dir) {
   for (const auto& w : output.warnings)
     messages_->addMessage(QString::fromStdString(w), MessagesPanel::Severity::Warning);
   for (const auto& n : notes)
-    messages_->addMessage(QString::fromStdString(n), MessagesPanel::Severity::Warning);
+    messages_->addMessage(QString::fromStdString(n));
   const QString model = QDir(dir).filePath(QString::fromStdString(output.modelFile));
   messages_->addMessage(tr("Imported %1 into %2").arg(urdf, model));
   return openFile(model);
