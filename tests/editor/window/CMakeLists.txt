@@ -18,6 +18,10 @@ ergon_add_qt_test(editor_window_outputs_test SOURCES window_outputs_test.cpp
 # Inline validation in the properties dock: invalid text is never an undo step.
 ergon_add_qt_test(editor_window_validation_test SOURCES window_validation_test.cpp
   window_test_support.h DEPS Ergon::editor_window)
+# The Outputs dock's cells checked as they are typed (red, a caret below the table); refused
+# text is never an undo step.
+ergon_add_qt_test(editor_window_outputs_validation_test SOURCES window_outputs_validation_test.cpp
+  window_test_support.h DEPS Ergon::editor_window)
 # Only errors and warnings mark the elements they name: the notes of a good robot run do not.
 ergon_add_qt_test(editor_window_problem_marks_test SOURCES window_problem_marks_test.cpp
   window_test_support.h DEPS Ergon::editor_window)

@@ -211,7 +211,10 @@ class WindowOutputsTest : public QObject {
     QCOMPARE(session.document().plots[0].series[0].y, std::string("position"));
     QVERIFY(!outputs->setCell(0, 0, "not a name"));
     QCOMPARE(session.historySize(), history + 1);
-    QCOMPARE(outputs->table()->item(0, 0)->text(), QString("position"));
+    QCOMPARE(session.document().outputs[0].name, std::string("position"));
+    // (the refused text stays in its red cell, with the message; window_outputs_validation_test)
+    QCOMPARE(outputs->table()->item(0, 0)->text(), QString("not a name"));
+    QVERIFY(outputs->cellProblem(0, 0).contains("is not an identifier"));
     QVERIFY(window.messages()->messages().last().contains("is not an identifier"));
 
     // The run records every variable (the ghost plot asks for one); the ghost's is not there.

@@ -110,4 +110,10 @@ std::optional<ExpressionIssue> checkValueSyntax(const std::string& text) {
   return checkValue(text, nullptr, {});
 }
 
+std::optional<ExpressionIssue> checkExpressionSyntax(const std::string& text) {
+  if (text.find_first_not_of(" \t") == std::string::npos)
+    return ExpressionIssue{"an expression is required", -1};
+  return checkExpression(text, 0, nullptr, {});
+}
+
 }  // namespace ergon::editor

@@ -25,4 +25,8 @@ std::optional<ExpressionIssue> checkParameterValue(const std::string& text,
 /// inputs, the enclosing components' parameters) the build decides.
 std::optional<ExpressionIssue> checkValueSyntax(const std::string& text);
 
+/// Checks `text` as one expression (an output's: no array, no quoted text) for syntax only:
+/// which variables it may name the build decides. An empty text is an issue.
+std::optional<ExpressionIssue> checkExpressionSyntax(const std::string& text);
+
 }  // namespace ergon::editor

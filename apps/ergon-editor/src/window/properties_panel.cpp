@@ -16,6 +16,7 @@
 #include "ergon/base/error.h"
 #include "window/component_target.h"
 #include "window/expression_check.h"
+#include "window/field_issue.h"
 #include "window/value_text.h"
 
 namespace ergon::editor {
@@ -26,16 +27,6 @@ namespace {
 const QStringList kElementFields{"label", "dim", "inputs", "set"};
 // Properties that are not expressions (names, files, lists): checked by the build.
 const QStringList kTextProperties{"ref", "file", "script", "returns", "signs", "data"};
-// The style of a field whose text is refused.
-const char* const kInvalidStyle = "QLineEdit { background: #ffd6d6; border: 1px solid #c00000; }";
-
-// The message of an expression issue, with the text and a caret under its position.
-QString withCaret(const QString& text, const ExpressionIssue& issue) {
-  QString message = QString::fromStdString(issue.message);
-  if (issue.position < 0) return message;
-  return message + "\n" + text + "\n" + QString(issue.position, ' ') + "^";
-}
-
 QString joined(const std::vector<std::string>& names) {
   QStringList list;
   for (const auto& n : names)
@@ -223,7 +214,7 @@ void PropertiesPanel::fillOverrides(const model::Element& e) {
     value->setData(Qt::UserRole, p ? QString()
                                    : tr("override %1: the component has no parameter of that name")
                                          .arg(QString::fromStdString(names[r])));
-    if (!p) value->setBackground(QColor(255, 214, 214));
+    if (!p) value->setBackground(kInvalidFieldColour);
   }
   overrides_->resizeColumnsToContents();
 }
@@ -247,11 +238,11 @@ void PropertiesPanel::overrideEdited(int row) {
   if (!known && !text.isEmpty())
     problem = tr("override %1: the component has no parameter of that name").arg(name);
   if (auto issue = text.isEmpty() ? std::nullopt : checkValueSyntax(text.toStdString()))
-    problem = tr("override %1: %2").arg(name, withCaret(text, *issue));
+    problem = tr("override %1: %2").arg(name, issueWithCaret(text, *issue));
   {
     const QSignalBlocker quiet(overrides_);
     cell->setData(Qt::UserRole, problem);
-    cell->setBackground(problem.isEmpty() ? QBrush() : QBrush(QColor(255, 214, 214)));
+    cell->setBackground(problem.isEmpty() ? QBrush() : QBrush(kInvalidFieldColour));
     cell->setToolTip(problem);
   }
   showIssue();
@@ -276,7 +267,7 @@ void PropertiesPanel::showIssue() {
   // The first invalid field's or override's message below the form.
   QString first;
   for (const auto& [k, f] : fields_)
-    if (first.isEmpty()) first = f->property("problem").toString();
+    if (first.isEmpty()) first = fieldMark(f);
   for (int r = 0; overrides_ && r < overrides_->rowCount() && first.isEmpty(); ++r)
     first = overrideProblem(r);
   issue_->setText(first);
@@ -341,13 +332,13 @@ QString PropertiesPanel::problemOf(const model::Element& e, const QString& key,
       if (auto issue = checkValueSyntax(valueText))
         return tr("override %1: %2")
             .arg(QString::fromStdString(name),
-                 withCaret(QString::fromStdString(valueText), *issue));
+                 issueWithCaret(QString::fromStdString(valueText), *issue));
     }
     return {};
   }
   // A property: an expression (or a number or array of them); empty removes it.
   if (t.isEmpty() || kTextProperties.contains(key)) return {};
-  if (auto issue = checkValueSyntax(t.toStdString())) return key + ": " + withCaret(t, *issue);
+  if (auto issue = checkValueSyntax(t.toStdString())) return key + ": " + issueWithCaret(t, *issue);
   return {};
 }
 
@@ -357,16 +348,13 @@ bool PropertiesPanel::validate(const QString& key) {
   if (!e || !edit) return false;
   // The field's colour and tooltip; the first invalid field's message below the form.
   const QString problem = problemOf(*e, key, edit->text());
-  edit->setProperty("problem", problem);
-  edit->setStyleSheet(problem.isEmpty() ? QString() : QString(kInvalidStyle));
-  edit->setToolTip(problem);
+  markField(edit, problem);
   showIssue();
   return problem.isEmpty();
 }
 
 QString PropertiesPanel::fieldProblem(const QString& key) const {
-  QLineEdit* edit = field(key);
-  return edit ? edit->property("problem").toString() : QString();
+  return fieldMark(field(key));
 }
 
 void PropertiesPanel::commit(const QString& key) {
