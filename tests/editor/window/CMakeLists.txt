@@ -22,6 +22,10 @@ ergon_add_qt_test(editor_window_validation_test SOURCES window_validation_test.c
 # text is never an undo step.
 ergon_add_qt_test(editor_window_outputs_validation_test SOURCES window_outputs_validation_test.cpp
   window_test_support.h DEPS Ergon::editor_window)
+# The canvas's context menu on a bond and on a port: Plot effort / Plot flow / Make output of
+# the variables the built model gives them (dae::buildModel as the oracle).
+ergon_add_qt_test(editor_window_context_menu_test SOURCES window_context_menu_test.cpp
+  window_test_support.h DEPS Ergon::editor_window)
 # Only errors and warnings mark the elements they name: the notes of a good robot run do not.
 ergon_add_qt_test(editor_window_problem_marks_test SOURCES window_problem_marks_test.cpp
   window_test_support.h DEPS Ergon::editor_window)

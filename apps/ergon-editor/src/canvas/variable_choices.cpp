@@ -33,12 +33,28 @@ void addState(const model::Element& element, std::vector<VariableChoice>& out) {
     out.push_back({QStringLiteral("state %1").arg(k), base + QStringLiteral("[%1]").arg(k)});
 }
 
+// The element with a slot port (a two-port's, an instance's, an ipc block's) at `scenePos`,
+// and that port: the bond on a port ends on it and is drawn over it, but a click on the port
+// means the port. Null when there is none.
+ElementItem* portOwnerAt(const DiagramScene& scene, QPointF scenePos, std::string* port) {
+  const QRectF near(scenePos - QPointF(6.0, 6.0), QSizeF(12.0, 12.0));
+  for (QGraphicsItem* item : scene.items(near, Qt::IntersectsItemBoundingRect)) {
+    if (item->type() != ElementItem::Type) continue;
+    auto* element = static_cast<ElementItem*>(item);
+    *port = element->portAt(scenePos);
+    if (!port->empty()) return element;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 std::vector<VariableChoice> variablesAt(const DiagramScene& scene, QPointF scenePos) {
   std::vector<VariableChoice> out;
   const model::Component* c = scene.component();
-  QGraphicsItem* item = scene.pickAt(scenePos);
+  std::string slotPort;
+  ElementItem* portOwner = portOwnerAt(scene, scenePos, &slotPort);
+  QGraphicsItem* item = portOwner ? portOwner : scene.pickAt(scenePos);
   if (c == nullptr || item == nullptr || !scene.path().empty()) return out;
 
   // A bond: its two variables.
@@ -52,7 +68,7 @@ std::vector<VariableChoice> variablesAt(const DiagramScene& scene, QPointF scene
   auto* elementItem = static_cast<ElementItem*>(item);
   const model::Element* element = c->findElement(elementItem->id());
   if (element == nullptr) return out;
-  const std::string port = elementItem->portAt(scenePos);
+  const std::string port = portOwner ? slotPort : elementItem->portAt(scenePos);
   if (!port.empty()) {
     const int index = scene.bondAtPort(element->id, port);
     if (index >= 0) addBond(scene, index, QString::fromStdString("at " + port), out);

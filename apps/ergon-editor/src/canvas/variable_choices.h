@@ -1,7 +1,8 @@
 #pragma once
 // The variables a context menu offers at a point of the diagram: a bond's effort and flow,
-// a port's (the bond on it), an element's bonds and its own state (q of a C, p of an I),
-// each with the hierarchical name runs and outputs use ("mass.f", "spring.q").
+// a port's (the bond on it, though that bond is drawn over the port), an element's bonds
+// and its own state (q of a C, p of an I), each with the hierarchical name runs and outputs
+// use ("mass.f", "spring.q").
 
 #include <QPointF>
 #include <QString>
