@@ -8,7 +8,8 @@ build="${1:-$top/build}"
 out="$top/docs/images"
 xvfb=(xvfb-run -a -s "-screen 0 1700x1100x24")
 
-# The editor on the robot, run: the diagram, the variables of the run's build, Fig. 3a.
+# The editor on the robot, run: the diagram (fitted; its notes mark nothing, so a good run
+# leaves no red outline), the variables of the run's build, the outputs, Fig. 3a.
 "${xvfb[@]}" "$build/bin/ergon-editor" --screenshot "$out/robot-editor.png" \
   "$top/models/robot-rrp/robot.bgm"
 # The editor on the mass-spring-damper: three outputs in three units, one y axis each.
