@@ -82,3 +82,10 @@ if(TARGET ergon-visual AND X11_FOUND)
   set_tests_properties(editor_window_viewer_test PROPERTIES TIMEOUT 300
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;ERGON_LIBRARY_PATH=${PROJECT_SOURCE_DIR}/models/library")
 endif()
+# The variables dock's element, role and unit columns against the example file.
+ergon_add_qt_test(editor_window_variables_columns_test SOURCES window_variables_columns_test.cpp
+  window_test_support.h DEPS Ergon::editor_window)
+# Issue 14's loop in one test: model, choose what to see, run, look, change, run again, save,
+# reopen, run (the curves against the mass-spring-damper's closed form).
+ergon_add_qt_test(editor_window_new_user_loop_test SOURCES window_new_user_loop_test.cpp
+  window_test_support.h DEPS Ergon::editor_window)

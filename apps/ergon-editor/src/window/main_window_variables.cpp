@@ -2,6 +2,7 @@
 // and the watched values of the document's last run.
 
 #include "window/component_target.h"
+#include "window/element_catalog.h"
 #include "window/main_window.h"
 #include "window/model_builder.h"
 #include "window/plot_area.h"
@@ -18,7 +19,11 @@ void MainWindow::showVariablesOfCurrentTab() {
     variables_->showMessage(tr("Building %1 on its own…").arg(v->component().back().c_str()));
     buildDefinitionVariables();
   } else {
-    variables_->showModel(d ? d->build : nullptr, d ? d->displayName() : QString());
+    // The document's catalog gives the kinds of its signal blocks and its parameters' units.
+    ElementCatalog catalog;
+    if (d && d->build) catalog = catalogOf(d->session->document(), d->session->file());
+    variables_->showModel(d ? d->build : nullptr, d ? d->displayName() : QString(),
+                          std::move(catalog));
   }
   showWatchedRun(d);
 }
@@ -48,8 +53,13 @@ void MainWindow::onDefinitionBuilt(std::shared_ptr<const dae::BuiltModel> model,
   const bool current = v != nullptr && v == definitionView_.data();
   if (current) {
     const QString name = QString::fromStdString(v->component().back());
+    const model::Component* definition =
+        currentDocument() ? componentAtPath(currentDocument()->session->document(), v->component())
+                          : nullptr;
     if (model)
-      variables_->showModel(std::move(model), tr("#%1 (on its own)").arg(name));
+      variables_->showModel(std::move(model), tr("#%1 (on its own)").arg(name),
+                            definition ? catalogOf(*definition, currentDocument()->session->file())
+                                       : ElementCatalog{});
     else
       variables_->showMessage(tr("#%1 does not build on its own: %2\nIts variables exist once "
                                  "per instance: the model's top tab lists them.")

@@ -20,8 +20,10 @@ namespace ergon::editor {
 
 namespace {
 
-constexpr int kColumnRole = Qt::UserRole + 1;    // QString: the result column ("" for groups)
+constexpr int kColumnRole = Qt::UserRole + 1;    // QString: the result column ("" for groups
+                                                 // and parameters)
 constexpr int kVariableRole = Qt::UserRole + 2;  // QString: the variable ("" for an output)
+constexpr int kNameRole = Qt::UserRole + 3;      // QString: the name searched ("" for groups)
 
 // The kind of a flat unknown as the user reads it.
 QString kindText(dae::UnknownRole role) {
@@ -36,6 +38,22 @@ QString kindText(dae::UnknownRole role) {
       break;
   }
   return QStringLiteral("signal");
+}
+
+// The element column of `path` (a flat unknown's element, or a parameter's owner):
+// "link1.inertia (I)" with the kind `kinds` gives; a bond between two junctions ("cell1.j0-j1",
+// a name no element id can have) "cell1.j0-j1 (bond)"; the name alone when the kind is not
+// known; "" for the top component.
+QString elementColumnText(const std::map<std::string, model::ElementKind>& kinds,
+                          const std::string& path) {
+  if (path.empty()) return {};
+  const auto found = kinds.find(path);
+  if (found != kinds.end())
+    return QString::fromStdString(path + " (" + model::kindName(found->second) + ")");
+  const std::size_t dot = path.rfind('.');
+  if (path.find('-', dot == std::string::npos ? 0 : dot + 1) != std::string::npos)
+    return QString::fromStdString(path + " (bond)");
+  return QString::fromStdString(path);
 }
 
 // The segments of a hierarchical name: "cell1.spring.q" -> cell1, spring, q (dots inside
@@ -102,9 +120,10 @@ VariablesPanel::VariablesPanel(QWidget* parent) : QWidget(parent) {
   layout->addLayout(cursorRow);
   tree_ = new QTreeWidget(this);
   tree_->setObjectName("variablesTree");
-  tree_->setColumnCount(4);
-  tree_->setHeaderLabels({tr("Variable"), tr("Kind"), tr("Unit"), tr("Value")});
-  tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+  tree_->setColumnCount(5);
+  tree_->setHeaderLabels({tr("Variable"), tr("Role"), tr("Unit"), tr("Value"), tr("Element")});
+  tree_->header()->setSectionResizeMode(NameColumn, QHeaderView::Stretch);
+  tree_->header()->moveSection(ElementColumn, 1);  // shown after the name
   tree_->setContextMenuPolicy(Qt::CustomContextMenu);
   layout->addWidget(tree_, 1);
   summary_ = new QLabel(this);
@@ -140,23 +159,31 @@ VariablesPanel::VariablesPanel(QWidget* parent) : QWidget(parent) {
   });
   connect(tree_, &QTreeWidget::customContextMenuRequested, this, [this](const QPoint& at) {
     QTreeWidgetItem* item = tree_->itemAt(at);
-    if (!item || item->data(0, kColumnRole).toString().isEmpty()) return;
+    if (!item || (item->data(0, kColumnRole).toString().isEmpty() &&
+                  item->data(0, kVariableRole).toString().isEmpty()))
+      return;
     tree_->setCurrentItem(item);
+    // A run column is plotted and watched; a variable or a top parameter made an output.
     QMenu menu(this);
-    menu.addAction(tr("Plot %1").arg(selectedColumn()), this, &VariablesPanel::plotSelected);
+    const QString column = selectedColumn();
+    if (!column.isEmpty())
+      menu.addAction(tr("Plot %1").arg(column), this, &VariablesPanel::plotSelected);
     if (!item->data(0, kVariableRole).toString().isEmpty())
       menu.addAction(tr("Make output of %1").arg(item->data(0, kVariableRole).toString()), this,
                      &VariablesPanel::makeOutputOfSelected);
-    menu.addAction((watched_.contains(selectedColumn()) ? tr("Stop watching %1") : tr("Watch %1"))
-                       .arg(selectedColumn()),
-                   this, &VariablesPanel::toggleWatchSelected);
+    if (!column.isEmpty())
+      menu.addAction(
+          (watched_.contains(column) ? tr("Stop watching %1") : tr("Watch %1")).arg(column), this,
+          &VariablesPanel::toggleWatchSelected);
     menu.exec(tree_->viewport()->mapToGlobal(at));
   });
   showModel(nullptr, {});
 }
 
-void VariablesPanel::showModel(std::shared_ptr<const dae::BuiltModel> model, const QString& title) {
+void VariablesPanel::showModel(std::shared_ptr<const dae::BuiltModel> model, const QString& title,
+                               ElementCatalog catalog) {
   model_ = std::move(model);
+  catalog_ = std::move(catalog);
   fill();
   if (!model_) {
     summary_->setText(title.isEmpty() ? tr("No document")
@@ -173,6 +200,7 @@ void VariablesPanel::showModel(std::shared_ptr<const dae::BuiltModel> model, con
 
 void VariablesPanel::showMessage(const QString& message) {
   model_.reset();
+  catalog_ = {};
   fill();
   summary_->setText(message);
 }
@@ -198,11 +226,18 @@ void VariablesPanel::fill() {
         outputs, {QString::fromStdString(name), tr("output"),
                   declared ? QString::fromStdString(declared->unit) : QString()});
     item->setData(0, kColumnRole, QString::fromStdString(name));
+    item->setData(0, kNameRole, QString::fromStdString(name));
     if (declared) {
       item->setToolTip(0, QString::fromStdString(name + " = " + declared->expr));
       outputOfVariable[declared->expr] = declared;
     }
   }
+
+  // The kinds of the elements: the build's power elements, then what the document says of
+  // the others (signal blocks).
+  std::map<std::string, model::ElementKind> kinds = catalog_.kinds;
+  for (const dae::FlatElement& e : model_->flat.graph.elements)
+    kinds[e.path] = e.kind;
 
   // Every flat unknown under its element's item (made on the way).
   auto* variables = new QTreeWidgetItem(tree_, {tr("Variables")});
@@ -227,9 +262,11 @@ void VariablesPanel::fill() {
     auto* item = new QTreeWidgetItem(
         parent,
         {parts.back(), kindText(unknown.role),
-         unit != outputOfVariable.end() ? QString::fromStdString(unit->second->unit) : QString()});
+         unit != outputOfVariable.end() ? QString::fromStdString(unit->second->unit) : QString(),
+         QString(), elementColumnText(kinds, std::string(element))});
     item->setData(0, kColumnRole, name);
     item->setData(0, kVariableRole, name);
+    item->setData(0, kNameRole, name);
     item->setToolTip(
         0, name + (element.empty() ? QString()
                                    : tr(" (element %1)")
@@ -238,8 +275,37 @@ void VariablesPanel::fill() {
   }
   outputs->setExpanded(true);
   variables->setExpanded(true);
+  fillParameters(kinds);
   fillWatched();
   applyFilter();
+}
+
+void VariablesPanel::fillParameters(const std::map<std::string, model::ElementKind>& kinds) {
+  // Scalars with their value, vectors and matrices with their shape; the unit the document
+  // gives; the owner (an instance, "" for the top) as element. Only a top component's
+  // parameter can be made an output (an output's expression names the top's parameters).
+  auto* group = new QTreeWidgetItem(tree_, {tr("Parameters")});
+  auto add = [&](const std::string& name, const QString& value) {
+    const auto unit = catalog_.parameterUnits.find(name);
+    const std::size_t dot = name.rfind('.');
+    const std::string owner = dot == std::string::npos ? std::string() : name.substr(0, dot);
+    auto* item = new QTreeWidgetItem(
+        group,
+        {QString::fromStdString(name), tr("parameter"),
+         unit != catalog_.parameterUnits.end() ? QString::fromStdString(unit->second) : QString(),
+         value, elementColumnText(kinds, owner)});
+    item->setData(0, kNameRole, QString::fromStdString(name));
+    if (owner.empty()) item->setData(0, kVariableRole, QString::fromStdString(name));
+  };
+  std::map<std::string, QString> values;
+  for (const auto& [name, value] : model_->flat.parameters)
+    values[name] = QString::number(value, 'g', 6);
+  for (const auto& [name, array] : model_->flat.arrayParameters)
+    values[name] = tr("%1x%2 array").arg(array.rows).arg(array.cols);
+  for (const auto& [name, value] : values)
+    add(name, value);
+  group->setExpanded(false);
+  group->setHidden(values.empty());
 }
 
 void VariablesPanel::setFilter(const QString& text) {
@@ -251,9 +317,9 @@ void VariablesPanel::applyFilter() {
   // A leaf shows when its name holds the text; a group when one of its children shows.
   const QString text = search_->text().trimmed();
   std::function<bool(QTreeWidgetItem*)> filter = [&](QTreeWidgetItem* item) {
-    const QString column = item->data(0, kColumnRole).toString();
+    const QString name = item->data(0, kNameRole).toString();
     bool visible = false;
-    if (!column.isEmpty()) visible = text.isEmpty() || column.contains(text, Qt::CaseInsensitive);
+    if (!name.isEmpty()) visible = text.isEmpty() || name.contains(text, Qt::CaseInsensitive);
     for (int i = 0; i < item->childCount(); ++i)
       visible = filter(item->child(i)) || visible;
     item->setHidden(!visible && item->parent() != nullptr);
@@ -267,7 +333,7 @@ void VariablesPanel::applyFilter() {
 QTreeWidgetItem* VariablesPanel::findVariable(const QString& name) const {
   // Outside the watched group (whose entries repeat names of the tree).
   for (QTreeWidgetItemIterator it(tree_); *it; ++it)
-    if ((*it)->parent() != watchedGroup_ && (*it)->data(0, kColumnRole).toString() == name)
+    if ((*it)->parent() != watchedGroup_ && (*it)->data(0, kNameRole).toString() == name)
       return *it;
   return nullptr;
 }
@@ -309,7 +375,7 @@ void VariablesPanel::setCursorTime(std::optional<double> t) {
 QString VariablesPanel::watchedValue(const QString& column) const {
   for (int i = 0; watchedGroup_ && i < watchedGroup_->childCount(); ++i)
     if (watchedGroup_->child(i)->data(0, kColumnRole).toString() == column)
-      return watchedGroup_->child(i)->text(3);
+      return watchedGroup_->child(i)->text(ValueColumn);
   return {};
 }
 
@@ -337,9 +403,11 @@ void VariablesPanel::fillWatched() {
     auto* item =
         new QTreeWidgetItem(watchedGroup_, {column, tr("watched"), QString(), valueText(column)});
     item->setData(0, kColumnRole, column);
+    item->setData(0, kNameRole, column);
     if (QTreeWidgetItem* entry = findVariable(column)) {
-      item->setText(1, entry->text(1));
-      item->setText(2, entry->text(2));
+      item->setText(RoleColumn, entry->text(RoleColumn));
+      item->setText(UnitColumn, entry->text(UnitColumn));
+      item->setText(ElementColumn, entry->text(ElementColumn));
       item->setData(0, kVariableRole, entry->data(0, kVariableRole));
     }
     item->setToolTip(3, where);
@@ -362,8 +430,8 @@ QStringList VariablesPanel::visibleVariables() const {
     bool shown = true;
     for (QTreeWidgetItem* i = *it; i && shown; i = i->parent())
       shown = !i->isHidden();
-    const QString column = (*it)->data(0, kColumnRole).toString();
-    if (shown && !column.isEmpty() && (*it)->parent() != watchedGroup_) names << column;
+    const QString name = (*it)->data(0, kNameRole).toString();
+    if (shown && !name.isEmpty() && (*it)->parent() != watchedGroup_) names << name;
   }
   return names;
 }

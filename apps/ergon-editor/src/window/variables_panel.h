@@ -1,18 +1,22 @@
 #pragma once
 // The variables dock: every variable of the current document's last build as a tree by
-// element ("cell1" > "spring" > "q"), with its kind (effort, flow, state, signal) and its
-// unit where a declared output gives one, the declared outputs first; a search field filters
-// by name. Any entry can be plotted or made a model output (buttons, double-click, context
-// menu); the window does the work. Watched entries head the tree with their value in the
-// document's last run, at the dock's time cursor ("at t", empty: the last sample).
+// element ("cell1" > "spring" > "q"), with its element ("cell1.spring (C)"), its role
+// (effort, flow, state, signal) and its unit where the model gives one (a declared output of
+// exactly that variable), the declared outputs first and the parameters (role "parameter",
+// their unit and value) last; a search field filters by name. Any entry can be plotted or made a
+// model output (buttons, double-click, context menu); the window does the work. Watched entries
+// head the tree with their value in the document's last run, at the dock's time cursor ("at t",
+// empty: the last sample).
 
 #include <QStringList>
 #include <QWidget>
+#include <map>
 #include <memory>
 #include <optional>
 
 #include "ergon/dae/model_build.h"
 #include "ergon/sim/simulation.h"
+#include "window/element_catalog.h"
 
 class QLabel;
 class QLineEdit;
@@ -27,9 +31,20 @@ class VariablesPanel : public QWidget {
  public:
   explicit VariablesPanel(QWidget* parent = nullptr);
 
+  /// The tree's columns (logical indices; the Element column is shown second).
+  enum Column {
+    NameColumn = 0,
+    RoleColumn = 1,
+    UnitColumn = 2,
+    ValueColumn = 3,
+    ElementColumn = 4
+  };
+
   /// Shows the variables of `model` (null: none yet, with a hint to build). `title` names
-  /// the document.
-  void showModel(std::shared_ptr<const dae::BuiltModel> model, const QString& title);
+  /// the document; `catalog` (of the document built, catalogOf) gives the kinds of elements
+  /// that are not power elements of the build and the parameters' units.
+  void showModel(std::shared_ptr<const dae::BuiltModel> model, const QString& title,
+                 ElementCatalog catalog = {});
   /// Shows `message` instead of a build's variables (a definition that does not build on its
   /// own says why).
   void showMessage(const QString& message);
@@ -85,7 +100,11 @@ class VariablesPanel : public QWidget {
   void fillWatched();
   QString valueText(const QString& column) const;
 
+  /// The "Parameters" group: every parameter of the build with its value and unit.
+  void fillParameters(const std::map<std::string, model::ElementKind>& kinds);
+
   std::shared_ptr<const dae::BuiltModel> model_;
+  ElementCatalog catalog_;
   QLineEdit* search_ = nullptr;
   QTreeWidget* tree_ = nullptr;
   QLabel* summary_ = nullptr;
