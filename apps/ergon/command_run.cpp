@@ -110,12 +110,7 @@ int runCommand(const CommandLine& cl, const char* argv0) {
       launch.arguments = {"--snapshot", cl.snapshot, "--snapshot-at", cl.snapshotAt};
     if (cl.trail) launch.arguments.push_back("--trail");
     // The power view: the names of the efforts (and rates) among the block's inputs.
-    if (!cl.visualPower.empty())
-      launch.arguments.insert(launch.arguments.end(), {"--power", cl.visualPower});
-    if (!cl.visualPowerRates.empty())
-      launch.arguments.insert(launch.arguments.end(), {"--power-rates", cl.visualPowerRates});
-    if (!cl.visualPowerRange.empty())
-      launch.arguments.insert(launch.arguments.end(), {"--power-range", cl.visualPowerRange});
+    sim::addPowerViewArguments({cl.visualPower, cl.visualPowerRates, cl.visualPowerRange}, launch);
     if (sim::coupleVisualizer(model, launch, request) == 0)
       throw InputError(cl.model + ": --visual needs an ipc block with a \"script\" in the model");
     const bool window = !cl.offscreen && displayAvailable();

@@ -130,6 +130,16 @@ class VisualExchange : public Exchange {
 
 }  // namespace
 
+void addPowerViewArguments(const PowerView& power, VisualLaunch& launch) {
+  // The rates and the range mean nothing without the efforts.
+  if (power.efforts.empty()) return;
+  launch.arguments.insert(launch.arguments.end(), {"--power", power.efforts});
+  if (!power.rates.empty())
+    launch.arguments.insert(launch.arguments.end(), {"--power-rates", power.rates});
+  if (!power.range.empty())
+    launch.arguments.insert(launch.arguments.end(), {"--power-range", power.range});
+}
+
 std::string visualProgramBeside(const std::string& executable) {
   std::error_code ec;
   std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);

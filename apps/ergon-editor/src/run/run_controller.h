@@ -15,6 +15,7 @@
 #include "ergon/dae/model_build.h"
 #include "ergon/model/document.h"
 #include "ergon/sim/simulation.h"
+#include "ergon/sim/visual_link.h"
 
 namespace ergon::editor {
 
@@ -36,6 +37,10 @@ struct RunParameters {
   /// With the 3D view: the program started instead of ergon-visual ("" for ergon-visual),
   /// with the same arguments (`ergon run --visualizer PROGRAM`).
   QString visualizer;
+  /// With the 3D view: the power view (`ergon run --visual-power E1,... --visual-power-rates
+  /// R1,... --visual-power-range W`), the names among the ipc block's inputs; off when
+  /// power.efforts is empty.
+  sim::PowerView power;
   /// What sets this run apart, added to its name: "run 2 (k = 9)" ("" for "run 2").
   QString label;
   /// Where "library:" references resolve (empty: the default search of the model library).

@@ -2,13 +2,18 @@
 
 #include <array>
 #include <charconv>
+#include <cmath>
+#include <initializer_list>
 
 #include <QCheckBox>
 #include <QDialogButtonBox>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QPushButton>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include "run/run_parameters.h"
@@ -39,6 +44,39 @@ bool readNumber(const QLineEdit* field, double* value) {
   return ok;
 }
 
+// The names of a comma-separated list, trimmed, empty ones left out.
+QStringList namesOf(const QLineEdit* field) {
+  QStringList names;
+  for (const QString& name : field->text().split(','))
+    if (!name.trimmed().isEmpty()) names << name.trimmed();
+  return names;
+}
+
+// A field for the power view's names with an "Add" button whose menu appends a name.
+QToolButton* addButton(const QString& name, QLineEdit* field, QWidget* parent) {
+  auto* button = new QToolButton(parent);
+  button->setObjectName(name);
+  button->setText(QObject::tr("Add"));
+  button->setPopupMode(QToolButton::InstantPopup);
+  button->setMenu(new QMenu(button));
+  QObject::connect(button->menu(), &QMenu::triggered, field, [field](QAction* action) {
+    QStringList names = namesOf(field);
+    names << action->text();
+    field->setText(names.join(','));
+  });
+  return button;
+}
+
+// A row of the form: the field and its Add button.
+QWidget* withButton(QLineEdit* field, QToolButton* button, QWidget* parent) {
+  auto* row = new QWidget(parent);
+  auto* layout = new QHBoxLayout(row);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(field, 1);
+  layout->addWidget(button);
+  return row;
+}
+
 }  // namespace
 
 RunDialog::RunDialog(const RunParameters& defaults, QWidget* parent) : QDialog(parent) {
@@ -61,6 +99,27 @@ RunDialog::RunDialog(const RunParameters& defaults, QWidget* parent) : QDialog(p
   visualizer_->setToolTip(
       tr("Another program speaking docs/protocol.md, started with "
          "ergon-visual's arguments"));
+  // The power view: efforts and rates chosen among what the run sends, and a fixed range.
+  powerEfforts_ = new QLineEdit(this);
+  powerEfforts_->setObjectName(QStringLiteral("powerEfforts"));
+  powerEfforts_->setPlaceholderText(tr("off (efforts, one per joint: tau1,tau2,F3)"));
+  powerEfforts_->setToolTip(
+      tr("Power view: each joint's link coloured by the power its drive delivers; the "
+         "drives' efforts among the values the run sends to the 3D view, in joint order "
+         "(ergon run --visual-power)"));
+  powerRates_ = new QLineEdit(this);
+  powerRates_->setObjectName(QStringLiteral("powerRates"));
+  powerRates_->setPlaceholderText(tr("difference quotients of the joints"));
+  powerRates_->setToolTip(
+      tr("The joints' rates among the values sent, one per effort (ergon run "
+         "--visual-power-rates); empty: the 3D view differentiates the joint values"));
+  powerRange_ = numberField(QStringLiteral("powerRange"), this);
+  powerRange_->setPlaceholderText(tr("largest power so far"));
+  powerRange_->setToolTip(
+      tr("The colour bar's range P [W], from -P to +P (ergon run --visual-power-range); "
+         "empty: the largest power seen so far"));
+  addEffort_ = addButton(QStringLiteral("addPowerEffort"), powerEfforts_, this);
+  addRate_ = addButton(QStringLiteral("addPowerRate"), powerRates_, this);
   variables_ = new QCheckBox(tr("Record every variable (to plot any of them)"), this);
   variables_->setObjectName(QStringLiteral("variables"));
   keep_ = new QCheckBox(tr("Save these settings with the model"), this);
@@ -76,12 +135,16 @@ RunDialog::RunDialog(const RunParameters& defaults, QWidget* parent) : QDialog(p
   form->addRow(visual_);
   form->addRow(tr("3D view speed (F or max):"), speed_);
   form->addRow(tr("3D view program:"), visualizer_);
+  form->addRow(tr("Power view efforts:"), withButton(powerEfforts_, addEffort_, this));
+  form->addRow(tr("Power view rates:"), withButton(powerRates_, addRate_, this));
+  form->addRow(tr("Power view range [W]:"), powerRange_);
   form->addRow(variables_);
   form->addRow(keep_);
   // The 3D view's settings matter only with it.
   auto follow = [this](bool on) {
-    speed_->setEnabled(on);
-    visualizer_->setEnabled(on);
+    for (QWidget* w : std::initializer_list<QWidget*>{
+             speed_, visualizer_, powerEfforts_, powerRates_, powerRange_, addEffort_, addRate_})
+      w->setEnabled(on);
   };
   connect(visual_, &QCheckBox::toggled, this, follow);
 
@@ -122,14 +185,29 @@ void RunDialog::setParameters(const RunParameters& params) {
   rtol_->setText(numberText(params.rtol));
   atol_->setText(numberText(params.atol));
   visual_->setChecked(params.visual);
-  speed_->setEnabled(params.visual);
-  visualizer_->setEnabled(params.visual);
+  for (QWidget* w : std::initializer_list<QWidget*>{speed_, visualizer_, powerEfforts_, powerRates_,
+                                                    powerRange_, addEffort_, addRate_})
+    w->setEnabled(params.visual);
+  powerEfforts_->setText(QString::fromStdString(params.power.efforts));
+  powerRates_->setText(QString::fromStdString(params.power.rates));
+  powerRange_->setText(QString::fromStdString(params.power.range));
   speed_->setText(params.speed > 0.0 ? numberText(params.speed) : QStringLiteral("max"));
   visualizer_->setText(params.visualizer);
   variables_->setChecked(params.variables);
   keep_->setChecked(params.keep);
   error_->clear();
   error_->hide();
+}
+
+void RunDialog::setPowerChoices(const QStringList& names) {
+  powerChoices_ = names;
+  for (QToolButton* button : {addEffort_, addRate_}) {
+    button->menu()->clear();
+    for (const QString& name : names)
+      button->menu()->addAction(name);
+    button->setToolTip(names.isEmpty() ? tr("The model's ipc block sends no values")
+                                       : tr("Add one of the values the run sends"));
+  }
 }
 
 QString RunDialog::errorText() const {
@@ -156,6 +234,31 @@ QString RunDialog::readFields(RunParameters* params) const {
   else if (!readNumber(speed_, &params->speed) || params->speed <= 0.0)
     return tr("The speed must be a factor from 0.1 to 10, or max: \"%1\".").arg(speed_->text());
   params->visualizer = visualizer_->text().trimmed();
+  // The power view (with the 3D view only): names the run sends, a rate per effort, a
+  // positive range; rates and range only with efforts (as ergon run asks).
+  params->power = {};
+  if (!params->visual) return checkRunParameters(*params);
+  const QStringList efforts = namesOf(powerEfforts_);
+  const QStringList rates = namesOf(powerRates_);
+  for (const QString& name : efforts + rates)
+    if (!powerChoices_.isEmpty() && !powerChoices_.contains(name))
+      return tr("The power view's \"%1\" is not among the values the run sends to the 3D view "
+                "(%2).")
+          .arg(name, powerChoices_.join(", "));
+  if (efforts.isEmpty() && (!rates.isEmpty() || !powerRange_->text().trimmed().isEmpty()))
+    return tr("The power view's rates and range go with its efforts.");
+  if (!rates.isEmpty() && rates.size() != efforts.size())
+    return tr("The power view needs one rate per effort: %1 efforts, %2 rates.")
+        .arg(efforts.size())
+        .arg(rates.size());
+  double range = 0.0;
+  if (!powerRange_->text().trimmed().isEmpty() &&
+      (!readNumber(powerRange_, &range) || !(range > 0.0) || !std::isfinite(range)))
+    return tr("The power view's range must be a positive number of watts: \"%1\".")
+        .arg(powerRange_->text());
+  params->power.efforts = efforts.join(',').toStdString();
+  params->power.rates = rates.join(',').toStdString();
+  params->power.range = powerRange_->text().trimmed().toStdString();
   // ... within its range.
   return checkRunParameters(*params);
 }

@@ -71,10 +71,9 @@ void runJob(const model::Component& document, const std::string& file, const Run
     // it cannot connect, in its notes).
     sim::RunRequest request = runRequest(model, params);
     if (params.visual) {
-      // The dialog's visualizer instead of ergon-visual; the exchanges paced at its speed.
-      sim::VisualLaunch launch = visual;
-      if (!params.visualizer.trimmed().isEmpty())
-        launch.program = params.visualizer.trimmed().toStdString();
+      // The dialog's visualizer instead of ergon-visual and its power view; the exchanges
+      // paced at its speed.
+      const sim::VisualLaunch launch = runVisualLaunch(visual, params);
       const int coupled = sim::coupleVisualizer(model, launch, request);
       for (auto& [path, exchange] : request.exchanges)
         exchange = sim::pacedExchange(exchange, params.speed);

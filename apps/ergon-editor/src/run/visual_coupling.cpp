@@ -20,4 +20,22 @@ sim::VisualLaunch editorVisualLaunch() {
   return launch;
 }
 
+sim::VisualLaunch runVisualLaunch(const sim::VisualLaunch& base, const RunParameters& params) {
+  sim::VisualLaunch launch = base;
+  if (!params.visualizer.trimmed().isEmpty())
+    launch.program = params.visualizer.trimmed().toStdString();
+  sim::addPowerViewArguments(params.power, launch);
+  return launch;
+}
+
+QStringList visualInputsOf(const model::Component& document) {
+  QStringList names;
+  for (const model::Element& e : document.elements) {
+    if (e.kind != model::ElementKind::Ipc || !e.has("script")) continue;
+    for (const std::string& input : e.inputs)
+      if (!names.contains(QString::fromStdString(input))) names << QString::fromStdString(input);
+  }
+  return names;
+}
+
 }  // namespace ergon::editor

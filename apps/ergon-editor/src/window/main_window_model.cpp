@@ -21,6 +21,7 @@
 #include "ergon/edit/commands.h"
 #include "run/build_summary.h"
 #include "run/run_dialog.h"
+#include "run/visual_coupling.h"
 #include "window/component_target.h"
 #include "window/equations_window.h"
 #include "window/main_window.h"
@@ -264,6 +265,7 @@ void MainWindow::runWithDialog(bool visual) {
   RunParameters defaults = defaultRunParameters(d->session->document());
   defaults.visual = visual;
   RunDialog dialog(defaults, this);
+  dialog.setPowerChoices(visualInputsOf(d->session->document()));
   if (dialog.exec() != QDialog::Accepted) return;
   const RunParameters parameters = dialog.parameters();
   // Kept: the settings become the model's (its other settings, such as max_step, stay).

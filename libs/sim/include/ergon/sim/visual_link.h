@@ -37,6 +37,20 @@ struct VisualLaunch {
 /// names a script; returns how many blocks were coupled.
 int coupleVisualizer(const dae::BuiltModel& model, const VisualLaunch& launch, RunRequest& request);
 
+/// The power view of a coupled run (`ergon run --visual-power E1,... [--visual-power-rates
+/// R1,...] [--visual-power-range W]`): the names of the drive efforts among the ipc block's
+/// inputs, in joint order, comma-separated ("" off); the names of their rates ("": ergon-visual
+/// takes difference quotients); the colour bar's fixed range [W] as written ("": it grows).
+struct PowerView {
+  std::string efforts;
+  std::string rates;
+  std::string range;
+};
+
+/// Appends to `launch.arguments` what ergon-visual gets for `power`: --power E1,...,
+/// --power-rates R1,... and --power-range W, each only when given (nothing when efforts is "").
+void addPowerViewArguments(const PowerView& power, VisualLaunch& launch);
+
 /// ergon-visual next to `executable` (the running program's path, argv[0] or
 /// /proc/self/exe) when it is there, else "ergon-visual" for a PATH search.
 std::string visualProgramBeside(const std::string& executable);
