@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <iomanip>
 #include <iostream>
 #include <iterator>
 #include <memory>
@@ -225,11 +226,18 @@ struct Player {
     return k.size() == 1 && k[0] >= '0' && k[0] <= '9';
   }
 
-  // The slider was moved: show its time.
+  // The slider was moved: show its time, and say on stderr what is shown (the time, the
+  // first run's row and joint values, every digit), as the headline does in the window.
   void slid() {
     t = std::clamp(slider->GetValue(), runs->span.start, runs->span.end);
     last = Clock::now();
     showTime();
+    const std::vector<double> joints = results->jointsAt(t);
+    std::cerr << "ergon-visual: slider at t = " << std::setprecision(17) << t << " s, row "
+              << results->rowAt(t) + 1 << ":";
+    for (std::size_t j = 0; j < joints.size(); ++j)
+      std::cerr << " " << results->jointColumns[j] << " = " << joints[j];
+    std::cerr << std::endl;
   }
 
   // One frame: advance with wall time while playing, render when something changed (the

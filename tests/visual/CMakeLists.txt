@@ -35,6 +35,7 @@ add_executable(visual_tests
   tree_coupling_test.cpp
   power_meter_test.cpp
   power_run_test.cpp
+  replay_slider_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/command_line.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/pose_text.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/power_meter.cpp

@@ -1,7 +1,8 @@
 #pragma once
-// Key presses sent to a window of ergon-visual as the X server delivers a user's: KeyPress
-// and KeyRelease events (XSendEvent) to the top-level window whose name starts with a prefix,
-// for the tests that check the viewer's keys by use.
+// Key presses (and mouse clicks) sent to a window of ergon-visual as the X server delivers a
+// user's: KeyPress and KeyRelease (ButtonPress and ButtonRelease) events (XSendEvent) to the
+// top-level window whose name starts with a prefix, for the tests that check the viewer's keys by
+// use.
 
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
@@ -10,6 +11,7 @@
 #include <cstring>
 #include <string>
 #include <thread>
+#include <utility>
 
 namespace ergon::visual::test {
 
@@ -73,8 +75,45 @@ class XKeys {
     XFlush(display_);
   }
 
+  /// The size of `window` [pixel] (0 x 0 when it is gone).
+  std::pair<int, int> size(Window window) {
+    XWindowAttributes attributes{};
+    if (!XGetWindowAttributes(display_, window, &attributes)) return {0, 0};
+    return {attributes.width, attributes.height};
+  }
+
+  /// Presses and releases the left mouse button at (x, y) of `window` [pixel, y down from
+  /// its top], as a user's click arrives.
+  void click(Window window, int x, int y) {
+    XButtonEvent event{};
+    event.display = display_;
+    event.window = window;
+    event.root = DefaultRootWindow(display_);
+    event.subwindow = 0;
+    // Clicks a second apart (the time a viewer reads to tell a double click).
+    clicks_ += 1;
+    event.time = static_cast<Time>(clicks_) * 1000;
+    event.x = x;
+    event.y = y;
+    event.x_root = x;
+    event.y_root = y;
+    event.same_screen = True;
+    event.button = Button1;
+    event.state = 0;
+    event.type = ButtonPress;
+    XSendEvent(display_, window, True, ButtonPressMask, reinterpret_cast<XEvent*>(&event));
+    XFlush(display_);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    event.type = ButtonRelease;
+    event.time += 50;
+    event.state = Button1Mask;
+    XSendEvent(display_, window, True, ButtonReleaseMask, reinterpret_cast<XEvent*>(&event));
+    XFlush(display_);
+  }
+
  private:
   Display* display_;
+  unsigned long clicks_ = 0;
 };
 
 }  // namespace ergon::visual::test
