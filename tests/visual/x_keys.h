@@ -17,8 +17,11 @@ namespace ergon::visual::test {
 
 class XKeys {
  public:
-  /// Opens the display of $DISPLAY (valid() is false when there is none).
-  XKeys() : display_(XOpenDisplay(nullptr)) {}
+  /// Opens the display of $DISPLAY (valid() is false when there is none). A window that
+  /// goes away between the listing of the windows and a question about it (one of an earlier
+  /// test closing) is an X error that is no failure: the error handler ignores it (the
+  /// question then fails and that window is skipped) instead of Xlib's, which exits.
+  XKeys() : display_(XOpenDisplay(nullptr)) { XSetErrorHandler(&ignoreError); }
   ~XKeys() {
     if (display_ != nullptr) XCloseDisplay(display_);
   }
@@ -112,6 +115,8 @@ class XKeys {
   }
 
  private:
+  static int ignoreError(Display*, XErrorEvent*) { return 0; }
+
   Display* display_;
   unsigned long clicks_ = 0;
 };
