@@ -12,6 +12,7 @@ ergon_add_library(solver
     src/accuracy_warnings.cpp
     src/consistent_values.cpp
     src/blocked_crossing.cpp
+    src/held_relations.cpp
     src/algebraic_unknowns.cpp
     src/stateless_run.cpp
     src/failure_report.cpp

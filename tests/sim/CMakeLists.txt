@@ -18,5 +18,6 @@ ergon_add_test(sim_tests
     reaction_network_test.cpp
     cubic_table_run_test.cpp
     vector_signals_test.cpp
+    held_relations_test.cpp
   DEPS Ergon::sim)
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/dae)

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <algorithm>
 #include <map>
 #include <utility>
 
@@ -9,6 +10,7 @@
 #include "ergon/expr/builders.h"
 #include "ergon/expr/differentiate.h"
 #include "ergon/expr/recipe_trace.h"
+#include "ergon/expr/resolve.h"
 
 namespace ergon::dae {
 
@@ -22,6 +24,11 @@ class Workspace : public solver::DaeWorkspace {
   std::vector<double> residualScratch;
   std::vector<double> jacobianScratch;
   std::vector<double> jacobianParts;  ///< 2 * nnz
+  /// The held relations' modes (the run's), or null: live, into liveModes at each evaluation.
+  const double* modes = nullptr;
+  std::vector<double> liveModes;
+  std::vector<double> relationScratch;
+  std::vector<double> relationParts;  ///< 3 m: values, switching functions, sizes
 };
 
 }  // namespace
@@ -34,16 +41,47 @@ CompiledDae::CompiledDae(const EquationSystem& system)
   if (static_cast<int>(system.equations.size()) != n_)
     throw InternalError("CompiledDae needs a square system");
 
-  // Residual tape, and how each residual depends on each of its leaves (one walk per
-  // equation), which gives its incidence and which unknowns are differential.
+  // The relations of unknowns held between events (discontinuity locking): the residuals
+  // read them from the run's modes, and one tape gives their live values, switching
+  // functions and operand sizes. An unknown whose derivative only a relation reads stays
+  // differential, as it was with the relation in the residual.
   std::vector<ex::ExprPtr> residuals;
+  {
+    std::vector<ex::ExprPtr> written;
+    written.reserve(system.equations.size());
+    for (const Equation& eq : system.equations)
+      written.push_back(eq.residual);
+    ex::HeldRelations held = ex::holdRelations(written);
+    residuals = std::move(held.expressions);
+    ids_.assign(static_cast<size_t>(n_), 0.0);
+    std::vector<ex::ExprPtr> parts;
+    for (const auto& relation : held.relations) {
+      relationKinds_.push_back(relation.kind);
+      parts.push_back(relation.value);
+      ex::forEachNode(relation.value, [&](const ex::Node& node) {
+        if (node.op == ex::Op::Derivative) ids_[static_cast<size_t>(node.index)] = 1.0;
+      });
+    }
+    for (const auto& relation : held.relations)
+      parts.push_back(relation.switching);
+    for (const auto& relation : held.relations)
+      parts.push_back(relation.scale);
+    relationTape_ = std::make_unique<ex::Tape>(parts, &tables_);
+    for (const auto& relation : held.relations)
+      relationNames_.push_back(
+          "the switching function " +
+          ex::toString(relation.switching, [&system](const ex::Node& leaf) {
+            const std::string name = system.nameOf(leaf.index);
+            return leaf.op == ex::Op::Derivative ? "der(" + name + ")" : name;
+          }));
+  }
+  // How each residual depends on each of its leaves (one walk per equation), which gives
+  // its incidence and which unknowns are differential.
   std::vector<std::vector<ex::LeafDependence>> dependences(static_cast<size_t>(n_));
-  ids_.assign(static_cast<size_t>(n_), 0.0);
   for (int i = 0; i < n_; ++i) {
     const Equation& eq = system.equations[static_cast<size_t>(i)];
-    residuals.push_back(eq.residual);
     equationElements_.push_back(eq.element);
-    dependences[static_cast<size_t>(i)] = ex::linearDependences(eq.residual);
+    dependences[static_cast<size_t>(i)] = ex::linearDependences(residuals[static_cast<size_t>(i)]);
     for (const auto& d : dependences[static_cast<size_t>(i)])
       if (d.isDerivative) ids_[static_cast<size_t>(d.index)] = 1.0;
   }
@@ -135,6 +173,8 @@ std::shared_ptr<const CompiledDae> CompiledDae::withRecipeValues(
       std::make_unique<ex::Tape>(residualTape_->withRecipeValues(recipeValues, &copy->tables_));
   copy->jacobianTape_ =
       std::make_unique<ex::Tape>(jacobianTape_->withRecipeValues(recipeValues, &copy->tables_));
+  copy->relationTape_ =
+      std::make_unique<ex::Tape>(relationTape_->withRecipeValues(recipeValues, &copy->tables_));
   return copy;
 }
 
@@ -144,6 +184,8 @@ CompiledDae::CompiledDae(const CompiledDae& other, const std::vector<Unknown>& u
       names_(other.names_),
       equationElements_(other.equationElements_),
       tables_(other.tables_),
+      relationKinds_(other.relationKinds_),
+      relationNames_(other.relationNames_),
       pattern_(other.pattern_),
       ids_(other.ids_) {
   y0_.resize(static_cast<size_t>(n_));
@@ -156,19 +198,68 @@ std::unique_ptr<solver::DaeWorkspace> CompiledDae::makeWorkspace() const {
   ws->residualScratch.resize(static_cast<size_t>(residualTape_->registerCount()));
   ws->jacobianScratch.resize(static_cast<size_t>(jacobianTape_->registerCount()));
   ws->jacobianParts.resize(static_cast<size_t>(2 * pattern_.nonZeros()));
+  ws->liveModes.resize(relationKinds_.size());
+  ws->relationScratch.resize(static_cast<size_t>(relationTape_->registerCount()));
+  ws->relationParts.resize(3 * relationKinds_.size());
   return ws;
+}
+
+// The held relations: modes bound to a workspace, their values, switching functions and sizes.
+void CompiledDae::holdRelations(solver::DaeWorkspace& base, const double* modes) const {
+  static_cast<Workspace&>(base).modes = modes;
+}
+
+const double* CompiledDae::modesFor(solver::DaeWorkspace& base, double t, const double* y,
+                                    const double* yp) const {
+  auto& ws = static_cast<Workspace&>(base);
+  if (ws.modes || relationKinds_.empty()) return ws.modes;
+  // Live: the values (the first m outputs, which read no mode) at this point.
+  relationTape_->evaluate(t, y, yp, nullptr, ws.liveModes.data(), ws.relationScratch.data(),
+                          ws.relationParts.data());
+  std::copy(ws.relationParts.begin(), ws.relationParts.begin() + ws.liveModes.size(),
+            ws.liveModes.begin());
+  return ws.liveModes.data();
+}
+
+void CompiledDae::evaluateRelations(solver::DaeWorkspace& base, double t, const double* y,
+                                    const double* yp, double* values, double* g,
+                                    double* scales) const {
+  auto& ws = static_cast<Workspace&>(base);
+  const size_t m = relationKinds_.size();
+  if (m == 0) return;
+  const double* modes = modesFor(base, t, y, yp);
+  relationTape_->evaluate(t, y, yp, nullptr, modes, ws.relationScratch.data(),
+                          ws.relationParts.data());
+  const double* parts = ws.relationParts.data();
+  if (values) std::copy(parts, parts + m, values);
+  if (g) std::copy(parts + m, parts + 2 * m, g);
+  if (scales) std::copy(parts + 2 * m, parts + 3 * m, scales);
+}
+
+double CompiledDae::relationValueOnSide(int k, int side) const {
+  return ex::heldValueOnSide(relationKinds_.at(static_cast<size_t>(k)), side);
+}
+
+int CompiledDae::relationSide(int k, double value) const {
+  return ex::sideOfHeldValue(relationKinds_.at(static_cast<size_t>(k)), value);
+}
+
+std::string CompiledDae::relationName(int k) const {
+  return relationNames_.at(static_cast<size_t>(k));
 }
 
 void CompiledDae::residual(solver::DaeWorkspace& base, double t, const double* y, const double* yp,
                            double* r) const {
   auto& ws = static_cast<Workspace&>(base);
-  residualTape_->evaluate(t, y, yp, ws.residualScratch.data(), r);
+  residualTape_->evaluate(t, y, yp, nullptr, modesFor(base, t, y, yp), ws.residualScratch.data(),
+                          r);
 }
 
 void CompiledDae::jacobian(solver::DaeWorkspace& base, double t, const double* y, const double* yp,
                            double cj, double* values) const {
   auto& ws = static_cast<Workspace&>(base);
-  jacobianTape_->evaluate(t, y, yp, ws.jacobianScratch.data(), ws.jacobianParts.data());
+  jacobianTape_->evaluate(t, y, yp, nullptr, modesFor(base, t, y, yp), ws.jacobianScratch.data(),
+                          ws.jacobianParts.data());
   const int nnz = pattern_.nonZeros();
   const double* parts = ws.jacobianParts.data();
   for (int k = 0; k < nnz; ++k)

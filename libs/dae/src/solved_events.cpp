@@ -29,12 +29,13 @@ expr::ExprPtr switchingOf(const expr::ExprPtr& condition) {
 }  // namespace
 
 void solveEvents(BuiltModel& model) {
-  // The equations' own switching points.
+  // The equations' own switching points; the relations of unknowns are held by the compiled
+  // DAE (CompiledDae::relationCount), whose root functions find their switches.
   std::vector<expr::ExprPtr> residuals;
   residuals.reserve(model.solvedSystem.equations.size());
   for (const auto& equation : model.solvedSystem.equations)
     residuals.push_back(equation.residual);
-  model.switching = expr::findDiscontinuities(residuals, model.solvedSystem.tables);
+  model.switching = expr::findDiscontinuities(residuals, model.solvedSystem.tables, false);
 
   // The model's events: the switching function of each condition and the new values of the
   // states it reinitialises, all over the solved unknowns.

@@ -161,6 +161,13 @@ ExprPtr external(int index, const std::string& name) {
   return n;
 }
 
+ExprPtr heldRelation(int index) {
+  auto n = detail::newNode();
+  n->op = Op::Held;
+  n->index = index;
+  return n;
+}
+
 // Walks the DAG once: shared operator nodes are expanded a single time (leaves and nodes
 // with one owner, which a walk meets once, need no record).
 bool usesExternal(const ExprPtr& e, int first, int count) {

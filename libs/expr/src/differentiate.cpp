@@ -177,6 +177,7 @@ class Differentiator {
     switch (e->op) {
       case Op::Constant:
       case Op::External:  // held constant between exchanges
+      case Op::Held:      // held constant between events
         return zero();
       case Op::Symbol:
       case Op::Variable:
@@ -367,6 +368,7 @@ class DependenceWalk {
       case Op::Time:
       case Op::Symbol:
       case Op::External:
+      case Op::Held:
         return;
       default:
         pending_.push_back({&e, out.size(), out.size(), 0});

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <set>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -103,7 +105,8 @@ bool linearInTime(const ExprPtr& g, const Tables& tables, double& a, double& b) 
 // Gathers switching functions; keeps each (operator, operands) once.
 class Collector {
  public:
-  explicit Collector(const Tables& tables) : tables_(tables) {}
+  Collector(const Tables& tables, bool rootsOfUnknowns)
+      : tables_(tables), rootsOfUnknowns_(rootsOfUnknowns) {}
 
   void visit(const ExprPtr& root) {
     std::vector<const Node*> pending{root.get()};
@@ -175,6 +178,7 @@ class Collector {
   void add(const Node& n, const ExprPtr& a, const ExprPtr& b, bool jump, bool stateEvent) {
     const std::uint8_t flags = dependencies_.of(a.get()) | (b ? dependencies_.of(b.get()) : 0);
     if (flags == 0) return;
+    if (stateEvent && (flags & kUsesUnknowns) && !rootsOfUnknowns_) return;  // held
     if (!seen_.insert({n.op, dependencies_.hashOf(a.get()), b ? dependencies_.hashOf(b.get()) : 0})
              .second)
       return;
@@ -226,6 +230,7 @@ class Collector {
   };
 
   const Tables& tables_;
+  bool rootsOfUnknowns_ = true;
   Dependencies dependencies_;
   std::unordered_set<const Node*> visited_;
   std::unordered_set<Key, KeyHash> seen_;
@@ -233,10 +238,142 @@ class Collector {
   Discontinuities result_;
 };
 
+
+// Replaces the relations of unknowns by Held leaves, bottom up without recursion; a node
+// whose operands did not change is kept as it is.
+class RelationHolder {
+ public:
+  HeldRelations run(const std::vector<ExprPtr>& expressions) {
+    for (const auto& e : expressions)
+      result_.expressions.push_back(e ? rewrite(e) : e);
+    return std::move(result_);
+  }
+
+ private:
+  ExprPtr rewrite(const ExprPtr& root) {
+    std::vector<std::pair<const ExprPtr*, bool>> pending{{&root, false}};
+    while (!pending.empty()) {
+      auto [e, ready] = pending.back();
+      const Node* n = e->get();
+      if (done_.count(n)) {
+        pending.pop_back();
+        continue;
+      }
+      if (!ready) {
+        pending.back().second = true;
+        for (const auto& a : (*e)->args)
+          if (!done_.count(a.get())) pending.emplace_back(&a, false);
+        continue;
+      }
+      pending.pop_back();
+      done_.emplace(n, rule(*e));
+    }
+    return done_.at(root.get());
+  }
+
+  // The node with its operands rewritten, or the Held leaf that replaces it.
+  ExprPtr rule(const ExprPtr& e) {
+    const Node& n = *e;
+    std::vector<ExprPtr> args;
+    bool changed = false;
+    for (const auto& a : n.args) {
+      args.push_back(done_.at(a.get()));
+      changed = changed || args.back() != a;
+    }
+    auto unknowns = [&](const ExprPtr& a) { return (dependencies_.of(a.get()) & kUsesUnknowns); };
+    switch (n.op) {
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+        if (unknowns(n.args[0]) || unknowns(n.args[1])) {
+          const bool greater = n.op == Op::Gt || n.op == Op::Ge;
+          return hold(n.op, greater ? HeldRelations::Kind::Greater : HeldRelations::Kind::Less, e,
+                      args[0], args[1]);
+        }
+        break;
+      case Op::Sign:
+        if (unknowns(n.args[0])) return hold(n.op, HeldRelations::Kind::Sign, e, args[0], nullptr);
+        break;
+      case Op::If: {
+        const Op c = n.args[0]->op;
+        const bool logic = c == Op::Lt || c == Op::Le || c == Op::Gt || c == Op::Ge ||
+                           c == Op::Eq || c == Op::Ne || c == Op::And || c == Op::Or ||
+                           c == Op::Not;
+        if (!logic && unknowns(n.args[0])) {
+          args[0] = hold(Op::Ne, HeldRelations::Kind::NonZero,
+                         make(Op::Ne, {n.args[0], constant(0.0)}), args[0], nullptr);
+          changed = true;
+        }
+        break;
+      }
+      default:
+        break;
+    }
+    if (!changed) return e;
+    return make(n.op, std::move(args), n.index);
+  }
+
+  // The Held leaf of the relation `op` over the rewritten operands a, b (b null: of one).
+  ExprPtr hold(Op op, HeldRelations::Kind kind, const ExprPtr& value, const ExprPtr& a,
+               const ExprPtr& b) {
+    const auto key = std::make_tuple(static_cast<int>(op), a.get(), b ? b.get() : nullptr);
+    auto found = slots_.find(key);
+    if (found != slots_.end()) return heldRelation(found->second);
+    const int slot = static_cast<int>(result_.relations.size());
+    HeldRelations::Relation relation;
+    relation.kind = kind;
+    relation.value = value;
+    relation.switching = b ? sub(a, b) : a;
+    relation.scale = b ? add(make(Op::Abs, {a}), make(Op::Abs, {b})) : make(Op::Abs, {a});
+    result_.relations.push_back(std::move(relation));
+    slots_.emplace(key, slot);
+    return heldRelation(slot);
+  }
+
+  Dependencies dependencies_;
+  std::unordered_map<const Node*, ExprPtr> done_;
+  std::map<std::tuple<int, const Node*, const Node*>, int> slots_;
+  HeldRelations result_;
+};
+
 }  // namespace
 
-Discontinuities findDiscontinuities(const std::vector<ExprPtr>& expressions, const Tables& tables) {
-  Collector collector(tables);
+HeldRelations holdRelations(const std::vector<ExprPtr>& expressions) {
+  return RelationHolder().run(expressions);
+}
+
+double heldValueOnSide(HeldRelations::Kind kind, int side) {
+  switch (kind) {
+    case HeldRelations::Kind::Greater:
+      return side > 0 ? 1.0 : 0.0;
+    case HeldRelations::Kind::Less:
+      return side < 0 ? 1.0 : 0.0;
+    case HeldRelations::Kind::Sign:
+      return side > 0 ? 1.0 : -1.0;
+    case HeldRelations::Kind::NonZero:
+      return 1.0;
+  }
+  return 0.0;
+}
+
+int sideOfHeldValue(HeldRelations::Kind kind, double value) {
+  switch (kind) {
+    case HeldRelations::Kind::Greater:
+      return value != 0.0 ? 1 : -1;
+    case HeldRelations::Kind::Less:
+      return value != 0.0 ? -1 : 1;
+    case HeldRelations::Kind::Sign:
+      return value > 0.0 ? 1 : value < 0.0 ? -1 : 0;
+    case HeldRelations::Kind::NonZero:
+      return 0;
+  }
+  return 0;
+}
+
+Discontinuities findDiscontinuities(const std::vector<ExprPtr>& expressions, const Tables& tables,
+                                    bool rootsOfUnknowns) {
+  Collector collector(tables, rootsOfUnknowns);
   for (const auto& e : expressions)
     if (e) collector.visit(e);
   return collector.finish();

@@ -41,6 +41,11 @@ double leafValue(const Node& n, const EvalContext& context) {
       if (!context.externals || n.index < 0)
         throw InternalError("internal error: no value for the external '" + n.name + "'");
       return context.externals[n.index];
+    case Op::Held:
+      if (!context.modes || n.index < 0)
+        throw InternalError("internal error: no value for the held relation " +
+                            std::to_string(n.index));
+      return context.modes[n.index];
     default:
       throw InternalError("internal error: malformed expression node");
   }

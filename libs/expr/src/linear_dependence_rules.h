@@ -96,6 +96,7 @@ LinearDependence linearDependenceOf(const View& view, Ref root, int index, bool 
       case Op::Time:
       case Op::Symbol:
       case Op::External:
+      case Op::Held:
         found.push_back({});
         return;
       default:

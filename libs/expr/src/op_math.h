@@ -104,6 +104,7 @@ inline int arityOf(Op op) {
     case Op::Derivative:
     case Op::Time:
     case Op::External:
+    case Op::Held:
       return 0;
     case Op::Add:
     case Op::Sub:

@@ -336,6 +336,9 @@ class Printer {
       case Op::External:
         out_ += "external(" + e.name + ")";
         return;
+      case Op::Held:
+        out_ += "held(" + std::to_string(e.index) + ")";
+        return;
       case Op::Variable:
         out_ += leafName_ ? leafName_(e) : "y[" + std::to_string(e.index) + "]";
         return;

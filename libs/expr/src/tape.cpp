@@ -105,6 +105,7 @@ class Compiler {
       case Op::Variable:
       case Op::Derivative:
       case Op::External:
+      case Op::Held:
         ERGON_ASSERT(n.index >= 0);
         ins.a = n.index;
         break;
@@ -174,6 +175,11 @@ void Tape::evaluate(double t, const double* y, const double* yp, double* scratch
 
 void Tape::evaluate(double t, const double* y, const double* yp, const double* externals,
                     double* scratch, double* out) const {
+  evaluate(t, y, yp, externals, nullptr, scratch, out);
+}
+
+void Tape::evaluate(double t, const double* y, const double* yp, const double* externals,
+                    const double* modes, double* scratch, double* out) const {
   double* r = scratch;
   for (const Instruction& ins : code_) {
     double v;
@@ -196,6 +202,10 @@ void Tape::evaluate(double t, const double* y, const double* yp, const double* e
         if (!externals)
           throw InternalError("internal error: tape evaluated without external values");
         v = externals[ins.a];
+        break;
+      case Op::Held:
+        if (!modes) throw InternalError("internal error: tape evaluated without held relations");
+        v = modes[ins.a];
         break;
       case Op::If:
         v = detail::truthOf(r[ins.a]) ? r[ins.b] : r[ins.c];

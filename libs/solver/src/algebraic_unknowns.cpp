@@ -83,6 +83,10 @@ ConsistentSample::ConsistentSample(const DaeSystem& system)
 
 ConsistentSample::~ConsistentSample() = default;
 
+void ConsistentSample::holdRelations(const double* modes) {
+  data_->system.holdRelations(*data_->workspace, modes);
+}
+
 bool ConsistentSample::correct(double t, std::vector<double>& y, std::vector<double>& yp) {
   const DaeSystem& system = data_->system;
   const int n = system.size();

@@ -33,6 +33,9 @@ class ConsistentSample {
   /// on the largest residual. Returns whether it converged (to rounding); when not, keeps the
   /// best point found if it is closer to F = 0 than the one given.
   bool correct(double t, std::vector<double>& y, std::vector<double>& yp);
+  /// Its evaluations read the held relations from `modes` (DaeSystem::holdRelations; null:
+  /// live, the default).
+  void holdRelations(const double* modes);
 
  private:
   struct Data;

@@ -18,6 +18,7 @@
 #include "event_accumulation.h"
 #include "event_times.h"
 #include "failure_report.h"
+#include "held_relations.h"
 #include "ida_callbacks.h"
 #include "linear_solver_setup.h"
 #include "options_check.h"
@@ -36,6 +37,10 @@ namespace {
 // after which root finding is given up (a chattering condition).
 constexpr long kMaxEventsNearby = 20;
 constexpr double kNearbyEvents = 1e-8;
+
+// Rounds of event iteration at most: the held relations taken again at the consistent values
+// of a (re)start, and the values made consistent again with those that switched.
+constexpr int kMaxEventIterations = 10;
 
 // Newton's convergence test in each step, relative to the error tolerance (IDA's default
 // 0.33): the Newton error left in the unknowns is noise in IDA's error estimate, and with
@@ -115,6 +120,14 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
   context.system = &system;
   context.workspace = system.makeWorkspace();
   context.jacobianValues.assign(static_cast<std::size_t>(system.jacobianPattern().nonZeros()), 0.0);
+  // Held relations (discontinuity locking): the run's modes, which every evaluation through
+  // the run's workspaces reads between events; their values at the start values to begin with.
+  HeldModes held(system, options.atol);
+  bool holding = held.count() > 0 && !options.liveRelations;
+  if (holding) {
+    system.holdRelations(*context.workspace, held.modes());
+    held.takeValues(*context.workspace, options.tStart, y0.data(), yp0.data());
+  }
 
   // SUNDIALS objects, destroyed in reverse order (IDA first, context last).
   SUNContext rawContext = nullptr;
@@ -180,10 +193,19 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
     return t + (step > 0.0 ? step : options.outputStep);
   };
   if (options.computeConsistentStart) {
-    const int flag = computeConsistentValues(
-        ida, options.tStart,
-        span > 0.0 ? firstOutputAfter(options.tStart) : options.tStart + options.outputStep,
-        y.get(), yp.get(), context);
+    const double tout1 =
+        span > 0.0 ? firstOutputAfter(options.tStart) : options.tStart + options.outputStep;
+    int flag = computeConsistentValues(ida, options.tStart, tout1, y.get(), yp.get(), context);
+    // The held relations take their values at the consistent start, which is made consistent
+    // with them again until they agree.
+    for (int i = 0; flag >= 0 && holding && i < kMaxEventIterations &&
+                    held.takeValues(*context.workspace, options.tStart, N_VGetArrayPointer(y.get()),
+                                    N_VGetArrayPointer(yp.get()));
+         ++i) {
+      addCounters(counted, collectStatistics(ida, linear.name));
+      checkIda(IDAReInit(ida, options.tStart, y.get(), yp.get()), "IDAReInit");
+      flag = computeConsistentValues(ida, options.tStart, tout1, y.get(), yp.get(), context);
+    }
     if (flag < 0) {
       markFailed(result, ida, "IDACalcIC", flag, y.get(), yp.get(), context, sunContext.get());
       return finish();
@@ -209,9 +231,14 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
     }
   }
 
+  if (holding)
+    held.settle(*context.workspace, options.tStart, N_VGetArrayPointer(y.get()),
+                N_VGetArrayPointer(yp.get()));
+
   // Samples, put back onto F = 0 when asked for (SolverOptions::projectSamples).
   std::unique_ptr<ConsistentSample> projection;
   if (options.projectSamples) projection = std::make_unique<ConsistentSample>(system);
+  if (projection && holding) projection->holdRelations(held.modes());
   std::vector<double> ySample, ypSample;
   bool hold = false;  // IDA is not to step past the next sample (SampleAction::Hold)
   // Delivers the sample at t; true when afterSample ends the run there.
@@ -237,23 +264,30 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
     return true;
   };
 
-  // State events: IDA's root finding on the switching functions.
-  if (options.rootCount > 0 && options.roots) {
-    context.roots = &options.roots;
-    checkIda(IDARootInit(ida, options.rootCount, rootCallback), "IDARootInit");
+  // State events: IDA's root finding on the switching functions, those of the options
+  // first, then the held relations' (held_relations.h), which cross in either direction.
+  const int optionRoots = options.rootCount > 0 && options.roots ? options.rootCount : 0;
+  const int rootCount = optionRoots + held.count();
+  std::vector<int> rootDirections = options.rootDirections;
+  rootDirections.resize(static_cast<std::size_t>(optionRoots), 0);
+  rootDirections.resize(static_cast<std::size_t>(rootCount), 0);
+  const SwitchingFunctions switching = [&](double t, const double* yAt, const double* ypAt,
+                                           double* g) {
+    if (optionRoots > 0) options.roots(t, yAt, ypAt, g);
+    held.roots(*context.workspace, t, yAt, ypAt, g + optionRoots);
+  };
+  if (rootCount > 0) {
+    context.roots = &switching;
+    checkIda(IDARootInit(ida, rootCount, rootCallback), "IDARootInit");
     checkIda(IDASetNoInactiveRootWarn(ida), "IDASetNoInactiveRootWarn");
-    if (!options.rootDirections.empty()) {
-      std::vector<int> directions = options.rootDirections;
-      directions.resize(static_cast<std::size_t>(options.rootCount), 0);
-      checkIda(IDASetRootDirection(ida, directions.data()), "IDASetRootDirection");
-    }
+    checkIda(IDASetRootDirection(ida, rootDirections.data()), "IDASetRootDirection");
   }
   EventTimes events(options.timeEvents, options.tStart, options.tEnd);
 
   // After an event at tEvent: IDA restarts just after it (so that a condition such as t > t0
   // holds), from the values there, made consistent again when values may jump.
   long eventsNearby = 0;  // consecutive state events close together (see kNearbyEvents)
-  EventAccumulation accumulation(options.rootCount, span);  // Zeno points of each root
+  EventAccumulation accumulation(rootCount, span);  // Zeno points of each root
   auto reinitialises = [&](std::size_t k) {
     return k < options.reinitialisingRoots.size() && options.reinitialisingRoots[k];
   };
@@ -264,7 +298,37 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
   // fixed (the one iteration of algebraic_unknowns.h that stateless runs and projected samples
   // use); IDACalcIC (with its own retry) where it does not converge.
   ConsistentSample reinitialisation(system);
+  if (holding) reinitialisation.holdRelations(held.modes());
   std::vector<double> yEvent, ypEvent;
+  // The algebraic y and the differential y' at a restart at tRestart after the event at
+  // tEvent, consistent with the modes: Newton, or IDACalcIC from the values before.
+  auto consistentAt = [&](double tEvent, double tRestart) -> bool {
+    const int n = system.size();
+    double* yNow = N_VGetArrayPointer(y.get());
+    double* ypNow = N_VGetArrayPointer(yp.get());
+    yEvent.assign(yNow, yNow + n);
+    ypEvent.assign(ypNow, ypNow + n);
+    if (reinitialisation.correct(tRestart, yEvent, ypEvent)) {
+      std::copy(yEvent.begin(), yEvent.end(), yNow);
+      std::copy(ypEvent.begin(), ypEvent.end(), ypNow);
+      addCounters(counted, collectStatistics(ida, linear.name));
+      checkIda(IDAReInit(ida, tRestart, y.get(), yp.get()), "IDAReInit");
+      return true;
+    }
+    // Newton did not converge: IDACalcIC from the values before, counted and warned about as
+    // a retry.
+    ++context.consistentValueRetries;
+    addCounters(counted, collectStatistics(ida, linear.name));
+    checkIda(IDAReInit(ida, tRestart, y.get(), yp.get()), "IDAReInit");
+    const int flag = computeConsistentValues(ida, tRestart, firstOutputAfter(tRestart), y.get(),
+                                             yp.get(), context);
+    if (flag < 0) {
+      markFailed(result, ida, "IDACalcIC", flag, y.get(), yp.get(), context, sunContext.get());
+      return false;
+    }
+    risks.restartRetried(tEvent);
+    return true;
+  };
   auto restart = [&](double tEvent, bool jump) -> bool {
     const double tRestart = std::min(events.offsetPast(tEvent), options.tEnd);  // [s]
     lastRestart = tRestart;
@@ -279,27 +343,18 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
     jump = events.skipUntil(tRestart) || jump;
     if (!jump || !options.computeConsistentStart || tRestart >= options.tEnd) return true;
     ++result.statistics.eventReinitialisations;
-    const int n = system.size();
-    double* yNow = N_VGetArrayPointer(y.get());
-    double* ypNow = N_VGetArrayPointer(yp.get());
-    yEvent.assign(yNow, yNow + n);
-    ypEvent.assign(ypNow, ypNow + n);
-    if (reinitialisation.correct(tRestart, yEvent, ypEvent)) {
-      std::copy(yEvent.begin(), yEvent.end(), yNow);
-      std::copy(ypEvent.begin(), ypEvent.end(), ypNow);
-      checkIda(IDAReInit(ida, tRestart, y.get(), yp.get()), "IDAReInit");
-      return true;
-    }
-    // Newton did not converge: IDACalcIC from the values before, counted and warned about as
-    // a retry.
-    ++context.consistentValueRetries;
-    const int flag = computeConsistentValues(ida, tRestart, firstOutputAfter(tRestart), y.get(),
-                                             yp.get(), context);
-    if (flag < 0) {
-      markFailed(result, ida, "IDACalcIC", flag, y.get(), yp.get(), context, sunContext.get());
-      return false;
-    }
-    risks.restartRetried(tEvent);
+    if (!consistentAt(tEvent, tRestart)) return false;
+    if (!holding) return true;
+    // Event iteration: relations that the new values have put clearly on the other side of
+    // their zero switch too, and the values are made consistent with them again.
+    for (int i = 0; i < kMaxEventIterations &&
+                    held.switchPastHysteresis(*context.workspace, tRestart,
+                                              N_VGetArrayPointer(y.get()),
+                                              N_VGetArrayPointer(yp.get()));
+         ++i)
+      if (!consistentAt(tEvent, tRestart)) return false;
+    held.settle(*context.workspace, tRestart, N_VGetArrayPointer(y.get()),
+                N_VGetArrayPointer(yp.get()));
     return true;
   };
   // After IDASolve failed with `flag`: the crossing of a switching function within the step
@@ -320,11 +375,13 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
     if (!reinitialisation.correct(tn, yLast, ypLast)) return std::nullopt;
     // The step that failed was up to 4 times (IDA's largest cut) the one it would try next;
     // then the last completed step.
-    return findBlockedCrossing(options.roots, options.rootCount, options.rootDirections, tn, yLast,
-                               ypLast, {8.0 * std::fabs(tried), std::fabs(completed)});
+    return findBlockedCrossing(switching, rootCount, rootDirections, tn, yLast, ypLast,
+                               {8.0 * std::fabs(tried), std::fabs(completed)});
   };
   // What root k is, for warnings.
   auto rootName = [&](std::size_t k) {
+    if (k >= static_cast<std::size_t>(optionRoots))
+      return system.relationName(static_cast<int>(k) - optionRoots);
     return k < options.rootNames.size() && !options.rootNames[k].empty()
                ? options.rootNames[k]
                : "switching function " + std::to_string(k + 1);
@@ -346,10 +403,16 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
   double now = options.tStart;  // [s] where IDA's solution is
   const bool timeEventAtStart = events.jumpUntil(events.offsetPast(options.tStart));
   bool switchesAtStart = timeEventAtStart;
-  if (!switchesAtStart && context.roots) {
-    std::vector<double> g(static_cast<std::size_t>(options.rootCount));
+  if (!switchesAtStart && optionRoots > 0) {
+    std::vector<double> g(static_cast<std::size_t>(optionRoots));
     options.roots(options.tStart, N_VGetArrayPointer(y.get()), N_VGetArrayPointer(yp.get()),
                   g.data());
+    switchesAtStart = std::find(g.begin(), g.end(), 0.0) != g.end();
+  }
+  if (!switchesAtStart && !holding && held.count() > 0) {
+    std::vector<double> g(static_cast<std::size_t>(held.count()));
+    held.roots(*context.workspace, options.tStart, N_VGetArrayPointer(y.get()),
+               N_VGetArrayPointer(yp.get()), g.data());
     switchesAtStart = std::find(g.begin(), g.end(), 0.0) != g.end();
   }
   // Only where the equations do change there (t >= 0 holds on both sides of t = 0, t > 0 does
@@ -369,6 +432,21 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
     switchesAtStart = false;
     for (std::size_t i = 0; i < before.size() && !switchesAtStart; ++i)
       switchesAtStart = std::fabs(after[i] - before[i]) > 1e-6 * scale;
+  }
+  // A held relation at its zero at the start takes the value it has just past the start
+  // (along the tangent of the solution); where that differs, the run restarts there as at a
+  // switch.
+  if (holding && span > 0.0) {
+    const int n = system.size();
+    const double* yStart = N_VGetArrayPointer(y.get());
+    const double* ypStart = N_VGetArrayPointer(yp.get());
+    const double past = events.offsetPast(options.tStart) - options.tStart;  // [s]
+    std::vector<double> yPast(yStart, yStart + n);
+    for (int i = 0; i < n; ++i)
+      yPast[static_cast<std::size_t>(i)] += past * ypStart[i];
+    if (held.switchAtStart(*context.workspace, options.tStart, yStart, ypStart,
+                           options.tStart + past, yPast.data()))
+      switchesAtStart = true;
   }
   if (switchesAtStart) {
     if (timeEventAtStart) ++result.statistics.timeEvents;
@@ -396,7 +474,7 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
       double reached = target;                         // [s]
       const int flag = IDASolve(ida, target, &reached, y.get(), yp.get(), IDA_NORMAL);
       rethrowPending(context);
-      std::vector<int> crossed(static_cast<std::size_t>(options.rootCount), 0);
+      std::vector<int> crossed(static_cast<std::size_t>(rootCount), 0);
       if (flag < 0) {
         // A crossing IDA's steps could not pass (an algebraic unknown jumps there) is a state
         // event; any other failure ends the run.
@@ -445,12 +523,21 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
         if (options.onStateEvent)
           options.onStateEvent(reached, crossed.data(), N_VGetArrayPointer(y.get()),
                                N_VGetArrayPointer(yp.get()));
+        // The held relations that crossed switch to the side they crossed to.
+        if (holding) held.switchCrossed(crossed.data() + optionRoots);
         if (eventsNearby >= kMaxEventsNearby) {
           // A condition that switches back and forth at one point (chattering): root finding
-          // is given up for the rest of the run, with a warning.
+          // is given up for the rest of the run, with a warning, and the relations are
+          // evaluated live from there on.
           risks.chattered(rootName(first), reached, eventsNearby, kNearbyEvents * span);
           checkIda(IDARootInit(ida, 0, nullptr), "IDARootInit");
           context.roots = nullptr;
+          if (holding) {
+            holding = false;
+            system.holdRelations(*context.workspace, nullptr);
+            reinitialisation.holdRelations(nullptr);
+            if (projection) projection->holdRelations(nullptr);
+          }
         }
         // The states move on to the restart (they are continuous), so that a condition on
         // them has switched there as a condition on t has: IDA's root lies on the zero of the

@@ -108,7 +108,7 @@ std::shared_ptr<const dae::BuiltModel> SharedBuild::modelFor(const std::vector<d
     eq.residual = rewrite(eq.residual);
     residuals.push_back(eq.residual);
   }
-  m->switching = ex::findDiscontinuities(residuals, m->solvedSystem.tables);
+  m->switching = ex::findDiscontinuities(residuals, m->solvedSystem.tables, false);
   dae::guessStartValues(m->solvedSystem);
   // The compiled tapes: the base build's, their constant slots with recipes rewritten.
   m->dae = b.dae->withRecipeValues(recipeValues, m->solvedSystem.unknowns);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ergon/dae/equation_system.h"
+#include "ergon/expr/discontinuities.h"
 #include "ergon/expr/tape.h"
 #include "ergon/solver/dae_system.h"
 
@@ -28,6 +29,13 @@ class CompiledDae : public solver::DaeSystem {
   std::string variableName(int i) const override;
   std::string variableElement(int i) const override;
   std::string equationElement(int i) const override;
+  int relationCount() const override { return static_cast<int>(relationKinds_.size()); }
+  void holdRelations(solver::DaeWorkspace& ws, const double* modes) const override;
+  void evaluateRelations(solver::DaeWorkspace& ws, double t, const double* y, const double* yp,
+                         double* values, double* g, double* scales) const override;
+  double relationValueOnSide(int k, int side) const override;
+  int relationSide(int k, double value) const override;
+  std::string relationName(int k) const override;
 
   /// Start values: states from the model, guesses (0) for the rest; y'0 = 0.
   const std::vector<double>& startValues() const { return y0_; }
@@ -46,6 +54,10 @@ class CompiledDae : public solver::DaeSystem {
  private:
   /// withRecipeValues(): everything of `other` but the tapes, with `unknowns`.
   CompiledDae(const CompiledDae& other, const std::vector<Unknown>& unknowns);
+  /// The modes an evaluation through `ws` reads: those held in it, or the relations' live
+  /// values at (t, y, y') when it holds none.
+  const double* modesFor(solver::DaeWorkspace& ws, double t, const double* y,
+                         const double* yp) const;
 
   int n_ = 0;
   std::vector<Unknown> unknowns_;
@@ -55,6 +67,11 @@ class CompiledDae : public solver::DaeSystem {
   std::unique_ptr<expr::Tape> residualTape_;
   /// Outputs 2k and 2k+1: dF/dy and dF/dy' of the k-th pattern entry.
   std::unique_ptr<expr::Tape> jacobianTape_;
+  /// The held relations (expr::holdRelations): outputs k, m + k and 2m + k are relation k's
+  /// live value, switching function and operand size.
+  std::unique_ptr<expr::Tape> relationTape_;
+  std::vector<expr::HeldRelations::Kind> relationKinds_;
+  std::vector<std::string> relationNames_;
   solver::SparsePattern pattern_;
   std::vector<double> ids_;
   std::vector<double> y0_;

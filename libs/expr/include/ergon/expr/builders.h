@@ -15,6 +15,8 @@ ExprPtr derivative(int index);
 ExprPtr timeNode();
 /// An External leaf: slot `index` of the values set from outside, named `name` in listings.
 ExprPtr external(int index, const std::string& name);
+/// A Held leaf: the relation of slot `index` in the run's mode array (discontinuities.h).
+ExprPtr heldRelation(int index);
 /// True when `e` contains an External leaf (with slot in [first, first + count) when count > 0).
 bool usesExternal(const ExprPtr& e, int first = 0, int count = 0);
 

@@ -24,12 +24,53 @@ struct Discontinuities {
   std::vector<ExprPtr> roots;
 };
 
+/// Discontinuity locking: the relations of unknowns in a list of expressions, each replaced by
+/// a Held leaf whose value a run keeps between events (its mode array), so that the
+/// expressions are smooth between events. Held are the switches that give root functions of
+/// unknowns in findDiscontinuities: comparisons (<, <=, >, >=), sign, and if() conditions that
+/// are not themselves logic, whose operands depend on unknowns; those of t alone stay as they
+/// are (time events are exact).
+struct HeldRelations {
+  /// What a held relation's value is on either side of the zero of its switching function g.
+  enum class Kind : unsigned char {
+    Greater,  ///< a > b, a >= b: 1 where g = a - b > 0, 0 where g < 0
+    Less,     ///< a < b, a <= b: 1 where g = a - b < 0, 0 where g > 0
+    Sign,     ///< sign(a): the sign of g = a
+    NonZero,  ///< an if() condition a that is not logic: 1 where g = a is not 0
+  };
+  struct Relation {
+    Kind kind = Kind::Greater;
+    ExprPtr value;      ///< its value as written, over the unknowns (every relation live)
+    ExprPtr switching;  ///< g over the unknowns and the other relations' Held leaves
+    ExprPtr scale;      ///< |a| + |b| (sign, if: |a|) likewise: its operands' size
+  };
+  /// The expressions given, each held relation a Held leaf (slot: its index in relations).
+  std::vector<ExprPtr> expressions;
+  /// The held relations by slot; one that holds another comes after it. The same operator on
+  /// the same operand nodes is one relation.
+  std::vector<Relation> relations;
+};
+
+/// Replaces the relations of unknowns in `expressions` by Held leaves (HeldRelations).
+HeldRelations holdRelations(const std::vector<ExprPtr>& expressions);
+
+/// The value a relation of `kind` takes on side `side` of its switching function's zero
+/// (+1: g > 0, -1: g < 0).
+double heldValueOnSide(HeldRelations::Kind kind, int side);
+
+/// The side of g's zero (+1, -1; 0 when neither, a sign or if() condition at 0) on which a
+/// relation of `kind` has the value `value`.
+int sideOfHeldValue(HeldRelations::Kind kind, double value);
+
 /// Collects the switching points of `expressions`: for a comparison or min/max of a and b
 /// the function a - b, for abs and sign their argument, for a table x(s) - x_i at each
 /// breakpoint x_i when its argument s is linear in t. Tables whose argument depends on
 /// unknowns give no events (their breakpoints are stepped over, as before). Shared
 /// subexpressions are visited once; a switch met twice (the same operator on operands of the
 /// same structure, by a 64-bit structural hash) is kept once.
-Discontinuities findDiscontinuities(const std::vector<ExprPtr>& expressions, const Tables& tables);
+/// With `rootsOfUnknowns` false the switches that holdRelations holds give no root functions
+/// (the run's held relations have their own).
+Discontinuities findDiscontinuities(const std::vector<ExprPtr>& expressions, const Tables& tables,
+                                    bool rootsOfUnknowns = true);
 
 }  // namespace ergon::expr

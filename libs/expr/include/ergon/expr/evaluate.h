@@ -14,6 +14,7 @@ struct EvalContext {
   const double* yp = nullptr;  ///< derivatives, indexed by Derivative
   const Tables* tables = nullptr;
   const double* externals = nullptr;  ///< values of External leaves, indexed by slot
+  const double* modes = nullptr;      ///< values of Held relations, indexed by slot
 };
 
 /// Evaluates `e`; throws InternalError on an unresolved Symbol or a missing input array.

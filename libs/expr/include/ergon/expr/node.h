@@ -21,6 +21,8 @@ enum class Op : unsigned char {
   Time,        ///< the independent variable t
   External,    ///< index: a value set from outside between samples (IPC returns), held
                ///< constant between two exchanges; name: what it is ("vis.px")
+  Held,        ///< index: a relation held between events (discontinuity locking): its value
+               ///< (1/0, or -1/0/1 for sign) is read from the run's mode array, slot index
   // Unary
   Neg,
   Not,
@@ -171,7 +173,7 @@ struct Node {
                          ///< absent; a literal's entry cell (Call): its row, 0 in a vector
   int symbolColumn = 0;  ///< Symbol: 1-based column written as name[i, j], 0 when absent
   int index = -1;        ///< Variable/Derivative: unknown index; Table/TableSlope: table id;
-                         ///< External: slot; a literal's cell (Call): its entry's or row's number
+                         ///< External, Held: slot; a literal's cell (Call): its entry's or row's number
   int position = -1;     ///< 0-based character offset in the source text (-1 when synthesised)
   double value = 0.0;    ///< Constant
   std::string name;      ///< Symbol: identifier as written, e.g. "k", "m.p", "J[2]" -> name "J",

@@ -27,6 +27,10 @@ class Tape {
   /// The same with values for External leaves, indexed by slot.
   void evaluate(double t, const double* y, const double* yp, const double* externals,
                 double* scratch, double* out) const;
+  /// The same with the values of Held relations, indexed by slot (the run's mode array,
+  /// discontinuities.h: holdRelations); either array may be null when no leaf reads it.
+  void evaluate(double t, const double* y, const double* yp, const double* externals,
+                const double* modes, double* scratch, double* out) const;
   /// True when some output depends on an External leaf.
   bool usesExternals() const;
 

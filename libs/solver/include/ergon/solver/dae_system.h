@@ -46,6 +46,31 @@ class DaeSystem {
   virtual std::string variableElement(int i) const = 0;
   /// Name of the element whose equation is residual row i.
   virtual std::string equationElement(int i) const = 0;
+
+  // Held relations (discontinuity locking): relations of the unknowns (x > 0.5, sign(v), an
+  // if() condition) whose values the residual and the Jacobian read from a mode array that the
+  // run keeps between events, so that the equations are smooth between events. A system
+  // without them has none (the defaults).
+  /// Number of held relations m.
+  virtual int relationCount() const { return 0; }
+  /// Evaluations through `ws` read the relations from `modes` (m values owned by the caller,
+  /// alive while ws is used); null: live, each evaluation takes every relation's value at its
+  /// own point (the behaviour of a new workspace).
+  virtual void holdRelations(DaeWorkspace& /*ws*/, const double* /*modes*/) const {}
+  /// At (t, y, y'), each of size m (any may be null): each relation's value there (live),
+  /// its switching function g (zero where it switches; other relations as ws holds them) and
+  /// the size of its operands (|a| + |b| for a comparison of a and b, |a| for sign(a)), in the
+  /// unit of g.
+  virtual void evaluateRelations(DaeWorkspace& /*ws*/, double /*t*/, const double* /*y*/,
+                                 const double* /*yp*/, double* /*values*/, double* /*g*/,
+                                 double* /*scales*/) const {}
+  /// The value relation k takes on side `side` of its switching function's zero (+1: g > 0,
+  /// -1: g < 0).
+  virtual double relationValueOnSide(int /*k*/, int /*side*/) const { return 0.0; }
+  /// The side (+1, -1, or 0 when neither) of g's zero where relation k has `value`.
+  virtual int relationSide(int /*k*/, double /*value*/) const { return 0; }
+  /// What relation k is, for warnings ("the switching function mass.f - 0.3").
+  virtual std::string relationName(int k) const { return "relation " + std::to_string(k + 1); }
 };
 
 }  // namespace ergon::solver

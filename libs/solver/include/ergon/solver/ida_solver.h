@@ -70,6 +70,10 @@ struct SolverOptions {
   /// bouncing ball's) or chatter, the run stops there with a failure naming it, instead of
   /// turning root finding off: going on without its reinitialisations would be wrong.
   std::vector<bool> reinitialisingRoots;
+  /// The system's held relations (DaeSystem::relationCount) evaluated live at every residual
+  /// and Jacobian instead of held between events: the behaviour before discontinuity locking,
+  /// for comparison (their root functions still find the switches).
+  bool liveRelations = false;
 
   /// Continuing a run (dynamic state selection restarts the integration on another system):
   /// the samples are those of a run from `sampleOrigin` (NaN: tStart), of which tStart must
