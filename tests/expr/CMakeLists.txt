@@ -14,6 +14,7 @@ ergon_add_test(expr_tests
     table_test.cpp
     cubic_table_test.cpp
     discontinuities_test.cpp
+    held_relations_test.cpp
     matrix_expression_test.cpp
     node_test.cpp
     open_hash_map_test.cpp

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <string>
@@ -103,11 +104,13 @@ struct PiecewiseMotion {
   }
 };
 
-// Writes the model and runs it at its own settings, or at rtol 1e-10 / atol 1e-12 (`tight`).
-ModelRun runPair(const test::TempDir& dir, const std::string& text, bool tight) {
+// Writes the model and runs it at its own settings, or at rtol 1e-10 / atol 1e-12 (`tight`);
+// with `live`, the relations of the unknowns evaluated live (as before discontinuity locking).
+ModelRun runPair(const test::TempDir& dir, const std::string& text, bool tight, bool live = false) {
   const std::string path = dir.file("pair.bgm");
   std::ofstream(path) << text;
-  return test::runModelFile(path, {}, [tight](RunRequest& request) {
+  return test::runModelFile(path, {}, [tight, live](RunRequest& request) {
+    request.solver.liveRelations = live;
     if (!tight) return;
     request.solver.rtol = 1e-10;
     request.solver.atol = 1e-12;
@@ -150,16 +153,26 @@ TEST(AlgebraicJumpEvents, StateEventOnAPositionSwitchesTheRodForce) {
   constexpr double kF1 = 2.0, kF2 = -1.0;
   PiecewiseMotion exact{{{0.0, 0.0, 0.0, kF1 / kMass}}};
   exact.switchAt(0.5, true, kF2 / kMass);
-  for (const bool tight : {false, true}) {
-    SCOPED_TRACE(tight ? "rtol 1e-10" : "default settings");
-    const ModelRun run =
-        runPair(dir, rigidPair("if(x > 0.5, -1, 2)", "[]", R"({"t_end": 3.0})"), tight);
-    test::expectCleanRun(run);
-    expectWithin(deviations(run, exact), tight);
-    EXPECT_EQ(run.result.run.statistics.stateEvents, 1);
-    EXPECT_EQ(run.result.run.statistics.timeEvents, 0);
-    EXPECT_GE(run.result.run.statistics.eventReinitialisations, 1);
-  }
+  // Held between events (discontinuity locking) and live (as before); the counters of each
+  // are printed for the record.
+  for (const bool tight : {false, true})
+    for (const bool live : {false, true}) {
+      SCOPED_TRACE(std::string(tight ? "rtol 1e-10" : "default settings") +
+                   (live ? ", live relations" : ", held relations"));
+      const ModelRun run =
+          runPair(dir, rigidPair("if(x > 0.5, -1, 2)", "[]", R"({"t_end": 3.0})"), tight, live);
+      const solver::SolverStatistics& counted = run.result.run.statistics;
+      std::printf(
+          "rigid pair, %s, %s relations: %ld state events, %ld steps, %ld error-test "
+          "failures, %ld blocked crossings\n",
+          tight ? "rtol 1e-10" : "default settings", live ? "live" : "held", counted.stateEvents,
+          counted.steps, counted.errorTestFailures, counted.blockedCrossings);
+      test::expectCleanRun(run);
+      expectWithin(deviations(run, exact), tight);
+      EXPECT_EQ(run.result.run.statistics.stateEvents, 1);
+      EXPECT_EQ(run.result.run.statistics.timeEvents, 0);
+      EXPECT_GE(run.result.run.statistics.eventReinitialisations, 1);
+    }
 }
 
 // A relay with hysteresis: the memory h (+1 or -1) drives the pair with F0 h; the events set it

@@ -46,12 +46,13 @@ std::vector<double> crossings(const ModelRun& run, const std::string& column, do
 // Prints the counters of a run, for the record of the comparison.
 void record(const char* what, const ModelRun& run) {
   const solver::SolverStatistics& s = run.result.run.statistics;
-  std::printf("%s: %s at t = %g s, %ld state events, %ld steps, %ld error-test failures, %ld "
-              "blocked crossings, %zu warnings %s\n",
-              what, run.result.run.status == solver::RunStatus::Finished ? "finished" : "failed",
-              run.result.table.rows.empty() ? 0.0 : run.result.table.rows.back()[0],
-              s.stateEvents, s.steps, s.errorTestFailures, s.blockedCrossings,
-              run.result.run.warnings.size(), run.result.run.message.c_str());
+  std::printf(
+      "%s: %s at t = %g s, %ld state events, %ld steps, %ld error-test failures, %ld "
+      "blocked crossings, %zu warnings %s\n",
+      what, run.result.run.status == solver::RunStatus::Finished ? "finished" : "failed",
+      run.result.table.rows.empty() ? 0.0 : run.result.table.rows.back()[0], s.stateEvents, s.steps,
+      s.errorTestFailures, s.blockedCrossings, run.result.run.warnings.size(),
+      run.result.run.message.c_str());
 }
 
 // The thermostat: the room T' = (Ta + PR h - T)/tau (Ta 10, PR 15, tau 100 s) from 18, the

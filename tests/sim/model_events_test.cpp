@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -162,10 +163,15 @@ TEST(ModelEvents, ForceStepIntoAlgebraicUnknownInBothBondOrders) {
 // A bang-bang force F = -F0 sign(x) on a free mass (state events: the condition depends on the
 // position, an integrator of the velocity). From x = A at rest, x falls as a parabola and
 // crosses zero at t1 = sqrt(2 m A / F0), then every 2 t1: the run stops at each crossing.
+// Run with the relation held between events (discontinuity locking) and live (as before);
+// both must follow the closed form, and the counters of each are printed for the record.
 TEST(ModelEvents, BangBangForceSwitchesAtZeroCrossings) {
   const test::TempDir dir;
   constexpr double kMass = 2.0, kF0 = 1.0, kA = 0.5;
-  const ModelRun run = test::runModelFile(writeModel(dir, "bang.bgm", R"m({
+  for (const bool live : {false, true}) {
+    SCOPED_TRACE(live ? "live relations" : "held relations");
+    const ModelRun run = test::runModelFile(
+        writeModel(dir, "bang.bgm", R"m({
   "format": "ergon-bgm", "version": 1, "name": "bang-bang",
   "parameters": [{"name": "m", "value": 2.0}, {"name": "F0", "value": 1.0}],
   "elements": [
@@ -176,22 +182,28 @@ TEST(ModelEvents, BangBangForceSwitchesAtZeroCrossings) {
   "bonds": [{"from": "force", "to": "mass"}],
   "signals": [{"from": "mass.f", "to": "pos"}, {"from": "pos", "to": "force.x"}],
   "outputs": [{"name": "x", "expr": "pos.out"}, {"name": "v", "expr": "mass.f"}],
-  "run": {"t_end": 10.0, "step": 0.05, "rtol": 1e-09, "atol": 1e-11}})m"));
-  test::expectCleanRun(run);
-  const double t1 = std::sqrt(2.0 * kMass * kA / kF0);  // [s]
-  const double a = kF0 / kMass;                         // [m/s^2]
-  // Period 4 t1: with s = t shifted into [-t1, 3 t1), x = A - a s^2/2 for s < t1, then the
-  // mirrored parabola -A + a (s - 2 t1)^2/2.
-  auto x = [&](double t) {
-    const double s = std::fmod(t + t1, 4.0 * t1) - t1;
-    if (s < t1) return kA - a * s * s / 2.0;
-    return -kA + a * (s - 2.0 * t1) * (s - 2.0 * t1) / 2.0;
-  };
-  EXPECT_LT(maxError(run, "x", x), 1e-6);
-  // Crossings at t1, 3 t1, 5 t1, ... below 10 s.
-  const long crossings = static_cast<long>(std::floor((10.0 / t1 + 1.0) / 2.0));
-  EXPECT_EQ(run.result.run.statistics.stateEvents, crossings);
-  EXPECT_EQ(run.result.run.statistics.timeEvents, 0);
+  "run": {"t_end": 10.0, "step": 0.05, "rtol": 1e-09, "atol": 1e-11}})m"),
+        {}, [live](RunRequest& request) { request.solver.liveRelations = live; });
+    const solver::SolverStatistics& counted = run.result.run.statistics;
+    std::printf("bang-bang, %s relations: %ld state events, %ld steps, %ld error-test failures\n",
+                live ? "live" : "held", counted.stateEvents, counted.steps,
+                counted.errorTestFailures);
+    test::expectCleanRun(run);
+    const double t1 = std::sqrt(2.0 * kMass * kA / kF0);  // [s]
+    const double a = kF0 / kMass;                         // [m/s^2]
+    // Period 4 t1: with s = t shifted into [-t1, 3 t1), x = A - a s^2/2 for s < t1, then the
+    // mirrored parabola -A + a (s - 2 t1)^2/2.
+    auto x = [&](double t) {
+      const double s = std::fmod(t + t1, 4.0 * t1) - t1;
+      if (s < t1) return kA - a * s * s / 2.0;
+      return -kA + a * (s - 2.0 * t1) * (s - 2.0 * t1) / 2.0;
+    };
+    EXPECT_LT(maxError(run, "x", x), 1e-6);
+    // Crossings at t1, 3 t1, 5 t1, ... below 10 s.
+    const long crossings = static_cast<long>(std::floor((10.0 / t1 + 1.0) / 2.0));
+    EXPECT_EQ(run.result.run.statistics.stateEvents, crossings);
+    EXPECT_EQ(run.result.run.statistics.timeEvents, 0);
+  }
 }
 
 }  // namespace

@@ -13,6 +13,7 @@ ergon_add_test(solver_tests
     algebraic_unknowns_test.cpp
     accuracy_warnings_test.cpp
     blocked_crossing_test.cpp
+    held_relations_test.cpp
   DEPS Ergon::solver SUNDIALS::nvecserial_shared
   LABELS solver)
 # The optimised serial vector operations (serial_vector_ops.h) and the event list are private

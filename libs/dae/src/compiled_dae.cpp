@@ -1,8 +1,8 @@
 #include "ergon/dae/compiled_dae.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
-#include <algorithm>
 #include <map>
 #include <utility>
 
@@ -68,12 +68,11 @@ CompiledDae::CompiledDae(const EquationSystem& system)
       parts.push_back(relation.scale);
     relationTape_ = std::make_unique<ex::Tape>(parts, &tables_);
     for (const auto& relation : held.relations)
-      relationNames_.push_back(
-          "the switching function " +
-          ex::toString(relation.switching, [&system](const ex::Node& leaf) {
-            const std::string name = system.nameOf(leaf.index);
-            return leaf.op == ex::Op::Derivative ? "der(" + name + ")" : name;
-          }));
+      relationNames_.push_back("the switching function " +
+                               ex::toString(relation.switching, [&system](const ex::Node& leaf) {
+                                 const std::string name = system.nameOf(leaf.index);
+                                 return leaf.op == ex::Op::Derivative ? "der(" + name + ")" : name;
+                               }));
   }
   // How each residual depends on each of its leaves (one walk per equation), which gives
   // its incidence and which unknowns are differential.

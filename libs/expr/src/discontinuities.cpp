@@ -238,7 +238,6 @@ class Collector {
   Discontinuities result_;
 };
 
-
 // Replaces the relations of unknowns by Held leaves, bottom up without recursion; a node
 // whose operands did not change is kept as it is.
 class RelationHolder {
@@ -317,7 +316,11 @@ class RelationHolder {
   // The Held leaf of the relation `op` over the rewritten operands a, b (b null: of one).
   ExprPtr hold(Op op, HeldRelations::Kind kind, const ExprPtr& value, const ExprPtr& a,
                const ExprPtr& b) {
-    const auto key = std::make_tuple(static_cast<int>(op), a.get(), b ? b.get() : nullptr);
+    // A constant operand by its value, any other by its node.
+    auto nodeOf = [](const ExprPtr& e) { return e && e->op != Op::Constant ? e.get() : nullptr; };
+    auto constantOf = [](const ExprPtr& e) { return e && e->op == Op::Constant ? e->value : 0.0; };
+    const auto key =
+        std::make_tuple(static_cast<int>(op), nodeOf(a), nodeOf(b), constantOf(a), constantOf(b));
     auto found = slots_.find(key);
     if (found != slots_.end()) return heldRelation(found->second);
     const int slot = static_cast<int>(result_.relations.size());
@@ -333,7 +336,7 @@ class RelationHolder {
 
   Dependencies dependencies_;
   std::unordered_map<const Node*, ExprPtr> done_;
-  std::map<std::tuple<int, const Node*, const Node*>, int> slots_;
+  std::map<std::tuple<int, const Node*, const Node*, double, double>, int> slots_;
   HeldRelations result_;
 };
 

@@ -94,8 +94,7 @@ void HeldModes::settle(DaeWorkspace& ws, double t, const double* y, const double
   for (std::size_t k = 0; k < modes_.size(); ++k) {
     const int side = system_.relationSide(static_cast<int>(k), modes_[k]);
     const bool against = (side > 0 && g_[k] < 0.0) || (side < 0 && g_[k] > 0.0);
-    offsets_[k] =
-        against ? side * std::fmax(hysteresis(scales_[k]), 2.0 * std::fabs(g_[k])) : 0.0;
+    offsets_[k] = against ? side * std::fmax(hysteresis(scales_[k]), 2.0 * std::fabs(g_[k])) : 0.0;
   }
 }
 

@@ -347,10 +347,10 @@ RunResult integrate(const DaeSystem& system, const std::vector<double>& y0,
     if (!holding) return true;
     // Event iteration: relations that the new values have put clearly on the other side of
     // their zero switch too, and the values are made consistent with them again.
-    for (int i = 0; i < kMaxEventIterations &&
-                    held.switchPastHysteresis(*context.workspace, tRestart,
-                                              N_VGetArrayPointer(y.get()),
-                                              N_VGetArrayPointer(yp.get()));
+    for (int i = 0;
+         i < kMaxEventIterations &&
+         held.switchPastHysteresis(*context.workspace, tRestart, N_VGetArrayPointer(y.get()),
+                                   N_VGetArrayPointer(yp.get()));
          ++i)
       if (!consistentAt(tEvent, tRestart)) return false;
     held.settle(*context.workspace, tRestart, N_VGetArrayPointer(y.get()),

@@ -47,7 +47,7 @@ struct HeldRelations {
   /// The expressions given, each held relation a Held leaf (slot: its index in relations).
   std::vector<ExprPtr> expressions;
   /// The held relations by slot; one that holds another comes after it. The same operator on
-  /// the same operand nodes is one relation.
+  /// the same operand nodes (or constants of the same value) is one relation.
   std::vector<Relation> relations;
 };
 

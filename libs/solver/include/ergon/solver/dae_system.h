@@ -37,8 +37,8 @@ class DaeSystem {
   /// Pattern of the iteration matrix (fixed for the life of the system).
   virtual const SparsePattern& jacobianPattern() const = 0;
   /// values[k] = (dF/dy + cj dF/dy')[rowIndex[k], column of k], in pattern order.
-  virtual void jacobian(DaeWorkspace& ws, double t, const double* y, const double* yp,
-                        double cj, double* values) const = 0;
+  virtual void jacobian(DaeWorkspace& ws, double t, const double* y, const double* yp, double cj,
+                        double* values) const = 0;
   /// 1 for differential unknowns (y' appears), 0 for algebraic ones (IDASetId).
   virtual const std::vector<double>& differentialIds() const = 0;
   /// Name of unknown i (e.g. "link2.body.Irot.p[1]") and the element it belongs to.
