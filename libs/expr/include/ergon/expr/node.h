@@ -173,12 +173,13 @@ struct Node {
                          ///< absent; a literal's entry cell (Call): its row, 0 in a vector
   int symbolColumn = 0;  ///< Symbol: 1-based column written as name[i, j], 0 when absent
   int index = -1;        ///< Variable/Derivative: unknown index; Table/TableSlope: table id;
-                   ///< External, Held: slot; a literal's cell (Call): its entry's or row's number
-  int position = -1;   ///< 0-based character offset in the source text (-1 when synthesised)
-  double value = 0.0;  ///< Constant
-  std::string name;    ///< Symbol: identifier as written, e.g. "k", "m.p", "J[2]" -> name "J",
-                       ///< symbolIndex 2; Call: the function's name
-  Operands args;       ///< operands
+                         ///< External, Held: slot; a literal's cell (Call): its entry's or
+                         ///< row's number
+  int position = -1;     ///< 0-based character offset in the source text (-1 when synthesised)
+  double value = 0.0;    ///< Constant
+  std::string name;      ///< Symbol: identifier as written, e.g. "k", "m.p", "J[2]" -> name "J",
+                         ///< symbolIndex 2; Call: the function's name
+  Operands args;         ///< operands
 };
 
 namespace detail {
