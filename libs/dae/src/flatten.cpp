@@ -165,9 +165,13 @@ class Flattener {
     for (const auto& [name, value] : options_.arrayOverrides)
       if (!usedOverrides_.count(name))
         throw InputError("--set " + name + ": the model has no parameter of that name");
+    // The flat nodes and bonds, in tables of their final size (no growth by doubling); the
+    // attachments serve only the check of the ports and are freed after it.
+    reserveNodesAndBonds(*root_);
     createNodes(*root_);
     connectBonds(*root_);
     checkAttachments();
+    attachments_ = std::vector<std::vector<Attachment>>();
     // Two unknowns per bond component, and about as many equations.
     size_t bondUnknowns = 0;
     for (const auto& b : result_.graph.bonds)
@@ -654,6 +658,25 @@ class Flattener {
   // -------------------------------------------------------------------------------------
   // Flat nodes: every power element (ports of instances included), in hierarchy order.
   // -------------------------------------------------------------------------------------
+  // Room for every instance's power elements and bonds in the flat graph's tables.
+  void reserveNodesAndBonds(const Instance& root) {
+    size_t nodes = 0, bonds = 0;
+    std::vector<const Instance*> pending{&root};
+    while (!pending.empty()) {
+      const Instance& inst = *pending.back();
+      pending.pop_back();
+      for (const Element* e : inst.elementOrder)
+        nodes += model::isPowerElement(e->kind) ? 1 : 0;
+      bonds += inst.bondOrder.size();
+      for (const auto& [id, child] : inst.children)
+        pending.push_back(child.get());
+    }
+    result_.graph.elements.reserve(nodes);
+    nodeInfo_.reserve(nodes);
+    attachments_.reserve(nodes);
+    result_.graph.bonds.reserve(bonds);
+  }
+
   void createNodes(Instance& inst) {
     for (const Element* element : inst.elementOrder) {
       const Element& e = *element;
