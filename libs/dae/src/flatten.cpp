@@ -10,6 +10,8 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
+#include <string_view>
 #include <tuple>
 #include <unordered_map>
 #include <unordered_set>
@@ -80,10 +82,13 @@ struct Instance {
   // Parameters: kUnevaluated, kEvaluating (waiting for those it refers to), kEvaluated.
   std::unordered_map<std::string, ParamValue> params;
   std::unordered_map<std::string, int> paramState;
-  std::unordered_map<std::string, int> nodeOf;    ///< element id -> flat node
-  std::unordered_map<std::string, int> outputOf;  ///< block id -> unknown of its output
-  std::unordered_map<std::string, int> ipcOf;     ///< ipc block id -> FlatModel::ipcBlocks index
-  std::unordered_map<std::string, const Element*> byId;  ///< element id -> element
+  /// By element (elementIndex): its flat node (a power element), the first unknown of its
+  /// output or state (a block, a C or I); -1 for none.
+  std::vector<int> nodeOf;
+  std::vector<int> outputOf;
+  std::unordered_map<std::string, int> ipcOf;  ///< ipc block id -> FlatModel::ipcBlocks index
+  /// Element id (a view of the element's own id) -> element.
+  std::unordered_map<std::string_view, const Element*> byId;
   /// Block id -> the shape of its output (see Flattener::blockShape), and the blocks whose
   /// shape is being found.
   std::unordered_map<std::string, SignalShape> shapes;
@@ -106,8 +111,23 @@ struct Instance {
     auto it = byId.find(id);
     return it == byId.end() ? nullptr : it->second;
   }
+  // The position of one of `component`'s elements in its list.
+  size_t elementIndex(const Element& e) const {
+    return static_cast<size_t>(&e - component->elements.data());
+  }
+  // The flat node of a power element, the first unknown of an element's output or state;
+  // std::out_of_range when it has none.
+  int node(const Element& e) const { return known(nodeOf[elementIndex(e)]); }
+  int output(const Element& e) const { return known(outputOf[elementIndex(e)]); }
+  static int known(int entry) {
+    if (entry < 0) throw std::out_of_range("flattening: no such node or unknown");
+    return entry;
+  }
+
   void index() {
     elementOrder.clear();
+    nodeOf.assign(component->elements.size(), -1);
+    outputOf.assign(component->elements.size(), -1);
     for (const auto& e : component->elements) {
       byId[e.id] = &e;
       elementOrder.push_back(&e);
@@ -681,7 +701,7 @@ class Flattener {
     for (const Element* element : inst.elementOrder) {
       const Element& e = *element;
       if (!model::isPowerElement(e.kind)) continue;
-      inst.nodeOf[e.id] = static_cast<int>(result_.graph.elements.size());
+      inst.nodeOf[inst.elementIndex(e)] = static_cast<int>(result_.graph.elements.size());
       result_.graph.elements.push_back({inst.prefix() + e.id, e.kind, {}});
       nodeInfo_.push_back({&inst, &e});
       attachments_.emplace_back();
@@ -738,11 +758,11 @@ class Flattener {
       const Element* port = child.find(ep.port);
       if (ep.port.empty() || !port || port->kind != ElementKind::PowerPort)
         fail(inst, e->id, what + ": component has no power port \"" + ep.port + "\"");
-      return {child.nodeOf.at(port->id), "outer"};
+      return {child.node(*port), "outer"};
     }
     if (!model::isPowerElement(e->kind))
       fail(inst, e->id, what + ": a " + model::kindName(e->kind) + " block has no power port");
-    int node = inst.nodeOf.at(e->id);
+    int node = inst.node(*e);
     if (model::isJunction(e->kind)) {
       if (!ep.port.empty()) fail(inst, e->id, what + ": junction ports have no names");
       return {node, ""};
@@ -923,13 +943,13 @@ class Flattener {
         case ElementKind::Gain:
         case ElementKind::Sum:
         case ElementKind::Table:
-          inst.outputOf[e.id] = addBlockOutputs(inst, e, UnknownRole::Signal);
+          inst.outputOf[inst.elementIndex(e)] = addBlockOutputs(inst, e, UnknownRole::Signal);
           break;
         case ElementKind::Ipc:
           inst.ipcOf[e.id] = createIpcBlock(inst, e, path);
           break;
         case ElementKind::Integrator:
-          inst.outputOf[e.id] = addBlockOutputs(inst, e, UnknownRole::State);
+          inst.outputOf[inst.elementIndex(e)] = addBlockOutputs(inst, e, UnknownRole::State);
           break;
         case ElementKind::C:
         case ElementKind::I: {
@@ -954,7 +974,7 @@ class Flattener {
             result_.system.unknowns[static_cast<size_t>(u)].storage = true;
             if (k == 0) first = u;
           }
-          inst.outputOf[e.id] = first;
+          inst.outputOf[inst.elementIndex(e)] = first;
           break;
         }
         default:
@@ -1133,10 +1153,10 @@ class Flattener {
     }
 
     // Power elements: states and port variables.
-    int node = inst.nodeOf.at(e->id);
+    int node = inst.node(*e);
     const FlatElement& fe = result_.graph.elements[static_cast<size_t>(node)];
     if ((e->kind == ElementKind::C && rest == "q") || (e->kind == ElementKind::I && rest == "p"))
-      return pick(unknowns(inst.outputOf.at(e->id), e->dim, 1), path + "." + rest);
+      return pick(unknowns(inst.output(*e), e->dim, 1), path + "." + rest);
     int bond = -1;
     std::string var = rest;
     if (model::isJunction(e->kind) || e->kind == ElementKind::PowerPort) {
@@ -1335,7 +1355,7 @@ class Flattener {
   ExprMatrix blockOutput(Instance& inst, const Element& e) {
     const SignalShape shape = blockShape(inst, e);
     ExprMatrix m(shape.rows, shape.cols);
-    const int first = inst.outputOf.at(e.id);
+    const int first = inst.output(e);
     for (int k = 0; k < shape.size(); ++k)
       m.data[static_cast<size_t>(k)] = var(first + k);
     return m;
@@ -1440,7 +1460,7 @@ class Flattener {
    public:
     LawContext(Flattener& f, Instance& inst, const Element& e, const std::string& path)
         : f_(f), inst_(inst), e_(e), path_(path) {
-      if (model::isPowerElement(e.kind)) node_ = inst.nodeOf.at(e.id);
+      if (model::isPowerElement(e.kind)) node_ = inst.node(e);
     }
     const Element& element() const override { return e_; }
     int bondCount() const override { return static_cast<int>(bonds().size()); }
@@ -1448,8 +1468,8 @@ class Flattener {
     ex::ExprPtr effort(int port, int k) override { return f_.var(bond(port).effort + 2 * k); }
     ex::ExprPtr flow(int port, int k) override { return f_.var(bond(port).flow + 2 * k); }
     double powerSign(int port) const override { return bond(port).to == node_ ? 1.0 : -1.0; }
-    ex::ExprPtr own(int k) override { return f_.var(inst_.outputOf.at(e_.id) + k); }
-    ex::ExprPtr ownRate(int k) override { return f_.der(inst_.outputOf.at(e_.id) + k); }
+    ex::ExprPtr own(int k) override { return f_.var(inst_.output(e_) + k); }
+    ex::ExprPtr ownRate(int k) override { return f_.der(inst_.output(e_) + k); }
     detail::ExprMatrix matrix(const std::string& key, const detail::LocalValues& locals,
                               bool withInputs) override {
       LocalLookup lookup = withInputs ? f_.elementLookup(inst_, e_, locals) : LocalLookup();
@@ -1462,7 +1482,7 @@ class Flattener {
       ExprMatrix out = f_.blockOutput(inst_, e_);
       if (rates)
         for (size_t k = 0; k < out.data.size(); ++k)
-          out.data[k] = f_.der(inst_.outputOf.at(e_.id) + static_cast<int>(k));
+          out.data[k] = f_.der(inst_.output(e_) + static_cast<int>(k));
       return out;
     }
     bool hasInputConnected() const override { return inst_.linksInto.count(e_.id) != 0; }
