@@ -177,6 +177,8 @@ std::string tapeDifference(const dae::CompiledDae& a, const dae::CompiledDae& b)
   if (a.size() != b.size()) return "the compiled systems' sizes differ";
   std::string d = tapesDiffer("the residual tape", a.residualTape(), b.residualTape());
   if (d.empty()) d = tapesDiffer("the Jacobian tape", a.jacobianTape(), b.jacobianTape());
+  if (d.empty()) d = tapesDiffer("the relations' tape", a.relationTape(), b.relationTape());
+  if (d.empty() && a.relationCount() != b.relationCount()) d = "the held relations differ";
   if (!d.empty()) return d;
   for (size_t i = 0; i < a.startValues().size(); ++i)
     if (!sameBits(a.startValues()[i], b.startValues()[i]))

@@ -43,6 +43,8 @@ class CompiledDae : public solver::DaeSystem {
   int jacobianInstructions() const { return jacobianTape_->instructionCount(); }
   const expr::Tape& residualTape() const { return *residualTape_; }
   const expr::Tape& jacobianTape() const { return *jacobianTape_; }
+  /// The held relations' tape (their live values, switching functions and operand sizes).
+  const expr::Tape& relationTape() const { return *relationTape_; }
 
   /// Compiled under a recipe trace (expr/recipe_trace.h): this DAE with the recipes' values
   /// `recipeValues` in the tapes' constant slots and the unknowns `unknowns` (the same ones,

@@ -52,9 +52,9 @@ class SharedBuild {
 /// "" when nothing does. `a` must be listable (its solved equations kept); `b` too.
 std::string modelDifference(const dae::BuiltModel& a, const dae::BuiltModel& b);
 
-/// What differs between two compiled systems: the residual and Jacobian tapes' instruction
-/// counts and constant tables, slot for slot and bit for bit, and the start values; "" when
-/// nothing does (part of modelDifference).
+/// What differs between two compiled systems: the residual, Jacobian and held relations'
+/// tapes' instruction counts and constant tables, slot for slot and bit for bit, and the start
+/// values; "" when nothing does (part of modelDifference).
 std::string tapeDifference(const dae::CompiledDae& a, const dae::CompiledDae& b);
 
 /// Base values for a grid or sample of values `runs` (runs[i][k] of parameter k): for each
