@@ -26,17 +26,8 @@ using namespace ergon::editor;
 
 namespace {
 
-// The mass-spring-damper's x'' + 0.4 x' + 4 x = 2 from rest (m = 1, k = 4, b = 0.4,
-// F0 = 2): with a = 0.2 and wd = sqrt(4 - a^2), x(t) = 1/2 (1 - e^(-a t) (cos wd t +
-// a/wd sin wd t)) and v(t) = 2/wd e^(-a t) sin wd t. The spring's effort is k x.
-constexpr double kA = 0.2;
-const double kWd = std::sqrt(4.0 - kA * kA);
-double exactPosition(double t) {
-  return 0.5 * (1.0 - std::exp(-kA * t) * (std::cos(kWd * t) + kA / kWd * std::sin(kWd * t)));
-}
-double exactVelocity(double t) {
-  return 2.0 / kWd * std::exp(-kA * t) * std::sin(kWd * t);
-}
+// The mass-spring-damper example's step response (the spring's effort is k x).
+const test::StepResponse kExample;
 
 // The texts of the entries of the context menu a right click at scene point `at` opens.
 // With `trigger`, the entry whose text is exactly that is triggered (false when there is
@@ -167,11 +158,13 @@ class WindowContextMenuTest : public QObject {
     QCOMPARE(forces.size(), size_t(101));
     QCOMPARE(speeds.size(), size_t(101));
     for (const auto& [t, e] : forces)
-      QVERIFY2(std::abs(e - 4.0 * exactPosition(t)) < 1e-5,
-               qPrintable(QString("t = %1: %2 vs %3").arg(t).arg(e).arg(4.0 * exactPosition(t))));
+      QVERIFY2(
+          std::abs(e - kExample.k * kExample.position(t)) < 1e-5,
+          qPrintable(
+              QString("t = %1: %2 vs %3").arg(t).arg(e).arg(kExample.k * kExample.position(t))));
     for (const auto& [t, f] : speeds)
-      QVERIFY2(std::abs(f - exactVelocity(t)) < 1e-5,
-               qPrintable(QString("t = %1: %2 vs %3").arg(t).arg(f).arg(exactVelocity(t))));
+      QVERIFY2(std::abs(f - kExample.velocity(t)) < 1e-5,
+               qPrintable(QString("t = %1: %2 vs %3").arg(t).arg(f).arg(kExample.velocity(t))));
 
     // Undo takes the flow's plot back.
     session.undo();

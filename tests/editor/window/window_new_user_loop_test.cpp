@@ -19,15 +19,6 @@ using namespace ergon::editor;
 
 namespace {
 
-// m x'' + b x' + k x = F0 from rest at t = 0 (an underdamped one: b^2 < 4 m k). With
-// a = b/(2m) and wd = sqrt(k/m - a^2):
-// x(t) = F0/k (1 - e^(-a t) (cos wd t + a/wd sin wd t)).
-double exactPosition(double m, double k, double b, double f0, double t) {
-  const double a = b / (2.0 * m);
-  const double wd = std::sqrt(k / m - a * a);
-  return f0 / k * (1.0 - std::exp(-a * t) * (std::cos(wd * t) + a / wd * std::sin(wd * t)));
-}
-
 constexpr double kMass = 1.0, kDamping = 0.4, kForce = 2.0;  // [kg], [N s/m], [N]
 // The runs' tolerances and the largest difference from the closed form they are held to
 // [m]: IDA's global error stays within a few hundred times the local tolerance here.
@@ -37,7 +28,8 @@ constexpr double kRtol = 1e-8, kAtol = 1e-10, kPositionTolerance = 1e-6;
 double largestError(const std::vector<std::pair<double, double>>& points, double k) {
   double worst = 0.0;
   for (const auto& [t, x] : points)
-    worst = std::max(worst, std::abs(x - exactPosition(kMass, k, kDamping, kForce, t)));
+    worst =
+        std::max(worst, std::abs(x - test::StepResponse{kMass, k, kDamping, kForce}.position(t)));
   return worst;
 }
 

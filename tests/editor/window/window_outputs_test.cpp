@@ -28,17 +28,8 @@ using namespace ergon::editor;
 
 namespace {
 
-// The mass-spring-damper of the example (m = 1, k = 4, b = 0.4, F0 = 2 from t = 0, at rest
-// at t = 0): x'' + 0.4 x' + 4 x = 2. With a = b/(2m) = 0.2 and wd = sqrt(k/m - a^2):
-// x(t) = F0/k (1 - e^(-a t) (cos wd t + a/wd sin wd t)), v(t) = F0/(m wd) e^(-a t) sin wd t.
-constexpr double kA = 0.2;
-const double kWd = std::sqrt(4.0 - kA * kA);
-double exactPosition(double t) {
-  return 0.5 * (1.0 - std::exp(-kA * t) * (std::cos(kWd * t) + kA / kWd * std::sin(kWd * t)));
-}
-double exactVelocity(double t) {
-  return 2.0 / kWd * std::exp(-kA * t) * std::sin(kWd * t);
-}
+// The mass-spring-damper example's step response.
+const editor::test::StepResponse kExample;
 
 // Opens the context menu at the centre of element `id` as a right click does, and
 // triggers its entry starting with `entry`. False when the menu or the entry is missing.
@@ -125,8 +116,8 @@ class WindowOutputsTest : public QObject {
       const QStringList cells = lines[i].split(',');
       QCOMPARE(cells.size(), 2);
       const double t = cells[0].toDouble(), v = cells[1].toDouble();
-      QVERIFY2(std::abs(v - exactVelocity(t)) < 1e-5,
-               qPrintable(QString("t = %1: %2 vs %3").arg(t).arg(v).arg(exactVelocity(t))));
+      QVERIFY2(std::abs(v - kExample.velocity(t)) < 1e-5,
+               qPrintable(QString("t = %1: %2 vs %3").arg(t).arg(v).arg(kExample.velocity(t))));
     }
   }
 
@@ -184,7 +175,7 @@ class WindowOutputsTest : public QObject {
     const auto points = plot->graphData(0);
     QCOMPARE(points.size(), size_t(101));
     for (const auto& [t, x] : points)
-      QVERIFY2(std::abs(x - exactPosition(t)) < 1e-5, qPrintable(QString::number(t)));
+      QVERIFY2(std::abs(x - kExample.position(t)) < 1e-5, qPrintable(QString::number(t)));
 
     // Make output from the dock.
     variables->setFilter("");

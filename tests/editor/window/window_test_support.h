@@ -2,6 +2,8 @@
 // Shared by the main-window tests: windows that ask nothing (decisions injected, autosave
 // into a temporary directory), and the mass-spring-damper built through the window.
 
+#include <cmath>
+
 #include <QCoreApplication>
 #include <QLineEdit>
 #include <QStandardPaths>
@@ -143,6 +145,23 @@ inline void buildMassSpringDamper(MainWindow& window) {
 inline QString massSpringDamperExample() {
   return QString(ERGON_MODELS_DIR) + "/examples/mass-spring-damper.bgm";
 }
+
+/// The oracle of the window tests' runs: the step response of m x'' + b x' + k x = F0 from rest
+/// at t = 0, underdamped (b^2 < 4 m k), by default the example's (m = 1 kg, k = 4 N/m,
+/// b = 0.4 N s/m, F0 = 2 N). With a = b/(2m) and wd = sqrt(k/m - a^2):
+/// x(t) = F0/k (1 - e^(-a t) (cos wd t + a/wd sin wd t)) [m], v(t) = F0/(m wd) e^(-a t) sin wd t
+/// [m/s]; the spring's effort is k x [N].
+struct StepResponse {
+  double m = 1.0, k = 4.0, b = 0.4, f0 = 2.0;
+  double position(double t) const {
+    const double a = b / (2.0 * m), wd = std::sqrt(k / m - a * a);
+    return f0 / k * (1.0 - std::exp(-a * t) * (std::cos(wd * t) + a / wd * std::sin(wd * t)));
+  }
+  double velocity(double t) const {
+    const double a = b / (2.0 * m), wd = std::sqrt(k / m - a * a);
+    return f0 / (m * wd) * std::exp(-a * t) * std::sin(wd * t);
+  }
+};
 
 /// The text of a file.
 inline QByteArray fileText(const QString& path) {

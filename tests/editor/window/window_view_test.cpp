@@ -37,6 +37,17 @@ QPointF drawnAt(DiagramView& view, const std::string& id) {
   return item ? QPointF(view.mapFromScene(item->sceneBoundingRect().center())) : QPointF(-1e9, 0);
 }
 
+// The robot opened in `window`, shown at `size` with its docks as they open: the view of its
+// tab (null when the window did not show or the file did not open: window.lastError()).
+DiagramView* openRobot(MainWindow& window, QSize size) {
+  window.resize(size);
+  window.show();
+  if (!QTest::qWaitForWindowExposed(&window)) return nullptr;
+  if (!window.openFile(QString(ERGON_MODELS_DIR) + "/robot-rrp/robot.bgm")) return nullptr;
+  QCoreApplication::processEvents();
+  return window.currentView();
+}
+
 // The tool bar's button of the action whose text starts with `text`.
 QWidget* toolButton(MainWindow& window, const QString& text) {
   auto* bar = window.findChild<QToolBar*>("toolsBar");
@@ -55,14 +66,8 @@ class WindowViewTest : public QObject {
   void largeDiagramOpensFitted() {
     QTemporaryDir dir;
     MainWindow window(test::quietOptions(dir.filePath("recovery")));
-    window.resize(1000, 700);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QVERIFY2(window.openFile(QString(ERGON_MODELS_DIR) + "/robot-rrp/robot.bgm"),
-             qPrintable(window.lastError()));
-    QCoreApplication::processEvents();
-    DiagramView* view = window.currentView();
-    QVERIFY(view);
+    DiagramView* view = openRobot(window, QSize(1000, 700));
+    QVERIFY2(view, qPrintable(window.lastError()));
     QVERIFY(view->transform().m11() < 1.0);  // the robot does not fit at scale 1
     QVERIFY(showsEverything(*view));
   }
@@ -74,14 +79,8 @@ class WindowViewTest : public QObject {
   void largeDiagramIsReadableWhenFitted() {
     QTemporaryDir dir;
     MainWindow window(test::quietOptions(dir.filePath("recovery")));
-    window.resize(1280, 800);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QVERIFY2(window.openFile(QString(ERGON_MODELS_DIR) + "/robot-rrp/robot.bgm"),
-             qPrintable(window.lastError()));
-    QCoreApplication::processEvents();
-    DiagramView* view = window.currentView();
-    QVERIFY(view);
+    DiagramView* view = openRobot(window, QSize(1280, 800));
+    QVERIFY2(view, qPrintable(window.lastError()));
     QVERIFY(showsEverything(*view));
     const double scale = view->transform().m11();
     const double pixels = screenPixelSize(symbolFont(), scale);
