@@ -77,15 +77,7 @@ TEST(ReplaySlider, AClickShowsTheRowsOfThatTimeInterpolated) {
   }
   // A script of its own, so that the window's name is this test's alone.
   const std::string name = "slider-" + std::to_string(::getpid());
-  std::ofstream(dir.file(name + ".visual"))
-      << "robot " << name << "\n"
-      << "joint 1 revolute name theta1 axis 0 0 1 point 0 0 0\n"
-         "joint 2 revolute name theta2 axis 1 0 0 point 0 0 0.093\n"
-         "joint 3 prismatic name d3 axis 0 1 0 point 0 0 0.138\n"
-         "part base box 0.2 0.2 0.05 link 0\n"
-         "part rod cylinder 0.01 0.4 link 3 position 0 0.2 0.138 axes 1 0 0 0 0 1\n"
-         "tip 0 0.2 0.138\n";
-  Visualizer vis({dir.file(name + ".visual"), "--mesh-root", dir.file(""), "--size", "800x600",
+  Visualizer vis({writePrimitiveScript(dir, name), "--mesh-root", dir.file(""), "--size", "800x600",
                   "--replay", dir.file("eq3.csv")},
                  dir.file("out.txt"));
 

@@ -74,6 +74,21 @@ class ScratchDir {
   std::filesystem::path path_;
 };
 
+/// A robot script of primitives (the RRP robot's joints, a box base and a rod) named NAME,
+/// written as DIR/NAME.visual, so that its window's name "ergon-visual: NAME" is the caller's
+/// alone (a window of an earlier test may still be closing); returns the file.
+inline std::string writePrimitiveScript(const ScratchDir& dir, const std::string& name) {
+  const std::string file = dir.file(name + ".visual");
+  std::ofstream(file) << "robot " << name << "\n"
+                      << "joint 1 revolute name theta1 axis 0 0 1 point 0 0 0\n"
+                         "joint 2 revolute name theta2 axis 1 0 0 point 0 0 0.093\n"
+                         "joint 3 prismatic name d3 axis 0 1 0 point 0 0 0.138\n"
+                         "part base box 0.2 0.2 0.05 link 0\n"
+                         "part rod cylinder 0.01 0.4 link 3 position 0 0.2 0.138 axes 1 0 0 0 0 1\n"
+                         "tip 0 0.2 0.138\n";
+  return file;
+}
+
 /// ergon-visual running with `args`, its stdout and stderr going to `outputFile`; killed
 /// (SIGKILL) and reaped at the end unless it exited (an ipc::ChildProcess).
 class Visualizer {

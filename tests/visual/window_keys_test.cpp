@@ -36,20 +36,6 @@ bool waitForOutput(Visualizer& vis, const std::string& text, int count) {
   return false;
 }
 
-// A script of its own (primitives), so that its window's name "ergon-visual: NAME" is this
-// test's alone (a window of an earlier test may still be closing).
-std::string writeScript(const ScratchDir& dir, const std::string& name) {
-  const std::string file = dir.file(name + ".visual");
-  std::ofstream(file) << "robot " << name << "\n"
-                      << "joint 1 revolute name theta1 axis 0 0 1 point 0 0 0\n"
-                         "joint 2 revolute name theta2 axis 1 0 0 point 0 0 0.093\n"
-                         "joint 3 prismatic name d3 axis 0 1 0 point 0 0 0.138\n"
-                         "part base box 0.2 0.2 0.05 link 0\n"
-                         "part rod cylinder 0.01 0.4 link 3 position 0 0.2 0.138 axes 1 0 0 0 0 1\n"
-                         "tip 0 0.2 0.138\n";
-  return file;
-}
-
 // Presses t, t, c and q in the window `name` of `vis`; each must act once.
 void pressTrailKeys(Visualizer& vis, const std::string& name) {
   XKeys keys;
@@ -76,7 +62,8 @@ TEST(WindowKeys, TrailKeysActOnceInTheWindow) {
   if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
   ScratchDir dir("keys");
   const std::string name = "keys-window-" + std::to_string(::getpid());
-  Visualizer vis({writeScript(dir, name), "--mesh-root", dir.file("")}, dir.file("out.txt"));
+  Visualizer vis({writePrimitiveScript(dir, name), "--mesh-root", dir.file("")},
+                 dir.file("out.txt"));
   pressTrailKeys(vis, name);
 }
 
@@ -92,9 +79,9 @@ TEST(WindowKeys, TrailKeysActOnceInAReplay) {
     }
   }
   const std::string name = "keys-replay-" + std::to_string(::getpid());
-  Visualizer vis(
-      {writeScript(dir, name), "--mesh-root", dir.file(""), "--replay", dir.file("eq3.csv")},
-      dir.file("out.txt"));
+  Visualizer vis({writePrimitiveScript(dir, name), "--mesh-root", dir.file(""), "--replay",
+                  dir.file("eq3.csv")},
+                 dir.file("out.txt"));
   pressTrailKeys(vis, name);
 }
 

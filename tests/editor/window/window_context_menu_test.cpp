@@ -86,13 +86,6 @@ const model::PlotSpec* plotOf(const model::Component& c, const QString& column) 
   return nullptr;
 }
 
-// The output of the document named `name`, or null.
-const model::Output* outputNamed(const model::Component& c, const std::string& name) {
-  for (const auto& o : c.outputs)
-    if (o.name == name) return &o;
-  return nullptr;
-}
-
 }  // namespace
 
 class WindowContextMenuTest : public QObject {
@@ -289,7 +282,7 @@ class WindowContextMenuTest : public QObject {
     QCOMPARE(session.undoText(), "Add output '" + name + "'");
     session.undo();
     QCOMPARE(session.document().outputs.size(), outputs);
-    QVERIFY(!outputNamed(session.document(), name));
+    QVERIFY(!test::outputNamed(session.document(), name));
   }
 };
 

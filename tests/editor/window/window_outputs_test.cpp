@@ -55,13 +55,6 @@ bool triggerContextEntry(DiagramView& view, const std::string& id, const QString
   return true;
 }
 
-// The output of the document named `name`, or null.
-const model::Output* outputNamed(const model::Component& c, const std::string& name) {
-  for (const auto& o : c.outputs)
-    if (o.name == name) return &o;
-  return nullptr;
-}
-
 }  // namespace
 
 class WindowOutputsTest : public QObject {
@@ -95,7 +88,7 @@ class WindowOutputsTest : public QObject {
 
     // The context menu on the mass: plot and output entries for its bond's flow and its state.
     QVERIFY(triggerContextEntry(*view, "mass", "Make output of flow (mass.f)"));
-    const model::Output* declared = outputNamed(session.document(), "mass_f");
+    const model::Output* declared = editor::test::outputNamed(session.document(), "mass_f");
     QVERIFY(declared);
     QCOMPARE(QString::fromStdString(declared->expr), QString("mass.f"));
     QCOMPARE(session.undoText(), std::string("Add output 'mass_f'"));
@@ -181,7 +174,7 @@ class WindowOutputsTest : public QObject {
     variables->setFilter("");
     QVERIFY(variables->selectVariable("mass.p"));
     QTest::mouseClick(variables->findChild<QPushButton*>("makeOutputButton"), Qt::LeftButton);
-    QVERIFY(outputNamed(session.document(), "mass_p"));
+    QVERIFY(editor::test::outputNamed(session.document(), "mass_p"));
   }
 
   // The outputs dock: a rename is one step and the plots follow; an invalid name is

@@ -163,6 +163,13 @@ struct StepResponse {
   }
 };
 
+/// The output of document `c` named `name`, or null.
+inline const model::Output* outputNamed(const model::Component& c, const std::string& name) {
+  for (const auto& o : c.outputs)
+    if (o.name == name) return &o;
+  return nullptr;
+}
+
 /// The text of a file.
 inline QByteArray fileText(const QString& path) {
   QFile f(path);
