@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string_view>
+
+#include <tsl/robin_set.h>
 
 #include "ergon/base/error.h"
 #include "ergon/base/file_io.h"
@@ -203,14 +206,17 @@ class Reader {
   template <class What>
   Endpoint readEndpoint(const JsonValue& j, const char* key, const std::string& path,
                         const What& what) {
-    std::string text = getString(j, key, path, "", true);
+    JsonValue v = j;
+    if (!j.find(key, &v)) fail(path, "", std::string("missing field \"") + key + "\"");
+    if (!v.is_string()) fail(path, "", std::string("\"") + key + "\" must be a string");
+    const std::string_view text = v.stringView();
     Endpoint ep;
-    size_t dot = text.find('.');
-    ep.element = text.substr(0, dot);
-    if (dot != std::string::npos) ep.port = text.substr(dot + 1);
+    const size_t dot = text.find('.');
+    ep.element = std::string(text.substr(0, dot));
+    if (dot != std::string_view::npos) ep.port = std::string(text.substr(dot + 1));
     if (!isIdentifier(ep.element))
       fail(path, "",
-           describe(what) + ": \"" + clipped(text) +
+           describe(what) + ": \"" + clipped(std::string(text)) +
                "\" is not an endpoint (element or element.port)");
     return ep;
   }
@@ -279,13 +285,15 @@ class Reader {
     // Elements.
     if (j.contains("elements")) {
       if (!j["elements"].is_array()) fail(path, "", "\"elements\" must be an array");
-      std::set<std::string> ids;
       const std::vector<JsonValue> elements = j["elements"].items();
       c.elements.reserve(elements.size());  // one allocation, no element moved
+      // The ids seen, as views of the elements' own (which stay where they are).
+      tsl::robin_set<std::string_view> ids;
+      ids.reserve(elements.size());
       for (const JsonValue& ej : elements) {
-        Element e = readElement(ej, path);
-        if (!ids.insert(e.id).second) fail(path, e.id, "the id is used twice");
-        c.elements.push_back(std::move(e));
+        c.elements.push_back(readElement(ej, path));
+        const std::string& id = c.elements.back().id;
+        if (!ids.insert(id).second) fail(path, id, "the id is used twice");
       }
     }
 
@@ -426,13 +434,58 @@ class Reader {
     return layout;
   }
 
+  // The members of an element, read in one pass over its object: the keys every element may
+  // have into their own places, the others (the kind's properties) in file order. A repeated
+  // key keeps its last value, as find() gives it.
+  struct ElementMembers {
+    std::optional<JsonValue> id, kind, dim, inputs, position, rotation, label, set;
+    std::vector<std::pair<std::string_view, JsonValue>> others;
+    /// The last value of one of `others`, or nullptr.
+    const JsonValue* other(std::string_view key) const {
+      for (auto it = others.rbegin(); it != others.rend(); ++it)
+        if (it->first == key) return &it->second;
+      return nullptr;
+    }
+  };
+  static ElementMembers elementMembers(const JsonValue& ej) {
+    ElementMembers m;
+    ej.forEachMember([&](std::string_view key, const JsonValue& value) {
+      std::optional<JsonValue>* place = key == "id"         ? &m.id
+                                        : key == "kind"     ? &m.kind
+                                        : key == "dim"      ? &m.dim
+                                        : key == "inputs"   ? &m.inputs
+                                        : key == "position" ? &m.position
+                                        : key == "rotation" ? &m.rotation
+                                        : key == "label"    ? &m.label
+                                                            : nullptr;
+      if (place)
+        *place = value;
+      else
+        m.others.emplace_back(key, value);
+    });
+    if (const JsonValue* set = m.other("set")) m.set = *set;
+    return m;
+  }
+
+  // A string member of an element ("" when absent and not required).
+  std::string elementString(const std::optional<JsonValue>& v, const char* key,
+                            const std::string& path, const std::string& element, bool required) {
+    if (!v) {
+      if (required) fail(path, element, std::string("missing field \"") + key + "\"");
+      return {};
+    }
+    if (!v->is_string()) fail(path, element, std::string("\"") + key + "\" must be a string");
+    return v->str();
+  }
+
   Element readElement(const JsonValue& ej, const std::string& path) {
     requireObject(ej, "an element", path);
+    const ElementMembers m = elementMembers(ej);
     Element e;
-    e.id = getString(ej, "id", path, "", true);
+    e.id = elementString(m.id, "id", path, "", true);
     if (!isIdentifier(e.id))
       fail(path, "", "element id \"" + clipped(e.id) + "\" is not an identifier");
-    std::string kind = getString(ej, "kind", path, e.id, true);
+    std::string kind = elementString(m.kind, "kind", path, e.id, true);
     auto k = kindFromName(kind);
     if (!k) {
       std::string all;
@@ -442,32 +495,27 @@ class Reader {
     }
     e.kind = *k;
 
-    // Allowed keys: the common ones plus the kind's properties.
+    // Allowed keys: the common ones plus the kind's properties (the first other key, in file
+    // order, is the one a message names).
     const std::vector<std::string>& properties = propertyKeys(e.kind);
-    auto allowed = [&](std::string_view key) {
-      return isOneOf(key, {"id", "kind", "dim", "inputs", "position", "rotation", "label"}) ||
-             std::find(properties.begin(), properties.end(), key) != properties.end() ||
-             (e.kind == ElementKind::Component && key == "set");
-    };
-    checkKeysWith(
-        ej, allowed, [&] { return "element '" + clipped(e.id) + "' (kind " + clipped(kind) + ")"; },
-        path, e.id);
+    for (const auto& [key, value] : m.others)
+      if (std::find(properties.begin(), properties.end(), key) == properties.end() &&
+          !(e.kind == ElementKind::Component && key == "set"))
+        fail(path, e.id,
+             "unknown field \"" + clipped(std::string(key)) + "\" in element '" + clipped(e.id) +
+                 "' (kind " + clipped(kind) + ")");
 
-    if (ej.contains("dim")) {
+    if (m.dim) {
       // Read as 64-bit so that huge values are refused, not truncated.
-      if (!integerIn(ej["dim"], 1, 1000))
+      if (!integerIn(*m.dim, 1, 1000))
         fail(path, e.id, "\"dim\" must be an integer from 1 to 1000");
-      e.dim = static_cast<int>(ej["dim"].int64());
+      e.dim = static_cast<int>(m.dim->int64());
     }
-    for (const auto& key : propertyKeys(e.kind)) {
-      JsonValue value = ej;
-      if (!ej.find(key, &value)) continue;
-      if (e.kind == ElementKind::Bundle) {
-        e.properties[key] = value.toJson();
-        continue;
-      }
-      checkValue(value, key, path, e.id);
-      e.properties[key] = value.toJson();
+    for (const auto& key : properties) {
+      const JsonValue* value = m.other(key);
+      if (!value) continue;
+      if (e.kind != ElementKind::Bundle) checkValue(*value, key, path, e.id);
+      e.properties[key] = value->toJson();
     }
     // A bundle's members and type (bundle.h).
     if (e.kind == ElementKind::Bundle) {
@@ -480,17 +528,17 @@ class Reader {
         fail(path, e.id, err.what());
       }
     }
-    if (ej.contains("inputs")) {
-      if (!ej["inputs"].is_array()) fail(path, e.id, "\"inputs\" must be an array of names");
-      for (const JsonValue& in : ej["inputs"].items()) {
+    if (m.inputs) {
+      if (!m.inputs->is_array()) fail(path, e.id, "\"inputs\" must be an array of names");
+      for (const JsonValue& in : m.inputs->items()) {
         if (!in.is_string() || !isIdentifier(in.str()))
           fail(path, e.id, "\"inputs\" must be an array of names");
         e.inputs.push_back(in.str());
       }
     }
-    if (ej.contains("set")) {
-      if (!ej["set"].is_object()) fail(path, e.id, "\"set\" must be an object of parameter values");
-      for (const auto& [name, value] : ej["set"].members()) {
+    if (m.set) {
+      if (!m.set->is_object()) fail(path, e.id, "\"set\" must be an object of parameter values");
+      for (const auto& [name, value] : m.set->members()) {
         const std::string key(name);
         checkValue(value, key, path, e.id);
         e.overrides[key] = value.toJson();
@@ -500,12 +548,12 @@ class Reader {
       fail(path, e.id, "a component instance needs \"ref\"");
     if (e.has("ref") && !e.properties["ref"].is_string())
       fail(path, e.id, "\"ref\" must be a string");
-    if (ej.contains("position")) e.position = readPoint(ej["position"], path, e.id);
-    if (ej.contains("rotation")) {
-      if (!ej["rotation"].is_number()) fail(path, e.id, "\"rotation\" must be a number");
-      e.rotation = ej["rotation"].number();
+    if (m.position) e.position = readPoint(*m.position, path, e.id);
+    if (m.rotation) {
+      if (!m.rotation->is_number()) fail(path, e.id, "\"rotation\" must be a number");
+      e.rotation = m.rotation->number();
     }
-    e.label = getString(ej, "label", path, e.id, false);
+    e.label = elementString(m.label, "label", path, e.id, false);
     return e;
   }
 

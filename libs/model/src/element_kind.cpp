@@ -1,14 +1,16 @@
 #include "ergon/model/element_kind.h"
 
 #include <array>
+#include <string_view>
 #include <utility>
 
 namespace ergon::model {
 
 namespace {
 
-// File names of the kinds, in declaration order.
-const std::array<std::pair<ElementKind, const char*>, 22> kKindNames = {{
+// File names of the kinds, in declaration order (views, so that a name is told apart by its
+// length first).
+constexpr std::array<std::pair<ElementKind, std::string_view>, 22> kKindNames = {{
     {ElementKind::Se, "Se"},
     {ElementKind::Sf, "Sf"},
     {ElementKind::C, "C"},
@@ -37,7 +39,7 @@ const std::array<std::pair<ElementKind, const char*>, 22> kKindNames = {{
 
 std::string kindName(ElementKind kind) {
   for (const auto& [k, name] : kKindNames)
-    if (k == kind) return name;
+    if (k == kind) return std::string(name);
   return "?";
 }
 

@@ -68,6 +68,15 @@ class JsonValue {
     for (simdjson::dom::key_value_pair member : o)
       if (!f(member.key)) return;
   }
+  /// Calls `f(key, value)` for each member of an object in file order, a repeated key each
+  /// time (so that the last call of a key has its value).
+  template <class F>
+  void forEachMember(const F& f) const {
+    simdjson::dom::object o;
+    if (e_.get_object().get(o) != simdjson::SUCCESS) return;
+    for (simdjson::dom::key_value_pair member : o)
+      f(member.key, JsonValue(member.value));
+  }
   /// The members of an object as nlohmann keeps them: each key once, in the place of its first
   /// appearance, with its last value.
   std::vector<std::pair<std::string_view, JsonValue>> members() const;
