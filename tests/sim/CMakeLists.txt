@@ -2,7 +2,8 @@
 # concurrent runs of one built model, models built only to run, events, runs without states,
 # results that do not depend on the file's order, warnings where accuracy is at risk, events
 # that make an algebraic unknown jump (rigid pairs; electrical networks with a loop through a TF
-# or a flow source at a C || R), a reaction network against its closed form.
+# or a flow source at a C || R), a reaction network against its closed form, models written from
+# docs/file-format.md alone against equations of motion derived by hand.
 ergon_add_test(sim_tests
   SOURCES
     concurrent_runs_test.cpp
@@ -19,5 +20,6 @@ ergon_add_test(sim_tests
     cubic_table_run_test.cpp
     vector_signals_test.cpp
     held_relations_test.cpp
+    docs_only_models_test.cpp
   DEPS Ergon::sim)
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/dae)
