@@ -1,7 +1,7 @@
 // Models written from docs/file-format.md alone (the element table, vector bonds, `pulse`,
-// `step`, `ramp`, a modulated transformer fed by a signal block), each against an independent
-// solution written here: the equations of motion derived by hand and integrated by RK4 with
-// steps that land on every switching time.
+// `step`, `ramp`, a modulated transformer fed by a signal block, nested definitions), each against
+// an independent solution written here: the equations of motion derived by hand and integrated by
+// RK4 with steps that land on every switching time.
 
 #include <gtest/gtest.h>
 
@@ -211,6 +211,91 @@ TEST(DocsOnlyModels, AResistorNetworkWithoutStatesSolvesItsNodeEquation) {
     worst = std::max({worst, std::fabs(u[s] - node), std::fabs(i[s] - (source - node) / kR1)});
   }
   EXPECT_LT(worst, 1e-12);
+}
+
+// Components from docs/file-format.md ("Component instances"): a definition #Cell (a mass
+// with a drag to the ground, and a spring to whatever its port "out" meets) used by a second
+// definition #Pair of the same file, twice, with `set` values evaluated in #Pair's scope, and
+// once more at the top; the wall is an Sf of 0 whose bond points against the inner one (both
+// towards the port). By hand, with F_i = k_i q_i and v_i = p_i / m_i:
+//   p_i' = F_(i-1) - F_i - b_i v_i (F_0 the force), q_i' = v_i - v_(i+1) (v_4 = 0).
+TEST(DocsOnlyModels, NestedDefinitionsWithOverridesFollowTheChainsEquations) {
+  const test::TempDir dir;
+  const std::string path = dir.file("nested.bgm");
+  std::ofstream(path) << R"m({
+  "format": "ergon-bgm", "version": 1, "name": "nested-chain",
+  "parameters": [{"name": "k0", "value": 3.0, "unit": "N/m"}, {"name": "F0", "value": 1.5, "unit": "N"}],
+  "definitions": {
+    "Cell": {
+      "parameters": [{"name": "m", "value": 1.0, "unit": "kg"}, {"name": "k", "value": 2.0, "unit": "N/m"},
+                     {"name": "b", "value": 0.3, "unit": "N*s/m"}],
+      "elements": [
+        {"id": "in", "kind": "port", "position": [0, 0]},
+        {"id": "mj", "kind": "1", "position": [100, 0]},
+        {"id": "mass", "kind": "I", "I": "m", "position": [100, 100]},
+        {"id": "drag", "kind": "R", "R": "b", "position": [100, -100]},
+        {"id": "s", "kind": "0", "position": [200, 0]},
+        {"id": "spring", "kind": "C", "C": "1/k", "position": [200, 100]},
+        {"id": "out", "kind": "port", "position": [300, 0]}
+      ],
+      "bonds": [{"from": "in", "to": "mj"}, {"from": "mj", "to": "mass"}, {"from": "mj", "to": "drag"},
+                {"from": "mj", "to": "s"}, {"from": "s", "to": "spring"}, {"from": "s", "to": "out"}]
+    },
+    "Pair": {
+      "parameters": [{"name": "kp", "value": 1.0, "unit": "N/m"}],
+      "elements": [
+        {"id": "in", "kind": "port", "position": [0, 0]},
+        {"id": "a", "kind": "component", "ref": "#Cell", "set": {"m": 1.0, "k": "kp"}, "position": [100, 0]},
+        {"id": "b", "kind": "component", "ref": "#Cell", "set": {"m": 2.0, "k": "kp/2", "b": 0.1}, "position": [200, 0]},
+        {"id": "out", "kind": "port", "position": [300, 0]}
+      ],
+      "bonds": [{"from": "in", "to": "a.in"}, {"from": "a.out", "to": "b.in"}, {"from": "b.out", "to": "out"}]
+    }
+  },
+  "elements": [
+    {"id": "force", "kind": "Se", "e": "F0*step(0.2)", "position": [0, 0]},
+    {"id": "pair", "kind": "component", "ref": "#Pair", "set": {"kp": "k0"}, "position": [100, 0]},
+    {"id": "last", "kind": "component", "ref": "#Cell", "set": {"m": 0.5, "k": "2*k0"}, "position": [200, 0]},
+    {"id": "wall", "kind": "Sf", "f": 0, "position": [300, 0]}
+  ],
+  "bonds": [{"from": "force", "to": "pair.in"}, {"from": "pair.out", "to": "last.in"}, {"from": "wall", "to": "last.out"}],
+  "outputs": [{"name": "v1", "expr": "pair.a.mass.f"}, {"name": "v2", "expr": "pair.b.mass.f"}, {"name": "v3", "expr": "last.mass.f"},
+              {"name": "x3", "expr": "last.spring.q"}],
+  "run": {"t_end": 10.0, "step": 0.05}
+})m";
+  constexpr double kK0 = 3.0, kF0 = 1.5;
+  const double m[3] = {1.0, 2.0, 0.5}, k[3] = {kK0, kK0 / 2, 2 * kK0}, b[3] = {0.3, 0.1, 0.3};
+  // State (p1, p2, p3, q1, q2, q3).
+  const auto reference = rk4<6>(
+      [&](double t, const std::array<double, 6>& y) -> std::array<double, 6> {
+        const double v[4] = {y[0] / m[0], y[1] / m[1], y[2] / m[2], 0.0};
+        const double force[4] = {t >= 0.2 ? kF0 : 0.0, k[0] * y[3], k[1] * y[4], k[2] * y[5]};
+        std::array<double, 6> dy{};
+        for (int i = 0; i < 3; ++i) {
+          dy[i] = force[i] - force[i + 1] - b[i] * v[i];
+          dy[3 + i] = v[i] - v[i + 1];
+        }
+        return dy;
+      },
+      {0, 0, 0, 0, 0, 0}, 10.0, 0.05, 1e-3);
+
+  const test::ModelRun run = test::runModelFile(path, {}, [](RunRequest& r) {
+    r.solver.rtol = 1e-10;
+    r.solver.atol = 1e-12;
+  });
+  test::expectCleanRun(run);
+  const std::vector<std::vector<double>> got = {run.column("v1"), run.column("v2"),
+                                                run.column("v3"), run.column("x3")};
+  ASSERT_EQ(got[0].size(), reference.size());
+  double worst = 0.0;
+  for (size_t s = 0; s < reference.size(); ++s) {
+    const double expected[4] = {reference[s][0] / m[0], reference[s][1] / m[1],
+                                reference[s][2] / m[2], reference[s][5]};
+    for (size_t i = 0; i < 4; ++i)
+      worst = std::max(worst, std::fabs(got[i][s] - expected[i]));
+  }
+  EXPECT_GT(reference.back()[5], 0.1);  // the last spring is stretched (0.122 m at 10 s)
+  EXPECT_LT(worst, 1e-8);
 }
 
 }  // namespace
