@@ -1454,51 +1454,55 @@ class Flattener {
   }
 
   // -------------------------------------------------------------------------------------
-  // Equations
-  // -------------------------------------------------------------------------------------
-  // Each residual goes into the model's arena at once; its tree is freed when the caller's
-  // expression goes (the flat model keeps no trees).
-  void addEquation(const ex::ExprPtr& residual, const std::string& element,
-                   const std::string& what) {
-    result_.system.addEquation(importer_.node(residual), element, what);
-  }
-
-  // -------------------------------------------------------------------------------------
-  // Equations: each element's law (element_laws.h) through a context over this flattening.
+  // Equations: each element's law (element_laws.h) through a context over this flattening,
+  // written straight into the model's arena.
   // -------------------------------------------------------------------------------------
   class LawContext : public detail::ElementLawContext {
    public:
     LawContext(Flattener& f, Instance& inst, const Element& e, const std::string& path)
-        : f_(f), inst_(inst), e_(e), path_(path) {
+        : f_(f), inst_(inst), e_(e), path_(path), g_(*f.result_.system.graph) {
       if (model::isPowerElement(e.kind)) node_ = inst.node(e);
     }
     const Element& element() const override { return e_; }
+    ex::Graph& graph() override { return g_; }
     int bondCount() const override { return static_cast<int>(bonds().size()); }
     int bondDim(int port) const override { return bond(port).dim; }
-    ex::ExprPtr effort(int port, int k) override { return f_.var(bond(port).effort + 2 * k); }
-    ex::ExprPtr flow(int port, int k) override { return f_.var(bond(port).flow + 2 * k); }
+    ex::NodeId effort(int port, int k) override { return g_.variable(bond(port).effort + 2 * k); }
+    ex::NodeId flow(int port, int k) override { return g_.variable(bond(port).flow + 2 * k); }
     double powerSign(int port) const override { return bond(port).to == node_ ? 1.0 : -1.0; }
-    ex::ExprPtr own(int k) override { return f_.var(inst_.output(e_) + k); }
-    ex::ExprPtr ownRate(int k) override { return f_.der(inst_.output(e_) + k); }
-    detail::ExprMatrix matrix(const std::string& key, const detail::LocalValues& locals,
+    ex::NodeId own(int k) override { return g_.variable(inst_.output(e_) + k); }
+    ex::NodeId ownRate(int k) override { return g_.derivative(inst_.output(e_) + k); }
+    // A property's expressions see the locals as trees (the laws' nodes written out: leaves
+    // and signed leaves), and come back into the arena.
+    detail::NodeMatrix matrix(const std::string& key, const detail::LocalValues& locals,
                               bool withInputs) override {
-      LocalLookup lookup = withInputs ? f_.elementLookup(inst_, e_, locals) : LocalLookup();
-      return f_.valueToMatrix(inst_, e_.properties.at(key), e_.id, key, lookup);
+      LocalLookup lookup;
+      if (withInputs) {
+        std::map<std::string, std::vector<ex::ExprPtr>> trees;
+        ex::TreeExporter exporter(g_);
+        for (const auto& [name, nodes] : locals)
+          for (ex::NodeId n : nodes)
+            trees[name].push_back(exporter.tree(n));
+        lookup = f_.elementLookup(inst_, e_, trees);
+      }
+      return nodes(f_.valueToMatrix(inst_, e_.properties.at(key), e_.id, key, lookup));
     }
-    ExprMatrix input(const std::string& name) override {
-      return f_.signalInto(inst_, e_.id, name, 0);
+    detail::NodeMatrix input(const std::string& name) override {
+      return nodes(f_.signalInto(inst_, e_.id, name, 0));
     }
-    ExprMatrix signalOutput(bool rates) override {
-      ExprMatrix out = f_.blockOutput(inst_, e_);
-      if (rates)
-        for (size_t k = 0; k < out.data.size(); ++k)
-          out.data[k] = f_.der(inst_.output(e_) + static_cast<int>(k));
+    detail::NodeMatrix signalOutput(bool rates) override {
+      const SignalShape shape = f_.blockShape(inst_, e_);
+      detail::NodeMatrix out(shape.rows, shape.cols);
+      const int first = inst_.output(e_);
+      for (int k = 0; k < shape.size(); ++k)
+        out.data[static_cast<size_t>(k)] =
+            rates ? g_.derivative(first + k) : g_.variable(first + k);
       return out;
     }
     bool hasInputConnected() const override { return inst_.linksInto.count(e_.id) != 0; }
     int table() override { return f_.loadTable(inst_, e_); }
-    void equation(const ex::ExprPtr& residual, const char* what) override {
-      f_.addEquation(residual, path_, what);
+    void equation(ex::NodeId residual, const char* what) override {
+      f_.result_.system.addEquation(residual, path_, what);
     }
     [[noreturn]] void fail(const std::string& message) override { f_.fail(inst_, e_.id, message); }
 
@@ -1509,10 +1513,18 @@ class Flattener {
     const FlatBond& bond(int port) const {
       return f_.result_.graph.bonds[static_cast<size_t>(bonds()[static_cast<size_t>(port)])];
     }
+    // A matrix of expression trees in the arena, entry by entry.
+    detail::NodeMatrix nodes(const ExprMatrix& m) {
+      detail::NodeMatrix out(m.rows, m.cols);
+      for (size_t k = 0; k < m.data.size(); ++k)
+        out.data[k] = f_.importer_.node(m.data[k]);
+      return out;
+    }
     Flattener& f_;
     Instance& inst_;
     const Element& e_;
     const std::string& path_;
+    ex::Graph& g_;
     int node_ = -1;  ///< the flat node of a power element
   };
 
@@ -1658,8 +1670,9 @@ class Flattener {
   static constexpr int kMaxInstances = 100000;
   int instanceCount_ = 0;
   FlatModel result_;
-  ex::TreeImporter importer_{*result_.system.graph};  ///< residuals into the arena
-  int shapeDepth_ = 0;  ///< sourceShape() calls in progress (a bound on signal loops)
+  ex::TreeImporter importer_{
+      *result_.system.graph};  ///< property and signal expressions into the arena
+  int shapeDepth_ = 0;         ///< sourceShape() calls in progress (a bound on signal loops)
 };
 
 }  // namespace
