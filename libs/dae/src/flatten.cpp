@@ -575,9 +575,24 @@ class Flattener {
   }
 
   // Parses one expression text and expands it into a matrix of scalar expressions
-  // (matrix_expression.h): names are locals first, then parameters, then built-ins.
+  // (matrix_expression.h): names are locals first, then parameters, then built-ins. A text
+  // without locals means the same wherever its instance uses it (its names are the
+  // instance's parameters and built-ins), so it is expanded once per instance and text.
   ExprMatrix compileMatrix(Instance& inst, const std::string& text, const std::string& element,
                            const std::string& what, const LocalLookup& local) {
+    if (local) return expand(inst, text, element, what, local);
+    if (expandedFor_ != &inst) {
+      expanded_.clear();
+      expandedFor_ = &inst;
+    }
+    auto known = expanded_.find(text);
+    if (known != expanded_.end()) return known->second;
+    ExprMatrix m = expand(inst, text, element, what, local);
+    expanded_.emplace(text, m);
+    return m;
+  }
+  ExprMatrix expand(Instance& inst, const std::string& text, const std::string& element,
+                    const std::string& what, const LocalLookup& local) {
     try {
       ex::ExprPtr parsed = ex::parse(text);
       return ex::expandMatrix(parsed, [&](const ex::Node& s) -> ExprMatrix {
@@ -1670,9 +1685,12 @@ class Flattener {
   static constexpr int kMaxInstances = 100000;
   int instanceCount_ = 0;
   FlatModel result_;
-  ex::TreeImporter importer_{
-      *result_.system.graph};  ///< property and signal expressions into the arena
-  int shapeDepth_ = 0;         ///< sourceShape() calls in progress (a bound on signal loops)
+  // The texts without locals expanded in one instance (compileMatrix), and that instance.
+  std::unordered_map<std::string, ExprMatrix> expanded_;
+  const Instance* expandedFor_ = nullptr;
+  // Property and signal expressions into the arena.
+  ex::TreeImporter importer_{*result_.system.graph};
+  int shapeDepth_ = 0;  ///< sourceShape() calls in progress (a bound on signal loops)
 };
 
 }  // namespace
