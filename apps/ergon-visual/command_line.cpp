@@ -182,11 +182,14 @@ std::string usage() {
          "                       start; in the window the key t shows or hides it, c clears it\n"
          "  --connect-timeout S  wait for the simulation [s] (default 10)\n"
          "keys (interactive): 1..9 select a joint, arrows change it, 0 home, r reset view,\n"
-         "  q quit\n"
+         "  t show/hide the tip trail, c clear it, p replay a coupled session that has ended,\n"
+         "  m reload the parts that look like millimetres at scale 0.001 (and print the\n"
+         "  script line that keeps it), q quit\n"
          "replay: --offscreen --snapshot FILE writes the last row, with --snapshot-at the\n"
          "  given times (file names as with --pipe); in a window the replay plays at real\n"
          "  time: space play/pause, the slider at the bottom picks the time, left/right\n"
-         "  step one row while paused, r reset view, q quit\n";
+         "  step one row while paused, r reset view, t tip trail, c clear it, m millimetre\n"
+         "  parts at scale 0.001, q quit\n";
 }
 
 std::string snapshotFileName(const std::string& pattern, std::size_t index, std::size_t count,

@@ -120,6 +120,12 @@ struct Session {
       dirty = true;
       return true;
     }
+    // 'm': the parts that look like millimetres again at 0.001 times their scale.
+    if (k == "m" || k == "M") {
+      view->rescaleMillimetreParts();
+      dirty = true;
+      return true;
+    }
     const bool manual = coupling == nullptr || !coupling->connected();
     if ((k == "p" || k == "P") && manual && !recording.times.empty()) {
       replaying = true;
@@ -242,9 +248,9 @@ int runInteractive(const Options& options, const scene::Scene& scene, std::vecto
   // The trackball camera with our keys, the frame timer.
   auto style = vtkSmartPointer<KeyStyle>::New();
   style->onKey = [&session](const std::string& k) { return session.key(k); };
-  // Digits, 'r', 't', 'c' and 'p' are the viewer's even when they do nothing now.
+  // Digits, 'r', 't', 'c', 'p' and 'm' are the viewer's even when they do nothing now.
   style->ownsCharacter = [](char c) {
-    return (c >= '0' && c <= '9') || std::string("rRtTcCpP").find(c) != std::string::npos;
+    return (c >= '0' && c <= '9') || std::string("rRtTcCpPmM").find(c) != std::string::npos;
   };
   interactor->SetInteractorStyle(style);
   view.render();

@@ -9,13 +9,14 @@
 namespace ergon::visual {
 
 std::vector<PartMesh> readPartMeshes(const scene::Scene& scene, Detail detail) {
-  // Each part's mesh with the reader's warnings; a large one's coarse level of detail and
-  // its normals too.
+  // Each part's mesh with the reader's warnings (and whether it looks like millimetres); a
+  // large one's coarse level of detail and its normals too.
   std::vector<PartMesh> parts;
   parts.reserve(scene.parts.size());
   for (const scene::Part& part : scene.parts) {
     PartMesh data;
     data.mesh = scene::partMeshWithWarnings(part, data.warnings);
+    data.millimetres = scene::looksLikeMillimetres(part, data.mesh);
     if (detail == Detail::CoarseFirst && data.mesh.triangles.size() > kProgressiveTriangles) {
       data.coarse = coarseMesh(data.mesh, kCoarseTriangles);
       data.coarseNormals = vertexNormals(data.coarse);

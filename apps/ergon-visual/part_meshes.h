@@ -27,13 +27,15 @@ enum class Detail { Full, CoarseFirst };
 
 /// One part's mesh [m, the part's own coordinates] as read, its coarse level of detail when
 /// it is drawn coarse first (else no triangles) with the coarse mesh's unit vertex normals
-/// (vertexNormals, dim coarse.vertices), and the reader's warnings for the user
-/// ("script:line: part NAME: ...").
+/// (vertexNormals, dim coarse.vertices), the reader's warnings for the user
+/// ("script:line: part NAME: ...") and whether the part looks like millimetres
+/// (scene::looksLikeMillimetres: one of the warnings says so, with the scale to use).
 struct PartMesh {
   geometry::TriangleMesh mesh;
   geometry::TriangleMesh coarse;
   std::vector<Eigen::Vector3f> coarseNormals;
   std::vector<std::string> warnings;
+  bool millimetres = false;
 };
 
 /// Reads every part of `scene` in order (dim scene.parts), with the coarse meshes `detail`

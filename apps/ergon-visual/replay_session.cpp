@@ -203,6 +203,12 @@ struct Player {
       dirty = true;
       return true;
     }
+    // 'm': the parts that look like millimetres again at 0.001 times their scale.
+    if (k == "m" || k == "M") {
+      view->rescaleMillimetreParts();
+      dirty = true;
+      return true;
+    }
     if (k == "space") {
       playing = !playing;
       if (playing && t >= runs->span.end) t = runs->span.start;  // at the end: play again
@@ -351,9 +357,9 @@ int runReplayInteractive(const Options& options, const scene::Scene& scene,
 
   auto style = vtkSmartPointer<KeyStyle>::New();
   style->onKey = [&player](const std::string& k) { return player.key(k); };
-  // Space, digits, 'r', 't' and 'c' are the replay's even when they do nothing now.
+  // Space, digits, 'r', 't', 'c' and 'm' are the replay's even when they do nothing now.
   style->ownsCharacter = [](char c) {
-    return (c >= '0' && c <= '9') || std::string(" rRtTcC").find(c) != std::string::npos;
+    return (c >= '0' && c <= '9') || std::string(" rRtTcCmM").find(c) != std::string::npos;
   };
   interactor->SetInteractorStyle(style);
   widget->EnabledOn();

@@ -24,9 +24,10 @@ int runReplayOffscreen(const Options& options, const scene::Scene& scene,
 /// Opens a window playing `results` at real time: space play/pause, a time slider along the
 /// bottom, left/right arrows one row back/forward while paused, r reset view, t show or hide
 /// the tip trail (the tip's path up to the time shown; on from the start with options.trail),
-/// q quit. With several runs the trails are on from the start. The window opens while `meshes`
-/// (a reader of `scene`'s parts, Detail::CoarseFirst) are read (window_start.h). Returns the
-/// exit status (0) when the window is closed.
+/// c clear it, m reload the parts that look like millimetres at 0.001 times their scale
+/// (RobotView::rescaleMillimetreParts), q quit. With several runs the trails are on from the start.
+/// The window opens while `meshes` (a reader of `scene`'s parts, Detail::CoarseFirst) are read
+/// (window_start.h). Returns the exit status (0) when the window is closed.
 int runReplayInteractive(const Options& options, const scene::Scene& scene,
                          const std::vector<Results>& results, PartMeshReader& meshes);
 

@@ -37,6 +37,8 @@
 #include "ergon/base/error.h"
 #include "ergon/geometry/mesh.h"
 #include "ergon/scene/joint_values.h"
+#include "ergon/scene/part_mesh.h"
+#include "ergon/scene/script_parser.h"
 
 namespace ergon::visual {
 namespace {
@@ -254,13 +256,16 @@ RobotView::RobotView(const scene::Scene& scene, vtkRenderWindow* window,
 
   // One actor per part: its mesh (a large one coarse first, the whole kept for later, its VTK
   // data made when it is shown), colour and opacity; placed through a user matrix. The meshes
-  // go as their VTK data is made.
-  std::vector<geometry::BoundingBox> partBoxes;
+  // go as their VTK data is made; their boxes, warnings and scales stay (key m).
+  offersRescale_ = window_->GetOffScreenRendering() == 0;
   for (std::size_t i = 0; i < scene.parts.size(); ++i) {
     const scene::Part& part = scene.parts[i];
     PartMesh& data = meshes[i];
-    warnings_.insert(warnings_.end(), data.warnings.begin(), data.warnings.end());
-    partBoxes.push_back(data.mesh.boundingBox());
+    partWarnings_.push_back(data.warnings);
+    millimetres_.push_back(data.millimetres);
+    scales_.push_back(part.scale);
+    reloads_.emplace_back();
+    partBoxes_.push_back(data.mesh.boundingBox());
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
     if (data.coarse.triangles.empty()) {
       mapper->SetInputData(toPolyData(data.mesh));
@@ -304,17 +309,12 @@ RobotView::RobotView(const scene::Scene& scene, vtkRenderWindow* window,
   }
   renderer_->AddActor(axes_);
 
-  // What the robot can occupy, for the camera, the grid and the marker's size.
-  reach_ = scene::reachOf(scene, partBoxes);
-  const double size = std::max(reach_.all.diagonal(), 1e-3);  // [m]
-
-  // The tip marker: a sphere of 1.2 % of the reach, in a colour of its own.
-  auto sphere = vtkSmartPointer<vtkSphereSource>::New();
-  sphere->SetRadius(0.012 * size);
-  sphere->SetThetaResolution(24);
-  sphere->SetPhiResolution(16);
+  // The tip marker: a sphere (sized by fitToReach), in a colour of its own.
+  tipSphere_ = vtkSmartPointer<vtkSphereSource>::New();
+  tipSphere_->SetThetaResolution(24);
+  tipSphere_->SetPhiResolution(16);
   auto sphereMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  sphereMapper->SetInputConnection(sphere->GetOutputPort());
+  sphereMapper->SetInputConnection(tipSphere_->GetOutputPort());
   tipMarker_ = vtkSmartPointer<vtkActor>::New();
   tipMarker_->SetMapper(sphereMapper);
   tipMarker_->GetProperty()->SetColor(kTipColour[0], kTipColour[1], kTipColour[2]);
@@ -329,44 +329,24 @@ RobotView::RobotView(const scene::Scene& scene, vtkRenderWindow* window,
     moreTipMarkers_.push_back(marker);
   }
 
-  // The ground grid: lines in the floor plane under the reach (lowered by 0.1 % of the reach,
-  // so that they never fight with the base's bottom face for depth), and its spacing as text.
-  grid_ = scene::groundGrid(scene, reach_);
-  const Eigen::Vector3d below = -1e-3 * size * grid_.u.cross(grid_.v);
-  auto gridPoints = vtkSmartPointer<vtkPoints>::New();
-  auto gridLines = vtkSmartPointer<vtkCellArray>::New();
-  const double half = 0.5 * (grid_.lines - 1) * grid_.spacing;
-  for (int k = 0; k < grid_.lines; ++k) {
-    const double offset = -half + k * grid_.spacing;
-    for (const auto& [along, across] : {std::pair(grid_.u, grid_.v), std::pair(grid_.v, grid_.u)}) {
-      const Eigen::Vector3d a = grid_.centre + below + offset * across - half * along;
-      const Eigen::Vector3d b = grid_.centre + below + offset * across + half * along;
-      const vtkIdType ids[2] = {gridPoints->InsertNextPoint(a.data()),
-                                gridPoints->InsertNextPoint(b.data())};
-      gridLines->InsertNextCell(2, ids);
-    }
-  }
-  auto gridData = vtkSmartPointer<vtkPolyData>::New();
-  gridData->SetPoints(gridPoints);
-  gridData->SetLines(gridLines);
+  // The ground grid's lines (made by fitToReach) and its spacing as text.
+  gridData_ = vtkSmartPointer<vtkPolyData>::New();
   auto gridMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  gridMapper->SetInputData(gridData);
+  gridMapper->SetInputData(gridData_);
   gridActor_ = vtkSmartPointer<vtkActor>::New();
   gridActor_->SetMapper(gridMapper);
   gridActor_->GetProperty()->SetColor(kGridColour[0], kGridColour[1], kGridColour[2]);
   gridActor_->GetProperty()->SetLineWidth(1.0);
   gridActor_->GetProperty()->LightingOff();
   renderer_->AddActor(gridActor_);
-  char spacing[64];
-  std::snprintf(spacing, sizeof spacing, "grid: %g m squares", grid_.spacing);
   gridText_ = vtkSmartPointer<vtkTextActor>::New();
-  gridText_->SetInput(spacing);
   gridText_->GetTextProperty()->SetFontSize(14);
   gridText_->GetTextProperty()->SetColor(0.75, 0.78, 0.85);
   gridText_->GetTextProperty()->SetJustificationToRight();
   gridText_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   gridText_->GetPositionCoordinate()->SetValue(0.99, 0.02);
   renderer_->AddActor2D(gridText_);
+  fitToReach();
 
   // The tip trail: line segments through the tip positions, hidden until asked for.
   trails_.push_back(std::make_unique<Trail>(renderer_, kTrailColour, 3.0, false));
@@ -379,21 +359,17 @@ RobotView::RobotView(const scene::Scene& scene, vtkRenderWindow* window,
   renderer_->AddActor2D(text_);
 
   // The warnings of reading the meshes: on stderr, and on the window's top line.
-  std::string warningLines;
-  for (const std::string& w : warnings_) {
-    std::cerr << "ergon-visual: warning: " << w << std::endl;
-    warningLines += (warningLines.empty() ? "" : "\n") + wrapped("warning: " + w, kWarningColumns);
-  }
   warningText_ = vtkSmartPointer<vtkTextActor>::New();
-  warningText_->SetInput(warningLines.c_str());
   warningText_->GetTextProperty()->SetFontSize(14);
   warningText_->GetTextProperty()->SetColor(kWarningColour[0], kWarningColour[1],
                                             kWarningColour[2]);
   warningText_->GetTextProperty()->SetVerticalJustificationToTop();
   warningText_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   warningText_->GetPositionCoordinate()->SetValue(0.01, 0.98);
-  warningText_->SetVisibility(warnings_.empty() ? 0 : 1);
   renderer_->AddActor2D(warningText_);
+  showWarnings();
+  for (const std::string& w : warnings_)
+    std::cerr << "ergon-visual: warning: " << w << std::endl;
 
   // The script's lights (none: VTK's automatic headlight).
   addLights(renderer_, scene);
@@ -574,6 +550,138 @@ void RobotView::resetCamera() {
   camera->SetViewUp(view.viewUp.data());
   camera->SetViewAngle(view.viewAngle);
   renderer_->ResetCameraClippingRange();
+}
+
+void RobotView::fitToReach() {
+  // What the robot can occupy, from the parts' boxes: the camera's frame, the grid, the
+  // marker's size.
+  reach_ = scene::reachOf(scene_, partBoxes_);
+  const double size = std::max(reach_.all.diagonal(), 1e-3);  // [m]
+
+  // The tip marker: a sphere of 1.2 % of the reach.
+  tipSphere_->SetRadius(0.012 * size);
+
+  // The ground grid: lines in the floor plane under the reach (lowered by 0.1 % of the reach,
+  // so that they never fight with the base's bottom face for depth), and its spacing as text.
+  grid_ = scene::groundGrid(scene_, reach_);
+  const Eigen::Vector3d below = -1e-3 * size * grid_.u.cross(grid_.v);
+  auto gridPoints = vtkSmartPointer<vtkPoints>::New();
+  auto gridLines = vtkSmartPointer<vtkCellArray>::New();
+  const double half = 0.5 * (grid_.lines - 1) * grid_.spacing;
+  for (int k = 0; k < grid_.lines; ++k) {
+    const double offset = -half + k * grid_.spacing;
+    for (const auto& [along, across] : {std::pair(grid_.u, grid_.v), std::pair(grid_.v, grid_.u)}) {
+      const Eigen::Vector3d a = grid_.centre + below + offset * across - half * along;
+      const Eigen::Vector3d b = grid_.centre + below + offset * across + half * along;
+      const vtkIdType ids[2] = {gridPoints->InsertNextPoint(a.data()),
+                                gridPoints->InsertNextPoint(b.data())};
+      gridLines->InsertNextCell(2, ids);
+    }
+  }
+  gridData_->SetPoints(gridPoints);
+  gridData_->SetLines(gridLines);
+  gridData_->Modified();
+  char spacing[64];
+  std::snprintf(spacing, sizeof spacing, "grid: %g m squares", grid_.spacing);
+  gridText_->SetInput(spacing);
+}
+
+void RobotView::showWarnings() {
+  // Each part's warnings (a window's millimetre warning naming the key that rescales it),
+  // what the last reload of it said with its script line (never wrapped: it is to be copied),
+  // then what key m said last.
+  warnings_.clear();
+  std::string lines;
+  const auto add = [&lines](const std::string& text) {
+    lines += (lines.empty() ? "" : "\n") + text;
+  };
+  for (std::size_t i = 0; i < partWarnings_.size(); ++i) {
+    for (std::size_t k = 0; k < partWarnings_[i].size(); ++k) {
+      std::string w = partWarnings_[i][k];
+      if (offersRescale_ && millimetres_[i] && k + 1 == partWarnings_[i].size())
+        w += std::string(" (key ") + kRescaleKey + " in the window reloads it at that scale)";
+      warnings_.push_back(w);
+      add(wrapped("warning: " + w, kWarningColumns));
+    }
+    if (!reloads_[i].what.empty()) {
+      add(wrapped(reloads_[i].what, kWarningColumns));
+      if (!reloads_[i].line.empty()) add("    " + reloads_[i].line);
+    }
+  }
+  if (!rescaleStatus_.empty()) add(wrapped(rescaleStatus_, kWarningColumns));
+  warningText_->SetInput(lines.c_str());
+  warningText_->SetVisibility(lines.empty() ? 0 : 1);
+}
+
+std::size_t RobotView::rescaleMillimetreParts() {
+  // Every part that looks like millimetres read again at 0.001 times the scale it is drawn
+  // at, drawn whole; the others untouched.
+  rescaleStatus_.clear();
+  if (std::find(millimetres_.begin(), millimetres_.end(), true) == millimetres_.end()) {
+    rescaleStatus_ = std::string("key ") + kRescaleKey +
+                     ": no part looks like millimetres; nothing was reloaded";
+    std::cerr << "ergon-visual: " << rescaleStatus_ << std::endl;
+    showWarnings();
+    return 0;
+  }
+  std::size_t reloaded = 0;
+  for (std::size_t i = 0; i < actors_.size(); ++i) {
+    if (!millimetres_[i]) continue;
+    scene::Part part = scene_.parts[i];
+    part.scale = 0.001 * scales_[i];
+    PartMesh data;
+    try {
+      data.mesh = scene::partMeshWithWarnings(part, data.warnings);
+    } catch (const InputError& e) {
+      // The file changed or went since it was read: say so, keep what is drawn.
+      reloads_[i] = {std::string("cannot reload: ") + e.what(), ""};
+      std::cerr << "ergon-visual: " << reloads_[i].what << std::endl;
+      continue;
+    }
+    data.millimetres = scene::looksLikeMillimetres(part, data.mesh);
+    partBoxes_[i] = data.mesh.boundingBox();
+    auto* mapper = vtkPolyDataMapper::SafeDownCast(actors_[i]->GetMapper());
+    ERGON_ASSERT(mapper != nullptr);
+    mapper->SetInputData(toPolyData(data.mesh));  // its ghosts share the mapper
+    fullMeshes_[i] = nullptr;
+    scales_[i] = part.scale;
+    partWarnings_[i] = std::move(data.warnings);
+    millimetres_[i] = data.millimetres;
+    ++reloaded;
+
+    // What it is now, and the line that keeps it so.
+    const Eigen::Vector3d size = partBounds(i).size();
+    char text[256];
+    if (part.scale.x() == part.scale.y() && part.scale.x() == part.scale.z())
+      std::snprintf(text, sizeof text, "scale %g", part.scale.x());
+    else
+      std::snprintf(text, sizeof text, "scale %g %g %g", part.scale.x(), part.scale.y(),
+                    part.scale.z());
+    std::string what = part.where + ": part " + part.name + " reloaded at " + text;
+    std::snprintf(text, sizeof text, " (its bounds in the scene: %g x %g x %g m)", size.x(),
+                  size.y(), size.z());
+    what += text;
+    what += "; to keep that scale, make line " + std::to_string(part.line) + " of the script:";
+    reloads_[i] = {what, scene::partStatementWithScale(part, part.scale)};
+    std::cerr << "ergon-visual: " << reloads_[i].what << "\n    " << reloads_[i].line << std::endl;
+  }
+  // The camera, the grid and the marker framed again on what the robot occupies now.
+  if (reloaded > 0) {
+    fitToReach();
+    resetCamera();
+  }
+  showWarnings();
+  return reloaded;
+}
+
+geometry::BoundingBox RobotView::partBounds(std::size_t part) const {
+  ERGON_ASSERT(part < actors_.size());
+  double b[6];
+  actors_[part]->GetBounds(b);
+  geometry::BoundingBox box;
+  box.min = Eigen::Vector3d(b[0], b[2], b[4]);
+  box.max = Eigen::Vector3d(b[1], b[3], b[5]);
+  return box;
 }
 
 void RobotView::render() {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "ergon/geometry/mesh.h"
 #include "ergon/scene/framing.h"
 #include "ergon/scene/pose.h"
 #include "ergon/scene/scene.h"
@@ -28,10 +29,7 @@ class vtkRenderer;
 class vtkTextActor;
 class vtkLookupTable;
 class vtkScalarBarActor;
-
-namespace ergon::geometry {
-struct TriangleMesh;
-}
+class vtkSphereSource;
 
 namespace ergon::visual {
 
@@ -58,6 +56,9 @@ inline constexpr double kTipColour[3] = {0.1, 0.85, 1.0};
 inline constexpr double kGridColour[3] = {0.40, 0.43, 0.50};
 /// The colour [RGB in 0..1] of the warnings shown at the top of the window.
 inline constexpr double kWarningColour[3] = {1.0, 0.8, 0.2};
+/// The key of a window that reloads the parts that look like millimetres at 0.001 times
+/// their scale (RobotView::rescaleMillimetreParts).
+inline constexpr char kRescaleKey = 'm';
 /// The most points the tip trail keeps (past it the older half is dropped).
 inline constexpr std::size_t kTrailPoints = 200000;
 
@@ -86,9 +87,9 @@ void addLights(vtkRenderer* renderer, const scene::Scene& scene);
 
 /// The VTK scene of one robot. Reads every part's mesh when made (InputError naming the
 /// script line when one cannot be read); the reader's warnings (a part that looks like
-/// millimetres, with the scale to use) go to stderr at once and stay on the window's top
-/// line (warnings()). The render window is made but not opened: nothing touches the display
-/// until render() or writeSnapshot().
+/// millimetres, with the scale to use; in a window on screen naming kRescaleKey too) go to
+/// stderr at once and stay on the window's top line (warnings()). The render window is made
+/// but not opened: nothing touches the display until render() or writeSnapshot().
 class RobotView {
  public:
   /// Builds the actors of `scene` (kept by reference; it must outlive the view) in a window of
@@ -137,13 +138,27 @@ class RobotView {
   std::size_t trailSize(std::size_t robot = 0) const;
   /// The text shown in the lower left corner (several lines allowed).
   void setText(const std::string& text);
-  /// The warnings of reading the parts' meshes, one line each ("script:line: part NAME: ...").
+  /// The warnings of reading the parts' meshes as they are drawn now, one line each
+  /// ("script:line: part NAME: ...").
   const std::vector<std::string>& warnings() const { return warnings_; }
+  /// Key kRescaleKey: reads every part that looks like millimetres (scene::looksLikeMillimetres
+  /// of the mesh drawn) again at 0.001 times the scale it is drawn at and draws it whole; the
+  /// other parts are not touched. For each, says on stderr and on the window's top line (in
+  /// place of its warning) its bounds in the scene and the script line that keeps that scale
+  /// ("script:line: part NAME reloaded at scale 0.001 (...); to keep that scale, make line N
+  /// of the script:", then that line, scene::partStatementWithScale, on a line of its own);
+  /// then frames the camera, the grid and the tip marker again on the reach. With no such
+  /// part it says so ("no part looks like millimetres"). A file that cannot be read again is
+  /// said so, its part kept as drawn. Returns the number of parts reloaded.
+  std::size_t rescaleMillimetreParts();
+  /// The bounds [m, scene coordinates] of part `part` (0-based, dim scene.parts) as drawn: its
+  /// mesh placed by its last pose.
+  geometry::BoundingBox partBounds(std::size_t part) const;
   /// The default view: from the direction of the script's camera (with its up and view
   /// angle; without one, from the front right and above), framing the robot at home and over
   /// its reach (scene::reachOf, scene::frame).
   void resetCamera();
-  /// What the robot can occupy [m], scene coordinates.
+  /// What the robot can occupy [m], scene coordinates (from the parts as drawn).
   const scene::Reach& reach() const { return reach_; }
   /// The ground grid under it (drawn, with its spacing in the lower right corner).
   const scene::Grid& grid() const { return grid_; }
@@ -164,6 +179,11 @@ class RobotView {
   vtkRenderer* renderer() const;
 
  private:
+  // Reach, grid and tip marker from partBoxes_ (made and after a reload).
+  void fitToReach();
+  // warnings_ and the window's top lines from the parts' warnings and reloads.
+  void showWarnings();
+
   const scene::Scene& scene_;
   vtkSmartPointer<vtkRenderWindow> window_;
   vtkSmartPointer<vtkRenderer> renderer_;
@@ -190,13 +210,29 @@ class RobotView {
   double powerScale_ = 0.0;  // [W] the scale of powerColours_ (0: none yet)
   vtkSmartPointer<vtkTextActor> text_;
   vtkSmartPointer<vtkTextActor> warningText_;              // the warnings, top left
+  vtkSmartPointer<vtkSphereSource> tipSphere_;             // its geometry
   vtkSmartPointer<vtkActor> tipMarker_;                    // a sphere at the tip
   std::vector<vtkSmartPointer<vtkActor>> moreTipMarkers_;  // (dim moreTips) one at each other
-  vtkSmartPointer<vtkActor> gridActor_;                    // the ground grid's lines
+  vtkSmartPointer<vtkPolyData> gridData_;                  // the ground grid's lines
+  vtkSmartPointer<vtkActor> gridActor_;                    // drawn
   vtkSmartPointer<vtkTextActor> gridText_;                 // its spacing, lower right
   scene::Reach reach_;
   scene::Grid grid_;
   std::vector<std::string> warnings_;
+  // Per part (dim parts): its mesh's box [m, own coordinates at its scale], the reader's
+  // warnings, whether it looks like millimetres, the scale it is drawn at (the script's,
+  // until key m) and what its last reload said (what, and the script line; empty: none).
+  std::vector<geometry::BoundingBox> partBoxes_;
+  std::vector<std::vector<std::string>> partWarnings_;
+  std::vector<bool> millimetres_;
+  std::vector<Eigen::Vector3d> scales_;
+  struct Reload {
+    std::string what;
+    std::string line;
+  };
+  std::vector<Reload> reloads_;
+  std::string rescaleStatus_;   // what key m said when there was nothing to reload
+  bool offersRescale_ = false;  // a window on screen: the warnings name kRescaleKey
 };
 
 }  // namespace ergon::visual

@@ -411,5 +411,57 @@ TEST(MeshPathPolicy, RefusesWhatLeavesTheRoot) {
       "absolute mesh paths are refused"));
 }
 
+// The line that draws a part at another scale (ergon-visual's key m prints it): the part's
+// words as written, its comment dropped, its scale clause (one factor or three) replaced or
+// added at the end. Each line read back in the script gives the part it came from, clause by
+// clause, at the new scale.
+TEST_F(ScriptParser, ThePartLineAtAnotherScale) {
+  const std::string script =
+      "robot r\n"
+      "joint 1 revolute axis 0 0 1 point 0 0 0\n"
+      "part a file m.stl link 1 colour 0.2 0.4 0.6   # in millimetres\n"
+      "part b   file \"m.stl\" scale 2 link 1 opacity 0.5\n"
+      "part c file m.stl scale 1 2 3 link 0 rotation 90 0 0 1\n"
+      "part d box 1 2 3 link 0 position 0.1 0.2 0.3 scale 4\n"
+      "tip 0 0 0\n";
+  const Scene s = parse(script);
+  ASSERT_EQ(s.parts.size(), 4u);
+  EXPECT_EQ(s.parts[0].statement, "part a file m.stl link 1 colour 0.2 0.4 0.6   # in millimetres");
+
+  // The lines, as a user writes them.
+  EXPECT_EQ(partStatementWithScale(s.parts[0], Eigen::Vector3d::Constant(0.001)),
+            "part a file m.stl link 1 colour 0.2 0.4 0.6 scale 0.001");
+  EXPECT_EQ(partStatementWithScale(s.parts[1], Eigen::Vector3d::Constant(0.002)),
+            "part b file \"m.stl\" link 1 opacity 0.5 scale 0.002");
+  EXPECT_EQ(partStatementWithScale(s.parts[2], Eigen::Vector3d(0.001, 0.002, 0.003)),
+            "part c file m.stl link 0 rotation 90 0 0 1 scale 0.001 0.002 0.003");
+  EXPECT_EQ(partStatementWithScale(s.parts[3], Eigen::Vector3d::Constant(0.004)),
+            "part d box 1 2 3 link 0 position 0.1 0.2 0.3 scale 0.004");
+
+  // Read back: the same part but for its scale.
+  const std::vector<Eigen::Vector3d> scales = {
+      Eigen::Vector3d::Constant(0.001), Eigen::Vector3d::Constant(0.002),
+      Eigen::Vector3d(0.001, 0.002, 0.003), Eigen::Vector3d::Constant(0.004)};
+  std::string lines = "robot r\njoint 1 revolute axis 0 0 1 point 0 0 0\n";
+  for (std::size_t i = 0; i < s.parts.size(); ++i)
+    lines += partStatementWithScale(s.parts[i], scales[i]) + "\n";
+  const Scene back = parse(lines + "tip 0 0 0\n");
+  ASSERT_EQ(back.parts.size(), s.parts.size());
+  for (std::size_t i = 0; i < s.parts.size(); ++i) {
+    const Part& was = s.parts[i];
+    const Part& is = back.parts[i];
+    EXPECT_EQ(is.name, was.name);
+    EXPECT_EQ(is.shape, was.shape);
+    EXPECT_EQ(is.file, was.file);
+    EXPECT_EQ(is.resolvedPath, was.resolvedPath);
+    EXPECT_EQ(is.sides, was.sides);
+    EXPECT_EQ(is.link, was.link);
+    EXPECT_EQ(is.placement.matrix(), was.placement.matrix()) << was.name;
+    EXPECT_EQ(is.colour, was.colour);
+    EXPECT_EQ(is.opacity, was.opacity);
+    EXPECT_EQ(is.scale, scales[i]) << was.name;
+  }
+}
+
 }  // namespace
 }  // namespace ergon::scene

@@ -53,12 +53,13 @@ set_target_properties(visual_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT
 add_dependencies(visual_tests ergon-visual ergon)
 
 # RobotView, the parts' meshes read on a worker and the coarse meshes of a window's first frame,
-# in process: no display needed (no view is rendered).
+# key m's millimetre parts at scale 0.001, in process: no display needed (no view is rendered).
 ergon_add_test(visual_view_tests
   SOURCES
     coarse_mesh_test.cpp
     part_meshes_test.cpp
     robot_view_detail_test.cpp
+    millimetre_rescale_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/robot_view.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/part_meshes.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/ergon-visual/coarse_mesh.cpp

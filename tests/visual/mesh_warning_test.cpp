@@ -1,12 +1,14 @@
 // A part in millimetres (a 93 x 60 x 20 "m" box that is a 93 x 60 x 20 mm part): the STL
 // reader's unit warning, with the scale to use, reaches the user on stderr and on the window's
 // top line (a snapshot shows it), as `ergon massprops` gives it for the same file; with
-// `scale 0.001` the warning is gone.
+// `scale 0.001` the warning is gone. In a window, key m reloads the part at that scale and
+// prints the script line that keeps it.
 
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <string>
 #include <thread>
@@ -15,6 +17,7 @@
 #include "ergon/geometry/stl_writer.h"
 #include "visual_image_util.h"
 #include "visual_test_util.h"
+#include "x_keys.h"
 
 namespace ergon::visual::test {
 namespace {
@@ -98,6 +101,81 @@ TEST(MeshWarning, AWindowsMeshesReadWhileItOpensWarnAndFailAsBefore) {
       std::string::npos)
       << window.output();
   window.kill();
+}
+
+// Key m in the window takes the offer of the 0.001 scale: the warning names the key; pressed,
+// the millimetre part is reloaded at scale 0.001 and drawn with its bounds in the scene the
+// box's sides in metres, the plate in metres beside it is not reloaded, and the line to put in
+// the script is printed: the part's line with `scale 0.001`. The script with that line loads
+// without the warning. Pressed again, nothing looks like millimetres: it says so.
+TEST(MeshWarning, KeyMReloadsTheMillimetrePartAtAThousandthAndPrintsTheScriptLine) {
+  if (!displayAvailable()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  ScratchDir dir("mm-key");
+  const double sides[3] = {100.0, 60.0, 20.0};  // [mm] the box as its file gives it
+  geometry::writeBinaryStl(geometry::makeBox(sides[0], sides[1], sides[2]), dir.file("block.stl"));
+  const std::string name = "mm-key-" + std::to_string(::getpid());
+  const std::string partLine = "part block file block.stl link 1 colour 0.6 0.6 0.7";
+  const auto write = [&](const std::string& file, const std::string& blockLine) {
+    std::ofstream(file) << "robot " << name
+                        << "\n"
+                           "joint 1 revolute axis 0 0 1 point 0 0 0\n"
+                        << blockLine
+                        << "\n"
+                           "part plate box 0.3 0.2 0.01 link 0 position 0 0 -0.1\n"
+                           "tip 0 0 0\n";
+  };
+  write(dir.file("mm.visual"), partLine);
+  Visualizer window({dir.file("mm.visual"), "--mesh-root", dir.file("")}, dir.file("out.txt"));
+  XKeys keys;
+  ASSERT_TRUE(keys.valid());
+  const Window shown = keys.find("ergon-visual: " + name, 20000);
+  ASSERT_NE(shown, 0u) << window.output();
+
+  // The warning offers the key.
+  ASSERT_TRUE(waitForOutput(window,
+                            "use a scale of 0.001 (key m in the window reloads it at "
+                            "that scale)"))
+      << window.output();
+  keys.press(shown, "m");
+  const std::string reloaded = dir.file("mm.visual") + ":3: part block reloaded at scale 0.001";
+  ASSERT_TRUE(waitForOutput(window, reloaded)) << window.output();
+  ASSERT_TRUE(waitForOutput(window, "of the script:\n")) << window.output();
+  const std::string output = window.output();
+  EXPECT_EQ(output.find("part plate reloaded"), std::string::npos) << output;
+
+  // Its bounds in the scene: the box's sides in metres (the view's vertices are floats).
+  const std::size_t at = output.find("(its bounds in the scene: ", output.find(reloaded));
+  ASSERT_NE(at, std::string::npos) << output;
+  double size[3] = {0, 0, 0};
+  ASSERT_EQ(std::sscanf(output.c_str() + at, "(its bounds in the scene: %lf x %lf x %lf m)",
+                        &size[0], &size[1], &size[2]),
+            3)
+      << output.substr(at);
+  for (int a = 0; a < 3; ++a)
+    EXPECT_NEAR(size[a], 0.001 * sides[a], 1e-6 * sides[a]) << a;
+
+  // The line for the script, on a line of its own: the part's with the scale.
+  const std::string lead = "make line 3 of the script:\n    ";
+  const std::size_t from = output.find(lead, at);
+  ASSERT_NE(from, std::string::npos) << output;
+  const std::string line =
+      output.substr(from + lead.size(), output.find('\n', from + lead.size()) - from - lead.size());
+  EXPECT_EQ(line, partLine + " scale 0.001");
+
+  // Nothing more to rescale: said so; q quits.
+  keys.press(shown, "m");
+  EXPECT_TRUE(waitForOutput(window, "key m: no part looks like millimetres; nothing was reloaded"))
+      << window.output();
+  keys.press(shown, "q");
+  EXPECT_EQ(window.wait(10000), 0) << window.output();
+
+  // The script with the printed line: no warning.
+  write(dir.file("fixed.visual"), line);
+  const auto [status, fixed] = runVisualizer({dir.file("fixed.visual"), "--mesh-root", dir.file(""),
+                                              "--offscreen", "--snapshot", dir.file("fixed.png")},
+                                             dir.file("out2.txt"));
+  ASSERT_EQ(status, 0) << fixed;
+  EXPECT_EQ(fixed.find("warning"), std::string::npos) << fixed;
 }
 
 // Coupled off screen without snapshots the meshes are read only to check them: the warning

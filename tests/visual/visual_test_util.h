@@ -116,6 +116,25 @@ class Visualizer {
   ipc::ChildProcess process_;
 };
 
+/// How often `text` occurs in `in`.
+inline int occurrences(const std::string& in, const std::string& text) {
+  int n = 0;
+  for (std::size_t at = in.find(text); at != std::string::npos; at = in.find(text, at + 1))
+    ++n;
+  return n;
+}
+
+/// Waits up to `timeoutMs` until the visualizer's output holds `text` `count` times.
+inline bool waitForOutput(const Visualizer& vis, const std::string& text, int count = 1,
+                          int timeoutMs = 5000) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
+  while (std::chrono::steady_clock::now() < end) {
+    if (occurrences(vis.output(), text) >= count) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
 /// Runs ergon-visual to its end: {exit status, output}.
 inline std::pair<int, std::string> runVisualizer(const std::vector<std::string>& args,
                                                  const std::string& outputFile,

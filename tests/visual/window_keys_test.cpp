@@ -18,24 +18,6 @@
 namespace ergon::visual::test {
 namespace {
 
-// How often `text` occurs in `in`.
-int occurrences(const std::string& in, const std::string& text) {
-  int n = 0;
-  for (std::size_t at = in.find(text); at != std::string::npos; at = in.find(text, at + 1))
-    ++n;
-  return n;
-}
-
-// Waits up to 5 s until the visualizer's output holds `text` `count` times.
-bool waitForOutput(Visualizer& vis, const std::string& text, int count) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while (std::chrono::steady_clock::now() < end) {
-    if (occurrences(vis.output(), text) >= count) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return false;
-}
-
 // Presses t, t, c and q in the window `name` of `vis`; each must act once.
 void pressTrailKeys(Visualizer& vis, const std::string& name) {
   XKeys keys;

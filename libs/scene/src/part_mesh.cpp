@@ -33,10 +33,9 @@ geometry::TriangleMesh fileMesh(const Part& part, geometry::StlInfo* info) {
   geometry::TriangleMesh raw = geometry::readStl(path, 1.0, &read);
   if (raw.boundingBox().diagonal() > geometry::kLargeMeshDiagonal) read.warnings.pop_back();
   geometry::TriangleMesh mesh = scaled(std::move(raw), part.scale);
-  const geometry::BoundingBox box = mesh.boundingBox();
-  if (box.diagonal() > geometry::kLargeMeshDiagonal)
+  if (looksLikeMillimetres(part, mesh))
     read.warnings.push_back(path + ": the bounding-box diagonal after the scale is " +
-                            std::to_string(box.diagonal()) +
+                            std::to_string(mesh.boundingBox().diagonal()) +
                             " m: the mesh is probably in millimetres where metres are expected; "
                             "use a scale 0.001 times the one given");
   if (info) *info = read;
@@ -44,6 +43,11 @@ geometry::TriangleMesh fileMesh(const Part& part, geometry::StlInfo* info) {
 }
 
 }  // namespace
+
+bool looksLikeMillimetres(const Part& part, const geometry::TriangleMesh& mesh) {
+  return part.shape == PartShape::kFile &&
+         mesh.boundingBox().diagonal() > geometry::kLargeMeshDiagonal;
+}
 
 geometry::TriangleMesh partMesh(const Part& part, geometry::StlInfo* info) {
   const std::string label = part.where + ": part " + part.name + ": ";

@@ -102,6 +102,17 @@ std::vector<Token> tokenize(std::string_view line, const std::string& where) {
   return tokens;
 }
 
+// True when `t` is an unquoted number ("0.001", "+1e-3"; a clause's keyword never is).
+bool isNumber(const Token& t) {
+  if (t.quoted) return false;
+  std::string_view s = t.text;
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  return !s.empty() && (ec == std::errc() || ec == std::errc::result_out_of_range) &&
+         end == s.data() + s.size();
+}
+
 // True for an identifier: a letter or '_', then letters, digits and '_'.
 bool isIdentifier(std::string_view s) {
   auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
@@ -146,15 +157,7 @@ class Statement {
   bool done() const { return next_ >= tokens_.size(); }
 
   /// True when the next token is an unquoted number (a clause's keyword never is).
-  bool nextIsNumber() const {
-    if (done() || tokens_[next_].quoted) return false;
-    std::string_view s = tokens_[next_].text;
-    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-    double value = 0.0;
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-    return !s.empty() && (ec == std::errc() || ec == std::errc::result_out_of_range) &&
-           end == s.data() + s.size();
-  }
+  bool nextIsNumber() const { return !done() && isNumber(tokens_[next_]); }
 
   /// The next token as an unquoted word; `what` names it when missing.
   std::string word(const std::string& what) {
@@ -320,7 +323,7 @@ class Parser {
       ++lineNumber;
       const std::string where = source_ + ":" + std::to_string(lineNumber);
       std::vector<Token> tokens = tokenize(line, where);
-      if (!tokens.empty()) statement(Statement(std::move(tokens), where), lineNumber);
+      if (!tokens.empty()) statement(Statement(std::move(tokens), where), lineNumber, line);
       start = end + 1;
     }
     finish(source_ + ":" + std::to_string(std::max(lineNumber, 1)));
@@ -329,7 +332,7 @@ class Parser {
 
  private:
   // Dispatches one statement by its keyword; the robot statement comes first.
-  void statement(Statement st, int line) {
+  void statement(Statement st, int line, std::string_view text) {
     const std::string& kw = st.keyword();
     if (st.keywordQuoted())
       throw InputError(st.where() + ": a statement starts with a keyword, not a quoted word");
@@ -337,7 +340,7 @@ class Parser {
       throw InputError(st.where() + ": the first statement must be 'robot', not " + quote(kw));
     if (kw == "robot") return robot(st);
     if (kw == "joint") return joint(st, line);
-    if (kw == "part") return part(st, line);
+    if (kw == "part") return part(st, line, text);
     if (kw == "tip") return tip(st, line);
     if (kw == "camera") return camera(st);
     if (kw == "light") return light(st, line);
@@ -437,10 +440,11 @@ class Parser {
 
   // part NAME (file PATH | box AX AY AZ | cylinder R H | sphere R) link N [position ...]
   //   [rotation ... | axes ...] [colour R G B] [opacity A] [scale S] [segments N]
-  void part(Statement& st, int line) {
+  void part(Statement& st, int line, std::string_view text) {
     Part p;
     p.line = line;
     p.where = st.where();
+    p.statement = std::string(text);
     p.name = st.name("the part's name");
     st.setLabel("part " + p.name);
     if (!partNames_.insert(p.name).second) st.fail("a part of this name exists already");
@@ -705,6 +709,36 @@ Scene parseScriptText(const std::string& text, const std::string& nameForMessage
     throw InputError(nameForMessages + ": the script is larger than " +
                      std::to_string(kMaxScriptBytes) + " bytes");
   return Parser(nameForMessages, baseDir, options).parse(text);
+}
+
+std::string partStatementWithScale(const Part& part, const Eigen::Vector3d& scale) {
+  ERGON_ASSERT((scale.array() > 0.0).all());
+  // The shortest text of a number that reads back as exactly it.
+  const auto number = [](double x) {
+    char buffer[32];
+    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
+    return std::string(buffer, ec == std::errc() ? end : buffer);
+  };
+  // The line's words as written (quoted ones quoted again), its scale clause (the keyword and
+  // one or three numbers) left out; then the new clause at the end.
+  const std::vector<Token> tokens = tokenize(part.statement, part.where);
+  std::string out;
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    if (i >= 2 && !tokens[i].quoted && tokens[i].text == "scale") {
+      std::size_t values = 0;
+      while (values < 3 && i + 1 < tokens.size() && isNumber(tokens[i + 1])) {
+        ++i;
+        ++values;
+      }
+      continue;
+    }
+    out += (out.empty() ? "" : " ") +
+           (tokens[i].quoted ? "\"" + tokens[i].text + "\"" : tokens[i].text);
+  }
+  out += " scale " + number(scale.x());
+  if (scale.y() != scale.x() || scale.z() != scale.x())
+    out += " " + number(scale.y()) + " " + number(scale.z());
+  return out;
 }
 
 Scene parseScript(const std::string& path, const ScriptOptions& options) {

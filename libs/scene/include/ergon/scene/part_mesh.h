@@ -17,6 +17,12 @@ namespace ergon::scene {
 /// file part when given.
 geometry::TriangleMesh partMesh(const Part& part, geometry::StlInfo* info = nullptr);
 
+/// True when `mesh`, the mesh of the file part `part` at its scale (partMesh), is so large
+/// that the file is most likely in millimetres (bounding-box diagonal over
+/// geometry::kLargeMeshDiagonal [m], the reader's check): partMesh warns then, with the scale
+/// to use (0.001 times the part's). False for primitives (their sizes are the script's).
+bool looksLikeMillimetres(const Part& part, const geometry::TriangleMesh& mesh);
+
 /// partMesh(part), appending the reader's warnings (a mesh that looks like millimetres, with
 /// the scale to use; a truncated ASCII file) to `warnings`, each as
 /// "script:line: part NAME: warning" for the user.

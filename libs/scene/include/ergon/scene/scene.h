@@ -84,6 +84,7 @@ struct Part {
   double opacity = 1.0;                   ///< 0 (invisible) .. 1 (opaque)
   int line = 0;                           ///< script line that declared it
   std::string where;                      ///< "script:line", for messages
+  std::string statement;                  ///< that line as written (without its line break)
 };
 
 /// The camera, in the scene frame (origin at the centre of the scene, x to the right, y up,

@@ -2,6 +2,7 @@
 // Reading visual scripts (docs/visual-script.md) into a Scene. A script is data only: it runs
 // nothing and names no file but its STL meshes, which must lie inside the mesh root.
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -33,5 +34,12 @@ Scene parseScript(const std::string& path, const ScriptOptions& options = {});
 /// directory that mesh paths are relative to (and the default mesh root).
 Scene parseScriptText(const std::string& text, const std::string& nameForMessages,
                       const std::filesystem::path& baseDir, const ScriptOptions& options = {});
+
+/// The script line that draws `part` (parsed from a script: Part::statement) at `scale` (each
+/// factor > 0, along the part's own x, y, z): its words as written, its comment dropped, its
+/// `scale` clause replaced (or added at the end) by `scale S` when the three factors are
+/// equal, else `scale SX SY SZ`, each number in the shortest text that reads back as exactly
+/// it. E.g. `part block file block.stl link 1 scale 0.001` for a part in millimetres.
+std::string partStatementWithScale(const Part& part, const Eigen::Vector3d& scale);
 
 }  // namespace ergon::scene
