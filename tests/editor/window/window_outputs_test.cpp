@@ -1,7 +1,8 @@
 // Outputs and variables through the window: an output declared from the canvas's context
 // menu, saved, and written by `ergon run`; a variable plotted from the variables dock and
-// recorded by the next run; the outputs dock's edits as undo steps; a plot whose column no
-// run has says so; an `output` block placed in the top component is warned about.
+// recorded by the next run; Make output with the unit the variables dock shows; the outputs dock's
+// edits as undo steps; a plot whose column no run has says so; an `output` block placed in the top
+// component is warned about.
 
 #include <QApplication>
 #include <QContextMenuEvent>
@@ -12,6 +13,7 @@
 #include <QTreeWidget>
 #include <QtTest>
 #include <cmath>
+#include <map>
 
 #include "canvas/diagram_scene.h"
 #include "canvas/element_item.h"
@@ -175,6 +177,107 @@ class WindowOutputsTest : public QObject {
     QVERIFY(variables->selectVariable("mass.p"));
     QTest::mouseClick(variables->findChild<QPushButton*>("makeOutputButton"), Qt::LeftButton);
     QVERIFY(editor::test::outputNamed(session.document(), "mass_p"));
+  }
+
+  // Make output carries the unit the variables dock shows, and none where it shows none:
+  // from the dock, mass.f (the unit of the file's output of exactly it, velocity's) and the
+  // parameter k (the file's unit of k), mass.p without one (nothing in the file gives it one);
+  // from the context menu on the spring, spring.q (output x's unit). The units are read from
+  // the file on its own. Saved, the file's outputs have those units, and `ergon run` writes
+  // their columns: the analytic position and velocity, the momentum m v, the value of k.
+  void makeOutputCarriesTheDocksUnit() {
+    QTemporaryDir dir;
+    MainWindow window(editor::test::quietOptions(dir.filePath("recovery")));
+    window.show();
+    const QString example = editor::test::massSpringDamperExample();
+    QVERIFY2(window.openFile(example), qPrintable(window.lastError()));
+    edit::Session& session = *window.currentSession();
+    QSignalSpy built(&window, &MainWindow::buildFinished);
+    QVERIFY(window.buildModel());
+    QVERIFY(built.wait(60000));
+    QCOMPARE(built.first().first().toBool(), true);
+
+    // The oracle: what the file says, read on its own.
+    const model::Component file = model::loadComponentFile(example.toStdString());
+    const auto outputUnit = [&file](const std::string& expr) {
+      for (const model::Output& o : file.outputs)
+        if (o.expr == expr) return o.unit;
+      return std::string();
+    };
+    std::string unitOfK;
+    double k = 0.0;
+    for (const model::Parameter& p : file.parameters)
+      if (p.name == "k") {
+        unitOfK = p.unit;
+        k = p.value.get<double>();
+      }
+    QVERIFY(!outputUnit("mass.f").empty() && !outputUnit("spring.q").empty());
+    QVERIFY(!unitOfK.empty());
+    QVERIFY(outputUnit("mass.p").empty());
+
+    // The output of `expr` Make output added (not one of the file's), or null.
+    const auto added = [&session, &file](const std::string& expr) -> const model::Output* {
+      for (const model::Output& o : session.document().outputs)
+        if (o.expr == expr && !editor::test::outputNamed(file, o.name)) return &o;
+      return nullptr;
+    };
+
+    // From the dock, with its button.
+    VariablesPanel* variables = window.variables();
+    auto* button = variables->findChild<QPushButton*>("makeOutputButton");
+    for (const char* name : {"mass.f", "k", "mass.p"}) {
+      QVERIFY2(variables->selectVariable(name), name);
+      QTest::mouseClick(button, Qt::LeftButton);
+      QVERIFY2(added(name), name);
+    }
+    QCOMPARE(added("mass.f")->unit, outputUnit("mass.f"));
+    QCOMPARE(added("k")->unit, unitOfK);
+    QCOMPARE(added("mass.p")->unit, std::string());
+
+    // From the context menu on the spring: its state.
+    QVERIFY(
+        triggerContextEntry(*window.currentView(), "spring", "Make output of state (spring.q)"));
+    QVERIFY(added("spring.q"));
+    QCOMPARE(added("spring.q")->unit, outputUnit("spring.q"));
+
+    // Saved: the file's outputs with those units.
+    const QString saved = dir.filePath("units.bgm");
+    QVERIFY(window.saveAs(saved));
+    const model::Component reread = model::loadComponentFile(saved.toStdString());
+    std::map<std::string, std::string> names;  // expression -> the added output's name
+    for (const char* expr : {"mass.f", "k", "mass.p", "spring.q"}) {
+      const model::Output* o = added(expr);
+      const model::Output* back = editor::test::outputNamed(reread, o->name);
+      QVERIFY2(back, o->name.c_str());
+      QCOMPARE(back->expr, std::string(expr));
+      QCOMPARE(back->unit, o->unit);
+      names[expr] = o->name;
+    }
+
+    // `ergon run` of the saved file writes their columns.
+    const std::string csv = dir.filePath("units.csv").toStdString();
+    ergon::test::ProcessResult run = ergon::test::runErgon(
+        {"run", saved.toStdString(), "--t-end", "5", "--step", "0.5", "--out", csv});
+    QVERIFY2(run.status == 0, run.err.c_str());
+    const QStringList lines = QString::fromStdString(readFile(csv)).trimmed().split('\n');
+    QCOMPARE(lines.size(), 1 + 11);
+    const QStringList header = lines[0].split(',');
+    std::map<std::string, int> column;
+    for (const auto& [expr, name] : names) {
+      column[expr] = static_cast<int>(header.indexOf(QString::fromStdString(name)));
+      QVERIFY2(column[expr] > 0, qPrintable(lines[0]));
+    }
+    for (int i = 1; i < lines.size(); ++i) {
+      const QStringList cells = lines[i].split(',');
+      QCOMPARE(cells.size(), header.size());
+      const double t = cells[0].toDouble();
+      const auto at = [&](const char* expr) { return cells[column[expr]].toDouble(); };
+      QVERIFY2(std::abs(at("mass.f") - kExample.velocity(t)) < 1e-5, qPrintable(lines[i]));
+      QVERIFY2(std::abs(at("spring.q") - kExample.position(t)) < 1e-5, qPrintable(lines[i]));
+      QVERIFY2(std::abs(at("mass.p") - kExample.m * kExample.velocity(t)) < 1e-5,
+               qPrintable(lines[i]));
+      QCOMPARE(at("k"), k);
+    }
   }
 
   // The outputs dock: a rename is one step and the plots follow; an invalid name is

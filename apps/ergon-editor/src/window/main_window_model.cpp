@@ -115,10 +115,11 @@ bool MainWindow::plotVariable(const QString& column) {
 bool MainWindow::makeOutput(const QString& variable) {
   OpenDocument* d = currentDocument();
   if (!d || variable.isEmpty()) return false;
-  // Named after the variable; its unit is not known here.
+  // Named after the variable, with the unit the variables dock shows for it (from the dock,
+  // the canvas's context menu alike; none when the dock shows none).
   const model::Component& top = d->session->document();
   model::Output output{edit::freshOutputName(top, variable.toStdString()), variable.toStdString(),
-                       ""};
+                       variables_->unitOf(variable).toStdString()};
   try {
     d->session->execute(edit::addOutput({}, output));
   } catch (const Error& e) {
@@ -126,8 +127,11 @@ bool MainWindow::makeOutput(const QString& variable) {
                           MessagesPanel::Severity::Error);
     return false;
   }
-  messages_->addMessage(tr("Output %1 = %2 declared (a column of every run, and of ergon run)")
-                            .arg(QString::fromStdString(output.name), variable));
+  messages_->addMessage(tr("Output %1 = %2%3 declared (a column of every run, and of ergon run)")
+                            .arg(QString::fromStdString(output.name), variable,
+                                 output.unit.empty()
+                                     ? QString()
+                                     : QString(" [%1]").arg(QString::fromStdString(output.unit))));
   return true;
 }
 

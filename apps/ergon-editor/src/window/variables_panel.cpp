@@ -338,6 +338,15 @@ QTreeWidgetItem* VariablesPanel::findVariable(const QString& name) const {
   return nullptr;
 }
 
+QString VariablesPanel::unitOf(const QString& variable) const {
+  // The entry that declares `variable` (a variable or a top parameter, outside the watched
+  // group), its unit cell.
+  for (QTreeWidgetItemIterator it(tree_); *it; ++it)
+    if ((*it)->parent() != watchedGroup_ && (*it)->data(0, kVariableRole).toString() == variable)
+      return (*it)->text(UnitColumn);
+  return {};
+}
+
 // Watching ------------------------------------------------------------------------------
 
 void VariablesPanel::setWatched(const QStringList& columns) {

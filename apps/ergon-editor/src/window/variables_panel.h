@@ -69,6 +69,10 @@ class VariablesPanel : public QWidget {
   void setFilter(const QString& text);
   /// The entry of hierarchical variable name or output name `name` (null when none).
   QTreeWidgetItem* findVariable(const QString& name) const;
+  /// The unit the dock shows for `variable` (a hierarchical variable name or a top
+  /// parameter, what Make output declares): a declared output's of exactly that variable, a
+  /// parameter's as the document gives it; "" when it shows none (never guessed).
+  QString unitOf(const QString& variable) const;
   /// Selects the entry of `name`; false when there is none.
   bool selectVariable(const QString& name);
   /// Names of the entries the filter lets through (variables and outputs, in tree order).
