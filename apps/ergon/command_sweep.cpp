@@ -85,12 +85,13 @@ int sweepEnd(const CommandLine& cl, const sweep::Sweep& sweep, const sweep::Swee
 
 int sweepCommand(const CommandLine& cl) {
   refuseUnderMpi();
-  const sweep::Sweep sweep(sweepSetup(cl));
-  const std::unique_ptr<sweep::SweepOutput> out = sweepOutput(cl, sweep);
+  // The set-up on one thread while the other jobs start on runs of their own (docs/sweeps.md,
+  // "The first runs").
   const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const std::vector<std::string> rows =
-      sweep::runOnThreads(sweep, *out, cl.jobs.value_or(cores), cl.resume, sweepProgressLine(cl));
-  return sweepEnd(cl, sweep, *out, rows, "");
+  const sweep::ThreadSweep s = sweep::sweepOnThreads(
+      sweepSetup(cl), cl.jobs.value_or(cores), cl.resume,
+      [&](const sweep::Sweep& sweep) { return sweepOutput(cl, sweep); }, sweepProgressLine(cl));
+  return sweepEnd(cl, *s.sweep, *s.out, s.rows, "");
 }
 
 }  // namespace ergon::cli

@@ -7,6 +7,7 @@ ergon_add_test(sweep_tests
     csv_compare_test.cpp
     sweep_summary_test.cpp
     shared_build_test.cpp
+    thread_sweep_test.cpp
   DEPS Ergon::sweep)
 
 # The ergon sweep and ergon compare commands (byte identity with ergon run, bad input).

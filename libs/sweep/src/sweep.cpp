@@ -48,11 +48,33 @@ std::vector<std::string> runColumns(const dae::BuiltModel& model, const RequestM
 
 }  // namespace
 
-Sweep::Sweep(SweepSetup setup) : setup_(std::move(setup)) {
+// The first of equals farthest from the base values, among the eligible runs.
+int farthestRun(const std::vector<std::vector<double>>& runs, const std::vector<double>& base,
+                const std::function<bool(size_t)>& eligible) {
+  int farthest = -1;
+  double distance = -1.0;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (!eligible(i)) continue;
+    double d = 0.0;
+    for (size_t k = 0; k < base.size(); ++k)
+      d += std::fabs(runs[i][k] - base[k]) / (std::fabs(base[k]) + 1e-300);
+    if (d > distance) {
+      distance = d;
+      farthest = static_cast<int>(i);
+    }
+  }
+  return farthest;
+}
+
+bool triesSharedBuild(const SweepSetup& setup) {
+  return setup.shareBuild && !setup.keepForListings && !setup.plan.values.empty();
+}
+
+Sweep::Sweep(SweepSetup setup, HeadStart headStart) : setup_(std::move(setup)) {
   // One build for the runs when it may serve them: its base model is the model the varied
   // names are checked on and the columns are taken from (the runs' values, not the file's).
   std::shared_ptr<SharedBuild> shared;
-  if (setup_.shareBuild && !setup_.keepForListings && runCount() > 0) {
+  if (triesSharedBuild(setup_)) {
     try {
       shared = std::make_shared<SharedBuild>(setup_.modelFile, setup_.overrides, setup_.plan.names,
                                              baseValues(setup_.plan.values), setup_.arrayOverrides);
@@ -82,13 +104,14 @@ Sweep::Sweep(SweepSetup setup) : setup_(std::move(setup)) {
   }
   columns_ = runColumns(model, setup_.request);
   if (!columns_.empty()) columns_.erase(columns_.begin());
-  if (shared) shareOneBuild(std::move(shared));
+  if (shared) shareOneBuild(std::move(shared), headStart);
 }
 
 // One build for the runs (docs/sweeps.md, "One build for many runs"): made at base values,
 // each run's values checked against its guards before any run starts, and verified against a
-// build of its own for another run's values on a thread beside the first runs.
-void Sweep::shareOneBuild(std::shared_ptr<SharedBuild> shared) {
+// build of its own for another run's values: the head start's probe when the build serves it,
+// else one made on a thread beside the first runs.
+void Sweep::shareOneBuild(std::shared_ptr<SharedBuild> shared, const HeadStart& headStart) {
   const std::vector<std::vector<double>>& runs = setup_.plan.values;
   served_.assign(runs.size(), 0);
   if (!shared->refused().empty()) {
@@ -99,20 +122,10 @@ void Sweep::shareOneBuild(std::shared_ptr<SharedBuild> shared) {
   // own as well and compared with the model the shared build makes for it: a place of the
   // build that kept no recipe would show there.
   std::vector<std::string> reasons(runs.size());
-  const std::vector<double> base = baseValues(runs);
-  int probe = -1;
-  double farthest = -1.0;
-  for (size_t i = 0; i < runs.size(); ++i) {
+  for (size_t i = 0; i < runs.size(); ++i)
     reasons[i] = shared->check(runs[i]);
-    if (!reasons[i].empty()) continue;
-    double distance = 0.0;
-    for (size_t k = 0; k < base.size(); ++k)
-      distance += std::fabs(runs[i][k] - base[k]) / (std::fabs(base[k]) + 1e-300);
-    if (distance > farthest) {
-      farthest = distance;
-      probe = static_cast<int>(i);
-    }
-  }
+  const int probe =
+      farthestRun(runs, baseValues(runs), [&](size_t i) { return reasons[i].empty(); });
   if (probe < 0) {
     buildNote_ =
         "every run is built on its own: no run's values keep the decisions of the "
@@ -135,28 +148,49 @@ void Sweep::shareOneBuild(std::shared_ptr<SharedBuild> shared) {
   buildNote_ =
       "one build serves " + std::to_string(count) + " of " + std::to_string(runs.size()) + " runs";
   if (!alone.empty()) buildNote_ += "; the others are built on their own (" + alone + ")";
+  // The head start's runs were made on their own builds while this one was made.
+  std::string early;
+  for (int i : headStart.runs) {
+    if (!served_[static_cast<size_t>(i)]) continue;
+    served_[static_cast<size_t>(i)] = 0;
+    early += (early.empty() ? "" : ", ") + std::to_string(i + 1);
+  }
+  if (!early.empty())
+    buildNote_ += " (built on their own while it was made: run" +
+                  std::string(early.find(',') == std::string::npos ? " " : "s ") + early + ")";
   shared_ = shared;
 
-  // The verification, on its own thread: everything it reads is its own copy.
+  // The verification: everything it reads is its own copy. It compares with the head start's
+  // build of the probe when there is one (when the first served run is done), else builds
+  // the probe on a thread of its own now.
+  const std::vector<double> values = runs[static_cast<size_t>(probe)];
+  const std::string run = "run " + std::to_string(probe + 1);
+  auto compare =
+      [shared, values, run, difference = setup_.difference](
+          const std::function<std::shared_ptr<const dae::BuiltModel>()>& fresh) -> std::string {
+    try {
+      const std::shared_ptr<const dae::BuiltModel> model = fresh();
+      const std::string d = difference(*shared->modelFor(values, true), *model);
+      return d.empty() ? d : "a place of the build keeps no recipe (" + run + ": " + d + ")";
+    } catch (const Error& e) {
+      return run + " does not build on its own (" + e.what() + ")";
+    }
+  };
+  if (probe == headStart.probe && headStart.probeModel.valid()) {
+    verification_ = std::async(std::launch::deferred, [compare, model = headStart.probeModel] {
+      return compare([&] { return model.get(); });
+    });
+    return;
+  }
   dae::BuildOptions options;
   options.overrides = setup_.overrides;
   options.arrayOverrides = setup_.arrayOverrides;
-  const std::vector<double> values = runs[static_cast<size_t>(probe)];
   for (size_t k = 0; k < setup_.plan.names.size(); ++k)
     options.overrides[setup_.plan.names[k]] = values[k];
-  verification_ = std::async(
-      std::launch::async,
-      [shared, options, values, probe, file = setup_.modelFile,
-       difference = setup_.difference]() -> std::string {
-        const std::string run = "run " + std::to_string(probe + 1);
-        try {
-          const dae::BuiltModel fresh = dae::buildModel(file, options);
-          const std::string d = difference(*shared->modelFor(values, true), fresh);
-          return d.empty() ? d : "a place of the build keeps no recipe (" + run + ": " + d + ")";
-        } catch (const Error& e) {
-          return run + " does not build on its own (" + e.what() + ")";
-        }
-      });
+  verification_ = std::async(std::launch::async, [compare, options, file = setup_.modelFile] {
+    return compare(
+        [&] { return std::make_shared<const dae::BuiltModel>(dae::buildModel(file, options)); });
+  });
 }
 
 void Sweep::settle() const {
@@ -193,84 +227,127 @@ RunRecord Sweep::run(int index) const {
   return record;
 }
 
-RunRecord Sweep::runWith(int index, bool served) const {
+namespace {
+
+// The build options of run `index`: its values on top of --set, as ergon run --set builds.
+dae::BuildOptions runOptions(const SweepSetup& setup, int index, bool listable) {
+  dae::BuildOptions options;
+  options.overrides = setup.overrides;
+  options.arrayOverrides = setup.arrayOverrides;
+  options.keepForListings = listable;
+  const auto& values = setup.plan.values[static_cast<size_t>(index)];
+  for (size_t k = 0; k < values.size(); ++k)
+    options.overrides[setup.plan.names[k]] = values[k];
+  return options;
+}
+
+// Runs run `index` on `model`: the rows as ergon run writes them, the statistics of the
+// run's own columns as they come.
+RunRecord runOn(const SweepSetup& setup, int index, const dae::BuiltModel& model) {
   RunRecord record;
   record.index = index;
-  const size_t n = columns_.size();
-  record.finals.assign(n, kNaN);
-  record.mins.assign(n, kNaN);
-  record.maxs.assign(n, kNaN);
-  try {
-    // The model with this run's values on top of --set: what ergon run --set builds.
-    dae::BuildOptions options;
-    options.overrides = setup_.overrides;
-    options.arrayOverrides = setup_.arrayOverrides;
-    options.keepForListings = setup_.keepForListings;
-    const auto& values = setup_.plan.values[static_cast<size_t>(index)];
-    for (size_t k = 0; k < values.size(); ++k)
-      options.overrides[setup_.plan.names[k]] = values[k];
-    std::shared_ptr<const dae::BuiltModel> shared;
-    if (served) shared = shared_->modelFor(values);
-    const dae::BuiltModel own =
-        shared ? dae::BuiltModel() : dae::buildModel(setup_.modelFile, options);
-    const dae::BuiltModel& model = shared ? *shared : own;
+  sim::RunRequest request = setup.request(model);
+  request.stream.columns = [&](const std::vector<std::string>& columns) {
+    record.columns.assign(columns.begin() + (columns.empty() ? 0 : 1), columns.end());
+    const size_t n = record.columns.size();
+    record.finals.assign(n, kNaN);
+    record.mins.assign(n, kNaN);
+    record.maxs.assign(n, kNaN);
+    sim::appendCsvHeader(record.csv, columns);
+  };
+  request.stream.row = [&](const std::vector<double>& row) {
+    sim::appendCsvRow(record.csv, row);
+    for (size_t c = 0; c < record.columns.size(); ++c) {
+      const double v = row[c + 1];
+      record.finals[c] = v;
+      if (std::isnan(v)) continue;
+      if (!(record.mins[c] <= v)) record.mins[c] = v;
+      if (!(record.maxs[c] >= v)) record.maxs[c] = v;
+    }
+  };
+  request.keepRows = false;
+  const sim::SimulationResult result = sim::simulate(model, request);
+  record.hasCsv = true;
+  record.rows = result.rowCount;
+  record.steps = result.run.statistics.steps;
+  switch (result.run.status) {
+    case solver::RunStatus::Failed:
+      record.status = "failed";
+      break;
+    case solver::RunStatus::Cancelled:
+      record.status = "cancelled";
+      break;
+    default:
+      record.status = "ok";
+  }
+  record.message = result.run.message;
+  return record;
+}
 
-    // The rows as ergon run writes them, the statistics as they come.
-    sim::RunRequest request = setup_.request(model);
-    bool sameColumns = true;
-    request.stream.columns = [&](const std::vector<std::string>& columns) {
-      sameColumns = columns.size() == n + 1 &&
-                    std::equal(columns.begin() + 1, columns.end(), columns_.begin());
-      sim::appendCsvHeader(record.csv, columns);
-    };
-    request.stream.row = [&](const std::vector<double>& row) {
-      sim::appendCsvRow(record.csv, row);
-      if (!sameColumns) return;
-      for (size_t c = 0; c < n; ++c) {
-        const double v = row[c + 1];
-        record.finals[c] = v;
-        if (std::isnan(v)) continue;
-        if (!(record.mins[c] <= v)) record.mins[c] = v;
-        if (!(record.maxs[c] >= v)) record.maxs[c] = v;
-      }
-    };
-    request.keepRows = false;
-    const sim::SimulationResult result = sim::simulate(model, request);
-    if (!sameColumns) {
-      std::string names;
-      for (const auto& name : setup_.plan.names)
-        names += (names.empty() ? "" : ", ") + name;
-      record.status = "error";
-      record.message = "the values of " + names +
-                       " change the model's columns (a parameter that changes the structure "
-                       "cannot be swept)";
-      record.csv.clear();
-      record.finals.assign(n, kNaN);
-      record.mins.assign(n, kNaN);
-      record.maxs.assign(n, kNaN);
-      return record;
-    }
-    record.hasCsv = true;
-    record.rows = result.rowCount;
-    record.steps = result.run.statistics.steps;
-    switch (result.run.status) {
-      case solver::RunStatus::Failed:
-        record.status = "failed";
-        break;
-      case solver::RunStatus::Cancelled:
-        record.status = "cancelled";
-        break;
-      default:
-        record.status = "ok";
-    }
-    record.message = result.run.message;
+// A run refused before it ran: no file.
+RunRecord errorRecord(int index, const std::string& message) {
+  RunRecord record;
+  record.index = index;
+  record.status = "error";
+  record.message = message;
+  return record;
+}
+
+}  // namespace
+
+RunRecord runBuiltAlone(const SweepSetup& setup, int index, bool listable,
+                        std::promise<std::shared_ptr<const dae::BuiltModel>>* model) {
+  std::shared_ptr<const dae::BuiltModel> built;
+  try {
+    built = std::make_shared<const dae::BuiltModel>(
+        dae::buildModel(setup.modelFile, runOptions(setup, index, listable)));
   } catch (const Error& e) {
-    record.status = "error";
-    record.message = e.what();
-    record.hasCsv = false;
-    record.csv.clear();
+    if (model) model->set_exception(std::current_exception());
+    return errorRecord(index, e.what());
+  } catch (...) {
+    if (model) model->set_exception(std::current_exception());
+    throw;
+  }
+  if (model) model->set_value(built);
+  try {
+    return runOn(setup, index, *built);
+  } catch (const Error& e) {
+    return errorRecord(index, e.what());
+  }
+}
+
+RunRecord Sweep::adopt(RunRecord record) const {
+  // A run whose header was written: its columns must be the sweep's.
+  const bool header = record.hasCsv && !record.csv.empty();
+  if (header && record.columns != columns_) {
+    std::string names;
+    for (const auto& name : setup_.plan.names)
+      names += (names.empty() ? "" : ", ") + name;
+    record =
+        errorRecord(record.index, "the values of " + names +
+                                      " change the model's columns (a parameter that changes the "
+                                      "structure cannot be swept)");
+  }
+  if (!record.hasCsv) record.csv.clear();
+  if (!record.hasCsv || record.csv.empty()) {
+    const size_t n = columns_.size();
+    record.columns = columns_;
+    record.finals.assign(n, kNaN);
+    record.mins.assign(n, kNaN);
+    record.maxs.assign(n, kNaN);
   }
   return record;
+}
+
+RunRecord Sweep::runWith(int index, bool served) const {
+  if (!served) return adopt(runBuiltAlone(setup_, index, setup_.keepForListings));
+  try {
+    const std::shared_ptr<const dae::BuiltModel> model =
+        shared_->modelFor(setup_.plan.values[static_cast<size_t>(index)]);
+    return adopt(runOn(setup_, index, *model));
+  } catch (const Error& e) {
+    return adopt(errorRecord(index, e.what()));
+  }
 }
 
 std::string Sweep::summaryHeader() const {

@@ -50,7 +50,40 @@ struct RunRecord {
   std::vector<double> finals, mins, maxs;
   bool hasCsv = false;  ///< false when the run was refused before it ran (no file)
   std::string csv;      ///< byte for byte what ergon run writes for these values
+  /// The run's own columns after t, which finals, mins and maxs are of (Sweep::adopt checks
+  /// them against the sweep's).
+  std::vector<std::string> columns;
 };
+
+/// A run's model built on its own (dae::buildModel), or the exception its build threw.
+using FreshModel = std::shared_future<std::shared_ptr<const dae::BuiltModel>>;
+
+/// Runs built on their own while the sweep is set up (sweepOnThreads: the jobs beyond the
+/// first start on them while the first makes the shared build; docs/sweeps.md, "The first
+/// runs"). They are made on their own builds whatever the shared build serves.
+struct HeadStart {
+  std::vector<int> runs;  ///< their indices
+  /// Of those, the run farthest from the base values (-1: none), built listable, and its
+  /// model: when the shared build serves that run, the verification compares with it instead
+  /// of building the run once more.
+  int probe = -1;
+  FreshModel probeModel;
+};
+
+/// The run of `runs` farthest from `base` (the sum over the parameters of |value - base| /
+/// |base|) among those `eligible` says; the first of equals, -1 when none is.
+int farthestRun(const std::vector<std::vector<double>>& runs, const std::vector<double>& base,
+                const std::function<bool(size_t)>& eligible);
+
+/// Whether a sweep of `setup` tries one build for its runs (SharedBuild).
+bool triesSharedBuild(const SweepSetup& setup);
+
+/// Runs run `index` of `setup` on a model built on its own for its values, as ergon run --set
+/// builds it (listable when `listable`; a listable build runs alike); its statistics are of
+/// its own columns (Sweep::adopt checks them). With `model`, the build (or the exception it
+/// threw) is handed there before the run starts. Never throws for the run's own trouble.
+RunRecord runBuiltAlone(const SweepSetup& setup, int index, bool listable,
+                        std::promise<std::shared_ptr<const dae::BuiltModel>>* model = nullptr);
 
 /// A sweep ready to run: the model is built once with the common overrides (at the shared
 /// build's base values when one build serves the runs) to check the varied names and to fix
@@ -60,7 +93,8 @@ struct RunRecord {
 class Sweep {
  public:
   /// Throws InputError naming the model, or a varied name the model has no parameter for.
-  explicit Sweep(SweepSetup setup);
+  /// The runs of `headStart` are being made on their own builds meanwhile (runBuiltAlone).
+  explicit Sweep(SweepSetup setup, HeadStart headStart = {});
 
   int runCount() const { return static_cast<int>(setup_.plan.values.size()); }
   const SweepPlan& plan() const { return setup_.plan; }
@@ -72,6 +106,9 @@ class Sweep {
   /// failing solver, columns that differ from the others'): that is the record's status.
   /// Safe to call from several threads at once.
   RunRecord run(int index) const;
+  /// A run made by runBuiltAlone as a run of this sweep: an error row when its columns are not
+  /// the sweep's (a parameter that changes the structure).
+  RunRecord adopt(RunRecord record) const;
 
   /// Whether run `index` is made from the sweep's one build (else it is built on its own).
   /// Waits for the verification.
@@ -89,7 +126,7 @@ class Sweep {
   std::string rowPrefix(int index) const;
 
  private:
-  void shareOneBuild(std::shared_ptr<SharedBuild> shared);
+  void shareOneBuild(std::shared_ptr<SharedBuild> shared, const HeadStart& headStart);
   // The verification's outcome taken in, once: on a difference every run is built on its own.
   void settle() const;
   // Whether run `index` is to be made from the shared build, before the verification is in.

@@ -2,6 +2,7 @@
 // Running a sweep's runs on threads, writing their files as they finish.
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,30 @@ SweepStart sweepStart(const Sweep& sweep, const SweepOutput& out, bool resume);
 std::vector<std::string> runOnThreads(const Sweep& sweep, const SweepOutput& out, int jobs,
                                       bool resume,
                                       const std::function<void(const SweepProgress&)>& progress);
+
+/// A sweep set up and run on threads (what ergon sweep does).
+struct ThreadSweep {
+  std::unique_ptr<Sweep> sweep;
+  std::unique_ptr<SweepOutput> out;
+  std::vector<std::string> rows;  ///< the summary lines in run order
+};
+
+/// The runs a head start beside the set-up of a sweep of `setup` on `jobs` threads makes:
+/// one for each job beyond the first (at most one run fewer than the sweep has): first the
+/// run farthest from the base values, built listable when the sweep tries one build (the
+/// verification's run when that build serves it), then the first runs in order. None with one
+/// job. `probeModel` is left to the caller.
+HeadStart headStartRuns(const SweepSetup& setup, int jobs);
+
+/// Sets up the sweep of `setup` and runs it on `jobs` threads: while the first thread sets it
+/// up (Sweep, then `open` for its output), the others start on the head start's runs, built on
+/// their own (runBuiltAlone; docs/sweeps.md, "The first runs"); then every thread takes the
+/// next runs in order as runOnThreads does. With `resume` (what is left to run is known only
+/// once the output is read) there is no head start: the sweep is set up, then runOnThreads.
+/// Throws what Sweep, `open` and runOnThreads throw.
+ThreadSweep sweepOnThreads(SweepSetup setup, int jobs, bool resume,
+                           const std::function<std::unique_ptr<SweepOutput>(const Sweep&)>& open,
+                           const std::function<void(const SweepProgress&)>& progress);
 
 /// How many of the lines (in run order) are of runs that did not end ok.
 int failedCount(const Sweep& sweep, const std::vector<std::string>& rows);
