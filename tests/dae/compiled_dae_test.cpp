@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <random>
 
@@ -134,6 +135,46 @@ TEST(CompiledDae, ExamplesHaveExactJacobiansAndValidPatterns) {
               << ", nnz = " << dae.jacobianPattern().nonZeros() << ", largest Jacobian error "
               << worst << "\n";
   }
+}
+
+// Two tapes with the same instructions (operators, registers, constants' bits) and outputs.
+void expectSameTape(const ex::Tape& a, const ex::Tape& b, const char* which) {
+  SCOPED_TRACE(which);
+  ASSERT_EQ(a.instructions().size(), b.instructions().size());
+  for (size_t k = 0; k < a.instructions().size(); ++k) {
+    const ex::Tape::Instruction& x = a.instructions()[k];
+    const ex::Tape::Instruction& y = b.instructions()[k];
+    ASSERT_TRUE(x.op == y.op && x.dst == y.dst && x.a == y.a && x.b == y.b && x.c == y.c &&
+                std::memcmp(&x.value, &y.value, sizeof(double)) == 0)
+        << "instruction " << k;
+  }
+  EXPECT_EQ(a.outputRegisters(), b.outputRegisters());
+}
+
+// Every example's reduced system compiled from its arena gives the tapes, pattern, flags and
+// starts of the same system compiled from its trees, and a Jacobian the finite differences
+// confirm.
+TEST(CompiledDae, FromTheArenaAsFromTheTrees) {
+  unsigned seed = 100;
+  int fromArena = 0;
+  for (const auto& file : exampleFiles()) {
+    SCOPED_TRACE(file);
+    const BuiltModel model = buildModel(file);
+    const CompiledDae byTrees(model.reduced.system);
+    const CompiledDae byArena(model.reduced.remaining);
+    expectSameTape(byArena.residualTape(), byTrees.residualTape(), "residual");
+    expectSameTape(byArena.jacobianTape(), byTrees.jacobianTape(), "jacobian");
+    expectSameTape(byArena.relationTape(), byTrees.relationTape(), "relations");
+    EXPECT_EQ(byArena.jacobianPattern().columnStart, byTrees.jacobianPattern().columnStart);
+    EXPECT_EQ(byArena.jacobianPattern().rowIndex, byTrees.jacobianPattern().rowIndex);
+    EXPECT_EQ(byArena.relationCount(), byTrees.relationCount());
+    expectFlagsAndStarts(byArena, model.reduced.system);
+    for (int i = 0; i < byArena.size(); ++i)
+      EXPECT_EQ(byArena.equationElement(i), byTrees.equationElement(i));
+    checkJacobian(byArena, seed++);
+    if (byArena.relationCount() == 0) ++fromArena;
+  }
+  EXPECT_GT(fromArena, 3);  // most examples hold no relation
 }
 
 // Inline models with vectors, matrices, an MTF and the Cartesian pendulum after index

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <filesystem>
 #include <random>
 #include <vector>
 
@@ -63,6 +65,50 @@ TEST(ModelBuild, RunOnlyBuildCompilesTheSameResiduals) {
       EXPECT_EQ(a[static_cast<size_t>(i)], b[static_cast<size_t>(i)])
           << "residual " << i << " at trial " << trial;
   }
+}
+
+// Two tapes with the same instructions (operators, registers, constants' bits) and outputs.
+void expectSameTape(const expr::Tape& a, const expr::Tape& b, const char* which) {
+  SCOPED_TRACE(which);
+  ASSERT_EQ(a.instructions().size(), b.instructions().size());
+  for (size_t k = 0; k < a.instructions().size(); ++k) {
+    const expr::Tape::Instruction& x = a.instructions()[k];
+    const expr::Tape::Instruction& y = b.instructions()[k];
+    ASSERT_TRUE(x.op == y.op && x.dst == y.dst && x.a == y.a && x.b == y.b && x.c == y.c &&
+                std::memcmp(&x.value, &y.value, sizeof(double)) == 0)
+        << "instruction " << k;
+  }
+  EXPECT_EQ(a.outputRegisters(), b.outputRegisters());
+}
+
+// A build for running only compiles its tapes from the arena where it can (no index
+// reduction, no switches, no events) and from trees otherwise: for every example, the same
+// tapes, pattern and starts as the build kept for listings, which compiles from trees.
+TEST(ModelBuild, RunOnlyBuildCompilesTheSameTapes) {
+  BuildOptions options;
+  options.keepForListings = false;
+  int smooth = 0;
+  std::vector<std::filesystem::path> files;
+  for (const char* dir : {ERGON_MODELS_DIR "/examples", ERGON_MODELS_DIR "/mechanics3d-examples"})
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+      if (entry.path().extension() == ".bgm") files.push_back(entry.path());
+  for (const auto& file : files) {
+    SCOPED_TRACE(file.string());
+    const BuiltModel kept = buildModel(file.string());
+    const BuiltModel runOnly = buildModel(file.string(), options);
+    expectSameTape(runOnly.dae->residualTape(), kept.dae->residualTape(), "residual");
+    expectSameTape(runOnly.dae->jacobianTape(), kept.dae->jacobianTape(), "jacobian");
+    expectSameTape(runOnly.dae->relationTape(), kept.dae->relationTape(), "relations");
+    EXPECT_EQ(runOnly.dae->jacobianPattern().rowIndex, kept.dae->jacobianPattern().rowIndex);
+    EXPECT_EQ(runOnly.dae->differentialIds(), kept.dae->differentialIds());
+    EXPECT_EQ(runOnly.dae->startValues(), kept.dae->startValues());
+    EXPECT_EQ(runOnly.switching.times.size(), kept.switching.times.size());
+    EXPECT_EQ(runOnly.switching.roots.size(), kept.switching.roots.size());
+    if (!kept.indexReduced && kept.switching.roots.empty() && kept.switching.times.empty() &&
+        kept.dae->relationCount() == 0)
+      ++smooth;
+  }
+  EXPECT_GE(smooth, 1);  // the mass-spring-damper compiles from the arena
 }
 
 }  // namespace

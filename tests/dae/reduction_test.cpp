@@ -66,6 +66,43 @@ TEST(Reduction, ChainOfTwoPortJunctionsCollapsesToOneState) {
   }
 }
 
+// Without trees (a run-only build), the reduction leaves the same system in the arena: the
+// same unknowns, no tree equations, and residuals whose nodes evaluate bit for bit as the
+// trees of a reduction with trees do (the same model flattened and reduced again).
+TEST(Reduction, WithoutTreesTheArenaHoldsTheSameSystem) {
+  ReductionOptions noTrees;
+  noTrees.treeResiduals = false;
+  FlatModel a = flattenModel(kMassSpringDamper);
+  FlatModel b = flattenModel(kMassSpringDamper);
+  const ReducedSystem withTrees = reduce(a.system);
+  const ReducedSystem inArena = reduce(b.system, noTrees);
+  EXPECT_TRUE(inArena.system.equations.empty());
+  const FlatSystem& remaining = inArena.remaining;
+  ASSERT_EQ(remaining.equations.size(), withTrees.system.equations.size());
+  ASSERT_EQ(remaining.unknowns.size(), withTrees.system.unknowns.size());
+  ASSERT_EQ(inArena.system.unknowns.size(), remaining.unknowns.size());
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> value(-2.0, 2.0);
+  std::vector<double> y(remaining.unknowns.size()), yp(remaining.unknowns.size());
+  for (size_t i = 0; i < y.size(); ++i) {
+    EXPECT_EQ(remaining.nameOf(static_cast<int>(i)), withTrees.system.nameOf(static_cast<int>(i)));
+    y[i] = value(random);
+    yp[i] = value(random);
+  }
+  ex::EvalContext context;
+  context.t = 0.7;
+  context.y = y.data();
+  context.yp = yp.data();
+  for (size_t k = 0; k < remaining.equations.size(); ++k) {
+    const Equation& tree = withTrees.system.equations[k];
+    EXPECT_EQ(remaining.elementOf(remaining.equations[k]), tree.element);
+    EXPECT_EQ(remaining.descriptionOf(remaining.equations[k]), tree.what);
+    EXPECT_EQ(ex::evaluate(*remaining.graph, remaining.equations[k].residual, context),
+              ex::evaluate(tree.residual, context))
+        << tree.element;
+  }
+}
+
 // Two equations pinning one unknown to different constants: after eliminating x with
 // one of them, the other reduces to 0 = c and is refused, naming its element.
 TEST(Reduction, ContradictionNamesTheElement) {

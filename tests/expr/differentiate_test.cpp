@@ -13,6 +13,7 @@
 
 #include "ergon/expr/builders.h"
 #include "ergon/expr/evaluate.h"
+#include "ergon/expr/graph.h"
 #include "ergon/expr/resolve.h"
 #include "expr_test_util.h"
 
@@ -242,6 +243,34 @@ TEST(LinearDependences, MatchTheOneLeafTestBitForBit) {
                      std::memcmp(&fromAll.coefficient, &one.coefficient, sizeof(double)) == 0))
             << fromAll.coefficient << " vs " << one.coefficient;
       }
+  }
+}
+
+// From an arena's node, the same entries as from the tree it was imported from (the one-leaf
+// test on the tree is the oracle, as above).
+TEST(LinearDependences, OfArenaNodesAsOfTheirTrees) {
+  std::mt19937 random(1225);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const ExprPtr e = randomTree(random, 1 + trial % 6);
+    Graph g;
+    const NodeId id = TreeImporter(g).node(e);
+    const std::vector<LeafDependence> fromNode = linearDependences(g, id);
+    const std::vector<LeafDependence> fromTree = linearDependences(e);
+    ASSERT_EQ(fromNode.size(), fromTree.size()) << toString(e);
+    for (size_t k = 0; k < fromNode.size(); ++k) {
+      SCOPED_TRACE(toString(e) + ", entry " + std::to_string(k));
+      const LinearDependence one = linearDependence(e, fromNode[k].index, fromNode[k].isDerivative);
+      EXPECT_EQ(fromNode[k].index, fromTree[k].index);
+      EXPECT_EQ(fromNode[k].isDerivative, fromTree[k].isDerivative);
+      EXPECT_EQ(fromNode[k].dependence.contains, one.contains);
+      EXPECT_EQ(fromNode[k].dependence.linear, one.linear);
+      EXPECT_EQ(std::memcmp(&fromNode[k].dependence.coefficient,
+                            &fromTree[k].dependence.coefficient, sizeof(double)),
+                0);
+      if (one.linear) {
+        EXPECT_EQ(fromNode[k].dependence.coefficient, one.coefficient);
+      }
+    }
   }
 }
 

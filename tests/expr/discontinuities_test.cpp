@@ -11,8 +11,10 @@
 
 #include "ergon/expr/builders.h"
 #include "ergon/expr/evaluate.h"
+#include "ergon/expr/graph.h"
 #include "ergon/expr/parser.h"
 #include "ergon/expr/resolve.h"
+#include "expr_test_util.h"
 
 namespace ergon::expr {
 namespace {
@@ -106,6 +108,49 @@ TEST(Discontinuities, TableBreakpointsInTimeAreKinks) {
   EXPECT_EQ(d.times[2].t, 0.75);
   EXPECT_FALSE(d.times[1].jump);
   EXPECT_TRUE(d.roots.empty());  // a table of an unknown gives no events
+}
+
+// The arena's quick tests against what they stand for: where mayHoldRelations is false,
+// holdRelations holds nothing and returns the trees as they are; where maySwitch is false,
+// findDiscontinuities finds nothing (on the trees the arena's nodes export to).
+TEST(Discontinuities, ArenaTestsPromiseNoRelationsAndNoSwitches) {
+  const Tables tables{{{-1.0, 0.0, 0.5, 2.0}, {3.0, -1.0, 0.0, 4.0}, Interpolation::Linear, {}}};
+  testing::RandomExpr random(77u, true);
+  int smooth = 0, held = 0;
+  for (int n = 0; n < 3000; ++n) {
+    Graph g;
+    TreeImporter importer(g);
+    std::vector<NodeId> nodes;
+    for (int k = random.uniformInt(1, 3); k > 0; --k)
+      nodes.push_back(importer.node(random(random.uniformInt(1, 4))));
+    TreeExporter exporter(g);
+    std::vector<ExprPtr> trees;
+    for (NodeId id : nodes)
+      trees.push_back(exporter.tree(id));
+    if (!mayHoldRelations(g, nodes)) {
+      const HeldRelations h = holdRelations(trees);
+      EXPECT_TRUE(h.relations.empty());
+      EXPECT_EQ(h.expressions, trees);
+    } else {
+      ++held;
+    }
+    if (!maySwitch(g, nodes)) {
+      const Discontinuities d = findDiscontinuities(trees, tables);
+      EXPECT_TRUE(d.times.empty() && d.roots.empty());
+      ++smooth;
+    }
+  }
+  // Both kinds occur.
+  EXPECT_GT(smooth, 100);
+  EXPECT_GT(held, 100);
+  // A comparison of unknowns deep in a shared subexpression is found.
+  Graph g;
+  const NodeId x = g.variable(0);
+  const NodeId shared = g.mul(x, g.make(Op::Gt, std::vector<NodeId>{x, g.variable(1)}.data(), 2));
+  const std::vector<NodeId> roots{g.add(shared, g.constant(1.0)), shared};
+  EXPECT_TRUE(mayHoldRelations(g, roots));
+  EXPECT_TRUE(maySwitch(g, roots));
+  EXPECT_FALSE(maySwitch(g, {g.add(x, g.constant(2.0))}));
 }
 
 }  // namespace

@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "ergon/base/error.h"
+#include "ergon/expr/graph.h"
 #include "expr_test_util.h"
 
 namespace ergon::expr {
@@ -111,6 +113,30 @@ TEST(Evaluate, MissingInputs) {
   EXPECT_THROW(evaluate(derivative(0), c), InternalError);
   EXPECT_THROW(evaluate(nullptr, c), InternalError);
   EXPECT_EQ(evaluate(timeNode(), c), 0.0);
+}
+
+// An arena's node evaluates bit for bit as the expression it was imported from (the tree
+// walk is the oracle), lazy branches, tables and missing inputs alike.
+TEST(Evaluate, ArenaNodesAsTheirTrees) {
+  const Tables tables{{{-1.0, 0.0, 0.5, 2.0}, {3.0, -1.0, 0.0, 4.0}, Interpolation::Linear, {}}};
+  testing::RandomExpr random(4242u, true);
+  for (int n = 0; n < 2000; ++n) {
+    const ExprPtr e = random(random.uniformInt(1, 6));
+    Graph g;
+    const NodeId id = TreeImporter(g).node(e);
+    const double y[3] = {random.uniform(-2, 2), random.uniform(-2, 2), random.uniform(-2, 2)};
+    const double yp[1] = {random.uniform(-2, 2)};
+    const EvalContext context{random.uniform(0, 3), y, yp, &tables};
+    const double expected = evaluate(e, context);
+    const double got = evaluate(g, id, context);
+    if (std::isnan(expected))
+      EXPECT_TRUE(std::isnan(got)) << toString(e);
+    else
+      EXPECT_EQ(std::memcmp(&expected, &got, sizeof(double)), 0) << toString(e);
+  }
+  Graph g;
+  EXPECT_THROW(evaluate(g, g.variable(0), EvalContext{}), InternalError);
+  EXPECT_THROW(evaluate(g, g.symbol("k"), EvalContext{}), InternalError);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "ergon/base/error.h"
 #include "ergon/expr/differentiate.h"
+#include "ergon/expr/graph.h"
 #include "expr_test_util.h"
 
 namespace ergon::expr {
@@ -149,6 +150,95 @@ TEST(Tape, MatchesEvaluate) {
     }
   }
   EXPECT_GT(compared, 3000);
+}
+
+// Two tapes with the same instructions (operators, registers, constants' bits) and outputs.
+void expectSameTape(const Tape& a, const Tape& b) {
+  ASSERT_EQ(a.instructions().size(), b.instructions().size());
+  for (size_t k = 0; k < a.instructions().size(); ++k) {
+    const Tape::Instruction& x = a.instructions()[k];
+    const Tape::Instruction& y = b.instructions()[k];
+    EXPECT_TRUE(x.op == y.op && x.dst == y.dst && x.a == y.a && x.b == y.b && x.c == y.c &&
+                std::memcmp(&x.value, &y.value, sizeof(double)) == 0)
+        << "instruction " << k;
+  }
+  EXPECT_EQ(a.outputRegisters(), b.outputRegisters());
+}
+
+// Random expressions in an arena (hash-consed: what they share is one node) compile from
+// their nodes to the tape of their exported trees, and evaluate bit for bit as evaluate()
+// does the expressions as written.
+TEST(Tape, ArenaNodesCompileAsTheirExportedTrees) {
+  const Tables tables{{{-1.0, 0.0, 0.5, 2.0}, {3.0, -1.0, 0.0, 4.0}, Interpolation::Linear, {}}};
+  testing::RandomExpr random(20261225u, true);
+  int compared = 0;
+  for (int n = 0; n < 500; ++n) {
+    Graph g;
+    TreeImporter importer(g);
+    std::vector<ExprPtr> written;
+    std::vector<NodeId> nodes;
+    const int count = random.uniformInt(1, 5);
+    for (int k = 0; k < count; ++k) {
+      written.push_back(random(random.uniformInt(1, 6)));
+      nodes.push_back(importer.node(written.back()));
+    }
+    // A node used twice in the outputs, as residuals share subexpressions.
+    nodes.push_back(nodes.front());
+    written.push_back(written.front());
+    TreeExporter exporter(g);
+    std::vector<ExprPtr> exported;
+    for (NodeId id : nodes)
+      exported.push_back(exporter.tree(id));
+    const Tape fromNodes(g, nodes, &tables);
+    const Tape fromTrees(exported, &tables);
+    expectSameTape(fromNodes, fromTrees);
+
+    std::vector<double> scratch(static_cast<size_t>(fromNodes.registerCount()));
+    std::vector<double> out(nodes.size());
+    const double y[3] = {random.uniform(-2, 2), random.uniform(-2, 2), random.uniform(-2, 2)};
+    const double yp[1] = {random.uniform(-2, 2)};
+    const double t = random.uniform(0, 3);
+    fromNodes.evaluate(t, y, yp, scratch.data(), out.data());
+    EvalContext context{t, y, yp, &tables};
+    for (size_t k = 0; k < written.size(); ++k) {
+      const double expected = evaluate(written[k], context);
+      if (std::isnan(expected)) {
+        EXPECT_TRUE(std::isnan(out[k])) << toString(written[k]);
+      } else {
+        EXPECT_EQ(std::memcmp(&expected, &out[k], sizeof(double)), 0)
+            << toString(written[k]) << ": " << expected << " vs " << out[k];
+      }
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 1500);
+}
+
+// Outputs from trees, arena nodes and constants in one tape: each output has its value, and
+// equal instructions are one register whichever kind of output made them.
+TEST(TapeCompiler, MixesTreesNodesAndConstants) {
+  Graph g;
+  const NodeId sum = g.add(g.variable(0), g.mul(g.constant(2.0), g.variable(1)));
+  TapeCompiler compiler;
+  compiler.add(g, sum);
+  compiler.add(parseXyz("x + 2*y"));  // the same instructions as the node
+  compiler.addConstant(2.0);          // the constant already there
+  compiler.addConstant(-0.0);         // a constant of its own bits
+  compiler.add(parseXyz("sin(x)"));
+  const Tape tape = compiler.finish();
+  ASSERT_EQ(tape.outputCount(), 5);
+  // x, 2, y, 2*y, x + 2*y, -0, sin(x)
+  EXPECT_EQ(tape.instructionCount(), 7);
+  EXPECT_EQ(tape.outputRegisters()[0], tape.outputRegisters()[1]);
+  const double y[2] = {0.5, -3.0};
+  std::vector<double> scratch(static_cast<size_t>(tape.registerCount()));
+  double out[5];
+  tape.evaluate(0.0, y, nullptr, scratch.data(), out);
+  EXPECT_EQ(out[0], 0.5 + 2.0 * -3.0);
+  EXPECT_EQ(out[1], out[0]);
+  EXPECT_EQ(out[2], 2.0);
+  EXPECT_TRUE(out[3] == 0.0 && std::signbit(out[3]));
+  EXPECT_EQ(out[4], std::sin(0.5));
 }
 
 }  // namespace

@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
-#include <map>
+#include <functional>
 #include <utility>
 
 #include "ergon/base/error.h"
 #include "ergon/expr/builders.h"
 #include "ergon/expr/differentiate.h"
+#include "ergon/expr/discontinuities.h"
 #include "ergon/expr/recipe_trace.h"
 #include "ergon/expr/resolve.h"
 
@@ -38,14 +39,22 @@ CompiledDae::CompiledDae(const EquationSystem& system)
       unknowns_(system.unknowns),
       names_(system.names),
       tables_(system.tables) {
+  compileTrees(system);
+}
+
+// The tapes of a system of trees.
+void CompiledDae::compileTrees(const EquationSystem& system) {
   if (static_cast<int>(system.equations.size()) != n_)
     throw InternalError("CompiledDae needs a square system");
+  for (const Equation& eq : system.equations)
+    equationElements_.push_back(eq.element);
 
   // The relations of unknowns held between events (discontinuity locking): the residuals
   // read them from the run's modes, and one tape gives their live values, switching
   // functions and operand sizes. An unknown whose derivative only a relation reads stays
   // differential, as it was with the relation in the residual.
   std::vector<ex::ExprPtr> residuals;
+  ids_.assign(static_cast<size_t>(n_), 0.0);
   {
     std::vector<ex::ExprPtr> written;
     written.reserve(system.equations.size());
@@ -53,7 +62,6 @@ CompiledDae::CompiledDae(const EquationSystem& system)
       written.push_back(eq.residual);
     ex::HeldRelations held = ex::holdRelations(written);
     residuals = std::move(held.expressions);
-    ids_.assign(static_cast<size_t>(n_), 0.0);
     std::vector<ex::ExprPtr> parts;
     for (const auto& relation : held.relations) {
       relationKinds_.push_back(relation.kind);
@@ -74,24 +82,68 @@ CompiledDae::CompiledDae(const EquationSystem& system)
                                  return leaf.op == ex::Op::Derivative ? "der(" + name + ")" : name;
                                }));
   }
-  // How each residual depends on each of its leaves (one walk per equation), which gives
-  // its incidence and which unknowns are differential.
+  // How each residual depends on each of its leaves (one walk per equation).
   std::vector<std::vector<ex::LeafDependence>> dependences(static_cast<size_t>(n_));
-  for (int i = 0; i < n_; ++i) {
-    const Equation& eq = system.equations[static_cast<size_t>(i)];
-    equationElements_.push_back(eq.element);
+  for (int i = 0; i < n_; ++i)
     dependences[static_cast<size_t>(i)] = ex::linearDependences(residuals[static_cast<size_t>(i)]);
-    for (const auto& d : dependences[static_cast<size_t>(i)])
-      if (d.isDerivative) ids_[static_cast<size_t>(d.index)] = 1.0;
-  }
-  // The residual tape compiles on a second thread while the Jacobian is formed here.
   // The residual tape. (On this thread: memory a second thread allocates comes from a heap
   // arena of its own, which cannot reuse what the build freed before; that was 23 MB more
   // at the peak of a 10000-cell chain for a few milliseconds saved.)
   residualTape_ = std::make_unique<ex::Tape>(residuals, &tables_);
+  compileJacobian(dependences,
+                  [&](int i) -> const ex::ExprPtr& { return residuals[static_cast<size_t>(i)]; });
+}
 
-  // CSC pattern of dF/dy + cj dF/dy', and the symbolic entries in pattern order.
-  // (The leaves come sorted by index, a Variable before the Derivative of the same index.)
+// Straight from the arena when no residual holds a relation and no recipe trace is active
+// (the tapes are those of the exported trees: the same walks over the same nodes); otherwise
+// through the trees, which holdRelations rewrites.
+CompiledDae::CompiledDae(const FlatSystem& system)
+    : n_(static_cast<int>(system.unknowns.size())),
+      unknowns_(system.unknowns),
+      names_(system.names),
+      tables_(system.tables) {
+  if (static_cast<int>(system.equations.size()) != n_)
+    throw InternalError("CompiledDae needs a square system");
+  const ex::Graph& g = *system.graph;
+  std::vector<ex::NodeId> residuals;
+  residuals.reserve(system.equations.size());
+  for (const FlatEquation& eq : system.equations)
+    residuals.push_back(eq.residual);
+  if (ex::activeTrace() || ex::mayHoldRelations(g, residuals)) {
+    compileTrees(treesOf(system));
+    return;
+  }
+  equationElements_.reserve(system.equations.size());
+  for (const FlatEquation& eq : system.equations)
+    equationElements_.push_back(system.elementOf(eq));
+  ids_.assign(static_cast<size_t>(n_), 0.0);
+  relationTape_ = std::make_unique<ex::Tape>(std::vector<ex::ExprPtr>{}, &tables_);
+  // How each residual depends on each of its leaves, read from the arena.
+  std::vector<std::vector<ex::LeafDependence>> dependences(static_cast<size_t>(n_));
+  for (int i = 0; i < n_; ++i)
+    dependences[static_cast<size_t>(i)] =
+        ex::linearDependences(g, residuals[static_cast<size_t>(i)]);
+  residualTape_ = std::make_unique<ex::Tape>(g, residuals, &tables_);
+  // The rows with nonlinear entries are differentiated as trees (expr::partials), made
+  // for those rows only.
+  ex::TreeExporter exporter(g);
+  ex::ExprPtr row;
+  compileJacobian(dependences, [&](int i) -> const ex::ExprPtr& {
+    row = exporter.tree(residuals[static_cast<size_t>(i)]);
+    return row;
+  });
+}
+
+// Which unknowns are differential, the CSC pattern of dF/dy + cj dF/dy' and the Jacobian's
+// tape: linear entries as constants, the others partial derivatives of `residual(i)` (asked
+// only for rows with a nonlinear entry).
+void CompiledDae::compileJacobian(const std::vector<std::vector<ex::LeafDependence>>& dependences,
+                                  const std::function<const ex::ExprPtr&(int)>& residual) {
+  for (const auto& row : dependences)
+    for (const auto& d : row)
+      if (d.isDerivative) ids_[static_cast<size_t>(d.index)] = 1.0;
+  // CSC pattern; the leaves come sorted by index, a Variable before the Derivative of the
+  // same index.
   std::vector<std::vector<int>> rowsOf(static_cast<size_t>(n_));  // column -> rows
   for (int i = 0; i < n_; ++i) {
     const auto& row = dependences[static_cast<size_t>(i)];
@@ -101,21 +153,6 @@ CompiledDae::CompiledDae(const EquationSystem& system)
   }
   pattern_.n = n_;
   pattern_.columnStart.assign(1, 0);
-  // Constant entries share one node per value (the tape would merge them anyway); under a
-  // recipe trace one per value and recipe, the node given the coefficient's recipe.
-  std::vector<ex::ExprPtr> entries;
-  std::map<std::pair<std::uint64_t, int>, ex::ExprPtr> constants;
-  ex::RecipeTrace* trace = ex::activeTrace();
-  auto constantNode = [&](double value, int recipe = -1) -> const ex::ExprPtr& {
-    std::uint64_t bits;
-    std::memcpy(&bits, &value, sizeof bits);
-    ex::ExprPtr& node = constants[{bits, recipe}];
-    if (!node) {
-      node = ex::constant(value);
-      if (trace) trace->tag(node, recipe);
-    }
-    return node;
-  };
   // The nonlinear entries of each row, all of a row's partials in one walk of its residual
   // (aligned with the row's dependences; empty where the entry is a constant).
   std::vector<std::vector<ex::ExprPtr>> rowPartials(static_cast<size_t>(n_));
@@ -125,14 +162,18 @@ CompiledDae::CompiledDae(const EquationSystem& system)
     for (const auto& d : row)
       if (d.dependence.contains && !d.dependence.linear)
         leaves.push_back({d.index, d.isDerivative});
-    std::vector<ex::ExprPtr> found = ex::partials(residuals[static_cast<size_t>(i)], leaves);
+    if (leaves.empty()) continue;
+    std::vector<ex::ExprPtr> found = ex::partials(residual(i), leaves);
     auto& aligned = rowPartials[static_cast<size_t>(i)];
     aligned.resize(row.size());
     for (size_t k = 0, next = 0; k < row.size(); ++k)
       if (row[k].dependence.contains && !row[k].dependence.linear)
         aligned[k] = std::move(found[next++]);
   }
-  // A row's columns come in increasing order, so a cursor per row finds its dependences.
+  // The entries in pattern order; constant entries compile as constants (one slot per
+  // value; under a recipe trace the coefficient's recipe). A row's columns come in
+  // increasing order, so a cursor per row finds its dependences.
+  ex::TapeCompiler entries(&tables_);
   std::vector<size_t> cursor(static_cast<size_t>(n_), 0);
   for (int j = 0; j < n_; ++j) {
     for (int i : rowsOf[static_cast<size_t>(j)]) {
@@ -148,14 +189,17 @@ CompiledDae::CompiledDae(const EquationSystem& system)
           k = at++;
           lin = row[k].dependence;
         }
-        entries.push_back(!lin.contains ? constantNode(0.0)
-                          : lin.linear  ? constantNode(lin.coefficient, lin.recipe)
-                                        : rowPartials[static_cast<size_t>(i)][k]);
+        if (!lin.contains)
+          entries.addConstant(0.0);
+        else if (lin.linear)
+          entries.addConstant(lin.coefficient, lin.recipe);
+        else
+          entries.add(rowPartials[static_cast<size_t>(i)][k]);
       }
     }
     pattern_.columnStart.push_back(static_cast<int>(pattern_.rowIndex.size()));
   }
-  jacobianTape_ = std::make_unique<ex::Tape>(entries, &tables_);
+  jacobianTape_ = std::make_unique<ex::Tape>(entries.finish());
 
   y0_.resize(static_cast<size_t>(n_));
   for (int i = 0; i < n_; ++i)

@@ -12,7 +12,10 @@
 #include "ergon/base/error.h"
 #include "ergon/expr/builders.h"
 #include "ergon/expr/differentiate.h"
+#include "ergon/expr/discontinuities.h"
 #include "ergon/expr/evaluate.h"
+#include "ergon/expr/graph_rewrite.h"
+#include "ergon/expr/recipe_trace.h"
 #include "ergon/expr/resolve.h"
 #include "ergon/model/bgm_file.h"
 #include "solved_events.h"
@@ -21,37 +24,75 @@ namespace ergon::dae {
 
 namespace ex = ergon::expr;
 
+namespace {
+
+// A system's residuals as the start guesses read them: trees or nodes of an arena.
+struct TreeResiduals {
+  const EquationSystem& system;
+  size_t size() const { return system.equations.size(); }
+  template <class Visit>
+  void forEachLeaf(size_t e, Visit&& visit) const {
+    ex::forEachNode(system.equations[e].residual,
+                    [&](const ex::Node& node) { visit(node.op, node.index); });
+  }
+  ex::LinearDependence dependence(size_t e, int v) const {
+    return ex::linearDependence(system.equations[e].residual, v, false);
+  }
+  double value(size_t e, const ex::EvalContext& ctx) const {
+    return ex::evaluate(system.equations[e].residual, ctx);
+  }
+};
+struct ArenaResiduals {
+  const FlatSystem& system;
+  size_t size() const { return system.equations.size(); }
+  template <class Visit>
+  void forEachLeaf(size_t e, Visit&& visit) const {
+    const ex::Graph& g = *system.graph;
+    ex::forEachUse(g, system.equations[e].residual,
+                   [&](ex::NodeId id) { visit(g.op(id), g.index(id)); });
+  }
+  ex::LinearDependence dependence(size_t e, int v) const {
+    return ex::linearDependence(*system.graph, system.equations[e].residual, v, false);
+  }
+  double value(size_t e, const ex::EvalContext& ctx) const {
+    return ex::evaluate(*system.graph, system.equations[e].residual, ctx);
+  }
+};
+
 // Better start guesses for signal-block outputs than 0: every equation that is linear with a
 // constant coefficient in an algebraic unknown without a given start value defines it from
 // the others; a few sweeps of these definitions (derivatives taken as 0) give, for example,
 // rotation matrices computed from their quaternions, so the solver's first iteration matrix
 // is not singular for want of a sensible point. IDACalcIC still makes the start consistent.
-void guessStartValues(EquationSystem& system) {
-  const int n = static_cast<int>(system.unknowns.size());
+template <class Residuals>
+void guessStarts(std::vector<Unknown>& unknowns, const ex::Tables& tables,
+                 const Residuals& residuals) {
+  const int n = static_cast<int>(unknowns.size());
   std::vector<double> y(static_cast<size_t>(n)), yp(static_cast<size_t>(n), 0.0);
   for (int i = 0; i < n; ++i)
-    y[static_cast<size_t>(i)] = system.unknowns[static_cast<size_t>(i)].start;
+    y[static_cast<size_t>(i)] = unknowns[static_cast<size_t>(i)].start;
 
   // One defined unknown per equation, each unknown defined once.
   struct Definition {
-    int equation;
+    size_t equation;
     int unknown;
     double coefficient;
   };
   std::vector<Definition> definitions;
   std::vector<bool> taken(static_cast<size_t>(n), false);
-  for (size_t e = 0; e < system.equations.size(); ++e) {
-    std::vector<int> vars;
-    ex::forEachNode(system.equations[e].residual, [&](const ex::Node& node) {
-      if (node.op == ex::Op::Variable) vars.push_back(node.index);
+  std::vector<int> vars;
+  for (size_t e = 0; e < residuals.size(); ++e) {
+    vars.clear();
+    residuals.forEachLeaf(e, [&](ex::Op op, int index) {
+      if (op == ex::Op::Variable) vars.push_back(index);
     });
     for (int v : vars) {
-      const Unknown& u = system.unknowns[static_cast<size_t>(v)];
+      const Unknown& u = unknowns[static_cast<size_t>(v)];
       if (taken[static_cast<size_t>(v)] || u.fixedStart || u.role != UnknownRole::Signal) continue;
-      ex::LinearDependence lin = ex::linearDependence(system.equations[e].residual, v, false);
+      ex::LinearDependence lin = residuals.dependence(e, v);
       if (!lin.contains || !lin.linear || lin.coefficient == 0.0) continue;
       taken[static_cast<size_t>(v)] = true;
-      definitions.push_back({static_cast<int>(e), v, lin.coefficient});
+      definitions.push_back({e, v, lin.coefficient});
       break;
     }
   }
@@ -60,11 +101,11 @@ void guessStartValues(EquationSystem& system) {
   ex::EvalContext ctx;
   ctx.y = y.data();
   ctx.yp = yp.data();
-  ctx.tables = &system.tables;
+  ctx.tables = &tables;
   for (int sweep = 0; sweep < 8; ++sweep) {
     bool changed = false;
     for (const auto& d : definitions) {
-      double r = ex::evaluate(system.equations[static_cast<size_t>(d.equation)].residual, ctx);
+      double r = residuals.value(d.equation, ctx);
       double next = y[static_cast<size_t>(d.unknown)] - r / d.coefficient;
       if (!std::isfinite(next)) continue;
       if (next != y[static_cast<size_t>(d.unknown)]) changed = true;
@@ -73,7 +114,26 @@ void guessStartValues(EquationSystem& system) {
     if (!changed) break;
   }
   for (const auto& d : definitions)
-    system.unknowns[static_cast<size_t>(d.unknown)].start = y[static_cast<size_t>(d.unknown)];
+    unknowns[static_cast<size_t>(d.unknown)].start = y[static_cast<size_t>(d.unknown)];
+}
+
+}  // namespace
+
+// The residuals' nodes of a system in an arena.
+static std::vector<ex::NodeId> residualsOf(const FlatSystem& system) {
+  std::vector<ex::NodeId> out;
+  out.reserve(system.equations.size());
+  for (const auto& eq : system.equations)
+    out.push_back(eq.residual);
+  return out;
+}
+
+void guessStartValues(EquationSystem& system) {
+  guessStarts(system.unknowns, system.tables, TreeResiduals{system});
+}
+
+void guessStartValues(FlatSystem& system) {
+  guessStarts(system.unknowns, system.tables, ArenaResiduals{system});
 }
 
 std::vector<ex::ExprPtr> reducedExpressions(const BuiltModel& b,
@@ -212,8 +272,12 @@ BuiltModel buildModel(model::Component document, const std::string& file,
   std::future<CausalityReport> causality;
   if (options.keepForListings)
     causality = std::async(std::launch::async, [&b] { return assignCausality(b.flat.graph); });
+  // A model built only to run keeps its reduced residuals in the arena (no trees) unless
+  // index reduction, which works on trees, asks for them below.
+  ReductionOptions reduction;
+  reduction.treeResiduals = options.keepForListings;
   try {
-    b.reduced = reduce(b.flat.system);
+    b.reduced = reduce(b.flat.system, reduction);
   } catch (const InputError& e) {
     if (causality.valid()) causality.wait();
     throw InputError(file + ": " + e.what());
@@ -229,11 +293,21 @@ BuiltModel buildModel(model::Component document, const std::string& file,
   // Structure: refuse singular models with a message naming the elements.
   if (!b.structure.wellDetermined)
     throw InputError(file + ": the model is structurally singular: " + b.structure.problem);
-  b.reducedStructure = analyseStructure(b.reduced.system);
+  b.reducedStructure = analyseStructure(b.reduced.remaining);
   if (!b.reducedStructure.wellDetermined)
     throw InputError(file +
                      ": the reduced model is structurally singular: " + b.reducedStructure.problem);
   phase("reduced structure");
+
+  // Compiled straight from the arena: a model built only to run whose reduced system is the
+  // one solved (index 1), with no switching points and no events of its own (what the
+  // tapes and the events would read from trees: holdRelations, findDiscontinuities). Any
+  // other exports its reduced residuals as trees now, as a listing's build did in reduce().
+  const bool fromArena =
+      !options.keepForListings && b.reducedStructure.differentiatedEquations.empty() &&
+      b.flat.events.empty() && !ex::activeTrace() &&
+      !ex::maySwitch(*b.reduced.remaining.graph, residualsOf(b.reduced.remaining));
+  if (!options.keepForListings && !fromArena) b.reduced.system = treesOf(b.reduced.remaining);
 
   // Constraints left between states (index 2 and up): differentiate them and select
   // dummy derivatives.
@@ -264,12 +338,17 @@ BuiltModel buildModel(model::Component document, const std::string& file,
     block.inputs = solvedExpressions(b, block.inputs);
     b.ipcBlocks.push_back(std::move(block));
   }
-  for (const auto& eq : b.solvedSystem.equations) {
-    if (!expr::usesExternal(eq.residual)) continue;
-    throw InputError(file + ": element " + eq.element + " (" + eq.what +
+  auto refuseExternal = [&](const std::string& element, const std::string& what) {
+    throw InputError(file + ": element " + element + " (" + what +
                      ") uses values returned by an ipc block; they are held between output times, "
                      "so only outputs (and blocks that feed only outputs) may use them");
-  }
+  };
+  for (const auto& eq : b.solvedSystem.equations)
+    if (expr::usesExternal(eq.residual)) refuseExternal(eq.element, eq.what);
+  if (fromArena)
+    for (const auto& eq : b.reduced.remaining.equations)
+      if (ex::containsOp(*b.reduced.remaining.graph, eq.residual, ex::Op::External))
+        refuseExternal(b.reduced.remaining.elementOf(eq), b.reduced.remaining.descriptionOf(eq));
 
   // States whose start the constraints fix (index reduction): a run compares the consistent
   // start with the given one.
@@ -304,8 +383,9 @@ BuiltModel buildModel(model::Component document, const std::string& file,
       b.positionConstraints[k].residual = std::move(solved[k]);
   }
 
-  // Switching points and the model's events, over the solved unknowns.
-  detail::solveEvents(b);
+  // Switching points and the model's events, over the solved unknowns (none from the arena:
+  // no switches, no events).
+  if (!fromArena) detail::solveEvents(b);
   // For another choice of states during a run: the outputs, ipc inputs and position
   // constraints over the reduced system's unknowns, before index reduction.
   if (b.indexReduced && hasStateChoice(b.indexReduction)) {
@@ -322,10 +402,22 @@ BuiltModel buildModel(model::Component document, const std::string& file,
     b.beforeIndexReduction = std::move(before);
   }
   phase("outputs and ipc blocks");
-  guessStartValues(b.solvedSystem);
+  // The arena's system (which shares the arena) outlives the listing data while it compiles.
+  FlatSystem arenaSystem;
+  if (fromArena) {
+    arenaSystem = std::move(b.reduced.remaining);
+    guessStartValues(arenaSystem);
+    b.solvedSystem.unknowns = arenaSystem.unknowns;
+  } else {
+    guessStartValues(b.solvedSystem);
+  }
   phase("start guesses");
   if (!options.keepForListings) releaseListingData(b);
-  b.dae = std::make_shared<const CompiledDae>(b.solvedSystem);
+  if (fromArena)
+    b.dae = std::make_shared<const CompiledDae>(arenaSystem);
+  else
+    b.dae = std::make_shared<const CompiledDae>(b.solvedSystem);
+  arenaSystem = FlatSystem();
   if (!options.keepForListings) b.solvedSystem.equations = std::vector<Equation>();
   phase("compile");
   b.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -523,8 +523,8 @@ class Reducer {
       out.reducedIndex[static_cast<size_t>(v)] = static_cast<int>(out.system.unknowns.size());
       out.system.unknowns.push_back(full_.unknowns[static_cast<size_t>(v)]);
     }
-    // The remaining residuals renumbered in the arena, then as trees (one exporter: they
-    // share their leaves).
+    // The remaining residuals renumbered in the arena (the system a run compiles from),
+    // then as trees when asked (one exporter: they share their leaves).
     auto renumber = [&](ex::NodeId e) {
       return ex::substitute(g_, e, [&](ex::NodeId leaf) {
         const ex::Op op = g_.op(leaf);
@@ -533,18 +533,19 @@ class Reducer {
         return op == ex::Op::Variable ? g_.variable(to) : g_.derivative(to);
       });
     };
-    std::vector<ex::NodeId> renumbered;
+    FlatSystem& remaining = out.remaining;
+    remaining.graph = graph_;
+    remaining.unknowns = out.system.unknowns;
+    remaining.names = full_.names;
+    remaining.tables = full_.tables;
+    remaining.elementPaths = full_.elementPaths;
+    remaining.descriptions = full_.descriptions;
     for (size_t i = 0; i < residual_.size(); ++i)
-      if (alive_[i]) renumbered.push_back(renumber(residual_[i]));
+      if (alive_[i])
+        remaining.equations.push_back(
+            {renumber(residual_[i]), full_.equations[i].element, full_.equations[i].description});
     releaseScratch();
-    ex::TreeExporter exporter(g_);
-    size_t k = 0;
-    for (size_t i = 0; i < residual_.size(); ++i) {
-      if (!alive_[i]) continue;
-      const FlatEquation& eq = full_.equations[i];
-      out.system.equations.push_back(
-          {exporter.tree(renumbered[k++]), full_.elementOf(eq), full_.descriptionOf(eq)});
-    }
+    if (options_.treeResiduals) out.system = treesOf(remaining);
     out.definition = std::move(definition_);
     out.graph = graph_;
     return out;

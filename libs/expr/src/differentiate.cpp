@@ -8,6 +8,7 @@
 
 #include "ergon/base/error.h"
 #include "ergon/expr/builders.h"
+#include "ergon/expr/graph.h"
 #include "ergon/expr/recipe_trace.h"
 #include "ergon/expr/resolve.h"
 #include "linear_dependence_rules.h"
@@ -295,6 +296,7 @@ namespace {
 
 // The tree as linearDependenceOf() reads it.
 struct TreeView {
+  using Ref = const Node*;
   static Op op(const Node* n) { return n->op; }
   static int index(const Node* n) { return n->index; }
   static size_t arity(const Node* n) { return n->args.size(); }
@@ -321,6 +323,8 @@ namespace {
 // The walk behind linearDependences(): each subtree leaves its entries, sorted by key
 // (2 * index + isDerivative), at the end of `out`; operators combine their operands' runs
 // with the same arithmetic, in the same order, as linearDependence() does for one leaf.
+// `View` reads a tree or an arena's nodes (TreeView, GraphView): the same walk either way.
+template <class View>
 class DependenceWalk {
  public:
   struct Entry {
@@ -328,17 +332,20 @@ class DependenceWalk {
     LinearDependence dependence;
   };
   std::vector<Entry> out;
+  using Ref = typename View::Ref;
+
+  explicit DependenceWalk(View view) : view_(view) {}
 
   // Without recursion: an operator waits on `pending_` while its operands leave their runs,
   // one after the other, at the end of `out`; `middle` marks where the second one starts.
-  void walk(const Node& root) {
+  void walk(Ref root) {
     enter(root);
     while (!pending_.empty()) {
       Pending& top = pending_.back();
-      const Node& e = *top.node;
-      if (top.next < e.args.size()) {
+      const Ref e = top.node;
+      if (top.next < view_.arity(e)) {
         if (top.next == 1) top.middle = out.size();
-        const Node& operand = *e.args[top.next++];
+        const Ref operand = view_.arg(e, top.next++);
         enter(operand);
         continue;
       }
@@ -350,19 +357,20 @@ class DependenceWalk {
  private:
   // An operator whose operands are being walked.
   struct Pending {
-    const Node* node;
+    Ref node;
     size_t first;   ///< where its run starts in `out`
     size_t middle;  ///< where its second operand's run starts
     size_t next;    ///< the operand to walk next
   };
 
   // A leaf's entry at once; an operator waits for its operands.
-  void enter(const Node& e) {
-    switch (e.op) {
+  void enter(Ref e) {
+    const Op op = view_.op(e);
+    switch (op) {
       case Op::Variable:
       case Op::Derivative:
-        out.push_back(
-            {2 * e.index + (e.op == Op::Derivative ? 1 : 0), LinearDependence{true, true, 1.0}});
+        out.push_back({2 * view_.index(e) + (op == Op::Derivative ? 1 : 0),
+                       LinearDependence{true, true, 1.0}});
         return;
       case Op::Constant:
       case Op::Time:
@@ -371,13 +379,14 @@ class DependenceWalk {
       case Op::Held:
         return;
       default:
-        pending_.push_back({&e, out.size(), out.size(), 0});
+        pending_.push_back({e, out.size(), out.size(), 0});
     }
   }
 
   // Combines the runs of the operands of `e` (from `first`, the second's from `middle`).
-  void finish(const Node& e, size_t first, size_t middle) {
-    switch (e.op) {
+  void finish(Ref e, size_t first, size_t middle) {
+    const Op op = view_.op(e);
+    switch (op) {
       case Op::Neg:
         if (trace_) {
           scaleTraced(first, Op::Neg, {});
@@ -388,27 +397,28 @@ class DependenceWalk {
         return;
       case Op::Add:
       case Op::Sub:
-        combineSum(first, middle, e.op == Op::Add ? 1.0 : -1.0);
+        combineSum(first, middle, op == Op::Add ? 1.0 : -1.0);
         return;
       case Op::Mul:
       case Op::Div: {
-        const bool constantRight = isConstant(e.args[1]);
-        if (constantRight) {
+        const Ref right = view_.arg(e, 1);
+        const Ref left = view_.arg(e, 0);
+        if (const double* rightValue = view_.constantOf(right)) {
           // Only the left operand has entries: a x * c, a x / c.
-          const double c = e.args[1]->value;
+          const double c = *rightValue;
           if (trace_) {
-            scaleTraced(first, e.op, {c, trace_->recipeOf(e.args[1].get())});
+            scaleTraced(first, op, {c, view_.recipeOf(right)});
             return;
           }
           for (size_t k = first; k < out.size(); ++k) {
             double& coefficient = out[k].dependence.coefficient;
-            coefficient = e.op == Op::Mul ? coefficient * c : coefficient / c;
+            coefficient = op == Op::Mul ? coefficient * c : coefficient / c;
           }
-        } else if (e.op == Op::Mul && isConstant(e.args[0])) {
+        } else if (const double* leftValue = op == Op::Mul ? view_.constantOf(left) : nullptr) {
           // Only the right operand has entries: c * b x.
-          const double c = e.args[0]->value;
+          const double c = *leftValue;
           if (trace_) {
-            scaleTraced(first, Op::Mul, {c, trace_->recipeOf(e.args[0].get())});
+            scaleTraced(first, Op::Mul, {c, view_.recipeOf(left)});
             return;
           }
           for (size_t k = first; k < out.size(); ++k)
@@ -477,21 +487,47 @@ class DependenceWalk {
     out.resize(kept);
   }
 
+  View view_;
   std::vector<Entry> merged_;
   detail::WalkStack<Pending> pending_;
   RecipeTrace* trace_ = activeTrace();  ///< null without a recipe trace (the usual case)
 };
 
-}  // namespace
-
-std::vector<LeafDependence> linearDependences(const ExprPtr& e) {
-  DependenceWalk walk;
-  walk.walk(*e);
+// The walk's entries as LeafDependence, in order.
+template <class View>
+std::vector<LeafDependence> leafDependences(View view, typename View::Ref root) {
+  DependenceWalk<View> walk(view);
+  walk.walk(root);
   std::vector<LeafDependence> result;
   result.reserve(walk.out.size());
   for (const auto& entry : walk.out)
     result.push_back({entry.key / 2, entry.key % 2 == 1, entry.dependence});
   return result;
+}
+
+// The graph as linearDependences() reads it (its recipes those of the arena's constants).
+struct GraphView {
+  using Ref = NodeId;
+  const Graph* g;
+  Op op(NodeId id) const { return g->op(id); }
+  int index(NodeId id) const { return g->index(id); }
+  size_t arity(NodeId id) const { return static_cast<size_t>(g->arity(id)); }
+  NodeId arg(NodeId id, size_t k) const { return g->arg(id, static_cast<int>(k)); }
+  const double* constantOf(NodeId id) const {
+    return g->isConstant(id) ? &g->constantValue(id) : nullptr;
+  }
+  int recipeOf(NodeId id) const { return g->recipeOf(id); }
+};
+
+}  // namespace
+
+std::vector<LeafDependence> linearDependences(const ExprPtr& e) {
+  ERGON_ASSERT(e != nullptr);
+  return leafDependences(TreeView{}, e.get());
+}
+
+std::vector<LeafDependence> linearDependences(const Graph& g, NodeId root) {
+  return leafDependences(GraphView{&g}, root);
 }
 
 }  // namespace ergon::expr

@@ -346,6 +346,65 @@ HeldRelations holdRelations(const std::vector<ExprPtr>& expressions) {
   return RelationHolder().run(expressions);
 }
 
+namespace {
+
+// Whether a node of the expressions at `roots` has an operator `pred` accepts; each node
+// looked at once, however often the expressions share it.
+template <class Pred>
+bool anyOperator(const Graph& g, const std::vector<NodeId>& roots, Pred&& pred) {
+  std::vector<bool> seen(g.size(), false);
+  std::vector<NodeId> pending(roots.begin(), roots.end());
+  while (!pending.empty()) {
+    const NodeId id = pending.back();
+    pending.pop_back();
+    if (seen[id]) continue;
+    seen[id] = true;
+    if (pred(g.op(id))) return true;
+    for (int k = 0; k < g.arity(id); ++k)
+      pending.push_back(g.arg(id, k));
+  }
+  return false;
+}
+
+}  // namespace
+
+bool mayHoldRelations(const Graph& g, const std::vector<NodeId>& roots) {
+  return anyOperator(g, roots, [](Op op) {
+    switch (op) {
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+      case Op::Sign:
+      case Op::If:
+        return true;
+      default:
+        return false;
+    }
+  });
+}
+
+bool maySwitch(const Graph& g, const std::vector<NodeId>& roots) {
+  return anyOperator(g, roots, [](Op op) {
+    switch (op) {
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+      case Op::Min:
+      case Op::Max:
+      case Op::Abs:
+      case Op::Sign:
+      case Op::If:
+      case Op::Table:
+      case Op::TableSlope:
+        return true;
+      default:
+        return false;
+    }
+  });
+}
+
 double heldValueOnSide(HeldRelations::Kind kind, int side) {
   switch (kind) {
     case HeldRelations::Kind::Greater:

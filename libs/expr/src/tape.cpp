@@ -44,61 +44,129 @@ struct NodeAddressHash {
   }
 };
 
-// Emits one instruction per distinct subtree; each instruction writes its own register.
-class Compiler {
+}  // namespace
+
+// Emits one instruction per distinct subexpression; each instruction writes its own
+// register. Trees and arena nodes take the same walk (Walk::compile over a view of either),
+// so a node compiles to what its exported tree would.
+class TapeCompiler::Walk {
  public:
   /// Under a recipe trace, `recipeSlots` receives the constant slots with a recipe, and the
   /// trace the merges of equal constants into one slot (interned in `space`, a key of its own).
-  Compiler(std::vector<Tape::Instruction>& code, std::vector<std::pair<int, int>>& recipeSlots)
+  Walk(std::vector<Tape::Instruction>& code, std::vector<std::pair<int, int>>& recipeSlots)
       : code_(code), recipeSlots_(recipeSlots), trace_(activeTrace()) {
     if (trace_) space_ = trace_->newSpace();
   }
 
-  // Register holding the value of `e`. Iterative post-order walk (an explicit stack instead
-  // of recursion) so that very deep generated expressions cannot exhaust the call stack.
-  // Only nodes with more than one reference can be met twice, so only they are remembered.
-  int compile(const ExprPtr& root) {
+  int compileTree(const ExprPtr& root) {
     ERGON_ASSERT(root != nullptr);
-    frames_.clear();
+    return compile(TreeSource{*this}, root.get());
+  }
+
+  int compileNode(const Graph& g, NodeId root) {
+    ERGON_ASSERT(!graph_ || graph_ == &g);  // one graph per tape
+    if (!graph_) {
+      graph_ = &g;
+      registerOfNode_.assign(g.size(), -1);
+    }
+    ERGON_ASSERT(root < registerOfNode_.size());
+    return compile(GraphSource{*this, g}, root);
+  }
+
+  int compileConstant(double value, int recipe) {
+    Tape::Instruction ins{Op::Constant, -1};
+    ins.value = value;
+    return emit(ins, recipe);
+  }
+
+ private:
+  // A tree as the walk reads it: only nodes with more than one reference can be met twice,
+  // so only they are remembered.
+  struct TreeSource {
+    Walk& walk;
+    using Ref = const Node*;
+    static Op op(Ref n) { return n->op; }
+    static size_t arity(Ref n) { return n->args.size(); }
+    static Ref arg(Ref n, size_t k) { return n->args[k].get(); }
+    static double value(Ref n) { return n->value; }
+    static int index(Ref n) { return n->index; }
+    static const std::string& name(Ref n) { return n->name; }
+    static bool shared(Ref n) { return n->references.load(std::memory_order_relaxed) > 1; }
+    const int* known(Ref n) const { return walk.byNode_.find(n); }
+    void remember(Ref n, int reg) const { walk.byNode_.insert(n, reg); }
+    int recipe(Ref n) const { return walk.trace_ ? walk.trace_->recipeOf(n) : -1; }
+  };
+  // An arena's nodes: a node met again (through a second parent, where its tree is shared
+  // too) reuses its register, so the arena's sharing is walked once as the tree's is.
+  struct GraphSource {
+    Walk& walk;
+    const Graph& g;
+    using Ref = NodeId;
+    Op op(Ref id) const { return g.op(id); }
+    size_t arity(Ref id) const { return static_cast<size_t>(g.arity(id)); }
+    Ref arg(Ref id, size_t k) const { return g.arg(id, static_cast<int>(k)); }
+    double value(Ref id) const { return g.value(id); }
+    int index(Ref id) const { return g.index(id); }
+    const std::string& name(Ref id) const { return g.name(id); }
+    static bool shared(Ref /*id*/) { return true; }
+    const int* known(Ref id) const {
+      const int& reg = walk.registerOfNode_[id];
+      return reg >= 0 ? &reg : nullptr;
+    }
+    void remember(Ref id, int reg) const { walk.registerOfNode_[id] = reg; }
+    int recipe(Ref id) const { return walk.trace_ ? g.recipeOf(id) : -1; }
+  };
+
+  // Register holding the value of `root`. Iterative post-order walk (an explicit stack
+  // instead of recursion) so that very deep generated expressions cannot exhaust the call
+  // stack.
+  template <class Source>
+  int compile(const Source& source, typename Source::Ref root) {
+    using Ref = typename Source::Ref;
+    std::vector<Frame<Ref>>& frames = framesOf(root);
+    frames.clear();
+    frames.push_back({root, 0});
     registers_.clear();
-    frames_.push_back({root.get(), 0});
-    while (!frames_.empty()) {
-      const Node* n = frames_.back().node;
-      const size_t next = frames_.back().nextOperand;
-      const bool shared = n->references.load(std::memory_order_relaxed) > 1;
+    while (!frames.empty()) {
+      const Ref n = frames.back().node;
+      const size_t next = frames.back().nextOperand;
+      const bool shared = source.shared(n);
       if (next == 0 && shared) {
-        if (const int* known = byNode_.find(n)) {
+        if (const int* known = source.known(n)) {
           registers_.push_back(*known);
-          frames_.pop_back();
+          frames.pop_back();
           continue;
         }
       }
-      if (next < n->args.size()) {
-        ERGON_ASSERT(n->args[next] != nullptr);
-        frames_.back().nextOperand = next + 1;
-        frames_.push_back({n->args[next].get(), 0});
+      const size_t count = source.arity(n);
+      if (next < count) {
+        frames.back().nextOperand = next + 1;
+        frames.push_back({source.arg(n, next), 0});
         continue;
       }
       // Every operand has its register on top of registers_, in order.
-      const size_t count = n->args.size();
       const int* operands = registers_.data() + (registers_.size() - count);
-      const int reg = emit(instructionFor(*n, operands), n);
+      const int reg = emit(instructionFor(source, n, operands),
+                           source.op(n) == Op::Constant ? source.recipe(n) : -1);
       registers_.resize(registers_.size() - count);
-      if (shared) byNode_.insert(n, reg);
+      if (shared) source.remember(n, reg);
       registers_.push_back(reg);
-      frames_.pop_back();
+      frames.pop_back();
     }
     ERGON_ASSERT(registers_.size() == 1);
     return registers_.back();
   }
 
- private:
   // The instruction computing `n` from its operands' registers.
-  Tape::Instruction instructionFor(const Node& n, const int* operands) const {
-    Tape::Instruction ins{n.op, -1};
-    switch (n.op) {
+  template <class Source>
+  static Tape::Instruction instructionFor(const Source& source, typename Source::Ref n,
+                                          const int* operands) {
+    const Op op = source.op(n);
+    const size_t count = source.arity(n);
+    Tape::Instruction ins{op, -1};
+    switch (op) {
       case Op::Constant:
-        ins.value = n.value;
+        ins.value = source.value(n);
         break;
       case Op::Time:
         break;
@@ -106,22 +174,23 @@ class Compiler {
       case Op::Derivative:
       case Op::External:
       case Op::Held:
-        ERGON_ASSERT(n.index >= 0);
-        ins.a = n.index;
+        ERGON_ASSERT(source.index(n) >= 0);
+        ins.a = source.index(n);
         break;
       case Op::Symbol:
-        throw InternalError("internal error: compiling the unresolved name '" + n.name + "'");
+        throw InternalError("internal error: compiling the unresolved name '" + source.name(n) +
+                            "'");
       case Op::Table:
       case Op::TableSlope:
-        ERGON_ASSERT(n.args.size() == 1 && n.index >= 0);
+        ERGON_ASSERT(count == 1 && source.index(n) >= 0);
         ins.a = operands[0];
-        ins.b = n.index;
+        ins.b = source.index(n);
         break;
       default: {
-        ERGON_ASSERT(static_cast<int>(n.args.size()) == detail::arityOf(n.op));
+        ERGON_ASSERT(static_cast<int>(count) == detail::arityOf(op));
         ins.a = operands[0];
-        if (n.args.size() > 1) ins.b = operands[1];
-        if (n.args.size() > 2) ins.c = operands[2];
+        if (count > 1) ins.b = operands[1];
+        if (count > 2) ins.c = operands[2];
       }
     }
     return ins;
@@ -130,10 +199,10 @@ class Compiler {
   // Reuses the register of an identical instruction, or appends a new one. Under a trace a
   // constant tells the trace its recipe (a constant slot shared by two recipes, or a recipe
   // and a literal, is a merge the trace guards) and a new slot keeps its recipe.
-  int emit(Tape::Instruction ins, const Node* n) {
+  int emit(Tape::Instruction ins, int recipe) {
     InstructionKey key{ins.op, ins.a, ins.b, ins.c, 0};
     std::memcpy(&key.valueBits, &ins.value, sizeof(double));
-    const int recipe = trace_ && ins.op == Op::Constant ? trace_->recipeOf(n) : -1;
+    if (!trace_ || ins.op != Op::Constant) recipe = -1;
     if (trace_ && ins.op == Op::Constant) trace_->interned(space_, ins.value, recipe);
     if (const int* known = byKey_.find(key)) return *known;
     ins.dst = static_cast<int>(code_.size());
@@ -149,22 +218,64 @@ class Compiler {
   const void* space_ = nullptr;
   detail::OpenHashMap<const Node*, int, NodeAddressHash> byNode_;
   detail::OpenHashMap<InstructionKey, int, InstructionKeyHash> byKey_;
+  const Graph* graph_ = nullptr;     ///< the graph of the nodes compiled, once one is
+  std::vector<int> registerOfNode_;  ///< by node id of graph_: its register, -1 when not met
+  std::vector<int> registers_;       ///< registers of walked operands not yet consumed
+  // The walk's stacks, reused between outputs.
+  template <class Ref>
   struct Frame {
-    const Node* node;
+    Ref node;
     size_t nextOperand;  ///< operands already walked
   };
-  std::vector<Frame> frames_;   ///< the walk's stack, reused between outputs
-  std::vector<int> registers_;  ///< registers of walked operands not yet consumed
+  std::vector<Frame<const Node*>> treeFrames_;
+  std::vector<Frame<NodeId>> nodeFrames_;
+  std::vector<Frame<const Node*>>& framesOf(const Node* /*tree*/) { return treeFrames_; }
+  std::vector<Frame<NodeId>>& framesOf(NodeId /*node*/) { return nodeFrames_; }
 };
 
-}  // namespace
+// The compiler's outputs, one by one.
+TapeCompiler::TapeCompiler(const Tables* tables)
+    : tables_(tables), walk_(std::make_unique<Walk>(code_, recipeSlots_)) {}
 
-Tape::Tape(const std::vector<ExprPtr>& outputs, const Tables* tables) : tables_(tables) {
-  Compiler compiler(code_, recipeSlots_);
-  outputRegisters_.reserve(outputs.size());
+TapeCompiler::~TapeCompiler() = default;
+
+void TapeCompiler::add(const ExprPtr& e) {
+  outputRegisters_.push_back(walk_->compileTree(e));
+}
+
+void TapeCompiler::add(const Graph& graph, NodeId id) {
+  outputRegisters_.push_back(walk_->compileNode(graph, id));
+}
+
+void TapeCompiler::addConstant(double value, int recipe) {
+  outputRegisters_.push_back(walk_->compileConstant(value, recipe));
+}
+
+Tape TapeCompiler::finish() {
+  walk_.reset();
+  return Tape(std::move(code_), std::move(outputRegisters_), tables_, std::move(recipeSlots_));
+}
+
+Tape::Tape(std::vector<Instruction> code, std::vector<int> outputRegisters, const Tables* tables,
+           std::vector<std::pair<int, int>> recipeSlots)
+    : code_(std::move(code)),
+      outputRegisters_(std::move(outputRegisters)),
+      registerCount_(static_cast<int>(code_.size())),
+      tables_(tables),
+      recipeSlots_(std::move(recipeSlots)) {}
+
+Tape::Tape(const std::vector<ExprPtr>& outputs, const Tables* tables) {
+  TapeCompiler compiler(tables);
   for (const auto& e : outputs)
-    outputRegisters_.push_back(compiler.compile(e));
-  registerCount_ = static_cast<int>(code_.size());
+    compiler.add(e);
+  *this = compiler.finish();
+}
+
+Tape::Tape(const Graph& graph, const std::vector<NodeId>& outputs, const Tables* tables) {
+  TapeCompiler compiler(tables);
+  for (const NodeId id : outputs)
+    compiler.add(graph, id);
+  *this = compiler.finish();
 }
 
 // One pass over the instructions; If selects between both computed branches.

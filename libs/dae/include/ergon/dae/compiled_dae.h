@@ -2,11 +2,13 @@
 // The compiled DAE: residual and sparse Jacobian as flat tapes, ready for the solver.
 // Immutable once built; all mutable data lives in a workspace per evaluating thread.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "ergon/dae/equation_system.h"
+#include "ergon/expr/differentiate.h"
 #include "ergon/expr/discontinuities.h"
 #include "ergon/expr/tape.h"
 #include "ergon/solver/dae_system.h"
@@ -17,6 +19,11 @@ class CompiledDae : public solver::DaeSystem {
  public:
   /// Compiles `system` (square, Variable/Derivative leaves in 0..n-1).
   explicit CompiledDae(const EquationSystem& system);
+  /// Compiles `system` from its arena: the tapes compiling treesOf(system) gives, instruction
+  /// for instruction, without making the residuals' trees (only rows with a nonlinear
+  /// Jacobian entry are exported, for expr::partials). A system with relations to hold
+  /// (expr::holdRelations), or one compiled under a recipe trace, goes through its trees.
+  explicit CompiledDae(const FlatSystem& system);
 
   int size() const override { return n_; }
   std::unique_ptr<solver::DaeWorkspace> makeWorkspace() const override;
@@ -54,6 +61,13 @@ class CompiledDae : public solver::DaeSystem {
                                                       const std::vector<Unknown>& unknowns) const;
 
  private:
+  /// The tapes of a system of trees (the first constructor; the second's fallback).
+  void compileTrees(const EquationSystem& system);
+  /// The pattern, the differential unknowns and the Jacobian's tape from each row's
+  /// dependences; `residual(i)` gives row i as a tree, asked only for a row with a nonlinear
+  /// entry.
+  void compileJacobian(const std::vector<std::vector<expr::LeafDependence>>& dependences,
+                       const std::function<const expr::ExprPtr&(int)>& residual);
   /// withRecipeValues(): everything of `other` but the tapes, with `unknowns`.
   CompiledDae(const CompiledDae& other, const std::vector<Unknown>& unknowns);
   /// The modes an evaluation through `ws` reads: those held in it, or the relations' live

@@ -140,6 +140,8 @@ std::vector<expr::ExprPtr> allVariableExpressions(const BuiltModel& model);
 /// the equations linear in them (as the build makes them, after index reduction). A build
 /// made once for many runs (libs/sweep) makes them again for each run's equations.
 void guessStartValues(EquationSystem& system);
+/// The same for a system in an arena (the same guesses as for its trees, treesOf(system)).
+void guessStartValues(FlatSystem& system);
 
 /// Builds from a file. Throws InputError (file, component, element, position) for bad
 /// models, including structurally singular ones.

@@ -17,11 +17,19 @@ struct ReductionOptions {
   int maxDefinitionSize = 24;
   /// Largest equation (in nodes) that substitution may grow to.
   int maxEquationSize = 400;
+  /// Whether the remaining equations are exported as trees (ReducedSystem::system's
+  /// equations, what listings, index reduction and the editor read); false for a model built
+  /// only to run, which compiles them from the arena (ReducedSystem::remaining).
+  bool treeResiduals = true;
 };
 
 struct ReducedSystem {
-  /// The remaining unknowns and equations (indices renumbered 0..n-1).
+  /// The remaining unknowns and equations (indices renumbered 0..n-1), the residuals as
+  /// trees (no equations when built without ReductionOptions::treeResiduals).
   EquationSystem system;
+  /// The same unknowns and equations with the residuals as nodes of `graph` (sharing its
+  /// arena): what the tapes compile from (CompiledDae(const FlatSystem&)).
+  FlatSystem remaining;
   /// For every original unknown: its index in `system`, or -1 when eliminated.
   std::vector<int> reducedIndex;
   /// The arena of the reduction: every definition below is a node of it. Immutable once

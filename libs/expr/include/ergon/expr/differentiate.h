@@ -1,12 +1,16 @@
 #pragma once
 // Symbolic differentiation.
 
+#include <cstdint>
 #include <functional>
 #include <vector>
 
 #include "ergon/expr/node.h"
 
 namespace ergon::expr {
+
+class Graph;
+using NodeId = std::uint32_t;
 
 /// Total derivative by the chain rule: d e = sum over leaves L of (de/dL) * leafDerivative(L).
 /// `leafDerivative` gives the derivative of each leaf (Variable, Derivative, Time, Symbol;
@@ -59,5 +63,8 @@ struct LeafDependence {
   LinearDependence dependence;
 };
 std::vector<LeafDependence> linearDependences(const ExprPtr& e);
+/// linearDependences() of the expression at node `root` of an arena: what the same walk gives
+/// for the tree TreeExporter makes of it.
+std::vector<LeafDependence> linearDependences(const Graph& g, NodeId root);
 
 }  // namespace ergon::expr

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "ergon/expr/graph.h"
 #include "ergon/expr/node.h"
 #include "ergon/expr/table.h"
 
@@ -53,6 +54,15 @@ struct HeldRelations {
 
 /// Replaces the relations of unknowns in `expressions` by Held leaves (HeldRelations).
 HeldRelations holdRelations(const std::vector<ExprPtr>& expressions);
+
+/// Whether the expressions at `roots` of an arena hold an operator holdRelations may hold (a
+/// comparison, sign, if): when not, holdRelations leaves their trees as they are and finds
+/// no relation.
+bool mayHoldRelations(const Graph& g, const std::vector<NodeId>& roots);
+
+/// Whether they hold an operator findDiscontinuities looks at (comparisons, min, max, abs,
+/// sign, if, tables): when not, their trees have no switching points.
+bool maySwitch(const Graph& g, const std::vector<NodeId>& roots);
 
 /// The value a relation of `kind` takes on side `side` of its switching function's zero
 /// (+1: g > 0, -1: g < 0).
