@@ -535,16 +535,17 @@ class Reducer {
     };
     FlatSystem& remaining = out.remaining;
     remaining.graph = graph_;
-    remaining.unknowns = out.system.unknowns;
-    remaining.names = full_.names;
-    remaining.tables = full_.tables;
-    remaining.elementPaths = full_.elementPaths;
-    remaining.descriptions = full_.descriptions;
     for (size_t i = 0; i < residual_.size(); ++i)
       if (alive_[i])
         remaining.equations.push_back(
             {renumber(residual_[i]), full_.equations[i].element, full_.equations[i].description});
     releaseScratch();
+    // (The tables copied once the scratch is freed, into its memory.)
+    remaining.unknowns = out.system.unknowns;
+    remaining.names = full_.names;
+    remaining.tables = full_.tables;
+    remaining.elementPaths = full_.elementPaths;
+    remaining.descriptions = full_.descriptions;
     if (options_.treeResiduals) out.system = treesOf(remaining);
     out.definition = std::move(definition_);
     out.graph = graph_;
