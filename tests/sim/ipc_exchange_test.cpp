@@ -193,13 +193,19 @@ TEST(IpcExchange, ReturnsInTheEquationsAreRefusedNamingTheElement) {
   // Feed a return into the integrator's input: the dynamics would see a held value.
   model.replace(model.find(R"({"from": "minus", "to": "x"})"), 28,
                 R"({"from": "peer.s", "to": "x"})");
-  try {
-    buildInline(model);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("uses values returned by an ipc block"), std::string::npos)
-        << e.what();
-    EXPECT_NE(std::string(e.what()).find("element x"), std::string::npos) << e.what();
+  // Built for listings (trees) and only to run (from the arena): the same refusal.
+  for (bool keepForListings : {true, false}) {
+    dae::BuildOptions options;
+    options.keepForListings = keepForListings;
+    try {
+      buildInline(model, options);
+      FAIL() << "expected an InputError";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("uses values returned by an ipc block"),
+                std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("element x"), std::string::npos) << e.what();
+    }
   }
 }
 
