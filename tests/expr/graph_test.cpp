@@ -108,6 +108,66 @@ TEST(Graph, AReleasedIndexComesBackWhenANodeIsMade) {
   EXPECT_EQ(g.size(), before + 1);
 }
 
+// A draft keeps what its root reaches, with the content a graph without drafts gives it
+// (the oracle: the same expressions built in a second graph that never drafts, exported as
+// trees), and indexes it as the arena's own; what it made besides is dropped.
+TEST(Graph, ADraftKeepsWhatItsRootReaches) {
+  Graph g;
+  Graph plain;
+  auto base = [](Graph& h) { return h.add(h.variable(0), h.mul(h.constant(2.0), h.variable(1))); };
+  auto kept = [](Graph& h, NodeId e) {
+    const NodeId sine = h.make(Op::Sin, &e, 1);
+    return h.sub(h.mul(h.constant(3.0), sine), h.variable(2));
+  };
+  const NodeId e = base(g);
+  const size_t before = g.size();
+  g.beginDraft();
+  EXPECT_TRUE(g.inDraft());
+  const NodeId unused = g.div(g.make(Op::Cos, &e, 1), g.variable(3));  // dropped
+  const NodeId draftRoot = kept(g, e);
+  EXPECT_EQ(kept(g, e), draftRoot);  // found again within the draft
+  EXPECT_GE(draftRoot, g.draftBegin());
+  const NodeId root = g.commitDraft(draftRoot);
+  EXPECT_FALSE(g.inDraft());
+  EXPECT_EQ(g.draftMap(unused), kNoNode);
+  EXPECT_EQ(g.draftMap(draftRoot), root);
+  EXPECT_EQ(g.draftMap(e), e);  // made before the draft: itself
+
+  const NodeId plainRoot = kept(plain, base(plain));
+  EXPECT_EQ(g.size(), plain.size());
+  EXPECT_GT(g.size(), before);
+  TreeExporter exporter(g);
+  TreeExporter plainExporter(plain);
+  EXPECT_TRUE(sameTree(exporter.tree(root), plainExporter.tree(plainRoot)))
+      << toString(exporter.tree(root));
+  // Kept nodes are the arena's: made again, they are found.
+  EXPECT_EQ(kept(g, e), root);
+  EXPECT_EQ(g.size(), plain.size());
+}
+
+TEST(Graph, ADiscardedDraftLeavesTheArenaAsItWas) {
+  Graph g;
+  const NodeId e = g.add(g.variable(0), g.constant(1.0));
+  const size_t before = g.size();
+  g.beginDraft();
+  const NodeId drafted = g.mul(e, g.variable(4));
+  g.discardDraft();
+  EXPECT_EQ(g.size(), before);
+  EXPECT_EQ(g.draftMap(drafted), kNoNode);
+  // Made again outside a draft, it is a new node of the arena, and found after that.
+  const NodeId made = g.mul(e, g.variable(4));
+  EXPECT_EQ(g.mul(e, g.variable(4)), made);
+  EXPECT_EQ(g.op(made), Op::Mul);
+  EXPECT_EQ(g.arg(made, 0), e);
+  // A draft whose index was released indexes itself again when a node is made.
+  g.beginDraft();
+  const NodeId inDraft = g.neg(made);
+  g.releaseIndex();
+  EXPECT_EQ(g.neg(made), inDraft);
+  EXPECT_EQ(g.commitDraft(inDraft), inDraft);  // nothing before it was dropped
+  EXPECT_EQ(g.neg(made), inDraft);
+}
+
 TEST(Graph, ConstantsKeepTheirBits) {
   Graph g;
   EXPECT_EQ(g.constant(2.5), g.constant(2.5));
@@ -221,6 +281,45 @@ TEST(GraphRewrite, FoldingMatchesTheTreeFolding) {
       exporter.tree(folder.fold(importer.node(parseXyz("1 - (1 - x/0.01 - 2*y)"))));
   EXPECT_TRUE(sameTree(folded, foldLinear(parseXyz("1 - (1 - x/0.01 - 2*y)")))) << toString(folded);
   EXPECT_EQ(treeSize(folded), 7);
+}
+
+// Folding in drafts (each substitution and fold in a draft, committed or discarded, as the
+// reduction does) against folding in a graph without drafts: the same trees, and the graph
+// with drafts holds no more nodes.
+TEST(GraphRewrite, FoldingInDraftsMatchesFoldingWithout) {
+  RandomExpr random(17);
+  Graph drafted;
+  Graph plain;
+  TreeImporter draftedImporter(drafted);
+  TreeImporter plainImporter(plain);
+  LinearFolder draftedFolder(drafted);
+  LinearFolder plainFolder(plain);
+  for (int k = 0; k < 1500; ++k) {
+    const ExprPtr e = random(6);
+    const ExprPtr replacement = random(3);
+    auto step = [&](Graph& g, TreeImporter& importer, LinearFolder& folder, bool draft) {
+      const NodeId into = folder.fold(importer.node(replacement));
+      const NodeId target = g.variable(1);
+      const NodeId from = folder.fold(importer.node(e));
+      if (draft) g.beginDraft();
+      const NodeId folded = folder.fold(
+          substitute(g, from, [&](NodeId leaf) { return leaf == target ? into : kNoNode; }));
+      if (!draft) return folded;
+      if (k % 5 == 0) {
+        g.discardDraft();
+        return kNoNode;
+      }
+      return g.commitDraft(folded);
+    };
+    const NodeId byDrafts = step(drafted, draftedImporter, draftedFolder, true);
+    const NodeId byPlain = step(plain, plainImporter, plainFolder, false);
+    if (byDrafts == kNoNode) continue;
+    TreeExporter draftedExporter(drafted);
+    TreeExporter plainExporter(plain);
+    EXPECT_TRUE(sameTree(draftedExporter.tree(byDrafts), plainExporter.tree(byPlain)))
+        << toString(e);
+  }
+  EXPECT_LT(drafted.size(), plain.size());
 }
 
 TEST(GraphRewrite, LinearDependenceMatchesTheTreeTest) {

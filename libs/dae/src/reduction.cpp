@@ -294,13 +294,17 @@ class Reducer {
       order_.push_back(v);
       replacement[static_cast<size_t>(v)] = def;
     }
-    // (Each equation's linear combinations folded, so that later substitutions start small.)
+    // (Each equation's linear combinations folded, so that later substitutions start small;
+    // in a draft of the arena, which keeps the folded residual and not the substitution's
+    // intermediate nodes.)
     for (size_t i = 0; i < residual_.size(); ++i) {
       if (!alive_[i]) continue;
-      residual_[i] = folder_->fold(ex::substitute(g_, residual_[i], [&](ex::NodeId leaf) {
+      g_.beginDraft();
+      const ex::NodeId substituted = ex::substitute(g_, residual_[i], [&](ex::NodeId leaf) {
         return g_.op(leaf) == ex::Op::Variable ? replacement[static_cast<size_t>(g_.index(leaf))]
                                                : ex::kNoNode;
-      }));
+      });
+      residual_[i] = g_.commitDraft(folder_->fold(substituted));
       checkContradiction(static_cast<int>(i));
     }
   }
@@ -413,17 +417,23 @@ class Reducer {
           !ex::traced::finite(coefficient, "a definition's coefficient") ||
           isRoundingResidue(r, v, coefficient, vars, ders))
         continue;
+      // The definition tried in a draft of the arena: only the folded definition stays, and
+      // only when it is taken.
+      g_.beginDraft();
       const ex::NodeId slope = g_.constant(lin.coefficient, lin.recipe);
       const ex::NodeId zero = g_.constant(0.0);
       const ex::NodeId leafV = g_.variable(v);
       const ex::NodeId rest = ex::substitute(
           g_, r, [&](ex::NodeId leaf) { return leaf == leafV ? zero : ex::kNoNode; });
       const ex::NodeId def = folder_->fold(g_.div(g_.neg(rest), slope));
-      if (ex::countUpTo(g_, def, maxSize) > maxSize) continue;
       // A definition holding derivatives would carry them out of the equations, hiding
       // from the solver which unknowns are differential: such equations stay.
-      if (!ders.empty() && ex::containsOp(g_, def, ex::Op::Derivative)) continue;
-      eliminate(v, def, i);
+      if (ex::countUpTo(g_, def, maxSize) > maxSize ||
+          (!ders.empty() && ex::containsOp(g_, def, ex::Op::Derivative))) {
+        g_.discardDraft();
+        continue;
+      }
+      eliminate(v, g_.commitDraft(def), i);
       return true;
     }
     return false;
@@ -493,14 +503,17 @@ class Reducer {
     occurrences_[static_cast<size_t>(v)].clear();
     std::sort(users.begin(), users.end());
     users.erase(std::unique(users.begin(), users.end()), users.end());
+    const ex::NodeId leafV = g_.variable(v);
     for (int j : users) {
       if (!alive_[static_cast<size_t>(j)]) continue;
       ex::NodeId& r = residual_[static_cast<size_t>(j)];
       // The sums of sums that substitution makes are folded (1 - (1 - q/C)) = q/C, so that
-      // equations and the definitions made from them stay small.
-      const ex::NodeId leafV = g_.variable(v);
-      r = folder_->fold(ex::substitute(
-          g_, r, [&](ex::NodeId leaf) { return leaf == leafV ? def : ex::kNoNode; }));
+      // equations and the definitions made from them stay small; in a draft, so that only
+      // the folded residual stays.
+      g_.beginDraft();
+      const ex::NodeId substituted =
+          ex::substitute(g_, r, [&](ex::NodeId leaf) { return leaf == leafV ? def : ex::kNoNode; });
+      r = g_.commitDraft(folder_->fold(substituted));
       checkContradiction(j);
       if (!alive_[static_cast<size_t>(j)]) continue;
       index(j);
@@ -523,8 +536,8 @@ class Reducer {
       out.reducedIndex[static_cast<size_t>(v)] = static_cast<int>(out.system.unknowns.size());
       out.system.unknowns.push_back(full_.unknowns[static_cast<size_t>(v)]);
     }
-    // The remaining residuals renumbered in the arena, then as trees (one exporter: they
-    // share their leaves).
+    // The remaining residuals renumbered in a draft of the arena, then as trees (one
+    // exporter: they share their leaves); the draft is dropped once they are exported.
     auto renumber = [&](ex::NodeId e) {
       return ex::substitute(g_, e, [&](ex::NodeId leaf) {
         const ex::Op op = g_.op(leaf);
@@ -534,6 +547,7 @@ class Reducer {
       });
     };
     std::vector<ex::NodeId> renumbered;
+    g_.beginDraft();
     for (size_t i = 0; i < residual_.size(); ++i)
       if (alive_[i]) renumbered.push_back(renumber(residual_[i]));
     releaseScratch();
@@ -545,13 +559,14 @@ class Reducer {
       out.system.equations.push_back(
           {exporter.tree(renumbered[k++]), full_.elementOf(eq), full_.descriptionOf(eq)});
     }
+    g_.discardDraft();
     out.definition = std::move(definition_);
     out.graph = graph_;
     return out;
   }
 
-  // Once the arena makes no more nodes (the residuals renumbered): frees the linear folder's
-  // table by node, the occurrence lists, the other working vectors and the arena's index
+  // Once the arena makes no more nodes (the residuals renumbered in a draft): frees the linear
+  // folder's table by node, the occurrence lists, the other working vectors and the arena's index
   // (graph.h: releaseIndex), so that exporting the reduced system's trees, the peak of a
   // large build, reuses their memory. Node ids stay as they are.
   void releaseScratch() {

@@ -25,33 +25,139 @@ size_t Graph::NodeHash::operator()(const GraphNode& n) const {
   return static_cast<size_t>(h ^ (h >> 31));
 }
 
-// (A fuller index than the library's default of 0.5: a node is 16 bytes, its bucket 8.)
-Graph::Graph() : index_(0, NodeHash{&nodes_}, NodeEqual{&nodes_}) {
-  index_.max_load_factor(0.8F);
+// A fuller index than the library's default of 0.5: a node is 16 bytes, its bucket 8, and
+// robin hood probing stays short up to 0.9-0.95 (the instructions of the lookups:
+// docs/performance.md, session 16).
+constexpr float kIndexLoad = 0.9F;
+
+Graph::Graph()
+    : index_(0, NodeHash{&nodes_}, NodeEqual{&nodes_}),
+      draftIndex_(0, NodeHash{&nodes_}, NodeEqual{&nodes_}) {
+  index_.max_load_factor(kIndexLoad);
+  draftIndex_.max_load_factor(kIndexLoad);
 }
 
 void Graph::releaseIndex() {
   decltype(index_)(0, NodeHash{&nodes_}, NodeEqual{&nodes_}).swap(index_);
-  index_.max_load_factor(0.8F);
+  index_.max_load_factor(kIndexLoad);
+  decltype(draftIndex_)(0, NodeHash{&nodes_}, NodeEqual{&nodes_}).swap(draftIndex_);
+  draftIndex_.max_load_factor(kIndexLoad);
   indexed_ = false;
 }
 
+// The index made again after releaseIndex(): the arena's nodes in index_, an open draft's in
+// its own.
+void Graph::reindex() {
+  const size_t own = inDraft() ? draftBegin_ : nodes_.size();
+  index_.reserve(own);
+  for (size_t id = 0; id < own; ++id)
+    index_.insert(static_cast<NodeId>(id));
+  for (size_t id = own; id < nodes_.size(); ++id)
+    draftIndex_.insert(static_cast<NodeId>(id));
+  indexed_ = true;
+}
+
 // Interning: the node with this content, made once (the index made again first when it was
-// released).
+// released); in a draft, looked up in the arena and then among the draft's nodes.
 NodeId Graph::intern(const GraphNode& n) {
-  if (!indexed_) {
-    index_.reserve(nodes_.size());
-    for (size_t id = 0; id < nodes_.size(); ++id)
-      index_.insert(static_cast<NodeId>(id));
-    indexed_ = true;
-  }
+  if (!indexed_) reindex();
   auto it = index_.find(n);
   if (it != index_.end()) return *it;
+  if (inDraft()) {
+    auto drafted = draftIndex_.find(n);
+    if (drafted != draftIndex_.end()) return *drafted;
+  }
   if (nodes_.size() >= kNoNode) throw InputError("expression arena full (2^32 nodes)");
   const auto id = static_cast<NodeId>(nodes_.size());
   nodes_.push_back(n);
-  index_.insert(id);
+  (inDraft() ? draftIndex_ : index_).insert(id);
   return id;
+}
+
+namespace {
+
+// A draft's index emptied while its nodes (ids from `begin` to `end`) are still in place: a
+// few nodes erased one by one (clearing walks every bucket, and the index keeps the buckets
+// of the largest draft), many cleared at once.
+template <class Index>
+void emptyDraftIndex(Index& index, NodeId begin, size_t end) {
+  if ((end - begin) * 8 < index.bucket_count()) {
+    for (size_t id = begin; id < end; ++id)
+      index.erase(static_cast<NodeId>(id));
+    return;
+  }
+  index.clear();
+}
+
+}  // namespace
+
+void Graph::beginDraft() {
+  ERGON_ASSERT(!inDraft());
+  draftBegin_ = static_cast<NodeId>(nodes_.size());
+}
+
+// Marks what the roots reach among the draft's nodes, then moves those down in id order
+// (operands before users, so each operand is renumbered before its user is moved), and
+// indexes them as the arena's own.
+void Graph::commitDraft(NodeId* roots, size_t count) {
+  ERGON_ASSERT(inDraft());
+  const NodeId begin = draftBegin_;
+  const size_t made = nodes_.size() - begin;
+  constexpr NodeId kReached = 0;  // (a mark until the move gives the kept id)
+  draftKept_.assign(made, kNoNode);
+  draftPending_.clear();
+  for (size_t k = 0; k < count; ++k)
+    if (roots[k] != kNoNode && roots[k] >= begin) draftPending_.push_back(roots[k]);
+  while (!draftPending_.empty()) {
+    const NodeId id = draftPending_.back();
+    draftPending_.pop_back();
+    NodeId& mark = draftKept_[id - begin];
+    if (mark != kNoNode) continue;
+    mark = kReached;
+    const GraphNode& n = nodes_[id];
+    const NodeId operands[3] = {n.a, n.b, n.c};
+    for (int k = 0; k < n.arity; ++k)
+      if (operands[k] >= begin) draftPending_.push_back(operands[k]);
+  }
+  emptyDraftIndex(draftIndex_, begin, nodes_.size());
+  NodeId next = begin;
+  for (size_t k = 0; k < made; ++k) {
+    if (draftKept_[k] == kNoNode) continue;
+    GraphNode n = nodes_[static_cast<NodeId>(begin + k)];
+    NodeId* operands[3] = {&n.a, &n.b, &n.c};
+    for (int j = 0; j < n.arity; ++j)
+      if (*operands[j] >= begin) *operands[j] = draftKept_[*operands[j] - begin];
+    nodes_[next] = n;
+    draftKept_[k] = next++;
+  }
+  nodes_.truncate(next);
+  if (indexed_)
+    for (NodeId id = begin; id < next; ++id)
+      index_.insert(id);
+  closeDraft(begin);
+  for (size_t k = 0; k < count; ++k)
+    if (roots[k] != kNoNode) roots[k] = draftMap(roots[k]);
+}
+
+void Graph::discardDraft() {
+  ERGON_ASSERT(inDraft());
+  const NodeId begin = draftBegin_;
+  emptyDraftIndex(draftIndex_, begin, nodes_.size());
+  nodes_.truncate(begin);
+  draftKept_.clear();
+  closeDraft(begin);
+}
+
+// (A draft index grown large, by a draft of many nodes, is freed rather than kept.)
+void Graph::closeDraft(NodeId begin) {
+  constexpr size_t kKeptBuckets = 4096;
+  if (draftIndex_.bucket_count() > kKeptBuckets) {
+    decltype(draftIndex_)(0, NodeHash{&nodes_}, NodeEqual{&nodes_}).swap(draftIndex_);
+    draftIndex_.max_load_factor(kIndexLoad);
+  }
+  lastDraftBegin_ = begin;
+  draftBegin_ = kNoNode;
+  ++draftsClosed_;
 }
 
 NodeId Graph::leaf(Op op, int index) {

@@ -4,6 +4,7 @@
 
 #include <utility>
 
+#include "ergon/base/error.h"
 #include "ergon/expr/recipe_trace.h"
 #include "linear_dependence_rules.h"
 
@@ -326,6 +327,7 @@ NodeId LinearFolder::foldOne(NodeId id) {
 
 // Post-order over the operator nodes not folded yet, iteratively.
 NodeId LinearFolder::fold(NodeId root) {
+  settle();
   if (g_.isLeaf(root)) return root;
   if (foldedOf(root) != kNoNode) return foldedOf(root);
   stack_.assign(1, {root, false});
@@ -344,10 +346,33 @@ NodeId LinearFolder::fold(NodeId root) {
     }
     stack_.pop_back();
     const NodeId result = foldOne(id);
-    if (folded_.size() < g_.size()) folded_.resize(g_.size(), kNoNode);
+    folded_.growTo(g_.size(), kNoNode);
     folded_[id] = result;
+    if (id < g_.draftBegin() && result >= g_.draftBegin() && g_.inDraft())
+      foldedIntoDraft_.push_back(id);
   }
   return folded_[root];
+}
+
+// The entries of the last draft's nodes moved to their kept ids (a kept id is never above
+// the draft id, and lower entries are done first, so nothing is overwritten before it is
+// read), the results renumbered, the entries past the graph's end dropped.
+void LinearFolder::settle() {
+  if (settled_ == g_.draftsClosed()) return;
+  ERGON_ASSERT(g_.draftsClosed() == settled_ + 1);
+  const NodeId begin = g_.lastDraftBegin();
+  for (NodeId id : foldedIntoDraft_)
+    folded_[id] = g_.draftMap(folded_[id]);
+  foldedIntoDraft_.clear();
+  for (size_t id = begin; id < folded_.size(); ++id) {
+    const NodeId result = folded_[static_cast<NodeId>(id)];
+    if (result == kNoNode) continue;
+    folded_[static_cast<NodeId>(id)] = kNoNode;
+    const NodeId kept = g_.draftMap(static_cast<NodeId>(id));
+    if (kept != kNoNode) folded_[kept] = g_.draftMap(result);
+  }
+  folded_.truncate(g_.size());
+  settled_ = g_.draftsClosed();
 }
 
 namespace {

@@ -51,25 +51,47 @@ struct MixHash {
   size_t operator()(const void* p) const { return (*this)(reinterpret_cast<std::uintptr_t>(p)); }
 };
 
-/// The nodes of a graph in blocks of fixed size: appending never moves the nodes already
-/// there (no doubling copy of the whole table at its peak), and ids index it directly.
-class NodeTable {
+/// Values in blocks of fixed size, indexed by node id: appending never moves the values
+/// already there (no doubling copy of the whole table at its peak), and the table holds what
+/// it holds to within one block.
+template <class T>
+class BlockTable {
  public:
-  const GraphNode& operator[](NodeId id) const { return blocks_[id >> kShift][id & kMask]; }
+  const T& operator[](NodeId id) const { return blocks_[id >> kShift][id & kMask]; }
+  T& operator[](NodeId id) { return blocks_[id >> kShift][id & kMask]; }
   size_t size() const { return size_; }
-  void push_back(const GraphNode& n) {
-    if ((size_ & kMask) == 0) blocks_.push_back(std::make_unique<GraphNode[]>(kBlock));
-    blocks_.back()[size_ & kMask] = n;
+  void push_back(const T& value) {
+    if ((size_ & kMask) == 0) blocks_.push_back(std::make_unique<T[]>(kBlock));
+    blocks_.back()[size_ & kMask] = value;
     ++size_;
+  }
+  /// Grows to `n` entries, the new ones `fill` (never shrinks).
+  void growTo(size_t n, const T& fill) {
+    while (size_ < n)
+      push_back(fill);
+  }
+  /// Drops the entries from `n` on, and the blocks they leave empty.
+  void truncate(size_t n) {
+    if (n >= size_) return;
+    size_ = n;
+    blocks_.resize((n + kMask) >> kShift);
+  }
+  /// Frees everything.
+  void clear() {
+    blocks_ = {};
+    size_ = 0;
   }
 
  private:
-  static constexpr int kShift = 14;  // 16384 nodes (256 kB) a block
+  static constexpr int kShift = 14;  // 16384 entries a block (256 kB of nodes)
   static constexpr size_t kBlock = size_t{1} << kShift;
   static constexpr size_t kMask = kBlock - 1;
-  std::vector<std::unique_ptr<GraphNode[]>> blocks_;
+  std::vector<std::unique_ptr<T[]>> blocks_;
   size_t size_ = 0;
 };
+
+/// The nodes of a graph.
+using NodeTable = BlockTable<GraphNode>;
 
 class Graph {
  public:
@@ -130,17 +152,51 @@ class Graph {
   /// The name of a Symbol or External.
   const std::string& name(NodeId id) const;
 
-  /// Nodes in the arena.
+  /// Nodes in the arena (with a draft's, while there is one).
   size_t size() const { return nodes_.size(); }
   /// Frees the index that finds a node by its content (half the arena's memory), when the
   /// nodes that will be made are made: the nodes stay as they are; a node made afterwards
   /// indexes the arena again first.
   void releaseIndex();
 
+  // Drafts: nodes made for one rewrite whose intermediate results are not wanted (a
+  // substitution then folded, a definition tried and refused). While a draft is open, new
+  // nodes are made after the arena's (ids from draftBegin()), indexed apart, and found as
+  // usual; the arena's own nodes do not change. commitDraft keeps the draft nodes that the
+  // given roots reach, moved down in the order they were made (so every node still follows
+  // its operands), and drops the rest; discardDraft drops them all. Ids of dropped nodes,
+  // and draft ids of kept ones, mean nothing afterwards: draftMap() tells what each became.
+  // Drafts do not nest.
+  /// Opens a draft.
+  void beginDraft();
+  bool inDraft() const { return draftBegin_ != kNoNode; }
+  /// The first id of the open draft (kNoNode: none), of the last closed one.
+  NodeId draftBegin() const { return draftBegin_; }
+  NodeId lastDraftBegin() const { return lastDraftBegin_; }
+  /// Keeps what `roots` reach (each root replaced by its kept id) and closes the draft.
+  void commitDraft(NodeId* roots, size_t count);
+  NodeId commitDraft(NodeId root) {
+    commitDraft(&root, 1);
+    return root;
+  }
+  /// Drops the draft's nodes and closes it.
+  void discardDraft();
+  /// What node `id` became when the last draft closed: itself when it was made before the
+  /// draft, the kept node, or kNoNode when dropped.
+  NodeId draftMap(NodeId id) const {
+    if (id < lastDraftBegin_) return id;
+    const size_t k = id - lastDraftBegin_;
+    return k < draftKept_.size() ? draftKept_[k] : kNoNode;
+  }
+  /// Drafts closed so far (a memo by node id that outlives a draft checks it).
+  std::uint64_t draftsClosed() const { return draftsClosed_; }
+
  private:
   friend class TreeImporter;
   NodeId leaf(Op op, int index);
   NodeId intern(const GraphNode& n);
+  void reindex();
+  void closeDraft(NodeId begin);
   NodeId operatorNode(Op op, NodeId a, NodeId b = kNoNode, NodeId c = kNoNode, int table = -1);
   bool sameLeaf(NodeId a, NodeId b) const;
   bool sameConstant(NodeId a, NodeId b) const;
@@ -178,6 +234,14 @@ class Graph {
   // bucket.)
   tsl::robin_set<NodeId, NodeHash, NodeEqual> index_;
   bool indexed_ = true;  ///< false after releaseIndex() until the next node is made
+  // The open draft: its first id (kNoNode: none) and its own index; of the last closed
+  // one, its first id and what each of its nodes became (kNoNode: dropped).
+  NodeId draftBegin_ = kNoNode;
+  tsl::robin_set<NodeId, NodeHash, NodeEqual> draftIndex_;
+  NodeId lastDraftBegin_ = kNoNode;
+  std::vector<NodeId> draftKept_;
+  std::vector<NodeId> draftPending_;  ///< scratch of commitDraft()
+  std::uint64_t draftsClosed_ = 0;
   tsl::robin_map<std::uint64_t, std::uint32_t, MixHash> constantIndex_;  ///< by bit pattern
   tsl::robin_map<std::string, std::uint32_t> nameIndex_;
 };

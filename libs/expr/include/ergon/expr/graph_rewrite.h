@@ -59,10 +59,16 @@ NodeId substitute(Graph& g, NodeId root, Replace&& replace);
 /// flattened, constant factors distributed, equal terms merged, cancelled terms dropped; a
 /// combination with nothing to fold stays the same node. What a node folds to is kept, so a
 /// node shared by many expressions, or met again after a substitution, is folded once.
+/// Folding in a draft of the graph (graph.h) is allowed: what was learnt of the draft's
+/// nodes follows them when the draft closes (settle(), called by the next fold), so at most
+/// one draft may close between two folds.
 class LinearFolder {
  public:
-  explicit LinearFolder(Graph& graph) : g_(graph) {}
+  explicit LinearFolder(Graph& graph) : g_(graph), settled_(graph.draftsClosed()) {}
   NodeId fold(NodeId root);
+  /// Takes in the draft that closed last: what its kept nodes fold to under their kept ids,
+  /// what arena nodes fold to among them, nothing of the dropped ones.
+  void settle();
 
  private:
   NodeId foldedOf(NodeId id) const;
@@ -70,7 +76,12 @@ class LinearFolder {
   Graph& g_;
   std::vector<std::pair<NodeId, double>> terms_;  ///< scratch of foldOne()
   std::vector<NodeId> parts_;                     ///< scratch of foldOne()
-  std::vector<NodeId> folded_;  ///< by node id: what it folds to, kNoNode when not yet known
+  /// By node id: what it folds to, kNoNode when not yet known (as many entries as the graph
+  /// has nodes, in blocks).
+  BlockTable<NodeId> folded_;
+  /// Arena nodes (made before the open draft) found to fold to a node of the draft.
+  std::vector<NodeId> foldedIntoDraft_;
+  std::uint64_t settled_;  ///< drafts of the graph closed when last settled
   std::vector<std::pair<NodeId, bool>> stack_;
   std::vector<NodeId> inputs_;
 };
