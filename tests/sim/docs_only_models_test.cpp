@@ -48,6 +48,16 @@ std::vector<std::array<double, N>> rk4(
   return out;
 }
 
+// A run of the model at `path` at its default tolerances (rtol 0) or at `rtol` with atol 1e-12.
+test::ModelRun runAt(const std::string& path, double rtol) {
+  return test::runModelFile(path, {}, [&](RunRequest& r) {
+    if (rtol > 0.0) {
+      r.solver.rtol = rtol;
+      r.solver.atol = 1e-12;
+    }
+  });
+}
+
 // Two masses coupled by a lever whose ratio n(t) = 1 + 0.5 sin 2t comes from an expression
 // block into an MTF; a force pulse F0 on mass 1 for 0.5 <= t < 1.5 s and a damper b on it.
 // The lever makes the masses' velocities dependent (v2 = n v1: mass 2 in derivative
@@ -89,12 +99,7 @@ TEST(DocsOnlyModels, TwoMassesOnATimeVaryingLeverFollowTheirEquationOfMotion) {
   // At the model's default tolerances, and at tight ones (the error follows them down).
   for (const double rtol : {0.0, 1e-10}) {
     SCOPED_TRACE(rtol == 0.0 ? "default tolerances" : "rtol 1e-10, atol 1e-12");
-    const test::ModelRun run = test::runModelFile(path, {}, [&](RunRequest& r) {
-      if (rtol > 0.0) {
-        r.solver.rtol = rtol;
-        r.solver.atol = 1e-12;
-      }
-    });
+    const test::ModelRun run = runAt(path, rtol);
     test::expectCleanRun(run);
     const auto t = run.column("t"), v1 = run.column("v1"), v2 = run.column("v2");
     ASSERT_EQ(t.size(), reference.size());
@@ -151,12 +156,7 @@ TEST(DocsOnlyModels, AVectorMassSpringDamperFollowsItsEquationOfMotion) {
 
   for (const double rtol : {0.0, 1e-10}) {
     SCOPED_TRACE(rtol == 0.0 ? "default tolerances" : "rtol 1e-10, atol 1e-12");
-    const test::ModelRun run = test::runModelFile(path, {}, [&](RunRequest& r) {
-      if (rtol > 0.0) {
-        r.solver.rtol = rtol;
-        r.solver.atol = 1e-12;
-      }
-    });
+    const test::ModelRun run = runAt(path, rtol);
     test::expectCleanRun(run);
     const std::vector<std::vector<double>> got = {run.column("x[1]"), run.column("x[2]"),
                                                   run.column("p[1]"), run.column("p[2]")};
@@ -279,10 +279,7 @@ TEST(DocsOnlyModels, NestedDefinitionsWithOverridesFollowTheChainsEquations) {
       },
       {0, 0, 0, 0, 0, 0}, 10.0, 0.05, 1e-3);
 
-  const test::ModelRun run = test::runModelFile(path, {}, [](RunRequest& r) {
-    r.solver.rtol = 1e-10;
-    r.solver.atol = 1e-12;
-  });
+  const test::ModelRun run = runAt(path, 1e-10);
   test::expectCleanRun(run);
   const std::vector<std::vector<double>> got = {run.column("v1"), run.column("v2"),
                                                 run.column("v3"), run.column("x3")};
