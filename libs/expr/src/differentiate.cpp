@@ -12,6 +12,7 @@
 #include "ergon/expr/recipe_trace.h"
 #include "ergon/expr/resolve.h"
 #include "linear_dependence_rules.h"
+#include "node_views.h"
 
 namespace ergon::expr {
 
@@ -294,21 +295,9 @@ std::vector<ExprPtr> partials(const ExprPtr& e, const std::vector<UnknownLeaf>& 
 
 namespace {
 
-// The tree as linearDependenceOf() reads it.
-struct TreeView {
-  using Ref = const Node*;
-  static Op op(const Node* n) { return n->op; }
-  static int index(const Node* n) { return n->index; }
-  static size_t arity(const Node* n) { return n->args.size(); }
-  static const Node* arg(const Node* n, size_t k) { return n->args[k].get(); }
-  static const double* constantOf(const Node* n) {
-    return n->op == Op::Constant ? &n->value : nullptr;
-  }
-  static int recipeOf(const Node* n) {
-    const RecipeTrace* trace = activeTrace();
-    return trace && n->op == Op::Constant ? trace->recipeOf(n) : -1;
-  }
-};
+// The tree and the graph as linearDependenceOf() and leafDependences() read them.
+using detail::GraphView;
+using detail::TreeView;
 
 }  // namespace
 
@@ -504,20 +493,6 @@ std::vector<LeafDependence> leafDependences(View view, typename View::Ref root) 
     result.push_back({entry.key / 2, entry.key % 2 == 1, entry.dependence});
   return result;
 }
-
-// The graph as linearDependences() reads it (its recipes those of the arena's constants).
-struct GraphView {
-  using Ref = NodeId;
-  const Graph* g;
-  Op op(NodeId id) const { return g->op(id); }
-  int index(NodeId id) const { return g->index(id); }
-  size_t arity(NodeId id) const { return static_cast<size_t>(g->arity(id)); }
-  NodeId arg(NodeId id, size_t k) const { return g->arg(id, static_cast<int>(k)); }
-  const double* constantOf(NodeId id) const {
-    return g->isConstant(id) ? &g->constantValue(id) : nullptr;
-  }
-  int recipeOf(NodeId id) const { return g->recipeOf(id); }
-};
 
 }  // namespace
 

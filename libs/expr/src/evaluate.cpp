@@ -5,6 +5,7 @@
 #include "ergon/base/error.h"
 #include "ergon/expr/graph.h"
 #include "ergon/expr/resolve.h"
+#include "node_views.h"
 #include "op_math.h"
 
 namespace ergon::expr {
@@ -12,25 +13,8 @@ namespace ergon::expr {
 namespace {
 
 // A tree and an arena's nodes as the evaluation reads them: the same walk either way.
-struct TreeView {
-  using Ref = const Node*;
-  static Op op(Ref n) { return n->op; }
-  static size_t arity(Ref n) { return n->args.size(); }
-  static Ref arg(Ref n, size_t k) { return n->args[k].get(); }
-  static double value(Ref n) { return n->value; }
-  static int index(Ref n) { return n->index; }
-  static const std::string& name(Ref n) { return n->name; }
-};
-struct GraphView {
-  using Ref = NodeId;
-  const Graph* g;
-  Op op(Ref id) const { return g->op(id); }
-  size_t arity(Ref id) const { return static_cast<size_t>(g->arity(id)); }
-  Ref arg(Ref id, size_t k) const { return g->arg(id, static_cast<int>(k)); }
-  double value(Ref id) const { return g->value(id); }
-  int index(Ref id) const { return g->index(id); }
-  const std::string& name(Ref id) const { return g->name(id); }
-};
+using detail::GraphView;
+using detail::TreeView;
 
 // The table a Table/TableSlope node refers to; InternalError when it is not available.
 const Table& tableOf(int index, const EvalContext& context) {

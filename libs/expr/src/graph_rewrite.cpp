@@ -7,6 +7,7 @@
 #include "ergon/base/error.h"
 #include "ergon/expr/recipe_trace.h"
 #include "linear_dependence_rules.h"
+#include "node_views.h"
 
 namespace ergon::expr {
 
@@ -375,25 +376,10 @@ void LinearFolder::settle() {
   settled_ = g_.draftsClosed();
 }
 
-namespace {
-
-// The graph as linearDependenceOf() reads it.
-struct GraphView {
-  const Graph& g;
-  Op op(NodeId id) const { return g.op(id); }
-  int index(NodeId id) const { return g.index(id); }
-  int arity(NodeId id) const { return g.arity(id); }
-  NodeId arg(NodeId id, size_t k) const { return g.arg(id, static_cast<int>(k)); }
-  const double* constantOf(NodeId id) const {
-    return g.isConstant(id) ? &g.constantValue(id) : nullptr;
-  }
-  int recipeOf(NodeId id) const { return g.recipeOf(id); }
-};
-
-}  // namespace
+namespace {}  // namespace
 
 LinearDependence linearDependence(const Graph& g, NodeId root, int index, bool isDerivative) {
-  return detail::linearDependenceOf(GraphView{g}, root, index, isDerivative);
+  return detail::linearDependenceOf(detail::GraphView{&g}, root, index, isDerivative);
 }
 
 }  // namespace ergon::expr

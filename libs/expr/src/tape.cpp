@@ -8,6 +8,7 @@
 
 #include "ergon/base/error.h"
 #include "ergon/expr/recipe_trace.h"
+#include "node_views.h"
 #include "op_math.h"
 #include "open_hash_map.h"
 
@@ -60,7 +61,7 @@ class TapeCompiler::Walk {
 
   int compileTree(const ExprPtr& root) {
     ERGON_ASSERT(root != nullptr);
-    return compile(TreeSource{*this}, root.get());
+    return compile(TreeSource{{}, *this}, root.get());
   }
 
   int compileNode(const Graph& g, NodeId root) {
@@ -70,7 +71,7 @@ class TapeCompiler::Walk {
       registerOfNode_.assign(g.size(), -1);
     }
     ERGON_ASSERT(root < registerOfNode_.size());
-    return compile(GraphSource{*this, g}, root);
+    return compile(GraphSource{{&g}, *this}, root);
   }
 
   int compileConstant(double value, int recipe) {
@@ -82,15 +83,8 @@ class TapeCompiler::Walk {
  private:
   // A tree as the walk reads it: only nodes with more than one reference can be met twice,
   // so only they are remembered.
-  struct TreeSource {
+  struct TreeSource : detail::TreeView {
     Walk& walk;
-    using Ref = const Node*;
-    static Op op(Ref n) { return n->op; }
-    static size_t arity(Ref n) { return n->args.size(); }
-    static Ref arg(Ref n, size_t k) { return n->args[k].get(); }
-    static double value(Ref n) { return n->value; }
-    static int index(Ref n) { return n->index; }
-    static const std::string& name(Ref n) { return n->name; }
     static bool shared(Ref n) { return n->references.load(std::memory_order_relaxed) > 1; }
     const int* known(Ref n) const { return walk.byNode_.find(n); }
     void remember(Ref n, int reg) const { walk.byNode_.insert(n, reg); }
@@ -98,23 +92,15 @@ class TapeCompiler::Walk {
   };
   // An arena's nodes: a node met again (through a second parent, where its tree is shared
   // too) reuses its register, so the arena's sharing is walked once as the tree's is.
-  struct GraphSource {
+  struct GraphSource : detail::GraphView {
     Walk& walk;
-    const Graph& g;
-    using Ref = NodeId;
-    Op op(Ref id) const { return g.op(id); }
-    size_t arity(Ref id) const { return static_cast<size_t>(g.arity(id)); }
-    Ref arg(Ref id, size_t k) const { return g.arg(id, static_cast<int>(k)); }
-    double value(Ref id) const { return g.value(id); }
-    int index(Ref id) const { return g.index(id); }
-    const std::string& name(Ref id) const { return g.name(id); }
     static bool shared(Ref /*id*/) { return true; }
     const int* known(Ref id) const {
       const int& reg = walk.registerOfNode_[id];
       return reg >= 0 ? &reg : nullptr;
     }
     void remember(Ref id, int reg) const { walk.registerOfNode_[id] = reg; }
-    int recipe(Ref id) const { return walk.trace_ ? g.recipeOf(id) : -1; }
+    int recipe(Ref id) const { return walk.trace_ ? g->recipeOf(id) : -1; }
   };
 
   // Register holding the value of `root`. Iterative post-order walk (an explicit stack
