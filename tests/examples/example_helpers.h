@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "model_run.h"
+#include "rk4.h"
 #include "signal_checks.h"
 
 namespace ergon::examples_test {
@@ -121,35 +122,6 @@ inline std::vector<double> downwardCrossings(const std::vector<double>& t,
   return crossings;
 }
 
-/// Classical fixed-step RK4 for x' = f(t, x), sampled at every `sampleStep` (with `substeps`
-/// RK4 steps between samples) from 0 to tEnd; an independent reference for linear ODEs
-/// written by hand in a test.
-template <size_t N>
-std::vector<std::array<double, N>> rk4(
-    const std::function<std::array<double, N>(double, const std::array<double, N>&)>& f,
-    std::array<double, N> x, double tEnd, double sampleStep, int substeps) {
-  std::vector<std::array<double, N>> samples{x};
-  const auto n = static_cast<long>(std::llround(tEnd / sampleStep));
-  const double h = sampleStep / substeps;
-  auto axpy = [](const std::array<double, N>& a, double s, const std::array<double, N>& b) {
-    std::array<double, N> r{};
-    for (size_t i = 0; i < N; ++i)
-      r[i] = a[i] + s * b[i];
-    return r;
-  };
-  for (long k = 0; k < n; ++k) {
-    for (int j = 0; j < substeps; ++j) {
-      const double t = k * sampleStep + j * h;
-      const auto k1 = f(t, x);
-      const auto k2 = f(t + h / 2, axpy(x, h / 2, k1));
-      const auto k3 = f(t + h / 2, axpy(x, h / 2, k2));
-      const auto k4 = f(t + h, axpy(x, h, k3));
-      for (size_t i = 0; i < N; ++i)
-        x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-    }
-    samples.push_back(x);
-  }
-  return samples;
-}
+using test::rk4;
 
 }  // namespace ergon::examples_test

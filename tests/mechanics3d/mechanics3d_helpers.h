@@ -17,6 +17,7 @@
 #include "ergon/dae/compiled_dae.h"
 #include "ergon/solver/ida_solver.h"
 #include "model_run.h"
+#include "rk4.h"
 #include "signal_checks.h"
 
 namespace ergon::mechanics3d_test {
@@ -56,33 +57,6 @@ using test::expectCleanRunWithStateSwitches;
 using test::expectErrorBelow;
 using test::reportError;
 
-/// Classical fixed-step RK4 for x' = f(x), sampled every `sampleStep` (with `substeps` steps
-/// between samples) from 0 to tEnd.
-template <size_t N>
-std::vector<std::array<double, N>> rk4(
-    const std::function<std::array<double, N>(const std::array<double, N>&)>& f,
-    std::array<double, N> x, double tEnd, double sampleStep, int substeps) {
-  std::vector<std::array<double, N>> samples{x};
-  const auto n = static_cast<long>(std::llround(tEnd / sampleStep));
-  const double h = sampleStep / substeps;  // [s]
-  auto axpy = [](const std::array<double, N>& a, double s, const std::array<double, N>& b) {
-    std::array<double, N> r{};
-    for (size_t i = 0; i < N; ++i)
-      r[i] = a[i] + s * b[i];
-    return r;
-  };
-  for (long k = 0; k < n; ++k) {
-    for (int j = 0; j < substeps; ++j) {
-      const auto k1 = f(x);
-      const auto k2 = f(axpy(x, h / 2, k1));
-      const auto k3 = f(axpy(x, h / 2, k2));
-      const auto k4 = f(axpy(x, h, k3));
-      for (size_t i = 0; i < N; ++i)
-        x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-    }
-    samples.push_back(x);
-  }
-  return samples;
-}
+using test::rk4;
 
 }  // namespace ergon::mechanics3d_test

@@ -20,6 +20,7 @@
 #include "ergon/scene/part_mesh.h"
 #include "ergon/scene/pose.h"
 #include "ergon/scene/script_parser.h"
+#include "reference_robot.h"
 #include "scene_test_util.h"
 
 namespace ergon::scene {
@@ -29,10 +30,13 @@ namespace fs = std::filesystem;
 using test::contains;
 using test::inputErrorOf;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kL1 = 0.093;  // [m]
-constexpr double kL2 = 0.045;  // [m]
-constexpr double kL3 = 0.2;    // [m]
+using ergon::test::dhFrames;
+using ergon::test::kL1;
+using ergon::test::kL2;
+using ergon::test::kL3;
+using ergon::test::kPi;
+using ergon::test::tipEq2;
+using ergon::test::trajectoryEq3;
 
 // The script's path, and the repository root as its mesh root (it names ../../stl/...).
 std::string scriptPath() {
@@ -42,35 +46,6 @@ ScriptOptions repositoryRoot() {
   ScriptOptions options;
   options.meshRoot = fs::canonical(ERGON_MODELS_DIR).parent_path();
   return options;
-}
-
-// Paper Eq. 2: the tip in the base frame [m] for θ1, θ2 [rad] and d3 [m].
-Eigen::Vector3d tipEq2(double t1, double t2, double d3) {
-  const double d = kL3 + d3;
-  return {(kL2 * std::sin(t2) - d * std::cos(t2)) * std::sin(t1),
-          (-kL2 * std::sin(t2) + d * std::cos(t2)) * std::cos(t1),
-          kL1 + kL2 * std::cos(t2) + d * std::sin(t2)};
-}
-
-// Paper Eq. 3: the joint values (θ1, θ2 [rad], d3 [m]) at time t [s].
-std::vector<double> trajectoryEq3(double t) {
-  const double s = std::sin(kPi * t / 10.0);
-  return {-160.0 * kPi / 180.0 * s, -30.0 * kPi / 180.0 * s, -0.150 * s};
-}
-
-// Standard DH transform A = Rz(θ) Tz(d) Tx(a) Rx(α).
-Eigen::Isometry3d dh(double a, double alpha, double d, double theta) {
-  return Eigen::Isometry3d(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()) *
-                           Eigen::Translation3d(0, 0, d) * Eigen::Translation3d(a, 0, 0) *
-                           Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitX()));
-}
-
-// DH frames 1..3 in the base frame (paper Table 1) for joint values q.
-std::vector<Eigen::Isometry3d> dhFrames(const std::vector<double>& q) {
-  const Eigen::Isometry3d f1 = dh(0, kPi / 2, kL1, kPi / 2 + q[0]);
-  const Eigen::Isometry3d f2 = f1 * dh(kL2, kPi / 2, 0, kPi / 2 + q[1]);
-  const Eigen::Isometry3d f3 = f2 * dh(0, 0, kL3 + q[2], 0);
-  return {f1, f2, f3};
 }
 
 // The part named `name` (fails the test when missing).

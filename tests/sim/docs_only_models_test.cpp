@@ -14,39 +14,15 @@
 #include <vector>
 
 #include "model_run.h"
+#include "rk4.h"
 #include "temp_dir.h"
 
 namespace ergon::sim {
 namespace {
 
-/// y(t) at every multiple of `sample` from 0 to `tEnd`, by RK4 at step `h` (`sample` a
-/// multiple of h); `rhs(t, y)` is evaluated at a stage's time moved 1e-12 s into its step so
-/// that a switch at a step's end is seen on its own side.
-template <size_t N>
-std::vector<std::array<double, N>> rk4(
-    const std::function<std::array<double, N>(double, const std::array<double, N>&)>& rhs,
-    std::array<double, N> y, double tEnd, double sample, double h) {
-  const int perSample = static_cast<int>(std::lround(sample / h));
-  const int steps = static_cast<int>(std::lround(tEnd / h));
-  std::vector<std::array<double, N>> out{y};
-  auto plus = [](const std::array<double, N>& a, double s, const std::array<double, N>& b) {
-    std::array<double, N> r{};
-    for (size_t i = 0; i < N; ++i)
-      r[i] = a[i] + s * b[i];
-    return r;
-  };
-  for (int i = 0; i < steps; ++i) {
-    const double t = i * h;
-    const auto k1 = rhs(t + 1e-12, y);
-    const auto k2 = rhs(t + h / 2, plus(y, h / 2, k1));
-    const auto k3 = rhs(t + h / 2, plus(y, h / 2, k2));
-    const auto k4 = rhs(t + h - 1e-12, plus(y, h, k3));
-    for (size_t j = 0; j < N; ++j)
-      y[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
-    if ((i + 1) % perSample == 0) out.push_back(y);
-  }
-  return out;
-}
+// How far inside each RK4 step its first and last stages are evaluated [s]: the forces switch
+// at step boundaries (pulses, steps), and each step must see its own side of the switch.
+constexpr double kStageInset = 1e-12;
 
 // A run of the model at `path` at its default tolerances (rtol 0) or at `rtol` with atol 1e-12.
 test::ModelRun runAt(const std::string& path, double rtol) {
@@ -88,13 +64,13 @@ TEST(DocsOnlyModels, TwoMassesOnATimeVaryingLeverFollowTheirEquationOfMotion) {
 })m";
   constexpr double kM1 = 2.0, kM2 = 0.5, kF0 = 3.0, kB = 0.7;
   auto n = [](double t) { return 1 + 0.5 * std::sin(2 * t); };
-  const auto reference = rk4<1>(
+  const auto reference = test::rk4<1>(
       [&](double t, const std::array<double, 1>& y) -> std::array<double, 1> {
         const double force = (t >= 0.5 && t < 1.5) ? kF0 : 0.0;
         const double dn = std::cos(2 * t);
         return {(force - kB * y[0] - n(t) * dn * kM2 * y[0]) / (kM1 + n(t) * n(t) * kM2)};
       },
-      {0.0}, 4.0, 0.01, 1e-4);
+      {0.0}, 4.0, 0.01, 100, kStageInset);
 
   // At the model's default tolerances, and at tight ones (the error follows them down).
   for (const double rtol : {0.0, 1e-10}) {
@@ -142,7 +118,7 @@ TEST(DocsOnlyModels, AVectorMassSpringDamperFollowsItsEquationOfMotion) {
   const double det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
   const double inv[2][2] = {{m[1][1] / det, -m[0][1] / det}, {-m[1][0] / det, m[0][0] / det}};
   // State (x1, x2, p1, p2) with p = M x'.
-  const auto reference = rk4<4>(
+  const auto reference = test::rk4<4>(
       [&](double t, const std::array<double, 4>& y) -> std::array<double, 4> {
         const double v[2] = {inv[0][0] * y[2] + inv[0][1] * y[3],
                              inv[1][0] * y[2] + inv[1][1] * y[3]};
@@ -152,7 +128,7 @@ TEST(DocsOnlyModels, AVectorMassSpringDamperFollowsItsEquationOfMotion) {
           dy[2 + i] = f[i] - k[i][0] * y[0] - k[i][1] * y[1] - kB * v[i];
         return dy;
       },
-      {0.0, 0.0, 0.0, 0.0}, 5.0, 0.05, 1e-4);
+      {0.0, 0.0, 0.0, 0.0}, 5.0, 0.05, 500, kStageInset);
 
   for (const double rtol : {0.0, 1e-10}) {
     SCOPED_TRACE(rtol == 0.0 ? "default tolerances" : "rtol 1e-10, atol 1e-12");
@@ -266,7 +242,7 @@ TEST(DocsOnlyModels, NestedDefinitionsWithOverridesFollowTheChainsEquations) {
   constexpr double kK0 = 3.0, kF0 = 1.5;
   const double m[3] = {1.0, 2.0, 0.5}, k[3] = {kK0, kK0 / 2, 2 * kK0}, b[3] = {0.3, 0.1, 0.3};
   // State (p1, p2, p3, q1, q2, q3).
-  const auto reference = rk4<6>(
+  const auto reference = test::rk4<6>(
       [&](double t, const std::array<double, 6>& y) -> std::array<double, 6> {
         const double v[4] = {y[0] / m[0], y[1] / m[1], y[2] / m[2], 0.0};
         const double force[4] = {t >= 0.2 ? kF0 : 0.0, k[0] * y[3], k[1] * y[4], k[2] * y[5]};
@@ -277,7 +253,7 @@ TEST(DocsOnlyModels, NestedDefinitionsWithOverridesFollowTheChainsEquations) {
         }
         return dy;
       },
-      {0, 0, 0, 0, 0, 0}, 10.0, 0.05, 1e-3);
+      {0, 0, 0, 0, 0, 0}, 10.0, 0.05, 50, kStageInset);
 
   const test::ModelRun run = runAt(path, 1e-10);
   test::expectCleanRun(run);

@@ -22,6 +22,7 @@
 #include "ergon_process.h"
 #include "error_checks.h"
 #include "quaternion_rotation.h"
+#include "reference_robot.h"
 #include "spherical_pendulum_ipc.h"
 #include "temp_dir.h"
 
@@ -30,40 +31,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kL1 = 0.093;  // [m] (shared/design/reference-robot.md)
-constexpr double kL2 = 0.045;  // [m]
-constexpr double kL3 = 0.2;    // [m]
+using ergon::test::dhFrames;
+using ergon::test::kL1;
+using ergon::test::kL2;
+using ergon::test::kL3;
+using ergon::test::kPi;
+using ergon::test::tipEq2;
+using ergon::test::trajectoryEq3;
 
 const std::string kRobot = std::string(ERGON_MODELS_DIR) + "/robot-rrp/robot.bgm";
-
-// Paper Eq. 2: the tip in the base frame [m] for θ1, θ2 [rad] and d3 [m].
-Eigen::Vector3d tipEq2(double t1, double t2, double d3) {
-  const double d = kL3 + d3;
-  return {(kL2 * std::sin(t2) - d * std::cos(t2)) * std::sin(t1),
-          (-kL2 * std::sin(t2) + d * std::cos(t2)) * std::cos(t1),
-          kL1 + kL2 * std::cos(t2) + d * std::sin(t2)};
-}
-
-// Paper Eq. 3: the joint values (θ1, θ2 [rad], d3 [m]) at time t [s].
-std::vector<double> trajectoryEq3(double t) {
-  const double s = std::sin(kPi * t / 10.0);
-  return {-160.0 * kPi / 180.0 * s, -30.0 * kPi / 180.0 * s, -0.150 * s};
-}
-
-// Standard DH transform A = Rz(θ) Tz(d) Tx(a) Rx(α), and the DH frames 1..3 of the paper's
-// Table 1 in the base frame for joint values q.
-Eigen::Isometry3d dh(double a, double alpha, double d, double theta) {
-  return Eigen::Isometry3d(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()) *
-                           Eigen::Translation3d(0, 0, d) * Eigen::Translation3d(a, 0, 0) *
-                           Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitX()));
-}
-std::vector<Eigen::Isometry3d> dhFrames(const std::vector<double>& q) {
-  const Eigen::Isometry3d f1 = dh(0, kPi / 2, kL1, kPi / 2 + q[0]);
-  const Eigen::Isometry3d f2 = f1 * dh(kL2, kPi / 2, 0, kPi / 2 + q[1]);
-  const Eigen::Isometry3d f3 = f2 * dh(0, 0, kL3 + q[2], 0);
-  return {f1, f2, f3};
-}
 
 // The robot's script generated into `dir` and read back (mesh root: its directory).
 scene::Scene generatedRobotScene(const test::TempDir& dir) {

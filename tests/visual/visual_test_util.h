@@ -21,6 +21,7 @@
 
 #include "ergon/base/display.h"
 #include "ergon/ipc/child_process.h"
+#include "reference_robot.h"
 
 namespace ergon::visual::test {
 
@@ -177,23 +178,11 @@ inline std::vector<double> printedPower(const std::string& output, const std::st
   return values;
 }
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kL1 = 0.093;  // [m]
-constexpr double kL2 = 0.045;  // [m]
-constexpr double kL3 = 0.2;    // [m]
-
-/// Paper Eq. 2: the tip in the base frame [m] for θ1, θ2 [rad] and d3 [m].
-inline Eigen::Vector3d tipEq2(double t1, double t2, double d3) {
-  const double d = kL3 + d3;
-  return {(kL2 * std::sin(t2) - d * std::cos(t2)) * std::sin(t1),
-          (-kL2 * std::sin(t2) + d * std::cos(t2)) * std::cos(t1),
-          kL1 + kL2 * std::cos(t2) + d * std::sin(t2)};
-}
-
-/// Paper Eq. 3: the joint values (θ1, θ2 [rad], d3 [m]) at time t [s].
-inline std::vector<double> trajectoryEq3(double t) {
-  const double s = std::sin(kPi * t / 10.0);
-  return {-160.0 * kPi / 180.0 * s, -30.0 * kPi / 180.0 * s, -0.150 * s};
-}
+using ergon::test::kL1;
+using ergon::test::kL2;
+using ergon::test::kL3;
+using ergon::test::kPi;
+using ergon::test::tipEq2;
+using ergon::test::trajectoryEq3;
 
 }  // namespace ergon::visual::test
