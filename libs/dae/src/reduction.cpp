@@ -94,6 +94,74 @@ struct LeafCensus {
   std::vector<ex::NodeId> otherLeaves_;
 };
 
+// The equations that use each unknown: each unknown's list is a chain of entries in one pool
+// (a head of 4 bytes per unknown, 8 bytes per use, no allocation per unknown: most unknowns of
+// a large model are aliases whose lists stay empty). An emptied list's entries are reused.
+// Lists may repeat an equation or hold stale ones (rewritten or dropped since); readers check.
+class OccurrenceLists {
+ public:
+  /// `unknowns` empty lists.
+  void reset(size_t unknowns) {
+    head_.assign(unknowns, kEnd);
+    entries_.clear();
+    free_ = kEnd;
+  }
+  /// Records that `equation` uses unknown v.
+  void add(int v, int equation) {
+    int& head = head_[static_cast<size_t>(v)];
+    int at = free_;
+    if (at != kEnd) {
+      free_ = entries_[static_cast<size_t>(at)].next;
+      entries_[static_cast<size_t>(at)] = {equation, head};
+    } else {
+      at = static_cast<int>(entries_.size());
+      entries_.push_back({equation, head});
+    }
+    head = at;
+  }
+  /// Whether pred(equation) holds for every entry of v's list (stops at the first that fails).
+  template <class Pred>
+  bool all(int v, Pred&& pred) const {
+    for (int at = head_[static_cast<size_t>(v)]; at != kEnd;) {
+      const Entry& e = entries_[static_cast<size_t>(at)];
+      if (!pred(e.equation)) return false;
+      at = e.next;
+    }
+    return true;
+  }
+  /// Empties v's list into `out` (replacing its content; newest first).
+  void take(int v, std::vector<int>& out) {
+    out.clear();
+    int& head = head_[static_cast<size_t>(v)];
+    int at = head;
+    while (at != kEnd) {
+      Entry& e = entries_[static_cast<size_t>(at)];
+      out.push_back(e.equation);
+      const int next = e.next;
+      e.next = free_;
+      free_ = at;
+      at = next;
+    }
+    head = kEnd;
+  }
+  /// Frees everything.
+  void release() {
+    std::vector<int>().swap(head_);
+    std::vector<Entry>().swap(entries_);
+    free_ = kEnd;
+  }
+
+ private:
+  struct Entry {
+    int equation;
+    int next;  ///< the list's next entry, or the free list's (kEnd: none)
+  };
+  static constexpr int kEnd = -1;
+  std::vector<int> head_;  ///< first entry of each unknown's list (kEnd: empty)
+  std::vector<Entry> entries_;
+  int free_ = kEnd;  ///< first reusable entry
+};
+
 // How strongly we want to keep an unknown's name: states and element variables are kept in
 // preference to junction and port variables, which are eliminated first.
 int eliminationPreference(const Unknown& u) {
@@ -122,7 +190,7 @@ class Reducer {
     residualSize_.assign(residual_.size(), 0);
     definition_.assign(static_cast<size_t>(n_), ex::kNoNode);
     differential_.assign(static_cast<size_t>(n_), false);
-    occurrences_.assign(static_cast<size_t>(n_), {});
+    occurrences_.reset(static_cast<size_t>(n_));
     preference_.reserve(static_cast<size_t>(n_));
     for (const auto& u : full_.unknowns)
       preference_.push_back(eliminationPreference(u));
@@ -149,13 +217,26 @@ class Reducer {
     double coefficient;
   };
   // The offsets of aliases are numbers with their recipes under a recipe trace
-  // (recipe_trace.h): the same operations, recorded when an operand has a recipe.
+  // (recipe_trace.h): the same operations, recorded when an operand has a recipe (numbers
+  // without recipes, all of them outside a trace, computed at once: the same arithmetic).
   using Number = ex::TracedNumber;
-  static Number times(double a, Number b) { return ex::traced::apply(ex::Op::Mul, {a, -1}, b); }
-  static Number plus(Number a, Number b) { return ex::traced::apply(ex::Op::Add, a, b); }
-  static Number minus(Number a, Number b) { return ex::traced::apply(ex::Op::Sub, a, b); }
-  static Number over(Number a, double b) { return ex::traced::apply(ex::Op::Div, a, {b, -1}); }
-  static Number negated(Number a) { return ex::traced::apply(ex::Op::Neg, a); }
+  static Number times(double a, Number b) {
+    return b.recipe < 0 ? Number{a * b.value, -1} : ex::traced::apply(ex::Op::Mul, {a, -1}, b);
+  }
+  static Number plus(Number a, Number b) {
+    return a.recipe < 0 && b.recipe < 0 ? Number{a.value + b.value, -1}
+                                        : ex::traced::apply(ex::Op::Add, a, b);
+  }
+  static Number minus(Number a, Number b) {
+    return a.recipe < 0 && b.recipe < 0 ? Number{a.value - b.value, -1}
+                                        : ex::traced::apply(ex::Op::Sub, a, b);
+  }
+  static Number over(Number a, double b) {
+    return a.recipe < 0 ? Number{a.value / b, -1} : ex::traced::apply(ex::Op::Div, a, {b, -1});
+  }
+  static Number negated(Number a) {
+    return a.recipe < 0 ? Number{-a.value, -1} : ex::traced::apply(ex::Op::Neg, a);
+  }
 
   // (Iterative: a stack of (node, scale), operands in written order.)
   bool aliasForm(ex::NodeId root, std::vector<AliasTerm>& terms, Number& constantPart) {
@@ -333,20 +414,11 @@ class Reducer {
     census_.clear();
     census_.collect(g_, residual_[static_cast<size_t>(i)]);
     for (int v : census_.vars)
-      addOccurrence(v, i);
+      occurrences_.add(v, i);
     for (int v : census_.ders) {
-      addOccurrence(v, i);
+      occurrences_.add(v, i);
       differential_[static_cast<size_t>(v)] = true;
     }
-  }
-
-  // Records that equation i uses unknown v. A list starts with room for six entries: the
-  // 24 bytes that glibc's smallest block holds anyway, so that the usual few uses need no
-  // reallocation as the list grows one by one.
-  void addOccurrence(int v, int i) {
-    std::vector<int>& list = occurrences_[static_cast<size_t>(v)];
-    if (list.capacity() == 0) list.reserve(6);
-    list.push_back(i);
   }
 
   // Tries to eliminate one unknown with each live equation, defining it by the equation;
@@ -474,9 +546,9 @@ class Reducer {
   // one past it would grow it without bound (a chain of blocks collapsing into one residual,
   // N deep, in quadratic time), so such unknowns stay.
   bool usersFit(int v, int definingEquation) {
-    for (int j : occurrences_[static_cast<size_t>(v)])
-      if (j != definingEquation && alive_[static_cast<size_t>(j)] && pastSizeLimit(j)) return false;
-    return true;
+    return occurrences_.all(v, [&](int j) {
+      return j == definingEquation || !alive_[static_cast<size_t>(j)] || !pastSizeLimit(j);
+    });
   }
 
   // Whether equation j's residual is past the size limit, counted once for each residual it
@@ -499,8 +571,8 @@ class Reducer {
     removed_++;
 
     // Substitute into every other equation that uses v.
-    std::vector<int> users = std::move(occurrences_[static_cast<size_t>(v)]);
-    occurrences_[static_cast<size_t>(v)].clear();
+    std::vector<int>& users = users_;
+    occurrences_.take(v, users);
     std::sort(users.begin(), users.end());
     users.erase(std::unique(users.begin(), users.end()), users.end());
     const ex::NodeId leafV = g_.variable(v);
@@ -571,7 +643,8 @@ class Reducer {
   // large build, reuses their memory. Node ids stay as they are.
   void releaseScratch() {
     folder_.reset();
-    std::vector<std::vector<int>>().swap(occurrences_);
+    occurrences_.release();
+    std::vector<int>().swap(users_);
     std::vector<int>().swap(order_);
     std::vector<int>().swap(parent_);
     std::vector<double>().swap(sign_);
@@ -602,7 +675,8 @@ class Reducer {
   std::vector<ex::NodeId> definition_;                       ///< kNoNode for a kept unknown
   std::vector<std::pair<ex::NodeId, double>> aliasPending_;  ///< scratch of aliasForm()
   std::vector<bool> differential_;
-  std::vector<std::vector<int>> occurrences_;  ///< may hold duplicates and stale entries
+  OccurrenceLists occurrences_;  ///< may hold duplicates and stale entries
+  std::vector<int> users_;       ///< scratch of eliminate()
   std::vector<int> order_;
   std::vector<int> parent_;
   std::vector<double> sign_;

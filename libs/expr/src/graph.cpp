@@ -158,13 +158,37 @@ void Graph::closeDraft(NodeId begin) {
   lastDraftBegin_ = begin;
   draftBegin_ = kNoNode;
   ++draftsClosed_;
+  settleLeafCache();
 }
 
 NodeId Graph::leaf(Op op, int index) {
   GraphNode n;
   n.op = op;
   n.a = static_cast<std::uint32_t>(index);
+  if (index >= 0 && (op == Op::Variable || op == Op::Derivative))
+    return cachedLeaf(op == Op::Variable ? kVariableLeaves : kDerivativeLeaves, n.a, n);
   return intern(n);
+}
+
+// A leaf from its cache, interned (and remembered) the first time; one made in a draft is
+// listed so that settleLeafCache() can follow it.
+NodeId Graph::cachedLeaf(int kind, std::uint32_t key, const GraphNode& n) {
+  std::vector<NodeId>& cache = leafCache_[kind];
+  if (key < cache.size() && cache[key] != kNoNode) return cache[key];
+  const NodeId id = intern(n);
+  if (key >= cache.size()) cache.resize(size_t{key} + 1, kNoNode);
+  cache[key] = id;
+  if (inDraft() && id >= draftBegin_) draftLeaves_.emplace_back(kind, key);
+  return id;
+}
+
+// After a draft closed: the cached leaves it made are its kept nodes' new ids, or forgotten.
+void Graph::settleLeafCache() {
+  for (const auto& [kind, key] : draftLeaves_) {
+    NodeId& entry = leafCache_[kind][key];
+    entry = draftMap(entry);
+  }
+  draftLeaves_.clear();
 }
 
 // Constants by bit pattern: -0 and 0 stay apart, NaN payloads too (as sameConstant does).
@@ -197,7 +221,7 @@ NodeId Graph::constant(double value, int recipe) {
   GraphNode n;
   n.op = Op::Constant;
   n.a = slot;
-  return intern(n);
+  return cachedLeaf(kConstantLeaves, slot, n);
 }
 
 std::uint32_t Graph::nameId(std::string_view name) {
@@ -223,23 +247,6 @@ NodeId Graph::symbol(std::string_view name, int symbolIndex) {
   n.a = nameId(name);
   n.b = static_cast<std::uint32_t>(symbolIndex);
   return intern(n);
-}
-
-int Graph::index(NodeId id) const {
-  const GraphNode& n = nodes_[id];
-  switch (n.op) {
-    case Op::Variable:
-    case Op::Derivative:
-    case Op::External:
-      return static_cast<int>(n.a);
-    case Op::Symbol:
-      return static_cast<int>(n.b);
-    case Op::Table:
-    case Op::TableSlope:
-      return static_cast<int>(n.c);
-    default:
-      return -1;
-  }
 }
 
 const std::string& Graph::name(NodeId id) const {

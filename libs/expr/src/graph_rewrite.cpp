@@ -303,11 +303,6 @@ void foldInputs(const Graph& g, NodeId id, std::vector<NodeId>& out) {
 
 }  // namespace
 
-NodeId LinearFolder::foldedOf(NodeId id) const {
-  if (g_.isLeaf(id)) return id;
-  return id < folded_.size() ? folded_[id] : kNoNode;
-}
-
 // One node whose inputs are folded: a combination rebuilt from its folded terms (kept when
 // it has nothing to merge, fold or distribute), another operator rebuilt when an operand
 // folded.

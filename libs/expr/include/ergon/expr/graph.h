@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <tsl/robin_map.h>
@@ -109,8 +110,14 @@ class Graph {
   NodeId constant(double value, int recipe);
   /// The recipe of a constant under the active recipe trace (-1: none, or no trace).
   int recipeOf(NodeId id) const;
-  NodeId variable(int index) { return leaf(Op::Variable, index); }
-  NodeId derivative(int index) { return leaf(Op::Derivative, index); }
+  NodeId variable(int index) {
+    const NodeId known = knownLeaf(kVariableLeaves, index);
+    return known != kNoNode ? known : leaf(Op::Variable, index);
+  }
+  NodeId derivative(int index) {
+    const NodeId known = knownLeaf(kDerivativeLeaves, index);
+    return known != kNoNode ? known : leaf(Op::Derivative, index);
+  }
   NodeId time() { return leaf(Op::Time, -1); }
   NodeId external(int slot, std::string_view name);
   NodeId symbol(std::string_view name, int symbolIndex = 0);
@@ -148,7 +155,22 @@ class Graph {
   const double& constantValue(NodeId id) const { return constants_[nodes_[id].a]; }
   /// The unknown of a Variable or Derivative, the slot of an External, the table of a Table
   /// or TableSlope, the 1-based index of a Symbol; -1 otherwise.
-  int index(NodeId id) const;
+  int index(NodeId id) const {
+    const GraphNode& n = nodes_[id];
+    switch (n.op) {
+      case Op::Variable:
+      case Op::Derivative:
+      case Op::External:
+        return static_cast<int>(n.a);
+      case Op::Symbol:
+        return static_cast<int>(n.b);
+      case Op::Table:
+      case Op::TableSlope:
+        return static_cast<int>(n.c);
+      default:
+        return -1;
+    }
+  }
   /// The name of a Symbol or External.
   const std::string& name(NodeId id) const;
 
@@ -195,6 +217,15 @@ class Graph {
   friend class TreeImporter;
   NodeId leaf(Op op, int index);
   NodeId intern(const GraphNode& n);
+  NodeId cachedLeaf(int kind, std::uint32_t key, const GraphNode& n);
+  /// The cached leaf of that kind and index, kNoNode when not made yet.
+  NodeId knownLeaf(int kind, int index) const {
+    const std::vector<NodeId>& cache = leafCache_[kind];
+    return index >= 0 && static_cast<size_t>(index) < cache.size()
+               ? cache[static_cast<size_t>(index)]
+               : kNoNode;
+  }
+  void settleLeafCache();
   void reindex();
   void closeDraft(NodeId begin);
   NodeId operatorNode(Op op, NodeId a, NodeId b = kNoNode, NodeId c = kNoNode, int table = -1);
@@ -243,6 +274,13 @@ class Graph {
   std::vector<NodeId> draftPending_;  ///< scratch of commitDraft()
   std::uint64_t draftsClosed_ = 0;
   tsl::robin_map<std::uint64_t, std::uint32_t, MixHash> constantIndex_;  ///< by bit pattern
+  // The leaves looked up most, found without hashing: Variable and Derivative nodes by the
+  // unknown's index, Constant nodes by their slot in the constant table (kNoNode: not made
+  // yet). Entries made in the open draft are listed (kind, key), to follow their nodes when
+  // it closes.
+  static constexpr int kVariableLeaves = 0, kDerivativeLeaves = 1, kConstantLeaves = 2;
+  std::vector<NodeId> leafCache_[3];
+  std::vector<std::pair<int, std::uint32_t>> draftLeaves_;
   tsl::robin_map<std::string, std::uint32_t> nameIndex_;
 };
 

@@ -71,7 +71,10 @@ class LinearFolder {
   void settle();
 
  private:
-  NodeId foldedOf(NodeId id) const;
+  NodeId foldedOf(NodeId id) const {
+    if (g_.isLeaf(id)) return id;
+    return id < folded_.size() ? folded_[id] : kNoNode;
+  }
   NodeId foldOne(NodeId id);
   Graph& g_;
   std::vector<std::pair<NodeId, double>> terms_;  ///< scratch of foldOne()
