@@ -58,11 +58,13 @@ struct SignalShape {
   int size() const { return rows * cols; }
 };
 
-/// Where a bond attaches to a flat node.
+/// Where a bond attaches to a flat node (16 bytes: 120 000 of them for 60 000 bonds).
 struct Attachment {
   int bond;
-  std::string port;  ///< "p", "p1", "p2", "" (junction), "inner"/"outer" (component port)
-  int sign;          ///< +1 when the bond's power points into the node
+  int sign;  ///< +1 when the bond's power points into the node
+  /// "p", "p1", "p2", "" (junction), "inner"/"outer" (component port): a view of a static
+  /// name (model::powerPortNames or a literal).
+  std::string_view port;
 };
 
 /// The parameters of a component by name (Component::findParameter scans the list; a
@@ -170,7 +172,9 @@ class Flattener {
             const FlattenOptions& options)
       : topFile_(file), library_(library), options_(options) {}
 
-  FlatModel run(const Component& top) {
+  // `owned`: the top component when it is handed over (the same object as `top`), so that
+  // its parts are freed once read; nullptr when the caller keeps it.
+  FlatModel run(const Component& top, Component* owned) {
     root_ = std::make_unique<Instance>();
     root_->declared = &top;
     root_->file = topFile_;
@@ -190,14 +194,12 @@ class Flattener {
     reserveNodesAndBonds(*root_);
     createNodes(*root_);
     connectBonds(*root_);
+    // The bonds are read only to connect them (a flat bond keeps its index in its
+    // component for the editor): a top component handed over frees its own.
+    if (owned && root_->component == owned) owned->bonds = std::vector<model::Bond>();
     checkAttachments();
     attachments_ = std::vector<std::vector<Attachment>>();
-    // Two unknowns per bond component, and about as many equations.
-    size_t bondUnknowns = 0;
-    for (const auto& b : result_.graph.bonds)
-      bondUnknowns += 2 * static_cast<size_t>(b.dim);
-    result_.system.unknowns.reserve(bondUnknowns + bondUnknowns / 4);
-    result_.system.equations.reserve(bondUnknowns + bondUnknowns / 4);
+    reserveUnknownsAndEquations(*root_);
     createBondUnknowns();
     createBlockUnknowns(*root_);
     checkSignalLinks(*root_);
@@ -712,6 +714,34 @@ class Flattener {
     result_.graph.bonds.reserve(bonds);
   }
 
+  // Room for the flat system: two unknowns per bond component, a state per storage entry, an
+  // output per signal block (a block with a vector or matrix output grows the table), and as
+  // many equations as unknowns (what a model that is not refused as singular has); an
+  // element path per element.
+  void reserveUnknownsAndEquations(const Instance& root) {
+    size_t unknowns = 0;
+    for (const auto& b : result_.graph.bonds)
+      unknowns += 2 * static_cast<size_t>(b.dim);
+    std::vector<const Instance*> pending{&root};
+    while (!pending.empty()) {
+      const Instance& inst = *pending.back();
+      pending.pop_back();
+      for (const Element* e : inst.elementOrder) {
+        const bool storage = e->kind == ElementKind::C || e->kind == ElementKind::I;
+        if (storage && !detail::isRigidStorage(*e)) unknowns += static_cast<size_t>(e->dim);
+        if (e->kind == ElementKind::Expression || e->kind == ElementKind::Gain ||
+            e->kind == ElementKind::Sum || e->kind == ElementKind::Table ||
+            e->kind == ElementKind::Integrator)
+          ++unknowns;
+      }
+      for (const auto& [id, child] : inst.children)
+        pending.push_back(child.get());
+    }
+    result_.system.unknowns.reserve(unknowns);
+    result_.system.equations.reserve(unknowns);
+    result_.system.elementPaths.reserve(static_cast<size_t>(result_.elementCount));
+  }
+
   void createNodes(Instance& inst) {
     for (const Element* element : inst.elementOrder) {
       const Element& e = *element;
@@ -729,7 +759,7 @@ class Flattener {
   // rows, or an expression with a matrix value) sets its ports' sizes; its signal inputs
   // count by their shapes here (valueShape), since they cannot be resolved before every node
   // exists.
-  int portDim(Instance& inst, const Element& e, const std::string& port) {
+  int portDim(Instance& inst, const Element& e, std::string_view port) {
     if (e.kind == ElementKind::TF || e.kind == ElementKind::MTF || e.kind == ElementKind::GY ||
         e.kind == ElementKind::MGY) {
       const char* key = (e.kind == ElementKind::TF || e.kind == ElementKind::MTF) ? "m" : "r";
@@ -758,8 +788,8 @@ class Flattener {
     return "bond #" + std::to_string(n) + " (" + b.from.text() + " -> " + b.to.text() + ")";
   }
 
-  // Resolves one end of bond number `n` to (node, port).
-  std::pair<int, std::string> bondEnd(Instance& inst, const Endpoint& ep, int n,
+  // Resolves one end of bond number `n` to (node, port); the port is a view of a static name.
+  std::pair<int, std::string_view> bondEnd(Instance& inst, const Endpoint& ep, int n,
                                       const model::Bond& b) {
     struct LazyText {
       int n;
@@ -787,9 +817,9 @@ class Flattener {
       return {node, "inner"};
     }
     const auto& names = model::powerPortNames(e->kind);
-    std::string port = ep.port;
-    if (port.empty() && names.size() == 1) port = names[0];
-    if (std::find(names.begin(), names.end(), port) == names.end()) {
+    const std::string& port = ep.port.empty() && names.size() == 1 ? names[0] : ep.port;
+    const auto named = std::find(names.begin(), names.end(), port);
+    if (named == names.end()) {
       std::string list;
       for (const auto& name : names)
         list += (list.empty() ? "" : ", ") + name;
@@ -797,7 +827,7 @@ class Flattener {
            what + ": " + model::kindName(e->kind) + " has ports " + list +
                (ep.port.empty() ? "; name one" : ", not \"" + ep.port + "\""));
     }
-    return {node, port};
+    return {node, *named};
   }
 
   void connectBonds(Instance& inst) {
@@ -823,8 +853,8 @@ class Flattener {
       fb.owner = inst.path;
       fb.documentBond = n - 1;
       result_.graph.bonds.push_back(fb);
-      attachments_[fromNode].push_back({bond, fromPort, -1});
-      attachments_[toNode].push_back({bond, toPort, +1});
+      attachments_[fromNode].push_back({bond, -1, fromPort});
+      attachments_[toNode].push_back({bond, +1, toPort});
     }
     for (auto& [id, child] : inst.children)
       connectBonds(*child);
@@ -1697,7 +1727,12 @@ class Flattener {
 
 FlatModel flatten(const Component& top, const std::string& file, model::ComponentLibrary& library,
                   const FlattenOptions& options) {
-  return Flattener(file, library, options).run(top);
+  return Flattener(file, library, options).run(top, nullptr);
+}
+
+FlatModel flatten(Component&& top, const std::string& file, model::ComponentLibrary& library,
+                  const FlattenOptions& options) {
+  return Flattener(file, library, options).run(top, &top);
 }
 
 }  // namespace ergon::dae

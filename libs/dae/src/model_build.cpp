@@ -254,7 +254,7 @@ BuiltModel buildModel(model::Component document, const std::string& file,
     FlattenOptions flattenOptions;
     flattenOptions.overrides = options.overrides;
     flattenOptions.arrayOverrides = options.arrayOverrides;
-    b.flat = flatten(document, file, library, flattenOptions);
+    b.flat = flatten(std::move(document), file, library, flattenOptions);
   }
   document = model::Component();
   // The flat bond graph serves causality only, which a model built only to run does not

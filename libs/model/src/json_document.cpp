@@ -121,12 +121,16 @@ JsonDocument::JsonDocument(const std::string& text, const std::string& fileName)
   // every text within the limit, and the few beyond it that end in an empty array or object
   // at level kMaxJsonDepth + 1, which the tape tells.
   // `padded`: the text's buffer has simdjson's padding after it, so no copy is needed.
+  // The parser is local: its structural indexes (4 bytes a token) and any padded copy of
+  // the text go before the document's values are read into a model.
   auto parse = [&](std::string_view json, bool padded) {
-    if (parser_.allocate(std::max<size_t>(json.size(), simdjson::dom::MINIMAL_DOCUMENT_CAPACITY),
-                         kMaxJsonDepth + 1) != simdjson::SUCCESS)
+    simdjson::dom::parser parser;
+    if (parser.allocate(std::max<size_t>(json.size(), simdjson::dom::MINIMAL_DOCUMENT_CAPACITY),
+                        kMaxJsonDepth + 1) != simdjson::SUCCESS)
       return simdjson::MEMALLOC;
-    simdjson::error_code e = parser_.parse(json.data(), json.size(), !padded).get(root_);
-    if (e == simdjson::SUCCESS && nestingDepth(parser_.doc) > kMaxJsonDepth)
+    simdjson::error_code e =
+        parser.parse_into_document(document_, json.data(), json.size(), !padded).get(root_);
+    if (e == simdjson::SUCCESS && nestingDepth(document_) > kMaxJsonDepth)
       e = simdjson::DEPTH_ERROR;
     return e;
   };

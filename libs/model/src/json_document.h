@@ -16,8 +16,8 @@ namespace ergon::model::detail {
 /// (simdjson reads up to this far past the end); with less, it parses a padded copy.
 constexpr size_t kJsonPadding = simdjson::SIMDJSON_PADDING;
 
-/// One parsed text. Its values are views into the parser's memory: keep the document alive
-/// while they are read.
+/// One parsed text. Its values are views into the document's memory: keep it alive while
+/// they are read.
 class JsonDocument {
  public:
   /// Parses `text` (in place when its capacity leaves kJsonPadding bytes after its end); throws
@@ -31,7 +31,9 @@ class JsonDocument {
   JsonValue root() const { return JsonValue(root_); }
 
  private:
-  simdjson::dom::parser parser_;
+  // The parsed values (tape and strings); the parser's own buffers (the structural indexes,
+  // a padded copy of the text) are freed as soon as the text is parsed.
+  simdjson::dom::document document_;
   simdjson::dom::element root_;
 };
 
