@@ -790,7 +790,7 @@ class Flattener {
 
   // Resolves one end of bond number `n` to (node, port); the port is a view of a static name.
   std::pair<int, std::string_view> bondEnd(Instance& inst, const Endpoint& ep, int n,
-                                      const model::Bond& b) {
+                                           const model::Bond& b) {
     struct LazyText {
       int n;
       const model::Bond& b;

@@ -97,7 +97,7 @@ FlatModel flatten(const model::Component& top, const std::string& file,
 /// The same for a top component handed over: the parts of it that the flattening has read
 /// are freed as it goes (its bonds once connected), so that a large model's document and its
 /// flat model are not all alive at once. What is left of `top` is only to be destroyed.
-FlatModel flatten(model::Component&& top, const std::string& file,
-                  model::ComponentLibrary& library, const FlattenOptions& options = {});
+FlatModel flatten(model::Component&& top, const std::string& file, model::ComponentLibrary& library,
+                  const FlattenOptions& options = {});
 
 }  // namespace ergon::dae
