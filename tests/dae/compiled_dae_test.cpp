@@ -140,10 +140,11 @@ TEST(CompiledDae, ExamplesHaveExactJacobiansAndValidPatterns) {
 // Two tapes with the same instructions (operators, registers, constants' bits) and outputs.
 void expectSameTape(const ex::Tape& a, const ex::Tape& b, const char* which) {
   SCOPED_TRACE(which);
-  ASSERT_EQ(a.instructions().size(), b.instructions().size());
-  for (size_t k = 0; k < a.instructions().size(); ++k) {
-    const ex::Tape::Instruction& x = a.instructions()[k];
-    const ex::Tape::Instruction& y = b.instructions()[k];
+  const std::vector<ex::Tape::Instruction> xs = a.instructions(), ys = b.instructions();
+  ASSERT_EQ(xs.size(), ys.size());
+  for (size_t k = 0; k < xs.size(); ++k) {
+    const ex::Tape::Instruction& x = xs[k];
+    const ex::Tape::Instruction& y = ys[k];
     ASSERT_TRUE(x.op == y.op && x.dst == y.dst && x.a == y.a && x.b == y.b && x.c == y.c &&
                 std::memcmp(&x.value, &y.value, sizeof(double)) == 0)
         << "instruction " << k;

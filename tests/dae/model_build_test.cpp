@@ -70,10 +70,11 @@ TEST(ModelBuild, RunOnlyBuildCompilesTheSameResiduals) {
 // Two tapes with the same instructions (operators, registers, constants' bits) and outputs.
 void expectSameTape(const expr::Tape& a, const expr::Tape& b, const char* which) {
   SCOPED_TRACE(which);
-  ASSERT_EQ(a.instructions().size(), b.instructions().size());
-  for (size_t k = 0; k < a.instructions().size(); ++k) {
-    const expr::Tape::Instruction& x = a.instructions()[k];
-    const expr::Tape::Instruction& y = b.instructions()[k];
+  const std::vector<expr::Tape::Instruction> xs = a.instructions(), ys = b.instructions();
+  ASSERT_EQ(xs.size(), ys.size());
+  for (size_t k = 0; k < xs.size(); ++k) {
+    const expr::Tape::Instruction& x = xs[k];
+    const expr::Tape::Instruction& y = ys[k];
     ASSERT_TRUE(x.op == y.op && x.dst == y.dst && x.a == y.a && x.b == y.b && x.c == y.c &&
                 std::memcmp(&x.value, &y.value, sizeof(double)) == 0)
         << "instruction " << k;

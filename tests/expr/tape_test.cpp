@@ -6,11 +6,15 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "ergon/base/error.h"
 #include "ergon/expr/differentiate.h"
 #include "ergon/expr/graph.h"
 #include "expr_test_util.h"
+#include "op_math.h"
 
 namespace ergon::expr {
 namespace {
@@ -112,6 +116,69 @@ TEST(Tape, DeepChain) {
   chain.reset();
 }
 
+// The registers' layout: t, the leaves of each array in slot order, the constants, then the
+// operations, each instruction writing the next register; evaluation gives the tree's value
+// and wants each array a leaf reads.
+TEST(Tape, LeavesAndConstantsComeBeforeTheOperations) {
+  const ExprPtr e = add(
+      add(mul(constant(2.5), variable(7)), sub(variable(1), derivative(0))),
+      add(mul(external(1, "e"), heldRelation(0)), add(timeNode(), div(variable(2), variable(3)))));
+  const Tape tape({e, variable(3), constant(-1.5)});
+  const std::vector<Tape::Instruction> code = tape.instructions();
+  ASSERT_EQ(static_cast<int>(code.size()), tape.instructionCount());
+  EXPECT_EQ(tape.registerCount(), tape.instructionCount());
+  // The leaves and constants first, in this order, then only operations on earlier registers.
+  const std::vector<std::pair<Op, int>> leaves = {
+      {Op::Time, -1},     {Op::Variable, 1},   {Op::Variable, 2}, {Op::Variable, 3},
+      {Op::Variable, 7},  {Op::Derivative, 0}, {Op::External, 1}, {Op::Held, 0},
+      {Op::Constant, -1}, {Op::Constant, -1}};
+  ASSERT_GT(code.size(), leaves.size());
+  for (size_t k = 0; k < code.size(); ++k) {
+    EXPECT_EQ(code[k].dst, static_cast<int>(k));
+    if (k < leaves.size()) {
+      EXPECT_EQ(code[k].op, leaves[k].first) << "instruction " << k;
+      if (leaves[k].second >= 0) {
+        EXPECT_EQ(code[k].a, leaves[k].second) << "instruction " << k;
+      }
+    } else {
+      EXPECT_GT(detail::arityOf(code[k].op), 0) << "instruction " << k;
+      EXPECT_TRUE(code[k].a >= 0 && code[k].a < code[k].dst && code[k].b < code[k].dst);
+    }
+  }
+  EXPECT_EQ(tape.constants(), (std::vector<double>{2.5, -1.5}));
+  EXPECT_EQ(tape.outputRegisters()[1], 3);
+  EXPECT_EQ(tape.outputRegisters()[2], 9);
+  EXPECT_TRUE(tape.usesExternals());
+  EXPECT_FALSE(Tape({parseXyz("x + t")}).usesExternals());
+
+  // The values, twice with one scratch, as the trees evaluate.
+  const double y[8] = {9.0, 0.5, 2.0, -4.0, 9.0, 9.0, 9.0, 1.25};
+  const double yp[1] = {-0.75}, externals[2] = {9.0, 3.0}, modes[1] = {-1.0};
+  std::vector<double> scratch(static_cast<size_t>(tape.registerCount()));
+  double out[3];
+  const EvalContext context{0.4, y, yp, nullptr, externals, modes};
+  for (int pass = 0; pass < 2; ++pass) {
+    tape.evaluate(0.4, y, yp, externals, modes, scratch.data(), out);
+    EXPECT_EQ(out[0], evaluate(e, context));
+    EXPECT_EQ(out[1], -4.0);
+    EXPECT_EQ(out[2], -1.5);
+  }
+  // Each array that a leaf reads must be there.
+  const auto missing = [&](const double* yy, const double* yyp, const double* ee, const double* mm,
+                           const std::string& what) {
+    try {
+      tape.evaluate(0.4, yy, yyp, ee, mm, scratch.data(), out);
+      ADD_FAILURE() << "no error without " << what;
+    } catch (const InternalError& error) {
+      EXPECT_EQ(std::string(error.what()), "internal error: tape evaluated without " + what);
+    }
+  };
+  missing(nullptr, yp, externals, modes, "unknowns");
+  missing(y, nullptr, externals, modes, "derivatives");
+  missing(y, yp, nullptr, modes, "external values");
+  missing(y, yp, externals, nullptr, "held relations");
+}
+
 // Unresolved names cannot be compiled.
 TEST(Tape, RejectsSymbols) {
   EXPECT_THROW(Tape({parse("k*2")}), InternalError);
@@ -154,10 +221,11 @@ TEST(Tape, MatchesEvaluate) {
 
 // Two tapes with the same instructions (operators, registers, constants' bits) and outputs.
 void expectSameTape(const Tape& a, const Tape& b) {
-  ASSERT_EQ(a.instructions().size(), b.instructions().size());
-  for (size_t k = 0; k < a.instructions().size(); ++k) {
-    const Tape::Instruction& x = a.instructions()[k];
-    const Tape::Instruction& y = b.instructions()[k];
+  const std::vector<Tape::Instruction> xs = a.instructions(), ys = b.instructions();
+  ASSERT_EQ(xs.size(), ys.size());
+  for (size_t k = 0; k < xs.size(); ++k) {
+    const Tape::Instruction& x = xs[k];
+    const Tape::Instruction& y = ys[k];
     EXPECT_TRUE(x.op == y.op && x.dst == y.dst && x.a == y.a && x.b == y.b && x.c == y.c &&
                 std::memcmp(&x.value, &y.value, sizeof(double)) == 0)
         << "instruction " << k;

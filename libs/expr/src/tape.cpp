@@ -2,9 +2,11 @@
 
 #include "ergon/expr/tape.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <initializer_list>
+#include <string>
 
 #include "ergon/base/error.h"
 #include "ergon/expr/recipe_trace.h"
@@ -239,16 +241,100 @@ void TapeCompiler::addConstant(double value, int recipe) {
 
 Tape TapeCompiler::finish() {
   walk_.reset();
-  return Tape(std::move(code_), std::move(outputRegisters_), tables_, std::move(recipeSlots_));
+  const std::vector<Tape::Instruction> code = std::move(code_);
+  return Tape(code, std::move(outputRegisters_), tables_, std::move(recipeSlots_));
 }
 
-Tape::Tape(std::vector<Instruction> code, std::vector<int> outputRegisters, const Tables* tables,
-           std::vector<std::pair<int, int>> recipeSlots)
-    : code_(std::move(code)),
-      outputRegisters_(std::move(outputRegisters)),
-      registerCount_(static_cast<int>(code_.size())),
-      tables_(tables),
-      recipeSlots_(std::move(recipeSlots)) {}
+// The compiled instructions laid out for evaluation: the registers of t, of the leaves of
+// each array by slot (runs of consecutive slots, each copied as one block), of the constants
+// (one block), then of the operations, which keep only their operator and operands.
+Tape::Tape(const std::vector<Instruction>& code, std::vector<int> outputRegisters,
+           const Tables* tables, std::vector<std::pair<int, int>> recipeSlots)
+    : outputRegisters_(std::move(outputRegisters)),
+      registerCount_(static_cast<int>(code.size())),
+      tables_(tables) {
+  // The leaves of each array as (slot, instruction), the constants, and the operations' count.
+  std::vector<std::pair<int, int>> leaves[kSourceCount];
+  std::vector<int> registerOf(code.size(), -1);  ///< by instruction: its register
+  std::vector<int> constantOf(code.size(), -1);  ///< by instruction: its constant slot
+  int time = -1;
+  size_t operationCount = 0;
+  for (size_t k = 0; k < code.size(); ++k) {
+    const Instruction& ins = code[k];
+    ERGON_ASSERT(ins.dst == static_cast<int>(k));
+    switch (ins.op) {
+      case Op::Time:
+        time = ins.dst;
+        break;
+      case Op::Variable:
+        leaves[kUnknowns].emplace_back(ins.a, ins.dst);
+        break;
+      case Op::Derivative:
+        leaves[kDerivatives].emplace_back(ins.a, ins.dst);
+        break;
+      case Op::External:
+        leaves[kExternals].emplace_back(ins.a, ins.dst);
+        break;
+      case Op::Held:
+        leaves[kModes].emplace_back(ins.a, ins.dst);
+        break;
+      case Op::Constant:
+        constantOf[k] = static_cast<int>(constants_.size());
+        constants_.push_back(ins.value);
+        break;
+      default:
+        ++operationCount;
+    }
+  }
+
+  // t first, then each array's leaves in slot order, consecutive slots one run.
+  int next = 0;
+  if (time >= 0) {
+    timeRegister_ = next;
+    registerOf[static_cast<size_t>(time)] = next++;
+  }
+  for (int s = 0; s < kSourceCount; ++s) {
+    std::sort(leaves[s].begin(), leaves[s].end());
+    std::vector<Copy>& runs = copies_[s];
+    for (const auto& [slot, instruction] : leaves[s]) {
+      if (!runs.empty() && runs.back().from + runs.back().count == slot) {
+        ++runs.back().count;
+      } else {
+        ERGON_ASSERT(runs.empty() || runs.back().from + runs.back().count < slot);
+        runs.push_back({slot, next, 1});
+      }
+      registerOf[static_cast<size_t>(instruction)] = next++;
+    }
+  }
+
+  // The constants' block, and the recipe slots as slots of it.
+  constantBase_ = next;
+  for (size_t k = 0; k < code.size(); ++k)
+    if (constantOf[k] >= 0) registerOf[k] = constantBase_ + constantOf[k];
+  next += static_cast<int>(constants_.size());
+  for (const auto& [instruction, recipe] : recipeSlots)
+    recipeSlots_.emplace_back(constantOf[static_cast<size_t>(instruction)], recipe);
+
+  // The operations in compile order, their operands renumbered (a table's id kept).
+  operationBase_ = next;
+  operations_.reserve(operationCount);
+  const auto renumbered = [&registerOf](int reg) {
+    return reg < 0 ? -1 : registerOf[static_cast<size_t>(reg)];
+  };
+  for (size_t k = 0; k < code.size(); ++k) {
+    const Instruction& ins = code[k];
+    if (registerOf[k] >= 0) continue;  // a leaf or constant
+    const bool table = ins.op == Op::Table || ins.op == Op::TableSlope;
+    operations_.push_back(
+        {ins.op, renumbered(ins.a), table ? ins.b : renumbered(ins.b), renumbered(ins.c)});
+    registerOf[k] = next++;
+  }
+  ERGON_ASSERT(next == registerCount_);
+
+  // The outputs' registers renumbered.
+  for (int& reg : outputRegisters_)
+    reg = renumbered(reg);
+}
 
 Tape::Tape(const std::vector<ExprPtr>& outputs, const Tables* tables) {
   TapeCompiler compiler(tables);
@@ -264,7 +350,8 @@ Tape::Tape(const Graph& graph, const std::vector<NodeId>& outputs, const Tables*
   *this = compiler.finish();
 }
 
-// One pass over the instructions; If selects between both computed branches.
+// The leaves and constants copied in as blocks, then one pass over the operations; If
+// selects between both computed branches.
 void Tape::evaluate(double t, const double* y, const double* yp, double* scratch,
                     double* out) const {
   evaluate(t, y, yp, nullptr, scratch, out);
@@ -278,42 +365,45 @@ void Tape::evaluate(double t, const double* y, const double* yp, const double* e
 void Tape::evaluate(double t, const double* y, const double* yp, const double* externals,
                     const double* modes, double* scratch, double* out) const {
   double* r = scratch;
-  for (const Instruction& ins : code_) {
+  // t, and each array's runs of slots read (the array must be there when one is).
+  if (timeRegister_ >= 0) r[timeRegister_] = t;
+  const double* const from[kSourceCount] = {y, yp, externals, modes};
+  static const char* const kMissing[kSourceCount] = {"unknowns", "derivatives", "external values",
+                                                     "held relations"};
+  for (int s = 0; s < kSourceCount; ++s) {
+    const std::vector<Copy>& runs = copies_[s];
+    if (runs.empty()) continue;
+    if (!from[s])
+      throw InternalError(std::string("internal error: tape evaluated without ") + kMissing[s]);
+    for (const Copy& run : runs) {
+      if (run.count == 1) {
+        r[run.to] = from[s][run.from];
+      } else {
+        std::memcpy(r + run.to, from[s] + run.from,
+                    static_cast<size_t>(run.count) * sizeof(double));
+      }
+    }
+  }
+
+  // The constants' block.
+  if (!constants_.empty())
+    std::memcpy(r + constantBase_, constants_.data(), constants_.size() * sizeof(double));
+
+  // The operations, each writing the register after the previous one's.
+  double* dst = r + operationBase_;
+  for (const Operation& op : operations_) {
     double v;
-    switch (ins.op) {
-      case Op::Constant:
-        v = ins.value;
-        break;
-      case Op::Time:
-        v = t;
-        break;
-      case Op::Variable:
-        if (!y) throw InternalError("internal error: tape evaluated without unknowns");
-        v = y[ins.a];
-        break;
-      case Op::Derivative:
-        if (!yp) throw InternalError("internal error: tape evaluated without derivatives");
-        v = yp[ins.a];
-        break;
-      case Op::External:
-        if (!externals)
-          throw InternalError("internal error: tape evaluated without external values");
-        v = externals[ins.a];
-        break;
-      case Op::Held:
-        if (!modes) throw InternalError("internal error: tape evaluated without held relations");
-        v = modes[ins.a];
-        break;
+    switch (op.op) {
       case Op::If:
-        v = detail::truthOf(r[ins.a]) ? r[ins.b] : r[ins.c];
+        v = detail::truthOf(r[op.a]) ? r[op.b] : r[op.c];
         break;
       case Op::Table:
       case Op::TableSlope: {
-        if (!tables_ || ins.b >= static_cast<int>(tables_->size()))
-          throw InternalError("internal error: table " + std::to_string(ins.b) +
+        if (!tables_ || op.b >= static_cast<int>(tables_->size()))
+          throw InternalError("internal error: table " + std::to_string(op.b) +
                               " is not available for evaluation");
-        const Table& table = (*tables_)[static_cast<size_t>(ins.b)];
-        v = ins.op == Op::Table ? table.value(r[ins.a]) : table.slope(r[ins.a]);
+        const Table& table = (*tables_)[static_cast<size_t>(op.b)];
+        v = op.op == Op::Table ? table.value(r[op.a]) : table.slope(r[op.a]);
         break;
       }
       case Op::Neg:
@@ -329,39 +419,52 @@ void Tape::evaluate(double t, const double* y, const double* yp, const double* e
       case Op::Sqrt:
       case Op::Abs:
       case Op::Sign:
-        v = detail::applyUnary(ins.op, r[ins.a]);
+        v = detail::applyUnary(op.op, r[op.a]);
         break;
       default:
-        v = detail::applyBinary(ins.op, r[ins.a], r[ins.b]);
+        v = detail::applyBinary(op.op, r[op.a], r[op.b]);
         break;
     }
-    r[ins.dst] = v;
+    *dst++ = v;
   }
   for (size_t k = 0; k < outputRegisters_.size(); ++k)
     out[k] = r[outputRegisters_[k]];
 }
 
-// The constant table and its copy with other recipe values.
-std::vector<double> Tape::constants() const {
-  std::vector<double> out;
-  for (const Instruction& ins : code_)
-    if (ins.op == Op::Constant) out.push_back(ins.value);
+// The instructions rebuilt in register order from the layout.
+std::vector<Tape::Instruction> Tape::instructions() const {
+  static constexpr Op kLeafOp[kSourceCount] = {Op::Variable, Op::Derivative, Op::External,
+                                               Op::Held};
+  std::vector<Instruction> out;
+  out.reserve(static_cast<size_t>(registerCount_));
+  if (timeRegister_ >= 0) out.push_back({Op::Time, timeRegister_});
+  for (int s = 0; s < kSourceCount; ++s)
+    for (const Copy& run : copies_[s])
+      for (int i = 0; i < run.count; ++i)
+        out.push_back({kLeafOp[s], run.to + i, run.from + i});
+  for (size_t k = 0; k < constants_.size(); ++k) {
+    Instruction ins{Op::Constant, constantBase_ + static_cast<int>(k)};
+    ins.value = constants_[k];
+    out.push_back(ins);
+  }
+  for (size_t k = 0; k < operations_.size(); ++k) {
+    const Operation& op = operations_[k];
+    out.push_back({op.op, operationBase_ + static_cast<int>(k), op.a, op.b, op.c});
+  }
   return out;
 }
 
+// The copy with other recipe values in its constant slots.
 Tape Tape::withRecipeValues(const std::vector<double>& recipeValues, const Tables* tables) const {
   Tape copy = *this;
   copy.tables_ = tables;
-  for (const auto& [instruction, recipe] : recipeSlots_)
-    copy.code_[static_cast<size_t>(instruction)].value =
-        recipeValues.at(static_cast<size_t>(recipe));
+  for (const auto& [slot, recipe] : recipeSlots_)
+    copy.constants_[static_cast<size_t>(slot)] = recipeValues.at(static_cast<size_t>(recipe));
   return copy;
 }
 
 bool Tape::usesExternals() const {
-  for (const Instruction& ins : code_)
-    if (ins.op == Op::External) return true;
-  return false;
+  return !copies_[kExternals].empty();
 }
 
 }  // namespace ergon::expr

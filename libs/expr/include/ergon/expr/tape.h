@@ -1,6 +1,7 @@
 #pragma once
 // Compiled expressions: a flat instruction list over a register file. Evaluation walks no
-// tree and allocates nothing; common subexpressions are computed once.
+// tree and allocates nothing; common subexpressions are computed once. The registers are laid
+// out so that the leaves and constants are copied in as blocks and only operations execute.
 
 #include <memory>
 #include <utility>
@@ -24,7 +25,8 @@ class Tape {
   Tape(const Graph& graph, const std::vector<NodeId>& outputs, const Tables* tables = nullptr);
 
   int outputCount() const { return static_cast<int>(outputRegisters_.size()); }
-  int instructionCount() const { return static_cast<int>(code_.size()); }
+  /// Instructions compiled: one per distinct leaf, constant and operation.
+  int instructionCount() const { return registerCount_; }
   /// Size of the scratch buffer evaluate() needs.
   int registerCount() const { return registerCount_; }
 
@@ -41,16 +43,17 @@ class Tape {
   /// True when some output depends on an External leaf.
   bool usesExternals() const;
 
-  /// The tape's constant table: the value of each Constant instruction, in tape order.
-  std::vector<double> constants() const;
+  /// The tape's constant table: the value of each Constant instruction, in compile order.
+  std::vector<double> constants() const { return constants_; }
   /// Compiled under a recipe trace (recipe_trace.h): the constant slots whose values have a
-  /// recipe, as (instruction, recipe); empty without a trace.
+  /// recipe, as (slot of constants(), recipe); empty without a trace.
   const std::vector<std::pair<int, int>>& recipeSlots() const { return recipeSlots_; }
   /// A copy whose constant slots with a recipe hold the recipes' values `recipeValues`
   /// (RecipeTrace::evaluate), evaluating with `tables` (which must outlive it): the tape the
   /// same expressions with those values compile to, when the trace's guards hold.
   Tape withRecipeValues(const std::vector<double>& recipeValues, const Tables* tables) const;
 
+  /// An instruction as compiled: it writes register `dst`.
   struct Instruction {
     Op op;
     int dst;
@@ -58,19 +61,42 @@ class Tape {
         c = -1;          ///< operand registers, or leaf index for Variable/Derivative, table id
     double value = 0.0;  ///< Constant
   };
-  /// The instructions in evaluation order, and the register of each output.
-  const std::vector<Instruction>& instructions() const { return code_; }
+  /// The instructions in register order (evaluate()'s layout: the time, the leaves read from
+  /// each array by index, the constants, then the operations in compile order), rebuilt on
+  /// each call from the compact form the tape keeps; and the register of each output.
+  std::vector<Instruction> instructions() const;
   const std::vector<int>& outputRegisters() const { return outputRegisters_; }
 
  private:
   friend class TapeCompiler;
-  Tape(std::vector<Instruction> code, std::vector<int> outputRegisters, const Tables* tables,
+  Tape(const std::vector<Instruction>& code, std::vector<int> outputRegisters, const Tables* tables,
        std::vector<std::pair<int, int>> recipeSlots);
-  std::vector<Instruction> code_;
+
+  /// The arrays leaves are read from, in register order.
+  enum Source { kUnknowns, kDerivatives, kExternals, kModes, kSourceCount };
+  /// A run of leaves read from consecutive slots of one array into consecutive registers.
+  struct Copy {
+    int from;   ///< first slot in the array
+    int to;     ///< its register
+    int count;  ///< slots (and registers) in the run
+  };
+  /// An operation: an operator of one to three operand registers, or a table lookup of
+  /// register a in table b. Operation k writes register operationBase_ + k.
+  struct Operation {
+    Op op;
+    int a, b, c;
+  };
+
+  int timeRegister_ = -1;                   ///< the register of t, -1 when no leaf reads it
+  std::vector<Copy> copies_[kSourceCount];  ///< by source: the runs read, by slot
+  int constantBase_ = 0;                    ///< the register of constants_[0]
+  std::vector<double> constants_;           ///< the constant registers' values, in compile order
+  int operationBase_ = 0;                   ///< the register operations_[0] writes
+  std::vector<Operation> operations_;       ///< the operations in compile order
   std::vector<int> outputRegisters_;
   int registerCount_ = 0;
   const Tables* tables_ = nullptr;
-  std::vector<std::pair<int, int>> recipeSlots_;  ///< (instruction, recipe) under a trace
+  std::vector<std::pair<int, int>> recipeSlots_;  ///< (constant slot, recipe) under a trace
 };
 
 /// A tape compiled output by output from trees, arena nodes and constants in any mix (the
