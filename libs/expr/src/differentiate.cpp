@@ -13,6 +13,7 @@
 #include "ergon/expr/resolve.h"
 #include "linear_dependence_rules.h"
 #include "node_views.h"
+#include "op_math.h"
 
 namespace ergon::expr {
 
@@ -21,22 +22,7 @@ namespace {
 // Operators whose derivative is zero wherever it exists: logic, comparisons, sign and a
 // table's slope (piecewise constant).
 bool hasZeroDerivative(Op op) {
-  switch (op) {
-    case Op::Not:
-    case Op::Lt:
-    case Op::Le:
-    case Op::Gt:
-    case Op::Ge:
-    case Op::Eq:
-    case Op::Ne:
-    case Op::And:
-    case Op::Or:
-    case Op::Sign:
-    case Op::TableSlope:
-      return true;
-    default:
-      return false;
-  }
+  return detail::isTruthValue(op) || op == Op::Sign || op == Op::TableSlope;
 }
 
 // Whether the rule of `e` uses the derivative of operand k: none for leaves and operators

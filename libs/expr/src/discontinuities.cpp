@@ -15,29 +15,11 @@
 
 #include "ergon/expr/builders.h"
 #include "ergon/expr/evaluate.h"
+#include "op_math.h"
 
 namespace ergon::expr {
 
 namespace {
-
-// Whether an operator's value is a truth value (a comparison or logic), so that as an if's
-// condition it switches where it changes, not where it is zero.
-bool isTruthValue(Op op) {
-  switch (op) {
-    case Op::Lt:
-    case Op::Le:
-    case Op::Gt:
-    case Op::Ge:
-    case Op::Eq:
-    case Op::Ne:
-    case Op::And:
-    case Op::Or:
-    case Op::Not:
-      return true;
-    default:
-      return false;
-  }
-}
 
 // What a subexpression depends on.
 constexpr std::uint8_t kUsesTime = 1;
@@ -177,7 +159,7 @@ class Collector {
         break;
       case Op::If: {
         // A condition that is not itself a comparison or logic switches where it is zero.
-        if (!isTruthValue(n.args[0]->op)) add(n, n.args[0], nullptr, true, true);
+        if (!detail::isTruthValue(n.args[0]->op)) add(n, n.args[0], nullptr, true, true);
         break;
       }
       case Op::Table:
@@ -310,7 +292,7 @@ class RelationHolder {
         if (unknowns(n.args[0])) return hold(n.op, HeldRelations::Kind::Sign, e, args[0], nullptr);
         break;
       case Op::If: {
-        if (!isTruthValue(n.args[0]->op) && unknowns(n.args[0])) {
+        if (!detail::isTruthValue(n.args[0]->op) && unknowns(n.args[0])) {
           args[0] = hold(Op::Ne, HeldRelations::Kind::NonZero,
                          make(Op::Ne, {n.args[0], constant(0.0)}), args[0], nullptr);
           changed = true;

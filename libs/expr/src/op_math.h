@@ -1,6 +1,6 @@
 #pragma once
 // Private: the numeric meaning of each operator, shared by constant folding, tree evaluation
-// and the tape so that all three give bit-identical results.
+// and the tape so that all three give bit-identical results; which operators give truth values.
 
 #include <cmath>
 
@@ -129,6 +129,24 @@ inline int arityOf(Op op) {
       return -1;  // varies with the function; only in parsed trees
     default:
       return 1;
+  }
+}
+
+// Whether an operator's value is a truth value (a comparison or logic: 0 or 1).
+inline bool isTruthValue(Op op) {
+  switch (op) {
+    case Op::Lt:
+    case Op::Le:
+    case Op::Gt:
+    case Op::Ge:
+    case Op::Eq:
+    case Op::Ne:
+    case Op::And:
+    case Op::Or:
+    case Op::Not:
+      return true;
+    default:
+      return false;
   }
 }
 
